@@ -1,0 +1,95 @@
+//! The `Assembler` trait and the Galerkin matrices it produces (SPEC §6).
+
+use crate::trial::TrialSet;
+use gallop_generated::KernelInputs;
+use nalgebra::DMatrix;
+use thiserror::Error;
+
+/// The Galerkin matrices of eq. (28) in this project's *positive* convention (SPEC §6):
+/// `M q̈ + C q̇ + (K + H) q = 0`, with `M`, `K` positive definite.
+///
+/// Rows and columns follow the trial set's order: in-plane functions first, each plane as
+/// listed. `C` includes the modal structural damping `2 xi sqrt(M_ii K_ii)` on its diagonal;
+/// `H` (the circulatory matrix) is kept separate so analyses can drop it.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Matrices {
+    /// Mass matrix `M` (kg, per unit generalised coordinate).
+    pub m: DMatrix<f64>,
+    /// Damping matrix `C`, aerodynamic plus structural (N s/m).
+    pub c: DMatrix<f64>,
+    /// Structural stiffness matrix `K` (N/m).
+    pub k: DMatrix<f64>,
+    /// Circulatory (twist) matrix `H` (N/m).
+    pub h: DMatrix<f64>,
+}
+
+impl Matrices {
+    /// Zero matrices of size `n × n`.
+    pub fn zeros(n: usize) -> Self {
+        Self {
+            m: DMatrix::zeros(n, n),
+            c: DMatrix::zeros(n, n),
+            k: DMatrix::zeros(n, n),
+            h: DMatrix::zeros(n, n),
+        }
+    }
+
+    /// The number of generalised coordinates `m + n`.
+    pub fn dim(&self) -> usize {
+        self.m.nrows()
+    }
+}
+
+/// An error of an assembler.
+#[derive(Debug, Error)]
+#[non_exhaustive]
+pub enum AssembleError {
+    /// The assembler cannot provide this trial set.
+    #[error("the {assembler} assembler cannot provide the trial set {trial}: {reason}")]
+    Unsupported {
+        /// Which assembler.
+        assembler: String,
+        /// The trial set, as written in a case file.
+        trial: String,
+        /// Why, and what to do instead.
+        reason: String,
+    },
+    /// An input was not finite or out of range.
+    #[error("kernel input `{field}` is {value}, which the assembler cannot use")]
+    BadInput {
+        /// The `KernelInputs` field at fault.
+        field: &'static str,
+        /// Its value.
+        value: f64,
+    },
+    /// A numerical procedure of the assembler did not converge.
+    #[error("the {assembler} assembler did not converge: {what}")]
+    NoConvergence {
+        /// Which assembler.
+        assembler: String,
+        /// What did not converge.
+        what: String,
+    },
+}
+
+/// Something that turns [`KernelInputs`] into the Galerkin [`Matrices`] of one fixed trial set
+/// (SPEC §6): the quadrature reference (`gallop-verify`) or a generated kernel.
+pub trait Assembler {
+    /// A short name for reports (`"reference"`, `"generated"`).
+    fn name(&self) -> &str;
+
+    /// The trial set this assembler was built for; rows and columns follow its order.
+    fn trial(&self) -> &TrialSet;
+
+    /// Assembles into `out`, which must already have the size of the trial set (no
+    /// allocation needed in a sweep loop).
+    fn assemble_into(&self, inputs: &KernelInputs, out: &mut Matrices)
+    -> Result<(), AssembleError>;
+
+    /// Assembles into fresh matrices.
+    fn assemble(&self, inputs: &KernelInputs) -> Result<Matrices, AssembleError> {
+        let mut out = Matrices::zeros(self.trial().len());
+        self.assemble_into(inputs, &mut out)?;
+        Ok(out)
+    }
+}

@@ -1,0 +1,26 @@
+//! `gallop-model`: the physics of SPEC §1–7.
+//!
+//! The data flow is one-directional (DESIGN.md):
+//! case file → [`case::Case`] → reference state ([`state`], [`continuation`]) →
+//! Appendix B coefficients ([`aero`]) → [`KernelInputs`] ([`inputs`]) → an [`Assembler`]
+//! ([`assembler`]) → matrices `M, C, K, H` → [`stability`].
+
+pub mod aero;
+pub mod assembler;
+pub mod case;
+pub mod continuation;
+pub mod error;
+pub mod inputs;
+pub mod section;
+pub mod spline;
+pub mod stability;
+pub mod state;
+pub mod trial;
+
+pub use assembler::{Assembler, Matrices};
+pub use case::{Air, Cable, Case, WindGrid};
+pub use error::ModelError;
+pub use gallop_generated::{AeroCoefficients, KernelInputs, MAX_SYM_INDEX};
+pub use section::Section;
+pub use state::ReferenceState;
+pub use trial::{InPlane, TrialFunction, TrialSet};

@@ -1,0 +1,235 @@
+//! Aerodynamic sections (SPEC §1): drag and lift curves `C_D(alpha)`, `C_L(alpha)` against the
+//! angle of attack `alpha` measured from the section's own reference axis.
+//!
+//! The angle of attack of eq. (21) is `gamma`, zero at no wind, and `alpha = gamma + theta0`;
+//! derivatives `'` are with respect to `gamma`, which equal those with respect to `alpha`.
+
+use crate::spline::CubicSpline;
+use thiserror::Error;
+
+/// One coefficient curve of an analytic section (SPEC §1, §10).
+#[derive(Debug, Clone, PartialEq)]
+pub enum Curve {
+    /// `sum_k c_k alpha^k`, `alpha` in radians, ascending powers.
+    Polynomial(Vec<f64>),
+    /// `sum_{k≥0} a_k cos(k alpha) + sum_{k≥1} b_k sin(k alpha)` (SPEC §10): `cos[i]` is
+    /// `a_i` (`k = 0..`), `sin[i]` is `b_{i+1}` (`k = 1..`).
+    Fourier {
+        /// Cosine coefficients `a_0, a_1, …`.
+        cos: Vec<f64>,
+        /// Sine coefficients `b_1, b_2, …`.
+        sin: Vec<f64>,
+    },
+}
+
+/// A measured table `alpha_deg, cd, cl`, interpolated by natural C² cubic splines (SPEC §1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableSection {
+    /// Drag against `alpha` (rad).
+    pub drag: CubicSpline,
+    /// Lift against `alpha` (rad).
+    pub lift: CubicSpline,
+    /// Where the table came from, for messages.
+    pub source: String,
+}
+
+/// The curves of a section.
+#[derive(Debug, Clone, PartialEq)]
+pub enum SectionCurves {
+    /// Drag and lift each as a polynomial or a Fourier series.
+    Analytic {
+        /// `C_D(alpha)`.
+        drag: Curve,
+        /// `C_L(alpha)`.
+        lift: Curve,
+    },
+    /// A measured table.
+    Table(TableSection),
+}
+
+/// An aerodynamic section with its rotation `theta0` at no wind (SPEC §1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Section {
+    /// The section's name (`"CS1-like"` …), shown in reports.
+    pub name: String,
+    /// Rotation `theta0` of the section's reference axis at no wind (rad).
+    pub theta0: f64,
+    /// The coefficient curves.
+    pub curves: SectionCurves,
+}
+
+/// Drag and lift and their derivatives at one angle.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SectionValues {
+    /// `c_d`.
+    pub cd: f64,
+    /// `c_d' = dc_d/dgamma` (per rad).
+    pub cd_prime: f64,
+    /// `c_l`.
+    pub cl: f64,
+    /// `c_l' = dc_l/dgamma` (per rad).
+    pub cl_prime: f64,
+}
+
+/// An error building or evaluating a section.
+#[derive(Debug, Error, PartialEq)]
+#[non_exhaustive]
+pub enum SectionError {
+    /// The angle lies outside a measured table.
+    #[error(
+        "angle of attack {alpha_deg:.3}° is outside the table {table} ({min_deg}° to {max_deg}°)"
+    )]
+    OutsideTable {
+        /// The angle asked for (degrees).
+        alpha_deg: f64,
+        /// The table's file.
+        table: String,
+        /// Its first angle (degrees).
+        min_deg: f64,
+        /// Its last angle (degrees).
+        max_deg: f64,
+    },
+    /// A table file could not be read or is malformed.
+    #[error("section table {table}: {message}")]
+    Table {
+        /// The table's file.
+        table: String,
+        /// What is wrong, naming the line or value.
+        message: String,
+    },
+    /// A coefficient is not a finite number.
+    #[error("`{field}` holds {value}, which is not a finite number")]
+    NotFinite {
+        /// The field.
+        field: String,
+        /// Its value.
+        value: f64,
+    },
+    /// A curve with no coefficients.
+    #[error("`{field}` has no coefficients")]
+    EmptyCurve {
+        /// The field.
+        field: String,
+    },
+}
+
+impl Curve {
+    /// Value and derivative with respect to `alpha` (rad) at `alpha`.
+    pub fn value_and_slope(&self, alpha: f64) -> (f64, f64) {
+        match self {
+            Curve::Polynomial(c) => {
+                // Horner for the value and the derivative together.
+                let mut value = 0.0;
+                let mut slope = 0.0;
+                for &ck in c.iter().rev() {
+                    slope = slope * alpha + value;
+                    value = value * alpha + ck;
+                }
+                (value, slope)
+            }
+            Curve::Fourier { cos, sin } => {
+                let mut value = 0.0;
+                let mut slope = 0.0;
+                for (k, &a) in cos.iter().enumerate() {
+                    let kf = k as f64;
+                    let (s, c) = (kf * alpha).sin_cos();
+                    value += a * c;
+                    slope -= a * kf * s;
+                }
+                for (i, &b) in sin.iter().enumerate() {
+                    let kf = (i + 1) as f64;
+                    let (s, c) = (kf * alpha).sin_cos();
+                    value += b * s;
+                    slope += b * kf * c;
+                }
+                (value, slope)
+            }
+        }
+    }
+}
+
+impl Section {
+    /// The illustrative `CS1-like` section of SPEC §1 (not the Yu et al. wind-tunnel data):
+    /// `C_D = 1.20 + 0.60 alpha²`, `C_L = −1.60 alpha + 2.00 alpha³`, `theta0 = 0`.
+    pub fn cs1_like() -> Self {
+        Self {
+            name: "CS1-like".into(),
+            theta0: 0.0,
+            curves: SectionCurves::Analytic {
+                drag: Curve::Polynomial(vec![1.20, 0.0, 0.60]),
+                lift: Curve::Polynomial(vec![0.0, -1.60, 0.0, 2.00]),
+            },
+        }
+    }
+
+    /// The illustrative `CS2-like` section of SPEC §1 (not Tunstall's wind-tunnel data):
+    /// `C_D = 1.10 + 0.10 cos 2alpha + 0.05 cos 4alpha`, `C_L = −0.45 sin 2alpha + 0.35 sin 4alpha`,
+    /// `theta0 = −44.4°`.
+    pub fn cs2_like() -> Self {
+        Self {
+            name: "CS2-like".into(),
+            theta0: (-44.4f64).to_radians(),
+            curves: SectionCurves::Analytic {
+                drag: Curve::Fourier {
+                    cos: vec![1.10, 0.0, 0.10, 0.0, 0.05],
+                    sin: vec![],
+                },
+                lift: Curve::Fourier {
+                    cos: vec![],
+                    sin: vec![0.0, -0.45, 0.0, 0.35],
+                },
+            },
+        }
+    }
+
+    /// True for the two illustrative sections of SPEC §1, which reports must label as such.
+    pub fn is_illustrative(&self) -> bool {
+        matches!(self.name.as_str(), "CS1-like" | "CS2-like")
+    }
+
+    /// `C_D, C_L` and their slopes at the section angle `alpha` (rad).
+    pub fn at_alpha(&self, alpha: f64) -> Result<SectionValues, SectionError> {
+        match &self.curves {
+            SectionCurves::Analytic { drag, lift } => {
+                let (cd, cd_prime) = drag.value_and_slope(alpha);
+                let (cl, cl_prime) = lift.value_and_slope(alpha);
+                Ok(SectionValues {
+                    cd,
+                    cd_prime,
+                    cl,
+                    cl_prime,
+                })
+            }
+            SectionCurves::Table(t) => t.at_alpha(alpha),
+        }
+    }
+
+    /// `c_d, c_l` and their `gamma`-derivatives at the angle of attack `gamma` of eq. (21)
+    /// (rad): `alpha = gamma + theta0` (SPEC §1).
+    pub fn at_gamma(&self, gamma: f64) -> Result<SectionValues, SectionError> {
+        self.at_alpha(gamma + self.theta0)
+    }
+}
+
+impl TableSection {
+    /// Drag, lift and slopes at `alpha` (rad); outside the table's range is an error.
+    pub fn at_alpha(&self, alpha: f64) -> Result<SectionValues, SectionError> {
+        let (lo, hi) = self.drag.range();
+        if !(alpha >= lo && alpha <= hi) {
+            return Err(SectionError::OutsideTable {
+                alpha_deg: alpha.to_degrees(),
+                table: self.source.clone(),
+                min_deg: lo.to_degrees(),
+                max_deg: hi.to_degrees(),
+            });
+        }
+        let (cd, cd_prime) = self.drag.value_and_slope(alpha);
+        let (cl, cl_prime) = self.lift.value_and_slope(alpha);
+        Ok(SectionValues {
+            cd,
+            cd_prime,
+            cl,
+            cl_prime,
+        })
+    }
+}

@@ -1,0 +1,142 @@
+//! Trial functions of SPEC §5: the eigenfunctions of the Hamiltonian problem (`c_ij = 0`).
+//!
+//! OWNER: trial-functions helper. Types and signatures are fixed; bodies to be written.
+
+use std::fmt;
+use thiserror::Error;
+
+/// Largest index accepted for any trial function (`sym<j>`, `anti<j>`, `w<k>`).
+pub const MAX_INDEX: u32 = 8;
+
+/// An in-plane trial function (SPEC §5).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum InPlane {
+    /// `sym<j>`: Irvine's symmetric mode `cos(b (s/l − 1/2)) − cos(b/2)`, `j ≥ 1`.
+    Sym(u32),
+    /// `anti<j>`: antisymmetric mode `sin(2 j pi s / l)`, `j ≥ 1`.
+    Anti(u32),
+}
+
+/// Any trial function, with its out-of-plane twist slave when it is `w<k>`.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum TrialFunction {
+    /// An in-plane function.
+    InPlane(InPlane),
+    /// `w<k>`: out-of-plane `sin(k pi s / l)` with its slave twist (SPEC §5), `k ≥ 1`.
+    OutOfPlane(u32),
+}
+
+/// A trial set: in-plane functions then out-of-plane functions, in the case file's order
+/// (SPEC §5). Fixed for a whole analysis.
+#[derive(Debug, Clone, PartialEq, Eq, Hash)]
+pub struct TrialSet {
+    /// In-plane functions, in order (the first `m` rows of the matrices).
+    pub in_plane: Vec<InPlane>,
+    /// Out-of-plane indices `k` of `w<k>`, in order (the last `n` rows).
+    pub out_of_plane: Vec<u32>,
+}
+
+/// An invalid trial function name or trial set.
+#[derive(Debug, Error, PartialEq)]
+#[non_exhaustive]
+pub enum TrialError {
+    /// A name that is not `sym<j>`, `anti<j>` or `w<k>`.
+    #[error("unknown trial function `{name}` in `{field}`: expected {expected}")]
+    UnknownName {
+        /// The case-file field (`galerkin.in_plane` …).
+        field: String,
+        /// What was written.
+        name: String,
+        /// What is accepted there.
+        expected: &'static str,
+    },
+    /// An index outside `1..=MAX_INDEX`.
+    #[error("trial function index {index} in `{field}` is outside 1..={max}")]
+    IndexOutOfRange {
+        /// The case-file field.
+        field: String,
+        /// The index written.
+        index: i64,
+        /// The largest accepted index.
+        max: u32,
+    },
+    /// The same function twice.
+    #[error("trial function `{name}` appears twice in `{field}`")]
+    Duplicate {
+        /// The case-file field.
+        field: String,
+        /// The repeated function.
+        name: String,
+    },
+    /// An empty plane.
+    #[error("`{field}` must name at least one trial function")]
+    Empty {
+        /// The case-file field.
+        field: String,
+    },
+    /// The Irvine root could not be bracketed (it always can for finite positive `lambda²`).
+    #[error("the Irvine root of sym{index} could not be found for lambda² = {lambda2}")]
+    Root {
+        /// `j` of `sym<j>`.
+        index: u32,
+        /// Irvine's parameter.
+        lambda2: f64,
+    },
+}
+
+impl fmt::Display for InPlane {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            InPlane::Sym(j) => write!(f, "sym{j}"),
+            InPlane::Anti(j) => write!(f, "anti{j}"),
+        }
+    }
+}
+
+impl fmt::Display for TrialFunction {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        match self {
+            TrialFunction::InPlane(p) => p.fmt(f),
+            TrialFunction::OutOfPlane(k) => write!(f, "w{k}"),
+        }
+    }
+}
+
+impl fmt::Display for TrialSet {
+    /// `{sym1, anti1; w1, w2}`.
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let ins: Vec<String> = self.in_plane.iter().map(|p| p.to_string()).collect();
+        let outs: Vec<String> = self.out_of_plane.iter().map(|k| format!("w{k}")).collect();
+        write!(f, "{{{}; {}}}", ins.join(", "), outs.join(", "))
+    }
+}
+
+impl TrialSet {
+    /// Number of generalised coordinates `m + n`.
+    pub fn len(&self) -> usize {
+        self.in_plane.len() + self.out_of_plane.len()
+    }
+
+    /// True when the set has no functions at all.
+    pub fn is_empty(&self) -> bool {
+        self.len() == 0
+    }
+
+    /// Every function in matrix order (in-plane first).
+    pub fn functions(&self) -> Vec<TrialFunction> {
+        self.in_plane
+            .iter()
+            .map(|&p| TrialFunction::InPlane(p))
+            .chain(
+                self.out_of_plane
+                    .iter()
+                    .map(|&k| TrialFunction::OutOfPlane(k)),
+            )
+            .collect()
+    }
+
+    /// Names in matrix order (`"sym1"`, `"w1"`, …), as SPEC §10's `trial` key.
+    pub fn names(&self) -> Vec<String> {
+        self.functions().iter().map(|f| f.to_string()).collect()
+    }
+}

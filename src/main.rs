@@ -1,0 +1,5 @@
+//! The `gallop` command line (SPEC §10).
+
+fn main() {
+    println!("gallop");
+}
