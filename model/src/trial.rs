@@ -140,3 +140,91 @@ impl TrialSet {
         self.functions().iter().map(|f| f.to_string()).collect()
     }
 }
+
+impl InPlane {
+    /// Parses `sym<j>` or `anti<j>` (SPEC §5); `field` names the case-file field in errors.
+    pub fn parse(name: &str, field: &str) -> Result<InPlane, TrialError> {
+        let unknown = || TrialError::UnknownName {
+            field: field.to_string(),
+            name: name.to_string(),
+            expected: "sym<j> or anti<j> with j = 1..=8",
+        };
+        let (make, digits): (fn(u32) -> InPlane, &str) = if let Some(d) = name.strip_prefix("sym") {
+            (InPlane::Sym, d)
+        } else if let Some(d) = name.strip_prefix("anti") {
+            (InPlane::Anti, d)
+        } else {
+            return Err(unknown());
+        };
+        if digits.is_empty() || !digits.bytes().all(|b| b.is_ascii_digit()) {
+            return Err(unknown());
+        }
+        let index: i64 = digits.parse().map_err(|_| unknown())?;
+        Ok(make(checked_index(index, field)?))
+    }
+}
+
+/// An index in `1..=MAX_INDEX`, or the error naming `field`.
+fn checked_index(index: i64, field: &str) -> Result<u32, TrialError> {
+    if (1..=MAX_INDEX as i64).contains(&index) {
+        Ok(index as u32)
+    } else {
+        Err(TrialError::IndexOutOfRange {
+            field: field.to_string(),
+            index,
+            max: MAX_INDEX,
+        })
+    }
+}
+
+impl TrialSet {
+    /// Builds a set from the case-file fields `galerkin.in_plane` (names `sym<j>`, `anti<j>`)
+    /// and `galerkin.out_of_plane` (indices `k` of `w<k>`) (SPEC §5, §10): each plane
+    /// non-empty, no repeats, indices in `1..=MAX_INDEX`.
+    pub fn from_case_fields(
+        in_plane: &[String],
+        out_of_plane: &[i64],
+    ) -> Result<TrialSet, TrialError> {
+        const IN: &str = "galerkin.in_plane";
+        const OUT: &str = "galerkin.out_of_plane";
+        if in_plane.is_empty() {
+            return Err(TrialError::Empty { field: IN.into() });
+        }
+        if out_of_plane.is_empty() {
+            return Err(TrialError::Empty { field: OUT.into() });
+        }
+        let mut set = TrialSet {
+            in_plane: Vec::new(),
+            out_of_plane: Vec::new(),
+        };
+        for name in in_plane {
+            let f = InPlane::parse(name, IN)?;
+            if set.in_plane.contains(&f) {
+                return Err(TrialError::Duplicate {
+                    field: IN.into(),
+                    name: f.to_string(),
+                });
+            }
+            set.in_plane.push(f);
+        }
+        for &k in out_of_plane {
+            let k = checked_index(k, OUT)?;
+            if set.out_of_plane.contains(&k) {
+                return Err(TrialError::Duplicate {
+                    field: OUT.into(),
+                    name: format!("w{k}"),
+                });
+            }
+            set.out_of_plane.push(k);
+        }
+        Ok(set)
+    }
+
+    /// The paper's basic trial set {sym1; w1} (SPEC §5), the case-file default.
+    pub fn basic() -> TrialSet {
+        TrialSet {
+            in_plane: vec![InPlane::Sym(1)],
+            out_of_plane: vec![1],
+        }
+    }
+}
