@@ -5,7 +5,11 @@
 //! derivatives `'` are with respect to `gamma`, which equal those with respect to `alpha`.
 
 use crate::spline::CubicSpline;
+use std::path::Path;
 use thiserror::Error;
+
+/// The header a section table must have, exactly and in this order (SPEC §1, §10).
+pub const TABLE_HEADER: [&str; 3] = ["alpha_deg", "cd", "cl"];
 
 /// One coefficient curve of an analytic section (SPEC §1, §10).
 #[derive(Debug, Clone, PartialEq)]
@@ -231,5 +235,176 @@ impl TableSection {
             cl,
             cl_prime,
         })
+    }
+}
+
+impl Curve {
+    /// Checks the curve (SPEC §1, §10): at least one coefficient, every coefficient finite.
+    /// `field` is the curve's dotted case-file name (`section.drag`); errors name the exact
+    /// coefficient, e.g. `section.drag.fourier.cos[2]` or `section.lift.polynomial[0]`.
+    pub fn validate(&self, field: &str) -> Result<(), SectionError> {
+        match self {
+            Curve::Polynomial(c) => {
+                let field = format!("{field}.polynomial");
+                if c.is_empty() {
+                    return Err(SectionError::EmptyCurve { field });
+                }
+                check_finite_coefficients(c, &field)
+            }
+            Curve::Fourier { cos, sin } => {
+                let field = format!("{field}.fourier");
+                if cos.is_empty() && sin.is_empty() {
+                    return Err(SectionError::EmptyCurve { field });
+                }
+                check_finite_coefficients(cos, &format!("{field}.cos"))?;
+                check_finite_coefficients(sin, &format!("{field}.sin"))
+            }
+        }
+    }
+}
+
+/// The first non-finite coefficient of `coefficients`, as an error naming `field[i]`.
+fn check_finite_coefficients(coefficients: &[f64], field: &str) -> Result<(), SectionError> {
+    match coefficients.iter().position(|c| !c.is_finite()) {
+        Some(i) => Err(SectionError::NotFinite {
+            field: format!("{field}[{i}]"),
+            value: coefficients[i],
+        }),
+        None => Ok(()),
+    }
+}
+
+impl Section {
+    /// Checks an analytic section's curves (SPEC §1) and that `theta0` (rad) is finite;
+    /// errors name the case-file field (`section.drag.fourier.cos[2]`, `section.theta0_deg`).
+    /// Tables were checked when read ([`TableSection::from_csv_path`]).
+    pub fn validate(&self) -> Result<(), SectionError> {
+        if !self.theta0.is_finite() {
+            return Err(SectionError::NotFinite {
+                field: "section.theta0_deg".into(),
+                value: self.theta0.to_degrees(),
+            });
+        }
+        match &self.curves {
+            SectionCurves::Analytic { drag, lift } => {
+                drag.validate("section.drag")?;
+                lift.validate("section.lift")
+            }
+            SectionCurves::Table(_) => Ok(()),
+        }
+    }
+}
+
+/// One parsed row of a section table: `alpha` (rad), `C_D`, `C_L`.
+type TableRow = (f64, f64, f64);
+
+impl TableSection {
+    /// Reads a measured section table (SPEC §1, §10): CSV with the header exactly
+    /// `alpha_deg,cd,cl`, at least two rows, every cell a finite number, `alpha_deg` (degrees)
+    /// strictly increasing; `alpha` is stored in radians and each curve interpolated by a
+    /// natural C² cubic spline. `label` names the table in messages (and in
+    /// [`TableSection::source`]); each error is one sentence naming it, the line and the value.
+    pub fn from_csv_path(path: &Path, label: &str) -> Result<TableSection, SectionError> {
+        let table_error = |message: String| SectionError::Table {
+            table: label.to_string(),
+            message,
+        };
+        let file =
+            std::fs::File::open(path).map_err(|e| table_error(format!("cannot be read ({e})")))?;
+        let mut reader = csv::ReaderBuilder::new()
+            .has_headers(true)
+            .trim(csv::Trim::All)
+            .from_reader(file);
+        check_header(&mut reader).map_err(table_error)?;
+        let rows = read_rows(&mut reader).map_err(table_error)?;
+        if rows.len() < 2 {
+            return Err(table_error(format!(
+                "has {} data row(s), but a table needs at least 2",
+                rows.len()
+            )));
+        }
+        let alpha: Vec<f64> = rows.iter().map(|r| r.0).collect();
+        let cd: Vec<f64> = rows.iter().map(|r| r.1).collect();
+        let cl: Vec<f64> = rows.iter().map(|r| r.2).collect();
+        let spline_error = |e: crate::spline::SplineError| table_error(e.to_string());
+        Ok(TableSection {
+            drag: CubicSpline::natural(alpha.clone(), cd).map_err(spline_error)?,
+            lift: CubicSpline::natural(alpha, cl).map_err(spline_error)?,
+            source: label.to_string(),
+        })
+    }
+}
+
+/// Checks that the header is exactly [`TABLE_HEADER`]; the message names what was found.
+fn check_header<R: std::io::Read>(reader: &mut csv::Reader<R>) -> Result<(), String> {
+    let header = reader
+        .headers()
+        .map_err(|e| format!("line 1: the header cannot be read ({e})"))?;
+    let found: Vec<&str> = header.iter().collect();
+    if found != TABLE_HEADER {
+        return Err(format!(
+            "line 1: the header is `{}`, but it must be exactly `{}`",
+            found.join(","),
+            TABLE_HEADER.join(",")
+        ));
+    }
+    Ok(())
+}
+
+/// Reads every data row, checking numbers and the order of `alpha_deg`.
+fn read_rows<R: std::io::Read>(reader: &mut csv::Reader<R>) -> Result<Vec<TableRow>, String> {
+    let mut rows: Vec<TableRow> = Vec::new();
+    let mut previous_alpha_deg: Option<f64> = None;
+    for record in reader.records() {
+        let record = record.map_err(describe_csv_error)?;
+        let line = record.position().map_or(0, |p| p.line());
+        let cells = parse_row(&record, line)?;
+        if let Some(previous) = previous_alpha_deg
+            && cells[0] <= previous
+        {
+            return Err(format!(
+                "line {line}: alpha_deg = {} is not greater than the previous row's {previous}, but alpha_deg must be strictly increasing",
+                cells[0]
+            ));
+        }
+        previous_alpha_deg = Some(cells[0]);
+        rows.push((cells[0].to_radians(), cells[1], cells[2]));
+    }
+    Ok(rows)
+}
+
+/// The three cells of one row as finite numbers (`alpha_deg` still in degrees).
+fn parse_row(record: &csv::StringRecord, line: u64) -> Result<[f64; 3], String> {
+    let mut cells = [0.0; 3];
+    for (column, (cell, value)) in TABLE_HEADER.iter().zip(cells.iter_mut()).enumerate() {
+        let text = record.get(column).unwrap_or("");
+        let parsed: f64 = text
+            .parse()
+            .map_err(|_| format!("line {line}: {cell} = `{text}` is not a number"))?;
+        if !parsed.is_finite() {
+            return Err(format!(
+                "line {line}: {cell} = `{text}` is not a finite number"
+            ));
+        }
+        *value = parsed;
+    }
+    Ok(cells)
+}
+
+/// A CSV reader error (e.g. a row with the wrong number of cells) as a message with its line.
+fn describe_csv_error(error: csv::Error) -> String {
+    match error.kind() {
+        csv::ErrorKind::UnequalLengths {
+            pos,
+            expected_len,
+            len,
+        } => format!(
+            "line {}: the row has {len} cell(s), but the header has {expected_len}",
+            pos.as_ref().map_or(0, |p| p.line())
+        ),
+        _ => match error.position() {
+            Some(p) => format!("line {}: {error}", p.line()),
+            None => error.to_string(),
+        },
     }
 }
