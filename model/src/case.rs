@@ -17,7 +17,10 @@
 use crate::section::{Curve, SectionCurves, TableSection};
 use crate::section::{Section, SectionError};
 use crate::trial::{TrialError, TrialSet};
-use serde::Deserialize;
+use serde::de::{DeserializeOwned, MapAccess, Visitor, value::MapAccessDeserializer};
+use serde::{Deserialize, Deserializer};
+use std::fmt;
+use std::marker::PhantomData;
 use std::path::{Path, PathBuf};
 use thiserror::Error;
 
@@ -273,14 +276,79 @@ fn positive(field: &str, value: f64) -> Result<f64, CaseError> {
     }
 }
 
+/// A part of the file that must be written as a TOML table, never as an array: serde's
+/// derived structs also accept a sequence of their fields in order, which would let
+/// `cable = [267.0, 3.0, …]` or `drag = [[1.2]]` through outside the schema of SPEC §10.
+trait TableShape: DeserializeOwned {
+    /// What the table looks like, for "expected …" messages.
+    const EXPECTING: &'static str;
+}
+
+/// Deserialises a [`TableShape`] from a table only.
+fn table_only<'de, D: Deserializer<'de>, T: TableShape>(deserializer: D) -> Result<T, D::Error> {
+    /// Accepts a map and nothing else.
+    struct TableVisitor<T>(PhantomData<T>);
+    impl<'de, T: TableShape> Visitor<'de> for TableVisitor<T> {
+        type Value = T;
+        fn expecting(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+            f.write_str(T::EXPECTING)
+        }
+        fn visit_map<A: MapAccess<'de>>(self, map: A) -> Result<T, A::Error> {
+            T::deserialize(MapAccessDeserializer::new(map))
+        }
+    }
+    deserializer.deserialize_map(TableVisitor(PhantomData))
+}
+
+/// [`table_only`] for an optional key (absent keys become `None` through `#[serde(default)]`).
+fn optional_table_only<'de, D: Deserializer<'de>, T: TableShape>(
+    deserializer: D,
+) -> Result<Option<T>, D::Error> {
+    table_only(deserializer).map(Some)
+}
+
+impl TableShape for RawCable {
+    const EXPECTING: &'static str = "the table [cable]";
+}
+
+impl TableShape for RawAir {
+    const EXPECTING: &'static str = "the table [air]";
+}
+
+impl TableShape for RawSection {
+    const EXPECTING: &'static str = "the table [section]";
+}
+
+impl TableShape for RawGalerkin {
+    const EXPECTING: &'static str = "the table [galerkin]";
+}
+
+impl TableShape for RawWind {
+    const EXPECTING: &'static str = "the table [wind]";
+}
+
+impl TableShape for RawCurve {
+    const EXPECTING: &'static str =
+        "a curve `{ polynomial = [...] }` or `{ fourier = { cos = [...], sin = [...] } }`";
+}
+
+impl TableShape for RawFourier {
+    const EXPECTING: &'static str = "a Fourier series `{ cos = [...], sin = [...] }`";
+}
+
 /// A whole case file as written (SPEC §10).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawCase {
+    #[serde(deserialize_with = "table_only")]
     cable: RawCable,
+    #[serde(default, deserialize_with = "optional_table_only")]
     air: Option<RawAir>,
+    #[serde(deserialize_with = "table_only")]
     section: RawSection,
+    #[serde(default, deserialize_with = "optional_table_only")]
     galerkin: Option<RawGalerkin>,
+    #[serde(default, deserialize_with = "optional_table_only")]
     wind: Option<RawWind>,
 }
 
@@ -385,17 +453,21 @@ impl RawAir {
 struct RawSection {
     name: String,
     theta0_deg: f64,
+    #[serde(default, deserialize_with = "optional_table_only")]
     drag: Option<RawCurve>,
+    #[serde(default, deserialize_with = "optional_table_only")]
     lift: Option<RawCurve>,
     table: Option<String>,
 }
 
-/// `{ polynomial = [...] }` or `{ fourier = { cos = [...], sin = [...] } }`.
+/// `{ polynomial = [...] }` or `{ fourier = { cos = [...], sin = [...] } }`: a table with
+/// exactly one of the two keys (checked in [`RawCurve::build`], which names the field).
 #[derive(Debug, Deserialize)]
-#[serde(rename_all = "lowercase")]
-enum RawCurve {
-    Polynomial(Vec<f64>),
-    Fourier(RawFourier),
+#[serde(deny_unknown_fields)]
+struct RawCurve {
+    polynomial: Option<Vec<f64>>,
+    #[serde(default, deserialize_with = "optional_table_only")]
+    fourier: Option<RawFourier>,
 }
 
 /// `fourier = { cos = [...], sin = [...] }`, each optional (not both: checked later).
@@ -407,20 +479,31 @@ struct RawFourier {
 }
 
 impl RawCurve {
-    /// The curve; `field` (`section.drag`) names it if both `cos` and `sin` are absent.
+    /// The curve; `field` (`section.drag`) names it when it has neither or both of
+    /// `polynomial` and `fourier`, or a `fourier` with neither `cos` nor `sin`.
     fn build(self, field: &str) -> Result<Curve, CaseError> {
-        match self {
-            RawCurve::Polynomial(c) => Ok(Curve::Polynomial(c)),
-            RawCurve::Fourier(RawFourier {
-                cos: None,
-                sin: None,
-            }) => Err(CaseError::Section(SectionError::EmptyCurve {
+        let shape_error = |value: &str| CaseError::Invalid {
+            field: field.to_string(),
+            value: value.to_string(),
+            reason: "it must give exactly one of `polynomial` and `fourier`".to_string(),
+        };
+        match (self.polynomial, self.fourier) {
+            (Some(c), None) => Ok(Curve::Polynomial(c)),
+            (
+                None,
+                Some(RawFourier {
+                    cos: None,
+                    sin: None,
+                }),
+            ) => Err(CaseError::Section(SectionError::EmptyCurve {
                 field: format!("{field}.fourier"),
             })),
-            RawCurve::Fourier(RawFourier { cos, sin }) => Ok(Curve::Fourier {
+            (None, Some(RawFourier { cos, sin })) => Ok(Curve::Fourier {
                 cos: cos.unwrap_or_default(),
                 sin: sin.unwrap_or_default(),
             }),
+            (None, None) => Err(shape_error("an empty table")),
+            (Some(_), Some(_)) => Err(shape_error("a table with both")),
         }
     }
 }

@@ -73,27 +73,28 @@ impl CubicSpline {
         Ok(Self { x, y, m })
     }
 
-    /// First and last abscissa.
+    /// First and last abscissa (for a section table: `alpha` range in rad, SPEC §1).
     pub fn range(&self) -> (f64, f64) {
         (self.x[0], self.x[self.x.len() - 1])
     }
 
-    /// The knots' abscissae, as given.
+    /// The knots' abscissae, as given (SPEC §1; rad for a section table).
     pub fn knots(&self) -> &[f64] {
         &self.x
     }
 
-    /// The knots' values, as given.
+    /// The knots' values, as given (SPEC §1; `C_D` or `C_L` for a section table).
     pub fn values(&self) -> &[f64] {
         &self.y
     }
 
-    /// The second derivatives at the knots (zero at both ends: natural spline).
+    /// The second derivatives at the knots (zero at both ends: natural spline, SPEC §1), in
+    /// units of value per abscissa².
     pub fn second_derivatives(&self) -> &[f64] {
         &self.m
     }
 
-    /// Value and first derivative at `x`. Meant for `x` inside [`Self::range`]; outside, the
+    /// Value and first derivative (SPEC §1: analytic derivative) at `x`. Meant for `x` inside [`Self::range`]; outside, the
     /// end pieces' cubics are extrapolated (callers that must refuse, like
     /// [`crate::section::TableSection`], check the range first).
     pub fn value_and_slope(&self, x: f64) -> (f64, f64) {

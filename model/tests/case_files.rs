@@ -584,3 +584,32 @@ fn table_example_matches_fourier_cs2_to_spline_accuracy() {
     }
     assert!(matches!(drag, Curve::Fourier { .. }));
 }
+// Protects: tables cannot be written as arrays of their fields in order (which serde's
+// derived structs would otherwise accept): only the schema of SPEC §10 parses.
+#[test]
+fn array_forms_of_tables_are_refused() {
+    assert_refused(
+        &with_line("drag", "drag = [[1.2]]"),
+        &["sequence", "polynomial"],
+    );
+    assert_refused(
+        &with_line("drag", "drag = { fourier = [[1.0]] }"),
+        &["sequence", "Fourier"],
+    );
+    assert_refused(&format!("wind = [0.0, 25.0, 0.1]\n{MINIMAL}"), &["[wind]"]);
+    let cable = "cable = [267.0, 6.18, 1.8, 29.7e6, 2100.0, 159.0, 0.0281, 0.0044]\n";
+    let section = MINIMAL.split("[cable]").nth(1).expect("after [cable]");
+    let section = &section[section.find("[section]").expect("[section]")..];
+    assert_refused(&format!("{cable}{section}"), &["[cable]", "sequence"]);
+}
+
+// Protects: a curve must give exactly one of `polynomial` and `fourier`.
+#[test]
+fn curve_with_both_or_neither_form_is_refused() {
+    let both = "drag = { polynomial = [1.2], fourier = { cos = [1.0] } }";
+    assert_refused(&with_line("drag", both), &["`section.drag`", "exactly one"]);
+    assert_refused(
+        &with_line("lift", "lift = { }"),
+        &["`section.lift`", "exactly one"],
+    );
+}
