@@ -532,6 +532,13 @@ impl RawSection {
                 drag: drag.build("section.drag")?,
                 lift: lift.build("section.lift")?,
             },
+            (None, None, Some(table)) if table.trim().is_empty() => {
+                return Err(CaseError::Invalid {
+                    field: "section.table".into(),
+                    value: format!("{table:?}"),
+                    reason: "it must name a CSV file".into(),
+                });
+            }
             (None, None, Some(table)) => {
                 let path = base_dir.join(&table);
                 let label = path.display().to_string();

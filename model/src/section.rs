@@ -309,6 +309,9 @@ impl TableSection {
             table: label.to_string(),
             message,
         };
+        if path.is_dir() {
+            return Err(table_error("is a directory, not a CSV file".to_string()));
+        }
         let file =
             std::fs::File::open(path).map_err(|e| table_error(format!("cannot be read ({e})")))?;
         let mut reader = csv::ReaderBuilder::new()

@@ -613,3 +613,10 @@ fn curve_with_both_or_neither_form_is_refused() {
         &["`section.lift`", "exactly one"],
     );
 }
+
+// Protects: an empty table name is refused naming `section.table`, not read as the directory.
+#[test]
+fn empty_table_name_is_refused() {
+    let text = with_line("drag", "table = \"\"").replace("lift =", "# lift =");
+    assert_refused(&text, &["`section.table`", "CSV file"]);
+}

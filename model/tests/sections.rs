@@ -231,6 +231,16 @@ fn missing_table_file_is_an_error() {
     );
 }
 
+// Protects: a directory given as a table is named as such, not read.
+#[test]
+fn directory_as_table_is_an_error() {
+    let dir = PathBuf::from(env!("CARGO_TARGET_TMPDIR"));
+    let m = TableSection::from_csv_path(&dir, "tmpdir")
+        .unwrap_err()
+        .to_string();
+    assert!(m.contains("tmpdir") && m.contains("directory"), "{m}");
+}
+
 // Protects: the header must be exactly alpha_deg,cd,cl (names and order).
 #[test]
 fn wrong_header_is_an_error() {
