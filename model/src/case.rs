@@ -212,15 +212,15 @@ impl Case {
 fn syntax_error(error: &toml::de::Error, text: &str, label: &str) -> CaseError {
     let message = error.message().trim().replace('\n', " ");
     let message = match error.span() {
-        Some(span) => {
-            let start = span.start.min(text.len());
+        Some(span) if text.is_char_boundary(span.start) => {
+            let start = span.start;
             let line = text[..start].matches('\n').count() + 1;
             match enclosing_table(text, start) {
                 Some(table) => format!("line {line} (in [{table}]): {message}"),
                 None => format!("line {line}: {message}"),
             }
         }
-        None => message,
+        _ => message,
     };
     CaseError::Syntax {
         path: label.to_string(),
@@ -237,10 +237,13 @@ fn enclosing_table(text: &str, offset: usize) -> Option<String> {
         .rev()
         .map(str::trim)
         .filter(|l| !l.starts_with("[["))
-        .find_map(|l| l.strip_prefix('[')?.split_once(']'))
-        .map(|(name, _)| name.trim())
-        .filter(|name| name.chars().all(is_table_name_char))
-        .map(str::to_string)
+        .find_map(|l| {
+            let (name, _) = l.strip_prefix('[')?.split_once(']')?;
+            let name = name.trim();
+            name.chars()
+                .all(is_table_name_char)
+                .then(|| name.to_string())
+        })
 }
 
 /// A character that can appear in a table header's (possibly dotted or quoted) key; this
