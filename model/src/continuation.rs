@@ -2,10 +2,50 @@
 //! with pseudo-arclength steps in `(phi, U)` that go round folds and report every equilibrium
 //! of the connected path at a given `U`.
 //!
-//! OWNER: state helper. Types fixed; bodies to be written.
+//! # Method
+//! The path is traced in the scaled plane `(a, b) = (phi / 1 rad, U / U_s)`, `U_s = max(U_max,
+//! 1 m/s)` with `U_max` the largest requested wind, on the residual `G = F / (m g)` of
+//! [`crate::state::swing_residual_and_slopes`] (dimensionless). Each step predicts along the
+//! unit tangent `t ⟂ ∇G`, oriented to continue the previous one, and corrects by Newton's
+//! method on `G = 0`, `t · (x − x_pred) = 0` with the analytic Jacobian. A step is accepted
+//! only when the corrector converges in a few iterations and the tangent turns by less than
+//! [`MAX_TURN`]; otherwise it is halved. Where the `U`-component of the tangent changes sign
+//! (a fold, `F = F_phi = 0`) or the `phi`-component does (`F = F_U = 0`), the turning point is
+//! located by regula falsi on the step length and inserted as a path point, so every segment
+//! between consecutive points is monotone in both `phi` and `U`.
+//!
+//! Requested winds are then landed on exactly: a wind strictly inside a segment's `U`-range is
+//! the root of `F(phi, U_req)` with `phi` bracketed by the segment's end points (Newton with a
+//! bisection safeguard), a wind equal to a path point's `U` is that point (polished). A wind
+//! met by several segments, after folds, gets one equilibrium per segment, in path order.
+//!
+//! # Stopping rule and its limit
+//! The trace stops at the first accepted point with `U > U_stop = U_max + max(U_max/4, 2 m/s)`
+//! whose tangent heads firmly to larger `U` (`t_U > 1/√2` in the scaled plane), or where the
+//! swing reaches 90° beyond `U_max`, or where a tabulated section ends beyond `U_max`, or, as
+//! a last guard, at `U > 4 U_max + 20 m/s`. A fold *beyond* the stopping point that bends the
+//! path back below `U_max` is not seen: it would need the path, after climbing at least
+//! `max(U_max/4, 2 m/s)` past `U_max` while heading mostly to larger `U`, to turn back over
+//! that whole excursion. A swing of 90° or more at `U ≤ U_max` is
+//! [`StateError::SwingTooLarge`], at the wind where the path reaches it.
 
 use crate::case::Case;
-use crate::state::StateError;
+use crate::state::{StateError, check_wind, swing_residual_and_slopes};
+use std::f64::consts::FRAC_PI_2;
+
+/// The largest turn of the unit tangent accepted in one step (rad, in the scaled plane).
+pub const MAX_TURN: f64 = 0.2;
+
+/// Scale of `phi` in the scaled plane (rad).
+const PHI_SCALE: f64 = 1.0;
+/// First step length in the scaled plane.
+const FIRST_STEP: f64 = 0.02;
+/// Largest step length in the scaled plane.
+const MAX_STEP: f64 = 0.1;
+/// Smallest step length before the trace gives up.
+const MIN_STEP: f64 = 1e-10;
+/// Most steps (accepted or not) of one trace.
+const MAX_STEPS: usize = 200_000;
 
 /// Every equilibrium of the path at one wind speed.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,12 +57,465 @@ pub struct Equilibria {
     pub phi: Vec<f64>,
 }
 
-/// The equilibria of the path at each wind speed of `winds` (increasing, ≥ 0).
-pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError> {
-    todo!("{:?} {}", case.cable.span, winds.len())
+/// What a point of the traced path is (SPEC §3.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum PointKind {
+    /// An ordinary accepted step.
+    Regular,
+    /// A fold: `F = F_phi = 0`, where the path turns back in `U`.
+    Fold,
+    /// A turning point in `phi`: `F = F_U = 0`, where the path turns back in `phi`.
+    SwingTurn,
 }
 
-/// The equilibria of the path at one wind speed.
+/// One point of the equilibrium path (SPEC §3.1).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PathPoint {
+    /// Swing `phi` (rad).
+    pub phi: f64,
+    /// Wind speed `U` (m/s).
+    pub wind: f64,
+    /// Unit tangent `(dphi/ds, dU/ds)` in the scaled plane (`phi` in rad, `U` in units of
+    /// the trace's wind scale), oriented along the path.
+    pub tangent: [f64; 2],
+    /// Regular point, fold or swing turning point.
+    pub kind: PointKind,
+}
+
+/// Why a trace ended (see the module's stopping rule).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum PathEnd {
+    /// Past `U_stop` and heading to larger `U`.
+    BeyondWinds,
+    /// The swing reached 90° at this wind (m/s), beyond the largest requested wind.
+    SwingLimit(f64),
+    /// The section could not be evaluated beyond this wind (m/s), beyond the largest
+    /// requested wind (a table's end).
+    SectionLimit(f64),
+    /// The last-guard wind `4 U_max + 20 m/s` was passed.
+    WindGuard,
+}
+
+/// The connected equilibrium path from `(phi, U) = (0, 0)` (SPEC §3.1).
+#[derive(Debug, Clone, PartialEq)]
+pub struct EquilibriumPath {
+    /// Points in path order; `points[0]` is `(0, 0)`.
+    pub points: Vec<PathPoint>,
+    /// Wind scale `U_s` of the scaled plane (m/s).
+    pub wind_scale: f64,
+    /// Why the trace ended.
+    pub end: PathEnd,
+}
+
+impl EquilibriumPath {
+    /// The folds of the path (`F = F_phi = 0`), in path order.
+    pub fn folds(&self) -> Vec<PathPoint> {
+        self.points
+            .iter()
+            .copied()
+            .filter(|p| p.kind == PointKind::Fold)
+            .collect()
+    }
+}
+
+/// The equilibria of the path at each wind speed of `winds` (each finite and ≥ 0, else
+/// [`StateError::BadWind`]; any order, returned in the order given) (SPEC §3.1). See the
+/// module documentation for the method and the stopping rule.
+pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError> {
+    for &w in winds {
+        check_wind(w)?;
+    }
+    let Some(max_wind) = winds.iter().copied().reduce(f64::max) else {
+        return Ok(Vec::new());
+    };
+    let path = trace_path(case, max_wind)?;
+    let mut order: Vec<usize> = (0..winds.len()).collect();
+    order.sort_by(|&i, &j| winds[i].total_cmp(&winds[j]));
+    let sorted: Vec<f64> = order.iter().map(|&i| winds[i]).collect();
+    let mut found: Vec<Vec<f64>> = vec![Vec::new(); winds.len()];
+    for (i, point) in path.points.iter().enumerate() {
+        for k in winds_equal(&sorted, point.wind) {
+            found[k].push(polish(case, point.wind, point.phi));
+        }
+        if let Some(next) = path.points.get(i + 1) {
+            for k in winds_strictly_between(&sorted, point.wind, next.wind) {
+                found[k].push(land(case, sorted[k], point, next)?);
+            }
+        }
+    }
+    let mut out: Vec<Equilibria> = winds
+        .iter()
+        .map(|&wind| Equilibria {
+            wind,
+            phi: Vec::new(),
+        })
+        .collect();
+    for (k, phis) in found.into_iter().enumerate() {
+        out[order[k]].phi = phis;
+    }
+    Ok(out)
+}
+
+/// The equilibria of the path at one wind speed (SPEC §3.1); see [`follow`].
 pub fn equilibria_at(case: &Case, wind: f64) -> Result<Equilibria, StateError> {
     follow(case, &[wind]).map(|mut v| v.remove(0))
+}
+
+/// Indices of the sorted winds equal to `wind`.
+fn winds_equal(sorted: &[f64], wind: f64) -> std::ops::Range<usize> {
+    sorted.partition_point(|&w| w < wind)..sorted.partition_point(|&w| w <= wind)
+}
+
+/// Indices of the sorted winds strictly between `a` and `b` (either order).
+fn winds_strictly_between(sorted: &[f64], a: f64, b: f64) -> std::ops::Range<usize> {
+    let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
+    sorted.partition_point(|&w| w <= lo)..sorted.partition_point(|&w| w < hi)
+}
+
+/// A point of the scaled plane with its residual data.
+#[derive(Debug, Clone, Copy)]
+struct Scaled {
+    /// `phi / PHI_SCALE`.
+    a: f64,
+    /// `U / U_s`.
+    b: f64,
+    /// Unit tangent, oriented.
+    t: [f64; 2],
+}
+
+/// The tracer: the case, its scales and the requested range.
+struct Tracer<'a> {
+    case: &'a Case,
+    wind_scale: f64,
+    weight: f64,
+}
+
+/// A corrector that failed: no convergence, or the section failed at this wind (m/s).
+enum StepFailure {
+    NoConvergence,
+    Section(StateError),
+}
+
+impl From<StateError> for StepFailure {
+    fn from(e: StateError) -> Self {
+        StepFailure::Section(e)
+    }
+}
+
+impl Tracer<'_> {
+    /// `(G, G_a, G_b)` at a scaled point.
+    fn residual(&self, a: f64, b: f64) -> Result<[f64; 3], StateError> {
+        let r = swing_residual_and_slopes(self.case, b * self.wind_scale, a * PHI_SCALE)?;
+        Ok([
+            r.value / self.weight,
+            r.d_phi * PHI_SCALE / self.weight,
+            r.d_wind * self.wind_scale / self.weight,
+        ])
+    }
+
+    /// The unit tangent `(−G_b, G_a)/|·|`, oriented to have a positive product with `prev`.
+    fn tangent(g_a: f64, g_b: f64, prev: [f64; 2]) -> Option<[f64; 2]> {
+        let norm = g_a.hypot(g_b);
+        if !(norm > 0.0 && norm.is_finite()) {
+            return None;
+        }
+        let t = [-g_b / norm, g_a / norm];
+        Some(if t[0] * prev[0] + t[1] * prev[1] < 0.0 {
+            [-t[0], -t[1]]
+        } else {
+            t
+        })
+    }
+
+    /// Pseudo-arclength step of length `h` from `from`: predictor along its tangent, Newton
+    /// corrector on `G = 0`, `t·(x − x_pred) = 0`. Returns the point and the iterations used.
+    fn correct(&self, from: &Scaled, h: f64) -> Result<(Scaled, usize), StepFailure> {
+        let t0 = from.t;
+        let (pa, pb) = (from.a + h * t0[0], from.b + h * t0[1]);
+        let (mut a, mut b) = (pa, pb);
+        for iteration in 1..=12 {
+            let [g, g_a, g_b] = self.residual(a, b)?;
+            let arc = t0[0] * (a - pa) + t0[1] * (b - pb);
+            let det = g_a * t0[1] - g_b * t0[0];
+            if det.abs() <= 1e-300 || det.is_nan() || !g.is_finite() {
+                return Err(StepFailure::NoConvergence);
+            }
+            let da = (-g * t0[1] + g_b * arc) / det;
+            let db = (-g_a * arc + g * t0[0]) / det;
+            a += da;
+            b += db;
+            if da.abs().max(db.abs()) <= 1e-15 * (1.0 + a.abs().max(b.abs())) {
+                let [_, g_a, g_b] = self.residual(a, b)?;
+                let t = Self::tangent(g_a, g_b, t0).ok_or(StepFailure::NoConvergence)?;
+                return Ok((Scaled { a, b, t }, iteration));
+            }
+        }
+        Err(StepFailure::NoConvergence)
+    }
+
+    /// The step length in `(0, h)` at which tangent component `component` (0: `phi`, 1: `U`)
+    /// of the corrected point vanishes, by the Illinois variant of regula falsi, and that point.
+    fn locate_turn(&self, from: &Scaled, h: f64, component: usize) -> Result<Scaled, StepFailure> {
+        let (mut lo, mut hi) = (0.0, h);
+        let mut f_lo = from.t[component];
+        let (end, _) = self.correct(from, h)?;
+        let mut f_hi = end.t[component];
+        let mut best = end;
+        let mut side = 0i8;
+        for _ in 0..200 {
+            let s = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
+            let s = if s > lo && s < hi { s } else { 0.5 * (lo + hi) };
+            let (p, _) = self.correct(from, s)?;
+            let f = p.t[component];
+            best = p;
+            if f == 0.0 || (hi - lo) <= 4.0 * f64::EPSILON * h || f.abs() <= 1e-14 {
+                return Ok(best);
+            }
+            if (f > 0.0) == (f_lo > 0.0) {
+                lo = s;
+                f_lo = f;
+                if side == -1 {
+                    f_hi *= 0.5;
+                }
+                side = -1;
+            } else {
+                hi = s;
+                f_hi = f;
+                if side == 1 {
+                    f_lo *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Ok(best)
+    }
+
+    /// The step length in `(0, h)` at which the swing of the corrected point reaches
+    /// `±90°`, by bisection, and the wind there (m/s).
+    fn swing_limit_wind(&self, from: &Scaled, h: f64) -> Result<f64, StepFailure> {
+        let (mut lo, mut hi) = (0.0, h);
+        let mut wind = from.b * self.wind_scale;
+        for _ in 0..60 {
+            let mid = 0.5 * (lo + hi);
+            let (p, _) = self.correct(from, mid)?;
+            if (p.a * PHI_SCALE).abs() >= FRAC_PI_2 {
+                hi = mid;
+                wind = p.b * self.wind_scale;
+            } else {
+                lo = mid;
+            }
+        }
+        Ok(wind)
+    }
+
+    /// The scaled point as a [`PathPoint`].
+    fn point(&self, p: &Scaled, kind: PointKind) -> PathPoint {
+        PathPoint {
+            phi: p.a * PHI_SCALE,
+            wind: p.b * self.wind_scale,
+            tangent: p.t,
+            kind,
+        }
+    }
+}
+
+/// The last-guard wind of the trace (m/s): `4 U_max + 20 m/s`.
+fn guard_wind(max_wind: f64) -> f64 {
+    4.0 * max_wind + 20.0
+}
+
+/// The wind past which the trace may stop (m/s): `U_max + max(U_max/4, 2 m/s)`.
+fn stop_wind(max_wind: f64) -> f64 {
+    max_wind + (0.25 * max_wind).max(2.0)
+}
+
+/// Traces the connected equilibrium path from `(0, 0)` until the stopping rule of the module
+/// documentation, for requested winds up to `max_wind` (m/s) (SPEC §3.1).
+pub fn trace_path(case: &Case, max_wind: f64) -> Result<EquilibriumPath, StateError> {
+    let max_wind = check_wind(max_wind)?;
+    let tracer = Tracer {
+        case,
+        wind_scale: max_wind.max(1.0),
+        weight: case.cable.mass * case.air.gravity,
+    };
+    let mut current = Scaled {
+        a: 0.0,
+        b: 0.0,
+        t: [0.0, 1.0],
+    };
+    let mut points = vec![tracer.point(&current, PointKind::Regular)];
+    let mut h = FIRST_STEP;
+    let mut last_failure: Option<StateError> = None;
+    for _ in 0..MAX_STEPS {
+        let wind = current.b * tracer.wind_scale;
+        if wind > stop_wind(max_wind) && current.t[1] > std::f64::consts::FRAC_1_SQRT_2 {
+            return Ok(finish(&tracer, points, PathEnd::BeyondWinds));
+        }
+        if wind > guard_wind(max_wind) {
+            return Ok(finish(&tracer, points, PathEnd::WindGuard));
+        }
+        if h < MIN_STEP {
+            return match last_failure {
+                Some(_) if wind > max_wind => {
+                    Ok(finish(&tracer, points, PathEnd::SectionLimit(wind)))
+                }
+                Some(e) => Err(e),
+                None => Err(StateError::NoConvergence {
+                    wind,
+                    what: "equilibrium-path continuation",
+                }),
+            };
+        }
+        let (next, iterations) = match tracer.correct(&current, h) {
+            Ok(ok) => ok,
+            Err(failure) => {
+                if let StepFailure::Section(e) = failure {
+                    last_failure = Some(e);
+                }
+                h *= 0.5;
+                continue;
+            }
+        };
+        let turn = (current.t[0] * next.t[0] + current.t[1] * next.t[1]).clamp(-1.0, 1.0);
+        if iterations > 6 || turn.acos() > MAX_TURN {
+            h *= 0.5;
+            continue;
+        }
+        if (next.a * PHI_SCALE).abs() >= FRAC_PI_2 {
+            let at = match tracer.swing_limit_wind(&current, h) {
+                Ok(at) => at,
+                Err(_) => next.b * tracer.wind_scale,
+            };
+            if at <= max_wind {
+                return Err(StateError::SwingTooLarge {
+                    wind: at,
+                    phi_deg: 90f64.copysign(next.a),
+                });
+            }
+            return Ok(finish(&tracer, points, PathEnd::SwingLimit(at)));
+        }
+        let turns = turning_points(&tracer, &current, &next, h)?;
+        points.extend(turns);
+        points.push(tracer.point(&next, PointKind::Regular));
+        current = next;
+        last_failure = None;
+        if iterations <= 3 {
+            h = (h * 1.6).min(MAX_STEP);
+        }
+    }
+    Err(StateError::NoConvergence {
+        wind: current.b * tracer.wind_scale,
+        what: "equilibrium-path continuation (too many steps)",
+    })
+}
+
+/// The folds and swing turning points inside an accepted step from `from` to `to` of length
+/// `h`, in path order (at most one of each kind per step, which the turn limit ensures).
+fn turning_points(
+    tracer: &Tracer,
+    from: &Scaled,
+    to: &Scaled,
+    h: f64,
+) -> Result<Vec<PathPoint>, StateError> {
+    let mut found = Vec::new();
+    for (component, kind) in [(1, PointKind::Fold), (0, PointKind::SwingTurn)] {
+        if (from.t[component] > 0.0) != (to.t[component] > 0.0) && from.t[component] != 0.0 {
+            let p = tracer
+                .locate_turn(from, h, component)
+                .map_err(|failure| match failure {
+                    StepFailure::Section(e) => e,
+                    StepFailure::NoConvergence => StateError::NoConvergence {
+                        wind: from.b * tracer.wind_scale,
+                        what: "location of a fold of the equilibrium path",
+                    },
+                })?;
+            found.push((p, kind));
+        }
+    }
+    let distance = |p: &Scaled| (p.a - from.a).hypot(p.b - from.b);
+    found.sort_by(|(p, _), (q, _)| distance(p).total_cmp(&distance(q)));
+    Ok(found
+        .iter()
+        .map(|(p, kind)| tracer.point(p, *kind))
+        .collect())
+}
+
+/// The path with its end reason.
+fn finish(tracer: &Tracer, points: Vec<PathPoint>, end: PathEnd) -> EquilibriumPath {
+    EquilibriumPath {
+        points,
+        wind_scale: tracer.wind_scale,
+        end,
+    }
+}
+
+/// A path point's swing polished by Newton steps in `phi` at its own wind (rad).
+fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
+    let mut phi = phi;
+    for _ in 0..3 {
+        match swing_residual_and_slopes(case, wind, phi) {
+            Ok(r) if r.d_phi.abs() > 0.0 => {
+                let next = phi - r.value / r.d_phi;
+                if !next.is_finite() || (next - phi).abs() > 1e-8 {
+                    return phi;
+                }
+                phi = next;
+            }
+            _ => return phi,
+        }
+    }
+    phi
+}
+
+/// The swing (rad) at wind `wind` (m/s) on the segment from `a` to `b` of the path, whose
+/// `U`-range contains `wind` strictly: the root of `F(phi, wind)` bracketed by the segment's
+/// swings, by Newton steps that fall back to bisection when they leave the bracket.
+fn land(case: &Case, wind: f64, a: &PathPoint, b: &PathPoint) -> Result<f64, StateError> {
+    let no_landing = || StateError::NoConvergence {
+        wind,
+        what: "landing on a requested wind between two points of the equilibrium path",
+    };
+    let (mut lo, mut hi) = if a.phi <= b.phi {
+        (a.phi, b.phi)
+    } else {
+        (b.phi, a.phi)
+    };
+    let f_lo = swing_residual_and_slopes(case, wind, lo)?.value;
+    let f_hi = swing_residual_and_slopes(case, wind, hi)?.value;
+    if f_lo == 0.0 {
+        return Ok(lo);
+    }
+    if f_hi == 0.0 {
+        return Ok(hi);
+    }
+    if (f_lo > 0.0) == (f_hi > 0.0) {
+        return Err(no_landing());
+    }
+    let lo_positive = f_lo > 0.0;
+    let fraction = (wind - a.wind) / (b.wind - a.wind);
+    let mut phi = (a.phi + fraction * (b.phi - a.phi)).clamp(lo, hi);
+    for _ in 0..200 {
+        let r = swing_residual_and_slopes(case, wind, phi)?;
+        if r.value == 0.0 {
+            return Ok(phi);
+        }
+        if (r.value > 0.0) == lo_positive {
+            lo = phi;
+        } else {
+            hi = phi;
+        }
+        let newton = phi - r.value / r.d_phi;
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        let scale = phi.abs().max(next.abs()).max(f64::MIN_POSITIVE);
+        if (next - phi).abs() <= 2.0 * f64::EPSILON * scale || hi - lo <= 2.0 * f64::EPSILON * scale
+        {
+            return Ok(next);
+        }
+        phi = next;
+    }
+    Err(no_landing())
 }

@@ -2,8 +2,19 @@
 //! `p`, prestress `T` by elastic parabolic compatibility, curvature, sag and the
 //! non-dimensional groups, with the validity warnings of paper §3.1.
 //!
-//! OWNER: state helper. Types fixed; bodies to be written.
+//!
+//! The swing `phi` itself is found by [`crate::continuation`]; this module evaluates the
+//! residual `F(phi, U)` of SPEC §3.1 and its slopes for it, and, at an equilibrium, builds the
+//! rest of the state. The prestress solve is bracketed and safeguarded (never a guess that can
+//! fail).
+//!
+//! A remark that shapes the error checks: with `A = m g + q c_l`, `B = q c_d`
+//! (`q = ½ rho_a U² D`), `F = A sin phi + B cos phi` and `p = A cos phi − B sin phi`, so at an
+//! equilibrium `p = A / cos phi`. Along the continuous path from `U = 0`, `p` can only change
+//! sign where `A` does, and there `|phi|` reaches 90° first (unless `c_d = 0` at that angle):
+//! [`StateError::SwingTooLarge`] usually pre-empts [`StateError::NotHanging`].
 
+use crate::aero::static_force;
 use crate::case::Case;
 use crate::section::SectionError;
 use thiserror::Error;
@@ -81,13 +92,225 @@ pub enum StateError {
     },
 }
 
-/// The no-wind tension `T0 = m g l² / (8 d0)` (N).
+/// The no-wind tension `T0 = m g l² / (8 d0)` (N) of the parabolic cable (SPEC §3.3).
 pub fn no_wind_tension(case: &Case) -> f64 {
-    todo!("{:?}", case.cable.span)
+    let c = &case.cable;
+    c.mass * case.air.gravity * c.span * c.span / (8.0 * c.sag)
+}
+
+/// The no-wind load `p0 = m g` (N/m) (SPEC §3.3).
+fn no_wind_load(case: &Case) -> f64 {
+    case.cable.mass * case.air.gravity
+}
+
+/// The two small numbers that fix the unstretched length (SPEC §3.3), both dimensionless:
+/// the no-wind geometric stretch `e0 = p0² l² / (24 T0²) = (8/3)(d0/l)²` and the no-wind
+/// strain `tau0 = T0 / EA`.
+fn no_wind_stretch_and_strain(case: &Case) -> (f64, f64) {
+    let c = &case.cable;
+    let ratio = c.sag / c.span;
+    (8.0 / 3.0 * ratio * ratio, no_wind_tension(case) / c.ea)
+}
+
+/// The unstretched length `L0 = l (1 + p0² l² / (24 T0²)) / (1 + T0/EA)` (m) of the cable,
+/// fixed by the no-wind state (SPEC §3.3).
+pub fn unstretched_length(case: &Case) -> f64 {
+    let (e0, tau0) = no_wind_stretch_and_strain(case);
+    case.cable.span * (1.0 + e0) / (1.0 + tau0)
+}
+
+/// `(1 + T0/EA) / l` times the compatibility residual `L0 (1 + T/EA) − l (1 + p² l² / (24 T²))`
+/// of SPEC §3.3 and its derivative with respect to `T` (1/N), written without the cancellation
+/// of `L0 − l`: `g(T) = (e0 − tau0) + (1 + e0) T/EA − (1 + tau0) p² l² / (24 T²)`. It increases
+/// with `T` and is concave, so its root is unique.
+fn compatibility(case: &Case, load: f64, tension: f64) -> (f64, f64) {
+    let c = &case.cable;
+    let (e0, tau0) = no_wind_stretch_and_strain(case);
+    let x = load * c.span / tension;
+    let value = (e0 - tau0) + (1.0 + e0) * tension / c.ea - (1.0 + tau0) * x * x / 24.0;
+    let slope = (1.0 + e0) / c.ea + (1.0 + tau0) * x * x / (12.0 * tension);
+    (value, slope)
+}
+
+/// The prestress `T` (N) of the elastic parabolic cable under the in-plane load `load` = `p`
+/// (N/m, positive): the root of `L0 (1 + T/EA) = l (1 + p² l² / (24 T²))` (SPEC §3.3), to full
+/// double precision. The root is bracketed by doubling and halving from the inextensible guess
+/// `T0 p / p0`, then refined by Newton steps that fall back to bisection whenever they leave the
+/// bracket. `wind` (m/s) only labels errors.
+pub fn prestress(case: &Case, load: f64, wind: f64) -> Result<f64, StateError> {
+    if !(load > 0.0 && load.is_finite()) {
+        return Err(StateError::NotHanging { wind, load });
+    }
+    let no_convergence = || StateError::NoConvergence {
+        wind,
+        what: "prestress (elastic parabolic compatibility) solve",
+    };
+    let guess = no_wind_tension(case) * load / no_wind_load(case);
+    let (lo, hi) = bracket_prestress(case, load, guess).ok_or_else(no_convergence)?;
+    refine_prestress(case, load, lo, hi).ok_or_else(no_convergence)
+}
+
+/// A bracket `(lo, hi)` with `g(lo) < 0 ≤ g(hi)` of the compatibility residual, found by
+/// halving and doubling from `guess` (N); `None` if the floating-point range is exhausted.
+fn bracket_prestress(case: &Case, load: f64, guess: f64) -> Option<(f64, f64)> {
+    if !(guess > 0.0 && guess.is_finite()) {
+        return None;
+    }
+    let (mut lo, mut hi) = (guess, guess);
+    for _ in 0..2100 {
+        let below = compatibility(case, load, lo).0 < 0.0;
+        let above = compatibility(case, load, hi).0 >= 0.0;
+        if below && above {
+            return Some((lo, hi));
+        }
+        if !below {
+            hi = lo;
+            lo *= 0.5;
+        } else {
+            lo = hi;
+            hi *= 2.0;
+        }
+        if !(lo > 0.0 && hi.is_finite()) {
+            return None;
+        }
+    }
+    None
+}
+
+/// Newton's method safeguarded by bisection on the bracket `[lo, hi]` of the compatibility
+/// residual, until the bracket or the step is at the round-off of `T`.
+fn refine_prestress(case: &Case, load: f64, mut lo: f64, mut hi: f64) -> Option<f64> {
+    let mut t = 0.5 * (lo + hi);
+    for _ in 0..300 {
+        let (g, dg) = compatibility(case, load, t);
+        if g == 0.0 {
+            return Some(t);
+        }
+        if g < 0.0 {
+            lo = t;
+        } else {
+            hi = t;
+        }
+        let newton = t - g / dg;
+        let next = if newton > lo && newton < hi {
+            newton
+        } else {
+            0.5 * (lo + hi)
+        };
+        if (next - t).abs() <= 2.0 * f64::EPSILON * t || hi - lo <= 2.0 * f64::EPSILON * t {
+            return Some(next);
+        }
+        t = next;
+    }
+    None
+}
+
+/// The swing residual `F(phi, U) = m g sin phi + bbar3(phi, U)` (N/m) of SPEC §3.1 and its
+/// partial derivatives, coefficients at `gamma = −phi`.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct SwingResidual {
+    /// `F` (N/m).
+    pub value: f64,
+    /// `dF/dphi` (N/m per rad), analytic from the section slopes.
+    pub d_phi: f64,
+    /// `dF/dU` (N/m per m/s).
+    pub d_wind: f64,
+}
+
+/// `F(phi, U)` and its slopes at swing `phi` (rad) and wind `wind` (m/s) (SPEC §3.1):
+/// with `q = ½ rho_a U² D` and `c_d, c_l, c_d', c_l'` at `gamma = −phi`,
+/// `F = m g sin phi + q (c_d cos phi + c_l sin phi)`,
+/// `dF/dphi = m g cos phi + q ((c_l − c_d') cos phi − (c_d + c_l') sin phi)` (the chain rule
+/// through `gamma = −phi` gives the minus signs on the slopes),
+/// `dF/dU = rho_a U D (c_d cos phi + c_l sin phi)`.
+pub fn swing_residual_and_slopes(
+    case: &Case,
+    wind: f64,
+    phi: f64,
+) -> Result<SwingResidual, StateError> {
+    let c = case
+        .section
+        .at_gamma(-phi)
+        .map_err(|source| StateError::Section { wind, source })?;
+    let weight = no_wind_load(case);
+    let rho_d = case.air.density * case.cable.diameter;
+    let q = 0.5 * rho_d * wind * wind;
+    let (s, co) = phi.sin_cos();
+    let drag_plane = c.cd * co + c.cl * s;
+    Ok(SwingResidual {
+        value: weight * s + q * drag_plane,
+        d_phi: weight * co + q * ((c.cl - c.cd_prime) * co - (c.cd + c.cl_prime) * s),
+        d_wind: rho_d * wind * drag_plane,
+    })
+}
+
+/// `(F, dF/dphi)` of SPEC §3.1 at swing `phi` (rad) and wind `wind` (m/s), in N/m and N/m per
+/// rad; see [`swing_residual_and_slopes`].
+pub fn swing_residual(case: &Case, wind: f64, phi: f64) -> Result<(f64, f64), StateError> {
+    swing_residual_and_slopes(case, wind, phi).map(|r| (r.value, r.d_phi))
+}
+
+/// A finite wind speed ≥ 0 (m/s), or [`StateError::BadWind`].
+pub fn check_wind(wind: f64) -> Result<f64, StateError> {
+    if wind.is_finite() && wind >= 0.0 {
+        Ok(wind)
+    } else {
+        Err(StateError::BadWind { wind })
+    }
 }
 
 /// The reference state at wind `wind` (m/s) on the swing `phi` (rad), which must be an
-/// equilibrium (found by [`crate::continuation`]).
+/// equilibrium (found by [`crate::continuation`]) (SPEC §3): load `p = m g cos phi − bbar2`,
+/// prestress by [`prestress`], `kappa = p/T`, `d = p l²/(8T)`, `delta = 8d/l`, `tau = T/EA`,
+/// `lambda² = EA (kappa l)²/T`, and the warnings of paper §3.1.
 pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, StateError> {
-    todo!("{:?} {wind} {phi}", case.cable.span)
+    let wind = check_wind(wind)?;
+    if phi.is_nan() || phi.abs() >= std::f64::consts::FRAC_PI_2 {
+        return Err(StateError::SwingTooLarge {
+            wind,
+            phi_deg: phi.to_degrees(),
+        });
+    }
+    let (bbar2, _) = static_force(&case.section, &case.air, &case.cable, wind, phi)
+        .map_err(|source| StateError::Section { wind, source })?;
+    let load = no_wind_load(case) * phi.cos() - bbar2;
+    let tension = prestress(case, load, wind)?;
+    let c = &case.cable;
+    let kappa = load / tension;
+    let sag = load * c.span * c.span / (8.0 * tension);
+    let delta = 8.0 * sag / c.span;
+    let tau = tension / c.ea;
+    let kappa_l = kappa * c.span;
+    let lambda2 = c.ea * kappa_l * kappa_l / tension;
+    Ok(ReferenceState {
+        wind,
+        phi,
+        load,
+        tension,
+        kappa,
+        sag,
+        delta,
+        tau,
+        lambda2,
+        warnings: validity_warnings(wind, delta, tau),
+    })
+}
+
+/// The validity checks of paper §3.1 (SPEC §3.4): one sentence for each of `delta > 0.5`
+/// (not a shallow cable) and `tau > 10 delta³` (prestress too large for the ordering
+/// `tau ≤ O(delta³)`). Warnings, not errors.
+pub fn validity_warnings(wind: f64, delta: f64, tau: f64) -> Vec<String> {
+    let mut warnings = Vec::new();
+    if delta > 0.5 {
+        warnings.push(format!(
+            "at wind speed {wind} m/s the sag ratio delta = 8d/l = {delta:.4} exceeds 0.5, so the shallow-cable ordering of paper §3.1 may not hold."
+        ));
+    }
+    let limit = 10.0 * delta * delta * delta;
+    if tau > limit {
+        warnings.push(format!(
+            "at wind speed {wind} m/s the strain tau = T/EA = {tau:.4e} exceeds 10 delta³ = {limit:.4e}, so the ordering tau ≤ O(delta³) of paper §3.1 may not hold."
+        ));
+    }
+    warnings
 }
