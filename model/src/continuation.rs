@@ -488,12 +488,16 @@ fn land(case: &Case, wind: f64, a: &PathPoint, b: &PathPoint) -> Result<f64, Sta
     if f_hi == 0.0 {
         return Ok(hi);
     }
+    let fraction = (wind - a.wind) / (b.wind - a.wind);
+    let guess = a.phi + fraction * (b.phi - a.phi);
     if (f_lo > 0.0) == (f_hi > 0.0) {
-        return Err(no_landing());
+        // Only when `wind` is within round-off of an end point's wind, whose swing then
+        // carries the corrector's last-digit error: plain Newton from the chord, kept only if
+        // it stays on the segment.
+        return unbracketed_landing(case, wind, guess, lo, hi).ok_or_else(no_landing);
     }
     let lo_positive = f_lo > 0.0;
-    let fraction = (wind - a.wind) / (b.wind - a.wind);
-    let mut phi = (a.phi + fraction * (b.phi - a.phi)).clamp(lo, hi);
+    let mut phi = guess.clamp(lo, hi);
     for _ in 0..200 {
         let r = swing_residual_and_slopes(case, wind, phi)?;
         if r.value == 0.0 {
@@ -518,4 +522,24 @@ fn land(case: &Case, wind: f64, a: &PathPoint, b: &PathPoint) -> Result<f64, Sta
         phi = next;
     }
     Err(no_landing())
+}
+
+/// Newton's method in `phi` at fixed `wind` from `guess`, accepted only if it converges to a
+/// swing within `[lo, hi]` widened by `1e-9 (1 + |phi|)` rad.
+fn unbracketed_landing(case: &Case, wind: f64, guess: f64, lo: f64, hi: f64) -> Option<f64> {
+    let mut phi = guess;
+    for _ in 0..20 {
+        let r = swing_residual_and_slopes(case, wind, phi).ok()?;
+        let next = phi - r.value / r.d_phi;
+        if !next.is_finite() {
+            return None;
+        }
+        let done = (next - phi).abs() <= 4.0 * f64::EPSILON * next.abs().max(f64::MIN_POSITIVE);
+        phi = next;
+        if done {
+            let slack = 1e-9 * (1.0 + phi.abs());
+            return (phi >= lo - slack && phi <= hi + slack).then_some(phi);
+        }
+    }
+    None
 }
