@@ -19,6 +19,13 @@
 //! bisection safeguard), a wind equal to a path point's `U` is that point (polished). A wind
 //! met by several segments, after folds, gets one equilibrium per segment, in path order.
 //!
+//! A property of `F` that the tests use and that makes the landing bracket sound: on the path
+//! `q (c_d cos phi + c_l sin phi) = −m g sin phi`, so `F_U = −2 m g sin phi / U`, which
+//! vanishes only at `phi = 0`. Unless `c_d(theta0) = 0`, `phi` is therefore strictly monotone
+//! along the path, which is the graph `U(phi)` of `F = 0` solved for `U²`; each segment then
+//! holds exactly one root of `F(·, U_req)` in its `phi`-range. Swing turning points are still
+//! handled, for sections with no drag at no wind.
+//!
 //! # Stopping rule and its limit
 //! The trace stops at the first accepted point with `U > U_stop = U_max + max(U_max/4, 2 m/s)`
 //! whose tangent heads firmly to larger `U` (`t_U > 1/√2` in the scaled plane), or where the

@@ -168,8 +168,8 @@ fn roots_off_the_path_are_not_reported() {
     assert!(eq.phi[0] < 0.0, "{:?}", eq.phi);
 }
 
-// Protects the fold handling: the S-shaped path has two folds that satisfy F = F_phi = 0 and
-// match the extrema of U(phi); between them every wind has three distinct equilibria of the
+// Protects the fold handling: every path point lies on the explicit graph U(phi); the S-shaped
+// path has two folds that satisfy F = F_phi = 0 and match the extrema of U(phi); between them every wind has three distinct equilibria of the
 // path (F = 0 to 1e-10 m g, in path order), outside them one, and they are all the roots.
 #[test]
 fn a_folding_path_gives_three_equilibria_between_its_folds() {
@@ -196,6 +196,13 @@ fn a_folding_path_gives_three_equilibria_between_its_folds() {
     );
     assert!((upper.phi - phi_max).abs() <= 1e-5 && (lower.phi - phi_min).abs() <= 1e-5);
     assert!(lower.wind < upper.wind && upper.wind < 25.0);
+    for p in &path.points[1..] {
+        let explicit = wind_of_swing(&case, p.phi);
+        assert!(
+            (p.wind - explicit).abs() <= 1e-12 * explicit,
+            "{p:?} vs {explicit}"
+        );
+    }
 
     let winds = WindGrid::default().speeds();
     let found = follow(&case, &winds).expect("equilibria");
