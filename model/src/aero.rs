@@ -55,3 +55,46 @@ pub fn coefficients(
         c3w: -r * (3.0 * cd + dl + (cd - dl) * c2 + (dd + cl) * s2),
     })
 }
+
+/// The exact quasi-steady wind force of paper eq. (20)–(21) (N/m), projected on the reference
+/// frame `(abar2, abar3)` of SPEC §2, at swing `phi` (rad), twist `theta` (rad) and section
+/// velocities `vdot`, `wdot` (m/s) along `abar2`, `abar3`, for wind `wind` (m/s) along `a_z`:
+/// `b = ½ rho_a V D (c_d(gamma) V + c_l(gamma) a1 × V)`, `V = U a_z − vdot abar2 − wdot abar3`,
+/// `gamma = −asin(V̂ · a2)`.
+///
+/// Choices (SPEC §2, §4): `a1 = abar2 × abar3 = a_x` (so `(a_x, a_y, a_z)` is right-handed);
+/// with it the zero-perturbation force is exactly [`static_force`]'s `bbar2`, `bbar3`.
+/// The twisted section axis is the exact rotation `a2 = cos(theta) abar2 + sin(theta) abar3`
+/// about `a1` (unit, and `abar2 + theta abar3` to first order), so that at rest
+/// `gamma = −phi − theta` exactly. Writing `V = V2 abar2 + V3 abar3`, `a1 × V =
+/// V2 abar3 − V3 abar2`, so `b2 = ½ rho_a D |V| (c_d V2 − c_l V3)`,
+/// `b3 = ½ rho_a D |V| (c_d V3 + c_l V2)`.
+#[allow(clippy::too_many_arguments)] // the signature names the physical state one by one
+pub fn exact_force(
+    section: &Section,
+    air: &Air,
+    cable: &Cable,
+    wind: f64,
+    phi: f64,
+    theta: f64,
+    vdot: f64,
+    wdot: f64,
+) -> Result<(f64, f64), SectionError> {
+    let (s, c) = phi.sin_cos();
+    // U a_z = U (sin phi abar2 + cos phi abar3).
+    let v2 = wind * s - vdot;
+    let v3 = wind * c - wdot;
+    let speed = v2.hypot(v3);
+    if speed == 0.0 {
+        return Ok((0.0, 0.0));
+    }
+    let (st, ct) = theta.sin_cos();
+    let along_a2 = ((v2 * ct + v3 * st) / speed).clamp(-1.0, 1.0);
+    let gamma = -along_a2.asin();
+    let coefficients = section.at_gamma(gamma)?;
+    let half = 0.5 * air.density * cable.diameter * speed;
+    Ok((
+        half * (coefficients.cd * v2 - coefficients.cl * v3),
+        half * (coefficients.cd * v3 + coefficients.cl * v2),
+    ))
+}
