@@ -515,6 +515,8 @@ pub struct ClosedFormTwist {
     q: f64,
     /// `P` (rad/m).
     p: f64,
+    /// `G` (rad/m).
+    g: f64,
     /// `C1` (rad/m); `C2 = ±C1` by the parity of `k`.
     c1: f64,
 }
@@ -559,6 +561,7 @@ impl ClosedFormTwist {
             span: l,
             q,
             p,
+            g,
             c1,
         })
     }
@@ -571,6 +574,11 @@ impl ClosedFormTwist {
     /// `P` (rad/m), the amplitude of the `sin(a s)` term.
     pub fn p(&self) -> f64 {
         self.p
+    }
+
+    /// `G = a sqrt(r) (kappa² − a²)/(a² + q²)` (rad/m), which equals `a (P + kappa)/q`.
+    pub fn g(&self) -> f64 {
+        self.g
     }
 
     /// `C1` (rad/m), the amplitude of `e^{−q s}`.
