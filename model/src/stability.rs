@@ -2,8 +2,144 @@
 //! along the wind sweep, Hopf crossings bracketed and refined.
 //!
 //! OWNER: stability helper.
+//!
+//! The analysis is generic over where the matrices come from: every function that needs the
+//! matrices at another wind speed takes a closure `FnMut(f64) -> Result<Matrices, E>` (wind
+//! in m/s). Its error type `E` is the caller's; it only has to accept this module's errors
+//! (`E: From<StabilityError>`), so an error of the closure comes back unchanged and the
+//! caller sees one error type (e.g. [`crate::ModelError`]).
+//!
+//! - [`state_matrix`], [`eigenvalues`]: `A = [[0, I], [−M⁻¹(K + H), −M⁻¹ C]]` and its spectrum.
+//! - [`eigenpair`], [`eigenvalue_derivative`]: right and left eigenvectors by inverse
+//!   iteration, and `dlambda/dU = y^H (dA/dU) x / (y^H x)`.
+//! - [`sweep`]: eigenvalues, `max Re lambda` and tracked branches over a wind grid.
+//! - [`critical_speeds`]: the refined zeros of `max Re lambda(U)` and every branch crossing.
+//! - [`analyse`]: [`sweep`] then [`critical_speeds`].
+
+mod analysis;
+mod eigen;
+mod refine;
+mod tracking;
+
+pub use analysis::{analyse, critical_speeds, sweep};
+pub use eigen::{
+    Eigenpair, Eigenvalues, eigenpair, eigenvalue_derivative, eigenvalues, eigenvalues_of,
+    state_matrix,
+};
+pub use nalgebra::Complex;
 
 use thiserror::Error;
+
+/// Relative width below which a bracket of a critical wind speed counts as refined
+/// (SPEC §7: "until the bracket is below `1e-8 · U`").
+pub const WIND_TOLERANCE: f64 = 1e-8;
+
+/// Bound on `|Re lambda|` (1/s) at a refined crossing, for eigenvalues with `|lambda| ≤ 1` 1/s;
+/// above that it is relative, `1e-10 |lambda|`, since an absolute bound then asks for more
+/// digits than double precision carries (SPEC §7).
+pub const GROWTH_RATE_TOLERANCE: f64 = 1e-10;
+
+/// How the equilibrium (or one eigenvalue branch) changes at a crossing of `Re lambda = 0`
+/// with increasing wind speed (SPEC §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum CrossingKind {
+    /// `Re lambda` goes from negative to positive: stability is lost (the paper's `B1`).
+    Loses,
+    /// `Re lambda` goes from positive to negative: stability is regained (the paper's `B2`).
+    Regains,
+}
+
+impl CrossingKind {
+    /// The name used in JSON and tables (SPEC §10): `"loses"` or `"regains"`.
+    pub fn as_str(self) -> &'static str {
+        match self {
+            CrossingKind::Loses => "loses",
+            CrossingKind::Regains => "regains",
+        }
+    }
+}
+
+impl std::fmt::Display for CrossingKind {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(self.as_str())
+    }
+}
+
+/// One member of the spectrum followed along the sweep (SPEC §7): an eigenvalue with
+/// `Im lambda ≥ 0` (one per complex-conjugate pair, and every real eigenvalue) and the id of
+/// the branch it belongs to.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct TrackedEigenvalue {
+    /// Branch id, stable along the sweep; ids are handed out in order of first appearance.
+    pub branch: usize,
+    /// The eigenvalue (1/s).
+    pub value: Complex<f64>,
+}
+
+/// The spectrum at one wind speed of the sweep (SPEC §7, §10 `gallop sweep`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SweepPoint {
+    /// Wind speed `U` (m/s).
+    pub wind: f64,
+    /// `max Re lambda` over all eigenvalues (1/s); the equilibrium is stable when negative.
+    pub max_re: f64,
+    /// All `2(m + n)` eigenvalues of the state matrix (1/s), sorted by decreasing real part
+    /// (ties: larger imaginary part first).
+    pub eigenvalues: Vec<Complex<f64>>,
+    /// The members with `Im lambda ≥ 0`, each with its branch id (same order as they appear
+    /// in `eigenvalues`).
+    pub tracked: Vec<TrackedEigenvalue>,
+}
+
+/// A refined crossing of `Re lambda = 0` (SPEC §7): a change of stability of the equilibrium
+/// (in [`Analysis::critical`]) or a crossing of one branch (in [`Analysis::branches`]).
+#[derive(Debug, Clone, PartialEq)]
+pub struct HopfPoint {
+    /// Refined wind speed `U` (m/s), bracketed to below `1e-8 U`.
+    pub wind: f64,
+    /// Direction of the crossing with increasing wind.
+    pub kind: CrossingKind,
+    /// `|Im lambda|` (rad/s): for a critical point, of the eigenvalue with the largest real
+    /// part there; for a branch crossing, of that branch.
+    pub frequency: f64,
+    /// The crossing eigenvalue `lambda` (1/s), the member with `Im lambda ≥ 0`.
+    pub eigenvalue: Complex<f64>,
+    /// The critical mode: the `q` part (first `m + n` components) of the right eigenvector,
+    /// normalised so that its component of largest modulus is `1 + 0i` (SPEC §7).
+    pub mode: Vec<Complex<f64>>,
+    /// The branch id of [`SweepPoint::tracked`] that crosses; `None` when a critical point was
+    /// refined on `max Re lambda` itself (no tracked complex pair crosses in its bracket, e.g.
+    /// a real eigenvalue: a divergence, with `frequency` 0).
+    pub branch: Option<usize>,
+    /// `max Re lambda` over the whole spectrum at `wind` (1/s): about zero at a critical
+    /// point, positive at a branch crossing while another branch is already unstable.
+    pub max_re: f64,
+    /// `d Re lambda / dU` of the crossing eigenvalue at `wind` (1/s per m/s), from left and
+    /// right eigenvectors; `None` where they are (nearly) orthogonal (a defective eigenvalue).
+    pub re_slope: Option<f64>,
+}
+
+/// The whole stability analysis of one wind grid (SPEC §7).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Analysis {
+    /// Whether the circulatory matrix `H` was kept (`false`: "circulatory matrix neglected").
+    pub with_circulatory: bool,
+    /// The spectrum at each wind speed of the grid.
+    pub sweep: Vec<SweepPoint>,
+    /// Changes of stability of the equilibrium (zeros of `max Re lambda`), in increasing wind.
+    pub critical: Vec<HopfPoint>,
+    /// Every crossing of `Re lambda = 0` by a tracked complex pair, in increasing wind.
+    pub branches: Vec<HopfPoint>,
+}
+
+/// The refined crossings found from a sweep (SPEC §7), as returned by [`critical_speeds`].
+#[derive(Debug, Clone, PartialEq)]
+pub struct Crossings {
+    /// Changes of stability of the equilibrium, in increasing wind.
+    pub critical: Vec<HopfPoint>,
+    /// Every crossing of `Re lambda = 0` by a tracked complex pair, in increasing wind.
+    pub branches: Vec<HopfPoint>,
+}
 
 /// A failure of the stability analysis.
 #[derive(Debug, Error)]
@@ -15,4 +151,91 @@ pub enum StabilityError {
         /// Wind speed (m/s).
         wind: f64,
     },
+    /// The mass matrix is singular (no wind speed known where it was found; [`sweep`] and
+    /// [`critical_speeds`] report [`StabilityError::SingularMass`] instead).
+    #[error("the mass matrix M is singular, so the state matrix cannot be formed")]
+    SingularMassMatrix,
+    /// A matrix has an entry that is NaN or infinite.
+    #[error("entry ({row}, {col}) of the matrix {matrix} is {value}, not a finite number")]
+    NotFinite {
+        /// `"M"`, `"C"`, `"K"` or `"H"`.
+        matrix: &'static str,
+        /// Row index (from 0).
+        row: usize,
+        /// Column index (from 0).
+        col: usize,
+        /// The offending value.
+        value: f64,
+    },
+    /// The matrices do not all have the same square size.
+    #[error("the matrix {matrix} is {rows}×{cols}, but M is {expected}×{expected}")]
+    DimensionMismatch {
+        /// `"M"`, `"C"`, `"K"` or `"H"`.
+        matrix: &'static str,
+        /// Its number of rows.
+        rows: usize,
+        /// Its number of columns.
+        cols: usize,
+        /// The size of `M`.
+        expected: usize,
+    },
+    /// The matrices are empty (no generalised coordinates).
+    #[error("the matrices are empty: the trial set has no functions")]
+    Empty,
+    /// A numerical procedure did not converge.
+    #[error("the {what} did not converge")]
+    NoConvergence {
+        /// What did not converge.
+        what: &'static str,
+    },
+    /// The wind grid is empty.
+    #[error("the wind grid has no wind speeds")]
+    EmptyWindGrid,
+    /// A wind speed of the grid is not finite or not above the previous one.
+    #[error("wind speed #{index} of the grid is {value} m/s, which is {reason}")]
+    BadWindGrid {
+        /// Position in the grid (from 0).
+        index: usize,
+        /// Its value (m/s).
+        value: f64,
+        /// `"not finite"` or `"not above the previous one"`.
+        reason: &'static str,
+    },
+    /// A crossing could not be refined to the tolerances of SPEC §7.
+    #[error(
+        "the crossing of Re lambda = 0 between {wind_low} and {wind_high} m/s could not be \
+         refined: {reason}"
+    )]
+    RefinementFailed {
+        /// Lower end of the last bracket (m/s).
+        wind_low: f64,
+        /// Upper end of the last bracket (m/s).
+        wind_high: f64,
+        /// What went wrong.
+        reason: &'static str,
+    },
+    /// Another failure, at a known wind speed.
+    #[error("at wind speed {wind} m/s: {source}")]
+    AtWind {
+        /// Wind speed (m/s).
+        wind: f64,
+        /// The failure.
+        source: Box<StabilityError>,
+    },
+}
+
+impl StabilityError {
+    /// The same error, tagged with the wind speed (m/s) where it happened.
+    pub fn at_wind(self, wind: f64) -> Self {
+        match self {
+            StabilityError::SingularMassMatrix => StabilityError::SingularMass { wind },
+            already @ (StabilityError::SingularMass { .. } | StabilityError::AtWind { .. }) => {
+                already
+            }
+            other => StabilityError::AtWind {
+                wind,
+                source: Box::new(other),
+            },
+        }
+    }
 }

@@ -1,0 +1,415 @@
+//! The sweep over a wind grid and the refinement of its crossings (SPEC §7).
+
+use super::eigen::{Eigenpair, Eigenvalues, eigenpair, eigenvalue_derivative, eigenvalues_of};
+use super::refine::{Sample, refine_zero};
+use super::tracking::BranchTracker;
+use super::{
+    Analysis, Complex, CrossingKind, Crossings, GROWTH_RATE_TOLERANCE, HopfPoint, StabilityError,
+    SweepPoint, state_matrix,
+};
+use crate::assembler::Matrices;
+use nalgebra::DMatrix;
+
+/// Relative step of the central difference `dA/dU ≈ (A(U + h) − A(U − h)) / 2h`,
+/// `h = DIFFERENCE_STEP · max(|U|, 1 m/s)`: its truncation error (`∝ h²`) and its round-off
+/// (`∝ eps / h`) are then both near 1e-10 relative.
+const DIFFERENCE_STEP: f64 = 1e-5;
+
+/// Checks that the wind grid (m/s) is non-empty, finite and strictly increasing.
+fn check_winds(winds: &[f64]) -> Result<(), StabilityError> {
+    if winds.is_empty() {
+        return Err(StabilityError::EmptyWindGrid);
+    }
+    for (index, &value) in winds.iter().enumerate() {
+        if !value.is_finite() {
+            return Err(StabilityError::BadWindGrid {
+                index,
+                value,
+                reason: "not finite",
+            });
+        }
+        if index > 0 && value <= winds[index - 1] {
+            return Err(StabilityError::BadWindGrid {
+                index,
+                value,
+                reason: "not above the previous one",
+            });
+        }
+    }
+    Ok(())
+}
+
+/// The state matrix at `wind` (m/s) from the caller's matrices, errors tagged with the wind.
+fn state_matrix_at<E, F>(
+    wind: f64,
+    with_circulatory: bool,
+    matrices_at: &mut F,
+) -> Result<DMatrix<f64>, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64) -> Result<Matrices, E>,
+{
+    let matrices = matrices_at(wind)?;
+    state_matrix(&matrices, with_circulatory).map_err(|e| E::from(e.at_wind(wind)))
+}
+
+/// The spectrum of `a`, errors tagged with `wind` (m/s).
+fn spectrum_at<E: From<StabilityError>>(a: &DMatrix<f64>, wind: f64) -> Result<Eigenvalues, E> {
+    eigenvalues_of(a).map_err(|e| E::from(e.at_wind(wind)))
+}
+
+/// The eigenvalues and `max Re lambda` at each wind speed of `winds` (m/s, strictly
+/// increasing), with branch ids (SPEC §7).
+///
+/// `matrices_at(U)` gives the Galerkin matrices at wind `U`; it is called once per wind
+/// speed, in order. Its errors come back unchanged; this module's errors (singular `M`, …)
+/// come back as `E::from(StabilityError)` naming the wind speed.
+///
+/// Branch tracking follows the members with `Im lambda ≥ 0` (one per complex pair, and the
+/// real eigenvalues): between consecutive winds they are matched by the assignment that
+/// minimises the total distance to each branch's linear prediction (Hungarian algorithm).
+pub fn sweep<E, F>(
+    winds: &[f64],
+    with_circulatory: bool,
+    mut matrices_at: F,
+) -> Result<Vec<SweepPoint>, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64) -> Result<Matrices, E>,
+{
+    check_winds(winds)?;
+    let mut tracker = BranchTracker::default();
+    let mut points = Vec::with_capacity(winds.len());
+    for &wind in winds {
+        let a = state_matrix_at(wind, with_circulatory, &mut matrices_at)?;
+        let spectrum = spectrum_at::<E>(&a, wind)?;
+        let upper: Vec<Complex<f64>> = spectrum.upper_half().collect();
+        let tracked = tracker.track(wind, &upper);
+        points.push(SweepPoint {
+            wind,
+            max_re: spectrum.max_re(),
+            eigenvalues: spectrum.values,
+            tracked,
+        });
+    }
+    Ok(points)
+}
+
+/// What one evaluation during a refinement found at its wind speed.
+#[derive(Debug, Clone)]
+struct Detail {
+    /// The followed eigenvalue (1/s).
+    lambda: Complex<f64>,
+    /// `max Re lambda` of the whole spectrum (1/s).
+    max_re: f64,
+    /// Eigenvectors of `lambda` and `dlambda/dU`, once computed (not at sweep ends).
+    pair: Option<(Eigenpair, Option<Complex<f64>>)>,
+}
+
+/// Everything needed to evaluate the spectrum away from the grid.
+struct Evaluator<'a, F> {
+    with_circulatory: bool,
+    matrices_at: &'a mut F,
+}
+
+impl<F> Evaluator<'_, F> {
+    /// The eigenvalue nearest `estimate` at `wind`, with eigenvectors and `dlambda/dU`.
+    fn near<E>(&mut self, wind: f64, estimate: Complex<f64>) -> Result<Sample<Detail>, E>
+    where
+        E: From<StabilityError>,
+        F: FnMut(f64) -> Result<Matrices, E>,
+    {
+        let a = state_matrix_at(wind, self.with_circulatory, self.matrices_at)?;
+        let spectrum = spectrum_at::<E>(&a, wind)?;
+        let nearest = spectrum
+            .upper_half()
+            .min_by(|x, y| (x - estimate).norm().total_cmp(&(y - estimate).norm()))
+            .unwrap_or(estimate);
+        self.sample_at(wind, &a, nearest, spectrum.max_re())
+    }
+
+    /// The eigenvalue with the largest real part at `wind`, with eigenvectors.
+    fn leading<E>(&mut self, wind: f64) -> Result<Sample<Detail>, E>
+    where
+        E: From<StabilityError>,
+        F: FnMut(f64) -> Result<Matrices, E>,
+    {
+        let a = state_matrix_at(wind, self.with_circulatory, self.matrices_at)?;
+        let spectrum = spectrum_at::<E>(&a, wind)?;
+        let leading = spectrum.leading().unwrap_or_default();
+        let mut sample = self.sample_at(wind, &a, leading, spectrum.max_re())?;
+        sample.g = spectrum.max_re();
+        sample.slope = None;
+        Ok(sample)
+    }
+
+    /// `max Re lambda` at `wind`, without eigenvectors (for the secant on `max Re lambda`).
+    fn max_re<E>(&mut self, wind: f64) -> Result<Sample<Detail>, E>
+    where
+        E: From<StabilityError>,
+        F: FnMut(f64) -> Result<Matrices, E>,
+    {
+        let a = state_matrix_at(wind, self.with_circulatory, self.matrices_at)?;
+        let spectrum = spectrum_at::<E>(&a, wind)?;
+        let leading = spectrum.leading().unwrap_or_default();
+        Ok(Sample {
+            wind,
+            g: spectrum.max_re(),
+            slope: None,
+            scale: leading.norm(),
+            data: Detail {
+                lambda: leading,
+                max_re: spectrum.max_re(),
+                pair: None,
+            },
+        })
+    }
+
+    fn sample_at<E>(
+        &mut self,
+        wind: f64,
+        a: &DMatrix<f64>,
+        estimate: Complex<f64>,
+        max_re: f64,
+    ) -> Result<Sample<Detail>, E>
+    where
+        E: From<StabilityError>,
+        F: FnMut(f64) -> Result<Matrices, E>,
+    {
+        let pair = eigenpair(a, estimate).map_err(|e| E::from(e.at_wind(wind)))?;
+        let da = self.derivative_of_state_matrix(wind)?;
+        let dlambda = eigenvalue_derivative(&pair, &da);
+        Ok(Sample {
+            wind,
+            g: pair.value.re,
+            slope: dlambda.map(|d| d.re),
+            scale: pair.value.norm(),
+            data: Detail {
+                lambda: pair.value,
+                max_re,
+                pair: Some((pair, dlambda)),
+            },
+        })
+    }
+
+    /// `dA/dU` (1/s per m/s) by a central difference of the state matrix in `U`.
+    fn derivative_of_state_matrix<E>(&mut self, wind: f64) -> Result<DMatrix<f64>, E>
+    where
+        E: From<StabilityError>,
+        F: FnMut(f64) -> Result<Matrices, E>,
+    {
+        let h = DIFFERENCE_STEP * wind.abs().max(1.0);
+        let above = state_matrix_at(wind + h, self.with_circulatory, self.matrices_at)?;
+        let below = state_matrix_at(wind - h, self.with_circulatory, self.matrices_at)?;
+        Ok((above - below) / (2.0 * h))
+    }
+}
+
+/// A grid sample of one branch (no eigenvectors yet).
+fn grid_sample(wind: f64, lambda: Complex<f64>, max_re: f64) -> Sample<Detail> {
+    Sample {
+        wind,
+        g: lambda.re,
+        slope: None,
+        scale: lambda.norm(),
+        data: Detail {
+            lambda,
+            max_re,
+            pair: None,
+        },
+    }
+}
+
+/// The branch's value at `wind`, linearly interpolated between the bracket ends.
+fn interpolate(wind: f64, a: &Sample<Detail>, b: &Sample<Detail>) -> Complex<f64> {
+    if a.wind == b.wind {
+        return a.data.lambda;
+    }
+    let t = (wind - a.wind) / (b.wind - a.wind);
+    a.data.lambda + (b.data.lambda - a.data.lambda) * t
+}
+
+/// Turns a refined sample into a [`HopfPoint`], computing eigenvectors if still missing.
+fn hopf_point<E, F>(
+    sample: Sample<Detail>,
+    kind: CrossingKind,
+    branch: Option<usize>,
+    evaluator: &mut Evaluator<'_, F>,
+) -> Result<HopfPoint, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64) -> Result<Matrices, E>,
+{
+    let sample = match sample.data.pair {
+        Some(_) => sample,
+        None => evaluator.near(sample.wind, sample.data.lambda)?,
+    };
+    let Detail {
+        lambda,
+        max_re,
+        pair,
+    } = sample.data;
+    let Some((pair, dlambda)) = pair else {
+        return Err(StabilityError::NoConvergence {
+            what: "eigenvector computation at a refined crossing",
+        }
+        .at_wind(sample.wind)
+        .into());
+    };
+    let dofs = pair.right.len() / 2;
+    Ok(HopfPoint {
+        wind: sample.wind,
+        kind,
+        frequency: lambda.im.abs(),
+        eigenvalue: lambda,
+        mode: pair.mode(dofs),
+        branch,
+        max_re,
+        re_slope: dlambda.map(|d| d.re),
+    })
+}
+
+/// The direction of a change from `before` to `after` (1/s), if the sign (`> 0`) changes.
+fn crossing(before: f64, after: f64) -> Option<CrossingKind> {
+    match (before > 0.0, after > 0.0) {
+        (false, true) => Some(CrossingKind::Loses),
+        (true, false) => Some(CrossingKind::Regains),
+        _ => None,
+    }
+}
+
+/// Every crossing of `Re lambda = 0` by a complex pair tracked in `sweep`, refined by Newton
+/// on `Re lambda` of that branch (slope from eigenvectors) safeguarded by bisection.
+fn branch_crossings<E, F>(
+    sweep: &[SweepPoint],
+    evaluator: &mut Evaluator<'_, F>,
+) -> Result<Vec<HopfPoint>, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64) -> Result<Matrices, E>,
+{
+    let mut found = Vec::new();
+    for pair in sweep.windows(2) {
+        let (before, after) = (&pair[0], &pair[1]);
+        for member in &after.tracked {
+            let Some(previous) = before.tracked.iter().find(|t| t.branch == member.branch) else {
+                continue;
+            };
+            if previous.value.im <= 0.0 || member.value.im <= 0.0 {
+                continue;
+            }
+            let Some(kind) = crossing(previous.value.re, member.value.re) else {
+                continue;
+            };
+            let low = grid_sample(before.wind, previous.value, before.max_re);
+            let high = grid_sample(after.wind, member.value, after.max_re);
+            let refined = refine_zero(low, high, |wind, a, b| {
+                evaluator.near(wind, interpolate(wind, a, b))
+            })?;
+            found.push(hopf_point(refined, kind, Some(member.branch), evaluator)?);
+        }
+    }
+    found.sort_by(|x, y| x.wind.total_cmp(&y.wind));
+    Ok(found)
+}
+
+/// The branch crossing in `[low, high]` (m/s) of the given kind where `max Re lambda` itself
+/// vanishes, if any.
+fn matching_branch(
+    branches: &[HopfPoint],
+    low: f64,
+    high: f64,
+    kind: CrossingKind,
+) -> Option<&HopfPoint> {
+    branches
+        .iter()
+        .filter(|h| h.kind == kind && h.wind >= low && h.wind <= high)
+        .filter(|h| h.max_re.abs() <= GROWTH_RATE_TOLERANCE * h.eigenvalue.norm().max(1.0))
+        .min_by(|x, y| x.max_re.abs().total_cmp(&y.max_re.abs()))
+}
+
+/// The changes of stability of the equilibrium: each sign change of `max Re lambda` between
+/// consecutive grid winds, refined to the branch crossing found there or, if none, by the
+/// secant/bisection on `max Re lambda` itself.
+fn stability_changes<E, F>(
+    sweep: &[SweepPoint],
+    branches: &[HopfPoint],
+    evaluator: &mut Evaluator<'_, F>,
+) -> Result<Vec<HopfPoint>, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64) -> Result<Matrices, E>,
+{
+    let mut critical = Vec::new();
+    for pair in sweep.windows(2) {
+        let (before, after) = (&pair[0], &pair[1]);
+        let Some(kind) = crossing(before.max_re, after.max_re) else {
+            continue;
+        };
+        if let Some(found) = matching_branch(branches, before.wind, after.wind, kind) {
+            critical.push(found.clone());
+            continue;
+        }
+        let low = evaluator.max_re(before.wind)?;
+        let high = evaluator.max_re(after.wind)?;
+        let refined = refine_zero(low, high, |wind, _, _| evaluator.max_re(wind))?;
+        let leading = evaluator.leading(refined.wind)?;
+        critical.push(hopf_point(leading, kind, None, evaluator)?);
+    }
+    Ok(critical)
+}
+
+/// The refined crossings of a sweep made by [`sweep`] with the same `with_circulatory` and
+/// `matrices_at` (SPEC §7): `critical`, the zeros of `max Re lambda(U)` (kind `loses` − to +,
+/// `regains` + to −), and `branches`, every crossing of `Re lambda = 0` by a tracked complex
+/// pair, even while another branch is unstable.
+///
+/// Each is bracketed by consecutive grid winds and refined until the bracket is below
+/// `1e-8 U` and `|Re lambda| ≤ 1e-10 max(1, |lambda|)` (1/s) at the returned wind: Newton on
+/// `Re lambda` of the tracked branch with `dlambda/dU = y^H (dA/dU) x / (y^H x)` (left and
+/// right eigenvectors by inverse iteration, `dA/dU` by a central difference, so three calls of
+/// `matrices_at` per step), safeguarded by bisection. A critical point is the branch crossing
+/// in its bracket where `max Re lambda` vanishes; where there is none (e.g. a real eigenvalue
+/// crosses zero, a divergence), `max Re lambda` itself is refined by secant and bisection.
+/// The sweep is not repeated: only refinement points are evaluated.
+///
+/// Two crossings hidden inside one grid step (e.g. stability lost and regained between two
+/// grid winds) are not seen by `critical`; refine the grid to find them.
+pub fn critical_speeds<E, F>(
+    sweep: &[SweepPoint],
+    with_circulatory: bool,
+    mut matrices_at: F,
+) -> Result<Crossings, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64) -> Result<Matrices, E>,
+{
+    let mut evaluator = Evaluator {
+        with_circulatory,
+        matrices_at: &mut matrices_at,
+    };
+    let branches = branch_crossings(sweep, &mut evaluator)?;
+    let critical = stability_changes(sweep, &branches, &mut evaluator)?;
+    Ok(Crossings { critical, branches })
+}
+
+/// The whole analysis of SPEC §7 on the wind grid `winds` (m/s): [`sweep`] then
+/// [`critical_speeds`], with `H` kept or dropped (`with_circulatory`).
+pub fn analyse<E, F>(
+    winds: &[f64],
+    with_circulatory: bool,
+    mut matrices_at: F,
+) -> Result<Analysis, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64) -> Result<Matrices, E>,
+{
+    let points = sweep(winds, with_circulatory, &mut matrices_at)?;
+    let crossings = critical_speeds(&points, with_circulatory, &mut matrices_at)?;
+    Ok(Analysis {
+        with_circulatory,
+        sweep: points,
+        critical: crossings.critical,
+        branches: crossings.branches,
+    })
+}
