@@ -495,3 +495,89 @@ fn bad_wind_grids_are_refused() {
         Err(CallerError::Stability(StabilityError::EmptyWindGrid))
     ));
 }
+
+/// Mode 1's stiffness falls linearly, `K11(U) = m1 w1² (1 − U / U_div)`: a real eigenvalue
+/// crosses zero at `U_div` (a divergence, not a Hopf point).
+fn softening(wind: f64) -> Matrices {
+    let mut mat = two_dof(modal_damping(0), modal_damping(1), 0.0, 0.0, wind);
+    mat.k[(0, 0)] *= 1.0 - wind / DIVERGENCE;
+    mat
+}
+
+const DIVERGENCE: f64 = 7.25;
+
+// Protects the fallback on max Re lambda: a real eigenvalue crossing zero is still critical.
+#[test]
+fn divergence_is_critical_with_zero_frequency_and_no_branch() {
+    let winds = grid(0.0, 10.0, 0.1);
+    let analysis =
+        analyse(&winds, true, |u| Ok::<_, CallerError>(softening(u))).expect("analysis succeeds");
+    assert!(analysis.branches.is_empty(), "{:?}", analysis.branches);
+    assert_eq!(analysis.critical.len(), 1, "{:?}", analysis.critical);
+    let point = &analysis.critical[0];
+    assert_eq!(point.kind, CrossingKind::Loses);
+    assert_eq!(point.branch, None);
+    assert!(relative(point.wind, DIVERGENCE) < 1e-8, "{}", point.wind);
+    assert!(point.max_re.abs() < 1e-10, "{:e}", point.max_re);
+    assert_eq!(point.frequency, 0.0);
+    assert!(point.mode[1].norm() < 1e-12);
+}
+
+/// An 8-dof system with full coupling in M, K, C and H (deterministic pseudo-random), whose
+/// third mode loses its damping as `c (1 − U/6)(1 − U/14)`.
+fn eight_dof(wind: f64) -> Matrices {
+    let n = 8;
+    let pseudo = |i: usize, j: usize, seed: f64| ((i * 7 + j * 13) as f64 * seed).sin();
+    let mut mat = Matrices::zeros(n);
+    for i in 0..n {
+        for j in 0..n {
+            let sym = pseudo(i.min(j), i.max(j), 0.37);
+            mat.m[(i, j)] = if i == j {
+                1.0 + 0.1 * i as f64
+            } else {
+                0.02 * sym
+            };
+            let w = 1.0 + 0.45 * i as f64;
+            mat.k[(i, j)] = if i == j { w * w } else { 0.05 * sym };
+            mat.c[(i, j)] = if i == j {
+                2.0 * XI * w
+            } else {
+                0.001 * pseudo(i, j, 0.71)
+            };
+            mat.h[(i, j)] = 0.002 * wind * pseudo(i, j, 1.13);
+        }
+    }
+    mat.c[(2, 2)] *= 4.0 * (1.0 - wind / 6.0) * (1.0 - wind / 14.0);
+    mat
+}
+
+// Protects the analysis of a larger coupled system: refined zeros are sign changes of max_re.
+#[test]
+fn eight_dof_crossings_are_true_sign_changes_of_max_re() {
+    let coarse = analyse(&grid(0.0, 20.0, 0.1), true, |u| {
+        Ok::<_, CallerError>(eight_dof(u))
+    })
+    .expect("analysis succeeds");
+    let fine = analyse(&grid(0.0, 20.0, 0.05), true, |u| {
+        Ok::<_, CallerError>(eight_dof(u))
+    })
+    .expect("analysis succeeds");
+    let kinds: Vec<CrossingKind> = coarse.critical.iter().map(|c| c.kind).collect();
+    assert_eq!(kinds, vec![CrossingKind::Loses, CrossingKind::Regains]);
+    assert_eq!(coarse.critical.len(), fine.critical.len());
+    for (point, finer) in coarse.critical.iter().zip(&fine.critical) {
+        assert!(point.max_re.abs() < 1e-10, "{:e}", point.max_re);
+        assert!(relative(point.wind, finer.wind) < 1e-9);
+        assert_eq!(point.mode.len(), 8);
+        // Independently of the refinement: max_re changes sign across U* ± 1e-8 U*.
+        let offset = 1e-8 * point.wind;
+        let before = eigenvalues(&eight_dof(point.wind - offset), true).expect("eigenvalues");
+        let after = eigenvalues(&eight_dof(point.wind + offset), true).expect("eigenvalues");
+        let (before, after) = (before.max_re(), after.max_re());
+        match point.kind {
+            CrossingKind::Loses => assert!(before < 0.0 && after > 0.0, "{before:e} {after:e}"),
+            CrossingKind::Regains => assert!(before > 0.0 && after < 0.0, "{before:e} {after:e}"),
+        }
+    }
+    assert_eq!(coarse.sweep[0].tracked.len(), 8);
+}

@@ -165,6 +165,8 @@ impl<F> Evaluator<'_, F> {
         })
     }
 
+    /// Eigenvectors, `dlambda/dU` and the polished value of `estimate`, an eigenvalue of `a`
+    /// taken from its Schur form.
     fn sample_at<E>(
         &mut self,
         wind: f64,
@@ -176,7 +178,12 @@ impl<F> Evaluator<'_, F> {
         E: From<StabilityError>,
         F: FnMut(f64) -> Result<Matrices, E>,
     {
-        let pair = eigenpair(a, estimate).map_err(|e| E::from(e.at_wind(wind)))?;
+        let mut pair = eigenpair(a, estimate).map_err(|e| E::from(e.at_wind(wind)))?;
+        if estimate.im == 0.0 {
+            // `estimate` is a real eigenvalue of the Schur form: keep it real (frequency 0),
+            // not with the round-off imaginary part of the complex Rayleigh quotient.
+            pair.value.im = 0.0;
+        }
         let da = self.derivative_of_state_matrix(wind)?;
         let dlambda = eigenvalue_derivative(&pair, &da);
         Ok(Sample {
