@@ -225,7 +225,8 @@ pub enum StabilityError {
 }
 
 impl StabilityError {
-    /// The same error, tagged with the wind speed (m/s) where it happened.
+    /// The same error, tagged with the wind speed (m/s) where it happened, so that every
+    /// error of a sweep names its wind speed (SPEC §10: one sentence naming the value at fault).
     pub fn at_wind(self, wind: f64) -> Self {
         match self {
             StabilityError::SingularMassMatrix => StabilityError::SingularMass { wind },

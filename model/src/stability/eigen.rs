@@ -14,7 +14,8 @@ pub struct Eigenvalues {
 }
 
 impl Eigenvalues {
-    /// Sorts `values` by decreasing real part (ties: decreasing imaginary part).
+    /// Sorts `values` (1/s) by decreasing real part, ties by decreasing imaginary part, the
+    /// order of SPEC §7 and §10.
     pub fn from_unsorted(mut values: Vec<Complex<f64>>) -> Self {
         values.sort_by(by_decreasing_real_part);
         Self { values }
@@ -25,13 +26,14 @@ impl Eigenvalues {
         self.values.first().map_or(f64::NEG_INFINITY, |l| l.re)
     }
 
-    /// The eigenvalue with the largest real part (the one with `Im ≥ 0` of a pair).
+    /// The eigenvalue with the largest real part (1/s; the one with `Im ≥ 0` of a pair): its
+    /// `|Im|` is the `frequency` of a critical point (SPEC §7).
     pub fn leading(&self) -> Option<Complex<f64>> {
         self.values.first().copied()
     }
 
-    /// The members with `Im lambda ≥ 0`: one per complex pair and every real eigenvalue,
-    /// in the order of `values`.
+    /// The members with `Im lambda ≥ 0` (1/s): one per complex pair and every real eigenvalue,
+    /// in the order of `values`; these are the members tracked along a sweep (SPEC §7).
     pub fn upper_half(&self) -> impl Iterator<Item = Complex<f64>> + '_ {
         self.values.iter().copied().filter(|l| l.im >= 0.0)
     }
@@ -136,7 +138,8 @@ pub fn eigenvalues(
     eigenvalues_of(&state_matrix(matrices, with_circulatory)?)
 }
 
-/// The eigenvalues of a real square matrix `a` (e.g. from [`state_matrix`]), by nalgebra's
+/// The eigenvalues (1/s) of a real square matrix `a` (e.g. the state matrix of SPEC §7 from
+/// [`state_matrix`]), by nalgebra's
 /// real Schur decomposition; each 2×2 diagonal block of the quasi-triangular factor is solved
 /// here in closed form (complex pair or two reals), sorted by decreasing real part.
 pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
