@@ -1,3 +1,11 @@
 //! `gallop-verify`: the independent verification harness of `gallop` (DESIGN.md): a quadrature
 //! reference assembler whose twist comes from a numerical boundary-value solve, sharing
 //! *inputs* (`KernelInputs`) with the generated kernels and never formulas.
+
+pub mod basis;
+pub mod chebyshev;
+pub mod parity;
+pub mod twist;
+pub mod validate;
+
+pub use twist::{TwistSolution, twist_bvp};
