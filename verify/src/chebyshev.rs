@@ -161,9 +161,9 @@ mod tests {
         let d = derivative(&c);
         for t in [-1.0, -0.3, 0.123, 1.0] {
             assert!((evaluate(&c, t) - (2.0 * t).exp()).abs() < 1e-13);
-            // Relative: the derivative of an interpolant loses ~N² eps at the ends.
+            // Relative to max |f'| = 2 e²: an interpolant's derivative loses ~N² eps at the ends.
             let exact = 2.0 * (2.0 * t).exp();
-            let err = (evaluate(&d, t) - exact).abs() / exact;
+            let err = (evaluate(&d, t) - exact).abs() / (2.0 * 2f64.exp());
             assert!(err < 1e-12, "{err:e} at {t}");
         }
     }
