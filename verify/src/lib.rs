@@ -4,8 +4,12 @@
 
 pub mod basis;
 pub mod chebyshev;
+pub mod integrate;
 pub mod parity;
+pub mod reference;
 pub mod twist;
 pub mod validate;
 
+pub use integrate::{integrate, integrate_on_panels};
+pub use reference::{DEFAULT_TOLERANCE, ReferenceAssembler};
 pub use twist::{TwistSolution, twist_bvp};
