@@ -1,6 +1,6 @@
 //! The quadrature reference assembler: the Galerkin matrices of SPEC §6 (positive
 //! convention) from trial functions evaluated from their definitions ([`crate::basis`]), a
-//! numerical twist ([`crate::twist`]) and adaptive quadrature ([`crate::integrate`]).
+//! numerical twist ([`crate::twist`]) and adaptive quadrature ([`crate::integrate`](mod@crate::integrate)).
 //!
 //! It shares *inputs* with the generated kernels (`KernelInputs`, the trial set), never
 //! formulas. Products of functions of different parity about mid-span are not integrated:
@@ -16,7 +16,7 @@ use gallop_model::assembler::{AssembleError, Assembler, Matrices};
 use gallop_model::trial::{InPlane, MAX_INDEX, TrialFunction, TrialSet};
 use nalgebra::DMatrix;
 
-/// Default relative tolerance of every integral (see [`crate::integrate`] for its meaning:
+/// Default relative tolerance of every integral (see [`crate::integrate`](mod@crate::integrate) for its meaning:
 /// relative to `max |integrand| · l`). Measured: tightening it 100× moves no entry by more
 /// than about 1e-15 of its matrix's largest entry.
 pub const DEFAULT_TOLERANCE: f64 = 1e-13;

@@ -374,3 +374,42 @@ fn time_per_assembly() {
         );
     }
 }
+
+/// `∫_0^l sin(a s) phi_th_k ds` from SPEC §5's closed-form twist, integrated by hand:
+/// `P l/2 + 2 C1 a (1 − (−1)^k e^{−q l}) / (a² + q²)`.
+fn twist_moment(k: u32, inp: &KernelInputs) -> f64 {
+    let (l, kappa) = (inp.span, inp.kappa);
+    let a = f64::from(k) * PI / l;
+    let r = inp.ei / inp.gj;
+    let q = kappa * r.sqrt();
+    let den = a * a + q * q;
+    let p = -(1.0 + r) * kappa * a * a / den;
+    let g = a * r.sqrt() * (kappa * kappa - a * a) / den;
+    let sign = if k % 2 == 1 { -1.0 } else { 1.0 };
+    let c1 = if k % 2 == 1 {
+        g / -(-q * l).exp_m1()
+    } else {
+        g / (1.0 + (-q * l).exp())
+    };
+    p * l / 2.0 + 2.0 * c1 * a * (1.0 - sign * (-q * l).exp()) / den
+}
+
+// Protects H_ww = −c3th ∫ phi_w phi_th against the closed-form twist, also with q l = 64 layers.
+#[test]
+fn circulatory_diagonal_matches_the_closed_form_twist() {
+    let outs: Vec<u32> = (1..=8).collect();
+    let trial = set(&[InPlane::Sym(1)], &outs);
+    let mut thin = windy_cable();
+    (thin.ei, thin.gj) = (1e5, 10.0);
+    thin.kappa = 0.64 / thin.span; // q l = 100 kappa l = 64
+    let mut worst = 0.0_f64;
+    for inp in [windy_cable(), thin] {
+        let h = assemble(trial.clone(), &inp).h;
+        for (c, &k) in outs.iter().enumerate() {
+            let exact = -inp.aero.c3th * twist_moment(k, &inp);
+            worst = worst.max(((h[(1 + c, 1 + c)] - exact) / exact).abs());
+        }
+    }
+    println!("H_ww diagonal vs closed-form twist: worst relative {worst:.2e}");
+    assert!(worst < 1e-12, "{worst:e}");
+}
