@@ -6,11 +6,13 @@
 //! ([`assembler`]) → matrices `M, C, K, H` → [`stability`].
 
 pub mod aero;
+pub mod analysis;
 pub mod assembler;
 pub mod case;
 pub mod continuation;
 pub mod error;
 pub mod inputs;
+pub mod modes;
 pub mod section;
 pub mod spline;
 pub mod stability;
