@@ -1,0 +1,104 @@
+//! Command-line arguments (SPEC §10).
+
+use clap::{Parser, Subcommand, ValueEnum};
+use std::path::PathBuf;
+
+/// Galloping of iced, sagged cables: at which wind speeds does the cable start and stop
+/// galloping, and how much does its twist matter? (Luongo & Piccardo's curved-beam model.)
+#[derive(Debug, Parser)]
+#[command(name = "gallop", version, about, long_about = None)]
+pub struct Cli {
+    /// What to compute.
+    #[command(subcommand)]
+    pub command: Command,
+}
+
+/// Output format of a subcommand.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum Format {
+    /// A readable table.
+    #[default]
+    Table,
+    /// One JSON document on stdout (numbers at full double precision).
+    Json,
+    /// Comma-separated values (only `sweep`).
+    Csv,
+}
+
+/// Which Galerkin assembler to use.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
+pub enum AssemblerChoice {
+    /// A generated, unrolled kernel from the catalogue (fast, exact closed forms).
+    Generated,
+    /// The quadrature reference assembler (slow, independent; any trial set).
+    Reference,
+}
+
+/// The subcommands of SPEC §10.
+#[derive(Debug, Subcommand)]
+pub enum Command {
+    /// The reference state at one wind speed: swing, tension, curvature, Irvine's parameter,
+    /// trial-function frequencies and Appendix B coefficients.
+    State {
+        /// The case file (TOML, SPEC §10).
+        case: PathBuf,
+        /// Wind speed U (m/s).
+        #[arg(long, allow_negative_numbers = true)]
+        wind: f64,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// The Galerkin matrices M, C, K, H at one wind speed (SPEC §6).
+    Assemble {
+        /// The case file.
+        case: PathBuf,
+        /// Wind speed U (m/s).
+        #[arg(long, allow_negative_numbers = true)]
+        wind: f64,
+        /// Assembler (default: generated when the trial set is in the catalogue).
+        #[arg(long, value_enum)]
+        assembler: Option<AssemblerChoice>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// Eigenvalues along the wind grid of the case (SPEC §7).
+    Sweep {
+        /// The case file.
+        case: PathBuf,
+        /// Drop the circulatory matrix H (the twist's effect on the forces).
+        #[arg(long)]
+        no_circulatory: bool,
+        /// Assembler (default: generated when the trial set is in the catalogue).
+        #[arg(long, value_enum)]
+        assembler: Option<AssemblerChoice>,
+        /// Output format (`table`, `json` or `csv`).
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// The critical wind speeds where the equilibrium loses or regains stability, with and
+    /// without the circulatory matrix H (SPEC §7).
+    Critical {
+        /// The case file.
+        case: PathBuf,
+        /// Assembler (default: generated when the trial set is in the catalogue).
+        #[arg(long, value_enum)]
+        assembler: Option<AssemblerChoice>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// Everything for one case, written to a folder: CSV and JSON data, SVG plots and a
+    /// summary.
+    Analyse {
+        /// The case file.
+        case: PathBuf,
+        /// The output folder (created; files in it are replaced).
+        #[arg(long)]
+        out: PathBuf,
+        /// Assembler (default: generated when the trial set is in the catalogue).
+        #[arg(long, value_enum)]
+        assembler: Option<AssemblerChoice>,
+    },
+}

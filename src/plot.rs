@@ -1,0 +1,171 @@
+//! SVG line plots for `gallop analyse` (plotters, with the bundled DejaVu Sans font so plots
+//! render the same on any machine).
+
+use anyhow::{Result, anyhow};
+use plotters::prelude::*;
+use plotters::style::{FontStyle, register_font};
+use std::sync::Once;
+
+static FONT: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+static REGISTER: Once = Once::new();
+
+fn register() {
+    REGISTER.call_once(|| {
+        // The font is bundled and known to parse; a failure would only lose text, not data.
+        let _ = register_font("sans-serif", FontStyle::Normal, FONT);
+    });
+}
+
+/// How a series is drawn.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stroke {
+    /// A solid line.
+    Solid,
+    /// A dashed line.
+    Dashed,
+}
+
+/// One labelled series of `(x, y)` points.
+#[derive(Debug, Clone)]
+pub struct Series {
+    /// Legend label.
+    pub label: String,
+    /// The points, in drawing order.
+    pub points: Vec<(f64, f64)>,
+    /// Line style.
+    pub stroke: Stroke,
+}
+
+impl Series {
+    /// A series from a label, points and a stroke.
+    pub fn new(label: impl Into<String>, points: Vec<(f64, f64)>, stroke: Stroke) -> Self {
+        Self {
+            label: label.into(),
+            points,
+            stroke,
+        }
+    }
+}
+
+/// A plot: title, axis labels and series; `zero_line` draws `y = 0`.
+#[derive(Debug, Clone)]
+pub struct Plot {
+    /// Title above the plot.
+    pub title: String,
+    /// x-axis label with units.
+    pub x_label: String,
+    /// y-axis label with units.
+    pub y_label: String,
+    /// The series.
+    pub series: Vec<Series>,
+    /// Draw the line `y = 0`.
+    pub zero_line: bool,
+}
+
+const PALETTE: [RGBColor; 6] = [
+    RGBColor(31, 119, 180),
+    RGBColor(214, 39, 40),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(255, 127, 14),
+    RGBColor(23, 190, 207),
+];
+
+fn bounds(series: &[Series], zero: bool) -> ((f64, f64), (f64, f64)) {
+    let pts = series
+        .iter()
+        .flat_map(|s| s.points.iter())
+        .filter(|(x, y)| x.is_finite() && y.is_finite());
+    let (mut x0, mut x1, mut y0, mut y1) = (
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+        f64::INFINITY,
+        f64::NEG_INFINITY,
+    );
+    for &(x, y) in pts {
+        x0 = x0.min(x);
+        x1 = x1.max(x);
+        y0 = y0.min(y);
+        y1 = y1.max(y);
+    }
+    if zero {
+        y0 = y0.min(0.0);
+        y1 = y1.max(0.0);
+    }
+    if !x0.is_finite() {
+        return ((0.0, 1.0), (0.0, 1.0));
+    }
+    let pad = |a: f64, b: f64| {
+        let w = if b > a { b - a } else { a.abs().max(1.0) };
+        (a - 0.05 * w, b + 0.05 * w)
+    };
+    let (x0, x1) = if x1 > x0 { (x0, x1) } else { pad(x0, x1) };
+    ((x0, x1), pad(y0, y1))
+}
+
+impl Plot {
+    /// Renders the plot as an SVG document.
+    pub fn to_svg(&self) -> Result<String> {
+        register();
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (800, 500)).into_drawing_area();
+            root.fill(&WHITE)
+                .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+            let ((x0, x1), (y0, y1)) = bounds(&self.series, self.zero_line);
+            let mut chart = ChartBuilder::on(&root)
+                .caption(&self.title, ("sans-serif", 20))
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(70)
+                .build_cartesian_2d(x0..x1, y0..y1)
+                .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+            chart
+                .configure_mesh()
+                .x_desc(self.x_label.as_str())
+                .y_desc(self.y_label.as_str())
+                .label_style(("sans-serif", 13))
+                .draw()
+                .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+            if self.zero_line {
+                chart
+                    .draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.mix(0.4)))
+                    .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+            }
+            for (i, s) in self.series.iter().enumerate() {
+                let color = PALETTE[i % PALETTE.len()];
+                let pts: Vec<(f64, f64)> = s
+                    .points
+                    .iter()
+                    .copied()
+                    .filter(|(x, y)| x.is_finite() && y.is_finite())
+                    .collect();
+                let anno = match s.stroke {
+                    Stroke::Solid => chart.draw_series(LineSeries::new(pts, color.stroke_width(2))),
+                    Stroke::Dashed => chart.draw_series(DashedLineSeries::new(
+                        pts,
+                        8,
+                        5,
+                        color.stroke_width(2),
+                    )),
+                }
+                .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+                anno.label(s.label.as_str()).legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+            }
+            if self.series.len() > 1 {
+                chart
+                    .configure_series_labels()
+                    .background_style(WHITE.mix(0.85))
+                    .border_style(BLACK.mix(0.3))
+                    .label_font(("sans-serif", 13))
+                    .draw()
+                    .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+            }
+            root.present()
+                .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+        }
+        Ok(svg)
+    }
+}
