@@ -90,10 +90,12 @@ pub enum Command {
         format: Format,
     },
     /// Everything for one case, written to a folder: CSV and JSON data, SVG plots and a
-    /// summary.
+    /// summary. Given several case files, each goes to a sub-folder named after its file, with
+    /// an index `summary.txt` of all their critical speeds.
     Analyse {
-        /// The case file.
-        case: PathBuf,
+        /// The case file(s).
+        #[arg(required = true, num_args = 1..)]
+        cases: Vec<PathBuf>,
         /// The output folder (created; files in it are replaced).
         #[arg(long)]
         out: PathBuf,

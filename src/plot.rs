@@ -142,12 +142,9 @@ impl Plot {
                     .collect();
                 let anno = match s.stroke {
                     Stroke::Solid => chart.draw_series(LineSeries::new(pts, color.stroke_width(2))),
-                    Stroke::Dashed => chart.draw_series(DashedLineSeries::new(
-                        pts,
-                        8,
-                        5,
-                        color.stroke_width(2),
-                    )),
+                    Stroke::Dashed => {
+                        chart.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
+                    }
                 }
                 .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
                 anno.label(s.label.as_str()).legend(move |(x, y)| {

@@ -10,12 +10,20 @@ fn root() -> PathBuf {
 }
 
 fn gallop(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gallop")).current_dir(root()).args(args).output().expect("run gallop")
+    Command::new(env!("CARGO_BIN_EXE_gallop"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .expect("run gallop")
 }
 
 fn json(args: &[&str]) -> Value {
     let out = gallop(args);
-    assert!(out.status.success(), "gallop {args:?} failed: {}", String::from_utf8_lossy(&out.stderr));
+    assert!(
+        out.status.success(),
+        "gallop {args:?} failed: {}",
+        String::from_utf8_lossy(&out.stderr)
+    );
     serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
 }
 
@@ -29,13 +37,25 @@ fn is_num(v: &Value) -> bool {
 #[test]
 fn assemble_contract() {
     for case in EXAMPLES {
-        let v = json(&["assemble", &format!("examples/{case}.toml"), "--wind", "5", "--format", "json"]);
+        let v = json(&[
+            "assemble",
+            &format!("examples/{case}.toml"),
+            "--wind",
+            "5",
+            "--format",
+            "json",
+        ]);
         assert_eq!(v["trial"], serde_json::json!(["sym1", "w1"]), "{case}");
         assert!(v["assembler"].is_string());
         for key in ["M", "C", "K", "H"] {
             let rows = v[key].as_array().unwrap_or_else(|| panic!("{case}: {key}"));
             assert_eq!(rows.len(), 2);
-            assert!(rows.iter().all(|r| r.as_array().is_some_and(|r| r.len() == 2 && r.iter().all(is_num))), "{case}: {key}");
+            assert!(
+                rows.iter().all(|r| r
+                    .as_array()
+                    .is_some_and(|r| r.len() == 2 && r.iter().all(is_num))),
+                "{case}: {key}"
+            );
         }
     }
 }
@@ -51,17 +71,37 @@ fn sweep_contract() {
         for key in ["wind", "phi_deg", "tension", "max_re"] {
             assert!(is_num(&row[key]), "{key}");
         }
-        let ev: Vec<f64> = row["eigenvalues"].as_array().unwrap().iter().map(|e| e[0].as_f64().unwrap()).collect();
+        let ev: Vec<f64> = row["eigenvalues"]
+            .as_array()
+            .unwrap()
+            .iter()
+            .map(|e| e[0].as_f64().unwrap())
+            .collect();
         assert_eq!(ev.len(), 4);
-        assert!(ev.windows(2).all(|w| w[0] >= w[1]), "eigenvalues sorted by decreasing real part");
+        assert!(
+            ev.windows(2).all(|w| w[0] >= w[1]),
+            "eigenvalues sorted by decreasing real part"
+        );
         assert_eq!(ev[0], row["max_re"].as_f64().unwrap());
     }
-    let without = json(&["sweep", "examples/cs2-d3.toml", "--no-circulatory", "--format", "json"]);
-    assert_ne!(with[100]["max_re"], without[100]["max_re"], "H must matter at 10 m/s");
+    let without = json(&[
+        "sweep",
+        "examples/cs2-d3.toml",
+        "--no-circulatory",
+        "--format",
+        "json",
+    ]);
+    assert_ne!(
+        with[100]["max_re"], without[100]["max_re"],
+        "H must matter at 10 m/s"
+    );
     let csv = gallop(&["sweep", "examples/cs2-d3.toml", "--format", "csv"]);
     let text = String::from_utf8(csv.stdout).unwrap();
     let mut lines = text.lines();
-    assert_eq!(lines.next(), Some("wind,phi_deg,tension,max_re,re1,im1,re2,im2,re3,im3,re4,im4"));
+    assert_eq!(
+        lines.next(),
+        Some("wind,phi_deg,tension,max_re,re1,im1,re2,im2,re3,im3,re4,im4")
+    );
     assert_eq!(lines.count(), 251);
 }
 
@@ -70,12 +110,20 @@ fn sweep_contract() {
 #[test]
 fn critical_contract() {
     for case in EXAMPLES {
-        let v = json(&["critical", &format!("examples/{case}.toml"), "--format", "json"]);
+        let v = json(&[
+            "critical",
+            &format!("examples/{case}.toml"),
+            "--format",
+            "json",
+        ]);
         for key in ["with_circulatory", "without_circulatory"] {
             let pts = v[key].as_array().unwrap_or_else(|| panic!("{case}: {key}"));
             assert!(!pts.is_empty(), "{case}: {key} has critical speeds");
             let winds: Vec<f64> = pts.iter().map(|p| p["wind"].as_f64().unwrap()).collect();
-            assert!(winds.windows(2).all(|w| w[0] < w[1]), "{case}: increasing wind");
+            assert!(
+                winds.windows(2).all(|w| w[0] < w[1]),
+                "{case}: increasing wind"
+            );
             for p in pts {
                 assert!(matches!(p["kind"].as_str(), Some("loses" | "regains")));
                 assert!(is_num(&p["frequency"]));
@@ -91,20 +139,54 @@ fn critical_contract() {
 fn analyse_writes_every_file() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("cs1");
-    let run = gallop(&["analyse", "examples/cs1-basic.toml", "--out", out.to_str().unwrap()]);
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
-    for f in ["path.csv", "sweep.csv", "sweep_no_circulatory.csv", "critical.json", "circulatory.csv", "modes.csv", "summary.txt"] {
+    let run = gallop(&[
+        "analyse",
+        "examples/cs1-basic.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    for f in [
+        "path.csv",
+        "sweep.csv",
+        "sweep_no_circulatory.csv",
+        "critical.json",
+        "circulatory.csv",
+        "modes.csv",
+        "summary.txt",
+    ] {
         assert!(out.join(f).is_file(), "missing {f}");
     }
-    for f in ["swing.svg", "tension.svg", "max_re.svg", "circulatory.svg", "mode_1_loses.svg", "mode_2_regains.svg"] {
+    for f in [
+        "swing.svg",
+        "tension.svg",
+        "max_re.svg",
+        "circulatory.svg",
+        "mode_1_loses.svg",
+        "mode_2_regains.svg",
+    ] {
         let svg = std::fs::read_to_string(out.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
-        assert!(svg.starts_with("<svg") && svg.contains("</svg>"), "{f} is an SVG document");
+        assert!(
+            svg.starts_with("<svg") && svg.contains("</svg>"),
+            "{f} is an SVG document"
+        );
     }
     let summary = std::fs::read_to_string(out.join("summary.txt")).unwrap();
-    assert!(summary.contains("illustrative"), "summary labels the illustrative section");
+    assert!(
+        summary.contains("illustrative"),
+        "summary labels the illustrative section"
+    );
     assert!(summary.contains("loses stability") && summary.contains("regains stability"));
     let circ = std::fs::read_to_string(out.join("circulatory.csv")).unwrap();
-    assert!(circ.starts_with("wind,\"H[sym1,w1]\",\"H[w1,w1]\""), "h12, h22 columns: {}", &circ[..60]);
+    assert!(
+        circ.starts_with("wind,\"H[sym1,w1]\",\"H[w1,w1]\""),
+        "h12, h22 columns: {}",
+        &circ[..60]
+    );
 }
 
 fn fails_naming(args: &[&str], needle: &str) {
@@ -112,7 +194,10 @@ fn fails_naming(args: &[&str], needle: &str) {
     let stderr = String::from_utf8_lossy(&out.stderr);
     assert!(!out.status.success(), "{args:?} should fail");
     assert!(out.stdout.is_empty(), "{args:?}: partial output on stdout");
-    assert!(stderr.contains(needle), "{args:?}: error does not name {needle}: {stderr}");
+    assert!(
+        stderr.contains(needle),
+        "{args:?}: error does not name {needle}: {stderr}"
+    );
 }
 
 fn temp_case(dir: &tempfile::TempDir, edit: impl Fn(String) -> String) -> String {
@@ -127,13 +212,17 @@ fn temp_case(dir: &tempfile::TempDir, edit: impl Fn(String) -> String) -> String
 #[test]
 fn bad_analysis_input_is_refused() {
     let dir = tempfile::tempdir().unwrap();
-    let sym9 = temp_case(&dir, |t| t.replace("in_plane = [\"sym1\"]", "in_plane = [\"sym9\"]"));
+    let sym9 = temp_case(&dir, |t| {
+        t.replace("in_plane = [\"sym1\"]", "in_plane = [\"sym9\"]")
+    });
     fails_naming(&["critical", &sym9], "galerkin.in_plane");
     let step = temp_case(&dir, |t| t.replace("step = 0.1 ", "step = 0.0 "));
     fails_naming(&["sweep", &step], "wind.step");
     let back = temp_case(&dir, |t| t.replace("to = 25.0", "to = -5.0"));
     fails_naming(&["sweep", &back], "wind.to");
-    let w9 = temp_case(&dir, |t| t.replace("out_of_plane = [1]", "out_of_plane = [9]"));
+    let w9 = temp_case(&dir, |t| {
+        t.replace("out_of_plane = [1]", "out_of_plane = [9]")
+    });
     fails_naming(&["assemble", &w9, "--wind", "1"], "galerkin.out_of_plane");
 }
 
@@ -145,8 +234,31 @@ fn unwritable_output_folder_leaves_nothing() {
     let blocker = dir.path().join("not-a-folder");
     std::fs::write(&blocker, "x").unwrap();
     let out = blocker.join("out");
-    fails_naming(&["analyse", "examples/cs2-d3.toml", "--out", out.to_str().unwrap()], "not-a-folder");
-    let left: Vec<_> = std::fs::read_dir(dir.path()).unwrap().map(|e| e.unwrap().file_name()).collect();
-    assert_eq!(left, vec![std::ffi::OsString::from("not-a-folder")], "something was left behind");
-    fails_naming(&["analyse", "examples/cs2-d3.toml", "--out", blocker.to_str().unwrap()], "not a folder");
+    fails_naming(
+        &[
+            "analyse",
+            "examples/cs2-d3.toml",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "not-a-folder",
+    );
+    let left: Vec<_> = std::fs::read_dir(dir.path())
+        .unwrap()
+        .map(|e| e.unwrap().file_name())
+        .collect();
+    assert_eq!(
+        left,
+        vec![std::ffi::OsString::from("not-a-folder")],
+        "something was left behind"
+    );
+    fails_naming(
+        &[
+            "analyse",
+            "examples/cs2-d3.toml",
+            "--out",
+            blocker.to_str().unwrap(),
+        ],
+        "not a folder",
+    );
 }

@@ -30,7 +30,9 @@ fn analyse(case: &Case, with_h: bool) -> Analysis {
 #[test]
 fn eigenvalues_at_rest_are_the_modal_ones() {
     let mut case = example("cs1-basic");
-    case.trial = TrialSet::from_case_fields(&["sym1".into(), "anti1".into(), "sym2".into()], &[1, 2, 3]).unwrap();
+    case.trial =
+        TrialSet::from_case_fields(&["sym1".into(), "anti1".into(), "sym2".into()], &[1, 2, 3])
+            .unwrap();
     let point = at_wind(&case, 0.0).unwrap();
     let assembler = ReferenceAssembler::new(case.trial.clone());
     let mats = gallop_model::Assembler::assemble(&assembler, &point.inputs).unwrap();
@@ -51,28 +53,57 @@ fn eigenvalues_at_rest_are_the_modal_ones() {
         let (i, dist) = expected
             .iter()
             .enumerate()
-            .map(|(i, &(re, im))| (i, ((z.re - re).powi(2) + (z.im - im).powi(2)).sqrt() / (re * re + im * im).sqrt()))
+            .map(|(i, &(re, im))| {
+                (
+                    i,
+                    ((z.re - re).powi(2) + (z.im - im).powi(2)).sqrt() / (re * re + im * im).sqrt(),
+                )
+            })
             .min_by(|a, b| a.1.total_cmp(&b.1))
             .unwrap();
-        assert!(dist < 1e-10, "eigenvalue {z} is {dist:e} (relative) from the nearest modal value");
+        assert!(
+            dist < 1e-10,
+            "eigenvalue {z} is {dist:e} (relative) from the nearest modal value"
+        );
         expected.remove(i);
     }
 }
 
 fn reference(case: &str) -> Value {
-    let path = root().join("../shared/reference").join(format!("{case}.json"));
-    serde_json::from_str(&std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))).unwrap()
+    let path = root()
+        .join("../shared/reference")
+        .join(format!("{case}.json"));
+    serde_json::from_str(
+        &std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())),
+    )
+    .unwrap()
 }
 
 fn assert_matches_reference(analysis: &Analysis, expected: &Value, label: &str) {
     let expected = expected.as_array().unwrap();
-    assert_eq!(analysis.critical.len(), expected.len(), "{label}: number of critical speeds");
+    assert_eq!(
+        analysis.critical.len(),
+        expected.len(),
+        "{label}: number of critical speeds"
+    );
     for (got, want) in analysis.critical.iter().zip(expected) {
         let wind = want["wind"].as_f64().unwrap();
         let freq = want["frequency"].as_f64().unwrap();
-        assert_eq!(got.kind.as_str(), want["kind"].as_str().unwrap(), "{label}: kind at {wind}");
-        assert!((got.wind - wind).abs() <= 1e-6 * wind, "{label}: wind {} vs reference {wind}", got.wind);
-        assert!((got.frequency - freq).abs() <= 1e-6 * freq, "{label}: frequency {} vs {freq}", got.frequency);
+        assert_eq!(
+            got.kind.as_str(),
+            want["kind"].as_str().unwrap(),
+            "{label}: kind at {wind}"
+        );
+        assert!(
+            (got.wind - wind).abs() <= 1e-6 * wind,
+            "{label}: wind {} vs reference {wind}",
+            got.wind
+        );
+        assert!(
+            (got.frequency - freq).abs() <= 1e-6 * freq,
+            "{label}: frequency {} vs {freq}",
+            got.frequency
+        );
     }
 }
 
@@ -83,8 +114,16 @@ fn critical_speeds_match_the_reference_files() {
     for name in ["cs1-basic", "cs2-basic", "cs2-d3"] {
         let case = example(name);
         let refv = reference(name);
-        assert_matches_reference(&analyse(&case, true), &refv["critical"]["with_circulatory"], &format!("{name} with H"));
-        assert_matches_reference(&analyse(&case, false), &refv["critical"]["without_circulatory"], &format!("{name} without H"));
+        assert_matches_reference(
+            &analyse(&case, true),
+            &refv["critical"]["with_circulatory"],
+            &format!("{name} with H"),
+        );
+        assert_matches_reference(
+            &analyse(&case, false),
+            &refv["critical"]["without_circulatory"],
+            &format!("{name} without H"),
+        );
     }
 }
 
@@ -95,10 +134,18 @@ fn paper_findings_hold() {
     let cs2 = analyse(&example("cs2-d3"), true);
     let first = &cs2.critical[0];
     assert_eq!(first.kind, CrossingKind::Loses);
-    assert!((first.wind - 6.2).abs() < 0.15, "CS2-like d0 = 3 m: first critical speed {} m/s", first.wind);
+    assert!(
+        (first.wind - 6.2).abs() < 0.15,
+        "CS2-like d0 = 3 m: first critical speed {} m/s",
+        first.wind
+    );
     let cs1 = analyse(&example("cs1-basic"), true);
     let kinds: Vec<CrossingKind> = cs1.critical.iter().map(|h| h.kind).collect();
-    assert_eq!(kinds, [CrossingKind::Loses, CrossingKind::Regains], "CS1-like basic: B1 then B2");
+    assert_eq!(
+        kinds,
+        [CrossingKind::Loses, CrossingKind::Regains],
+        "CS1-like basic: B1 then B2"
+    );
     assert!(cs1.critical[0].wind < cs1.critical[1].wind);
 }
 
@@ -107,13 +154,27 @@ fn paper_findings_hold() {
 #[test]
 fn refined_speeds_are_zeros_and_grid_independent() {
     let mut case = example("cs2-d3");
-    case.wind = WindGrid { from: 0.0, to: 15.0, step: 0.1 };
+    case.wind = WindGrid {
+        from: 0.0,
+        to: 15.0,
+        step: 0.1,
+    };
     let coarse = analyse(&case, true);
     case.wind.step = 0.05;
     let fine = analyse(&case, true);
     assert_eq!(coarse.critical.len(), fine.critical.len());
     for (a, b) in coarse.critical.iter().zip(&fine.critical) {
-        assert!(a.max_re.abs() < 1e-10, "max Re lambda {} at {}", a.max_re, a.wind);
-        assert!((a.wind - b.wind).abs() <= 2e-8 * a.wind, "moved from {} to {} when the step was halved", a.wind, b.wind);
+        assert!(
+            a.max_re.abs() < 1e-10,
+            "max Re lambda {} at {}",
+            a.max_re,
+            a.wind
+        );
+        assert!(
+            (a.wind - b.wind).abs() <= 2e-8 * a.wind,
+            "moved from {} to {} when the step was halved",
+            a.wind,
+            b.wind
+        );
     }
 }

@@ -18,8 +18,45 @@ use std::path::Path;
 /// Samples along the span in mode-shape files.
 const MODE_POINTS: usize = 201;
 
-/// Writes the analysis of `case` into `out`.
-pub fn run(case: &Case, out: &Path, choice: Option<AssemblerChoice>) -> Result<()> {
+/// Writes the analysis of one case into `out`, or of several into sub-folders of `out` named
+/// after their files with an index `summary.txt`; nothing is written unless every case
+/// succeeds.
+pub fn run(cases: &[Case], out: &Path, choice: Option<AssemblerChoice>) -> Result<()> {
+    if let [case] = cases {
+        return analyse_case(case, choice)?.0.commit(out);
+    }
+    let mut folders = Vec::with_capacity(cases.len());
+    let mut index = String::from(
+        "gallop analyse: critical speeds of every case (details in each folder's summary.txt)\n\n",
+    );
+    for case in cases {
+        let name = folder_name(case);
+        let (files, report) = analyse_case(case, choice)?;
+        index += &format!("== {name}\n{}\n", report.table());
+        folders.push((name, files));
+    }
+    let mut top = OutputDir::new();
+    top.add("summary.txt", index);
+    for (name, files) in folders {
+        files.commit(&out.join(&name))?;
+    }
+    top.commit(out)
+}
+
+/// The sub-folder of a case: its file's stem.
+fn folder_name(case: &Case) -> String {
+    case.path
+        .as_ref()
+        .and_then(|p| p.file_stem())
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "case".into())
+}
+
+/// Every file of the analysis of one case, and its critical-speed report.
+fn analyse_case(
+    case: &Case,
+    choice: Option<AssemblerChoice>,
+) -> Result<(OutputDir, CriticalReport)> {
     let assembler = assemblers::choose(&case.trial, choice)?;
     let analysis = CaseAnalysis::new(case, assembler.as_ref())?;
     let with = analysis.analyse(true)?;
@@ -68,7 +105,7 @@ pub fn run(case: &Case, out: &Path, choice: Option<AssemblerChoice>) -> Result<(
     files.add("modes.csv", modes_csv);
     let summary = summary(case, assembler.name(), points, &report, &files);
     files.add("summary.txt", summary);
-    files.commit(out)
+    Ok((files, report))
 }
 
 /// `path.csv`: the reference state and the trial-function frequencies along the grid.

@@ -34,10 +34,13 @@ pub fn run(cli: Cli) -> Result<()> {
             format,
         } => critical::run(&load(&case)?, assembler, format),
         Command::Analyse {
-            case,
+            cases,
             out,
             assembler,
-        } => analyse::run(&load(&case)?, &out, assembler),
+        } => {
+            let cases = cases.iter().map(|c| load(c)).collect::<Result<Vec<_>>>()?;
+            analyse::run(&cases, &out, assembler)
+        }
     }
 }
 
