@@ -262,3 +262,26 @@ fn unwritable_output_folder_leaves_nothing() {
         "not a folder",
     );
 }
+
+// Protects the one-command regeneration of the paper's studies: several cases go to one
+// sub-folder each, with an index summary naming every case.
+#[test]
+fn analyse_several_cases_into_one_folder() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("paper");
+    let run = gallop(&[
+        "analyse",
+        "examples/paper/fig8-cs1-d3-sym.toml",
+        "examples/paper/fig8-cs1-d3-anti.toml",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    for case in ["fig8-cs1-d3-sym", "fig8-cs1-d3-anti"] {
+        assert!(out.join(case).join("summary.txt").is_file(), "{case}/summary.txt");
+        assert!(out.join(case).join("max_re.svg").is_file(), "{case}/max_re.svg");
+    }
+    let index = std::fs::read_to_string(out.join("summary.txt")).unwrap();
+    assert!(index.contains("== fig8-cs1-d3-sym") && index.contains("== fig8-cs1-d3-anti"), "{index}");
+    assert!(index.contains("stable over the whole wind grid"), "the antisymmetric set is stable: {index}");
+}
