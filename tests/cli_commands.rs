@@ -1,31 +1,10 @@
 //! End-to-end tests of `assemble`, `sweep`, `critical` and `analyse` (SPEC §10): the keys and
 //! shapes scripts depend on, for every example, and bad input at the command line.
 
+mod common;
+
+use common::{fails_naming, gallop, json, root};
 use serde_json::Value;
-use std::path::PathBuf;
-use std::process::{Command, Output};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn gallop(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gallop"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run gallop")
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = gallop(args);
-    assert!(
-        out.status.success(),
-        "gallop {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
-}
 
 const EXAMPLES: [&str; 4] = ["cs1-basic", "cs2-basic", "cs2-d3", "cs2-table"];
 
@@ -189,17 +168,6 @@ fn analyse_writes_every_file() {
     );
 }
 
-fn fails_naming(args: &[&str], needle: &str) {
-    let out = gallop(args);
-    let stderr = String::from_utf8_lossy(&out.stderr);
-    assert!(!out.status.success(), "{args:?} should fail");
-    assert!(out.stdout.is_empty(), "{args:?}: partial output on stdout");
-    assert!(
-        stderr.contains(needle),
-        "{args:?}: error does not name {needle}: {stderr}"
-    );
-}
-
 fn temp_case(dir: &tempfile::TempDir, edit: impl Fn(String) -> String) -> String {
     let text = std::fs::read_to_string(root().join("examples/cs2-d3.toml")).unwrap();
     let path = dir.path().join("case.toml");
@@ -276,12 +244,28 @@ fn analyse_several_cases_into_one_folder() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
     for case in ["fig8-cs1-d3-sym", "fig8-cs1-d3-anti"] {
-        assert!(out.join(case).join("summary.txt").is_file(), "{case}/summary.txt");
-        assert!(out.join(case).join("max_re.svg").is_file(), "{case}/max_re.svg");
+        assert!(
+            out.join(case).join("summary.txt").is_file(),
+            "{case}/summary.txt"
+        );
+        assert!(
+            out.join(case).join("max_re.svg").is_file(),
+            "{case}/max_re.svg"
+        );
     }
     let index = std::fs::read_to_string(out.join("summary.txt")).unwrap();
-    assert!(index.contains("== fig8-cs1-d3-sym") && index.contains("== fig8-cs1-d3-anti"), "{index}");
-    assert!(index.contains("stable over the whole wind grid"), "the antisymmetric set is stable: {index}");
+    assert!(
+        index.contains("== fig8-cs1-d3-sym") && index.contains("== fig8-cs1-d3-anti"),
+        "{index}"
+    );
+    assert!(
+        index.contains("stable over the whole wind grid"),
+        "the antisymmetric set is stable: {index}"
+    );
 }

@@ -1,31 +1,11 @@
 //! End-to-end tests of `gallop state` (SPEC §10) on the bundled examples: the JSON keys, the
 //! sample-cable figures of the paper, and one-sentence errors with a non-zero exit.
 
+mod common;
+
+use common::{gallop, json, root};
 use serde_json::Value;
 use std::path::{Path, PathBuf};
-use std::process::{Command, Output};
-
-fn root() -> PathBuf {
-    PathBuf::from(env!("CARGO_MANIFEST_DIR"))
-}
-
-fn gallop(args: &[&str]) -> Output {
-    Command::new(env!("CARGO_BIN_EXE_gallop"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .expect("run gallop")
-}
-
-fn json(args: &[&str]) -> Value {
-    let out = gallop(args);
-    assert!(
-        out.status.success(),
-        "gallop {args:?} failed: {}",
-        String::from_utf8_lossy(&out.stderr)
-    );
-    serde_json::from_slice(&out.stdout).expect("stdout is one JSON document")
-}
 
 fn num(v: &Value, key: &str) -> f64 {
     v[key]

@@ -174,7 +174,38 @@ pub enum CaseError {
     Trial(#[from] TrialError),
 }
 
+impl Cable {
+    /// The paper's sample cable (§6; SPEC §1) with mass `mass` (kg/m) and no-wind sag `sag`
+    /// (m): `l = 267 m`, `EA = 29.7e6 N`, `EI = 2100 N m²`, `GJ = 159 N m²`, `D = 0.0281 m`,
+    /// `xi = 0.0044`, default polar inertia.
+    pub fn sample(mass: f64, sag: f64) -> Cable {
+        Cable {
+            span: 267.0,
+            sag,
+            mass,
+            ea: 29.7e6,
+            ei: 2100.0,
+            gj: 159.0,
+            diameter: 0.0281,
+            damping: 0.0044,
+            polar_inertia: None,
+        }
+    }
+}
+
 impl Case {
+    /// The sample cable ([`Cable::sample`]) with `section`, default air, the basic trial set
+    /// {sym1; w1} and the default wind grid: the paper's cases, built in code.
+    pub fn sample(section: Section, mass: f64, sag: f64) -> Case {
+        Case {
+            cable: Cable::sample(mass, sag),
+            air: Air::default(),
+            section,
+            trial: TrialSet::basic(),
+            wind: WindGrid::default(),
+            path: None,
+        }
+    }
     /// Reads and validates a case file (SPEC §10); a section table path is relative to the
     /// directory of the file.
     pub fn from_path(path: &Path) -> Result<Case, CaseError> {

@@ -9,17 +9,7 @@ use rand_chacha::ChaCha8Rng;
 
 /// The sample cable of SPEC §1 (only `D` matters here).
 fn cable() -> Cable {
-    Cable {
-        span: 267.0,
-        sag: 6.18,
-        mass: 1.8,
-        ea: 29.7e6,
-        ei: 2100.0,
-        gj: 159.0,
-        diameter: 0.0281,
-        damping: 0.0044,
-        polar_inertia: None,
-    }
+    Cable::sample(1.8, 6.18)
 }
 
 /// A polynomial section with every power up to 4 in both curves (no symmetry to hide behind).

@@ -104,25 +104,10 @@ fn assert_refused(text: &str, needles: &[&str]) {
     assert!(!message.contains('\n'), "not one line: {message}");
 }
 
-/// The sample cable of the paper with mass `m` and sag `d0`, default polar inertia.
-fn sample_cable(mass: f64, sag: f64) -> Cable {
-    Cable {
-        span: 267.0,
-        sag,
-        mass,
-        ea: 29.7e6,
-        ei: 2100.0,
-        gj: 159.0,
-        diameter: 0.0281,
-        damping: 0.0044,
-        polar_inertia: None,
-    }
-}
-
 /// An example case as intended: sample cable, {sym1; w1}, wind 0–25 step 0.1.
 fn intended(mass: f64, sag: f64, section: Section, file: &str) -> Case {
     Case {
-        cable: sample_cable(mass, sag),
+        cable: Cable::sample(mass, sag),
         air: Air::default(),
         section,
         trial: TrialSet::basic(),
@@ -139,7 +124,7 @@ fn spec_example_parses() {
         case.cable,
         Cable {
             polar_inertia: Some(1.686e-4),
-            ..sample_cable(2.0, 3.0)
+            ..Cable::sample(2.0, 3.0)
         }
     );
     assert_eq!(case.air, Air::default());
@@ -553,7 +538,7 @@ fn table_vs_fourier(table: &Section, limit_deg: f64) -> [f64; 4] {
 #[test]
 fn table_example_matches_fourier_cs2_to_spline_accuracy() {
     let case = Case::from_path(&examples_dir().join("cs2-table.toml")).expect("cs2-table");
-    assert_eq!(case.cable, sample_cable(2.0, 6.18));
+    assert_eq!(case.cable, Cable::sample(2.0, 6.18));
     assert_eq!(
         (case.air, &case.trial, case.wind),
         (Air::default(), &TrialSet::basic(), WindGrid::default())

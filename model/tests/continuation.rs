@@ -1,34 +1,11 @@
 //! Tests of the equilibrium path (SPEC §3.1): continuation against direct root solves, folds
 //! with three equilibria, the stopping rule at 90° of swing, and the errors.
 
-use gallop_model::case::{Air, Cable, Case, WindGrid};
+use gallop_model::case::{Case, WindGrid};
 use gallop_model::continuation::{PathEnd, PointKind, equilibria_at, follow, trace_path};
 use gallop_model::section::{Curve, Section, SectionCurves};
 use gallop_model::state::{StateError, swing_residual, swing_residual_and_slopes};
-use gallop_model::trial::TrialSet;
 use std::f64::consts::FRAC_PI_2;
-
-/// The sample cable of the paper (§6) with the given section, mass (kg/m) and sag (m).
-fn sample_case(section: Section, mass: f64, sag: f64) -> Case {
-    Case {
-        cable: Cable {
-            span: 267.0,
-            sag,
-            mass,
-            ea: 29.7e6,
-            ei: 2100.0,
-            gj: 159.0,
-            diameter: 0.0281,
-            damping: 0.0044,
-            polar_inertia: None,
-        },
-        air: Air::default(),
-        section,
-        trial: TrialSet::basic(),
-        wind: WindGrid::default(),
-        path: None,
-    }
-}
 
 /// A section with polynomial drag and lift (ascending powers of alpha, rad), `theta0 = 0`.
 fn polynomial_section(drag: &[f64], lift: &[f64]) -> Section {
@@ -91,7 +68,7 @@ fn monotone_paths_match_direct_root_solves() {
     let winds = WindGrid::default().speeds();
     assert_eq!(winds.len(), 251);
     for (section, mass) in [(Section::cs1_like(), 1.8), (Section::cs2_like(), 2.0)] {
-        let case = sample_case(section, mass, 6.18);
+        let case = Case::sample(section, mass, 6.18);
         let found = follow(&case, &winds).expect("a monotone path");
         for (eq, &wind) in found.iter().zip(&winds) {
             assert_eq!(eq.wind, wind);
@@ -159,7 +136,7 @@ fn extremum_of_wind(case: &Case, mut a: f64, mut b: f64, max: bool) -> (f64, f64
 // root near +90° that the path from phi = 0 never reaches; only the drag-side one is reported.
 #[test]
 fn roots_off_the_path_are_not_reported() {
-    let case = sample_case(Section::cs1_like(), 1.8, 6.18);
+    let case = Case::sample(Section::cs1_like(), 1.8, 6.18);
     let off_path = roots_by_scan(&case, 14.0, 0.0, FRAC_PI_2 - 1e-9);
     assert_eq!(off_path.len(), 1, "{off_path:?}");
     assert!(off_path[0] > 1.0);
@@ -173,7 +150,7 @@ fn roots_off_the_path_are_not_reported() {
 // path (F = 0 to 1e-10 m g, in path order), outside them one, and they are all the roots.
 #[test]
 fn a_folding_path_gives_three_equilibria_between_its_folds() {
-    let case = sample_case(folding_section(), 1.8, 6.18);
+    let case = Case::sample(folding_section(), 1.8, 6.18);
     let weight = 1.8 * 9.81;
     let path = trace_path(&case, 25.0).expect("a path");
     let folds = path.folds();
@@ -241,7 +218,7 @@ fn a_folding_path_gives_three_equilibria_between_its_folds() {
 // an error when a requested wind lies beyond, and only the end of the path otherwise.
 #[test]
 fn a_swing_of_ninety_degrees_on_the_path() {
-    let case = sample_case(polynomial_section(&[1.2], &[-3.0]), 1.8, 6.18);
+    let case = Case::sample(polynomial_section(&[1.2], &[-3.0]), 1.8, 6.18);
     let critical = f64::sqrt(1.8 * 9.81 / (3.0 * 0.5 * 1.225 * 0.0281));
     match follow(&case, &WindGrid::default().speeds()) {
         Err(StateError::SwingTooLarge { wind, phi_deg }) => {
@@ -266,7 +243,7 @@ fn a_swing_of_ninety_degrees_on_the_path() {
 // Protects the wind checks of follow: negative, NaN and infinite winds are BadWind.
 #[test]
 fn bad_winds_are_rejected() {
-    let case = sample_case(Section::cs1_like(), 1.8, 6.18);
+    let case = Case::sample(Section::cs1_like(), 1.8, 6.18);
     for bad in [-1.0, f64::NAN, f64::INFINITY] {
         match follow(&case, &[1.0, bad]) {
             Err(StateError::BadWind { wind }) => assert!(wind.is_nan() || wind == bad),
@@ -280,7 +257,7 @@ fn bad_winds_are_rejected() {
 // the sorted list, U = 0 gives exactly phi = 0, and a single wind matches the grid's value.
 #[test]
 fn requested_winds_in_any_order() {
-    let case = sample_case(Section::cs2_like(), 2.0, 3.0);
+    let case = Case::sample(Section::cs2_like(), 2.0, 3.0);
     let sorted = [0.0, 2.5, 6.3, 6.3, 20.0];
     let shuffled = [20.0, 6.3, 0.0, 2.5, 6.3];
     let a = follow(&case, &sorted).unwrap();

@@ -1,37 +1,14 @@
 //! Tests of the reference state (SPEC §3): prestress, sag, Irvine's parameter, the swing
 //! residual and the errors, against closed forms and the independent reference values.
 
-use gallop_model::case::{Air, Cable, Case, WindGrid};
+use gallop_model::case::Case;
 use gallop_model::continuation::equilibria_at;
 use gallop_model::section::{Curve, Section, SectionCurves};
 use gallop_model::state::{
     StateError, no_wind_tension, prestress, state_at, swing_residual, swing_residual_and_slopes,
     unstretched_length,
 };
-use gallop_model::trial::TrialSet;
 use std::path::Path;
-
-/// The sample cable of the paper (§6) with the given section, mass (kg/m) and sag (m).
-fn sample_case(section: Section, mass: f64, sag: f64) -> Case {
-    Case {
-        cable: Cable {
-            span: 267.0,
-            sag,
-            mass,
-            ea: 29.7e6,
-            ei: 2100.0,
-            gj: 159.0,
-            diameter: 0.0281,
-            damping: 0.0044,
-            polar_inertia: None,
-        },
-        air: Air::default(),
-        section,
-        trial: TrialSet::basic(),
-        wind: WindGrid::default(),
-        path: None,
-    }
-}
 
 /// A section with polynomial drag and lift (ascending powers of alpha, rad), `theta0 = 0`.
 fn polynomial_section(drag: &[f64], lift: &[f64]) -> Section {
@@ -58,7 +35,7 @@ fn assert_relative(what: &str, a: f64, b: f64, tol: f64) {
 // Irvine's 39.99 of the sample cable (reference 39.994960998497234).
 #[test]
 fn no_wind_state_of_the_sample_cable() {
-    let case = sample_case(Section::cs1_like(), 1.8, 6.18);
+    let case = Case::sample(Section::cs1_like(), 1.8, 6.18);
     let s = state_at(&case, 0.0, 0.0).expect("the no-wind state exists");
     let t0 = 1.8 * 9.81 * 267.0 * 267.0 / (8.0 * 6.18);
     assert_relative("T0", no_wind_tension(&case), t0, 1e-15);
@@ -91,7 +68,7 @@ fn states_match_the_reference_files() {
         let text = std::fs::read_to_string(&file)
             .unwrap_or_else(|e| panic!("cannot read {}: {e}", file.display()));
         let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
-        let case = sample_case(section, mass, sag);
+        let case = Case::sample(section, mass, sag);
         let states = json["state"].as_array().expect("a `state` array");
         assert!(!states.is_empty());
         for expected in states {
@@ -136,7 +113,7 @@ fn compatibility_sides(case: &Case, load: f64, tension: f64) -> (f64, f64) {
 // inextensible T0 p/p0 for large lambda².
 #[test]
 fn prestress_solves_the_compatibility_equation_for_every_lambda2() {
-    let base = sample_case(Section::cs1_like(), 1.8, 6.18);
+    let base = Case::sample(Section::cs1_like(), 1.8, 6.18);
     let t0 = no_wind_tension(&base);
     let p0 = 1.8 * 9.81;
     // lambda² = EA (8 d0/l)² / T0 at no wind.
@@ -170,7 +147,7 @@ fn prestress_solves_the_compatibility_equation_for_every_lambda2() {
 #[test]
 fn swing_residual_slopes_match_central_differences() {
     for section in [Section::cs1_like(), Section::cs2_like()] {
-        let case = sample_case(section, 2.0, 6.18);
+        let case = Case::sample(section, 2.0, 6.18);
         for (wind, phi) in [(3.0, -0.05), (12.0, -0.3), (22.0, 0.4), (0.0, 0.2)] {
             let r = swing_residual_and_slopes(&case, wind, phi).expect("analytic section");
             let f = |w: f64, p: f64| swing_residual(&case, w, p).expect("analytic").0;
@@ -194,7 +171,7 @@ fn swing_residual_slopes_match_central_differences() {
 // Protects the wind check of state_at: negative and NaN winds are BadWind.
 #[test]
 fn bad_winds_are_errors() {
-    let case = sample_case(Section::cs1_like(), 1.8, 6.18);
+    let case = Case::sample(Section::cs1_like(), 1.8, 6.18);
     for wind in [-1.0, f64::NAN, f64::INFINITY] {
         let e = state_at(&case, wind, 0.0).expect_err("a bad wind");
         assert!(matches!(e, StateError::BadWind { .. }), "{e}");
@@ -205,7 +182,7 @@ fn bad_winds_are_errors() {
 // equilibrium at every wind, and above ~18.5 m/s its lift exceeds the weight, p < 0.
 #[test]
 fn a_lifting_section_is_not_hanging() {
-    let case = sample_case(polynomial_section(&[0.0], &[-3.0]), 1.8, 6.18);
+    let case = Case::sample(polynomial_section(&[0.0], &[-3.0]), 1.8, 6.18);
     let wind = 20.0;
     assert_eq!(swing_residual(&case, wind, 0.0).unwrap().0, 0.0);
     let q = 0.5 * 1.225 * wind * wind * 0.0281;
@@ -223,7 +200,7 @@ fn a_lifting_section_is_not_hanging() {
 // Protects SwingTooLarge in state_at: a swing of 90° or more is outside the model.
 #[test]
 fn a_swing_of_ninety_degrees_is_an_error() {
-    let case = sample_case(Section::cs1_like(), 1.8, 6.18);
+    let case = Case::sample(Section::cs1_like(), 1.8, 6.18);
     for deg in [90.0, -91.0] {
         let e = state_at(&case, 5.0, f64::to_radians(deg)).expect_err("outside the model");
         assert!(
@@ -237,12 +214,12 @@ fn a_swing_of_ninety_degrees_is_an_error() {
 // sentence, and none for the sample cable.
 #[test]
 fn validity_warnings_flag_deep_sag_and_large_strain() {
-    let deep = sample_case(Section::cs1_like(), 1.8, 20.0);
+    let deep = Case::sample(Section::cs1_like(), 1.8, 20.0);
     let s = state_at(&deep, 0.0, 0.0).unwrap();
     assert!(s.delta > 0.5);
     assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);
     assert!(s.warnings[0].contains("delta"), "{:?}", s.warnings);
-    let taut = sample_case(Section::cs1_like(), 1.8, 0.5);
+    let taut = Case::sample(Section::cs1_like(), 1.8, 0.5);
     let s = state_at(&taut, 0.0, 0.0).unwrap();
     assert!(s.tau > 10.0 * s.delta.powi(3));
     assert_eq!(s.warnings.len(), 1, "{:?}", s.warnings);

@@ -1,7 +1,7 @@
 //! Trial functions of SPEC §5: Irvine roots, frequencies, evaluation, the closed-form twist,
 //! parity, the lowest-frequency trial set and the kernel inputs.
 
-use gallop_model::case::{Air, Cable, Case, WindGrid};
+use gallop_model::case::Case;
 use gallop_model::inputs::kernel_inputs;
 use gallop_model::trial::{
     ClosedFormTwist, InPlane, Parity, TrialError, TrialFunction, TrialSet, irvine_root,
@@ -870,24 +870,7 @@ fn first_by_frequency_interleaves_sym_and_anti() {
 
 /// A case with the sample cable and the CS1-like section.
 fn sample_case() -> Case {
-    Case {
-        cable: Cable {
-            span: 267.0,
-            sag: 6.18,
-            mass: 1.8,
-            ea: 29.7e6,
-            ei: 2100.0,
-            gj: 159.0,
-            diameter: 0.0281,
-            damping: 0.0044,
-            polar_inertia: None,
-        },
-        air: Air::default(),
-        section: Section::cs1_like(),
-        trial: TrialSet::basic(),
-        wind: WindGrid::default(),
-        path: None,
-    }
+    Case::sample(Section::cs1_like(), 1.8, 6.18)
 }
 
 /// The no-wind reference state of the sample cable (SPEC §3), written out for the test.
