@@ -1,12 +1,671 @@
-//! Aeroelastic stability of the complete model (SPEC §8): placeholder.
+//! Aeroelastic stability of the complete model (SPEC §8, paper §6.1 and Fig. 5): eq. (7) with
+//! the aerodynamic forces (25) (no aerodynamic couple), inertia `m` on `u, v, w` and `J1` on
+//! `theta`, viscous damping `c_u = c_v = 2 xi omega_v m`, `c_w = 2 xi omega_w m`,
+//! `c_theta = 0` (`c_u = 0` on request, [`CriticalOptions::axial_damping`]), `omega_v`,
+//! `omega_w` the frequencies of the first in-plane and first
+//! out-of-plane function of the compared Galerkin set at each wind speed's reference state.
+//!
+//! # Which eigenvalue
+//! The complete model has thousands of eigenvalues; with uniform viscous damping every
+//! in-plane mode (axial and mesh modes included) has about the same aerodynamic damping, so
+//! `max Re lambda` over the whole spectrum says nothing about the mode the Galerkin model
+//! describes, and a dense solver's real parts of the high-frequency mesh modes are not to be
+//! trusted anyway. The harness therefore follows *one* branch: the one that continues the
+//! compared Galerkin critical mode (SPEC §8):
+//! 1. at the Galerkin critical wind `U_G`, the Galerkin mode `q` is expanded on the mesh
+//!    (`v = Σ q_j phi_vj`, `w = Σ q_k phi_wk`, `theta = Σ q_k phi_thk`, `u` from eq. (18));
+//! 2. shift-invert Arnoldi on the linearised quadratic problem, shift `sigma` = the Galerkin
+//!    eigenvalue, gives the complete eigenvalues nearest it; the candidate whose shape
+//!    correlates best with the Galerkin mode (mass-weighted MAC) is taken, then polished by
+//!    Newton's method on `det T(lambda) = 0` (nonlinear inverse iteration), with
+//!    `T(lambda) = lambda² M + lambda C + K + H`;
+//! 3. the branch is continued in `U` from the nearest evaluated wind (shift = its eigenvalue,
+//!    shape = its eigenvector), a bracket of `Re lambda = 0` is found by steps of 1 % of
+//!    `U_G`, and refined by the Illinois (regula falsi) method to `1e-8 U` (SPEC §7).
+//!
+//! High-frequency axial and mesh modes are never candidates: they are far from the shift and
+//! uncorrelated with the Galerkin shape.
 
-/// Options of [`critical_speed`].
+use super::arnoldi::{arnoldi, dot, norm};
+use super::band::{BandLu, C64};
+use super::fem::{Dofs, FeMatrices, Field, Fields};
+use super::mesh::Grid;
+use super::{CompleteError, boundary_layer_length, physics_at};
+use gallop_model::Assembler;
+use gallop_model::analysis::{PathMatrices, WindPoint, at_wind};
+use gallop_model::stability::{CrossingKind, HopfPoint, analyse};
+use gallop_model::trial::{ClosedFormTwist, InPlane, TrialFunction, omega, phi_v, phi_w};
+use gallop_model::{AeroCoefficients, Case, ModelError};
+
+/// Krylov steps of each shift-invert search.
+const KRYLOV_STEPS: usize = 24;
+/// Newton steps of the polish, at most.
+const NEWTON_STEPS: usize = 12;
+/// Relative bracket width of the refined critical speed (SPEC §7).
+const WIND_TOLERANCE: f64 = 1e-8;
+/// Bracketing step, as a fraction of the Galerkin critical speed.
+const BRACKET_STEP: f64 = 0.01;
+/// Most bracketing steps (each 1 % of `U_G`) before giving up.
+const MAX_BRACKET_STEPS: usize = 60;
+/// Smallest MAC accepted between consecutive points of the followed branch.
+const MIN_CONTINUATION_MAC: f64 = 0.8;
+
+/// Settings of a complete-model critical-speed computation (SPEC §8).
 #[derive(Debug, Clone, Copy, PartialEq)]
-pub struct CriticalOptions;
+pub struct CriticalOptions {
+    /// The mesh.
+    pub grid: Grid,
+    /// Polar inertia `J1` (kg m).
+    pub polar_inertia: f64,
+    /// Keep the twist terms `c2th`, `c3th` (`false`: "circulatory matrix neglected").
+    pub with_circulatory: bool,
+    /// Damp the tangential motion, `c_u = c_v = 2 xi omega_v m`, as SPEC §8 states (`true`,
+    /// the default); `false` sets `c_u = 0`. The independent reference figures of
+    /// `shared/reference/README.md` come out with `c_u = 0` (and the sample cable's
+    /// `J1 = 1.686e-4 kg m`): the option exists to show that, not to tune results.
+    pub axial_damping: bool,
+}
 
-/// The complete model's critical speed.
+impl CriticalOptions {
+    /// SPEC §8's settings for `case`: the default [`Grid`], the case's polar inertia
+    /// ([`super::polar_inertia`]), `H` kept, `c_u = c_v`.
+    pub fn for_case(case: &Case) -> Result<Self, CompleteError> {
+        Ok(CriticalOptions {
+            grid: Grid::default(),
+            polar_inertia: super::polar_inertia(case)?,
+            with_circulatory: true,
+            axial_damping: true,
+        })
+    }
+}
+
+/// The complete model's critical mode along the span (SPEC §7's normalisation: the largest
+/// modulus among all samples of `v`, `w`, `theta` is `1 + 0i`), next to the Galerkin mode
+/// expanded on the same abscissae and scaled to best fit it (paper Fig. 5).
 #[derive(Debug, Clone, PartialEq)]
-pub struct CompleteCritical;
+pub struct CriticalModeShape {
+    /// Abscissae (m): the mesh nodes.
+    pub s: Vec<f64>,
+    /// `v(s)` of the complete mode.
+    pub v: Vec<C64>,
+    /// `w(s)` of the complete mode.
+    pub w: Vec<C64>,
+    /// `theta(s)` of the complete mode.
+    pub theta: Vec<C64>,
+    /// `v(s)` of the Galerkin mode at the Galerkin critical speed, fitted to the complete one.
+    pub v_galerkin: Vec<C64>,
+    /// `w(s)` of the Galerkin mode, same factor.
+    pub w_galerkin: Vec<C64>,
+    /// `theta(s)` of the Galerkin mode, same factor.
+    pub theta_galerkin: Vec<C64>,
+}
 
-/// Not yet.
-pub fn critical_speed() {}
+/// The complete model's first critical speed on the branch that continues the Galerkin mode
+/// (SPEC §8).
+#[derive(Debug, Clone, PartialEq)]
+pub struct CompleteCritical {
+    /// Critical wind speed of the complete model (m/s).
+    pub wind: f64,
+    /// `loses` (`Re lambda` from − to + with increasing wind) or `regains`.
+    pub kind: CrossingKind,
+    /// The crossing eigenvalue (1/s).
+    pub eigenvalue: C64,
+    /// `|Im lambda|` there (rad/s).
+    pub frequency: f64,
+    /// The Galerkin critical speed it is compared with (m/s).
+    pub galerkin_wind: f64,
+    /// The Galerkin frequency there (rad/s).
+    pub galerkin_frequency: f64,
+    /// `wind / galerkin_wind − 1` (-).
+    pub relative_difference: f64,
+    /// Mass-weighted MAC between the complete eigenvector at the Galerkin critical speed and
+    /// the Galerkin mode expanded on the mesh (-): near 1 on the right branch.
+    pub galerkin_mac: f64,
+    /// The polar inertia used (kg m).
+    pub polar_inertia: f64,
+    /// Whether `H` was kept.
+    pub with_circulatory: bool,
+    /// Mesh nodes and free dofs of the four-field problem.
+    pub nodes: usize,
+    /// Free dofs.
+    pub dofs: usize,
+    /// Wind speeds at which the complete eigenvalue was computed.
+    pub evaluations: usize,
+    /// The critical mode.
+    pub mode: CriticalModeShape,
+}
+
+/// The four-field complete model at one wind point of the path.
+struct WindModel {
+    dofs: Dofs,
+    matrices: FeMatrices,
+}
+
+/// One evaluated point of the followed branch.
+#[derive(Debug, Clone)]
+struct BranchPoint {
+    wind: f64,
+    lambda: C64,
+    x: Vec<C64>,
+}
+
+/// The whole computation's context.
+struct Follower<'a> {
+    case: &'a Case,
+    options: CriticalOptions,
+    galerkin: &'a HopfPoint,
+    evaluated: Vec<BranchPoint>,
+}
+
+/// Converts a model error into the harness's.
+fn model_error(e: ModelError) -> CompleteError {
+    match e {
+        ModelError::State(e) => CompleteError::State(e),
+        ModelError::Trial(e) => CompleteError::Trial(e),
+        ModelError::Section(e) => CompleteError::Section(e),
+        ModelError::Stability(e) => CompleteError::Stability(e),
+        other => CompleteError::NoConvergence {
+            what: format!("model evaluation ({other})"),
+        },
+    }
+}
+
+/// The first critical speed of the complete model of `case` on the branch that continues the
+/// Galerkin critical point `galerkin` (from `gallop_model::stability::critical_speeds` for the
+/// case's trial set, with or without `H` as `options.with_circulatory`) (SPEC §8).
+pub fn critical_speed(
+    case: &Case,
+    galerkin: &HopfPoint,
+    options: &CriticalOptions,
+) -> Result<CompleteCritical, CompleteError> {
+    check_inputs(case, galerkin, options)?;
+    let mut follower = Follower {
+        case,
+        options: *options,
+        galerkin,
+        evaluated: Vec::new(),
+    };
+    let (start, mac) = follower.start()?;
+    let (low, high) = follower.bracket(start)?;
+    let kind = if low.lambda.re < 0.0 {
+        CrossingKind::Loses
+    } else {
+        CrossingKind::Regains
+    };
+    let crossing = follower.refine(low, high)?;
+    let point = at_wind(case, crossing.wind).map_err(model_error)?;
+    let model = follower.model_at(&point)?;
+    let mode = follower.mode_shape(&model, &crossing.x, &point)?;
+    Ok(CompleteCritical {
+        wind: crossing.wind,
+        kind,
+        eigenvalue: crossing.lambda,
+        frequency: crossing.lambda.im.abs(),
+        galerkin_wind: galerkin.wind,
+        galerkin_frequency: galerkin.frequency,
+        relative_difference: crossing.wind / galerkin.wind - 1.0,
+        galerkin_mac: mac,
+        polar_inertia: options.polar_inertia,
+        with_circulatory: options.with_circulatory,
+        nodes: model.dofs.nodes.len(),
+        dofs: model.dofs.len(),
+        evaluations: follower.evaluated.len(),
+        mode,
+    })
+}
+
+/// The first Galerkin critical point of kind `loses` of `case` on the wind grid `winds`
+/// (m/s, increasing), with `assembler` and `H` kept or not (SPEC §7): the point a complete-model
+/// computation continues. `None` when stability is never lost on the grid.
+pub fn galerkin_critical(
+    case: &Case,
+    assembler: &dyn Assembler,
+    winds: &[f64],
+    with_circulatory: bool,
+) -> Result<Option<HopfPoint>, CompleteError> {
+    let path = PathMatrices::new(case, assembler, winds).map_err(model_error)?;
+    let analysis = analyse::<ModelError, _>(winds, with_circulatory, |u| path.matrices_at(u))
+        .map_err(model_error)?;
+    Ok(analysis
+        .critical
+        .into_iter()
+        .find(|c| c.kind == CrossingKind::Loses))
+}
+
+/// Checks the Galerkin point and the options.
+fn check_inputs(
+    case: &Case,
+    galerkin: &HopfPoint,
+    options: &CriticalOptions,
+) -> Result<(), CompleteError> {
+    options.grid.validate()?;
+    let bad = |field, value, reason| {
+        Err(CompleteError::BadInput {
+            field,
+            value,
+            reason,
+        })
+    };
+    if !(options.polar_inertia.is_finite() && options.polar_inertia > 0.0) {
+        return bad(
+            "polar inertia J1",
+            options.polar_inertia,
+            "a finite positive number (kg m)",
+        );
+    }
+    if !(galerkin.wind.is_finite() && galerkin.wind > 0.0) {
+        return bad(
+            "Galerkin critical wind",
+            galerkin.wind,
+            "a finite positive wind speed (m/s)",
+        );
+    }
+    if galerkin.eigenvalue.im <= 0.0 {
+        return bad(
+            "Galerkin critical frequency",
+            galerkin.eigenvalue.im,
+            "positive: the complete model follows an oscillatory (Hopf) branch",
+        );
+    }
+    let expected = case.trial.len();
+    if galerkin.mode.len() != expected {
+        return bad(
+            "Galerkin critical mode length",
+            galerkin.mode.len() as f64,
+            "the number of trial functions of the case",
+        );
+    }
+    if case.trial.in_plane.is_empty() || case.trial.out_of_plane.is_empty() {
+        return bad(
+            "trial set size",
+            expected as f64,
+            "at least one in-plane and one out-of-plane function (they fix c_v and c_w)",
+        );
+    }
+    Ok(())
+}
+
+impl Follower<'_> {
+    /// The four-field model at a wind point.
+    fn model_at(&self, point: &WindPoint) -> Result<WindModel, CompleteError> {
+        let c = &self.case.cable;
+        let first_in = TrialFunction::InPlane(self.case.trial.in_plane[0]);
+        let first_out = TrialFunction::OutOfPlane(self.case.trial.out_of_plane[0]);
+        let omega_v = omega(first_in, &point.inputs);
+        let omega_w = omega(first_out, &point.inputs);
+        let cv = 2.0 * c.damping * omega_v * c.mass;
+        let cw = 2.0 * c.damping * omega_w * c.mass;
+        let mut aero = point.aero;
+        if !self.options.with_circulatory {
+            aero = AeroCoefficients {
+                c2th: 0.0,
+                c3th: 0.0,
+                ..aero
+            };
+        }
+        let physics = physics_at(
+            self.case,
+            &point.state,
+            self.options.polar_inertia,
+            [
+                if self.options.axial_damping { cv } else { 0.0 },
+                cv,
+                cw,
+                0.0,
+            ],
+            aero,
+        );
+        let layer = boundary_layer_length(self.case, point.state.tension);
+        let nodes = self.options.grid.nodes(c.span, layer)?;
+        let dofs = Dofs::new(nodes, Fields::All);
+        let matrices = dofs.assemble(&physics);
+        Ok(WindModel { dofs, matrices })
+    }
+
+    /// The Galerkin mode `q` at `point` expanded on the mesh of `model`.
+    fn galerkin_vector(
+        &self,
+        model: &WindModel,
+        point: &WindPoint,
+    ) -> Result<Vec<C64>, CompleteError> {
+        let trial = &self.case.trial;
+        let q = &self.galerkin.mode;
+        let m = trial.in_plane.len();
+        let twists = trial
+            .out_of_plane
+            .iter()
+            .map(|&k| ClosedFormTwist::new(k, &point.inputs))
+            .collect::<Result<Vec<_>, _>>()?;
+        let nodes = &model.dofs.nodes;
+        let zero = C64::new(0.0, 0.0);
+        let mut fields = vec![[[zero; 2]; 4]; nodes.len()];
+        for (i, &s) in nodes.iter().enumerate() {
+            for (j, &p) in trial.in_plane.iter().enumerate() {
+                let f = in_plane_values(p, &point.inputs, s);
+                fields[i][1][0] += q[j] * f[0];
+                fields[i][1][1] += q[j] * f[1];
+            }
+            for (j, (&k, twist)) in trial.out_of_plane.iter().zip(&twists).enumerate() {
+                let w = phi_w(k, &point.inputs, s);
+                let th = twist.eval(s);
+                fields[i][2][0] += q[m + j] * w[0];
+                fields[i][2][1] += q[m + j] * w[1];
+                fields[i][3][0] += q[m + j] * th[0];
+                fields[i][3][1] += q[m + j] * th[1];
+            }
+        }
+        // u = kappa (∫_0^s v − (s/l) ∫_0^l v), u' = kappa (v − ∫_0^l v / l) (eq. (18)), with
+        // the trapezoidal rule on the nodes (a start vector only).
+        let kappa = point.state.kappa;
+        let mut integral = vec![zero; nodes.len()];
+        for i in 1..nodes.len() {
+            let h = nodes[i] - nodes[i - 1];
+            integral[i] = integral[i - 1] + (fields[i][1][0] + fields[i - 1][1][0]) * (0.5 * h);
+        }
+        let l = nodes[nodes.len() - 1];
+        let total = integral[nodes.len() - 1];
+        for (i, &s) in nodes.iter().enumerate() {
+            fields[i][0][0] = (integral[i] - total * (s / l)) * kappa;
+            fields[i][0][1] = (fields[i][1][0] - total / l) * kappa;
+        }
+        let mut x = vec![zero; model.dofs.len()];
+        for (i, node) in fields.iter().enumerate() {
+            for (f, field) in [Field::U, Field::V, Field::W, Field::Theta]
+                .into_iter()
+                .enumerate()
+            {
+                for (d, &value) in node[f].iter().enumerate() {
+                    if let Some(k) = model.dofs.dof(i, field, d) {
+                        x[k] = value;
+                    }
+                }
+            }
+        }
+        Ok(x)
+    }
+
+    /// The complete eigenpair at the Galerkin critical wind that continues the Galerkin mode,
+    /// and its MAC with it.
+    fn start(&mut self) -> Result<(BranchPoint, f64), CompleteError> {
+        let wind = self.galerkin.wind;
+        let point = at_wind(self.case, wind).map_err(model_error)?;
+        let model = self.model_at(&point)?;
+        let reference = self.galerkin_vector(&model, &point)?;
+        let (lambda, x, mac) =
+            eigenpair_near(&model.matrices, self.galerkin.eigenvalue, &reference)?;
+        let found = BranchPoint { wind, lambda, x };
+        self.evaluated.push(found.clone());
+        Ok((found, mac))
+    }
+
+    /// The branch's eigenpair at `wind`, continued from the nearest evaluated point.
+    fn evaluate(&mut self, wind: f64) -> Result<BranchPoint, CompleteError> {
+        let nearest = self
+            .evaluated
+            .iter()
+            .min_by(|a, b| (a.wind - wind).abs().total_cmp(&(b.wind - wind).abs()))
+            .cloned()
+            .ok_or_else(|| CompleteError::NoConvergence {
+                what: "branch continuation (no start point)".into(),
+            })?;
+        let point = at_wind(self.case, wind).map_err(model_error)?;
+        let model = self.model_at(&point)?;
+        let (lambda, x, mac) = eigenpair_near(&model.matrices, nearest.lambda, &nearest.x)?;
+        if mac < MIN_CONTINUATION_MAC {
+            return Err(CompleteError::ModeNotFound {
+                what: format!(
+                    "the complete-model branch could not be continued from {} to {wind} m/s: \
+                     the best candidate's shape correlation is only {mac:.3}",
+                    nearest.wind
+                ),
+            });
+        }
+        let found = BranchPoint { wind, lambda, x };
+        self.evaluated.push(found.clone());
+        Ok(found)
+    }
+
+    /// Two points of the branch with `Re lambda` of opposite signs, in increasing wind, found by
+    /// steps of 1 % of the Galerkin critical speed from it.
+    fn bracket(&mut self, start: BranchPoint) -> Result<(BranchPoint, BranchPoint), CompleteError> {
+        let step = BRACKET_STEP * start.wind;
+        let direction = if start.lambda.re < 0.0 { 1.0 } else { -1.0 };
+        let mut previous = start;
+        for _ in 0..MAX_BRACKET_STEPS {
+            let wind = previous.wind + direction * step;
+            if wind <= 0.0 {
+                break;
+            }
+            let next = self.evaluate(wind)?;
+            if (next.lambda.re < 0.0) != (previous.lambda.re < 0.0) {
+                return Ok(if direction > 0.0 {
+                    (previous, next)
+                } else {
+                    (next, previous)
+                });
+            }
+            previous = next;
+        }
+        Err(CompleteError::ModeNotFound {
+            what: format!(
+                "the complete-model branch continuing the Galerkin mode does not cross \
+                 Re lambda = 0 within {}% of the Galerkin critical speed {} m/s",
+                (BRACKET_STEP * MAX_BRACKET_STEPS as f64 * 100.0).round(),
+                self.galerkin.wind
+            ),
+        })
+    }
+
+    /// The Illinois method on `Re lambda(U)` inside the bracket `(low, high)` (in wind order).
+    fn refine(
+        &mut self,
+        low: BranchPoint,
+        high: BranchPoint,
+    ) -> Result<BranchPoint, CompleteError> {
+        let (mut a, mut b) = (low, high);
+        let (mut fa, mut fb) = (a.lambda.re, b.lambda.re);
+        let mut side = 0;
+        for _ in 0..100 {
+            let width = (b.wind - a.wind).abs();
+            if width <= WIND_TOLERANCE * a.wind.abs().max(b.wind.abs()) {
+                break;
+            }
+            let mut wind = (a.wind * fb - b.wind * fa) / (fb - fa);
+            if !(wind > a.wind.min(b.wind) && wind < a.wind.max(b.wind)) {
+                wind = 0.5 * (a.wind + b.wind);
+            }
+            let c = self.evaluate(wind)?;
+            let fc = c.lambda.re;
+            if fc == 0.0 {
+                return Ok(c);
+            }
+            if (fc < 0.0) == (fa < 0.0) {
+                a = c;
+                fa = fc;
+                if side == -1 {
+                    fb *= 0.5;
+                }
+                side = -1;
+            } else {
+                b = c;
+                fb = fc;
+                if side == 1 {
+                    fa *= 0.5;
+                }
+                side = 1;
+            }
+        }
+        Ok(if a.lambda.re.abs() <= b.lambda.re.abs() {
+            a
+        } else {
+            b
+        })
+    }
+
+    /// The complete critical mode at the nodes with the Galerkin mode fitted to it.
+    fn mode_shape(
+        &self,
+        model: &WindModel,
+        x: &[C64],
+        point: &WindPoint,
+    ) -> Result<CriticalModeShape, CompleteError> {
+        let sample = |x: &[C64], field| {
+            (0..model.dofs.nodes.len())
+                .map(|i| model.dofs.eval_at_node(x, field, i)[0])
+                .collect::<Vec<C64>>()
+        };
+        let (mut v, mut w, mut theta) = (
+            sample(x, Field::V),
+            sample(x, Field::W),
+            sample(x, Field::Theta),
+        );
+        let largest = v
+            .iter()
+            .chain(&w)
+            .chain(&theta)
+            .copied()
+            .max_by(|a, b| a.norm().total_cmp(&b.norm()))
+            .unwrap_or(C64::new(1.0, 0.0));
+        for z in v.iter_mut().chain(&mut w).chain(&mut theta) {
+            *z /= largest;
+        }
+        let g = self.galerkin_vector(model, point)?;
+        let (mut gv, mut gw, mut gt) = (
+            sample(&g, Field::V),
+            sample(&g, Field::W),
+            sample(&g, Field::Theta),
+        );
+        let num: C64 = gv
+            .iter()
+            .zip(&v)
+            .chain(gw.iter().zip(&w))
+            .chain(gt.iter().zip(&theta))
+            .map(|(a, b)| a.conj() * b)
+            .sum();
+        let den: f64 = gv.iter().chain(&gw).chain(&gt).map(|a| a.norm_sqr()).sum();
+        let fit = num / den;
+        for z in gv.iter_mut().chain(&mut gw).chain(&mut gt) {
+            *z *= fit;
+        }
+        Ok(CriticalModeShape {
+            s: model.dofs.nodes.clone(),
+            v,
+            w,
+            theta,
+            v_galerkin: gv,
+            w_galerkin: gw,
+            theta_galerkin: gt,
+        })
+    }
+}
+
+/// `[phi, phi']` of an in-plane trial function at `s` (m).
+fn in_plane_values(p: InPlane, inputs: &gallop_model::KernelInputs, s: f64) -> [f64; 2] {
+    let [f, f1, _] = phi_v(p, inputs, s);
+    [f, f1]
+}
+
+/// Mass-weighted MAC `|a^H M b|² / ((a^H M a)(b^H M b))` (-).
+fn mac(m: &super::band::Band, a: &[C64], b: &[C64]) -> f64 {
+    let mb = m.mul_vec(b);
+    let ma = m.mul_vec(a);
+    let ab = dot(a, &mb);
+    ab.norm_sqr() / (dot(a, &ma).re * dot(b, &mb).re)
+}
+
+/// The eigenpair of `T(lambda) = lambda² M + lambda C + K + H` near `shift` (1/s) whose vector
+/// correlates best (mass-weighted MAC) with `reference`: shift-invert Arnoldi on the
+/// linearisation, then Newton's polish. Returns `(lambda, x, MAC)`.
+fn eigenpair_near(
+    fe: &FeMatrices,
+    shift: C64,
+    reference: &[C64],
+) -> Result<(C64, Vec<C64>, f64), CompleteError> {
+    let n = fe.k.size();
+    let one = C64::new(1.0, 0.0);
+    let lu = factor_t(fe, shift)?;
+    let mut start = reference.to_vec();
+    start.extend(reference.iter().map(|x| x * shift));
+    let pairs = arnoldi(
+        |z| {
+            let (a, b) = z.split_at(n);
+            let mut rhs: Vec<C64> = b.iter().zip(a).map(|(bi, ai)| bi + ai * shift).collect();
+            rhs = fe.m.mul_vec(&rhs);
+            let ca = fe.c.mul_vec(a);
+            for (r, c) in rhs.iter_mut().zip(&ca) {
+                *r = -(*r + c);
+            }
+            lu.solve_in_place(&mut rhs);
+            let mut out: Vec<C64> = rhs.clone();
+            out.extend(a.iter().zip(&rhs).map(|(ai, xi)| ai + xi * shift));
+            out
+        },
+        &start,
+        KRYLOV_STEPS,
+    )?;
+    let best = pairs
+        .iter()
+        .filter(|p| p.value.norm() > 0.0 && p.residual <= 1e-6 * p.value.norm())
+        .map(|p| {
+            let x = p.vector[..n].to_vec();
+            (mac(&fe.m, &x, reference), p)
+        })
+        .max_by(|a, b| a.0.total_cmp(&b.0))
+        .ok_or_else(|| CompleteError::NoConvergence {
+            what: "shift-invert search near the Galerkin eigenvalue (no converged candidate)"
+                .into(),
+        })?;
+    let candidate = shift + one / best.1.value;
+    let x = best.1.vector[..n].to_vec();
+    let (lambda, x) = newton_polish(fe, candidate, x)?;
+    let correlation = mac(&fe.m, &x, reference);
+    Ok((lambda, x, correlation))
+}
+
+/// LU of `T(lambda)`.
+fn factor_t(fe: &FeMatrices, lambda: C64) -> Result<BandLu, CompleteError> {
+    let one = C64::new(1.0, 0.0);
+    BandLu::factor(&[
+        (one, &fe.k),
+        (one, &fe.h),
+        (lambda, &fe.c),
+        (lambda * lambda, &fe.m),
+    ])
+    .ok_or(CompleteError::Singular {
+        what: "shifted complete-model matrix T(lambda)",
+    })
+}
+
+/// Newton's method for `T(lambda) x = 0` (nonlinear inverse iteration): `u = T⁻¹ T' x`,
+/// `lambda ← lambda − (x^H x)/(x^H u)`, `x ← u / |u|`, until the step is below `1e-14 |lambda|`.
+fn newton_polish(
+    fe: &FeMatrices,
+    mut lambda: C64,
+    mut x: Vec<C64>,
+) -> Result<(C64, Vec<C64>), CompleteError> {
+    let length = norm(&x);
+    x.iter_mut().for_each(|v| *v /= length);
+    for _ in 0..NEWTON_STEPS {
+        let lu = factor_t(fe, lambda)?;
+        let mx = fe.m.mul_vec(&x);
+        let cx = fe.c.mul_vec(&x);
+        let mut u: Vec<C64> = mx
+            .iter()
+            .zip(&cx)
+            .map(|(m, c)| m * (lambda * 2.0) + c)
+            .collect();
+        lu.solve_in_place(&mut u);
+        let denominator = dot(&x, &u);
+        if denominator.norm() == 0.0 || !denominator.re.is_finite() {
+            break;
+        }
+        let step = C64::new(1.0, 0.0) / denominator;
+        lambda -= step;
+        let length = norm(&u);
+        x = u.iter().map(|v| v / length).collect();
+        if step.norm() <= 1e-14 * lambda.norm() {
+            return Ok((lambda, x));
+        }
+    }
+    Ok((lambda, x))
+}

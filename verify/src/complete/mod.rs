@@ -80,7 +80,9 @@ mod ratios;
 mod statics;
 
 pub use adjoint::{SelfAdjointness, self_adjointness};
-pub use critical::{CompleteCritical, CriticalOptions, critical_speed};
+pub use critical::{
+    CompleteCritical, CriticalModeShape, CriticalOptions, critical_speed, galerkin_critical,
+};
 pub use mesh::{Grid, MAX_ELEMENTS};
 pub use modes::{ModeShape, NormalModes};
 pub use ratios::{TWIST_INERTIA_WARNING, TwistInertiaRatios, twist_inertia_ratios};
