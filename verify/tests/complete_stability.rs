@@ -129,3 +129,51 @@ fn critical_speed_converges_with_the_grid() {
         b.wind
     );
 }
+
+/// A dense copy of a band matrix.
+fn dense(b: &gallop_verify::complete::band::Band) -> nalgebra::DMatrix<f64> {
+    nalgebra::DMatrix::from_fn(b.size(), b.size(), |i, j| b.get(i, j))
+}
+
+/// The whole spectrum of the complete model at `wind` by the dense solver of the model crate.
+fn dense_spectrum(case: &Case, wind: f64, o: &CriticalOptions) -> Vec<nalgebra::Complex<f64>> {
+    let (_, fe) = complete_matrices(case, wind, o).expect("matrices");
+    let m = gallop_model::Matrices {
+        m: dense(&fe.m),
+        c: dense(&fe.c),
+        k: dense(&fe.k),
+        h: dense(&fe.h),
+    };
+    gallop_model::stability::eigenvalues(&m, true)
+        .expect("dense spectrum")
+        .values
+}
+
+// Protects the branch selection against an independent solver and against mesh modes: on a
+// coarse mesh (226 dofs) the followed eigenvalue at the critical speed is an eigenvalue of the
+// dense state matrix, and just below it every dense eigenvalue with Re > 0 is a
+// high-frequency axial or mesh mode (|Im| > 100 omega_G, whose real parts are round-off), so
+// `max Re` over the dense spectrum would misreport an instability that the harness ignores.
+#[test]
+fn mesh_modes_are_never_reported_and_the_followed_eigenvalue_is_in_the_dense_spectrum() {
+    let case = cs2_d3();
+    let g = galerkin(&case, true);
+    let mut o = options(&case, true, 1.0);
+    o.grid = Grid {
+        first_element: 1.0,
+        growth: 2.0,
+        max_element: 1.0 / 16.0,
+    };
+    let c = critical_speed(&case, &g, &o).expect("complete");
+    assert!((c.frequency / g.frequency - 1.0).abs() < 1e-2);
+    let at_critical = dense_spectrum(&case, c.wind, &o);
+    let distance = at_critical
+        .iter()
+        .map(|l| (l - c.eigenvalue).norm())
+        .fold(f64::INFINITY, f64::min);
+    assert!(distance < 1e-8 * c.eigenvalue.norm(), "distance {distance}");
+    let below = dense_spectrum(&case, 0.99 * c.wind, &o);
+    for l in below.iter().filter(|l| l.re > 0.0) {
+        assert!(l.im.abs() > 100.0 * g.frequency, "unstable low mode {l}");
+    }
+}

@@ -288,38 +288,7 @@ fn check_inputs(
 impl Follower<'_> {
     /// The four-field model at a wind point.
     fn model_at(&self, point: &WindPoint) -> Result<WindModel, CompleteError> {
-        let c = &self.case.cable;
-        let first_in = TrialFunction::InPlane(self.case.trial.in_plane[0]);
-        let first_out = TrialFunction::OutOfPlane(self.case.trial.out_of_plane[0]);
-        let omega_v = omega(first_in, &point.inputs);
-        let omega_w = omega(first_out, &point.inputs);
-        let cv = 2.0 * c.damping * omega_v * c.mass;
-        let cw = 2.0 * c.damping * omega_w * c.mass;
-        let mut aero = point.aero;
-        if !self.options.with_circulatory {
-            aero = AeroCoefficients {
-                c2th: 0.0,
-                c3th: 0.0,
-                ..aero
-            };
-        }
-        let physics = physics_at(
-            self.case,
-            &point.state,
-            self.options.polar_inertia,
-            [
-                if self.options.axial_damping { cv } else { 0.0 },
-                cv,
-                cw,
-                0.0,
-            ],
-            aero,
-        );
-        let layer = boundary_layer_length(self.case, point.state.tension);
-        let nodes = self.options.grid.nodes(c.span, layer)?;
-        let dofs = Dofs::new(nodes, Fields::All);
-        let matrices = dofs.assemble(&physics);
-        Ok(WindModel { dofs, matrices })
+        wind_model(self.case, &self.options, point)
     }
 
     /// The Galerkin mode `q` at `point` expanded on the mesh of `model`.
@@ -557,6 +526,63 @@ impl Follower<'_> {
             theta_galerkin: gt,
         })
     }
+}
+
+/// The four-field model of `case` at a wind point with `options` (SPEC §8).
+fn wind_model(
+    case: &Case,
+    options: &CriticalOptions,
+    point: &WindPoint,
+) -> Result<WindModel, CompleteError> {
+    let c = &case.cable;
+    let (Some(&first_in), Some(&first_out)) =
+        (case.trial.in_plane.first(), case.trial.out_of_plane.first())
+    else {
+        return Err(CompleteError::BadInput {
+            field: "trial set size",
+            value: case.trial.len() as f64,
+            reason: "at least one in-plane and one out-of-plane function (they fix c_v and c_w)",
+        });
+    };
+    let first_in = TrialFunction::InPlane(first_in);
+    let first_out = TrialFunction::OutOfPlane(first_out);
+    let omega_v = omega(first_in, &point.inputs);
+    let omega_w = omega(first_out, &point.inputs);
+    let cv = 2.0 * c.damping * omega_v * c.mass;
+    let cw = 2.0 * c.damping * omega_w * c.mass;
+    let mut aero = point.aero;
+    if !options.with_circulatory {
+        aero = AeroCoefficients {
+            c2th: 0.0,
+            c3th: 0.0,
+            ..aero
+        };
+    }
+    let physics = physics_at(
+        case,
+        &point.state,
+        options.polar_inertia,
+        [if options.axial_damping { cv } else { 0.0 }, cv, cw, 0.0],
+        aero,
+    );
+    let layer = boundary_layer_length(case, point.state.tension);
+    let nodes = options.grid.nodes(c.span, layer)?;
+    let dofs = Dofs::new(nodes, Fields::All);
+    let matrices = dofs.assemble(&physics);
+    Ok(WindModel { dofs, matrices })
+}
+
+/// The free dofs and the band matrices `K, M, C, H` of the four-field complete model of `case`
+/// at wind `wind` (m/s) on the equilibrium path, with `options` (SPEC §8): for checks against
+/// other eigenvalue solvers.
+pub fn complete_matrices(
+    case: &Case,
+    wind: f64,
+    options: &CriticalOptions,
+) -> Result<(Dofs, FeMatrices), CompleteError> {
+    let point = at_wind(case, wind).map_err(model_error)?;
+    let model = wind_model(case, options, &point)?;
+    Ok((model.dofs, model.matrices))
 }
 
 /// `[phi, phi']` of an in-plane trial function at `s` (m).

@@ -81,7 +81,8 @@ mod statics;
 
 pub use adjoint::{SelfAdjointness, self_adjointness};
 pub use critical::{
-    CompleteCritical, CriticalModeShape, CriticalOptions, critical_speed, galerkin_critical,
+    CompleteCritical, CriticalModeShape, CriticalOptions, complete_matrices, critical_speed,
+    galerkin_critical,
 };
 pub use mesh::{Grid, MAX_ELEMENTS};
 pub use modes::{ModeShape, NormalModes};
