@@ -68,6 +68,22 @@
 //!   warning above 0.1.
 //! - [`critical_speed`]: the first critical wind speed of the complete model on the branch
 //!   that continues a Galerkin critical mode.
+//!
+//! # Figures and where they differ from SPEC §8
+//! Measured with the default [`Grid`] (tests in `verify/tests/complete_*.rs`):
+//! - sample cable, no wind: out-of-plane frequencies 1.39940887 and 2.79888268 rad/s (the
+//!   independent reference: 1.3994089, 2.7988827), `−1.2e-6` and `+2.2e-5` from the reduced
+//!   model; twist mode 2.4449 rad/s; static agreement beyond 2 m `2.5e-8` (w), `6.3e-6`
+//!   (theta), `2.2e-3` (kappa2); self-adjointness ratios `4.87e-7` (by d), `1.13e-8` (by l);
+//!   `J1 omega²/(EI kappa²) = 0.327` for w1.
+//! - CS2-like, `d0 = 3 m`, {sym1; w1}: Galerkin 6.291088 m/s; complete with `J1/1000`
+//!   6.290415 (`−1.07e-4`); `H` neglected 6.400923 vs 6.400619 (`+4.7e-5`; SPEC says 1e-5,
+//!   which comes out, `+4.6e-6`, only with `c_u = 0`); default `J1 = 8.185e-5 kg m` 6.521031
+//!   (`+3.66 %`, not SPEC's `+2.3 %`). SPEC's 6.438 m/s (the reference's 6.43814) comes out,
+//!   6.438145, with `J1 = 1.686e-4 kg m` — the *sample cable's* default, i.e.
+//!   `1.5e-2 GJ m / T0` with `T0` at `d0 = 6.18 m` — and `c_u = 0`. Likewise SPEC's ratio 3.9
+//!   for this case does not come out: `J1 omega²/(EI kappa²) = 1.387` for w1 with the default
+//!   `J1` (it equals `1.5e-2 (GJ/EI) (pi/(kappa l))² T/T0`, independent of `m`).
 
 mod adjoint;
 mod arnoldi;
