@@ -83,25 +83,6 @@ impl Band {
             })
             .collect()
     }
-
-    /// `y = A x` for a real vector `x` of length `n`.
-    pub fn mul_real(&self, x: &[f64]) -> Vec<f64> {
-        let w = self.kl + self.ku + 1;
-        (0..self.n)
-            .map(|i| {
-                let first = i.saturating_sub(self.kl);
-                let last = (i + self.ku).min(self.n - 1);
-                (first..=last)
-                    .map(|j| x[j] * self.data[i * w + (j + self.kl - i)])
-                    .sum()
-            })
-            .collect()
-    }
-
-    /// The largest absolute entry.
-    pub fn max_abs(&self) -> f64 {
-        self.data.iter().fold(0.0, |a, &b| a.max(b.abs()))
-    }
 }
 
 /// The LU factorisation with partial (row) pivoting of a complex band matrix
@@ -118,8 +99,6 @@ pub struct BandLu {
     multipliers: Vec<C64>,
     /// Row interchanged with row `k` at step `k`.
     pivots: Vec<usize>,
-    /// Smallest `|u_kk|` over the largest, a cheap singularity indicator.
-    pivot_ratio: f64,
 }
 
 impl BandLu {
@@ -147,7 +126,6 @@ impl BandLu {
             data,
             multipliers: vec![C64::new(0.0, 0.0); n * kl.max(1)],
             pivots: vec![0; n],
-            pivot_ratio: 0.0,
         };
         lu.eliminate()?;
         Some(lu)
@@ -161,7 +139,6 @@ impl BandLu {
     /// Gaussian elimination with partial pivoting inside the band.
     fn eliminate(&mut self) -> Option<()> {
         let (n, kl) = (self.n, self.kl);
-        let (mut smallest, mut largest) = (f64::INFINITY, 0.0_f64);
         for k in 0..n {
             let last_row = (k + kl).min(n - 1);
             let last_col = (k + self.width - 1 - kl).min(n - 1);
@@ -185,8 +162,6 @@ impl BandLu {
             if pivot.norm() == 0.0 {
                 return None;
             }
-            smallest = smallest.min(pivot.norm());
-            largest = largest.max(pivot.norm());
             for i in k + 1..=last_row {
                 let factor = self.data[self.at(i, k)] / pivot;
                 self.multipliers[k * kl + (i - k - 1)] = factor;
@@ -200,13 +175,7 @@ impl BandLu {
                 }
             }
         }
-        self.pivot_ratio = smallest / largest;
         Some(())
-    }
-
-    /// Smallest `|u_kk|` over the largest (-): near zero for a (nearly) singular matrix.
-    pub fn pivot_ratio(&self) -> f64 {
-        self.pivot_ratio
     }
 
     /// Solves `A x = b` in place.
