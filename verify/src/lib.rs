@@ -4,6 +4,7 @@
 
 pub mod basis;
 pub mod chebyshev;
+pub mod complete;
 pub mod integrate;
 pub mod parity;
 pub mod reference;
