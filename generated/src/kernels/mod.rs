@@ -1,0 +1,4 @@
+//! placeholder until regen runs
+use crate::kernel::KernelEntry;
+/// The catalogue.
+pub const CATALOGUE: &[KernelEntry] = &[];

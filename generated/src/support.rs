@@ -1,0 +1,395 @@
+//! Numerically stable special functions called by the generated kernels (SPEC §6, hazards).
+//!
+//! Hand-written and tested; no dependencies. Every closed-form integral of a generated kernel
+//! goes through these functions, so the kernels never evaluate `sin(x)/x`, `(1 − cos x)/x` or
+//! `(e^y − 1)/y` naively near their removable singularities. The central family is
+//! `E_p(y) = ∫_0^1 t^p e^{y t} dt` (DESIGN.md, "One way the exact integrals can work"), entire in
+//! `y`, evaluated at complex `y` with `Re y ≤ 0` by the kernels (bounded by `1/(p + 1)` there).
+//!
+//! No fast-math: each branch is a plain sequence of IEEE operations.
+
+/// A complex number `re + i im` (dimensionless), the argument and value of [`ep`].
+#[derive(Debug, Clone, Copy, PartialEq, Default)]
+pub struct C64 {
+    /// Real part.
+    pub re: f64,
+    /// Imaginary part.
+    pub im: f64,
+}
+
+impl C64 {
+    /// `re + i im`.
+    pub const fn new(re: f64, im: f64) -> Self {
+        Self { re, im }
+    }
+
+    /// Modulus `|z|`.
+    pub fn abs(self) -> f64 {
+        self.re.hypot(self.im)
+    }
+
+    fn add(self, o: C64) -> C64 {
+        C64::new(self.re + o.re, self.im + o.im)
+    }
+
+    fn sub(self, o: C64) -> C64 {
+        C64::new(self.re - o.re, self.im - o.im)
+    }
+
+    fn mul(self, o: C64) -> C64 {
+        C64::new(
+            self.re * o.re - self.im * o.im,
+            self.re * o.im + self.im * o.re,
+        )
+    }
+
+    fn scale(self, a: f64) -> C64 {
+        C64::new(self.re * a, self.im * a)
+    }
+
+    /// `self / o` by Smith's algorithm (no overflow of `|o|²`).
+    fn div(self, o: C64) -> C64 {
+        if o.re.abs() >= o.im.abs() {
+            let r = o.im / o.re;
+            let d = o.re + o.im * r;
+            C64::new((self.re + self.im * r) / d, (self.im - self.re * r) / d)
+        } else {
+            let r = o.re / o.im;
+            let d = o.re * r + o.im;
+            C64::new((self.re * r + self.im) / d, (self.im * r - self.re) / d)
+        }
+    }
+
+    /// `e^z`.
+    pub fn exp(self) -> C64 {
+        let m = self.re.exp();
+        C64::new(m * self.im.cos(), m * self.im.sin())
+    }
+
+    /// `e^z − 1` without cancellation for small `|z|`:
+    /// `Re = expm1(a) cos b − 2 sin²(b/2)`, `Im = e^a sin b`.
+    pub fn exp_m1(self) -> C64 {
+        let half = (0.5 * self.im).sin();
+        C64::new(
+            self.re.exp_m1() * self.im.cos() - 2.0 * half * half,
+            self.re.exp() * self.im.sin(),
+        )
+    }
+}
+
+/// `sin(x)/x`, equal to 1 at `x = 0` (SPEC §6 hazard `sin(x)/x → 1`); Taylor series for
+/// `|x| < 0.5`, relative error a few ulp everywhere.
+pub fn sinc(x: f64) -> f64 {
+    if x.abs() < 0.5 {
+        let x2 = x * x;
+        // Σ (−x²)^n / (2n + 1)!, 10 terms: the last is below 1e-23 for |x| < 0.5.
+        let mut term = 1.0;
+        let mut sum = 1.0;
+        for n in 1..10 {
+            term *= -x2 / ((2 * n) as f64 * (2 * n + 1) as f64);
+            sum += term;
+        }
+        sum
+    } else {
+        x.sin() / x
+    }
+}
+
+/// `sinh(x)/x`, equal to 1 at `x = 0`; Taylor series for `|x| < 0.5`.
+pub fn sinhc(x: f64) -> f64 {
+    if x.abs() < 0.5 {
+        let x2 = x * x;
+        let mut term = 1.0;
+        let mut sum = 1.0;
+        for n in 1..10 {
+            term *= x2 / ((2 * n) as f64 * (2 * n + 1) as f64);
+            sum += term;
+        }
+        sum
+    } else {
+        x.sinh() / x
+    }
+}
+
+/// `(1 − cos x)/x`, equal to 0 at `x = 0` (SPEC §6 hazard), computed as `(x/2) sinc²(x/2)`,
+/// which has no cancellation anywhere.
+pub fn one_minus_cos_over(x: f64) -> f64 {
+    let s = sinc(0.5 * x);
+    0.5 * x * s * s
+}
+
+/// `(cosh x − 1)/x²`, equal to 1/2 at `x = 0` (SPEC §6 hazard), computed as
+/// `½ sinhc²(x/2)`.
+pub fn cosh_minus_one_over_sq(x: f64) -> f64 {
+    let s = sinhc(0.5 * x);
+    0.5 * s * s
+}
+
+/// `expm1(x)/x = (e^x − 1)/x`, equal to 1 at `x = 0` (SciPy's `exprel`).
+pub fn expm1_over(x: f64) -> f64 {
+    if x == 0.0 { 1.0 } else { x.exp_m1() / x }
+}
+
+/// Largest `p` accepted by [`ep`] and [`ep_real`].
+pub const MAX_EP_ORDER: u32 = 16;
+
+/// `E_p(y) = ∫_0^1 t^p e^{y t} dt` for complex `y` (DESIGN.md): the closed form of every
+/// generated integral of `x^p e^{z x}` over the span.
+///
+/// Branches: for `|y| ≤ (p + 1)/2` the end-point series `e^y Σ_n (−y)^n p!/(p + n + 1)!`
+/// (terms shrink by at least half each step); otherwise `E_0 = expm1(y)/y` and the upward
+/// recurrence `E_k = (e^y − k E_{k−1})/y`, whose error growth `Π k/|y|` stays below 1 there.
+/// `p` above [`MAX_EP_ORDER`] is clamped to it (the generator never emits such orders).
+pub fn ep(p: u32, y: C64) -> C64 {
+    let p = p.min(MAX_EP_ORDER);
+    if y.abs() <= 0.5 * (p as f64 + 1.0) {
+        ep_endpoint_series(p, y)
+    } else {
+        let ey = y.exp();
+        let mut e = y.exp_m1().div(y);
+        for k in 1..=p {
+            e = ey.sub(e.scale(k as f64)).div(y);
+        }
+        e
+    }
+}
+
+/// `e^y Σ_n (−y)^n p!/(p + n + 1)!`, the series of [`ep`] for `|y| ≤ (p + 1)/2`.
+fn ep_endpoint_series(p: u32, y: C64) -> C64 {
+    let minus_y = y.scale(-1.0);
+    let mut term = C64::new(1.0 / (p as f64 + 1.0), 0.0);
+    let mut sum = term;
+    for n in 1..60 {
+        term = term.mul(minus_y).scale(1.0 / (p + n + 1) as f64);
+        sum = sum.add(term);
+        if term.abs() <= 1e-18 * sum.abs() {
+            break;
+        }
+    }
+    y.exp().mul(sum)
+}
+
+/// `E_p(y)` for real `y` (see [`ep`]): the closed form of `∫ x^p e^{a x}` without oscillation.
+pub fn ep_real(p: u32, y: f64) -> f64 {
+    let p = p.min(MAX_EP_ORDER);
+    if y.abs() <= 0.5 * (p as f64 + 1.0) {
+        ep_endpoint_series(p, C64::new(y, 0.0)).re
+    } else {
+        let ey = y.exp();
+        let mut e = y.exp_m1() / y;
+        for k in 1..=p {
+            e = (ey - k as f64 * e) / y;
+        }
+        e
+    }
+}
+
+/// `∫_0^1 t^p cos(y t) dt = Re E_p(i y)`; [`sinc`] for `p = 0`.
+pub fn cos_moment(p: u32, y: f64) -> f64 {
+    if p == 0 {
+        sinc(y)
+    } else {
+        ep(p, C64::new(0.0, y)).re
+    }
+}
+
+/// `∫_0^1 t^p sin(y t) dt = Im E_p(i y)`; [`one_minus_cos_over`] for `p = 0`.
+pub fn sin_moment(p: u32, y: f64) -> f64 {
+    if p == 0 {
+        one_minus_cos_over(y)
+    } else {
+        ep(p, C64::new(0.0, y)).im
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// `n`-point Gauss–Legendre nodes and weights on [−1, 1], by Newton's method on `P_n`.
+    fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
+        (0..n)
+            .map(|i| {
+                let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
+                loop {
+                    let (mut p0, mut p1) = (1.0, x);
+                    for k in 2..=n {
+                        let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
+                        p0 = p1;
+                        p1 = p2;
+                    }
+                    let dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
+                    let dx = p1 / dp;
+                    x -= dx;
+                    if dx.abs() < 1e-15 {
+                        return (x, 2.0 / ((1.0 - x * x) * dp * dp));
+                    }
+                }
+            })
+            .collect()
+    }
+
+    /// Composite Gauss–Legendre quadrature of `f` over [0, 1] with `panels` panels.
+    fn quad(panels: usize, f: impl Fn(f64) -> C64) -> C64 {
+        let mut sum = C64::default();
+        let h = 1.0 / panels as f64;
+        let rule = gauss_legendre(20);
+        for i in 0..panels {
+            let mid = (i as f64 + 0.5) * h;
+            for &(x, w) in &rule {
+                sum = sum.add(f(mid + 0.5 * h * x).scale(0.5 * h * w));
+            }
+        }
+        sum
+    }
+
+    fn ep_by_quadrature(p: u32, y: C64) -> C64 {
+        quad(64, |t| y.scale(t).exp().scale(t.powi(p as i32)))
+    }
+
+    fn rel(a: C64, b: C64) -> f64 {
+        a.sub(b).abs() / b.abs().max(1e-300)
+    }
+
+    /// Error of `E_p(y)` relative to `∫_0^1 t^p |e^{y t}| dt = E_p(Re y)`, the size of the
+    /// integrand: the condition of the integral, which is what quadrature can resolve.
+    fn err_to_size(p: u32, a: C64, b: C64, y: C64) -> f64 {
+        a.sub(b).abs() / ep_real(p, y.re)
+    }
+
+    const ARGS: [f64; 9] = [0.0, 1e-8, 1e-4, 0.3, 1.0, 3.0, 10.0, 40.0, 64.0];
+
+    // Protects E_p against quadrature on a grid of moduli (0 to 64) and directions (Re y ≤ 0
+    // and beyond), for every order the generator can emit.
+    #[test]
+    fn ep_matches_quadrature() {
+        let mut worst: f64 = 0.0;
+        for p in 0..=6 {
+            for &r in &ARGS {
+                for angle in [0.0, 0.5, 1.3, 1.57, 2.2, 3.1, -2.0] {
+                    let y = C64::new(-r * f64::cos(angle), r * f64::sin(angle));
+                    if y.re > 12.0 {
+                        continue;
+                    }
+                    let e = err_to_size(p, ep(p, y), ep_by_quadrature(p, y), y);
+                    worst = worst.max(e);
+                    assert!(e < 1e-14, "p = {p}, y = {y:?}: error {e:e} of the size");
+                }
+            }
+        }
+        println!("worst error of ep against quadrature, relative to the integrand size: {worst:e}");
+    }
+
+    // Protects the switch between the series and the recurrence: both sides agree.
+    #[test]
+    fn ep_branches_agree_at_the_switch() {
+        for p in 0..=6 {
+            let r = 0.5 * (p as f64 + 1.0);
+            for angle in [0.0, 1.0, 1.57, 2.5, 3.1] {
+                let y = C64::new(-r * f64::cos(angle), r * f64::sin(angle));
+                let series = ep_endpoint_series(p, y);
+                let ey = y.exp();
+                let mut rec = y.exp_m1().div(y);
+                for k in 1..=p {
+                    rec = ey.sub(rec.scale(k as f64)).div(y);
+                }
+                let e = rel(series, rec);
+                assert!(e < 1e-13, "p = {p}, y = {y:?}: branches differ by {e:e}");
+            }
+        }
+    }
+
+    // Protects the real variant against the complex one (same function on the real axis).
+    #[test]
+    fn ep_real_matches_complex() {
+        for p in 0..=6 {
+            for &r in &ARGS {
+                for y in [r, -r] {
+                    let a = ep_real(p, y);
+                    let b = ep(p, C64::new(y, 0.0)).re;
+                    assert!(
+                        (a - b).abs() <= 1e-14 * b.abs(),
+                        "p = {p}, y = {y}: {a} vs {b}"
+                    );
+                }
+            }
+        }
+    }
+
+    // Protects the exact limits at the removable singularities.
+    #[test]
+    fn limits_at_zero_are_exact() {
+        assert_eq!(sinc(0.0), 1.0);
+        assert_eq!(sinhc(0.0), 1.0);
+        assert_eq!(one_minus_cos_over(0.0), 0.0);
+        assert_eq!(cosh_minus_one_over_sq(0.0), 0.5);
+        assert_eq!(expm1_over(0.0), 1.0);
+        assert_eq!(ep(0, C64::new(0.0, 0.0)), C64::new(1.0, 0.0));
+        assert_eq!(ep_real(3, 0.0), 0.25);
+    }
+
+    // Protects sinc, (1 − cos x)/x, (cosh x − 1)/x² and expm1(x)/x at and beside their
+    // singular point against independent forms (quadrature of their integral representations).
+    #[test]
+    fn elementary_functions_match_integral_forms() {
+        for &x in &ARGS {
+            for x in [x, -x] {
+                // sinc(x) = ∫_0^1 cos(x t) dt; (1 − cos x)/x = ∫_0^1 sin(x t) dt.
+                let c = quad(64, |t| C64::new((x * t).cos(), (x * t).sin()));
+                assert!((sinc(x) - c.re).abs() < 1e-14, "sinc({x})");
+                assert!(
+                    (one_minus_cos_over(x) - c.im).abs() < 1e-14,
+                    "(1-cos)/x at {x}"
+                );
+                if x.abs() <= 40.0 {
+                    // (cosh x − 1)/x² = ∫_0^1 (1 − t) cosh(x t) dt; expm1(x)/x = ∫_0^1 e^{x t} dt.
+                    let ch = quad(64, |t| C64::new((1.0 - t) * (x * t).cosh(), 0.0)).re;
+                    let c2 = cosh_minus_one_over_sq(x);
+                    assert!(
+                        (c2 - ch).abs() <= 1e-14 * ch,
+                        "(cosh-1)/x² at {x}: {c2} vs {ch}"
+                    );
+                    let ex = quad(64, |t| C64::new((x * t).exp(), 0.0)).re;
+                    let e2 = expm1_over(x);
+                    assert!(
+                        (e2 - ex).abs() <= 1e-14 * ex,
+                        "expm1/x at {x}: {e2} vs {ex}"
+                    );
+                }
+            }
+        }
+    }
+
+    // Protects the moments of cos and sin (the trig-only closed forms) against quadrature.
+    #[test]
+    fn trig_moments_match_quadrature() {
+        for p in 0..=4 {
+            for &y in &ARGS {
+                let q = quad(64, |t| {
+                    C64::new(
+                        t.powi(p as i32) * (y * t).cos(),
+                        t.powi(p as i32) * (y * t).sin(),
+                    )
+                });
+                assert!(
+                    (cos_moment(p, y) - q.re).abs() < 1e-14,
+                    "cos moment {p} {y}"
+                );
+                assert!(
+                    (sin_moment(p, y) - q.im).abs() < 1e-14,
+                    "sin moment {p} {y}"
+                );
+            }
+        }
+    }
+
+    // Protects the cancellation-free expm1: tiny arguments keep full relative accuracy.
+    #[test]
+    fn complex_expm1_is_accurate_for_tiny_arguments() {
+        let z = C64::new(1e-10, 2e-10);
+        let e = z.exp_m1();
+        // e^z − 1 = z + z²/2 + …: relative 1e-10 from z itself.
+        assert!((e.re - (1e-10 + (1e-20 - 4e-20) / 2.0)).abs() < 1e-25);
+        assert!((e.im - (2e-10 + 2e-20)).abs() < 1e-25);
+    }
+}
