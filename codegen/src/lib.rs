@@ -1,6 +1,68 @@
 //! `gallop-codegen`: the symbolic-to-code generator of gallop (DESIGN.md).
 //!
-//! Stages, each a module with a type at its boundary: [`symbolic`] (exact polynomials,
-//! quasi-polynomials, closed-form integrals).
+//! A plain library with named stages, each a module with a type at its boundary:
+//! [`parse`] (text or macro tokens → [`parse::Description`]) → [`ir`] (resolved
+//! [`ir::Model`], [`ir::KernelSpec`], lowered [`ir::LoweredKernel`]) → [`symbolic`] (exact
+//! quasi-polynomials and closed-form span integrals) → [`emit`] (CSE and `quote` tokens) →
+//! [`format_file`] (`prettyplease`). The `regen` binary ([`regen`]) and the `assembler!`
+//! proc macro (`gallop-macros`) are two front ends of [`generate_kernel`].
 
+pub mod catalogue;
+pub mod emit;
+pub mod error;
+pub mod ir;
+pub mod parse;
+pub mod regen;
 pub mod symbolic;
+
+pub use emit::{EmitOptions, KernelCounts};
+pub use error::{Diagnostic, RegenError};
+pub use ir::{KernelSpec, LoweredKernel, Model};
+
+use proc_macro2::TokenStream;
+
+/// The standard description `model/galerkin/cable.gal` (SPEC §5–6), embedded at build time.
+pub const STANDARD_DESCRIPTION: &str = include_str!("../../model/galerkin/cable.gal");
+
+/// Where the standard description lives, relative to the workspace root.
+pub const STANDARD_DESCRIPTION_PATH: &str = "model/galerkin/cable.gal";
+
+/// Parses and resolves description text (the `parse` and `ir` stages).
+pub fn load_model(text: &str) -> Result<Model, Diagnostic> {
+    let description = parse::parse_description_text(text)?;
+    ir::resolve(description)
+}
+
+/// One generated kernel: its spec, tokens and counts.
+#[derive(Debug, Clone)]
+pub struct GeneratedKernel {
+    /// The kernel's trial set and name.
+    pub spec: KernelSpec,
+    /// The Rust items (`name` and `name_row_major`).
+    pub tokens: TokenStream,
+    /// Sizes for `--stats`.
+    pub counts: KernelCounts,
+}
+
+/// Generates one kernel from a resolved model (lowering, integration, CSE, emission): the
+/// single function behind `regen`, `regen --check` and `assembler!`.
+pub fn generate_kernel(
+    model: &Model,
+    request: &parse::KernelRequest,
+    opts: &EmitOptions,
+) -> Result<GeneratedKernel, Diagnostic> {
+    let spec = ir::resolve_request(model, request)?;
+    let lowered = ir::lower_kernel(model, &spec)?;
+    Ok(GeneratedKernel {
+        tokens: emit::emit_kernel(&lowered, opts),
+        counts: emit::counts(&lowered),
+        spec,
+    })
+}
+
+/// Formats tokens of whole items as a file with `prettyplease` (the `format` stage).
+pub fn format_file(tokens: TokenStream) -> Result<String, Diagnostic> {
+    let file: syn::File = syn::parse2(tokens)
+        .map_err(|e| Diagnostic::plain(format!("the generated code does not parse: {e}")))?;
+    Ok(prettyplease::unparse(&file))
+}

@@ -8,6 +8,7 @@
 
 pub mod inputs;
 pub mod kernel;
+#[rustfmt::skip] // written by regen (prettyplease); `regen --check` compares it byte for byte
 pub mod kernels;
 pub mod support;
 

@@ -1,1 +1,81 @@
-fn main() {}
+//! `regen`: writes `generated/src/kernels/` from `model/galerkin/cable.gal` and
+//! `generated/catalogue.toml`; `--check` exits non-zero naming every stale, missing or extra
+//! file; `--stats` prints per kernel `(m, n)`, lines, distinct transcendental calls and time.
+
+use gallop_codegen::regen::{check, generate, workspace_root, write};
+use std::process::ExitCode;
+
+fn main() -> ExitCode {
+    let args: Vec<String> = std::env::args().skip(1).collect();
+    let mut check_only = false;
+    let mut stats = false;
+    let mut root = workspace_root();
+    let mut it = args.iter();
+    while let Some(a) = it.next() {
+        match a.as_str() {
+            "--check" => check_only = true,
+            "--stats" => stats = true,
+            "--root" => match it.next() {
+                Some(dir) => root = dir.into(),
+                None => return fail("`--root` needs a directory"),
+            },
+            "-h" | "--help" => {
+                println!("usage: regen [--check] [--stats] [--root DIR]");
+                return ExitCode::SUCCESS;
+            }
+            other => {
+                return fail(&format!(
+                    "unknown argument `{other}` (expected --check, --stats, --root DIR)"
+                ));
+            }
+        }
+    }
+    let generation = match generate(&root) {
+        Ok(g) => g,
+        Err(e) => return fail(&e.to_string()),
+    };
+    if stats {
+        println!(
+            "{:<44} {:>7} {:>7} {:>8} {:>9} {:>9}",
+            "kernel", "(m, n)", "lines", "calls", "entries", "time ms"
+        );
+        for s in &generation.stats {
+            println!(
+                "{:<44} {:>7} {:>7} {:>8} {:>9} {:>9.1}",
+                s.name,
+                format!("({}, {})", s.size.0, s.size.1),
+                s.lines,
+                s.counts.transcendental_calls,
+                s.counts.nonzero_entries,
+                s.time.as_secs_f64() * 1e3
+            );
+        }
+    }
+    if check_only {
+        let problems = check(&root, &generation);
+        if problems.is_empty() {
+            println!("regen --check: {} files up to date", generation.files.len());
+            return ExitCode::SUCCESS;
+        }
+        for p in &problems {
+            eprintln!("regen --check: {p}");
+        }
+        eprintln!("regen --check: run `cargo run -p gallop-codegen --bin regen` to update");
+        return ExitCode::FAILURE;
+    }
+    match write(&root, &generation) {
+        Ok(()) => {
+            println!(
+                "regen: wrote {} files under generated/src/kernels",
+                generation.files.len()
+            );
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(&e.to_string()),
+    }
+}
+
+fn fail(message: &str) -> ExitCode {
+    eprintln!("regen: {message}");
+    ExitCode::FAILURE
+}

@@ -1,0 +1,325 @@
+//! The `cse` and `emit` stages: the atoms a kernel's entries reach are bound once each, in
+//! dependency order (each distinct transcendental evaluated once per call, each shared
+//! integral and entry bound once), and the kernel becomes Rust tokens with `quote`, literals
+//! through `Literal::f64_unsuffixed` (shortest round-trip). No loops over modes, no heap, no
+//! quadrature: one straight-line function per trial set (SPEC §6).
+
+use crate::ir::{LoweredKernel, MATRICES, rational_to_f64};
+use crate::symbolic::{Atom, AtomId, Atoms, Func, Poly};
+use proc_macro2::{Ident, Literal, Span, TokenStream};
+use quote::{format_ident, quote};
+use std::collections::{BTreeSet, HashMap};
+
+/// How the emitted code names the `gallop-generated` crate: `crate` inside it (regen),
+/// `::gallop_generated` elsewhere (the proc macro).
+#[derive(Debug, Clone)]
+pub struct EmitOptions {
+    /// Path of the crate holding `KernelInputs`, `KernelMatrices` and `support`.
+    pub crate_path: TokenStream,
+}
+
+impl EmitOptions {
+    /// For kernels inside `gallop-generated`.
+    pub fn inside_generated() -> EmitOptions {
+        EmitOptions {
+            crate_path: quote!(crate),
+        }
+    }
+
+    /// For kernels compiled into another crate.
+    pub fn external() -> EmitOptions {
+        EmitOptions {
+            crate_path: quote!(::gallop_generated),
+        }
+    }
+}
+
+/// Counts of a generated kernel, for `regen --stats`.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct KernelCounts {
+    /// Distinct transcendental and special-function calls per kernel call.
+    pub transcendental_calls: usize,
+    /// Bound subexpressions (integrals, entries).
+    pub bindings: usize,
+    /// Structurally nonzero entries over the four matrices.
+    pub nonzero_entries: usize,
+}
+
+/// The atoms reachable from the kernel's entries, in creation (= dependency) order (the
+/// `cse` stage: everything else is dropped).
+pub fn reachable_atoms(kernel: &LoweredKernel) -> Vec<AtomId> {
+    let mut seen = BTreeSet::new();
+    let mut stack: Vec<AtomId> = kernel
+        .entries
+        .iter()
+        .flatten()
+        .flatten()
+        .flatten()
+        .copied()
+        .collect();
+    while let Some(a) = stack.pop() {
+        if !seen.insert(a) {
+            continue;
+        }
+        stack.extend(dependencies(&kernel.atoms, a));
+    }
+    seen.into_iter().collect()
+}
+
+fn dependencies(atoms: &Atoms, a: AtomId) -> Vec<AtomId> {
+    match atoms.get(a) {
+        Atom::Param { .. } | Atom::Pi => vec![],
+        Atom::Func(_, p)
+        | Atom::CosMoment(_, p)
+        | Atom::SinMoment(_, p)
+        | Atom::EpReal(_, p)
+        | Atom::Let(_, p) => p.atoms().collect(),
+        Atom::EpComplex(_, r, i) => r.atoms().chain(i.atoms()).collect(),
+        Atom::Part(of, _) => vec![*of],
+    }
+}
+
+/// Counts for `--stats`.
+pub fn counts(kernel: &LoweredKernel) -> KernelCounts {
+    let mut c = KernelCounts::default();
+    for a in reachable_atoms(kernel) {
+        match kernel.atoms.get(a) {
+            Atom::Func(..)
+            | Atom::CosMoment(..)
+            | Atom::SinMoment(..)
+            | Atom::EpReal(..)
+            | Atom::EpComplex(..) => c.transcendental_calls += 1,
+            Atom::Let(..) => c.bindings += 1,
+            _ => {}
+        }
+    }
+    c.nonzero_entries = kernel
+        .entries
+        .iter()
+        .flatten()
+        .flatten()
+        .filter(|e| e.is_some())
+        .count();
+    c
+}
+
+/// The kernel function `name(inputs) -> KernelMatrices<N>` and its type-erased twin
+/// `name_row_major(inputs, m, c, k, h)`.
+pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
+    let krate = &opts.crate_path;
+    let n = kernel.spec.dim();
+    let name = format_ident!("{}", kernel.spec.name);
+    let erased = format_ident!("{}_row_major", kernel.spec.name);
+    let names = binding_names(kernel);
+    let mut lets = Vec::new();
+    for a in reachable_atoms(kernel) {
+        if let Some(value) = atom_value(&kernel.atoms, a, &names, krate) {
+            let id = &names[&a];
+            lets.push(quote! { let #id = #value; });
+        }
+    }
+    let mut sets = Vec::new();
+    for (mi, matrix) in MATRICES.iter().enumerate() {
+        let field = format_ident!("{}", matrix.to_lowercase());
+        for (r, row) in kernel.entries[mi].iter().enumerate() {
+            for (c, entry) in row.iter().enumerate() {
+                if let Some(a) = entry {
+                    let id = &names[a];
+                    let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
+                    sets.push(quote! { out.#field[(#r, #c)] = #id; });
+                }
+            }
+        }
+    }
+    let n_lit = Literal::usize_unsuffixed(n);
+    let doc = format!(
+        " The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {} (rows and columns in that order), in the positive convention.",
+        kernel.spec.trial_set()
+    );
+    let doc_erased = format!(
+        " [`{}`] written row-major into slices of at least {} entries each (a type-erased catalogue entry point; panics on shorter slices).",
+        kernel.spec.name,
+        n * n
+    );
+    quote! {
+        #[doc = #doc]
+        #[allow(non_snake_case, unused_variables, clippy::all)]
+        pub fn #name(inputs: &#krate::KernelInputs) -> #krate::KernelMatrices<#n_lit> {
+            #(#lets)*
+            let mut out = #krate::KernelMatrices::<#n_lit>::zeros();
+            #(#sets)*
+            out
+        }
+
+        #[doc = #doc_erased]
+        pub fn #erased(inputs: &#krate::KernelInputs, m: &mut [f64], c: &mut [f64], k: &mut [f64], h: &mut [f64]) {
+            #name(inputs).write_row_major(m, c, k, h);
+        }
+    }
+}
+
+/// Names of the bindings: parameters by their description name, entries `m_0_1` by their
+/// first position, everything else `<kind>_<n>`.
+fn binding_names(kernel: &LoweredKernel) -> HashMap<AtomId, Ident> {
+    let mut names = HashMap::new();
+    for (mi, matrix) in MATRICES.iter().enumerate() {
+        for (r, row) in kernel.entries[mi].iter().enumerate() {
+            for (c, entry) in row.iter().enumerate() {
+                if let Some(a) = entry {
+                    names
+                        .entry(*a)
+                        .or_insert_with(|| format_ident!("{}_{}_{}", matrix.to_lowercase(), r, c));
+                }
+            }
+        }
+    }
+    let mut counter = 0usize;
+    for a in reachable_atoms(kernel) {
+        if names.contains_key(&a) {
+            continue;
+        }
+        let kind = match kernel.atoms.get(a) {
+            Atom::Param { name, .. } => {
+                names.insert(a, Ident::new(name, Span::call_site()));
+                continue;
+            }
+            Atom::Pi => {
+                names.insert(a, format_ident!("pi"));
+                continue;
+            }
+            Atom::Func(f, _) => match f {
+                Func::Sqrt => "sqrt",
+                Func::Exp => "exp",
+                Func::Expm1 => "expm1",
+                Func::Cos => "cos",
+                Func::Sin => "sin",
+                Func::Inv => "inv",
+            },
+            Atom::CosMoment(0, _) => "sinc",
+            Atom::CosMoment(..) => "cosm",
+            Atom::SinMoment(..) => "sinm",
+            Atom::EpReal(..) | Atom::EpComplex(..) => "ep",
+            Atom::Part(..) => continue,
+            Atom::Let(kind, _) => kind,
+        };
+        counter += 1;
+        names.insert(a, format_ident!("{}_{}", kind, counter));
+    }
+    names
+}
+
+/// The right-hand side binding atom `a`, or `None` for atoms used inline (`Part`).
+fn atom_value(
+    atoms: &Atoms,
+    a: AtomId,
+    names: &HashMap<AtomId, Ident>,
+    krate: &TokenStream,
+) -> Option<TokenStream> {
+    let poly = |p: &Poly| poly_tokens(atoms, p, names);
+    Some(match atoms.get(a) {
+        Atom::Param { source, .. } => source.parse().unwrap_or_else(|_| quote!(f64::NAN)),
+        Atom::Pi => quote!(::core::f64::consts::PI),
+        Atom::Func(f, arg) => {
+            let x = poly(arg);
+            match f {
+                Func::Sqrt => quote!((#x).sqrt()),
+                Func::Exp => quote!((#x).exp()),
+                Func::Expm1 => quote!((#x).exp_m1()),
+                Func::Cos => quote!((#x).cos()),
+                Func::Sin => quote!((#x).sin()),
+                Func::Inv => quote!(1.0 / (#x)),
+            }
+        }
+        Atom::CosMoment(0, y) => {
+            let y = poly(y);
+            quote!(#krate::support::sinc(#y))
+        }
+        Atom::CosMoment(p, y) => {
+            let (p, y) = (Literal::u32_unsuffixed(*p), poly(y));
+            quote!(#krate::support::cos_moment(#p, #y))
+        }
+        Atom::SinMoment(p, y) => {
+            let (p, y) = (Literal::u32_unsuffixed(*p), poly(y));
+            quote!(#krate::support::sin_moment(#p, #y))
+        }
+        Atom::EpReal(p, y) => {
+            let (p, y) = (Literal::u32_unsuffixed(*p), poly(y));
+            quote!(#krate::support::ep_real(#p, #y))
+        }
+        Atom::EpComplex(p, re, im) => {
+            let (p, re, im) = (Literal::u32_unsuffixed(*p), poly(re), poly(im));
+            quote!(#krate::support::ep(#p, #krate::support::C64::new(#re, #im)))
+        }
+        Atom::Part(..) => return None,
+        Atom::Let(_, value) => poly(value),
+    })
+}
+
+/// A reference to atom `a` in an expression.
+fn atom_ref(atoms: &Atoms, a: AtomId, names: &HashMap<AtomId, Ident>) -> TokenStream {
+    if let Atom::Part(of, imag) = atoms.get(a) {
+        let id = &names[of];
+        return if *imag {
+            quote!(#id.im)
+        } else {
+            quote!(#id.re)
+        };
+    }
+    let id = &names[&a];
+    quote!(#id)
+}
+
+/// `Σ c Π atom^e` as a Rust expression: `c * a * b * b / (d)`; powers above 2 by `powi`.
+fn poly_tokens(atoms: &Atoms, p: &Poly, names: &HashMap<AtomId, Ident>) -> TokenStream {
+    if p.is_zero() {
+        return quote!(0.0);
+    }
+    let mut out = TokenStream::new();
+    for (i, (m, c)) in p.0.iter().enumerate() {
+        let value = rational_to_f64(c);
+        let magnitude = value.abs();
+        let negative = value < 0.0;
+        let mut num: Vec<TokenStream> = Vec::new();
+        let mut den: Vec<TokenStream> = Vec::new();
+        for &(a, e) in &m.0 {
+            let r = atom_ref(atoms, a, names);
+            let factor = match e.abs() {
+                1 => r,
+                2 => quote!(#r * #r),
+                k => {
+                    let k = Literal::i32_unsuffixed(k);
+                    quote!(#r.powi(#k))
+                }
+            };
+            if e > 0 {
+                num.push(factor)
+            } else {
+                den.push(factor)
+            }
+        }
+        let mut term = if magnitude != 1.0 || num.is_empty() {
+            let lit = Literal::f64_unsuffixed(magnitude);
+            std::iter::once(quote!(#lit)).chain(num).collect::<Vec<_>>()
+        } else {
+            num
+        };
+        let mut tokens = term.remove(0);
+        for f in term {
+            tokens = quote!(#tokens * #f);
+        }
+        if !den.is_empty() {
+            let mut d = den.remove(0);
+            for f in den {
+                d = quote!(#d * #f);
+            }
+            tokens = quote!(#tokens / (#d));
+        }
+        out = match (i, negative) {
+            (0, false) => tokens,
+            (0, true) => quote!(-#tokens),
+            (_, false) => quote!(#out + #tokens),
+            (_, true) => quote!(#out - #tokens),
+        };
+    }
+    out
+}
