@@ -1,0 +1,182 @@
+//! The generator as a whole: idempotency, the `--check` logic, size growth, and the spanned
+//! errors of the description parser.
+
+use gallop_codegen::regen::{Staleness, check, generate, workspace_root, write};
+use gallop_codegen::{STANDARD_DESCRIPTION, load_model};
+
+// Protects idempotency (TSFC's test): two generations give identical text.
+#[test]
+fn two_generations_are_identical() {
+    let root = workspace_root();
+    let a = generate(&root).expect("first generation");
+    let b = generate(&root).expect("second generation");
+    assert_eq!(a.files, b.files);
+}
+
+// Protects the checked-in kernels: they equal what the description and catalogue produce now
+// (the `regen --check` logic).
+#[test]
+fn checked_in_kernels_are_up_to_date() {
+    let root = workspace_root();
+    let generation = generate(&root).expect("generation");
+    let problems = check(&root, &generation);
+    assert!(
+        problems.is_empty(),
+        "stale kernels, run regen: {problems:?}"
+    );
+}
+
+// Protects `--check` itself: a changed, a missing and an extra file are each named.
+#[test]
+fn check_names_stale_missing_and_extra_files() {
+    let root = workspace_root();
+    let generation = generate(&root).expect("generation");
+    let tmp = std::env::temp_dir().join(format!("gallop-regen-check-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    write(&tmp, &generation).expect("write into a scratch root");
+    assert!(check(&tmp, &generation).is_empty());
+    let kernels = tmp.join("generated/src/kernels");
+    std::fs::write(kernels.join("sym1_w1.rs"), "// edited by hand\n").expect("edit");
+    std::fs::remove_file(kernels.join("anti1_w2.rs")).expect("remove");
+    std::fs::write(kernels.join("old_kernel.rs"), "").expect("extra");
+    let problems = check(&tmp, &generation);
+    let _ = std::fs::remove_dir_all(&tmp);
+    assert!(
+        problems.contains(&Staleness::Stale("generated/src/kernels/sym1_w1.rs".into())),
+        "{problems:?}"
+    );
+    assert!(
+        problems.contains(&Staleness::Missing(
+            "generated/src/kernels/anti1_w2.rs".into()
+        )),
+        "{problems:?}"
+    );
+    assert!(
+        problems.contains(&Staleness::Extra(
+            "generated/src/kernels/old_kernel.rs".into()
+        )),
+        "{problems:?}"
+    );
+    assert_eq!(problems.len(), 3, "{problems:?}");
+}
+
+// Protects the size law of DESIGN.md: generated lines grow like (m + n)², not faster.
+#[test]
+fn generated_lines_grow_like_the_square_of_the_size() {
+    let generation = generate(&workspace_root()).expect("generation");
+    println!(
+        "{:<40} {:>7} {:>6} {:>12}",
+        "kernel", "(m, n)", "lines", "lines/(m+n)²"
+    );
+    let mut per_square = Vec::new();
+    for s in &generation.stats {
+        let n = (s.size.0 + s.size.1) as f64;
+        println!(
+            "{:<40} {:>7} {:>6} {:>12.2}",
+            s.name,
+            format!("({}, {})", s.size.0, s.size.1),
+            s.lines,
+            s.lines as f64 / (n * n)
+        );
+        per_square.push((n, s.lines as f64 / (n * n)));
+    }
+    let ratio_at = |size: f64| {
+        per_square
+            .iter()
+            .filter(|(n, _)| *n == size)
+            .map(|(_, r)| *r)
+            .fold(0.0, f64::max)
+    };
+    // The largest kernels (16 and 12 functions) spend no more lines per entry than those of 8.
+    assert!(
+        ratio_at(16.0) <= ratio_at(8.0),
+        "{} vs {}",
+        ratio_at(16.0),
+        ratio_at(8.0)
+    );
+    assert!(
+        ratio_at(12.0) <= ratio_at(8.0),
+        "{} vs {}",
+        ratio_at(12.0),
+        ratio_at(8.0)
+    );
+}
+
+/// The rendered error of a description obtained by replacing `from` by `to` in the standard one.
+fn error_of_edit(from: &str, to: &str) -> String {
+    assert!(
+        STANDARD_DESCRIPTION.contains(from),
+        "edit target `{from}` not in the description"
+    );
+    let text = STANDARD_DESCRIPTION.replacen(from, to, 1);
+    match load_model(&text) {
+        Ok(_) => panic!("the edit `{from}` → `{to}` should be an error"),
+        Err(d) => d.render("cable.gal"),
+    }
+}
+
+/// `line:col` (1-based) of the first occurrence of `needle` in the edited text.
+fn position_of(text: &str, needle: &str) -> String {
+    let at = text.find(needle).expect("needle");
+    let line = text[..at].matches('\n').count() + 1;
+    let col = at - text[..at].rfind('\n').map_or(0, |p| p + 1) + 1;
+    format!("{line}:{col}")
+}
+
+// Protects spanned, precise parser and resolver errors: each names the item at fault at its
+// line and column.
+#[test]
+fn description_errors_are_spanned_and_precise() {
+    let cases = [
+        (
+            "phi = sin(k*pi*s/l);",
+            "phi = sin(k*pi*s/L);",
+            "L",
+            "undefined name `L`",
+        ),
+        (
+            "parameter T = tension in N, positive;",
+            "parameter T = tensile in N, positive;",
+            "tensile",
+            "reads `tensile`, which is not a KernelInputs field",
+        ),
+        (
+            "entry M[i in out_of_plane",
+            "entry Q[i in out_of_plane",
+            "Q[",
+            "unknown matrix `Q`",
+        ),
+        (
+            "family anti[j in 1..=8]: in_plane",
+            "family anti[j in 1..=8]: inplane",
+            "inplane",
+            "unknown plane `inplane`",
+        ),
+        (
+            "    parity odd;\n    phi = sin(2",
+            "    parity even;\n    phi = sin(2",
+            "parity even;\n    phi = sin(2",
+            "anti1: `phi` is not even about mid-span",
+        ),
+        (
+            "phi = cos(b[j] * (s/l - 1/2))",
+            "phi = cos(b[j] * (s/l - 1/2)) * b",
+            "b - cos",
+            "parameter `b` is indexed",
+        ),
+        ("let r = EI/GJ;", "let r = EI/GJ", "let q", "expected `;`"),
+    ];
+    for (from, to, at, message) in cases {
+        let text = STANDARD_DESCRIPTION.replacen(from, to, 1);
+        let rendered = error_of_edit(from, to);
+        let expected_at = format!("cable.gal:{}", position_of(&text, at));
+        assert!(
+            rendered.starts_with(&expected_at),
+            "`{to}`: {rendered} (expected at {expected_at})"
+        );
+        assert!(
+            rendered.contains(message),
+            "`{to}`: {rendered} (expected `{message}`)"
+        );
+    }
+}

@@ -1,0 +1,82 @@
+//! Review snapshots (insta): the generated source of every catalogue kernel and its matrices
+//! at pinned inputs (10 significant digits), one snapshot per trial set, named by it; and a
+//! check that no snapshot is left unreferenced.
+
+mod common;
+
+use gallop_codegen::regen::{generate, workspace_root};
+use gallop_generated::CATALOGUE;
+
+fn format_matrices(mats: &[Vec<f64>; 4], n: usize) -> String {
+    let mut out = String::new();
+    for (label, mat) in ["M", "C", "K", "H"].iter().zip(mats) {
+        out.push_str(&format!("{label}:\n"));
+        for row in mat.chunks(n) {
+            let cells: Vec<String> = row.iter().map(|x| format!("{x:>17.9e}")).collect();
+            out.push_str(&cells.join(" "));
+            out.push('\n');
+        }
+    }
+    out
+}
+
+// Protects the reviewed generated source of every catalogue kernel (a change must be
+// reviewed with `cargo insta review`).
+#[test]
+fn generated_source_snapshots() {
+    let generation = generate(&workspace_root()).expect("regen succeeds");
+    for entry in CATALOGUE {
+        let path = format!("generated/src/kernels/{}.rs", entry.name);
+        let file = generation
+            .files
+            .iter()
+            .find(|f| f.path == path)
+            .expect("kernel file generated");
+        insta::assert_snapshot!(format!("source_{}", entry.name), file.contents);
+    }
+}
+
+// Protects the matrices of every catalogue kernel at the sample cable (U = 7.3 m/s, CS1-like),
+// rounded to 10 significant digits.
+#[test]
+fn matrix_snapshots_at_pinned_inputs() {
+    let inputs = common::sample_cable_inputs();
+    for entry in CATALOGUE {
+        let mats = common::kernel_matrices(entry, &inputs);
+        insta::assert_snapshot!(
+            format!("matrices_{}", entry.name),
+            format_matrices(&mats, entry.dim())
+        );
+    }
+}
+
+// Protects against stale review files: every snapshot names a catalogue kernel.
+#[test]
+fn no_unreferenced_snapshots() {
+    let dir = workspace_root().join("codegen/tests/snapshots");
+    let mut unreferenced = Vec::new();
+    for file in std::fs::read_dir(&dir).expect("snapshot directory") {
+        let name = file
+            .expect("entry")
+            .file_name()
+            .to_string_lossy()
+            .into_owned();
+        let Some(stem) = name
+            .strip_prefix("snapshots__")
+            .and_then(|n| n.strip_suffix(".snap"))
+        else {
+            unreferenced.push(name);
+            continue;
+        };
+        let kernel = stem
+            .strip_prefix("source_")
+            .or_else(|| stem.strip_prefix("matrices_"));
+        if !kernel.is_some_and(|k| CATALOGUE.iter().any(|e| e.name == k)) {
+            unreferenced.push(name);
+        }
+    }
+    assert!(
+        unreferenced.is_empty(),
+        "unreferenced snapshots: {unreferenced:?}"
+    );
+}
