@@ -66,3 +66,36 @@ pub fn format_file(tokens: TokenStream) -> Result<String, Diagnostic> {
         .map_err(|e| Diagnostic::plain(format!("the generated code does not parse: {e}")))?;
     Ok(prettyplease::unparse(&file))
 }
+
+/// The expansion of `assembler!{ … }` (the proc-macro front end, `gallop-macros`): an
+/// optional inline `description { … }` (else [`STANDARD_DESCRIPTION`]) and one or more
+/// `kernel NAME = [in-plane…; out-of-plane…];`, each becoming `NAME(inputs) ->
+/// KernelMatrices<N>` and `NAME_row_major`, referring to `::gallop_generated`. Mistakes are
+/// diagnostics at the span of the offending token.
+pub fn expand_assembler(input: TokenStream) -> Result<TokenStream, Diagnostic> {
+    let parsed: parse::MacroInput = syn::parse2(input)?;
+    let model = match parsed.description {
+        Some(description) => ir::resolve(description)?,
+        None => load_model(STANDARD_DESCRIPTION).map_err(|d| {
+            Diagnostic::plain(format!(
+                "the standard description {STANDARD_DESCRIPTION_PATH} is invalid: {}",
+                d.message
+            ))
+        })?,
+    };
+    let mut out = TokenStream::new();
+    let mut names: Vec<String> = Vec::new();
+    for request in &parsed.kernels {
+        let name = request.name.to_string();
+        if names.contains(&name) {
+            return Err(Diagnostic::at(
+                request.name.span(),
+                format!("kernel `{name}` is defined twice"),
+            ));
+        }
+        names.push(name);
+        let kernel = generate_kernel(&model, request, &EmitOptions::external())?;
+        out.extend(kernel.tokens);
+    }
+    Ok(out)
+}

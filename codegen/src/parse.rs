@@ -669,7 +669,7 @@ impl Parse for KernelRequest {
             in_plane.push(parse_function_name(&inner)?);
             if inner.peek(Token![,]) {
                 inner.parse::<Token![,]>()?;
-            } else if !inner.peek(Token![;]) {
+            } else if !inner.peek(Token![;]) && !inner.is_empty() {
                 return Err(inner.error("expected `,` or `;` between trial functions"));
             }
         }

@@ -1,0 +1,79 @@
+//! `assembler!` expands into kernels that compile and agree with quadrature.
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
+
+use gallop_generated::{KernelEntry, KernelInputs};
+
+gallop_macros::assembler! {
+    kernel custom = [sym2, anti1; w1, w3];
+}
+
+gallop_macros::assembler! {
+    description {
+        coordinate s from 0 to l;
+        parameter l = span in m, positive;
+        parameter m = mass in kg/m, positive;
+        parameter T = tension in N, positive;
+        family v[j in 1..=3]: in_plane {
+            if odd(j) { parity even; } else { parity odd; }
+            phi = sin(j*pi*s/l);
+        }
+        family w[k in 1..=3]: out_of_plane {
+            if odd(k) { parity even; } else { parity odd; }
+            phi = sin(k*pi*s/l);
+            theta = 0;
+        }
+        entry M[i in in_plane, j in in_plane] = m*int(phi[i]*phi[j]);
+        entry K[i in out_of_plane, j in out_of_plane] = T*int(d(phi[i])*d(phi[j]));
+    }
+    kernel string = [v1, v2; w3];
+}
+
+// Protects the macro front end: a custom trial set {sym2, anti1; w1, w3} compiled through
+// `assembler!` agrees with quadrature within 1e-10 relative at the sample cable and at seeded
+// points of the SPEC §9 box.
+#[test]
+fn custom_kernel_agrees_with_quadrature() {
+    let entry = KernelEntry {
+        name: "custom",
+        in_plane: &["sym2", "anti1"],
+        out_of_plane: &[1, 3],
+        kernel: custom_row_major,
+    };
+    let mut rng = common::Rng(7);
+    let mut points: Vec<KernelInputs> = vec![common::sample_cable_inputs()];
+    points.extend((0..20).map(|_| common::random_inputs(&mut rng)));
+    for inputs in &points {
+        let got = common::kernel_matrices(&entry, inputs);
+        let want = common::quadrature_matrices(&entry, inputs);
+        for (g, w) in got.iter().zip(&want) {
+            let e = common::relative_error(g, w);
+            assert!(e <= 1e-10, "relative error {e:e} at {inputs:?}");
+        }
+    }
+    // The typed entry point returns the same matrices.
+    let typed = custom(&points[0]);
+    assert_eq!(
+        typed.m[(0, 0)],
+        common::kernel_matrices(&entry, &points[0])[0][0]
+    );
+}
+
+// Protects inline descriptions: a small string model gives M = m l/2 and K = T (3 pi/l)² l/2.
+#[test]
+fn inline_description_expands_and_runs() {
+    let mut inputs = common::sample_cable_inputs();
+    inputs.span = 100.0;
+    let mats = string(&inputs);
+    let l = inputs.span;
+    assert!((mats.m[(0, 0)] - inputs.mass * l / 2.0).abs() < 1e-12 * inputs.mass * l);
+    assert_eq!(mats.m[(0, 1)], 0.0);
+    let k = inputs.tension * (3.0 * std::f64::consts::PI / l).powi(2) * l / 2.0;
+    assert!(
+        (mats.k[(2, 2)] - k).abs() < 1e-12 * k,
+        "{} vs {k}",
+        mats.k[(2, 2)]
+    );
+    assert_eq!(mats.h, nalgebra::SMatrix::<f64, 3, 3>::zeros());
+}

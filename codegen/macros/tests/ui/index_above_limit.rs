@@ -1,0 +1,2 @@
+gallop_macros::assembler! { kernel k = [sym1; w9]; }
+fn main() {}
