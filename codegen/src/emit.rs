@@ -323,3 +323,57 @@ fn poly_tokens(atoms: &Atoms, p: &Poly, names: &HashMap<AtomId, Ident>) -> Token
     }
     out
 }
+
+/// A readable listing of a lowered kernel (the `symbolic`/`cse` stages printed): every bound
+/// atom in evaluation order, then the nonzero entries, for `regen --explain NAME`.
+pub fn explain(kernel: &LoweredKernel) -> String {
+    let names = binding_names(kernel);
+    let atoms = &kernel.atoms;
+    let mut out = format!(
+        "kernel {} for {}\n",
+        kernel.spec.name,
+        kernel.spec.trial_set()
+    );
+    for a in reachable_atoms(kernel) {
+        let Some(name) = names.get(&a) else { continue };
+        let named = |b: AtomId| match atoms.get(b) {
+            Atom::Part(of, imag) => names
+                .get(of)
+                .map(|n| format!("{n}.{}", if *imag { "im" } else { "re" })),
+            _ => names.get(&b).map(|n| n.to_string()),
+        };
+        let show = |p: &Poly| atoms.show_named(p, &named);
+        let value = match atoms.get(a) {
+            Atom::Param { source, .. } => source.clone(),
+            Atom::Pi => "pi".into(),
+            Atom::Let(_, p) => show(p),
+            Atom::Func(f, p) => format!("{}({})", format!("{f:?}").to_lowercase(), show(p)),
+            Atom::CosMoment(0, y) => format!("sinc({})", show(y)),
+            Atom::CosMoment(k, y) => format!("cos_moment({k}, {})", show(y)),
+            Atom::SinMoment(k, y) => format!("sin_moment({k}, {})", show(y)),
+            Atom::EpReal(k, y) => format!("E_{k}({})", show(y)),
+            Atom::EpComplex(k, re, im) => format!("E_{k}({} + i ({}))", show(re), show(im)),
+            Atom::Part(..) => continue,
+        };
+        out.push_str(&format!("  {name} = {value}\n"));
+    }
+    let trial: Vec<&str> = kernel
+        .spec
+        .functions
+        .iter()
+        .map(|f| f.name.as_str())
+        .collect();
+    for (mi, matrix) in MATRICES.iter().enumerate() {
+        for (r, row) in kernel.entries[mi].iter().enumerate() {
+            for (c, entry) in row.iter().enumerate() {
+                if let Some(a) = entry {
+                    out.push_str(&format!(
+                        "{matrix}[{}, {}] = {}\n",
+                        trial[r], trial[c], names[a]
+                    ));
+                }
+            }
+        }
+    }
+    out
+}

@@ -8,9 +8,7 @@ use crate::parse::{
     BinOp, Description, EntryRule, Expr, Family, FunctionName, KernelRequest, ParamDecl, Parity,
     Plane, Stmt,
 };
-use crate::symbolic::{
-    Atom, AtomId, Atoms, Func, Poly, Quasi, Rational, TermKey, Trig, integrate_span,
-};
+use crate::symbolic::{Atom, AtomId, Atoms, Func, Poly, Quasi, Rational, TermKey, integrate_span};
 use num_traits::{Signed, ToPrimitive, Zero};
 use proc_macro2::{Ident, Span};
 use std::collections::HashMap;
@@ -165,6 +163,14 @@ fn check_parameters(model: &Model) -> Result<(), Diagnostic> {
                 format!("parameter `{name}` is declared twice"),
             ));
         }
+        if is_reserved_binding(&name) {
+            return Err(Diagnostic::at(
+                p.name.span(),
+                format!(
+                    "parameter name `{name}` is reserved for the generated code (`inputs`, `out`, and names ending in `_<digits>`)"
+                ),
+            ));
+        }
         if name == model.coordinate || name == "pi" || FUNCTIONS.contains(&name.as_str()) {
             return Err(Diagnostic::at(
                 p.name.span(),
@@ -219,6 +225,15 @@ fn check_parameters(model: &Model) -> Result<(), Diagnostic> {
         ));
     }
     Ok(())
+}
+
+/// Names the emitted code uses for its own bindings (`inputs`, `out`, `int_3`, `m_0_1`, …),
+/// which a parameter must not take.
+fn is_reserved_binding(name: &str) -> bool {
+    let numbered = name
+        .rsplit_once('_')
+        .is_some_and(|(_, tail)| !tail.is_empty() && tail.bytes().all(|b| b.is_ascii_digit()));
+    matches!(name, "inputs" | "out") || numbered
 }
 
 /// `aero.c2th`.
@@ -950,7 +965,6 @@ impl<'m> Lowerer<'m> {
                 out = out.plus_term(key, coef.scale(sign.into()));
             }
         }
-        let _ = Trig::One;
         Ok(out)
     }
 }

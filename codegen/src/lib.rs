@@ -7,6 +7,8 @@
 //! [`format_file`] (`prettyplease`). The `regen` binary ([`regen`]) and the `assembler!`
 //! proc macro (`gallop-macros`) are two front ends of [`generate_kernel`].
 
+#![warn(missing_docs)]
+
 pub mod catalogue;
 pub mod emit;
 pub mod error;

@@ -549,12 +549,18 @@ fn parse_primary(input: ParseStream) -> syn::Result<Expr> {
     if input.peek(syn::LitInt) {
         let lit: syn::LitInt = input.parse()?;
         let n = lit.base10_parse::<i128>()?;
+        if n.unsigned_abs() >= 1 << 64 {
+            return Err(syn::Error::new(
+                lit.span(),
+                "an integer above 2^64 is out of the exact range",
+            ));
+        }
         return Ok(Expr::Num(Rational::from_integer(n), lit.span()));
     }
     if input.peek(syn::LitFloat) {
         let lit: syn::LitFloat = input.parse()?;
         let value = decimal_to_rational(lit.base10_digits())
-            .ok_or_else(|| syn::Error::new(lit.span(), "write numbers as plain decimals"))?;
+            .ok_or_else(|| syn::Error::new(lit.span(), "a number must be a plain decimal with at most about 19 significant digits and |exponent| ≤ 19"))?;
         return Ok(Expr::Num(value, lit.span()));
     }
     if input.peek(syn::Ident) {
@@ -588,8 +594,15 @@ fn decimal_to_rational(digits: &str) -> Option<Rational> {
     let (int, frac) = mantissa.split_once('.').unwrap_or((mantissa, ""));
     let n: i128 = format!("{int}{frac}").parse().ok()?;
     let shift = exp - frac.len() as i32;
-    let ten = Rational::from_integer(10);
-    Some(Rational::from_integer(n) * num_traits::pow::Pow::pow(ten, shift))
+    let power = 10_i128.checked_pow(shift.unsigned_abs())?;
+    let value = if shift >= 0 {
+        Rational::from_integer(n.checked_mul(power)?)
+    } else {
+        Rational::new(n, power)
+    };
+    // Keep literals far from the i128 range so exact products cannot overflow.
+    (value.numer().unsigned_abs() < 1 << 64 && value.denom().unsigned_abs() < 1 << 64)
+        .then_some(value)
 }
 
 /// A trial function named in a kernel request, `sym2` → (`sym`, 2).

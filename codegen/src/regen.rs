@@ -133,6 +133,24 @@ fn catalogue_module(catalogue: &[CatalogueEntry]) -> Result<String, crate::Diagn
     ))
 }
 
+/// The lowered form of catalogue kernel `name`, printed (`regen --explain NAME`).
+pub fn explain(root: &Path, name: &str) -> Result<String, RegenError> {
+    let text = read(root, STANDARD_DESCRIPTION_PATH)?;
+    let model = load_model(&text)
+        .map_err(|d| RegenError::Description(d.render(STANDARD_DESCRIPTION_PATH)))?;
+    let catalogue = parse_catalogue(&read(root, CATALOGUE_PATH)?)
+        .map_err(|d| RegenError::Description(d.render(CATALOGUE_PATH)))?;
+    let entry = catalogue.iter().find(|e| e.name == name).ok_or_else(|| {
+        RegenError::Description(format!("{CATALOGUE_PATH}: no kernel named `{name}`"))
+    })?;
+    let fail = |d: crate::Diagnostic| {
+        RegenError::Description(format!("{CATALOGUE_PATH}: kernel `{name}`: {}", d.message))
+    };
+    let spec = crate::ir::resolve_request(&model, &entry.request().map_err(fail)?).map_err(fail)?;
+    let lowered = crate::ir::lower_kernel(&model, &spec).map_err(fail)?;
+    Ok(crate::emit::explain(&lowered))
+}
+
 /// A checked-in file that differs from what regen produces now.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Staleness {

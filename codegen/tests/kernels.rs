@@ -227,3 +227,24 @@ fn short_slices_are_an_error() {
         .unwrap_err();
     assert_eq!((err.needed, err.given), (4, 1));
 }
+
+// Protects the whole SPEC §9 box more densely than the default run (about a minute in
+// release): 300 seeded points per catalogue kernel, same 1e-10 criterion.
+#[test]
+#[ignore = "stress run: cargo test --release -p gallop-codegen --test kernels -- --ignored"]
+fn stress_every_kernel_on_the_box() {
+    let mut rng = Rng(99);
+    let mut worst: f64 = 0.0;
+    for entry in CATALOGUE {
+        for p in 0..300 {
+            let inputs = random_inputs(&mut rng);
+            worst = worst.max(assert_agrees(
+                entry,
+                &inputs,
+                1e-10,
+                &format!("stress point {p}"),
+            ));
+        }
+    }
+    println!("worst relative error over 300 points per kernel: {worst:e}");
+}

@@ -6,6 +6,8 @@
 //! `model/galerkin/cable.gal` and the catalogue `generated/catalogue.toml`; [`inputs`],
 //! [`kernel`] and [`support`] are hand-written.
 
+#![warn(missing_docs)]
+
 pub mod inputs;
 pub mod kernel;
 #[rustfmt::skip] // written by regen (prettyplease); `regen --check` compares it byte for byte

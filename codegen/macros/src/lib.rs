@@ -11,6 +11,8 @@
 //! The calling crate depends on `gallop-generated` (the kernels call its `support`
 //! functions). Mistakes are `compile_error!`s at the offending token.
 
+#![warn(missing_docs)]
+
 use proc_macro::TokenStream;
 
 /// Generates `NAME(inputs: &KernelInputs) -> KernelMatrices<N>` and

@@ -1,8 +1,10 @@
 //! `regen`: writes `generated/src/kernels/` from `model/galerkin/cable.gal` and
 //! `generated/catalogue.toml`; `--check` exits non-zero naming every stale, missing or extra
-//! file; `--stats` prints per kernel `(m, n)`, lines, distinct transcendental calls and time.
+//! file; `--stats` prints per kernel `(m, n)`, lines, distinct transcendental calls and time;
+//! `--explain KERNEL` prints its lowered, exact form (atoms, bindings, entries). `--root DIR`
+//! (before the others) works on another checkout.
 
-use gallop_codegen::regen::{check, generate, workspace_root, write};
+use gallop_codegen::regen::{check, explain, generate, workspace_root, write};
 use std::process::ExitCode;
 
 fn main() -> ExitCode {
@@ -15,17 +17,29 @@ fn main() -> ExitCode {
         match a.as_str() {
             "--check" => check_only = true,
             "--stats" => stats = true,
+            "--explain" => match it.next() {
+                Some(name) => {
+                    return match explain(&root, name) {
+                        Ok(text) => {
+                            print!("{text}");
+                            ExitCode::SUCCESS
+                        }
+                        Err(e) => fail(&e.to_string()),
+                    };
+                }
+                None => return fail("`--explain` needs a kernel name"),
+            },
             "--root" => match it.next() {
                 Some(dir) => root = dir.into(),
                 None => return fail("`--root` needs a directory"),
             },
             "-h" | "--help" => {
-                println!("usage: regen [--check] [--stats] [--root DIR]");
+                println!("usage: regen [--root DIR] [--check] [--stats] [--explain KERNEL]");
                 return ExitCode::SUCCESS;
             }
             other => {
                 return fail(&format!(
-                    "unknown argument `{other}` (expected --check, --stats, --root DIR)"
+                    "unknown argument `{other}` (expected --check, --stats, --explain KERNEL, --root DIR)"
                 ));
             }
         }

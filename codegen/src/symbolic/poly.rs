@@ -421,6 +421,11 @@ impl Atoms {
 
     /// A readable rendering of `p` (for tests, errors and `Display` of stages).
     pub fn show(&self, p: &Poly) -> String {
+        self.show_named(p, &|_| None)
+    }
+
+    /// [`Atoms::show`] with some atoms written by a given name (the emitted bindings).
+    pub fn show_named(&self, p: &Poly, name: &dyn Fn(AtomId) -> Option<String>) -> String {
         if p.is_zero() {
             return "0".into();
         }
@@ -430,7 +435,7 @@ impl Atoms {
                     let mut s = format!("{c}");
                     for &(a, e) in &m.0 {
                         s.push('·');
-                        s.push_str(&self.show_atom(a));
+                        s.push_str(&name(a).unwrap_or_else(|| self.show_atom(a)));
                         if e != 1 {
                             s.push_str(&format!("^{e}"));
                         }
@@ -446,7 +451,9 @@ impl Atoms {
         match self.get(a) {
             Atom::Param { name, .. } => name.clone(),
             Atom::Pi => "pi".into(),
-            Atom::Func(f, arg) => format!("{f:?}({})", self.show(arg)).to_lowercase(),
+            Atom::Func(f, arg) => {
+                format!("{}({})", format!("{f:?}").to_lowercase(), self.show(arg))
+            }
             Atom::CosMoment(p, y) => format!("cosm{p}({})", self.show(y)),
             Atom::SinMoment(p, y) => format!("sinm{p}({})", self.show(y)),
             Atom::EpReal(p, y) => format!("E{p}({})", self.show(y)),
