@@ -1,6 +1,5 @@
-//! `assembler!` expands into kernels that compile and agree with quadrature.
+//! `assembler!` (gallop-macros) expands into kernels that compile and agree with quadrature.
 
-#[path = "../../tests/common/mod.rs"]
 mod common;
 
 use gallop_generated::{KernelEntry, KernelInputs};
@@ -75,5 +74,5 @@ fn inline_description_expands_and_runs() {
         "{} vs {k}",
         mats.k[(2, 2)]
     );
-    assert_eq!(mats.h, nalgebra::SMatrix::<f64, 3, 3>::zeros());
+    assert!(mats.h.iter().all(|&x| x == 0.0), "no H rule: H = 0");
 }
