@@ -905,7 +905,7 @@ impl<'m> Lowerer<'m> {
                 )))
             }
             "d" => Ok(v.derivative(&mut self.atoms)),
-            "sin" | "cos" | "exp" => self.transcendental(&name, &v, arg.span()),
+            "sin" | "cos" | "exp" => self.transcendental(&name, &v, id.span()),
             "expm1" | "sqrt" => {
                 let c = v.as_constant().ok_or_else(|| {
                     Diagnostic::at(

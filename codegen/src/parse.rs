@@ -11,6 +11,8 @@
 //! range       := IDENT "in" INT "..=" INT
 //! stmt        := "let" IDENT "=" expr ";" | IDENT "=" expr ";" | "parity" ("even" | "odd") ";"
 //!              | "if" ("odd" | "even") "(" expr ")" "{" stmt* "}" "else" "{" stmt* "}"
+//!                (decided at generation time; the branches do not open a scope, so a `let`
+//!                inside one is visible after it)
 //! expr        := sums, products, unary minus, "^" (integer powers), calls f(expr, …),
 //!                indexing name[expr, …], numbers, names
 //! ```
@@ -193,7 +195,8 @@ impl Expr {
     /// Where the expression starts.
     pub fn span(&self) -> Span {
         match self {
-            Expr::Num(_, s) | Expr::Binary(.., s) | Expr::Neg(_, s) => *s,
+            Expr::Num(_, s) | Expr::Neg(_, s) => *s,
+            Expr::Binary(_, lhs, ..) => lhs.span(),
             Expr::Name(i) | Expr::Index(i, _) | Expr::Call(i, _) => i.span(),
         }
     }
@@ -723,5 +726,31 @@ pub fn split_function_name(ident: Ident) -> FunctionName {
         family: family.to_string(),
         index: digits.parse().ok(),
         ident,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Protects exact decimals: literals become exact rationals, never rounded floats.
+    #[test]
+    fn decimals_are_exact_rationals() {
+        assert_eq!(decimal_to_rational("0.5"), Some(Rational::new(1, 2)));
+        assert_eq!(decimal_to_rational("1e-3"), Some(Rational::new(1, 1000)));
+        assert_eq!(
+            decimal_to_rational("2.5e2"),
+            Some(Rational::from_integer(250))
+        );
+        assert_eq!(decimal_to_rational("1e40"), None);
+    }
+
+    // Protects the split of trial-function names into family and index.
+    #[test]
+    fn function_names_split_into_family_and_index() {
+        let f = split_function_name(Ident::new("anti12", Span::call_site()));
+        assert_eq!((f.family.as_str(), f.index), ("anti", Some(12)));
+        let f = split_function_name(Ident::new("sym", Span::call_site()));
+        assert_eq!((f.family.as_str(), f.index), ("sym", None));
     }
 }

@@ -165,6 +165,24 @@ fn description_errors_are_spanned_and_precise() {
             "parameter `b` is indexed",
         ),
         ("let r = EI/GJ;", "let r = EI/GJ", "let q", "expected `;`"),
+        (
+            "        let C2 = C1;",
+            "        let C2 = -C1;",
+            "parity even; } else",
+            "w1: `theta` is not even about mid-span",
+        ),
+        (
+            "phi = sin(2*j*pi*s/l);",
+            "phi = sin(2*j*pi*s/l)*exp(c2v*s);",
+            "exp(c2v",
+            "has no sign known from the positivity facts",
+        ),
+        (
+            "phi = sin(2*j*pi*s/l);",
+            "phi = sin(2*j*pi*s/l)*tan(s);",
+            "tan(s)",
+            "unknown function `tan`",
+        ),
     ];
     for (from, to, at, message) in cases {
         let text = STANDARD_DESCRIPTION.replacen(from, to, 1);

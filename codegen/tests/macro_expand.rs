@@ -76,3 +76,58 @@ fn inline_description_expands_and_runs() {
     );
     assert!(mats.h.iter().all(|&x| x == 0.0), "no H rule: H = 0");
 }
+
+gallop_macros::assembler! {
+    description {
+        coordinate s from 0 to l;
+        parameter l = span in m, positive;
+        parameter T = tension in N, positive;
+        family v[j in 1..=1]: in_plane { parity even; phi = cos(pi*(s/l - 1/2)); }
+        family w[k in 1..=8]: out_of_plane {
+            if odd(k) { parity even; } else { parity odd; }
+            phi = sin(k*pi*s/l);
+            theta = 0;
+        }
+        entry K[i in out_of_plane, j in out_of_plane] = T*int(d(phi[i])*d(phi[j]));
+    }
+    kernel stiffness_by_slopes = [v1; w1, w2, w3, w5, w8];
+}
+
+gallop_macros::assembler! {
+    description {
+        coordinate s from 0 to l;
+        parameter l = span in m, positive;
+        parameter T = tension in N, positive;
+        family v[j in 1..=1]: in_plane { parity even; phi = cos(pi*(s/l - 1/2)); }
+        family w[k in 1..=8]: out_of_plane {
+            if odd(k) { parity even; } else { parity odd; }
+            phi = sin(k*pi*s/l);
+            theta = 0;
+        }
+        entry K[i in out_of_plane, j in out_of_plane] = -T*int(phi[i]*d(d(phi[j])));
+    }
+    kernel stiffness_by_curvature = [v1; w1, w2, w3, w5, w8];
+}
+
+// Protects SPEC §6 "K_ww = T ∫ phi' phi' = −T ∫ phi phi'' (both forms must agree)": the two
+// descriptions give the same matrix, and its off-diagonal entries are exactly zero.
+#[test]
+fn both_forms_of_the_out_of_plane_stiffness_agree() {
+    let inputs = common::sample_cable_inputs();
+    let a = stiffness_by_slopes(&inputs).k;
+    let b = stiffness_by_curvature(&inputs).k;
+    for i in 0..6 {
+        for j in 0..6 {
+            assert!(
+                (a[(i, j)] - b[(i, j)]).abs() <= 1e-14 * a.amax(),
+                "K({i}, {j}): {} vs {}",
+                a[(i, j)],
+                b[(i, j)]
+            );
+            if i != j {
+                assert_eq!(a[(i, j)], 0.0, "K({i}, {j}) by slopes");
+                assert_eq!(b[(i, j)], 0.0, "K({i}, {j}) by curvature");
+            }
+        }
+    }
+}

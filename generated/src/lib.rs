@@ -23,3 +23,17 @@ pub use kernels::CATALOGUE;
 pub fn find_kernel(in_plane: &[&str], out_of_plane: &[u32]) -> Option<&'static KernelEntry> {
     CATALOGUE.iter().find(|e| e.matches(in_plane, out_of_plane))
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Protects trial-set lookup: a set matches its kernel in any order, and only its kernel.
+    #[test]
+    fn kernels_are_found_by_trial_set_in_any_order() {
+        let e = find_kernel(&["anti1", "sym1"], &[2, 1]).expect("catalogue set");
+        assert_eq!(e.name, "sym1_anti1_w1to2");
+        assert!(find_kernel(&["sym2"], &[1]).is_none());
+        assert!(find_kernel(&["sym1"], &[1, 1]).is_none());
+    }
+}
