@@ -200,7 +200,18 @@ fn binding_names(kernel: &LoweredKernel) -> HashMap<AtomId, Ident> {
             Atom::SinMoment(..) => "sinm",
             Atom::EpReal(..) | Atom::EpComplex(..) => "ep",
             Atom::Part(..) => continue,
-            Atom::Let(kind, _) => kind,
+            Atom::Let(kind, _) if kind != "int" && kind != "entry" => {
+                let taken = |n: &str| names.values().any(|v: &Ident| v == n);
+                let name = if taken(kind) {
+                    counter += 1;
+                    format!("{kind}_{counter}")
+                } else {
+                    kind.clone()
+                };
+                names.insert(a, Ident::new(&name, Span::call_site()));
+                continue;
+            }
+            Atom::Let(kind, _) => kind.as_str(),
         };
         counter += 1;
         names.insert(a, format_ident!("{}_{}", kind, counter));

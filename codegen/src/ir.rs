@@ -446,7 +446,9 @@ pub fn lower_kernel(model: &Model, spec: &KernelSpec) -> Result<LoweredKernel, D
         m.into_iter()
             .map(|row| {
                 row.into_iter()
-                    .map(|p| (!p.is_zero()).then(|| lower.atoms.intern(Atom::Let("entry", p))))
+                    .map(|p| {
+                        (!p.is_zero()).then(|| lower.atoms.intern(Atom::Let("entry".into(), p)))
+                    })
                     .collect()
             })
             .collect()
@@ -513,7 +515,7 @@ impl<'m> Lowerer<'m> {
         )];
         let mut fields = HashMap::new();
         let mut parity = None;
-        self.run(&fam.body, &mut scope, &mut fields, &mut parity)?;
+        self.run(&fam.body, &trial.name, &mut scope, &mut fields, &mut parity)?;
         if !fields.contains_key("phi") {
             return Err(Diagnostic::at(
                 fam.name.span(),
@@ -562,6 +564,7 @@ impl<'m> Lowerer<'m> {
     fn run(
         &mut self,
         body: &[Stmt],
+        owner: &str,
         scope: &mut Scope,
         fields: &mut HashMap<String, Quasi>,
         parity: &mut Option<(Parity, Span)>,
@@ -570,6 +573,7 @@ impl<'m> Lowerer<'m> {
             match stmt {
                 Stmt::Let(name, e) => {
                     let v = self.eval(e, scope, None)?;
+                    let v = self.bind_let(&format!("{name}_{owner}"), v);
                     scope.push((name.to_string(), v));
                 }
                 Stmt::Field(name, e) => {
@@ -595,11 +599,29 @@ impl<'m> Lowerer<'m> {
                 } => {
                     let n = self.integer(test, scope)?;
                     let holds = (n.rem_euclid(2) == 1) == *odd;
-                    self.run(if holds { then } else { otherwise }, scope, fields, parity)?;
+                    self.run(
+                        if holds { then } else { otherwise },
+                        owner,
+                        scope,
+                        fields,
+                        parity,
+                    )?;
                 }
             }
         }
         Ok(())
+    }
+
+    /// A multi-term constant `let` (`P`, `G` of the twist) becomes one binding of the kernel,
+    /// so the description's structure shows in the code and products stay short; monomials
+    /// and functions of the coordinate stay inline (they are exact algebra).
+    fn bind_let(&mut self, name: &str, v: Quasi) -> Quasi {
+        match v.as_constant() {
+            Some(p) if p.0.len() >= 2 => Quasi::constant(Poly::atom(
+                self.atoms.intern(Atom::Let(name.to_string(), p)),
+            )),
+            _ => v,
+        }
     }
 
     fn integer(&mut self, e: &Expr, scope: &Scope) -> Result<i128, Diagnostic> {
@@ -871,7 +893,7 @@ impl<'m> Lowerer<'m> {
             return Ok(Quasi::zero());
         }
         Ok(Quasi::constant(Poly::atom(
-            self.atoms.intern(Atom::Let("entry", p.clone())),
+            self.atoms.intern(Atom::Let("entry".into(), p.clone())),
         )))
     }
 
@@ -901,7 +923,7 @@ impl<'m> Lowerer<'m> {
                     return Ok(Quasi::zero());
                 }
                 Ok(Quasi::constant(Poly::atom(
-                    self.atoms.intern(Atom::Let("int", p)),
+                    self.atoms.intern(Atom::Let("int".into(), p)),
                 )))
             }
             "d" => Ok(v.derivative(&mut self.atoms)),

@@ -61,8 +61,9 @@ pub enum Atom {
     EpComplex(u32, Poly, Poly),
     /// Real (`imag = false`) or imaginary part of an [`Atom::EpComplex`].
     Part(AtomId, bool),
-    /// A shared subexpression bound once (an integral, a matrix entry); `kind` names it.
-    Let(&'static str, Poly),
+    /// A shared subexpression bound once: an integral (`int`), a matrix entry (`entry`), or
+    /// a multi-term `let` of a family, named `<let>_<function>` (`P_w3`).
+    Let(String, Poly),
 }
 
 /// A product of atoms to integer powers, sorted by atom.

@@ -14,6 +14,10 @@ pub fn anti1_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let kappa = inputs.kappa;
     let sqrt_2 = (EI / (GJ)).sqrt();
     let inv_3 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_3 / (l * l * GJ)
+        - pi * pi * kappa * inv_3 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_2 * inv_3 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_2 * inv_3 / (l);
     let expm1_4 = (-l * kappa * sqrt_2).exp_m1();
     let T = inputs.tension;
     let int_5 = 2.0 * pi * pi / (l);
@@ -22,10 +26,7 @@ pub fn anti1_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let c3w = inputs.aero.c3w;
     let c3th = inputs.aero.c3th;
     let ep_7 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_2, pi));
-    let int_8 = 2.0 * pi.powi(3) * sqrt_2 * inv_3 * ep_7.im / (l * l * expm1_4)
-        - 0.5 * pi * pi * EI * kappa * inv_3 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_3 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_2 * inv_3 * ep_7.im / (expm1_4);
+    let int_8 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_7.im / (expm1_4);
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
     let k_0_0 = T * int_5;

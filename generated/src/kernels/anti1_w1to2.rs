@@ -14,8 +14,16 @@ pub fn anti1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<3> {
     let kappa = inputs.kappa;
     let sqrt_2 = (EI / (GJ)).sqrt();
     let inv_3 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_3 / (l * l * GJ)
+        - pi * pi * kappa * inv_3 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_2 * inv_3 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_2 * inv_3 / (l);
     let expm1_4 = (-l * kappa * sqrt_2).exp_m1();
     let inv_5 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_5 / (l * l * GJ)
+        - pi * pi * kappa * inv_5 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_2 * inv_5 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_2 * inv_5 / (l);
     let exp_6 = (-l * kappa * sqrt_2).exp();
     let inv_7 = 1.0 / (1.0 + exp_6);
     let T = inputs.tension;
@@ -30,16 +38,10 @@ pub fn anti1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<3> {
         0,
         crate::support::C64::new(-l * kappa * sqrt_2, 2.0 * pi),
     );
-    let int_11 = -4.0 * pi.powi(3) * sqrt_2 * inv_5 * inv_7 * ep_10.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_5 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_5 / (l)
-        + pi * kappa * kappa * sqrt_2 * inv_5 * inv_7 * ep_10.im;
+    let int_11 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_7 * ep_10.im;
     let c3th = inputs.aero.c3th;
     let ep_12 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_2, pi));
-    let int_13 = 2.0 * pi.powi(3) * sqrt_2 * inv_3 * ep_12.im / (l * l * expm1_4)
-        - 0.5 * pi * pi * EI * kappa * inv_3 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_3 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_2 * inv_3 * ep_12.im / (expm1_4);
+    let int_13 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_12.im / (expm1_4);
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
     let k_0_0 = T * int_8;

@@ -14,13 +14,29 @@ pub fn anti1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let kappa = inputs.kappa;
     let sqrt_2 = (EI / (GJ)).sqrt();
     let inv_3 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_3 / (l * l * GJ)
+        - pi * pi * kappa * inv_3 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_2 * inv_3 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_2 * inv_3 / (l);
     let expm1_4 = (-l * kappa * sqrt_2).exp_m1();
     let inv_5 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_5 / (l * l * GJ)
+        - pi * pi * kappa * inv_5 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_2 * inv_5 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_2 * inv_5 / (l);
     let exp_6 = (-l * kappa * sqrt_2).exp();
     let inv_7 = 1.0 / (1.0 + exp_6);
     let inv_8 = 1.0
         / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
+    let P_w3 = -pi * pi * EI * kappa * inv_8 / (l * l * GJ)
+        - pi * pi * kappa * inv_8 / (l * l);
+    let G_w3 = -3.0 * pi.powi(3) * sqrt_2 * inv_8 / (l.powi(3))
+        + 0.3333333333333333 * pi * kappa * kappa * sqrt_2 * inv_8 / (l);
     let inv_9 = 1.0 / (pi * pi / (l * l) + 0.0625 * EI * kappa * kappa / (GJ));
+    let P_w4 = -pi * pi * EI * kappa * inv_9 / (l * l * GJ)
+        - pi * pi * kappa * inv_9 / (l * l);
+    let G_w4 = -4.0 * pi.powi(3) * sqrt_2 * inv_9 / (l.powi(3))
+        + 0.25 * pi * kappa * kappa * sqrt_2 * inv_9 / (l);
     let T = inputs.tension;
     let int_10 = 2.0 * pi * pi / (l);
     let int_11 = 0.5 * pi * pi / (l);
@@ -35,42 +51,24 @@ pub fn anti1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
         0,
         crate::support::C64::new(-l * kappa * sqrt_2, 2.0 * pi),
     );
-    let int_15 = -4.0 * pi.powi(3) * sqrt_2 * inv_5 * inv_7 * ep_14.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_5 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_5 / (l)
-        + pi * kappa * kappa * sqrt_2 * inv_5 * inv_7 * ep_14.im;
-    let int_16 = -8.0 * pi.powi(3) * sqrt_2 * inv_7 * inv_9 * ep_14.im / (l * l)
-        + 0.5 * pi * kappa * kappa * sqrt_2 * inv_7 * inv_9 * ep_14.im;
+    let int_15 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_7 * ep_14.im;
+    let int_16 = 2.0 * l * inv_7 * G_w4 * ep_14.im;
     let c3th = inputs.aero.c3th;
     let ep_17 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_2, pi));
-    let int_18 = 2.0 * pi.powi(3) * sqrt_2 * inv_3 * ep_17.im / (l * l * expm1_4)
-        - 0.5 * pi * pi * EI * kappa * inv_3 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_3 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_2 * inv_3 * ep_17.im / (expm1_4);
-    let int_19 = 6.0 * pi.powi(3) * sqrt_2 * inv_8 * ep_17.im / (l * l * expm1_4)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_2 * inv_8 * ep_17.im
-            / (expm1_4);
+    let int_18 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_17.im / (expm1_4);
+    let int_19 = -2.0 * l * G_w3 * ep_17.im / (expm1_4);
     let ep_20 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_2, 3.0 * pi),
     );
-    let int_21 = 2.0 * pi.powi(3) * sqrt_2 * inv_3 * ep_20.im / (l * l * expm1_4)
-        - 2.0 * pi * kappa * kappa * sqrt_2 * inv_3 * ep_20.im / (expm1_4);
-    let int_22 = 6.0 * pi.powi(3) * sqrt_2 * inv_8 * ep_20.im / (l * l * expm1_4)
-        - 0.5 * pi * pi * EI * kappa * inv_8 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_8 / (l)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_2 * inv_8 * ep_20.im
-            / (expm1_4);
+    let int_21 = -2.0 * l * G_w1 * ep_20.im / (expm1_4);
+    let int_22 = -2.0 * l * G_w3 * ep_20.im / (expm1_4) + 0.5 * l * P_w3;
     let ep_23 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_2, 4.0 * pi),
     );
-    let int_24 = -4.0 * pi.powi(3) * sqrt_2 * inv_5 * inv_7 * ep_23.im / (l * l)
-        + pi * kappa * kappa * sqrt_2 * inv_5 * inv_7 * ep_23.im;
-    let int_25 = -8.0 * pi.powi(3) * sqrt_2 * inv_7 * inv_9 * ep_23.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_9 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_9 / (l)
-        + 0.5 * pi * kappa * kappa * sqrt_2 * inv_7 * inv_9 * ep_23.im;
+    let int_24 = 2.0 * l * G_w2 * inv_7 * ep_23.im;
+    let int_25 = 2.0 * l * inv_7 * G_w4 * ep_23.im + 0.5 * l * P_w4;
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
     let k_0_0 = T * int_10;

@@ -14,6 +14,10 @@ pub fn anti1_w2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let kappa = inputs.kappa;
     let sqrt_2 = (EI / (GJ)).sqrt();
     let inv_3 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_3 / (l * l * GJ)
+        - pi * pi * kappa * inv_3 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_2 * inv_3 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_2 * inv_3 / (l);
     let exp_4 = (-l * kappa * sqrt_2).exp();
     let inv_5 = 1.0 / (1.0 + exp_4);
     let T = inputs.tension;
@@ -27,10 +31,7 @@ pub fn anti1_w2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
         0,
         crate::support::C64::new(-l * kappa * sqrt_2, 2.0 * pi),
     );
-    let int_8 = -4.0 * pi.powi(3) * sqrt_2 * inv_3 * inv_5 * ep_7.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_3 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_3 / (l)
-        + pi * kappa * kappa * sqrt_2 * inv_3 * inv_5 * ep_7.im;
+    let int_8 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_5 * ep_7.im;
     let c3th = inputs.aero.c3th;
     let xi = inputs.damping;
     let m_0_0 = m * int_1;

@@ -21,6 +21,10 @@ pub fn sym1_anti1_anti2_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrice
     let kappa = inputs.kappa;
     let sqrt_7 = (EI / (GJ)).sqrt();
     let inv_8 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_8 / (l * l * GJ)
+        - pi * pi * kappa * inv_8 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_7 * inv_8 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_7 * inv_8 / (l);
     let expm1_9 = (-l * kappa * sqrt_7).exp_m1();
     let T = inputs.tension;
     let int_10 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
@@ -39,24 +43,14 @@ pub fn sym1_anti1_anti2_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrice
     let c2th = inputs.aero.c2th;
     let ep_18 = crate::support::ep_real(0, -l * kappa * sqrt_7);
     let ep_19 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, b1));
-    let int_20 = -2.0 * pi.powi(3) * cos_1 * sqrt_7 * inv_8 * ep_18 / (l * l * expm1_9)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_7 * inv_8 * ep_19.re / (l * l * expm1_9)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_7 * inv_8 * ep_19.im / (l * l * expm1_9)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_8 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_8 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_8 * sinc_15 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_8 * sinc_16 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_8 * sinc_15 / (l)
-        - 0.5 * pi * pi * kappa * inv_8 * sinc_16 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_7 * inv_8 * ep_18 / (expm1_9)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_7 * inv_8 * ep_19.re / (expm1_9)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_7 * inv_8 * ep_19.im / (expm1_9);
+    let int_20 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_18 / (expm1_9)
+        - 2.0 * l * cos_1 * G_w1 * ep_19.re / (expm1_9)
+        - 2.0 * l * sin_2 * G_w1 * ep_19.im / (expm1_9) + 0.5 * l * P_w1 * sinc_15
+        + 0.5 * l * P_w1 * sinc_16;
     let c3th = inputs.aero.c3th;
     let ep_21 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, pi));
-    let int_22 = 2.0 * pi.powi(3) * sqrt_7 * inv_8 * ep_21.im / (l * l * expm1_9)
-        - 0.5 * pi * pi * EI * kappa * inv_8 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_8 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_7 * inv_8 * ep_21.im / (expm1_9);
+    let int_22 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_21.im / (expm1_9);
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_11 * int_11 / (l) + T * int_10;

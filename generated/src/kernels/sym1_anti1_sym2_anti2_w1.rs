@@ -34,6 +34,10 @@ pub fn sym1_anti1_sym2_anti2_w1(
     let kappa = inputs.kappa;
     let sqrt_15 = (EI / (GJ)).sqrt();
     let inv_16 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_16 / (l * l * GJ)
+        - pi * pi * kappa * inv_16 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_15 * inv_16 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_15 * inv_16 / (l);
     let expm1_17 = (-l * kappa * sqrt_15).exp_m1();
     let T = inputs.tension;
     let int_18 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
@@ -61,45 +65,26 @@ pub fn sym1_anti1_sym2_anti2_w1(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b1),
     );
-    let int_34 = -2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_32
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_33.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_15 * inv_16 * ep_33.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_26 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_27 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_26 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_27 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_32 / (expm1_17)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_33.re / (expm1_17)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_15 * inv_16 * ep_33.im / (expm1_17);
+    let int_34 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_32 / (expm1_17)
+        - 2.0 * l * cos_1 * G_w1 * ep_33.re / (expm1_17)
+        - 2.0 * l * sin_2 * G_w1 * ep_33.im / (expm1_17) + 0.5 * l * P_w1 * sinc_26
+        + 0.5 * l * P_w1 * sinc_27;
     let ep_35 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b2),
     );
-    let int_36 = -2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_32
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_35.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_7 * sqrt_15 * inv_16 * ep_35.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_6 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_6 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_29 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_30 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_29 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_30 / (l)
-        + 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_32 / (expm1_17)
-        - 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_35.re / (expm1_17)
-        - 2.0 * pi * sin_7 * kappa * kappa * sqrt_15 * inv_16 * ep_35.im / (expm1_17);
+    let int_36 = -2.0 * l * cos_6 * P_w1 / (pi)
+        + 2.0 * l * cos_6 * G_w1 * ep_32 / (expm1_17)
+        - 2.0 * l * cos_6 * G_w1 * ep_35.re / (expm1_17)
+        - 2.0 * l * sin_7 * G_w1 * ep_35.im / (expm1_17) + 0.5 * l * P_w1 * sinc_29
+        + 0.5 * l * P_w1 * sinc_30;
     let c3th = inputs.aero.c3th;
     let ep_37 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, pi),
     );
-    let int_38 = 2.0 * pi.powi(3) * sqrt_15 * inv_16 * ep_37.im / (l * l * expm1_17)
-        - 0.5 * pi * pi * EI * kappa * inv_16 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_15 * inv_16 * ep_37.im / (expm1_17);
+    let int_38 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_37.im / (expm1_17);
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_19 * int_19 / (l) + T * int_18;

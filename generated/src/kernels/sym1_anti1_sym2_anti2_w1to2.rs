@@ -34,8 +34,16 @@ pub fn sym1_anti1_sym2_anti2_w1to2(
     let kappa = inputs.kappa;
     let sqrt_15 = (EI / (GJ)).sqrt();
     let inv_16 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_16 / (l * l * GJ)
+        - pi * pi * kappa * inv_16 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_15 * inv_16 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_15 * inv_16 / (l);
     let expm1_17 = (-l * kappa * sqrt_15).exp_m1();
     let inv_18 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_18 / (l * l * GJ)
+        - pi * pi * kappa * inv_18 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_15 * inv_18 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_15 * inv_18 / (l);
     let exp_19 = (-l * kappa * sqrt_15).exp();
     let inv_20 = 1.0 / (1.0 + exp_19);
     let T = inputs.tension;
@@ -64,59 +72,36 @@ pub fn sym1_anti1_sym2_anti2_w1to2(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b1),
     );
-    let int_37 = -2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_35
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_36.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_15 * inv_16 * ep_36.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_29 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_30 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_29 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_30 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_35 / (expm1_17)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_36.re / (expm1_17)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_15 * inv_16 * ep_36.im / (expm1_17);
+    let int_37 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_35 / (expm1_17)
+        - 2.0 * l * cos_1 * G_w1 * ep_36.re / (expm1_17)
+        - 2.0 * l * sin_2 * G_w1 * ep_36.im / (expm1_17) + 0.5 * l * P_w1 * sinc_29
+        + 0.5 * l * P_w1 * sinc_30;
     let ep_38 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 2.0 * pi),
     );
-    let int_39 = -4.0 * pi.powi(3) * sqrt_15 * inv_18 * inv_20 * ep_38.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_18 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_18 / (l)
-        + pi * kappa * kappa * sqrt_15 * inv_18 * inv_20 * ep_38.im;
+    let int_39 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_20 * ep_38.im;
     let ep_40 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b2),
     );
-    let int_41 = -2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_35
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_40.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_7 * sqrt_15 * inv_16 * ep_40.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_6 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_6 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_32 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_33 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_32 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_33 / (l)
-        + 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_35 / (expm1_17)
-        - 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_40.re / (expm1_17)
-        - 2.0 * pi * sin_7 * kappa * kappa * sqrt_15 * inv_16 * ep_40.im / (expm1_17);
+    let int_41 = -2.0 * l * cos_6 * P_w1 / (pi)
+        + 2.0 * l * cos_6 * G_w1 * ep_35 / (expm1_17)
+        - 2.0 * l * cos_6 * G_w1 * ep_40.re / (expm1_17)
+        - 2.0 * l * sin_7 * G_w1 * ep_40.im / (expm1_17) + 0.5 * l * P_w1 * sinc_32
+        + 0.5 * l * P_w1 * sinc_33;
     let ep_42 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 4.0 * pi),
     );
-    let int_43 = -4.0 * pi.powi(3) * sqrt_15 * inv_18 * inv_20 * ep_42.im / (l * l)
-        + pi * kappa * kappa * sqrt_15 * inv_18 * inv_20 * ep_42.im;
+    let int_43 = 2.0 * l * G_w2 * inv_20 * ep_42.im;
     let c3th = inputs.aero.c3th;
     let ep_44 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, pi),
     );
-    let int_45 = 2.0 * pi.powi(3) * sqrt_15 * inv_16 * ep_44.im / (l * l * expm1_17)
-        - 0.5 * pi * pi * EI * kappa * inv_16 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_15 * inv_16 * ep_44.im / (expm1_17);
+    let int_45 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_44.im / (expm1_17);
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_22 * int_22 / (l) + T * int_21;

@@ -34,12 +34,24 @@ pub fn sym1_anti1_sym2_anti2_w1to3(
     let kappa = inputs.kappa;
     let sqrt_15 = (EI / (GJ)).sqrt();
     let inv_16 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_16 / (l * l * GJ)
+        - pi * pi * kappa * inv_16 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_15 * inv_16 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_15 * inv_16 / (l);
     let expm1_17 = (-l * kappa * sqrt_15).exp_m1();
     let inv_18 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_18 / (l * l * GJ)
+        - pi * pi * kappa * inv_18 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_15 * inv_18 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_15 * inv_18 / (l);
     let exp_19 = (-l * kappa * sqrt_15).exp();
     let inv_20 = 1.0 / (1.0 + exp_19);
     let inv_21 = 1.0
         / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
+    let P_w3 = -pi * pi * EI * kappa * inv_21 / (l * l * GJ)
+        - pi * pi * kappa * inv_21 / (l * l);
+    let G_w3 = -3.0 * pi.powi(3) * sqrt_15 * inv_21 / (l.powi(3))
+        + 0.3333333333333333 * pi * kappa * kappa * sqrt_15 * inv_21 / (l);
     let T = inputs.tension;
     let int_22 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
     let EA = inputs.ea;
@@ -75,105 +87,53 @@ pub fn sym1_anti1_sym2_anti2_w1to3(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b1),
     );
-    let int_45 = -2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_43
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_44.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_15 * inv_16 * ep_44.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_31 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_32 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_31 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_32 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_43 / (expm1_17)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_44.re / (expm1_17)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_15 * inv_16 * ep_44.im / (expm1_17);
-    let int_46 = -6.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_21 * ep_43
-        / (l * l * expm1_17)
-        + 6.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_21 * ep_44.re / (l * l * expm1_17)
-        + 6.0 * pi.powi(3) * sin_2 * sqrt_15 * inv_21 * ep_44.im / (l * l * expm1_17)
-        + 0.6666666666666666 * pi * cos_1 * EI * kappa * inv_21 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_1 * kappa * inv_21 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_21 * sinc_34 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_21 * sinc_35 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_21 * sinc_34 / (l)
-        + 0.5 * pi * pi * kappa * inv_21 * sinc_35 / (l)
-        + 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_21 * ep_43
-            / (expm1_17)
-        - 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_21 * ep_44.re
-            / (expm1_17)
-        - 0.6666666666666666 * pi * sin_2 * kappa * kappa * sqrt_15 * inv_21 * ep_44.im
-            / (expm1_17);
+    let int_45 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_43 / (expm1_17)
+        - 2.0 * l * cos_1 * G_w1 * ep_44.re / (expm1_17)
+        - 2.0 * l * sin_2 * G_w1 * ep_44.im / (expm1_17) + 0.5 * l * P_w1 * sinc_31
+        + 0.5 * l * P_w1 * sinc_32;
+    let int_46 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
+        + 2.0 * l * cos_1 * G_w3 * ep_43 / (expm1_17)
+        - 2.0 * l * cos_1 * G_w3 * ep_44.re / (expm1_17)
+        - 2.0 * l * sin_2 * G_w3 * ep_44.im / (expm1_17) - 0.5 * l * P_w3 * sinc_34
+        - 0.5 * l * P_w3 * sinc_35;
     let ep_47 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 2.0 * pi),
     );
-    let int_48 = -4.0 * pi.powi(3) * sqrt_15 * inv_18 * inv_20 * ep_47.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_18 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_18 / (l)
-        + pi * kappa * kappa * sqrt_15 * inv_18 * inv_20 * ep_47.im;
+    let int_48 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_20 * ep_47.im;
     let ep_49 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b2),
     );
-    let int_50 = -2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_43
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_49.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_7 * sqrt_15 * inv_16 * ep_49.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_6 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_6 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_37 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_38 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_37 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_38 / (l)
-        + 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_43 / (expm1_17)
-        - 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_49.re / (expm1_17)
-        - 2.0 * pi * sin_7 * kappa * kappa * sqrt_15 * inv_16 * ep_49.im / (expm1_17);
-    let int_51 = -6.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_21 * ep_43
-        / (l * l * expm1_17)
-        + 6.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_21 * ep_49.re / (l * l * expm1_17)
-        + 6.0 * pi.powi(3) * sin_7 * sqrt_15 * inv_21 * ep_49.im / (l * l * expm1_17)
-        + 0.6666666666666666 * pi * cos_6 * EI * kappa * inv_21 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_6 * kappa * inv_21 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_21 * sinc_40 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_21 * sinc_41 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_21 * sinc_40 / (l)
-        + 0.5 * pi * pi * kappa * inv_21 * sinc_41 / (l)
-        + 0.6666666666666666 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_21 * ep_43
-            / (expm1_17)
-        - 0.6666666666666666 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_21 * ep_49.re
-            / (expm1_17)
-        - 0.6666666666666666 * pi * sin_7 * kappa * kappa * sqrt_15 * inv_21 * ep_49.im
-            / (expm1_17);
+    let int_50 = -2.0 * l * cos_6 * P_w1 / (pi)
+        + 2.0 * l * cos_6 * G_w1 * ep_43 / (expm1_17)
+        - 2.0 * l * cos_6 * G_w1 * ep_49.re / (expm1_17)
+        - 2.0 * l * sin_7 * G_w1 * ep_49.im / (expm1_17) + 0.5 * l * P_w1 * sinc_37
+        + 0.5 * l * P_w1 * sinc_38;
+    let int_51 = -0.6666666666666666 * l * cos_6 * P_w3 / (pi)
+        + 2.0 * l * cos_6 * G_w3 * ep_43 / (expm1_17)
+        - 2.0 * l * cos_6 * G_w3 * ep_49.re / (expm1_17)
+        - 2.0 * l * sin_7 * G_w3 * ep_49.im / (expm1_17) - 0.5 * l * P_w3 * sinc_40
+        - 0.5 * l * P_w3 * sinc_41;
     let ep_52 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 4.0 * pi),
     );
-    let int_53 = -4.0 * pi.powi(3) * sqrt_15 * inv_18 * inv_20 * ep_52.im / (l * l)
-        + pi * kappa * kappa * sqrt_15 * inv_18 * inv_20 * ep_52.im;
+    let int_53 = 2.0 * l * G_w2 * inv_20 * ep_52.im;
     let c3th = inputs.aero.c3th;
     let ep_54 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, pi),
     );
-    let int_55 = 2.0 * pi.powi(3) * sqrt_15 * inv_16 * ep_54.im / (l * l * expm1_17)
-        - 0.5 * pi * pi * EI * kappa * inv_16 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_15 * inv_16 * ep_54.im / (expm1_17);
-    let int_56 = 6.0 * pi.powi(3) * sqrt_15 * inv_21 * ep_54.im / (l * l * expm1_17)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_15 * inv_21 * ep_54.im
-            / (expm1_17);
+    let int_55 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_54.im / (expm1_17);
+    let int_56 = -2.0 * l * G_w3 * ep_54.im / (expm1_17);
     let ep_57 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 3.0 * pi),
     );
-    let int_58 = 2.0 * pi.powi(3) * sqrt_15 * inv_16 * ep_57.im / (l * l * expm1_17)
-        - 2.0 * pi * kappa * kappa * sqrt_15 * inv_16 * ep_57.im / (expm1_17);
-    let int_59 = 6.0 * pi.powi(3) * sqrt_15 * inv_21 * ep_57.im / (l * l * expm1_17)
-        - 0.5 * pi * pi * EI * kappa * inv_21 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_21 / (l)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_15 * inv_21 * ep_57.im
-            / (expm1_17);
+    let int_58 = -2.0 * l * G_w1 * ep_57.im / (expm1_17);
+    let int_59 = -2.0 * l * G_w3 * ep_57.im / (expm1_17) + 0.5 * l * P_w3;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_23 * int_23 / (l) + T * int_22;

@@ -32,6 +32,10 @@ pub fn sym1_anti1_sym2_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices
     let kappa = inputs.kappa;
     let sqrt_15 = (EI / (GJ)).sqrt();
     let inv_16 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_16 / (l * l * GJ)
+        - pi * pi * kappa * inv_16 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_15 * inv_16 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_15 * inv_16 / (l);
     let expm1_17 = (-l * kappa * sqrt_15).exp_m1();
     let T = inputs.tension;
     let int_18 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
@@ -58,45 +62,26 @@ pub fn sym1_anti1_sym2_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b1),
     );
-    let int_33 = -2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_31
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_32.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_15 * inv_16 * ep_32.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_25 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_26 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_25 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_26 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_31 / (expm1_17)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_32.re / (expm1_17)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_15 * inv_16 * ep_32.im / (expm1_17);
+    let int_33 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_31 / (expm1_17)
+        - 2.0 * l * cos_1 * G_w1 * ep_32.re / (expm1_17)
+        - 2.0 * l * sin_2 * G_w1 * ep_32.im / (expm1_17) + 0.5 * l * P_w1 * sinc_25
+        + 0.5 * l * P_w1 * sinc_26;
     let ep_34 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b2),
     );
-    let int_35 = -2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_31
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_34.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_7 * sqrt_15 * inv_16 * ep_34.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_6 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_6 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_28 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_29 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_28 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_29 / (l)
-        + 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_31 / (expm1_17)
-        - 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_34.re / (expm1_17)
-        - 2.0 * pi * sin_7 * kappa * kappa * sqrt_15 * inv_16 * ep_34.im / (expm1_17);
+    let int_35 = -2.0 * l * cos_6 * P_w1 / (pi)
+        + 2.0 * l * cos_6 * G_w1 * ep_31 / (expm1_17)
+        - 2.0 * l * cos_6 * G_w1 * ep_34.re / (expm1_17)
+        - 2.0 * l * sin_7 * G_w1 * ep_34.im / (expm1_17) + 0.5 * l * P_w1 * sinc_28
+        + 0.5 * l * P_w1 * sinc_29;
     let c3th = inputs.aero.c3th;
     let ep_36 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, pi),
     );
-    let int_37 = 2.0 * pi.powi(3) * sqrt_15 * inv_16 * ep_36.im / (l * l * expm1_17)
-        - 0.5 * pi * pi * EI * kappa * inv_16 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_15 * inv_16 * ep_36.im / (expm1_17);
+    let int_37 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_36.im / (expm1_17);
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_19 * int_19 / (l) + T * int_18;

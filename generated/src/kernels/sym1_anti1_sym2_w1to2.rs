@@ -32,8 +32,16 @@ pub fn sym1_anti1_sym2_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatri
     let kappa = inputs.kappa;
     let sqrt_15 = (EI / (GJ)).sqrt();
     let inv_16 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_16 / (l * l * GJ)
+        - pi * pi * kappa * inv_16 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_15 * inv_16 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_15 * inv_16 / (l);
     let expm1_17 = (-l * kappa * sqrt_15).exp_m1();
     let inv_18 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_18 / (l * l * GJ)
+        - pi * pi * kappa * inv_18 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_15 * inv_18 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_15 * inv_18 / (l);
     let exp_19 = (-l * kappa * sqrt_15).exp();
     let inv_20 = 1.0 / (1.0 + exp_19);
     let T = inputs.tension;
@@ -61,53 +69,31 @@ pub fn sym1_anti1_sym2_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatri
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b1),
     );
-    let int_36 = -2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_34
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_35.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_15 * inv_16 * ep_35.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_28 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_29 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_28 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_29 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_34 / (expm1_17)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_35.re / (expm1_17)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_15 * inv_16 * ep_35.im / (expm1_17);
+    let int_36 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_34 / (expm1_17)
+        - 2.0 * l * cos_1 * G_w1 * ep_35.re / (expm1_17)
+        - 2.0 * l * sin_2 * G_w1 * ep_35.im / (expm1_17) + 0.5 * l * P_w1 * sinc_28
+        + 0.5 * l * P_w1 * sinc_29;
     let ep_37 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 2.0 * pi),
     );
-    let int_38 = -4.0 * pi.powi(3) * sqrt_15 * inv_18 * inv_20 * ep_37.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_18 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_18 / (l)
-        + pi * kappa * kappa * sqrt_15 * inv_18 * inv_20 * ep_37.im;
+    let int_38 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_20 * ep_37.im;
     let ep_39 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b2),
     );
-    let int_40 = -2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_34
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_39.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_7 * sqrt_15 * inv_16 * ep_39.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_6 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_6 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_31 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_32 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_31 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_32 / (l)
-        + 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_34 / (expm1_17)
-        - 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_39.re / (expm1_17)
-        - 2.0 * pi * sin_7 * kappa * kappa * sqrt_15 * inv_16 * ep_39.im / (expm1_17);
+    let int_40 = -2.0 * l * cos_6 * P_w1 / (pi)
+        + 2.0 * l * cos_6 * G_w1 * ep_34 / (expm1_17)
+        - 2.0 * l * cos_6 * G_w1 * ep_39.re / (expm1_17)
+        - 2.0 * l * sin_7 * G_w1 * ep_39.im / (expm1_17) + 0.5 * l * P_w1 * sinc_31
+        + 0.5 * l * P_w1 * sinc_32;
     let c3th = inputs.aero.c3th;
     let ep_41 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, pi),
     );
-    let int_42 = 2.0 * pi.powi(3) * sqrt_15 * inv_16 * ep_41.im / (l * l * expm1_17)
-        - 0.5 * pi * pi * EI * kappa * inv_16 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_15 * inv_16 * ep_41.im / (expm1_17);
+    let int_42 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_41.im / (expm1_17);
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_22 * int_22 / (l) + T * int_21;

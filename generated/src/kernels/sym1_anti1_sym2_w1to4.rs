@@ -32,13 +32,29 @@ pub fn sym1_anti1_sym2_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatri
     let kappa = inputs.kappa;
     let sqrt_15 = (EI / (GJ)).sqrt();
     let inv_16 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_16 / (l * l * GJ)
+        - pi * pi * kappa * inv_16 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_15 * inv_16 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_15 * inv_16 / (l);
     let expm1_17 = (-l * kappa * sqrt_15).exp_m1();
     let inv_18 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_18 / (l * l * GJ)
+        - pi * pi * kappa * inv_18 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_15 * inv_18 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_15 * inv_18 / (l);
     let exp_19 = (-l * kappa * sqrt_15).exp();
     let inv_20 = 1.0 / (1.0 + exp_19);
     let inv_21 = 1.0
         / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
+    let P_w3 = -pi * pi * EI * kappa * inv_21 / (l * l * GJ)
+        - pi * pi * kappa * inv_21 / (l * l);
+    let G_w3 = -3.0 * pi.powi(3) * sqrt_15 * inv_21 / (l.powi(3))
+        + 0.3333333333333333 * pi * kappa * kappa * sqrt_15 * inv_21 / (l);
     let inv_22 = 1.0 / (pi * pi / (l * l) + 0.0625 * EI * kappa * kappa / (GJ));
+    let P_w4 = -pi * pi * EI * kappa * inv_22 / (l * l * GJ)
+        - pi * pi * kappa * inv_22 / (l * l);
+    let G_w4 = -4.0 * pi.powi(3) * sqrt_15 * inv_22 / (l.powi(3))
+        + 0.25 * pi * kappa * kappa * sqrt_15 * inv_22 / (l);
     let T = inputs.tension;
     let int_23 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
     let EA = inputs.ea;
@@ -74,111 +90,55 @@ pub fn sym1_anti1_sym2_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatri
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b1),
     );
-    let int_46 = -2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_44
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_16 * ep_45.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_15 * inv_16 * ep_45.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_32 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_33 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_32 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_33 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_44 / (expm1_17)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_16 * ep_45.re / (expm1_17)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_15 * inv_16 * ep_45.im / (expm1_17);
-    let int_47 = -6.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_21 * ep_44
-        / (l * l * expm1_17)
-        + 6.0 * pi.powi(3) * cos_1 * sqrt_15 * inv_21 * ep_45.re / (l * l * expm1_17)
-        + 6.0 * pi.powi(3) * sin_2 * sqrt_15 * inv_21 * ep_45.im / (l * l * expm1_17)
-        + 0.6666666666666666 * pi * cos_1 * EI * kappa * inv_21 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_1 * kappa * inv_21 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_21 * sinc_35 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_21 * sinc_36 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_21 * sinc_35 / (l)
-        + 0.5 * pi * pi * kappa * inv_21 * sinc_36 / (l)
-        + 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_21 * ep_44
-            / (expm1_17)
-        - 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_15 * inv_21 * ep_45.re
-            / (expm1_17)
-        - 0.6666666666666666 * pi * sin_2 * kappa * kappa * sqrt_15 * inv_21 * ep_45.im
-            / (expm1_17);
+    let int_46 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_44 / (expm1_17)
+        - 2.0 * l * cos_1 * G_w1 * ep_45.re / (expm1_17)
+        - 2.0 * l * sin_2 * G_w1 * ep_45.im / (expm1_17) + 0.5 * l * P_w1 * sinc_32
+        + 0.5 * l * P_w1 * sinc_33;
+    let int_47 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
+        + 2.0 * l * cos_1 * G_w3 * ep_44 / (expm1_17)
+        - 2.0 * l * cos_1 * G_w3 * ep_45.re / (expm1_17)
+        - 2.0 * l * sin_2 * G_w3 * ep_45.im / (expm1_17) - 0.5 * l * P_w3 * sinc_35
+        - 0.5 * l * P_w3 * sinc_36;
     let ep_48 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 2.0 * pi),
     );
-    let int_49 = -4.0 * pi.powi(3) * sqrt_15 * inv_18 * inv_20 * ep_48.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_18 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_18 / (l)
-        + pi * kappa * kappa * sqrt_15 * inv_18 * inv_20 * ep_48.im;
-    let int_50 = -8.0 * pi.powi(3) * sqrt_15 * inv_20 * inv_22 * ep_48.im / (l * l)
-        + 0.5 * pi * kappa * kappa * sqrt_15 * inv_20 * inv_22 * ep_48.im;
+    let int_49 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_20 * ep_48.im;
+    let int_50 = 2.0 * l * inv_20 * G_w4 * ep_48.im;
     let ep_51 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, b2),
     );
-    let int_52 = -2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_44
-        / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_16 * ep_51.re / (l * l * expm1_17)
-        + 2.0 * pi.powi(3) * sin_7 * sqrt_15 * inv_16 * ep_51.im / (l * l * expm1_17)
-        + 2.0 * pi * cos_6 * EI * kappa * inv_16 / (l * GJ)
-        + 2.0 * pi * cos_6 * kappa * inv_16 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_38 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_16 * sinc_39 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_38 / (l)
-        - 0.5 * pi * pi * kappa * inv_16 * sinc_39 / (l)
-        + 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_44 / (expm1_17)
-        - 2.0 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_16 * ep_51.re / (expm1_17)
-        - 2.0 * pi * sin_7 * kappa * kappa * sqrt_15 * inv_16 * ep_51.im / (expm1_17);
-    let int_53 = -6.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_21 * ep_44
-        / (l * l * expm1_17)
-        + 6.0 * pi.powi(3) * cos_6 * sqrt_15 * inv_21 * ep_51.re / (l * l * expm1_17)
-        + 6.0 * pi.powi(3) * sin_7 * sqrt_15 * inv_21 * ep_51.im / (l * l * expm1_17)
-        + 0.6666666666666666 * pi * cos_6 * EI * kappa * inv_21 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_6 * kappa * inv_21 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_21 * sinc_41 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_21 * sinc_42 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_21 * sinc_41 / (l)
-        + 0.5 * pi * pi * kappa * inv_21 * sinc_42 / (l)
-        + 0.6666666666666666 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_21 * ep_44
-            / (expm1_17)
-        - 0.6666666666666666 * pi * cos_6 * kappa * kappa * sqrt_15 * inv_21 * ep_51.re
-            / (expm1_17)
-        - 0.6666666666666666 * pi * sin_7 * kappa * kappa * sqrt_15 * inv_21 * ep_51.im
-            / (expm1_17);
+    let int_52 = -2.0 * l * cos_6 * P_w1 / (pi)
+        + 2.0 * l * cos_6 * G_w1 * ep_44 / (expm1_17)
+        - 2.0 * l * cos_6 * G_w1 * ep_51.re / (expm1_17)
+        - 2.0 * l * sin_7 * G_w1 * ep_51.im / (expm1_17) + 0.5 * l * P_w1 * sinc_38
+        + 0.5 * l * P_w1 * sinc_39;
+    let int_53 = -0.6666666666666666 * l * cos_6 * P_w3 / (pi)
+        + 2.0 * l * cos_6 * G_w3 * ep_44 / (expm1_17)
+        - 2.0 * l * cos_6 * G_w3 * ep_51.re / (expm1_17)
+        - 2.0 * l * sin_7 * G_w3 * ep_51.im / (expm1_17) - 0.5 * l * P_w3 * sinc_41
+        - 0.5 * l * P_w3 * sinc_42;
     let c3th = inputs.aero.c3th;
     let ep_54 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, pi),
     );
-    let int_55 = 2.0 * pi.powi(3) * sqrt_15 * inv_16 * ep_54.im / (l * l * expm1_17)
-        - 0.5 * pi * pi * EI * kappa * inv_16 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_16 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_15 * inv_16 * ep_54.im / (expm1_17);
-    let int_56 = 6.0 * pi.powi(3) * sqrt_15 * inv_21 * ep_54.im / (l * l * expm1_17)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_15 * inv_21 * ep_54.im
-            / (expm1_17);
+    let int_55 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_54.im / (expm1_17);
+    let int_56 = -2.0 * l * G_w3 * ep_54.im / (expm1_17);
     let ep_57 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 3.0 * pi),
     );
-    let int_58 = 2.0 * pi.powi(3) * sqrt_15 * inv_16 * ep_57.im / (l * l * expm1_17)
-        - 2.0 * pi * kappa * kappa * sqrt_15 * inv_16 * ep_57.im / (expm1_17);
-    let int_59 = 6.0 * pi.powi(3) * sqrt_15 * inv_21 * ep_57.im / (l * l * expm1_17)
-        - 0.5 * pi * pi * EI * kappa * inv_21 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_21 / (l)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_15 * inv_21 * ep_57.im
-            / (expm1_17);
+    let int_58 = -2.0 * l * G_w1 * ep_57.im / (expm1_17);
+    let int_59 = -2.0 * l * G_w3 * ep_57.im / (expm1_17) + 0.5 * l * P_w3;
     let ep_60 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_15, 4.0 * pi),
     );
-    let int_61 = -4.0 * pi.powi(3) * sqrt_15 * inv_18 * inv_20 * ep_60.im / (l * l)
-        + pi * kappa * kappa * sqrt_15 * inv_18 * inv_20 * ep_60.im;
-    let int_62 = -8.0 * pi.powi(3) * sqrt_15 * inv_20 * inv_22 * ep_60.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_22 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_22 / (l)
-        + 0.5 * pi * kappa * kappa * sqrt_15 * inv_20 * inv_22 * ep_60.im;
+    let int_61 = 2.0 * l * G_w2 * inv_20 * ep_60.im;
+    let int_62 = 2.0 * l * inv_20 * G_w4 * ep_60.im + 0.5 * l * P_w4;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_24 * int_24 / (l) + T * int_23;

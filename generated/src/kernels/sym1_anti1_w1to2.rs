@@ -21,8 +21,16 @@ pub fn sym1_anti1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<4
     let kappa = inputs.kappa;
     let sqrt_7 = (EI / (GJ)).sqrt();
     let inv_8 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_8 / (l * l * GJ)
+        - pi * pi * kappa * inv_8 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_7 * inv_8 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_7 * inv_8 / (l);
     let expm1_9 = (-l * kappa * sqrt_7).exp_m1();
     let inv_10 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_10 / (l * l * GJ)
+        - pi * pi * kappa * inv_10 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_7 * inv_10 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_7 * inv_10 / (l);
     let exp_11 = (-l * kappa * sqrt_7).exp();
     let inv_12 = 1.0 / (1.0 + exp_11);
     let T = inputs.tension;
@@ -41,32 +49,19 @@ pub fn sym1_anti1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<4
     let c2th = inputs.aero.c2th;
     let ep_20 = crate::support::ep_real(0, -l * kappa * sqrt_7);
     let ep_21 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, b1));
-    let int_22 = -2.0 * pi.powi(3) * cos_1 * sqrt_7 * inv_8 * ep_20 / (l * l * expm1_9)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_7 * inv_8 * ep_21.re / (l * l * expm1_9)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_7 * inv_8 * ep_21.im / (l * l * expm1_9)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_8 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_8 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_8 * sinc_17 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_8 * sinc_18 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_8 * sinc_17 / (l)
-        - 0.5 * pi * pi * kappa * inv_8 * sinc_18 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_7 * inv_8 * ep_20 / (expm1_9)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_7 * inv_8 * ep_21.re / (expm1_9)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_7 * inv_8 * ep_21.im / (expm1_9);
+    let int_22 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_20 / (expm1_9)
+        - 2.0 * l * cos_1 * G_w1 * ep_21.re / (expm1_9)
+        - 2.0 * l * sin_2 * G_w1 * ep_21.im / (expm1_9) + 0.5 * l * P_w1 * sinc_17
+        + 0.5 * l * P_w1 * sinc_18;
     let ep_23 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_7, 2.0 * pi),
     );
-    let int_24 = -4.0 * pi.powi(3) * sqrt_7 * inv_10 * inv_12 * ep_23.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_10 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_10 / (l)
-        + pi * kappa * kappa * sqrt_7 * inv_10 * inv_12 * ep_23.im;
+    let int_24 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_12 * ep_23.im;
     let c3th = inputs.aero.c3th;
     let ep_25 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, pi));
-    let int_26 = 2.0 * pi.powi(3) * sqrt_7 * inv_8 * ep_25.im / (l * l * expm1_9)
-        - 0.5 * pi * pi * EI * kappa * inv_8 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_8 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_7 * inv_8 * ep_25.im / (expm1_9);
+    let int_26 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_25.im / (expm1_9);
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_14 * int_14 / (l) + T * int_13;

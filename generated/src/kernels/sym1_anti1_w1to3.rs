@@ -21,12 +21,24 @@ pub fn sym1_anti1_w1to3(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5
     let kappa = inputs.kappa;
     let sqrt_7 = (EI / (GJ)).sqrt();
     let inv_8 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_8 / (l * l * GJ)
+        - pi * pi * kappa * inv_8 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_7 * inv_8 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_7 * inv_8 / (l);
     let expm1_9 = (-l * kappa * sqrt_7).exp_m1();
     let inv_10 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_10 / (l * l * GJ)
+        - pi * pi * kappa * inv_10 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_7 * inv_10 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_7 * inv_10 / (l);
     let exp_11 = (-l * kappa * sqrt_7).exp();
     let inv_12 = 1.0 / (1.0 + exp_11);
     let inv_13 = 1.0
         / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
+    let P_w3 = -pi * pi * EI * kappa * inv_13 / (l * l * GJ)
+        - pi * pi * kappa * inv_13 / (l * l);
+    let G_w3 = -3.0 * pi.powi(3) * sqrt_7 * inv_13 / (l.powi(3))
+        + 0.3333333333333333 * pi * kappa * kappa * sqrt_7 * inv_13 / (l);
     let T = inputs.tension;
     let int_14 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
     let EA = inputs.ea;
@@ -48,61 +60,31 @@ pub fn sym1_anti1_w1to3(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5
     let c2th = inputs.aero.c2th;
     let ep_25 = crate::support::ep_real(0, -l * kappa * sqrt_7);
     let ep_26 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, b1));
-    let int_27 = -2.0 * pi.powi(3) * cos_1 * sqrt_7 * inv_8 * ep_25 / (l * l * expm1_9)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_7 * inv_8 * ep_26.re / (l * l * expm1_9)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_7 * inv_8 * ep_26.im / (l * l * expm1_9)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_8 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_8 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_8 * sinc_19 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_8 * sinc_20 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_8 * sinc_19 / (l)
-        - 0.5 * pi * pi * kappa * inv_8 * sinc_20 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_7 * inv_8 * ep_25 / (expm1_9)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_7 * inv_8 * ep_26.re / (expm1_9)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_7 * inv_8 * ep_26.im / (expm1_9);
-    let int_28 = -6.0 * pi.powi(3) * cos_1 * sqrt_7 * inv_13 * ep_25 / (l * l * expm1_9)
-        + 6.0 * pi.powi(3) * cos_1 * sqrt_7 * inv_13 * ep_26.re / (l * l * expm1_9)
-        + 6.0 * pi.powi(3) * sin_2 * sqrt_7 * inv_13 * ep_26.im / (l * l * expm1_9)
-        + 0.6666666666666666 * pi * cos_1 * EI * kappa * inv_13 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_1 * kappa * inv_13 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_13 * sinc_22 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_13 * sinc_23 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_13 * sinc_22 / (l)
-        + 0.5 * pi * pi * kappa * inv_13 * sinc_23 / (l)
-        + 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_7 * inv_13 * ep_25
-            / (expm1_9)
-        - 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_7 * inv_13 * ep_26.re
-            / (expm1_9)
-        - 0.6666666666666666 * pi * sin_2 * kappa * kappa * sqrt_7 * inv_13 * ep_26.im
-            / (expm1_9);
+    let int_27 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_25 / (expm1_9)
+        - 2.0 * l * cos_1 * G_w1 * ep_26.re / (expm1_9)
+        - 2.0 * l * sin_2 * G_w1 * ep_26.im / (expm1_9) + 0.5 * l * P_w1 * sinc_19
+        + 0.5 * l * P_w1 * sinc_20;
+    let int_28 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
+        + 2.0 * l * cos_1 * G_w3 * ep_25 / (expm1_9)
+        - 2.0 * l * cos_1 * G_w3 * ep_26.re / (expm1_9)
+        - 2.0 * l * sin_2 * G_w3 * ep_26.im / (expm1_9) - 0.5 * l * P_w3 * sinc_22
+        - 0.5 * l * P_w3 * sinc_23;
     let ep_29 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_7, 2.0 * pi),
     );
-    let int_30 = -4.0 * pi.powi(3) * sqrt_7 * inv_10 * inv_12 * ep_29.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_10 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_10 / (l)
-        + pi * kappa * kappa * sqrt_7 * inv_10 * inv_12 * ep_29.im;
+    let int_30 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_12 * ep_29.im;
     let c3th = inputs.aero.c3th;
     let ep_31 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, pi));
-    let int_32 = 2.0 * pi.powi(3) * sqrt_7 * inv_8 * ep_31.im / (l * l * expm1_9)
-        - 0.5 * pi * pi * EI * kappa * inv_8 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_8 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_7 * inv_8 * ep_31.im / (expm1_9);
-    let int_33 = 6.0 * pi.powi(3) * sqrt_7 * inv_13 * ep_31.im / (l * l * expm1_9)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_7 * inv_13 * ep_31.im
-            / (expm1_9);
+    let int_32 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_31.im / (expm1_9);
+    let int_33 = -2.0 * l * G_w3 * ep_31.im / (expm1_9);
     let ep_34 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_7, 3.0 * pi),
     );
-    let int_35 = 2.0 * pi.powi(3) * sqrt_7 * inv_8 * ep_34.im / (l * l * expm1_9)
-        - 2.0 * pi * kappa * kappa * sqrt_7 * inv_8 * ep_34.im / (expm1_9);
-    let int_36 = 6.0 * pi.powi(3) * sqrt_7 * inv_13 * ep_34.im / (l * l * expm1_9)
-        - 0.5 * pi * pi * EI * kappa * inv_13 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_13 / (l)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_7 * inv_13 * ep_34.im
-            / (expm1_9);
+    let int_35 = -2.0 * l * G_w1 * ep_34.im / (expm1_9);
+    let int_36 = -2.0 * l * G_w3 * ep_34.im / (expm1_9) + 0.5 * l * P_w3;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_15 * int_15 / (l) + T * int_14;

@@ -20,6 +20,10 @@ pub fn sym1_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let kappa = inputs.kappa;
     let sqrt_6 = (EI / (GJ)).sqrt();
     let inv_7 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_7 / (l * l * GJ)
+        - pi * pi * kappa * inv_7 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_6 * inv_7 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_6 * inv_7 / (l);
     let expm1_8 = (-l * kappa * sqrt_6).exp_m1();
     let int_9 = 0.5 * l;
     let T = inputs.tension;
@@ -37,24 +41,14 @@ pub fn sym1_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let c2th = inputs.aero.c2th;
     let ep_16 = crate::support::ep_real(0, -l * kappa * sqrt_6);
     let ep_17 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_6, b1));
-    let int_18 = -2.0 * pi.powi(3) * cos_1 * sqrt_6 * inv_7 * ep_16 / (l * l * expm1_8)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_6 * inv_7 * ep_17.re / (l * l * expm1_8)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_6 * inv_7 * ep_17.im / (l * l * expm1_8)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_7 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_7 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_7 * sinc_13 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_7 * sinc_14 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_7 * sinc_13 / (l)
-        - 0.5 * pi * pi * kappa * inv_7 * sinc_14 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_6 * inv_7 * ep_16 / (expm1_8)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_6 * inv_7 * ep_17.re / (expm1_8)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_6 * inv_7 * ep_17.im / (expm1_8);
+    let int_18 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_16 / (expm1_8)
+        - 2.0 * l * cos_1 * G_w1 * ep_17.re / (expm1_8)
+        - 2.0 * l * sin_2 * G_w1 * ep_17.im / (expm1_8) + 0.5 * l * P_w1 * sinc_13
+        + 0.5 * l * P_w1 * sinc_14;
     let c3th = inputs.aero.c3th;
     let ep_19 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_6, pi));
-    let int_20 = 2.0 * pi.powi(3) * sqrt_6 * inv_7 * ep_19.im / (l * l * expm1_8)
-        - 0.5 * pi * pi * EI * kappa * inv_7 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_7 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_6 * inv_7 * ep_19.im / (expm1_8);
+    let int_20 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_19.im / (expm1_8);
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_11 * int_11 / (l) + T * int_10;

@@ -20,14 +20,30 @@ pub fn sym1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let kappa = inputs.kappa;
     let sqrt_6 = (EI / (GJ)).sqrt();
     let inv_7 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_7 / (l * l * GJ)
+        - pi * pi * kappa * inv_7 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_6 * inv_7 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_6 * inv_7 / (l);
     let expm1_8 = (-l * kappa * sqrt_6).exp_m1();
     let int_9 = 0.5 * l;
     let inv_10 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_10 / (l * l * GJ)
+        - pi * pi * kappa * inv_10 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_6 * inv_10 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_6 * inv_10 / (l);
     let exp_11 = (-l * kappa * sqrt_6).exp();
     let inv_12 = 1.0 / (1.0 + exp_11);
     let inv_13 = 1.0
         / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
+    let P_w3 = -pi * pi * EI * kappa * inv_13 / (l * l * GJ)
+        - pi * pi * kappa * inv_13 / (l * l);
+    let G_w3 = -3.0 * pi.powi(3) * sqrt_6 * inv_13 / (l.powi(3))
+        + 0.3333333333333333 * pi * kappa * kappa * sqrt_6 * inv_13 / (l);
     let inv_14 = 1.0 / (pi * pi / (l * l) + 0.0625 * EI * kappa * kappa / (GJ));
+    let P_w4 = -pi * pi * EI * kappa * inv_14 / (l * l * GJ)
+        - pi * pi * kappa * inv_14 / (l * l);
+    let G_w4 = -4.0 * pi.powi(3) * sqrt_6 * inv_14 / (l.powi(3))
+        + 0.25 * pi * kappa * kappa * sqrt_6 * inv_14 / (l);
     let T = inputs.tension;
     let int_15 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
     let EA = inputs.ea;
@@ -50,73 +66,38 @@ pub fn sym1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let c2th = inputs.aero.c2th;
     let ep_27 = crate::support::ep_real(0, -l * kappa * sqrt_6);
     let ep_28 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_6, b1));
-    let int_29 = -2.0 * pi.powi(3) * cos_1 * sqrt_6 * inv_7 * ep_27 / (l * l * expm1_8)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_6 * inv_7 * ep_28.re / (l * l * expm1_8)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_6 * inv_7 * ep_28.im / (l * l * expm1_8)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_7 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_7 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_7 * sinc_21 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_7 * sinc_22 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_7 * sinc_21 / (l)
-        - 0.5 * pi * pi * kappa * inv_7 * sinc_22 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_6 * inv_7 * ep_27 / (expm1_8)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_6 * inv_7 * ep_28.re / (expm1_8)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_6 * inv_7 * ep_28.im / (expm1_8);
-    let int_30 = -6.0 * pi.powi(3) * cos_1 * sqrt_6 * inv_13 * ep_27 / (l * l * expm1_8)
-        + 6.0 * pi.powi(3) * cos_1 * sqrt_6 * inv_13 * ep_28.re / (l * l * expm1_8)
-        + 6.0 * pi.powi(3) * sin_2 * sqrt_6 * inv_13 * ep_28.im / (l * l * expm1_8)
-        + 0.6666666666666666 * pi * cos_1 * EI * kappa * inv_13 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_1 * kappa * inv_13 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_13 * sinc_24 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_13 * sinc_25 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_13 * sinc_24 / (l)
-        + 0.5 * pi * pi * kappa * inv_13 * sinc_25 / (l)
-        + 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_6 * inv_13 * ep_27
-            / (expm1_8)
-        - 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_6 * inv_13 * ep_28.re
-            / (expm1_8)
-        - 0.6666666666666666 * pi * sin_2 * kappa * kappa * sqrt_6 * inv_13 * ep_28.im
-            / (expm1_8);
+    let int_29 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_27 / (expm1_8)
+        - 2.0 * l * cos_1 * G_w1 * ep_28.re / (expm1_8)
+        - 2.0 * l * sin_2 * G_w1 * ep_28.im / (expm1_8) + 0.5 * l * P_w1 * sinc_21
+        + 0.5 * l * P_w1 * sinc_22;
+    let int_30 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
+        + 2.0 * l * cos_1 * G_w3 * ep_27 / (expm1_8)
+        - 2.0 * l * cos_1 * G_w3 * ep_28.re / (expm1_8)
+        - 2.0 * l * sin_2 * G_w3 * ep_28.im / (expm1_8) - 0.5 * l * P_w3 * sinc_24
+        - 0.5 * l * P_w3 * sinc_25;
     let c3th = inputs.aero.c3th;
     let ep_31 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_6, pi));
-    let int_32 = 2.0 * pi.powi(3) * sqrt_6 * inv_7 * ep_31.im / (l * l * expm1_8)
-        - 0.5 * pi * pi * EI * kappa * inv_7 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_7 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_6 * inv_7 * ep_31.im / (expm1_8);
-    let int_33 = 6.0 * pi.powi(3) * sqrt_6 * inv_13 * ep_31.im / (l * l * expm1_8)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_6 * inv_13 * ep_31.im
-            / (expm1_8);
+    let int_32 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_31.im / (expm1_8);
+    let int_33 = -2.0 * l * G_w3 * ep_31.im / (expm1_8);
     let ep_34 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_6, 2.0 * pi),
     );
-    let int_35 = -4.0 * pi.powi(3) * sqrt_6 * inv_10 * inv_12 * ep_34.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_10 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_10 / (l)
-        + pi * kappa * kappa * sqrt_6 * inv_10 * inv_12 * ep_34.im;
-    let int_36 = -8.0 * pi.powi(3) * sqrt_6 * inv_12 * inv_14 * ep_34.im / (l * l)
-        + 0.5 * pi * kappa * kappa * sqrt_6 * inv_12 * inv_14 * ep_34.im;
+    let int_35 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_12 * ep_34.im;
+    let int_36 = 2.0 * l * inv_12 * G_w4 * ep_34.im;
     let ep_37 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_6, 3.0 * pi),
     );
-    let int_38 = 2.0 * pi.powi(3) * sqrt_6 * inv_7 * ep_37.im / (l * l * expm1_8)
-        - 2.0 * pi * kappa * kappa * sqrt_6 * inv_7 * ep_37.im / (expm1_8);
-    let int_39 = 6.0 * pi.powi(3) * sqrt_6 * inv_13 * ep_37.im / (l * l * expm1_8)
-        - 0.5 * pi * pi * EI * kappa * inv_13 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_13 / (l)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_6 * inv_13 * ep_37.im
-            / (expm1_8);
+    let int_38 = -2.0 * l * G_w1 * ep_37.im / (expm1_8);
+    let int_39 = -2.0 * l * G_w3 * ep_37.im / (expm1_8) + 0.5 * l * P_w3;
     let ep_40 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_6, 4.0 * pi),
     );
-    let int_41 = -4.0 * pi.powi(3) * sqrt_6 * inv_10 * inv_12 * ep_40.im / (l * l)
-        + pi * kappa * kappa * sqrt_6 * inv_10 * inv_12 * ep_40.im;
-    let int_42 = -8.0 * pi.powi(3) * sqrt_6 * inv_12 * inv_14 * ep_40.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_14 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_14 / (l)
-        + 0.5 * pi * kappa * kappa * sqrt_6 * inv_12 * inv_14 * ep_40.im;
+    let int_41 = 2.0 * l * G_w2 * inv_12 * ep_40.im;
+    let int_42 = 2.0 * l * inv_12 * G_w4 * ep_40.im + 0.5 * l * P_w4;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_16 * int_16 / (l) + T * int_15;

@@ -49,16 +49,40 @@ pub fn sym1to3_anti1to3_w1to6(
     let kappa = inputs.kappa;
     let sqrt_26 = (EI / (GJ)).sqrt();
     let inv_27 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_27 / (l * l * GJ)
+        - pi * pi * kappa * inv_27 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_26 * inv_27 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_26 * inv_27 / (l);
     let expm1_28 = (-l * kappa * sqrt_26).exp_m1();
     let inv_29 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_29 / (l * l * GJ)
+        - pi * pi * kappa * inv_29 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_26 * inv_29 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_26 * inv_29 / (l);
     let exp_30 = (-l * kappa * sqrt_26).exp();
     let inv_31 = 1.0 / (1.0 + exp_30);
     let inv_32 = 1.0
         / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
+    let P_w3 = -pi * pi * EI * kappa * inv_32 / (l * l * GJ)
+        - pi * pi * kappa * inv_32 / (l * l);
+    let G_w3 = -3.0 * pi.powi(3) * sqrt_26 * inv_32 / (l.powi(3))
+        + 0.3333333333333333 * pi * kappa * kappa * sqrt_26 * inv_32 / (l);
     let inv_33 = 1.0 / (pi * pi / (l * l) + 0.0625 * EI * kappa * kappa / (GJ));
+    let P_w4 = -pi * pi * EI * kappa * inv_33 / (l * l * GJ)
+        - pi * pi * kappa * inv_33 / (l * l);
+    let G_w4 = -4.0 * pi.powi(3) * sqrt_26 * inv_33 / (l.powi(3))
+        + 0.25 * pi * kappa * kappa * sqrt_26 * inv_33 / (l);
     let inv_34 = 1.0 / (pi * pi / (l * l) + 0.04 * EI * kappa * kappa / (GJ));
+    let P_w5 = -pi * pi * EI * kappa * inv_34 / (l * l * GJ)
+        - pi * pi * kappa * inv_34 / (l * l);
+    let G_w5 = -5.0 * pi.powi(3) * sqrt_26 * inv_34 / (l.powi(3))
+        + 0.2 * pi * kappa * kappa * sqrt_26 * inv_34 / (l);
     let inv_35 = 1.0
         / (pi * pi / (l * l) + 0.027777777777777776 * EI * kappa * kappa / (GJ));
+    let P_w6 = -pi * pi * EI * kappa * inv_35 / (l * l * GJ)
+        - pi * pi * kappa * inv_35 / (l * l);
+    let G_w6 = -6.0 * pi.powi(3) * sqrt_26 * inv_35 / (l.powi(3))
+        + 0.16666666666666666 * pi * kappa * kappa * sqrt_26 * inv_35 / (l);
     let T = inputs.tension;
     let int_36 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
     let EA = inputs.ea;
@@ -116,216 +140,102 @@ pub fn sym1to3_anti1to3_w1to6(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, b1),
     );
-    let int_80 = -2.0 * pi.powi(3) * cos_1 * sqrt_26 * inv_27 * ep_78
-        / (l * l * expm1_28)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_26 * inv_27 * ep_79.re / (l * l * expm1_28)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_26 * inv_27 * ep_79.im / (l * l * expm1_28)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_27 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_27 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_27 * sinc_51 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_27 * sinc_52 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_27 * sinc_51 / (l)
-        - 0.5 * pi * pi * kappa * inv_27 * sinc_52 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_26 * inv_27 * ep_78 / (expm1_28)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_26 * inv_27 * ep_79.re / (expm1_28)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_26 * inv_27 * ep_79.im / (expm1_28);
-    let int_81 = -6.0 * pi.powi(3) * cos_1 * sqrt_26 * inv_32 * ep_78
-        / (l * l * expm1_28)
-        + 6.0 * pi.powi(3) * cos_1 * sqrt_26 * inv_32 * ep_79.re / (l * l * expm1_28)
-        + 6.0 * pi.powi(3) * sin_2 * sqrt_26 * inv_32 * ep_79.im / (l * l * expm1_28)
-        + 0.6666666666666666 * pi * cos_1 * EI * kappa * inv_32 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_1 * kappa * inv_32 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_32 * sinc_54 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_32 * sinc_55 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_32 * sinc_54 / (l)
-        + 0.5 * pi * pi * kappa * inv_32 * sinc_55 / (l)
-        + 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_26 * inv_32 * ep_78
-            / (expm1_28)
-        - 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_26 * inv_32 * ep_79.re
-            / (expm1_28)
-        - 0.6666666666666666 * pi * sin_2 * kappa * kappa * sqrt_26 * inv_32 * ep_79.im
-            / (expm1_28);
-    let int_82 = -10.0 * pi.powi(3) * cos_1 * sqrt_26 * inv_34 * ep_78
-        / (l * l * expm1_28)
-        + 10.0 * pi.powi(3) * cos_1 * sqrt_26 * inv_34 * ep_79.re / (l * l * expm1_28)
-        + 10.0 * pi.powi(3) * sin_2 * sqrt_26 * inv_34 * ep_79.im / (l * l * expm1_28)
-        + 0.4 * pi * cos_1 * EI * kappa * inv_34 / (l * GJ)
-        + 0.4 * pi * cos_1 * kappa * inv_34 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_34 * sinc_57 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_34 * sinc_58 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_34 * sinc_57 / (l)
-        - 0.5 * pi * pi * kappa * inv_34 * sinc_58 / (l)
-        + 0.4 * pi * cos_1 * kappa * kappa * sqrt_26 * inv_34 * ep_78 / (expm1_28)
-        - 0.4 * pi * cos_1 * kappa * kappa * sqrt_26 * inv_34 * ep_79.re / (expm1_28)
-        - 0.4 * pi * sin_2 * kappa * kappa * sqrt_26 * inv_34 * ep_79.im / (expm1_28);
+    let int_80 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_1 * G_w1 * ep_79.re / (expm1_28)
+        - 2.0 * l * sin_2 * G_w1 * ep_79.im / (expm1_28) + 0.5 * l * P_w1 * sinc_51
+        + 0.5 * l * P_w1 * sinc_52;
+    let int_81 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
+        + 2.0 * l * cos_1 * G_w3 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_1 * G_w3 * ep_79.re / (expm1_28)
+        - 2.0 * l * sin_2 * G_w3 * ep_79.im / (expm1_28) - 0.5 * l * P_w3 * sinc_54
+        - 0.5 * l * P_w3 * sinc_55;
+    let int_82 = -0.4 * l * cos_1 * P_w5 / (pi)
+        + 2.0 * l * cos_1 * G_w5 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_1 * G_w5 * ep_79.re / (expm1_28)
+        - 2.0 * l * sin_2 * G_w5 * ep_79.im / (expm1_28) + 0.5 * l * P_w5 * sinc_57
+        + 0.5 * l * P_w5 * sinc_58;
     let ep_83 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, b2),
     );
-    let int_84 = -2.0 * pi.powi(3) * cos_6 * sqrt_26 * inv_27 * ep_78
-        / (l * l * expm1_28)
-        + 2.0 * pi.powi(3) * cos_6 * sqrt_26 * inv_27 * ep_83.re / (l * l * expm1_28)
-        + 2.0 * pi.powi(3) * sin_7 * sqrt_26 * inv_27 * ep_83.im / (l * l * expm1_28)
-        + 2.0 * pi * cos_6 * EI * kappa * inv_27 / (l * GJ)
-        + 2.0 * pi * cos_6 * kappa * inv_27 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_27 * sinc_60 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_27 * sinc_61 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_27 * sinc_60 / (l)
-        - 0.5 * pi * pi * kappa * inv_27 * sinc_61 / (l)
-        + 2.0 * pi * cos_6 * kappa * kappa * sqrt_26 * inv_27 * ep_78 / (expm1_28)
-        - 2.0 * pi * cos_6 * kappa * kappa * sqrt_26 * inv_27 * ep_83.re / (expm1_28)
-        - 2.0 * pi * sin_7 * kappa * kappa * sqrt_26 * inv_27 * ep_83.im / (expm1_28);
-    let int_85 = -6.0 * pi.powi(3) * cos_6 * sqrt_26 * inv_32 * ep_78
-        / (l * l * expm1_28)
-        + 6.0 * pi.powi(3) * cos_6 * sqrt_26 * inv_32 * ep_83.re / (l * l * expm1_28)
-        + 6.0 * pi.powi(3) * sin_7 * sqrt_26 * inv_32 * ep_83.im / (l * l * expm1_28)
-        + 0.6666666666666666 * pi * cos_6 * EI * kappa * inv_32 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_6 * kappa * inv_32 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_32 * sinc_63 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_32 * sinc_64 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_32 * sinc_63 / (l)
-        + 0.5 * pi * pi * kappa * inv_32 * sinc_64 / (l)
-        + 0.6666666666666666 * pi * cos_6 * kappa * kappa * sqrt_26 * inv_32 * ep_78
-            / (expm1_28)
-        - 0.6666666666666666 * pi * cos_6 * kappa * kappa * sqrt_26 * inv_32 * ep_83.re
-            / (expm1_28)
-        - 0.6666666666666666 * pi * sin_7 * kappa * kappa * sqrt_26 * inv_32 * ep_83.im
-            / (expm1_28);
-    let int_86 = -10.0 * pi.powi(3) * cos_6 * sqrt_26 * inv_34 * ep_78
-        / (l * l * expm1_28)
-        + 10.0 * pi.powi(3) * cos_6 * sqrt_26 * inv_34 * ep_83.re / (l * l * expm1_28)
-        + 10.0 * pi.powi(3) * sin_7 * sqrt_26 * inv_34 * ep_83.im / (l * l * expm1_28)
-        + 0.4 * pi * cos_6 * EI * kappa * inv_34 / (l * GJ)
-        + 0.4 * pi * cos_6 * kappa * inv_34 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_34 * sinc_66 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_34 * sinc_67 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_34 * sinc_66 / (l)
-        - 0.5 * pi * pi * kappa * inv_34 * sinc_67 / (l)
-        + 0.4 * pi * cos_6 * kappa * kappa * sqrt_26 * inv_34 * ep_78 / (expm1_28)
-        - 0.4 * pi * cos_6 * kappa * kappa * sqrt_26 * inv_34 * ep_83.re / (expm1_28)
-        - 0.4 * pi * sin_7 * kappa * kappa * sqrt_26 * inv_34 * ep_83.im / (expm1_28);
+    let int_84 = -2.0 * l * cos_6 * P_w1 / (pi)
+        + 2.0 * l * cos_6 * G_w1 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_6 * G_w1 * ep_83.re / (expm1_28)
+        - 2.0 * l * sin_7 * G_w1 * ep_83.im / (expm1_28) + 0.5 * l * P_w1 * sinc_60
+        + 0.5 * l * P_w1 * sinc_61;
+    let int_85 = -0.6666666666666666 * l * cos_6 * P_w3 / (pi)
+        + 2.0 * l * cos_6 * G_w3 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_6 * G_w3 * ep_83.re / (expm1_28)
+        - 2.0 * l * sin_7 * G_w3 * ep_83.im / (expm1_28) - 0.5 * l * P_w3 * sinc_63
+        - 0.5 * l * P_w3 * sinc_64;
+    let int_86 = -0.4 * l * cos_6 * P_w5 / (pi)
+        + 2.0 * l * cos_6 * G_w5 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_6 * G_w5 * ep_83.re / (expm1_28)
+        - 2.0 * l * sin_7 * G_w5 * ep_83.im / (expm1_28) + 0.5 * l * P_w5 * sinc_66
+        + 0.5 * l * P_w5 * sinc_67;
     let ep_87 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, b3),
     );
-    let int_88 = -2.0 * pi.powi(3) * cos_12 * sqrt_26 * inv_27 * ep_78
-        / (l * l * expm1_28)
-        + 2.0 * pi.powi(3) * cos_12 * sqrt_26 * inv_27 * ep_87.re / (l * l * expm1_28)
-        + 2.0 * pi.powi(3) * sin_13 * sqrt_26 * inv_27 * ep_87.im / (l * l * expm1_28)
-        + 2.0 * pi * cos_12 * EI * kappa * inv_27 / (l * GJ)
-        + 2.0 * pi * cos_12 * kappa * inv_27 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_27 * sinc_69 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_27 * sinc_70 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_27 * sinc_69 / (l)
-        - 0.5 * pi * pi * kappa * inv_27 * sinc_70 / (l)
-        + 2.0 * pi * cos_12 * kappa * kappa * sqrt_26 * inv_27 * ep_78 / (expm1_28)
-        - 2.0 * pi * cos_12 * kappa * kappa * sqrt_26 * inv_27 * ep_87.re / (expm1_28)
-        - 2.0 * pi * sin_13 * kappa * kappa * sqrt_26 * inv_27 * ep_87.im / (expm1_28);
-    let int_89 = -6.0 * pi.powi(3) * cos_12 * sqrt_26 * inv_32 * ep_78
-        / (l * l * expm1_28)
-        + 6.0 * pi.powi(3) * cos_12 * sqrt_26 * inv_32 * ep_87.re / (l * l * expm1_28)
-        + 6.0 * pi.powi(3) * sin_13 * sqrt_26 * inv_32 * ep_87.im / (l * l * expm1_28)
-        + 0.6666666666666666 * pi * cos_12 * EI * kappa * inv_32 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_12 * kappa * inv_32 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_32 * sinc_72 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_32 * sinc_73 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_32 * sinc_72 / (l)
-        + 0.5 * pi * pi * kappa * inv_32 * sinc_73 / (l)
-        + 0.6666666666666666 * pi * cos_12 * kappa * kappa * sqrt_26 * inv_32 * ep_78
-            / (expm1_28)
-        - 0.6666666666666666 * pi * cos_12 * kappa * kappa * sqrt_26 * inv_32 * ep_87.re
-            / (expm1_28)
-        - 0.6666666666666666 * pi * sin_13 * kappa * kappa * sqrt_26 * inv_32 * ep_87.im
-            / (expm1_28);
-    let int_90 = -10.0 * pi.powi(3) * cos_12 * sqrt_26 * inv_34 * ep_78
-        / (l * l * expm1_28)
-        + 10.0 * pi.powi(3) * cos_12 * sqrt_26 * inv_34 * ep_87.re / (l * l * expm1_28)
-        + 10.0 * pi.powi(3) * sin_13 * sqrt_26 * inv_34 * ep_87.im / (l * l * expm1_28)
-        + 0.4 * pi * cos_12 * EI * kappa * inv_34 / (l * GJ)
-        + 0.4 * pi * cos_12 * kappa * inv_34 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_34 * sinc_75 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_34 * sinc_76 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_34 * sinc_75 / (l)
-        - 0.5 * pi * pi * kappa * inv_34 * sinc_76 / (l)
-        + 0.4 * pi * cos_12 * kappa * kappa * sqrt_26 * inv_34 * ep_78 / (expm1_28)
-        - 0.4 * pi * cos_12 * kappa * kappa * sqrt_26 * inv_34 * ep_87.re / (expm1_28)
-        - 0.4 * pi * sin_13 * kappa * kappa * sqrt_26 * inv_34 * ep_87.im / (expm1_28);
+    let int_88 = -2.0 * l * cos_12 * P_w1 / (pi)
+        + 2.0 * l * cos_12 * G_w1 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_12 * G_w1 * ep_87.re / (expm1_28)
+        - 2.0 * l * sin_13 * G_w1 * ep_87.im / (expm1_28) + 0.5 * l * P_w1 * sinc_69
+        + 0.5 * l * P_w1 * sinc_70;
+    let int_89 = -0.6666666666666666 * l * cos_12 * P_w3 / (pi)
+        + 2.0 * l * cos_12 * G_w3 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_12 * G_w3 * ep_87.re / (expm1_28)
+        - 2.0 * l * sin_13 * G_w3 * ep_87.im / (expm1_28) - 0.5 * l * P_w3 * sinc_72
+        - 0.5 * l * P_w3 * sinc_73;
+    let int_90 = -0.4 * l * cos_12 * P_w5 / (pi)
+        + 2.0 * l * cos_12 * G_w5 * ep_78 / (expm1_28)
+        - 2.0 * l * cos_12 * G_w5 * ep_87.re / (expm1_28)
+        - 2.0 * l * sin_13 * G_w5 * ep_87.im / (expm1_28) + 0.5 * l * P_w5 * sinc_75
+        + 0.5 * l * P_w5 * sinc_76;
     let ep_91 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, 2.0 * pi),
     );
-    let int_92 = -4.0 * pi.powi(3) * sqrt_26 * inv_29 * inv_31 * ep_91.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_29 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_29 / (l)
-        + pi * kappa * kappa * sqrt_26 * inv_29 * inv_31 * ep_91.im;
-    let int_93 = -8.0 * pi.powi(3) * sqrt_26 * inv_31 * inv_33 * ep_91.im / (l * l)
-        + 0.5 * pi * kappa * kappa * sqrt_26 * inv_31 * inv_33 * ep_91.im;
-    let int_94 = -12.0 * pi.powi(3) * sqrt_26 * inv_31 * inv_35 * ep_91.im / (l * l)
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_26 * inv_31 * inv_35 * ep_91.im;
+    let int_92 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_31 * ep_91.im;
+    let int_93 = 2.0 * l * inv_31 * G_w4 * ep_91.im;
+    let int_94 = 2.0 * l * inv_31 * G_w6 * ep_91.im;
     let ep_95 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, 4.0 * pi),
     );
-    let int_96 = -4.0 * pi.powi(3) * sqrt_26 * inv_29 * inv_31 * ep_95.im / (l * l)
-        + pi * kappa * kappa * sqrt_26 * inv_29 * inv_31 * ep_95.im;
-    let int_97 = -8.0 * pi.powi(3) * sqrt_26 * inv_31 * inv_33 * ep_95.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_33 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_33 / (l)
-        + 0.5 * pi * kappa * kappa * sqrt_26 * inv_31 * inv_33 * ep_95.im;
-    let int_98 = -12.0 * pi.powi(3) * sqrt_26 * inv_31 * inv_35 * ep_95.im / (l * l)
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_26 * inv_31 * inv_35 * ep_95.im;
+    let int_96 = 2.0 * l * G_w2 * inv_31 * ep_95.im;
+    let int_97 = 2.0 * l * inv_31 * G_w4 * ep_95.im + 0.5 * l * P_w4;
+    let int_98 = 2.0 * l * inv_31 * G_w6 * ep_95.im;
     let ep_99 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, 6.0 * pi),
     );
-    let int_100 = -4.0 * pi.powi(3) * sqrt_26 * inv_29 * inv_31 * ep_99.im / (l * l)
-        + pi * kappa * kappa * sqrt_26 * inv_29 * inv_31 * ep_99.im;
-    let int_101 = -8.0 * pi.powi(3) * sqrt_26 * inv_31 * inv_33 * ep_99.im / (l * l)
-        + 0.5 * pi * kappa * kappa * sqrt_26 * inv_31 * inv_33 * ep_99.im;
-    let int_102 = -12.0 * pi.powi(3) * sqrt_26 * inv_31 * inv_35 * ep_99.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_35 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_35 / (l)
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_26 * inv_31 * inv_35 * ep_99.im;
+    let int_100 = 2.0 * l * G_w2 * inv_31 * ep_99.im;
+    let int_101 = 2.0 * l * inv_31 * G_w4 * ep_99.im;
+    let int_102 = 2.0 * l * inv_31 * G_w6 * ep_99.im + 0.5 * l * P_w6;
     let c3th = inputs.aero.c3th;
     let ep_103 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, pi),
     );
-    let int_104 = 2.0 * pi.powi(3) * sqrt_26 * inv_27 * ep_103.im / (l * l * expm1_28)
-        - 0.5 * pi * pi * EI * kappa * inv_27 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_27 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_26 * inv_27 * ep_103.im / (expm1_28);
-    let int_105 = 6.0 * pi.powi(3) * sqrt_26 * inv_32 * ep_103.im / (l * l * expm1_28)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_26 * inv_32 * ep_103.im
-            / (expm1_28);
-    let int_106 = 10.0 * pi.powi(3) * sqrt_26 * inv_34 * ep_103.im / (l * l * expm1_28)
-        - 0.4 * pi * kappa * kappa * sqrt_26 * inv_34 * ep_103.im / (expm1_28);
+    let int_104 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_103.im / (expm1_28);
+    let int_105 = -2.0 * l * G_w3 * ep_103.im / (expm1_28);
+    let int_106 = -2.0 * l * G_w5 * ep_103.im / (expm1_28);
     let ep_107 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, 3.0 * pi),
     );
-    let int_108 = 2.0 * pi.powi(3) * sqrt_26 * inv_27 * ep_107.im / (l * l * expm1_28)
-        - 2.0 * pi * kappa * kappa * sqrt_26 * inv_27 * ep_107.im / (expm1_28);
-    let int_109 = 6.0 * pi.powi(3) * sqrt_26 * inv_32 * ep_107.im / (l * l * expm1_28)
-        - 0.5 * pi * pi * EI * kappa * inv_32 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_32 / (l)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_26 * inv_32 * ep_107.im
-            / (expm1_28);
-    let int_110 = 10.0 * pi.powi(3) * sqrt_26 * inv_34 * ep_107.im / (l * l * expm1_28)
-        - 0.4 * pi * kappa * kappa * sqrt_26 * inv_34 * ep_107.im / (expm1_28);
+    let int_108 = -2.0 * l * G_w1 * ep_107.im / (expm1_28);
+    let int_109 = -2.0 * l * G_w3 * ep_107.im / (expm1_28) + 0.5 * l * P_w3;
+    let int_110 = -2.0 * l * G_w5 * ep_107.im / (expm1_28);
     let ep_111 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_26, 5.0 * pi),
     );
-    let int_112 = 2.0 * pi.powi(3) * sqrt_26 * inv_27 * ep_111.im / (l * l * expm1_28)
-        - 2.0 * pi * kappa * kappa * sqrt_26 * inv_27 * ep_111.im / (expm1_28);
-    let int_113 = 6.0 * pi.powi(3) * sqrt_26 * inv_32 * ep_111.im / (l * l * expm1_28)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_26 * inv_32 * ep_111.im
-            / (expm1_28);
-    let int_114 = 10.0 * pi.powi(3) * sqrt_26 * inv_34 * ep_111.im / (l * l * expm1_28)
-        - 0.5 * pi * pi * EI * kappa * inv_34 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_34 / (l)
-        - 0.4 * pi * kappa * kappa * sqrt_26 * inv_34 * ep_111.im / (expm1_28);
+    let int_112 = -2.0 * l * G_w1 * ep_111.im / (expm1_28);
+    let int_113 = -2.0 * l * G_w3 * ep_111.im / (expm1_28);
+    let int_114 = -2.0 * l * G_w5 * ep_111.im / (expm1_28) + 0.5 * l * P_w5;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_37 * int_37 / (l) + T * int_36;

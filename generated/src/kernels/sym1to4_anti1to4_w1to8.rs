@@ -68,19 +68,51 @@ pub fn sym1to4_anti1to4_w1to8(
     let kappa = inputs.kappa;
     let sqrt_40 = (EI / (GJ)).sqrt();
     let inv_41 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
+    let P_w1 = -pi * pi * EI * kappa * inv_41 / (l * l * GJ)
+        - pi * pi * kappa * inv_41 / (l * l);
+    let G_w1 = -pi.powi(3) * sqrt_40 * inv_41 / (l.powi(3))
+        + pi * kappa * kappa * sqrt_40 * inv_41 / (l);
     let expm1_42 = (-l * kappa * sqrt_40).exp_m1();
     let inv_43 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
+    let P_w2 = -pi * pi * EI * kappa * inv_43 / (l * l * GJ)
+        - pi * pi * kappa * inv_43 / (l * l);
+    let G_w2 = -2.0 * pi.powi(3) * sqrt_40 * inv_43 / (l.powi(3))
+        + 0.5 * pi * kappa * kappa * sqrt_40 * inv_43 / (l);
     let exp_44 = (-l * kappa * sqrt_40).exp();
     let inv_45 = 1.0 / (1.0 + exp_44);
     let inv_46 = 1.0
         / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
+    let P_w3 = -pi * pi * EI * kappa * inv_46 / (l * l * GJ)
+        - pi * pi * kappa * inv_46 / (l * l);
+    let G_w3 = -3.0 * pi.powi(3) * sqrt_40 * inv_46 / (l.powi(3))
+        + 0.3333333333333333 * pi * kappa * kappa * sqrt_40 * inv_46 / (l);
     let inv_47 = 1.0 / (pi * pi / (l * l) + 0.0625 * EI * kappa * kappa / (GJ));
+    let P_w4 = -pi * pi * EI * kappa * inv_47 / (l * l * GJ)
+        - pi * pi * kappa * inv_47 / (l * l);
+    let G_w4 = -4.0 * pi.powi(3) * sqrt_40 * inv_47 / (l.powi(3))
+        + 0.25 * pi * kappa * kappa * sqrt_40 * inv_47 / (l);
     let inv_48 = 1.0 / (pi * pi / (l * l) + 0.04 * EI * kappa * kappa / (GJ));
+    let P_w5 = -pi * pi * EI * kappa * inv_48 / (l * l * GJ)
+        - pi * pi * kappa * inv_48 / (l * l);
+    let G_w5 = -5.0 * pi.powi(3) * sqrt_40 * inv_48 / (l.powi(3))
+        + 0.2 * pi * kappa * kappa * sqrt_40 * inv_48 / (l);
     let inv_49 = 1.0
         / (pi * pi / (l * l) + 0.027777777777777776 * EI * kappa * kappa / (GJ));
+    let P_w6 = -pi * pi * EI * kappa * inv_49 / (l * l * GJ)
+        - pi * pi * kappa * inv_49 / (l * l);
+    let G_w6 = -6.0 * pi.powi(3) * sqrt_40 * inv_49 / (l.powi(3))
+        + 0.16666666666666666 * pi * kappa * kappa * sqrt_40 * inv_49 / (l);
     let inv_50 = 1.0
         / (pi * pi / (l * l) + 0.02040816326530612 * EI * kappa * kappa / (GJ));
+    let P_w7 = -pi * pi * EI * kappa * inv_50 / (l * l * GJ)
+        - pi * pi * kappa * inv_50 / (l * l);
+    let G_w7 = -7.0 * pi.powi(3) * sqrt_40 * inv_50 / (l.powi(3))
+        + 0.14285714285714285 * pi * kappa * kappa * sqrt_40 * inv_50 / (l);
     let inv_51 = 1.0 / (pi * pi / (l * l) + 0.015625 * EI * kappa * kappa / (GJ));
+    let P_w8 = -pi * pi * EI * kappa * inv_51 / (l * l * GJ)
+        - pi * pi * kappa * inv_51 / (l * l);
+    let G_w8 = -8.0 * pi.powi(3) * sqrt_40 * inv_51 / (l.powi(3))
+        + 0.125 * pi * kappa * kappa * sqrt_40 * inv_51 / (l);
     let T = inputs.tension;
     let int_52 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
     let EA = inputs.ea;
@@ -171,375 +203,163 @@ pub fn sym1to4_anti1to4_w1to8(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, b1),
     );
-    let int_124 = -2.0 * pi.powi(3) * cos_1 * sqrt_40 * inv_41 * ep_122
-        / (l * l * expm1_42)
-        + 2.0 * pi.powi(3) * cos_1 * sqrt_40 * inv_41 * ep_123.re / (l * l * expm1_42)
-        + 2.0 * pi.powi(3) * sin_2 * sqrt_40 * inv_41 * ep_123.im / (l * l * expm1_42)
-        + 2.0 * pi * cos_1 * EI * kappa * inv_41 / (l * GJ)
-        + 2.0 * pi * cos_1 * kappa * inv_41 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_41 * sinc_74 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_41 * sinc_75 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_41 * sinc_74 / (l)
-        - 0.5 * pi * pi * kappa * inv_41 * sinc_75 / (l)
-        + 2.0 * pi * cos_1 * kappa * kappa * sqrt_40 * inv_41 * ep_122 / (expm1_42)
-        - 2.0 * pi * cos_1 * kappa * kappa * sqrt_40 * inv_41 * ep_123.re / (expm1_42)
-        - 2.0 * pi * sin_2 * kappa * kappa * sqrt_40 * inv_41 * ep_123.im / (expm1_42);
-    let int_125 = -6.0 * pi.powi(3) * cos_1 * sqrt_40 * inv_46 * ep_122
-        / (l * l * expm1_42)
-        + 6.0 * pi.powi(3) * cos_1 * sqrt_40 * inv_46 * ep_123.re / (l * l * expm1_42)
-        + 6.0 * pi.powi(3) * sin_2 * sqrt_40 * inv_46 * ep_123.im / (l * l * expm1_42)
-        + 0.6666666666666666 * pi * cos_1 * EI * kappa * inv_46 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_1 * kappa * inv_46 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_46 * sinc_77 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_46 * sinc_78 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_46 * sinc_77 / (l)
-        + 0.5 * pi * pi * kappa * inv_46 * sinc_78 / (l)
-        + 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_40 * inv_46 * ep_122
-            / (expm1_42)
-        - 0.6666666666666666 * pi * cos_1 * kappa * kappa * sqrt_40 * inv_46 * ep_123.re
-            / (expm1_42)
-        - 0.6666666666666666 * pi * sin_2 * kappa * kappa * sqrt_40 * inv_46 * ep_123.im
-            / (expm1_42);
-    let int_126 = -10.0 * pi.powi(3) * cos_1 * sqrt_40 * inv_48 * ep_122
-        / (l * l * expm1_42)
-        + 10.0 * pi.powi(3) * cos_1 * sqrt_40 * inv_48 * ep_123.re / (l * l * expm1_42)
-        + 10.0 * pi.powi(3) * sin_2 * sqrt_40 * inv_48 * ep_123.im / (l * l * expm1_42)
-        + 0.4 * pi * cos_1 * EI * kappa * inv_48 / (l * GJ)
-        + 0.4 * pi * cos_1 * kappa * inv_48 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_48 * sinc_80 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_48 * sinc_81 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_48 * sinc_80 / (l)
-        - 0.5 * pi * pi * kappa * inv_48 * sinc_81 / (l)
-        + 0.4 * pi * cos_1 * kappa * kappa * sqrt_40 * inv_48 * ep_122 / (expm1_42)
-        - 0.4 * pi * cos_1 * kappa * kappa * sqrt_40 * inv_48 * ep_123.re / (expm1_42)
-        - 0.4 * pi * sin_2 * kappa * kappa * sqrt_40 * inv_48 * ep_123.im / (expm1_42);
-    let int_127 = -14.0 * pi.powi(3) * cos_1 * sqrt_40 * inv_50 * ep_122
-        / (l * l * expm1_42)
-        + 14.0 * pi.powi(3) * cos_1 * sqrt_40 * inv_50 * ep_123.re / (l * l * expm1_42)
-        + 14.0 * pi.powi(3) * sin_2 * sqrt_40 * inv_50 * ep_123.im / (l * l * expm1_42)
-        + 0.2857142857142857 * pi * cos_1 * EI * kappa * inv_50 / (l * GJ)
-        + 0.2857142857142857 * pi * cos_1 * kappa * inv_50 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_50 * sinc_83 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_50 * sinc_84 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_50 * sinc_83 / (l)
-        + 0.5 * pi * pi * kappa * inv_50 * sinc_84 / (l)
-        + 0.2857142857142857 * pi * cos_1 * kappa * kappa * sqrt_40 * inv_50 * ep_122
-            / (expm1_42)
-        - 0.2857142857142857 * pi * cos_1 * kappa * kappa * sqrt_40 * inv_50 * ep_123.re
-            / (expm1_42)
-        - 0.2857142857142857 * pi * sin_2 * kappa * kappa * sqrt_40 * inv_50 * ep_123.im
-            / (expm1_42);
+    let int_124 = -2.0 * l * cos_1 * P_w1 / (pi)
+        + 2.0 * l * cos_1 * G_w1 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_1 * G_w1 * ep_123.re / (expm1_42)
+        - 2.0 * l * sin_2 * G_w1 * ep_123.im / (expm1_42) + 0.5 * l * P_w1 * sinc_74
+        + 0.5 * l * P_w1 * sinc_75;
+    let int_125 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
+        + 2.0 * l * cos_1 * G_w3 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_1 * G_w3 * ep_123.re / (expm1_42)
+        - 2.0 * l * sin_2 * G_w3 * ep_123.im / (expm1_42) - 0.5 * l * P_w3 * sinc_77
+        - 0.5 * l * P_w3 * sinc_78;
+    let int_126 = -0.4 * l * cos_1 * P_w5 / (pi)
+        + 2.0 * l * cos_1 * G_w5 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_1 * G_w5 * ep_123.re / (expm1_42)
+        - 2.0 * l * sin_2 * G_w5 * ep_123.im / (expm1_42) + 0.5 * l * P_w5 * sinc_80
+        + 0.5 * l * P_w5 * sinc_81;
+    let int_127 = -0.2857142857142857 * l * cos_1 * P_w7 / (pi)
+        + 2.0 * l * cos_1 * G_w7 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_1 * G_w7 * ep_123.re / (expm1_42)
+        - 2.0 * l * sin_2 * G_w7 * ep_123.im / (expm1_42) - 0.5 * l * P_w7 * sinc_83
+        - 0.5 * l * P_w7 * sinc_84;
     let ep_128 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, b2),
     );
-    let int_129 = -2.0 * pi.powi(3) * cos_6 * sqrt_40 * inv_41 * ep_122
-        / (l * l * expm1_42)
-        + 2.0 * pi.powi(3) * cos_6 * sqrt_40 * inv_41 * ep_128.re / (l * l * expm1_42)
-        + 2.0 * pi.powi(3) * sin_7 * sqrt_40 * inv_41 * ep_128.im / (l * l * expm1_42)
-        + 2.0 * pi * cos_6 * EI * kappa * inv_41 / (l * GJ)
-        + 2.0 * pi * cos_6 * kappa * inv_41 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_41 * sinc_86 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_41 * sinc_87 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_41 * sinc_86 / (l)
-        - 0.5 * pi * pi * kappa * inv_41 * sinc_87 / (l)
-        + 2.0 * pi * cos_6 * kappa * kappa * sqrt_40 * inv_41 * ep_122 / (expm1_42)
-        - 2.0 * pi * cos_6 * kappa * kappa * sqrt_40 * inv_41 * ep_128.re / (expm1_42)
-        - 2.0 * pi * sin_7 * kappa * kappa * sqrt_40 * inv_41 * ep_128.im / (expm1_42);
-    let int_130 = -6.0 * pi.powi(3) * cos_6 * sqrt_40 * inv_46 * ep_122
-        / (l * l * expm1_42)
-        + 6.0 * pi.powi(3) * cos_6 * sqrt_40 * inv_46 * ep_128.re / (l * l * expm1_42)
-        + 6.0 * pi.powi(3) * sin_7 * sqrt_40 * inv_46 * ep_128.im / (l * l * expm1_42)
-        + 0.6666666666666666 * pi * cos_6 * EI * kappa * inv_46 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_6 * kappa * inv_46 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_46 * sinc_89 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_46 * sinc_90 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_46 * sinc_89 / (l)
-        + 0.5 * pi * pi * kappa * inv_46 * sinc_90 / (l)
-        + 0.6666666666666666 * pi * cos_6 * kappa * kappa * sqrt_40 * inv_46 * ep_122
-            / (expm1_42)
-        - 0.6666666666666666 * pi * cos_6 * kappa * kappa * sqrt_40 * inv_46 * ep_128.re
-            / (expm1_42)
-        - 0.6666666666666666 * pi * sin_7 * kappa * kappa * sqrt_40 * inv_46 * ep_128.im
-            / (expm1_42);
-    let int_131 = -10.0 * pi.powi(3) * cos_6 * sqrt_40 * inv_48 * ep_122
-        / (l * l * expm1_42)
-        + 10.0 * pi.powi(3) * cos_6 * sqrt_40 * inv_48 * ep_128.re / (l * l * expm1_42)
-        + 10.0 * pi.powi(3) * sin_7 * sqrt_40 * inv_48 * ep_128.im / (l * l * expm1_42)
-        + 0.4 * pi * cos_6 * EI * kappa * inv_48 / (l * GJ)
-        + 0.4 * pi * cos_6 * kappa * inv_48 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_48 * sinc_92 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_48 * sinc_93 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_48 * sinc_92 / (l)
-        - 0.5 * pi * pi * kappa * inv_48 * sinc_93 / (l)
-        + 0.4 * pi * cos_6 * kappa * kappa * sqrt_40 * inv_48 * ep_122 / (expm1_42)
-        - 0.4 * pi * cos_6 * kappa * kappa * sqrt_40 * inv_48 * ep_128.re / (expm1_42)
-        - 0.4 * pi * sin_7 * kappa * kappa * sqrt_40 * inv_48 * ep_128.im / (expm1_42);
-    let int_132 = -14.0 * pi.powi(3) * cos_6 * sqrt_40 * inv_50 * ep_122
-        / (l * l * expm1_42)
-        + 14.0 * pi.powi(3) * cos_6 * sqrt_40 * inv_50 * ep_128.re / (l * l * expm1_42)
-        + 14.0 * pi.powi(3) * sin_7 * sqrt_40 * inv_50 * ep_128.im / (l * l * expm1_42)
-        + 0.2857142857142857 * pi * cos_6 * EI * kappa * inv_50 / (l * GJ)
-        + 0.2857142857142857 * pi * cos_6 * kappa * inv_50 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_50 * sinc_95 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_50 * sinc_96 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_50 * sinc_95 / (l)
-        + 0.5 * pi * pi * kappa * inv_50 * sinc_96 / (l)
-        + 0.2857142857142857 * pi * cos_6 * kappa * kappa * sqrt_40 * inv_50 * ep_122
-            / (expm1_42)
-        - 0.2857142857142857 * pi * cos_6 * kappa * kappa * sqrt_40 * inv_50 * ep_128.re
-            / (expm1_42)
-        - 0.2857142857142857 * pi * sin_7 * kappa * kappa * sqrt_40 * inv_50 * ep_128.im
-            / (expm1_42);
+    let int_129 = -2.0 * l * cos_6 * P_w1 / (pi)
+        + 2.0 * l * cos_6 * G_w1 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_6 * G_w1 * ep_128.re / (expm1_42)
+        - 2.0 * l * sin_7 * G_w1 * ep_128.im / (expm1_42) + 0.5 * l * P_w1 * sinc_86
+        + 0.5 * l * P_w1 * sinc_87;
+    let int_130 = -0.6666666666666666 * l * cos_6 * P_w3 / (pi)
+        + 2.0 * l * cos_6 * G_w3 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_6 * G_w3 * ep_128.re / (expm1_42)
+        - 2.0 * l * sin_7 * G_w3 * ep_128.im / (expm1_42) - 0.5 * l * P_w3 * sinc_89
+        - 0.5 * l * P_w3 * sinc_90;
+    let int_131 = -0.4 * l * cos_6 * P_w5 / (pi)
+        + 2.0 * l * cos_6 * G_w5 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_6 * G_w5 * ep_128.re / (expm1_42)
+        - 2.0 * l * sin_7 * G_w5 * ep_128.im / (expm1_42) + 0.5 * l * P_w5 * sinc_92
+        + 0.5 * l * P_w5 * sinc_93;
+    let int_132 = -0.2857142857142857 * l * cos_6 * P_w7 / (pi)
+        + 2.0 * l * cos_6 * G_w7 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_6 * G_w7 * ep_128.re / (expm1_42)
+        - 2.0 * l * sin_7 * G_w7 * ep_128.im / (expm1_42) - 0.5 * l * P_w7 * sinc_95
+        - 0.5 * l * P_w7 * sinc_96;
     let ep_133 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, b3),
     );
-    let int_134 = -2.0 * pi.powi(3) * cos_12 * sqrt_40 * inv_41 * ep_122
-        / (l * l * expm1_42)
-        + 2.0 * pi.powi(3) * cos_12 * sqrt_40 * inv_41 * ep_133.re / (l * l * expm1_42)
-        + 2.0 * pi.powi(3) * sin_13 * sqrt_40 * inv_41 * ep_133.im / (l * l * expm1_42)
-        + 2.0 * pi * cos_12 * EI * kappa * inv_41 / (l * GJ)
-        + 2.0 * pi * cos_12 * kappa * inv_41 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_41 * sinc_98 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_41 * sinc_99 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_41 * sinc_98 / (l)
-        - 0.5 * pi * pi * kappa * inv_41 * sinc_99 / (l)
-        + 2.0 * pi * cos_12 * kappa * kappa * sqrt_40 * inv_41 * ep_122 / (expm1_42)
-        - 2.0 * pi * cos_12 * kappa * kappa * sqrt_40 * inv_41 * ep_133.re / (expm1_42)
-        - 2.0 * pi * sin_13 * kappa * kappa * sqrt_40 * inv_41 * ep_133.im / (expm1_42);
-    let int_135 = -6.0 * pi.powi(3) * cos_12 * sqrt_40 * inv_46 * ep_122
-        / (l * l * expm1_42)
-        + 6.0 * pi.powi(3) * cos_12 * sqrt_40 * inv_46 * ep_133.re / (l * l * expm1_42)
-        + 6.0 * pi.powi(3) * sin_13 * sqrt_40 * inv_46 * ep_133.im / (l * l * expm1_42)
-        + 0.6666666666666666 * pi * cos_12 * EI * kappa * inv_46 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_12 * kappa * inv_46 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_46 * sinc_101 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_46 * sinc_102 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_46 * sinc_101 / (l)
-        + 0.5 * pi * pi * kappa * inv_46 * sinc_102 / (l)
-        + 0.6666666666666666 * pi * cos_12 * kappa * kappa * sqrt_40 * inv_46 * ep_122
-            / (expm1_42)
-        - 0.6666666666666666 * pi * cos_12 * kappa * kappa * sqrt_40 * inv_46 * ep_133.re
-            / (expm1_42)
-        - 0.6666666666666666 * pi * sin_13 * kappa * kappa * sqrt_40 * inv_46 * ep_133.im
-            / (expm1_42);
-    let int_136 = -10.0 * pi.powi(3) * cos_12 * sqrt_40 * inv_48 * ep_122
-        / (l * l * expm1_42)
-        + 10.0 * pi.powi(3) * cos_12 * sqrt_40 * inv_48 * ep_133.re / (l * l * expm1_42)
-        + 10.0 * pi.powi(3) * sin_13 * sqrt_40 * inv_48 * ep_133.im / (l * l * expm1_42)
-        + 0.4 * pi * cos_12 * EI * kappa * inv_48 / (l * GJ)
-        + 0.4 * pi * cos_12 * kappa * inv_48 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_48 * sinc_104 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_48 * sinc_105 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_48 * sinc_104 / (l)
-        - 0.5 * pi * pi * kappa * inv_48 * sinc_105 / (l)
-        + 0.4 * pi * cos_12 * kappa * kappa * sqrt_40 * inv_48 * ep_122 / (expm1_42)
-        - 0.4 * pi * cos_12 * kappa * kappa * sqrt_40 * inv_48 * ep_133.re / (expm1_42)
-        - 0.4 * pi * sin_13 * kappa * kappa * sqrt_40 * inv_48 * ep_133.im / (expm1_42);
-    let int_137 = -14.0 * pi.powi(3) * cos_12 * sqrt_40 * inv_50 * ep_122
-        / (l * l * expm1_42)
-        + 14.0 * pi.powi(3) * cos_12 * sqrt_40 * inv_50 * ep_133.re / (l * l * expm1_42)
-        + 14.0 * pi.powi(3) * sin_13 * sqrt_40 * inv_50 * ep_133.im / (l * l * expm1_42)
-        + 0.2857142857142857 * pi * cos_12 * EI * kappa * inv_50 / (l * GJ)
-        + 0.2857142857142857 * pi * cos_12 * kappa * inv_50 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_50 * sinc_107 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_50 * sinc_108 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_50 * sinc_107 / (l)
-        + 0.5 * pi * pi * kappa * inv_50 * sinc_108 / (l)
-        + 0.2857142857142857 * pi * cos_12 * kappa * kappa * sqrt_40 * inv_50 * ep_122
-            / (expm1_42)
-        - 0.2857142857142857 * pi * cos_12 * kappa * kappa * sqrt_40 * inv_50 * ep_133.re
-            / (expm1_42)
-        - 0.2857142857142857 * pi * sin_13 * kappa * kappa * sqrt_40 * inv_50 * ep_133.im
-            / (expm1_42);
+    let int_134 = -2.0 * l * cos_12 * P_w1 / (pi)
+        + 2.0 * l * cos_12 * G_w1 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_12 * G_w1 * ep_133.re / (expm1_42)
+        - 2.0 * l * sin_13 * G_w1 * ep_133.im / (expm1_42) + 0.5 * l * P_w1 * sinc_98
+        + 0.5 * l * P_w1 * sinc_99;
+    let int_135 = -0.6666666666666666 * l * cos_12 * P_w3 / (pi)
+        + 2.0 * l * cos_12 * G_w3 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_12 * G_w3 * ep_133.re / (expm1_42)
+        - 2.0 * l * sin_13 * G_w3 * ep_133.im / (expm1_42) - 0.5 * l * P_w3 * sinc_101
+        - 0.5 * l * P_w3 * sinc_102;
+    let int_136 = -0.4 * l * cos_12 * P_w5 / (pi)
+        + 2.0 * l * cos_12 * G_w5 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_12 * G_w5 * ep_133.re / (expm1_42)
+        - 2.0 * l * sin_13 * G_w5 * ep_133.im / (expm1_42) + 0.5 * l * P_w5 * sinc_104
+        + 0.5 * l * P_w5 * sinc_105;
+    let int_137 = -0.2857142857142857 * l * cos_12 * P_w7 / (pi)
+        + 2.0 * l * cos_12 * G_w7 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_12 * G_w7 * ep_133.re / (expm1_42)
+        - 2.0 * l * sin_13 * G_w7 * ep_133.im / (expm1_42) - 0.5 * l * P_w7 * sinc_107
+        - 0.5 * l * P_w7 * sinc_108;
     let ep_138 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, b4),
     );
-    let int_139 = -2.0 * pi.powi(3) * cos_18 * sqrt_40 * inv_41 * ep_122
-        / (l * l * expm1_42)
-        + 2.0 * pi.powi(3) * cos_18 * sqrt_40 * inv_41 * ep_138.re / (l * l * expm1_42)
-        + 2.0 * pi.powi(3) * sin_19 * sqrt_40 * inv_41 * ep_138.im / (l * l * expm1_42)
-        + 2.0 * pi * cos_18 * EI * kappa * inv_41 / (l * GJ)
-        + 2.0 * pi * cos_18 * kappa * inv_41 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_41 * sinc_110 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_41 * sinc_111 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_41 * sinc_110 / (l)
-        - 0.5 * pi * pi * kappa * inv_41 * sinc_111 / (l)
-        + 2.0 * pi * cos_18 * kappa * kappa * sqrt_40 * inv_41 * ep_122 / (expm1_42)
-        - 2.0 * pi * cos_18 * kappa * kappa * sqrt_40 * inv_41 * ep_138.re / (expm1_42)
-        - 2.0 * pi * sin_19 * kappa * kappa * sqrt_40 * inv_41 * ep_138.im / (expm1_42);
-    let int_140 = -6.0 * pi.powi(3) * cos_18 * sqrt_40 * inv_46 * ep_122
-        / (l * l * expm1_42)
-        + 6.0 * pi.powi(3) * cos_18 * sqrt_40 * inv_46 * ep_138.re / (l * l * expm1_42)
-        + 6.0 * pi.powi(3) * sin_19 * sqrt_40 * inv_46 * ep_138.im / (l * l * expm1_42)
-        + 0.6666666666666666 * pi * cos_18 * EI * kappa * inv_46 / (l * GJ)
-        + 0.6666666666666666 * pi * cos_18 * kappa * inv_46 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_46 * sinc_113 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_46 * sinc_114 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_46 * sinc_113 / (l)
-        + 0.5 * pi * pi * kappa * inv_46 * sinc_114 / (l)
-        + 0.6666666666666666 * pi * cos_18 * kappa * kappa * sqrt_40 * inv_46 * ep_122
-            / (expm1_42)
-        - 0.6666666666666666 * pi * cos_18 * kappa * kappa * sqrt_40 * inv_46 * ep_138.re
-            / (expm1_42)
-        - 0.6666666666666666 * pi * sin_19 * kappa * kappa * sqrt_40 * inv_46 * ep_138.im
-            / (expm1_42);
-    let int_141 = -10.0 * pi.powi(3) * cos_18 * sqrt_40 * inv_48 * ep_122
-        / (l * l * expm1_42)
-        + 10.0 * pi.powi(3) * cos_18 * sqrt_40 * inv_48 * ep_138.re / (l * l * expm1_42)
-        + 10.0 * pi.powi(3) * sin_19 * sqrt_40 * inv_48 * ep_138.im / (l * l * expm1_42)
-        + 0.4 * pi * cos_18 * EI * kappa * inv_48 / (l * GJ)
-        + 0.4 * pi * cos_18 * kappa * inv_48 / (l)
-        - 0.5 * pi * pi * EI * kappa * inv_48 * sinc_116 / (l * GJ)
-        - 0.5 * pi * pi * EI * kappa * inv_48 * sinc_117 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_48 * sinc_116 / (l)
-        - 0.5 * pi * pi * kappa * inv_48 * sinc_117 / (l)
-        + 0.4 * pi * cos_18 * kappa * kappa * sqrt_40 * inv_48 * ep_122 / (expm1_42)
-        - 0.4 * pi * cos_18 * kappa * kappa * sqrt_40 * inv_48 * ep_138.re / (expm1_42)
-        - 0.4 * pi * sin_19 * kappa * kappa * sqrt_40 * inv_48 * ep_138.im / (expm1_42);
-    let int_142 = -14.0 * pi.powi(3) * cos_18 * sqrt_40 * inv_50 * ep_122
-        / (l * l * expm1_42)
-        + 14.0 * pi.powi(3) * cos_18 * sqrt_40 * inv_50 * ep_138.re / (l * l * expm1_42)
-        + 14.0 * pi.powi(3) * sin_19 * sqrt_40 * inv_50 * ep_138.im / (l * l * expm1_42)
-        + 0.2857142857142857 * pi * cos_18 * EI * kappa * inv_50 / (l * GJ)
-        + 0.2857142857142857 * pi * cos_18 * kappa * inv_50 / (l)
-        + 0.5 * pi * pi * EI * kappa * inv_50 * sinc_119 / (l * GJ)
-        + 0.5 * pi * pi * EI * kappa * inv_50 * sinc_120 / (l * GJ)
-        + 0.5 * pi * pi * kappa * inv_50 * sinc_119 / (l)
-        + 0.5 * pi * pi * kappa * inv_50 * sinc_120 / (l)
-        + 0.2857142857142857 * pi * cos_18 * kappa * kappa * sqrt_40 * inv_50 * ep_122
-            / (expm1_42)
-        - 0.2857142857142857 * pi * cos_18 * kappa * kappa * sqrt_40 * inv_50 * ep_138.re
-            / (expm1_42)
-        - 0.2857142857142857 * pi * sin_19 * kappa * kappa * sqrt_40 * inv_50 * ep_138.im
-            / (expm1_42);
+    let int_139 = -2.0 * l * cos_18 * P_w1 / (pi)
+        + 2.0 * l * cos_18 * G_w1 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_18 * G_w1 * ep_138.re / (expm1_42)
+        - 2.0 * l * sin_19 * G_w1 * ep_138.im / (expm1_42) + 0.5 * l * P_w1 * sinc_110
+        + 0.5 * l * P_w1 * sinc_111;
+    let int_140 = -0.6666666666666666 * l * cos_18 * P_w3 / (pi)
+        + 2.0 * l * cos_18 * G_w3 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_18 * G_w3 * ep_138.re / (expm1_42)
+        - 2.0 * l * sin_19 * G_w3 * ep_138.im / (expm1_42) - 0.5 * l * P_w3 * sinc_113
+        - 0.5 * l * P_w3 * sinc_114;
+    let int_141 = -0.4 * l * cos_18 * P_w5 / (pi)
+        + 2.0 * l * cos_18 * G_w5 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_18 * G_w5 * ep_138.re / (expm1_42)
+        - 2.0 * l * sin_19 * G_w5 * ep_138.im / (expm1_42) + 0.5 * l * P_w5 * sinc_116
+        + 0.5 * l * P_w5 * sinc_117;
+    let int_142 = -0.2857142857142857 * l * cos_18 * P_w7 / (pi)
+        + 2.0 * l * cos_18 * G_w7 * ep_122 / (expm1_42)
+        - 2.0 * l * cos_18 * G_w7 * ep_138.re / (expm1_42)
+        - 2.0 * l * sin_19 * G_w7 * ep_138.im / (expm1_42) - 0.5 * l * P_w7 * sinc_119
+        - 0.5 * l * P_w7 * sinc_120;
     let ep_143 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, 2.0 * pi),
     );
-    let int_144 = -4.0 * pi.powi(3) * sqrt_40 * inv_43 * inv_45 * ep_143.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_43 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_43 / (l)
-        + pi * kappa * kappa * sqrt_40 * inv_43 * inv_45 * ep_143.im;
-    let int_145 = -8.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_47 * ep_143.im / (l * l)
-        + 0.5 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_47 * ep_143.im;
-    let int_146 = -12.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_49 * ep_143.im / (l * l)
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_49
-            * ep_143.im;
-    let int_147 = -16.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_51 * ep_143.im / (l * l)
-        + 0.25 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_51 * ep_143.im;
+    let int_144 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_45 * ep_143.im;
+    let int_145 = 2.0 * l * inv_45 * G_w4 * ep_143.im;
+    let int_146 = 2.0 * l * inv_45 * G_w6 * ep_143.im;
+    let int_147 = 2.0 * l * inv_45 * G_w8 * ep_143.im;
     let ep_148 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, 4.0 * pi),
     );
-    let int_149 = -4.0 * pi.powi(3) * sqrt_40 * inv_43 * inv_45 * ep_148.im / (l * l)
-        + pi * kappa * kappa * sqrt_40 * inv_43 * inv_45 * ep_148.im;
-    let int_150 = -8.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_47 * ep_148.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_47 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_47 / (l)
-        + 0.5 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_47 * ep_148.im;
-    let int_151 = -12.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_49 * ep_148.im / (l * l)
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_49
-            * ep_148.im;
-    let int_152 = -16.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_51 * ep_148.im / (l * l)
-        + 0.25 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_51 * ep_148.im;
+    let int_149 = 2.0 * l * G_w2 * inv_45 * ep_148.im;
+    let int_150 = 2.0 * l * inv_45 * G_w4 * ep_148.im + 0.5 * l * P_w4;
+    let int_151 = 2.0 * l * inv_45 * G_w6 * ep_148.im;
+    let int_152 = 2.0 * l * inv_45 * G_w8 * ep_148.im;
     let ep_153 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, 6.0 * pi),
     );
-    let int_154 = -4.0 * pi.powi(3) * sqrt_40 * inv_43 * inv_45 * ep_153.im / (l * l)
-        + pi * kappa * kappa * sqrt_40 * inv_43 * inv_45 * ep_153.im;
-    let int_155 = -8.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_47 * ep_153.im / (l * l)
-        + 0.5 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_47 * ep_153.im;
-    let int_156 = -12.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_49 * ep_153.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_49 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_49 / (l)
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_49
-            * ep_153.im;
-    let int_157 = -16.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_51 * ep_153.im / (l * l)
-        + 0.25 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_51 * ep_153.im;
+    let int_154 = 2.0 * l * G_w2 * inv_45 * ep_153.im;
+    let int_155 = 2.0 * l * inv_45 * G_w4 * ep_153.im;
+    let int_156 = 2.0 * l * inv_45 * G_w6 * ep_153.im + 0.5 * l * P_w6;
+    let int_157 = 2.0 * l * inv_45 * G_w8 * ep_153.im;
     let ep_158 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, 8.0 * pi),
     );
-    let int_159 = -4.0 * pi.powi(3) * sqrt_40 * inv_43 * inv_45 * ep_158.im / (l * l)
-        + pi * kappa * kappa * sqrt_40 * inv_43 * inv_45 * ep_158.im;
-    let int_160 = -8.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_47 * ep_158.im / (l * l)
-        + 0.5 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_47 * ep_158.im;
-    let int_161 = -12.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_49 * ep_158.im / (l * l)
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_49
-            * ep_158.im;
-    let int_162 = -16.0 * pi.powi(3) * sqrt_40 * inv_45 * inv_51 * ep_158.im / (l * l)
-        - 0.5 * pi * pi * EI * kappa * inv_51 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_51 / (l)
-        + 0.25 * pi * kappa * kappa * sqrt_40 * inv_45 * inv_51 * ep_158.im;
+    let int_159 = 2.0 * l * G_w2 * inv_45 * ep_158.im;
+    let int_160 = 2.0 * l * inv_45 * G_w4 * ep_158.im;
+    let int_161 = 2.0 * l * inv_45 * G_w6 * ep_158.im;
+    let int_162 = 2.0 * l * inv_45 * G_w8 * ep_158.im + 0.5 * l * P_w8;
     let c3th = inputs.aero.c3th;
     let ep_163 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, pi),
     );
-    let int_164 = 2.0 * pi.powi(3) * sqrt_40 * inv_41 * ep_163.im / (l * l * expm1_42)
-        - 0.5 * pi * pi * EI * kappa * inv_41 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_41 / (l)
-        - 2.0 * pi * kappa * kappa * sqrt_40 * inv_41 * ep_163.im / (expm1_42);
-    let int_165 = 6.0 * pi.powi(3) * sqrt_40 * inv_46 * ep_163.im / (l * l * expm1_42)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_40 * inv_46 * ep_163.im
-            / (expm1_42);
-    let int_166 = 10.0 * pi.powi(3) * sqrt_40 * inv_48 * ep_163.im / (l * l * expm1_42)
-        - 0.4 * pi * kappa * kappa * sqrt_40 * inv_48 * ep_163.im / (expm1_42);
-    let int_167 = 14.0 * pi.powi(3) * sqrt_40 * inv_50 * ep_163.im / (l * l * expm1_42)
-        - 0.2857142857142857 * pi * kappa * kappa * sqrt_40 * inv_50 * ep_163.im
-            / (expm1_42);
+    let int_164 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_163.im / (expm1_42);
+    let int_165 = -2.0 * l * G_w3 * ep_163.im / (expm1_42);
+    let int_166 = -2.0 * l * G_w5 * ep_163.im / (expm1_42);
+    let int_167 = -2.0 * l * G_w7 * ep_163.im / (expm1_42);
     let ep_168 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, 3.0 * pi),
     );
-    let int_169 = 2.0 * pi.powi(3) * sqrt_40 * inv_41 * ep_168.im / (l * l * expm1_42)
-        - 2.0 * pi * kappa * kappa * sqrt_40 * inv_41 * ep_168.im / (expm1_42);
-    let int_170 = 6.0 * pi.powi(3) * sqrt_40 * inv_46 * ep_168.im / (l * l * expm1_42)
-        - 0.5 * pi * pi * EI * kappa * inv_46 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_46 / (l)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_40 * inv_46 * ep_168.im
-            / (expm1_42);
-    let int_171 = 10.0 * pi.powi(3) * sqrt_40 * inv_48 * ep_168.im / (l * l * expm1_42)
-        - 0.4 * pi * kappa * kappa * sqrt_40 * inv_48 * ep_168.im / (expm1_42);
-    let int_172 = 14.0 * pi.powi(3) * sqrt_40 * inv_50 * ep_168.im / (l * l * expm1_42)
-        - 0.2857142857142857 * pi * kappa * kappa * sqrt_40 * inv_50 * ep_168.im
-            / (expm1_42);
+    let int_169 = -2.0 * l * G_w1 * ep_168.im / (expm1_42);
+    let int_170 = -2.0 * l * G_w3 * ep_168.im / (expm1_42) + 0.5 * l * P_w3;
+    let int_171 = -2.0 * l * G_w5 * ep_168.im / (expm1_42);
+    let int_172 = -2.0 * l * G_w7 * ep_168.im / (expm1_42);
     let ep_173 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, 5.0 * pi),
     );
-    let int_174 = 2.0 * pi.powi(3) * sqrt_40 * inv_41 * ep_173.im / (l * l * expm1_42)
-        - 2.0 * pi * kappa * kappa * sqrt_40 * inv_41 * ep_173.im / (expm1_42);
-    let int_175 = 6.0 * pi.powi(3) * sqrt_40 * inv_46 * ep_173.im / (l * l * expm1_42)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_40 * inv_46 * ep_173.im
-            / (expm1_42);
-    let int_176 = 10.0 * pi.powi(3) * sqrt_40 * inv_48 * ep_173.im / (l * l * expm1_42)
-        - 0.5 * pi * pi * EI * kappa * inv_48 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_48 / (l)
-        - 0.4 * pi * kappa * kappa * sqrt_40 * inv_48 * ep_173.im / (expm1_42);
-    let int_177 = 14.0 * pi.powi(3) * sqrt_40 * inv_50 * ep_173.im / (l * l * expm1_42)
-        - 0.2857142857142857 * pi * kappa * kappa * sqrt_40 * inv_50 * ep_173.im
-            / (expm1_42);
+    let int_174 = -2.0 * l * G_w1 * ep_173.im / (expm1_42);
+    let int_175 = -2.0 * l * G_w3 * ep_173.im / (expm1_42);
+    let int_176 = -2.0 * l * G_w5 * ep_173.im / (expm1_42) + 0.5 * l * P_w5;
+    let int_177 = -2.0 * l * G_w7 * ep_173.im / (expm1_42);
     let ep_178 = crate::support::ep(
         0,
         crate::support::C64::new(-l * kappa * sqrt_40, 7.0 * pi),
     );
-    let int_179 = 2.0 * pi.powi(3) * sqrt_40 * inv_41 * ep_178.im / (l * l * expm1_42)
-        - 2.0 * pi * kappa * kappa * sqrt_40 * inv_41 * ep_178.im / (expm1_42);
-    let int_180 = 6.0 * pi.powi(3) * sqrt_40 * inv_46 * ep_178.im / (l * l * expm1_42)
-        - 0.6666666666666666 * pi * kappa * kappa * sqrt_40 * inv_46 * ep_178.im
-            / (expm1_42);
-    let int_181 = 10.0 * pi.powi(3) * sqrt_40 * inv_48 * ep_178.im / (l * l * expm1_42)
-        - 0.4 * pi * kappa * kappa * sqrt_40 * inv_48 * ep_178.im / (expm1_42);
-    let int_182 = 14.0 * pi.powi(3) * sqrt_40 * inv_50 * ep_178.im / (l * l * expm1_42)
-        - 0.5 * pi * pi * EI * kappa * inv_50 / (l * GJ)
-        - 0.5 * pi * pi * kappa * inv_50 / (l)
-        - 0.2857142857142857 * pi * kappa * kappa * sqrt_40 * inv_50 * ep_178.im
-            / (expm1_42);
+    let int_179 = -2.0 * l * G_w1 * ep_178.im / (expm1_42);
+    let int_180 = -2.0 * l * G_w3 * ep_178.im / (expm1_42);
+    let int_181 = -2.0 * l * G_w5 * ep_178.im / (expm1_42);
+    let int_182 = -2.0 * l * G_w7 * ep_178.im / (expm1_42) + 0.5 * l * P_w7;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
     let k_0_0 = kappa * kappa * EA * int_53 * int_53 / (l) + T * int_52;
