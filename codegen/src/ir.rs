@@ -167,7 +167,7 @@ fn check_parameters(model: &Model) -> Result<(), Diagnostic> {
             return Err(Diagnostic::at(
                 p.name.span(),
                 format!(
-                    "parameter name `{name}` is reserved for the generated code (`inputs`, `out`, and names ending in `_<digits>`)"
+                    "parameter name `{name}` is reserved for the generated code (`inputs`, `out`, raw identifiers, and names ending in `_<digits>`)"
                 ),
             ));
         }
@@ -233,7 +233,7 @@ fn is_reserved_binding(name: &str) -> bool {
     let numbered = name
         .rsplit_once('_')
         .is_some_and(|(_, tail)| !tail.is_empty() && tail.bytes().all(|b| b.is_ascii_digit()));
-    matches!(name, "inputs" | "out") || numbered
+    matches!(name, "inputs" | "out") || numbered || name.starts_with("r#")
 }
 
 /// `aero.c2th`.
@@ -318,6 +318,12 @@ fn check_entries(model: &Model) -> Result<(), Diagnostic> {
 /// Resolves a kernel request: every name a known family with an index in its range, in the
 /// right plane, no function twice.
 pub fn resolve_request(model: &Model, request: &KernelRequest) -> Result<KernelSpec, Diagnostic> {
+    if request.name.to_string().starts_with("r#") {
+        return Err(Diagnostic::at(
+            request.name.span(),
+            "a kernel name must be a plain identifier, not a raw one",
+        ));
+    }
     let mut functions = Vec::new();
     for (names, plane) in [
         (&request.in_plane, Plane::InPlane),
@@ -573,7 +579,9 @@ impl<'m> Lowerer<'m> {
             match stmt {
                 Stmt::Let(name, e) => {
                     let v = self.eval(e, scope, None)?;
-                    let v = self.bind_let(&format!("{name}_{owner}"), v);
+                    let plain = name.to_string();
+                    let v =
+                        self.bind_let(&format!("{}_{owner}", plain.trim_start_matches("r#")), v);
                     scope.push((name.to_string(), v));
                 }
                 Stmt::Field(name, e) => {
