@@ -173,6 +173,12 @@ fn binding_names(kernel: &LoweredKernel) -> HashMap<AtomId, Ident> {
             }
         }
     }
+    // Parameters keep their description names; claim them first so no binding shadows one.
+    for a in reachable_atoms(kernel) {
+        if let Atom::Param { name, .. } = kernel.atoms.get(a) {
+            names.insert(a, Ident::new(name, Span::call_site()));
+        }
+    }
     let mut counter = 0usize;
     for a in reachable_atoms(kernel) {
         if names.contains_key(&a) {
