@@ -198,3 +198,62 @@ fn description_errors_are_spanned_and_precise() {
         );
     }
 }
+
+// Protects the `regen` binary front end: `--check` passes on the checked-in tree and, on a
+// scratch copy with one edited kernel, exits non-zero naming that file.
+#[test]
+fn regen_binary_check_exit_codes() {
+    let exe = env!("CARGO_BIN_EXE_regen");
+    let ok = std::process::Command::new(exe)
+        .arg("--check")
+        .output()
+        .expect("run regen");
+    assert!(
+        ok.status.success(),
+        "{}",
+        String::from_utf8_lossy(&ok.stderr)
+    );
+    let root = workspace_root();
+    let tmp = std::env::temp_dir().join(format!("gallop-regen-bin-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    for rel in ["model/galerkin", "generated"] {
+        std::fs::create_dir_all(tmp.join(rel)).expect("scratch dirs");
+    }
+    std::fs::copy(
+        root.join("model/galerkin/cable.gal"),
+        tmp.join("model/galerkin/cable.gal"),
+    )
+    .expect("copy description");
+    std::fs::copy(
+        root.join("generated/catalogue.toml"),
+        tmp.join("generated/catalogue.toml"),
+    )
+    .expect("copy catalogue");
+    let write = std::process::Command::new(exe)
+        .arg("--root")
+        .arg(&tmp)
+        .output()
+        .expect("run regen");
+    assert!(
+        write.status.success(),
+        "{}",
+        String::from_utf8_lossy(&write.stderr)
+    );
+    std::fs::write(tmp.join("generated/src/kernels/anti1_w1.rs"), "// stale\n").expect("edit");
+    let stale = std::process::Command::new(exe)
+        .arg("--root")
+        .arg(&tmp)
+        .arg("--check")
+        .output()
+        .expect("run regen");
+    let _ = std::fs::remove_dir_all(&tmp);
+    assert!(
+        !stale.status.success(),
+        "--check must fail on a stale kernel"
+    );
+    let stderr = String::from_utf8_lossy(&stale.stderr);
+    assert!(
+        stderr.contains("generated/src/kernels/anti1_w1.rs is stale"),
+        "{stderr}"
+    );
+}
