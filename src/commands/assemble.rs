@@ -1,6 +1,6 @@
 //! `gallop assemble CASE --wind U [--assembler generated|reference]` (SPEC §10).
 
-use super::{checked_wind, print_json};
+use super::{checked_wind, emit, print_json};
 use crate::assemblers;
 use crate::cli::{AssemblerChoice, Format};
 use crate::report::{AssembleReport, rows};
@@ -25,15 +25,14 @@ pub fn run(case: &Case, wind: f64, choice: Option<AssemblerChoice>, format: Form
     match format {
         Format::Json => print_json(&report),
         Format::Table | Format::Csv => {
-            println!(
-                "wind {:.4} m/s, assembler {}, trial {}",
+            let mut out = format!(
+                "wind {:.4} m/s, assembler {}, trial {}\n",
                 report.wind, report.assembler, case.trial
             );
             for (name, mat) in [("M", &m.m), ("C", &m.c), ("K", &m.k), ("H", &m.h)] {
-                println!("{name} =");
-                print!("{}", matrix_table(mat, &report.trial));
+                out += &format!("{name} =\n{}", matrix_table(mat, &report.trial));
             }
-            Ok(())
+            emit(&out)
         }
     }
 }

@@ -2,7 +2,7 @@
 //! stability, with and without the circulatory matrix.
 
 use super::analysis::CaseAnalysis;
-use super::print_json;
+use super::{emit, print_json};
 use crate::assemblers;
 use crate::cli::{AssemblerChoice, Format};
 use crate::report::CriticalReport;
@@ -18,9 +18,6 @@ pub fn run(case: &Case, choice: Option<AssemblerChoice>, format: Format) -> Resu
     let report = CriticalReport::new(case, assembler.name(), &with, &without);
     match format {
         Format::Json => print_json(&report),
-        Format::Table | Format::Csv => {
-            print!("{}", report.table());
-            Ok(())
-        }
+        Format::Table | Format::Csv => emit(&report.table()),
     }
 }

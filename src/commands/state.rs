@@ -1,6 +1,6 @@
 //! `gallop state CASE --wind U` (SPEC §10).
 
-use super::{checked_wind, print_json};
+use super::{checked_wind, emit, print_json};
 use crate::cli::Format;
 use crate::report::StateReport;
 use anyhow::Result;
@@ -15,10 +15,7 @@ pub fn run(case: &Case, wind: f64, format: Format) -> Result<()> {
     }
     match format {
         Format::Json => print_json(&report),
-        Format::Table | Format::Csv => {
-            print!("{}", table(&report));
-            Ok(())
-        }
+        Format::Table | Format::Csv => emit(&table(&report)),
     }
 }
 

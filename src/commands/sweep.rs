@@ -1,7 +1,7 @@
 //! `gallop sweep CASE [--no-circulatory]` (SPEC §10): the spectrum along the wind grid.
 
 use super::analysis::CaseAnalysis;
-use super::print_json;
+use super::{emit, print_json};
 use crate::assemblers;
 use crate::cli::{AssemblerChoice, Format};
 use crate::report::SweepRow;
@@ -21,13 +21,10 @@ pub fn run(
     let rows = SweepRow::rows(analysis.path.points(), &result.sweep);
     match format {
         Format::Json => print_json(&rows),
-        Format::Csv => {
-            print!("{}", SweepRow::csv(&rows)?);
-            Ok(())
-        }
+        Format::Csv => emit(&SweepRow::csv(&rows)?),
         Format::Table => {
-            println!(
-                "{:>8} {:>11} {:>12} {:>14}  leading eigenvalue",
+            let mut out = format!(
+                "{:>8} {:>11} {:>12} {:>14}  leading eigenvalue\n",
                 "U (m/s)", "phi (deg)", "T (N)", "max Re (1/s)"
             );
             for r in &rows {
@@ -36,12 +33,12 @@ pub fn run(
                     .first()
                     .map(|e| format!("{:.6e} {:+.6}i", e[0], e[1]))
                     .unwrap_or_default();
-                println!(
-                    "{:>8.3} {:>11.5} {:>12.3} {:>14.6e}  {lead}",
+                out += &format!(
+                    "{:>8.3} {:>11.5} {:>12.3} {:>14.6e}  {lead}\n",
                     r.wind, r.phi_deg, r.tension, r.max_re
                 );
             }
-            Ok(())
+            emit(&out)
         }
     }
 }

@@ -9,7 +9,7 @@ pub mod integrate;
 pub mod parity;
 pub mod reference;
 pub mod twist;
-pub mod validate;
+pub use gallop_model::validate;
 
 pub use integrate::{integrate, integrate_on_panels};
 pub use reference::{DEFAULT_TOLERANCE, ReferenceAssembler};

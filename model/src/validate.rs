@@ -1,9 +1,9 @@
-//! Validation of [`KernelInputs`] before any evaluation (the brief's rules on top of SPEC §1,
-//! §3): every field finite; span, mass, tension, `EA`, `EI`, `GJ`, `kappa` positive;
+//! Validation of [`KernelInputs`] before any assembler evaluates them, shared by the generated
+//! kernels and the quadrature reference (SPEC §1, §3): every field finite; span, mass, tension, `EA`, `EI`, `GJ`, `kappa` positive;
 //! `0 ≤ damping < 1`; the Irvine roots of the `sym<j>` actually used finite.
 
+use crate::assembler::AssembleError;
 use gallop_generated::KernelInputs;
-use gallop_model::assembler::AssembleError;
 
 /// `Err(BadInput)` naming `field` unless `value` is finite and strictly positive.
 pub fn positive(field: &'static str, value: f64) -> Result<(), AssembleError> {

@@ -1,0 +1,152 @@
+//! The generated kernels behind the [`Assembler`] trait (SPEC §6, issue 4): a trial set matches a
+//! catalogue kernel when it holds the same functions in any order; rows and columns are then
+//! permuted from the kernel's order to the case file's.
+
+use crate::assembler::{AssembleError, Assembler, Matrices};
+use crate::trial::{InPlane, TrialSet};
+use crate::validate;
+use gallop_generated::{CATALOGUE, KernelEntry, KernelInputs};
+
+/// Largest `m + n` of any catalogue kernel the stack buffers hold.
+const MAX_DIM: usize = 16;
+
+/// A generated, unrolled kernel of the catalogue for one trial set.
+#[derive(Debug, Clone)]
+pub struct GeneratedAssembler {
+    trial: TrialSet,
+    entry: &'static KernelEntry,
+    /// `order[i]`: the kernel's row of the trial set's row `i`.
+    order: Vec<usize>,
+}
+
+fn in_plane_names(trial: &TrialSet) -> Vec<String> {
+    trial.in_plane.iter().map(InPlane::to_string).collect()
+}
+
+impl GeneratedAssembler {
+    /// The kernel for `trial`, or an error naming the nearest catalogue sets and how to
+    /// generate the missing kernel.
+    pub fn new(trial: &TrialSet) -> Result<Self, AssembleError> {
+        let names = in_plane_names(trial);
+        let refs: Vec<&str> = names.iter().map(String::as_str).collect();
+        let entry = gallop_generated::find_kernel(&refs, &trial.out_of_plane).ok_or_else(|| AssembleError::Unsupported {
+            assembler: "generated".into(),
+            trial: trial.to_string(),
+            reason: format!(
+                "no catalogue kernel holds it (nearest: {}); add a line for it to generated/catalogue.toml and run `cargo run -p gallop-codegen --bin regen`, compile one into your crate with `gallop_macros::assembler!`, or use --assembler reference",
+                nearest(trial).join(", ")
+            ),
+        })?;
+        let m = trial.in_plane.len();
+        let mut order = Vec::with_capacity(trial.len());
+        for name in &names {
+            order.push(entry.in_plane.iter().position(|n| n == name).unwrap_or(0));
+        }
+        for k in &trial.out_of_plane {
+            order.push(
+                m + entry
+                    .out_of_plane
+                    .iter()
+                    .position(|kk| kk == k)
+                    .unwrap_or(0),
+            );
+        }
+        Ok(Self {
+            trial: trial.clone(),
+            entry,
+            order,
+        })
+    }
+
+    /// True when the catalogue has a kernel for `trial`.
+    pub fn has_kernel(trial: &TrialSet) -> bool {
+        Self::new(trial).is_ok()
+    }
+
+    /// The catalogue entry in use.
+    pub fn entry(&self) -> &'static KernelEntry {
+        self.entry
+    }
+}
+
+/// The (up to three) catalogue sets closest to `trial`: fewest functions added or missing.
+fn nearest(trial: &TrialSet) -> Vec<String> {
+    let names = in_plane_names(trial);
+    let mut scored: Vec<(usize, String)> = CATALOGUE
+        .iter()
+        .map(|e| {
+            let missing = names
+                .iter()
+                .filter(|n| !e.in_plane.contains(&n.as_str()))
+                .count()
+                + trial
+                    .out_of_plane
+                    .iter()
+                    .filter(|k| !e.out_of_plane.contains(k))
+                    .count();
+            let extra = e
+                .in_plane
+                .iter()
+                .filter(|n| !names.iter().any(|m| m == *n))
+                .count()
+                + e.out_of_plane
+                    .iter()
+                    .filter(|k| !trial.out_of_plane.contains(k))
+                    .count();
+            let outs: Vec<String> = e.out_of_plane.iter().map(|k| format!("w{k}")).collect();
+            (
+                missing + extra,
+                format!("{{{}; {}}}", e.in_plane.join(", "), outs.join(", ")),
+            )
+        })
+        .collect();
+    scored.sort();
+    scored.into_iter().take(3).map(|(_, s)| s).collect()
+}
+
+impl Assembler for GeneratedAssembler {
+    fn name(&self) -> &str {
+        "generated"
+    }
+
+    fn trial(&self) -> &TrialSet {
+        &self.trial
+    }
+
+    fn assemble_into(
+        &self,
+        inputs: &KernelInputs,
+        out: &mut Matrices,
+    ) -> Result<(), AssembleError> {
+        validate::all_fields(inputs)?;
+        for p in &self.trial.in_plane {
+            if let InPlane::Sym(j) = p {
+                validate::sym_root(inputs, *j)?;
+            }
+        }
+        let n = self.order.len();
+        if out.dim() != n {
+            *out = Matrices::zeros(n);
+        }
+        let mut buf = [[0.0f64; MAX_DIM * MAX_DIM]; 4];
+        let [m, c, k, h] = &mut buf;
+        self.entry
+            .assemble_row_major(inputs, m, c, k, h)
+            .map_err(|e| AssembleError::Unsupported {
+                assembler: "generated".into(),
+                trial: self.trial.to_string(),
+                reason: e.to_string(),
+            })?;
+        for (src, dst) in buf
+            .iter()
+            .zip([&mut out.m, &mut out.c, &mut out.k, &mut out.h])
+        {
+            for (i, &ki) in self.order.iter().enumerate() {
+                for (j, &kj) in self.order.iter().enumerate() {
+                    dst[(i, j)] = src[ki * n + kj];
+                }
+            }
+        }
+        Ok(())
+    }
+}
