@@ -89,6 +89,24 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t)]
         format: Format,
     },
+    /// The complete-model check of the reduced model (SPEC §8, paper §6.1): static response,
+    /// out-of-plane normal modes, the self-adjointness check, the quasi-static-twist ratios and
+    /// the complete model's critical speeds beside the Galerkin ones.
+    Complete {
+        /// The case file.
+        case: PathBuf,
+        /// Wind speed U (m/s) of the reference state of the static, modal and ratio checks
+        /// (the critical speeds do not depend on it).
+        #[arg(long, allow_negative_numbers = true, default_value_t = 0.0)]
+        wind: f64,
+        /// Uniform binormal load b3 (N/m) of the static response (default: the drag at the
+        /// wind speed, or 1 N/m where the drag is zero).
+        #[arg(long, allow_negative_numbers = true)]
+        load: Option<f64>,
+        /// Output format (`table` or `json`).
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
     /// Everything for one case, written to a folder: CSV and JSON data, SVG plots and a
     /// summary. Given several case files, each goes to a sub-folder named after its file, with
     /// an index `summary.txt` of all their critical speeds.

@@ -4,6 +4,7 @@
 mod assemblers;
 mod cli;
 mod commands;
+mod complete_report;
 mod output_dir;
 mod plot;
 mod progress;

@@ -23,6 +23,8 @@ pub enum Stroke {
     Solid,
     /// A dashed line.
     Dashed,
+    /// A filled circle at each point, no line (the complete model in the paper's Figs. 3–5).
+    Dots,
 }
 
 /// One labelled series of `(x, y)` points.
@@ -61,6 +63,9 @@ pub struct Plot {
     /// Draw the line `y = 0`.
     pub zero_line: bool,
 }
+
+/// Radius of the circles of [`Stroke::Dots`] (pixels).
+const DOT_RADIUS: u32 = 3;
 
 const PALETTE: [RGBColor; 6] = [
     RGBColor(31, 119, 180),
@@ -145,11 +150,21 @@ impl Plot {
                     Stroke::Dashed => {
                         chart.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
                     }
+                    Stroke::Dots => chart.draw_series(
+                        pts.into_iter()
+                            .map(|p| Circle::new(p, DOT_RADIUS, color.filled())),
+                    ),
                 }
                 .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
-                anno.label(s.label.as_str()).legend(move |(x, y)| {
-                    PathElement::new([(x, y), (x + 20, y)], color.stroke_width(2))
-                });
+                let label = anno.label(s.label.as_str());
+                if s.stroke == Stroke::Dots {
+                    label
+                        .legend(move |(x, y)| Circle::new((x + 10, y), DOT_RADIUS, color.filled()));
+                } else {
+                    label.legend(move |(x, y)| {
+                        PathElement::new([(x, y), (x + 20, y)], color.stroke_width(2))
+                    });
+                }
             }
             if self.series.len() > 1 {
                 chart

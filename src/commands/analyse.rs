@@ -103,7 +103,8 @@ fn analyse_case(
         );
     }
     files.add("modes.csv", modes_csv);
-    let summary = summary(case, assembler.name(), points, &report, &files);
+    let complete = super::complete::add_files(&mut files, case, assembler.name(), &with, &without)?;
+    let summary = summary(case, assembler.name(), points, &report, &complete, &files);
     files.add("summary.txt", summary);
     Ok((files, report))
 }
@@ -319,6 +320,7 @@ fn summary(
     assembler: &str,
     points: &[WindPoint],
     report: &CriticalReport,
+    complete: &str,
     files: &OutputDir,
 ) -> String {
     let mut out = String::new();
@@ -356,6 +358,7 @@ fn summary(
     if points.iter().any(|p| p.equilibria.len() > 1) {
         out += "\nthe equilibrium path folds back over U: where several equilibria exist, the one a slowly rising wind reaches is analysed (see `gallop state`).\n";
     }
+    out += complete;
     let names: Vec<&str> = files.names().collect();
     out += &format!("\nfiles: {}, summary.txt\n", names.join(", "));
     out

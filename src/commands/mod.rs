@@ -3,6 +3,7 @@
 mod analyse;
 mod analysis;
 mod assemble;
+mod complete;
 mod critical;
 mod state;
 mod sweep;
@@ -33,6 +34,12 @@ pub fn run(cli: Cli) -> Result<()> {
             assembler,
             format,
         } => critical::run(&load(&case)?, assembler, format),
+        Command::Complete {
+            case,
+            wind,
+            load: static_load,
+            format,
+        } => complete::run(&load(&case)?, wind, static_load, format),
         Command::Analyse {
             cases,
             out,
