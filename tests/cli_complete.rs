@@ -1,0 +1,317 @@
+//! End-to-end tests of `gallop complete` and of the complete-model files of `analyse`
+//! (SPEC §8, issue 6): the JSON keys scripts rely on, SPEC §8's figures as the command line
+//! reports them, and bad input.
+
+mod common;
+
+use common::{fails_naming, gallop, json};
+use serde_json::Value;
+use std::sync::OnceLock;
+
+/// `gallop complete examples/NAME.toml --format json`, run once per test binary.
+fn complete(name: &'static str) -> &'static Value {
+    static CS2_D3: OnceLock<Value> = OnceLock::new();
+    static CS1_BASIC: OnceLock<Value> = OnceLock::new();
+    let cell = match name {
+        "cs2-d3" => &CS2_D3,
+        "cs1-basic" => &CS1_BASIC,
+        _ => panic!("no cached run for {name}"),
+    };
+    cell.get_or_init(|| {
+        json(&[
+            "complete",
+            &format!("examples/{name}.toml"),
+            "--format",
+            "json",
+        ])
+    })
+}
+
+/// A finite number.
+fn num(v: &Value, at: &str) -> f64 {
+    let x = v
+        .pointer(at)
+        .and_then(Value::as_f64)
+        .unwrap_or_else(|| panic!("{at} is not a number: {:?}", v.pointer(at)));
+    assert!(x.is_finite(), "{at} = {x}");
+    x
+}
+
+/// An array of finite numbers.
+fn numbers(v: &Value, at: &str) -> Vec<f64> {
+    let a = v
+        .pointer(at)
+        .and_then(Value::as_array)
+        .unwrap_or_else(|| panic!("{at} is not an array"));
+    a.iter().map(|x| num(x, "")).collect()
+}
+
+/// A profile object `{s, w, theta, kappa2}` of equal-length arrays of numbers; its length.
+fn profile(v: &Value, at: &str) -> usize {
+    let n = numbers(v, &format!("{at}/s")).len();
+    assert!(n > 10, "{at}/s has {n} points");
+    for field in ["w", "theta", "kappa2"] {
+        assert_eq!(
+            numbers(v, &format!("{at}/{field}")).len(),
+            n,
+            "{at}/{field}"
+        );
+    }
+    n
+}
+
+/// Asserts every key of the `complete` document with its type (issue 6's list and the
+/// additions documented in src/complete_report.rs); `trial_out` out-of-plane functions.
+fn assert_contract(v: &Value, trial_out: usize) {
+    num(v, "/wind");
+    // static
+    num(v, "/static/load");
+    assert!(
+        v.pointer("/static/load_source")
+            .is_some_and(Value::is_string)
+    );
+    let n = profile(v, "/static/complete");
+    assert_eq!(profile(v, "/static/reduced"), n);
+    for key in ["margin", "w", "theta", "kappa2"] {
+        num(v, &format!("/static/agreement/{key}"));
+    }
+    for key in [
+        "expected",
+        "measured",
+        "complete_at_support",
+        "reduced_at_support",
+    ] {
+        num(v, &format!("/static/boundary_layer/{key}"));
+    }
+    // modes
+    for key in ["omega_complete", "omega_reduced", "relative_difference"] {
+        assert_eq!(numbers(v, &format!("/modes/{key}")).len(), 2, "{key}");
+    }
+    num(v, "/modes/omega_twist");
+    num(v, "/modes/omega_twist_estimate");
+    let shapes = v["modes"]["shapes"].as_array().expect("modes.shapes");
+    assert_eq!(shapes.len(), 2);
+    for i in 0..2 {
+        let at = format!("/modes/shapes/{i}");
+        num(v, &format!("{at}/omega"));
+        num(v, &format!("{at}/w_share"));
+        assert_eq!(
+            v.pointer(&format!("{at}/half_waves")),
+            Some(&Value::from(i + 1))
+        );
+        profile(v, &format!("{at}/complete"));
+        profile(v, &format!("{at}/reduced"));
+        num(v, &format!("{at}/agreement/w"));
+    }
+    profile(v, "/modes/twist/complete");
+    assert!(v["modes"]["twist"]["reduced"].is_null());
+    // critical (both cases lose stability on their grid, so every value is a number)
+    for key in [
+        "wind_galerkin",
+        "wind_complete",
+        "wind_complete_quasi_static",
+        "wind_galerkin_no_circulatory",
+        "wind_complete_no_circulatory",
+        "relative_difference",
+        "relative_difference_quasi_static",
+        "relative_difference_no_circulatory",
+        "polar_inertia",
+        "polar_inertia_quasi_static",
+    ] {
+        num(v, &format!("/critical/{key}"));
+    }
+    let runs = v["critical"]["runs"].as_array().expect("critical.runs");
+    let settings: Vec<&str> = runs.iter().filter_map(|r| r["setting"].as_str()).collect();
+    assert_eq!(settings, ["default", "quasi_static", "no_circulatory"]);
+    for r in runs {
+        assert!(r["with_circulatory"].is_boolean() && r["error"].is_null());
+        assert_eq!(r["kind"], "loses");
+        for key in ["wind", "galerkin_wind", "frequency", "galerkin_mac"] {
+            num(r, &format!("/{key}"));
+        }
+        assert!(r["dofs"].as_u64().is_some_and(|d| d > 100));
+    }
+    let m = numbers(v, "/critical/mode/s").len();
+    for key in ["v", "w", "theta"] {
+        for part in ["re", "im", "galerkin_re", "galerkin_im"] {
+            let at = format!("/critical/mode/{key}_{part}");
+            assert_eq!(numbers(v, &at).len(), m, "{at}");
+        }
+    }
+    // the checks of SPEC §8
+    num(v, "/self_adjointness_ratio");
+    num(v, "/self_adjointness_ratio_span");
+    assert_eq!(numbers(v, "/twist_inertia_ratio").len(), trial_out);
+    let warnings = v["warnings"].as_array().expect("warnings");
+    assert!(warnings.iter().all(Value::is_string));
+    // grid
+    for key in ["points", "dofs", "critical_points", "critical_dofs"] {
+        assert!(v["grid"][key].as_u64().is_some(), "grid.{key}");
+    }
+    for key in [
+        "first_element",
+        "growth",
+        "max_element",
+        "boundary_layer_length",
+    ] {
+        num(v, &format!("/grid/{key}"));
+    }
+    let points = numbers(v, "/grid/convergence/points");
+    assert!(points.len() == 2 && points[1] > points[0]);
+    for key in ["w", "theta", "kappa2"] {
+        num(v, &format!("/grid/convergence/{key}"));
+    }
+}
+
+// Protects the JSON contract of `complete` (issue 6's keys, with their types) for cs2-d3.
+#[test]
+fn complete_contract_cs2_d3() {
+    assert_contract(complete("cs2-d3"), 1);
+}
+
+// Protects the JSON contract of `complete` for cs1-basic (the sample cable).
+#[test]
+fn complete_contract_cs1_basic() {
+    assert_contract(complete("cs1-basic"), 1);
+}
+
+// Protects SPEC §8's frequencies as `complete` reports them: the sample cable's first two
+// out-of-plane frequencies within 0.2 % between the models and of 1.3994 / 2.7988 rad/s, with
+// both self-adjointness ratios below 1e-6 and the twist-inertia warning (ratio 0.33 > 0.1).
+#[test]
+fn sample_cable_frequencies_agree_between_the_models() {
+    let v = complete("cs1-basic");
+    let complete = numbers(v, "/modes/omega_complete");
+    let reduced = numbers(v, "/modes/omega_reduced");
+    for (i, paper) in [1.3994, 2.7988].into_iter().enumerate() {
+        assert!((complete[i] / reduced[i] - 1.0).abs() < 2e-3, "{i}");
+        assert!((complete[i] / paper - 1.0).abs() < 2e-3, "{}", complete[i]);
+        assert!((reduced[i] / paper - 1.0).abs() < 2e-3, "{}", reduced[i]);
+    }
+    assert!(num(v, "/self_adjointness_ratio") < 1e-6);
+    assert!(num(v, "/self_adjointness_ratio_span") < 1e-6);
+    let ratio = numbers(v, "/twist_inertia_ratio")[0];
+    assert!((ratio - 0.33).abs() < 0.005, "{ratio}");
+    let warnings = v["warnings"].as_array().expect("warnings");
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.as_str().is_some_and(|w| w.contains("w1")))
+    );
+}
+
+// Protects SPEC §8's critical speeds for CS2-like d0 = 3 m, {sym1; w1}, as `complete`
+// reports them: quasi-static twist within 0.1 % of Galerkin, H neglected within 0.01 %, and
+// the default J1 raising the critical speed (measured +3.66 %, SPEC says about +2.3 %).
+#[test]
+fn cs2_d3_critical_speeds_against_galerkin() {
+    let v = complete("cs2-d3");
+    let galerkin = num(v, "/critical/wind_galerkin");
+    assert!((galerkin / 6.291088 - 1.0).abs() < 1e-6, "{galerkin}");
+    let quasi = num(v, "/critical/wind_complete_quasi_static");
+    assert!((quasi / galerkin - 1.0).abs() < 1e-3, "{quasi}");
+    let no_h = num(v, "/critical/wind_complete_no_circulatory");
+    let galerkin_no_h = num(v, "/critical/wind_galerkin_no_circulatory");
+    assert!(
+        (no_h / galerkin_no_h - 1.0).abs() < 1e-4,
+        "{no_h} vs {galerkin_no_h}"
+    );
+    let default = num(v, "/critical/wind_complete");
+    let difference = num(v, "/critical/relative_difference");
+    assert!((default / galerkin - 1.0 - difference).abs() < 1e-12);
+    assert!(difference > 0.01 && difference < 0.05, "{difference}");
+    let j1 = num(v, "/critical/polar_inertia");
+    assert!((num(v, "/critical/polar_inertia_quasi_static") / j1 - 1e-3).abs() < 1e-15);
+    let warnings = v["warnings"].as_array().expect("warnings");
+    assert!(
+        warnings.iter().any(|w| w
+            .as_str()
+            .is_some_and(|w| w.contains("twist-inertia ratio"))),
+        "SPEC §8's warning (ratio 1.39 > 0.1): {warnings:?}"
+    );
+}
+
+// Protects the readable table: it names the models and prints the critical speeds that the
+// JSON document holds.
+#[test]
+fn complete_table_is_readable() {
+    let out = gallop(&["complete", "examples/cs2-d3.toml"]);
+    assert!(
+        out.status.success(),
+        "{}",
+        String::from_utf8_lossy(&out.stderr)
+    );
+    let table = String::from_utf8(out.stdout).expect("utf-8");
+    let galerkin = num(complete("cs2-d3"), "/critical/wind_galerkin");
+    assert!(table.contains("complete model vs reduced model"), "{table}");
+    assert!(table.contains(&format!("{galerkin:.6} m/s")), "{table}");
+    assert!(table.contains("out-of-plane mode 2"), "{table}");
+}
+
+// Protects `analyse`'s complete-model files: complete.json (the same document as `complete`),
+// the SVG plots of Figs. 3–5 and of the critical speed against J1, the J1 table, and the
+// summary's complete-model section.
+#[test]
+fn analyse_writes_the_complete_model_files() {
+    let dir = tempfile::tempdir().expect("temp dir");
+    let out = dir.path().join("cs2-d3");
+    let run = gallop(&[
+        "analyse",
+        "examples/cs2-d3.toml",
+        "--out",
+        out.to_str().expect("path"),
+    ]);
+    assert!(
+        run.status.success(),
+        "{}",
+        String::from_utf8_lossy(&run.stderr)
+    );
+    let text = std::fs::read_to_string(out.join("complete.json")).expect("complete.json");
+    let document: Value = serde_json::from_str(&text).expect("JSON");
+    assert_eq!(&document, complete("cs2-d3"));
+    let mut svgs = vec![
+        "complete_critical_vs_j1.svg".to_string(),
+        "complete_critical_mode_v.svg".into(),
+        "complete_critical_mode_w.svg".into(),
+        "complete_critical_mode_theta.svg".into(),
+    ];
+    for field in ["w", "theta", "kappa2"] {
+        svgs.push(format!("complete_static_{field}.svg"));
+        svgs.push(format!("complete_mode_1_{field}.svg"));
+        svgs.push(format!("complete_mode_2_{field}.svg"));
+    }
+    for f in &svgs {
+        let svg = std::fs::read_to_string(out.join(f)).unwrap_or_else(|e| panic!("{f}: {e}"));
+        assert!(
+            svg.starts_with("<svg") && svg.contains("<circle"),
+            "{f}: dots"
+        );
+    }
+    let table = std::fs::read_to_string(out.join("complete_polar_inertia.csv")).expect("csv");
+    let rows: Vec<&str> = table.lines().collect();
+    assert!(rows[0].starts_with("j1_factor,polar_inertia,wind"));
+    assert_eq!(rows.len(), 7, "six J1 values: {table}");
+    let summary = std::fs::read_to_string(out.join("summary.txt")).expect("summary");
+    assert!(summary.contains("complete model (SPEC §8"), "{summary}");
+    assert!(summary.contains("critical speed against J1"), "{summary}");
+    assert!(summary.contains("complete.json"), "file list: {summary}");
+}
+
+// Protects bad input: a negative wind, a zero load and the csv format are each refused with one
+// sentence naming them, nothing on stdout.
+#[test]
+fn bad_input_is_one_sentence() {
+    fails_naming(
+        &["complete", "examples/cs2-d3.toml", "--wind", "-1"],
+        "--wind",
+    );
+    fails_naming(
+        &["complete", "examples/cs2-d3.toml", "--load", "0"],
+        "--load",
+    );
+    fails_naming(
+        &["complete", "examples/cs2-d3.toml", "--format", "csv"],
+        "csv",
+    );
+    fails_naming(&["complete", "examples/missing.toml"], "missing.toml");
+}
