@@ -40,7 +40,14 @@ fn box_point(rng: &mut ChaCha8Rng) -> KernelInputs {
     let wind = rng.random_range(0.0..40.0);
     let (q2, q4) = (0.5 * 1.225 * wind * wind * 0.03, 0.25 * 1.225 * wind * 0.03);
     let mut f = || rng.random_range(-3.0..3.0);
-    let aero = AeroCoefficients { c2th: q2 * f(), c2v: q4 * f(), c2w: q4 * f(), c3th: q2 * f(), c3v: q4 * f(), c3w: q4 * f() };
+    let aero = AeroCoefficients {
+        c2th: q2 * f(),
+        c2v: q4 * f(),
+        c2w: q4 * f(),
+        c3th: q2 * f(),
+        c3v: q4 * f(),
+        c3w: q4 * f(),
+    };
     KernelInputs {
         span,
         mass,
@@ -66,18 +73,32 @@ fn relative_error(generated: &DMatrix<f64>, reference: &DMatrix<f64>) -> f64 {
 
 /// Worst relative error over the four matrices, and which matrix.
 fn compare(generated: &Matrices, reference: &Matrices) -> (f64, &'static str) {
-    [("M", &generated.m, &reference.m), ("C", &generated.c, &reference.c), ("K", &generated.k, &reference.k), ("H", &generated.h, &reference.h)]
-        .into_iter()
-        .map(|(name, g, r)| (relative_error(g, r), name))
-        .fold((0.0, "M"), |a, b| if b.0 > a.0 { b } else { a })
+    [
+        ("M", &generated.m, &reference.m),
+        ("C", &generated.c, &reference.c),
+        ("K", &generated.k, &reference.k),
+        ("H", &generated.h, &reference.h),
+    ]
+    .into_iter()
+    .map(|(name, g, r)| (relative_error(g, r), name))
+    .fold((0.0, "M"), |a, b| if b.0 > a.0 { b } else { a })
 }
 
 fn assert_agrees(entry: &KernelEntry, inputs: &KernelInputs, label: &str) -> f64 {
     let trial = trial_of(entry);
-    let generated = GeneratedAssembler::new(&trial).expect("kernel").assemble(inputs).expect("generated");
-    let reference = ReferenceAssembler::with_tolerance(trial, DEFAULT_TOLERANCE).assemble(inputs).expect("reference");
+    let generated = GeneratedAssembler::new(&trial)
+        .expect("kernel")
+        .assemble(inputs)
+        .expect("generated");
+    let reference = ReferenceAssembler::with_tolerance(trial, DEFAULT_TOLERANCE)
+        .assemble(inputs)
+        .expect("reference");
     let (err, matrix) = compare(&generated, &reference);
-    assert!(err <= AGREEMENT, "{}: {label}: {matrix} differs by {err:e} of its largest entry\ninputs {inputs:?}", entry.name);
+    assert!(
+        err <= AGREEMENT,
+        "{}: {label}: {matrix} differs by {err:e} of its largest entry\ninputs {inputs:?}",
+        entry.name
+    );
     err
 }
 
@@ -88,10 +109,17 @@ fn every_kernel_agrees_on_the_parameter_box() {
     for (i, entry) in CATALOGUE.iter().enumerate() {
         let mut rng = ChaCha8Rng::seed_from_u64(0x9a11_0900 + i as u64);
         for p in 0..POINTS {
-            worst = worst.max(assert_agrees(entry, &box_point(&mut rng), &format!("box point {p}")));
+            worst = worst.max(assert_agrees(
+                entry,
+                &box_point(&mut rng),
+                &format!("box point {p}"),
+            ));
         }
     }
-    println!("worst relative difference over {} kernels × {POINTS} box points: {worst:e}", CATALOGUE.len());
+    println!(
+        "worst relative difference over {} kernels × {POINTS} box points: {worst:e}",
+        CATALOGUE.len()
+    );
 }
 
 /// The sample cable with `edit` applied (SPEC §6 hazards are reached by editing it).
@@ -105,7 +133,14 @@ fn sample(edit: impl Fn(&mut KernelInputs)) -> KernelInputs {
         gj: 159.0,
         kappa: 0.0006935151285612088,
         damping: 0.0044,
-        aero: AeroCoefficients { c2th: -1.4387, c2v: 0.0458, c2w: -0.0032, c3th: -0.1595, c3v: 0.0438, c3w: -0.3010 },
+        aero: AeroCoefficients {
+            c2th: -1.4387,
+            c2v: 0.0458,
+            c2w: -0.0032,
+            c3th: -0.1595,
+            c3v: 0.0438,
+            c3w: -0.3010,
+        },
         sym_roots: irvine_roots(39.994960998497234).unwrap(),
     };
     edit(&mut inputs);
@@ -123,10 +158,16 @@ fn kappa_for(ql: f64, inputs: &KernelInputs) -> f64 {
 fn every_kernel_agrees_at_near_singular_points() {
     let mut points: Vec<(String, KernelInputs)> = Vec::new();
     for lambda2 in [1e-6, 1e-3, 0.1] {
-        points.push((format!("lambda² = {lambda2}"), sample(|i| i.sym_roots = irvine_roots(lambda2).unwrap())));
+        points.push((
+            format!("lambda² = {lambda2}"),
+            sample(|i| i.sym_roots = irvine_roots(lambda2).unwrap()),
+        ));
     }
     for ql in [1e-6, 1e-4, 1e-2, 1.0, 10.0, 30.0, 50.0] {
-        points.push((format!("q l = {ql}"), sample(|i| i.kappa = kappa_for(ql, i))));
+        points.push((
+            format!("q l = {ql}"),
+            sample(|i| i.kappa = kappa_for(ql, i)),
+        ));
     }
     for rel in [1e-8, 1e-6] {
         points.push((
@@ -144,7 +185,10 @@ fn every_kernel_agrees_at_near_singular_points() {
             worst = worst.max(assert_agrees(entry, inputs, label));
         }
     }
-    println!("worst relative difference at {} near-singular points: {worst:e}", points.len());
+    println!(
+        "worst relative difference at {} near-singular points: {worst:e}",
+        points.len()
+    );
 }
 
 // Protects the permutation of rows and columns: a catalogue set given in another order gives
@@ -154,7 +198,10 @@ fn permuted_trial_sets_follow_the_case_order() {
     let trial = TrialSet::from_case_fields(&["anti1".into(), "sym1".into()], &[2, 1]).unwrap();
     assert_eq!(trial.in_plane, [InPlane::Anti(1), InPlane::Sym(1)]);
     let inputs = sample(|_| {});
-    let generated = GeneratedAssembler::new(&trial).unwrap().assemble(&inputs).unwrap();
+    let generated = GeneratedAssembler::new(&trial)
+        .unwrap()
+        .assemble(&inputs)
+        .unwrap();
     let reference = ReferenceAssembler::new(trial).assemble(&inputs).unwrap();
     let (err, matrix) = compare(&generated, &reference);
     assert!(err <= AGREEMENT, "{matrix}: {err:e}");
