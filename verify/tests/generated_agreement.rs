@@ -139,7 +139,7 @@ fn sample(edit: impl Fn(&mut KernelInputs)) -> KernelInputs {
             c2w: -0.0032,
             c3th: -0.1595,
             c3v: 0.0438,
-            c3w: -0.3010,
+            c3w: -0.30096,
         },
         sym_roots: irvine_roots(39.994960998497234).unwrap(),
     };
