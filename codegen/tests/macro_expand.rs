@@ -1,8 +1,11 @@
-//! `assembler!` (gallop-macros) expands into kernels that compile and agree with quadrature.
+//! `assembler!` (gallop-macros) expands into kernels that compile and agree with the
+//! quadrature reference of gallop-verify.
 
 mod common;
 
 use gallop_generated::{KernelEntry, KernelInputs};
+use gallop_model::trial::{InPlane, TrialSet};
+use gallop_verify::ReferenceAssembler;
 
 gallop_macros::assembler! {
     kernel custom = [sym2, anti1; w1, w3];
@@ -30,10 +33,10 @@ gallop_macros::assembler! {
 }
 
 // Protects the macro front end: a custom trial set {sym2, anti1; w1, w3} compiled through
-// `assembler!` agrees with quadrature within 1e-10 relative at the sample cable and at seeded
-// points of the SPEC §9 box.
+// `assembler!` agrees with the quadrature reference (gallop-verify) within 1e-10 relative at
+// the sample cable and at 20 seeded points of the SPEC §9 box.
 #[test]
-fn custom_kernel_agrees_with_quadrature() {
+fn custom_kernel_agrees_with_the_reference() {
     let entry = KernelEntry {
         name: "custom",
         in_plane: &["sym2", "anti1"],
@@ -43,14 +46,20 @@ fn custom_kernel_agrees_with_quadrature() {
     let mut rng = common::Rng(7);
     let mut points: Vec<KernelInputs> = vec![common::sample_cable_inputs()];
     points.extend((0..20).map(|_| common::random_inputs(&mut rng)));
+    let mut worst: f64 = 0.0;
     for inputs in &points {
         let got = common::kernel_matrices(&entry, inputs);
-        let want = common::quadrature_matrices(&entry, inputs);
-        for (g, w) in got.iter().zip(&want) {
+        let want = common::reference_matrices(&entry, inputs);
+        for (label, (g, w)) in ["M", "C", "K", "H"].iter().zip(got.iter().zip(&want)) {
             let e = common::relative_error(g, w);
-            assert!(e <= 1e-10, "relative error {e:e} at {inputs:?}");
+            worst = worst.max(e);
+            assert!(e <= 1e-10, "{label}: relative error {e:e} at {inputs:?}");
         }
     }
+    println!(
+        "custom kernel vs reference, worst over {} points: {worst:e}",
+        points.len()
+    );
     // The typed entry point returns the same matrices.
     let typed = custom(&points[0]);
     assert_eq!(
@@ -110,12 +119,34 @@ gallop_macros::assembler! {
 }
 
 // Protects SPEC §6 "K_ww = T ∫ phi' phi' = −T ∫ phi phi'' (both forms must agree)": the two
-// descriptions give the same matrix, and its off-diagonal entries are exactly zero.
+// descriptions give the same matrix, its off-diagonal entries are exactly zero, and its
+// out-of-plane block equals the reference's −T ∫ phi phi'' (gallop-verify) within 1e-10.
 #[test]
 fn both_forms_of_the_out_of_plane_stiffness_agree() {
     let inputs = common::sample_cable_inputs();
     let a = stiffness_by_slopes(&inputs).k;
     let b = stiffness_by_curvature(&inputs).k;
+    let outs = [1, 2, 3, 5, 8];
+    let trial = TrialSet {
+        in_plane: vec![InPlane::Sym(1)],
+        out_of_plane: outs.to_vec(),
+    };
+    let reference = ReferenceAssembler::new(trial)
+        .stiffness_ww_second_derivative_form(&inputs)
+        .expect("reference K_ww");
+    let worst = (0..outs.len())
+        .flat_map(|i| (0..outs.len()).map(move |j| (i, j)))
+        .map(|(i, j)| (b[(i + 1, j + 1)] - reference[(i, j)]).abs())
+        .fold(0.0_f64, f64::max);
+    assert!(
+        worst <= 1e-10 * reference.amax(),
+        "K_ww by curvature vs reference: {worst:e} of {:e}",
+        reference.amax()
+    );
+    println!(
+        "K_ww by curvature vs reference: {:e} of its largest entry",
+        worst / reference.amax()
+    );
     for i in 0..6 {
         for j in 0..6 {
             assert!(

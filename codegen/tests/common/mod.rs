@@ -1,185 +1,23 @@
-//! Test helpers: an independent numeric evaluation of SPEC §5–6 (trial functions written
-//! directly in `s`, the twist in SPEC's stable exponential form, composite Gauss–Legendre
-//! quadrature), seeded sampling of the SPEC §9 box, and the Irvine roots by bisection.
-//! Shares inputs with the generated kernels, never formulas.
+//! Test helpers: the bridge from a `KernelEntry` (catalogue or `assembler!`) to the project's
+//! one quadrature reference of SPEC §6 (`gallop_verify::ReferenceAssembler`), seeded sampling
+//! of the SPEC §9 box, and pinned inputs of the sample cable. Irvine roots come from
+//! `gallop_model::trial::irvine_roots`; no formula of SPEC §5–6 is written here.
 
 #![allow(dead_code)]
 
-use gallop_generated::{AeroCoefficients, KernelEntry, KernelInputs, MAX_SYM_INDEX};
+use gallop_generated::{AeroCoefficients, KernelEntry, KernelInputs};
+use gallop_model::trial::{TrialSet, irvine_roots};
+use gallop_model::{Assembler, Matrices};
+use gallop_verify::ReferenceAssembler;
 
-/// `n`-point Gauss–Legendre rule on [−1, 1] by Newton's method on `P_n`.
-pub fn gauss_legendre(n: usize) -> Vec<(f64, f64)> {
-    (0..n)
-        .map(|i| {
-            let mut x = (std::f64::consts::PI * (i as f64 + 0.75) / (n as f64 + 0.5)).cos();
-            loop {
-                let (mut p0, mut p1) = (1.0, x);
-                for k in 2..=n {
-                    let p2 = ((2 * k - 1) as f64 * x * p1 - (k - 1) as f64 * p0) / k as f64;
-                    p0 = p1;
-                    p1 = p2;
-                }
-                let dp = n as f64 * (x * p1 - p0) / (x * x - 1.0);
-                let dx = p1 / dp;
-                x -= dx;
-                if dx.abs() < 1e-15 {
-                    return (x, 2.0 / ((1.0 - x * x) * dp * dp));
-                }
-            }
-        })
-        .collect()
+/// The trial set of `entry`, in the entry's row order.
+pub fn trial_of(entry: &KernelEntry) -> TrialSet {
+    let in_plane: Vec<String> = entry.in_plane.iter().map(|s| s.to_string()).collect();
+    let out_of_plane: Vec<i64> = entry.out_of_plane.iter().map(|&k| i64::from(k)).collect();
+    TrialSet::from_case_fields(&in_plane, &out_of_plane).expect("a valid trial set")
 }
 
-/// Nodes and weights of a composite rule on [0, l]: `panels` panels of 12 points, graded
-/// towards both ends (where the twist's exponentials live).
-pub fn span_rule(l: f64, panels: usize) -> Vec<(f64, f64)> {
-    let rule = gauss_legendre(12);
-    // break points: a smooth map t -> s concentrating near the ends
-    let map = |t: f64| {
-        l * (t - (2.0 * std::f64::consts::PI * t).sin() / (2.0 * std::f64::consts::PI) * 0.9)
-    };
-    let mut out = Vec::new();
-    for i in 0..panels {
-        let (a, b) = (
-            map(i as f64 / panels as f64),
-            map((i + 1) as f64 / panels as f64),
-        );
-        for &(x, w) in &rule {
-            out.push((0.5 * (a + b) + 0.5 * (b - a) * x, 0.5 * (b - a) * w));
-        }
-    }
-    out
-}
-
-/// The Irvine root `b_j` (SPEC §5): `x = b/2` solves `sin x − cos x (x − 4x³/λ²) = 0` in
-/// `((2j−1)pi/2, (2j+1)pi/2)`, by bisection to the last bit.
-pub fn irvine_root(j: usize, lambda2: f64) -> f64 {
-    let f = |x: f64| x.sin() - x.cos() * (x - 4.0 * x * x * x / lambda2);
-    let pi = std::f64::consts::PI;
-    let (mut lo, mut hi) = ((2 * j - 1) as f64 * pi / 2.0, (2 * j + 1) as f64 * pi / 2.0);
-    let flo = f(lo);
-    for _ in 0..200 {
-        let mid = 0.5 * (lo + hi);
-        if mid <= lo || mid >= hi {
-            break;
-        }
-        if (f(mid) > 0.0) == (flo > 0.0) {
-            lo = mid;
-        } else {
-            hi = mid;
-        }
-    }
-    lo + hi // b = 2x, x at the middle of the final bracket
-}
-
-/// A trial function's values at `s`: `(phi, phi', theta)`.
-pub fn trial_values(name: &str, inputs: &KernelInputs, s: f64) -> (f64, f64, f64) {
-    let l = inputs.span;
-    let pi = std::f64::consts::PI;
-    if let Some(j) = name.strip_prefix("sym") {
-        let j: usize = j.parse().expect("index");
-        let b = inputs.sym_roots[j - 1];
-        let arg = b * (s / l - 0.5);
-        return (arg.cos() - (b / 2.0).cos(), -(b / l) * arg.sin(), 0.0);
-    }
-    if let Some(j) = name.strip_prefix("anti") {
-        let j: f64 = j.parse().expect("index");
-        let a = 2.0 * j * pi / l;
-        return ((a * s).sin(), a * (a * s).cos(), 0.0);
-    }
-    let k: i32 = name
-        .strip_prefix('w')
-        .and_then(|k| k.parse().ok())
-        .expect("w<k>");
-    let a = k as f64 * pi / l;
-    let r = inputs.ei / inputs.gj;
-    let kappa = inputs.kappa;
-    let q = kappa * r.sqrt();
-    let p = -(1.0 + r) * kappa * a * a / (a * a + q * q);
-    let g = a * r.sqrt() * (kappa * kappa - a * a) / (a * a + q * q);
-    let (c1, c2) = if k % 2 == 1 {
-        let c = -g / (-q * l).exp_m1();
-        (c, c)
-    } else {
-        let c = g / (1.0 + (-q * l).exp());
-        (c, -c)
-    };
-    let theta = p * (a * s).sin() + c1 * (-q * s).exp() + c2 * (-q * (l - s)).exp();
-    ((a * s).sin(), a * (a * s).cos(), theta)
-}
-
-/// `M, C, K, H` (row-major) of SPEC §6 by quadrature.
-pub fn quadrature_matrices(entry: &KernelEntry, inputs: &KernelInputs) -> [Vec<f64>; 4] {
-    let names: Vec<String> = entry
-        .in_plane
-        .iter()
-        .map(|s| s.to_string())
-        .chain(entry.out_of_plane.iter().map(|k| format!("w{k}")))
-        .collect();
-    let n = names.len();
-    let mi = entry.in_plane.len();
-    let rule = span_rule(inputs.span, 600);
-    let values: Vec<Vec<(f64, f64, f64)>> = names
-        .iter()
-        .map(|f| {
-            rule.iter()
-                .map(|&(s, _)| trial_values(f, inputs, s))
-                .collect()
-        })
-        .collect();
-    let int = |f: &dyn Fn(usize) -> f64| {
-        rule.iter()
-            .enumerate()
-            .map(|(q, &(_, w))| w * f(q))
-            .sum::<f64>()
-    };
-    let mut m = vec![0.0; n * n];
-    let mut c = vec![0.0; n * n];
-    let mut k = vec![0.0; n * n];
-    let mut h = vec![0.0; n * n];
-    let AeroCoefficients {
-        c2th,
-        c2v,
-        c2w,
-        c3th,
-        c3v,
-        c3w,
-    } = inputs.aero;
-    let mean: Vec<f64> = (0..n).map(|i| int(&|q| values[i][q].0)).collect();
-    for i in 0..n {
-        for j in 0..n {
-            let pp = int(&|q| values[i][q].0 * values[j][q].0);
-            let dd = int(&|q| values[i][q].1 * values[j][q].1);
-            let pt = int(&|q| values[i][q].0 * values[j][q].2);
-            let at = i * n + j;
-            match (i < mi, j < mi) {
-                (true, true) => {
-                    m[at] = inputs.mass * pp;
-                    k[at] = inputs.tension * dd
-                        + inputs.ea * inputs.kappa.powi(2) / inputs.span * mean[i] * mean[j];
-                    c[at] = -c2v * pp;
-                }
-                (true, false) => {
-                    c[at] = -c2w * pp;
-                    h[at] = -c2th * pt;
-                }
-                (false, true) => c[at] = -c3v * pp,
-                (false, false) => {
-                    m[at] = inputs.mass * pp;
-                    k[at] = inputs.tension * dd;
-                    c[at] = -c3w * pp;
-                    h[at] = -c3th * pt;
-                }
-            }
-        }
-    }
-    for i in 0..n {
-        c[i * n + i] += 2.0 * inputs.damping * (m[i * n + i] * k[i * n + i]).sqrt();
-    }
-    [m, c, k, h]
-}
-
-/// Runs a catalogue kernel through its type-erased entry point.
+/// Runs a kernel through its type-erased entry point: `M, C, K, H` row-major.
 pub fn kernel_matrices(entry: &KernelEntry, inputs: &KernelInputs) -> [Vec<f64>; 4] {
     let n = entry.dim();
     let mut out: [Vec<f64>; 4] = std::array::from_fn(|_| vec![f64::NAN; n * n]);
@@ -188,6 +26,25 @@ pub fn kernel_matrices(entry: &KernelEntry, inputs: &KernelInputs) -> [Vec<f64>;
         .assemble_row_major(inputs, m, c, k, h)
         .expect("slices of N² entries");
     out
+}
+
+/// `M, C, K, H` row-major, from matrices of the model's `Assembler` trait.
+pub fn row_major(mats: &Matrices) -> [Vec<f64>; 4] {
+    let n = mats.dim();
+    [&mats.m, &mats.c, &mats.k, &mats.h].map(|mat| {
+        (0..n)
+            .flat_map(|i| (0..n).map(move |j| mat[(i, j)]))
+            .collect()
+    })
+}
+
+/// `M, C, K, H` of SPEC §6 for `entry`'s trial set by the quadrature reference (default
+/// tolerance 1e-13), row-major in the entry's order.
+pub fn reference_matrices(entry: &KernelEntry, inputs: &KernelInputs) -> [Vec<f64>; 4] {
+    let reference = ReferenceAssembler::new(trial_of(entry))
+        .assemble(inputs)
+        .expect("the reference assembles every point the tests use");
+    row_major(&reference)
 }
 
 /// Largest `|a − b|` over a matrix relative to its largest `|b|` (the criterion of SPEC §9).
@@ -242,10 +99,6 @@ pub fn cable_inputs(
     let tension = mass * 9.81 * l * l / (8.0 * d0);
     let kappa = 8.0 * d0 / (l * l);
     let lambda2 = ea * (kappa * l).powi(2) / tension;
-    let mut sym_roots = [0.0; MAX_SYM_INDEX];
-    for (j, b) in sym_roots.iter_mut().enumerate() {
-        *b = irvine_root(j + 1, lambda2);
-    }
     KernelInputs {
         span: l,
         mass,
@@ -256,7 +109,7 @@ pub fn cable_inputs(
         kappa,
         damping: 0.0044,
         aero,
-        sym_roots,
+        sym_roots: irvine_roots(lambda2).expect("lambda² of a box point is finite and positive"),
     }
 }
 
@@ -281,15 +134,18 @@ pub fn random_inputs(rng: &mut Rng) -> KernelInputs {
     cable_inputs(l, d0, mass, ea, ei, gj, aero)
 }
 
+/// `lambda²` (-) of the sample cable in `/work/shared/reference/cs1-basic.json`.
+pub const SAMPLE_LAMBDA2: f64 = 40.03473632877593;
+
+/// `b_1` (-) of the sample cable as `/work/shared/reference/cs1-basic.json` gives it.
+pub const SAMPLE_B1: f64 = 6.312560667347222;
+
 /// The sample cable of the paper at U = 7.3 m/s, CS1-like (values of
-/// `/work/shared/reference/cs1-basic.json`; the roots beyond `b_1` from its `lambda²`).
+/// `/work/shared/reference/cs1-basic.json`; `b_1` pinned to the file's, the roots beyond it
+/// from its `lambda²`).
 pub fn sample_cable_inputs() -> KernelInputs {
-    let lambda2 = 40.03473632877593;
-    let mut sym_roots = [0.0; MAX_SYM_INDEX];
-    for (j, b) in sym_roots.iter_mut().enumerate() {
-        *b = irvine_root(j + 1, lambda2);
-    }
-    sym_roots[0] = 6.312560667347222;
+    let mut sym_roots = irvine_roots(SAMPLE_LAMBDA2).expect("lambda² of the sample cable");
+    sym_roots[0] = SAMPLE_B1;
     KernelInputs {
         span: 267.0,
         mass: 1.8,
