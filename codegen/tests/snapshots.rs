@@ -7,12 +7,27 @@ mod common;
 use gallop_codegen::regen::{generate, workspace_root};
 use gallop_generated::CATALOGUE;
 
+/// Entries below this fraction of their matrix's largest are round-off (e.g. `sym<i>`–`sym<j>`
+/// entries that vanish only for exact Irvine roots, SPEC §6) and are shown as `~0`, so the
+/// snapshot pins what is significant and not the last bits of the inputs.
+const ROUND_OFF: f64 = 1e-12;
+
 fn format_matrices(mats: &[Vec<f64>; 4], n: usize) -> String {
     let mut out = String::new();
     for (label, mat) in ["M", "C", "K", "H"].iter().zip(mats) {
         out.push_str(&format!("{label}:\n"));
+        let scale = mat.iter().fold(0.0f64, |a, x| a.max(x.abs()));
         for row in mat.chunks(n) {
-            let cells: Vec<String> = row.iter().map(|x| format!("{x:>17.9e}")).collect();
+            let cells: Vec<String> = row
+                .iter()
+                .map(|&x| {
+                    if x != 0.0 && x.abs() < ROUND_OFF * scale {
+                        format!("{:>17}", "~0")
+                    } else {
+                        format!("{x:>17.9e}")
+                    }
+                })
+                .collect();
             out.push_str(&cells.join(" "));
             out.push('\n');
         }
