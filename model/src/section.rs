@@ -153,6 +153,19 @@ impl Curve {
 }
 
 impl Section {
+    /// A section with polynomial drag and lift (ascending powers of `alpha` in rad, SPEC §10's
+    /// `{ polynomial = [...] }`) and rotation `theta0` (rad).
+    pub fn polynomial(name: &str, drag: &[f64], lift: &[f64], theta0: f64) -> Self {
+        Self {
+            name: name.into(),
+            theta0,
+            curves: SectionCurves::Analytic {
+                drag: Curve::Polynomial(drag.to_vec()),
+                lift: Curve::Polynomial(lift.to_vec()),
+            },
+        }
+    }
+
     /// The illustrative `CS1-like` section of SPEC §1 (not the Yu et al. wind-tunnel data):
     /// `C_D = 1.20 + 0.60 alpha²`, `C_L = −1.60 alpha + 2.00 alpha³`, `theta0 = 0`.
     pub fn cs1_like() -> Self {

@@ -3,20 +3,13 @@
 
 use gallop_model::case::{Case, WindGrid};
 use gallop_model::continuation::{PathEnd, PointKind, equilibria_at, follow, trace_path};
-use gallop_model::section::{Curve, Section, SectionCurves};
+use gallop_model::section::Section;
 use gallop_model::state::{StateError, swing_residual, swing_residual_and_slopes};
 use std::f64::consts::FRAC_PI_2;
 
 /// A section with polynomial drag and lift (ascending powers of alpha, rad), `theta0 = 0`.
 fn polynomial_section(drag: &[f64], lift: &[f64]) -> Section {
-    Section {
-        name: "test polynomial".into(),
-        theta0: 0.0,
-        curves: SectionCurves::Analytic {
-            drag: Curve::Polynomial(drag.to_vec()),
-            lift: Curve::Polynomial(lift.to_vec()),
-        },
-    }
+    Section::polynomial("test polynomial", drag, lift, 0.0)
 }
 
 /// A section whose swing path is S-shaped within 0–25 m/s on the sample cable with

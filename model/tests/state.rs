@@ -3,7 +3,7 @@
 
 use gallop_model::case::Case;
 use gallop_model::continuation::equilibria_at;
-use gallop_model::section::{Curve, Section, SectionCurves};
+use gallop_model::section::Section;
 use gallop_model::state::{
     StateError, no_wind_tension, prestress, state_at, swing_residual, swing_residual_and_slopes,
     unstretched_length,
@@ -12,14 +12,7 @@ use std::path::Path;
 
 /// A section with polynomial drag and lift (ascending powers of alpha, rad), `theta0 = 0`.
 fn polynomial_section(drag: &[f64], lift: &[f64]) -> Section {
-    Section {
-        name: "test polynomial".into(),
-        theta0: 0.0,
-        curves: SectionCurves::Analytic {
-            drag: Curve::Polynomial(drag.to_vec()),
-            lift: Curve::Polynomial(lift.to_vec()),
-        },
-    }
+    Section::polynomial("test polynomial", drag, lift, 0.0)
 }
 
 /// `|a − b| ≤ tol · |b|`, with a message naming the quantity.
