@@ -4,11 +4,12 @@
 use crate::aero::{self, AeroCoefficients};
 use crate::assembler::{Assembler, Matrices};
 use crate::case::Case;
-use crate::continuation::{self, Equilibria};
+use crate::continuation::{self, Equilibria, EquilibriumPath};
 use crate::error::ModelError;
-use crate::inputs::kernel_inputs;
+use crate::inputs::{kernel_inputs, kernel_inputs_warm};
 use crate::state::{self, ReferenceState, StateError};
-use gallop_generated::KernelInputs;
+use crate::trial::{InPlane, TrialSet};
+use gallop_generated::{KernelInputs, MAX_SYM_INDEX};
 
 /// Everything the model knows at one wind speed of the equilibrium path.
 #[derive(Debug, Clone, PartialEq)]
@@ -70,12 +71,21 @@ pub fn at_wind(case: &Case, wind: f64) -> Result<WindPoint, ModelError> {
 }
 
 /// The Galerkin matrices along the equilibrium path of a case, for the stability analysis
-/// (SPEC §7): the grid's wind points are computed once; a wind off the grid (a refinement)
-/// follows the path from `U = 0` again, so it lands on the same branch, never a neighbour.
+/// (SPEC §7), built for speed (issue 5): the path is traced once ([`continuation::trace_path`]
+/// up to the grid's largest wind); the grid's wind points and their matrices are computed once,
+/// with the Irvine roots of the functions the assembler uses only, each warm-started from the
+/// previous wind ([`kernel_inputs_warm`]). A wind off the grid (a refinement) is landed on the
+/// same traced path by [`continuation::first_equilibrium_on`]: the first segment in path order
+/// that holds it, bracketed by that segment's monotone end points, so it lands on the branch
+/// [`at_wind`] (which re-traces from `U = 0`) would give, folds included; its roots are
+/// warm-started from the nearest grid point's.
 pub struct PathMatrices<'a> {
     case: &'a Case,
     assembler: &'a dyn Assembler,
+    path: EquilibriumPath,
+    sym_used: Vec<u32>,
     points: Vec<WindPoint>,
+    matrices: Vec<Matrices>,
 }
 
 impl<'a> PathMatrices<'a> {
@@ -85,38 +95,132 @@ impl<'a> PathMatrices<'a> {
         assembler: &'a dyn Assembler,
         winds: &[f64],
     ) -> Result<Self, ModelError> {
+        for &wind in winds {
+            state::check_wind(wind)?;
+        }
+        let max_wind = winds.iter().copied().fold(0.0, f64::max);
+        let path = continuation::trace_path(case, max_wind)?;
+        let sym_used = used_sym_indices(assembler.trial());
+        let mut points = Vec::with_capacity(winds.len());
+        let mut warm: Option<[f64; MAX_SYM_INDEX]> = None;
+        for Equilibria { wind, phi } in continuation::follow_on(case, &path, winds)? {
+            let first = *phi.first().ok_or(StateError::NoConvergence {
+                wind,
+                what: "equilibrium path",
+            })?;
+            let point = point_on_warm(case, wind, first, phi, &sym_used, warm.as_ref())?;
+            warm = Some(point.inputs.sym_roots);
+            points.push(point);
+        }
+        let matrices = points
+            .iter()
+            .map(|p| assembler.assemble(&p.inputs))
+            .collect::<Result<Vec<_>, _>>()?;
         Ok(Self {
             case,
             assembler,
-            points: path(case, winds)?,
+            path,
+            sym_used,
+            points,
+            matrices,
         })
     }
 
-    /// The wind points of the grid.
+    /// The wind points of the grid. Their `inputs.sym_roots` hold the Irvine roots of the
+    /// assembler's `sym<j>` only; see [`kernel_inputs_warm`] for the other entries.
     pub fn points(&self) -> &[WindPoint] {
         &self.points
     }
 
-    /// The wind point at `wind`: the grid's when it is on the grid, else a new one.
-    pub fn point_at(&self, wind: f64) -> Result<WindPoint, ModelError> {
-        match self
-            .points
+    /// The index of the grid point at exactly `wind`, if any.
+    fn grid_index(&self, wind: f64) -> Result<usize, usize> {
+        self.points
             .binary_search_by(|p| p.state.wind.total_cmp(&wind))
-        {
+    }
+
+    /// The wind point at `wind`: the grid's when it is on the grid, else a new one on the
+    /// traced path (see [`PathMatrices`]).
+    pub fn point_at(&self, wind: f64) -> Result<WindPoint, ModelError> {
+        match self.grid_index(wind) {
             Ok(i) => Ok(self.points[i].clone()),
-            Err(_) => at_wind(self.case, wind),
+            Err(i) => self.off_grid_point(wind, i),
         }
     }
 
-    /// The matrices at `wind`.
-    pub fn matrices_at(&self, wind: f64) -> Result<Matrices, ModelError> {
-        let inputs = match self
-            .points
-            .binary_search_by(|p| p.state.wind.total_cmp(&wind))
-        {
-            Ok(i) => self.points[i].inputs,
-            Err(_) => at_wind(self.case, wind)?.inputs,
+    /// A wind point off the grid, `insert_at` being where `wind` would sit in the grid: landed
+    /// on the traced path, roots warm-started from the nearer grid neighbour.
+    fn off_grid_point(&self, wind: f64, insert_at: usize) -> Result<WindPoint, ModelError> {
+        let Some(phi) = continuation::first_equilibrium_on(self.case, &self.path, wind)? else {
+            // Beyond the traced path: follow it from `U = 0` as a plain query would.
+            return at_wind(self.case, wind);
         };
-        Ok(self.assembler.assemble(&inputs)?)
+        let warm = self
+            .nearest_grid_point(wind, insert_at)
+            .map(|p| p.inputs.sym_roots);
+        point_on_warm(
+            self.case,
+            wind,
+            phi,
+            vec![phi],
+            &self.sym_used,
+            warm.as_ref(),
+        )
     }
+
+    /// The grid point nearest `wind` among its two neighbours at `insert_at − 1`, `insert_at`.
+    fn nearest_grid_point(&self, wind: f64, insert_at: usize) -> Option<&WindPoint> {
+        let below = insert_at.checked_sub(1).and_then(|i| self.points.get(i));
+        let above = self.points.get(insert_at);
+        match (below, above) {
+            (Some(b), Some(a)) if (a.state.wind - wind) < (wind - b.state.wind) => Some(a),
+            (Some(b), _) => Some(b),
+            (None, a) => a,
+        }
+    }
+
+    /// The matrices at `wind`: the grid's stored ones on the grid, else assembled at a new
+    /// wind point (see [`PathMatrices`]).
+    pub fn matrices_at(&self, wind: f64) -> Result<Matrices, ModelError> {
+        match self.grid_index(wind) {
+            Ok(i) => Ok(self.matrices[i].clone()),
+            Err(i) => {
+                let point = self.off_grid_point(wind, i)?;
+                Ok(self.assembler.assemble(&point.inputs)?)
+            }
+        }
+    }
+}
+
+/// The indices `j` of the `sym<j>` of a trial set (SPEC §5), in its order.
+pub fn used_sym_indices(trial: &TrialSet) -> Vec<u32> {
+    trial
+        .in_plane
+        .iter()
+        .filter_map(|p| match p {
+            InPlane::Sym(j) => Some(*j),
+            InPlane::Anti(_) => None,
+        })
+        .collect()
+}
+
+/// [`point_on`] with the Irvine roots of `sym_used` only, warm-started from `warm` (the roots
+/// of a nearby wind) when given ([`kernel_inputs_warm`]).
+pub fn point_on_warm(
+    case: &Case,
+    wind: f64,
+    phi: f64,
+    equilibria: Vec<f64>,
+    sym_used: &[u32],
+    warm: Option<&[f64; MAX_SYM_INDEX]>,
+) -> Result<WindPoint, ModelError> {
+    let state = state::state_at(case, wind, phi)?;
+    let aero = aero::coefficients(&case.section, &case.air, &case.cable, wind, phi)
+        .map_err(|source| StateError::Section { wind, source })?;
+    let inputs = kernel_inputs_warm(case, &state, &aero, sym_used, warm)?;
+    Ok(WindPoint {
+        state,
+        aero,
+        inputs,
+        equilibria,
+    })
 }

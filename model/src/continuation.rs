@@ -136,6 +136,21 @@ pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError>
         return Ok(Vec::new());
     };
     let path = trace_path(case, max_wind)?;
+    follow_on(case, &path, winds)
+}
+
+/// The equilibria at each wind of `winds` (m/s, each finite and ≥ 0, any order, returned in
+/// the order given) on an already traced `path` of `case` (SPEC §3.1), landed exactly as
+/// [`follow`] lands them: the warm-start entry point for callers that trace the path once
+/// and then ask for winds off their grid. Winds beyond the traced range get no equilibria.
+pub fn follow_on(
+    case: &Case,
+    path: &EquilibriumPath,
+    winds: &[f64],
+) -> Result<Vec<Equilibria>, StateError> {
+    for &w in winds {
+        check_wind(w)?;
+    }
     let mut order: Vec<usize> = (0..winds.len()).collect();
     order.sort_by(|&i, &j| winds[i].total_cmp(&winds[j]));
     let sorted: Vec<f64> = order.iter().map(|&i| winds[i]).collect();
@@ -161,6 +176,34 @@ pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError>
         out[order[k]].phi = phis;
     }
     Ok(out)
+}
+
+/// The first equilibrium (in path order) of the traced `path` of `case` at `wind` (m/s): the
+/// one a slowly rising wind reaches (SPEC §3.1), the first entry [`follow_on`] would give, found
+/// by landing only on the first segment (or point) of the path that holds `wind`. `None` when
+/// the traced path never reaches `wind`.
+pub fn first_equilibrium_on(
+    case: &Case,
+    path: &EquilibriumPath,
+    wind: f64,
+) -> Result<Option<f64>, StateError> {
+    let wind = check_wind(wind)?;
+    for (i, point) in path.points.iter().enumerate() {
+        if point.wind == wind {
+            return Ok(Some(polish(case, wind, point.phi)));
+        }
+        if let Some(next) = path.points.get(i + 1) {
+            let (lo, hi) = if point.wind <= next.wind {
+                (point.wind, next.wind)
+            } else {
+                (next.wind, point.wind)
+            };
+            if wind > lo && wind < hi {
+                return land(case, wind, point, next).map(Some);
+            }
+        }
+    }
+    Ok(None)
 }
 
 /// The equilibria of the path at one wind speed (SPEC §3.1); see [`follow`].

@@ -1,0 +1,166 @@
+//! Every catalogue kernel (SPEC §6) measured side by side, in one run, against
+//! - the quadrature reference assembler (`gallop-verify`) on identical inputs, and
+//! - its *floor*: the transcendental calls the kernel makes (counted from its generated source,
+//!   see [`floor_calls`]) on black-boxed arguments, and nothing else (issue 5).
+//!
+//! The inputs are those of `examples/cs2-d3.toml` at U = 10 m/s (all eight Irvine roots set).
+//! `scripts/bench-report` turns criterion's estimates into the README's tables; the generated
+//! line count of each kernel is read from its file by the same script.
+//!
+//! Run: `cargo bench --bench kernels` (a few minutes; `-- floor` or `-- generated` for parts).
+
+use criterion::{Criterion, criterion_group, criterion_main};
+use gallop_generated::{CATALOGUE, KernelEntry, KernelInputs};
+use gallop_model::analysis::at_wind;
+use gallop_model::{Assembler, Case, TrialSet};
+use gallop_verify::ReferenceAssembler;
+use std::hint::black_box;
+use std::path::Path;
+use std::time::Duration;
+
+/// The libm calls of one kernel call, by kind, counted from its generated source: every
+/// `.sin()`, `.cos()`, `.exp()`, `.exp_m1()` call site once; `support::sinc` one `sin`;
+/// `support::ep_real` one `exp`; `support::ep` (complex `E_p(y)`) the three calls of `e^y`
+/// (`exp`, `cos`, `sin`), the least any closed form of `E_p` needs. `sqrt` and `powi` are not
+/// transcendental (one instruction, or multiplications) and are left out.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+struct FloorCalls {
+    sin: usize,
+    cos: usize,
+    exp: usize,
+    exp_m1: usize,
+}
+
+impl FloorCalls {
+    fn total(&self) -> usize {
+        self.sin + self.cos + self.exp + self.exp_m1
+    }
+}
+
+/// Counts the transcendental calls in a generated kernel's source (see [`FloorCalls`]).
+fn floor_calls(source: &str) -> FloorCalls {
+    let count = |pattern: &str| source.matches(pattern).count();
+    let ep_complex = count("support::ep(");
+    FloorCalls {
+        sin: count(".sin()") + count("support::sinc(") + ep_complex,
+        cos: count(".cos()") + ep_complex,
+        exp: count(".exp()") + count("support::ep_real(") + ep_complex,
+        exp_m1: count(".exp_m1()"),
+    }
+}
+
+/// The generated source of a catalogue kernel.
+fn kernel_source(entry: &KernelEntry) -> String {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR"))
+        .join("generated/src/kernels")
+        .join(format!("{}.rs", entry.name));
+    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+}
+
+/// Arguments of the floor's calls: 64 distinct values in the range the kernels see
+/// (`b_j / 2` up to ~25, `−l kappa sqrt(EI/GJ)` of order −1 … −10).
+fn floor_arguments() -> [f64; 64] {
+    std::array::from_fn(|i| 0.37 + 0.391 * i as f64)
+}
+
+/// The floor: `calls` transcendental calls on black-boxed arguments, their results summed (so
+/// none is optimised away) and nothing else.
+fn floor(calls: &FloorCalls, args: &[f64; 64]) -> f64 {
+    let mut sum = 0.0;
+    let mut i = 0;
+    let mut next = || {
+        i = (i + 1) & 63;
+        black_box(args[i])
+    };
+    for _ in 0..calls.sin {
+        sum += next().sin();
+    }
+    for _ in 0..calls.cos {
+        sum += next().cos();
+    }
+    for _ in 0..calls.exp {
+        sum += (-next()).exp();
+    }
+    for _ in 0..calls.exp_m1 {
+        sum += (-next()).exp_m1();
+    }
+    sum
+}
+
+/// The trial set of a catalogue entry.
+fn trial_of(entry: &KernelEntry) -> TrialSet {
+    let in_plane: Vec<String> = entry.in_plane.iter().map(|s| s.to_string()).collect();
+    let out: Vec<i64> = entry.out_of_plane.iter().map(|&k| i64::from(k)).collect();
+    TrialSet::from_case_fields(&in_plane, &out).expect("catalogue sets are valid")
+}
+
+/// Kernel inputs of cs2-d3 at 10 m/s.
+fn inputs() -> KernelInputs {
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/cs2-d3.toml");
+    let case = Case::from_path(&path).expect("case");
+    at_wind(&case, 10.0).expect("state").inputs
+}
+
+/// One kernel call through its type-erased entry point into stack buffers.
+fn run_kernel(entry: &KernelEntry, inputs: &KernelInputs) -> f64 {
+    let mut buf = [[0.0; 256]; 4];
+    let [m, c, k, h] = &mut buf;
+    (entry.kernel)(inputs, m, c, k, h);
+    m[0] + c[0] + k[0] + h[1]
+}
+
+/// Writes each kernel's size, floor calls and generated lines as JSON lines to
+/// `target/criterion/kernel-meta.jsonl`, for `scripts/bench-report`.
+fn write_meta() {
+    let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/criterion");
+    let lines: Vec<String> = CATALOGUE
+        .iter()
+        .map(|entry| {
+            let source = kernel_source(entry);
+            let calls = floor_calls(&source);
+            format!(
+                "{{\"name\":\"{}\",\"m\":{},\"n\":{},\"lines\":{},\"floor_calls\":{},\"sin\":{},\"cos\":{},\"exp\":{},\"exp_m1\":{}}}",
+                entry.name,
+                entry.in_plane.len(),
+                entry.out_of_plane.len(),
+                source.lines().count(),
+                calls.total(),
+                calls.sin,
+                calls.cos,
+                calls.exp,
+                calls.exp_m1
+            )
+        })
+        .collect();
+    if std::fs::create_dir_all(&dir).is_ok() {
+        let _ = std::fs::write(dir.join("kernel-meta.jsonl"), lines.join("\n") + "\n");
+    }
+}
+
+fn bench(c: &mut Criterion) {
+    write_meta();
+    let inputs = inputs();
+    let args = floor_arguments();
+    for entry in CATALOGUE {
+        let calls = floor_calls(&kernel_source(entry));
+        let trial = trial_of(entry);
+        let reference = ReferenceAssembler::new(trial);
+        let mut group = c.benchmark_group(format!("kernel/{}", entry.name));
+        group.warm_up_time(Duration::from_millis(300));
+        group.measurement_time(Duration::from_millis(800));
+        group.bench_function("generated", |b| {
+            b.iter(|| run_kernel(entry, black_box(&inputs)))
+        });
+        group.bench_function("floor", |b| b.iter(|| floor(&calls, &args)));
+        group.sample_size(10);
+        group.warm_up_time(Duration::from_millis(100));
+        group.measurement_time(Duration::from_millis(500));
+        group.bench_function("reference", |b| {
+            b.iter(|| reference.assemble(black_box(&inputs)).expect("reference"))
+        });
+        group.finish();
+    }
+}
+
+criterion_group!(benches, bench);
+criterion_main!(benches);
