@@ -101,10 +101,13 @@ fn inputs() -> KernelInputs {
     at_wind(&case, 10.0).expect("state").inputs
 }
 
-/// One kernel call through its type-erased entry point into stack buffers.
-fn run_kernel(entry: &KernelEntry, inputs: &KernelInputs) -> f64 {
-    let mut buf = [[0.0; 256]; 4];
-    let [m, c, k, h] = &mut buf;
+/// Row-major output buffers of the largest catalogue kernel (`N = 16`), allocated once.
+type Buffers = [[f64; 256]; 4];
+
+/// One kernel call through its type-erased entry point into reused buffers (the kernel writes
+/// all `N²` entries of each, so nothing needs clearing between calls).
+fn run_kernel(entry: &KernelEntry, inputs: &KernelInputs, buf: &mut Buffers) -> f64 {
+    let [m, c, k, h] = buf;
     (entry.kernel)(inputs, m, c, k, h);
     m[0] + c[0] + k[0] + h[1]
 }
@@ -148,8 +151,9 @@ fn bench(c: &mut Criterion) {
         let mut group = c.benchmark_group(format!("kernel/{}", entry.name));
         group.warm_up_time(Duration::from_millis(300));
         group.measurement_time(Duration::from_millis(800));
+        let mut buf: Buffers = [[0.0; 256]; 4];
         group.bench_function("generated", |b| {
-            b.iter(|| run_kernel(entry, black_box(&inputs)))
+            b.iter(|| run_kernel(entry, black_box(&inputs), &mut buf))
         });
         group.bench_function("floor", |b| b.iter(|| floor(&calls, &args)));
         group.sample_size(10);

@@ -21,7 +21,7 @@ pub enum Format {
     Table,
     /// One JSON document on stdout (numbers at full double precision).
     Json,
-    /// Comma-separated values (only `sweep`).
+    /// Comma-separated values (only `sweep` and `study`).
     Csv,
 }
 
@@ -104,6 +104,27 @@ pub enum Command {
         #[arg(long, allow_negative_numbers = true)]
         load: Option<f64>,
         /// Output format (`table` or `json`).
+        #[arg(long, value_enum, default_value_t)]
+        format: Format,
+    },
+    /// The critical wind speeds over a grid of sags, damping ratios or `theta0` (comma-separated
+    /// lists; two or three make their cartesian product), one row per point, in parallel.
+    Study {
+        /// The case file.
+        case: PathBuf,
+        /// Midspan sags d0 with no wind (m), e.g. `3,6.18,15`.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        sag: Vec<f64>,
+        /// Modal structural damping ratios xi (-), e.g. `0.0044,0.0065`.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        damping: Vec<f64>,
+        /// Section rotations theta0 at no wind (deg), e.g. `-47,-44.4`.
+        #[arg(long, value_delimiter = ',', allow_hyphen_values = true)]
+        theta0: Vec<f64>,
+        /// Assembler (default: generated when the trial set is in the catalogue).
+        #[arg(long, value_enum)]
+        assembler: Option<AssemblerChoice>,
+        /// Output format (`table`, `json` or `csv`).
         #[arg(long, value_enum, default_value_t)]
         format: Format,
     },

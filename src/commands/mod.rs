@@ -6,6 +6,7 @@ mod assemble;
 mod complete;
 mod critical;
 mod state;
+mod study;
 mod sweep;
 
 use crate::cli::{Cli, Command};
@@ -40,6 +41,21 @@ pub fn run(cli: Cli) -> Result<()> {
             load: static_load,
             format,
         } => complete::run(&load(&case)?, wind, static_load, format),
+        Command::Study {
+            case,
+            sag,
+            damping,
+            theta0,
+            assembler,
+            format,
+        } => {
+            let grid = study::StudyGrid {
+                sag,
+                damping,
+                theta0_deg: theta0,
+            };
+            study::run(&load(&case)?, &grid, assembler, format)
+        }
         Command::Analyse {
             cases,
             out,
