@@ -24,6 +24,7 @@ use gallop_model::stability::{self, SweepPoint};
 use gallop_model::trial::irvine_roots;
 use gallop_model::{Assembler, Case, GeneratedAssembler, ModelError, aero, continuation, state};
 use gallop_verify::ReferenceAssembler;
+use nalgebra::{Complex, Matrix2, Matrix4, Schur};
 use std::hint::black_box;
 use std::path::Path;
 use std::time::Duration;
@@ -95,6 +96,9 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
             continuation::follow_on(&case, &traced, black_box(&winds)).expect("landing")
         })
     });
+    group.bench_function("path-trace-only", |b| {
+        b.iter(|| continuation::trace_path(&case, black_box(25.0)).expect("trace"))
+    });
     group.bench_function("state", |b| {
         b.iter(|| {
             for p in points {
@@ -144,6 +148,17 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
             }
         })
     });
+    if matrices[0].dim() == 2 {
+        group.bench_function("eigenvalues-static4", |b| {
+            b.iter(|| {
+                for m in &matrices {
+                    for h in [true, false] {
+                        black_box(static_spectrum(black_box(m), h));
+                    }
+                }
+            })
+        });
+    }
     group.bench_function("refinement", |b| {
         b.iter(|| {
             for (h, sweep) in &sweeps {
@@ -167,6 +182,45 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
         })
     });
     group.finish();
+}
+
+/// What a fixed-size eigenvalue path would cost for `m + n = 2` (a proposal for
+/// `stability::eigen`, measured here only): the same state matrix and nalgebra's same real
+/// Schur algorithm on a stack `Matrix4`, no heap; eigenvalues of the 2×2 blocks in closed form.
+fn static_spectrum(m: &gallop_model::Matrices, with_h: bool) -> Option<[Complex<f64>; 4]> {
+    let mass = Matrix2::from_fn(|i, j| m.m[(i, j)]);
+    let stiffness = Matrix2::from_fn(|i, j| m.k[(i, j)] + if with_h { m.h[(i, j)] } else { 0.0 });
+    let damping = Matrix2::from_fn(|i, j| m.c[(i, j)]);
+    let lu = mass.lu();
+    let lower_k = lu.solve(&(-stiffness))?;
+    let lower_c = lu.solve(&(-damping))?;
+    let mut a = Matrix4::zeros();
+    a[(0, 2)] = 1.0;
+    a[(1, 3)] = 1.0;
+    for i in 0..2 {
+        for j in 0..2 {
+            a[(2 + i, j)] = lower_k[(i, j)];
+            a[(2 + i, 2 + j)] = lower_c[(i, j)];
+        }
+    }
+    let t = Schur::try_new(a, f64::EPSILON, 4000)?.unpack().1;
+    let mut out = [Complex::new(0.0, 0.0); 4];
+    let mut i = 0;
+    while i < 4 {
+        if i + 1 < 4 && t[(i + 1, i)] != 0.0 {
+            let (p, q, r, s) = (t[(i, i)], t[(i, i + 1)], t[(i + 1, i)], t[(i + 1, i + 1)]);
+            let mean = 0.5 * (p + s);
+            let disc = 0.25 * (p - s) * (p - s) + q * r;
+            let root = Complex::new(disc, 0.0).sqrt();
+            out[i] = Complex::new(mean, 0.0) + root;
+            out[i + 1] = Complex::new(mean, 0.0) - root;
+            i += 2;
+        } else {
+            out[i] = Complex::new(t[(i, i)], 0.0);
+            i += 1;
+        }
+    }
+    Some(out)
 }
 
 fn bench(c: &mut Criterion) {

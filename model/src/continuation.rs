@@ -160,9 +160,7 @@ pub fn follow_on(
             found[k].push(polish(case, point.wind, point.phi));
         }
         if let Some(next) = path.points.get(i + 1) {
-            for k in winds_strictly_between(&sorted, point.wind, next.wind) {
-                found[k].push(land(case, sorted[k], point, next)?);
-            }
+            land_all_on_segment(case, &sorted, point, next, &mut found)?;
         }
     }
     let mut out: Vec<Equilibria> = winds
@@ -204,6 +202,34 @@ pub fn first_equilibrium_on(
         }
     }
     Ok(None)
+}
+
+/// Lands every sorted wind strictly inside the `U`-range of the segment `point`–`next`, in
+/// increasing wind, pushing each swing to `found[k]`. The segment is monotone in `phi` and `U`,
+/// so each landed equilibrium replaces the segment's lower-wind end for the next wind: a
+/// tighter bracket and a closer chord guess (the warm start of a sweep's grid, issue 5).
+fn land_all_on_segment(
+    case: &Case,
+    sorted: &[f64],
+    point: &PathPoint,
+    next: &PathPoint,
+    found: &mut [Vec<f64>],
+) -> Result<(), StateError> {
+    let (mut low_end, high_end) = if point.wind <= next.wind {
+        (*point, *next)
+    } else {
+        (*next, *point)
+    };
+    for k in winds_strictly_between(sorted, point.wind, next.wind) {
+        let phi = land(case, sorted[k], &low_end, &high_end)?;
+        found[k].push(phi);
+        low_end = PathPoint {
+            phi,
+            wind: sorted[k],
+            ..low_end
+        };
+    }
+    Ok(())
 }
 
 /// The equilibria of the path at one wind speed (SPEC §3.1); see [`follow`].
