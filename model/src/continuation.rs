@@ -136,6 +136,21 @@ pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError>
         return Ok(Vec::new());
     };
     let path = trace_path(case, max_wind)?;
+    follow_on(case, &path, winds)
+}
+
+/// The equilibria at each wind of `winds` (m/s, each finite and ≥ 0, any order, returned in
+/// the order given) on an already traced `path` of `case` (SPEC §3.1), landed exactly as
+/// [`follow`] lands them: the warm-start entry point for callers that trace the path once
+/// and then ask for winds off their grid. Winds beyond the traced range get no equilibria.
+pub fn follow_on(
+    case: &Case,
+    path: &EquilibriumPath,
+    winds: &[f64],
+) -> Result<Vec<Equilibria>, StateError> {
+    for &w in winds {
+        check_wind(w)?;
+    }
     let mut order: Vec<usize> = (0..winds.len()).collect();
     order.sort_by(|&i, &j| winds[i].total_cmp(&winds[j]));
     let sorted: Vec<f64> = order.iter().map(|&i| winds[i]).collect();
@@ -145,9 +160,7 @@ pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError>
             found[k].push(polish(case, point.wind, point.phi));
         }
         if let Some(next) = path.points.get(i + 1) {
-            for k in winds_strictly_between(&sorted, point.wind, next.wind) {
-                found[k].push(land(case, sorted[k], point, next)?);
-            }
+            land_all_on_segment(case, &sorted, point, next, &mut found)?;
         }
     }
     let mut out: Vec<Equilibria> = winds
@@ -161,6 +174,62 @@ pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError>
         out[order[k]].phi = phis;
     }
     Ok(out)
+}
+
+/// The first equilibrium (in path order) of the traced `path` of `case` at `wind` (m/s): the
+/// one a slowly rising wind reaches (SPEC §3.1), the first entry [`follow_on`] would give, found
+/// by landing only on the first segment (or point) of the path that holds `wind`. `None` when
+/// the traced path never reaches `wind`.
+pub fn first_equilibrium_on(
+    case: &Case,
+    path: &EquilibriumPath,
+    wind: f64,
+) -> Result<Option<f64>, StateError> {
+    let wind = check_wind(wind)?;
+    for (i, point) in path.points.iter().enumerate() {
+        if point.wind == wind {
+            return Ok(Some(polish(case, wind, point.phi)));
+        }
+        if let Some(next) = path.points.get(i + 1) {
+            let (lo, hi) = if point.wind <= next.wind {
+                (point.wind, next.wind)
+            } else {
+                (next.wind, point.wind)
+            };
+            if wind > lo && wind < hi {
+                return land(case, wind, point, next).map(Some);
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// Lands every sorted wind strictly inside the `U`-range of the segment `point`–`next`, in
+/// increasing wind, pushing each swing to `found[k]`. The segment is monotone in `phi` and `U`,
+/// so each landed equilibrium replaces the segment's lower-wind end for the next wind: a
+/// tighter bracket and a closer chord guess (the warm start of a sweep's grid, issue 5).
+fn land_all_on_segment(
+    case: &Case,
+    sorted: &[f64],
+    point: &PathPoint,
+    next: &PathPoint,
+    found: &mut [Vec<f64>],
+) -> Result<(), StateError> {
+    let (mut low_end, high_end) = if point.wind <= next.wind {
+        (*point, *next)
+    } else {
+        (*next, *point)
+    };
+    for k in winds_strictly_between(sorted, point.wind, next.wind) {
+        let phi = land(case, sorted[k], &low_end, &high_end)?;
+        found[k].push(phi);
+        low_end = PathPoint {
+            phi,
+            wind: sorted[k],
+            ..low_end
+        };
+    }
+    Ok(())
 }
 
 /// The equilibria of the path at one wind speed (SPEC §3.1); see [`follow`].
