@@ -269,3 +269,74 @@ fn analyse_several_cases_into_one_folder() {
         "the antisymmetric set is stable: {index}"
     );
 }
+
+// Protects the assembler choice of issue 4: a catalogue set runs on its generated kernel by
+// default; a set outside the catalogue falls back to the reference with a note on stderr; an
+// explicit `--assembler generated` for it is an error naming the nearest catalogue sets and how
+// to generate the kernel; both assemblers give the same critical speeds.
+#[test]
+fn assembler_choice() {
+    let v = json(&[
+        "assemble",
+        "examples/cs2-d3.toml",
+        "--wind",
+        "6",
+        "--format",
+        "json",
+    ]);
+    assert_eq!(v["assembler"], "generated");
+    let dir = tempfile::tempdir().unwrap();
+    let outside = temp_case(&dir, |t| {
+        t.replace("out_of_plane = [1]", "out_of_plane = [1, 5]")
+    });
+    let run = gallop(&["assemble", &outside, "--wind", "6", "--format", "json"]);
+    assert!(run.status.success());
+    let v: Value = serde_json::from_slice(&run.stdout).unwrap();
+    assert_eq!(v["assembler"], "reference");
+    assert!(String::from_utf8_lossy(&run.stderr).contains("using the quadrature reference"));
+    fails_naming(
+        &[
+            "assemble",
+            &outside,
+            "--wind",
+            "6",
+            "--assembler",
+            "generated",
+        ],
+        "nearest: {sym1; w1}",
+    );
+    fails_naming(
+        &[
+            "assemble",
+            &outside,
+            "--wind",
+            "6",
+            "--assembler",
+            "generated",
+        ],
+        "generated/catalogue.toml",
+    );
+    let generated = json(&["critical", "examples/cs2-d3.toml", "--format", "json"]);
+    let reference = json(&[
+        "critical",
+        "examples/cs2-d3.toml",
+        "--assembler",
+        "reference",
+        "--format",
+        "json",
+    ]);
+    for key in ["with_circulatory", "without_circulatory"] {
+        for (g, r) in generated[key]
+            .as_array()
+            .unwrap()
+            .iter()
+            .zip(reference[key].as_array().unwrap())
+        {
+            let (g, r) = (g["wind"].as_f64().unwrap(), r["wind"].as_f64().unwrap());
+            assert!(
+                (g - r).abs() <= 1e-9 * r,
+                "{key}: generated {g} vs reference {r}"
+            );
+        }
+    }
+}
