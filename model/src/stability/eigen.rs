@@ -2,7 +2,7 @@
 
 use super::StabilityError;
 use crate::assembler::Matrices;
-use nalgebra::{Complex, DMatrix, DVector, Schur};
+use nalgebra::{Complex, DMatrix, DVector, Matrix4, Schur};
 use std::cmp::Ordering;
 
 /// The spectrum of a state matrix (1/s), sorted by decreasing real part, ties by decreasing
@@ -146,13 +146,29 @@ pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
     check_finite("A", a)?;
     let n = a.nrows();
     let max_iterations = 1000 * n.max(1);
-    let schur = Schur::try_new(a.clone(), f64::EPSILON, max_iterations).ok_or(
-        StabilityError::NoConvergence {
-            what: "Schur decomposition of the state matrix",
-        },
-    )?;
-    let (_, t) = schur.unpack();
-    let values = quasi_triangular_eigenvalues(&t);
+    let not_converged = StabilityError::NoConvergence {
+        what: "Schur decomposition of the state matrix",
+    };
+    // The paper's {1; 1} sets give a 4×4 state matrix: the same Schur algorithm on a stack
+    // matrix avoids the heap and the dynamic-size overhead (issue 5; `cargo bench --bench
+    // critical`, stage `eigenvalues`).
+    let values = if n == 4 && a.ncols() == 4 {
+        let t = Schur::try_new(
+            Matrix4::from_fn(|i, j| a[(i, j)]),
+            f64::EPSILON,
+            max_iterations,
+        )
+        .ok_or(not_converged)?
+        .unpack()
+        .1;
+        quasi_triangular_eigenvalues(4, |i, j| t[(i, j)])
+    } else {
+        let t = Schur::try_new(a.clone(), f64::EPSILON, max_iterations)
+            .ok_or(not_converged)?
+            .unpack()
+            .1;
+        quasi_triangular_eigenvalues(n, |i, j| t[(i, j)])
+    };
     if values
         .iter()
         .any(|l| !l.re.is_finite() || !l.im.is_finite())
@@ -164,20 +180,19 @@ pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
     Ok(Eigenvalues::from_unsorted(values))
 }
 
-/// Eigenvalues of a real quasi-upper-triangular matrix (1×1 and 2×2 diagonal blocks).
-fn quasi_triangular_eigenvalues(t: &DMatrix<f64>) -> Vec<Complex<f64>> {
-    let n = t.nrows();
+/// Eigenvalues of a real quasi-upper-triangular `n × n` matrix `t(i, j)` (1×1 and 2×2
+/// diagonal blocks).
+fn quasi_triangular_eigenvalues(n: usize, t: impl Fn(usize, usize) -> f64) -> Vec<Complex<f64>> {
     let mut out = Vec::with_capacity(n);
     let mut i = 0;
     while i < n {
-        if i + 1 < n && t[(i + 1, i)] != 0.0 {
-            let (l1, l2) =
-                block_eigenvalues(t[(i, i)], t[(i, i + 1)], t[(i + 1, i)], t[(i + 1, i + 1)]);
+        if i + 1 < n && t(i + 1, i) != 0.0 {
+            let (l1, l2) = block_eigenvalues(t(i, i), t(i, i + 1), t(i + 1, i), t(i + 1, i + 1));
             out.push(l1);
             out.push(l2);
             i += 2;
         } else {
-            out.push(Complex::new(t[(i, i)], 0.0));
+            out.push(Complex::new(t(i, i), 0.0));
             i += 1;
         }
     }
