@@ -132,6 +132,12 @@ impl<'a> PathMatrices<'a> {
         &self.points
     }
 
+    /// The matrices at each wind point of the grid, in the order of [`Self::points`]
+    /// (assembled once, when the path was built).
+    pub fn grid_matrices(&self) -> &[Matrices] {
+        &self.matrices
+    }
+
     /// The index of the grid point at exactly `wind`, if any.
     fn grid_index(&self, wind: f64) -> Result<usize, usize> {
         self.points

@@ -12,7 +12,7 @@ use gallop_model::analysis::WindPoint;
 use gallop_model::modes::{ModeShape, mode_shape};
 use gallop_model::stability::{Analysis, HopfPoint};
 use gallop_model::trial;
-use gallop_model::{Assembler, Case, Matrices};
+use gallop_model::{Case, Matrices};
 use std::path::Path;
 
 /// Samples along the span in mode-shape files.
@@ -75,7 +75,7 @@ fn analyse_case(
         SweepRow::csv(&SweepRow::rows(points, &without.sweep))?,
     );
     files.add("critical.json", serde_json::to_string_pretty(&report)?);
-    let circulatory = circulatory_table(case, assembler.as_ref(), points)?;
+    let circulatory = circulatory_table(case, points, analysis.path.grid_matrices());
     files.add("circulatory.csv", circulatory.csv()?);
 
     files.add(
@@ -189,11 +189,7 @@ struct CirculatoryTable {
     values: Vec<Vec<f64>>,
 }
 
-fn circulatory_table(
-    case: &Case,
-    assembler: &dyn Assembler,
-    points: &[WindPoint],
-) -> Result<CirculatoryTable> {
+fn circulatory_table(case: &Case, points: &[WindPoint], matrices: &[Matrices]) -> CirculatoryTable {
     let functions = case.trial.functions();
     let m = case.trial.in_plane.len();
     let dim = functions.len();
@@ -210,17 +206,15 @@ fn circulatory_table(
             }
         })
         .collect();
-    let mut mats = Matrices::zeros(dim);
-    let mut values = Vec::with_capacity(points.len());
-    for p in points {
-        assembler.assemble_into(&p.inputs, &mut mats)?;
-        values.push(entries.iter().map(|&(r, c)| mats.h[(r, c)]).collect());
-    }
-    Ok(CirculatoryTable {
+    let values = matrices
+        .iter()
+        .map(|mats| entries.iter().map(|&(r, c)| mats.h[(r, c)]).collect())
+        .collect();
+    CirculatoryTable {
         names,
         winds: points.iter().map(|p| p.state.wind).collect(),
         values,
-    })
+    }
 }
 
 impl CirculatoryTable {
