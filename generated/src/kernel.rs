@@ -34,9 +34,9 @@ impl<const N: usize> KernelMatrices<N> {
     /// [`KernelEntry::assemble_row_major`], which checks the lengths first.
     pub fn write_row_major(&self, m: &mut [f64], c: &mut [f64], k: &mut [f64], h: &mut [f64]) {
         for (matrix, out) in [(&self.m, m), (&self.c, c), (&self.k, k), (&self.h, h)] {
-            for i in 0..N {
-                for j in 0..N {
-                    out[i * N + j] = matrix[(i, j)];
+            for (i, row) in out[..N * N].chunks_exact_mut(N).enumerate() {
+                for (j, value) in row.iter_mut().enumerate() {
+                    *value = matrix[(i, j)];
                 }
             }
         }

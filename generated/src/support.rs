@@ -28,6 +28,11 @@ impl C64 {
         self.re.hypot(self.im)
     }
 
+    /// `|re| + |im|`, within a factor `√2` of the modulus (cheap convergence tests).
+    fn l1_norm(self) -> f64 {
+        self.re.abs() + self.im.abs()
+    }
+
     fn add(self, o: C64) -> C64 {
         C64::new(self.re + o.re, self.im + o.im)
     }
@@ -77,22 +82,71 @@ impl C64 {
     }
 }
 
-/// `sin(x)/x`, equal to 1 at `x = 0` (SPEC §6 hazard `sin(x)/x → 1`); Taylor series for
-/// `|x| < 0.5`, relative error a few ulp everywhere.
-pub fn sinc(x: f64) -> f64 {
+/// `e^x` and `e^x − 1` of one real `x`, both to full relative accuracy, from one libm call
+/// (the reduced kernels' only exponential; see [`exp_pair`]).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ExpPair {
+    /// `e^x`.
+    pub exp: f64,
+    /// `e^x − 1`.
+    pub exp_m1: f64,
+}
+
+/// Below this `|x|` the value `e^x − 1` lies in `(−1/2, 1)`, so `1 + expm1(x)` has no
+/// cancellation; above it `e^x − 1` from `e^x` has none (`ln 2`).
+const EXP_PAIR_SWITCH: f64 = core::f64::consts::LN_2;
+
+/// `e^x` and `e^x − 1` with one libm call: `expm1(x)` (and `1 + expm1(x)`) for
+/// `|x| < ln 2`, else `exp(x)` (and `exp(x) − 1`). Both results keep full relative accuracy
+/// on each side of the switch, since `e^x − 1 ∈ (−1/2, 1)` inside and `|e^x − 1| ≥ 1/2`
+/// outside.
+pub fn exp_pair(x: f64) -> ExpPair {
+    if x.abs() < EXP_PAIR_SWITCH {
+        let exp_m1 = x.exp_m1();
+        ExpPair {
+            exp: 1.0 + exp_m1,
+            exp_m1,
+        }
+    } else {
+        let exp = x.exp();
+        ExpPair {
+            exp,
+            exp_m1: exp - 1.0,
+        }
+    }
+}
+
+/// Terms of the Taylor series of `sinc` used below `|x| = 1/2`: `(−1)^n / (2n + 1)!`.
+const SINC_SERIES: [f64; 10] = {
+    let mut c = [0.0; 10];
+    let mut factorial = 1.0;
+    let mut n = 0;
+    while n < 10 {
+        if n > 0 {
+            factorial *= (2 * n) as f64 * (2 * n + 1) as f64;
+        }
+        c[n] = if n % 2 == 0 { 1.0 } else { -1.0 } / factorial;
+        n += 1;
+    }
+    c
+};
+
+/// `sin(x)/x` from `x` and an already computed `sin x` (no libm call): the Taylor series
+/// (Horner, 10 terms, the last below 1e-23) for `|x| < 1/2`, where `sin_x / x` would carry
+/// the rounding of `x` itself, else `sin_x / x`. Equal to 1 at `x = 0` (SPEC §6 hazard).
+pub fn sinc_from(x: f64, sin_x: f64) -> f64 {
     if x.abs() < 0.5 {
         let x2 = x * x;
-        // Σ (−x²)^n / (2n + 1)!, 10 terms: the last is below 1e-23 for |x| < 0.5.
-        let mut term = 1.0;
-        let mut sum = 1.0;
-        for n in 1..10 {
-            term *= -x2 / ((2 * n) as f64 * (2 * n + 1) as f64);
-            sum += term;
-        }
-        sum
+        SINC_SERIES.iter().rev().fold(0.0, |acc, &c| acc * x2 + c)
     } else {
-        x.sin() / x
+        sin_x / x
     }
+}
+
+/// `sin(x)/x`, equal to 1 at `x = 0` (SPEC §6 hazard `sin(x)/x → 1`); [`sinc_from`] with
+/// `sin x` from libm.
+pub fn sinc(x: f64) -> f64 {
+    sinc_from(x, x.sin())
 }
 
 /// `sinh(x)/x`, equal to 1 at `x = 0`; Taylor series for `|x| < 0.5`.
@@ -111,11 +165,17 @@ pub fn sinhc(x: f64) -> f64 {
     }
 }
 
-/// `(1 − cos x)/x`, equal to 0 at `x = 0` (SPEC §6 hazard), computed as `(x/2) sinc²(x/2)`,
-/// which has no cancellation anywhere.
-pub fn one_minus_cos_over(x: f64) -> f64 {
-    let s = sinc(0.5 * x);
+/// `(1 − cos x)/x` from `x` and an already computed `sin(x/2)` (no libm call), as
+/// `(x/2) sinc²(x/2)`, which has no cancellation anywhere; 0 at `x = 0` (SPEC §6 hazard).
+pub fn one_minus_cos_from(x: f64, sin_half: f64) -> f64 {
+    let s = sinc_from(0.5 * x, sin_half);
     0.5 * x * s * s
+}
+
+/// `(1 − cos x)/x`, equal to 0 at `x = 0` (SPEC §6 hazard); [`one_minus_cos_from`] with
+/// `sin(x/2)` from libm.
+pub fn one_minus_cos_over(x: f64) -> f64 {
+    one_minus_cos_from(x, (0.5 * x).sin())
 }
 
 /// `(cosh x − 1)/x²`, equal to 1/2 at `x = 0` (SPEC §6 hazard), computed as
@@ -133,55 +193,120 @@ pub fn expm1_over(x: f64) -> f64 {
 /// Largest `p` accepted by [`ep`] and [`ep_real`].
 pub const MAX_EP_ORDER: u32 = 16;
 
-/// `E_p(y) = ∫_0^1 t^p e^{y t} dt` for complex `y` (DESIGN.md): the closed form of every
-/// generated integral of `x^p e^{z x}` over the span.
-///
-/// Branches: for `|y| ≤ (p + 1)/2` the end-point series `e^y Σ_n (−y)^n p!/(p + n + 1)!`
-/// (terms shrink by at least half each step); otherwise `E_0 = expm1(y)/y` and the upward
-/// recurrence `E_k = (e^y − k E_{k−1})/y`, whose error growth `Π k/|y|` stays below 1 there.
-/// `p` above [`MAX_EP_ORDER`] is clamped to it (the generator never emits such orders).
-pub fn ep(p: u32, y: C64) -> C64 {
-    let p = p.min(MAX_EP_ORDER);
-    if y.abs() <= 0.5 * (p as f64 + 1.0) {
-        ep_endpoint_series(p, y)
-    } else {
-        let ey = y.exp();
-        let mut e = y.exp_m1().div(y);
-        for k in 1..=p {
-            e = ey.sub(e.scale(k as f64)).div(y);
-        }
-        e
+/// Most terms of the end-point series of [`ep`].
+const SERIES_TERMS: usize = 60;
+
+/// `1/k` for `k < SERIES_TERMS + MAX_EP_ORDER + 2`, so the series multiplies instead of
+/// dividing in its loop-carried chain.
+const RECIPROCALS: [f64; SERIES_TERMS + MAX_EP_ORDER as usize + 2] = {
+    let mut r = [0.0; SERIES_TERMS + MAX_EP_ORDER as usize + 2];
+    let mut k = 1;
+    while k < r.len() {
+        r[k] = 1.0 / k as f64;
+        k += 1;
     }
+    r
+};
+
+/// `e^z` and `e^z − 1` of `z = a + i b` from `e^a`, `e^a − 1`, `sin(b/2)`, `cos(b/2)`
+/// (no libm call): `e^z = e^a (cos b + i sin b)` with `cos b = 1 − 2 sin²(b/2)`,
+/// `sin b = 2 sin(b/2) cos(b/2)`, and `e^z − 1 = (e^a − 1) cos b − 2 sin²(b/2) + i e^a sin b`,
+/// without cancellation for small `|z|`.
+fn complex_exp_parts(ea: f64, ea_m1: f64, sin_half: f64, cos_half: f64) -> (C64, C64) {
+    let versine = 2.0 * sin_half * sin_half;
+    let cos_b = 1.0 - versine;
+    let sin_b = 2.0 * sin_half * cos_half;
+    (
+        C64::new(ea * cos_b, ea * sin_b),
+        C64::new(ea_m1 * cos_b - versine, ea * sin_b),
+    )
 }
 
-/// `e^y Σ_n (−y)^n p!/(p + n + 1)!`, the series of [`ep`] for `|y| ≤ (p + 1)/2`.
-fn ep_endpoint_series(p: u32, y: C64) -> C64 {
+/// `E_p(y) = ∫_0^1 t^p e^{y t} dt` for complex `y = re + i im` (DESIGN.md): the closed form
+/// of every generated integral of `x^p e^{z x}` over the span, from `e^{re}`, `e^{re} − 1`,
+/// `sin(im/2)` and `cos(im/2)` computed by the caller (no libm call).
+///
+/// Branches: `E_0 = (e^y − 1)/y` (1 at `y = 0`) directly for `p = 0`; for `p ≥ 1` and
+/// `|y| ≤ (p + 1)/2` the end-point series `e^y Σ_n (−y)^n p!/(p + n + 1)!` (terms shrink by
+/// at least half each step); otherwise the upward recurrence `E_k = (e^y − k E_{k−1})/y`,
+/// whose error growth `Π k/|y|` stays below 1 there. `p` above [`MAX_EP_ORDER`] is clamped
+/// to it (the generator never emits such orders).
+pub fn ep_from(p: u32, re: f64, im: f64, ea: f64, ea_m1: f64, sin_half: f64, cos_half: f64) -> C64 {
+    let p = p.min(MAX_EP_ORDER);
+    let y = C64::new(re, im);
+    let (ey, ey_m1) = complex_exp_parts(ea, ea_m1, sin_half, cos_half);
+    if p == 0 {
+        return if re == 0.0 && im == 0.0 {
+            C64::new(1.0, 0.0)
+        } else {
+            ey_m1.div(y)
+        };
+    }
+    let radius = 0.5 * (p as f64 + 1.0);
+    if re * re + im * im <= radius * radius {
+        return ey.mul(endpoint_series_sum(p, y));
+    }
+    let inv_y = C64::new(1.0, 0.0).div(y);
+    let mut e = ey_m1.mul(inv_y);
+    for k in 1..=p {
+        e = ey.sub(e.scale(k as f64)).mul(inv_y);
+    }
+    e
+}
+
+/// `Σ_n (−y)^n p!/(p + n + 1)!`, the series of [`ep_from`] for `|y| ≤ (p + 1)/2` (before the
+/// factor `e^y`); stops when a term is below 1e-18 of the sum (in the 1-norm, within `√2` of
+/// the modulus).
+fn endpoint_series_sum(p: u32, y: C64) -> C64 {
     let minus_y = y.scale(-1.0);
-    let mut term = C64::new(1.0 / (p as f64 + 1.0), 0.0);
+    let mut term = C64::new(RECIPROCALS[p as usize + 1], 0.0);
     let mut sum = term;
-    for n in 1..60 {
-        term = term.mul(minus_y).scale(1.0 / (p + n + 1) as f64);
+    for n in 1..SERIES_TERMS {
+        term = term.mul(minus_y).scale(RECIPROCALS[p as usize + n + 1]);
         sum = sum.add(term);
-        if term.abs() <= 1e-18 * sum.abs() {
+        if term.l1_norm() <= 1e-18 * sum.l1_norm() {
             break;
         }
     }
-    y.exp().mul(sum)
+    sum
 }
 
-/// `E_p(y)` for real `y` (see [`ep`]): the closed form of `∫ x^p e^{a x}` without oscillation.
-pub fn ep_real(p: u32, y: f64) -> f64 {
+/// `E_p(y)` for complex `y` ([`ep_from`] with `e^{Re y}`, `e^{Re y} − 1`, `sin(Im y/2)`,
+/// `cos(Im y/2)` from libm).
+pub fn ep(p: u32, y: C64) -> C64 {
+    let half = 0.5 * y.im;
+    ep_from(
+        p,
+        y.re,
+        y.im,
+        y.re.exp(),
+        y.re.exp_m1(),
+        half.sin(),
+        half.cos(),
+    )
+}
+
+/// `E_p(y)` for real `y` from `e^y` and `e^y − 1` computed by the caller (no libm call): the
+/// closed form of `∫ x^p e^{a x}` without oscillation; branches as [`ep_from`].
+pub fn ep_real_from(p: u32, y: f64, ey: f64, ey_m1: f64) -> f64 {
     let p = p.min(MAX_EP_ORDER);
-    if y.abs() <= 0.5 * (p as f64 + 1.0) {
-        ep_endpoint_series(p, C64::new(y, 0.0)).re
-    } else {
-        let ey = y.exp();
-        let mut e = y.exp_m1() / y;
-        for k in 1..=p {
-            e = (ey - k as f64 * e) / y;
-        }
-        e
+    if p == 0 {
+        return if y == 0.0 { 1.0 } else { ey_m1 / y };
     }
+    if y.abs() <= 0.5 * (p as f64 + 1.0) {
+        return ey * endpoint_series_sum(p, C64::new(y, 0.0)).re;
+    }
+    let inv_y = 1.0 / y;
+    let mut e = ey_m1 * inv_y;
+    for k in 1..=p {
+        e = (ey - k as f64 * e) * inv_y;
+    }
+    e
+}
+
+/// `E_p(y)` for real `y` ([`ep_real_from`] with `e^y`, `e^y − 1` from libm).
+pub fn ep_real(p: u32, y: f64) -> f64 {
+    ep_real_from(p, y, y.exp(), y.exp_m1())
 }
 
 /// `∫_0^1 t^p cos(y t) dt = Re E_p(i y)`; [`sinc`] for `p = 0`.
@@ -287,7 +412,7 @@ mod tests {
             let r = 0.5 * (p as f64 + 1.0);
             for angle in [0.0, 1.0, 1.57, 2.5, 3.1] {
                 let y = C64::new(-r * f64::cos(angle), r * f64::sin(angle));
-                let series = ep_endpoint_series(p, y);
+                let series = y.exp().mul(endpoint_series_sum(p, y));
                 let ey = y.exp();
                 let mut rec = y.exp_m1().div(y);
                 for k in 1..=p {
@@ -380,6 +505,42 @@ mod tests {
                     "sin moment {p} {y}"
                 );
             }
+        }
+    }
+
+    // Protects exp_pair: both values keep full relative accuracy on both sides of its switch
+    // at ln 2, for tiny, moderate and large arguments of either sign.
+    #[test]
+    fn exp_pair_is_accurate_on_both_branches() {
+        let mut xs = vec![0.0, 1e-300, -1e-300, 1e-12, -1e-12, 700.0, -700.0];
+        for i in 0..=400 {
+            let x = -20.0 + 0.1 * i as f64;
+            xs.extend([x, EXP_PAIR_SWITCH * (1.0 + 1e-9 * (i as f64 - 200.0))]);
+        }
+        for x in xs {
+            for x in [x, -x] {
+                let pair = exp_pair(x);
+                let (e, m) = (x.exp(), x.exp_m1());
+                assert!(
+                    (pair.exp - e).abs() <= 4e-16 * e,
+                    "exp at {x}: {} vs {e}",
+                    pair.exp
+                );
+                assert!(
+                    (pair.exp_m1 - m).abs() <= 4e-16 * m.abs(),
+                    "exp_m1 at {x}: {} vs {m}",
+                    pair.exp_m1
+                );
+            }
+        }
+    }
+
+    // Protects the series constants of sinc: they reproduce sin(x)/x just inside the switch.
+    #[test]
+    fn sinc_series_matches_the_quotient_inside_the_switch() {
+        for x in [0.1, 0.3, 0.49, -0.45] {
+            let quotient = f64::sin(x) / x;
+            assert!((sinc(x) - quotient).abs() <= 2e-16, "sinc({x})");
         }
     }
 
