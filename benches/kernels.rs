@@ -19,9 +19,11 @@ use std::path::Path;
 use std::time::Duration;
 
 /// The libm calls of one kernel call, by kind, counted from its generated source: every
-/// `.sin()`, `.cos()`, `.exp()`, `.exp_m1()` call site once; `support::sinc` one `sin`;
-/// `support::ep_real` one `exp`; `support::ep` (complex `E_p(y)`) the three calls of `e^y`
-/// (`exp`, `cos`, `sin`), the least any closed form of `E_p` needs. `sqrt` and `powi` are not
+/// `.sin()`, `.cos()`, `.exp()`, `.exp_m1()` call site once, and `support::exp_pair` (one
+/// `exp` or `exp_m1` call, by the sign of a branch) as one `exp`. The other support functions
+/// the reduced kernels call (`sinc_from`, `one_minus_cos_from`, `ep_real_from`, `ep_from`) take
+/// values the kernel already computed and call no libm function; any other `support::` call
+/// stops the benchmark, so the count cannot silently miss one. `sqrt` and `powi` are not
 /// transcendental (one instruction, or multiplications) and are left out.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 struct FloorCalls {
@@ -37,14 +39,32 @@ impl FloorCalls {
     }
 }
 
+/// Support functions that make no libm call (their callers pass the transcendental values).
+const CALL_FREE_SUPPORT: [&str; 4] = [
+    "sinc_from(",
+    "one_minus_cos_from(",
+    "ep_real_from(",
+    "ep_from(",
+];
+
 /// Counts the transcendental calls in a generated kernel's source (see [`FloorCalls`]).
-fn floor_calls(source: &str) -> FloorCalls {
+fn floor_calls(name: &str, source: &str) -> FloorCalls {
     let count = |pattern: &str| source.matches(pattern).count();
-    let ep_complex = count("support::ep(");
+    let exp_pair = count("support::exp_pair(");
+    let call_free: usize = CALL_FREE_SUPPORT
+        .iter()
+        .map(|f| count(&format!("support::{f}")))
+        .sum();
+    let support_calls = count("support::") - count("support::C64");
+    assert_eq!(
+        support_calls,
+        exp_pair + call_free,
+        "kernel {name} calls a support function the floor does not know"
+    );
     FloorCalls {
-        sin: count(".sin()") + count("support::sinc(") + ep_complex,
-        cos: count(".cos()") + ep_complex,
-        exp: count(".exp()") + count("support::ep_real(") + ep_complex,
+        sin: count(".sin()"),
+        cos: count(".cos()"),
+        exp: count(".exp()") + exp_pair,
         exp_m1: count(".exp_m1()"),
     }
 }
@@ -120,7 +140,7 @@ fn write_meta() {
         .iter()
         .map(|entry| {
             let source = kernel_source(entry);
-            let calls = floor_calls(&source);
+            let calls = floor_calls(entry.name, &source);
             format!(
                 "{{\"name\":\"{}\",\"m\":{},\"n\":{},\"lines\":{},\"floor_calls\":{},\"sin\":{},\"cos\":{},\"exp\":{},\"exp_m1\":{}}}",
                 entry.name,
@@ -145,7 +165,7 @@ fn bench(c: &mut Criterion) {
     let inputs = inputs();
     let args = floor_arguments();
     for entry in CATALOGUE {
-        let calls = floor_calls(&kernel_source(entry));
+        let calls = floor_calls(entry.name, &kernel_source(entry));
         let trial = trial_of(entry);
         let reference = ReferenceAssembler::new(trial);
         let mut group = c.benchmark_group(format!("kernel/{}", entry.name));

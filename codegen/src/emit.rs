@@ -5,7 +5,7 @@
 //! quadrature: one straight-line function per trial set (SPEC §6).
 
 use crate::ir::{LoweredKernel, MATRICES, rational_to_f64};
-use crate::symbolic::{Atom, AtomId, Atoms, Func, Poly};
+use crate::symbolic::{Atom, AtomId, Atoms, Func, Poly, Support};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::{BTreeSet, HashMap};
@@ -37,7 +37,8 @@ impl EmitOptions {
 /// Counts of a generated kernel, for `regen --stats`.
 #[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
 pub struct KernelCounts {
-    /// Distinct transcendental and special-function calls per kernel call.
+    /// Distinct libm calls per kernel call (`sin`, `cos`, `exp`, `exp_m1`, and one per
+    /// `exp_pair`; each unreduced special function counted once; `sqrt` and `1/x` not).
     pub transcendental_calls: usize,
     /// Bound subexpressions (integrals, entries).
     pub bindings: usize,
@@ -75,6 +76,7 @@ fn dependencies(atoms: &Atoms, a: AtomId) -> Vec<AtomId> {
         | Atom::EpReal(_, p)
         | Atom::Let(_, p) => p.atoms().collect(),
         Atom::EpComplex(_, r, i) => r.atoms().chain(i.atoms()).collect(),
+        Atom::Call(_, args) => args.iter().flat_map(|p| p.atoms()).collect(),
         Atom::Part(of, _) => vec![*of],
     }
 }
@@ -84,7 +86,8 @@ pub fn counts(kernel: &LoweredKernel) -> KernelCounts {
     let mut c = KernelCounts::default();
     for a in reachable_atoms(kernel) {
         match kernel.atoms.get(a) {
-            Atom::Func(..)
+            Atom::Func(Func::Sin | Func::Cos | Func::Exp | Func::Expm1, _)
+            | Atom::Call(Support::ExpPair, _)
             | Atom::CosMoment(..)
             | Atom::SinMoment(..)
             | Atom::EpReal(..)
@@ -110,12 +113,16 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
     let n = kernel.spec.dim();
     let name = format_ident!("{}", kernel.spec.name);
     let erased = format_ident!("{}_row_major", kernel.spec.name);
-    let names = binding_names(kernel);
+    let names = Names::of(kernel);
     let mut lets = Vec::new();
     for a in reachable_atoms(kernel) {
         if let Some(value) = atom_value(&kernel.atoms, a, &names, krate) {
-            let id = &names[&a];
+            let id = &names.bindings[&a];
             lets.push(quote! { let #id = #value; });
+        }
+        if let Some(recip) = names.reciprocals.get(&a) {
+            let r = atom_ref(&kernel.atoms, a, &names);
+            lets.push(quote! { let #recip = 1.0 / #r; });
         }
     }
     let mut sets = Vec::new();
@@ -124,7 +131,7 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
         for (r, row) in kernel.entries[mi].iter().enumerate() {
             for (c, entry) in row.iter().enumerate() {
                 if let Some(a) = entry {
-                    let id = &names[a];
+                    let id = &names.bindings[a];
                     let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
                     sets.push(quote! { out.#field[(#r, #c)] = #id; });
                 }
@@ -156,6 +163,69 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
             #name(inputs).write_row_major(m, c, k, h);
         }
     }
+}
+
+/// The identifiers of a kernel's bindings and of the reciprocals it multiplies by.
+struct Names {
+    /// Every bound atom (see [`binding_names`]).
+    bindings: HashMap<AtomId, Ident>,
+    /// `1/a`, bound once after `a`, for every atom `a` some binding divides by: the kernel
+    /// then multiplies (`x * l_inv_41`) instead of dividing at each use (a division costs
+    /// several multiplications; the product differs from the quotient by at most one
+    /// rounding).
+    reciprocals: HashMap<AtomId, Ident>,
+}
+
+impl Names {
+    fn of(kernel: &LoweredKernel) -> Names {
+        let bindings = binding_names(kernel);
+        let order = reachable_atoms(kernel);
+        // Numbers above every binding's, so no reciprocal name meets another name.
+        let mut counter = order.len();
+        let mut reciprocals = HashMap::new();
+        for a in divided_atoms(&kernel.atoms, &order) {
+            counter += 1;
+            let base = match kernel.atoms.get(a) {
+                Atom::Part(of, imag) => {
+                    let (first, second) = kernel.atoms.part_fields(*of);
+                    format!("{}_{}", bindings[of], if *imag { second } else { first })
+                }
+                _ => bindings[&a].to_string(),
+            };
+            reciprocals.insert(a, format_ident!("{}_inv_{}", base, counter));
+        }
+        Names {
+            bindings,
+            reciprocals,
+        }
+    }
+}
+
+/// The atoms some reachable binding raises to a negative power, in `order`.
+fn divided_atoms(atoms: &Atoms, order: &[AtomId]) -> Vec<AtomId> {
+    let mut divided = BTreeSet::new();
+    for &a in order {
+        let polys: Vec<&Poly> = match atoms.get(a) {
+            Atom::Param { .. } | Atom::Pi | Atom::Part(..) => vec![],
+            Atom::Func(_, p)
+            | Atom::CosMoment(_, p)
+            | Atom::SinMoment(_, p)
+            | Atom::EpReal(_, p)
+            | Atom::Let(_, p) => vec![p],
+            Atom::EpComplex(_, r, i) => vec![r, i],
+            Atom::Call(_, args) => args.iter().collect(),
+        };
+        for p in polys {
+            for m in p.0.keys() {
+                divided.extend(m.0.iter().filter(|&&(_, e)| e < 0).map(|&(b, _)| b));
+            }
+        }
+    }
+    order
+        .iter()
+        .copied()
+        .filter(|a| divided.contains(a))
+        .collect()
 }
 
 /// Names of the bindings: parameters by their description name, entries `m_0_1` by their
@@ -205,6 +275,12 @@ fn binding_names(kernel: &LoweredKernel) -> HashMap<AtomId, Ident> {
             Atom::CosMoment(..) => "cosm",
             Atom::SinMoment(..) => "sinm",
             Atom::EpReal(..) | Atom::EpComplex(..) => "ep",
+            Atom::Call(f, _) => match f {
+                Support::ExpPair => "exp",
+                Support::SincFrom => "sinc",
+                Support::OneMinusCosFrom => "omc",
+                Support::EpRealFrom(_) | Support::EpFrom(_) => "ep",
+            },
             Atom::Part(..) => continue,
             Atom::Let(kind, _) if kind != "int" && kind != "entry" => {
                 let taken = |n: &str| names.values().any(|v: &Ident| v == n);
@@ -226,12 +302,7 @@ fn binding_names(kernel: &LoweredKernel) -> HashMap<AtomId, Ident> {
 }
 
 /// The right-hand side binding atom `a`, or `None` for atoms used inline (`Part`).
-fn atom_value(
-    atoms: &Atoms,
-    a: AtomId,
-    names: &HashMap<AtomId, Ident>,
-    krate: &TokenStream,
-) -> Option<TokenStream> {
+fn atom_value(atoms: &Atoms, a: AtomId, names: &Names, krate: &TokenStream) -> Option<TokenStream> {
     let poly = |p: &Poly| poly_tokens(atoms, p, names);
     Some(match atoms.get(a) {
         Atom::Param { source, .. } => source.parse().unwrap_or_else(|_| quote!(f64::NAN)),
@@ -267,27 +338,42 @@ fn atom_value(
             let (p, re, im) = (Literal::u32_unsuffixed(*p), poly(re), poly(im));
             quote!(#krate::support::ep(#p, #krate::support::C64::new(#re, #im)))
         }
+        Atom::Call(f, args) => {
+            let args: Vec<TokenStream> = args.iter().map(poly).collect();
+            let (name, order) = match f {
+                Support::ExpPair => ("exp_pair", None),
+                Support::SincFrom => ("sinc_from", None),
+                Support::OneMinusCosFrom => ("one_minus_cos_from", None),
+                Support::EpRealFrom(p) => ("ep_real_from", Some(*p)),
+                Support::EpFrom(p) => ("ep_from", Some(*p)),
+            };
+            let name = format_ident!("{}", name);
+            let order = order.map(|p| {
+                let p = Literal::u32_unsuffixed(p);
+                quote!(#p,)
+            });
+            quote!(#krate::support::#name(#order #(#args),*))
+        }
         Atom::Part(..) => return None,
         Atom::Let(_, value) => poly(value),
     })
 }
 
 /// A reference to atom `a` in an expression.
-fn atom_ref(atoms: &Atoms, a: AtomId, names: &HashMap<AtomId, Ident>) -> TokenStream {
+fn atom_ref(atoms: &Atoms, a: AtomId, names: &Names) -> TokenStream {
     if let Atom::Part(of, imag) = atoms.get(a) {
-        let id = &names[of];
-        return if *imag {
-            quote!(#id.im)
-        } else {
-            quote!(#id.re)
-        };
+        let id = &names.bindings[of];
+        let (first, second) = atoms.part_fields(*of);
+        let field = format_ident!("{}", if *imag { second } else { first });
+        return quote!(#id.#field);
     }
-    let id = &names[&a];
+    let id = &names.bindings[&a];
     quote!(#id)
 }
 
-/// `Σ c Π atom^e` as a Rust expression: `c * a * b * b / (d)`; powers above 2 by `powi`.
-fn poly_tokens(atoms: &Atoms, p: &Poly, names: &HashMap<AtomId, Ident>) -> TokenStream {
+/// `Σ c Π atom^e` as a Rust expression: `c * a * b * b * d_inv_9`, negative powers through
+/// the reciprocal bindings (`/ (d)` for an atom without one); powers above 2 by `powi`.
+fn poly_tokens(atoms: &Atoms, p: &Poly, names: &Names) -> TokenStream {
     if p.is_zero() {
         return quote!(0.0);
     }
@@ -299,7 +385,11 @@ fn poly_tokens(atoms: &Atoms, p: &Poly, names: &HashMap<AtomId, Ident>) -> Token
         let mut num: Vec<TokenStream> = Vec::new();
         let mut den: Vec<TokenStream> = Vec::new();
         for &(a, e) in &m.0 {
-            let r = atom_ref(atoms, a, names);
+            let recip = names.reciprocals.get(&a).filter(|_| e < 0);
+            let r = match recip {
+                Some(recip) => quote!(#recip),
+                None => atom_ref(atoms, a, names),
+            };
             let factor = match e.abs() {
                 1 => r,
                 2 => quote!(#r * #r),
@@ -308,7 +398,7 @@ fn poly_tokens(atoms: &Atoms, p: &Poly, names: &HashMap<AtomId, Ident>) -> Token
                     quote!(#r.powi(#k))
                 }
             };
-            if e > 0 {
+            if e > 0 || recip.is_some() {
                 num.push(factor)
             } else {
                 den.push(factor)
@@ -354,9 +444,10 @@ pub fn explain(kernel: &LoweredKernel) -> String {
     for a in reachable_atoms(kernel) {
         let Some(name) = names.get(&a) else { continue };
         let named = |b: AtomId| match atoms.get(b) {
-            Atom::Part(of, imag) => names
-                .get(of)
-                .map(|n| format!("{n}.{}", if *imag { "im" } else { "re" })),
+            Atom::Part(of, imag) => names.get(of).map(|n| {
+                let (first, second) = atoms.part_fields(*of);
+                format!("{n}.{}", if *imag { second } else { first })
+            }),
             _ => names.get(&b).map(|n| n.to_string()),
         };
         let show = |p: &Poly| atoms.show_named(p, &named);
@@ -370,6 +461,10 @@ pub fn explain(kernel: &LoweredKernel) -> String {
             Atom::SinMoment(k, y) => format!("sin_moment({k}, {})", show(y)),
             Atom::EpReal(k, y) => format!("E_{k}({})", show(y)),
             Atom::EpComplex(k, re, im) => format!("E_{k}({} + i ({}))", show(re), show(im)),
+            Atom::Call(f, args) => {
+                let args: Vec<String> = args.iter().map(show).collect();
+                format!("{f:?}({})", args.join(", "))
+            }
             Atom::Part(..) => continue,
         };
         out.push_str(&format!("  {name} = {value}\n"));

@@ -3,7 +3,8 @@
 //! A plain library with named stages, each a module with a type at its boundary:
 //! [`parse`] (text or macro tokens → [`parse::Description`]) → [`ir`] (resolved
 //! [`ir::Model`], [`ir::KernelSpec`], lowered [`ir::LoweredKernel`]) → [`symbolic`] (exact
-//! quasi-polynomials and closed-form span integrals) → [`emit`] (CSE and `quote` tokens) →
+//! quasi-polynomials and closed-form span integrals) → [`reduce`] (the transcendentals over
+//! the fewest libm calls) → [`emit`] (CSE and `quote` tokens) →
 //! [`format_file`] (`prettyplease`). The `regen` binary ([`regen`]) and the `assembler!`
 //! proc macro (`gallop-macros`) are two front ends of [`generate_kernel`].
 
@@ -13,7 +14,10 @@ pub mod catalogue;
 pub mod emit;
 pub mod error;
 pub mod ir;
+#[cfg(test)]
+mod numeric;
 pub mod parse;
+pub mod reduce;
 pub mod regen;
 pub mod symbolic;
 
@@ -46,7 +50,8 @@ pub struct GeneratedKernel {
     pub counts: KernelCounts,
 }
 
-/// Generates one kernel from a resolved model (lowering, integration, CSE, emission): the
+/// Generates one kernel from a resolved model (lowering, integration, reduction of the
+/// transcendentals, CSE, emission): the
 /// single function behind `regen`, `regen --check` and `assembler!`.
 pub fn generate_kernel(
     model: &Model,
@@ -54,7 +59,7 @@ pub fn generate_kernel(
     opts: &EmitOptions,
 ) -> Result<GeneratedKernel, Diagnostic> {
     let spec = ir::resolve_request(model, request)?;
-    let lowered = ir::lower_kernel(model, &spec)?;
+    let lowered = reduce::reduce(&ir::lower_kernel(model, &spec)?);
     Ok(GeneratedKernel {
         tokens: emit::emit_kernel(&lowered, opts),
         counts: emit::counts(&lowered),

@@ -133,7 +133,8 @@ fn catalogue_module(catalogue: &[CatalogueEntry]) -> Result<String, crate::Diagn
     ))
 }
 
-/// The lowered form of catalogue kernel `name`, printed (`regen --explain NAME`).
+/// The lowered and reduced form of catalogue kernel `name` (what `emit` writes), printed
+/// (`regen --explain NAME`).
 pub fn explain(root: &Path, name: &str) -> Result<String, RegenError> {
     let text = read(root, STANDARD_DESCRIPTION_PATH)?;
     let model = load_model(&text)
@@ -148,7 +149,7 @@ pub fn explain(root: &Path, name: &str) -> Result<String, RegenError> {
     };
     let spec = crate::ir::resolve_request(&model, &entry.request().map_err(fail)?).map_err(fail)?;
     let lowered = crate::ir::lower_kernel(&model, &spec).map_err(fail)?;
-    Ok(crate::emit::explain(&lowered))
+    Ok(crate::emit::explain(&crate::reduce::reduce(&lowered)))
 }
 
 /// A checked-in file that differs from what regen produces now.

@@ -1,7 +1,7 @@
 //! `regen`: writes `generated/src/kernels/` from `model/galerkin/cable.gal` and
 //! `generated/catalogue.toml`; `--check` exits non-zero naming every stale, missing or extra
 //! file; `--stats` prints per kernel `(m, n)`, lines, distinct transcendental calls and time;
-//! `--explain KERNEL` prints its lowered, exact form (atoms, bindings, entries). `--root DIR`
+//! `--explain KERNEL` prints its lowered, exact form after the reduction of its transcendentals (atoms, bindings, entries). `--root DIR`
 //! (before the others) works on another checkout.
 
 use gallop_codegen::regen::{check, explain, generate, workspace_root, write};

@@ -10,5 +10,5 @@ pub mod quasi;
 mod tests;
 
 pub use integrate::{IntegrateError, integrate_span};
-pub use poly::{Atom, AtomId, Atoms, Func, Monomial, Poly, Rational, Sign};
+pub use poly::{Atom, AtomId, Atoms, Func, Monomial, Poly, Rational, Sign, Support};
 pub use quasi::{Anchor, Quasi, QuasiError, TermKey, Trig};

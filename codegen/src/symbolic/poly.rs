@@ -34,6 +34,23 @@ pub enum Func {
     Inv,
 }
 
+/// A function of `gallop_generated::support` called on values the kernel already computed:
+/// what the `reduce` stage ([`crate::reduce`]) leaves in place of the lowering's special
+/// functions. Only [`Support::ExpPair`] calls libm (once); the others are arithmetic.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
+pub enum Support {
+    /// `exp_pair(x)`: `e^x` and `e^x − 1` (parts `false`, `true`), one libm call.
+    ExpPair,
+    /// `sinc_from(x, sin x)`.
+    SincFrom,
+    /// `one_minus_cos_from(x, sin(x/2))`.
+    OneMinusCosFrom,
+    /// `ep_real_from(p, y, e^y, e^y − 1)`.
+    EpRealFrom(u32),
+    /// `ep_from(p, re, im, e^re, e^re − 1, sin(im/2), cos(im/2))`, complex (parts `re`, `im`).
+    EpFrom(u32),
+}
+
 /// A real-valued (or, for [`Atom::EpComplex`], complex-valued) quantity the generated code
 /// computes once per call.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
@@ -59,8 +76,12 @@ pub enum Atom {
     EpReal(u32, Poly),
     /// `E_p(re + i im)` (support `ep`), complex: used only through [`Atom::Part`].
     EpComplex(u32, Poly, Poly),
-    /// Real (`imag = false`) or imaginary part of an [`Atom::EpComplex`].
+    /// Real (`imag = false`) or imaginary part of an [`Atom::EpComplex`] or of an
+    /// [`Atom::Call`] of [`Support::EpFrom`]; `e^x` (`false`) or `e^x − 1` (`true`) of a
+    /// [`Support::ExpPair`] call.
     Part(AtomId, bool),
+    /// A support call on already computed values ([`Support`]); its arguments in order.
+    Call(Support, Vec<Poly>),
     /// A shared subexpression bound once: an integral (`int`), a matrix entry (`entry`), or
     /// a multi-term `let` of a family, named `<let>_<function>` (`P_w3`).
     Let(String, Poly),
@@ -413,10 +434,20 @@ impl Atoms {
         match self.get(a) {
             Atom::Param { positive, .. } => *positive,
             Atom::Pi | Atom::Func(Func::Exp, _) => true,
+            Atom::Part(of, false) => matches!(self.get(*of), Atom::Call(Support::ExpPair, _)),
             Atom::Func(Func::Sqrt, arg) | Atom::Func(Func::Inv, arg) => {
                 self.sign(arg) == Some(Sign::Positive)
             }
             _ => false,
+        }
+    }
+
+    /// The Rust field names of the two parts of atom `of`: `("exp", "exp_m1")` of a
+    /// [`Support::ExpPair`] call, `("re", "im")` of the complex ones.
+    pub fn part_fields(&self, of: AtomId) -> (&'static str, &'static str) {
+        match self.get(of) {
+            Atom::Call(Support::ExpPair, _) => ("exp", "exp_m1"),
+            _ => ("re", "im"),
         }
     }
 
@@ -460,11 +491,16 @@ impl Atoms {
             Atom::EpReal(p, y) => format!("E{p}({})", self.show(y)),
             Atom::EpComplex(p, r, i) => format!("E{p}({} + i({}))", self.show(r), self.show(i)),
             Atom::Part(of, imag) => {
+                let (first, second) = self.part_fields(*of);
                 format!(
-                    "{}({})",
-                    if *imag { "Im" } else { "Re" },
-                    self.show_atom(*of)
+                    "{}.{}",
+                    self.show_atom(*of),
+                    if *imag { second } else { first }
                 )
+            }
+            Atom::Call(f, args) => {
+                let args: Vec<String> = args.iter().map(|p| self.show(p)).collect();
+                format!("{f:?}({})", args.join(", "))
             }
             Atom::Let(kind, _) => format!("{kind}#{}", a.0),
         }

@@ -1,51 +1,13 @@
 //! Unit tests of the symbolic engine against numeric evaluation and quadrature.
 
 use super::*;
-use gallop_generated::support;
 use std::collections::HashMap;
 
 /// Numeric values of the parameter atoms, by name.
 struct Env(HashMap<&'static str, f64>);
 
-fn eval_atom(atoms: &Atoms, env: &Env, a: AtomId) -> f64 {
-    match atoms.get(a) {
-        Atom::Param { name, .. } => env.0[name.as_str()],
-        Atom::Pi => std::f64::consts::PI,
-        Atom::Func(f, arg) => {
-            let x = eval(atoms, env, arg);
-            match f {
-                Func::Sqrt => x.sqrt(),
-                Func::Exp => x.exp(),
-                Func::Expm1 => x.exp_m1(),
-                Func::Cos => x.cos(),
-                Func::Sin => x.sin(),
-                Func::Inv => 1.0 / x,
-            }
-        }
-        Atom::CosMoment(p, y) => support::cos_moment(*p, eval(atoms, env, y)),
-        Atom::SinMoment(p, y) => support::sin_moment(*p, eval(atoms, env, y)),
-        Atom::EpReal(p, y) => support::ep_real(*p, eval(atoms, env, y)),
-        Atom::EpComplex(..) => f64::NAN,
-        Atom::Part(of, imag) => {
-            let Atom::EpComplex(p, re, im) = atoms.get(*of) else {
-                return f64::NAN;
-            };
-            let y = support::C64::new(eval(atoms, env, re), eval(atoms, env, im));
-            let e = support::ep(*p, y);
-            if *imag { e.im } else { e.re }
-        }
-        Atom::Let(_, v) => eval(atoms, env, v),
-    }
-}
-
 fn eval(atoms: &Atoms, env: &Env, p: &Poly) -> f64 {
-    p.0.iter()
-        .map(|(m, c)| {
-            let c = *c.numer() as f64 / *c.denom() as f64;
-            m.0.iter()
-                .fold(c, |acc, &(a, e)| acc * eval_atom(atoms, env, a).powi(e))
-        })
-        .sum()
+    crate::numeric::eval(atoms, &|name, _| env.0[name], p)
 }
 
 /// `f(x)` numerically.

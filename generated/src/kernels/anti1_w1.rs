@@ -6,27 +6,38 @@
 #[allow(non_snake_case, unused_variables, clippy::all)]
 pub fn anti1_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let l = inputs.span;
+    let l_inv_33 = 1.0 / l;
     let m = inputs.mass;
     let pi = ::core::f64::consts::PI;
     let int_1 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_34 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_2 = (EI / (GJ)).sqrt();
-    let inv_3 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_3 / (l * l * GJ)
-        - pi * pi * kappa * inv_3 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_2 * inv_3 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_2 * inv_3 / (l);
-    let expm1_4 = (-l * kappa * sqrt_2).exp_m1();
+    let sqrt_2 = (EI * GJ_inv_34).sqrt();
+    let inv_3 = 1.0 / (l_inv_33 * l_inv_33 * pi * pi + EI * GJ_inv_34 * kappa * kappa);
+    let P_w1 = -l_inv_33 * l_inv_33 * pi * pi * EI * GJ_inv_34 * kappa * inv_3
+        - l_inv_33 * l_inv_33 * pi * pi * kappa * inv_3;
+    let G_w1 = -l_inv_33.powi(3) * pi.powi(3) * sqrt_2 * inv_3
+        + l_inv_33 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
+    let exp_4_exp_m1_inv_35 = 1.0 / exp_4.exp_m1;
     let T = inputs.tension;
-    let int_5 = 2.0 * pi * pi / (l);
-    let int_6 = 0.5 * pi * pi / (l);
+    let int_5 = 2.0 * l_inv_33 * pi * pi;
+    let int_6 = 0.5 * l_inv_33 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c3w = inputs.aero.c3w;
     let c3th = inputs.aero.c3th;
-    let ep_7 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_2, pi));
-    let int_8 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_7.im / (expm1_4);
+    let ep_7 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_8 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_35 * ep_7.im;
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
     let k_0_0 = T * int_5;

@@ -6,56 +6,72 @@
 #[allow(non_snake_case, unused_variables, clippy::all)]
 pub fn anti1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<3> {
     let l = inputs.span;
+    let l_inv_48 = 1.0 / l;
     let m = inputs.mass;
     let pi = ::core::f64::consts::PI;
     let int_1 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_49 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_2 = (EI / (GJ)).sqrt();
-    let inv_3 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_3 / (l * l * GJ)
-        - pi * pi * kappa * inv_3 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_2 * inv_3 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_2 * inv_3 / (l);
-    let expm1_4 = (-l * kappa * sqrt_2).exp_m1();
-    let inv_5 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
-    let P_w2 = -pi * pi * EI * kappa * inv_5 / (l * l * GJ)
-        - pi * pi * kappa * inv_5 / (l * l);
-    let G_w2 = -2.0 * pi.powi(3) * sqrt_2 * inv_5 / (l.powi(3))
-        + 0.5 * pi * kappa * kappa * sqrt_2 * inv_5 / (l);
-    let exp_6 = (-l * kappa * sqrt_2).exp();
-    let inv_7 = 1.0 / (1.0 + exp_6);
+    let sqrt_2 = (EI * GJ_inv_49).sqrt();
+    let inv_3 = 1.0 / (l_inv_48 * l_inv_48 * pi * pi + EI * GJ_inv_49 * kappa * kappa);
+    let P_w1 = -l_inv_48 * l_inv_48 * pi * pi * EI * GJ_inv_49 * kappa * inv_3
+        - l_inv_48 * l_inv_48 * pi * pi * kappa * inv_3;
+    let G_w1 = -l_inv_48.powi(3) * pi.powi(3) * sqrt_2 * inv_3
+        + l_inv_48 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
+    let exp_4_exp_m1_inv_50 = 1.0 / exp_4.exp_m1;
+    let inv_5 = 1.0
+        / (l_inv_48 * l_inv_48 * pi * pi + 0.25 * EI * GJ_inv_49 * kappa * kappa);
+    let P_w2 = -l_inv_48 * l_inv_48 * pi * pi * EI * GJ_inv_49 * kappa * inv_5
+        - l_inv_48 * l_inv_48 * pi * pi * kappa * inv_5;
+    let G_w2 = -2.0 * l_inv_48.powi(3) * pi.powi(3) * sqrt_2 * inv_5
+        + 0.5 * l_inv_48 * pi * kappa * kappa * sqrt_2 * inv_5;
+    let inv_6 = 1.0 / (1.0 + exp_4.exp);
     let T = inputs.tension;
-    let int_8 = 2.0 * pi * pi / (l);
-    let int_9 = 0.5 * pi * pi / (l);
+    let int_7 = 2.0 * l_inv_48 * pi * pi;
+    let int_8 = 0.5 * l_inv_48 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_10 = crate::support::ep(
+    let ep_9 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_2, 2.0 * pi),
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
     );
-    let int_11 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_7 * ep_10.im;
+    let int_10 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_6 * ep_9.im;
     let c3th = inputs.aero.c3th;
-    let ep_12 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_2, pi));
-    let int_13 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_12.im / (expm1_4);
+    let ep_11 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_12 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_50 * ep_11.im;
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
-    let k_0_0 = T * int_8;
-    let sqrt_14 = (m_0_0 * k_0_0).sqrt();
-    let k_1_1 = T * int_9;
-    let sqrt_15 = (m_0_0 * k_1_1).sqrt();
-    let c_0_0 = -int_1 * c2v + 2.0 * xi * sqrt_14;
+    let k_0_0 = T * int_7;
+    let sqrt_13 = (m_0_0 * k_0_0).sqrt();
+    let k_1_1 = T * int_8;
+    let sqrt_14 = (m_0_0 * k_1_1).sqrt();
+    let c_0_0 = -int_1 * c2v + 2.0 * xi * sqrt_13;
     let c_0_2 = -int_1 * c2w;
-    let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_15;
+    let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_14;
     let c_2_0 = -int_1 * c3v;
-    let c_2_2 = -int_1 * c3w + 2.0 * xi * sqrt_14;
-    let h_0_2 = -c2th * int_11;
-    let h_1_1 = -c3th * int_13;
-    let h_2_2 = -int_11 * c3th;
+    let c_2_2 = -int_1 * c3w + 2.0 * xi * sqrt_13;
+    let h_0_2 = -c2th * int_10;
+    let h_1_1 = -c3th * int_12;
+    let h_2_2 = -int_10 * c3th;
     let mut out = crate::KernelMatrices::<3>::zeros();
     out.m[(0, 0)] = m_0_0;
     out.m[(1, 1)] = m_0_0;

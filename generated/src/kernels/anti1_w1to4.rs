@@ -6,96 +6,124 @@
 #[allow(non_snake_case, unused_variables, clippy::all)]
 pub fn anti1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let l = inputs.span;
+    let l_inv_79 = 1.0 / l;
     let m = inputs.mass;
     let pi = ::core::f64::consts::PI;
     let int_1 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_80 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_2 = (EI / (GJ)).sqrt();
-    let inv_3 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_3 / (l * l * GJ)
-        - pi * pi * kappa * inv_3 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_2 * inv_3 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_2 * inv_3 / (l);
-    let expm1_4 = (-l * kappa * sqrt_2).exp_m1();
-    let inv_5 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
-    let P_w2 = -pi * pi * EI * kappa * inv_5 / (l * l * GJ)
-        - pi * pi * kappa * inv_5 / (l * l);
-    let G_w2 = -2.0 * pi.powi(3) * sqrt_2 * inv_5 / (l.powi(3))
-        + 0.5 * pi * kappa * kappa * sqrt_2 * inv_5 / (l);
-    let exp_6 = (-l * kappa * sqrt_2).exp();
-    let inv_7 = 1.0 / (1.0 + exp_6);
+    let sqrt_2 = (EI * GJ_inv_80).sqrt();
+    let inv_3 = 1.0 / (l_inv_79 * l_inv_79 * pi * pi + EI * GJ_inv_80 * kappa * kappa);
+    let P_w1 = -l_inv_79 * l_inv_79 * pi * pi * EI * GJ_inv_80 * kappa * inv_3
+        - l_inv_79 * l_inv_79 * pi * pi * kappa * inv_3;
+    let G_w1 = -l_inv_79.powi(3) * pi.powi(3) * sqrt_2 * inv_3
+        + l_inv_79 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
+    let exp_4_exp_m1_inv_81 = 1.0 / exp_4.exp_m1;
+    let inv_5 = 1.0
+        / (l_inv_79 * l_inv_79 * pi * pi + 0.25 * EI * GJ_inv_80 * kappa * kappa);
+    let P_w2 = -l_inv_79 * l_inv_79 * pi * pi * EI * GJ_inv_80 * kappa * inv_5
+        - l_inv_79 * l_inv_79 * pi * pi * kappa * inv_5;
+    let G_w2 = -2.0 * l_inv_79.powi(3) * pi.powi(3) * sqrt_2 * inv_5
+        + 0.5 * l_inv_79 * pi * kappa * kappa * sqrt_2 * inv_5;
+    let inv_6 = 1.0 / (1.0 + exp_4.exp);
+    let inv_7 = 1.0
+        / (l_inv_79 * l_inv_79 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_80 * kappa * kappa);
+    let P_w3 = -l_inv_79 * l_inv_79 * pi * pi * EI * GJ_inv_80 * kappa * inv_7
+        - l_inv_79 * l_inv_79 * pi * pi * kappa * inv_7;
+    let G_w3 = -3.0 * l_inv_79.powi(3) * pi.powi(3) * sqrt_2 * inv_7
+        + 0.3333333333333333 * l_inv_79 * pi * kappa * kappa * sqrt_2 * inv_7;
     let inv_8 = 1.0
-        / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
-    let P_w3 = -pi * pi * EI * kappa * inv_8 / (l * l * GJ)
-        - pi * pi * kappa * inv_8 / (l * l);
-    let G_w3 = -3.0 * pi.powi(3) * sqrt_2 * inv_8 / (l.powi(3))
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_2 * inv_8 / (l);
-    let inv_9 = 1.0 / (pi * pi / (l * l) + 0.0625 * EI * kappa * kappa / (GJ));
-    let P_w4 = -pi * pi * EI * kappa * inv_9 / (l * l * GJ)
-        - pi * pi * kappa * inv_9 / (l * l);
-    let G_w4 = -4.0 * pi.powi(3) * sqrt_2 * inv_9 / (l.powi(3))
-        + 0.25 * pi * kappa * kappa * sqrt_2 * inv_9 / (l);
+        / (l_inv_79 * l_inv_79 * pi * pi + 0.0625 * EI * GJ_inv_80 * kappa * kappa);
+    let P_w4 = -l_inv_79 * l_inv_79 * pi * pi * EI * GJ_inv_80 * kappa * inv_8
+        - l_inv_79 * l_inv_79 * pi * pi * kappa * inv_8;
+    let G_w4 = -4.0 * l_inv_79.powi(3) * pi.powi(3) * sqrt_2 * inv_8
+        + 0.25 * l_inv_79 * pi * kappa * kappa * sqrt_2 * inv_8;
     let T = inputs.tension;
-    let int_10 = 2.0 * pi * pi / (l);
-    let int_11 = 0.5 * pi * pi / (l);
-    let int_12 = 4.5 * pi * pi / (l);
-    let int_13 = 8.0 * pi * pi / (l);
+    let int_9 = 2.0 * l_inv_79 * pi * pi;
+    let int_10 = 0.5 * l_inv_79 * pi * pi;
+    let int_11 = 4.5 * l_inv_79 * pi * pi;
+    let int_12 = 8.0 * l_inv_79 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_14 = crate::support::ep(
+    let ep_13 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_2, 2.0 * pi),
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
     );
-    let int_15 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_7 * ep_14.im;
-    let int_16 = 2.0 * l * inv_7 * G_w4 * ep_14.im;
+    let int_14 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_6 * ep_13.im;
+    let int_15 = 2.0 * l * inv_6 * G_w4 * ep_13.im;
     let c3th = inputs.aero.c3th;
-    let ep_17 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_2, pi));
-    let int_18 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_17.im / (expm1_4);
-    let int_19 = -2.0 * l * G_w3 * ep_17.im / (expm1_4);
-    let ep_20 = crate::support::ep(
+    let ep_16 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_2, 3.0 * pi),
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
     );
-    let int_21 = -2.0 * l * G_w1 * ep_20.im / (expm1_4);
-    let int_22 = -2.0 * l * G_w3 * ep_20.im / (expm1_4) + 0.5 * l * P_w3;
-    let ep_23 = crate::support::ep(
+    let int_17 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_81 * ep_16.im;
+    let int_18 = -2.0 * l * exp_4_exp_m1_inv_81 * G_w3 * ep_16.im;
+    let ep_19 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_2, 4.0 * pi),
+        -l * kappa * sqrt_2,
+        3.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        -1.0,
+        0.0,
     );
-    let int_24 = 2.0 * l * G_w2 * inv_7 * ep_23.im;
-    let int_25 = 2.0 * l * inv_7 * G_w4 * ep_23.im + 0.5 * l * P_w4;
+    let int_20 = -2.0 * l * G_w1 * exp_4_exp_m1_inv_81 * ep_19.im;
+    let int_21 = -2.0 * l * exp_4_exp_m1_inv_81 * G_w3 * ep_19.im + 0.5 * l * P_w3;
+    let ep_22 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        4.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_23 = 2.0 * l * G_w2 * inv_6 * ep_22.im;
+    let int_24 = 2.0 * l * inv_6 * G_w4 * ep_22.im + 0.5 * l * P_w4;
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
-    let k_0_0 = T * int_10;
-    let sqrt_26 = (m_0_0 * k_0_0).sqrt();
-    let k_1_1 = T * int_11;
-    let sqrt_27 = (m_0_0 * k_1_1).sqrt();
-    let k_3_3 = T * int_12;
-    let sqrt_28 = (m_0_0 * k_3_3).sqrt();
-    let k_4_4 = T * int_13;
-    let sqrt_29 = (m_0_0 * k_4_4).sqrt();
-    let c_0_0 = -int_1 * c2v + 2.0 * xi * sqrt_26;
+    let k_0_0 = T * int_9;
+    let sqrt_25 = (m_0_0 * k_0_0).sqrt();
+    let k_1_1 = T * int_10;
+    let sqrt_26 = (m_0_0 * k_1_1).sqrt();
+    let k_3_3 = T * int_11;
+    let sqrt_27 = (m_0_0 * k_3_3).sqrt();
+    let k_4_4 = T * int_12;
+    let sqrt_28 = (m_0_0 * k_4_4).sqrt();
+    let c_0_0 = -int_1 * c2v + 2.0 * xi * sqrt_25;
     let c_0_2 = -int_1 * c2w;
-    let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_27;
+    let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_26;
     let c_2_0 = -int_1 * c3v;
-    let c_2_2 = -int_1 * c3w + 2.0 * xi * sqrt_26;
-    let c_3_3 = -int_1 * c3w + 2.0 * xi * sqrt_28;
-    let c_4_4 = -int_1 * c3w + 2.0 * xi * sqrt_29;
-    let h_0_2 = -c2th * int_15;
-    let h_0_4 = -c2th * int_16;
-    let h_1_1 = -c3th * int_18;
-    let h_1_3 = -c3th * int_19;
-    let h_2_2 = -int_15 * c3th;
-    let h_2_4 = -int_16 * c3th;
-    let h_3_1 = -c3th * int_21;
-    let h_3_3 = -c3th * int_22;
-    let h_4_2 = -c3th * int_24;
-    let h_4_4 = -c3th * int_25;
+    let c_2_2 = -int_1 * c3w + 2.0 * xi * sqrt_25;
+    let c_3_3 = -int_1 * c3w + 2.0 * xi * sqrt_27;
+    let c_4_4 = -int_1 * c3w + 2.0 * xi * sqrt_28;
+    let h_0_2 = -c2th * int_14;
+    let h_0_4 = -c2th * int_15;
+    let h_1_1 = -c3th * int_17;
+    let h_1_3 = -c3th * int_18;
+    let h_2_2 = -int_14 * c3th;
+    let h_2_4 = -int_15 * c3th;
+    let h_3_1 = -c3th * int_20;
+    let h_3_3 = -c3th * int_21;
+    let h_4_2 = -c3th * int_23;
+    let h_4_4 = -c3th * int_24;
     let mut out = crate::KernelMatrices::<5>::zeros();
     out.m[(0, 0)] = m_0_0;
     out.m[(1, 1)] = m_0_0;

@@ -6,30 +6,38 @@
 #[allow(non_snake_case, unused_variables, clippy::all)]
 pub fn anti1_w2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let l = inputs.span;
+    let l_inv_37 = 1.0 / l;
     let m = inputs.mass;
     let pi = ::core::f64::consts::PI;
     let int_1 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_38 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_2 = (EI / (GJ)).sqrt();
-    let inv_3 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
-    let P_w2 = -pi * pi * EI * kappa * inv_3 / (l * l * GJ)
-        - pi * pi * kappa * inv_3 / (l * l);
-    let G_w2 = -2.0 * pi.powi(3) * sqrt_2 * inv_3 / (l.powi(3))
-        + 0.5 * pi * kappa * kappa * sqrt_2 * inv_3 / (l);
-    let exp_4 = (-l * kappa * sqrt_2).exp();
-    let inv_5 = 1.0 / (1.0 + exp_4);
+    let sqrt_2 = (EI * GJ_inv_38).sqrt();
+    let inv_3 = 1.0
+        / (l_inv_37 * l_inv_37 * pi * pi + 0.25 * EI * GJ_inv_38 * kappa * kappa);
+    let P_w2 = -l_inv_37 * l_inv_37 * pi * pi * EI * GJ_inv_38 * kappa * inv_3
+        - l_inv_37 * l_inv_37 * pi * pi * kappa * inv_3;
+    let G_w2 = -2.0 * l_inv_37.powi(3) * pi.powi(3) * sqrt_2 * inv_3
+        + 0.5 * l_inv_37 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
+    let inv_5 = 1.0 / (1.0 + exp_4.exp);
     let T = inputs.tension;
-    let int_6 = 2.0 * pi * pi / (l);
+    let int_6 = 2.0 * l_inv_37 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_7 = crate::support::ep(
+    let ep_7 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_2, 2.0 * pi),
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
     );
     let int_8 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_5 * ep_7.im;
     let c3th = inputs.aero.c3th;

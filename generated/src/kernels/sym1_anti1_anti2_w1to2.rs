@@ -6,93 +6,128 @@
 #[allow(non_snake_case, unused_variables, clippy::all)]
 pub fn sym1_anti1_anti2_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let l = inputs.span;
+    let l_inv_80 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
+    let pi_inv_81 = 1.0 / pi;
     let cos_1 = (0.5 * b1).cos();
     let sin_2 = (0.5 * b1).sin();
-    let sinc_3 = crate::support::sinc(0.5 * b1);
-    let sinc_4 = crate::support::sinc(b1);
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 2.0 * cos_1 * sin_2);
     let int_5 = 0.5 * l - 2.0 * l * cos_1 * sinc_3 + l * cos_1 * cos_1
         + 0.5 * l * sinc_4;
     let int_6 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_82 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_7 = (EI / (GJ)).sqrt();
-    let inv_8 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_8 / (l * l * GJ)
-        - pi * pi * kappa * inv_8 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_7 * inv_8 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_7 * inv_8 / (l);
-    let expm1_9 = (-l * kappa * sqrt_7).exp_m1();
-    let inv_10 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
-    let P_w2 = -pi * pi * EI * kappa * inv_10 / (l * l * GJ)
-        - pi * pi * kappa * inv_10 / (l * l);
-    let G_w2 = -2.0 * pi.powi(3) * sqrt_7 * inv_10 / (l.powi(3))
-        + 0.5 * pi * kappa * kappa * sqrt_7 * inv_10 / (l);
-    let exp_11 = (-l * kappa * sqrt_7).exp();
-    let inv_12 = 1.0 / (1.0 + exp_11);
+    let sqrt_7 = (EI * GJ_inv_82).sqrt();
+    let inv_8 = 1.0 / (l_inv_80 * l_inv_80 * pi * pi + EI * GJ_inv_82 * kappa * kappa);
+    let P_w1 = -l_inv_80 * l_inv_80 * pi * pi * EI * GJ_inv_82 * kappa * inv_8
+        - l_inv_80 * l_inv_80 * pi * pi * kappa * inv_8;
+    let G_w1 = -l_inv_80.powi(3) * pi.powi(3) * sqrt_7 * inv_8
+        + l_inv_80 * pi * kappa * kappa * sqrt_7 * inv_8;
+    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
+    let exp_9_exp_m1_inv_83 = 1.0 / exp_9.exp_m1;
+    let inv_10 = 1.0
+        / (l_inv_80 * l_inv_80 * pi * pi + 0.25 * EI * GJ_inv_82 * kappa * kappa);
+    let P_w2 = -l_inv_80 * l_inv_80 * pi * pi * EI * GJ_inv_82 * kappa * inv_10
+        - l_inv_80 * l_inv_80 * pi * pi * kappa * inv_10;
+    let G_w2 = -2.0 * l_inv_80.powi(3) * pi.powi(3) * sqrt_7 * inv_10
+        + 0.5 * l_inv_80 * pi * kappa * kappa * sqrt_7 * inv_10;
+    let inv_11 = 1.0 / (1.0 + exp_9.exp);
     let T = inputs.tension;
-    let int_13 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
+    let int_12 = 0.5 * l_inv_80 * b1 * b1 - 0.5 * l_inv_80 * b1 * b1 * sinc_4;
     let EA = inputs.ea;
-    let int_14 = -l * cos_1 + l * sinc_3;
-    let int_15 = 2.0 * pi * pi / (l);
-    let int_16 = 8.0 * pi * pi / (l);
-    let int_17 = 0.5 * pi * pi / (l);
+    let int_13 = -l * cos_1 + l * sinc_3;
+    let int_14 = 2.0 * l_inv_80 * pi * pi;
+    let int_15 = 8.0 * l_inv_80 * pi * pi;
+    let int_16 = 0.5 * l_inv_80 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_18 = crate::support::sinc(0.5 * b1 - 0.5 * pi);
-    let sinc_19 = crate::support::sinc(0.5 * b1 + 0.5 * pi);
-    let int_20 = -2.0 * l * cos_1 / (pi) + 0.5 * l * sinc_18 + 0.5 * l * sinc_19;
+    let sinc_17 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos_1);
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos_1);
+    let int_19 = -2.0 * l * pi_inv_81 * cos_1 + 0.5 * l * sinc_17 + 0.5 * l * sinc_18;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_21 = crate::support::ep_real(0, -l * kappa * sqrt_7);
-    let ep_22 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, b1));
-    let int_23 = -2.0 * l * cos_1 * P_w1 / (pi)
-        + 2.0 * l * cos_1 * G_w1 * ep_21 / (expm1_9)
-        - 2.0 * l * cos_1 * G_w1 * ep_22.re / (expm1_9)
-        - 2.0 * l * sin_2 * G_w1 * ep_22.im / (expm1_9) + 0.5 * l * P_w1 * sinc_18
-        + 0.5 * l * P_w1 * sinc_19;
-    let ep_24 = crate::support::ep(
+    let ep_20 = crate::support::ep_real_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_7, 2.0 * pi),
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
     );
-    let int_25 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_12 * ep_24.im;
-    let ep_26 = crate::support::ep(
+    let ep_21 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_7, 4.0 * pi),
+        -l * kappa * sqrt_7,
+        b1,
+        exp_9.exp,
+        exp_9.exp_m1,
+        sin_2,
+        cos_1,
     );
-    let int_27 = 2.0 * l * G_w2 * inv_12 * ep_26.im;
+    let int_22 = -2.0 * l * pi_inv_81 * cos_1 * P_w1
+        + 2.0 * l * cos_1 * G_w1 * exp_9_exp_m1_inv_83 * ep_20
+        - 2.0 * l * cos_1 * G_w1 * exp_9_exp_m1_inv_83 * ep_21.re
+        - 2.0 * l * sin_2 * G_w1 * exp_9_exp_m1_inv_83 * ep_21.im
+        + 0.5 * l * P_w1 * sinc_17 + 0.5 * l * P_w1 * sinc_18;
+    let ep_23 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        2.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_24 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_23.im;
+    let ep_25 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        4.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_26 = 2.0 * l * G_w2 * inv_11 * ep_25.im;
     let c3th = inputs.aero.c3th;
-    let ep_28 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, pi));
-    let int_29 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_28.im / (expm1_9);
+    let ep_27 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_28 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_83 * ep_27.im;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
-    let k_0_0 = kappa * kappa * EA * int_14 * int_14 / (l) + T * int_13;
-    let sqrt_30 = (m_0_0 * k_0_0).sqrt();
+    let k_0_0 = l_inv_80 * kappa * kappa * EA * int_13 * int_13 + T * int_12;
+    let sqrt_29 = (m_0_0 * k_0_0).sqrt();
     let m_1_1 = m * int_6;
-    let k_1_1 = T * int_15;
-    let sqrt_31 = (m_1_1 * k_1_1).sqrt();
-    let k_2_2 = T * int_16;
-    let sqrt_32 = (m_1_1 * k_2_2).sqrt();
-    let k_3_3 = T * int_17;
-    let sqrt_33 = (m_1_1 * k_3_3).sqrt();
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_30;
-    let c_0_3 = -c2w * int_20;
-    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_31;
+    let k_1_1 = T * int_14;
+    let sqrt_30 = (m_1_1 * k_1_1).sqrt();
+    let k_2_2 = T * int_15;
+    let sqrt_31 = (m_1_1 * k_2_2).sqrt();
+    let k_3_3 = T * int_16;
+    let sqrt_32 = (m_1_1 * k_3_3).sqrt();
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_29;
+    let c_0_3 = -c2w * int_19;
+    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_30;
     let c_1_4 = -int_6 * c2w;
-    let c_2_2 = -int_6 * c2v + 2.0 * xi * sqrt_32;
-    let c_3_0 = -int_20 * c3v;
-    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_33;
+    let c_2_2 = -int_6 * c2v + 2.0 * xi * sqrt_31;
+    let c_3_0 = -int_19 * c3v;
+    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_32;
     let c_4_1 = -int_6 * c3v;
-    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_31;
-    let h_0_3 = -c2th * int_23;
-    let h_1_4 = -c2th * int_25;
-    let h_2_4 = -c2th * int_27;
-    let h_3_3 = -c3th * int_29;
-    let h_4_4 = -int_25 * c3th;
+    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_30;
+    let h_0_3 = -c2th * int_22;
+    let h_1_4 = -c2th * int_24;
+    let h_2_4 = -c2th * int_26;
+    let h_3_3 = -c3th * int_28;
+    let h_4_4 = -int_24 * c3th;
     let mut out = crate::KernelMatrices::<5>::zeros();
     out.m[(0, 0)] = m_0_0;
     out.m[(1, 1)] = m_1_1;

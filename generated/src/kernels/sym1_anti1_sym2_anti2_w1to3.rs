@@ -8,141 +8,185 @@ pub fn sym1_anti1_sym2_anti2_w1to3(
     inputs: &crate::KernelInputs,
 ) -> crate::KernelMatrices<7> {
     let l = inputs.span;
+    let l_inv_140 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
+    let pi_inv_141 = 1.0 / pi;
     let cos_1 = (0.5 * b1).cos();
     let sin_2 = (0.5 * b1).sin();
-    let sinc_3 = crate::support::sinc(0.5 * b1);
-    let sinc_4 = crate::support::sinc(b1);
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 2.0 * cos_1 * sin_2);
     let int_5 = 0.5 * l - 2.0 * l * cos_1 * sinc_3 + l * cos_1 * cos_1
         + 0.5 * l * sinc_4;
     let b2 = inputs.sym_roots[1];
     let cos_6 = (0.5 * b2).cos();
     let sin_7 = (0.5 * b2).sin();
-    let sinc_8 = crate::support::sinc(0.5 * b1 - 0.5 * b2);
-    let sinc_9 = crate::support::sinc(0.5 * b1 + 0.5 * b2);
-    let sinc_10 = crate::support::sinc(0.5 * b2);
-    let int_11 = l * cos_1 * cos_6 - l * cos_1 * sinc_10 - l * sinc_3 * cos_6
-        + 0.5 * l * sinc_8 + 0.5 * l * sinc_9;
-    let int_12 = 0.5 * l;
-    let sinc_13 = crate::support::sinc(b2);
-    let int_14 = 0.5 * l - 2.0 * l * cos_6 * sinc_10 + l * cos_6 * cos_6
-        + 0.5 * l * sinc_13;
+    let sin = -cos_1 * sin_7 + sin_2 * cos_6;
+    let sinc_8 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let sin_9 = cos_1 * sin_7 + sin_2 * cos_6;
+    let sinc_10 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_9);
+    let sinc_11 = crate::support::sinc_from(0.5 * b2, sin_7);
+    let int_12 = l * cos_1 * cos_6 - l * cos_1 * sinc_11 - l * sinc_3 * cos_6
+        + 0.5 * l * sinc_8 + 0.5 * l * sinc_10;
+    let int_13 = 0.5 * l;
+    let sinc_14 = crate::support::sinc_from(b2, 2.0 * cos_6 * sin_7);
+    let int_15 = 0.5 * l - 2.0 * l * cos_6 * sinc_11 + l * cos_6 * cos_6
+        + 0.5 * l * sinc_14;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_142 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_15 = (EI / (GJ)).sqrt();
-    let inv_16 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_16 / (l * l * GJ)
-        - pi * pi * kappa * inv_16 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_15 * inv_16 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_15 * inv_16 / (l);
-    let expm1_17 = (-l * kappa * sqrt_15).exp_m1();
-    let inv_18 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
-    let P_w2 = -pi * pi * EI * kappa * inv_18 / (l * l * GJ)
-        - pi * pi * kappa * inv_18 / (l * l);
-    let G_w2 = -2.0 * pi.powi(3) * sqrt_15 * inv_18 / (l.powi(3))
-        + 0.5 * pi * kappa * kappa * sqrt_15 * inv_18 / (l);
-    let exp_19 = (-l * kappa * sqrt_15).exp();
-    let inv_20 = 1.0 / (1.0 + exp_19);
+    let sqrt_16 = (EI * GJ_inv_142).sqrt();
+    let inv_17 = 1.0
+        / (l_inv_140 * l_inv_140 * pi * pi + EI * GJ_inv_142 * kappa * kappa);
+    let P_w1 = -l_inv_140 * l_inv_140 * pi * pi * EI * GJ_inv_142 * kappa * inv_17
+        - l_inv_140 * l_inv_140 * pi * pi * kappa * inv_17;
+    let G_w1 = -l_inv_140.powi(3) * pi.powi(3) * sqrt_16 * inv_17
+        + l_inv_140 * pi * kappa * kappa * sqrt_16 * inv_17;
+    let exp_18 = crate::support::exp_pair(-l * kappa * sqrt_16);
+    let exp_18_exp_m1_inv_143 = 1.0 / exp_18.exp_m1;
+    let inv_19 = 1.0
+        / (l_inv_140 * l_inv_140 * pi * pi + 0.25 * EI * GJ_inv_142 * kappa * kappa);
+    let P_w2 = -l_inv_140 * l_inv_140 * pi * pi * EI * GJ_inv_142 * kappa * inv_19
+        - l_inv_140 * l_inv_140 * pi * pi * kappa * inv_19;
+    let G_w2 = -2.0 * l_inv_140.powi(3) * pi.powi(3) * sqrt_16 * inv_19
+        + 0.5 * l_inv_140 * pi * kappa * kappa * sqrt_16 * inv_19;
+    let inv_20 = 1.0 / (1.0 + exp_18.exp);
     let inv_21 = 1.0
-        / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
-    let P_w3 = -pi * pi * EI * kappa * inv_21 / (l * l * GJ)
-        - pi * pi * kappa * inv_21 / (l * l);
-    let G_w3 = -3.0 * pi.powi(3) * sqrt_15 * inv_21 / (l.powi(3))
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_15 * inv_21 / (l);
+        / (l_inv_140 * l_inv_140 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_142 * kappa * kappa);
+    let P_w3 = -l_inv_140 * l_inv_140 * pi * pi * EI * GJ_inv_142 * kappa * inv_21
+        - l_inv_140 * l_inv_140 * pi * pi * kappa * inv_21;
+    let G_w3 = -3.0 * l_inv_140.powi(3) * pi.powi(3) * sqrt_16 * inv_21
+        + 0.3333333333333333 * l_inv_140 * pi * kappa * kappa * sqrt_16 * inv_21;
     let T = inputs.tension;
-    let int_22 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
+    let int_22 = 0.5 * l_inv_140 * b1 * b1 - 0.5 * l_inv_140 * b1 * b1 * sinc_4;
     let EA = inputs.ea;
     let int_23 = -l * cos_1 + l * sinc_3;
-    let int_24 = 0.5 * b1 * b2 * sinc_8 / (l) - 0.5 * b1 * b2 * sinc_9 / (l);
-    let int_25 = -l * cos_6 + l * sinc_10;
-    let int_26 = 2.0 * pi * pi / (l);
-    let int_27 = 0.5 * b2 * b2 / (l) - 0.5 * b2 * b2 * sinc_13 / (l);
-    let int_28 = 8.0 * pi * pi / (l);
-    let int_29 = 0.5 * pi * pi / (l);
-    let int_30 = 4.5 * pi * pi / (l);
+    let int_24 = 0.5 * l_inv_140 * b1 * b2 * sinc_8
+        - 0.5 * l_inv_140 * b1 * b2 * sinc_10;
+    let int_25 = -l * cos_6 + l * sinc_11;
+    let int_26 = 2.0 * l_inv_140 * pi * pi;
+    let int_27 = 0.5 * l_inv_140 * b2 * b2 - 0.5 * l_inv_140 * b2 * b2 * sinc_14;
+    let int_28 = 8.0 * l_inv_140 * pi * pi;
+    let int_29 = 0.5 * l_inv_140 * pi * pi;
+    let int_30 = 4.5 * l_inv_140 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_31 = crate::support::sinc(0.5 * b1 - 0.5 * pi);
-    let sinc_32 = crate::support::sinc(0.5 * b1 + 0.5 * pi);
-    let int_33 = -2.0 * l * cos_1 / (pi) + 0.5 * l * sinc_31 + 0.5 * l * sinc_32;
-    let sinc_34 = crate::support::sinc(0.5 * b1 - 1.5 * pi);
-    let sinc_35 = crate::support::sinc(0.5 * b1 + 1.5 * pi);
-    let int_36 = -0.6666666666666666 * l * cos_1 / (pi) - 0.5 * l * sinc_34
+    let sinc_31 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos_1);
+    let sinc_32 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos_1);
+    let int_33 = -2.0 * l * pi_inv_141 * cos_1 + 0.5 * l * sinc_31 + 0.5 * l * sinc_32;
+    let sinc_34 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos_1);
+    let sinc_35 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos_1);
+    let int_36 = -0.6666666666666666 * l * pi_inv_141 * cos_1 - 0.5 * l * sinc_34
         - 0.5 * l * sinc_35;
-    let sinc_37 = crate::support::sinc(0.5 * pi - 0.5 * b2);
-    let sinc_38 = crate::support::sinc(0.5 * pi + 0.5 * b2);
-    let int_39 = -2.0 * l * cos_6 / (pi) + 0.5 * l * sinc_37 + 0.5 * l * sinc_38;
-    let sinc_40 = crate::support::sinc(1.5 * pi - 0.5 * b2);
-    let sinc_41 = crate::support::sinc(1.5 * pi + 0.5 * b2);
-    let int_42 = -0.6666666666666666 * l * cos_6 / (pi) - 0.5 * l * sinc_40
+    let sinc_37 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_6);
+    let sinc_38 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_6);
+    let int_39 = -2.0 * l * pi_inv_141 * cos_6 + 0.5 * l * sinc_37 + 0.5 * l * sinc_38;
+    let sinc_40 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_6);
+    let sinc_41 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_6);
+    let int_42 = -0.6666666666666666 * l * pi_inv_141 * cos_6 - 0.5 * l * sinc_40
         - 0.5 * l * sinc_41;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_43 = crate::support::ep_real(0, -l * kappa * sqrt_15);
-    let ep_44 = crate::support::ep(
+    let ep_43 = crate::support::ep_real_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, b1),
+        -l * kappa * sqrt_16,
+        exp_18.exp,
+        exp_18.exp_m1,
     );
-    let int_45 = -2.0 * l * cos_1 * P_w1 / (pi)
-        + 2.0 * l * cos_1 * G_w1 * ep_43 / (expm1_17)
-        - 2.0 * l * cos_1 * G_w1 * ep_44.re / (expm1_17)
-        - 2.0 * l * sin_2 * G_w1 * ep_44.im / (expm1_17) + 0.5 * l * P_w1 * sinc_31
-        + 0.5 * l * P_w1 * sinc_32;
-    let int_46 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
-        + 2.0 * l * cos_1 * G_w3 * ep_43 / (expm1_17)
-        - 2.0 * l * cos_1 * G_w3 * ep_44.re / (expm1_17)
-        - 2.0 * l * sin_2 * G_w3 * ep_44.im / (expm1_17) - 0.5 * l * P_w3 * sinc_34
-        - 0.5 * l * P_w3 * sinc_35;
-    let ep_47 = crate::support::ep(
+    let ep_44 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, 2.0 * pi),
+        -l * kappa * sqrt_16,
+        b1,
+        exp_18.exp,
+        exp_18.exp_m1,
+        sin_2,
+        cos_1,
+    );
+    let int_45 = -2.0 * l * pi_inv_141 * cos_1 * P_w1
+        + 2.0 * l * cos_1 * G_w1 * exp_18_exp_m1_inv_143 * ep_43
+        - 2.0 * l * cos_1 * G_w1 * exp_18_exp_m1_inv_143 * ep_44.re
+        - 2.0 * l * sin_2 * G_w1 * exp_18_exp_m1_inv_143 * ep_44.im
+        + 0.5 * l * P_w1 * sinc_31 + 0.5 * l * P_w1 * sinc_32;
+    let int_46 = -0.6666666666666666 * l * pi_inv_141 * cos_1 * P_w3
+        + 2.0 * l * cos_1 * exp_18_exp_m1_inv_143 * G_w3 * ep_43
+        - 2.0 * l * cos_1 * exp_18_exp_m1_inv_143 * G_w3 * ep_44.re
+        - 2.0 * l * sin_2 * exp_18_exp_m1_inv_143 * G_w3 * ep_44.im
+        - 0.5 * l * P_w3 * sinc_34 - 0.5 * l * P_w3 * sinc_35;
+    let ep_47 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_16,
+        2.0 * pi,
+        exp_18.exp,
+        exp_18.exp_m1,
+        0.0,
+        -1.0,
     );
     let int_48 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_20 * ep_47.im;
-    let ep_49 = crate::support::ep(
+    let ep_49 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, b2),
+        -l * kappa * sqrt_16,
+        b2,
+        exp_18.exp,
+        exp_18.exp_m1,
+        sin_7,
+        cos_6,
     );
-    let int_50 = -2.0 * l * cos_6 * P_w1 / (pi)
-        + 2.0 * l * cos_6 * G_w1 * ep_43 / (expm1_17)
-        - 2.0 * l * cos_6 * G_w1 * ep_49.re / (expm1_17)
-        - 2.0 * l * sin_7 * G_w1 * ep_49.im / (expm1_17) + 0.5 * l * P_w1 * sinc_37
-        + 0.5 * l * P_w1 * sinc_38;
-    let int_51 = -0.6666666666666666 * l * cos_6 * P_w3 / (pi)
-        + 2.0 * l * cos_6 * G_w3 * ep_43 / (expm1_17)
-        - 2.0 * l * cos_6 * G_w3 * ep_49.re / (expm1_17)
-        - 2.0 * l * sin_7 * G_w3 * ep_49.im / (expm1_17) - 0.5 * l * P_w3 * sinc_40
-        - 0.5 * l * P_w3 * sinc_41;
-    let ep_52 = crate::support::ep(
+    let int_50 = -2.0 * l * pi_inv_141 * cos_6 * P_w1
+        + 2.0 * l * cos_6 * G_w1 * exp_18_exp_m1_inv_143 * ep_43
+        - 2.0 * l * cos_6 * G_w1 * exp_18_exp_m1_inv_143 * ep_49.re
+        - 2.0 * l * sin_7 * G_w1 * exp_18_exp_m1_inv_143 * ep_49.im
+        + 0.5 * l * P_w1 * sinc_37 + 0.5 * l * P_w1 * sinc_38;
+    let int_51 = -0.6666666666666666 * l * pi_inv_141 * cos_6 * P_w3
+        + 2.0 * l * cos_6 * exp_18_exp_m1_inv_143 * G_w3 * ep_43
+        - 2.0 * l * cos_6 * exp_18_exp_m1_inv_143 * G_w3 * ep_49.re
+        - 2.0 * l * sin_7 * exp_18_exp_m1_inv_143 * G_w3 * ep_49.im
+        - 0.5 * l * P_w3 * sinc_40 - 0.5 * l * P_w3 * sinc_41;
+    let ep_52 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, 4.0 * pi),
+        -l * kappa * sqrt_16,
+        4.0 * pi,
+        exp_18.exp,
+        exp_18.exp_m1,
+        0.0,
+        1.0,
     );
     let int_53 = 2.0 * l * G_w2 * inv_20 * ep_52.im;
     let c3th = inputs.aero.c3th;
-    let ep_54 = crate::support::ep(
+    let ep_54 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, pi),
+        -l * kappa * sqrt_16,
+        pi,
+        exp_18.exp,
+        exp_18.exp_m1,
+        1.0,
+        0.0,
     );
-    let int_55 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_54.im / (expm1_17);
-    let int_56 = -2.0 * l * G_w3 * ep_54.im / (expm1_17);
-    let ep_57 = crate::support::ep(
+    let int_55 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_18_exp_m1_inv_143 * ep_54.im;
+    let int_56 = -2.0 * l * exp_18_exp_m1_inv_143 * G_w3 * ep_54.im;
+    let ep_57 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, 3.0 * pi),
+        -l * kappa * sqrt_16,
+        3.0 * pi,
+        exp_18.exp,
+        exp_18.exp_m1,
+        -1.0,
+        0.0,
     );
-    let int_58 = -2.0 * l * G_w1 * ep_57.im / (expm1_17);
-    let int_59 = -2.0 * l * G_w3 * ep_57.im / (expm1_17) + 0.5 * l * P_w3;
+    let int_58 = -2.0 * l * G_w1 * exp_18_exp_m1_inv_143 * ep_57.im;
+    let int_59 = -2.0 * l * exp_18_exp_m1_inv_143 * G_w3 * ep_57.im + 0.5 * l * P_w3;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
-    let k_0_0 = kappa * kappa * EA * int_23 * int_23 / (l) + T * int_22;
+    let k_0_0 = l_inv_140 * kappa * kappa * EA * int_23 * int_23 + T * int_22;
     let sqrt_60 = (m_0_0 * k_0_0).sqrt();
-    let m_1_1 = m * int_12;
+    let m_1_1 = m * int_13;
     let k_1_1 = T * int_26;
     let sqrt_61 = (m_1_1 * k_1_1).sqrt();
-    let m_2_2 = m * int_14;
-    let k_2_2 = kappa * kappa * EA * int_25 * int_25 / (l) + T * int_27;
+    let m_2_2 = m * int_15;
+    let k_2_2 = l_inv_140 * kappa * kappa * EA * int_25 * int_25 + T * int_27;
     let sqrt_62 = (m_2_2 * k_2_2).sqrt();
     let k_3_3 = T * int_28;
     let sqrt_63 = (m_1_1 * k_3_3).sqrt();
@@ -150,26 +194,26 @@ pub fn sym1_anti1_sym2_anti2_w1to3(
     let sqrt_64 = (m_1_1 * k_4_4).sqrt();
     let k_6_6 = T * int_30;
     let sqrt_65 = (m_1_1 * k_6_6).sqrt();
-    let m_0_2 = m * int_11;
+    let m_0_2 = m * int_12;
     let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_60;
-    let c_0_2 = -int_11 * c2v;
+    let c_0_2 = -int_12 * c2v;
     let c_0_4 = -c2w * int_33;
     let c_0_6 = -c2w * int_36;
-    let c_1_1 = -int_12 * c2v + 2.0 * xi * sqrt_61;
-    let c_1_5 = -int_12 * c2w;
-    let c_2_2 = -int_14 * c2v + 2.0 * xi * sqrt_62;
+    let c_1_1 = -int_13 * c2v + 2.0 * xi * sqrt_61;
+    let c_1_5 = -int_13 * c2w;
+    let c_2_2 = -int_15 * c2v + 2.0 * xi * sqrt_62;
     let c_2_4 = -c2w * int_39;
     let c_2_6 = -c2w * int_42;
-    let c_3_3 = -int_12 * c2v + 2.0 * xi * sqrt_63;
+    let c_3_3 = -int_13 * c2v + 2.0 * xi * sqrt_63;
     let c_4_0 = -int_33 * c3v;
     let c_4_2 = -int_39 * c3v;
-    let c_4_4 = -int_12 * c3w + 2.0 * xi * sqrt_64;
-    let c_5_1 = -int_12 * c3v;
-    let c_5_5 = -int_12 * c3w + 2.0 * xi * sqrt_61;
+    let c_4_4 = -int_13 * c3w + 2.0 * xi * sqrt_64;
+    let c_5_1 = -int_13 * c3v;
+    let c_5_5 = -int_13 * c3w + 2.0 * xi * sqrt_61;
     let c_6_0 = -int_36 * c3v;
     let c_6_2 = -int_42 * c3v;
-    let c_6_6 = -int_12 * c3w + 2.0 * xi * sqrt_65;
-    let k_0_2 = kappa * kappa * EA * int_23 * int_25 / (l) + T * int_24;
+    let c_6_6 = -int_13 * c3w + 2.0 * xi * sqrt_65;
+    let k_0_2 = l_inv_140 * kappa * kappa * EA * int_23 * int_25 + T * int_24;
     let h_0_4 = -c2th * int_45;
     let h_0_6 = -c2th * int_46;
     let h_1_5 = -c2th * int_48;

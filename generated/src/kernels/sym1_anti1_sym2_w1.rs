@@ -6,108 +6,134 @@
 #[allow(non_snake_case, unused_variables, clippy::all)]
 pub fn sym1_anti1_sym2_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices<4> {
     let l = inputs.span;
+    let l_inv_91 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
+    let pi_inv_92 = 1.0 / pi;
     let cos_1 = (0.5 * b1).cos();
     let sin_2 = (0.5 * b1).sin();
-    let sinc_3 = crate::support::sinc(0.5 * b1);
-    let sinc_4 = crate::support::sinc(b1);
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 2.0 * cos_1 * sin_2);
     let int_5 = 0.5 * l - 2.0 * l * cos_1 * sinc_3 + l * cos_1 * cos_1
         + 0.5 * l * sinc_4;
     let b2 = inputs.sym_roots[1];
     let cos_6 = (0.5 * b2).cos();
     let sin_7 = (0.5 * b2).sin();
-    let sinc_8 = crate::support::sinc(0.5 * b1 - 0.5 * b2);
-    let sinc_9 = crate::support::sinc(0.5 * b1 + 0.5 * b2);
-    let sinc_10 = crate::support::sinc(0.5 * b2);
-    let int_11 = l * cos_1 * cos_6 - l * cos_1 * sinc_10 - l * sinc_3 * cos_6
-        + 0.5 * l * sinc_8 + 0.5 * l * sinc_9;
-    let int_12 = 0.5 * l;
-    let sinc_13 = crate::support::sinc(b2);
-    let int_14 = 0.5 * l - 2.0 * l * cos_6 * sinc_10 + l * cos_6 * cos_6
-        + 0.5 * l * sinc_13;
+    let sin = -cos_1 * sin_7 + sin_2 * cos_6;
+    let sinc_8 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let sin_9 = cos_1 * sin_7 + sin_2 * cos_6;
+    let sinc_10 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_9);
+    let sinc_11 = crate::support::sinc_from(0.5 * b2, sin_7);
+    let int_12 = l * cos_1 * cos_6 - l * cos_1 * sinc_11 - l * sinc_3 * cos_6
+        + 0.5 * l * sinc_8 + 0.5 * l * sinc_10;
+    let int_13 = 0.5 * l;
+    let sinc_14 = crate::support::sinc_from(b2, 2.0 * cos_6 * sin_7);
+    let int_15 = 0.5 * l - 2.0 * l * cos_6 * sinc_11 + l * cos_6 * cos_6
+        + 0.5 * l * sinc_14;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_93 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_15 = (EI / (GJ)).sqrt();
-    let inv_16 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_16 / (l * l * GJ)
-        - pi * pi * kappa * inv_16 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_15 * inv_16 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_15 * inv_16 / (l);
-    let expm1_17 = (-l * kappa * sqrt_15).exp_m1();
+    let sqrt_16 = (EI * GJ_inv_93).sqrt();
+    let inv_17 = 1.0 / (l_inv_91 * l_inv_91 * pi * pi + EI * GJ_inv_93 * kappa * kappa);
+    let P_w1 = -l_inv_91 * l_inv_91 * pi * pi * EI * GJ_inv_93 * kappa * inv_17
+        - l_inv_91 * l_inv_91 * pi * pi * kappa * inv_17;
+    let G_w1 = -l_inv_91.powi(3) * pi.powi(3) * sqrt_16 * inv_17
+        + l_inv_91 * pi * kappa * kappa * sqrt_16 * inv_17;
+    let exp_18 = crate::support::exp_pair(-l * kappa * sqrt_16);
+    let exp_18_exp_m1_inv_94 = 1.0 / exp_18.exp_m1;
     let T = inputs.tension;
-    let int_18 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
+    let int_19 = 0.5 * l_inv_91 * b1 * b1 - 0.5 * l_inv_91 * b1 * b1 * sinc_4;
     let EA = inputs.ea;
-    let int_19 = -l * cos_1 + l * sinc_3;
-    let int_20 = 0.5 * b1 * b2 * sinc_8 / (l) - 0.5 * b1 * b2 * sinc_9 / (l);
-    let int_21 = -l * cos_6 + l * sinc_10;
-    let int_22 = 2.0 * pi * pi / (l);
-    let int_23 = 0.5 * b2 * b2 / (l) - 0.5 * b2 * b2 * sinc_13 / (l);
-    let int_24 = 0.5 * pi * pi / (l);
+    let int_20 = -l * cos_1 + l * sinc_3;
+    let int_21 = 0.5 * l_inv_91 * b1 * b2 * sinc_8 - 0.5 * l_inv_91 * b1 * b2 * sinc_10;
+    let int_22 = -l * cos_6 + l * sinc_11;
+    let int_23 = 2.0 * l_inv_91 * pi * pi;
+    let int_24 = 0.5 * l_inv_91 * b2 * b2 - 0.5 * l_inv_91 * b2 * b2 * sinc_14;
+    let int_25 = 0.5 * l_inv_91 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_25 = crate::support::sinc(0.5 * b1 - 0.5 * pi);
-    let sinc_26 = crate::support::sinc(0.5 * b1 + 0.5 * pi);
-    let int_27 = -2.0 * l * cos_1 / (pi) + 0.5 * l * sinc_25 + 0.5 * l * sinc_26;
-    let sinc_28 = crate::support::sinc(0.5 * pi - 0.5 * b2);
-    let sinc_29 = crate::support::sinc(0.5 * pi + 0.5 * b2);
-    let int_30 = -2.0 * l * cos_6 / (pi) + 0.5 * l * sinc_28 + 0.5 * l * sinc_29;
+    let sinc_26 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos_1);
+    let sinc_27 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos_1);
+    let int_28 = -2.0 * l * pi_inv_92 * cos_1 + 0.5 * l * sinc_26 + 0.5 * l * sinc_27;
+    let sinc_29 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_6);
+    let sinc_30 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_6);
+    let int_31 = -2.0 * l * pi_inv_92 * cos_6 + 0.5 * l * sinc_29 + 0.5 * l * sinc_30;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_31 = crate::support::ep_real(0, -l * kappa * sqrt_15);
-    let ep_32 = crate::support::ep(
+    let ep_32 = crate::support::ep_real_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, b1),
+        -l * kappa * sqrt_16,
+        exp_18.exp,
+        exp_18.exp_m1,
     );
-    let int_33 = -2.0 * l * cos_1 * P_w1 / (pi)
-        + 2.0 * l * cos_1 * G_w1 * ep_31 / (expm1_17)
-        - 2.0 * l * cos_1 * G_w1 * ep_32.re / (expm1_17)
-        - 2.0 * l * sin_2 * G_w1 * ep_32.im / (expm1_17) + 0.5 * l * P_w1 * sinc_25
-        + 0.5 * l * P_w1 * sinc_26;
-    let ep_34 = crate::support::ep(
+    let ep_33 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, b2),
+        -l * kappa * sqrt_16,
+        b1,
+        exp_18.exp,
+        exp_18.exp_m1,
+        sin_2,
+        cos_1,
     );
-    let int_35 = -2.0 * l * cos_6 * P_w1 / (pi)
-        + 2.0 * l * cos_6 * G_w1 * ep_31 / (expm1_17)
-        - 2.0 * l * cos_6 * G_w1 * ep_34.re / (expm1_17)
-        - 2.0 * l * sin_7 * G_w1 * ep_34.im / (expm1_17) + 0.5 * l * P_w1 * sinc_28
-        + 0.5 * l * P_w1 * sinc_29;
+    let int_34 = -2.0 * l * pi_inv_92 * cos_1 * P_w1
+        + 2.0 * l * cos_1 * G_w1 * exp_18_exp_m1_inv_94 * ep_32
+        - 2.0 * l * cos_1 * G_w1 * exp_18_exp_m1_inv_94 * ep_33.re
+        - 2.0 * l * sin_2 * G_w1 * exp_18_exp_m1_inv_94 * ep_33.im
+        + 0.5 * l * P_w1 * sinc_26 + 0.5 * l * P_w1 * sinc_27;
+    let ep_35 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_16,
+        b2,
+        exp_18.exp,
+        exp_18.exp_m1,
+        sin_7,
+        cos_6,
+    );
+    let int_36 = -2.0 * l * pi_inv_92 * cos_6 * P_w1
+        + 2.0 * l * cos_6 * G_w1 * exp_18_exp_m1_inv_94 * ep_32
+        - 2.0 * l * cos_6 * G_w1 * exp_18_exp_m1_inv_94 * ep_35.re
+        - 2.0 * l * sin_7 * G_w1 * exp_18_exp_m1_inv_94 * ep_35.im
+        + 0.5 * l * P_w1 * sinc_29 + 0.5 * l * P_w1 * sinc_30;
     let c3th = inputs.aero.c3th;
-    let ep_36 = crate::support::ep(
+    let ep_37 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_15, pi),
+        -l * kappa * sqrt_16,
+        pi,
+        exp_18.exp,
+        exp_18.exp_m1,
+        1.0,
+        0.0,
     );
-    let int_37 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_36.im / (expm1_17);
+    let int_38 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_18_exp_m1_inv_94 * ep_37.im;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
-    let k_0_0 = kappa * kappa * EA * int_19 * int_19 / (l) + T * int_18;
-    let sqrt_38 = (m_0_0 * k_0_0).sqrt();
-    let m_1_1 = m * int_12;
-    let k_1_1 = T * int_22;
-    let sqrt_39 = (m_1_1 * k_1_1).sqrt();
-    let m_2_2 = m * int_14;
-    let k_2_2 = kappa * kappa * EA * int_21 * int_21 / (l) + T * int_23;
-    let sqrt_40 = (m_2_2 * k_2_2).sqrt();
-    let k_3_3 = T * int_24;
-    let sqrt_41 = (m_1_1 * k_3_3).sqrt();
-    let m_0_2 = m * int_11;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_38;
-    let c_0_2 = -int_11 * c2v;
-    let c_0_3 = -c2w * int_27;
-    let c_1_1 = -int_12 * c2v + 2.0 * xi * sqrt_39;
-    let c_2_2 = -int_14 * c2v + 2.0 * xi * sqrt_40;
-    let c_2_3 = -c2w * int_30;
-    let c_3_0 = -int_27 * c3v;
-    let c_3_2 = -int_30 * c3v;
-    let c_3_3 = -int_12 * c3w + 2.0 * xi * sqrt_41;
-    let k_0_2 = kappa * kappa * EA * int_19 * int_21 / (l) + T * int_20;
-    let h_0_3 = -c2th * int_33;
-    let h_2_3 = -c2th * int_35;
-    let h_3_3 = -c3th * int_37;
+    let k_0_0 = l_inv_91 * kappa * kappa * EA * int_20 * int_20 + T * int_19;
+    let sqrt_39 = (m_0_0 * k_0_0).sqrt();
+    let m_1_1 = m * int_13;
+    let k_1_1 = T * int_23;
+    let sqrt_40 = (m_1_1 * k_1_1).sqrt();
+    let m_2_2 = m * int_15;
+    let k_2_2 = l_inv_91 * kappa * kappa * EA * int_22 * int_22 + T * int_24;
+    let sqrt_41 = (m_2_2 * k_2_2).sqrt();
+    let k_3_3 = T * int_25;
+    let sqrt_42 = (m_1_1 * k_3_3).sqrt();
+    let m_0_2 = m * int_12;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_39;
+    let c_0_2 = -int_12 * c2v;
+    let c_0_3 = -c2w * int_28;
+    let c_1_1 = -int_13 * c2v + 2.0 * xi * sqrt_40;
+    let c_2_2 = -int_15 * c2v + 2.0 * xi * sqrt_41;
+    let c_2_3 = -c2w * int_31;
+    let c_3_0 = -int_28 * c3v;
+    let c_3_2 = -int_31 * c3v;
+    let c_3_3 = -int_13 * c3w + 2.0 * xi * sqrt_42;
+    let k_0_2 = l_inv_91 * kappa * kappa * EA * int_20 * int_22 + T * int_21;
+    let h_0_3 = -c2th * int_34;
+    let h_2_3 = -c2th * int_36;
+    let h_3_3 = -c3th * int_38;
     let mut out = crate::KernelMatrices::<4>::zeros();
     out.m[(0, 0)] = m_0_0;
     out.m[(0, 2)] = m_0_2;

@@ -6,53 +6,78 @@
 #[allow(non_snake_case, unused_variables, clippy::all)]
 pub fn sym1_anti1_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices<3> {
     let l = inputs.span;
+    let l_inv_60 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
+    let pi_inv_61 = 1.0 / pi;
     let cos_1 = (0.5 * b1).cos();
     let sin_2 = (0.5 * b1).sin();
-    let sinc_3 = crate::support::sinc(0.5 * b1);
-    let sinc_4 = crate::support::sinc(b1);
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 2.0 * cos_1 * sin_2);
     let int_5 = 0.5 * l - 2.0 * l * cos_1 * sinc_3 + l * cos_1 * cos_1
         + 0.5 * l * sinc_4;
     let int_6 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_62 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_7 = (EI / (GJ)).sqrt();
-    let inv_8 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_8 / (l * l * GJ)
-        - pi * pi * kappa * inv_8 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_7 * inv_8 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_7 * inv_8 / (l);
-    let expm1_9 = (-l * kappa * sqrt_7).exp_m1();
+    let sqrt_7 = (EI * GJ_inv_62).sqrt();
+    let inv_8 = 1.0 / (l_inv_60 * l_inv_60 * pi * pi + EI * GJ_inv_62 * kappa * kappa);
+    let P_w1 = -l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_62 * kappa * inv_8
+        - l_inv_60 * l_inv_60 * pi * pi * kappa * inv_8;
+    let G_w1 = -l_inv_60.powi(3) * pi.powi(3) * sqrt_7 * inv_8
+        + l_inv_60 * pi * kappa * kappa * sqrt_7 * inv_8;
+    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
+    let exp_9_exp_m1_inv_63 = 1.0 / exp_9.exp_m1;
     let T = inputs.tension;
-    let int_10 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
+    let int_10 = 0.5 * l_inv_60 * b1 * b1 - 0.5 * l_inv_60 * b1 * b1 * sinc_4;
     let EA = inputs.ea;
     let int_11 = -l * cos_1 + l * sinc_3;
-    let int_12 = 2.0 * pi * pi / (l);
-    let int_13 = 0.5 * pi * pi / (l);
+    let int_12 = 2.0 * l_inv_60 * pi * pi;
+    let int_13 = 0.5 * l_inv_60 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_14 = crate::support::sinc(0.5 * b1 - 0.5 * pi);
-    let sinc_15 = crate::support::sinc(0.5 * b1 + 0.5 * pi);
-    let int_16 = -2.0 * l * cos_1 / (pi) + 0.5 * l * sinc_14 + 0.5 * l * sinc_15;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos_1);
+    let sinc_15 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos_1);
+    let int_16 = -2.0 * l * pi_inv_61 * cos_1 + 0.5 * l * sinc_14 + 0.5 * l * sinc_15;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_17 = crate::support::ep_real(0, -l * kappa * sqrt_7);
-    let ep_18 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, b1));
-    let int_19 = -2.0 * l * cos_1 * P_w1 / (pi)
-        + 2.0 * l * cos_1 * G_w1 * ep_17 / (expm1_9)
-        - 2.0 * l * cos_1 * G_w1 * ep_18.re / (expm1_9)
-        - 2.0 * l * sin_2 * G_w1 * ep_18.im / (expm1_9) + 0.5 * l * P_w1 * sinc_14
-        + 0.5 * l * P_w1 * sinc_15;
+    let ep_17 = crate::support::ep_real_from(
+        0,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
+    );
+    let ep_18 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        b1,
+        exp_9.exp,
+        exp_9.exp_m1,
+        sin_2,
+        cos_1,
+    );
+    let int_19 = -2.0 * l * pi_inv_61 * cos_1 * P_w1
+        + 2.0 * l * cos_1 * G_w1 * exp_9_exp_m1_inv_63 * ep_17
+        - 2.0 * l * cos_1 * G_w1 * exp_9_exp_m1_inv_63 * ep_18.re
+        - 2.0 * l * sin_2 * G_w1 * exp_9_exp_m1_inv_63 * ep_18.im
+        + 0.5 * l * P_w1 * sinc_14 + 0.5 * l * P_w1 * sinc_15;
     let c3th = inputs.aero.c3th;
-    let ep_20 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, pi));
-    let int_21 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_20.im / (expm1_9);
+    let ep_20 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_21 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_63 * ep_20.im;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
-    let k_0_0 = kappa * kappa * EA * int_11 * int_11 / (l) + T * int_10;
+    let k_0_0 = l_inv_60 * kappa * kappa * EA * int_11 * int_11 + T * int_10;
     let sqrt_22 = (m_0_0 * k_0_0).sqrt();
     let m_1_1 = m * int_6;
     let k_1_1 = T * int_12;

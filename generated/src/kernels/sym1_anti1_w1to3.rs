@@ -6,115 +6,151 @@
 #[allow(non_snake_case, unused_variables, clippy::all)]
 pub fn sym1_anti1_w1to3(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let l = inputs.span;
+    let l_inv_94 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
+    let pi_inv_95 = 1.0 / pi;
     let cos_1 = (0.5 * b1).cos();
     let sin_2 = (0.5 * b1).sin();
-    let sinc_3 = crate::support::sinc(0.5 * b1);
-    let sinc_4 = crate::support::sinc(b1);
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 2.0 * cos_1 * sin_2);
     let int_5 = 0.5 * l - 2.0 * l * cos_1 * sinc_3 + l * cos_1 * cos_1
         + 0.5 * l * sinc_4;
     let int_6 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_96 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_7 = (EI / (GJ)).sqrt();
-    let inv_8 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_8 / (l * l * GJ)
-        - pi * pi * kappa * inv_8 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_7 * inv_8 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_7 * inv_8 / (l);
-    let expm1_9 = (-l * kappa * sqrt_7).exp_m1();
-    let inv_10 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
-    let P_w2 = -pi * pi * EI * kappa * inv_10 / (l * l * GJ)
-        - pi * pi * kappa * inv_10 / (l * l);
-    let G_w2 = -2.0 * pi.powi(3) * sqrt_7 * inv_10 / (l.powi(3))
-        + 0.5 * pi * kappa * kappa * sqrt_7 * inv_10 / (l);
-    let exp_11 = (-l * kappa * sqrt_7).exp();
-    let inv_12 = 1.0 / (1.0 + exp_11);
-    let inv_13 = 1.0
-        / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
-    let P_w3 = -pi * pi * EI * kappa * inv_13 / (l * l * GJ)
-        - pi * pi * kappa * inv_13 / (l * l);
-    let G_w3 = -3.0 * pi.powi(3) * sqrt_7 * inv_13 / (l.powi(3))
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_7 * inv_13 / (l);
+    let sqrt_7 = (EI * GJ_inv_96).sqrt();
+    let inv_8 = 1.0 / (l_inv_94 * l_inv_94 * pi * pi + EI * GJ_inv_96 * kappa * kappa);
+    let P_w1 = -l_inv_94 * l_inv_94 * pi * pi * EI * GJ_inv_96 * kappa * inv_8
+        - l_inv_94 * l_inv_94 * pi * pi * kappa * inv_8;
+    let G_w1 = -l_inv_94.powi(3) * pi.powi(3) * sqrt_7 * inv_8
+        + l_inv_94 * pi * kappa * kappa * sqrt_7 * inv_8;
+    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
+    let exp_9_exp_m1_inv_97 = 1.0 / exp_9.exp_m1;
+    let inv_10 = 1.0
+        / (l_inv_94 * l_inv_94 * pi * pi + 0.25 * EI * GJ_inv_96 * kappa * kappa);
+    let P_w2 = -l_inv_94 * l_inv_94 * pi * pi * EI * GJ_inv_96 * kappa * inv_10
+        - l_inv_94 * l_inv_94 * pi * pi * kappa * inv_10;
+    let G_w2 = -2.0 * l_inv_94.powi(3) * pi.powi(3) * sqrt_7 * inv_10
+        + 0.5 * l_inv_94 * pi * kappa * kappa * sqrt_7 * inv_10;
+    let inv_11 = 1.0 / (1.0 + exp_9.exp);
+    let inv_12 = 1.0
+        / (l_inv_94 * l_inv_94 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_96 * kappa * kappa);
+    let P_w3 = -l_inv_94 * l_inv_94 * pi * pi * EI * GJ_inv_96 * kappa * inv_12
+        - l_inv_94 * l_inv_94 * pi * pi * kappa * inv_12;
+    let G_w3 = -3.0 * l_inv_94.powi(3) * pi.powi(3) * sqrt_7 * inv_12
+        + 0.3333333333333333 * l_inv_94 * pi * kappa * kappa * sqrt_7 * inv_12;
     let T = inputs.tension;
-    let int_14 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
+    let int_13 = 0.5 * l_inv_94 * b1 * b1 - 0.5 * l_inv_94 * b1 * b1 * sinc_4;
     let EA = inputs.ea;
-    let int_15 = -l * cos_1 + l * sinc_3;
-    let int_16 = 2.0 * pi * pi / (l);
-    let int_17 = 0.5 * pi * pi / (l);
-    let int_18 = 4.5 * pi * pi / (l);
+    let int_14 = -l * cos_1 + l * sinc_3;
+    let int_15 = 2.0 * l_inv_94 * pi * pi;
+    let int_16 = 0.5 * l_inv_94 * pi * pi;
+    let int_17 = 4.5 * l_inv_94 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_19 = crate::support::sinc(0.5 * b1 - 0.5 * pi);
-    let sinc_20 = crate::support::sinc(0.5 * b1 + 0.5 * pi);
-    let int_21 = -2.0 * l * cos_1 / (pi) + 0.5 * l * sinc_19 + 0.5 * l * sinc_20;
-    let sinc_22 = crate::support::sinc(0.5 * b1 - 1.5 * pi);
-    let sinc_23 = crate::support::sinc(0.5 * b1 + 1.5 * pi);
-    let int_24 = -0.6666666666666666 * l * cos_1 / (pi) - 0.5 * l * sinc_22
-        - 0.5 * l * sinc_23;
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos_1);
+    let sinc_19 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos_1);
+    let int_20 = -2.0 * l * pi_inv_95 * cos_1 + 0.5 * l * sinc_18 + 0.5 * l * sinc_19;
+    let sinc_21 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos_1);
+    let sinc_22 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos_1);
+    let int_23 = -0.6666666666666666 * l * pi_inv_95 * cos_1 - 0.5 * l * sinc_21
+        - 0.5 * l * sinc_22;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_25 = crate::support::ep_real(0, -l * kappa * sqrt_7);
-    let ep_26 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, b1));
-    let int_27 = -2.0 * l * cos_1 * P_w1 / (pi)
-        + 2.0 * l * cos_1 * G_w1 * ep_25 / (expm1_9)
-        - 2.0 * l * cos_1 * G_w1 * ep_26.re / (expm1_9)
-        - 2.0 * l * sin_2 * G_w1 * ep_26.im / (expm1_9) + 0.5 * l * P_w1 * sinc_19
-        + 0.5 * l * P_w1 * sinc_20;
-    let int_28 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
-        + 2.0 * l * cos_1 * G_w3 * ep_25 / (expm1_9)
-        - 2.0 * l * cos_1 * G_w3 * ep_26.re / (expm1_9)
-        - 2.0 * l * sin_2 * G_w3 * ep_26.im / (expm1_9) - 0.5 * l * P_w3 * sinc_22
-        - 0.5 * l * P_w3 * sinc_23;
-    let ep_29 = crate::support::ep(
+    let ep_24 = crate::support::ep_real_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_7, 2.0 * pi),
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
     );
-    let int_30 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_12 * ep_29.im;
+    let ep_25 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        b1,
+        exp_9.exp,
+        exp_9.exp_m1,
+        sin_2,
+        cos_1,
+    );
+    let int_26 = -2.0 * l * pi_inv_95 * cos_1 * P_w1
+        + 2.0 * l * cos_1 * G_w1 * exp_9_exp_m1_inv_97 * ep_24
+        - 2.0 * l * cos_1 * G_w1 * exp_9_exp_m1_inv_97 * ep_25.re
+        - 2.0 * l * sin_2 * G_w1 * exp_9_exp_m1_inv_97 * ep_25.im
+        + 0.5 * l * P_w1 * sinc_18 + 0.5 * l * P_w1 * sinc_19;
+    let int_27 = -0.6666666666666666 * l * pi_inv_95 * cos_1 * P_w3
+        + 2.0 * l * cos_1 * exp_9_exp_m1_inv_97 * G_w3 * ep_24
+        - 2.0 * l * cos_1 * exp_9_exp_m1_inv_97 * G_w3 * ep_25.re
+        - 2.0 * l * sin_2 * exp_9_exp_m1_inv_97 * G_w3 * ep_25.im
+        - 0.5 * l * P_w3 * sinc_21 - 0.5 * l * P_w3 * sinc_22;
+    let ep_28 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        2.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_29 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_28.im;
     let c3th = inputs.aero.c3th;
-    let ep_31 = crate::support::ep(0, crate::support::C64::new(-l * kappa * sqrt_7, pi));
-    let int_32 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_31.im / (expm1_9);
-    let int_33 = -2.0 * l * G_w3 * ep_31.im / (expm1_9);
-    let ep_34 = crate::support::ep(
+    let ep_30 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_7, 3.0 * pi),
+        -l * kappa * sqrt_7,
+        pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        1.0,
+        0.0,
     );
-    let int_35 = -2.0 * l * G_w1 * ep_34.im / (expm1_9);
-    let int_36 = -2.0 * l * G_w3 * ep_34.im / (expm1_9) + 0.5 * l * P_w3;
+    let int_31 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_97 * ep_30.im;
+    let int_32 = -2.0 * l * exp_9_exp_m1_inv_97 * G_w3 * ep_30.im;
+    let ep_33 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        3.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_34 = -2.0 * l * G_w1 * exp_9_exp_m1_inv_97 * ep_33.im;
+    let int_35 = -2.0 * l * exp_9_exp_m1_inv_97 * G_w3 * ep_33.im + 0.5 * l * P_w3;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
-    let k_0_0 = kappa * kappa * EA * int_15 * int_15 / (l) + T * int_14;
-    let sqrt_37 = (m_0_0 * k_0_0).sqrt();
+    let k_0_0 = l_inv_94 * kappa * kappa * EA * int_14 * int_14 + T * int_13;
+    let sqrt_36 = (m_0_0 * k_0_0).sqrt();
     let m_1_1 = m * int_6;
-    let k_1_1 = T * int_16;
-    let sqrt_38 = (m_1_1 * k_1_1).sqrt();
-    let k_2_2 = T * int_17;
-    let sqrt_39 = (m_1_1 * k_2_2).sqrt();
-    let k_4_4 = T * int_18;
-    let sqrt_40 = (m_1_1 * k_4_4).sqrt();
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_37;
-    let c_0_2 = -c2w * int_21;
-    let c_0_4 = -c2w * int_24;
-    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_38;
+    let k_1_1 = T * int_15;
+    let sqrt_37 = (m_1_1 * k_1_1).sqrt();
+    let k_2_2 = T * int_16;
+    let sqrt_38 = (m_1_1 * k_2_2).sqrt();
+    let k_4_4 = T * int_17;
+    let sqrt_39 = (m_1_1 * k_4_4).sqrt();
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_36;
+    let c_0_2 = -c2w * int_20;
+    let c_0_4 = -c2w * int_23;
+    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_37;
     let c_1_3 = -int_6 * c2w;
-    let c_2_0 = -int_21 * c3v;
-    let c_2_2 = -int_6 * c3w + 2.0 * xi * sqrt_39;
+    let c_2_0 = -int_20 * c3v;
+    let c_2_2 = -int_6 * c3w + 2.0 * xi * sqrt_38;
     let c_3_1 = -int_6 * c3v;
-    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_38;
-    let c_4_0 = -int_24 * c3v;
-    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_40;
-    let h_0_2 = -c2th * int_27;
-    let h_0_4 = -c2th * int_28;
-    let h_1_3 = -c2th * int_30;
-    let h_2_2 = -c3th * int_32;
-    let h_2_4 = -c3th * int_33;
-    let h_3_3 = -int_30 * c3th;
-    let h_4_2 = -c3th * int_35;
-    let h_4_4 = -c3th * int_36;
+    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_37;
+    let c_4_0 = -int_23 * c3v;
+    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_39;
+    let h_0_2 = -c2th * int_26;
+    let h_0_4 = -c2th * int_27;
+    let h_1_3 = -c2th * int_29;
+    let h_2_2 = -c3th * int_31;
+    let h_2_4 = -c3th * int_32;
+    let h_3_3 = -int_29 * c3th;
+    let h_4_2 = -c3th * int_34;
+    let h_4_4 = -c3th * int_35;
     let mut out = crate::KernelMatrices::<5>::zeros();
     out.m[(0, 0)] = m_0_0;
     out.m[(1, 1)] = m_1_1;

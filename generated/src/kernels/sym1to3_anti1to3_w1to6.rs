@@ -8,334 +8,402 @@ pub fn sym1to3_anti1to3_w1to6(
     inputs: &crate::KernelInputs,
 ) -> crate::KernelMatrices<12> {
     let l = inputs.span;
+    let l_inv_263 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
+    let pi_inv_264 = 1.0 / pi;
     let cos_1 = (0.5 * b1).cos();
     let sin_2 = (0.5 * b1).sin();
-    let sinc_3 = crate::support::sinc(0.5 * b1);
-    let sinc_4 = crate::support::sinc(b1);
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 2.0 * cos_1 * sin_2);
     let int_5 = 0.5 * l - 2.0 * l * cos_1 * sinc_3 + l * cos_1 * cos_1
         + 0.5 * l * sinc_4;
     let b2 = inputs.sym_roots[1];
     let cos_6 = (0.5 * b2).cos();
     let sin_7 = (0.5 * b2).sin();
-    let sinc_8 = crate::support::sinc(0.5 * b1 - 0.5 * b2);
-    let sinc_9 = crate::support::sinc(0.5 * b1 + 0.5 * b2);
-    let sinc_10 = crate::support::sinc(0.5 * b2);
-    let int_11 = l * cos_1 * cos_6 - l * cos_1 * sinc_10 - l * sinc_3 * cos_6
-        + 0.5 * l * sinc_8 + 0.5 * l * sinc_9;
+    let sin = -cos_1 * sin_7 + sin_2 * cos_6;
+    let sinc_8 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let sin_9 = cos_1 * sin_7 + sin_2 * cos_6;
+    let sinc_10 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_9);
+    let sinc_11 = crate::support::sinc_from(0.5 * b2, sin_7);
+    let int_12 = l * cos_1 * cos_6 - l * cos_1 * sinc_11 - l * sinc_3 * cos_6
+        + 0.5 * l * sinc_8 + 0.5 * l * sinc_10;
     let b3 = inputs.sym_roots[2];
-    let cos_12 = (0.5 * b3).cos();
-    let sin_13 = (0.5 * b3).sin();
-    let sinc_14 = crate::support::sinc(0.5 * b1 - 0.5 * b3);
-    let sinc_15 = crate::support::sinc(0.5 * b1 + 0.5 * b3);
-    let sinc_16 = crate::support::sinc(0.5 * b3);
-    let int_17 = l * cos_1 * cos_12 - l * cos_1 * sinc_16 - l * sinc_3 * cos_12
-        + 0.5 * l * sinc_14 + 0.5 * l * sinc_15;
-    let sinc_18 = crate::support::sinc(b2);
-    let int_19 = 0.5 * l - 2.0 * l * cos_6 * sinc_10 + l * cos_6 * cos_6
-        + 0.5 * l * sinc_18;
-    let sinc_20 = crate::support::sinc(0.5 * b2 - 0.5 * b3);
-    let sinc_21 = crate::support::sinc(0.5 * b2 + 0.5 * b3);
-    let int_22 = l * cos_6 * cos_12 - l * cos_6 * sinc_16 - l * sinc_10 * cos_12
-        + 0.5 * l * sinc_20 + 0.5 * l * sinc_21;
-    let sinc_23 = crate::support::sinc(b3);
-    let int_24 = 0.5 * l - 2.0 * l * cos_12 * sinc_16 + l * cos_12 * cos_12
-        + 0.5 * l * sinc_23;
-    let int_25 = 0.5 * l;
+    let cos_13 = (0.5 * b3).cos();
+    let sin_14 = (0.5 * b3).sin();
+    let sin_15 = -cos_1 * sin_14 + sin_2 * cos_13;
+    let sinc_16 = crate::support::sinc_from(0.5 * b1 - 0.5 * b3, sin_15);
+    let sin_17 = cos_1 * sin_14 + sin_2 * cos_13;
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 + 0.5 * b3, sin_17);
+    let sinc_19 = crate::support::sinc_from(0.5 * b3, sin_14);
+    let int_20 = l * cos_1 * cos_13 - l * cos_1 * sinc_19 - l * sinc_3 * cos_13
+        + 0.5 * l * sinc_16 + 0.5 * l * sinc_18;
+    let sinc_21 = crate::support::sinc_from(b2, 2.0 * cos_6 * sin_7);
+    let int_22 = 0.5 * l - 2.0 * l * cos_6 * sinc_11 + l * cos_6 * cos_6
+        + 0.5 * l * sinc_21;
+    let sin_23 = -cos_6 * sin_14 + sin_7 * cos_13;
+    let sinc_24 = crate::support::sinc_from(0.5 * b2 - 0.5 * b3, sin_23);
+    let sin_25 = cos_6 * sin_14 + sin_7 * cos_13;
+    let sinc_26 = crate::support::sinc_from(0.5 * b2 + 0.5 * b3, sin_25);
+    let int_27 = l * cos_6 * cos_13 - l * cos_6 * sinc_19 - l * sinc_11 * cos_13
+        + 0.5 * l * sinc_24 + 0.5 * l * sinc_26;
+    let sinc_28 = crate::support::sinc_from(b3, 2.0 * cos_13 * sin_14);
+    let int_29 = 0.5 * l - 2.0 * l * cos_13 * sinc_19 + l * cos_13 * cos_13
+        + 0.5 * l * sinc_28;
+    let int_30 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_265 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_26 = (EI / (GJ)).sqrt();
-    let inv_27 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_27 / (l * l * GJ)
-        - pi * pi * kappa * inv_27 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_26 * inv_27 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_26 * inv_27 / (l);
-    let expm1_28 = (-l * kappa * sqrt_26).exp_m1();
-    let inv_29 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
-    let P_w2 = -pi * pi * EI * kappa * inv_29 / (l * l * GJ)
-        - pi * pi * kappa * inv_29 / (l * l);
-    let G_w2 = -2.0 * pi.powi(3) * sqrt_26 * inv_29 / (l.powi(3))
-        + 0.5 * pi * kappa * kappa * sqrt_26 * inv_29 / (l);
-    let exp_30 = (-l * kappa * sqrt_26).exp();
-    let inv_31 = 1.0 / (1.0 + exp_30);
+    let sqrt_31 = (EI * GJ_inv_265).sqrt();
     let inv_32 = 1.0
-        / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
-    let P_w3 = -pi * pi * EI * kappa * inv_32 / (l * l * GJ)
-        - pi * pi * kappa * inv_32 / (l * l);
-    let G_w3 = -3.0 * pi.powi(3) * sqrt_26 * inv_32 / (l.powi(3))
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_26 * inv_32 / (l);
-    let inv_33 = 1.0 / (pi * pi / (l * l) + 0.0625 * EI * kappa * kappa / (GJ));
-    let P_w4 = -pi * pi * EI * kappa * inv_33 / (l * l * GJ)
-        - pi * pi * kappa * inv_33 / (l * l);
-    let G_w4 = -4.0 * pi.powi(3) * sqrt_26 * inv_33 / (l.powi(3))
-        + 0.25 * pi * kappa * kappa * sqrt_26 * inv_33 / (l);
-    let inv_34 = 1.0 / (pi * pi / (l * l) + 0.04 * EI * kappa * kappa / (GJ));
-    let P_w5 = -pi * pi * EI * kappa * inv_34 / (l * l * GJ)
-        - pi * pi * kappa * inv_34 / (l * l);
-    let G_w5 = -5.0 * pi.powi(3) * sqrt_26 * inv_34 / (l.powi(3))
-        + 0.2 * pi * kappa * kappa * sqrt_26 * inv_34 / (l);
-    let inv_35 = 1.0
-        / (pi * pi / (l * l) + 0.027777777777777776 * EI * kappa * kappa / (GJ));
-    let P_w6 = -pi * pi * EI * kappa * inv_35 / (l * l * GJ)
-        - pi * pi * kappa * inv_35 / (l * l);
-    let G_w6 = -6.0 * pi.powi(3) * sqrt_26 * inv_35 / (l.powi(3))
-        + 0.16666666666666666 * pi * kappa * kappa * sqrt_26 * inv_35 / (l);
+        / (l_inv_263 * l_inv_263 * pi * pi + EI * GJ_inv_265 * kappa * kappa);
+    let P_w1 = -l_inv_263 * l_inv_263 * pi * pi * EI * GJ_inv_265 * kappa * inv_32
+        - l_inv_263 * l_inv_263 * pi * pi * kappa * inv_32;
+    let G_w1 = -l_inv_263.powi(3) * pi.powi(3) * sqrt_31 * inv_32
+        + l_inv_263 * pi * kappa * kappa * sqrt_31 * inv_32;
+    let exp_33 = crate::support::exp_pair(-l * kappa * sqrt_31);
+    let exp_33_exp_m1_inv_266 = 1.0 / exp_33.exp_m1;
+    let inv_34 = 1.0
+        / (l_inv_263 * l_inv_263 * pi * pi + 0.25 * EI * GJ_inv_265 * kappa * kappa);
+    let P_w2 = -l_inv_263 * l_inv_263 * pi * pi * EI * GJ_inv_265 * kappa * inv_34
+        - l_inv_263 * l_inv_263 * pi * pi * kappa * inv_34;
+    let G_w2 = -2.0 * l_inv_263.powi(3) * pi.powi(3) * sqrt_31 * inv_34
+        + 0.5 * l_inv_263 * pi * kappa * kappa * sqrt_31 * inv_34;
+    let inv_35 = 1.0 / (1.0 + exp_33.exp);
+    let inv_36 = 1.0
+        / (l_inv_263 * l_inv_263 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_265 * kappa * kappa);
+    let P_w3 = -l_inv_263 * l_inv_263 * pi * pi * EI * GJ_inv_265 * kappa * inv_36
+        - l_inv_263 * l_inv_263 * pi * pi * kappa * inv_36;
+    let G_w3 = -3.0 * l_inv_263.powi(3) * pi.powi(3) * sqrt_31 * inv_36
+        + 0.3333333333333333 * l_inv_263 * pi * kappa * kappa * sqrt_31 * inv_36;
+    let inv_37 = 1.0
+        / (l_inv_263 * l_inv_263 * pi * pi + 0.0625 * EI * GJ_inv_265 * kappa * kappa);
+    let P_w4 = -l_inv_263 * l_inv_263 * pi * pi * EI * GJ_inv_265 * kappa * inv_37
+        - l_inv_263 * l_inv_263 * pi * pi * kappa * inv_37;
+    let G_w4 = -4.0 * l_inv_263.powi(3) * pi.powi(3) * sqrt_31 * inv_37
+        + 0.25 * l_inv_263 * pi * kappa * kappa * sqrt_31 * inv_37;
+    let inv_38 = 1.0
+        / (l_inv_263 * l_inv_263 * pi * pi + 0.04 * EI * GJ_inv_265 * kappa * kappa);
+    let P_w5 = -l_inv_263 * l_inv_263 * pi * pi * EI * GJ_inv_265 * kappa * inv_38
+        - l_inv_263 * l_inv_263 * pi * pi * kappa * inv_38;
+    let G_w5 = -5.0 * l_inv_263.powi(3) * pi.powi(3) * sqrt_31 * inv_38
+        + 0.2 * l_inv_263 * pi * kappa * kappa * sqrt_31 * inv_38;
+    let inv_39 = 1.0
+        / (l_inv_263 * l_inv_263 * pi * pi
+            + 0.027777777777777776 * EI * GJ_inv_265 * kappa * kappa);
+    let P_w6 = -l_inv_263 * l_inv_263 * pi * pi * EI * GJ_inv_265 * kappa * inv_39
+        - l_inv_263 * l_inv_263 * pi * pi * kappa * inv_39;
+    let G_w6 = -6.0 * l_inv_263.powi(3) * pi.powi(3) * sqrt_31 * inv_39
+        + 0.16666666666666666 * l_inv_263 * pi * kappa * kappa * sqrt_31 * inv_39;
     let T = inputs.tension;
-    let int_36 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
+    let int_40 = 0.5 * l_inv_263 * b1 * b1 - 0.5 * l_inv_263 * b1 * b1 * sinc_4;
     let EA = inputs.ea;
-    let int_37 = -l * cos_1 + l * sinc_3;
-    let int_38 = 0.5 * b1 * b2 * sinc_8 / (l) - 0.5 * b1 * b2 * sinc_9 / (l);
-    let int_39 = -l * cos_6 + l * sinc_10;
-    let int_40 = 0.5 * b1 * b3 * sinc_14 / (l) - 0.5 * b1 * b3 * sinc_15 / (l);
-    let int_41 = -l * cos_12 + l * sinc_16;
-    let int_42 = 0.5 * b2 * b2 / (l) - 0.5 * b2 * b2 * sinc_18 / (l);
-    let int_43 = 0.5 * b2 * b3 * sinc_20 / (l) - 0.5 * b2 * b3 * sinc_21 / (l);
-    let int_44 = 0.5 * b3 * b3 / (l) - 0.5 * b3 * b3 * sinc_23 / (l);
-    let int_45 = 2.0 * pi * pi / (l);
-    let int_46 = 8.0 * pi * pi / (l);
-    let int_47 = 18.0 * pi * pi / (l);
-    let int_48 = 0.5 * pi * pi / (l);
-    let int_49 = 4.5 * pi * pi / (l);
-    let int_50 = 12.5 * pi * pi / (l);
+    let int_41 = -l * cos_1 + l * sinc_3;
+    let int_42 = 0.5 * l_inv_263 * b1 * b2 * sinc_8
+        - 0.5 * l_inv_263 * b1 * b2 * sinc_10;
+    let int_43 = -l * cos_6 + l * sinc_11;
+    let int_44 = 0.5 * l_inv_263 * b1 * b3 * sinc_16
+        - 0.5 * l_inv_263 * b1 * b3 * sinc_18;
+    let int_45 = -l * cos_13 + l * sinc_19;
+    let int_46 = 0.5 * l_inv_263 * b2 * b2 - 0.5 * l_inv_263 * b2 * b2 * sinc_21;
+    let int_47 = 0.5 * l_inv_263 * b2 * b3 * sinc_24
+        - 0.5 * l_inv_263 * b2 * b3 * sinc_26;
+    let int_48 = 0.5 * l_inv_263 * b3 * b3 - 0.5 * l_inv_263 * b3 * b3 * sinc_28;
+    let int_49 = 2.0 * l_inv_263 * pi * pi;
+    let int_50 = 8.0 * l_inv_263 * pi * pi;
+    let int_51 = 18.0 * l_inv_263 * pi * pi;
+    let int_52 = 0.5 * l_inv_263 * pi * pi;
+    let int_53 = 4.5 * l_inv_263 * pi * pi;
+    let int_54 = 12.5 * l_inv_263 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_51 = crate::support::sinc(0.5 * b1 - 0.5 * pi);
-    let sinc_52 = crate::support::sinc(0.5 * b1 + 0.5 * pi);
-    let int_53 = -2.0 * l * cos_1 / (pi) + 0.5 * l * sinc_51 + 0.5 * l * sinc_52;
-    let sinc_54 = crate::support::sinc(0.5 * b1 - 1.5 * pi);
-    let sinc_55 = crate::support::sinc(0.5 * b1 + 1.5 * pi);
-    let int_56 = -0.6666666666666666 * l * cos_1 / (pi) - 0.5 * l * sinc_54
-        - 0.5 * l * sinc_55;
-    let sinc_57 = crate::support::sinc(0.5 * b1 - 2.5 * pi);
-    let sinc_58 = crate::support::sinc(0.5 * b1 + 2.5 * pi);
-    let int_59 = -0.4 * l * cos_1 / (pi) + 0.5 * l * sinc_57 + 0.5 * l * sinc_58;
-    let sinc_60 = crate::support::sinc(0.5 * pi - 0.5 * b2);
-    let sinc_61 = crate::support::sinc(0.5 * pi + 0.5 * b2);
-    let int_62 = -2.0 * l * cos_6 / (pi) + 0.5 * l * sinc_60 + 0.5 * l * sinc_61;
-    let sinc_63 = crate::support::sinc(1.5 * pi - 0.5 * b2);
-    let sinc_64 = crate::support::sinc(1.5 * pi + 0.5 * b2);
-    let int_65 = -0.6666666666666666 * l * cos_6 / (pi) - 0.5 * l * sinc_63
-        - 0.5 * l * sinc_64;
-    let sinc_66 = crate::support::sinc(2.5 * pi - 0.5 * b2);
-    let sinc_67 = crate::support::sinc(2.5 * pi + 0.5 * b2);
-    let int_68 = -0.4 * l * cos_6 / (pi) + 0.5 * l * sinc_66 + 0.5 * l * sinc_67;
-    let sinc_69 = crate::support::sinc(0.5 * pi - 0.5 * b3);
-    let sinc_70 = crate::support::sinc(0.5 * pi + 0.5 * b3);
-    let int_71 = -2.0 * l * cos_12 / (pi) + 0.5 * l * sinc_69 + 0.5 * l * sinc_70;
-    let sinc_72 = crate::support::sinc(1.5 * pi - 0.5 * b3);
-    let sinc_73 = crate::support::sinc(1.5 * pi + 0.5 * b3);
-    let int_74 = -0.6666666666666666 * l * cos_12 / (pi) - 0.5 * l * sinc_72
-        - 0.5 * l * sinc_73;
-    let sinc_75 = crate::support::sinc(2.5 * pi - 0.5 * b3);
-    let sinc_76 = crate::support::sinc(2.5 * pi + 0.5 * b3);
-    let int_77 = -0.4 * l * cos_12 / (pi) + 0.5 * l * sinc_75 + 0.5 * l * sinc_76;
+    let sinc_55 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos_1);
+    let sinc_56 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos_1);
+    let int_57 = -2.0 * l * pi_inv_264 * cos_1 + 0.5 * l * sinc_55 + 0.5 * l * sinc_56;
+    let sinc_58 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos_1);
+    let sinc_59 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos_1);
+    let int_60 = -0.6666666666666666 * l * pi_inv_264 * cos_1 - 0.5 * l * sinc_58
+        - 0.5 * l * sinc_59;
+    let sinc_61 = crate::support::sinc_from(0.5 * b1 - 2.5 * pi, -cos_1);
+    let sinc_62 = crate::support::sinc_from(0.5 * b1 + 2.5 * pi, cos_1);
+    let int_63 = -0.4 * l * pi_inv_264 * cos_1 + 0.5 * l * sinc_61 + 0.5 * l * sinc_62;
+    let sinc_64 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_6);
+    let sinc_65 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_6);
+    let int_66 = -2.0 * l * pi_inv_264 * cos_6 + 0.5 * l * sinc_64 + 0.5 * l * sinc_65;
+    let sinc_67 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_6);
+    let sinc_68 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_6);
+    let int_69 = -0.6666666666666666 * l * pi_inv_264 * cos_6 - 0.5 * l * sinc_67
+        - 0.5 * l * sinc_68;
+    let sinc_70 = crate::support::sinc_from(2.5 * pi - 0.5 * b2, cos_6);
+    let sinc_71 = crate::support::sinc_from(2.5 * pi + 0.5 * b2, cos_6);
+    let int_72 = -0.4 * l * pi_inv_264 * cos_6 + 0.5 * l * sinc_70 + 0.5 * l * sinc_71;
+    let sinc_73 = crate::support::sinc_from(0.5 * pi - 0.5 * b3, cos_13);
+    let sinc_74 = crate::support::sinc_from(0.5 * pi + 0.5 * b3, cos_13);
+    let int_75 = -2.0 * l * pi_inv_264 * cos_13 + 0.5 * l * sinc_73 + 0.5 * l * sinc_74;
+    let sinc_76 = crate::support::sinc_from(1.5 * pi - 0.5 * b3, -cos_13);
+    let sinc_77 = crate::support::sinc_from(1.5 * pi + 0.5 * b3, -cos_13);
+    let int_78 = -0.6666666666666666 * l * pi_inv_264 * cos_13 - 0.5 * l * sinc_76
+        - 0.5 * l * sinc_77;
+    let sinc_79 = crate::support::sinc_from(2.5 * pi - 0.5 * b3, cos_13);
+    let sinc_80 = crate::support::sinc_from(2.5 * pi + 0.5 * b3, cos_13);
+    let int_81 = -0.4 * l * pi_inv_264 * cos_13 + 0.5 * l * sinc_79 + 0.5 * l * sinc_80;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_78 = crate::support::ep_real(0, -l * kappa * sqrt_26);
-    let ep_79 = crate::support::ep(
+    let ep_82 = crate::support::ep_real_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, b1),
+        -l * kappa * sqrt_31,
+        exp_33.exp,
+        exp_33.exp_m1,
     );
-    let int_80 = -2.0 * l * cos_1 * P_w1 / (pi)
-        + 2.0 * l * cos_1 * G_w1 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_1 * G_w1 * ep_79.re / (expm1_28)
-        - 2.0 * l * sin_2 * G_w1 * ep_79.im / (expm1_28) + 0.5 * l * P_w1 * sinc_51
-        + 0.5 * l * P_w1 * sinc_52;
-    let int_81 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
-        + 2.0 * l * cos_1 * G_w3 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_1 * G_w3 * ep_79.re / (expm1_28)
-        - 2.0 * l * sin_2 * G_w3 * ep_79.im / (expm1_28) - 0.5 * l * P_w3 * sinc_54
-        - 0.5 * l * P_w3 * sinc_55;
-    let int_82 = -0.4 * l * cos_1 * P_w5 / (pi)
-        + 2.0 * l * cos_1 * G_w5 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_1 * G_w5 * ep_79.re / (expm1_28)
-        - 2.0 * l * sin_2 * G_w5 * ep_79.im / (expm1_28) + 0.5 * l * P_w5 * sinc_57
-        + 0.5 * l * P_w5 * sinc_58;
-    let ep_83 = crate::support::ep(
+    let ep_83 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, b2),
+        -l * kappa * sqrt_31,
+        b1,
+        exp_33.exp,
+        exp_33.exp_m1,
+        sin_2,
+        cos_1,
     );
-    let int_84 = -2.0 * l * cos_6 * P_w1 / (pi)
-        + 2.0 * l * cos_6 * G_w1 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_6 * G_w1 * ep_83.re / (expm1_28)
-        - 2.0 * l * sin_7 * G_w1 * ep_83.im / (expm1_28) + 0.5 * l * P_w1 * sinc_60
-        + 0.5 * l * P_w1 * sinc_61;
-    let int_85 = -0.6666666666666666 * l * cos_6 * P_w3 / (pi)
-        + 2.0 * l * cos_6 * G_w3 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_6 * G_w3 * ep_83.re / (expm1_28)
-        - 2.0 * l * sin_7 * G_w3 * ep_83.im / (expm1_28) - 0.5 * l * P_w3 * sinc_63
-        - 0.5 * l * P_w3 * sinc_64;
-    let int_86 = -0.4 * l * cos_6 * P_w5 / (pi)
-        + 2.0 * l * cos_6 * G_w5 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_6 * G_w5 * ep_83.re / (expm1_28)
-        - 2.0 * l * sin_7 * G_w5 * ep_83.im / (expm1_28) + 0.5 * l * P_w5 * sinc_66
-        + 0.5 * l * P_w5 * sinc_67;
-    let ep_87 = crate::support::ep(
+    let int_84 = -2.0 * l * pi_inv_264 * cos_1 * P_w1
+        + 2.0 * l * cos_1 * G_w1 * exp_33_exp_m1_inv_266 * ep_82
+        - 2.0 * l * cos_1 * G_w1 * exp_33_exp_m1_inv_266 * ep_83.re
+        - 2.0 * l * sin_2 * G_w1 * exp_33_exp_m1_inv_266 * ep_83.im
+        + 0.5 * l * P_w1 * sinc_55 + 0.5 * l * P_w1 * sinc_56;
+    let int_85 = -0.6666666666666666 * l * pi_inv_264 * cos_1 * P_w3
+        + 2.0 * l * cos_1 * exp_33_exp_m1_inv_266 * G_w3 * ep_82
+        - 2.0 * l * cos_1 * exp_33_exp_m1_inv_266 * G_w3 * ep_83.re
+        - 2.0 * l * sin_2 * exp_33_exp_m1_inv_266 * G_w3 * ep_83.im
+        - 0.5 * l * P_w3 * sinc_58 - 0.5 * l * P_w3 * sinc_59;
+    let int_86 = -0.4 * l * pi_inv_264 * cos_1 * P_w5
+        + 2.0 * l * cos_1 * exp_33_exp_m1_inv_266 * G_w5 * ep_82
+        - 2.0 * l * cos_1 * exp_33_exp_m1_inv_266 * G_w5 * ep_83.re
+        - 2.0 * l * sin_2 * exp_33_exp_m1_inv_266 * G_w5 * ep_83.im
+        + 0.5 * l * P_w5 * sinc_61 + 0.5 * l * P_w5 * sinc_62;
+    let ep_87 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, b3),
+        -l * kappa * sqrt_31,
+        b2,
+        exp_33.exp,
+        exp_33.exp_m1,
+        sin_7,
+        cos_6,
     );
-    let int_88 = -2.0 * l * cos_12 * P_w1 / (pi)
-        + 2.0 * l * cos_12 * G_w1 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_12 * G_w1 * ep_87.re / (expm1_28)
-        - 2.0 * l * sin_13 * G_w1 * ep_87.im / (expm1_28) + 0.5 * l * P_w1 * sinc_69
-        + 0.5 * l * P_w1 * sinc_70;
-    let int_89 = -0.6666666666666666 * l * cos_12 * P_w3 / (pi)
-        + 2.0 * l * cos_12 * G_w3 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_12 * G_w3 * ep_87.re / (expm1_28)
-        - 2.0 * l * sin_13 * G_w3 * ep_87.im / (expm1_28) - 0.5 * l * P_w3 * sinc_72
-        - 0.5 * l * P_w3 * sinc_73;
-    let int_90 = -0.4 * l * cos_12 * P_w5 / (pi)
-        + 2.0 * l * cos_12 * G_w5 * ep_78 / (expm1_28)
-        - 2.0 * l * cos_12 * G_w5 * ep_87.re / (expm1_28)
-        - 2.0 * l * sin_13 * G_w5 * ep_87.im / (expm1_28) + 0.5 * l * P_w5 * sinc_75
-        + 0.5 * l * P_w5 * sinc_76;
-    let ep_91 = crate::support::ep(
+    let int_88 = -2.0 * l * pi_inv_264 * cos_6 * P_w1
+        + 2.0 * l * cos_6 * G_w1 * exp_33_exp_m1_inv_266 * ep_82
+        - 2.0 * l * cos_6 * G_w1 * exp_33_exp_m1_inv_266 * ep_87.re
+        - 2.0 * l * sin_7 * G_w1 * exp_33_exp_m1_inv_266 * ep_87.im
+        + 0.5 * l * P_w1 * sinc_64 + 0.5 * l * P_w1 * sinc_65;
+    let int_89 = -0.6666666666666666 * l * pi_inv_264 * cos_6 * P_w3
+        + 2.0 * l * cos_6 * exp_33_exp_m1_inv_266 * G_w3 * ep_82
+        - 2.0 * l * cos_6 * exp_33_exp_m1_inv_266 * G_w3 * ep_87.re
+        - 2.0 * l * sin_7 * exp_33_exp_m1_inv_266 * G_w3 * ep_87.im
+        - 0.5 * l * P_w3 * sinc_67 - 0.5 * l * P_w3 * sinc_68;
+    let int_90 = -0.4 * l * pi_inv_264 * cos_6 * P_w5
+        + 2.0 * l * cos_6 * exp_33_exp_m1_inv_266 * G_w5 * ep_82
+        - 2.0 * l * cos_6 * exp_33_exp_m1_inv_266 * G_w5 * ep_87.re
+        - 2.0 * l * sin_7 * exp_33_exp_m1_inv_266 * G_w5 * ep_87.im
+        + 0.5 * l * P_w5 * sinc_70 + 0.5 * l * P_w5 * sinc_71;
+    let ep_91 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, 2.0 * pi),
+        -l * kappa * sqrt_31,
+        b3,
+        exp_33.exp,
+        exp_33.exp_m1,
+        sin_14,
+        cos_13,
     );
-    let int_92 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_31 * ep_91.im;
-    let int_93 = 2.0 * l * inv_31 * G_w4 * ep_91.im;
-    let int_94 = 2.0 * l * inv_31 * G_w6 * ep_91.im;
-    let ep_95 = crate::support::ep(
+    let int_92 = -2.0 * l * pi_inv_264 * cos_13 * P_w1
+        + 2.0 * l * cos_13 * G_w1 * exp_33_exp_m1_inv_266 * ep_82
+        - 2.0 * l * cos_13 * G_w1 * exp_33_exp_m1_inv_266 * ep_91.re
+        - 2.0 * l * sin_14 * G_w1 * exp_33_exp_m1_inv_266 * ep_91.im
+        + 0.5 * l * P_w1 * sinc_73 + 0.5 * l * P_w1 * sinc_74;
+    let int_93 = -0.6666666666666666 * l * pi_inv_264 * cos_13 * P_w3
+        + 2.0 * l * cos_13 * exp_33_exp_m1_inv_266 * G_w3 * ep_82
+        - 2.0 * l * cos_13 * exp_33_exp_m1_inv_266 * G_w3 * ep_91.re
+        - 2.0 * l * sin_14 * exp_33_exp_m1_inv_266 * G_w3 * ep_91.im
+        - 0.5 * l * P_w3 * sinc_76 - 0.5 * l * P_w3 * sinc_77;
+    let int_94 = -0.4 * l * pi_inv_264 * cos_13 * P_w5
+        + 2.0 * l * cos_13 * exp_33_exp_m1_inv_266 * G_w5 * ep_82
+        - 2.0 * l * cos_13 * exp_33_exp_m1_inv_266 * G_w5 * ep_91.re
+        - 2.0 * l * sin_14 * exp_33_exp_m1_inv_266 * G_w5 * ep_91.im
+        + 0.5 * l * P_w5 * sinc_79 + 0.5 * l * P_w5 * sinc_80;
+    let ep_95 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, 4.0 * pi),
+        -l * kappa * sqrt_31,
+        2.0 * pi,
+        exp_33.exp,
+        exp_33.exp_m1,
+        0.0,
+        -1.0,
     );
-    let int_96 = 2.0 * l * G_w2 * inv_31 * ep_95.im;
-    let int_97 = 2.0 * l * inv_31 * G_w4 * ep_95.im + 0.5 * l * P_w4;
-    let int_98 = 2.0 * l * inv_31 * G_w6 * ep_95.im;
-    let ep_99 = crate::support::ep(
+    let int_96 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_35 * ep_95.im;
+    let int_97 = 2.0 * l * inv_35 * G_w4 * ep_95.im;
+    let int_98 = 2.0 * l * inv_35 * G_w6 * ep_95.im;
+    let ep_99 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, 6.0 * pi),
+        -l * kappa * sqrt_31,
+        4.0 * pi,
+        exp_33.exp,
+        exp_33.exp_m1,
+        0.0,
+        1.0,
     );
-    let int_100 = 2.0 * l * G_w2 * inv_31 * ep_99.im;
-    let int_101 = 2.0 * l * inv_31 * G_w4 * ep_99.im;
-    let int_102 = 2.0 * l * inv_31 * G_w6 * ep_99.im + 0.5 * l * P_w6;
+    let int_100 = 2.0 * l * G_w2 * inv_35 * ep_99.im;
+    let int_101 = 2.0 * l * inv_35 * G_w4 * ep_99.im + 0.5 * l * P_w4;
+    let int_102 = 2.0 * l * inv_35 * G_w6 * ep_99.im;
+    let ep_103 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_31,
+        6.0 * pi,
+        exp_33.exp,
+        exp_33.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_104 = 2.0 * l * G_w2 * inv_35 * ep_103.im;
+    let int_105 = 2.0 * l * inv_35 * G_w4 * ep_103.im;
+    let int_106 = 2.0 * l * inv_35 * G_w6 * ep_103.im + 0.5 * l * P_w6;
     let c3th = inputs.aero.c3th;
-    let ep_103 = crate::support::ep(
+    let ep_107 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, pi),
+        -l * kappa * sqrt_31,
+        pi,
+        exp_33.exp,
+        exp_33.exp_m1,
+        1.0,
+        0.0,
     );
-    let int_104 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_103.im / (expm1_28);
-    let int_105 = -2.0 * l * G_w3 * ep_103.im / (expm1_28);
-    let int_106 = -2.0 * l * G_w5 * ep_103.im / (expm1_28);
-    let ep_107 = crate::support::ep(
+    let int_108 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_33_exp_m1_inv_266 * ep_107.im;
+    let int_109 = -2.0 * l * exp_33_exp_m1_inv_266 * G_w3 * ep_107.im;
+    let int_110 = -2.0 * l * exp_33_exp_m1_inv_266 * G_w5 * ep_107.im;
+    let ep_111 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, 3.0 * pi),
+        -l * kappa * sqrt_31,
+        3.0 * pi,
+        exp_33.exp,
+        exp_33.exp_m1,
+        -1.0,
+        0.0,
     );
-    let int_108 = -2.0 * l * G_w1 * ep_107.im / (expm1_28);
-    let int_109 = -2.0 * l * G_w3 * ep_107.im / (expm1_28) + 0.5 * l * P_w3;
-    let int_110 = -2.0 * l * G_w5 * ep_107.im / (expm1_28);
-    let ep_111 = crate::support::ep(
+    let int_112 = -2.0 * l * G_w1 * exp_33_exp_m1_inv_266 * ep_111.im;
+    let int_113 = -2.0 * l * exp_33_exp_m1_inv_266 * G_w3 * ep_111.im + 0.5 * l * P_w3;
+    let int_114 = -2.0 * l * exp_33_exp_m1_inv_266 * G_w5 * ep_111.im;
+    let ep_115 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_26, 5.0 * pi),
+        -l * kappa * sqrt_31,
+        5.0 * pi,
+        exp_33.exp,
+        exp_33.exp_m1,
+        1.0,
+        0.0,
     );
-    let int_112 = -2.0 * l * G_w1 * ep_111.im / (expm1_28);
-    let int_113 = -2.0 * l * G_w3 * ep_111.im / (expm1_28);
-    let int_114 = -2.0 * l * G_w5 * ep_111.im / (expm1_28) + 0.5 * l * P_w5;
+    let int_116 = -2.0 * l * G_w1 * exp_33_exp_m1_inv_266 * ep_115.im;
+    let int_117 = -2.0 * l * exp_33_exp_m1_inv_266 * G_w3 * ep_115.im;
+    let int_118 = -2.0 * l * exp_33_exp_m1_inv_266 * G_w5 * ep_115.im + 0.5 * l * P_w5;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
-    let k_0_0 = kappa * kappa * EA * int_37 * int_37 / (l) + T * int_36;
-    let sqrt_115 = (m_0_0 * k_0_0).sqrt();
-    let m_1_1 = m * int_19;
-    let k_1_1 = kappa * kappa * EA * int_39 * int_39 / (l) + T * int_42;
-    let sqrt_116 = (m_1_1 * k_1_1).sqrt();
-    let m_2_2 = m * int_24;
-    let k_2_2 = kappa * kappa * EA * int_41 * int_41 / (l) + T * int_44;
-    let sqrt_117 = (m_2_2 * k_2_2).sqrt();
-    let m_3_3 = m * int_25;
-    let k_3_3 = T * int_45;
-    let sqrt_118 = (m_3_3 * k_3_3).sqrt();
-    let k_4_4 = T * int_46;
-    let sqrt_119 = (m_3_3 * k_4_4).sqrt();
-    let k_5_5 = T * int_47;
-    let sqrt_120 = (m_3_3 * k_5_5).sqrt();
-    let k_6_6 = T * int_48;
-    let sqrt_121 = (m_3_3 * k_6_6).sqrt();
-    let k_8_8 = T * int_49;
-    let sqrt_122 = (m_3_3 * k_8_8).sqrt();
-    let k_10_10 = T * int_50;
-    let sqrt_123 = (m_3_3 * k_10_10).sqrt();
-    let m_0_1 = m * int_11;
-    let m_0_2 = m * int_17;
-    let m_1_2 = m * int_22;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_115;
-    let c_0_1 = -int_11 * c2v;
-    let c_0_2 = -int_17 * c2v;
-    let c_0_6 = -c2w * int_53;
-    let c_0_8 = -c2w * int_56;
-    let c_0_10 = -c2w * int_59;
-    let c_1_1 = -int_19 * c2v + 2.0 * xi * sqrt_116;
-    let c_1_2 = -int_22 * c2v;
-    let c_1_6 = -c2w * int_62;
-    let c_1_8 = -c2w * int_65;
-    let c_1_10 = -c2w * int_68;
-    let c_2_2 = -int_24 * c2v + 2.0 * xi * sqrt_117;
-    let c_2_6 = -c2w * int_71;
-    let c_2_8 = -c2w * int_74;
-    let c_2_10 = -c2w * int_77;
-    let c_3_3 = -int_25 * c2v + 2.0 * xi * sqrt_118;
-    let c_3_7 = -int_25 * c2w;
-    let c_4_4 = -int_25 * c2v + 2.0 * xi * sqrt_119;
-    let c_5_5 = -int_25 * c2v + 2.0 * xi * sqrt_120;
-    let c_6_0 = -int_53 * c3v;
-    let c_6_1 = -int_62 * c3v;
-    let c_6_2 = -int_71 * c3v;
-    let c_6_6 = -int_25 * c3w + 2.0 * xi * sqrt_121;
-    let c_7_3 = -int_25 * c3v;
-    let c_7_7 = -int_25 * c3w + 2.0 * xi * sqrt_118;
-    let c_8_0 = -int_56 * c3v;
-    let c_8_1 = -int_65 * c3v;
-    let c_8_2 = -int_74 * c3v;
-    let c_8_8 = -int_25 * c3w + 2.0 * xi * sqrt_122;
-    let c_9_9 = -int_25 * c3w + 2.0 * xi * sqrt_119;
-    let c_10_0 = -int_59 * c3v;
-    let c_10_1 = -int_68 * c3v;
-    let c_10_2 = -int_77 * c3v;
-    let c_10_10 = -int_25 * c3w + 2.0 * xi * sqrt_123;
-    let c_11_11 = -int_25 * c3w + 2.0 * xi * sqrt_120;
-    let k_0_1 = kappa * kappa * EA * int_37 * int_39 / (l) + T * int_38;
-    let k_0_2 = kappa * kappa * EA * int_37 * int_41 / (l) + T * int_40;
-    let k_1_2 = kappa * kappa * EA * int_39 * int_41 / (l) + T * int_43;
-    let h_0_6 = -c2th * int_80;
-    let h_0_8 = -c2th * int_81;
-    let h_0_10 = -c2th * int_82;
-    let h_1_6 = -c2th * int_84;
-    let h_1_8 = -c2th * int_85;
-    let h_1_10 = -c2th * int_86;
-    let h_2_6 = -c2th * int_88;
-    let h_2_8 = -c2th * int_89;
-    let h_2_10 = -c2th * int_90;
-    let h_3_7 = -c2th * int_92;
-    let h_3_9 = -c2th * int_93;
-    let h_3_11 = -c2th * int_94;
-    let h_4_7 = -c2th * int_96;
-    let h_4_9 = -c2th * int_97;
-    let h_4_11 = -c2th * int_98;
-    let h_5_7 = -c2th * int_100;
-    let h_5_9 = -c2th * int_101;
-    let h_5_11 = -c2th * int_102;
-    let h_6_6 = -c3th * int_104;
-    let h_6_8 = -c3th * int_105;
-    let h_6_10 = -c3th * int_106;
-    let h_7_7 = -int_92 * c3th;
-    let h_7_9 = -int_93 * c3th;
-    let h_7_11 = -int_94 * c3th;
-    let h_8_6 = -c3th * int_108;
-    let h_8_8 = -c3th * int_109;
-    let h_8_10 = -c3th * int_110;
-    let h_9_7 = -int_96 * c3th;
-    let h_9_9 = -int_97 * c3th;
-    let h_9_11 = -int_98 * c3th;
-    let h_10_6 = -c3th * int_112;
-    let h_10_8 = -c3th * int_113;
-    let h_10_10 = -c3th * int_114;
-    let h_11_7 = -int_100 * c3th;
-    let h_11_9 = -int_101 * c3th;
-    let h_11_11 = -int_102 * c3th;
+    let k_0_0 = l_inv_263 * kappa * kappa * EA * int_41 * int_41 + T * int_40;
+    let sqrt_119 = (m_0_0 * k_0_0).sqrt();
+    let m_1_1 = m * int_22;
+    let k_1_1 = l_inv_263 * kappa * kappa * EA * int_43 * int_43 + T * int_46;
+    let sqrt_120 = (m_1_1 * k_1_1).sqrt();
+    let m_2_2 = m * int_29;
+    let k_2_2 = l_inv_263 * kappa * kappa * EA * int_45 * int_45 + T * int_48;
+    let sqrt_121 = (m_2_2 * k_2_2).sqrt();
+    let m_3_3 = m * int_30;
+    let k_3_3 = T * int_49;
+    let sqrt_122 = (m_3_3 * k_3_3).sqrt();
+    let k_4_4 = T * int_50;
+    let sqrt_123 = (m_3_3 * k_4_4).sqrt();
+    let k_5_5 = T * int_51;
+    let sqrt_124 = (m_3_3 * k_5_5).sqrt();
+    let k_6_6 = T * int_52;
+    let sqrt_125 = (m_3_3 * k_6_6).sqrt();
+    let k_8_8 = T * int_53;
+    let sqrt_126 = (m_3_3 * k_8_8).sqrt();
+    let k_10_10 = T * int_54;
+    let sqrt_127 = (m_3_3 * k_10_10).sqrt();
+    let m_0_1 = m * int_12;
+    let m_0_2 = m * int_20;
+    let m_1_2 = m * int_27;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_119;
+    let c_0_1 = -int_12 * c2v;
+    let c_0_2 = -int_20 * c2v;
+    let c_0_6 = -c2w * int_57;
+    let c_0_8 = -c2w * int_60;
+    let c_0_10 = -c2w * int_63;
+    let c_1_1 = -int_22 * c2v + 2.0 * xi * sqrt_120;
+    let c_1_2 = -int_27 * c2v;
+    let c_1_6 = -c2w * int_66;
+    let c_1_8 = -c2w * int_69;
+    let c_1_10 = -c2w * int_72;
+    let c_2_2 = -int_29 * c2v + 2.0 * xi * sqrt_121;
+    let c_2_6 = -c2w * int_75;
+    let c_2_8 = -c2w * int_78;
+    let c_2_10 = -c2w * int_81;
+    let c_3_3 = -int_30 * c2v + 2.0 * xi * sqrt_122;
+    let c_3_7 = -int_30 * c2w;
+    let c_4_4 = -int_30 * c2v + 2.0 * xi * sqrt_123;
+    let c_5_5 = -int_30 * c2v + 2.0 * xi * sqrt_124;
+    let c_6_0 = -int_57 * c3v;
+    let c_6_1 = -int_66 * c3v;
+    let c_6_2 = -int_75 * c3v;
+    let c_6_6 = -int_30 * c3w + 2.0 * xi * sqrt_125;
+    let c_7_3 = -int_30 * c3v;
+    let c_7_7 = -int_30 * c3w + 2.0 * xi * sqrt_122;
+    let c_8_0 = -int_60 * c3v;
+    let c_8_1 = -int_69 * c3v;
+    let c_8_2 = -int_78 * c3v;
+    let c_8_8 = -int_30 * c3w + 2.0 * xi * sqrt_126;
+    let c_9_9 = -int_30 * c3w + 2.0 * xi * sqrt_123;
+    let c_10_0 = -int_63 * c3v;
+    let c_10_1 = -int_72 * c3v;
+    let c_10_2 = -int_81 * c3v;
+    let c_10_10 = -int_30 * c3w + 2.0 * xi * sqrt_127;
+    let c_11_11 = -int_30 * c3w + 2.0 * xi * sqrt_124;
+    let k_0_1 = l_inv_263 * kappa * kappa * EA * int_41 * int_43 + T * int_42;
+    let k_0_2 = l_inv_263 * kappa * kappa * EA * int_41 * int_45 + T * int_44;
+    let k_1_2 = l_inv_263 * kappa * kappa * EA * int_43 * int_45 + T * int_47;
+    let h_0_6 = -c2th * int_84;
+    let h_0_8 = -c2th * int_85;
+    let h_0_10 = -c2th * int_86;
+    let h_1_6 = -c2th * int_88;
+    let h_1_8 = -c2th * int_89;
+    let h_1_10 = -c2th * int_90;
+    let h_2_6 = -c2th * int_92;
+    let h_2_8 = -c2th * int_93;
+    let h_2_10 = -c2th * int_94;
+    let h_3_7 = -c2th * int_96;
+    let h_3_9 = -c2th * int_97;
+    let h_3_11 = -c2th * int_98;
+    let h_4_7 = -c2th * int_100;
+    let h_4_9 = -c2th * int_101;
+    let h_4_11 = -c2th * int_102;
+    let h_5_7 = -c2th * int_104;
+    let h_5_9 = -c2th * int_105;
+    let h_5_11 = -c2th * int_106;
+    let h_6_6 = -c3th * int_108;
+    let h_6_8 = -c3th * int_109;
+    let h_6_10 = -c3th * int_110;
+    let h_7_7 = -int_96 * c3th;
+    let h_7_9 = -int_97 * c3th;
+    let h_7_11 = -int_98 * c3th;
+    let h_8_6 = -c3th * int_112;
+    let h_8_8 = -c3th * int_113;
+    let h_8_10 = -c3th * int_114;
+    let h_9_7 = -int_100 * c3th;
+    let h_9_9 = -int_101 * c3th;
+    let h_9_11 = -int_102 * c3th;
+    let h_10_6 = -c3th * int_116;
+    let h_10_8 = -c3th * int_117;
+    let h_10_10 = -c3th * int_118;
+    let h_11_7 = -int_104 * c3th;
+    let h_11_9 = -int_105 * c3th;
+    let h_11_11 = -int_106 * c3th;
     let mut out = crate::KernelMatrices::<12>::zeros();
     out.m[(0, 0)] = m_0_0;
     out.m[(0, 1)] = m_0_1;

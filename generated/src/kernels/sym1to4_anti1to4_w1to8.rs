@@ -8,520 +8,619 @@ pub fn sym1to4_anti1to4_w1to8(
     inputs: &crate::KernelInputs,
 ) -> crate::KernelMatrices<16> {
     let l = inputs.span;
+    let l_inv_408 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
+    let pi_inv_409 = 1.0 / pi;
     let cos_1 = (0.5 * b1).cos();
     let sin_2 = (0.5 * b1).sin();
-    let sinc_3 = crate::support::sinc(0.5 * b1);
-    let sinc_4 = crate::support::sinc(b1);
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 2.0 * cos_1 * sin_2);
     let int_5 = 0.5 * l - 2.0 * l * cos_1 * sinc_3 + l * cos_1 * cos_1
         + 0.5 * l * sinc_4;
     let b2 = inputs.sym_roots[1];
     let cos_6 = (0.5 * b2).cos();
     let sin_7 = (0.5 * b2).sin();
-    let sinc_8 = crate::support::sinc(0.5 * b1 - 0.5 * b2);
-    let sinc_9 = crate::support::sinc(0.5 * b1 + 0.5 * b2);
-    let sinc_10 = crate::support::sinc(0.5 * b2);
-    let int_11 = l * cos_1 * cos_6 - l * cos_1 * sinc_10 - l * sinc_3 * cos_6
-        + 0.5 * l * sinc_8 + 0.5 * l * sinc_9;
+    let sin = -cos_1 * sin_7 + sin_2 * cos_6;
+    let sinc_8 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let sin_9 = cos_1 * sin_7 + sin_2 * cos_6;
+    let sinc_10 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_9);
+    let sinc_11 = crate::support::sinc_from(0.5 * b2, sin_7);
+    let int_12 = l * cos_1 * cos_6 - l * cos_1 * sinc_11 - l * sinc_3 * cos_6
+        + 0.5 * l * sinc_8 + 0.5 * l * sinc_10;
     let b3 = inputs.sym_roots[2];
-    let cos_12 = (0.5 * b3).cos();
-    let sin_13 = (0.5 * b3).sin();
-    let sinc_14 = crate::support::sinc(0.5 * b1 - 0.5 * b3);
-    let sinc_15 = crate::support::sinc(0.5 * b1 + 0.5 * b3);
-    let sinc_16 = crate::support::sinc(0.5 * b3);
-    let int_17 = l * cos_1 * cos_12 - l * cos_1 * sinc_16 - l * sinc_3 * cos_12
-        + 0.5 * l * sinc_14 + 0.5 * l * sinc_15;
+    let cos_13 = (0.5 * b3).cos();
+    let sin_14 = (0.5 * b3).sin();
+    let sin_15 = -cos_1 * sin_14 + sin_2 * cos_13;
+    let sinc_16 = crate::support::sinc_from(0.5 * b1 - 0.5 * b3, sin_15);
+    let sin_17 = cos_1 * sin_14 + sin_2 * cos_13;
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 + 0.5 * b3, sin_17);
+    let sinc_19 = crate::support::sinc_from(0.5 * b3, sin_14);
+    let int_20 = l * cos_1 * cos_13 - l * cos_1 * sinc_19 - l * sinc_3 * cos_13
+        + 0.5 * l * sinc_16 + 0.5 * l * sinc_18;
     let b4 = inputs.sym_roots[3];
-    let cos_18 = (0.5 * b4).cos();
-    let sin_19 = (0.5 * b4).sin();
-    let sinc_20 = crate::support::sinc(0.5 * b1 - 0.5 * b4);
-    let sinc_21 = crate::support::sinc(0.5 * b1 + 0.5 * b4);
-    let sinc_22 = crate::support::sinc(0.5 * b4);
-    let int_23 = l * cos_1 * cos_18 - l * cos_1 * sinc_22 - l * sinc_3 * cos_18
-        + 0.5 * l * sinc_20 + 0.5 * l * sinc_21;
-    let sinc_24 = crate::support::sinc(b2);
-    let int_25 = 0.5 * l - 2.0 * l * cos_6 * sinc_10 + l * cos_6 * cos_6
-        + 0.5 * l * sinc_24;
-    let sinc_26 = crate::support::sinc(0.5 * b2 - 0.5 * b3);
-    let sinc_27 = crate::support::sinc(0.5 * b2 + 0.5 * b3);
-    let int_28 = l * cos_6 * cos_12 - l * cos_6 * sinc_16 - l * sinc_10 * cos_12
-        + 0.5 * l * sinc_26 + 0.5 * l * sinc_27;
-    let sinc_29 = crate::support::sinc(0.5 * b2 - 0.5 * b4);
-    let sinc_30 = crate::support::sinc(0.5 * b2 + 0.5 * b4);
-    let int_31 = l * cos_6 * cos_18 - l * cos_6 * sinc_22 - l * sinc_10 * cos_18
-        + 0.5 * l * sinc_29 + 0.5 * l * sinc_30;
-    let sinc_32 = crate::support::sinc(b3);
-    let int_33 = 0.5 * l - 2.0 * l * cos_12 * sinc_16 + l * cos_12 * cos_12
-        + 0.5 * l * sinc_32;
-    let sinc_34 = crate::support::sinc(0.5 * b3 - 0.5 * b4);
-    let sinc_35 = crate::support::sinc(0.5 * b3 + 0.5 * b4);
-    let int_36 = l * cos_12 * cos_18 - l * cos_12 * sinc_22 - l * sinc_16 * cos_18
-        + 0.5 * l * sinc_34 + 0.5 * l * sinc_35;
-    let sinc_37 = crate::support::sinc(b4);
-    let int_38 = 0.5 * l - 2.0 * l * cos_18 * sinc_22 + l * cos_18 * cos_18
-        + 0.5 * l * sinc_37;
-    let int_39 = 0.5 * l;
+    let cos_21 = (0.5 * b4).cos();
+    let sin_22 = (0.5 * b4).sin();
+    let sin_23 = -cos_1 * sin_22 + sin_2 * cos_21;
+    let sinc_24 = crate::support::sinc_from(0.5 * b1 - 0.5 * b4, sin_23);
+    let sin_25 = cos_1 * sin_22 + sin_2 * cos_21;
+    let sinc_26 = crate::support::sinc_from(0.5 * b1 + 0.5 * b4, sin_25);
+    let sinc_27 = crate::support::sinc_from(0.5 * b4, sin_22);
+    let int_28 = l * cos_1 * cos_21 - l * cos_1 * sinc_27 - l * sinc_3 * cos_21
+        + 0.5 * l * sinc_24 + 0.5 * l * sinc_26;
+    let sinc_29 = crate::support::sinc_from(b2, 2.0 * cos_6 * sin_7);
+    let int_30 = 0.5 * l - 2.0 * l * cos_6 * sinc_11 + l * cos_6 * cos_6
+        + 0.5 * l * sinc_29;
+    let sin_31 = -cos_6 * sin_14 + sin_7 * cos_13;
+    let sinc_32 = crate::support::sinc_from(0.5 * b2 - 0.5 * b3, sin_31);
+    let sin_33 = cos_6 * sin_14 + sin_7 * cos_13;
+    let sinc_34 = crate::support::sinc_from(0.5 * b2 + 0.5 * b3, sin_33);
+    let int_35 = l * cos_6 * cos_13 - l * cos_6 * sinc_19 - l * sinc_11 * cos_13
+        + 0.5 * l * sinc_32 + 0.5 * l * sinc_34;
+    let sin_36 = -cos_6 * sin_22 + sin_7 * cos_21;
+    let sinc_37 = crate::support::sinc_from(0.5 * b2 - 0.5 * b4, sin_36);
+    let sin_38 = cos_6 * sin_22 + sin_7 * cos_21;
+    let sinc_39 = crate::support::sinc_from(0.5 * b2 + 0.5 * b4, sin_38);
+    let int_40 = l * cos_6 * cos_21 - l * cos_6 * sinc_27 - l * sinc_11 * cos_21
+        + 0.5 * l * sinc_37 + 0.5 * l * sinc_39;
+    let sinc_41 = crate::support::sinc_from(b3, 2.0 * cos_13 * sin_14);
+    let int_42 = 0.5 * l - 2.0 * l * cos_13 * sinc_19 + l * cos_13 * cos_13
+        + 0.5 * l * sinc_41;
+    let sin_43 = -cos_13 * sin_22 + sin_14 * cos_21;
+    let sinc_44 = crate::support::sinc_from(0.5 * b3 - 0.5 * b4, sin_43);
+    let sin_45 = cos_13 * sin_22 + sin_14 * cos_21;
+    let sinc_46 = crate::support::sinc_from(0.5 * b3 + 0.5 * b4, sin_45);
+    let int_47 = l * cos_13 * cos_21 - l * cos_13 * sinc_27 - l * sinc_19 * cos_21
+        + 0.5 * l * sinc_44 + 0.5 * l * sinc_46;
+    let sinc_48 = crate::support::sinc_from(b4, 2.0 * cos_21 * sin_22);
+    let int_49 = 0.5 * l - 2.0 * l * cos_21 * sinc_27 + l * cos_21 * cos_21
+        + 0.5 * l * sinc_48;
+    let int_50 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
+    let GJ_inv_410 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_40 = (EI / (GJ)).sqrt();
-    let inv_41 = 1.0 / (pi * pi / (l * l) + EI * kappa * kappa / (GJ));
-    let P_w1 = -pi * pi * EI * kappa * inv_41 / (l * l * GJ)
-        - pi * pi * kappa * inv_41 / (l * l);
-    let G_w1 = -pi.powi(3) * sqrt_40 * inv_41 / (l.powi(3))
-        + pi * kappa * kappa * sqrt_40 * inv_41 / (l);
-    let expm1_42 = (-l * kappa * sqrt_40).exp_m1();
-    let inv_43 = 1.0 / (pi * pi / (l * l) + 0.25 * EI * kappa * kappa / (GJ));
-    let P_w2 = -pi * pi * EI * kappa * inv_43 / (l * l * GJ)
-        - pi * pi * kappa * inv_43 / (l * l);
-    let G_w2 = -2.0 * pi.powi(3) * sqrt_40 * inv_43 / (l.powi(3))
-        + 0.5 * pi * kappa * kappa * sqrt_40 * inv_43 / (l);
-    let exp_44 = (-l * kappa * sqrt_40).exp();
-    let inv_45 = 1.0 / (1.0 + exp_44);
-    let inv_46 = 1.0
-        / (pi * pi / (l * l) + 0.1111111111111111 * EI * kappa * kappa / (GJ));
-    let P_w3 = -pi * pi * EI * kappa * inv_46 / (l * l * GJ)
-        - pi * pi * kappa * inv_46 / (l * l);
-    let G_w3 = -3.0 * pi.powi(3) * sqrt_40 * inv_46 / (l.powi(3))
-        + 0.3333333333333333 * pi * kappa * kappa * sqrt_40 * inv_46 / (l);
-    let inv_47 = 1.0 / (pi * pi / (l * l) + 0.0625 * EI * kappa * kappa / (GJ));
-    let P_w4 = -pi * pi * EI * kappa * inv_47 / (l * l * GJ)
-        - pi * pi * kappa * inv_47 / (l * l);
-    let G_w4 = -4.0 * pi.powi(3) * sqrt_40 * inv_47 / (l.powi(3))
-        + 0.25 * pi * kappa * kappa * sqrt_40 * inv_47 / (l);
-    let inv_48 = 1.0 / (pi * pi / (l * l) + 0.04 * EI * kappa * kappa / (GJ));
-    let P_w5 = -pi * pi * EI * kappa * inv_48 / (l * l * GJ)
-        - pi * pi * kappa * inv_48 / (l * l);
-    let G_w5 = -5.0 * pi.powi(3) * sqrt_40 * inv_48 / (l.powi(3))
-        + 0.2 * pi * kappa * kappa * sqrt_40 * inv_48 / (l);
-    let inv_49 = 1.0
-        / (pi * pi / (l * l) + 0.027777777777777776 * EI * kappa * kappa / (GJ));
-    let P_w6 = -pi * pi * EI * kappa * inv_49 / (l * l * GJ)
-        - pi * pi * kappa * inv_49 / (l * l);
-    let G_w6 = -6.0 * pi.powi(3) * sqrt_40 * inv_49 / (l.powi(3))
-        + 0.16666666666666666 * pi * kappa * kappa * sqrt_40 * inv_49 / (l);
-    let inv_50 = 1.0
-        / (pi * pi / (l * l) + 0.02040816326530612 * EI * kappa * kappa / (GJ));
-    let P_w7 = -pi * pi * EI * kappa * inv_50 / (l * l * GJ)
-        - pi * pi * kappa * inv_50 / (l * l);
-    let G_w7 = -7.0 * pi.powi(3) * sqrt_40 * inv_50 / (l.powi(3))
-        + 0.14285714285714285 * pi * kappa * kappa * sqrt_40 * inv_50 / (l);
-    let inv_51 = 1.0 / (pi * pi / (l * l) + 0.015625 * EI * kappa * kappa / (GJ));
-    let P_w8 = -pi * pi * EI * kappa * inv_51 / (l * l * GJ)
-        - pi * pi * kappa * inv_51 / (l * l);
-    let G_w8 = -8.0 * pi.powi(3) * sqrt_40 * inv_51 / (l.powi(3))
-        + 0.125 * pi * kappa * kappa * sqrt_40 * inv_51 / (l);
+    let sqrt_51 = (EI * GJ_inv_410).sqrt();
+    let inv_52 = 1.0
+        / (l_inv_408 * l_inv_408 * pi * pi + EI * GJ_inv_410 * kappa * kappa);
+    let P_w1 = -l_inv_408 * l_inv_408 * pi * pi * EI * GJ_inv_410 * kappa * inv_52
+        - l_inv_408 * l_inv_408 * pi * pi * kappa * inv_52;
+    let G_w1 = -l_inv_408.powi(3) * pi.powi(3) * sqrt_51 * inv_52
+        + l_inv_408 * pi * kappa * kappa * sqrt_51 * inv_52;
+    let exp_53 = crate::support::exp_pair(-l * kappa * sqrt_51);
+    let exp_53_exp_m1_inv_411 = 1.0 / exp_53.exp_m1;
+    let inv_54 = 1.0
+        / (l_inv_408 * l_inv_408 * pi * pi + 0.25 * EI * GJ_inv_410 * kappa * kappa);
+    let P_w2 = -l_inv_408 * l_inv_408 * pi * pi * EI * GJ_inv_410 * kappa * inv_54
+        - l_inv_408 * l_inv_408 * pi * pi * kappa * inv_54;
+    let G_w2 = -2.0 * l_inv_408.powi(3) * pi.powi(3) * sqrt_51 * inv_54
+        + 0.5 * l_inv_408 * pi * kappa * kappa * sqrt_51 * inv_54;
+    let inv_55 = 1.0 / (1.0 + exp_53.exp);
+    let inv_56 = 1.0
+        / (l_inv_408 * l_inv_408 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_410 * kappa * kappa);
+    let P_w3 = -l_inv_408 * l_inv_408 * pi * pi * EI * GJ_inv_410 * kappa * inv_56
+        - l_inv_408 * l_inv_408 * pi * pi * kappa * inv_56;
+    let G_w3 = -3.0 * l_inv_408.powi(3) * pi.powi(3) * sqrt_51 * inv_56
+        + 0.3333333333333333 * l_inv_408 * pi * kappa * kappa * sqrt_51 * inv_56;
+    let inv_57 = 1.0
+        / (l_inv_408 * l_inv_408 * pi * pi + 0.0625 * EI * GJ_inv_410 * kappa * kappa);
+    let P_w4 = -l_inv_408 * l_inv_408 * pi * pi * EI * GJ_inv_410 * kappa * inv_57
+        - l_inv_408 * l_inv_408 * pi * pi * kappa * inv_57;
+    let G_w4 = -4.0 * l_inv_408.powi(3) * pi.powi(3) * sqrt_51 * inv_57
+        + 0.25 * l_inv_408 * pi * kappa * kappa * sqrt_51 * inv_57;
+    let inv_58 = 1.0
+        / (l_inv_408 * l_inv_408 * pi * pi + 0.04 * EI * GJ_inv_410 * kappa * kappa);
+    let P_w5 = -l_inv_408 * l_inv_408 * pi * pi * EI * GJ_inv_410 * kappa * inv_58
+        - l_inv_408 * l_inv_408 * pi * pi * kappa * inv_58;
+    let G_w5 = -5.0 * l_inv_408.powi(3) * pi.powi(3) * sqrt_51 * inv_58
+        + 0.2 * l_inv_408 * pi * kappa * kappa * sqrt_51 * inv_58;
+    let inv_59 = 1.0
+        / (l_inv_408 * l_inv_408 * pi * pi
+            + 0.027777777777777776 * EI * GJ_inv_410 * kappa * kappa);
+    let P_w6 = -l_inv_408 * l_inv_408 * pi * pi * EI * GJ_inv_410 * kappa * inv_59
+        - l_inv_408 * l_inv_408 * pi * pi * kappa * inv_59;
+    let G_w6 = -6.0 * l_inv_408.powi(3) * pi.powi(3) * sqrt_51 * inv_59
+        + 0.16666666666666666 * l_inv_408 * pi * kappa * kappa * sqrt_51 * inv_59;
+    let inv_60 = 1.0
+        / (l_inv_408 * l_inv_408 * pi * pi
+            + 0.02040816326530612 * EI * GJ_inv_410 * kappa * kappa);
+    let P_w7 = -l_inv_408 * l_inv_408 * pi * pi * EI * GJ_inv_410 * kappa * inv_60
+        - l_inv_408 * l_inv_408 * pi * pi * kappa * inv_60;
+    let G_w7 = -7.0 * l_inv_408.powi(3) * pi.powi(3) * sqrt_51 * inv_60
+        + 0.14285714285714285 * l_inv_408 * pi * kappa * kappa * sqrt_51 * inv_60;
+    let inv_61 = 1.0
+        / (l_inv_408 * l_inv_408 * pi * pi + 0.015625 * EI * GJ_inv_410 * kappa * kappa);
+    let P_w8 = -l_inv_408 * l_inv_408 * pi * pi * EI * GJ_inv_410 * kappa * inv_61
+        - l_inv_408 * l_inv_408 * pi * pi * kappa * inv_61;
+    let G_w8 = -8.0 * l_inv_408.powi(3) * pi.powi(3) * sqrt_51 * inv_61
+        + 0.125 * l_inv_408 * pi * kappa * kappa * sqrt_51 * inv_61;
     let T = inputs.tension;
-    let int_52 = 0.5 * b1 * b1 / (l) - 0.5 * b1 * b1 * sinc_4 / (l);
+    let int_62 = 0.5 * l_inv_408 * b1 * b1 - 0.5 * l_inv_408 * b1 * b1 * sinc_4;
     let EA = inputs.ea;
-    let int_53 = -l * cos_1 + l * sinc_3;
-    let int_54 = 0.5 * b1 * b2 * sinc_8 / (l) - 0.5 * b1 * b2 * sinc_9 / (l);
-    let int_55 = -l * cos_6 + l * sinc_10;
-    let int_56 = 0.5 * b1 * b3 * sinc_14 / (l) - 0.5 * b1 * b3 * sinc_15 / (l);
-    let int_57 = -l * cos_12 + l * sinc_16;
-    let int_58 = 0.5 * b1 * b4 * sinc_20 / (l) - 0.5 * b1 * b4 * sinc_21 / (l);
-    let int_59 = -l * cos_18 + l * sinc_22;
-    let int_60 = 0.5 * b2 * b2 / (l) - 0.5 * b2 * b2 * sinc_24 / (l);
-    let int_61 = 0.5 * b2 * b3 * sinc_26 / (l) - 0.5 * b2 * b3 * sinc_27 / (l);
-    let int_62 = 0.5 * b2 * b4 * sinc_29 / (l) - 0.5 * b2 * b4 * sinc_30 / (l);
-    let int_63 = 0.5 * b3 * b3 / (l) - 0.5 * b3 * b3 * sinc_32 / (l);
-    let int_64 = 0.5 * b3 * b4 * sinc_34 / (l) - 0.5 * b3 * b4 * sinc_35 / (l);
-    let int_65 = 0.5 * b4 * b4 / (l) - 0.5 * b4 * b4 * sinc_37 / (l);
-    let int_66 = 2.0 * pi * pi / (l);
-    let int_67 = 8.0 * pi * pi / (l);
-    let int_68 = 18.0 * pi * pi / (l);
-    let int_69 = 32.0 * pi * pi / (l);
-    let int_70 = 0.5 * pi * pi / (l);
-    let int_71 = 4.5 * pi * pi / (l);
-    let int_72 = 12.5 * pi * pi / (l);
-    let int_73 = 24.5 * pi * pi / (l);
+    let int_63 = -l * cos_1 + l * sinc_3;
+    let int_64 = 0.5 * l_inv_408 * b1 * b2 * sinc_8
+        - 0.5 * l_inv_408 * b1 * b2 * sinc_10;
+    let int_65 = -l * cos_6 + l * sinc_11;
+    let int_66 = 0.5 * l_inv_408 * b1 * b3 * sinc_16
+        - 0.5 * l_inv_408 * b1 * b3 * sinc_18;
+    let int_67 = -l * cos_13 + l * sinc_19;
+    let int_68 = 0.5 * l_inv_408 * b1 * b4 * sinc_24
+        - 0.5 * l_inv_408 * b1 * b4 * sinc_26;
+    let int_69 = -l * cos_21 + l * sinc_27;
+    let int_70 = 0.5 * l_inv_408 * b2 * b2 - 0.5 * l_inv_408 * b2 * b2 * sinc_29;
+    let int_71 = 0.5 * l_inv_408 * b2 * b3 * sinc_32
+        - 0.5 * l_inv_408 * b2 * b3 * sinc_34;
+    let int_72 = 0.5 * l_inv_408 * b2 * b4 * sinc_37
+        - 0.5 * l_inv_408 * b2 * b4 * sinc_39;
+    let int_73 = 0.5 * l_inv_408 * b3 * b3 - 0.5 * l_inv_408 * b3 * b3 * sinc_41;
+    let int_74 = 0.5 * l_inv_408 * b3 * b4 * sinc_44
+        - 0.5 * l_inv_408 * b3 * b4 * sinc_46;
+    let int_75 = 0.5 * l_inv_408 * b4 * b4 - 0.5 * l_inv_408 * b4 * b4 * sinc_48;
+    let int_76 = 2.0 * l_inv_408 * pi * pi;
+    let int_77 = 8.0 * l_inv_408 * pi * pi;
+    let int_78 = 18.0 * l_inv_408 * pi * pi;
+    let int_79 = 32.0 * l_inv_408 * pi * pi;
+    let int_80 = 0.5 * l_inv_408 * pi * pi;
+    let int_81 = 4.5 * l_inv_408 * pi * pi;
+    let int_82 = 12.5 * l_inv_408 * pi * pi;
+    let int_83 = 24.5 * l_inv_408 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_74 = crate::support::sinc(0.5 * b1 - 0.5 * pi);
-    let sinc_75 = crate::support::sinc(0.5 * b1 + 0.5 * pi);
-    let int_76 = -2.0 * l * cos_1 / (pi) + 0.5 * l * sinc_74 + 0.5 * l * sinc_75;
-    let sinc_77 = crate::support::sinc(0.5 * b1 - 1.5 * pi);
-    let sinc_78 = crate::support::sinc(0.5 * b1 + 1.5 * pi);
-    let int_79 = -0.6666666666666666 * l * cos_1 / (pi) - 0.5 * l * sinc_77
-        - 0.5 * l * sinc_78;
-    let sinc_80 = crate::support::sinc(0.5 * b1 - 2.5 * pi);
-    let sinc_81 = crate::support::sinc(0.5 * b1 + 2.5 * pi);
-    let int_82 = -0.4 * l * cos_1 / (pi) + 0.5 * l * sinc_80 + 0.5 * l * sinc_81;
-    let sinc_83 = crate::support::sinc(0.5 * b1 - 3.5 * pi);
-    let sinc_84 = crate::support::sinc(0.5 * b1 + 3.5 * pi);
-    let int_85 = -0.2857142857142857 * l * cos_1 / (pi) - 0.5 * l * sinc_83
-        - 0.5 * l * sinc_84;
-    let sinc_86 = crate::support::sinc(0.5 * pi - 0.5 * b2);
-    let sinc_87 = crate::support::sinc(0.5 * pi + 0.5 * b2);
-    let int_88 = -2.0 * l * cos_6 / (pi) + 0.5 * l * sinc_86 + 0.5 * l * sinc_87;
-    let sinc_89 = crate::support::sinc(1.5 * pi - 0.5 * b2);
-    let sinc_90 = crate::support::sinc(1.5 * pi + 0.5 * b2);
-    let int_91 = -0.6666666666666666 * l * cos_6 / (pi) - 0.5 * l * sinc_89
-        - 0.5 * l * sinc_90;
-    let sinc_92 = crate::support::sinc(2.5 * pi - 0.5 * b2);
-    let sinc_93 = crate::support::sinc(2.5 * pi + 0.5 * b2);
-    let int_94 = -0.4 * l * cos_6 / (pi) + 0.5 * l * sinc_92 + 0.5 * l * sinc_93;
-    let sinc_95 = crate::support::sinc(3.5 * pi - 0.5 * b2);
-    let sinc_96 = crate::support::sinc(3.5 * pi + 0.5 * b2);
-    let int_97 = -0.2857142857142857 * l * cos_6 / (pi) - 0.5 * l * sinc_95
-        - 0.5 * l * sinc_96;
-    let sinc_98 = crate::support::sinc(0.5 * pi - 0.5 * b3);
-    let sinc_99 = crate::support::sinc(0.5 * pi + 0.5 * b3);
-    let int_100 = -2.0 * l * cos_12 / (pi) + 0.5 * l * sinc_98 + 0.5 * l * sinc_99;
-    let sinc_101 = crate::support::sinc(1.5 * pi - 0.5 * b3);
-    let sinc_102 = crate::support::sinc(1.5 * pi + 0.5 * b3);
-    let int_103 = -0.6666666666666666 * l * cos_12 / (pi) - 0.5 * l * sinc_101
-        - 0.5 * l * sinc_102;
-    let sinc_104 = crate::support::sinc(2.5 * pi - 0.5 * b3);
-    let sinc_105 = crate::support::sinc(2.5 * pi + 0.5 * b3);
-    let int_106 = -0.4 * l * cos_12 / (pi) + 0.5 * l * sinc_104 + 0.5 * l * sinc_105;
-    let sinc_107 = crate::support::sinc(3.5 * pi - 0.5 * b3);
-    let sinc_108 = crate::support::sinc(3.5 * pi + 0.5 * b3);
-    let int_109 = -0.2857142857142857 * l * cos_12 / (pi) - 0.5 * l * sinc_107
-        - 0.5 * l * sinc_108;
-    let sinc_110 = crate::support::sinc(0.5 * pi - 0.5 * b4);
-    let sinc_111 = crate::support::sinc(0.5 * pi + 0.5 * b4);
-    let int_112 = -2.0 * l * cos_18 / (pi) + 0.5 * l * sinc_110 + 0.5 * l * sinc_111;
-    let sinc_113 = crate::support::sinc(1.5 * pi - 0.5 * b4);
-    let sinc_114 = crate::support::sinc(1.5 * pi + 0.5 * b4);
-    let int_115 = -0.6666666666666666 * l * cos_18 / (pi) - 0.5 * l * sinc_113
-        - 0.5 * l * sinc_114;
-    let sinc_116 = crate::support::sinc(2.5 * pi - 0.5 * b4);
-    let sinc_117 = crate::support::sinc(2.5 * pi + 0.5 * b4);
-    let int_118 = -0.4 * l * cos_18 / (pi) + 0.5 * l * sinc_116 + 0.5 * l * sinc_117;
-    let sinc_119 = crate::support::sinc(3.5 * pi - 0.5 * b4);
-    let sinc_120 = crate::support::sinc(3.5 * pi + 0.5 * b4);
-    let int_121 = -0.2857142857142857 * l * cos_18 / (pi) - 0.5 * l * sinc_119
-        - 0.5 * l * sinc_120;
+    let sinc_84 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos_1);
+    let sinc_85 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos_1);
+    let int_86 = -2.0 * l * pi_inv_409 * cos_1 + 0.5 * l * sinc_84 + 0.5 * l * sinc_85;
+    let sinc_87 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos_1);
+    let sinc_88 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos_1);
+    let int_89 = -0.6666666666666666 * l * pi_inv_409 * cos_1 - 0.5 * l * sinc_87
+        - 0.5 * l * sinc_88;
+    let sinc_90 = crate::support::sinc_from(0.5 * b1 - 2.5 * pi, -cos_1);
+    let sinc_91 = crate::support::sinc_from(0.5 * b1 + 2.5 * pi, cos_1);
+    let int_92 = -0.4 * l * pi_inv_409 * cos_1 + 0.5 * l * sinc_90 + 0.5 * l * sinc_91;
+    let sinc_93 = crate::support::sinc_from(0.5 * b1 - 3.5 * pi, cos_1);
+    let sinc_94 = crate::support::sinc_from(0.5 * b1 + 3.5 * pi, -cos_1);
+    let int_95 = -0.2857142857142857 * l * pi_inv_409 * cos_1 - 0.5 * l * sinc_93
+        - 0.5 * l * sinc_94;
+    let sinc_96 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_6);
+    let sinc_97 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_6);
+    let int_98 = -2.0 * l * pi_inv_409 * cos_6 + 0.5 * l * sinc_96 + 0.5 * l * sinc_97;
+    let sinc_99 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_6);
+    let sinc_100 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_6);
+    let int_101 = -0.6666666666666666 * l * pi_inv_409 * cos_6 - 0.5 * l * sinc_99
+        - 0.5 * l * sinc_100;
+    let sinc_102 = crate::support::sinc_from(2.5 * pi - 0.5 * b2, cos_6);
+    let sinc_103 = crate::support::sinc_from(2.5 * pi + 0.5 * b2, cos_6);
+    let int_104 = -0.4 * l * pi_inv_409 * cos_6 + 0.5 * l * sinc_102
+        + 0.5 * l * sinc_103;
+    let sinc_105 = crate::support::sinc_from(3.5 * pi - 0.5 * b2, -cos_6);
+    let sinc_106 = crate::support::sinc_from(3.5 * pi + 0.5 * b2, -cos_6);
+    let int_107 = -0.2857142857142857 * l * pi_inv_409 * cos_6 - 0.5 * l * sinc_105
+        - 0.5 * l * sinc_106;
+    let sinc_108 = crate::support::sinc_from(0.5 * pi - 0.5 * b3, cos_13);
+    let sinc_109 = crate::support::sinc_from(0.5 * pi + 0.5 * b3, cos_13);
+    let int_110 = -2.0 * l * pi_inv_409 * cos_13 + 0.5 * l * sinc_108
+        + 0.5 * l * sinc_109;
+    let sinc_111 = crate::support::sinc_from(1.5 * pi - 0.5 * b3, -cos_13);
+    let sinc_112 = crate::support::sinc_from(1.5 * pi + 0.5 * b3, -cos_13);
+    let int_113 = -0.6666666666666666 * l * pi_inv_409 * cos_13 - 0.5 * l * sinc_111
+        - 0.5 * l * sinc_112;
+    let sinc_114 = crate::support::sinc_from(2.5 * pi - 0.5 * b3, cos_13);
+    let sinc_115 = crate::support::sinc_from(2.5 * pi + 0.5 * b3, cos_13);
+    let int_116 = -0.4 * l * pi_inv_409 * cos_13 + 0.5 * l * sinc_114
+        + 0.5 * l * sinc_115;
+    let sinc_117 = crate::support::sinc_from(3.5 * pi - 0.5 * b3, -cos_13);
+    let sinc_118 = crate::support::sinc_from(3.5 * pi + 0.5 * b3, -cos_13);
+    let int_119 = -0.2857142857142857 * l * pi_inv_409 * cos_13 - 0.5 * l * sinc_117
+        - 0.5 * l * sinc_118;
+    let sinc_120 = crate::support::sinc_from(0.5 * pi - 0.5 * b4, cos_21);
+    let sinc_121 = crate::support::sinc_from(0.5 * pi + 0.5 * b4, cos_21);
+    let int_122 = -2.0 * l * pi_inv_409 * cos_21 + 0.5 * l * sinc_120
+        + 0.5 * l * sinc_121;
+    let sinc_123 = crate::support::sinc_from(1.5 * pi - 0.5 * b4, -cos_21);
+    let sinc_124 = crate::support::sinc_from(1.5 * pi + 0.5 * b4, -cos_21);
+    let int_125 = -0.6666666666666666 * l * pi_inv_409 * cos_21 - 0.5 * l * sinc_123
+        - 0.5 * l * sinc_124;
+    let sinc_126 = crate::support::sinc_from(2.5 * pi - 0.5 * b4, cos_21);
+    let sinc_127 = crate::support::sinc_from(2.5 * pi + 0.5 * b4, cos_21);
+    let int_128 = -0.4 * l * pi_inv_409 * cos_21 + 0.5 * l * sinc_126
+        + 0.5 * l * sinc_127;
+    let sinc_129 = crate::support::sinc_from(3.5 * pi - 0.5 * b4, -cos_21);
+    let sinc_130 = crate::support::sinc_from(3.5 * pi + 0.5 * b4, -cos_21);
+    let int_131 = -0.2857142857142857 * l * pi_inv_409 * cos_21 - 0.5 * l * sinc_129
+        - 0.5 * l * sinc_130;
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_122 = crate::support::ep_real(0, -l * kappa * sqrt_40);
-    let ep_123 = crate::support::ep(
+    let ep_132 = crate::support::ep_real_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, b1),
+        -l * kappa * sqrt_51,
+        exp_53.exp,
+        exp_53.exp_m1,
     );
-    let int_124 = -2.0 * l * cos_1 * P_w1 / (pi)
-        + 2.0 * l * cos_1 * G_w1 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_1 * G_w1 * ep_123.re / (expm1_42)
-        - 2.0 * l * sin_2 * G_w1 * ep_123.im / (expm1_42) + 0.5 * l * P_w1 * sinc_74
-        + 0.5 * l * P_w1 * sinc_75;
-    let int_125 = -0.6666666666666666 * l * cos_1 * P_w3 / (pi)
-        + 2.0 * l * cos_1 * G_w3 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_1 * G_w3 * ep_123.re / (expm1_42)
-        - 2.0 * l * sin_2 * G_w3 * ep_123.im / (expm1_42) - 0.5 * l * P_w3 * sinc_77
-        - 0.5 * l * P_w3 * sinc_78;
-    let int_126 = -0.4 * l * cos_1 * P_w5 / (pi)
-        + 2.0 * l * cos_1 * G_w5 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_1 * G_w5 * ep_123.re / (expm1_42)
-        - 2.0 * l * sin_2 * G_w5 * ep_123.im / (expm1_42) + 0.5 * l * P_w5 * sinc_80
-        + 0.5 * l * P_w5 * sinc_81;
-    let int_127 = -0.2857142857142857 * l * cos_1 * P_w7 / (pi)
-        + 2.0 * l * cos_1 * G_w7 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_1 * G_w7 * ep_123.re / (expm1_42)
-        - 2.0 * l * sin_2 * G_w7 * ep_123.im / (expm1_42) - 0.5 * l * P_w7 * sinc_83
-        - 0.5 * l * P_w7 * sinc_84;
-    let ep_128 = crate::support::ep(
+    let ep_133 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, b2),
+        -l * kappa * sqrt_51,
+        b1,
+        exp_53.exp,
+        exp_53.exp_m1,
+        sin_2,
+        cos_1,
     );
-    let int_129 = -2.0 * l * cos_6 * P_w1 / (pi)
-        + 2.0 * l * cos_6 * G_w1 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_6 * G_w1 * ep_128.re / (expm1_42)
-        - 2.0 * l * sin_7 * G_w1 * ep_128.im / (expm1_42) + 0.5 * l * P_w1 * sinc_86
-        + 0.5 * l * P_w1 * sinc_87;
-    let int_130 = -0.6666666666666666 * l * cos_6 * P_w3 / (pi)
-        + 2.0 * l * cos_6 * G_w3 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_6 * G_w3 * ep_128.re / (expm1_42)
-        - 2.0 * l * sin_7 * G_w3 * ep_128.im / (expm1_42) - 0.5 * l * P_w3 * sinc_89
-        - 0.5 * l * P_w3 * sinc_90;
-    let int_131 = -0.4 * l * cos_6 * P_w5 / (pi)
-        + 2.0 * l * cos_6 * G_w5 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_6 * G_w5 * ep_128.re / (expm1_42)
-        - 2.0 * l * sin_7 * G_w5 * ep_128.im / (expm1_42) + 0.5 * l * P_w5 * sinc_92
-        + 0.5 * l * P_w5 * sinc_93;
-    let int_132 = -0.2857142857142857 * l * cos_6 * P_w7 / (pi)
-        + 2.0 * l * cos_6 * G_w7 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_6 * G_w7 * ep_128.re / (expm1_42)
-        - 2.0 * l * sin_7 * G_w7 * ep_128.im / (expm1_42) - 0.5 * l * P_w7 * sinc_95
-        - 0.5 * l * P_w7 * sinc_96;
-    let ep_133 = crate::support::ep(
+    let int_134 = -2.0 * l * pi_inv_409 * cos_1 * P_w1
+        + 2.0 * l * cos_1 * G_w1 * exp_53_exp_m1_inv_411 * ep_132
+        - 2.0 * l * cos_1 * G_w1 * exp_53_exp_m1_inv_411 * ep_133.re
+        - 2.0 * l * sin_2 * G_w1 * exp_53_exp_m1_inv_411 * ep_133.im
+        + 0.5 * l * P_w1 * sinc_84 + 0.5 * l * P_w1 * sinc_85;
+    let int_135 = -0.6666666666666666 * l * pi_inv_409 * cos_1 * P_w3
+        + 2.0 * l * cos_1 * exp_53_exp_m1_inv_411 * G_w3 * ep_132
+        - 2.0 * l * cos_1 * exp_53_exp_m1_inv_411 * G_w3 * ep_133.re
+        - 2.0 * l * sin_2 * exp_53_exp_m1_inv_411 * G_w3 * ep_133.im
+        - 0.5 * l * P_w3 * sinc_87 - 0.5 * l * P_w3 * sinc_88;
+    let int_136 = -0.4 * l * pi_inv_409 * cos_1 * P_w5
+        + 2.0 * l * cos_1 * exp_53_exp_m1_inv_411 * G_w5 * ep_132
+        - 2.0 * l * cos_1 * exp_53_exp_m1_inv_411 * G_w5 * ep_133.re
+        - 2.0 * l * sin_2 * exp_53_exp_m1_inv_411 * G_w5 * ep_133.im
+        + 0.5 * l * P_w5 * sinc_90 + 0.5 * l * P_w5 * sinc_91;
+    let int_137 = -0.2857142857142857 * l * pi_inv_409 * cos_1 * P_w7
+        + 2.0 * l * cos_1 * exp_53_exp_m1_inv_411 * G_w7 * ep_132
+        - 2.0 * l * cos_1 * exp_53_exp_m1_inv_411 * G_w7 * ep_133.re
+        - 2.0 * l * sin_2 * exp_53_exp_m1_inv_411 * G_w7 * ep_133.im
+        - 0.5 * l * P_w7 * sinc_93 - 0.5 * l * P_w7 * sinc_94;
+    let ep_138 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, b3),
+        -l * kappa * sqrt_51,
+        b2,
+        exp_53.exp,
+        exp_53.exp_m1,
+        sin_7,
+        cos_6,
     );
-    let int_134 = -2.0 * l * cos_12 * P_w1 / (pi)
-        + 2.0 * l * cos_12 * G_w1 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_12 * G_w1 * ep_133.re / (expm1_42)
-        - 2.0 * l * sin_13 * G_w1 * ep_133.im / (expm1_42) + 0.5 * l * P_w1 * sinc_98
-        + 0.5 * l * P_w1 * sinc_99;
-    let int_135 = -0.6666666666666666 * l * cos_12 * P_w3 / (pi)
-        + 2.0 * l * cos_12 * G_w3 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_12 * G_w3 * ep_133.re / (expm1_42)
-        - 2.0 * l * sin_13 * G_w3 * ep_133.im / (expm1_42) - 0.5 * l * P_w3 * sinc_101
-        - 0.5 * l * P_w3 * sinc_102;
-    let int_136 = -0.4 * l * cos_12 * P_w5 / (pi)
-        + 2.0 * l * cos_12 * G_w5 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_12 * G_w5 * ep_133.re / (expm1_42)
-        - 2.0 * l * sin_13 * G_w5 * ep_133.im / (expm1_42) + 0.5 * l * P_w5 * sinc_104
-        + 0.5 * l * P_w5 * sinc_105;
-    let int_137 = -0.2857142857142857 * l * cos_12 * P_w7 / (pi)
-        + 2.0 * l * cos_12 * G_w7 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_12 * G_w7 * ep_133.re / (expm1_42)
-        - 2.0 * l * sin_13 * G_w7 * ep_133.im / (expm1_42) - 0.5 * l * P_w7 * sinc_107
-        - 0.5 * l * P_w7 * sinc_108;
-    let ep_138 = crate::support::ep(
+    let int_139 = -2.0 * l * pi_inv_409 * cos_6 * P_w1
+        + 2.0 * l * cos_6 * G_w1 * exp_53_exp_m1_inv_411 * ep_132
+        - 2.0 * l * cos_6 * G_w1 * exp_53_exp_m1_inv_411 * ep_138.re
+        - 2.0 * l * sin_7 * G_w1 * exp_53_exp_m1_inv_411 * ep_138.im
+        + 0.5 * l * P_w1 * sinc_96 + 0.5 * l * P_w1 * sinc_97;
+    let int_140 = -0.6666666666666666 * l * pi_inv_409 * cos_6 * P_w3
+        + 2.0 * l * cos_6 * exp_53_exp_m1_inv_411 * G_w3 * ep_132
+        - 2.0 * l * cos_6 * exp_53_exp_m1_inv_411 * G_w3 * ep_138.re
+        - 2.0 * l * sin_7 * exp_53_exp_m1_inv_411 * G_w3 * ep_138.im
+        - 0.5 * l * P_w3 * sinc_99 - 0.5 * l * P_w3 * sinc_100;
+    let int_141 = -0.4 * l * pi_inv_409 * cos_6 * P_w5
+        + 2.0 * l * cos_6 * exp_53_exp_m1_inv_411 * G_w5 * ep_132
+        - 2.0 * l * cos_6 * exp_53_exp_m1_inv_411 * G_w5 * ep_138.re
+        - 2.0 * l * sin_7 * exp_53_exp_m1_inv_411 * G_w5 * ep_138.im
+        + 0.5 * l * P_w5 * sinc_102 + 0.5 * l * P_w5 * sinc_103;
+    let int_142 = -0.2857142857142857 * l * pi_inv_409 * cos_6 * P_w7
+        + 2.0 * l * cos_6 * exp_53_exp_m1_inv_411 * G_w7 * ep_132
+        - 2.0 * l * cos_6 * exp_53_exp_m1_inv_411 * G_w7 * ep_138.re
+        - 2.0 * l * sin_7 * exp_53_exp_m1_inv_411 * G_w7 * ep_138.im
+        - 0.5 * l * P_w7 * sinc_105 - 0.5 * l * P_w7 * sinc_106;
+    let ep_143 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, b4),
+        -l * kappa * sqrt_51,
+        b3,
+        exp_53.exp,
+        exp_53.exp_m1,
+        sin_14,
+        cos_13,
     );
-    let int_139 = -2.0 * l * cos_18 * P_w1 / (pi)
-        + 2.0 * l * cos_18 * G_w1 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_18 * G_w1 * ep_138.re / (expm1_42)
-        - 2.0 * l * sin_19 * G_w1 * ep_138.im / (expm1_42) + 0.5 * l * P_w1 * sinc_110
-        + 0.5 * l * P_w1 * sinc_111;
-    let int_140 = -0.6666666666666666 * l * cos_18 * P_w3 / (pi)
-        + 2.0 * l * cos_18 * G_w3 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_18 * G_w3 * ep_138.re / (expm1_42)
-        - 2.0 * l * sin_19 * G_w3 * ep_138.im / (expm1_42) - 0.5 * l * P_w3 * sinc_113
-        - 0.5 * l * P_w3 * sinc_114;
-    let int_141 = -0.4 * l * cos_18 * P_w5 / (pi)
-        + 2.0 * l * cos_18 * G_w5 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_18 * G_w5 * ep_138.re / (expm1_42)
-        - 2.0 * l * sin_19 * G_w5 * ep_138.im / (expm1_42) + 0.5 * l * P_w5 * sinc_116
-        + 0.5 * l * P_w5 * sinc_117;
-    let int_142 = -0.2857142857142857 * l * cos_18 * P_w7 / (pi)
-        + 2.0 * l * cos_18 * G_w7 * ep_122 / (expm1_42)
-        - 2.0 * l * cos_18 * G_w7 * ep_138.re / (expm1_42)
-        - 2.0 * l * sin_19 * G_w7 * ep_138.im / (expm1_42) - 0.5 * l * P_w7 * sinc_119
-        - 0.5 * l * P_w7 * sinc_120;
-    let ep_143 = crate::support::ep(
+    let int_144 = -2.0 * l * pi_inv_409 * cos_13 * P_w1
+        + 2.0 * l * cos_13 * G_w1 * exp_53_exp_m1_inv_411 * ep_132
+        - 2.0 * l * cos_13 * G_w1 * exp_53_exp_m1_inv_411 * ep_143.re
+        - 2.0 * l * sin_14 * G_w1 * exp_53_exp_m1_inv_411 * ep_143.im
+        + 0.5 * l * P_w1 * sinc_108 + 0.5 * l * P_w1 * sinc_109;
+    let int_145 = -0.6666666666666666 * l * pi_inv_409 * cos_13 * P_w3
+        + 2.0 * l * cos_13 * exp_53_exp_m1_inv_411 * G_w3 * ep_132
+        - 2.0 * l * cos_13 * exp_53_exp_m1_inv_411 * G_w3 * ep_143.re
+        - 2.0 * l * sin_14 * exp_53_exp_m1_inv_411 * G_w3 * ep_143.im
+        - 0.5 * l * P_w3 * sinc_111 - 0.5 * l * P_w3 * sinc_112;
+    let int_146 = -0.4 * l * pi_inv_409 * cos_13 * P_w5
+        + 2.0 * l * cos_13 * exp_53_exp_m1_inv_411 * G_w5 * ep_132
+        - 2.0 * l * cos_13 * exp_53_exp_m1_inv_411 * G_w5 * ep_143.re
+        - 2.0 * l * sin_14 * exp_53_exp_m1_inv_411 * G_w5 * ep_143.im
+        + 0.5 * l * P_w5 * sinc_114 + 0.5 * l * P_w5 * sinc_115;
+    let int_147 = -0.2857142857142857 * l * pi_inv_409 * cos_13 * P_w7
+        + 2.0 * l * cos_13 * exp_53_exp_m1_inv_411 * G_w7 * ep_132
+        - 2.0 * l * cos_13 * exp_53_exp_m1_inv_411 * G_w7 * ep_143.re
+        - 2.0 * l * sin_14 * exp_53_exp_m1_inv_411 * G_w7 * ep_143.im
+        - 0.5 * l * P_w7 * sinc_117 - 0.5 * l * P_w7 * sinc_118;
+    let ep_148 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, 2.0 * pi),
+        -l * kappa * sqrt_51,
+        b4,
+        exp_53.exp,
+        exp_53.exp_m1,
+        sin_22,
+        cos_21,
     );
-    let int_144 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_45 * ep_143.im;
-    let int_145 = 2.0 * l * inv_45 * G_w4 * ep_143.im;
-    let int_146 = 2.0 * l * inv_45 * G_w6 * ep_143.im;
-    let int_147 = 2.0 * l * inv_45 * G_w8 * ep_143.im;
-    let ep_148 = crate::support::ep(
+    let int_149 = -2.0 * l * pi_inv_409 * cos_21 * P_w1
+        + 2.0 * l * cos_21 * G_w1 * exp_53_exp_m1_inv_411 * ep_132
+        - 2.0 * l * cos_21 * G_w1 * exp_53_exp_m1_inv_411 * ep_148.re
+        - 2.0 * l * sin_22 * G_w1 * exp_53_exp_m1_inv_411 * ep_148.im
+        + 0.5 * l * P_w1 * sinc_120 + 0.5 * l * P_w1 * sinc_121;
+    let int_150 = -0.6666666666666666 * l * pi_inv_409 * cos_21 * P_w3
+        + 2.0 * l * cos_21 * exp_53_exp_m1_inv_411 * G_w3 * ep_132
+        - 2.0 * l * cos_21 * exp_53_exp_m1_inv_411 * G_w3 * ep_148.re
+        - 2.0 * l * sin_22 * exp_53_exp_m1_inv_411 * G_w3 * ep_148.im
+        - 0.5 * l * P_w3 * sinc_123 - 0.5 * l * P_w3 * sinc_124;
+    let int_151 = -0.4 * l * pi_inv_409 * cos_21 * P_w5
+        + 2.0 * l * cos_21 * exp_53_exp_m1_inv_411 * G_w5 * ep_132
+        - 2.0 * l * cos_21 * exp_53_exp_m1_inv_411 * G_w5 * ep_148.re
+        - 2.0 * l * sin_22 * exp_53_exp_m1_inv_411 * G_w5 * ep_148.im
+        + 0.5 * l * P_w5 * sinc_126 + 0.5 * l * P_w5 * sinc_127;
+    let int_152 = -0.2857142857142857 * l * pi_inv_409 * cos_21 * P_w7
+        + 2.0 * l * cos_21 * exp_53_exp_m1_inv_411 * G_w7 * ep_132
+        - 2.0 * l * cos_21 * exp_53_exp_m1_inv_411 * G_w7 * ep_148.re
+        - 2.0 * l * sin_22 * exp_53_exp_m1_inv_411 * G_w7 * ep_148.im
+        - 0.5 * l * P_w7 * sinc_129 - 0.5 * l * P_w7 * sinc_130;
+    let ep_153 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, 4.0 * pi),
+        -l * kappa * sqrt_51,
+        2.0 * pi,
+        exp_53.exp,
+        exp_53.exp_m1,
+        0.0,
+        -1.0,
     );
-    let int_149 = 2.0 * l * G_w2 * inv_45 * ep_148.im;
-    let int_150 = 2.0 * l * inv_45 * G_w4 * ep_148.im + 0.5 * l * P_w4;
-    let int_151 = 2.0 * l * inv_45 * G_w6 * ep_148.im;
-    let int_152 = 2.0 * l * inv_45 * G_w8 * ep_148.im;
-    let ep_153 = crate::support::ep(
+    let int_154 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_55 * ep_153.im;
+    let int_155 = 2.0 * l * inv_55 * G_w4 * ep_153.im;
+    let int_156 = 2.0 * l * inv_55 * G_w6 * ep_153.im;
+    let int_157 = 2.0 * l * inv_55 * G_w8 * ep_153.im;
+    let ep_158 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, 6.0 * pi),
+        -l * kappa * sqrt_51,
+        4.0 * pi,
+        exp_53.exp,
+        exp_53.exp_m1,
+        0.0,
+        1.0,
     );
-    let int_154 = 2.0 * l * G_w2 * inv_45 * ep_153.im;
-    let int_155 = 2.0 * l * inv_45 * G_w4 * ep_153.im;
-    let int_156 = 2.0 * l * inv_45 * G_w6 * ep_153.im + 0.5 * l * P_w6;
-    let int_157 = 2.0 * l * inv_45 * G_w8 * ep_153.im;
-    let ep_158 = crate::support::ep(
+    let int_159 = 2.0 * l * G_w2 * inv_55 * ep_158.im;
+    let int_160 = 2.0 * l * inv_55 * G_w4 * ep_158.im + 0.5 * l * P_w4;
+    let int_161 = 2.0 * l * inv_55 * G_w6 * ep_158.im;
+    let int_162 = 2.0 * l * inv_55 * G_w8 * ep_158.im;
+    let ep_163 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, 8.0 * pi),
+        -l * kappa * sqrt_51,
+        6.0 * pi,
+        exp_53.exp,
+        exp_53.exp_m1,
+        0.0,
+        -1.0,
     );
-    let int_159 = 2.0 * l * G_w2 * inv_45 * ep_158.im;
-    let int_160 = 2.0 * l * inv_45 * G_w4 * ep_158.im;
-    let int_161 = 2.0 * l * inv_45 * G_w6 * ep_158.im;
-    let int_162 = 2.0 * l * inv_45 * G_w8 * ep_158.im + 0.5 * l * P_w8;
+    let int_164 = 2.0 * l * G_w2 * inv_55 * ep_163.im;
+    let int_165 = 2.0 * l * inv_55 * G_w4 * ep_163.im;
+    let int_166 = 2.0 * l * inv_55 * G_w6 * ep_163.im + 0.5 * l * P_w6;
+    let int_167 = 2.0 * l * inv_55 * G_w8 * ep_163.im;
+    let ep_168 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_51,
+        8.0 * pi,
+        exp_53.exp,
+        exp_53.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_169 = 2.0 * l * G_w2 * inv_55 * ep_168.im;
+    let int_170 = 2.0 * l * inv_55 * G_w4 * ep_168.im;
+    let int_171 = 2.0 * l * inv_55 * G_w6 * ep_168.im;
+    let int_172 = 2.0 * l * inv_55 * G_w8 * ep_168.im + 0.5 * l * P_w8;
     let c3th = inputs.aero.c3th;
-    let ep_163 = crate::support::ep(
+    let ep_173 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, pi),
+        -l * kappa * sqrt_51,
+        pi,
+        exp_53.exp,
+        exp_53.exp_m1,
+        1.0,
+        0.0,
     );
-    let int_164 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * ep_163.im / (expm1_42);
-    let int_165 = -2.0 * l * G_w3 * ep_163.im / (expm1_42);
-    let int_166 = -2.0 * l * G_w5 * ep_163.im / (expm1_42);
-    let int_167 = -2.0 * l * G_w7 * ep_163.im / (expm1_42);
-    let ep_168 = crate::support::ep(
+    let int_174 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_53_exp_m1_inv_411 * ep_173.im;
+    let int_175 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w3 * ep_173.im;
+    let int_176 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w5 * ep_173.im;
+    let int_177 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w7 * ep_173.im;
+    let ep_178 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, 3.0 * pi),
+        -l * kappa * sqrt_51,
+        3.0 * pi,
+        exp_53.exp,
+        exp_53.exp_m1,
+        -1.0,
+        0.0,
     );
-    let int_169 = -2.0 * l * G_w1 * ep_168.im / (expm1_42);
-    let int_170 = -2.0 * l * G_w3 * ep_168.im / (expm1_42) + 0.5 * l * P_w3;
-    let int_171 = -2.0 * l * G_w5 * ep_168.im / (expm1_42);
-    let int_172 = -2.0 * l * G_w7 * ep_168.im / (expm1_42);
-    let ep_173 = crate::support::ep(
+    let int_179 = -2.0 * l * G_w1 * exp_53_exp_m1_inv_411 * ep_178.im;
+    let int_180 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w3 * ep_178.im + 0.5 * l * P_w3;
+    let int_181 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w5 * ep_178.im;
+    let int_182 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w7 * ep_178.im;
+    let ep_183 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, 5.0 * pi),
+        -l * kappa * sqrt_51,
+        5.0 * pi,
+        exp_53.exp,
+        exp_53.exp_m1,
+        1.0,
+        0.0,
     );
-    let int_174 = -2.0 * l * G_w1 * ep_173.im / (expm1_42);
-    let int_175 = -2.0 * l * G_w3 * ep_173.im / (expm1_42);
-    let int_176 = -2.0 * l * G_w5 * ep_173.im / (expm1_42) + 0.5 * l * P_w5;
-    let int_177 = -2.0 * l * G_w7 * ep_173.im / (expm1_42);
-    let ep_178 = crate::support::ep(
+    let int_184 = -2.0 * l * G_w1 * exp_53_exp_m1_inv_411 * ep_183.im;
+    let int_185 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w3 * ep_183.im;
+    let int_186 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w5 * ep_183.im + 0.5 * l * P_w5;
+    let int_187 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w7 * ep_183.im;
+    let ep_188 = crate::support::ep_from(
         0,
-        crate::support::C64::new(-l * kappa * sqrt_40, 7.0 * pi),
+        -l * kappa * sqrt_51,
+        7.0 * pi,
+        exp_53.exp,
+        exp_53.exp_m1,
+        -1.0,
+        0.0,
     );
-    let int_179 = -2.0 * l * G_w1 * ep_178.im / (expm1_42);
-    let int_180 = -2.0 * l * G_w3 * ep_178.im / (expm1_42);
-    let int_181 = -2.0 * l * G_w5 * ep_178.im / (expm1_42);
-    let int_182 = -2.0 * l * G_w7 * ep_178.im / (expm1_42) + 0.5 * l * P_w7;
+    let int_189 = -2.0 * l * G_w1 * exp_53_exp_m1_inv_411 * ep_188.im;
+    let int_190 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w3 * ep_188.im;
+    let int_191 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w5 * ep_188.im;
+    let int_192 = -2.0 * l * exp_53_exp_m1_inv_411 * G_w7 * ep_188.im + 0.5 * l * P_w7;
     let xi = inputs.damping;
     let m_0_0 = m * int_5;
-    let k_0_0 = kappa * kappa * EA * int_53 * int_53 / (l) + T * int_52;
-    let sqrt_183 = (m_0_0 * k_0_0).sqrt();
-    let m_1_1 = m * int_25;
-    let k_1_1 = kappa * kappa * EA * int_55 * int_55 / (l) + T * int_60;
-    let sqrt_184 = (m_1_1 * k_1_1).sqrt();
-    let m_2_2 = m * int_33;
-    let k_2_2 = kappa * kappa * EA * int_57 * int_57 / (l) + T * int_63;
-    let sqrt_185 = (m_2_2 * k_2_2).sqrt();
-    let m_3_3 = m * int_38;
-    let k_3_3 = kappa * kappa * EA * int_59 * int_59 / (l) + T * int_65;
-    let sqrt_186 = (m_3_3 * k_3_3).sqrt();
-    let m_4_4 = m * int_39;
-    let k_4_4 = T * int_66;
-    let sqrt_187 = (m_4_4 * k_4_4).sqrt();
-    let k_5_5 = T * int_67;
-    let sqrt_188 = (m_4_4 * k_5_5).sqrt();
-    let k_6_6 = T * int_68;
-    let sqrt_189 = (m_4_4 * k_6_6).sqrt();
-    let k_7_7 = T * int_69;
-    let sqrt_190 = (m_4_4 * k_7_7).sqrt();
-    let k_8_8 = T * int_70;
-    let sqrt_191 = (m_4_4 * k_8_8).sqrt();
-    let k_10_10 = T * int_71;
-    let sqrt_192 = (m_4_4 * k_10_10).sqrt();
-    let k_12_12 = T * int_72;
-    let sqrt_193 = (m_4_4 * k_12_12).sqrt();
-    let k_14_14 = T * int_73;
-    let sqrt_194 = (m_4_4 * k_14_14).sqrt();
-    let m_0_1 = m * int_11;
-    let m_0_2 = m * int_17;
-    let m_0_3 = m * int_23;
-    let m_1_2 = m * int_28;
-    let m_1_3 = m * int_31;
-    let m_2_3 = m * int_36;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_183;
-    let c_0_1 = -int_11 * c2v;
-    let c_0_2 = -int_17 * c2v;
-    let c_0_3 = -int_23 * c2v;
-    let c_0_8 = -c2w * int_76;
-    let c_0_10 = -c2w * int_79;
-    let c_0_12 = -c2w * int_82;
-    let c_0_14 = -c2w * int_85;
-    let c_1_1 = -int_25 * c2v + 2.0 * xi * sqrt_184;
-    let c_1_2 = -int_28 * c2v;
-    let c_1_3 = -int_31 * c2v;
-    let c_1_8 = -c2w * int_88;
-    let c_1_10 = -c2w * int_91;
-    let c_1_12 = -c2w * int_94;
-    let c_1_14 = -c2w * int_97;
-    let c_2_2 = -int_33 * c2v + 2.0 * xi * sqrt_185;
-    let c_2_3 = -int_36 * c2v;
-    let c_2_8 = -c2w * int_100;
-    let c_2_10 = -c2w * int_103;
-    let c_2_12 = -c2w * int_106;
-    let c_2_14 = -c2w * int_109;
-    let c_3_3 = -int_38 * c2v + 2.0 * xi * sqrt_186;
-    let c_3_8 = -c2w * int_112;
-    let c_3_10 = -c2w * int_115;
-    let c_3_12 = -c2w * int_118;
-    let c_3_14 = -c2w * int_121;
-    let c_4_4 = -int_39 * c2v + 2.0 * xi * sqrt_187;
-    let c_4_9 = -int_39 * c2w;
-    let c_5_5 = -int_39 * c2v + 2.0 * xi * sqrt_188;
-    let c_6_6 = -int_39 * c2v + 2.0 * xi * sqrt_189;
-    let c_7_7 = -int_39 * c2v + 2.0 * xi * sqrt_190;
-    let c_8_0 = -int_76 * c3v;
-    let c_8_1 = -int_88 * c3v;
-    let c_8_2 = -int_100 * c3v;
-    let c_8_3 = -int_112 * c3v;
-    let c_8_8 = -int_39 * c3w + 2.0 * xi * sqrt_191;
-    let c_9_4 = -int_39 * c3v;
-    let c_9_9 = -int_39 * c3w + 2.0 * xi * sqrt_187;
-    let c_10_0 = -int_79 * c3v;
-    let c_10_1 = -int_91 * c3v;
-    let c_10_2 = -int_103 * c3v;
-    let c_10_3 = -int_115 * c3v;
-    let c_10_10 = -int_39 * c3w + 2.0 * xi * sqrt_192;
-    let c_11_11 = -int_39 * c3w + 2.0 * xi * sqrt_188;
-    let c_12_0 = -int_82 * c3v;
-    let c_12_1 = -int_94 * c3v;
-    let c_12_2 = -int_106 * c3v;
-    let c_12_3 = -int_118 * c3v;
-    let c_12_12 = -int_39 * c3w + 2.0 * xi * sqrt_193;
-    let c_13_13 = -int_39 * c3w + 2.0 * xi * sqrt_189;
-    let c_14_0 = -int_85 * c3v;
-    let c_14_1 = -int_97 * c3v;
-    let c_14_2 = -int_109 * c3v;
-    let c_14_3 = -int_121 * c3v;
-    let c_14_14 = -int_39 * c3w + 2.0 * xi * sqrt_194;
-    let c_15_15 = -int_39 * c3w + 2.0 * xi * sqrt_190;
-    let k_0_1 = kappa * kappa * EA * int_53 * int_55 / (l) + T * int_54;
-    let k_0_2 = kappa * kappa * EA * int_53 * int_57 / (l) + T * int_56;
-    let k_0_3 = kappa * kappa * EA * int_53 * int_59 / (l) + T * int_58;
-    let k_1_2 = kappa * kappa * EA * int_55 * int_57 / (l) + T * int_61;
-    let k_1_3 = kappa * kappa * EA * int_55 * int_59 / (l) + T * int_62;
-    let k_2_3 = kappa * kappa * EA * int_57 * int_59 / (l) + T * int_64;
-    let h_0_8 = -c2th * int_124;
-    let h_0_10 = -c2th * int_125;
-    let h_0_12 = -c2th * int_126;
-    let h_0_14 = -c2th * int_127;
-    let h_1_8 = -c2th * int_129;
-    let h_1_10 = -c2th * int_130;
-    let h_1_12 = -c2th * int_131;
-    let h_1_14 = -c2th * int_132;
-    let h_2_8 = -c2th * int_134;
-    let h_2_10 = -c2th * int_135;
-    let h_2_12 = -c2th * int_136;
-    let h_2_14 = -c2th * int_137;
-    let h_3_8 = -c2th * int_139;
-    let h_3_10 = -c2th * int_140;
-    let h_3_12 = -c2th * int_141;
-    let h_3_14 = -c2th * int_142;
-    let h_4_9 = -c2th * int_144;
-    let h_4_11 = -c2th * int_145;
-    let h_4_13 = -c2th * int_146;
-    let h_4_15 = -c2th * int_147;
-    let h_5_9 = -c2th * int_149;
-    let h_5_11 = -c2th * int_150;
-    let h_5_13 = -c2th * int_151;
-    let h_5_15 = -c2th * int_152;
-    let h_6_9 = -c2th * int_154;
-    let h_6_11 = -c2th * int_155;
-    let h_6_13 = -c2th * int_156;
-    let h_6_15 = -c2th * int_157;
-    let h_7_9 = -c2th * int_159;
-    let h_7_11 = -c2th * int_160;
-    let h_7_13 = -c2th * int_161;
-    let h_7_15 = -c2th * int_162;
-    let h_8_8 = -c3th * int_164;
-    let h_8_10 = -c3th * int_165;
-    let h_8_12 = -c3th * int_166;
-    let h_8_14 = -c3th * int_167;
-    let h_9_9 = -int_144 * c3th;
-    let h_9_11 = -int_145 * c3th;
-    let h_9_13 = -int_146 * c3th;
-    let h_9_15 = -int_147 * c3th;
-    let h_10_8 = -c3th * int_169;
-    let h_10_10 = -c3th * int_170;
-    let h_10_12 = -c3th * int_171;
-    let h_10_14 = -c3th * int_172;
-    let h_11_9 = -int_149 * c3th;
-    let h_11_11 = -int_150 * c3th;
-    let h_11_13 = -int_151 * c3th;
-    let h_11_15 = -int_152 * c3th;
-    let h_12_8 = -c3th * int_174;
-    let h_12_10 = -c3th * int_175;
-    let h_12_12 = -c3th * int_176;
-    let h_12_14 = -c3th * int_177;
-    let h_13_9 = -int_154 * c3th;
-    let h_13_11 = -int_155 * c3th;
-    let h_13_13 = -int_156 * c3th;
-    let h_13_15 = -int_157 * c3th;
-    let h_14_8 = -c3th * int_179;
-    let h_14_10 = -c3th * int_180;
-    let h_14_12 = -c3th * int_181;
-    let h_14_14 = -c3th * int_182;
-    let h_15_9 = -int_159 * c3th;
-    let h_15_11 = -int_160 * c3th;
-    let h_15_13 = -int_161 * c3th;
-    let h_15_15 = -int_162 * c3th;
+    let k_0_0 = l_inv_408 * kappa * kappa * EA * int_63 * int_63 + T * int_62;
+    let sqrt_193 = (m_0_0 * k_0_0).sqrt();
+    let m_1_1 = m * int_30;
+    let k_1_1 = l_inv_408 * kappa * kappa * EA * int_65 * int_65 + T * int_70;
+    let sqrt_194 = (m_1_1 * k_1_1).sqrt();
+    let m_2_2 = m * int_42;
+    let k_2_2 = l_inv_408 * kappa * kappa * EA * int_67 * int_67 + T * int_73;
+    let sqrt_195 = (m_2_2 * k_2_2).sqrt();
+    let m_3_3 = m * int_49;
+    let k_3_3 = l_inv_408 * kappa * kappa * EA * int_69 * int_69 + T * int_75;
+    let sqrt_196 = (m_3_3 * k_3_3).sqrt();
+    let m_4_4 = m * int_50;
+    let k_4_4 = T * int_76;
+    let sqrt_197 = (m_4_4 * k_4_4).sqrt();
+    let k_5_5 = T * int_77;
+    let sqrt_198 = (m_4_4 * k_5_5).sqrt();
+    let k_6_6 = T * int_78;
+    let sqrt_199 = (m_4_4 * k_6_6).sqrt();
+    let k_7_7 = T * int_79;
+    let sqrt_200 = (m_4_4 * k_7_7).sqrt();
+    let k_8_8 = T * int_80;
+    let sqrt_201 = (m_4_4 * k_8_8).sqrt();
+    let k_10_10 = T * int_81;
+    let sqrt_202 = (m_4_4 * k_10_10).sqrt();
+    let k_12_12 = T * int_82;
+    let sqrt_203 = (m_4_4 * k_12_12).sqrt();
+    let k_14_14 = T * int_83;
+    let sqrt_204 = (m_4_4 * k_14_14).sqrt();
+    let m_0_1 = m * int_12;
+    let m_0_2 = m * int_20;
+    let m_0_3 = m * int_28;
+    let m_1_2 = m * int_35;
+    let m_1_3 = m * int_40;
+    let m_2_3 = m * int_47;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_193;
+    let c_0_1 = -int_12 * c2v;
+    let c_0_2 = -int_20 * c2v;
+    let c_0_3 = -int_28 * c2v;
+    let c_0_8 = -c2w * int_86;
+    let c_0_10 = -c2w * int_89;
+    let c_0_12 = -c2w * int_92;
+    let c_0_14 = -c2w * int_95;
+    let c_1_1 = -int_30 * c2v + 2.0 * xi * sqrt_194;
+    let c_1_2 = -int_35 * c2v;
+    let c_1_3 = -int_40 * c2v;
+    let c_1_8 = -c2w * int_98;
+    let c_1_10 = -c2w * int_101;
+    let c_1_12 = -c2w * int_104;
+    let c_1_14 = -c2w * int_107;
+    let c_2_2 = -int_42 * c2v + 2.0 * xi * sqrt_195;
+    let c_2_3 = -int_47 * c2v;
+    let c_2_8 = -c2w * int_110;
+    let c_2_10 = -c2w * int_113;
+    let c_2_12 = -c2w * int_116;
+    let c_2_14 = -c2w * int_119;
+    let c_3_3 = -int_49 * c2v + 2.0 * xi * sqrt_196;
+    let c_3_8 = -c2w * int_122;
+    let c_3_10 = -c2w * int_125;
+    let c_3_12 = -c2w * int_128;
+    let c_3_14 = -c2w * int_131;
+    let c_4_4 = -int_50 * c2v + 2.0 * xi * sqrt_197;
+    let c_4_9 = -int_50 * c2w;
+    let c_5_5 = -int_50 * c2v + 2.0 * xi * sqrt_198;
+    let c_6_6 = -int_50 * c2v + 2.0 * xi * sqrt_199;
+    let c_7_7 = -int_50 * c2v + 2.0 * xi * sqrt_200;
+    let c_8_0 = -int_86 * c3v;
+    let c_8_1 = -int_98 * c3v;
+    let c_8_2 = -int_110 * c3v;
+    let c_8_3 = -int_122 * c3v;
+    let c_8_8 = -int_50 * c3w + 2.0 * xi * sqrt_201;
+    let c_9_4 = -int_50 * c3v;
+    let c_9_9 = -int_50 * c3w + 2.0 * xi * sqrt_197;
+    let c_10_0 = -int_89 * c3v;
+    let c_10_1 = -int_101 * c3v;
+    let c_10_2 = -int_113 * c3v;
+    let c_10_3 = -int_125 * c3v;
+    let c_10_10 = -int_50 * c3w + 2.0 * xi * sqrt_202;
+    let c_11_11 = -int_50 * c3w + 2.0 * xi * sqrt_198;
+    let c_12_0 = -int_92 * c3v;
+    let c_12_1 = -int_104 * c3v;
+    let c_12_2 = -int_116 * c3v;
+    let c_12_3 = -int_128 * c3v;
+    let c_12_12 = -int_50 * c3w + 2.0 * xi * sqrt_203;
+    let c_13_13 = -int_50 * c3w + 2.0 * xi * sqrt_199;
+    let c_14_0 = -int_95 * c3v;
+    let c_14_1 = -int_107 * c3v;
+    let c_14_2 = -int_119 * c3v;
+    let c_14_3 = -int_131 * c3v;
+    let c_14_14 = -int_50 * c3w + 2.0 * xi * sqrt_204;
+    let c_15_15 = -int_50 * c3w + 2.0 * xi * sqrt_200;
+    let k_0_1 = l_inv_408 * kappa * kappa * EA * int_63 * int_65 + T * int_64;
+    let k_0_2 = l_inv_408 * kappa * kappa * EA * int_63 * int_67 + T * int_66;
+    let k_0_3 = l_inv_408 * kappa * kappa * EA * int_63 * int_69 + T * int_68;
+    let k_1_2 = l_inv_408 * kappa * kappa * EA * int_65 * int_67 + T * int_71;
+    let k_1_3 = l_inv_408 * kappa * kappa * EA * int_65 * int_69 + T * int_72;
+    let k_2_3 = l_inv_408 * kappa * kappa * EA * int_67 * int_69 + T * int_74;
+    let h_0_8 = -c2th * int_134;
+    let h_0_10 = -c2th * int_135;
+    let h_0_12 = -c2th * int_136;
+    let h_0_14 = -c2th * int_137;
+    let h_1_8 = -c2th * int_139;
+    let h_1_10 = -c2th * int_140;
+    let h_1_12 = -c2th * int_141;
+    let h_1_14 = -c2th * int_142;
+    let h_2_8 = -c2th * int_144;
+    let h_2_10 = -c2th * int_145;
+    let h_2_12 = -c2th * int_146;
+    let h_2_14 = -c2th * int_147;
+    let h_3_8 = -c2th * int_149;
+    let h_3_10 = -c2th * int_150;
+    let h_3_12 = -c2th * int_151;
+    let h_3_14 = -c2th * int_152;
+    let h_4_9 = -c2th * int_154;
+    let h_4_11 = -c2th * int_155;
+    let h_4_13 = -c2th * int_156;
+    let h_4_15 = -c2th * int_157;
+    let h_5_9 = -c2th * int_159;
+    let h_5_11 = -c2th * int_160;
+    let h_5_13 = -c2th * int_161;
+    let h_5_15 = -c2th * int_162;
+    let h_6_9 = -c2th * int_164;
+    let h_6_11 = -c2th * int_165;
+    let h_6_13 = -c2th * int_166;
+    let h_6_15 = -c2th * int_167;
+    let h_7_9 = -c2th * int_169;
+    let h_7_11 = -c2th * int_170;
+    let h_7_13 = -c2th * int_171;
+    let h_7_15 = -c2th * int_172;
+    let h_8_8 = -c3th * int_174;
+    let h_8_10 = -c3th * int_175;
+    let h_8_12 = -c3th * int_176;
+    let h_8_14 = -c3th * int_177;
+    let h_9_9 = -int_154 * c3th;
+    let h_9_11 = -int_155 * c3th;
+    let h_9_13 = -int_156 * c3th;
+    let h_9_15 = -int_157 * c3th;
+    let h_10_8 = -c3th * int_179;
+    let h_10_10 = -c3th * int_180;
+    let h_10_12 = -c3th * int_181;
+    let h_10_14 = -c3th * int_182;
+    let h_11_9 = -int_159 * c3th;
+    let h_11_11 = -int_160 * c3th;
+    let h_11_13 = -int_161 * c3th;
+    let h_11_15 = -int_162 * c3th;
+    let h_12_8 = -c3th * int_184;
+    let h_12_10 = -c3th * int_185;
+    let h_12_12 = -c3th * int_186;
+    let h_12_14 = -c3th * int_187;
+    let h_13_9 = -int_164 * c3th;
+    let h_13_11 = -int_165 * c3th;
+    let h_13_13 = -int_166 * c3th;
+    let h_13_15 = -int_167 * c3th;
+    let h_14_8 = -c3th * int_189;
+    let h_14_10 = -c3th * int_190;
+    let h_14_12 = -c3th * int_191;
+    let h_14_14 = -c3th * int_192;
+    let h_15_9 = -int_169 * c3th;
+    let h_15_11 = -int_170 * c3th;
+    let h_15_13 = -int_171 * c3th;
+    let h_15_15 = -int_172 * c3th;
     let mut out = crate::KernelMatrices::<16>::zeros();
     out.m[(0, 0)] = m_0_0;
     out.m[(0, 1)] = m_0_1;
