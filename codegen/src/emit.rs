@@ -127,18 +127,23 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
     }
     let mut sets = Vec::new();
     for (mi, matrix) in MATRICES.iter().enumerate() {
-        let field = format_ident!("{}", matrix.to_lowercase());
+        let setter = format_ident!("{}", matrix.to_lowercase());
         for (r, row) in kernel.entries[mi].iter().enumerate() {
             for (c, entry) in row.iter().enumerate() {
                 if let Some(a) = entry {
                     let id = &names.bindings[a];
                     let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
-                    sets.push(quote! { out.#field[(#r, #c)] = #id; });
+                    sets.push(quote! { out.#setter(#r, #c, #id); });
                 }
             }
         }
     }
+    let into = format_ident!("{}_into", kernel.spec.name);
     let n_lit = Literal::usize_unsuffixed(n);
+    let doc_into = format!(
+        " The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.",
+        kernel.spec.trial_set()
+    );
     let doc = format!(
         " The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {} (rows and columns in that order), in the positive convention.",
         kernel.spec.trial_set()
@@ -149,18 +154,24 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
         n * n
     );
     quote! {
-        #[doc = #doc]
+        #[doc = #doc_into]
         #[allow(non_snake_case, unused_variables, clippy::all)]
-        pub fn #name(inputs: &#krate::KernelInputs) -> #krate::KernelMatrices<#n_lit> {
+        #[inline]
+        pub fn #into(inputs: &#krate::KernelInputs, out: &mut impl #krate::EntrySink) {
             #(#lets)*
-            let mut out = #krate::KernelMatrices::<#n_lit>::zeros();
             #(#sets)*
+        }
+
+        #[doc = #doc]
+        pub fn #name(inputs: &#krate::KernelInputs) -> #krate::KernelMatrices<#n_lit> {
+            let mut out = #krate::KernelMatrices::<#n_lit>::zeros();
+            #into(inputs, &mut out);
             out
         }
 
         #[doc = #doc_erased]
         pub fn #erased(inputs: &#krate::KernelInputs, m: &mut [f64], c: &mut [f64], k: &mut [f64], h: &mut [f64]) {
-            #name(inputs).write_row_major(m, c, k, h);
+            #into(inputs, &mut #krate::RowMajorSink::new(#n_lit, m, c, k, h));
         }
     }
 }

@@ -111,7 +111,8 @@ fn catalogue_module(catalogue: &[CatalogueEntry]) -> Result<String, crate::Diagn
     let mods = catalogue.iter().map(|e| {
         let m = format_ident!("{}", e.name);
         let erased = format_ident!("{}_row_major", e.name);
-        quote! { mod #m; pub use #m::{#m, #erased}; }
+        let into = format_ident!("{}_into", e.name);
+        quote! { mod #m; pub use #m::{#m, #into, #erased}; }
     });
     let entries = catalogue.iter().map(|e| {
         let name = &e.name;

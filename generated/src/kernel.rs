@@ -43,6 +43,81 @@ impl<const N: usize> KernelMatrices<N> {
     }
 }
 
+/// Where a generated kernel writes the structurally nonzero entries of `M, C, K, H`
+/// (SPEC §6), each once; every other entry must already be zero. Implemented by
+/// [`KernelMatrices`] (the typed kernels) and [`RowMajorSink`] (the type-erased entry points),
+/// so a kernel writes straight into its caller's storage without an intermediate copy.
+pub trait EntrySink {
+    /// `M[i, j] = value`.
+    fn m(&mut self, i: usize, j: usize, value: f64);
+    /// `C[i, j] = value`.
+    fn c(&mut self, i: usize, j: usize, value: f64);
+    /// `K[i, j] = value`.
+    fn k(&mut self, i: usize, j: usize, value: f64);
+    /// `H[i, j] = value`.
+    fn h(&mut self, i: usize, j: usize, value: f64);
+}
+
+impl<const N: usize> EntrySink for KernelMatrices<N> {
+    fn m(&mut self, i: usize, j: usize, value: f64) {
+        self.m[(i, j)] = value;
+    }
+    fn c(&mut self, i: usize, j: usize, value: f64) {
+        self.c[(i, j)] = value;
+    }
+    fn k(&mut self, i: usize, j: usize, value: f64) {
+        self.k[(i, j)] = value;
+    }
+    fn h(&mut self, i: usize, j: usize, value: f64) {
+        self.h[(i, j)] = value;
+    }
+}
+
+/// Four row-major `N × N` slices (the layout of [`ErasedKernel`]), zeroed when the sink is
+/// made, that a kernel writes its nonzero entries into.
+#[derive(Debug)]
+pub struct RowMajorSink<'a> {
+    n: usize,
+    m: &'a mut [f64],
+    c: &'a mut [f64],
+    k: &'a mut [f64],
+    h: &'a mut [f64],
+}
+
+impl<'a> RowMajorSink<'a> {
+    /// The first `n²` entries of each slice, set to zero. Panics when a slice is shorter than
+    /// `n²`: callers go through [`KernelEntry::assemble_row_major`], which checks first.
+    pub fn new(
+        n: usize,
+        m: &'a mut [f64],
+        c: &'a mut [f64],
+        k: &'a mut [f64],
+        h: &'a mut [f64],
+    ) -> Self {
+        let len = n * n;
+        let (m, c, k, h) = (&mut m[..len], &mut c[..len], &mut k[..len], &mut h[..len]);
+        for slice in [&mut *m, &mut *c, &mut *k, &mut *h] {
+            slice.fill(0.0);
+        }
+        Self { n, m, c, k, h }
+    }
+}
+
+impl EntrySink for RowMajorSink<'_> {
+    fn m(&mut self, i: usize, j: usize, value: f64) {
+        self.m[i * self.n + j] = value;
+    }
+    fn c(&mut self, i: usize, j: usize, value: f64) {
+        self.c[i * self.n + j] = value;
+    }
+    fn k(&mut self, i: usize, j: usize, value: f64) {
+        self.k[i * self.n + j] = value;
+    }
+    fn h(&mut self, i: usize, j: usize, value: f64) {
+        self.h[i * self.n + j] = value;
+    }
+}
+
 /// A type-erased kernel: `(inputs, M, C, K, H)` with each matrix written row-major into a
 /// slice of at least `N²` entries (SPEC §6), so a dynamic assembler can call any kernel.
 pub type ErasedKernel = fn(&KernelInputs, &mut [f64], &mut [f64], &mut [f64], &mut [f64]);

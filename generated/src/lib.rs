@@ -15,7 +15,9 @@ pub mod kernels;
 pub mod support;
 
 pub use inputs::{AeroCoefficients, KernelInputs, MAX_SYM_INDEX};
-pub use kernel::{ErasedKernel, KernelEntry, KernelMatrices, SliceTooShort};
+pub use kernel::{
+    EntrySink, ErasedKernel, KernelEntry, KernelMatrices, RowMajorSink, SliceTooShort,
+};
 pub use kernels::CATALOGUE;
 
 /// The catalogue kernel holding exactly these functions in any order (SPEC §5), if any.

@@ -2,9 +2,10 @@
 // Source: model/galerkin/cable.gal and generated/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {anti1; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
+/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {anti1; w1, w2, w3, w4} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
-pub fn anti1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
+#[inline]
+pub fn anti1_w1to4_into(inputs: &crate::KernelInputs, out: &mut impl crate::EntrySink) {
     let l = inputs.span;
     let l_inv_79 = 1.0 / l;
     let m = inputs.mass;
@@ -124,34 +125,38 @@ pub fn anti1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let h_3_3 = -c3th * int_21;
     let h_4_2 = -c3th * int_23;
     let h_4_4 = -c3th * int_24;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_0_0);
+    out.m(2, 2, m_0_0);
+    out.m(3, 3, m_0_0);
+    out.m(4, 4, m_0_0);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(1, 1, c_1_1);
+    out.c(2, 0, c_2_0);
+    out.c(2, 2, c_2_2);
+    out.c(3, 3, c_3_3);
+    out.c(4, 4, c_4_4);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_0_0);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.h(0, 2, h_0_2);
+    out.h(0, 4, h_0_4);
+    out.h(1, 1, h_1_1);
+    out.h(1, 3, h_1_3);
+    out.h(2, 2, h_2_2);
+    out.h(2, 4, h_2_4);
+    out.h(3, 1, h_3_1);
+    out.h(3, 3, h_3_3);
+    out.h(4, 2, h_4_2);
+    out.h(4, 4, h_4_4);
+}
+/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {anti1; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
+pub fn anti1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let mut out = crate::KernelMatrices::<5>::zeros();
-    out.m[(0, 0)] = m_0_0;
-    out.m[(1, 1)] = m_0_0;
-    out.m[(2, 2)] = m_0_0;
-    out.m[(3, 3)] = m_0_0;
-    out.m[(4, 4)] = m_0_0;
-    out.c[(0, 0)] = c_0_0;
-    out.c[(0, 2)] = c_0_2;
-    out.c[(1, 1)] = c_1_1;
-    out.c[(2, 0)] = c_2_0;
-    out.c[(2, 2)] = c_2_2;
-    out.c[(3, 3)] = c_3_3;
-    out.c[(4, 4)] = c_4_4;
-    out.k[(0, 0)] = k_0_0;
-    out.k[(1, 1)] = k_1_1;
-    out.k[(2, 2)] = k_0_0;
-    out.k[(3, 3)] = k_3_3;
-    out.k[(4, 4)] = k_4_4;
-    out.h[(0, 2)] = h_0_2;
-    out.h[(0, 4)] = h_0_4;
-    out.h[(1, 1)] = h_1_1;
-    out.h[(1, 3)] = h_1_3;
-    out.h[(2, 2)] = h_2_2;
-    out.h[(2, 4)] = h_2_4;
-    out.h[(3, 1)] = h_3_1;
-    out.h[(3, 3)] = h_3_3;
-    out.h[(4, 2)] = h_4_2;
-    out.h[(4, 4)] = h_4_4;
+    anti1_w1to4_into(inputs, &mut out);
     out
 }
 /// [`anti1_w1to4`] written row-major into slices of at least 25 entries each (a type-erased catalogue entry point; panics on shorter slices).
@@ -162,5 +167,5 @@ pub fn anti1_w1to4_row_major(
     k: &mut [f64],
     h: &mut [f64],
 ) {
-    anti1_w1to4(inputs).write_row_major(m, c, k, h);
+    anti1_w1to4_into(inputs, &mut crate::RowMajorSink::new(5, m, c, k, h));
 }

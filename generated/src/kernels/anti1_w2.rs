@@ -2,9 +2,10 @@
 // Source: model/galerkin/cable.gal and generated/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {anti1; w2} (rows and columns in that order), in the positive convention.
+/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {anti1; w2} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
-pub fn anti1_w2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
+#[inline]
+pub fn anti1_w2_into(inputs: &crate::KernelInputs, out: &mut impl crate::EntrySink) {
     let l = inputs.span;
     let l_inv_37 = 1.0 / l;
     let m = inputs.mass;
@@ -51,17 +52,21 @@ pub fn anti1_w2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_9;
     let h_0_1 = -c2th * int_8;
     let h_1_1 = -int_8 * c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_0_0);
+    out.c(0, 0, c_0_0);
+    out.c(0, 1, c_0_1);
+    out.c(1, 0, c_1_0);
+    out.c(1, 1, c_1_1);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_0_0);
+    out.h(0, 1, h_0_1);
+    out.h(1, 1, h_1_1);
+}
+/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {anti1; w2} (rows and columns in that order), in the positive convention.
+pub fn anti1_w2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<2> {
     let mut out = crate::KernelMatrices::<2>::zeros();
-    out.m[(0, 0)] = m_0_0;
-    out.m[(1, 1)] = m_0_0;
-    out.c[(0, 0)] = c_0_0;
-    out.c[(0, 1)] = c_0_1;
-    out.c[(1, 0)] = c_1_0;
-    out.c[(1, 1)] = c_1_1;
-    out.k[(0, 0)] = k_0_0;
-    out.k[(1, 1)] = k_0_0;
-    out.h[(0, 1)] = h_0_1;
-    out.h[(1, 1)] = h_1_1;
+    anti1_w2_into(inputs, &mut out);
     out
 }
 /// [`anti1_w2`] written row-major into slices of at least 4 entries each (a type-erased catalogue entry point; panics on shorter slices).
@@ -72,5 +77,5 @@ pub fn anti1_w2_row_major(
     k: &mut [f64],
     h: &mut [f64],
 ) {
-    anti1_w2(inputs).write_row_major(m, c, k, h);
+    anti1_w2_into(inputs, &mut crate::RowMajorSink::new(2, m, c, k, h));
 }

@@ -5,76 +5,96 @@
 //! The catalogue of generated kernels (SPEC §6).
 
 mod anti1_w2;
-pub use anti1_w2::{anti1_w2, anti1_w2_row_major};
+pub use anti1_w2::{anti1_w2, anti1_w2_into, anti1_w2_row_major};
 mod sym1_w1;
-pub use sym1_w1::{sym1_w1, sym1_w1_row_major};
+pub use sym1_w1::{sym1_w1, sym1_w1_into, sym1_w1_row_major};
 mod sym1_w1to2;
-pub use sym1_w1to2::{sym1_w1to2, sym1_w1to2_row_major};
+pub use sym1_w1to2::{sym1_w1to2, sym1_w1to2_into, sym1_w1to2_row_major};
 mod sym1_w1to3;
-pub use sym1_w1to3::{sym1_w1to3, sym1_w1to3_row_major};
+pub use sym1_w1to3::{sym1_w1to3, sym1_w1to3_into, sym1_w1to3_row_major};
 mod sym1_w1to4;
-pub use sym1_w1to4::{sym1_w1to4, sym1_w1to4_row_major};
+pub use sym1_w1to4::{sym1_w1to4, sym1_w1to4_into, sym1_w1to4_row_major};
 mod anti1_w1;
-pub use anti1_w1::{anti1_w1, anti1_w1_row_major};
+pub use anti1_w1::{anti1_w1, anti1_w1_into, anti1_w1_row_major};
 mod anti1_w1to2;
-pub use anti1_w1to2::{anti1_w1to2, anti1_w1to2_row_major};
+pub use anti1_w1to2::{anti1_w1to2, anti1_w1to2_into, anti1_w1to2_row_major};
 mod anti1_w1to3;
-pub use anti1_w1to3::{anti1_w1to3, anti1_w1to3_row_major};
+pub use anti1_w1to3::{anti1_w1to3, anti1_w1to3_into, anti1_w1to3_row_major};
 mod anti1_w1to4;
-pub use anti1_w1to4::{anti1_w1to4, anti1_w1to4_row_major};
+pub use anti1_w1to4::{anti1_w1to4, anti1_w1to4_into, anti1_w1to4_row_major};
 mod sym1_anti1_w1;
-pub use sym1_anti1_w1::{sym1_anti1_w1, sym1_anti1_w1_row_major};
+pub use sym1_anti1_w1::{sym1_anti1_w1, sym1_anti1_w1_into, sym1_anti1_w1_row_major};
 mod sym1_anti1_w1to2;
-pub use sym1_anti1_w1to2::{sym1_anti1_w1to2, sym1_anti1_w1to2_row_major};
+pub use sym1_anti1_w1to2::{
+    sym1_anti1_w1to2, sym1_anti1_w1to2_into, sym1_anti1_w1to2_row_major,
+};
 mod sym1_anti1_w1to3;
-pub use sym1_anti1_w1to3::{sym1_anti1_w1to3, sym1_anti1_w1to3_row_major};
+pub use sym1_anti1_w1to3::{
+    sym1_anti1_w1to3, sym1_anti1_w1to3_into, sym1_anti1_w1to3_row_major,
+};
 mod sym1_anti1_w1to4;
-pub use sym1_anti1_w1to4::{sym1_anti1_w1to4, sym1_anti1_w1to4_row_major};
+pub use sym1_anti1_w1to4::{
+    sym1_anti1_w1to4, sym1_anti1_w1to4_into, sym1_anti1_w1to4_row_major,
+};
 mod sym1_anti1_sym2_w1;
-pub use sym1_anti1_sym2_w1::{sym1_anti1_sym2_w1, sym1_anti1_sym2_w1_row_major};
+pub use sym1_anti1_sym2_w1::{
+    sym1_anti1_sym2_w1, sym1_anti1_sym2_w1_into, sym1_anti1_sym2_w1_row_major,
+};
 mod sym1_anti1_sym2_w1to2;
-pub use sym1_anti1_sym2_w1to2::{sym1_anti1_sym2_w1to2, sym1_anti1_sym2_w1to2_row_major};
+pub use sym1_anti1_sym2_w1to2::{
+    sym1_anti1_sym2_w1to2, sym1_anti1_sym2_w1to2_into, sym1_anti1_sym2_w1to2_row_major,
+};
 mod sym1_anti1_sym2_w1to3;
-pub use sym1_anti1_sym2_w1to3::{sym1_anti1_sym2_w1to3, sym1_anti1_sym2_w1to3_row_major};
+pub use sym1_anti1_sym2_w1to3::{
+    sym1_anti1_sym2_w1to3, sym1_anti1_sym2_w1to3_into, sym1_anti1_sym2_w1to3_row_major,
+};
 mod sym1_anti1_sym2_w1to4;
-pub use sym1_anti1_sym2_w1to4::{sym1_anti1_sym2_w1to4, sym1_anti1_sym2_w1to4_row_major};
+pub use sym1_anti1_sym2_w1to4::{
+    sym1_anti1_sym2_w1to4, sym1_anti1_sym2_w1to4_into, sym1_anti1_sym2_w1to4_row_major,
+};
 mod sym1_anti1_anti2_w1;
-pub use sym1_anti1_anti2_w1::{sym1_anti1_anti2_w1, sym1_anti1_anti2_w1_row_major};
+pub use sym1_anti1_anti2_w1::{
+    sym1_anti1_anti2_w1, sym1_anti1_anti2_w1_into, sym1_anti1_anti2_w1_row_major,
+};
 mod sym1_anti1_anti2_w1to2;
 pub use sym1_anti1_anti2_w1to2::{
-    sym1_anti1_anti2_w1to2, sym1_anti1_anti2_w1to2_row_major,
+    sym1_anti1_anti2_w1to2, sym1_anti1_anti2_w1to2_into, sym1_anti1_anti2_w1to2_row_major,
 };
 mod sym1_anti1_anti2_w1to3;
 pub use sym1_anti1_anti2_w1to3::{
-    sym1_anti1_anti2_w1to3, sym1_anti1_anti2_w1to3_row_major,
+    sym1_anti1_anti2_w1to3, sym1_anti1_anti2_w1to3_into, sym1_anti1_anti2_w1to3_row_major,
 };
 mod sym1_anti1_anti2_w1to4;
 pub use sym1_anti1_anti2_w1to4::{
-    sym1_anti1_anti2_w1to4, sym1_anti1_anti2_w1to4_row_major,
+    sym1_anti1_anti2_w1to4, sym1_anti1_anti2_w1to4_into, sym1_anti1_anti2_w1to4_row_major,
 };
 mod sym1_anti1_sym2_anti2_w1;
 pub use sym1_anti1_sym2_anti2_w1::{
-    sym1_anti1_sym2_anti2_w1, sym1_anti1_sym2_anti2_w1_row_major,
+    sym1_anti1_sym2_anti2_w1, sym1_anti1_sym2_anti2_w1_into,
+    sym1_anti1_sym2_anti2_w1_row_major,
 };
 mod sym1_anti1_sym2_anti2_w1to2;
 pub use sym1_anti1_sym2_anti2_w1to2::{
-    sym1_anti1_sym2_anti2_w1to2, sym1_anti1_sym2_anti2_w1to2_row_major,
+    sym1_anti1_sym2_anti2_w1to2, sym1_anti1_sym2_anti2_w1to2_into,
+    sym1_anti1_sym2_anti2_w1to2_row_major,
 };
 mod sym1_anti1_sym2_anti2_w1to3;
 pub use sym1_anti1_sym2_anti2_w1to3::{
-    sym1_anti1_sym2_anti2_w1to3, sym1_anti1_sym2_anti2_w1to3_row_major,
+    sym1_anti1_sym2_anti2_w1to3, sym1_anti1_sym2_anti2_w1to3_into,
+    sym1_anti1_sym2_anti2_w1to3_row_major,
 };
 mod sym1_anti1_sym2_anti2_w1to4;
 pub use sym1_anti1_sym2_anti2_w1to4::{
-    sym1_anti1_sym2_anti2_w1to4, sym1_anti1_sym2_anti2_w1to4_row_major,
+    sym1_anti1_sym2_anti2_w1to4, sym1_anti1_sym2_anti2_w1to4_into,
+    sym1_anti1_sym2_anti2_w1to4_row_major,
 };
 mod sym1to3_anti1to3_w1to6;
 pub use sym1to3_anti1to3_w1to6::{
-    sym1to3_anti1to3_w1to6, sym1to3_anti1to3_w1to6_row_major,
+    sym1to3_anti1to3_w1to6, sym1to3_anti1to3_w1to6_into, sym1to3_anti1to3_w1to6_row_major,
 };
 mod sym1to4_anti1to4_w1to8;
 pub use sym1to4_anti1to4_w1to8::{
-    sym1to4_anti1to4_w1to8, sym1to4_anti1to4_w1to8_row_major,
+    sym1to4_anti1to4_w1to8, sym1to4_anti1to4_w1to8_into, sym1to4_anti1to4_w1to8_row_major,
 };
 /// Every catalogue kernel with its trial set (`generated/catalogue.toml`), for callers
 /// that pick a kernel by trial set (SPEC §5) and for the agreement tests.

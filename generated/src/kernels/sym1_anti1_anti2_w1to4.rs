@@ -2,9 +2,13 @@
 // Source: model/galerkin/cable.gal and generated/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, anti2; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
+/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, anti1, anti2; w1, w2, w3, w4} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
-pub fn sym1_anti1_anti2_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<7> {
+#[inline]
+pub fn sym1_anti1_anti2_w1to4_into(
+    inputs: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+) {
     let l = inputs.span;
     let l_inv_113 = 1.0 / l;
     let m = inputs.mass;
@@ -181,50 +185,54 @@ pub fn sym1_anti1_anti2_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatr
     let h_5_5 = -c3th * int_41;
     let h_6_4 = -int_34 * c3th;
     let h_6_6 = -int_35 * c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_1_1);
+    out.m(2, 2, m_1_1);
+    out.m(3, 3, m_1_1);
+    out.m(4, 4, m_1_1);
+    out.m(5, 5, m_1_1);
+    out.m(6, 6, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 3, c_0_3);
+    out.c(0, 5, c_0_5);
+    out.c(1, 1, c_1_1);
+    out.c(1, 4, c_1_4);
+    out.c(2, 2, c_2_2);
+    out.c(2, 6, c_1_4);
+    out.c(3, 0, c_3_0);
+    out.c(3, 3, c_3_3);
+    out.c(4, 1, c_4_1);
+    out.c(4, 4, c_4_4);
+    out.c(5, 0, c_5_0);
+    out.c(5, 5, c_5_5);
+    out.c(6, 2, c_4_1);
+    out.c(6, 6, c_6_6);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_1_1);
+    out.k(5, 5, k_5_5);
+    out.k(6, 6, k_2_2);
+    out.h(0, 3, h_0_3);
+    out.h(0, 5, h_0_5);
+    out.h(1, 4, h_1_4);
+    out.h(1, 6, h_1_6);
+    out.h(2, 4, h_2_4);
+    out.h(2, 6, h_2_6);
+    out.h(3, 3, h_3_3);
+    out.h(3, 5, h_3_5);
+    out.h(4, 4, h_4_4);
+    out.h(4, 6, h_4_6);
+    out.h(5, 3, h_5_3);
+    out.h(5, 5, h_5_5);
+    out.h(6, 4, h_6_4);
+    out.h(6, 6, h_6_6);
+}
+/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, anti2; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
+pub fn sym1_anti1_anti2_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<7> {
     let mut out = crate::KernelMatrices::<7>::zeros();
-    out.m[(0, 0)] = m_0_0;
-    out.m[(1, 1)] = m_1_1;
-    out.m[(2, 2)] = m_1_1;
-    out.m[(3, 3)] = m_1_1;
-    out.m[(4, 4)] = m_1_1;
-    out.m[(5, 5)] = m_1_1;
-    out.m[(6, 6)] = m_1_1;
-    out.c[(0, 0)] = c_0_0;
-    out.c[(0, 3)] = c_0_3;
-    out.c[(0, 5)] = c_0_5;
-    out.c[(1, 1)] = c_1_1;
-    out.c[(1, 4)] = c_1_4;
-    out.c[(2, 2)] = c_2_2;
-    out.c[(2, 6)] = c_1_4;
-    out.c[(3, 0)] = c_3_0;
-    out.c[(3, 3)] = c_3_3;
-    out.c[(4, 1)] = c_4_1;
-    out.c[(4, 4)] = c_4_4;
-    out.c[(5, 0)] = c_5_0;
-    out.c[(5, 5)] = c_5_5;
-    out.c[(6, 2)] = c_4_1;
-    out.c[(6, 6)] = c_6_6;
-    out.k[(0, 0)] = k_0_0;
-    out.k[(1, 1)] = k_1_1;
-    out.k[(2, 2)] = k_2_2;
-    out.k[(3, 3)] = k_3_3;
-    out.k[(4, 4)] = k_1_1;
-    out.k[(5, 5)] = k_5_5;
-    out.k[(6, 6)] = k_2_2;
-    out.h[(0, 3)] = h_0_3;
-    out.h[(0, 5)] = h_0_5;
-    out.h[(1, 4)] = h_1_4;
-    out.h[(1, 6)] = h_1_6;
-    out.h[(2, 4)] = h_2_4;
-    out.h[(2, 6)] = h_2_6;
-    out.h[(3, 3)] = h_3_3;
-    out.h[(3, 5)] = h_3_5;
-    out.h[(4, 4)] = h_4_4;
-    out.h[(4, 6)] = h_4_6;
-    out.h[(5, 3)] = h_5_3;
-    out.h[(5, 5)] = h_5_5;
-    out.h[(6, 4)] = h_6_4;
-    out.h[(6, 6)] = h_6_6;
+    sym1_anti1_anti2_w1to4_into(inputs, &mut out);
     out
 }
 /// [`sym1_anti1_anti2_w1to4`] written row-major into slices of at least 49 entries each (a type-erased catalogue entry point; panics on shorter slices).
@@ -235,5 +243,5 @@ pub fn sym1_anti1_anti2_w1to4_row_major(
     k: &mut [f64],
     h: &mut [f64],
 ) {
-    sym1_anti1_anti2_w1to4(inputs).write_row_major(m, c, k, h);
+    sym1_anti1_anti2_w1to4_into(inputs, &mut crate::RowMajorSink::new(7, m, c, k, h));
 }

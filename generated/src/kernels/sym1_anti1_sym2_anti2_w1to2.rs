@@ -2,11 +2,13 @@
 // Source: model/galerkin/cable.gal and generated/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, sym2, anti2; w1, w2} (rows and columns in that order), in the positive convention.
+/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, anti1, sym2, anti2; w1, w2} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
-pub fn sym1_anti1_sym2_anti2_w1to2(
+#[inline]
+pub fn sym1_anti1_sym2_anti2_w1to2_into(
     inputs: &crate::KernelInputs,
-) -> crate::KernelMatrices<6> {
+    out: &mut impl crate::EntrySink,
+) {
     let l = inputs.span;
     let l_inv_111 = 1.0 / l;
     let m = inputs.mass;
@@ -175,43 +177,49 @@ pub fn sym1_anti1_sym2_anti2_w1to2(
     let h_3_5 = -c2th * int_43;
     let h_4_4 = -c3th * int_45;
     let h_5_5 = -int_39 * c3th;
+    out.m(0, 0, m_0_0);
+    out.m(0, 2, m_0_2);
+    out.m(1, 1, m_1_1);
+    out.m(2, 0, m_0_2);
+    out.m(2, 2, m_2_2);
+    out.m(3, 3, m_1_1);
+    out.m(4, 4, m_1_1);
+    out.m(5, 5, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(0, 4, c_0_4);
+    out.c(1, 1, c_1_1);
+    out.c(1, 5, c_1_5);
+    out.c(2, 0, c_0_2);
+    out.c(2, 2, c_2_2);
+    out.c(2, 4, c_2_4);
+    out.c(3, 3, c_3_3);
+    out.c(4, 0, c_4_0);
+    out.c(4, 2, c_4_2);
+    out.c(4, 4, c_4_4);
+    out.c(5, 1, c_5_1);
+    out.c(5, 5, c_5_5);
+    out.k(0, 0, k_0_0);
+    out.k(0, 2, k_0_2);
+    out.k(1, 1, k_1_1);
+    out.k(2, 0, k_0_2);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.k(5, 5, k_1_1);
+    out.h(0, 4, h_0_4);
+    out.h(1, 5, h_1_5);
+    out.h(2, 4, h_2_4);
+    out.h(3, 5, h_3_5);
+    out.h(4, 4, h_4_4);
+    out.h(5, 5, h_5_5);
+}
+/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, sym2, anti2; w1, w2} (rows and columns in that order), in the positive convention.
+pub fn sym1_anti1_sym2_anti2_w1to2(
+    inputs: &crate::KernelInputs,
+) -> crate::KernelMatrices<6> {
     let mut out = crate::KernelMatrices::<6>::zeros();
-    out.m[(0, 0)] = m_0_0;
-    out.m[(0, 2)] = m_0_2;
-    out.m[(1, 1)] = m_1_1;
-    out.m[(2, 0)] = m_0_2;
-    out.m[(2, 2)] = m_2_2;
-    out.m[(3, 3)] = m_1_1;
-    out.m[(4, 4)] = m_1_1;
-    out.m[(5, 5)] = m_1_1;
-    out.c[(0, 0)] = c_0_0;
-    out.c[(0, 2)] = c_0_2;
-    out.c[(0, 4)] = c_0_4;
-    out.c[(1, 1)] = c_1_1;
-    out.c[(1, 5)] = c_1_5;
-    out.c[(2, 0)] = c_0_2;
-    out.c[(2, 2)] = c_2_2;
-    out.c[(2, 4)] = c_2_4;
-    out.c[(3, 3)] = c_3_3;
-    out.c[(4, 0)] = c_4_0;
-    out.c[(4, 2)] = c_4_2;
-    out.c[(4, 4)] = c_4_4;
-    out.c[(5, 1)] = c_5_1;
-    out.c[(5, 5)] = c_5_5;
-    out.k[(0, 0)] = k_0_0;
-    out.k[(0, 2)] = k_0_2;
-    out.k[(1, 1)] = k_1_1;
-    out.k[(2, 0)] = k_0_2;
-    out.k[(2, 2)] = k_2_2;
-    out.k[(3, 3)] = k_3_3;
-    out.k[(4, 4)] = k_4_4;
-    out.k[(5, 5)] = k_1_1;
-    out.h[(0, 4)] = h_0_4;
-    out.h[(1, 5)] = h_1_5;
-    out.h[(2, 4)] = h_2_4;
-    out.h[(3, 5)] = h_3_5;
-    out.h[(4, 4)] = h_4_4;
-    out.h[(5, 5)] = h_5_5;
+    sym1_anti1_sym2_anti2_w1to2_into(inputs, &mut out);
     out
 }
 /// [`sym1_anti1_sym2_anti2_w1to2`] written row-major into slices of at least 36 entries each (a type-erased catalogue entry point; panics on shorter slices).
@@ -222,5 +230,8 @@ pub fn sym1_anti1_sym2_anti2_w1to2_row_major(
     k: &mut [f64],
     h: &mut [f64],
 ) {
-    sym1_anti1_sym2_anti2_w1to2(inputs).write_row_major(m, c, k, h);
+    sym1_anti1_sym2_anti2_w1to2_into(
+        inputs,
+        &mut crate::RowMajorSink::new(6, m, c, k, h),
+    );
 }

@@ -2,11 +2,13 @@
 // Source: model/galerkin/cable.gal and generated/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, sym2, anti2; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
+/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, anti1, sym2, anti2; w1, w2, w3, w4} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
-pub fn sym1_anti1_sym2_anti2_w1to4(
+#[inline]
+pub fn sym1_anti1_sym2_anti2_w1to4_into(
     inputs: &crate::KernelInputs,
-) -> crate::KernelMatrices<8> {
+    out: &mut impl crate::EntrySink,
+) {
     let l = inputs.span;
     let l_inv_151 = 1.0 / l;
     let m = inputs.mass;
@@ -239,65 +241,71 @@ pub fn sym1_anti1_sym2_anti2_w1to4(
     let h_6_6 = -c3th * int_62;
     let h_7_5 = -int_55 * c3th;
     let h_7_7 = -int_56 * c3th;
+    out.m(0, 0, m_0_0);
+    out.m(0, 2, m_0_2);
+    out.m(1, 1, m_1_1);
+    out.m(2, 0, m_0_2);
+    out.m(2, 2, m_2_2);
+    out.m(3, 3, m_1_1);
+    out.m(4, 4, m_1_1);
+    out.m(5, 5, m_1_1);
+    out.m(6, 6, m_1_1);
+    out.m(7, 7, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(0, 4, c_0_4);
+    out.c(0, 6, c_0_6);
+    out.c(1, 1, c_1_1);
+    out.c(1, 5, c_1_5);
+    out.c(2, 0, c_0_2);
+    out.c(2, 2, c_2_2);
+    out.c(2, 4, c_2_4);
+    out.c(2, 6, c_2_6);
+    out.c(3, 3, c_3_3);
+    out.c(3, 7, c_1_5);
+    out.c(4, 0, c_4_0);
+    out.c(4, 2, c_4_2);
+    out.c(4, 4, c_4_4);
+    out.c(5, 1, c_5_1);
+    out.c(5, 5, c_5_5);
+    out.c(6, 0, c_6_0);
+    out.c(6, 2, c_6_2);
+    out.c(6, 6, c_6_6);
+    out.c(7, 3, c_5_1);
+    out.c(7, 7, c_7_7);
+    out.k(0, 0, k_0_0);
+    out.k(0, 2, k_0_2);
+    out.k(1, 1, k_1_1);
+    out.k(2, 0, k_0_2);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.k(5, 5, k_1_1);
+    out.k(6, 6, k_6_6);
+    out.k(7, 7, k_3_3);
+    out.h(0, 4, h_0_4);
+    out.h(0, 6, h_0_6);
+    out.h(1, 5, h_1_5);
+    out.h(1, 7, h_1_7);
+    out.h(2, 4, h_2_4);
+    out.h(2, 6, h_2_6);
+    out.h(3, 5, h_3_5);
+    out.h(3, 7, h_3_7);
+    out.h(4, 4, h_4_4);
+    out.h(4, 6, h_4_6);
+    out.h(5, 5, h_5_5);
+    out.h(5, 7, h_5_7);
+    out.h(6, 4, h_6_4);
+    out.h(6, 6, h_6_6);
+    out.h(7, 5, h_7_5);
+    out.h(7, 7, h_7_7);
+}
+/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, sym2, anti2; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
+pub fn sym1_anti1_sym2_anti2_w1to4(
+    inputs: &crate::KernelInputs,
+) -> crate::KernelMatrices<8> {
     let mut out = crate::KernelMatrices::<8>::zeros();
-    out.m[(0, 0)] = m_0_0;
-    out.m[(0, 2)] = m_0_2;
-    out.m[(1, 1)] = m_1_1;
-    out.m[(2, 0)] = m_0_2;
-    out.m[(2, 2)] = m_2_2;
-    out.m[(3, 3)] = m_1_1;
-    out.m[(4, 4)] = m_1_1;
-    out.m[(5, 5)] = m_1_1;
-    out.m[(6, 6)] = m_1_1;
-    out.m[(7, 7)] = m_1_1;
-    out.c[(0, 0)] = c_0_0;
-    out.c[(0, 2)] = c_0_2;
-    out.c[(0, 4)] = c_0_4;
-    out.c[(0, 6)] = c_0_6;
-    out.c[(1, 1)] = c_1_1;
-    out.c[(1, 5)] = c_1_5;
-    out.c[(2, 0)] = c_0_2;
-    out.c[(2, 2)] = c_2_2;
-    out.c[(2, 4)] = c_2_4;
-    out.c[(2, 6)] = c_2_6;
-    out.c[(3, 3)] = c_3_3;
-    out.c[(3, 7)] = c_1_5;
-    out.c[(4, 0)] = c_4_0;
-    out.c[(4, 2)] = c_4_2;
-    out.c[(4, 4)] = c_4_4;
-    out.c[(5, 1)] = c_5_1;
-    out.c[(5, 5)] = c_5_5;
-    out.c[(6, 0)] = c_6_0;
-    out.c[(6, 2)] = c_6_2;
-    out.c[(6, 6)] = c_6_6;
-    out.c[(7, 3)] = c_5_1;
-    out.c[(7, 7)] = c_7_7;
-    out.k[(0, 0)] = k_0_0;
-    out.k[(0, 2)] = k_0_2;
-    out.k[(1, 1)] = k_1_1;
-    out.k[(2, 0)] = k_0_2;
-    out.k[(2, 2)] = k_2_2;
-    out.k[(3, 3)] = k_3_3;
-    out.k[(4, 4)] = k_4_4;
-    out.k[(5, 5)] = k_1_1;
-    out.k[(6, 6)] = k_6_6;
-    out.k[(7, 7)] = k_3_3;
-    out.h[(0, 4)] = h_0_4;
-    out.h[(0, 6)] = h_0_6;
-    out.h[(1, 5)] = h_1_5;
-    out.h[(1, 7)] = h_1_7;
-    out.h[(2, 4)] = h_2_4;
-    out.h[(2, 6)] = h_2_6;
-    out.h[(3, 5)] = h_3_5;
-    out.h[(3, 7)] = h_3_7;
-    out.h[(4, 4)] = h_4_4;
-    out.h[(4, 6)] = h_4_6;
-    out.h[(5, 5)] = h_5_5;
-    out.h[(5, 7)] = h_5_7;
-    out.h[(6, 4)] = h_6_4;
-    out.h[(6, 6)] = h_6_6;
-    out.h[(7, 5)] = h_7_5;
-    out.h[(7, 7)] = h_7_7;
+    sym1_anti1_sym2_anti2_w1to4_into(inputs, &mut out);
     out
 }
 /// [`sym1_anti1_sym2_anti2_w1to4`] written row-major into slices of at least 64 entries each (a type-erased catalogue entry point; panics on shorter slices).
@@ -308,5 +316,8 @@ pub fn sym1_anti1_sym2_anti2_w1to4_row_major(
     k: &mut [f64],
     h: &mut [f64],
 ) {
-    sym1_anti1_sym2_anti2_w1to4(inputs).write_row_major(m, c, k, h);
+    sym1_anti1_sym2_anti2_w1to4_into(
+        inputs,
+        &mut crate::RowMajorSink::new(8, m, c, k, h),
+    );
 }

@@ -2,9 +2,13 @@
 // Source: model/galerkin/cable.gal and generated/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1; w1, w2} (rows and columns in that order), in the positive convention.
+/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, anti1; w1, w2} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
-pub fn sym1_anti1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<4> {
+#[inline]
+pub fn sym1_anti1_w1to2_into(
+    inputs: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+) {
     let l = inputs.span;
     let l_inv_72 = 1.0 / l;
     let m = inputs.mass;
@@ -113,27 +117,31 @@ pub fn sym1_anti1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<4
     let h_1_3 = -c2th * int_23;
     let h_2_2 = -c3th * int_25;
     let h_3_3 = -int_23 * c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_1_1);
+    out.m(2, 2, m_1_1);
+    out.m(3, 3, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(1, 1, c_1_1);
+    out.c(1, 3, c_1_3);
+    out.c(2, 0, c_2_0);
+    out.c(2, 2, c_2_2);
+    out.c(3, 1, c_3_1);
+    out.c(3, 3, c_3_3);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_1_1);
+    out.h(0, 2, h_0_2);
+    out.h(1, 3, h_1_3);
+    out.h(2, 2, h_2_2);
+    out.h(3, 3, h_3_3);
+}
+/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1; w1, w2} (rows and columns in that order), in the positive convention.
+pub fn sym1_anti1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<4> {
     let mut out = crate::KernelMatrices::<4>::zeros();
-    out.m[(0, 0)] = m_0_0;
-    out.m[(1, 1)] = m_1_1;
-    out.m[(2, 2)] = m_1_1;
-    out.m[(3, 3)] = m_1_1;
-    out.c[(0, 0)] = c_0_0;
-    out.c[(0, 2)] = c_0_2;
-    out.c[(1, 1)] = c_1_1;
-    out.c[(1, 3)] = c_1_3;
-    out.c[(2, 0)] = c_2_0;
-    out.c[(2, 2)] = c_2_2;
-    out.c[(3, 1)] = c_3_1;
-    out.c[(3, 3)] = c_3_3;
-    out.k[(0, 0)] = k_0_0;
-    out.k[(1, 1)] = k_1_1;
-    out.k[(2, 2)] = k_2_2;
-    out.k[(3, 3)] = k_1_1;
-    out.h[(0, 2)] = h_0_2;
-    out.h[(1, 3)] = h_1_3;
-    out.h[(2, 2)] = h_2_2;
-    out.h[(3, 3)] = h_3_3;
+    sym1_anti1_w1to2_into(inputs, &mut out);
     out
 }
 /// [`sym1_anti1_w1to2`] written row-major into slices of at least 16 entries each (a type-erased catalogue entry point; panics on shorter slices).
@@ -144,5 +152,5 @@ pub fn sym1_anti1_w1to2_row_major(
     k: &mut [f64],
     h: &mut [f64],
 ) {
-    sym1_anti1_w1to2(inputs).write_row_major(m, c, k, h);
+    sym1_anti1_w1to2_into(inputs, &mut crate::RowMajorSink::new(4, m, c, k, h));
 }

@@ -2,9 +2,10 @@
 // Source: model/galerkin/cable.gal and generated/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1; w1, w2} (rows and columns in that order), in the positive convention.
+/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1; w1, w2} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
-pub fn sym1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<3> {
+#[inline]
+pub fn sym1_w1to2_into(inputs: &crate::KernelInputs, out: &mut impl crate::EntrySink) {
     let l = inputs.span;
     let l_inv_68 = 1.0 / l;
     let m = inputs.mass;
@@ -109,21 +110,25 @@ pub fn sym1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<3> {
     let h_0_1 = -c2th * int_21;
     let h_1_1 = -c3th * int_23;
     let h_2_2 = -c3th * int_25;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_1_1);
+    out.m(2, 2, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 1, c_0_1);
+    out.c(1, 0, c_1_0);
+    out.c(1, 1, c_1_1);
+    out.c(2, 2, c_2_2);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_2_2);
+    out.h(0, 1, h_0_1);
+    out.h(1, 1, h_1_1);
+    out.h(2, 2, h_2_2);
+}
+/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1; w1, w2} (rows and columns in that order), in the positive convention.
+pub fn sym1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<3> {
     let mut out = crate::KernelMatrices::<3>::zeros();
-    out.m[(0, 0)] = m_0_0;
-    out.m[(1, 1)] = m_1_1;
-    out.m[(2, 2)] = m_1_1;
-    out.c[(0, 0)] = c_0_0;
-    out.c[(0, 1)] = c_0_1;
-    out.c[(1, 0)] = c_1_0;
-    out.c[(1, 1)] = c_1_1;
-    out.c[(2, 2)] = c_2_2;
-    out.k[(0, 0)] = k_0_0;
-    out.k[(1, 1)] = k_1_1;
-    out.k[(2, 2)] = k_2_2;
-    out.h[(0, 1)] = h_0_1;
-    out.h[(1, 1)] = h_1_1;
-    out.h[(2, 2)] = h_2_2;
+    sym1_w1to2_into(inputs, &mut out);
     out
 }
 /// [`sym1_w1to2`] written row-major into slices of at least 9 entries each (a type-erased catalogue entry point; panics on shorter slices).
@@ -134,5 +139,5 @@ pub fn sym1_w1to2_row_major(
     k: &mut [f64],
     h: &mut [f64],
 ) {
-    sym1_w1to2(inputs).write_row_major(m, c, k, h);
+    sym1_w1to2_into(inputs, &mut crate::RowMajorSink::new(3, m, c, k, h));
 }

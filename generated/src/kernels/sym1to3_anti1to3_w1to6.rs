@@ -2,11 +2,13 @@
 // Source: model/galerkin/cable.gal and generated/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, sym2, sym3, anti1, anti2, anti3; w1, w2, w3, w4, w5, w6} (rows and columns in that order), in the positive convention.
+/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, sym2, sym3, anti1, anti2, anti3; w1, w2, w3, w4, w5, w6} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
-pub fn sym1to3_anti1to3_w1to6(
+#[inline]
+pub fn sym1to3_anti1to3_w1to6_into(
     inputs: &crate::KernelInputs,
-) -> crate::KernelMatrices<12> {
+    out: &mut impl crate::EntrySink,
+) {
     let l = inputs.span;
     let l_inv_263 = 1.0 / l;
     let m = inputs.mass;
@@ -404,121 +406,127 @@ pub fn sym1to3_anti1to3_w1to6(
     let h_11_7 = -int_104 * c3th;
     let h_11_9 = -int_105 * c3th;
     let h_11_11 = -int_106 * c3th;
+    out.m(0, 0, m_0_0);
+    out.m(0, 1, m_0_1);
+    out.m(0, 2, m_0_2);
+    out.m(1, 0, m_0_1);
+    out.m(1, 1, m_1_1);
+    out.m(1, 2, m_1_2);
+    out.m(2, 0, m_0_2);
+    out.m(2, 1, m_1_2);
+    out.m(2, 2, m_2_2);
+    out.m(3, 3, m_3_3);
+    out.m(4, 4, m_3_3);
+    out.m(5, 5, m_3_3);
+    out.m(6, 6, m_3_3);
+    out.m(7, 7, m_3_3);
+    out.m(8, 8, m_3_3);
+    out.m(9, 9, m_3_3);
+    out.m(10, 10, m_3_3);
+    out.m(11, 11, m_3_3);
+    out.c(0, 0, c_0_0);
+    out.c(0, 1, c_0_1);
+    out.c(0, 2, c_0_2);
+    out.c(0, 6, c_0_6);
+    out.c(0, 8, c_0_8);
+    out.c(0, 10, c_0_10);
+    out.c(1, 0, c_0_1);
+    out.c(1, 1, c_1_1);
+    out.c(1, 2, c_1_2);
+    out.c(1, 6, c_1_6);
+    out.c(1, 8, c_1_8);
+    out.c(1, 10, c_1_10);
+    out.c(2, 0, c_0_2);
+    out.c(2, 1, c_1_2);
+    out.c(2, 2, c_2_2);
+    out.c(2, 6, c_2_6);
+    out.c(2, 8, c_2_8);
+    out.c(2, 10, c_2_10);
+    out.c(3, 3, c_3_3);
+    out.c(3, 7, c_3_7);
+    out.c(4, 4, c_4_4);
+    out.c(4, 9, c_3_7);
+    out.c(5, 5, c_5_5);
+    out.c(5, 11, c_3_7);
+    out.c(6, 0, c_6_0);
+    out.c(6, 1, c_6_1);
+    out.c(6, 2, c_6_2);
+    out.c(6, 6, c_6_6);
+    out.c(7, 3, c_7_3);
+    out.c(7, 7, c_7_7);
+    out.c(8, 0, c_8_0);
+    out.c(8, 1, c_8_1);
+    out.c(8, 2, c_8_2);
+    out.c(8, 8, c_8_8);
+    out.c(9, 4, c_7_3);
+    out.c(9, 9, c_9_9);
+    out.c(10, 0, c_10_0);
+    out.c(10, 1, c_10_1);
+    out.c(10, 2, c_10_2);
+    out.c(10, 10, c_10_10);
+    out.c(11, 5, c_7_3);
+    out.c(11, 11, c_11_11);
+    out.k(0, 0, k_0_0);
+    out.k(0, 1, k_0_1);
+    out.k(0, 2, k_0_2);
+    out.k(1, 0, k_0_1);
+    out.k(1, 1, k_1_1);
+    out.k(1, 2, k_1_2);
+    out.k(2, 0, k_0_2);
+    out.k(2, 1, k_1_2);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.k(5, 5, k_5_5);
+    out.k(6, 6, k_6_6);
+    out.k(7, 7, k_3_3);
+    out.k(8, 8, k_8_8);
+    out.k(9, 9, k_4_4);
+    out.k(10, 10, k_10_10);
+    out.k(11, 11, k_5_5);
+    out.h(0, 6, h_0_6);
+    out.h(0, 8, h_0_8);
+    out.h(0, 10, h_0_10);
+    out.h(1, 6, h_1_6);
+    out.h(1, 8, h_1_8);
+    out.h(1, 10, h_1_10);
+    out.h(2, 6, h_2_6);
+    out.h(2, 8, h_2_8);
+    out.h(2, 10, h_2_10);
+    out.h(3, 7, h_3_7);
+    out.h(3, 9, h_3_9);
+    out.h(3, 11, h_3_11);
+    out.h(4, 7, h_4_7);
+    out.h(4, 9, h_4_9);
+    out.h(4, 11, h_4_11);
+    out.h(5, 7, h_5_7);
+    out.h(5, 9, h_5_9);
+    out.h(5, 11, h_5_11);
+    out.h(6, 6, h_6_6);
+    out.h(6, 8, h_6_8);
+    out.h(6, 10, h_6_10);
+    out.h(7, 7, h_7_7);
+    out.h(7, 9, h_7_9);
+    out.h(7, 11, h_7_11);
+    out.h(8, 6, h_8_6);
+    out.h(8, 8, h_8_8);
+    out.h(8, 10, h_8_10);
+    out.h(9, 7, h_9_7);
+    out.h(9, 9, h_9_9);
+    out.h(9, 11, h_9_11);
+    out.h(10, 6, h_10_6);
+    out.h(10, 8, h_10_8);
+    out.h(10, 10, h_10_10);
+    out.h(11, 7, h_11_7);
+    out.h(11, 9, h_11_9);
+    out.h(11, 11, h_11_11);
+}
+/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, sym2, sym3, anti1, anti2, anti3; w1, w2, w3, w4, w5, w6} (rows and columns in that order), in the positive convention.
+pub fn sym1to3_anti1to3_w1to6(
+    inputs: &crate::KernelInputs,
+) -> crate::KernelMatrices<12> {
     let mut out = crate::KernelMatrices::<12>::zeros();
-    out.m[(0, 0)] = m_0_0;
-    out.m[(0, 1)] = m_0_1;
-    out.m[(0, 2)] = m_0_2;
-    out.m[(1, 0)] = m_0_1;
-    out.m[(1, 1)] = m_1_1;
-    out.m[(1, 2)] = m_1_2;
-    out.m[(2, 0)] = m_0_2;
-    out.m[(2, 1)] = m_1_2;
-    out.m[(2, 2)] = m_2_2;
-    out.m[(3, 3)] = m_3_3;
-    out.m[(4, 4)] = m_3_3;
-    out.m[(5, 5)] = m_3_3;
-    out.m[(6, 6)] = m_3_3;
-    out.m[(7, 7)] = m_3_3;
-    out.m[(8, 8)] = m_3_3;
-    out.m[(9, 9)] = m_3_3;
-    out.m[(10, 10)] = m_3_3;
-    out.m[(11, 11)] = m_3_3;
-    out.c[(0, 0)] = c_0_0;
-    out.c[(0, 1)] = c_0_1;
-    out.c[(0, 2)] = c_0_2;
-    out.c[(0, 6)] = c_0_6;
-    out.c[(0, 8)] = c_0_8;
-    out.c[(0, 10)] = c_0_10;
-    out.c[(1, 0)] = c_0_1;
-    out.c[(1, 1)] = c_1_1;
-    out.c[(1, 2)] = c_1_2;
-    out.c[(1, 6)] = c_1_6;
-    out.c[(1, 8)] = c_1_8;
-    out.c[(1, 10)] = c_1_10;
-    out.c[(2, 0)] = c_0_2;
-    out.c[(2, 1)] = c_1_2;
-    out.c[(2, 2)] = c_2_2;
-    out.c[(2, 6)] = c_2_6;
-    out.c[(2, 8)] = c_2_8;
-    out.c[(2, 10)] = c_2_10;
-    out.c[(3, 3)] = c_3_3;
-    out.c[(3, 7)] = c_3_7;
-    out.c[(4, 4)] = c_4_4;
-    out.c[(4, 9)] = c_3_7;
-    out.c[(5, 5)] = c_5_5;
-    out.c[(5, 11)] = c_3_7;
-    out.c[(6, 0)] = c_6_0;
-    out.c[(6, 1)] = c_6_1;
-    out.c[(6, 2)] = c_6_2;
-    out.c[(6, 6)] = c_6_6;
-    out.c[(7, 3)] = c_7_3;
-    out.c[(7, 7)] = c_7_7;
-    out.c[(8, 0)] = c_8_0;
-    out.c[(8, 1)] = c_8_1;
-    out.c[(8, 2)] = c_8_2;
-    out.c[(8, 8)] = c_8_8;
-    out.c[(9, 4)] = c_7_3;
-    out.c[(9, 9)] = c_9_9;
-    out.c[(10, 0)] = c_10_0;
-    out.c[(10, 1)] = c_10_1;
-    out.c[(10, 2)] = c_10_2;
-    out.c[(10, 10)] = c_10_10;
-    out.c[(11, 5)] = c_7_3;
-    out.c[(11, 11)] = c_11_11;
-    out.k[(0, 0)] = k_0_0;
-    out.k[(0, 1)] = k_0_1;
-    out.k[(0, 2)] = k_0_2;
-    out.k[(1, 0)] = k_0_1;
-    out.k[(1, 1)] = k_1_1;
-    out.k[(1, 2)] = k_1_2;
-    out.k[(2, 0)] = k_0_2;
-    out.k[(2, 1)] = k_1_2;
-    out.k[(2, 2)] = k_2_2;
-    out.k[(3, 3)] = k_3_3;
-    out.k[(4, 4)] = k_4_4;
-    out.k[(5, 5)] = k_5_5;
-    out.k[(6, 6)] = k_6_6;
-    out.k[(7, 7)] = k_3_3;
-    out.k[(8, 8)] = k_8_8;
-    out.k[(9, 9)] = k_4_4;
-    out.k[(10, 10)] = k_10_10;
-    out.k[(11, 11)] = k_5_5;
-    out.h[(0, 6)] = h_0_6;
-    out.h[(0, 8)] = h_0_8;
-    out.h[(0, 10)] = h_0_10;
-    out.h[(1, 6)] = h_1_6;
-    out.h[(1, 8)] = h_1_8;
-    out.h[(1, 10)] = h_1_10;
-    out.h[(2, 6)] = h_2_6;
-    out.h[(2, 8)] = h_2_8;
-    out.h[(2, 10)] = h_2_10;
-    out.h[(3, 7)] = h_3_7;
-    out.h[(3, 9)] = h_3_9;
-    out.h[(3, 11)] = h_3_11;
-    out.h[(4, 7)] = h_4_7;
-    out.h[(4, 9)] = h_4_9;
-    out.h[(4, 11)] = h_4_11;
-    out.h[(5, 7)] = h_5_7;
-    out.h[(5, 9)] = h_5_9;
-    out.h[(5, 11)] = h_5_11;
-    out.h[(6, 6)] = h_6_6;
-    out.h[(6, 8)] = h_6_8;
-    out.h[(6, 10)] = h_6_10;
-    out.h[(7, 7)] = h_7_7;
-    out.h[(7, 9)] = h_7_9;
-    out.h[(7, 11)] = h_7_11;
-    out.h[(8, 6)] = h_8_6;
-    out.h[(8, 8)] = h_8_8;
-    out.h[(8, 10)] = h_8_10;
-    out.h[(9, 7)] = h_9_7;
-    out.h[(9, 9)] = h_9_9;
-    out.h[(9, 11)] = h_9_11;
-    out.h[(10, 6)] = h_10_6;
-    out.h[(10, 8)] = h_10_8;
-    out.h[(10, 10)] = h_10_10;
-    out.h[(11, 7)] = h_11_7;
-    out.h[(11, 9)] = h_11_9;
-    out.h[(11, 11)] = h_11_11;
+    sym1to3_anti1to3_w1to6_into(inputs, &mut out);
     out
 }
 /// [`sym1to3_anti1to3_w1to6`] written row-major into slices of at least 144 entries each (a type-erased catalogue entry point; panics on shorter slices).
@@ -529,5 +537,5 @@ pub fn sym1to3_anti1to3_w1to6_row_major(
     k: &mut [f64],
     h: &mut [f64],
 ) {
-    sym1to3_anti1to3_w1to6(inputs).write_row_major(m, c, k, h);
+    sym1to3_anti1to3_w1to6_into(inputs, &mut crate::RowMajorSink::new(12, m, c, k, h));
 }
