@@ -187,11 +187,28 @@ impl<'a> PathMatrices<'a> {
     /// The matrices at `wind`: the grid's stored ones on the grid, else assembled at a new
     /// wind point (see [`PathMatrices`]).
     pub fn matrices_at(&self, wind: f64) -> Result<Matrices, ModelError> {
+        let mut out = Matrices::zeros(0);
+        self.matrices_into(wind, &mut out)?;
+        Ok(out)
+    }
+
+    /// [`Self::matrices_at`] written into `out` (resized when its size differs), the fill-in
+    /// form of [`crate::stability::sweep_with`] (issue 5): on the grid a copy of the stored
+    /// matrices, which allocates nothing once `out` has their size; off the grid the wind
+    /// point is computed (that allocates) and assembled into `out`.
+    pub fn matrices_into(&self, wind: f64, out: &mut Matrices) -> Result<(), ModelError> {
         match self.grid_index(wind) {
-            Ok(i) => Ok(self.matrices[i].clone()),
+            Ok(i) => {
+                out.copy_from(&self.matrices[i]);
+                Ok(())
+            }
             Err(i) => {
                 let point = self.off_grid_point(wind, i)?;
-                Ok(self.assembler.assemble(&point.inputs)?)
+                let n = self.assembler.trial().len();
+                if out.dim() != n {
+                    *out = Matrices::zeros(n);
+                }
+                Ok(self.assembler.assemble_into(&point.inputs, out)?)
             }
         }
     }

@@ -38,6 +38,24 @@ impl Matrices {
     pub fn dim(&self) -> usize {
         self.m.nrows()
     }
+
+    /// Makes `self` a copy of `other` (SPEC §6 matrices), reusing its storage: no allocation
+    /// when both already have the same size (issue 5, a sweep's per-wind loop).
+    pub fn copy_from(&mut self, other: &Matrices) {
+        let pairs = [
+            (&mut self.m, &other.m),
+            (&mut self.c, &other.c),
+            (&mut self.k, &other.k),
+            (&mut self.h, &other.h),
+        ];
+        for (mine, theirs) in pairs {
+            if mine.shape() == theirs.shape() {
+                mine.copy_from(theirs);
+            } else {
+                mine.clone_from(theirs);
+            }
+        }
+    }
 }
 
 /// An error of an assembler.

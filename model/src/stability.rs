@@ -15,16 +15,22 @@
 //! - [`sweep`]: eigenvalues, `max Re lambda` and tracked branches over a wind grid.
 //! - [`critical_speeds`]: the refined zeros of `max Re lambda(U)` and every branch crossing.
 //! - [`analyse`]: [`sweep`] then [`critical_speeds`].
+//! - [`sweep_with`], [`critical_speeds_with`], [`analyse_with`]: the same with the matrices
+//!   written by the caller into a buffer the analysis reuses, `FnMut(f64, &mut Matrices) ->
+//!   Result<(), E>`; the per-wind loop of [`sweep_with`] then allocates only its output
+//!   records (issue 5).
 
 mod analysis;
 mod eigen;
 mod refine;
 mod tracking;
 
-pub use analysis::{analyse, critical_speeds, sweep};
+pub use analysis::{
+    analyse, analyse_with, critical_speeds, critical_speeds_with, sweep, sweep_with,
+};
 pub use eigen::{
-    Eigenpair, Eigenvalues, eigenpair, eigenvalue_derivative, eigenvalues, eigenvalues_of,
-    state_matrix,
+    Eigenpair, Eigenvalues, STATIC_DIMENSIONS, eigenpair, eigenvalue_derivative, eigenvalues,
+    eigenvalues_of, spectrum_into, state_matrix,
 };
 pub use nalgebra::Complex;
 

@@ -32,10 +32,11 @@ impl<'a> CaseAnalysis<'a> {
             "sweep (H neglected)"
         };
         let bar = progress::bar(self.winds.len() as u64, label);
-        let result = stability::analyse::<ModelError, _>(&self.winds, with_circulatory, |u| {
-            bar.inc(1);
-            self.path.matrices_at(u)
-        });
+        let result =
+            stability::analyse_with::<ModelError, _>(&self.winds, with_circulatory, |u, out| {
+                bar.inc(1);
+                self.path.matrices_into(u, out)
+            });
         bar.finish_and_clear();
         Ok(result?)
     }

@@ -182,7 +182,11 @@ fn analyse_point(case: &Case, choice: Option<AssemblerChoice>) -> Result<(Analys
     let assembler = assemblers::choose(&case.trial, choice)?;
     let winds = case.wind.speeds();
     let path = PathMatrices::new(case, assembler.as_ref(), &winds)?;
-    let run = |with_h| stability::analyse::<ModelError, _>(&winds, with_h, |u| path.matrices_at(u));
+    let run = |with_h| {
+        stability::analyse_with::<ModelError, _>(&winds, with_h, |u, out| {
+            path.matrices_into(u, out)
+        })
+    };
     Ok((run(true)?, run(false)?))
 }
 

@@ -1,11 +1,13 @@
 //! The sweep over a wind grid and the refinement of its crossings (SPEC §7).
 
-use super::eigen::{Eigenpair, Eigenvalues, eigenpair, eigenvalue_derivative, eigenvalues_of};
+use super::eigen::{
+    Eigenpair, Eigenvalues, eigenpair, eigenvalue_derivative, eigenvalues_of, spectrum_into,
+};
 use super::refine::{Sample, refine_zero};
 use super::tracking::BranchTracker;
 use super::{
     Analysis, Complex, CrossingKind, Crossings, GROWTH_RATE_TOLERANCE, HopfPoint, StabilityError,
-    SweepPoint, state_matrix,
+    SweepPoint, TrackedEigenvalue, state_matrix,
 };
 use crate::assembler::Matrices;
 use nalgebra::DMatrix;
@@ -39,18 +41,16 @@ fn check_winds(winds: &[f64]) -> Result<(), StabilityError> {
     Ok(())
 }
 
-/// The state matrix at `wind` (m/s) from the caller's matrices, errors tagged with the wind.
-fn state_matrix_at<E, F>(
-    wind: f64,
-    with_circulatory: bool,
-    matrices_at: &mut F,
-) -> Result<DMatrix<f64>, E>
+/// A closure giving owned matrices at a wind (m/s) turned into one filling the caller's
+/// buffer, the form the sweep and the refinement work with.
+fn filling<E, F>(mut matrices_at: F) -> impl FnMut(f64, &mut Matrices) -> Result<(), E>
 where
-    E: From<StabilityError>,
     F: FnMut(f64) -> Result<Matrices, E>,
 {
-    let matrices = matrices_at(wind)?;
-    state_matrix(&matrices, with_circulatory).map_err(|e| E::from(e.at_wind(wind)))
+    move |wind, out| {
+        *out = matrices_at(wind)?;
+        Ok(())
+    }
 }
 
 /// The spectrum of `a`, errors tagged with `wind` (m/s).
@@ -68,31 +68,110 @@ fn spectrum_at<E: From<StabilityError>>(a: &DMatrix<f64>, wind: f64) -> Result<E
 /// Branch tracking follows the members with `Im lambda ≥ 0` (one per complex pair, and the
 /// real eigenvalues): between consecutive winds they are matched by the assignment that
 /// minimises the total distance to each branch's linear prediction (Hungarian algorithm).
+///
+/// A thin wrapper over [`sweep_with`], which lets the caller fill a reused buffer instead of
+/// returning fresh matrices per wind.
 pub fn sweep<E, F>(
     winds: &[f64],
     with_circulatory: bool,
-    mut matrices_at: F,
+    matrices_at: F,
 ) -> Result<Vec<SweepPoint>, E>
 where
     E: From<StabilityError>,
     F: FnMut(f64) -> Result<Matrices, E>,
 {
+    sweep_with(winds, with_circulatory, filling(matrices_at))
+}
+
+/// [`sweep`] with the matrices written by the caller into a buffer the sweep keeps (issue 5):
+/// `fill(U, out)` writes the Galerkin matrices at wind `U` into `out` (which holds the previous
+/// wind's matrices, or is empty at the first call; resize it when its size differs, e.g. with
+/// [`crate::Assembler::assemble_into`] or [`crate::analysis::PathMatrices::matrices_into`]).
+///
+/// Every buffer of the per-wind work (the matrices, the state matrix and its Schur form on the
+/// stack for `m + n` in [`super::STATIC_DIMENSIONS`], the spectrum, the branch tracker) is
+/// sized at the first wind and reused, so each further wind allocates only its output record:
+/// the two vectors of its [`SweepPoint`] (when `fill` allocates nothing either).
+pub fn sweep_with<E, F>(
+    winds: &[f64],
+    with_circulatory: bool,
+    mut fill: F,
+) -> Result<Vec<SweepPoint>, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+{
     check_winds(winds)?;
-    let mut tracker = BranchTracker::default();
+    let mut workspace = SweepWorkspace::default();
     let mut points = Vec::with_capacity(winds.len());
     for &wind in winds {
-        let a = state_matrix_at(wind, with_circulatory, &mut matrices_at)?;
-        let spectrum = spectrum_at::<E>(&a, wind)?;
-        let upper: Vec<Complex<f64>> = spectrum.upper_half().collect();
-        let tracked = tracker.track(wind, &upper);
-        points.push(SweepPoint {
-            wind,
-            max_re: spectrum.max_re(),
-            eigenvalues: spectrum.values,
-            tracked,
-        });
+        fill(wind, &mut workspace.matrices)?;
+        points.push(workspace.point(wind, with_circulatory)?);
     }
     Ok(points)
+}
+
+/// The buffers of the per-wind work of [`sweep_with`], reused from one wind to the next.
+#[derive(Debug)]
+struct SweepWorkspace {
+    /// The matrices at the current wind, filled by the caller.
+    matrices: Matrices,
+    /// The sorted spectrum (1/s).
+    values: Vec<Complex<f64>>,
+    /// Its members with `Im lambda ≥ 0` (1/s).
+    upper: Vec<Complex<f64>>,
+    /// Those members with their branch ids.
+    tracked: Vec<TrackedEigenvalue>,
+    tracker: BranchTracker,
+}
+
+impl Default for SweepWorkspace {
+    fn default() -> Self {
+        Self {
+            matrices: Matrices::zeros(0),
+            values: Vec::new(),
+            upper: Vec::new(),
+            tracked: Vec::new(),
+            tracker: BranchTracker::default(),
+        }
+    }
+}
+
+impl SweepWorkspace {
+    /// Makes room for the spectrum of `2 · dofs` eigenvalues; allocates only when the buffers
+    /// are smaller (at the first wind).
+    fn reserve(&mut self, dofs: usize) {
+        let states = 2 * dofs;
+        for buffer in [&mut self.values, &mut self.upper] {
+            buffer.reserve(states.saturating_sub(buffer.len()));
+        }
+        self.tracked
+            .reserve(states.saturating_sub(self.tracked.len()));
+        self.tracker.reserve(states);
+    }
+
+    /// The spectrum of the matrices in the workspace at `wind` (m/s), tracked, as the record
+    /// of the sweep: the only allocations are its two vectors, of exactly their length.
+    fn point<E: From<StabilityError>>(
+        &mut self,
+        wind: f64,
+        with_circulatory: bool,
+    ) -> Result<SweepPoint, E> {
+        self.reserve(self.matrices.dim());
+        spectrum_into(&self.matrices, with_circulatory, &mut self.values)
+            .map_err(|e| E::from(e.at_wind(wind)))?;
+        self.upper.clear();
+        self.upper
+            .extend(self.values.iter().copied().filter(|l| l.im >= 0.0));
+        self.tracker
+            .track_into(wind, &self.upper, &mut self.tracked);
+        Ok(SweepPoint {
+            wind,
+            max_re: self.values.first().map_or(f64::NEG_INFINITY, |l| l.re),
+            eigenvalues: self.values.clone(),
+            tracked: self.tracked.clone(),
+        })
+    }
 }
 
 /// What one evaluation during a refinement found at its wind speed.
@@ -109,17 +188,30 @@ struct Detail {
 /// Everything needed to evaluate the spectrum away from the grid.
 struct Evaluator<'a, F> {
     with_circulatory: bool,
-    matrices_at: &'a mut F,
+    fill: &'a mut F,
+    /// The matrices of the last evaluation, reused as the buffer `fill` writes into.
+    matrices: Matrices,
 }
 
 impl<F> Evaluator<'_, F> {
+    /// The state matrix at `wind` (m/s) from the caller's matrices, errors tagged with the
+    /// wind.
+    fn state_matrix_at<E>(&mut self, wind: f64) -> Result<DMatrix<f64>, E>
+    where
+        E: From<StabilityError>,
+        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+    {
+        (self.fill)(wind, &mut self.matrices)?;
+        state_matrix(&self.matrices, self.with_circulatory).map_err(|e| E::from(e.at_wind(wind)))
+    }
+
     /// The eigenvalue nearest `estimate` at `wind`, with eigenvectors and `dlambda/dU`.
     fn near<E>(&mut self, wind: f64, estimate: Complex<f64>) -> Result<Sample<Detail>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64) -> Result<Matrices, E>,
+        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
     {
-        let a = state_matrix_at(wind, self.with_circulatory, self.matrices_at)?;
+        let a = self.state_matrix_at(wind)?;
         let spectrum = spectrum_at::<E>(&a, wind)?;
         let nearest = spectrum
             .upper_half()
@@ -132,9 +224,9 @@ impl<F> Evaluator<'_, F> {
     fn leading<E>(&mut self, wind: f64) -> Result<Sample<Detail>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64) -> Result<Matrices, E>,
+        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
     {
-        let a = state_matrix_at(wind, self.with_circulatory, self.matrices_at)?;
+        let a = self.state_matrix_at(wind)?;
         let spectrum = spectrum_at::<E>(&a, wind)?;
         let leading = spectrum.leading().unwrap_or_default();
         let mut sample = self.sample_at(wind, &a, leading, spectrum.max_re())?;
@@ -147,9 +239,9 @@ impl<F> Evaluator<'_, F> {
     fn max_re<E>(&mut self, wind: f64) -> Result<Sample<Detail>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64) -> Result<Matrices, E>,
+        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
     {
-        let a = state_matrix_at(wind, self.with_circulatory, self.matrices_at)?;
+        let a = self.state_matrix_at(wind)?;
         let spectrum = spectrum_at::<E>(&a, wind)?;
         let leading = spectrum.leading().unwrap_or_default();
         Ok(Sample {
@@ -176,7 +268,7 @@ impl<F> Evaluator<'_, F> {
     ) -> Result<Sample<Detail>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64) -> Result<Matrices, E>,
+        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
     {
         let mut pair = eigenpair(a, estimate).map_err(|e| E::from(e.at_wind(wind)))?;
         if estimate.im == 0.0 {
@@ -203,11 +295,11 @@ impl<F> Evaluator<'_, F> {
     fn derivative_of_state_matrix<E>(&mut self, wind: f64) -> Result<DMatrix<f64>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64) -> Result<Matrices, E>,
+        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
     {
         let h = DIFFERENCE_STEP * wind.abs().max(1.0);
-        let above = state_matrix_at(wind + h, self.with_circulatory, self.matrices_at)?;
-        let below = state_matrix_at(wind - h, self.with_circulatory, self.matrices_at)?;
+        let above = self.state_matrix_at(wind + h)?;
+        let below = self.state_matrix_at(wind - h)?;
         Ok((above - below) / (2.0 * h))
     }
 }
@@ -245,7 +337,7 @@ fn hopf_point<E, F>(
 ) -> Result<HopfPoint, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64) -> Result<Matrices, E>,
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
 {
     let sample = match sample.data.pair {
         Some(_) => sample,
@@ -293,7 +385,7 @@ fn branch_crossings<E, F>(
 ) -> Result<Vec<HopfPoint>, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64) -> Result<Matrices, E>,
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
 {
     let mut found = Vec::new();
     for pair in sweep.windows(2) {
@@ -345,7 +437,7 @@ fn stability_changes<E, F>(
 ) -> Result<Vec<HopfPoint>, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64) -> Result<Matrices, E>,
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
 {
     let mut critical = Vec::new();
     for pair in sweep.windows(2) {
@@ -385,15 +477,30 @@ where
 pub fn critical_speeds<E, F>(
     sweep: &[SweepPoint],
     with_circulatory: bool,
-    mut matrices_at: F,
+    matrices_at: F,
 ) -> Result<Crossings, E>
 where
     E: From<StabilityError>,
     F: FnMut(f64) -> Result<Matrices, E>,
 {
+    critical_speeds_with(sweep, with_circulatory, filling(matrices_at))
+}
+
+/// [`critical_speeds`] with the matrices written by the caller into a reused buffer:
+/// `fill(U, out)` as in [`sweep_with`].
+pub fn critical_speeds_with<E, F>(
+    sweep: &[SweepPoint],
+    with_circulatory: bool,
+    mut fill: F,
+) -> Result<Crossings, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+{
     let mut evaluator = Evaluator {
         with_circulatory,
-        matrices_at: &mut matrices_at,
+        fill: &mut fill,
+        matrices: Matrices::zeros(0),
     };
     let branches = branch_crossings(sweep, &mut evaluator)?;
     let critical = stability_changes(sweep, &branches, &mut evaluator)?;
@@ -402,17 +509,23 @@ where
 
 /// The whole analysis of SPEC §7 on the wind grid `winds` (m/s): [`sweep`] then
 /// [`critical_speeds`], with `H` kept or dropped (`with_circulatory`).
-pub fn analyse<E, F>(
-    winds: &[f64],
-    with_circulatory: bool,
-    mut matrices_at: F,
-) -> Result<Analysis, E>
+pub fn analyse<E, F>(winds: &[f64], with_circulatory: bool, matrices_at: F) -> Result<Analysis, E>
 where
     E: From<StabilityError>,
     F: FnMut(f64) -> Result<Matrices, E>,
 {
-    let points = sweep(winds, with_circulatory, &mut matrices_at)?;
-    let crossings = critical_speeds(&points, with_circulatory, &mut matrices_at)?;
+    analyse_with(winds, with_circulatory, filling(matrices_at))
+}
+
+/// [`analyse`] with the matrices written by the caller into a reused buffer: `fill(U, out)` as
+/// in [`sweep_with`]; [`sweep_with`] then [`critical_speeds_with`].
+pub fn analyse_with<E, F>(winds: &[f64], with_circulatory: bool, mut fill: F) -> Result<Analysis, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+{
+    let points = sweep_with(winds, with_circulatory, &mut fill)?;
+    let crossings = critical_speeds_with(&points, with_circulatory, &mut fill)?;
     Ok(Analysis {
         with_circulatory,
         sweep: points,

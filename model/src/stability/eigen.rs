@@ -2,7 +2,10 @@
 
 use super::StabilityError;
 use crate::assembler::Matrices;
-use nalgebra::{Complex, DMatrix, DVector, Matrix4, Schur};
+use nalgebra::allocator::Allocator;
+use nalgebra::{
+    Complex, Const, DMatrix, DVector, DefaultAllocator, DimDiff, DimMin, DimSub, SMatrix, Schur, U1,
+};
 use std::cmp::Ordering;
 
 /// The spectrum of a state matrix (1/s), sorted by decreasing real part, ties by decreasing
@@ -17,7 +20,7 @@ impl Eigenvalues {
     /// Sorts `values` (1/s) by decreasing real part, ties by decreasing imaginary part, the
     /// order of SPEC §7 and §10.
     pub fn from_unsorted(mut values: Vec<Complex<f64>>) -> Self {
-        values.sort_by(by_decreasing_real_part);
+        sort_spectrum(&mut values);
         Self { values }
     }
 
@@ -41,6 +44,13 @@ impl Eigenvalues {
 
 fn by_decreasing_real_part(a: &Complex<f64>, b: &Complex<f64>) -> Ordering {
     b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im))
+}
+
+/// Sorts eigenvalues (1/s) into the order of SPEC §7, §10 without allocating: two values equal
+/// under [`by_decreasing_real_part`] are bit-for-bit equal (`total_cmp`), so an unstable sort
+/// gives the same order as a stable one.
+fn sort_spectrum(values: &mut [Complex<f64>]) {
+    values.sort_unstable_by(by_decreasing_real_part);
 }
 
 /// Checks that `M`, `C`, `K`, `H` are finite and of one square size `m + n > 0`.
@@ -69,10 +79,25 @@ fn check_matrices(matrices: &Matrices) -> Result<usize, StabilityError> {
     Ok(n)
 }
 
-fn check_finite(name: &'static str, matrix: &DMatrix<f64>) -> Result<(), StabilityError> {
-    for col in 0..matrix.ncols() {
-        for row in 0..matrix.nrows() {
-            let value = matrix[(row, col)];
+/// [`check_finite`] for a fixed-size matrix.
+fn check_finite_static<const S: usize>(
+    name: &'static str,
+    matrix: &SMatrix<f64, S, S>,
+) -> Result<(), StabilityError> {
+    first_not_finite(name, S, S, |i, j| matrix[(i, j)])
+}
+
+/// The first entry, column by column, of the `rows × cols` matrix `entry(i, j)` that is not
+/// finite, as an error naming `name`.
+fn first_not_finite(
+    name: &'static str,
+    rows: usize,
+    cols: usize,
+    entry: impl Fn(usize, usize) -> f64,
+) -> Result<(), StabilityError> {
+    for col in 0..cols {
+        for row in 0..rows {
+            let value = entry(row, col);
             if !value.is_finite() {
                 return Err(StabilityError::NotFinite {
                     matrix: name,
@@ -86,6 +111,10 @@ fn check_finite(name: &'static str, matrix: &DMatrix<f64>) -> Result<(), Stabili
     Ok(())
 }
 
+fn check_finite(name: &'static str, matrix: &DMatrix<f64>) -> Result<(), StabilityError> {
+    first_not_finite(name, matrix.nrows(), matrix.ncols(), |i, j| matrix[(i, j)])
+}
+
 /// The state matrix of SPEC §7 for `x = (q, q̇)` (1/s units on the `q̇` rows):
 /// `A = [[0, I], [−M⁻¹(K + H), −M⁻¹ C]]`, or with `H` dropped when `with_circulatory` is
 /// false ("circulatory matrix neglected").
@@ -97,6 +126,30 @@ pub fn state_matrix(
     with_circulatory: bool,
 ) -> Result<DMatrix<f64>, StabilityError> {
     let n = check_matrices(matrices)?;
+    macro_rules! copied_static {
+        ($n:literal, $s:literal) => {{
+            let a = static_state_matrix::<$n, $s>(matrices, with_circulatory)?;
+            Ok(DMatrix::from_fn($s, $s, |i, j| a[(i, j)]))
+        }};
+    }
+    match n {
+        2 => copied_static!(2, 4),
+        3 => copied_static!(3, 6),
+        4 => copied_static!(4, 8),
+        5 => copied_static!(5, 10),
+        6 => copied_static!(6, 12),
+        7 => copied_static!(7, 14),
+        8 => copied_static!(8, 16),
+        _ => dynamic_state_matrix(matrices, n, with_circulatory),
+    }
+}
+
+/// [`state_matrix`] on the heap for any `n = m + n` (the fallback of the static sizes).
+fn dynamic_state_matrix(
+    matrices: &Matrices,
+    n: usize,
+    with_circulatory: bool,
+) -> Result<DMatrix<f64>, StabilityError> {
     let stiffness = if with_circulatory {
         &matrices.k + &matrices.h
     } else {
@@ -112,14 +165,60 @@ pub fn state_matrix(
     Ok(a)
 }
 
+/// [`state_matrix`] on the stack for `N = m + n` coordinates and state dimension `S = 2N`
+/// (issue 5): the same LU with partial pivoting and the same singularity test, on
+/// fixed-size matrices, so no heap and no dynamic-size bookkeeping. The caller has checked
+/// `matrices` ([`check_matrices`]) and that they are `N × N`.
+fn static_state_matrix<const N: usize, const S: usize>(
+    matrices: &Matrices,
+    with_circulatory: bool,
+) -> Result<SMatrix<f64, S, S>, StabilityError>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    debug_assert_eq!(S, 2 * N);
+    let mass = SMatrix::<f64, N, N>::from_fn(|i, j| matrices.m[(i, j)]);
+    let mut rhs = SMatrix::<f64, N, S>::zeros();
+    for j in 0..N {
+        for i in 0..N {
+            let stiffness = if with_circulatory {
+                matrices.k[(i, j)] + matrices.h[(i, j)]
+            } else {
+                matrices.k[(i, j)]
+            };
+            rhs[(i, j)] = -stiffness;
+            rhs[(i, N + j)] = -matrices.c[(i, j)];
+        }
+    }
+    let lu = mass.lu();
+    let pivots = lu.u().diagonal().map(f64::abs);
+    if is_singular(pivots.max(), pivots.min(), N) || !lu.solve_mut(&mut rhs) {
+        return Err(StabilityError::SingularMassMatrix);
+    }
+    let mut a = SMatrix::<f64, S, S>::zeros();
+    for i in 0..N {
+        a[(i, N + i)] = 1.0;
+    }
+    for j in 0..S {
+        for i in 0..N {
+            a[(N + i, j)] = rhs[(i, j)];
+        }
+    }
+    Ok(a)
+}
+
+/// The singularity test of SPEC §7 on the LU pivots of an `n × n` mass matrix: the smallest
+/// `|pivot|` at most `n · eps` times the largest.
+fn is_singular(largest: f64, smallest: f64, n: usize) -> bool {
+    largest <= 0.0 || smallest <= (n as f64) * f64::EPSILON * largest
+}
+
 /// Solves `M X = rhs`, refusing a (numerically) singular `M`.
 fn solve_mass(mass: &DMatrix<f64>, mut rhs: DMatrix<f64>) -> Result<DMatrix<f64>, StabilityError> {
     let n = mass.nrows();
     let lu = mass.clone().lu();
     let pivots = lu.u().diagonal().map(f64::abs);
-    let largest = pivots.max();
-    let smallest = pivots.min();
-    if largest <= 0.0 || smallest <= (n as f64) * f64::EPSILON * largest {
+    if is_singular(pivots.max(), pivots.min(), n) {
         return Err(StabilityError::SingularMassMatrix);
     }
     if lu.solve_mut(&mut rhs) {
@@ -135,8 +234,52 @@ pub fn eigenvalues(
     matrices: &Matrices,
     with_circulatory: bool,
 ) -> Result<Eigenvalues, StabilityError> {
-    eigenvalues_of(&state_matrix(matrices, with_circulatory)?)
+    let mut values = Vec::with_capacity(2 * matrices.dim());
+    spectrum_into(matrices, with_circulatory, &mut values)?;
+    Ok(Eigenvalues { values })
 }
+
+/// The sorted eigenvalues (1/s) of the state matrix of `matrices` (SPEC §7) written into
+/// `values` (cleared first), the same numbers as [`eigenvalues`]. For `m + n ≤ 8` (state
+/// dimension up to 16, [`STATIC_DIMENSIONS`]) everything happens on the stack, so once
+/// `values` holds `2(m + n)` entries nothing is allocated (issue 5); larger sets take the
+/// heap-based path.
+pub fn spectrum_into(
+    matrices: &Matrices,
+    with_circulatory: bool,
+    values: &mut Vec<Complex<f64>>,
+) -> Result<(), StabilityError> {
+    let n = check_matrices(matrices)?;
+    macro_rules! on_stack {
+        ($n:literal, $s:literal) => {{
+            let a = static_state_matrix::<$n, $s>(matrices, with_circulatory)?;
+            check_finite_static("A", &a)?;
+            static_schur_eigenvalues(a, values)
+        }};
+    }
+    match n {
+        2 => on_stack!(2, 4),
+        3 => on_stack!(3, 6),
+        4 => on_stack!(4, 8),
+        5 => on_stack!(5, 10),
+        6 => on_stack!(6, 12),
+        7 => on_stack!(7, 14),
+        8 => on_stack!(8, 16),
+        _ => {
+            let a = dynamic_state_matrix(matrices, n, with_circulatory)?;
+            check_finite("A", &a)?;
+            dynamic_schur_eigenvalues(&a, values)
+        }
+    }?;
+    check_spectrum(values)?;
+    sort_spectrum(values);
+    Ok(())
+}
+
+/// The numbers `m + n` of generalised coordinates whose state matrix and spectrum have a
+/// fixed-size, stack-only path ([`spectrum_into`], [`state_matrix`], [`eigenvalues_of`]);
+/// other sizes take nalgebra's dynamic matrices (issue 5).
+pub const STATIC_DIMENSIONS: std::ops::RangeInclusive<usize> = 2..=8;
 
 /// The eigenvalues (1/s) of a real square matrix `a` (e.g. the state matrix of SPEC §7 from
 /// [`state_matrix`]), by nalgebra's
@@ -145,45 +288,96 @@ pub fn eigenvalues(
 pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
     check_finite("A", a)?;
     let n = a.nrows();
-    let max_iterations = 1000 * n.max(1);
-    let not_converged = StabilityError::NoConvergence {
+    let mut values = Vec::with_capacity(n);
+    // State matrices of the catalogue's sets (2(m + n) = 4 … 16): the same Schur algorithm on
+    // a stack matrix avoids the heap and the dynamic-size overhead (issue 5; `cargo bench
+    // --bench critical`, stage `eigenvalues`).
+    macro_rules! on_stack {
+        ($s:literal) => {
+            static_schur_eigenvalues(
+                SMatrix::<f64, $s, $s>::from_fn(|i, j| a[(i, j)]),
+                &mut values,
+            )
+        };
+    }
+    match (n, a.ncols() == n) {
+        (4, true) => on_stack!(4),
+        (6, true) => on_stack!(6),
+        (8, true) => on_stack!(8),
+        (10, true) => on_stack!(10),
+        (12, true) => on_stack!(12),
+        (14, true) => on_stack!(14),
+        (16, true) => on_stack!(16),
+        _ => dynamic_schur_eigenvalues(a, &mut values),
+    }?;
+    check_spectrum(&values)?;
+    Ok(Eigenvalues::from_unsorted(values))
+}
+
+/// The error of a Schur decomposition that did not converge or gave a non-finite eigenvalue.
+fn schur_failed() -> StabilityError {
+    StabilityError::NoConvergence {
         what: "Schur decomposition of the state matrix",
-    };
-    // The paper's {1; 1} sets give a 4×4 state matrix: the same Schur algorithm on a stack
-    // matrix avoids the heap and the dynamic-size overhead (issue 5; `cargo bench --bench
-    // critical`, stage `eigenvalues`).
-    let values = if n == 4 && a.ncols() == 4 {
-        let t = Schur::try_new(
-            Matrix4::from_fn(|i, j| a[(i, j)]),
-            f64::EPSILON,
-            max_iterations,
-        )
-        .ok_or(not_converged)?
-        .unpack()
-        .1;
-        quasi_triangular_eigenvalues(4, |i, j| t[(i, j)])
-    } else {
-        let t = Schur::try_new(a.clone(), f64::EPSILON, max_iterations)
-            .ok_or(not_converged)?
-            .unpack()
-            .1;
-        quasi_triangular_eigenvalues(n, |i, j| t[(i, j)])
-    };
+    }
+}
+
+/// Most QR sweeps of the Schur decomposition of an `n × n` matrix.
+fn schur_iterations(n: usize) -> usize {
+    1000 * n.max(1)
+}
+
+/// Refuses a spectrum with a NaN or infinite eigenvalue.
+fn check_spectrum(values: &[Complex<f64>]) -> Result<(), StabilityError> {
     if values
         .iter()
         .any(|l| !l.re.is_finite() || !l.im.is_finite())
     {
-        return Err(StabilityError::NoConvergence {
-            what: "Schur decomposition of the state matrix",
-        });
+        return Err(schur_failed());
     }
-    Ok(Eigenvalues::from_unsorted(values))
+    Ok(())
+}
+
+/// The unsorted eigenvalues of the fixed-size `a` (1/s) into `values`, by nalgebra's real
+/// Schur decomposition on the stack.
+fn static_schur_eigenvalues<const S: usize>(
+    a: SMatrix<f64, S, S>,
+    values: &mut Vec<Complex<f64>>,
+) -> Result<(), StabilityError>
+where
+    Const<S>: DimSub<U1>,
+    DefaultAllocator: Allocator<Const<S>, DimDiff<Const<S>, U1>> + Allocator<DimDiff<Const<S>, U1>>,
+{
+    let t = Schur::<f64, Const<S>>::try_new(a, f64::EPSILON, schur_iterations(S))
+        .ok_or_else(schur_failed)?
+        .unpack()
+        .1;
+    quasi_triangular_eigenvalues(S, |i, j| t[(i, j)], values);
+    Ok(())
+}
+
+/// The unsorted eigenvalues of `a` (1/s) into `values`, by nalgebra's dynamic real Schur
+/// decomposition (the fallback of the static sizes; it allocates).
+fn dynamic_schur_eigenvalues(
+    a: &DMatrix<f64>,
+    values: &mut Vec<Complex<f64>>,
+) -> Result<(), StabilityError> {
+    let n = a.nrows();
+    let t = Schur::try_new(a.clone(), f64::EPSILON, schur_iterations(n))
+        .ok_or_else(schur_failed)?
+        .unpack()
+        .1;
+    quasi_triangular_eigenvalues(n, |i, j| t[(i, j)], values);
+    Ok(())
 }
 
 /// Eigenvalues of a real quasi-upper-triangular `n × n` matrix `t(i, j)` (1×1 and 2×2
-/// diagonal blocks).
-fn quasi_triangular_eigenvalues(n: usize, t: impl Fn(usize, usize) -> f64) -> Vec<Complex<f64>> {
-    let mut out = Vec::with_capacity(n);
+/// diagonal blocks), written into `out` (cleared first).
+fn quasi_triangular_eigenvalues(
+    n: usize,
+    t: impl Fn(usize, usize) -> f64,
+    out: &mut Vec<Complex<f64>>,
+) {
+    out.clear();
     let mut i = 0;
     while i < n {
         if i + 1 < n && t(i + 1, i) != 0.0 {
@@ -196,7 +390,6 @@ fn quasi_triangular_eigenvalues(n: usize, t: impl Fn(usize, usize) -> f64) -> Ve
             i += 1;
         }
     }
-    out
 }
 
 /// Eigenvalues of the 2×2 block `[[a, b], [c, d]]`: `(a + d)/2 ± sqrt(((a − d)/2)² + b c)`.
@@ -332,4 +525,100 @@ pub fn eigenvalue_derivative(pair: &Eigenpair, da: &DMatrix<f64>) -> Option<Comp
     let dax = da.map(|x| Complex::new(x, 0.0)) * &pair.right;
     let value = pair.left.dotc(&dax) / overlap;
     (value.re.is_finite() && value.im.is_finite()).then_some(value)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use rand::{Rng, SeedableRng};
+    use rand_chacha::ChaCha8Rng;
+
+    /// Matrices of `n` coordinates like a Galerkin set's: `M` diagonally dominant, `C`, `K`,
+    /// `H` of mixed sign and magnitude (a seeded generator, so every run is the same).
+    fn random_matrices(n: usize, rng: &mut ChaCha8Rng) -> Matrices {
+        let mut entry = |scale: f64| scale * rng.random_range(-1.0..1.0);
+        let mut out = Matrices::zeros(n);
+        for j in 0..n {
+            for i in 0..n {
+                out.m[(i, j)] = if i == j { 2.0 + entry(1.0) } else { entry(0.1) };
+                out.c[(i, j)] = entry(0.5);
+                out.k[(i, j)] = if i == j {
+                    50.0 + entry(40.0)
+                } else {
+                    entry(5.0)
+                };
+                out.h[(i, j)] = entry(3.0);
+            }
+        }
+        out
+    }
+
+    /// The spectrum by the heap-based path only (the code before the static paths).
+    fn dynamic_spectrum(matrices: &Matrices, with_circulatory: bool) -> Vec<Complex<f64>> {
+        let n = check_matrices(matrices).expect("valid matrices");
+        let a = dynamic_state_matrix(matrices, n, with_circulatory).expect("state matrix");
+        let mut values = Vec::new();
+        dynamic_schur_eigenvalues(&a, &mut values).expect("spectrum");
+        sort_spectrum(&mut values);
+        values
+    }
+
+    fn bits(values: &[Complex<f64>]) -> Vec<(u64, u64)> {
+        values
+            .iter()
+            .map(|l| (l.re.to_bits(), l.im.to_bits()))
+            .collect()
+    }
+
+    // Protects the static paths: state matrix and spectrum are bit for bit those of the dynamic
+    // path for every static size, with and without H, on 20 seeded random sets each.
+    #[test]
+    fn static_paths_equal_the_dynamic_path_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(5);
+        for n in STATIC_DIMENSIONS {
+            for _ in 0..20 {
+                let matrices = random_matrices(n, &mut rng);
+                for with_h in [true, false] {
+                    let fast = state_matrix(&matrices, with_h).expect("state matrix");
+                    let slow = dynamic_state_matrix(&matrices, n, with_h).expect("state matrix");
+                    assert_eq!(fast, slow, "state matrix, n = {n}");
+                    let mut values = Vec::new();
+                    spectrum_into(&matrices, with_h, &mut values).expect("spectrum");
+                    let reference = dynamic_spectrum(&matrices, with_h);
+                    assert_eq!(bits(&values), bits(&reference), "spectrum, n = {n}");
+                    let of_a = eigenvalues_of(&fast).expect("spectrum").values;
+                    assert_eq!(bits(&of_a), bits(&reference), "eigenvalues_of, n = {n}");
+                }
+            }
+        }
+    }
+
+    // Protects the singular-mass test of the static path: the same error as the dynamic one.
+    #[test]
+    fn static_path_refuses_a_singular_mass_matrix() {
+        let mut matrices = random_matrices(3, &mut ChaCha8Rng::seed_from_u64(7));
+        for j in 0..3 {
+            matrices.m[(2, j)] = matrices.m[(1, j)];
+        }
+        let mut values = Vec::new();
+        assert!(matches!(
+            spectrum_into(&matrices, true, &mut values),
+            Err(StabilityError::SingularMassMatrix)
+        ));
+        assert!(matches!(
+            dynamic_state_matrix(&matrices, 3, true),
+            Err(StabilityError::SingularMassMatrix)
+        ));
+    }
+
+    // Protects the fallback: a size outside the static ones (m + n = 9) still gives the
+    // dynamic path's spectrum.
+    #[test]
+    fn sizes_beyond_the_static_ones_take_the_dynamic_path() {
+        let matrices = random_matrices(9, &mut ChaCha8Rng::seed_from_u64(9));
+        let mut values = Vec::new();
+        spectrum_into(&matrices, true, &mut values).expect("spectrum");
+        assert_eq!(values.len(), 18);
+        assert_eq!(bits(&values), bits(&dynamic_spectrum(&matrices, true)));
+    }
 }

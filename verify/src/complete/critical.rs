@@ -33,7 +33,7 @@ use super::mesh::Grid;
 use super::{CompleteError, boundary_layer_length, physics_at};
 use gallop_model::Assembler;
 use gallop_model::analysis::{PathMatrices, WindPoint, at_wind};
-use gallop_model::stability::{CrossingKind, HopfPoint, analyse};
+use gallop_model::stability::{CrossingKind, HopfPoint, analyse_with};
 use gallop_model::trial::{ClosedFormTwist, InPlane, TrialFunction, omega, phi_v, phi_w};
 use gallop_model::{AeroCoefficients, Case, ModelError};
 
@@ -224,8 +224,9 @@ pub fn galerkin_critical(
     with_circulatory: bool,
 ) -> Result<Option<HopfPoint>, CompleteError> {
     let path = PathMatrices::new(case, assembler, winds).map_err(model_error)?;
-    let analysis = analyse::<ModelError, _>(winds, with_circulatory, |u| path.matrices_at(u))
-        .map_err(model_error)?;
+    let analysis =
+        analyse_with::<ModelError, _>(winds, with_circulatory, |u, out| path.matrices_into(u, out))
+            .map_err(model_error)?;
     Ok(analysis
         .critical
         .into_iter()
