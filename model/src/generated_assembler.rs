@@ -6,8 +6,10 @@ use crate::assembler::{AssembleError, Assembler, Matrices};
 use crate::trial::{InPlane, TrialSet};
 use crate::validate;
 use gallop_generated::{CATALOGUE, KernelEntry, KernelInputs};
+use nalgebra::DMatrix;
 
-/// Largest `m + n` of any catalogue kernel the stack buffers hold.
+/// Largest `m + n` whose reordering uses a stack buffer (every catalogue kernel; a larger one
+/// would use the heap).
 const MAX_DIM: usize = 16;
 
 /// A generated, unrolled kernel of the catalogue for one trial set.
@@ -17,6 +19,9 @@ pub struct GeneratedAssembler {
     entry: &'static KernelEntry,
     /// `order[i]`: the kernel's row of the trial set's row `i`.
     order: Vec<usize>,
+    /// Whether `order` is the identity (the trial set lists its functions in the kernel's
+    /// order), so that no reordering is needed.
+    in_kernel_order: bool,
 }
 
 fn in_plane_names(trial: &TrialSet) -> Vec<String> {
@@ -51,10 +56,12 @@ impl GeneratedAssembler {
                     .unwrap_or(0),
             );
         }
+        let in_kernel_order = order.iter().enumerate().all(|(i, &k)| i == k);
         Ok(Self {
             trial: trial.clone(),
             entry,
             order,
+            in_kernel_order,
         })
     }
 
@@ -66,6 +73,22 @@ impl GeneratedAssembler {
     /// The catalogue entry in use.
     pub fn entry(&self) -> &'static KernelEntry {
         self.entry
+    }
+
+    /// Turns `matrix`, which holds the transpose of a kernel output (kernel order), into
+    /// that output in the trial set's order: entry `(i, j)` becomes the kernel's
+    /// `(order[i], order[j])`, i.e. the stored `(order[j], order[i])`.
+    /// `scratch` holds `n²` entries.
+    fn reorder_transposed(&self, matrix: &mut DMatrix<f64>, scratch: &mut [f64]) {
+        let n = self.order.len();
+        let kernel = scratch;
+        kernel.copy_from_slice(matrix.as_slice());
+        for (j, &kj) in self.order.iter().enumerate() {
+            for (i, &ki) in self.order.iter().enumerate() {
+                // Column-major storage: the stored (row kj, column ki) is at ki * n + kj.
+                matrix[(i, j)] = kernel[ki * n + kj];
+            }
+        }
     }
 }
 
@@ -125,26 +148,44 @@ impl Assembler for GeneratedAssembler {
             }
         }
         let n = self.order.len();
-        if out.dim() != n {
+        if [&out.m, &out.c, &out.k, &out.h]
+            .iter()
+            .any(|x| x.shape() != (n, n))
+        {
             *out = Matrices::zeros(n);
         }
-        let mut buf = [[0.0f64; MAX_DIM * MAX_DIM]; 4];
-        let [m, c, k, h] = &mut buf;
+        // The kernel writes every entry of its four row-major `n × n` outputs straight into
+        // the column-major storage of `out`, which then holds their transposes; one in-place
+        // pass per matrix turns them round and into the trial set's order (issue 5: no
+        // buffer to clear per call).
         self.entry
-            .assemble_row_major(inputs, m, c, k, h)
+            .assemble_row_major(
+                inputs,
+                out.m.as_mut_slice(),
+                out.c.as_mut_slice(),
+                out.k.as_mut_slice(),
+                out.h.as_mut_slice(),
+            )
             .map_err(|e| AssembleError::Unsupported {
                 assembler: "generated".into(),
                 trial: self.trial.to_string(),
                 reason: e.to_string(),
             })?;
-        for (src, dst) in buf
-            .iter()
-            .zip([&mut out.m, &mut out.c, &mut out.k, &mut out.h])
-        {
-            for (i, &ki) in self.order.iter().enumerate() {
-                for (j, &kj) in self.order.iter().enumerate() {
-                    dst[(i, j)] = src[ki * n + kj];
-                }
+        if self.in_kernel_order {
+            for matrix in [&mut out.m, &mut out.c, &mut out.k, &mut out.h] {
+                matrix.transpose_mut();
+            }
+        } else {
+            let mut on_stack = [0.0f64; MAX_DIM * MAX_DIM];
+            let mut on_heap = Vec::new();
+            let scratch = if n <= MAX_DIM {
+                &mut on_stack[..n * n]
+            } else {
+                on_heap.resize(n * n, 0.0);
+                &mut on_heap[..]
+            };
+            for matrix in [&mut out.m, &mut out.c, &mut out.k, &mut out.h] {
+                self.reorder_transposed(matrix, scratch);
             }
         }
         Ok(())
