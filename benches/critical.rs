@@ -10,7 +10,8 @@
 //! - `roots-all-cold` / `roots-used-warm`: the eight Irvine roots by Brent's method at every
 //!   wind (the old `kernel_inputs`) beside the roots of the trial set only, warm-started;
 //! - `assembly`: the generated kernel at every grid wind (SPEC §6);
-//! - `eigenvalues`: state matrix and spectrum at every grid wind, with and without H (SPEC §7);
+//! - `eigenvalues`: state matrix and spectrum at every grid wind, with and without H (SPEC §7;
+//!   stack-only for `m + n` in `stability::STATIC_DIMENSIONS`);
 //! - `refinement` / `refinement-retrace`: the refinement of every crossing, with and without
 //!   H, on the traced path (what `critical` does) beside re-tracing the path from `U = 0` for
 //!   every refinement wind (what it did before issue 5).
@@ -29,17 +30,20 @@ use std::hint::black_box;
 use std::path::Path;
 use std::time::Duration;
 
-/// The full analysis of `critical`: path, then sweep and refinement with and without H.
+/// The full analysis of `critical`: path, then sweep and refinement with and without H, the
+/// matrices copied into the analysis's buffer as the `gallop` commands do.
 fn critical(case: &Case, assembler: &dyn Assembler) -> usize {
     let winds = case.wind.speeds();
     let path = PathMatrices::new(case, assembler, &winds).expect("path");
     [true, false]
         .iter()
         .map(|&with_h| {
-            stability::analyse::<ModelError, _>(&winds, with_h, |u| path.matrices_at(u))
-                .expect("analysis")
-                .critical
-                .len()
+            stability::analyse_with::<ModelError, _>(&winds, with_h, |u, out| {
+                path.matrices_into(u, out)
+            })
+            .expect("analysis")
+            .critical
+            .len()
         })
         .sum()
 }
@@ -78,7 +82,9 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
     let sweeps: Vec<(bool, Vec<SweepPoint>)> = [true, false]
         .iter()
         .map(|&h| {
-            let s = stability::sweep::<ModelError, _>(&winds, h, |u| path.matrices_at(u));
+            let s = stability::sweep_with::<ModelError, _>(&winds, h, |u, out| {
+                path.matrices_into(u, out)
+            });
             (h, s.expect("sweep"))
         })
         .collect();
@@ -162,8 +168,10 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
     group.bench_function("refinement", |b| {
         b.iter(|| {
             for (h, sweep) in &sweeps {
-                stability::critical_speeds::<ModelError, _>(sweep, *h, |u| path.matrices_at(u))
-                    .expect("refinement");
+                stability::critical_speeds_with::<ModelError, _>(sweep, *h, |u, out| {
+                    path.matrices_into(u, out)
+                })
+                .expect("refinement");
             }
         })
     });
