@@ -65,6 +65,18 @@ impl C64 {
         }
     }
 
+    /// `1 / self` with one division, `conj(z) / |z|²`, when `|z|²` is comfortably inside the
+    /// normal range (always, for the kernels' arguments); else by Smith's algorithm.
+    fn recip(self) -> C64 {
+        let d = self.re * self.re + self.im * self.im;
+        if d > 1e-290 && d < 1e290 {
+            let inv = 1.0 / d;
+            C64::new(self.re * inv, -self.im * inv)
+        } else {
+            C64::new(1.0, 0.0).div(self)
+        }
+    }
+
     /// `e^z`.
     pub fn exp(self) -> C64 {
         let m = self.re.exp();
@@ -239,14 +251,14 @@ pub fn ep_from(p: u32, re: f64, im: f64, ea: f64, ea_m1: f64, sin_half: f64, cos
         return if re == 0.0 && im == 0.0 {
             C64::new(1.0, 0.0)
         } else {
-            ey_m1.div(y)
+            ey_m1.mul(y.recip())
         };
     }
     let radius = 0.5 * (p as f64 + 1.0);
     if re * re + im * im <= radius * radius {
         return ey.mul(endpoint_series_sum(p, y));
     }
-    let inv_y = C64::new(1.0, 0.0).div(y);
+    let inv_y = y.recip();
     let mut e = ey_m1.mul(inv_y);
     for k in 1..=p {
         e = ey.sub(e.scale(k as f64)).mul(inv_y);
@@ -541,6 +553,24 @@ mod tests {
         for x in [0.1, 0.3, 0.49, -0.45] {
             let quotient = f64::sin(x) / x;
             assert!((sinc(x) - quotient).abs() <= 2e-16, "sinc({x})");
+        }
+    }
+
+    // Protects the one-division reciprocal and its fallback at the ends of the range.
+    #[test]
+    fn complex_reciprocal_on_and_off_the_fast_path() {
+        for z in [
+            C64::new(-0.33, 3.6),
+            C64::new(-60.0, 0.0),
+            C64::new(1e-8, -1e-8),
+            C64::new(1e-200, 3e-200),
+            C64::new(-2e200, 1e200),
+        ] {
+            let one = z.mul(z.recip());
+            assert!(
+                (one.re - 1.0).abs() < 4e-16 && one.im.abs() < 4e-16,
+                "z = {z:?}: z / z = {one:?}"
+            );
         }
     }
 
