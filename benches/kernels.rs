@@ -1,7 +1,11 @@
 //! Every catalogue kernel (SPEC §6) measured side by side, in one run, against
 //! - the quadrature reference assembler (`gallop-verify`) on identical inputs, and
 //! - its *floor*: the transcendental calls the kernel makes (counted from its generated source,
-//!   see [`floor_calls`]) on black-boxed arguments, and nothing else (issue 5).
+//!   see [`floor_calls`]) on black-boxed arguments, and nothing else (issue 5);
+//! - the *floor before reduction*: the same for the calls the kernel would make without the
+//!   generator's `reduce` stage (one call per distinct special function, counted by
+//!   `gallop-codegen` from the unreduced kernel), the cost a one-call-per-atom generator
+//!   cannot go below.
 //!
 //! The inputs are those of `examples/cs2-d3.toml` at U = 10 m/s (all eight Irvine roots set).
 //! `scripts/bench-report` turns criterion's estimates into the README's tables; the generated
@@ -14,6 +18,7 @@ use gallop_generated::{CATALOGUE, KernelEntry, KernelInputs};
 use gallop_model::analysis::at_wind;
 use gallop_model::{Assembler, Case, TrialSet};
 use gallop_verify::ReferenceAssembler;
+use std::collections::HashMap;
 use std::hint::black_box;
 use std::path::Path;
 use std::time::Duration;
@@ -67,6 +72,28 @@ fn floor_calls(name: &str, source: &str) -> FloorCalls {
         exp: count(".exp()") + exp_pair,
         exp_m1: count(".exp_m1()"),
     }
+}
+
+/// The calls of every catalogue kernel before and after the generator's `reduce` stage, by
+/// name, as `gallop-codegen` counts them (the same description and catalogue as the
+/// checked-in kernels).
+fn codegen_calls() -> HashMap<String, (FloorCalls, usize)> {
+    let root = Path::new(env!("CARGO_MANIFEST_DIR"));
+    let generation = gallop_codegen::regen::generate(root).expect("regen of the catalogue");
+    generation
+        .stats
+        .into_iter()
+        .map(|s| {
+            let b = s.counts.before_reduction;
+            let before = FloorCalls {
+                sin: b.sin,
+                cos: b.cos,
+                exp: b.exp,
+                exp_m1: b.exp_m1,
+            };
+            (s.name, (before, s.counts.transcendental_calls))
+        })
+        .collect()
 }
 
 /// The generated source of a catalogue kernel.
@@ -134,15 +161,16 @@ fn run_kernel(entry: &KernelEntry, inputs: &KernelInputs, buf: &mut Buffers) -> 
 
 /// Writes each kernel's size, floor calls and generated lines as JSON lines to
 /// `target/criterion/kernel-meta.jsonl`, for `scripts/bench-report`.
-fn write_meta() {
+fn write_meta(codegen: &HashMap<String, (FloorCalls, usize)>) {
     let dir = Path::new(env!("CARGO_MANIFEST_DIR")).join("target/criterion");
     let lines: Vec<String> = CATALOGUE
         .iter()
         .map(|entry| {
             let source = kernel_source(entry);
             let calls = floor_calls(entry.name, &source);
+            let before = codegen[entry.name].0;
             format!(
-                "{{\"name\":\"{}\",\"m\":{},\"n\":{},\"lines\":{},\"floor_calls\":{},\"sin\":{},\"cos\":{},\"exp\":{},\"exp_m1\":{}}}",
+                "{{\"name\":\"{}\",\"m\":{},\"n\":{},\"lines\":{},\"floor_calls\":{},\"sin\":{},\"cos\":{},\"exp\":{},\"exp_m1\":{},\"floor_calls_before\":{}}}",
                 entry.name,
                 entry.in_plane.len(),
                 entry.out_of_plane.len(),
@@ -151,7 +179,8 @@ fn write_meta() {
                 calls.sin,
                 calls.cos,
                 calls.exp,
-                calls.exp_m1
+                calls.exp_m1,
+                before.total()
             )
         })
         .collect();
@@ -161,11 +190,20 @@ fn write_meta() {
 }
 
 fn bench(c: &mut Criterion) {
-    write_meta();
+    let codegen = codegen_calls();
+    write_meta(&codegen);
     let inputs = inputs();
     let args = floor_arguments();
     for entry in CATALOGUE {
         let calls = floor_calls(entry.name, &kernel_source(entry));
+        let (before, codegen_total) = codegen[entry.name];
+        assert_eq!(
+            calls.total(),
+            codegen_total,
+            "{}: the source shows {} calls, gallop-codegen counts {codegen_total}",
+            entry.name,
+            calls.total()
+        );
         let trial = trial_of(entry);
         let reference = ReferenceAssembler::new(trial);
         let mut group = c.benchmark_group(format!("kernel/{}", entry.name));
@@ -176,6 +214,9 @@ fn bench(c: &mut Criterion) {
             b.iter(|| run_kernel(entry, black_box(&inputs), &mut buf))
         });
         group.bench_function("floor", |b| b.iter(|| floor(&calls, &args)));
+        group.bench_function("floor-before-reduction", |b| {
+            b.iter(|| floor(&before, &args))
+        });
         group.sample_size(10);
         group.warm_up_time(Duration::from_millis(100));
         group.measurement_time(Duration::from_millis(500));

@@ -40,10 +40,58 @@ pub struct KernelCounts {
     /// Distinct libm calls per kernel call (`sin`, `cos`, `exp`, `exp_m1`, and one per
     /// `exp_pair`; each unreduced special function counted once; `sqrt` and `1/x` not).
     pub transcendental_calls: usize,
+    /// The libm calls the same kernel makes without the `reduce` stage (one call per
+    /// distinct special function, as a one-call-per-atom generator emits it), at least.
+    pub before_reduction: LibmCalls,
     /// Bound subexpressions (integrals, entries).
     pub bindings: usize,
     /// Structurally nonzero entries over the four matrices.
     pub nonzero_entries: usize,
+}
+
+/// libm calls of one kernel call, by function.
+#[derive(Debug, Clone, Copy, Default, PartialEq, Eq)]
+pub struct LibmCalls {
+    /// `sin` calls.
+    pub sin: usize,
+    /// `cos` calls.
+    pub cos: usize,
+    /// `exp` calls.
+    pub exp: usize,
+    /// `exp_m1` calls.
+    pub exp_m1: usize,
+}
+
+impl LibmCalls {
+    /// All calls.
+    pub fn total(&self) -> usize {
+        self.sin + self.cos + self.exp + self.exp_m1
+    }
+}
+
+/// The libm calls a kernel makes per call, at least: each `sin`, `cos`, `exp`, `exp_m1`
+/// atom once, an `exp_pair` as one `exp`; of the unreduced special functions, `sinc` and
+/// `(1 − cos x)/x` one `sin`, a real `E_p` one `exp`, a complex `E_p` (or higher trig
+/// moment) the `exp`, `cos`, `sin` of its `e^y` (the support functions called more).
+pub fn libm_calls(kernel: &LoweredKernel) -> LibmCalls {
+    let mut c = LibmCalls::default();
+    for a in reachable_atoms(kernel) {
+        match kernel.atoms.get(a) {
+            Atom::Func(Func::Sin, _) | Atom::CosMoment(0, _) | Atom::SinMoment(0, _) => c.sin += 1,
+            Atom::Func(Func::Cos, _) => c.cos += 1,
+            Atom::Func(Func::Exp, _) | Atom::Call(Support::ExpPair, _) | Atom::EpReal(..) => {
+                c.exp += 1
+            }
+            Atom::Func(Func::Expm1, _) => c.exp_m1 += 1,
+            Atom::EpComplex(..) | Atom::CosMoment(..) | Atom::SinMoment(..) => {
+                c.exp += 1;
+                c.cos += 1;
+                c.sin += 1;
+            }
+            _ => {}
+        }
+    }
+    c
 }
 
 /// The atoms reachable from the kernel's entries, in creation (= dependency) order (the
@@ -81,29 +129,26 @@ fn dependencies(atoms: &Atoms, a: AtomId) -> Vec<AtomId> {
     }
 }
 
-/// Counts for `--stats`.
-pub fn counts(kernel: &LoweredKernel) -> KernelCounts {
-    let mut c = KernelCounts::default();
-    for a in reachable_atoms(kernel) {
-        match kernel.atoms.get(a) {
-            Atom::Func(Func::Sin | Func::Cos | Func::Exp | Func::Expm1, _)
-            | Atom::Call(Support::ExpPair, _)
-            | Atom::CosMoment(..)
-            | Atom::SinMoment(..)
-            | Atom::EpReal(..)
-            | Atom::EpComplex(..) => c.transcendental_calls += 1,
-            Atom::Let(..) => c.bindings += 1,
-            _ => {}
-        }
-    }
-    c.nonzero_entries = kernel
+/// Counts for `--stats` of a (reduced) kernel; `before_reduction` is the caller's (see
+/// [`crate::generate_kernel`]).
+pub fn counts(kernel: &LoweredKernel, before_reduction: LibmCalls) -> KernelCounts {
+    let bindings = reachable_atoms(kernel)
+        .into_iter()
+        .filter(|&a| matches!(kernel.atoms.get(a), Atom::Let(..)))
+        .count();
+    let nonzero_entries = kernel
         .entries
         .iter()
         .flatten()
         .flatten()
         .filter(|e| e.is_some())
         .count();
-    c
+    KernelCounts {
+        transcendental_calls: libm_calls(kernel).total(),
+        before_reduction,
+        bindings,
+        nonzero_entries,
+    }
 }
 
 /// The kernel function `name(inputs) -> KernelMatrices<N>` and its type-erased twin

@@ -21,7 +21,7 @@ pub mod reduce;
 pub mod regen;
 pub mod symbolic;
 
-pub use emit::{EmitOptions, KernelCounts};
+pub use emit::{EmitOptions, KernelCounts, LibmCalls};
 pub use error::{Diagnostic, RegenError};
 pub use ir::{KernelSpec, LoweredKernel, Model};
 
@@ -59,10 +59,12 @@ pub fn generate_kernel(
     opts: &EmitOptions,
 ) -> Result<GeneratedKernel, Diagnostic> {
     let spec = ir::resolve_request(model, request)?;
-    let lowered = reduce::reduce(&ir::lower_kernel(model, &spec)?);
+    let lowered = ir::lower_kernel(model, &spec)?;
+    let before_reduction = emit::libm_calls(&lowered);
+    let reduced = reduce::reduce(&lowered);
     Ok(GeneratedKernel {
-        tokens: emit::emit_kernel(&lowered, opts),
-        counts: emit::counts(&lowered),
+        tokens: emit::emit_kernel(&reduced, opts),
+        counts: emit::counts(&reduced, before_reduction),
         spec,
     })
 }

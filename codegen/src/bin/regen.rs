@@ -50,16 +50,17 @@ fn main() -> ExitCode {
     };
     if stats {
         println!(
-            "{:<44} {:>7} {:>7} {:>8} {:>9} {:>9}",
-            "kernel", "(m, n)", "lines", "calls", "entries", "time ms"
+            "{:<44} {:>7} {:>7} {:>8} {:>14} {:>9} {:>9}",
+            "kernel", "(m, n)", "lines", "calls", "before reduce", "entries", "time ms"
         );
         for s in &generation.stats {
             println!(
-                "{:<44} {:>7} {:>7} {:>8} {:>9} {:>9.1}",
+                "{:<44} {:>7} {:>7} {:>8} {:>14} {:>9} {:>9.1}",
                 s.name,
                 format!("({}, {})", s.size.0, s.size.1),
                 s.lines,
                 s.counts.transcendental_calls,
+                s.counts.before_reduction.total(),
                 s.counts.nonzero_entries,
                 s.time.as_secs_f64() * 1e3
             );

@@ -2,7 +2,7 @@
 
 use super::*;
 use crate::catalogue::parse_catalogue;
-use crate::emit::counts;
+use crate::emit::libm_calls;
 use crate::ir::{lower_kernel, resolve_request};
 use crate::numeric::eval;
 use crate::{STANDARD_DESCRIPTION, load_model};
@@ -139,8 +139,8 @@ fn reduction_preserves_every_entry() {
 #[test]
 fn reduction_leaves_the_fewest_calls() {
     for kernel in catalogue_kernels() {
-        let before = counts(&kernel).transcendental_calls;
-        let after = counts(&reduce(&kernel)).transcendental_calls;
+        let before = libm_calls(&kernel).total();
+        let after = libm_calls(&reduce(&kernel)).total();
         assert!(
             after <= before,
             "{}: {after} calls after, {before} before",
