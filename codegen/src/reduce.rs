@@ -47,7 +47,7 @@ pub fn reduce(kernel: &LoweredKernel) -> LoweredKernel {
             .into_iter()
             .map(|row| {
                 row.into_iter()
-                    .map(|entry| entry.map(|a| reducer.ids[&a]))
+                    .map(|entry| entry.and_then(|a| reducer.ids.get(&a).copied()))
                     .collect()
             })
             .collect()
@@ -291,7 +291,8 @@ impl<'a> Reducer<'a> {
         let (c0, s0) = [(1, 0), (0, 1), (-1, 0), (0, -1)][quarter as usize];
         let mut acc = (Poly::int(c0), Poly::int(s0));
         for (m, c) in terms {
-            let unit = self.angle_units[&m];
+            // Every angle was seen by `collect_units`; an unseen one is its own base.
+            let unit = self.angle_units.get(&m).copied().unwrap_or(Unit::new(c));
             let (g, n) = base_and_multiple(unit, c);
             let term = self.multiple(&m, g, n);
             acc = self.rotate(&acc, &term);
@@ -308,7 +309,8 @@ impl<'a> Reducer<'a> {
             return done.clone();
         }
         let (direction, c) = Self::exp_direction(x);
-        let (g, n) = base_and_multiple(self.exp_units[&direction], c);
+        let unit = self.exp_units.get(&direction).copied();
+        let (g, n) = base_and_multiple(unit.unwrap_or(Unit::new(c)), c);
         let u = self.translate(&direction).scale(g);
         let call = self.new.intern(Atom::Call(Support::ExpPair, vec![u]));
         let e1 = Poly::atom(self.new.intern(Atom::Part(call, false)));
@@ -394,10 +396,11 @@ impl<'a> Reducer<'a> {
                 self.ids.insert(a, call);
                 Poly::atom(call)
             }
-            Atom::Part(of, imag) => {
-                let of = self.ids[of];
-                Poly::atom(self.new.intern(Atom::Part(of, *imag)))
-            }
+            Atom::Part(of, imag) => match self.ids.get(of) {
+                Some(&of) => Poly::atom(self.new.intern(Atom::Part(of, *imag))),
+                // A part of an atom that is not complex has no meaning; keep it as it was.
+                None => Poly::atom(self.new.intern(old.clone())),
+            },
             Atom::Call(f, args) => {
                 let args = args.iter().map(|p| self.translate(p)).collect();
                 let call = self.call(*f, args);
