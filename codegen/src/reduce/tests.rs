@@ -7,7 +7,9 @@ use crate::ir::{lower_kernel, resolve_request};
 use crate::numeric::eval;
 use crate::{STANDARD_DESCRIPTION, load_model};
 use gallop_generated::{AeroCoefficients, KernelInputs};
-use gallop_model::trial::irvine_roots;
+
+#[path = "../../tests/common/mod.rs"]
+mod common;
 
 /// Every catalogue kernel, lowered (before the reduction).
 fn catalogue_kernels() -> Vec<LoweredKernel> {
@@ -51,33 +53,21 @@ fn input_value(inputs: &KernelInputs, source: &str) -> f64 {
     }
 }
 
-/// Inputs of a cable `(l, d0)` with the sample cable's stiffnesses and `EI/GJ = ratio`:
-/// the twist exponent `−q l = −l kappa sqrt(EI/GJ)` then spans the series and recurrence
-/// branches of `E_p` and the switch of `exp_pair`.
+/// Inputs of a cable `(l, d0)` with the sample cable's stiffnesses and `EI/GJ = ratio`
+/// (through the integration tests' `cable_inputs`): the twist exponent
+/// `−q l = −l kappa sqrt(EI/GJ)` then spans the series and recurrence branches of `E_p` and
+/// the switch of `exp_pair`.
 fn inputs(l: f64, d0: f64, ratio: f64) -> KernelInputs {
-    let (mass, ea, gj) = (2.0, 29.7e6, 159.0);
-    let tension = mass * 9.81 * l * l / (8.0 * d0);
-    let kappa = 8.0 * d0 / (l * l);
-    let lambda2 = ea * (kappa * l).powi(2) / tension;
-    KernelInputs {
-        span: l,
-        mass,
-        tension,
-        ea,
-        ei: ratio * gj,
-        gj,
-        kappa,
-        damping: 0.0044,
-        aero: AeroCoefficients {
-            c2th: -2.4,
-            c2v: 0.055,
-            c2w: 0.14,
-            c3th: -0.7,
-            c3v: 0.034,
-            c3w: -0.36,
-        },
-        sym_roots: irvine_roots(lambda2).expect("roots"),
-    }
+    let gj = 159.0;
+    let aero = AeroCoefficients {
+        c2th: -2.4,
+        c2v: 0.055,
+        c2w: 0.14,
+        c3th: -0.7,
+        c3v: 0.034,
+        c3w: -0.36,
+    };
+    common::cable_inputs(l, d0, 2.0, 29.7e6, ratio * gj, gj, aero)
 }
 
 /// The entries `M, C, K, H` of a lowered kernel, evaluated.
