@@ -8,6 +8,24 @@ use nalgebra::{
 };
 use std::cmp::Ordering;
 
+/// A `match` of `$coords` (the number `m + n` of generalised coordinates) over
+/// [`STATIC_DIMENSIONS`] that evaluates `$body!(N, 2N)` with literal sizes, else `$fallback`:
+/// the one dispatch from a run-time size to the stack-only code paths.
+macro_rules! by_static_dimension {
+    ($coords:expr, $body:ident, $fallback:expr) => {
+        match $coords {
+            2 => $body!(2, 4),
+            3 => $body!(3, 6),
+            4 => $body!(4, 8),
+            5 => $body!(5, 10),
+            6 => $body!(6, 12),
+            7 => $body!(7, 14),
+            8 => $body!(8, 16),
+            _ => $fallback,
+        }
+    };
+}
+
 /// The spectrum of a state matrix (1/s), sorted by decreasing real part, ties by decreasing
 /// imaginary part (SPEC §7, §10 `gallop sweep`).
 #[derive(Debug, Clone, PartialEq)]
@@ -132,16 +150,11 @@ pub fn state_matrix(
             Ok(DMatrix::from_fn($s, $s, |i, j| a[(i, j)]))
         }};
     }
-    match n {
-        2 => copied_static!(2, 4),
-        3 => copied_static!(3, 6),
-        4 => copied_static!(4, 8),
-        5 => copied_static!(5, 10),
-        6 => copied_static!(6, 12),
-        7 => copied_static!(7, 14),
-        8 => copied_static!(8, 16),
-        _ => dynamic_state_matrix(matrices, n, with_circulatory),
-    }
+    by_static_dimension!(
+        n,
+        copied_static,
+        dynamic_state_matrix(matrices, n, with_circulatory)
+    )
 }
 
 /// [`state_matrix`] on the heap for any `n = m + n` (the fallback of the static sizes).
@@ -257,20 +270,11 @@ pub fn spectrum_into(
             static_schur_eigenvalues(a, values)
         }};
     }
-    match n {
-        2 => on_stack!(2, 4),
-        3 => on_stack!(3, 6),
-        4 => on_stack!(4, 8),
-        5 => on_stack!(5, 10),
-        6 => on_stack!(6, 12),
-        7 => on_stack!(7, 14),
-        8 => on_stack!(8, 16),
-        _ => {
-            let a = dynamic_state_matrix(matrices, n, with_circulatory)?;
-            check_finite("A", &a)?;
-            dynamic_schur_eigenvalues(&a, values)
-        }
-    }?;
+    by_static_dimension!(n, on_stack, {
+        let a = dynamic_state_matrix(matrices, n, with_circulatory)?;
+        check_finite("A", &a)?;
+        dynamic_schur_eigenvalues(&a, values)
+    })?;
     check_spectrum(values)?;
     sort_spectrum(values);
     Ok(())
@@ -293,23 +297,20 @@ pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
     // a stack matrix avoids the heap and the dynamic-size overhead (issue 5; `cargo bench
     // --bench critical`, stage `eigenvalues`).
     macro_rules! on_stack {
-        ($s:literal) => {
+        ($coords:literal, $s:literal) => {
             static_schur_eigenvalues(
                 SMatrix::<f64, $s, $s>::from_fn(|i, j| a[(i, j)]),
                 &mut values,
             )
         };
     }
-    match (n, a.ncols() == n) {
-        (4, true) => on_stack!(4),
-        (6, true) => on_stack!(6),
-        (8, true) => on_stack!(8),
-        (10, true) => on_stack!(10),
-        (12, true) => on_stack!(12),
-        (14, true) => on_stack!(14),
-        (16, true) => on_stack!(16),
-        _ => dynamic_schur_eigenvalues(a, &mut values),
-    }?;
+    // A square state matrix of even size 2(m + n); anything else takes the dynamic path.
+    let coords = if a.ncols() == n && n % 2 == 0 {
+        n / 2
+    } else {
+        0
+    };
+    by_static_dimension!(coords, on_stack, dynamic_schur_eigenvalues(a, &mut values))?;
     check_spectrum(&values)?;
     Ok(Eigenvalues::from_unsorted(values))
 }
