@@ -305,7 +305,7 @@ pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
         };
     }
     // A square state matrix of even size 2(m + n); anything else takes the dynamic path.
-    let coords = if a.ncols() == n && n % 2 == 0 {
+    let coords = if a.ncols() == n && n.is_multiple_of(2) {
         n / 2
     } else {
         0
