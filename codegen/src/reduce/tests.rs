@@ -87,8 +87,9 @@ fn entry_values(kernel: &LoweredKernel, inputs: &KernelInputs) -> Vec<Vec<f64>> 
 }
 
 // Protects the reduction's identities: every entry of every catalogue kernel keeps its value
-// (to 1e-13 of the largest entry of its matrix) at cables whose twist exponent −q l runs from
-// −0.002 (series branches, tiny angles) to −60 (recurrence, exp_pair's other branch).
+// (to 1e-13 of the largest entry of its matrix) at cables whose twist exponent −q l is
+// −2.7e-4, −5.3e-3, −0.053, −0.33, −0.67, −8 and −48 (exp_pair on both sides of ln 2, real E_p
+// by series and by recurrence).
 #[test]
 fn reduction_preserves_every_entry() {
     let cables = [
@@ -97,6 +98,8 @@ fn reduction_preserves_every_entry() {
         (60.0, 0.4, 0.01),
         (800.0, 40.0, 400.0),
         (150.0, 1.0, 1.0),
+        (60.0, 0.2, 1e-4),
+        (1000.0, 60.0, 1e4),
     ];
     let mut worst: f64 = 0.0;
     for kernel in catalogue_kernels() {
