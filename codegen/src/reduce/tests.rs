@@ -88,8 +88,8 @@ fn entry_values(kernel: &LoweredKernel, inputs: &KernelInputs) -> Vec<Vec<f64>> 
 
 // Protects the reduction's identities: every entry of every catalogue kernel keeps its value
 // (to 1e-13 of the largest entry of its matrix) at cables whose twist exponent −q l is
-// −2.7e-4, −5.3e-3, −0.053, −0.33, −0.67, −8 and −48 (exp_pair on both sides of ln 2, real E_p
-// by series and by recurrence).
+// −2.7e-4, −5.3e-3, −0.053, −0.33, −0.67, −8 and −48 (exp_pair on both sides of ln 2; the
+// catalogue's E_p, all of order 0, from tiny to large arguments).
 #[test]
 fn reduction_preserves_every_entry() {
     let cables = [
