@@ -28,19 +28,6 @@ impl<const N: usize> KernelMatrices<N> {
             h: SMatrix::zeros(),
         }
     }
-
-    /// Copies `M, C, K, H` row-major into the first `N²` entries of each slice (the layout of
-    /// [`ErasedKernel`]). Panics when a slice is shorter than `N²`: callers go through
-    /// [`KernelEntry::assemble_row_major`], which checks the lengths first.
-    pub fn write_row_major(&self, m: &mut [f64], c: &mut [f64], k: &mut [f64], h: &mut [f64]) {
-        for (matrix, out) in [(&self.m, m), (&self.c, c), (&self.k, k), (&self.h, h)] {
-            for (i, row) in out[..N * N].chunks_exact_mut(N).enumerate() {
-                for (j, value) in row.iter_mut().enumerate() {
-                    *value = matrix[(i, j)];
-                }
-            }
-        }
-    }
 }
 
 /// Where a generated kernel writes the structurally nonzero entries of `M, C, K, H`
