@@ -342,39 +342,6 @@ fn unsupported_sets_are_errors() {
     assert!(matches!(r, Err(AssembleError::BadInput { .. })), "{r:?}");
 }
 
-// Not a test of correctness: the time per assembly at (1,1) and (4,4), for the report.
-#[test]
-#[ignore]
-fn time_per_assembly() {
-    use InPlane::{Anti, Sym};
-    let inp = windy_cable();
-    for (name, trial) in [
-        ("(1,1)", TrialSet::basic()),
-        (
-            "(4,4)",
-            set(&[Sym(1), Anti(1), Sym(2), Anti(2)], &[1, 2, 3, 4]),
-        ),
-        (
-            "(8,8)",
-            set(
-                &(1..=8).map(Sym).collect::<Vec<_>>(),
-                &(1..=8).collect::<Vec<_>>(),
-            ),
-        ),
-    ] {
-        let asm = ReferenceAssembler::new(trial);
-        let reps = 5;
-        let start = std::time::Instant::now();
-        for _ in 0..reps {
-            asm.assemble(&inp).expect("assembles");
-        }
-        println!(
-            "{name}: {:.2} ms per assembly",
-            start.elapsed().as_secs_f64() * 1e3 / reps as f64
-        );
-    }
-}
-
 /// `∫_0^l sin(a s) phi_th_k ds` from SPEC §5's closed-form twist, integrated by hand:
 /// `P l/2 + 2 C1 a (1 − (−1)^k e^{−q l}) / (a² + q²)`.
 fn twist_moment(k: u32, inp: &KernelInputs) -> f64 {
