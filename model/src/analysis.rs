@@ -204,10 +204,6 @@ impl<'a> PathMatrices<'a> {
             }
             Err(i) => {
                 let point = self.off_grid_point(wind, i)?;
-                let n = self.assembler.trial().len();
-                if out.dim() != n {
-                    *out = Matrices::zeros(n);
-                }
                 Ok(self.assembler.assemble_into(&point.inputs, out)?)
             }
         }

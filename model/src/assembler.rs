@@ -39,6 +39,17 @@ impl Matrices {
         self.m.nrows()
     }
 
+    /// Makes all four matrices `n × n` zeros unless they already are `n × n` (then they are
+    /// left as they are, no allocation): what an [`Assembler::assemble_into`] does first.
+    pub fn ensure_size(&mut self, n: usize) {
+        if [&self.m, &self.c, &self.k, &self.h]
+            .iter()
+            .any(|x| x.shape() != (n, n))
+        {
+            *self = Matrices::zeros(n);
+        }
+    }
+
     /// Makes `self` a copy of `other` (SPEC §6 matrices), reusing its storage: no allocation
     /// when both already have the same size (issue 5, a sweep's per-wind loop).
     pub fn copy_from(&mut self, other: &Matrices) {

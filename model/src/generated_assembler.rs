@@ -148,12 +148,7 @@ impl Assembler for GeneratedAssembler {
             }
         }
         let n = self.order.len();
-        if [&out.m, &out.c, &out.k, &out.h]
-            .iter()
-            .any(|x| x.shape() != (n, n))
-        {
-            *out = Matrices::zeros(n);
-        }
+        out.ensure_size(n);
         // The kernel writes every entry of its four row-major `n × n` outputs straight into
         // the column-major storage of `out`, which then holds their transposes; one in-place
         // pass per matrix turns them round and into the trial set's order (issue 5: no

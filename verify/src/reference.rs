@@ -137,13 +137,7 @@ impl Assembler for ReferenceAssembler {
     ) -> Result<(), AssembleError> {
         let basis = self.prepare(inputs)?;
         let n = self.trial.len();
-        if out.m.shape() != (n, n)
-            || out.c.shape() != (n, n)
-            || out.k.shape() != (n, n)
-            || out.h.shape() != (n, n)
-        {
-            *out = Matrices::zeros(n);
-        }
+        out.ensure_size(n);
         let integrals = Integrals::compute(&basis)?;
         fill_matrices(&basis, &integrals, inputs, out);
         check_finite(out)
