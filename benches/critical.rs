@@ -24,7 +24,7 @@ use gallop_model::inputs::kernel_inputs_warm;
 use gallop_model::stability::{self, SweepPoint};
 use gallop_model::trial::irvine_roots;
 use gallop_model::{Assembler, Case, GeneratedAssembler, ModelError, aero, continuation, state};
-use gallop_verify::ReferenceAssembler;
+use gallop_reference::ReferenceAssembler;
 use nalgebra::{Complex, Matrix2, Matrix4, Schur};
 use std::hint::black_box;
 use std::path::Path;

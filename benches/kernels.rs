@@ -14,10 +14,10 @@
 //! Run: `cargo bench --bench kernels` (a few minutes; `-- floor` or `-- generated` for parts).
 
 use criterion::{Criterion, criterion_group, criterion_main};
-use gallop_generated::{CATALOGUE, KernelEntry, KernelInputs};
+use gallop_kernels::{CATALOGUE, KernelEntry, KernelInputs};
 use gallop_model::analysis::at_wind;
 use gallop_model::{Assembler, Case, TrialSet};
-use gallop_verify::ReferenceAssembler;
+use gallop_reference::ReferenceAssembler;
 use std::collections::HashMap;
 use std::hint::black_box;
 use std::path::Path;
@@ -99,7 +99,7 @@ fn codegen_calls() -> HashMap<String, (FloorCalls, usize)> {
 /// The generated source of a catalogue kernel.
 fn kernel_source(entry: &KernelEntry) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
-        .join("generated/src/kernels")
+        .join("kernels/src/generated")
         .join(format!("{}.rs", entry.name));
     std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
 }

@@ -4,7 +4,7 @@
 use crate::cli::AssemblerChoice;
 use anyhow::Result;
 use gallop_model::{Assembler, GeneratedAssembler, TrialSet};
-use gallop_verify::ReferenceAssembler;
+use gallop_reference::ReferenceAssembler;
 
 /// The assembler for `trial`: the one asked for, or by default the generated kernel when the
 /// catalogue has one and the reference otherwise (saying so on stderr). An explicit

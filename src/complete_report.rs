@@ -3,7 +3,7 @@
 //! drop. Lengths are in m, angles in rad, frequencies in rad/s, wind speeds in m/s.
 
 use crate::report::SectionReport;
-use gallop_verify::complete::{
+use gallop_complete::{
     Agreement, BoundaryLayer, CompleteCritical, CriticalModeShape, ModeShape, NormalModes, Profile,
     StaticConvergence,
 };
@@ -269,8 +269,8 @@ impl CriticalModeReport {
     /// The mode of a complete critical-speed computation.
     pub fn new(c: &CompleteCritical) -> Self {
         let m: &CriticalModeShape = &c.mode;
-        let re = |z: &[gallop_verify::complete::band::C64]| z.iter().map(|z| z.re).collect();
-        let im = |z: &[gallop_verify::complete::band::C64]| z.iter().map(|z| z.im).collect();
+        let re = |z: &[gallop_complete::band::C64]| z.iter().map(|z| z.re).collect();
+        let im = |z: &[gallop_complete::band::C64]| z.iter().map(|z| z.im).collect();
         Self {
             wind: c.wind,
             s: m.s.clone(),

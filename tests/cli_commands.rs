@@ -314,7 +314,7 @@ fn assembler_choice() {
             "--assembler",
             "generated",
         ],
-        "generated/catalogue.toml",
+        "codegen/catalogue.toml",
     );
     let generated = json(&["critical", "examples/cs2-d3.toml", "--format", "json"]);
     let reference = json(&[

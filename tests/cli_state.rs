@@ -85,14 +85,11 @@ fn state_keys_for_every_example() {
     }
 }
 
-// Protects agreement of the CLI with the independent reference values (shared/reference): the
+// Protects agreement of the CLI with the independent reference values (tests/reference): the
 // state at every listed wind to 1e-8 relative.
 #[test]
 fn state_matches_the_reference_files() {
-    let reference = root().join("../shared/reference");
-    if !reference.exists() {
-        panic!("reference values not found at {}", reference.display());
-    }
+    let reference = root().join("tests/reference");
     for case in ["cs1-basic", "cs2-basic", "cs2-d3"] {
         let text = std::fs::read_to_string(reference.join(format!("{case}.json"))).unwrap();
         let refv: Value = serde_json::from_str(&text).unwrap();

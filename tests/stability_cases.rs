@@ -1,12 +1,12 @@
 //! The stability analysis of the bundled examples through the whole library path (case file →
 //! path → reference assembler → SPEC §7), against the paper's qualitative findings and the
-//! independent reference values of `shared/reference/`.
+//! independent reference values of `tests/reference/`.
 
 use gallop_model::analysis::{PathMatrices, at_wind};
 use gallop_model::stability::{self, Analysis, CrossingKind};
 use gallop_model::trial::{self, TrialFunction};
 use gallop_model::{Case, ModelError, TrialSet, WindGrid};
-use gallop_verify::ReferenceAssembler;
+use gallop_reference::ReferenceAssembler;
 use serde_json::Value;
 use std::path::PathBuf;
 
@@ -70,9 +70,7 @@ fn eigenvalues_at_rest_are_the_modal_ones() {
 }
 
 fn reference(case: &str) -> Value {
-    let path = root()
-        .join("../shared/reference")
-        .join(format!("{case}.json"));
+    let path = root().join("tests/reference").join(format!("{case}.json"));
     serde_json::from_str(
         &std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display())),
     )
@@ -108,7 +106,7 @@ fn assert_matches_reference(analysis: &Analysis, expected: &Value, label: &str) 
 }
 
 // Protects the critical speeds of all three public examples against the independent reference
-// implementation (shared/reference, ~1e-6), with and without H.
+// implementation (tests/reference, ~1e-6), with and without H.
 #[test]
 fn critical_speeds_match_the_reference_files() {
     for name in ["cs1-basic", "cs2-basic", "cs2-d3"] {

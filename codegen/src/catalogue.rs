@@ -1,6 +1,6 @@
-//! The kernel catalogue `generated/catalogue.toml` (one line per kernel: name, in-plane
+//! The kernel catalogue `codegen/catalogue.toml` (one line per kernel: name, in-plane
 //! names, out-of-plane indices), so adding a kernel for a new trial set is one line and a
-//! `regen` (issue 4).
+//! `regen`.
 
 use crate::error::Diagnostic;
 use crate::parse::{KernelRequest, split_function_name};
@@ -8,7 +8,7 @@ use proc_macro2::{Ident, Span};
 use serde::Deserialize;
 
 /// Where the catalogue lives, relative to the workspace root.
-pub const CATALOGUE_PATH: &str = "generated/catalogue.toml";
+pub const CATALOGUE_PATH: &str = "codegen/catalogue.toml";
 
 /// One catalogue line.
 #[derive(Debug, Clone, Deserialize, PartialEq, Eq)]

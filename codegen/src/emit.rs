@@ -10,8 +10,8 @@ use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
 use std::collections::{BTreeSet, HashMap};
 
-/// How the emitted code names the `gallop-generated` crate: `crate` inside it (regen),
-/// `::gallop_generated` elsewhere (the proc macro).
+/// How the emitted code names the `gallop-kernels` crate: `crate` inside it (regen),
+/// `::gallop_kernels` elsewhere (the proc macro).
 #[derive(Debug, Clone)]
 pub struct EmitOptions {
     /// Path of the crate holding `KernelInputs`, `KernelMatrices` and `support`.
@@ -19,8 +19,8 @@ pub struct EmitOptions {
 }
 
 impl EmitOptions {
-    /// For kernels inside `gallop-generated`.
-    pub fn inside_generated() -> EmitOptions {
+    /// For kernels inside `gallop-kernels` (the catalogue).
+    pub fn inside_kernels_crate() -> EmitOptions {
         EmitOptions {
             crate_path: quote!(crate),
         }
@@ -29,7 +29,7 @@ impl EmitOptions {
     /// For kernels compiled into another crate.
     pub fn external() -> EmitOptions {
         EmitOptions {
-            crate_path: quote!(::gallop_generated),
+            crate_path: quote!(::gallop_kernels),
         }
     }
 }

@@ -9,29 +9,10 @@ use crate::parse::{
     Plane, Stmt,
 };
 use crate::symbolic::{Atom, AtomId, Atoms, Func, Poly, Quasi, Rational, TermKey, integrate_span};
+use gallop_kernels::KernelInputs;
 use num_traits::{Signed, ToPrimitive, Zero};
 use proc_macro2::{Ident, Span};
 use std::collections::HashMap;
-
-/// The `KernelInputs` fields a parameter may read (SPEC §6; `generated/src/inputs.rs`), with
-/// the length of the indexed ones.
-pub const KERNEL_INPUT_FIELDS: &[(&str, Option<usize>)] = &[
-    ("span", None),
-    ("mass", None),
-    ("tension", None),
-    ("ea", None),
-    ("ei", None),
-    ("gj", None),
-    ("kappa", None),
-    ("damping", None),
-    ("aero.c2th", None),
-    ("aero.c2v", None),
-    ("aero.c2w", None),
-    ("aero.c3th", None),
-    ("aero.c3v", None),
-    ("aero.c3w", None),
-    ("sym_roots", Some(8)),
-];
 
 /// The matrices of SPEC §6, in the order of `KernelMatrices` fields.
 pub const MATRICES: [&str; 4] = ["M", "C", "K", "H"];
@@ -178,8 +159,8 @@ fn check_parameters(model: &Model) -> Result<(), Diagnostic> {
             ));
         }
         let field = field_path(p);
-        let Some(&(_, len)) = KERNEL_INPUT_FIELDS.iter().find(|(f, _)| *f == field) else {
-            let known: Vec<&str> = KERNEL_INPUT_FIELDS.iter().map(|(f, _)| *f).collect();
+        let Some(len) = input_field_len(&field) else {
+            let known: Vec<&str> = KernelInputs::FIELDS.iter().map(|f| f.path).collect();
             return Err(Diagnostic::at(
                 p.field[0].span(),
                 format!(
@@ -810,11 +791,7 @@ impl<'m> Lowerer<'m> {
                 .as_ref()
                 .map(|e| self.integer(e, &field_scope))
                 .transpose()?;
-            let len = KERNEL_INPUT_FIELDS
-                .iter()
-                .find(|(f, _)| *f == field_path(p))
-                .and_then(|f| f.1)
-                .unwrap_or(0);
+            let len = input_field_len(&field_path(p)).flatten().unwrap_or(0);
             if let Some(fi) = fi
                 && (fi < 0 || fi >= len as i128)
             {
@@ -1000,10 +977,16 @@ impl<'m> Lowerer<'m> {
 }
 
 fn parity_word(p: Parity) -> &'static str {
-    match p {
-        Parity::Even => "even",
-        Parity::Odd => "odd",
-    }
+    p.as_str()
+}
+
+/// `Some(len)` of a `KernelInputs` field (`Some(None)` for a scalar), `None` when `path` is
+/// not a field.
+fn input_field_len(path: &str) -> Option<Option<usize>> {
+    KernelInputs::FIELDS
+        .iter()
+        .find(|f| f.path == path)
+        .map(|f| f.len)
 }
 
 /// The atom of a parameter (`index = (j, field index)` for indexed ones).

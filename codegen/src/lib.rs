@@ -27,11 +27,16 @@ pub use ir::{KernelSpec, LoweredKernel, Model};
 
 use proc_macro2::TokenStream;
 
-/// The standard description `model/galerkin/cable.gal` (SPEC §5–6), embedded at build time.
-pub const STANDARD_DESCRIPTION: &str = include_str!("../../model/galerkin/cable.gal");
+/// The standard description `codegen/description/cable.gal` (docs/model.md §5–6), embedded
+/// at build time: what `assembler!` compiles when no inline description is given.
+pub const STANDARD_DESCRIPTION: &str = include_str!("../description/cable.gal");
 
 /// Where the standard description lives, relative to the workspace root.
-pub const STANDARD_DESCRIPTION_PATH: &str = "model/galerkin/cable.gal";
+pub const STANDARD_DESCRIPTION_PATH: &str = "codegen/description/cable.gal";
+
+/// The catalogue `codegen/catalogue.toml` (the trial sets `regen` compiles), embedded at build
+/// time.
+pub const STANDARD_CATALOGUE: &str = include_str!("../catalogue.toml");
 
 /// Parses and resolves description text (the `parse` and `ir` stages).
 pub fn load_model(text: &str) -> Result<Model, Diagnostic> {
@@ -79,7 +84,7 @@ pub fn format_file(tokens: TokenStream) -> Result<String, Diagnostic> {
 /// The expansion of `assembler!{ … }` (the proc-macro front end, `gallop-macros`): an
 /// optional inline `description { … }` (else [`STANDARD_DESCRIPTION`]) and one or more
 /// `kernel NAME = [in-plane…; out-of-plane…];`, each becoming `NAME(inputs) ->
-/// KernelMatrices<N>` and `NAME_row_major`, referring to `::gallop_generated`. Mistakes are
+/// KernelMatrices<N>` and `NAME_row_major`, referring to `::gallop_kernels`. Mistakes are
 /// diagnostics at the span of the offending token.
 pub fn expand_assembler(input: TokenStream) -> Result<TokenStream, Diagnostic> {
     let parsed: parse::MacroInput = syn::parse2(input)?;

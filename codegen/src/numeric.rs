@@ -3,7 +3,7 @@
 //! checked against each other and against quadrature.
 
 use crate::symbolic::{Atom, AtomId, Atoms, Func, Poly, Support};
-use gallop_generated::support::{self, C64};
+use gallop_kernels::support::{self, C64};
 
 /// The value of a parameter atom from its description name and `KernelInputs` source.
 pub type ParamValue<'a> = &'a dyn Fn(&str, &str) -> f64;

@@ -113,14 +113,7 @@ pub struct Family {
     pub body: Vec<Stmt>,
 }
 
-/// Parity about mid-span.
-#[derive(Debug, Clone, Copy, PartialEq, Eq)]
-pub enum Parity {
-    /// `f(l − s) = f(s)`.
-    Even,
-    /// `f(l − s) = −f(s)`.
-    Odd,
-}
+pub use gallop_kernels::Parity;
 
 /// A statement of a family body.
 #[derive(Debug, Clone)]

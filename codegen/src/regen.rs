@@ -1,5 +1,5 @@
 //! The `regen` front end as a library (so a test can run the `--check` logic): the files
-//! `generated/src/kernels/<name>.rs` and `mod.rs` that the description and the catalogue
+//! `kernels/src/generated/<name>.rs` and `mod.rs` that the description and the catalogue
 //! produce, and the comparison with what is checked in.
 
 use crate::catalogue::{CATALOGUE_PATH, CatalogueEntry, parse_catalogue};
@@ -12,7 +12,7 @@ use std::path::{Path, PathBuf};
 use std::time::{Duration, Instant};
 
 /// Directory of the generated kernels, relative to the workspace root.
-pub const KERNELS_DIR: &str = "generated/src/kernels";
+pub const KERNELS_DIR: &str = "kernels/src/generated";
 
 /// One file regen writes.
 #[derive(Debug, Clone, PartialEq, Eq)]
@@ -84,7 +84,8 @@ pub fn generate(root: &Path) -> Result<Generation, RegenError> {
             spec,
             tokens,
             counts,
-        } = generate_kernel(&model, &request, &EmitOptions::inside_generated()).map_err(fail)?;
+        } = generate_kernel(&model, &request, &EmitOptions::inside_kernels_crate())
+            .map_err(fail)?;
         let contents = format!("{}{}", header(), format_file(tokens).map_err(fail)?);
         stats.push(KernelStats {
             name: entry.name.clone(),
@@ -105,7 +106,7 @@ pub fn generate(root: &Path) -> Result<Generation, RegenError> {
     Ok(Generation { files, stats })
 }
 
-/// `generated/src/kernels/mod.rs`: the modules and the `CATALOGUE` table.
+/// `kernels/src/generated/mod.rs`: the modules and the `CATALOGUE` table.
 fn catalogue_module(catalogue: &[CatalogueEntry]) -> Result<String, crate::Diagnostic> {
     use quote::{format_ident, quote};
     let mods = catalogue.iter().map(|e| {
@@ -119,16 +120,16 @@ fn catalogue_module(catalogue: &[CatalogueEntry]) -> Result<String, crate::Diagn
         let ins = &e.in_plane;
         let outs = e.out_of_plane.iter().map(|k| proc_macro2::Literal::u32_unsuffixed(*k));
         let erased = format_ident!("{}_row_major", e.name);
-        quote! { crate::kernel::KernelEntry { name: #name, in_plane: &[#(#ins),*], out_of_plane: &[#(#outs),*], kernel: #erased } }
+        quote! { crate::KernelEntry { name: #name, in_plane: &[#(#ins),*], out_of_plane: &[#(#outs),*], kernel: #erased } }
     });
     let tokens = quote! {
         #(#mods)*
-        /// Every catalogue kernel with its trial set (`generated/catalogue.toml`), for callers
-        /// that pick a kernel by trial set (SPEC §5) and for the agreement tests.
-        pub const CATALOGUE: &[crate::kernel::KernelEntry] = &[#(#entries),*];
+        /// Every catalogue kernel with its trial set (`codegen/catalogue.toml`), for callers
+        /// that pick a kernel by trial set (docs/model.md §5) and for the agreement tests.
+        pub const CATALOGUE: &[crate::KernelEntry] = &[#(#entries),*];
     };
     Ok(format!(
-        "{}//! The catalogue of generated kernels (SPEC §6).\n\n{}",
+        "{}//! The catalogue of generated kernels (docs/generator.md).\n\n{}",
         header(),
         format_file(tokens)?
     ))

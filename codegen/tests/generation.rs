@@ -35,25 +35,25 @@ fn check_names_stale_missing_and_extra_files() {
     let _ = std::fs::remove_dir_all(&tmp);
     write(&tmp, &generation).expect("write into a scratch root");
     assert!(check(&tmp, &generation).is_empty());
-    let kernels = tmp.join("generated/src/kernels");
+    let kernels = tmp.join("kernels/src/generated");
     std::fs::write(kernels.join("sym1_w1.rs"), "// edited by hand\n").expect("edit");
     std::fs::remove_file(kernels.join("anti1_w2.rs")).expect("remove");
     std::fs::write(kernels.join("old_kernel.rs"), "").expect("extra");
     let problems = check(&tmp, &generation);
     let _ = std::fs::remove_dir_all(&tmp);
     assert!(
-        problems.contains(&Staleness::Stale("generated/src/kernels/sym1_w1.rs".into())),
+        problems.contains(&Staleness::Stale("kernels/src/generated/sym1_w1.rs".into())),
         "{problems:?}"
     );
     assert!(
         problems.contains(&Staleness::Missing(
-            "generated/src/kernels/anti1_w2.rs".into()
+            "kernels/src/generated/anti1_w2.rs".into()
         )),
         "{problems:?}"
     );
     assert!(
         problems.contains(&Staleness::Extra(
-            "generated/src/kernels/old_kernel.rs".into()
+            "kernels/src/generated/old_kernel.rs".into()
         )),
         "{problems:?}"
     );
@@ -216,17 +216,17 @@ fn regen_binary_check_exit_codes() {
     let root = workspace_root();
     let tmp = std::env::temp_dir().join(format!("gallop-regen-bin-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
-    for rel in ["model/galerkin", "generated"] {
+    for rel in ["codegen/description"] {
         std::fs::create_dir_all(tmp.join(rel)).expect("scratch dirs");
     }
     std::fs::copy(
-        root.join("model/galerkin/cable.gal"),
-        tmp.join("model/galerkin/cable.gal"),
+        root.join("codegen/description/cable.gal"),
+        tmp.join("codegen/description/cable.gal"),
     )
     .expect("copy description");
     std::fs::copy(
-        root.join("generated/catalogue.toml"),
-        tmp.join("generated/catalogue.toml"),
+        root.join("codegen/catalogue.toml"),
+        tmp.join("codegen/catalogue.toml"),
     )
     .expect("copy catalogue");
     let write = std::process::Command::new(exe)
@@ -239,7 +239,7 @@ fn regen_binary_check_exit_codes() {
         "{}",
         String::from_utf8_lossy(&write.stderr)
     );
-    std::fs::write(tmp.join("generated/src/kernels/anti1_w1.rs"), "// stale\n").expect("edit");
+    std::fs::write(tmp.join("kernels/src/generated/anti1_w1.rs"), "// stale\n").expect("edit");
     let stale = std::process::Command::new(exe)
         .arg("--root")
         .arg(&tmp)
@@ -253,7 +253,7 @@ fn regen_binary_check_exit_codes() {
     );
     let stderr = String::from_utf8_lossy(&stale.stderr);
     assert!(
-        stderr.contains("generated/src/kernels/anti1_w1.rs is stale"),
+        stderr.contains("kernels/src/generated/anti1_w1.rs is stale"),
         "{stderr}"
     );
 }

@@ -3,7 +3,7 @@
 
 use crate::case::{Air, Cable};
 use crate::section::{Section, SectionError, SectionValues};
-pub use gallop_generated::AeroCoefficients;
+pub use gallop_kernels::AeroCoefficients;
 
 /// Section values at the reference state's angle of attack `gamma = −phi` (SPEC §3.1).
 fn at_reference(section: &Section, phi: f64) -> Result<SectionValues, SectionError> {

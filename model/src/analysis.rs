@@ -9,7 +9,7 @@ use crate::error::ModelError;
 use crate::inputs::{kernel_inputs, kernel_inputs_warm};
 use crate::state::{self, ReferenceState, StateError};
 use crate::trial::{InPlane, TrialSet};
-use gallop_generated::{KernelInputs, MAX_SYM_INDEX};
+use gallop_kernels::{KernelInputs, MAX_SYM_INDEX};
 
 /// Everything the model knows at one wind speed of the equilibrium path.
 #[derive(Debug, Clone, PartialEq)]

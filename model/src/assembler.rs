@@ -1,7 +1,7 @@
 //! The `Assembler` trait and the Galerkin matrices it produces (SPEC §6).
 
 use crate::trial::TrialSet;
-use gallop_generated::KernelInputs;
+use gallop_kernels::KernelInputs;
 use nalgebra::DMatrix;
 use thiserror::Error;
 

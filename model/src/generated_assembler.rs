@@ -5,7 +5,7 @@
 use crate::assembler::{AssembleError, Assembler, Matrices};
 use crate::trial::{InPlane, TrialSet};
 use crate::validate;
-use gallop_generated::{CATALOGUE, KernelEntry, KernelInputs};
+use gallop_kernels::{CATALOGUE, KernelEntry, KernelInputs};
 use nalgebra::DMatrix;
 
 /// Largest `m + n` whose reordering uses a stack buffer (every catalogue kernel; a larger one
@@ -34,11 +34,11 @@ impl GeneratedAssembler {
     pub fn new(trial: &TrialSet) -> Result<Self, AssembleError> {
         let names = in_plane_names(trial);
         let refs: Vec<&str> = names.iter().map(String::as_str).collect();
-        let entry = gallop_generated::find_kernel(&refs, &trial.out_of_plane).ok_or_else(|| AssembleError::Unsupported {
+        let entry = gallop_kernels::find_kernel(&refs, &trial.out_of_plane).ok_or_else(|| AssembleError::Unsupported {
             assembler: "generated".into(),
             trial: trial.to_string(),
             reason: format!(
-                "no catalogue kernel holds it (nearest: {}); add a line for it to generated/catalogue.toml and run `cargo run -p gallop-codegen --bin regen`, compile one into your crate with `gallop_macros::assembler!`, or use --assembler reference",
+                "no catalogue kernel holds it (nearest: {}); add a line for it to codegen/catalogue.toml and run `cargo run -p gallop-codegen --bin regen`, compile one into your crate with `gallop_macros::assembler!`, or use --assembler reference",
                 nearest(trial).join(", ")
             ),
         })?;

@@ -4,7 +4,7 @@ use crate::aero::AeroCoefficients;
 use crate::case::Case;
 use crate::state::ReferenceState;
 use crate::trial::{TrialError, irvine_root, irvine_roots};
-use gallop_generated::{KernelInputs, MAX_SYM_INDEX};
+use gallop_kernels::{KernelInputs, MAX_SYM_INDEX};
 
 /// The kernel inputs at one reference state (SPEC §3, §5, §6): cable data of `case` (SI),
 /// `T` and `kappa` of `state`, the Appendix B coefficients `aero`, and the Irvine roots

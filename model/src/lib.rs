@@ -24,7 +24,7 @@ pub mod validate;
 pub use assembler::{Assembler, Matrices};
 pub use case::{Air, Cable, Case, WindGrid};
 pub use error::ModelError;
-pub use gallop_generated::{AeroCoefficients, KernelInputs, MAX_SYM_INDEX};
+pub use gallop_kernels::{AeroCoefficients, KernelInputs, MAX_SYM_INDEX};
 pub use generated_assembler::GeneratedAssembler;
 pub use section::Section;
 pub use state::ReferenceState;

@@ -2,7 +2,7 @@
 //! `v(s)`, `w(s)` and the slave twist `theta(s)` with the trial functions of SPEC §5.
 
 use crate::trial::{ClosedFormTwist, TrialError, TrialSet, phi_v, phi_w};
-use gallop_generated::KernelInputs;
+use gallop_kernels::KernelInputs;
 use nalgebra::Complex;
 
 /// A complex mode shape sampled along the span.

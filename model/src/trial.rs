@@ -8,7 +8,7 @@
 //! Every function is evaluated in the centred coordinate `x = s − l/2`, so that its parity
 //! about mid-span holds exactly in floating point (SPEC §6).
 
-use gallop_generated::{KernelInputs, MAX_SYM_INDEX};
+use gallop_kernels::{KernelInputs, MAX_SYM_INDEX};
 use std::f64::consts::PI;
 use std::fmt;
 use thiserror::Error;
@@ -638,15 +638,7 @@ fn positive(field: &'static str, value: f64) -> Result<(), TrialError> {
 // Parity and trial-set helpers (SPEC §5, §6)
 // ---------------------------------------------------------------------------------------------
 
-/// Parity of a trial function about mid-span (SPEC §6): functions of opposite parity do not
-/// couple.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
-pub enum Parity {
-    /// `f(l − s) = f(s)`.
-    Even,
-    /// `f(l − s) = −f(s)`.
-    Odd,
-}
+pub use gallop_kernels::Parity;
 
 impl InPlane {
     /// Parity about mid-span (SPEC §6): `sym<j>` even, `anti<j>` odd.

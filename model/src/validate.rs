@@ -3,7 +3,7 @@
 //! `0 ≤ damping < 1`; the Irvine roots of the `sym<j>` actually used finite.
 
 use crate::assembler::AssembleError;
-use gallop_generated::KernelInputs;
+use gallop_kernels::KernelInputs;
 
 /// `Err(BadInput)` naming `field` unless `value` is finite and strictly positive.
 pub fn positive(field: &'static str, value: f64) -> Result<(), AssembleError> {

@@ -2,13 +2,12 @@
 //! residual and the errors, against closed forms and the independent reference values.
 
 use gallop_model::case::Case;
-use gallop_model::continuation::equilibria_at;
+
 use gallop_model::section::Section;
 use gallop_model::state::{
     StateError, no_wind_tension, prestress, state_at, swing_residual, swing_residual_and_slopes,
     unstretched_length,
 };
-use std::path::Path;
 
 /// A section with polynomial drag and lift (ascending powers of alpha, rad), `theta0 = 0`.
 fn polynomial_section(drag: &[f64], lift: &[f64]) -> Section {
@@ -40,54 +39,6 @@ fn no_wind_state_of_the_sample_cable() {
     assert_relative("delta", s.delta, 8.0 * 6.18 / 267.0, 1e-14);
     assert_relative("tau", s.tau, t0 / 29.7e6, 1e-14);
     assert!(s.warnings.is_empty(), "{:?}", s.warnings);
-}
-
-/// The shared reference directory (SPEC README): `<clone>/../shared/reference`.
-fn reference_dir() -> std::path::PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../shared/reference")
-}
-
-// Protects the whole state pipeline (swing by continuation, load, prestress, groups) against
-// the independent reference values of the three example cases, to 1e-8 relative.
-#[test]
-fn states_match_the_reference_files() {
-    let cases = [
-        ("cs1-basic", Section::cs1_like(), 1.8, 6.18),
-        ("cs2-basic", Section::cs2_like(), 2.0, 6.18),
-        ("cs2-d3", Section::cs2_like(), 2.0, 3.0),
-    ];
-    for (name, section, mass, sag) in cases {
-        let file = reference_dir().join(format!("{name}.json"));
-        let text = std::fs::read_to_string(&file)
-            .unwrap_or_else(|e| panic!("cannot read {}: {e}", file.display()));
-        let json: serde_json::Value = serde_json::from_str(&text).expect("valid JSON");
-        let case = Case::sample(section, mass, sag);
-        let states = json["state"].as_array().expect("a `state` array");
-        assert!(!states.is_empty());
-        for expected in states {
-            let field = |k: &str| expected[k].as_f64().expect("a number");
-            let wind = field("wind");
-            let eq = equilibria_at(&case, wind).expect("an equilibrium");
-            assert_eq!(eq.phi.len(), 1, "{name} at {wind} m/s: {:?}", eq.phi);
-            let s = state_at(&case, wind, eq.phi[0]).expect("a state");
-            let label = |k: &str| format!("{name} at {wind} m/s: {k}");
-            if field("phi_deg") == 0.0 {
-                assert_eq!(s.phi, 0.0, "{}", label("phi_deg"));
-            } else {
-                assert_relative(
-                    &label("phi_deg"),
-                    s.phi.to_degrees(),
-                    field("phi_deg"),
-                    1e-8,
-                );
-            }
-            assert_relative(&label("tension"), s.tension, field("tension"), 1e-8);
-            assert_relative(&label("kappa"), s.kappa, field("kappa"), 1e-8);
-            assert_relative(&label("sag"), s.sag, field("sag"), 1e-8);
-            assert_relative(&label("lambda2"), s.lambda2, field("lambda2"), 1e-8);
-            assert_relative(&label("delta"), s.delta, field("delta"), 1e-8);
-        }
-    }
 }
 
 /// The compatibility equation `L0 (1 + T/EA) = l (1 + p² l²/(24 T²))` of SPEC §3.3 as

@@ -16,15 +16,15 @@ use crate::output_dir::OutputDir;
 use crate::plot::{Plot, Series, Stroke};
 use crate::report::SectionReport;
 use anyhow::{Result, bail};
-use gallop_model::Case;
-use gallop_model::analysis::at_wind;
-use gallop_model::stability::{Analysis, CrossingKind, HopfPoint};
-use gallop_verify::complete::band::C64;
-use gallop_verify::complete::{
+use gallop_complete::band::C64;
+use gallop_complete::{
     CompleteCritical, CompleteModel, CriticalOptions, Grid, NormalModes, Profile, SelfAdjointness,
     StaticConvergence, StaticResponse, TwistInertiaRatios, boundary_layer_length, critical_speed,
     drag_load, polar_inertia, self_adjointness, static_convergence, twist_inertia_ratios,
 };
+use gallop_model::Case;
+use gallop_model::analysis::at_wind;
+use gallop_model::stability::{Analysis, CrossingKind, HopfPoint};
 use std::sync::{Mutex, PoisonError};
 
 /// `J1` of the quasi-static-twist limit, as a fraction of the case's (SPEC §8: "`J1` a

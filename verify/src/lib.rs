@@ -1,16 +1,13 @@
-//! `gallop-verify`: the independent verification harness of `gallop` (DESIGN.md): a quadrature
-//! reference assembler whose twist comes from a numerical boundary-value solve, sharing
-//! *inputs* (`KernelInputs`) with the generated kernels and never formulas.
+//! `gallop-verify`: the agreement tests of `gallop` and the harness they share
+//! (docs/verification.md). Nothing depends on this crate; it depends on every other one.
+//!
+//! Its tests pin the generated kernels against the quadrature reference assembler (the two
+//! share inputs, never formulas), the reduced model against the complete one, the analyses
+//! against the independent values of `tests/reference/`, and the matrices of every catalogue
+//! kernel as review snapshots. [`harness`] holds what they share: seeded points of the
+//! parameter box, cable inputs, the catalogue kernels run into row-major matrices, and the
+//! error measure of docs/verification.md.
 
-pub mod basis;
-pub mod chebyshev;
-pub mod complete;
-pub mod integrate;
-pub mod parity;
-pub mod reference;
-pub mod twist;
-pub use gallop_model::validate;
+#![warn(missing_docs)]
 
-pub use integrate::{integrate, integrate_on_panels};
-pub use reference::{DEFAULT_TOLERANCE, ReferenceAssembler};
-pub use twist::{TwistSolution, twist_bvp};
+pub mod harness;

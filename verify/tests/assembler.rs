@@ -1,10 +1,10 @@
 //! The reference assembler against closed forms written out here (no code shared with it),
 //! its exact zeros, its two `K_ww` forms, its convergence, SPEC §5's frequencies, and errors.
 
-use gallop_generated::{AeroCoefficients, KernelInputs};
+use gallop_kernels::{AeroCoefficients, KernelInputs};
 use gallop_model::assembler::{AssembleError, Assembler, Matrices};
 use gallop_model::trial::{InPlane, TrialSet};
-use gallop_verify::ReferenceAssembler;
+use gallop_reference::ReferenceAssembler;
 use std::f64::consts::PI;
 
 const L: f64 = 267.0;

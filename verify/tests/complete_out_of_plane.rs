@@ -2,11 +2,11 @@
 //! modes, the non-self-adjointness check and the quasi-static-twist ratio, on the sample cable
 //! (`cs1-basic`), the CS2-like `d0 = 3 m` case and a large-sag case outside the theory.
 
+use gallop_complete::*;
 use gallop_model::Case;
 use gallop_model::ReferenceState;
 use gallop_model::continuation::equilibria_at;
 use gallop_model::state::state_at;
-use gallop_verify::complete::*;
 use std::path::Path;
 
 /// A shipped example case.

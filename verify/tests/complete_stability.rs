@@ -1,10 +1,10 @@
 //! Aeroelastic stability of the complete model against the Galerkin model (SPEC §8, paper
 //! §6.1): CS2-like, `d0 = 3 m`, {sym1; w1}, xi = 0.44 %.
 
+use gallop_complete::*;
 use gallop_model::Case;
 use gallop_model::stability::{CrossingKind, HopfPoint};
-use gallop_verify::ReferenceAssembler;
-use gallop_verify::complete::*;
+use gallop_reference::ReferenceAssembler;
 use std::path::Path;
 
 /// The shipped `cs2-d3` case.
@@ -131,7 +131,7 @@ fn critical_speed_converges_with_the_grid() {
 }
 
 /// A dense copy of a band matrix.
-fn dense(b: &gallop_verify::complete::band::Band) -> nalgebra::DMatrix<f64> {
+fn dense(b: &gallop_complete::band::Band) -> nalgebra::DMatrix<f64> {
     nalgebra::DMatrix::from_fn(b.size(), b.size(), |i, j| b.get(i, j))
 }
 

@@ -2,11 +2,11 @@
 //! `cargo test --release -p gallop-verify --test complete_studies -- --ignored --nocapture`.
 //! Each prints its figures (quoted in the helper's report) and asserts convergence.
 
+use gallop_complete::*;
 use gallop_model::Case;
 use gallop_model::continuation::equilibria_at;
 use gallop_model::state::state_at;
-use gallop_verify::ReferenceAssembler;
-use gallop_verify::complete::*;
+use gallop_reference::ReferenceAssembler;
 use std::path::Path;
 use std::time::Instant;
 

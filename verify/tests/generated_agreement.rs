@@ -3,10 +3,10 @@
 //! at 200 seeded random points of the SPEC §9 box and at targeted near-singular points. The
 //! reference integrates to 1e-13 (its default), tighter than what is asserted.
 
-use gallop_generated::{AeroCoefficients, CATALOGUE, KernelEntry, KernelInputs};
+use gallop_kernels::{AeroCoefficients, CATALOGUE, KernelEntry, KernelInputs};
 use gallop_model::trial::{InPlane, irvine_roots};
 use gallop_model::{Assembler, GeneratedAssembler, Matrices, TrialSet};
-use gallop_verify::{DEFAULT_TOLERANCE, ReferenceAssembler};
+use gallop_reference::{DEFAULT_TOLERANCE, ReferenceAssembler};
 use nalgebra::DMatrix;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;

@@ -1,7 +1,7 @@
 //! The numerical twist BVP against SPEC §5's closed form, written out here independently.
 
-use gallop_generated::{AeroCoefficients, KernelInputs};
-use gallop_verify::twist_bvp;
+use gallop_kernels::{AeroCoefficients, KernelInputs};
+use gallop_reference::twist_bvp;
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 use std::f64::consts::PI;

@@ -5,7 +5,7 @@
 //!
 //! ```ignore
 //! gallop_macros::assembler! { kernel my_kernel = [sym2, anti1; w1, w3]; }
-//! let mats = my_kernel(&inputs); // gallop_generated::KernelMatrices<4>
+//! let mats = my_kernel(&inputs); // gallop_kernels::KernelMatrices<4>
 //! ```
 //!
 //! The calling crate depends on `gallop-generated` (the kernels call its `support`

@@ -1,5 +1,5 @@
-//! `regen`: writes `generated/src/kernels/` from `model/galerkin/cable.gal` and
-//! `generated/catalogue.toml`; `--check` exits non-zero naming every stale, missing or extra
+//! `regen`: writes `kernels/src/generated/` from `codegen/description/cable.gal` and
+//! `codegen/catalogue.toml`; `--check` exits non-zero naming every stale, missing or extra
 //! file; `--stats` prints per kernel `(m, n)`, lines, distinct transcendental calls and time;
 //! `--explain KERNEL` prints its lowered, exact form after the reduction of its transcendentals (atoms, bindings, entries). `--root DIR`
 //! (before the others) works on another checkout.
@@ -81,7 +81,7 @@ fn main() -> ExitCode {
     match write(&root, &generation) {
         Ok(()) => {
             println!(
-                "regen: wrote {} files under generated/src/kernels",
+                "regen: wrote {} files under kernels/src/generated",
                 generation.files.len()
             );
             ExitCode::SUCCESS

@@ -6,15 +6,12 @@ use crate::emit::libm_calls;
 use crate::ir::{lower_kernel, resolve_request};
 use crate::numeric::eval;
 use crate::{STANDARD_DESCRIPTION, load_model};
-use gallop_generated::{AeroCoefficients, KernelInputs};
-
-#[path = "../../tests/common/mod.rs"]
-mod common;
+use gallop_kernels::{AeroCoefficients, KernelInputs};
 
 /// Every catalogue kernel, lowered (before the reduction).
 fn catalogue_kernels() -> Vec<LoweredKernel> {
     let model = load_model(STANDARD_DESCRIPTION).expect("standard description");
-    let text = include_str!("../../../generated/catalogue.toml");
+    let text = crate::STANDARD_CATALOGUE;
     parse_catalogue(text)
         .expect("catalogue")
         .iter()
@@ -29,32 +26,18 @@ fn catalogue_kernels() -> Vec<LoweredKernel> {
 /// The value of a parameter from its `KernelInputs` source (`inputs.sym_roots[2]`, …).
 fn input_value(inputs: &KernelInputs, source: &str) -> f64 {
     let field = source.trim_start_matches("inputs.");
-    if let Some(index) = field.strip_prefix("sym_roots[") {
-        let j: usize = index.trim_end_matches(']').parse().expect("index");
-        return inputs.sym_roots[j];
-    }
-    let a = &inputs.aero;
-    match field {
-        "span" => inputs.span,
-        "mass" => inputs.mass,
-        "tension" => inputs.tension,
-        "ea" => inputs.ea,
-        "ei" => inputs.ei,
-        "gj" => inputs.gj,
-        "kappa" => inputs.kappa,
-        "damping" => inputs.damping,
-        "aero.c2th" => a.c2th,
-        "aero.c2v" => a.c2v,
-        "aero.c2w" => a.c2w,
-        "aero.c3th" => a.c3th,
-        "aero.c3v" => a.c3v,
-        "aero.c3w" => a.c3w,
-        other => panic!("unknown source {other}"),
-    }
+    let (path, index) = match field.split_once('[') {
+        Some((path, rest)) => (path, rest.trim_end_matches(']').parse().expect("index")),
+        None => (field, 0),
+    };
+    inputs
+        .field(path, index)
+        .unwrap_or_else(|| panic!("unknown source {source}"))
 }
 
 /// Inputs of a cable `(l, d0)` with the sample cable's stiffnesses and `EI/GJ = ratio`
-/// (through the integration tests' `cable_inputs`): the twist exponent
+/// at its no-wind state (`T = m g l²/(8 d0)`, `kappa = 8 d0/l²`, Irvine roots of its
+/// `lambda²` from `gallop-model`): the twist exponent
 /// `−q l = −l kappa sqrt(EI/GJ)` then spans the series and recurrence branches of `E_p` and
 /// the switch of `exp_pair`.
 fn inputs(l: f64, d0: f64, ratio: f64) -> KernelInputs {
@@ -67,7 +50,22 @@ fn inputs(l: f64, d0: f64, ratio: f64) -> KernelInputs {
         c3v: 0.034,
         c3w: -0.36,
     };
-    common::cable_inputs(l, d0, 2.0, 29.7e6, ratio * gj, gj, aero)
+    let (mass, ea, ei) = (2.0, 29.7e6, ratio * gj);
+    let tension = mass * 9.81 * l * l / (8.0 * d0);
+    let kappa = 8.0 * d0 / (l * l);
+    let lambda2 = ea * (kappa * l).powi(2) / tension;
+    KernelInputs {
+        span: l,
+        mass,
+        tension,
+        ea,
+        ei,
+        gj,
+        kappa,
+        damping: 0.0044,
+        aero,
+        sym_roots: gallop_model::trial::irvine_roots(lambda2).expect("a positive lambda²"),
+    }
 }
 
 /// The entries `M, C, K, H` of a lowered kernel, evaluated.

@@ -34,7 +34,7 @@ pub enum Func {
     Inv,
 }
 
-/// A function of `gallop_generated::support` called on values the kernel already computed:
+/// A function of `gallop_kernels::support` called on values the kernel already computed:
 /// what the `reduce` stage ([`crate::reduce`]) leaves in place of the lowering's special
 /// functions. Only [`Support::ExpPair`] calls libm (once); the others are arithmetic.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
