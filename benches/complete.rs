@@ -1,24 +1,24 @@
-//! One complete-model critical-speed computation (SPEC §8, issue 6): CS2-like, `d0 = 3 m`,
-//! {sym1; w1}, the case's default `J1`, on the default graded grid (≈ 700 dofs, accurate to
-//! about 1e-8 in the critical speed; see verify/tests/complete_studies.rs) and on one
-//! refinement of it.
+//! One complete-model critical-speed computation (docs/model.md §8): CS2-like, `d0 = 3 m`,
+//! {sym1; w1}, the case's `J1`, on the default graded grid (≈ 700 dofs, accurate to about
+//! 1e-8 in the critical speed; verify/tests/complete_stability.rs) and on one refinement of it.
 //!
-//! Run: `cargo bench -p gallop-verify --bench complete`.
+//! Run: `cargo bench --bench complete`.
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use gallop_complete::{CriticalOptions, critical_speed, galerkin_critical};
+use gallop_model::stability::Circulatory;
 use gallop_model::{Case, GeneratedAssembler};
 use std::hint::black_box;
 use std::path::Path;
 
 fn bench(c: &mut Criterion) {
-    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/cs2-d3.toml");
+    let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("examples/cs2-d3.toml");
     let case = Case::from_path(&path).expect("case");
     let assembler = GeneratedAssembler::new(&case.trial).expect("kernel");
-    let galerkin = galerkin_critical(&case, &assembler, &case.wind.speeds(), true)
+    let galerkin = galerkin_critical(&case, &assembler, Circulatory::Kept)
         .expect("Galerkin analysis")
         .expect("cs2-d3 loses stability");
-    let options = CriticalOptions::for_case(&case).expect("options");
+    let options = CriticalOptions::for_case(&case);
     let refined = CriticalOptions {
         grid: options.grid.refined(),
         ..options

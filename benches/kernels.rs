@@ -15,7 +15,7 @@
 
 use criterion::{Criterion, criterion_group, criterion_main};
 use gallop_kernels::{CATALOGUE, KernelEntry, KernelInputs};
-use gallop_model::analysis::at_wind;
+use gallop_model::path::at_wind;
 use gallop_model::{Assembler, Case, TrialSet};
 use gallop_reference::ReferenceAssembler;
 use std::collections::HashMap;

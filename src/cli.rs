@@ -1,6 +1,7 @@
-//! Command-line arguments (SPEC §10).
+//! Command-line arguments (docs/cli.md).
 
 use clap::{Parser, Subcommand, ValueEnum};
+use gallop::assemblers::AssemblerKind;
 use std::path::PathBuf;
 
 /// Galloping of iced, sagged cables: at which wind speeds does the cable start and stop
@@ -13,7 +14,7 @@ pub struct Cli {
     pub command: Command,
 }
 
-/// Output format of a subcommand.
+/// Output format of a command that prints one document.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
 pub enum Format {
     /// A readable table.
@@ -21,20 +22,21 @@ pub enum Format {
     Table,
     /// One JSON document on stdout (numbers at full double precision).
     Json,
-    /// Comma-separated values (only `sweep` and `study`).
+}
+
+/// Output format of a command that prints rows (`sweep`, `study`).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum, Default)]
+pub enum RowsFormat {
+    /// A readable table.
+    #[default]
+    Table,
+    /// One JSON document on stdout: an array of rows (numbers at full double precision).
+    Json,
+    /// Comma-separated values, one line per row.
     Csv,
 }
 
-/// Which Galerkin assembler to use.
-#[derive(Debug, Clone, Copy, PartialEq, Eq, ValueEnum)]
-pub enum AssemblerChoice {
-    /// A generated, unrolled kernel from the catalogue (fast, exact closed forms).
-    Generated,
-    /// The quadrature reference assembler (slow, independent; any trial set).
-    Reference,
-}
-
-/// The subcommands of SPEC §10.
+/// The subcommands (docs/cli.md).
 #[derive(Debug, Subcommand)]
 pub enum Command {
     /// The reference state at one wind speed: swing, tension, curvature, Irvine's parameter,
@@ -58,7 +60,7 @@ pub enum Command {
         wind: f64,
         /// Assembler (default: generated when the trial set is in the catalogue).
         #[arg(long, value_enum)]
-        assembler: Option<AssemblerChoice>,
+        assembler: Option<AssemblerKind>,
         /// Output format.
         #[arg(long, value_enum, default_value_t)]
         format: Format,
@@ -72,10 +74,10 @@ pub enum Command {
         no_circulatory: bool,
         /// Assembler (default: generated when the trial set is in the catalogue).
         #[arg(long, value_enum)]
-        assembler: Option<AssemblerChoice>,
-        /// Output format (`table`, `json` or `csv`).
+        assembler: Option<AssemblerKind>,
+        /// Output format.
         #[arg(long, value_enum, default_value_t)]
-        format: Format,
+        format: RowsFormat,
     },
     /// The critical wind speeds where the equilibrium loses or regains stability, with and
     /// without the circulatory matrix H (SPEC §7).
@@ -84,7 +86,7 @@ pub enum Command {
         case: PathBuf,
         /// Assembler (default: generated when the trial set is in the catalogue).
         #[arg(long, value_enum)]
-        assembler: Option<AssemblerChoice>,
+        assembler: Option<AssemblerKind>,
         /// Output format.
         #[arg(long, value_enum, default_value_t)]
         format: Format,
@@ -103,7 +105,7 @@ pub enum Command {
         /// wind speed, or 1 N/m where the drag is zero).
         #[arg(long, allow_negative_numbers = true)]
         load: Option<f64>,
-        /// Output format (`table` or `json`).
+        /// Output format.
         #[arg(long, value_enum, default_value_t)]
         format: Format,
     },
@@ -123,10 +125,10 @@ pub enum Command {
         theta0: Vec<f64>,
         /// Assembler (default: generated when the trial set is in the catalogue).
         #[arg(long, value_enum)]
-        assembler: Option<AssemblerChoice>,
-        /// Output format (`table`, `json` or `csv`).
+        assembler: Option<AssemblerKind>,
+        /// Output format.
         #[arg(long, value_enum, default_value_t)]
-        format: Format,
+        format: RowsFormat,
     },
     /// Everything for one case, written to a folder: CSV and JSON data, SVG plots and a
     /// summary. Given several case files, each goes to a sub-folder named after its file, with
@@ -140,6 +142,6 @@ pub enum Command {
         out: PathBuf,
         /// Assembler (default: generated when the trial set is in the catalogue).
         #[arg(long, value_enum)]
-        assembler: Option<AssemblerChoice>,
+        assembler: Option<AssemblerKind>,
     },
 }

@@ -19,3 +19,11 @@ pub fn bar(len: u64, what: &str) -> ProgressBar {
     bar.enable_steady_tick(Duration::from_millis(250));
     bar
 }
+
+/// The label of an analysis's progress bar.
+pub fn label(circulatory: gallop_model::stability::Circulatory) -> &'static str {
+    match circulatory {
+        gallop_model::stability::Circulatory::Kept => "sweep (with H)",
+        gallop_model::stability::Circulatory::Neglected => "sweep (H neglected)",
+    }
+}

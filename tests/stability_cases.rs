@@ -2,10 +2,11 @@
 //! path → reference assembler → SPEC §7), against the paper's qualitative findings and the
 //! independent reference values of `tests/reference/`.
 
-use gallop_model::analysis::{PathMatrices, at_wind};
-use gallop_model::stability::{self, Analysis, CrossingKind};
+use gallop_model::analysis::{Analysis, CaseAnalysis};
+use gallop_model::path::at_wind;
+use gallop_model::stability::{self, Circulatory, CrossingKind};
 use gallop_model::trial::{self, TrialFunction};
-use gallop_model::{Case, ModelError, TrialSet, WindGrid};
+use gallop_model::{Case, TrialSet, WindGrid};
 use gallop_reference::ReferenceAssembler;
 use serde_json::Value;
 use std::path::PathBuf;
@@ -18,11 +19,11 @@ fn example(name: &str) -> Case {
     Case::from_path(&root().join("examples").join(format!("{name}.toml"))).expect("example parses")
 }
 
-fn analyse(case: &Case, with_h: bool) -> Analysis {
+fn analyse(case: &Case, circulatory: Circulatory) -> Analysis {
     let assembler = ReferenceAssembler::new(case.trial.clone());
-    let winds = case.wind.speeds();
-    let path = PathMatrices::new(case, &assembler, &winds).expect("path");
-    stability::analyse::<ModelError, _>(&winds, with_h, |u| path.matrices_at(u)).expect("analysis")
+    CaseAnalysis::new(case, &assembler)
+        .and_then(|a| a.analyse(circulatory, &|| {}))
+        .expect("analysis")
 }
 
 // Protects SPEC §6's check: at U = 0 every eigenvalue is −xi omega ± i omega sqrt(1 − xi²) of
@@ -36,7 +37,7 @@ fn eigenvalues_at_rest_are_the_modal_ones() {
     let point = at_wind(&case, 0.0).unwrap();
     let assembler = ReferenceAssembler::new(case.trial.clone());
     let mats = gallop_model::Assembler::assemble(&assembler, &point.inputs).unwrap();
-    let eig = stability::eigenvalues(&mats, true).unwrap();
+    let eig = stability::eigenvalues(&mats, Circulatory::Kept).unwrap();
     let xi = case.cable.damping;
     let mut expected: Vec<(f64, f64)> = case
         .trial
@@ -113,12 +114,12 @@ fn critical_speeds_match_the_reference_files() {
         let case = example(name);
         let refv = reference(name);
         assert_matches_reference(
-            &analyse(&case, true),
+            &analyse(&case, Circulatory::Kept),
             &refv["critical"]["with_circulatory"],
             &format!("{name} with H"),
         );
         assert_matches_reference(
-            &analyse(&case, false),
+            &analyse(&case, Circulatory::Neglected),
             &refv["critical"]["without_circulatory"],
             &format!("{name} without H"),
         );
@@ -129,7 +130,7 @@ fn critical_speeds_match_the_reference_files() {
 // 6.2 m/s; CS1-like in the basic case loses stability at a B1 and regains it at a B2.
 #[test]
 fn paper_findings_hold() {
-    let cs2 = analyse(&example("cs2-d3"), true);
+    let cs2 = analyse(&example("cs2-d3"), Circulatory::Kept);
     let first = &cs2.critical[0];
     assert_eq!(first.kind, CrossingKind::Loses);
     assert!(
@@ -137,7 +138,7 @@ fn paper_findings_hold() {
         "CS2-like d0 = 3 m: first critical speed {} m/s",
         first.wind
     );
-    let cs1 = analyse(&example("cs1-basic"), true);
+    let cs1 = analyse(&example("cs1-basic"), Circulatory::Kept);
     let kinds: Vec<CrossingKind> = cs1.critical.iter().map(|h| h.kind).collect();
     assert_eq!(
         kinds,
@@ -157,9 +158,9 @@ fn refined_speeds_are_zeros_and_grid_independent() {
         to: 15.0,
         step: 0.1,
     };
-    let coarse = analyse(&case, true);
+    let coarse = analyse(&case, Circulatory::Kept);
     case.wind.step = 0.05;
-    let fine = analyse(&case, true);
+    let fine = analyse(&case, Circulatory::Kept);
     assert_eq!(coarse.critical.len(), fine.critical.len());
     for (a, b) in coarse.critical.iter().zip(&fine.critical) {
         assert!(

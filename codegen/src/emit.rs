@@ -2,7 +2,7 @@
 //! dependency order (each distinct transcendental evaluated once per call, each shared
 //! integral and entry bound once), and the kernel becomes Rust tokens with `quote`, literals
 //! through `Literal::f64_unsuffixed` (shortest round-trip). No loops over modes, no heap, no
-//! quadrature: one straight-line function per trial set (SPEC §6).
+//! quadrature: one straight-line function per trial set (docs/model.md §6).
 
 use crate::ir::{LoweredKernel, MATRICES, rational_to_f64};
 use crate::symbolic::{Atom, AtomId, Atoms, Func, Poly, Support};

@@ -1,5 +1,5 @@
-//! Errors of the generator: one readable sentence, with the place in the description or
-//! macro input when there is one (DESIGN.md "Errors are values").
+//! Errors of the generator, as values: one readable sentence, with the place in the
+//! description or macro input when there is one.
 
 use proc_macro2::Span;
 use thiserror::Error;

@@ -1,4 +1,4 @@
-//! `gallop-codegen`: the symbolic-to-code generator of gallop (DESIGN.md).
+//! `gallop-codegen`: the symbolic-to-code generator of gallop.
 //!
 //! A plain library with named stages, each a module with a type at its boundary:
 //! [`parse`] (text or macro tokens → [`parse::Description`]) → [`ir`] (resolved

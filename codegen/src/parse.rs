@@ -1,6 +1,6 @@
 //! The `parse` stage: description text (or proc-macro tokens) → [`Description`], an AST with
-//! spans (DESIGN.md pipeline). The grammar is tokenizable by the Rust lexer, so one syn
-//! parser serves `model/galerkin/cable.gal` and `assembler!{ … }` alike.
+//! spans. The grammar is tokenizable by the Rust lexer, so one syn
+//! parser serves `codegen/description/cable.gal` and `assembler!{ … }` alike.
 //!
 //! ```text
 //! description := item*
@@ -37,7 +37,7 @@ mod kw {
     syn::custom_keyword!(description);
 }
 
-/// A parsed description (SPEC §5–6 as data): coordinate, parameters, families, entries.
+/// A parsed description (docs/model.md §5–6 as data): coordinate, parameters, families, entries.
 #[derive(Debug, Clone)]
 pub struct Description {
     /// `coordinate s from 0 to l;`

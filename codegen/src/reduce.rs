@@ -1,5 +1,5 @@
 //! The `reduce` stage, between lowering ([`crate::ir`]) and emission ([`crate::emit`]): every
-//! transcendental of a lowered kernel rewritten over the fewest libm calls (issue 5, the
+//! transcendental of a lowered kernel rewritten over the fewest libm calls (the
 //! transcendental floor of a kernel).
 //!
 //! Lowering leaves one atom per distinct special quantity (`cos(b1/2)`, `sinc(b1)`,

@@ -154,7 +154,7 @@ pub fn explain(root: &Path, name: &str) -> Result<String, RegenError> {
     Ok(crate::emit::explain(&crate::reduce::reduce(&lowered)))
 }
 
-/// A checked-in file that differs from what regen produces now.
+/// A checked-in file that differs from what regen produces.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Staleness {
     /// The file differs.

@@ -13,7 +13,7 @@ fn two_generations_are_identical() {
     assert_eq!(a.files, b.files);
 }
 
-// Protects the checked-in kernels: they equal what the description and catalogue produce now
+// Protects the checked-in kernels: they equal what the description and catalogue produce
 // (the `regen --check` logic).
 #[test]
 fn checked_in_kernels_are_up_to_date() {
@@ -60,7 +60,7 @@ fn check_names_stale_missing_and_extra_files() {
     assert_eq!(problems.len(), 3, "{problems:?}");
 }
 
-// Protects the size law of DESIGN.md: generated lines grow like (m + n)², not faster.
+// Protects the size law of the generated kernels: lines grow like (m + n)², not faster.
 #[test]
 fn generated_lines_grow_like_the_square_of_the_size() {
     let generation = generate(&workspace_root()).expect("generation");
@@ -216,9 +216,7 @@ fn regen_binary_check_exit_codes() {
     let root = workspace_root();
     let tmp = std::env::temp_dir().join(format!("gallop-regen-bin-{}", std::process::id()));
     let _ = std::fs::remove_dir_all(&tmp);
-    for rel in ["codegen/description"] {
-        std::fs::create_dir_all(tmp.join(rel)).expect("scratch dirs");
-    }
+    std::fs::create_dir_all(tmp.join("codegen/description")).expect("scratch dirs");
     std::fs::copy(
         root.join("codegen/description/cable.gal"),
         tmp.join("codegen/description/cable.gal"),

@@ -17,6 +17,7 @@
 //! The ratios `w_max / (theta_max d)` and `w_max / (theta_max l)` do not depend on `M0`.
 
 use super::CompleteError;
+use gallop_model::validate::InvalidValue;
 use gallop_model::{Case, ReferenceState};
 
 /// Samples of the span on which `w_max`, `theta_max` are taken.
@@ -69,11 +70,12 @@ pub(crate) fn torqued_solution(
     let c = (ei + gj) * kappa / t;
     let gj_star = gj - (ei + gj) * c * kappa;
     if gj_star.is_nan() || gj_star <= 0.0 {
-        return Err(CompleteError::BadInput {
-            field: "GJ − (EI + GJ)² kappa² / T",
-            value: gj_star,
-            reason: "positive for the torqued reduced model to have a bounded solution",
-        });
+        return Err(InvalidValue::new(
+            "GJ − (EI + GJ)² kappa² / T",
+            gj_star,
+            "it must be positive for the torqued reduced model to have a bounded solution",
+        )
+        .into());
     }
     let q = kappa * (ei / gj_star).sqrt();
     let e = (-q * l).exp();

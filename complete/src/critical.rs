@@ -1,9 +1,9 @@
 //! Aeroelastic stability of the complete model (SPEC §8, paper §6.1 and Fig. 5): eq. (7) with
 //! the aerodynamic forces (25) (no aerodynamic couple), inertia `m` on `u, v, w` and `J1` on
-//! `theta`, viscous damping `c_u = c_v = 2 xi omega_v m`, `c_w = 2 xi omega_w m`,
-//! `c_theta = 0` (`c_u = 0` on request, [`CriticalOptions::axial_damping`]), `omega_v`,
-//! `omega_w` the frequencies of the first in-plane and first
-//! out-of-plane function of the compared Galerkin set at each wind speed's reference state.
+//! `theta`, viscous damping `c_v = 2 xi omega_v m`, `c_w = 2 xi omega_w m`, `c_u = c_theta = 0`
+//! (the reduced model condenses `u` and `theta` statically, so they carry no damping of their
+//! own), `omega_v`, `omega_w` the frequencies of the first in-plane and first out-of-plane
+//! function of the compared Galerkin set at each wind speed's reference state.
 //!
 //! # Which eigenvalue
 //! The complete model has thousands of eigenvalues; with uniform viscous damping every
@@ -21,7 +21,8 @@
 //!    `T(lambda) = lambda² M + lambda C + K + H`;
 //! 3. the branch is continued in `U` from the nearest evaluated wind (shift = its eigenvalue,
 //!    shape = its eigenvector), a bracket of `Re lambda = 0` is found by steps of 1 % of
-//!    `U_G`, and refined by the Illinois (regula falsi) method to `1e-8 U` (SPEC §7).
+//!    `U_G`, and refined by the secant method safeguarded by bisection of
+//!    `gallop_model::solve` to `1e-8 U` (docs/model.md §7).
 //!
 //! High-frequency axial and mesh modes are never candidates: they are far from the shift and
 //! uncorrelated with the Galerkin shape.
@@ -32,10 +33,13 @@ use super::fem::{Dofs, FeMatrices, Field, Fields};
 use super::mesh::Grid;
 use super::{CompleteError, boundary_layer_length, physics_at};
 use gallop_model::Assembler;
-use gallop_model::analysis::{PathMatrices, WindPoint, at_wind};
-use gallop_model::stability::{CrossingKind, HopfPoint, analyse_with};
+use gallop_model::analysis::CaseAnalysis;
+use gallop_model::path::{WindPoint, at_wind};
+use gallop_model::solve::{self, Sample, Tolerance};
+use gallop_model::stability::{Circulatory, CrossingKind, HopfPoint};
 use gallop_model::trial::{ClosedFormTwist, InPlane, TrialFunction, omega, phi_v, phi_w};
-use gallop_model::{AeroCoefficients, Case, ModelError};
+use gallop_model::validate::InvalidValue;
+use gallop_model::{AeroCoefficients, Case};
 
 /// Krylov steps of each shift-invert search.
 const KRYLOV_STEPS: usize = 24;
@@ -57,25 +61,19 @@ pub struct CriticalOptions {
     pub grid: Grid,
     /// Polar inertia `J1` (kg m).
     pub polar_inertia: f64,
-    /// Keep the twist terms `c2th`, `c3th` (`false`: "circulatory matrix neglected").
-    pub with_circulatory: bool,
-    /// Damp the tangential motion, `c_u = c_v = 2 xi omega_v m`, as SPEC §8 states (`true`,
-    /// the default); `false` sets `c_u = 0`. The independent reference figures of
-    /// `shared/reference/README.md` come out with `c_u = 0` (and the sample cable's
-    /// `J1 = 1.686e-4 kg m`): the option exists to show that, not to tune results.
-    pub axial_damping: bool,
+    /// The twist terms `c2th`, `c3th` kept, or neglected ("circulatory matrix neglected").
+    pub circulatory: Circulatory,
 }
 
 impl CriticalOptions {
-    /// SPEC §8's settings for `case`: the default [`Grid`], the case's polar inertia
-    /// ([`super::polar_inertia`]), `H` kept, `c_u = c_v`.
-    pub fn for_case(case: &Case) -> Result<Self, CompleteError> {
-        Ok(CriticalOptions {
+    /// The settings of docs/model.md §8 for `case`: the default [`Grid`], the cable's polar
+    /// inertia ([`gallop_model::Cable::polar_inertia`]), `H` kept.
+    pub fn for_case(case: &Case) -> Self {
+        CriticalOptions {
             grid: Grid::default(),
-            polar_inertia: super::polar_inertia(case)?,
-            with_circulatory: true,
-            axial_damping: true,
-        })
+            polar_inertia: case.cable.polar_inertia().value,
+            circulatory: Circulatory::Kept,
+        }
     }
 }
 
@@ -124,7 +122,7 @@ pub struct CompleteCritical {
     /// The polar inertia used (kg m).
     pub polar_inertia: f64,
     /// Whether `H` was kept.
-    pub with_circulatory: bool,
+    pub circulatory: Circulatory,
     /// Mesh nodes and free dofs of the four-field problem.
     pub nodes: usize,
     /// Free dofs.
@@ -157,19 +155,6 @@ struct Follower<'a> {
     evaluated: Vec<BranchPoint>,
 }
 
-/// Converts a model error into the harness's.
-fn model_error(e: ModelError) -> CompleteError {
-    match e {
-        ModelError::State(e) => CompleteError::State(e),
-        ModelError::Trial(e) => CompleteError::Trial(e),
-        ModelError::Section(e) => CompleteError::Section(e),
-        ModelError::Stability(e) => CompleteError::Stability(e),
-        other => CompleteError::NoConvergence {
-            what: format!("model evaluation ({other})"),
-        },
-    }
-}
-
 /// The first critical speed of the complete model of `case` on the branch that continues the
 /// Galerkin critical point `galerkin` (from `gallop_model::stability::critical_speeds` for the
 /// case's trial set, with or without `H` as `options.with_circulatory`) (SPEC §8).
@@ -193,7 +178,7 @@ pub fn critical_speed(
         CrossingKind::Regains
     };
     let crossing = follower.refine(low, high)?;
-    let point = at_wind(case, crossing.wind).map_err(model_error)?;
+    let point = at_wind(case, crossing.wind)?;
     let model = follower.model_at(&point)?;
     let mode = follower.mode_shape(&model, &crossing.x, &point)?;
     Ok(CompleteCritical {
@@ -206,7 +191,7 @@ pub fn critical_speed(
         relative_difference: crossing.wind / galerkin.wind - 1.0,
         galerkin_mac: mac,
         polar_inertia: options.polar_inertia,
-        with_circulatory: options.with_circulatory,
+        circulatory: options.circulatory,
         nodes: model.dofs.nodes.len(),
         dofs: model.dofs.len(),
         evaluations: follower.evaluated.len(),
@@ -214,23 +199,17 @@ pub fn critical_speed(
     })
 }
 
-/// The first Galerkin critical point of kind `loses` of `case` on the wind grid `winds`
-/// (m/s, increasing), with `assembler` and `H` kept or not (SPEC §7): the point a complete-model
+/// The first Galerkin critical point of kind `loses` of `case` on its wind grid, with
+/// `assembler` and `H` kept or neglected (docs/model.md §7): the point a complete-model
 /// computation continues. `None` when stability is never lost on the grid.
 pub fn galerkin_critical(
     case: &Case,
     assembler: &dyn Assembler,
-    winds: &[f64],
-    with_circulatory: bool,
+    circulatory: Circulatory,
 ) -> Result<Option<HopfPoint>, CompleteError> {
-    let path = PathMatrices::new(case, assembler, winds).map_err(model_error)?;
     let analysis =
-        analyse_with::<ModelError, _>(winds, with_circulatory, |u, out| path.matrices_into(u, out))
-            .map_err(model_error)?;
-    Ok(analysis
-        .critical
-        .into_iter()
-        .find(|c| c.kind == CrossingKind::Loses))
+        CaseAnalysis::new(case, assembler).and_then(|a| a.analyse(circulatory, &|| {}))?;
+    Ok(analysis.first_loss().cloned())
 }
 
 /// Checks the Galerkin point and the options.
@@ -240,32 +219,26 @@ fn check_inputs(
     options: &CriticalOptions,
 ) -> Result<(), CompleteError> {
     options.grid.validate()?;
-    let bad = |field, value, reason| {
-        Err(CompleteError::BadInput {
-            field,
-            value,
-            reason,
-        })
-    };
+    let bad = |field, value, reason| Err(InvalidValue::new(field, value, reason).into());
     if !(options.polar_inertia.is_finite() && options.polar_inertia > 0.0) {
         return bad(
             "polar inertia J1",
             options.polar_inertia,
-            "a finite positive number (kg m)",
+            "it must be a finite positive number (kg m)",
         );
     }
     if !(galerkin.wind.is_finite() && galerkin.wind > 0.0) {
         return bad(
             "Galerkin critical wind",
             galerkin.wind,
-            "a finite positive wind speed (m/s)",
+            "it must be a finite positive wind speed (m/s)",
         );
     }
     if galerkin.eigenvalue.im <= 0.0 {
         return bad(
             "Galerkin critical frequency",
             galerkin.eigenvalue.im,
-            "positive: the complete model follows an oscillatory (Hopf) branch",
+            "it must be positive: the complete model follows an oscillatory (Hopf) branch",
         );
     }
     let expected = case.trial.len();
@@ -273,14 +246,14 @@ fn check_inputs(
         return bad(
             "Galerkin critical mode length",
             galerkin.mode.len() as f64,
-            "the number of trial functions of the case",
+            "it must be the number of trial functions of the case",
         );
     }
     if case.trial.in_plane.is_empty() || case.trial.out_of_plane.is_empty() {
         return bad(
             "trial set size",
             expected as f64,
-            "at least one in-plane and one out-of-plane function (they fix c_v and c_w)",
+            "it must hold at least one in-plane and one out-of-plane function (they fix c_v and c_w)",
         );
     }
     Ok(())
@@ -358,7 +331,7 @@ impl Follower<'_> {
     /// and its MAC with it.
     fn start(&mut self) -> Result<(BranchPoint, f64), CompleteError> {
         let wind = self.galerkin.wind;
-        let point = at_wind(self.case, wind).map_err(model_error)?;
+        let point = at_wind(self.case, wind)?;
         let model = self.model_at(&point)?;
         let reference = self.galerkin_vector(&model, &point)?;
         let (lambda, x, mac) =
@@ -378,7 +351,7 @@ impl Follower<'_> {
             .ok_or_else(|| CompleteError::NoConvergence {
                 what: "branch continuation (no start point)".into(),
             })?;
-        let point = at_wind(self.case, wind).map_err(model_error)?;
+        let point = at_wind(self.case, wind)?;
         let model = self.model_at(&point)?;
         let (lambda, x, mac) = eigenpair_near(&model.matrices, nearest.lambda, &nearest.x)?;
         if mac < MIN_CONTINUATION_MAC {
@@ -426,50 +399,28 @@ impl Follower<'_> {
         })
     }
 
-    /// The Illinois method on `Re lambda(U)` inside the bracket `(low, high)` (in wind order).
+    /// The zero of `Re lambda(U)` inside the bracket `(low, high)` (in wind order), by the
+    /// secant method safeguarded by bisection of `gallop_model::solve`, to `1e-8 U`.
     fn refine(
         &mut self,
         low: BranchPoint,
         high: BranchPoint,
     ) -> Result<BranchPoint, CompleteError> {
-        let (mut a, mut b) = (low, high);
-        let (mut fa, mut fb) = (a.lambda.re, b.lambda.re);
-        let mut side = 0;
-        for _ in 0..100 {
-            let width = (b.wind - a.wind).abs();
-            if width <= WIND_TOLERANCE * a.wind.abs().max(b.wind.abs()) {
-                break;
-            }
-            let mut wind = (a.wind * fb - b.wind * fa) / (fb - fa);
-            if !(wind > a.wind.min(b.wind) && wind < a.wind.max(b.wind)) {
-                wind = 0.5 * (a.wind + b.wind);
-            }
-            let c = self.evaluate(wind)?;
-            let fc = c.lambda.re;
-            if fc == 0.0 {
-                return Ok(c);
-            }
-            if (fc < 0.0) == (fa < 0.0) {
-                a = c;
-                fa = fc;
-                if side == -1 {
-                    fb *= 0.5;
-                }
-                side = -1;
-            } else {
-                b = c;
-                fb = fc;
-                if side == 1 {
-                    fa *= 0.5;
-                }
-                side = 1;
-            }
-        }
-        Ok(if a.lambda.re.abs() <= b.lambda.re.abs() {
-            a
-        } else {
-            b
-        })
+        let sample = |point: BranchPoint| Sample {
+            x: point.wind,
+            value: point.lambda.re,
+            slope: None,
+            value_tolerance: f64::INFINITY,
+            data: point,
+        };
+        let refined = solve::refine(
+            sample(low),
+            sample(high),
+            None,
+            Tolerance::relative(WIND_TOLERANCE, 1e-6),
+            |wind, _, _| self.evaluate(wind).map(sample),
+        )?;
+        Ok(refined.data)
     }
 
     /// The complete critical mode at the nodes with the Galerkin mode fitted to it.
@@ -539,11 +490,12 @@ fn wind_model(
     let (Some(&first_in), Some(&first_out)) =
         (case.trial.in_plane.first(), case.trial.out_of_plane.first())
     else {
-        return Err(CompleteError::BadInput {
-            field: "trial set size",
-            value: case.trial.len() as f64,
-            reason: "at least one in-plane and one out-of-plane function (they fix c_v and c_w)",
-        });
+        return Err(InvalidValue::new(
+            "trial set size",
+            case.trial.len() as f64,
+            "it must hold at least one in-plane and one out-of-plane function (they fix c_v and c_w)",
+        )
+        .into());
     };
     let first_in = TrialFunction::InPlane(first_in);
     let first_out = TrialFunction::OutOfPlane(first_out);
@@ -552,7 +504,7 @@ fn wind_model(
     let cv = 2.0 * c.damping * omega_v * c.mass;
     let cw = 2.0 * c.damping * omega_w * c.mass;
     let mut aero = point.aero;
-    if !options.with_circulatory {
+    if !options.circulatory.is_kept() {
         aero = AeroCoefficients {
             c2th: 0.0,
             c3th: 0.0,
@@ -563,7 +515,7 @@ fn wind_model(
         case,
         &point.state,
         options.polar_inertia,
-        [if options.axial_damping { cv } else { 0.0 }, cv, cw, 0.0],
+        [0.0, cv, cw, 0.0],
         aero,
     );
     let layer = boundary_layer_length(case, point.state.tension);
@@ -581,7 +533,7 @@ pub fn complete_matrices(
     wind: f64,
     options: &CriticalOptions,
 ) -> Result<(Dofs, FeMatrices), CompleteError> {
-    let point = at_wind(case, wind).map_err(model_error)?;
+    let point = at_wind(case, wind)?;
     let model = wind_model(case, options, &point)?;
     Ok((model.dofs, model.matrices))
 }

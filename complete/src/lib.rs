@@ -94,6 +94,7 @@ mod mesh;
 mod modes;
 mod ratios;
 mod statics;
+pub mod study;
 
 pub use adjoint::{SelfAdjointness, self_adjointness};
 pub use critical::{
@@ -109,16 +110,14 @@ pub use statics::{
 };
 
 use fem::{Dofs, FeMatrices, Fields, Physics};
+use gallop_model::inputs::Roots;
 use gallop_model::section::SectionError;
 use gallop_model::stability::StabilityError;
-use gallop_model::state::{StateError, no_wind_tension};
+use gallop_model::state::StateError;
 use gallop_model::trial::TrialError;
+use gallop_model::validate::{self, InvalidValue};
 use gallop_model::{AeroCoefficients, Case, KernelInputs, ReferenceState};
 use thiserror::Error;
-
-/// The factor of the default polar inertia (SPEC §8): `J1 = 1.5e-2 · GJ · m / T0`, from the
-/// paper's `(omega_v/omega_th)² = T J1 / (GJ m) ≈ 1.5e-2` (§6).
-pub const DEFAULT_INERTIA_FACTOR: f64 = 1.5e-2;
 
 /// An error of the complete-model harness: one sentence naming the value at fault.
 #[derive(Debug, Error)]
@@ -141,15 +140,8 @@ pub enum CompleteError {
         limit: usize,
     },
     /// An input value is out of range.
-    #[error("`{field}` is {value}, but it must be {reason}")]
-    BadInput {
-        /// The input at fault (a case field such as `cable.polar_inertia`, or an argument).
-        field: &'static str,
-        /// Its value.
-        value: f64,
-        /// What it must be.
-        reason: &'static str,
-    },
+    #[error(transparent)]
+    BadInput(#[from] InvalidValue),
     /// The reference state could not be built.
     #[error(transparent)]
     State(#[from] StateError),
@@ -162,6 +154,12 @@ pub enum CompleteError {
     /// The Galerkin analysis failed.
     #[error(transparent)]
     Stability(#[from] StabilityError),
+    /// The reduced model failed (the path, the state, the Galerkin analysis).
+    #[error(transparent)]
+    Model(#[from] gallop_model::ModelError),
+    /// A solver of `gallop_model::solve` found no root.
+    #[error("the complete-model crossing could not be refined: {0}")]
+    Solve(#[from] gallop_model::solve::SolveError),
     /// A matrix that must be invertible is singular.
     #[error("the {what} is singular")]
     Singular {
@@ -180,23 +178,6 @@ pub enum CompleteError {
         /// Which mode, and why.
         what: String,
     },
-}
-
-/// The polar inertia `J1` (kg m) the complete model uses (SPEC §8): the case's
-/// `cable.polar_inertia` if given (it must be positive), else `1.5e-2 · GJ · m / T0`, `T0` the
-/// no-wind tension.
-pub fn polar_inertia(case: &Case) -> Result<f64, CompleteError> {
-    match case.cable.polar_inertia {
-        Some(j1) if j1.is_finite() && j1 > 0.0 => Ok(j1),
-        Some(j1) => Err(CompleteError::BadInput {
-            field: "cable.polar_inertia",
-            value: j1,
-            reason: "a finite positive number (kg m)",
-        }),
-        None => {
-            Ok(DEFAULT_INERTIA_FACTOR * case.cable.gj * case.cable.mass / no_wind_tension(case))
-        }
-    }
 }
 
 /// The boundary-layer length `sqrt(EI/T)` (m) of the bending terms at tension `tension` (N)
@@ -227,10 +208,10 @@ pub struct CompleteModel {
 }
 
 impl CompleteModel {
-    /// Builds the out-of-plane complete model of `case` at `state` on `grid` (SPEC §8), with
-    /// the case's polar inertia ([`polar_inertia`]).
+    /// Builds the out-of-plane complete model of `case` at `state` on `grid` (docs/model.md
+    /// §8), with the cable's polar inertia ([`gallop_model::Cable::polar_inertia`]).
     pub fn new(case: &Case, state: &ReferenceState, grid: Grid) -> Result<Self, CompleteError> {
-        let j1 = polar_inertia(case)?;
+        let j1 = case.cable.polar_inertia().value;
         Self::with_polar_inertia(case, state, grid, j1)
     }
 
@@ -241,15 +222,13 @@ impl CompleteModel {
         grid: Grid,
         j1: f64,
     ) -> Result<Self, CompleteError> {
-        if !(j1.is_finite() && j1 > 0.0) {
-            return Err(CompleteError::BadInput {
-                field: "polar inertia J1",
-                value: j1,
-                reason: "a finite positive number (kg m)",
-            });
-        }
-        let inputs =
-            gallop_model::inputs::kernel_inputs(case, state, &AeroCoefficients::default())?;
+        validate::positive("polar inertia J1", j1)?;
+        let inputs = gallop_model::inputs::kernel_inputs(
+            case,
+            state,
+            &AeroCoefficients::default(),
+            Roots::all(),
+        )?;
         let layer = boundary_layer_length(case, state.tension);
         let nodes = grid.nodes(case.cable.span, layer)?;
         let dofs = Dofs::new(nodes, Fields::OutOfPlane);

@@ -6,7 +6,8 @@
 //! `(omega_v/omega_th)² = T J1 / (GJ m)` compares with the shaft's torsional frequency instead,
 //! and does not measure what the condensation neglects.
 
-use super::{CompleteError, polar_inertia};
+use super::CompleteError;
+use gallop_model::inputs::Roots;
 use gallop_model::trial::{TrialFunction, omega};
 use gallop_model::{AeroCoefficients, Case, ReferenceState};
 
@@ -28,14 +29,19 @@ pub struct TwistInertiaRatios {
     pub warnings: Vec<String>,
 }
 
-/// The ratios for the out-of-plane functions of `case`'s trial set at `state` (SPEC §8), with
-/// the case's polar inertia (default `1.5e-2 GJ m / T0`).
+/// The ratios for the out-of-plane functions of `case`'s trial set at `state` (docs/model.md
+/// §8), with the cable's polar inertia ([`gallop_model::Cable::polar_inertia`]).
 pub fn twist_inertia_ratios(
     case: &Case,
     state: &ReferenceState,
 ) -> Result<TwistInertiaRatios, CompleteError> {
-    let j1 = polar_inertia(case)?;
-    let inputs = gallop_model::inputs::kernel_inputs(case, state, &AeroCoefficients::default())?;
+    let j1 = case.cable.polar_inertia().value;
+    let inputs = gallop_model::inputs::kernel_inputs(
+        case,
+        state,
+        &AeroCoefficients::default(),
+        Roots::all(),
+    )?;
     let bending = case.cable.ei * state.kappa * state.kappa;
     let mut out = TwistInertiaRatios {
         polar_inertia: j1,

@@ -13,6 +13,7 @@
 use super::band::{BandLu, C64};
 use super::fem::Field;
 use super::{CompleteError, CompleteModel};
+use gallop_model::validate::InvalidValue;
 use gallop_model::{Case, ReferenceState};
 
 /// Fields along the span (SPEC §8 `static` and mode shapes): abscissae `s` (m) and `w` (m),
@@ -157,11 +158,12 @@ impl CompleteModel {
     /// reference state, complete vs reduced (SPEC §8, paper Fig. 3).
     pub fn static_response(&self, b3: f64) -> Result<StaticResponse, CompleteError> {
         if !(b3.is_finite() && b3 != 0.0) {
-            return Err(CompleteError::BadInput {
-                field: "static load b3",
-                value: b3,
-                reason: "a finite non-zero load (N/m); at zero wind the default drag load is zero",
-            });
+            return Err(InvalidValue::new(
+                "static load b3",
+                b3,
+                "it must be a finite non-zero load (N/m); at zero wind the default drag load is zero",
+            )
+            .into());
         }
         let x = self.static_solution(b3)?;
         let complete = self.profile_of(&x);

@@ -1,245 +1,86 @@
-//! The wiring of the data flow (DESIGN.md): from a case and a wind speed to the reference
-//! state, the Appendix B coefficients and the kernel inputs of that wind speed.
+//! The stability analysis of a case (docs/model.md §7): trace the equilibrium path over the
+//! case's wind grid, assemble the matrices once, sweep the spectrum and refine its crossings,
+//! with `H` kept or neglected; and the first loss of stability and the regain after it, which
+//! `critical`, `study` and the complete model ask for.
 
-use crate::aero::{self, AeroCoefficients};
-use crate::assembler::{Assembler, Matrices};
+use crate::assembler::Assembler;
 use crate::case::Case;
-use crate::continuation::{self, Equilibria, EquilibriumPath};
 use crate::error::ModelError;
-use crate::inputs::{kernel_inputs, kernel_inputs_warm};
-use crate::state::{self, ReferenceState, StateError};
-use crate::trial::{InPlane, TrialSet};
-use gallop_kernels::{KernelInputs, MAX_SYM_INDEX};
+use crate::path::PathMatrices;
+use crate::stability::{self, Circulatory, CrossingKind, HopfPoint, SweepPoint};
 
-/// Everything the model knows at one wind speed of the equilibrium path.
+/// The whole stability analysis of one wind grid, `H` kept or neglected (docs/model.md §7).
 #[derive(Debug, Clone, PartialEq)]
-pub struct WindPoint {
-    /// The reference state on the branch followed (SPEC §3).
-    pub state: ReferenceState,
-    /// Appendix B coefficients there (SPEC §4).
-    pub aero: AeroCoefficients,
-    /// The kernel inputs there (SPEC §5–6).
-    pub inputs: KernelInputs,
-    /// Every swing `phi` (rad) of the connected path at this wind, in path order (more than one
-    /// only where the path folds back over `U`).
-    pub equilibria: Vec<f64>,
+pub struct Analysis {
+    /// Whether the circulatory matrix `H` was kept.
+    pub circulatory: Circulatory,
+    /// The spectrum at each wind speed of the grid.
+    pub sweep: Vec<SweepPoint>,
+    /// Changes of stability of the equilibrium (zeros of `max Re lambda`), in increasing wind.
+    pub critical: Vec<HopfPoint>,
+    /// Every crossing of `Re lambda = 0` by a tracked complex pair, in increasing wind.
+    pub branches: Vec<HopfPoint>,
 }
 
-/// The model at wind `wind` on the swing `phi` (an equilibrium of the path).
-pub fn point_on(
-    case: &Case,
-    wind: f64,
-    phi: f64,
-    equilibria: Vec<f64>,
-) -> Result<WindPoint, ModelError> {
-    let state = state::state_at(case, wind, phi)?;
-    let aero = aero::coefficients(&case.section, &case.air, &case.cable, wind, phi)
-        .map_err(|source| StateError::Section { wind, source })?;
-    let inputs = kernel_inputs(case, &state, &aero)?;
-    Ok(WindPoint {
-        state,
-        aero,
-        inputs,
-        equilibria,
-    })
-}
+impl Analysis {
+    /// The first point where the equilibrium loses stability, if any.
+    pub fn first_loss(&self) -> Option<&HopfPoint> {
+        self.critical.iter().find(|c| c.kind == CrossingKind::Loses)
+    }
 
-/// The model at each wind of `winds` (increasing), on the first equilibrium the path reaches
-/// there (the one a slowly rising wind meets; SPEC §3.1).
-pub fn path(case: &Case, winds: &[f64]) -> Result<Vec<WindPoint>, ModelError> {
-    continuation::follow(case, winds)?
-        .into_iter()
-        .map(|Equilibria { wind, phi }| {
-            let first = *phi.first().ok_or(StateError::NoConvergence {
-                wind,
-                what: "equilibrium path",
-            })?;
-            point_on(case, wind, first, phi)
-        })
-        .collect()
-}
-
-/// The model at one wind speed, following the path from `U = 0`.
-pub fn at_wind(case: &Case, wind: f64) -> Result<WindPoint, ModelError> {
-    path(case, &[wind])?.pop().ok_or_else(|| {
-        StateError::NoConvergence {
-            wind,
-            what: "equilibrium path",
-        }
-        .into()
-    })
-}
-
-/// The Galerkin matrices along the equilibrium path of a case, for the stability analysis
-/// (SPEC §7), built for speed (issue 5): the path is traced once ([`continuation::trace_path`]
-/// up to the grid's largest wind); the grid's wind points and their matrices are computed once,
-/// with the Irvine roots of the functions the assembler uses only, each warm-started from the
-/// previous wind ([`kernel_inputs_warm`]). A wind off the grid (a refinement) is landed on the
-/// same traced path by [`continuation::first_equilibrium_on`]: the first segment in path order
-/// that holds it, bracketed by that segment's monotone end points, so it lands on the branch
-/// [`at_wind`] (which re-traces from `U = 0`) would give, folds included; its roots are
-/// warm-started from the nearest grid point's.
-pub struct PathMatrices<'a> {
-    case: &'a Case,
-    assembler: &'a dyn Assembler,
-    path: EquilibriumPath,
-    sym_used: Vec<u32>,
-    points: Vec<WindPoint>,
-    matrices: Vec<Matrices>,
-}
-
-impl<'a> PathMatrices<'a> {
-    /// The path of `case` at `winds` (increasing), assembled by `assembler`.
-    pub fn new(
-        case: &'a Case,
-        assembler: &'a dyn Assembler,
-        winds: &[f64],
-    ) -> Result<Self, ModelError> {
-        for &wind in winds {
-            state::check_wind(wind)?;
-        }
-        let max_wind = winds.iter().copied().fold(0.0, f64::max);
-        let path = continuation::trace_path(case, max_wind)?;
-        let sym_used = used_sym_indices(assembler.trial());
-        let mut points = Vec::with_capacity(winds.len());
-        let mut warm: Option<[f64; MAX_SYM_INDEX]> = None;
-        for Equilibria { wind, phi } in continuation::follow_on(case, &path, winds)? {
-            let first = *phi.first().ok_or(StateError::NoConvergence {
-                wind,
-                what: "equilibrium path",
-            })?;
-            let point = point_on_warm(case, wind, first, phi, &sym_used, warm.as_ref())?;
-            warm = Some(point.inputs.sym_roots);
-            points.push(point);
-        }
-        let matrices = points
+    /// The first point where stability is regained after [`Self::first_loss`], if any.
+    pub fn first_regain(&self) -> Option<&HopfPoint> {
+        let loss = self.first_loss()?.wind;
+        self.critical
             .iter()
-            .map(|p| assembler.assemble(&p.inputs))
-            .collect::<Result<Vec<_>, _>>()?;
-        Ok(Self {
-            case,
-            assembler,
-            path,
-            sym_used,
-            points,
-            matrices,
-        })
+            .find(|c| c.kind == CrossingKind::Regains && c.wind > loss)
+    }
+}
+
+/// A case ready for analyses: its equilibrium path over the case's wind grid with the
+/// Galerkin matrices assembled once ([`PathMatrices`]), for any number of analyses (with and
+/// without `H`) on it.
+pub struct CaseAnalysis<'a> {
+    path: PathMatrices<'a>,
+    winds: Vec<f64>,
+}
+
+impl<'a> CaseAnalysis<'a> {
+    /// Traces the path of `case` over its wind grid and assembles it with `assembler`.
+    pub fn new(case: &'a Case, assembler: &'a dyn Assembler) -> Result<Self, ModelError> {
+        let winds = case.wind.speeds();
+        let path = PathMatrices::new(case, assembler, &winds)?;
+        Ok(Self { path, winds })
     }
 
-    /// The wind points of the grid. Their `inputs.sym_roots` hold the Irvine roots of the
-    /// assembler's `sym<j>` only; see [`kernel_inputs_warm`] for the other entries.
-    pub fn points(&self) -> &[WindPoint] {
-        &self.points
+    /// The path and its matrices.
+    pub fn path(&self) -> &PathMatrices<'a> {
+        &self.path
     }
 
-    /// The matrices at each wind point of the grid, in the order of [`Self::points`]
-    /// (assembled once, when the path was built).
-    pub fn grid_matrices(&self) -> &[Matrices] {
-        &self.matrices
+    /// The wind grid (m/s).
+    pub fn winds(&self) -> &[f64] {
+        &self.winds
     }
 
-    /// The index of the grid point at exactly `wind`, if any.
-    fn grid_index(&self, wind: f64) -> Result<usize, usize> {
-        self.points
-            .binary_search_by(|p| p.state.wind.total_cmp(&wind))
-    }
-
-    /// The wind point at `wind`: the grid's when it is on the grid, else a new one on the
-    /// traced path (see [`PathMatrices`]).
-    pub fn point_at(&self, wind: f64) -> Result<WindPoint, ModelError> {
-        match self.grid_index(wind) {
-            Ok(i) => Ok(self.points[i].clone()),
-            Err(i) => self.off_grid_point(wind, i),
-        }
-    }
-
-    /// A wind point off the grid, `insert_at` being where `wind` would sit in the grid: landed
-    /// on the traced path, roots warm-started from the nearer grid neighbour.
-    fn off_grid_point(&self, wind: f64, insert_at: usize) -> Result<WindPoint, ModelError> {
-        let Some(phi) = continuation::first_equilibrium_on(self.case, &self.path, wind)? else {
-            // Beyond the traced path: follow it from `U = 0` as a plain query would.
-            return at_wind(self.case, wind);
+    /// The sweep and its refined crossings, `H` kept or neglected; `progress` is called once
+    /// per wind speed the analysis evaluates (grid and refinement), for a progress bar.
+    pub fn analyse(
+        &self,
+        circulatory: Circulatory,
+        progress: &dyn Fn(),
+    ) -> Result<Analysis, ModelError> {
+        let mut fill = |wind: f64, out: &mut crate::Matrices| {
+            progress();
+            self.path.matrices_at(wind, out)
         };
-        let warm = self
-            .nearest_grid_point(wind, insert_at)
-            .map(|p| p.inputs.sym_roots);
-        point_on_warm(
-            self.case,
-            wind,
-            phi,
-            vec![phi],
-            &self.sym_used,
-            warm.as_ref(),
-        )
-    }
-
-    /// The grid point nearest `wind` among its two neighbours at `insert_at − 1`, `insert_at`.
-    fn nearest_grid_point(&self, wind: f64, insert_at: usize) -> Option<&WindPoint> {
-        let below = insert_at.checked_sub(1).and_then(|i| self.points.get(i));
-        let above = self.points.get(insert_at);
-        match (below, above) {
-            (Some(b), Some(a)) if (a.state.wind - wind) < (wind - b.state.wind) => Some(a),
-            (Some(b), _) => Some(b),
-            (None, a) => a,
-        }
-    }
-
-    /// The matrices at `wind`: the grid's stored ones on the grid, else assembled at a new
-    /// wind point (see [`PathMatrices`]).
-    pub fn matrices_at(&self, wind: f64) -> Result<Matrices, ModelError> {
-        let mut out = Matrices::zeros(0);
-        self.matrices_into(wind, &mut out)?;
-        Ok(out)
-    }
-
-    /// [`Self::matrices_at`] written into `out` (resized when its size differs), the fill-in
-    /// form of [`crate::stability::sweep_with`] (issue 5): on the grid a copy of the stored
-    /// matrices, which allocates nothing once `out` has their size; off the grid the wind
-    /// point is computed (that allocates) and assembled into `out`.
-    pub fn matrices_into(&self, wind: f64, out: &mut Matrices) -> Result<(), ModelError> {
-        match self.grid_index(wind) {
-            Ok(i) => {
-                out.copy_from(&self.matrices[i]);
-                Ok(())
-            }
-            Err(i) => {
-                let point = self.off_grid_point(wind, i)?;
-                Ok(self.assembler.assemble_into(&point.inputs, out)?)
-            }
-        }
-    }
-}
-
-/// The indices `j` of the `sym<j>` of a trial set (SPEC §5), in its order.
-pub fn used_sym_indices(trial: &TrialSet) -> Vec<u32> {
-    trial
-        .in_plane
-        .iter()
-        .filter_map(|p| match p {
-            InPlane::Sym(j) => Some(*j),
-            InPlane::Anti(_) => None,
+        let sweep = stability::sweep::<ModelError, _>(&self.winds, circulatory, &mut fill)?;
+        let crossings = stability::critical_speeds(&sweep, circulatory, &mut fill)?;
+        Ok(Analysis {
+            circulatory,
+            sweep,
+            critical: crossings.critical,
+            branches: crossings.branches,
         })
-        .collect()
-}
-
-/// [`point_on`] with the Irvine roots of `sym_used` only, warm-started from `warm` (the roots
-/// of a nearby wind) when given ([`kernel_inputs_warm`]).
-pub fn point_on_warm(
-    case: &Case,
-    wind: f64,
-    phi: f64,
-    equilibria: Vec<f64>,
-    sym_used: &[u32],
-    warm: Option<&[f64; MAX_SYM_INDEX]>,
-) -> Result<WindPoint, ModelError> {
-    let state = state::state_at(case, wind, phi)?;
-    let aero = aero::coefficients(&case.section, &case.air, &case.cable, wind, phi)
-        .map_err(|source| StateError::Section { wind, source })?;
-    let inputs = kernel_inputs_warm(case, &state, &aero, sym_used, warm)?;
-    Ok(WindPoint {
-        state,
-        aero,
-        inputs,
-        equilibria,
-    })
+    }
 }

@@ -1,6 +1,7 @@
 //! The `Assembler` trait and the Galerkin matrices it produces (SPEC §6).
 
 use crate::trial::TrialSet;
+use crate::validate::InvalidValue;
 use gallop_kernels::KernelInputs;
 use nalgebra::DMatrix;
 use thiserror::Error;
@@ -50,8 +51,8 @@ impl Matrices {
         }
     }
 
-    /// Makes `self` a copy of `other` (SPEC §6 matrices), reusing its storage: no allocation
-    /// when both already have the same size (issue 5, a sweep's per-wind loop).
+    /// Makes `self` a copy of `other` (docs/model.md §6 matrices), reusing its storage: no
+    /// allocation when both already have the same size (a sweep's per-wind loop).
     pub fn copy_from(&mut self, other: &Matrices) {
         let pairs = [
             (&mut self.m, &other.m),
@@ -84,13 +85,8 @@ pub enum AssembleError {
         reason: String,
     },
     /// An input was not finite or out of range.
-    #[error("kernel input `{field}` is {value}, which the assembler cannot use")]
-    BadInput {
-        /// The `KernelInputs` field at fault.
-        field: &'static str,
-        /// Its value.
-        value: f64,
-    },
+    #[error(transparent)]
+    BadInput(#[from] InvalidValue),
     /// A numerical procedure of the assembler did not converge.
     #[error("the {assembler} assembler did not converge: {what}")]
     NoConvergence {

@@ -17,6 +17,7 @@
 use crate::section::{Curve, SectionCurves, TableSection};
 use crate::section::{Section, SectionError};
 use crate::trial::{TrialError, TrialSet};
+use crate::validate::{self, InvalidValue};
 use serde::de::{DeserializeOwned, MapAccess, Visitor, value::MapAccessDeserializer};
 use serde::{Deserialize, Deserializer};
 use std::fmt;
@@ -59,8 +60,9 @@ pub struct Cable {
     pub diameter: f64,
     /// Modal structural damping ratio `xi` of every mode (-).
     pub damping: f64,
-    /// Polar inertia `J1` of the section (kg m), used by the complete model (SPEC §8); `None`
-    /// means the default `1.5e-2 · GJ · m / T0`.
+    /// Polar inertia `J1` of the section (kg m), used by the complete model (docs/model.md
+    /// §8); `None` when the case file does not give it ([`Cable::polar_inertia`] then assumes
+    /// a solid circular section).
     pub polar_inertia: Option<f64>,
 }
 
@@ -150,16 +152,10 @@ pub enum CaseError {
         /// The parser's message, naming the field.
         message: String,
     },
-    /// A field has an invalid value.
-    #[error("`{field}` is {value}: {reason}")]
-    Invalid {
-        /// The dotted field name, e.g. `cable.mass`.
-        field: String,
-        /// The value, as written.
-        value: String,
-        /// What it must be.
-        reason: String,
-    },
+    /// A field has an invalid value (its dotted name, e.g. `cable.mass`, the value and the
+    /// rule).
+    #[error(transparent)]
+    Invalid(#[from] InvalidValue),
     /// Both or neither of (`drag` and `lift`) and `table` are given, or only one curve.
     #[error("`section` {problem}")]
     SectionShape {
@@ -174,10 +170,37 @@ pub enum CaseError {
     Trial(#[from] TrialError),
 }
 
+/// The polar inertia `J1` the complete model uses (docs/model.md §8) and whether it was
+/// assumed.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PolarInertia {
+    /// `J1` (kg m).
+    pub value: f64,
+    /// True when the case file does not give `polar_inertia` and `J1 = m D² / 8` (a solid
+    /// circular section of the cable's mass and diameter) was assumed; ice off the axis makes
+    /// the real value larger.
+    pub assumed: bool,
+}
+
 impl Cable {
+    /// `J1` of this cable (docs/model.md §8): `polar_inertia` when given, else `m D² / 8`,
+    /// marked as assumed.
+    pub fn polar_inertia(&self) -> PolarInertia {
+        match self.polar_inertia {
+            Some(value) => PolarInertia {
+                value,
+                assumed: false,
+            },
+            None => PolarInertia {
+                value: self.mass * self.diameter * self.diameter / 8.0,
+                assumed: true,
+            },
+        }
+    }
+
     /// The paper's sample cable (§6; SPEC §1) with mass `mass` (kg/m) and no-wind sag `sag`
     /// (m): `l = 267 m`, `EA = 29.7e6 N`, `EI = 2100 N m²`, `GJ = 159 N m²`, `D = 0.0281 m`,
-    /// `xi = 0.0044`, default polar inertia.
+    /// `xi = 0.0044`, `J1 = 1.686e-4 kg m` (docs/model.md §8).
     pub fn sample(mass: f64, sag: f64) -> Cable {
         Cable {
             span: 267.0,
@@ -188,7 +211,7 @@ impl Cable {
             gj: 159.0,
             diameter: 0.0281,
             damping: 0.0044,
-            polar_inertia: None,
+            polar_inertia: Some(1.686e-4),
         }
     }
 }
@@ -227,14 +250,226 @@ impl Case {
     /// path and `label` names the source in messages. The returned case has `path = None`.
     pub fn from_toml_str(text: &str, base_dir: &Path, label: &str) -> Result<Case, CaseError> {
         let raw: RawCase = toml::from_str(text).map_err(|e| syntax_error(&e, text, label))?;
-        Ok(Case {
-            cable: raw.cable.validate()?,
-            air: raw.air.unwrap_or_default().validate()?,
-            section: raw.section.build(base_dir)?,
-            trial: raw.galerkin.unwrap_or_default().build()?,
-            wind: raw.wind.unwrap_or_default().validate()?,
+        let cable = raw.cable.into_cable();
+        cable.validate()?;
+        let air = raw.air.unwrap_or_default().into_air();
+        air.validate()?;
+        let section = raw.section.build(base_dir)?;
+        let trial = raw.galerkin.unwrap_or_default().build()?;
+        let wind = raw.wind.unwrap_or_default().into_grid();
+        wind.validate()?;
+        let case = Case {
+            cable,
+            air,
+            section,
+            trial,
+            wind,
             path: None,
-        })
+        };
+        case.validate_across_tables()?;
+        Ok(case)
+    }
+
+    /// Every rule of docs/case-files.md on this case, table by table and across tables: what a
+    /// case file must satisfy, checked again on a case built in code.
+    pub fn validate(&self) -> Result<(), CaseError> {
+        self.cable.validate()?;
+        self.air.validate()?;
+        self.section.validate()?;
+        self.wind.validate()?;
+        self.validate_across_tables()
+    }
+
+    /// The rules that involve two tables: the sag must exceed `m g l² / (8 EA)`, below which
+    /// the no-wind tension `T0 = m g l² / (8 d0)` (docs/model.md §3.3) would stretch the cable
+    /// by more than 100 %.
+    fn validate_across_tables(&self) -> Result<(), CaseError> {
+        let c = &self.cable;
+        let taut = c.mass * self.air.gravity * c.span * c.span / (8.0 * c.ea);
+        if c.sag.partial_cmp(&taut) != Some(std::cmp::Ordering::Greater) {
+            return Err(InvalidValue::new(
+                "cable.sag",
+                c.sag,
+                format!(
+                    "it must be more than m g l² / (8 EA) = {} m, below which the no-wind tension would stretch the cable by more than 100 %",
+                    validate::number(taut)
+                ),
+            )
+            .into());
+        }
+        Ok(())
+    }
+
+    /// This case with `changes` applied (each parameter set to its value, in the units of
+    /// [`Parameter`]), validated by the same rules as a case file: a variant a study or a map
+    /// analyses. The error names the case-file field of the first value refused.
+    pub fn replace(&self, changes: &[(Parameter, f64)]) -> Result<Case, CaseError> {
+        let mut case = self.clone();
+        for &(parameter, value) in changes {
+            parameter.set(&mut case, value)?;
+        }
+        case.validate()?;
+        Ok(case)
+    }
+}
+
+/// A number of a case that a study or a map may vary (docs/cli.md `study`, `map --vary`),
+/// named as on the command line; values in the units of the case file (`theta0_deg` in
+/// degrees).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord, serde::Serialize)]
+pub enum Parameter {
+    /// `cable.sag`, the midspan sag with no wind `d0` (m).
+    #[serde(rename = "sag")]
+    Sag,
+    /// `cable.damping`, the modal damping ratio `xi` (-).
+    #[serde(rename = "damping")]
+    Damping,
+    /// `section.theta0_deg`, the section's rotation at no wind (degrees).
+    #[serde(rename = "theta0_deg")]
+    Theta0Deg,
+    /// `cable.mass`, the mass per unit length `m` (kg/m).
+    #[serde(rename = "mass")]
+    Mass,
+    /// `cable.span`, the span `l` (m).
+    #[serde(rename = "span")]
+    Span,
+    /// `cable.EA` (N).
+    #[serde(rename = "EA")]
+    Ea,
+    /// `cable.EI` (N m²).
+    #[serde(rename = "EI")]
+    Ei,
+    /// `cable.GJ` (N m²).
+    #[serde(rename = "GJ")]
+    Gj,
+    /// `cable.diameter` `D` (m).
+    #[serde(rename = "diameter")]
+    Diameter,
+    /// `air.density` `rho_a` (kg/m³).
+    #[serde(rename = "density")]
+    Density,
+}
+
+impl Parameter {
+    /// Every parameter, in the order of docs/cli.md.
+    pub const ALL: [Parameter; 10] = [
+        Parameter::Sag,
+        Parameter::Damping,
+        Parameter::Theta0Deg,
+        Parameter::Mass,
+        Parameter::Span,
+        Parameter::Ea,
+        Parameter::Ei,
+        Parameter::Gj,
+        Parameter::Diameter,
+        Parameter::Density,
+    ];
+
+    /// The command-line name (`sag`, `theta0_deg`, `EA`, …).
+    pub fn name(self) -> &'static str {
+        match self {
+            Parameter::Sag => "sag",
+            Parameter::Damping => "damping",
+            Parameter::Theta0Deg => "theta0_deg",
+            Parameter::Mass => "mass",
+            Parameter::Span => "span",
+            Parameter::Ea => "EA",
+            Parameter::Ei => "EI",
+            Parameter::Gj => "GJ",
+            Parameter::Diameter => "diameter",
+            Parameter::Density => "density",
+        }
+    }
+
+    /// The case-file field it sets (`cable.sag`, `section.theta0_deg`, `air.density`).
+    pub fn field(self) -> &'static str {
+        match self {
+            Parameter::Sag => "cable.sag",
+            Parameter::Damping => "cable.damping",
+            Parameter::Theta0Deg => "section.theta0_deg",
+            Parameter::Mass => "cable.mass",
+            Parameter::Span => "cable.span",
+            Parameter::Ea => "cable.EA",
+            Parameter::Ei => "cable.EI",
+            Parameter::Gj => "cable.GJ",
+            Parameter::Diameter => "cable.diameter",
+            Parameter::Density => "air.density",
+        }
+    }
+
+    /// Its unit, for tables and plots (`m`, `deg`, `-` …).
+    pub fn unit(self) -> &'static str {
+        match self {
+            Parameter::Sag | Parameter::Span | Parameter::Diameter => "m",
+            Parameter::Damping => "-",
+            Parameter::Theta0Deg => "deg",
+            Parameter::Mass => "kg/m",
+            Parameter::Ea => "N",
+            Parameter::Ei | Parameter::Gj => "N m²",
+            Parameter::Density => "kg/m³",
+        }
+    }
+
+    /// Its value in `case`, in the units above.
+    pub fn value(self, case: &Case) -> f64 {
+        let c = &case.cable;
+        match self {
+            Parameter::Sag => c.sag,
+            Parameter::Damping => c.damping,
+            Parameter::Theta0Deg => case.section.theta0.to_degrees(),
+            Parameter::Mass => c.mass,
+            Parameter::Span => c.span,
+            Parameter::Ea => c.ea,
+            Parameter::Ei => c.ei,
+            Parameter::Gj => c.gj,
+            Parameter::Diameter => c.diameter,
+            Parameter::Density => case.air.density,
+        }
+    }
+
+    /// Sets it in `case` (`theta0_deg` checked here, since it is stored in radians; the rest
+    /// by [`Case::validate`]).
+    fn set(self, case: &mut Case, value: f64) -> Result<(), CaseError> {
+        let c = &mut case.cable;
+        match self {
+            Parameter::Sag => c.sag = value,
+            Parameter::Damping => c.damping = value,
+            Parameter::Theta0Deg => {
+                case.section.theta0 = theta0_deg(self.field(), value)?.to_radians();
+            }
+            Parameter::Mass => c.mass = value,
+            Parameter::Span => c.span = value,
+            Parameter::Ea => c.ea = value,
+            Parameter::Ei => c.ei = value,
+            Parameter::Gj => c.gj = value,
+            Parameter::Diameter => c.diameter = value,
+            Parameter::Density => case.air.density = value,
+        }
+        Ok(())
+    }
+}
+
+impl std::str::FromStr for Parameter {
+    type Err = String;
+
+    /// The parameter of a command-line name; the error lists the names.
+    fn from_str(name: &str) -> Result<Self, String> {
+        Parameter::ALL
+            .into_iter()
+            .find(|p| p.name() == name)
+            .ok_or_else(|| {
+                let names: Vec<&str> = Parameter::ALL.iter().map(|p| p.name()).collect();
+                format!(
+                    "`{name}` is not a parameter; expected one of {}",
+                    names.join(", ")
+                )
+            })
+    }
+}
+
+impl fmt::Display for Parameter {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        f.write_str(self.name())
     }
 }
 
@@ -281,33 +516,6 @@ fn enclosing_table(text: &str, offset: usize) -> Option<String> {
 /// tells a header from a line of a multi-line array such as `[1.0, 2.0],`.
 fn is_table_name_char(c: char) -> bool {
     c.is_alphanumeric() || "_-. \"'".contains(c)
-}
-
-/// An `Invalid` error for `field` holding `value`.
-fn invalid(field: &str, value: f64, reason: &str) -> CaseError {
-    CaseError::Invalid {
-        field: field.to_string(),
-        value: value.to_string(),
-        reason: reason.to_string(),
-    }
-}
-
-/// `value` if it is finite, else the error naming `field`.
-fn finite(field: &str, value: f64) -> Result<f64, CaseError> {
-    if value.is_finite() {
-        Ok(value)
-    } else {
-        Err(invalid(field, value, "it must be a finite number"))
-    }
-}
-
-/// `value` if it is finite and `> 0`, else the error naming `field`.
-fn positive(field: &str, value: f64) -> Result<f64, CaseError> {
-    if finite(field, value)? > 0.0 {
-        Ok(value)
-    } else {
-        Err(invalid(field, value, "it must be positive"))
-    }
 }
 
 /// A part of the file that must be written as a TOML table, never as an array: serde's
@@ -405,42 +613,50 @@ struct RawCable {
 }
 
 impl RawCable {
-    /// Every stiffness, length and mass positive and finite; `0 ≤ damping < 1`;
-    /// `sag / span ≤ MAX_SAG_RATIO`; `polar_inertia`, when given, positive.
-    fn validate(self) -> Result<Cable, CaseError> {
-        let span = positive("cable.span", self.span)?;
-        let sag = positive("cable.sag", self.sag)?;
+    /// The cable as written (checked by [`Cable::validate`]).
+    fn into_cable(self) -> Cable {
+        Cable {
+            span: self.span,
+            sag: self.sag,
+            mass: self.mass,
+            ea: self.ea,
+            ei: self.ei,
+            gj: self.gj,
+            diameter: self.diameter,
+            damping: self.damping,
+            polar_inertia: self.polar_inertia,
+        }
+    }
+}
+
+impl Cable {
+    /// The rules of docs/case-files.md `[cable]`: every stiffness, length and mass positive
+    /// and finite; `0 ≤ damping < 1`; `sag ≤ MAX_SAG_RATIO · span`; `polar_inertia`, when
+    /// given, positive. (The sag's lower bound depends on gravity: [`Case::validate`].)
+    pub fn validate(&self) -> Result<(), CaseError> {
+        let span = validate::positive("cable.span", self.span)?;
+        let sag = validate::positive("cable.sag", self.sag)?;
         if sag > MAX_SAG_RATIO * span {
-            return Err(invalid(
+            return Err(InvalidValue::new(
                 "cable.sag",
                 sag,
-                &format!(
-                    "it must be at most {MAX_SAG_RATIO} times cable.span ({span} m), beyond which the parabolic cable model does not hold"
+                format!(
+                    "it must be at most {MAX_SAG_RATIO} times cable.span ({} m), beyond which the parabolic cable model does not hold",
+                    validate::number(span)
                 ),
-            ));
+            )
+            .into());
         }
-        let damping = finite("cable.damping", self.damping)?;
-        if !(0.0..1.0).contains(&damping) {
-            return Err(invalid(
-                "cable.damping",
-                damping,
-                "it must be a damping ratio, at least 0 and less than 1",
-            ));
+        validate::positive("cable.mass", self.mass)?;
+        validate::positive("cable.EA", self.ea)?;
+        validate::positive("cable.EI", self.ei)?;
+        validate::positive("cable.GJ", self.gj)?;
+        validate::positive("cable.diameter", self.diameter)?;
+        validate::damping_ratio("cable.damping", self.damping)?;
+        if let Some(j1) = self.polar_inertia {
+            validate::positive("cable.polar_inertia", j1)?;
         }
-        Ok(Cable {
-            span,
-            sag,
-            mass: positive("cable.mass", self.mass)?,
-            ea: positive("cable.EA", self.ea)?,
-            ei: positive("cable.EI", self.ei)?,
-            gj: positive("cable.GJ", self.gj)?,
-            diameter: positive("cable.diameter", self.diameter)?,
-            damping,
-            polar_inertia: self
-                .polar_inertia
-                .map(|j1| positive("cable.polar_inertia", j1))
-                .transpose()?,
-        })
+        Ok(())
     }
 }
 
@@ -472,12 +688,21 @@ impl Default for RawAir {
 }
 
 impl RawAir {
-    /// Density and gravity positive and finite.
-    fn validate(self) -> Result<Air, CaseError> {
-        Ok(Air {
-            density: positive("air.density", self.density)?,
-            gravity: positive("air.gravity", self.gravity)?,
-        })
+    /// The air as written (checked by [`Air::validate`]).
+    fn into_air(self) -> Air {
+        Air {
+            density: self.density,
+            gravity: self.gravity,
+        }
+    }
+}
+
+impl Air {
+    /// The rules of docs/case-files.md `[air]`: density and gravity positive and finite.
+    pub fn validate(&self) -> Result<(), CaseError> {
+        validate::positive("air.density", self.density)?;
+        validate::positive("air.gravity", self.gravity)?;
+        Ok(())
     }
 }
 
@@ -516,10 +741,12 @@ impl RawCurve {
     /// The curve; `field` (`section.drag`) names it when it has neither or both of
     /// `polynomial` and `fourier`, or a `fourier` with neither `cos` nor `sin`.
     fn build(self, field: &str) -> Result<Curve, CaseError> {
-        let shape_error = |value: &str| CaseError::Invalid {
-            field: field.to_string(),
-            value: value.to_string(),
-            reason: "it must give exactly one of `polynomial` and `fourier`".to_string(),
+        let shape_error = |value: &str| {
+            CaseError::Invalid(InvalidValue {
+                field: field.to_string(),
+                value: value.to_string(),
+                reason: "it must give exactly one of `polynomial` and `fourier`".to_string(),
+            })
         };
         match (self.polynomial, self.fourier) {
             (Some(c), None) => Ok(Curve::Polynomial(c)),
@@ -547,31 +774,20 @@ impl RawSection {
     /// `base_dir`), never both; `theta0_deg` finite and in `[−180, 180]`, stored in radians.
     fn build(self, base_dir: &Path) -> Result<Section, CaseError> {
         if self.name.trim().is_empty() {
-            return Err(CaseError::Invalid {
-                field: "section.name".into(),
-                value: format!("{:?}", self.name),
-                reason: "it must name the section".into(),
-            });
+            return Err(
+                InvalidValue::text("section.name", &self.name, "it must name the section").into(),
+            );
         }
-        let theta0_deg = finite("section.theta0_deg", self.theta0_deg)?;
-        if !(-180.0..=180.0).contains(&theta0_deg) {
-            return Err(invalid(
-                "section.theta0_deg",
-                theta0_deg,
-                "it must lie between -180 and 180 degrees",
-            ));
-        }
+        let theta0_deg = theta0_deg("section.theta0_deg", self.theta0_deg)?;
         let curves = match (self.drag, self.lift, self.table) {
             (Some(drag), Some(lift), None) => SectionCurves::Analytic {
                 drag: drag.build("section.drag")?,
                 lift: lift.build("section.lift")?,
             },
             (None, None, Some(table)) if table.trim().is_empty() => {
-                return Err(CaseError::Invalid {
-                    field: "section.table".into(),
-                    value: format!("{table:?}"),
-                    reason: "it must name a CSV file".into(),
-                });
+                return Err(
+                    InvalidValue::text("section.table", &table, "it must name a CSV file").into(),
+                );
             }
             (None, None, Some(table)) => {
                 let path = base_dir.join(&table);
@@ -588,6 +804,18 @@ impl RawSection {
         section.validate()?;
         Ok(section)
     }
+}
+
+/// `theta0` in degrees if it is finite and in `[−180, 180]` (docs/case-files.md
+/// `[section]`); `field` names it (`section.theta0_deg`, or a command-line option).
+pub fn theta0_deg(field: &str, value: f64) -> Result<f64, InvalidValue> {
+    validate::within(
+        field,
+        value,
+        -180.0,
+        180.0,
+        "it must lie between -180 and 180 degrees",
+    )
 }
 
 /// The error for a `[section]` that is neither exactly (`drag`, `lift`) nor exactly `table`.
@@ -683,31 +911,48 @@ impl Default for RawWind {
 }
 
 impl RawWind {
-    /// `0 ≤ from ≤ to`, `step > 0`, all finite, at most [`MAX_WIND_POINTS`] speeds.
-    fn validate(self) -> Result<WindGrid, CaseError> {
-        let from = finite("wind.from", self.from)?;
-        let to = finite("wind.to", self.to)?;
-        let step = positive("wind.step", self.step)?;
-        if from < 0.0 {
-            return Err(invalid("wind.from", from, "wind speeds must be at least 0"));
+    /// The grid as written (checked by [`WindGrid::validate`]).
+    fn into_grid(self) -> WindGrid {
+        WindGrid {
+            from: self.from,
+            to: self.to,
+            step: self.step,
         }
+    }
+}
+
+impl WindGrid {
+    /// The rules of docs/case-files.md `[wind]`: `0 ≤ from ≤ to`, `step > 0`, all finite, at
+    /// most [`MAX_WIND_POINTS`] speeds.
+    pub fn validate(&self) -> Result<(), CaseError> {
+        let from = validate::non_negative("wind.from", self.from)?;
+        let to = validate::finite("wind.to", self.to)?;
+        let step = validate::positive("wind.step", self.step)?;
         if to < from {
-            return Err(invalid(
+            return Err(InvalidValue::new(
                 "wind.to",
                 to,
-                &format!("it must not be below wind.from ({from} m/s)"),
-            ));
+                format!(
+                    "it must not be below wind.from ({} m/s)",
+                    validate::number(from)
+                ),
+            )
+            .into());
         }
         let points = ((to - from) / step + 1e-9).floor() + 1.0;
         if points > MAX_WIND_POINTS {
-            return Err(invalid(
+            return Err(InvalidValue::new(
                 "wind.step",
                 step,
-                &format!(
-                    "the grid from {from} to {to} m/s would hold {points} speeds, more than {MAX_WIND_POINTS}"
+                format!(
+                    "the grid from {} to {} m/s would hold {} speeds, more than {MAX_WIND_POINTS}",
+                    validate::number(from),
+                    validate::number(to),
+                    validate::number(points)
                 ),
-            ));
+            )
+            .into());
         }
-        Ok(WindGrid { from, to, step })
+        Ok(())
     }
 }

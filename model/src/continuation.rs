@@ -37,6 +37,7 @@
 //! [`StateError::SwingTooLarge`], at the wind where the path reaches it.
 
 use crate::case::Case;
+use crate::solve::{self, Sample, Tolerance};
 use crate::state::{StateError, check_wind, swing_residual_and_slopes};
 use std::f64::consts::FRAC_PI_2;
 
@@ -278,6 +279,12 @@ impl From<StateError> for StepFailure {
     }
 }
 
+impl From<solve::SolveError> for StepFailure {
+    fn from(_: solve::SolveError) -> Self {
+        StepFailure::NoConvergence
+    }
+}
+
 impl Tracer<'_> {
     /// `(G, G_a, G_b)` at a scaled point.
     fn residual(&self, a: f64, b: f64) -> Result<[f64; 3], StateError> {
@@ -330,58 +337,56 @@ impl Tracer<'_> {
     }
 
     /// The step length in `(0, h)` at which tangent component `component` (0: `phi`, 1: `U`)
-    /// of the corrected point vanishes, by the Illinois variant of regula falsi, and that point.
+    /// of the corrected point vanishes, by the secant method safeguarded by bisection of
+    /// [`crate::solve`], and that point.
     fn locate_turn(&self, from: &Scaled, h: f64, component: usize) -> Result<Scaled, StepFailure> {
-        let (mut lo, mut hi) = (0.0, h);
-        let mut f_lo = from.t[component];
         let (end, _) = self.correct(from, h)?;
-        let mut f_hi = end.t[component];
-        let mut best = end;
-        let mut side = 0i8;
-        for _ in 0..200 {
-            let s = (lo * f_hi - hi * f_lo) / (f_hi - f_lo);
-            let s = if s > lo && s < hi { s } else { 0.5 * (lo + hi) };
-            let (p, _) = self.correct(from, s)?;
-            let f = p.t[component];
-            best = p;
-            if f == 0.0 || (hi - lo) <= 4.0 * f64::EPSILON * h || f.abs() <= 1e-14 {
-                return Ok(best);
-            }
-            if (f > 0.0) == (f_lo > 0.0) {
-                lo = s;
-                f_lo = f;
-                if side == -1 {
-                    f_hi *= 0.5;
-                }
-                side = -1;
-            } else {
-                hi = s;
-                f_hi = f;
-                if side == 1 {
-                    f_lo *= 0.5;
-                }
-                side = 1;
-            }
-        }
-        Ok(best)
+        let sample = |s: f64, p: Scaled| Sample {
+            x: s,
+            value: p.t[component],
+            slope: None,
+            value_tolerance: 1e-14,
+            data: p,
+        };
+        let low = sample(0.0, *from);
+        let high = sample(h, end);
+        let turn = solve::refine(
+            low,
+            high,
+            None,
+            Tolerance {
+                relative: 4.0 * f64::EPSILON,
+                floor: h,
+                max_evaluations: 200,
+            },
+            |s, _, _| Ok::<_, StepFailure>(sample(s, self.correct(from, s)?.0)),
+        )?;
+        Ok(turn.data)
     }
 
-    /// The step length in `(0, h)` at which the swing of the corrected point reaches
-    /// `±90°`, by bisection, and the wind there (m/s).
+    /// The wind (m/s) at which the swing of the path reaches `±90°` within the step of length
+    /// `h` from `from`: the root of `|phi(s)| − 90°` along the step, by [`crate::solve`].
     fn swing_limit_wind(&self, from: &Scaled, h: f64) -> Result<f64, StepFailure> {
-        let (mut lo, mut hi) = (0.0, h);
-        let mut wind = from.b * self.wind_scale;
-        for _ in 0..60 {
-            let mid = 0.5 * (lo + hi);
-            let (p, _) = self.correct(from, mid)?;
-            if (p.a * PHI_SCALE).abs() >= FRAC_PI_2 {
-                hi = mid;
-                wind = p.b * self.wind_scale;
-            } else {
-                lo = mid;
-            }
-        }
-        Ok(wind)
+        let (end, _) = self.correct(from, h)?;
+        let sample = |s: f64, p: Scaled| Sample {
+            x: s,
+            value: (p.a * PHI_SCALE).abs() - FRAC_PI_2,
+            slope: None,
+            value_tolerance: f64::INFINITY,
+            data: p,
+        };
+        let limit = solve::refine(
+            sample(0.0, *from),
+            sample(h, end),
+            None,
+            Tolerance {
+                relative: 4.0 * f64::EPSILON,
+                floor: h,
+                max_evaluations: 200,
+            },
+            |s, _, _| Ok::<_, StepFailure>(sample(s, self.correct(from, s)?.0)),
+        )?;
+        Ok(limit.data.b * self.wind_scale)
     }
 
     /// The scaled point as a [`PathPoint`].
@@ -525,97 +530,70 @@ fn finish(tracer: &Tracer, points: Vec<PathPoint>, end: PathEnd) -> EquilibriumP
     }
 }
 
-/// A path point's swing polished by Newton steps in `phi` at its own wind (rad).
+/// A path point's swing polished by Newton steps in `phi` at its own wind (rad); the point
+/// as it was when a step is not finite or moves it by more than 1e-8 rad.
 fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
-    let mut phi = phi;
-    for _ in 0..3 {
-        match swing_residual_and_slopes(case, wind, phi) {
-            Ok(r) if r.d_phi.abs() > 0.0 => {
-                let next = phi - r.value / r.d_phi;
-                if !next.is_finite() || (next - phi).abs() > 1e-8 {
-                    return phi;
-                }
-                phi = next;
-            }
-            _ => return phi,
-        }
+    let residual = |p: f64| {
+        swing_residual_and_slopes(case, wind, p)
+            .ok()
+            .filter(|r| r.d_phi.abs() > 0.0)
+            .map(|r| (r.value, r.d_phi))
+    };
+    match solve::newton(residual, phi, 3) {
+        Some(polished) if (polished - phi).abs() <= 1e-8 => polished,
+        _ => phi,
     }
-    phi
 }
 
 /// The swing (rad) at wind `wind` (m/s) on the segment from `a` to `b` of the path, whose
 /// `U`-range contains `wind` strictly: the root of `F(phi, wind)` bracketed by the segment's
-/// swings, by Newton steps that fall back to bisection when they leave the bracket.
+/// swings, started from the chord, by the safeguarded Newton method of [`crate::solve`].
 fn land(case: &Case, wind: f64, a: &PathPoint, b: &PathPoint) -> Result<f64, StateError> {
     let no_landing = || StateError::NoConvergence {
         wind,
         what: "landing on a requested wind between two points of the equilibrium path",
     };
-    let (mut lo, mut hi) = if a.phi <= b.phi {
+    let (lo, hi) = if a.phi <= b.phi {
         (a.phi, b.phi)
     } else {
         (b.phi, a.phi)
     };
-    let f_lo = swing_residual_and_slopes(case, wind, lo)?.value;
-    let f_hi = swing_residual_and_slopes(case, wind, hi)?.value;
-    if f_lo == 0.0 {
-        return Ok(lo);
-    }
-    if f_hi == 0.0 {
-        return Ok(hi);
-    }
     let fraction = (wind - a.wind) / (b.wind - a.wind);
     let guess = a.phi + fraction * (b.phi - a.phi);
-    if (f_lo > 0.0) == (f_hi > 0.0) {
+    let residual = |phi: f64| -> Result<(f64, Option<f64>), Landing> {
+        let r = swing_residual_and_slopes(case, wind, phi).map_err(Landing::State)?;
+        Ok((r.value, Some(r.d_phi)))
+    };
+    match solve::root_in(residual, lo, hi, Some(guess), Tolerance::FULL) {
+        Ok(phi) => Ok(phi),
+        Err(Landing::State(e)) => Err(e),
         // Only when `wind` is within round-off of an end point's wind, whose swing then
         // carries the corrector's last-digit error: plain Newton from the chord, kept only if
-        // it stays on the segment.
-        return unbracketed_landing(case, wind, guess, lo, hi).ok_or_else(no_landing);
+        // it stays on the segment (widened by `1e-9 (1 + |phi|)` rad).
+        Err(Landing::Solve(solve::SolveError::NotBracketed { .. })) => {
+            let newton = |phi: f64| {
+                swing_residual_and_slopes(case, wind, phi)
+                    .ok()
+                    .map(|r| (r.value, r.d_phi))
+            };
+            let phi = solve::newton(newton, guess, 20).ok_or_else(no_landing)?;
+            let slack = 1e-9 * (1.0 + phi.abs());
+            (phi >= lo - slack && phi <= hi + slack)
+                .then_some(phi)
+                .ok_or_else(no_landing)
+        }
+        Err(Landing::Solve(_)) => Err(no_landing()),
     }
-    let lo_positive = f_lo > 0.0;
-    let mut phi = guess.clamp(lo, hi);
-    for _ in 0..200 {
-        let r = swing_residual_and_slopes(case, wind, phi)?;
-        if r.value == 0.0 {
-            return Ok(phi);
-        }
-        if (r.value > 0.0) == lo_positive {
-            lo = phi;
-        } else {
-            hi = phi;
-        }
-        let newton = phi - r.value / r.d_phi;
-        let next = if newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        let scale = phi.abs().max(next.abs()).max(f64::MIN_POSITIVE);
-        if (next - phi).abs() <= 2.0 * f64::EPSILON * scale || hi - lo <= 2.0 * f64::EPSILON * scale
-        {
-            return Ok(next);
-        }
-        phi = next;
-    }
-    Err(no_landing())
 }
 
-/// Newton's method in `phi` at fixed `wind` from `guess`, accepted only if it converges to a
-/// swing within `[lo, hi]` widened by `1e-9 (1 + |phi|)` rad.
-fn unbracketed_landing(case: &Case, wind: f64, guess: f64, lo: f64, hi: f64) -> Option<f64> {
-    let mut phi = guess;
-    for _ in 0..20 {
-        let r = swing_residual_and_slopes(case, wind, phi).ok()?;
-        let next = phi - r.value / r.d_phi;
-        if !next.is_finite() {
-            return None;
-        }
-        let done = (next - phi).abs() <= 4.0 * f64::EPSILON * next.abs().max(f64::MIN_POSITIVE);
-        phi = next;
-        if done {
-            let slack = 1e-9 * (1.0 + phi.abs());
-            return (phi >= lo - slack && phi <= hi + slack).then_some(phi);
-        }
+/// Why a landing did not find its root: the state failed, or the solver did.
+enum Landing {
+    State(StateError),
+    Solve(solve::SolveError),
+}
+
+impl From<solve::SolveError> for Landing {
+    fn from(e: solve::SolveError) -> Self {
+        Landing::Solve(e)
     }
-    None
 }

@@ -141,7 +141,7 @@ impl Assembler for GeneratedAssembler {
         inputs: &KernelInputs,
         out: &mut Matrices,
     ) -> Result<(), AssembleError> {
-        validate::all_fields(inputs)?;
+        validate::kernel_inputs(inputs)?;
         for p in &self.trial.in_plane {
             if let InPlane::Sym(j) = p {
                 validate::sym_root(inputs, *j)?;

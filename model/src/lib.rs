@@ -14,7 +14,9 @@ pub mod error;
 pub mod generated_assembler;
 pub mod inputs;
 pub mod modes;
+pub mod path;
 pub mod section;
+pub mod solve;
 pub mod spline;
 pub mod stability;
 pub mod state;
@@ -22,7 +24,7 @@ pub mod trial;
 pub mod validate;
 
 pub use assembler::{Assembler, Matrices};
-pub use case::{Air, Cable, Case, WindGrid};
+pub use case::{Air, Cable, Case, Parameter, PolarInertia, WindGrid};
 pub use error::ModelError;
 pub use gallop_kernels::{AeroCoefficients, KernelInputs, MAX_SYM_INDEX};
 pub use generated_assembler::GeneratedAssembler;

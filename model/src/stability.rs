@@ -1,44 +1,56 @@
-//! Stability of the reference state (SPEC §7): state matrix, eigenvalues, branch tracking
-//! along the wind sweep, Hopf crossings bracketed and refined.
+//! Stability of the reference state (docs/model.md §7): state matrix, eigenvalues, branch
+//! tracking along the wind sweep, Hopf crossings bracketed and refined.
 //!
-//! OWNER: stability helper.
-//!
-//! The analysis is generic over where the matrices come from: every function that needs the
-//! matrices at another wind speed takes a closure `FnMut(f64) -> Result<Matrices, E>` (wind
-//! in m/s). Its error type `E` is the caller's; it only has to accept this module's errors
-//! (`E: From<StabilityError>`), so an error of the closure comes back unchanged and the
-//! caller sees one error type (e.g. [`crate::ModelError`]).
+//! The engine is generic over where the matrices come from: every function that needs the
+//! matrices at a wind speed takes a closure `fill(U, out)` that writes them into a buffer the
+//! engine reuses, `FnMut(f64, &mut Matrices) -> Result<(), E>` (wind in m/s). Its error type
+//! `E` is the caller's; it only has to accept this module's errors (`E: From<StabilityError>`),
+//! so an error of the closure comes back unchanged and the caller sees one error type (e.g.
+//! [`crate::ModelError`]). [`crate::analysis::CaseAnalysis`] runs it on a case.
 //!
 //! - [`state_matrix`], [`eigenvalues`]: `A = [[0, I], [−M⁻¹(K + H), −M⁻¹ C]]` and its spectrum.
 //! - [`eigenpair`], [`eigenvalue_derivative`]: right and left eigenvectors by inverse
 //!   iteration, and `dlambda/dU = y^H (dA/dU) x / (y^H x)`.
-//! - [`sweep`]: eigenvalues, `max Re lambda` and tracked branches over a wind grid.
+//! - [`sweep`]: eigenvalues, `max Re lambda` and tracked branches over a wind grid; its
+//!   per-wind loop allocates only its output records.
 //! - [`critical_speeds`]: the refined zeros of `max Re lambda(U)` and every branch crossing.
-//! - [`analyse`]: [`sweep`] then [`critical_speeds`].
-//! - [`sweep_with`], [`critical_speeds_with`], [`analyse_with`]: the same with the matrices
-//!   written by the caller into a buffer the analysis reuses, `FnMut(f64, &mut Matrices) ->
-//!   Result<(), E>`; the per-wind loop of [`sweep_with`] then allocates only its output
-//!   records (issue 5).
 
-mod analysis;
 mod eigen;
-mod refine;
+mod sweep;
 mod tracking;
 
-pub use analysis::{
-    analyse, analyse_with, critical_speeds, critical_speeds_with, sweep, sweep_with,
-};
 pub use eigen::{
     Eigenpair, Eigenvalues, STATIC_DIMENSIONS, eigenpair, eigenvalue_derivative, eigenvalues,
     eigenvalues_of, spectrum_into, state_matrix,
 };
 pub use nalgebra::Complex;
+pub use sweep::{critical_speeds, sweep};
 
 use thiserror::Error;
 
 /// Relative width below which a bracket of a critical wind speed counts as refined
-/// (SPEC §7: "until the bracket is below `1e-8 · U`").
+/// (docs/model.md §7: the bracket below `1e-8 · U`).
 pub const WIND_TOLERANCE: f64 = 1e-8;
+
+/// Whether an analysis keeps the circulatory matrix `H` (docs/model.md §6–7), through which
+/// the twist acts, or neglects it as the paper's Figs. 7, 9 and 10 do beside the full model.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Circulatory {
+    /// `M q̈ + C q̇ + (K + H) q = 0`.
+    Kept,
+    /// `M q̈ + C q̇ + K q = 0` ("circulatory matrix neglected").
+    Neglected,
+}
+
+impl Circulatory {
+    /// Both, the full model first.
+    pub const BOTH: [Circulatory; 2] = [Circulatory::Kept, Circulatory::Neglected];
+
+    /// True when `H` is kept.
+    pub fn is_kept(self) -> bool {
+        self == Circulatory::Kept
+    }
+}
 
 /// Bound on `|Re lambda|` (1/s) at a refined crossing, for eigenvalues with `|lambda| ≤ 1` 1/s;
 /// above that it is relative, `1e-10 |lambda|`, since an absolute bound then asks for more
@@ -46,7 +58,7 @@ pub const WIND_TOLERANCE: f64 = 1e-8;
 pub const GROWTH_RATE_TOLERANCE: f64 = 1e-10;
 
 /// How the equilibrium (or one eigenvalue branch) changes at a crossing of `Re lambda = 0`
-/// with increasing wind speed (SPEC §7).
+/// with increasing wind speed (docs/model.md §7).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
 pub enum CrossingKind {
     /// `Re lambda` goes from negative to positive: stability is lost (the paper's `B1`).
@@ -62,6 +74,12 @@ impl CrossingKind {
             CrossingKind::Loses => "loses",
             CrossingKind::Regains => "regains",
         }
+    }
+}
+
+impl serde::Serialize for CrossingKind {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.as_str())
     }
 }
 
@@ -123,19 +141,6 @@ pub struct HopfPoint {
     /// `d Re lambda / dU` of the crossing eigenvalue at `wind` (1/s per m/s), from left and
     /// right eigenvectors; `None` where they are (nearly) orthogonal (a defective eigenvalue).
     pub re_slope: Option<f64>,
-}
-
-/// The whole stability analysis of one wind grid (SPEC §7).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Analysis {
-    /// Whether the circulatory matrix `H` was kept (`false`: "circulatory matrix neglected").
-    pub with_circulatory: bool,
-    /// The spectrum at each wind speed of the grid.
-    pub sweep: Vec<SweepPoint>,
-    /// Changes of stability of the equilibrium (zeros of `max Re lambda`), in increasing wind.
-    pub critical: Vec<HopfPoint>,
-    /// Every crossing of `Re lambda = 0` by a tracked complex pair, in increasing wind.
-    pub branches: Vec<HopfPoint>,
 }
 
 /// The refined crossings found from a sweep (SPEC §7), as returned by [`critical_speeds`].
@@ -207,7 +212,7 @@ pub enum StabilityError {
         /// `"not finite"` or `"not above the previous one"`.
         reason: &'static str,
     },
-    /// A crossing could not be refined to the tolerances of SPEC §7.
+    /// A crossing could not be refined to the tolerances of docs/model.md §7.
     #[error(
         "the crossing of Re lambda = 0 between {wind_low} and {wind_high} m/s could not be \
          refined: {reason}"
@@ -231,6 +236,24 @@ pub enum StabilityError {
 }
 
 impl StabilityError {
+    /// The error of a refinement whose solver stopped without a root.
+    pub fn refinement(e: crate::solve::SolveError) -> Self {
+        match e {
+            crate::solve::SolveError::NotBracketed { lo, hi } => StabilityError::RefinementFailed {
+                wind_low: lo,
+                wind_high: hi,
+                reason: "Re lambda has the same sign at both ends",
+            },
+            crate::solve::SolveError::NoConvergence { lo, hi, .. } => {
+                StabilityError::RefinementFailed {
+                    wind_low: lo,
+                    wind_high: hi,
+                    reason: "no convergence within 100 evaluations (is Re lambda continuous there?)",
+                }
+            }
+        }
+    }
+
     /// The same error, tagged with the wind speed (m/s) where it happened, so that every
     /// error of a sweep names its wind speed (SPEC §10: one sentence naming the value at fault).
     pub fn at_wind(self, wind: f64) -> Self {

@@ -17,6 +17,7 @@
 use crate::aero::static_force;
 use crate::case::Case;
 use crate::section::SectionError;
+use crate::solve::{self, Tolerance};
 use thiserror::Error;
 
 /// The reference configuration at one wind speed (SPEC §3).
@@ -133,76 +134,34 @@ fn compatibility(case: &Case, load: f64, tension: f64) -> (f64, f64) {
 }
 
 /// The prestress `T` (N) of the elastic parabolic cable under the in-plane load `load` = `p`
-/// (N/m, positive): the root of `L0 (1 + T/EA) = l (1 + p² l² / (24 T²))` (SPEC §3.3), to full
-/// double precision. The root is bracketed by doubling and halving from the inextensible guess
-/// `T0 p / p0`, then refined by Newton steps that fall back to bisection whenever they leave the
-/// bracket. `wind` (m/s) only labels errors.
+/// (N/m, positive): the root of `L0 (1 + T/EA) = l (1 + p² l² / (24 T²))` (docs/model.md
+/// §3.3), to full double precision. The root is bracketed by halving and doubling from the
+/// inextensible guess `T0 p / p0`, then found by the safeguarded Newton method of
+/// [`crate::solve`]. `wind` (m/s) only labels errors.
 pub fn prestress(case: &Case, load: f64, wind: f64) -> Result<f64, StateError> {
     if !(load > 0.0 && load.is_finite()) {
         return Err(StateError::NotHanging { wind, load });
     }
-    let no_convergence = || StateError::NoConvergence {
+    let no_convergence = |_| StateError::NoConvergence {
         wind,
         what: "prestress (elastic parabolic compatibility) solve",
     };
     let guess = no_wind_tension(case) * load / no_wind_load(case);
-    let (lo, hi) = bracket_prestress(case, load, guess).ok_or_else(no_convergence)?;
-    refine_prestress(case, load, lo, hi).ok_or_else(no_convergence)
-}
-
-/// A bracket `(lo, hi)` with `g(lo) < 0 ≤ g(hi)` of the compatibility residual, found by
-/// halving and doubling from `guess` (N); `None` if the floating-point range is exhausted.
-fn bracket_prestress(case: &Case, load: f64, guess: f64) -> Option<(f64, f64)> {
-    if !(guess > 0.0 && guess.is_finite()) {
-        return None;
-    }
-    let (mut lo, mut hi) = (guess, guess);
-    for _ in 0..2100 {
-        let below = compatibility(case, load, lo).0 < 0.0;
-        let above = compatibility(case, load, hi).0 >= 0.0;
-        if below && above {
-            return Some((lo, hi));
-        }
-        if !below {
-            hi = lo;
-            lo *= 0.5;
-        } else {
-            lo = hi;
-            hi *= 2.0;
-        }
-        if !(lo > 0.0 && hi.is_finite()) {
-            return None;
-        }
-    }
-    None
-}
-
-/// Newton's method safeguarded by bisection on the bracket `[lo, hi]` of the compatibility
-/// residual, until the bracket or the step is at the round-off of `T`.
-fn refine_prestress(case: &Case, load: f64, mut lo: f64, mut hi: f64) -> Option<f64> {
-    let mut t = 0.5 * (lo + hi);
-    for _ in 0..300 {
-        let (g, dg) = compatibility(case, load, t);
-        if g == 0.0 {
-            return Some(t);
-        }
-        if g < 0.0 {
-            lo = t;
-        } else {
-            hi = t;
-        }
-        let newton = t - g / dg;
-        let next = if newton > lo && newton < hi {
-            newton
-        } else {
-            0.5 * (lo + hi)
-        };
-        if (next - t).abs() <= 2.0 * f64::EPSILON * t || hi - lo <= 2.0 * f64::EPSILON * t {
-            return Some(next);
-        }
-        t = next;
-    }
-    None
+    let residual = |t: f64| compatibility(case, load, t).0;
+    let (lo, hi) = solve::bracket_increasing(residual, guess)
+        .ok_or(solve::SolveError::NotBracketed { lo: 0.0, hi: guess })
+        .map_err(no_convergence)?;
+    solve::root_in(
+        |t| {
+            let (g, dg) = compatibility(case, load, t);
+            Ok::<_, solve::SolveError>((g, Some(dg)))
+        },
+        lo,
+        hi,
+        None,
+        Tolerance::FULL,
+    )
+    .map_err(no_convergence)
 }
 
 /// The swing residual `F(phi, U) = m g sin phi + bbar3(phi, U)` (N/m) of SPEC §3.1 and its

@@ -1,76 +1,225 @@
-//! Validation of [`KernelInputs`] before any assembler evaluates them, shared by the generated
-//! kernels and the quadrature reference (SPEC §1, §3): every field finite; span, mass, tension, `EA`, `EI`, `GJ`, `kappa` positive;
-//! `0 ≤ damping < 1`; the Irvine roots of the `sym<j>` actually used finite.
+//! The one validation of values in `gallop-model`: every rule a number must obey, each a
+//! function here returning the one error type [`InvalidValue`], which names the field, shows
+//! the value and says what it must be (docs/case-files.md, docs/cli.md "Errors").
+//!
+//! The case file ([`crate::case`]), its variants ([`crate::case::Case::replace`], used by
+//! `study` and `map`), the kernel inputs every assembler checks ([`kernel_inputs`]) and the
+//! complete model all go through these rules, so a value is accepted or refused the same way
+//! wherever it comes from.
 
-use crate::assembler::AssembleError;
-use gallop_kernels::KernelInputs;
+use gallop_kernels::{KernelInputs, MAX_SYM_INDEX};
+use thiserror::Error;
 
-/// `Err(BadInput)` naming `field` unless `value` is finite and strictly positive.
-pub fn positive(field: &'static str, value: f64) -> Result<(), AssembleError> {
-    if value.is_finite() && value > 0.0 {
-        Ok(())
-    } else {
-        Err(AssembleError::BadInput { field, value })
+/// A value that breaks its rule: one sentence naming the field, the value and the rule.
+#[derive(Debug, Clone, PartialEq, Error)]
+#[error("`{field}` is {value}: {reason}")]
+pub struct InvalidValue {
+    /// The field at fault, as the user wrote it (`cable.mass`, `--sag`) or as the kernel
+    /// inputs name it (`kernel input kappa`).
+    pub field: String,
+    /// The value, as [`number`] prints it (or as written, for text).
+    pub value: String,
+    /// What it must be, as a clause: "it must be positive".
+    pub reason: String,
+}
+
+impl InvalidValue {
+    /// The error for `field` holding the number `value`.
+    pub fn new(field: impl Into<String>, value: f64, reason: impl Into<String>) -> Self {
+        InvalidValue {
+            field: field.into(),
+            value: number(value),
+            reason: reason.into(),
+        }
+    }
+
+    /// The error for `field` holding the text `value` (shown quoted).
+    pub fn text(field: impl Into<String>, value: &str, reason: impl Into<String>) -> Self {
+        InvalidValue {
+            field: field.into(),
+            value: format!("{value:?}"),
+            reason: reason.into(),
+        }
     }
 }
 
-/// `Err(BadInput)` naming `field` unless `value` is finite.
-pub fn finite(field: &'static str, value: f64) -> Result<(), AssembleError> {
+/// `value` printed for a message: as written when it is short (`267`, `0.0044`, `-44.4`),
+/// else to 10 significant digits, in fixed notation between 1e-4 and 1e12 and in scientific
+/// notation outside (`1e-308`, not 309 digits).
+pub fn number(value: f64) -> String {
+    let plain = format!("{value}");
+    if !value.is_finite() || plain.len() <= 12 {
+        return plain;
+    }
+    let magnitude = value.abs();
+    if (1e-4..1e12).contains(&magnitude) {
+        let decimals = (9 - magnitude.log10().floor() as i32).max(0) as usize;
+        let fixed = format!("{value:.decimals$}");
+        return if fixed.contains('.') {
+            fixed
+                .trim_end_matches('0')
+                .trim_end_matches('.')
+                .to_string()
+        } else {
+            fixed
+        };
+    }
+    let scientific = format!("{value:.9e}");
+    match scientific.split_once('e') {
+        Some((mantissa, exponent)) if mantissa.contains('.') => {
+            let mantissa = mantissa.trim_end_matches('0').trim_end_matches('.');
+            format!("{mantissa}e{exponent}")
+        }
+        _ => scientific,
+    }
+}
+
+/// `value` if it is finite.
+pub fn finite(field: &str, value: f64) -> Result<f64, InvalidValue> {
     if value.is_finite() {
-        Ok(())
+        Ok(value)
     } else {
-        Err(AssembleError::BadInput { field, value })
+        Err(InvalidValue::new(
+            field,
+            value,
+            "it must be a finite number",
+        ))
     }
 }
 
-/// The fields the twist BVP of SPEC §5 reads: span, `EI`, `GJ`, `kappa`, all positive.
-pub fn twist_fields(inputs: &KernelInputs) -> Result<(), AssembleError> {
-    positive("span", inputs.span)?;
-    positive("ei", inputs.ei)?;
-    positive("gj", inputs.gj)?;
-    positive("kappa", inputs.kappa)
+/// `value` if it is finite and `> 0`.
+pub fn positive(field: &str, value: f64) -> Result<f64, InvalidValue> {
+    if finite(field, value)? > 0.0 {
+        Ok(value)
+    } else {
+        Err(InvalidValue::new(field, value, "it must be positive"))
+    }
 }
 
-/// Every scalar field of `inputs` (not the Irvine roots, which [`sym_root`] checks per use).
-pub fn all_fields(inputs: &KernelInputs) -> Result<(), AssembleError> {
+/// `value` if it is finite and `≥ 0`.
+pub fn non_negative(field: &str, value: f64) -> Result<f64, InvalidValue> {
+    if finite(field, value)? >= 0.0 {
+        Ok(value)
+    } else {
+        Err(InvalidValue::new(field, value, "it must be at least 0"))
+    }
+}
+
+/// `value` if it is a damping ratio: finite, `0 ≤ value < 1` (docs/model.md §6).
+pub fn damping_ratio(field: &str, value: f64) -> Result<f64, InvalidValue> {
+    if (0.0..1.0).contains(&finite(field, value)?) {
+        Ok(value)
+    } else {
+        Err(InvalidValue::new(
+            field,
+            value,
+            "it must be a damping ratio, at least 0 and less than 1",
+        ))
+    }
+}
+
+/// `value` if it is finite and within `[low, high]`; `reason` says why when it is not.
+pub fn within(
+    field: &str,
+    value: f64,
+    low: f64,
+    high: f64,
+    reason: &str,
+) -> Result<f64, InvalidValue> {
+    if (low..=high).contains(&finite(field, value)?) {
+        Ok(value)
+    } else {
+        Err(InvalidValue::new(field, value, reason))
+    }
+}
+
+/// Every scalar field of `inputs` as an assembler needs it (docs/model.md §3–6): span, mass,
+/// tension, `EA`, `EI`, `GJ`, `kappa` positive; `0 ≤ damping < 1`; the Appendix B
+/// coefficients finite. The Irvine roots are checked where they are used ([`sym_root`]).
+/// Allocates nothing unless a value is refused (it runs at every wind of a sweep).
+pub fn kernel_inputs(inputs: &KernelInputs) -> Result<(), InvalidValue> {
     twist_fields(inputs)?;
-    positive("mass", inputs.mass)?;
-    positive("tension", inputs.tension)?;
-    positive("ea", inputs.ea)?;
-    finite("damping", inputs.damping)?;
-    if !(0.0..1.0).contains(&inputs.damping) {
-        return Err(AssembleError::BadInput {
-            field: "damping",
-            value: inputs.damping,
-        });
-    }
+    positive("kernel input mass", inputs.mass)?;
+    positive("kernel input tension", inputs.tension)?;
+    positive("kernel input ea", inputs.ea)?;
+    damping_ratio("kernel input damping", inputs.damping)?;
     let a = &inputs.aero;
-    finite("aero.c2th", a.c2th)?;
-    finite("aero.c2v", a.c2v)?;
-    finite("aero.c2w", a.c2w)?;
-    finite("aero.c3th", a.c3th)?;
-    finite("aero.c3v", a.c3v)?;
-    finite("aero.c3w", a.c3w)
+    for (field, value) in [
+        ("kernel input aero.c2th", a.c2th),
+        ("kernel input aero.c2v", a.c2v),
+        ("kernel input aero.c2w", a.c2w),
+        ("kernel input aero.c3th", a.c3th),
+        ("kernel input aero.c3v", a.c3v),
+        ("kernel input aero.c3w", a.c3w),
+    ] {
+        finite(field, value)?;
+    }
+    Ok(())
 }
 
-/// The field names of `sym_roots[j − 1]`, so an error can name the entry at fault.
-const SYM_ROOT_FIELDS: [&str; 8] = [
-    "sym_roots[0]",
-    "sym_roots[1]",
-    "sym_roots[2]",
-    "sym_roots[3]",
-    "sym_roots[4]",
-    "sym_roots[5]",
-    "sym_roots[6]",
-    "sym_roots[7]",
-];
+/// The fields the slave twist of docs/model.md §5 reads: span, `EI`, `GJ`, `kappa`, all
+/// positive.
+pub fn twist_fields(inputs: &KernelInputs) -> Result<(), InvalidValue> {
+    positive("kernel input span", inputs.span)?;
+    positive("kernel input ei", inputs.ei)?;
+    positive("kernel input gj", inputs.gj)?;
+    positive("kernel input kappa", inputs.kappa)?;
+    Ok(())
+}
 
-/// The Irvine root `b` of `sym<j>` (`1 ≤ j ≤ 8`, checked by the caller), if finite.
-pub fn sym_root(inputs: &KernelInputs, j: u32) -> Result<f64, AssembleError> {
-    let idx = (j as usize)
-        .saturating_sub(1)
-        .min(SYM_ROOT_FIELDS.len() - 1);
-    let b = inputs.sym_roots[idx];
-    finite(SYM_ROOT_FIELDS[idx], b)?;
-    Ok(b)
+/// The Irvine root `b` of `sym<j>` carried by `inputs` (docs/model.md §5), if `j` is in
+/// `1..=MAX_SYM_INDEX` and the root is finite and positive.
+pub fn sym_root(inputs: &KernelInputs, j: u32) -> Result<f64, InvalidValue> {
+    let field = || format!("kernel input sym_roots[{}]", j.saturating_sub(1));
+    let index = (j as usize)
+        .checked_sub(1)
+        .filter(|&i| i < MAX_SYM_INDEX)
+        .ok_or_else(|| {
+            InvalidValue::new(
+                field(),
+                f64::from(j),
+                format!("sym<j> needs 1 ≤ j ≤ {MAX_SYM_INDEX}"),
+            )
+        })?;
+    let b = inputs.sym_roots[index];
+    if b.is_finite() && b > 0.0 {
+        Ok(b)
+    } else {
+        Err(InvalidValue::new(field(), b, "it must be positive"))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Protects the messages' numbers: short values as written, long ones to 10 digits.
+    #[test]
+    fn numbers_in_messages_are_readable() {
+        assert_eq!(number(267.0), "267");
+        assert_eq!(number(-44.4), "-44.4");
+        assert_eq!(number(1e-308), "1e-308");
+        assert_eq!(number(0.1 + 0.2), "0.3");
+        assert_eq!(number(123456.789012345), "123456.789");
+        assert_eq!(number(-1.234567890123e-7), "-1.23456789e-7");
+        assert_eq!(number(f64::NAN), "NaN");
+        assert_eq!(number(f64::NEG_INFINITY), "-inf");
+    }
+
+    // Protects the rules and their sentences.
+    #[test]
+    fn rules_name_the_field_and_say_what_it_must_be() {
+        assert_eq!(positive("cable.mass", 2.0), Ok(2.0));
+        let e = positive("cable.mass", -1.0).expect_err("negative");
+        assert_eq!(e.to_string(), "`cable.mass` is -1: it must be positive");
+        let e = finite("air.density", f64::INFINITY).expect_err("infinite");
+        assert_eq!(
+            e.to_string(),
+            "`air.density` is inf: it must be a finite number"
+        );
+        assert_eq!(damping_ratio("cable.damping", 0.0), Ok(0.0));
+        assert!(damping_ratio("cable.damping", 1.0).is_err());
+        assert!(non_negative("wind.from", -0.5).is_err());
+        assert!(within("x", 2.0, 0.0, 1.0, "it must be in [0, 1]").is_err());
+    }
 }

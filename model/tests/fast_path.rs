@@ -1,9 +1,10 @@
-//! The fast path of a sweep (issue 5): warm-started Irvine roots, roots of the used functions
-//! only, and refinement winds landed on the once-traced path, each against the plain path.
+//! The fast path of a sweep: warm-started Irvine roots, roots of the used functions only, and
+//! refinement winds landed on the once-traced path, each against the plain path.
 
-use gallop_model::analysis::{PathMatrices, at_wind, used_sym_indices};
+use gallop_model::Matrices;
 use gallop_model::continuation::{equilibria_at, first_equilibrium_on, trace_path};
-use gallop_model::inputs::{irvine_root_near, kernel_inputs, kernel_inputs_warm};
+use gallop_model::inputs::{Roots, kernel_inputs};
+use gallop_model::path::{PathMatrices, at_wind, used_sym_indices};
 use gallop_model::trial::irvine_root;
 use gallop_model::{Case, GeneratedAssembler, TrialSet};
 use std::path::Path;
@@ -19,21 +20,21 @@ fn rel(a: f64, b: f64) -> f64 {
     (a - b).abs() / a.abs().max(b.abs()).max(f64::MIN_POSITIVE)
 }
 
-// Protects warm-started roots: from a neighbour's root they land on Brent's root (within 4 ulp)
-// over lambda² from 0.01 to 1e4 and all eight indices, also from a poor guess.
+// Protects warm-started roots: from a neighbour's root they land on the cold search's root
+// (within 4 ulp) over lambda² from 0.01 to 1e4 and all eight indices, also from a poor guess.
 #[test]
-fn warm_roots_agree_with_brent() {
+fn warm_roots_agree_with_cold_ones() {
     let mut lambda2 = 0.01;
     while lambda2 < 1e4 {
         for j in 1..=8 {
-            let cold = irvine_root(j, lambda2).unwrap();
-            let neighbour = irvine_root(j, lambda2 * 1.05).unwrap();
-            let warm = irvine_root_near(j, lambda2, Some(neighbour)).unwrap();
+            let cold = irvine_root(j, lambda2, None).unwrap();
+            let neighbour = irvine_root(j, lambda2 * 1.05, None).unwrap();
+            let warm = irvine_root(j, lambda2, Some(neighbour)).unwrap();
             assert!(
                 rel(warm, cold) <= 4.0 * f64::EPSILON,
                 "j {j} l2 {lambda2}: {warm} {cold}"
             );
-            let poor = irvine_root_near(j, lambda2, Some(f64::from(2 * j) * 3.0)).unwrap();
+            let poor = irvine_root(j, lambda2, Some(f64::from(2 * j) * 3.0)).unwrap();
             assert!(
                 rel(poor, cold) <= 4.0 * f64::EPSILON,
                 "poor guess j {j} l2 {lambda2}"
@@ -49,8 +50,8 @@ fn warm_roots_agree_with_brent() {
 fn used_only_inputs_match_the_full_inputs() {
     let case = example("cs2-d3");
     let point = at_wind(&case, 7.3).unwrap();
-    let full = kernel_inputs(&case, &point.state, &point.aero).unwrap();
-    let fast = kernel_inputs_warm(&case, &point.state, &point.aero, &[1, 3], None).unwrap();
+    let full = kernel_inputs(&case, &point.state, &point.aero, Roots::all()).unwrap();
+    let fast = kernel_inputs(&case, &point.state, &point.aero, Roots::only(&[1, 3])).unwrap();
     for j in 0..8 {
         if j == 0 || j == 2 {
             assert!(rel(fast.sym_roots[j], full.sym_roots[j]) <= 4.0 * f64::EPSILON);
@@ -59,7 +60,7 @@ fn used_only_inputs_match_the_full_inputs() {
         }
     }
     assert_eq!(fast.tension, full.tension);
-    let e = kernel_inputs_warm(&case, &point.state, &point.aero, &[9], None).unwrap_err();
+    let e = kernel_inputs(&case, &point.state, &point.aero, Roots::only(&[9])).unwrap_err();
     assert!(e.to_string().contains("sym<j>"), "{e}");
 }
 
@@ -97,7 +98,8 @@ fn off_grid_matrices_equal_the_plain_path() {
     let path = PathMatrices::new(&case, &generated, &winds).unwrap();
     use gallop_model::Assembler;
     for wind in [6.2910882, 10.9015, 0.0333] {
-        let fast = path.matrices_at(wind).unwrap();
+        let mut fast = Matrices::zeros(0);
+        path.matrices_at(wind, &mut fast).unwrap();
         let slow = generated
             .assemble(&at_wind(&case, wind).unwrap().inputs)
             .unwrap();
@@ -111,7 +113,8 @@ fn off_grid_matrices_equal_the_plain_path() {
             assert!((a - b).amax() <= 1e-12 * scale, "wind {wind}");
         }
     }
-    let on_grid = path.matrices_at(winds[63]).unwrap();
+    let mut on_grid = Matrices::zeros(0);
+    path.matrices_at(winds[63], &mut on_grid).unwrap();
     let slow = generated
         .assemble(&at_wind(&case, winds[63]).unwrap().inputs)
         .unwrap();

@@ -1,11 +1,59 @@
-//! Stability analysis (SPEC §7) on synthetic matrices, independent of the physics.
+//! Stability analysis (docs/model.md §7) on synthetic matrices, independent of the physics.
 
 use gallop_model::Matrices;
+use gallop_model::analysis::Analysis;
 use gallop_model::stability::{
-    Analysis, Complex, CrossingKind, StabilityError, analyse, critical_speeds, eigenpair,
-    eigenvalue_derivative, eigenvalues, state_matrix, sweep,
+    Circulatory, Complex, CrossingKind, StabilityError, eigenpair, eigenvalue_derivative,
+    eigenvalues, state_matrix,
 };
 use nalgebra::{DMatrix, DVector};
+
+const KEPT: Circulatory = Circulatory::Kept;
+const NEGLECTED: Circulatory = Circulatory::Neglected;
+
+/// A test's closure of owned matrices as the fill-in closure the engine takes.
+fn filling<E>(
+    mut matrices_at: impl FnMut(f64) -> Result<Matrices, E>,
+) -> impl FnMut(f64, &mut Matrices) -> Result<(), E> {
+    move |wind, out| {
+        *out = matrices_at(wind)?;
+        Ok(())
+    }
+}
+
+/// The engine's sweep over owned matrices.
+fn sweep<E: From<StabilityError>>(
+    winds: &[f64],
+    circulatory: Circulatory,
+    matrices_at: impl FnMut(f64) -> Result<Matrices, E>,
+) -> Result<Vec<gallop_model::stability::SweepPoint>, E> {
+    gallop_model::stability::sweep(winds, circulatory, filling(matrices_at))
+}
+
+/// The engine's refinement over owned matrices.
+fn critical_speeds<E: From<StabilityError>>(
+    points: &[gallop_model::stability::SweepPoint],
+    circulatory: Circulatory,
+    matrices_at: impl FnMut(f64) -> Result<Matrices, E>,
+) -> Result<gallop_model::stability::Crossings, E> {
+    gallop_model::stability::critical_speeds(points, circulatory, filling(matrices_at))
+}
+
+/// A sweep and its crossings, as a case's analysis makes them.
+fn analyse<E: From<StabilityError>>(
+    winds: &[f64],
+    circulatory: Circulatory,
+    mut matrices_at: impl FnMut(f64) -> Result<Matrices, E>,
+) -> Result<Analysis, E> {
+    let sweep = sweep(winds, circulatory, &mut matrices_at)?;
+    let crossings = critical_speeds(&sweep, circulatory, &mut matrices_at)?;
+    Ok(Analysis {
+        circulatory,
+        sweep,
+        critical: crossings.critical,
+        branches: crossings.branches,
+    })
+}
 
 /// The error type a caller would bring: its own failures plus the stability module's.
 #[derive(Debug)]
@@ -24,7 +72,7 @@ const XI: f64 = 0.0044;
 const MASS: [f64; 2] = [1.0, 2.0];
 const OMEGA: [f64; 2] = [1.4, 2.8];
 
-/// The wind grid `from + i step`, `i = 0 ..= (to − from)/step` (SPEC §10).
+/// The wind grid `from + i step`, `i = 0 ..= (to − from)/step` (docs/model.md §10).
 fn grid(from: f64, to: f64, step: f64) -> Vec<f64> {
     let count = ((to - from) / step + 1e-9).floor() as usize;
     (0..=count).map(|i| from + i as f64 * step).collect()
@@ -70,7 +118,7 @@ fn ok_falling_damping(k12: f64, h: f64) -> impl FnMut(f64) -> Result<Matrices, C
     move |wind| Ok(falling_damping(k12, h, wind))
 }
 
-fn run(winds: &[f64], with_circulatory: bool, k12: f64, h: f64) -> Analysis {
+fn run(winds: &[f64], with_circulatory: Circulatory, k12: f64, h: f64) -> Analysis {
     analyse(winds, with_circulatory, ok_falling_damping(k12, h)).expect("analysis succeeds")
 }
 
@@ -80,8 +128,8 @@ fn relative(a: f64, b: f64) -> f64 {
 
 /// Monic quartic `det(lambda² I + lambda C' + S') = lambda⁴ + a3 lambda³ + … + a0` with
 /// `C' = M⁻¹ C`, `S' = M⁻¹ (K + H)` for a 2-dof system with diagonal `M`.
-fn quartic(mat: &Matrices, with_circulatory: bool) -> [f64; 4] {
-    let s = if with_circulatory {
+fn quartic(mat: &Matrices, with_circulatory: Circulatory) -> [f64; 4] {
+    let s = if with_circulatory.is_kept() {
         &mat.k + &mat.h
     } else {
         mat.k.clone()
@@ -98,13 +146,13 @@ fn quartic(mat: &Matrices, with_circulatory: bool) -> [f64; 4] {
 
 /// Hurwitz determinant `Delta3 = a3 a2 a1 − a1² − a3² a0`: zero where a pair `± i w`
 /// exists (`w² = a1 / a3`).
-fn hurwitz(mat: &Matrices, with_circulatory: bool) -> f64 {
+fn hurwitz(mat: &Matrices, with_circulatory: Circulatory) -> f64 {
     let [a0, a1, a2, a3] = quartic(mat, with_circulatory);
     a3 * a2 * a1 - a1 * a1 - a3 * a3 * a0
 }
 
 /// The zero of `Delta3(U)` in `[lo, hi]` by plain bisection: the independent reference.
-fn hurwitz_zero(mut lo: f64, mut hi: f64, k12: f64, h: f64, with_circulatory: bool) -> f64 {
+fn hurwitz_zero(mut lo: f64, mut hi: f64, k12: f64, h: f64, with_circulatory: Circulatory) -> f64 {
     let f = |u: f64| hurwitz(&falling_damping(k12, h, u), with_circulatory);
     let f_lo = f(lo);
     assert!(
@@ -129,7 +177,7 @@ fn hurwitz_zero(mut lo: f64, mut hi: f64, k12: f64, h: f64, with_circulatory: bo
 #[test]
 fn diagonal_system_has_exact_modal_eigenvalues() {
     let mat = two_dof(modal_damping(0), modal_damping(1), 0.0, 0.0, 0.0);
-    let spectrum = eigenvalues(&mat, true).expect("eigenvalues");
+    let spectrum = eigenvalues(&mat, KEPT).expect("eigenvalues");
     assert_eq!(spectrum.values.len(), 4);
     let mut expected = Vec::new();
     for w in OMEGA {
@@ -154,12 +202,12 @@ fn diagonal_system_has_exact_modal_eigenvalues() {
 fn coupled_system_loses_and_regains_at_the_hurwitz_zeros() {
     let (k12, h) = (0.2, 0.0);
     let winds = grid(0.0, 25.0, 0.1);
-    let analysis = run(&winds, true, k12, h);
+    let analysis = run(&winds, KEPT, k12, h);
     let kinds: Vec<CrossingKind> = analysis.critical.iter().map(|c| c.kind).collect();
     assert_eq!(kinds, vec![CrossingKind::Loses, CrossingKind::Regains]);
     let references = [
-        hurwitz_zero(LOSS - 0.5, LOSS + 0.5, k12, h, true),
-        hurwitz_zero(REGAIN - 0.5, REGAIN + 0.5, k12, h, true),
+        hurwitz_zero(LOSS - 0.5, LOSS + 0.5, k12, h, KEPT),
+        hurwitz_zero(REGAIN - 0.5, REGAIN + 0.5, k12, h, KEPT),
     ];
     for (point, reference) in analysis.critical.iter().zip(references) {
         let error = relative(point.wind, reference);
@@ -170,7 +218,7 @@ fn coupled_system_loses_and_regains_at_the_hurwitz_zeros() {
         );
         assert!(point.max_re.abs() < 1e-10, "max_re {:e}", point.max_re);
         // At the crossing the pair is ± i w with w² = a1 / a3.
-        let [_, a1, _, a3] = quartic(&falling_damping(k12, h, reference), true);
+        let [_, a1, _, a3] = quartic(&falling_damping(k12, h, reference), KEPT);
         let w = (a1 / a3).sqrt();
         assert!(
             relative(point.frequency, w) < 1e-8,
@@ -185,7 +233,7 @@ fn coupled_system_loses_and_regains_at_the_hurwitz_zeros() {
 // Protects refinement against the closed form: decoupled, Re lambda = −C11/(2 m1) = 0.
 #[test]
 fn decoupled_system_crosses_at_the_zeros_of_its_damping() {
-    let analysis = run(&grid(0.0, 25.0, 0.1), true, 0.0, 0.0);
+    let analysis = run(&grid(0.0, 25.0, 0.1), KEPT, 0.0, 0.0);
     let winds: Vec<f64> = analysis.critical.iter().map(|c| c.wind).collect();
     assert_eq!(winds.len(), 2, "critical: {winds:?}");
     assert!(relative(winds[0], LOSS) < 1e-8, "{} vs {LOSS}", winds[0]);
@@ -212,8 +260,8 @@ fn decoupled_system_crosses_at_the_zeros_of_its_damping() {
 #[test]
 fn halving_the_step_does_not_move_the_critical_speeds() {
     let (k12, h) = (0.2, 0.05);
-    let coarse = run(&grid(0.0, 25.0, 0.1), true, k12, h);
-    let fine = run(&grid(0.0, 25.0, 0.05), true, k12, h);
+    let coarse = run(&grid(0.0, 25.0, 0.1), KEPT, k12, h);
+    let fine = run(&grid(0.0, 25.0, 0.05), KEPT, k12, h);
     assert_eq!(coarse.critical.len(), 2);
     assert_eq!(fine.critical.len(), 2);
     for (c, f) in coarse.critical.iter().zip(&fine.critical) {
@@ -234,7 +282,7 @@ fn two_unstable_branches(wind: f64) -> Matrices {
 #[test]
 fn branches_report_every_crossing_and_critical_only_stability_changes() {
     let winds = grid(0.0, 25.0, 0.1);
-    let analysis: Analysis = analyse(&winds, true, |u| {
+    let analysis: Analysis = analyse(&winds, KEPT, |u| {
         Ok::<_, CallerError>(two_unstable_branches(u))
     })
     .expect("analysis succeeds");
@@ -268,20 +316,20 @@ fn branches_report_every_crossing_and_critical_only_stability_changes() {
 #[test]
 fn dropping_h_changes_results_only_when_h_is_nonzero() {
     let winds = grid(0.0, 25.0, 0.1);
-    let kept = run(&winds, true, 0.2, 0.05);
-    let dropped = run(&winds, false, 0.2, 0.05);
+    let kept = run(&winds, KEPT, 0.2, 0.05);
+    let dropped = run(&winds, NEGLECTED, 0.2, 0.05);
     assert_eq!(kept.critical.len(), 2);
     assert_eq!(dropped.critical.len(), 2);
     let shift = relative(kept.critical[0].wind, dropped.critical[0].wind);
     assert!(shift > 1e-4, "H = 0.05 U moved the loss by only {shift:e}");
     // The version without H matches the Hurwitz zero of the system without H.
-    let reference = hurwitz_zero(LOSS - 0.5, LOSS + 0.5, 0.2, 0.05, false);
+    let reference = hurwitz_zero(LOSS - 0.5, LOSS + 0.5, 0.2, 0.05, NEGLECTED);
     assert!(relative(dropped.critical[0].wind, reference) < 1e-8);
-    let reference = hurwitz_zero(LOSS - 0.5, LOSS + 0.5, 0.2, 0.05, true);
+    let reference = hurwitz_zero(LOSS - 0.5, LOSS + 0.5, 0.2, 0.05, KEPT);
     assert!(relative(kept.critical[0].wind, reference) < 1e-8);
     // With H = 0 both analyses are identical.
-    let kept = run(&winds, true, 0.2, 0.0);
-    let dropped = run(&winds, false, 0.2, 0.0);
+    let kept = run(&winds, KEPT, 0.2, 0.0);
+    let dropped = run(&winds, NEGLECTED, 0.2, 0.0);
     assert_eq!(kept.sweep, dropped.sweep);
     assert_eq!(kept.critical, dropped.critical);
     assert_eq!(kept.branches, dropped.branches);
@@ -305,10 +353,10 @@ fn three_dof() -> Matrices {
 #[test]
 fn eigenvectors_satisfy_both_eigen_equations() {
     let mat = three_dof();
-    let a = state_matrix(&mat, true).expect("state matrix");
+    let a = state_matrix(&mat, KEPT).expect("state matrix");
     let scale = a.norm();
     let ac = a.map(|x| Complex::new(x, 0.0));
-    let spectrum = eigenvalues(&mat, true).expect("eigenvalues");
+    let spectrum = eigenvalues(&mat, KEPT).expect("eigenvalues");
     for &lambda in &spectrum.values {
         let pair = eigenpair(&a, lambda).expect("eigenpair");
         let right = (&ac * &pair.right - &pair.right * pair.value).norm();
@@ -337,7 +385,7 @@ fn eigenvalue_derivative_matches_difference_of_eigenvalues() {
         let mut mat = three_dof();
         mat.c[(0, 0)] -= 0.01 * u;
         mat.h[(0, 1)] += 0.2 * u;
-        state_matrix(&mat, true).expect("state matrix")
+        state_matrix(&mat, KEPT).expect("state matrix")
     };
     let (u, h) = (1.3, 1e-4);
     let a = at(u);
@@ -369,11 +417,11 @@ fn singular_mass_is_an_error_not_a_panic() {
     let mut mat = falling_damping(0.2, 0.0, 1.0);
     mat.m[(1, 1)] = 0.0;
     assert!(matches!(
-        eigenvalues(&mat, true),
+        eigenvalues(&mat, KEPT),
         Err(StabilityError::SingularMassMatrix)
     ));
     let winds = grid(0.0, 2.0, 0.5);
-    let result = sweep(&winds, true, |u| {
+    let result = sweep(&winds, KEPT, |u| {
         let mut m = falling_damping(0.2, 0.0, u);
         if u >= 1.0 {
             m.m[(1, 1)] = 0.0;
@@ -388,7 +436,7 @@ fn singular_mass_is_an_error_not_a_panic() {
     }
     let mut mat = falling_damping(0.2, 0.0, 1.0);
     mat.c[(0, 1)] = f64::NAN;
-    let message = eigenvalues(&mat, true)
+    let message = eigenvalues(&mat, KEPT)
         .expect_err("NaN refused")
         .to_string();
     assert!(message.contains("matrix C"), "{message}");
@@ -398,7 +446,7 @@ fn singular_mass_is_an_error_not_a_panic() {
 #[test]
 fn closure_errors_come_back_unchanged() {
     let winds = grid(0.0, 25.0, 0.1);
-    let failing_at_grid = sweep(&winds, true, |u| {
+    let failing_at_grid = sweep(&winds, KEPT, |u| {
         if u > 7.0 {
             Err(CallerError::Assembly { wind: u })
         } else {
@@ -418,8 +466,8 @@ fn closure_errors_come_back_unchanged() {
             Ok(falling_damping(0.2, 0.0, u))
         }
     };
-    let points = sweep(&winds, true, &mut matrices).expect("grid points succeed");
-    match critical_speeds(&points, true, &mut matrices) {
+    let points = sweep(&winds, KEPT, &mut matrices).expect("grid points succeed");
+    match critical_speeds(&points, KEPT, &mut matrices) {
         Err(CallerError::Assembly { wind }) => assert!(wind > 3.7 && wind < 3.9, "{wind}"),
         other => panic!("expected the caller's error, got {other:?}"),
     }
@@ -430,7 +478,7 @@ fn closure_errors_come_back_unchanged() {
 fn sweep_calls_once_per_wind_and_refinement_only_a_few_times() {
     let winds = grid(0.0, 25.0, 0.1);
     let mut calls = 0usize;
-    let points = sweep(&winds, true, |u: f64| {
+    let points = sweep(&winds, KEPT, |u: f64| {
         calls += 1;
         Ok::<_, CallerError>(falling_damping(0.2, 0.05, u))
     })
@@ -438,7 +486,7 @@ fn sweep_calls_once_per_wind_and_refinement_only_a_few_times() {
     assert_eq!(points.len(), 251);
     assert_eq!(calls, 251);
     let mut refinement_calls = 0usize;
-    let crossings = critical_speeds(&points, true, |u| {
+    let crossings = critical_speeds(&points, KEPT, |u| {
         refinement_calls += 1;
         Ok::<_, CallerError>(falling_damping(0.2, 0.05, u))
     })
@@ -456,7 +504,7 @@ fn sweep_calls_once_per_wind_and_refinement_only_a_few_times() {
 #[test]
 fn tracked_members_are_the_upper_half_with_stable_ids() {
     let winds = grid(0.0, 25.0, 0.1);
-    let points = sweep(&winds, true, ok_falling_damping(0.2, 0.05)).expect("sweep");
+    let points = sweep(&winds, KEPT, ok_falling_damping(0.2, 0.05)).expect("sweep");
     let low_frequency_id = |point: &gallop_model::stability::SweepPoint| {
         point
             .tracked
@@ -481,7 +529,7 @@ fn tracked_members_are_the_upper_half_with_stable_ids() {
 // Protects the grid check: a decreasing or empty wind grid is refused with an error.
 #[test]
 fn bad_wind_grids_are_refused() {
-    let result = sweep(&[0.0, 1.0, 0.5], true, ok_falling_damping(0.0, 0.0));
+    let result = sweep(&[0.0, 1.0, 0.5], KEPT, ok_falling_damping(0.0, 0.0));
     assert!(matches!(
         result,
         Err(CallerError::Stability(StabilityError::BadWindGrid {
@@ -489,7 +537,7 @@ fn bad_wind_grids_are_refused() {
             ..
         }))
     ));
-    let result = sweep(&[], true, ok_falling_damping(0.0, 0.0));
+    let result = sweep(&[], KEPT, ok_falling_damping(0.0, 0.0));
     assert!(matches!(
         result,
         Err(CallerError::Stability(StabilityError::EmptyWindGrid))
@@ -511,7 +559,7 @@ const DIVERGENCE: f64 = 7.25;
 fn divergence_is_critical_with_zero_frequency_and_no_branch() {
     let winds = grid(0.0, 10.0, 0.1);
     let analysis =
-        analyse(&winds, true, |u| Ok::<_, CallerError>(softening(u))).expect("analysis succeeds");
+        analyse(&winds, KEPT, |u| Ok::<_, CallerError>(softening(u))).expect("analysis succeeds");
     assert!(analysis.branches.is_empty(), "{:?}", analysis.branches);
     assert_eq!(analysis.critical.len(), 1, "{:?}", analysis.critical);
     let point = &analysis.critical[0];
@@ -554,11 +602,11 @@ fn eight_dof(wind: f64) -> Matrices {
 // Protects the analysis of a larger coupled system: refined zeros are sign changes of max_re.
 #[test]
 fn eight_dof_crossings_are_true_sign_changes_of_max_re() {
-    let coarse = analyse(&grid(0.0, 20.0, 0.1), true, |u| {
+    let coarse = analyse(&grid(0.0, 20.0, 0.1), KEPT, |u| {
         Ok::<_, CallerError>(eight_dof(u))
     })
     .expect("analysis succeeds");
-    let fine = analyse(&grid(0.0, 20.0, 0.05), true, |u| {
+    let fine = analyse(&grid(0.0, 20.0, 0.05), KEPT, |u| {
         Ok::<_, CallerError>(eight_dof(u))
     })
     .expect("analysis succeeds");
@@ -571,8 +619,8 @@ fn eight_dof_crossings_are_true_sign_changes_of_max_re() {
         assert_eq!(point.mode.len(), 8);
         // Independently of the refinement: max_re changes sign across U* ± 1e-8 U*.
         let offset = 1e-8 * point.wind;
-        let before = eigenvalues(&eight_dof(point.wind - offset), true).expect("eigenvalues");
-        let after = eigenvalues(&eight_dof(point.wind + offset), true).expect("eigenvalues");
+        let before = eigenvalues(&eight_dof(point.wind - offset), KEPT).expect("eigenvalues");
+        let after = eigenvalues(&eight_dof(point.wind + offset), KEPT).expect("eigenvalues");
         let (before, after) = (before.max_re(), after.max_re());
         match point.kind {
             CrossingKind::Loses => assert!(before < 0.0 && after > 0.0, "{before:e} {after:e}"),

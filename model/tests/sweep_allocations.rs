@@ -1,8 +1,8 @@
-//! The per-wind loop of the sweep allocates nothing but its output records (issue 5, item 2):
+//! The per-wind loop of the sweep allocates nothing but its output records:
 //! a counting global allocator in its own test binary.
 
-use gallop_model::analysis::PathMatrices;
-use gallop_model::stability::{StabilityError, sweep_with};
+use gallop_model::path::PathMatrices;
+use gallop_model::stability::{Circulatory, StabilityError, sweep};
 use gallop_model::{Assembler, Case, GeneratedAssembler, InPlane, ModelError, TrialSet};
 use std::alloc::{GlobalAlloc, Layout, System};
 use std::cell::Cell;
@@ -66,7 +66,7 @@ fn allocations_of<T>(run: impl FnOnce() -> T) -> (usize, T) {
 /// allocated once at its exact length.
 const PER_POINT: usize = 2;
 
-/// Allocations of [`sweep_with`] over `count` winds on the sample cable with `trial`, the
+/// Allocations of [`sweep`] over `count` winds on the sample cable with `trial`, the
 /// generated kernel assembling into the sweep's buffer at every wind (the path and the kernel
 /// inputs are computed before counting).
 fn assembling_sweep(trial: &TrialSet, count: usize) -> usize {
@@ -77,7 +77,7 @@ fn assembling_sweep(trial: &TrialSet, count: usize) -> usize {
     let path = PathMatrices::new(&case, &assembler, &winds).expect("path");
     let points = path.points();
     let (allocations, sweep) = allocations_of(|| {
-        sweep_with::<ModelError, _>(&winds, true, |u, out| {
+        sweep::<ModelError, _>(&winds, Circulatory::Kept, |u, out| {
             let index = points
                 .binary_search_by(|p| p.state.wind.total_cmp(&u))
                 .map_err(|_| StabilityError::EmptyWindGrid)?;
@@ -88,15 +88,17 @@ fn assembling_sweep(trial: &TrialSet, count: usize) -> usize {
     allocations
 }
 
-/// Allocations of [`sweep_with`] over `count` winds on the sample cable, filled by
-/// [`PathMatrices::matrices_into`] (what the `gallop` commands do).
+/// Allocations of [`sweep`] over `count` winds on the sample cable, filled by
+/// [`PathMatrices::matrices_at`] (what the `gallop` commands do).
 fn path_sweep(count: usize) -> usize {
     let case = sample_cable();
     let assembler = GeneratedAssembler::new(&case.trial).expect("catalogue set");
     let winds = grid(count);
     let path = PathMatrices::new(&case, &assembler, &winds).expect("path");
     let (allocations, sweep) = allocations_of(|| {
-        sweep_with::<ModelError, _>(&winds, false, |u, out| path.matrices_into(u, out))
+        sweep::<ModelError, _>(&winds, Circulatory::Neglected, |u, out| {
+            path.matrices_at(u, out)
+        })
     });
     assert_eq!(sweep.expect("sweep").len(), count);
     allocations

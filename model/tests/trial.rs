@@ -2,7 +2,7 @@
 //! parity, the lowest-frequency trial set and the kernel inputs.
 
 use gallop_model::case::Case;
-use gallop_model::inputs::kernel_inputs;
+use gallop_model::inputs::{Roots, kernel_inputs};
 use gallop_model::trial::{
     ClosedFormTwist, InPlane, Parity, TrialError, TrialFunction, TrialSet, irvine_root,
     irvine_roots, omega, phi_v, phi_w,
@@ -206,7 +206,7 @@ fn irvine_roots_match_multiprecision_to_four_ulp() {
     let mut worst: f64 = 0.0;
     for (lambda2, expected) in MPMATH_ROOTS {
         for (j, &b_true) in (1..=8u32).zip(expected.iter()) {
-            let b = irvine_root(j, lambda2).unwrap();
+            let b = irvine_root(j, lambda2, None).unwrap();
             let in_ulp = (b - b_true).abs() / ulp(b_true);
             worst = worst.max(in_ulp);
             assert!(
@@ -221,7 +221,7 @@ fn irvine_roots_match_multiprecision_to_four_ulp() {
 /// Protects the sample-cable value of SPEC §5: b_1 ≈ 2.0087 pi, reference 6.310469562416513.
 #[test]
 fn sample_cable_first_root() {
-    let b = irvine_root(1, SAMPLE_LAMBDA2).unwrap();
+    let b = irvine_root(1, SAMPLE_LAMBDA2, None).unwrap();
     println!("sample cable b_1 = {b:.17} = {:.6} pi", b / PI);
     assert!((b / PI - 2.0087).abs() < 5e-5);
     assert!((b - 6.310469562416513).abs() <= 4.0 * ulp(b));
@@ -230,7 +230,7 @@ fn sample_cable_first_root() {
 /// Protects the cross-over of SPEC §5: at lambda² = 4 pi², b_1 = 2 pi exactly (x = pi).
 #[test]
 fn crossover_root_is_two_pi() {
-    let b = irvine_root(1, 4.0 * PI * PI).unwrap();
+    let b = irvine_root(1, 4.0 * PI * PI, None).unwrap();
     assert!((b - 2.0 * PI).abs() <= 4.0 * ulp(2.0 * PI), "b_1 = {b:e}");
 }
 
@@ -255,7 +255,7 @@ fn roots_sit_on_a_sign_change_for_every_lambda2() {
                 left.signum() != right.signum(),
                 "no sign change around b_{j} = {b} at lambda² = {lambda2}: {left:e}, {right:e}"
             );
-            assert_eq!(b, irvine_root(i as u32 + 1, lambda2).unwrap());
+            assert_eq!(b, irvine_root(i as u32 + 1, lambda2, None).unwrap());
         }
         assert!(roots.windows(2).all(|w| w[0] < w[1]));
     }
@@ -269,7 +269,7 @@ fn small_lambda2_roots_hug_the_left_end() {
     for j in 1..=8u32 {
         let left = f64::from(2 * j - 1) * PI;
         let x0 = 0.5 * left;
-        let b = irvine_root(j, lambda2).unwrap();
+        let b = irvine_root(j, lambda2, None).unwrap();
         let predicted = lambda2 / (2.0 * x0.powi(3));
         let ratio = (b - left) / predicted;
         println!(
@@ -309,22 +309,19 @@ fn roots_satisfy_the_paper_form_where_well_conditioned() {
 #[test]
 fn irvine_root_rejects_bad_input() {
     assert!(matches!(
-        irvine_root(0, 1.0),
+        irvine_root(0, 1.0, None),
         Err(TrialError::IndexOutOfRange { .. })
     ));
     assert!(matches!(
-        irvine_root(9, 1.0),
+        irvine_root(9, 1.0, None),
         Err(TrialError::IndexOutOfRange { .. })
     ));
     for bad in [0.0, -1.0, f64::NAN, f64::INFINITY] {
-        let err = irvine_root(1, bad).unwrap_err();
+        let err = irvine_root(1, bad, None).unwrap_err();
         assert!(
             matches!(
                 err,
-                TrialError::BadInput {
-                    field: "lambda²",
-                    ..
-                }
+                TrialError::BadInput(ref e) if e.field == "lambda²"
             ),
             "{err}"
         );
@@ -839,7 +836,7 @@ fn first_by_frequency_interleaves_sym_and_anti() {
     let above = TrialSet::first_by_frequency(3, 1, SAMPLE_LAMBDA2).unwrap();
     assert_eq!(above.in_plane, vec![Anti(1), Sym(1), Sym(2)]);
     let tie = TrialSet::first_by_frequency(2, 1, 4.0 * PI * PI).unwrap();
-    assert_eq!(irvine_root(1, 4.0 * PI * PI).unwrap(), 2.0 * PI);
+    assert_eq!(irvine_root(1, 4.0 * PI * PI, None).unwrap(), 2.0 * PI);
     assert_eq!(tie.in_plane, vec![Sym(1), Anti(1)]);
     // Far above: sym_j (→ tan x = x) sits above anti_j for every j.
     let stiff = TrialSet::first_by_frequency(8, 8, 1e5).unwrap();
@@ -907,7 +904,7 @@ fn kernel_inputs_fill_every_field() {
         c3v: 5.0,
         c3w: 6.0,
     };
-    let k = kernel_inputs(&case, &state, &aero).unwrap();
+    let k = kernel_inputs(&case, &state, &aero, Roots::all()).unwrap();
     assert_eq!(
         (k.span, k.mass, k.ea, k.ei, k.gj, k.damping),
         (267.0, 1.8, 29.7e6, 2100.0, 159.0, 0.0044)
@@ -929,12 +926,12 @@ fn kernel_inputs_reject_non_finite_values() {
     let aero = AeroCoefficients::default();
     let mut state = no_wind_state(&case);
     state.tension = f64::NAN;
-    let err = kernel_inputs(&case, &state, &aero).unwrap_err();
+    let err = kernel_inputs(&case, &state, &aero, Roots::all()).unwrap_err();
     assert!(err.to_string().contains("tension"), "{err}");
     let mut state = no_wind_state(&case);
     state.kappa = f64::INFINITY;
     assert!(
-        kernel_inputs(&case, &state, &aero)
+        kernel_inputs(&case, &state, &aero, Roots::all())
             .unwrap_err()
             .to_string()
             .contains("kappa")
@@ -942,7 +939,7 @@ fn kernel_inputs_reject_non_finite_values() {
     let mut state = no_wind_state(&case);
     state.lambda2 = f64::NAN;
     assert!(
-        kernel_inputs(&case, &state, &aero)
+        kernel_inputs(&case, &state, &aero, Roots::all())
             .unwrap_err()
             .to_string()
             .contains("lambda²")
@@ -953,7 +950,7 @@ fn kernel_inputs_reject_non_finite_values() {
         ..aero
     };
     assert!(
-        kernel_inputs(&case, &state, &bad)
+        kernel_inputs(&case, &state, &bad, Roots::all())
             .unwrap_err()
             .to_string()
             .contains("c3w")
@@ -961,9 +958,9 @@ fn kernel_inputs_reject_non_finite_values() {
     let mut bad_case = sample_case();
     bad_case.cable.mass = -1.0;
     assert!(
-        kernel_inputs(&bad_case, &state, &aero)
+        kernel_inputs(&bad_case, &state, &aero, Roots::all())
             .unwrap_err()
             .to_string()
-            .contains("cable.mass")
+            .contains("kernel input mass")
     );
 }

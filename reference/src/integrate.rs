@@ -25,6 +25,7 @@
 //!   naming the abscissa, instead of being counted as 0.
 
 use gallop_model::assembler::AssembleError;
+use gallop_model::validate::{self, InvalidValue};
 use std::cell::Cell;
 
 /// Most bisections of one initial panel before giving up (panels down to `2^-30` of it).
@@ -54,12 +55,7 @@ pub fn integrate_on_panels<F: Fn(f64) -> f64>(
     tol: f64,
 ) -> Result<f64, AssembleError> {
     check_breaks(breaks)?;
-    if !(tol.is_finite() && tol >= 0.0) {
-        return Err(AssembleError::BadInput {
-            field: "quadrature tolerance",
-            value: tol,
-        });
-    }
+    validate::non_negative("quadrature tolerance", tol)?;
     let watch = Watch::default();
     let g = |s: f64| watch.observe(s, f(s));
     for pair in breaks.windows(2) {
@@ -82,18 +78,15 @@ pub fn integrate_on_panels<F: Fn(f64) -> f64>(
 
 /// Breakpoints must be finite, strictly increasing, and at least two.
 fn check_breaks(breaks: &[f64]) -> Result<(), AssembleError> {
-    let bad = |value| AssembleError::BadInput {
-        field: "quadrature breakpoints",
-        value,
-    };
+    let bad = |value, reason| InvalidValue::new("quadrature breakpoint", value, reason).into();
     if breaks.len() < 2 {
-        return Err(bad(f64::NAN));
+        return Err(bad(f64::NAN, "there must be at least two"));
     }
     if let Some(&v) = breaks.iter().find(|v| !v.is_finite()) {
-        return Err(bad(v));
+        return Err(bad(v, "it must be a finite number"));
     }
     match breaks.windows(2).find(|p| p[1] <= p[0]) {
-        Some(p) => Err(bad(p[1])),
+        Some(p) => Err(bad(p[1], "breakpoints must be strictly increasing")),
         None => Ok(()),
     }
 }

@@ -78,13 +78,8 @@ impl ReferenceAssembler {
     /// Checks the trial set and the inputs, and builds the functions and twists.
     fn prepare(&self, inputs: &KernelInputs) -> Result<Basis, AssembleError> {
         self.check_trial()?;
-        validate::all_fields(inputs)?;
-        if !(self.tolerance.is_finite() && self.tolerance >= 0.0) {
-            return Err(AssembleError::BadInput {
-                field: "tolerance (of the reference assembler)",
-                value: self.tolerance,
-            });
-        }
+        validate::kernel_inputs(inputs)?;
+        validate::non_negative("tolerance of the reference assembler", self.tolerance)?;
         Basis::new(&self.trial, inputs, self.tolerance)
     }
 

@@ -1,23 +1,39 @@
-//! `gallop critical CASE` (SPEC §10): the wind speeds where the equilibrium loses or regains
-//! stability, with and without the circulatory matrix.
+//! `gallop critical CASE` (docs/cli.md): the wind speeds where the equilibrium loses or
+//! regains stability, with and without the circulatory matrix.
 
-use super::analysis::CaseAnalysis;
-use super::{emit, print_json};
-use crate::assemblers;
-use crate::cli::{AssemblerChoice, Format};
-use crate::report::CriticalReport;
+use super::note;
+use crate::cli::Format;
 use anyhow::Result;
+use gallop::assemblers::{self, AssemblerKind};
+use gallop::output::{emit, json_text};
+use gallop::progress;
+use gallop::reports::critical::CriticalReport;
 use gallop_model::Case;
+use gallop_model::analysis::{Analysis, CaseAnalysis};
+use gallop_model::stability::Circulatory;
 
 /// Prints the critical speeds of `case`.
-pub fn run(case: &Case, choice: Option<AssemblerChoice>, format: Format) -> Result<()> {
-    let assembler = assemblers::choose(&case.trial, choice)?;
-    let analysis = CaseAnalysis::new(case, assembler.as_ref())?;
-    let with = analysis.analyse(true)?;
-    let without = analysis.analyse(false)?;
-    let report = CriticalReport::new(case, assembler.name(), &with, &without);
-    match format {
-        Format::Json => print_json(&report),
-        Format::Table | Format::Csv => emit(&report.table()),
+pub fn run(case: &Case, asked: Option<AssemblerKind>, format: Format) -> Result<()> {
+    let chosen = assemblers::choose(&case.trial, asked)?;
+    if let Some(text) = &chosen.note {
+        note(text);
     }
+    let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
+    let [with, without] = analyse_both(&analysis)?;
+    let report = CriticalReport::new(case, chosen.kind, &with, &without);
+    match format {
+        Format::Json => emit(&json_text(&report)?),
+        Format::Table => emit(&report.table()),
+    }
+}
+
+/// The analyses with and without `H`, each with a progress bar on a terminal.
+pub fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<[Analysis; 2]> {
+    let run = |circulatory| -> Result<Analysis> {
+        let bar = progress::bar(analysis.winds().len() as u64, progress::label(circulatory));
+        let result = analysis.analyse(circulatory, &|| bar.inc(1));
+        bar.finish_and_clear();
+        Ok(result?)
+    };
+    Ok([run(Circulatory::Kept)?, run(Circulatory::Neglected)?])
 }

@@ -1,7 +1,7 @@
-//! The subcommands of SPEC §10, one module each.
+//! The subcommands (docs/cli.md), each a thin layer over the reports of the `gallop` library:
+//! read the case, compute, print the document in the format asked for.
 
 mod analyse;
-mod analysis;
 mod assemble;
 mod complete;
 mod critical;
@@ -48,14 +48,7 @@ pub fn run(cli: Cli) -> Result<()> {
             theta0,
             assembler,
             format,
-        } => {
-            let grid = study::StudyGrid {
-                sag,
-                damping,
-                theta0_deg: theta0,
-            };
-            study::run(&load(&case)?, &grid, assembler, format)
-        }
+        } => study::run(&load(&case)?, sag, damping, theta0, assembler, format),
         Command::Analyse {
             cases,
             out,
@@ -72,27 +65,17 @@ fn load(path: &Path) -> Result<Case> {
     Case::from_path(path).with_context(|| format!("case file {}", path.display()))
 }
 
-/// Prints a value as one JSON document on stdout.
-fn print_json<T: serde::Serialize>(value: &T) -> Result<()> {
-    let mut text = serde_json::to_string_pretty(value)?;
-    text.push('\n');
-    emit(&text)
-}
-
-/// Writes `text` to stdout; a closed pipe (`gallop … | head`) ends the output quietly.
-fn emit(text: &str) -> Result<()> {
-    use std::io::Write;
-    match std::io::stdout().lock().write_all(text.as_bytes()) {
-        Err(e) if e.kind() == std::io::ErrorKind::BrokenPipe => Ok(()),
-        other => Ok(other?),
-    }
-}
-
 /// A wind speed given on the command line: finite and ≥ 0.
 fn checked_wind(wind: f64) -> Result<f64> {
-    if wind.is_finite() && wind >= 0.0 {
-        Ok(wind)
-    } else {
-        anyhow::bail!("--wind {wind} is invalid: the wind speed must be a finite number ≥ 0 m/s")
-    }
+    Ok(gallop_model::validate::non_negative("--wind", wind)?)
+}
+
+/// Prints a note for the user on stderr.
+fn note(text: &str) {
+    eprintln!("gallop: note: {text}");
+}
+
+/// Prints a warning on stderr.
+fn warn(text: &str) {
+    eprintln!("gallop: warning: {text}");
 }

@@ -275,7 +275,7 @@ fn diagonal_quotients_are_the_trial_frequencies() {
 }
 
 fn is_bad_input(r: Result<Matrices, AssembleError>, field: &str) -> bool {
-    matches!(r, Err(AssembleError::BadInput { field: f, .. }) if f == field)
+    matches!(r, Err(AssembleError::BadInput(e)) if e.field == format!("kernel input {field}"))
 }
 
 // Protects input validation: NaN anywhere, non-positive tension, damping ≥ 1 → BadInput naming the field.

@@ -62,11 +62,11 @@ fn sample_cable_out_of_plane_frequencies_match_the_reduced_model_and_the_referen
 }
 
 // Protects the twist mode of SPEC §8: θ-dominated, between the two w modes, near
-// kappa sqrt(EI/J1) = 2.44 rad/s for the sample cable with the default J1 = 1.686e-4 kg m.
+// kappa sqrt(EI/J1) = 2.44 rad/s for the sample cable with the paper's J1 = 1.686e-4 kg m.
 #[test]
 fn sample_cable_twist_mode_lies_between_the_w_modes_near_kappa_sqrt_ei_over_j1() {
     let case = example("cs1-basic.toml");
-    assert!((polar_inertia(&case).expect("J1") / 1.686e-4 - 1.0).abs() < 1e-3);
+    assert_eq!(case.cable.polar_inertia().value, 1.686e-4);
     let model = CompleteModel::new(&case, &no_wind(&case), Grid::default()).expect("model");
     let modes = model.normal_modes().expect("modes");
     assert!(modes.omega_twist > modes.omega_complete[0]);
@@ -163,12 +163,10 @@ fn twist_inertia_ratios_and_their_warning() {
     let case = example("cs2-d3.toml");
     let state = no_wind(&case);
     let ratios = twist_inertia_ratios(&case, &state).expect("ratios");
-    let kl = state.kappa * case.cable.span;
-    let t0 = gallop_model::state::no_wind_tension(&case);
-    let expected = 1.5e-2 * case.cable.gj / case.cable.ei
-        * (std::f64::consts::PI / kl).powi(2)
-        * state.tension
-        / t0;
+    let c = &case.cable;
+    let omega_squared = (std::f64::consts::PI / c.span).powi(2) * state.tension / c.mass;
+    let expected = 1.686e-4 * omega_squared / (c.ei * state.kappa * state.kappa);
+    assert!((expected - 2.86).abs() < 5e-3, "{expected}");
     assert!((ratios.ratio[0] / expected - 1.0).abs() < 1e-12);
     assert!(ratios.ratio[0] > TWIST_INERTIA_WARNING && !ratios.warnings.is_empty());
 }

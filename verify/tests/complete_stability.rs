@@ -1,44 +1,54 @@
-//! Aeroelastic stability of the complete model against the Galerkin model (SPEC §8, paper
-//! §6.1): CS2-like, `d0 = 3 m`, {sym1; w1}, xi = 0.44 %.
+//! Aeroelastic stability of the complete model against the Galerkin model (docs/model.md §8,
+//! paper §6.1): CS2-like, `d0 = 3 m`, {sym1; w1}, xi = 0.44 %.
 
 use gallop_complete::*;
-use gallop_model::Case;
-use gallop_model::stability::{CrossingKind, HopfPoint};
+use gallop_model::stability::{Circulatory, CrossingKind, HopfPoint};
+use gallop_model::{Case, WindGrid};
 use gallop_reference::ReferenceAssembler;
 use std::path::Path;
 
-/// The shipped `cs2-d3` case.
+/// The shipped `cs2-d3` case (its `polar_inertia` is the paper's 1.686e-4 kg m), its wind
+/// grid narrowed to 5.0 .. 7.0 m/s, step 0.1, which holds the first loss of stability (the
+/// reference assembler is slow).
 fn cs2_d3() -> Case {
     let path = Path::new(env!("CARGO_MANIFEST_DIR")).join("../examples/cs2-d3.toml");
-    Case::from_path(&path).expect("example case")
+    let mut case = Case::from_path(&path).expect("example case");
+    case.wind = WindGrid {
+        from: 5.0,
+        to: 7.0,
+        step: 0.1,
+    };
+    case
 }
 
-/// The Galerkin {sym1; w1} critical point (reference assembler) on 5.0 .. 7.0 m/s, step 0.1.
-fn galerkin(case: &Case, with_circulatory: bool) -> HopfPoint {
-    let winds: Vec<f64> = (0..=20).map(|i| 5.0 + 0.1 * f64::from(i)).collect();
+/// The Galerkin {sym1; w1} critical point (reference assembler).
+fn galerkin(case: &Case, circulatory: Circulatory) -> HopfPoint {
     let assembler = ReferenceAssembler::new(case.trial.clone());
-    galerkin_critical(case, &assembler, &winds, with_circulatory)
+    galerkin_critical(case, &assembler, circulatory)
         .expect("Galerkin analysis")
         .expect("a Galerkin critical speed")
 }
 
-/// SPEC §8's options for the case, with `H` kept or not and `J1` scaled by `j1_factor`.
-fn options(case: &Case, with_circulatory: bool, j1_factor: f64) -> CriticalOptions {
-    let mut o = CriticalOptions::for_case(case).expect("options");
-    o.with_circulatory = with_circulatory;
-    o.polar_inertia *= j1_factor;
-    o
+/// The options of docs/model.md §8 for the case, with `H` kept or not and `J1` scaled by
+/// `j1_factor`.
+fn options(case: &Case, circulatory: Circulatory, j1_factor: f64) -> CriticalOptions {
+    let o = CriticalOptions::for_case(case);
+    CriticalOptions {
+        circulatory,
+        polar_inertia: o.polar_inertia * j1_factor,
+        ..o
+    }
 }
 
-// Protects SPEC §8's quasi-static limit: with J1/1000 the complete {sym1; w1} critical speed
-// agrees with the Galerkin one (shared/reference: 6.291088 m/s) to 0.02 %, on the branch that
-// continues the Galerkin mode (MAC ≈ 1, same frequency), of kind `loses`.
+// Protects the quasi-static limit of docs/model.md §8: with J1/1000 the complete {sym1; w1}
+// critical speed agrees with the Galerkin one (tests/reference: 6.29109 m/s) to 0.02 %, on
+// the branch that continues the Galerkin mode (MAC ≈ 1, same frequency), of kind `loses`.
 #[test]
 fn quasi_static_twist_limit_agrees_with_galerkin() {
     let case = cs2_d3();
-    let g = galerkin(&case, true);
-    assert!((g.wind / 6.291088226077216 - 1.0).abs() < 1e-6);
-    let c = critical_speed(&case, &g, &options(&case, true, 1e-3)).expect("complete");
+    let g = galerkin(&case, Circulatory::Kept);
+    assert!((g.wind - 6.29109).abs() < 1e-5, "{}", g.wind);
+    let c = critical_speed(&case, &g, &options(&case, Circulatory::Kept, 1e-3)).expect("complete");
     assert_eq!(c.kind, CrossingKind::Loses);
     assert!(
         c.relative_difference.abs() < 2e-4,
@@ -50,23 +60,15 @@ fn quasi_static_twist_limit_agrees_with_galerkin() {
     assert!(c.eigenvalue.re.abs() < 1e-9);
 }
 
-// Protects the H-neglected comparison: with the circulatory terms dropped in both models the
-// critical speeds agree within 0.01 % (issue 6). SPEC §8 says 1e-5: that figure comes out
-// only without tangential damping (c_u = 0), which the second half checks.
+// Protects the H-neglected comparison of docs/model.md §8: with the circulatory terms dropped
+// in both models (and no damping of the tangential motion, c_u = 0) the critical speeds agree
+// to 1e-5.
 #[test]
 fn circulatory_terms_neglected_agree_with_galerkin() {
     let case = cs2_d3();
-    let g = galerkin(&case, false);
-    assert!((g.wind / 6.400618928144585 - 1.0).abs() < 1e-6);
-    let spec = critical_speed(&case, &g, &options(&case, false, 1.0)).expect("complete");
-    assert!(
-        spec.relative_difference.abs() < 1e-4,
-        "{}",
-        spec.relative_difference
-    );
-    let mut undamped_axial = options(&case, false, 1.0);
-    undamped_axial.axial_damping = false;
-    let c = critical_speed(&case, &g, &undamped_axial).expect("complete");
+    let g = galerkin(&case, Circulatory::Neglected);
+    let c =
+        critical_speed(&case, &g, &options(&case, Circulatory::Neglected, 1.0)).expect("complete");
     assert!(
         c.relative_difference.abs() < 1e-5,
         "{}",
@@ -74,58 +76,75 @@ fn circulatory_terms_neglected_agree_with_galerkin() {
     );
 }
 
-// Protects the finding of SPEC §8 with the default J1 (1.5e-2 GJ m / T0 = 8.185e-5 kg m for
-// d0 = 3 m): twist inertia raises the critical speed above the Galerkin one. The measured
-// difference is +3.66 % (6.52103 m/s), not SPEC's +2.3 %: see the next test for where 2.3 %
-// comes from.
+// Protects the finding of docs/model.md §8 against the independent value of tests/reference
+// (6.43814 m/s, J1 = 1.686e-4 kg m, c_u = 0): twist inertia raises the critical speed of
+// CS2-like at d0 = 3 m by 2.34 % over the Galerkin 6.29109 m/s; agreement to the reference's
+// last printed digit.
 #[test]
-fn default_polar_inertia_raises_the_critical_speed() {
+fn the_papers_polar_inertia_raises_the_critical_speed_as_the_reference_says() {
     let case = cs2_d3();
-    let g = galerkin(&case, true);
-    let c = critical_speed(&case, &g, &options(&case, true, 1.0)).expect("complete");
+    assert_eq!(case.cable.polar_inertia, Some(1.686e-4));
+    let g = galerkin(&case, Circulatory::Kept);
+    let c = critical_speed(&case, &g, &options(&case, Circulatory::Kept, 1.0)).expect("complete");
+    assert!((c.wind - 6.43814).abs() < 1e-5, "{}", c.wind);
     assert!(
-        c.relative_difference > 0.01 && c.relative_difference < 0.05,
-        "{c:?}"
+        (c.relative_difference - 0.0234).abs() < 5e-4,
+        "{}",
+        c.relative_difference
     );
     assert!(c.galerkin_mac > 0.99);
-    assert!((c.polar_inertia / 8.1848e-5 - 1.0).abs() < 1e-4);
 }
 
-// Protects the pipeline against the independent reference (shared/reference/README.md:
-// 6.43814 m/s): it comes out, to its printed digits, with the sample cable's J1 = 1.686e-4 kg m
-// and no tangential damping, which is evidently how the reference was computed.
+// Protects the assumed polar inertia of docs/model.md §8: without `polar_inertia` the cable's
+// J1 is m D²/8 (a solid circular section), marked as assumed; given, it is taken as it is.
 #[test]
-fn reference_figure_comes_out_with_the_references_settings() {
-    let case = cs2_d3();
-    let g = galerkin(&case, true);
-    let mut o = options(&case, true, 1.0);
-    o.polar_inertia = 1.686e-4;
-    o.axial_damping = false;
-    let c = critical_speed(&case, &g, &o).expect("complete");
-    assert!((c.wind / 6.43814 - 1.0).abs() < 1e-5, "{}", c.wind);
+fn polar_inertia_is_assumed_as_a_solid_section_when_absent() {
+    let mut case = cs2_d3();
+    let given = case.cable.polar_inertia();
+    assert_eq!((given.value, given.assumed), (1.686e-4, false));
+    case.cable.polar_inertia = None;
+    let assumed = case.cable.polar_inertia();
+    assert!(assumed.assumed);
+    assert_eq!(assumed.value, 2.0 * 0.0281 * 0.0281 / 8.0);
+    assert_eq!(
+        CriticalOptions::for_case(&case).polar_inertia,
+        assumed.value
+    );
 }
 
-// Protects grid convergence of the critical speed: a coarse grid and the default one agree
-// to 1e-6 (the default grid's own refinement changes it by about 3e-10, see the report).
+// Protects grid convergence of the critical speed: a coarse grid, the default one and its
+// refinement; the coarse one agrees with the default to 1e-6, the refinement changes the
+// default's by less than 1e-8 (the bracket's width).
 #[test]
 fn critical_speed_converges_with_the_grid() {
     let case = cs2_d3();
-    let g = galerkin(&case, true);
-    let fine = options(&case, true, 1e-3);
+    let g = galerkin(&case, Circulatory::Kept);
+    let default = options(&case, Circulatory::Kept, 1.0);
     let coarse = CriticalOptions {
         grid: Grid {
             first_element: 0.25,
             growth: 1.5,
             max_element: 1.0 / 64.0,
         },
-        ..fine
+        ..default
     };
-    let [a, b] = [coarse, fine].map(|o| critical_speed(&case, &g, &o).expect("complete"));
-    assert!(a.dofs < b.dofs);
+    let refined = CriticalOptions {
+        grid: default.grid.refined(),
+        ..default
+    };
+    let [a, b, c] =
+        [coarse, default, refined].map(|o| critical_speed(&case, &g, &o).expect("complete"));
+    assert!(a.dofs < b.dofs && b.dofs < c.dofs);
     assert!(
         (a.wind / b.wind - 1.0).abs() < 1e-6,
         "{} vs {}",
         a.wind,
+        b.wind
+    );
+    assert!(
+        (c.wind / b.wind - 1.0).abs() < 1e-8,
+        "{} vs {}",
+        c.wind,
         b.wind
     );
 }
@@ -144,7 +163,7 @@ fn dense_spectrum(case: &Case, wind: f64, o: &CriticalOptions) -> Vec<nalgebra::
         k: dense(&fe.k),
         h: dense(&fe.h),
     };
-    gallop_model::stability::eigenvalues(&m, true)
+    gallop_model::stability::eigenvalues(&m, Circulatory::Kept)
         .expect("dense spectrum")
         .values
 }
@@ -157,8 +176,8 @@ fn dense_spectrum(case: &Case, wind: f64, o: &CriticalOptions) -> Vec<nalgebra::
 #[test]
 fn mesh_modes_are_never_reported_and_the_followed_eigenvalue_is_in_the_dense_spectrum() {
     let case = cs2_d3();
-    let g = galerkin(&case, true);
-    let mut o = options(&case, true, 1.0);
+    let g = galerkin(&case, Circulatory::Kept);
+    let mut o = options(&case, Circulatory::Kept, 1.0);
     o.grid = Grid {
         first_element: 1.0,
         growth: 2.0,

@@ -1,5 +1,5 @@
 //! Exact closed-form integrals of quasi-polynomials over the span `x ∈ [−h, h]`
-//! (DESIGN.md "One way the exact integrals can work", SPEC §6 hazards).
+//! (the hazards of docs/model.md §6).
 //!
 //! 1. Every term anchored at the right end is reflected (`x → −x`, exact), so all
 //!    exponentials decay from the left end and equal terms of mirrored functions cancel

@@ -1,4 +1,4 @@
-//! The `symbolic` and `integrate` stages (DESIGN.md): exact coefficient polynomials over
+//! The `symbolic` and `integrate` stages: exact coefficient polynomials over
 //! atoms ([`poly`]), quasi-polynomials in the centred coordinate ([`quasi`]) and their exact
 //! integrals over the span ([`integrate`]).
 

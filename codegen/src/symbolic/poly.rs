@@ -1,6 +1,7 @@
-//! Exact coefficient algebra of the generator (DESIGN.md "Exact until emission"): Laurent
-//! polynomials with rational coefficients over interned *atoms* — runtime parameters, `pi`,
-//! and transcendental functions of polynomials (`cos(b/2)`, `exp(−q l)`, `sqrt(EI/GJ)`, …).
+//! Exact coefficient algebra of the generator, exact until emission (nothing is rounded
+//! before the emitter writes `f64` literals): Laurent polynomials with rational coefficients
+//! over interned *atoms* — runtime parameters, `pi`, and transcendental functions of
+//! polynomials (`cos(b/2)`, `exp(−q l)`, `sqrt(EI/GJ)`, …).
 //!
 //! Atoms are hash-consed in an [`Atoms`] table, so two equal expressions are one atom, and
 //! the emitter evaluates each distinct atom once per kernel call (the `cse` stage).
@@ -376,7 +377,7 @@ impl Atoms {
         Poly::atom(self.intern(Atom::Func(Func::Sqrt, arg.clone())))
     }
 
-    /// `(cos y, sin y)` with the `pi` part of `y` handled exactly (SPEC §6: `sin(n pi) = 0`,
+    /// `(cos y, sin y)` with the `pi` part of `y` handled exactly (docs/model.md §6: `sin(n pi) = 0`,
     /// `cos(n pi) = (−1)^n`, `cos(k pi/2)`, `sin(k pi/2)` for integer `k`).
     pub fn cos_sin(&mut self, y: &Poly) -> (Poly, Poly) {
         let pi = self.pi();

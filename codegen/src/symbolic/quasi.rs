@@ -1,5 +1,5 @@
 //! Quasi-polynomials in the centred coordinate `x = s − l/2 ∈ [−h, h]`, `h = l/2`
-//! (DESIGN.md, SPEC §6): sums of `c · x^p · e^{r (x − x0)} · trig(ω x)` with `trig` one of
+//! (docs/model.md §6): sums of `c · x^p · e^{r (x − x0)} · trig(ω x)` with `trig` one of
 //! `1`, `cos`, `sin`, rates `r` and frequencies `ω` exact polynomials, and the exponential
 //! anchored at the end it decays from (`x0 = −h` for `r < 0`, `x0 = +h` for `r > 0`), so it
 //! never exceeds 1 on the span. Closed under sum, product and derivative; [`mod@super::integrate`]

@@ -1,6 +1,6 @@
 //! State matrix, eigenvalues and eigenvectors (SPEC §7).
 
-use super::StabilityError;
+use super::{Circulatory, StabilityError};
 use crate::assembler::Matrices;
 use nalgebra::allocator::Allocator;
 use nalgebra::{
@@ -134,26 +134,26 @@ fn check_finite(name: &'static str, matrix: &DMatrix<f64>) -> Result<(), Stabili
 }
 
 /// The state matrix of SPEC §7 for `x = (q, q̇)` (1/s units on the `q̇` rows):
-/// `A = [[0, I], [−M⁻¹(K + H), −M⁻¹ C]]`, or with `H` dropped when `with_circulatory` is
-/// false ("circulatory matrix neglected").
+/// `A = [[0, I], [−M⁻¹(K + H), −M⁻¹ C]]`, or with `H` dropped when `circulatory` is
+/// [`Circulatory::Neglected`].
 ///
 /// `M` is factorised by LU with partial pivoting; it counts as singular when its smallest
 /// pivot is below `n · eps` times its largest (error [`StabilityError::SingularMassMatrix`]).
 pub fn state_matrix(
     matrices: &Matrices,
-    with_circulatory: bool,
+    circulatory: Circulatory,
 ) -> Result<DMatrix<f64>, StabilityError> {
     let n = check_matrices(matrices)?;
     macro_rules! copied_static {
         ($n:literal, $s:literal) => {{
-            let a = static_state_matrix::<$n, $s>(matrices, with_circulatory)?;
+            let a = static_state_matrix::<$n, $s>(matrices, circulatory)?;
             Ok(DMatrix::from_fn($s, $s, |i, j| a[(i, j)]))
         }};
     }
     by_static_dimension!(
         n,
         copied_static,
-        dynamic_state_matrix(matrices, n, with_circulatory)
+        dynamic_state_matrix(matrices, n, circulatory)
     )
 }
 
@@ -161,9 +161,9 @@ pub fn state_matrix(
 fn dynamic_state_matrix(
     matrices: &Matrices,
     n: usize,
-    with_circulatory: bool,
+    circulatory: Circulatory,
 ) -> Result<DMatrix<f64>, StabilityError> {
-    let stiffness = if with_circulatory {
+    let stiffness = if circulatory.is_kept() {
         &matrices.k + &matrices.h
     } else {
         matrices.k.clone()
@@ -184,7 +184,7 @@ fn dynamic_state_matrix(
 /// `matrices` ([`check_matrices`]) and that they are `N × N`.
 fn static_state_matrix<const N: usize, const S: usize>(
     matrices: &Matrices,
-    with_circulatory: bool,
+    circulatory: Circulatory,
 ) -> Result<SMatrix<f64, S, S>, StabilityError>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
@@ -194,7 +194,7 @@ where
     let mut rhs = SMatrix::<f64, N, S>::zeros();
     for j in 0..N {
         for i in 0..N {
-            let stiffness = if with_circulatory {
+            let stiffness = if circulatory.is_kept() {
                 matrices.k[(i, j)] + matrices.h[(i, j)]
             } else {
                 matrices.k[(i, j)]
@@ -245,10 +245,10 @@ fn solve_mass(mass: &DMatrix<f64>, mut rhs: DMatrix<f64>) -> Result<DMatrix<f64>
 /// part (1/s).
 pub fn eigenvalues(
     matrices: &Matrices,
-    with_circulatory: bool,
+    circulatory: Circulatory,
 ) -> Result<Eigenvalues, StabilityError> {
     let mut values = Vec::with_capacity(2 * matrices.dim());
-    spectrum_into(matrices, with_circulatory, &mut values)?;
+    spectrum_into(matrices, circulatory, &mut values)?;
     Ok(Eigenvalues { values })
 }
 
@@ -259,19 +259,19 @@ pub fn eigenvalues(
 /// heap-based path.
 pub fn spectrum_into(
     matrices: &Matrices,
-    with_circulatory: bool,
+    circulatory: Circulatory,
     values: &mut Vec<Complex<f64>>,
 ) -> Result<(), StabilityError> {
     let n = check_matrices(matrices)?;
     macro_rules! on_stack {
         ($n:literal, $s:literal) => {{
-            let a = static_state_matrix::<$n, $s>(matrices, with_circulatory)?;
+            let a = static_state_matrix::<$n, $s>(matrices, circulatory)?;
             check_finite_static("A", &a)?;
             static_schur_eigenvalues(a, values)
         }};
     }
     by_static_dimension!(n, on_stack, {
-        let a = dynamic_state_matrix(matrices, n, with_circulatory)?;
+        let a = dynamic_state_matrix(matrices, n, circulatory)?;
         check_finite("A", &a)?;
         dynamic_schur_eigenvalues(&a, values)
     })?;
@@ -555,9 +555,9 @@ mod tests {
     }
 
     /// The spectrum by the heap-based path only (the code before the static paths).
-    fn dynamic_spectrum(matrices: &Matrices, with_circulatory: bool) -> Vec<Complex<f64>> {
+    fn dynamic_spectrum(matrices: &Matrices, circulatory: Circulatory) -> Vec<Complex<f64>> {
         let n = check_matrices(matrices).expect("valid matrices");
-        let a = dynamic_state_matrix(matrices, n, with_circulatory).expect("state matrix");
+        let a = dynamic_state_matrix(matrices, n, circulatory).expect("state matrix");
         let mut values = Vec::new();
         dynamic_schur_eigenvalues(&a, &mut values).expect("spectrum");
         sort_spectrum(&mut values);
@@ -579,7 +579,7 @@ mod tests {
         for n in STATIC_DIMENSIONS {
             for _ in 0..20 {
                 let matrices = random_matrices(n, &mut rng);
-                for with_h in [true, false] {
+                for with_h in Circulatory::BOTH {
                     let fast = state_matrix(&matrices, with_h).expect("state matrix");
                     let slow = dynamic_state_matrix(&matrices, n, with_h).expect("state matrix");
                     assert_eq!(fast, slow, "state matrix, n = {n}");
@@ -603,11 +603,11 @@ mod tests {
         }
         let mut values = Vec::new();
         assert!(matches!(
-            spectrum_into(&matrices, true, &mut values),
+            spectrum_into(&matrices, Circulatory::Kept, &mut values),
             Err(StabilityError::SingularMassMatrix)
         ));
         assert!(matches!(
-            dynamic_state_matrix(&matrices, 3, true),
+            dynamic_state_matrix(&matrices, 3, Circulatory::Kept),
             Err(StabilityError::SingularMassMatrix)
         ));
     }
@@ -618,8 +618,11 @@ mod tests {
     fn sizes_beyond_the_static_ones_take_the_dynamic_path() {
         let matrices = random_matrices(9, &mut ChaCha8Rng::seed_from_u64(9));
         let mut values = Vec::new();
-        spectrum_into(&matrices, true, &mut values).expect("spectrum");
+        spectrum_into(&matrices, Circulatory::Kept, &mut values).expect("spectrum");
         assert_eq!(values.len(), 18);
-        assert_eq!(bits(&values), bits(&dynamic_spectrum(&matrices, true)));
+        assert_eq!(
+            bits(&values),
+            bits(&dynamic_spectrum(&matrices, Circulatory::Kept))
+        );
     }
 }

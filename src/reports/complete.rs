@@ -1,12 +1,16 @@
-//! The JSON document of `gallop complete` and of `analyse`'s `complete.json` (SPEC §8, issue 6).
-//! Key names are a contract with scripts outside the project: add to them, never rename or
-//! drop. Lengths are in m, angles in rad, frequencies in rad/s, wind speeds in m/s.
+//! `gallop complete` and `analyse`'s `complete.json` (docs/cli.md, docs/model.md §8): the
+//! complete model against the reduced one. Lengths are in m, angles in rad, frequencies in
+//! rad/s, wind speeds in m/s.
 
-use crate::report::SectionReport;
+use super::SectionReport;
+use crate::assemblers::AssemblerKind;
+use gallop_complete::study::{CompleteStudy, LoadSource, Run, Setting};
 use gallop_complete::{
     Agreement, BoundaryLayer, CompleteCritical, CriticalModeShape, ModeShape, NormalModes, Profile,
     StaticConvergence,
 };
+use gallop_model::Case;
+use gallop_model::stability::{Circulatory, CrossingKind};
 use serde::Serialize;
 
 /// Fields along the span (SPEC §8 `static` and mode shapes): `s` (m), `w` (m), `theta` (rad),
@@ -90,7 +94,7 @@ pub struct StaticReport {
     pub load: f64,
     /// Where the load comes from: `drag` (the case's drag at the wind speed), `given`
     /// (`--load`) or `unit` (1 N/m, because the drag is zero at this wind speed).
-    pub load_source: &'static str,
+    pub load_source: LoadSource,
     /// The complete model at its mesh nodes.
     pub complete: ProfileReport,
     /// The reduced model at the same abscissae.
@@ -171,7 +175,7 @@ impl From<&NormalModes> for ModesReport {
 pub struct CompleteRunReport {
     /// `default` (the case's `J1`), `quasi_static` (`J1/1000`) or `no_circulatory` (`H`
     /// neglected in both models, the case's `J1`).
-    pub setting: &'static str,
+    pub setting: Setting,
     /// Polar inertia `J1` used (kg m).
     pub polar_inertia: f64,
     /// Whether the twist terms `c2th`, `c3th` (`H`) are kept.
@@ -184,7 +188,7 @@ pub struct CompleteRunReport {
     /// computed (no Galerkin point) or the computation failed (`error`).
     pub wind: Option<f64>,
     /// `loses` or `regains`.
-    pub kind: Option<&'static str>,
+    pub kind: Option<CrossingKind>,
     /// `|Im lambda|` there (rad/s).
     pub frequency: Option<f64>,
     /// `wind / galerkin_wind − 1` (-).
@@ -202,31 +206,31 @@ pub struct CompleteRunReport {
 }
 
 impl CompleteRunReport {
-    /// The report of one computation: `galerkin` the continued point (wind, frequency), if
-    /// any, and its outcome.
-    pub fn new(
-        setting: &'static str,
-        polar_inertia: f64,
-        with_circulatory: bool,
-        galerkin: Option<(f64, f64)>,
-        outcome: Result<&CompleteCritical, String>,
-    ) -> Self {
-        let ok = outcome.as_ref().ok();
+    /// The report of one computation.
+    pub fn new(run: &Run) -> Self {
+        let ok = run.ok();
+        let error = match &run.outcome {
+            Some(Ok(_)) => None,
+            Some(Err(e)) => Some(e.clone()),
+            None => {
+                Some("the Galerkin analysis never loses stability on the case's wind grid".into())
+            }
+        };
         Self {
-            setting,
-            polar_inertia,
-            with_circulatory,
-            galerkin_wind: galerkin.map(|g| g.0),
-            galerkin_frequency: galerkin.map(|g| g.1),
+            setting: run.setting,
+            polar_inertia: run.polar_inertia,
+            with_circulatory: run.circulatory == Circulatory::Kept,
+            galerkin_wind: run.galerkin.as_ref().map(|g| g.wind),
+            galerkin_frequency: run.galerkin.as_ref().map(|g| g.frequency),
             wind: ok.map(|c| c.wind),
-            kind: ok.map(|c| c.kind.as_str()),
+            kind: ok.map(|c| c.kind),
             frequency: ok.map(|c| c.frequency),
             relative_difference: ok.map(|c| c.relative_difference),
             galerkin_mac: ok.map(|c| c.galerkin_mac),
             nodes: ok.map(|c| c.nodes),
             dofs: ok.map(|c| c.dofs),
             evaluations: ok.map(|c| c.evaluations),
-            error: outcome.err(),
+            error,
         }
     }
 }
@@ -313,12 +317,40 @@ pub struct CriticalComparison {
     pub relative_difference_no_circulatory: Option<f64>,
     /// The case's `J1` (kg m).
     pub polar_inertia: f64,
+    /// True when the case file gives no `polar_inertia` and `J1 = m D² / 8` (a solid
+    /// circular section) was assumed.
+    pub polar_inertia_assumed: bool,
     /// `J1/1000` (kg m).
     pub polar_inertia_quasi_static: f64,
     /// The three computations in detail.
     pub runs: Vec<CompleteRunReport>,
     /// The complete critical mode with the case's `J1`, beside the Galerkin one.
     pub mode: Option<CriticalModeReport>,
+}
+
+impl CriticalComparison {
+    /// The comparison of the study's three runs.
+    fn new(study: &CompleteStudy) -> Self {
+        let [default, quasi, no_h] = &study.runs;
+        let galerkin = |r: &Run| r.galerkin.as_ref().map(|g| g.wind);
+        let wind = |r: &Run| r.ok().map(|c| c.wind);
+        let difference = |r: &Run| r.ok().map(|c| c.relative_difference);
+        CriticalComparison {
+            wind_galerkin: galerkin(default),
+            wind_complete: wind(default),
+            wind_complete_quasi_static: wind(quasi),
+            wind_galerkin_no_circulatory: galerkin(no_h),
+            wind_complete_no_circulatory: wind(no_h),
+            relative_difference: difference(default),
+            relative_difference_quasi_static: difference(quasi),
+            relative_difference_no_circulatory: difference(no_h),
+            polar_inertia: study.polar_inertia.value,
+            polar_inertia_assumed: study.polar_inertia.assumed,
+            polar_inertia_quasi_static: quasi.polar_inertia,
+            runs: study.runs.iter().map(CompleteRunReport::new).collect(),
+            mode: default.ok().map(CriticalModeReport::new),
+        }
+    }
 }
 
 /// The grid of the complete model and its convergence figures (SPEC §8).
@@ -396,7 +428,7 @@ pub struct CompleteReport {
     /// The trial set, in matrix order.
     pub trial: Vec<String>,
     /// The Galerkin assembler used.
-    pub assembler: String,
+    pub assembler: AssemblerKind,
     /// The section.
     pub section: SectionReport,
 }
@@ -412,14 +444,67 @@ fn percent(x: Option<f64>) -> String {
 }
 
 impl CompleteReport {
+    /// The report of `study` on `case`, the Galerkin side from `assembler`.
+    pub fn new(study: &CompleteStudy, case: &Case, assembler: AssemblerKind) -> Self {
+        let mut warnings = Vec::new();
+        if study.polar_inertia.assumed {
+            warnings.push(format!(
+                "the case gives no cable.polar_inertia, so J1 = m D² / 8 = {:.4e} kg m (a solid \
+                 circular section) was assumed; ice off the axis makes the real value larger",
+                study.polar_inertia.value
+            ));
+        }
+        warnings.extend(study.ratios.warnings.iter().cloned());
+        warnings.extend(study.state_warnings.iter().cloned());
+        warnings.extend(study.runs.iter().filter_map(|r| {
+            r.failure().map(|e| {
+                format!(
+                    "the complete model's critical speed ({}, J1 = {:.4e} kg m) could not be \
+                     computed: {e}",
+                    r.setting.name(),
+                    r.polar_inertia
+                )
+            })
+        }));
+        let s = &study.statics;
+        CompleteReport {
+            wind: study.wind,
+            statics: StaticReport {
+                load: s.load,
+                load_source: study.load_source,
+                complete: ProfileReport::from(&s.complete),
+                reduced: ProfileReport::from(&s.reduced),
+                agreement: AgreementReport::from(&s.agreement),
+                boundary_layer: BoundaryLayerReport::from(&s.layer),
+            },
+            modes: ModesReport::from(&study.modes),
+            critical: CriticalComparison::new(study),
+            self_adjointness_ratio: study.adjoint.ratio_sag,
+            self_adjointness_ratio_span: study.adjoint.ratio_span,
+            twist_inertia_ratio: study.ratios.ratio.clone(),
+            twist_inertia_functions: study.ratios.names.clone(),
+            warnings,
+            grid: GridReport {
+                first_element: study.grid.first_element,
+                growth: study.grid.growth,
+                max_element: study.grid.max_element,
+                boundary_layer_length: study.layer,
+                points: study.points,
+                dofs: study.dofs,
+                critical_points: study.runs[0].ok().map(|c| c.nodes),
+                critical_dofs: study.runs[0].ok().map(|c| c.dofs),
+                convergence: ConvergenceReport::from(&study.convergence),
+            },
+            trial: case.trial.names(),
+            assembler,
+            section: SectionReport::of(case),
+        }
+    }
+
     /// A readable table.
     pub fn table(&self) -> String {
         let mut out = String::new();
-        let ill = if self.section.illustrative {
-            " (illustrative section, SPEC §1)"
-        } else {
-            ""
-        };
+        let ill = self.section.illustrative_label();
         out += &format!(
             "complete model vs reduced model (SPEC §8); section {}{ill}; trial set {}\n",
             self.section.name,
@@ -454,7 +539,7 @@ impl CompleteReport {
             "static, b3 = {:.6} N/m ({}): agreement beyond {} m: w {:.2e}, theta {:.2e}, \
              kappa2 {:.2e}; boundary layer {:.4} m (sqrt(EI/T) {:.4} m)\n",
             s.load,
-            s.load_source,
+            s.load_source.name(),
             s.agreement.margin,
             s.agreement.w,
             s.agreement.theta,

@@ -1,15 +1,15 @@
-//! The sweep over a wind grid and the refinement of its crossings (SPEC §7).
+//! The sweep over a wind grid and the refinement of its crossings (docs/model.md §7).
 
 use super::eigen::{
     Eigenpair, Eigenvalues, eigenpair, eigenvalue_derivative, eigenvalues_of, spectrum_into,
 };
-use super::refine::{Sample, refine_zero};
 use super::tracking::BranchTracker;
 use super::{
-    Analysis, Complex, CrossingKind, Crossings, GROWTH_RATE_TOLERANCE, HopfPoint, StabilityError,
-    SweepPoint, TrackedEigenvalue, state_matrix,
+    Circulatory, Complex, CrossingKind, Crossings, GROWTH_RATE_TOLERANCE, HopfPoint,
+    StabilityError, SweepPoint, TrackedEigenvalue, WIND_TOLERANCE, state_matrix,
 };
 use crate::assembler::Matrices;
+use crate::solve::{self, Sample, SolveError, Tolerance};
 use nalgebra::DMatrix;
 
 /// Relative step of the central difference `dA/dU ≈ (A(U + h) − A(U − h)) / 2h`,
@@ -41,60 +41,32 @@ fn check_winds(winds: &[f64]) -> Result<(), StabilityError> {
     Ok(())
 }
 
-/// A closure giving owned matrices at a wind (m/s) turned into one filling the caller's
-/// buffer, the form the sweep and the refinement work with.
-fn filling<E, F>(mut matrices_at: F) -> impl FnMut(f64, &mut Matrices) -> Result<(), E>
-where
-    F: FnMut(f64) -> Result<Matrices, E>,
-{
-    move |wind, out| {
-        *out = matrices_at(wind)?;
-        Ok(())
-    }
-}
-
 /// The spectrum of `a`, errors tagged with `wind` (m/s).
 fn spectrum_at<E: From<StabilityError>>(a: &DMatrix<f64>, wind: f64) -> Result<Eigenvalues, E> {
     eigenvalues_of(a).map_err(|e| E::from(e.at_wind(wind)))
 }
 
 /// The eigenvalues and `max Re lambda` at each wind speed of `winds` (m/s, strictly
-/// increasing), with branch ids (SPEC §7).
+/// increasing), with branch ids (docs/model.md §7), `H` kept or neglected as `circulatory`
+/// says.
 ///
-/// `matrices_at(U)` gives the Galerkin matrices at wind `U`; it is called once per wind
-/// speed, in order. Its errors come back unchanged; this module's errors (singular `M`, …)
-/// come back as `E::from(StabilityError)` naming the wind speed.
+/// `fill(U, out)` writes the Galerkin matrices at wind `U` into `out` (which holds the previous
+/// wind's matrices, or is empty at the first call; resize it when its size differs, e.g. with
+/// [`crate::Assembler::assemble_into`] or [`crate::path::PathMatrices::matrices_at`]); it is
+/// called once per wind speed, in order. Its errors come back unchanged; this module's errors
+/// (singular `M`, …) come back as `E::from(StabilityError)` naming the wind speed.
 ///
 /// Branch tracking follows the members with `Im lambda ≥ 0` (one per complex pair, and the
 /// real eigenvalues): between consecutive winds they are matched by the assignment that
 /// minimises the total distance to each branch's linear prediction (Hungarian algorithm).
 ///
-/// A thin wrapper over [`sweep_with`], which lets the caller fill a reused buffer instead of
-/// returning fresh matrices per wind.
-pub fn sweep<E, F>(
-    winds: &[f64],
-    with_circulatory: bool,
-    matrices_at: F,
-) -> Result<Vec<SweepPoint>, E>
-where
-    E: From<StabilityError>,
-    F: FnMut(f64) -> Result<Matrices, E>,
-{
-    sweep_with(winds, with_circulatory, filling(matrices_at))
-}
-
-/// [`sweep`] with the matrices written by the caller into a buffer the sweep keeps (issue 5):
-/// `fill(U, out)` writes the Galerkin matrices at wind `U` into `out` (which holds the previous
-/// wind's matrices, or is empty at the first call; resize it when its size differs, e.g. with
-/// [`crate::Assembler::assemble_into`] or [`crate::analysis::PathMatrices::matrices_into`]).
-///
 /// Every buffer of the per-wind work (the matrices, the state matrix and its Schur form on the
 /// stack for `m + n` in [`super::STATIC_DIMENSIONS`], the spectrum, the branch tracker) is
 /// sized at the first wind and reused, so each further wind allocates only its output record:
 /// the two vectors of its [`SweepPoint`] (when `fill` allocates nothing either).
-pub fn sweep_with<E, F>(
+pub fn sweep<E, F>(
     winds: &[f64],
-    with_circulatory: bool,
+    circulatory: Circulatory,
     mut fill: F,
 ) -> Result<Vec<SweepPoint>, E>
 where
@@ -106,7 +78,7 @@ where
     let mut points = Vec::with_capacity(winds.len());
     for &wind in winds {
         fill(wind, &mut workspace.matrices)?;
-        points.push(workspace.point(wind, with_circulatory)?);
+        points.push(workspace.point(wind, circulatory)?);
     }
     Ok(points)
 }
@@ -155,10 +127,10 @@ impl SweepWorkspace {
     fn point<E: From<StabilityError>>(
         &mut self,
         wind: f64,
-        with_circulatory: bool,
+        circulatory: Circulatory,
     ) -> Result<SweepPoint, E> {
         self.reserve(self.matrices.dim());
-        spectrum_into(&self.matrices, with_circulatory, &mut self.values)
+        spectrum_into(&self.matrices, circulatory, &mut self.values)
             .map_err(|e| E::from(e.at_wind(wind)))?;
         self.upper.clear();
         self.upper
@@ -187,7 +159,7 @@ struct Detail {
 
 /// Everything needed to evaluate the spectrum away from the grid.
 struct Evaluator<'a, F> {
-    with_circulatory: bool,
+    circulatory: Circulatory,
     fill: &'a mut F,
     /// The matrices of the last evaluation, reused as the buffer `fill` writes into.
     matrices: Matrices,
@@ -202,7 +174,7 @@ impl<F> Evaluator<'_, F> {
         F: FnMut(f64, &mut Matrices) -> Result<(), E>,
     {
         (self.fill)(wind, &mut self.matrices)?;
-        state_matrix(&self.matrices, self.with_circulatory).map_err(|e| E::from(e.at_wind(wind)))
+        state_matrix(&self.matrices, self.circulatory).map_err(|e| E::from(e.at_wind(wind)))
     }
 
     /// The eigenvalue nearest `estimate` at `wind`, with eigenvectors and `dlambda/dU`.
@@ -230,7 +202,7 @@ impl<F> Evaluator<'_, F> {
         let spectrum = spectrum_at::<E>(&a, wind)?;
         let leading = spectrum.leading().unwrap_or_default();
         let mut sample = self.sample_at(wind, &a, leading, spectrum.max_re())?;
-        sample.g = spectrum.max_re();
+        sample.value = spectrum.max_re();
         sample.slope = None;
         Ok(sample)
     }
@@ -245,10 +217,10 @@ impl<F> Evaluator<'_, F> {
         let spectrum = spectrum_at::<E>(&a, wind)?;
         let leading = spectrum.leading().unwrap_or_default();
         Ok(Sample {
-            wind,
-            g: spectrum.max_re(),
+            x: wind,
+            value: spectrum.max_re(),
             slope: None,
-            scale: leading.norm(),
+            value_tolerance: growth_rate_tolerance(leading.norm()),
             data: Detail {
                 lambda: leading,
                 max_re: spectrum.max_re(),
@@ -279,10 +251,10 @@ impl<F> Evaluator<'_, F> {
         let da = self.derivative_of_state_matrix(wind)?;
         let dlambda = eigenvalue_derivative(&pair, &da);
         Ok(Sample {
-            wind,
-            g: pair.value.re,
+            x: wind,
+            value: pair.value.re,
             slope: dlambda.map(|d| d.re),
-            scale: pair.value.norm(),
+            value_tolerance: growth_rate_tolerance(pair.value.norm()),
             data: Detail {
                 lambda: pair.value,
                 max_re,
@@ -307,10 +279,10 @@ impl<F> Evaluator<'_, F> {
 /// A grid sample of one branch (no eigenvectors yet).
 fn grid_sample(wind: f64, lambda: Complex<f64>, max_re: f64) -> Sample<Detail> {
     Sample {
-        wind,
-        g: lambda.re,
+        x: wind,
+        value: lambda.re,
         slope: None,
-        scale: lambda.norm(),
+        value_tolerance: growth_rate_tolerance(lambda.norm()),
         data: Detail {
             lambda,
             max_re,
@@ -321,10 +293,10 @@ fn grid_sample(wind: f64, lambda: Complex<f64>, max_re: f64) -> Sample<Detail> {
 
 /// The branch's value at `wind`, linearly interpolated between the bracket ends.
 fn interpolate(wind: f64, a: &Sample<Detail>, b: &Sample<Detail>) -> Complex<f64> {
-    if a.wind == b.wind {
+    if a.x == b.x {
         return a.data.lambda;
     }
-    let t = (wind - a.wind) / (b.wind - a.wind);
+    let t = (wind - a.x) / (b.x - a.x);
     a.data.lambda + (b.data.lambda - a.data.lambda) * t
 }
 
@@ -341,7 +313,7 @@ where
 {
     let sample = match sample.data.pair {
         Some(_) => sample,
-        None => evaluator.near(sample.wind, sample.data.lambda)?,
+        None => evaluator.near(sample.x, sample.data.lambda)?,
     };
     let Detail {
         lambda,
@@ -352,12 +324,12 @@ where
         return Err(StabilityError::NoConvergence {
             what: "eigenvector computation at a refined crossing",
         }
-        .at_wind(sample.wind)
+        .at_wind(sample.x)
         .into());
     };
     let dofs = pair.right.len() / 2;
     Ok(HopfPoint {
-        wind: sample.wind,
+        wind: sample.x,
         kind,
         frequency: lambda.im.abs(),
         eigenvalue: lambda,
@@ -402,7 +374,7 @@ where
             };
             let low = grid_sample(before.wind, previous.value, before.max_re);
             let high = grid_sample(after.wind, member.value, after.max_re);
-            let refined = refine_zero(low, high, |wind, a, b| {
+            let refined = refine_crossing(low, high, |wind, a, b| {
                 evaluator.near(wind, interpolate(wind, a, b))
             })?;
             found.push(hopf_point(refined, kind, Some(member.branch), evaluator)?);
@@ -451,15 +423,15 @@ where
         }
         let low = evaluator.max_re(before.wind)?;
         let high = evaluator.max_re(after.wind)?;
-        let refined = refine_zero(low, high, |wind, _, _| evaluator.max_re(wind))?;
-        let leading = evaluator.leading(refined.wind)?;
+        let refined = refine_crossing(low, high, |wind, _, _| evaluator.max_re(wind))?;
+        let leading = evaluator.leading(refined.x)?;
         critical.push(hopf_point(leading, kind, None, evaluator)?);
     }
     Ok(critical)
 }
 
-/// The refined crossings of a sweep made by [`sweep`] with the same `with_circulatory` and
-/// `matrices_at` (SPEC §7): `critical`, the zeros of `max Re lambda(U)` (kind `loses` − to +,
+/// The refined crossings of a sweep made by [`sweep`] with the same `circulatory` and `fill`
+/// (docs/model.md §7): `critical`, the zeros of `max Re lambda(U)` (kind `loses` − to +,
 /// `regains` + to −), and `branches`, every crossing of `Re lambda = 0` by a tracked complex
 /// pair, even while another branch is unstable.
 ///
@@ -467,7 +439,7 @@ where
 /// `1e-8 U` and `|Re lambda| ≤ 1e-10 max(1, |lambda|)` (1/s) at the returned wind: Newton on
 /// `Re lambda` of the tracked branch with `dlambda/dU = y^H (dA/dU) x / (y^H x)` (left and
 /// right eigenvectors by inverse iteration, `dA/dU` by a central difference, so three calls of
-/// `matrices_at` per step), safeguarded by bisection. A critical point is the branch crossing
+/// `fill` per step), safeguarded by bisection. A critical point is the branch crossing
 /// in its bracket where `max Re lambda` vanishes; where there is none (e.g. a real eigenvalue
 /// crosses zero, a divergence), `max Re lambda` itself is refined by secant and bisection.
 /// The sweep is not repeated: only refinement points are evaluated.
@@ -476,21 +448,7 @@ where
 /// grid winds) are not seen by `critical`; refine the grid to find them.
 pub fn critical_speeds<E, F>(
     sweep: &[SweepPoint],
-    with_circulatory: bool,
-    matrices_at: F,
-) -> Result<Crossings, E>
-where
-    E: From<StabilityError>,
-    F: FnMut(f64) -> Result<Matrices, E>,
-{
-    critical_speeds_with(sweep, with_circulatory, filling(matrices_at))
-}
-
-/// [`critical_speeds`] with the matrices written by the caller into a reused buffer:
-/// `fill(U, out)` as in [`sweep_with`].
-pub fn critical_speeds_with<E, F>(
-    sweep: &[SweepPoint],
-    with_circulatory: bool,
+    circulatory: Circulatory,
     mut fill: F,
 ) -> Result<Crossings, E>
 where
@@ -498,7 +456,7 @@ where
     F: FnMut(f64, &mut Matrices) -> Result<(), E>,
 {
     let mut evaluator = Evaluator {
-        with_circulatory,
+        circulatory,
         fill: &mut fill,
         matrices: Matrices::zeros(0),
     };
@@ -507,29 +465,42 @@ where
     Ok(Crossings { critical, branches })
 }
 
-/// The whole analysis of SPEC §7 on the wind grid `winds` (m/s): [`sweep`] then
-/// [`critical_speeds`], with `H` kept or dropped (`with_circulatory`).
-pub fn analyse<E, F>(winds: &[f64], with_circulatory: bool, matrices_at: F) -> Result<Analysis, E>
-where
-    E: From<StabilityError>,
-    F: FnMut(f64) -> Result<Matrices, E>,
-{
-    analyse_with(winds, with_circulatory, filling(matrices_at))
+/// `|Re lambda|` (1/s) accepted at a refined crossing of an eigenvalue of modulus `modulus`
+/// (1/s): [`GROWTH_RATE_TOLERANCE`] below 1/s, relative above (docs/model.md §7).
+fn growth_rate_tolerance(modulus: f64) -> f64 {
+    GROWTH_RATE_TOLERANCE * modulus.max(1.0)
 }
 
-/// [`analyse`] with the matrices written by the caller into a reused buffer: `fill(U, out)` as
-/// in [`sweep_with`]; [`sweep_with`] then [`critical_speeds_with`].
-pub fn analyse_with<E, F>(winds: &[f64], with_circulatory: bool, mut fill: F) -> Result<Analysis, E>
+/// A failure inside a refinement: the caller's `fill`, or the solver.
+enum Failure<E> {
+    Caller(E),
+    Solve(SolveError),
+}
+
+impl<E> From<SolveError> for Failure<E> {
+    fn from(e: SolveError) -> Self {
+        Failure::Solve(e)
+    }
+}
+
+/// The zero of `Re lambda` (or `max Re lambda`) between two samples of opposite sign, to the
+/// tolerances of docs/model.md §7: the bracket below `1e-8 U`, `|Re lambda|` below
+/// [`growth_rate_tolerance`], by [`crate::solve::refine`].
+fn refine_crossing<E, F>(
+    low: Sample<Detail>,
+    high: Sample<Detail>,
+    mut evaluate: F,
+) -> Result<Sample<Detail>, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+    F: FnMut(f64, &Sample<Detail>, &Sample<Detail>) -> Result<Sample<Detail>, E>,
 {
-    let points = sweep_with(winds, with_circulatory, &mut fill)?;
-    let crossings = critical_speeds_with(&points, with_circulatory, &mut fill)?;
-    Ok(Analysis {
-        with_circulatory,
-        sweep: points,
-        critical: crossings.critical,
-        branches: crossings.branches,
+    let tolerance = Tolerance::relative(WIND_TOLERANCE, 1e-6);
+    solve::refine(low, high, None, tolerance, |x, a, b| {
+        evaluate(x, a, b).map_err(Failure::Caller)
+    })
+    .map_err(|failure| match failure {
+        Failure::Caller(e) => e,
+        Failure::Solve(e) => E::from(StabilityError::refinement(e)),
     })
 }

@@ -1,0 +1,421 @@
+//! The scalar solvers of `gallop-model`: every root of one real variable the model finds goes
+//! through this module (the prestress, the Irvine roots, the landing of a wind on the
+//! equilibrium path, the turning points of the path, the critical wind speeds, the complete
+//! model's crossings).
+//!
+//! One algorithm serves them all, [`refine`]: a root of a continuous `g` on a bracket whose
+//! ends have values of opposite sign, by Newton's method from the better end where a slope is
+//! known and the secant through both ends where it is not, safeguarded by bisection. Each step
+//! keeps a bracket, so the method converges whenever `g` is continuous; it is as fast as
+//! Newton's method (or the secant) near a simple root. [`bracket_increasing`] finds a bracket
+//! of an increasing function from a guess, and [`newton`] is the plain, unsafeguarded Newton
+//! iteration for the few places where no bracket exists (a point already on a root, to be
+//! polished).
+//!
+//! Every evaluation is a [`Sample`]: the abscissa, the value, the slope if known, and the data
+//! the caller wants back at the root (eigenvectors, a corrected path point), so that nothing is
+//! evaluated twice.
+
+use thiserror::Error;
+
+/// One evaluation of `g` at `x`, with its slope `dg/dx` if known and the caller's data `P`.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sample<P> {
+    /// The abscissa.
+    pub x: f64,
+    /// `g(x)`.
+    pub value: f64,
+    /// `dg/dx` at `x`, if known (a Newton step is then taken from this sample).
+    pub slope: Option<f64>,
+    /// Largest `|g|` accepted at a root returned as this sample (`f64::INFINITY`: any value,
+    /// the bracket width alone decides).
+    pub value_tolerance: f64,
+    /// What the caller computed along with `g`.
+    pub data: P,
+}
+
+impl Sample<()> {
+    /// A sample without data, any value accepted at a root.
+    pub fn plain(x: f64, value: f64, slope: Option<f64>) -> Self {
+        Sample {
+            x,
+            value,
+            slope,
+            value_tolerance: f64::INFINITY,
+            data: (),
+        }
+    }
+}
+
+impl<P> Sample<P> {
+    fn is_positive(&self) -> bool {
+        self.value > 0.0
+    }
+
+    fn is_small_enough(&self) -> bool {
+        self.value.abs() <= self.value_tolerance
+    }
+}
+
+/// When [`refine`] stops: the bracket narrower than `relative · max(|a|, |b|, floor)` and the
+/// best end's `|g|` within its [`Sample::value_tolerance`], or an exact zero, or no double left
+/// strictly inside the bracket.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Tolerance {
+    /// Width of the final bracket relative to the larger `|x|` of its ends.
+    pub relative: f64,
+    /// Smallest `|x|` the relative width refers to (so a root at 0 is reached).
+    pub floor: f64,
+    /// Most evaluations of `g` before [`SolveError::NoConvergence`].
+    pub max_evaluations: usize,
+}
+
+impl Tolerance {
+    /// To full double precision: the bracket down to about 2 ulp of the root (or to adjacent
+    /// doubles), at most 200 evaluations.
+    pub const FULL: Tolerance = Tolerance {
+        relative: 2.0 * f64::EPSILON,
+        floor: f64::MIN_POSITIVE,
+        max_evaluations: 200,
+    };
+
+    /// A bracket below `relative · max(|x|, floor)`, at most 100 evaluations (bisection alone
+    /// needs about 30 to go from a grid step to `1e-8` of it).
+    pub fn relative(relative: f64, floor: f64) -> Tolerance {
+        Tolerance {
+            relative,
+            floor,
+            max_evaluations: 100,
+        }
+    }
+
+    fn width(&self, a: f64, b: f64) -> f64 {
+        self.relative * a.abs().max(b.abs()).max(self.floor)
+    }
+}
+
+/// Why a solver stopped without a root.
+#[derive(Debug, Clone, Copy, PartialEq, Error)]
+#[non_exhaustive]
+pub enum SolveError {
+    /// The ends given do not have values of opposite sign (or one is not finite).
+    #[error("the values at {lo} and {hi} do not bracket a root")]
+    NotBracketed {
+        /// Lower end.
+        lo: f64,
+        /// Upper end.
+        hi: f64,
+    },
+    /// The evaluations ran out before the tolerance was met.
+    #[error("no convergence between {lo} and {hi} within {evaluations} evaluations")]
+    NoConvergence {
+        /// Lower end of the last bracket.
+        lo: f64,
+        /// Upper end of the last bracket.
+        hi: f64,
+        /// Evaluations made.
+        evaluations: usize,
+    },
+}
+
+/// A root of `g` between the samples `low` and `high`, whose values have opposite signs
+/// ("positive" meaning `g > 0`; an end with `g = 0` is returned at once), as the best sample
+/// once [`Tolerance`] is met.
+///
+/// `guess`, when strictly inside the bracket, is evaluated first (a warm start). Then each step
+/// takes Newton from the end with the smaller `|g|` if it has a slope, else the secant through
+/// both ends; when that point is closer than a quarter of the tolerance to the end it starts
+/// from, it is pushed to that distance toward the other end (so the next bracket straddles the
+/// root tightly, as in Brent's method); it bisects when the point is not strictly inside the
+/// bracket or when the bracket did not halve over the last two steps. `evaluate(x, a, b)` gets
+/// the current bracket ends too (for interpolated starting values of the caller's own
+/// iteration). Its errors come back unchanged; this module's as `E::from(SolveError)`.
+pub fn refine<P, E>(
+    low: Sample<P>,
+    high: Sample<P>,
+    guess: Option<f64>,
+    tolerance: Tolerance,
+    mut evaluate: impl FnMut(f64, &Sample<P>, &Sample<P>) -> Result<Sample<P>, E>,
+) -> Result<Sample<P>, E>
+where
+    E: From<SolveError>,
+{
+    let (lo, hi) = (low.x.min(high.x), low.x.max(high.x));
+    if low.value == 0.0 {
+        return Ok(low);
+    }
+    if high.value == 0.0 {
+        return Ok(high);
+    }
+    if !(low.value.is_finite() && high.value.is_finite()) || low.is_positive() == high.is_positive()
+    {
+        return Err(SolveError::NotBracketed { lo, hi }.into());
+    }
+    let (mut a, mut b) = (low, high);
+    let mut evaluations = 0;
+    if let Some(x) = guess.filter(|&x| x > lo && x < hi) {
+        let sample = evaluate(x, &a, &b)?;
+        evaluations += 1;
+        replace_end(&mut a, &mut b, sample);
+    }
+    let mut widths = [f64::INFINITY; 2];
+    while evaluations < tolerance.max_evaluations {
+        let width = (b.x - a.x).abs();
+        let wanted = tolerance.width(a.x, b.x);
+        let a_is_best = a.value.abs() <= b.value.abs();
+        let best = if a_is_best { &a } else { &b };
+        if best.value == 0.0
+            || (width <= wanted && best.is_small_enough())
+            || no_double_between(a.x, b.x)
+        {
+            return Ok(if a_is_best { a } else { b });
+        }
+        let halving = width <= 0.5 * widths[0];
+        widths = [widths[1], width];
+        let x = next_point(&a, &b, a_is_best, wanted, width, halving);
+        let sample = evaluate(x, &a, &b)?;
+        evaluations += 1;
+        replace_end(&mut a, &mut b, sample);
+    }
+    Err(SolveError::NoConvergence {
+        lo: a.x.min(b.x),
+        hi: a.x.max(b.x),
+        evaluations,
+    }
+    .into())
+}
+
+/// [`refine`] for a plain function `f(x) = (g, dg/dx if known)` on `[lo, hi]`, to the given
+/// tolerance, with an optional warm start: the root's abscissa.
+pub fn root_in<E>(
+    mut f: impl FnMut(f64) -> Result<(f64, Option<f64>), E>,
+    lo: f64,
+    hi: f64,
+    guess: Option<f64>,
+    tolerance: Tolerance,
+) -> Result<f64, E>
+where
+    E: From<SolveError>,
+{
+    let mut sample = |x: f64| -> Result<Sample<()>, E> {
+        let (value, slope) = f(x)?;
+        Ok(Sample::plain(x, value, slope))
+    };
+    let low = sample(lo)?;
+    let high = sample(hi)?;
+    refine(low, high, guess, tolerance, |x, _, _| sample(x)).map(|s| s.x)
+}
+
+/// A bracket `(lo, hi)` with `g(lo) < 0 ≤ g(hi)` of an increasing `g` on `(0, ∞)`, found by
+/// halving and doubling from the positive `guess`; `None` when the doubles run out first (the
+/// root is not a finite positive number).
+pub fn bracket_increasing(mut g: impl FnMut(f64) -> f64, guess: f64) -> Option<(f64, f64)> {
+    if !(guess > 0.0 && guess.is_finite()) {
+        return None;
+    }
+    let (mut lo, mut hi) = (guess, guess);
+    loop {
+        let below = g(lo) < 0.0;
+        let above = g(hi) >= 0.0;
+        if below && above {
+            return Some((lo, hi));
+        }
+        if !below {
+            hi = lo;
+            lo *= 0.5;
+        } else {
+            lo = hi;
+            hi *= 2.0;
+        }
+        if !(lo > 0.0 && hi.is_finite()) {
+            return None;
+        }
+    }
+}
+
+/// Newton's method `x ← x − g/g'` from `x0`, at most `steps` steps, stopping when a step is
+/// within `4 eps |x|`; `None` when a step is not finite or the steps run out. For points that
+/// are already (nearly) roots, where no bracket is known; everything else uses [`refine`].
+pub fn newton(mut f: impl FnMut(f64) -> Option<(f64, f64)>, x0: f64, steps: usize) -> Option<f64> {
+    let mut x = x0;
+    for _ in 0..steps {
+        let (g, slope) = f(x)?;
+        if g == 0.0 {
+            return Some(x);
+        }
+        let next = x - g / slope;
+        if !next.is_finite() {
+            return None;
+        }
+        let done = (next - x).abs() <= 4.0 * f64::EPSILON * next.abs().max(f64::MIN_POSITIVE);
+        x = next;
+        if done {
+            return Some(x);
+        }
+    }
+    None
+}
+
+/// Puts `sample` in place of the end of the bracket `[a, b]` whose value has its sign.
+fn replace_end<P>(a: &mut Sample<P>, b: &mut Sample<P>, sample: Sample<P>) {
+    if sample.is_positive() == a.is_positive() {
+        *a = sample;
+    } else {
+        *b = sample;
+    }
+}
+
+/// True when no double lies strictly between `a` and `b`.
+fn no_double_between(a: f64, b: f64) -> bool {
+    let mid = 0.5 * (a + b);
+    mid == a || mid == b
+}
+
+/// The next abscissa to evaluate in the bracket `[a, b]` (either order).
+fn next_point<P>(
+    a: &Sample<P>,
+    b: &Sample<P>,
+    a_is_best: bool,
+    wanted: f64,
+    width: f64,
+    halving: bool,
+) -> f64 {
+    let (best, other) = if a_is_best { (a, b) } else { (b, a) };
+    let midpoint = 0.5 * (a.x + b.x);
+    let guess = match best.slope {
+        Some(slope) if slope != 0.0 && slope.is_finite() => best.x - best.value / slope,
+        _ => secant(a, b),
+    };
+    let step = guess - best.x;
+    let min_step = 0.25 * wanted;
+    if width >= wanted && step.abs() < min_step {
+        // The root is (nearly) at `best`: step just past it.
+        let toward_other = (other.x - best.x).signum();
+        return best.x + toward_other * min_step.min(0.5 * width);
+    }
+    let (lo, hi) = (a.x.min(b.x), a.x.max(b.x));
+    let inside = guess.is_finite() && guess > lo && guess < hi;
+    if !inside || (!halving && width >= wanted) {
+        return midpoint;
+    }
+    guess
+}
+
+/// The zero of the secant through `a` and `b` (NaN when their values are equal).
+fn secant<P>(a: &Sample<P>, b: &Sample<P>) -> f64 {
+    let denominator = b.value - a.value;
+    if denominator == 0.0 {
+        return f64::NAN;
+    }
+    a.x - a.value * (b.x - a.x) / denominator
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn at(tolerance: f64) -> impl Fn(f64, f64, Option<f64>) -> Sample<()> {
+        move |x, value, slope| Sample {
+            value_tolerance: tolerance,
+            ..Sample::plain(x, value, slope)
+        }
+    }
+
+    // Protects the stopping rule: the refined zero of a smooth function meets both tolerances,
+    // in a few Newton steps.
+    #[test]
+    fn newton_refines_a_cubic_to_tolerance() {
+        let g = |u: f64| (u - 3.3) * (1.0 + 0.2 * u * u);
+        let dg = |u: f64| (1.0 + 0.2 * u * u) + (u - 3.3) * 0.4 * u;
+        let sample = at(1e-10);
+        let mut calls = 0;
+        let root = refine::<(), SolveError>(
+            sample(3.2, g(3.2), None),
+            sample(3.4, g(3.4), None),
+            None,
+            Tolerance::relative(1e-8, 1e-6),
+            |u, _, _| {
+                calls += 1;
+                Ok(sample(u, g(u), Some(dg(u))))
+            },
+        )
+        .expect("refinement converges");
+        assert!((root.x - 3.3).abs() < 1e-8 * 3.3, "root {}", root.x);
+        assert!(root.value.abs() < 1e-10);
+        assert!(calls < 10, "{calls} evaluations");
+    }
+
+    // Protects the bisection safeguard: a kink (no slope) still converges by secant/bisection.
+    #[test]
+    fn secant_and_bisection_handle_a_kink() {
+        let g = |u: f64| {
+            if u < 1.7 {
+                (u - 1.7) * 5.0
+            } else {
+                (u - 1.7) * 0.01
+            }
+        };
+        let root = root_in::<SolveError>(
+            |u| Ok((g(u), None)),
+            1.0,
+            2.0,
+            None,
+            Tolerance::relative(1e-8, 1e-6),
+        )
+        .expect("refinement converges");
+        assert!((root - 1.7).abs() < 1e-8 * 1.7, "root {root}");
+    }
+
+    // Protects full precision: a root to within 2 ulp, and the warm start that makes a nearby
+    // root cost the two end values and a few Newton steps.
+    #[test]
+    fn full_precision_and_warm_start() {
+        let mut calls = 0;
+        let mut f = |x: f64| -> Result<(f64, Option<f64>), SolveError> {
+            calls += 1;
+            Ok((x * x - 2.0, Some(2.0 * x)))
+        };
+        let root =
+            root_in(&mut f, 1.0, 2.0, Some(2.0001f64.sqrt()), Tolerance::FULL).expect("root");
+        assert!(
+            (root - 2f64.sqrt()).abs() <= 2.0 * f64::EPSILON * root,
+            "{root}"
+        );
+        assert!(calls <= 7, "{calls} evaluations with a warm start");
+    }
+
+    // Protects the refusals: ends of one sign are not a bracket, and a budget that runs out is
+    // an error naming the last bracket.
+    #[test]
+    fn refusals_are_errors() {
+        let err = root_in::<SolveError>(|x| Ok((x + 1.0, None)), 0.0, 1.0, None, Tolerance::FULL);
+        assert_eq!(err, Err(SolveError::NotBracketed { lo: 0.0, hi: 1.0 }));
+        let tight = Tolerance {
+            max_evaluations: 3,
+            ..Tolerance::FULL
+        };
+        let err = root_in::<SolveError>(|x| Ok((x.powi(3) - 0.3, None)), 0.0, 1.0, None, tight);
+        assert!(
+            matches!(err, Err(SolveError::NoConvergence { .. })),
+            "{err:?}"
+        );
+    }
+
+    // Protects the bracket search of an increasing function, both directions, and its refusal.
+    #[test]
+    fn brackets_by_doubling_and_halving() {
+        let (lo, hi) = bracket_increasing(|t| t - 1000.0, 3.0).expect("bracket");
+        assert!(lo < 1000.0 && hi >= 1000.0);
+        let (lo, hi) = bracket_increasing(|t| t - 1e-3, 3.0).expect("bracket");
+        assert!(lo < 1e-3 && hi >= 1e-3);
+        assert!(bracket_increasing(|_| -1.0, 3.0).is_none());
+    }
+
+    // Protects the plain Newton iteration and its refusal of a non-finite step.
+    #[test]
+    fn plain_newton() {
+        let r = newton(|x| Some((x * x - 9.0, 2.0 * x)), 2.5, 20).expect("root");
+        assert!((r - 3.0).abs() < 1e-15);
+        assert!(newton(|_| Some((1.0, 0.0)), 1.0, 5).is_none());
+    }
+}

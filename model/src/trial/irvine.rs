@@ -1,0 +1,68 @@
+//! The Irvine roots of the symmetric in-plane functions `sym<j>` (docs/model.md §5).
+
+use super::{TrialError, checked_index};
+use crate::solve::{self, Sample, Tolerance};
+use crate::validate::{self, InvalidValue};
+use gallop_kernels::MAX_SYM_INDEX;
+use std::f64::consts::FRAC_PI_2;
+
+/// Irvine's function of `x = b/2` and its slope (docs/model.md §5):
+/// `g(x) = sin x − cos x (x − 4x³/lambda²)`, the pole-free form of
+/// `tan(b/2) = b/2 − (4/lambda²)(b/2)³`, and `g'(x) = sin x (x − 4x³/lambda²) + 12 x² cos x / lambda²`.
+fn irvine_function(x: f64, lambda2: f64) -> (f64, f64) {
+    let (s, c) = x.sin_cos();
+    let cubic = x - 4.0 * x * x * x / lambda2;
+    (s - c * cubic, s * cubic + 12.0 * x * x * c / lambda2)
+}
+
+/// The `j`-th root `b_j` (-) of Irvine's equation `tan(b/2) = b/2 − (4/lambda²)(b/2)³`
+/// (docs/model.md §5), `b_j ∈ ((2j−1)pi, (2j+1)pi)`, for Irvine's parameter `lambda2` (-);
+/// `warm`, the root at a nearby `lambda²`, starts the search when given (a sweep's previous
+/// wind), which makes it two or three evaluations.
+///
+/// Solved for `x = b/2` as `sin x − cos x (x − 4x³/lambda²) = 0` on the bracket
+/// `[(2j−1)pi/2, (2j+1)pi/2]`, where `cos x` vanishes and `g = sin x = ±1` exactly (the values
+/// at the ends are taken as those exact values, since the evaluated `cos x` there is a rounding
+/// error that `4x³/lambda²` magnifies when `lambda²` is small), by the safeguarded Newton
+/// method of [`crate::solve`] to full precision. As `lambda² → 0`, `b_j → (2j−1)pi` (from
+/// above, by about `lambda²/(2 ((2j−1)pi/2)³)`); as `lambda² → ∞`, `tan x = x`. At
+/// `lambda² = 4pi²`, `b_1 = 2pi` (the first cross-over).
+///
+/// Errors: `j` outside `1..=MAX_SYM_INDEX`, or `lambda2` not a finite positive number.
+pub fn irvine_root(j: u32, lambda2: f64, warm: Option<f64>) -> Result<f64, TrialError> {
+    let j = checked_index(i64::from(j), "irvine_root j")?;
+    let lambda2 = validate::positive("lambda²", lambda2)?;
+    let lo = f64::from(2 * j - 1) * FRAC_PI_2;
+    let hi = f64::from(2 * j + 1) * FRAC_PI_2;
+    // sin((2j − 1) pi/2) = (−1)^(j−1), and the opposite sign at the upper end.
+    let sign_lo = if j % 2 == 1 { 1.0 } else { -1.0 };
+    let sample = |x: f64| {
+        let (value, slope) = irvine_function(x, lambda2);
+        Sample::plain(x, value, Some(slope))
+    };
+    let root = solve::refine::<(), solve::SolveError>(
+        Sample::plain(lo, sign_lo, None),
+        Sample::plain(hi, -sign_lo, None),
+        warm.map(|b| 0.5 * b),
+        Tolerance::FULL,
+        |x, _, _| Ok(sample(x)),
+    )
+    .map_err(|_| TrialError::Root { index: j, lambda2 })?;
+    Ok(2.0 * root.x)
+}
+
+/// The Irvine roots `b_1..b_8` (-) for `lambda2` (docs/model.md §5), as
+/// `KernelInputs::sym_roots` carries them.
+pub fn irvine_roots(lambda2: f64) -> Result<[f64; MAX_SYM_INDEX], TrialError> {
+    let mut roots = [0.0; MAX_SYM_INDEX];
+    for (i, b) in roots.iter_mut().enumerate() {
+        *b = irvine_root(i as u32 + 1, lambda2, None)?;
+    }
+    Ok(roots)
+}
+
+impl From<InvalidValue> for TrialError {
+    fn from(e: InvalidValue) -> Self {
+        TrialError::BadInput(e)
+    }
+}

@@ -1,0 +1,138 @@
+//! `gallop analyse` (docs/cli.md): everything for one case as CSV, JSON and SVG files plus a
+//! `summary.txt`, written all-or-nothing; several cases go to one sub-folder each, with an
+//! index `summary.txt`.
+
+mod complete_files;
+mod files;
+
+use crate::assemblers::{self, AssemblerKind};
+use crate::output::json_text;
+use crate::output_dir::OutputDir;
+use crate::progress;
+use crate::reports::critical::CriticalReport;
+use crate::reports::summary;
+use crate::reports::sweep::SweepRow;
+use anyhow::Result;
+use gallop_model::Case;
+use gallop_model::analysis::{Analysis, CaseAnalysis};
+use gallop_model::modes::mode_shape;
+use gallop_model::stability::Circulatory;
+use std::path::Path;
+
+/// Samples along the span in mode-shape files.
+const MODE_POINTS: usize = 201;
+
+/// Writes the analysis of one case into `out`, or of several into sub-folders of `out` named
+/// after their files with an index `summary.txt`; nothing is written unless every case
+/// succeeds. Notes for the user (an assembler fallback) are returned, not printed.
+pub fn run(cases: &[Case], out: &Path, asked: Option<AssemblerKind>) -> Result<Vec<String>> {
+    let mut notes = Vec::new();
+    if let [case] = cases {
+        let folder = case_folder(case, asked, &mut notes)?;
+        folder.files.commit(out)?;
+        return Ok(notes);
+    }
+    let mut folders = Vec::with_capacity(cases.len());
+    let mut index = String::from(
+        "gallop analyse: critical speeds of every case (details in each folder's summary.txt)\n\n",
+    );
+    for case in cases {
+        let name = folder_name(case);
+        let folder = case_folder(case, asked, &mut notes)?;
+        index += &format!("== {name}\n{}\n", folder.critical.table());
+        folders.push((name, folder.files));
+    }
+    let mut top = OutputDir::new();
+    top.add("summary.txt", index);
+    for (name, files) in folders {
+        files.commit(&out.join(&name))?;
+    }
+    top.commit(out)?;
+    Ok(notes)
+}
+
+/// The sub-folder of a case: its file's stem.
+fn folder_name(case: &Case) -> String {
+    case.path
+        .as_ref()
+        .and_then(|p| p.file_stem())
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| "case".into())
+}
+
+/// The files of one case's folder and its critical-speed report.
+pub struct CaseFolder {
+    /// The files, not yet written.
+    pub files: OutputDir,
+    /// The critical speeds with and without `H`.
+    pub critical: CriticalReport,
+}
+
+/// The analysis of `case` with and without `H`, with a progress bar on a terminal.
+fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<(Analysis, Analysis)> {
+    let run = |circulatory| -> Result<Analysis> {
+        let bar = progress::bar(analysis.winds().len() as u64, progress::label(circulatory));
+        let result = analysis.analyse(circulatory, &|| bar.inc(1));
+        bar.finish_and_clear();
+        Ok(result?)
+    };
+    Ok((run(Circulatory::Kept)?, run(Circulatory::Neglected)?))
+}
+
+/// Every file of the analysis of one case.
+pub fn case_folder(
+    case: &Case,
+    asked: Option<AssemblerKind>,
+    notes: &mut Vec<String>,
+) -> Result<CaseFolder> {
+    let chosen = assemblers::choose(&case.trial, asked)?;
+    notes.extend(chosen.note.clone());
+    let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
+    let (with, without) = analyse_both(&analysis)?;
+    let path = analysis.path();
+    let points = path.points();
+    let critical = CriticalReport::new(case, chosen.kind, &with, &without);
+
+    let mut files = OutputDir::new();
+    files.add("path.csv", files::path_csv(case, points)?);
+    files.add(
+        "sweep.csv",
+        SweepRow::csv(&SweepRow::rows(points, &with.sweep))?,
+    );
+    files.add(
+        "sweep_no_circulatory.csv",
+        SweepRow::csv(&SweepRow::rows(points, &without.sweep))?,
+    );
+    files.add("critical.json", json_text(&critical)?);
+    let circulatory = files::circulatory_table(case, points, path.grid_matrices());
+    files.add("circulatory.csv", circulatory.csv()?);
+    files.add(
+        "swing.svg",
+        files::path_plot(points, "Swing of the cable plane", "phi (deg)", |p| {
+            p.state.phi.to_degrees()
+        })
+        .to_svg()?,
+    );
+    files.add(
+        "tension.svg",
+        files::path_plot(points, "Prestress", "T (N)", |p| p.state.tension).to_svg()?,
+    );
+    files.add("max_re.svg", files::max_re_plot(&with, &without).to_svg()?);
+    files.add("circulatory.svg", circulatory.plot().to_svg()?);
+
+    let mut modes = Vec::with_capacity(with.critical.len());
+    for (i, h) in with.critical.iter().enumerate() {
+        let point = path.point_at(h.wind)?;
+        let shape = mode_shape(&case.trial, &point.inputs, &h.mode, MODE_POINTS)?;
+        files.add(
+            &format!("mode_{}_{}.svg", i + 1, h.kind),
+            files::mode_plot(h, &shape).to_svg()?,
+        );
+        modes.push((i + 1, h, shape));
+    }
+    files.add("modes.csv", files::modes_csv(&modes)?);
+    let complete = complete_files::add_files(&mut files, case, chosen.kind, &with, &without)?;
+    let text = summary::summary(case, chosen.kind, points, &critical, &complete, &files);
+    files.add("summary.txt", text);
+    Ok(CaseFolder { files, critical })
+}
