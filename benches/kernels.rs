@@ -1,7 +1,7 @@
-//! Every catalogue kernel (SPEC §6) measured side by side, in one run, against
+//! Every catalogue kernel (docs/model.md §6) measured side by side, in one run, against
 //! - the quadrature reference assembler (`gallop-verify`) on identical inputs, and
 //! - its *floor*: the transcendental calls the kernel makes (counted from its generated source,
-//!   see [`floor_calls`]) on black-boxed arguments, and nothing else (issue 5);
+//!   see [`floor_calls`]) on black-boxed arguments, and nothing else;
 //! - the *floor before reduction*: the same for the calls the kernel would make without the
 //!   generator's `reduce` stage (one call per distinct special function, counted by
 //!   `gallop-codegen` from the unreduced kernel), the cost a one-call-per-atom generator

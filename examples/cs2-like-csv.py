@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
-"""Writes cs2-like.csv: the illustrative CS2-like section of SPEC §1 sampled every 1° of alpha
+"""Writes cs2-like.csv: the illustrative CS2-like section of docs/model.md §1 sampled every 1° of alpha
 from -90° to 90° (full double precision, shortest round-trip repr).
 
     C_D = 1.10 + 0.10 cos 2alpha + 0.05 cos 4alpha
     C_L = -0.45 sin 2alpha + 0.35 sin 4alpha
 
-Illustrative only: not Tunstall's wind-tunnel data (SPEC §1). Run from examples/:
+Illustrative only: not Tunstall's wind-tunnel data (docs/model.md §1). Run from examples/:
     python3 cs2-like-csv.py > cs2-like.csv
 """
 import math

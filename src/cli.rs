@@ -42,7 +42,7 @@ pub enum Command {
     /// The reference state at one wind speed: swing, tension, curvature, Irvine's parameter,
     /// trial-function frequencies and Appendix B coefficients.
     State {
-        /// The case file (TOML, SPEC §10).
+        /// The case file (TOML, docs/cli.md).
         case: PathBuf,
         /// Wind speed U (m/s).
         #[arg(long, allow_negative_numbers = true)]
@@ -51,7 +51,7 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t)]
         format: Format,
     },
-    /// The Galerkin matrices M, C, K, H at one wind speed (SPEC §6).
+    /// The Galerkin matrices M, C, K, H at one wind speed (docs/model.md §6).
     Assemble {
         /// The case file.
         case: PathBuf,
@@ -65,7 +65,7 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t)]
         format: Format,
     },
-    /// Eigenvalues along the wind grid of the case (SPEC §7).
+    /// Eigenvalues along the wind grid of the case (docs/model.md §7).
     Sweep {
         /// The case file.
         case: PathBuf,
@@ -80,7 +80,7 @@ pub enum Command {
         format: RowsFormat,
     },
     /// The critical wind speeds where the equilibrium loses or regains stability, with and
-    /// without the circulatory matrix H (SPEC §7).
+    /// without the circulatory matrix H (docs/model.md §7).
     Critical {
         /// The case file.
         case: PathBuf,
@@ -91,7 +91,7 @@ pub enum Command {
         #[arg(long, value_enum, default_value_t)]
         format: Format,
     },
-    /// The complete-model check of the reduced model (SPEC §8, paper §6.1): static response,
+    /// The complete-model check of the reduced model (docs/model.md §8, paper §6.1): static response,
     /// out-of-plane normal modes, the self-adjointness check, the quasi-static-twist ratios and
     /// the complete model's critical speeds beside the Galerkin ones.
     Complete {

@@ -1,4 +1,4 @@
-//! All-or-nothing output folders (SPEC §10: no partial output is left behind).
+//! All-or-nothing output folders (docs/cli.md: no partial output is left behind).
 //!
 //! Files are collected in memory, written to a fresh temporary folder beside the target and
 //! only then moved into place; any failure removes the temporary folder.

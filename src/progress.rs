@@ -1,5 +1,5 @@
 //! A progress bar on stderr for sweeps that take more than a moment, shown only when stderr is
-//! a terminal (SPEC §10 keeps stdout for the result).
+//! a terminal (docs/cli.md keeps stdout for the result).
 
 use indicatif::{ProgressBar, ProgressDrawTarget, ProgressStyle};
 use std::io::IsTerminal;

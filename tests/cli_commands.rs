@@ -1,4 +1,4 @@
-//! End-to-end tests of `assemble`, `sweep`, `critical` and `analyse` (SPEC §10): the keys and
+//! End-to-end tests of `assemble`, `sweep`, `critical` and `analyse` (docs/cli.md): the keys and
 //! shapes scripts depend on, for every example, and bad input at the command line.
 
 mod common;
@@ -194,7 +194,7 @@ fn bad_analysis_input_is_refused() {
     fails_naming(&["assemble", &w9, "--wind", "1"], "galerkin.out_of_plane");
 }
 
-// Protects SPEC §10's "no partial output": an output folder that cannot be written fails with
+// Protects docs/cli.md's "no partial output": an output folder that cannot be written fails with
 // one sentence naming it, and leaves nothing behind.
 #[test]
 fn unwritable_output_folder_leaves_nothing() {
@@ -270,7 +270,7 @@ fn analyse_several_cases_into_one_folder() {
     );
 }
 
-// Protects the assembler choice of issue 4: a catalogue set runs on its generated kernel by
+// Protects the assembler choice: a catalogue set runs on its generated kernel by
 // default; a set outside the catalogue falls back to the reference with a note on stderr; an
 // explicit `--assembler generated` for it is an error naming the nearest catalogue sets and how
 // to generate the kernel; both assemblers give the same critical speeds.

@@ -1,6 +1,6 @@
 //! End-to-end tests of `gallop complete` and of the complete-model files of `analyse`
-//! (SPEC §8, issue 6): the JSON keys scripts rely on, SPEC §8's figures as the command line
-//! reports them, and bad input.
+//! (docs/model.md §8): the JSON keys scripts rely on, the figures of docs/model.md §8 as the
+//! command line reports them, and bad input.
 
 mod common;
 
@@ -60,7 +60,7 @@ fn profile(v: &Value, at: &str) -> usize {
     n
 }
 
-/// Asserts every key of the `complete` document with its type (issue 6's list and the
+/// Asserts every key of the `complete` document with its type (the documented list and the
 /// additions documented in src/complete_report.rs); `trial_out` out-of-plane functions.
 fn assert_contract(v: &Value, trial_out: usize) {
     num(v, "/wind");
@@ -138,7 +138,7 @@ fn assert_contract(v: &Value, trial_out: usize) {
             assert_eq!(numbers(v, &at).len(), m, "{at}");
         }
     }
-    // the checks of SPEC §8
+    // the checks of docs/model.md §8
     num(v, "/self_adjointness_ratio");
     num(v, "/self_adjointness_ratio_span");
     assert_eq!(numbers(v, "/twist_inertia_ratio").len(), trial_out);
@@ -163,7 +163,7 @@ fn assert_contract(v: &Value, trial_out: usize) {
     }
 }
 
-// Protects the JSON contract of `complete` (issue 6's keys, with their types) for cs2-d3.
+// Protects the JSON contract of `complete` (its documented keys, with their types) for cs2-d3.
 #[test]
 fn complete_contract_cs2_d3() {
     assert_contract(complete("cs2-d3"), 1);
@@ -175,7 +175,7 @@ fn complete_contract_cs1_basic() {
     assert_contract(complete("cs1-basic"), 1);
 }
 
-// Protects SPEC §8's frequencies as `complete` reports them: the sample cable's first two
+// Protects docs/model.md §8's frequencies as `complete` reports them: the sample cable's first two
 // out-of-plane frequencies within 0.2 % between the models and of 1.3994 / 2.7988 rad/s, with
 // both self-adjointness ratios below 1e-6 and the twist-inertia warning (ratio 0.33 > 0.1).
 #[test]
@@ -200,26 +200,29 @@ fn sample_cable_frequencies_agree_between_the_models() {
     );
 }
 
-// Protects SPEC §8's critical speeds for CS2-like d0 = 3 m, {sym1; w1}, as `complete`
-// reports them: quasi-static twist within 0.1 % of Galerkin, H neglected within 0.01 %, and
-// the default J1 raising the critical speed (measured +3.66 %, SPEC says about +2.3 %).
+// Protects docs/model.md §8's critical speeds for CS2-like d0 = 3 m, {sym1; w1}, as `complete`
+// reports them: quasi-static twist within 0.02 % of Galerkin, H neglected within 1e-5, and the
+// paper's J1 = 1.686e-4 kg m raising the critical speed to the independent 6.43814 m/s
+// (tests/reference), +2.34 %.
 #[test]
 fn cs2_d3_critical_speeds_against_galerkin() {
     let v = complete("cs2-d3");
     let galerkin = num(v, "/critical/wind_galerkin");
     assert!((galerkin / 6.291088 - 1.0).abs() < 1e-6, "{galerkin}");
     let quasi = num(v, "/critical/wind_complete_quasi_static");
-    assert!((quasi / galerkin - 1.0).abs() < 1e-3, "{quasi}");
+    assert!((quasi / galerkin - 1.0).abs() < 2e-4, "{quasi}");
     let no_h = num(v, "/critical/wind_complete_no_circulatory");
     let galerkin_no_h = num(v, "/critical/wind_galerkin_no_circulatory");
     assert!(
-        (no_h / galerkin_no_h - 1.0).abs() < 1e-4,
+        (no_h / galerkin_no_h - 1.0).abs() < 1e-5,
         "{no_h} vs {galerkin_no_h}"
     );
     let default = num(v, "/critical/wind_complete");
+    assert!((default - 6.43814).abs() < 1e-5, "{default}");
     let difference = num(v, "/critical/relative_difference");
     assert!((default / galerkin - 1.0 - difference).abs() < 1e-12);
-    assert!(difference > 0.01 && difference < 0.05, "{difference}");
+    assert!((difference - 0.0234).abs() < 5e-4, "{difference}");
+    assert_eq!(v["critical"]["polar_inertia_assumed"], false);
     let j1 = num(v, "/critical/polar_inertia");
     assert!((num(v, "/critical/polar_inertia_quasi_static") / j1 - 1e-3).abs() < 1e-15);
     let warnings = v["warnings"].as_array().expect("warnings");
@@ -227,7 +230,7 @@ fn cs2_d3_critical_speeds_against_galerkin() {
         warnings.iter().any(|w| w
             .as_str()
             .is_some_and(|w| w.contains("twist-inertia ratio"))),
-        "SPEC §8's warning (ratio 1.39 > 0.1): {warnings:?}"
+        "docs/model.md §8's warning (ratio 2.86 > 0.1): {warnings:?}"
     );
 }
 
@@ -292,7 +295,10 @@ fn analyse_writes_the_complete_model_files() {
     assert!(rows[0].starts_with("j1_factor,polar_inertia,wind"));
     assert_eq!(rows.len(), 7, "six J1 values: {table}");
     let summary = std::fs::read_to_string(out.join("summary.txt")).expect("summary");
-    assert!(summary.contains("complete model (SPEC §8"), "{summary}");
+    assert!(
+        summary.contains("complete model (docs/model.md §8"),
+        "{summary}"
+    );
     assert!(summary.contains("critical speed against J1"), "{summary}");
     assert!(summary.contains("complete.json"), "file list: {summary}");
 }
@@ -314,4 +320,30 @@ fn bad_input_is_one_sentence() {
         "csv",
     );
     fails_naming(&["complete", "examples/missing.toml"], "missing.toml");
+}
+
+// Protects the assumed polar inertia (docs/model.md §8): a case without `polar_inertia` is
+// analysed with J1 = m D²/8, and the output says it was assumed (a key and a warning).
+#[test]
+fn an_absent_polar_inertia_is_assumed_and_said_so() {
+    let dir = tempfile::tempdir().expect("temporary folder");
+    let text = std::fs::read_to_string(common::root().join("examples/cs2-d3.toml"))
+        .expect("example")
+        .lines()
+        .filter(|l| !l.starts_with("polar_inertia"))
+        .collect::<Vec<_>>()
+        .join("\n");
+    let path = dir.path().join("no-j1.toml");
+    std::fs::write(&path, text).expect("write the case");
+    let v = json(&["complete", path.to_str().expect("path"), "--format", "json"]);
+    assert_eq!(v["critical"]["polar_inertia_assumed"], true);
+    let j1 = num(&v, "/critical/polar_inertia");
+    assert!((j1 - 2.0 * 0.0281 * 0.0281 / 8.0).abs() < 1e-18, "{j1}");
+    let warnings = v["warnings"].as_array().expect("warnings");
+    assert!(
+        warnings
+            .iter()
+            .any(|w| w.as_str().is_some_and(|w| w.contains("was assumed"))),
+        "{warnings:?}"
+    );
 }

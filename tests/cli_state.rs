@@ -1,4 +1,4 @@
-//! End-to-end tests of `gallop state` (SPEC §10) on the bundled examples: the JSON keys, the
+//! End-to-end tests of `gallop state` (docs/cli.md) on the bundled examples: the JSON keys, the
 //! sample-cable figures of the paper, and one-sentence errors with a non-zero exit.
 
 mod common;
@@ -21,7 +21,7 @@ fn temp_case(text: &str) -> (tempfile::TempDir, PathBuf) {
     (dir, path)
 }
 
-// Protects the paper's sample-cable figures at U = 0 through the whole CLI path (SPEC §5, §3):
+// Protects the paper's sample-cable figures at U = 0 through the whole CLI path (docs/model.md §5, §3):
 // w1, w2 at 1.3994 and 2.7988 rad/s, lambda² ≈ 39.99, b1/pi ≈ 2.0087, sag back to 6.18 m.
 #[test]
 fn sample_cable_at_rest() {
@@ -55,7 +55,7 @@ fn sample_cable_at_rest() {
     );
 }
 
-// Protects the SPEC §10 contract of `state`: every key with its type, for every example.
+// Protects the docs/cli.md contract of `state`: every key with its type, for every example.
 #[test]
 fn state_keys_for_every_example() {
     for case in ["cs1-basic", "cs2-basic", "cs2-d3", "cs2-table"] {

@@ -1,4 +1,4 @@
-//! End-to-end tests of `gallop study` (issue 5): one row per grid point, the cartesian product
+//! End-to-end tests of `gallop study`: one row per grid point, the cartesian product
 //! of two parameters, rows equal to `critical` of the same case, CSV, and bad input.
 
 mod common;

@@ -1,5 +1,5 @@
 //! The stability analysis of the bundled examples through the whole library path (case file →
-//! path → reference assembler → SPEC §7), against the paper's qualitative findings and the
+//! path → reference assembler → docs/model.md §7), against the paper's qualitative findings and the
 //! independent reference values of `tests/reference/`.
 
 use gallop_model::analysis::{Analysis, CaseAnalysis};
@@ -26,7 +26,7 @@ fn analyse(case: &Case, circulatory: Circulatory) -> Analysis {
         .expect("analysis")
 }
 
-// Protects SPEC §6's check: at U = 0 every eigenvalue is −xi omega ± i omega sqrt(1 − xi²) of
+// Protects docs/model.md §6's check: at U = 0 every eigenvalue is −xi omega ± i omega sqrt(1 − xi²) of
 // its own trial function (structural damping modal, no aerodynamics), for a mixed trial set.
 #[test]
 fn eigenvalues_at_rest_are_the_modal_ones() {
@@ -148,7 +148,7 @@ fn paper_findings_hold() {
     assert!(cs1.critical[0].wind < cs1.critical[1].wind);
 }
 
-// Protects the Hopf refinement on a real case (SPEC §7): |max Re lambda| < 1e-10 at each refined
+// Protects the Hopf refinement on a real case (docs/model.md §7): |max Re lambda| < 1e-10 at each refined
 // speed, and halving the sweep step does not move it (beyond the 1e-8 U bracket).
 #[test]
 fn refined_speeds_are_zeros_and_grid_independent() {

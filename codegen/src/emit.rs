@@ -186,11 +186,11 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
     let into = format_ident!("{}_into", kernel.spec.name);
     let n_lit = Literal::usize_unsuffixed(n);
     let doc_into = format!(
-        " The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.",
+        " The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.",
         kernel.spec.trial_set()
     );
     let doc = format!(
-        " The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {} (rows and columns in that order), in the positive convention.",
+        " The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {} (rows and columns in that order), in the positive convention.",
         kernel.spec.trial_set()
     );
     let doc_erased = format!(

@@ -1,4 +1,4 @@
-//! The non-self-adjointness check of SPEC §8 (paper §6.1): the reduced model with the
+//! The non-self-adjointness check of docs/model.md §8 (paper §6.1): the reduced model with the
 //! neglected term put back, loaded by an end torque, and the out-of-plane displacement the
 //! torque then causes.
 //!
@@ -23,7 +23,7 @@ use gallop_model::{Case, ReferenceState};
 /// Samples of the span on which `w_max`, `theta_max` are taken.
 const SAMPLES: usize = 20_001;
 
-/// The result of the non-self-adjointness check (SPEC §8).
+/// The result of the non-self-adjointness check (docs/model.md §8).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SelfAdjointness {
     /// End torque `M0` applied at `s = l` (N m).
@@ -32,9 +32,9 @@ pub struct SelfAdjointness {
     pub w_max: f64,
     /// Largest `|theta|` (rad).
     pub theta_max: f64,
-    /// `w_max / (theta_max d)`, `d` the state's sag (-): SPEC §8's `self_adjointness_ratio`.
+    /// `w_max / (theta_max d)`, `d` the state's sag (-): docs/model.md §8's `self_adjointness_ratio`.
     pub ratio_sag: f64,
-    /// `w_max / (theta_max l)` (-): SPEC §8's `self_adjointness_ratio_span` (the paper's
+    /// `w_max / (theta_max l)` (-): docs/model.md §8's `self_adjointness_ratio_span` (the paper's
     /// normalisation).
     pub ratio_span: f64,
 }
@@ -100,7 +100,7 @@ pub(crate) fn torqued_solution(
     })
 }
 
-/// The non-self-adjointness check of SPEC §8 for `case` at `state`, torque 1 N m at `s = l`.
+/// The non-self-adjointness check of docs/model.md §8 for `case` at `state`, torque 1 N m at `s = l`.
 pub fn self_adjointness(
     case: &Case,
     state: &ReferenceState,

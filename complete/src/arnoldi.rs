@@ -1,4 +1,4 @@
-//! Arnoldi iteration with full re-orthogonalisation on a shift-invert operator (SPEC §8:
+//! Arnoldi iteration with full re-orthogonalisation on a shift-invert operator (docs/model.md §8:
 //! "refine candidates by shift-invert"): the eigenvalues of largest modulus of the operator,
 //! which are the eigenvalues of the original problem nearest the shift.
 

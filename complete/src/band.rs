@@ -1,5 +1,5 @@
 //! Banded matrices and their complex LU factorisation with partial pivoting, the linear
-//! algebra of the complete-model solver (SPEC §8).
+//! algebra of the complete-model solver (docs/model.md §8).
 //!
 //! The finite-element matrices of [`super`] couple only the dofs of neighbouring nodes, so in
 //! node-major order they are banded with half-bandwidth ≤ 15. Every solve of the harness (the

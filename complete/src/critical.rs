@@ -1,4 +1,4 @@
-//! Aeroelastic stability of the complete model (SPEC §8, paper §6.1 and Fig. 5): eq. (7) with
+//! Aeroelastic stability of the complete model (docs/model.md §8, paper §6.1 and Fig. 5): eq. (7) with
 //! the aerodynamic forces (25) (no aerodynamic couple), inertia `m` on `u, v, w` and `J1` on
 //! `theta`, viscous damping `c_v = 2 xi omega_v m`, `c_w = 2 xi omega_w m`, `c_u = c_theta = 0`
 //! (the reduced model condenses `u` and `theta` statically, so they carry no damping of their
@@ -11,7 +11,7 @@
 //! `max Re lambda` over the whole spectrum says nothing about the mode the Galerkin model
 //! describes, and a dense solver's real parts of the high-frequency mesh modes are not to be
 //! trusted anyway. The harness therefore follows *one* branch: the one that continues the
-//! compared Galerkin critical mode (SPEC §8):
+//! compared Galerkin critical mode (docs/model.md §8):
 //! 1. at the Galerkin critical wind `U_G`, the Galerkin mode `q` is expanded on the mesh
 //!    (`v = Σ q_j phi_vj`, `w = Σ q_k phi_wk`, `theta = Σ q_k phi_thk`, `u` from eq. (18));
 //! 2. shift-invert Arnoldi on the linearised quadratic problem, shift `sigma` = the Galerkin
@@ -45,7 +45,7 @@ use gallop_model::{AeroCoefficients, Case};
 const KRYLOV_STEPS: usize = 24;
 /// Newton steps of the polish, at most.
 const NEWTON_STEPS: usize = 12;
-/// Relative bracket width of the refined critical speed (SPEC §7).
+/// Relative bracket width of the refined critical speed (docs/model.md §7).
 const WIND_TOLERANCE: f64 = 1e-8;
 /// Bracketing step, as a fraction of the Galerkin critical speed.
 const BRACKET_STEP: f64 = 0.01;
@@ -54,7 +54,7 @@ const MAX_BRACKET_STEPS: usize = 60;
 /// Smallest MAC accepted between consecutive points of the followed branch.
 const MIN_CONTINUATION_MAC: f64 = 0.8;
 
-/// Settings of a complete-model critical-speed computation (SPEC §8).
+/// Settings of a complete-model critical-speed computation (docs/model.md §8).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct CriticalOptions {
     /// The mesh.
@@ -77,7 +77,7 @@ impl CriticalOptions {
     }
 }
 
-/// The complete model's critical mode along the span (SPEC §7's normalisation: the largest
+/// The complete model's critical mode along the span (docs/model.md §7's normalisation: the largest
 /// modulus among all samples of `v`, `w`, `theta` is `1 + 0i`), next to the Galerkin mode
 /// expanded on the same abscissae and scaled to best fit it (paper Fig. 5).
 #[derive(Debug, Clone, PartialEq)]
@@ -99,7 +99,7 @@ pub struct CriticalModeShape {
 }
 
 /// The complete model's first critical speed on the branch that continues the Galerkin mode
-/// (SPEC §8).
+/// (docs/model.md §8).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CompleteCritical {
     /// Critical wind speed of the complete model (m/s).
@@ -157,7 +157,7 @@ struct Follower<'a> {
 
 /// The first critical speed of the complete model of `case` on the branch that continues the
 /// Galerkin critical point `galerkin` (from `gallop_model::stability::critical_speeds` for the
-/// case's trial set, with or without `H` as `options.with_circulatory`) (SPEC §8).
+/// case's trial set, with or without `H` as `options.with_circulatory`) (docs/model.md §8).
 pub fn critical_speed(
     case: &Case,
     galerkin: &HopfPoint,
@@ -480,7 +480,7 @@ impl Follower<'_> {
     }
 }
 
-/// The four-field model of `case` at a wind point with `options` (SPEC §8).
+/// The four-field model of `case` at a wind point with `options` (docs/model.md §8).
 fn wind_model(
     case: &Case,
     options: &CriticalOptions,
@@ -526,7 +526,7 @@ fn wind_model(
 }
 
 /// The free dofs and the band matrices `K, M, C, H` of the four-field complete model of `case`
-/// at wind `wind` (m/s) on the equilibrium path, with `options` (SPEC §8): for checks against
+/// at wind `wind` (m/s) on the equilibrium path, with `options` (docs/model.md §8): for checks against
 /// other eigenvalue solvers.
 pub fn complete_matrices(
     case: &Case,

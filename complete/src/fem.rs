@@ -1,4 +1,4 @@
-//! The C¹ Hermite-cubic Ritz discretisation of the complete equations (7)–(8) (SPEC §8): the
+//! The C¹ Hermite-cubic Ritz discretisation of the complete equations (7)–(8) (docs/model.md §8): the
 //! element matrices of the beam energy derived in [`super`], their assembly into band matrices
 //! over a graded mesh, the essential conditions `u = v = w = 0` at the ends, and evaluation of
 //! the fields of a solution vector.
@@ -27,7 +27,7 @@ pub enum Field {
     Theta,
 }
 
-/// Which fields a discretisation carries (SPEC §8): without wind the in-plane `(u, v)` and
+/// Which fields a discretisation carries (docs/model.md §8): without wind the in-plane `(u, v)` and
 /// out-of-plane `(w, theta)` blocks of eq. (7) decouple.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Fields {
@@ -50,7 +50,7 @@ impl Fields {
     }
 }
 
-/// The physical coefficients of eq. (7) at one reference state (SPEC §8), SI units.
+/// The physical coefficients of eq. (7) at one reference state (docs/model.md §8), SI units.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Physics {
     /// Prestress `T` (N).
@@ -69,11 +69,11 @@ pub struct Physics {
     pub polar_inertia: f64,
     /// Viscous damping `c_u, c_v, c_w, c_theta` (N s/m², N s/m², N s/m², N s) of eq. (7).
     pub damping: [f64; 4],
-    /// Linearised aerodynamic coefficients of eq. (25) (SPEC §4).
+    /// Linearised aerodynamic coefficients of eq. (25) (docs/model.md §4).
     pub aero: AeroCoefficients,
 }
 
-/// The numbering of the free dofs of a mesh (SPEC §8): node-major, for each node each carried
+/// The numbering of the free dofs of a mesh (docs/model.md §8): node-major, for each node each carried
 /// field's value then slope; the values of `u, v, w` at the two end nodes are fixed (essential
 /// conditions of (8)) and have no number.
 #[derive(Debug, Clone, PartialEq)]
@@ -89,7 +89,7 @@ pub struct Dofs {
 }
 
 /// The band matrices of the discretised eq. (7) in the positive convention
-/// `M ẍ + C ẋ + (K + H) x = f` (SPEC §8; §6's convention), over the free dofs.
+/// `M ẍ + C ẋ + (K + H) x = f` (docs/model.md §8; §6's convention), over the free dofs.
 #[derive(Debug, Clone, PartialEq)]
 pub struct FeMatrices {
     /// Stiffness `K` of the beam energy (symmetric positive definite).
@@ -234,7 +234,7 @@ impl Dofs {
         rows
     }
 
-    /// Assembles `K, M, C, H` of eq. (7) for `physics` (SPEC §8, energy of [`super`]).
+    /// Assembles `K, M, C, H` of eq. (7) for `physics` (docs/model.md §8, energy of [`super`]).
     pub fn assemble(&self, physics: &Physics) -> FeMatrices {
         let n = self.count;
         let bw = self.bandwidth();

@@ -1,4 +1,4 @@
-//! The complete-model validation harness (SPEC §8, paper §2 eq. (7)–(8) and §6.1).
+//! The complete-model validation harness (docs/model.md §8, paper §2 eq. (7)–(8) and §6.1).
 //!
 //! The reduced model of paper §3 (and every Galerkin result of `gallop`) is checked here
 //! against the *complete* linear equations (7) with boundary conditions (8), constant `T` and
@@ -46,18 +46,18 @@
 //! `δtheta`: the natural conditions `kappa3 = kappa2 = kappa1 = 0` of eq. (8). A Ritz method
 //! on this energy therefore imposes only `u = v = w = 0` and takes the moment conditions of
 //! (8) weakly; at the supports the computed `kappa2` tends to zero as the mesh is refined
-//! (SPEC §8: "at the supports the complete `kappa2` vanishes").
+//! (docs/model.md §8: "at the supports the complete `kappa2` vanishes").
 //!
 //! # Discrete equations
-//! In the positive convention of SPEC §6, `M ẍ + C ẋ + (K + H) x = f` with `K` the Hessian of
-//! `Π`, `M` from `m (u² + v² + w²) + J1 theta²` (SPEC §8: inertia `m` on `u, v, w`, `J1` on
+//! In the positive convention of docs/model.md §6, `M ẍ + C ẋ + (K + H) x = f` with `K` the Hessian of
+//! `Π`, `M` from `m (u² + v² + w²) + J1 theta²` (docs/model.md §8: inertia `m` on `u, v, w`, `J1` on
 //! `theta`), `C` from the viscous damping `c_u u̇² + c_v v̇² + c_w ẇ² + c_theta thetȧ²` minus
 //! the aerodynamic velocity terms of eq. (25), `b2 = c2th theta + c2v v̇ + c2w ẇ`,
 //! `b3 = c3th theta + c3v v̇ + c3w ẇ` (no aerodynamic couple), and `H` minus the aerodynamic
 //! twist terms: `C ∋ −∫ N_v (c2v N_v + c2w N_w) + N_w (c3v N_v + c3w N_w)`,
 //! `H = −∫ (c2th N_v + c3th N_w) N_theta`.
 //!
-//! # What the harness computes (SPEC §8)
+//! # What the harness computes (docs/model.md §8)
 //! - [`CompleteModel::static_response`]: `w`, `theta`, `kappa2` under a uniform `b3`,
 //!   complete vs reduced, with the agreement and boundary-layer figures.
 //! - [`CompleteModel::normal_modes`]: the first two w-dominated out-of-plane modes (chosen by
@@ -69,21 +69,18 @@
 //! - [`critical_speed`]: the first critical wind speed of the complete model on the branch
 //!   that continues a Galerkin critical mode.
 //!
-//! # Figures and where they differ from SPEC §8
-//! Measured with the default [`Grid`] (tests in `verify/tests/complete_*.rs`):
-//! - sample cable, no wind: out-of-plane frequencies 1.39940887 and 2.79888268 rad/s (the
-//!   independent reference: 1.3994089, 2.7988827), `−1.2e-6` and `+2.2e-5` from the reduced
-//!   model; twist mode 2.4449 rad/s; static agreement beyond 2 m `2.5e-8` (w), `6.3e-6`
+//! # Figures
+//! Measured with the default [`Grid`] (tests in `verify/tests/complete_*.rs`; the independent
+//! values in `tests/reference/`):
+//! - sample cable, no wind: out-of-plane frequencies 1.3994089 and 2.7988827 rad/s (the
+//!   independent values: 1.3994089, 2.7988827), `−1.2e-6` and `+2.2e-5` from the reduced
+//!   model; twist mode 2.4450 rad/s; static agreement beyond 2 m `2.5e-8` (w), `6.3e-6`
 //!   (theta), `2.2e-3` (kappa2); self-adjointness ratios `4.87e-7` (by d), `1.13e-8` (by l);
-//!   `J1 omega²/(EI kappa²) = 0.327` for w1.
-//! - CS2-like, `d0 = 3 m`, {sym1; w1}: Galerkin 6.291088 m/s; complete with `J1/1000`
-//!   6.290415 (`−1.07e-4`); `H` neglected 6.400923 vs 6.400619 (`+4.7e-5`; SPEC says 1e-5,
-//!   which comes out, `+4.6e-6`, only with `c_u = 0`); default `J1 = 8.185e-5 kg m` 6.521031
-//!   (`+3.66 %`, not SPEC's `+2.3 %`). SPEC's 6.438 m/s (the reference's 6.43814) comes out,
-//!   6.438145, with `J1 = 1.686e-4 kg m` — the *sample cable's* default, i.e.
-//!   `1.5e-2 GJ m / T0` with `T0` at `d0 = 6.18 m` — and `c_u = 0`. Likewise SPEC's ratio 3.9
-//!   for this case does not come out: `J1 omega²/(EI kappa²) = 1.387` for w1 with the default
-//!   `J1` (it equals `1.5e-2 (GJ/EI) (pi/(kappa l))² T/T0`, independent of `m`).
+//!   `J1 omega²/(EI kappa²) = 0.327` for w1 (`J1 = 1.686e-4 kg m`).
+//! - CS2-like, `d0 = 3 m`, {sym1; w1}, `J1 = 1.686e-4 kg m`: Galerkin 6.291088 m/s; complete
+//!   6.438142 (`+2.34 %`; the independent value 6.43814); with `J1/1000` 6.289905
+//!   (`−1.9e-4`); `H` neglected 6.400648 vs 6.400619 (`+4.5e-6`);
+//!   `J1 omega²/(EI kappa²) = 2.858` for w1.
 
 mod adjoint;
 mod arnoldi;
@@ -181,13 +178,13 @@ pub enum CompleteError {
 }
 
 /// The boundary-layer length `sqrt(EI/T)` (m) of the bending terms at tension `tension` (N)
-/// (SPEC §8).
+/// (docs/model.md §8).
 pub fn boundary_layer_length(case: &Case, tension: f64) -> f64 {
     (case.cable.ei / tension).sqrt()
 }
 
 /// The complete model's out-of-plane problem at one reference state, without wind forces
-/// (SPEC §8): `w` and `theta` on the graded mesh, with `K` and `M` assembled. (Without wind
+/// (docs/model.md §8): `w` and `theta` on the graded mesh, with `K` and `M` assembled. (Without wind
 /// the in-plane block decouples and plays no part in the static and modal comparisons.)
 #[derive(Debug, Clone)]
 pub struct CompleteModel {

@@ -1,10 +1,10 @@
-//! The graded mesh of the complete-model solver (SPEC §8): elements clustered at both
+//! The graded mesh of the complete-model solver (docs/model.md §8): elements clustered at both
 //! supports to resolve the bending boundary layers, whose decay length is `sqrt(EI/T)`
 //! (≈ 0.29 m on the 267 m sample cable).
 
 use super::CompleteError;
 
-/// How the span is divided into Hermite elements (SPEC §8): starting at each support with an
+/// How the span is divided into Hermite elements (docs/model.md §8): starting at each support with an
 /// element of `first_element` boundary-layer lengths `sqrt(EI/T)`, each next element is
 /// `growth` times longer, until the elements reach `max_element` times the span; the middle is
 /// uniform. The mesh is symmetric about mid-span, so the parity of the modes is kept.

@@ -1,4 +1,4 @@
-//! Normal modes of the complete model's out-of-plane block (SPEC §8, paper Fig. 4): the first
+//! Normal modes of the complete model's out-of-plane block (docs/model.md §8, paper Fig. 4): the first
 //! two w-dominated modes, chosen by shape, against the reduced model, and the near-uniform
 //! twist mode near `kappa sqrt(EI/J1)`.
 //!
@@ -8,7 +8,7 @@
 //! half-waves (sign changes of `w` plus one). Mode `k` of the comparison is the lowest
 //! w-dominated mode with `k` half-waves; the twist mode is the lowest mode that is not
 //! w-dominated. The reduced model's mode `k` is `w = sin(k pi s/l)` with its slave twist
-//! (SPEC §5) at `omega_k = (k pi/l) sqrt(T/m)`.
+//! (docs/model.md §5) at `omega_k = (k pi/l) sqrt(T/m)`.
 
 use super::arnoldi::{RitzPair, arnoldi, dot};
 use super::band::{BandLu, C64};
@@ -21,7 +21,7 @@ use gallop_model::trial::{ClosedFormTwist, TrialFunction, omega, phi_w};
 /// Krylov steps of the modal search.
 const MODAL_STEPS: usize = 60;
 
-/// One complete-model mode (SPEC §8).
+/// One complete-model mode (docs/model.md §8).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ModeShape {
     /// Circular frequency `omega` (rad/s).
@@ -40,7 +40,7 @@ pub struct ModeShape {
     pub agreement: Option<Agreement>,
 }
 
-/// The out-of-plane normal modes, complete vs reduced (SPEC §8).
+/// The out-of-plane normal modes, complete vs reduced (docs/model.md §8).
 #[derive(Debug, Clone, PartialEq)]
 pub struct NormalModes {
     /// The first two w-dominated frequencies of the complete model (rad/s).
@@ -51,7 +51,7 @@ pub struct NormalModes {
     pub relative_difference: [f64; 2],
     /// The twist mode's frequency (rad/s).
     pub omega_twist: f64,
-    /// `kappa sqrt(EI/J1)` (rad/s), the twist mode's estimate of SPEC §8.
+    /// `kappa sqrt(EI/J1)` (rad/s), the twist mode's estimate of docs/model.md §8.
     pub omega_twist_estimate: f64,
     /// The two w-dominated modes.
     pub shapes: [ModeShape; 2],
@@ -70,7 +70,7 @@ struct RealMode {
 }
 
 impl CompleteModel {
-    /// The first two w-dominated out-of-plane modes and the twist mode (SPEC §8).
+    /// The first two w-dominated out-of-plane modes and the twist mode (docs/model.md §8).
     pub fn normal_modes(&self) -> Result<NormalModes, CompleteError> {
         let modes = self.lowest_modes()?;
         let pick = |k: usize| {

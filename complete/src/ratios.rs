@@ -1,4 +1,4 @@
-//! The validity of quasi-static twist (SPEC §8): `J1 omega² / (EI kappa²)` for each
+//! The validity of quasi-static twist (docs/model.md §8): `J1 omega² / (EI kappa²)` for each
 //! out-of-plane function of the trial set, and a warning when it exceeds 0.1.
 //!
 //! The condensation of eq. (19) drops `J1 thetä` against `EI kappa² theta` in eq. (16)₄; for a
@@ -11,10 +11,10 @@ use gallop_model::inputs::Roots;
 use gallop_model::trial::{TrialFunction, omega};
 use gallop_model::{AeroCoefficients, Case, ReferenceState};
 
-/// Above this ratio quasi-static twist is doubtful and a warning is issued (SPEC §8).
+/// Above this ratio quasi-static twist is doubtful and a warning is issued (docs/model.md §8).
 pub const TWIST_INERTIA_WARNING: f64 = 0.1;
 
-/// `J1 omega² / (EI kappa²)` per out-of-plane function (SPEC §8).
+/// `J1 omega² / (EI kappa²)` per out-of-plane function (docs/model.md §8).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TwistInertiaRatios {
     /// The polar inertia used (kg m).

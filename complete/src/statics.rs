@@ -1,8 +1,8 @@
-//! Static out-of-plane response to a uniform binormal load `b3` (SPEC §8, paper Fig. 3):
+//! Static out-of-plane response to a uniform binormal load `b3` (docs/model.md §8, paper Fig. 3):
 //! eq. (7)₃,₄ with the time terms zero, complete vs reduced.
 //!
-//! The reduced model (SPEC §8) is `T w'' + b3 = 0`, `w = 0` at the ends, and the condensed
-//! twist of SPEC §5 with `phi_w''` replaced by `w'' = −b3/T`:
+//! The reduced model (docs/model.md §8) is `T w'' + b3 = 0`, `w = 0` at the ends, and the condensed
+//! twist of docs/model.md §5 with `phi_w''` replaced by `w'' = −b3/T`:
 //! `GJ theta'' − EI kappa² theta = (EI + GJ) kappa b3 / T`, `theta' + kappa w' = 0` at the
 //! ends. In closed form, with `x = s − l/2` and `q = kappa sqrt(EI/GJ)`:
 //! `w = b3 s (l − s) / (2T)`,
@@ -16,7 +16,7 @@ use super::{CompleteError, CompleteModel};
 use gallop_model::validate::InvalidValue;
 use gallop_model::{Case, ReferenceState};
 
-/// Fields along the span (SPEC §8 `static` and mode shapes): abscissae `s` (m) and `w` (m),
+/// Fields along the span (docs/model.md §8 `static` and mode shapes): abscissae `s` (m) and `w` (m),
 /// `theta` (rad), `kappa2 = −w'' + kappa theta` (1/m) there.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Profile {
@@ -30,7 +30,7 @@ pub struct Profile {
     pub kappa2: Vec<f64>,
 }
 
-/// How closely the complete and reduced profiles agree away from the supports (SPEC §8):
+/// How closely the complete and reduced profiles agree away from the supports (docs/model.md §8):
 /// `max |complete − reduced| / max |reduced|` over `margin ≤ s ≤ l − margin`, per field (-).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Agreement {
@@ -44,7 +44,7 @@ pub struct Agreement {
     pub kappa2: f64,
 }
 
-/// The bending boundary layer at `s = 0` (SPEC §8).
+/// The bending boundary layer at `s = 0` (docs/model.md §8).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct BoundaryLayer {
     /// The expected decay length `sqrt(EI/T)` (m).
@@ -60,7 +60,7 @@ pub struct BoundaryLayer {
     pub reduced_at_support: f64,
 }
 
-/// The static response to a uniform `b3`, complete vs reduced (SPEC §8, paper Fig. 3).
+/// The static response to a uniform `b3`, complete vs reduced (docs/model.md §8, paper Fig. 3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct StaticResponse {
     /// The uniform binormal load `b3` (N/m).
@@ -69,17 +69,17 @@ pub struct StaticResponse {
     pub complete: Profile,
     /// The reduced model's fields at the same abscissae.
     pub reduced: Profile,
-    /// Agreement away from the supports (margin 2 m, SPEC §8).
+    /// Agreement away from the supports (margin 2 m, docs/model.md §8).
     pub agreement: Agreement,
     /// The boundary layer at the support.
     pub layer: BoundaryLayer,
 }
 
-/// The distance from the supports beyond which SPEC §8 states the agreement (m).
+/// The distance from the supports beyond which docs/model.md §8 states the agreement (m).
 pub const AGREEMENT_MARGIN: f64 = 2.0;
 
 /// The drag per unit length `½ rho_a U² D c_d` (N/m) at the state's wind `U` and angle of
-/// attack `gamma = −phi` (SPEC §8: the default load `b3` of the static response; it is applied
+/// attack `gamma = −phi` (docs/model.md §8: the default load `b3` of the static response; it is applied
 /// as a uniform binormal load on the reference state). Zero at `U = 0`.
 pub fn drag_load(case: &Case, state: &ReferenceState) -> Result<f64, CompleteError> {
     let c = case.section.at_gamma(-state.phi)?;
@@ -155,7 +155,7 @@ impl CompleteModel {
     }
 
     /// The static response to a uniform binormal load `b3` (N/m, non-zero) on the model's
-    /// reference state, complete vs reduced (SPEC §8, paper Fig. 3).
+    /// reference state, complete vs reduced (docs/model.md §8, paper Fig. 3).
     pub fn static_response(&self, b3: f64) -> Result<StaticResponse, CompleteError> {
         if !(b3.is_finite() && b3 != 0.0) {
             return Err(InvalidValue::new(
@@ -235,7 +235,7 @@ pub(crate) fn agreement(complete: &Profile, reduced: &Profile, l: f64, margin: f
 }
 
 /// How much the static response changes when the grid is refined once ([`super::Grid::refined`]):
-/// `max |fine − coarse| / max |fine|` per field over the coarse mesh's nodes (SPEC §8: "show
+/// `max |fine − coarse| / max |fine|` per field over the coarse mesh's nodes (docs/model.md §8: "show
 /// grid convergence").
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct StaticConvergence {
@@ -283,7 +283,7 @@ pub fn static_convergence(
 mod tests {
     use super::*;
 
-    // Protects the reduced static closed form: w'' = −b3/T, the twist ODE of SPEC §5 with
+    // Protects the reduced static closed form: w'' = −b3/T, the twist ODE of docs/model.md §5 with
     // phi_w'' → w'', and theta' + kappa w' = 0 at both ends (central differences).
     #[test]
     fn reduced_static_solves_its_equations() {

@@ -5,7 +5,7 @@
 use crate::inputs::KernelInputs;
 
 /// A type-erased kernel: `(inputs, M, C, K, H)` with each matrix written row-major into a
-/// slice of at least `N²` entries (SPEC §6), so a dynamic assembler can call any kernel.
+/// slice of at least `N²` entries (docs/model.md §6), so a dynamic assembler can call any kernel.
 pub type ErasedKernel = fn(&KernelInputs, &mut [f64], &mut [f64], &mut [f64], &mut [f64]);
 
 /// One kernel of the catalogue (`codegen/catalogue.toml`): its name, its trial set and its
@@ -14,7 +14,7 @@ pub type ErasedKernel = fn(&KernelInputs, &mut [f64], &mut [f64], &mut [f64], &m
 pub struct KernelEntry {
     /// The kernel's function name (also its file name under `src/kernels/`).
     pub name: &'static str,
-    /// In-plane functions in row order (`"sym1"`, `"anti1"`, …), SPEC §5.
+    /// In-plane functions in row order (`"sym1"`, `"anti1"`, …), docs/model.md §5.
     pub in_plane: &'static [&'static str],
     /// Out-of-plane indices `k` of `w<k>`, in row order after the in-plane ones.
     pub out_of_plane: &'static [u32],
@@ -49,7 +49,7 @@ impl KernelEntry {
         self.in_plane.len() + self.out_of_plane.len()
     }
 
-    /// True when the kernel holds exactly these functions, in any order (SPEC §5 trial sets).
+    /// True when the kernel holds exactly these functions, in any order (docs/model.md §5 trial sets).
     pub fn matches(&self, in_plane: &[&str], out_of_plane: &[u32]) -> bool {
         same_elements(self.in_plane, in_plane) && same_elements(self.out_of_plane, out_of_plane)
     }

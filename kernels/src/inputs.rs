@@ -1,11 +1,11 @@
-//! The runtime inputs of every Galerkin kernel (SPEC §5–6), shared by the generated kernels and
+//! The runtime inputs of every Galerkin kernel (docs/model.md §5–6), shared by the generated kernels and
 //! the quadrature reference assembler: the two share *inputs*, never formulas.
 
 /// Largest index `j` of a symmetric in-plane function `sym<j>` whose Irvine root a
 /// [`KernelInputs`] carries.
 pub const MAX_SYM_INDEX: usize = 8;
 
-/// Linearised aerodynamic coefficients of Appendix B (SPEC §4), at one wind speed.
+/// Linearised aerodynamic coefficients of Appendix B (docs/model.md §4), at one wind speed.
 ///
 /// `c2*` act on the in-plane equation (along `abar2`), `c3*` on the out-of-plane equation
 /// (along `abar3`); `*th` multiply the twist `theta` (N/m per rad), `*v`, `*w` the velocities
@@ -26,10 +26,10 @@ pub struct AeroCoefficients {
     pub c3w: f64,
 }
 
-/// Everything a Galerkin kernel needs at one wind speed (SPEC §3, §5, §6), in SI units.
+/// Everything a Galerkin kernel needs at one wind speed (docs/model.md §3, §5, §6), in SI units.
 ///
 /// The trial functions are fixed by the kernel (or the assembler); their runtime roots are
-/// carried here: `sym_roots[j - 1]` is the Irvine root `b` of `sym<j>` (SPEC §5), and entries
+/// carried here: `sym_roots[j - 1]` is the Irvine root `b` of `sym<j>` (docs/model.md §5), and entries
 /// for indices a trial set does not use may hold anything finite.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct KernelInputs {

@@ -3,7 +3,7 @@
 
 use nalgebra::SMatrix;
 
-/// The Galerkin matrices of one generated kernel, in the *positive* convention of SPEC §6
+/// The Galerkin matrices of one generated kernel, in the *positive* convention of docs/model.md §6
 /// (`M q̈ + C q̇ + (K + H) q = 0`), `N = m + n`, rows and columns in the kernel's trial order
 /// (in-plane first). `c` includes the modal structural damping `2 xi sqrt(M_ii K_ii)`.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -31,7 +31,7 @@ impl<const N: usize> KernelMatrices<N> {
 }
 
 /// Where a generated kernel writes the structurally nonzero entries of `M, C, K, H`
-/// (SPEC §6), each once; every other entry must already be zero. Implemented by
+/// (docs/model.md §6), each once; every other entry must already be zero. Implemented by
 /// [`KernelMatrices`] (the typed kernels) and [`RowMajorSink`] (the type-erased entry points),
 /// so a kernel writes straight into its caller's storage without an intermediate copy.
 pub trait EntrySink {

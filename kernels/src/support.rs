@@ -1,4 +1,4 @@
-//! Numerically stable special functions called by the generated kernels (SPEC §6, hazards).
+//! Numerically stable special functions called by the generated kernels (docs/model.md §6, hazards).
 //!
 //! Hand-written and tested; no dependencies. Every closed-form integral of a generated kernel
 //! goes through these functions, so the kernels never evaluate `sin(x)/x`, `(1 − cos x)/x` or
@@ -145,7 +145,7 @@ const SINC_SERIES: [f64; 10] = {
 
 /// `sin(x)/x` from `x` and an already computed `sin x` (no libm call): the Taylor series
 /// (Horner, 10 terms, the last below 1e-23) for `|x| < 1/2`, where `sin_x / x` would carry
-/// the rounding of `x` itself, else `sin_x / x`. Equal to 1 at `x = 0` (SPEC §6 hazard).
+/// the rounding of `x` itself, else `sin_x / x`. Equal to 1 at `x = 0` (docs/model.md §6 hazard).
 pub fn sinc_from(x: f64, sin_x: f64) -> f64 {
     if x.abs() < 0.5 {
         let x2 = x * x;
@@ -155,7 +155,7 @@ pub fn sinc_from(x: f64, sin_x: f64) -> f64 {
     }
 }
 
-/// `sin(x)/x`, equal to 1 at `x = 0` (SPEC §6 hazard `sin(x)/x → 1`); [`sinc_from`] with
+/// `sin(x)/x`, equal to 1 at `x = 0` (docs/model.md §6 hazard `sin(x)/x → 1`); [`sinc_from`] with
 /// `sin x` from libm.
 pub fn sinc(x: f64) -> f64 {
     sinc_from(x, x.sin())
@@ -178,19 +178,19 @@ pub fn sinhc(x: f64) -> f64 {
 }
 
 /// `(1 − cos x)/x` from `x` and an already computed `sin(x/2)` (no libm call), as
-/// `(x/2) sinc²(x/2)`, which has no cancellation anywhere; 0 at `x = 0` (SPEC §6 hazard).
+/// `(x/2) sinc²(x/2)`, which has no cancellation anywhere; 0 at `x = 0` (docs/model.md §6 hazard).
 pub fn one_minus_cos_from(x: f64, sin_half: f64) -> f64 {
     let s = sinc_from(0.5 * x, sin_half);
     0.5 * x * s * s
 }
 
-/// `(1 − cos x)/x`, equal to 0 at `x = 0` (SPEC §6 hazard); [`one_minus_cos_from`] with
+/// `(1 − cos x)/x`, equal to 0 at `x = 0` (docs/model.md §6 hazard); [`one_minus_cos_from`] with
 /// `sin(x/2)` from libm.
 pub fn one_minus_cos_over(x: f64) -> f64 {
     one_minus_cos_from(x, (0.5 * x).sin())
 }
 
-/// `(cosh x − 1)/x²`, equal to 1/2 at `x = 0` (SPEC §6 hazard), computed as
+/// `(cosh x − 1)/x²`, equal to 1/2 at `x = 0` (docs/model.md §6 hazard), computed as
 /// `½ sinhc²(x/2)`.
 pub fn cosh_minus_one_over_sq(x: f64) -> f64 {
     let s = sinhc(0.5 * x);

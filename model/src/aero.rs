@@ -1,17 +1,17 @@
 //! Quasi-steady aerodynamic forces (paper §4, eq. (20)–(25)) and their linearised coefficients
-//! of Appendix B (SPEC §4).
+//! of Appendix B (docs/model.md §4).
 
 use crate::case::{Air, Cable};
 use crate::section::{Section, SectionError, SectionValues};
 pub use gallop_kernels::AeroCoefficients;
 
-/// Section values at the reference state's angle of attack `gamma = −phi` (SPEC §3.1).
+/// Section values at the reference state's angle of attack `gamma = −phi` (docs/model.md §3.1).
 fn at_reference(section: &Section, phi: f64) -> Result<SectionValues, SectionError> {
     section.at_gamma(-phi)
 }
 
 /// Static wind force components `(bbar2, bbar3)` (N/m) along the swung plane's normal and
-/// binormal at swing `phi` (rad), wind `wind` (m/s) (SPEC §3.1, Appendix B):
+/// binormal at swing `phi` (rad), wind `wind` (m/s) (docs/model.md §3.1, Appendix B):
 /// `bbar2 = ½ rho_a U² D (−c_l cos phi + c_d sin phi)`,
 /// `bbar3 = ½ rho_a U² D ( c_d cos phi + c_l sin phi)`, coefficients at `gamma = −phi`.
 pub fn static_force(
@@ -27,7 +27,7 @@ pub fn static_force(
     Ok((q * (-c.cl * co + c.cd * s), q * (c.cd * co + c.cl * s)))
 }
 
-/// Appendix B coefficients at wind `wind` (m/s) and swing `phi` (rad) (SPEC §4), with
+/// Appendix B coefficients at wind `wind` (m/s) and swing `phi` (rad) (docs/model.md §4), with
 /// `R = ¼ rho_a U D` and `c_d, c_l, c_d', c_l'` at `gamma = −phi`.
 pub fn coefficients(
     section: &Section,
@@ -57,12 +57,12 @@ pub fn coefficients(
 }
 
 /// The exact quasi-steady wind force of paper eq. (20)–(21) (N/m), projected on the reference
-/// frame `(abar2, abar3)` of SPEC §2, at swing `phi` (rad), twist `theta` (rad) and section
+/// frame `(abar2, abar3)` of docs/model.md §2, at swing `phi` (rad), twist `theta` (rad) and section
 /// velocities `vdot`, `wdot` (m/s) along `abar2`, `abar3`, for wind `wind` (m/s) along `a_z`:
 /// `b = ½ rho_a V D (c_d(gamma) V + c_l(gamma) a1 × V)`, `V = U a_z − vdot abar2 − wdot abar3`,
 /// `gamma = −asin(V̂ · a2)`.
 ///
-/// Choices (SPEC §2, §4): `a1 = abar2 × abar3 = a_x` (so `(a_x, a_y, a_z)` is right-handed);
+/// Choices (docs/model.md §2, §4): `a1 = abar2 × abar3 = a_x` (so `(a_x, a_y, a_z)` is right-handed);
 /// with it the zero-perturbation force is exactly [`static_force`]'s `bbar2`, `bbar3`.
 /// The twisted section axis is the exact rotation `a2 = cos(theta) abar2 + sin(theta) abar3`
 /// about `a1` (unit, and `abar2 + theta abar3` to first order), so that at rest

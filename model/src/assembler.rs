@@ -1,4 +1,4 @@
-//! The `Assembler` trait and the Galerkin matrices it produces (SPEC §6).
+//! The `Assembler` trait and the Galerkin matrices it produces (docs/model.md §6).
 
 use crate::trial::TrialSet;
 use crate::validate::InvalidValue;
@@ -6,7 +6,7 @@ use gallop_kernels::KernelInputs;
 use nalgebra::DMatrix;
 use thiserror::Error;
 
-/// The Galerkin matrices of eq. (28) in this project's *positive* convention (SPEC §6):
+/// The Galerkin matrices of eq. (28) in this project's *positive* convention (docs/model.md §6):
 /// `M q̈ + C q̇ + (K + H) q = 0`, with `M`, `K` positive definite.
 ///
 /// Rows and columns follow the trial set's order: in-plane functions first, each plane as
@@ -98,7 +98,7 @@ pub enum AssembleError {
 }
 
 /// Something that turns [`KernelInputs`] into the Galerkin [`Matrices`] of one fixed trial set
-/// (SPEC §6): the quadrature reference (`gallop-verify`) or a generated kernel.
+/// (docs/model.md §6): the quadrature reference (`gallop-verify`) or a generated kernel.
 pub trait Assembler {
     /// A short name for reports (`"reference"`, `"generated"`).
     fn name(&self) -> &str;

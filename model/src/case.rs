@@ -1,13 +1,13 @@
-//! Case files (SPEC §10): the TOML description of one problem, parsed strictly (unknown fields
+//! Case files (docs/cli.md): the TOML description of one problem, parsed strictly (unknown fields
 //! are errors) and validated (every bad value named in one sentence).
 //!
 //! Parsing goes through private `Raw*` mirrors of the file's tables, each
 //! `#[serde(deny_unknown_fields)]`, so a misspelt key is an error naming it; validation then
 //! turns them into the public types, naming the dotted field (`cable.mass`) of any bad value.
 //!
-//! Choices where SPEC §10 is silent (documented here, tested in `tests/case_files.rs`):
+//! Choices where docs/cli.md is silent (documented here, tested in `tests/case_files.rs`):
 //! - inside the optional tables `[air]`, `[galerkin]` and `[wind]`, each key is optional too
-//!   and takes its SPEC default;
+//!   and takes its documented default (docs/case-files.md);
 //! - integers are accepted wherever a real number is expected (`span = 267`);
 //! - the sag must satisfy `0 < sag ≤ MAX_SAG_RATIO · span` ([`MAX_SAG_RATIO`] = 1/4, where
 //!   the parabola's slope at the supports reaches 45°);
@@ -28,20 +28,20 @@ use thiserror::Error;
 /// Largest accepted `sag / span` (-): 1/4.
 ///
 /// The reduced model is built on the shallow (parabolic) cable of paper §3: constant tension
-/// `T` along the span, curvature `kappa = 8 d / l²`, parabolic compatibility (SPEC §3.3). The
+/// `T` along the span, curvature `kappa = 8 d / l²`, parabolic compatibility (docs/model.md §3.3). The
 /// parabola `y = 4 d s (l − s) / l²` has slope `4 d / l` at the supports; at `d / l = 1/4`
 /// that slope is 45°, the supports' tension is `√2` times the mid-span tension, and the
 /// premise "tension constant along the span" is wrong by 40 %: beyond it the model has no
 /// meaning, so it is an error. Between the paper's own limit of validity
 /// (`delta = 8 d / l > 0.5`, i.e. `d / l > 1/16`) and this bound the state layer warns
-/// (SPEC §3.4) but computes.
+/// (docs/model.md §3.4) but computes.
 pub const MAX_SAG_RATIO: f64 = 0.25;
 
-/// Largest number of wind speeds a grid may hold (SPEC §10 wind grid; a guard against a
+/// Largest number of wind speeds a grid may hold (docs/cli.md wind grid; a guard against a
 /// mistyped `step`).
 pub const MAX_WIND_POINTS: f64 = 1.0e6;
 
-/// The cable of SPEC §1 (`[cable]` of a case file), SI units.
+/// The cable of docs/model.md §1 (`[cable]` of a case file), SI units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Cable {
     /// Span (chord length) `l` (m).
@@ -84,7 +84,7 @@ impl Default for Air {
     }
 }
 
-/// The wind grid `U_i = from + i·step`, `i = 0 ..= floor((to − from)/step + 1e-9)` (SPEC §10).
+/// The wind grid `U_i = from + i·step`, `i = 0 ..= floor((to − from)/step + 1e-9)` (docs/cli.md).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct WindGrid {
     /// First wind speed (m/s).
@@ -115,7 +115,7 @@ impl WindGrid {
     }
 }
 
-/// One problem: cable, air, section, trial set and wind grid (SPEC §10).
+/// One problem: cable, air, section, trial set and wind grid (docs/cli.md).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Case {
     /// The cable.
@@ -198,7 +198,7 @@ impl Cable {
         }
     }
 
-    /// The paper's sample cable (§6; SPEC §1) with mass `mass` (kg/m) and no-wind sag `sag`
+    /// The paper's sample cable (§6; docs/model.md §1) with mass `mass` (kg/m) and no-wind sag `sag`
     /// (m): `l = 267 m`, `EA = 29.7e6 N`, `EI = 2100 N m²`, `GJ = 159 N m²`, `D = 0.0281 m`,
     /// `xi = 0.0044`, `J1 = 1.686e-4 kg m` (docs/model.md §8).
     pub fn sample(mass: f64, sag: f64) -> Cable {
@@ -229,7 +229,7 @@ impl Case {
             path: None,
         }
     }
-    /// Reads and validates a case file (SPEC §10); a section table path is relative to the
+    /// Reads and validates a case file (docs/cli.md); a section table path is relative to the
     /// directory of the file.
     pub fn from_path(path: &Path) -> Result<Case, CaseError> {
         let label = path.display().to_string();
@@ -246,7 +246,7 @@ impl Case {
         Ok(case)
     }
 
-    /// Parses and validates case-file text (SPEC §10); `base_dir` resolves a section table's
+    /// Parses and validates case-file text (docs/cli.md); `base_dir` resolves a section table's
     /// path and `label` names the source in messages. The returned case has `path = None`.
     pub fn from_toml_str(text: &str, base_dir: &Path, label: &str) -> Result<Case, CaseError> {
         let raw: RawCase = toml::from_str(text).map_err(|e| syntax_error(&e, text, label))?;
@@ -520,7 +520,7 @@ fn is_table_name_char(c: char) -> bool {
 
 /// A part of the file that must be written as a TOML table, never as an array: serde's
 /// derived structs also accept a sequence of their fields in order, which would let
-/// `cable = [267.0, 3.0, …]` or `drag = [[1.2]]` through outside the schema of SPEC §10.
+/// `cable = [267.0, 3.0, …]` or `drag = [[1.2]]` through outside the schema of docs/cli.md.
 trait TableShape: DeserializeOwned {
     /// What the table looks like, for "expected …" messages.
     const EXPECTING: &'static str;
@@ -578,7 +578,7 @@ impl TableShape for RawFourier {
     const EXPECTING: &'static str = "a Fourier series `{ cos = [...], sin = [...] }`";
 }
 
-/// A whole case file as written (SPEC §10).
+/// A whole case file as written (docs/cli.md).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawCase {
@@ -594,7 +594,7 @@ struct RawCase {
     wind: Option<RawWind>,
 }
 
-/// `[cable]` as written (SPEC §10).
+/// `[cable]` as written (docs/cli.md).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawCable {
@@ -660,7 +660,7 @@ impl Cable {
     }
 }
 
-/// `[air]` as written; each key defaults to SPEC §10's value.
+/// `[air]` as written; each key defaults to docs/cli.md's value.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawAir {
@@ -706,7 +706,7 @@ impl Air {
     }
 }
 
-/// `[section]` as written (SPEC §10).
+/// `[section]` as written (docs/cli.md).
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawSection {
@@ -876,7 +876,7 @@ impl RawGalerkin {
     }
 }
 
-/// `[wind]` as written; each key defaults to SPEC §10's value.
+/// `[wind]` as written; each key defaults to docs/cli.md's value.
 #[derive(Debug, Deserialize)]
 #[serde(deny_unknown_fields)]
 struct RawWind {

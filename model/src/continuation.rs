@@ -1,4 +1,4 @@
-//! The equilibrium path `phi(U)` (SPEC §3.1, paper §5): continuation from `phi = 0`, `U = 0`,
+//! The equilibrium path `phi(U)` (docs/model.md §3.1, paper §5): continuation from `phi = 0`, `U = 0`,
 //! with pseudo-arclength steps in `(phi, U)` that go round folds and report every equilibrium
 //! of the connected path at a given `U`.
 //!
@@ -65,7 +65,7 @@ pub struct Equilibria {
     pub phi: Vec<f64>,
 }
 
-/// What a point of the traced path is (SPEC §3.1).
+/// What a point of the traced path is (docs/model.md §3.1).
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum PointKind {
     /// An ordinary accepted step.
@@ -76,7 +76,7 @@ pub enum PointKind {
     SwingTurn,
 }
 
-/// One point of the equilibrium path (SPEC §3.1).
+/// One point of the equilibrium path (docs/model.md §3.1).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct PathPoint {
     /// Swing `phi` (rad).
@@ -104,7 +104,7 @@ pub enum PathEnd {
     WindGuard,
 }
 
-/// The connected equilibrium path from `(phi, U) = (0, 0)` (SPEC §3.1).
+/// The connected equilibrium path from `(phi, U) = (0, 0)` (docs/model.md §3.1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct EquilibriumPath {
     /// Points in path order; `points[0]` is `(0, 0)`.
@@ -127,7 +127,7 @@ impl EquilibriumPath {
 }
 
 /// The equilibria of the path at each wind speed of `winds` (each finite and ≥ 0, else
-/// [`StateError::BadWind`]; any order, returned in the order given) (SPEC §3.1). See the
+/// [`StateError::BadWind`]; any order, returned in the order given) (docs/model.md §3.1). See the
 /// module documentation for the method and the stopping rule.
 pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError> {
     for &w in winds {
@@ -141,7 +141,7 @@ pub fn follow(case: &Case, winds: &[f64]) -> Result<Vec<Equilibria>, StateError>
 }
 
 /// The equilibria at each wind of `winds` (m/s, each finite and ≥ 0, any order, returned in
-/// the order given) on an already traced `path` of `case` (SPEC §3.1), landed exactly as
+/// the order given) on an already traced `path` of `case` (docs/model.md §3.1), landed exactly as
 /// [`follow`] lands them: the warm-start entry point for callers that trace the path once
 /// and then ask for winds off their grid. Winds beyond the traced range get no equilibria.
 pub fn follow_on(
@@ -178,7 +178,7 @@ pub fn follow_on(
 }
 
 /// The first equilibrium (in path order) of the traced `path` of `case` at `wind` (m/s): the
-/// one a slowly rising wind reaches (SPEC §3.1), the first entry [`follow_on`] would give, found
+/// one a slowly rising wind reaches (docs/model.md §3.1), the first entry [`follow_on`] would give, found
 /// by landing only on the first segment (or point) of the path that holds `wind`. `None` when
 /// the traced path never reaches `wind`.
 pub fn first_equilibrium_on(
@@ -208,7 +208,7 @@ pub fn first_equilibrium_on(
 /// Lands every sorted wind strictly inside the `U`-range of the segment `point`–`next`, in
 /// increasing wind, pushing each swing to `found[k]`. The segment is monotone in `phi` and `U`,
 /// so each landed equilibrium replaces the segment's lower-wind end for the next wind: a
-/// tighter bracket and a closer chord guess (the warm start of a sweep's grid, issue 5).
+/// tighter bracket and a closer chord guess (the warm start of a sweep's grid).
 fn land_all_on_segment(
     case: &Case,
     sorted: &[f64],
@@ -233,7 +233,7 @@ fn land_all_on_segment(
     Ok(())
 }
 
-/// The equilibria of the path at one wind speed (SPEC §3.1); see [`follow`].
+/// The equilibria of the path at one wind speed (docs/model.md §3.1); see [`follow`].
 pub fn equilibria_at(case: &Case, wind: f64) -> Result<Equilibria, StateError> {
     follow(case, &[wind]).map(|mut v| v.remove(0))
 }
@@ -411,7 +411,7 @@ fn stop_wind(max_wind: f64) -> f64 {
 }
 
 /// Traces the connected equilibrium path from `(0, 0)` until the stopping rule of the module
-/// documentation, for requested winds up to `max_wind` (m/s) (SPEC §3.1).
+/// documentation, for requested winds up to `max_wind` (m/s) (docs/model.md §3.1).
 pub fn trace_path(case: &Case, max_wind: f64) -> Result<EquilibriumPath, StateError> {
     let max_wind = check_wind(max_wind)?;
     let tracer = Tracer {

@@ -1,4 +1,4 @@
-//! The generated kernels behind the [`Assembler`] trait (SPEC §6, issue 4): a trial set matches a
+//! The generated kernels behind the [`Assembler`] trait (docs/model.md §6): a trial set matches a
 //! catalogue kernel when it holds the same functions in any order; rows and columns are then
 //! permuted from the kernel's order to the case file's.
 
@@ -151,7 +151,7 @@ impl Assembler for GeneratedAssembler {
         out.ensure_size(n);
         // The kernel writes every entry of its four row-major `n × n` outputs straight into
         // the column-major storage of `out`, which then holds their transposes; one in-place
-        // pass per matrix turns them round and into the trial set's order (issue 5: no
+        // pass per matrix turns them round and into the trial set's order (no
         // buffer to clear per call).
         self.entry
             .assemble_row_major(

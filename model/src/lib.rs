@@ -1,4 +1,4 @@
-//! `gallop-model`: the physics of SPEC §1–7.
+//! `gallop-model`: the physics of docs/model.md §1–7.
 //!
 //! The data flow is one-directional (DESIGN.md):
 //! case file → [`case::Case`] → reference state ([`state`], [`continuation`]) →

@@ -1,5 +1,5 @@
-//! Critical mode shapes along the span (SPEC §7): the Galerkin eigenvector `q` turned into
-//! `v(s)`, `w(s)` and the slave twist `theta(s)` with the trial functions of SPEC §5.
+//! Critical mode shapes along the span (docs/model.md §7): the Galerkin eigenvector `q` turned into
+//! `v(s)`, `w(s)` and the slave twist `theta(s)` with the trial functions of docs/model.md §5.
 
 use crate::trial::{ClosedFormTwist, TrialError, TrialSet, phi_v, phi_w};
 use gallop_kernels::KernelInputs;
@@ -20,7 +20,7 @@ pub struct ModeShape {
 
 /// The shape of the Galerkin vector `q` (matrix order of `trial`) at `points ≥ 2` abscissae,
 /// scaled by one complex factor so that the largest modulus among all samples of `v`, `w` and
-/// `theta` is `1 + 0i` (SPEC §7). `v`, `w` are in metres per unit amplitude and `theta` in
+/// `theta` is `1 + 0i` (docs/model.md §7). `v`, `w` are in metres per unit amplitude and `theta` in
 /// radians, so with symmetric modes (`theta/w = O(1/delta)`) the twist usually sets the scale.
 pub fn mode_shape(
     trial: &TrialSet,

@@ -15,11 +15,11 @@ use gallop_kernels::{KernelInputs, MAX_SYM_INDEX};
 /// Everything the model knows at one wind speed of the equilibrium path.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WindPoint {
-    /// The reference state on the branch followed (SPEC §3).
+    /// The reference state on the branch followed (docs/model.md §3).
     pub state: ReferenceState,
-    /// Appendix B coefficients there (SPEC §4).
+    /// Appendix B coefficients there (docs/model.md §4).
     pub aero: AeroCoefficients,
-    /// The kernel inputs there (SPEC §5–6).
+    /// The kernel inputs there (docs/model.md §5–6).
     pub inputs: KernelInputs,
     /// Every swing `phi` (rad) of the connected path at this wind, in path order (more than one
     /// only where the path folds back over `U`).
@@ -48,7 +48,7 @@ pub fn point_on(
 }
 
 /// The model at each wind of `winds` (increasing), on the first equilibrium the path reaches
-/// there (the one a slowly rising wind meets; SPEC §3.1).
+/// there (the one a slowly rising wind meets; docs/model.md §3.1).
 pub fn path(case: &Case, winds: &[f64]) -> Result<Vec<WindPoint>, ModelError> {
     continuation::follow(case, winds)?
         .into_iter()
@@ -200,7 +200,7 @@ impl<'a> PathMatrices<'a> {
     }
 }
 
-/// The indices `j` of the `sym<j>` of a trial set (SPEC §5), in its order.
+/// The indices `j` of the `sym<j>` of a trial set (docs/model.md §5), in its order.
 pub fn used_sym_indices(trial: &TrialSet) -> Vec<u32> {
     trial
         .in_plane

@@ -1,4 +1,4 @@
-//! Aerodynamic sections (SPEC §1): drag and lift curves `C_D(alpha)`, `C_L(alpha)` against the
+//! Aerodynamic sections (docs/model.md §1): drag and lift curves `C_D(alpha)`, `C_L(alpha)` against the
 //! angle of attack `alpha` measured from the section's own reference axis.
 //!
 //! The angle of attack of eq. (21) is `gamma`, zero at no wind, and `alpha = gamma + theta0`;
@@ -8,15 +8,15 @@ use crate::spline::CubicSpline;
 use std::path::Path;
 use thiserror::Error;
 
-/// The header a section table must have, exactly and in this order (SPEC §1, §10).
+/// The header a section table must have, exactly and in this order (docs/model.md §1, docs/case-files.md).
 pub const TABLE_HEADER: [&str; 3] = ["alpha_deg", "cd", "cl"];
 
-/// One coefficient curve of an analytic section (SPEC §1, §10).
+/// One coefficient curve of an analytic section (docs/model.md §1, docs/case-files.md).
 #[derive(Debug, Clone, PartialEq)]
 pub enum Curve {
     /// `sum_k c_k alpha^k`, `alpha` in radians, ascending powers.
     Polynomial(Vec<f64>),
-    /// `sum_{k≥0} a_k cos(k alpha) + sum_{k≥1} b_k sin(k alpha)` (SPEC §10): `cos[i]` is
+    /// `sum_{k≥0} a_k cos(k alpha) + sum_{k≥1} b_k sin(k alpha)` (docs/cli.md): `cos[i]` is
     /// `a_i` (`k = 0..`), `sin[i]` is `b_{i+1}` (`k = 1..`).
     Fourier {
         /// Cosine coefficients `a_0, a_1, …`.
@@ -26,7 +26,7 @@ pub enum Curve {
     },
 }
 
-/// A measured table `alpha_deg, cd, cl`, interpolated by natural C² cubic splines (SPEC §1).
+/// A measured table `alpha_deg, cd, cl`, interpolated by natural C² cubic splines (docs/model.md §1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct TableSection {
     /// Drag against `alpha` (rad).
@@ -51,7 +51,7 @@ pub enum SectionCurves {
     Table(TableSection),
 }
 
-/// An aerodynamic section with its rotation `theta0` at no wind (SPEC §1).
+/// An aerodynamic section with its rotation `theta0` at no wind (docs/model.md §1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Section {
     /// The section's name (`"CS1-like"` …), shown in reports.
@@ -153,7 +153,7 @@ impl Curve {
 }
 
 impl Section {
-    /// A section with polynomial drag and lift (ascending powers of `alpha` in rad, SPEC §10's
+    /// A section with polynomial drag and lift (ascending powers of `alpha` in rad, docs/cli.md's
     /// `{ polynomial = [...] }`) and rotation `theta0` (rad).
     pub fn polynomial(name: &str, drag: &[f64], lift: &[f64], theta0: f64) -> Self {
         Self {
@@ -166,7 +166,7 @@ impl Section {
         }
     }
 
-    /// The illustrative `CS1-like` section of SPEC §1 (not the Yu et al. wind-tunnel data):
+    /// The illustrative `CS1-like` section of docs/model.md §1 (not the Yu et al. wind-tunnel data):
     /// `C_D = 1.20 + 0.60 alpha²`, `C_L = −1.60 alpha + 2.00 alpha³`, `theta0 = 0`.
     pub fn cs1_like() -> Self {
         Self {
@@ -179,7 +179,7 @@ impl Section {
         }
     }
 
-    /// The illustrative `CS2-like` section of SPEC §1 (not Tunstall's wind-tunnel data):
+    /// The illustrative `CS2-like` section of docs/model.md §1 (not Tunstall's wind-tunnel data):
     /// `C_D = 1.10 + 0.10 cos 2alpha + 0.05 cos 4alpha`, `C_L = −0.45 sin 2alpha + 0.35 sin 4alpha`,
     /// `theta0 = −44.4°`.
     pub fn cs2_like() -> Self {
@@ -199,7 +199,7 @@ impl Section {
         }
     }
 
-    /// True for the two illustrative sections of SPEC §1, which reports must label as such.
+    /// True for the two illustrative sections of docs/model.md §1, which reports must label as such.
     pub fn is_illustrative(&self) -> bool {
         matches!(self.name.as_str(), "CS1-like" | "CS2-like")
     }
@@ -222,7 +222,7 @@ impl Section {
     }
 
     /// `c_d, c_l` and their `gamma`-derivatives at the angle of attack `gamma` of eq. (21)
-    /// (rad): `alpha = gamma + theta0` (SPEC §1).
+    /// (rad): `alpha = gamma + theta0` (docs/model.md §1).
     pub fn at_gamma(&self, gamma: f64) -> Result<SectionValues, SectionError> {
         self.at_alpha(gamma + self.theta0)
     }
@@ -252,7 +252,7 @@ impl TableSection {
 }
 
 impl Curve {
-    /// Checks the curve (SPEC §1, §10): at least one coefficient, every coefficient finite.
+    /// Checks the curve (docs/model.md §1, docs/case-files.md): at least one coefficient, every coefficient finite.
     /// `field` is the curve's dotted case-file name (`section.drag`); errors name the exact
     /// coefficient, e.g. `section.drag.fourier.cos[2]` or `section.lift.polynomial[0]`.
     pub fn validate(&self, field: &str) -> Result<(), SectionError> {
@@ -288,7 +288,7 @@ fn check_finite_coefficients(coefficients: &[f64], field: &str) -> Result<(), Se
 }
 
 impl Section {
-    /// Checks an analytic section's curves (SPEC §1) and that `theta0` (rad) is finite;
+    /// Checks an analytic section's curves (docs/model.md §1) and that `theta0` (rad) is finite;
     /// errors name the case-file field (`section.drag.fourier.cos[2]`, `section.theta0_deg`).
     /// Tables were checked when read ([`TableSection::from_csv_path`]).
     pub fn validate(&self) -> Result<(), SectionError> {
@@ -312,7 +312,7 @@ impl Section {
 type TableRow = (f64, f64, f64);
 
 impl TableSection {
-    /// Reads a measured section table (SPEC §1, §10): CSV with the header exactly
+    /// Reads a measured section table (docs/model.md §1, docs/case-files.md): CSV with the header exactly
     /// `alpha_deg,cd,cl`, at least two rows, every cell a finite number, `alpha_deg` (degrees)
     /// strictly increasing; `alpha` is stored in radians and each curve interpolated by a
     /// natural C² cubic spline. `label` names the table in messages (and in

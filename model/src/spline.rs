@@ -1,4 +1,4 @@
-//! Natural C² cubic spline with analytic first derivative (SPEC §1, measured tables).
+//! Natural C² cubic spline with analytic first derivative (docs/model.md §1, measured tables).
 //!
 //! The second derivatives `m_i` at the knots solve the classical tridiagonal system
 //! `h_{i−1} m_{i−1} + 2 (h_{i−1} + h_i) m_i + h_i m_{i+1} = 6 (Δ_i − Δ_{i−1})`, with
@@ -9,7 +9,7 @@
 use thiserror::Error;
 
 /// A natural cubic spline through `(x_i, y_i)`, `x` strictly increasing, second derivative
-/// zero at both ends (SPEC §1).
+/// zero at both ends (docs/model.md §1).
 #[derive(Debug, Clone, PartialEq)]
 pub struct CubicSpline {
     x: Vec<f64>,
@@ -18,7 +18,7 @@ pub struct CubicSpline {
     m: Vec<f64>,
 }
 
-/// Knots from which no natural spline can be built (SPEC §1: at least two points, abscissae
+/// Knots from which no natural spline can be built (docs/model.md §1: at least two points, abscissae
 /// strictly increasing, every number finite).
 ///
 /// A table reader checks these itself first, so that it can name the file and line; these
@@ -65,7 +65,7 @@ pub enum SplineError {
 }
 
 impl CubicSpline {
-    /// Builds the natural spline (SPEC §1) through the knots `(x_i, y_i)`: `x` strictly
+    /// Builds the natural spline (docs/model.md §1) through the knots `(x_i, y_i)`: `x` strictly
     /// increasing, at least two knots, every number finite; anything else is an error.
     pub fn natural(x: Vec<f64>, y: Vec<f64>) -> Result<Self, SplineError> {
         validate_knots(&x, &y)?;
@@ -73,28 +73,28 @@ impl CubicSpline {
         Ok(Self { x, y, m })
     }
 
-    /// First and last abscissa (for a section table: `alpha` range in rad, SPEC §1).
+    /// First and last abscissa (for a section table: `alpha` range in rad, docs/model.md §1).
     pub fn range(&self) -> (f64, f64) {
         (self.x[0], self.x[self.x.len() - 1])
     }
 
-    /// The knots' abscissae, as given (SPEC §1; rad for a section table).
+    /// The knots' abscissae, as given (docs/model.md §1; rad for a section table).
     pub fn knots(&self) -> &[f64] {
         &self.x
     }
 
-    /// The knots' values, as given (SPEC §1; `C_D` or `C_L` for a section table).
+    /// The knots' values, as given (docs/model.md §1; `C_D` or `C_L` for a section table).
     pub fn values(&self) -> &[f64] {
         &self.y
     }
 
-    /// The second derivatives at the knots (zero at both ends: natural spline, SPEC §1), in
+    /// The second derivatives at the knots (zero at both ends: natural spline, docs/model.md §1), in
     /// units of value per abscissa².
     pub fn second_derivatives(&self) -> &[f64] {
         &self.m
     }
 
-    /// Value and first derivative (SPEC §1: analytic derivative) at `x`. Meant for `x` inside [`Self::range`]; outside, the
+    /// Value and first derivative (docs/model.md §1: analytic derivative) at `x`. Meant for `x` inside [`Self::range`]; outside, the
     /// end pieces' cubics are extrapolated (callers that must refuse, like
     /// [`crate::section::TableSection`], check the range first).
     pub fn value_and_slope(&self, x: f64) -> (f64, f64) {

@@ -54,7 +54,7 @@ impl Circulatory {
 
 /// Bound on `|Re lambda|` (1/s) at a refined crossing, for eigenvalues with `|lambda| ≤ 1` 1/s;
 /// above that it is relative, `1e-10 |lambda|`, since an absolute bound then asks for more
-/// digits than double precision carries (SPEC §7).
+/// digits than double precision carries (docs/model.md §7).
 pub const GROWTH_RATE_TOLERANCE: f64 = 1e-10;
 
 /// How the equilibrium (or one eigenvalue branch) changes at a crossing of `Re lambda = 0`
@@ -68,7 +68,7 @@ pub enum CrossingKind {
 }
 
 impl CrossingKind {
-    /// The name used in JSON and tables (SPEC §10): `"loses"` or `"regains"`.
+    /// The name used in JSON and tables (docs/cli.md): `"loses"` or `"regains"`.
     pub fn as_str(self) -> &'static str {
         match self {
             CrossingKind::Loses => "loses",
@@ -89,7 +89,7 @@ impl std::fmt::Display for CrossingKind {
     }
 }
 
-/// One member of the spectrum followed along the sweep (SPEC §7): an eigenvalue with
+/// One member of the spectrum followed along the sweep (docs/model.md §7): an eigenvalue with
 /// `Im lambda ≥ 0` (one per complex-conjugate pair, and every real eigenvalue) and the id of
 /// the branch it belongs to.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -100,7 +100,7 @@ pub struct TrackedEigenvalue {
     pub value: Complex<f64>,
 }
 
-/// The spectrum at one wind speed of the sweep (SPEC §7, §10 `gallop sweep`).
+/// The spectrum at one wind speed of the sweep (docs/model.md §7, docs/cli.md `gallop sweep`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct SweepPoint {
     /// Wind speed `U` (m/s).
@@ -115,7 +115,7 @@ pub struct SweepPoint {
     pub tracked: Vec<TrackedEigenvalue>,
 }
 
-/// A refined crossing of `Re lambda = 0` (SPEC §7): a change of stability of the equilibrium
+/// A refined crossing of `Re lambda = 0` (docs/model.md §7): a change of stability of the equilibrium
 /// (in [`Analysis::critical`]) or a crossing of one branch (in [`Analysis::branches`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HopfPoint {
@@ -129,7 +129,7 @@ pub struct HopfPoint {
     /// The crossing eigenvalue `lambda` (1/s), the member with `Im lambda ≥ 0`.
     pub eigenvalue: Complex<f64>,
     /// The critical mode: the `q` part (first `m + n` components) of the right eigenvector,
-    /// normalised so that its component of largest modulus is `1 + 0i` (SPEC §7).
+    /// normalised so that its component of largest modulus is `1 + 0i` (docs/model.md §7).
     pub mode: Vec<Complex<f64>>,
     /// The branch id of [`SweepPoint::tracked`] that crosses; `None` when a critical point was
     /// refined on `max Re lambda` itself (no tracked complex pair crosses in its bracket, e.g.
@@ -143,7 +143,7 @@ pub struct HopfPoint {
     pub re_slope: Option<f64>,
 }
 
-/// The refined crossings found from a sweep (SPEC §7), as returned by [`critical_speeds`].
+/// The refined crossings found from a sweep (docs/model.md §7), as returned by [`critical_speeds`].
 #[derive(Debug, Clone, PartialEq)]
 pub struct Crossings {
     /// Changes of stability of the equilibrium, in increasing wind.
@@ -255,7 +255,7 @@ impl StabilityError {
     }
 
     /// The same error, tagged with the wind speed (m/s) where it happened, so that every
-    /// error of a sweep names its wind speed (SPEC §10: one sentence naming the value at fault).
+    /// error of a sweep names its wind speed (docs/cli.md: one sentence naming the value at fault).
     pub fn at_wind(self, wind: f64) -> Self {
         match self {
             StabilityError::SingularMassMatrix => StabilityError::SingularMass { wind },

@@ -1,10 +1,10 @@
-//! The static reference state at a wind speed (SPEC §3, paper §5): swing `phi`, in-plane load
+//! The static reference state at a wind speed (docs/model.md §3, paper §5): swing `phi`, in-plane load
 //! `p`, prestress `T` by elastic parabolic compatibility, curvature, sag and the
 //! non-dimensional groups, with the validity warnings of paper §3.1.
 //!
 //!
 //! The swing `phi` itself is found by [`crate::continuation`]; this module evaluates the
-//! residual `F(phi, U)` of SPEC §3.1 and its slopes for it, and, at an equilibrium, builds the
+//! residual `F(phi, U)` of docs/model.md §3.1 and its slopes for it, and, at an equilibrium, builds the
 //! rest of the state. The prestress solve is bracketed and safeguarded (never a guess that can
 //! fail).
 //!
@@ -20,7 +20,7 @@ use crate::section::SectionError;
 use crate::solve::{self, Tolerance};
 use thiserror::Error;
 
-/// The reference configuration at one wind speed (SPEC §3).
+/// The reference configuration at one wind speed (docs/model.md §3).
 #[derive(Debug, Clone, PartialEq)]
 pub struct ReferenceState {
     /// Wind speed `U` (m/s).
@@ -93,18 +93,18 @@ pub enum StateError {
     },
 }
 
-/// The no-wind tension `T0 = m g l² / (8 d0)` (N) of the parabolic cable (SPEC §3.3).
+/// The no-wind tension `T0 = m g l² / (8 d0)` (N) of the parabolic cable (docs/model.md §3.3).
 pub fn no_wind_tension(case: &Case) -> f64 {
     let c = &case.cable;
     c.mass * case.air.gravity * c.span * c.span / (8.0 * c.sag)
 }
 
-/// The no-wind load `p0 = m g` (N/m) (SPEC §3.3).
+/// The no-wind load `p0 = m g` (N/m) (docs/model.md §3.3).
 fn no_wind_load(case: &Case) -> f64 {
     case.cable.mass * case.air.gravity
 }
 
-/// The two small numbers that fix the unstretched length (SPEC §3.3), both dimensionless:
+/// The two small numbers that fix the unstretched length (docs/model.md §3.3), both dimensionless:
 /// the no-wind geometric stretch `e0 = p0² l² / (24 T0²) = (8/3)(d0/l)²` and the no-wind
 /// strain `tau0 = T0 / EA`.
 fn no_wind_stretch_and_strain(case: &Case) -> (f64, f64) {
@@ -114,14 +114,14 @@ fn no_wind_stretch_and_strain(case: &Case) -> (f64, f64) {
 }
 
 /// The unstretched length `L0 = l (1 + p0² l² / (24 T0²)) / (1 + T0/EA)` (m) of the cable,
-/// fixed by the no-wind state (SPEC §3.3).
+/// fixed by the no-wind state (docs/model.md §3.3).
 pub fn unstretched_length(case: &Case) -> f64 {
     let (e0, tau0) = no_wind_stretch_and_strain(case);
     case.cable.span * (1.0 + e0) / (1.0 + tau0)
 }
 
 /// `(1 + T0/EA) / l` times the compatibility residual `L0 (1 + T/EA) − l (1 + p² l² / (24 T²))`
-/// of SPEC §3.3 and its derivative with respect to `T` (1/N), written without the cancellation
+/// of docs/model.md §3.3 and its derivative with respect to `T` (1/N), written without the cancellation
 /// of `L0 − l`: `g(T) = (e0 − tau0) + (1 + e0) T/EA − (1 + tau0) p² l² / (24 T²)`. It increases
 /// with `T` and is concave, so its root is unique.
 fn compatibility(case: &Case, load: f64, tension: f64) -> (f64, f64) {
@@ -164,7 +164,7 @@ pub fn prestress(case: &Case, load: f64, wind: f64) -> Result<f64, StateError> {
     .map_err(no_convergence)
 }
 
-/// The swing residual `F(phi, U) = m g sin phi + bbar3(phi, U)` (N/m) of SPEC §3.1 and its
+/// The swing residual `F(phi, U) = m g sin phi + bbar3(phi, U)` (N/m) of docs/model.md §3.1 and its
 /// partial derivatives, coefficients at `gamma = −phi`.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SwingResidual {
@@ -176,7 +176,7 @@ pub struct SwingResidual {
     pub d_wind: f64,
 }
 
-/// `F(phi, U)` and its slopes at swing `phi` (rad) and wind `wind` (m/s) (SPEC §3.1):
+/// `F(phi, U)` and its slopes at swing `phi` (rad) and wind `wind` (m/s) (docs/model.md §3.1):
 /// with `q = ½ rho_a U² D` and `c_d, c_l, c_d', c_l'` at `gamma = −phi`,
 /// `F = m g sin phi + q (c_d cos phi + c_l sin phi)`,
 /// `dF/dphi = m g cos phi + q ((c_l − c_d') cos phi − (c_d + c_l') sin phi)` (the chain rule
@@ -203,7 +203,7 @@ pub fn swing_residual_and_slopes(
     })
 }
 
-/// `(F, dF/dphi)` of SPEC §3.1 at swing `phi` (rad) and wind `wind` (m/s), in N/m and N/m per
+/// `(F, dF/dphi)` of docs/model.md §3.1 at swing `phi` (rad) and wind `wind` (m/s), in N/m and N/m per
 /// rad; see [`swing_residual_and_slopes`].
 pub fn swing_residual(case: &Case, wind: f64, phi: f64) -> Result<(f64, f64), StateError> {
     swing_residual_and_slopes(case, wind, phi).map(|r| (r.value, r.d_phi))
@@ -219,7 +219,7 @@ pub fn check_wind(wind: f64) -> Result<f64, StateError> {
 }
 
 /// The reference state at wind `wind` (m/s) on the swing `phi` (rad), which must be an
-/// equilibrium (found by [`crate::continuation`]) (SPEC §3): load `p = m g cos phi − bbar2`,
+/// equilibrium (found by [`crate::continuation`]) (docs/model.md §3): load `p = m g cos phi − bbar2`,
 /// prestress by [`prestress`], `kappa = p/T`, `d = p l²/(8T)`, `delta = 8d/l`, `tau = T/EA`,
 /// `lambda² = EA (kappa l)²/T`, and the warnings of paper §3.1.
 pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, StateError> {
@@ -255,7 +255,7 @@ pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, Stat
     })
 }
 
-/// The validity checks of paper §3.1 (SPEC §3.4): one sentence for each of `delta > 0.5`
+/// The validity checks of paper §3.1 (docs/model.md §3.4): one sentence for each of `delta > 0.5`
 /// (not a shallow cable) and `tau > 10 delta³` (prestress too large for the ordering
 /// `tau ≤ O(delta³)`). Warnings, not errors.
 pub fn validity_warnings(wind: f64, delta: f64, tau: f64) -> Vec<String> {

@@ -1,5 +1,5 @@
-//! The exact quasi-steady force of paper eq. (20)–(21) against the static force (SPEC §3.1)
-//! and the linearised Appendix B coefficients (SPEC §4).
+//! The exact quasi-steady force of paper eq. (20)–(21) against the static force (docs/model.md §3.1)
+//! and the linearised Appendix B coefficients (docs/model.md §4).
 
 use gallop_model::aero::{coefficients, exact_force, static_force};
 use gallop_model::section::{Curve, SectionCurves};
@@ -7,7 +7,7 @@ use gallop_model::{AeroCoefficients, Air, Cable, Section};
 use rand::{Rng, SeedableRng};
 use rand_chacha::ChaCha8Rng;
 
-/// The sample cable of SPEC §1 (only `D` matters here).
+/// The sample cable of docs/model.md §1 (only `D` matters here).
 fn cable() -> Cable {
     Cable::sample(1.8, 6.18)
 }
@@ -79,7 +79,7 @@ fn relative_difference(a: &AeroCoefficients, b: &AeroCoefficients) -> f64 {
     group(&twist).max(group(&speed))
 }
 
-/// Protects Appendix B (SPEC §4): at 120 seeded random states per section (CS1-like, CS2-like,
+/// Protects Appendix B (docs/model.md §4): at 120 seeded random states per section (CS1-like, CS2-like,
 /// a quartic polynomial; phi in (−60°, 60°), U in (1, 40) m/s, theta0 in (−90°, 90°)), central
 /// differences of the exact force (20) equal `aero::coefficients` to 1e-8 of the largest
 /// coefficient of the same unit.
@@ -117,7 +117,7 @@ fn appendix_b_coefficients_are_the_derivatives_of_the_exact_force() {
     println!("Appendix B vs differentiated exact force: worst relative difference {worst:.3e}");
 }
 
-/// Protects the orientation a1 = a_x (SPEC §2–3): with no perturbation the exact force is the
+/// Protects the orientation a1 = a_x (docs/model.md §2–3): with no perturbation the exact force is the
 /// static force bbar2 = ½ rho U² D (−c_l cos phi + c_d sin phi), bbar3 likewise.
 #[test]
 fn unperturbed_exact_force_is_the_static_force() {
@@ -148,7 +148,7 @@ fn unperturbed_exact_force_is_the_static_force() {
     }
 }
 
-/// Protects SPEC §4's phi = 0 checks: c2v = −½ rho U D (c_d + c_l') (Den Hartog) and
+/// Protects docs/model.md §4's phi = 0 checks: c2v = −½ rho U D (c_d + c_l') (Den Hartog) and
 /// c3w = −rho U D c_d, from both the Appendix B formulas and the differentiated exact force.
 #[test]
 fn den_hartog_identities_at_zero_swing() {
@@ -189,7 +189,7 @@ fn den_hartog_identities_at_zero_swing() {
     }
 }
 
-/// Protects the twist sign of SPEC §1: at rest (no velocities) a twist theta lowers the angle
+/// Protects the twist sign of docs/model.md §1: at rest (no velocities) a twist theta lowers the angle
 /// of attack, gamma = −phi − theta, so the force at (phi, theta) equals the static force's
 /// section values at gamma = −phi − theta.
 #[test]

@@ -1,4 +1,4 @@
-//! Case files (SPEC §10): strict parsing, validation naming the field, and the shipped
+//! Case files (docs/cli.md): strict parsing, validation naming the field, and the shipped
 //! examples.
 
 use gallop_model::case::{CaseError, MAX_SAG_RATIO};
@@ -6,8 +6,8 @@ use gallop_model::section::{Curve, SectionCurves};
 use gallop_model::{Air, Cable, Case, InPlane, Section, TrialSet, WindGrid};
 use std::path::{Path, PathBuf};
 
-/// The example text of SPEC §10, verbatim.
-const SPEC_EXAMPLE: &str = r#"
+/// The example text of docs/cli.md, verbatim.
+const SCHEMA_EXAMPLE: &str = r#"
 [cable]
 span = 267.0        # m
 sag = 3.0           # m, midspan, no wind
@@ -116,10 +116,10 @@ fn intended(mass: f64, sag: f64, section: Section, file: &str) -> Case {
     }
 }
 
-// Protects: the SPEC §10 example text parses, with every field where SPEC puts it.
+// Protects: the docs/cli.md example text parses, with every field where the schema puts it.
 #[test]
 fn spec_example_parses() {
-    let case = parse(SPEC_EXAMPLE).expect("SPEC §10 example");
+    let case = parse(SCHEMA_EXAMPLE).expect("docs/cli.md example");
     assert_eq!(
         case.cable,
         Cable {
@@ -141,7 +141,7 @@ fn spec_example_parses() {
     assert_eq!(case.path, None);
 }
 
-// Protects: the optional tables and `polar_inertia` take SPEC's defaults when absent.
+// Protects: the optional tables and `polar_inertia` take their documented defaults when absent.
 #[test]
 fn optional_tables_take_spec_defaults() {
     let case = parse(MINIMAL).expect("minimal case");
@@ -570,7 +570,7 @@ fn table_example_matches_fourier_cs2_to_spline_accuracy() {
     assert!(matches!(drag, Curve::Fourier { .. }));
 }
 // Protects: tables cannot be written as arrays of their fields in order (which serde's
-// derived structs would otherwise accept): only the schema of SPEC §10 parses.
+// derived structs would otherwise accept): only the schema of docs/cli.md parses.
 #[test]
 fn array_forms_of_tables_are_refused() {
     assert_refused(

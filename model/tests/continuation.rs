@@ -1,4 +1,4 @@
-//! Tests of the equilibrium path (SPEC §3.1): continuation against direct root solves, folds
+//! Tests of the equilibrium path (docs/model.md §3.1): continuation against direct root solves, folds
 //! with three equilibria, the stopping rule at 90° of swing, and the errors.
 
 use gallop_model::case::{Case, WindGrid};
@@ -125,7 +125,7 @@ fn extremum_of_wind(case: &Case, mut a: f64, mut b: f64, max: bool) -> (f64, f64
     (p, wind_of_swing(case, p))
 }
 
-// Protects "roots of F off the path are not equilibria" (SPEC §3.1): CS1-like at 14 m/s has a
+// Protects "roots of F off the path are not equilibria" (docs/model.md §3.1): CS1-like at 14 m/s has a
 // root near +90° that the path from phi = 0 never reaches; only the drag-side one is reported.
 #[test]
 fn roots_off_the_path_are_not_reported() {

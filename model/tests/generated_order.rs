@@ -1,5 +1,5 @@
 //! The generated assembler writes its kernel's output straight into the caller's matrices and
-//! turns it round in place (issue 5): in the kernel's order and permuted.
+//! turns it round in place: in the kernel's order and permuted.
 
 use gallop_model::path::at_wind;
 use gallop_model::{Assembler, Case, GeneratedAssembler, InPlane, Matrices, TrialSet};

@@ -1,4 +1,4 @@
-//! Natural cubic splines, section tables and analytic curves (SPEC §1).
+//! Natural cubic splines, section tables and analytic curves (docs/model.md §1).
 
 use gallop_model::Section;
 use gallop_model::section::{Curve, SectionCurves, SectionError, TableSection};

@@ -1,4 +1,4 @@
-//! Tests of the reference state (SPEC §3): prestress, sag, Irvine's parameter, the swing
+//! Tests of the reference state (docs/model.md §3): prestress, sag, Irvine's parameter, the swing
 //! residual and the errors, against closed forms and the independent reference values.
 
 use gallop_model::case::Case;
@@ -23,7 +23,7 @@ fn assert_relative(what: &str, a: f64, b: f64, tol: f64) {
     );
 }
 
-// Protects the no-wind state of SPEC §3.3: T0 = m g l²/(8 d0), the sag comes back, lambda² is
+// Protects the no-wind state of docs/model.md §3.3: T0 = m g l²/(8 d0), the sag comes back, lambda² is
 // Irvine's 39.99 of the sample cable (reference 39.994960998497234).
 #[test]
 fn no_wind_state_of_the_sample_cable() {
@@ -41,7 +41,7 @@ fn no_wind_state_of_the_sample_cable() {
     assert!(s.warnings.is_empty(), "{:?}", s.warnings);
 }
 
-/// The compatibility equation `L0 (1 + T/EA) = l (1 + p² l²/(24 T²))` of SPEC §3.3 as
+/// The compatibility equation `L0 (1 + T/EA) = l (1 + p² l²/(24 T²))` of docs/model.md §3.3 as
 /// `(left, right)`.
 fn compatibility_sides(case: &Case, load: f64, tension: f64) -> (f64, f64) {
     let l = case.cable.span;
@@ -86,7 +86,7 @@ fn prestress_solves_the_compatibility_equation_for_every_lambda2() {
     }
 }
 
-// Protects the analytic slopes of F (SPEC §3.1), including the chain rule through
+// Protects the analytic slopes of F (docs/model.md §3.1), including the chain rule through
 // gamma = −phi and theta0 ≠ 0, against central differences.
 #[test]
 fn swing_residual_slopes_match_central_differences() {
@@ -122,7 +122,7 @@ fn bad_winds_are_errors() {
     }
 }
 
-// Protects NotHanging (SPEC §3.2): a section with no drag and lift −3 keeps phi = 0 an
+// Protects NotHanging (docs/model.md §3.2): a section with no drag and lift −3 keeps phi = 0 an
 // equilibrium at every wind, and above ~18.5 m/s its lift exceeds the weight, p < 0.
 #[test]
 fn a_lifting_section_is_not_hanging() {

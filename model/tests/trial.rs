@@ -1,4 +1,4 @@
-//! Trial functions of SPEC §5: Irvine roots, frequencies, evaluation, the closed-form twist,
+//! Trial functions of docs/model.md §5: Irvine roots, frequencies, evaluation, the closed-form twist,
 //! parity, the lowest-frequency trial set and the kernel inputs.
 
 use gallop_model::case::Case;
@@ -14,7 +14,7 @@ use std::f64::consts::PI;
 
 const G: f64 = 9.81;
 
-/// Irvine's parameter of the sample cable with CS1-like ice (m = 1.8), SPEC §3.4.
+/// Irvine's parameter of the sample cable with CS1-like ice (m = 1.8), docs/model.md §3.4.
 const SAMPLE_LAMBDA2: f64 = 39.994960998497234;
 
 /// Roots `b_1..b_8` computed independently with mpmath at 50 digits (bisection of
@@ -167,12 +167,12 @@ fn cable_inputs(l: f64, d0: f64, ea: f64, ei: f64, gj: f64, m: f64) -> KernelInp
     }
 }
 
-/// The paper's sample cable (SPEC §1) with mass `m`.
+/// The paper's sample cable (docs/model.md §1) with mass `m`.
 fn sample_cable(m: f64) -> KernelInputs {
     cable_inputs(267.0, 6.18, 29.7e6, 2100.0, 159.0, m)
 }
 
-/// A seeded random cable of the SPEC §9 box (log-uniform in each range).
+/// A seeded random cable of the parameter box (docs/verification.md §2) (log-uniform in each range).
 fn random_cable(rng: &mut ChaCha8Rng) -> KernelInputs {
     let mut log_uniform = |lo: f64, hi: f64| (lo.ln() + rng.random::<f64>() * (hi / lo).ln()).exp();
     let l = log_uniform(50.0, 1000.0);
@@ -218,7 +218,7 @@ fn irvine_roots_match_multiprecision_to_four_ulp() {
     println!("worst Irvine root error against mpmath: {worst} ulp");
 }
 
-/// Protects the sample-cable value of SPEC §5: b_1 ≈ 2.0087 pi, reference 6.310469562416513.
+/// Protects the sample-cable value of docs/model.md §5: b_1 ≈ 2.0087 pi, reference 6.310469562416513.
 #[test]
 fn sample_cable_first_root() {
     let b = irvine_root(1, SAMPLE_LAMBDA2, None).unwrap();
@@ -227,7 +227,7 @@ fn sample_cable_first_root() {
     assert!((b - 6.310469562416513).abs() <= 4.0 * ulp(b));
 }
 
-/// Protects the cross-over of SPEC §5: at lambda² = 4 pi², b_1 = 2 pi exactly (x = pi).
+/// Protects the cross-over of docs/model.md §5: at lambda² = 4 pi², b_1 = 2 pi exactly (x = pi).
 #[test]
 fn crossover_root_is_two_pi() {
     let b = irvine_root(1, 4.0 * PI * PI, None).unwrap();
@@ -333,7 +333,7 @@ fn irvine_root_rejects_bad_input() {
 // Frequencies and evaluation
 // ------------------------------------------------------------------------------------------
 
-/// Protects SPEC §5's sample-cable frequencies at U = 0: w1 1.3994, w2 2.7988 rad/s, and the
+/// Protects docs/model.md §5's sample-cable frequencies at U = 0: w1 1.3994, w2 2.7988 rad/s, and the
 /// frequency formulas of sym and anti.
 #[test]
 fn sample_cable_frequencies() {
@@ -410,7 +410,7 @@ fn functions_vanish_at_the_supports_and_stay_bounded() {
     }
 }
 
-/// Protects SPEC §6's exact parity about mid-span of every function and twist (bitwise, on a
+/// Protects docs/model.md §6's exact parity about mid-span of every function and twist (bitwise, on a
 /// span where `s − l/2` is exact), and the declared `parity()` of each family.
 #[test]
 fn parity_is_exact_and_declared() {
@@ -492,7 +492,7 @@ fn second_difference_step(twist: &ClosedFormTwist, k: u32, inputs: &KernelInputs
     ((f64::EPSILON * peak * 540.0 / m6).powf(1.0 / 6.0)).min(0.1 / wave)
 }
 
-/// Protects the closed-form twist against the SPEC §5 ODE across the §9 box (k = 1..8, q l
+/// Protects the closed-form twist against the docs/model.md §5 ODE across the §9 box (k = 1..8, q l
 /// up to 64): `GJ theta'' − EI kappa² theta + (EI + GJ) kappa phi_w''` from finite differences
 /// of eval's value at ≥ 50 points, small against the largest of the three terms.
 #[test]
@@ -632,7 +632,7 @@ fn twist_derivatives_match_finite_differences() {
     }
 }
 
-/// SPEC §5's cosh/sinh form, fine where `q l` is small.
+/// docs/model.md §5's cosh/sinh form, fine where `q l` is small.
 fn cosh_sinh_twist(k: u32, inputs: &KernelInputs, s: f64) -> f64 {
     let l = inputs.span;
     let a = f64::from(k) * PI / l;
@@ -646,7 +646,7 @@ fn cosh_sinh_twist(k: u32, inputs: &KernelInputs, s: f64) -> f64 {
     p * (a * s).sin() + big_a * (q * s).cosh() + b * (q * s).sinh()
 }
 
-/// Protects the algebra of the stable form (G, C1, C2): it equals SPEC's cosh/sinh form to
+/// Protects the algebra of the stable form (G, C1, C2): it equals the cosh/sinh form of docs/model.md §5 to
 /// 1e-10 of max|theta| where that form does not cancel (q l ≤ 4).
 #[test]
 fn stable_form_equals_cosh_sinh_form() {
@@ -713,7 +713,7 @@ fn integrate(f: impl Fn(f64) -> f64, l: f64, panels: usize) -> f64 {
         .sum()
 }
 
-/// Protects SPEC §5's exact mean: integrating the ODE over the span gives
+/// Protects docs/model.md §5's exact mean: integrating the ODE over the span gives
 /// ∫_0^l theta ds = [phi_w']_0^l / kappa, i.e. the mean [phi_w']_0^l / (kappa l); checked by
 /// quadrature across the box to 1e-10 of ∫|theta|.
 #[test]
@@ -825,7 +825,7 @@ fn twist_is_finite_for_very_large_q_l() {
 // Trial sets and kernel inputs
 // ------------------------------------------------------------------------------------------
 
-/// Protects "first m, first n" of SPEC §5: below the cross-over sym1 comes first, above it
+/// Protects "first m, first n" of docs/model.md §5: below the cross-over sym1 comes first, above it
 /// anti1, at it (a tie) sym1; out-of-plane w1..wn.
 #[test]
 fn first_by_frequency_interleaves_sym_and_anti() {
@@ -870,7 +870,7 @@ fn sample_case() -> Case {
     Case::sample(Section::cs1_like(), 1.8, 6.18)
 }
 
-/// The no-wind reference state of the sample cable (SPEC §3), written out for the test.
+/// The no-wind reference state of the sample cable (docs/model.md §3), written out for the test.
 fn no_wind_state(case: &Case) -> ReferenceState {
     let c = &case.cable;
     let load = c.mass * G;

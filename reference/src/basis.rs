@@ -1,4 +1,4 @@
-//! The trial functions of SPEC §5 evaluated numerically from their *definitions*, with their
+//! The trial functions of docs/model.md §5 evaluated numerically from their *definitions*, with their
 //! first and second derivatives obtained by differentiating those definitions by hand.
 //!
 //! Shares inputs with the model (the span `l` and the Irvine root `b` of `sym<j>`, read
@@ -6,7 +6,7 @@
 
 use std::f64::consts::PI;
 
-/// A displacement trial function of SPEC §5 with its runtime parameters; `s ∈ [0, l]` (m).
+/// A displacement trial function of docs/model.md §5 with its runtime parameters; `s ∈ [0, l]` (m).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum Shape {
     /// `sym<j>`: `cos(b (s/l − 1/2)) − cos(b/2)` with Irvine root `b` (-).

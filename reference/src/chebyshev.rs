@@ -1,6 +1,6 @@
 //! Chebyshev series on `[−1, 1]` and the operators of the ultraspherical spectral method
 //! (Olver & Townsend, SIAM Review 55 (2013) 462–489): the numerical tools of the twist
-//! boundary-value solve of SPEC §5. Collocation with differentiation matrices loses accuracy
+//! boundary-value solve of docs/model.md §5. Collocation with differentiation matrices loses accuracy
 //! like `N² eps` on the Neumann problem (1e-13 at `N = 32`, 7e-11 at `N = 512`, measured);
 //! the ultraspherical discretisation is well conditioned, so its round-off stays near `eps`.
 //!

@@ -6,7 +6,7 @@
 //! integrates the constant 1 on `[0, 1]` with an error of −3.3e-14 at full budget (measured),
 //! i.e. it loses about 3e-14 `· |f(ends)| · width` on integrands that do not vanish at the
 //! panel ends, so this module uses Clenshaw–Curtis, which is exact to round-off for
-//! polynomials and converges geometrically on the entire integrands of SPEC §6.
+//! polynomials and converges geometrically on the entire integrands of docs/model.md §6.
 //! This module adds:
 //! - panels: the caller's breakpoints (one panel per half wave of the fastest function);
 //! - the convergence rule: a panel `[a, b]` with rule value `I` is bisected into halves with

@@ -1,4 +1,4 @@
-//! The quadrature reference assembler: the Galerkin matrices of SPEC §6 (positive
+//! The quadrature reference assembler: the Galerkin matrices of docs/model.md §6 (positive
 //! convention) from trial functions evaluated from their definitions ([`crate::basis`]), a
 //! numerical twist ([`crate::twist`]) and adaptive quadrature ([`crate::integrate`](mod@crate::integrate)).
 //!
@@ -28,7 +28,7 @@ pub const MAX_PER_PLANE: usize = 8;
 /// The name this assembler reports.
 const NAME: &str = "reference";
 
-/// The quadrature reference assembler of SPEC §6 for one [`TrialSet`] (`m, n ≤ 8`, indices
+/// The quadrature reference assembler of docs/model.md §6 for one [`TrialSet`] (`m, n ≤ 8`, indices
 /// `1..=8`).
 #[derive(Debug, Clone)]
 pub struct ReferenceAssembler {
@@ -58,7 +58,7 @@ impl ReferenceAssembler {
     }
 
     /// The out-of-plane stiffness block in its second form, `−T ∫ phi_wi phi_wk''` (N/m),
-    /// which SPEC §6 requires to agree with `T ∫ phi_wi' phi_wk'` (the form `K` uses).
+    /// which docs/model.md §6 requires to agree with `T ∫ phi_wi' phi_wk'` (the form `K` uses).
     pub fn stiffness_ww_second_derivative_form(
         &self,
         inputs: &KernelInputs,
@@ -124,7 +124,7 @@ impl Assembler for ReferenceAssembler {
         &self.trial
     }
 
-    /// SPEC §6: `M`, `K` (with `T ∫ phi' phi'` for `K_ww`), `C` (aerodynamic terms plus modal
+    /// docs/model.md §6: `M`, `K` (with `T ∫ phi' phi'` for `K_ww`), `C` (aerodynamic terms plus modal
     /// damping `2 xi sqrt(M_ii K_ii)`), `H`; `out` is resized if it has the wrong size.
     fn assemble_into(
         &self,
@@ -231,7 +231,7 @@ impl Basis {
     }
 }
 
-/// The integrals of SPEC §6, indexed in matrix order.
+/// The integrals of docs/model.md §6, indexed in matrix order.
 struct Integrals {
     /// `∫ phi_i phi_j` for every pair (both planes; `C` needs the cross terms).
     gram: DMatrix<f64>,
@@ -286,7 +286,7 @@ fn scaled(c: f64, g: f64) -> f64 {
     if g == 0.0 { 0.0 } else { c * g }
 }
 
-/// Writes `M, K, C, H` of SPEC §6 from the integrals.
+/// Writes `M, K, C, H` of docs/model.md §6 from the integrals.
 fn fill_matrices(basis: &Basis, ints: &Integrals, inputs: &KernelInputs, out: &mut Matrices) {
     let n = basis.members.len();
     let m_in = basis.in_plane;

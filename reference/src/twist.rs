@@ -1,5 +1,6 @@
-//! The slave twist `phi_th_k` of `w<k>` (SPEC §5, eq. (19)), computed by a numerical
-//! boundary-value solve — never from SPEC's closed form — so that it can check that form.
+//! The slave twist `phi_th_k` of `w<k>` (docs/model.md §5, eq. (19)), computed by a numerical
+//! boundary-value solve — never from the closed form of docs/model.md §5 — so that it can
+//! check that form.
 //!
 //! Problem, for `phi_w = sin(k pi s / l)` on `s ∈ [0, l]`:
 //! `GJ theta'' − EI kappa² theta + (EI + GJ) kappa phi_w'' = 0`,
@@ -43,7 +44,7 @@ const MAX_DEGREE: usize = 512;
 /// Trailing coefficients below this fraction of the largest are dropped after convergence.
 const TRIM: f64 = 1e-18;
 
-/// The numerical twist `phi_th_k(s)` of SPEC §5 (rad per unit `w` amplitude), with its
+/// The numerical twist `phi_th_k(s)` of docs/model.md §5 (rad per unit `w` amplitude), with its
 /// slope and curvature, evaluable anywhere on `[0, l]`.
 #[derive(Debug, Clone)]
 pub struct TwistSolution {
@@ -109,7 +110,7 @@ impl TwistSolution {
     }
 }
 
-/// The data of one twist problem, in the units of SPEC §5.
+/// The data of one twist problem, in the units of docs/model.md §5.
 struct Problem {
     span: f64,
     kappa: f64,
@@ -118,10 +119,10 @@ struct Problem {
     mean: f64,
 }
 
-/// Solves the twist BVP of SPEC §5 for `w<k>` (`1 ≤ k ≤ 8`) with the span, `EI`, `GJ` and
+/// Solves the twist BVP of docs/model.md §5 for `w<k>` (`1 ≤ k ≤ 8`) with the span, `EI`, `GJ` and
 /// `kappa` of `inputs` (other fields are not read). Errors: `BadInput` for a non-finite or
 /// non-positive field used, `Unsupported` for `k` outside `1..=8`, `NoConvergence` when
-/// `N = 512` is not enough (`q l` far beyond SPEC §9's box).
+/// `N = 512` is not enough (`q l` far beyond the parameter box of docs/verification.md §2).
 pub fn twist_bvp(k: u32, inputs: &KernelInputs) -> Result<TwistSolution, AssembleError> {
     if !(1..=MAX_INDEX).contains(&k) {
         return Err(AssembleError::Unsupported {

@@ -14,7 +14,7 @@ use gallop_model::Case;
 use gallop_model::analysis::Analysis;
 
 /// Adds the complete-model files of `case` to `files` (`complete.json`, the plots of the
-/// paper's Figs. 3–5 and the critical speed against `J1`, SPEC §8) and returns the lines of
+/// paper's Figs. 3–5 and the critical speed against `J1`, docs/model.md §8) and returns the lines of
 /// `summary.txt` about them. A failure of the check is reported in those lines, not as an
 /// error, so that the rest of the analysis is still written.
 pub fn add_files(
@@ -47,7 +47,7 @@ pub fn add_files(
 
 /// `summary.txt`'s complete-model section.
 fn summary(report: &CompleteReport, sweep: &PolarInertiaSweep) -> String {
-    let mut out = String::from("\ncomplete model (SPEC §8; details in complete.json):\n");
+    let mut out = String::from("\ncomplete model (docs/model.md §8; details in complete.json):\n");
     for line in report.table().lines().skip(1) {
         out += &format!("  {line}\n");
     }

@@ -81,7 +81,7 @@ pub fn max_re_plot(with: &Analysis, without: &Analysis) -> Plot {
     }
 }
 
-/// The non-zero columns of `H` (the out-of-plane columns: `H_vw`, `H_ww`, SPEC §6) along the
+/// The non-zero columns of `H` (the out-of-plane columns: `H_vw`, `H_ww`, docs/model.md §6) along the
 /// grid; for a {1; 1} set these are Appendix C's `h12`, `h22` in this project's sign.
 pub struct CirculatoryTable {
     names: Vec<String>,
@@ -162,7 +162,7 @@ impl CirculatoryTable {
             })
             .collect();
         Plot {
-            title: "Circulatory matrix H (twist coupling), SPEC §6 sign".into(),
+            title: "Circulatory matrix H (twist coupling), docs/model.md §6 sign".into(),
             x_label: "wind speed U (m/s)".into(),
             y_label: "H entry (N/m)".into(),
             series,

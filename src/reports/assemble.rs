@@ -12,7 +12,7 @@ fn rows(m: &DMatrix<f64>) -> Vec<Vec<f64>> {
         .collect()
 }
 
-/// `gallop assemble` (SPEC §10).
+/// `gallop assemble` (docs/cli.md).
 #[derive(Debug, Serialize)]
 pub struct AssembleReport {
     /// Wind speed (m/s).

@@ -13,7 +13,7 @@ use gallop_model::Case;
 use gallop_model::stability::{Circulatory, CrossingKind};
 use serde::Serialize;
 
-/// Fields along the span (SPEC §8 `static` and mode shapes): `s` (m), `w` (m), `theta` (rad),
+/// Fields along the span (docs/model.md §8 `static` and mode shapes): `s` (m), `w` (m), `theta` (rad),
 /// `kappa2 = −w'' + kappa theta` (1/m); mode shapes carry the same fields normalised.
 #[derive(Debug, Serialize)]
 pub struct ProfileReport {
@@ -38,7 +38,7 @@ impl From<&Profile> for ProfileReport {
     }
 }
 
-/// How closely complete and reduced agree away from the supports (SPEC §8):
+/// How closely complete and reduced agree away from the supports (docs/model.md §8):
 /// `max |complete − reduced| / max |reduced|` over `margin ≤ s ≤ l − margin` (-).
 #[derive(Debug, Serialize)]
 pub struct AgreementReport {
@@ -63,7 +63,7 @@ impl From<&Agreement> for AgreementReport {
     }
 }
 
-/// The bending boundary layer at the support (SPEC §8).
+/// The bending boundary layer at the support (docs/model.md §8).
 #[derive(Debug, Serialize)]
 pub struct BoundaryLayerReport {
     /// Expected decay length `sqrt(EI/T)` (m).
@@ -87,7 +87,7 @@ impl From<&BoundaryLayer> for BoundaryLayerReport {
     }
 }
 
-/// The static out-of-plane response to a uniform `b3` (SPEC §8, paper Fig. 3).
+/// The static out-of-plane response to a uniform `b3` (docs/model.md §8, paper Fig. 3).
 #[derive(Debug, Serialize)]
 pub struct StaticReport {
     /// The uniform binormal load `b3` (N/m).
@@ -105,7 +105,7 @@ pub struct StaticReport {
     pub boundary_layer: BoundaryLayerReport,
 }
 
-/// One out-of-plane normal mode, complete vs reduced (SPEC §8, paper Fig. 4).
+/// One out-of-plane normal mode, complete vs reduced (docs/model.md §8, paper Fig. 4).
 #[derive(Debug, Serialize)]
 pub struct ModeReport {
     /// Frequency of the complete model's mode (rad/s).
@@ -136,7 +136,7 @@ impl From<&ModeShape> for ModeReport {
     }
 }
 
-/// The out-of-plane normal modes (SPEC §8).
+/// The out-of-plane normal modes (docs/model.md §8).
 #[derive(Debug, Serialize)]
 pub struct ModesReport {
     /// The first two w-dominated frequencies of the complete model (rad/s).
@@ -170,7 +170,7 @@ impl From<&NormalModes> for ModesReport {
 }
 
 /// One complete-model critical-speed computation beside the Galerkin point it continues
-/// (SPEC §8).
+/// (docs/model.md §8).
 #[derive(Debug, Serialize)]
 pub struct CompleteRunReport {
     /// `default` (the case's `J1`), `quasi_static` (`J1/1000`) or `no_circulatory` (`H`
@@ -235,7 +235,7 @@ impl CompleteRunReport {
     }
 }
 
-/// The complete critical mode next to the fitted Galerkin mode (SPEC §7's normalisation:
+/// The complete critical mode next to the fitted Galerkin mode (docs/model.md §7's normalisation:
 /// largest modulus of `v, w, theta` is `1 + 0i`; paper Fig. 5), at the mesh nodes.
 #[derive(Debug, Serialize)]
 pub struct CriticalModeReport {
@@ -294,7 +294,7 @@ impl CriticalModeReport {
     }
 }
 
-/// The critical speeds of the complete model beside the Galerkin ones (SPEC §8). Every value
+/// The critical speeds of the complete model beside the Galerkin ones (docs/model.md §8). Every value
 /// is `null` when the Galerkin analysis never loses stability on the case's wind grid (or,
 /// for a complete value, when its computation failed: see `runs` and `warnings`).
 #[derive(Debug, Serialize)]
@@ -353,7 +353,7 @@ impl CriticalComparison {
     }
 }
 
-/// The grid of the complete model and its convergence figures (SPEC §8).
+/// The grid of the complete model and its convergence figures (docs/model.md §8).
 #[derive(Debug, Serialize)]
 pub struct GridReport {
     /// First element at each support, in boundary-layer lengths `sqrt(EI/T)` (-).
@@ -400,7 +400,7 @@ impl From<&StaticConvergence> for ConvergenceReport {
     }
 }
 
-/// `gallop complete` (SPEC §8): the complete model against the reduced one.
+/// `gallop complete` (docs/model.md §8): the complete model against the reduced one.
 #[derive(Debug, Serialize)]
 pub struct CompleteReport {
     /// Wind speed of the reference state of the static, modal and ratio checks (m/s).
@@ -420,7 +420,7 @@ pub struct CompleteReport {
     pub twist_inertia_ratio: Vec<f64>,
     /// The functions of `twist_inertia_ratio`, in order (`w<k>`).
     pub twist_inertia_functions: Vec<String>,
-    /// SPEC §8's twist-inertia warnings, the state's validity warnings and any complete-model
+    /// docs/model.md §8's twist-inertia warnings, the state's validity warnings and any complete-model
     /// computation that failed.
     pub warnings: Vec<String>,
     /// The grid and its convergence.
@@ -506,7 +506,7 @@ impl CompleteReport {
         let mut out = String::new();
         let ill = self.section.illustrative_label();
         out += &format!(
-            "complete model vs reduced model (SPEC §8); section {}{ill}; trial set {}\n",
+            "complete model vs reduced model (docs/model.md §8); section {}{ill}; trial set {}\n",
             self.section.name,
             self.trial.join(", ")
         );

@@ -8,7 +8,7 @@ use gallop_model::analysis::Analysis;
 use gallop_model::stability::{CrossingKind, HopfPoint};
 use serde::Serialize;
 
-/// One critical speed (SPEC §10 `critical`).
+/// One critical speed (docs/cli.md `critical`).
 #[derive(Debug, Serialize)]
 pub struct CriticalPoint {
     /// Wind speed (m/s), refined to `1e-8 U`.
@@ -46,7 +46,7 @@ pub struct BranchCrossings {
     pub without_circulatory: Vec<CriticalPoint>,
 }
 
-/// `gallop critical` (SPEC §10).
+/// `gallop critical` (docs/cli.md).
 #[derive(Debug, Serialize)]
 pub struct CriticalReport {
     /// Changes of stability with the circulatory matrix `H`.

@@ -13,7 +13,7 @@ pub mod sweep;
 use gallop_model::{AeroCoefficients, Case};
 use serde::Serialize;
 
-/// Appendix B coefficients (SPEC §4).
+/// Appendix B coefficients (docs/model.md §4).
 #[derive(Debug, Serialize)]
 pub struct CoefficientsReport {
     /// `c_{2θ}` (N/m per rad).
@@ -43,14 +43,14 @@ impl From<&AeroCoefficients> for CoefficientsReport {
     }
 }
 
-/// The section shown with every report, labelled illustrative where it is (SPEC §1).
+/// The section shown with every report, labelled illustrative where it is (docs/model.md §1).
 #[derive(Debug, Serialize)]
 pub struct SectionReport {
     /// The section's name.
     pub name: String,
     /// `theta0` (degrees).
     pub theta0_deg: f64,
-    /// True for the illustrative `CS1-like` / `CS2-like` sections of SPEC §1.
+    /// True for the illustrative `CS1-like` / `CS2-like` sections of docs/model.md §1.
     pub illustrative: bool,
 }
 

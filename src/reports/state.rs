@@ -6,19 +6,19 @@ use gallop_model::trial::{self, TrialFunction};
 use gallop_model::{Case, InPlane};
 use serde::Serialize;
 
-/// One trial function with its frequency at the state (SPEC §10 `in_plane` / `out_of_plane`).
+/// One trial function with its frequency at the state (docs/cli.md `in_plane` / `out_of_plane`).
 #[derive(Debug, Serialize)]
 pub struct FunctionReport {
     /// `sym<j>`, `anti<j>` or `w<k>`.
     pub name: String,
-    /// Natural frequency of the function alone (rad/s), SPEC §5.
+    /// Natural frequency of the function alone (rad/s), docs/model.md §5.
     pub omega: f64,
     /// Irvine root `b`, only for `sym<j>`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub b: Option<f64>,
 }
 
-/// `gallop state` (SPEC §10).
+/// `gallop state` (docs/cli.md).
 #[derive(Debug, Serialize)]
 pub struct StateReport {
     /// Wind speed (m/s).

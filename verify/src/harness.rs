@@ -40,7 +40,7 @@ pub fn row_major(mats: &Matrices) -> [Vec<f64>; 4] {
     })
 }
 
-/// `M, C, K, H` of SPEC §6 for `entry`'s trial set by the quadrature reference (default
+/// `M, C, K, H` of docs/model.md §6 for `entry`'s trial set by the quadrature reference (default
 /// tolerance 1e-13), row-major in the entry's order.
 pub fn reference_matrices(entry: &KernelEntry, inputs: &KernelInputs) -> [Vec<f64>; 4] {
     let reference = ReferenceAssembler::new(trial_of(entry))
@@ -49,7 +49,7 @@ pub fn reference_matrices(entry: &KernelEntry, inputs: &KernelInputs) -> [Vec<f6
     row_major(&reference)
 }
 
-/// Largest `|a − b|` over a matrix relative to its largest `|b|` (the criterion of SPEC §9).
+/// Largest `|a − b|` over a matrix relative to its largest `|b|` (the criterion of docs/verification.md §2).
 /// Any non-finite value counts as an infinite error.
 pub fn relative_error(a: &[f64], b: &[f64]) -> f64 {
     if a.iter().chain(b).any(|x| !x.is_finite()) {
@@ -115,7 +115,7 @@ pub fn cable_inputs(
     }
 }
 
-/// A random point of the SPEC §9 box (aerodynamic coefficients of the size `½ rho U² D`
+/// A random point of the parameter box (docs/verification.md §2) (aerodynamic coefficients of the size `½ rho U² D`
 /// gives for `U ≤ 40`, `D ≤ 0.05`).
 pub fn random_inputs(rng: &mut Rng) -> KernelInputs {
     let l = rng.log_range(50.0, 1000.0);

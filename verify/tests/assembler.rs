@@ -1,5 +1,5 @@
 //! The reference assembler against closed forms written out here (no code shared with it),
-//! its exact zeros, its two `K_ww` forms, its convergence, SPEC §5's frequencies, and errors.
+//! its exact zeros, its two `K_ww` forms, its convergence, docs/model.md §5's frequencies, and errors.
 
 use gallop_kernels::{AeroCoefficients, KernelInputs};
 use gallop_model::assembler::{AssembleError, Assembler, Matrices};
@@ -166,7 +166,7 @@ fn symmetric_in_plane_entries_match_closed_forms() {
     assert!(worst < 1e-12, "{worst:e}");
 }
 
-// Protects SPEC §6's exact zeros: different parities (and the structural blocks) are == 0.0.
+// Protects docs/model.md §6's exact zeros: different parities (and the structural blocks) are == 0.0.
 #[test]
 fn parity_zeros_are_exact() {
     let trial = mixed_set();
@@ -246,7 +246,7 @@ fn tightening_the_tolerance_changes_nothing() {
     assert!(worst < 1e-12, "{worst:e}");
 }
 
-// Protects SPEC §5/§6 at U = 0: K_ii/M_ii = omega_i² and C_ii = 2 xi M_ii omega_i, every family.
+// Protects docs/model.md §5–6 at U = 0: K_ii/M_ii = omega_i² and C_ii = 2 xi M_ii omega_i, every family.
 #[test]
 fn diagonal_quotients_are_the_trial_frequencies() {
     use InPlane::{Anti, Sym};
@@ -342,7 +342,7 @@ fn unsupported_sets_are_errors() {
     assert!(matches!(r, Err(AssembleError::BadInput { .. })), "{r:?}");
 }
 
-/// `∫_0^l sin(a s) phi_th_k ds` from SPEC §5's closed-form twist, integrated by hand:
+/// `∫_0^l sin(a s) phi_th_k ds` from docs/model.md §5's closed-form twist, integrated by hand:
 /// `P l/2 + 2 C1 a (1 − (−1)^k e^{−q l}) / (a² + q²)`.
 fn twist_moment(k: u32, inp: &KernelInputs) -> f64 {
     let (l, kappa) = (inp.span, inp.kappa);

@@ -1,4 +1,4 @@
-//! The complete model's out-of-plane checks of SPEC §8 (paper §6.1): static response, normal
+//! The complete model's out-of-plane checks of docs/model.md §8 (paper §6.1): static response, normal
 //! modes, the non-self-adjointness check and the quasi-static-twist ratio, on the sample cable
 //! (`cs1-basic`), the CS2-like `d0 = 3 m` case and a large-sag case outside the theory.
 
@@ -34,7 +34,7 @@ fn no_wind(case: &Case) -> ReferenceState {
 /// The static load of the tests (N/m): about the drag of the sample cable at 10 m/s.
 const B3: f64 = 2.0;
 
-// Protects SPEC §8's frequency figures: the first two out-of-plane modes of the sample cable
+// Protects docs/model.md §8's frequency figures: the first two out-of-plane modes of the sample cable
 // within 0.2 % of the reduced model and of 1.3994 / 2.7988 rad/s, and equal to the independent
 // reference values 1.3994089 / 2.7988827 rad/s (reference/README.md) to their printed digits.
 #[test]
@@ -56,12 +56,12 @@ fn sample_cable_out_of_plane_frequencies_match_the_reduced_model_and_the_referen
         assert_eq!(modes.shapes[i].half_waves, i + 1);
         assert!(modes.shapes[i].w_share > 0.99);
     }
-    // SPEC §8: an exact solution gives differences of about 1e-6 and 2e-5.
+    // docs/model.md §8: an exact solution gives differences of about 1e-6 and 2e-5.
     assert!(modes.relative_difference[0].abs() < 3e-6);
     assert!((modes.relative_difference[1] - 2e-5).abs() < 1e-5);
 }
 
-// Protects the twist mode of SPEC §8: θ-dominated, between the two w modes, near
+// Protects the twist mode of docs/model.md §8: θ-dominated, between the two w modes, near
 // kappa sqrt(EI/J1) = 2.44 rad/s for the sample cable with the paper's J1 = 1.686e-4 kg m.
 #[test]
 fn sample_cable_twist_mode_lies_between_the_w_modes_near_kappa_sqrt_ei_over_j1() {
@@ -80,7 +80,7 @@ fn sample_cable_twist_mode_lies_between_the_w_modes_near_kappa_sqrt_ei_over_j1()
     assert!(modes.twist.w_share < 1e-3);
 }
 
-// Protects the static comparison of SPEC §8: away from the supports (beyond 2 m) the models
+// Protects the static comparison of docs/model.md §8: away from the supports (beyond 2 m) the models
 // agree to about 1e-7 in w, 1e-5 in theta, a few 1e-3 in kappa2 (bounds: twice those).
 #[test]
 fn sample_cable_static_response_agrees_with_the_reduced_model_away_from_the_supports() {
@@ -97,7 +97,7 @@ fn sample_cable_static_response_agrees_with_the_reduced_model_away_from_the_supp
     assert!((response.complete.w[mid] / response.reduced.w[mid] - 1.0).abs() < 1e-7);
 }
 
-// Protects the boundary layer of SPEC §8: the complete kappa2 vanishes at the supports (the
+// Protects the boundary layer of docs/model.md §8: the complete kappa2 vanishes at the supports (the
 // natural condition of eq. (8), weakly: it tends to zero as h²), the reduced one does not, and
 // the layer decays over sqrt(EI/T).
 #[test]
@@ -115,7 +115,7 @@ fn sample_cable_boundary_layer_vanishes_at_the_support_and_decays_over_sqrt_ei_o
     assert!((b.measured / b.expected - 1.0).abs() < 1e-2, "{b:?}");
 }
 
-// Protects grid convergence (SPEC §8): one refinement changes w and theta far below their
+// Protects grid convergence (docs/model.md §8): one refinement changes w and theta far below their
 // agreement figures and kappa2 (boundary layer included) below the stated few 1e-3.
 #[test]
 fn static_response_converges_with_the_grid() {
@@ -127,7 +127,7 @@ fn static_response_converges_with_the_grid() {
     assert!(c.kappa2 < 5e-3, "{c:?}");
 }
 
-// Protects SPEC §8's non-self-adjointness check: both ratios below 1e-6, near the stated
+// Protects docs/model.md §8's non-self-adjointness check: both ratios below 1e-6, near the stated
 // 4.9e-7 (by d) and 1.1e-8 (by l) for the sample cable.
 #[test]
 fn sample_cable_self_adjointness_ratios_are_below_one_in_a_million() {
@@ -146,9 +146,9 @@ fn sample_cable_self_adjointness_ratios_are_below_one_in_a_million() {
     );
 }
 
-// Protects the quasi-static-twist ratio of SPEC §8: 0.33 for w1 of the sample cable, with the
-// warning above 0.1; and, for the default J1, J1 omega²/(EI kappa²) = 1.5e-2 (GJ/EI)
-// (pi/(kappa l))² T/T0 (an independent form of the same number) for CS2-like d0 = 3 m.
+// Protects the quasi-static-twist ratio of docs/model.md §8: 0.33 for w1 of the sample cable, with the
+// warning above 0.1; and, for the paper's J1 = 1.686e-4 kg m, 2.86 for CS2-like d0 = 3 m,
+// against the ratio written out here from w1's frequency (pi/l) sqrt(T/m).
 #[test]
 fn twist_inertia_ratios_and_their_warning() {
     let case = example("cs1-basic.toml");
@@ -171,7 +171,7 @@ fn twist_inertia_ratios_and_their_warning() {
     assert!(ratios.ratio[0] > TWIST_INERTIA_WARNING && !ratios.warnings.is_empty());
 }
 
-// Protects the behaviour outside the theory (issue 6): a large-sag cable (delta ≈ 0.51) runs,
+// Protects the behaviour outside the theory: a large-sag cable (delta ≈ 0.51) runs,
 // carries the state's warning, and the models drift apart: every static figure is worse than
 // for the sample cable, and the self-adjointness ratio by d exceeds 1e-6.
 #[test]

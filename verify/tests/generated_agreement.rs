@@ -1,6 +1,6 @@
-//! Every catalogue kernel against the quadrature reference (issue 4, SPEC §9): each entry of
+//! Every catalogue kernel against the quadrature reference (docs/verification.md §2): each entry of
 //! each matrix within 1e-10 of the reference, relative to the largest entry of that matrix,
-//! at 200 seeded random points of the SPEC §9 box and at targeted near-singular points. The
+//! at 200 seeded random points of the parameter box (docs/verification.md §2) and at targeted near-singular points. The
 //! reference integrates to 1e-13 (its default), tighter than what is asserted.
 
 use gallop_kernels::{AeroCoefficients, CATALOGUE, KernelEntry, KernelInputs};
@@ -13,7 +13,7 @@ use rand_chacha::ChaCha8Rng;
 
 /// Asserted agreement, relative to the largest entry of each matrix.
 const AGREEMENT: f64 = 1e-10;
-/// Random points of the SPEC §9 box per kernel.
+/// Random points of the parameter box (docs/verification.md §2) per kernel.
 const POINTS: usize = 200;
 
 fn trial_of(entry: &KernelEntry) -> TrialSet {
@@ -26,7 +26,7 @@ fn log_uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
     (rng.random_range(lo.ln()..hi.ln())).exp()
 }
 
-/// A point of the SPEC §9 box: cable data log-uniform, the no-wind tension and curvature of its
+/// A point of the parameter box (docs/verification.md §2): cable data log-uniform, the no-wind tension and curvature of its
 /// sag, Irvine roots of its `lambda²`, and aerodynamic coefficients of the size a wind of
 /// 0–40 m/s gives (`½ rho U² D` and `¼ rho U D` times O(1) factors of either sign).
 fn box_point(rng: &mut ChaCha8Rng) -> KernelInputs {
@@ -102,7 +102,7 @@ fn assert_agrees(entry: &KernelEntry, inputs: &KernelInputs, label: &str) -> f64
     err
 }
 
-// Protects every catalogue kernel at 200 seeded random points of the SPEC §9 box.
+// Protects every catalogue kernel at 200 seeded random points of the parameter box (docs/verification.md §2).
 #[test]
 fn every_kernel_agrees_on_the_parameter_box() {
     let mut worst = 0.0f64;
@@ -122,7 +122,7 @@ fn every_kernel_agrees_on_the_parameter_box() {
     );
 }
 
-/// The sample cable with `edit` applied (SPEC §6 hazards are reached by editing it).
+/// The sample cable with `edit` applied (docs/model.md §6 hazards are reached by editing it).
 fn sample(edit: impl Fn(&mut KernelInputs)) -> KernelInputs {
     let mut inputs = KernelInputs {
         span: 267.0,
@@ -152,7 +152,7 @@ fn kappa_for(ql: f64, inputs: &KernelInputs) -> f64 {
     ql / (inputs.span * (inputs.ei / inputs.gj).sqrt())
 }
 
-// Protects the SPEC §6 hazards: lambda² → 0 (b → pi and the other roots → (2j−1) pi), q l from
+// Protects the docs/model.md §6 hazards: lambda² → 0 (b → pi and the other roots → (2j−1) pi), q l from
 // 1e-6 to 50, and frequency differences of 1e-8 relative (b_j − (2j−1) pi).
 #[test]
 fn every_kernel_agrees_at_near_singular_points() {

@@ -1,13 +1,13 @@
-//! The U = 0 checks of SPEC §5–6 on every catalogue kernel (frequencies, `M_ww = m l/2`,
+//! The U = 0 checks of docs/model.md §5–6 on every catalogue kernel (frequencies, `M_ww = m l/2`,
 //! modal damping, structural zeros), the exact zeros of the aerodynamic blocks, and the
 //! type-erased entry point. Agreement of every kernel with the quadrature reference on the
-//! SPEC §9 box and at near-singular points lives in verify/tests/generated_agreement.rs.
+//! the parameter box (docs/verification.md §2) and at near-singular points lives in verify/tests/generated_agreement.rs.
 
 use gallop_kernels::{AeroCoefficients, CATALOGUE};
 use gallop_model::trial::{InPlane, TrialFunction, omega};
 use gallop_verify::harness::*;
 
-// Protects the U = 0 physics: K_ii/M_ii = omega_i² (SPEC §5), M_ww = m l/2 exactly, C is
+// Protects the U = 0 physics: K_ii/M_ii = omega_i² (docs/model.md §5), M_ww = m l/2 exactly, C is
 // the modal damping 2 xi sqrt(M_ii K_ii) alone, H = 0, and entries between parities are 0.0.
 #[test]
 fn no_wind_frequencies_mass_and_structural_zeros() {
@@ -67,7 +67,7 @@ fn no_wind_frequencies_mass_and_structural_zeros() {
 }
 
 // Protects the exact zeros of the aerodynamic blocks: sine–sine products of different index
-// vanish exactly (sin(n pi) = 0), and H_vv, H_wv are zero by SPEC §6, with wind on.
+// vanish exactly (sin(n pi) = 0), and H_vv, H_wv are zero by docs/model.md §6, with wind on.
 #[test]
 fn exact_zeros_with_wind() {
     let inputs = sample_cable_inputs();

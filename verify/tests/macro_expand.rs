@@ -34,7 +34,7 @@ gallop_macros::assembler! {
 
 // Protects the macro front end: a custom trial set {sym2, anti1; w1, w3} compiled through
 // `assembler!` agrees with the quadrature reference (gallop-verify) within 1e-10 relative at
-// the sample cable and at 20 seeded points of the SPEC §9 box.
+// the sample cable and at 20 seeded points of the parameter box (docs/verification.md §2).
 #[test]
 fn custom_kernel_agrees_with_the_reference() {
     let entry = KernelEntry {
@@ -118,7 +118,7 @@ gallop_macros::assembler! {
     kernel stiffness_by_curvature = [v1; w1, w2, w3, w5, w8];
 }
 
-// Protects SPEC §6 "K_ww = T ∫ phi' phi' = −T ∫ phi phi'' (both forms must agree)": the two
+// Protects docs/model.md §6 "K_ww = T ∫ phi' phi' = −T ∫ phi phi'' (both forms must agree)": the two
 // descriptions give the same matrix, its off-diagonal entries are exactly zero, and its
 // out-of-plane block equals the reference's −T ∫ phi phi'' (gallop-verify) within 1e-10.
 #[test]

@@ -8,7 +8,7 @@ use gallop_verify::harness;
 use std::path::Path;
 
 /// Entries below this fraction of their matrix's largest are round-off (e.g. `sym<i>`–`sym<j>`
-/// entries that vanish only for exact Irvine roots, SPEC §6) and are shown as `~0`, so the
+/// entries that vanish only for exact Irvine roots, docs/model.md §6) and are shown as `~0`, so the
 /// snapshot pins what is significant and not the last bits of the inputs.
 const ROUND_OFF: f64 = 1e-12;
 

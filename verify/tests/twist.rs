@@ -1,4 +1,4 @@
-//! The numerical twist BVP against SPEC §5's closed form, written out here independently.
+//! The numerical twist BVP against docs/model.md §5's closed form, written out here independently.
 
 use gallop_kernels::{AeroCoefficients, KernelInputs};
 use gallop_reference::twist_bvp;
@@ -22,7 +22,7 @@ fn inputs(span: f64, kappa: f64, ei: f64, gj: f64) -> KernelInputs {
     }
 }
 
-/// SPEC §5's stable closed form `[theta, theta']` of the twist of `w<k>` at `s`.
+/// docs/model.md §5's stable closed form `[theta, theta']` of the twist of `w<k>` at `s`.
 fn closed_form(k: u32, inp: &KernelInputs, s: f64) -> [f64; 2] {
     let (l, kappa) = (inp.span, inp.kappa);
     let a = f64::from(k) * PI / l;
@@ -31,7 +31,7 @@ fn closed_form(k: u32, inp: &KernelInputs, s: f64) -> [f64; 2] {
     let den = a * a + q * q;
     let p = -(1.0 + r) * kappa * a * a / den;
     let g = a * r.sqrt() * (kappa * kappa - a * a) / den;
-    // SPEC: odd k, C1 = C2 = G / (1 − e^{−q l}); even k, C1 = −C2 = G / (1 + e^{−q l}).
+    // docs/model.md §5: odd k, C1 = C2 = G / (1 − e^{−q l}); even k, C1 = −C2 = G / (1 + e^{−q l}).
     let c1 = if k % 2 == 1 {
         g / -(-q * l).exp_m1()
     } else {
@@ -69,7 +69,7 @@ fn worst_error(k: u32, inp: &KernelInputs) -> [f64; 2] {
     [err[0] / scale[0], err[1] / scale[1]]
 }
 
-/// A random point of SPEC §9's box (log-uniform stiffnesses), as twist inputs.
+/// A random point of the parameter box of docs/verification.md §2 (log-uniform stiffnesses), as twist inputs.
 fn random_box_point(rng: &mut ChaCha8Rng) -> KernelInputs {
     let l = rng.random_range(50.0..1000.0);
     let d0 = l * rng.random_range(0.005..0.08);

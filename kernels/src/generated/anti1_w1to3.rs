@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {anti1; w1, w2, w3} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {anti1; w1, w2, w3} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn anti1_w1to3_into(inputs: &crate::KernelInputs, out: &mut impl crate::EntrySink) {
@@ -120,7 +120,7 @@ pub fn anti1_w1to3_into(inputs: &crate::KernelInputs, out: &mut impl crate::Entr
     out.h(3, 1, h_3_1);
     out.h(3, 3, h_3_3);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {anti1; w1, w2, w3} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {anti1; w1, w2, w3} (rows and columns in that order), in the positive convention.
 pub fn anti1_w1to3(inputs: &crate::KernelInputs) -> crate::KernelMatrices<4> {
     let mut out = crate::KernelMatrices::<4>::zeros();
     anti1_w1to3_into(inputs, &mut out);

@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {anti1; w1, w2, w3, w4} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {anti1; w1, w2, w3, w4} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn anti1_w1to4_into(inputs: &crate::KernelInputs, out: &mut impl crate::EntrySink) {
@@ -153,7 +153,7 @@ pub fn anti1_w1to4_into(inputs: &crate::KernelInputs, out: &mut impl crate::Entr
     out.h(4, 2, h_4_2);
     out.h(4, 4, h_4_4);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {anti1; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {anti1; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
 pub fn anti1_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<5> {
     let mut out = crate::KernelMatrices::<5>::zeros();
     anti1_w1to4_into(inputs, &mut out);

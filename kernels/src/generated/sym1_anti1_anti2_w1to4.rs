@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, anti1, anti2; w1, w2, w3, w4} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {sym1, anti1, anti2; w1, w2, w3, w4} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn sym1_anti1_anti2_w1to4_into(
@@ -229,7 +229,7 @@ pub fn sym1_anti1_anti2_w1to4_into(
     out.h(6, 4, h_6_4);
     out.h(6, 6, h_6_6);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, anti2; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {sym1, anti1, anti2; w1, w2, w3, w4} (rows and columns in that order), in the positive convention.
 pub fn sym1_anti1_anti2_w1to4(inputs: &crate::KernelInputs) -> crate::KernelMatrices<7> {
     let mut out = crate::KernelMatrices::<7>::zeros();
     sym1_anti1_anti2_w1to4_into(inputs, &mut out);

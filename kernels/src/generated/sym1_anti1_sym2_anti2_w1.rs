@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, anti1, sym2, anti2; w1} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {sym1, anti1, sym2, anti2; w1} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn sym1_anti1_sym2_anti2_w1_into(
@@ -171,7 +171,7 @@ pub fn sym1_anti1_sym2_anti2_w1_into(
     out.h(2, 4, h_2_4);
     out.h(4, 4, h_4_4);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, sym2, anti2; w1} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {sym1, anti1, sym2, anti2; w1} (rows and columns in that order), in the positive convention.
 pub fn sym1_anti1_sym2_anti2_w1(
     inputs: &crate::KernelInputs,
 ) -> crate::KernelMatrices<5> {

@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, anti1, sym2, anti2; w1, w2} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {sym1, anti1, sym2, anti2; w1, w2} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn sym1_anti1_sym2_anti2_w1to2_into(
@@ -214,7 +214,7 @@ pub fn sym1_anti1_sym2_anti2_w1to2_into(
     out.h(4, 4, h_4_4);
     out.h(5, 5, h_5_5);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, sym2, anti2; w1, w2} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {sym1, anti1, sym2, anti2; w1, w2} (rows and columns in that order), in the positive convention.
 pub fn sym1_anti1_sym2_anti2_w1to2(
     inputs: &crate::KernelInputs,
 ) -> crate::KernelMatrices<6> {

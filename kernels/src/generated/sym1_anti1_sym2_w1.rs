@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, anti1, sym2; w1} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {sym1, anti1, sym2; w1} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn sym1_anti1_sym2_w1_into(
@@ -164,7 +164,7 @@ pub fn sym1_anti1_sym2_w1_into(
     out.h(2, 3, h_2_3);
     out.h(3, 3, h_3_3);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, anti1, sym2; w1} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {sym1, anti1, sym2; w1} (rows and columns in that order), in the positive convention.
 pub fn sym1_anti1_sym2_w1(inputs: &crate::KernelInputs) -> crate::KernelMatrices<4> {
     let mut out = crate::KernelMatrices::<4>::zeros();
     sym1_anti1_sym2_w1_into(inputs, &mut out);

@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1; w1, w2} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {sym1; w1, w2} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn sym1_w1to2_into(inputs: &crate::KernelInputs, out: &mut impl crate::EntrySink) {
@@ -125,7 +125,7 @@ pub fn sym1_w1to2_into(inputs: &crate::KernelInputs, out: &mut impl crate::Entry
     out.h(1, 1, h_1_1);
     out.h(2, 2, h_2_2);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1; w1, w2} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {sym1; w1, w2} (rows and columns in that order), in the positive convention.
 pub fn sym1_w1to2(inputs: &crate::KernelInputs) -> crate::KernelMatrices<3> {
     let mut out = crate::KernelMatrices::<3>::zeros();
     sym1_w1to2_into(inputs, &mut out);

@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, sym2, sym3, anti1, anti2, anti3; w1, w2, w3, w4, w5, w6} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {sym1, sym2, sym3, anti1, anti2, anti3; w1, w2, w3, w4, w5, w6} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn sym1to3_anti1to3_w1to6_into(
@@ -521,7 +521,7 @@ pub fn sym1to3_anti1to3_w1to6_into(
     out.h(11, 9, h_11_9);
     out.h(11, 11, h_11_11);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, sym2, sym3, anti1, anti2, anti3; w1, w2, w3, w4, w5, w6} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {sym1, sym2, sym3, anti1, anti2, anti3; w1, w2, w3, w4, w5, w6} (rows and columns in that order), in the positive convention.
 pub fn sym1to3_anti1to3_w1to6(
     inputs: &crate::KernelInputs,
 ) -> crate::KernelMatrices<12> {

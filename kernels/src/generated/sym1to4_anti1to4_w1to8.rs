@@ -2,7 +2,7 @@
 // Source: codegen/description/cable.gal and codegen/catalogue.toml; regenerate with
 // `cargo run -p gallop-codegen --bin regen`.
 
-/// The nonzero entries of `M, C, K, H` (SPEC §6) for the trial set {sym1, sym2, sym3, sym4, anti1, anti2, anti3, anti4; w1, w2, w3, w4, w5, w6, w7, w8} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
+/// The nonzero entries of `M, C, K, H` (docs/model.md §6) for the trial set {sym1, sym2, sym3, sym4, anti1, anti2, anti3, anti4; w1, w2, w3, w4, w5, w6, w7, w8} (rows and columns in that order, positive convention), written into `out`, whose other entries must be zero.
 #[allow(non_snake_case, unused_variables, clippy::all)]
 #[inline]
 pub fn sym1to4_anti1to4_w1to8_into(
@@ -812,7 +812,7 @@ pub fn sym1to4_anti1to4_w1to8_into(
     out.h(15, 13, h_15_13);
     out.h(15, 15, h_15_15);
 }
-/// The Galerkin matrices `M, C, K, H` of SPEC §6 for the trial set {sym1, sym2, sym3, sym4, anti1, anti2, anti3, anti4; w1, w2, w3, w4, w5, w6, w7, w8} (rows and columns in that order), in the positive convention.
+/// The Galerkin matrices `M, C, K, H` of docs/model.md §6 for the trial set {sym1, sym2, sym3, sym4, anti1, anti2, anti3, anti4; w1, w2, w3, w4, w5, w6, w7, w8} (rows and columns in that order), in the positive convention.
 pub fn sym1to4_anti1to4_w1to8(
     inputs: &crate::KernelInputs,
 ) -> crate::KernelMatrices<16> {

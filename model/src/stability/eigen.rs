@@ -1,4 +1,4 @@
-//! State matrix, eigenvalues and eigenvectors (SPEC §7).
+//! State matrix, eigenvalues and eigenvectors (docs/model.md §7).
 
 use super::{Circulatory, StabilityError};
 use crate::assembler::Matrices;
@@ -27,7 +27,7 @@ macro_rules! by_static_dimension {
 }
 
 /// The spectrum of a state matrix (1/s), sorted by decreasing real part, ties by decreasing
-/// imaginary part (SPEC §7, §10 `gallop sweep`).
+/// imaginary part (docs/model.md §7, docs/cli.md `gallop sweep`).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Eigenvalues {
     /// All eigenvalues (1/s), in that order.
@@ -36,25 +36,25 @@ pub struct Eigenvalues {
 
 impl Eigenvalues {
     /// Sorts `values` (1/s) by decreasing real part, ties by decreasing imaginary part, the
-    /// order of SPEC §7 and §10.
+    /// order of docs/model.md §7 and docs/cli.md.
     pub fn from_unsorted(mut values: Vec<Complex<f64>>) -> Self {
         sort_spectrum(&mut values);
         Self { values }
     }
 
-    /// `max Re lambda` (1/s); `-inf` for an empty spectrum. Stable when negative (SPEC §2).
+    /// `max Re lambda` (1/s); `-inf` for an empty spectrum. Stable when negative (docs/model.md §2).
     pub fn max_re(&self) -> f64 {
         self.values.first().map_or(f64::NEG_INFINITY, |l| l.re)
     }
 
     /// The eigenvalue with the largest real part (1/s; the one with `Im ≥ 0` of a pair): its
-    /// `|Im|` is the `frequency` of a critical point (SPEC §7).
+    /// `|Im|` is the `frequency` of a critical point (docs/model.md §7).
     pub fn leading(&self) -> Option<Complex<f64>> {
         self.values.first().copied()
     }
 
     /// The members with `Im lambda ≥ 0` (1/s): one per complex pair and every real eigenvalue,
-    /// in the order of `values`; these are the members tracked along a sweep (SPEC §7).
+    /// in the order of `values`; these are the members tracked along a sweep (docs/model.md §7).
     pub fn upper_half(&self) -> impl Iterator<Item = Complex<f64>> + '_ {
         self.values.iter().copied().filter(|l| l.im >= 0.0)
     }
@@ -64,7 +64,7 @@ fn by_decreasing_real_part(a: &Complex<f64>, b: &Complex<f64>) -> Ordering {
     b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im))
 }
 
-/// Sorts eigenvalues (1/s) into the order of SPEC §7, §10 without allocating: two values equal
+/// Sorts eigenvalues (1/s) into the order of docs/model.md §7, docs/cli.md without allocating: two values equal
 /// under [`by_decreasing_real_part`] are bit-for-bit equal (`total_cmp`), so an unstable sort
 /// gives the same order as a stable one.
 fn sort_spectrum(values: &mut [Complex<f64>]) {
@@ -133,7 +133,7 @@ fn check_finite(name: &'static str, matrix: &DMatrix<f64>) -> Result<(), Stabili
     first_not_finite(name, matrix.nrows(), matrix.ncols(), |i, j| matrix[(i, j)])
 }
 
-/// The state matrix of SPEC §7 for `x = (q, q̇)` (1/s units on the `q̇` rows):
+/// The state matrix of docs/model.md §7 for `x = (q, q̇)` (1/s units on the `q̇` rows):
 /// `A = [[0, I], [−M⁻¹(K + H), −M⁻¹ C]]`, or with `H` dropped when `circulatory` is
 /// [`Circulatory::Neglected`].
 ///
@@ -179,7 +179,7 @@ fn dynamic_state_matrix(
 }
 
 /// [`state_matrix`] on the stack for `N = m + n` coordinates and state dimension `S = 2N`
-/// (issue 5): the same LU with partial pivoting and the same singularity test, on
+///: the same LU with partial pivoting and the same singularity test, on
 /// fixed-size matrices, so no heap and no dynamic-size bookkeeping. The caller has checked
 /// `matrices` ([`check_matrices`]) and that they are `N × N`.
 fn static_state_matrix<const N: usize, const S: usize>(
@@ -220,7 +220,7 @@ where
     Ok(a)
 }
 
-/// The singularity test of SPEC §7 on the LU pivots of an `n × n` mass matrix: the smallest
+/// The singularity test of docs/model.md §7 on the LU pivots of an `n × n` mass matrix: the smallest
 /// `|pivot|` at most `n · eps` times the largest.
 fn is_singular(largest: f64, smallest: f64, n: usize) -> bool {
     largest <= 0.0 || smallest <= (n as f64) * f64::EPSILON * largest
@@ -241,7 +241,7 @@ fn solve_mass(mass: &DMatrix<f64>, mut rhs: DMatrix<f64>) -> Result<DMatrix<f64>
     }
 }
 
-/// The eigenvalues of the state matrix of `matrices` (SPEC §7), sorted by decreasing real
+/// The eigenvalues of the state matrix of `matrices` (docs/model.md §7), sorted by decreasing real
 /// part (1/s).
 pub fn eigenvalues(
     matrices: &Matrices,
@@ -252,10 +252,10 @@ pub fn eigenvalues(
     Ok(Eigenvalues { values })
 }
 
-/// The sorted eigenvalues (1/s) of the state matrix of `matrices` (SPEC §7) written into
+/// The sorted eigenvalues (1/s) of the state matrix of `matrices` (docs/model.md §7) written into
 /// `values` (cleared first), the same numbers as [`eigenvalues`]. For `m + n ≤ 8` (state
 /// dimension up to 16, [`STATIC_DIMENSIONS`]) everything happens on the stack, so once
-/// `values` holds `2(m + n)` entries nothing is allocated (issue 5); larger sets take the
+/// `values` holds `2(m + n)` entries nothing is allocated; larger sets take the
 /// heap-based path.
 pub fn spectrum_into(
     matrices: &Matrices,
@@ -282,10 +282,10 @@ pub fn spectrum_into(
 
 /// The numbers `m + n` of generalised coordinates whose state matrix and spectrum have a
 /// fixed-size, stack-only path ([`spectrum_into`], [`state_matrix`], [`eigenvalues_of`]);
-/// other sizes take nalgebra's dynamic matrices (issue 5).
+/// other sizes take nalgebra's dynamic matrices.
 pub const STATIC_DIMENSIONS: std::ops::RangeInclusive<usize> = 2..=8;
 
-/// The eigenvalues (1/s) of a real square matrix `a` (e.g. the state matrix of SPEC §7 from
+/// The eigenvalues (1/s) of a real square matrix `a` (e.g. the state matrix of docs/model.md §7 from
 /// [`state_matrix`]), by nalgebra's
 /// real Schur decomposition; each 2×2 diagonal block of the quasi-triangular factor is solved
 /// here in closed form (complex pair or two reals), sorted by decreasing real part.
@@ -294,7 +294,7 @@ pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
     let n = a.nrows();
     let mut values = Vec::with_capacity(n);
     // State matrices of the catalogue's sets (2(m + n) = 4 … 16): the same Schur algorithm on
-    // a stack matrix avoids the heap and the dynamic-size overhead (issue 5; `cargo bench
+    // a stack matrix avoids the heap and the dynamic-size overhead (`cargo bench
     // --bench critical`, stage `eigenvalues`).
     macro_rules! on_stack {
         ($coords:literal, $s:literal) => {
@@ -412,7 +412,7 @@ fn block_eigenvalues(a: f64, b: f64, c: f64, d: f64) -> (Complex<f64>, Complex<f
     }
 }
 
-/// An eigenvalue with its right and left eigenvectors (SPEC §7): `A x = lambda x`,
+/// An eigenvalue with its right and left eigenvectors (docs/model.md §7): `A x = lambda x`,
 /// `y^H A = lambda y^H`, both of unit 2-norm.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Eigenpair {
@@ -425,7 +425,7 @@ pub struct Eigenpair {
 }
 
 impl Eigenpair {
-    /// The critical mode of SPEC §7: the first `dofs` (`= m + n`) components of the right
+    /// The critical mode of docs/model.md §7: the first `dofs` (`= m + n`) components of the right
     /// eigenvector, scaled so that the component of largest modulus is `1 + 0i`.
     pub fn mode(&self, dofs: usize) -> Vec<Complex<f64>> {
         let q: Vec<Complex<f64>> = self.right.iter().take(dofs).copied().collect();
@@ -514,7 +514,7 @@ fn rayleigh_quotient(
     }
 }
 
-/// First-order perturbation of a simple eigenvalue (SPEC §7):
+/// First-order perturbation of a simple eigenvalue (docs/model.md §7):
 /// `dlambda = y^H (dA) x / (y^H x)`, e.g. `dlambda/dU` (1/s per m/s) for `dA = dA/dU`.
 /// `None` when `|y^H x| < 1e-8` (both unit vectors): the eigenvalue is (nearly) defective
 /// and its derivative is not defined.

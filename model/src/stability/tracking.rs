@@ -1,4 +1,4 @@
-//! Branch tracking along the sweep (SPEC §7): each eigenvalue with `Im ≥ 0` at one wind is
+//! Branch tracking along the sweep (docs/model.md §7): each eigenvalue with `Im ≥ 0` at one wind is
 //! matched to one at the previous wind by an optimal assignment (Hungarian algorithm) on the
 //! distance to a linear prediction of each branch.
 
@@ -15,7 +15,7 @@ struct Seen {
 /// Hands out branch ids along a sweep, one wind speed after the other.
 ///
 /// Every buffer is kept between winds, so once [`BranchTracker::reserve`] has sized them for
-/// the spectrum, [`BranchTracker::track_into`] allocates nothing (issue 5).
+/// the spectrum, [`BranchTracker::track_into`] allocates nothing.
 #[derive(Debug, Default)]
 pub(crate) struct BranchTracker {
     /// Branches seen at the previous wind, in the order of their members there (the rows of

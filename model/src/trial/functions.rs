@@ -13,7 +13,7 @@ pub fn sym_root(inputs: &KernelInputs, j: u32) -> Option<f64> {
 }
 
 /// The circular frequency `omega` (rad/s) of trial function `f` at the reference state of
-/// `inputs`, at `U = 0` of the aerodynamic problem (SPEC §5), with `c = sqrt(T/m)`:
+/// `inputs`, at `U = 0` of the aerodynamic problem (docs/model.md §5), with `c = sqrt(T/m)`:
 /// `sym<j>`: `(b_j/l) c`; `anti<j>`: `(2 j pi/l) c`; `w<k>`: `(k pi/l) c`.
 /// `NaN` for `sym<j>` with `j` outside `1..=MAX_SYM_INDEX` (no root carried).
 pub fn omega(f: TrialFunction, inputs: &KernelInputs) -> f64 {
@@ -32,7 +32,7 @@ fn alternating(n: u32) -> f64 {
 }
 
 /// An in-plane trial function with its first and second derivatives with respect to `s`
-/// (m⁻¹, m⁻²) at `s ∈ [0, l]` (m) (SPEC §5), `[phi, phi', phi'']`, evaluated in the centred
+/// (m⁻¹, m⁻²) at `s ∈ [0, l]` (m) (docs/model.md §5), `[phi, phi', phi'']`, evaluated in the centred
 /// coordinate `x = s − l/2`:
 /// `sym<j>`: `cos(b x/l) − cos(b/2)` (bounded by 2 for every root `b`);
 /// `anti<j>`: `sin(2 j pi s/l) = (−1)^j sin(2 j pi x/l)`.
@@ -57,7 +57,7 @@ pub fn phi_v(p: InPlane, inputs: &KernelInputs, s: f64) -> [f64; 3] {
 }
 
 /// The out-of-plane trial function `w<k>`, `sin(k pi s/l)`, with its first and second
-/// derivatives (m⁻¹, m⁻²) at `s ∈ [0, l]` (m) (SPEC §5), `[phi, phi', phi'']`, in the centred
+/// derivatives (m⁻¹, m⁻²) at `s ∈ [0, l]` (m) (docs/model.md §5), `[phi, phi', phi'']`, in the centred
 /// symmetric form: odd `k`: `(−1)^((k−1)/2) cos(k pi x/l)`; even `k`:
 /// `(−1)^(k/2) sin(k pi x/l)`, `x = s − l/2`.
 pub fn phi_w(k: u32, inputs: &KernelInputs, s: f64) -> [f64; 3] {

@@ -24,7 +24,7 @@ use thiserror::Error;
 /// Largest index accepted for any trial function (`sym<j>`, `anti<j>`, `w<k>`).
 pub const MAX_INDEX: u32 = 8;
 
-/// An in-plane trial function (SPEC §5).
+/// An in-plane trial function (docs/model.md §5).
 #[derive(Debug, Clone, Copy, PartialEq, Eq, Hash, PartialOrd, Ord)]
 pub enum InPlane {
     /// `sym<j>`: Irvine's symmetric mode `cos(b (s/l − 1/2)) − cos(b/2)`, `j ≥ 1`.
@@ -38,12 +38,12 @@ pub enum InPlane {
 pub enum TrialFunction {
     /// An in-plane function.
     InPlane(InPlane),
-    /// `w<k>`: out-of-plane `sin(k pi s / l)` with its slave twist (SPEC §5), `k ≥ 1`.
+    /// `w<k>`: out-of-plane `sin(k pi s / l)` with its slave twist (docs/model.md §5), `k ≥ 1`.
     OutOfPlane(u32),
 }
 
 /// A trial set: in-plane functions then out-of-plane functions, in the case file's order
-/// (SPEC §5). Fixed for a whole analysis.
+/// (docs/model.md §5). Fixed for a whole analysis.
 #[derive(Debug, Clone, PartialEq, Eq, Hash)]
 pub struct TrialSet {
     /// In-plane functions, in order (the first `m` rows of the matrices).
@@ -166,14 +166,14 @@ impl TrialSet {
             .collect()
     }
 
-    /// Names in matrix order (`"sym1"`, `"w1"`, …), as SPEC §10's `trial` key.
+    /// Names in matrix order (`"sym1"`, `"w1"`, …), as docs/cli.md's `trial` key.
     pub fn names(&self) -> Vec<String> {
         self.functions().iter().map(|f| f.to_string()).collect()
     }
 }
 
 impl InPlane {
-    /// Parses `sym<j>` or `anti<j>` (SPEC §5); `field` names the case-file field in errors.
+    /// Parses `sym<j>` or `anti<j>` (docs/model.md §5); `field` names the case-file field in errors.
     pub fn parse(name: &str, field: &str) -> Result<InPlane, TrialError> {
         let unknown = || TrialError::UnknownName {
             field: field.to_string(),
@@ -210,7 +210,7 @@ pub(crate) fn checked_index(index: i64, field: &str) -> Result<u32, TrialError> 
 
 impl TrialSet {
     /// Builds a set from the case-file fields `galerkin.in_plane` (names `sym<j>`, `anti<j>`)
-    /// and `galerkin.out_of_plane` (indices `k` of `w<k>`) (SPEC §5, §10): each plane
+    /// and `galerkin.out_of_plane` (indices `k` of `w<k>`) (docs/model.md §5, docs/case-files.md): each plane
     /// non-empty, no repeats, indices in `1..=MAX_INDEX`.
     pub fn from_case_fields(
         in_plane: &[String],
@@ -251,7 +251,7 @@ impl TrialSet {
         Ok(set)
     }
 
-    /// The paper's basic trial set {sym1; w1} (SPEC §5), the case-file default.
+    /// The paper's basic trial set {sym1; w1} (docs/model.md §5), the case-file default.
     pub fn basic() -> TrialSet {
         TrialSet {
             in_plane: vec![InPlane::Sym(1)],
@@ -261,13 +261,13 @@ impl TrialSet {
 }
 
 // ---------------------------------------------------------------------------------------------
-// Parity and trial-set helpers (SPEC §5, §6)
+// Parity and trial-set helpers (docs/model.md §5, §6)
 // ---------------------------------------------------------------------------------------------
 
 pub use gallop_kernels::Parity;
 
 impl InPlane {
-    /// Parity about mid-span (SPEC §6): `sym<j>` even, `anti<j>` odd.
+    /// Parity about mid-span (docs/model.md §6): `sym<j>` even, `anti<j>` odd.
     pub fn parity(&self) -> Parity {
         match self {
             InPlane::Sym(_) => Parity::Even,
@@ -277,7 +277,7 @@ impl InPlane {
 }
 
 impl TrialFunction {
-    /// Parity about mid-span (SPEC §6): `sym<j>` even, `anti<j>` odd, `w<k>` (and its twist)
+    /// Parity about mid-span (docs/model.md §6): `sym<j>` even, `anti<j>` odd, `w<k>` (and its twist)
     /// even for odd `k`, odd for even `k`.
     pub fn parity(&self) -> Parity {
         match self {
@@ -289,7 +289,7 @@ impl TrialFunction {
 }
 
 impl TrialSet {
-    /// "First `m`, first `n`" (SPEC §5): the `m` lowest-frequency in-plane functions at
+    /// "First `m`, first `n`" (docs/model.md §5): the `m` lowest-frequency in-plane functions at
     /// `U = 0` for Irvine's parameter `lambda2` (-), `sym<j>` (`b_j`) and `anti<j>` (`2 j pi`)
     /// interleaved by frequency (ties: `sym` first), in increasing frequency, and `w1..wn`.
     /// `m, n ∈ 1..=MAX_INDEX`.

@@ -7,9 +7,9 @@ use crate::validate::{self, InvalidValue};
 use gallop_kernels::KernelInputs;
 use std::f64::consts::PI;
 
-/// The twist `phi_th` (rad per m of `w`) slave to `w<k>` by static condensation (SPEC §5,
+/// The twist `phi_th` (rad per m of `w`) slave to `w<k>` by static condensation (docs/model.md §5,
 /// paper eq. (19)): the solution of `GJ theta'' − EI kappa² theta + (EI + GJ) kappa phi_w'' = 0`
-/// with `theta' + kappa phi_w' = 0` at `s = 0, l`, in SPEC's stable exponential form
+/// with `theta' + kappa phi_w' = 0` at `s = 0, l`, in the stable exponential form of docs/model.md §5
 /// `phi_th = P sin(a s) + C1 e^{−q s} + C2 e^{−q (l − s)}`, with `a = k pi/l`, `r = EI/GJ`,
 /// `q = kappa sqrt(r)`, `P = −(1 + r) kappa a²/(a² + q²)`,
 /// `G = a sqrt(r) (kappa² − a²)/(a² + q²)`; odd `k`: `C1 = C2 = G/(1 − e^{−q l})` (by `expm1`),
@@ -38,7 +38,7 @@ pub struct ClosedFormTwist {
 }
 
 impl ClosedFormTwist {
-    /// The twist of `w<k>` at the reference state of `inputs` (SPEC §5): needs `k ≥ 1`, a
+    /// The twist of `w<k>` at the reference state of `inputs` (docs/model.md §5): needs `k ≥ 1`, a
     /// finite positive span, `EI`, `GJ`, and a finite `kappa ≥ 0`, positive for odd `k`.
     pub fn new(k: u32, inputs: &KernelInputs) -> Result<ClosedFormTwist, TrialError> {
         if k == 0 {
