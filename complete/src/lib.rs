@@ -90,6 +90,7 @@ pub mod fem;
 mod mesh;
 mod modes;
 mod ratios;
+mod shift_invert;
 mod statics;
 pub mod study;
 

@@ -193,19 +193,11 @@ impl CompleteModel {
     fn compared_shape(&self, mode: &RealMode, k: u32) -> Result<ModeShape, CompleteError> {
         let twist = ClosedFormTwist::new(k, &self.inputs)?;
         let mut complete = self.profile_of(&mode.x);
-        let mut reduced = Profile {
-            s: complete.s.clone(),
-            w: Vec::new(),
-            theta: Vec::new(),
-            kappa2: Vec::new(),
-        };
-        for &s in &complete.s {
+        let reduced = Profile::from_fn(&complete.s, |s| {
             let [w, _, w2] = phi_w(k, &self.inputs, s);
             let th = twist.eval(s)[0];
-            reduced.w.push(w);
-            reduced.theta.push(th);
-            reduced.kappa2.push(-w2 + self.state.kappa * th);
-        }
+            [w, th, -w2 + self.state.kappa * th]
+        });
         let num: f64 = complete.w.iter().zip(&reduced.w).map(|(a, b)| a * b).sum();
         let den: f64 = complete.w.iter().map(|a| a * a).sum();
         scale_profile(&mut complete, num / den);

@@ -30,6 +30,25 @@ pub struct Profile {
     pub kappa2: Vec<f64>,
 }
 
+impl Profile {
+    /// The profile `[w, theta, kappa2] = fields(s)` at the abscissae `s` (m).
+    pub fn from_fn(s: &[f64], fields: impl Fn(f64) -> [f64; 3]) -> Profile {
+        let mut p = Profile {
+            s: s.to_vec(),
+            w: Vec::with_capacity(s.len()),
+            theta: Vec::with_capacity(s.len()),
+            kappa2: Vec::with_capacity(s.len()),
+        };
+        for &si in s {
+            let [w, theta, kappa2] = fields(si);
+            p.w.push(w);
+            p.theta.push(theta);
+            p.kappa2.push(kappa2);
+        }
+        p
+    }
+}
+
 /// How closely the complete and reduced profiles agree away from the supports (docs/model.md §8):
 /// `max |complete − reduced| / max |reduced|` over `margin ≤ s ≤ l − margin`, per field (-).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -170,18 +189,7 @@ impl CompleteModel {
         let (t, kappa, l) = (self.state.tension, self.state.kappa, self.span);
         let (ei, gj) = (self.inputs.ei, self.inputs.gj);
         let reduced_at = |s: f64| reduced_static(b3, t, kappa, l, ei, gj, s);
-        let mut reduced = Profile {
-            s: complete.s.clone(),
-            w: Vec::new(),
-            theta: Vec::new(),
-            kappa2: Vec::new(),
-        };
-        for &s in &complete.s {
-            let [w, th, k2] = reduced_at(s);
-            reduced.w.push(w);
-            reduced.theta.push(th);
-            reduced.kappa2.push(k2);
-        }
+        let reduced = Profile::from_fn(&complete.s, reduced_at);
         let agreement = agreement(&complete, &reduced, l, AGREEMENT_MARGIN);
         let expected = (ei / t).sqrt();
         let gap = |s: f64| self.complete_fields_at(&x, s)[2] - reduced_at(s)[2];

@@ -11,6 +11,7 @@ pub const MAX_SYM_INDEX: usize = 8;
 /// (along `abar3`); `*th` multiply the twist `theta` (N/m per rad), `*v`, `*w` the velocities
 /// `v̇`, `ẇ` (N s/m²).
 #[derive(Debug, Clone, Copy, PartialEq, Default)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize))]
 pub struct AeroCoefficients {
     /// `c_{2θ}` (N/m per rad).
     pub c2th: f64,

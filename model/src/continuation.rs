@@ -336,57 +336,56 @@ impl Tracer<'_> {
         Err(StepFailure::NoConvergence)
     }
 
-    /// The step length in `(0, h)` at which tangent component `component` (0: `phi`, 1: `U`)
-    /// of the corrected point vanishes, by the secant method safeguarded by bisection of
-    /// [`crate::solve`], and that point.
-    fn locate_turn(&self, from: &Scaled, h: f64, component: usize) -> Result<Scaled, StepFailure> {
+    /// The point of the step of length `h` from `from` at which `value` of the corrected
+    /// point vanishes (its values at the two ends of the step having opposite signs), by the
+    /// secant method safeguarded by bisection of [`crate::solve`] on the step length, to
+    /// `4 eps h`; `value_tolerance` bounds `|value|` there.
+    fn root_along_step(
+        &self,
+        from: &Scaled,
+        h: f64,
+        value: impl Fn(&Scaled) -> f64,
+        value_tolerance: f64,
+    ) -> Result<Scaled, StepFailure> {
         let (end, _) = self.correct(from, h)?;
         let sample = |s: f64, p: Scaled| Sample {
             x: s,
-            value: p.t[component],
+            value: value(&p),
             slope: None,
-            value_tolerance: 1e-14,
+            value_tolerance,
             data: p,
         };
-        let low = sample(0.0, *from);
-        let high = sample(h, end);
-        let turn = solve::refine(
-            low,
-            high,
-            None,
-            Tolerance {
-                relative: 4.0 * f64::EPSILON,
-                floor: h,
-                max_evaluations: 200,
-            },
-            |s, _, _| Ok::<_, StepFailure>(sample(s, self.correct(from, s)?.0)),
-        )?;
-        Ok(turn.data)
-    }
-
-    /// The wind (m/s) at which the swing of the path reaches `±90°` within the step of length
-    /// `h` from `from`: the root of `|phi(s)| − 90°` along the step, by [`crate::solve`].
-    fn swing_limit_wind(&self, from: &Scaled, h: f64) -> Result<f64, StepFailure> {
-        let (end, _) = self.correct(from, h)?;
-        let sample = |s: f64, p: Scaled| Sample {
-            x: s,
-            value: (p.a * PHI_SCALE).abs() - FRAC_PI_2,
-            slope: None,
-            value_tolerance: f64::INFINITY,
-            data: p,
+        let tolerance = Tolerance {
+            relative: 4.0 * f64::EPSILON,
+            floor: h,
+            max_evaluations: 200,
         };
-        let limit = solve::refine(
+        let root = solve::refine(
             sample(0.0, *from),
             sample(h, end),
             None,
-            Tolerance {
-                relative: 4.0 * f64::EPSILON,
-                floor: h,
-                max_evaluations: 200,
-            },
+            tolerance,
             |s, _, _| Ok::<_, StepFailure>(sample(s, self.correct(from, s)?.0)),
         )?;
-        Ok(limit.data.b * self.wind_scale)
+        Ok(root.data)
+    }
+
+    /// The point of the step of length `h` from `from` at which tangent component
+    /// `component` (0: `phi`, 1: `U`) vanishes: a fold or a swing turning point.
+    fn locate_turn(&self, from: &Scaled, h: f64, component: usize) -> Result<Scaled, StepFailure> {
+        self.root_along_step(from, h, |p| p.t[component], 1e-14)
+    }
+
+    /// The wind (m/s) at which the swing of the path reaches `±90°` within the step of length
+    /// `h` from `from`: the root of `|phi| − 90°` along the step.
+    fn swing_limit_wind(&self, from: &Scaled, h: f64) -> Result<f64, StepFailure> {
+        let limit = self.root_along_step(
+            from,
+            h,
+            |p| (p.a * PHI_SCALE).abs() - FRAC_PI_2,
+            f64::INFINITY,
+        )?;
+        Ok(limit.b * self.wind_scale)
     }
 
     /// The scaled point as a [`PathPoint`].

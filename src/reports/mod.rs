@@ -10,38 +10,8 @@ pub mod study;
 pub mod summary;
 pub mod sweep;
 
-use gallop_model::{AeroCoefficients, Case};
+use gallop_model::Case;
 use serde::Serialize;
-
-/// Appendix B coefficients (docs/model.md §4).
-#[derive(Debug, Serialize)]
-pub struct CoefficientsReport {
-    /// `c_{2θ}` (N/m per rad).
-    pub c2th: f64,
-    /// `c_{2v}` (N s/m²).
-    pub c2v: f64,
-    /// `c_{2w}` (N s/m²).
-    pub c2w: f64,
-    /// `c_{3θ}` (N/m per rad).
-    pub c3th: f64,
-    /// `c_{3v}` (N s/m²).
-    pub c3v: f64,
-    /// `c_{3w}` (N s/m²).
-    pub c3w: f64,
-}
-
-impl From<&AeroCoefficients> for CoefficientsReport {
-    fn from(a: &AeroCoefficients) -> Self {
-        Self {
-            c2th: a.c2th,
-            c2v: a.c2v,
-            c2w: a.c2w,
-            c3th: a.c3th,
-            c3v: a.c3v,
-            c3w: a.c3w,
-        }
-    }
-}
 
 /// The section shown with every report, labelled illustrative where it is (docs/model.md §1).
 #[derive(Debug, Serialize)]

@@ -1,9 +1,9 @@
 //! `gallop state` (docs/cli.md): the reference state at one wind speed.
 
-use super::{CoefficientsReport, SectionReport};
+use super::SectionReport;
 use gallop_model::path::WindPoint;
 use gallop_model::trial::{self, TrialFunction};
-use gallop_model::{Case, InPlane};
+use gallop_model::{AeroCoefficients, Case, InPlane};
 use serde::Serialize;
 
 /// One trial function with its frequency at the state (docs/cli.md `in_plane` / `out_of_plane`).
@@ -46,7 +46,7 @@ pub struct StateReport {
     /// The out-of-plane trial functions of the case.
     pub out_of_plane: Vec<FunctionReport>,
     /// Appendix B coefficients.
-    pub coefficients: CoefficientsReport,
+    pub coefficients: AeroCoefficients,
     /// Every swing of the path at this wind (degrees), where the path folds back over `U`.
     #[serde(skip_serializing_if = "Option::is_none")]
     pub equilibria: Option<Vec<f64>>,
@@ -91,7 +91,7 @@ impl StateReport {
                 .iter()
                 .map(|&k| function(TrialFunction::OutOfPlane(k)))
                 .collect(),
-            coefficients: CoefficientsReport::from(&point.aero),
+            coefficients: point.aero,
             equilibria: (point.equilibria.len() > 1)
                 .then(|| point.equilibria.iter().map(|p| p.to_degrees()).collect()),
             section: SectionReport::of(case),

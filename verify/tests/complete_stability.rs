@@ -170,9 +170,11 @@ fn dense_spectrum(case: &Case, wind: f64, o: &CriticalOptions) -> Vec<nalgebra::
 
 // Protects the branch selection against an independent solver and against mesh modes: on a
 // coarse mesh (226 dofs) the followed eigenvalue at the critical speed is an eigenvalue of the
-// dense state matrix, and just below it every dense eigenvalue with Re > 0 is a
-// high-frequency axial or mesh mode (|Im| > 100 omega_G, whose real parts are round-off), so
-// `max Re` over the dense spectrum would misreport an instability that the harness ignores.
+// dense state matrix, and just below it no mode of the order of the Galerkin frequency has
+// Re > 0: every dense eigenvalue with Re > 0 is a high-frequency axial or mesh mode
+// (|Im| > 100 omega_G) or an undamped axial mode (c_u = 0) whose real part is round-off
+// (below 1e-10 |lambda|), so `max Re` over the dense spectrum would misreport an instability
+// that the harness ignores.
 #[test]
 fn mesh_modes_are_never_reported_and_the_followed_eigenvalue_is_in_the_dense_spectrum() {
     let case = cs2_d3();
@@ -193,6 +195,18 @@ fn mesh_modes_are_never_reported_and_the_followed_eigenvalue_is_in_the_dense_spe
     assert!(distance < 1e-8 * c.eigenvalue.norm(), "distance {distance}");
     let below = dense_spectrum(&case, 0.99 * c.wind, &o);
     for l in below.iter().filter(|l| l.re > 0.0) {
-        assert!(l.im.abs() > 100.0 * g.frequency, "unstable low mode {l}");
+        assert!(
+            l.im.abs() > 100.0 * g.frequency || l.re < 1e-10 * l.norm(),
+            "unstable low mode {l}"
+        );
     }
+    let physical = below
+        .iter()
+        .filter(|l| l.im.abs() < 10.0 * g.frequency)
+        .map(|l| l.re)
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert!(
+        physical < 0.0,
+        "a low mode is unstable below the critical speed: {physical}"
+    );
 }
