@@ -340,3 +340,39 @@ fn assembler_choice() {
         }
     }
 }
+
+// Protects the one stdout writer: a reader that closes the pipe early (`gallop … | head`)
+// ends the output quietly, with exit 0 and nothing on stderr, for a long table and for the
+// complete model's report.
+#[test]
+fn a_closed_pipe_ends_the_output_quietly() {
+    use std::io::Read;
+    use std::process::{Command, Stdio};
+    for args in [
+        &["sweep", "examples/cs2-d3.toml", "--format", "csv"][..],
+        &["complete", "examples/cs2-d3.toml", "--format", "json"][..],
+    ] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_gallop"))
+            .current_dir(root())
+            .args(args)
+            .stdout(Stdio::piped())
+            .stderr(Stdio::piped())
+            .spawn()
+            .expect("run gallop");
+        let mut first = [0u8; 16];
+        child
+            .stdout
+            .take()
+            .expect("stdout")
+            .read_exact(&mut first)
+            .expect("the first bytes");
+        // The read end is dropped here: the rest of the output meets a closed pipe.
+        let out = child.wait_with_output().expect("gallop ends");
+        assert!(out.status.success(), "{args:?}: {:?}", out.status);
+        assert!(
+            out.stderr.is_empty(),
+            "{args:?}: {}",
+            String::from_utf8_lossy(&out.stderr)
+        );
+    }
+}
