@@ -72,12 +72,15 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
     let winds = case.wind.speeds();
     let generated = GeneratedAssembler::new(&case.trial).expect("catalogue set");
     let path = PathMatrices::new(&case, &generated, &winds).expect("path");
-    let points = path.points();
+    // The bundled examples' paths do not fold: one leg holds every grid wind.
+    assert_eq!(path.legs().len(), 1, "{name} folds");
+    let points = &path.legs()[0].points;
     let used = used_sym_indices(&case.trial);
     let sweeps: Vec<(Circulatory, Vec<SweepPoint>)> = Circulatory::BOTH
         .into_iter()
         .map(|h| {
-            let s = stability::sweep::<ModelError, _>(&winds, h, |u, out| path.matrices_at(u, out));
+            let s =
+                stability::sweep::<ModelError, _>(&winds, h, |u, out| path.matrices_at(0, u, out));
             (h, s.expect("sweep"))
         })
         .collect();
@@ -144,7 +147,7 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
         b.iter(|| {
             for (h, sweep) in &sweeps {
                 stability::critical_speeds::<ModelError, _>(sweep, *h, |u, out| {
-                    path.matrices_at(u, out)
+                    path.matrices_at(0, u, out)
                 })
                 .expect("refinement");
             }

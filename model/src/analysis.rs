@@ -1,39 +1,64 @@
 //! The stability analysis of a case (docs/model.md §7): trace the equilibrium path over the
-//! case's wind grid, assemble the matrices once, sweep the spectrum and refine its crossings,
-//! with `H` kept or neglected; and the first loss of stability and the regain after it, which
-//! `critical`, `study` and the complete model ask for.
+//! case's wind grid, assemble the matrices once, and follow the path leg by leg, in path
+//! order: sweep the spectrum and refine its crossings on each leg, and add the static changes
+//! of stability at the folds between legs; with `H` kept or neglected. Also the first loss
+//! of stability and the regain after it, which `critical`, `study` and the complete model ask
+//! for.
 
-use crate::assembler::Assembler;
+use crate::assembler::{Assembler, Matrices};
 use crate::case::Case;
+use crate::continuation::{ModelLimit, PointKind, land_on_leg};
 use crate::error::ModelError;
-use crate::path::PathMatrices;
-use crate::stability::{self, Circulatory, CrossingKind, HopfPoint, SweepPoint};
+use crate::path::{PathMatrices, WindPoint};
+use crate::stability::{
+    self, Bifurcation, Circulatory, Complex, CrossingKind, HopfPoint, SweepPoint,
+};
+
+/// One equilibrium of the sweep with its spectrum.
+#[derive(Debug, Clone, PartialEq)]
+pub struct AnalysedPoint {
+    /// The leg of the path it lies on (an index of [`PathMatrices::legs`]).
+    pub leg: usize,
+    /// The equilibrium: reference state, coefficients, kernel inputs.
+    pub point: WindPoint,
+    /// Its spectrum, with branch ids unique over the whole analysis.
+    pub spectrum: SweepPoint,
+}
 
 /// The whole stability analysis of one wind grid, `H` kept or neglected (docs/model.md §7).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Analysis {
     /// Whether the circulatory matrix `H` was kept.
     pub circulatory: Circulatory,
-    /// The spectrum at each wind speed of the grid.
-    pub sweep: Vec<SweepPoint>,
-    /// Changes of stability of the equilibrium (zeros of `max Re lambda`), in increasing wind.
+    /// The spectrum at every grid wind the path reaches, in path order: in increasing wind
+    /// where the path does not fold, a wind once per leg that reaches it where it does.
+    pub sweep: Vec<AnalysedPoint>,
+    /// Changes of stability of the equilibrium, in path order: zeros of `max Re lambda` on a
+    /// statically stable leg, and the folds where static stability changes while the spectrum
+    /// is stable.
     pub critical: Vec<HopfPoint>,
-    /// Every crossing of `Re lambda = 0` by a tracked complex pair, in increasing wind.
+    /// Every crossing of `Re lambda = 0` by a tracked complex pair, in path order.
     pub branches: Vec<HopfPoint>,
+    /// Where the path leaves the model within the grid (the analysis stops there), if it does.
+    pub model_limit: Option<ModelLimit>,
 }
 
 impl Analysis {
-    /// The first point where the equilibrium loses stability, if any.
+    /// The first point, in path order, where the equilibrium loses stability, if any.
     pub fn first_loss(&self) -> Option<&HopfPoint> {
         self.critical.iter().find(|c| c.kind == CrossingKind::Loses)
     }
 
-    /// The first point where stability is regained after [`Self::first_loss`], if any.
+    /// The first point after [`Self::first_loss`] (in path order) where stability is
+    /// regained, if any.
     pub fn first_regain(&self) -> Option<&HopfPoint> {
-        let loss = self.first_loss()?.wind;
-        self.critical
+        let loss = self
+            .critical
             .iter()
-            .find(|c| c.kind == CrossingKind::Regains && c.wind > loss)
+            .position(|c| c.kind == CrossingKind::Loses)?;
+        self.critical[loss + 1..]
+            .iter()
+            .find(|c| c.kind == CrossingKind::Regains)
     }
 }
 
@@ -41,6 +66,7 @@ impl Analysis {
 /// Galerkin matrices assembled once ([`PathMatrices`]), for any number of analyses (with and
 /// without `H`) on it.
 pub struct CaseAnalysis<'a> {
+    case: &'a Case,
     path: PathMatrices<'a>,
     winds: Vec<f64>,
 }
@@ -50,7 +76,7 @@ impl<'a> CaseAnalysis<'a> {
     pub fn new(case: &'a Case, assembler: &'a dyn Assembler) -> Result<Self, ModelError> {
         let winds = case.wind.speeds();
         let path = PathMatrices::new(case, assembler, &winds)?;
-        Ok(Self { path, winds })
+        Ok(Self { case, path, winds })
     }
 
     /// The path and its matrices.
@@ -70,17 +96,127 @@ impl<'a> CaseAnalysis<'a> {
         circulatory: Circulatory,
         progress: &dyn Fn(),
     ) -> Result<Analysis, ModelError> {
-        let mut fill = |wind: f64, out: &mut crate::Matrices| {
-            progress();
-            self.path.matrices_at(wind, out)
-        };
-        let sweep = stability::sweep::<ModelError, _>(&self.winds, circulatory, &mut fill)?;
-        let crossings = stability::critical_speeds(&sweep, circulatory, &mut fill)?;
-        Ok(Analysis {
+        let mut analysis = Analysis {
             circulatory,
-            sweep,
-            critical: crossings.critical,
-            branches: crossings.branches,
-        })
+            sweep: Vec::new(),
+            critical: Vec::new(),
+            branches: Vec::new(),
+            model_limit: self.path.limit(),
+        };
+        let mut next_branch = 0;
+        for (k, lg) in self.path.legs().iter().enumerate() {
+            if lg.points.is_empty() {
+                continue;
+            }
+            let mut fill = |wind: f64, out: &mut Matrices| {
+                progress();
+                self.path.matrices_at(k, wind, out)
+            };
+            let winds = lg.winds();
+            let mut sweep = stability::sweep::<ModelError, _>(&winds, circulatory, &mut fill)?;
+            let crossings = stability::critical_speeds(&sweep, circulatory, &mut fill)?;
+            let offset = next_branch;
+            for s in &mut sweep {
+                for t in &mut s.tracked {
+                    t.branch += offset;
+                    next_branch = next_branch.max(t.branch + 1);
+                }
+            }
+            for i in lg.path_order() {
+                if lg.on_grid[i] {
+                    analysis.sweep.push(AnalysedPoint {
+                        leg: k,
+                        point: lg.points[i].clone(),
+                        spectrum: sweep[i].clone(),
+                    });
+                }
+            }
+            let on_path = |mut crossings: Vec<HopfPoint>| -> Result<Vec<HopfPoint>, ModelError> {
+                if !lg.leg.rising {
+                    crossings.reverse();
+                }
+                for h in &mut crossings {
+                    if !lg.leg.rising {
+                        h.kind = h.kind.reversed();
+                    }
+                    h.branch = h.branch.map(|b| b + offset);
+                    h.leg = Some(k);
+                    h.phi = land_on_leg(self.case, self.path.path(), &lg.leg, h.wind)?;
+                }
+                Ok(crossings)
+            };
+            let critical = on_path(crossings.critical)?;
+            if lg.leg.statically_stable {
+                analysis.critical.extend(critical);
+            }
+            analysis.branches.extend(on_path(crossings.branches)?);
+            if let Some(fold) = self.fold_crossing(k, &winds, &sweep)? {
+                analysis.critical.push(fold);
+            }
+        }
+        Ok(analysis)
+    }
+
+    /// The change of stability at the fold that ends leg `k`, if the fold is within the grid
+    /// and the spectrum there (`sweep` of the leg at `winds`) is stable: static stability is
+    /// lost (leaving a statically stable leg) or regained there (docs/model.md §7).
+    fn fold_crossing(
+        &self,
+        k: usize,
+        winds: &[f64],
+        sweep: &[SweepPoint],
+    ) -> Result<Option<HopfPoint>, ModelError> {
+        let legs = self.path.legs();
+        let lg = &legs[k];
+        let path = self.path.path();
+        let fold = &path.points[lg.leg.last];
+        if fold.kind != PointKind::Fold || k + 1 >= legs.len() {
+            return Ok(None);
+        }
+        let Some(i) = winds.iter().position(|&w| w == fold.wind) else {
+            return Ok(None);
+        };
+        let max_re = sweep[i].max_re;
+        if max_re >= 0.0 {
+            return Ok(None);
+        }
+        let kind = if lg.leg.statically_stable {
+            CrossingKind::Loses
+        } else {
+            CrossingKind::Regains
+        };
+        let jump_to_phi = if kind == CrossingKind::Loses && lg.leg.rising {
+            self.jump_target(k, fold.wind)?
+        } else {
+            None
+        };
+        Ok(Some(HopfPoint {
+            wind: fold.wind,
+            kind,
+            frequency: 0.0,
+            eigenvalue: Complex::new(0.0, 0.0),
+            mode: Vec::new(),
+            branch: None,
+            max_re,
+            re_slope: None,
+            bifurcation: Bifurcation::Fold,
+            phi: Some(fold.phi),
+            jump_to_phi,
+            leg: Some(k),
+        }))
+    }
+
+    /// The swing (rad) a cable at the fold ending leg `k` (wind `wind`, m/s) jumps to: the
+    /// equilibrium at the same wind on the first later leg that is statically stable.
+    fn jump_target(&self, k: usize, wind: f64) -> Result<Option<f64>, ModelError> {
+        let path = self.path.path();
+        for lg in self.path.legs().iter().skip(k + 2) {
+            if lg.leg.statically_stable
+                && let Some(phi) = land_on_leg(self.case, path, &lg.leg, wind)?
+            {
+                return Ok(Some(phi));
+            }
+        }
+        Ok(None)
     }
 }

@@ -38,7 +38,9 @@
 
 use crate::case::Case;
 use crate::solve::{self, Sample, Tolerance};
-use crate::state::{StateError, check_wind, swing_residual_and_slopes};
+use crate::state::{
+    StateError, check_wind, in_plane_load, swing_residual_and_slopes, wind_of_swing,
+};
 use std::f64::consts::FRAC_PI_2;
 
 /// The largest turn of the unit tangent accepted in one step (rad, in the scaled plane).
@@ -74,6 +76,9 @@ pub enum PointKind {
     Fold,
     /// A turning point in `phi`: `F = F_U = 0`, where the path turns back in `phi`.
     SwingTurn,
+    /// The end of the path at the model's limit ([`ModelLimit`]): the swing at 90° or the
+    /// in-plane load at 0. Not an equilibrium of the model; winds below it are.
+    Limit,
 }
 
 /// One point of the equilibrium path (docs/model.md §3.1).
@@ -90,13 +95,45 @@ pub struct PathPoint {
     pub kind: PointKind,
 }
 
+/// Why the path leaves the model (docs/model.md §3.1).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum LimitReason {
+    /// `|phi|` reaches 90°: the wind lays the cable plane flat.
+    Swing,
+    /// The in-plane load `p` reaches 0: the cable no longer hangs.
+    Load,
+}
+
+impl LimitReason {
+    /// Its name in reports: `swing` or `load`.
+    pub fn name(self) -> &'static str {
+        match self {
+            LimitReason::Swing => "swing",
+            LimitReason::Load => "load",
+        }
+    }
+}
+
+/// Where the equilibrium path leaves the model (docs/model.md §3.1): the wind and swing of the
+/// limit point, each located by the limit's own equation (`|phi| = 90°` solved for `U` on
+/// `F = 0`, or `p = 0` on the path).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct ModelLimit {
+    /// Wind speed (m/s).
+    pub wind: f64,
+    /// Swing (rad).
+    pub phi: f64,
+    /// Why the model ends there.
+    pub reason: LimitReason,
+}
+
 /// Why a trace ended (see the module's stopping rule).
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub enum PathEnd {
     /// Past `U_stop` and heading to larger `U`.
     BeyondWinds,
-    /// The swing reached 90° at this wind (m/s), beyond the largest requested wind.
-    SwingLimit(f64),
+    /// The path left the model; its last point is the limit.
+    Limit(ModelLimit),
     /// The section could not be evaluated beyond this wind (m/s), beyond the largest
     /// requested wind (a table's end).
     SectionLimit(f64),
@@ -115,7 +152,60 @@ pub struct EquilibriumPath {
     pub end: PathEnd,
 }
 
+/// A stretch of the path over which `U` is monotone: from its start (or a fold) to the next
+/// fold (or its end), in path order (docs/model.md §3.1, §7). The analyses follow the path
+/// leg by leg, so that every equilibrium the path reaches is analysed once, in path order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Leg {
+    /// Index of its first point in [`EquilibriumPath::points`].
+    pub first: usize,
+    /// Index of its last point (a fold, the model's limit, or the end of the trace).
+    pub last: usize,
+    /// True when `U` increases along the leg (in path order).
+    pub rising: bool,
+    /// True when its equilibria are statically stable (`F_phi > 0`): the first leg, and
+    /// every second one after it, since `F_phi` changes sign at each fold.
+    pub statically_stable: bool,
+}
+
+impl Leg {
+    /// The leg's smallest and largest wind (m/s).
+    pub fn wind_range(&self, path: &EquilibriumPath) -> (f64, f64) {
+        let (a, b) = (path.points[self.first].wind, path.points[self.last].wind);
+        (a.min(b), a.max(b))
+    }
+}
+
 impl EquilibriumPath {
+    /// The legs of the path, in path order: split at every fold.
+    pub fn legs(&self) -> Vec<Leg> {
+        let mut legs = Vec::new();
+        let mut first = 0;
+        let mut statically_stable = true;
+        for (i, p) in self.points.iter().enumerate().skip(1) {
+            let end = i + 1 == self.points.len();
+            if p.kind == PointKind::Fold || end {
+                legs.push(Leg {
+                    first,
+                    last: i,
+                    rising: p.wind >= self.points[first].wind,
+                    statically_stable,
+                });
+                first = i;
+                statically_stable = !statically_stable;
+            }
+        }
+        legs
+    }
+
+    /// Where the path leaves the model, if the trace ended there.
+    pub fn limit(&self) -> Option<ModelLimit> {
+        match self.end {
+            PathEnd::Limit(limit) => Some(limit),
+            _ => None,
+        }
+    }
+
     /// The folds of the path (`F = F_phi = 0`), in path order.
     pub fn folds(&self) -> Vec<PathPoint> {
         self.points
@@ -157,8 +247,10 @@ pub fn follow_on(
     let sorted: Vec<f64> = order.iter().map(|&i| winds[i]).collect();
     let mut found: Vec<Vec<f64>> = vec![Vec::new(); winds.len()];
     for (i, point) in path.points.iter().enumerate() {
-        for k in winds_equal(&sorted, point.wind) {
-            found[k].push(polish(case, point.wind, point.phi));
+        if point.kind != PointKind::Limit {
+            for k in winds_equal(&sorted, point.wind) {
+                found[k].push(polish(case, point.wind, point.phi));
+            }
         }
         if let Some(next) = path.points.get(i + 1) {
             land_all_on_segment(case, &sorted, point, next, &mut found)?;
@@ -188,7 +280,7 @@ pub fn first_equilibrium_on(
 ) -> Result<Option<f64>, StateError> {
     let wind = check_wind(wind)?;
     for (i, point) in path.points.iter().enumerate() {
-        if point.wind == wind {
+        if point.wind == wind && point.kind != PointKind::Limit {
             return Ok(Some(polish(case, wind, point.phi)));
         }
         if let Some(next) = path.points.get(i + 1) {
@@ -231,6 +323,61 @@ fn land_all_on_segment(
         };
     }
     Ok(())
+}
+
+/// The swing (rad) on `leg` of the traced `path` at `wind` (m/s), or `None` when the leg
+/// does not reach `wind` (the model's limit point itself is not an equilibrium).
+pub fn land_on_leg(
+    case: &Case,
+    path: &EquilibriumPath,
+    leg: &Leg,
+    wind: f64,
+) -> Result<Option<f64>, StateError> {
+    let wind = check_wind(wind)?;
+    for i in leg.first..=leg.last {
+        let point = &path.points[i];
+        if point.wind == wind && point.kind != PointKind::Limit {
+            return Ok(Some(polish(case, wind, point.phi)));
+        }
+        if i < leg.last {
+            let next = &path.points[i + 1];
+            let (lo, hi) = (point.wind.min(next.wind), point.wind.max(next.wind));
+            if wind > lo && wind < hi {
+                return land(case, wind, point, next).map(Some);
+            }
+        }
+    }
+    Ok(None)
+}
+
+/// Every wind of `sorted` (m/s, increasing) that `leg` of `path` reaches, with its swing
+/// (rad), in increasing wind; each landing warm-starts from the previous one on the same
+/// segment of the path.
+pub fn land_winds_on_leg(
+    case: &Case,
+    path: &EquilibriumPath,
+    leg: &Leg,
+    sorted: &[f64],
+) -> Result<Vec<(f64, f64)>, StateError> {
+    let mut found: Vec<Vec<f64>> = vec![Vec::new(); sorted.len()];
+    for i in leg.first..=leg.last {
+        let point = &path.points[i];
+        if point.kind != PointKind::Limit {
+            for k in winds_equal(sorted, point.wind) {
+                if found[k].is_empty() {
+                    found[k].push(polish(case, point.wind, point.phi));
+                }
+            }
+        }
+        if i < leg.last {
+            land_all_on_segment(case, sorted, point, &path.points[i + 1], &mut found)?;
+        }
+    }
+    Ok(sorted
+        .iter()
+        .zip(found)
+        .filter_map(|(&wind, phi)| phi.first().map(|&phi| (wind, phi)))
+        .collect())
 }
 
 /// The equilibria of the path at one wind speed (docs/model.md §3.1); see [`follow`].
@@ -376,16 +523,72 @@ impl Tracer<'_> {
         self.root_along_step(from, h, |p| p.t[component], 1e-14)
     }
 
-    /// The wind (m/s) at which the swing of the path reaches `±90°` within the step of length
-    /// `h` from `from`: the root of `|phi| − 90°` along the step.
-    fn swing_limit_wind(&self, from: &Scaled, h: f64) -> Result<f64, StepFailure> {
-        let limit = self.root_along_step(
-            from,
-            h,
-            |p| (p.a * PHI_SCALE).abs() - FRAC_PI_2,
-            f64::INFINITY,
-        )?;
-        Ok(limit.b * self.wind_scale)
+    /// The model's limit within the accepted step from `from` to `to` (of length `h`), if
+    /// the path leaves the model there (docs/model.md §3.1): the swing reaching `±90°`, at the
+    /// wind given by `F(±90°, U) = 0` ([`crate::state::wind_of_swing`]; by the root of
+    /// `|phi| − 90°` along the step where that has no solution), or the in-plane load reaching
+    /// 0, at the root of `p` along the step.
+    fn limit_within(
+        &self,
+        from: &Scaled,
+        to: &Scaled,
+        h: f64,
+    ) -> Result<Option<ModelLimit>, StateError> {
+        let failure = |wind: f64| {
+            move |f: StepFailure| match f {
+                StepFailure::Section(e) => e,
+                StepFailure::NoConvergence => StateError::NoConvergence {
+                    wind,
+                    what: "location of the model's limit on the equilibrium path",
+                },
+            }
+        };
+        let from_wind = from.b * self.wind_scale;
+        if (to.a * PHI_SCALE).abs() >= FRAC_PI_2 {
+            let phi = FRAC_PI_2.copysign(to.a);
+            let to_wind = to.b * self.wind_scale;
+            let slack = 1e-9 * (1.0 + from_wind.abs().max(to_wind.abs()));
+            let on_step = |w: &f64| {
+                *w >= from_wind.min(to_wind) - slack && *w <= from_wind.max(to_wind) + slack
+            };
+            let explicit = wind_of_swing(self.case, phi)
+                .map_err(|source| StateError::Section {
+                    wind: to_wind,
+                    source,
+                })?
+                .filter(on_step);
+            let wind = match explicit {
+                Some(wind) => wind,
+                None => {
+                    let p = self
+                        .root_along_step(
+                            from,
+                            h,
+                            |p| (p.a * PHI_SCALE).abs() - FRAC_PI_2,
+                            f64::INFINITY,
+                        )
+                        .map_err(failure(from_wind))?;
+                    p.b * self.wind_scale
+                }
+            };
+            return Ok(Some(ModelLimit {
+                wind,
+                phi,
+                reason: LimitReason::Swing,
+            }));
+        }
+        let load_at = |p: &Scaled| in_plane_load(self.case, p.b * self.wind_scale, p.a * PHI_SCALE);
+        if load_at(to)? <= 0.0 {
+            let p = self
+                .root_along_step(from, h, |p| load_at(p).unwrap_or(f64::NAN), f64::INFINITY)
+                .map_err(failure(from_wind))?;
+            return Ok(Some(ModelLimit {
+                wind: p.b * self.wind_scale,
+                phi: p.a * PHI_SCALE,
+                reason: LimitReason::Load,
+            }));
+        }
+        Ok(None)
     }
 
     /// The scaled point as a [`PathPoint`].
@@ -461,18 +664,14 @@ pub fn trace_path(case: &Case, max_wind: f64) -> Result<EquilibriumPath, StateEr
             h *= 0.5;
             continue;
         }
-        if (next.a * PHI_SCALE).abs() >= FRAC_PI_2 {
-            let at = match tracer.swing_limit_wind(&current, h) {
-                Ok(at) => at,
-                Err(_) => next.b * tracer.wind_scale,
-            };
-            if at <= max_wind {
-                return Err(StateError::SwingTooLarge {
-                    wind: at,
-                    phi_deg: 90f64.copysign(next.a),
-                });
-            }
-            return Ok(finish(&tracer, points, PathEnd::SwingLimit(at)));
+        if let Some(limit) = tracer.limit_within(&current, &next, h)? {
+            points.push(PathPoint {
+                phi: limit.phi,
+                wind: limit.wind,
+                tangent: next.t,
+                kind: PointKind::Limit,
+            });
+            return Ok(finish(&tracer, points, PathEnd::Limit(limit)));
         }
         let turns = turning_points(&tracer, &current, &next, h)?;
         points.extend(turns);

@@ -1,38 +1,36 @@
 //! The model along the equilibrium path: from a case and a wind speed to the reference state,
 //! the Appendix B coefficients and the kernel inputs there ([`WindPoint`]), and the Galerkin
-//! matrices along a wind grid, assembled once ([`PathMatrices`]).
+//! matrices at the grid winds on every leg of the path, assembled once ([`PathMatrices`]).
 
 use crate::aero::{self, AeroCoefficients};
 use crate::assembler::{Assembler, Matrices};
 use crate::case::Case;
-use crate::continuation::{self, Equilibria, EquilibriumPath};
+use crate::continuation::{
+    self, EquilibriumPath, Leg, LimitReason, ModelLimit, PointKind, land_on_leg, land_winds_on_leg,
+};
 use crate::error::ModelError;
 use crate::inputs::{Roots, kernel_inputs};
 use crate::state::{self, ReferenceState, StateError};
 use crate::trial::{InPlane, TrialSet};
 use gallop_kernels::{KernelInputs, MAX_SYM_INDEX};
 
-/// Everything the model knows at one wind speed of the equilibrium path.
+/// Everything the model knows at one equilibrium of the path.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WindPoint {
-    /// The reference state on the branch followed (docs/model.md §3).
+    /// The reference state (docs/model.md §3).
     pub state: ReferenceState,
     /// Appendix B coefficients there (docs/model.md §4).
     pub aero: AeroCoefficients,
     /// The kernel inputs there (docs/model.md §5–6).
     pub inputs: KernelInputs,
-    /// Every swing `phi` (rad) of the connected path at this wind, in path order (more than one
-    /// only where the path folds back over `U`).
-    pub equilibria: Vec<f64>,
 }
 
 /// The model at wind `wind` on the swing `phi` (an equilibrium of the path), with the Irvine
-/// roots `roots` asks for; `equilibria` are every swing of the path at this wind.
+/// roots `roots` asks for.
 pub fn point_on(
     case: &Case,
     wind: f64,
     phi: f64,
-    equilibria: Vec<f64>,
     roots: Roots<'_>,
 ) -> Result<WindPoint, ModelError> {
     let state = state::state_at(case, wind, phi)?;
@@ -43,56 +41,91 @@ pub fn point_on(
         state,
         aero,
         inputs,
-        equilibria,
     })
 }
 
-/// The model at each wind of `winds` (increasing), on the first equilibrium the path reaches
-/// there (the one a slowly rising wind meets; docs/model.md §3.1).
-pub fn path(case: &Case, winds: &[f64]) -> Result<Vec<WindPoint>, ModelError> {
-    continuation::follow(case, winds)?
-        .into_iter()
-        .map(|Equilibria { wind, phi }| {
-            let first = *phi.first().ok_or(StateError::NoConvergence {
-                wind,
-                what: "equilibrium path",
-            })?;
-            point_on(case, wind, first, phi, Roots::all())
-        })
-        .collect()
-}
-
-/// The model at one wind speed, following the path from `U = 0`.
-pub fn at_wind(case: &Case, wind: f64) -> Result<WindPoint, ModelError> {
-    path(case, &[wind])?.pop().ok_or_else(|| {
-        StateError::NoConvergence {
+/// The error for `wind` (m/s), which the traced `path` does not reach: beyond the model's
+/// limit when the path ends there, else a failure of the trace.
+fn unreached(path: &EquilibriumPath, wind: f64) -> StateError {
+    match path.limit() {
+        Some(limit) if wind >= limit.wind => StateError::BeyondModelLimit {
+            wind,
+            limit: limit.wind,
+            what: match limit.reason {
+                LimitReason::Swing => "the swing reaches 90°",
+                LimitReason::Load => "the in-plane load reaches 0",
+            },
+        },
+        _ => StateError::NoConvergence {
             wind,
             what: "equilibrium path",
+        },
+    }
+}
+
+/// The model at one wind speed, on the first equilibrium of the path from `U = 0` there (the
+/// one a slowly rising wind meets; docs/model.md §3.1); a wind at or beyond the model's limit
+/// is an error naming it.
+pub fn at_wind(case: &Case, wind: f64) -> Result<WindPoint, ModelError> {
+    let wind = state::check_wind(wind)?;
+    let path = continuation::trace_path(case, wind)?;
+    let phi = continuation::first_equilibrium_on(case, &path, wind)?
+        .ok_or_else(|| unreached(&path, wind))?;
+    point_on(case, wind, phi, Roots::all())
+}
+
+/// One leg of the path with the equilibria at the grid winds it reaches (and at its fold
+/// ends), their kernel inputs and Galerkin matrices.
+#[derive(Debug, Clone)]
+pub struct LegGrid {
+    /// The leg.
+    pub leg: Leg,
+    /// The equilibria, in increasing wind (whatever the leg's direction).
+    pub points: Vec<WindPoint>,
+    /// For each point, whether its wind is a grid wind (else it is a fold at the leg's end,
+    /// added so that the analysis sees the spectrum there).
+    pub on_grid: Vec<bool>,
+    /// The matrices at each point.
+    pub matrices: Vec<Matrices>,
+}
+
+impl LegGrid {
+    /// The winds of the points (m/s), increasing.
+    pub fn winds(&self) -> Vec<f64> {
+        self.points.iter().map(|p| p.state.wind).collect()
+    }
+
+    /// The indices of the points in path order: increasing wind on a rising leg, decreasing
+    /// on a falling one.
+    pub fn path_order(&self) -> Box<dyn Iterator<Item = usize>> {
+        let n = self.points.len();
+        if self.leg.rising {
+            Box::new(0..n)
+        } else {
+            Box::new((0..n).rev())
         }
-        .into()
-    })
+    }
 }
 
 /// The Galerkin matrices along the equilibrium path of a case, for the stability analysis
-/// (docs/model.md §7), built for speed: the path is traced once ([`continuation::trace_path`]
-/// up to the grid's largest wind); the grid's wind points and their matrices are computed once,
-/// with the Irvine roots of the functions the assembler uses only, each warm-started from the
-/// previous wind ([`Roots`]). A wind off the grid (a refinement) is landed on the
-/// same traced path by [`continuation::first_equilibrium_on`]: the first segment in path order
-/// that holds it, bracketed by that segment's monotone end points, so it lands on the branch
-/// [`at_wind`] (which re-traces from `U = 0`) would give, folds included; its roots are
-/// warm-started from the nearest grid point's.
+/// (docs/model.md §7), built for speed: the path is traced once
+/// ([`continuation::trace_path`] up to the grid's largest wind); on each leg
+/// ([`EquilibriumPath::legs`]) the grid winds it reaches are landed, and their kernel inputs
+/// (with the Irvine roots of the functions the assembler uses only, each warm-started from the
+/// previous wind's, [`Roots`]) and matrices computed once. A wind off the grid (a refinement)
+/// is landed on the leg asked for, its roots warm-started from the nearest point's.
 pub struct PathMatrices<'a> {
     case: &'a Case,
     assembler: &'a dyn Assembler,
     path: EquilibriumPath,
     sym_used: Vec<u32>,
-    points: Vec<WindPoint>,
-    matrices: Vec<Matrices>,
+    legs: Vec<LegGrid>,
+    limit: Option<ModelLimit>,
 }
 
 impl<'a> PathMatrices<'a> {
-    /// The path of `case` at `winds` (increasing), assembled by `assembler`.
+    /// The path of `case` at `winds` (m/s, increasing), assembled by `assembler`. Winds at or
+    /// beyond the model's limit are left out ([`Self::limit`] says where it is).
     pub fn new(
         case: &'a Case,
         assembler: &'a dyn Assembler,
@@ -101,103 +134,170 @@ impl<'a> PathMatrices<'a> {
         for &wind in winds {
             state::check_wind(wind)?;
         }
-        let max_wind = winds.iter().copied().fold(0.0, f64::max);
-        let path = continuation::trace_path(case, max_wind)?;
+        let (lowest, highest) = match (winds.first(), winds.last()) {
+            (Some(&a), Some(&b)) => (a, b),
+            _ => (0.0, 0.0),
+        };
+        let path = continuation::trace_path(case, highest)?;
         let sym_used = used_sym_indices(assembler.trial());
-        let mut points = Vec::with_capacity(winds.len());
-        let mut warm: Option<[f64; MAX_SYM_INDEX]> = None;
-        for Equilibria { wind, phi } in continuation::follow_on(case, &path, winds)? {
-            let first = *phi.first().ok_or(StateError::NoConvergence {
-                wind,
-                what: "equilibrium path",
-            })?;
-            let roots = Roots::only(&sym_used).warm_from(warm.as_ref());
-            let point = point_on(case, wind, first, phi, roots)?;
-            warm = Some(point.inputs.sym_roots);
-            points.push(point);
+        let mut legs = Vec::new();
+        for leg in path.legs() {
+            legs.push(leg_grid(
+                case,
+                assembler,
+                &path,
+                leg,
+                winds,
+                (lowest, highest),
+                &sym_used,
+            )?);
         }
-        let matrices = points
-            .iter()
-            .map(|p| assembler.assemble(&p.inputs))
-            .collect::<Result<Vec<_>, _>>()?;
+        let limit = path.limit().filter(|l| l.wind <= highest);
         Ok(Self {
             case,
             assembler,
             path,
             sym_used,
-            points,
-            matrices,
+            legs,
+            limit,
         })
     }
 
-    /// The wind points of the grid. Their `inputs.sym_roots` hold the Irvine roots of the
-    /// assembler's `sym<j>` only; see [`Roots::only`] for the other entries.
-    pub fn points(&self) -> &[WindPoint] {
-        &self.points
+    /// The traced path.
+    pub fn path(&self) -> &EquilibriumPath {
+        &self.path
     }
 
-    /// The matrices at each wind point of the grid, in the order of [`Self::points`]
-    /// (assembled once, when the path was built).
-    pub fn grid_matrices(&self) -> &[Matrices] {
-        &self.matrices
+    /// The legs, in path order, each with its points and matrices.
+    pub fn legs(&self) -> &[LegGrid] {
+        &self.legs
     }
 
-    /// The index of the grid point at exactly `wind`, if any.
-    fn grid_index(&self, wind: f64) -> Result<usize, usize> {
-        self.points
+    /// Where the path leaves the model within the grid's range, if it does.
+    pub fn limit(&self) -> Option<ModelLimit> {
+        self.limit
+    }
+
+    /// Every grid point with its matrices, in path order (a wind the path meets on several
+    /// legs comes once per leg).
+    pub fn grid(&self) -> impl Iterator<Item = (&WindPoint, &Matrices)> {
+        self.legs.iter().flat_map(|lg| {
+            lg.path_order()
+                .filter(|&i| lg.on_grid[i])
+                .map(move |i| (&lg.points[i], &lg.matrices[i]))
+        })
+    }
+
+    /// The equilibrium on leg `leg` (an index of [`Self::legs`]) at `wind` (m/s): the stored
+    /// point when it is one, else landed on the leg, its roots warm-started from the nearest
+    /// stored point's.
+    pub fn point_on_leg(&self, leg: usize, wind: f64) -> Result<WindPoint, ModelError> {
+        let lg = self.leg(leg)?;
+        match lg
+            .points
             .binary_search_by(|p| p.state.wind.total_cmp(&wind))
-    }
-
-    /// The wind point at `wind`: the grid's when it is on the grid, else a new one on the
-    /// traced path (see [`PathMatrices`]).
-    pub fn point_at(&self, wind: f64) -> Result<WindPoint, ModelError> {
-        match self.grid_index(wind) {
-            Ok(i) => Ok(self.points[i].clone()),
-            Err(i) => self.off_grid_point(wind, i),
+        {
+            Ok(i) => Ok(lg.points[i].clone()),
+            Err(i) => self.off_grid_point(lg, wind, i),
         }
     }
 
-    /// A wind point off the grid, `insert_at` being where `wind` would sit in the grid: landed
-    /// on the traced path, roots warm-started from the nearer grid neighbour.
-    fn off_grid_point(&self, wind: f64, insert_at: usize) -> Result<WindPoint, ModelError> {
-        let Some(phi) = continuation::first_equilibrium_on(self.case, &self.path, wind)? else {
-            // Beyond the traced path: follow it from `U = 0` as a plain query would.
-            return at_wind(self.case, wind);
-        };
-        let warm = self
-            .nearest_grid_point(wind, insert_at)
-            .map(|p| p.inputs.sym_roots);
-        let roots = Roots::only(&self.sym_used).warm_from(warm.as_ref());
-        point_on(self.case, wind, phi, vec![phi], roots)
-    }
-
-    /// The grid point nearest `wind` among its two neighbours at `insert_at − 1`, `insert_at`.
-    fn nearest_grid_point(&self, wind: f64, insert_at: usize) -> Option<&WindPoint> {
-        let below = insert_at.checked_sub(1).and_then(|i| self.points.get(i));
-        let above = self.points.get(insert_at);
-        match (below, above) {
-            (Some(b), Some(a)) if (a.state.wind - wind) < (wind - b.state.wind) => Some(a),
-            (Some(b), _) => Some(b),
-            (None, a) => a,
-        }
-    }
-
-    /// The matrices at `wind` written into `out` (resized when its size differs), the form
-    /// [`crate::stability::sweep`] asks for: on the grid a copy of the stored matrices, which
-    /// allocates nothing once `out` has their size; off the grid a new wind point on the
-    /// traced path (see [`PathMatrices`]) is computed and assembled into `out`.
-    pub fn matrices_at(&self, wind: f64, out: &mut Matrices) -> Result<(), ModelError> {
-        match self.grid_index(wind) {
+    /// The matrices at `wind` (m/s) on leg `leg` written into `out` (resized when its size
+    /// differs), the form [`crate::stability::sweep`] asks for: at a stored point a copy of its
+    /// matrices, which allocates nothing once `out` has their size; elsewhere a new point of
+    /// the leg is computed and assembled into `out`.
+    pub fn matrices_at(&self, leg: usize, wind: f64, out: &mut Matrices) -> Result<(), ModelError> {
+        let lg = self.leg(leg)?;
+        match lg
+            .points
+            .binary_search_by(|p| p.state.wind.total_cmp(&wind))
+        {
             Ok(i) => {
-                out.copy_from(&self.matrices[i]);
+                out.copy_from(&lg.matrices[i]);
                 Ok(())
             }
             Err(i) => {
-                let point = self.off_grid_point(wind, i)?;
+                let point = self.off_grid_point(lg, wind, i)?;
                 Ok(self.assembler.assemble_into(&point.inputs, out)?)
             }
         }
     }
+
+    /// Leg `leg`, or an error for an index out of range.
+    fn leg(&self, leg: usize) -> Result<&LegGrid, ModelError> {
+        self.legs.get(leg).ok_or_else(|| {
+            StateError::NoConvergence {
+                wind: f64::NAN,
+                what: "look-up of a leg of the equilibrium path",
+            }
+            .into()
+        })
+    }
+
+    /// A point of `lg` off its stored winds, `insert_at` being where `wind` would sit among
+    /// them: landed on the leg, roots warm-started from the nearer stored neighbour.
+    fn off_grid_point(
+        &self,
+        lg: &LegGrid,
+        wind: f64,
+        insert_at: usize,
+    ) -> Result<WindPoint, ModelError> {
+        let phi = land_on_leg(self.case, &self.path, &lg.leg, wind)?
+            .ok_or_else(|| unreached(&self.path, wind))?;
+        let below = insert_at.checked_sub(1).and_then(|i| lg.points.get(i));
+        let above = lg.points.get(insert_at);
+        let nearest = match (below, above) {
+            (Some(b), Some(a)) if (a.state.wind - wind) < (wind - b.state.wind) => Some(a),
+            (Some(b), _) => Some(b),
+            (None, a) => a,
+        };
+        let warm = nearest.map(|p| p.inputs.sym_roots);
+        let roots = Roots::only(&self.sym_used).warm_from(warm.as_ref());
+        point_on(self.case, wind, phi, roots)
+    }
+}
+
+/// The grid winds (within `[lowest, highest]`) that `leg` reaches, and its fold ends within
+/// that range, as points with their matrices, in increasing wind.
+fn leg_grid(
+    case: &Case,
+    assembler: &dyn Assembler,
+    path: &EquilibriumPath,
+    leg: Leg,
+    winds: &[f64],
+    (lowest, highest): (f64, f64),
+    sym_used: &[u32],
+) -> Result<LegGrid, ModelError> {
+    let mut landed: Vec<(f64, f64, bool)> = land_winds_on_leg(case, path, &leg, winds)?
+        .into_iter()
+        .map(|(wind, phi)| (wind, phi, true))
+        .collect();
+    for end in [leg.first, leg.last] {
+        let p = &path.points[end];
+        let inside = p.wind >= lowest && p.wind <= highest;
+        if p.kind == PointKind::Fold && inside && !landed.iter().any(|l| l.0 == p.wind) {
+            landed.push((p.wind, p.phi, false));
+        }
+    }
+    landed.sort_by(|a, b| a.0.total_cmp(&b.0));
+    let mut points = Vec::with_capacity(landed.len());
+    let mut warm: Option<[f64; MAX_SYM_INDEX]> = None;
+    for &(wind, phi, _) in &landed {
+        let roots = Roots::only(sym_used).warm_from(warm.as_ref());
+        let point = point_on(case, wind, phi, roots)?;
+        warm = Some(point.inputs.sym_roots);
+        points.push(point);
+    }
+    let matrices = points
+        .iter()
+        .map(|p| assembler.assemble(&p.inputs))
+        .collect::<Result<Vec<_>, _>>()?;
+    Ok(LegGrid {
+        leg,
+        points,
+        on_grid: landed.iter().map(|l| l.2).collect(),
+        matrices,
+    })
 }
 
 /// The indices `j` of the `sym<j>` of a trial set (docs/model.md §5), in its order.

@@ -127,7 +127,9 @@ pub enum SolveError {
 /// both ends; when that point is closer than a quarter of the tolerance to the end it starts
 /// from, it is pushed to that distance toward the other end (so the next bracket straddles the
 /// root tightly, as in Brent's method); it bisects when the point is not strictly inside the
-/// bracket or when the bracket did not halve over the last two steps. `evaluate(x, a, b)` gets
+/// bracket or when the bracket did not halve over the last two steps (also once the bracket
+/// is narrow enough but `|g|` is not yet small enough: a poor slope then costs bisections,
+/// never the budget). `evaluate(x, a, b)` gets
 /// the current bracket ends too (for interpolated starting values of the caller's own
 /// iteration). Its errors come back unchanged; this module's as `E::from(SolveError)`.
 pub fn refine<P, E>(
@@ -295,7 +297,7 @@ fn next_point<P>(
     }
     let (lo, hi) = (a.x.min(b.x), a.x.max(b.x));
     let inside = guess.is_finite() && guess > lo && guess < hi;
-    if !inside || (!halving && width >= wanted) {
+    if !inside || !halving {
         return midpoint;
     }
     guess

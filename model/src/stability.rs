@@ -89,6 +89,45 @@ impl std::fmt::Display for CrossingKind {
     }
 }
 
+/// What kind of change of stability a crossing is (docs/model.md §7).
+#[derive(Debug, Clone, Copy, PartialEq, Eq, Hash)]
+pub enum Bifurcation {
+    /// A complex pair crosses `Re lambda = 0` (galloping starts or stops).
+    Hopf,
+    /// The equilibrium path folds (`F = F_phi = 0`) and its static stability changes there,
+    /// the dynamic spectrum being stable: a static loss or regain of stability, frequency 0.
+    Fold,
+    /// A real eigenvalue of the Galerkin model crosses 0 away from a fold of the path.
+    Divergence,
+}
+
+impl Bifurcation {
+    /// Its name in reports: `hopf`, `fold` or `divergence`.
+    pub fn name(self) -> &'static str {
+        match self {
+            Bifurcation::Hopf => "hopf",
+            Bifurcation::Fold => "fold",
+            Bifurcation::Divergence => "divergence",
+        }
+    }
+}
+
+impl serde::Serialize for Bifurcation {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        serializer.serialize_str(self.name())
+    }
+}
+
+impl CrossingKind {
+    /// The other direction (a crossing seen along decreasing wind).
+    pub fn reversed(self) -> Self {
+        match self {
+            CrossingKind::Loses => CrossingKind::Regains,
+            CrossingKind::Regains => CrossingKind::Loses,
+        }
+    }
+}
+
 /// One member of the spectrum followed along the sweep (docs/model.md §7): an eigenvalue with
 /// `Im lambda ≥ 0` (one per complex-conjugate pair, and every real eigenvalue) and the id of
 /// the branch it belongs to.
@@ -141,6 +180,16 @@ pub struct HopfPoint {
     /// `d Re lambda / dU` of the crossing eigenvalue at `wind` (1/s per m/s), from left and
     /// right eigenvectors; `None` where they are (nearly) orthogonal (a defective eigenvalue).
     pub re_slope: Option<f64>,
+    /// Hopf (a complex pair), divergence (a real eigenvalue) or fold of the path.
+    pub bifurcation: Bifurcation,
+    /// The swing `phi` (rad) of the equilibrium where it happens (set by the analysis of a
+    /// case, which knows the path; `None` from the engine alone).
+    pub phi: Option<f64>,
+    /// Where stability is lost at a fold as `U` grows: the swing (rad) of the equilibrium of
+    /// the path at the same `U` that the cable jumps to, if there is one.
+    pub jump_to_phi: Option<f64>,
+    /// The leg of the path (an index of `PathMatrices::legs`) it lies on, when known.
+    pub leg: Option<usize>,
 }
 
 /// The refined crossings found from a sweep (docs/model.md §7), as returned by [`critical_speeds`].

@@ -75,6 +75,18 @@ pub enum StateError {
         /// The swing reached (degrees).
         phi_deg: f64,
     },
+    /// A wind at or beyond the model's limit on the equilibrium path (docs/model.md §3.1).
+    #[error(
+        "wind speed {wind} m/s is beyond the model's limit: {what} at {limit} m/s on the equilibrium path"
+    )]
+    BeyondModelLimit {
+        /// The wind speed asked for (m/s).
+        wind: f64,
+        /// The limit's wind speed (m/s).
+        limit: f64,
+        /// What happens there ("the swing reaches 90°", "the in-plane load reaches 0").
+        what: &'static str,
+    },
     /// The section could not be evaluated at the needed angle.
     #[error("at wind speed {wind} m/s: {source}")]
     Section {
@@ -207,6 +219,27 @@ pub fn swing_residual_and_slopes(
 /// rad; see [`swing_residual_and_slopes`].
 pub fn swing_residual(case: &Case, wind: f64, phi: f64) -> Result<(f64, f64), StateError> {
     swing_residual_and_slopes(case, wind, phi).map(|r| (r.value, r.d_phi))
+}
+
+/// The in-plane load `p = m g cos phi − bbar2` (N/m) at swing `phi` (rad) and wind `wind`
+/// (m/s) (docs/model.md §3.2); positive while the cable hangs.
+pub fn in_plane_load(case: &Case, wind: f64, phi: f64) -> Result<f64, StateError> {
+    let (bbar2, _) = static_force(&case.section, &case.air, &case.cable, wind, phi)
+        .map_err(|source| StateError::Section { wind, source })?;
+    Ok(no_wind_load(case) * phi.cos() - bbar2)
+}
+
+/// The wind speed (m/s) at which the swing `phi` (rad) is an equilibrium, the root of
+/// `F(phi, U) = 0` in `U` (docs/model.md §3.1): `U² = −m g sin phi / (½ rho_a D (c_d cos phi +
+/// c_l sin phi))`, coefficients at `gamma = −phi`; `None` where that is not a finite
+/// positive number (no wind holds the cable at `phi`). The equilibrium path is the graph of
+/// this function wherever `c_d(theta0) ≠ 0`.
+pub fn wind_of_swing(case: &Case, phi: f64) -> Result<Option<f64>, SectionError> {
+    let c = case.section.at_gamma(-phi)?;
+    let (s, co) = phi.sin_cos();
+    let drag_plane = 0.5 * case.air.density * case.cable.diameter * (c.cd * co + c.cl * s);
+    let squared = -no_wind_load(case) * s / drag_plane;
+    Ok((squared.is_finite() && squared > 0.0).then(|| squared.sqrt()))
 }
 
 /// A finite wind speed ≥ 0 (m/s), or [`StateError::BadWind`].

@@ -2,7 +2,9 @@
 //! with three equilibria, the stopping rule at 90° of swing, and the errors.
 
 use gallop_model::case::{Case, WindGrid};
-use gallop_model::continuation::{PathEnd, PointKind, equilibria_at, follow, trace_path};
+use gallop_model::continuation::{
+    LimitReason, PathEnd, PointKind, equilibria_at, follow, trace_path,
+};
 use gallop_model::section::Section;
 use gallop_model::state::{StateError, swing_residual, swing_residual_and_slopes};
 use std::f64::consts::FRAC_PI_2;
@@ -207,30 +209,41 @@ fn a_folding_path_gives_three_equilibria_between_its_folds() {
     assert!(three >= 10, "only {three} winds between the folds");
 }
 
-// Protects the SwingTooLarge rule: with lift −3 the swing reaches 90° where m g = 3 q; that is
-// an error when a requested wind lies beyond, and only the end of the path otherwise.
+// Protects the model's limit (docs/model.md §3.1): with lift −3 the swing reaches 90° where
+// m g = 3 q; the path ends there, located by that equation to round-off (far below 1e-8 U);
+// winds beyond get no equilibrium, and a state asked for there is an error naming the wind
+// and the limit.
 #[test]
-fn a_swing_of_ninety_degrees_on_the_path() {
+fn a_swing_of_ninety_degrees_ends_the_path_at_the_models_limit() {
     let case = Case::sample(polynomial_section(&[1.2], &[-3.0]), 1.8, 6.18);
     let critical = f64::sqrt(1.8 * 9.81 / (3.0 * 0.5 * 1.225 * 0.0281));
-    match follow(&case, &WindGrid::default().speeds()) {
-        Err(StateError::SwingTooLarge { wind, phi_deg }) => {
-            assert!(
-                (wind - critical).abs() <= 1e-6 * critical,
-                "{wind} vs {critical}"
-            );
-            assert_eq!(phi_deg, -90.0);
+    let path = trace_path(&case, 25.0).unwrap();
+    let limit = path.limit().expect("the path leaves the model");
+    assert_eq!(limit.reason, LimitReason::Swing);
+    assert_eq!(limit.phi, -std::f64::consts::FRAC_PI_2);
+    assert!(
+        (limit.wind - critical).abs() <= 1e-12 * critical,
+        "{} vs {critical}",
+        limit.wind
+    );
+    assert!(matches!(path.end, PathEnd::Limit(_)));
+    let grid = WindGrid::default().speeds();
+    let found = follow(&case, &grid).expect("the grid up to the limit");
+    for eq in &found {
+        if eq.wind < critical {
+            assert_eq!(eq.phi.len(), 1, "{} m/s", eq.wind);
+            assert!(eq.phi[0] > -std::f64::consts::FRAC_PI_2);
+        } else {
+            assert!(eq.phi.is_empty(), "{} m/s: {:?}", eq.wind, eq.phi);
         }
-        other => panic!("expected SwingTooLarge, got {other:?}"),
     }
-    let below: Vec<f64> = (0..=30).map(|i| 0.5 * i as f64).collect();
-    let found = follow(&case, &below).expect("below the critical wind");
-    assert!(found.iter().all(|e| e.phi.len() == 1));
-    let path = trace_path(&case, 15.0).unwrap();
-    match path.end {
-        PathEnd::SwingLimit(wind) => assert!((wind - critical).abs() <= 1e-6 * critical),
-        other => panic!("expected the swing limit, got {other:?}"),
-    }
+    let message = gallop_model::path::at_wind(&case, critical + 0.5)
+        .expect_err("beyond the limit")
+        .to_string();
+    assert!(
+        message.contains("beyond the model's limit") && message.contains("90°"),
+        "{message}"
+    );
 }
 
 // Protects the wind checks of follow: negative, NaN and infinite winds are BadWind.

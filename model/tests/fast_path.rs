@@ -99,7 +99,7 @@ fn off_grid_matrices_equal_the_plain_path() {
     use gallop_model::Assembler;
     for wind in [6.2910882, 10.9015, 0.0333] {
         let mut fast = Matrices::zeros(0);
-        path.matrices_at(wind, &mut fast).unwrap();
+        path.matrices_at(0, wind, &mut fast).unwrap();
         let slow = generated
             .assemble(&at_wind(&case, wind).unwrap().inputs)
             .unwrap();
@@ -114,7 +114,7 @@ fn off_grid_matrices_equal_the_plain_path() {
         }
     }
     let mut on_grid = Matrices::zeros(0);
-    path.matrices_at(winds[63], &mut on_grid).unwrap();
+    path.matrices_at(0, winds[63], &mut on_grid).unwrap();
     let slow = generated
         .assemble(&at_wind(&case, winds[63]).unwrap().inputs)
         .unwrap();

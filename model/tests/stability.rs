@@ -1,7 +1,6 @@
 //! Stability analysis (docs/model.md §7) on synthetic matrices, independent of the physics.
 
 use gallop_model::Matrices;
-use gallop_model::analysis::Analysis;
 use gallop_model::stability::{
     Circulatory, Complex, CrossingKind, StabilityError, eigenpair, eigenvalue_derivative,
     eigenvalues, state_matrix,
@@ -39,7 +38,15 @@ fn critical_speeds<E: From<StabilityError>>(
     gallop_model::stability::critical_speeds(points, circulatory, filling(matrices_at))
 }
 
-/// A sweep and its crossings, as a case's analysis makes them.
+/// A sweep and its refined crossings on synthetic matrices.
+#[derive(Debug)]
+struct Analysis {
+    sweep: Vec<gallop_model::stability::SweepPoint>,
+    critical: Vec<gallop_model::stability::HopfPoint>,
+    branches: Vec<gallop_model::stability::HopfPoint>,
+}
+
+/// A sweep and its crossings, as a case's analysis makes them on one leg of the path.
 fn analyse<E: From<StabilityError>>(
     winds: &[f64],
     circulatory: Circulatory,
@@ -48,7 +55,6 @@ fn analyse<E: From<StabilityError>>(
     let sweep = sweep(winds, circulatory, &mut matrices_at)?;
     let crossings = critical_speeds(&sweep, circulatory, &mut matrices_at)?;
     Ok(Analysis {
-        circulatory,
         sweep,
         critical: crossings.critical,
         branches: crossings.branches,

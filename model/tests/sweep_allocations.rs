@@ -75,7 +75,7 @@ fn assembling_sweep(trial: &TrialSet, count: usize) -> usize {
     let assembler = GeneratedAssembler::new(trial).expect("catalogue set");
     let winds = grid(count);
     let path = PathMatrices::new(&case, &assembler, &winds).expect("path");
-    let points = path.points();
+    let points = &path.legs()[0].points;
     let (allocations, sweep) = allocations_of(|| {
         sweep::<ModelError, _>(&winds, Circulatory::Kept, |u, out| {
             let index = points
@@ -97,7 +97,7 @@ fn path_sweep(count: usize) -> usize {
     let path = PathMatrices::new(&case, &assembler, &winds).expect("path");
     let (allocations, sweep) = allocations_of(|| {
         sweep::<ModelError, _>(&winds, Circulatory::Neglected, |u, out| {
-            path.matrices_at(u, out)
+            path.matrices_at(0, u, out)
         })
     });
     assert_eq!(sweep.expect("sweep").len(), count);

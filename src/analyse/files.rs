@@ -12,7 +12,7 @@ use gallop_model::trial;
 use gallop_model::{Case, Matrices};
 
 /// `path.csv`: the reference state and the trial-function frequencies along the grid.
-pub fn path_csv(case: &Case, points: &[WindPoint]) -> Result<String> {
+pub fn path_csv(case: &Case, points: &[&WindPoint]) -> Result<String> {
     let functions = case.trial.functions();
     let mut columns: Vec<String> = header(&[
         "wind", "phi_deg", "tension", "load", "kappa", "sag", "lambda2", "delta", "tau",
@@ -43,7 +43,7 @@ pub fn path_csv(case: &Case, points: &[WindPoint]) -> Result<String> {
 
 /// A quantity of the reference state against `U`.
 pub fn path_plot(
-    points: &[WindPoint],
+    points: &[&WindPoint],
     title: &str,
     y: &str,
     f: impl Fn(&WindPoint) -> f64,
@@ -66,7 +66,7 @@ pub fn max_re_plot(with: &Analysis, without: &Analysis) -> Plot {
     let curve = |a: &Analysis| {
         a.sweep
             .iter()
-            .map(|s| (s.wind, s.max_re))
+            .map(|s| (s.spectrum.wind, s.spectrum.max_re))
             .collect::<Vec<_>>()
     };
     Plot {
@@ -91,8 +91,8 @@ pub struct CirculatoryTable {
 
 pub fn circulatory_table(
     case: &Case,
-    points: &[WindPoint],
-    matrices: &[Matrices],
+    points: &[&WindPoint],
+    matrices: &[&Matrices],
 ) -> CirculatoryTable {
     let functions = case.trial.functions();
     let m = case.trial.in_plane.len();

@@ -13,10 +13,11 @@ use crate::reports::critical::CriticalReport;
 use crate::reports::summary;
 use crate::reports::sweep::SweepRow;
 use anyhow::Result;
-use gallop_model::Case;
 use gallop_model::analysis::{Analysis, CaseAnalysis};
 use gallop_model::modes::mode_shape;
+use gallop_model::path::WindPoint;
 use gallop_model::stability::Circulatory;
+use gallop_model::{Case, Matrices};
 use std::path::Path;
 
 /// Samples along the span in mode-shape files.
@@ -90,39 +91,39 @@ pub fn case_folder(
     let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
     let (with, without) = analyse_both(&analysis)?;
     let path = analysis.path();
-    let points = path.points();
+    let (points, matrices): (Vec<&WindPoint>, Vec<&Matrices>) = path.grid().unzip();
     let critical = CriticalReport::new(case, chosen.kind, &with, &without);
 
     let mut files = OutputDir::new();
-    files.add("path.csv", files::path_csv(case, points)?);
-    files.add(
-        "sweep.csv",
-        SweepRow::csv(&SweepRow::rows(points, &with.sweep))?,
-    );
+    files.add("path.csv", files::path_csv(case, &points)?);
+    files.add("sweep.csv", SweepRow::csv(&SweepRow::rows(&with))?);
     files.add(
         "sweep_no_circulatory.csv",
-        SweepRow::csv(&SweepRow::rows(points, &without.sweep))?,
+        SweepRow::csv(&SweepRow::rows(&without))?,
     );
     files.add("critical.json", json_text(&critical)?);
-    let circulatory = files::circulatory_table(case, points, path.grid_matrices());
+    let circulatory = files::circulatory_table(case, &points, &matrices);
     files.add("circulatory.csv", circulatory.csv()?);
     files.add(
         "swing.svg",
-        files::path_plot(points, "Swing of the cable plane", "phi (deg)", |p| {
+        files::path_plot(&points, "Swing of the cable plane", "phi (deg)", |p| {
             p.state.phi.to_degrees()
         })
         .to_svg()?,
     );
     files.add(
         "tension.svg",
-        files::path_plot(points, "Prestress", "T (N)", |p| p.state.tension).to_svg()?,
+        files::path_plot(&points, "Prestress", "T (N)", |p| p.state.tension).to_svg()?,
     );
     files.add("max_re.svg", files::max_re_plot(&with, &without).to_svg()?);
     files.add("circulatory.svg", circulatory.plot().to_svg()?);
 
     let mut modes = Vec::with_capacity(with.critical.len());
     for (i, h) in with.critical.iter().enumerate() {
-        let point = path.point_at(h.wind)?;
+        let (Some(leg), false) = (h.leg, h.mode.is_empty()) else {
+            continue; // a fold: a static change, with no mode of the Galerkin model
+        };
+        let point = path.point_on_leg(leg, h.wind)?;
         let shape = mode_shape(&case.trial, &point.inputs, &h.mode, MODE_POINTS)?;
         files.add(
             &format!("mode_{}_{}.svg", i + 1, h.kind),
@@ -132,7 +133,16 @@ pub fn case_folder(
     }
     files.add("modes.csv", files::modes_csv(&modes)?);
     let complete = complete_files::add_files(&mut files, case, chosen.kind, &with, &without)?;
-    let text = summary::summary(case, chosen.kind, points, &critical, &complete, &files);
+    let folds = path.path().folds().len();
+    let text = summary::summary(
+        case,
+        chosen.kind,
+        &points,
+        folds,
+        &critical,
+        &complete,
+        &files,
+    );
     files.add("summary.txt", text);
     Ok(CaseFolder { files, critical })
 }

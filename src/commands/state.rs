@@ -5,12 +5,14 @@ use crate::cli::Format;
 use anyhow::Result;
 use gallop::output::{emit, json_text};
 use gallop::reports::state::StateReport;
-use gallop_model::{Case, path};
+use gallop_model::{Case, continuation, path};
 
 /// Prints the reference state at `wind`.
 pub fn run(case: &Case, wind: f64, format: Format) -> Result<()> {
-    let point = path::at_wind(case, checked_wind(wind)?)?;
-    let report = StateReport::new(case, &point);
+    let wind = checked_wind(wind)?;
+    let point = path::at_wind(case, wind)?;
+    let equilibria = continuation::equilibria_at(case, wind)?;
+    let report = StateReport::new(case, &point, &equilibria.phi);
     for w in &report.warnings {
         warn(w);
     }

@@ -1,11 +1,12 @@
 //! `gallop sweep CASE [--no-circulatory]` (docs/cli.md): the spectrum along the wind grid.
 
-use super::note;
+use super::{note, warn};
 use crate::cli::RowsFormat;
 use anyhow::Result;
 use gallop::assemblers::{self, AssemblerKind};
 use gallop::output::{emit, json_text};
 use gallop::progress;
+use gallop::reports::critical::ModelLimitReport;
 use gallop::reports::sweep::SweepRow;
 use gallop_model::Case;
 use gallop_model::analysis::CaseAnalysis;
@@ -31,7 +32,11 @@ pub fn run(
     let bar = progress::bar(analysis.winds().len() as u64, progress::label(circulatory));
     let result = analysis.analyse(circulatory, &|| bar.inc(1));
     bar.finish_and_clear();
-    let rows = SweepRow::rows(analysis.path().points(), &result?.sweep);
+    let result = result?;
+    if let Some(limit) = &result.model_limit {
+        warn(&ModelLimitReport::from(limit).sentence());
+    }
+    let rows = SweepRow::rows(&result);
     match format {
         RowsFormat::Json => emit(&json_text(&rows)?),
         RowsFormat::Csv => emit(&SweepRow::csv(&rows)?),

@@ -55,8 +55,9 @@ pub struct StateReport {
 }
 
 impl StateReport {
-    /// The report of one wind point of a case.
-    pub fn new(case: &Case, point: &WindPoint) -> Self {
+    /// The report of one wind point of a case; `equilibria` are every swing (rad) of the path
+    /// at its wind, in path order.
+    pub fn new(case: &Case, point: &WindPoint, equilibria: &[f64]) -> Self {
         let s = &point.state;
         let function = |f: TrialFunction| FunctionReport {
             name: f.to_string(),
@@ -92,8 +93,8 @@ impl StateReport {
                 .map(|&k| function(TrialFunction::OutOfPlane(k)))
                 .collect(),
             coefficients: point.aero,
-            equilibria: (point.equilibria.len() > 1)
-                .then(|| point.equilibria.iter().map(|p| p.to_degrees()).collect()),
+            equilibria: (equilibria.len() > 1)
+                .then(|| equilibria.iter().map(|p| p.to_degrees()).collect()),
             section: SectionReport::of(case),
         }
     }

@@ -11,7 +11,8 @@ use gallop_model::path::WindPoint;
 pub fn summary(
     case: &Case,
     assembler: AssemblerKind,
-    points: &[WindPoint],
+    points: &[&WindPoint],
+    folds: usize,
     report: &CriticalReport,
     complete: &str,
     files: &OutputDir,
@@ -31,7 +32,7 @@ pub fn summary(
     out += &format!("trial set {}  ({} assembler)\n", case.trial, assembler);
     if let (Some(first), Some(last)) = (points.first(), points.last()) {
         out += &format!(
-            "wind grid {} to {} m/s ({} points); swing {:.3}° to {:.3}°; tension {:.1} to {:.1} N\n",
+            "wind grid {} to {} m/s ({} points on the path); swing {:.3}° to {:.3}°; tension {:.1} to {:.1} N\n",
             first.state.wind,
             last.state.wind,
             points.len(),
@@ -48,8 +49,13 @@ pub fn summary(
     if let Some(w) = warnings.first() {
         out += &format!("\nwarnings ({} wind speeds): {w}\n", warnings.len());
     }
-    if points.iter().any(|p| p.equilibria.len() > 1) {
-        out += "\nthe equilibrium path folds back over U: where several equilibria exist, the one a slowly rising wind reaches is analysed (see `gallop state`).\n";
+    if folds > 0 {
+        out += &format!(
+            "\nthe equilibrium path folds back over U ({folds} fold(s)): the analysis follows it leg by leg, so a wind the path meets more than once is analysed on each leg (see `gallop state` for every equilibrium at a wind).\n"
+        );
+    }
+    if let Some(limit) = &report.model_limit {
+        out += &format!("\n{}\n", limit.sentence());
     }
     out += complete;
     let names: Vec<&str> = files.names().collect();

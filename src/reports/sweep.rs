@@ -2,8 +2,7 @@
 
 use crate::output::{csv_number, csv_text};
 use anyhow::Result;
-use gallop_model::path::WindPoint;
-use gallop_model::stability::SweepPoint;
+use gallop_model::analysis::Analysis;
 use serde::Serialize;
 
 /// One row of `gallop sweep` (docs/cli.md).
@@ -22,17 +21,22 @@ pub struct SweepRow {
 }
 
 impl SweepRow {
-    /// The rows of a sweep over the path points it was computed on.
-    pub fn rows(points: &[WindPoint], sweep: &[SweepPoint]) -> Vec<SweepRow> {
-        points
+    /// The rows of an analysis's sweep, in path order.
+    pub fn rows(analysis: &Analysis) -> Vec<SweepRow> {
+        analysis
+            .sweep
             .iter()
-            .zip(sweep)
-            .map(|(p, s)| SweepRow {
-                wind: s.wind,
-                phi_deg: p.state.phi.to_degrees(),
-                tension: p.state.tension,
-                max_re: s.max_re,
-                eigenvalues: s.eigenvalues.iter().map(|z| [z.re, z.im]).collect(),
+            .map(|a| SweepRow {
+                wind: a.spectrum.wind,
+                phi_deg: a.point.state.phi.to_degrees(),
+                tension: a.point.state.tension,
+                max_re: a.spectrum.max_re,
+                eigenvalues: a
+                    .spectrum
+                    .eigenvalues
+                    .iter()
+                    .map(|z| [z.re, z.im])
+                    .collect(),
             })
             .collect()
     }

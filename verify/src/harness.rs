@@ -8,9 +8,12 @@
 //! box) they panic with a message, which is how a test reports it.
 
 use gallop_kernels::{AeroCoefficients, KernelEntry, KernelInputs};
+use gallop_model::section::{Curve, Section, SectionCurves};
 use gallop_model::trial::{TrialSet, irvine_roots};
-use gallop_model::{Assembler, Matrices};
+use gallop_model::{Air, Assembler, Cable, Case, Matrices, WindGrid};
 use gallop_reference::ReferenceAssembler;
+use rand::{Rng as _, SeedableRng};
+use rand_chacha::ChaCha8Rng;
 
 /// The trial set of `entry`, in the entry's row order.
 pub fn trial_of(entry: &KernelEntry) -> TrialSet {
@@ -63,17 +66,18 @@ pub fn relative_error(a: &[f64], b: &[f64]) -> f64 {
     if scale == 0.0 { err } else { err / scale }
 }
 
-/// A seeded SplitMix64 generator (no dependency).
-pub struct Rng(pub u64);
+/// A seeded generator of the parameter box's random draws (ChaCha8).
+pub struct Rng(ChaCha8Rng);
 
 impl Rng {
+    /// The generator of seed `seed`: the same draws on every machine and run.
+    pub fn seeded(seed: u64) -> Self {
+        Rng(ChaCha8Rng::seed_from_u64(seed))
+    }
+
     /// Uniform in [0, 1).
     pub fn uniform(&mut self) -> f64 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+        self.0.random::<f64>()
     }
 
     /// Uniform in [lo, hi).
@@ -84,6 +88,77 @@ impl Rng {
     /// Log-uniform in [lo, hi).
     pub fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
         (lo.ln() + (hi.ln() - lo.ln()) * self.uniform()).exp()
+    }
+
+    /// One of `items`, uniformly.
+    pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
+        &items[self.0.random_range(0..items.len())]
+    }
+}
+
+/// The trial sets the random cases draw from: the paper's two basic sets and catalogue sets
+/// up to (4, 4), each in the catalogue (so the generated kernels run).
+pub const RANDOM_TRIAL_SETS: [(&[&str], &[i64]); 5] = [
+    (&["sym1"], &[1]),
+    (&["anti1"], &[2]),
+    (&["sym1", "anti1"], &[1, 2]),
+    (&["sym1", "anti1", "sym2"], &[1, 2, 3]),
+    (&["sym1", "anti1", "sym2", "anti2"], &[1, 2, 3, 4]),
+];
+
+/// A random valid case of the parameter box (docs/verification.md §2): span log-uniform in
+/// 50–1000 m, sag 0.5–8 % of it, mass 0.3–5 kg/m, `EA` 1e6–1e9 N, `EI` and `GJ` 10–1e5 N m²
+/// (log-uniform), diameter 10–50 mm, damping 0–2 %, `theta0` in ±90°, a random Fourier
+/// section (drag `a0 + a2 cos 2α + a4 cos 4α` with `a0` 0.8–1.4, `|a2| ≤ 0.3`, `|a4| ≤ 0.1`,
+/// so always positive; lift `b2 sin 2α + b4 sin 4α` with `|b2| ≤ 1.2`, `|b4| ≤ 0.6`), one of
+/// [`RANDOM_TRIAL_SETS`], and a wind grid from 0 to 10–40 m/s with a step of 0.05–0.5 m/s.
+pub fn random_case(rng: &mut Rng) -> Case {
+    let span = rng.log_range(50.0, 1000.0);
+    let cable = Cable {
+        span,
+        sag: span * rng.range(0.005, 0.08),
+        mass: rng.range(0.3, 5.0),
+        ea: rng.log_range(1e6, 1e9),
+        ei: rng.log_range(10.0, 1e5),
+        gj: rng.log_range(10.0, 1e5),
+        diameter: rng.range(0.01, 0.05),
+        damping: rng.range(0.0, 0.02),
+        polar_inertia: None,
+    };
+    let drag = Curve::Fourier {
+        cos: vec![
+            rng.range(0.8, 1.4),
+            0.0,
+            rng.range(-0.3, 0.3),
+            0.0,
+            rng.range(-0.1, 0.1),
+        ],
+        sin: vec![],
+    };
+    let lift = Curve::Fourier {
+        cos: vec![],
+        sin: vec![0.0, rng.range(-1.2, 1.2), 0.0, rng.range(-0.6, 0.6)],
+    };
+    let section = Section {
+        name: "random Fourier section".into(),
+        theta0: rng.range(-90.0, 90.0).to_radians(),
+        curves: SectionCurves::Analytic { drag, lift },
+    };
+    let (in_plane, out_of_plane) = *rng.pick(&RANDOM_TRIAL_SETS);
+    let in_plane: Vec<String> = in_plane.iter().map(|s| s.to_string()).collect();
+    let trial = TrialSet::from_case_fields(&in_plane, out_of_plane).expect("a catalogue set");
+    let wind = WindGrid {
+        from: 0.0,
+        to: rng.range(10.0, 40.0),
+        step: rng.range(0.05, 0.5),
+    };
+    Case {
+        cable,
+        air: Air::default(),
+        section,
+        trial,
+        wind,
+        path: None,
     }
 }
 

@@ -43,7 +43,7 @@ fn custom_kernel_agrees_with_the_reference() {
         out_of_plane: &[1, 3],
         kernel: custom_row_major,
     };
-    let mut rng = common::Rng(7);
+    let mut rng = common::Rng::seeded(7);
     let mut points: Vec<KernelInputs> = vec![common::sample_cable_inputs()];
     points.extend((0..20).map(|_| common::random_inputs(&mut rng)));
     let mut worst: f64 = 0.0;

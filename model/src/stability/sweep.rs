@@ -5,7 +5,7 @@ use super::eigen::{
 };
 use super::tracking::BranchTracker;
 use super::{
-    Circulatory, Complex, CrossingKind, Crossings, GROWTH_RATE_TOLERANCE, HopfPoint,
+    Bifurcation, Circulatory, Complex, CrossingKind, Crossings, GROWTH_RATE_TOLERANCE, HopfPoint,
     StabilityError, SweepPoint, TrackedEigenvalue, WIND_TOLERANCE, state_matrix,
 };
 use crate::assembler::Matrices;
@@ -160,6 +160,8 @@ struct Detail {
 /// Everything needed to evaluate the spectrum away from the grid.
 struct Evaluator<'a, F> {
     circulatory: Circulatory,
+    /// The winds `fill` may be called at (m/s): the sweep's first and last.
+    range: (f64, f64),
     fill: &'a mut F,
     /// The matrices of the last evaluation, reused as the buffer `fill` writes into.
     matrices: Matrices,
@@ -263,16 +265,34 @@ impl<F> Evaluator<'_, F> {
         })
     }
 
-    /// `dA/dU` (1/s per m/s) by a central difference of the state matrix in `U`.
+    /// `dA/dU` (1/s per m/s) by a central difference of the state matrix in `U`, or by the
+    /// one-sided second-order difference (`(∓3 A(U) ± 4 A(U ± h) ∓ A(U ± 2h)) / 2h`) where the
+    /// central one would leave the sweep's range (never below its first wind, so never a
+    /// negative wind).
     fn derivative_of_state_matrix<E>(&mut self, wind: f64) -> Result<DMatrix<f64>, E>
     where
         E: From<StabilityError>,
         F: FnMut(f64, &mut Matrices) -> Result<(), E>,
     {
-        let h = DIFFERENCE_STEP * wind.abs().max(1.0);
-        let above = self.state_matrix_at(wind + h)?;
-        let below = self.state_matrix_at(wind - h)?;
-        Ok((above - below) / (2.0 * h))
+        let (lo, hi) = self.range;
+        // At most a tenth of the distance to the nearer end of the range (where the leg of
+        // the path may end at a fold: its equilibria then vary like the square root of that
+        // distance, and a wider difference would miss the slope), but no less than a
+        // thousandth of the usual step (round-off).
+        let usual = DIFFERENCE_STEP * wind.abs().max(1.0);
+        let room = (wind - lo).min(hi - wind);
+        let h = (0.1 * room).clamp(1e-3 * usual, usual);
+        if wind - h >= lo && wind + h <= hi {
+            let above = self.state_matrix_at(wind + h)?;
+            let below = self.state_matrix_at(wind - h)?;
+            return Ok((above - below) / (2.0 * h));
+        }
+        let direction = if wind - h < lo { 1.0 } else { -1.0 };
+        let step = direction * h;
+        let here = self.state_matrix_at(wind)?;
+        let one = self.state_matrix_at(wind + step)?;
+        let two = self.state_matrix_at(wind + 2.0 * step)?;
+        Ok((one * 4.0 - here * 3.0 - two) / (2.0 * step))
     }
 }
 
@@ -337,6 +357,14 @@ where
         branch,
         max_re,
         re_slope: dlambda.map(|d| d.re),
+        bifurcation: if lambda.im == 0.0 {
+            Bifurcation::Divergence
+        } else {
+            Bifurcation::Hopf
+        },
+        phi: None,
+        jump_to_phi: None,
+        leg: None,
     })
 }
 
@@ -367,6 +395,9 @@ where
                 continue;
             };
             if previous.value.im <= 0.0 || member.value.im <= 0.0 {
+                continue;
+            }
+            if is_marginal_at_rest(before.wind, previous.value) {
                 continue;
             }
             let Some(kind) = crossing(previous.value.re, member.value.re) else {
@@ -414,6 +445,11 @@ where
     let mut critical = Vec::new();
     for pair in sweep.windows(2) {
         let (before, after) = (&pair[0], &pair[1]);
+        if let Some(&leading) = before.eigenvalues.first()
+            && is_marginal_at_rest(before.wind, leading)
+        {
+            continue;
+        }
         let Some(kind) = crossing(before.max_re, after.max_re) else {
             continue;
         };
@@ -455,14 +491,26 @@ where
     E: From<StabilityError>,
     F: FnMut(f64, &mut Matrices) -> Result<(), E>,
 {
+    let range = match (sweep.first(), sweep.last()) {
+        (Some(a), Some(b)) => (a.wind, b.wind),
+        _ => (0.0, 0.0),
+    };
     let mut evaluator = Evaluator {
         circulatory,
+        range,
         fill: &mut fill,
         matrices: Matrices::zeros(0),
     };
     let branches = branch_crossings(sweep, &mut evaluator)?;
     let critical = stability_changes(sweep, &branches, &mut evaluator)?;
     Ok(Crossings { critical, branches })
+}
+
+/// True at `U = 0` for an eigenvalue whose real part is zero to the tolerance of a refined
+/// crossing: without damping (`xi = 0`) the equilibrium at rest is marginally stable, and a
+/// crossing at `U = 0` itself is not reported (docs/model.md §7).
+fn is_marginal_at_rest(wind: f64, lambda: Complex<f64>) -> bool {
+    wind == 0.0 && lambda.re.abs() <= growth_rate_tolerance(lambda.norm())
 }
 
 /// `|Re lambda|` (1/s) accepted at a refined crossing of an eigenvalue of modulus `modulus`
