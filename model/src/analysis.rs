@@ -25,6 +25,25 @@ pub struct AnalysedPoint {
     pub spectrum: SweepPoint,
 }
 
+/// A fold of the equilibrium path within the wind grid (docs/model.md §3.1): where the path
+/// turns back over `U`, and where a cable that reaches it jumps.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Fold {
+    /// Wind speed (m/s).
+    pub wind: f64,
+    /// Swing (rad).
+    pub phi: f64,
+    /// True when `U` rises along the path into the fold (a rising wind carries a cable to
+    /// it), false when it falls (a falling wind does, from the leg after it).
+    pub reached_rising: bool,
+    /// The swing (rad) of the equilibrium at the same wind that a cable passing the fold
+    /// jumps to: a rising wind carries a cable along the leg before a fold reached rising, and
+    /// it lands on the nearest leg after the next one that reaches the wind; a falling wind
+    /// carries it backwards along the leg after a fold reached falling, and it lands on the
+    /// nearest leg before the fold's own leg.
+    pub jump_to_phi: Option<f64>,
+}
+
 /// The whole stability analysis of one wind grid, `H` kept or neglected (docs/model.md §7).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Analysis {
@@ -41,6 +60,8 @@ pub struct Analysis {
     pub branches: Vec<HopfPoint>,
     /// Where the path leaves the model within the grid (the analysis stops there), if it does.
     pub model_limit: Option<ModelLimit>,
+    /// The folds of the path within the grid, in path order.
+    pub folds: Vec<Fold>,
 }
 
 impl Analysis {
@@ -102,6 +123,7 @@ impl<'a> CaseAnalysis<'a> {
             critical: Vec::new(),
             branches: Vec::new(),
             model_limit: self.path.limit(),
+            folds: self.folds()?,
         };
         let mut next_branch = 0;
         for (k, lg) in self.path.legs().iter().enumerate() {
@@ -204,6 +226,42 @@ impl<'a> CaseAnalysis<'a> {
             jump_to_phi,
             leg: Some(k),
         }))
+    }
+
+    /// The folds of the path within the grid: every leg but the last ends at one.
+    fn folds(&self) -> Result<Vec<Fold>, ModelError> {
+        let legs = self.path.legs();
+        let path = self.path.path();
+        let (lowest, highest) = match (self.winds.first(), self.winds.last()) {
+            (Some(&a), Some(&b)) => (a, b),
+            _ => return Ok(Vec::new()),
+        };
+        let mut folds = Vec::new();
+        for (k, lg) in legs.iter().enumerate() {
+            let end = &path.points[lg.leg.last];
+            if end.kind != PointKind::Fold || end.wind < lowest || end.wind > highest {
+                continue;
+            }
+            let beyond: Box<dyn Iterator<Item = &crate::path::LegGrid>> = if lg.leg.rising {
+                Box::new(legs.iter().skip(k + 2))
+            } else {
+                Box::new(legs[..k].iter().rev())
+            };
+            let mut jump_to_phi = None;
+            for other in beyond {
+                if let Some(phi) = land_on_leg(self.case, path, &other.leg, end.wind)? {
+                    jump_to_phi = Some(phi);
+                    break;
+                }
+            }
+            folds.push(Fold {
+                wind: end.wind,
+                phi: end.phi,
+                reached_rising: lg.leg.rising,
+                jump_to_phi,
+            });
+        }
+        Ok(folds)
     }
 
     /// The swing (rad) a cable at the fold ending leg `k` (wind `wind`, m/s) jumps to: the

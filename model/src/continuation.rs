@@ -660,7 +660,7 @@ pub fn trace_path(case: &Case, max_wind: f64) -> Result<EquilibriumPath, StateEr
             }
         };
         let turn = (current.t[0] * next.t[0] + current.t[1] * next.t[1]).clamp(-1.0, 1.0);
-        if iterations > 6 || turn.acos() > MAX_TURN {
+        if iterations > 6 || turn.acos() > MAX_TURN || hides_turns(&current, &next) {
             h *= 0.5;
             continue;
         }
@@ -673,7 +673,16 @@ pub fn trace_path(case: &Case, max_wind: f64) -> Result<EquilibriumPath, StateEr
             });
             return Ok(finish(&tracer, points, PathEnd::Limit(limit)));
         }
-        let turns = turning_points(&tracer, &current, &next, h)?;
+        let turns = match turning_points(&tracer, &current, &next, h) {
+            Ok(turns) => turns,
+            // A turning point the corrector cannot reach from this step's start: a shorter
+            // step brings it closer.
+            Err(_) if h > 2.0 * MIN_STEP => {
+                h *= 0.5;
+                continue;
+            }
+            Err(e) => return Err(e),
+        };
         points.extend(turns);
         points.push(tracer.point(&next, PointKind::Regular));
         current = next;
@@ -685,6 +694,19 @@ pub fn trace_path(case: &Case, max_wind: f64) -> Result<EquilibriumPath, StateEr
     Err(StateError::NoConvergence {
         wind: current.b * tracer.wind_scale,
         what: "equilibrium-path continuation (too many steps)",
+    })
+}
+
+/// True when the step from `from` to `to` moves against the tangent at both of its ends in
+/// `phi` or in `U`: it then holds two turning points of that component (a fold and the fold
+/// back, close together), which the sign of the tangents cannot see, so it is refused and
+/// halved until they fall in steps of their own.
+fn hides_turns(from: &Scaled, to: &Scaled) -> bool {
+    let moved = [to.a - from.a, to.b - from.b];
+    (0..2).any(|c| {
+        moved[c] != 0.0
+            && from.t[c].signum() == to.t[c].signum()
+            && moved[c].signum() != from.t[c].signum()
     })
 }
 

@@ -52,7 +52,10 @@ impl<P> Sample<P> {
         self.value > 0.0
     }
 
-    fn is_small_enough(&self) -> bool {
+    /// True when `|g|` is within [`Sample::value_tolerance`]: what [`refine`] asks of a root
+    /// (it may return a sample that is not, at a jump of `g` where no double is left between
+    /// the bracket's ends).
+    pub fn is_small_enough(&self) -> bool {
         self.value.abs() <= self.value_tolerance
     }
 }

@@ -4,7 +4,7 @@
 use super::SectionReport;
 use crate::assemblers::AssemblerKind;
 use gallop_model::Case;
-use gallop_model::analysis::Analysis;
+use gallop_model::analysis::{Analysis, Fold};
 use gallop_model::continuation::ModelLimit;
 use gallop_model::stability::{Bifurcation, CrossingKind, HopfPoint};
 use serde::Serialize;
@@ -86,6 +86,37 @@ impl ModelLimitReport {
     }
 }
 
+/// A fold of the equilibrium path within the wind grid (docs/model.md §3.1).
+#[derive(Debug, Clone, Copy, Serialize)]
+pub struct FoldReport {
+    /// Wind speed (m/s).
+    pub wind: f64,
+    /// Swing there (degrees).
+    pub phi_deg: f64,
+    /// `rising` when a rising wind carries a cable to the fold, `falling` when a falling wind
+    /// does.
+    pub reached_by: &'static str,
+    /// The swing the cable jumps to there (degrees), when the path has an equilibrium to jump
+    /// to at that wind.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub jump_to_phi_deg: Option<f64>,
+}
+
+impl From<&Fold> for FoldReport {
+    fn from(f: &Fold) -> Self {
+        Self {
+            wind: f.wind,
+            phi_deg: f.phi.to_degrees(),
+            reached_by: if f.reached_rising {
+                "rising"
+            } else {
+                "falling"
+            },
+            jump_to_phi_deg: f.jump_to_phi.map(f64::to_degrees),
+        }
+    }
+}
+
 /// Per-branch crossings, with and without `H`.
 #[derive(Debug, Serialize)]
 pub struct BranchCrossings {
@@ -107,6 +138,9 @@ pub struct CriticalReport {
     /// Where the path leaves the model within the wind grid (the analyses stop there), or
     /// `null` where the whole grid is inside the model.
     pub model_limit: Option<ModelLimitReport>,
+    /// The folds of the equilibrium path within the wind grid, in path order (empty where it
+    /// does not fold).
+    pub folds: Vec<FoldReport>,
     /// The trial set, in matrix order.
     pub trial: Vec<String>,
     /// The assembler used.
@@ -131,6 +165,7 @@ impl CriticalReport {
                 without_circulatory: points(&without.branches),
             },
             model_limit: with.model_limit.as_ref().map(ModelLimitReport::from),
+            folds: with.folds.iter().map(FoldReport::from).collect(),
             trial: case.trial.names(),
             assembler,
             section: SectionReport::of(case),
@@ -183,6 +218,16 @@ impl CriticalReport {
                     out += &format!("  (jumps to phi {jump:.4}°)");
                 }
                 out.push('\n');
+            }
+        }
+        for f in &self.folds {
+            out += &format!(
+                "the path folds at U = {:.6} m/s, phi {:.4}°; a {} wind carries the cable there",
+                f.wind, f.phi_deg, f.reached_by
+            );
+            match f.jump_to_phi_deg {
+                Some(jump) => out += &format!(" and it jumps to phi {jump:.4}°\n"),
+                None => out.push('\n'),
             }
         }
         if let Some(limit) = &self.model_limit {

@@ -408,6 +408,12 @@ where
             let refined = refine_crossing(low, high, |wind, a, b| {
                 evaluator.near(wind, interpolate(wind, a, b))
             })?;
+            if !refined.is_small_enough() {
+                // The eigenvalue nearest the branch's estimate jumped to another branch inside
+                // the bracket (two branches close together): no crossing of this branch lies
+                // there to refine, only the jump.
+                continue;
+            }
             found.push(hopf_point(refined, kind, Some(member.branch), evaluator)?);
         }
     }
