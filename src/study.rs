@@ -97,7 +97,7 @@ pub fn run(case: &Case, grid: &StudyGrid, asked: Option<AssemblerKind>) -> Resul
 /// The row of one point: its first loss of stability and the regain after it, with and
 /// without `H`.
 fn row(case: &Case, assembler: &dyn Assembler, point: Vec<(Parameter, f64)>) -> StudyRow {
-    let analyse = || -> Result<[Option<f64>; 4]> {
+    let analyse = || -> Result<([Option<f64>; 4], Option<f64>)> {
         let analysis = CaseAnalysis::new(case, assembler)?;
         let mut speeds = [None; 4];
         for (i, circulatory) in Circulatory::BOTH.into_iter().enumerate() {
@@ -105,31 +105,20 @@ fn row(case: &Case, assembler: &dyn Assembler, point: Vec<(Parameter, f64)>) -> 
             speeds[2 * i] = a.first_loss().map(|h| h.wind);
             speeds[2 * i + 1] = a.first_regain().map(|h| h.wind);
         }
-        Ok(speeds)
+        Ok((speeds, analysis.path().limit().map(|l| l.wind)))
     };
-    match analyse() {
-        Ok(
-            [
-                loses_with_h,
-                regains_with_h,
-                loses_without_h,
-                regains_without_h,
-            ],
-        ) => StudyRow {
-            point,
-            loses_with_h,
-            regains_with_h,
-            loses_without_h,
-            regains_without_h,
-            error: None,
-        },
-        Err(e) => StudyRow {
-            point,
-            loses_with_h: None,
-            regains_with_h: None,
-            loses_without_h: None,
-            regains_without_h: None,
-            error: Some(format!("{e:#}")),
-        },
+    let (speeds, model_limit, error) = match analyse() {
+        Ok((speeds, limit)) => (speeds, limit, None),
+        Err(e) => ([None; 4], None, Some(format!("{e:#}"))),
+    };
+    let [loses_with_h, regains_with_h, loses_without_h, regains_without_h] = speeds;
+    StudyRow {
+        point,
+        loses_with_h,
+        regains_with_h,
+        loses_without_h,
+        regains_without_h,
+        model_limit,
+        error,
     }
 }

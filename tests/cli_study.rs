@@ -121,11 +121,11 @@ fn csv_has_one_line_per_point() {
     let lines: Vec<&str> = text.lines().collect();
     assert_eq!(
         lines[0],
-        "damping,loses_with_h,regains_with_h,loses_without_h,regains_without_h,error"
+        "damping,loses_with_h,regains_with_h,loses_without_h,regains_without_h,model_limit,error"
     );
     assert_eq!(lines.len(), 4);
-    // At 50 % damping nothing gallops: empty speed fields, no error.
-    assert_eq!(lines[3], "0.5,,,,,");
+    // At 50 % damping nothing gallops: empty speed fields, no limit, no error.
+    assert_eq!(lines[3], "0.5,,,,,,");
 }
 
 // Protects bad input: a non-positive sag, a damping ratio ≥ 1 and no parameter at all are refused.

@@ -21,12 +21,16 @@ pub struct StudyRow {
     pub loses_without_h: Option<f64>,
     /// First regain after it with `H` neglected (m/s).
     pub regains_without_h: Option<f64>,
+    /// The wind (m/s) where the path leaves the model within the grid, if it does (the
+    /// analysis stops there).
+    pub model_limit: Option<f64>,
     /// Why the point could not be analysed, if it could not (its speeds are then `None`).
     pub error: Option<String>,
 }
 
 /// JSON: one key per varied parameter (`sag`, `damping`, `theta0_deg`, …) with its value,
-/// then the four speeds (`null`: none on the grid) and `error` where there is one.
+/// then the four speeds (`null`: none on the grid), `model_limit` (`null` where the grid is
+/// inside the model) and `error` where there is one.
 impl Serialize for StudyRow {
     fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
         let mut map = serializer.serialize_map(None)?;
@@ -36,6 +40,7 @@ impl Serialize for StudyRow {
         for (key, value) in SPEED_COLUMNS.iter().zip(self.speeds()) {
             map.serialize_entry(key, &value)?;
         }
+        map.serialize_entry("model_limit", &self.model_limit)?;
         if let Some(error) = &self.error {
             map.serialize_entry("error", error)?;
         }
@@ -89,6 +94,7 @@ impl StudyReport {
     pub fn csv(&self) -> Result<String> {
         let mut header: Vec<String> = self.parameters.iter().map(|&p| column(p)).collect();
         header.extend(SPEED_COLUMNS.map(String::from));
+        header.push("model_limit".into());
         header.push("error".into());
         csv_text(
             &header,
@@ -97,6 +103,7 @@ impl StudyReport {
                     .iter()
                     .map(|&(_, v)| csv_number(Some(v)))
                     .chain(row.speeds().map(csv_number))
+                    .chain(std::iter::once(csv_number(row.model_limit)))
                     .chain(std::iter::once(row.error.clone().unwrap_or_default()))
             }),
         )
@@ -121,6 +128,9 @@ impl StudyReport {
                     Some(v) => out += &format!(" {v:>17.4}"),
                     None => out += &format!(" {:>17}", "-"),
                 }
+            }
+            if let Some(limit) = row.model_limit {
+                out += &format!("  (model's limit at {limit:.4} m/s)");
             }
             if let Some(e) = &row.error {
                 out += &format!("  error: {e}");

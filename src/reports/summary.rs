@@ -54,9 +54,7 @@ pub fn summary(
             "\nthe equilibrium path folds back over U ({folds} fold(s)): the analysis follows it leg by leg, so a wind the path meets more than once is analysed on each leg (see `gallop state` for every equilibrium at a wind).\n"
         );
     }
-    if let Some(limit) = &report.model_limit {
-        out += &format!("\n{}\n", limit.sentence());
-    }
+
     out += complete;
     let names: Vec<&str> = files.names().collect();
     out += &format!("\nfiles: {}, summary.txt\n", names.join(", "));
