@@ -84,6 +84,10 @@ pub enum Command {
     Critical {
         /// The case file.
         case: PathBuf,
+        /// Add to each crossing dU/dp for every parameter of `map`, from derivatives of the
+        /// analysis (docs/model.md §7).
+        #[arg(long)]
+        sensitivities: bool,
         /// Assembler (default: generated when the trial set is in the catalogue).
         #[arg(long, value_enum)]
         assembler: Option<AssemblerKind>,

@@ -111,7 +111,12 @@ fn row(case: &Case, assembler: &dyn Assembler, point: Vec<(Parameter, f64)>) -> 
         Ok((speeds, limit)) => (speeds, limit, None),
         Err(e) => ([None; 4], None, Some(format!("{e:#}"))),
     };
-    let [loses_with_h, regains_with_h, loses_without_h, regains_without_h] = speeds;
+    let [
+        loses_with_h,
+        regains_with_h,
+        loses_without_h,
+        regains_without_h,
+    ] = speeds;
     StudyRow {
         point,
         loses_with_h,

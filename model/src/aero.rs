@@ -4,6 +4,86 @@
 use crate::case::{Air, Cable};
 use crate::section::{Section, SectionError, SectionValues};
 pub use gallop_kernels::AeroCoefficients;
+use num_dual::DualNum;
+
+/// `c_d, c_d', c_l, c_l'` at one angle, as numbers of type `D` (a plain `f64`, or a dual
+/// number carrying their derivative along a direction of the model's inputs).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Curves<D> {
+    /// `c_d`.
+    pub cd: D,
+    /// `c_d'` (per rad).
+    pub cd_prime: D,
+    /// `c_l`.
+    pub cl: D,
+    /// `c_l'` (per rad).
+    pub cl_prime: D,
+}
+
+impl Curves<f64> {
+    /// The values of a section at one angle.
+    pub fn of(c: &SectionValues) -> Self {
+        Curves {
+            cd: c.cd,
+            cd_prime: c.cd_prime,
+            cl: c.cl,
+            cl_prime: c.cl_prime,
+        }
+    }
+}
+
+impl<D: DualNum<Primitive = f64> + Copy> Curves<D> {
+    /// The section's curves at an angle of attack whose change along the direction is
+    /// `d_alpha` (rad per unit of the direction): each curve `c(alpha)` as `c + c' d_alpha`,
+    /// each slope as `c' + c'' d_alpha` (exact to first order, all a dual number carries).
+    pub fn along(c: &SectionValues, d_alpha: D) -> Self {
+        Curves {
+            cd: d_alpha * c.cd_prime + c.cd,
+            cd_prime: d_alpha * c.cd_second + c.cd_prime,
+            cl: d_alpha * c.cl_prime + c.cl,
+            cl_prime: d_alpha * c.cl_second + c.cl_prime,
+        }
+    }
+}
+
+/// `(bbar2, bbar3)` (N/m) from the curves `c` at `gamma = −phi`, `half = ½ rho_a U² D` (N/m)
+/// and the swing `phi` (rad): docs/model.md §3.1, generic over the number type.
+pub fn static_force_of<D: DualNum<Primitive = f64> + Copy>(
+    c: &Curves<D>,
+    half: D,
+    phi: D,
+) -> (D, D) {
+    let (s, co) = (phi.sin(), phi.cos());
+    (half * (c.cd * s - c.cl * co), half * (c.cd * co + c.cl * s))
+}
+
+/// The six coefficients of Appendix B (`[c2th, c2v, c2w, c3th, c3v, c3w]`, docs/model.md §4)
+/// from the curves `c` at `gamma = −phi`, `half = ½ rho_a U² D`, `r = ¼ rho_a U D` and the
+/// swing `phi` (rad), generic over the number type.
+pub fn coefficients_of<D: DualNum<Primitive = f64> + Copy>(
+    c: &Curves<D>,
+    half: D,
+    r: D,
+    phi: D,
+) -> [D; 6] {
+    let Curves {
+        cd,
+        cd_prime: dd,
+        cl,
+        cl_prime: dl,
+    } = *c;
+    let (s, co) = (phi.sin(), phi.cos());
+    let two = phi + phi;
+    let (s2, c2) = (two.sin(), two.cos());
+    [
+        half * (dl * co - dd * s),
+        r * (-(cd * 3.0) - dl + (cd - dl) * c2 + (dd + cl) * s2),
+        r * (-dd + cl * 3.0 + (dd + cl) * c2 - (cd - dl) * s2),
+        -(half * (dd * co + dl * s)),
+        -(r * (-dd + cl * 3.0 - (dd + cl) * c2 + (cd - dl) * s2)),
+        -(r * (cd * 3.0 + dl + (cd - dl) * c2 + (dd + cl) * s2)),
+    ]
+}
 
 /// Section values at the reference state's angle of attack `gamma = −phi` (docs/model.md §3.1).
 fn at_reference(section: &Section, phi: f64) -> Result<SectionValues, SectionError> {
@@ -22,9 +102,8 @@ pub fn static_force(
     phi: f64,
 ) -> Result<(f64, f64), SectionError> {
     let c = at_reference(section, phi)?;
-    let q = 0.5 * air.density * wind * wind * cable.diameter;
-    let (s, co) = phi.sin_cos();
-    Ok((q * (-c.cl * co + c.cd * s), q * (c.cd * co + c.cl * s)))
+    let half = 0.5 * air.density * wind * wind * cable.diameter;
+    Ok(static_force_of(&Curves::of(&c), half, phi))
 }
 
 /// Appendix B coefficients at wind `wind` (m/s) and swing `phi` (rad) (docs/model.md §4), with
@@ -36,23 +115,17 @@ pub fn coefficients(
     wind: f64,
     phi: f64,
 ) -> Result<AeroCoefficients, SectionError> {
-    let SectionValues {
-        cd,
-        cd_prime: dd,
-        cl,
-        cl_prime: dl,
-    } = at_reference(section, phi)?;
+    let c = at_reference(section, phi)?;
     let half = 0.5 * air.density * wind * wind * cable.diameter;
     let r = 0.25 * air.density * wind * cable.diameter;
-    let (s, c) = phi.sin_cos();
-    let (s2, c2) = (2.0 * phi).sin_cos();
+    let [c2th, c2v, c2w, c3th, c3v, c3w] = coefficients_of(&Curves::of(&c), half, r, phi);
     Ok(AeroCoefficients {
-        c2th: half * (dl * c - dd * s),
-        c2v: r * (-3.0 * cd - dl + (cd - dl) * c2 + (dd + cl) * s2),
-        c2w: r * (-dd + 3.0 * cl + (dd + cl) * c2 - (cd - dl) * s2),
-        c3th: -half * (dd * c + dl * s),
-        c3v: -r * (-dd + 3.0 * cl - (dd + cl) * c2 + (cd - dl) * s2),
-        c3w: -r * (3.0 * cd + dl + (cd - dl) * c2 + (dd + cl) * s2),
+        c2th,
+        c2v,
+        c2w,
+        c3th,
+        c3v,
+        c3w,
     })
 }
 

@@ -73,6 +73,25 @@ pub struct SectionValues {
     pub cl: f64,
     /// `c_l' = dc_l/dgamma` (per rad).
     pub cl_prime: f64,
+    /// `c_d'' = d²c_d/dgamma²` (per rad²), for the derivatives of the state and of the
+    /// Appendix B coefficients (sensitivities, folds).
+    pub cd_second: f64,
+    /// `c_l'' = d²c_l/dgamma²` (per rad²).
+    pub cl_second: f64,
+}
+
+impl SectionValues {
+    /// The values of the two curves' `[value, slope, curvature]` at one angle.
+    fn of(drag: [f64; 3], lift: [f64; 3]) -> Self {
+        SectionValues {
+            cd: drag[0],
+            cd_prime: drag[1],
+            cd_second: drag[2],
+            cl: lift[0],
+            cl_prime: lift[1],
+            cl_second: lift[2],
+        }
+    }
 }
 
 /// An error building or evaluating a section.
@@ -120,33 +139,40 @@ pub enum SectionError {
 impl Curve {
     /// Value and derivative with respect to `alpha` (rad) at `alpha`.
     pub fn value_and_slope(&self, alpha: f64) -> (f64, f64) {
+        let [value, slope, _] = self.derivatives(alpha);
+        (value, slope)
+    }
+
+    /// `[value, first, second derivative]` with respect to `alpha` (rad) at `alpha`.
+    pub fn derivatives(&self, alpha: f64) -> [f64; 3] {
         match self {
             Curve::Polynomial(c) => {
-                // Horner for the value and the derivative together.
-                let mut value = 0.0;
-                let mut slope = 0.0;
+                // Horner for the value and both derivatives together.
+                let (mut value, mut slope, mut curvature) = (0.0, 0.0, 0.0);
                 for &ck in c.iter().rev() {
+                    curvature = curvature * alpha + 2.0 * slope;
                     slope = slope * alpha + value;
                     value = value * alpha + ck;
                 }
-                (value, slope)
+                [value, slope, curvature]
             }
             Curve::Fourier { cos, sin } => {
-                let mut value = 0.0;
-                let mut slope = 0.0;
+                let (mut value, mut slope, mut curvature) = (0.0, 0.0, 0.0);
                 for (k, &a) in cos.iter().enumerate() {
                     let kf = k as f64;
                     let (s, c) = (kf * alpha).sin_cos();
                     value += a * c;
                     slope -= a * kf * s;
+                    curvature -= a * kf * kf * c;
                 }
                 for (i, &b) in sin.iter().enumerate() {
                     let kf = (i + 1) as f64;
                     let (s, c) = (kf * alpha).sin_cos();
                     value += b * s;
                     slope += b * kf * c;
+                    curvature -= b * kf * kf * s;
                 }
-                (value, slope)
+                [value, slope, curvature]
             }
         }
     }
@@ -207,16 +233,10 @@ impl Section {
     /// `C_D, C_L` and their slopes at the section angle `alpha` (rad).
     pub fn at_alpha(&self, alpha: f64) -> Result<SectionValues, SectionError> {
         match &self.curves {
-            SectionCurves::Analytic { drag, lift } => {
-                let (cd, cd_prime) = drag.value_and_slope(alpha);
-                let (cl, cl_prime) = lift.value_and_slope(alpha);
-                Ok(SectionValues {
-                    cd,
-                    cd_prime,
-                    cl,
-                    cl_prime,
-                })
-            }
+            SectionCurves::Analytic { drag, lift } => Ok(SectionValues::of(
+                drag.derivatives(alpha),
+                lift.derivatives(alpha),
+            )),
             SectionCurves::Table(t) => t.at_alpha(alpha),
         }
     }
@@ -240,14 +260,10 @@ impl TableSection {
                 max_deg: hi.to_degrees(),
             });
         }
-        let (cd, cd_prime) = self.drag.value_and_slope(alpha);
-        let (cl, cl_prime) = self.lift.value_and_slope(alpha);
-        Ok(SectionValues {
-            cd,
-            cd_prime,
-            cl,
-            cl_prime,
-        })
+        Ok(SectionValues::of(
+            self.drag.derivatives(alpha),
+            self.lift.derivatives(alpha),
+        ))
     }
 }
 

@@ -94,10 +94,17 @@ impl CubicSpline {
         &self.m
     }
 
-    /// Value and first derivative (docs/model.md §1: analytic derivative) at `x`. Meant for `x` inside [`Self::range`]; outside, the
-    /// end pieces' cubics are extrapolated (callers that must refuse, like
-    /// [`crate::section::TableSection`], check the range first).
+    /// Value and first derivative (docs/model.md §1: analytic derivative) at `x`. Meant for `x`
+    /// inside [`Self::range`]; outside, the end pieces' cubics are extrapolated (callers that
+    /// must refuse, like [`crate::section::TableSection`], check the range first).
     pub fn value_and_slope(&self, x: f64) -> (f64, f64) {
+        let [value, slope, _] = self.derivatives(x);
+        (value, slope)
+    }
+
+    /// `[value, first, second derivative]` at `x` (the second derivative is the spline's
+    /// piecewise-linear one; extrapolated outside [`Self::range`] as [`Self::value_and_slope`]).
+    pub fn derivatives(&self, x: f64) -> [f64; 3] {
         let i = self.piece_index(x);
         let (x0, x1) = (self.x[i], self.x[i + 1]);
         let (y0, y1) = (self.y[i], self.y[i + 1]);
@@ -109,7 +116,8 @@ impl CubicSpline {
             + (y0 / h - m0 * h / 6.0) * a
             + (y1 / h - m1 * h / 6.0) * b;
         let slope = (m1 * b * b - m0 * a * a) / (2.0 * h) + (y1 - y0) / h - (m1 - m0) * h / 6.0;
-        (value, slope)
+        let curvature = (m0 * a + m1 * b) / h;
+        [value, slope, curvature]
     }
 
     /// Index `i` of the piece `[x_i, x_{i+1}]` that holds `x` (clamped to the end pieces).

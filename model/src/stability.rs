@@ -29,8 +29,9 @@ pub use sweep::{critical_speeds, sweep};
 use thiserror::Error;
 
 /// Relative width below which a bracket of a critical wind speed counts as refined
-/// (docs/model.md §7: the bracket below `1e-8 · U`).
-pub const WIND_TOLERANCE: f64 = 1e-8;
+/// (docs/model.md §7: the bracket below `1e-12 · U`, tighter than the `1e-8 U` promised, so
+/// that differences of critical speeds resolve their derivatives).
+pub const WIND_TOLERANCE: f64 = 1e-12;
 
 /// Whether an analysis keeps the circulatory matrix `H` (docs/model.md §6–7), through which
 /// the twist acts, or neglects it as the paper's Figs. 7, 9 and 10 do beside the full model.
@@ -53,9 +54,9 @@ impl Circulatory {
 }
 
 /// Bound on `|Re lambda|` (1/s) at a refined crossing, for eigenvalues with `|lambda| ≤ 1` 1/s;
-/// above that it is relative, `1e-10 |lambda|`, since an absolute bound then asks for more
+/// above that it is relative, `1e-13 |lambda|`, since an absolute bound then asks for more
 /// digits than double precision carries (docs/model.md §7).
-pub const GROWTH_RATE_TOLERANCE: f64 = 1e-10;
+pub const GROWTH_RATE_TOLERANCE: f64 = 1e-13;
 
 /// How the equilibrium (or one eigenvalue branch) changes at a crossing of `Re lambda = 0`
 /// with increasing wind speed (docs/model.md §7).
@@ -158,7 +159,7 @@ pub struct SweepPoint {
 /// (in [`Analysis::critical`]) or a crossing of one branch (in [`Analysis::branches`]).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HopfPoint {
-    /// Refined wind speed `U` (m/s), bracketed to below `1e-8 U`.
+    /// Refined wind speed `U` (m/s), bracketed to below `1e-12 U`.
     pub wind: f64,
     /// Direction of the crossing with increasing wind.
     pub kind: CrossingKind,

@@ -14,10 +14,12 @@
 //! sign where `A` does, and there `|phi|` reaches 90° first (unless `c_d = 0` at that angle):
 //! [`StateError::SwingTooLarge`] usually pre-empts [`StateError::NotHanging`].
 
-use crate::aero::static_force;
+use crate::aero::{Curves, static_force_of};
 use crate::case::Case;
+use crate::numbers::CaseNumbers;
 use crate::section::SectionError;
 use crate::solve::{self, Tolerance};
+use num_dual::DualNum;
 use thiserror::Error;
 
 /// The reference configuration at one wind speed (docs/model.md §3).
@@ -107,8 +109,7 @@ pub enum StateError {
 
 /// The no-wind tension `T0 = m g l² / (8 d0)` (N) of the parabolic cable (docs/model.md §3.3).
 pub fn no_wind_tension(case: &Case) -> f64 {
-    let c = &case.cable;
-    c.mass * case.air.gravity * c.span * c.span / (8.0 * c.sag)
+    CaseNumbers::of(case).no_wind_tension()
 }
 
 /// The no-wind load `p0 = m g` (N/m) (docs/model.md §3.3).
@@ -116,19 +117,10 @@ fn no_wind_load(case: &Case) -> f64 {
     case.cable.mass * case.air.gravity
 }
 
-/// The two small numbers that fix the unstretched length (docs/model.md §3.3), both dimensionless:
-/// the no-wind geometric stretch `e0 = p0² l² / (24 T0²) = (8/3)(d0/l)²` and the no-wind
-/// strain `tau0 = T0 / EA`.
-fn no_wind_stretch_and_strain(case: &Case) -> (f64, f64) {
-    let c = &case.cable;
-    let ratio = c.sag / c.span;
-    (8.0 / 3.0 * ratio * ratio, no_wind_tension(case) / c.ea)
-}
-
 /// The unstretched length `L0 = l (1 + p0² l² / (24 T0²)) / (1 + T0/EA)` (m) of the cable,
 /// fixed by the no-wind state (docs/model.md §3.3).
 pub fn unstretched_length(case: &Case) -> f64 {
-    let (e0, tau0) = no_wind_stretch_and_strain(case);
+    let (e0, tau0) = CaseNumbers::of(case).no_wind_stretch_and_strain();
     case.cable.span * (1.0 + e0) / (1.0 + tau0)
 }
 
@@ -137,12 +129,24 @@ pub fn unstretched_length(case: &Case) -> f64 {
 /// of `L0 − l`: `g(T) = (e0 − tau0) + (1 + e0) T/EA − (1 + tau0) p² l² / (24 T²)`. It increases
 /// with `T` and is concave, so its root is unique.
 fn compatibility(case: &Case, load: f64, tension: f64) -> (f64, f64) {
-    let c = &case.cable;
-    let (e0, tau0) = no_wind_stretch_and_strain(case);
-    let x = load * c.span / tension;
-    let value = (e0 - tau0) + (1.0 + e0) * tension / c.ea - (1.0 + tau0) * x * x / 24.0;
-    let slope = (1.0 + e0) / c.ea + (1.0 + tau0) * x * x / (12.0 * tension);
-    (value, slope)
+    let n = CaseNumbers::of(case);
+    let (e0, tau0) = n.no_wind_stretch_and_strain();
+    let x = load * n.span / tension;
+    let slope = (1.0 + e0) / n.ea + (1.0 + tau0) * x * x / (12.0 * tension);
+    (compatibility_of(&n, load, tension), slope)
+}
+
+/// The compatibility residual `g` of [`compatibility`] for the numbers `n`, the load `load`
+/// (N/m) and the tension `tension` (N), of any number type: the one formula, for values and
+/// for its derivatives along the inputs (the implicit function theorem gives the tension's).
+pub fn compatibility_of<D: DualNum<Primitive = f64> + Copy>(
+    n: &CaseNumbers<D>,
+    load: D,
+    tension: D,
+) -> D {
+    let (e0, tau0) = n.no_wind_stretch_and_strain();
+    let x = load * n.span / tension;
+    (e0 - tau0) + (e0 + 1.0) * tension / n.ea - (tau0 + 1.0) * x * x / 24.0
 }
 
 /// The prestress `T` (N) of the elastic parabolic cable under the in-plane load `load` = `p`
@@ -203,16 +207,42 @@ pub fn swing_residual_and_slopes(
         .section
         .at_gamma(-phi)
         .map_err(|source| StateError::Section { wind, source })?;
+    let n = CaseNumbers::of(case);
     let weight = no_wind_load(case);
-    let rho_d = case.air.density * case.cable.diameter;
-    let q = 0.5 * rho_d * wind * wind;
+    let rho_d = n.density * n.diameter;
+    let q = n.dynamic_load(wind);
     let (s, co) = phi.sin_cos();
     let drag_plane = c.cd * co + c.cl * s;
     Ok(SwingResidual {
-        value: weight * s + q * drag_plane,
+        value: swing_residual_of(&n, &Curves::of(&c), wind, phi),
         d_phi: weight * co + q * ((c.cl - c.cd_prime) * co - (c.cd + c.cl_prime) * s),
         d_wind: rho_d * wind * drag_plane,
     })
+}
+
+/// `F(phi, U) = m g sin phi + bbar3` (N/m) of docs/model.md §3.1 for the numbers `n` and the
+/// curves `c` at `gamma = −phi`, of any number type (the one formula of `F`, for values and
+/// for its derivatives along the inputs).
+pub fn swing_residual_of<D: DualNum<Primitive = f64> + Copy>(
+    n: &CaseNumbers<D>,
+    c: &Curves<D>,
+    wind: D,
+    phi: D,
+) -> D {
+    let (_, bbar3) = static_force_of(c, n.dynamic_load(wind), phi);
+    n.mass * n.gravity * phi.sin() + bbar3
+}
+
+/// The in-plane load `p = m g cos phi − bbar2` (N/m) of docs/model.md §3.2 for the numbers
+/// `n` and the curves `c` at `gamma = −phi`, of any number type.
+pub fn in_plane_load_of<D: DualNum<Primitive = f64> + Copy>(
+    n: &CaseNumbers<D>,
+    c: &Curves<D>,
+    wind: D,
+    phi: D,
+) -> D {
+    let (bbar2, _) = static_force_of(c, n.dynamic_load(wind), phi);
+    n.mass * n.gravity * phi.cos() - bbar2
 }
 
 /// `(F, dF/dphi)` of docs/model.md §3.1 at swing `phi` (rad) and wind `wind` (m/s), in N/m and N/m per
@@ -224,9 +254,16 @@ pub fn swing_residual(case: &Case, wind: f64, phi: f64) -> Result<(f64, f64), St
 /// The in-plane load `p = m g cos phi − bbar2` (N/m) at swing `phi` (rad) and wind `wind`
 /// (m/s) (docs/model.md §3.2); positive while the cable hangs.
 pub fn in_plane_load(case: &Case, wind: f64, phi: f64) -> Result<f64, StateError> {
-    let (bbar2, _) = static_force(&case.section, &case.air, &case.cable, wind, phi)
+    let c = case
+        .section
+        .at_gamma(-phi)
         .map_err(|source| StateError::Section { wind, source })?;
-    Ok(no_wind_load(case) * phi.cos() - bbar2)
+    Ok(in_plane_load_of(
+        &CaseNumbers::of(case),
+        &Curves::of(&c),
+        wind,
+        phi,
+    ))
 }
 
 /// The wind speed (m/s) at which the swing `phi` (rad) is an equilibrium, the root of
@@ -263,9 +300,7 @@ pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, Stat
             phi_deg: phi.to_degrees(),
         });
     }
-    let (bbar2, _) = static_force(&case.section, &case.air, &case.cable, wind, phi)
-        .map_err(|source| StateError::Section { wind, source })?;
-    let load = no_wind_load(case) * phi.cos() - bbar2;
+    let load = in_plane_load(case, wind, phi)?;
     let tension = prestress(case, load, wind)?;
     let c = &case.cable;
     let kappa = load / tension;

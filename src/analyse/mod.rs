@@ -92,7 +92,8 @@ pub fn case_folder(
     let (with, without) = analyse_both(&analysis)?;
     let path = analysis.path();
     let (points, matrices): (Vec<&WindPoint>, Vec<&Matrices>) = path.grid().unzip();
-    let critical = CriticalReport::new(case, chosen.kind, &with, &without);
+    let mut critical = CriticalReport::new(case, chosen.kind, &with, &without);
+    critical.add_sensitivities(case, chosen.assembler.as_ref(), &with, &without)?;
 
     let mut files = OutputDir::new();
     files.add("path.csv", files::path_csv(case, &points)?);

@@ -12,15 +12,23 @@ use gallop_model::Case;
 use gallop_model::analysis::{Analysis, CaseAnalysis};
 use gallop_model::stability::Circulatory;
 
-/// Prints the critical speeds of `case`.
-pub fn run(case: &Case, asked: Option<AssemblerKind>, format: Format) -> Result<()> {
+/// Prints the critical speeds of `case`, with their sensitivities when asked for.
+pub fn run(
+    case: &Case,
+    sensitivities: bool,
+    asked: Option<AssemblerKind>,
+    format: Format,
+) -> Result<()> {
     let chosen = assemblers::choose(&case.trial, asked)?;
     if let Some(text) = &chosen.note {
         note(text);
     }
     let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
     let [with, without] = analyse_both(&analysis)?;
-    let report = CriticalReport::new(case, chosen.kind, &with, &without);
+    let mut report = CriticalReport::new(case, chosen.kind, &with, &without);
+    if sensitivities {
+        report.add_sensitivities(case, chosen.assembler.as_ref(), &with, &without)?;
+    }
     match format {
         Format::Json => emit(&json_text(&report)?),
         Format::Table => emit(&report.table()),

@@ -32,9 +32,10 @@ pub fn run(cli: Cli) -> Result<()> {
         } => sweep::run(&load(&case)?, no_circulatory, assembler, format),
         Command::Critical {
             case,
+            sensitivities,
             assembler,
             format,
-        } => critical::run(&load(&case)?, assembler, format),
+        } => critical::run(&load(&case)?, sensitivities, assembler, format),
         Command::Complete {
             case,
             wind,

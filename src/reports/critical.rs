@@ -3,16 +3,17 @@
 
 use super::SectionReport;
 use crate::assemblers::AssemblerKind;
-use gallop_model::Case;
 use gallop_model::analysis::{Analysis, Fold};
 use gallop_model::continuation::ModelLimit;
-use gallop_model::stability::{Bifurcation, CrossingKind, HopfPoint};
-use serde::Serialize;
+use gallop_model::sensitivity::crossing_sensitivities;
+use gallop_model::stability::{Bifurcation, Circulatory, CrossingKind, HopfPoint};
+use gallop_model::{Assembler, Case, ModelError, Parameter};
+use serde::ser::{Serialize, SerializeMap, Serializer};
 
 /// One critical speed (docs/cli.md `critical`).
-#[derive(Debug, Serialize)]
+#[derive(Debug, serde::Serialize)]
 pub struct CriticalPoint {
-    /// Wind speed (m/s), refined to `1e-8 U`.
+    /// Wind speed (m/s), refined to `1e-12 U`.
     pub wind: f64,
     /// `loses` or `regains`, along the path (increasing wind where it does not fold).
     pub kind: CrossingKind,
@@ -33,6 +34,37 @@ pub struct CriticalPoint {
     /// Id of the eigenvalue branch that crosses (consistent within one analysis).
     #[serde(skip_serializing_if = "Option::is_none")]
     pub branch: Option<usize>,
+    /// `dU/dp` for every parameter `p` of a map (docs/cli.md `critical --sensitivities`),
+    /// when asked for.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    pub sensitivities: Option<Sensitivities>,
+}
+
+/// The derivatives `dU/dp` of one crossing's wind speed (m/s per unit of `p`, the units of
+/// the case file) for every parameter of a map, in the order of [`Parameter::ALL`]; a JSON
+/// object keyed by the parameters' names.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sensitivities(pub Vec<(Parameter, f64)>);
+
+impl Serialize for Sensitivities {
+    fn serialize<S: Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        let mut map = serializer.serialize_map(Some(self.0.len()))?;
+        for (p, d) in &self.0 {
+            map.serialize_entry(p.name(), d)?;
+        }
+        map.end()
+    }
+}
+
+impl Sensitivities {
+    /// The change of `p` the ranking compares: 1 % of its value in `case`; for `theta0_deg`,
+    /// which may be 0, 1 % of a right angle (0.9°).
+    pub fn one_percent(p: Parameter, case: &Case) -> f64 {
+        match p {
+            Parameter::Theta0Deg => 0.9,
+            _ => 0.01 * p.value(case).abs(),
+        }
+    }
 }
 
 impl From<&HopfPoint> for CriticalPoint {
@@ -46,12 +78,13 @@ impl From<&HopfPoint> for CriticalPoint {
             jump_to_phi_deg: h.jump_to_phi.map(f64::to_degrees),
             growth_rate_slope: h.re_slope,
             branch: h.branch,
+            sensitivities: None,
         }
     }
 }
 
 /// Where the path leaves the model (docs/model.md §3.1): the analyses stop there.
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, serde::Serialize)]
 pub struct ModelLimitReport {
     /// Wind speed (m/s), located to `1e-8 U` by the limit's own equation.
     pub wind: f64,
@@ -87,7 +120,7 @@ impl ModelLimitReport {
 }
 
 /// A fold of the equilibrium path within the wind grid (docs/model.md §3.1).
-#[derive(Debug, Clone, Copy, Serialize)]
+#[derive(Debug, Clone, Copy, serde::Serialize)]
 pub struct FoldReport {
     /// Wind speed (m/s).
     pub wind: f64,
@@ -118,7 +151,7 @@ impl From<&Fold> for FoldReport {
 }
 
 /// Per-branch crossings, with and without `H`.
-#[derive(Debug, Serialize)]
+#[derive(Debug, serde::Serialize)]
 pub struct BranchCrossings {
     /// Every crossing of `Re lambda = 0` by an eigenvalue pair, `H` kept.
     pub with_circulatory: Vec<CriticalPoint>,
@@ -127,7 +160,7 @@ pub struct BranchCrossings {
 }
 
 /// `gallop critical` (docs/cli.md).
-#[derive(Debug, Serialize)]
+#[derive(Debug, serde::Serialize)]
 pub struct CriticalReport {
     /// Changes of stability with the circulatory matrix `H`.
     pub with_circulatory: Vec<CriticalPoint>,
@@ -151,6 +184,9 @@ pub struct CriticalReport {
     /// `H` (for the table's sentence where stability never changes).
     #[serde(skip)]
     stable_at_start: [bool; 2],
+    /// The case's parameter values, for the ranking of the sensitivities in the table.
+    #[serde(skip)]
+    one_percent: Vec<(Parameter, f64)>,
 }
 
 impl CriticalReport {
@@ -171,7 +207,51 @@ impl CriticalReport {
             section: SectionReport::of(case),
             stable_at_start: [with, without]
                 .map(|a| a.sweep.first().is_some_and(|p| p.spectrum.max_re < 0.0)),
+            one_percent: Parameter::ALL
+                .map(|p| (p, Sensitivities::one_percent(p, case)))
+                .to_vec(),
         }
+    }
+
+    /// Adds `dU/dp` to every crossing (the changes of stability and the branch crossings),
+    /// from the derivatives of the analyses `with` and `without` that made the report
+    /// ([`crossing_sensitivities`], docs/model.md §7).
+    pub fn add_sensitivities(
+        &mut self,
+        case: &Case,
+        assembler: &dyn Assembler,
+        with: &Analysis,
+        without: &Analysis,
+    ) -> Result<(), ModelError> {
+        let lists = [
+            (
+                &mut self.with_circulatory,
+                &with.critical,
+                Circulatory::Kept,
+            ),
+            (
+                &mut self.without_circulatory,
+                &without.critical,
+                Circulatory::Neglected,
+            ),
+            (
+                &mut self.branches.with_circulatory,
+                &with.branches,
+                Circulatory::Kept,
+            ),
+            (
+                &mut self.branches.without_circulatory,
+                &without.branches,
+                Circulatory::Neglected,
+            ),
+        ];
+        for (points, crossings, circulatory) in lists {
+            for (point, crossing) in points.iter_mut().zip(crossings) {
+                let d = crossing_sensitivities(case, assembler, crossing, circulatory)?;
+                point.sensitivities = Some(Sensitivities(d));
+            }
+        }
+        Ok(())
     }
 
     /// A readable table.
@@ -218,6 +298,9 @@ impl CriticalReport {
                     out += &format!("  (jumps to phi {jump:.4}°)");
                 }
                 out.push('\n');
+                if let Some(s) = &p.sensitivities {
+                    out += &self.sensitivity_lines(s);
+                }
             }
         }
         for f in &self.folds {
@@ -232,6 +315,35 @@ impl CriticalReport {
         }
         if let Some(limit) = &self.model_limit {
             out += &format!("{}\n", limit.sentence());
+        }
+        out
+    }
+
+    /// The sensitivities of one crossing, ranked by the change of `U` that a 1 % change of
+    /// each parameter makes (`theta0_deg`: 0.9°).
+    fn sensitivity_lines(&self, s: &Sensitivities) -> String {
+        let mut rows: Vec<(Parameter, f64, f64)> =
+            s.0.iter()
+                .map(|&(p, d)| {
+                    let step = self
+                        .one_percent
+                        .iter()
+                        .find(|(q, _)| *q == p)
+                        .map_or(0.0, |(_, step)| *step);
+                    // `+ 0.0` turns an exact −0 (a parameter that does not enter) into 0.
+                    (p, d + 0.0, d * step + 0.0)
+                })
+                .collect();
+        rows.sort_by(|a, b| b.2.abs().total_cmp(&a.2.abs()));
+        let mut out = String::from(
+            "      dU/dp, ranked by the change of U for 1 % more of p (theta0_deg: 0.9° more):\n",
+        );
+        for (p, d, change) in rows {
+            let unit = format!("m/s per {}", p.unit());
+            out += &format!(
+                "        {:<10} {d:>+14.6e} {unit:<15} {change:>+11.6} m/s\n",
+                p.name()
+            );
         }
         out
     }

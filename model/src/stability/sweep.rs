@@ -478,7 +478,7 @@ where
 /// pair, even while another branch is unstable.
 ///
 /// Each is bracketed by consecutive grid winds and refined until the bracket is below
-/// `1e-8 U` and `|Re lambda| ≤ 1e-10 max(1, |lambda|)` (1/s) at the returned wind: Newton on
+/// `1e-12 U` and `|Re lambda| ≤ 1e-13 max(1, |lambda|)` (1/s) at the returned wind: Newton on
 /// `Re lambda` of the tracked branch with `dlambda/dU = y^H (dA/dU) x / (y^H x)` (left and
 /// right eigenvectors by inverse iteration, `dA/dU` by a central difference, so three calls of
 /// `fill` per step), safeguarded by bisection. A critical point is the branch crossing
@@ -538,7 +538,7 @@ impl<E> From<SolveError> for Failure<E> {
 }
 
 /// The zero of `Re lambda` (or `max Re lambda`) between two samples of opposite sign, to the
-/// tolerances of docs/model.md §7: the bracket below `1e-8 U`, `|Re lambda|` below
+/// tolerances of docs/model.md §7: the bracket below `1e-12 U`, `|Re lambda|` below
 /// [`growth_rate_tolerance`], by [`crate::solve::refine`].
 fn refine_crossing<E, F>(
     low: Sample<Detail>,

@@ -4,6 +4,7 @@ use super::{TrialError, checked_index};
 use crate::solve::{self, Sample, Tolerance};
 use crate::validate::{self, InvalidValue};
 use gallop_kernels::MAX_SYM_INDEX;
+use num_dual::DualNum;
 use std::f64::consts::FRAC_PI_2;
 
 /// Irvine's function of `x = b/2` and its slope (docs/model.md §5):
@@ -12,7 +13,21 @@ use std::f64::consts::FRAC_PI_2;
 fn irvine_function(x: f64, lambda2: f64) -> (f64, f64) {
     let (s, c) = x.sin_cos();
     let cubic = x - 4.0 * x * x * x / lambda2;
-    (s - c * cubic, s * cubic + 12.0 * x * x * c / lambda2)
+    (
+        irvine_residual(x, lambda2),
+        s * cubic + 12.0 * x * x * c / lambda2,
+    )
+}
+
+/// Irvine's function `g(x) = sin x − cos x (x − 4x³/lambda²)` of any number type (for the
+/// derivative of a root along `lambda²`, by the implicit function theorem).
+pub fn irvine_residual<D: DualNum<Primitive = f64> + Copy>(x: D, lambda2: D) -> D {
+    x.sin() - x.cos() * (x - x * x * x * 4.0 / lambda2)
+}
+
+/// `dg/dx` of [`irvine_residual`] at `x = b/2` (f64).
+pub fn irvine_slope(x: f64, lambda2: f64) -> f64 {
+    irvine_function(x, lambda2).1
 }
 
 /// The `j`-th root `b_j` (-) of Irvine's equation `tan(b/2) = b/2 − (4/lambda²)(b/2)³`

@@ -12,7 +12,7 @@ mod irvine;
 mod twist;
 
 pub use functions::{omega, phi_v, phi_w, sym_root};
-pub use irvine::{irvine_root, irvine_roots};
+pub use irvine::{irvine_residual, irvine_root, irvine_roots, irvine_slope};
 pub use twist::ClosedFormTwist;
 
 use crate::validate::InvalidValue;
