@@ -36,8 +36,9 @@
 //! that whole excursion. A swing of 90° or more at `U ≤ U_max` is
 //! [`StateError::SwingTooLarge`], at the wind where the path reaches it.
 
+use crate::arclength::{self, ArcPoint, Corrector, StepFailure, hides_turns};
 use crate::case::Case;
-use crate::solve::{self, Sample, Tolerance};
+use crate::solve::{self, Tolerance};
 use crate::state::{
     StateError, check_wind, in_plane_load, swing_residual_and_slopes, wind_of_swing,
 };
@@ -397,15 +398,8 @@ fn winds_strictly_between(sorted: &[f64], a: f64, b: f64) -> std::ops::Range<usi
 }
 
 /// A point of the scaled plane with its residual data.
-#[derive(Debug, Clone, Copy)]
-struct Scaled {
-    /// `phi / PHI_SCALE`.
-    a: f64,
-    /// `U / U_s`.
-    b: f64,
-    /// Unit tangent, oriented.
-    t: [f64; 2],
-}
+/// A point of the trace: `(a, b) = (phi / PHI_SCALE, U / U_s)` with its unit tangent.
+type Scaled = ArcPoint;
 
 /// The tracer: the case, its scales and the requested range.
 struct Tracer<'a> {
@@ -414,23 +408,11 @@ struct Tracer<'a> {
     weight: f64,
 }
 
-/// A corrector that failed: no convergence, or the section failed at this wind (m/s).
-enum StepFailure {
-    NoConvergence,
-    Section(StateError),
-}
-
-impl From<StateError> for StepFailure {
-    fn from(e: StateError) -> Self {
-        StepFailure::Section(e)
-    }
-}
-
-impl From<solve::SolveError> for StepFailure {
-    fn from(_: solve::SolveError) -> Self {
-        StepFailure::NoConvergence
-    }
-}
+/// The corrector of the trace: converged to round-off within 12 iterations.
+const CORRECTOR: Corrector = Corrector {
+    max_iterations: 12,
+    step_tolerance: 1e-15,
+};
 
 impl Tracer<'_> {
     /// `(G, G_a, G_b)` at a scaled point.
@@ -443,83 +425,38 @@ impl Tracer<'_> {
         ])
     }
 
-    /// The unit tangent `(−G_b, G_a)/|·|`, oriented to have a positive product with `prev`.
-    fn tangent(g_a: f64, g_b: f64, prev: [f64; 2]) -> Option<[f64; 2]> {
-        let norm = g_a.hypot(g_b);
-        if !(norm > 0.0 && norm.is_finite()) {
-            return None;
-        }
-        let t = [-g_b / norm, g_a / norm];
-        Some(if t[0] * prev[0] + t[1] * prev[1] < 0.0 {
-            [-t[0], -t[1]]
-        } else {
-            t
-        })
+    /// Pseudo-arclength step of length `h` from `from` ([`arclength::correct`]).
+    fn correct(&self, from: &Scaled, h: f64) -> Result<(Scaled, usize), StepFailure<StateError>> {
+        arclength::correct(&mut |a, b| self.residual(a, b), from, h, CORRECTOR)
     }
 
-    /// Pseudo-arclength step of length `h` from `from`: predictor along its tangent, Newton
-    /// corrector on `G = 0`, `t·(x − x_pred) = 0`. Returns the point and the iterations used.
-    fn correct(&self, from: &Scaled, h: f64) -> Result<(Scaled, usize), StepFailure> {
-        let t0 = from.t;
-        let (pa, pb) = (from.a + h * t0[0], from.b + h * t0[1]);
-        let (mut a, mut b) = (pa, pb);
-        for iteration in 1..=12 {
-            let [g, g_a, g_b] = self.residual(a, b)?;
-            let arc = t0[0] * (a - pa) + t0[1] * (b - pb);
-            let det = g_a * t0[1] - g_b * t0[0];
-            if det.abs() <= 1e-300 || det.is_nan() || !g.is_finite() {
-                return Err(StepFailure::NoConvergence);
-            }
-            let da = (-g * t0[1] + g_b * arc) / det;
-            let db = (-g_a * arc + g * t0[0]) / det;
-            a += da;
-            b += db;
-            if da.abs().max(db.abs()) <= 1e-15 * (1.0 + a.abs().max(b.abs())) {
-                let [_, g_a, g_b] = self.residual(a, b)?;
-                let t = Self::tangent(g_a, g_b, t0).ok_or(StepFailure::NoConvergence)?;
-                return Ok((Scaled { a, b, t }, iteration));
-            }
-        }
-        Err(StepFailure::NoConvergence)
-    }
-
-    /// The point of the step of length `h` from `from` at which `value` of the corrected
-    /// point vanishes (its values at the two ends of the step having opposite signs), by the
-    /// secant method safeguarded by bisection of [`crate::solve`] on the step length, to
-    /// `4 eps h`; `value_tolerance` bounds `|value|` there.
+    /// The point of the step of length `h` from `from` at which `value` vanishes
+    /// ([`arclength::root_along_step`]).
     fn root_along_step(
         &self,
         from: &Scaled,
         h: f64,
         value: impl Fn(&Scaled) -> f64,
         value_tolerance: f64,
-    ) -> Result<Scaled, StepFailure> {
-        let (end, _) = self.correct(from, h)?;
-        let sample = |s: f64, p: Scaled| Sample {
-            x: s,
-            value: value(&p),
-            slope: None,
+    ) -> Result<Scaled, StepFailure<StateError>> {
+        arclength::root_along_step(
+            &mut |a, b| self.residual(a, b),
+            from,
+            h,
+            CORRECTOR,
+            value,
             value_tolerance,
-            data: p,
-        };
-        let tolerance = Tolerance {
-            relative: 4.0 * f64::EPSILON,
-            floor: h,
-            max_evaluations: 200,
-        };
-        let root = solve::refine(
-            sample(0.0, *from),
-            sample(h, end),
-            None,
-            tolerance,
-            |s, _, _| Ok::<_, StepFailure>(sample(s, self.correct(from, s)?.0)),
-        )?;
-        Ok(root.data)
+        )
     }
 
     /// The point of the step of length `h` from `from` at which tangent component
     /// `component` (0: `phi`, 1: `U`) vanishes: a fold or a swing turning point.
-    fn locate_turn(&self, from: &Scaled, h: f64, component: usize) -> Result<Scaled, StepFailure> {
+    fn locate_turn(
+        &self,
+        from: &Scaled,
+        h: f64,
+        component: usize,
+    ) -> Result<Scaled, StepFailure<StateError>> {
         self.root_along_step(from, h, |p| p.t[component], 1e-14)
     }
 
@@ -535,8 +472,8 @@ impl Tracer<'_> {
         h: f64,
     ) -> Result<Option<ModelLimit>, StateError> {
         let failure = |wind: f64| {
-            move |f: StepFailure| match f {
-                StepFailure::Section(e) => e,
+            move |f: StepFailure<StateError>| match f {
+                StepFailure::Failed(e) => e,
                 StepFailure::NoConvergence => StateError::NoConvergence {
                     wind,
                     what: "location of the model's limit on the equilibrium path",
@@ -652,7 +589,7 @@ pub fn trace_path(case: &Case, max_wind: f64) -> Result<EquilibriumPath, StateEr
         let (next, iterations) = match tracer.correct(&current, h) {
             Ok(ok) => ok,
             Err(failure) => {
-                if let StepFailure::Section(e) = failure {
+                if let StepFailure::Failed(e) = failure {
                     last_failure = Some(e);
                 }
                 h *= 0.5;
@@ -697,19 +634,6 @@ pub fn trace_path(case: &Case, max_wind: f64) -> Result<EquilibriumPath, StateEr
     })
 }
 
-/// True when the step from `from` to `to` moves against the tangent at both of its ends in
-/// `phi` or in `U`: it then holds two turning points of that component (a fold and the fold
-/// back, close together), which the sign of the tangents cannot see, so it is refused and
-/// halved until they fall in steps of their own.
-fn hides_turns(from: &Scaled, to: &Scaled) -> bool {
-    let moved = [to.a - from.a, to.b - from.b];
-    (0..2).any(|c| {
-        moved[c] != 0.0
-            && from.t[c].signum() == to.t[c].signum()
-            && moved[c].signum() != from.t[c].signum()
-    })
-}
-
 /// The folds and swing turning points inside an accepted step from `from` to `to` of length
 /// `h`, in path order (at most one of each kind per step, which the turn limit ensures).
 fn turning_points(
@@ -724,7 +648,7 @@ fn turning_points(
             let p = tracer
                 .locate_turn(from, h, component)
                 .map_err(|failure| match failure {
-                    StepFailure::Section(e) => e,
+                    StepFailure::Failed(e) => e,
                     StepFailure::NoConvergence => StateError::NoConvergence {
                         wind: from.b * tracer.wind_scale,
                         what: "location of a fold of the equilibrium path",

@@ -7,6 +7,7 @@
 
 pub mod aero;
 pub mod analysis;
+pub mod arclength;
 pub mod assembler;
 pub mod case;
 pub mod continuation;
