@@ -2,6 +2,7 @@
 
 use clap::{Parser, Subcommand, ValueEnum};
 use gallop::assemblers::AssemblerKind;
+use gallop_model::Parameter;
 use std::path::PathBuf;
 
 /// Galloping of iced, sagged cables: at which wind speeds does the cable start and stop
@@ -133,6 +134,38 @@ pub enum Command {
         /// Output format.
         #[arg(long, value_enum, default_value_t)]
         format: RowsFormat,
+    },
+    /// The critical speeds continued in one parameter of the case: curves in the
+    /// (value, wind) plane where the cable starts or stops galloping, with and without H
+    /// (docs/model.md §7, maps).
+    Map {
+        /// The case file.
+        case: PathBuf,
+        /// The parameter varied: sag, damping, theta0_deg, mass, span, EA, EI, GJ, diameter
+        /// or density.
+        #[arg(long)]
+        vary: Parameter,
+        /// Its first value (units of the case file).
+        #[arg(long, allow_negative_numbers = true)]
+        from: f64,
+        /// Its last value.
+        #[arg(long, allow_negative_numbers = true)]
+        to: f64,
+        /// About how many points a curve across the whole range has.
+        #[arg(long, default_value_t = gallop_model::map::DEFAULT_POINTS)]
+        points: usize,
+        /// How many full analyses, evenly spaced over the range, find the curves.
+        #[arg(long, default_value_t = gallop_model::map::DEFAULT_SEEDS)]
+        seeds: usize,
+        /// Assembler (default: generated when the trial set is in the catalogue).
+        #[arg(long, value_enum)]
+        assembler: Option<AssemblerKind>,
+        /// Output format.
+        #[arg(long, value_enum, default_value_t)]
+        format: RowsFormat,
+        /// Also write map.json, map.csv and map.svg into this folder.
+        #[arg(long)]
+        out: Option<PathBuf>,
     },
     /// Everything for one case, written to a folder: CSV and JSON data, SVG plots and a
     /// summary. Given several case files, each goes to a sub-folder named after its file, with

@@ -181,3 +181,154 @@ impl Plot {
         Ok(svg)
     }
 }
+
+/// One curve of a map picture.
+#[derive(Debug, Clone)]
+pub struct MapCurve {
+    /// `(value, wind)` points in continuation order.
+    pub points: Vec<(f64, f64)>,
+    /// Drawn back to its first point.
+    pub closed: bool,
+    /// With `H` (blue) or with `H` neglected (red).
+    pub with_circulatory: bool,
+    /// A fold curve (dotted) rather than a Hopf curve (solid with `H`, dashed without).
+    pub fold: bool,
+}
+
+/// The unstable wind intervals of one setting of `H` at columns across the map.
+#[derive(Debug, Clone)]
+pub struct Shade {
+    /// With `H` (blue) or with `H` neglected (red).
+    pub with_circulatory: bool,
+    /// `(value, [(wind from, wind to)])` per column, columns evenly spaced.
+    pub columns: Vec<(f64, Vec<(f64, f64)>)>,
+}
+
+/// A map picture (docs/cli.md `map`): the `(value, wind)` plane, the region where the cable
+/// gallops shaded per setting of `H`, its boundary curves drawn over it.
+#[derive(Debug, Clone)]
+pub struct MapPlot {
+    /// Title.
+    pub title: String,
+    /// x-axis label with units.
+    pub x_label: String,
+    /// y-axis label with units.
+    pub y_label: String,
+    /// The parameter's range.
+    pub x_range: (f64, f64),
+    /// The wind grid.
+    pub y_range: (f64, f64),
+    /// The boundary curves.
+    pub curves: Vec<MapCurve>,
+    /// The shaded regions.
+    pub shades: Vec<Shade>,
+}
+
+/// The colour of a setting of `H` in map pictures.
+fn map_color(with_circulatory: bool) -> RGBColor {
+    if with_circulatory {
+        PALETTE[0]
+    } else {
+        PALETTE[1]
+    }
+}
+
+impl MapPlot {
+    /// Renders the picture as an SVG document.
+    pub fn to_svg(&self) -> Result<String> {
+        register();
+        let fail = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", self.title);
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (800, 560)).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| fail(&e))?;
+            let (x0, x1) = self.x_range;
+            let (y0, y1) = self.y_range;
+            let mut chart = ChartBuilder::on(&root)
+                .caption(&self.title, ("sans-serif", 20))
+                .margin(12)
+                .x_label_area_size(40)
+                .y_label_area_size(60)
+                .build_cartesian_2d(x0..x1, y0..y1)
+                .map_err(|e| fail(&e))?;
+            chart
+                .configure_mesh()
+                .x_desc(self.x_label.as_str())
+                .y_desc(self.y_label.as_str())
+                .label_style(("sans-serif", 13))
+                .draw()
+                .map_err(|e| fail(&e))?;
+            for shade in &self.shades {
+                let color = map_color(shade.with_circulatory).mix(0.18);
+                let width = if shade.columns.len() > 1 {
+                    (x1 - x0) / shade.columns.len() as f64
+                } else {
+                    x1 - x0
+                };
+                let rects = shade.columns.iter().flat_map(|(x, intervals)| {
+                    intervals.iter().map(move |&(a, b)| {
+                        Rectangle::new([(x - 0.5 * width, a), (x + 0.5 * width, b)], color.filled())
+                    })
+                });
+                let label = if shade.with_circulatory {
+                    "gallops, with H"
+                } else {
+                    "gallops, H neglected"
+                };
+                let legend = map_color(shade.with_circulatory).mix(0.18);
+                chart
+                    .draw_series(rects)
+                    .map_err(|e| fail(&e))?
+                    .label(label)
+                    .legend(move |(x, y)| {
+                        Rectangle::new([(x, y - 5), (x + 20, y + 5)], legend.filled())
+                    });
+            }
+            let mut legends_done = [[false; 2]; 2];
+            for curve in &self.curves {
+                let color = map_color(curve.with_circulatory);
+                let mut pts = curve.points.clone();
+                if curve.closed
+                    && let Some(&first) = pts.first()
+                {
+                    pts.push(first);
+                }
+                let anno = if curve.fold {
+                    chart.draw_series(DashedLineSeries::new(pts, 2, 4, color.stroke_width(3)))
+                } else if curve.with_circulatory {
+                    chart.draw_series(LineSeries::new(pts, color.stroke_width(2)))
+                } else {
+                    chart.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
+                }
+                .map_err(|e| fail(&e))?;
+                let done =
+                    &mut legends_done[usize::from(curve.with_circulatory)][usize::from(curve.fold)];
+                if !*done {
+                    *done = true;
+                    let what = match (curve.fold, curve.with_circulatory) {
+                        (false, true) => "Hopf, with H",
+                        (false, false) => "Hopf, H neglected",
+                        (true, true) => "fold of the path, with H",
+                        (true, false) => "fold of the path, H neglected",
+                    };
+                    let fold = curve.fold;
+                    anno.label(what).legend(move |(x, y)| {
+                        PathElement::new(
+                            [(x, y), (x + 20, y)],
+                            color.stroke_width(if fold { 4 } else { 2 }),
+                        )
+                    });
+                }
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK.mix(0.3))
+                .label_font(("sans-serif", 13))
+                .draw()
+                .map_err(|e| fail(&e))?;
+            root.present().map_err(|e| fail(&e))?;
+        }
+        Ok(svg)
+    }
+}

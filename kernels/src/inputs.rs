@@ -132,6 +132,59 @@ impl KernelInputs {
         },
     ];
 
+    /// The number of numbers in the inputs: the 14 scalars of [`Self::FIELDS`] and the
+    /// [`MAX_SYM_INDEX`] roots.
+    pub const COUNT: usize = 14 + MAX_SYM_INDEX;
+
+    /// Every number of the inputs, in the order of [`Self::FIELDS`] (the roots last).
+    pub fn to_array(&self) -> [f64; Self::COUNT] {
+        let a = &self.aero;
+        let mut out = [0.0; Self::COUNT];
+        out[..14].copy_from_slice(&[
+            self.span,
+            self.mass,
+            self.tension,
+            self.ea,
+            self.ei,
+            self.gj,
+            self.kappa,
+            self.damping,
+            a.c2th,
+            a.c2v,
+            a.c2w,
+            a.c3th,
+            a.c3v,
+            a.c3w,
+        ]);
+        out[14..].copy_from_slice(&self.sym_roots);
+        out
+    }
+
+    /// The inputs of the numbers `values`, in the order of [`Self::to_array`].
+    pub fn from_array(values: &[f64; Self::COUNT]) -> Self {
+        let mut sym_roots = [0.0; MAX_SYM_INDEX];
+        sym_roots.copy_from_slice(&values[14..]);
+        KernelInputs {
+            span: values[0],
+            mass: values[1],
+            tension: values[2],
+            ea: values[3],
+            ei: values[4],
+            gj: values[5],
+            kappa: values[6],
+            damping: values[7],
+            aero: AeroCoefficients {
+                c2th: values[8],
+                c2v: values[9],
+                c2w: values[10],
+                c3th: values[11],
+                c3v: values[12],
+                c3w: values[13],
+            },
+            sym_roots,
+        }
+    }
+
     /// The value of field `path` (one of [`Self::FIELDS`]), entry `index` of an array field
     /// (ignored for scalars); `None` for an unknown field or an index out of range.
     pub fn field(&self, path: &str, index: usize) -> Option<f64> {
@@ -184,7 +237,8 @@ mod tests {
     use super::*;
 
     // Protects the field table: every listed field reads back what was set through it, and
-    // the table has one entry per field of the struct (15 scalars and arrays).
+    // the table has one entry per field of the struct (15 scalars and arrays), in the order
+    // of the array form.
     #[test]
     fn every_listed_field_reads_and_writes_by_name() {
         let mut inputs = KernelInputs {
@@ -216,5 +270,9 @@ mod tests {
         assert_eq!(inputs.sym_roots[MAX_SYM_INDEX - 1], value - 1.0);
         assert!(inputs.field("sym_roots", MAX_SYM_INDEX).is_none());
         assert!(inputs.field("nope", 0).is_none());
+        // The array form lists the same numbers in the table's order.
+        let array = inputs.to_array();
+        assert!(array.iter().enumerate().all(|(i, &x)| x == 1.0 + i as f64));
+        assert_eq!(KernelInputs::from_array(&array), inputs);
     }
 }

@@ -3,6 +3,11 @@
 //! function of the corrected point along a step. The equilibrium path (docs/model.md §3.1,
 //! [`crate::continuation`]) and the curves of a map (docs/model.md §7, [`crate::map`]) are
 //! both traced with these steps; each supplies its residual `(G, G_a, G_b)` at a point.
+//!
+//! A residual is called as `residual(a, b, need)`: with [`Need::Value`] (at a point the
+//! corrector has converged to, where only what the residual records there is wanted) it may
+//! return `NaN` for the gradient, and the tangent there is then taken from the gradient of
+//! the corrector's last iteration, a Newton update away.
 
 use crate::solve::{self, Sample, Tolerance};
 
@@ -44,6 +49,15 @@ impl<E> From<solve::SolveError> for StepFailure<E> {
     }
 }
 
+/// What a call of the residual must return.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Need {
+    /// `G` and its gradient.
+    Gradient,
+    /// `G`; the gradient may be `NaN`.
+    Value,
+}
+
 /// When the Newton corrector stops.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct Corrector {
@@ -51,6 +65,10 @@ pub struct Corrector {
     pub max_iterations: usize,
     /// Converged when the Newton update is below `step_tolerance · (1 + max(|a|, |b|))`.
     pub step_tolerance: f64,
+    /// Converged also when the next update that Newton's quadratic convergence predicts,
+    /// `|Δ_k|² / |Δ_(k−1)|`, is below that (saves the last iteration where a residual is
+    /// costly).
+    pub predict_last_update: bool,
 }
 
 /// The unit tangent `(−G_b, G_a)/|·|` of the curve at a point where `∇G = (g_a, g_b)`,
@@ -69,31 +87,58 @@ pub fn tangent(g_a: f64, g_b: f64, prev: [f64; 2]) -> Option<[f64; 2]> {
 }
 
 /// Pseudo-arclength step of length `h` from `from`: predictor along its tangent, Newton
-/// corrector on `G = 0`, `t·(x − x_pred) = 0`, `residual(a, b) = (G, G_a, G_b)`. Returns the
-/// corrected point with its tangent and the iterations used.
+/// corrector on `G = 0`, `t·(x − x_pred) = 0`, `residual(a, b, need) = (G, G_a, G_b)`. Returns the
+/// corrected point with its tangent (oriented along `from`'s) and the iterations used.
 pub fn correct<E>(
-    residual: &mut impl FnMut(f64, f64) -> Result<[f64; 3], E>,
+    residual: &mut impl FnMut(f64, f64, Need) -> Result<[f64; 3], E>,
     from: &ArcPoint,
     h: f64,
     corrector: Corrector,
 ) -> Result<(ArcPoint, usize), StepFailure<E>> {
-    let t0 = from.t;
-    let (pa, pb) = (from.a + h * t0[0], from.b + h * t0[1]);
+    let predicted = [from.a + h * from.t[0], from.b + h * from.t[1]];
+    correct_on_line(residual, predicted, from.t, from.t, corrector)
+}
+
+/// The point of the curve on the line through `guess` normal to `normal`: Newton's method on
+/// `G = 0`, `normal·(x − guess) = 0` from `guess` (with `normal` the tangent of a step, the
+/// corrector of [`correct`]; with `(1, 0)`, the point of the curve at `a = guess[0]`). Returns
+/// the point with its tangent oriented along `orientation`, and the iterations used.
+pub fn correct_on_line<E>(
+    residual: &mut impl FnMut(f64, f64, Need) -> Result<[f64; 3], E>,
+    guess: [f64; 2],
+    normal: [f64; 2],
+    orientation: [f64; 2],
+    corrector: Corrector,
+) -> Result<(ArcPoint, usize), StepFailure<E>> {
+    let [pa, pb] = guess;
+    let n = normal;
     let (mut a, mut b) = (pa, pb);
+    let mut previous_update = f64::INFINITY;
     for iteration in 1..=corrector.max_iterations {
-        let [g, g_a, g_b] = residual(a, b).map_err(StepFailure::Failed)?;
-        let arc = t0[0] * (a - pa) + t0[1] * (b - pb);
-        let det = g_a * t0[1] - g_b * t0[0];
+        let [g, g_a, g_b] = residual(a, b, Need::Gradient).map_err(StepFailure::Failed)?;
+        let arc = n[0] * (a - pa) + n[1] * (b - pb);
+        let det = g_a * n[1] - g_b * n[0];
         if det.abs() <= 1e-300 || det.is_nan() || !g.is_finite() {
             return Err(StepFailure::NoConvergence);
         }
-        let da = (-g * t0[1] + g_b * arc) / det;
-        let db = (-g_a * arc + g * t0[0]) / det;
+        let da = (-g * n[1] + g_b * arc) / det;
+        let db = (-g_a * arc + g * n[0]) / det;
         a += da;
         b += db;
-        if da.abs().max(db.abs()) <= corrector.step_tolerance * (1.0 + a.abs().max(b.abs())) {
-            let [_, g_a, g_b] = residual(a, b).map_err(StepFailure::Failed)?;
-            let t = tangent(g_a, g_b, t0).ok_or(StepFailure::NoConvergence)?;
+        let update = da.abs().max(db.abs());
+        let tolerance = corrector.step_tolerance * (1.0 + a.abs().max(b.abs()));
+        let predicted = update * update / previous_update;
+        previous_update = update;
+        if update <= tolerance
+            || (corrector.predict_last_update && iteration > 1 && predicted <= tolerance)
+        {
+            let [_, end_a, end_b] = residual(a, b, Need::Value).map_err(StepFailure::Failed)?;
+            let (g_a, g_b) = if end_a.is_finite() && end_b.is_finite() {
+                (end_a, end_b)
+            } else {
+                (g_a, g_b)
+            };
+            let t = tangent(g_a, g_b, orientation).ok_or(StepFailure::NoConvergence)?;
             return Ok((ArcPoint { a, b, t }, iteration));
         }
     }
@@ -101,21 +146,24 @@ pub fn correct<E>(
 }
 
 /// The point of the step of length `h` from `from` at which `value` of the corrected point
-/// vanishes (its values at the two ends of the step having opposite signs), by the secant
-/// method safeguarded by bisection of [`crate::solve`] on the step length, to `4 eps h`;
-/// `value_tolerance` bounds `|value|` there.
+/// vanishes (`from_value` at `from` and its value at the end of the step having opposite
+/// signs), by the secant method safeguarded by bisection of [`crate::solve`] on the step
+/// length, to `4 eps h`; `value_tolerance` bounds `|value|` there. `value(p)` is called on
+/// each corrected point right after the corrector's last evaluation of `residual` there, so
+/// it may read what the residual recorded at `p`.
 pub fn root_along_step<E>(
-    residual: &mut impl FnMut(f64, f64) -> Result<[f64; 3], E>,
+    residual: &mut impl FnMut(f64, f64, Need) -> Result<[f64; 3], E>,
     from: &ArcPoint,
+    from_value: f64,
     h: f64,
     corrector: Corrector,
-    value: impl Fn(&ArcPoint) -> f64,
+    mut value: impl FnMut(&ArcPoint) -> f64,
     value_tolerance: f64,
 ) -> Result<ArcPoint, StepFailure<E>> {
     let (end, _) = correct(residual, from, h, corrector)?;
-    let sample = |s: f64, p: ArcPoint| Sample {
+    let sample = |s: f64, p: ArcPoint, value: f64| Sample {
         x: s,
-        value: value(&p),
+        value,
         slope: None,
         value_tolerance,
         data: p,
@@ -125,12 +173,16 @@ pub fn root_along_step<E>(
         floor: h,
         max_evaluations: 200,
     };
+    let end_value = value(&end);
     let root = solve::refine(
-        sample(0.0, *from),
-        sample(h, end),
+        sample(0.0, *from, from_value),
+        sample(h, end, end_value),
         None,
         tolerance,
-        |s, _, _| Ok::<_, StepFailure<E>>(sample(s, correct(residual, from, s, corrector)?.0)),
+        |s, _, _| {
+            let (p, _) = correct(residual, from, s, corrector)?;
+            Ok::<_, StepFailure<E>>(sample(s, p, value(&p)))
+        },
     )?;
     Ok(root.data)
 }

@@ -412,6 +412,7 @@ struct Tracer<'a> {
 const CORRECTOR: Corrector = Corrector {
     max_iterations: 12,
     step_tolerance: 1e-15,
+    predict_last_update: false,
 };
 
 impl Tracer<'_> {
@@ -427,7 +428,7 @@ impl Tracer<'_> {
 
     /// Pseudo-arclength step of length `h` from `from` ([`arclength::correct`]).
     fn correct(&self, from: &Scaled, h: f64) -> Result<(Scaled, usize), StepFailure<StateError>> {
-        arclength::correct(&mut |a, b| self.residual(a, b), from, h, CORRECTOR)
+        arclength::correct(&mut |a, b, _| self.residual(a, b), from, h, CORRECTOR)
     }
 
     /// The point of the step of length `h` from `from` at which `value` vanishes
@@ -440,11 +441,12 @@ impl Tracer<'_> {
         value_tolerance: f64,
     ) -> Result<Scaled, StepFailure<StateError>> {
         arclength::root_along_step(
-            &mut |a, b| self.residual(a, b),
+            &mut |a, b, _| self.residual(a, b),
             from,
+            value(from),
             h,
             CORRECTOR,
-            value,
+            &value,
             value_tolerance,
         )
     }

@@ -14,6 +14,7 @@ pub mod continuation;
 pub mod error;
 pub mod generated_assembler;
 pub mod inputs;
+pub mod map;
 pub mod modes;
 pub mod numbers;
 pub mod path;

@@ -7,10 +7,11 @@
 //! theorem, each equation written once for any number type ([`crate::numbers`]) and evaluated
 //! on dual numbers: the swing from `F(phi, U; p) = 0`, the tension from the compatibility
 //! `g(T; p, phi) = 0`, the Irvine roots from Irvine's equation, the Appendix B coefficients and
-//! the load directly ([`input_tangent`]). The state matrix changes along that tangent of the
-//! inputs by a central difference of the assembler (the kernels are exact closed forms, so the
-//! difference is accurate to about 1e-10: [`state_matrix_tangent`]); an eigenvalue then moves
-//! by `dlambda = y^H dA x / (y^H x)` with its left and right eigenvectors. At a Hopf crossing,
+//! the load directly ([`InputTangents`]). The state matrix changes along that tangent of the
+//! inputs through the matrices `M, C, K, H`, by a fourth-order central difference of the
+//! assembler ([`matrices_tangent`]: the kernels are closed forms, so it is accurate to about
+//! 1e-12); an eigenvalue then moves by `dlambda = y^H dA x / (y^H x)` with its left and right
+//! eigenvectors, evaluated on the changes of the matrices ([`EigenvalueChange`]). At a Hopf crossing,
 //! `Re lambda(U, p) = 0` gives `dU/dp = −Re(dlambda/dp) / Re(dlambda/dU)`; at a fold,
 //! `F = F_phi = 0` gives `dU/dp = −F_p / F_U`.
 
@@ -20,16 +21,16 @@ use crate::case::{Case, Parameter};
 use crate::error::ModelError;
 use crate::numbers::CaseNumbers;
 use crate::path::WindPoint;
+use crate::section::SectionValues;
 use crate::stability::{
-    self, Bifurcation, Circulatory, Complex, HopfPoint, StabilityError, eigenpair,
-    eigenvalue_derivative,
+    self, Bifurcation, Circulatory, Complex, Eigenpair, HopfPoint, StabilityError, eigenpair,
 };
 use crate::state::{
     StateError, compatibility_of, in_plane_load_of, swing_residual_and_slopes, swing_residual_of,
 };
 use crate::trial::{irvine_residual, irvine_slope};
 use gallop_kernels::{AeroCoefficients, KernelInputs, MAX_SYM_INDEX};
-use nalgebra::DMatrix;
+use nalgebra::{DMatrix, DVector};
 use num_dual::Dual64;
 
 /// A direction of change of the model's inputs at an equilibrium.
@@ -61,79 +62,106 @@ pub struct InputTangent {
     pub inputs: KernelInputs,
 }
 
-/// The derivative of the kernel inputs of `point` (an equilibrium of `case`) along
-/// `direction`, by the implicit function theorem (see the module documentation); the Irvine
-/// roots of `sym<j>` for `j` in `sym_used`.
-pub fn input_tangent(
-    case: &Case,
-    point: &WindPoint,
-    sym_used: &[u32],
-    direction: Direction,
-) -> Result<InputTangent, ModelError> {
-    let (wind, phi) = (point.state.wind, point.state.phi);
-    let section_error = |source| StateError::Section { wind, source };
-    let values = case.section.at_gamma(-phi).map_err(section_error)?;
-    let n = CaseNumbers::along(case, direction.parameter());
-    let u = Dual64::new(
-        wind,
-        if direction == Direction::Wind {
-            1.0
-        } else {
-            0.0
-        },
-    );
-    let alpha_at_fixed_phi = Dual64::new(0.0, n.theta0.eps);
-    let fixed_phi = Dual64::from(phi);
-    let f_moved = swing_residual_of(
-        &n,
-        &Curves::along(&values, alpha_at_fixed_phi),
-        u,
-        fixed_phi,
-    );
-    let f_phi = swing_residual_and_slopes(case, wind, phi)?.d_phi;
-    let d_phi = -f_moved.eps / f_phi;
-    let phi_d = Dual64::new(phi, d_phi);
-    let curves = Curves::along(&values, Dual64::new(0.0, n.theta0.eps - d_phi));
-    let load = in_plane_load_of(&n, &curves, u, phi_d);
-    let tension = point.state.tension;
-    let g_moved = compatibility_of(&n, load, Dual64::from(tension));
-    let g_t = compatibility_slope(case, load.re, tension);
-    let tension = Dual64::new(tension, -g_moved.eps / g_t);
-    let kappa = load / tension;
-    let kappa_l = kappa * n.span;
-    let lambda2 = n.ea * kappa_l * kappa_l / tension;
-    let mut roots = [0.0; MAX_SYM_INDEX];
-    for &j in sym_used {
-        let index = (j as usize).saturating_sub(1).min(MAX_SYM_INDEX - 1);
-        let x = 0.5 * point.inputs.sym_roots[index];
-        let g = irvine_residual(Dual64::from(x), lambda2);
-        roots[index] = -2.0 * g.eps / irvine_slope(x, lambda2.re);
+/// The derivatives of the kernel inputs of one equilibrium of a case, along any
+/// [`Direction`], by the implicit function theorem (see the module documentation): what they
+/// share (the section there, `F_phi`) computed once.
+pub struct InputTangents<'a> {
+    case: &'a Case,
+    point: &'a WindPoint,
+    sym_used: &'a [u32],
+    values: SectionValues,
+    f_phi: f64,
+}
+
+impl<'a> InputTangents<'a> {
+    /// At `point`, an equilibrium of `case`, for the Irvine roots of `sym<j>`, `j` in
+    /// `sym_used`.
+    pub fn at(
+        case: &'a Case,
+        point: &'a WindPoint,
+        sym_used: &'a [u32],
+    ) -> Result<Self, ModelError> {
+        let (wind, phi) = (point.state.wind, point.state.phi);
+        let values = case
+            .section
+            .at_gamma(-phi)
+            .map_err(|source| StateError::Section { wind, source })?;
+        let f_phi = swing_residual_and_slopes(case, wind, phi)?.d_phi;
+        Ok(Self {
+            case,
+            point,
+            sym_used,
+            values,
+            f_phi,
+        })
     }
-    let half = n.dynamic_load(u);
-    let r = n.density * u * n.diameter * 0.25;
-    let [c2th, c2v, c2w, c3th, c3v, c3w] = coefficients_of(&curves, half, r, phi_d);
-    Ok(InputTangent {
-        phi: d_phi,
-        inputs: KernelInputs {
-            span: n.span.eps,
-            mass: n.mass.eps,
-            tension: tension.eps,
-            ea: n.ea.eps,
-            ei: n.ei.eps,
-            gj: n.gj.eps,
-            kappa: kappa.eps,
-            damping: n.damping.eps,
-            aero: AeroCoefficients {
-                c2th: c2th.eps,
-                c2v: c2v.eps,
-                c2w: c2w.eps,
-                c3th: c3th.eps,
-                c3v: c3v.eps,
-                c3w: c3w.eps,
+
+    /// `F_phi` (N/m per rad) at the equilibrium: positive on a statically stable leg.
+    pub fn swing_slope(&self) -> f64 {
+        self.f_phi
+    }
+
+    /// The derivative of the kernel inputs and of the swing along `direction`, per unit.
+    pub fn along(&self, direction: Direction) -> InputTangent {
+        let (case, point, values, f_phi) = (self.case, self.point, &self.values, self.f_phi);
+        let (wind, phi) = (point.state.wind, point.state.phi);
+        let n = CaseNumbers::along(case, direction.parameter());
+        let u = Dual64::new(
+            wind,
+            if direction == Direction::Wind {
+                1.0
+            } else {
+                0.0
             },
-            sym_roots: roots,
-        },
-    })
+        );
+        let alpha_at_fixed_phi = Dual64::new(0.0, n.theta0.eps);
+        let fixed_phi = Dual64::from(phi);
+        let f_moved =
+            swing_residual_of(&n, &Curves::along(values, alpha_at_fixed_phi), u, fixed_phi);
+        let d_phi = -f_moved.eps / f_phi;
+        let phi_d = Dual64::new(phi, d_phi);
+        let curves = Curves::along(values, Dual64::new(0.0, n.theta0.eps - d_phi));
+        let load = in_plane_load_of(&n, &curves, u, phi_d);
+        let tension = point.state.tension;
+        let g_moved = compatibility_of(&n, load, Dual64::from(tension));
+        let g_t = compatibility_slope(case, load.re, tension);
+        let tension = Dual64::new(tension, -g_moved.eps / g_t);
+        let kappa = load / tension;
+        let kappa_l = kappa * n.span;
+        let lambda2 = n.ea * kappa_l * kappa_l / tension;
+        let mut roots = [0.0; MAX_SYM_INDEX];
+        for &j in self.sym_used {
+            let index = (j as usize).saturating_sub(1).min(MAX_SYM_INDEX - 1);
+            let x = 0.5 * point.inputs.sym_roots[index];
+            let g = irvine_residual(Dual64::from(x), lambda2);
+            roots[index] = -2.0 * g.eps / irvine_slope(x, lambda2.re);
+        }
+        let half = n.dynamic_load(u);
+        let r = n.density * u * n.diameter * 0.25;
+        let [c2th, c2v, c2w, c3th, c3v, c3w] = coefficients_of(&curves, half, r, phi_d);
+        InputTangent {
+            phi: d_phi,
+            inputs: KernelInputs {
+                span: n.span.eps,
+                mass: n.mass.eps,
+                tension: tension.eps,
+                ea: n.ea.eps,
+                ei: n.ei.eps,
+                gj: n.gj.eps,
+                kappa: kappa.eps,
+                damping: n.damping.eps,
+                aero: AeroCoefficients {
+                    c2th: c2th.eps,
+                    c2v: c2v.eps,
+                    c2w: c2w.eps,
+                    c3th: c3th.eps,
+                    c3v: c3v.eps,
+                    c3w: c3w.eps,
+                },
+                sym_roots: roots,
+            },
+        }
+    }
 }
 
 /// `dg/dT` of the compatibility residual (docs/model.md §3.3) at `load` (N/m), `tension` (N).
@@ -145,61 +173,114 @@ fn compatibility_slope(case: &Case, load: f64, tension: f64) -> f64 {
 }
 
 /// The kernel inputs `inputs` moved by `h` along `tangent` (every field, the roots included).
-fn moved(inputs: &KernelInputs, tangent: &KernelInputs, h: f64) -> KernelInputs {
+fn moved(
+    inputs: &[f64; KernelInputs::COUNT],
+    tangent: &[f64; KernelInputs::COUNT],
+    h: f64,
+) -> KernelInputs {
     let mut out = *inputs;
-    for field in KernelInputs::FIELDS {
-        for index in 0..field.len.unwrap_or(1) {
-            let (Some(x), Some(t)) = (
-                out.field_mut(field.path, index),
-                tangent.field(field.path, index),
-            ) else {
-                continue;
-            };
-            *x += h * t;
-        }
+    for (x, t) in out.iter_mut().zip(tangent) {
+        *x += h * t;
     }
-    out
+    KernelInputs::from_array(&out)
 }
 
 /// The step of the central difference along `tangent`: every input moves by at most 1e-4 of
-/// itself (with the fourth-order formula of [`state_matrix_tangent`], the truncation error is
+/// itself (with the fourth-order formula of [`matrices_tangent`], the truncation error is
 /// then about 1e-16 and the round-off about 1e-12 of the matrices).
-fn difference_step(inputs: &KernelInputs, tangent: &KernelInputs) -> f64 {
-    let mut largest = 0.0_f64;
-    for field in KernelInputs::FIELDS {
-        for index in 0..field.len.unwrap_or(1) {
-            let (Some(x), Some(t)) = (
-                inputs.field(field.path, index),
-                tangent.field(field.path, index),
-            ) else {
-                continue;
-            };
-            if t != 0.0 {
-                largest = largest.max(t.abs() / x.abs().max(f64::MIN_POSITIVE));
-            }
-        }
-    }
+fn difference_step(
+    inputs: &[f64; KernelInputs::COUNT],
+    tangent: &[f64; KernelInputs::COUNT],
+) -> f64 {
+    let largest = inputs
+        .iter()
+        .zip(tangent)
+        .filter(|(_, t)| **t != 0.0)
+        .map(|(x, t)| t.abs() / x.abs().max(f64::MIN_POSITIVE))
+        .fold(0.0, f64::max);
     if largest > 0.0 { 1e-4 / largest } else { 1.0 }
 }
 
-/// The derivative of the state matrix (docs/model.md §7) along the tangent `tangent` of the
+/// The derivatives of the Galerkin matrices `M, C, K, H` along the tangent `tangent` of the
 /// kernel inputs `inputs`: the fourth-order central difference
-/// `(−A(2h) + 8 A(h) − 8 A(−h) + A(−2h)) / 12h` of `assembler` along it (the kernels are
+/// `(−X(2h) + 8 X(h) − 8 X(−h) + X(−2h)) / 12h` of `assembler` along it (the kernels are
 /// closed forms, smooth in every input).
-pub fn state_matrix_tangent(
+pub fn matrices_tangent(
     assembler: &dyn Assembler,
     inputs: &KernelInputs,
     tangent: &KernelInputs,
-    circulatory: Circulatory,
-) -> Result<DMatrix<f64>, ModelError> {
-    let h = difference_step(inputs, tangent);
-    let mut matrices = Matrices::zeros(0);
-    let mut at = |k: f64| -> Result<DMatrix<f64>, ModelError> {
-        assembler.assemble_into(&moved(inputs, tangent, k * h), &mut matrices)?;
-        Ok(stability::state_matrix(&matrices, circulatory)?)
+) -> Result<Matrices, ModelError> {
+    let (inputs, tangent) = (inputs.to_array(), tangent.to_array());
+    let h = difference_step(&inputs, &tangent);
+    let at = |k: f64| -> Result<Matrices, ModelError> {
+        let mut out = Matrices::zeros(0);
+        assembler.assemble_into(&moved(&inputs, &tangent, k * h), &mut out)?;
+        Ok(out)
     };
     let (a2, a1, b1, b2) = (at(2.0)?, at(1.0)?, at(-1.0)?, at(-2.0)?);
-    Ok((a1 - b1) * (8.0 / (12.0 * h)) - (a2 - b2) * (1.0 / (12.0 * h)))
+    let combine = |x2: &DMatrix<f64>, x1: &DMatrix<f64>, y1: &DMatrix<f64>, y2: &DMatrix<f64>| {
+        (x1 - y1) * (8.0 / (12.0 * h)) - (x2 - y2) * (1.0 / (12.0 * h))
+    };
+    Ok(Matrices {
+        m: combine(&a2.m, &a1.m, &b1.m, &b2.m),
+        c: combine(&a2.c, &a1.c, &b1.c, &b2.c),
+        k: combine(&a2.k, &a1.k, &b1.k, &b2.k),
+        h: combine(&a2.h, &a1.h, &b1.h, &b2.h),
+    })
+}
+
+/// The derivative `dlambda = y^H dA x / (y^H x)` of one eigenvalue of the state matrix
+/// `A = [[0, I], [L]]`, `L = −M⁻¹ [K + H, C]` (docs/model.md §7), for changes of the matrices
+/// themselves, without forming `dA`: `dL = −M⁻¹ (dM L + [dK + dH, dC])` and `L x = lambda x₂`
+/// give `y^H dA x = −w^H (lambda dM x₂ + (dK + dH) x₁ + dC x₂)` with `w = M^(−H) y₂`
+/// (`x = (x₁, x₂)`, `y = (y₁, y₂)` split at the coordinates).
+pub struct EigenvalueChange {
+    lambda: Complex<f64>,
+    x1: DVector<Complex<f64>>,
+    x2: DVector<Complex<f64>>,
+    w: DVector<Complex<f64>>,
+    overlap: Complex<f64>,
+}
+
+impl EigenvalueChange {
+    /// For the eigenpair `pair` of the state matrix with mass matrix `mass`; `None` where
+    /// the eigenvalue is (nearly) defective (`|y^H x| < 1e-8`, both unit vectors) or `M` is
+    /// singular.
+    pub fn new(pair: &Eigenpair, mass: &DMatrix<f64>) -> Option<Self> {
+        let n = mass.nrows();
+        if pair.right.len() != 2 * n {
+            return None;
+        }
+        let overlap = pair.left.dotc(&pair.right);
+        if overlap.norm() < 1e-8 {
+            return None;
+        }
+        let y2 = pair.left.rows(n, n);
+        let lu = mass.transpose().lu();
+        let re = lu.solve(&y2.map(|c| c.re))?;
+        let im = lu.solve(&y2.map(|c| c.im))?;
+        Some(Self {
+            lambda: pair.value,
+            x1: pair.right.rows(0, n).into_owned(),
+            x2: pair.right.rows(n, n).into_owned(),
+            w: re.zip_map(&im, Complex::new),
+            overlap,
+        })
+    }
+
+    /// `dlambda` (1/s per unit) for the changes `d` of `M, C, K, H` (per unit), with `H`
+    /// kept or neglected.
+    pub fn along(&self, d: &Matrices, circulatory: Circulatory) -> Complex<f64> {
+        let complex = |m: &DMatrix<f64>| m.map(|x| Complex::new(x, 0.0));
+        let mut stiffness = complex(&d.k);
+        if circulatory.is_kept() {
+            stiffness += complex(&d.h);
+        }
+        let change = complex(&d.m) * (&self.x2 * self.lambda)
+            + stiffness * &self.x1
+            + complex(&d.c) * &self.x2;
+        -self.w.dotc(&change) / self.overlap
+    }
 }
 
 /// The derivatives of an eigenvalue near `estimate` of the state matrix at `point` along each
@@ -216,16 +297,52 @@ pub fn eigenvalue_derivatives(
     let a = stability::state_matrix(&matrices, circulatory)?;
     let pair = eigenpair(&a, estimate)?;
     let used = crate::path::used_sym_indices(assembler.trial());
+    let tangents = InputTangents::at(case, point, &used)?;
+    let derivatives = pair_derivatives(&tangents, assembler, &pair, circulatory, directions)?;
+    Ok((
+        pair.value,
+        derivatives.into_iter().map(|d| d.lambda).collect(),
+    ))
+}
+
+/// The change of an eigenvalue and of the swing along one direction.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct PairTangent {
+    /// `dlambda` (1/s per unit).
+    pub lambda: Complex<f64>,
+    /// `dphi` (rad per unit).
+    pub phi: f64,
+}
+
+/// The derivatives along each of `directions` of the eigenvalue of `pair`, an eigenpair of
+/// the state matrix at the equilibrium of `tangents`, `dlambda = y^H dA x / (y^H x)`, with
+/// those of the swing.
+pub fn pair_derivatives(
+    tangents: &InputTangents<'_>,
+    assembler: &dyn Assembler,
+    pair: &Eigenpair,
+    circulatory: Circulatory,
+    directions: &[Direction],
+) -> Result<Vec<PairTangent>, ModelError> {
+    let defective = || StabilityError::NoConvergence {
+        what: "derivative of a defective eigenvalue",
+    };
+    let matrices = assembler.assemble(&tangents.point.inputs)?;
+    let change = EigenvalueChange::new(pair, &matrices.m).ok_or_else(defective)?;
     let mut derivatives = Vec::with_capacity(directions.len());
     for &direction in directions {
-        let tangent = input_tangent(case, point, &used, direction)?;
-        let da = state_matrix_tangent(assembler, &point.inputs, &tangent.inputs, circulatory)?;
-        let d = eigenvalue_derivative(&pair, &da).ok_or(StabilityError::NoConvergence {
-            what: "derivative of a defective eigenvalue",
-        })?;
-        derivatives.push(d);
+        let tangent = tangents.along(direction);
+        let d = matrices_tangent(assembler, &tangents.point.inputs, &tangent.inputs)?;
+        let lambda = change.along(&d, circulatory);
+        if !(lambda.re.is_finite() && lambda.im.is_finite()) {
+            return Err(defective().into());
+        }
+        derivatives.push(PairTangent {
+            lambda,
+            phi: tangent.phi,
+        });
     }
-    Ok((pair.value, derivatives))
+    Ok(derivatives)
 }
 
 /// `dU/dp` (m/s per unit of `p`) of a crossing `crossing` of the analysis of `case` by

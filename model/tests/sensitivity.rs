@@ -4,7 +4,7 @@
 //! equilibrium itself (solved afresh at each shifted wind or parameter).
 
 use gallop_model::path::{self, WindPoint};
-use gallop_model::sensitivity::{Direction, input_tangent};
+use gallop_model::sensitivity::{Direction, InputTangents};
 use gallop_model::{Case, KernelInputs, Parameter};
 use std::path::Path;
 
@@ -45,7 +45,9 @@ fn moved(case: &Case, wind: f64, direction: Direction, x: f64) -> WindPoint {
 fn check(case: &Case, wind: f64, direction: Direction) -> usize {
     let used = path::used_sym_indices(&case.trial);
     let at = path::at_wind(case, wind).expect("an equilibrium");
-    let tangent = input_tangent(case, &at, &used, direction).expect("a tangent");
+    let tangent = InputTangents::at(case, &at, &used)
+        .expect("the tangents")
+        .along(direction);
     let h = step(case, wind, direction);
     let points = [2.0, 1.0, -1.0, -2.0].map(|k| moved(case, wind, direction, k * h));
     let difference = |f: &dyn Fn(&WindPoint) -> f64| {

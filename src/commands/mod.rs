@@ -5,6 +5,7 @@ mod analyse;
 mod assemble;
 mod complete;
 mod critical;
+mod map;
 mod state;
 mod study;
 mod sweep;
@@ -50,6 +51,26 @@ pub fn run(cli: Cli) -> Result<()> {
             assembler,
             format,
         } => study::run(&load(&case)?, sag, damping, theta0, assembler, format),
+        Command::Map {
+            case,
+            vary,
+            from,
+            to,
+            points,
+            seeds,
+            assembler,
+            format,
+            out,
+        } => {
+            let request = gallop_model::map::MapRequest {
+                parameter: vary,
+                from,
+                to,
+                points,
+                seeds,
+            };
+            map::run(&load(&case)?, &request, assembler, format, out.as_deref())
+        }
         Command::Analyse {
             cases,
             out,

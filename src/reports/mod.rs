@@ -5,6 +5,7 @@
 pub mod assemble;
 pub mod complete;
 pub mod critical;
+pub mod map;
 pub mod state;
 pub mod study;
 pub mod summary;
