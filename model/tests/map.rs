@@ -166,7 +166,8 @@ fn a_region_inside_the_range_is_one_closed_curve() {
 // Protects fold curves: in a theta0 map of the fold example, the static regain at the second
 // fold of the path is one fold curve from the range's end to where the spectrum there turns
 // unstable (masked); each of its points is a fold of the path (the analysis at that value
-// reports the same fold) and a critical speed of the analysis.
+// reports the same fold, as a change of stability of the same kind) and a critical speed of
+// the analysis.
 #[test]
 fn fold_curves_follow_the_folds_of_the_path() {
     let case = example("fold");

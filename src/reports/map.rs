@@ -275,8 +275,14 @@ impl MapReport {
                 let x = self.from + (self.to - self.from) * (i as f64 + 0.5) / COLUMNS as f64;
                 let mut crossings: Vec<(f64, CrossingKind)> = Vec::new();
                 for curve in curves {
-                    for pair in curve.points.windows(2) {
-                        let (p, q) = (pair[0], pair[1]);
+                    let closing = match (curve.points.first(), curve.points.last()) {
+                        (Some(&first), Some(&last)) if curve.ends == ["closed"; 2] => {
+                            Some([last, first])
+                        }
+                        _ => None,
+                    };
+                    let pairs = curve.points.windows(2).map(|w| [w[0], w[1]]).chain(closing);
+                    for [p, q] in pairs {
                         if (p.value - x) * (q.value - x) <= 0.0 && p.value != q.value {
                             let t = (x - p.value) / (q.value - p.value);
                             crossings.push((p.wind + t * (q.wind - p.wind), p.kind));

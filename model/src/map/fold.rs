@@ -118,9 +118,10 @@ impl Problem for FoldProblem<'_> {
         let a_matrix = stability::state_matrix(&matrices, setting.circulatory)?;
         let spectrum = eigenvalues_of(&a_matrix)?;
         // At a fold `U(phi)` has an extremum along the path, which runs from `phi = 0`
-        // outwards: a largest `U` (F_phi falls through 0, `h_phi phi < 0`... the stable leg
-        // before it ends) is where stability is lost as the wind rises, a smallest where it
-        // is regained.
+        // outwards; there `d²U/dphi² = −F_phiphi / F_U` with `F_U` of the sign of `−phi`, and
+        // `h_phi = F_phiphi / (m g)` since `dU/dphi = 0`. A largest `U` (`h_phi phi < 0`) ends
+        // a statically stable leg: stability is lost there as the wind rises; a smallest `U`
+        // ends an unstable one: it is regained.
         let kind = if h_phi * phi < 0.0 {
             CrossingKind::Loses
         } else {
