@@ -31,7 +31,7 @@ pub enum RowsFormat {
     /// A readable table.
     #[default]
     Table,
-    /// One JSON document on stdout: an array of rows (numbers at full double precision).
+    /// One JSON document on stdout (numbers at full double precision).
     Json,
     /// Comma-separated values, one line per row.
     Csv,
@@ -43,7 +43,7 @@ pub enum Command {
     /// The reference state at one wind speed: swing, tension, curvature, Irvine's parameter,
     /// trial-function frequencies and Appendix B coefficients.
     State {
-        /// The case file (TOML, docs/cli.md).
+        /// The case file (TOML, docs/case-files.md).
         case: PathBuf,
         /// Wind speed U (m/s).
         #[arg(long, allow_negative_numbers = true)]

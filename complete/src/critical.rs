@@ -195,7 +195,7 @@ pub fn critical_speed(
     })
 }
 
-/// The first Galerkin critical point of kind `loses` of `case` on its wind grid, with
+/// The first Galerkin loss of stability by a Hopf bifurcation of `case` on its wind grid, with
 /// `assembler` and `H` kept or neglected (docs/model.md §7): the point a complete-model
 /// computation continues. `None` when stability is never lost on the grid.
 pub fn galerkin_critical(
@@ -205,7 +205,7 @@ pub fn galerkin_critical(
 ) -> Result<Option<HopfPoint>, CompleteError> {
     let analysis =
         CaseAnalysis::new(case, assembler).and_then(|a| a.analyse(circulatory, &|| {}))?;
-    Ok(analysis.first_loss().cloned())
+    Ok(analysis.first_hopf_loss().cloned())
 }
 
 /// Checks the Galerkin point and the options.

@@ -203,19 +203,19 @@ impl CompleteStudy {
                 Setting::Default,
                 j1.value,
                 Circulatory::Kept,
-                with.first_loss(),
+                with.first_hopf_loss(),
             ),
             (
                 Setting::QuasiStatic,
                 QUASI_STATIC_FACTOR * j1.value,
                 Circulatory::Kept,
-                with.first_loss(),
+                with.first_hopf_loss(),
             ),
             (
                 Setting::NoCirculatory,
                 j1.value,
                 Circulatory::Neglected,
-                without.first_loss(),
+                without.first_hopf_loss(),
             ),
         ];
         let runs: Vec<Run> = jobs

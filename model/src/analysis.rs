@@ -70,6 +70,15 @@ impl Analysis {
         self.critical.iter().find(|c| c.kind == CrossingKind::Loses)
     }
 
+    /// The first point, in path order, where the equilibrium loses stability by a Hopf
+    /// bifurcation (a complex pair: galloping starts), if any: what the complete model
+    /// continues, since a static loss at a fold has no oscillation to follow.
+    pub fn first_hopf_loss(&self) -> Option<&HopfPoint> {
+        self.critical
+            .iter()
+            .find(|c| c.kind == CrossingKind::Loses && c.bifurcation == Bifurcation::Hopf)
+    }
+
     /// The first point after [`Self::first_loss`] (in path order) where stability is
     /// regained, if any.
     pub fn first_regain(&self) -> Option<&HopfPoint> {

@@ -66,8 +66,10 @@ pub struct Corrector {
     /// Converged when the Newton update is below `step_tolerance · (1 + max(|a|, |b|))`.
     pub step_tolerance: f64,
     /// Converged also when the next update that Newton's quadratic convergence predicts,
-    /// `|Δ_k|² / |Δ_(k−1)|`, is below that (saves the last iteration where a residual is
-    /// costly).
+    /// `|Δ_k|² / |Δ_(k−1)|` (`|Δ_1|²` after the first), is below that and the residual at
+    /// the point then confirms it: `|G| ≤ step_tolerance · |∇G|`, a distance to the curve
+    /// below the tolerance to first order (saves the last iteration where a residual is
+    /// costly and the predictor is good).
     pub predict_last_update: bool,
 }
 
@@ -127,12 +129,15 @@ pub fn correct_on_line<E>(
         b += db;
         let update = da.abs().max(db.abs());
         let tolerance = corrector.step_tolerance * (1.0 + a.abs().max(b.abs()));
-        let predicted = update * update / previous_update;
+        let predicted = update * update / previous_update.min(1.0);
         previous_update = update;
-        if update <= tolerance
-            || (corrector.predict_last_update && iteration > 1 && predicted <= tolerance)
-        {
-            let [_, end_a, end_b] = residual(a, b, Need::Value).map_err(StepFailure::Failed)?;
+        let predicted_done = corrector.predict_last_update && predicted <= tolerance;
+        if update <= tolerance || predicted_done {
+            let [end, end_a, end_b] = residual(a, b, Need::Value).map_err(StepFailure::Failed)?;
+            if update > tolerance && end.abs() > tolerance * g_a.hypot(g_b) {
+                // The prediction was too hopeful: iterate on from here.
+                continue;
+            }
             let (g_a, g_b) = if end_a.is_finite() && end_b.is_finite() {
                 (end_a, end_b)
             } else {

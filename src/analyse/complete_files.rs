@@ -39,7 +39,7 @@ pub fn add_files(
     if let Some(c) = study.runs[0].ok() {
         add_critical_mode_plots(files, c)?;
     }
-    let sweep = PolarInertiaSweep::compute(case, &study, with.first_loss())?;
+    let sweep = PolarInertiaSweep::compute(case, &study, with.first_hopf_loss())?;
     files.add("complete_polar_inertia.csv", sweep_csv(&sweep)?);
     files.add("complete_critical_vs_j1.svg", sweep_plot(&sweep).to_svg()?);
     Ok(summary(&report, &sweep))

@@ -70,14 +70,14 @@ pub struct CaseFolder {
 }
 
 /// The analysis of `case` with and without `H`, with a progress bar on a terminal.
-fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<(Analysis, Analysis)> {
+pub fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<[Analysis; 2]> {
     let run = |circulatory| -> Result<Analysis> {
         let bar = progress::bar(analysis.winds().len() as u64, progress::label(circulatory));
         let result = analysis.analyse(circulatory, &|| bar.inc(1));
         bar.finish_and_clear();
         Ok(result?)
     };
-    Ok((run(Circulatory::Kept)?, run(Circulatory::Neglected)?))
+    Ok([run(Circulatory::Kept)?, run(Circulatory::Neglected)?])
 }
 
 /// Every file of the analysis of one case.
@@ -89,7 +89,7 @@ pub fn case_folder(
     let chosen = assemblers::choose(&case.trial, asked)?;
     notes.extend(chosen.note.clone());
     let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
-    let (with, without) = analyse_both(&analysis)?;
+    let [with, without] = analyse_both(&analysis)?;
     let path = analysis.path();
     let (points, matrices): (Vec<&WindPoint>, Vec<&Matrices>) = path.grid().unzip();
     let mut critical = CriticalReport::new(case, chosen.kind, &with, &without);

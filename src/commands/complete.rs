@@ -1,9 +1,10 @@
 //! `gallop complete CASE [--wind U] [--load B3]` (docs/cli.md, docs/model.md §8): the complete
 //! model against the reduced one, the Galerkin side from the case's stability analysis.
 
-use super::{checked_wind, critical::analyse_both, note};
+use super::{checked_wind, note};
 use crate::cli::Format;
 use anyhow::Result;
+use gallop::analyse::analyse_both;
 use gallop::assemblers;
 use gallop::output::{emit, json_text};
 use gallop::reports::complete::CompleteReport;

@@ -4,13 +4,12 @@
 use super::note;
 use crate::cli::Format;
 use anyhow::Result;
+use gallop::analyse::analyse_both;
 use gallop::assemblers::{self, AssemblerKind};
 use gallop::output::{emit, json_text};
-use gallop::progress;
 use gallop::reports::critical::CriticalReport;
 use gallop_model::Case;
-use gallop_model::analysis::{Analysis, CaseAnalysis};
-use gallop_model::stability::Circulatory;
+use gallop_model::analysis::CaseAnalysis;
 
 /// Prints the critical speeds of `case`, with their sensitivities when asked for.
 pub fn run(
@@ -33,15 +32,4 @@ pub fn run(
         Format::Json => emit(&json_text(&report)?),
         Format::Table => emit(&report.table()),
     }
-}
-
-/// The analyses with and without `H`, each with a progress bar on a terminal.
-pub fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<[Analysis; 2]> {
-    let run = |circulatory| -> Result<Analysis> {
-        let bar = progress::bar(analysis.winds().len() as u64, progress::label(circulatory));
-        let result = analysis.analyse(circulatory, &|| bar.inc(1));
-        bar.finish_and_clear();
-        Ok(result?)
-    };
-    Ok([run(Circulatory::Kept)?, run(Circulatory::Neglected)?])
 }

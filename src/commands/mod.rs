@@ -11,7 +11,7 @@ mod study;
 mod sweep;
 
 use crate::cli::{Cli, Command};
-use anyhow::{Context, Result};
+use anyhow::Result;
 use gallop_model::Case;
 use std::path::Path;
 
@@ -84,7 +84,7 @@ pub fn run(cli: Cli) -> Result<()> {
 
 /// Reads and validates a case file.
 fn load(path: &Path) -> Result<Case> {
-    Case::from_path(path).with_context(|| format!("case file {}", path.display()))
+    Ok(Case::from_path(path)?)
 }
 
 /// A wind speed given on the command line: finite and ≥ 0.

@@ -14,9 +14,9 @@ use std::marker::PhantomData;
 use std::path::Path;
 
 /// The case written in `text`, each table checked (the rules across tables are the caller's);
-/// `base_dir` resolves a section table's path and `label` names the source in messages.
-pub(super) fn parse(text: &str, base_dir: &Path, label: &str) -> Result<Case, CaseError> {
-    let raw: RawCase = toml::from_str(text).map_err(|e| syntax_error(&e, text, label))?;
+/// `base_dir` resolves a section table's path.
+pub(super) fn parse(text: &str, base_dir: &Path) -> Result<Case, CaseError> {
+    let raw: RawCase = toml::from_str(text).map_err(|e| syntax_error(&e, text))?;
     let cable = raw.cable.into_cable();
     cable.validate()?;
     let air = raw.air.unwrap_or_default().into_air();
@@ -37,7 +37,7 @@ pub(super) fn parse(text: &str, base_dir: &Path, label: &str) -> Result<Case, Ca
 
 /// A TOML or schema error as one sentence: the source, the line, the enclosing table (when
 /// the error is inside one) and the parser's message, which names the field.
-fn syntax_error(error: &toml::de::Error, text: &str, label: &str) -> CaseError {
+fn syntax_error(error: &toml::de::Error, text: &str) -> CaseError {
     let message = error.message().trim().replace('\n', " ");
     let message = match error.span() {
         Some(span) if text.is_char_boundary(span.start) => {
@@ -50,10 +50,7 @@ fn syntax_error(error: &toml::de::Error, text: &str, label: &str) -> CaseError {
         }
         _ => message,
     };
-    CaseError::Syntax {
-        path: label.to_string(),
-        message,
-    }
+    CaseError::Syntax { message }
 }
 
 /// The name of the last well-formed `[table]` header on or before the line holding byte

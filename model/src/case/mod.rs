@@ -145,12 +145,18 @@ pub enum CaseError {
         message: String,
     },
     /// The TOML is malformed or has an unknown or missing field.
-    #[error("case file {path}: {message}")]
+    #[error("{message}")]
     Syntax {
-        /// The file.
-        path: String,
-        /// The parser's message, naming the field.
+        /// The parser's message, naming the line, the table and the field.
         message: String,
+    },
+    /// An error of the case file `path` (its text, or a value in it).
+    #[error("case file {path}: {error}")]
+    InFile {
+        /// The file, as given.
+        path: String,
+        /// What is wrong in it (part of this message, so not a separate source).
+        error: Box<CaseError>,
     },
     /// A field has an invalid value (its dotted name, e.g. `cable.mass`, the value and the
     /// rule).
@@ -249,8 +255,12 @@ impl Case {
     /// Parses and validates case-file text (docs/cli.md); `base_dir` resolves a section table's
     /// path and `label` names the source in messages. The returned case has `path = None`.
     pub fn from_toml_str(text: &str, base_dir: &Path, label: &str) -> Result<Case, CaseError> {
-        let case = file::parse(text, base_dir, label)?;
-        case.validate_across_tables()?;
+        let in_file = |error: CaseError| CaseError::InFile {
+            path: label.to_string(),
+            error: Box::new(error),
+        };
+        let case = file::parse(text, base_dir).map_err(in_file)?;
+        case.validate_across_tables().map_err(in_file)?;
         Ok(case)
     }
 

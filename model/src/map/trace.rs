@@ -197,6 +197,7 @@ fn trace_one_way<P: Problem>(
     let max_step = setting.max_step();
     let mut h = max_step;
     let mut current = first;
+    let mut bend: Option<[f64; 2]> = None;
     let mut points = Vec::new();
     let mut residual = |a: f64, b: f64, need: Need| problem.residual(a, b, need);
     for _ in 0..STEPS_PER_POINT * setting.request.points.max(2) {
@@ -204,7 +205,17 @@ fn trace_one_way<P: Problem>(
             return Ok((points, CurveEnd::Lost));
         }
         problem.settle(&current.state);
-        let (next, iterations) = match arclength::correct(&mut residual, &current.p, h, CORRECTOR) {
+        // The predictor along the tangent, bent by the curvature of the last step
+        // (`x + h t + ½ h² dt/ds`): its error is then of third order in the step, so that one
+        // Newton iteration usually reaches the curve.
+        let [ka, kb] = bend.unwrap_or([0.0; 2]);
+        let guess = [
+            current.p.a + h * current.p.t[0] + 0.5 * h * h * ka,
+            current.p.b + h * current.p.t[1] + 0.5 * h * h * kb,
+        ];
+        let corrected =
+            arclength::correct_on_line(&mut residual, guess, current.p.t, current.p.t, CORRECTOR);
+        let (next, iterations) = match corrected {
             Ok(ok) => ok,
             Err(_) => {
                 h *= 0.5;
@@ -302,6 +313,13 @@ fn trace_one_way<P: Problem>(
             }
         }
         points.push(next);
+        let length = current.p.distance(&next.p);
+        bend = (length > 0.0).then(|| {
+            [
+                (next.p.t[0] - current.p.t[0]) / length,
+                (next.p.t[1] - current.p.t[1]) / length,
+            ]
+        });
         current = next;
         if iterations <= 3 {
             h = (h * 1.5).min(max_step);
