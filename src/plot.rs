@@ -64,6 +64,52 @@ pub struct Plot {
     pub zero_line: bool,
 }
 
+/// The frame of a plot: caption, axes with their labels and the mesh, in the style every
+/// picture of gallop shares.
+struct Axes<'a> {
+    title: &'a str,
+    x_label: &'a str,
+    y_label: &'a str,
+    x: (f64, f64),
+    y: (f64, f64),
+    /// Width of the y-axis label area (pixels).
+    y_label_area: u32,
+}
+
+impl Axes<'_> {
+    /// The chart on `root`, its mesh drawn.
+    fn draw_on<'a, 'b>(
+        &self,
+        root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
+    ) -> Result<
+        ChartContext<
+            'a,
+            SVGBackend<'b>,
+            Cartesian2d<
+                plotters::coord::types::RangedCoordf64,
+                plotters::coord::types::RangedCoordf64,
+            >,
+        >,
+    > {
+        let fail = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", self.title);
+        let mut chart = ChartBuilder::on(root)
+            .caption(self.title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(self.y_label_area)
+            .build_cartesian_2d(self.x.0..self.x.1, self.y.0..self.y.1)
+            .map_err(|e| fail(&e))?;
+        chart
+            .configure_mesh()
+            .x_desc(self.x_label)
+            .y_desc(self.y_label)
+            .label_style(("sans-serif", 13))
+            .draw()
+            .map_err(|e| fail(&e))?;
+        Ok(chart)
+    }
+}
+
 /// Radius of the circles of [`Stroke::Dots`] (pixels).
 const DOT_RADIUS: u32 = 3;
 
@@ -118,20 +164,15 @@ impl Plot {
             root.fill(&WHITE)
                 .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
             let ((x0, x1), (y0, y1)) = bounds(&self.series, self.zero_line);
-            let mut chart = ChartBuilder::on(&root)
-                .caption(&self.title, ("sans-serif", 20))
-                .margin(12)
-                .x_label_area_size(40)
-                .y_label_area_size(70)
-                .build_cartesian_2d(x0..x1, y0..y1)
-                .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
-            chart
-                .configure_mesh()
-                .x_desc(self.x_label.as_str())
-                .y_desc(self.y_label.as_str())
-                .label_style(("sans-serif", 13))
-                .draw()
-                .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+            let axes = Axes {
+                title: &self.title,
+                x_label: &self.x_label,
+                y_label: &self.y_label,
+                x: (x0, x1),
+                y: (y0, y1),
+                y_label_area: 70,
+            };
+            let mut chart = axes.draw_on(&root)?;
             if self.zero_line {
                 chart
                     .draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.mix(0.4)))
@@ -243,21 +284,15 @@ impl MapPlot {
             let root = SVGBackend::with_string(&mut svg, (800, 560)).into_drawing_area();
             root.fill(&WHITE).map_err(|e| fail(&e))?;
             let (x0, x1) = self.x_range;
-            let (y0, y1) = self.y_range;
-            let mut chart = ChartBuilder::on(&root)
-                .caption(&self.title, ("sans-serif", 20))
-                .margin(12)
-                .x_label_area_size(40)
-                .y_label_area_size(60)
-                .build_cartesian_2d(x0..x1, y0..y1)
-                .map_err(|e| fail(&e))?;
-            chart
-                .configure_mesh()
-                .x_desc(self.x_label.as_str())
-                .y_desc(self.y_label.as_str())
-                .label_style(("sans-serif", 13))
-                .draw()
-                .map_err(|e| fail(&e))?;
+            let axes = Axes {
+                title: &self.title,
+                x_label: &self.x_label,
+                y_label: &self.y_label,
+                x: self.x_range,
+                y: self.y_range,
+                y_label_area: 60,
+            };
+            let mut chart = axes.draw_on(&root)?;
             for shade in &self.shades {
                 let color = map_color(shade.with_circulatory).mix(0.18);
                 let width = if shade.columns.len() > 1 {
