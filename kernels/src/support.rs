@@ -3,7 +3,7 @@
 //! Hand-written and tested; no dependencies. Every closed-form integral of a generated kernel
 //! goes through these functions, so the kernels never evaluate `sin(x)/x`, `(1 − cos x)/x` or
 //! `(e^y − 1)/y` naively near their removable singularities. The central family is
-//! `E_p(y) = ∫_0^1 t^p e^{y t} dt` (DESIGN.md, "One way the exact integrals can work"), entire in
+//! `E_p(y) = ∫_0^1 t^p e^{y t} dt` (docs/generator.md, *Stability*), entire in
 //! `y`, evaluated at complex `y` with `Re y ≤ 0` by the kernels (bounded by `1/(p + 1)` there).
 //!
 //! No fast-math: each branch is a plain sequence of IEEE operations.
@@ -234,7 +234,7 @@ fn complex_exp_parts(ea: f64, ea_m1: f64, sin_half: f64, cos_half: f64) -> (C64,
     )
 }
 
-/// `E_p(y) = ∫_0^1 t^p e^{y t} dt` for complex `y = re + i im` (DESIGN.md): the closed form
+/// `E_p(y) = ∫_0^1 t^p e^{y t} dt` for complex `y = re + i im` (docs/generator.md, *Stability*): the closed form
 /// of every generated integral of `x^p e^{z x}` over the span, from `e^{re}`, `e^{re} − 1`,
 /// `sin(im/2)` and `cos(im/2)` computed by the caller (no libm call).
 ///

@@ -1,9 +1,11 @@
 //! `gallop-model`: the physics of docs/model.md §1–7.
 //!
-//! The data flow is one-directional (DESIGN.md):
+//! The data flow is one-directional:
 //! case file → [`case::Case`] → reference state ([`state`], [`continuation`]) →
 //! Appendix B coefficients ([`aero`]) → [`KernelInputs`] ([`inputs`]) → an [`Assembler`]
-//! ([`assembler`]) → matrices `M, C, K, H` → [`stability`].
+//! ([`assembler`]) → matrices `M, C, K, H` → [`stability`]; [`analysis`] runs it along the
+//! path of a case, [`sensitivity`] differentiates its crossings in the case's parameters, and
+//! [`map`] continues them in one parameter.
 
 pub mod aero;
 pub mod analysis;

@@ -125,16 +125,7 @@ impl Lowerer<'_> {
                 format!("`{name}[…]` takes one entry index (`i` or `j`)"),
             ));
         };
-        let which = if *var == ctx.rule.row.0 {
-            ctx.row
-        } else if *var == ctx.rule.col.0 {
-            ctx.col
-        } else {
-            return Err(Diagnostic::at(
-                var.span(),
-                format!("`{var}` is not an index of this entry"),
-            ));
-        };
+        let which = entry_index(ctx, var)?;
         let trial = ctx.spec.functions[which].clone();
         let fields = self.fields(&trial)?;
         fields.get(&name).cloned().ok_or_else(|| {
@@ -167,16 +158,7 @@ impl Lowerer<'_> {
                     "a matrix index must be an entry variable",
                 ));
             };
-            *slot = if *var == ctx.rule.row.0 {
-                ctx.row
-            } else if *var == ctx.rule.col.0 {
-                ctx.col
-            } else {
-                return Err(Diagnostic::at(
-                    var.span(),
-                    format!("`{var}` is not an index of this entry"),
-                ));
-            };
+            *slot = entry_index(ctx, var)?;
         }
         let p = &ctx.entries[mi][idx[0]][idx[1]];
         if p.is_zero() {
@@ -202,4 +184,19 @@ pub(super) fn param_atom(atoms: &mut Atoms, p: &ParamDecl, index: Option<(i128, 
         source,
         positive: p.positive,
     }))
+}
+
+/// The trial-function index that the entry variable `var` (the rule's row or column
+/// variable) stands for in the entry `ctx` is lowering.
+fn entry_index(ctx: &EntryCtx, var: &Ident) -> Result<usize, Diagnostic> {
+    if *var == ctx.rule.row.0 {
+        Ok(ctx.row)
+    } else if *var == ctx.rule.col.0 {
+        Ok(ctx.col)
+    } else {
+        Err(Diagnostic::at(
+            var.span(),
+            format!("`{var}` is not an index of this entry"),
+        ))
+    }
 }
