@@ -202,31 +202,36 @@ fn difference_step(
 }
 
 /// The derivatives of the Galerkin matrices `M, C, K, H` along the tangent `tangent` of the
-/// kernel inputs `inputs`: the fourth-order central difference
+/// kernel inputs `inputs`, written into `out`: the fourth-order central difference
 /// `(−X(2h) + 8 X(h) − 8 X(−h) + X(−2h)) / 12h` of `assembler` along it (the kernels are
-/// closed forms, smooth in every input).
+/// closed forms, smooth in every input); `scratch` holds the four assemblies.
 pub fn matrices_tangent(
     assembler: &dyn Assembler,
     inputs: &KernelInputs,
     tangent: &KernelInputs,
-) -> Result<Matrices, ModelError> {
+    scratch: &mut [Matrices; 4],
+    out: &mut Matrices,
+) -> Result<(), ModelError> {
     let (inputs, tangent) = (inputs.to_array(), tangent.to_array());
     let h = difference_step(&inputs, &tangent);
-    let at = |k: f64| -> Result<Matrices, ModelError> {
-        let mut out = Matrices::zeros(0);
-        assembler.assemble_into(&moved(&inputs, &tangent, k * h), &mut out)?;
-        Ok(out)
-    };
-    let (a2, a1, b1, b2) = (at(2.0)?, at(1.0)?, at(-1.0)?, at(-2.0)?);
-    let combine = |x2: &DMatrix<f64>, x1: &DMatrix<f64>, y1: &DMatrix<f64>, y2: &DMatrix<f64>| {
-        (x1 - y1) * (8.0 / (12.0 * h)) - (x2 - y2) * (1.0 / (12.0 * h))
-    };
-    Ok(Matrices {
-        m: combine(&a2.m, &a1.m, &b1.m, &b2.m),
-        c: combine(&a2.c, &a1.c, &b1.c, &b2.c),
-        k: combine(&a2.k, &a1.k, &b1.k, &b2.k),
-        h: combine(&a2.h, &a1.h, &b1.h, &b2.h),
-    })
+    for (k, buffer) in [2.0, 1.0, -1.0, -2.0].into_iter().zip(scratch.iter_mut()) {
+        assembler.assemble_into(&moved(&inputs, &tangent, k * h), buffer)?;
+    }
+    let n = scratch[0].dim();
+    out.ensure_size(n);
+    let [a2, a1, b1, b2] = &*scratch;
+    let (near, far) = (8.0 / (12.0 * h), 1.0 / (12.0 * h));
+    for (o, x2, x1, y1, y2) in [
+        (&mut out.m, &a2.m, &a1.m, &b1.m, &b2.m),
+        (&mut out.c, &a2.c, &a1.c, &b1.c, &b2.c),
+        (&mut out.k, &a2.k, &a1.k, &b1.k, &b2.k),
+        (&mut out.h, &a2.h, &a1.h, &b1.h, &b2.h),
+    ] {
+        for i in 0..n * n {
+            o[i] = (x1[i] - y1[i]) * near - (x2[i] - y2[i]) * far;
+        }
+    }
+    Ok(())
 }
 
 /// The derivative `dlambda = y^H dA x / (y^H x)` of one eigenvalue of the state matrix
@@ -271,15 +276,23 @@ impl EigenvalueChange {
     /// `dlambda` (1/s per unit) for the changes `d` of `M, C, K, H` (per unit), with `H`
     /// kept or neglected.
     pub fn along(&self, d: &Matrices, circulatory: Circulatory) -> Complex<f64> {
-        let complex = |m: &DMatrix<f64>| m.map(|x| Complex::new(x, 0.0));
-        let mut stiffness = complex(&d.k);
-        if circulatory.is_kept() {
-            stiffness += complex(&d.h);
+        let n = self.x1.len();
+        let kept = circulatory.is_kept();
+        let mut product = Complex::new(0.0, 0.0);
+        for i in 0..n {
+            let mut change = Complex::new(0.0, 0.0);
+            for j in 0..n {
+                let stiffness = if kept {
+                    d.k[(i, j)] + d.h[(i, j)]
+                } else {
+                    d.k[(i, j)]
+                };
+                change +=
+                    self.x2[j] * (self.lambda * d.m[(i, j)] + d.c[(i, j)]) + self.x1[j] * stiffness;
+            }
+            product += self.w[i].conj() * change;
         }
-        let change = complex(&d.m) * (&self.x2 * self.lambda)
-            + stiffness * &self.x1
-            + complex(&d.c) * &self.x2;
-        -self.w.dotc(&change) / self.overlap
+        -product / self.overlap
     }
 }
 
@@ -298,7 +311,14 @@ pub fn eigenvalue_derivatives(
     let pair = eigenpair(&a, estimate)?;
     let used = crate::path::used_sym_indices(assembler.trial());
     let tangents = InputTangents::at(case, point, &used)?;
-    let derivatives = pair_derivatives(&tangents, assembler, &pair, circulatory, directions)?;
+    let derivatives = pair_derivatives(
+        &tangents,
+        assembler,
+        &matrices.m,
+        &pair,
+        circulatory,
+        directions,
+    )?;
     Ok((
         pair.value,
         derivatives.into_iter().map(|d| d.lambda).collect(),
@@ -315,11 +335,12 @@ pub struct PairTangent {
 }
 
 /// The derivatives along each of `directions` of the eigenvalue of `pair`, an eigenpair of
-/// the state matrix at the equilibrium of `tangents`, `dlambda = y^H dA x / (y^H x)`, with
-/// those of the swing.
+/// the state matrix at the equilibrium of `tangents` (whose mass matrix is `mass`),
+/// `dlambda = y^H dA x / (y^H x)`, with those of the swing.
 pub fn pair_derivatives(
     tangents: &InputTangents<'_>,
     assembler: &dyn Assembler,
+    mass: &DMatrix<f64>,
     pair: &Eigenpair,
     circulatory: Circulatory,
     directions: &[Direction],
@@ -327,12 +348,14 @@ pub fn pair_derivatives(
     let defective = || StabilityError::NoConvergence {
         what: "derivative of a defective eigenvalue",
     };
-    let matrices = assembler.assemble(&tangents.point.inputs)?;
-    let change = EigenvalueChange::new(pair, &matrices.m).ok_or_else(defective)?;
+    let change = EigenvalueChange::new(pair, mass).ok_or_else(defective)?;
+    let mut scratch: [Matrices; 4] = std::array::from_fn(|_| Matrices::zeros(0));
+    let mut d = Matrices::zeros(0);
     let mut derivatives = Vec::with_capacity(directions.len());
     for &direction in directions {
         let tangent = tangents.along(direction);
-        let d = matrices_tangent(assembler, &tangents.point.inputs, &tangent.inputs)?;
+        let point = &tangents.point.inputs;
+        matrices_tangent(assembler, point, &tangent.inputs, &mut scratch, &mut d)?;
         let lambda = change.along(&d, circulatory);
         if !(lambda.re.is_finite() && lambda.im.is_finite()) {
             return Err(defective().into());

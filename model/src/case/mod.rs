@@ -305,6 +305,17 @@ impl Case {
         case.validate()?;
         Ok(case)
     }
+
+    /// Sets `parameter` to `value` in place, validated as [`Case::replace`] does; on an error
+    /// the case is left as it was (for a caller that varies one parameter many times).
+    pub fn set(&mut self, parameter: Parameter, value: f64) -> Result<(), CaseError> {
+        let before = (self.cable.clone(), self.air, self.section.theta0);
+        let result = parameter.set(self, value).and_then(|()| self.validate());
+        if result.is_err() {
+            (self.cable, self.air, self.section.theta0) = before;
+        }
+        result
+    }
 }
 
 impl Cable {

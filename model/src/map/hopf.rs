@@ -40,6 +40,8 @@ pub(super) struct Carried {
 pub(super) struct HopfProblem<'a> {
     setting: &'a Setting<'a>,
     used: Vec<u32>,
+    /// The case at the value of the last evaluation.
+    variant: RefCell<Case>,
     carried: RefCell<Carried>,
     last: RefCell<Option<(Found, Carried)>>,
 }
@@ -49,6 +51,7 @@ impl<'a> HopfProblem<'a> {
         Self {
             setting,
             used: path::used_sym_indices(setting.assembler.trial()),
+            variant: RefCell::new(setting.case.clone()),
             carried: RefCell::new(Carried {
                 value: 0.0,
                 wind: 0.0,
@@ -131,11 +134,13 @@ impl Problem for HopfProblem<'_> {
         if wind.is_nan() || wind < 0.0 {
             return Err(StateError::BadWind { wind }.into());
         }
-        let case = setting.case.replace(&[(request.parameter, value)])?;
+        let mut variant = self.variant.borrow_mut();
+        variant.set(request.parameter, value)?;
+        let case = &*variant;
         let c = *self.carried.borrow();
         let (dp, du) = (value - c.value, wind - c.wind);
         let guess = c.phi + c.d_phi[0] * dp + c.d_phi[1] * du;
-        let point = self.equilibrium(&case, wind, guess, &c.roots)?;
+        let point = self.equilibrium(case, wind, guess, &c.roots)?;
         let matrices = setting.assembler.assemble(&point.inputs)?;
         let a_matrix = stability::state_matrix(&matrices, setting.circulatory)?;
         let spectrum = eigenvalues_of(&a_matrix)?;
@@ -150,10 +155,11 @@ impl Problem for HopfProblem<'_> {
             Need::Gradient => {
                 let pair = eigenpair(&a_matrix, chosen)?;
                 let directions = [Direction::Parameter(request.parameter), Direction::Wind];
-                let tangents = InputTangents::at(&case, &point, &self.used)?;
+                let tangents = InputTangents::at(case, &point, &self.used)?;
                 let d = pair_derivatives(
                     &tangents,
                     setting.assembler,
+                    &matrices.m,
                     &pair,
                     setting.circulatory,
                     &directions,
@@ -169,7 +175,7 @@ impl Problem for HopfProblem<'_> {
                 chosen,
                 c.d_phi,
                 c.d_lambda,
-                swing_residual(&case, wind, point.state.phi)?.1,
+                swing_residual(case, wind, point.state.phi)?.1,
             ),
         };
         // Below 0 where this is a change of stability of the case: the leg statically

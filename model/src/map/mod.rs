@@ -40,6 +40,7 @@ use crate::case::{Case, Parameter};
 use crate::error::ModelError;
 use crate::stability::{Bifurcation, Circulatory, CrossingKind};
 use crate::validate::InvalidValue;
+use rayon::prelude::*;
 
 /// What to map: `parameter` from `from` to `to` (units of the case file).
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -220,10 +221,11 @@ struct SeedCrossing {
 }
 
 /// The map of `request` for `case`, with `assembler` (docs/model.md §7, *Maps*; the method in
-/// the module documentation).
+/// the module documentation). The seed analyses run in parallel, and so do the curves with
+/// `H` kept and neglected (rayon).
 pub fn map(
     case: &Case,
-    assembler: &dyn Assembler,
+    assembler: &(dyn Assembler + Sync),
     request: &MapRequest,
 ) -> Result<Map, ModelError> {
     request.validate(case)?;
@@ -233,37 +235,36 @@ pub fn map(
         (Some(&lo), Some(&hi)) => (lo, hi),
         _ => (case.wind.from, case.wind.to),
     };
+    let seeded = values
+        .par_iter()
+        .enumerate()
+        .map(|(k, &value)| seed(case, assembler, request.parameter, k, value))
+        .collect::<Result<Vec<_>, ModelError>>()?;
     let mut seeds = Vec::with_capacity(values.len());
     let mut crossings: [Vec<SeedCrossing>; 2] = [Vec::new(), Vec::new()];
-    for (k, &value) in values.iter().enumerate() {
-        let variant = case.replace(&[(request.parameter, value)])?;
-        let analysis = CaseAnalysis::new(&variant, assembler)?;
-        let mut seed = Seed {
-            value,
-            stable_at_start: [false; 2],
-            crossings: [0; 2],
-        };
-        for (c, circulatory) in Circulatory::BOTH.into_iter().enumerate() {
-            let a = analysis.analyse(circulatory, &|| {})?;
-            seed.stable_at_start[c] = a.sweep.first().is_some_and(|p| p.spectrum.max_re < 0.0);
-            seed.crossings[c] = a.critical.len();
-            crossings[c].extend(seed_crossings(&analysis, &a, k));
-        }
-        seeds.push(seed);
+    for (s, [with, without]) in seeded {
+        seeds.push(s);
+        crossings[0].extend(with);
+        crossings[1].extend(without);
     }
-    let mut curves: [Vec<Curve>; 2] = [Vec::new(), Vec::new()];
-    for (c, circulatory) in Circulatory::BOTH.into_iter().enumerate() {
-        let setting = trace::Setting {
-            case,
-            assembler,
-            circulatory,
-            request,
-            winds: range,
-            seed_values: &values,
-        };
-        curves[c] = trace::curves(&setting, &mut crossings[c])?;
-    }
-    let [with_circulatory, without_circulatory] = curves;
+    let traced = Circulatory::BOTH
+        .into_par_iter()
+        .zip(crossings.into_par_iter())
+        .map(|(circulatory, mut crossings)| {
+            let setting = trace::Setting {
+                case,
+                assembler,
+                circulatory,
+                request,
+                winds: range,
+                seed_values: &values,
+            };
+            trace::curves(&setting, &mut crossings)
+        })
+        .collect::<Result<Vec<_>, ModelError>>()?;
+    let [with_circulatory, without_circulatory]: [Vec<Curve>; 2] = traced
+        .try_into()
+        .unwrap_or_else(|_| [Vec::new(), Vec::new()]);
     Ok(Map {
         request: *request,
         winds: range,
@@ -271,6 +272,32 @@ pub fn map(
         with_circulatory,
         without_circulatory,
     })
+}
+
+/// The seed analysis at seed `k`, `value` of `parameter`: its summary and the crossings it
+/// gives each setting of `H` to start curves from.
+fn seed(
+    case: &Case,
+    assembler: &dyn Assembler,
+    parameter: Parameter,
+    k: usize,
+    value: f64,
+) -> Result<(Seed, [Vec<SeedCrossing>; 2]), ModelError> {
+    let variant = case.replace(&[(parameter, value)])?;
+    let analysis = CaseAnalysis::new(&variant, assembler)?;
+    let mut seed = Seed {
+        value,
+        stable_at_start: [false; 2],
+        crossings: [0; 2],
+    };
+    let mut crossings: [Vec<SeedCrossing>; 2] = [Vec::new(), Vec::new()];
+    for (c, circulatory) in Circulatory::BOTH.into_iter().enumerate() {
+        let a = analysis.analyse(circulatory, &|| {})?;
+        seed.stable_at_start[c] = a.sweep.first().is_some_and(|p| p.spectrum.max_re < 0.0);
+        seed.crossings[c] = a.critical.len();
+        crossings[c] = seed_crossings(&analysis, &a, k);
+    }
+    Ok((seed, crossings))
 }
 
 /// The crossings of the seed analysis `analysis` (of the path of `case_analysis`) at seed `k`
