@@ -605,3 +605,31 @@ fn empty_table_name_is_refused() {
     let text = with_line("drag", "table = \"\"").replace("lift =", "# lift =");
     assert_refused(&text, &["`section.table`", "CSV file"]);
 }
+
+// Protects the variants that studies and maps analyse: `Case::replace` and `Case::set` apply
+// the case file's rules to the new value (a sag too large, a theta0 beyond ±180°, a negative
+// damping are refused naming the field), and a refused `set` leaves the case as it was.
+#[test]
+fn variants_follow_the_case_file_rules() {
+    use gallop_model::Parameter;
+    let case = Case::sample(Section::cs2_like(), 2.0, 3.0);
+    for (parameter, value, field) in [
+        (Parameter::Sag, 200.0, "cable.sag"),
+        (Parameter::Theta0Deg, 1e6, "section.theta0_deg"),
+        (Parameter::Damping, -0.1, "cable.damping"),
+        (Parameter::Sag, 1e-308, "cable.sag"),
+    ] {
+        let e = case.replace(&[(parameter, value)]).expect_err("refused");
+        assert!(e.to_string().contains(field), "{e}");
+        let mut variant = case.clone();
+        let e = variant.set(parameter, value).expect_err("refused");
+        assert!(e.to_string().contains(field), "{e}");
+        assert_eq!(variant, case, "a refused value leaves the case as it was");
+    }
+    let mut variant = case.clone();
+    variant.set(Parameter::Sag, 6.18).expect("a valid sag");
+    assert_eq!(
+        variant,
+        case.replace(&[(Parameter::Sag, 6.18)]).expect("valid")
+    );
+}
