@@ -347,3 +347,86 @@ fn an_absent_polar_inertia_is_assumed_and_said_so() {
         "{warnings:?}"
     );
 }
+
+/// The paths of every `null` and every non-finite number of a JSON document.
+fn nulls_and_non_finite(v: &Value, path: String, nulls: &mut Vec<String>, bad: &mut Vec<String>) {
+    match v {
+        Value::Null => nulls.push(path),
+        Value::Number(n) if !n.as_f64().is_some_and(f64::is_finite) => bad.push(path),
+        Value::Object(map) => {
+            for (k, x) in map {
+                let p = if path.is_empty() {
+                    k.clone()
+                } else {
+                    format!("{path}.{k}")
+                };
+                nulls_and_non_finite(x, p, nulls, bad);
+            }
+        }
+        Value::Array(items) => {
+            for (i, x) in items.iter().enumerate() {
+                nulls_and_non_finite(x, format!("{path}[{i}]"), nulls, bad);
+            }
+        }
+        _ => {}
+    }
+}
+
+// Protects the item-by-item check on cables where one item cannot be computed (each a case of
+// the parameter box on which the check once failed whole, tests/cases/complete-*.toml): the
+// command exits 0, every number it gives is finite, every `null` has its reason in `why`, the
+// item at fault says why (no solution of the torqued reduced model; the twist spread over
+// the bending modes) and the twist mode above the lowest modes is found near its estimate.
+#[test]
+fn an_item_that_cannot_be_computed_says_why_and_takes_nothing_with_it() {
+    for (file, item, needle) in [
+        (
+            "complete-adjoint-na",
+            "self_adjointness_ratio",
+            "GJ − (EI + GJ)² kappa² / T",
+        ),
+        (
+            "complete-twist-spread",
+            "modes.twist",
+            "spread over the bending modes",
+        ),
+        ("complete-twist-high", "", ""),
+    ] {
+        let v = json(&[
+            "complete",
+            &format!("tests/cases/{file}.toml"),
+            "--format",
+            "json",
+        ]);
+        let (mut nulls, mut bad) = (Vec::new(), Vec::new());
+        nulls_and_non_finite(&v, String::new(), &mut nulls, &mut bad);
+        assert!(bad.is_empty(), "{file}: not finite: {bad:?}");
+        let why = v["why"].as_object().expect("why");
+        for path in &nulls {
+            assert!(
+                why.contains_key(path),
+                "{file}: {path} is null without a reason"
+            );
+        }
+        if item.is_empty() {
+            let twist = num(&v, "/modes/omega_twist");
+            let estimate = num(&v, "/modes/omega_twist_estimate");
+            assert!(
+                (twist / estimate - 1.0).abs() < 0.05,
+                "{twist} vs {estimate}"
+            );
+        } else {
+            let reason = why[item].as_str().expect("a reason for the item");
+            assert!(reason.contains(needle), "{file}: {reason}");
+        }
+        assert!(
+            num(&v, "/modes/omega_complete/0") > 0.0,
+            "{file}: the modes are still there"
+        );
+        let table = gallop(&["complete", &format!("tests/cases/{file}.toml")]);
+        assert!(table.status.success());
+        if !needle.is_empty() {
+            assert!(String::from_utf8_lossy(&table.stdout).contains(needle));
+        }
+    }
+}

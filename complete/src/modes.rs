@@ -49,14 +49,14 @@ pub struct NormalModes {
     pub omega_reduced: [f64; 2],
     /// `omega_complete / omega_reduced − 1` (-).
     pub relative_difference: [f64; 2],
-    /// The twist mode's frequency (rad/s).
-    pub omega_twist: f64,
+    /// The twist mode's frequency (rad/s), or why it was not found.
+    pub omega_twist: Result<f64, String>,
     /// `kappa sqrt(EI/J1)` (rad/s), the twist mode's estimate of docs/model.md §8.
     pub omega_twist_estimate: f64,
     /// The two w-dominated modes.
     pub shapes: [ModeShape; 2],
-    /// The twist mode.
-    pub twist: ModeShape,
+    /// The twist mode, or why it was not found.
+    pub twist: Result<ModeShape, String>,
     /// Every converged mode found, `(omega (rad/s), w share (-), half-waves)`, by frequency.
     pub spectrum: Vec<(f64, f64, usize)>,
 }
@@ -87,13 +87,11 @@ impl CompleteModel {
         };
         let first = pick(1)?;
         let second = pick(2)?;
-        let twist =
-            modes
-                .iter()
-                .find(|m| m.w_share <= 0.5)
-                .ok_or_else(|| CompleteError::ModeNotFound {
-                    what: "no twist-dominated mode among the lowest complete-model modes".into(),
-                })?;
+        let estimate = self.state.kappa * (self.inputs.ei / self.polar_inertia).sqrt();
+        let twist = match modes.iter().find(|m| m.w_share <= 0.5) {
+            Some(m) => Ok(self.twist_shape(m)),
+            None => self.twist_near(estimate),
+        };
         let reduced = [1, 2].map(|k| omega(TrialFunction::OutOfPlane(k), &self.inputs));
         let shapes = [
             self.compared_shape(first, 1)?,
@@ -104,15 +102,83 @@ impl CompleteModel {
             omega_complete,
             omega_reduced: reduced,
             relative_difference: [0, 1].map(|i| omega_complete[i] / reduced[i] - 1.0),
-            omega_twist: twist.omega,
-            omega_twist_estimate: self.state.kappa * (self.inputs.ei / self.polar_inertia).sqrt(),
+            omega_twist: twist.as_ref().map(|t| t.omega).map_err(Clone::clone),
+            omega_twist_estimate: estimate,
             shapes,
-            twist: self.twist_shape(twist),
+            twist,
             spectrum: modes
                 .iter()
                 .map(|m| (m.omega, m.w_share, m.half_waves))
                 .collect(),
         })
+    }
+
+    /// The twist mode where it is not among the lowest modes: the twist-dominated mode nearest
+    /// its estimate `kappa sqrt(EI/J1)` (rad/s), by shift-invert Arnoldi on
+    /// `(K − omega_e² M)⁻¹ M`; why it was not found otherwise.
+    fn twist_near(&self, estimate: f64) -> Result<ModeShape, String> {
+        let not_found = |why: &str| {
+            format!(
+                "the twist mode is not among the {MODAL_STEPS} lowest complete-model modes, and \
+                 near its estimate kappa sqrt(EI/J1) = {estimate:.4} rad/s {why}"
+            )
+        };
+        if !(estimate.is_finite() && estimate > 0.0) {
+            return Err(not_found("(not a positive number) it cannot be looked for"));
+        }
+        let shift = estimate * estimate;
+        let lu = BandLu::factor(&[
+            (C64::new(1.0, 0.0), &self.matrices.k),
+            (C64::new(-shift, 0.0), &self.matrices.m),
+        ])
+        .ok_or_else(|| not_found("the shifted stiffness is singular"))?;
+        let n = self.dofs.len();
+        let start: Vec<C64> = (0..n)
+            .map(|i| C64::new(1.0 + (0.61 * i as f64).cos(), 0.0))
+            .collect();
+        let pairs = arnoldi(
+            |x| {
+                let mut y = self.matrices.m.mul_vec(x);
+                lu.solve_in_place(&mut y);
+                y
+            },
+            &start,
+            MODAL_STEPS,
+        )
+        .map_err(|e| not_found(&format!("the search failed: {e}")))?;
+        let mass_w = self.w_mass();
+        // A Ritz value mu of the shifted operator is 1/(omega² − shift).
+        let found: Vec<RealMode> = pairs
+            .into_iter()
+            .filter(|p| p.residual <= 1e-8 * p.value.norm() && p.value.re != 0.0)
+            .filter_map(|p| {
+                let omega2 = shift + 1.0 / p.value.re;
+                (omega2 > 0.0).then(|| {
+                    let value = C64::new(1.0 / omega2, 0.0);
+                    self.real_mode(RitzPair { value, ..p }, &mass_w)
+                })
+            })
+            .collect();
+        let nearest = |m: &&RealMode| (m.omega - estimate).abs();
+        if let Some(m) = found
+            .iter()
+            .filter(|m| m.w_share <= 0.5)
+            .min_by(|a, b| nearest(a).total_cmp(&nearest(b)))
+        {
+            return Ok(self.twist_shape(m));
+        }
+        Err(
+            match found.iter().min_by(|a, b| a.w_share.total_cmp(&b.w_share)) {
+                Some(m) => not_found(&format!(
+                    "every mode found is w-dominated (the least, at {:.4} rad/s, still carries \
+                     {:.0} % of its kinetic energy in w): the twist is spread over the bending \
+                     modes there",
+                    m.omega,
+                    100.0 * m.w_share
+                )),
+                None => not_found("no mode converged"),
+            },
+        )
     }
 
     /// The converged lowest modes, by increasing frequency.

@@ -71,8 +71,9 @@ pub struct BoundaryLayer {
     /// The decay length of `kappa2_complete − kappa2_reduced` (m), measured from its values
     /// `g1, g2, g3` at `0.5, 1.5, 2.5 sqrt(EI/T)` from the support as
     /// `sqrt(EI/T) / ln((g1 − g2)/(g2 − g3))`, which cancels the slowly varying part of the gap
-    /// (the models' difference away from the supports).
-    pub measured: f64,
+    /// (the models' difference away from the supports); `None` where the gap does not decay
+    /// monotonically there, so that no decay length can be measured.
+    pub measured: Option<f64>,
     /// `|kappa2_complete(0)| / max |kappa2_reduced|` (-): zero in the limit (eq. (8)).
     pub complete_at_support: f64,
     /// `|kappa2_reduced(0)| / max |kappa2_reduced|` (-): the reduced model does not vanish.
@@ -210,10 +211,13 @@ impl CompleteModel {
     }
 }
 
-/// The decay length (m) of `a e^{−s/L} + c` sampled by `gap` at `0.5, 1.5, 2.5 × layer` (m).
-fn decay_length(gap: impl Fn(f64) -> f64, layer: f64) -> f64 {
+/// The decay length (m) of `a e^{−s/L} + c` sampled by `gap` at `0.5, 1.5, 2.5 × layer` (m);
+/// `None` where the samples do not decay like that (the ratio of their differences not above
+/// 1).
+fn decay_length(gap: impl Fn(f64) -> f64, layer: f64) -> Option<f64> {
     let [g1, g2, g3] = [0.5, 1.5, 2.5].map(|k| gap(k * layer));
-    layer / ((g1 - g2) / (g2 - g3)).ln()
+    let length = layer / ((g1 - g2) / (g2 - g3)).ln();
+    (length.is_finite() && length > 0.0).then_some(length)
 }
 
 /// Largest absolute value of a slice.

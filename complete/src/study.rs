@@ -141,7 +141,12 @@ impl Run {
     }
 }
 
-/// Everything the complete-model check computes for one case (docs/model.md §8).
+/// One item of the complete-model check: its result, or why it could not be computed or
+/// does not apply, in one sentence. An item that fails takes no other item with it.
+pub type Item<T> = Result<T, String>;
+
+/// Everything the complete-model check computes for one case (docs/model.md §8), item by
+/// item.
 #[derive(Debug, Clone)]
 pub struct CompleteStudy {
     /// Wind speed of the static, modal and ratio checks (m/s).
@@ -149,25 +154,25 @@ pub struct CompleteStudy {
     /// The cable's `J1`, and whether it was assumed.
     pub polar_inertia: PolarInertia,
     /// The static load `b3` (N/m) and where it comes from.
+    pub load: f64,
+    /// Where the static load comes from.
     pub load_source: LoadSource,
     /// The static response.
-    pub statics: StaticResponse,
+    pub statics: Item<StaticResponse>,
     /// The out-of-plane modes and the twist mode.
-    pub modes: NormalModes,
+    pub modes: Item<NormalModes>,
     /// The non-self-adjointness check.
-    pub adjoint: SelfAdjointness,
+    pub adjoint: Item<SelfAdjointness>,
     /// `J1 omega² / (EI kappa²)` per out-of-plane function.
-    pub ratios: TwistInertiaRatios,
+    pub ratios: Item<TwistInertiaRatios>,
     /// The static response's change under one refinement of the grid.
-    pub convergence: StaticConvergence,
+    pub convergence: Item<StaticConvergence>,
     /// The grid of the out-of-plane model.
     pub grid: Grid,
     /// `sqrt(EI/T)` at the wind speed (m).
     pub layer: f64,
-    /// Mesh nodes of the out-of-plane model.
-    pub points: usize,
-    /// Its free dofs.
-    pub dofs: usize,
+    /// Mesh nodes and free dofs of the out-of-plane model.
+    pub size: Item<(usize, usize)>,
     /// The reference state's validity warnings.
     pub state_warnings: Vec<String>,
     /// `default`, `quasi_static`, `no_circulatory`, in that order.
@@ -189,7 +194,9 @@ impl CompleteStudy {
         let point = at_wind(case, wind)?;
         let state = &point.state;
         let grid = Grid::default();
-        let model = CompleteModel::new(case, state, grid)?;
+        let model = CompleteModel::new(case, state, grid).map_err(|e| {
+            format!("the complete out-of-plane model could not be built at {wind} m/s: {e}")
+        });
         let (load, load_source) = match load {
             Some(b3) => (b3, LoadSource::Given),
             None => match drag_load(case, state)? {
@@ -225,23 +232,42 @@ impl CompleteStudy {
         let runs: [Run; 3] = runs.try_into().map_err(|_| CompleteError::NoConvergence {
             what: "set of the three complete-model critical speeds".into(),
         })?;
+        let statics = on_model(&model, |m| m.static_response(load));
+        let modes = on_model(&model, CompleteModel::normal_modes);
+        let convergence = on_model(&model, |m| static_convergence(case, m, load));
+        let size = model
+            .as_ref()
+            .map(|m| (m.nodes().len(), m.dof_count()))
+            .map_err(Clone::clone);
         Ok(CompleteStudy {
             wind,
             polar_inertia: j1,
+            load,
             load_source,
-            statics: model.static_response(load)?,
-            modes: model.normal_modes()?,
-            adjoint: self_adjointness(case, state)?,
-            ratios: twist_inertia_ratios(case, state)?,
-            convergence: static_convergence(case, &model, load)?,
+            statics,
+            modes,
+            adjoint: self_adjointness(case, state).map_err(|e| {
+                format!("the self-adjointness check does not apply to this cable: {e}")
+            }),
+            ratios: twist_inertia_ratios(case, state).map_err(|e| e.to_string()),
+            convergence,
             grid,
             layer: boundary_layer_length(case, state.tension),
-            points: model.nodes().len(),
-            dofs: model.dof_count(),
+            size,
             state_warnings: state.warnings.clone(),
             runs,
         })
     }
+}
+
+/// `item` of the out-of-plane model `model`, or why it is not there (the model's own
+/// failure, or the item's).
+fn on_model<T>(
+    model: &Result<CompleteModel, String>,
+    item: impl FnOnce(&CompleteModel) -> Result<T, CompleteError>,
+) -> Item<T> {
+    let model = model.as_ref().map_err(Clone::clone)?;
+    item(model).map_err(|e| e.to_string())
 }
 
 /// The complete model's critical speed against `J1` (not in the paper): one point per factor

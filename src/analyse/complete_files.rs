@@ -34,8 +34,12 @@ pub fn add_files(
     };
     let report = CompleteReport::new(&study, case, assembler);
     files.add("complete.json", json_text(&report)?);
-    add_static_plots(files, &study.statics)?;
-    add_mode_plots(files, &study.modes)?;
+    if let Ok(statics) = &study.statics {
+        add_static_plots(files, statics)?;
+    }
+    if let Ok(modes) = &study.modes {
+        add_mode_plots(files, modes)?;
+    }
     if let Some(c) = study.runs[0].ok() {
         add_critical_mode_plots(files, c)?;
     }

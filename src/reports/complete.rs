@@ -12,6 +12,7 @@ use gallop_complete::{
 use gallop_model::Case;
 use gallop_model::stability::{Circulatory, CrossingKind};
 use serde::Serialize;
+use std::collections::BTreeMap;
 
 /// Fields along the span (docs/model.md §8 `static` and mode shapes): `s` (m), `w` (m), `theta` (rad),
 /// `kappa2 = −w'' + kappa theta` (1/m); mode shapes carry the same fields normalised.
@@ -69,7 +70,7 @@ pub struct BoundaryLayerReport {
     /// Expected decay length `sqrt(EI/T)` (m).
     pub expected: f64,
     /// Measured decay length of `kappa2_complete − kappa2_reduced` (m).
-    pub measured: f64,
+    pub measured: Option<f64>,
     /// `|kappa2_complete(0)| / max |kappa2_reduced|` (-): zero in the limit (eq. (8)).
     pub complete_at_support: f64,
     /// `|kappa2_reduced(0)| / max |kappa2_reduced|` (-).
@@ -146,13 +147,13 @@ pub struct ModesReport {
     /// `omega_complete / omega_reduced − 1` (-).
     pub relative_difference: [f64; 2],
     /// The complete model's near-uniform twist mode (rad/s).
-    pub omega_twist: f64,
+    pub omega_twist: Option<f64>,
     /// Its estimate `kappa sqrt(EI/J1)` (rad/s).
     pub omega_twist_estimate: f64,
     /// The two w-dominated modes.
     pub shapes: Vec<ModeReport>,
     /// The twist mode.
-    pub twist: ModeReport,
+    pub twist: Option<ModeReport>,
 }
 
 impl From<&NormalModes> for ModesReport {
@@ -161,10 +162,10 @@ impl From<&NormalModes> for ModesReport {
             omega_complete: m.omega_complete,
             omega_reduced: m.omega_reduced,
             relative_difference: m.relative_difference,
-            omega_twist: m.omega_twist,
+            omega_twist: m.omega_twist.as_ref().ok().copied(),
             omega_twist_estimate: m.omega_twist_estimate,
             shapes: m.shapes.iter().map(ModeReport::from).collect(),
-            twist: ModeReport::from(&m.twist),
+            twist: m.twist.as_ref().ok().map(ModeReport::from),
         }
     }
 }
@@ -201,7 +202,8 @@ pub struct CompleteRunReport {
     pub dofs: Option<usize>,
     /// Wind speeds at which the complete eigenvalue was computed.
     pub evaluations: Option<usize>,
-    /// Why `wind` is `null`, in one sentence.
+    /// Why `wind` is `null`, in one sentence; absent where it is not.
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub error: Option<String>,
 }
 
@@ -209,13 +211,7 @@ impl CompleteRunReport {
     /// The report of one computation.
     pub fn new(run: &Run) -> Self {
         let ok = run.ok();
-        let error = match &run.outcome {
-            Some(Ok(_)) => None,
-            Some(Err(e)) => Some(e.clone()),
-            None => {
-                Some("the Galerkin analysis never loses stability on the case's wind grid".into())
-            }
-        };
+        let error = run_failure(run);
         Self {
             setting: run.setting,
             polar_inertia: run.polar_inertia,
@@ -365,15 +361,15 @@ pub struct GridReport {
     /// `sqrt(EI/T)` at the wind speed (m).
     pub boundary_layer_length: f64,
     /// Mesh nodes of the out-of-plane model (static and modes).
-    pub points: usize,
+    pub points: Option<usize>,
     /// Its free dofs (`w`, `w'`, `theta`, `theta'`).
-    pub dofs: usize,
+    pub dofs: Option<usize>,
     /// Mesh nodes of the four-field model of the critical speed (case's `J1`).
     pub critical_points: Option<usize>,
     /// Its free dofs.
     pub critical_dofs: Option<usize>,
     /// The static response's change under one refinement of the grid.
-    pub convergence: ConvergenceReport,
+    pub convergence: Option<ConvergenceReport>,
 }
 
 /// `max |fine − coarse| / max |fine|` of the static response over the coarse nodes (-).
@@ -407,17 +403,17 @@ pub struct CompleteReport {
     pub wind: f64,
     /// The static response (paper Fig. 3).
     #[serde(rename = "static")]
-    pub statics: StaticReport,
+    pub statics: Option<StaticReport>,
     /// The out-of-plane normal modes (paper Fig. 4).
-    pub modes: ModesReport,
+    pub modes: Option<ModesReport>,
     /// Critical speeds, complete vs Galerkin (paper Fig. 5).
     pub critical: CriticalComparison,
     /// `w_max / (theta_max d)` of the non-self-adjointness check (-).
-    pub self_adjointness_ratio: f64,
+    pub self_adjointness_ratio: Option<f64>,
     /// `w_max / (theta_max l)` (-), the paper's normalisation.
-    pub self_adjointness_ratio_span: f64,
+    pub self_adjointness_ratio_span: Option<f64>,
     /// `J1 omega² / (EI kappa²)` per out-of-plane function of the trial set (-).
-    pub twist_inertia_ratio: Vec<f64>,
+    pub twist_inertia_ratio: Option<Vec<f64>>,
     /// The functions of `twist_inertia_ratio`, in order (`w<k>`).
     pub twist_inertia_functions: Vec<String>,
     /// docs/model.md §8's twist-inertia warnings, the state's validity warnings and any complete-model
@@ -425,12 +421,146 @@ pub struct CompleteReport {
     pub warnings: Vec<String>,
     /// The grid and its convergence.
     pub grid: GridReport,
+    /// Why each `null` of this document is `null`, keyed by its path (`static`,
+    /// `modes.twist`, `critical.wind_complete`, `critical.runs[1]`, …): every item is computed
+    /// on its own, and one that cannot be, or does not apply, says why here.
+    pub why: BTreeMap<String, String>,
     /// The trial set, in matrix order.
     pub trial: Vec<String>,
     /// The Galerkin assembler used.
     pub assembler: AssemblerKind,
     /// The section.
     pub section: SectionReport,
+}
+
+/// Why a run has no complete critical speed, if it has none.
+fn run_failure(run: &Run) -> Option<String> {
+    match &run.outcome {
+        Some(Ok(_)) => None,
+        Some(Err(e)) => Some(e.clone()),
+        None => Some(format!(
+            "the Galerkin analysis with H {} loses no stability by a Hopf bifurcation on the \
+             case's wind grid, so there is no branch to continue",
+            if run.circulatory == Circulatory::Kept {
+                "kept"
+            } else {
+                "neglected"
+            }
+        )),
+    }
+}
+
+/// The reason of every item that may be `null`, by the path of the document it explains
+/// (and everything below it).
+fn reasons(study: &CompleteStudy) -> Vec<(String, String)> {
+    let mut out = Vec::new();
+    let mut add = |path: &str, why: Option<&String>| {
+        if let Some(why) = why {
+            out.push((path.to_string(), why.clone()));
+        }
+    };
+    add("static", study.statics.as_ref().err());
+    if let Ok(s) = &study.statics
+        && s.layer.measured.is_none()
+    {
+        let why = "the gap between the models' kappa2 does not decay monotonically over 0.5 to \
+                   2.5 sqrt(EI/T) from the support, so no decay length can be measured there"
+            .to_string();
+        add("static.boundary_layer.measured", Some(&why));
+    }
+    add("modes", study.modes.as_ref().err());
+    if let Ok(m) = &study.modes {
+        add("modes.omega_twist", m.omega_twist.as_ref().err());
+        add("modes.twist", m.twist.as_ref().err());
+    }
+    let slaved = "the reduced model has no twist mode of its own: its twist is slaved to w \
+                  (eq. (19))"
+        .to_string();
+    add("modes.twist.reduced", Some(&slaved));
+    add("modes.twist.agreement", Some(&slaved));
+    add("self_adjointness_ratio", study.adjoint.as_ref().err());
+    add("self_adjointness_ratio_span", study.adjoint.as_ref().err());
+    add("twist_inertia_ratio", study.ratios.as_ref().err());
+    add("grid.points", study.size.as_ref().err());
+    add("grid.dofs", study.size.as_ref().err());
+    add("grid.convergence", study.convergence.as_ref().err());
+    let runs: Vec<Option<String>> = study.runs.iter().map(run_failure).collect();
+    for (i, why) in runs.iter().enumerate() {
+        add(&format!("critical.runs[{i}]"), why.as_ref());
+    }
+    for key in [
+        "critical.wind_galerkin",
+        "critical.wind_complete",
+        "critical.relative_difference",
+        "critical.mode",
+        "grid.critical_points",
+        "grid.critical_dofs",
+    ] {
+        add(key, runs[0].as_ref());
+    }
+    for key in [
+        "critical.wind_complete_quasi_static",
+        "critical.relative_difference_quasi_static",
+    ] {
+        add(key, runs[1].as_ref());
+    }
+    for key in [
+        "critical.wind_galerkin_no_circulatory",
+        "critical.wind_complete_no_circulatory",
+        "critical.relative_difference_no_circulatory",
+    ] {
+        add(key, runs[2].as_ref());
+    }
+    out
+}
+
+/// Every `null` of `report` (serialised) with its reason: the reason registered at the
+/// longest prefix of its path in `reasons`.
+fn reasons_of_nulls(
+    report: &CompleteReport,
+    reasons: &[(String, String)],
+) -> BTreeMap<String, String> {
+    fn walk(value: &serde_json::Value, path: String, out: &mut Vec<String>) {
+        match value {
+            serde_json::Value::Null => out.push(path),
+            serde_json::Value::Object(map) => {
+                for (k, v) in map {
+                    let p = if path.is_empty() {
+                        k.clone()
+                    } else {
+                        format!("{path}.{k}")
+                    };
+                    walk(v, p, out);
+                }
+            }
+            serde_json::Value::Array(items) => {
+                for (i, v) in items.iter().enumerate() {
+                    walk(v, format!("{path}[{i}]"), out);
+                }
+            }
+            _ => {}
+        }
+    }
+    let mut nulls = Vec::new();
+    if let Ok(value) = serde_json::to_value(report) {
+        walk(&value, String::new(), &mut nulls);
+    }
+    let mut out = BTreeMap::new();
+    for path in nulls {
+        let covers = |prefix: &str| {
+            path == prefix
+                || path.starts_with(&format!("{prefix}."))
+                || path.starts_with(&format!("{prefix}["))
+        };
+        if let Some((_, why)) = reasons
+            .iter()
+            .filter(|(prefix, _)| covers(prefix))
+            .max_by_key(|(prefix, _)| prefix.len())
+        {
+            out.insert(path, why.clone());
+        }
+    }
+    out
 }
 
 /// `x` with 6 significant figures, or `—` for `null`.
@@ -454,7 +584,9 @@ impl CompleteReport {
                 study.polar_inertia.value
             ));
         }
-        warnings.extend(study.ratios.warnings.iter().cloned());
+        if let Ok(ratios) = &study.ratios {
+            warnings.extend(ratios.warnings.iter().cloned());
+        }
         warnings.extend(study.state_warnings.iter().cloned());
         warnings.extend(study.runs.iter().filter_map(|r| {
             r.failure().map(|e| {
@@ -466,39 +598,49 @@ impl CompleteReport {
                 )
             })
         }));
-        let s = &study.statics;
-        CompleteReport {
+        let statics = study.statics.as_ref().ok().map(|s| StaticReport {
+            load: s.load,
+            load_source: study.load_source,
+            complete: ProfileReport::from(&s.complete),
+            reduced: ProfileReport::from(&s.reduced),
+            agreement: AgreementReport::from(&s.agreement),
+            boundary_layer: BoundaryLayerReport::from(&s.layer),
+        });
+        let adjoint = study.adjoint.as_ref().ok();
+        let size = study.size.as_ref().ok();
+        let mut report = CompleteReport {
             wind: study.wind,
-            statics: StaticReport {
-                load: s.load,
-                load_source: study.load_source,
-                complete: ProfileReport::from(&s.complete),
-                reduced: ProfileReport::from(&s.reduced),
-                agreement: AgreementReport::from(&s.agreement),
-                boundary_layer: BoundaryLayerReport::from(&s.layer),
-            },
-            modes: ModesReport::from(&study.modes),
+            statics,
+            modes: study.modes.as_ref().ok().map(ModesReport::from),
             critical: CriticalComparison::new(study),
-            self_adjointness_ratio: study.adjoint.ratio_sag,
-            self_adjointness_ratio_span: study.adjoint.ratio_span,
-            twist_inertia_ratio: study.ratios.ratio.clone(),
-            twist_inertia_functions: study.ratios.names.clone(),
+            self_adjointness_ratio: adjoint.map(|a| a.ratio_sag),
+            self_adjointness_ratio_span: adjoint.map(|a| a.ratio_span),
+            twist_inertia_ratio: study.ratios.as_ref().ok().map(|r| r.ratio.clone()),
+            twist_inertia_functions: case
+                .trial
+                .out_of_plane
+                .iter()
+                .map(|k| format!("w{k}"))
+                .collect(),
             warnings,
             grid: GridReport {
                 first_element: study.grid.first_element,
                 growth: study.grid.growth,
                 max_element: study.grid.max_element,
                 boundary_layer_length: study.layer,
-                points: study.points,
-                dofs: study.dofs,
+                points: size.map(|s| s.0),
+                dofs: size.map(|s| s.1),
                 critical_points: study.runs[0].ok().map(|c| c.nodes),
                 critical_dofs: study.runs[0].ok().map(|c| c.dofs),
-                convergence: ConvergenceReport::from(&study.convergence),
+                convergence: study.convergence.as_ref().ok().map(ConvergenceReport::from),
             },
+            why: BTreeMap::new(),
             trial: case.trial.names(),
             assembler,
             section: SectionReport::of(case),
-        }
+        };
+        report.why = reasons_of_nulls(&report, &reasons(study));
+        report
     }
 
     /// A readable table.
@@ -521,55 +663,91 @@ impl CompleteReport {
         out
     }
 
-    /// The static, modal, self-adjointness and ratio part of the table.
+    /// The static, modal, self-adjointness and ratio part of the table; an item that was not
+    /// computed is a line saying why.
     fn out_of_plane_table(&self) -> String {
-        let (s, m, g) = (&self.statics, &self.modes, &self.grid);
-        let mut out = format!(
-            "at U = {} m/s; grid {} nodes, {} dofs (refined: {} nodes, changes w {:.1e}, \
-             theta {:.1e}, kappa2 {:.1e})\n",
-            self.wind,
-            g.points,
-            g.dofs,
-            g.convergence.points[1],
-            g.convergence.w,
-            g.convergence.theta,
-            g.convergence.kappa2
-        );
-        out += &format!(
-            "static, b3 = {:.6} N/m ({}): agreement beyond {} m: w {:.2e}, theta {:.2e}, \
-             kappa2 {:.2e}; boundary layer {:.4} m (sqrt(EI/T) {:.4} m)\n",
-            s.load,
-            s.load_source.name(),
-            s.agreement.margin,
-            s.agreement.w,
-            s.agreement.theta,
-            s.agreement.kappa2,
-            s.boundary_layer.measured,
-            s.boundary_layer.expected
-        );
-        for i in 0..2 {
-            out += &format!(
-                "out-of-plane mode {}: complete {:.7} rad/s, reduced {:.7} rad/s ({:+.2e})\n",
-                i + 1,
-                m.omega_complete[i],
-                m.omega_reduced[i],
-                m.relative_difference[i]
-            );
+        let g = &self.grid;
+        let why = |key: &str| {
+            self.why
+                .get(key)
+                .cloned()
+                .unwrap_or_else(|| "not computed".into())
+        };
+        let mut out = match (g.points, g.dofs) {
+            (Some(points), Some(dofs)) => {
+                format!("at U = {} m/s; grid {points} nodes, {dofs} dofs", self.wind)
+            }
+            _ => format!("at U = {} m/s; grid: {}", self.wind, why("grid.points")),
+        };
+        out += &match &g.convergence {
+            Some(c) => format!(
+                " (refined: {} nodes, changes w {:.1e}, theta {:.1e}, kappa2 {:.1e})\n",
+                c.points[1], c.w, c.theta, c.kappa2
+            ),
+            None => "\n".into(),
+        };
+        out += &match &self.statics {
+            Some(s) => format!(
+                "static, b3 = {:.6} N/m ({}): agreement beyond {} m: w {:.2e}, theta {:.2e}, \
+                 kappa2 {:.2e}; boundary layer {} (sqrt(EI/T) {:.4} m)\n",
+                s.load,
+                s.load_source.name(),
+                s.agreement.margin,
+                s.agreement.w,
+                s.agreement.theta,
+                s.agreement.kappa2,
+                s.boundary_layer
+                    .measured
+                    .map_or_else(|| "not measurable".to_string(), |m| format!("{m:.4} m")),
+                s.boundary_layer.expected
+            ),
+            None => format!("static response: not computed: {}\n", why("static")),
+        };
+        match &self.modes {
+            Some(m) => {
+                for i in 0..2 {
+                    out += &format!(
+                        "out-of-plane mode {}: complete {:.7} rad/s, reduced {:.7} rad/s ({:+.2e})\n",
+                        i + 1,
+                        m.omega_complete[i],
+                        m.omega_reduced[i],
+                        m.relative_difference[i]
+                    );
+                }
+                out += &match m.omega_twist {
+                    Some(omega) => format!(
+                        "twist mode: {omega:.4} rad/s (kappa sqrt(EI/J1) = {:.4} rad/s)\n",
+                        m.omega_twist_estimate
+                    ),
+                    None => format!("twist mode: not found: {}\n", why("modes.twist")),
+                };
+            }
+            None => out += &format!("out-of-plane modes: not computed: {}\n", why("modes")),
         }
-        out += &format!(
-            "twist mode: {:.4} rad/s (kappa sqrt(EI/J1) = {:.4} rad/s)\n",
-            m.omega_twist, m.omega_twist_estimate
-        );
-        out += &format!(
-            "self-adjointness: w_max/(theta_max d) = {:.3e}, w_max/(theta_max l) = {:.3e}\n",
-            self.self_adjointness_ratio, self.self_adjointness_ratio_span
-        );
-        for (name, r) in self
-            .twist_inertia_functions
-            .iter()
-            .zip(&self.twist_inertia_ratio)
-        {
-            out += &format!("J1 omega²/(EI kappa²) for {name}: {r:.4}\n");
+        out += &match (
+            self.self_adjointness_ratio,
+            self.self_adjointness_ratio_span,
+        ) {
+            (Some(d), Some(l)) => format!(
+                "self-adjointness: w_max/(theta_max d) = {d:.3e}, w_max/(theta_max l) = {l:.3e}\n"
+            ),
+            _ => format!(
+                "self-adjointness: not computed: {}\n",
+                why("self_adjointness_ratio")
+            ),
+        };
+        match &self.twist_inertia_ratio {
+            Some(ratios) => {
+                for (name, r) in self.twist_inertia_functions.iter().zip(ratios) {
+                    out += &format!("J1 omega²/(EI kappa²) for {name}: {r:.4}\n");
+                }
+            }
+            None => {
+                out += &format!(
+                    "J1 omega²/(EI kappa²): not computed: {}\n",
+                    why("twist_inertia_ratio")
+                )
+            }
         }
         out
     }

@@ -69,15 +69,13 @@ fn sample_cable_twist_mode_lies_between_the_w_modes_near_kappa_sqrt_ei_over_j1()
     assert_eq!(case.cable.polar_inertia().value, 1.686e-4);
     let model = CompleteModel::new(&case, &no_wind(&case), Grid::default()).expect("model");
     let modes = model.normal_modes().expect("modes");
-    assert!(modes.omega_twist > modes.omega_complete[0]);
-    assert!(modes.omega_twist < modes.omega_complete[1]);
-    assert!(
-        (modes.omega_twist / 2.44 - 1.0).abs() < 5e-3,
-        "{}",
-        modes.omega_twist
-    );
-    assert!((modes.omega_twist / modes.omega_twist_estimate - 1.0).abs() < 1e-2);
-    assert!(modes.twist.w_share < 1e-3);
+    let omega_twist = *modes.omega_twist.as_ref().expect("a twist mode");
+    let twist = modes.twist.as_ref().expect("a twist mode");
+    assert!(omega_twist > modes.omega_complete[0]);
+    assert!(omega_twist < modes.omega_complete[1]);
+    assert!((omega_twist / 2.44 - 1.0).abs() < 5e-3, "{omega_twist}");
+    assert!((omega_twist / modes.omega_twist_estimate - 1.0).abs() < 1e-2);
+    assert!(twist.w_share < 1e-3);
 }
 
 // Protects the static comparison of docs/model.md §8: away from the supports (beyond 2 m) the models
@@ -111,8 +109,9 @@ fn sample_cable_boundary_layer_vanishes_at_the_support_and_decays_over_sqrt_ei_o
     assert!(a.reduced_at_support > 0.5);
     assert!(a.complete_at_support < 1e-3);
     assert!(b.complete_at_support < 0.3 * a.complete_at_support);
-    assert!((a.measured / a.expected - 1.0).abs() < 3e-2, "{a:?}");
-    assert!((b.measured / b.expected - 1.0).abs() < 1e-2, "{b:?}");
+    let measured = |l: &gallop_complete::BoundaryLayer| l.measured.expect("a decay length");
+    assert!((measured(&a) / a.expected - 1.0).abs() < 3e-2, "{a:?}");
+    assert!((measured(&b) / b.expected - 1.0).abs() < 1e-2, "{b:?}");
 }
 
 // Protects grid convergence (docs/model.md §8): one refinement changes w and theta far below their
