@@ -430,3 +430,20 @@ fn an_item_that_cannot_be_computed_says_why_and_takes_nothing_with_it() {
         }
     }
 }
+
+// Protects the model's limit in the complete-model check: where the path leaves the model on
+// the wind grid (tests/cases/complete-model-limit.toml, at 50.2 m/s), the Galerkin and complete
+// critical speeds below it are still computed and the command exits 0.
+#[test]
+fn the_critical_speeds_below_the_models_limit_are_computed() {
+    let v = json(&[
+        "complete",
+        "tests/cases/complete-model-limit.toml",
+        "--format",
+        "json",
+    ]);
+    let galerkin = num(&v, "/critical/wind_galerkin");
+    let complete = num(&v, "/critical/wind_complete");
+    assert!((galerkin - 11.793013).abs() < 1e-5, "{galerkin}");
+    assert!(complete > galerkin && complete < 50.0, "{complete}");
+}
