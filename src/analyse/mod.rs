@@ -69,6 +69,40 @@ pub struct CaseFolder {
     pub critical: CriticalReport,
 }
 
+/// `gallop critical`'s report of `case` with the assembler `chosen`, with the sensitivities
+/// of every crossing when `sensitivities` is set.
+pub fn critical_report(
+    case: &Case,
+    chosen: &assemblers::Chosen,
+    sensitivities: bool,
+) -> Result<CriticalReport> {
+    let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
+    let [with, without] = analyse_both(&analysis)?;
+    let mut report = CriticalReport::new(case, chosen.kind, &with, &without);
+    if sensitivities {
+        report.add_sensitivities(case, chosen.assembler.as_ref(), &with, &without)?;
+    }
+    Ok(report)
+}
+
+/// `gallop complete`'s report of `case` at `wind` (m/s) with the static load `load` (N/m;
+/// default the drag there), the Galerkin side with the assembler `chosen`.
+pub fn complete_report(
+    case: &Case,
+    chosen: &assemblers::Chosen,
+    wind: f64,
+    load: Option<f64>,
+) -> Result<crate::reports::complete::CompleteReport> {
+    let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
+    let [with, without] = analyse_both(&analysis)?;
+    let study = gallop_complete::study::CompleteStudy::new(case, wind, load, &with, &without)?;
+    Ok(crate::reports::complete::CompleteReport::new(
+        &study,
+        case,
+        chosen.kind,
+    ))
+}
+
 /// The analysis of `case` with and without `H`, with a progress bar on a terminal.
 pub fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<[Analysis; 2]> {
     let run = |circulatory| -> Result<Analysis> {

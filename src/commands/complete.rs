@@ -4,13 +4,10 @@
 use super::{checked_wind, note};
 use crate::cli::Format;
 use anyhow::Result;
-use gallop::analyse::analyse_both;
+use gallop::analyse::complete_report;
 use gallop::assemblers;
 use gallop::output::{emit, json_text};
-use gallop::reports::complete::CompleteReport;
-use gallop_complete::study::CompleteStudy;
 use gallop_model::Case;
-use gallop_model::analysis::CaseAnalysis;
 
 /// Prints the complete-model check of `case` at wind `wind` (m/s), static load `load` (N/m;
 /// default the drag there).
@@ -21,10 +18,7 @@ pub fn run(case: &Case, wind: f64, load: Option<f64>, format: Format) -> Result<
     if let Some(text) = &chosen.note {
         note(text);
     }
-    let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
-    let [with, without] = analyse_both(&analysis)?;
-    let study = CompleteStudy::new(case, wind, load, &with, &without)?;
-    let report = CompleteReport::new(&study, case, chosen.kind);
+    let report = complete_report(case, &chosen, wind, load)?;
     match format {
         Format::Json => emit(&json_text(&report)?),
         Format::Table => emit(&report.table()),

@@ -4,12 +4,10 @@
 use super::note;
 use crate::cli::Format;
 use anyhow::Result;
-use gallop::analyse::analyse_both;
+use gallop::analyse::critical_report;
 use gallop::assemblers::{self, AssemblerKind};
 use gallop::output::{emit, json_text};
-use gallop::reports::critical::CriticalReport;
 use gallop_model::Case;
-use gallop_model::analysis::CaseAnalysis;
 
 /// Prints the critical speeds of `case`, with their sensitivities when asked for.
 pub fn run(
@@ -22,12 +20,7 @@ pub fn run(
     if let Some(text) = &chosen.note {
         note(text);
     }
-    let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
-    let [with, without] = analyse_both(&analysis)?;
-    let mut report = CriticalReport::new(case, chosen.kind, &with, &without);
-    if sensitivities {
-        report.add_sensitivities(case, chosen.assembler.as_ref(), &with, &without)?;
-    }
+    let report = critical_report(case, &chosen, sensitivities)?;
     match format {
         Format::Json => emit(&json_text(&report)?),
         Format::Table => emit(&report.table()),

@@ -9,7 +9,7 @@ use gallop::output::{emit, json_text};
 use gallop::output_dir::OutputDir;
 use gallop::reports::map::MapReport;
 use gallop_model::Case;
-use gallop_model::map::{MapRequest, map};
+use gallop_model::map::MapRequest;
 use std::path::Path;
 
 /// Prints the map of `request` for `case`, and writes its files into `out` when given.
@@ -24,8 +24,7 @@ pub fn run(
     if let Some(text) = &chosen.note {
         note(text);
     }
-    let map = map(case, chosen.assembler.as_ref(), request)?;
-    let report = MapReport::new(case, chosen.kind, &map);
+    let report = MapReport::compute(case, &chosen, request)?;
     let json = json_text(&report)?;
     if let Some(dir) = out {
         let mut files = OutputDir::new();

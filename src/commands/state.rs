@@ -5,14 +5,11 @@ use crate::cli::Format;
 use anyhow::Result;
 use gallop::output::{emit, json_text};
 use gallop::reports::state::StateReport;
-use gallop_model::{Case, continuation, path};
+use gallop_model::Case;
 
 /// Prints the reference state at `wind`.
 pub fn run(case: &Case, wind: f64, format: Format) -> Result<()> {
-    let wind = checked_wind(wind)?;
-    let point = path::at_wind(case, wind)?;
-    let equilibria = continuation::equilibria_at(case, wind)?;
-    let report = StateReport::new(case, &point, &equilibria.phi);
+    let report = StateReport::at(case, checked_wind(wind)?)?;
     for w in &report.warnings {
         warn(w);
     }

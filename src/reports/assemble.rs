@@ -1,6 +1,6 @@
 //! `gallop assemble` (docs/cli.md): the Galerkin matrices at one wind speed.
 
-use crate::assemblers::AssemblerKind;
+use crate::assemblers::{AssemblerKind, Chosen};
 use gallop_model::Matrices;
 use nalgebra::DMatrix;
 use serde::Serialize;
@@ -38,6 +38,24 @@ pub struct AssembleReport {
 impl AssembleReport {
     /// The report of the matrices `m` at `wind` (m/s), assembled by `assembler` for the trial
     /// functions `trial` (names in matrix order).
+    /// The report of `gallop assemble` for `case` at `wind` (m/s, checked by the caller) with
+    /// the assembler `chosen`: the matrices at the first equilibrium of the path there.
+    pub fn at(
+        case: &gallop_model::Case,
+        wind: f64,
+        chosen: &Chosen,
+    ) -> Result<Self, gallop_model::ModelError> {
+        let point = gallop_model::path::at_wind(case, wind)?;
+        let matrices = chosen.assembler.assemble(&point.inputs)?;
+        Ok(Self::new(
+            point.state.wind,
+            chosen.kind,
+            case.trial.names(),
+            &matrices,
+        ))
+    }
+
+    /// The report of matrices `m` at `wind`.
     pub fn new(wind: f64, assembler: AssemblerKind, trial: Vec<String>, m: &Matrices) -> Self {
         Self {
             wind,

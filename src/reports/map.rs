@@ -103,6 +103,16 @@ pub struct MapReport {
 }
 
 impl MapReport {
+    /// `gallop map`'s report of `request` for `case` with the assembler `chosen`.
+    pub fn compute(
+        case: &Case,
+        chosen: &crate::assemblers::Chosen,
+        request: &gallop_model::map::MapRequest,
+    ) -> Result<Self, gallop_model::ModelError> {
+        let map = gallop_model::map::map(case, chosen.assembler.as_ref(), request)?;
+        Ok(Self::new(case, chosen.kind, &map))
+    }
+
     /// The report of `map` for `case`.
     pub fn new(case: &Case, assembler: AssemblerKind, map: &Map) -> Self {
         let r = &map.request;

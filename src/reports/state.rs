@@ -55,6 +55,14 @@ pub struct StateReport {
 }
 
 impl StateReport {
+    /// The report of `gallop state` for `case` at `wind` (m/s, checked by the caller): the
+    /// first equilibrium of the path there, with every equilibrium where the path folds.
+    pub fn at(case: &Case, wind: f64) -> Result<Self, gallop_model::ModelError> {
+        let point = gallop_model::path::at_wind(case, wind)?;
+        let equilibria = gallop_model::continuation::equilibria_at(case, wind)?;
+        Ok(Self::new(case, &point, &equilibria.phi))
+    }
+
     /// The report of one wind point of a case; `equilibria` are every swing (rad) of the path
     /// at its wind, in path order.
     pub fn new(case: &Case, point: &WindPoint, equilibria: &[f64]) -> Self {
