@@ -29,6 +29,11 @@ impl OutputDir {
         self.files.iter().map(|(n, _)| n.as_str())
     }
 
+    /// Names and contents of the files added so far.
+    pub fn contents(&self) -> impl Iterator<Item = (&str, &[u8])> {
+        self.files.iter().map(|(n, c)| (n.as_str(), c.as_slice()))
+    }
+
     /// Writes every file into `dir` (created if missing; same-named files replaced), or nothing.
     pub fn commit(self, dir: &Path) -> Result<()> {
         if dir.exists() && !dir.is_dir() {

@@ -68,6 +68,8 @@ pub struct Plot {
 /// picture of gallop shares.
 struct Axes<'a> {
     title: &'a str,
+    /// Size of the title (pixels).
+    title_size: u32,
     x_label: &'a str,
     y_label: &'a str,
     x: (f64, f64),
@@ -93,7 +95,7 @@ impl Axes<'_> {
     > {
         let fail = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", self.title);
         let mut chart = ChartBuilder::on(root)
-            .caption(self.title, ("sans-serif", 20))
+            .caption(self.title, ("sans-serif", self.title_size))
             .margin(12)
             .x_label_area_size(40)
             .y_label_area_size(self.y_label_area)
@@ -163,61 +165,111 @@ impl Plot {
             let root = SVGBackend::with_string(&mut svg, (800, 500)).into_drawing_area();
             root.fill(&WHITE)
                 .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
-            let ((x0, x1), (y0, y1)) = bounds(&self.series, self.zero_line);
-            let axes = Axes {
-                title: &self.title,
-                x_label: &self.x_label,
-                y_label: &self.y_label,
-                x: (x0, x1),
-                y: (y0, y1),
-                y_label_area: 70,
-            };
-            let mut chart = axes.draw_on(&root)?;
-            if self.zero_line {
-                chart
-                    .draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.mix(0.4)))
-                    .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
-            }
-            for (i, s) in self.series.iter().enumerate() {
-                let color = PALETTE[i % PALETTE.len()];
-                let pts: Vec<(f64, f64)> = s
-                    .points
-                    .iter()
-                    .copied()
-                    .filter(|(x, y)| x.is_finite() && y.is_finite())
-                    .collect();
-                let anno = match s.stroke {
-                    Stroke::Solid => chart.draw_series(LineSeries::new(pts, color.stroke_width(2))),
-                    Stroke::Dashed => {
-                        chart.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
-                    }
-                    Stroke::Dots => chart.draw_series(
-                        pts.into_iter()
-                            .map(|p| Circle::new(p, DOT_RADIUS, color.filled())),
-                    ),
-                }
-                .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
-                let label = anno.label(s.label.as_str());
-                if s.stroke == Stroke::Dots {
-                    label
-                        .legend(move |(x, y)| Circle::new((x + 10, y), DOT_RADIUS, color.filled()));
-                } else {
-                    label.legend(move |(x, y)| {
-                        PathElement::new([(x, y), (x + 20, y)], color.stroke_width(2))
-                    });
-                }
-            }
-            if self.series.len() > 1 {
-                chart
-                    .configure_series_labels()
-                    .background_style(WHITE.mix(0.85))
-                    .border_style(BLACK.mix(0.3))
-                    .label_font(("sans-serif", 13))
-                    .draw()
-                    .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
-            }
+            self.draw_on(&root, 20)?;
             root.present()
                 .map_err(|e| anyhow!("plot {}: {e}", self.title))?;
+        }
+        Ok(svg)
+    }
+
+    /// Draws the plot on `area`, its title in `title_size` pixels.
+    fn draw_on(
+        &self,
+        area: &DrawingArea<SVGBackend<'_>, plotters::coord::Shift>,
+        title_size: u32,
+    ) -> Result<()> {
+        let fail = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", self.title);
+        let ((x0, x1), (y0, y1)) = bounds(&self.series, self.zero_line);
+        let axes = Axes {
+            title: &self.title,
+            title_size,
+            x_label: &self.x_label,
+            y_label: &self.y_label,
+            x: (x0, x1),
+            y: (y0, y1),
+            y_label_area: 70,
+        };
+        let mut chart = axes.draw_on(area)?;
+        if self.zero_line {
+            chart
+                .draw_series(LineSeries::new([(x0, 0.0), (x1, 0.0)], BLACK.mix(0.4)))
+                .map_err(|e| fail(&e))?;
+        }
+        for (i, s) in self.series.iter().enumerate() {
+            let color = PALETTE[i % PALETTE.len()];
+            let pts: Vec<(f64, f64)> = s
+                .points
+                .iter()
+                .copied()
+                .filter(|(x, y)| x.is_finite() && y.is_finite())
+                .collect();
+            let anno = match s.stroke {
+                Stroke::Solid => chart.draw_series(LineSeries::new(pts, color.stroke_width(2))),
+                Stroke::Dashed => {
+                    chart.draw_series(DashedLineSeries::new(pts, 8, 5, color.stroke_width(2)))
+                }
+                Stroke::Dots => chart.draw_series(
+                    pts.into_iter()
+                        .map(|p| Circle::new(p, DOT_RADIUS, color.filled())),
+                ),
+            }
+            .map_err(|e| fail(&e))?;
+            let label = anno.label(s.label.as_str());
+            if s.stroke == Stroke::Dots {
+                label.legend(move |(x, y)| Circle::new((x + 10, y), DOT_RADIUS, color.filled()));
+            } else {
+                label.legend(move |(x, y)| {
+                    PathElement::new([(x, y), (x + 20, y)], color.stroke_width(2))
+                });
+            }
+        }
+        if self.series.len() > 1 {
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.85))
+                .border_style(BLACK.mix(0.3))
+                .label_font(("sans-serif", 13))
+                .draw()
+                .map_err(|e| fail(&e))?;
+        }
+        Ok(())
+    }
+}
+
+/// Plots stacked one above the other under one title, each with its own y axis (quantities
+/// of different size and unit against the same x, such as the components of a mode).
+#[derive(Debug, Clone)]
+pub struct Panels {
+    /// Title above the panels.
+    pub title: String,
+    /// The panels, top to bottom; each panel's own title names what it shows.
+    pub panels: Vec<Plot>,
+}
+
+/// Height of one panel of [`Panels`] (pixels).
+const PANEL_HEIGHT: u32 = 300;
+
+/// Height of the title band of [`Panels`] (pixels).
+const PANELS_TITLE_HEIGHT: u32 = 40;
+
+impl Panels {
+    /// Renders the panels as one SVG document.
+    pub fn to_svg(&self) -> Result<String> {
+        register();
+        let fail = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", self.title);
+        let height = PANELS_TITLE_HEIGHT + PANEL_HEIGHT * self.panels.len().max(1) as u32;
+        let mut svg = String::new();
+        {
+            let root = SVGBackend::with_string(&mut svg, (800, height)).into_drawing_area();
+            root.fill(&WHITE).map_err(|e| fail(&e))?;
+            let root = root
+                .titled(&self.title, ("sans-serif", 20))
+                .map_err(|e| fail(&e))?;
+            let areas = root.split_evenly((self.panels.len().max(1), 1));
+            for (panel, area) in self.panels.iter().zip(&areas) {
+                panel.draw_on(area, 16)?;
+            }
+            root.present().map_err(|e| fail(&e))?;
         }
         Ok(svg)
     }
@@ -286,6 +338,7 @@ impl MapPlot {
             let (x0, x1) = self.x_range;
             let axes = Axes {
                 title: &self.title,
+                title_size: 20,
                 x_label: &self.x_label,
                 y_label: &self.y_label,
                 x: self.x_range,

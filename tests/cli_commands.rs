@@ -137,9 +137,25 @@ fn analyse_writes_every_file() {
         "circulatory.csv",
         "modes.csv",
         "summary.txt",
+        "index.html",
     ] {
         assert!(out.join(f).is_file(), "missing {f}");
     }
+    let page = std::fs::read_to_string(out.join("index.html")).unwrap();
+    for f in [
+        "swing.svg",
+        "max_re.svg",
+        "mode_1_loses.svg",
+        "mode_2_regains.svg",
+    ] {
+        let svg = std::fs::read_to_string(out.join(f)).unwrap();
+        assert!(page.contains(svg.trim_end()), "{f} is inline in index.html");
+    }
+    let outside = page.replace("xmlns=\"http://www.w3.org/2000/svg\"", "");
+    assert!(
+        !outside.contains("http://") && !outside.contains("https://") && !outside.contains("src="),
+        "index.html refers to nothing on the network"
+    );
     for f in [
         "swing.svg",
         "tension.svg",
@@ -264,6 +280,17 @@ fn analyse_several_cases_into_one_folder() {
         index.contains("== fig8-cs1-d3-sym") && index.contains("== fig8-cs1-d3-anti"),
         "{index}"
     );
+    let page = std::fs::read_to_string(out.join("index.html")).unwrap();
+    for case in ["fig8-cs1-d3-sym", "fig8-cs1-d3-anti"] {
+        assert!(
+            page.contains(&format!("<a href=\"{case}/index.html\">{case}</a>")),
+            "the index page links to {case}"
+        );
+        assert!(
+            out.join(case).join("index.html").is_file(),
+            "{case}/index.html"
+        );
+    }
     assert!(
         index.contains("stable over the whole wind grid"),
         "the antisymmetric set is stable: {index}"

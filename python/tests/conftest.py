@@ -1,6 +1,9 @@
-"""Shared fixtures: the repository root, the bundled examples and the command line to compare
-with (`target/release/gallop`, built by `cargo build --release`; `GALLOP` overrides it)."""
+"""Shared fixtures: the repository root, the bundled examples, the command line to compare
+with (`target/release/gallop`, built by `cargo build --release`; `GALLOP` overrides it), and
+the optional test dependencies (dask, pandas, Playwright with Chromium): a test that needs one
+is skipped without it, unless `GALLOP_CI` is set (as `.ci/run` does), when it fails."""
 
+import importlib
 import json
 import os
 import pathlib
@@ -18,6 +21,17 @@ def gallop_binary():
     if not binary.exists():
         pytest.fail(f"the command line {binary} is not built: run `cargo build --release`")
     return binary
+
+
+def need(module):
+    """The module `module`, or the test skipped (failed under `GALLOP_CI`) without it."""
+    try:
+        return importlib.import_module(module)
+    except ImportError:
+        message = f"this test needs {module}, which is not installed"
+        if os.environ.get("GALLOP_CI"):
+            pytest.fail(message)
+        pytest.skip(message)
 
 
 def cli(*args):

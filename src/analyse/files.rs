@@ -2,7 +2,7 @@
 //! circulatory entries, the critical modes and their plots.
 
 use crate::output::{csv_number, csv_text, header};
-use crate::plot::{Plot, Series, Stroke};
+use crate::plot::{Panels, Plot, Series, Stroke};
 use anyhow::Result;
 use gallop_model::analysis::Analysis;
 use gallop_model::modes::ModeShape;
@@ -10,6 +10,7 @@ use gallop_model::path::WindPoint;
 use gallop_model::stability::HopfPoint;
 use gallop_model::trial;
 use gallop_model::{Case, Matrices};
+use nalgebra::Complex;
 
 /// `path.csv`: the reference state and the trial-function frequencies along the grid.
 pub fn path_csv(case: &Case, points: &[&WindPoint]) -> Result<String> {
@@ -196,30 +197,40 @@ pub fn modes_csv(modes: &[(usize, &HopfPoint, ModeShape)]) -> Result<String> {
     csv_text(&columns, rows)
 }
 
-/// `mode_<i>_<kind>.svg`: the critical mode along the span.
-pub fn mode_plot(h: &HopfPoint, shape: &ModeShape) -> Plot {
-    let curve = |f: &dyn Fn(usize) -> f64| {
-        (0..shape.s.len())
-            .map(|i| (shape.s[i], f(i)))
-            .collect::<Vec<_>>()
+/// `mode_<i>_<kind>.svg`: the critical mode along the span, `v`, `w` and `theta` each in its
+/// own panel (their sizes differ by orders of magnitude, and `theta` is in radians).
+pub fn mode_plot(h: &HopfPoint, shape: &ModeShape) -> Panels {
+    let panel = |name: &str, unit: &str, values: &[Complex<f64>]| {
+        let curve = |part: fn(&Complex<f64>) -> f64| {
+            shape
+                .s
+                .iter()
+                .zip(values)
+                .map(|(&s, z)| (s, part(z)))
+                .collect::<Vec<_>>()
+        };
+        Plot {
+            title: format!("{name} ({unit})"),
+            x_label: "s (m)".into(),
+            y_label: name.into(),
+            series: vec![
+                Series::new(format!("Re {name}"), curve(|z| z.re), Stroke::Solid),
+                Series::new(format!("Im {name}"), curve(|z| z.im), Stroke::Dashed),
+            ],
+            zero_line: true,
+        }
     };
-    Plot {
+    Panels {
         title: format!(
-            "Critical mode at U = {:.4} m/s ({}), {:.4} rad/s",
+            "Critical mode at U = {:.4} m/s ({}), {:.4} rad/s; normalised to largest modulus 1",
             h.wind,
             h.kind.as_str(),
             h.frequency
         ),
-        x_label: "s (m)".into(),
-        y_label: "normalised amplitude (v, w: m; theta: rad)".into(),
-        series: vec![
-            Series::new("Re v", curve(&|i| shape.v[i].re), Stroke::Solid),
-            Series::new("Im v", curve(&|i| shape.v[i].im), Stroke::Dashed),
-            Series::new("Re w", curve(&|i| shape.w[i].re), Stroke::Solid),
-            Series::new("Im w", curve(&|i| shape.w[i].im), Stroke::Dashed),
-            Series::new("Re theta", curve(&|i| shape.theta[i].re), Stroke::Solid),
-            Series::new("Im theta", curve(&|i| shape.theta[i].im), Stroke::Dashed),
+        panels: vec![
+            panel("v", "in-plane, m", &shape.v),
+            panel("w", "out-of-plane, m", &shape.w),
+            panel("theta", "twist, rad", &shape.theta),
         ],
-        zero_line: true,
     }
 }

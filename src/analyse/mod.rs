@@ -4,6 +4,7 @@
 
 mod complete_files;
 mod files;
+mod html;
 
 use crate::assemblers::{self, AssemblerKind};
 use crate::output::json_text;
@@ -34,6 +35,7 @@ pub fn run(cases: &[Case], out: &Path, asked: Option<AssemblerKind>) -> Result<V
         return Ok(notes);
     }
     let mut folders = Vec::with_capacity(cases.len());
+    let mut reports = Vec::with_capacity(cases.len());
     let mut index = String::from(
         "gallop analyse: critical speeds of every case (details in each folder's summary.txt)\n\n",
     );
@@ -41,10 +43,14 @@ pub fn run(cases: &[Case], out: &Path, asked: Option<AssemblerKind>) -> Result<V
         let name = folder_name(case);
         let folder = case_folder(case, asked, &mut notes)?;
         index += &format!("== {name}\n{}\n", folder.critical.table());
-        folders.push((name, folder.files));
+        folders.push((name.clone(), folder.files));
+        reports.push((name, folder.critical));
     }
     let mut top = OutputDir::new();
     top.add("summary.txt", index);
+    let links: Vec<(String, &CriticalReport)> =
+        reports.iter().map(|(n, r)| (n.clone(), r)).collect();
+    top.add("index.html", html::index(&links));
     for (name, files) in folders {
         files.commit(&out.join(&name))?;
     }
@@ -178,6 +184,14 @@ pub fn case_folder(
         &complete,
         &files,
     );
+    let page = html::CasePage {
+        name: &folder_name(case),
+        critical: &critical,
+        summary: &text,
+        complete: &complete,
+    }
+    .html(&files);
     files.add("summary.txt", text);
+    files.add("index.html", page);
     Ok(CaseFolder { files, critical })
 }

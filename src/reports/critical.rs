@@ -254,6 +254,11 @@ impl CriticalReport {
         Ok(())
     }
 
+    /// Whether the equilibrium is stable at the first wind of the path, with and without `H`.
+    pub fn stable_at_start(&self) -> [bool; 2] {
+        self.stable_at_start
+    }
+
     /// A readable table.
     pub fn table(&self) -> String {
         let mut out = String::new();

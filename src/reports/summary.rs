@@ -57,6 +57,6 @@ pub fn summary(
 
     out += complete;
     let names: Vec<&str> = files.names().collect();
-    out += &format!("\nfiles: {}, summary.txt\n", names.join(", "));
+    out += &format!("\nfiles: {}, summary.txt, index.html\n", names.join(", "));
     out
 }
