@@ -94,9 +94,10 @@ pub fn run(case: &Case, grid: &StudyGrid, asked: Option<AssemblerKind>) -> Resul
     })
 }
 
-/// The row of one point: its first loss of stability and the regain after it, with and
-/// without `H`.
-fn row(case: &Case, assembler: &dyn Assembler, point: Vec<(Parameter, f64)>) -> StudyRow {
+/// The row of one point (`point`: the values set on `case`, in grid order; empty for a case
+/// on its own): its first loss of stability and the regain after it, with and without `H`; a
+/// failed analysis is the row's `error`, not an error.
+pub fn row(case: &Case, assembler: &dyn Assembler, point: Vec<(Parameter, f64)>) -> StudyRow {
     let analyse = || -> Result<([Option<f64>; 4], Option<f64>)> {
         let analysis = CaseAnalysis::new(case, assembler)?;
         let mut speeds = [None; 4];

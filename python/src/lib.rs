@@ -394,6 +394,22 @@ impl PyCase {
         Ok(columns.call_method1("columns", (rows,))?.unbind())
     }
 
+    /// The row of `gallop study` for this case as it is: `loses_with_h`, `regains_with_h`,
+    /// `loses_without_h`, `regains_without_h` (m/s, `None` where there is none on the wind
+    /// grid), `model_limit`, and `error` (the sentence) only where the analysis failed, which
+    /// is then a row rather than an exception, as a point of a study is. For batches of
+    /// independent cases; `gallop.columns` turns a list of rows into columns.
+    #[pyo3(signature = (assembler=None))]
+    fn study_row(&self, py: Python<'_>, assembler: Option<&str>) -> PyResult<Py<PyAny>> {
+        let chosen = chosen(py, &self.case, assembler)?;
+        let case = &self.case;
+        let text = py.detach(|| {
+            let row = gallop::study::row(case, chosen.assembler.as_ref(), Vec::new());
+            gallop::output::json_text(&row)
+        });
+        from_json(py, &py_result(py, text)?)
+    }
+
     /// The critical speeds continued in one parameter: the document of `gallop map --vary
     /// NAME --from A --to B --format json`.
     #[pyo3(signature = (vary, start, stop, points=gallop_model::map::DEFAULT_POINTS, seeds=gallop_model::map::DEFAULT_SEEDS, assembler=None))]
@@ -633,6 +649,33 @@ fn parameters(py: Python<'_>) -> PyResult<Py<PyAny>> {
     Ok(PyList::new(py, names)?.into_any().unbind())
 }
 
+/// Seconds of each of `repeats` runs of `case.critical()`'s analysis inside Rust (the report
+/// built, not converted for Python), one after the other with the interpreter released: the
+/// yardstick of the Python benchmark (`python/bench/bench.py`), measured in the same process.
+#[pyfunction]
+#[pyo3(signature = (case, repeats, sensitivities=false))]
+fn _critical_seconds_in_rust(
+    py: Python<'_>,
+    case: &PyCase,
+    repeats: usize,
+    sensitivities: bool,
+) -> PyResult<Vec<f64>> {
+    let chosen = chosen(py, &case.case, None)?;
+    let case = &case.case;
+    let times = py.detach(|| -> anyhow::Result<Vec<f64>> {
+        (0..repeats)
+            .map(|_| {
+                let start = std::time::Instant::now();
+                let report = gallop::analyse::critical_report(case, &chosen, sensitivities)?;
+                let seconds = start.elapsed().as_secs_f64();
+                std::hint::black_box(report);
+                Ok(seconds)
+            })
+            .collect()
+    });
+    py_result(py, times)
+}
+
 #[pymodule]
 fn _gallop(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<PyCase>()?;
@@ -642,5 +685,6 @@ fn _gallop(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(kernel_trial, m)?)?;
     m.add_function(wrap_pyfunction!(kernel_assemble, m)?)?;
     m.add_function(wrap_pyfunction!(parameters, m)?)?;
+    m.add_function(wrap_pyfunction!(_critical_seconds_in_rust, m)?)?;
     Ok(())
 }

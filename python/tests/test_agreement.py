@@ -69,6 +69,14 @@ def test_study_columns_equal_the_command_line_rows():
             assert [None if np.isnan(x) else x for x in column] == expected, key
 
 
+@pytest.mark.parametrize("example", names(EXAMPLES))
+def test_a_study_row_equals_the_command_line_at_the_case_itself(example):
+    case = gallop.Case.from_toml(ROOT / example)
+    (row,) = cli("study", example, "--sag", repr(case.value("sag")))
+    assert row.pop("sag") == case.value("sag")
+    assert case.study_row() == row
+
+
 def test_map_equals_the_command_line():
     case = gallop.Case.from_toml(ROOT / "examples/cs2-d3.toml")
     ours = case.map("damping", 0.003, 0.006, points=8)

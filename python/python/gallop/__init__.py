@@ -18,6 +18,7 @@ parallel.
 from ._errors import AnalysisError, CaseError, GallopError
 from ._gallop import Case, KernelInputs, parameters
 from . import kernels
+from ._columns import columns
 
 __all__ = [
     "Case",
@@ -27,5 +28,6 @@ __all__ = [
     "AnalysisError",
     "kernels",
     "parameters",
+    "columns",
 ]
 __version__ = "0.1.0"

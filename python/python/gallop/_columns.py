@@ -1,4 +1,5 @@
-"""Study rows (the JSON of ``gallop study``) as columns ready for ``pandas.DataFrame``."""
+"""Rows (the JSON of ``gallop study``, ``Case.study_row`` and any labels beside them) as
+columns ready for ``pandas.DataFrame``."""
 
 import math
 
@@ -6,9 +7,9 @@ import numpy as np
 
 
 def columns(rows):
-    """The rows of a study as a dict of columns: numbers as float arrays with ``nan`` where
-    the command line's JSON has ``null``, ``error`` as a list of strings (``""`` where the
-    point was analysed)."""
+    """Rows (dicts) as a dict of columns, keys in order of first appearance: ``error`` and
+    any column holding a string as a list (``""`` where a row has none), every other column
+    as a float array with ``nan`` where a row has ``None`` or lacks the key."""
     keys = []
     for row in rows:
         for key in row:
@@ -16,8 +17,8 @@ def columns(rows):
                 keys.append(key)
     out = {}
     for key in keys:
-        if key == "error":
-            out[key] = [row.get(key, "") for row in rows]
+        if key == "error" or any(isinstance(row.get(key), str) for row in rows):
+            out[key] = ["" if row.get(key) is None else row[key] for row in rows]
         else:
             out[key] = np.array(
                 [math.nan if row.get(key) is None else row[key] for row in rows],

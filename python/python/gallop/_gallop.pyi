@@ -61,6 +61,9 @@ class Case:
     ) -> dict[str, Any]:
         """The first critical speeds over a grid, as columns for pandas.DataFrame."""
 
+    def study_row(self, assembler: Optional[str] = None) -> dict[str, Any]:
+        """The row of `gallop study` for this case as it is (error in the row, not raised)."""
+
     def map(
         self,
         vary: str,
