@@ -16,12 +16,13 @@
 //! - [`critical_speeds`]: the refined zeros of `max Re lambda(U)` and every branch crossing.
 
 mod eigen;
+pub mod hqr;
 mod sweep;
 mod tracking;
 
 pub use eigen::{
     Eigenpair, Eigenvalues, STATIC_DIMENSIONS, eigenpair, eigenvalue_derivative, eigenvalues,
-    eigenvalues_of, spectrum_into, state_matrix,
+    eigenvalues_into, eigenvalues_of, spectrum_into, state_matrix,
 };
 pub use nalgebra::Complex;
 pub use sweep::{critical_speeds, sweep};

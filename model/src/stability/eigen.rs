@@ -2,10 +2,7 @@
 
 use super::{Circulatory, StabilityError};
 use crate::assembler::Matrices;
-use nalgebra::allocator::Allocator;
-use nalgebra::{
-    Complex, Const, DMatrix, DVector, DefaultAllocator, DimDiff, DimMin, DimSub, SMatrix, Schur, U1,
-};
+use nalgebra::{Complex, Const, DMatrix, DVector, DimMin, SMatrix, Schur};
 use std::cmp::Ordering;
 
 /// A `match` of `$coords` (the number `m + n` of generalised coordinates) over
@@ -21,6 +18,14 @@ macro_rules! by_static_dimension {
             6 => $body!(6, 12),
             7 => $body!(7, 14),
             8 => $body!(8, 16),
+            9 => $body!(9, 18),
+            10 => $body!(10, 20),
+            11 => $body!(11, 22),
+            12 => $body!(12, 24),
+            13 => $body!(13, 26),
+            14 => $body!(14, 28),
+            15 => $body!(15, 30),
+            16 => $body!(16, 32),
             _ => $fallback,
         }
     };
@@ -253,10 +258,10 @@ pub fn eigenvalues(
 }
 
 /// The sorted eigenvalues (1/s) of the state matrix of `matrices` (docs/model.md §7) written into
-/// `values` (cleared first), the same numbers as [`eigenvalues`]. For `m + n ≤ 8` (state
-/// dimension up to 16, [`STATIC_DIMENSIONS`]) everything happens on the stack, so once
-/// `values` holds `2(m + n)` entries nothing is allocated; larger sets take the
-/// heap-based path.
+/// `values` (cleared first), the same numbers as [`eigenvalues`] and as [`eigenvalues_of`] of
+/// [`state_matrix`]. For `m + n ≤ 16` (state dimension up to 32, [`STATIC_DIMENSIONS`]) the
+/// state matrix is built on the stack, and for state dimensions up to [`STACK_DIMENSION`] the
+/// spectrum is computed there, so once `values` holds `2(m + n)` entries nothing is allocated.
 pub fn spectrum_into(
     matrices: &Matrices,
     circulatory: Circulatory,
@@ -267,13 +272,13 @@ pub fn spectrum_into(
         ($n:literal, $s:literal) => {{
             let a = static_state_matrix::<$n, $s>(matrices, circulatory)?;
             check_finite_static("A", &a)?;
-            static_schur_eigenvalues(a, values)
+            eigenvalues_into($s, |i, j| a[(i, j)], values)
         }};
     }
     by_static_dimension!(n, on_stack, {
         let a = dynamic_state_matrix(matrices, n, circulatory)?;
         check_finite("A", &a)?;
-        dynamic_schur_eigenvalues(&a, values)
+        eigenvalues_into(2 * n, |i, j| a[(i, j)], values)
     })?;
     check_spectrum(values)?;
     sort_spectrum(values);
@@ -283,36 +288,148 @@ pub fn spectrum_into(
 /// The numbers `m + n` of generalised coordinates whose state matrix and spectrum have a
 /// fixed-size, stack-only path ([`spectrum_into`], [`state_matrix`], [`eigenvalues_of`]);
 /// other sizes take nalgebra's dynamic matrices.
-pub const STATIC_DIMENSIONS: std::ops::RangeInclusive<usize> = 2..=8;
+pub const STATIC_DIMENSIONS: std::ops::RangeInclusive<usize> = 2..=16;
 
 /// The eigenvalues (1/s) of a real square matrix `a` (e.g. the state matrix of docs/model.md §7 from
-/// [`state_matrix`]), by nalgebra's
-/// real Schur decomposition; each 2×2 diagonal block of the quasi-triangular factor is solved
-/// here in closed form (complex pair or two reals), sorted by decreasing real part.
+/// [`state_matrix`]), sorted by decreasing real part: those of the diagonal blocks that `a`
+/// splits into, by [`eigenvalues_into`].
 pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
     check_finite("A", a)?;
-    let n = a.nrows();
-    let mut values = Vec::with_capacity(n);
-    // State matrices of the catalogue's sets (2(m + n) = 4 … 16): the same Schur algorithm on
-    // a stack matrix avoids the heap and the dynamic-size overhead (`cargo bench
-    // --bench critical`, stage `eigenvalues`).
-    macro_rules! on_stack {
-        ($coords:literal, $s:literal) => {
-            static_schur_eigenvalues(
-                SMatrix::<f64, $s, $s>::from_fn(|i, j| a[(i, j)]),
-                &mut values,
-            )
-        };
+    if a.nrows() != a.ncols() {
+        return Err(StabilityError::DimensionMismatch {
+            matrix: "A",
+            rows: a.nrows(),
+            cols: a.ncols(),
+            expected: a.nrows(),
+        });
     }
-    // A square state matrix of even size 2(m + n); anything else takes the dynamic path.
-    let coords = if a.ncols() == n && n.is_multiple_of(2) {
-        n / 2
-    } else {
-        0
-    };
-    by_static_dimension!(coords, on_stack, dynamic_schur_eigenvalues(a, &mut values))?;
+    let mut values = Vec::with_capacity(a.nrows());
+    eigenvalues_into(a.nrows(), |i, j| a[(i, j)], &mut values)?;
     check_spectrum(&values)?;
     Ok(Eigenvalues::from_unsorted(values))
+}
+
+/// Largest block whose spectrum [`eigenvalues_into`] computes on the stack by the QR
+/// iteration (the state matrices of up to 8 + 8 coordinates); larger ones go to nalgebra.
+pub const STACK_DIMENSION: usize = 32;
+
+/// Scratch of `len` indices for `body`, on the stack up to [`STACK_DIMENSION`].
+fn with_indices<R>(len: usize, body: impl FnOnce(&mut [usize]) -> R) -> R {
+    if len <= STACK_DIMENSION {
+        body(&mut [0; STACK_DIMENSION][..len])
+    } else {
+        body(&mut vec![0; len])
+    }
+}
+
+/// A `match` of a block size over `1..=STACK_DIMENSION` that evaluates `$body!(N)` with a
+/// literal size, else `$fallback`: the dispatch to the fixed-size QR iteration.
+macro_rules! by_block_size {
+    ($size:expr, $body:ident, $fallback:expr, [$($n:literal)*]) => {
+        match $size {
+            $($n => $body!($n),)*
+            _ => $fallback,
+        }
+    };
+    ($size:expr, $body:ident, $fallback:expr) => {
+        by_block_size!($size, $body, $fallback, [
+            1 2 3 4 5 6 7 8 9 10 11 12 13 14 15 16 17 18 19 20 21 22 23 24 25 26 27 28 29 30 31 32
+        ])
+    };
+}
+
+/// The blocks of the real `n × n` matrix `entry(i, j)`: `labels[i]` (for `i < n`) is the
+/// smallest index of the block of `i`, the connected component of `i` in the graph with an
+/// edge `i — j` wherever `entry(i, j)` or `entry(j, i)` is not zero. In the basis ordered by
+/// blocks the matrix is block diagonal (its other entries are exact zeros), so its
+/// eigenvalues are those of the blocks. The Galerkin matrices never couple trial functions of
+/// different parity about midspan (docs/model.md §6), so a set with both parities splits into
+/// at least two blocks.
+fn blocks(n: usize, entry: &impl Fn(usize, usize) -> f64, labels: &mut [usize]) {
+    for (i, label) in labels.iter_mut().enumerate().take(n) {
+        *label = i;
+    }
+    // Union by smallest root; with n ≤ a few dozen a plain scan is as fast as anything.
+    let root = |labels: &[usize], mut i: usize| {
+        while labels[i] != i {
+            i = labels[i];
+        }
+        i
+    };
+    for i in 0..n {
+        for j in i + 1..n {
+            if entry(i, j) != 0.0 || entry(j, i) != 0.0 {
+                let (a, b) = (root(labels, i), root(labels, j));
+                if a != b {
+                    let (low, high) = (a.min(b), a.max(b));
+                    labels[high] = low;
+                }
+            }
+        }
+    }
+    for i in 0..n {
+        labels[i] = root(labels, i);
+    }
+}
+
+/// The unsorted eigenvalues (1/s) of the real `n × n` matrix `entry(i, j)` into `values`
+/// (cleared first): the matrix is split into its diagonal blocks ([`blocks`]) and the
+/// eigenvalues of each are computed by balancing, Hessenberg reduction and the double-shift
+/// QR iteration ([`super::hqr`]) on the stack ([`block_eigenvalues_into`]).
+pub fn eigenvalues_into(
+    n: usize,
+    entry: impl Fn(usize, usize) -> f64,
+    values: &mut Vec<Complex<f64>>,
+) -> Result<(), StabilityError> {
+    values.clear();
+    with_indices(n, |labels| {
+        blocks(n, &entry, labels);
+        with_indices(n, |block| {
+            for start in 0..n {
+                if labels[start] != start {
+                    continue;
+                }
+                let mut size = 0;
+                for (i, &label) in labels.iter().enumerate() {
+                    if label == start {
+                        block[size] = i;
+                        size += 1;
+                    }
+                }
+                block_eigenvalues_into(&block[..size], &entry, values)?;
+            }
+            Ok(())
+        })
+    })
+}
+
+/// The eigenvalues of the block `entry(block[r], block[c])` appended to `values`: by the
+/// fixed-size QR iteration up to [`STACK_DIMENSION`], by nalgebra's real Schur decomposition
+/// beyond it or should the iteration not converge.
+fn block_eigenvalues_into(
+    block: &[usize],
+    entry: &impl Fn(usize, usize) -> f64,
+    values: &mut Vec<Complex<f64>>,
+) -> Result<(), StabilityError> {
+    let size = block.len();
+    let first = values.len();
+    macro_rules! fixed {
+        ($n:literal) => {{
+            let mut a = [[0.0; $n]; $n];
+            for (row, &i) in a.iter_mut().zip(block) {
+                for (x, &j) in row.iter_mut().zip(block) {
+                    *x = entry(i, j);
+                }
+            }
+            super::hqr::eigenvalues(&mut a, values).is_ok()
+        }};
+    }
+    if by_block_size!(size, fixed, false) {
+        return Ok(());
+    }
+    values.truncate(first);
+    let matrix = DMatrix::from_fn(size, size, |r, c| entry(block[r], block[c]));
+    schur_eigenvalues(&matrix, values)
 }
 
 /// The error of a Schur decomposition that did not converge or gave a non-finite eigenvalue.
@@ -338,27 +455,9 @@ fn check_spectrum(values: &[Complex<f64>]) -> Result<(), StabilityError> {
     Ok(())
 }
 
-/// The unsorted eigenvalues of the fixed-size `a` (1/s) into `values`, by nalgebra's real
-/// Schur decomposition on the stack.
-fn static_schur_eigenvalues<const S: usize>(
-    a: SMatrix<f64, S, S>,
-    values: &mut Vec<Complex<f64>>,
-) -> Result<(), StabilityError>
-where
-    Const<S>: DimSub<U1>,
-    DefaultAllocator: Allocator<Const<S>, DimDiff<Const<S>, U1>> + Allocator<DimDiff<Const<S>, U1>>,
-{
-    let t = Schur::<f64, Const<S>>::try_new(a, f64::EPSILON, schur_iterations(S))
-        .ok_or_else(schur_failed)?
-        .unpack()
-        .1;
-    quasi_triangular_eigenvalues(S, |i, j| t[(i, j)], values);
-    Ok(())
-}
-
-/// The unsorted eigenvalues of `a` (1/s) into `values`, by nalgebra's dynamic real Schur
-/// decomposition (the fallback of the static sizes; it allocates).
-fn dynamic_schur_eigenvalues(
+/// The unsorted eigenvalues of `a` (1/s) appended to `values`, by nalgebra's real Schur
+/// decomposition (the fallback of [`eigenvalues_into`]; it allocates).
+fn schur_eigenvalues(
     a: &DMatrix<f64>,
     values: &mut Vec<Complex<f64>>,
 ) -> Result<(), StabilityError> {
@@ -372,13 +471,12 @@ fn dynamic_schur_eigenvalues(
 }
 
 /// Eigenvalues of a real quasi-upper-triangular `n × n` matrix `t(i, j)` (1×1 and 2×2
-/// diagonal blocks), written into `out` (cleared first).
+/// diagonal blocks), appended to `out`.
 fn quasi_triangular_eigenvalues(
     n: usize,
     t: impl Fn(usize, usize) -> f64,
     out: &mut Vec<Complex<f64>>,
 ) {
-    out.clear();
     let mut i = 0;
     while i < n {
         if i + 1 < n && t(i + 1, i) != 0.0 {
@@ -554,14 +652,89 @@ mod tests {
         out
     }
 
-    /// The spectrum by the heap-based path only (the code before the static paths).
+    /// The spectrum from the heap-based state matrix.
     fn dynamic_spectrum(matrices: &Matrices, circulatory: Circulatory) -> Vec<Complex<f64>> {
         let n = check_matrices(matrices).expect("valid matrices");
         let a = dynamic_state_matrix(matrices, n, circulatory).expect("state matrix");
         let mut values = Vec::new();
-        dynamic_schur_eigenvalues(&a, &mut values).expect("spectrum");
+        eigenvalues_into(2 * n, |i, j| a[(i, j)], &mut values).expect("spectrum");
         sort_spectrum(&mut values);
         values
+    }
+
+    /// The largest distance from a member of `ours` to the nearest unmatched member of
+    /// `theirs` (each matched once).
+    fn distance(ours: &[Complex<f64>], theirs: &[Complex<f64>]) -> f64 {
+        assert_eq!(ours.len(), theirs.len());
+        let mut used = vec![false; theirs.len()];
+        let mut worst: f64 = 0.0;
+        for a in ours {
+            let (k, d) = theirs
+                .iter()
+                .enumerate()
+                .filter(|(k, _)| !used[*k])
+                .map(|(k, b)| (k, (a - b).norm()))
+                .min_by(|x, y| x.1.total_cmp(&y.1))
+                .expect("a member left");
+            used[k] = true;
+            worst = worst.max(d);
+        }
+        worst
+    }
+
+    /// Zeros the entries of `matrices` that couple coordinates of different parity (`parity`
+    /// per coordinate), as the Galerkin matrices of a set with both parities have.
+    fn decouple(matrices: &mut Matrices, parity: &[bool]) {
+        let n = parity.len();
+        for i in 0..n {
+            for j in 0..n {
+                if parity[i] != parity[j] {
+                    for m in [
+                        &mut matrices.m,
+                        &mut matrices.c,
+                        &mut matrices.k,
+                        &mut matrices.h,
+                    ] {
+                        m[(i, j)] = 0.0;
+                    }
+                }
+            }
+        }
+    }
+
+    // Protects the block split: a state matrix whose coordinates fall into two families that
+    // nothing couples has the spectrum of the whole matrix — by the QR iteration without the
+    // split and by nalgebra's Schur decomposition — to round-off, for every static size.
+    #[test]
+    fn the_blocks_of_a_decoupled_set_give_the_spectrum_of_the_whole() {
+        let mut rng = ChaCha8Rng::seed_from_u64(11);
+        for n in 2..=16 {
+            for _ in 0..20 {
+                let mut matrices = random_matrices(n, &mut rng);
+                let parity: Vec<bool> = (0..n).map(|i| (i * 7 + n) % 3 == 0).collect();
+                decouple(&mut matrices, &parity);
+                for with_h in Circulatory::BOTH {
+                    let a = state_matrix(&matrices, with_h).expect("state matrix");
+                    let mut labels = vec![0; 2 * n];
+                    blocks(2 * n, &|i, j| a[(i, j)], &mut labels);
+                    let count = (0..2 * n).filter(|&i| labels[i] == i).count();
+                    let families =
+                        1 + usize::from(parity.contains(&true) && parity.contains(&false));
+                    assert_eq!(count, families, "blocks of n = {n}");
+
+                    let split = eigenvalues_of(&a).expect("spectrum").values;
+                    let whole: Vec<usize> = (0..2 * n).collect();
+                    let mut unsplit = Vec::new();
+                    block_eigenvalues_into(&whole, &|i, j| a[(i, j)], &mut unsplit)
+                        .expect("QR converges");
+                    let mut schur = Vec::new();
+                    schur_eigenvalues(&a, &mut schur).expect("Schur converges");
+                    let scale = split.iter().map(|l| l.norm()).fold(0.0, f64::max);
+                    assert!(distance(&split, &unsplit) <= 1e-12 * scale, "n = {n}");
+                    assert!(distance(&split, &schur) <= 1e-12 * scale, "n = {n}");
+                }
+            }
+        }
     }
 
     fn bits(values: &[Complex<f64>]) -> Vec<(u64, u64)> {
@@ -612,14 +785,14 @@ mod tests {
         ));
     }
 
-    // Protects the fallback: a size outside the static ones (m + n = 9) still gives the
+    // Protects the fallback: a size outside the static ones (m + n = 17) still gives the
     // dynamic path's spectrum.
     #[test]
     fn sizes_beyond_the_static_ones_take_the_dynamic_path() {
-        let matrices = random_matrices(9, &mut ChaCha8Rng::seed_from_u64(9));
+        let matrices = random_matrices(17, &mut ChaCha8Rng::seed_from_u64(9));
         let mut values = Vec::new();
         spectrum_into(&matrices, Circulatory::Kept, &mut values).expect("spectrum");
-        assert_eq!(values.len(), 18);
+        assert_eq!(values.len(), 34);
         assert_eq!(
             bits(&values),
             bits(&dynamic_spectrum(&matrices, Circulatory::Kept))

@@ -1,0 +1,391 @@
+//! Eigenvalues of a small real matrix without eigenvectors (docs/model.md §7): balancing by
+//! powers of two, Householder reduction to upper Hessenberg form, and the Francis
+//! double-shift QR iteration on the Hessenberg matrix, deflating 1×1 and 2×2 blocks as they
+//! split off — the classical algorithm of Wilkinson and Reinsch (*Handbook for Automatic
+//! Computation* II, 1971: `balance`, `orthes`, `hqr`). Only the active window of the
+//! Hessenberg matrix is updated and no transformation is accumulated, which is what makes it
+//! several times cheaper than a full real Schur decomposition of the same matrix.
+//!
+//! The matrix is a fixed-size array `[[f64; N]; N]` on the stack, overwritten.
+
+// The algorithm is written with explicit row and column indices, as it is published: the
+// loops run over windows of rows and columns (`k..=last`, `l..=rows`) of one array.
+#![allow(clippy::needless_range_loop)]
+
+use nalgebra::Complex;
+
+/// Most double-shift QR sweeps spent on one eigenvalue (or pair) before giving up; an
+/// exceptional shift is taken after 10 and 20.
+const SWEEPS_PER_EIGENVALUE: usize = 30;
+
+/// Why [`eigenvalues`] gave no spectrum.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum HqrFailure {
+    /// The QR iteration did not split off an eigenvalue within [`SWEEPS_PER_EIGENVALUE`]
+    /// sweeps.
+    NoConvergence,
+}
+
+/// The eigenvalues of the `N × N` matrix `a` (`a[row][column]`, overwritten), appended to
+/// `out` in the order they deflate (unsorted). A complex pair is appended as `(re, +im)` then
+/// `(re, −im)`. The size is a constant so that each size is compiled on its own, with its
+/// loops unrolled and its bounds known.
+pub fn eigenvalues<const N: usize>(
+    a: &mut [[f64; N]; N],
+    out: &mut Vec<Complex<f64>>,
+) -> Result<(), HqrFailure> {
+    if N == 0 {
+        return Ok(());
+    }
+    balance(a);
+    hessenberg(a);
+    hqr(a, out)
+}
+
+/// Scales rows and columns by powers of two (exact) so that each row and its column have
+/// similar norms (Parlett and Reinsch): a similarity transformation that leaves the
+/// eigenvalues as they are and makes the QR iteration's rounding relative to the balanced
+/// norm.
+fn balance<const N: usize>(a: &mut [[f64; N]; N]) {
+    let n = N;
+    const RADIX: f64 = 2.0;
+    const RADIX_SQUARED: f64 = RADIX * RADIX;
+    let mut done = false;
+    while !done {
+        done = true;
+        for i in 0..n {
+            let (mut c, mut r) = (0.0, 0.0);
+            for j in 0..n {
+                if j != i {
+                    c += a[j][i].abs();
+                    r += a[i][j].abs();
+                }
+            }
+            if c == 0.0 || r == 0.0 {
+                continue;
+            }
+            let sum = c + r;
+            let mut f = 1.0;
+            let mut g = r / RADIX;
+            while c < g {
+                f *= RADIX;
+                c *= RADIX_SQUARED;
+            }
+            g = r * RADIX;
+            while c > g {
+                f /= RADIX;
+                c /= RADIX_SQUARED;
+            }
+            if (c + r) / f < 0.95 * sum {
+                done = false;
+                let g = 1.0 / f;
+                for j in 0..n {
+                    a[i][j] *= g;
+                }
+                for j in 0..n {
+                    a[j][i] *= f;
+                }
+            }
+        }
+    }
+}
+
+/// Reduces `a` to upper Hessenberg form by Householder reflections `P = I − 2 v vᵀ / vᵀv`
+/// applied on both sides (an orthogonal similarity); the entries below the subdiagonal are
+/// set to exact zeros.
+fn hessenberg<const N: usize>(a: &mut [[f64; N]; N]) {
+    let n = N;
+    let mut v = [0.0f64; N];
+    for k in 0..n.saturating_sub(2) {
+        // The column below the subdiagonal, scaled by its largest entry against overflow.
+        let scale = (k + 1..n).map(|i| a[i][k].abs()).fold(0.0, f64::max);
+        if scale == 0.0 || (k + 2..n).all(|i| a[i][k] == 0.0) {
+            continue; // already Hessenberg in this column
+        }
+        let mut norm2 = 0.0;
+        for i in k + 1..n {
+            v[i] = a[i][k] / scale;
+            norm2 += v[i] * v[i];
+        }
+        let head = v[k + 1];
+        let alpha = -norm2.sqrt().copysign(head);
+        v[k + 1] = head - alpha;
+        // vᵀv = (head − alpha)² + norm2 − head² = 2 (norm2 − head·alpha), so 2 / vᵀv is:
+        let factor = 1.0 / (norm2 - head * alpha);
+        // Left: rows k+1.., columns k+1.. (column k is set directly below).
+        for j in k + 1..n {
+            let mut s = 0.0;
+            for i in k + 1..n {
+                s += v[i] * a[i][j];
+            }
+            let f = s * factor;
+            for i in k + 1..n {
+                a[i][j] -= f * v[i];
+            }
+        }
+        a[k + 1][k] = alpha * scale;
+        for i in k + 2..n {
+            a[i][k] = 0.0;
+        }
+        // Right: every row, columns k+1...
+        for i in 0..n {
+            let row = &mut a[i];
+            let mut s = 0.0;
+            for j in k + 1..n {
+                s += row[j] * v[j];
+            }
+            let f = s * factor;
+            for j in k + 1..n {
+                row[j] -= f * v[j];
+            }
+        }
+    }
+}
+
+/// `|x|` with the sign of `y` (`+|x|` for `y = ±0`), the convention of the QR iteration.
+fn sign(x: f64, y: f64) -> f64 {
+    if y >= 0.0 { x.abs() } else { -x.abs() }
+}
+
+/// The Francis double-shift QR iteration on the upper Hessenberg `a`, eigenvalues only.
+#[allow(clippy::many_single_char_names)]
+fn hqr<const N: usize>(
+    a: &mut [[f64; N]; N],
+    out: &mut Vec<Complex<f64>>,
+) -> Result<(), HqrFailure> {
+    let n = N;
+    let mut norm = 0.0;
+    for i in 0..n {
+        for j in i.saturating_sub(1)..n {
+            norm += a[i][j].abs();
+        }
+    }
+    // `nn` is the last row of the active window; it is signed because a 2×2 deflation at the
+    // top takes it below 0.
+    let mut nn = n as isize - 1;
+    let mut shift_total = 0.0;
+    while nn >= 0 {
+        let mut sweeps = 0;
+        loop {
+            let last = nn as usize;
+            // The smallest `l` such that the subdiagonal entries l..=last are not negligible.
+            let mut l = last;
+            while l > 0 {
+                let mut s = a[l - 1][l - 1].abs() + a[l][l].abs();
+                if s == 0.0 {
+                    s = norm;
+                }
+                if a[l][l - 1].abs() <= f64::EPSILON * s {
+                    a[l][l - 1] = 0.0;
+                    break;
+                }
+                l -= 1;
+            }
+            let mut x = a[last][last];
+            if l == last {
+                // A 1×1 block split off.
+                out.push(Complex::new(x + shift_total, 0.0));
+                nn -= 1;
+            } else {
+                let mut y = a[last - 1][last - 1];
+                let mut w = a[last][last - 1] * a[last - 1][last];
+                if l == last - 1 {
+                    // A 2×2 block split off: a real pair or a complex pair.
+                    let p = 0.5 * (y - x);
+                    let q = p * p + w;
+                    let mut z = q.abs().sqrt();
+                    x += shift_total;
+                    if q >= 0.0 {
+                        z = p + sign(z, p);
+                        let first = x + z;
+                        let second = if z != 0.0 { x - w / z } else { first };
+                        out.push(Complex::new(first, 0.0));
+                        out.push(Complex::new(second, 0.0));
+                    } else {
+                        out.push(Complex::new(x + p, z));
+                        out.push(Complex::new(x + p, -z));
+                    }
+                    nn -= 2;
+                } else {
+                    if sweeps == SWEEPS_PER_EIGENVALUE {
+                        return Err(HqrFailure::NoConvergence);
+                    }
+                    if sweeps == 10 || sweeps == 20 {
+                        // Exceptional shift.
+                        shift_total += x;
+                        for i in 0..=last {
+                            a[i][i] -= x;
+                        }
+                        let s = a[last][last - 1].abs() + a[last - 1][last - 2].abs();
+                        x = 0.75 * s;
+                        y = x;
+                        w = -0.4375 * s * s;
+                    }
+                    sweeps += 1;
+                    // Two consecutive small subdiagonal entries: where the bulge starts.
+                    let (mut p, mut q, mut r);
+                    let mut m = last - 2;
+                    loop {
+                        let z = a[m][m];
+                        let r0 = x - z;
+                        let s0 = y - z;
+                        p = (r0 * s0 - w) / a[m + 1][m] + a[m][m + 1];
+                        q = a[m + 1][m + 1] - z - r0 - s0;
+                        r = a[m + 2][m + 1];
+                        let inverse = 1.0 / (p.abs() + q.abs() + r.abs());
+                        p *= inverse;
+                        q *= inverse;
+                        r *= inverse;
+                        if m == l {
+                            break;
+                        }
+                        let u = a[m][m - 1].abs() * (q.abs() + r.abs());
+                        let v = p.abs() * (a[m - 1][m - 1].abs() + z.abs() + a[m + 1][m + 1].abs());
+                        if u <= f64::EPSILON * v {
+                            break;
+                        }
+                        m -= 1;
+                    }
+                    for i in m..last - 1 {
+                        a[i + 2][i] = 0.0;
+                        if i != m {
+                            a[i + 2][i - 1] = 0.0;
+                        }
+                    }
+                    // The double-shift sweep: chase the bulge from row m down to `last`.
+                    for k in m..last {
+                        if k != m {
+                            p = a[k][k - 1];
+                            q = a[k + 1][k - 1];
+                            r = if k + 1 != last { a[k + 2][k - 1] } else { 0.0 };
+                            x = p.abs() + q.abs() + r.abs();
+                            if x != 0.0 {
+                                let inverse = 1.0 / x;
+                                p *= inverse;
+                                q *= inverse;
+                                r *= inverse;
+                            }
+                        }
+                        let s = sign((p * p + q * q + r * r).sqrt(), p);
+                        if s == 0.0 {
+                            continue;
+                        }
+                        if k == m {
+                            if l != m {
+                                a[k][k - 1] = -a[k][k - 1];
+                            }
+                        } else {
+                            a[k][k - 1] = -s * x;
+                        }
+                        p += s;
+                        let inverse_s = 1.0 / s;
+                        x = p * inverse_s;
+                        y = q * inverse_s;
+                        let z = r * inverse_s;
+                        let inverse_p = 1.0 / p;
+                        q *= inverse_p;
+                        r *= inverse_p;
+                        for j in k..=last {
+                            let mut p = a[k][j] + q * a[k + 1][j];
+                            if k + 1 != last {
+                                p += r * a[k + 2][j];
+                                a[k + 2][j] -= p * z;
+                            }
+                            a[k + 1][j] -= p * y;
+                            a[k][j] -= p * x;
+                        }
+                        let rows = last.min(k + 3);
+                        for i in l..=rows {
+                            let mut p = x * a[i][k] + y * a[i][k + 1];
+                            if k + 1 != last {
+                                p += z * a[i][k + 2];
+                                a[i][k + 2] -= p * r;
+                            }
+                            a[i][k + 1] -= p * q;
+                            a[i][k] -= p;
+                        }
+                    }
+                }
+            }
+            // Go on while the active window (rows l..=nn) is larger than 2×2.
+            if nn < 0 || l + 1 >= nn as usize {
+                break;
+            }
+        }
+    }
+    Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use nalgebra::DMatrix;
+
+    fn spectrum<const N: usize>(mut a: [[f64; N]; N]) -> Vec<Complex<f64>> {
+        let mut out = Vec::new();
+        eigenvalues(&mut a, &mut out).expect("converges");
+        out.sort_by(|x, y| y.re.total_cmp(&x.re).then(y.im.total_cmp(&x.im)));
+        out
+    }
+
+    #[test]
+    fn a_rotation_has_the_pair_plus_minus_i() {
+        let l = spectrum([[0.0, -1.0], [1.0, 0.0]]);
+        assert_eq!(l, vec![Complex::new(0.0, 1.0), Complex::new(0.0, -1.0)]);
+    }
+
+    #[test]
+    fn a_triangular_matrix_has_its_diagonal() {
+        let l = spectrum([[3.0, 1.0, 7.0], [0.0, -2.0, 5.0], [0.0, 0.0, 0.5]]);
+        let re: Vec<f64> = l.iter().map(|z| z.re).collect();
+        assert_eq!(re, vec![3.0, 0.5, -2.0]);
+        assert!(l.iter().all(|z| z.im == 0.0));
+    }
+
+    #[test]
+    fn a_companion_matrix_has_the_roots_of_its_polynomial() {
+        // (x − 1)(x − 2)(x² + 2x + 5): roots 2, 1, −1 ± 2i; x⁴ − x³ + x² − 11x + 10.
+        let l = spectrum([
+            [1.0, -1.0, 11.0, -10.0],
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+        ]);
+        let expected = [
+            Complex::new(2.0, 0.0),
+            Complex::new(1.0, 0.0),
+            Complex::new(-1.0, 2.0),
+            Complex::new(-1.0, -2.0),
+        ];
+        for (a, b) in l.iter().zip(expected) {
+            assert!((a - b).norm() < 1e-13, "{a} vs {b}");
+        }
+    }
+
+    #[test]
+    fn the_characteristic_polynomial_vanishes_at_each_eigenvalue() {
+        // A non-normal 6×6 matrix: det(A − lambda I), evaluated by nalgebra's complex LU,
+        // is tiny against the product of the norms.
+        const N: usize = 6;
+        let n = N;
+        let entry =
+            |i: usize, j: usize| ((i * 7 + j * 3) % 11) as f64 - 5.0 + f64::from(u8::from(i == j));
+        let a = DMatrix::from_fn(n, n, entry);
+        let mut array = [[0.0; N]; N];
+        for (i, row) in array.iter_mut().enumerate() {
+            for (j, x) in row.iter_mut().enumerate() {
+                *x = entry(i, j);
+            }
+        }
+        let mut out = Vec::new();
+        eigenvalues(&mut array, &mut out).unwrap();
+        assert_eq!(out.len(), n);
+        let complex = a.map(|x| Complex::new(x, 0.0));
+        for l in out {
+            let shifted = &complex - DMatrix::from_diagonal_element(n, n, l);
+            let det = shifted.lu().determinant().norm();
+            let scale = (a.norm() + l.norm()).powi(n as i32);
+            assert!(det < 1e-11 * scale, "det {det:e} at {l}");
+        }
+    }
+}
