@@ -210,6 +210,29 @@ fn bad_analysis_input_is_refused() {
     fails_naming(&["assemble", &w9, "--wind", "1"], "galerkin.out_of_plane");
 }
 
+// Protects docs/case-files.md's size limits: a case file or a section table without end
+// (`/dev/zero`) is refused with one sentence at the limit, not read until memory runs out.
+#[test]
+fn files_without_end_are_refused_at_the_size_limit() {
+    fails_naming(
+        &["critical", "/dev/zero"],
+        "case file /dev/zero: the file is larger than 1 MiB, the limit for a case file",
+    );
+    let dir = tempfile::tempdir().unwrap();
+    let text = std::fs::read_to_string(root().join("examples/cs2-table.toml")).unwrap();
+    let path = dir.path().join("zero-table.toml");
+    std::fs::write(
+        &path,
+        text.replace("table = \"cs2-like.csv\"", "table = \"/dev/zero\""),
+    )
+    .unwrap();
+    let path = path.to_string_lossy().into_owned();
+    fails_naming(
+        &["critical", &path],
+        "section table /dev/zero: the file is larger than 16 MiB, the limit for a section table",
+    );
+}
+
 // Protects docs/cli.md's "no partial output": an output folder that cannot be written fails with
 // one sentence naming it, and leaves nothing behind.
 #[test]

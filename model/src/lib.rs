@@ -11,6 +11,7 @@ pub mod aero;
 pub mod analysis;
 pub mod arclength;
 pub mod assembler;
+pub mod bounded_read;
 pub mod case;
 pub mod continuation;
 pub mod error;

@@ -341,12 +341,12 @@ impl TableSection {
         if path.is_dir() {
             return Err(table_error("is a directory, not a CSV file".to_string()));
         }
-        let file =
-            std::fs::File::open(path).map_err(|e| table_error(format!("cannot be read ({e})")))?;
+        let text = crate::bounded_read::read_text(path, crate::bounded_read::TABLE_LIMIT)
+            .map_err(|e| table_error(e.describe("a section table")))?;
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
             .trim(csv::Trim::All)
-            .from_reader(file);
+            .from_reader(text.as_bytes());
         check_header(&mut reader).map_err(table_error)?;
         let rows = read_rows(&mut reader).map_err(table_error)?;
         if rows.len() < 2 {

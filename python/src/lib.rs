@@ -228,8 +228,7 @@ impl PyCase {
     #[staticmethod]
     fn from_toml(py: Python<'_>, path: PathBuf) -> PyResult<Self> {
         let label = path.display().to_string();
-        let text = std::fs::read_to_string(&path)
-            .map_err(|e| case_error(py, format!("cannot read case file {label}: {e}")))?;
+        let text = py_result(py, Case::read_text(&path))?;
         let base_dir = match path.parent() {
             Some(dir) if !dir.as_os_str().is_empty() => dir.to_path_buf(),
             _ => PathBuf::from("."),

@@ -29,7 +29,7 @@ def one_sentence(error):
 def test_a_missing_file():
     with pytest.raises(gallop.CaseError) as e:
         gallop.Case.from_toml(ROOT / "examples/no-such-case.toml")
-    assert "cannot read case file" in one_sentence(e)
+    assert "cannot be read" in one_sentence(e)
 
 
 def test_a_bad_field_of_a_case_file(tmp_path):
@@ -93,3 +93,9 @@ def test_bad_kernel_inputs():
         gallop.KernelInputs(stiffness=1.0)
     with pytest.raises(gallop.CaseError):
         gallop.kernels.assemble("no_such_kernel", gallop.KernelInputs())
+
+
+def test_a_file_without_end_is_refused_at_the_size_limit():
+    with pytest.raises(gallop.CaseError) as e:
+        gallop.Case.from_toml("/dev/zero")
+    assert one_sentence(e) == "case file /dev/zero: the file is larger than 1 MiB, the limit for a case file"

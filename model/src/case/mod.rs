@@ -137,11 +137,12 @@ pub struct Case {
 #[non_exhaustive]
 pub enum CaseError {
     /// The file could not be read.
-    #[error("cannot read case file {path}: {message}")]
+    #[error("case file {path}: {message}")]
     Read {
         /// The file.
         path: String,
-        /// The OS error.
+        /// Why, as the end of the sentence ("the file cannot be read (…)", "the file is
+        /// larger than …").
         message: String,
     },
     /// The TOML is malformed or has an unknown or missing field.
@@ -235,14 +236,22 @@ impl Case {
             path: None,
         }
     }
+    /// The text of the case file `path`, read up to [`crate::bounded_read::CASE_FILE_LIMIT`]
+    /// bytes.
+    pub fn read_text(path: &Path) -> Result<String, CaseError> {
+        crate::bounded_read::read_text(path, crate::bounded_read::CASE_FILE_LIMIT).map_err(|e| {
+            CaseError::Read {
+                path: path.display().to_string(),
+                message: e.describe("a case file"),
+            }
+        })
+    }
+
     /// Reads and validates a case file (docs/cli.md); a section table path is relative to the
     /// directory of the file.
     pub fn from_path(path: &Path) -> Result<Case, CaseError> {
         let label = path.display().to_string();
-        let text = std::fs::read_to_string(path).map_err(|e| CaseError::Read {
-            path: label.clone(),
-            message: e.to_string(),
-        })?;
+        let text = Self::read_text(path)?;
         let base_dir = match path.parent() {
             Some(dir) if !dir.as_os_str().is_empty() => dir,
             _ => Path::new("."),
