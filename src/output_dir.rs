@@ -11,12 +11,21 @@ use std::path::{Path, PathBuf};
 #[derive(Debug, Default)]
 pub struct OutputDir {
     files: Vec<(String, Vec<u8>)>,
+    /// Which file names of the folder this command owns: one it owns but does not write this
+    /// time is left from an earlier run, and removed.
+    owns: Option<fn(&str) -> bool>,
 }
 
 impl OutputDir {
     /// An empty set of files.
     pub fn new() -> Self {
         Self::default()
+    }
+
+    /// Declares the file names this command owns in the folder (see [`OutputDir::commit`]).
+    pub fn owning(mut self, owns: fn(&str) -> bool) -> Self {
+        self.owns = Some(owns);
+        self
     }
 
     /// Adds a file `name` (a plain file name) with `contents`.
@@ -34,7 +43,9 @@ impl OutputDir {
         self.files.iter().map(|(n, c)| (n.as_str(), c.as_slice()))
     }
 
-    /// Writes every file into `dir` (created if missing; same-named files replaced), or nothing.
+    /// Writes every file into `dir` (created if missing; same-named files replaced), or nothing;
+    /// then removes the files of `dir` that the command owns ([`OutputDir::owning`]) and did
+    /// not write this time, the leftovers of an earlier run. Other files are left alone.
     pub fn commit(self, dir: &Path) -> Result<()> {
         if dir.exists() && !dir.is_dir() {
             bail!("output folder {} exists and is not a folder", dir.display());
@@ -70,6 +81,28 @@ impl OutputDir {
         for (name, _) in &self.files {
             fs::rename(staging.join(name), dir.join(name))
                 .with_context(|| format!("output folder {} cannot be written", dir.display()))?;
+        }
+        self.remove_leftovers(dir)
+    }
+
+    /// Removes the owned files of `dir` that were not written this time.
+    fn remove_leftovers(&self, dir: &Path) -> Result<()> {
+        let Some(owns) = self.owns else {
+            return Ok(());
+        };
+        let entries = fs::read_dir(dir)
+            .with_context(|| format!("output folder {} cannot be read", dir.display()))?;
+        for entry in entries.flatten() {
+            let name = entry.file_name().to_string_lossy().into_owned();
+            let written = self.files.iter().any(|(n, _)| *n == name);
+            if !written && owns(&name) && entry.path().is_file() {
+                fs::remove_file(entry.path()).with_context(|| {
+                    format!(
+                        "{} in the output folder cannot be removed",
+                        entry.path().display()
+                    )
+                })?;
+            }
         }
         Ok(())
     }

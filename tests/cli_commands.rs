@@ -210,6 +210,80 @@ fn bad_analysis_input_is_refused() {
     fails_naming(&["assemble", &w9, "--wind", "1"], "galerkin.out_of_plane");
 }
 
+// Protects re-analysing into a folder: the files of an earlier analysis that this one does not
+// write (here a mode plot of a crossing that is gone) are removed, files of the user stay, and
+// every file the analysis writes is one it knows as its own.
+#[test]
+fn reanalysing_removes_the_leftovers_of_an_earlier_run() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("out");
+    let analyse = || {
+        let run = gallop(&[
+            "analyse",
+            "examples/cs2-d3.toml",
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(
+            run.status.success(),
+            "{}",
+            String::from_utf8_lossy(&run.stderr)
+        );
+    };
+    let listing = || {
+        let mut names: Vec<String> = std::fs::read_dir(&out)
+            .unwrap()
+            .map(|e| e.unwrap().file_name().to_string_lossy().into_owned())
+            .collect();
+        names.sort();
+        names
+    };
+    analyse();
+    let first = listing();
+    assert_eq!(first.len(), 29, "{first:?}");
+    std::fs::write(out.join("mode_3_loses.svg"), "<svg/>").unwrap();
+    std::fs::write(out.join("complete_critical_mode_v.svg"), "stale").unwrap();
+    std::fs::write(out.join("notes.txt"), "mine").unwrap();
+    std::fs::write(out.join("mode_3_loses.svg.bak"), "mine").unwrap();
+    analyse();
+    let mut expected = first.clone();
+    expected.extend(["mode_3_loses.svg.bak".to_string(), "notes.txt".to_string()]);
+    expected.sort();
+    assert_eq!(listing(), expected);
+    assert_ne!(
+        std::fs::read_to_string(out.join("complete_critical_mode_v.svg")).unwrap(),
+        "stale",
+        "a file it writes again is replaced"
+    );
+}
+
+// Protects the folders of several cases: two case files of the same name (from different
+// folders) would share a sub-folder, so the command refuses them before writing anything.
+#[test]
+fn cases_of_the_same_file_name_are_refused() {
+    let dir = tempfile::tempdir().unwrap();
+    let other = dir.path().join("other");
+    std::fs::create_dir(&other).unwrap();
+    std::fs::copy(
+        root().join("examples/cs2-d3.toml"),
+        other.join("cs2-d3.toml"),
+    )
+    .unwrap();
+    let out = dir.path().join("out");
+    let twin = other.join("cs2-d3.toml").to_string_lossy().into_owned();
+    fails_naming(
+        &[
+            "analyse",
+            "examples/cs2-d3.toml",
+            &twin,
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "would both be written to",
+    );
+    assert!(!out.exists(), "nothing is written");
+}
+
 // Protects docs/case-files.md's size limits: a case file or a section table without end
 // (`/dev/zero`) is refused with one sentence at the limit, not read until memory runs out.
 #[test]

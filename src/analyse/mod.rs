@@ -34,13 +34,28 @@ pub fn run(cases: &[Case], out: &Path, asked: Option<AssemblerKind>) -> Result<V
         folder.files.commit(out)?;
         return Ok(notes);
     }
+    let names: Vec<String> = cases.iter().map(folder_name).collect();
+    for (i, name) in names.iter().enumerate() {
+        if let Some(j) = names[..i].iter().position(|other| other == name) {
+            let source = |case: &Case| {
+                case.path
+                    .as_ref()
+                    .map_or_else(|| "(in memory)".to_string(), |p| p.display().to_string())
+            };
+            anyhow::bail!(
+                "the case files {} and {} would both be written to {}: give them different file names",
+                source(&cases[j]),
+                source(&cases[i]),
+                out.join(name).display()
+            );
+        }
+    }
     let mut folders = Vec::with_capacity(cases.len());
     let mut reports = Vec::with_capacity(cases.len());
     let mut index = String::from(
         "gallop analyse: critical speeds of every case (details in each folder's summary.txt)\n\n",
     );
-    for case in cases {
-        let name = folder_name(case);
+    for (case, name) in cases.iter().zip(names) {
         let folder = case_folder(case, asked, &mut notes)?;
         index += &format!("== {name}\n{}\n", folder.critical.table());
         folders.push((name.clone(), folder.files));
@@ -56,6 +71,56 @@ pub fn run(cases: &[Case], out: &Path, asked: Option<AssemblerKind>) -> Result<V
     }
     top.commit(out)?;
     Ok(notes)
+}
+
+/// The files that the folder of one case may hold (docs/cli.md `analyse`); one of these that
+/// an analysis does not write (the mode plot of a crossing that is gone) is left from an
+/// earlier run and removed.
+fn is_case_file(name: &str) -> bool {
+    const FIXED: [&str; 15] = [
+        "path.csv",
+        "sweep.csv",
+        "sweep_no_circulatory.csv",
+        "critical.json",
+        "circulatory.csv",
+        "swing.svg",
+        "tension.svg",
+        "max_re.svg",
+        "circulatory.svg",
+        "modes.csv",
+        "complete.json",
+        "complete_polar_inertia.csv",
+        "complete_critical_vs_j1.svg",
+        "summary.txt",
+        "index.html",
+    ];
+    let mode_plot = |name: &str| {
+        name.strip_prefix("mode_")
+            .and_then(|rest| rest.strip_suffix(".svg"))
+            .and_then(|rest| rest.split_once('_'))
+            .is_some_and(|(index, kind)| {
+                !index.is_empty()
+                    && index.bytes().all(|b| b.is_ascii_digit())
+                    && matches!(kind, "loses" | "regains")
+            })
+    };
+    let complete_plot = |name: &str| {
+        let Some(stem) = name.strip_suffix(".svg") else {
+            return false;
+        };
+        let component = |rest: &str, allowed: &[&str]| allowed.contains(&rest);
+        let profiles = ["w", "theta", "kappa2"];
+        stem.strip_prefix("complete_static_")
+            .is_some_and(|r| component(r, &profiles))
+            || stem
+                .strip_prefix("complete_mode_1_")
+                .or_else(|| stem.strip_prefix("complete_mode_2_"))
+                .is_some_and(|r| component(r, &profiles))
+            || stem
+                .strip_prefix("complete_critical_mode_")
+                .is_some_and(|r| component(r, &["v", "w", "theta"]))
+    };
+    FIXED.contains(&name) || mode_plot(name) || complete_plot(name)
 }
 
 /// The sub-folder of a case: its file's stem.
@@ -135,7 +200,7 @@ pub fn case_folder(
     let mut critical = CriticalReport::new(case, chosen.kind, &with, &without);
     critical.add_sensitivities(case, chosen.assembler.as_ref(), &with, &without)?;
 
-    let mut files = OutputDir::new();
+    let mut files = OutputDir::new().owning(is_case_file);
     files.add("path.csv", files::path_csv(case, &points)?);
     files.add("sweep.csv", SweepRow::csv(&SweepRow::rows(&with))?);
     files.add(
