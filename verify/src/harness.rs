@@ -66,6 +66,30 @@ pub fn relative_error(a: &[f64], b: &[f64]) -> f64 {
     if scale == 0.0 { err } else { err / scale }
 }
 
+/// A source of the parameter box's draws: uniform numbers in [0, 1), from which the ranges
+/// and choices follow. [`Rng`] is the seeded one; a property test supplies its own numbers
+/// ([`Uniforms`]), so that a failing case shrinks parameter by parameter.
+pub trait Draws {
+    /// Uniform in [0, 1).
+    fn uniform(&mut self) -> f64;
+
+    /// Uniform in [lo, hi).
+    fn range(&mut self, lo: f64, hi: f64) -> f64 {
+        lo + (hi - lo) * self.uniform()
+    }
+
+    /// Log-uniform in [lo, hi).
+    fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
+        (lo.ln() + (hi.ln() - lo.ln()) * self.uniform()).exp()
+    }
+
+    /// One of `items`, uniformly.
+    fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
+        let i = (self.uniform() * items.len() as f64) as usize;
+        &items[i.min(items.len() - 1)]
+    }
+}
+
 /// A seeded generator of the parameter box's random draws (ChaCha8).
 pub struct Rng(ChaCha8Rng);
 
@@ -74,27 +98,30 @@ impl Rng {
     pub fn seeded(seed: u64) -> Self {
         Rng(ChaCha8Rng::seed_from_u64(seed))
     }
+}
 
-    /// Uniform in [0, 1).
-    pub fn uniform(&mut self) -> f64 {
+impl Draws for Rng {
+    fn uniform(&mut self) -> f64 {
         self.0.random::<f64>()
     }
 
-    /// Uniform in [lo, hi).
-    pub fn range(&mut self, lo: f64, hi: f64) -> f64 {
-        lo + (hi - lo) * self.uniform()
-    }
-
-    /// Log-uniform in [lo, hi).
-    pub fn log_range(&mut self, lo: f64, hi: f64) -> f64 {
-        (lo.ln() + (hi.ln() - lo.ln()) * self.uniform()).exp()
-    }
-
-    /// One of `items`, uniformly.
-    pub fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
+    fn pick<'a, T>(&mut self, items: &'a [T]) -> &'a T {
         &items[self.0.random_range(0..items.len())]
     }
 }
+
+/// Draws from a given list of numbers in [0, 1), in order (0.5 once the list is used up): the
+/// draws of a property test.
+pub struct Uniforms<'a>(pub std::slice::Iter<'a, f64>);
+
+impl Draws for Uniforms<'_> {
+    fn uniform(&mut self) -> f64 {
+        self.0.next().copied().unwrap_or(0.5)
+    }
+}
+
+/// How many uniform numbers [`random_case`] draws.
+pub const CASE_DRAWS: usize = 17;
 
 /// The trial sets the random cases draw from: the paper's two basic sets and catalogue sets
 /// up to (4, 4), each in the catalogue (so the generated kernels run).
@@ -112,7 +139,7 @@ pub const RANDOM_TRIAL_SETS: [(&[&str], &[i64]); 5] = [
 /// section (drag `a0 + a2 cos 2α + a4 cos 4α` with `a0` 0.8–1.4, `|a2| ≤ 0.3`, `|a4| ≤ 0.1`,
 /// so always positive; lift `b2 sin 2α + b4 sin 4α` with `|b2| ≤ 1.2`, `|b4| ≤ 0.6`), one of
 /// [`RANDOM_TRIAL_SETS`], and a wind grid from 0 to 10–40 m/s with a step of 0.05–0.5 m/s.
-pub fn random_case(rng: &mut Rng) -> Case {
+pub fn random_case(rng: &mut impl Draws) -> Case {
     let span = rng.log_range(50.0, 1000.0);
     let cable = Cable {
         span,
