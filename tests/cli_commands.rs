@@ -208,6 +208,25 @@ fn bad_analysis_input_is_refused() {
         t.replace("out_of_plane = [1]", "out_of_plane = [9]")
     });
     fails_naming(&["assemble", &w9, "--wind", "1"], "galerkin.out_of_plane");
+    let nine = temp_case(&dir, |t| {
+        t.replace(
+            "in_plane = [\"sym1\"]",
+            "in_plane = [\"sym1\", \"sym2\", \"sym3\", \"sym4\", \"sym5\", \"sym6\", \"sym7\", \"sym8\", \"anti1\"]",
+        )
+    });
+    let out = gallop(&["critical", &nine]);
+    assert_eq!(
+        String::from_utf8_lossy(&out.stderr).trim(),
+        format!(
+            "gallop: error: case file {nine}: `galerkin.in_plane` names 9 trial functions, but at most 8 per plane are supported"
+        ),
+        "refused before any assembler is chosen or announced"
+    );
+    let empty = temp_case(&dir, |t| t.replace("span = 267.0 ", "span = "));
+    fails_naming(
+        &["critical", &empty],
+        "line 5 (in [cable]): `span` has no value",
+    );
 }
 
 // Protects re-analysing into a folder: the files of an earlier analysis that this one does not

@@ -447,3 +447,22 @@ fn the_critical_speeds_below_the_models_limit_are_computed() {
     assert!((galerkin - 11.793013).abs() < 1e-5, "{galerkin}");
     assert!(complete > galerkin && complete < 50.0, "{complete}");
 }
+
+// Protects the static item against a load too large for double precision: not NaN with a
+// perfect agreement, but not computed, with its reason.
+#[test]
+fn a_load_beyond_double_precision_is_not_a_perfect_agreement() {
+    let report = json(&[
+        "complete",
+        "examples/cs2-d3.toml",
+        "--load",
+        "1e300",
+        "--format",
+        "json",
+    ]);
+    assert!(report["static"].is_null(), "{}", report["static"]);
+    assert_eq!(
+        report["why"]["static"],
+        "`static load b3` is 1e300: it is too large: the static response to it is not finite in double precision"
+    );
+}

@@ -191,6 +191,19 @@ impl CompleteModel {
         let (ei, gj) = (self.inputs.ei, self.inputs.gj);
         let reduced_at = |s: f64| reduced_static(b3, t, kappa, l, ei, gj, s);
         let reduced = Profile::from_fn(&complete.s, reduced_at);
+        let finite = |p: &Profile| {
+            [&p.w, &p.theta, &p.kappa2]
+                .iter()
+                .all(|v| v.iter().all(|x| x.is_finite()))
+        };
+        if !(finite(&complete) && finite(&reduced)) {
+            return Err(InvalidValue::new(
+                "static load b3",
+                b3,
+                "it is too large: the static response to it is not finite in double precision",
+            )
+            .into());
+        }
         let agreement = agreement(&complete, &reduced, l, AGREEMENT_MARGIN);
         let expected = (ei / t).sqrt();
         let gap = |s: f64| self.complete_fields_at(&x, s)[2] - reduced_at(s)[2];

@@ -22,8 +22,8 @@ use nalgebra::DMatrix;
 /// than about 1e-15 of its matrix's largest entry.
 pub const DEFAULT_TOLERANCE: f64 = 1e-13;
 
-/// Largest number of functions per plane (`m, n ≤ 8`).
-pub const MAX_PER_PLANE: usize = 8;
+/// Largest number of functions per plane (`m, n ≤ 8`), the case files' rule.
+pub use gallop_model::trial::MAX_PER_PLANE;
 
 /// The name this assembler reports.
 const NAME: &str = "reference";

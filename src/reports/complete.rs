@@ -688,9 +688,9 @@ impl CompleteReport {
         };
         out += &match &self.statics {
             Some(s) => format!(
-                "static, b3 = {:.6} N/m ({}): agreement beyond {} m: w {:.2e}, theta {:.2e}, \
+                "static, b3 = {} N/m ({}): agreement beyond {} m: w {:.2e}, theta {:.2e}, \
                  kappa2 {:.2e}; boundary layer {} (sqrt(EI/T) {:.4} m)\n",
-                s.load,
+                gallop_model::validate::number(s.load),
                 s.load_source.name(),
                 s.agreement.margin,
                 s.agreement.w,

@@ -38,10 +38,13 @@ pub(super) fn parse(text: &str, base_dir: &Path) -> Result<Case, CaseError> {
 /// A TOML or schema error as one sentence: the source, the line, the enclosing table (when
 /// the error is inside one) and the parser's message, which names the field.
 fn syntax_error(error: &toml::de::Error, text: &str) -> CaseError {
-    let message = error.message().trim().replace('\n', " ");
+    let mut message = error.message().trim().replace('\n', " ");
     let message = match error.span() {
         Some(span) if text.is_char_boundary(span.start) => {
             let start = span.start;
+            if let Some(key) = key_without_value(text, start) {
+                message = format!("`{key}` has no value");
+            }
             let line = text[..start].matches('\n').count() + 1;
             match enclosing_table(text, start) {
                 Some(table) => format!("line {line} (in [{table}]): {message}"),
@@ -51,6 +54,21 @@ fn syntax_error(error: &toml::de::Error, text: &str) -> CaseError {
         _ => message,
     };
     CaseError::Syntax { message }
+}
+
+/// The key of the line holding byte `offset` where that line is `key =` with nothing (or only
+/// a comment) after the `=`: the parser then complains about quoting, which misleads.
+fn key_without_value(text: &str, offset: usize) -> Option<&str> {
+    let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
+    let (key, value) = text[start..end].split_once('=')?;
+    let value = value.split('#').next().unwrap_or("").trim();
+    let key = key.trim();
+    let bare = !key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    (value.is_empty() && bare).then_some(key)
 }
 
 /// The name of the last well-formed `[table]` header on or before the line holding byte

@@ -90,6 +90,16 @@ pub enum TrialError {
         /// The case-file field.
         field: String,
     },
+    /// More functions in one plane than any assembler takes.
+    #[error("`{field}` names {count} trial functions, but at most {max} per plane are supported")]
+    TooMany {
+        /// The case-file field.
+        field: String,
+        /// How many it names.
+        count: usize,
+        /// [`MAX_PER_PLANE`].
+        max: usize,
+    },
     /// The Irvine root could not be bracketed (it always can for finite positive `lambda²`).
     #[error("the Irvine root of sym{index} could not be found for lambda² = {lambda2}")]
     Root {
@@ -208,10 +218,15 @@ pub(crate) fn checked_index(index: i64, field: &str) -> Result<u32, TrialError> 
     }
 }
 
+/// Most trial functions per plane: the size of the largest Galerkin sets the assemblers take
+/// (the catalogue's and the reference's `(8, 8)`).
+pub const MAX_PER_PLANE: usize = 8;
+
 impl TrialSet {
     /// Builds a set from the case-file fields `galerkin.in_plane` (names `sym<j>`, `anti<j>`)
     /// and `galerkin.out_of_plane` (indices `k` of `w<k>`) (docs/model.md §5, docs/case-files.md): each plane
-    /// non-empty, no repeats, indices in `1..=MAX_INDEX`.
+    /// non-empty, at most [`MAX_PER_PLANE`] functions each, no repeats, indices in
+    /// `1..=MAX_INDEX`.
     pub fn from_case_fields(
         in_plane: &[String],
         out_of_plane: &[i64],
@@ -223,6 +238,15 @@ impl TrialSet {
         }
         if out_of_plane.is_empty() {
             return Err(TrialError::Empty { field: OUT.into() });
+        }
+        for (field, count) in [(IN, in_plane.len()), (OUT, out_of_plane.len())] {
+            if count > MAX_PER_PLANE {
+                return Err(TrialError::TooMany {
+                    field: field.into(),
+                    count,
+                    max: MAX_PER_PLANE,
+                });
+            }
         }
         let mut set = TrialSet {
             in_plane: Vec::new(),
