@@ -303,6 +303,38 @@ fn cases_of_the_same_file_name_are_refused() {
     assert!(!out.exists(), "nothing is written");
 }
 
+// Protects the sentence of a table too narrow for the winds of the grid: said once, with
+// numbers of sensible length (the angles come back from radians).
+#[test]
+fn a_table_too_narrow_for_the_wind_is_one_short_sentence() {
+    let dir = tempfile::tempdir().unwrap();
+    let table = std::fs::read_to_string(root().join("examples/cs2-like.csv")).unwrap();
+    let rows: Vec<&str> = table
+        .lines()
+        .filter(|l| {
+            l.starts_with("alpha")
+                || l.split(',')
+                    .next()
+                    .and_then(|a| a.parse::<f64>().ok())
+                    .is_some_and(|a| (-60.0..=-20.0).contains(&a))
+        })
+        .collect();
+    std::fs::write(dir.path().join("narrow.csv"), rows.join("\n") + "\n").unwrap();
+    let case = std::fs::read_to_string(root().join("examples/cs2-table.toml")).unwrap();
+    let path = dir.path().join("narrow.toml");
+    std::fs::write(
+        &path,
+        case.replace("table = \"cs2-like.csv\"", "table = \"narrow.csv\""),
+    )
+    .unwrap();
+    let out = gallop(&["critical", path.to_str().unwrap()]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert_eq!(stderr.matches("outside the table").count(), 1, "{stderr}");
+    assert!(stderr.contains("(-60° to -20°)"), "{stderr}");
+    assert!(stderr.contains("at wind speed 20.6690048 m/s"), "{stderr}");
+}
+
 // Protects docs/case-files.md's size limits: a case file or a section table without end
 // (`/dev/zero`) is refused with one sentence at the limit, not read until memory runs out.
 #[test]

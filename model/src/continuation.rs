@@ -491,9 +491,9 @@ impl Tracer<'_> {
                 *w >= from_wind.min(to_wind) - slack && *w <= from_wind.max(to_wind) + slack
             };
             let explicit = wind_of_swing(self.case, phi)
-                .map_err(|source| StateError::Section {
+                .map_err(|error| StateError::Section {
                     wind: to_wind,
-                    source,
+                    error,
                 })?
                 .filter(on_step);
             let wind = match explicit {

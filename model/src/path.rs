@@ -35,7 +35,7 @@ pub fn point_on(
 ) -> Result<WindPoint, ModelError> {
     let state = state::state_at(case, wind, phi)?;
     let aero = aero::coefficients(&case.section, &case.air, &case.cable, wind, phi)
-        .map_err(|source| StateError::Section { wind, source })?;
+        .map_err(|error| StateError::Section { wind, error })?;
     let inputs = kernel_inputs(case, &state, &aero, roots)?;
     Ok(WindPoint {
         state,

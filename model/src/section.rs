@@ -100,7 +100,9 @@ impl SectionValues {
 pub enum SectionError {
     /// The angle lies outside a measured table.
     #[error(
-        "angle of attack {alpha_deg:.3}° is outside the table {table} ({min_deg}° to {max_deg}°)"
+        "angle of attack {alpha_deg:.3}° is outside the table {table} ({}° to {}°)",
+        crate::validate::number(*min_deg),
+        crate::validate::number(*max_deg)
     )]
     OutsideTable {
         /// The angle asked for (degrees).
@@ -334,15 +336,27 @@ impl TableSection {
     /// natural C² cubic spline. `label` names the table in messages (and in
     /// [`TableSection::source`]); each error is one sentence naming it, the line and the value.
     pub fn from_csv_path(path: &Path, label: &str) -> Result<TableSection, SectionError> {
+        if path.is_dir() {
+            return Err(SectionError::Table {
+                table: label.to_string(),
+                message: "is a directory, not a CSV file".to_string(),
+            });
+        }
+        let text = crate::bounded_read::read_text(path, crate::bounded_read::TABLE_LIMIT).map_err(
+            |e| SectionError::Table {
+                table: label.to_string(),
+                message: e.describe("a section table"),
+            },
+        )?;
+        Self::from_csv_text(&text, label)
+    }
+
+    /// [`TableSection::from_csv_path`] of the table's text.
+    pub fn from_csv_text(text: &str, label: &str) -> Result<TableSection, SectionError> {
         let table_error = |message: String| SectionError::Table {
             table: label.to_string(),
             message,
         };
-        if path.is_dir() {
-            return Err(table_error("is a directory, not a CSV file".to_string()));
-        }
-        let text = crate::bounded_read::read_text(path, crate::bounded_read::TABLE_LIMIT)
-            .map_err(|e| table_error(e.describe("a section table")))?;
         let mut reader = csv::ReaderBuilder::new()
             .has_headers(true)
             .trim(csv::Trim::All)

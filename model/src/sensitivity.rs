@@ -85,7 +85,7 @@ impl<'a> InputTangents<'a> {
         let values = case
             .section
             .at_gamma(-phi)
-            .map_err(|source| StateError::Section { wind, source })?;
+            .map_err(|error| StateError::Section { wind, error })?;
         let f_phi = swing_residual_and_slopes(case, wind, phi)?.d_phi;
         Ok(Self {
             case,
@@ -411,7 +411,7 @@ fn fold_sensitivities(case: &Case, point: &WindPoint) -> Result<Vec<(Parameter, 
     let values = case
         .section
         .at_gamma(-phi)
-        .map_err(|source| StateError::Section { wind, source })?;
+        .map_err(|error| StateError::Section { wind, error })?;
     let f_u = swing_residual_and_slopes(case, wind, phi)?.d_wind;
     Ok(Parameter::ALL
         .into_iter()

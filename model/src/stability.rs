@@ -277,12 +277,12 @@ pub enum StabilityError {
         reason: &'static str,
     },
     /// Another failure, at a known wind speed.
-    #[error("at wind speed {wind} m/s: {source}")]
+    #[error("at wind speed {} m/s: {error}", crate::validate::number(*wind))]
     AtWind {
         /// Wind speed (m/s).
         wind: f64,
-        /// The failure.
-        source: Box<StabilityError>,
+        /// The failure (in the message, so not also its source).
+        error: Box<StabilityError>,
     },
 }
 
@@ -315,7 +315,7 @@ impl StabilityError {
             }
             other => StabilityError::AtWind {
                 wind,
-                source: Box::new(other),
+                error: Box::new(other),
             },
         }
     }

@@ -19,6 +19,7 @@ use crate::case::Case;
 use crate::numbers::CaseNumbers;
 use crate::section::SectionError;
 use crate::solve::{self, Tolerance};
+use crate::validate::number;
 use num_dual::DualNum;
 use thiserror::Error;
 
@@ -52,14 +53,14 @@ pub struct ReferenceState {
 #[non_exhaustive]
 pub enum StateError {
     /// A negative or non-finite wind speed.
-    #[error("wind speed {wind} m/s is invalid: it must be a finite number ≥ 0")]
+    #[error("wind speed {} m/s is invalid: it must be a finite number ≥ 0", number(*wind))]
     BadWind {
         /// The wind speed asked for.
         wind: f64,
     },
     /// `p ≤ 0`: the wind lifts the cable.
     #[error(
-        "at wind speed {wind} m/s the in-plane load p = {load} N/m is not positive: the cable is no longer hanging"
+        "at wind speed {} m/s the in-plane load p = {} N/m is not positive: the cable is no longer hanging", number(*wind), number(*load)
     )]
     NotHanging {
         /// Wind speed (m/s).
@@ -69,7 +70,7 @@ pub enum StateError {
     },
     /// `|phi| ≥ 90°`, outside the model.
     #[error(
-        "at wind speed {wind} m/s the swing reaches {phi_deg:.2}°, outside the model (|phi| < 90°)"
+        "at wind speed {} m/s the swing reaches {phi_deg:.2}°, outside the model (|phi| < 90°)", number(*wind)
     )]
     SwingTooLarge {
         /// Wind speed (m/s).
@@ -90,15 +91,15 @@ pub enum StateError {
         what: &'static str,
     },
     /// The section could not be evaluated at the needed angle.
-    #[error("at wind speed {wind} m/s: {source}")]
+    #[error("at wind speed {} m/s: {error}", number(*wind))]
     Section {
         /// Wind speed (m/s).
         wind: f64,
-        /// The section's error.
-        source: SectionError,
+        /// The section's error (in the message, so not also its source).
+        error: SectionError,
     },
     /// A solver failed.
-    #[error("at wind speed {wind} m/s the {what} did not converge")]
+    #[error("at wind speed {} m/s the {what} did not converge", number(*wind))]
     NoConvergence {
         /// Wind speed (m/s).
         wind: f64,
@@ -206,7 +207,7 @@ pub fn swing_residual_and_slopes(
     let c = case
         .section
         .at_gamma(-phi)
-        .map_err(|source| StateError::Section { wind, source })?;
+        .map_err(|error| StateError::Section { wind, error })?;
     let n = CaseNumbers::of(case);
     let weight = no_wind_load(case);
     let rho_d = n.density * n.diameter;
@@ -257,7 +258,7 @@ pub fn in_plane_load(case: &Case, wind: f64, phi: f64) -> Result<f64, StateError
     let c = case
         .section
         .at_gamma(-phi)
-        .map_err(|source| StateError::Section { wind, source })?;
+        .map_err(|error| StateError::Section { wind, error })?;
     Ok(in_plane_load_of(
         &CaseNumbers::of(case),
         &Curves::of(&c),

@@ -53,7 +53,7 @@ impl<'a> FoldProblem<'a> {
             what: "the wind of a swing on a fold curve of a map",
         };
         let wind = wind_of_swing(case, phi)
-            .map_err(|source| StateError::Section { wind: 0.0, source })?
+            .map_err(|error| StateError::Section { wind: 0.0, error })?
             .ok_or_else(no_wind)?;
         let r = swing_residual_and_slopes(case, wind, phi)?;
         Ok((r.d_phi / (case.cable.mass * case.air.gravity), wind))
