@@ -1,7 +1,8 @@
 //! All-or-nothing output folders (docs/cli.md: no partial output is left behind).
 //!
-//! Files are collected in memory, written to a fresh temporary folder beside the target and
-//! only then moved into place; any failure removes the temporary folder.
+//! Files are collected in memory, written to a fresh temporary folder (inside the target where
+//! it exists, else beside it: on the file system the files end on) and only then moved into
+//! place; any failure removes the temporary folder.
 
 use anyhow::{Context, Result, bail};
 use std::fs;
@@ -58,7 +59,13 @@ impl OutputDir {
             .file_name()
             .map(|n| n.to_string_lossy().into_owned())
             .unwrap_or_else(|| "out".into());
-        let staging = parent.join(format!(".{name}.gallop-{}", std::process::id()));
+        // The files are prepared on the file system they end on: inside `dir` where it exists
+        // (it may be a mount point of its own), else beside it, where it is created.
+        let staging = if dir.is_dir() {
+            dir.join(format!(".gallop-{}", std::process::id()))
+        } else {
+            parent.join(format!(".{name}.gallop-{}", std::process::id()))
+        };
         let result = self.write_staged(&staging, dir);
         if staging.exists() {
             let _ = fs::remove_dir_all(&staging);

@@ -276,6 +276,24 @@ fn reanalysing_removes_the_leftovers_of_an_earlier_run() {
     );
 }
 
+// Protects the staging of output folders on the file system they end on: a folder that is a
+// mount point of its own (`/proc`) is refused with the reason the system gives for it, not
+// "Invalid cross-device link" from moving files across file systems.
+#[test]
+fn an_output_folder_on_another_file_system_is_refused_for_its_own_reason() {
+    if !std::path::Path::new("/proc").is_dir() {
+        return; // not Linux
+    }
+    let out = gallop(&["analyse", "examples/cs1-basic.toml", "--out", "/proc"]);
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert!(!out.status.success());
+    assert!(
+        stderr.contains("output folder /proc cannot be written"),
+        "{stderr}"
+    );
+    assert!(!stderr.contains("cross-device"), "{stderr}");
+}
+
 // Protects the folders of several cases: two case files of the same name (from different
 // folders) would share a sub-folder, so the command refuses them before writing anything.
 #[test]
