@@ -222,6 +222,16 @@ fn bad_analysis_input_is_refused() {
         ),
         "refused before any assembler is chosen or announced"
     );
+    let negative_drag = temp_case(&dir, |t| {
+        t.replace(
+            "cos = [1.10, 0.0, 0.10, 0.0, 0.05]",
+            "cos = [0.20, 0.0, 0.50]",
+        )
+    });
+    fails_naming(
+        &["critical", &negative_drag],
+        "`section.drag` gives C_D = -0.3 at alpha = -90°, but a drag coefficient must be positive at every angle of attack",
+    );
     let empty = temp_case(&dir, |t| t.replace("span = 267.0 ", "span = "));
     fails_naming(
         &["critical", &empty],

@@ -136,6 +136,21 @@ pub enum SectionError {
         /// The field.
         field: String,
     },
+    /// A drag coefficient that is not positive somewhere (drag always opposes the relative
+    /// wind, docs/model.md §1).
+    #[error(
+        "`{field}` gives C_D = {} at alpha = {}°, but a drag coefficient must be positive at every angle of attack",
+        crate::validate::number(*value),
+        crate::validate::number(*alpha_deg)
+    )]
+    NegativeDrag {
+        /// The field.
+        field: String,
+        /// The angle (degrees) of the smallest value found.
+        alpha_deg: f64,
+        /// That value.
+        value: f64,
+    },
 }
 
 impl Curve {
@@ -294,6 +309,33 @@ impl Curve {
     }
 }
 
+/// Angles (per full turn) at which a Fourier drag curve is checked to be positive.
+const DRAG_SAMPLES: usize = 3600;
+
+/// A Fourier drag curve, periodic, must be positive at every angle: its smallest value on a
+/// 0.1° grid over the full turn. (A polynomial is a fit over the angles it was made for, which
+/// the case does not state, so it is not checked here.)
+fn positive_fourier_drag(drag: &Curve) -> Result<(), SectionError> {
+    if !matches!(drag, Curve::Fourier { .. }) {
+        return Ok(());
+    }
+    let (alpha_deg, value) = (0..DRAG_SAMPLES)
+        .map(|i| {
+            let alpha_deg = -180.0 + 360.0 * i as f64 / DRAG_SAMPLES as f64;
+            (alpha_deg, drag.value_and_slope(alpha_deg.to_radians()).0)
+        })
+        .min_by(|a, b| a.1.total_cmp(&b.1))
+        .unwrap_or((0.0, 1.0));
+    if value > 0.0 {
+        return Ok(());
+    }
+    Err(SectionError::NegativeDrag {
+        field: "section.drag".into(),
+        alpha_deg,
+        value,
+    })
+}
+
 /// The first non-finite coefficient of `coefficients`, as an error naming `field[i]`.
 fn check_finite_coefficients(coefficients: &[f64], field: &str) -> Result<(), SectionError> {
     match coefficients.iter().position(|c| !c.is_finite()) {
@@ -306,7 +348,8 @@ fn check_finite_coefficients(coefficients: &[f64], field: &str) -> Result<(), Se
 }
 
 impl Section {
-    /// Checks an analytic section's curves (docs/model.md §1) and that `theta0` (rad) is finite;
+    /// Checks an analytic section's curves (docs/model.md §1; a Fourier drag curve positive at
+    /// every angle) and that `theta0` (rad) is finite;
     /// errors name the case-file field (`section.drag.fourier.cos[2]`, `section.theta0_deg`).
     /// Tables were checked when read ([`TableSection::from_csv_path`]).
     pub fn validate(&self) -> Result<(), SectionError> {
@@ -319,7 +362,8 @@ impl Section {
         match &self.curves {
             SectionCurves::Analytic { drag, lift } => {
                 drag.validate("section.drag")?;
-                lift.validate("section.lift")
+                lift.validate("section.lift")?;
+                positive_fourier_drag(drag)
             }
             SectionCurves::Table(_) => Ok(()),
         }
@@ -331,7 +375,7 @@ type TableRow = (f64, f64, f64);
 
 impl TableSection {
     /// Reads a measured section table (docs/model.md §1, docs/case-files.md): CSV with the header exactly
-    /// `alpha_deg,cd,cl`, at least two rows, every cell a finite number, `alpha_deg` (degrees)
+    /// `alpha_deg,cd,cl`, at least two rows, every cell a finite number, `cd` positive, `alpha_deg` (degrees)
     /// strictly increasing; `alpha` is stored in radians and each curve interpolated by a
     /// natural C² cubic spline. `label` names the table in messages (and in
     /// [`TableSection::source`]); each error is one sentence naming it, the line and the value.
@@ -414,6 +458,12 @@ fn read_rows<R: std::io::Read>(reader: &mut csv::Reader<R>) -> Result<Vec<TableR
             ));
         }
         previous_alpha_deg = Some(cells[0]);
+        if cells[1] <= 0.0 {
+            return Err(format!(
+                "line {line}: cd = {} at alpha_deg = {}, but a drag coefficient must be positive at every angle of attack",
+                cells[1], cells[0]
+            ));
+        }
         rows.push((cells[0].to_radians(), cells[1], cells[2]));
     }
     Ok(rows)
