@@ -232,6 +232,11 @@ fn bad_analysis_input_is_refused() {
         &["critical", &negative_drag],
         "`section.drag` gives C_D = -0.3 at alpha = -90°, but a drag coefficient must be positive at every angle of attack",
     );
+    let huge = temp_case(&dir, |t| t.replace("EA = 29.7e6 ", "EA = 1e308 "));
+    fails_naming(
+        &["critical", &huge],
+        "`cable.EA` is 1e308: it must be at most 1e100 N",
+    );
     let empty = temp_case(&dir, |t| t.replace("span = 267.0 ", "span = "));
     fails_naming(
         &["critical", &empty],

@@ -189,6 +189,10 @@ pub struct PolarInertia {
     pub assumed: bool,
 }
 
+/// Largest axial stiffness `EA` (N) accepted: the Irvine parameter `lambda²`, proportional to
+/// `EA`, stays finite (an `EA` of 1e308 made the path's first solve fail without naming it).
+pub const MAX_EA: f64 = 1e100;
+
 impl Cable {
     /// `J1` of this cable (docs/model.md §8): `polar_inertia` when given, else `m D² / 8`,
     /// marked as assumed.
@@ -347,6 +351,13 @@ impl Cable {
         }
         validate::positive("cable.mass", self.mass)?;
         validate::positive("cable.EA", self.ea)?;
+        validate::within(
+            "cable.EA",
+            self.ea,
+            0.0,
+            MAX_EA,
+            "it must be at most 1e100 N: beyond that the Irvine parameter lambda² overflows (real cables are below 1e12 N)",
+        )?;
         validate::positive("cable.EI", self.ei)?;
         validate::positive("cable.GJ", self.gj)?;
         validate::positive("cable.diameter", self.diameter)?;
