@@ -83,16 +83,7 @@ impl Axes<'_> {
     fn draw_on<'a, 'b>(
         &self,
         root: &'a DrawingArea<SVGBackend<'b>, plotters::coord::Shift>,
-    ) -> Result<
-        ChartContext<
-            'a,
-            SVGBackend<'b>,
-            Cartesian2d<
-                plotters::coord::types::RangedCoordf64,
-                plotters::coord::types::RangedCoordf64,
-            >,
-        >,
-    > {
+    ) -> Result<Chart<'a, 'b>> {
         let fail = |e: &dyn std::fmt::Display| anyhow!("plot {}: {e}", self.title);
         let mut chart = ChartBuilder::on(root)
             .caption(self.title, ("sans-serif", self.title_size))
@@ -110,6 +101,24 @@ impl Axes<'_> {
             .map_err(|e| fail(&e))?;
         Ok(chart)
     }
+}
+
+/// A chart of gallop's pictures: `f64` on both axes, drawn as SVG.
+type Chart<'a, 'b> = ChartContext<
+    'a,
+    SVGBackend<'b>,
+    Cartesian2d<plotters::coord::types::RangedCoordf64, plotters::coord::types::RangedCoordf64>,
+>;
+
+/// The legend box every picture shares, drawn on `chart` of the picture titled `title`.
+fn draw_legend<'a, 'b: 'a>(chart: &mut Chart<'a, 'b>, title: &str) -> Result<()> {
+    chart
+        .configure_series_labels()
+        .background_style(WHITE.mix(0.85))
+        .border_style(BLACK.mix(0.3))
+        .label_font(("sans-serif", 13))
+        .draw()
+        .map_err(|e| anyhow!("plot {title}: {e}"))
 }
 
 /// Radius of the circles of [`Stroke::Dots`] (pixels).
@@ -224,13 +233,7 @@ impl Plot {
             }
         }
         if self.series.len() > 1 {
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.3))
-                .label_font(("sans-serif", 13))
-                .draw()
-                .map_err(|e| fail(&e))?;
+            draw_legend(&mut chart, &self.title)?;
         }
         Ok(())
     }
@@ -408,13 +411,7 @@ impl MapPlot {
                     });
                 }
             }
-            chart
-                .configure_series_labels()
-                .background_style(WHITE.mix(0.85))
-                .border_style(BLACK.mix(0.3))
-                .label_font(("sans-serif", 13))
-                .draw()
-                .map_err(|e| fail(&e))?;
+            draw_legend(&mut chart, &self.title)?;
             root.present().map_err(|e| fail(&e))?;
         }
         Ok(svg)
