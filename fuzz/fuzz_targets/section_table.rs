@@ -1,0 +1,4 @@
+//! Fuzz target: `gallop_verify::fuzzing::section_table` on arbitrary bytes (scripts/fuzz).
+#![no_main]
+
+libfuzzer_sys::fuzz_target!(|data: &[u8]| gallop_verify::fuzzing::section_table(data));
