@@ -2,7 +2,8 @@
 
     python python/bench/peer.py [--peer DIR] [--repeats 60]
 
-The yardstick (``peer_lib`` of ``DIR``, default ``../shared/peer`` beside the repository) is
+The yardstick (``peer_lib.py`` in ``DIR``, default the folder ``GALLOP_PEER`` names; it is
+not part of this repository) is
 what a user of this field would otherwise write: the swing path from its explicit ``U²(phi)``,
 batched Newton, batched Gauss–Legendre integrals, one ``np.linalg.eigvals`` on the stack of
 state matrices, batched refinement. For the bundled ``cs2-d3`` with the trial sets {sym1; w1},
@@ -13,6 +14,7 @@ critical winds (the two must agree). Without the yardstick the script says so an
 """
 
 import argparse
+import os
 import pathlib
 import statistics
 import sys
@@ -62,12 +64,12 @@ def winds(document):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    parser.add_argument("--peer", type=pathlib.Path, default=ROOT.parent / "shared" / "peer")
+    parser.add_argument("--peer", type=pathlib.Path, default=os.environ.get("GALLOP_PEER"))
     parser.add_argument("--repeats", type=int, default=60)
     parser.add_argument("--rounds", type=int, default=5)
     args = parser.parse_args()
-    if not (args.peer / "peer_lib.py").is_file():
-        print(f"the NumPy yardstick is not at {args.peer} (peer_lib.py): nothing to compare")
+    if args.peer is None or not (args.peer / "peer_lib.py").is_file():
+        print("no NumPy yardstick given (--peer DIR or GALLOP_PEER, a folder holding peer_lib.py): nothing to compare")
         return 0
     sys.path.insert(0, str(args.peer))
     import peer_lib
