@@ -22,7 +22,7 @@ mod tracking;
 
 pub use eigen::{
     Eigenpair, Eigenvalues, STATIC_DIMENSIONS, eigenpair, eigenvalue_derivative, eigenvalues,
-    eigenvalues_into, eigenvalues_of, spectrum_into, state_matrix,
+    eigenvalues_into, eigenvalues_of, spectrum_distance, spectrum_into, state_matrix,
 };
 pub use nalgebra::Complex;
 pub use sweep::{critical_speeds, sweep};

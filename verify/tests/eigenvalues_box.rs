@@ -7,7 +7,9 @@
 //! `1e-12 max|lambda|`.
 
 use gallop_model::analysis::CaseAnalysis;
-use gallop_model::stability::{Circulatory, Complex, eigenvalues_of, state_matrix};
+use gallop_model::stability::{
+    Circulatory, Complex, eigenvalues_of, spectrum_distance, state_matrix,
+};
 use gallop_model::trial::TrialSet;
 use gallop_model::{Case, GeneratedAssembler};
 use gallop_verify::harness::{self, Rng};
@@ -27,26 +29,6 @@ fn eight_by_eight() -> TrialSet {
     TrialSet::from_case_fields(&in_plane, &(1..=8).collect::<Vec<i64>>()).expect("(8, 8)")
 }
 
-/// The largest distance from an eigenvalue of `ours` to the nearest unmatched one of
-/// `theirs`, each matched once.
-fn distance(ours: &[Complex<f64>], theirs: &[Complex<f64>]) -> f64 {
-    assert_eq!(ours.len(), theirs.len(), "as many eigenvalues");
-    let mut used = vec![false; theirs.len()];
-    let mut worst: f64 = 0.0;
-    for a in ours {
-        let (k, d) = theirs
-            .iter()
-            .enumerate()
-            .filter(|(k, _)| !used[*k])
-            .map(|(k, b)| (k, (a - b).norm()))
-            .min_by(|x, y| x.1.total_cmp(&y.1))
-            .expect("one left");
-        used[k] = true;
-        worst = worst.max(d);
-    }
-    worst
-}
-
 /// Compares the spectra at up to [`WINDS_PER_CASE`] grid winds of `case`; returns how many
 /// matrices were compared and the worst relative difference.
 fn compare(case: &Case) -> (usize, f64) {
@@ -62,7 +44,7 @@ fn compare(case: &Case) -> (usize, f64) {
             let theirs: Vec<Complex<f64>> =
                 a.clone().complex_eigenvalues().iter().copied().collect();
             let scale = theirs.iter().map(|l| l.norm()).fold(0.0, f64::max);
-            let relative = distance(&ours, &theirs) / scale;
+            let relative = spectrum_distance(&ours, &theirs) / scale;
             assert!(
                 relative <= 1e-12,
                 "{} at U = {} ({circulatory:?}): {relative:e} of max|lambda|",

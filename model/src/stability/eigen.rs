@@ -432,6 +432,30 @@ fn block_eigenvalues_into(
     schur_eigenvalues(&matrix, values)
 }
 
+/// How far two spectra (1/s) are apart: the largest distance from a member of `ours` to the
+/// nearest member of `theirs` not yet matched, each matched once (greedy, in the order of
+/// `ours`); infinite where their lengths differ. For comparing eigenvalue solvers.
+pub fn spectrum_distance(ours: &[Complex<f64>], theirs: &[Complex<f64>]) -> f64 {
+    if ours.len() != theirs.len() {
+        return f64::INFINITY;
+    }
+    let mut used = vec![false; theirs.len()];
+    let mut worst: f64 = 0.0;
+    for a in ours {
+        let nearest = theirs
+            .iter()
+            .enumerate()
+            .filter(|(k, _)| !used[*k])
+            .map(|(k, b)| (k, (a - b).norm()))
+            .min_by(|x, y| x.1.total_cmp(&y.1));
+        if let Some((k, d)) = nearest {
+            used[k] = true;
+            worst = worst.max(d);
+        }
+    }
+    worst
+}
+
 /// The error of a Schur decomposition that did not converge or gave a non-finite eigenvalue.
 fn schur_failed() -> StabilityError {
     StabilityError::NoConvergence {
@@ -662,26 +686,6 @@ mod tests {
         values
     }
 
-    /// The largest distance from a member of `ours` to the nearest unmatched member of
-    /// `theirs` (each matched once).
-    fn distance(ours: &[Complex<f64>], theirs: &[Complex<f64>]) -> f64 {
-        assert_eq!(ours.len(), theirs.len());
-        let mut used = vec![false; theirs.len()];
-        let mut worst: f64 = 0.0;
-        for a in ours {
-            let (k, d) = theirs
-                .iter()
-                .enumerate()
-                .filter(|(k, _)| !used[*k])
-                .map(|(k, b)| (k, (a - b).norm()))
-                .min_by(|x, y| x.1.total_cmp(&y.1))
-                .expect("a member left");
-            used[k] = true;
-            worst = worst.max(d);
-        }
-        worst
-    }
-
     /// Zeros the entries of `matrices` that couple coordinates of different parity (`parity`
     /// per coordinate), as the Galerkin matrices of a set with both parities have.
     fn decouple(matrices: &mut Matrices, parity: &[bool]) {
@@ -730,8 +734,14 @@ mod tests {
                     let mut schur = Vec::new();
                     schur_eigenvalues(&a, &mut schur).expect("Schur converges");
                     let scale = split.iter().map(|l| l.norm()).fold(0.0, f64::max);
-                    assert!(distance(&split, &unsplit) <= 1e-12 * scale, "n = {n}");
-                    assert!(distance(&split, &schur) <= 1e-12 * scale, "n = {n}");
+                    assert!(
+                        spectrum_distance(&split, &unsplit) <= 1e-12 * scale,
+                        "n = {n}"
+                    );
+                    assert!(
+                        spectrum_distance(&split, &schur) <= 1e-12 * scale,
+                        "n = {n}"
+                    );
                 }
             }
         }
