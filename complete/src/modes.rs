@@ -127,25 +127,12 @@ impl CompleteModel {
             return Err(not_found("(not a positive number) it cannot be looked for"));
         }
         let shift = estimate * estimate;
-        let lu = BandLu::factor(&[
-            (C64::new(1.0, 0.0), &self.matrices.k),
-            (C64::new(-shift, 0.0), &self.matrices.m),
-        ])
-        .ok_or_else(|| not_found("the shifted stiffness is singular"))?;
-        let n = self.dofs.len();
-        let start: Vec<C64> = (0..n)
-            .map(|i| C64::new(1.0 + (0.61 * i as f64).cos(), 0.0))
-            .collect();
-        let pairs = arnoldi(
-            |x| {
-                let mut y = self.matrices.m.mul_vec(x);
-                lu.solve_in_place(&mut y);
-                y
-            },
-            &start,
-            MODAL_STEPS,
-        )
-        .map_err(|e| not_found(&format!("the search failed: {e}")))?;
+        let pairs = self
+            .shifted_ritz_pairs(shift, |i| 1.0 + (0.61 * i as f64).cos())
+            .map_err(|e| match e {
+                CompleteError::Singular { .. } => not_found("the shifted stiffness is singular"),
+                e => not_found(&format!("the search failed: {e}")),
+            })?;
         let mass_w = self.w_mass();
         // A Ritz value mu of the shifted operator is 1/(omega² − shift).
         let found: Vec<RealMode> = pairs
@@ -182,16 +169,24 @@ impl CompleteModel {
     }
 
     /// The converged lowest modes, by increasing frequency.
-    fn lowest_modes(&self) -> Result<Vec<RealMode>, CompleteError> {
-        let one = C64::new(1.0, 0.0);
-        let lu = BandLu::factor(&[(one, &self.matrices.k)]).ok_or(CompleteError::Singular {
+    /// Ritz pairs of the shift-invert operator `(K − shift M)⁻¹ M` (`shift` in rad²/s²) by
+    /// Arnoldi from the start vector `start(i)`: a Ritz value `mu` is `1/(omega² − shift)`.
+    fn shifted_ritz_pairs(
+        &self,
+        shift: f64,
+        start: impl Fn(usize) -> f64,
+    ) -> Result<Vec<RitzPair>, CompleteError> {
+        let lu = BandLu::factor(&[
+            (C64::new(1.0, 0.0), &self.matrices.k),
+            (C64::new(-shift, 0.0), &self.matrices.m),
+        ])
+        .ok_or(CompleteError::Singular {
             what: "out-of-plane stiffness matrix",
         })?;
-        let n = self.dofs.len();
-        let start: Vec<C64> = (0..n)
-            .map(|i| C64::new(1.0 + (0.37 * i as f64).sin(), 0.0))
+        let start: Vec<C64> = (0..self.dofs.len())
+            .map(|i| C64::new(start(i), 0.0))
             .collect();
-        let pairs = arnoldi(
+        arnoldi(
             |x| {
                 let mut y = self.matrices.m.mul_vec(x);
                 lu.solve_in_place(&mut y);
@@ -199,7 +194,11 @@ impl CompleteModel {
             },
             &start,
             MODAL_STEPS,
-        )?;
+        )
+    }
+
+    fn lowest_modes(&self) -> Result<Vec<RealMode>, CompleteError> {
+        let pairs = self.shifted_ritz_pairs(0.0, |i| 1.0 + (0.37 * i as f64).sin())?;
         let mass_w = self.w_mass();
         let mut modes: Vec<RealMode> = pairs
             .into_iter()
