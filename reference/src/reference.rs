@@ -1,6 +1,6 @@
 //! The quadrature reference assembler: the Galerkin matrices of docs/model.md §6 (positive
 //! convention) from trial functions evaluated from their definitions ([`crate::basis`]), a
-//! numerical twist ([`crate::twist`]) and adaptive quadrature ([`crate::integrate`](mod@crate::integrate)).
+//! numerical twist ([`crate::twist`]) and adaptive quadrature ([`gallop_quadrature`]).
 //!
 //! It shares *inputs* with the generated kernels (`KernelInputs`, the trial set), never
 //! formulas. Products of functions of different parity about mid-span are not integrated:
@@ -8,16 +8,16 @@
 //! `TrialFunction::parity`).
 
 use crate::basis::Shape;
-use crate::integrate::integrate_on_panels;
 use crate::twist::{TwistSolution, twist_bvp};
 use gallop_kernels::KernelInputs;
 use gallop_kernels::Parity;
 use gallop_model::assembler::{AssembleError, Assembler, Matrices};
 use gallop_model::trial::{InPlane, MAX_INDEX, TrialFunction, TrialSet};
-use gallop_model::validate;
+use gallop_model::validate::{self, InvalidValue};
+use gallop_quadrature::{QuadratureError, integrate_on_panels};
 use nalgebra::DMatrix;
 
-/// Default relative tolerance of every integral (see [`crate::integrate`](mod@crate::integrate) for its meaning:
+/// Default relative tolerance of every integral (see [`gallop_quadrature`] for its meaning:
 /// relative to `max |integrand| · l`). Measured: tightening it 100× moves no entry by more
 /// than about 1e-15 of its matrix's largest entry.
 pub const DEFAULT_TOLERANCE: f64 = 1e-13;
@@ -227,7 +227,7 @@ impl Basis {
         let breaks: Vec<f64> = (0..=panels)
             .map(|i| self.span * f64::from(i) / f64::from(panels))
             .collect();
-        integrate_on_panels(integrand, &breaks, self.tolerance)
+        integrate_on_panels(integrand, &breaks, self.tolerance).map_err(assemble_error)
     }
 }
 
@@ -342,4 +342,20 @@ fn check_finite(out: &Matrices) -> Result<(), AssembleError> {
         }
     }
     Ok(())
+}
+
+/// A failed integral as the error of this assembler: a bad breakpoint or tolerance is a bad
+/// input, anything else did not converge.
+fn assemble_error(e: QuadratureError) -> AssembleError {
+    match e {
+        QuadratureError::BadInput {
+            what,
+            value,
+            reason,
+        } => InvalidValue::new(what, value, reason).into(),
+        other => AssembleError::NoConvergence {
+            assembler: "reference".into(),
+            what: other.to_string(),
+        },
+    }
 }

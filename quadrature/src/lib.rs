@@ -1,4 +1,7 @@
-//! Adaptive panel quadrature over the Clenshaw–Curtis rule of the `quadrature` crate.
+//! `gallop-quadrature`: adaptive panel quadrature over the Clenshaw–Curtis rule of the
+//! `quadrature` crate, the one integrator of gallop's two references (the physics reference
+//! assembler `gallop-reference` and the description reference of `gallop-codegen`,
+//! docs/verification.md).
 //!
 //! `quadrature` 0.1 has a fixed budget per call (257 evaluations for Clenshaw–Curtis, about
 //! 385 for double-exponential), no adaptivity of its own, and silently replaces non-finite
@@ -24,9 +27,40 @@
 //! - every integrand value is checked: a non-finite one makes the result `NoConvergence`
 //!   naming the abscissa, instead of being counted as 0.
 
-use gallop_model::assembler::AssembleError;
-use gallop_model::validate::{self, InvalidValue};
+#![warn(missing_docs)]
+
 use std::cell::Cell;
+
+/// Why an integral could not be computed.
+#[derive(Debug, Clone, PartialEq, thiserror::Error)]
+pub enum QuadratureError {
+    /// The integrand was not finite at an abscissa.
+    #[error("the integrand is {value} at s = {at}")]
+    NonFinite {
+        /// Where.
+        at: f64,
+        /// The value (NaN or infinite).
+        value: f64,
+    },
+    /// A panel did not converge within [`MAX_DEPTH`] bisections.
+    #[error("adaptive quadrature on [{a}, {b}] after {MAX_DEPTH} bisections")]
+    NoConvergence {
+        /// Left end of the panel.
+        a: f64,
+        /// Right end of the panel.
+        b: f64,
+    },
+    /// The breakpoints or the tolerance are not admissible.
+    #[error("{what} {value} is invalid: {reason}")]
+    BadInput {
+        /// `quadrature breakpoint` or `quadrature tolerance`.
+        what: &'static str,
+        /// The value at fault.
+        value: f64,
+        /// The rule it breaks.
+        reason: &'static str,
+    },
+}
 
 /// Most bisections of one initial panel before giving up (panels down to `2^-30` of it).
 pub const MAX_DEPTH: u32 = 30;
@@ -43,7 +77,12 @@ const SAMPLE_FRACTIONS: [f64; 5] = [0.0731, 0.2917, 0.5113, 0.7069, 0.9283];
 
 /// `∫_a^b f(s) ds` by the adaptive rule of this module, relative tolerance `tol` (see the
 /// module docs for the convergence rule). `a < b` finite, `tol ≥ 0` finite.
-pub fn integrate<F: Fn(f64) -> f64>(f: F, a: f64, b: f64, tol: f64) -> Result<f64, AssembleError> {
+pub fn integrate<F: Fn(f64) -> f64>(
+    f: F,
+    a: f64,
+    b: f64,
+    tol: f64,
+) -> Result<f64, QuadratureError> {
     integrate_on_panels(f, &[a, b], tol)
 }
 
@@ -53,9 +92,15 @@ pub fn integrate_on_panels<F: Fn(f64) -> f64>(
     f: F,
     breaks: &[f64],
     tol: f64,
-) -> Result<f64, AssembleError> {
+) -> Result<f64, QuadratureError> {
     check_breaks(breaks)?;
-    validate::non_negative("quadrature tolerance", tol)?;
+    if !(tol.is_finite() && tol >= 0.0) {
+        return Err(QuadratureError::BadInput {
+            what: "quadrature tolerance",
+            value: tol,
+            reason: "it must be a finite number of at least 0",
+        });
+    }
     let watch = Watch::default();
     let g = |s: f64| watch.observe(s, f(s));
     for pair in breaks.windows(2) {
@@ -77,8 +122,12 @@ pub fn integrate_on_panels<F: Fn(f64) -> f64>(
 }
 
 /// Breakpoints must be finite, strictly increasing, and at least two.
-fn check_breaks(breaks: &[f64]) -> Result<(), AssembleError> {
-    let bad = |value, reason| InvalidValue::new("quadrature breakpoint", value, reason).into();
+fn check_breaks(breaks: &[f64]) -> Result<(), QuadratureError> {
+    let bad = |value, reason| QuadratureError::BadInput {
+        what: "quadrature breakpoint",
+        value,
+        reason,
+    };
     if breaks.len() < 2 {
         return Err(bad(f64::NAN, "there must be at least two"));
     }
@@ -110,18 +159,15 @@ impl Watch {
     }
 
     /// `NoConvergence` naming the first non-finite value seen, if any.
-    fn finite_or_error(&self) -> Result<(), AssembleError> {
+    fn finite_or_error(&self) -> Result<(), QuadratureError> {
         match self.non_finite_at.get() {
             None => Ok(()),
-            Some((s, v)) => Err(AssembleError::NoConvergence {
-                assembler: "reference".into(),
-                what: format!("the integrand is {v} at s = {s}"),
-            }),
+            Some((at, value)) => Err(QuadratureError::NonFinite { at, value }),
         }
     }
 }
 
-/// The double-exponential rule with the bisection test of the module docs.
+/// The Clenshaw–Curtis rule with the bisection test of the module docs.
 struct Rule<'a> {
     tol: f64,
     watch: &'a Watch,
@@ -147,7 +193,7 @@ impl Rule<'_> {
         b: f64,
         coarse: f64,
         parent: Option<(u32, f64)>,
-    ) -> Result<f64, AssembleError> {
+    ) -> Result<f64, QuadratureError> {
         self.watch.finite_or_error()?;
         let mid = 0.5 * (a + b);
         let (left, right) = (self.apply(g, a, mid), self.apply(g, mid, b));
@@ -158,10 +204,7 @@ impl Rule<'_> {
         let depth = parent.map_or(0, |(d, _)| d + 1);
         let here = Some((depth, diff / (b - a)));
         if depth >= MAX_DEPTH {
-            return Err(AssembleError::NoConvergence {
-                assembler: "reference".into(),
-                what: format!("adaptive quadrature on [{a}, {b}] after {MAX_DEPTH} bisections"),
-            });
+            return Err(QuadratureError::NoConvergence { a, b });
         }
         Ok(self.refine(g, a, mid, left, here)? + self.refine(g, mid, b, right, here)?)
     }
@@ -193,10 +236,7 @@ mod tests {
     #[test]
     fn rejects_nan_integrands() {
         let r = integrate(|s| if s > 0.5 { f64::NAN } else { 1.0 }, 0.0, 1.0, 1e-12);
-        assert!(
-            matches!(r, Err(AssembleError::NoConvergence { .. })),
-            "{r:?}"
-        );
+        assert!(matches!(r, Err(QuadratureError::NonFinite { .. })), "{r:?}");
     }
 
     // Protects the bounds check: reversed or non-finite bounds are errors.
