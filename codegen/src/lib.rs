@@ -11,6 +11,7 @@
 #![warn(missing_docs)]
 
 pub mod catalogue;
+pub mod description_reference;
 pub mod emit;
 pub mod error;
 pub mod ir;
@@ -20,6 +21,7 @@ pub mod parse;
 pub mod reduce;
 pub mod regen;
 pub mod symbolic;
+pub mod verify;
 
 pub use emit::{EmitOptions, KernelCounts, LibmCalls};
 pub use error::{Diagnostic, RegenError};
@@ -84,10 +86,19 @@ pub fn format_file(tokens: TokenStream) -> Result<String, Diagnostic> {
 /// The expansion of `assembler!{ … }` (the proc-macro front end, `gallop-macros`): an
 /// optional inline `description { … }` (else [`STANDARD_DESCRIPTION`]) and one or more
 /// `kernel NAME = [in-plane…; out-of-plane…];`, each becoming `NAME(inputs) ->
-/// KernelMatrices<N>` and `NAME_row_major`, referring to `::gallop_kernels`. Mistakes are
-/// diagnostics at the span of the offending token.
+/// KernelMatrices<N>` and `NAME_row_major`, referring to `::gallop_kernels`, and
+/// `NAME_source() -> &'static str`, the kernel's description and `kernel` line as text, which
+/// [`verify::verify_source`] checks the kernel against. Mistakes are diagnostics at the span of
+/// the offending token.
 pub fn expand_assembler(input: TokenStream) -> Result<TokenStream, Diagnostic> {
     let parsed: parse::MacroInput = syn::parse2(input)?;
+    let description_text = match &parsed.description_text {
+        Some(text) => text.clone(),
+        None => STANDARD_DESCRIPTION
+            .parse::<TokenStream>()
+            .map_err(|e| Diagnostic::plain(format!("{STANDARD_DESCRIPTION_PATH}: {e}")))?
+            .to_string(),
+    };
     let model = match parsed.description {
         Some(description) => ir::resolve(description)?,
         None => load_model(STANDARD_DESCRIPTION).map_err(|d| {
@@ -110,6 +121,36 @@ pub fn expand_assembler(input: TokenStream) -> Result<TokenStream, Diagnostic> {
         names.push(name);
         let kernel = generate_kernel(&model, request, &EmitOptions::external())?;
         out.extend(kernel.tokens);
+        out.extend(source_function(&description_text, request));
     }
     Ok(out)
+}
+
+/// `NAME_source()`: the macro input of one kernel as text (its description and its `kernel`
+/// line), so a test can check the kernel against the description it came from.
+fn source_function(description_text: &str, request: &parse::KernelRequest) -> TokenStream {
+    let names = |fs: &[parse::FunctionName]| {
+        fs.iter()
+            .map(|f| f.ident.to_string())
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    let source = format!(
+        "description {{ {description_text} }} kernel {} = [{}; {}];",
+        request.name,
+        names(&request.in_plane),
+        names(&request.out_of_plane)
+    );
+    let name = quote::format_ident!("{}_source", request.name);
+    let doc = format!(
+        " The description and trial set `{}` was generated from, as text, for \
+         `gallop_codegen::verify::verify_source`.",
+        request.name
+    );
+    quote::quote! {
+        #[doc = #doc]
+        pub fn #name() -> &'static str {
+            #source
+        }
+    }
 }

@@ -630,6 +630,8 @@ pub struct KernelRequest {
 pub struct MacroInput {
     /// `description { … }`, when given (otherwise the standard one).
     pub description: Option<Description>,
+    /// The tokens of that description as text (what a kernel's `NAME_source()` repeats).
+    pub description_text: Option<String>,
     /// The kernels to generate.
     pub kernels: Vec<KernelRequest>,
 }
@@ -638,6 +640,7 @@ impl Parse for MacroInput {
     fn parse(input: ParseStream) -> syn::Result<Self> {
         let mut out = MacroInput {
             description: None,
+            description_text: None,
             kernels: Vec::new(),
         };
         while !input.is_empty() {
@@ -649,6 +652,7 @@ impl Parse for MacroInput {
                 }
                 let inner;
                 braced!(inner in input);
+                out.description_text = Some(inner.cursor().token_stream().to_string());
                 out.description = Some(inner.parse()?);
             } else if look.peek(kw::kernel) {
                 out.kernels.push(input.parse()?);

@@ -154,6 +154,44 @@ pub fn explain(root: &Path, name: &str) -> Result<String, RegenError> {
     Ok(crate::emit::explain(&crate::reduce::reduce(&lowered)))
 }
 
+/// `regen --verify`: every catalogue kernel compiled into `gallop-kernels` checked against
+/// the description reference of the description and catalogue under `root`
+/// ([`crate::verify`]), in catalogue order. A catalogue line without a compiled kernel (the
+/// kernels are stale) is an error.
+pub fn verify_catalogue(
+    root: &Path,
+    options: &crate::verify::VerifyOptions,
+) -> Result<Vec<crate::verify::KernelCheck>, RegenError> {
+    let text = read(root, STANDARD_DESCRIPTION_PATH)?;
+    let model = load_model(&text)
+        .map_err(|d| RegenError::Description(d.render(STANDARD_DESCRIPTION_PATH)))?;
+    let catalogue = parse_catalogue(&read(root, CATALOGUE_PATH)?)
+        .map_err(|d| RegenError::Description(d.render(CATALOGUE_PATH)))?;
+    catalogue
+        .iter()
+        .map(|entry| {
+            let fail = |d: crate::Diagnostic| {
+                RegenError::Description(format!(
+                    "{CATALOGUE_PATH}: kernel `{}`: {}",
+                    entry.name, d.message
+                ))
+            };
+            let compiled = gallop_kernels::CATALOGUE
+                .iter()
+                .find(|k| k.name == entry.name)
+                .ok_or_else(|| {
+                    RegenError::Description(format!(
+                        "{CATALOGUE_PATH}: kernel `{}` is not compiled into gallop-kernels: run `cargo run -p gallop-codegen --bin regen` first",
+                        entry.name
+                    ))
+                })?;
+            let spec = crate::ir::resolve_request(&model, &entry.request().map_err(fail)?)
+                .map_err(fail)?;
+            crate::verify::verify_kernel(&model, &spec, compiled.kernel, options).map_err(fail)
+        })
+        .collect()
+}
+
 /// A checked-in file that differs from what regen produces.
 #[derive(Debug, Clone, PartialEq, Eq)]
 pub enum Staleness {

@@ -162,3 +162,85 @@ fn both_forms_of_the_out_of_plane_stiffness_agree() {
         }
     }
 }
+
+gallop_macros::assembler! {
+    description {
+        coordinate s from 0 to l;
+        parameter l = span in m, positive;
+        parameter m = mass in kg/m, positive;
+        parameter T = tension in N, positive;
+        parameter EA = ea in N, positive;
+        parameter kappa = kappa in 1/m, positive;
+        parameter c3th = aero.c3th in N/m;
+        // A family no hand-written reference knows: polynomial bubbles (s/l)^j (1 - s/l)^j,
+        // even about mid-span for every j.
+        family bubble[j in 1..=3]: in_plane {
+            parity even;
+            let u = s/l;
+            phi = u^j*(1 - u)^j;
+        }
+        family w[k in 1..=4]: out_of_plane {
+            if odd(k) { parity even; } else { parity odd; }
+            phi = sin(k*pi*s/l);
+            theta = kappa*l*sin(k*pi*s/l)*exp(-s/l)*exp(-(l - s)/l);
+        }
+        entry M[i in in_plane, j in in_plane] = m*int(phi[i]*phi[j]);
+        entry M[i in out_of_plane, j in out_of_plane] = m*int(phi[i]*phi[j]);
+        entry K[i in in_plane, j in in_plane] = T*int(d(phi[i])*d(phi[j])) + EA*kappa^2/l*int(phi[i])*int(phi[j]);
+        entry K[i in out_of_plane, j in out_of_plane] = T*int(d(phi[i])*d(phi[j]));
+        entry H[i in out_of_plane, j in out_of_plane] = -c3th*int(phi[i]*theta[j]);
+    }
+    kernel bubbles = [bubble1, bubble2, bubble3; w1, w2, w4];
+}
+
+// Protects the description reference on kernels of the macro: the standard description for
+// a set outside the catalogue, a small inline model and an inline model with a family of its
+// own each agree with their description evaluated by quadrature (`verify_source` on the
+// `NAME_source()` the macro emits) to 1e-10 at the near-singular and 30 box points.
+#[test]
+fn macro_kernels_agree_with_their_description_reference() {
+    use gallop_codegen::verify::{VerifyOptions, near_singular_points, verify_source};
+    let options = VerifyOptions {
+        points: near_singular_points().len() + 30,
+        seed: 5,
+    };
+    let kernels: [(&str, gallop_kernels::ErasedKernel); 4] = [
+        (custom_source(), custom_row_major),
+        (string_source(), string_row_major),
+        (
+            stiffness_by_curvature_source(),
+            stiffness_by_curvature_row_major,
+        ),
+        (bubbles_source(), bubbles_row_major),
+    ];
+    for (source, kernel) in kernels {
+        let check = verify_source(source, kernel, &options).expect("the source checks");
+        assert!(
+            check.passes(),
+            "{}: {}",
+            check.kernel,
+            check.describe_worst()
+        );
+        println!("{}: worst {:e}", check.kernel, check.worst_error());
+    }
+    assert!(bubbles_source().contains("kernel bubbles = [bubble1, bubble2, bubble3; w1, w2, w4];"));
+}
+
+// Protects the check of a macro kernel against a source it was not generated from: the
+// bubbles kernel against its description with the in-plane mass rule doubled fails in M, at
+// an in-plane entry the reference gives twice as large.
+#[test]
+fn a_macro_kernel_against_another_description_fails() {
+    use gallop_codegen::verify::{VerifyOptions, verify_source};
+    let changed = bubbles_source().replacen("= m * int", "= 2 * m * int", 1);
+    assert_ne!(changed, bubbles_source(), "{}", bubbles_source());
+    let check = verify_source(&changed, bubbles_row_major, &VerifyOptions::default())
+        .expect("the source checks");
+    assert!(!check.passes());
+    let m = &check.worst[0];
+    assert!(m.error > 1e-3 && m.row < 3 && m.col < 3, "{m:?}");
+    assert!(
+        (m.reference - 2.0 * m.kernel).abs() <= 1e-12 * m.reference.abs(),
+        "{m:?}"
+    );
+}
