@@ -1,7 +1,7 @@
 //! The generator as a whole: idempotency, the `--check` logic, size growth, and the spanned
 //! errors of the description parser.
 
-use gallop_codegen::regen::{Staleness, check, generate, workspace_root, write};
+use gallop_codegen::regen::{KERNELS_DIR, Staleness, check, generate, workspace_root, write};
 use gallop_codegen::{STANDARD_DESCRIPTION, load_model};
 
 // Protects idempotency (TSFC's test): two generations give identical text.
@@ -254,4 +254,72 @@ fn regen_binary_check_exit_codes() {
         stderr.contains("kernels/src/generated/anti1_w1.rs is stale"),
         "{stderr}"
     );
+}
+
+/// A scratch workspace root holding a copy of the description and the catalogue.
+fn scratch_root(tag: &str) -> std::path::PathBuf {
+    let root = workspace_root();
+    let tmp = std::env::temp_dir().join(format!("gallop-regen-{tag}-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&tmp);
+    std::fs::create_dir_all(tmp.join("codegen/description")).expect("scratch dirs");
+    for file in ["codegen/description/cable.gal", "codegen/catalogue.toml"] {
+        std::fs::copy(root.join(file), tmp.join(file)).expect("copy");
+    }
+    tmp
+}
+
+/// Every file under `dir`, relative path and contents, sorted by path.
+fn files_under(dir: &std::path::Path) -> Vec<(String, Vec<u8>)> {
+    let mut out: Vec<(String, Vec<u8>)> = std::fs::read_dir(dir)
+        .expect("generated dir")
+        .map(|e| {
+            let path = e.expect("entry").path();
+            let name = path
+                .file_name()
+                .expect("name")
+                .to_string_lossy()
+                .into_owned();
+            (name, std::fs::read(&path).expect("read"))
+        })
+        .collect();
+    out.sort();
+    out
+}
+
+// Protects determinism across processes: `regen` run twice, each process with its own hash
+// seeds (std's `HashMap` keys are random per process) and a different `RAYON_NUM_THREADS`,
+// writes byte-identical files, identical to the checked-in kernels.
+#[test]
+fn separate_regen_processes_write_identical_files() {
+    let exe = env!("CARGO_BIN_EXE_regen");
+    let roots: Vec<std::path::PathBuf> = ["1", "2"]
+        .iter()
+        .map(|threads| {
+            let root = scratch_root(&format!("determinism-{threads}"));
+            let run = std::process::Command::new(exe)
+                .env("RAYON_NUM_THREADS", threads)
+                .arg("--root")
+                .arg(&root)
+                .output()
+                .expect("run regen");
+            assert!(
+                run.status.success(),
+                "{}",
+                String::from_utf8_lossy(&run.stderr)
+            );
+            root
+        })
+        .collect();
+    let a = files_under(&roots[0].join(KERNELS_DIR));
+    let b = files_under(&roots[1].join(KERNELS_DIR));
+    let checked_in = files_under(&workspace_root().join(KERNELS_DIR));
+    for root in &roots {
+        let _ = std::fs::remove_dir_all(root);
+    }
+    assert_eq!(a.len(), checked_in.len());
+    for ((x, y), z) in a.iter().zip(&b).zip(&checked_in) {
+        assert_eq!(x.0, y.0);
+        assert!(x.1 == y.1, "{} differs between two regen processes", x.0);
+        assert!(x.1 == z.1, "{} differs from the checked-in file", x.0);
+    }
 }
