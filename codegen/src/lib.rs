@@ -1,12 +1,39 @@
 //! `gallop-codegen`: the symbolic-to-code generator of gallop.
 //!
+//! ```
+//! use gallop_codegen::description_reference::DescriptionReference;
+//! use gallop_codegen::parse::MacroInput;
+//! use gallop_codegen::{EmitOptions, STANDARD_DESCRIPTION, format_file, generate_kernel, load_model};
+//!
+//! // The standard description and one trial set, as `assembler!` or `regen` would read them.
+//! let model = load_model(STANDARD_DESCRIPTION)?;
+//! let input: MacroInput = syn::parse_str("kernel sym1_anti1_w2 = [sym1, anti1; w2];")?;
+//! let request = &input.kernels[0];
+//!
+//! // Generated: an unrolled Rust function with every integral in closed form.
+//! let kernel = generate_kernel(&model, request, &EmitOptions::external())?;
+//! let code = format_file(kernel.tokens)?;
+//! assert!(code.contains("pub fn sym1_anti1_w2("));
+//!
+//! // Evaluated: the same description read numerically and integrated by quadrature (what
+//! // `regen --verify` and `verify::verify_source` hold a compiled kernel against).
+//! let reference = DescriptionReference::new(&model, request)?;
+//! let inputs = gallop_codegen::verify::near_singular_points()[0].inputs;
+//! let matrices = reference.assemble(&inputs)?;
+//! let mass_w2 = matrices.entries[0][2 * 3 + 2]; // M[w2, w2] = m l / 2
+//! assert!((mass_w2 - inputs.mass * inputs.span / 2.0).abs() < 1e-12 * mass_w2);
+//! # Ok::<(), Box<dyn std::error::Error>>(())
+//! ```
+//!
 //! A plain library with named stages, each a module with a type at its boundary:
 //! [`parse`] (text or macro tokens → [`parse::Description`]) → [`ir`] (resolved
 //! [`ir::Model`], [`ir::KernelSpec`], lowered [`ir::LoweredKernel`]) → [`symbolic`] (exact
 //! quasi-polynomials and closed-form span integrals) → [`reduce`] (the transcendentals over
 //! the fewest libm calls) → [`emit`] (CSE and `quote` tokens) →
 //! [`format_file`] (`prettyplease`). The `regen` binary ([`regen`]) and the `assembler!`
-//! proc macro (`gallop-macros`) are two front ends of [`generate_kernel`].
+//! proc macro (`gallop-macros`) are two front ends of [`generate_kernel`]. Beside them,
+//! [`description_reference`] evaluates any description numerically (no symbolic stage), and
+//! [`verify`] checks compiled kernels against it.
 
 #![warn(missing_docs)]
 

@@ -60,7 +60,7 @@ impl<const N: usize> EntrySink for KernelMatrices<N> {
     }
 }
 
-/// Four row-major `N × N` slices (the layout of [`ErasedKernel`]), zeroed when the sink is
+/// Four row-major `N × N` slices (the layout of [`crate::ErasedKernel`]), zeroed when the sink is
 /// made, that a kernel writes its nonzero entries into.
 #[derive(Debug)]
 pub struct RowMajorSink<'a> {
@@ -73,7 +73,7 @@ pub struct RowMajorSink<'a> {
 
 impl<'a> RowMajorSink<'a> {
     /// The first `n²` entries of each slice, set to zero. Panics when a slice is shorter than
-    /// `n²`: callers go through [`KernelEntry::assemble_row_major`], which checks first.
+    /// `n²`: callers go through [`crate::KernelEntry::assemble_row_major`], which checks first.
     pub fn new(
         n: usize,
         m: &'a mut [f64],

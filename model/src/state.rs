@@ -137,7 +137,7 @@ fn compatibility(case: &Case, load: f64, tension: f64) -> (f64, f64) {
     (compatibility_of(&n, load, tension), slope)
 }
 
-/// The compatibility residual `g` of [`compatibility`] for the numbers `n`, the load `load`
+/// The compatibility residual `g` (docs/model.md §3) for the numbers `n`, the load `load`
 /// (N/m) and the tension `tension` (N), of any number type: the one formula, for values and
 /// for its derivatives along the inputs (the implicit function theorem gives the tension's).
 pub fn compatibility_of<D: DualNum<Primitive = f64> + Copy>(

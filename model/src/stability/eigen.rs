@@ -260,7 +260,7 @@ pub fn eigenvalues(
 /// The sorted eigenvalues (1/s) of the state matrix of `matrices` (docs/model.md §7) written into
 /// `values` (cleared first), the same numbers as [`eigenvalues`] and as [`eigenvalues_of`] of
 /// [`state_matrix`]. For `m + n ≤ 16` (state dimension up to 32, [`STATIC_DIMENSIONS`]) the
-/// state matrix is built on the stack, and for state dimensions up to [`STACK_DIMENSION`] the
+/// state matrix is built on the stack, and for the state dimensions of the stack solver the
 /// spectrum is computed there, so once `values` holds `2(m + n)` entries nothing is allocated.
 pub fn spectrum_into(
     matrices: &Matrices,
@@ -373,9 +373,9 @@ fn blocks(n: usize, entry: &impl Fn(usize, usize) -> f64, labels: &mut [usize]) 
 }
 
 /// The unsorted eigenvalues (1/s) of the real `n × n` matrix `entry(i, j)` into `values`
-/// (cleared first): the matrix is split into its diagonal blocks ([`blocks`]) and the
+/// (cleared first): the matrix is split into its diagonal blocks and the
 /// eigenvalues of each are computed by balancing, Hessenberg reduction and the double-shift
-/// QR iteration ([`super::hqr`]) on the stack ([`block_eigenvalues_into`]).
+/// QR iteration ([`super::hqr`]) on the stack.
 pub fn eigenvalues_into(
     n: usize,
     entry: impl Fn(usize, usize) -> f64,

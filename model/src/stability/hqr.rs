@@ -21,8 +21,8 @@ const SWEEPS_PER_EIGENVALUE: usize = 30;
 /// Why [`eigenvalues`] gave no spectrum.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum HqrFailure {
-    /// The QR iteration did not split off an eigenvalue within [`SWEEPS_PER_EIGENVALUE`]
-    /// sweeps.
+    /// The QR iteration did not split off an eigenvalue within its budget of
+    /// sweeps per eigenvalue.
     NoConvergence,
 }
 

@@ -3,9 +3,9 @@
 //!
 //! This module names them ([`InPlane`], [`TrialFunction`], [`TrialSet`], their case-file
 //! spelling, their parity about mid-span and the lowest-frequency set
-//! [`TrialSet::first_by_frequency`]); [`irvine`] finds the roots of the symmetric in-plane
-//! modes, [`functions`] gives frequencies and values along the span, [`twist`] the closed-form
-//! slave twist.
+//! [`TrialSet::first_by_frequency`]); its private parts find the Irvine roots of the symmetric
+//! in-plane modes (`irvine`), give frequencies and values along the span (`functions`) and the
+//! closed-form slave twist (`twist`).
 
 mod functions;
 mod irvine;
