@@ -5,7 +5,9 @@
 //! - the *floor before reduction*: the same for the calls the kernel would make without the
 //!   generator's `reduce` stage (one call per distinct special function, counted by
 //!   `gallop-codegen` from the unreduced kernel), the cost a one-call-per-atom generator
-//!   cannot go below.
+//!   cannot go below;
+//! - its derivative kernel (`tangent`: the matrices and their exact directional derivatives
+//!   along a tangent moving every input).
 //!
 //! The inputs are those of `examples/cs2-d3.toml` at U = 10 m/s (all eight Irvine roots set).
 //! `scripts/bench-report` turns criterion's estimates into the README's tables; the generated
@@ -96,12 +98,17 @@ fn codegen_calls() -> HashMap<String, (FloorCalls, usize)> {
         .collect()
 }
 
-/// The generated source of a catalogue kernel.
+/// The generated source of a catalogue kernel's value entry points (its file up to the
+/// derivative kernel that follows them).
 fn kernel_source(entry: &KernelEntry) -> String {
     let path = Path::new(env!("CARGO_MANIFEST_DIR"))
         .join("kernels/src/generated")
         .join(format!("{}.rs", entry.name));
-    std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()))
+    let text = std::fs::read_to_string(&path).unwrap_or_else(|e| panic!("{}: {e}", path.display()));
+    let tangent = format!("pub fn {}_tangent_into(", entry.name);
+    let end = text.find(&tangent).unwrap_or(text.len());
+    let end = text[..end].rfind("\n///").unwrap_or(end);
+    text[..end].to_string()
 }
 
 /// Arguments of the floor's calls: 64 distinct values in the range the kernels see
@@ -159,6 +166,30 @@ fn run_kernel(entry: &KernelEntry, inputs: &KernelInputs, buf: &mut Buffers) -> 
     m[0] + c[0] + k[0] + h[1]
 }
 
+/// One derivative-kernel call (values and the derivatives along `tangent`) into reused
+/// buffers.
+fn run_tangent(
+    entry: &KernelEntry,
+    inputs: &KernelInputs,
+    tangent: &KernelInputs,
+    buf: &mut Buffers,
+    d_buf: &mut Buffers,
+) -> f64 {
+    let [m, c, k, h] = buf;
+    let [dm, dc, dk, dh] = d_buf;
+    (entry.tangent)(inputs, tangent, m, c, k, h, dm, dc, dk, dh);
+    m[0] + dm[0] + dk[0] + dh[1]
+}
+
+/// A tangent moving every input: 1e-3 of each, alternating in sign.
+fn tangent_of(inputs: &KernelInputs) -> KernelInputs {
+    let x = inputs.to_array();
+    KernelInputs::from_array(&std::array::from_fn(|i| {
+        let sign = if i % 2 == 0 { 1.0 } else { -1.0 };
+        sign * 1e-3 * x[i]
+    }))
+}
+
 /// Writes each kernel's size, floor calls and generated lines as JSON lines to
 /// `target/criterion/kernel-meta.jsonl`, for `scripts/bench-report`.
 fn write_meta(codegen: &HashMap<String, (FloorCalls, usize)>) {
@@ -193,6 +224,7 @@ fn bench(c: &mut Criterion) {
     let codegen = codegen_calls();
     write_meta(&codegen);
     let inputs = inputs();
+    let tangent = tangent_of(&inputs);
     let args = floor_arguments();
     for entry in CATALOGUE {
         let calls = floor_calls(entry.name, &kernel_source(entry));
@@ -212,6 +244,18 @@ fn bench(c: &mut Criterion) {
         let mut buf: Buffers = [[0.0; 256]; 4];
         group.bench_function("generated", |b| {
             b.iter(|| run_kernel(entry, black_box(&inputs), &mut buf))
+        });
+        let mut d_buf: Buffers = [[0.0; 256]; 4];
+        group.bench_function("tangent", |b| {
+            b.iter(|| {
+                run_tangent(
+                    entry,
+                    black_box(&inputs),
+                    black_box(&tangent),
+                    &mut buf,
+                    &mut d_buf,
+                )
+            })
         });
         group.bench_function("floor", |b| b.iter(|| floor(&calls, &args)));
         group.bench_function("floor-before-reduction", |b| {

@@ -101,6 +101,7 @@ pub fn reachable_atoms(kernel: &LoweredKernel) -> Vec<AtomId> {
     let mut stack: Vec<AtomId> = kernel
         .entries
         .iter()
+        .chain(kernel.tangents.iter().flatten())
         .flatten()
         .flatten()
         .flatten()
@@ -159,30 +160,8 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
     let name = format_ident!("{}", kernel.spec.name);
     let erased = format_ident!("{}_row_major", kernel.spec.name);
     let names = Names::of(kernel);
-    let mut lets = Vec::new();
-    for a in reachable_atoms(kernel) {
-        if let Some(value) = atom_value(&kernel.atoms, a, &names, krate) {
-            let id = &names.bindings[&a];
-            lets.push(quote! { let #id = #value; });
-        }
-        if let Some(recip) = names.reciprocals.get(&a) {
-            let r = atom_ref(&kernel.atoms, a, &names);
-            lets.push(quote! { let #recip = 1.0 / #r; });
-        }
-    }
-    let mut sets = Vec::new();
-    for (mi, matrix) in MATRICES.iter().enumerate() {
-        let setter = format_ident!("{}", matrix.to_lowercase());
-        for (r, row) in kernel.entries[mi].iter().enumerate() {
-            for (c, entry) in row.iter().enumerate() {
-                if let Some(a) = entry {
-                    let id = &names.bindings[a];
-                    let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
-                    sets.push(quote! { out.#setter(#r, #c, #id); });
-                }
-            }
-        }
-    }
+    let lets = bindings(kernel, &names, krate);
+    let sets = setters(&kernel.entries, &names, &format_ident!("out"));
     let into = format_ident!("{}_into", kernel.spec.name);
     let n_lit = Literal::usize_unsuffixed(n);
     let doc_into = format!(
@@ -219,6 +198,123 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
             #into(inputs, &mut #krate::RowMajorSink::new(#n_lit, m, c, k, h));
         }
     }
+}
+
+/// The derivative entry points of a kernel with tangents ([`crate::differentiate`]):
+/// `name_tangent(inputs, tangent) -> (KernelMatrices<N>, KernelMatrices<N>)` (the matrices and
+/// their derivatives along `tangent`), `name_tangent_into` writing both into sinks, and
+/// `name_tangent_row_major` into eight row-major slices.
+pub fn emit_tangent_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
+    let krate = &opts.crate_path;
+    let n = kernel.spec.dim();
+    let base = &kernel.spec.name;
+    let name = format_ident!("{base}_tangent");
+    let into = format_ident!("{base}_tangent_into");
+    let erased = format_ident!("{base}_tangent_row_major");
+    let names = Names::of(kernel);
+    let lets = bindings(kernel, &names, krate);
+    let sets = setters(&kernel.entries, &names, &format_ident!("out"));
+    let empty: crate::ir::MatrixEntries = Default::default();
+    let tangent_sets = setters(
+        kernel.tangents.as_ref().unwrap_or(&empty),
+        &names,
+        &format_ident!("d_out"),
+    );
+    let n_lit = Literal::usize_unsuffixed(n);
+    let set = kernel.spec.trial_set();
+    let doc_into = format!(
+        " The nonzero entries of `M, C, K, H` for the trial set {set} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`{base}`]."
+    );
+    let doc = format!(
+        " The matrices of [`{base}`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact."
+    );
+    let doc_erased = format!(
+        " [`{base}_tangent`] written row-major into slices of at least {} entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).",
+        n * n
+    );
+    quote! {
+        #[doc = #doc_into]
+        #[allow(non_snake_case, unused_variables, clippy::all)]
+        #[inline]
+        pub fn #into(
+            inputs: &#krate::KernelInputs,
+            tangent: &#krate::KernelInputs,
+            out: &mut impl #krate::EntrySink,
+            d_out: &mut impl #krate::EntrySink,
+        ) {
+            #(#lets)*
+            #(#sets)*
+            #(#tangent_sets)*
+        }
+
+        #[doc = #doc]
+        pub fn #name(
+            inputs: &#krate::KernelInputs,
+            tangent: &#krate::KernelInputs,
+        ) -> (#krate::KernelMatrices<#n_lit>, #krate::KernelMatrices<#n_lit>) {
+            let mut out = #krate::KernelMatrices::<#n_lit>::zeros();
+            let mut d_out = #krate::KernelMatrices::<#n_lit>::zeros();
+            #into(inputs, tangent, &mut out, &mut d_out);
+            (out, d_out)
+        }
+
+        #[doc = #doc_erased]
+        #[allow(clippy::too_many_arguments)]
+        pub fn #erased(
+            inputs: &#krate::KernelInputs,
+            tangent: &#krate::KernelInputs,
+            m: &mut [f64],
+            c: &mut [f64],
+            k: &mut [f64],
+            h: &mut [f64],
+            dm: &mut [f64],
+            dc: &mut [f64],
+            dk: &mut [f64],
+            dh: &mut [f64],
+        ) {
+            #into(
+                inputs,
+                tangent,
+                &mut #krate::RowMajorSink::new(#n_lit, m, c, k, h),
+                &mut #krate::RowMajorSink::new(#n_lit, dm, dc, dk, dh),
+            );
+        }
+    }
+}
+
+/// `let` statements binding every reachable atom once, in dependency order, each followed by
+/// its reciprocal where one is used.
+fn bindings(kernel: &LoweredKernel, names: &Names, krate: &TokenStream) -> Vec<TokenStream> {
+    let mut lets = Vec::new();
+    for a in reachable_atoms(kernel) {
+        if let Some(value) = atom_value(&kernel.atoms, a, names, krate) {
+            let id = &names.bindings[&a];
+            lets.push(quote! { let #id = #value; });
+        }
+        if let Some(recip) = names.reciprocals.get(&a) {
+            let r = atom_ref(&kernel.atoms, a, names);
+            lets.push(quote! { let #recip = 1.0 / #r; });
+        }
+    }
+    lets
+}
+
+/// `sink.m(r, c, value);` for every nonzero entry of `entries`.
+fn setters(entries: &crate::ir::MatrixEntries, names: &Names, sink: &Ident) -> Vec<TokenStream> {
+    let mut sets = Vec::new();
+    for (mi, matrix) in MATRICES.iter().enumerate() {
+        let setter = format_ident!("{}", matrix.to_lowercase());
+        for (r, row) in entries[mi].iter().enumerate() {
+            for (c, entry) in row.iter().enumerate() {
+                if let Some(a) = entry {
+                    let id = &names.bindings[a];
+                    let (r, c) = (Literal::usize_unsuffixed(r), Literal::usize_unsuffixed(c));
+                    sets.push(quote! { #sink.#setter(#r, #c, #id); });
+                }
+            }
+        }
+    }
+    sets
 }
 
 /// The identifiers of a kernel's bindings and of the reciprocals it multiplies by.
@@ -288,13 +384,16 @@ fn divided_atoms(atoms: &Atoms, order: &[AtomId]) -> Vec<AtomId> {
 /// first position, everything else `<kind>_<n>`.
 fn binding_names(kernel: &LoweredKernel) -> HashMap<AtomId, Ident> {
     let mut names = HashMap::new();
-    for (mi, matrix) in MATRICES.iter().enumerate() {
-        for (r, row) in kernel.entries[mi].iter().enumerate() {
-            for (c, entry) in row.iter().enumerate() {
-                if let Some(a) = entry {
-                    names
-                        .entry(*a)
-                        .or_insert_with(|| format_ident!("{}_{}_{}", matrix.to_lowercase(), r, c));
+    let tangents = kernel.tangents.iter().map(|t| (t, "d"));
+    for (entries, prefix) in std::iter::once((&kernel.entries, "")).chain(tangents) {
+        for (mi, matrix) in MATRICES.iter().enumerate() {
+            for (r, row) in entries[mi].iter().enumerate() {
+                for (c, entry) in row.iter().enumerate() {
+                    if let Some(a) = entry {
+                        names.entry(*a).or_insert_with(|| {
+                            format_ident!("{prefix}{}_{}_{}", matrix.to_lowercase(), r, c)
+                        });
+                    }
                 }
             }
         }

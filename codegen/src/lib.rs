@@ -39,6 +39,7 @@
 
 pub mod catalogue;
 pub mod description_reference;
+pub mod differentiate;
 pub mod emit;
 pub mod error;
 pub mod ir;
@@ -84,8 +85,9 @@ pub struct GeneratedKernel {
     pub counts: KernelCounts,
 }
 
-/// Generates one kernel from a resolved model (lowering, integration, reduction of the
-/// transcendentals, CSE, emission): the
+/// Generates one kernel and its derivative entry points from a resolved model (lowering,
+/// integration, exact differentiation for the tangent, reduction of the transcendentals, CSE,
+/// emission): the
 /// single function behind `regen`, `regen --check` and `assembler!`.
 pub fn generate_kernel(
     model: &Model,
@@ -96,8 +98,11 @@ pub fn generate_kernel(
     let lowered = ir::lower_kernel(model, &spec)?;
     let before_reduction = emit::libm_calls(&lowered);
     let reduced = reduce::reduce(&lowered);
+    let mut tokens = emit::emit_kernel(&reduced, opts);
+    let with_tangents = reduce::reduce(&differentiate::with_tangents(&lowered));
+    tokens.extend(emit::emit_tangent_kernel(&with_tangents, opts));
     Ok(GeneratedKernel {
-        tokens: emit::emit_kernel(&reduced, opts),
+        tokens,
         counts: emit::counts(&reduced, before_reduction),
         spec,
     })

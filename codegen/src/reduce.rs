@@ -42,20 +42,23 @@ pub fn reduce(kernel: &LoweredKernel) -> LoweredKernel {
     for &a in &order {
         reducer.translate_atom(a);
     }
-    let entries = kernel.entries.clone().map(|matrix| {
-        matrix
-            .into_iter()
-            .map(|row| {
-                row.into_iter()
-                    .map(|entry| entry.and_then(|a| reducer.ids.get(&a).copied()))
-                    .collect()
-            })
-            .collect()
-    });
+    let translate = |entries: &crate::ir::MatrixEntries| {
+        entries.clone().map(|matrix| {
+            matrix
+                .into_iter()
+                .map(|row| {
+                    row.into_iter()
+                        .map(|entry| entry.and_then(|a| reducer.ids.get(&a).copied()))
+                        .collect()
+                })
+                .collect()
+        })
+    };
     LoweredKernel {
         spec: kernel.spec.clone(),
+        entries: translate(&kernel.entries),
+        tangents: kernel.tangents.as_ref().map(translate),
         atoms: reducer.new,
-        entries,
     }
 }
 

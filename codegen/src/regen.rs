@@ -113,14 +113,21 @@ fn catalogue_module(catalogue: &[CatalogueEntry]) -> Result<String, crate::Diagn
         let m = format_ident!("{}", e.name);
         let erased = format_ident!("{}_row_major", e.name);
         let into = format_ident!("{}_into", e.name);
-        quote! { mod #m; pub use #m::{#m, #into, #erased}; }
+        let tangent = format_ident!("{}_tangent", e.name);
+        let tangent_into = format_ident!("{}_tangent_into", e.name);
+        let tangent_erased = format_ident!("{}_tangent_row_major", e.name);
+        quote! {
+            mod #m;
+            pub use #m::{#m, #into, #erased, #tangent, #tangent_into, #tangent_erased};
+        }
     });
     let entries = catalogue.iter().map(|e| {
         let name = &e.name;
         let ins = &e.in_plane;
         let outs = e.out_of_plane.iter().map(|k| proc_macro2::Literal::u32_unsuffixed(*k));
         let erased = format_ident!("{}_row_major", e.name);
-        quote! { crate::KernelEntry { name: #name, in_plane: &[#(#ins),*], out_of_plane: &[#(#outs),*], kernel: #erased } }
+        let tangent = format_ident!("{}_tangent_row_major", e.name);
+        quote! { crate::KernelEntry { name: #name, in_plane: &[#(#ins),*], out_of_plane: &[#(#outs),*], kernel: #erased, tangent: #tangent } }
     });
     let tokens = quote! {
         #(#mods)*

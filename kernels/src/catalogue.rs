@@ -8,6 +8,22 @@ use crate::inputs::KernelInputs;
 /// slice of at least `N²` entries (docs/model.md §6), so a dynamic assembler can call any kernel.
 pub type ErasedKernel = fn(&KernelInputs, &mut [f64], &mut [f64], &mut [f64], &mut [f64]);
 
+/// A type-erased derivative kernel: `(inputs, tangent, M, C, K, H, dM, dC, dK, dH)`, the
+/// matrices and their directional derivatives along `tangent`, each row-major into a slice of
+/// at least `N²` entries.
+pub type ErasedTangentKernel = fn(
+    &KernelInputs,
+    &KernelInputs,
+    &mut [f64],
+    &mut [f64],
+    &mut [f64],
+    &mut [f64],
+    &mut [f64],
+    &mut [f64],
+    &mut [f64],
+    &mut [f64],
+);
+
 /// One kernel of the catalogue (`codegen/catalogue.toml`): its name, its trial set and its
 /// type-erased entry point.
 #[derive(Debug, Clone, Copy)]
@@ -20,6 +36,8 @@ pub struct KernelEntry {
     pub out_of_plane: &'static [u32],
     /// The kernel, type-erased.
     pub kernel: ErasedKernel,
+    /// The kernel with its directional derivatives, type-erased.
+    pub tangent: ErasedTangentKernel,
 }
 
 /// The slices given to [`KernelEntry::assemble_row_major`] are too short for the kernel.

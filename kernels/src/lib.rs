@@ -52,7 +52,7 @@ pub mod parity;
 pub mod sink;
 pub mod support;
 
-pub use catalogue::{ErasedKernel, KernelEntry, SliceTooShort, find_kernel};
+pub use catalogue::{ErasedKernel, ErasedTangentKernel, KernelEntry, SliceTooShort, find_kernel};
 pub use generated::CATALOGUE;
 pub use inputs::{AeroCoefficients, KernelInputs, MAX_SYM_INDEX};
 pub use parity::Parity;

@@ -42,6 +42,7 @@ fn custom_kernel_agrees_with_the_reference() {
         in_plane: &["sym2", "anti1"],
         out_of_plane: &[1, 3],
         kernel: custom_row_major,
+        tangent: custom_tangent_row_major,
     };
     let mut rng = common::Rng::seeded(7);
     let mut points: Vec<KernelInputs> = vec![common::sample_cable_inputs()];

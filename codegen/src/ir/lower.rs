@@ -57,6 +57,7 @@ pub fn lower_kernel(model: &Model, spec: &KernelSpec) -> Result<LoweredKernel, D
         spec: spec.clone(),
         atoms: lower.atoms,
         entries: bound,
+        tangents: None,
     })
 }
 

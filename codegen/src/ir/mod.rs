@@ -95,8 +95,12 @@ impl KernelSpec {
     }
 }
 
-/// The exact matrices of one kernel: `entries[matrix][row][col]` is `None` for a structural
-/// zero, else the `Let` atom bound to the entry.
+/// The exact entries of the four matrices: `[matrix][row][col]`, `None` for a structural zero,
+/// else the `Let` atom bound to the entry.
+pub type MatrixEntries = [Vec<Vec<Option<AtomId>>>; 4];
+
+/// The exact matrices of one kernel, and for a derivative kernel their directional
+/// derivatives.
 #[derive(Debug, Clone)]
 pub struct LoweredKernel {
     /// The kernel.
@@ -104,7 +108,10 @@ pub struct LoweredKernel {
     /// Every atom the entries use (and possibly some they do not).
     pub atoms: Atoms,
     /// `M, C, K, H` entries.
-    pub entries: [Vec<Vec<Option<AtomId>>>; 4],
+    pub entries: MatrixEntries,
+    /// The derivatives of the entries along a tangent of the inputs
+    /// ([`crate::differentiate`]), `None` for a plain kernel.
+    pub tangents: Option<MatrixEntries>,
 }
 
 /// `aero.c2th`.

@@ -54,7 +54,7 @@ fn check_parameters(model: &Model) -> Result<(), Diagnostic> {
             return Err(Diagnostic::at(
                 p.name.span(),
                 format!(
-                    "parameter name `{name}` is reserved for the generated code (`inputs`, `out`, raw identifiers, and names ending in `_<digits>`)"
+                    "parameter name `{name}` is reserved for the generated code (`inputs`, `tangent`, `out`, `d_out`, raw identifiers, names starting with `d_` and names ending in `_<digits>`)"
                 ),
             ));
         }
@@ -114,13 +114,16 @@ fn check_parameters(model: &Model) -> Result<(), Diagnostic> {
     Ok(())
 }
 
-/// Names the emitted code uses for its own bindings (`inputs`, `out`, `int_3`, `m_0_1`, …),
-/// which a parameter must not take.
+/// Names the emitted code uses for its own bindings (`inputs`, `tangent`, `out`, `int_3`,
+/// `m_0_1`, the tangent parameters `d_l`, …), which a parameter must not take.
 fn is_reserved_binding(name: &str) -> bool {
     let numbered = name
         .rsplit_once('_')
         .is_some_and(|(_, tail)| !tail.is_empty() && tail.bytes().all(|b| b.is_ascii_digit()));
-    matches!(name, "inputs" | "out") || numbered || name.starts_with("r#")
+    matches!(name, "inputs" | "tangent" | "out" | "d_out")
+        || numbered
+        || name.starts_with("r#")
+        || name.starts_with(crate::differentiate::TANGENT_PREFIX)
 }
 
 fn check_families(model: &Model) -> Result<(), Diagnostic> {

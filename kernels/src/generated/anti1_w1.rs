@@ -72,3 +72,161 @@ pub fn anti1_w1_row_major(
 ) {
     anti1_w1_into(inputs, &mut crate::RowMajorSink::new(2, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {anti1; w1} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`anti1_w1`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn anti1_w1_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_60 = 1.0 / l;
+    let m = inputs.mass;
+    let pi = ::core::f64::consts::PI;
+    let int_1 = 0.5 * l;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_61 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_2 = (EI * GJ_inv_61).sqrt();
+    let sqrt_2_inv_62 = 1.0 / sqrt_2;
+    let inv_3 = 1.0 / (l_inv_60 * l_inv_60 * pi * pi + EI * GJ_inv_61 * kappa * kappa);
+    let P_w1 = -l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_61 * kappa * inv_3
+        - l_inv_60 * l_inv_60 * pi * pi * kappa * inv_3;
+    let G_w1 = -l_inv_60.powi(3) * pi.powi(3) * sqrt_2 * inv_3
+        + l_inv_60 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
+    let exp_4_exp_m1_inv_63 = 1.0 / exp_4.exp_m1;
+    let T = inputs.tension;
+    let int_5 = 2.0 * l_inv_60 * pi * pi;
+    let int_6 = 0.5 * l_inv_60 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c3w = inputs.aero.c3w;
+    let c3th = inputs.aero.c3th;
+    let ep_7 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_8 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_63 * ep_7.im;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_1;
+    let k_0_0 = T * int_5;
+    let sqrt_9 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_9_inv_64 = 1.0 / sqrt_9;
+    let k_1_1 = T * int_6;
+    let sqrt_10 = (m_0_0 * k_1_1).sqrt();
+    let sqrt_10_inv_65 = 1.0 / sqrt_10;
+    let c_0_0 = -int_1 * c2v + 2.0 * xi * sqrt_9;
+    let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_10;
+    let h_1_1 = -c3th * int_8;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let dm_0_0 = 0.5 * m * d_l + int_1 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_T = tangent.tension;
+    let dk_0_0 = -2.0 * l_inv_60 * l_inv_60 * pi * pi * T * d_l + int_5 * d_T;
+    let d = 0.5 * m_0_0 * sqrt_9_inv_64 * dk_0_0 + 0.5 * k_0_0 * sqrt_9_inv_64 * dm_0_0;
+    let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_9 * d_xi;
+    let d_c3w = tangent.aero.c3w;
+    let dk_1_1 = -0.5 * l_inv_60 * l_inv_60 * pi * pi * T * d_l + int_6 * d_T;
+    let d_11 = 0.5 * m_0_0 * sqrt_10_inv_65 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_10_inv_65 * dm_0_0;
+    let dc_1_1 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_11
+        + 2.0 * sqrt_10 * d_xi;
+    let d_c3th = tangent.aero.c3th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_kappa = tangent.kappa;
+    let d_12 = 2.0 * l_inv_60.powi(3) * pi * pi * inv_3 * inv_3 * d_l
+        + EI * GJ_inv_61 * GJ_inv_61 * kappa * kappa * inv_3 * inv_3 * d_GJ
+        - 2.0 * EI * GJ_inv_61 * kappa * inv_3 * inv_3 * d_kappa
+        - GJ_inv_61 * kappa * kappa * inv_3 * inv_3 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_60.powi(3) * pi * pi * EI * GJ_inv_61 * kappa * inv_3 * d_l
+        + 2.0 * l_inv_60.powi(3) * pi * pi * kappa * inv_3 * d_l
+        + l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_61 * GJ_inv_61 * kappa * inv_3
+            * d_GJ - l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_61 * kappa * d_12
+        - l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_61 * inv_3 * d_kappa
+        - l_inv_60 * l_inv_60 * pi * pi * GJ_inv_61 * kappa * inv_3 * d_EI
+        - l_inv_60 * l_inv_60 * pi * pi * kappa * d_12
+        - l_inv_60 * l_inv_60 * pi * pi * inv_3 * d_kappa;
+    let d_13 = -0.5 * EI * GJ_inv_61 * GJ_inv_61 * sqrt_2_inv_62 * d_GJ
+        + 0.5 * GJ_inv_61 * sqrt_2_inv_62 * d_EI;
+    let d_G_w1 = 3.0 * l_inv_60.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
+        - l_inv_60.powi(3) * pi.powi(3) * sqrt_2 * d_12
+        - l_inv_60.powi(3) * pi.powi(3) * inv_3 * d_13
+        - l_inv_60 * l_inv_60 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
+        + 2.0 * l_inv_60 * pi * kappa * sqrt_2 * inv_3 * d_kappa
+        + l_inv_60 * pi * kappa * kappa * sqrt_2 * d_12
+        + l_inv_60 * pi * kappa * kappa * inv_3 * d_13;
+    let d_14 = -l * kappa * exp_4.exp * d_13 - l * sqrt_2 * exp_4.exp * d_kappa
+        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let ep_15 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_16 = -l * kappa * d_13 * ep_15.im - l * sqrt_2 * d_kappa * ep_15.im
+        - kappa * sqrt_2 * d_l * ep_15.im;
+    let int_17 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_63 * exp_4_exp_m1_inv_63 * ep_7.im
+        * d_14 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_63 * d_16
+        - 2.0 * l * exp_4_exp_m1_inv_63 * ep_7.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_4_exp_m1_inv_63 * ep_7.im * d_l;
+    let dh_1_1 = -c3th * int_17 - int_8 * d_c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_0_0);
+    out.c(0, 0, c_0_0);
+    out.c(1, 1, c_1_1);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.h(1, 1, h_1_1);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(1, 1, dm_0_0);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(1, 1, dc_1_1);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(1, 1, dk_1_1);
+    d_out.h(1, 1, dh_1_1);
+}
+/// The matrices of [`anti1_w1`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn anti1_w1_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<2>, crate::KernelMatrices<2>) {
+    let mut out = crate::KernelMatrices::<2>::zeros();
+    let mut d_out = crate::KernelMatrices::<2>::zeros();
+    anti1_w1_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`anti1_w1_tangent`] written row-major into slices of at least 4 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn anti1_w1_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    anti1_w1_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(2, m, c, k, h),
+        &mut crate::RowMajorSink::new(2, dm, dc, dk, dh),
+    );
+}

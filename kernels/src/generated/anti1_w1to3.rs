@@ -136,3 +136,335 @@ pub fn anti1_w1to3_row_major(
 ) {
     anti1_w1to3_into(inputs, &mut crate::RowMajorSink::new(4, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {anti1; w1, w2, w3} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`anti1_w1to3`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn anti1_w1to3_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_120 = 1.0 / l;
+    let m = inputs.mass;
+    let pi = ::core::f64::consts::PI;
+    let int_1 = 0.5 * l;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_121 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_2 = (EI * GJ_inv_121).sqrt();
+    let sqrt_2_inv_122 = 1.0 / sqrt_2;
+    let inv_3 = 1.0
+        / (l_inv_120 * l_inv_120 * pi * pi + EI * GJ_inv_121 * kappa * kappa);
+    let P_w1 = -l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * inv_3
+        - l_inv_120 * l_inv_120 * pi * pi * kappa * inv_3;
+    let G_w1 = -l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * inv_3
+        + l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
+    let exp_4_exp_m1_inv_123 = 1.0 / exp_4.exp_m1;
+    let inv_5 = 1.0
+        / (l_inv_120 * l_inv_120 * pi * pi + 0.25 * EI * GJ_inv_121 * kappa * kappa);
+    let P_w2 = -l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * inv_5
+        - l_inv_120 * l_inv_120 * pi * pi * kappa * inv_5;
+    let G_w2 = -2.0 * l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * inv_5
+        + 0.5 * l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_5;
+    let inv_6 = 1.0 / (1.0 + exp_4.exp);
+    let inv_7 = 1.0
+        / (l_inv_120 * l_inv_120 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_121 * kappa * kappa);
+    let P_w3 = -l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * inv_7
+        - l_inv_120 * l_inv_120 * pi * pi * kappa * inv_7;
+    let G_w3 = -3.0 * l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * inv_7
+        + 0.3333333333333333 * l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_7;
+    let T = inputs.tension;
+    let int_8 = 2.0 * l_inv_120 * pi * pi;
+    let int_9 = 0.5 * l_inv_120 * pi * pi;
+    let int_10 = 4.5 * l_inv_120 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_11 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_12 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_6 * ep_11.im;
+    let c3th = inputs.aero.c3th;
+    let ep_13 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_14 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * ep_13.im;
+    let int_15 = -2.0 * l * exp_4_exp_m1_inv_123 * G_w3 * ep_13.im;
+    let ep_16 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        3.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_17 = -2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * ep_16.im;
+    let int_18 = -2.0 * l * exp_4_exp_m1_inv_123 * G_w3 * ep_16.im + 0.5 * l * P_w3;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_1;
+    let k_0_0 = T * int_8;
+    let sqrt_19 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_19_inv_124 = 1.0 / sqrt_19;
+    let k_1_1 = T * int_9;
+    let sqrt_20 = (m_0_0 * k_1_1).sqrt();
+    let sqrt_20_inv_125 = 1.0 / sqrt_20;
+    let k_3_3 = T * int_10;
+    let sqrt_21 = (m_0_0 * k_3_3).sqrt();
+    let sqrt_21_inv_126 = 1.0 / sqrt_21;
+    let c_0_0 = -int_1 * c2v + 2.0 * xi * sqrt_19;
+    let c_0_2 = -int_1 * c2w;
+    let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_20;
+    let c_2_0 = -int_1 * c3v;
+    let c_2_2 = -int_1 * c3w + 2.0 * xi * sqrt_19;
+    let c_3_3 = -int_1 * c3w + 2.0 * xi * sqrt_21;
+    let h_0_2 = -c2th * int_12;
+    let h_1_1 = -c3th * int_14;
+    let h_1_3 = -c3th * int_15;
+    let h_2_2 = -int_12 * c3th;
+    let h_3_1 = -c3th * int_17;
+    let h_3_3 = -c3th * int_18;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let dm_0_0 = 0.5 * m * d_l + int_1 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_T = tangent.tension;
+    let dk_0_0 = -2.0 * l_inv_120 * l_inv_120 * pi * pi * T * d_l + int_8 * d_T;
+    let d = 0.5 * m_0_0 * sqrt_19_inv_124 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_19_inv_124 * dm_0_0;
+    let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_19 * d_xi;
+    let d_c2w = tangent.aero.c2w;
+    let dc_0_2 = -int_1 * d_c2w - 0.5 * c2w * d_l;
+    let d_c3w = tangent.aero.c3w;
+    let dk_1_1 = -0.5 * l_inv_120 * l_inv_120 * pi * pi * T * d_l + int_9 * d_T;
+    let d_22 = 0.5 * m_0_0 * sqrt_20_inv_125 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_20_inv_125 * dm_0_0;
+    let dc_1_1 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_22
+        + 2.0 * sqrt_20 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_2_0 = -int_1 * d_c3v - 0.5 * c3v * d_l;
+    let dc_2_2 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d + 2.0 * sqrt_19 * d_xi;
+    let dk_3_3 = -4.5 * l_inv_120 * l_inv_120 * pi * pi * T * d_l + int_10 * d_T;
+    let d_23 = 0.5 * m_0_0 * sqrt_21_inv_126 * dk_3_3
+        + 0.5 * k_3_3 * sqrt_21_inv_126 * dm_0_0;
+    let dc_3_3 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_23
+        + 2.0 * sqrt_21 * d_xi;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_kappa = tangent.kappa;
+    let d_24 = 2.0 * l_inv_120.powi(3) * pi * pi * inv_5 * inv_5 * d_l
+        + 0.25 * EI * GJ_inv_121 * GJ_inv_121 * kappa * kappa * inv_5 * inv_5 * d_GJ
+        - 0.5 * EI * GJ_inv_121 * kappa * inv_5 * inv_5 * d_kappa
+        - 0.25 * GJ_inv_121 * kappa * kappa * inv_5 * inv_5 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_120.powi(3) * pi * pi * EI * GJ_inv_121 * kappa * inv_5
+        * d_l + 2.0 * l_inv_120.powi(3) * pi * pi * kappa * inv_5 * d_l
+        + l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * GJ_inv_121 * kappa * inv_5
+            * d_GJ - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * d_24
+        - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * inv_5 * d_kappa
+        - l_inv_120 * l_inv_120 * pi * pi * GJ_inv_121 * kappa * inv_5 * d_EI
+        - l_inv_120 * l_inv_120 * pi * pi * kappa * d_24
+        - l_inv_120 * l_inv_120 * pi * pi * inv_5 * d_kappa;
+    let d_25 = -0.5 * EI * GJ_inv_121 * GJ_inv_121 * sqrt_2_inv_122 * d_GJ
+        + 0.5 * GJ_inv_121 * sqrt_2_inv_122 * d_EI;
+    let d_G_w2 = 6.0 * l_inv_120.powi(4) * pi.powi(3) * sqrt_2 * inv_5 * d_l
+        - 2.0 * l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * d_24
+        - 2.0 * l_inv_120.powi(3) * pi.powi(3) * inv_5 * d_25
+        - 0.5 * l_inv_120 * l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_5 * d_l
+        + l_inv_120 * pi * kappa * sqrt_2 * inv_5 * d_kappa
+        + 0.5 * l_inv_120 * pi * kappa * kappa * sqrt_2 * d_24
+        + 0.5 * l_inv_120 * pi * kappa * kappa * inv_5 * d_25;
+    let d_26 = -l * kappa * exp_4.exp * d_25 - l * sqrt_2 * exp_4.exp * d_kappa
+        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let ep_27 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_28 = -l * kappa * d_25 * ep_27.im - l * sqrt_2 * d_kappa * ep_27.im
+        - kappa * sqrt_2 * d_l * ep_27.im;
+    let int_29 = 2.0 * l * G_w2 * inv_6 * d_28
+        - 2.0 * l * G_w2 * inv_6 * inv_6 * ep_11.im * d_26
+        + 2.0 * l * inv_6 * ep_11.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_6 * ep_11.im * d_l;
+    let dh_0_2 = -c2th * int_29 - int_12 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let d_30 = 2.0 * l_inv_120.powi(3) * pi * pi * inv_3 * inv_3 * d_l
+        + EI * GJ_inv_121 * GJ_inv_121 * kappa * kappa * inv_3 * inv_3 * d_GJ
+        - 2.0 * EI * GJ_inv_121 * kappa * inv_3 * inv_3 * d_kappa
+        - GJ_inv_121 * kappa * kappa * inv_3 * inv_3 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_120.powi(3) * pi * pi * EI * GJ_inv_121 * kappa * inv_3
+        * d_l + 2.0 * l_inv_120.powi(3) * pi * pi * kappa * inv_3 * d_l
+        + l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * GJ_inv_121 * kappa * inv_3
+            * d_GJ - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * d_30
+        - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * inv_3 * d_kappa
+        - l_inv_120 * l_inv_120 * pi * pi * GJ_inv_121 * kappa * inv_3 * d_EI
+        - l_inv_120 * l_inv_120 * pi * pi * kappa * d_30
+        - l_inv_120 * l_inv_120 * pi * pi * inv_3 * d_kappa;
+    let d_G_w1 = 3.0 * l_inv_120.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
+        - l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * d_30
+        - l_inv_120.powi(3) * pi.powi(3) * inv_3 * d_25
+        - l_inv_120 * l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
+        + 2.0 * l_inv_120 * pi * kappa * sqrt_2 * inv_3 * d_kappa
+        + l_inv_120 * pi * kappa * kappa * sqrt_2 * d_30
+        + l_inv_120 * pi * kappa * kappa * inv_3 * d_25;
+    let ep_31 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_32 = -l * kappa * d_25 * ep_31.im - l * sqrt_2 * d_kappa * ep_31.im
+        - kappa * sqrt_2 * d_l * ep_31.im;
+    let int_33 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * exp_4_exp_m1_inv_123 * ep_13.im
+        * d_26 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * d_32
+        - 2.0 * l * exp_4_exp_m1_inv_123 * ep_13.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_4_exp_m1_inv_123 * ep_13.im * d_l;
+    let dh_1_1 = -c3th * int_33 - int_14 * d_c3th;
+    let d_34 = 2.0 * l_inv_120.powi(3) * pi * pi * inv_7 * inv_7 * d_l
+        + 0.1111111111111111 * EI * GJ_inv_121 * GJ_inv_121 * kappa * kappa * inv_7
+            * inv_7 * d_GJ
+        - 0.2222222222222222 * EI * GJ_inv_121 * kappa * inv_7 * inv_7 * d_kappa
+        - 0.1111111111111111 * GJ_inv_121 * kappa * kappa * inv_7 * inv_7 * d_EI;
+    let d_G_w3 = 9.0 * l_inv_120.powi(4) * pi.powi(3) * sqrt_2 * inv_7 * d_l
+        - 3.0 * l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * d_34
+        - 3.0 * l_inv_120.powi(3) * pi.powi(3) * inv_7 * d_25
+        - 0.3333333333333333 * l_inv_120 * l_inv_120 * pi * kappa * kappa * sqrt_2
+            * inv_7 * d_l
+        + 0.6666666666666666 * l_inv_120 * pi * kappa * sqrt_2 * inv_7 * d_kappa
+        + 0.3333333333333333 * l_inv_120 * pi * kappa * kappa * sqrt_2 * d_34
+        + 0.3333333333333333 * l_inv_120 * pi * kappa * kappa * inv_7 * d_25;
+    let int_35 = 2.0 * l * exp_4_exp_m1_inv_123 * exp_4_exp_m1_inv_123 * G_w3 * ep_13.im
+        * d_26 - 2.0 * l * exp_4_exp_m1_inv_123 * G_w3 * d_32
+        - 2.0 * l * exp_4_exp_m1_inv_123 * ep_13.im * d_G_w3
+        - 2.0 * exp_4_exp_m1_inv_123 * G_w3 * ep_13.im * d_l;
+    let dh_1_3 = -c3th * int_35 - int_15 * d_c3th;
+    let dh_2_2 = -int_12 * d_c3th - c3th * int_29;
+    let ep_36 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        3.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let d_37 = -l * kappa * d_25 * ep_36.im - l * sqrt_2 * d_kappa * ep_36.im
+        - kappa * sqrt_2 * d_l * ep_36.im;
+    let int_38 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * exp_4_exp_m1_inv_123 * ep_16.im
+        * d_26 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * d_37
+        - 2.0 * l * exp_4_exp_m1_inv_123 * ep_16.im * d_G_w1
+        - 2.0 * G_w1 * exp_4_exp_m1_inv_123 * ep_16.im * d_l;
+    let dh_3_1 = -c3th * int_38 - int_17 * d_c3th;
+    let d_P_w3 = 2.0 * l_inv_120.powi(3) * pi * pi * EI * GJ_inv_121 * kappa * inv_7
+        * d_l + 2.0 * l_inv_120.powi(3) * pi * pi * kappa * inv_7 * d_l
+        + l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * GJ_inv_121 * kappa * inv_7
+            * d_GJ - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * d_34
+        - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * inv_7 * d_kappa
+        - l_inv_120 * l_inv_120 * pi * pi * GJ_inv_121 * kappa * inv_7 * d_EI
+        - l_inv_120 * l_inv_120 * pi * pi * kappa * d_34
+        - l_inv_120 * l_inv_120 * pi * pi * inv_7 * d_kappa;
+    let int_39 = 2.0 * l * exp_4_exp_m1_inv_123 * exp_4_exp_m1_inv_123 * G_w3 * ep_16.im
+        * d_26 - 2.0 * l * exp_4_exp_m1_inv_123 * G_w3 * d_37
+        - 2.0 * l * exp_4_exp_m1_inv_123 * ep_16.im * d_G_w3 + 0.5 * l * d_P_w3
+        - 2.0 * exp_4_exp_m1_inv_123 * G_w3 * ep_16.im * d_l + 0.5 * P_w3 * d_l;
+    let dh_3_3 = -c3th * int_39 - int_18 * d_c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_0_0);
+    out.m(2, 2, m_0_0);
+    out.m(3, 3, m_0_0);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(1, 1, c_1_1);
+    out.c(2, 0, c_2_0);
+    out.c(2, 2, c_2_2);
+    out.c(3, 3, c_3_3);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_0_0);
+    out.k(3, 3, k_3_3);
+    out.h(0, 2, h_0_2);
+    out.h(1, 1, h_1_1);
+    out.h(1, 3, h_1_3);
+    out.h(2, 2, h_2_2);
+    out.h(3, 1, h_3_1);
+    out.h(3, 3, h_3_3);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(1, 1, dm_0_0);
+    d_out.m(2, 2, dm_0_0);
+    d_out.m(3, 3, dm_0_0);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 2, dc_0_2);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(2, 0, dc_2_0);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(3, 3, dc_3_3);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(2, 2, dk_0_0);
+    d_out.k(3, 3, dk_3_3);
+    d_out.h(0, 2, dh_0_2);
+    d_out.h(1, 1, dh_1_1);
+    d_out.h(1, 3, dh_1_3);
+    d_out.h(2, 2, dh_2_2);
+    d_out.h(3, 1, dh_3_1);
+    d_out.h(3, 3, dh_3_3);
+}
+/// The matrices of [`anti1_w1to3`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn anti1_w1to3_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<4>, crate::KernelMatrices<4>) {
+    let mut out = crate::KernelMatrices::<4>::zeros();
+    let mut d_out = crate::KernelMatrices::<4>::zeros();
+    anti1_w1to3_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`anti1_w1to3_tangent`] written row-major into slices of at least 16 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn anti1_w1to3_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    anti1_w1to3_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(4, m, c, k, h),
+        &mut crate::RowMajorSink::new(4, dm, dc, dk, dh),
+    );
+}

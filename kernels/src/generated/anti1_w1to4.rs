@@ -169,3 +169,424 @@ pub fn anti1_w1to4_row_major(
 ) {
     anti1_w1to4_into(inputs, &mut crate::RowMajorSink::new(5, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {anti1; w1, w2, w3, w4} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`anti1_w1to4`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn anti1_w1to4_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_152 = 1.0 / l;
+    let m = inputs.mass;
+    let pi = ::core::f64::consts::PI;
+    let int_1 = 0.5 * l;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_153 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_2 = (EI * GJ_inv_153).sqrt();
+    let sqrt_2_inv_154 = 1.0 / sqrt_2;
+    let inv_3 = 1.0
+        / (l_inv_152 * l_inv_152 * pi * pi + EI * GJ_inv_153 * kappa * kappa);
+    let P_w1 = -l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * inv_3
+        - l_inv_152 * l_inv_152 * pi * pi * kappa * inv_3;
+    let G_w1 = -l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * inv_3
+        + l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
+    let exp_4_exp_m1_inv_155 = 1.0 / exp_4.exp_m1;
+    let inv_5 = 1.0
+        / (l_inv_152 * l_inv_152 * pi * pi + 0.25 * EI * GJ_inv_153 * kappa * kappa);
+    let P_w2 = -l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * inv_5
+        - l_inv_152 * l_inv_152 * pi * pi * kappa * inv_5;
+    let G_w2 = -2.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * inv_5
+        + 0.5 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_5;
+    let inv_6 = 1.0 / (1.0 + exp_4.exp);
+    let inv_7 = 1.0
+        / (l_inv_152 * l_inv_152 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_153 * kappa * kappa);
+    let P_w3 = -l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * inv_7
+        - l_inv_152 * l_inv_152 * pi * pi * kappa * inv_7;
+    let G_w3 = -3.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * inv_7
+        + 0.3333333333333333 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_7;
+    let inv_8 = 1.0
+        / (l_inv_152 * l_inv_152 * pi * pi + 0.0625 * EI * GJ_inv_153 * kappa * kappa);
+    let P_w4 = -l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * inv_8
+        - l_inv_152 * l_inv_152 * pi * pi * kappa * inv_8;
+    let G_w4 = -4.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * inv_8
+        + 0.25 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_8;
+    let T = inputs.tension;
+    let int_9 = 2.0 * l_inv_152 * pi * pi;
+    let int_10 = 0.5 * l_inv_152 * pi * pi;
+    let int_11 = 4.5 * l_inv_152 * pi * pi;
+    let int_12 = 8.0 * l_inv_152 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_13 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_14 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_6 * ep_13.im;
+    let int_15 = 2.0 * l * inv_6 * G_w4 * ep_13.im;
+    let c3th = inputs.aero.c3th;
+    let ep_16 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_17 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * ep_16.im;
+    let int_18 = -2.0 * l * exp_4_exp_m1_inv_155 * G_w3 * ep_16.im;
+    let ep_19 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        3.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_20 = -2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * ep_19.im;
+    let int_21 = -2.0 * l * exp_4_exp_m1_inv_155 * G_w3 * ep_19.im + 0.5 * l * P_w3;
+    let ep_22 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        4.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_23 = 2.0 * l * G_w2 * inv_6 * ep_22.im;
+    let int_24 = 2.0 * l * inv_6 * G_w4 * ep_22.im + 0.5 * l * P_w4;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_1;
+    let k_0_0 = T * int_9;
+    let sqrt_25 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_25_inv_156 = 1.0 / sqrt_25;
+    let k_1_1 = T * int_10;
+    let sqrt_26 = (m_0_0 * k_1_1).sqrt();
+    let sqrt_26_inv_157 = 1.0 / sqrt_26;
+    let k_3_3 = T * int_11;
+    let sqrt_27 = (m_0_0 * k_3_3).sqrt();
+    let sqrt_27_inv_158 = 1.0 / sqrt_27;
+    let k_4_4 = T * int_12;
+    let sqrt_28 = (m_0_0 * k_4_4).sqrt();
+    let sqrt_28_inv_159 = 1.0 / sqrt_28;
+    let c_0_0 = -int_1 * c2v + 2.0 * xi * sqrt_25;
+    let c_0_2 = -int_1 * c2w;
+    let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_26;
+    let c_2_0 = -int_1 * c3v;
+    let c_2_2 = -int_1 * c3w + 2.0 * xi * sqrt_25;
+    let c_3_3 = -int_1 * c3w + 2.0 * xi * sqrt_27;
+    let c_4_4 = -int_1 * c3w + 2.0 * xi * sqrt_28;
+    let h_0_2 = -c2th * int_14;
+    let h_0_4 = -c2th * int_15;
+    let h_1_1 = -c3th * int_17;
+    let h_1_3 = -c3th * int_18;
+    let h_2_2 = -int_14 * c3th;
+    let h_2_4 = -int_15 * c3th;
+    let h_3_1 = -c3th * int_20;
+    let h_3_3 = -c3th * int_21;
+    let h_4_2 = -c3th * int_23;
+    let h_4_4 = -c3th * int_24;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let dm_0_0 = 0.5 * m * d_l + int_1 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_T = tangent.tension;
+    let dk_0_0 = -2.0 * l_inv_152 * l_inv_152 * pi * pi * T * d_l + int_9 * d_T;
+    let d = 0.5 * m_0_0 * sqrt_25_inv_156 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_25_inv_156 * dm_0_0;
+    let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_25 * d_xi;
+    let d_c2w = tangent.aero.c2w;
+    let dc_0_2 = -int_1 * d_c2w - 0.5 * c2w * d_l;
+    let d_c3w = tangent.aero.c3w;
+    let dk_1_1 = -0.5 * l_inv_152 * l_inv_152 * pi * pi * T * d_l + int_10 * d_T;
+    let d_29 = 0.5 * m_0_0 * sqrt_26_inv_157 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_26_inv_157 * dm_0_0;
+    let dc_1_1 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_29
+        + 2.0 * sqrt_26 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_2_0 = -int_1 * d_c3v - 0.5 * c3v * d_l;
+    let dc_2_2 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d + 2.0 * sqrt_25 * d_xi;
+    let dk_3_3 = -4.5 * l_inv_152 * l_inv_152 * pi * pi * T * d_l + int_11 * d_T;
+    let d_30 = 0.5 * m_0_0 * sqrt_27_inv_158 * dk_3_3
+        + 0.5 * k_3_3 * sqrt_27_inv_158 * dm_0_0;
+    let dc_3_3 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_30
+        + 2.0 * sqrt_27 * d_xi;
+    let dk_4_4 = -8.0 * l_inv_152 * l_inv_152 * pi * pi * T * d_l + int_12 * d_T;
+    let d_31 = 0.5 * m_0_0 * sqrt_28_inv_159 * dk_4_4
+        + 0.5 * k_4_4 * sqrt_28_inv_159 * dm_0_0;
+    let dc_4_4 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_31
+        + 2.0 * sqrt_28 * d_xi;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_kappa = tangent.kappa;
+    let d_32 = 2.0 * l_inv_152.powi(3) * pi * pi * inv_5 * inv_5 * d_l
+        + 0.25 * EI * GJ_inv_153 * GJ_inv_153 * kappa * kappa * inv_5 * inv_5 * d_GJ
+        - 0.5 * EI * GJ_inv_153 * kappa * inv_5 * inv_5 * d_kappa
+        - 0.25 * GJ_inv_153 * kappa * kappa * inv_5 * inv_5 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_152.powi(3) * pi * pi * EI * GJ_inv_153 * kappa * inv_5
+        * d_l + 2.0 * l_inv_152.powi(3) * pi * pi * kappa * inv_5 * d_l
+        + l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * GJ_inv_153 * kappa * inv_5
+            * d_GJ - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * d_32
+        - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * inv_5 * d_kappa
+        - l_inv_152 * l_inv_152 * pi * pi * GJ_inv_153 * kappa * inv_5 * d_EI
+        - l_inv_152 * l_inv_152 * pi * pi * kappa * d_32
+        - l_inv_152 * l_inv_152 * pi * pi * inv_5 * d_kappa;
+    let d_33 = -0.5 * EI * GJ_inv_153 * GJ_inv_153 * sqrt_2_inv_154 * d_GJ
+        + 0.5 * GJ_inv_153 * sqrt_2_inv_154 * d_EI;
+    let d_G_w2 = 6.0 * l_inv_152.powi(4) * pi.powi(3) * sqrt_2 * inv_5 * d_l
+        - 2.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * d_32
+        - 2.0 * l_inv_152.powi(3) * pi.powi(3) * inv_5 * d_33
+        - 0.5 * l_inv_152 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_5 * d_l
+        + l_inv_152 * pi * kappa * sqrt_2 * inv_5 * d_kappa
+        + 0.5 * l_inv_152 * pi * kappa * kappa * sqrt_2 * d_32
+        + 0.5 * l_inv_152 * pi * kappa * kappa * inv_5 * d_33;
+    let d_34 = -l * kappa * exp_4.exp * d_33 - l * sqrt_2 * exp_4.exp * d_kappa
+        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let ep_35 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_36 = -l * kappa * d_33 * ep_35.im - l * sqrt_2 * d_kappa * ep_35.im
+        - kappa * sqrt_2 * d_l * ep_35.im;
+    let int_37 = 2.0 * l * G_w2 * inv_6 * d_36
+        - 2.0 * l * G_w2 * inv_6 * inv_6 * ep_13.im * d_34
+        + 2.0 * l * inv_6 * ep_13.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_6 * ep_13.im * d_l;
+    let dh_0_2 = -c2th * int_37 - int_14 * d_c2th;
+    let d_38 = 2.0 * l_inv_152.powi(3) * pi * pi * inv_8 * inv_8 * d_l
+        + 0.0625 * EI * GJ_inv_153 * GJ_inv_153 * kappa * kappa * inv_8 * inv_8 * d_GJ
+        - 0.125 * EI * GJ_inv_153 * kappa * inv_8 * inv_8 * d_kappa
+        - 0.0625 * GJ_inv_153 * kappa * kappa * inv_8 * inv_8 * d_EI;
+    let d_G_w4 = 12.0 * l_inv_152.powi(4) * pi.powi(3) * sqrt_2 * inv_8 * d_l
+        - 4.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * d_38
+        - 4.0 * l_inv_152.powi(3) * pi.powi(3) * inv_8 * d_33
+        - 0.25 * l_inv_152 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_8 * d_l
+        + 0.5 * l_inv_152 * pi * kappa * sqrt_2 * inv_8 * d_kappa
+        + 0.25 * l_inv_152 * pi * kappa * kappa * sqrt_2 * d_38
+        + 0.25 * l_inv_152 * pi * kappa * kappa * inv_8 * d_33;
+    let int_39 = 2.0 * l * inv_6 * G_w4 * d_36 + 2.0 * l * inv_6 * ep_13.im * d_G_w4
+        - 2.0 * l * inv_6 * inv_6 * G_w4 * ep_13.im * d_34
+        + 2.0 * inv_6 * G_w4 * ep_13.im * d_l;
+    let dh_0_4 = -c2th * int_39 - int_15 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let d_40 = 2.0 * l_inv_152.powi(3) * pi * pi * inv_3 * inv_3 * d_l
+        + EI * GJ_inv_153 * GJ_inv_153 * kappa * kappa * inv_3 * inv_3 * d_GJ
+        - 2.0 * EI * GJ_inv_153 * kappa * inv_3 * inv_3 * d_kappa
+        - GJ_inv_153 * kappa * kappa * inv_3 * inv_3 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_152.powi(3) * pi * pi * EI * GJ_inv_153 * kappa * inv_3
+        * d_l + 2.0 * l_inv_152.powi(3) * pi * pi * kappa * inv_3 * d_l
+        + l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * GJ_inv_153 * kappa * inv_3
+            * d_GJ - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * d_40
+        - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * inv_3 * d_kappa
+        - l_inv_152 * l_inv_152 * pi * pi * GJ_inv_153 * kappa * inv_3 * d_EI
+        - l_inv_152 * l_inv_152 * pi * pi * kappa * d_40
+        - l_inv_152 * l_inv_152 * pi * pi * inv_3 * d_kappa;
+    let d_G_w1 = 3.0 * l_inv_152.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
+        - l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * d_40
+        - l_inv_152.powi(3) * pi.powi(3) * inv_3 * d_33
+        - l_inv_152 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
+        + 2.0 * l_inv_152 * pi * kappa * sqrt_2 * inv_3 * d_kappa
+        + l_inv_152 * pi * kappa * kappa * sqrt_2 * d_40
+        + l_inv_152 * pi * kappa * kappa * inv_3 * d_33;
+    let ep_41 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_42 = -l * kappa * d_33 * ep_41.im - l * sqrt_2 * d_kappa * ep_41.im
+        - kappa * sqrt_2 * d_l * ep_41.im;
+    let int_43 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * exp_4_exp_m1_inv_155 * ep_16.im
+        * d_34 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * d_42
+        - 2.0 * l * exp_4_exp_m1_inv_155 * ep_16.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_4_exp_m1_inv_155 * ep_16.im * d_l;
+    let dh_1_1 = -c3th * int_43 - int_17 * d_c3th;
+    let d_44 = 2.0 * l_inv_152.powi(3) * pi * pi * inv_7 * inv_7 * d_l
+        + 0.1111111111111111 * EI * GJ_inv_153 * GJ_inv_153 * kappa * kappa * inv_7
+            * inv_7 * d_GJ
+        - 0.2222222222222222 * EI * GJ_inv_153 * kappa * inv_7 * inv_7 * d_kappa
+        - 0.1111111111111111 * GJ_inv_153 * kappa * kappa * inv_7 * inv_7 * d_EI;
+    let d_G_w3 = 9.0 * l_inv_152.powi(4) * pi.powi(3) * sqrt_2 * inv_7 * d_l
+        - 3.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * d_44
+        - 3.0 * l_inv_152.powi(3) * pi.powi(3) * inv_7 * d_33
+        - 0.3333333333333333 * l_inv_152 * l_inv_152 * pi * kappa * kappa * sqrt_2
+            * inv_7 * d_l
+        + 0.6666666666666666 * l_inv_152 * pi * kappa * sqrt_2 * inv_7 * d_kappa
+        + 0.3333333333333333 * l_inv_152 * pi * kappa * kappa * sqrt_2 * d_44
+        + 0.3333333333333333 * l_inv_152 * pi * kappa * kappa * inv_7 * d_33;
+    let int_45 = 2.0 * l * exp_4_exp_m1_inv_155 * exp_4_exp_m1_inv_155 * G_w3 * ep_16.im
+        * d_34 - 2.0 * l * exp_4_exp_m1_inv_155 * G_w3 * d_42
+        - 2.0 * l * exp_4_exp_m1_inv_155 * ep_16.im * d_G_w3
+        - 2.0 * exp_4_exp_m1_inv_155 * G_w3 * ep_16.im * d_l;
+    let dh_1_3 = -c3th * int_45 - int_18 * d_c3th;
+    let dh_2_2 = -int_14 * d_c3th - c3th * int_37;
+    let dh_2_4 = -int_15 * d_c3th - c3th * int_39;
+    let ep_46 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        3.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let d_47 = -l * kappa * d_33 * ep_46.im - l * sqrt_2 * d_kappa * ep_46.im
+        - kappa * sqrt_2 * d_l * ep_46.im;
+    let int_48 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * exp_4_exp_m1_inv_155 * ep_19.im
+        * d_34 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * d_47
+        - 2.0 * l * exp_4_exp_m1_inv_155 * ep_19.im * d_G_w1
+        - 2.0 * G_w1 * exp_4_exp_m1_inv_155 * ep_19.im * d_l;
+    let dh_3_1 = -c3th * int_48 - int_20 * d_c3th;
+    let d_P_w3 = 2.0 * l_inv_152.powi(3) * pi * pi * EI * GJ_inv_153 * kappa * inv_7
+        * d_l + 2.0 * l_inv_152.powi(3) * pi * pi * kappa * inv_7 * d_l
+        + l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * GJ_inv_153 * kappa * inv_7
+            * d_GJ - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * d_44
+        - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * inv_7 * d_kappa
+        - l_inv_152 * l_inv_152 * pi * pi * GJ_inv_153 * kappa * inv_7 * d_EI
+        - l_inv_152 * l_inv_152 * pi * pi * kappa * d_44
+        - l_inv_152 * l_inv_152 * pi * pi * inv_7 * d_kappa;
+    let int_49 = 2.0 * l * exp_4_exp_m1_inv_155 * exp_4_exp_m1_inv_155 * G_w3 * ep_19.im
+        * d_34 - 2.0 * l * exp_4_exp_m1_inv_155 * G_w3 * d_47
+        - 2.0 * l * exp_4_exp_m1_inv_155 * ep_19.im * d_G_w3 + 0.5 * l * d_P_w3
+        - 2.0 * exp_4_exp_m1_inv_155 * G_w3 * ep_19.im * d_l + 0.5 * P_w3 * d_l;
+    let dh_3_3 = -c3th * int_49 - int_21 * d_c3th;
+    let ep_50 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        4.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        1.0,
+    );
+    let d_51 = -l * kappa * d_33 * ep_50.im - l * sqrt_2 * d_kappa * ep_50.im
+        - kappa * sqrt_2 * d_l * ep_50.im;
+    let int_52 = 2.0 * l * G_w2 * inv_6 * d_51
+        - 2.0 * l * G_w2 * inv_6 * inv_6 * ep_22.im * d_34
+        + 2.0 * l * inv_6 * ep_22.im * d_G_w2 + 2.0 * G_w2 * inv_6 * ep_22.im * d_l;
+    let dh_4_2 = -c3th * int_52 - int_23 * d_c3th;
+    let d_P_w4 = 2.0 * l_inv_152.powi(3) * pi * pi * EI * GJ_inv_153 * kappa * inv_8
+        * d_l + 2.0 * l_inv_152.powi(3) * pi * pi * kappa * inv_8 * d_l
+        + l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * GJ_inv_153 * kappa * inv_8
+            * d_GJ - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * d_38
+        - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * inv_8 * d_kappa
+        - l_inv_152 * l_inv_152 * pi * pi * GJ_inv_153 * kappa * inv_8 * d_EI
+        - l_inv_152 * l_inv_152 * pi * pi * kappa * d_38
+        - l_inv_152 * l_inv_152 * pi * pi * inv_8 * d_kappa;
+    let int_53 = 2.0 * l * inv_6 * G_w4 * d_51 + 2.0 * l * inv_6 * ep_22.im * d_G_w4
+        - 2.0 * l * inv_6 * inv_6 * G_w4 * ep_22.im * d_34 + 0.5 * l * d_P_w4
+        + 2.0 * inv_6 * G_w4 * ep_22.im * d_l + 0.5 * P_w4 * d_l;
+    let dh_4_4 = -c3th * int_53 - int_24 * d_c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_0_0);
+    out.m(2, 2, m_0_0);
+    out.m(3, 3, m_0_0);
+    out.m(4, 4, m_0_0);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(1, 1, c_1_1);
+    out.c(2, 0, c_2_0);
+    out.c(2, 2, c_2_2);
+    out.c(3, 3, c_3_3);
+    out.c(4, 4, c_4_4);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_0_0);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.h(0, 2, h_0_2);
+    out.h(0, 4, h_0_4);
+    out.h(1, 1, h_1_1);
+    out.h(1, 3, h_1_3);
+    out.h(2, 2, h_2_2);
+    out.h(2, 4, h_2_4);
+    out.h(3, 1, h_3_1);
+    out.h(3, 3, h_3_3);
+    out.h(4, 2, h_4_2);
+    out.h(4, 4, h_4_4);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(1, 1, dm_0_0);
+    d_out.m(2, 2, dm_0_0);
+    d_out.m(3, 3, dm_0_0);
+    d_out.m(4, 4, dm_0_0);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 2, dc_0_2);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(2, 0, dc_2_0);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(3, 3, dc_3_3);
+    d_out.c(4, 4, dc_4_4);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(2, 2, dk_0_0);
+    d_out.k(3, 3, dk_3_3);
+    d_out.k(4, 4, dk_4_4);
+    d_out.h(0, 2, dh_0_2);
+    d_out.h(0, 4, dh_0_4);
+    d_out.h(1, 1, dh_1_1);
+    d_out.h(1, 3, dh_1_3);
+    d_out.h(2, 2, dh_2_2);
+    d_out.h(2, 4, dh_2_4);
+    d_out.h(3, 1, dh_3_1);
+    d_out.h(3, 3, dh_3_3);
+    d_out.h(4, 2, dh_4_2);
+    d_out.h(4, 4, dh_4_4);
+}
+/// The matrices of [`anti1_w1to4`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn anti1_w1to4_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<5>, crate::KernelMatrices<5>) {
+    let mut out = crate::KernelMatrices::<5>::zeros();
+    let mut d_out = crate::KernelMatrices::<5>::zeros();
+    anti1_w1to4_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`anti1_w1to4_tangent`] written row-major into slices of at least 25 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn anti1_w1to4_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    anti1_w1to4_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(5, m, c, k, h),
+        &mut crate::RowMajorSink::new(5, dm, dc, dk, dh),
+    );
+}

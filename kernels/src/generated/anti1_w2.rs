@@ -79,3 +79,172 @@ pub fn anti1_w2_row_major(
 ) {
     anti1_w2_into(inputs, &mut crate::RowMajorSink::new(2, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {anti1; w2} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`anti1_w2`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn anti1_w2_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_68 = 1.0 / l;
+    let m = inputs.mass;
+    let pi = ::core::f64::consts::PI;
+    let int_1 = 0.5 * l;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_69 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_2 = (EI * GJ_inv_69).sqrt();
+    let sqrt_2_inv_70 = 1.0 / sqrt_2;
+    let inv_3 = 1.0
+        / (l_inv_68 * l_inv_68 * pi * pi + 0.25 * EI * GJ_inv_69 * kappa * kappa);
+    let P_w2 = -l_inv_68 * l_inv_68 * pi * pi * EI * GJ_inv_69 * kappa * inv_3
+        - l_inv_68 * l_inv_68 * pi * pi * kappa * inv_3;
+    let G_w2 = -2.0 * l_inv_68.powi(3) * pi.powi(3) * sqrt_2 * inv_3
+        + 0.5 * l_inv_68 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
+    let inv_5 = 1.0 / (1.0 + exp_4.exp);
+    let T = inputs.tension;
+    let int_6 = 2.0 * l_inv_68 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_7 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_8 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_5 * ep_7.im;
+    let c3th = inputs.aero.c3th;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_1;
+    let k_0_0 = T * int_6;
+    let sqrt_9 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_9_inv_71 = 1.0 / sqrt_9;
+    let c_0_0 = -int_1 * c2v + 2.0 * xi * sqrt_9;
+    let c_0_1 = -int_1 * c2w;
+    let c_1_0 = -int_1 * c3v;
+    let c_1_1 = -int_1 * c3w + 2.0 * xi * sqrt_9;
+    let h_0_1 = -c2th * int_8;
+    let h_1_1 = -int_8 * c3th;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let dm_0_0 = 0.5 * m * d_l + int_1 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_T = tangent.tension;
+    let dk_0_0 = -2.0 * l_inv_68 * l_inv_68 * pi * pi * T * d_l + int_6 * d_T;
+    let d = 0.5 * m_0_0 * sqrt_9_inv_71 * dk_0_0 + 0.5 * k_0_0 * sqrt_9_inv_71 * dm_0_0;
+    let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_9 * d_xi;
+    let d_c2w = tangent.aero.c2w;
+    let dc_0_1 = -int_1 * d_c2w - 0.5 * c2w * d_l;
+    let d_c3v = tangent.aero.c3v;
+    let dc_1_0 = -int_1 * d_c3v - 0.5 * c3v * d_l;
+    let d_c3w = tangent.aero.c3w;
+    let dc_1_1 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d + 2.0 * sqrt_9 * d_xi;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_kappa = tangent.kappa;
+    let d_10 = 2.0 * l_inv_68.powi(3) * pi * pi * inv_3 * inv_3 * d_l
+        + 0.25 * EI * GJ_inv_69 * GJ_inv_69 * kappa * kappa * inv_3 * inv_3 * d_GJ
+        - 0.5 * EI * GJ_inv_69 * kappa * inv_3 * inv_3 * d_kappa
+        - 0.25 * GJ_inv_69 * kappa * kappa * inv_3 * inv_3 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_68.powi(3) * pi * pi * EI * GJ_inv_69 * kappa * inv_3 * d_l
+        + 2.0 * l_inv_68.powi(3) * pi * pi * kappa * inv_3 * d_l
+        + l_inv_68 * l_inv_68 * pi * pi * EI * GJ_inv_69 * GJ_inv_69 * kappa * inv_3
+            * d_GJ - l_inv_68 * l_inv_68 * pi * pi * EI * GJ_inv_69 * kappa * d_10
+        - l_inv_68 * l_inv_68 * pi * pi * EI * GJ_inv_69 * inv_3 * d_kappa
+        - l_inv_68 * l_inv_68 * pi * pi * GJ_inv_69 * kappa * inv_3 * d_EI
+        - l_inv_68 * l_inv_68 * pi * pi * kappa * d_10
+        - l_inv_68 * l_inv_68 * pi * pi * inv_3 * d_kappa;
+    let d_11 = -0.5 * EI * GJ_inv_69 * GJ_inv_69 * sqrt_2_inv_70 * d_GJ
+        + 0.5 * GJ_inv_69 * sqrt_2_inv_70 * d_EI;
+    let d_G_w2 = 6.0 * l_inv_68.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
+        - 2.0 * l_inv_68.powi(3) * pi.powi(3) * sqrt_2 * d_10
+        - 2.0 * l_inv_68.powi(3) * pi.powi(3) * inv_3 * d_11
+        - 0.5 * l_inv_68 * l_inv_68 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
+        + l_inv_68 * pi * kappa * sqrt_2 * inv_3 * d_kappa
+        + 0.5 * l_inv_68 * pi * kappa * kappa * sqrt_2 * d_10
+        + 0.5 * l_inv_68 * pi * kappa * kappa * inv_3 * d_11;
+    let d_12 = -l * kappa * exp_4.exp * d_11 - l * sqrt_2 * exp_4.exp * d_kappa
+        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let ep_13 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_2,
+        2.0 * pi,
+        exp_4.exp,
+        exp_4.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_14 = -l * kappa * d_11 * ep_13.im - l * sqrt_2 * d_kappa * ep_13.im
+        - kappa * sqrt_2 * d_l * ep_13.im;
+    let int_15 = 2.0 * l * G_w2 * inv_5 * d_14
+        - 2.0 * l * G_w2 * inv_5 * inv_5 * ep_7.im * d_12
+        + 2.0 * l * inv_5 * ep_7.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_5 * ep_7.im * d_l;
+    let dh_0_1 = -c2th * int_15 - int_8 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let dh_1_1 = -int_8 * d_c3th - c3th * int_15;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_0_0);
+    out.c(0, 0, c_0_0);
+    out.c(0, 1, c_0_1);
+    out.c(1, 0, c_1_0);
+    out.c(1, 1, c_1_1);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_0_0);
+    out.h(0, 1, h_0_1);
+    out.h(1, 1, h_1_1);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(1, 1, dm_0_0);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 1, dc_0_1);
+    d_out.c(1, 0, dc_1_0);
+    d_out.c(1, 1, dc_1_1);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(1, 1, dk_0_0);
+    d_out.h(0, 1, dh_0_1);
+    d_out.h(1, 1, dh_1_1);
+}
+/// The matrices of [`anti1_w2`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn anti1_w2_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<2>, crate::KernelMatrices<2>) {
+    let mut out = crate::KernelMatrices::<2>::zeros();
+    let mut d_out = crate::KernelMatrices::<2>::zeros();
+    anti1_w2_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`anti1_w2_tangent`] written row-major into slices of at least 4 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn anti1_w2_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    anti1_w2_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(2, m, c, k, h),
+        &mut crate::RowMajorSink::new(2, dm, dc, dk, dh),
+    );
+}

@@ -5,96 +5,159 @@
 //! The catalogue of generated kernels (docs/generator.md).
 
 mod anti1_w2;
-pub use anti1_w2::{anti1_w2, anti1_w2_into, anti1_w2_row_major};
+pub use anti1_w2::{
+    anti1_w2, anti1_w2_into, anti1_w2_row_major, anti1_w2_tangent, anti1_w2_tangent_into,
+    anti1_w2_tangent_row_major,
+};
 mod sym1_w1;
-pub use sym1_w1::{sym1_w1, sym1_w1_into, sym1_w1_row_major};
+pub use sym1_w1::{
+    sym1_w1, sym1_w1_into, sym1_w1_row_major, sym1_w1_tangent, sym1_w1_tangent_into,
+    sym1_w1_tangent_row_major,
+};
 mod sym1_w1to2;
-pub use sym1_w1to2::{sym1_w1to2, sym1_w1to2_into, sym1_w1to2_row_major};
+pub use sym1_w1to2::{
+    sym1_w1to2, sym1_w1to2_into, sym1_w1to2_row_major, sym1_w1to2_tangent,
+    sym1_w1to2_tangent_into, sym1_w1to2_tangent_row_major,
+};
 mod sym1_w1to3;
-pub use sym1_w1to3::{sym1_w1to3, sym1_w1to3_into, sym1_w1to3_row_major};
+pub use sym1_w1to3::{
+    sym1_w1to3, sym1_w1to3_into, sym1_w1to3_row_major, sym1_w1to3_tangent,
+    sym1_w1to3_tangent_into, sym1_w1to3_tangent_row_major,
+};
 mod sym1_w1to4;
-pub use sym1_w1to4::{sym1_w1to4, sym1_w1to4_into, sym1_w1to4_row_major};
+pub use sym1_w1to4::{
+    sym1_w1to4, sym1_w1to4_into, sym1_w1to4_row_major, sym1_w1to4_tangent,
+    sym1_w1to4_tangent_into, sym1_w1to4_tangent_row_major,
+};
 mod anti1_w1;
-pub use anti1_w1::{anti1_w1, anti1_w1_into, anti1_w1_row_major};
+pub use anti1_w1::{
+    anti1_w1, anti1_w1_into, anti1_w1_row_major, anti1_w1_tangent, anti1_w1_tangent_into,
+    anti1_w1_tangent_row_major,
+};
 mod anti1_w1to2;
-pub use anti1_w1to2::{anti1_w1to2, anti1_w1to2_into, anti1_w1to2_row_major};
+pub use anti1_w1to2::{
+    anti1_w1to2, anti1_w1to2_into, anti1_w1to2_row_major, anti1_w1to2_tangent,
+    anti1_w1to2_tangent_into, anti1_w1to2_tangent_row_major,
+};
 mod anti1_w1to3;
-pub use anti1_w1to3::{anti1_w1to3, anti1_w1to3_into, anti1_w1to3_row_major};
+pub use anti1_w1to3::{
+    anti1_w1to3, anti1_w1to3_into, anti1_w1to3_row_major, anti1_w1to3_tangent,
+    anti1_w1to3_tangent_into, anti1_w1to3_tangent_row_major,
+};
 mod anti1_w1to4;
-pub use anti1_w1to4::{anti1_w1to4, anti1_w1to4_into, anti1_w1to4_row_major};
+pub use anti1_w1to4::{
+    anti1_w1to4, anti1_w1to4_into, anti1_w1to4_row_major, anti1_w1to4_tangent,
+    anti1_w1to4_tangent_into, anti1_w1to4_tangent_row_major,
+};
 mod sym1_anti1_w1;
-pub use sym1_anti1_w1::{sym1_anti1_w1, sym1_anti1_w1_into, sym1_anti1_w1_row_major};
+pub use sym1_anti1_w1::{
+    sym1_anti1_w1, sym1_anti1_w1_into, sym1_anti1_w1_row_major, sym1_anti1_w1_tangent,
+    sym1_anti1_w1_tangent_into, sym1_anti1_w1_tangent_row_major,
+};
 mod sym1_anti1_w1to2;
 pub use sym1_anti1_w1to2::{
     sym1_anti1_w1to2, sym1_anti1_w1to2_into, sym1_anti1_w1to2_row_major,
+    sym1_anti1_w1to2_tangent, sym1_anti1_w1to2_tangent_into,
+    sym1_anti1_w1to2_tangent_row_major,
 };
 mod sym1_anti1_w1to3;
 pub use sym1_anti1_w1to3::{
     sym1_anti1_w1to3, sym1_anti1_w1to3_into, sym1_anti1_w1to3_row_major,
+    sym1_anti1_w1to3_tangent, sym1_anti1_w1to3_tangent_into,
+    sym1_anti1_w1to3_tangent_row_major,
 };
 mod sym1_anti1_w1to4;
 pub use sym1_anti1_w1to4::{
     sym1_anti1_w1to4, sym1_anti1_w1to4_into, sym1_anti1_w1to4_row_major,
+    sym1_anti1_w1to4_tangent, sym1_anti1_w1to4_tangent_into,
+    sym1_anti1_w1to4_tangent_row_major,
 };
 mod sym1_anti1_sym2_w1;
 pub use sym1_anti1_sym2_w1::{
     sym1_anti1_sym2_w1, sym1_anti1_sym2_w1_into, sym1_anti1_sym2_w1_row_major,
+    sym1_anti1_sym2_w1_tangent, sym1_anti1_sym2_w1_tangent_into,
+    sym1_anti1_sym2_w1_tangent_row_major,
 };
 mod sym1_anti1_sym2_w1to2;
 pub use sym1_anti1_sym2_w1to2::{
     sym1_anti1_sym2_w1to2, sym1_anti1_sym2_w1to2_into, sym1_anti1_sym2_w1to2_row_major,
+    sym1_anti1_sym2_w1to2_tangent, sym1_anti1_sym2_w1to2_tangent_into,
+    sym1_anti1_sym2_w1to2_tangent_row_major,
 };
 mod sym1_anti1_sym2_w1to3;
 pub use sym1_anti1_sym2_w1to3::{
     sym1_anti1_sym2_w1to3, sym1_anti1_sym2_w1to3_into, sym1_anti1_sym2_w1to3_row_major,
+    sym1_anti1_sym2_w1to3_tangent, sym1_anti1_sym2_w1to3_tangent_into,
+    sym1_anti1_sym2_w1to3_tangent_row_major,
 };
 mod sym1_anti1_sym2_w1to4;
 pub use sym1_anti1_sym2_w1to4::{
     sym1_anti1_sym2_w1to4, sym1_anti1_sym2_w1to4_into, sym1_anti1_sym2_w1to4_row_major,
+    sym1_anti1_sym2_w1to4_tangent, sym1_anti1_sym2_w1to4_tangent_into,
+    sym1_anti1_sym2_w1to4_tangent_row_major,
 };
 mod sym1_anti1_anti2_w1;
 pub use sym1_anti1_anti2_w1::{
     sym1_anti1_anti2_w1, sym1_anti1_anti2_w1_into, sym1_anti1_anti2_w1_row_major,
+    sym1_anti1_anti2_w1_tangent, sym1_anti1_anti2_w1_tangent_into,
+    sym1_anti1_anti2_w1_tangent_row_major,
 };
 mod sym1_anti1_anti2_w1to2;
 pub use sym1_anti1_anti2_w1to2::{
-    sym1_anti1_anti2_w1to2, sym1_anti1_anti2_w1to2_into, sym1_anti1_anti2_w1to2_row_major,
+    sym1_anti1_anti2_w1to2, sym1_anti1_anti2_w1to2_into,
+    sym1_anti1_anti2_w1to2_row_major, sym1_anti1_anti2_w1to2_tangent,
+    sym1_anti1_anti2_w1to2_tangent_into, sym1_anti1_anti2_w1to2_tangent_row_major,
 };
 mod sym1_anti1_anti2_w1to3;
 pub use sym1_anti1_anti2_w1to3::{
-    sym1_anti1_anti2_w1to3, sym1_anti1_anti2_w1to3_into, sym1_anti1_anti2_w1to3_row_major,
+    sym1_anti1_anti2_w1to3, sym1_anti1_anti2_w1to3_into,
+    sym1_anti1_anti2_w1to3_row_major, sym1_anti1_anti2_w1to3_tangent,
+    sym1_anti1_anti2_w1to3_tangent_into, sym1_anti1_anti2_w1to3_tangent_row_major,
 };
 mod sym1_anti1_anti2_w1to4;
 pub use sym1_anti1_anti2_w1to4::{
-    sym1_anti1_anti2_w1to4, sym1_anti1_anti2_w1to4_into, sym1_anti1_anti2_w1to4_row_major,
+    sym1_anti1_anti2_w1to4, sym1_anti1_anti2_w1to4_into,
+    sym1_anti1_anti2_w1to4_row_major, sym1_anti1_anti2_w1to4_tangent,
+    sym1_anti1_anti2_w1to4_tangent_into, sym1_anti1_anti2_w1to4_tangent_row_major,
 };
 mod sym1_anti1_sym2_anti2_w1;
 pub use sym1_anti1_sym2_anti2_w1::{
     sym1_anti1_sym2_anti2_w1, sym1_anti1_sym2_anti2_w1_into,
-    sym1_anti1_sym2_anti2_w1_row_major,
+    sym1_anti1_sym2_anti2_w1_row_major, sym1_anti1_sym2_anti2_w1_tangent,
+    sym1_anti1_sym2_anti2_w1_tangent_into, sym1_anti1_sym2_anti2_w1_tangent_row_major,
 };
 mod sym1_anti1_sym2_anti2_w1to2;
 pub use sym1_anti1_sym2_anti2_w1to2::{
     sym1_anti1_sym2_anti2_w1to2, sym1_anti1_sym2_anti2_w1to2_into,
-    sym1_anti1_sym2_anti2_w1to2_row_major,
+    sym1_anti1_sym2_anti2_w1to2_row_major, sym1_anti1_sym2_anti2_w1to2_tangent,
+    sym1_anti1_sym2_anti2_w1to2_tangent_into,
+    sym1_anti1_sym2_anti2_w1to2_tangent_row_major,
 };
 mod sym1_anti1_sym2_anti2_w1to3;
 pub use sym1_anti1_sym2_anti2_w1to3::{
     sym1_anti1_sym2_anti2_w1to3, sym1_anti1_sym2_anti2_w1to3_into,
-    sym1_anti1_sym2_anti2_w1to3_row_major,
+    sym1_anti1_sym2_anti2_w1to3_row_major, sym1_anti1_sym2_anti2_w1to3_tangent,
+    sym1_anti1_sym2_anti2_w1to3_tangent_into,
+    sym1_anti1_sym2_anti2_w1to3_tangent_row_major,
 };
 mod sym1_anti1_sym2_anti2_w1to4;
 pub use sym1_anti1_sym2_anti2_w1to4::{
     sym1_anti1_sym2_anti2_w1to4, sym1_anti1_sym2_anti2_w1to4_into,
-    sym1_anti1_sym2_anti2_w1to4_row_major,
+    sym1_anti1_sym2_anti2_w1to4_row_major, sym1_anti1_sym2_anti2_w1to4_tangent,
+    sym1_anti1_sym2_anti2_w1to4_tangent_into,
+    sym1_anti1_sym2_anti2_w1to4_tangent_row_major,
 };
 mod sym1to3_anti1to3_w1to6;
 pub use sym1to3_anti1to3_w1to6::{
-    sym1to3_anti1to3_w1to6, sym1to3_anti1to3_w1to6_into, sym1to3_anti1to3_w1to6_row_major,
+    sym1to3_anti1to3_w1to6, sym1to3_anti1to3_w1to6_into,
+    sym1to3_anti1to3_w1to6_row_major, sym1to3_anti1to3_w1to6_tangent,
+    sym1to3_anti1to3_w1to6_tangent_into, sym1to3_anti1to3_w1to6_tangent_row_major,
 };
 mod sym1to4_anti1to4_w1to8;
 pub use sym1to4_anti1to4_w1to8::{
-    sym1to4_anti1to4_w1to8, sym1to4_anti1to4_w1to8_into, sym1to4_anti1to4_w1to8_row_major,
+    sym1to4_anti1to4_w1to8, sym1to4_anti1to4_w1to8_into,
+    sym1to4_anti1to4_w1to8_row_major, sym1to4_anti1to4_w1to8_tangent,
+    sym1to4_anti1to4_w1to8_tangent_into, sym1to4_anti1to4_w1to8_tangent_row_major,
 };
 /// Every catalogue kernel with its trial set (`codegen/catalogue.toml`), for callers
 /// that pick a kernel by trial set (docs/model.md §5) and for the agreement tests.
@@ -104,161 +167,188 @@ pub const CATALOGUE: &[crate::KernelEntry] = &[
         in_plane: &["anti1"],
         out_of_plane: &[2],
         kernel: anti1_w2_row_major,
+        tangent: anti1_w2_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_w1",
         in_plane: &["sym1"],
         out_of_plane: &[1],
         kernel: sym1_w1_row_major,
+        tangent: sym1_w1_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_w1to2",
         in_plane: &["sym1"],
         out_of_plane: &[1, 2],
         kernel: sym1_w1to2_row_major,
+        tangent: sym1_w1to2_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_w1to3",
         in_plane: &["sym1"],
         out_of_plane: &[1, 2, 3],
         kernel: sym1_w1to3_row_major,
+        tangent: sym1_w1to3_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_w1to4",
         in_plane: &["sym1"],
         out_of_plane: &[1, 2, 3, 4],
         kernel: sym1_w1to4_row_major,
+        tangent: sym1_w1to4_tangent_row_major,
     },
     crate::KernelEntry {
         name: "anti1_w1",
         in_plane: &["anti1"],
         out_of_plane: &[1],
         kernel: anti1_w1_row_major,
+        tangent: anti1_w1_tangent_row_major,
     },
     crate::KernelEntry {
         name: "anti1_w1to2",
         in_plane: &["anti1"],
         out_of_plane: &[1, 2],
         kernel: anti1_w1to2_row_major,
+        tangent: anti1_w1to2_tangent_row_major,
     },
     crate::KernelEntry {
         name: "anti1_w1to3",
         in_plane: &["anti1"],
         out_of_plane: &[1, 2, 3],
         kernel: anti1_w1to3_row_major,
+        tangent: anti1_w1to3_tangent_row_major,
     },
     crate::KernelEntry {
         name: "anti1_w1to4",
         in_plane: &["anti1"],
         out_of_plane: &[1, 2, 3, 4],
         kernel: anti1_w1to4_row_major,
+        tangent: anti1_w1to4_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_w1",
         in_plane: &["sym1", "anti1"],
         out_of_plane: &[1],
         kernel: sym1_anti1_w1_row_major,
+        tangent: sym1_anti1_w1_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_w1to2",
         in_plane: &["sym1", "anti1"],
         out_of_plane: &[1, 2],
         kernel: sym1_anti1_w1to2_row_major,
+        tangent: sym1_anti1_w1to2_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_w1to3",
         in_plane: &["sym1", "anti1"],
         out_of_plane: &[1, 2, 3],
         kernel: sym1_anti1_w1to3_row_major,
+        tangent: sym1_anti1_w1to3_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_w1to4",
         in_plane: &["sym1", "anti1"],
         out_of_plane: &[1, 2, 3, 4],
         kernel: sym1_anti1_w1to4_row_major,
+        tangent: sym1_anti1_w1to4_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_sym2_w1",
         in_plane: &["sym1", "anti1", "sym2"],
         out_of_plane: &[1],
         kernel: sym1_anti1_sym2_w1_row_major,
+        tangent: sym1_anti1_sym2_w1_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_sym2_w1to2",
         in_plane: &["sym1", "anti1", "sym2"],
         out_of_plane: &[1, 2],
         kernel: sym1_anti1_sym2_w1to2_row_major,
+        tangent: sym1_anti1_sym2_w1to2_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_sym2_w1to3",
         in_plane: &["sym1", "anti1", "sym2"],
         out_of_plane: &[1, 2, 3],
         kernel: sym1_anti1_sym2_w1to3_row_major,
+        tangent: sym1_anti1_sym2_w1to3_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_sym2_w1to4",
         in_plane: &["sym1", "anti1", "sym2"],
         out_of_plane: &[1, 2, 3, 4],
         kernel: sym1_anti1_sym2_w1to4_row_major,
+        tangent: sym1_anti1_sym2_w1to4_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_anti2_w1",
         in_plane: &["sym1", "anti1", "anti2"],
         out_of_plane: &[1],
         kernel: sym1_anti1_anti2_w1_row_major,
+        tangent: sym1_anti1_anti2_w1_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_anti2_w1to2",
         in_plane: &["sym1", "anti1", "anti2"],
         out_of_plane: &[1, 2],
         kernel: sym1_anti1_anti2_w1to2_row_major,
+        tangent: sym1_anti1_anti2_w1to2_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_anti2_w1to3",
         in_plane: &["sym1", "anti1", "anti2"],
         out_of_plane: &[1, 2, 3],
         kernel: sym1_anti1_anti2_w1to3_row_major,
+        tangent: sym1_anti1_anti2_w1to3_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_anti2_w1to4",
         in_plane: &["sym1", "anti1", "anti2"],
         out_of_plane: &[1, 2, 3, 4],
         kernel: sym1_anti1_anti2_w1to4_row_major,
+        tangent: sym1_anti1_anti2_w1to4_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_sym2_anti2_w1",
         in_plane: &["sym1", "anti1", "sym2", "anti2"],
         out_of_plane: &[1],
         kernel: sym1_anti1_sym2_anti2_w1_row_major,
+        tangent: sym1_anti1_sym2_anti2_w1_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_sym2_anti2_w1to2",
         in_plane: &["sym1", "anti1", "sym2", "anti2"],
         out_of_plane: &[1, 2],
         kernel: sym1_anti1_sym2_anti2_w1to2_row_major,
+        tangent: sym1_anti1_sym2_anti2_w1to2_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_sym2_anti2_w1to3",
         in_plane: &["sym1", "anti1", "sym2", "anti2"],
         out_of_plane: &[1, 2, 3],
         kernel: sym1_anti1_sym2_anti2_w1to3_row_major,
+        tangent: sym1_anti1_sym2_anti2_w1to3_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1_anti1_sym2_anti2_w1to4",
         in_plane: &["sym1", "anti1", "sym2", "anti2"],
         out_of_plane: &[1, 2, 3, 4],
         kernel: sym1_anti1_sym2_anti2_w1to4_row_major,
+        tangent: sym1_anti1_sym2_anti2_w1to4_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1to3_anti1to3_w1to6",
         in_plane: &["sym1", "sym2", "sym3", "anti1", "anti2", "anti3"],
         out_of_plane: &[1, 2, 3, 4, 5, 6],
         kernel: sym1to3_anti1to3_w1to6_row_major,
+        tangent: sym1to3_anti1to3_w1to6_tangent_row_major,
     },
     crate::KernelEntry {
         name: "sym1to4_anti1to4_w1to8",
         in_plane: &["sym1", "sym2", "sym3", "sym4", "anti1", "anti2", "anti3", "anti4"],
         out_of_plane: &[1, 2, 3, 4, 5, 6, 7, 8],
         kernel: sym1to4_anti1to4_w1to8_row_major,
+        tangent: sym1to4_anti1to4_w1to8_tangent_row_major,
     },
 ];

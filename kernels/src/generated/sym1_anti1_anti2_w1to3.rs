@@ -221,3 +221,603 @@ pub fn sym1_anti1_anti2_w1to3_row_major(
 ) {
     sym1_anti1_anti2_w1to3_into(inputs, &mut crate::RowMajorSink::new(6, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {sym1, anti1, anti2; w1, w2, w3} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`sym1_anti1_anti2_w1to3`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn sym1_anti1_anti2_w1to3_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_219 = 1.0 / l;
+    let m = inputs.mass;
+    let b1 = inputs.sym_roots[0];
+    let pi = ::core::f64::consts::PI;
+    let pi_inv_220 = 1.0 / pi;
+    let cos_1 = (0.25 * b1).cos();
+    let sin_2 = (0.25 * b1).sin();
+    let cos = 1.0 - 2.0 * sin_2 * sin_2;
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let int_6 = 0.5 * l;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_221 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_7 = (EI * GJ_inv_221).sqrt();
+    let sqrt_7_inv_222 = 1.0 / sqrt_7;
+    let inv_8 = 1.0
+        / (l_inv_219 * l_inv_219 * pi * pi + EI * GJ_inv_221 * kappa * kappa);
+    let P_w1 = -l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * inv_8
+        - l_inv_219 * l_inv_219 * pi * pi * kappa * inv_8;
+    let G_w1 = -l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * inv_8
+        + l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_8;
+    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
+    let exp_9_exp_m1_inv_223 = 1.0 / exp_9.exp_m1;
+    let inv_10 = 1.0
+        / (l_inv_219 * l_inv_219 * pi * pi + 0.25 * EI * GJ_inv_221 * kappa * kappa);
+    let P_w2 = -l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * inv_10
+        - l_inv_219 * l_inv_219 * pi * pi * kappa * inv_10;
+    let G_w2 = -2.0 * l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * inv_10
+        + 0.5 * l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_10;
+    let inv_11 = 1.0 / (1.0 + exp_9.exp);
+    let inv_12 = 1.0
+        / (l_inv_219 * l_inv_219 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_221 * kappa * kappa);
+    let P_w3 = -l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * inv_12
+        - l_inv_219 * l_inv_219 * pi * pi * kappa * inv_12;
+    let G_w3 = -3.0 * l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * inv_12
+        + 0.3333333333333333 * l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_12;
+    let T = inputs.tension;
+    let int_13 = 0.5 * l_inv_219 * b1 * b1 - 0.5 * l_inv_219 * b1 * b1 * sinc_4;
+    let EA = inputs.ea;
+    let int_14 = -l * cos + l * sinc_3;
+    let int_15 = 2.0 * l_inv_219 * pi * pi;
+    let int_16 = 8.0 * l_inv_219 * pi * pi;
+    let int_17 = 0.5 * l_inv_219 * pi * pi;
+    let int_18 = 4.5 * l_inv_219 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let sinc_19 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_20 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_21 = -2.0 * l * pi_inv_220 * cos + 0.5 * l * sinc_19 + 0.5 * l * sinc_20;
+    let sinc_22 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_23 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_24 = -0.6666666666666666 * l * pi_inv_220 * cos - 0.5 * l * sinc_22
+        - 0.5 * l * sinc_23;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_25 = crate::support::ep_real_from(
+        0,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
+    );
+    let ep_26 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        b1,
+        exp_9.exp,
+        exp_9.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let int_27 = -2.0 * l * pi_inv_220 * cos * P_w1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * ep_26.im
+        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_25
+        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_26.re
+        + 0.5 * l * P_w1 * sinc_19 + 0.5 * l * P_w1 * sinc_20;
+    let int_28 = -0.6666666666666666 * l * pi_inv_220 * cos * P_w3
+        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * ep_26.im
+        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_25
+        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_26.re
+        - 0.5 * l * P_w3 * sinc_22 - 0.5 * l * P_w3 * sinc_23;
+    let ep_29 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        2.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_30 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_29.im;
+    let ep_31 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        4.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_32 = 2.0 * l * G_w2 * inv_11 * ep_31.im;
+    let c3th = inputs.aero.c3th;
+    let ep_33 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_34 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * ep_33.im;
+    let int_35 = -2.0 * l * exp_9_exp_m1_inv_223 * G_w3 * ep_33.im;
+    let ep_36 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        3.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_37 = -2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * ep_36.im;
+    let int_38 = -2.0 * l * exp_9_exp_m1_inv_223 * G_w3 * ep_36.im + 0.5 * l * P_w3;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_5;
+    let k_0_0 = l_inv_219 * kappa * kappa * EA * int_14 * int_14 + T * int_13;
+    let sqrt_39 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_39_inv_224 = 1.0 / sqrt_39;
+    let m_1_1 = m * int_6;
+    let k_1_1 = T * int_15;
+    let sqrt_40 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_40_inv_225 = 1.0 / sqrt_40;
+    let k_2_2 = T * int_16;
+    let sqrt_41 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_41_inv_226 = 1.0 / sqrt_41;
+    let k_3_3 = T * int_17;
+    let sqrt_42 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_42_inv_227 = 1.0 / sqrt_42;
+    let k_5_5 = T * int_18;
+    let sqrt_43 = (m_1_1 * k_5_5).sqrt();
+    let sqrt_43_inv_228 = 1.0 / sqrt_43;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_39;
+    let c_0_3 = -c2w * int_21;
+    let c_0_5 = -c2w * int_24;
+    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_40;
+    let c_1_4 = -int_6 * c2w;
+    let c_2_2 = -int_6 * c2v + 2.0 * xi * sqrt_41;
+    let c_3_0 = -int_21 * c3v;
+    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_42;
+    let c_4_1 = -int_6 * c3v;
+    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_40;
+    let c_5_0 = -int_24 * c3v;
+    let c_5_5 = -int_6 * c3w + 2.0 * xi * sqrt_43;
+    let h_0_3 = -c2th * int_27;
+    let h_0_5 = -c2th * int_28;
+    let h_1_4 = -c2th * int_30;
+    let h_2_4 = -c2th * int_32;
+    let h_3_3 = -c3th * int_34;
+    let h_3_5 = -c3th * int_35;
+    let h_4_4 = -int_30 * c3th;
+    let h_5_3 = -c3th * int_37;
+    let h_5_5 = -c3th * int_38;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let d_b1 = tangent.sym_roots[0];
+    let ep_44 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
+    let ep_45 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
+    let int_46 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
+        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_44.im
+        - 0.5 * l * d_b1 * ep_45.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
+        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
+    let dm_0_0 = m * int_46 + int_5 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_6 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_kappa = tangent.kappa;
+    let d_EA = tangent.ea;
+    let int_47 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_44.im - cos * d_l
+        + sinc_3 * d_l;
+    let d_T = tangent.tension;
+    let int_48 = 0.5 * l_inv_219 * l_inv_219 * b1 * b1 * sinc_4 * d_l
+        - 0.5 * l_inv_219 * l_inv_219 * b1 * b1 * d_l - l_inv_219 * b1 * sinc_4 * d_b1
+        + l_inv_219 * b1 * d_b1 + 0.5 * l_inv_219 * b1 * b1 * d_b1 * ep_45.im;
+    let dk_0_0 = -l_inv_219 * l_inv_219 * kappa * kappa * EA * int_14 * int_14 * d_l
+        + 2.0 * l_inv_219 * kappa * EA * int_14 * int_14 * d_kappa
+        + 2.0 * l_inv_219 * kappa * kappa * EA * int_14 * int_47
+        + l_inv_219 * kappa * kappa * int_14 * int_14 * d_EA + T * int_48 + int_13 * d_T;
+    let d = 0.5 * m_0_0 * sqrt_39_inv_224 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_39_inv_224 * dm_0_0;
+    let dc_0_0 = -int_5 * d_c2v - c2v * int_46 + 2.0 * xi * d + 2.0 * sqrt_39 * d_xi;
+    let d_c2w = tangent.aero.c2w;
+    let cos_49 = (0.25 * pi).cos();
+    let sin_50 = (0.25 * pi).sin();
+    let cos_51 = cos_1 * cos_49 + sin_2 * sin_50;
+    let sin = -cos_1 * sin_50 + sin_2 * cos_49;
+    let ep_52 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * pi,
+        1.0,
+        0.0,
+        sin,
+        cos_51,
+    );
+    let cos_53 = cos_1 * cos_49 - sin_2 * sin_50;
+    let sin_54 = cos_1 * sin_50 + sin_2 * cos_49;
+    let ep_55 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * pi,
+        1.0,
+        0.0,
+        sin_54,
+        cos_53,
+    );
+    let int_56 = 2.0 * l * pi_inv_220 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_52.im
+        - 0.25 * l * d_b1 * ep_55.im - 2.0 * pi_inv_220 * cos * d_l + 0.5 * sinc_19 * d_l
+        + 0.5 * sinc_20 * d_l;
+    let dc_0_3 = -c2w * int_56 - int_21 * d_c2w;
+    let cos_57 = 1.0 - 2.0 * sin_50 * sin_50;
+    let cos_58 = -2.0 * cos_49 * sin_50 * sin_50 + cos_49 * cos_57;
+    let sin_59 = 2.0 * cos_49 * cos_49 * sin_50 + sin_50 * cos_57;
+    let cos_60 = cos_1 * cos_58 + sin_2 * sin_59;
+    let sin_61 = -cos_1 * sin_59 + sin_2 * cos_58;
+    let ep_62 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 1.5 * pi,
+        1.0,
+        0.0,
+        sin_61,
+        cos_60,
+    );
+    let cos_63 = cos_1 * cos_58 - sin_2 * sin_59;
+    let sin_64 = cos_1 * sin_59 + sin_2 * cos_58;
+    let ep_65 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 1.5 * pi,
+        1.0,
+        0.0,
+        sin_64,
+        cos_63,
+    );
+    let int_66 = 0.6666666666666666 * l * pi_inv_220 * cos_1 * sin_2 * d_b1
+        + 0.25 * l * d_b1 * ep_62.im + 0.25 * l * d_b1 * ep_65.im
+        - 0.6666666666666666 * pi_inv_220 * cos * d_l - 0.5 * sinc_22 * d_l
+        - 0.5 * sinc_23 * d_l;
+    let dc_0_5 = -c2w * int_66 - int_24 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_219 * l_inv_219 * pi * pi * T * d_l + int_15 * d_T;
+    let d_67 = 0.5 * m_1_1 * sqrt_40_inv_225 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_40_inv_225 * dm_1_1;
+    let dc_1_1 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_67
+        + 2.0 * sqrt_40 * d_xi;
+    let dc_1_4 = -int_6 * d_c2w - 0.5 * c2w * d_l;
+    let dk_2_2 = -8.0 * l_inv_219 * l_inv_219 * pi * pi * T * d_l + int_16 * d_T;
+    let d_68 = 0.5 * m_1_1 * sqrt_41_inv_226 * dk_2_2
+        + 0.5 * k_2_2 * sqrt_41_inv_226 * dm_1_1;
+    let dc_2_2 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_68
+        + 2.0 * sqrt_41 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_3_0 = -int_21 * d_c3v - c3v * int_56;
+    let d_c3w = tangent.aero.c3w;
+    let dk_3_3 = -0.5 * l_inv_219 * l_inv_219 * pi * pi * T * d_l + int_17 * d_T;
+    let d_69 = 0.5 * m_1_1 * sqrt_42_inv_227 * dk_3_3
+        + 0.5 * k_3_3 * sqrt_42_inv_227 * dm_1_1;
+    let dc_3_3 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_69
+        + 2.0 * sqrt_42 * d_xi;
+    let dc_4_1 = -int_6 * d_c3v - 0.5 * c3v * d_l;
+    let dc_4_4 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_67
+        + 2.0 * sqrt_40 * d_xi;
+    let dc_5_0 = -int_24 * d_c3v - c3v * int_66;
+    let dk_5_5 = -4.5 * l_inv_219 * l_inv_219 * pi * pi * T * d_l + int_18 * d_T;
+    let d_70 = 0.5 * m_1_1 * sqrt_43_inv_228 * dk_5_5
+        + 0.5 * k_5_5 * sqrt_43_inv_228 * dm_1_1;
+    let dc_5_5 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_70
+        + 2.0 * sqrt_43 * d_xi;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_71 = 2.0 * l_inv_219.powi(3) * pi * pi * inv_8 * inv_8 * d_l
+        + EI * GJ_inv_221 * GJ_inv_221 * kappa * kappa * inv_8 * inv_8 * d_GJ
+        - 2.0 * EI * GJ_inv_221 * kappa * inv_8 * inv_8 * d_kappa
+        - GJ_inv_221 * kappa * kappa * inv_8 * inv_8 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_219.powi(3) * pi * pi * EI * GJ_inv_221 * kappa * inv_8
+        * d_l + 2.0 * l_inv_219.powi(3) * pi * pi * kappa * inv_8 * d_l
+        + l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * GJ_inv_221 * kappa * inv_8
+            * d_GJ - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * d_71
+        - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * inv_8 * d_kappa
+        - l_inv_219 * l_inv_219 * pi * pi * GJ_inv_221 * kappa * inv_8 * d_EI
+        - l_inv_219 * l_inv_219 * pi * pi * kappa * d_71
+        - l_inv_219 * l_inv_219 * pi * pi * inv_8 * d_kappa;
+    let d_72 = -0.5 * EI * GJ_inv_221 * GJ_inv_221 * sqrt_7_inv_222 * d_GJ
+        + 0.5 * GJ_inv_221 * sqrt_7_inv_222 * d_EI;
+    let d_G_w1 = 3.0 * l_inv_219.powi(4) * pi.powi(3) * sqrt_7 * inv_8 * d_l
+        - l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * d_71
+        - l_inv_219.powi(3) * pi.powi(3) * inv_8 * d_72
+        - l_inv_219 * l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_8 * d_l
+        + 2.0 * l_inv_219 * pi * kappa * sqrt_7 * inv_8 * d_kappa
+        + l_inv_219 * pi * kappa * kappa * sqrt_7 * d_71
+        + l_inv_219 * pi * kappa * kappa * inv_8 * d_72;
+    let d_73 = -l * kappa * exp_9.exp * d_72 - l * sqrt_7 * exp_9.exp * d_kappa
+        - kappa * sqrt_7 * exp_9.exp * d_l;
+    let ep_74 = crate::support::ep_real_from(
+        1,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
+    );
+    let d_75 = -l * kappa * d_72 * ep_74 - l * sqrt_7 * d_kappa * ep_74
+        - kappa * sqrt_7 * d_l * ep_74;
+    let ep_76 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        b1,
+        exp_9.exp,
+        exp_9.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let d_77 = -l * kappa * d_72 * ep_76.re - l * sqrt_7 * d_kappa * ep_76.re
+        - kappa * sqrt_7 * d_l * ep_76.re - d_b1 * ep_76.im;
+    let d_78 = -l * kappa * d_72 * ep_76.im - l * sqrt_7 * d_kappa * ep_76.im
+        - kappa * sqrt_7 * d_l * ep_76.im + d_b1 * ep_76.re;
+    let int_79 = 2.0 * l * pi_inv_220 * cos_1 * sin_2 * P_w1 * d_b1
+        - 2.0 * l * pi_inv_220 * cos * d_P_w1
+        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223
+            * ep_26.im * d_73
+        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * ep_25 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * ep_26.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * d_78
+        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * ep_26.im * d_G_w1
+        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * ep_25
+            * d_73
+        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * ep_26.re
+            * d_73 - l * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_26.im * d_b1
+        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * d_75
+        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * d_77
+        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * ep_25 * d_G_w1
+        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * ep_26.re * d_G_w1
+        - 0.25 * l * P_w1 * d_b1 * ep_52.im - 0.25 * l * P_w1 * d_b1 * ep_55.im
+        + 0.5 * l * sinc_19 * d_P_w1 + 0.5 * l * sinc_20 * d_P_w1
+        - 2.0 * pi_inv_220 * cos * P_w1 * d_l
+        - 4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * ep_26.im * d_l
+        + 2.0 * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_25 * d_l
+        - 2.0 * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_26.re * d_l
+        + 0.5 * P_w1 * sinc_19 * d_l + 0.5 * P_w1 * sinc_20 * d_l;
+    let dh_0_3 = -c2th * int_79 - int_27 * d_c2th;
+    let d_80 = 2.0 * l_inv_219.powi(3) * pi * pi * inv_12 * inv_12 * d_l
+        + 0.1111111111111111 * EI * GJ_inv_221 * GJ_inv_221 * kappa * kappa * inv_12
+            * inv_12 * d_GJ
+        - 0.2222222222222222 * EI * GJ_inv_221 * kappa * inv_12 * inv_12 * d_kappa
+        - 0.1111111111111111 * GJ_inv_221 * kappa * kappa * inv_12 * inv_12 * d_EI;
+    let d_P_w3 = 2.0 * l_inv_219.powi(3) * pi * pi * EI * GJ_inv_221 * kappa * inv_12
+        * d_l + 2.0 * l_inv_219.powi(3) * pi * pi * kappa * inv_12 * d_l
+        + l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * GJ_inv_221 * kappa * inv_12
+            * d_GJ - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * d_80
+        - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * inv_12 * d_kappa
+        - l_inv_219 * l_inv_219 * pi * pi * GJ_inv_221 * kappa * inv_12 * d_EI
+        - l_inv_219 * l_inv_219 * pi * pi * kappa * d_80
+        - l_inv_219 * l_inv_219 * pi * pi * inv_12 * d_kappa;
+    let d_G_w3 = 9.0 * l_inv_219.powi(4) * pi.powi(3) * sqrt_7 * inv_12 * d_l
+        - 3.0 * l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * d_80
+        - 3.0 * l_inv_219.powi(3) * pi.powi(3) * inv_12 * d_72
+        - 0.3333333333333333 * l_inv_219 * l_inv_219 * pi * kappa * kappa * sqrt_7
+            * inv_12 * d_l
+        + 0.6666666666666666 * l_inv_219 * pi * kappa * sqrt_7 * inv_12 * d_kappa
+        + 0.3333333333333333 * l_inv_219 * pi * kappa * kappa * sqrt_7 * d_80
+        + 0.3333333333333333 * l_inv_219 * pi * kappa * kappa * inv_12 * d_72;
+    let int_81 = 0.6666666666666666 * l * pi_inv_220 * cos_1 * sin_2 * P_w3 * d_b1
+        - 0.6666666666666666 * l * pi_inv_220 * cos * d_P_w3
+        + 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3
+            * ep_26.im * d_73
+        - 2.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * ep_25 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * ep_26.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * d_78
+        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * ep_26.im * d_G_w3
+        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3 * ep_25
+            * d_73
+        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3 * ep_26.re
+            * d_73 - l * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_26.im * d_b1
+        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * G_w3 * d_75
+        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * G_w3 * d_77
+        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * ep_25 * d_G_w3
+        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * ep_26.re * d_G_w3
+        + 0.25 * l * P_w3 * d_b1 * ep_62.im + 0.25 * l * P_w3 * d_b1 * ep_65.im
+        - 0.5 * l * sinc_22 * d_P_w3 - 0.5 * l * sinc_23 * d_P_w3
+        - 0.6666666666666666 * pi_inv_220 * cos * P_w3 * d_l
+        - 4.0 * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * ep_26.im * d_l
+        + 2.0 * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_25 * d_l
+        - 2.0 * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_26.re * d_l
+        - 0.5 * P_w3 * sinc_22 * d_l - 0.5 * P_w3 * sinc_23 * d_l;
+    let dh_0_5 = -c2th * int_81 - int_28 * d_c2th;
+    let d_82 = 2.0 * l_inv_219.powi(3) * pi * pi * inv_10 * inv_10 * d_l
+        + 0.25 * EI * GJ_inv_221 * GJ_inv_221 * kappa * kappa * inv_10 * inv_10 * d_GJ
+        - 0.5 * EI * GJ_inv_221 * kappa * inv_10 * inv_10 * d_kappa
+        - 0.25 * GJ_inv_221 * kappa * kappa * inv_10 * inv_10 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_219.powi(3) * pi * pi * EI * GJ_inv_221 * kappa * inv_10
+        * d_l + 2.0 * l_inv_219.powi(3) * pi * pi * kappa * inv_10 * d_l
+        + l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * GJ_inv_221 * kappa * inv_10
+            * d_GJ - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * d_82
+        - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * inv_10 * d_kappa
+        - l_inv_219 * l_inv_219 * pi * pi * GJ_inv_221 * kappa * inv_10 * d_EI
+        - l_inv_219 * l_inv_219 * pi * pi * kappa * d_82
+        - l_inv_219 * l_inv_219 * pi * pi * inv_10 * d_kappa;
+    let d_G_w2 = 6.0 * l_inv_219.powi(4) * pi.powi(3) * sqrt_7 * inv_10 * d_l
+        - 2.0 * l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * d_82
+        - 2.0 * l_inv_219.powi(3) * pi.powi(3) * inv_10 * d_72
+        - 0.5 * l_inv_219 * l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_10 * d_l
+        + l_inv_219 * pi * kappa * sqrt_7 * inv_10 * d_kappa
+        + 0.5 * l_inv_219 * pi * kappa * kappa * sqrt_7 * d_82
+        + 0.5 * l_inv_219 * pi * kappa * kappa * inv_10 * d_72;
+    let ep_83 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        2.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_84 = -l * kappa * d_72 * ep_83.im - l * sqrt_7 * d_kappa * ep_83.im
+        - kappa * sqrt_7 * d_l * ep_83.im;
+    let int_85 = 2.0 * l * G_w2 * inv_11 * d_84
+        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_29.im * d_73
+        + 2.0 * l * inv_11 * ep_29.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_11 * ep_29.im * d_l;
+    let dh_1_4 = -c2th * int_85 - int_30 * d_c2th;
+    let ep_86 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        4.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        1.0,
+    );
+    let d_87 = -l * kappa * d_72 * ep_86.im - l * sqrt_7 * d_kappa * ep_86.im
+        - kappa * sqrt_7 * d_l * ep_86.im;
+    let int_88 = 2.0 * l * G_w2 * inv_11 * d_87
+        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_31.im * d_73
+        + 2.0 * l * inv_11 * ep_31.im * d_G_w2 + 2.0 * G_w2 * inv_11 * ep_31.im * d_l;
+    let dh_2_4 = -c2th * int_88 - int_32 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let ep_89 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_90 = -l * kappa * d_72 * ep_89.im - l * sqrt_7 * d_kappa * ep_89.im
+        - kappa * sqrt_7 * d_l * ep_89.im;
+    let int_91 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * ep_33.im
+        * d_73 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * d_90
+        - 2.0 * l * exp_9_exp_m1_inv_223 * ep_33.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_9_exp_m1_inv_223 * ep_33.im * d_l;
+    let dh_3_3 = -c3th * int_91 - int_34 * d_c3th;
+    let int_92 = 2.0 * l * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3 * ep_33.im
+        * d_73 - 2.0 * l * exp_9_exp_m1_inv_223 * G_w3 * d_90
+        - 2.0 * l * exp_9_exp_m1_inv_223 * ep_33.im * d_G_w3
+        - 2.0 * exp_9_exp_m1_inv_223 * G_w3 * ep_33.im * d_l;
+    let dh_3_5 = -c3th * int_92 - int_35 * d_c3th;
+    let dh_4_4 = -int_30 * d_c3th - c3th * int_85;
+    let ep_93 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        3.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let d_94 = -l * kappa * d_72 * ep_93.im - l * sqrt_7 * d_kappa * ep_93.im
+        - kappa * sqrt_7 * d_l * ep_93.im;
+    let int_95 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * ep_36.im
+        * d_73 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * d_94
+        - 2.0 * l * exp_9_exp_m1_inv_223 * ep_36.im * d_G_w1
+        - 2.0 * G_w1 * exp_9_exp_m1_inv_223 * ep_36.im * d_l;
+    let dh_5_3 = -c3th * int_95 - int_37 * d_c3th;
+    let int_96 = 2.0 * l * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3 * ep_36.im
+        * d_73 - 2.0 * l * exp_9_exp_m1_inv_223 * G_w3 * d_94
+        - 2.0 * l * exp_9_exp_m1_inv_223 * ep_36.im * d_G_w3 + 0.5 * l * d_P_w3
+        - 2.0 * exp_9_exp_m1_inv_223 * G_w3 * ep_36.im * d_l + 0.5 * P_w3 * d_l;
+    let dh_5_5 = -c3th * int_96 - int_38 * d_c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_1_1);
+    out.m(2, 2, m_1_1);
+    out.m(3, 3, m_1_1);
+    out.m(4, 4, m_1_1);
+    out.m(5, 5, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 3, c_0_3);
+    out.c(0, 5, c_0_5);
+    out.c(1, 1, c_1_1);
+    out.c(1, 4, c_1_4);
+    out.c(2, 2, c_2_2);
+    out.c(3, 0, c_3_0);
+    out.c(3, 3, c_3_3);
+    out.c(4, 1, c_4_1);
+    out.c(4, 4, c_4_4);
+    out.c(5, 0, c_5_0);
+    out.c(5, 5, c_5_5);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_1_1);
+    out.k(5, 5, k_5_5);
+    out.h(0, 3, h_0_3);
+    out.h(0, 5, h_0_5);
+    out.h(1, 4, h_1_4);
+    out.h(2, 4, h_2_4);
+    out.h(3, 3, h_3_3);
+    out.h(3, 5, h_3_5);
+    out.h(4, 4, h_4_4);
+    out.h(5, 3, h_5_3);
+    out.h(5, 5, h_5_5);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(1, 1, dm_1_1);
+    d_out.m(2, 2, dm_1_1);
+    d_out.m(3, 3, dm_1_1);
+    d_out.m(4, 4, dm_1_1);
+    d_out.m(5, 5, dm_1_1);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 3, dc_0_3);
+    d_out.c(0, 5, dc_0_5);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(1, 4, dc_1_4);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(3, 0, dc_3_0);
+    d_out.c(3, 3, dc_3_3);
+    d_out.c(4, 1, dc_4_1);
+    d_out.c(4, 4, dc_4_4);
+    d_out.c(5, 0, dc_5_0);
+    d_out.c(5, 5, dc_5_5);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(2, 2, dk_2_2);
+    d_out.k(3, 3, dk_3_3);
+    d_out.k(4, 4, dk_1_1);
+    d_out.k(5, 5, dk_5_5);
+    d_out.h(0, 3, dh_0_3);
+    d_out.h(0, 5, dh_0_5);
+    d_out.h(1, 4, dh_1_4);
+    d_out.h(2, 4, dh_2_4);
+    d_out.h(3, 3, dh_3_3);
+    d_out.h(3, 5, dh_3_5);
+    d_out.h(4, 4, dh_4_4);
+    d_out.h(5, 3, dh_5_3);
+    d_out.h(5, 5, dh_5_5);
+}
+/// The matrices of [`sym1_anti1_anti2_w1to3`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn sym1_anti1_anti2_w1to3_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<6>, crate::KernelMatrices<6>) {
+    let mut out = crate::KernelMatrices::<6>::zeros();
+    let mut d_out = crate::KernelMatrices::<6>::zeros();
+    sym1_anti1_anti2_w1to3_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`sym1_anti1_anti2_w1to3_tangent`] written row-major into slices of at least 36 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn sym1_anti1_anti2_w1to3_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    sym1_anti1_anti2_w1to3_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(6, m, c, k, h),
+        &mut crate::RowMajorSink::new(6, dm, dc, dk, dh),
+    );
+}

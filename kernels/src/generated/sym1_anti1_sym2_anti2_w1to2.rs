@@ -235,3 +235,643 @@ pub fn sym1_anti1_sym2_anti2_w1to2_row_major(
         &mut crate::RowMajorSink::new(6, m, c, k, h),
     );
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {sym1, anti1, sym2, anti2; w1, w2} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`sym1_anti1_sym2_anti2_w1to2`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn sym1_anti1_sym2_anti2_w1to2_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_243 = 1.0 / l;
+    let m = inputs.mass;
+    let b1 = inputs.sym_roots[0];
+    let pi = ::core::f64::consts::PI;
+    let pi_inv_244 = 1.0 / pi;
+    let cos_1 = (0.25 * b1).cos();
+    let sin_2 = (0.25 * b1).sin();
+    let cos = 1.0 - 2.0 * sin_2 * sin_2;
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let b2 = inputs.sym_roots[1];
+    let cos_6 = (0.25 * b2).cos();
+    let sin_7 = (0.25 * b2).sin();
+    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
+    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
+    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
+    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
+    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
+        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
+    let int_14 = 0.5 * l;
+    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
+    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
+        + 0.5 * l * sinc_15;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_245 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_17 = (EI * GJ_inv_245).sqrt();
+    let sqrt_17_inv_246 = 1.0 / sqrt_17;
+    let inv_18 = 1.0
+        / (l_inv_243 * l_inv_243 * pi * pi + EI * GJ_inv_245 * kappa * kappa);
+    let P_w1 = -l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * kappa * inv_18
+        - l_inv_243 * l_inv_243 * pi * pi * kappa * inv_18;
+    let G_w1 = -l_inv_243.powi(3) * pi.powi(3) * sqrt_17 * inv_18
+        + l_inv_243 * pi * kappa * kappa * sqrt_17 * inv_18;
+    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
+    let exp_19_exp_m1_inv_247 = 1.0 / exp_19.exp_m1;
+    let inv_20 = 1.0
+        / (l_inv_243 * l_inv_243 * pi * pi + 0.25 * EI * GJ_inv_245 * kappa * kappa);
+    let P_w2 = -l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * kappa * inv_20
+        - l_inv_243 * l_inv_243 * pi * pi * kappa * inv_20;
+    let G_w2 = -2.0 * l_inv_243.powi(3) * pi.powi(3) * sqrt_17 * inv_20
+        + 0.5 * l_inv_243 * pi * kappa * kappa * sqrt_17 * inv_20;
+    let inv_21 = 1.0 / (1.0 + exp_19.exp);
+    let T = inputs.tension;
+    let int_22 = 0.5 * l_inv_243 * b1 * b1 - 0.5 * l_inv_243 * b1 * b1 * sinc_4;
+    let EA = inputs.ea;
+    let int_23 = -l * cos + l * sinc_3;
+    let int_24 = 0.5 * l_inv_243 * b1 * b2 * sinc_9
+        - 0.5 * l_inv_243 * b1 * b2 * sinc_11;
+    let int_25 = -l * cos_8 + l * sinc_12;
+    let int_26 = 2.0 * l_inv_243 * pi * pi;
+    let int_27 = 0.5 * l_inv_243 * b2 * b2 - 0.5 * l_inv_243 * b2 * b2 * sinc_15;
+    let int_28 = 8.0 * l_inv_243 * pi * pi;
+    let int_29 = 0.5 * l_inv_243 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let sinc_30 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_31 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_32 = -2.0 * l * pi_inv_244 * cos + 0.5 * l * sinc_30 + 0.5 * l * sinc_31;
+    let sinc_33 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
+    let sinc_34 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
+    let int_35 = -2.0 * l * pi_inv_244 * cos_8 + 0.5 * l * sinc_33 + 0.5 * l * sinc_34;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_36 = crate::support::ep_real_from(
+        0,
+        -l * kappa * sqrt_17,
+        exp_19.exp,
+        exp_19.exp_m1,
+    );
+    let ep_37 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_17,
+        b1,
+        exp_19.exp,
+        exp_19.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let int_38 = -2.0 * l * pi_inv_244 * cos * P_w1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * ep_37.im
+        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_36
+        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_37.re
+        + 0.5 * l * P_w1 * sinc_30 + 0.5 * l * P_w1 * sinc_31;
+    let ep_39 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_17,
+        2.0 * pi,
+        exp_19.exp,
+        exp_19.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_40 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_21 * ep_39.im;
+    let ep_41 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_17,
+        b2,
+        exp_19.exp,
+        exp_19.exp_m1,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let int_42 = -2.0 * l * pi_inv_244 * cos_8 * P_w1
+        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.im
+        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_36
+        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.re
+        + 0.5 * l * P_w1 * sinc_33 + 0.5 * l * P_w1 * sinc_34;
+    let ep_43 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_17,
+        4.0 * pi,
+        exp_19.exp,
+        exp_19.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_44 = 2.0 * l * G_w2 * inv_21 * ep_43.im;
+    let c3th = inputs.aero.c3th;
+    let ep_45 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_17,
+        pi,
+        exp_19.exp,
+        exp_19.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_46 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_247 * ep_45.im;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_5;
+    let k_0_0 = l_inv_243 * kappa * kappa * EA * int_23 * int_23 + T * int_22;
+    let sqrt_47 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_47_inv_248 = 1.0 / sqrt_47;
+    let m_1_1 = m * int_14;
+    let k_1_1 = T * int_26;
+    let sqrt_48 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_48_inv_249 = 1.0 / sqrt_48;
+    let m_2_2 = m * int_16;
+    let k_2_2 = l_inv_243 * kappa * kappa * EA * int_25 * int_25 + T * int_27;
+    let sqrt_49 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_49_inv_250 = 1.0 / sqrt_49;
+    let k_3_3 = T * int_28;
+    let sqrt_50 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_50_inv_251 = 1.0 / sqrt_50;
+    let k_4_4 = T * int_29;
+    let sqrt_51 = (m_1_1 * k_4_4).sqrt();
+    let sqrt_51_inv_252 = 1.0 / sqrt_51;
+    let m_0_2 = m * int_13;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_47;
+    let c_0_2 = -int_13 * c2v;
+    let c_0_4 = -c2w * int_32;
+    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_48;
+    let c_1_5 = -int_14 * c2w;
+    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_49;
+    let c_2_4 = -c2w * int_35;
+    let c_3_3 = -int_14 * c2v + 2.0 * xi * sqrt_50;
+    let c_4_0 = -int_32 * c3v;
+    let c_4_2 = -int_35 * c3v;
+    let c_4_4 = -int_14 * c3w + 2.0 * xi * sqrt_51;
+    let c_5_1 = -int_14 * c3v;
+    let c_5_5 = -int_14 * c3w + 2.0 * xi * sqrt_48;
+    let k_0_2 = l_inv_243 * kappa * kappa * EA * int_23 * int_25 + T * int_24;
+    let h_0_4 = -c2th * int_38;
+    let h_1_5 = -c2th * int_40;
+    let h_2_4 = -c2th * int_42;
+    let h_3_5 = -c2th * int_44;
+    let h_4_4 = -c3th * int_46;
+    let h_5_5 = -int_40 * c3th;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let d_b1 = tangent.sym_roots[0];
+    let ep_52 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
+    let ep_53 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
+    let int_54 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
+        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_52.im
+        - 0.5 * l * d_b1 * ep_53.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
+        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
+    let dm_0_0 = m * int_54 + int_5 * d_m;
+    let d_b2 = tangent.sym_roots[1];
+    let ep_55 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
+    let cos_56 = cos_1 * cos_6 + sin_2 * sin_7;
+    let sin_57 = -cos_1 * sin_7 + sin_2 * cos_6;
+    let ep_58 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_57,
+        cos_56,
+    );
+    let d = -0.5 * d_b1 * ep_58.im + 0.5 * d_b2 * ep_58.im;
+    let cos_59 = cos_1 * cos_6 - sin_2 * sin_7;
+    let sin_60 = cos_1 * sin_7 + sin_2 * cos_6;
+    let ep_61 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_60,
+        cos_59,
+    );
+    let d_62 = -0.5 * d_b1 * ep_61.im - 0.5 * d_b2 * ep_61.im;
+    let int_63 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
+        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_55.im
+        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_52.im
+        + 0.5 * l * d + 0.5 * l * d_62 + cos * cos_8 * d_l - cos * sinc_12 * d_l
+        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
+    let dm_0_2 = m * int_63 + int_13 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
+    let ep_64 = crate::support::ep_from(
+        1,
+        0.0,
+        b2,
+        1.0,
+        0.0,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let int_65 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_55.im
+        - 0.5 * l * d_b2 * ep_64.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
+        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
+    let dm_2_2 = m * int_65 + int_16 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_kappa = tangent.kappa;
+    let d_EA = tangent.ea;
+    let int_66 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_52.im - cos * d_l
+        + sinc_3 * d_l;
+    let d_T = tangent.tension;
+    let int_67 = 0.5 * l_inv_243 * l_inv_243 * b1 * b1 * sinc_4 * d_l
+        - 0.5 * l_inv_243 * l_inv_243 * b1 * b1 * d_l - l_inv_243 * b1 * sinc_4 * d_b1
+        + l_inv_243 * b1 * d_b1 + 0.5 * l_inv_243 * b1 * b1 * d_b1 * ep_53.im;
+    let dk_0_0 = -l_inv_243 * l_inv_243 * kappa * kappa * EA * int_23 * int_23 * d_l
+        + 2.0 * l_inv_243 * kappa * EA * int_23 * int_23 * d_kappa
+        + 2.0 * l_inv_243 * kappa * kappa * EA * int_23 * int_66
+        + l_inv_243 * kappa * kappa * int_23 * int_23 * d_EA + T * int_67 + int_22 * d_T;
+    let d_68 = 0.5 * m_0_0 * sqrt_47_inv_248 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_47_inv_248 * dm_0_0;
+    let dc_0_0 = -int_5 * d_c2v - c2v * int_54 + 2.0 * xi * d_68 + 2.0 * sqrt_47 * d_xi;
+    let dc_0_2 = -int_13 * d_c2v - c2v * int_63;
+    let d_c2w = tangent.aero.c2w;
+    let cos_69 = (0.25 * pi).cos();
+    let sin_70 = (0.25 * pi).sin();
+    let cos_71 = cos_1 * cos_69 + sin_2 * sin_70;
+    let sin_72 = -cos_1 * sin_70 + sin_2 * cos_69;
+    let ep_73 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * pi,
+        1.0,
+        0.0,
+        sin_72,
+        cos_71,
+    );
+    let cos_74 = cos_1 * cos_69 - sin_2 * sin_70;
+    let sin_75 = cos_1 * sin_70 + sin_2 * cos_69;
+    let ep_76 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * pi,
+        1.0,
+        0.0,
+        sin_75,
+        cos_74,
+    );
+    let int_77 = 2.0 * l * pi_inv_244 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_73.im
+        - 0.25 * l * d_b1 * ep_76.im - 2.0 * pi_inv_244 * cos * d_l + 0.5 * sinc_30 * d_l
+        + 0.5 * sinc_31 * d_l;
+    let dc_0_4 = -c2w * int_77 - int_32 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_243 * l_inv_243 * pi * pi * T * d_l + int_26 * d_T;
+    let d_78 = 0.5 * m_1_1 * sqrt_48_inv_249 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_48_inv_249 * dm_1_1;
+    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_78
+        + 2.0 * sqrt_48 * d_xi;
+    let dc_1_5 = -int_14 * d_c2w - 0.5 * c2w * d_l;
+    let int_79 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_55.im - cos_8 * d_l
+        + sinc_12 * d_l;
+    let int_80 = 0.5 * l_inv_243 * l_inv_243 * b2 * b2 * sinc_15 * d_l
+        - 0.5 * l_inv_243 * l_inv_243 * b2 * b2 * d_l - l_inv_243 * b2 * sinc_15 * d_b2
+        + l_inv_243 * b2 * d_b2 + 0.5 * l_inv_243 * b2 * b2 * d_b2 * ep_64.im;
+    let dk_2_2 = -l_inv_243 * l_inv_243 * kappa * kappa * EA * int_25 * int_25 * d_l
+        + 2.0 * l_inv_243 * kappa * EA * int_25 * int_25 * d_kappa
+        + 2.0 * l_inv_243 * kappa * kappa * EA * int_25 * int_79
+        + l_inv_243 * kappa * kappa * int_25 * int_25 * d_EA + T * int_80 + int_27 * d_T;
+    let d_81 = 0.5 * m_2_2 * sqrt_49_inv_250 * dk_2_2
+        + 0.5 * k_2_2 * sqrt_49_inv_250 * dm_2_2;
+    let dc_2_2 = -int_16 * d_c2v - c2v * int_65 + 2.0 * xi * d_81 + 2.0 * sqrt_49 * d_xi;
+    let cos_82 = cos_6 * cos_69 + sin_7 * sin_70;
+    let sin_83 = cos_6 * sin_70 - sin_7 * cos_69;
+    let ep_84 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_83,
+        cos_82,
+    );
+    let cos_85 = cos_6 * cos_69 - sin_7 * sin_70;
+    let sin_86 = cos_6 * sin_70 + sin_7 * cos_69;
+    let ep_87 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_86,
+        cos_85,
+    );
+    let int_88 = 2.0 * l * pi_inv_244 * cos_6 * sin_7 * d_b2 + 0.25 * l * d_b2 * ep_84.im
+        - 0.25 * l * d_b2 * ep_87.im - 2.0 * pi_inv_244 * cos_8 * d_l
+        + 0.5 * sinc_33 * d_l + 0.5 * sinc_34 * d_l;
+    let dc_2_4 = -c2w * int_88 - int_35 * d_c2w;
+    let dk_3_3 = -8.0 * l_inv_243 * l_inv_243 * pi * pi * T * d_l + int_28 * d_T;
+    let d_89 = 0.5 * m_1_1 * sqrt_50_inv_251 * dk_3_3
+        + 0.5 * k_3_3 * sqrt_50_inv_251 * dm_1_1;
+    let dc_3_3 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_89
+        + 2.0 * sqrt_50 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_4_0 = -int_32 * d_c3v - c3v * int_77;
+    let dc_4_2 = -int_35 * d_c3v - c3v * int_88;
+    let d_c3w = tangent.aero.c3w;
+    let dk_4_4 = -0.5 * l_inv_243 * l_inv_243 * pi * pi * T * d_l + int_29 * d_T;
+    let d_90 = 0.5 * m_1_1 * sqrt_51_inv_252 * dk_4_4
+        + 0.5 * k_4_4 * sqrt_51_inv_252 * dm_1_1;
+    let dc_4_4 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_90
+        + 2.0 * sqrt_51 * d_xi;
+    let dc_5_1 = -int_14 * d_c3v - 0.5 * c3v * d_l;
+    let dc_5_5 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_78
+        + 2.0 * sqrt_48 * d_xi;
+    let int_91 = -0.5 * l_inv_243 * l_inv_243 * b1 * b2 * sinc_9 * d_l
+        + 0.5 * l_inv_243 * l_inv_243 * b1 * b2 * sinc_11 * d_l
+        + 0.5 * l_inv_243 * b1 * b2 * d - 0.5 * l_inv_243 * b1 * b2 * d_62
+        + 0.5 * l_inv_243 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_243 * b1 * sinc_11 * d_b2
+        + 0.5 * l_inv_243 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_243 * b2 * sinc_11 * d_b1;
+    let dk_0_2 = -l_inv_243 * l_inv_243 * kappa * kappa * EA * int_23 * int_25 * d_l
+        + 2.0 * l_inv_243 * kappa * EA * int_23 * int_25 * d_kappa
+        + l_inv_243 * kappa * kappa * EA * int_23 * int_79
+        + l_inv_243 * kappa * kappa * EA * int_25 * int_66
+        + l_inv_243 * kappa * kappa * int_23 * int_25 * d_EA + T * int_91 + int_24 * d_T;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_92 = 2.0 * l_inv_243.powi(3) * pi * pi * inv_18 * inv_18 * d_l
+        + EI * GJ_inv_245 * GJ_inv_245 * kappa * kappa * inv_18 * inv_18 * d_GJ
+        - 2.0 * EI * GJ_inv_245 * kappa * inv_18 * inv_18 * d_kappa
+        - GJ_inv_245 * kappa * kappa * inv_18 * inv_18 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_243.powi(3) * pi * pi * EI * GJ_inv_245 * kappa * inv_18
+        * d_l + 2.0 * l_inv_243.powi(3) * pi * pi * kappa * inv_18 * d_l
+        + l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * GJ_inv_245 * kappa * inv_18
+            * d_GJ - l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * kappa * d_92
+        - l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * inv_18 * d_kappa
+        - l_inv_243 * l_inv_243 * pi * pi * GJ_inv_245 * kappa * inv_18 * d_EI
+        - l_inv_243 * l_inv_243 * pi * pi * kappa * d_92
+        - l_inv_243 * l_inv_243 * pi * pi * inv_18 * d_kappa;
+    let d_93 = -0.5 * EI * GJ_inv_245 * GJ_inv_245 * sqrt_17_inv_246 * d_GJ
+        + 0.5 * GJ_inv_245 * sqrt_17_inv_246 * d_EI;
+    let d_G_w1 = 3.0 * l_inv_243.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
+        - l_inv_243.powi(3) * pi.powi(3) * sqrt_17 * d_92
+        - l_inv_243.powi(3) * pi.powi(3) * inv_18 * d_93
+        - l_inv_243 * l_inv_243 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
+        + 2.0 * l_inv_243 * pi * kappa * sqrt_17 * inv_18 * d_kappa
+        + l_inv_243 * pi * kappa * kappa * sqrt_17 * d_92
+        + l_inv_243 * pi * kappa * kappa * inv_18 * d_93;
+    let d_94 = -l * kappa * exp_19.exp * d_93 - l * sqrt_17 * exp_19.exp * d_kappa
+        - kappa * sqrt_17 * exp_19.exp * d_l;
+    let ep_95 = crate::support::ep_real_from(
+        1,
+        -l * kappa * sqrt_17,
+        exp_19.exp,
+        exp_19.exp_m1,
+    );
+    let d_96 = -l * kappa * d_93 * ep_95 - l * sqrt_17 * d_kappa * ep_95
+        - kappa * sqrt_17 * d_l * ep_95;
+    let ep_97 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_17,
+        b1,
+        exp_19.exp,
+        exp_19.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let d_98 = -l * kappa * d_93 * ep_97.re - l * sqrt_17 * d_kappa * ep_97.re
+        - kappa * sqrt_17 * d_l * ep_97.re - d_b1 * ep_97.im;
+    let d_99 = -l * kappa * d_93 * ep_97.im - l * sqrt_17 * d_kappa * ep_97.im
+        - kappa * sqrt_17 * d_l * ep_97.im + d_b1 * ep_97.re;
+    let int_100 = 2.0 * l * pi_inv_244 * cos_1 * sin_2 * P_w1 * d_b1
+        - 2.0 * l * pi_inv_244 * cos * d_P_w1
+        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247
+            * ep_37.im * d_94
+        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * ep_36 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * ep_37.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * d_99
+        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_247 * ep_37.im * d_G_w1
+        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247 * ep_36
+            * d_94
+        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247 * ep_37.re
+            * d_94 - l * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_37.im * d_b1
+        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * d_96
+        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * d_98
+        + 2.0 * l * cos * exp_19_exp_m1_inv_247 * ep_36 * d_G_w1
+        - 2.0 * l * cos * exp_19_exp_m1_inv_247 * ep_37.re * d_G_w1
+        - 0.25 * l * P_w1 * d_b1 * ep_73.im - 0.25 * l * P_w1 * d_b1 * ep_76.im
+        + 0.5 * l * sinc_30 * d_P_w1 + 0.5 * l * sinc_31 * d_P_w1
+        - 2.0 * pi_inv_244 * cos * P_w1 * d_l
+        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * ep_37.im * d_l
+        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_36 * d_l
+        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_37.re * d_l
+        + 0.5 * P_w1 * sinc_30 * d_l + 0.5 * P_w1 * sinc_31 * d_l;
+    let dh_0_4 = -c2th * int_100 - int_38 * d_c2th;
+    let d_101 = 2.0 * l_inv_243.powi(3) * pi * pi * inv_20 * inv_20 * d_l
+        + 0.25 * EI * GJ_inv_245 * GJ_inv_245 * kappa * kappa * inv_20 * inv_20 * d_GJ
+        - 0.5 * EI * GJ_inv_245 * kappa * inv_20 * inv_20 * d_kappa
+        - 0.25 * GJ_inv_245 * kappa * kappa * inv_20 * inv_20 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_243.powi(3) * pi * pi * EI * GJ_inv_245 * kappa * inv_20
+        * d_l + 2.0 * l_inv_243.powi(3) * pi * pi * kappa * inv_20 * d_l
+        + l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * GJ_inv_245 * kappa * inv_20
+            * d_GJ - l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * kappa * d_101
+        - l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * inv_20 * d_kappa
+        - l_inv_243 * l_inv_243 * pi * pi * GJ_inv_245 * kappa * inv_20 * d_EI
+        - l_inv_243 * l_inv_243 * pi * pi * kappa * d_101
+        - l_inv_243 * l_inv_243 * pi * pi * inv_20 * d_kappa;
+    let d_G_w2 = 6.0 * l_inv_243.powi(4) * pi.powi(3) * sqrt_17 * inv_20 * d_l
+        - 2.0 * l_inv_243.powi(3) * pi.powi(3) * sqrt_17 * d_101
+        - 2.0 * l_inv_243.powi(3) * pi.powi(3) * inv_20 * d_93
+        - 0.5 * l_inv_243 * l_inv_243 * pi * kappa * kappa * sqrt_17 * inv_20 * d_l
+        + l_inv_243 * pi * kappa * sqrt_17 * inv_20 * d_kappa
+        + 0.5 * l_inv_243 * pi * kappa * kappa * sqrt_17 * d_101
+        + 0.5 * l_inv_243 * pi * kappa * kappa * inv_20 * d_93;
+    let ep_102 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_17,
+        2.0 * pi,
+        exp_19.exp,
+        exp_19.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_103 = -l * kappa * d_93 * ep_102.im - l * sqrt_17 * d_kappa * ep_102.im
+        - kappa * sqrt_17 * d_l * ep_102.im;
+    let int_104 = 2.0 * l * G_w2 * inv_21 * d_103
+        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_39.im * d_94
+        + 2.0 * l * inv_21 * ep_39.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_21 * ep_39.im * d_l;
+    let dh_1_5 = -c2th * int_104 - int_40 * d_c2th;
+    let ep_105 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_17,
+        b2,
+        exp_19.exp,
+        exp_19.exp_m1,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let d_106 = -l * kappa * d_93 * ep_105.re - l * sqrt_17 * d_kappa * ep_105.re
+        - kappa * sqrt_17 * d_l * ep_105.re - d_b2 * ep_105.im;
+    let d_107 = -l * kappa * d_93 * ep_105.im - l * sqrt_17 * d_kappa * ep_105.im
+        - kappa * sqrt_17 * d_l * ep_105.im + d_b2 * ep_105.re;
+    let int_108 = 2.0 * l * pi_inv_244 * cos_6 * sin_7 * P_w1 * d_b2
+        - 2.0 * l * pi_inv_244 * cos_8 * d_P_w1
+        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247
+            * ep_41.im * d_94
+        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * ep_36 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * d_107
+        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_247 * ep_41.im * d_G_w1
+        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247 * ep_36
+            * d_94
+        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247
+            * ep_41.re * d_94
+        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.im * d_b2
+        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * d_96
+        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * d_106
+        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_247 * ep_36 * d_G_w1
+        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_247 * ep_41.re * d_G_w1
+        + 0.25 * l * P_w1 * d_b2 * ep_84.im - 0.25 * l * P_w1 * d_b2 * ep_87.im
+        + 0.5 * l * sinc_33 * d_P_w1 + 0.5 * l * sinc_34 * d_P_w1
+        - 2.0 * pi_inv_244 * cos_8 * P_w1 * d_l
+        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.im * d_l
+        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_36 * d_l
+        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.re * d_l
+        + 0.5 * P_w1 * sinc_33 * d_l + 0.5 * P_w1 * sinc_34 * d_l;
+    let dh_2_4 = -c2th * int_108 - int_42 * d_c2th;
+    let ep_109 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_17,
+        4.0 * pi,
+        exp_19.exp,
+        exp_19.exp_m1,
+        0.0,
+        1.0,
+    );
+    let d_110 = -l * kappa * d_93 * ep_109.im - l * sqrt_17 * d_kappa * ep_109.im
+        - kappa * sqrt_17 * d_l * ep_109.im;
+    let int_111 = 2.0 * l * G_w2 * inv_21 * d_110
+        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_43.im * d_94
+        + 2.0 * l * inv_21 * ep_43.im * d_G_w2 + 2.0 * G_w2 * inv_21 * ep_43.im * d_l;
+    let dh_3_5 = -c2th * int_111 - int_44 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let ep_112 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_17,
+        pi,
+        exp_19.exp,
+        exp_19.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_113 = -l * kappa * d_93 * ep_112.im - l * sqrt_17 * d_kappa * ep_112.im
+        - kappa * sqrt_17 * d_l * ep_112.im;
+    let int_114 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247
+        * ep_45.im * d_94 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_247 * d_113
+        - 2.0 * l * exp_19_exp_m1_inv_247 * ep_45.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_247 * ep_45.im * d_l;
+    let dh_4_4 = -c3th * int_114 - int_46 * d_c3th;
+    let dh_5_5 = -int_40 * d_c3th - c3th * int_104;
+    out.m(0, 0, m_0_0);
+    out.m(0, 2, m_0_2);
+    out.m(1, 1, m_1_1);
+    out.m(2, 0, m_0_2);
+    out.m(2, 2, m_2_2);
+    out.m(3, 3, m_1_1);
+    out.m(4, 4, m_1_1);
+    out.m(5, 5, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(0, 4, c_0_4);
+    out.c(1, 1, c_1_1);
+    out.c(1, 5, c_1_5);
+    out.c(2, 0, c_0_2);
+    out.c(2, 2, c_2_2);
+    out.c(2, 4, c_2_4);
+    out.c(3, 3, c_3_3);
+    out.c(4, 0, c_4_0);
+    out.c(4, 2, c_4_2);
+    out.c(4, 4, c_4_4);
+    out.c(5, 1, c_5_1);
+    out.c(5, 5, c_5_5);
+    out.k(0, 0, k_0_0);
+    out.k(0, 2, k_0_2);
+    out.k(1, 1, k_1_1);
+    out.k(2, 0, k_0_2);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.k(5, 5, k_1_1);
+    out.h(0, 4, h_0_4);
+    out.h(1, 5, h_1_5);
+    out.h(2, 4, h_2_4);
+    out.h(3, 5, h_3_5);
+    out.h(4, 4, h_4_4);
+    out.h(5, 5, h_5_5);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(0, 2, dm_0_2);
+    d_out.m(1, 1, dm_1_1);
+    d_out.m(2, 0, dm_0_2);
+    d_out.m(2, 2, dm_2_2);
+    d_out.m(3, 3, dm_1_1);
+    d_out.m(4, 4, dm_1_1);
+    d_out.m(5, 5, dm_1_1);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 2, dc_0_2);
+    d_out.c(0, 4, dc_0_4);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(1, 5, dc_1_5);
+    d_out.c(2, 0, dc_0_2);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(2, 4, dc_2_4);
+    d_out.c(3, 3, dc_3_3);
+    d_out.c(4, 0, dc_4_0);
+    d_out.c(4, 2, dc_4_2);
+    d_out.c(4, 4, dc_4_4);
+    d_out.c(5, 1, dc_5_1);
+    d_out.c(5, 5, dc_5_5);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(0, 2, dk_0_2);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(2, 0, dk_0_2);
+    d_out.k(2, 2, dk_2_2);
+    d_out.k(3, 3, dk_3_3);
+    d_out.k(4, 4, dk_4_4);
+    d_out.k(5, 5, dk_1_1);
+    d_out.h(0, 4, dh_0_4);
+    d_out.h(1, 5, dh_1_5);
+    d_out.h(2, 4, dh_2_4);
+    d_out.h(3, 5, dh_3_5);
+    d_out.h(4, 4, dh_4_4);
+    d_out.h(5, 5, dh_5_5);
+}
+/// The matrices of [`sym1_anti1_sym2_anti2_w1to2`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn sym1_anti1_sym2_anti2_w1to2_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<6>, crate::KernelMatrices<6>) {
+    let mut out = crate::KernelMatrices::<6>::zeros();
+    let mut d_out = crate::KernelMatrices::<6>::zeros();
+    sym1_anti1_sym2_anti2_w1to2_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`sym1_anti1_sym2_anti2_w1to2_tangent`] written row-major into slices of at least 36 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn sym1_anti1_sym2_anti2_w1to2_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    sym1_anti1_sym2_anti2_w1to2_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(6, m, c, k, h),
+        &mut crate::RowMajorSink::new(6, dm, dc, dk, dh),
+    );
+}

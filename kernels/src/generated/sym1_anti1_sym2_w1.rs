@@ -180,3 +180,523 @@ pub fn sym1_anti1_sym2_w1_row_major(
 ) {
     sym1_anti1_sym2_w1_into(inputs, &mut crate::RowMajorSink::new(4, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {sym1, anti1, sym2; w1} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`sym1_anti1_sym2_w1`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn sym1_anti1_sym2_w1_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_203 = 1.0 / l;
+    let m = inputs.mass;
+    let b1 = inputs.sym_roots[0];
+    let pi = ::core::f64::consts::PI;
+    let pi_inv_204 = 1.0 / pi;
+    let cos_1 = (0.25 * b1).cos();
+    let sin_2 = (0.25 * b1).sin();
+    let cos = 1.0 - 2.0 * sin_2 * sin_2;
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let b2 = inputs.sym_roots[1];
+    let cos_6 = (0.25 * b2).cos();
+    let sin_7 = (0.25 * b2).sin();
+    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
+    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
+    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
+    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
+    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
+        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
+    let int_14 = 0.5 * l;
+    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
+    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
+        + 0.5 * l * sinc_15;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_205 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_17 = (EI * GJ_inv_205).sqrt();
+    let sqrt_17_inv_206 = 1.0 / sqrt_17;
+    let inv_18 = 1.0
+        / (l_inv_203 * l_inv_203 * pi * pi + EI * GJ_inv_205 * kappa * kappa);
+    let P_w1 = -l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * inv_18
+        - l_inv_203 * l_inv_203 * pi * pi * kappa * inv_18;
+    let G_w1 = -l_inv_203.powi(3) * pi.powi(3) * sqrt_17 * inv_18
+        + l_inv_203 * pi * kappa * kappa * sqrt_17 * inv_18;
+    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
+    let exp_19_exp_m1_inv_207 = 1.0 / exp_19.exp_m1;
+    let T = inputs.tension;
+    let int_20 = 0.5 * l_inv_203 * b1 * b1 - 0.5 * l_inv_203 * b1 * b1 * sinc_4;
+    let EA = inputs.ea;
+    let int_21 = -l * cos + l * sinc_3;
+    let int_22 = 0.5 * l_inv_203 * b1 * b2 * sinc_9
+        - 0.5 * l_inv_203 * b1 * b2 * sinc_11;
+    let int_23 = -l * cos_8 + l * sinc_12;
+    let int_24 = 2.0 * l_inv_203 * pi * pi;
+    let int_25 = 0.5 * l_inv_203 * b2 * b2 - 0.5 * l_inv_203 * b2 * b2 * sinc_15;
+    let int_26 = 0.5 * l_inv_203 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let sinc_27 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_28 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_29 = -2.0 * l * pi_inv_204 * cos + 0.5 * l * sinc_27 + 0.5 * l * sinc_28;
+    let sinc_30 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
+    let sinc_31 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
+    let int_32 = -2.0 * l * pi_inv_204 * cos_8 + 0.5 * l * sinc_30 + 0.5 * l * sinc_31;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_33 = crate::support::ep_real_from(
+        0,
+        -l * kappa * sqrt_17,
+        exp_19.exp,
+        exp_19.exp_m1,
+    );
+    let ep_34 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_17,
+        b1,
+        exp_19.exp,
+        exp_19.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let int_35 = -2.0 * l * pi_inv_204 * cos * P_w1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * ep_34.im
+        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_33
+        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_34.re
+        + 0.5 * l * P_w1 * sinc_27 + 0.5 * l * P_w1 * sinc_28;
+    let ep_36 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_17,
+        b2,
+        exp_19.exp,
+        exp_19.exp_m1,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let int_37 = -2.0 * l * pi_inv_204 * cos_8 * P_w1
+        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.im
+        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_33
+        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.re
+        + 0.5 * l * P_w1 * sinc_30 + 0.5 * l * P_w1 * sinc_31;
+    let c3th = inputs.aero.c3th;
+    let ep_38 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_17,
+        pi,
+        exp_19.exp,
+        exp_19.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_39 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_207 * ep_38.im;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_5;
+    let k_0_0 = l_inv_203 * kappa * kappa * EA * int_21 * int_21 + T * int_20;
+    let sqrt_40 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_40_inv_208 = 1.0 / sqrt_40;
+    let m_1_1 = m * int_14;
+    let k_1_1 = T * int_24;
+    let sqrt_41 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_41_inv_209 = 1.0 / sqrt_41;
+    let m_2_2 = m * int_16;
+    let k_2_2 = l_inv_203 * kappa * kappa * EA * int_23 * int_23 + T * int_25;
+    let sqrt_42 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_42_inv_210 = 1.0 / sqrt_42;
+    let k_3_3 = T * int_26;
+    let sqrt_43 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_43_inv_211 = 1.0 / sqrt_43;
+    let m_0_2 = m * int_13;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_40;
+    let c_0_2 = -int_13 * c2v;
+    let c_0_3 = -c2w * int_29;
+    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_41;
+    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_42;
+    let c_2_3 = -c2w * int_32;
+    let c_3_0 = -int_29 * c3v;
+    let c_3_2 = -int_32 * c3v;
+    let c_3_3 = -int_14 * c3w + 2.0 * xi * sqrt_43;
+    let k_0_2 = l_inv_203 * kappa * kappa * EA * int_21 * int_23 + T * int_22;
+    let h_0_3 = -c2th * int_35;
+    let h_2_3 = -c2th * int_37;
+    let h_3_3 = -c3th * int_39;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let d_b1 = tangent.sym_roots[0];
+    let ep_44 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
+    let ep_45 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
+    let int_46 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
+        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_44.im
+        - 0.5 * l * d_b1 * ep_45.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
+        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
+    let dm_0_0 = m * int_46 + int_5 * d_m;
+    let d_b2 = tangent.sym_roots[1];
+    let ep_47 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
+    let cos_48 = cos_1 * cos_6 + sin_2 * sin_7;
+    let sin_49 = -cos_1 * sin_7 + sin_2 * cos_6;
+    let ep_50 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_49,
+        cos_48,
+    );
+    let d = -0.5 * d_b1 * ep_50.im + 0.5 * d_b2 * ep_50.im;
+    let cos_51 = cos_1 * cos_6 - sin_2 * sin_7;
+    let sin_52 = cos_1 * sin_7 + sin_2 * cos_6;
+    let ep_53 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_52,
+        cos_51,
+    );
+    let d_54 = -0.5 * d_b1 * ep_53.im - 0.5 * d_b2 * ep_53.im;
+    let int_55 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
+        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_47.im
+        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_44.im
+        + 0.5 * l * d + 0.5 * l * d_54 + cos * cos_8 * d_l - cos * sinc_12 * d_l
+        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
+    let dm_0_2 = m * int_55 + int_13 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
+    let ep_56 = crate::support::ep_from(
+        1,
+        0.0,
+        b2,
+        1.0,
+        0.0,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let int_57 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_47.im
+        - 0.5 * l * d_b2 * ep_56.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
+        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
+    let dm_2_2 = m * int_57 + int_16 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_kappa = tangent.kappa;
+    let d_EA = tangent.ea;
+    let int_58 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_44.im - cos * d_l
+        + sinc_3 * d_l;
+    let d_T = tangent.tension;
+    let int_59 = 0.5 * l_inv_203 * l_inv_203 * b1 * b1 * sinc_4 * d_l
+        - 0.5 * l_inv_203 * l_inv_203 * b1 * b1 * d_l - l_inv_203 * b1 * sinc_4 * d_b1
+        + l_inv_203 * b1 * d_b1 + 0.5 * l_inv_203 * b1 * b1 * d_b1 * ep_45.im;
+    let dk_0_0 = -l_inv_203 * l_inv_203 * kappa * kappa * EA * int_21 * int_21 * d_l
+        + 2.0 * l_inv_203 * kappa * EA * int_21 * int_21 * d_kappa
+        + 2.0 * l_inv_203 * kappa * kappa * EA * int_21 * int_58
+        + l_inv_203 * kappa * kappa * int_21 * int_21 * d_EA + T * int_59 + int_20 * d_T;
+    let d_60 = 0.5 * m_0_0 * sqrt_40_inv_208 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_40_inv_208 * dm_0_0;
+    let dc_0_0 = -int_5 * d_c2v - c2v * int_46 + 2.0 * xi * d_60 + 2.0 * sqrt_40 * d_xi;
+    let dc_0_2 = -int_13 * d_c2v - c2v * int_55;
+    let d_c2w = tangent.aero.c2w;
+    let cos_61 = (0.25 * pi).cos();
+    let sin_62 = (0.25 * pi).sin();
+    let cos_63 = cos_1 * cos_61 + sin_2 * sin_62;
+    let sin_64 = -cos_1 * sin_62 + sin_2 * cos_61;
+    let ep_65 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * pi,
+        1.0,
+        0.0,
+        sin_64,
+        cos_63,
+    );
+    let cos_66 = cos_1 * cos_61 - sin_2 * sin_62;
+    let sin_67 = cos_1 * sin_62 + sin_2 * cos_61;
+    let ep_68 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * pi,
+        1.0,
+        0.0,
+        sin_67,
+        cos_66,
+    );
+    let int_69 = 2.0 * l * pi_inv_204 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_65.im
+        - 0.25 * l * d_b1 * ep_68.im - 2.0 * pi_inv_204 * cos * d_l + 0.5 * sinc_27 * d_l
+        + 0.5 * sinc_28 * d_l;
+    let dc_0_3 = -c2w * int_69 - int_29 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_24 * d_T;
+    let d_70 = 0.5 * m_1_1 * sqrt_41_inv_209 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_41_inv_209 * dm_1_1;
+    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_70
+        + 2.0 * sqrt_41 * d_xi;
+    let int_71 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_47.im - cos_8 * d_l
+        + sinc_12 * d_l;
+    let int_72 = 0.5 * l_inv_203 * l_inv_203 * b2 * b2 * sinc_15 * d_l
+        - 0.5 * l_inv_203 * l_inv_203 * b2 * b2 * d_l - l_inv_203 * b2 * sinc_15 * d_b2
+        + l_inv_203 * b2 * d_b2 + 0.5 * l_inv_203 * b2 * b2 * d_b2 * ep_56.im;
+    let dk_2_2 = -l_inv_203 * l_inv_203 * kappa * kappa * EA * int_23 * int_23 * d_l
+        + 2.0 * l_inv_203 * kappa * EA * int_23 * int_23 * d_kappa
+        + 2.0 * l_inv_203 * kappa * kappa * EA * int_23 * int_71
+        + l_inv_203 * kappa * kappa * int_23 * int_23 * d_EA + T * int_72 + int_25 * d_T;
+    let d_73 = 0.5 * m_2_2 * sqrt_42_inv_210 * dk_2_2
+        + 0.5 * k_2_2 * sqrt_42_inv_210 * dm_2_2;
+    let dc_2_2 = -int_16 * d_c2v - c2v * int_57 + 2.0 * xi * d_73 + 2.0 * sqrt_42 * d_xi;
+    let cos_74 = cos_6 * cos_61 + sin_7 * sin_62;
+    let sin_75 = cos_6 * sin_62 - sin_7 * cos_61;
+    let ep_76 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_75,
+        cos_74,
+    );
+    let cos_77 = cos_6 * cos_61 - sin_7 * sin_62;
+    let sin_78 = cos_6 * sin_62 + sin_7 * cos_61;
+    let ep_79 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_78,
+        cos_77,
+    );
+    let int_80 = 2.0 * l * pi_inv_204 * cos_6 * sin_7 * d_b2 + 0.25 * l * d_b2 * ep_76.im
+        - 0.25 * l * d_b2 * ep_79.im - 2.0 * pi_inv_204 * cos_8 * d_l
+        + 0.5 * sinc_30 * d_l + 0.5 * sinc_31 * d_l;
+    let dc_2_3 = -c2w * int_80 - int_32 * d_c2w;
+    let d_c3v = tangent.aero.c3v;
+    let dc_3_0 = -int_29 * d_c3v - c3v * int_69;
+    let dc_3_2 = -int_32 * d_c3v - c3v * int_80;
+    let d_c3w = tangent.aero.c3w;
+    let dk_3_3 = -0.5 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_26 * d_T;
+    let d_81 = 0.5 * m_1_1 * sqrt_43_inv_211 * dk_3_3
+        + 0.5 * k_3_3 * sqrt_43_inv_211 * dm_1_1;
+    let dc_3_3 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_81
+        + 2.0 * sqrt_43 * d_xi;
+    let int_82 = -0.5 * l_inv_203 * l_inv_203 * b1 * b2 * sinc_9 * d_l
+        + 0.5 * l_inv_203 * l_inv_203 * b1 * b2 * sinc_11 * d_l
+        + 0.5 * l_inv_203 * b1 * b2 * d - 0.5 * l_inv_203 * b1 * b2 * d_54
+        + 0.5 * l_inv_203 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_203 * b1 * sinc_11 * d_b2
+        + 0.5 * l_inv_203 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_203 * b2 * sinc_11 * d_b1;
+    let dk_0_2 = -l_inv_203 * l_inv_203 * kappa * kappa * EA * int_21 * int_23 * d_l
+        + 2.0 * l_inv_203 * kappa * EA * int_21 * int_23 * d_kappa
+        + l_inv_203 * kappa * kappa * EA * int_21 * int_71
+        + l_inv_203 * kappa * kappa * EA * int_23 * int_58
+        + l_inv_203 * kappa * kappa * int_21 * int_23 * d_EA + T * int_82 + int_22 * d_T;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_83 = 2.0 * l_inv_203.powi(3) * pi * pi * inv_18 * inv_18 * d_l
+        + EI * GJ_inv_205 * GJ_inv_205 * kappa * kappa * inv_18 * inv_18 * d_GJ
+        - 2.0 * EI * GJ_inv_205 * kappa * inv_18 * inv_18 * d_kappa
+        - GJ_inv_205 * kappa * kappa * inv_18 * inv_18 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_203.powi(3) * pi * pi * EI * GJ_inv_205 * kappa * inv_18
+        * d_l + 2.0 * l_inv_203.powi(3) * pi * pi * kappa * inv_18 * d_l
+        + l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * GJ_inv_205 * kappa * inv_18
+            * d_GJ - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * d_83
+        - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * inv_18 * d_kappa
+        - l_inv_203 * l_inv_203 * pi * pi * GJ_inv_205 * kappa * inv_18 * d_EI
+        - l_inv_203 * l_inv_203 * pi * pi * kappa * d_83
+        - l_inv_203 * l_inv_203 * pi * pi * inv_18 * d_kappa;
+    let d_84 = -0.5 * EI * GJ_inv_205 * GJ_inv_205 * sqrt_17_inv_206 * d_GJ
+        + 0.5 * GJ_inv_205 * sqrt_17_inv_206 * d_EI;
+    let d_G_w1 = 3.0 * l_inv_203.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
+        - l_inv_203.powi(3) * pi.powi(3) * sqrt_17 * d_83
+        - l_inv_203.powi(3) * pi.powi(3) * inv_18 * d_84
+        - l_inv_203 * l_inv_203 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
+        + 2.0 * l_inv_203 * pi * kappa * sqrt_17 * inv_18 * d_kappa
+        + l_inv_203 * pi * kappa * kappa * sqrt_17 * d_83
+        + l_inv_203 * pi * kappa * kappa * inv_18 * d_84;
+    let d_85 = -l * kappa * exp_19.exp * d_84 - l * sqrt_17 * exp_19.exp * d_kappa
+        - kappa * sqrt_17 * exp_19.exp * d_l;
+    let ep_86 = crate::support::ep_real_from(
+        1,
+        -l * kappa * sqrt_17,
+        exp_19.exp,
+        exp_19.exp_m1,
+    );
+    let d_87 = -l * kappa * d_84 * ep_86 - l * sqrt_17 * d_kappa * ep_86
+        - kappa * sqrt_17 * d_l * ep_86;
+    let ep_88 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_17,
+        b1,
+        exp_19.exp,
+        exp_19.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let d_89 = -l * kappa * d_84 * ep_88.re - l * sqrt_17 * d_kappa * ep_88.re
+        - kappa * sqrt_17 * d_l * ep_88.re - d_b1 * ep_88.im;
+    let d_90 = -l * kappa * d_84 * ep_88.im - l * sqrt_17 * d_kappa * ep_88.im
+        - kappa * sqrt_17 * d_l * ep_88.im + d_b1 * ep_88.re;
+    let int_91 = 2.0 * l * pi_inv_204 * cos_1 * sin_2 * P_w1 * d_b1
+        - 2.0 * l * pi_inv_204 * cos * d_P_w1
+        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207
+            * ep_34.im * d_85
+        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * ep_33 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * ep_34.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * d_90
+        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_207 * ep_34.im * d_G_w1
+        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207 * ep_33
+            * d_85
+        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207 * ep_34.re
+            * d_85 - l * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_34.im * d_b1
+        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * d_87
+        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * d_89
+        + 2.0 * l * cos * exp_19_exp_m1_inv_207 * ep_33 * d_G_w1
+        - 2.0 * l * cos * exp_19_exp_m1_inv_207 * ep_34.re * d_G_w1
+        - 0.25 * l * P_w1 * d_b1 * ep_65.im - 0.25 * l * P_w1 * d_b1 * ep_68.im
+        + 0.5 * l * sinc_27 * d_P_w1 + 0.5 * l * sinc_28 * d_P_w1
+        - 2.0 * pi_inv_204 * cos * P_w1 * d_l
+        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * ep_34.im * d_l
+        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_33 * d_l
+        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_34.re * d_l
+        + 0.5 * P_w1 * sinc_27 * d_l + 0.5 * P_w1 * sinc_28 * d_l;
+    let dh_0_3 = -c2th * int_91 - int_35 * d_c2th;
+    let ep_92 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_17,
+        b2,
+        exp_19.exp,
+        exp_19.exp_m1,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let d_93 = -l * kappa * d_84 * ep_92.re - l * sqrt_17 * d_kappa * ep_92.re
+        - kappa * sqrt_17 * d_l * ep_92.re - d_b2 * ep_92.im;
+    let d_94 = -l * kappa * d_84 * ep_92.im - l * sqrt_17 * d_kappa * ep_92.im
+        - kappa * sqrt_17 * d_l * ep_92.im + d_b2 * ep_92.re;
+    let int_95 = 2.0 * l * pi_inv_204 * cos_6 * sin_7 * P_w1 * d_b2
+        - 2.0 * l * pi_inv_204 * cos_8 * d_P_w1
+        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207
+            * ep_36.im * d_85
+        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * ep_33 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * d_94
+        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_207 * ep_36.im * d_G_w1
+        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207 * ep_33
+            * d_85
+        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207
+            * ep_36.re * d_85
+        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.im * d_b2
+        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * d_87
+        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * d_93
+        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_207 * ep_33 * d_G_w1
+        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_207 * ep_36.re * d_G_w1
+        + 0.25 * l * P_w1 * d_b2 * ep_76.im - 0.25 * l * P_w1 * d_b2 * ep_79.im
+        + 0.5 * l * sinc_30 * d_P_w1 + 0.5 * l * sinc_31 * d_P_w1
+        - 2.0 * pi_inv_204 * cos_8 * P_w1 * d_l
+        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.im * d_l
+        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_33 * d_l
+        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.re * d_l
+        + 0.5 * P_w1 * sinc_30 * d_l + 0.5 * P_w1 * sinc_31 * d_l;
+    let dh_2_3 = -c2th * int_95 - int_37 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let ep_96 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_17,
+        pi,
+        exp_19.exp,
+        exp_19.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_97 = -l * kappa * d_84 * ep_96.im - l * sqrt_17 * d_kappa * ep_96.im
+        - kappa * sqrt_17 * d_l * ep_96.im;
+    let int_98 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207
+        * ep_38.im * d_85 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_207 * d_97
+        - 2.0 * l * exp_19_exp_m1_inv_207 * ep_38.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_207 * ep_38.im * d_l;
+    let dh_3_3 = -c3th * int_98 - int_39 * d_c3th;
+    out.m(0, 0, m_0_0);
+    out.m(0, 2, m_0_2);
+    out.m(1, 1, m_1_1);
+    out.m(2, 0, m_0_2);
+    out.m(2, 2, m_2_2);
+    out.m(3, 3, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(0, 3, c_0_3);
+    out.c(1, 1, c_1_1);
+    out.c(2, 0, c_0_2);
+    out.c(2, 2, c_2_2);
+    out.c(2, 3, c_2_3);
+    out.c(3, 0, c_3_0);
+    out.c(3, 2, c_3_2);
+    out.c(3, 3, c_3_3);
+    out.k(0, 0, k_0_0);
+    out.k(0, 2, k_0_2);
+    out.k(1, 1, k_1_1);
+    out.k(2, 0, k_0_2);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.h(0, 3, h_0_3);
+    out.h(2, 3, h_2_3);
+    out.h(3, 3, h_3_3);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(0, 2, dm_0_2);
+    d_out.m(1, 1, dm_1_1);
+    d_out.m(2, 0, dm_0_2);
+    d_out.m(2, 2, dm_2_2);
+    d_out.m(3, 3, dm_1_1);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 2, dc_0_2);
+    d_out.c(0, 3, dc_0_3);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(2, 0, dc_0_2);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(2, 3, dc_2_3);
+    d_out.c(3, 0, dc_3_0);
+    d_out.c(3, 2, dc_3_2);
+    d_out.c(3, 3, dc_3_3);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(0, 2, dk_0_2);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(2, 0, dk_0_2);
+    d_out.k(2, 2, dk_2_2);
+    d_out.k(3, 3, dk_3_3);
+    d_out.h(0, 3, dh_0_3);
+    d_out.h(2, 3, dh_2_3);
+    d_out.h(3, 3, dh_3_3);
+}
+/// The matrices of [`sym1_anti1_sym2_w1`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn sym1_anti1_sym2_w1_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<4>, crate::KernelMatrices<4>) {
+    let mut out = crate::KernelMatrices::<4>::zeros();
+    let mut d_out = crate::KernelMatrices::<4>::zeros();
+    sym1_anti1_sym2_w1_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`sym1_anti1_sym2_w1_tangent`] written row-major into slices of at least 16 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn sym1_anti1_sym2_w1_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    sym1_anti1_sym2_w1_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(4, m, c, k, h),
+        &mut crate::RowMajorSink::new(4, dm, dc, dk, dh),
+    );
+}

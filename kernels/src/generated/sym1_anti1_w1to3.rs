@@ -201,3 +201,559 @@ pub fn sym1_anti1_w1to3_row_major(
 ) {
     sym1_anti1_w1to3_into(inputs, &mut crate::RowMajorSink::new(5, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {sym1, anti1; w1, w2, w3} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`sym1_anti1_w1to3`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn sym1_anti1_w1to3_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_203 = 1.0 / l;
+    let m = inputs.mass;
+    let b1 = inputs.sym_roots[0];
+    let pi = ::core::f64::consts::PI;
+    let pi_inv_204 = 1.0 / pi;
+    let cos_1 = (0.25 * b1).cos();
+    let sin_2 = (0.25 * b1).sin();
+    let cos = 1.0 - 2.0 * sin_2 * sin_2;
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let int_6 = 0.5 * l;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_205 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_7 = (EI * GJ_inv_205).sqrt();
+    let sqrt_7_inv_206 = 1.0 / sqrt_7;
+    let inv_8 = 1.0
+        / (l_inv_203 * l_inv_203 * pi * pi + EI * GJ_inv_205 * kappa * kappa);
+    let P_w1 = -l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * inv_8
+        - l_inv_203 * l_inv_203 * pi * pi * kappa * inv_8;
+    let G_w1 = -l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * inv_8
+        + l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_8;
+    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
+    let exp_9_exp_m1_inv_207 = 1.0 / exp_9.exp_m1;
+    let inv_10 = 1.0
+        / (l_inv_203 * l_inv_203 * pi * pi + 0.25 * EI * GJ_inv_205 * kappa * kappa);
+    let P_w2 = -l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * inv_10
+        - l_inv_203 * l_inv_203 * pi * pi * kappa * inv_10;
+    let G_w2 = -2.0 * l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * inv_10
+        + 0.5 * l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_10;
+    let inv_11 = 1.0 / (1.0 + exp_9.exp);
+    let inv_12 = 1.0
+        / (l_inv_203 * l_inv_203 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_205 * kappa * kappa);
+    let P_w3 = -l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * inv_12
+        - l_inv_203 * l_inv_203 * pi * pi * kappa * inv_12;
+    let G_w3 = -3.0 * l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * inv_12
+        + 0.3333333333333333 * l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_12;
+    let T = inputs.tension;
+    let int_13 = 0.5 * l_inv_203 * b1 * b1 - 0.5 * l_inv_203 * b1 * b1 * sinc_4;
+    let EA = inputs.ea;
+    let int_14 = -l * cos + l * sinc_3;
+    let int_15 = 2.0 * l_inv_203 * pi * pi;
+    let int_16 = 0.5 * l_inv_203 * pi * pi;
+    let int_17 = 4.5 * l_inv_203 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_19 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_20 = -2.0 * l * pi_inv_204 * cos + 0.5 * l * sinc_18 + 0.5 * l * sinc_19;
+    let sinc_21 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_22 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_23 = -0.6666666666666666 * l * pi_inv_204 * cos - 0.5 * l * sinc_21
+        - 0.5 * l * sinc_22;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_24 = crate::support::ep_real_from(
+        0,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
+    );
+    let ep_25 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        b1,
+        exp_9.exp,
+        exp_9.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let int_26 = -2.0 * l * pi_inv_204 * cos * P_w1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * ep_25.im
+        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_24
+        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_25.re
+        + 0.5 * l * P_w1 * sinc_18 + 0.5 * l * P_w1 * sinc_19;
+    let int_27 = -0.6666666666666666 * l * pi_inv_204 * cos * P_w3
+        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * ep_25.im
+        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_24
+        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_25.re
+        - 0.5 * l * P_w3 * sinc_21 - 0.5 * l * P_w3 * sinc_22;
+    let ep_28 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        2.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_29 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_28.im;
+    let c3th = inputs.aero.c3th;
+    let ep_30 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_31 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * ep_30.im;
+    let int_32 = -2.0 * l * exp_9_exp_m1_inv_207 * G_w3 * ep_30.im;
+    let ep_33 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_7,
+        3.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_34 = -2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * ep_33.im;
+    let int_35 = -2.0 * l * exp_9_exp_m1_inv_207 * G_w3 * ep_33.im + 0.5 * l * P_w3;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_5;
+    let k_0_0 = l_inv_203 * kappa * kappa * EA * int_14 * int_14 + T * int_13;
+    let sqrt_36 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_36_inv_208 = 1.0 / sqrt_36;
+    let m_1_1 = m * int_6;
+    let k_1_1 = T * int_15;
+    let sqrt_37 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_37_inv_209 = 1.0 / sqrt_37;
+    let k_2_2 = T * int_16;
+    let sqrt_38 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_38_inv_210 = 1.0 / sqrt_38;
+    let k_4_4 = T * int_17;
+    let sqrt_39 = (m_1_1 * k_4_4).sqrt();
+    let sqrt_39_inv_211 = 1.0 / sqrt_39;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_36;
+    let c_0_2 = -c2w * int_20;
+    let c_0_4 = -c2w * int_23;
+    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_37;
+    let c_1_3 = -int_6 * c2w;
+    let c_2_0 = -int_20 * c3v;
+    let c_2_2 = -int_6 * c3w + 2.0 * xi * sqrt_38;
+    let c_3_1 = -int_6 * c3v;
+    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_37;
+    let c_4_0 = -int_23 * c3v;
+    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_39;
+    let h_0_2 = -c2th * int_26;
+    let h_0_4 = -c2th * int_27;
+    let h_1_3 = -c2th * int_29;
+    let h_2_2 = -c3th * int_31;
+    let h_2_4 = -c3th * int_32;
+    let h_3_3 = -int_29 * c3th;
+    let h_4_2 = -c3th * int_34;
+    let h_4_4 = -c3th * int_35;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let d_b1 = tangent.sym_roots[0];
+    let ep_40 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
+    let ep_41 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
+    let int_42 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
+        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_40.im
+        - 0.5 * l * d_b1 * ep_41.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
+        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
+    let dm_0_0 = m * int_42 + int_5 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_6 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_kappa = tangent.kappa;
+    let d_EA = tangent.ea;
+    let int_43 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_40.im - cos * d_l
+        + sinc_3 * d_l;
+    let d_T = tangent.tension;
+    let int_44 = 0.5 * l_inv_203 * l_inv_203 * b1 * b1 * sinc_4 * d_l
+        - 0.5 * l_inv_203 * l_inv_203 * b1 * b1 * d_l - l_inv_203 * b1 * sinc_4 * d_b1
+        + l_inv_203 * b1 * d_b1 + 0.5 * l_inv_203 * b1 * b1 * d_b1 * ep_41.im;
+    let dk_0_0 = -l_inv_203 * l_inv_203 * kappa * kappa * EA * int_14 * int_14 * d_l
+        + 2.0 * l_inv_203 * kappa * EA * int_14 * int_14 * d_kappa
+        + 2.0 * l_inv_203 * kappa * kappa * EA * int_14 * int_43
+        + l_inv_203 * kappa * kappa * int_14 * int_14 * d_EA + T * int_44 + int_13 * d_T;
+    let d = 0.5 * m_0_0 * sqrt_36_inv_208 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_36_inv_208 * dm_0_0;
+    let dc_0_0 = -int_5 * d_c2v - c2v * int_42 + 2.0 * xi * d + 2.0 * sqrt_36 * d_xi;
+    let d_c2w = tangent.aero.c2w;
+    let cos_45 = (0.25 * pi).cos();
+    let sin_46 = (0.25 * pi).sin();
+    let cos_47 = cos_1 * cos_45 + sin_2 * sin_46;
+    let sin = -cos_1 * sin_46 + sin_2 * cos_45;
+    let ep_48 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * pi,
+        1.0,
+        0.0,
+        sin,
+        cos_47,
+    );
+    let cos_49 = cos_1 * cos_45 - sin_2 * sin_46;
+    let sin_50 = cos_1 * sin_46 + sin_2 * cos_45;
+    let ep_51 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * pi,
+        1.0,
+        0.0,
+        sin_50,
+        cos_49,
+    );
+    let int_52 = 2.0 * l * pi_inv_204 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_48.im
+        - 0.25 * l * d_b1 * ep_51.im - 2.0 * pi_inv_204 * cos * d_l + 0.5 * sinc_18 * d_l
+        + 0.5 * sinc_19 * d_l;
+    let dc_0_2 = -c2w * int_52 - int_20 * d_c2w;
+    let cos_53 = 1.0 - 2.0 * sin_46 * sin_46;
+    let cos_54 = -2.0 * cos_45 * sin_46 * sin_46 + cos_45 * cos_53;
+    let sin_55 = 2.0 * cos_45 * cos_45 * sin_46 + sin_46 * cos_53;
+    let cos_56 = cos_1 * cos_54 + sin_2 * sin_55;
+    let sin_57 = -cos_1 * sin_55 + sin_2 * cos_54;
+    let ep_58 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 1.5 * pi,
+        1.0,
+        0.0,
+        sin_57,
+        cos_56,
+    );
+    let cos_59 = cos_1 * cos_54 - sin_2 * sin_55;
+    let sin_60 = cos_1 * sin_55 + sin_2 * cos_54;
+    let ep_61 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 1.5 * pi,
+        1.0,
+        0.0,
+        sin_60,
+        cos_59,
+    );
+    let int_62 = 0.6666666666666666 * l * pi_inv_204 * cos_1 * sin_2 * d_b1
+        + 0.25 * l * d_b1 * ep_58.im + 0.25 * l * d_b1 * ep_61.im
+        - 0.6666666666666666 * pi_inv_204 * cos * d_l - 0.5 * sinc_21 * d_l
+        - 0.5 * sinc_22 * d_l;
+    let dc_0_4 = -c2w * int_62 - int_23 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_15 * d_T;
+    let d_63 = 0.5 * m_1_1 * sqrt_37_inv_209 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_37_inv_209 * dm_1_1;
+    let dc_1_1 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_63
+        + 2.0 * sqrt_37 * d_xi;
+    let dc_1_3 = -int_6 * d_c2w - 0.5 * c2w * d_l;
+    let d_c3v = tangent.aero.c3v;
+    let dc_2_0 = -int_20 * d_c3v - c3v * int_52;
+    let d_c3w = tangent.aero.c3w;
+    let dk_2_2 = -0.5 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_16 * d_T;
+    let d_64 = 0.5 * m_1_1 * sqrt_38_inv_210 * dk_2_2
+        + 0.5 * k_2_2 * sqrt_38_inv_210 * dm_1_1;
+    let dc_2_2 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_64
+        + 2.0 * sqrt_38 * d_xi;
+    let dc_3_1 = -int_6 * d_c3v - 0.5 * c3v * d_l;
+    let dc_3_3 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_63
+        + 2.0 * sqrt_37 * d_xi;
+    let dc_4_0 = -int_23 * d_c3v - c3v * int_62;
+    let dk_4_4 = -4.5 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_17 * d_T;
+    let d_65 = 0.5 * m_1_1 * sqrt_39_inv_211 * dk_4_4
+        + 0.5 * k_4_4 * sqrt_39_inv_211 * dm_1_1;
+    let dc_4_4 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_65
+        + 2.0 * sqrt_39 * d_xi;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_66 = 2.0 * l_inv_203.powi(3) * pi * pi * inv_8 * inv_8 * d_l
+        + EI * GJ_inv_205 * GJ_inv_205 * kappa * kappa * inv_8 * inv_8 * d_GJ
+        - 2.0 * EI * GJ_inv_205 * kappa * inv_8 * inv_8 * d_kappa
+        - GJ_inv_205 * kappa * kappa * inv_8 * inv_8 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_203.powi(3) * pi * pi * EI * GJ_inv_205 * kappa * inv_8
+        * d_l + 2.0 * l_inv_203.powi(3) * pi * pi * kappa * inv_8 * d_l
+        + l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * GJ_inv_205 * kappa * inv_8
+            * d_GJ - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * d_66
+        - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * inv_8 * d_kappa
+        - l_inv_203 * l_inv_203 * pi * pi * GJ_inv_205 * kappa * inv_8 * d_EI
+        - l_inv_203 * l_inv_203 * pi * pi * kappa * d_66
+        - l_inv_203 * l_inv_203 * pi * pi * inv_8 * d_kappa;
+    let d_67 = -0.5 * EI * GJ_inv_205 * GJ_inv_205 * sqrt_7_inv_206 * d_GJ
+        + 0.5 * GJ_inv_205 * sqrt_7_inv_206 * d_EI;
+    let d_G_w1 = 3.0 * l_inv_203.powi(4) * pi.powi(3) * sqrt_7 * inv_8 * d_l
+        - l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * d_66
+        - l_inv_203.powi(3) * pi.powi(3) * inv_8 * d_67
+        - l_inv_203 * l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_8 * d_l
+        + 2.0 * l_inv_203 * pi * kappa * sqrt_7 * inv_8 * d_kappa
+        + l_inv_203 * pi * kappa * kappa * sqrt_7 * d_66
+        + l_inv_203 * pi * kappa * kappa * inv_8 * d_67;
+    let d_68 = -l * kappa * exp_9.exp * d_67 - l * sqrt_7 * exp_9.exp * d_kappa
+        - kappa * sqrt_7 * exp_9.exp * d_l;
+    let ep_69 = crate::support::ep_real_from(
+        1,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
+    );
+    let d_70 = -l * kappa * d_67 * ep_69 - l * sqrt_7 * d_kappa * ep_69
+        - kappa * sqrt_7 * d_l * ep_69;
+    let ep_71 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        b1,
+        exp_9.exp,
+        exp_9.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let d_72 = -l * kappa * d_67 * ep_71.re - l * sqrt_7 * d_kappa * ep_71.re
+        - kappa * sqrt_7 * d_l * ep_71.re - d_b1 * ep_71.im;
+    let d_73 = -l * kappa * d_67 * ep_71.im - l * sqrt_7 * d_kappa * ep_71.im
+        - kappa * sqrt_7 * d_l * ep_71.im + d_b1 * ep_71.re;
+    let int_74 = 2.0 * l * pi_inv_204 * cos_1 * sin_2 * P_w1 * d_b1
+        - 2.0 * l * pi_inv_204 * cos * d_P_w1
+        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207
+            * ep_25.im * d_68
+        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * ep_24 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * ep_25.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * d_73
+        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * ep_25.im * d_G_w1
+        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * ep_24
+            * d_68
+        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * ep_25.re
+            * d_68 - l * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_25.im * d_b1
+        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * d_70
+        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * d_72
+        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * ep_24 * d_G_w1
+        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * ep_25.re * d_G_w1
+        - 0.25 * l * P_w1 * d_b1 * ep_48.im - 0.25 * l * P_w1 * d_b1 * ep_51.im
+        + 0.5 * l * sinc_18 * d_P_w1 + 0.5 * l * sinc_19 * d_P_w1
+        - 2.0 * pi_inv_204 * cos * P_w1 * d_l
+        - 4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * ep_25.im * d_l
+        + 2.0 * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_24 * d_l
+        - 2.0 * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_25.re * d_l
+        + 0.5 * P_w1 * sinc_18 * d_l + 0.5 * P_w1 * sinc_19 * d_l;
+    let dh_0_2 = -c2th * int_74 - int_26 * d_c2th;
+    let d_75 = 2.0 * l_inv_203.powi(3) * pi * pi * inv_12 * inv_12 * d_l
+        + 0.1111111111111111 * EI * GJ_inv_205 * GJ_inv_205 * kappa * kappa * inv_12
+            * inv_12 * d_GJ
+        - 0.2222222222222222 * EI * GJ_inv_205 * kappa * inv_12 * inv_12 * d_kappa
+        - 0.1111111111111111 * GJ_inv_205 * kappa * kappa * inv_12 * inv_12 * d_EI;
+    let d_P_w3 = 2.0 * l_inv_203.powi(3) * pi * pi * EI * GJ_inv_205 * kappa * inv_12
+        * d_l + 2.0 * l_inv_203.powi(3) * pi * pi * kappa * inv_12 * d_l
+        + l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * GJ_inv_205 * kappa * inv_12
+            * d_GJ - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * d_75
+        - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * inv_12 * d_kappa
+        - l_inv_203 * l_inv_203 * pi * pi * GJ_inv_205 * kappa * inv_12 * d_EI
+        - l_inv_203 * l_inv_203 * pi * pi * kappa * d_75
+        - l_inv_203 * l_inv_203 * pi * pi * inv_12 * d_kappa;
+    let d_G_w3 = 9.0 * l_inv_203.powi(4) * pi.powi(3) * sqrt_7 * inv_12 * d_l
+        - 3.0 * l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * d_75
+        - 3.0 * l_inv_203.powi(3) * pi.powi(3) * inv_12 * d_67
+        - 0.3333333333333333 * l_inv_203 * l_inv_203 * pi * kappa * kappa * sqrt_7
+            * inv_12 * d_l
+        + 0.6666666666666666 * l_inv_203 * pi * kappa * sqrt_7 * inv_12 * d_kappa
+        + 0.3333333333333333 * l_inv_203 * pi * kappa * kappa * sqrt_7 * d_75
+        + 0.3333333333333333 * l_inv_203 * pi * kappa * kappa * inv_12 * d_67;
+    let int_76 = 0.6666666666666666 * l * pi_inv_204 * cos_1 * sin_2 * P_w3 * d_b1
+        - 0.6666666666666666 * l * pi_inv_204 * cos * d_P_w3
+        + 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3
+            * ep_25.im * d_68
+        - 2.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * ep_24 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * ep_25.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * d_73
+        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * ep_25.im * d_G_w3
+        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3 * ep_24
+            * d_68
+        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3 * ep_25.re
+            * d_68 - l * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_25.im * d_b1
+        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * G_w3 * d_70
+        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * G_w3 * d_72
+        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * ep_24 * d_G_w3
+        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * ep_25.re * d_G_w3
+        + 0.25 * l * P_w3 * d_b1 * ep_58.im + 0.25 * l * P_w3 * d_b1 * ep_61.im
+        - 0.5 * l * sinc_21 * d_P_w3 - 0.5 * l * sinc_22 * d_P_w3
+        - 0.6666666666666666 * pi_inv_204 * cos * P_w3 * d_l
+        - 4.0 * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * ep_25.im * d_l
+        + 2.0 * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_24 * d_l
+        - 2.0 * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_25.re * d_l
+        - 0.5 * P_w3 * sinc_21 * d_l - 0.5 * P_w3 * sinc_22 * d_l;
+    let dh_0_4 = -c2th * int_76 - int_27 * d_c2th;
+    let d_77 = 2.0 * l_inv_203.powi(3) * pi * pi * inv_10 * inv_10 * d_l
+        + 0.25 * EI * GJ_inv_205 * GJ_inv_205 * kappa * kappa * inv_10 * inv_10 * d_GJ
+        - 0.5 * EI * GJ_inv_205 * kappa * inv_10 * inv_10 * d_kappa
+        - 0.25 * GJ_inv_205 * kappa * kappa * inv_10 * inv_10 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_203.powi(3) * pi * pi * EI * GJ_inv_205 * kappa * inv_10
+        * d_l + 2.0 * l_inv_203.powi(3) * pi * pi * kappa * inv_10 * d_l
+        + l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * GJ_inv_205 * kappa * inv_10
+            * d_GJ - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * d_77
+        - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * inv_10 * d_kappa
+        - l_inv_203 * l_inv_203 * pi * pi * GJ_inv_205 * kappa * inv_10 * d_EI
+        - l_inv_203 * l_inv_203 * pi * pi * kappa * d_77
+        - l_inv_203 * l_inv_203 * pi * pi * inv_10 * d_kappa;
+    let d_G_w2 = 6.0 * l_inv_203.powi(4) * pi.powi(3) * sqrt_7 * inv_10 * d_l
+        - 2.0 * l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * d_77
+        - 2.0 * l_inv_203.powi(3) * pi.powi(3) * inv_10 * d_67
+        - 0.5 * l_inv_203 * l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_10 * d_l
+        + l_inv_203 * pi * kappa * sqrt_7 * inv_10 * d_kappa
+        + 0.5 * l_inv_203 * pi * kappa * kappa * sqrt_7 * d_77
+        + 0.5 * l_inv_203 * pi * kappa * kappa * inv_10 * d_67;
+    let ep_78 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        2.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_79 = -l * kappa * d_67 * ep_78.im - l * sqrt_7 * d_kappa * ep_78.im
+        - kappa * sqrt_7 * d_l * ep_78.im;
+    let int_80 = 2.0 * l * G_w2 * inv_11 * d_79
+        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_28.im * d_68
+        + 2.0 * l * inv_11 * ep_28.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_11 * ep_28.im * d_l;
+    let dh_1_3 = -c2th * int_80 - int_29 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let ep_81 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_82 = -l * kappa * d_67 * ep_81.im - l * sqrt_7 * d_kappa * ep_81.im
+        - kappa * sqrt_7 * d_l * ep_81.im;
+    let int_83 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * ep_30.im
+        * d_68 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * d_82
+        - 2.0 * l * exp_9_exp_m1_inv_207 * ep_30.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_9_exp_m1_inv_207 * ep_30.im * d_l;
+    let dh_2_2 = -c3th * int_83 - int_31 * d_c3th;
+    let int_84 = 2.0 * l * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3 * ep_30.im
+        * d_68 - 2.0 * l * exp_9_exp_m1_inv_207 * G_w3 * d_82
+        - 2.0 * l * exp_9_exp_m1_inv_207 * ep_30.im * d_G_w3
+        - 2.0 * exp_9_exp_m1_inv_207 * G_w3 * ep_30.im * d_l;
+    let dh_2_4 = -c3th * int_84 - int_32 * d_c3th;
+    let dh_3_3 = -int_29 * d_c3th - c3th * int_80;
+    let ep_85 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_7,
+        3.0 * pi,
+        exp_9.exp,
+        exp_9.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let d_86 = -l * kappa * d_67 * ep_85.im - l * sqrt_7 * d_kappa * ep_85.im
+        - kappa * sqrt_7 * d_l * ep_85.im;
+    let int_87 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * ep_33.im
+        * d_68 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * d_86
+        - 2.0 * l * exp_9_exp_m1_inv_207 * ep_33.im * d_G_w1
+        - 2.0 * G_w1 * exp_9_exp_m1_inv_207 * ep_33.im * d_l;
+    let dh_4_2 = -c3th * int_87 - int_34 * d_c3th;
+    let int_88 = 2.0 * l * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3 * ep_33.im
+        * d_68 - 2.0 * l * exp_9_exp_m1_inv_207 * G_w3 * d_86
+        - 2.0 * l * exp_9_exp_m1_inv_207 * ep_33.im * d_G_w3 + 0.5 * l * d_P_w3
+        - 2.0 * exp_9_exp_m1_inv_207 * G_w3 * ep_33.im * d_l + 0.5 * P_w3 * d_l;
+    let dh_4_4 = -c3th * int_88 - int_35 * d_c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_1_1);
+    out.m(2, 2, m_1_1);
+    out.m(3, 3, m_1_1);
+    out.m(4, 4, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 2, c_0_2);
+    out.c(0, 4, c_0_4);
+    out.c(1, 1, c_1_1);
+    out.c(1, 3, c_1_3);
+    out.c(2, 0, c_2_0);
+    out.c(2, 2, c_2_2);
+    out.c(3, 1, c_3_1);
+    out.c(3, 3, c_3_3);
+    out.c(4, 0, c_4_0);
+    out.c(4, 4, c_4_4);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_1_1);
+    out.k(4, 4, k_4_4);
+    out.h(0, 2, h_0_2);
+    out.h(0, 4, h_0_4);
+    out.h(1, 3, h_1_3);
+    out.h(2, 2, h_2_2);
+    out.h(2, 4, h_2_4);
+    out.h(3, 3, h_3_3);
+    out.h(4, 2, h_4_2);
+    out.h(4, 4, h_4_4);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(1, 1, dm_1_1);
+    d_out.m(2, 2, dm_1_1);
+    d_out.m(3, 3, dm_1_1);
+    d_out.m(4, 4, dm_1_1);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 2, dc_0_2);
+    d_out.c(0, 4, dc_0_4);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(1, 3, dc_1_3);
+    d_out.c(2, 0, dc_2_0);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(3, 1, dc_3_1);
+    d_out.c(3, 3, dc_3_3);
+    d_out.c(4, 0, dc_4_0);
+    d_out.c(4, 4, dc_4_4);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(2, 2, dk_2_2);
+    d_out.k(3, 3, dk_1_1);
+    d_out.k(4, 4, dk_4_4);
+    d_out.h(0, 2, dh_0_2);
+    d_out.h(0, 4, dh_0_4);
+    d_out.h(1, 3, dh_1_3);
+    d_out.h(2, 2, dh_2_2);
+    d_out.h(2, 4, dh_2_4);
+    d_out.h(3, 3, dh_3_3);
+    d_out.h(4, 2, dh_4_2);
+    d_out.h(4, 4, dh_4_4);
+}
+/// The matrices of [`sym1_anti1_w1to3`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn sym1_anti1_w1to3_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<5>, crate::KernelMatrices<5>) {
+    let mut out = crate::KernelMatrices::<5>::zeros();
+    let mut d_out = crate::KernelMatrices::<5>::zeros();
+    sym1_anti1_w1to3_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`sym1_anti1_w1to3_tangent`] written row-major into slices of at least 25 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn sym1_anti1_w1to3_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    sym1_anti1_w1to3_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(5, m, c, k, h),
+        &mut crate::RowMajorSink::new(5, dm, dc, dk, dh),
+    );
+}

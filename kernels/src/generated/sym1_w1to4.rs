@@ -220,3 +220,623 @@ pub fn sym1_w1to4_row_major(
 ) {
     sym1_w1to4_into(inputs, &mut crate::RowMajorSink::new(5, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {sym1; w1, w2, w3, w4} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`sym1_w1to4`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn sym1_w1to4_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_225 = 1.0 / l;
+    let m = inputs.mass;
+    let b1 = inputs.sym_roots[0];
+    let pi = ::core::f64::consts::PI;
+    let pi_inv_226 = 1.0 / pi;
+    let cos_1 = (0.25 * b1).cos();
+    let sin_2 = (0.25 * b1).sin();
+    let cos = 1.0 - 2.0 * sin_2 * sin_2;
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_227 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_6 = (EI * GJ_inv_227).sqrt();
+    let sqrt_6_inv_228 = 1.0 / sqrt_6;
+    let inv_7 = 1.0
+        / (l_inv_225 * l_inv_225 * pi * pi + EI * GJ_inv_227 * kappa * kappa);
+    let P_w1 = -l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * inv_7
+        - l_inv_225 * l_inv_225 * pi * pi * kappa * inv_7;
+    let G_w1 = -l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * inv_7
+        + l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_7;
+    let exp_8 = crate::support::exp_pair(-l * kappa * sqrt_6);
+    let exp_8_exp_m1_inv_229 = 1.0 / exp_8.exp_m1;
+    let int_9 = 0.5 * l;
+    let inv_10 = 1.0
+        / (l_inv_225 * l_inv_225 * pi * pi + 0.25 * EI * GJ_inv_227 * kappa * kappa);
+    let P_w2 = -l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * inv_10
+        - l_inv_225 * l_inv_225 * pi * pi * kappa * inv_10;
+    let G_w2 = -2.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * inv_10
+        + 0.5 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_10;
+    let inv_11 = 1.0 / (1.0 + exp_8.exp);
+    let inv_12 = 1.0
+        / (l_inv_225 * l_inv_225 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_227 * kappa * kappa);
+    let P_w3 = -l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * inv_12
+        - l_inv_225 * l_inv_225 * pi * pi * kappa * inv_12;
+    let G_w3 = -3.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * inv_12
+        + 0.3333333333333333 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_12;
+    let inv_13 = 1.0
+        / (l_inv_225 * l_inv_225 * pi * pi + 0.0625 * EI * GJ_inv_227 * kappa * kappa);
+    let P_w4 = -l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * inv_13
+        - l_inv_225 * l_inv_225 * pi * pi * kappa * inv_13;
+    let G_w4 = -4.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * inv_13
+        + 0.25 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_13;
+    let T = inputs.tension;
+    let int_14 = 0.5 * l_inv_225 * b1 * b1 - 0.5 * l_inv_225 * b1 * b1 * sinc_4;
+    let EA = inputs.ea;
+    let int_15 = -l * cos + l * sinc_3;
+    let int_16 = 0.5 * l_inv_225 * pi * pi;
+    let int_17 = 2.0 * l_inv_225 * pi * pi;
+    let int_18 = 4.5 * l_inv_225 * pi * pi;
+    let int_19 = 8.0 * l_inv_225 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let sinc_20 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_21 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_22 = -2.0 * l * pi_inv_226 * cos + 0.5 * l * sinc_20 + 0.5 * l * sinc_21;
+    let sinc_23 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_24 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_25 = -0.6666666666666666 * l * pi_inv_226 * cos - 0.5 * l * sinc_23
+        - 0.5 * l * sinc_24;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_26 = crate::support::ep_real_from(
+        0,
+        -l * kappa * sqrt_6,
+        exp_8.exp,
+        exp_8.exp_m1,
+    );
+    let ep_27 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_6,
+        b1,
+        exp_8.exp,
+        exp_8.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let int_28 = -2.0 * l * pi_inv_226 * cos * P_w1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * ep_27.im
+        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_26
+        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_27.re
+        + 0.5 * l * P_w1 * sinc_20 + 0.5 * l * P_w1 * sinc_21;
+    let int_29 = -0.6666666666666666 * l * pi_inv_226 * cos * P_w3
+        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * ep_27.im
+        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_26
+        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_27.re
+        - 0.5 * l * P_w3 * sinc_23 - 0.5 * l * P_w3 * sinc_24;
+    let c3th = inputs.aero.c3th;
+    let ep_30 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_6,
+        pi,
+        exp_8.exp,
+        exp_8.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_31 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * ep_30.im;
+    let int_32 = -2.0 * l * exp_8_exp_m1_inv_229 * G_w3 * ep_30.im;
+    let ep_33 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_6,
+        2.0 * pi,
+        exp_8.exp,
+        exp_8.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_34 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_33.im;
+    let int_35 = 2.0 * l * inv_11 * G_w4 * ep_33.im;
+    let ep_36 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_6,
+        3.0 * pi,
+        exp_8.exp,
+        exp_8.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_37 = -2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * ep_36.im;
+    let int_38 = -2.0 * l * exp_8_exp_m1_inv_229 * G_w3 * ep_36.im + 0.5 * l * P_w3;
+    let ep_39 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_6,
+        4.0 * pi,
+        exp_8.exp,
+        exp_8.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_40 = 2.0 * l * G_w2 * inv_11 * ep_39.im;
+    let int_41 = 2.0 * l * inv_11 * G_w4 * ep_39.im + 0.5 * l * P_w4;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_5;
+    let k_0_0 = l_inv_225 * kappa * kappa * EA * int_15 * int_15 + T * int_14;
+    let sqrt_42 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_42_inv_230 = 1.0 / sqrt_42;
+    let m_1_1 = m * int_9;
+    let k_1_1 = T * int_16;
+    let sqrt_43 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_43_inv_231 = 1.0 / sqrt_43;
+    let k_2_2 = T * int_17;
+    let sqrt_44 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_44_inv_232 = 1.0 / sqrt_44;
+    let k_3_3 = T * int_18;
+    let sqrt_45 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_45_inv_233 = 1.0 / sqrt_45;
+    let k_4_4 = T * int_19;
+    let sqrt_46 = (m_1_1 * k_4_4).sqrt();
+    let sqrt_46_inv_234 = 1.0 / sqrt_46;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_42;
+    let c_0_1 = -c2w * int_22;
+    let c_0_3 = -c2w * int_25;
+    let c_1_0 = -int_22 * c3v;
+    let c_1_1 = -int_9 * c3w + 2.0 * xi * sqrt_43;
+    let c_2_2 = -int_9 * c3w + 2.0 * xi * sqrt_44;
+    let c_3_0 = -int_25 * c3v;
+    let c_3_3 = -int_9 * c3w + 2.0 * xi * sqrt_45;
+    let c_4_4 = -int_9 * c3w + 2.0 * xi * sqrt_46;
+    let h_0_1 = -c2th * int_28;
+    let h_0_3 = -c2th * int_29;
+    let h_1_1 = -c3th * int_31;
+    let h_1_3 = -c3th * int_32;
+    let h_2_2 = -c3th * int_34;
+    let h_2_4 = -c3th * int_35;
+    let h_3_1 = -c3th * int_37;
+    let h_3_3 = -c3th * int_38;
+    let h_4_2 = -c3th * int_40;
+    let h_4_4 = -c3th * int_41;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let d_b1 = tangent.sym_roots[0];
+    let ep_47 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
+    let ep_48 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
+    let int_49 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
+        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_47.im
+        - 0.5 * l * d_b1 * ep_48.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
+        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
+    let dm_0_0 = m * int_49 + int_5 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_9 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_kappa = tangent.kappa;
+    let d_EA = tangent.ea;
+    let int_50 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_47.im - cos * d_l
+        + sinc_3 * d_l;
+    let d_T = tangent.tension;
+    let int_51 = 0.5 * l_inv_225 * l_inv_225 * b1 * b1 * sinc_4 * d_l
+        - 0.5 * l_inv_225 * l_inv_225 * b1 * b1 * d_l - l_inv_225 * b1 * sinc_4 * d_b1
+        + l_inv_225 * b1 * d_b1 + 0.5 * l_inv_225 * b1 * b1 * d_b1 * ep_48.im;
+    let dk_0_0 = -l_inv_225 * l_inv_225 * kappa * kappa * EA * int_15 * int_15 * d_l
+        + 2.0 * l_inv_225 * kappa * EA * int_15 * int_15 * d_kappa
+        + 2.0 * l_inv_225 * kappa * kappa * EA * int_15 * int_50
+        + l_inv_225 * kappa * kappa * int_15 * int_15 * d_EA + T * int_51 + int_14 * d_T;
+    let d = 0.5 * m_0_0 * sqrt_42_inv_230 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_42_inv_230 * dm_0_0;
+    let dc_0_0 = -int_5 * d_c2v - c2v * int_49 + 2.0 * xi * d + 2.0 * sqrt_42 * d_xi;
+    let d_c2w = tangent.aero.c2w;
+    let cos_52 = (0.25 * pi).cos();
+    let sin_53 = (0.25 * pi).sin();
+    let cos_54 = cos_1 * cos_52 + sin_2 * sin_53;
+    let sin = -cos_1 * sin_53 + sin_2 * cos_52;
+    let ep_55 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * pi,
+        1.0,
+        0.0,
+        sin,
+        cos_54,
+    );
+    let cos_56 = cos_1 * cos_52 - sin_2 * sin_53;
+    let sin_57 = cos_1 * sin_53 + sin_2 * cos_52;
+    let ep_58 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * pi,
+        1.0,
+        0.0,
+        sin_57,
+        cos_56,
+    );
+    let int_59 = 2.0 * l * pi_inv_226 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_55.im
+        - 0.25 * l * d_b1 * ep_58.im - 2.0 * pi_inv_226 * cos * d_l + 0.5 * sinc_20 * d_l
+        + 0.5 * sinc_21 * d_l;
+    let dc_0_1 = -c2w * int_59 - int_22 * d_c2w;
+    let cos_60 = 1.0 - 2.0 * sin_53 * sin_53;
+    let cos_61 = -2.0 * cos_52 * sin_53 * sin_53 + cos_52 * cos_60;
+    let sin_62 = 2.0 * cos_52 * cos_52 * sin_53 + sin_53 * cos_60;
+    let cos_63 = cos_1 * cos_61 + sin_2 * sin_62;
+    let sin_64 = -cos_1 * sin_62 + sin_2 * cos_61;
+    let ep_65 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 1.5 * pi,
+        1.0,
+        0.0,
+        sin_64,
+        cos_63,
+    );
+    let cos_66 = cos_1 * cos_61 - sin_2 * sin_62;
+    let sin_67 = cos_1 * sin_62 + sin_2 * cos_61;
+    let ep_68 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 1.5 * pi,
+        1.0,
+        0.0,
+        sin_67,
+        cos_66,
+    );
+    let int_69 = 0.6666666666666666 * l * pi_inv_226 * cos_1 * sin_2 * d_b1
+        + 0.25 * l * d_b1 * ep_65.im + 0.25 * l * d_b1 * ep_68.im
+        - 0.6666666666666666 * pi_inv_226 * cos * d_l - 0.5 * sinc_23 * d_l
+        - 0.5 * sinc_24 * d_l;
+    let dc_0_3 = -c2w * int_69 - int_25 * d_c2w;
+    let d_c3v = tangent.aero.c3v;
+    let dc_1_0 = -int_22 * d_c3v - c3v * int_59;
+    let d_c3w = tangent.aero.c3w;
+    let dk_1_1 = -0.5 * l_inv_225 * l_inv_225 * pi * pi * T * d_l + int_16 * d_T;
+    let d_70 = 0.5 * m_1_1 * sqrt_43_inv_231 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_43_inv_231 * dm_1_1;
+    let dc_1_1 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_70
+        + 2.0 * sqrt_43 * d_xi;
+    let dk_2_2 = -2.0 * l_inv_225 * l_inv_225 * pi * pi * T * d_l + int_17 * d_T;
+    let d_71 = 0.5 * m_1_1 * sqrt_44_inv_232 * dk_2_2
+        + 0.5 * k_2_2 * sqrt_44_inv_232 * dm_1_1;
+    let dc_2_2 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_71
+        + 2.0 * sqrt_44 * d_xi;
+    let dc_3_0 = -int_25 * d_c3v - c3v * int_69;
+    let dk_3_3 = -4.5 * l_inv_225 * l_inv_225 * pi * pi * T * d_l + int_18 * d_T;
+    let d_72 = 0.5 * m_1_1 * sqrt_45_inv_233 * dk_3_3
+        + 0.5 * k_3_3 * sqrt_45_inv_233 * dm_1_1;
+    let dc_3_3 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_72
+        + 2.0 * sqrt_45 * d_xi;
+    let dk_4_4 = -8.0 * l_inv_225 * l_inv_225 * pi * pi * T * d_l + int_19 * d_T;
+    let d_73 = 0.5 * m_1_1 * sqrt_46_inv_234 * dk_4_4
+        + 0.5 * k_4_4 * sqrt_46_inv_234 * dm_1_1;
+    let dc_4_4 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_73
+        + 2.0 * sqrt_46 * d_xi;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_74 = 2.0 * l_inv_225.powi(3) * pi * pi * inv_7 * inv_7 * d_l
+        + EI * GJ_inv_227 * GJ_inv_227 * kappa * kappa * inv_7 * inv_7 * d_GJ
+        - 2.0 * EI * GJ_inv_227 * kappa * inv_7 * inv_7 * d_kappa
+        - GJ_inv_227 * kappa * kappa * inv_7 * inv_7 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_225.powi(3) * pi * pi * EI * GJ_inv_227 * kappa * inv_7
+        * d_l + 2.0 * l_inv_225.powi(3) * pi * pi * kappa * inv_7 * d_l
+        + l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * GJ_inv_227 * kappa * inv_7
+            * d_GJ - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * d_74
+        - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * inv_7 * d_kappa
+        - l_inv_225 * l_inv_225 * pi * pi * GJ_inv_227 * kappa * inv_7 * d_EI
+        - l_inv_225 * l_inv_225 * pi * pi * kappa * d_74
+        - l_inv_225 * l_inv_225 * pi * pi * inv_7 * d_kappa;
+    let d_75 = -0.5 * EI * GJ_inv_227 * GJ_inv_227 * sqrt_6_inv_228 * d_GJ
+        + 0.5 * GJ_inv_227 * sqrt_6_inv_228 * d_EI;
+    let d_G_w1 = 3.0 * l_inv_225.powi(4) * pi.powi(3) * sqrt_6 * inv_7 * d_l
+        - l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * d_74
+        - l_inv_225.powi(3) * pi.powi(3) * inv_7 * d_75
+        - l_inv_225 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_7 * d_l
+        + 2.0 * l_inv_225 * pi * kappa * sqrt_6 * inv_7 * d_kappa
+        + l_inv_225 * pi * kappa * kappa * sqrt_6 * d_74
+        + l_inv_225 * pi * kappa * kappa * inv_7 * d_75;
+    let d_76 = -l * kappa * exp_8.exp * d_75 - l * sqrt_6 * exp_8.exp * d_kappa
+        - kappa * sqrt_6 * exp_8.exp * d_l;
+    let ep_77 = crate::support::ep_real_from(
+        1,
+        -l * kappa * sqrt_6,
+        exp_8.exp,
+        exp_8.exp_m1,
+    );
+    let d_78 = -l * kappa * d_75 * ep_77 - l * sqrt_6 * d_kappa * ep_77
+        - kappa * sqrt_6 * d_l * ep_77;
+    let ep_79 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_6,
+        b1,
+        exp_8.exp,
+        exp_8.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let d_80 = -l * kappa * d_75 * ep_79.re - l * sqrt_6 * d_kappa * ep_79.re
+        - kappa * sqrt_6 * d_l * ep_79.re - d_b1 * ep_79.im;
+    let d_81 = -l * kappa * d_75 * ep_79.im - l * sqrt_6 * d_kappa * ep_79.im
+        - kappa * sqrt_6 * d_l * ep_79.im + d_b1 * ep_79.re;
+    let int_82 = 2.0 * l * pi_inv_226 * cos_1 * sin_2 * P_w1 * d_b1
+        - 2.0 * l * pi_inv_226 * cos * d_P_w1
+        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229
+            * ep_27.im * d_76
+        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * ep_26 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * ep_27.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * d_81
+        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * ep_27.im * d_G_w1
+        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * ep_26
+            * d_76
+        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * ep_27.re
+            * d_76 - l * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_27.im * d_b1
+        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * d_78
+        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * d_80
+        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * ep_26 * d_G_w1
+        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * ep_27.re * d_G_w1
+        - 0.25 * l * P_w1 * d_b1 * ep_55.im - 0.25 * l * P_w1 * d_b1 * ep_58.im
+        + 0.5 * l * sinc_20 * d_P_w1 + 0.5 * l * sinc_21 * d_P_w1
+        - 2.0 * pi_inv_226 * cos * P_w1 * d_l
+        - 4.0 * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * ep_27.im * d_l
+        + 2.0 * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_26 * d_l
+        - 2.0 * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_27.re * d_l
+        + 0.5 * P_w1 * sinc_20 * d_l + 0.5 * P_w1 * sinc_21 * d_l;
+    let dh_0_1 = -c2th * int_82 - int_28 * d_c2th;
+    let d_83 = 2.0 * l_inv_225.powi(3) * pi * pi * inv_12 * inv_12 * d_l
+        + 0.1111111111111111 * EI * GJ_inv_227 * GJ_inv_227 * kappa * kappa * inv_12
+            * inv_12 * d_GJ
+        - 0.2222222222222222 * EI * GJ_inv_227 * kappa * inv_12 * inv_12 * d_kappa
+        - 0.1111111111111111 * GJ_inv_227 * kappa * kappa * inv_12 * inv_12 * d_EI;
+    let d_P_w3 = 2.0 * l_inv_225.powi(3) * pi * pi * EI * GJ_inv_227 * kappa * inv_12
+        * d_l + 2.0 * l_inv_225.powi(3) * pi * pi * kappa * inv_12 * d_l
+        + l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * GJ_inv_227 * kappa * inv_12
+            * d_GJ - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * d_83
+        - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * inv_12 * d_kappa
+        - l_inv_225 * l_inv_225 * pi * pi * GJ_inv_227 * kappa * inv_12 * d_EI
+        - l_inv_225 * l_inv_225 * pi * pi * kappa * d_83
+        - l_inv_225 * l_inv_225 * pi * pi * inv_12 * d_kappa;
+    let d_G_w3 = 9.0 * l_inv_225.powi(4) * pi.powi(3) * sqrt_6 * inv_12 * d_l
+        - 3.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * d_83
+        - 3.0 * l_inv_225.powi(3) * pi.powi(3) * inv_12 * d_75
+        - 0.3333333333333333 * l_inv_225 * l_inv_225 * pi * kappa * kappa * sqrt_6
+            * inv_12 * d_l
+        + 0.6666666666666666 * l_inv_225 * pi * kappa * sqrt_6 * inv_12 * d_kappa
+        + 0.3333333333333333 * l_inv_225 * pi * kappa * kappa * sqrt_6 * d_83
+        + 0.3333333333333333 * l_inv_225 * pi * kappa * kappa * inv_12 * d_75;
+    let int_84 = 0.6666666666666666 * l * pi_inv_226 * cos_1 * sin_2 * P_w3 * d_b1
+        - 0.6666666666666666 * l * pi_inv_226 * cos * d_P_w3
+        + 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3
+            * ep_27.im * d_76
+        - 2.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * ep_26 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * ep_27.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * d_81
+        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * ep_27.im * d_G_w3
+        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3 * ep_26
+            * d_76
+        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3 * ep_27.re
+            * d_76 - l * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_27.im * d_b1
+        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * G_w3 * d_78
+        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * G_w3 * d_80
+        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * ep_26 * d_G_w3
+        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * ep_27.re * d_G_w3
+        + 0.25 * l * P_w3 * d_b1 * ep_65.im + 0.25 * l * P_w3 * d_b1 * ep_68.im
+        - 0.5 * l * sinc_23 * d_P_w3 - 0.5 * l * sinc_24 * d_P_w3
+        - 0.6666666666666666 * pi_inv_226 * cos * P_w3 * d_l
+        - 4.0 * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * ep_27.im * d_l
+        + 2.0 * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_26 * d_l
+        - 2.0 * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_27.re * d_l
+        - 0.5 * P_w3 * sinc_23 * d_l - 0.5 * P_w3 * sinc_24 * d_l;
+    let dh_0_3 = -c2th * int_84 - int_29 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let ep_85 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_6,
+        pi,
+        exp_8.exp,
+        exp_8.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_86 = -l * kappa * d_75 * ep_85.im - l * sqrt_6 * d_kappa * ep_85.im
+        - kappa * sqrt_6 * d_l * ep_85.im;
+    let int_87 = 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * ep_30.im
+        * d_76 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * d_86
+        - 2.0 * l * exp_8_exp_m1_inv_229 * ep_30.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_8_exp_m1_inv_229 * ep_30.im * d_l;
+    let dh_1_1 = -c3th * int_87 - int_31 * d_c3th;
+    let int_88 = 2.0 * l * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3 * ep_30.im
+        * d_76 - 2.0 * l * exp_8_exp_m1_inv_229 * G_w3 * d_86
+        - 2.0 * l * exp_8_exp_m1_inv_229 * ep_30.im * d_G_w3
+        - 2.0 * exp_8_exp_m1_inv_229 * G_w3 * ep_30.im * d_l;
+    let dh_1_3 = -c3th * int_88 - int_32 * d_c3th;
+    let d_89 = 2.0 * l_inv_225.powi(3) * pi * pi * inv_10 * inv_10 * d_l
+        + 0.25 * EI * GJ_inv_227 * GJ_inv_227 * kappa * kappa * inv_10 * inv_10 * d_GJ
+        - 0.5 * EI * GJ_inv_227 * kappa * inv_10 * inv_10 * d_kappa
+        - 0.25 * GJ_inv_227 * kappa * kappa * inv_10 * inv_10 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_225.powi(3) * pi * pi * EI * GJ_inv_227 * kappa * inv_10
+        * d_l + 2.0 * l_inv_225.powi(3) * pi * pi * kappa * inv_10 * d_l
+        + l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * GJ_inv_227 * kappa * inv_10
+            * d_GJ - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * d_89
+        - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * inv_10 * d_kappa
+        - l_inv_225 * l_inv_225 * pi * pi * GJ_inv_227 * kappa * inv_10 * d_EI
+        - l_inv_225 * l_inv_225 * pi * pi * kappa * d_89
+        - l_inv_225 * l_inv_225 * pi * pi * inv_10 * d_kappa;
+    let d_G_w2 = 6.0 * l_inv_225.powi(4) * pi.powi(3) * sqrt_6 * inv_10 * d_l
+        - 2.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * d_89
+        - 2.0 * l_inv_225.powi(3) * pi.powi(3) * inv_10 * d_75
+        - 0.5 * l_inv_225 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_10 * d_l
+        + l_inv_225 * pi * kappa * sqrt_6 * inv_10 * d_kappa
+        + 0.5 * l_inv_225 * pi * kappa * kappa * sqrt_6 * d_89
+        + 0.5 * l_inv_225 * pi * kappa * kappa * inv_10 * d_75;
+    let ep_90 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_6,
+        2.0 * pi,
+        exp_8.exp,
+        exp_8.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_91 = -l * kappa * d_75 * ep_90.im - l * sqrt_6 * d_kappa * ep_90.im
+        - kappa * sqrt_6 * d_l * ep_90.im;
+    let int_92 = 2.0 * l * G_w2 * inv_11 * d_91
+        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_33.im * d_76
+        + 2.0 * l * inv_11 * ep_33.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_11 * ep_33.im * d_l;
+    let dh_2_2 = -c3th * int_92 - int_34 * d_c3th;
+    let d_93 = 2.0 * l_inv_225.powi(3) * pi * pi * inv_13 * inv_13 * d_l
+        + 0.0625 * EI * GJ_inv_227 * GJ_inv_227 * kappa * kappa * inv_13 * inv_13 * d_GJ
+        - 0.125 * EI * GJ_inv_227 * kappa * inv_13 * inv_13 * d_kappa
+        - 0.0625 * GJ_inv_227 * kappa * kappa * inv_13 * inv_13 * d_EI;
+    let d_G_w4 = 12.0 * l_inv_225.powi(4) * pi.powi(3) * sqrt_6 * inv_13 * d_l
+        - 4.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * d_93
+        - 4.0 * l_inv_225.powi(3) * pi.powi(3) * inv_13 * d_75
+        - 0.25 * l_inv_225 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_13 * d_l
+        + 0.5 * l_inv_225 * pi * kappa * sqrt_6 * inv_13 * d_kappa
+        + 0.25 * l_inv_225 * pi * kappa * kappa * sqrt_6 * d_93
+        + 0.25 * l_inv_225 * pi * kappa * kappa * inv_13 * d_75;
+    let int_94 = 2.0 * l * inv_11 * G_w4 * d_91 + 2.0 * l * inv_11 * ep_33.im * d_G_w4
+        - 2.0 * l * inv_11 * inv_11 * G_w4 * ep_33.im * d_76
+        + 2.0 * inv_11 * G_w4 * ep_33.im * d_l;
+    let dh_2_4 = -c3th * int_94 - int_35 * d_c3th;
+    let ep_95 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_6,
+        3.0 * pi,
+        exp_8.exp,
+        exp_8.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let d_96 = -l * kappa * d_75 * ep_95.im - l * sqrt_6 * d_kappa * ep_95.im
+        - kappa * sqrt_6 * d_l * ep_95.im;
+    let int_97 = 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * ep_36.im
+        * d_76 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * d_96
+        - 2.0 * l * exp_8_exp_m1_inv_229 * ep_36.im * d_G_w1
+        - 2.0 * G_w1 * exp_8_exp_m1_inv_229 * ep_36.im * d_l;
+    let dh_3_1 = -c3th * int_97 - int_37 * d_c3th;
+    let int_98 = 2.0 * l * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3 * ep_36.im
+        * d_76 - 2.0 * l * exp_8_exp_m1_inv_229 * G_w3 * d_96
+        - 2.0 * l * exp_8_exp_m1_inv_229 * ep_36.im * d_G_w3 + 0.5 * l * d_P_w3
+        - 2.0 * exp_8_exp_m1_inv_229 * G_w3 * ep_36.im * d_l + 0.5 * P_w3 * d_l;
+    let dh_3_3 = -c3th * int_98 - int_38 * d_c3th;
+    let ep_99 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_6,
+        4.0 * pi,
+        exp_8.exp,
+        exp_8.exp_m1,
+        0.0,
+        1.0,
+    );
+    let d_100 = -l * kappa * d_75 * ep_99.im - l * sqrt_6 * d_kappa * ep_99.im
+        - kappa * sqrt_6 * d_l * ep_99.im;
+    let int_101 = 2.0 * l * G_w2 * inv_11 * d_100
+        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_39.im * d_76
+        + 2.0 * l * inv_11 * ep_39.im * d_G_w2 + 2.0 * G_w2 * inv_11 * ep_39.im * d_l;
+    let dh_4_2 = -c3th * int_101 - int_40 * d_c3th;
+    let d_P_w4 = 2.0 * l_inv_225.powi(3) * pi * pi * EI * GJ_inv_227 * kappa * inv_13
+        * d_l + 2.0 * l_inv_225.powi(3) * pi * pi * kappa * inv_13 * d_l
+        + l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * GJ_inv_227 * kappa * inv_13
+            * d_GJ - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * d_93
+        - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * inv_13 * d_kappa
+        - l_inv_225 * l_inv_225 * pi * pi * GJ_inv_227 * kappa * inv_13 * d_EI
+        - l_inv_225 * l_inv_225 * pi * pi * kappa * d_93
+        - l_inv_225 * l_inv_225 * pi * pi * inv_13 * d_kappa;
+    let int_102 = 2.0 * l * inv_11 * G_w4 * d_100 + 2.0 * l * inv_11 * ep_39.im * d_G_w4
+        - 2.0 * l * inv_11 * inv_11 * G_w4 * ep_39.im * d_76 + 0.5 * l * d_P_w4
+        + 2.0 * inv_11 * G_w4 * ep_39.im * d_l + 0.5 * P_w4 * d_l;
+    let dh_4_4 = -c3th * int_102 - int_41 * d_c3th;
+    out.m(0, 0, m_0_0);
+    out.m(1, 1, m_1_1);
+    out.m(2, 2, m_1_1);
+    out.m(3, 3, m_1_1);
+    out.m(4, 4, m_1_1);
+    out.c(0, 0, c_0_0);
+    out.c(0, 1, c_0_1);
+    out.c(0, 3, c_0_3);
+    out.c(1, 0, c_1_0);
+    out.c(1, 1, c_1_1);
+    out.c(2, 2, c_2_2);
+    out.c(3, 0, c_3_0);
+    out.c(3, 3, c_3_3);
+    out.c(4, 4, c_4_4);
+    out.k(0, 0, k_0_0);
+    out.k(1, 1, k_1_1);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.h(0, 1, h_0_1);
+    out.h(0, 3, h_0_3);
+    out.h(1, 1, h_1_1);
+    out.h(1, 3, h_1_3);
+    out.h(2, 2, h_2_2);
+    out.h(2, 4, h_2_4);
+    out.h(3, 1, h_3_1);
+    out.h(3, 3, h_3_3);
+    out.h(4, 2, h_4_2);
+    out.h(4, 4, h_4_4);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(1, 1, dm_1_1);
+    d_out.m(2, 2, dm_1_1);
+    d_out.m(3, 3, dm_1_1);
+    d_out.m(4, 4, dm_1_1);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 1, dc_0_1);
+    d_out.c(0, 3, dc_0_3);
+    d_out.c(1, 0, dc_1_0);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(3, 0, dc_3_0);
+    d_out.c(3, 3, dc_3_3);
+    d_out.c(4, 4, dc_4_4);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(2, 2, dk_2_2);
+    d_out.k(3, 3, dk_3_3);
+    d_out.k(4, 4, dk_4_4);
+    d_out.h(0, 1, dh_0_1);
+    d_out.h(0, 3, dh_0_3);
+    d_out.h(1, 1, dh_1_1);
+    d_out.h(1, 3, dh_1_3);
+    d_out.h(2, 2, dh_2_2);
+    d_out.h(2, 4, dh_2_4);
+    d_out.h(3, 1, dh_3_1);
+    d_out.h(3, 3, dh_3_3);
+    d_out.h(4, 2, dh_4_2);
+    d_out.h(4, 4, dh_4_4);
+}
+/// The matrices of [`sym1_w1to4`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn sym1_w1to4_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<5>, crate::KernelMatrices<5>) {
+    let mut out = crate::KernelMatrices::<5>::zeros();
+    let mut d_out = crate::KernelMatrices::<5>::zeros();
+    sym1_w1to4_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`sym1_w1to4_tangent`] written row-major into slices of at least 25 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn sym1_w1to4_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    sym1_w1to4_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(5, m, c, k, h),
+        &mut crate::RowMajorSink::new(5, dm, dc, dk, dh),
+    );
+}

@@ -539,3 +539,1745 @@ pub fn sym1to3_anti1to3_w1to6_row_major(
 ) {
     sym1to3_anti1to3_w1to6_into(inputs, &mut crate::RowMajorSink::new(12, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {sym1, sym2, sym3, anti1, anti2, anti3; w1, w2, w3, w4, w5, w6} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`sym1to3_anti1to3_w1to6`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn sym1to3_anti1to3_w1to6_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_610 = 1.0 / l;
+    let m = inputs.mass;
+    let b1 = inputs.sym_roots[0];
+    let pi = ::core::f64::consts::PI;
+    let pi_inv_611 = 1.0 / pi;
+    let cos_1 = (0.25 * b1).cos();
+    let sin_2 = (0.25 * b1).sin();
+    let cos = 1.0 - 2.0 * sin_2 * sin_2;
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let b2 = inputs.sym_roots[1];
+    let cos_6 = (0.25 * b2).cos();
+    let sin_7 = (0.25 * b2).sin();
+    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
+    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
+    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
+    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
+    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
+        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
+    let b3 = inputs.sym_roots[2];
+    let cos_14 = (0.25 * b3).cos();
+    let sin_15 = (0.25 * b3).sin();
+    let cos_16 = 1.0 - 2.0 * sin_15 * sin_15;
+    let sin_17 = 2.0 * cos_1 * sin_2 * cos_16 - 2.0 * cos * cos_14 * sin_15;
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 - 0.5 * b3, sin_17);
+    let sin_19 = 2.0 * cos_1 * sin_2 * cos_16 + 2.0 * cos * cos_14 * sin_15;
+    let sinc_20 = crate::support::sinc_from(0.5 * b1 + 0.5 * b3, sin_19);
+    let sinc_21 = crate::support::sinc_from(0.5 * b3, 2.0 * cos_14 * sin_15);
+    let int_22 = l * cos * cos_16 - l * cos * sinc_21 - l * sinc_3 * cos_16
+        + 0.5 * l * sinc_18 + 0.5 * l * sinc_20;
+    let sinc_23 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
+    let int_24 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
+        + 0.5 * l * sinc_23;
+    let sin_25 = 2.0 * cos_6 * sin_7 * cos_16 - 2.0 * cos_8 * cos_14 * sin_15;
+    let sinc_26 = crate::support::sinc_from(0.5 * b2 - 0.5 * b3, sin_25);
+    let sin_27 = 2.0 * cos_6 * sin_7 * cos_16 + 2.0 * cos_8 * cos_14 * sin_15;
+    let sinc_28 = crate::support::sinc_from(0.5 * b2 + 0.5 * b3, sin_27);
+    let int_29 = l * cos_8 * cos_16 - l * cos_8 * sinc_21 - l * sinc_12 * cos_16
+        + 0.5 * l * sinc_26 + 0.5 * l * sinc_28;
+    let sinc_30 = crate::support::sinc_from(b3, 4.0 * cos_14 * sin_15 * cos_16);
+    let int_31 = 0.5 * l - 2.0 * l * cos_16 * sinc_21 + l * cos_16 * cos_16
+        + 0.5 * l * sinc_30;
+    let int_32 = 0.5 * l;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_612 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_33 = (EI * GJ_inv_612).sqrt();
+    let sqrt_33_inv_613 = 1.0 / sqrt_33;
+    let inv_34 = 1.0
+        / (l_inv_610 * l_inv_610 * pi * pi + EI * GJ_inv_612 * kappa * kappa);
+    let P_w1 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_34
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_34;
+    let G_w1 = -l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_34
+        + l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_34;
+    let exp_35 = crate::support::exp_pair(-l * kappa * sqrt_33);
+    let exp_35_exp_m1_inv_614 = 1.0 / exp_35.exp_m1;
+    let inv_36 = 1.0
+        / (l_inv_610 * l_inv_610 * pi * pi + 0.25 * EI * GJ_inv_612 * kappa * kappa);
+    let P_w2 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_36
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_36;
+    let G_w2 = -2.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_36
+        + 0.5 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_36;
+    let inv_37 = 1.0 / (1.0 + exp_35.exp);
+    let inv_38 = 1.0
+        / (l_inv_610 * l_inv_610 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_612 * kappa * kappa);
+    let P_w3 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_38
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_38;
+    let G_w3 = -3.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_38
+        + 0.3333333333333333 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_38;
+    let inv_39 = 1.0
+        / (l_inv_610 * l_inv_610 * pi * pi + 0.0625 * EI * GJ_inv_612 * kappa * kappa);
+    let P_w4 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_39
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_39;
+    let G_w4 = -4.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_39
+        + 0.25 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_39;
+    let inv_40 = 1.0
+        / (l_inv_610 * l_inv_610 * pi * pi + 0.04 * EI * GJ_inv_612 * kappa * kappa);
+    let P_w5 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_40
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_40;
+    let G_w5 = -5.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_40
+        + 0.2 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_40;
+    let inv_41 = 1.0
+        / (l_inv_610 * l_inv_610 * pi * pi
+            + 0.027777777777777776 * EI * GJ_inv_612 * kappa * kappa);
+    let P_w6 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_41
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_41;
+    let G_w6 = -6.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_41
+        + 0.16666666666666666 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_41;
+    let T = inputs.tension;
+    let int_42 = 0.5 * l_inv_610 * b1 * b1 - 0.5 * l_inv_610 * b1 * b1 * sinc_4;
+    let EA = inputs.ea;
+    let int_43 = -l * cos + l * sinc_3;
+    let int_44 = 0.5 * l_inv_610 * b1 * b2 * sinc_9
+        - 0.5 * l_inv_610 * b1 * b2 * sinc_11;
+    let int_45 = -l * cos_8 + l * sinc_12;
+    let int_46 = 0.5 * l_inv_610 * b1 * b3 * sinc_18
+        - 0.5 * l_inv_610 * b1 * b3 * sinc_20;
+    let int_47 = -l * cos_16 + l * sinc_21;
+    let int_48 = 0.5 * l_inv_610 * b2 * b2 - 0.5 * l_inv_610 * b2 * b2 * sinc_23;
+    let int_49 = 0.5 * l_inv_610 * b2 * b3 * sinc_26
+        - 0.5 * l_inv_610 * b2 * b3 * sinc_28;
+    let int_50 = 0.5 * l_inv_610 * b3 * b3 - 0.5 * l_inv_610 * b3 * b3 * sinc_30;
+    let int_51 = 2.0 * l_inv_610 * pi * pi;
+    let int_52 = 8.0 * l_inv_610 * pi * pi;
+    let int_53 = 18.0 * l_inv_610 * pi * pi;
+    let int_54 = 0.5 * l_inv_610 * pi * pi;
+    let int_55 = 4.5 * l_inv_610 * pi * pi;
+    let int_56 = 12.5 * l_inv_610 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let sinc_57 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_58 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_59 = -2.0 * l * pi_inv_611 * cos + 0.5 * l * sinc_57 + 0.5 * l * sinc_58;
+    let sinc_60 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_61 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_62 = -0.6666666666666666 * l * pi_inv_611 * cos - 0.5 * l * sinc_60
+        - 0.5 * l * sinc_61;
+    let sinc_63 = crate::support::sinc_from(0.5 * b1 - 2.5 * pi, -cos);
+    let sinc_64 = crate::support::sinc_from(0.5 * b1 + 2.5 * pi, cos);
+    let int_65 = -0.4 * l * pi_inv_611 * cos + 0.5 * l * sinc_63 + 0.5 * l * sinc_64;
+    let sinc_66 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
+    let sinc_67 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
+    let int_68 = -2.0 * l * pi_inv_611 * cos_8 + 0.5 * l * sinc_66 + 0.5 * l * sinc_67;
+    let sinc_69 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_8);
+    let sinc_70 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_8);
+    let int_71 = -0.6666666666666666 * l * pi_inv_611 * cos_8 - 0.5 * l * sinc_69
+        - 0.5 * l * sinc_70;
+    let sinc_72 = crate::support::sinc_from(2.5 * pi - 0.5 * b2, cos_8);
+    let sinc_73 = crate::support::sinc_from(2.5 * pi + 0.5 * b2, cos_8);
+    let int_74 = -0.4 * l * pi_inv_611 * cos_8 + 0.5 * l * sinc_72 + 0.5 * l * sinc_73;
+    let sinc_75 = crate::support::sinc_from(0.5 * pi - 0.5 * b3, cos_16);
+    let sinc_76 = crate::support::sinc_from(0.5 * pi + 0.5 * b3, cos_16);
+    let int_77 = -2.0 * l * pi_inv_611 * cos_16 + 0.5 * l * sinc_75 + 0.5 * l * sinc_76;
+    let sinc_78 = crate::support::sinc_from(1.5 * pi - 0.5 * b3, -cos_16);
+    let sinc_79 = crate::support::sinc_from(1.5 * pi + 0.5 * b3, -cos_16);
+    let int_80 = -0.6666666666666666 * l * pi_inv_611 * cos_16 - 0.5 * l * sinc_78
+        - 0.5 * l * sinc_79;
+    let sinc_81 = crate::support::sinc_from(2.5 * pi - 0.5 * b3, cos_16);
+    let sinc_82 = crate::support::sinc_from(2.5 * pi + 0.5 * b3, cos_16);
+    let int_83 = -0.4 * l * pi_inv_611 * cos_16 + 0.5 * l * sinc_81 + 0.5 * l * sinc_82;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_84 = crate::support::ep_real_from(
+        0,
+        -l * kappa * sqrt_33,
+        exp_35.exp,
+        exp_35.exp_m1,
+    );
+    let ep_85 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        b1,
+        exp_35.exp,
+        exp_35.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let int_86 = -2.0 * l * pi_inv_611 * cos * P_w1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * ep_85.im
+        + 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_84
+        - 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_85.re
+        + 0.5 * l * P_w1 * sinc_57 + 0.5 * l * P_w1 * sinc_58;
+    let int_87 = -0.6666666666666666 * l * pi_inv_611 * cos * P_w3
+        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * ep_85.im
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_84
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_85.re
+        - 0.5 * l * P_w3 * sinc_60 - 0.5 * l * P_w3 * sinc_61;
+    let int_88 = -0.4 * l * pi_inv_611 * cos * P_w5
+        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * ep_85.im
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_84
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_85.re
+        + 0.5 * l * P_w5 * sinc_63 + 0.5 * l * P_w5 * sinc_64;
+    let ep_89 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        b2,
+        exp_35.exp,
+        exp_35.exp_m1,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let int_90 = -2.0 * l * pi_inv_611 * cos_8 * P_w1
+        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.im
+        + 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_84
+        - 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.re
+        + 0.5 * l * P_w1 * sinc_66 + 0.5 * l * P_w1 * sinc_67;
+    let int_91 = -0.6666666666666666 * l * pi_inv_611 * cos_8 * P_w3
+        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.im
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.re
+        - 0.5 * l * P_w3 * sinc_69 - 0.5 * l * P_w3 * sinc_70;
+    let int_92 = -0.4 * l * pi_inv_611 * cos_8 * P_w5
+        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.im
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.re
+        + 0.5 * l * P_w5 * sinc_72 + 0.5 * l * P_w5 * sinc_73;
+    let ep_93 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        b3,
+        exp_35.exp,
+        exp_35.exp_m1,
+        2.0 * cos_14 * sin_15,
+        cos_16,
+    );
+    let int_94 = -2.0 * l * pi_inv_611 * cos_16 * P_w1
+        - 4.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.im
+        + 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_84
+        - 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.re
+        + 0.5 * l * P_w1 * sinc_75 + 0.5 * l * P_w1 * sinc_76;
+    let int_95 = -0.6666666666666666 * l * pi_inv_611 * cos_16 * P_w3
+        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.im
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.re
+        - 0.5 * l * P_w3 * sinc_78 - 0.5 * l * P_w3 * sinc_79;
+    let int_96 = -0.4 * l * pi_inv_611 * cos_16 * P_w5
+        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.im
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.re
+        + 0.5 * l * P_w5 * sinc_81 + 0.5 * l * P_w5 * sinc_82;
+    let ep_97 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        2.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_98 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_37 * ep_97.im;
+    let int_99 = 2.0 * l * inv_37 * G_w4 * ep_97.im;
+    let int_100 = 2.0 * l * inv_37 * G_w6 * ep_97.im;
+    let ep_101 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        4.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_102 = 2.0 * l * G_w2 * inv_37 * ep_101.im;
+    let int_103 = 2.0 * l * inv_37 * G_w4 * ep_101.im + 0.5 * l * P_w4;
+    let int_104 = 2.0 * l * inv_37 * G_w6 * ep_101.im;
+    let ep_105 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        6.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_106 = 2.0 * l * G_w2 * inv_37 * ep_105.im;
+    let int_107 = 2.0 * l * inv_37 * G_w4 * ep_105.im;
+    let int_108 = 2.0 * l * inv_37 * G_w6 * ep_105.im + 0.5 * l * P_w6;
+    let c3th = inputs.aero.c3th;
+    let ep_109 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_110 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * ep_109.im;
+    let int_111 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * ep_109.im;
+    let int_112 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * ep_109.im;
+    let ep_113 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        3.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_114 = -2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * ep_113.im;
+    let int_115 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * ep_113.im + 0.5 * l * P_w3;
+    let int_116 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * ep_113.im;
+    let ep_117 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_33,
+        5.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_118 = -2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * ep_117.im;
+    let int_119 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * ep_117.im;
+    let int_120 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * ep_117.im + 0.5 * l * P_w5;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_5;
+    let k_0_0 = l_inv_610 * kappa * kappa * EA * int_43 * int_43 + T * int_42;
+    let sqrt_121 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_121_inv_615 = 1.0 / sqrt_121;
+    let m_1_1 = m * int_24;
+    let k_1_1 = l_inv_610 * kappa * kappa * EA * int_45 * int_45 + T * int_48;
+    let sqrt_122 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_122_inv_616 = 1.0 / sqrt_122;
+    let m_2_2 = m * int_31;
+    let k_2_2 = l_inv_610 * kappa * kappa * EA * int_47 * int_47 + T * int_50;
+    let sqrt_123 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_123_inv_617 = 1.0 / sqrt_123;
+    let m_3_3 = m * int_32;
+    let k_3_3 = T * int_51;
+    let sqrt_124 = (m_3_3 * k_3_3).sqrt();
+    let sqrt_124_inv_618 = 1.0 / sqrt_124;
+    let k_4_4 = T * int_52;
+    let sqrt_125 = (m_3_3 * k_4_4).sqrt();
+    let sqrt_125_inv_619 = 1.0 / sqrt_125;
+    let k_5_5 = T * int_53;
+    let sqrt_126 = (m_3_3 * k_5_5).sqrt();
+    let sqrt_126_inv_620 = 1.0 / sqrt_126;
+    let k_6_6 = T * int_54;
+    let sqrt_127 = (m_3_3 * k_6_6).sqrt();
+    let sqrt_127_inv_621 = 1.0 / sqrt_127;
+    let k_8_8 = T * int_55;
+    let sqrt_128 = (m_3_3 * k_8_8).sqrt();
+    let sqrt_128_inv_622 = 1.0 / sqrt_128;
+    let k_10_10 = T * int_56;
+    let sqrt_129 = (m_3_3 * k_10_10).sqrt();
+    let sqrt_129_inv_623 = 1.0 / sqrt_129;
+    let m_0_1 = m * int_13;
+    let m_0_2 = m * int_22;
+    let m_1_2 = m * int_29;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_121;
+    let c_0_1 = -int_13 * c2v;
+    let c_0_2 = -int_22 * c2v;
+    let c_0_6 = -c2w * int_59;
+    let c_0_8 = -c2w * int_62;
+    let c_0_10 = -c2w * int_65;
+    let c_1_1 = -int_24 * c2v + 2.0 * xi * sqrt_122;
+    let c_1_2 = -int_29 * c2v;
+    let c_1_6 = -c2w * int_68;
+    let c_1_8 = -c2w * int_71;
+    let c_1_10 = -c2w * int_74;
+    let c_2_2 = -int_31 * c2v + 2.0 * xi * sqrt_123;
+    let c_2_6 = -c2w * int_77;
+    let c_2_8 = -c2w * int_80;
+    let c_2_10 = -c2w * int_83;
+    let c_3_3 = -int_32 * c2v + 2.0 * xi * sqrt_124;
+    let c_3_7 = -int_32 * c2w;
+    let c_4_4 = -int_32 * c2v + 2.0 * xi * sqrt_125;
+    let c_5_5 = -int_32 * c2v + 2.0 * xi * sqrt_126;
+    let c_6_0 = -int_59 * c3v;
+    let c_6_1 = -int_68 * c3v;
+    let c_6_2 = -int_77 * c3v;
+    let c_6_6 = -int_32 * c3w + 2.0 * xi * sqrt_127;
+    let c_7_3 = -int_32 * c3v;
+    let c_7_7 = -int_32 * c3w + 2.0 * xi * sqrt_124;
+    let c_8_0 = -int_62 * c3v;
+    let c_8_1 = -int_71 * c3v;
+    let c_8_2 = -int_80 * c3v;
+    let c_8_8 = -int_32 * c3w + 2.0 * xi * sqrt_128;
+    let c_9_9 = -int_32 * c3w + 2.0 * xi * sqrt_125;
+    let c_10_0 = -int_65 * c3v;
+    let c_10_1 = -int_74 * c3v;
+    let c_10_2 = -int_83 * c3v;
+    let c_10_10 = -int_32 * c3w + 2.0 * xi * sqrt_129;
+    let c_11_11 = -int_32 * c3w + 2.0 * xi * sqrt_126;
+    let k_0_1 = l_inv_610 * kappa * kappa * EA * int_43 * int_45 + T * int_44;
+    let k_0_2 = l_inv_610 * kappa * kappa * EA * int_43 * int_47 + T * int_46;
+    let k_1_2 = l_inv_610 * kappa * kappa * EA * int_45 * int_47 + T * int_49;
+    let h_0_6 = -c2th * int_86;
+    let h_0_8 = -c2th * int_87;
+    let h_0_10 = -c2th * int_88;
+    let h_1_6 = -c2th * int_90;
+    let h_1_8 = -c2th * int_91;
+    let h_1_10 = -c2th * int_92;
+    let h_2_6 = -c2th * int_94;
+    let h_2_8 = -c2th * int_95;
+    let h_2_10 = -c2th * int_96;
+    let h_3_7 = -c2th * int_98;
+    let h_3_9 = -c2th * int_99;
+    let h_3_11 = -c2th * int_100;
+    let h_4_7 = -c2th * int_102;
+    let h_4_9 = -c2th * int_103;
+    let h_4_11 = -c2th * int_104;
+    let h_5_7 = -c2th * int_106;
+    let h_5_9 = -c2th * int_107;
+    let h_5_11 = -c2th * int_108;
+    let h_6_6 = -c3th * int_110;
+    let h_6_8 = -c3th * int_111;
+    let h_6_10 = -c3th * int_112;
+    let h_7_7 = -int_98 * c3th;
+    let h_7_9 = -int_99 * c3th;
+    let h_7_11 = -int_100 * c3th;
+    let h_8_6 = -c3th * int_114;
+    let h_8_8 = -c3th * int_115;
+    let h_8_10 = -c3th * int_116;
+    let h_9_7 = -int_102 * c3th;
+    let h_9_9 = -int_103 * c3th;
+    let h_9_11 = -int_104 * c3th;
+    let h_10_6 = -c3th * int_118;
+    let h_10_8 = -c3th * int_119;
+    let h_10_10 = -c3th * int_120;
+    let h_11_7 = -int_106 * c3th;
+    let h_11_9 = -int_107 * c3th;
+    let h_11_11 = -int_108 * c3th;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let d_b1 = tangent.sym_roots[0];
+    let ep_130 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
+    let ep_131 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
+    let int_132 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
+        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_130.im
+        - 0.5 * l * d_b1 * ep_131.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
+        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
+    let dm_0_0 = m * int_132 + int_5 * d_m;
+    let d_b2 = tangent.sym_roots[1];
+    let ep_133 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
+    let cos_134 = cos_1 * cos_6 + sin_2 * sin_7;
+    let sin_135 = -cos_1 * sin_7 + sin_2 * cos_6;
+    let ep_136 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_135,
+        cos_134,
+    );
+    let d = -0.5 * d_b1 * ep_136.im + 0.5 * d_b2 * ep_136.im;
+    let cos_137 = cos_1 * cos_6 - sin_2 * sin_7;
+    let sin_138 = cos_1 * sin_7 + sin_2 * cos_6;
+    let ep_139 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_138,
+        cos_137,
+    );
+    let d_140 = -0.5 * d_b1 * ep_139.im - 0.5 * d_b2 * ep_139.im;
+    let int_141 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
+        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_133.im
+        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_130.im
+        + 0.5 * l * d + 0.5 * l * d_140 + cos * cos_8 * d_l - cos * sinc_12 * d_l
+        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
+    let dm_0_1 = m * int_141 + int_13 * d_m;
+    let d_b3 = tangent.sym_roots[2];
+    let ep_142 = crate::support::ep_from(1, 0.0, 0.5 * b3, 1.0, 0.0, sin_15, cos_14);
+    let cos_143 = cos_1 * cos_14 + sin_2 * sin_15;
+    let sin_144 = -cos_1 * sin_15 + sin_2 * cos_14;
+    let ep_145 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_144,
+        cos_143,
+    );
+    let d_146 = -0.5 * d_b1 * ep_145.im + 0.5 * d_b3 * ep_145.im;
+    let cos_147 = cos_1 * cos_14 - sin_2 * sin_15;
+    let sin_148 = cos_1 * sin_15 + sin_2 * cos_14;
+    let ep_149 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_148,
+        cos_147,
+    );
+    let d_150 = -0.5 * d_b1 * ep_149.im - 0.5 * d_b3 * ep_149.im;
+    let int_151 = -l * cos_1 * sin_2 * cos_16 * d_b1 + l * cos_1 * sin_2 * sinc_21 * d_b1
+        - l * cos * cos_14 * sin_15 * d_b3 + 0.5 * l * cos * d_b3 * ep_142.im
+        + l * sinc_3 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_16 * d_b1 * ep_130.im
+        + 0.5 * l * d_146 + 0.5 * l * d_150 + cos * cos_16 * d_l - cos * sinc_21 * d_l
+        - sinc_3 * cos_16 * d_l + 0.5 * sinc_18 * d_l + 0.5 * sinc_20 * d_l;
+    let dm_0_2 = m * int_151 + int_22 * d_m;
+    let ep_152 = crate::support::ep_from(
+        1,
+        0.0,
+        b2,
+        1.0,
+        0.0,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let int_153 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_133.im
+        - 0.5 * l * d_b2 * ep_152.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
+        + 0.5 * sinc_23 * d_l + 0.5 * d_l;
+    let dm_1_1 = m * int_153 + int_24 * d_m;
+    let cos_154 = cos_6 * cos_14 + sin_7 * sin_15;
+    let sin_155 = -cos_6 * sin_15 + sin_7 * cos_14;
+    let ep_156 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b2 - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_155,
+        cos_154,
+    );
+    let d_157 = -0.5 * d_b2 * ep_156.im + 0.5 * d_b3 * ep_156.im;
+    let cos_158 = cos_6 * cos_14 - sin_7 * sin_15;
+    let sin_159 = cos_6 * sin_15 + sin_7 * cos_14;
+    let ep_160 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b2 + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_159,
+        cos_158,
+    );
+    let d_161 = -0.5 * d_b2 * ep_160.im - 0.5 * d_b3 * ep_160.im;
+    let int_162 = -l * cos_6 * sin_7 * cos_16 * d_b2 + l * cos_6 * sin_7 * sinc_21 * d_b2
+        - l * cos_8 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_8 * d_b3 * ep_142.im
+        + l * sinc_12 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_16 * d_b2 * ep_133.im
+        + 0.5 * l * d_157 + 0.5 * l * d_161 + cos_8 * cos_16 * d_l
+        - cos_8 * sinc_21 * d_l - sinc_12 * cos_16 * d_l + 0.5 * sinc_26 * d_l
+        + 0.5 * sinc_28 * d_l;
+    let dm_1_2 = m * int_162 + int_29 * d_m;
+    let ep_163 = crate::support::ep_from(
+        1,
+        0.0,
+        b3,
+        1.0,
+        0.0,
+        2.0 * cos_14 * sin_15,
+        cos_16,
+    );
+    let int_164 = -2.0 * l * cos_14 * sin_15 * cos_16 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * sinc_21 * d_b3 + l * cos_16 * d_b3 * ep_142.im
+        - 0.5 * l * d_b3 * ep_163.im - 2.0 * cos_16 * sinc_21 * d_l
+        + cos_16 * cos_16 * d_l + 0.5 * sinc_30 * d_l + 0.5 * d_l;
+    let dm_2_2 = m * int_164 + int_31 * d_m;
+    let dm_3_3 = 0.5 * m * d_l + int_32 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_kappa = tangent.kappa;
+    let d_EA = tangent.ea;
+    let int_165 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_130.im - cos * d_l
+        + sinc_3 * d_l;
+    let d_T = tangent.tension;
+    let int_166 = 0.5 * l_inv_610 * l_inv_610 * b1 * b1 * sinc_4 * d_l
+        - 0.5 * l_inv_610 * l_inv_610 * b1 * b1 * d_l - l_inv_610 * b1 * sinc_4 * d_b1
+        + l_inv_610 * b1 * d_b1 + 0.5 * l_inv_610 * b1 * b1 * d_b1 * ep_131.im;
+    let dk_0_0 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_43 * int_43 * d_l
+        + 2.0 * l_inv_610 * kappa * EA * int_43 * int_43 * d_kappa
+        + 2.0 * l_inv_610 * kappa * kappa * EA * int_43 * int_165
+        + l_inv_610 * kappa * kappa * int_43 * int_43 * d_EA + T * int_166
+        + int_42 * d_T;
+    let d_167 = 0.5 * m_0_0 * sqrt_121_inv_615 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_121_inv_615 * dm_0_0;
+    let dc_0_0 = -int_5 * d_c2v - c2v * int_132 + 2.0 * xi * d_167
+        + 2.0 * sqrt_121 * d_xi;
+    let dc_0_1 = -int_13 * d_c2v - c2v * int_141;
+    let dc_0_2 = -int_22 * d_c2v - c2v * int_151;
+    let d_c2w = tangent.aero.c2w;
+    let cos_168 = (0.25 * pi).cos();
+    let sin_169 = (0.25 * pi).sin();
+    let cos_170 = cos_1 * cos_168 + sin_2 * sin_169;
+    let sin_171 = -cos_1 * sin_169 + sin_2 * cos_168;
+    let ep_172 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * pi,
+        1.0,
+        0.0,
+        sin_171,
+        cos_170,
+    );
+    let cos_173 = cos_1 * cos_168 - sin_2 * sin_169;
+    let sin_174 = cos_1 * sin_169 + sin_2 * cos_168;
+    let ep_175 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * pi,
+        1.0,
+        0.0,
+        sin_174,
+        cos_173,
+    );
+    let int_176 = 2.0 * l * pi_inv_611 * cos_1 * sin_2 * d_b1
+        - 0.25 * l * d_b1 * ep_172.im - 0.25 * l * d_b1 * ep_175.im
+        - 2.0 * pi_inv_611 * cos * d_l + 0.5 * sinc_57 * d_l + 0.5 * sinc_58 * d_l;
+    let dc_0_6 = -c2w * int_176 - int_59 * d_c2w;
+    let cos_177 = 1.0 - 2.0 * sin_169 * sin_169;
+    let cos_178 = -2.0 * cos_168 * sin_169 * sin_169 + cos_168 * cos_177;
+    let sin_179 = 2.0 * cos_168 * cos_168 * sin_169 + sin_169 * cos_177;
+    let cos_180 = cos_1 * cos_178 + sin_2 * sin_179;
+    let sin_181 = -cos_1 * sin_179 + sin_2 * cos_178;
+    let ep_182 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 1.5 * pi,
+        1.0,
+        0.0,
+        sin_181,
+        cos_180,
+    );
+    let cos_183 = cos_1 * cos_178 - sin_2 * sin_179;
+    let sin_184 = cos_1 * sin_179 + sin_2 * cos_178;
+    let ep_185 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 1.5 * pi,
+        1.0,
+        0.0,
+        sin_184,
+        cos_183,
+    );
+    let int_186 = 0.6666666666666666 * l * pi_inv_611 * cos_1 * sin_2 * d_b1
+        + 0.25 * l * d_b1 * ep_182.im + 0.25 * l * d_b1 * ep_185.im
+        - 0.6666666666666666 * pi_inv_611 * cos * d_l - 0.5 * sinc_60 * d_l
+        - 0.5 * sinc_61 * d_l;
+    let dc_0_8 = -c2w * int_186 - int_62 * d_c2w;
+    let cos_187 = 1.0 - 8.0 * cos_168 * cos_168 * sin_169 * sin_169;
+    let cos_188 = -4.0 * cos_168 * sin_169 * sin_169 * cos_177 + cos_168 * cos_187;
+    let sin_189 = 4.0 * cos_168 * cos_168 * sin_169 * cos_177 + sin_169 * cos_187;
+    let cos_190 = cos_1 * cos_188 + sin_2 * sin_189;
+    let sin_191 = -cos_1 * sin_189 + sin_2 * cos_188;
+    let ep_192 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 2.5 * pi,
+        1.0,
+        0.0,
+        sin_191,
+        cos_190,
+    );
+    let cos_193 = cos_1 * cos_188 - sin_2 * sin_189;
+    let sin_194 = cos_1 * sin_189 + sin_2 * cos_188;
+    let ep_195 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 2.5 * pi,
+        1.0,
+        0.0,
+        sin_194,
+        cos_193,
+    );
+    let int_196 = 0.4 * l * pi_inv_611 * cos_1 * sin_2 * d_b1
+        - 0.25 * l * d_b1 * ep_192.im - 0.25 * l * d_b1 * ep_195.im
+        - 0.4 * pi_inv_611 * cos * d_l + 0.5 * sinc_63 * d_l + 0.5 * sinc_64 * d_l;
+    let dc_0_10 = -c2w * int_196 - int_65 * d_c2w;
+    let int_197 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_133.im - cos_8 * d_l
+        + sinc_12 * d_l;
+    let int_198 = 0.5 * l_inv_610 * l_inv_610 * b2 * b2 * sinc_23 * d_l
+        - 0.5 * l_inv_610 * l_inv_610 * b2 * b2 * d_l - l_inv_610 * b2 * sinc_23 * d_b2
+        + l_inv_610 * b2 * d_b2 + 0.5 * l_inv_610 * b2 * b2 * d_b2 * ep_152.im;
+    let dk_1_1 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_45 * int_45 * d_l
+        + 2.0 * l_inv_610 * kappa * EA * int_45 * int_45 * d_kappa
+        + 2.0 * l_inv_610 * kappa * kappa * EA * int_45 * int_197
+        + l_inv_610 * kappa * kappa * int_45 * int_45 * d_EA + T * int_198
+        + int_48 * d_T;
+    let d_199 = 0.5 * m_1_1 * sqrt_122_inv_616 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_122_inv_616 * dm_1_1;
+    let dc_1_1 = -int_24 * d_c2v - c2v * int_153 + 2.0 * xi * d_199
+        + 2.0 * sqrt_122 * d_xi;
+    let dc_1_2 = -int_29 * d_c2v - c2v * int_162;
+    let cos_200 = cos_6 * cos_168 + sin_7 * sin_169;
+    let sin_201 = cos_6 * sin_169 - sin_7 * cos_168;
+    let ep_202 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_201,
+        cos_200,
+    );
+    let cos_203 = cos_6 * cos_168 - sin_7 * sin_169;
+    let sin_204 = cos_6 * sin_169 + sin_7 * cos_168;
+    let ep_205 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_204,
+        cos_203,
+    );
+    let int_206 = 2.0 * l * pi_inv_611 * cos_6 * sin_7 * d_b2
+        + 0.25 * l * d_b2 * ep_202.im - 0.25 * l * d_b2 * ep_205.im
+        - 2.0 * pi_inv_611 * cos_8 * d_l + 0.5 * sinc_66 * d_l + 0.5 * sinc_67 * d_l;
+    let dc_1_6 = -c2w * int_206 - int_68 * d_c2w;
+    let cos_207 = cos_6 * cos_178 + sin_7 * sin_179;
+    let sin_208 = cos_6 * sin_179 - sin_7 * cos_178;
+    let ep_209 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_208,
+        cos_207,
+    );
+    let cos_210 = cos_6 * cos_178 - sin_7 * sin_179;
+    let sin_211 = cos_6 * sin_179 + sin_7 * cos_178;
+    let ep_212 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_211,
+        cos_210,
+    );
+    let int_213 = 0.6666666666666666 * l * pi_inv_611 * cos_6 * sin_7 * d_b2
+        - 0.25 * l * d_b2 * ep_209.im + 0.25 * l * d_b2 * ep_212.im
+        - 0.6666666666666666 * pi_inv_611 * cos_8 * d_l - 0.5 * sinc_69 * d_l
+        - 0.5 * sinc_70 * d_l;
+    let dc_1_8 = -c2w * int_213 - int_71 * d_c2w;
+    let cos_214 = cos_6 * cos_188 + sin_7 * sin_189;
+    let sin_215 = cos_6 * sin_189 - sin_7 * cos_188;
+    let ep_216 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_215,
+        cos_214,
+    );
+    let cos_217 = cos_6 * cos_188 - sin_7 * sin_189;
+    let sin_218 = cos_6 * sin_189 + sin_7 * cos_188;
+    let ep_219 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_218,
+        cos_217,
+    );
+    let int_220 = 0.4 * l * pi_inv_611 * cos_6 * sin_7 * d_b2
+        + 0.25 * l * d_b2 * ep_216.im - 0.25 * l * d_b2 * ep_219.im
+        - 0.4 * pi_inv_611 * cos_8 * d_l + 0.5 * sinc_72 * d_l + 0.5 * sinc_73 * d_l;
+    let dc_1_10 = -c2w * int_220 - int_74 * d_c2w;
+    let int_221 = l * cos_14 * sin_15 * d_b3 - 0.5 * l * d_b3 * ep_142.im - cos_16 * d_l
+        + sinc_21 * d_l;
+    let int_222 = 0.5 * l_inv_610 * l_inv_610 * b3 * b3 * sinc_30 * d_l
+        - 0.5 * l_inv_610 * l_inv_610 * b3 * b3 * d_l - l_inv_610 * b3 * sinc_30 * d_b3
+        + l_inv_610 * b3 * d_b3 + 0.5 * l_inv_610 * b3 * b3 * d_b3 * ep_163.im;
+    let dk_2_2 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_47 * int_47 * d_l
+        + 2.0 * l_inv_610 * kappa * EA * int_47 * int_47 * d_kappa
+        + 2.0 * l_inv_610 * kappa * kappa * EA * int_47 * int_221
+        + l_inv_610 * kappa * kappa * int_47 * int_47 * d_EA + T * int_222
+        + int_50 * d_T;
+    let d_223 = 0.5 * m_2_2 * sqrt_123_inv_617 * dk_2_2
+        + 0.5 * k_2_2 * sqrt_123_inv_617 * dm_2_2;
+    let dc_2_2 = -int_31 * d_c2v - c2v * int_164 + 2.0 * xi * d_223
+        + 2.0 * sqrt_123 * d_xi;
+    let cos_224 = cos_14 * cos_168 + sin_15 * sin_169;
+    let sin_225 = cos_14 * sin_169 - sin_15 * cos_168;
+    let ep_226 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_225,
+        cos_224,
+    );
+    let cos_227 = cos_14 * cos_168 - sin_15 * sin_169;
+    let sin_228 = cos_14 * sin_169 + sin_15 * cos_168;
+    let ep_229 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_228,
+        cos_227,
+    );
+    let int_230 = 2.0 * l * pi_inv_611 * cos_14 * sin_15 * d_b3
+        + 0.25 * l * d_b3 * ep_226.im - 0.25 * l * d_b3 * ep_229.im
+        - 2.0 * pi_inv_611 * cos_16 * d_l + 0.5 * sinc_75 * d_l + 0.5 * sinc_76 * d_l;
+    let dc_2_6 = -c2w * int_230 - int_77 * d_c2w;
+    let cos_231 = cos_14 * cos_178 + sin_15 * sin_179;
+    let sin_232 = cos_14 * sin_179 - sin_15 * cos_178;
+    let ep_233 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_232,
+        cos_231,
+    );
+    let cos_234 = cos_14 * cos_178 - sin_15 * sin_179;
+    let sin_235 = cos_14 * sin_179 + sin_15 * cos_178;
+    let ep_236 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_235,
+        cos_234,
+    );
+    let int_237 = 0.6666666666666666 * l * pi_inv_611 * cos_14 * sin_15 * d_b3
+        - 0.25 * l * d_b3 * ep_233.im + 0.25 * l * d_b3 * ep_236.im
+        - 0.6666666666666666 * pi_inv_611 * cos_16 * d_l - 0.5 * sinc_78 * d_l
+        - 0.5 * sinc_79 * d_l;
+    let dc_2_8 = -c2w * int_237 - int_80 * d_c2w;
+    let cos_238 = cos_14 * cos_188 + sin_15 * sin_189;
+    let sin_239 = cos_14 * sin_189 - sin_15 * cos_188;
+    let ep_240 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_239,
+        cos_238,
+    );
+    let cos_241 = cos_14 * cos_188 - sin_15 * sin_189;
+    let sin_242 = cos_14 * sin_189 + sin_15 * cos_188;
+    let ep_243 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_242,
+        cos_241,
+    );
+    let int_244 = 0.4 * l * pi_inv_611 * cos_14 * sin_15 * d_b3
+        + 0.25 * l * d_b3 * ep_240.im - 0.25 * l * d_b3 * ep_243.im
+        - 0.4 * pi_inv_611 * cos_16 * d_l + 0.5 * sinc_81 * d_l + 0.5 * sinc_82 * d_l;
+    let dc_2_10 = -c2w * int_244 - int_83 * d_c2w;
+    let dk_3_3 = -2.0 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_51 * d_T;
+    let d_245 = 0.5 * m_3_3 * sqrt_124_inv_618 * dk_3_3
+        + 0.5 * k_3_3 * sqrt_124_inv_618 * dm_3_3;
+    let dc_3_3 = -int_32 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_245
+        + 2.0 * sqrt_124 * d_xi;
+    let dc_3_7 = -int_32 * d_c2w - 0.5 * c2w * d_l;
+    let dk_4_4 = -8.0 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_52 * d_T;
+    let d_246 = 0.5 * m_3_3 * sqrt_125_inv_619 * dk_4_4
+        + 0.5 * k_4_4 * sqrt_125_inv_619 * dm_3_3;
+    let dc_4_4 = -int_32 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_246
+        + 2.0 * sqrt_125 * d_xi;
+    let dk_5_5 = -18.0 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_53 * d_T;
+    let d_247 = 0.5 * m_3_3 * sqrt_126_inv_620 * dk_5_5
+        + 0.5 * k_5_5 * sqrt_126_inv_620 * dm_3_3;
+    let dc_5_5 = -int_32 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_247
+        + 2.0 * sqrt_126 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_6_0 = -int_59 * d_c3v - c3v * int_176;
+    let dc_6_1 = -int_68 * d_c3v - c3v * int_206;
+    let dc_6_2 = -int_77 * d_c3v - c3v * int_230;
+    let d_c3w = tangent.aero.c3w;
+    let dk_6_6 = -0.5 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_54 * d_T;
+    let d_248 = 0.5 * m_3_3 * sqrt_127_inv_621 * dk_6_6
+        + 0.5 * k_6_6 * sqrt_127_inv_621 * dm_3_3;
+    let dc_6_6 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_248
+        + 2.0 * sqrt_127 * d_xi;
+    let dc_7_3 = -int_32 * d_c3v - 0.5 * c3v * d_l;
+    let dc_7_7 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_245
+        + 2.0 * sqrt_124 * d_xi;
+    let dc_8_0 = -int_62 * d_c3v - c3v * int_186;
+    let dc_8_1 = -int_71 * d_c3v - c3v * int_213;
+    let dc_8_2 = -int_80 * d_c3v - c3v * int_237;
+    let dk_8_8 = -4.5 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_55 * d_T;
+    let d_249 = 0.5 * m_3_3 * sqrt_128_inv_622 * dk_8_8
+        + 0.5 * k_8_8 * sqrt_128_inv_622 * dm_3_3;
+    let dc_8_8 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_249
+        + 2.0 * sqrt_128 * d_xi;
+    let dc_9_9 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_246
+        + 2.0 * sqrt_125 * d_xi;
+    let dc_10_0 = -int_65 * d_c3v - c3v * int_196;
+    let dc_10_1 = -int_74 * d_c3v - c3v * int_220;
+    let dc_10_2 = -int_83 * d_c3v - c3v * int_244;
+    let dk_10_10 = -12.5 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_56 * d_T;
+    let d_250 = 0.5 * m_3_3 * sqrt_129_inv_623 * dk_10_10
+        + 0.5 * k_10_10 * sqrt_129_inv_623 * dm_3_3;
+    let dc_10_10 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_250
+        + 2.0 * sqrt_129 * d_xi;
+    let dc_11_11 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_247
+        + 2.0 * sqrt_126 * d_xi;
+    let int_251 = -0.5 * l_inv_610 * l_inv_610 * b1 * b2 * sinc_9 * d_l
+        + 0.5 * l_inv_610 * l_inv_610 * b1 * b2 * sinc_11 * d_l
+        + 0.5 * l_inv_610 * b1 * b2 * d - 0.5 * l_inv_610 * b1 * b2 * d_140
+        + 0.5 * l_inv_610 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_610 * b1 * sinc_11 * d_b2
+        + 0.5 * l_inv_610 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_610 * b2 * sinc_11 * d_b1;
+    let dk_0_1 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_43 * int_45 * d_l
+        + 2.0 * l_inv_610 * kappa * EA * int_43 * int_45 * d_kappa
+        + l_inv_610 * kappa * kappa * EA * int_43 * int_197
+        + l_inv_610 * kappa * kappa * EA * int_45 * int_165
+        + l_inv_610 * kappa * kappa * int_43 * int_45 * d_EA + T * int_251
+        + int_44 * d_T;
+    let int_252 = -0.5 * l_inv_610 * l_inv_610 * b1 * b3 * sinc_18 * d_l
+        + 0.5 * l_inv_610 * l_inv_610 * b1 * b3 * sinc_20 * d_l
+        + 0.5 * l_inv_610 * b1 * b3 * d_146 - 0.5 * l_inv_610 * b1 * b3 * d_150
+        + 0.5 * l_inv_610 * b1 * sinc_18 * d_b3 - 0.5 * l_inv_610 * b1 * sinc_20 * d_b3
+        + 0.5 * l_inv_610 * b3 * sinc_18 * d_b1 - 0.5 * l_inv_610 * b3 * sinc_20 * d_b1;
+    let dk_0_2 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_43 * int_47 * d_l
+        + 2.0 * l_inv_610 * kappa * EA * int_43 * int_47 * d_kappa
+        + l_inv_610 * kappa * kappa * EA * int_43 * int_221
+        + l_inv_610 * kappa * kappa * EA * int_47 * int_165
+        + l_inv_610 * kappa * kappa * int_43 * int_47 * d_EA + T * int_252
+        + int_46 * d_T;
+    let int_253 = -0.5 * l_inv_610 * l_inv_610 * b2 * b3 * sinc_26 * d_l
+        + 0.5 * l_inv_610 * l_inv_610 * b2 * b3 * sinc_28 * d_l
+        + 0.5 * l_inv_610 * b2 * b3 * d_157 - 0.5 * l_inv_610 * b2 * b3 * d_161
+        + 0.5 * l_inv_610 * b2 * sinc_26 * d_b3 - 0.5 * l_inv_610 * b2 * sinc_28 * d_b3
+        + 0.5 * l_inv_610 * b3 * sinc_26 * d_b2 - 0.5 * l_inv_610 * b3 * sinc_28 * d_b2;
+    let dk_1_2 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_45 * int_47 * d_l
+        + 2.0 * l_inv_610 * kappa * EA * int_45 * int_47 * d_kappa
+        + l_inv_610 * kappa * kappa * EA * int_45 * int_221
+        + l_inv_610 * kappa * kappa * EA * int_47 * int_197
+        + l_inv_610 * kappa * kappa * int_45 * int_47 * d_EA + T * int_253
+        + int_49 * d_T;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_254 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_34 * inv_34 * d_l
+        + EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_34 * inv_34 * d_GJ
+        - 2.0 * EI * GJ_inv_612 * kappa * inv_34 * inv_34 * d_kappa
+        - GJ_inv_612 * kappa * kappa * inv_34 * inv_34 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_34
+        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_34 * d_l
+        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_34
+            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_254
+        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_34 * d_kappa
+        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_34 * d_EI
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_254
+        - l_inv_610 * l_inv_610 * pi * pi * inv_34 * d_kappa;
+    let d_255 = -0.5 * EI * GJ_inv_612 * GJ_inv_612 * sqrt_33_inv_613 * d_GJ
+        + 0.5 * GJ_inv_612 * sqrt_33_inv_613 * d_EI;
+    let d_G_w1 = 3.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_34 * d_l
+        - l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_254
+        - l_inv_610.powi(3) * pi.powi(3) * inv_34 * d_255
+        - l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_34 * d_l
+        + 2.0 * l_inv_610 * pi * kappa * sqrt_33 * inv_34 * d_kappa
+        + l_inv_610 * pi * kappa * kappa * sqrt_33 * d_254
+        + l_inv_610 * pi * kappa * kappa * inv_34 * d_255;
+    let d_256 = -l * kappa * exp_35.exp * d_255 - l * sqrt_33 * exp_35.exp * d_kappa
+        - kappa * sqrt_33 * exp_35.exp * d_l;
+    let ep_257 = crate::support::ep_real_from(
+        1,
+        -l * kappa * sqrt_33,
+        exp_35.exp,
+        exp_35.exp_m1,
+    );
+    let d_258 = -l * kappa * d_255 * ep_257 - l * sqrt_33 * d_kappa * ep_257
+        - kappa * sqrt_33 * d_l * ep_257;
+    let ep_259 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        b1,
+        exp_35.exp,
+        exp_35.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let d_260 = -l * kappa * d_255 * ep_259.re - l * sqrt_33 * d_kappa * ep_259.re
+        - kappa * sqrt_33 * d_l * ep_259.re - d_b1 * ep_259.im;
+    let d_261 = -l * kappa * d_255 * ep_259.im - l * sqrt_33 * d_kappa * ep_259.im
+        - kappa * sqrt_33 * d_l * ep_259.im + d_b1 * ep_259.re;
+    let int_262 = 2.0 * l * pi_inv_611 * cos_1 * sin_2 * P_w1 * d_b1
+        - 2.0 * l * pi_inv_611 * cos * d_P_w1
+        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+            * ep_85.im * d_256
+        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * ep_85.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * d_261
+        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * ep_85.im * d_G_w1
+        - 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * ep_84
+            * d_256
+        + 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * ep_85.re
+            * d_256 - l * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_85.im * d_b1
+        + 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * d_258
+        - 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * d_260
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_84 * d_G_w1
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_85.re * d_G_w1
+        - 0.25 * l * P_w1 * d_b1 * ep_172.im - 0.25 * l * P_w1 * d_b1 * ep_175.im
+        + 0.5 * l * sinc_57 * d_P_w1 + 0.5 * l * sinc_58 * d_P_w1
+        - 2.0 * pi_inv_611 * cos * P_w1 * d_l
+        - 4.0 * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * ep_85.im * d_l
+        + 2.0 * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_l
+        - 2.0 * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_85.re * d_l
+        + 0.5 * P_w1 * sinc_57 * d_l + 0.5 * P_w1 * sinc_58 * d_l;
+    let dh_0_6 = -c2th * int_262 - int_86 * d_c2th;
+    let d_263 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_38 * inv_38 * d_l
+        + 0.1111111111111111 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_38
+            * inv_38 * d_GJ
+        - 0.2222222222222222 * EI * GJ_inv_612 * kappa * inv_38 * inv_38 * d_kappa
+        - 0.1111111111111111 * GJ_inv_612 * kappa * kappa * inv_38 * inv_38 * d_EI;
+    let d_P_w3 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_38
+        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_38 * d_l
+        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_38
+            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_263
+        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_38 * d_kappa
+        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_38 * d_EI
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_263
+        - l_inv_610 * l_inv_610 * pi * pi * inv_38 * d_kappa;
+    let d_G_w3 = 9.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_38 * d_l
+        - 3.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_263
+        - 3.0 * l_inv_610.powi(3) * pi.powi(3) * inv_38 * d_255
+        - 0.3333333333333333 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33
+            * inv_38 * d_l
+        + 0.6666666666666666 * l_inv_610 * pi * kappa * sqrt_33 * inv_38 * d_kappa
+        + 0.3333333333333333 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_263
+        + 0.3333333333333333 * l_inv_610 * pi * kappa * kappa * inv_38 * d_255;
+    let int_264 = 0.6666666666666666 * l * pi_inv_611 * cos_1 * sin_2 * P_w3 * d_b1
+        - 0.6666666666666666 * l * pi_inv_611 * cos * d_P_w3
+        + 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
+            * ep_85.im * d_256
+        - 2.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * ep_85.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * d_261
+        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * ep_85.im * d_G_w3
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
+            * d_256
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3 * ep_85.re
+            * d_256 - l * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_85.im * d_b1
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w3 * d_258
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w3 * d_260
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_84 * d_G_w3
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_85.re * d_G_w3
+        + 0.25 * l * P_w3 * d_b1 * ep_182.im + 0.25 * l * P_w3 * d_b1 * ep_185.im
+        - 0.5 * l * sinc_60 * d_P_w3 - 0.5 * l * sinc_61 * d_P_w3
+        - 0.6666666666666666 * pi_inv_611 * cos * P_w3 * d_l
+        - 4.0 * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * ep_85.im * d_l
+        + 2.0 * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_l
+        - 2.0 * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_85.re * d_l
+        - 0.5 * P_w3 * sinc_60 * d_l - 0.5 * P_w3 * sinc_61 * d_l;
+    let dh_0_8 = -c2th * int_264 - int_87 * d_c2th;
+    let d_265 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_40 * inv_40 * d_l
+        + 0.04 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_40 * inv_40 * d_GJ
+        - 0.08 * EI * GJ_inv_612 * kappa * inv_40 * inv_40 * d_kappa
+        - 0.04 * GJ_inv_612 * kappa * kappa * inv_40 * inv_40 * d_EI;
+    let d_P_w5 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_40
+        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_40 * d_l
+        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_40
+            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_265
+        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_40 * d_kappa
+        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_40 * d_EI
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_265
+        - l_inv_610 * l_inv_610 * pi * pi * inv_40 * d_kappa;
+    let d_G_w5 = 15.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_40 * d_l
+        - 5.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_265
+        - 5.0 * l_inv_610.powi(3) * pi.powi(3) * inv_40 * d_255
+        - 0.2 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_40 * d_l
+        + 0.4 * l_inv_610 * pi * kappa * sqrt_33 * inv_40 * d_kappa
+        + 0.2 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_265
+        + 0.2 * l_inv_610 * pi * kappa * kappa * inv_40 * d_255;
+    let int_266 = 0.4 * l * pi_inv_611 * cos_1 * sin_2 * P_w5 * d_b1
+        - 0.4 * l * pi_inv_611 * cos * d_P_w5
+        + 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
+            * ep_85.im * d_256
+        - 2.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * ep_85.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * d_261
+        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * ep_85.im * d_G_w5
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
+            * d_256
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5 * ep_85.re
+            * d_256 - l * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_85.im * d_b1
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w5 * d_258
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w5 * d_260
+        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_84 * d_G_w5
+        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_85.re * d_G_w5
+        - 0.25 * l * P_w5 * d_b1 * ep_192.im - 0.25 * l * P_w5 * d_b1 * ep_195.im
+        + 0.5 * l * sinc_63 * d_P_w5 + 0.5 * l * sinc_64 * d_P_w5
+        - 0.4 * pi_inv_611 * cos * P_w5 * d_l
+        - 4.0 * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * ep_85.im * d_l
+        + 2.0 * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_l
+        - 2.0 * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_85.re * d_l
+        + 0.5 * P_w5 * sinc_63 * d_l + 0.5 * P_w5 * sinc_64 * d_l;
+    let dh_0_10 = -c2th * int_266 - int_88 * d_c2th;
+    let ep_267 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        b2,
+        exp_35.exp,
+        exp_35.exp_m1,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let d_268 = -l * kappa * d_255 * ep_267.re - l * sqrt_33 * d_kappa * ep_267.re
+        - kappa * sqrt_33 * d_l * ep_267.re - d_b2 * ep_267.im;
+    let d_269 = -l * kappa * d_255 * ep_267.im - l * sqrt_33 * d_kappa * ep_267.im
+        - kappa * sqrt_33 * d_l * ep_267.im + d_b2 * ep_267.re;
+    let int_270 = 2.0 * l * pi_inv_611 * cos_6 * sin_7 * P_w1 * d_b2
+        - 2.0 * l * pi_inv_611 * cos_8 * d_P_w1
+        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+            * ep_89.im * d_256
+        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * d_269
+        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * ep_89.im * d_G_w1
+        - 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * ep_84
+            * d_256
+        + 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+            * ep_89.re * d_256
+        - l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.im * d_b2
+        + 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * d_258
+        - 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * d_268
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w1
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_89.re * d_G_w1
+        + 0.25 * l * P_w1 * d_b2 * ep_202.im - 0.25 * l * P_w1 * d_b2 * ep_205.im
+        + 0.5 * l * sinc_66 * d_P_w1 + 0.5 * l * sinc_67 * d_P_w1
+        - 2.0 * pi_inv_611 * cos_8 * P_w1 * d_l
+        - 4.0 * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.im * d_l
+        + 2.0 * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_l
+        - 2.0 * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.re * d_l
+        + 0.5 * P_w1 * sinc_66 * d_l + 0.5 * P_w1 * sinc_67 * d_l;
+    let dh_1_6 = -c2th * int_270 - int_90 * d_c2th;
+    let int_271 = 0.6666666666666666 * l * pi_inv_611 * cos_6 * sin_7 * P_w3 * d_b2
+        - 0.6666666666666666 * l * pi_inv_611 * cos_8 * d_P_w3
+        + 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
+            * ep_89.im * d_256
+        - 2.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * d_269
+        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * ep_89.im * d_G_w3
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
+            * d_256
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
+            * ep_89.re * d_256
+        - l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.im * d_b2
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * d_258
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * d_268
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w3
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_89.re * d_G_w3
+        - 0.25 * l * P_w3 * d_b2 * ep_209.im + 0.25 * l * P_w3 * d_b2 * ep_212.im
+        - 0.5 * l * sinc_69 * d_P_w3 - 0.5 * l * sinc_70 * d_P_w3
+        - 0.6666666666666666 * pi_inv_611 * cos_8 * P_w3 * d_l
+        - 4.0 * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.im * d_l
+        + 2.0 * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_l
+        - 2.0 * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.re * d_l
+        - 0.5 * P_w3 * sinc_69 * d_l - 0.5 * P_w3 * sinc_70 * d_l;
+    let dh_1_8 = -c2th * int_271 - int_91 * d_c2th;
+    let int_272 = 0.4 * l * pi_inv_611 * cos_6 * sin_7 * P_w5 * d_b2
+        - 0.4 * l * pi_inv_611 * cos_8 * d_P_w5
+        + 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
+            * ep_89.im * d_256
+        - 2.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * d_269
+        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * ep_89.im * d_G_w5
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
+            * d_256
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
+            * ep_89.re * d_256
+        - l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.im * d_b2
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * d_258
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * d_268
+        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w5
+        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_89.re * d_G_w5
+        + 0.25 * l * P_w5 * d_b2 * ep_216.im - 0.25 * l * P_w5 * d_b2 * ep_219.im
+        + 0.5 * l * sinc_72 * d_P_w5 + 0.5 * l * sinc_73 * d_P_w5
+        - 0.4 * pi_inv_611 * cos_8 * P_w5 * d_l
+        - 4.0 * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.im * d_l
+        + 2.0 * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_l
+        - 2.0 * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.re * d_l
+        + 0.5 * P_w5 * sinc_72 * d_l + 0.5 * P_w5 * sinc_73 * d_l;
+    let dh_1_10 = -c2th * int_272 - int_92 * d_c2th;
+    let ep_273 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        b3,
+        exp_35.exp,
+        exp_35.exp_m1,
+        2.0 * cos_14 * sin_15,
+        cos_16,
+    );
+    let d_274 = -l * kappa * d_255 * ep_273.re - l * sqrt_33 * d_kappa * ep_273.re
+        - kappa * sqrt_33 * d_l * ep_273.re - d_b3 * ep_273.im;
+    let d_275 = -l * kappa * d_255 * ep_273.im - l * sqrt_33 * d_kappa * ep_273.im
+        - kappa * sqrt_33 * d_l * ep_273.im + d_b3 * ep_273.re;
+    let int_276 = 2.0 * l * pi_inv_611 * cos_14 * sin_15 * P_w1 * d_b3
+        - 2.0 * l * pi_inv_611 * cos_16 * d_P_w1
+        + 4.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614
+            * exp_35_exp_m1_inv_614 * ep_93.im * d_256
+        - 2.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.re * d_b3
+        - 4.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * d_275
+        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * ep_93.im * d_G_w1
+        - 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * ep_84
+            * d_256
+        + 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+            * ep_93.re * d_256
+        - l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.im * d_b3
+        + 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * d_258
+        - 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * d_274
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w1
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_93.re * d_G_w1
+        + 0.25 * l * P_w1 * d_b3 * ep_226.im - 0.25 * l * P_w1 * d_b3 * ep_229.im
+        + 0.5 * l * sinc_75 * d_P_w1 + 0.5 * l * sinc_76 * d_P_w1
+        - 2.0 * pi_inv_611 * cos_16 * P_w1 * d_l
+        - 4.0 * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.im * d_l
+        + 2.0 * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_l
+        - 2.0 * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.re * d_l
+        + 0.5 * P_w1 * sinc_75 * d_l + 0.5 * P_w1 * sinc_76 * d_l;
+    let dh_2_6 = -c2th * int_276 - int_94 * d_c2th;
+    let int_277 = 0.6666666666666666 * l * pi_inv_611 * cos_14 * sin_15 * P_w3 * d_b3
+        - 0.6666666666666666 * l * pi_inv_611 * cos_16 * d_P_w3
+        + 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+            * G_w3 * ep_93.im * d_256
+        - 2.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.re * d_b3
+        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * d_275
+        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * ep_93.im * d_G_w3
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
+            * d_256
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
+            * ep_93.re * d_256
+        - l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.im * d_b3
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * d_258
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * d_274
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w3
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_93.re * d_G_w3
+        - 0.25 * l * P_w3 * d_b3 * ep_233.im + 0.25 * l * P_w3 * d_b3 * ep_236.im
+        - 0.5 * l * sinc_78 * d_P_w3 - 0.5 * l * sinc_79 * d_P_w3
+        - 0.6666666666666666 * pi_inv_611 * cos_16 * P_w3 * d_l
+        - 4.0 * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.im * d_l
+        + 2.0 * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_l
+        - 2.0 * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.re * d_l
+        - 0.5 * P_w3 * sinc_78 * d_l - 0.5 * P_w3 * sinc_79 * d_l;
+    let dh_2_8 = -c2th * int_277 - int_95 * d_c2th;
+    let int_278 = 0.4 * l * pi_inv_611 * cos_14 * sin_15 * P_w5 * d_b3
+        - 0.4 * l * pi_inv_611 * cos_16 * d_P_w5
+        + 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+            * G_w5 * ep_93.im * d_256
+        - 2.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.re * d_b3
+        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * d_275
+        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * ep_93.im * d_G_w5
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
+            * d_256
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
+            * ep_93.re * d_256
+        - l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.im * d_b3
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * d_258
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * d_274
+        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w5
+        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_93.re * d_G_w5
+        + 0.25 * l * P_w5 * d_b3 * ep_240.im - 0.25 * l * P_w5 * d_b3 * ep_243.im
+        + 0.5 * l * sinc_81 * d_P_w5 + 0.5 * l * sinc_82 * d_P_w5
+        - 0.4 * pi_inv_611 * cos_16 * P_w5 * d_l
+        - 4.0 * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.im * d_l
+        + 2.0 * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_l
+        - 2.0 * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.re * d_l
+        + 0.5 * P_w5 * sinc_81 * d_l + 0.5 * P_w5 * sinc_82 * d_l;
+    let dh_2_10 = -c2th * int_278 - int_96 * d_c2th;
+    let d_279 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_36 * inv_36 * d_l
+        + 0.25 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_36 * inv_36 * d_GJ
+        - 0.5 * EI * GJ_inv_612 * kappa * inv_36 * inv_36 * d_kappa
+        - 0.25 * GJ_inv_612 * kappa * kappa * inv_36 * inv_36 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_36
+        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_36 * d_l
+        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_36
+            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_279
+        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_36 * d_kappa
+        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_36 * d_EI
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_279
+        - l_inv_610 * l_inv_610 * pi * pi * inv_36 * d_kappa;
+    let d_G_w2 = 6.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_36 * d_l
+        - 2.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_279
+        - 2.0 * l_inv_610.powi(3) * pi.powi(3) * inv_36 * d_255
+        - 0.5 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_36 * d_l
+        + l_inv_610 * pi * kappa * sqrt_33 * inv_36 * d_kappa
+        + 0.5 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_279
+        + 0.5 * l_inv_610 * pi * kappa * kappa * inv_36 * d_255;
+    let ep_280 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        2.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_281 = -l * kappa * d_255 * ep_280.im - l * sqrt_33 * d_kappa * ep_280.im
+        - kappa * sqrt_33 * d_l * ep_280.im;
+    let int_282 = 2.0 * l * G_w2 * inv_37 * d_281
+        - 2.0 * l * G_w2 * inv_37 * inv_37 * ep_97.im * d_256
+        + 2.0 * l * inv_37 * ep_97.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_37 * ep_97.im * d_l;
+    let dh_3_7 = -c2th * int_282 - int_98 * d_c2th;
+    let d_283 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_39 * inv_39 * d_l
+        + 0.0625 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_39 * inv_39 * d_GJ
+        - 0.125 * EI * GJ_inv_612 * kappa * inv_39 * inv_39 * d_kappa
+        - 0.0625 * GJ_inv_612 * kappa * kappa * inv_39 * inv_39 * d_EI;
+    let d_G_w4 = 12.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_39 * d_l
+        - 4.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_283
+        - 4.0 * l_inv_610.powi(3) * pi.powi(3) * inv_39 * d_255
+        - 0.25 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_39 * d_l
+        + 0.5 * l_inv_610 * pi * kappa * sqrt_33 * inv_39 * d_kappa
+        + 0.25 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_283
+        + 0.25 * l_inv_610 * pi * kappa * kappa * inv_39 * d_255;
+    let int_284 = 2.0 * l * inv_37 * G_w4 * d_281 + 2.0 * l * inv_37 * ep_97.im * d_G_w4
+        - 2.0 * l * inv_37 * inv_37 * G_w4 * ep_97.im * d_256
+        + 2.0 * inv_37 * G_w4 * ep_97.im * d_l;
+    let dh_3_9 = -c2th * int_284 - int_99 * d_c2th;
+    let d_285 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_41 * inv_41 * d_l
+        + 0.027777777777777776 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_41
+            * inv_41 * d_GJ
+        - 0.05555555555555555 * EI * GJ_inv_612 * kappa * inv_41 * inv_41 * d_kappa
+        - 0.027777777777777776 * GJ_inv_612 * kappa * kappa * inv_41 * inv_41 * d_EI;
+    let d_G_w6 = 18.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_41 * d_l
+        - 6.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_285
+        - 6.0 * l_inv_610.powi(3) * pi.powi(3) * inv_41 * d_255
+        - 0.16666666666666666 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33
+            * inv_41 * d_l
+        + 0.3333333333333333 * l_inv_610 * pi * kappa * sqrt_33 * inv_41 * d_kappa
+        + 0.16666666666666666 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_285
+        + 0.16666666666666666 * l_inv_610 * pi * kappa * kappa * inv_41 * d_255;
+    let int_286 = 2.0 * l * inv_37 * G_w6 * d_281 + 2.0 * l * inv_37 * ep_97.im * d_G_w6
+        - 2.0 * l * inv_37 * inv_37 * G_w6 * ep_97.im * d_256
+        + 2.0 * inv_37 * G_w6 * ep_97.im * d_l;
+    let dh_3_11 = -c2th * int_286 - int_100 * d_c2th;
+    let ep_287 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        4.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        0.0,
+        1.0,
+    );
+    let d_288 = -l * kappa * d_255 * ep_287.im - l * sqrt_33 * d_kappa * ep_287.im
+        - kappa * sqrt_33 * d_l * ep_287.im;
+    let int_289 = 2.0 * l * G_w2 * inv_37 * d_288
+        - 2.0 * l * G_w2 * inv_37 * inv_37 * ep_101.im * d_256
+        + 2.0 * l * inv_37 * ep_101.im * d_G_w2 + 2.0 * G_w2 * inv_37 * ep_101.im * d_l;
+    let dh_4_7 = -c2th * int_289 - int_102 * d_c2th;
+    let d_P_w4 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_39
+        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_39 * d_l
+        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_39
+            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_283
+        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_39 * d_kappa
+        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_39 * d_EI
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_283
+        - l_inv_610 * l_inv_610 * pi * pi * inv_39 * d_kappa;
+    let int_290 = 2.0 * l * inv_37 * G_w4 * d_288 + 2.0 * l * inv_37 * ep_101.im * d_G_w4
+        - 2.0 * l * inv_37 * inv_37 * G_w4 * ep_101.im * d_256 + 0.5 * l * d_P_w4
+        + 2.0 * inv_37 * G_w4 * ep_101.im * d_l + 0.5 * P_w4 * d_l;
+    let dh_4_9 = -c2th * int_290 - int_103 * d_c2th;
+    let int_291 = 2.0 * l * inv_37 * G_w6 * d_288 + 2.0 * l * inv_37 * ep_101.im * d_G_w6
+        - 2.0 * l * inv_37 * inv_37 * G_w6 * ep_101.im * d_256
+        + 2.0 * inv_37 * G_w6 * ep_101.im * d_l;
+    let dh_4_11 = -c2th * int_291 - int_104 * d_c2th;
+    let ep_292 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        6.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_293 = -l * kappa * d_255 * ep_292.im - l * sqrt_33 * d_kappa * ep_292.im
+        - kappa * sqrt_33 * d_l * ep_292.im;
+    let int_294 = 2.0 * l * G_w2 * inv_37 * d_293
+        - 2.0 * l * G_w2 * inv_37 * inv_37 * ep_105.im * d_256
+        + 2.0 * l * inv_37 * ep_105.im * d_G_w2 + 2.0 * G_w2 * inv_37 * ep_105.im * d_l;
+    let dh_5_7 = -c2th * int_294 - int_106 * d_c2th;
+    let int_295 = 2.0 * l * inv_37 * G_w4 * d_293 + 2.0 * l * inv_37 * ep_105.im * d_G_w4
+        - 2.0 * l * inv_37 * inv_37 * G_w4 * ep_105.im * d_256
+        + 2.0 * inv_37 * G_w4 * ep_105.im * d_l;
+    let dh_5_9 = -c2th * int_295 - int_107 * d_c2th;
+    let d_P_w6 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_41
+        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_41 * d_l
+        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_41
+            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_285
+        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_41 * d_kappa
+        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_41 * d_EI
+        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_285
+        - l_inv_610 * l_inv_610 * pi * pi * inv_41 * d_kappa;
+    let int_296 = 2.0 * l * inv_37 * G_w6 * d_293 + 2.0 * l * inv_37 * ep_105.im * d_G_w6
+        - 2.0 * l * inv_37 * inv_37 * G_w6 * ep_105.im * d_256 + 0.5 * l * d_P_w6
+        + 2.0 * inv_37 * G_w6 * ep_105.im * d_l + 0.5 * P_w6 * d_l;
+    let dh_5_11 = -c2th * int_296 - int_108 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let ep_297 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_298 = -l * kappa * d_255 * ep_297.im - l * sqrt_33 * d_kappa * ep_297.im
+        - kappa * sqrt_33 * d_l * ep_297.im;
+    let int_299 = 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+        * ep_109.im * d_256 - 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * d_298
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_109.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_35_exp_m1_inv_614 * ep_109.im * d_l;
+    let dh_6_6 = -c3th * int_299 - int_110 * d_c3th;
+    let int_300 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
+        * ep_109.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * d_298
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_109.im * d_G_w3
+        - 2.0 * exp_35_exp_m1_inv_614 * G_w3 * ep_109.im * d_l;
+    let dh_6_8 = -c3th * int_300 - int_111 * d_c3th;
+    let int_301 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
+        * ep_109.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * d_298
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_109.im * d_G_w5
+        - 2.0 * exp_35_exp_m1_inv_614 * G_w5 * ep_109.im * d_l;
+    let dh_6_10 = -c3th * int_301 - int_112 * d_c3th;
+    let dh_7_7 = -int_98 * d_c3th - c3th * int_282;
+    let dh_7_9 = -int_99 * d_c3th - c3th * int_284;
+    let dh_7_11 = -int_100 * d_c3th - c3th * int_286;
+    let ep_302 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        3.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let d_303 = -l * kappa * d_255 * ep_302.im - l * sqrt_33 * d_kappa * ep_302.im
+        - kappa * sqrt_33 * d_l * ep_302.im;
+    let int_304 = 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+        * ep_113.im * d_256 - 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * d_303
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_113.im * d_G_w1
+        - 2.0 * G_w1 * exp_35_exp_m1_inv_614 * ep_113.im * d_l;
+    let dh_8_6 = -c3th * int_304 - int_114 * d_c3th;
+    let int_305 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
+        * ep_113.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * d_303
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_113.im * d_G_w3 + 0.5 * l * d_P_w3
+        - 2.0 * exp_35_exp_m1_inv_614 * G_w3 * ep_113.im * d_l + 0.5 * P_w3 * d_l;
+    let dh_8_8 = -c3th * int_305 - int_115 * d_c3th;
+    let int_306 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
+        * ep_113.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * d_303
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_113.im * d_G_w5
+        - 2.0 * exp_35_exp_m1_inv_614 * G_w5 * ep_113.im * d_l;
+    let dh_8_10 = -c3th * int_306 - int_116 * d_c3th;
+    let dh_9_7 = -int_102 * d_c3th - c3th * int_289;
+    let dh_9_9 = -int_103 * d_c3th - c3th * int_290;
+    let dh_9_11 = -int_104 * d_c3th - c3th * int_291;
+    let ep_307 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_33,
+        5.0 * pi,
+        exp_35.exp,
+        exp_35.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_308 = -l * kappa * d_255 * ep_307.im - l * sqrt_33 * d_kappa * ep_307.im
+        - kappa * sqrt_33 * d_l * ep_307.im;
+    let int_309 = 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
+        * ep_117.im * d_256 - 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * d_308
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_117.im * d_G_w1
+        - 2.0 * G_w1 * exp_35_exp_m1_inv_614 * ep_117.im * d_l;
+    let dh_10_6 = -c3th * int_309 - int_118 * d_c3th;
+    let int_310 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
+        * ep_117.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * d_308
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_117.im * d_G_w3
+        - 2.0 * exp_35_exp_m1_inv_614 * G_w3 * ep_117.im * d_l;
+    let dh_10_8 = -c3th * int_310 - int_119 * d_c3th;
+    let int_311 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
+        * ep_117.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * d_308
+        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_117.im * d_G_w5 + 0.5 * l * d_P_w5
+        - 2.0 * exp_35_exp_m1_inv_614 * G_w5 * ep_117.im * d_l + 0.5 * P_w5 * d_l;
+    let dh_10_10 = -c3th * int_311 - int_120 * d_c3th;
+    let dh_11_7 = -int_106 * d_c3th - c3th * int_294;
+    let dh_11_9 = -int_107 * d_c3th - c3th * int_295;
+    let dh_11_11 = -int_108 * d_c3th - c3th * int_296;
+    out.m(0, 0, m_0_0);
+    out.m(0, 1, m_0_1);
+    out.m(0, 2, m_0_2);
+    out.m(1, 0, m_0_1);
+    out.m(1, 1, m_1_1);
+    out.m(1, 2, m_1_2);
+    out.m(2, 0, m_0_2);
+    out.m(2, 1, m_1_2);
+    out.m(2, 2, m_2_2);
+    out.m(3, 3, m_3_3);
+    out.m(4, 4, m_3_3);
+    out.m(5, 5, m_3_3);
+    out.m(6, 6, m_3_3);
+    out.m(7, 7, m_3_3);
+    out.m(8, 8, m_3_3);
+    out.m(9, 9, m_3_3);
+    out.m(10, 10, m_3_3);
+    out.m(11, 11, m_3_3);
+    out.c(0, 0, c_0_0);
+    out.c(0, 1, c_0_1);
+    out.c(0, 2, c_0_2);
+    out.c(0, 6, c_0_6);
+    out.c(0, 8, c_0_8);
+    out.c(0, 10, c_0_10);
+    out.c(1, 0, c_0_1);
+    out.c(1, 1, c_1_1);
+    out.c(1, 2, c_1_2);
+    out.c(1, 6, c_1_6);
+    out.c(1, 8, c_1_8);
+    out.c(1, 10, c_1_10);
+    out.c(2, 0, c_0_2);
+    out.c(2, 1, c_1_2);
+    out.c(2, 2, c_2_2);
+    out.c(2, 6, c_2_6);
+    out.c(2, 8, c_2_8);
+    out.c(2, 10, c_2_10);
+    out.c(3, 3, c_3_3);
+    out.c(3, 7, c_3_7);
+    out.c(4, 4, c_4_4);
+    out.c(4, 9, c_3_7);
+    out.c(5, 5, c_5_5);
+    out.c(5, 11, c_3_7);
+    out.c(6, 0, c_6_0);
+    out.c(6, 1, c_6_1);
+    out.c(6, 2, c_6_2);
+    out.c(6, 6, c_6_6);
+    out.c(7, 3, c_7_3);
+    out.c(7, 7, c_7_7);
+    out.c(8, 0, c_8_0);
+    out.c(8, 1, c_8_1);
+    out.c(8, 2, c_8_2);
+    out.c(8, 8, c_8_8);
+    out.c(9, 4, c_7_3);
+    out.c(9, 9, c_9_9);
+    out.c(10, 0, c_10_0);
+    out.c(10, 1, c_10_1);
+    out.c(10, 2, c_10_2);
+    out.c(10, 10, c_10_10);
+    out.c(11, 5, c_7_3);
+    out.c(11, 11, c_11_11);
+    out.k(0, 0, k_0_0);
+    out.k(0, 1, k_0_1);
+    out.k(0, 2, k_0_2);
+    out.k(1, 0, k_0_1);
+    out.k(1, 1, k_1_1);
+    out.k(1, 2, k_1_2);
+    out.k(2, 0, k_0_2);
+    out.k(2, 1, k_1_2);
+    out.k(2, 2, k_2_2);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.k(5, 5, k_5_5);
+    out.k(6, 6, k_6_6);
+    out.k(7, 7, k_3_3);
+    out.k(8, 8, k_8_8);
+    out.k(9, 9, k_4_4);
+    out.k(10, 10, k_10_10);
+    out.k(11, 11, k_5_5);
+    out.h(0, 6, h_0_6);
+    out.h(0, 8, h_0_8);
+    out.h(0, 10, h_0_10);
+    out.h(1, 6, h_1_6);
+    out.h(1, 8, h_1_8);
+    out.h(1, 10, h_1_10);
+    out.h(2, 6, h_2_6);
+    out.h(2, 8, h_2_8);
+    out.h(2, 10, h_2_10);
+    out.h(3, 7, h_3_7);
+    out.h(3, 9, h_3_9);
+    out.h(3, 11, h_3_11);
+    out.h(4, 7, h_4_7);
+    out.h(4, 9, h_4_9);
+    out.h(4, 11, h_4_11);
+    out.h(5, 7, h_5_7);
+    out.h(5, 9, h_5_9);
+    out.h(5, 11, h_5_11);
+    out.h(6, 6, h_6_6);
+    out.h(6, 8, h_6_8);
+    out.h(6, 10, h_6_10);
+    out.h(7, 7, h_7_7);
+    out.h(7, 9, h_7_9);
+    out.h(7, 11, h_7_11);
+    out.h(8, 6, h_8_6);
+    out.h(8, 8, h_8_8);
+    out.h(8, 10, h_8_10);
+    out.h(9, 7, h_9_7);
+    out.h(9, 9, h_9_9);
+    out.h(9, 11, h_9_11);
+    out.h(10, 6, h_10_6);
+    out.h(10, 8, h_10_8);
+    out.h(10, 10, h_10_10);
+    out.h(11, 7, h_11_7);
+    out.h(11, 9, h_11_9);
+    out.h(11, 11, h_11_11);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(0, 1, dm_0_1);
+    d_out.m(0, 2, dm_0_2);
+    d_out.m(1, 0, dm_0_1);
+    d_out.m(1, 1, dm_1_1);
+    d_out.m(1, 2, dm_1_2);
+    d_out.m(2, 0, dm_0_2);
+    d_out.m(2, 1, dm_1_2);
+    d_out.m(2, 2, dm_2_2);
+    d_out.m(3, 3, dm_3_3);
+    d_out.m(4, 4, dm_3_3);
+    d_out.m(5, 5, dm_3_3);
+    d_out.m(6, 6, dm_3_3);
+    d_out.m(7, 7, dm_3_3);
+    d_out.m(8, 8, dm_3_3);
+    d_out.m(9, 9, dm_3_3);
+    d_out.m(10, 10, dm_3_3);
+    d_out.m(11, 11, dm_3_3);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 1, dc_0_1);
+    d_out.c(0, 2, dc_0_2);
+    d_out.c(0, 6, dc_0_6);
+    d_out.c(0, 8, dc_0_8);
+    d_out.c(0, 10, dc_0_10);
+    d_out.c(1, 0, dc_0_1);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(1, 2, dc_1_2);
+    d_out.c(1, 6, dc_1_6);
+    d_out.c(1, 8, dc_1_8);
+    d_out.c(1, 10, dc_1_10);
+    d_out.c(2, 0, dc_0_2);
+    d_out.c(2, 1, dc_1_2);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(2, 6, dc_2_6);
+    d_out.c(2, 8, dc_2_8);
+    d_out.c(2, 10, dc_2_10);
+    d_out.c(3, 3, dc_3_3);
+    d_out.c(3, 7, dc_3_7);
+    d_out.c(4, 4, dc_4_4);
+    d_out.c(4, 9, dc_3_7);
+    d_out.c(5, 5, dc_5_5);
+    d_out.c(5, 11, dc_3_7);
+    d_out.c(6, 0, dc_6_0);
+    d_out.c(6, 1, dc_6_1);
+    d_out.c(6, 2, dc_6_2);
+    d_out.c(6, 6, dc_6_6);
+    d_out.c(7, 3, dc_7_3);
+    d_out.c(7, 7, dc_7_7);
+    d_out.c(8, 0, dc_8_0);
+    d_out.c(8, 1, dc_8_1);
+    d_out.c(8, 2, dc_8_2);
+    d_out.c(8, 8, dc_8_8);
+    d_out.c(9, 4, dc_7_3);
+    d_out.c(9, 9, dc_9_9);
+    d_out.c(10, 0, dc_10_0);
+    d_out.c(10, 1, dc_10_1);
+    d_out.c(10, 2, dc_10_2);
+    d_out.c(10, 10, dc_10_10);
+    d_out.c(11, 5, dc_7_3);
+    d_out.c(11, 11, dc_11_11);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(0, 1, dk_0_1);
+    d_out.k(0, 2, dk_0_2);
+    d_out.k(1, 0, dk_0_1);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(1, 2, dk_1_2);
+    d_out.k(2, 0, dk_0_2);
+    d_out.k(2, 1, dk_1_2);
+    d_out.k(2, 2, dk_2_2);
+    d_out.k(3, 3, dk_3_3);
+    d_out.k(4, 4, dk_4_4);
+    d_out.k(5, 5, dk_5_5);
+    d_out.k(6, 6, dk_6_6);
+    d_out.k(7, 7, dk_3_3);
+    d_out.k(8, 8, dk_8_8);
+    d_out.k(9, 9, dk_4_4);
+    d_out.k(10, 10, dk_10_10);
+    d_out.k(11, 11, dk_5_5);
+    d_out.h(0, 6, dh_0_6);
+    d_out.h(0, 8, dh_0_8);
+    d_out.h(0, 10, dh_0_10);
+    d_out.h(1, 6, dh_1_6);
+    d_out.h(1, 8, dh_1_8);
+    d_out.h(1, 10, dh_1_10);
+    d_out.h(2, 6, dh_2_6);
+    d_out.h(2, 8, dh_2_8);
+    d_out.h(2, 10, dh_2_10);
+    d_out.h(3, 7, dh_3_7);
+    d_out.h(3, 9, dh_3_9);
+    d_out.h(3, 11, dh_3_11);
+    d_out.h(4, 7, dh_4_7);
+    d_out.h(4, 9, dh_4_9);
+    d_out.h(4, 11, dh_4_11);
+    d_out.h(5, 7, dh_5_7);
+    d_out.h(5, 9, dh_5_9);
+    d_out.h(5, 11, dh_5_11);
+    d_out.h(6, 6, dh_6_6);
+    d_out.h(6, 8, dh_6_8);
+    d_out.h(6, 10, dh_6_10);
+    d_out.h(7, 7, dh_7_7);
+    d_out.h(7, 9, dh_7_9);
+    d_out.h(7, 11, dh_7_11);
+    d_out.h(8, 6, dh_8_6);
+    d_out.h(8, 8, dh_8_8);
+    d_out.h(8, 10, dh_8_10);
+    d_out.h(9, 7, dh_9_7);
+    d_out.h(9, 9, dh_9_9);
+    d_out.h(9, 11, dh_9_11);
+    d_out.h(10, 6, dh_10_6);
+    d_out.h(10, 8, dh_10_8);
+    d_out.h(10, 10, dh_10_10);
+    d_out.h(11, 7, dh_11_7);
+    d_out.h(11, 9, dh_11_9);
+    d_out.h(11, 11, dh_11_11);
+}
+/// The matrices of [`sym1to3_anti1to3_w1to6`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn sym1to3_anti1to3_w1to6_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<12>, crate::KernelMatrices<12>) {
+    let mut out = crate::KernelMatrices::<12>::zeros();
+    let mut d_out = crate::KernelMatrices::<12>::zeros();
+    sym1to3_anti1to3_w1to6_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`sym1to3_anti1to3_w1to6_tangent`] written row-major into slices of at least 144 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn sym1to3_anti1to3_w1to6_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    sym1to3_anti1to3_w1to6_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(12, m, c, k, h),
+        &mut crate::RowMajorSink::new(12, dm, dc, dk, dh),
+    );
+}

@@ -830,3 +830,2804 @@ pub fn sym1to4_anti1to4_w1to8_row_major(
 ) {
     sym1to4_anti1to4_w1to8_into(inputs, &mut crate::RowMajorSink::new(16, m, c, k, h));
 }
+/// The nonzero entries of `M, C, K, H` for the trial set {sym1, sym2, sym3, sym4, anti1, anti2, anti3, anti4; w1, w2, w3, w4, w5, w6, w7, w8} into `out`, and of their directional derivatives along `tangent` (a tangent of every input, the Irvine roots among them) into `d_out`, whose other entries must be zero: exact derivatives of the closed forms of [`sym1to4_anti1to4_w1to8`].
+#[allow(non_snake_case, unused_variables, clippy::all)]
+#[inline]
+pub fn sym1to4_anti1to4_w1to8_tangent_into(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    out: &mut impl crate::EntrySink,
+    d_out: &mut impl crate::EntrySink,
+) {
+    let l = inputs.span;
+    let l_inv_966 = 1.0 / l;
+    let m = inputs.mass;
+    let b1 = inputs.sym_roots[0];
+    let pi = ::core::f64::consts::PI;
+    let pi_inv_967 = 1.0 / pi;
+    let cos_1 = (0.25 * b1).cos();
+    let sin_2 = (0.25 * b1).sin();
+    let cos = 1.0 - 2.0 * sin_2 * sin_2;
+    let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
+    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let b2 = inputs.sym_roots[1];
+    let cos_6 = (0.25 * b2).cos();
+    let sin_7 = (0.25 * b2).sin();
+    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
+    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
+    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
+    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
+    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
+        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
+    let b3 = inputs.sym_roots[2];
+    let cos_14 = (0.25 * b3).cos();
+    let sin_15 = (0.25 * b3).sin();
+    let cos_16 = 1.0 - 2.0 * sin_15 * sin_15;
+    let sin_17 = 2.0 * cos_1 * sin_2 * cos_16 - 2.0 * cos * cos_14 * sin_15;
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 - 0.5 * b3, sin_17);
+    let sin_19 = 2.0 * cos_1 * sin_2 * cos_16 + 2.0 * cos * cos_14 * sin_15;
+    let sinc_20 = crate::support::sinc_from(0.5 * b1 + 0.5 * b3, sin_19);
+    let sinc_21 = crate::support::sinc_from(0.5 * b3, 2.0 * cos_14 * sin_15);
+    let int_22 = l * cos * cos_16 - l * cos * sinc_21 - l * sinc_3 * cos_16
+        + 0.5 * l * sinc_18 + 0.5 * l * sinc_20;
+    let b4 = inputs.sym_roots[3];
+    let cos_23 = (0.25 * b4).cos();
+    let sin_24 = (0.25 * b4).sin();
+    let cos_25 = 1.0 - 2.0 * sin_24 * sin_24;
+    let sin_26 = 2.0 * cos_1 * sin_2 * cos_25 - 2.0 * cos * cos_23 * sin_24;
+    let sinc_27 = crate::support::sinc_from(0.5 * b1 - 0.5 * b4, sin_26);
+    let sin_28 = 2.0 * cos_1 * sin_2 * cos_25 + 2.0 * cos * cos_23 * sin_24;
+    let sinc_29 = crate::support::sinc_from(0.5 * b1 + 0.5 * b4, sin_28);
+    let sinc_30 = crate::support::sinc_from(0.5 * b4, 2.0 * cos_23 * sin_24);
+    let int_31 = l * cos * cos_25 - l * cos * sinc_30 - l * sinc_3 * cos_25
+        + 0.5 * l * sinc_27 + 0.5 * l * sinc_29;
+    let sinc_32 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
+    let int_33 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
+        + 0.5 * l * sinc_32;
+    let sin_34 = 2.0 * cos_6 * sin_7 * cos_16 - 2.0 * cos_8 * cos_14 * sin_15;
+    let sinc_35 = crate::support::sinc_from(0.5 * b2 - 0.5 * b3, sin_34);
+    let sin_36 = 2.0 * cos_6 * sin_7 * cos_16 + 2.0 * cos_8 * cos_14 * sin_15;
+    let sinc_37 = crate::support::sinc_from(0.5 * b2 + 0.5 * b3, sin_36);
+    let int_38 = l * cos_8 * cos_16 - l * cos_8 * sinc_21 - l * sinc_12 * cos_16
+        + 0.5 * l * sinc_35 + 0.5 * l * sinc_37;
+    let sin_39 = 2.0 * cos_6 * sin_7 * cos_25 - 2.0 * cos_8 * cos_23 * sin_24;
+    let sinc_40 = crate::support::sinc_from(0.5 * b2 - 0.5 * b4, sin_39);
+    let sin_41 = 2.0 * cos_6 * sin_7 * cos_25 + 2.0 * cos_8 * cos_23 * sin_24;
+    let sinc_42 = crate::support::sinc_from(0.5 * b2 + 0.5 * b4, sin_41);
+    let int_43 = l * cos_8 * cos_25 - l * cos_8 * sinc_30 - l * sinc_12 * cos_25
+        + 0.5 * l * sinc_40 + 0.5 * l * sinc_42;
+    let sinc_44 = crate::support::sinc_from(b3, 4.0 * cos_14 * sin_15 * cos_16);
+    let int_45 = 0.5 * l - 2.0 * l * cos_16 * sinc_21 + l * cos_16 * cos_16
+        + 0.5 * l * sinc_44;
+    let sin_46 = 2.0 * cos_14 * sin_15 * cos_25 - 2.0 * cos_16 * cos_23 * sin_24;
+    let sinc_47 = crate::support::sinc_from(0.5 * b3 - 0.5 * b4, sin_46);
+    let sin_48 = 2.0 * cos_14 * sin_15 * cos_25 + 2.0 * cos_16 * cos_23 * sin_24;
+    let sinc_49 = crate::support::sinc_from(0.5 * b3 + 0.5 * b4, sin_48);
+    let int_50 = l * cos_16 * cos_25 - l * cos_16 * sinc_30 - l * sinc_21 * cos_25
+        + 0.5 * l * sinc_47 + 0.5 * l * sinc_49;
+    let sinc_51 = crate::support::sinc_from(b4, 4.0 * cos_23 * sin_24 * cos_25);
+    let int_52 = 0.5 * l - 2.0 * l * cos_25 * sinc_30 + l * cos_25 * cos_25
+        + 0.5 * l * sinc_51;
+    let int_53 = 0.5 * l;
+    let EI = inputs.ei;
+    let GJ = inputs.gj;
+    let GJ_inv_968 = 1.0 / GJ;
+    let kappa = inputs.kappa;
+    let sqrt_54 = (EI * GJ_inv_968).sqrt();
+    let sqrt_54_inv_969 = 1.0 / sqrt_54;
+    let inv_55 = 1.0
+        / (l_inv_966 * l_inv_966 * pi * pi + EI * GJ_inv_968 * kappa * kappa);
+    let P_w1 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_55
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_55;
+    let G_w1 = -l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_55
+        + l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_55;
+    let exp_56 = crate::support::exp_pair(-l * kappa * sqrt_54);
+    let exp_56_exp_m1_inv_970 = 1.0 / exp_56.exp_m1;
+    let inv_57 = 1.0
+        / (l_inv_966 * l_inv_966 * pi * pi + 0.25 * EI * GJ_inv_968 * kappa * kappa);
+    let P_w2 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_57
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_57;
+    let G_w2 = -2.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_57
+        + 0.5 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_57;
+    let inv_58 = 1.0 / (1.0 + exp_56.exp);
+    let inv_59 = 1.0
+        / (l_inv_966 * l_inv_966 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_968 * kappa * kappa);
+    let P_w3 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_59
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_59;
+    let G_w3 = -3.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_59
+        + 0.3333333333333333 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_59;
+    let inv_60 = 1.0
+        / (l_inv_966 * l_inv_966 * pi * pi + 0.0625 * EI * GJ_inv_968 * kappa * kappa);
+    let P_w4 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_60
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_60;
+    let G_w4 = -4.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_60
+        + 0.25 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_60;
+    let inv_61 = 1.0
+        / (l_inv_966 * l_inv_966 * pi * pi + 0.04 * EI * GJ_inv_968 * kappa * kappa);
+    let P_w5 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_61
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_61;
+    let G_w5 = -5.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_61
+        + 0.2 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_61;
+    let inv_62 = 1.0
+        / (l_inv_966 * l_inv_966 * pi * pi
+            + 0.027777777777777776 * EI * GJ_inv_968 * kappa * kappa);
+    let P_w6 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_62
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_62;
+    let G_w6 = -6.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_62
+        + 0.16666666666666666 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_62;
+    let inv_63 = 1.0
+        / (l_inv_966 * l_inv_966 * pi * pi
+            + 0.02040816326530612 * EI * GJ_inv_968 * kappa * kappa);
+    let P_w7 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_63
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_63;
+    let G_w7 = -7.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_63
+        + 0.14285714285714285 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_63;
+    let inv_64 = 1.0
+        / (l_inv_966 * l_inv_966 * pi * pi + 0.015625 * EI * GJ_inv_968 * kappa * kappa);
+    let P_w8 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_64
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_64;
+    let G_w8 = -8.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_64
+        + 0.125 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_64;
+    let T = inputs.tension;
+    let int_65 = 0.5 * l_inv_966 * b1 * b1 - 0.5 * l_inv_966 * b1 * b1 * sinc_4;
+    let EA = inputs.ea;
+    let int_66 = -l * cos + l * sinc_3;
+    let int_67 = 0.5 * l_inv_966 * b1 * b2 * sinc_9
+        - 0.5 * l_inv_966 * b1 * b2 * sinc_11;
+    let int_68 = -l * cos_8 + l * sinc_12;
+    let int_69 = 0.5 * l_inv_966 * b1 * b3 * sinc_18
+        - 0.5 * l_inv_966 * b1 * b3 * sinc_20;
+    let int_70 = -l * cos_16 + l * sinc_21;
+    let int_71 = 0.5 * l_inv_966 * b1 * b4 * sinc_27
+        - 0.5 * l_inv_966 * b1 * b4 * sinc_29;
+    let int_72 = -l * cos_25 + l * sinc_30;
+    let int_73 = 0.5 * l_inv_966 * b2 * b2 - 0.5 * l_inv_966 * b2 * b2 * sinc_32;
+    let int_74 = 0.5 * l_inv_966 * b2 * b3 * sinc_35
+        - 0.5 * l_inv_966 * b2 * b3 * sinc_37;
+    let int_75 = 0.5 * l_inv_966 * b2 * b4 * sinc_40
+        - 0.5 * l_inv_966 * b2 * b4 * sinc_42;
+    let int_76 = 0.5 * l_inv_966 * b3 * b3 - 0.5 * l_inv_966 * b3 * b3 * sinc_44;
+    let int_77 = 0.5 * l_inv_966 * b3 * b4 * sinc_47
+        - 0.5 * l_inv_966 * b3 * b4 * sinc_49;
+    let int_78 = 0.5 * l_inv_966 * b4 * b4 - 0.5 * l_inv_966 * b4 * b4 * sinc_51;
+    let int_79 = 2.0 * l_inv_966 * pi * pi;
+    let int_80 = 8.0 * l_inv_966 * pi * pi;
+    let int_81 = 18.0 * l_inv_966 * pi * pi;
+    let int_82 = 32.0 * l_inv_966 * pi * pi;
+    let int_83 = 0.5 * l_inv_966 * pi * pi;
+    let int_84 = 4.5 * l_inv_966 * pi * pi;
+    let int_85 = 12.5 * l_inv_966 * pi * pi;
+    let int_86 = 24.5 * l_inv_966 * pi * pi;
+    let c2v = inputs.aero.c2v;
+    let c2w = inputs.aero.c2w;
+    let sinc_87 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_88 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_89 = -2.0 * l * pi_inv_967 * cos + 0.5 * l * sinc_87 + 0.5 * l * sinc_88;
+    let sinc_90 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_91 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_92 = -0.6666666666666666 * l * pi_inv_967 * cos - 0.5 * l * sinc_90
+        - 0.5 * l * sinc_91;
+    let sinc_93 = crate::support::sinc_from(0.5 * b1 - 2.5 * pi, -cos);
+    let sinc_94 = crate::support::sinc_from(0.5 * b1 + 2.5 * pi, cos);
+    let int_95 = -0.4 * l * pi_inv_967 * cos + 0.5 * l * sinc_93 + 0.5 * l * sinc_94;
+    let sinc_96 = crate::support::sinc_from(0.5 * b1 - 3.5 * pi, cos);
+    let sinc_97 = crate::support::sinc_from(0.5 * b1 + 3.5 * pi, -cos);
+    let int_98 = -0.2857142857142857 * l * pi_inv_967 * cos - 0.5 * l * sinc_96
+        - 0.5 * l * sinc_97;
+    let sinc_99 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
+    let sinc_100 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
+    let int_101 = -2.0 * l * pi_inv_967 * cos_8 + 0.5 * l * sinc_99 + 0.5 * l * sinc_100;
+    let sinc_102 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_8);
+    let sinc_103 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_8);
+    let int_104 = -0.6666666666666666 * l * pi_inv_967 * cos_8 - 0.5 * l * sinc_102
+        - 0.5 * l * sinc_103;
+    let sinc_105 = crate::support::sinc_from(2.5 * pi - 0.5 * b2, cos_8);
+    let sinc_106 = crate::support::sinc_from(2.5 * pi + 0.5 * b2, cos_8);
+    let int_107 = -0.4 * l * pi_inv_967 * cos_8 + 0.5 * l * sinc_105
+        + 0.5 * l * sinc_106;
+    let sinc_108 = crate::support::sinc_from(3.5 * pi - 0.5 * b2, -cos_8);
+    let sinc_109 = crate::support::sinc_from(3.5 * pi + 0.5 * b2, -cos_8);
+    let int_110 = -0.2857142857142857 * l * pi_inv_967 * cos_8 - 0.5 * l * sinc_108
+        - 0.5 * l * sinc_109;
+    let sinc_111 = crate::support::sinc_from(0.5 * pi - 0.5 * b3, cos_16);
+    let sinc_112 = crate::support::sinc_from(0.5 * pi + 0.5 * b3, cos_16);
+    let int_113 = -2.0 * l * pi_inv_967 * cos_16 + 0.5 * l * sinc_111
+        + 0.5 * l * sinc_112;
+    let sinc_114 = crate::support::sinc_from(1.5 * pi - 0.5 * b3, -cos_16);
+    let sinc_115 = crate::support::sinc_from(1.5 * pi + 0.5 * b3, -cos_16);
+    let int_116 = -0.6666666666666666 * l * pi_inv_967 * cos_16 - 0.5 * l * sinc_114
+        - 0.5 * l * sinc_115;
+    let sinc_117 = crate::support::sinc_from(2.5 * pi - 0.5 * b3, cos_16);
+    let sinc_118 = crate::support::sinc_from(2.5 * pi + 0.5 * b3, cos_16);
+    let int_119 = -0.4 * l * pi_inv_967 * cos_16 + 0.5 * l * sinc_117
+        + 0.5 * l * sinc_118;
+    let sinc_120 = crate::support::sinc_from(3.5 * pi - 0.5 * b3, -cos_16);
+    let sinc_121 = crate::support::sinc_from(3.5 * pi + 0.5 * b3, -cos_16);
+    let int_122 = -0.2857142857142857 * l * pi_inv_967 * cos_16 - 0.5 * l * sinc_120
+        - 0.5 * l * sinc_121;
+    let sinc_123 = crate::support::sinc_from(0.5 * pi - 0.5 * b4, cos_25);
+    let sinc_124 = crate::support::sinc_from(0.5 * pi + 0.5 * b4, cos_25);
+    let int_125 = -2.0 * l * pi_inv_967 * cos_25 + 0.5 * l * sinc_123
+        + 0.5 * l * sinc_124;
+    let sinc_126 = crate::support::sinc_from(1.5 * pi - 0.5 * b4, -cos_25);
+    let sinc_127 = crate::support::sinc_from(1.5 * pi + 0.5 * b4, -cos_25);
+    let int_128 = -0.6666666666666666 * l * pi_inv_967 * cos_25 - 0.5 * l * sinc_126
+        - 0.5 * l * sinc_127;
+    let sinc_129 = crate::support::sinc_from(2.5 * pi - 0.5 * b4, cos_25);
+    let sinc_130 = crate::support::sinc_from(2.5 * pi + 0.5 * b4, cos_25);
+    let int_131 = -0.4 * l * pi_inv_967 * cos_25 + 0.5 * l * sinc_129
+        + 0.5 * l * sinc_130;
+    let sinc_132 = crate::support::sinc_from(3.5 * pi - 0.5 * b4, -cos_25);
+    let sinc_133 = crate::support::sinc_from(3.5 * pi + 0.5 * b4, -cos_25);
+    let int_134 = -0.2857142857142857 * l * pi_inv_967 * cos_25 - 0.5 * l * sinc_132
+        - 0.5 * l * sinc_133;
+    let c3v = inputs.aero.c3v;
+    let c3w = inputs.aero.c3w;
+    let c2th = inputs.aero.c2th;
+    let ep_135 = crate::support::ep_real_from(
+        0,
+        -l * kappa * sqrt_54,
+        exp_56.exp,
+        exp_56.exp_m1,
+    );
+    let ep_136 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        b1,
+        exp_56.exp,
+        exp_56.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let int_137 = -2.0 * l * pi_inv_967 * cos * P_w1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * ep_136.im
+        + 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_135
+        - 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_136.re
+        + 0.5 * l * P_w1 * sinc_87 + 0.5 * l * P_w1 * sinc_88;
+    let int_138 = -0.6666666666666666 * l * pi_inv_967 * cos * P_w3
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * ep_136.im
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_135
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_136.re
+        - 0.5 * l * P_w3 * sinc_90 - 0.5 * l * P_w3 * sinc_91;
+    let int_139 = -0.4 * l * pi_inv_967 * cos * P_w5
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * ep_136.im
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_135
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_136.re
+        + 0.5 * l * P_w5 * sinc_93 + 0.5 * l * P_w5 * sinc_94;
+    let int_140 = -0.2857142857142857 * l * pi_inv_967 * cos * P_w7
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * ep_136.im
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_135
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_136.re
+        - 0.5 * l * P_w7 * sinc_96 - 0.5 * l * P_w7 * sinc_97;
+    let ep_141 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        b2,
+        exp_56.exp,
+        exp_56.exp_m1,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let int_142 = -2.0 * l * pi_inv_967 * cos_8 * P_w1
+        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.im
+        + 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_135
+        - 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.re
+        + 0.5 * l * P_w1 * sinc_99 + 0.5 * l * P_w1 * sinc_100;
+    let int_143 = -0.6666666666666666 * l * pi_inv_967 * cos_8 * P_w3
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.im
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.re
+        - 0.5 * l * P_w3 * sinc_102 - 0.5 * l * P_w3 * sinc_103;
+    let int_144 = -0.4 * l * pi_inv_967 * cos_8 * P_w5
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.im
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.re
+        + 0.5 * l * P_w5 * sinc_105 + 0.5 * l * P_w5 * sinc_106;
+    let int_145 = -0.2857142857142857 * l * pi_inv_967 * cos_8 * P_w7
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.im
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.re
+        - 0.5 * l * P_w7 * sinc_108 - 0.5 * l * P_w7 * sinc_109;
+    let ep_146 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        b3,
+        exp_56.exp,
+        exp_56.exp_m1,
+        2.0 * cos_14 * sin_15,
+        cos_16,
+    );
+    let int_147 = -2.0 * l * pi_inv_967 * cos_16 * P_w1
+        - 4.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.im
+        + 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_135
+        - 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.re
+        + 0.5 * l * P_w1 * sinc_111 + 0.5 * l * P_w1 * sinc_112;
+    let int_148 = -0.6666666666666666 * l * pi_inv_967 * cos_16 * P_w3
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.im
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.re
+        - 0.5 * l * P_w3 * sinc_114 - 0.5 * l * P_w3 * sinc_115;
+    let int_149 = -0.4 * l * pi_inv_967 * cos_16 * P_w5
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.im
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.re
+        + 0.5 * l * P_w5 * sinc_117 + 0.5 * l * P_w5 * sinc_118;
+    let int_150 = -0.2857142857142857 * l * pi_inv_967 * cos_16 * P_w7
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.im
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.re
+        - 0.5 * l * P_w7 * sinc_120 - 0.5 * l * P_w7 * sinc_121;
+    let ep_151 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        b4,
+        exp_56.exp,
+        exp_56.exp_m1,
+        2.0 * cos_23 * sin_24,
+        cos_25,
+    );
+    let int_152 = -2.0 * l * pi_inv_967 * cos_25 * P_w1
+        - 4.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.im
+        + 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_135
+        - 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.re
+        + 0.5 * l * P_w1 * sinc_123 + 0.5 * l * P_w1 * sinc_124;
+    let int_153 = -0.6666666666666666 * l * pi_inv_967 * cos_25 * P_w3
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.im
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.re
+        - 0.5 * l * P_w3 * sinc_126 - 0.5 * l * P_w3 * sinc_127;
+    let int_154 = -0.4 * l * pi_inv_967 * cos_25 * P_w5
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.im
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.re
+        + 0.5 * l * P_w5 * sinc_129 + 0.5 * l * P_w5 * sinc_130;
+    let int_155 = -0.2857142857142857 * l * pi_inv_967 * cos_25 * P_w7
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.im
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.re
+        - 0.5 * l * P_w7 * sinc_132 - 0.5 * l * P_w7 * sinc_133;
+    let ep_156 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        2.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_157 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_58 * ep_156.im;
+    let int_158 = 2.0 * l * inv_58 * G_w4 * ep_156.im;
+    let int_159 = 2.0 * l * inv_58 * G_w6 * ep_156.im;
+    let int_160 = 2.0 * l * inv_58 * G_w8 * ep_156.im;
+    let ep_161 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        4.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_162 = 2.0 * l * G_w2 * inv_58 * ep_161.im;
+    let int_163 = 2.0 * l * inv_58 * G_w4 * ep_161.im + 0.5 * l * P_w4;
+    let int_164 = 2.0 * l * inv_58 * G_w6 * ep_161.im;
+    let int_165 = 2.0 * l * inv_58 * G_w8 * ep_161.im;
+    let ep_166 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        6.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let int_167 = 2.0 * l * G_w2 * inv_58 * ep_166.im;
+    let int_168 = 2.0 * l * inv_58 * G_w4 * ep_166.im;
+    let int_169 = 2.0 * l * inv_58 * G_w6 * ep_166.im + 0.5 * l * P_w6;
+    let int_170 = 2.0 * l * inv_58 * G_w8 * ep_166.im;
+    let ep_171 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        8.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_172 = 2.0 * l * G_w2 * inv_58 * ep_171.im;
+    let int_173 = 2.0 * l * inv_58 * G_w4 * ep_171.im;
+    let int_174 = 2.0 * l * inv_58 * G_w6 * ep_171.im;
+    let int_175 = 2.0 * l * inv_58 * G_w8 * ep_171.im + 0.5 * l * P_w8;
+    let c3th = inputs.aero.c3th;
+    let ep_176 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_177 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * ep_176.im;
+    let int_178 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * ep_176.im;
+    let int_179 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * ep_176.im;
+    let int_180 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * ep_176.im;
+    let ep_181 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        3.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_182 = -2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * ep_181.im;
+    let int_183 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * ep_181.im + 0.5 * l * P_w3;
+    let int_184 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * ep_181.im;
+    let int_185 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * ep_181.im;
+    let ep_186 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        5.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        1.0,
+        0.0,
+    );
+    let int_187 = -2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * ep_186.im;
+    let int_188 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * ep_186.im;
+    let int_189 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * ep_186.im + 0.5 * l * P_w5;
+    let int_190 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * ep_186.im;
+    let ep_191 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_54,
+        7.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let int_192 = -2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * ep_191.im;
+    let int_193 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * ep_191.im;
+    let int_194 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * ep_191.im;
+    let int_195 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * ep_191.im + 0.5 * l * P_w7;
+    let xi = inputs.damping;
+    let m_0_0 = m * int_5;
+    let k_0_0 = l_inv_966 * kappa * kappa * EA * int_66 * int_66 + T * int_65;
+    let sqrt_196 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_196_inv_971 = 1.0 / sqrt_196;
+    let m_1_1 = m * int_33;
+    let k_1_1 = l_inv_966 * kappa * kappa * EA * int_68 * int_68 + T * int_73;
+    let sqrt_197 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_197_inv_972 = 1.0 / sqrt_197;
+    let m_2_2 = m * int_45;
+    let k_2_2 = l_inv_966 * kappa * kappa * EA * int_70 * int_70 + T * int_76;
+    let sqrt_198 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_198_inv_973 = 1.0 / sqrt_198;
+    let m_3_3 = m * int_52;
+    let k_3_3 = l_inv_966 * kappa * kappa * EA * int_72 * int_72 + T * int_78;
+    let sqrt_199 = (m_3_3 * k_3_3).sqrt();
+    let sqrt_199_inv_974 = 1.0 / sqrt_199;
+    let m_4_4 = m * int_53;
+    let k_4_4 = T * int_79;
+    let sqrt_200 = (m_4_4 * k_4_4).sqrt();
+    let sqrt_200_inv_975 = 1.0 / sqrt_200;
+    let k_5_5 = T * int_80;
+    let sqrt_201 = (m_4_4 * k_5_5).sqrt();
+    let sqrt_201_inv_976 = 1.0 / sqrt_201;
+    let k_6_6 = T * int_81;
+    let sqrt_202 = (m_4_4 * k_6_6).sqrt();
+    let sqrt_202_inv_977 = 1.0 / sqrt_202;
+    let k_7_7 = T * int_82;
+    let sqrt_203 = (m_4_4 * k_7_7).sqrt();
+    let sqrt_203_inv_978 = 1.0 / sqrt_203;
+    let k_8_8 = T * int_83;
+    let sqrt_204 = (m_4_4 * k_8_8).sqrt();
+    let sqrt_204_inv_979 = 1.0 / sqrt_204;
+    let k_10_10 = T * int_84;
+    let sqrt_205 = (m_4_4 * k_10_10).sqrt();
+    let sqrt_205_inv_980 = 1.0 / sqrt_205;
+    let k_12_12 = T * int_85;
+    let sqrt_206 = (m_4_4 * k_12_12).sqrt();
+    let sqrt_206_inv_981 = 1.0 / sqrt_206;
+    let k_14_14 = T * int_86;
+    let sqrt_207 = (m_4_4 * k_14_14).sqrt();
+    let sqrt_207_inv_982 = 1.0 / sqrt_207;
+    let m_0_1 = m * int_13;
+    let m_0_2 = m * int_22;
+    let m_0_3 = m * int_31;
+    let m_1_2 = m * int_38;
+    let m_1_3 = m * int_43;
+    let m_2_3 = m * int_50;
+    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_196;
+    let c_0_1 = -int_13 * c2v;
+    let c_0_2 = -int_22 * c2v;
+    let c_0_3 = -int_31 * c2v;
+    let c_0_8 = -c2w * int_89;
+    let c_0_10 = -c2w * int_92;
+    let c_0_12 = -c2w * int_95;
+    let c_0_14 = -c2w * int_98;
+    let c_1_1 = -int_33 * c2v + 2.0 * xi * sqrt_197;
+    let c_1_2 = -int_38 * c2v;
+    let c_1_3 = -int_43 * c2v;
+    let c_1_8 = -c2w * int_101;
+    let c_1_10 = -c2w * int_104;
+    let c_1_12 = -c2w * int_107;
+    let c_1_14 = -c2w * int_110;
+    let c_2_2 = -int_45 * c2v + 2.0 * xi * sqrt_198;
+    let c_2_3 = -int_50 * c2v;
+    let c_2_8 = -c2w * int_113;
+    let c_2_10 = -c2w * int_116;
+    let c_2_12 = -c2w * int_119;
+    let c_2_14 = -c2w * int_122;
+    let c_3_3 = -int_52 * c2v + 2.0 * xi * sqrt_199;
+    let c_3_8 = -c2w * int_125;
+    let c_3_10 = -c2w * int_128;
+    let c_3_12 = -c2w * int_131;
+    let c_3_14 = -c2w * int_134;
+    let c_4_4 = -int_53 * c2v + 2.0 * xi * sqrt_200;
+    let c_4_9 = -int_53 * c2w;
+    let c_5_5 = -int_53 * c2v + 2.0 * xi * sqrt_201;
+    let c_6_6 = -int_53 * c2v + 2.0 * xi * sqrt_202;
+    let c_7_7 = -int_53 * c2v + 2.0 * xi * sqrt_203;
+    let c_8_0 = -int_89 * c3v;
+    let c_8_1 = -int_101 * c3v;
+    let c_8_2 = -int_113 * c3v;
+    let c_8_3 = -int_125 * c3v;
+    let c_8_8 = -int_53 * c3w + 2.0 * xi * sqrt_204;
+    let c_9_4 = -int_53 * c3v;
+    let c_9_9 = -int_53 * c3w + 2.0 * xi * sqrt_200;
+    let c_10_0 = -int_92 * c3v;
+    let c_10_1 = -int_104 * c3v;
+    let c_10_2 = -int_116 * c3v;
+    let c_10_3 = -int_128 * c3v;
+    let c_10_10 = -int_53 * c3w + 2.0 * xi * sqrt_205;
+    let c_11_11 = -int_53 * c3w + 2.0 * xi * sqrt_201;
+    let c_12_0 = -int_95 * c3v;
+    let c_12_1 = -int_107 * c3v;
+    let c_12_2 = -int_119 * c3v;
+    let c_12_3 = -int_131 * c3v;
+    let c_12_12 = -int_53 * c3w + 2.0 * xi * sqrt_206;
+    let c_13_13 = -int_53 * c3w + 2.0 * xi * sqrt_202;
+    let c_14_0 = -int_98 * c3v;
+    let c_14_1 = -int_110 * c3v;
+    let c_14_2 = -int_122 * c3v;
+    let c_14_3 = -int_134 * c3v;
+    let c_14_14 = -int_53 * c3w + 2.0 * xi * sqrt_207;
+    let c_15_15 = -int_53 * c3w + 2.0 * xi * sqrt_203;
+    let k_0_1 = l_inv_966 * kappa * kappa * EA * int_66 * int_68 + T * int_67;
+    let k_0_2 = l_inv_966 * kappa * kappa * EA * int_66 * int_70 + T * int_69;
+    let k_0_3 = l_inv_966 * kappa * kappa * EA * int_66 * int_72 + T * int_71;
+    let k_1_2 = l_inv_966 * kappa * kappa * EA * int_68 * int_70 + T * int_74;
+    let k_1_3 = l_inv_966 * kappa * kappa * EA * int_68 * int_72 + T * int_75;
+    let k_2_3 = l_inv_966 * kappa * kappa * EA * int_70 * int_72 + T * int_77;
+    let h_0_8 = -c2th * int_137;
+    let h_0_10 = -c2th * int_138;
+    let h_0_12 = -c2th * int_139;
+    let h_0_14 = -c2th * int_140;
+    let h_1_8 = -c2th * int_142;
+    let h_1_10 = -c2th * int_143;
+    let h_1_12 = -c2th * int_144;
+    let h_1_14 = -c2th * int_145;
+    let h_2_8 = -c2th * int_147;
+    let h_2_10 = -c2th * int_148;
+    let h_2_12 = -c2th * int_149;
+    let h_2_14 = -c2th * int_150;
+    let h_3_8 = -c2th * int_152;
+    let h_3_10 = -c2th * int_153;
+    let h_3_12 = -c2th * int_154;
+    let h_3_14 = -c2th * int_155;
+    let h_4_9 = -c2th * int_157;
+    let h_4_11 = -c2th * int_158;
+    let h_4_13 = -c2th * int_159;
+    let h_4_15 = -c2th * int_160;
+    let h_5_9 = -c2th * int_162;
+    let h_5_11 = -c2th * int_163;
+    let h_5_13 = -c2th * int_164;
+    let h_5_15 = -c2th * int_165;
+    let h_6_9 = -c2th * int_167;
+    let h_6_11 = -c2th * int_168;
+    let h_6_13 = -c2th * int_169;
+    let h_6_15 = -c2th * int_170;
+    let h_7_9 = -c2th * int_172;
+    let h_7_11 = -c2th * int_173;
+    let h_7_13 = -c2th * int_174;
+    let h_7_15 = -c2th * int_175;
+    let h_8_8 = -c3th * int_177;
+    let h_8_10 = -c3th * int_178;
+    let h_8_12 = -c3th * int_179;
+    let h_8_14 = -c3th * int_180;
+    let h_9_9 = -int_157 * c3th;
+    let h_9_11 = -int_158 * c3th;
+    let h_9_13 = -int_159 * c3th;
+    let h_9_15 = -int_160 * c3th;
+    let h_10_8 = -c3th * int_182;
+    let h_10_10 = -c3th * int_183;
+    let h_10_12 = -c3th * int_184;
+    let h_10_14 = -c3th * int_185;
+    let h_11_9 = -int_162 * c3th;
+    let h_11_11 = -int_163 * c3th;
+    let h_11_13 = -int_164 * c3th;
+    let h_11_15 = -int_165 * c3th;
+    let h_12_8 = -c3th * int_187;
+    let h_12_10 = -c3th * int_188;
+    let h_12_12 = -c3th * int_189;
+    let h_12_14 = -c3th * int_190;
+    let h_13_9 = -int_167 * c3th;
+    let h_13_11 = -int_168 * c3th;
+    let h_13_13 = -int_169 * c3th;
+    let h_13_15 = -int_170 * c3th;
+    let h_14_8 = -c3th * int_192;
+    let h_14_10 = -c3th * int_193;
+    let h_14_12 = -c3th * int_194;
+    let h_14_14 = -c3th * int_195;
+    let h_15_9 = -int_172 * c3th;
+    let h_15_11 = -int_173 * c3th;
+    let h_15_13 = -int_174 * c3th;
+    let h_15_15 = -int_175 * c3th;
+    let d_m = tangent.mass;
+    let d_l = tangent.span;
+    let d_b1 = tangent.sym_roots[0];
+    let ep_208 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
+    let ep_209 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
+    let int_210 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
+        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_208.im
+        - 0.5 * l * d_b1 * ep_209.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
+        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
+    let dm_0_0 = m * int_210 + int_5 * d_m;
+    let d_b2 = tangent.sym_roots[1];
+    let ep_211 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
+    let cos_212 = cos_1 * cos_6 + sin_2 * sin_7;
+    let sin_213 = -cos_1 * sin_7 + sin_2 * cos_6;
+    let ep_214 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_213,
+        cos_212,
+    );
+    let d = -0.5 * d_b1 * ep_214.im + 0.5 * d_b2 * ep_214.im;
+    let cos_215 = cos_1 * cos_6 - sin_2 * sin_7;
+    let sin_216 = cos_1 * sin_7 + sin_2 * cos_6;
+    let ep_217 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_216,
+        cos_215,
+    );
+    let d_218 = -0.5 * d_b1 * ep_217.im - 0.5 * d_b2 * ep_217.im;
+    let int_219 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
+        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_211.im
+        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_208.im
+        + 0.5 * l * d + 0.5 * l * d_218 + cos * cos_8 * d_l - cos * sinc_12 * d_l
+        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
+    let dm_0_1 = m * int_219 + int_13 * d_m;
+    let d_b3 = tangent.sym_roots[2];
+    let ep_220 = crate::support::ep_from(1, 0.0, 0.5 * b3, 1.0, 0.0, sin_15, cos_14);
+    let cos_221 = cos_1 * cos_14 + sin_2 * sin_15;
+    let sin_222 = -cos_1 * sin_15 + sin_2 * cos_14;
+    let ep_223 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_222,
+        cos_221,
+    );
+    let d_224 = -0.5 * d_b1 * ep_223.im + 0.5 * d_b3 * ep_223.im;
+    let cos_225 = cos_1 * cos_14 - sin_2 * sin_15;
+    let sin_226 = cos_1 * sin_15 + sin_2 * cos_14;
+    let ep_227 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_226,
+        cos_225,
+    );
+    let d_228 = -0.5 * d_b1 * ep_227.im - 0.5 * d_b3 * ep_227.im;
+    let int_229 = -l * cos_1 * sin_2 * cos_16 * d_b1 + l * cos_1 * sin_2 * sinc_21 * d_b1
+        - l * cos * cos_14 * sin_15 * d_b3 + 0.5 * l * cos * d_b3 * ep_220.im
+        + l * sinc_3 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_16 * d_b1 * ep_208.im
+        + 0.5 * l * d_224 + 0.5 * l * d_228 + cos * cos_16 * d_l - cos * sinc_21 * d_l
+        - sinc_3 * cos_16 * d_l + 0.5 * sinc_18 * d_l + 0.5 * sinc_20 * d_l;
+    let dm_0_2 = m * int_229 + int_22 * d_m;
+    let d_b4 = tangent.sym_roots[3];
+    let ep_230 = crate::support::ep_from(1, 0.0, 0.5 * b4, 1.0, 0.0, sin_24, cos_23);
+    let cos_231 = cos_1 * cos_23 + sin_2 * sin_24;
+    let sin_232 = -cos_1 * sin_24 + sin_2 * cos_23;
+    let ep_233 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * b4,
+        1.0,
+        0.0,
+        sin_232,
+        cos_231,
+    );
+    let d_234 = -0.5 * d_b1 * ep_233.im + 0.5 * d_b4 * ep_233.im;
+    let cos_235 = cos_1 * cos_23 - sin_2 * sin_24;
+    let sin_236 = cos_1 * sin_24 + sin_2 * cos_23;
+    let ep_237 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * b4,
+        1.0,
+        0.0,
+        sin_236,
+        cos_235,
+    );
+    let d_238 = -0.5 * d_b1 * ep_237.im - 0.5 * d_b4 * ep_237.im;
+    let int_239 = -l * cos_1 * sin_2 * cos_25 * d_b1 + l * cos_1 * sin_2 * sinc_30 * d_b1
+        - l * cos * cos_23 * sin_24 * d_b4 + 0.5 * l * cos * d_b4 * ep_230.im
+        + l * sinc_3 * cos_23 * sin_24 * d_b4 + 0.5 * l * cos_25 * d_b1 * ep_208.im
+        + 0.5 * l * d_234 + 0.5 * l * d_238 + cos * cos_25 * d_l - cos * sinc_30 * d_l
+        - sinc_3 * cos_25 * d_l + 0.5 * sinc_27 * d_l + 0.5 * sinc_29 * d_l;
+    let dm_0_3 = m * int_239 + int_31 * d_m;
+    let ep_240 = crate::support::ep_from(
+        1,
+        0.0,
+        b2,
+        1.0,
+        0.0,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let int_241 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_211.im
+        - 0.5 * l * d_b2 * ep_240.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
+        + 0.5 * sinc_32 * d_l + 0.5 * d_l;
+    let dm_1_1 = m * int_241 + int_33 * d_m;
+    let cos_242 = cos_6 * cos_14 + sin_7 * sin_15;
+    let sin_243 = -cos_6 * sin_15 + sin_7 * cos_14;
+    let ep_244 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b2 - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_243,
+        cos_242,
+    );
+    let d_245 = -0.5 * d_b2 * ep_244.im + 0.5 * d_b3 * ep_244.im;
+    let cos_246 = cos_6 * cos_14 - sin_7 * sin_15;
+    let sin_247 = cos_6 * sin_15 + sin_7 * cos_14;
+    let ep_248 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b2 + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_247,
+        cos_246,
+    );
+    let d_249 = -0.5 * d_b2 * ep_248.im - 0.5 * d_b3 * ep_248.im;
+    let int_250 = -l * cos_6 * sin_7 * cos_16 * d_b2 + l * cos_6 * sin_7 * sinc_21 * d_b2
+        - l * cos_8 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_8 * d_b3 * ep_220.im
+        + l * sinc_12 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_16 * d_b2 * ep_211.im
+        + 0.5 * l * d_245 + 0.5 * l * d_249 + cos_8 * cos_16 * d_l
+        - cos_8 * sinc_21 * d_l - sinc_12 * cos_16 * d_l + 0.5 * sinc_35 * d_l
+        + 0.5 * sinc_37 * d_l;
+    let dm_1_2 = m * int_250 + int_38 * d_m;
+    let cos_251 = cos_6 * cos_23 + sin_7 * sin_24;
+    let sin_252 = -cos_6 * sin_24 + sin_7 * cos_23;
+    let ep_253 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b2 - 0.5 * b4,
+        1.0,
+        0.0,
+        sin_252,
+        cos_251,
+    );
+    let d_254 = -0.5 * d_b2 * ep_253.im + 0.5 * d_b4 * ep_253.im;
+    let cos_255 = cos_6 * cos_23 - sin_7 * sin_24;
+    let sin_256 = cos_6 * sin_24 + sin_7 * cos_23;
+    let ep_257 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b2 + 0.5 * b4,
+        1.0,
+        0.0,
+        sin_256,
+        cos_255,
+    );
+    let d_258 = -0.5 * d_b2 * ep_257.im - 0.5 * d_b4 * ep_257.im;
+    let int_259 = -l * cos_6 * sin_7 * cos_25 * d_b2 + l * cos_6 * sin_7 * sinc_30 * d_b2
+        - l * cos_8 * cos_23 * sin_24 * d_b4 + 0.5 * l * cos_8 * d_b4 * ep_230.im
+        + l * sinc_12 * cos_23 * sin_24 * d_b4 + 0.5 * l * cos_25 * d_b2 * ep_211.im
+        + 0.5 * l * d_254 + 0.5 * l * d_258 + cos_8 * cos_25 * d_l
+        - cos_8 * sinc_30 * d_l - sinc_12 * cos_25 * d_l + 0.5 * sinc_40 * d_l
+        + 0.5 * sinc_42 * d_l;
+    let dm_1_3 = m * int_259 + int_43 * d_m;
+    let ep_260 = crate::support::ep_from(
+        1,
+        0.0,
+        b3,
+        1.0,
+        0.0,
+        2.0 * cos_14 * sin_15,
+        cos_16,
+    );
+    let int_261 = -2.0 * l * cos_14 * sin_15 * cos_16 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * sinc_21 * d_b3 + l * cos_16 * d_b3 * ep_220.im
+        - 0.5 * l * d_b3 * ep_260.im - 2.0 * cos_16 * sinc_21 * d_l
+        + cos_16 * cos_16 * d_l + 0.5 * sinc_44 * d_l + 0.5 * d_l;
+    let dm_2_2 = m * int_261 + int_45 * d_m;
+    let cos_262 = cos_14 * cos_23 + sin_15 * sin_24;
+    let sin_263 = -cos_14 * sin_24 + sin_15 * cos_23;
+    let ep_264 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b3 - 0.5 * b4,
+        1.0,
+        0.0,
+        sin_263,
+        cos_262,
+    );
+    let d_265 = -0.5 * d_b3 * ep_264.im + 0.5 * d_b4 * ep_264.im;
+    let cos_266 = cos_14 * cos_23 - sin_15 * sin_24;
+    let sin_267 = cos_14 * sin_24 + sin_15 * cos_23;
+    let ep_268 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b3 + 0.5 * b4,
+        1.0,
+        0.0,
+        sin_267,
+        cos_266,
+    );
+    let d_269 = -0.5 * d_b3 * ep_268.im - 0.5 * d_b4 * ep_268.im;
+    let int_270 = -l * cos_14 * sin_15 * cos_25 * d_b3
+        + l * cos_14 * sin_15 * sinc_30 * d_b3 - l * cos_16 * cos_23 * sin_24 * d_b4
+        + 0.5 * l * cos_16 * d_b4 * ep_230.im + l * sinc_21 * cos_23 * sin_24 * d_b4
+        + 0.5 * l * cos_25 * d_b3 * ep_220.im + 0.5 * l * d_265 + 0.5 * l * d_269
+        + cos_16 * cos_25 * d_l - cos_16 * sinc_30 * d_l - sinc_21 * cos_25 * d_l
+        + 0.5 * sinc_47 * d_l + 0.5 * sinc_49 * d_l;
+    let dm_2_3 = m * int_270 + int_50 * d_m;
+    let ep_271 = crate::support::ep_from(
+        1,
+        0.0,
+        b4,
+        1.0,
+        0.0,
+        2.0 * cos_23 * sin_24,
+        cos_25,
+    );
+    let int_272 = -2.0 * l * cos_23 * sin_24 * cos_25 * d_b4
+        + 2.0 * l * cos_23 * sin_24 * sinc_30 * d_b4 + l * cos_25 * d_b4 * ep_230.im
+        - 0.5 * l * d_b4 * ep_271.im - 2.0 * cos_25 * sinc_30 * d_l
+        + cos_25 * cos_25 * d_l + 0.5 * sinc_51 * d_l + 0.5 * d_l;
+    let dm_3_3 = m * int_272 + int_52 * d_m;
+    let dm_4_4 = 0.5 * m * d_l + int_53 * d_m;
+    let d_c2v = tangent.aero.c2v;
+    let d_xi = tangent.damping;
+    let d_kappa = tangent.kappa;
+    let d_EA = tangent.ea;
+    let int_273 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_208.im - cos * d_l
+        + sinc_3 * d_l;
+    let d_T = tangent.tension;
+    let int_274 = 0.5 * l_inv_966 * l_inv_966 * b1 * b1 * sinc_4 * d_l
+        - 0.5 * l_inv_966 * l_inv_966 * b1 * b1 * d_l - l_inv_966 * b1 * sinc_4 * d_b1
+        + l_inv_966 * b1 * d_b1 + 0.5 * l_inv_966 * b1 * b1 * d_b1 * ep_209.im;
+    let dk_0_0 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_66 * int_66 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_66 * int_66 * d_kappa
+        + 2.0 * l_inv_966 * kappa * kappa * EA * int_66 * int_273
+        + l_inv_966 * kappa * kappa * int_66 * int_66 * d_EA + T * int_274
+        + int_65 * d_T;
+    let d_275 = 0.5 * m_0_0 * sqrt_196_inv_971 * dk_0_0
+        + 0.5 * k_0_0 * sqrt_196_inv_971 * dm_0_0;
+    let dc_0_0 = -int_5 * d_c2v - c2v * int_210 + 2.0 * xi * d_275
+        + 2.0 * sqrt_196 * d_xi;
+    let dc_0_1 = -int_13 * d_c2v - c2v * int_219;
+    let dc_0_2 = -int_22 * d_c2v - c2v * int_229;
+    let dc_0_3 = -int_31 * d_c2v - c2v * int_239;
+    let d_c2w = tangent.aero.c2w;
+    let cos_276 = (0.25 * pi).cos();
+    let sin_277 = (0.25 * pi).sin();
+    let cos_278 = cos_1 * cos_276 + sin_2 * sin_277;
+    let sin_279 = -cos_1 * sin_277 + sin_2 * cos_276;
+    let ep_280 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 0.5 * pi,
+        1.0,
+        0.0,
+        sin_279,
+        cos_278,
+    );
+    let cos_281 = cos_1 * cos_276 - sin_2 * sin_277;
+    let sin_282 = cos_1 * sin_277 + sin_2 * cos_276;
+    let ep_283 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 0.5 * pi,
+        1.0,
+        0.0,
+        sin_282,
+        cos_281,
+    );
+    let int_284 = 2.0 * l * pi_inv_967 * cos_1 * sin_2 * d_b1
+        - 0.25 * l * d_b1 * ep_280.im - 0.25 * l * d_b1 * ep_283.im
+        - 2.0 * pi_inv_967 * cos * d_l + 0.5 * sinc_87 * d_l + 0.5 * sinc_88 * d_l;
+    let dc_0_8 = -c2w * int_284 - int_89 * d_c2w;
+    let cos_285 = 1.0 - 2.0 * sin_277 * sin_277;
+    let cos_286 = -2.0 * cos_276 * sin_277 * sin_277 + cos_276 * cos_285;
+    let sin_287 = 2.0 * cos_276 * cos_276 * sin_277 + sin_277 * cos_285;
+    let cos_288 = cos_1 * cos_286 + sin_2 * sin_287;
+    let sin_289 = -cos_1 * sin_287 + sin_2 * cos_286;
+    let ep_290 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 1.5 * pi,
+        1.0,
+        0.0,
+        sin_289,
+        cos_288,
+    );
+    let cos_291 = cos_1 * cos_286 - sin_2 * sin_287;
+    let sin_292 = cos_1 * sin_287 + sin_2 * cos_286;
+    let ep_293 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 1.5 * pi,
+        1.0,
+        0.0,
+        sin_292,
+        cos_291,
+    );
+    let int_294 = 0.6666666666666666 * l * pi_inv_967 * cos_1 * sin_2 * d_b1
+        + 0.25 * l * d_b1 * ep_290.im + 0.25 * l * d_b1 * ep_293.im
+        - 0.6666666666666666 * pi_inv_967 * cos * d_l - 0.5 * sinc_90 * d_l
+        - 0.5 * sinc_91 * d_l;
+    let dc_0_10 = -c2w * int_294 - int_92 * d_c2w;
+    let cos_295 = 1.0 - 8.0 * cos_276 * cos_276 * sin_277 * sin_277;
+    let cos_296 = -4.0 * cos_276 * sin_277 * sin_277 * cos_285 + cos_276 * cos_295;
+    let sin_297 = 4.0 * cos_276 * cos_276 * sin_277 * cos_285 + sin_277 * cos_295;
+    let cos_298 = cos_1 * cos_296 + sin_2 * sin_297;
+    let sin_299 = -cos_1 * sin_297 + sin_2 * cos_296;
+    let ep_300 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 2.5 * pi,
+        1.0,
+        0.0,
+        sin_299,
+        cos_298,
+    );
+    let cos_301 = cos_1 * cos_296 - sin_2 * sin_297;
+    let sin_302 = cos_1 * sin_297 + sin_2 * cos_296;
+    let ep_303 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 2.5 * pi,
+        1.0,
+        0.0,
+        sin_302,
+        cos_301,
+    );
+    let int_304 = 0.4 * l * pi_inv_967 * cos_1 * sin_2 * d_b1
+        - 0.25 * l * d_b1 * ep_300.im - 0.25 * l * d_b1 * ep_303.im
+        - 0.4 * pi_inv_967 * cos * d_l + 0.5 * sinc_93 * d_l + 0.5 * sinc_94 * d_l;
+    let dc_0_12 = -c2w * int_304 - int_95 * d_c2w;
+    let cos_305 = 1.0 - 2.0 * sin_287 * sin_287;
+    let cos_306 = cos_276 * cos_305 - 2.0 * sin_277 * cos_286 * sin_287;
+    let sin_307 = 2.0 * cos_276 * cos_286 * sin_287 + sin_277 * cos_305;
+    let cos_308 = cos_1 * cos_306 + sin_2 * sin_307;
+    let sin_309 = -cos_1 * sin_307 + sin_2 * cos_306;
+    let ep_310 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 - 3.5 * pi,
+        1.0,
+        0.0,
+        sin_309,
+        cos_308,
+    );
+    let cos_311 = cos_1 * cos_306 - sin_2 * sin_307;
+    let sin_312 = cos_1 * sin_307 + sin_2 * cos_306;
+    let ep_313 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * b1 + 3.5 * pi,
+        1.0,
+        0.0,
+        sin_312,
+        cos_311,
+    );
+    let int_314 = 0.2857142857142857 * l * pi_inv_967 * cos_1 * sin_2 * d_b1
+        + 0.25 * l * d_b1 * ep_310.im + 0.25 * l * d_b1 * ep_313.im
+        - 0.2857142857142857 * pi_inv_967 * cos * d_l - 0.5 * sinc_96 * d_l
+        - 0.5 * sinc_97 * d_l;
+    let dc_0_14 = -c2w * int_314 - int_98 * d_c2w;
+    let int_315 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_211.im - cos_8 * d_l
+        + sinc_12 * d_l;
+    let int_316 = 0.5 * l_inv_966 * l_inv_966 * b2 * b2 * sinc_32 * d_l
+        - 0.5 * l_inv_966 * l_inv_966 * b2 * b2 * d_l - l_inv_966 * b2 * sinc_32 * d_b2
+        + l_inv_966 * b2 * d_b2 + 0.5 * l_inv_966 * b2 * b2 * d_b2 * ep_240.im;
+    let dk_1_1 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_68 * int_68 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_68 * int_68 * d_kappa
+        + 2.0 * l_inv_966 * kappa * kappa * EA * int_68 * int_315
+        + l_inv_966 * kappa * kappa * int_68 * int_68 * d_EA + T * int_316
+        + int_73 * d_T;
+    let d_317 = 0.5 * m_1_1 * sqrt_197_inv_972 * dk_1_1
+        + 0.5 * k_1_1 * sqrt_197_inv_972 * dm_1_1;
+    let dc_1_1 = -int_33 * d_c2v - c2v * int_241 + 2.0 * xi * d_317
+        + 2.0 * sqrt_197 * d_xi;
+    let dc_1_2 = -int_38 * d_c2v - c2v * int_250;
+    let dc_1_3 = -int_43 * d_c2v - c2v * int_259;
+    let cos_318 = cos_6 * cos_276 + sin_7 * sin_277;
+    let sin_319 = cos_6 * sin_277 - sin_7 * cos_276;
+    let ep_320 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_319,
+        cos_318,
+    );
+    let cos_321 = cos_6 * cos_276 - sin_7 * sin_277;
+    let sin_322 = cos_6 * sin_277 + sin_7 * cos_276;
+    let ep_323 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_322,
+        cos_321,
+    );
+    let int_324 = 2.0 * l * pi_inv_967 * cos_6 * sin_7 * d_b2
+        + 0.25 * l * d_b2 * ep_320.im - 0.25 * l * d_b2 * ep_323.im
+        - 2.0 * pi_inv_967 * cos_8 * d_l + 0.5 * sinc_99 * d_l + 0.5 * sinc_100 * d_l;
+    let dc_1_8 = -c2w * int_324 - int_101 * d_c2w;
+    let cos_325 = cos_6 * cos_286 + sin_7 * sin_287;
+    let sin_326 = cos_6 * sin_287 - sin_7 * cos_286;
+    let ep_327 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_326,
+        cos_325,
+    );
+    let cos_328 = cos_6 * cos_286 - sin_7 * sin_287;
+    let sin_329 = cos_6 * sin_287 + sin_7 * cos_286;
+    let ep_330 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_329,
+        cos_328,
+    );
+    let int_331 = 0.6666666666666666 * l * pi_inv_967 * cos_6 * sin_7 * d_b2
+        - 0.25 * l * d_b2 * ep_327.im + 0.25 * l * d_b2 * ep_330.im
+        - 0.6666666666666666 * pi_inv_967 * cos_8 * d_l - 0.5 * sinc_102 * d_l
+        - 0.5 * sinc_103 * d_l;
+    let dc_1_10 = -c2w * int_331 - int_104 * d_c2w;
+    let cos_332 = cos_6 * cos_296 + sin_7 * sin_297;
+    let sin_333 = cos_6 * sin_297 - sin_7 * cos_296;
+    let ep_334 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_333,
+        cos_332,
+    );
+    let cos_335 = cos_6 * cos_296 - sin_7 * sin_297;
+    let sin_336 = cos_6 * sin_297 + sin_7 * cos_296;
+    let ep_337 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_336,
+        cos_335,
+    );
+    let int_338 = 0.4 * l * pi_inv_967 * cos_6 * sin_7 * d_b2
+        + 0.25 * l * d_b2 * ep_334.im - 0.25 * l * d_b2 * ep_337.im
+        - 0.4 * pi_inv_967 * cos_8 * d_l + 0.5 * sinc_105 * d_l + 0.5 * sinc_106 * d_l;
+    let dc_1_12 = -c2w * int_338 - int_107 * d_c2w;
+    let cos_339 = cos_6 * cos_306 + sin_7 * sin_307;
+    let sin_340 = cos_6 * sin_307 - sin_7 * cos_306;
+    let ep_341 = crate::support::ep_from(
+        1,
+        0.0,
+        3.5 * pi - 0.5 * b2,
+        1.0,
+        0.0,
+        sin_340,
+        cos_339,
+    );
+    let cos_342 = cos_6 * cos_306 - sin_7 * sin_307;
+    let sin_343 = cos_6 * sin_307 + sin_7 * cos_306;
+    let ep_344 = crate::support::ep_from(
+        1,
+        0.0,
+        3.5 * pi + 0.5 * b2,
+        1.0,
+        0.0,
+        sin_343,
+        cos_342,
+    );
+    let int_345 = 0.2857142857142857 * l * pi_inv_967 * cos_6 * sin_7 * d_b2
+        - 0.25 * l * d_b2 * ep_341.im + 0.25 * l * d_b2 * ep_344.im
+        - 0.2857142857142857 * pi_inv_967 * cos_8 * d_l - 0.5 * sinc_108 * d_l
+        - 0.5 * sinc_109 * d_l;
+    let dc_1_14 = -c2w * int_345 - int_110 * d_c2w;
+    let int_346 = l * cos_14 * sin_15 * d_b3 - 0.5 * l * d_b3 * ep_220.im - cos_16 * d_l
+        + sinc_21 * d_l;
+    let int_347 = 0.5 * l_inv_966 * l_inv_966 * b3 * b3 * sinc_44 * d_l
+        - 0.5 * l_inv_966 * l_inv_966 * b3 * b3 * d_l - l_inv_966 * b3 * sinc_44 * d_b3
+        + l_inv_966 * b3 * d_b3 + 0.5 * l_inv_966 * b3 * b3 * d_b3 * ep_260.im;
+    let dk_2_2 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_70 * int_70 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_70 * int_70 * d_kappa
+        + 2.0 * l_inv_966 * kappa * kappa * EA * int_70 * int_346
+        + l_inv_966 * kappa * kappa * int_70 * int_70 * d_EA + T * int_347
+        + int_76 * d_T;
+    let d_348 = 0.5 * m_2_2 * sqrt_198_inv_973 * dk_2_2
+        + 0.5 * k_2_2 * sqrt_198_inv_973 * dm_2_2;
+    let dc_2_2 = -int_45 * d_c2v - c2v * int_261 + 2.0 * xi * d_348
+        + 2.0 * sqrt_198 * d_xi;
+    let dc_2_3 = -int_50 * d_c2v - c2v * int_270;
+    let cos_349 = cos_14 * cos_276 + sin_15 * sin_277;
+    let sin_350 = cos_14 * sin_277 - sin_15 * cos_276;
+    let ep_351 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_350,
+        cos_349,
+    );
+    let cos_352 = cos_14 * cos_276 - sin_15 * sin_277;
+    let sin_353 = cos_14 * sin_277 + sin_15 * cos_276;
+    let ep_354 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_353,
+        cos_352,
+    );
+    let int_355 = 2.0 * l * pi_inv_967 * cos_14 * sin_15 * d_b3
+        + 0.25 * l * d_b3 * ep_351.im - 0.25 * l * d_b3 * ep_354.im
+        - 2.0 * pi_inv_967 * cos_16 * d_l + 0.5 * sinc_111 * d_l + 0.5 * sinc_112 * d_l;
+    let dc_2_8 = -c2w * int_355 - int_113 * d_c2w;
+    let cos_356 = cos_14 * cos_286 + sin_15 * sin_287;
+    let sin_357 = cos_14 * sin_287 - sin_15 * cos_286;
+    let ep_358 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_357,
+        cos_356,
+    );
+    let cos_359 = cos_14 * cos_286 - sin_15 * sin_287;
+    let sin_360 = cos_14 * sin_287 + sin_15 * cos_286;
+    let ep_361 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_360,
+        cos_359,
+    );
+    let int_362 = 0.6666666666666666 * l * pi_inv_967 * cos_14 * sin_15 * d_b3
+        - 0.25 * l * d_b3 * ep_358.im + 0.25 * l * d_b3 * ep_361.im
+        - 0.6666666666666666 * pi_inv_967 * cos_16 * d_l - 0.5 * sinc_114 * d_l
+        - 0.5 * sinc_115 * d_l;
+    let dc_2_10 = -c2w * int_362 - int_116 * d_c2w;
+    let cos_363 = cos_14 * cos_296 + sin_15 * sin_297;
+    let sin_364 = cos_14 * sin_297 - sin_15 * cos_296;
+    let ep_365 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_364,
+        cos_363,
+    );
+    let cos_366 = cos_14 * cos_296 - sin_15 * sin_297;
+    let sin_367 = cos_14 * sin_297 + sin_15 * cos_296;
+    let ep_368 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_367,
+        cos_366,
+    );
+    let int_369 = 0.4 * l * pi_inv_967 * cos_14 * sin_15 * d_b3
+        + 0.25 * l * d_b3 * ep_365.im - 0.25 * l * d_b3 * ep_368.im
+        - 0.4 * pi_inv_967 * cos_16 * d_l + 0.5 * sinc_117 * d_l + 0.5 * sinc_118 * d_l;
+    let dc_2_12 = -c2w * int_369 - int_119 * d_c2w;
+    let cos_370 = cos_14 * cos_306 + sin_15 * sin_307;
+    let sin_371 = cos_14 * sin_307 - sin_15 * cos_306;
+    let ep_372 = crate::support::ep_from(
+        1,
+        0.0,
+        3.5 * pi - 0.5 * b3,
+        1.0,
+        0.0,
+        sin_371,
+        cos_370,
+    );
+    let cos_373 = cos_14 * cos_306 - sin_15 * sin_307;
+    let sin_374 = cos_14 * sin_307 + sin_15 * cos_306;
+    let ep_375 = crate::support::ep_from(
+        1,
+        0.0,
+        3.5 * pi + 0.5 * b3,
+        1.0,
+        0.0,
+        sin_374,
+        cos_373,
+    );
+    let int_376 = 0.2857142857142857 * l * pi_inv_967 * cos_14 * sin_15 * d_b3
+        - 0.25 * l * d_b3 * ep_372.im + 0.25 * l * d_b3 * ep_375.im
+        - 0.2857142857142857 * pi_inv_967 * cos_16 * d_l - 0.5 * sinc_120 * d_l
+        - 0.5 * sinc_121 * d_l;
+    let dc_2_14 = -c2w * int_376 - int_122 * d_c2w;
+    let int_377 = l * cos_23 * sin_24 * d_b4 - 0.5 * l * d_b4 * ep_230.im - cos_25 * d_l
+        + sinc_30 * d_l;
+    let int_378 = 0.5 * l_inv_966 * l_inv_966 * b4 * b4 * sinc_51 * d_l
+        - 0.5 * l_inv_966 * l_inv_966 * b4 * b4 * d_l - l_inv_966 * b4 * sinc_51 * d_b4
+        + l_inv_966 * b4 * d_b4 + 0.5 * l_inv_966 * b4 * b4 * d_b4 * ep_271.im;
+    let dk_3_3 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_72 * int_72 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_72 * int_72 * d_kappa
+        + 2.0 * l_inv_966 * kappa * kappa * EA * int_72 * int_377
+        + l_inv_966 * kappa * kappa * int_72 * int_72 * d_EA + T * int_378
+        + int_78 * d_T;
+    let d_379 = 0.5 * m_3_3 * sqrt_199_inv_974 * dk_3_3
+        + 0.5 * k_3_3 * sqrt_199_inv_974 * dm_3_3;
+    let dc_3_3 = -int_52 * d_c2v - c2v * int_272 + 2.0 * xi * d_379
+        + 2.0 * sqrt_199 * d_xi;
+    let cos_380 = cos_23 * cos_276 + sin_24 * sin_277;
+    let sin_381 = cos_23 * sin_277 - sin_24 * cos_276;
+    let ep_382 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi - 0.5 * b4,
+        1.0,
+        0.0,
+        sin_381,
+        cos_380,
+    );
+    let cos_383 = cos_23 * cos_276 - sin_24 * sin_277;
+    let sin_384 = cos_23 * sin_277 + sin_24 * cos_276;
+    let ep_385 = crate::support::ep_from(
+        1,
+        0.0,
+        0.5 * pi + 0.5 * b4,
+        1.0,
+        0.0,
+        sin_384,
+        cos_383,
+    );
+    let int_386 = 2.0 * l * pi_inv_967 * cos_23 * sin_24 * d_b4
+        + 0.25 * l * d_b4 * ep_382.im - 0.25 * l * d_b4 * ep_385.im
+        - 2.0 * pi_inv_967 * cos_25 * d_l + 0.5 * sinc_123 * d_l + 0.5 * sinc_124 * d_l;
+    let dc_3_8 = -c2w * int_386 - int_125 * d_c2w;
+    let cos_387 = cos_23 * cos_286 + sin_24 * sin_287;
+    let sin_388 = cos_23 * sin_287 - sin_24 * cos_286;
+    let ep_389 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi - 0.5 * b4,
+        1.0,
+        0.0,
+        sin_388,
+        cos_387,
+    );
+    let cos_390 = cos_23 * cos_286 - sin_24 * sin_287;
+    let sin_391 = cos_23 * sin_287 + sin_24 * cos_286;
+    let ep_392 = crate::support::ep_from(
+        1,
+        0.0,
+        1.5 * pi + 0.5 * b4,
+        1.0,
+        0.0,
+        sin_391,
+        cos_390,
+    );
+    let int_393 = 0.6666666666666666 * l * pi_inv_967 * cos_23 * sin_24 * d_b4
+        - 0.25 * l * d_b4 * ep_389.im + 0.25 * l * d_b4 * ep_392.im
+        - 0.6666666666666666 * pi_inv_967 * cos_25 * d_l - 0.5 * sinc_126 * d_l
+        - 0.5 * sinc_127 * d_l;
+    let dc_3_10 = -c2w * int_393 - int_128 * d_c2w;
+    let cos_394 = cos_23 * cos_296 + sin_24 * sin_297;
+    let sin_395 = cos_23 * sin_297 - sin_24 * cos_296;
+    let ep_396 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi - 0.5 * b4,
+        1.0,
+        0.0,
+        sin_395,
+        cos_394,
+    );
+    let cos_397 = cos_23 * cos_296 - sin_24 * sin_297;
+    let sin_398 = cos_23 * sin_297 + sin_24 * cos_296;
+    let ep_399 = crate::support::ep_from(
+        1,
+        0.0,
+        2.5 * pi + 0.5 * b4,
+        1.0,
+        0.0,
+        sin_398,
+        cos_397,
+    );
+    let int_400 = 0.4 * l * pi_inv_967 * cos_23 * sin_24 * d_b4
+        + 0.25 * l * d_b4 * ep_396.im - 0.25 * l * d_b4 * ep_399.im
+        - 0.4 * pi_inv_967 * cos_25 * d_l + 0.5 * sinc_129 * d_l + 0.5 * sinc_130 * d_l;
+    let dc_3_12 = -c2w * int_400 - int_131 * d_c2w;
+    let cos_401 = cos_23 * cos_306 + sin_24 * sin_307;
+    let sin_402 = cos_23 * sin_307 - sin_24 * cos_306;
+    let ep_403 = crate::support::ep_from(
+        1,
+        0.0,
+        3.5 * pi - 0.5 * b4,
+        1.0,
+        0.0,
+        sin_402,
+        cos_401,
+    );
+    let cos_404 = cos_23 * cos_306 - sin_24 * sin_307;
+    let sin_405 = cos_23 * sin_307 + sin_24 * cos_306;
+    let ep_406 = crate::support::ep_from(
+        1,
+        0.0,
+        3.5 * pi + 0.5 * b4,
+        1.0,
+        0.0,
+        sin_405,
+        cos_404,
+    );
+    let int_407 = 0.2857142857142857 * l * pi_inv_967 * cos_23 * sin_24 * d_b4
+        - 0.25 * l * d_b4 * ep_403.im + 0.25 * l * d_b4 * ep_406.im
+        - 0.2857142857142857 * pi_inv_967 * cos_25 * d_l - 0.5 * sinc_132 * d_l
+        - 0.5 * sinc_133 * d_l;
+    let dc_3_14 = -c2w * int_407 - int_134 * d_c2w;
+    let dk_4_4 = -2.0 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_79 * d_T;
+    let d_408 = 0.5 * m_4_4 * sqrt_200_inv_975 * dk_4_4
+        + 0.5 * k_4_4 * sqrt_200_inv_975 * dm_4_4;
+    let dc_4_4 = -int_53 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_408
+        + 2.0 * sqrt_200 * d_xi;
+    let dc_4_9 = -int_53 * d_c2w - 0.5 * c2w * d_l;
+    let dk_5_5 = -8.0 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_80 * d_T;
+    let d_409 = 0.5 * m_4_4 * sqrt_201_inv_976 * dk_5_5
+        + 0.5 * k_5_5 * sqrt_201_inv_976 * dm_4_4;
+    let dc_5_5 = -int_53 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_409
+        + 2.0 * sqrt_201 * d_xi;
+    let dk_6_6 = -18.0 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_81 * d_T;
+    let d_410 = 0.5 * m_4_4 * sqrt_202_inv_977 * dk_6_6
+        + 0.5 * k_6_6 * sqrt_202_inv_977 * dm_4_4;
+    let dc_6_6 = -int_53 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_410
+        + 2.0 * sqrt_202 * d_xi;
+    let dk_7_7 = -32.0 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_82 * d_T;
+    let d_411 = 0.5 * m_4_4 * sqrt_203_inv_978 * dk_7_7
+        + 0.5 * k_7_7 * sqrt_203_inv_978 * dm_4_4;
+    let dc_7_7 = -int_53 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_411
+        + 2.0 * sqrt_203 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_8_0 = -int_89 * d_c3v - c3v * int_284;
+    let dc_8_1 = -int_101 * d_c3v - c3v * int_324;
+    let dc_8_2 = -int_113 * d_c3v - c3v * int_355;
+    let dc_8_3 = -int_125 * d_c3v - c3v * int_386;
+    let d_c3w = tangent.aero.c3w;
+    let dk_8_8 = -0.5 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_83 * d_T;
+    let d_412 = 0.5 * m_4_4 * sqrt_204_inv_979 * dk_8_8
+        + 0.5 * k_8_8 * sqrt_204_inv_979 * dm_4_4;
+    let dc_8_8 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_412
+        + 2.0 * sqrt_204 * d_xi;
+    let dc_9_4 = -int_53 * d_c3v - 0.5 * c3v * d_l;
+    let dc_9_9 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_408
+        + 2.0 * sqrt_200 * d_xi;
+    let dc_10_0 = -int_92 * d_c3v - c3v * int_294;
+    let dc_10_1 = -int_104 * d_c3v - c3v * int_331;
+    let dc_10_2 = -int_116 * d_c3v - c3v * int_362;
+    let dc_10_3 = -int_128 * d_c3v - c3v * int_393;
+    let dk_10_10 = -4.5 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_84 * d_T;
+    let d_413 = 0.5 * m_4_4 * sqrt_205_inv_980 * dk_10_10
+        + 0.5 * k_10_10 * sqrt_205_inv_980 * dm_4_4;
+    let dc_10_10 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_413
+        + 2.0 * sqrt_205 * d_xi;
+    let dc_11_11 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_409
+        + 2.0 * sqrt_201 * d_xi;
+    let dc_12_0 = -int_95 * d_c3v - c3v * int_304;
+    let dc_12_1 = -int_107 * d_c3v - c3v * int_338;
+    let dc_12_2 = -int_119 * d_c3v - c3v * int_369;
+    let dc_12_3 = -int_131 * d_c3v - c3v * int_400;
+    let dk_12_12 = -12.5 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_85 * d_T;
+    let d_414 = 0.5 * m_4_4 * sqrt_206_inv_981 * dk_12_12
+        + 0.5 * k_12_12 * sqrt_206_inv_981 * dm_4_4;
+    let dc_12_12 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_414
+        + 2.0 * sqrt_206 * d_xi;
+    let dc_13_13 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_410
+        + 2.0 * sqrt_202 * d_xi;
+    let dc_14_0 = -int_98 * d_c3v - c3v * int_314;
+    let dc_14_1 = -int_110 * d_c3v - c3v * int_345;
+    let dc_14_2 = -int_122 * d_c3v - c3v * int_376;
+    let dc_14_3 = -int_134 * d_c3v - c3v * int_407;
+    let dk_14_14 = -24.5 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_86 * d_T;
+    let d_415 = 0.5 * m_4_4 * sqrt_207_inv_982 * dk_14_14
+        + 0.5 * k_14_14 * sqrt_207_inv_982 * dm_4_4;
+    let dc_14_14 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_415
+        + 2.0 * sqrt_207 * d_xi;
+    let dc_15_15 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_411
+        + 2.0 * sqrt_203 * d_xi;
+    let int_416 = -0.5 * l_inv_966 * l_inv_966 * b1 * b2 * sinc_9 * d_l
+        + 0.5 * l_inv_966 * l_inv_966 * b1 * b2 * sinc_11 * d_l
+        + 0.5 * l_inv_966 * b1 * b2 * d - 0.5 * l_inv_966 * b1 * b2 * d_218
+        + 0.5 * l_inv_966 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_966 * b1 * sinc_11 * d_b2
+        + 0.5 * l_inv_966 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_966 * b2 * sinc_11 * d_b1;
+    let dk_0_1 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_66 * int_68 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_66 * int_68 * d_kappa
+        + l_inv_966 * kappa * kappa * EA * int_66 * int_315
+        + l_inv_966 * kappa * kappa * EA * int_68 * int_273
+        + l_inv_966 * kappa * kappa * int_66 * int_68 * d_EA + T * int_416
+        + int_67 * d_T;
+    let int_417 = -0.5 * l_inv_966 * l_inv_966 * b1 * b3 * sinc_18 * d_l
+        + 0.5 * l_inv_966 * l_inv_966 * b1 * b3 * sinc_20 * d_l
+        + 0.5 * l_inv_966 * b1 * b3 * d_224 - 0.5 * l_inv_966 * b1 * b3 * d_228
+        + 0.5 * l_inv_966 * b1 * sinc_18 * d_b3 - 0.5 * l_inv_966 * b1 * sinc_20 * d_b3
+        + 0.5 * l_inv_966 * b3 * sinc_18 * d_b1 - 0.5 * l_inv_966 * b3 * sinc_20 * d_b1;
+    let dk_0_2 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_66 * int_70 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_66 * int_70 * d_kappa
+        + l_inv_966 * kappa * kappa * EA * int_66 * int_346
+        + l_inv_966 * kappa * kappa * EA * int_70 * int_273
+        + l_inv_966 * kappa * kappa * int_66 * int_70 * d_EA + T * int_417
+        + int_69 * d_T;
+    let int_418 = -0.5 * l_inv_966 * l_inv_966 * b1 * b4 * sinc_27 * d_l
+        + 0.5 * l_inv_966 * l_inv_966 * b1 * b4 * sinc_29 * d_l
+        + 0.5 * l_inv_966 * b1 * b4 * d_234 - 0.5 * l_inv_966 * b1 * b4 * d_238
+        + 0.5 * l_inv_966 * b1 * sinc_27 * d_b4 - 0.5 * l_inv_966 * b1 * sinc_29 * d_b4
+        + 0.5 * l_inv_966 * b4 * sinc_27 * d_b1 - 0.5 * l_inv_966 * b4 * sinc_29 * d_b1;
+    let dk_0_3 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_66 * int_72 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_66 * int_72 * d_kappa
+        + l_inv_966 * kappa * kappa * EA * int_66 * int_377
+        + l_inv_966 * kappa * kappa * EA * int_72 * int_273
+        + l_inv_966 * kappa * kappa * int_66 * int_72 * d_EA + T * int_418
+        + int_71 * d_T;
+    let int_419 = -0.5 * l_inv_966 * l_inv_966 * b2 * b3 * sinc_35 * d_l
+        + 0.5 * l_inv_966 * l_inv_966 * b2 * b3 * sinc_37 * d_l
+        + 0.5 * l_inv_966 * b2 * b3 * d_245 - 0.5 * l_inv_966 * b2 * b3 * d_249
+        + 0.5 * l_inv_966 * b2 * sinc_35 * d_b3 - 0.5 * l_inv_966 * b2 * sinc_37 * d_b3
+        + 0.5 * l_inv_966 * b3 * sinc_35 * d_b2 - 0.5 * l_inv_966 * b3 * sinc_37 * d_b2;
+    let dk_1_2 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_68 * int_70 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_68 * int_70 * d_kappa
+        + l_inv_966 * kappa * kappa * EA * int_68 * int_346
+        + l_inv_966 * kappa * kappa * EA * int_70 * int_315
+        + l_inv_966 * kappa * kappa * int_68 * int_70 * d_EA + T * int_419
+        + int_74 * d_T;
+    let int_420 = -0.5 * l_inv_966 * l_inv_966 * b2 * b4 * sinc_40 * d_l
+        + 0.5 * l_inv_966 * l_inv_966 * b2 * b4 * sinc_42 * d_l
+        + 0.5 * l_inv_966 * b2 * b4 * d_254 - 0.5 * l_inv_966 * b2 * b4 * d_258
+        + 0.5 * l_inv_966 * b2 * sinc_40 * d_b4 - 0.5 * l_inv_966 * b2 * sinc_42 * d_b4
+        + 0.5 * l_inv_966 * b4 * sinc_40 * d_b2 - 0.5 * l_inv_966 * b4 * sinc_42 * d_b2;
+    let dk_1_3 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_68 * int_72 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_68 * int_72 * d_kappa
+        + l_inv_966 * kappa * kappa * EA * int_68 * int_377
+        + l_inv_966 * kappa * kappa * EA * int_72 * int_315
+        + l_inv_966 * kappa * kappa * int_68 * int_72 * d_EA + T * int_420
+        + int_75 * d_T;
+    let int_421 = -0.5 * l_inv_966 * l_inv_966 * b3 * b4 * sinc_47 * d_l
+        + 0.5 * l_inv_966 * l_inv_966 * b3 * b4 * sinc_49 * d_l
+        + 0.5 * l_inv_966 * b3 * b4 * d_265 - 0.5 * l_inv_966 * b3 * b4 * d_269
+        + 0.5 * l_inv_966 * b3 * sinc_47 * d_b4 - 0.5 * l_inv_966 * b3 * sinc_49 * d_b4
+        + 0.5 * l_inv_966 * b4 * sinc_47 * d_b3 - 0.5 * l_inv_966 * b4 * sinc_49 * d_b3;
+    let dk_2_3 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_70 * int_72 * d_l
+        + 2.0 * l_inv_966 * kappa * EA * int_70 * int_72 * d_kappa
+        + l_inv_966 * kappa * kappa * EA * int_70 * int_377
+        + l_inv_966 * kappa * kappa * EA * int_72 * int_346
+        + l_inv_966 * kappa * kappa * int_70 * int_72 * d_EA + T * int_421
+        + int_77 * d_T;
+    let d_c2th = tangent.aero.c2th;
+    let d_EI = tangent.ei;
+    let d_GJ = tangent.gj;
+    let d_422 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_55 * inv_55 * d_l
+        + EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_55 * inv_55 * d_GJ
+        - 2.0 * EI * GJ_inv_968 * kappa * inv_55 * inv_55 * d_kappa
+        - GJ_inv_968 * kappa * kappa * inv_55 * inv_55 * d_EI;
+    let d_P_w1 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_55
+        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_55 * d_l
+        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_55
+            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_422
+        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_55 * d_kappa
+        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_55 * d_EI
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_422
+        - l_inv_966 * l_inv_966 * pi * pi * inv_55 * d_kappa;
+    let d_423 = -0.5 * EI * GJ_inv_968 * GJ_inv_968 * sqrt_54_inv_969 * d_GJ
+        + 0.5 * GJ_inv_968 * sqrt_54_inv_969 * d_EI;
+    let d_G_w1 = 3.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_55 * d_l
+        - l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_422
+        - l_inv_966.powi(3) * pi.powi(3) * inv_55 * d_423
+        - l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_55 * d_l
+        + 2.0 * l_inv_966 * pi * kappa * sqrt_54 * inv_55 * d_kappa
+        + l_inv_966 * pi * kappa * kappa * sqrt_54 * d_422
+        + l_inv_966 * pi * kappa * kappa * inv_55 * d_423;
+    let d_424 = -l * kappa * exp_56.exp * d_423 - l * sqrt_54 * exp_56.exp * d_kappa
+        - kappa * sqrt_54 * exp_56.exp * d_l;
+    let ep_425 = crate::support::ep_real_from(
+        1,
+        -l * kappa * sqrt_54,
+        exp_56.exp,
+        exp_56.exp_m1,
+    );
+    let d_426 = -l * kappa * d_423 * ep_425 - l * sqrt_54 * d_kappa * ep_425
+        - kappa * sqrt_54 * d_l * ep_425;
+    let ep_427 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        b1,
+        exp_56.exp,
+        exp_56.exp_m1,
+        2.0 * cos_1 * sin_2,
+        cos,
+    );
+    let d_428 = -l * kappa * d_423 * ep_427.re - l * sqrt_54 * d_kappa * ep_427.re
+        - kappa * sqrt_54 * d_l * ep_427.re - d_b1 * ep_427.im;
+    let d_429 = -l * kappa * d_423 * ep_427.im - l * sqrt_54 * d_kappa * ep_427.im
+        - kappa * sqrt_54 * d_l * ep_427.im + d_b1 * ep_427.re;
+    let int_430 = 2.0 * l * pi_inv_967 * cos_1 * sin_2 * P_w1 * d_b1
+        - 2.0 * l * pi_inv_967 * cos * d_P_w1
+        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * ep_136.im * d_424
+        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * ep_136.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * d_429
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * ep_136.im * d_G_w1
+        - 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * ep_135
+            * d_424
+        + 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * ep_136.re * d_424
+        - l * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_136.im * d_b1
+        + 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * d_426
+        - 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * d_428
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_135 * d_G_w1
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_136.re * d_G_w1
+        - 0.25 * l * P_w1 * d_b1 * ep_280.im - 0.25 * l * P_w1 * d_b1 * ep_283.im
+        + 0.5 * l * sinc_87 * d_P_w1 + 0.5 * l * sinc_88 * d_P_w1
+        - 2.0 * pi_inv_967 * cos * P_w1 * d_l
+        - 4.0 * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * ep_136.im * d_l
+        + 2.0 * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_l
+        - 2.0 * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_136.re * d_l
+        + 0.5 * P_w1 * sinc_87 * d_l + 0.5 * P_w1 * sinc_88 * d_l;
+    let dh_0_8 = -c2th * int_430 - int_137 * d_c2th;
+    let d_431 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_59 * inv_59 * d_l
+        + 0.1111111111111111 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_59
+            * inv_59 * d_GJ
+        - 0.2222222222222222 * EI * GJ_inv_968 * kappa * inv_59 * inv_59 * d_kappa
+        - 0.1111111111111111 * GJ_inv_968 * kappa * kappa * inv_59 * inv_59 * d_EI;
+    let d_P_w3 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_59
+        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_59 * d_l
+        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_59
+            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_431
+        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_59 * d_kappa
+        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_59 * d_EI
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_431
+        - l_inv_966 * l_inv_966 * pi * pi * inv_59 * d_kappa;
+    let d_G_w3 = 9.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_59 * d_l
+        - 3.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_431
+        - 3.0 * l_inv_966.powi(3) * pi.powi(3) * inv_59 * d_423
+        - 0.3333333333333333 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54
+            * inv_59 * d_l
+        + 0.6666666666666666 * l_inv_966 * pi * kappa * sqrt_54 * inv_59 * d_kappa
+        + 0.3333333333333333 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_431
+        + 0.3333333333333333 * l_inv_966 * pi * kappa * kappa * inv_59 * d_423;
+    let int_432 = 0.6666666666666666 * l * pi_inv_967 * cos_1 * sin_2 * P_w3 * d_b1
+        - 0.6666666666666666 * l * pi_inv_967 * cos * d_P_w3
+        + 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+            * ep_136.im * d_424
+        - 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * ep_136.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * d_429
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * ep_136.im * d_G_w3
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
+            * d_424
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+            * ep_136.re * d_424
+        - l * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_136.im * d_b1
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w3 * d_426
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w3 * d_428
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_135 * d_G_w3
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_136.re * d_G_w3
+        + 0.25 * l * P_w3 * d_b1 * ep_290.im + 0.25 * l * P_w3 * d_b1 * ep_293.im
+        - 0.5 * l * sinc_90 * d_P_w3 - 0.5 * l * sinc_91 * d_P_w3
+        - 0.6666666666666666 * pi_inv_967 * cos * P_w3 * d_l
+        - 4.0 * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * ep_136.im * d_l
+        + 2.0 * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_l
+        - 2.0 * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_136.re * d_l
+        - 0.5 * P_w3 * sinc_90 * d_l - 0.5 * P_w3 * sinc_91 * d_l;
+    let dh_0_10 = -c2th * int_432 - int_138 * d_c2th;
+    let d_433 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_61 * inv_61 * d_l
+        + 0.04 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_61 * inv_61 * d_GJ
+        - 0.08 * EI * GJ_inv_968 * kappa * inv_61 * inv_61 * d_kappa
+        - 0.04 * GJ_inv_968 * kappa * kappa * inv_61 * inv_61 * d_EI;
+    let d_P_w5 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_61
+        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_61 * d_l
+        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_61
+            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_433
+        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_61 * d_kappa
+        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_61 * d_EI
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_433
+        - l_inv_966 * l_inv_966 * pi * pi * inv_61 * d_kappa;
+    let d_G_w5 = 15.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_61 * d_l
+        - 5.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_433
+        - 5.0 * l_inv_966.powi(3) * pi.powi(3) * inv_61 * d_423
+        - 0.2 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_61 * d_l
+        + 0.4 * l_inv_966 * pi * kappa * sqrt_54 * inv_61 * d_kappa
+        + 0.2 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_433
+        + 0.2 * l_inv_966 * pi * kappa * kappa * inv_61 * d_423;
+    let int_434 = 0.4 * l * pi_inv_967 * cos_1 * sin_2 * P_w5 * d_b1
+        - 0.4 * l * pi_inv_967 * cos * d_P_w5
+        + 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+            * ep_136.im * d_424
+        - 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * ep_136.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * d_429
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * ep_136.im * d_G_w5
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
+            * d_424
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+            * ep_136.re * d_424
+        - l * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_136.im * d_b1
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w5 * d_426
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w5 * d_428
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_135 * d_G_w5
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_136.re * d_G_w5
+        - 0.25 * l * P_w5 * d_b1 * ep_300.im - 0.25 * l * P_w5 * d_b1 * ep_303.im
+        + 0.5 * l * sinc_93 * d_P_w5 + 0.5 * l * sinc_94 * d_P_w5
+        - 0.4 * pi_inv_967 * cos * P_w5 * d_l
+        - 4.0 * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * ep_136.im * d_l
+        + 2.0 * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_l
+        - 2.0 * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_136.re * d_l
+        + 0.5 * P_w5 * sinc_93 * d_l + 0.5 * P_w5 * sinc_94 * d_l;
+    let dh_0_12 = -c2th * int_434 - int_139 * d_c2th;
+    let d_435 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_63 * inv_63 * d_l
+        + 0.02040816326530612 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_63
+            * inv_63 * d_GJ
+        - 0.04081632653061224 * EI * GJ_inv_968 * kappa * inv_63 * inv_63 * d_kappa
+        - 0.02040816326530612 * GJ_inv_968 * kappa * kappa * inv_63 * inv_63 * d_EI;
+    let d_P_w7 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_63
+        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_63 * d_l
+        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_63
+            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_435
+        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_63 * d_kappa
+        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_63 * d_EI
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_435
+        - l_inv_966 * l_inv_966 * pi * pi * inv_63 * d_kappa;
+    let d_G_w7 = 21.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_63 * d_l
+        - 7.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_435
+        - 7.0 * l_inv_966.powi(3) * pi.powi(3) * inv_63 * d_423
+        - 0.14285714285714285 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54
+            * inv_63 * d_l
+        + 0.2857142857142857 * l_inv_966 * pi * kappa * sqrt_54 * inv_63 * d_kappa
+        + 0.14285714285714285 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_435
+        + 0.14285714285714285 * l_inv_966 * pi * kappa * kappa * inv_63 * d_423;
+    let int_436 = 0.2857142857142857 * l * pi_inv_967 * cos_1 * sin_2 * P_w7 * d_b1
+        - 0.2857142857142857 * l * pi_inv_967 * cos * d_P_w7
+        + 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+            * ep_136.im * d_424
+        - 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_b1
+        + 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * ep_136.re * d_b1
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * d_429
+        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * ep_136.im * d_G_w7
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
+            * d_424
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+            * ep_136.re * d_424
+        - l * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_136.im * d_b1
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w7 * d_426
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w7 * d_428
+        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_135 * d_G_w7
+        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_136.re * d_G_w7
+        + 0.25 * l * P_w7 * d_b1 * ep_310.im + 0.25 * l * P_w7 * d_b1 * ep_313.im
+        - 0.5 * l * sinc_96 * d_P_w7 - 0.5 * l * sinc_97 * d_P_w7
+        - 0.2857142857142857 * pi_inv_967 * cos * P_w7 * d_l
+        - 4.0 * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * ep_136.im * d_l
+        + 2.0 * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_l
+        - 2.0 * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_136.re * d_l
+        - 0.5 * P_w7 * sinc_96 * d_l - 0.5 * P_w7 * sinc_97 * d_l;
+    let dh_0_14 = -c2th * int_436 - int_140 * d_c2th;
+    let ep_437 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        b2,
+        exp_56.exp,
+        exp_56.exp_m1,
+        2.0 * cos_6 * sin_7,
+        cos_8,
+    );
+    let d_438 = -l * kappa * d_423 * ep_437.re - l * sqrt_54 * d_kappa * ep_437.re
+        - kappa * sqrt_54 * d_l * ep_437.re - d_b2 * ep_437.im;
+    let d_439 = -l * kappa * d_423 * ep_437.im - l * sqrt_54 * d_kappa * ep_437.im
+        - kappa * sqrt_54 * d_l * ep_437.im + d_b2 * ep_437.re;
+    let int_440 = 2.0 * l * pi_inv_967 * cos_6 * sin_7 * P_w1 * d_b2
+        - 2.0 * l * pi_inv_967 * cos_8 * d_P_w1
+        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * ep_141.im * d_424
+        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * d_439
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * ep_141.im * d_G_w1
+        - 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * ep_135
+            * d_424
+        + 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * ep_141.re * d_424
+        - l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.im * d_b2
+        + 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * d_426
+        - 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * d_438
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w1
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_141.re * d_G_w1
+        + 0.25 * l * P_w1 * d_b2 * ep_320.im - 0.25 * l * P_w1 * d_b2 * ep_323.im
+        + 0.5 * l * sinc_99 * d_P_w1 + 0.5 * l * sinc_100 * d_P_w1
+        - 2.0 * pi_inv_967 * cos_8 * P_w1 * d_l
+        - 4.0 * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.im * d_l
+        + 2.0 * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_l
+        - 2.0 * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.re * d_l
+        + 0.5 * P_w1 * sinc_99 * d_l + 0.5 * P_w1 * sinc_100 * d_l;
+    let dh_1_8 = -c2th * int_440 - int_142 * d_c2th;
+    let int_441 = 0.6666666666666666 * l * pi_inv_967 * cos_6 * sin_7 * P_w3 * d_b2
+        - 0.6666666666666666 * l * pi_inv_967 * cos_8 * d_P_w3
+        + 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+            * ep_141.im * d_424
+        - 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * d_439
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * ep_141.im * d_G_w3
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
+            * d_424
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+            * ep_141.re * d_424
+        - l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.im * d_b2
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * d_426
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * d_438
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w3
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_141.re * d_G_w3
+        - 0.25 * l * P_w3 * d_b2 * ep_327.im + 0.25 * l * P_w3 * d_b2 * ep_330.im
+        - 0.5 * l * sinc_102 * d_P_w3 - 0.5 * l * sinc_103 * d_P_w3
+        - 0.6666666666666666 * pi_inv_967 * cos_8 * P_w3 * d_l
+        - 4.0 * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.im * d_l
+        + 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_l
+        - 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.re * d_l
+        - 0.5 * P_w3 * sinc_102 * d_l - 0.5 * P_w3 * sinc_103 * d_l;
+    let dh_1_10 = -c2th * int_441 - int_143 * d_c2th;
+    let int_442 = 0.4 * l * pi_inv_967 * cos_6 * sin_7 * P_w5 * d_b2
+        - 0.4 * l * pi_inv_967 * cos_8 * d_P_w5
+        + 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+            * ep_141.im * d_424
+        - 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * d_439
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * ep_141.im * d_G_w5
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
+            * d_424
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+            * ep_141.re * d_424
+        - l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.im * d_b2
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * d_426
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * d_438
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w5
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_141.re * d_G_w5
+        + 0.25 * l * P_w5 * d_b2 * ep_334.im - 0.25 * l * P_w5 * d_b2 * ep_337.im
+        + 0.5 * l * sinc_105 * d_P_w5 + 0.5 * l * sinc_106 * d_P_w5
+        - 0.4 * pi_inv_967 * cos_8 * P_w5 * d_l
+        - 4.0 * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.im * d_l
+        + 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_l
+        - 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.re * d_l
+        + 0.5 * P_w5 * sinc_105 * d_l + 0.5 * P_w5 * sinc_106 * d_l;
+    let dh_1_12 = -c2th * int_442 - int_144 * d_c2th;
+    let int_443 = 0.2857142857142857 * l * pi_inv_967 * cos_6 * sin_7 * P_w7 * d_b2
+        - 0.2857142857142857 * l * pi_inv_967 * cos_8 * d_P_w7
+        + 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+            * ep_141.im * d_424
+        - 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_b2
+        + 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.re * d_b2
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * d_439
+        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * ep_141.im * d_G_w7
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
+            * d_424
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+            * ep_141.re * d_424
+        - l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.im * d_b2
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * d_426
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * d_438
+        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w7
+        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_141.re * d_G_w7
+        - 0.25 * l * P_w7 * d_b2 * ep_341.im + 0.25 * l * P_w7 * d_b2 * ep_344.im
+        - 0.5 * l * sinc_108 * d_P_w7 - 0.5 * l * sinc_109 * d_P_w7
+        - 0.2857142857142857 * pi_inv_967 * cos_8 * P_w7 * d_l
+        - 4.0 * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.im * d_l
+        + 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_l
+        - 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.re * d_l
+        - 0.5 * P_w7 * sinc_108 * d_l - 0.5 * P_w7 * sinc_109 * d_l;
+    let dh_1_14 = -c2th * int_443 - int_145 * d_c2th;
+    let ep_444 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        b3,
+        exp_56.exp,
+        exp_56.exp_m1,
+        2.0 * cos_14 * sin_15,
+        cos_16,
+    );
+    let d_445 = -l * kappa * d_423 * ep_444.re - l * sqrt_54 * d_kappa * ep_444.re
+        - kappa * sqrt_54 * d_l * ep_444.re - d_b3 * ep_444.im;
+    let d_446 = -l * kappa * d_423 * ep_444.im - l * sqrt_54 * d_kappa * ep_444.im
+        - kappa * sqrt_54 * d_l * ep_444.im + d_b3 * ep_444.re;
+    let int_447 = 2.0 * l * pi_inv_967 * cos_14 * sin_15 * P_w1 * d_b3
+        - 2.0 * l * pi_inv_967 * cos_16 * d_P_w1
+        + 4.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970
+            * exp_56_exp_m1_inv_970 * ep_146.im * d_424
+        - 2.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.re * d_b3
+        - 4.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * d_446
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * ep_146.im * d_G_w1
+        - 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * ep_135 * d_424
+        + 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * ep_146.re * d_424
+        - l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.im * d_b3
+        + 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * d_426
+        - 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * d_445
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w1
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_146.re * d_G_w1
+        + 0.25 * l * P_w1 * d_b3 * ep_351.im - 0.25 * l * P_w1 * d_b3 * ep_354.im
+        + 0.5 * l * sinc_111 * d_P_w1 + 0.5 * l * sinc_112 * d_P_w1
+        - 2.0 * pi_inv_967 * cos_16 * P_w1 * d_l
+        - 4.0 * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.im * d_l
+        + 2.0 * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_l
+        - 2.0 * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.re * d_l
+        + 0.5 * P_w1 * sinc_111 * d_l + 0.5 * P_w1 * sinc_112 * d_l;
+    let dh_2_8 = -c2th * int_447 - int_147 * d_c2th;
+    let int_448 = 0.6666666666666666 * l * pi_inv_967 * cos_14 * sin_15 * P_w3 * d_b3
+        - 0.6666666666666666 * l * pi_inv_967 * cos_16 * d_P_w3
+        + 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * G_w3 * ep_146.im * d_424
+        - 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.re * d_b3
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * d_446
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * ep_146.im * d_G_w3
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+            * ep_135 * d_424
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+            * ep_146.re * d_424
+        - l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.im * d_b3
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * d_426
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * d_445
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w3
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_146.re * d_G_w3
+        - 0.25 * l * P_w3 * d_b3 * ep_358.im + 0.25 * l * P_w3 * d_b3 * ep_361.im
+        - 0.5 * l * sinc_114 * d_P_w3 - 0.5 * l * sinc_115 * d_P_w3
+        - 0.6666666666666666 * pi_inv_967 * cos_16 * P_w3 * d_l
+        - 4.0 * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.im * d_l
+        + 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_l
+        - 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.re * d_l
+        - 0.5 * P_w3 * sinc_114 * d_l - 0.5 * P_w3 * sinc_115 * d_l;
+    let dh_2_10 = -c2th * int_448 - int_148 * d_c2th;
+    let int_449 = 0.4 * l * pi_inv_967 * cos_14 * sin_15 * P_w5 * d_b3
+        - 0.4 * l * pi_inv_967 * cos_16 * d_P_w5
+        + 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * G_w5 * ep_146.im * d_424
+        - 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.re * d_b3
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * d_446
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * ep_146.im * d_G_w5
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+            * ep_135 * d_424
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+            * ep_146.re * d_424
+        - l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.im * d_b3
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * d_426
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * d_445
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w5
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_146.re * d_G_w5
+        + 0.25 * l * P_w5 * d_b3 * ep_365.im - 0.25 * l * P_w5 * d_b3 * ep_368.im
+        + 0.5 * l * sinc_117 * d_P_w5 + 0.5 * l * sinc_118 * d_P_w5
+        - 0.4 * pi_inv_967 * cos_16 * P_w5 * d_l
+        - 4.0 * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.im * d_l
+        + 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_l
+        - 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.re * d_l
+        + 0.5 * P_w5 * sinc_117 * d_l + 0.5 * P_w5 * sinc_118 * d_l;
+    let dh_2_12 = -c2th * int_449 - int_149 * d_c2th;
+    let int_450 = 0.2857142857142857 * l * pi_inv_967 * cos_14 * sin_15 * P_w7 * d_b3
+        - 0.2857142857142857 * l * pi_inv_967 * cos_16 * d_P_w7
+        + 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * G_w7 * ep_146.im * d_424
+        - 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_b3
+        + 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.re * d_b3
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * d_446
+        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * ep_146.im * d_G_w7
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+            * ep_135 * d_424
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+            * ep_146.re * d_424
+        - l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.im * d_b3
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * d_426
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * d_445
+        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w7
+        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_146.re * d_G_w7
+        - 0.25 * l * P_w7 * d_b3 * ep_372.im + 0.25 * l * P_w7 * d_b3 * ep_375.im
+        - 0.5 * l * sinc_120 * d_P_w7 - 0.5 * l * sinc_121 * d_P_w7
+        - 0.2857142857142857 * pi_inv_967 * cos_16 * P_w7 * d_l
+        - 4.0 * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.im * d_l
+        + 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_l
+        - 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.re * d_l
+        - 0.5 * P_w7 * sinc_120 * d_l - 0.5 * P_w7 * sinc_121 * d_l;
+    let dh_2_14 = -c2th * int_450 - int_150 * d_c2th;
+    let ep_451 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        b4,
+        exp_56.exp,
+        exp_56.exp_m1,
+        2.0 * cos_23 * sin_24,
+        cos_25,
+    );
+    let d_452 = -l * kappa * d_423 * ep_451.re - l * sqrt_54 * d_kappa * ep_451.re
+        - kappa * sqrt_54 * d_l * ep_451.re - d_b4 * ep_451.im;
+    let d_453 = -l * kappa * d_423 * ep_451.im - l * sqrt_54 * d_kappa * ep_451.im
+        - kappa * sqrt_54 * d_l * ep_451.im + d_b4 * ep_451.re;
+    let int_454 = 2.0 * l * pi_inv_967 * cos_23 * sin_24 * P_w1 * d_b4
+        - 2.0 * l * pi_inv_967 * cos_25 * d_P_w1
+        + 4.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970
+            * exp_56_exp_m1_inv_970 * ep_151.im * d_424
+        - 2.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_b4
+        + 2.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.re * d_b4
+        - 4.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * d_453
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * ep_151.im * d_G_w1
+        - 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * ep_135 * d_424
+        + 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * ep_151.re * d_424
+        - l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.im * d_b4
+        + 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * d_426
+        - 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * d_452
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w1
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_151.re * d_G_w1
+        + 0.25 * l * P_w1 * d_b4 * ep_382.im - 0.25 * l * P_w1 * d_b4 * ep_385.im
+        + 0.5 * l * sinc_123 * d_P_w1 + 0.5 * l * sinc_124 * d_P_w1
+        - 2.0 * pi_inv_967 * cos_25 * P_w1 * d_l
+        - 4.0 * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.im * d_l
+        + 2.0 * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_l
+        - 2.0 * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.re * d_l
+        + 0.5 * P_w1 * sinc_123 * d_l + 0.5 * P_w1 * sinc_124 * d_l;
+    let dh_3_8 = -c2th * int_454 - int_152 * d_c2th;
+    let int_455 = 0.6666666666666666 * l * pi_inv_967 * cos_23 * sin_24 * P_w3 * d_b4
+        - 0.6666666666666666 * l * pi_inv_967 * cos_25 * d_P_w3
+        + 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * G_w3 * ep_151.im * d_424
+        - 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_b4
+        + 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.re * d_b4
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * d_453
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * ep_151.im * d_G_w3
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+            * ep_135 * d_424
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+            * ep_151.re * d_424
+        - l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.im * d_b4
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * d_426
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * d_452
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w3
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_151.re * d_G_w3
+        - 0.25 * l * P_w3 * d_b4 * ep_389.im + 0.25 * l * P_w3 * d_b4 * ep_392.im
+        - 0.5 * l * sinc_126 * d_P_w3 - 0.5 * l * sinc_127 * d_P_w3
+        - 0.6666666666666666 * pi_inv_967 * cos_25 * P_w3 * d_l
+        - 4.0 * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.im * d_l
+        + 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_l
+        - 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.re * d_l
+        - 0.5 * P_w3 * sinc_126 * d_l - 0.5 * P_w3 * sinc_127 * d_l;
+    let dh_3_10 = -c2th * int_455 - int_153 * d_c2th;
+    let int_456 = 0.4 * l * pi_inv_967 * cos_23 * sin_24 * P_w5 * d_b4
+        - 0.4 * l * pi_inv_967 * cos_25 * d_P_w5
+        + 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * G_w5 * ep_151.im * d_424
+        - 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_b4
+        + 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.re * d_b4
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * d_453
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * ep_151.im * d_G_w5
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+            * ep_135 * d_424
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+            * ep_151.re * d_424
+        - l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.im * d_b4
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * d_426
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * d_452
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w5
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_151.re * d_G_w5
+        + 0.25 * l * P_w5 * d_b4 * ep_396.im - 0.25 * l * P_w5 * d_b4 * ep_399.im
+        + 0.5 * l * sinc_129 * d_P_w5 + 0.5 * l * sinc_130 * d_P_w5
+        - 0.4 * pi_inv_967 * cos_25 * P_w5 * d_l
+        - 4.0 * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.im * d_l
+        + 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_l
+        - 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.re * d_l
+        + 0.5 * P_w5 * sinc_129 * d_l + 0.5 * P_w5 * sinc_130 * d_l;
+    let dh_3_12 = -c2th * int_456 - int_154 * d_c2th;
+    let int_457 = 0.2857142857142857 * l * pi_inv_967 * cos_23 * sin_24 * P_w7 * d_b4
+        - 0.2857142857142857 * l * pi_inv_967 * cos_25 * d_P_w7
+        + 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+            * G_w7 * ep_151.im * d_424
+        - 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_b4
+        + 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.re * d_b4
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * d_453
+        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * ep_151.im * d_G_w7
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+            * ep_135 * d_424
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+            * ep_151.re * d_424
+        - l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.im * d_b4
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * d_426
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * d_452
+        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w7
+        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_151.re * d_G_w7
+        - 0.25 * l * P_w7 * d_b4 * ep_403.im + 0.25 * l * P_w7 * d_b4 * ep_406.im
+        - 0.5 * l * sinc_132 * d_P_w7 - 0.5 * l * sinc_133 * d_P_w7
+        - 0.2857142857142857 * pi_inv_967 * cos_25 * P_w7 * d_l
+        - 4.0 * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.im * d_l
+        + 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_l
+        - 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.re * d_l
+        - 0.5 * P_w7 * sinc_132 * d_l - 0.5 * P_w7 * sinc_133 * d_l;
+    let dh_3_14 = -c2th * int_457 - int_155 * d_c2th;
+    let d_458 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_57 * inv_57 * d_l
+        + 0.25 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_57 * inv_57 * d_GJ
+        - 0.5 * EI * GJ_inv_968 * kappa * inv_57 * inv_57 * d_kappa
+        - 0.25 * GJ_inv_968 * kappa * kappa * inv_57 * inv_57 * d_EI;
+    let d_P_w2 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_57
+        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_57 * d_l
+        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_57
+            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_458
+        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_57 * d_kappa
+        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_57 * d_EI
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_458
+        - l_inv_966 * l_inv_966 * pi * pi * inv_57 * d_kappa;
+    let d_G_w2 = 6.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_57 * d_l
+        - 2.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_458
+        - 2.0 * l_inv_966.powi(3) * pi.powi(3) * inv_57 * d_423
+        - 0.5 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_57 * d_l
+        + l_inv_966 * pi * kappa * sqrt_54 * inv_57 * d_kappa
+        + 0.5 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_458
+        + 0.5 * l_inv_966 * pi * kappa * kappa * inv_57 * d_423;
+    let ep_459 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        2.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_460 = -l * kappa * d_423 * ep_459.im - l * sqrt_54 * d_kappa * ep_459.im
+        - kappa * sqrt_54 * d_l * ep_459.im;
+    let int_461 = 2.0 * l * G_w2 * inv_58 * d_460
+        - 2.0 * l * G_w2 * inv_58 * inv_58 * ep_156.im * d_424
+        + 2.0 * l * inv_58 * ep_156.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
+        + 2.0 * G_w2 * inv_58 * ep_156.im * d_l;
+    let dh_4_9 = -c2th * int_461 - int_157 * d_c2th;
+    let d_462 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_60 * inv_60 * d_l
+        + 0.0625 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_60 * inv_60 * d_GJ
+        - 0.125 * EI * GJ_inv_968 * kappa * inv_60 * inv_60 * d_kappa
+        - 0.0625 * GJ_inv_968 * kappa * kappa * inv_60 * inv_60 * d_EI;
+    let d_G_w4 = 12.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_60 * d_l
+        - 4.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_462
+        - 4.0 * l_inv_966.powi(3) * pi.powi(3) * inv_60 * d_423
+        - 0.25 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_60 * d_l
+        + 0.5 * l_inv_966 * pi * kappa * sqrt_54 * inv_60 * d_kappa
+        + 0.25 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_462
+        + 0.25 * l_inv_966 * pi * kappa * kappa * inv_60 * d_423;
+    let int_463 = 2.0 * l * inv_58 * G_w4 * d_460 + 2.0 * l * inv_58 * ep_156.im * d_G_w4
+        - 2.0 * l * inv_58 * inv_58 * G_w4 * ep_156.im * d_424
+        + 2.0 * inv_58 * G_w4 * ep_156.im * d_l;
+    let dh_4_11 = -c2th * int_463 - int_158 * d_c2th;
+    let d_464 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_62 * inv_62 * d_l
+        + 0.027777777777777776 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_62
+            * inv_62 * d_GJ
+        - 0.05555555555555555 * EI * GJ_inv_968 * kappa * inv_62 * inv_62 * d_kappa
+        - 0.027777777777777776 * GJ_inv_968 * kappa * kappa * inv_62 * inv_62 * d_EI;
+    let d_G_w6 = 18.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_62 * d_l
+        - 6.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_464
+        - 6.0 * l_inv_966.powi(3) * pi.powi(3) * inv_62 * d_423
+        - 0.16666666666666666 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54
+            * inv_62 * d_l
+        + 0.3333333333333333 * l_inv_966 * pi * kappa * sqrt_54 * inv_62 * d_kappa
+        + 0.16666666666666666 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_464
+        + 0.16666666666666666 * l_inv_966 * pi * kappa * kappa * inv_62 * d_423;
+    let int_465 = 2.0 * l * inv_58 * G_w6 * d_460 + 2.0 * l * inv_58 * ep_156.im * d_G_w6
+        - 2.0 * l * inv_58 * inv_58 * G_w6 * ep_156.im * d_424
+        + 2.0 * inv_58 * G_w6 * ep_156.im * d_l;
+    let dh_4_13 = -c2th * int_465 - int_159 * d_c2th;
+    let d_466 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_64 * inv_64 * d_l
+        + 0.015625 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_64 * inv_64
+            * d_GJ - 0.03125 * EI * GJ_inv_968 * kappa * inv_64 * inv_64 * d_kappa
+        - 0.015625 * GJ_inv_968 * kappa * kappa * inv_64 * inv_64 * d_EI;
+    let d_G_w8 = 24.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_64 * d_l
+        - 8.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_466
+        - 8.0 * l_inv_966.powi(3) * pi.powi(3) * inv_64 * d_423
+        - 0.125 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_64 * d_l
+        + 0.25 * l_inv_966 * pi * kappa * sqrt_54 * inv_64 * d_kappa
+        + 0.125 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_466
+        + 0.125 * l_inv_966 * pi * kappa * kappa * inv_64 * d_423;
+    let int_467 = 2.0 * l * inv_58 * G_w8 * d_460 + 2.0 * l * inv_58 * ep_156.im * d_G_w8
+        - 2.0 * l * inv_58 * inv_58 * G_w8 * ep_156.im * d_424
+        + 2.0 * inv_58 * G_w8 * ep_156.im * d_l;
+    let dh_4_15 = -c2th * int_467 - int_160 * d_c2th;
+    let ep_468 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        4.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        0.0,
+        1.0,
+    );
+    let d_469 = -l * kappa * d_423 * ep_468.im - l * sqrt_54 * d_kappa * ep_468.im
+        - kappa * sqrt_54 * d_l * ep_468.im;
+    let int_470 = 2.0 * l * G_w2 * inv_58 * d_469
+        - 2.0 * l * G_w2 * inv_58 * inv_58 * ep_161.im * d_424
+        + 2.0 * l * inv_58 * ep_161.im * d_G_w2 + 2.0 * G_w2 * inv_58 * ep_161.im * d_l;
+    let dh_5_9 = -c2th * int_470 - int_162 * d_c2th;
+    let d_P_w4 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_60
+        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_60 * d_l
+        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_60
+            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_462
+        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_60 * d_kappa
+        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_60 * d_EI
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_462
+        - l_inv_966 * l_inv_966 * pi * pi * inv_60 * d_kappa;
+    let int_471 = 2.0 * l * inv_58 * G_w4 * d_469 + 2.0 * l * inv_58 * ep_161.im * d_G_w4
+        - 2.0 * l * inv_58 * inv_58 * G_w4 * ep_161.im * d_424 + 0.5 * l * d_P_w4
+        + 2.0 * inv_58 * G_w4 * ep_161.im * d_l + 0.5 * P_w4 * d_l;
+    let dh_5_11 = -c2th * int_471 - int_163 * d_c2th;
+    let int_472 = 2.0 * l * inv_58 * G_w6 * d_469 + 2.0 * l * inv_58 * ep_161.im * d_G_w6
+        - 2.0 * l * inv_58 * inv_58 * G_w6 * ep_161.im * d_424
+        + 2.0 * inv_58 * G_w6 * ep_161.im * d_l;
+    let dh_5_13 = -c2th * int_472 - int_164 * d_c2th;
+    let int_473 = 2.0 * l * inv_58 * G_w8 * d_469 + 2.0 * l * inv_58 * ep_161.im * d_G_w8
+        - 2.0 * l * inv_58 * inv_58 * G_w8 * ep_161.im * d_424
+        + 2.0 * inv_58 * G_w8 * ep_161.im * d_l;
+    let dh_5_15 = -c2th * int_473 - int_165 * d_c2th;
+    let ep_474 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        6.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        0.0,
+        -1.0,
+    );
+    let d_475 = -l * kappa * d_423 * ep_474.im - l * sqrt_54 * d_kappa * ep_474.im
+        - kappa * sqrt_54 * d_l * ep_474.im;
+    let int_476 = 2.0 * l * G_w2 * inv_58 * d_475
+        - 2.0 * l * G_w2 * inv_58 * inv_58 * ep_166.im * d_424
+        + 2.0 * l * inv_58 * ep_166.im * d_G_w2 + 2.0 * G_w2 * inv_58 * ep_166.im * d_l;
+    let dh_6_9 = -c2th * int_476 - int_167 * d_c2th;
+    let int_477 = 2.0 * l * inv_58 * G_w4 * d_475 + 2.0 * l * inv_58 * ep_166.im * d_G_w4
+        - 2.0 * l * inv_58 * inv_58 * G_w4 * ep_166.im * d_424
+        + 2.0 * inv_58 * G_w4 * ep_166.im * d_l;
+    let dh_6_11 = -c2th * int_477 - int_168 * d_c2th;
+    let d_P_w6 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_62
+        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_62 * d_l
+        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_62
+            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_464
+        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_62 * d_kappa
+        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_62 * d_EI
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_464
+        - l_inv_966 * l_inv_966 * pi * pi * inv_62 * d_kappa;
+    let int_478 = 2.0 * l * inv_58 * G_w6 * d_475 + 2.0 * l * inv_58 * ep_166.im * d_G_w6
+        - 2.0 * l * inv_58 * inv_58 * G_w6 * ep_166.im * d_424 + 0.5 * l * d_P_w6
+        + 2.0 * inv_58 * G_w6 * ep_166.im * d_l + 0.5 * P_w6 * d_l;
+    let dh_6_13 = -c2th * int_478 - int_169 * d_c2th;
+    let int_479 = 2.0 * l * inv_58 * G_w8 * d_475 + 2.0 * l * inv_58 * ep_166.im * d_G_w8
+        - 2.0 * l * inv_58 * inv_58 * G_w8 * ep_166.im * d_424
+        + 2.0 * inv_58 * G_w8 * ep_166.im * d_l;
+    let dh_6_15 = -c2th * int_479 - int_170 * d_c2th;
+    let ep_480 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        8.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        0.0,
+        1.0,
+    );
+    let d_481 = -l * kappa * d_423 * ep_480.im - l * sqrt_54 * d_kappa * ep_480.im
+        - kappa * sqrt_54 * d_l * ep_480.im;
+    let int_482 = 2.0 * l * G_w2 * inv_58 * d_481
+        - 2.0 * l * G_w2 * inv_58 * inv_58 * ep_171.im * d_424
+        + 2.0 * l * inv_58 * ep_171.im * d_G_w2 + 2.0 * G_w2 * inv_58 * ep_171.im * d_l;
+    let dh_7_9 = -c2th * int_482 - int_172 * d_c2th;
+    let int_483 = 2.0 * l * inv_58 * G_w4 * d_481 + 2.0 * l * inv_58 * ep_171.im * d_G_w4
+        - 2.0 * l * inv_58 * inv_58 * G_w4 * ep_171.im * d_424
+        + 2.0 * inv_58 * G_w4 * ep_171.im * d_l;
+    let dh_7_11 = -c2th * int_483 - int_173 * d_c2th;
+    let int_484 = 2.0 * l * inv_58 * G_w6 * d_481 + 2.0 * l * inv_58 * ep_171.im * d_G_w6
+        - 2.0 * l * inv_58 * inv_58 * G_w6 * ep_171.im * d_424
+        + 2.0 * inv_58 * G_w6 * ep_171.im * d_l;
+    let dh_7_13 = -c2th * int_484 - int_174 * d_c2th;
+    let d_P_w8 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_64
+        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_64 * d_l
+        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_64
+            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_466
+        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_64 * d_kappa
+        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_64 * d_EI
+        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_466
+        - l_inv_966 * l_inv_966 * pi * pi * inv_64 * d_kappa;
+    let int_485 = 2.0 * l * inv_58 * G_w8 * d_481 + 2.0 * l * inv_58 * ep_171.im * d_G_w8
+        - 2.0 * l * inv_58 * inv_58 * G_w8 * ep_171.im * d_424 + 0.5 * l * d_P_w8
+        + 2.0 * inv_58 * G_w8 * ep_171.im * d_l + 0.5 * P_w8 * d_l;
+    let dh_7_15 = -c2th * int_485 - int_175 * d_c2th;
+    let d_c3th = tangent.aero.c3th;
+    let ep_486 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_487 = -l * kappa * d_423 * ep_486.im - l * sqrt_54 * d_kappa * ep_486.im
+        - kappa * sqrt_54 * d_l * ep_486.im;
+    let int_488 = 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+        * ep_176.im * d_424 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * d_487
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_176.im * d_G_w1 + 0.5 * l * d_P_w1
+        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_56_exp_m1_inv_970 * ep_176.im * d_l;
+    let dh_8_8 = -c3th * int_488 - int_177 * d_c3th;
+    let int_489 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+        * ep_176.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * d_487
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_176.im * d_G_w3
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w3 * ep_176.im * d_l;
+    let dh_8_10 = -c3th * int_489 - int_178 * d_c3th;
+    let int_490 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+        * ep_176.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * d_487
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_176.im * d_G_w5
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w5 * ep_176.im * d_l;
+    let dh_8_12 = -c3th * int_490 - int_179 * d_c3th;
+    let int_491 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+        * ep_176.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * d_487
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_176.im * d_G_w7
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w7 * ep_176.im * d_l;
+    let dh_8_14 = -c3th * int_491 - int_180 * d_c3th;
+    let dh_9_9 = -int_157 * d_c3th - c3th * int_461;
+    let dh_9_11 = -int_158 * d_c3th - c3th * int_463;
+    let dh_9_13 = -int_159 * d_c3th - c3th * int_465;
+    let dh_9_15 = -int_160 * d_c3th - c3th * int_467;
+    let ep_492 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        3.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let d_493 = -l * kappa * d_423 * ep_492.im - l * sqrt_54 * d_kappa * ep_492.im
+        - kappa * sqrt_54 * d_l * ep_492.im;
+    let int_494 = 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+        * ep_181.im * d_424 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * d_493
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_181.im * d_G_w1
+        - 2.0 * G_w1 * exp_56_exp_m1_inv_970 * ep_181.im * d_l;
+    let dh_10_8 = -c3th * int_494 - int_182 * d_c3th;
+    let int_495 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+        * ep_181.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * d_493
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_181.im * d_G_w3 + 0.5 * l * d_P_w3
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w3 * ep_181.im * d_l + 0.5 * P_w3 * d_l;
+    let dh_10_10 = -c3th * int_495 - int_183 * d_c3th;
+    let int_496 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+        * ep_181.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * d_493
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_181.im * d_G_w5
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w5 * ep_181.im * d_l;
+    let dh_10_12 = -c3th * int_496 - int_184 * d_c3th;
+    let int_497 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+        * ep_181.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * d_493
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_181.im * d_G_w7
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w7 * ep_181.im * d_l;
+    let dh_10_14 = -c3th * int_497 - int_185 * d_c3th;
+    let dh_11_9 = -int_162 * d_c3th - c3th * int_470;
+    let dh_11_11 = -int_163 * d_c3th - c3th * int_471;
+    let dh_11_13 = -int_164 * d_c3th - c3th * int_472;
+    let dh_11_15 = -int_165 * d_c3th - c3th * int_473;
+    let ep_498 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        5.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        1.0,
+        0.0,
+    );
+    let d_499 = -l * kappa * d_423 * ep_498.im - l * sqrt_54 * d_kappa * ep_498.im
+        - kappa * sqrt_54 * d_l * ep_498.im;
+    let int_500 = 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+        * ep_186.im * d_424 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * d_499
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_186.im * d_G_w1
+        - 2.0 * G_w1 * exp_56_exp_m1_inv_970 * ep_186.im * d_l;
+    let dh_12_8 = -c3th * int_500 - int_187 * d_c3th;
+    let int_501 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+        * ep_186.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * d_499
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_186.im * d_G_w3
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w3 * ep_186.im * d_l;
+    let dh_12_10 = -c3th * int_501 - int_188 * d_c3th;
+    let int_502 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+        * ep_186.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * d_499
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_186.im * d_G_w5 + 0.5 * l * d_P_w5
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w5 * ep_186.im * d_l + 0.5 * P_w5 * d_l;
+    let dh_12_12 = -c3th * int_502 - int_189 * d_c3th;
+    let int_503 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+        * ep_186.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * d_499
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_186.im * d_G_w7
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w7 * ep_186.im * d_l;
+    let dh_12_14 = -c3th * int_503 - int_190 * d_c3th;
+    let dh_13_9 = -int_167 * d_c3th - c3th * int_476;
+    let dh_13_11 = -int_168 * d_c3th - c3th * int_477;
+    let dh_13_13 = -int_169 * d_c3th - c3th * int_478;
+    let dh_13_15 = -int_170 * d_c3th - c3th * int_479;
+    let ep_504 = crate::support::ep_from(
+        1,
+        -l * kappa * sqrt_54,
+        7.0 * pi,
+        exp_56.exp,
+        exp_56.exp_m1,
+        -1.0,
+        0.0,
+    );
+    let d_505 = -l * kappa * d_423 * ep_504.im - l * sqrt_54 * d_kappa * ep_504.im
+        - kappa * sqrt_54 * d_l * ep_504.im;
+    let int_506 = 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
+        * ep_191.im * d_424 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * d_505
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_191.im * d_G_w1
+        - 2.0 * G_w1 * exp_56_exp_m1_inv_970 * ep_191.im * d_l;
+    let dh_14_8 = -c3th * int_506 - int_192 * d_c3th;
+    let int_507 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
+        * ep_191.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * d_505
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_191.im * d_G_w3
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w3 * ep_191.im * d_l;
+    let dh_14_10 = -c3th * int_507 - int_193 * d_c3th;
+    let int_508 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
+        * ep_191.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * d_505
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_191.im * d_G_w5
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w5 * ep_191.im * d_l;
+    let dh_14_12 = -c3th * int_508 - int_194 * d_c3th;
+    let int_509 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
+        * ep_191.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * d_505
+        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_191.im * d_G_w7 + 0.5 * l * d_P_w7
+        - 2.0 * exp_56_exp_m1_inv_970 * G_w7 * ep_191.im * d_l + 0.5 * P_w7 * d_l;
+    let dh_14_14 = -c3th * int_509 - int_195 * d_c3th;
+    let dh_15_9 = -int_172 * d_c3th - c3th * int_482;
+    let dh_15_11 = -int_173 * d_c3th - c3th * int_483;
+    let dh_15_13 = -int_174 * d_c3th - c3th * int_484;
+    let dh_15_15 = -int_175 * d_c3th - c3th * int_485;
+    out.m(0, 0, m_0_0);
+    out.m(0, 1, m_0_1);
+    out.m(0, 2, m_0_2);
+    out.m(0, 3, m_0_3);
+    out.m(1, 0, m_0_1);
+    out.m(1, 1, m_1_1);
+    out.m(1, 2, m_1_2);
+    out.m(1, 3, m_1_3);
+    out.m(2, 0, m_0_2);
+    out.m(2, 1, m_1_2);
+    out.m(2, 2, m_2_2);
+    out.m(2, 3, m_2_3);
+    out.m(3, 0, m_0_3);
+    out.m(3, 1, m_1_3);
+    out.m(3, 2, m_2_3);
+    out.m(3, 3, m_3_3);
+    out.m(4, 4, m_4_4);
+    out.m(5, 5, m_4_4);
+    out.m(6, 6, m_4_4);
+    out.m(7, 7, m_4_4);
+    out.m(8, 8, m_4_4);
+    out.m(9, 9, m_4_4);
+    out.m(10, 10, m_4_4);
+    out.m(11, 11, m_4_4);
+    out.m(12, 12, m_4_4);
+    out.m(13, 13, m_4_4);
+    out.m(14, 14, m_4_4);
+    out.m(15, 15, m_4_4);
+    out.c(0, 0, c_0_0);
+    out.c(0, 1, c_0_1);
+    out.c(0, 2, c_0_2);
+    out.c(0, 3, c_0_3);
+    out.c(0, 8, c_0_8);
+    out.c(0, 10, c_0_10);
+    out.c(0, 12, c_0_12);
+    out.c(0, 14, c_0_14);
+    out.c(1, 0, c_0_1);
+    out.c(1, 1, c_1_1);
+    out.c(1, 2, c_1_2);
+    out.c(1, 3, c_1_3);
+    out.c(1, 8, c_1_8);
+    out.c(1, 10, c_1_10);
+    out.c(1, 12, c_1_12);
+    out.c(1, 14, c_1_14);
+    out.c(2, 0, c_0_2);
+    out.c(2, 1, c_1_2);
+    out.c(2, 2, c_2_2);
+    out.c(2, 3, c_2_3);
+    out.c(2, 8, c_2_8);
+    out.c(2, 10, c_2_10);
+    out.c(2, 12, c_2_12);
+    out.c(2, 14, c_2_14);
+    out.c(3, 0, c_0_3);
+    out.c(3, 1, c_1_3);
+    out.c(3, 2, c_2_3);
+    out.c(3, 3, c_3_3);
+    out.c(3, 8, c_3_8);
+    out.c(3, 10, c_3_10);
+    out.c(3, 12, c_3_12);
+    out.c(3, 14, c_3_14);
+    out.c(4, 4, c_4_4);
+    out.c(4, 9, c_4_9);
+    out.c(5, 5, c_5_5);
+    out.c(5, 11, c_4_9);
+    out.c(6, 6, c_6_6);
+    out.c(6, 13, c_4_9);
+    out.c(7, 7, c_7_7);
+    out.c(7, 15, c_4_9);
+    out.c(8, 0, c_8_0);
+    out.c(8, 1, c_8_1);
+    out.c(8, 2, c_8_2);
+    out.c(8, 3, c_8_3);
+    out.c(8, 8, c_8_8);
+    out.c(9, 4, c_9_4);
+    out.c(9, 9, c_9_9);
+    out.c(10, 0, c_10_0);
+    out.c(10, 1, c_10_1);
+    out.c(10, 2, c_10_2);
+    out.c(10, 3, c_10_3);
+    out.c(10, 10, c_10_10);
+    out.c(11, 5, c_9_4);
+    out.c(11, 11, c_11_11);
+    out.c(12, 0, c_12_0);
+    out.c(12, 1, c_12_1);
+    out.c(12, 2, c_12_2);
+    out.c(12, 3, c_12_3);
+    out.c(12, 12, c_12_12);
+    out.c(13, 6, c_9_4);
+    out.c(13, 13, c_13_13);
+    out.c(14, 0, c_14_0);
+    out.c(14, 1, c_14_1);
+    out.c(14, 2, c_14_2);
+    out.c(14, 3, c_14_3);
+    out.c(14, 14, c_14_14);
+    out.c(15, 7, c_9_4);
+    out.c(15, 15, c_15_15);
+    out.k(0, 0, k_0_0);
+    out.k(0, 1, k_0_1);
+    out.k(0, 2, k_0_2);
+    out.k(0, 3, k_0_3);
+    out.k(1, 0, k_0_1);
+    out.k(1, 1, k_1_1);
+    out.k(1, 2, k_1_2);
+    out.k(1, 3, k_1_3);
+    out.k(2, 0, k_0_2);
+    out.k(2, 1, k_1_2);
+    out.k(2, 2, k_2_2);
+    out.k(2, 3, k_2_3);
+    out.k(3, 0, k_0_3);
+    out.k(3, 1, k_1_3);
+    out.k(3, 2, k_2_3);
+    out.k(3, 3, k_3_3);
+    out.k(4, 4, k_4_4);
+    out.k(5, 5, k_5_5);
+    out.k(6, 6, k_6_6);
+    out.k(7, 7, k_7_7);
+    out.k(8, 8, k_8_8);
+    out.k(9, 9, k_4_4);
+    out.k(10, 10, k_10_10);
+    out.k(11, 11, k_5_5);
+    out.k(12, 12, k_12_12);
+    out.k(13, 13, k_6_6);
+    out.k(14, 14, k_14_14);
+    out.k(15, 15, k_7_7);
+    out.h(0, 8, h_0_8);
+    out.h(0, 10, h_0_10);
+    out.h(0, 12, h_0_12);
+    out.h(0, 14, h_0_14);
+    out.h(1, 8, h_1_8);
+    out.h(1, 10, h_1_10);
+    out.h(1, 12, h_1_12);
+    out.h(1, 14, h_1_14);
+    out.h(2, 8, h_2_8);
+    out.h(2, 10, h_2_10);
+    out.h(2, 12, h_2_12);
+    out.h(2, 14, h_2_14);
+    out.h(3, 8, h_3_8);
+    out.h(3, 10, h_3_10);
+    out.h(3, 12, h_3_12);
+    out.h(3, 14, h_3_14);
+    out.h(4, 9, h_4_9);
+    out.h(4, 11, h_4_11);
+    out.h(4, 13, h_4_13);
+    out.h(4, 15, h_4_15);
+    out.h(5, 9, h_5_9);
+    out.h(5, 11, h_5_11);
+    out.h(5, 13, h_5_13);
+    out.h(5, 15, h_5_15);
+    out.h(6, 9, h_6_9);
+    out.h(6, 11, h_6_11);
+    out.h(6, 13, h_6_13);
+    out.h(6, 15, h_6_15);
+    out.h(7, 9, h_7_9);
+    out.h(7, 11, h_7_11);
+    out.h(7, 13, h_7_13);
+    out.h(7, 15, h_7_15);
+    out.h(8, 8, h_8_8);
+    out.h(8, 10, h_8_10);
+    out.h(8, 12, h_8_12);
+    out.h(8, 14, h_8_14);
+    out.h(9, 9, h_9_9);
+    out.h(9, 11, h_9_11);
+    out.h(9, 13, h_9_13);
+    out.h(9, 15, h_9_15);
+    out.h(10, 8, h_10_8);
+    out.h(10, 10, h_10_10);
+    out.h(10, 12, h_10_12);
+    out.h(10, 14, h_10_14);
+    out.h(11, 9, h_11_9);
+    out.h(11, 11, h_11_11);
+    out.h(11, 13, h_11_13);
+    out.h(11, 15, h_11_15);
+    out.h(12, 8, h_12_8);
+    out.h(12, 10, h_12_10);
+    out.h(12, 12, h_12_12);
+    out.h(12, 14, h_12_14);
+    out.h(13, 9, h_13_9);
+    out.h(13, 11, h_13_11);
+    out.h(13, 13, h_13_13);
+    out.h(13, 15, h_13_15);
+    out.h(14, 8, h_14_8);
+    out.h(14, 10, h_14_10);
+    out.h(14, 12, h_14_12);
+    out.h(14, 14, h_14_14);
+    out.h(15, 9, h_15_9);
+    out.h(15, 11, h_15_11);
+    out.h(15, 13, h_15_13);
+    out.h(15, 15, h_15_15);
+    d_out.m(0, 0, dm_0_0);
+    d_out.m(0, 1, dm_0_1);
+    d_out.m(0, 2, dm_0_2);
+    d_out.m(0, 3, dm_0_3);
+    d_out.m(1, 0, dm_0_1);
+    d_out.m(1, 1, dm_1_1);
+    d_out.m(1, 2, dm_1_2);
+    d_out.m(1, 3, dm_1_3);
+    d_out.m(2, 0, dm_0_2);
+    d_out.m(2, 1, dm_1_2);
+    d_out.m(2, 2, dm_2_2);
+    d_out.m(2, 3, dm_2_3);
+    d_out.m(3, 0, dm_0_3);
+    d_out.m(3, 1, dm_1_3);
+    d_out.m(3, 2, dm_2_3);
+    d_out.m(3, 3, dm_3_3);
+    d_out.m(4, 4, dm_4_4);
+    d_out.m(5, 5, dm_4_4);
+    d_out.m(6, 6, dm_4_4);
+    d_out.m(7, 7, dm_4_4);
+    d_out.m(8, 8, dm_4_4);
+    d_out.m(9, 9, dm_4_4);
+    d_out.m(10, 10, dm_4_4);
+    d_out.m(11, 11, dm_4_4);
+    d_out.m(12, 12, dm_4_4);
+    d_out.m(13, 13, dm_4_4);
+    d_out.m(14, 14, dm_4_4);
+    d_out.m(15, 15, dm_4_4);
+    d_out.c(0, 0, dc_0_0);
+    d_out.c(0, 1, dc_0_1);
+    d_out.c(0, 2, dc_0_2);
+    d_out.c(0, 3, dc_0_3);
+    d_out.c(0, 8, dc_0_8);
+    d_out.c(0, 10, dc_0_10);
+    d_out.c(0, 12, dc_0_12);
+    d_out.c(0, 14, dc_0_14);
+    d_out.c(1, 0, dc_0_1);
+    d_out.c(1, 1, dc_1_1);
+    d_out.c(1, 2, dc_1_2);
+    d_out.c(1, 3, dc_1_3);
+    d_out.c(1, 8, dc_1_8);
+    d_out.c(1, 10, dc_1_10);
+    d_out.c(1, 12, dc_1_12);
+    d_out.c(1, 14, dc_1_14);
+    d_out.c(2, 0, dc_0_2);
+    d_out.c(2, 1, dc_1_2);
+    d_out.c(2, 2, dc_2_2);
+    d_out.c(2, 3, dc_2_3);
+    d_out.c(2, 8, dc_2_8);
+    d_out.c(2, 10, dc_2_10);
+    d_out.c(2, 12, dc_2_12);
+    d_out.c(2, 14, dc_2_14);
+    d_out.c(3, 0, dc_0_3);
+    d_out.c(3, 1, dc_1_3);
+    d_out.c(3, 2, dc_2_3);
+    d_out.c(3, 3, dc_3_3);
+    d_out.c(3, 8, dc_3_8);
+    d_out.c(3, 10, dc_3_10);
+    d_out.c(3, 12, dc_3_12);
+    d_out.c(3, 14, dc_3_14);
+    d_out.c(4, 4, dc_4_4);
+    d_out.c(4, 9, dc_4_9);
+    d_out.c(5, 5, dc_5_5);
+    d_out.c(5, 11, dc_4_9);
+    d_out.c(6, 6, dc_6_6);
+    d_out.c(6, 13, dc_4_9);
+    d_out.c(7, 7, dc_7_7);
+    d_out.c(7, 15, dc_4_9);
+    d_out.c(8, 0, dc_8_0);
+    d_out.c(8, 1, dc_8_1);
+    d_out.c(8, 2, dc_8_2);
+    d_out.c(8, 3, dc_8_3);
+    d_out.c(8, 8, dc_8_8);
+    d_out.c(9, 4, dc_9_4);
+    d_out.c(9, 9, dc_9_9);
+    d_out.c(10, 0, dc_10_0);
+    d_out.c(10, 1, dc_10_1);
+    d_out.c(10, 2, dc_10_2);
+    d_out.c(10, 3, dc_10_3);
+    d_out.c(10, 10, dc_10_10);
+    d_out.c(11, 5, dc_9_4);
+    d_out.c(11, 11, dc_11_11);
+    d_out.c(12, 0, dc_12_0);
+    d_out.c(12, 1, dc_12_1);
+    d_out.c(12, 2, dc_12_2);
+    d_out.c(12, 3, dc_12_3);
+    d_out.c(12, 12, dc_12_12);
+    d_out.c(13, 6, dc_9_4);
+    d_out.c(13, 13, dc_13_13);
+    d_out.c(14, 0, dc_14_0);
+    d_out.c(14, 1, dc_14_1);
+    d_out.c(14, 2, dc_14_2);
+    d_out.c(14, 3, dc_14_3);
+    d_out.c(14, 14, dc_14_14);
+    d_out.c(15, 7, dc_9_4);
+    d_out.c(15, 15, dc_15_15);
+    d_out.k(0, 0, dk_0_0);
+    d_out.k(0, 1, dk_0_1);
+    d_out.k(0, 2, dk_0_2);
+    d_out.k(0, 3, dk_0_3);
+    d_out.k(1, 0, dk_0_1);
+    d_out.k(1, 1, dk_1_1);
+    d_out.k(1, 2, dk_1_2);
+    d_out.k(1, 3, dk_1_3);
+    d_out.k(2, 0, dk_0_2);
+    d_out.k(2, 1, dk_1_2);
+    d_out.k(2, 2, dk_2_2);
+    d_out.k(2, 3, dk_2_3);
+    d_out.k(3, 0, dk_0_3);
+    d_out.k(3, 1, dk_1_3);
+    d_out.k(3, 2, dk_2_3);
+    d_out.k(3, 3, dk_3_3);
+    d_out.k(4, 4, dk_4_4);
+    d_out.k(5, 5, dk_5_5);
+    d_out.k(6, 6, dk_6_6);
+    d_out.k(7, 7, dk_7_7);
+    d_out.k(8, 8, dk_8_8);
+    d_out.k(9, 9, dk_4_4);
+    d_out.k(10, 10, dk_10_10);
+    d_out.k(11, 11, dk_5_5);
+    d_out.k(12, 12, dk_12_12);
+    d_out.k(13, 13, dk_6_6);
+    d_out.k(14, 14, dk_14_14);
+    d_out.k(15, 15, dk_7_7);
+    d_out.h(0, 8, dh_0_8);
+    d_out.h(0, 10, dh_0_10);
+    d_out.h(0, 12, dh_0_12);
+    d_out.h(0, 14, dh_0_14);
+    d_out.h(1, 8, dh_1_8);
+    d_out.h(1, 10, dh_1_10);
+    d_out.h(1, 12, dh_1_12);
+    d_out.h(1, 14, dh_1_14);
+    d_out.h(2, 8, dh_2_8);
+    d_out.h(2, 10, dh_2_10);
+    d_out.h(2, 12, dh_2_12);
+    d_out.h(2, 14, dh_2_14);
+    d_out.h(3, 8, dh_3_8);
+    d_out.h(3, 10, dh_3_10);
+    d_out.h(3, 12, dh_3_12);
+    d_out.h(3, 14, dh_3_14);
+    d_out.h(4, 9, dh_4_9);
+    d_out.h(4, 11, dh_4_11);
+    d_out.h(4, 13, dh_4_13);
+    d_out.h(4, 15, dh_4_15);
+    d_out.h(5, 9, dh_5_9);
+    d_out.h(5, 11, dh_5_11);
+    d_out.h(5, 13, dh_5_13);
+    d_out.h(5, 15, dh_5_15);
+    d_out.h(6, 9, dh_6_9);
+    d_out.h(6, 11, dh_6_11);
+    d_out.h(6, 13, dh_6_13);
+    d_out.h(6, 15, dh_6_15);
+    d_out.h(7, 9, dh_7_9);
+    d_out.h(7, 11, dh_7_11);
+    d_out.h(7, 13, dh_7_13);
+    d_out.h(7, 15, dh_7_15);
+    d_out.h(8, 8, dh_8_8);
+    d_out.h(8, 10, dh_8_10);
+    d_out.h(8, 12, dh_8_12);
+    d_out.h(8, 14, dh_8_14);
+    d_out.h(9, 9, dh_9_9);
+    d_out.h(9, 11, dh_9_11);
+    d_out.h(9, 13, dh_9_13);
+    d_out.h(9, 15, dh_9_15);
+    d_out.h(10, 8, dh_10_8);
+    d_out.h(10, 10, dh_10_10);
+    d_out.h(10, 12, dh_10_12);
+    d_out.h(10, 14, dh_10_14);
+    d_out.h(11, 9, dh_11_9);
+    d_out.h(11, 11, dh_11_11);
+    d_out.h(11, 13, dh_11_13);
+    d_out.h(11, 15, dh_11_15);
+    d_out.h(12, 8, dh_12_8);
+    d_out.h(12, 10, dh_12_10);
+    d_out.h(12, 12, dh_12_12);
+    d_out.h(12, 14, dh_12_14);
+    d_out.h(13, 9, dh_13_9);
+    d_out.h(13, 11, dh_13_11);
+    d_out.h(13, 13, dh_13_13);
+    d_out.h(13, 15, dh_13_15);
+    d_out.h(14, 8, dh_14_8);
+    d_out.h(14, 10, dh_14_10);
+    d_out.h(14, 12, dh_14_12);
+    d_out.h(14, 14, dh_14_14);
+    d_out.h(15, 9, dh_15_9);
+    d_out.h(15, 11, dh_15_11);
+    d_out.h(15, 13, dh_15_13);
+    d_out.h(15, 15, dh_15_15);
+}
+/// The matrices of [`sym1to4_anti1to4_w1to8`] and their directional derivatives along `tangent` (`d/dt` of each entry at `inputs + t tangent`, `t = 0`), exact.
+pub fn sym1to4_anti1to4_w1to8_tangent(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+) -> (crate::KernelMatrices<16>, crate::KernelMatrices<16>) {
+    let mut out = crate::KernelMatrices::<16>::zeros();
+    let mut d_out = crate::KernelMatrices::<16>::zeros();
+    sym1to4_anti1to4_w1to8_tangent_into(inputs, tangent, &mut out, &mut d_out);
+    (out, d_out)
+}
+/// [`sym1to4_anti1to4_w1to8_tangent`] written row-major into slices of at least 256 entries each: the matrices into `m, c, k, h`, their derivatives into `dm, dc, dk, dh` (panics on shorter slices).
+#[allow(clippy::too_many_arguments)]
+pub fn sym1to4_anti1to4_w1to8_tangent_row_major(
+    inputs: &crate::KernelInputs,
+    tangent: &crate::KernelInputs,
+    m: &mut [f64],
+    c: &mut [f64],
+    k: &mut [f64],
+    h: &mut [f64],
+    dm: &mut [f64],
+    dc: &mut [f64],
+    dk: &mut [f64],
+    dh: &mut [f64],
+) {
+    sym1to4_anti1to4_w1to8_tangent_into(
+        inputs,
+        tangent,
+        &mut crate::RowMajorSink::new(16, m, c, k, h),
+        &mut crate::RowMajorSink::new(16, dm, dc, dk, dh),
+    );
+}
