@@ -16,6 +16,22 @@ pub fn emit(text: &str) -> Result<()> {
     }
 }
 
+/// True when `error` comes from writing to a pipe whose reader has gone (`gallop … | head`):
+/// the end of the output, not a failure.
+pub fn is_broken_pipe(error: &anyhow::Error) -> bool {
+    error.chain().any(|cause| {
+        let io = cause.downcast_ref::<std::io::Error>().or_else(|| {
+            cause
+                .downcast_ref::<csv::Error>()
+                .and_then(|e| match e.kind() {
+                    csv::ErrorKind::Io(io) => Some(io),
+                    _ => None,
+                })
+        });
+        io.is_some_and(|e| e.kind() == std::io::ErrorKind::BrokenPipe)
+    })
+}
+
 /// One JSON document, pretty-printed and ending in a newline; numbers at full double
 /// precision (shortest round-trip).
 pub fn json_text<T: Serialize>(value: &T) -> Result<String> {

@@ -7,12 +7,18 @@
 
 use crate::assembler::{Assembler, Matrices};
 use crate::case::Case;
-use crate::continuation::{ModelLimit, PointKind, land_on_leg};
+use crate::continuation::{self, EquilibriumPath, Leg, ModelLimit, PointKind, land_on_leg};
 use crate::error::ModelError;
-use crate::path::{PathMatrices, WindPoint};
-use crate::stability::{
-    self, Bifurcation, Circulatory, Complex, CrossingKind, HopfPoint, SweepPoint,
+use crate::path::{
+    LegPoint, PathMatrices, RisingLeg, WindPoint, leg_grid, off_grid_point, used_sym_indices,
 };
+use crate::stability::{
+    self, Bifurcation, Circulatory, Complex, CrossingKind, Evaluator, HopfPoint, SweepPoint,
+    SweepWorkspace,
+};
+use crate::state;
+use std::cell::Cell;
+use std::collections::VecDeque;
 
 /// One equilibrium of the sweep with its spectrum.
 #[derive(Debug, Clone, PartialEq)]
@@ -62,6 +68,9 @@ pub struct Analysis {
     pub model_limit: Option<ModelLimit>,
     /// The folds of the path within the grid, in path order.
     pub folds: Vec<Fold>,
+    /// Whether the spectrum at the first point of the sweep (in path order) is stable
+    /// (`max Re lambda < 0`); false where the sweep is empty.
+    pub stable_at_start: bool,
 }
 
 impl Analysis {
@@ -94,7 +103,8 @@ impl Analysis {
 
 /// A case ready for analyses: its equilibrium path over the case's wind grid with the
 /// Galerkin matrices assembled once ([`PathMatrices`]), for any number of analyses (with and
-/// without `H`) on it.
+/// without `H`) on it. Its memory grows with the number of wind speeds; [`PathStream`]
+/// computes the same analyses without keeping the grid's points.
 pub struct CaseAnalysis<'a> {
     case: &'a Case,
     path: PathMatrices<'a>,
@@ -126,13 +136,16 @@ impl<'a> CaseAnalysis<'a> {
         circulatory: Circulatory,
         progress: &dyn Fn(),
     ) -> Result<Analysis, ModelError> {
+        let path = self.path.path();
+        let legs: Vec<Leg> = self.path.legs().iter().map(|lg| lg.leg).collect();
         let mut analysis = Analysis {
             circulatory,
             sweep: Vec::new(),
             critical: Vec::new(),
             branches: Vec::new(),
             model_limit: self.path.limit(),
-            folds: self.folds()?,
+            folds: folds(self.case, path, &legs, &self.winds)?,
+            stable_at_start: false,
         };
         let mut next_branch = 0;
         for (k, lg) in self.path.legs().iter().enumerate() {
@@ -148,10 +161,7 @@ impl<'a> CaseAnalysis<'a> {
             let crossings = stability::critical_speeds(&sweep, circulatory, &mut fill)?;
             let offset = next_branch;
             for s in &mut sweep {
-                for t in &mut s.tracked {
-                    t.branch += offset;
-                    next_branch = next_branch.max(t.branch + 1);
-                }
+                next_branch = next_branch.max(offset_branches(s, offset));
             }
             for i in lg.path_order() {
                 if lg.on_grid[i] {
@@ -162,128 +172,634 @@ impl<'a> CaseAnalysis<'a> {
                     });
                 }
             }
-            let on_path = |mut crossings: Vec<HopfPoint>| -> Result<Vec<HopfPoint>, ModelError> {
-                if !lg.leg.rising {
-                    crossings.reverse();
-                }
-                for h in &mut crossings {
-                    if !lg.leg.rising {
-                        h.kind = h.kind.reversed();
-                    }
-                    h.branch = h.branch.map(|b| b + offset);
-                    h.leg = Some(k);
-                    h.phi = land_on_leg(self.case, self.path.path(), &lg.leg, h.wind)?;
-                }
-                Ok(crossings)
+            let fold_max_re = fold_max_re(path, &lg.leg, &winds, &sweep);
+            let leg = LegCrossings {
+                critical: crossings.critical,
+                branches: crossings.branches,
+                fold_max_re,
             };
-            let critical = on_path(crossings.critical)?;
-            if lg.leg.statically_stable {
-                analysis.critical.extend(critical);
-            }
-            analysis.branches.extend(on_path(crossings.branches)?);
-            if let Some(fold) = self.fold_crossing(k, &winds, &sweep)? {
-                analysis.critical.push(fold);
-            }
+            leg.add_to(&mut analysis, self.case, path, &legs, k, offset)?;
         }
+        analysis.stable_at_start = analysis
+            .sweep
+            .first()
+            .is_some_and(|p| p.spectrum.max_re < 0.0);
         Ok(analysis)
     }
+}
 
-    /// The change of stability at the fold that ends leg `k`, if the fold is within the grid
-    /// and the spectrum there (`sweep` of the leg at `winds`) is stable: static stability is
-    /// lost (leaving a statically stable leg) or regained there (docs/model.md §7).
-    fn fold_crossing(
-        &self,
+/// Adds `offset` to the branch ids of `point`; the next free id after them.
+fn offset_branches(point: &mut SweepPoint, offset: usize) -> usize {
+    let mut next = offset;
+    for t in &mut point.tracked {
+        t.branch += offset;
+        next = next.max(t.branch + 1);
+    }
+    next
+}
+
+/// `max Re lambda` of the sweep of `leg` (at `winds`, increasing) at the fold that ends it,
+/// if the leg ends at a fold and the sweep has a point there.
+fn fold_max_re(
+    path: &EquilibriumPath,
+    leg: &Leg,
+    winds: &[f64],
+    sweep: &[SweepPoint],
+) -> Option<f64> {
+    let fold = &path.points[leg.last];
+    let i = winds.iter().position(|&w| w == fold.wind)?;
+    (fold.kind == PointKind::Fold).then(|| sweep[i].max_re)
+}
+
+/// What the analysis of one leg found, before it is placed on the path.
+struct LegCrossings {
+    /// Changes of stability of the leg's spectrum, in increasing wind.
+    critical: Vec<HopfPoint>,
+    /// Branch crossings, in increasing wind.
+    branches: Vec<HopfPoint>,
+    /// `max Re lambda` at the fold that ends the leg, if it has a point there.
+    fold_max_re: Option<f64>,
+}
+
+impl LegCrossings {
+    /// Adds the crossings of leg `k` (of `legs`, the legs of `path`) to `analysis`, in path
+    /// order, their branch ids shifted by `offset`: the changes of stability where the leg
+    /// is statically stable, every branch crossing, and the change at the fold that ends it.
+    fn add_to(
+        self,
+        analysis: &mut Analysis,
+        case: &Case,
+        path: &EquilibriumPath,
+        legs: &[Leg],
         k: usize,
-        winds: &[f64],
-        sweep: &[SweepPoint],
-    ) -> Result<Option<HopfPoint>, ModelError> {
-        let legs = self.path.legs();
-        let lg = &legs[k];
-        let path = self.path.path();
-        let fold = &path.points[lg.leg.last];
-        if fold.kind != PointKind::Fold || k + 1 >= legs.len() {
-            return Ok(None);
+        offset: usize,
+    ) -> Result<(), ModelError> {
+        let leg = &legs[k];
+        let on_path = |mut crossings: Vec<HopfPoint>| -> Result<Vec<HopfPoint>, ModelError> {
+            if !leg.rising {
+                crossings.reverse();
+            }
+            for h in &mut crossings {
+                if !leg.rising {
+                    h.kind = h.kind.reversed();
+                }
+                h.branch = h.branch.map(|b| b + offset);
+                h.leg = Some(k);
+                h.phi = land_on_leg(case, path, leg, h.wind)?;
+            }
+            Ok(crossings)
+        };
+        let critical = on_path(self.critical)?;
+        if leg.statically_stable {
+            analysis.critical.extend(critical);
         }
-        let Some(i) = winds.iter().position(|&w| w == fold.wind) else {
-            return Ok(None);
-        };
-        let max_re = sweep[i].max_re;
-        if max_re >= 0.0 {
-            return Ok(None);
+        analysis.branches.extend(on_path(self.branches)?);
+        if let Some(fold) = fold_crossing(case, path, legs, k, self.fold_max_re)? {
+            analysis.critical.push(fold);
         }
-        let kind = if lg.leg.statically_stable {
-            CrossingKind::Loses
+        Ok(())
+    }
+}
+
+/// The change of stability at the fold that ends leg `k` of `legs`, if the fold is within the
+/// grid (`max_re` is `max Re lambda` there, `None` when the grid does not reach it) and the
+/// spectrum there is stable: static stability is lost (leaving a statically stable leg) or
+/// regained there (docs/model.md §7).
+fn fold_crossing(
+    case: &Case,
+    path: &EquilibriumPath,
+    legs: &[Leg],
+    k: usize,
+    max_re: Option<f64>,
+) -> Result<Option<HopfPoint>, ModelError> {
+    let leg = &legs[k];
+    let fold = &path.points[leg.last];
+    if fold.kind != PointKind::Fold || k + 1 >= legs.len() {
+        return Ok(None);
+    }
+    let Some(max_re) = max_re else {
+        return Ok(None);
+    };
+    if max_re >= 0.0 {
+        return Ok(None);
+    }
+    let kind = if leg.statically_stable {
+        CrossingKind::Loses
+    } else {
+        CrossingKind::Regains
+    };
+    let jump_to_phi = if kind == CrossingKind::Loses && leg.rising {
+        jump_target(case, path, legs, k, fold.wind)?
+    } else {
+        None
+    };
+    Ok(Some(HopfPoint {
+        wind: fold.wind,
+        kind,
+        frequency: 0.0,
+        eigenvalue: Complex::new(0.0, 0.0),
+        mode: Vec::new(),
+        branch: None,
+        max_re,
+        re_slope: None,
+        bifurcation: Bifurcation::Fold,
+        phi: Some(fold.phi),
+        jump_to_phi,
+        leg: Some(k),
+    }))
+}
+
+/// The folds of `path` (whose legs are `legs`) within the grid `winds`: every leg but the
+/// last ends at one.
+fn folds(
+    case: &Case,
+    path: &EquilibriumPath,
+    legs: &[Leg],
+    winds: &[f64],
+) -> Result<Vec<Fold>, ModelError> {
+    let (lowest, highest) = match (winds.first(), winds.last()) {
+        (Some(&a), Some(&b)) => (a, b),
+        _ => return Ok(Vec::new()),
+    };
+    let mut folds = Vec::new();
+    for (k, leg) in legs.iter().enumerate() {
+        let end = &path.points[leg.last];
+        if end.kind != PointKind::Fold || end.wind < lowest || end.wind > highest {
+            continue;
+        }
+        let beyond: Box<dyn Iterator<Item = &Leg>> = if leg.rising {
+            Box::new(legs.iter().skip(k + 2))
         } else {
-            CrossingKind::Regains
+            Box::new(legs[..k].iter().rev())
         };
-        let jump_to_phi = if kind == CrossingKind::Loses && lg.leg.rising {
-            self.jump_target(k, fold.wind)?
-        } else {
-            None
-        };
-        Ok(Some(HopfPoint {
-            wind: fold.wind,
-            kind,
-            frequency: 0.0,
-            eigenvalue: Complex::new(0.0, 0.0),
-            mode: Vec::new(),
-            branch: None,
-            max_re,
-            re_slope: None,
-            bifurcation: Bifurcation::Fold,
-            phi: Some(fold.phi),
+        let mut jump_to_phi = None;
+        for other in beyond {
+            if let Some(phi) = land_on_leg(case, path, other, end.wind)? {
+                jump_to_phi = Some(phi);
+                break;
+            }
+        }
+        folds.push(Fold {
+            wind: end.wind,
+            phi: end.phi,
+            reached_rising: leg.rising,
             jump_to_phi,
-            leg: Some(k),
-        }))
+        });
+    }
+    Ok(folds)
+}
+
+/// The swing (rad) a cable at the fold ending leg `k` (wind `wind`, m/s) jumps to: the
+/// equilibrium at the same wind on the first later leg that is statically stable.
+fn jump_target(
+    case: &Case,
+    path: &EquilibriumPath,
+    legs: &[Leg],
+    k: usize,
+    wind: f64,
+) -> Result<Option<f64>, ModelError> {
+    for leg in legs.iter().skip(k + 2) {
+        if leg.statically_stable
+            && let Some(phi) = land_on_leg(case, path, leg, wind)?
+        {
+            return Ok(Some(phi));
+        }
+    }
+    Ok(None)
+}
+
+/// A case's equilibrium path, traced over its wind grid, for analyses that hand every point
+/// of their sweep to the caller as it is computed instead of keeping it (`gallop sweep` and
+/// `gallop critical`, docs/cli.md): the same [`Analysis`] as [`CaseAnalysis::analyse`], to
+/// the last bit, with its `sweep` left empty.
+///
+/// Memory: the traced path and the wind grid, and, while a leg is analysed, the points
+/// within the reach of a refinement of the current grid step (a few points, independent of
+/// the number of wind speeds); along a leg where `U` falls (between two folds) the points
+/// of that leg, whose rows come out in path order, decreasing wind.
+pub struct PathStream<'a> {
+    case: &'a Case,
+    assembler: &'a dyn Assembler,
+    path: EquilibriumPath,
+    legs: Vec<Leg>,
+    winds: Vec<f64>,
+    sym_used: Vec<u32>,
+    limit: Option<ModelLimit>,
+    /// The most points of the path [`Self::analyse`] has held at once.
+    held: Cell<usize>,
+}
+
+impl<'a> PathStream<'a> {
+    /// Traces the path of `case` over its wind grid, for `assembler` (nothing is assembled
+    /// yet).
+    pub fn new(case: &'a Case, assembler: &'a dyn Assembler) -> Result<Self, ModelError> {
+        let winds = case.wind.speeds();
+        for &wind in &winds {
+            state::check_wind(wind)?;
+        }
+        let highest = winds.last().copied().unwrap_or(0.0);
+        let path = continuation::trace_path(case, highest)?;
+        let limit = path.limit().filter(|l| l.wind <= highest);
+        Ok(Self {
+            case,
+            assembler,
+            legs: path.legs(),
+            path,
+            winds,
+            sym_used: used_sym_indices(assembler.trial()),
+            limit,
+            held: Cell::new(0),
+        })
     }
 
-    /// The folds of the path within the grid: every leg but the last ends at one.
-    fn folds(&self) -> Result<Vec<Fold>, ModelError> {
-        let legs = self.path.legs();
-        let path = self.path.path();
-        let (lowest, highest) = match (self.winds.first(), self.winds.last()) {
+    /// The most points of the path (equilibria with their matrices) that an [`Self::analyse`]
+    /// of this stream has held at once: on a leg along which `U` rises, the points within the
+    /// reach of the refinements of the steps not yet refined (`1e-4 U` or so below and
+    /// above them, whatever the number of wind speeds); on a leg along which it falls, the
+    /// whole leg. Nothing else the analysis keeps grows with the grid.
+    pub fn held_points(&self) -> usize {
+        self.held.get()
+    }
+
+    /// The wind grid (m/s).
+    pub fn winds(&self) -> &[f64] {
+        &self.winds
+    }
+
+    /// Where the path leaves the model within the grid's range, if it does (known before
+    /// any analysis: the analyses stop there).
+    pub fn model_limit(&self) -> Option<ModelLimit> {
+        self.limit
+    }
+
+    /// The analyses with each of `settings` (`H` kept or neglected), run side by side over
+    /// one pass of the path: each point of the path is computed once for all of them.
+    /// `visit(s, point)` receives every point of the sweep of `settings[s]` in path order
+    /// (as [`Analysis::sweep`] would hold them), as soon as it is known; an error of `visit`
+    /// stops the analyses and comes back unchanged. `progress` is called once per wind speed
+    /// each analysis evaluates (grid and refinement).
+    pub fn analyse<E: From<ModelError>>(
+        &self,
+        settings: &[Circulatory],
+        progress: &dyn Fn(),
+        visit: &mut dyn FnMut(usize, &AnalysedPoint) -> Result<(), E>,
+    ) -> Result<Vec<Analysis>, E> {
+        let folds = folds(self.case, &self.path, &self.legs, &self.winds)?;
+        let mut analyses: Vec<Analysis> = settings
+            .iter()
+            .map(|&circulatory| Analysis {
+                circulatory,
+                sweep: Vec::new(),
+                critical: Vec::new(),
+                branches: Vec::new(),
+                model_limit: self.limit,
+                folds: folds.clone(),
+                stable_at_start: false,
+            })
+            .collect();
+        let mut visited = vec![false; settings.len()];
+        let mut next_branch = vec![0; settings.len()];
+        let range = match (self.winds.first(), self.winds.last()) {
             (Some(&a), Some(&b)) => (a, b),
-            _ => return Ok(Vec::new()),
+            _ => (0.0, 0.0),
         };
-        let mut folds = Vec::new();
-        for (k, lg) in legs.iter().enumerate() {
-            let end = &path.points[lg.leg.last];
-            if end.kind != PointKind::Fold || end.wind < lowest || end.wind > highest {
-                continue;
-            }
-            let beyond: Box<dyn Iterator<Item = &crate::path::LegGrid>> = if lg.leg.rising {
-                Box::new(legs.iter().skip(k + 2))
-            } else {
-                Box::new(legs[..k].iter().rev())
+        for (k, &leg) in self.legs.iter().enumerate() {
+            let mut source = match RisingLeg::new(
+                self.case,
+                self.assembler,
+                &self.path,
+                leg,
+                &self.winds,
+                range,
+                &self.sym_used,
+            ) {
+                Some(rising) => Source::Rising(Box::new(rising)),
+                None => {
+                    let grid = leg_grid(
+                        self.case,
+                        self.assembler,
+                        &self.path,
+                        leg,
+                        &self.winds,
+                        range,
+                        &self.sym_used,
+                    )?;
+                    self.held.set(self.held.get().max(grid.points.len()));
+                    Source::Stored(Box::new(grid.into_points()))
+                }
             };
-            let mut jump_to_phi = None;
-            for other in beyond {
-                if let Some(phi) = land_on_leg(self.case, path, &other.leg, end.wind)? {
-                    jump_to_phi = Some(phi);
-                    break;
+            let mut runs: Vec<LegRun> = settings
+                .iter()
+                .zip(&next_branch)
+                .map(|(&circulatory, &offset)| LegRun::new(circulatory, offset))
+                .collect();
+            let mut window = VecDeque::new();
+            let context = LegContext {
+                stream: self,
+                leg: k,
+                progress,
+            };
+            let mut hand_out = |s: usize, p: &AnalysedPoint| -> Result<(), E> {
+                if !visited[s] {
+                    visited[s] = true;
+                    analyses[s].stable_at_start = p.spectrum.max_re < 0.0;
+                }
+                visit(s, p)
+            };
+            while let Some(point) = source.next_point() {
+                window.push_back(point?);
+                self.held.set(self.held.get().max(window.len()));
+                for (s, run) in runs.iter_mut().enumerate() {
+                    if let Some(p) = run.push(&context, &window)? {
+                        if leg.rising {
+                            hand_out(s, &p)?;
+                        } else {
+                            run.held.push(p);
+                        }
+                    }
+                    run.settle(&context, &window, false)?;
+                }
+                let keep_from = runs
+                    .iter()
+                    .map(LegRun::keep_from)
+                    .fold(f64::INFINITY, f64::min);
+                while window.len() >= 2 && window[1].point.state.wind <= keep_from {
+                    window.pop_front();
                 }
             }
-            folds.push(Fold {
-                wind: end.wind,
-                phi: end.phi,
-                reached_rising: lg.leg.rising,
-                jump_to_phi,
-            });
-        }
-        Ok(folds)
-    }
-
-    /// The swing (rad) a cable at the fold ending leg `k` (wind `wind`, m/s) jumps to: the
-    /// equilibrium at the same wind on the first later leg that is statically stable.
-    fn jump_target(&self, k: usize, wind: f64) -> Result<Option<f64>, ModelError> {
-        let path = self.path.path();
-        for lg in self.path.legs().iter().skip(k + 2) {
-            if lg.leg.statically_stable
-                && let Some(phi) = land_on_leg(self.case, path, &lg.leg, wind)?
-            {
-                return Ok(Some(phi));
+            let mut finished = Vec::with_capacity(runs.len());
+            for (s, mut run) in runs.into_iter().enumerate() {
+                if run.previous.is_none() {
+                    continue;
+                }
+                run.finish(&context, &window)?;
+                for p in run.held.iter().rev() {
+                    hand_out(s, p)?;
+                }
+                finished.push((s, run));
+            }
+            for (s, run) in finished {
+                next_branch[s] = run.next_branch;
+                let leg_crossings = LegCrossings {
+                    critical: run.critical,
+                    branches: run.branches,
+                    fold_max_re: run.fold_max_re,
+                };
+                leg_crossings.add_to(
+                    &mut analyses[s],
+                    self.case,
+                    &self.path,
+                    &self.legs,
+                    k,
+                    run.offset,
+                )?;
             }
         }
-        Ok(None)
+        Ok(analyses)
+    }
+}
+
+/// Where the points of one leg come from: computed one by one, or all computed at once.
+enum Source<'a> {
+    /// A leg along which `U` rises: computed one at a time.
+    Rising(Box<RisingLeg<'a>>),
+    /// Any other leg: computed all at once, handed out in increasing wind.
+    Stored(Box<dyn Iterator<Item = LegPoint>>),
+}
+
+impl Source<'_> {
+    /// The next point, in increasing wind.
+    fn next_point(&mut self) -> Option<Result<LegPoint, ModelError>> {
+        match self {
+            Source::Rising(rising) => rising.next_point(),
+            Source::Stored(points) => points.next().map(Ok),
+        }
+    }
+}
+
+/// What a refinement of a leg needs besides its window of points.
+struct LegContext<'s, 'a> {
+    stream: &'s PathStream<'a>,
+    leg: usize,
+    progress: &'s dyn Fn(),
+}
+
+impl LegContext<'_, '_> {
+    /// The matrices at `wind` (m/s) on the leg, written into `out`, as
+    /// [`PathMatrices::matrices_at`] computes them from the whole leg: `window` (consecutive
+    /// points of the leg, increasing wind) holds the stored points on both sides of `wind`.
+    fn matrices_at(
+        &self,
+        window: &VecDeque<LegPoint>,
+        wind: f64,
+        out: &mut Matrices,
+    ) -> Result<(), ModelError> {
+        (self.progress)();
+        match window.binary_search_by(|p| p.point.state.wind.total_cmp(&wind)) {
+            Ok(i) => {
+                out.copy_from(&window[i].matrices);
+                Ok(())
+            }
+            Err(i) => {
+                let below = i.checked_sub(1).map(|i| &window[i].point);
+                let above = window.get(i).map(|p| &p.point);
+                let stream = self.stream;
+                let point = off_grid_point(
+                    stream.case,
+                    &stream.path,
+                    &stream.sym_used,
+                    &stream.legs[self.leg],
+                    wind,
+                    (below, above),
+                )?;
+                Ok(stream.assembler.assemble_into(&point.inputs, out)?)
+            }
+        }
+    }
+}
+
+/// A refinement waiting until the sweep has gone far enough past its grid step.
+#[derive(Debug)]
+enum Task {
+    /// The branch crossings of the step.
+    Branches(SweepPoint, SweepPoint),
+    /// The change of stability of the step (after the branch crossings of the next step).
+    Change(SweepPoint, SweepPoint),
+}
+
+impl Task {
+    /// The step's two sweep points.
+    fn step(&self) -> (&SweepPoint, &SweepPoint) {
+        match self {
+            Task::Branches(a, b) | Task::Change(a, b) => (a, b),
+        }
+    }
+}
+
+/// The analysis of one leg with one setting of `H`, as its points arrive in increasing wind:
+/// the sweep's last point, and the refinements of the steps where something crosses, each
+/// run once the sweep has passed the step's reach, in the order [`stability::critical_speeds`]
+/// defines: what it finds is what `critical_speeds` finds on the whole leg.
+struct LegRun {
+    circulatory: Circulatory,
+    /// The offset of the leg's branch ids in the analysis.
+    offset: usize,
+    /// The next free branch id after the leg's points so far (offset included).
+    next_branch: usize,
+    workspace: SweepWorkspace,
+    /// The first wind of the leg (m/s).
+    first_wind: Option<f64>,
+    /// The sweep's last point (branch ids of the leg, no offset).
+    previous: Option<SweepPoint>,
+    /// The step before the last one, when `max Re lambda` changes sign across it.
+    change: Option<(SweepPoint, SweepPoint)>,
+    tasks: VecDeque<Task>,
+    /// Branch crossings found so far, in increasing wind.
+    branches: Vec<HopfPoint>,
+    /// Changes of stability found so far, in increasing wind.
+    critical: Vec<HopfPoint>,
+    /// `max Re lambda` at the fold that ends the leg.
+    fold_max_re: Option<f64>,
+    /// The points of a leg along which `U` falls, handed out at its end in path order.
+    held: Vec<AnalysedPoint>,
+}
+
+impl LegRun {
+    fn new(circulatory: Circulatory, offset: usize) -> Self {
+        Self {
+            circulatory,
+            offset,
+            next_branch: offset,
+            workspace: SweepWorkspace::default(),
+            first_wind: None,
+            previous: None,
+            change: None,
+            tasks: VecDeque::new(),
+            branches: Vec::new(),
+            critical: Vec::new(),
+            fold_max_re: None,
+            held: Vec::new(),
+        }
+    }
+
+    /// The sweep at the last point of `window`: its spectrum, the steps it closes queued for
+    /// refinement; the point of the analysis's sweep, if it is a grid point.
+    fn push(
+        &mut self,
+        context: &LegContext<'_, '_>,
+        window: &VecDeque<LegPoint>,
+    ) -> Result<Option<AnalysedPoint>, ModelError> {
+        let Some(last) = window.back() else {
+            return Ok(None);
+        };
+        let wind = last.point.state.wind;
+        (context.progress)();
+        self.workspace.matrices.copy_from(&last.matrices);
+        let spectrum = self.workspace.point::<ModelError>(wind, self.circulatory)?;
+        self.first_wind.get_or_insert(wind);
+        let stream = context.stream;
+        let fold = &stream.path.points[stream.legs[context.leg].last];
+        if fold.kind == PointKind::Fold && fold.wind == wind && self.fold_max_re.is_none() {
+            self.fold_max_re = Some(spectrum.max_re);
+        }
+        for t in &spectrum.tracked {
+            self.next_branch = self.next_branch.max(t.branch + self.offset + 1);
+        }
+        let emitted = last.on_grid.then(|| {
+            let mut shown = spectrum.clone();
+            offset_branches(&mut shown, self.offset);
+            AnalysedPoint {
+                leg: context.leg,
+                point: last.point.clone(),
+                spectrum: shown,
+            }
+        });
+        if let Some(before) = self.previous.take() {
+            if stability::window_has_branch_bracket(&before, &spectrum) {
+                self.tasks
+                    .push_back(Task::Branches(before.clone(), spectrum.clone()));
+            }
+            if let Some((a, b)) = self.change.take() {
+                self.tasks.push_back(Task::Change(a, b));
+            }
+            if stability::window_has_stability_change(&before, &spectrum) {
+                self.change = Some((before, spectrum.clone()));
+            }
+        }
+        self.previous = Some(spectrum);
+        Ok(emitted)
+    }
+
+    /// Runs the queued refinements that are settled: all of them when the leg has `ended`,
+    /// else those whose step the sweep has passed by the reach of a refinement.
+    fn settle(
+        &mut self,
+        context: &LegContext<'_, '_>,
+        window: &VecDeque<LegPoint>,
+        ended: bool,
+    ) -> Result<(), ModelError> {
+        let Some(last_wind) = window.back().map(|p| p.point.state.wind) else {
+            return Ok(());
+        };
+        while let Some(task) = self.tasks.front() {
+            let (_, after) = task.step();
+            if !ended && last_wind <= stability::settled_above(after.wind) {
+                break;
+            }
+            let Some(task) = self.tasks.pop_front() else {
+                break;
+            };
+            let range = (self.first_wind.unwrap_or(last_wind), last_wind);
+            let mut fill = |wind: f64, out: &mut Matrices| context.matrices_at(window, wind, out);
+            let mut evaluator = Evaluator::new(self.circulatory, range, &mut fill);
+            match task {
+                Task::Branches(before, after) => {
+                    let found = stability::window_branch_crossings::<ModelError, _>(
+                        &before,
+                        &after,
+                        &mut evaluator,
+                    )?;
+                    self.branches.extend(found);
+                }
+                Task::Change(before, after) => {
+                    if let Some(h) = stability::window_stability_change::<ModelError, _>(
+                        &before,
+                        &after,
+                        &self.branches,
+                        &mut evaluator,
+                    )? {
+                        self.critical.push(h);
+                    }
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// Queues the last step's change of stability and runs every refinement left: the leg
+    /// has no more points.
+    fn finish(
+        &mut self,
+        context: &LegContext<'_, '_>,
+        window: &VecDeque<LegPoint>,
+    ) -> Result<(), ModelError> {
+        if let Some((a, b)) = self.change.take() {
+            self.tasks.push_back(Task::Change(a, b));
+        }
+        self.settle(context, window, true)
+    }
+
+    /// The lowest wind (m/s) a refinement still to come may evaluate the matrices at: the
+    /// points of the leg below the last one at or below it are no longer needed.
+    fn keep_from(&self) -> f64 {
+        let lowest = self
+            .tasks
+            .front()
+            .map(|t| t.step().0.wind)
+            .into_iter()
+            .chain(self.change.as_ref().map(|(a, _)| a.wind))
+            .chain(self.previous.as_ref().map(|p| p.wind))
+            .fold(f64::INFINITY, f64::min);
+        stability::reach_below(lowest)
     }
 }

@@ -387,12 +387,12 @@ pub fn equilibria_at(case: &Case, wind: f64) -> Result<Equilibria, StateError> {
 }
 
 /// Indices of the sorted winds equal to `wind`.
-fn winds_equal(sorted: &[f64], wind: f64) -> std::ops::Range<usize> {
+pub(crate) fn winds_equal(sorted: &[f64], wind: f64) -> std::ops::Range<usize> {
     sorted.partition_point(|&w| w < wind)..sorted.partition_point(|&w| w <= wind)
 }
 
 /// Indices of the sorted winds strictly between `a` and `b` (either order).
-fn winds_strictly_between(sorted: &[f64], a: f64, b: f64) -> std::ops::Range<usize> {
+pub(crate) fn winds_strictly_between(sorted: &[f64], a: f64, b: f64) -> std::ops::Range<usize> {
     let (lo, hi) = if a <= b { (a, b) } else { (b, a) };
     sorted.partition_point(|&w| w <= lo)..sorted.partition_point(|&w| w < hi)
 }
@@ -678,7 +678,7 @@ fn finish(tracer: &Tracer, points: Vec<PathPoint>, end: PathEnd) -> EquilibriumP
 
 /// A path point's swing polished by Newton steps in `phi` at its own wind (rad); the point
 /// as it was when a step is not finite or moves it by more than 1e-8 rad.
-fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
+pub(crate) fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
     let residual = |p: f64| {
         swing_residual_and_slopes(case, wind, p)
             .ok()
@@ -694,7 +694,12 @@ fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
 /// The swing (rad) at wind `wind` (m/s) on the segment from `a` to `b` of the path, whose
 /// `U`-range contains `wind` strictly: the root of `F(phi, wind)` bracketed by the segment's
 /// swings, started from the chord, by the safeguarded Newton method of [`crate::solve`].
-fn land(case: &Case, wind: f64, a: &PathPoint, b: &PathPoint) -> Result<f64, StateError> {
+pub(crate) fn land(
+    case: &Case,
+    wind: f64,
+    a: &PathPoint,
+    b: &PathPoint,
+) -> Result<f64, StateError> {
     let no_landing = || StateError::NoConvergence {
         wind,
         what: "landing on a requested wind between two points of the equilibrium path",

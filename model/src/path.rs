@@ -6,7 +6,8 @@ use crate::aero::{self, AeroCoefficients};
 use crate::assembler::{Assembler, Matrices};
 use crate::case::Case;
 use crate::continuation::{
-    self, EquilibriumPath, Leg, LimitReason, ModelLimit, PointKind, land_on_leg, land_winds_on_leg,
+    self, EquilibriumPath, Leg, LimitReason, ModelLimit, PathPoint, PointKind, land_on_leg,
+    land_winds_on_leg,
 };
 use crate::error::ModelError;
 use crate::inputs::{Roots, kernel_inputs};
@@ -242,24 +243,259 @@ impl<'a> PathMatrices<'a> {
         wind: f64,
         insert_at: usize,
     ) -> Result<WindPoint, ModelError> {
-        let phi = land_on_leg(self.case, &self.path, &lg.leg, wind)?
-            .ok_or_else(|| unreached(&self.path, wind))?;
         let below = insert_at.checked_sub(1).and_then(|i| lg.points.get(i));
         let above = lg.points.get(insert_at);
-        let nearest = match (below, above) {
-            (Some(b), Some(a)) if (a.state.wind - wind) < (wind - b.state.wind) => Some(a),
-            (Some(b), _) => Some(b),
-            (None, a) => a,
+        off_grid_point(
+            self.case,
+            &self.path,
+            &self.sym_used,
+            &lg.leg,
+            wind,
+            (below, above),
+        )
+    }
+}
+
+/// The model at `wind` (m/s) on `leg` of `path`, between the stored points `below` and
+/// `above` of the leg (its neighbours in wind; either may be absent at an end): landed on the
+/// leg, the Irvine roots of `sym_used` warm-started from the nearer neighbour's (the lower
+/// one on a tie).
+pub(crate) fn off_grid_point(
+    case: &Case,
+    path: &EquilibriumPath,
+    sym_used: &[u32],
+    leg: &Leg,
+    wind: f64,
+    (below, above): (Option<&WindPoint>, Option<&WindPoint>),
+) -> Result<WindPoint, ModelError> {
+    let phi = land_on_leg(case, path, leg, wind)?.ok_or_else(|| unreached(path, wind))?;
+    let nearest = match (below, above) {
+        (Some(b), Some(a)) if (a.state.wind - wind) < (wind - b.state.wind) => Some(a),
+        (Some(b), _) => Some(b),
+        (None, a) => a,
+    };
+    let warm = nearest.map(|p| p.inputs.sym_roots);
+    let roots = Roots::only(sym_used).warm_from(warm.as_ref());
+    point_on(case, wind, phi, roots)
+}
+
+/// A point of a leg with its matrices, as [`LegGrid`] stores them.
+#[derive(Debug, Clone)]
+pub(crate) struct LegPoint {
+    /// The equilibrium.
+    pub point: WindPoint,
+    /// Its matrices.
+    pub matrices: Matrices,
+    /// Whether its wind is a grid wind (else a fold at the leg's end).
+    pub on_grid: bool,
+}
+
+impl LegGrid {
+    /// Its points with their matrices, in increasing wind.
+    pub(crate) fn into_points(self) -> impl Iterator<Item = LegPoint> {
+        self.points
+            .into_iter()
+            .zip(self.matrices)
+            .zip(self.on_grid)
+            .map(|((point, matrices), on_grid)| LegPoint {
+                point,
+                matrices,
+                on_grid,
+            })
+    }
+}
+
+/// Where [`RisingLeg`] is in its leg.
+#[derive(Debug, Clone, Copy)]
+enum Stage {
+    /// Before everything: the fold the leg may start at.
+    FirstFold,
+    /// At path point `i`: the grid winds `k..end` equal to its wind.
+    Equal { i: usize, k: usize, end: usize },
+    /// On the segment from path point `i` to `i + 1`: the grid winds `k..end` strictly inside
+    /// it, `low_end` the last equilibrium landed on it (or its lower end).
+    Segment {
+        i: usize,
+        k: usize,
+        end: usize,
+        low_end: PathPoint,
+    },
+    /// After everything: the fold the leg may end at.
+    LastFold,
+    /// No more points.
+    Done,
+}
+
+/// The points of a leg along which `U` strictly increases, computed one at a time in
+/// increasing wind: the same equilibria, Irvine roots and matrices, in the same order, as the
+/// [`LegGrid`] of [`PathMatrices`] stores, without storing them.
+pub(crate) struct RisingLeg<'a> {
+    case: &'a Case,
+    assembler: &'a dyn Assembler,
+    path: &'a EquilibriumPath,
+    leg: Leg,
+    winds: &'a [f64],
+    range: (f64, f64),
+    sym_used: &'a [u32],
+    stage: Stage,
+    warm: Option<[f64; MAX_SYM_INDEX]>,
+}
+
+impl<'a> RisingLeg<'a> {
+    /// The points of `leg` of `path` at the grid winds `winds` (m/s, increasing) and at its
+    /// fold ends inside `range` (the grid's first and last wind), or `None` when `U` does not
+    /// strictly increase along the leg (then only a [`LegGrid`] holds its points).
+    pub(crate) fn new(
+        case: &'a Case,
+        assembler: &'a dyn Assembler,
+        path: &'a EquilibriumPath,
+        leg: Leg,
+        winds: &'a [f64],
+        range: (f64, f64),
+        sym_used: &'a [u32],
+    ) -> Option<Self> {
+        let increasing = leg.rising
+            && path.points[leg.first..=leg.last]
+                .windows(2)
+                .all(|p| p[0].wind < p[1].wind);
+        increasing.then_some(Self {
+            case,
+            assembler,
+            path,
+            leg,
+            winds,
+            range,
+            sym_used,
+            stage: Stage::FirstFold,
+            warm: None,
+        })
+    }
+
+    /// The next point of the leg, in increasing wind.
+    pub(crate) fn next_point(&mut self) -> Option<Result<LegPoint, ModelError>> {
+        let (wind, phi, on_grid) = match self.next_landed() {
+            Ok(Some(landed)) => landed,
+            Ok(None) => return None,
+            Err(e) => {
+                self.stage = Stage::Done;
+                return Some(Err(e.into()));
+            }
         };
-        let warm = nearest.map(|p| p.inputs.sym_roots);
-        let roots = Roots::only(&self.sym_used).warm_from(warm.as_ref());
-        point_on(self.case, wind, phi, roots)
+        let roots = Roots::only(self.sym_used).warm_from(self.warm.as_ref());
+        let point = match point_on(self.case, wind, phi, roots) {
+            Ok(point) => point,
+            Err(e) => {
+                self.stage = Stage::Done;
+                return Some(Err(e));
+            }
+        };
+        self.warm = Some(point.inputs.sym_roots);
+        Some(
+            self.assembler
+                .assemble(&point.inputs)
+                .map(|matrices| LegPoint {
+                    point,
+                    matrices,
+                    on_grid,
+                })
+                .map_err(ModelError::from),
+        )
+    }
+
+    /// A fold end of the leg (path point `index`) inside the grid's range and on no grid wind:
+    /// an extra point, as [`leg_grid`] adds it.
+    fn fold_end(&self, index: usize) -> Option<(f64, f64, bool)> {
+        let p = &self.path.points[index];
+        let inside = p.wind >= self.range.0 && p.wind <= self.range.1;
+        let on_grid = !continuation::winds_equal(self.winds, p.wind).is_empty();
+        (p.kind == PointKind::Fold && inside && !on_grid).then_some((p.wind, p.phi, false))
+    }
+
+    /// The next `(wind, phi, on_grid)` of the leg, landed as [`land_winds_on_leg`] lands it.
+    fn next_landed(&mut self) -> Result<Option<(f64, f64, bool)>, StateError> {
+        let points = &self.path.points;
+        loop {
+            match self.stage {
+                Stage::FirstFold => {
+                    self.stage = self.at_point(self.leg.first);
+                    if let Some(fold) = self.fold_end(self.leg.first) {
+                        return Ok(Some(fold));
+                    }
+                }
+                Stage::Equal { i, k, end } => {
+                    if k < end {
+                        self.stage = Stage::Equal { i, k: k + 1, end };
+                        let p = &points[i];
+                        return Ok(Some((
+                            self.winds[k],
+                            continuation::polish(self.case, p.wind, p.phi),
+                            true,
+                        )));
+                    }
+                    self.stage = if i < self.leg.last {
+                        let inside = continuation::winds_strictly_between(
+                            self.winds,
+                            points[i].wind,
+                            points[i + 1].wind,
+                        );
+                        Stage::Segment {
+                            i,
+                            k: inside.start,
+                            end: inside.end,
+                            low_end: points[i],
+                        }
+                    } else {
+                        Stage::LastFold
+                    };
+                }
+                Stage::Segment { i, k, end, low_end } => {
+                    if k < end {
+                        let wind = self.winds[k];
+                        let phi = continuation::land(self.case, wind, &low_end, &points[i + 1])?;
+                        self.stage = Stage::Segment {
+                            i,
+                            k: k + 1,
+                            end,
+                            low_end: PathPoint {
+                                phi,
+                                wind,
+                                ..low_end
+                            },
+                        };
+                        return Ok(Some((wind, phi, true)));
+                    }
+                    self.stage = self.at_point(i + 1);
+                }
+                Stage::LastFold => {
+                    self.stage = Stage::Done;
+                    if let Some(fold) = self.fold_end(self.leg.last) {
+                        return Ok(Some(fold));
+                    }
+                }
+                Stage::Done => return Ok(None),
+            }
+        }
+    }
+
+    /// The stage at path point `i`: its grid winds, none at the model's limit.
+    fn at_point(&self, i: usize) -> Stage {
+        let p = &self.path.points[i];
+        let equal = if p.kind == PointKind::Limit {
+            0..0
+        } else {
+            continuation::winds_equal(self.winds, p.wind)
+        };
+        Stage::Equal {
+            i,
+            k: equal.start,
+            end: equal.end,
+        }
     }
 }
 
 /// The grid winds (within `[lowest, highest]`) that `leg` reaches, and its fold ends within
 /// that range, as points with their matrices, in increasing wind.
-fn leg_grid(
+pub(crate) fn leg_grid(
     case: &Case,
     assembler: &dyn Assembler,
     path: &EquilibriumPath,

@@ -25,6 +25,10 @@ pub use eigen::{
     eigenvalues_into, eigenvalues_of, spectrum_distance, spectrum_into, state_matrix,
 };
 pub use nalgebra::Complex;
+pub(crate) use sweep::{
+    Evaluator, SweepWorkspace, reach_below, settled_above, window_branch_crossings,
+    window_has_branch_bracket, window_has_stability_change, window_stability_change,
+};
 pub use sweep::{critical_speeds, sweep};
 
 use thiserror::Error;
@@ -157,7 +161,7 @@ pub struct SweepPoint {
 }
 
 /// A refined crossing of `Re lambda = 0` (docs/model.md §7): a change of stability of the equilibrium
-/// (in [`Analysis::critical`]) or a crossing of one branch (in [`Analysis::branches`]).
+/// (in [`Analysis::critical`](crate::analysis::Analysis::critical)) or a crossing of one branch (in [`Analysis::branches`](crate::analysis::Analysis::branches)).
 #[derive(Debug, Clone, PartialEq)]
 pub struct HopfPoint {
     /// Refined wind speed `U` (m/s), bracketed to below `1e-12 U`.

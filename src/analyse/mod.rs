@@ -14,7 +14,7 @@ use crate::reports::critical::CriticalReport;
 use crate::reports::summary;
 use crate::reports::sweep::SweepRow;
 use anyhow::Result;
-use gallop_model::analysis::{Analysis, CaseAnalysis};
+use gallop_model::analysis::{Analysis, CaseAnalysis, PathStream};
 use gallop_model::modes::mode_shape;
 use gallop_model::path::WindPoint;
 use gallop_model::stability::Circulatory;
@@ -147,8 +147,7 @@ pub fn critical_report(
     chosen: &assemblers::Chosen,
     sensitivities: bool,
 ) -> Result<CriticalReport> {
-    let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
-    let [with, without] = analyse_both(&analysis)?;
+    let [with, without] = analyse_both_streaming(case, chosen)?;
     let mut report = CriticalReport::new(case, chosen.kind, &with, &without);
     if sensitivities {
         report.add_sensitivities(case, chosen.assembler.as_ref(), &with, &without)?;
@@ -183,6 +182,24 @@ pub fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<[Analysis; 2]> {
         Ok(result?)
     };
     Ok([run(Circulatory::Kept)?, run(Circulatory::Neglected)?])
+}
+
+/// The analysis of `case` with and without `H` in one pass over its path, keeping none of
+/// its sweep ([`PathStream`]: memory independent of the number of wind speeds), with a
+/// progress bar on a terminal.
+pub fn analyse_both_streaming(case: &Case, chosen: &assemblers::Chosen) -> Result<[Analysis; 2]> {
+    let stream = PathStream::new(case, chosen.assembler.as_ref())?;
+    let bar = progress::bar(
+        2 * stream.winds().len() as u64,
+        "sweep (with H and H neglected)",
+    );
+    let result =
+        stream.analyse::<anyhow::Error>(&Circulatory::BOTH, &|| bar.inc(1), &mut |_, _| Ok(()));
+    bar.finish_and_clear();
+    match <[Analysis; 2]>::try_from(result?) {
+        Ok(both) => Ok(both),
+        Err(_) => anyhow::bail!("the analysis did not return one result per setting of H"),
+    }
 }
 
 /// Every file of the analysis of one case.

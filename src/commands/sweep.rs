@@ -1,18 +1,23 @@
-//! `gallop sweep CASE [--no-circulatory]` (docs/cli.md): the spectrum along the wind grid.
+//! `gallop sweep CASE [--no-circulatory]` (docs/cli.md): the spectrum along the wind grid,
+//! written row by row as the analysis goes.
 
 use super::{note, warn};
 use crate::cli::RowsFormat;
-use anyhow::Result;
+use anyhow::{Context, Result};
 use gallop::assemblers::{self, AssemblerKind};
-use gallop::output::{emit, json_text};
+use gallop::output::is_broken_pipe;
 use gallop::progress;
 use gallop::reports::critical::ModelLimitReport;
-use gallop::reports::sweep::SweepRow;
+use gallop::reports::sweep::{SweepFormat, SweepRow, SweepWriter};
 use gallop_model::Case;
-use gallop_model::analysis::CaseAnalysis;
+use gallop_model::analysis::PathStream;
 use gallop_model::stability::Circulatory;
+use std::io::BufWriter;
 
-/// Prints one row per wind speed of the grid.
+/// Prints one row per wind speed of the grid, each as soon as it is computed: the case, the
+/// assembler and the equilibrium path (with the model's limit) are checked before the first
+/// byte; a failure further on (a solver that does not converge at some wind speed) ends the
+/// output after the rows before it (docs/cli.md).
 pub fn run(
     case: &Case,
     no_circulatory: bool,
@@ -28,18 +33,31 @@ pub fn run(
     } else {
         Circulatory::Kept
     };
-    let analysis = CaseAnalysis::new(case, chosen.assembler.as_ref())?;
-    let bar = progress::bar(analysis.winds().len() as u64, progress::label(circulatory));
-    let result = analysis.analyse(circulatory, &|| bar.inc(1));
-    bar.finish_and_clear();
-    let result = result?;
-    if let Some(limit) = &result.model_limit {
+    let stream = PathStream::new(case, chosen.assembler.as_ref())?;
+    if let Some(limit) = &stream.model_limit() {
         warn(&ModelLimitReport::from(limit).sentence());
     }
-    let rows = SweepRow::rows(&result);
-    match format {
-        RowsFormat::Json => emit(&json_text(&rows)?),
-        RowsFormat::Csv => emit(&SweepRow::csv(&rows)?),
-        RowsFormat::Table => emit(&SweepRow::table(&rows)),
+    let format = match format {
+        RowsFormat::Table => SweepFormat::Table,
+        RowsFormat::Json => SweepFormat::Json,
+        RowsFormat::Csv => SweepFormat::Csv,
+    };
+    let mut writer = SweepWriter::new(BufWriter::new(std::io::stdout().lock()), format);
+    let bar = progress::bar(stream.winds().len() as u64, progress::label(circulatory));
+    let result = stream.analyse::<anyhow::Error>(&[circulatory], &|| bar.inc(1), &mut |_, p| {
+        writer
+            .row(&SweepRow::of(p))
+            .context("cannot write to standard output")
+    });
+    bar.finish_and_clear();
+    let result = result.and_then(|_| {
+        writer
+            .finish()
+            .map(drop)
+            .context("cannot write to standard output")
+    });
+    match result {
+        Err(e) if is_broken_pipe(&e) => Ok(()),
+        other => other,
     }
 }

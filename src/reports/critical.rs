@@ -205,8 +205,7 @@ impl CriticalReport {
             trial: case.trial.names(),
             assembler,
             section: SectionReport::of(case),
-            stable_at_start: [with, without]
-                .map(|a| a.sweep.first().is_some_and(|p| p.spectrum.max_re < 0.0)),
+            stable_at_start: [with.stable_at_start, without.stable_at_start],
             one_percent: Parameter::ALL
                 .map(|p| (p, Sensitivities::one_percent(p, case)))
                 .to_vec(),

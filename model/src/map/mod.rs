@@ -293,7 +293,7 @@ fn seed(
     let mut crossings: [Vec<SeedCrossing>; 2] = [Vec::new(), Vec::new()];
     for (c, circulatory) in Circulatory::BOTH.into_iter().enumerate() {
         let a = analysis.analyse(circulatory, &|| {})?;
-        seed.stable_at_start[c] = a.sweep.first().is_some_and(|p| p.spectrum.max_re < 0.0);
+        seed.stable_at_start[c] = a.stable_at_start;
         seed.crossings[c] = a.critical.len();
         crossings[c] = seed_crossings(&analysis, &a, k);
     }

@@ -17,6 +17,21 @@ use nalgebra::DMatrix;
 /// (`∝ eps / h`) are then both near 1e-10 relative.
 const DIFFERENCE_STEP: f64 = 1e-5;
 
+/// The lowest wind (m/s) at which a refinement in a grid step starting at `before` (m/s)
+/// evaluates the matrices: `dA/dU` reaches `2 h` below the refined wind, `h` at most
+/// `DIFFERENCE_STEP · max(|U|, 1)` (with a margin for round-off).
+pub(crate) fn reach_below(before: f64) -> f64 {
+    before - 2.02 * DIFFERENCE_STEP * before.abs().max(1.0)
+}
+
+/// The wind (m/s) that the last wind of a sweep must have passed for a refinement in a grid
+/// step ending at `after` (m/s) to be settled: every wind it evaluates lies below it, and its
+/// differences in `U` are those of any sweep that ends there or later (`h` shrinks only
+/// within ten steps `h` of the sweep's last wind).
+pub(crate) fn settled_above(after: f64) -> f64 {
+    after + 10.1 * DIFFERENCE_STEP * after.abs().max(1.0)
+}
+
 /// Checks that the wind grid (m/s) is non-empty, finite and strictly increasing.
 fn check_winds(winds: &[f64]) -> Result<(), StabilityError> {
     if winds.is_empty() {
@@ -83,11 +98,11 @@ where
     Ok(points)
 }
 
-/// The buffers of the per-wind work of [`sweep_with`], reused from one wind to the next.
+/// The buffers of the per-wind work of [`sweep`], reused from one wind to the next.
 #[derive(Debug)]
-struct SweepWorkspace {
+pub(crate) struct SweepWorkspace {
     /// The matrices at the current wind, filled by the caller.
-    matrices: Matrices,
+    pub(crate) matrices: Matrices,
     /// The sorted spectrum (1/s).
     values: Vec<Complex<f64>>,
     /// Its members with `Im lambda ≥ 0` (1/s).
@@ -124,7 +139,7 @@ impl SweepWorkspace {
 
     /// The spectrum of the matrices in the workspace at `wind` (m/s), tracked, as the record
     /// of the sweep: the only allocations are its two vectors, of exactly their length.
-    fn point<E: From<StabilityError>>(
+    pub(crate) fn point<E: From<StabilityError>>(
         &mut self,
         wind: f64,
         circulatory: Circulatory,
@@ -157,8 +172,9 @@ struct Detail {
     pair: Option<(Eigenpair, Option<Complex<f64>>)>,
 }
 
-/// Everything needed to evaluate the spectrum away from the grid.
-struct Evaluator<'a, F> {
+/// Everything needed to evaluate the spectrum away from the grid: a pure function of the
+/// wind, whatever was evaluated before (`matrices` is only a buffer that `fill` overwrites).
+pub(crate) struct Evaluator<'a, F> {
     circulatory: Circulatory,
     /// The winds `fill` may be called at (m/s): the sweep's first and last.
     range: (f64, f64),
@@ -167,7 +183,19 @@ struct Evaluator<'a, F> {
     matrices: Matrices,
 }
 
-impl<F> Evaluator<'_, F> {
+impl<'a, F> Evaluator<'a, F> {
+    /// An evaluator of the matrices that `fill` writes, for refinements inside `range`
+    /// (m/s: the first and last wind of the sweep, which `fill` may be called up to; the
+    /// differences in `U` shrink near its ends).
+    pub(crate) fn new(circulatory: Circulatory, range: (f64, f64), fill: &'a mut F) -> Self {
+        Self {
+            circulatory,
+            range,
+            fill,
+            matrices: Matrices::zeros(0),
+        }
+    }
+
     /// The state matrix at `wind` (m/s) from the caller's matrices, errors tagged with the
     /// wind.
     fn state_matrix_at<E>(&mut self, wind: f64) -> Result<DMatrix<f64>, E>
@@ -378,7 +406,8 @@ fn crossing(before: f64, after: f64) -> Option<CrossingKind> {
 }
 
 /// Every crossing of `Re lambda = 0` by a complex pair tracked in `sweep`, refined by Newton
-/// on `Re lambda` of that branch (slope from eigenvectors) safeguarded by bisection.
+/// on `Re lambda` of that branch (slope from eigenvectors) safeguarded by bisection, in
+/// increasing wind.
 fn branch_crossings<E, F>(
     sweep: &[SweepPoint],
     evaluator: &mut Evaluator<'_, F>,
@@ -389,33 +418,73 @@ where
 {
     let mut found = Vec::new();
     for pair in sweep.windows(2) {
-        let (before, after) = (&pair[0], &pair[1]);
-        for member in &after.tracked {
-            let Some(previous) = before.tracked.iter().find(|t| t.branch == member.branch) else {
-                continue;
-            };
-            if previous.value.im <= 0.0 || member.value.im <= 0.0 {
-                continue;
-            }
-            if is_marginal_at_rest(before.wind, previous.value) {
-                continue;
-            }
-            let Some(kind) = crossing(previous.value.re, member.value.re) else {
-                continue;
-            };
-            let low = grid_sample(before.wind, previous.value, before.max_re);
-            let high = grid_sample(after.wind, member.value, after.max_re);
-            let refined = refine_crossing(low, high, |wind, a, b| {
-                evaluator.near(wind, interpolate(wind, a, b))
-            })?;
-            if !refined.is_small_enough() {
-                // The eigenvalue nearest the branch's estimate jumped to another branch inside
-                // the bracket (two branches close together): no crossing of this branch lies
-                // there to refine, only the jump.
-                continue;
-            }
-            found.push(hopf_point(refined, kind, Some(member.branch), evaluator)?);
+        found.extend(window_branch_crossings(&pair[0], &pair[1], evaluator)?);
+    }
+    Ok(found)
+}
+
+/// The tracked complex pairs whose `Re lambda` changes sign between the consecutive sweep
+/// points `before` and `after`: each as its value at both ends, its branch id and the
+/// direction of the change. Evaluates nothing.
+fn window_candidates<'s>(
+    before: &'s SweepPoint,
+    after: &'s SweepPoint,
+) -> impl Iterator<Item = (&'s TrackedEigenvalue, &'s TrackedEigenvalue, CrossingKind)> {
+    after.tracked.iter().filter_map(move |member| {
+        let previous = before.tracked.iter().find(|t| t.branch == member.branch)?;
+        if previous.value.im <= 0.0 || member.value.im <= 0.0 {
+            return None;
         }
+        if is_marginal_at_rest(before.wind, previous.value) {
+            return None;
+        }
+        let kind = crossing(previous.value.re, member.value.re)?;
+        Some((previous, member, kind))
+    })
+}
+
+/// True when [`window_branch_crossings`] of `before`–`after` has a bracket to refine, i.e.
+/// it evaluates the matrices somewhere between them (and up to the reach of [`Evaluator`]'s
+/// differences beyond).
+pub(crate) fn window_has_branch_bracket(before: &SweepPoint, after: &SweepPoint) -> bool {
+    window_candidates(before, after).next().is_some()
+}
+
+/// True when `max Re lambda` changes sign between the consecutive sweep points `before` and
+/// `after`, so that [`window_stability_change`] finds a change of stability there.
+pub(crate) fn window_has_stability_change(before: &SweepPoint, after: &SweepPoint) -> bool {
+    let marginal = before
+        .eigenvalues
+        .first()
+        .is_some_and(|&leading| is_marginal_at_rest(before.wind, leading));
+    !marginal && crossing(before.max_re, after.max_re).is_some()
+}
+
+/// The branch crossings refined between the consecutive sweep points `before` and `after`
+/// (one grid step), in increasing wind: what [`critical_speeds`] finds in that step.
+pub(crate) fn window_branch_crossings<E, F>(
+    before: &SweepPoint,
+    after: &SweepPoint,
+    evaluator: &mut Evaluator<'_, F>,
+) -> Result<Vec<HopfPoint>, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+{
+    let mut found = Vec::new();
+    for (previous, member, kind) in window_candidates(before, after) {
+        let low = grid_sample(before.wind, previous.value, before.max_re);
+        let high = grid_sample(after.wind, member.value, after.max_re);
+        let refined = refine_crossing(low, high, |wind, a, b| {
+            evaluator.near(wind, interpolate(wind, a, b))
+        })?;
+        if !refined.is_small_enough() {
+            // The eigenvalue nearest the branch's estimate jumped to another branch inside
+            // the bracket (two branches close together): no crossing of this branch lies
+            // there to refine, only the jump.
+            continue;
+        }
+        found.push(hopf_point(refined, kind, Some(member.branch), evaluator)?);
     }
     found.sort_by(|x, y| x.wind.total_cmp(&y.wind));
     Ok(found)
@@ -450,26 +519,41 @@ where
 {
     let mut critical = Vec::new();
     for pair in sweep.windows(2) {
-        let (before, after) = (&pair[0], &pair[1]);
-        if let Some(&leading) = before.eigenvalues.first()
-            && is_marginal_at_rest(before.wind, leading)
-        {
-            continue;
-        }
-        let Some(kind) = crossing(before.max_re, after.max_re) else {
-            continue;
-        };
-        if let Some(found) = matching_branch(branches, before.wind, after.wind, kind) {
-            critical.push(found.clone());
-            continue;
-        }
-        let low = evaluator.max_re(before.wind)?;
-        let high = evaluator.max_re(after.wind)?;
-        let refined = refine_crossing(low, high, |wind, _, _| evaluator.max_re(wind))?;
-        let leading = evaluator.leading(refined.x)?;
-        critical.push(hopf_point(leading, kind, None, evaluator)?);
+        critical.extend(window_stability_change(
+            &pair[0], &pair[1], branches, evaluator,
+        )?);
     }
     Ok(critical)
+}
+
+/// The change of stability between the consecutive sweep points `before` and `after`, if
+/// `max Re lambda` changes sign there ([`window_has_stability_change`]): the branch crossing
+/// of `branches` (in increasing wind; those of the step and of its neighbours suffice) in the
+/// step where `max Re lambda` vanishes or, if none, the zero of `max Re lambda` itself.
+pub(crate) fn window_stability_change<E, F>(
+    before: &SweepPoint,
+    after: &SweepPoint,
+    branches: &[HopfPoint],
+    evaluator: &mut Evaluator<'_, F>,
+) -> Result<Option<HopfPoint>, E>
+where
+    E: From<StabilityError>,
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+{
+    if !window_has_stability_change(before, after) {
+        return Ok(None);
+    }
+    let Some(kind) = crossing(before.max_re, after.max_re) else {
+        return Ok(None);
+    };
+    if let Some(found) = matching_branch(branches, before.wind, after.wind, kind) {
+        return Ok(Some(found.clone()));
+    }
+    let low = evaluator.max_re(before.wind)?;
+    let high = evaluator.max_re(after.wind)?;
+    let refined = refine_crossing(low, high, |wind, _, _| evaluator.max_re(wind))?;
+    let leading = evaluator.leading(refined.x)?;
+    Ok(Some(hopf_point(leading, kind, None, evaluator)?))
 }
 
 /// The refined crossings of a sweep made by [`sweep`] with the same `circulatory` and `fill`
@@ -501,12 +585,7 @@ where
         (Some(a), Some(b)) => (a.wind, b.wind),
         _ => (0.0, 0.0),
     };
-    let mut evaluator = Evaluator {
-        circulatory,
-        range,
-        fill: &mut fill,
-        matrices: Matrices::zeros(0),
-    };
+    let mut evaluator = Evaluator::new(circulatory, range, &mut fill);
     let branches = branch_crossings(sweep, &mut evaluator)?;
     let critical = stability_changes(sweep, &branches, &mut evaluator)?;
     Ok(Crossings { critical, branches })
