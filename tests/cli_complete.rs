@@ -448,18 +448,17 @@ fn the_critical_speeds_below_the_models_limit_are_computed() {
     assert!(complete > galerkin && complete < 50.0, "{complete}");
 }
 
-// Protects the static item against a load too large for double precision: not NaN with a
-// perfect agreement, but not computed, with its reason.
+// Protects the static item of the library's report against a load too large for double
+// precision (the command line refuses a `--load` above 1e6 N/m before it gets there): not NaN
+// with a perfect agreement, but not computed, with its reason.
 #[test]
 fn a_load_beyond_double_precision_is_not_a_perfect_agreement() {
-    let report = json(&[
-        "complete",
-        "examples/cs2-d3.toml",
-        "--load",
-        "1e300",
-        "--format",
-        "json",
-    ]);
+    let case = gallop_model::Case::from_path(&common::root().join("examples/cs2-d3.toml"))
+        .expect("example case");
+    let chosen = gallop::assemblers::choose(&case.trial, None).expect("an assembler");
+    let report =
+        gallop::analyse::complete_report(&case, &chosen, 0.0, Some(1e300)).expect("a report");
+    let report = serde_json::to_value(&report).expect("JSON");
     assert!(report["static"].is_null(), "{}", report["static"]);
     assert_eq!(
         report["why"]["static"],

@@ -122,6 +122,23 @@ pub enum SectionError {
         /// What is wrong, naming the line or value.
         message: String,
     },
+    /// `theta0` outside the angles of a table: the angle of attack at no wind has no data.
+    #[error(
+        "`section.theta0_deg` is {}: it must lie within the angles of the table {table} ({}° to {}°), since it is the angle of attack at no wind",
+        crate::validate::number(*theta0_deg),
+        crate::validate::number(*min_deg),
+        crate::validate::number(*max_deg)
+    )]
+    Theta0OutsideTable {
+        /// `theta0` (degrees).
+        theta0_deg: f64,
+        /// The table's file.
+        table: String,
+        /// Its first angle (degrees).
+        min_deg: f64,
+        /// Its last angle (degrees).
+        max_deg: f64,
+    },
     /// A coefficient is not a finite number.
     #[error("`{field}` holds {value}, which is not a finite number")]
     NotFinite {
@@ -349,7 +366,8 @@ fn check_finite_coefficients(coefficients: &[f64], field: &str) -> Result<(), Se
 
 impl Section {
     /// Checks an analytic section's curves (docs/model.md §1; a Fourier drag curve positive at
-    /// every angle) and that `theta0` (rad) is finite;
+    /// every angle), that `theta0` (rad) is finite and, for a table, within its angles (the
+    /// angle of attack at no wind);
     /// errors name the case-file field (`section.drag.fourier.cos[2]`, `section.theta0_deg`).
     /// Tables were checked when read ([`TableSection::from_csv_path`]).
     pub fn validate(&self) -> Result<(), SectionError> {
@@ -365,7 +383,19 @@ impl Section {
                 lift.validate("section.lift")?;
                 positive_fourier_drag(drag)
             }
-            SectionCurves::Table(_) => Ok(()),
+            SectionCurves::Table(table) => {
+                let (low, high) = table.drag.range();
+                if (low..=high).contains(&self.theta0) {
+                    Ok(())
+                } else {
+                    Err(SectionError::Theta0OutsideTable {
+                        theta0_deg: self.theta0.to_degrees(),
+                        table: table.source.clone(),
+                        min_deg: low.to_degrees(),
+                        max_deg: high.to_degrees(),
+                    })
+                }
+            }
         }
     }
 }
@@ -408,10 +438,10 @@ impl TableSection {
         check_header(&mut reader).map_err(table_error)?;
         let rows = read_rows(&mut reader).map_err(table_error)?;
         if rows.len() < 2 {
-            return Err(table_error(format!(
-                "has {} data row(s), but a table needs at least 2",
-                rows.len()
-            )));
+            return Err(table_error(match rows.len() {
+                1 => "it has 1 data row, but a table needs at least 2".to_string(),
+                n => format!("it has {n} data rows, but a table needs at least 2"),
+            }));
         }
         let alpha: Vec<f64> = rows.iter().map(|r| r.0).collect();
         let cd: Vec<f64> = rows.iter().map(|r| r.1).collect();

@@ -133,6 +133,25 @@ pub fn within(
     }
 }
 
+/// The largest magnitude (N/m) of a static load `b3` the complete model's check accepts.
+pub const MAX_STATIC_LOAD: f64 = 1e6;
+
+/// `value` if it is a static load `b3` of the complete model's check (N/m, docs/model.md §8):
+/// finite, non-zero and of magnitude at most [`MAX_STATIC_LOAD`]. The check is linear in the
+/// load (its agreements are ratios), so a larger load says nothing more, and no cable carries
+/// one (a heavily iced cable in a storm carries tens of N/m).
+pub fn static_load(field: &str, value: f64) -> Result<f64, InvalidValue> {
+    if value.is_finite() && value != 0.0 && value.abs() <= MAX_STATIC_LOAD {
+        Ok(value)
+    } else {
+        Err(InvalidValue::new(
+            field,
+            value,
+            "it must be a non-zero number of magnitude at most 1e6 N/m",
+        ))
+    }
+}
+
 /// Every scalar field of `inputs` as an assembler needs it (docs/model.md §3–6): span, mass,
 /// tension, `EA`, `EI`, `GJ`, `kappa` positive; `0 ≤ damping < 1`; the Appendix B
 /// coefficients finite. The Irvine roots are checked where they are used ([`sym_root`]).

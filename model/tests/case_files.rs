@@ -233,7 +233,10 @@ fn unknown_fields_are_refused_everywhere() {
         &format!("{MINIMAL}\ncolour = \"red\"\n"),
         &["`colour`", "[section]"],
     );
-    assert_refused(&format!("[extra]\nx = 1\n{MINIMAL}"), &["`extra`"]);
+    assert_refused(
+        &format!("[extra]\nx = 1\n{MINIMAL}"),
+        &["unknown table [extra]", "[section]"],
+    );
     assert_refused(
         &with_line("drag", "drag = { polynomal = [1.2] }"),
         &["`polynomal`", "[section]"],
@@ -251,7 +254,7 @@ fn missing_required_fields_are_refused() {
     assert_refused(&with_line("theta0_deg", ""), &["`theta0_deg`"]);
     assert_refused(&with_line("name", ""), &["`name`"]);
     let no_section = MINIMAL.split("[section]").next().expect("cable part");
-    assert_refused(no_section, &["`section`"]);
+    assert_refused(no_section, &["the table [section] is missing"]);
 }
 
 // Protects: zero and negative sizes, masses and stiffnesses are refused, each naming its field.

@@ -447,12 +447,9 @@ impl PyCase {
     fn complete(&self, py: Python<'_>, wind: f64, load: Option<f64>) -> PyResult<Py<PyAny>> {
         let wind = checked(py, "wind", wind)?;
         if let Some(b3) = load
-            && !(b3.is_finite() && b3 != 0.0)
+            && let Err(e) = gallop_model::validate::static_load("load", b3)
         {
-            return Err(case_error(
-                py,
-                format!("`load` is {b3}: it must be a finite non-zero number (N/m)"),
-            ));
+            return Err(case_error(py, e.to_string()));
         }
         let chosen = chosen(py, &self.case, None)?;
         let case = &self.case;

@@ -25,12 +25,7 @@ pub fn run(case: &Case, wind: f64, load: Option<f64>, format: Format) -> Result<
     }
 }
 
-/// A `--load` given on the command line: finite and non-zero (N/m).
+/// A `--load` given on the command line: finite, non-zero, at most 1e6 N/m in magnitude.
 fn checked_load(load: f64) -> Result<f64> {
-    if load.is_finite() && load != 0.0 {
-        Ok(load)
-    } else {
-        let reason = "it must be a finite non-zero number (N/m)";
-        Err(gallop_model::validate::InvalidValue::new("--load", load, reason).into())
-    }
+    Ok(gallop_model::validate::static_load("--load", load)?)
 }

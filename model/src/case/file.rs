@@ -35,17 +35,54 @@ pub(super) fn parse(text: &str, base_dir: &Path) -> Result<Case, CaseError> {
     })
 }
 
+/// The tables of a case file, for the messages about a table missing or misspelt.
+const TABLES: [&str; 5] = ["cable", "air", "section", "galerkin", "wind"];
+
 /// A TOML or schema error as one sentence: the source, the line, the enclosing table (when
-/// the error is inside one) and the parser's message, which names the field.
+/// the error is inside one) and the parser's message, which names the field: a missing or
+/// unknown table is called a table (not a field of the table before it), a value of the
+/// wrong type or an integer too large to read is named by its key, and Rust's type names
+/// (`f64`, `i64`) read as "a number", "an integer".
 fn syntax_error(error: &toml::de::Error, text: &str) -> CaseError {
     let mut message = error.message().trim().replace('\n', " ");
+    if let Some(table) = quoted_after(&message, "missing field ")
+        && TABLES.contains(&table)
+    {
+        return CaseError::Syntax {
+            message: format!("the table [{table}] is missing"),
+        };
+    }
     let message = match error.span() {
         Some(span) if text.is_char_boundary(span.start) => {
             let start = span.start;
+            let line = text[..start].matches('\n').count() + 1;
+            let line_text = line_at(text, start).trim();
             if let Some(key) = key_without_value(text, start) {
                 message = format!("`{key}` has no value");
+            } else if let Some(unknown) = quoted_after(&message, "unknown field ")
+                && line_text.starts_with('[')
+            {
+                let expected = TABLES.map(|t| format!("[{t}]")).join(", ");
+                return CaseError::Syntax {
+                    message: format!(
+                        "line {line}: unknown table [{unknown}], expected one of {expected}"
+                    ),
+                };
+            } else if let Some(key) = key_on_line(line_text) {
+                if let Some(rest) = message.strip_prefix("invalid type: ") {
+                    let rest = rest
+                        .replace("expected f64", "expected a number")
+                        .replace("expected i64", "expected an integer");
+                    message = format!("`{key}` has the wrong type: {rest}");
+                } else if message.contains("overflow") {
+                    message = format!(
+                        "`{key}` is an integer too large to be read (beyond ±{})",
+                        i64::MAX
+                    );
+                } else if message == "duplicate key" {
+                    message = format!("`{key}` is given twice");
+                }
             }
-            let line = text[..start].matches('\n').count() + 1;
             match enclosing_table(text, start) {
                 Some(table) => format!("line {line} (in [{table}]): {message}"),
                 None => format!("line {line}: {message}"),
@@ -54,6 +91,31 @@ fn syntax_error(error: &toml::de::Error, text: &str) -> CaseError {
         _ => message,
     };
     CaseError::Syntax { message }
+}
+
+/// The name in backquotes right after `prefix` at the start of `message`
+/// (`` missing field `sag` `` → `sag`).
+fn quoted_after<'m>(message: &'m str, prefix: &str) -> Option<&'m str> {
+    let rest = message.strip_prefix(prefix)?.strip_prefix('`')?;
+    rest.split_once('`').map(|(name, _)| name)
+}
+
+/// The line of `text` holding byte `offset`.
+fn line_at(text: &str, offset: usize) -> &str {
+    let start = text[..offset].rfind('\n').map_or(0, |i| i + 1);
+    let end = text[offset..].find('\n').map_or(text.len(), |i| offset + i);
+    &text[start..end]
+}
+
+/// The bare key of a `key = value` line, if it is one.
+fn key_on_line(line: &str) -> Option<&str> {
+    let (key, _) = line.split_once('=')?;
+    let key = key.trim();
+    let bare = !key.is_empty()
+        && key
+            .chars()
+            .all(|c| c.is_ascii_alphanumeric() || c == '_' || c == '-');
+    bare.then_some(key)
 }
 
 /// The key of the line holding byte `offset` where that line is `key =` with nothing (or only
@@ -278,11 +340,11 @@ impl RawCurve {
     /// The curve; `field` (`section.drag`) names it when it has neither or both of
     /// `polynomial` and `fourier`, or a `fourier` with neither `cos` nor `sin`.
     fn build(self, field: &str) -> Result<Curve, CaseError> {
-        let shape_error = |value: &str| {
+        let shape_error = |value: &str, reason: &str| {
             CaseError::Invalid(InvalidValue {
                 field: field.to_string(),
                 value: value.to_string(),
-                reason: "it must give exactly one of `polynomial` and `fourier`".to_string(),
+                reason: reason.to_string(),
             })
         };
         match (self.polynomial, self.fourier) {
@@ -300,8 +362,14 @@ impl RawCurve {
                 cos: cos.unwrap_or_default(),
                 sin: sin.unwrap_or_default(),
             }),
-            (None, None) => Err(shape_error("an empty table")),
-            (Some(_), Some(_)) => Err(shape_error("a table with both")),
+            (None, None) => Err(shape_error(
+                "an empty table",
+                "it must give exactly one of `polynomial` and `fourier`",
+            )),
+            (Some(_), Some(_)) => Err(shape_error(
+                "a table with both `polynomial` and `fourier`",
+                "it must give exactly one of the two",
+            )),
         }
     }
 }

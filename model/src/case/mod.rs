@@ -293,6 +293,20 @@ impl Case {
     pub(crate) fn validate_across_tables(&self) -> Result<(), CaseError> {
         let c = &self.cable;
         let taut = c.mass * self.air.gravity * c.span * c.span / (8.0 * c.ea);
+        if !taut.is_finite() {
+            return Err(InvalidValue::new(
+                "cable.sag",
+                c.sag,
+                format!(
+                    "the bound m g l² / (8 EA) it must exceed overflows, with cable.mass {} kg/m, air.gravity {} m/s², cable.span {} m and cable.EA {} N far outside any cable",
+                    validate::number(c.mass),
+                    validate::number(self.air.gravity),
+                    validate::number(c.span),
+                    validate::number(c.ea)
+                ),
+            )
+            .into());
+        }
         if c.sag.partial_cmp(&taut) != Some(std::cmp::Ordering::Greater) {
             return Err(InvalidValue::new(
                 "cable.sag",
@@ -356,7 +370,7 @@ impl Cable {
             self.ea,
             0.0,
             MAX_EA,
-            "it must be at most 1e100 N: beyond that the Irvine parameter lambda² overflows (real cables are below 1e12 N)",
+            "it must be at most 1e100 N, beyond which the Irvine parameter lambda² overflows (real cables are below 1e12 N)",
         )?;
         validate::positive("cable.EI", self.ei)?;
         validate::positive("cable.GJ", self.gj)?;
