@@ -8,7 +8,7 @@ use gallop_model::trial::{InPlane, irvine_roots};
 use gallop_model::{Assembler, GeneratedAssembler, Matrices, TrialSet};
 use gallop_reference::{DEFAULT_TOLERANCE, ReferenceAssembler};
 use nalgebra::DMatrix;
-use rand::{Rng, SeedableRng};
+use rand::SeedableRng;
 use rand_chacha::ChaCha8Rng;
 
 /// Asserted agreement, relative to the largest entry of each matrix.
@@ -22,44 +22,15 @@ fn trial_of(entry: &KernelEntry) -> TrialSet {
     TrialSet::from_case_fields(&names, &outs).expect("catalogue sets are valid")
 }
 
-fn log_uniform(rng: &mut ChaCha8Rng, lo: f64, hi: f64) -> f64 {
-    (rng.random_range(lo.ln()..hi.ln())).exp()
-}
-
-/// A point of the parameter box (docs/verification.md §2): cable data log-uniform, the no-wind tension and curvature of its
-/// sag, Irvine roots of its `lambda²`, and aerodynamic coefficients of the size a wind of
-/// 0–40 m/s gives (`½ rho U² D` and `¼ rho U D` times O(1) factors of either sign).
+/// A point of the parameter box (docs/verification.md §2): the description reference's box
+/// point (`gallop_codegen::verify::box_point`: cable data log-uniform, the no-wind tension
+/// and curvature of its sag, aerodynamic coefficients of the size a wind of 0–40 m/s gives)
+/// with the Irvine roots of its own `lambda²` in place of roots drawn from their intervals.
 fn box_point(rng: &mut ChaCha8Rng) -> KernelInputs {
-    let span = log_uniform(rng, 50.0, 1000.0);
-    let sag = span * log_uniform(rng, 0.005, 0.08);
-    let mass = log_uniform(rng, 0.3, 5.0);
-    let ea = log_uniform(rng, 1e6, 1e9);
-    let tension = mass * 9.81 * span * span / (8.0 * sag);
-    let kappa = 8.0 * sag / (span * span);
-    let lambda2 = ea * (kappa * span).powi(2) / tension;
-    let wind = rng.random_range(0.0..40.0);
-    let (q2, q4) = (0.5 * 1.225 * wind * wind * 0.03, 0.25 * 1.225 * wind * 0.03);
-    let mut f = || rng.random_range(-3.0..3.0);
-    let aero = AeroCoefficients {
-        c2th: q2 * f(),
-        c2v: q4 * f(),
-        c2w: q4 * f(),
-        c3th: q2 * f(),
-        c3v: q4 * f(),
-        c3w: q4 * f(),
-    };
-    KernelInputs {
-        span,
-        mass,
-        tension,
-        ea,
-        ei: log_uniform(rng, 10.0, 1e5),
-        gj: log_uniform(rng, 10.0, 1e5),
-        kappa,
-        damping: rng.random_range(0.0..0.05),
-        aero,
-        sym_roots: irvine_roots(lambda2).expect("roots"),
-    }
+    let mut inputs = gallop_codegen::verify::box_point(rng);
+    let lambda2 = inputs.ea * (inputs.kappa * inputs.span).powi(2) / inputs.tension;
+    inputs.sym_roots = irvine_roots(lambda2).expect("roots of a finite positive lambda²");
+    inputs
 }
 
 /// Largest |generated − reference| of a matrix over its largest reference entry.
