@@ -47,11 +47,12 @@ impl FloorCalls {
 }
 
 /// Support functions that make no libm call (their callers pass the transcendental values).
-const CALL_FREE_SUPPORT: [&str; 4] = [
+const CALL_FREE_SUPPORT: [&str; 5] = [
     "sinc_from(",
     "one_minus_cos_from(",
     "ep_real_from(",
     "ep_from(",
+    "ep1_imag_from(",
 ];
 
 /// Counts the transcendental calls in a generated kernel's source (see [`FloorCalls`]).

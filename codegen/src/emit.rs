@@ -5,10 +5,10 @@
 //! quadrature: one straight-line function per trial set (docs/model.md §6).
 
 use crate::ir::{LoweredKernel, MATRICES, rational_to_f64};
-use crate::symbolic::{Atom, AtomId, Atoms, Func, Poly, Support};
+use crate::symbolic::{Atom, AtomId, Atoms, Func, Monomial, Poly, Rational, Support};
 use proc_macro2::{Ident, Literal, Span, TokenStream};
 use quote::{format_ident, quote};
-use std::collections::{BTreeSet, HashMap};
+use std::collections::{BTreeMap, BTreeSet, HashMap};
 
 /// How the emitted code names the `gallop-kernels` crate: `crate` inside it (regen),
 /// `::gallop_kernels` elsewhere (the proc macro).
@@ -160,7 +160,7 @@ pub fn emit_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenStream {
     let name = format_ident!("{}", kernel.spec.name);
     let erased = format_ident!("{}_row_major", kernel.spec.name);
     let names = Names::of(kernel);
-    let lets = bindings(kernel, &names, krate);
+    let lets = bindings(kernel, &names, krate, Sums::AsWritten);
     let sets = setters(&kernel.entries, &names, &format_ident!("out"));
     let into = format_ident!("{}_into", kernel.spec.name);
     let n_lit = Literal::usize_unsuffixed(n);
@@ -212,7 +212,7 @@ pub fn emit_tangent_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenS
     let into = format_ident!("{base}_tangent_into");
     let erased = format_ident!("{base}_tangent_row_major");
     let names = Names::of(kernel);
-    let lets = bindings(kernel, &names, krate);
+    let lets = bindings(kernel, &names, krate, Sums::Factored);
     let sets = setters(&kernel.entries, &names, &format_ident!("out"));
     let empty: crate::ir::MatrixEntries = Default::default();
     let tangent_sets = setters(
@@ -282,12 +282,27 @@ pub fn emit_tangent_kernel(kernel: &LoweredKernel, opts: &EmitOptions) -> TokenS
     }
 }
 
+/// How the sums of the bindings are written.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Sums {
+    /// Term by term, as the polynomial is (the kernels).
+    AsWritten,
+    /// With common factors taken out ([`factored_tokens`]; the derivative kernels, whose
+    /// differentiated monomials share most of their factors).
+    Factored,
+}
+
 /// `let` statements binding every reachable atom once, in dependency order, each followed by
 /// its reciprocal where one is used.
-fn bindings(kernel: &LoweredKernel, names: &Names, krate: &TokenStream) -> Vec<TokenStream> {
+fn bindings(
+    kernel: &LoweredKernel,
+    names: &Names,
+    krate: &TokenStream,
+    sums: Sums,
+) -> Vec<TokenStream> {
     let mut lets = Vec::new();
     for a in reachable_atoms(kernel) {
-        if let Some(value) = atom_value(&kernel.atoms, a, names, krate) {
+        if let Some(value) = atom_value(&kernel.atoms, a, names, krate, sums) {
             let id = &names.bindings[&a];
             lets.push(quote! { let #id = #value; });
         }
@@ -434,7 +449,7 @@ fn binding_names(kernel: &LoweredKernel) -> HashMap<AtomId, Ident> {
                 Support::ExpPair => "exp",
                 Support::SincFrom => "sinc",
                 Support::OneMinusCosFrom => "omc",
-                Support::EpRealFrom(_) | Support::EpFrom(_) => "ep",
+                Support::EpRealFrom(_) | Support::EpFrom(_) | Support::Ep1ImagFrom => "ep",
             },
             Atom::Part(..) => continue,
             Atom::Let(kind, _) if kind != "int" && kind != "entry" => {
@@ -457,7 +472,13 @@ fn binding_names(kernel: &LoweredKernel) -> HashMap<AtomId, Ident> {
 }
 
 /// The right-hand side binding atom `a`, or `None` for atoms used inline (`Part`).
-fn atom_value(atoms: &Atoms, a: AtomId, names: &Names, krate: &TokenStream) -> Option<TokenStream> {
+fn atom_value(
+    atoms: &Atoms,
+    a: AtomId,
+    names: &Names,
+    krate: &TokenStream,
+    sums: Sums,
+) -> Option<TokenStream> {
     let poly = |p: &Poly| poly_tokens(atoms, p, names);
     Some(match atoms.get(a) {
         Atom::Param { source, .. } => source.parse().unwrap_or_else(|_| quote!(f64::NAN)),
@@ -501,6 +522,7 @@ fn atom_value(atoms: &Atoms, a: AtomId, names: &Names, krate: &TokenStream) -> O
                 Support::OneMinusCosFrom => ("one_minus_cos_from", None),
                 Support::EpRealFrom(p) => ("ep_real_from", Some(*p)),
                 Support::EpFrom(p) => ("ep_from", Some(*p)),
+                Support::Ep1ImagFrom => ("ep1_imag_from", None),
             };
             let name = format_ident!("{}", name);
             let order = order.map(|p| {
@@ -510,7 +532,10 @@ fn atom_value(atoms: &Atoms, a: AtomId, names: &Names, krate: &TokenStream) -> O
             quote!(#krate::support::#name(#order #(#args),*))
         }
         Atom::Part(..) => return None,
-        Atom::Let(_, value) => poly(value),
+        Atom::Let(_, value) => match sums {
+            Sums::AsWritten => poly(value),
+            Sums::Factored => factored_tokens(atoms, value, names),
+        },
     })
 }
 
@@ -524,6 +549,72 @@ fn atom_ref(atoms: &Atoms, a: AtomId, names: &Names) -> TokenStream {
     }
     let id = &names.bindings[&a];
     quote!(#id)
+}
+
+/// `p` with common factors taken out, greedily (a multivariate Horner scheme): the factor
+/// shared by the most terms — an atom, or the reciprocal binding of one — is written once,
+/// `f * (the terms it divides) + (the others)`, recursively; ties go to the earliest atom, so
+/// the text is deterministic. The value is `p`'s, up to rounding.
+fn factored_tokens(atoms: &Atoms, p: &Poly, names: &Names) -> TokenStream {
+    let terms: Vec<(Monomial, Rational)> = p.0.iter().map(|(m, c)| (m.clone(), *c)).collect();
+    horner(atoms, terms, names)
+}
+
+fn horner(atoms: &Atoms, terms: Vec<(Monomial, Rational)>, names: &Names) -> TokenStream {
+    let flat = |terms: Vec<(Monomial, Rational)>| {
+        let poly = Poly(terms.into_iter().collect());
+        poly_tokens(atoms, &poly, names)
+    };
+    if terms.len() < 2 {
+        return flat(terms);
+    }
+    // A factor is an atom to a positive power, or to a negative one through its reciprocal.
+    let mut counts: BTreeMap<(AtomId, bool), usize> = BTreeMap::new();
+    for (m, _) in &terms {
+        for &(a, e) in &m.0 {
+            let inverse = e < 0;
+            if !inverse || names.reciprocals.contains_key(&a) {
+                *counts.entry((a, inverse)).or_insert(0) += 1;
+            }
+        }
+    }
+    let best = counts
+        .iter()
+        .filter(|(_, n)| **n >= 2)
+        .max_by(|x, y| x.1.cmp(y.1).then(y.0.cmp(x.0)))
+        .map(|(k, _)| *k);
+    let Some((factor, inverse)) = best else {
+        return flat(terms);
+    };
+    let step = if inverse { 1 } else { -1 };
+    let (with, without): (Vec<_>, Vec<_>) = terms
+        .into_iter()
+        .partition(|(m, _)| m.0.iter().any(|&(a, e)| a == factor && (e < 0) == inverse));
+    let inner: Vec<(Monomial, Rational)> = with
+        .into_iter()
+        .map(|(m, c)| {
+            let reduced =
+                m.0.iter()
+                    .map(|&(a, e)| if a == factor { (a, e + step) } else { (a, e) })
+                    .filter(|&(_, e)| e != 0)
+                    .collect();
+            (Monomial(reduced), c)
+        })
+        .collect();
+    let f = if inverse {
+        let recip = &names.reciprocals[&factor];
+        quote!(#recip)
+    } else {
+        atom_ref(atoms, factor, names)
+    };
+    let inner = horner(atoms, inner, names);
+    let head = quote!(#f * (#inner));
+    if without.is_empty() {
+        head
+    } else {
+        let rest = horner(atoms, without, names);
+        quote!(#head + #rest)
+    }
 }
 
 /// `Σ c Π atom^e` as a Rust expression: `c * a * b * b * d_inv_9`, negative powers through

@@ -25,6 +25,10 @@ fn pair(atoms: &Atoms, param: ParamValue, a: AtomId) -> (f64, f64) {
             let e = support::exp_pair(ev(&args[0]));
             (e.exp, e.exp_m1)
         }
+        Atom::Call(Support::Ep1ImagFrom, args) => {
+            let e = support::ep1_imag_from(ev(&args[0]), ev(&args[1]), ev(&args[2]));
+            (e.re, e.im)
+        }
         _ => (f64::NAN, f64::NAN),
     }
 }
@@ -55,7 +59,7 @@ pub fn eval_atom(atoms: &Atoms, param: ParamValue, a: AtomId) -> f64 {
                 Support::SincFrom => support::sinc_from(v[0], v[1]),
                 Support::OneMinusCosFrom => support::one_minus_cos_from(v[0], v[1]),
                 Support::EpRealFrom(p) => support::ep_real_from(*p, v[0], v[1], v[2]),
-                Support::ExpPair | Support::EpFrom(_) => f64::NAN,
+                Support::ExpPair | Support::EpFrom(_) | Support::Ep1ImagFrom => f64::NAN,
             }
         }
         Atom::EpComplex(..) => f64::NAN,

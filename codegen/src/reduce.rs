@@ -384,6 +384,13 @@ impl<'a> Reducer<'a> {
                 let args = vec![self.translate(y), sin_half];
                 Poly::atom(self.call(Support::OneMinusCosFrom, args))
             }
+            Atom::CosMoment(1, y) | Atom::SinMoment(1, y) => {
+                let (cos, sin) = self.trig(y);
+                let args = vec![self.translate(y), sin, cos];
+                let call = self.call(Support::Ep1ImagFrom, args);
+                let imag = matches!(old, Atom::SinMoment(..));
+                Poly::atom(self.new.intern(Atom::Part(call, imag)))
+            }
             Atom::CosMoment(p, y) | Atom::SinMoment(p, y) => {
                 let call = self.ep_call(*p, &Poly::zero(), y);
                 let imag = matches!(old, Atom::SinMoment(..));

@@ -205,6 +205,15 @@ pub fn expm1_over(x: f64) -> f64 {
 /// Largest `p` accepted by [`ep`] and [`ep_real`].
 pub const MAX_EP_ORDER: u32 = 16;
 
+/// `r_p = (p!/8)^{1/p}` for `p = 1..=MAX_EP_ORDER` (`r_0` unused): [`ep_from`] sums the
+/// end-point series for `|y| ≤ r_p` and takes the upward recurrence beyond, where its error
+/// growth `p!/|y|^p` stays below 8 (a few ulp), and the series' terms shrink by at least half
+/// each step below.
+const SERIES_RADIUS: [f64; MAX_EP_ORDER as usize + 1] = [
+    0.0, 0.125, 0.5, 0.90856, 1.316074, 1.718772, 2.116933, 2.511342, 2.902711, 3.291608, 3.678471,
+    4.063639, 4.447377, 4.829895, 5.211363, 5.591916, 5.971667,
+];
+
 /// Most terms of the end-point series of [`ep`].
 const SERIES_TERMS: usize = 60;
 
@@ -239,10 +248,11 @@ fn complex_exp_parts(ea: f64, ea_m1: f64, sin_half: f64, cos_half: f64) -> (C64,
 /// `sin(im/2)` and `cos(im/2)` computed by the caller (no libm call).
 ///
 /// Branches: `E_0 = (e^y − 1)/y` (1 at `y = 0`) directly for `p = 0`; for `p ≥ 1` and
-/// `|y| ≤ (p + 1)/2` the end-point series `e^y Σ_n (−y)^n p!/(p + n + 1)!` (terms shrink by
-/// at least half each step); otherwise the upward recurrence `E_k = (e^y − k E_{k−1})/y`,
-/// whose error growth `Π k/|y|` stays below 1 there. `p` above [`MAX_EP_ORDER`] is clamped
-/// to it (the generator never emits such orders).
+/// `|y| ≤ r_p = (p!/8)^{1/p}` (0.125 for `p = 1`, 0.5 for `p = 2`) the end-point series
+/// `e^y Σ_n (−y)^n p!/(p + n + 1)!` (terms shrink by at least half each step); otherwise the
+/// upward recurrence `E_k = (e^y − k E_{k−1})/y`, whose error growth `Π k/|y| ≤ p!/|y|^p`
+/// stays below 8 there. `p` above [`MAX_EP_ORDER`] is clamped to it (the generator never
+/// emits such orders).
 pub fn ep_from(p: u32, re: f64, im: f64, ea: f64, ea_m1: f64, sin_half: f64, cos_half: f64) -> C64 {
     let p = p.min(MAX_EP_ORDER);
     let y = C64::new(re, im);
@@ -254,7 +264,7 @@ pub fn ep_from(p: u32, re: f64, im: f64, ea: f64, ea_m1: f64, sin_half: f64, cos
             ey_m1.mul(y.recip())
         };
     }
-    let radius = 0.5 * (p as f64 + 1.0);
+    let radius = SERIES_RADIUS[p as usize];
     if re * re + im * im <= radius * radius {
         return ey.mul(endpoint_series_sum(p, y));
     }
@@ -283,6 +293,38 @@ fn endpoint_series_sum(p: u32, y: C64) -> C64 {
     sum
 }
 
+/// Below this `|y|`, [`ep1_imag_from`] sums its series: above it the closed forms lose at
+/// most a few ulp to the cancellation `sin y − y cos y ≈ y³/3`.
+const EP1_IMAG_SERIES_BELOW: f64 = 1.0;
+
+/// `E_1(i y) = ∫_0^1 t e^{i y t} dt` for real `y` (real part `∫ t cos(y t)`, imaginary part
+/// `∫ t sin(y t)`, the first moments the derivatives of `sinc` need) from `sin y` and `cos y`
+/// computed by the caller (no libm call): `(y sin y + cos y − 1)/y²` and
+/// `(sin y − y cos y)/y²` for `|y| ≥ 1`, their Taylor series below (equal to `1/2` and `0` at
+/// `y = 0`).
+pub fn ep1_imag_from(y: f64, sin_y: f64, cos_y: f64) -> C64 {
+    if y.abs() < EP1_IMAG_SERIES_BELOW {
+        // Σ_k (−1)^k y^{2k} / ((2k)! (2k + 2)) and Σ_k (−1)^k y^{2k+1} / ((2k + 1)! (2k + 3)):
+        // terms fall by y²/((2k+1)(2k+2)) at least; 12 terms leave less than 1e-20.
+        let y2 = y * y;
+        let (mut re, mut im) = (0.0, 0.0);
+        let (mut even, mut odd) = (1.0, y); // y^{2k}/(2k)!, y^{2k+1}/(2k+1)!
+        for k in 0..12 {
+            let n = 2.0 * k as f64;
+            re += even / (n + 2.0);
+            im += odd / (n + 3.0);
+            even *= -y2 / ((n + 1.0) * (n + 2.0));
+            odd *= -y2 / ((n + 2.0) * (n + 3.0));
+        }
+        return C64::new(re, im);
+    }
+    let inv_y2 = 1.0 / (y * y);
+    C64::new(
+        (y * sin_y + cos_y - 1.0) * inv_y2,
+        (sin_y - y * cos_y) * inv_y2,
+    )
+}
+
 /// `E_p(y)` for complex `y` ([`ep_from`] with `e^{Re y}`, `e^{Re y} − 1`, `sin(Im y/2)`,
 /// `cos(Im y/2)` from libm).
 pub fn ep(p: u32, y: C64) -> C64 {
@@ -305,7 +347,7 @@ pub fn ep_real_from(p: u32, y: f64, ey: f64, ey_m1: f64) -> f64 {
     if p == 0 {
         return if y == 0.0 { 1.0 } else { ey_m1 / y };
     }
-    if y.abs() <= 0.5 * (p as f64 + 1.0) {
+    if y.abs() <= SERIES_RADIUS[p as usize] {
         return ey * endpoint_series_sum(p, C64::new(y, 0.0)).re;
     }
     let inv_y = 1.0 / y;
@@ -394,7 +436,9 @@ mod tests {
         a.sub(b).abs() / ep_real(p, y.re)
     }
 
-    const ARGS: [f64; 9] = [0.0, 1e-8, 1e-4, 0.3, 1.0, 3.0, 10.0, 40.0, 64.0];
+    const ARGS: [f64; 12] = [
+        0.0, 1e-8, 1e-4, 0.13, 0.3, 0.52, 0.92, 1.0, 3.0, 10.0, 40.0, 64.0,
+    ];
 
     // Protects E_p against quadrature on a grid of moduli (0 to 64) and directions (Re y ≤ 0
     // and beyond), for every order the generator can emit.
@@ -417,11 +461,29 @@ mod tests {
         println!("worst error of ep against quadrature, relative to the integrand size: {worst:e}");
     }
 
-    // Protects the switch between the series and the recurrence: both sides agree.
+    // Protects the first moments of a purely imaginary argument: against quadrature on both
+    // sides of their switch to the series, at 0, and for large arguments.
+    #[test]
+    fn ep1_imag_matches_quadrature() {
+        let mut worst: f64 = 0.0;
+        for y in [
+            0.0, 1e-9, 1e-3, 0.3, 0.999, 1.0, 1.001, 2.5, 7.0, 31.0, 64.0, -0.7, -3.0,
+        ] {
+            let got = ep1_imag_from(y, f64::sin(y), f64::cos(y));
+            let want = ep_by_quadrature(1, C64::new(0.0, y));
+            let e = got.sub(want).abs() / 0.5;
+            worst = worst.max(e);
+            assert!(e < 4e-16 * 8.0, "y = {y}: {got:?} vs {want:?}, error {e:e}");
+        }
+        println!("worst error of ep1_imag_from against quadrature: {worst:e}");
+    }
+
+    // Protects the switch between the series and the recurrence: both sides agree at the
+    // switching radius, where the recurrence's error growth is largest.
     #[test]
     fn ep_branches_agree_at_the_switch() {
-        for p in 0..=6 {
-            let r = 0.5 * (p as f64 + 1.0);
+        for p in 1..=6 {
+            let r = SERIES_RADIUS[p as usize];
             for angle in [0.0, 1.0, 1.57, 2.5, 3.1] {
                 let y = C64::new(-r * f64::cos(angle), r * f64::sin(angle));
                 let series = y.exp().mul(endpoint_series_sum(p, y));

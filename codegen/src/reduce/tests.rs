@@ -125,6 +125,75 @@ fn reduction_preserves_every_entry() {
     println!("worst change of an entry by the reduction, relative to its matrix: {worst:e}");
 }
 
+/// The derivative entries of a kernel with tangents, evaluated along `tangent`.
+fn tangent_values(
+    kernel: &LoweredKernel,
+    inputs: &KernelInputs,
+    tangent: &KernelInputs,
+) -> Vec<Vec<f64>> {
+    let param = |_: &str, source: &str| match source.strip_prefix("tangent.") {
+        Some(field) => input_value(tangent, &format!("inputs.{field}")),
+        None => input_value(inputs, source),
+    };
+    kernel
+        .tangents
+        .as_ref()
+        .expect("a kernel with tangents")
+        .iter()
+        .map(|matrix| {
+            matrix
+                .iter()
+                .flatten()
+                .map(|e| e.map_or(0.0, |a| eval(&kernel.atoms, &param, &Poly::atom(a))))
+                .collect()
+        })
+        .collect()
+}
+
+// Protects the reduction of the derivative kernels (the moments `E_1`, `∫ t cos`, `∫ t sin`
+// their derivatives need, with `ep1_imag_from` for the imaginary ones): every derivative
+// entry of every catalogue kernel keeps its value to 1e-13 of its matrix, along a tangent of
+// every input, at the cables of `reduction_preserves_every_entry`.
+#[test]
+fn reduction_preserves_every_derivative() {
+    let cables = [
+        (267.0, 3.0, 13.2),
+        (60.0, 0.4, 0.01),
+        (800.0, 40.0, 400.0),
+        (60.0, 0.2, 1e-4),
+    ];
+    let mut worst: f64 = 0.0;
+    for kernel in catalogue_kernels() {
+        let with = crate::differentiate::with_tangents(&kernel);
+        let reduced = reduce(&with);
+        for &(l, d0, ratio) in &cables {
+            let inputs = inputs(l, d0, ratio);
+            let x = inputs.to_array();
+            let tangent = KernelInputs::from_array(&std::array::from_fn(|i| {
+                let rate = if i % 2 == 0 { 0.3 } else { -0.2 };
+                rate * x[i]
+            }));
+            let before = tangent_values(&with, &inputs, &tangent);
+            let after = tangent_values(&reduced, &inputs, &tangent);
+            for (mi, (b, a)) in before.iter().zip(&after).enumerate() {
+                let scale = b.iter().fold(0.0_f64, |s, x| s.max(x.abs()));
+                let err = b
+                    .iter()
+                    .zip(a)
+                    .fold(0.0_f64, |e, (x, y)| e.max((x - y).abs()));
+                let rel = if scale > 0.0 { err / scale } else { err };
+                worst = worst.max(rel);
+                assert!(
+                    rel < 1e-13,
+                    "{} at l = {l}, d0 = {d0}, EI/GJ = {ratio}: derivative of matrix {mi} differs by {rel:e}",
+                    kernel.spec.name
+                );
+            }
+        }
+    }
+    println!("worst change of a derivative by the reduction, relative to its matrix: {worst:e}");
+}
+
 // Protects the point of the stage: the paper's {sym1; w1} needs sin and cos of b1/2 and one
 // exponential of −q l, nothing else, and no kernel calls more than before the reduction.
 #[test]

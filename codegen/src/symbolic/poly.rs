@@ -50,6 +50,9 @@ pub enum Support {
     EpRealFrom(u32),
     /// `ep_from(p, re, im, e^re, e^re − 1, sin(im/2), cos(im/2))`, complex (parts `re`, `im`).
     EpFrom(u32),
+    /// `ep1_imag_from(y, sin y, cos y)`: `E_1(i y)`, complex (parts `re`, `im`: the first
+    /// cosine and sine moments).
+    Ep1ImagFrom,
 }
 
 /// A real-valued (or, for [`Atom::EpComplex`], complex-valued) quantity the generated code

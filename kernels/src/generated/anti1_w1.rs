@@ -93,10 +93,10 @@ pub fn anti1_w1_tangent_into(
     let sqrt_2 = (EI * GJ_inv_61).sqrt();
     let sqrt_2_inv_62 = 1.0 / sqrt_2;
     let inv_3 = 1.0 / (l_inv_60 * l_inv_60 * pi * pi + EI * GJ_inv_61 * kappa * kappa);
-    let P_w1 = -l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_61 * kappa * inv_3
-        - l_inv_60 * l_inv_60 * pi * pi * kappa * inv_3;
-    let G_w1 = -l_inv_60.powi(3) * pi.powi(3) * sqrt_2 * inv_3
-        + l_inv_60 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let P_w1 = l_inv_60
+        * (l_inv_60 * (pi * (pi * (kappa * (inv_3 * (-1.0 - EI * GJ_inv_61))))));
+    let G_w1 = l_inv_60
+        * (pi * (sqrt_2 * (inv_3 * (-l_inv_60 * l_inv_60 * pi * pi + kappa * kappa))));
     let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
     let exp_4_exp_m1_inv_63 = 1.0 / exp_4.exp_m1;
     let T = inputs.tension;
@@ -114,7 +114,7 @@ pub fn anti1_w1_tangent_into(
         1.0,
         0.0,
     );
-    let int_8 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_63 * ep_7.im;
+    let int_8 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_4_exp_m1_inv_63 * ep_7.im);
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
     let k_0_0 = T * int_5;
@@ -133,41 +133,44 @@ pub fn anti1_w1_tangent_into(
     let d_xi = tangent.damping;
     let d_T = tangent.tension;
     let dk_0_0 = -2.0 * l_inv_60 * l_inv_60 * pi * pi * T * d_l + int_5 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_9_inv_64 * dk_0_0 + 0.5 * k_0_0 * sqrt_9_inv_64 * dm_0_0;
+    let d = sqrt_9_inv_64 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
     let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_9 * d_xi;
     let d_c3w = tangent.aero.c3w;
     let dk_1_1 = -0.5 * l_inv_60 * l_inv_60 * pi * pi * T * d_l + int_6 * d_T;
-    let d_11 = 0.5 * m_0_0 * sqrt_10_inv_65 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_10_inv_65 * dm_0_0;
+    let d_11 = sqrt_10_inv_65 * (0.5 * m_0_0 * dk_1_1 + 0.5 * k_1_1 * dm_0_0);
     let dc_1_1 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_11
         + 2.0 * sqrt_10 * d_xi;
     let d_c3th = tangent.aero.c3th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
     let d_kappa = tangent.kappa;
-    let d_12 = 2.0 * l_inv_60.powi(3) * pi * pi * inv_3 * inv_3 * d_l
-        + EI * GJ_inv_61 * GJ_inv_61 * kappa * kappa * inv_3 * inv_3 * d_GJ
-        - 2.0 * EI * GJ_inv_61 * kappa * inv_3 * inv_3 * d_kappa
-        - GJ_inv_61 * kappa * kappa * inv_3 * inv_3 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_60.powi(3) * pi * pi * EI * GJ_inv_61 * kappa * inv_3 * d_l
-        + 2.0 * l_inv_60.powi(3) * pi * pi * kappa * inv_3 * d_l
-        + l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_61 * GJ_inv_61 * kappa * inv_3
-            * d_GJ - l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_61 * kappa * d_12
-        - l_inv_60 * l_inv_60 * pi * pi * EI * GJ_inv_61 * inv_3 * d_kappa
-        - l_inv_60 * l_inv_60 * pi * pi * GJ_inv_61 * kappa * inv_3 * d_EI
-        - l_inv_60 * l_inv_60 * pi * pi * kappa * d_12
-        - l_inv_60 * l_inv_60 * pi * pi * inv_3 * d_kappa;
-    let d_13 = -0.5 * EI * GJ_inv_61 * GJ_inv_61 * sqrt_2_inv_62 * d_GJ
-        + 0.5 * GJ_inv_61 * sqrt_2_inv_62 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_60.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
-        - l_inv_60.powi(3) * pi.powi(3) * sqrt_2 * d_12
-        - l_inv_60.powi(3) * pi.powi(3) * inv_3 * d_13
-        - l_inv_60 * l_inv_60 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
-        + 2.0 * l_inv_60 * pi * kappa * sqrt_2 * inv_3 * d_kappa
-        + l_inv_60 * pi * kappa * kappa * sqrt_2 * d_12
-        + l_inv_60 * pi * kappa * kappa * inv_3 * d_13;
-    let d_14 = -l * kappa * exp_4.exp * d_13 - l * sqrt_2 * exp_4.exp * d_kappa
-        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let d_12 = inv_3
+        * (inv_3
+            * (GJ_inv_61
+                * (kappa
+                    * (EI * (GJ_inv_61 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_60.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_60
+        * (l_inv_60
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_61
+                            * (EI
+                                * (inv_3 * (2.0 * l_inv_60 * d_l + GJ_inv_61 * d_GJ)
+                                    + -d_12) + -inv_3 * d_EI) + 2.0 * l_inv_60 * inv_3 * d_l
+                            - d_12) + inv_3 * (d_kappa * (-1.0 - EI * GJ_inv_61))))));
+    let d_13 = GJ_inv_61 * (sqrt_2_inv_62 * (-0.5 * EI * GJ_inv_61 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_60
+        * (pi
+            * (sqrt_2
+                * (l_inv_60
+                    * (l_inv_60 * (pi * (pi * (3.0 * l_inv_60 * inv_3 * d_l - d_12)))
+                        + -kappa * kappa * inv_3 * d_l)
+                    + kappa * (kappa * d_12 + 2.0 * inv_3 * d_kappa))
+                + inv_3 * (d_13 * (-l_inv_60 * l_inv_60 * pi * pi + kappa * kappa))));
+    let d_14 = exp_4.exp
+        * (l * (-kappa * d_13 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
     let ep_15 = crate::support::ep_from(
         1,
         -l * kappa * sqrt_2,
@@ -177,12 +180,13 @@ pub fn anti1_w1_tangent_into(
         1.0,
         0.0,
     );
-    let d_16 = -l * kappa * d_13 * ep_15.im - l * sqrt_2 * d_kappa * ep_15.im
-        - kappa * sqrt_2 * d_l * ep_15.im;
-    let int_17 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_63 * exp_4_exp_m1_inv_63 * ep_7.im
-        * d_14 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_63 * d_16
-        - 2.0 * l * exp_4_exp_m1_inv_63 * ep_7.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_4_exp_m1_inv_63 * ep_7.im * d_l;
+    let d_16 = ep_15.im
+        * (l * (-kappa * d_13 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_17 = l
+        * (exp_4_exp_m1_inv_63
+            * (G_w1 * (2.0 * exp_4_exp_m1_inv_63 * ep_7.im * d_14 - 2.0 * d_16)
+                + -2.0 * ep_7.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_4_exp_m1_inv_63 * ep_7.im);
     let dh_1_1 = -c3th * int_17 - int_8 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_0_0);

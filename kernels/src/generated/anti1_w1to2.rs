@@ -125,18 +125,21 @@ pub fn anti1_w1to2_tangent_into(
     let sqrt_2 = (EI * GJ_inv_91).sqrt();
     let sqrt_2_inv_92 = 1.0 / sqrt_2;
     let inv_3 = 1.0 / (l_inv_90 * l_inv_90 * pi * pi + EI * GJ_inv_91 * kappa * kappa);
-    let P_w1 = -l_inv_90 * l_inv_90 * pi * pi * EI * GJ_inv_91 * kappa * inv_3
-        - l_inv_90 * l_inv_90 * pi * pi * kappa * inv_3;
-    let G_w1 = -l_inv_90.powi(3) * pi.powi(3) * sqrt_2 * inv_3
-        + l_inv_90 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let P_w1 = l_inv_90
+        * (l_inv_90 * (pi * (pi * (kappa * (inv_3 * (-1.0 - EI * GJ_inv_91))))));
+    let G_w1 = l_inv_90
+        * (pi * (sqrt_2 * (inv_3 * (-l_inv_90 * l_inv_90 * pi * pi + kappa * kappa))));
     let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
     let exp_4_exp_m1_inv_93 = 1.0 / exp_4.exp_m1;
     let inv_5 = 1.0
         / (l_inv_90 * l_inv_90 * pi * pi + 0.25 * EI * GJ_inv_91 * kappa * kappa);
-    let P_w2 = -l_inv_90 * l_inv_90 * pi * pi * EI * GJ_inv_91 * kappa * inv_5
-        - l_inv_90 * l_inv_90 * pi * pi * kappa * inv_5;
-    let G_w2 = -2.0 * l_inv_90.powi(3) * pi.powi(3) * sqrt_2 * inv_5
-        + 0.5 * l_inv_90 * pi * kappa * kappa * sqrt_2 * inv_5;
+    let P_w2 = l_inv_90
+        * (l_inv_90 * (pi * (pi * (kappa * (inv_5 * (-1.0 - EI * GJ_inv_91))))));
+    let G_w2 = l_inv_90
+        * (pi
+            * (sqrt_2
+                * (inv_5
+                    * (-2.0 * l_inv_90 * l_inv_90 * pi * pi + 0.5 * kappa * kappa))));
     let inv_6 = 1.0 / (1.0 + exp_4.exp);
     let T = inputs.tension;
     let int_7 = 2.0 * l_inv_90 * pi * pi;
@@ -155,7 +158,7 @@ pub fn anti1_w1to2_tangent_into(
         0.0,
         -1.0,
     );
-    let int_10 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_6 * ep_9.im;
+    let int_10 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_6 * ep_9.im);
     let c3th = inputs.aero.c3th;
     let ep_11 = crate::support::ep_from(
         0,
@@ -166,7 +169,7 @@ pub fn anti1_w1to2_tangent_into(
         1.0,
         0.0,
     );
-    let int_12 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_93 * ep_11.im;
+    let int_12 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_4_exp_m1_inv_93 * ep_11.im);
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
     let k_0_0 = T * int_7;
@@ -190,15 +193,13 @@ pub fn anti1_w1to2_tangent_into(
     let d_xi = tangent.damping;
     let d_T = tangent.tension;
     let dk_0_0 = -2.0 * l_inv_90 * l_inv_90 * pi * pi * T * d_l + int_7 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_13_inv_94 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_13_inv_94 * dm_0_0;
+    let d = sqrt_13_inv_94 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
     let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_13 * d_xi;
     let d_c2w = tangent.aero.c2w;
     let dc_0_2 = -int_1 * d_c2w - 0.5 * c2w * d_l;
     let d_c3w = tangent.aero.c3w;
     let dk_1_1 = -0.5 * l_inv_90 * l_inv_90 * pi * pi * T * d_l + int_8 * d_T;
-    let d_15 = 0.5 * m_0_0 * sqrt_14_inv_95 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_14_inv_95 * dm_0_0;
+    let d_15 = sqrt_14_inv_95 * (0.5 * m_0_0 * dk_1_1 + 0.5 * k_1_1 * dm_0_0);
     let dc_1_1 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_15
         + 2.0 * sqrt_14 * d_xi;
     let d_c3v = tangent.aero.c3v;
@@ -208,29 +209,38 @@ pub fn anti1_w1to2_tangent_into(
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
     let d_kappa = tangent.kappa;
-    let d_16 = 2.0 * l_inv_90.powi(3) * pi * pi * inv_5 * inv_5 * d_l
-        + 0.25 * EI * GJ_inv_91 * GJ_inv_91 * kappa * kappa * inv_5 * inv_5 * d_GJ
-        - 0.5 * EI * GJ_inv_91 * kappa * inv_5 * inv_5 * d_kappa
-        - 0.25 * GJ_inv_91 * kappa * kappa * inv_5 * inv_5 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_90.powi(3) * pi * pi * EI * GJ_inv_91 * kappa * inv_5 * d_l
-        + 2.0 * l_inv_90.powi(3) * pi * pi * kappa * inv_5 * d_l
-        + l_inv_90 * l_inv_90 * pi * pi * EI * GJ_inv_91 * GJ_inv_91 * kappa * inv_5
-            * d_GJ - l_inv_90 * l_inv_90 * pi * pi * EI * GJ_inv_91 * kappa * d_16
-        - l_inv_90 * l_inv_90 * pi * pi * EI * GJ_inv_91 * inv_5 * d_kappa
-        - l_inv_90 * l_inv_90 * pi * pi * GJ_inv_91 * kappa * inv_5 * d_EI
-        - l_inv_90 * l_inv_90 * pi * pi * kappa * d_16
-        - l_inv_90 * l_inv_90 * pi * pi * inv_5 * d_kappa;
-    let d_17 = -0.5 * EI * GJ_inv_91 * GJ_inv_91 * sqrt_2_inv_92 * d_GJ
-        + 0.5 * GJ_inv_91 * sqrt_2_inv_92 * d_EI;
-    let d_G_w2 = 6.0 * l_inv_90.powi(4) * pi.powi(3) * sqrt_2 * inv_5 * d_l
-        - 2.0 * l_inv_90.powi(3) * pi.powi(3) * sqrt_2 * d_16
-        - 2.0 * l_inv_90.powi(3) * pi.powi(3) * inv_5 * d_17
-        - 0.5 * l_inv_90 * l_inv_90 * pi * kappa * kappa * sqrt_2 * inv_5 * d_l
-        + l_inv_90 * pi * kappa * sqrt_2 * inv_5 * d_kappa
-        + 0.5 * l_inv_90 * pi * kappa * kappa * sqrt_2 * d_16
-        + 0.5 * l_inv_90 * pi * kappa * kappa * inv_5 * d_17;
-    let d_18 = -l * kappa * exp_4.exp * d_17 - l * sqrt_2 * exp_4.exp * d_kappa
-        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let d_16 = inv_5
+        * (inv_5
+            * (GJ_inv_91
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_91 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_90.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_90
+        * (l_inv_90
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_91
+                            * (EI
+                                * (inv_5 * (2.0 * l_inv_90 * d_l + GJ_inv_91 * d_GJ)
+                                    + -d_16) + -inv_5 * d_EI) + 2.0 * l_inv_90 * inv_5 * d_l
+                            - d_16) + inv_5 * (d_kappa * (-1.0 - EI * GJ_inv_91))))));
+    let d_17 = GJ_inv_91 * (sqrt_2_inv_92 * (-0.5 * EI * GJ_inv_91 * d_GJ + 0.5 * d_EI));
+    let d_G_w2 = l_inv_90
+        * (pi
+            * (sqrt_2
+                * (l_inv_90
+                    * (l_inv_90
+                        * (pi * (pi * (6.0 * l_inv_90 * inv_5 * d_l - 2.0 * d_16)))
+                        + -0.5 * kappa * kappa * inv_5 * d_l)
+                    + kappa * (0.5 * kappa * d_16 + inv_5 * d_kappa))
+                + inv_5
+                    * (d_17
+                        * (-2.0 * l_inv_90 * l_inv_90 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let d_18 = exp_4.exp
+        * (l * (-kappa * d_17 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
     let ep_19 = crate::support::ep_from(
         1,
         -l * kappa * sqrt_2,
@@ -240,33 +250,39 @@ pub fn anti1_w1to2_tangent_into(
         0.0,
         -1.0,
     );
-    let d_20 = -l * kappa * d_17 * ep_19.im - l * sqrt_2 * d_kappa * ep_19.im
-        - kappa * sqrt_2 * d_l * ep_19.im;
-    let int_21 = 2.0 * l * G_w2 * inv_6 * d_20
-        - 2.0 * l * G_w2 * inv_6 * inv_6 * ep_9.im * d_18
-        + 2.0 * l * inv_6 * ep_9.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_6 * ep_9.im * d_l;
+    let d_20 = ep_19.im
+        * (l * (-kappa * d_17 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_21 = l
+        * (inv_6
+            * (G_w2 * (-2.0 * inv_6 * ep_9.im * d_18 + 2.0 * d_20)
+                + 2.0 * ep_9.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_6 * ep_9.im);
     let dh_0_2 = -c2th * int_21 - int_10 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let d_22 = 2.0 * l_inv_90.powi(3) * pi * pi * inv_3 * inv_3 * d_l
-        + EI * GJ_inv_91 * GJ_inv_91 * kappa * kappa * inv_3 * inv_3 * d_GJ
-        - 2.0 * EI * GJ_inv_91 * kappa * inv_3 * inv_3 * d_kappa
-        - GJ_inv_91 * kappa * kappa * inv_3 * inv_3 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_90.powi(3) * pi * pi * EI * GJ_inv_91 * kappa * inv_3 * d_l
-        + 2.0 * l_inv_90.powi(3) * pi * pi * kappa * inv_3 * d_l
-        + l_inv_90 * l_inv_90 * pi * pi * EI * GJ_inv_91 * GJ_inv_91 * kappa * inv_3
-            * d_GJ - l_inv_90 * l_inv_90 * pi * pi * EI * GJ_inv_91 * kappa * d_22
-        - l_inv_90 * l_inv_90 * pi * pi * EI * GJ_inv_91 * inv_3 * d_kappa
-        - l_inv_90 * l_inv_90 * pi * pi * GJ_inv_91 * kappa * inv_3 * d_EI
-        - l_inv_90 * l_inv_90 * pi * pi * kappa * d_22
-        - l_inv_90 * l_inv_90 * pi * pi * inv_3 * d_kappa;
-    let d_G_w1 = 3.0 * l_inv_90.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
-        - l_inv_90.powi(3) * pi.powi(3) * sqrt_2 * d_22
-        - l_inv_90.powi(3) * pi.powi(3) * inv_3 * d_17
-        - l_inv_90 * l_inv_90 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
-        + 2.0 * l_inv_90 * pi * kappa * sqrt_2 * inv_3 * d_kappa
-        + l_inv_90 * pi * kappa * kappa * sqrt_2 * d_22
-        + l_inv_90 * pi * kappa * kappa * inv_3 * d_17;
+    let d_22 = inv_3
+        * (inv_3
+            * (GJ_inv_91
+                * (kappa
+                    * (EI * (GJ_inv_91 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_90.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_90
+        * (l_inv_90
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_91
+                            * (EI
+                                * (inv_3 * (2.0 * l_inv_90 * d_l + GJ_inv_91 * d_GJ)
+                                    + -d_22) + -inv_3 * d_EI) + 2.0 * l_inv_90 * inv_3 * d_l
+                            - d_22) + inv_3 * (d_kappa * (-1.0 - EI * GJ_inv_91))))));
+    let d_G_w1 = l_inv_90
+        * (pi
+            * (sqrt_2
+                * (l_inv_90
+                    * (l_inv_90 * (pi * (pi * (3.0 * l_inv_90 * inv_3 * d_l - d_22)))
+                        + -kappa * kappa * inv_3 * d_l)
+                    + kappa * (kappa * d_22 + 2.0 * inv_3 * d_kappa))
+                + inv_3 * (d_17 * (-l_inv_90 * l_inv_90 * pi * pi + kappa * kappa))));
     let ep_23 = crate::support::ep_from(
         1,
         -l * kappa * sqrt_2,
@@ -276,12 +292,13 @@ pub fn anti1_w1to2_tangent_into(
         1.0,
         0.0,
     );
-    let d_24 = -l * kappa * d_17 * ep_23.im - l * sqrt_2 * d_kappa * ep_23.im
-        - kappa * sqrt_2 * d_l * ep_23.im;
-    let int_25 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_93 * exp_4_exp_m1_inv_93 * ep_11.im
-        * d_18 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_93 * d_24
-        - 2.0 * l * exp_4_exp_m1_inv_93 * ep_11.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_4_exp_m1_inv_93 * ep_11.im * d_l;
+    let d_24 = ep_23.im
+        * (l * (-kappa * d_17 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_25 = l
+        * (exp_4_exp_m1_inv_93
+            * (G_w1 * (2.0 * exp_4_exp_m1_inv_93 * ep_11.im * d_18 - 2.0 * d_24)
+                + -2.0 * ep_11.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_4_exp_m1_inv_93 * ep_11.im);
     let dh_1_1 = -c3th * int_25 - int_12 * d_c3th;
     let dh_2_2 = -int_10 * d_c3th - c3th * int_21;
     out.m(0, 0, m_0_0);

@@ -158,26 +158,33 @@ pub fn anti1_w1to3_tangent_into(
     let sqrt_2_inv_122 = 1.0 / sqrt_2;
     let inv_3 = 1.0
         / (l_inv_120 * l_inv_120 * pi * pi + EI * GJ_inv_121 * kappa * kappa);
-    let P_w1 = -l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * inv_3
-        - l_inv_120 * l_inv_120 * pi * pi * kappa * inv_3;
-    let G_w1 = -l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * inv_3
-        + l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let P_w1 = l_inv_120
+        * (l_inv_120 * (pi * (pi * (kappa * (inv_3 * (-1.0 - EI * GJ_inv_121))))));
+    let G_w1 = l_inv_120
+        * (pi * (sqrt_2 * (inv_3 * (-l_inv_120 * l_inv_120 * pi * pi + kappa * kappa))));
     let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
     let exp_4_exp_m1_inv_123 = 1.0 / exp_4.exp_m1;
     let inv_5 = 1.0
         / (l_inv_120 * l_inv_120 * pi * pi + 0.25 * EI * GJ_inv_121 * kappa * kappa);
-    let P_w2 = -l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * inv_5
-        - l_inv_120 * l_inv_120 * pi * pi * kappa * inv_5;
-    let G_w2 = -2.0 * l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * inv_5
-        + 0.5 * l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_5;
+    let P_w2 = l_inv_120
+        * (l_inv_120 * (pi * (pi * (kappa * (inv_5 * (-1.0 - EI * GJ_inv_121))))));
+    let G_w2 = l_inv_120
+        * (pi
+            * (sqrt_2
+                * (inv_5
+                    * (-2.0 * l_inv_120 * l_inv_120 * pi * pi + 0.5 * kappa * kappa))));
     let inv_6 = 1.0 / (1.0 + exp_4.exp);
     let inv_7 = 1.0
         / (l_inv_120 * l_inv_120 * pi * pi
             + 0.1111111111111111 * EI * GJ_inv_121 * kappa * kappa);
-    let P_w3 = -l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * inv_7
-        - l_inv_120 * l_inv_120 * pi * pi * kappa * inv_7;
-    let G_w3 = -3.0 * l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * inv_7
-        + 0.3333333333333333 * l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_7;
+    let P_w3 = l_inv_120
+        * (l_inv_120 * (pi * (pi * (kappa * (inv_7 * (-1.0 - EI * GJ_inv_121))))));
+    let G_w3 = l_inv_120
+        * (pi
+            * (sqrt_2
+                * (inv_7
+                    * (-3.0 * l_inv_120 * l_inv_120 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
     let T = inputs.tension;
     let int_8 = 2.0 * l_inv_120 * pi * pi;
     let int_9 = 0.5 * l_inv_120 * pi * pi;
@@ -196,7 +203,7 @@ pub fn anti1_w1to3_tangent_into(
         0.0,
         -1.0,
     );
-    let int_12 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_6 * ep_11.im;
+    let int_12 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_6 * ep_11.im);
     let c3th = inputs.aero.c3th;
     let ep_13 = crate::support::ep_from(
         0,
@@ -207,7 +214,7 @@ pub fn anti1_w1to3_tangent_into(
         1.0,
         0.0,
     );
-    let int_14 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * ep_13.im;
+    let int_14 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_4_exp_m1_inv_123 * ep_13.im);
     let int_15 = -2.0 * l * exp_4_exp_m1_inv_123 * G_w3 * ep_13.im;
     let ep_16 = crate::support::ep_from(
         0,
@@ -219,7 +226,7 @@ pub fn anti1_w1to3_tangent_into(
         0.0,
     );
     let int_17 = -2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * ep_16.im;
-    let int_18 = -2.0 * l * exp_4_exp_m1_inv_123 * G_w3 * ep_16.im + 0.5 * l * P_w3;
+    let int_18 = l * (-2.0 * exp_4_exp_m1_inv_123 * G_w3 * ep_16.im + 0.5 * P_w3);
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
     let k_0_0 = T * int_8;
@@ -250,52 +257,59 @@ pub fn anti1_w1to3_tangent_into(
     let d_xi = tangent.damping;
     let d_T = tangent.tension;
     let dk_0_0 = -2.0 * l_inv_120 * l_inv_120 * pi * pi * T * d_l + int_8 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_19_inv_124 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_19_inv_124 * dm_0_0;
+    let d = sqrt_19_inv_124 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
     let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_19 * d_xi;
     let d_c2w = tangent.aero.c2w;
     let dc_0_2 = -int_1 * d_c2w - 0.5 * c2w * d_l;
     let d_c3w = tangent.aero.c3w;
     let dk_1_1 = -0.5 * l_inv_120 * l_inv_120 * pi * pi * T * d_l + int_9 * d_T;
-    let d_22 = 0.5 * m_0_0 * sqrt_20_inv_125 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_20_inv_125 * dm_0_0;
+    let d_22 = sqrt_20_inv_125 * (0.5 * m_0_0 * dk_1_1 + 0.5 * k_1_1 * dm_0_0);
     let dc_1_1 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_22
         + 2.0 * sqrt_20 * d_xi;
     let d_c3v = tangent.aero.c3v;
     let dc_2_0 = -int_1 * d_c3v - 0.5 * c3v * d_l;
     let dc_2_2 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d + 2.0 * sqrt_19 * d_xi;
     let dk_3_3 = -4.5 * l_inv_120 * l_inv_120 * pi * pi * T * d_l + int_10 * d_T;
-    let d_23 = 0.5 * m_0_0 * sqrt_21_inv_126 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_21_inv_126 * dm_0_0;
+    let d_23 = sqrt_21_inv_126 * (0.5 * m_0_0 * dk_3_3 + 0.5 * k_3_3 * dm_0_0);
     let dc_3_3 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_23
         + 2.0 * sqrt_21 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
     let d_kappa = tangent.kappa;
-    let d_24 = 2.0 * l_inv_120.powi(3) * pi * pi * inv_5 * inv_5 * d_l
-        + 0.25 * EI * GJ_inv_121 * GJ_inv_121 * kappa * kappa * inv_5 * inv_5 * d_GJ
-        - 0.5 * EI * GJ_inv_121 * kappa * inv_5 * inv_5 * d_kappa
-        - 0.25 * GJ_inv_121 * kappa * kappa * inv_5 * inv_5 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_120.powi(3) * pi * pi * EI * GJ_inv_121 * kappa * inv_5
-        * d_l + 2.0 * l_inv_120.powi(3) * pi * pi * kappa * inv_5 * d_l
-        + l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * GJ_inv_121 * kappa * inv_5
-            * d_GJ - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * d_24
-        - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * inv_5 * d_kappa
-        - l_inv_120 * l_inv_120 * pi * pi * GJ_inv_121 * kappa * inv_5 * d_EI
-        - l_inv_120 * l_inv_120 * pi * pi * kappa * d_24
-        - l_inv_120 * l_inv_120 * pi * pi * inv_5 * d_kappa;
-    let d_25 = -0.5 * EI * GJ_inv_121 * GJ_inv_121 * sqrt_2_inv_122 * d_GJ
-        + 0.5 * GJ_inv_121 * sqrt_2_inv_122 * d_EI;
-    let d_G_w2 = 6.0 * l_inv_120.powi(4) * pi.powi(3) * sqrt_2 * inv_5 * d_l
-        - 2.0 * l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * d_24
-        - 2.0 * l_inv_120.powi(3) * pi.powi(3) * inv_5 * d_25
-        - 0.5 * l_inv_120 * l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_5 * d_l
-        + l_inv_120 * pi * kappa * sqrt_2 * inv_5 * d_kappa
-        + 0.5 * l_inv_120 * pi * kappa * kappa * sqrt_2 * d_24
-        + 0.5 * l_inv_120 * pi * kappa * kappa * inv_5 * d_25;
-    let d_26 = -l * kappa * exp_4.exp * d_25 - l * sqrt_2 * exp_4.exp * d_kappa
-        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let d_24 = inv_5
+        * (inv_5
+            * (GJ_inv_121
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_121 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_120.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_120
+        * (l_inv_120
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_121
+                            * (EI
+                                * (inv_5 * (2.0 * l_inv_120 * d_l + GJ_inv_121 * d_GJ)
+                                    + -d_24) + -inv_5 * d_EI) + 2.0 * l_inv_120 * inv_5 * d_l
+                            - d_24) + inv_5 * (d_kappa * (-1.0 - EI * GJ_inv_121))))));
+    let d_25 = GJ_inv_121
+        * (sqrt_2_inv_122 * (-0.5 * EI * GJ_inv_121 * d_GJ + 0.5 * d_EI));
+    let d_G_w2 = l_inv_120
+        * (pi
+            * (sqrt_2
+                * (l_inv_120
+                    * (l_inv_120
+                        * (pi * (pi * (6.0 * l_inv_120 * inv_5 * d_l - 2.0 * d_24)))
+                        + -0.5 * kappa * kappa * inv_5 * d_l)
+                    + kappa * (0.5 * kappa * d_24 + inv_5 * d_kappa))
+                + inv_5
+                    * (d_25
+                        * (-2.0 * l_inv_120 * l_inv_120 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let d_26 = exp_4.exp
+        * (l * (-kappa * d_25 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
     let ep_27 = crate::support::ep_from(
         1,
         -l * kappa * sqrt_2,
@@ -305,33 +319,39 @@ pub fn anti1_w1to3_tangent_into(
         0.0,
         -1.0,
     );
-    let d_28 = -l * kappa * d_25 * ep_27.im - l * sqrt_2 * d_kappa * ep_27.im
-        - kappa * sqrt_2 * d_l * ep_27.im;
-    let int_29 = 2.0 * l * G_w2 * inv_6 * d_28
-        - 2.0 * l * G_w2 * inv_6 * inv_6 * ep_11.im * d_26
-        + 2.0 * l * inv_6 * ep_11.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_6 * ep_11.im * d_l;
+    let d_28 = ep_27.im
+        * (l * (-kappa * d_25 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_29 = l
+        * (inv_6
+            * (G_w2 * (-2.0 * inv_6 * ep_11.im * d_26 + 2.0 * d_28)
+                + 2.0 * ep_11.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_6 * ep_11.im);
     let dh_0_2 = -c2th * int_29 - int_12 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let d_30 = 2.0 * l_inv_120.powi(3) * pi * pi * inv_3 * inv_3 * d_l
-        + EI * GJ_inv_121 * GJ_inv_121 * kappa * kappa * inv_3 * inv_3 * d_GJ
-        - 2.0 * EI * GJ_inv_121 * kappa * inv_3 * inv_3 * d_kappa
-        - GJ_inv_121 * kappa * kappa * inv_3 * inv_3 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_120.powi(3) * pi * pi * EI * GJ_inv_121 * kappa * inv_3
-        * d_l + 2.0 * l_inv_120.powi(3) * pi * pi * kappa * inv_3 * d_l
-        + l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * GJ_inv_121 * kappa * inv_3
-            * d_GJ - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * d_30
-        - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * inv_3 * d_kappa
-        - l_inv_120 * l_inv_120 * pi * pi * GJ_inv_121 * kappa * inv_3 * d_EI
-        - l_inv_120 * l_inv_120 * pi * pi * kappa * d_30
-        - l_inv_120 * l_inv_120 * pi * pi * inv_3 * d_kappa;
-    let d_G_w1 = 3.0 * l_inv_120.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
-        - l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * d_30
-        - l_inv_120.powi(3) * pi.powi(3) * inv_3 * d_25
-        - l_inv_120 * l_inv_120 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
-        + 2.0 * l_inv_120 * pi * kappa * sqrt_2 * inv_3 * d_kappa
-        + l_inv_120 * pi * kappa * kappa * sqrt_2 * d_30
-        + l_inv_120 * pi * kappa * kappa * inv_3 * d_25;
+    let d_30 = inv_3
+        * (inv_3
+            * (GJ_inv_121
+                * (kappa
+                    * (EI * (GJ_inv_121 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_120.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_120
+        * (l_inv_120
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_121
+                            * (EI
+                                * (inv_3 * (2.0 * l_inv_120 * d_l + GJ_inv_121 * d_GJ)
+                                    + -d_30) + -inv_3 * d_EI) + 2.0 * l_inv_120 * inv_3 * d_l
+                            - d_30) + inv_3 * (d_kappa * (-1.0 - EI * GJ_inv_121))))));
+    let d_G_w1 = l_inv_120
+        * (pi
+            * (sqrt_2
+                * (l_inv_120
+                    * (l_inv_120 * (pi * (pi * (3.0 * l_inv_120 * inv_3 * d_l - d_30)))
+                        + -kappa * kappa * inv_3 * d_l)
+                    + kappa * (kappa * d_30 + 2.0 * inv_3 * d_kappa))
+                + inv_3 * (d_25 * (-l_inv_120 * l_inv_120 * pi * pi + kappa * kappa))));
     let ep_31 = crate::support::ep_from(
         1,
         -l * kappa * sqrt_2,
@@ -341,30 +361,41 @@ pub fn anti1_w1to3_tangent_into(
         1.0,
         0.0,
     );
-    let d_32 = -l * kappa * d_25 * ep_31.im - l * sqrt_2 * d_kappa * ep_31.im
-        - kappa * sqrt_2 * d_l * ep_31.im;
-    let int_33 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * exp_4_exp_m1_inv_123 * ep_13.im
-        * d_26 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * d_32
-        - 2.0 * l * exp_4_exp_m1_inv_123 * ep_13.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_4_exp_m1_inv_123 * ep_13.im * d_l;
+    let d_32 = ep_31.im
+        * (l * (-kappa * d_25 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_33 = l
+        * (exp_4_exp_m1_inv_123
+            * (G_w1 * (2.0 * exp_4_exp_m1_inv_123 * ep_13.im * d_26 - 2.0 * d_32)
+                + -2.0 * ep_13.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_4_exp_m1_inv_123 * ep_13.im);
     let dh_1_1 = -c3th * int_33 - int_14 * d_c3th;
-    let d_34 = 2.0 * l_inv_120.powi(3) * pi * pi * inv_7 * inv_7 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_121 * GJ_inv_121 * kappa * kappa * inv_7
-            * inv_7 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_121 * kappa * inv_7 * inv_7 * d_kappa
-        - 0.1111111111111111 * GJ_inv_121 * kappa * kappa * inv_7 * inv_7 * d_EI;
-    let d_G_w3 = 9.0 * l_inv_120.powi(4) * pi.powi(3) * sqrt_2 * inv_7 * d_l
-        - 3.0 * l_inv_120.powi(3) * pi.powi(3) * sqrt_2 * d_34
-        - 3.0 * l_inv_120.powi(3) * pi.powi(3) * inv_7 * d_25
-        - 0.3333333333333333 * l_inv_120 * l_inv_120 * pi * kappa * kappa * sqrt_2
-            * inv_7 * d_l
-        + 0.6666666666666666 * l_inv_120 * pi * kappa * sqrt_2 * inv_7 * d_kappa
-        + 0.3333333333333333 * l_inv_120 * pi * kappa * kappa * sqrt_2 * d_34
-        + 0.3333333333333333 * l_inv_120 * pi * kappa * kappa * inv_7 * d_25;
-    let int_35 = 2.0 * l * exp_4_exp_m1_inv_123 * exp_4_exp_m1_inv_123 * G_w3 * ep_13.im
-        * d_26 - 2.0 * l * exp_4_exp_m1_inv_123 * G_w3 * d_32
-        - 2.0 * l * exp_4_exp_m1_inv_123 * ep_13.im * d_G_w3
-        - 2.0 * exp_4_exp_m1_inv_123 * G_w3 * ep_13.im * d_l;
+    let d_34 = inv_7
+        * (inv_7
+            * (GJ_inv_121
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_121 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_120.powi(3) * pi * pi * d_l));
+    let d_G_w3 = l_inv_120
+        * (pi
+            * (sqrt_2
+                * (l_inv_120
+                    * (l_inv_120
+                        * (pi * (pi * (9.0 * l_inv_120 * inv_7 * d_l - 3.0 * d_34)))
+                        + -0.3333333333333333 * kappa * kappa * inv_7 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_34
+                            + 0.6666666666666666 * inv_7 * d_kappa))
+                + inv_7
+                    * (d_25
+                        * (-3.0 * l_inv_120 * l_inv_120 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_35 = exp_4_exp_m1_inv_123
+        * (l
+            * (G_w3 * (2.0 * exp_4_exp_m1_inv_123 * ep_13.im * d_26 - 2.0 * d_32)
+                + -2.0 * ep_13.im * d_G_w3) + -2.0 * G_w3 * ep_13.im * d_l);
     let dh_1_3 = -c3th * int_35 - int_15 * d_c3th;
     let dh_2_2 = -int_12 * d_c3th - c3th * int_29;
     let ep_36 = crate::support::ep_from(
@@ -376,25 +407,28 @@ pub fn anti1_w1to3_tangent_into(
         -1.0,
         0.0,
     );
-    let d_37 = -l * kappa * d_25 * ep_36.im - l * sqrt_2 * d_kappa * ep_36.im
-        - kappa * sqrt_2 * d_l * ep_36.im;
-    let int_38 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * exp_4_exp_m1_inv_123 * ep_16.im
-        * d_26 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_123 * d_37
-        - 2.0 * l * exp_4_exp_m1_inv_123 * ep_16.im * d_G_w1
-        - 2.0 * G_w1 * exp_4_exp_m1_inv_123 * ep_16.im * d_l;
+    let d_37 = ep_36.im
+        * (l * (-kappa * d_25 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_38 = exp_4_exp_m1_inv_123
+        * (l
+            * (G_w1 * (2.0 * exp_4_exp_m1_inv_123 * ep_16.im * d_26 - 2.0 * d_37)
+                + -2.0 * ep_16.im * d_G_w1) + -2.0 * G_w1 * ep_16.im * d_l);
     let dh_3_1 = -c3th * int_38 - int_17 * d_c3th;
-    let d_P_w3 = 2.0 * l_inv_120.powi(3) * pi * pi * EI * GJ_inv_121 * kappa * inv_7
-        * d_l + 2.0 * l_inv_120.powi(3) * pi * pi * kappa * inv_7 * d_l
-        + l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * GJ_inv_121 * kappa * inv_7
-            * d_GJ - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * kappa * d_34
-        - l_inv_120 * l_inv_120 * pi * pi * EI * GJ_inv_121 * inv_7 * d_kappa
-        - l_inv_120 * l_inv_120 * pi * pi * GJ_inv_121 * kappa * inv_7 * d_EI
-        - l_inv_120 * l_inv_120 * pi * pi * kappa * d_34
-        - l_inv_120 * l_inv_120 * pi * pi * inv_7 * d_kappa;
-    let int_39 = 2.0 * l * exp_4_exp_m1_inv_123 * exp_4_exp_m1_inv_123 * G_w3 * ep_16.im
-        * d_26 - 2.0 * l * exp_4_exp_m1_inv_123 * G_w3 * d_37
-        - 2.0 * l * exp_4_exp_m1_inv_123 * ep_16.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_4_exp_m1_inv_123 * G_w3 * ep_16.im * d_l + 0.5 * P_w3 * d_l;
+    let d_P_w3 = l_inv_120
+        * (l_inv_120
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_121
+                            * (EI
+                                * (inv_7 * (2.0 * l_inv_120 * d_l + GJ_inv_121 * d_GJ)
+                                    + -d_34) + -inv_7 * d_EI) + 2.0 * l_inv_120 * inv_7 * d_l
+                            - d_34) + inv_7 * (d_kappa * (-1.0 - EI * GJ_inv_121))))));
+    let int_39 = l
+        * (exp_4_exp_m1_inv_123
+            * (G_w3 * (2.0 * exp_4_exp_m1_inv_123 * ep_16.im * d_26 - 2.0 * d_37)
+                + -2.0 * ep_16.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_4_exp_m1_inv_123 * G_w3 * ep_16.im + 0.5 * P_w3);
     let dh_3_3 = -c3th * int_39 - int_18 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_0_0);

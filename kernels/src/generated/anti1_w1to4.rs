@@ -191,32 +191,42 @@ pub fn anti1_w1to4_tangent_into(
     let sqrt_2_inv_154 = 1.0 / sqrt_2;
     let inv_3 = 1.0
         / (l_inv_152 * l_inv_152 * pi * pi + EI * GJ_inv_153 * kappa * kappa);
-    let P_w1 = -l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * inv_3
-        - l_inv_152 * l_inv_152 * pi * pi * kappa * inv_3;
-    let G_w1 = -l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * inv_3
-        + l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let P_w1 = l_inv_152
+        * (l_inv_152 * (pi * (pi * (kappa * (inv_3 * (-1.0 - EI * GJ_inv_153))))));
+    let G_w1 = l_inv_152
+        * (pi * (sqrt_2 * (inv_3 * (-l_inv_152 * l_inv_152 * pi * pi + kappa * kappa))));
     let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
     let exp_4_exp_m1_inv_155 = 1.0 / exp_4.exp_m1;
     let inv_5 = 1.0
         / (l_inv_152 * l_inv_152 * pi * pi + 0.25 * EI * GJ_inv_153 * kappa * kappa);
-    let P_w2 = -l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * inv_5
-        - l_inv_152 * l_inv_152 * pi * pi * kappa * inv_5;
-    let G_w2 = -2.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * inv_5
-        + 0.5 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_5;
+    let P_w2 = l_inv_152
+        * (l_inv_152 * (pi * (pi * (kappa * (inv_5 * (-1.0 - EI * GJ_inv_153))))));
+    let G_w2 = l_inv_152
+        * (pi
+            * (sqrt_2
+                * (inv_5
+                    * (-2.0 * l_inv_152 * l_inv_152 * pi * pi + 0.5 * kappa * kappa))));
     let inv_6 = 1.0 / (1.0 + exp_4.exp);
     let inv_7 = 1.0
         / (l_inv_152 * l_inv_152 * pi * pi
             + 0.1111111111111111 * EI * GJ_inv_153 * kappa * kappa);
-    let P_w3 = -l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * inv_7
-        - l_inv_152 * l_inv_152 * pi * pi * kappa * inv_7;
-    let G_w3 = -3.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * inv_7
-        + 0.3333333333333333 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_7;
+    let P_w3 = l_inv_152
+        * (l_inv_152 * (pi * (pi * (kappa * (inv_7 * (-1.0 - EI * GJ_inv_153))))));
+    let G_w3 = l_inv_152
+        * (pi
+            * (sqrt_2
+                * (inv_7
+                    * (-3.0 * l_inv_152 * l_inv_152 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
     let inv_8 = 1.0
         / (l_inv_152 * l_inv_152 * pi * pi + 0.0625 * EI * GJ_inv_153 * kappa * kappa);
-    let P_w4 = -l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * inv_8
-        - l_inv_152 * l_inv_152 * pi * pi * kappa * inv_8;
-    let G_w4 = -4.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * inv_8
-        + 0.25 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_8;
+    let P_w4 = l_inv_152
+        * (l_inv_152 * (pi * (pi * (kappa * (inv_8 * (-1.0 - EI * GJ_inv_153))))));
+    let G_w4 = l_inv_152
+        * (pi
+            * (sqrt_2
+                * (inv_8
+                    * (-4.0 * l_inv_152 * l_inv_152 * pi * pi + 0.25 * kappa * kappa))));
     let T = inputs.tension;
     let int_9 = 2.0 * l_inv_152 * pi * pi;
     let int_10 = 0.5 * l_inv_152 * pi * pi;
@@ -236,7 +246,7 @@ pub fn anti1_w1to4_tangent_into(
         0.0,
         -1.0,
     );
-    let int_14 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_6 * ep_13.im;
+    let int_14 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_6 * ep_13.im);
     let int_15 = 2.0 * l * inv_6 * G_w4 * ep_13.im;
     let c3th = inputs.aero.c3th;
     let ep_16 = crate::support::ep_from(
@@ -248,7 +258,7 @@ pub fn anti1_w1to4_tangent_into(
         1.0,
         0.0,
     );
-    let int_17 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * ep_16.im;
+    let int_17 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_4_exp_m1_inv_155 * ep_16.im);
     let int_18 = -2.0 * l * exp_4_exp_m1_inv_155 * G_w3 * ep_16.im;
     let ep_19 = crate::support::ep_from(
         0,
@@ -260,7 +270,7 @@ pub fn anti1_w1to4_tangent_into(
         0.0,
     );
     let int_20 = -2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * ep_19.im;
-    let int_21 = -2.0 * l * exp_4_exp_m1_inv_155 * G_w3 * ep_19.im + 0.5 * l * P_w3;
+    let int_21 = l * (-2.0 * exp_4_exp_m1_inv_155 * G_w3 * ep_19.im + 0.5 * P_w3);
     let ep_22 = crate::support::ep_from(
         0,
         -l * kappa * sqrt_2,
@@ -271,7 +281,7 @@ pub fn anti1_w1to4_tangent_into(
         1.0,
     );
     let int_23 = 2.0 * l * G_w2 * inv_6 * ep_22.im;
-    let int_24 = 2.0 * l * inv_6 * G_w4 * ep_22.im + 0.5 * l * P_w4;
+    let int_24 = l * (2.0 * inv_6 * G_w4 * ep_22.im + 0.5 * P_w4);
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
     let k_0_0 = T * int_9;
@@ -310,57 +320,63 @@ pub fn anti1_w1to4_tangent_into(
     let d_xi = tangent.damping;
     let d_T = tangent.tension;
     let dk_0_0 = -2.0 * l_inv_152 * l_inv_152 * pi * pi * T * d_l + int_9 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_25_inv_156 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_25_inv_156 * dm_0_0;
+    let d = sqrt_25_inv_156 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
     let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_25 * d_xi;
     let d_c2w = tangent.aero.c2w;
     let dc_0_2 = -int_1 * d_c2w - 0.5 * c2w * d_l;
     let d_c3w = tangent.aero.c3w;
     let dk_1_1 = -0.5 * l_inv_152 * l_inv_152 * pi * pi * T * d_l + int_10 * d_T;
-    let d_29 = 0.5 * m_0_0 * sqrt_26_inv_157 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_26_inv_157 * dm_0_0;
+    let d_29 = sqrt_26_inv_157 * (0.5 * m_0_0 * dk_1_1 + 0.5 * k_1_1 * dm_0_0);
     let dc_1_1 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_29
         + 2.0 * sqrt_26 * d_xi;
     let d_c3v = tangent.aero.c3v;
     let dc_2_0 = -int_1 * d_c3v - 0.5 * c3v * d_l;
     let dc_2_2 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d + 2.0 * sqrt_25 * d_xi;
     let dk_3_3 = -4.5 * l_inv_152 * l_inv_152 * pi * pi * T * d_l + int_11 * d_T;
-    let d_30 = 0.5 * m_0_0 * sqrt_27_inv_158 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_27_inv_158 * dm_0_0;
+    let d_30 = sqrt_27_inv_158 * (0.5 * m_0_0 * dk_3_3 + 0.5 * k_3_3 * dm_0_0);
     let dc_3_3 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_30
         + 2.0 * sqrt_27 * d_xi;
     let dk_4_4 = -8.0 * l_inv_152 * l_inv_152 * pi * pi * T * d_l + int_12 * d_T;
-    let d_31 = 0.5 * m_0_0 * sqrt_28_inv_159 * dk_4_4
-        + 0.5 * k_4_4 * sqrt_28_inv_159 * dm_0_0;
+    let d_31 = sqrt_28_inv_159 * (0.5 * m_0_0 * dk_4_4 + 0.5 * k_4_4 * dm_0_0);
     let dc_4_4 = -int_1 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_31
         + 2.0 * sqrt_28 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
     let d_kappa = tangent.kappa;
-    let d_32 = 2.0 * l_inv_152.powi(3) * pi * pi * inv_5 * inv_5 * d_l
-        + 0.25 * EI * GJ_inv_153 * GJ_inv_153 * kappa * kappa * inv_5 * inv_5 * d_GJ
-        - 0.5 * EI * GJ_inv_153 * kappa * inv_5 * inv_5 * d_kappa
-        - 0.25 * GJ_inv_153 * kappa * kappa * inv_5 * inv_5 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_152.powi(3) * pi * pi * EI * GJ_inv_153 * kappa * inv_5
-        * d_l + 2.0 * l_inv_152.powi(3) * pi * pi * kappa * inv_5 * d_l
-        + l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * GJ_inv_153 * kappa * inv_5
-            * d_GJ - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * d_32
-        - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * inv_5 * d_kappa
-        - l_inv_152 * l_inv_152 * pi * pi * GJ_inv_153 * kappa * inv_5 * d_EI
-        - l_inv_152 * l_inv_152 * pi * pi * kappa * d_32
-        - l_inv_152 * l_inv_152 * pi * pi * inv_5 * d_kappa;
-    let d_33 = -0.5 * EI * GJ_inv_153 * GJ_inv_153 * sqrt_2_inv_154 * d_GJ
-        + 0.5 * GJ_inv_153 * sqrt_2_inv_154 * d_EI;
-    let d_G_w2 = 6.0 * l_inv_152.powi(4) * pi.powi(3) * sqrt_2 * inv_5 * d_l
-        - 2.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * d_32
-        - 2.0 * l_inv_152.powi(3) * pi.powi(3) * inv_5 * d_33
-        - 0.5 * l_inv_152 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_5 * d_l
-        + l_inv_152 * pi * kappa * sqrt_2 * inv_5 * d_kappa
-        + 0.5 * l_inv_152 * pi * kappa * kappa * sqrt_2 * d_32
-        + 0.5 * l_inv_152 * pi * kappa * kappa * inv_5 * d_33;
-    let d_34 = -l * kappa * exp_4.exp * d_33 - l * sqrt_2 * exp_4.exp * d_kappa
-        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let d_32 = inv_5
+        * (inv_5
+            * (GJ_inv_153
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_153 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_152.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_152
+        * (l_inv_152
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_153
+                            * (EI
+                                * (inv_5 * (2.0 * l_inv_152 * d_l + GJ_inv_153 * d_GJ)
+                                    + -d_32) + -inv_5 * d_EI) + 2.0 * l_inv_152 * inv_5 * d_l
+                            - d_32) + inv_5 * (d_kappa * (-1.0 - EI * GJ_inv_153))))));
+    let d_33 = GJ_inv_153
+        * (sqrt_2_inv_154 * (-0.5 * EI * GJ_inv_153 * d_GJ + 0.5 * d_EI));
+    let d_G_w2 = l_inv_152
+        * (pi
+            * (sqrt_2
+                * (l_inv_152
+                    * (l_inv_152
+                        * (pi * (pi * (6.0 * l_inv_152 * inv_5 * d_l - 2.0 * d_32)))
+                        + -0.5 * kappa * kappa * inv_5 * d_l)
+                    + kappa * (0.5 * kappa * d_32 + inv_5 * d_kappa))
+                + inv_5
+                    * (d_33
+                        * (-2.0 * l_inv_152 * l_inv_152 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let d_34 = exp_4.exp
+        * (l * (-kappa * d_33 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
     let ep_35 = crate::support::ep_from(
         1,
         -l * kappa * sqrt_2,
@@ -370,48 +386,63 @@ pub fn anti1_w1to4_tangent_into(
         0.0,
         -1.0,
     );
-    let d_36 = -l * kappa * d_33 * ep_35.im - l * sqrt_2 * d_kappa * ep_35.im
-        - kappa * sqrt_2 * d_l * ep_35.im;
-    let int_37 = 2.0 * l * G_w2 * inv_6 * d_36
-        - 2.0 * l * G_w2 * inv_6 * inv_6 * ep_13.im * d_34
-        + 2.0 * l * inv_6 * ep_13.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_6 * ep_13.im * d_l;
+    let d_36 = ep_35.im
+        * (l * (-kappa * d_33 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_37 = l
+        * (inv_6
+            * (G_w2 * (-2.0 * inv_6 * ep_13.im * d_34 + 2.0 * d_36)
+                + 2.0 * ep_13.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_6 * ep_13.im);
     let dh_0_2 = -c2th * int_37 - int_14 * d_c2th;
-    let d_38 = 2.0 * l_inv_152.powi(3) * pi * pi * inv_8 * inv_8 * d_l
-        + 0.0625 * EI * GJ_inv_153 * GJ_inv_153 * kappa * kappa * inv_8 * inv_8 * d_GJ
-        - 0.125 * EI * GJ_inv_153 * kappa * inv_8 * inv_8 * d_kappa
-        - 0.0625 * GJ_inv_153 * kappa * kappa * inv_8 * inv_8 * d_EI;
-    let d_G_w4 = 12.0 * l_inv_152.powi(4) * pi.powi(3) * sqrt_2 * inv_8 * d_l
-        - 4.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * d_38
-        - 4.0 * l_inv_152.powi(3) * pi.powi(3) * inv_8 * d_33
-        - 0.25 * l_inv_152 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_8 * d_l
-        + 0.5 * l_inv_152 * pi * kappa * sqrt_2 * inv_8 * d_kappa
-        + 0.25 * l_inv_152 * pi * kappa * kappa * sqrt_2 * d_38
-        + 0.25 * l_inv_152 * pi * kappa * kappa * inv_8 * d_33;
-    let int_39 = 2.0 * l * inv_6 * G_w4 * d_36 + 2.0 * l * inv_6 * ep_13.im * d_G_w4
-        - 2.0 * l * inv_6 * inv_6 * G_w4 * ep_13.im * d_34
-        + 2.0 * inv_6 * G_w4 * ep_13.im * d_l;
+    let d_38 = inv_8
+        * (inv_8
+            * (GJ_inv_153
+                * (kappa
+                    * (EI * (0.0625 * GJ_inv_153 * kappa * d_GJ - 0.125 * d_kappa)
+                        + -0.0625 * kappa * d_EI))
+                + 2.0 * l_inv_152.powi(3) * pi * pi * d_l));
+    let d_G_w4 = l_inv_152
+        * (pi
+            * (sqrt_2
+                * (l_inv_152
+                    * (l_inv_152
+                        * (pi * (pi * (12.0 * l_inv_152 * inv_8 * d_l - 4.0 * d_38)))
+                        + -0.25 * kappa * kappa * inv_8 * d_l)
+                    + kappa * (0.25 * kappa * d_38 + 0.5 * inv_8 * d_kappa))
+                + inv_8
+                    * (d_33
+                        * (-4.0 * l_inv_152 * l_inv_152 * pi * pi
+                            + 0.25 * kappa * kappa))));
+    let int_39 = inv_6
+        * (l
+            * (G_w4 * (-2.0 * inv_6 * ep_13.im * d_34 + 2.0 * d_36)
+                + 2.0 * ep_13.im * d_G_w4) + 2.0 * G_w4 * ep_13.im * d_l);
     let dh_0_4 = -c2th * int_39 - int_15 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let d_40 = 2.0 * l_inv_152.powi(3) * pi * pi * inv_3 * inv_3 * d_l
-        + EI * GJ_inv_153 * GJ_inv_153 * kappa * kappa * inv_3 * inv_3 * d_GJ
-        - 2.0 * EI * GJ_inv_153 * kappa * inv_3 * inv_3 * d_kappa
-        - GJ_inv_153 * kappa * kappa * inv_3 * inv_3 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_152.powi(3) * pi * pi * EI * GJ_inv_153 * kappa * inv_3
-        * d_l + 2.0 * l_inv_152.powi(3) * pi * pi * kappa * inv_3 * d_l
-        + l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * GJ_inv_153 * kappa * inv_3
-            * d_GJ - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * d_40
-        - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * inv_3 * d_kappa
-        - l_inv_152 * l_inv_152 * pi * pi * GJ_inv_153 * kappa * inv_3 * d_EI
-        - l_inv_152 * l_inv_152 * pi * pi * kappa * d_40
-        - l_inv_152 * l_inv_152 * pi * pi * inv_3 * d_kappa;
-    let d_G_w1 = 3.0 * l_inv_152.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
-        - l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * d_40
-        - l_inv_152.powi(3) * pi.powi(3) * inv_3 * d_33
-        - l_inv_152 * l_inv_152 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
-        + 2.0 * l_inv_152 * pi * kappa * sqrt_2 * inv_3 * d_kappa
-        + l_inv_152 * pi * kappa * kappa * sqrt_2 * d_40
-        + l_inv_152 * pi * kappa * kappa * inv_3 * d_33;
+    let d_40 = inv_3
+        * (inv_3
+            * (GJ_inv_153
+                * (kappa
+                    * (EI * (GJ_inv_153 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_152.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_152
+        * (l_inv_152
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_153
+                            * (EI
+                                * (inv_3 * (2.0 * l_inv_152 * d_l + GJ_inv_153 * d_GJ)
+                                    + -d_40) + -inv_3 * d_EI) + 2.0 * l_inv_152 * inv_3 * d_l
+                            - d_40) + inv_3 * (d_kappa * (-1.0 - EI * GJ_inv_153))))));
+    let d_G_w1 = l_inv_152
+        * (pi
+            * (sqrt_2
+                * (l_inv_152
+                    * (l_inv_152 * (pi * (pi * (3.0 * l_inv_152 * inv_3 * d_l - d_40)))
+                        + -kappa * kappa * inv_3 * d_l)
+                    + kappa * (kappa * d_40 + 2.0 * inv_3 * d_kappa))
+                + inv_3 * (d_33 * (-l_inv_152 * l_inv_152 * pi * pi + kappa * kappa))));
     let ep_41 = crate::support::ep_from(
         1,
         -l * kappa * sqrt_2,
@@ -421,30 +452,41 @@ pub fn anti1_w1to4_tangent_into(
         1.0,
         0.0,
     );
-    let d_42 = -l * kappa * d_33 * ep_41.im - l * sqrt_2 * d_kappa * ep_41.im
-        - kappa * sqrt_2 * d_l * ep_41.im;
-    let int_43 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * exp_4_exp_m1_inv_155 * ep_16.im
-        * d_34 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * d_42
-        - 2.0 * l * exp_4_exp_m1_inv_155 * ep_16.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_4_exp_m1_inv_155 * ep_16.im * d_l;
+    let d_42 = ep_41.im
+        * (l * (-kappa * d_33 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_43 = l
+        * (exp_4_exp_m1_inv_155
+            * (G_w1 * (2.0 * exp_4_exp_m1_inv_155 * ep_16.im * d_34 - 2.0 * d_42)
+                + -2.0 * ep_16.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_4_exp_m1_inv_155 * ep_16.im);
     let dh_1_1 = -c3th * int_43 - int_17 * d_c3th;
-    let d_44 = 2.0 * l_inv_152.powi(3) * pi * pi * inv_7 * inv_7 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_153 * GJ_inv_153 * kappa * kappa * inv_7
-            * inv_7 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_153 * kappa * inv_7 * inv_7 * d_kappa
-        - 0.1111111111111111 * GJ_inv_153 * kappa * kappa * inv_7 * inv_7 * d_EI;
-    let d_G_w3 = 9.0 * l_inv_152.powi(4) * pi.powi(3) * sqrt_2 * inv_7 * d_l
-        - 3.0 * l_inv_152.powi(3) * pi.powi(3) * sqrt_2 * d_44
-        - 3.0 * l_inv_152.powi(3) * pi.powi(3) * inv_7 * d_33
-        - 0.3333333333333333 * l_inv_152 * l_inv_152 * pi * kappa * kappa * sqrt_2
-            * inv_7 * d_l
-        + 0.6666666666666666 * l_inv_152 * pi * kappa * sqrt_2 * inv_7 * d_kappa
-        + 0.3333333333333333 * l_inv_152 * pi * kappa * kappa * sqrt_2 * d_44
-        + 0.3333333333333333 * l_inv_152 * pi * kappa * kappa * inv_7 * d_33;
-    let int_45 = 2.0 * l * exp_4_exp_m1_inv_155 * exp_4_exp_m1_inv_155 * G_w3 * ep_16.im
-        * d_34 - 2.0 * l * exp_4_exp_m1_inv_155 * G_w3 * d_42
-        - 2.0 * l * exp_4_exp_m1_inv_155 * ep_16.im * d_G_w3
-        - 2.0 * exp_4_exp_m1_inv_155 * G_w3 * ep_16.im * d_l;
+    let d_44 = inv_7
+        * (inv_7
+            * (GJ_inv_153
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_153 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_152.powi(3) * pi * pi * d_l));
+    let d_G_w3 = l_inv_152
+        * (pi
+            * (sqrt_2
+                * (l_inv_152
+                    * (l_inv_152
+                        * (pi * (pi * (9.0 * l_inv_152 * inv_7 * d_l - 3.0 * d_44)))
+                        + -0.3333333333333333 * kappa * kappa * inv_7 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_44
+                            + 0.6666666666666666 * inv_7 * d_kappa))
+                + inv_7
+                    * (d_33
+                        * (-3.0 * l_inv_152 * l_inv_152 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_45 = exp_4_exp_m1_inv_155
+        * (l
+            * (G_w3 * (2.0 * exp_4_exp_m1_inv_155 * ep_16.im * d_34 - 2.0 * d_42)
+                + -2.0 * ep_16.im * d_G_w3) + -2.0 * G_w3 * ep_16.im * d_l);
     let dh_1_3 = -c3th * int_45 - int_18 * d_c3th;
     let dh_2_2 = -int_14 * d_c3th - c3th * int_37;
     let dh_2_4 = -int_15 * d_c3th - c3th * int_39;
@@ -457,25 +499,28 @@ pub fn anti1_w1to4_tangent_into(
         -1.0,
         0.0,
     );
-    let d_47 = -l * kappa * d_33 * ep_46.im - l * sqrt_2 * d_kappa * ep_46.im
-        - kappa * sqrt_2 * d_l * ep_46.im;
-    let int_48 = 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * exp_4_exp_m1_inv_155 * ep_19.im
-        * d_34 - 2.0 * l * G_w1 * exp_4_exp_m1_inv_155 * d_47
-        - 2.0 * l * exp_4_exp_m1_inv_155 * ep_19.im * d_G_w1
-        - 2.0 * G_w1 * exp_4_exp_m1_inv_155 * ep_19.im * d_l;
+    let d_47 = ep_46.im
+        * (l * (-kappa * d_33 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_48 = exp_4_exp_m1_inv_155
+        * (l
+            * (G_w1 * (2.0 * exp_4_exp_m1_inv_155 * ep_19.im * d_34 - 2.0 * d_47)
+                + -2.0 * ep_19.im * d_G_w1) + -2.0 * G_w1 * ep_19.im * d_l);
     let dh_3_1 = -c3th * int_48 - int_20 * d_c3th;
-    let d_P_w3 = 2.0 * l_inv_152.powi(3) * pi * pi * EI * GJ_inv_153 * kappa * inv_7
-        * d_l + 2.0 * l_inv_152.powi(3) * pi * pi * kappa * inv_7 * d_l
-        + l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * GJ_inv_153 * kappa * inv_7
-            * d_GJ - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * d_44
-        - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * inv_7 * d_kappa
-        - l_inv_152 * l_inv_152 * pi * pi * GJ_inv_153 * kappa * inv_7 * d_EI
-        - l_inv_152 * l_inv_152 * pi * pi * kappa * d_44
-        - l_inv_152 * l_inv_152 * pi * pi * inv_7 * d_kappa;
-    let int_49 = 2.0 * l * exp_4_exp_m1_inv_155 * exp_4_exp_m1_inv_155 * G_w3 * ep_19.im
-        * d_34 - 2.0 * l * exp_4_exp_m1_inv_155 * G_w3 * d_47
-        - 2.0 * l * exp_4_exp_m1_inv_155 * ep_19.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_4_exp_m1_inv_155 * G_w3 * ep_19.im * d_l + 0.5 * P_w3 * d_l;
+    let d_P_w3 = l_inv_152
+        * (l_inv_152
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_153
+                            * (EI
+                                * (inv_7 * (2.0 * l_inv_152 * d_l + GJ_inv_153 * d_GJ)
+                                    + -d_44) + -inv_7 * d_EI) + 2.0 * l_inv_152 * inv_7 * d_l
+                            - d_44) + inv_7 * (d_kappa * (-1.0 - EI * GJ_inv_153))))));
+    let int_49 = l
+        * (exp_4_exp_m1_inv_155
+            * (G_w3 * (2.0 * exp_4_exp_m1_inv_155 * ep_19.im * d_34 - 2.0 * d_47)
+                + -2.0 * ep_19.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_4_exp_m1_inv_155 * G_w3 * ep_19.im + 0.5 * P_w3);
     let dh_3_3 = -c3th * int_49 - int_21 * d_c3th;
     let ep_50 = crate::support::ep_from(
         1,
@@ -486,23 +531,28 @@ pub fn anti1_w1to4_tangent_into(
         0.0,
         1.0,
     );
-    let d_51 = -l * kappa * d_33 * ep_50.im - l * sqrt_2 * d_kappa * ep_50.im
-        - kappa * sqrt_2 * d_l * ep_50.im;
-    let int_52 = 2.0 * l * G_w2 * inv_6 * d_51
-        - 2.0 * l * G_w2 * inv_6 * inv_6 * ep_22.im * d_34
-        + 2.0 * l * inv_6 * ep_22.im * d_G_w2 + 2.0 * G_w2 * inv_6 * ep_22.im * d_l;
+    let d_51 = ep_50.im
+        * (l * (-kappa * d_33 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_52 = inv_6
+        * (l
+            * (G_w2 * (-2.0 * inv_6 * ep_22.im * d_34 + 2.0 * d_51)
+                + 2.0 * ep_22.im * d_G_w2) + 2.0 * G_w2 * ep_22.im * d_l);
     let dh_4_2 = -c3th * int_52 - int_23 * d_c3th;
-    let d_P_w4 = 2.0 * l_inv_152.powi(3) * pi * pi * EI * GJ_inv_153 * kappa * inv_8
-        * d_l + 2.0 * l_inv_152.powi(3) * pi * pi * kappa * inv_8 * d_l
-        + l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * GJ_inv_153 * kappa * inv_8
-            * d_GJ - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * kappa * d_38
-        - l_inv_152 * l_inv_152 * pi * pi * EI * GJ_inv_153 * inv_8 * d_kappa
-        - l_inv_152 * l_inv_152 * pi * pi * GJ_inv_153 * kappa * inv_8 * d_EI
-        - l_inv_152 * l_inv_152 * pi * pi * kappa * d_38
-        - l_inv_152 * l_inv_152 * pi * pi * inv_8 * d_kappa;
-    let int_53 = 2.0 * l * inv_6 * G_w4 * d_51 + 2.0 * l * inv_6 * ep_22.im * d_G_w4
-        - 2.0 * l * inv_6 * inv_6 * G_w4 * ep_22.im * d_34 + 0.5 * l * d_P_w4
-        + 2.0 * inv_6 * G_w4 * ep_22.im * d_l + 0.5 * P_w4 * d_l;
+    let d_P_w4 = l_inv_152
+        * (l_inv_152
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_153
+                            * (EI
+                                * (inv_8 * (2.0 * l_inv_152 * d_l + GJ_inv_153 * d_GJ)
+                                    + -d_38) + -inv_8 * d_EI) + 2.0 * l_inv_152 * inv_8 * d_l
+                            - d_38) + inv_8 * (d_kappa * (-1.0 - EI * GJ_inv_153))))));
+    let int_53 = l
+        * (inv_6
+            * (G_w4 * (-2.0 * inv_6 * ep_22.im * d_34 + 2.0 * d_51)
+                + 2.0 * ep_22.im * d_G_w4) + 0.5 * d_P_w4)
+        + d_l * (2.0 * inv_6 * G_w4 * ep_22.im + 0.5 * P_w4);
     let dh_4_4 = -c3th * int_53 - int_24 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_0_0);

@@ -101,10 +101,13 @@ pub fn anti1_w2_tangent_into(
     let sqrt_2_inv_70 = 1.0 / sqrt_2;
     let inv_3 = 1.0
         / (l_inv_68 * l_inv_68 * pi * pi + 0.25 * EI * GJ_inv_69 * kappa * kappa);
-    let P_w2 = -l_inv_68 * l_inv_68 * pi * pi * EI * GJ_inv_69 * kappa * inv_3
-        - l_inv_68 * l_inv_68 * pi * pi * kappa * inv_3;
-    let G_w2 = -2.0 * l_inv_68.powi(3) * pi.powi(3) * sqrt_2 * inv_3
-        + 0.5 * l_inv_68 * pi * kappa * kappa * sqrt_2 * inv_3;
+    let P_w2 = l_inv_68
+        * (l_inv_68 * (pi * (pi * (kappa * (inv_3 * (-1.0 - EI * GJ_inv_69))))));
+    let G_w2 = l_inv_68
+        * (pi
+            * (sqrt_2
+                * (inv_3
+                    * (-2.0 * l_inv_68 * l_inv_68 * pi * pi + 0.5 * kappa * kappa))));
     let exp_4 = crate::support::exp_pair(-l * kappa * sqrt_2);
     let inv_5 = 1.0 / (1.0 + exp_4.exp);
     let T = inputs.tension;
@@ -123,7 +126,7 @@ pub fn anti1_w2_tangent_into(
         0.0,
         -1.0,
     );
-    let int_8 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_5 * ep_7.im;
+    let int_8 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_5 * ep_7.im);
     let c3th = inputs.aero.c3th;
     let xi = inputs.damping;
     let m_0_0 = m * int_1;
@@ -143,7 +146,7 @@ pub fn anti1_w2_tangent_into(
     let d_xi = tangent.damping;
     let d_T = tangent.tension;
     let dk_0_0 = -2.0 * l_inv_68 * l_inv_68 * pi * pi * T * d_l + int_6 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_9_inv_71 * dk_0_0 + 0.5 * k_0_0 * sqrt_9_inv_71 * dm_0_0;
+    let d = sqrt_9_inv_71 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
     let dc_0_0 = -int_1 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d + 2.0 * sqrt_9 * d_xi;
     let d_c2w = tangent.aero.c2w;
     let dc_0_1 = -int_1 * d_c2w - 0.5 * c2w * d_l;
@@ -155,29 +158,38 @@ pub fn anti1_w2_tangent_into(
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
     let d_kappa = tangent.kappa;
-    let d_10 = 2.0 * l_inv_68.powi(3) * pi * pi * inv_3 * inv_3 * d_l
-        + 0.25 * EI * GJ_inv_69 * GJ_inv_69 * kappa * kappa * inv_3 * inv_3 * d_GJ
-        - 0.5 * EI * GJ_inv_69 * kappa * inv_3 * inv_3 * d_kappa
-        - 0.25 * GJ_inv_69 * kappa * kappa * inv_3 * inv_3 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_68.powi(3) * pi * pi * EI * GJ_inv_69 * kappa * inv_3 * d_l
-        + 2.0 * l_inv_68.powi(3) * pi * pi * kappa * inv_3 * d_l
-        + l_inv_68 * l_inv_68 * pi * pi * EI * GJ_inv_69 * GJ_inv_69 * kappa * inv_3
-            * d_GJ - l_inv_68 * l_inv_68 * pi * pi * EI * GJ_inv_69 * kappa * d_10
-        - l_inv_68 * l_inv_68 * pi * pi * EI * GJ_inv_69 * inv_3 * d_kappa
-        - l_inv_68 * l_inv_68 * pi * pi * GJ_inv_69 * kappa * inv_3 * d_EI
-        - l_inv_68 * l_inv_68 * pi * pi * kappa * d_10
-        - l_inv_68 * l_inv_68 * pi * pi * inv_3 * d_kappa;
-    let d_11 = -0.5 * EI * GJ_inv_69 * GJ_inv_69 * sqrt_2_inv_70 * d_GJ
-        + 0.5 * GJ_inv_69 * sqrt_2_inv_70 * d_EI;
-    let d_G_w2 = 6.0 * l_inv_68.powi(4) * pi.powi(3) * sqrt_2 * inv_3 * d_l
-        - 2.0 * l_inv_68.powi(3) * pi.powi(3) * sqrt_2 * d_10
-        - 2.0 * l_inv_68.powi(3) * pi.powi(3) * inv_3 * d_11
-        - 0.5 * l_inv_68 * l_inv_68 * pi * kappa * kappa * sqrt_2 * inv_3 * d_l
-        + l_inv_68 * pi * kappa * sqrt_2 * inv_3 * d_kappa
-        + 0.5 * l_inv_68 * pi * kappa * kappa * sqrt_2 * d_10
-        + 0.5 * l_inv_68 * pi * kappa * kappa * inv_3 * d_11;
-    let d_12 = -l * kappa * exp_4.exp * d_11 - l * sqrt_2 * exp_4.exp * d_kappa
-        - kappa * sqrt_2 * exp_4.exp * d_l;
+    let d_10 = inv_3
+        * (inv_3
+            * (GJ_inv_69
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_69 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_68.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_68
+        * (l_inv_68
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_69
+                            * (EI
+                                * (inv_3 * (2.0 * l_inv_68 * d_l + GJ_inv_69 * d_GJ)
+                                    + -d_10) + -inv_3 * d_EI) + 2.0 * l_inv_68 * inv_3 * d_l
+                            - d_10) + inv_3 * (d_kappa * (-1.0 - EI * GJ_inv_69))))));
+    let d_11 = GJ_inv_69 * (sqrt_2_inv_70 * (-0.5 * EI * GJ_inv_69 * d_GJ + 0.5 * d_EI));
+    let d_G_w2 = l_inv_68
+        * (pi
+            * (sqrt_2
+                * (l_inv_68
+                    * (l_inv_68
+                        * (pi * (pi * (6.0 * l_inv_68 * inv_3 * d_l - 2.0 * d_10)))
+                        + -0.5 * kappa * kappa * inv_3 * d_l)
+                    + kappa * (0.5 * kappa * d_10 + inv_3 * d_kappa))
+                + inv_3
+                    * (d_11
+                        * (-2.0 * l_inv_68 * l_inv_68 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let d_12 = exp_4.exp
+        * (l * (-kappa * d_11 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
     let ep_13 = crate::support::ep_from(
         1,
         -l * kappa * sqrt_2,
@@ -187,12 +199,13 @@ pub fn anti1_w2_tangent_into(
         0.0,
         -1.0,
     );
-    let d_14 = -l * kappa * d_11 * ep_13.im - l * sqrt_2 * d_kappa * ep_13.im
-        - kappa * sqrt_2 * d_l * ep_13.im;
-    let int_15 = 2.0 * l * G_w2 * inv_5 * d_14
-        - 2.0 * l * G_w2 * inv_5 * inv_5 * ep_7.im * d_12
-        + 2.0 * l * inv_5 * ep_7.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_5 * ep_7.im * d_l;
+    let d_14 = ep_13.im
+        * (l * (-kappa * d_11 - sqrt_2 * d_kappa) + -kappa * sqrt_2 * d_l);
+    let int_15 = l
+        * (inv_5
+            * (G_w2 * (-2.0 * inv_5 * ep_7.im * d_12 + 2.0 * d_14)
+                + 2.0 * ep_7.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_5 * ep_7.im);
     let dh_0_1 = -c2th * int_15 - int_8 * d_c2th;
     let d_c3th = tangent.aero.c3th;
     let dh_1_1 = -int_8 * d_c3th - c3th * int_15;

@@ -142,264 +142,258 @@ pub fn sym1_anti1_anti2_w1_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_133 = 1.0 / l;
+    let l_inv_128 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_134 = 1.0 / pi;
+    let pi_inv_129 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
-    let int_6 = 0.5 * l;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let int_7 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_135 = 1.0 / GJ;
+    let GJ_inv_130 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_7 = (EI * GJ_inv_135).sqrt();
-    let sqrt_7_inv_136 = 1.0 / sqrt_7;
-    let inv_8 = 1.0
-        / (l_inv_133 * l_inv_133 * pi * pi + EI * GJ_inv_135 * kappa * kappa);
-    let P_w1 = -l_inv_133 * l_inv_133 * pi * pi * EI * GJ_inv_135 * kappa * inv_8
-        - l_inv_133 * l_inv_133 * pi * pi * kappa * inv_8;
-    let G_w1 = -l_inv_133.powi(3) * pi.powi(3) * sqrt_7 * inv_8
-        + l_inv_133 * pi * kappa * kappa * sqrt_7 * inv_8;
-    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
-    let exp_9_exp_m1_inv_137 = 1.0 / exp_9.exp_m1;
+    let sqrt_8 = (EI * GJ_inv_130).sqrt();
+    let sqrt_8_inv_131 = 1.0 / sqrt_8;
+    let inv_9 = 1.0
+        / (l_inv_128 * l_inv_128 * pi * pi + EI * GJ_inv_130 * kappa * kappa);
+    let P_w1 = l_inv_128
+        * (l_inv_128 * (pi * (pi * (kappa * (inv_9 * (-1.0 - EI * GJ_inv_130))))));
+    let G_w1 = l_inv_128
+        * (pi * (sqrt_8 * (inv_9 * (-l_inv_128 * l_inv_128 * pi * pi + kappa * kappa))));
+    let exp_10 = crate::support::exp_pair(-l * kappa * sqrt_8);
+    let exp_10_exp_m1_inv_132 = 1.0 / exp_10.exp_m1;
     let T = inputs.tension;
-    let int_10 = 0.5 * l_inv_133 * b1 * b1 - 0.5 * l_inv_133 * b1 * b1 * sinc_4;
+    let int_11 = l_inv_128 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_11 = -l * cos + l * sinc_3;
-    let int_12 = 2.0 * l_inv_133 * pi * pi;
-    let int_13 = 8.0 * l_inv_133 * pi * pi;
-    let int_14 = 0.5 * l_inv_133 * pi * pi;
+    let int_12 = l * (-cos + sinc_3);
+    let int_13 = 2.0 * l_inv_128 * pi * pi;
+    let int_14 = 8.0 * l_inv_128 * pi * pi;
+    let int_15 = 0.5 * l_inv_128 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_15 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_16 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_17 = -2.0 * l * pi_inv_134 * cos + 0.5 * l * sinc_15 + 0.5 * l * sinc_16;
+    let sinc_16 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_17 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_18 = l * (-2.0 * pi_inv_129 * cos + 0.5 * sinc_16 + 0.5 * sinc_17);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_18 = crate::support::ep_real_from(
+    let ep_19 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let ep_19 = crate::support::ep_from(
+    let ep_20 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_20 = -2.0 * l * pi_inv_134 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_137 * ep_19.im
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_137 * ep_18
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_137 * ep_19.re
-        + 0.5 * l * P_w1 * sinc_15 + 0.5 * l * P_w1 * sinc_16;
+    let int_21 = l
+        * (cos
+            * (G_w1 * (exp_10_exp_m1_inv_132 * (2.0 * ep_19 - 2.0 * ep_20.re))
+                + -2.0 * pi_inv_129 * P_w1) + P_w1 * (0.5 * sinc_16 + 0.5 * sinc_17)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_132 * ep_20.im);
     let c3th = inputs.aero.c3th;
-    let ep_21 = crate::support::ep_from(
+    let ep_22 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let int_22 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_137 * ep_21.im;
+    let int_23 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_132 * ep_22.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_133 * kappa * kappa * EA * int_11 * int_11 + T * int_10;
-    let sqrt_23 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_23_inv_138 = 1.0 / sqrt_23;
-    let m_1_1 = m * int_6;
-    let k_1_1 = T * int_12;
-    let sqrt_24 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_24_inv_139 = 1.0 / sqrt_24;
-    let k_2_2 = T * int_13;
-    let sqrt_25 = (m_1_1 * k_2_2).sqrt();
-    let sqrt_25_inv_140 = 1.0 / sqrt_25;
-    let k_3_3 = T * int_14;
-    let sqrt_26 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_26_inv_141 = 1.0 / sqrt_26;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_23;
-    let c_0_3 = -c2w * int_17;
-    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_24;
-    let c_2_2 = -int_6 * c2v + 2.0 * xi * sqrt_25;
-    let c_3_0 = -int_17 * c3v;
-    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_26;
-    let h_0_3 = -c2th * int_20;
-    let h_3_3 = -c3th * int_22;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_128 * kappa * kappa * EA * int_12 * int_12 + T * int_11;
+    let sqrt_24 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_24_inv_133 = 1.0 / sqrt_24;
+    let m_1_1 = m * int_7;
+    let k_1_1 = T * int_13;
+    let sqrt_25 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_25_inv_134 = 1.0 / sqrt_25;
+    let k_2_2 = T * int_14;
+    let sqrt_26 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_26_inv_135 = 1.0 / sqrt_26;
+    let k_3_3 = T * int_15;
+    let sqrt_27 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_27_inv_136 = 1.0 / sqrt_27;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_24;
+    let c_0_3 = -c2w * int_18;
+    let c_1_1 = -int_7 * c2v + 2.0 * xi * sqrt_25;
+    let c_2_2 = -int_7 * c2v + 2.0 * xi * sqrt_26;
+    let c_3_0 = -int_18 * c3v;
+    let c_3_3 = -int_7 * c3w + 2.0 * xi * sqrt_27;
+    let h_0_3 = -c2th * int_21;
+    let h_3_3 = -c3th * int_23;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_27 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_28 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_29 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_27.im
-        - 0.5 * l * d_b1 * ep_28.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_29 + int_5 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_6 * d_m;
+    let ep_28 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_29 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_30 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_28.im
+                - 0.5 * ep_29.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_30 + int_6 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_7 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_30 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_27.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_31 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_28.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_31 = 0.5 * l_inv_133 * l_inv_133 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_133 * l_inv_133 * b1 * b1 * d_l - l_inv_133 * b1 * sinc_4 * d_b1
-        + l_inv_133 * b1 * d_b1 + 0.5 * l_inv_133 * b1 * b1 * d_b1 * ep_28.im;
-    let dk_0_0 = -l_inv_133 * l_inv_133 * kappa * kappa * EA * int_11 * int_11 * d_l
-        + 2.0 * l_inv_133 * kappa * EA * int_11 * int_11 * d_kappa
-        + 2.0 * l_inv_133 * kappa * kappa * EA * int_11 * int_30
-        + l_inv_133 * kappa * kappa * int_11 * int_11 * d_EA + T * int_31 + int_10 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_23_inv_138 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_23_inv_138 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_29 + 2.0 * xi * d + 2.0 * sqrt_23 * d_xi;
+    let int_32 = l_inv_128
+        * (b1
+            * (b1 * (l_inv_128 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_29.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_128
+        * (kappa
+            * (int_12
+                * (kappa
+                    * (EA * (-l_inv_128 * int_12 * d_l + 2.0 * int_31) + int_12 * d_EA)
+                    + 2.0 * EA * int_12 * d_kappa))) + T * int_32 + int_11 * d_T;
+    let d = sqrt_24_inv_133 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_30 + 2.0 * xi * d + 2.0 * sqrt_24 * d_xi;
     let d_c2w = tangent.aero.c2w;
-    let cos_32 = (0.25 * pi).cos();
-    let sin_33 = (0.25 * pi).sin();
-    let cos_34 = cos_1 * cos_32 + sin_2 * sin_33;
-    let sin = -cos_1 * sin_33 + sin_2 * cos_32;
-    let ep_35 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_33 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin,
-        cos_34,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_36 = cos_1 * cos_32 - sin_2 * sin_33;
-    let sin_37 = cos_1 * sin_33 + sin_2 * cos_32;
-    let ep_38 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_34 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_37,
-        cos_36,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_39 = 2.0 * l * pi_inv_134 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_35.im
-        - 0.25 * l * d_b1 * ep_38.im - 2.0 * pi_inv_134 * cos * d_l + 0.5 * sinc_15 * d_l
-        + 0.5 * sinc_16 * d_l;
-    let dc_0_3 = -c2w * int_39 - int_17 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_133 * l_inv_133 * pi * pi * T * d_l + int_12 * d_T;
-    let d_40 = 0.5 * m_1_1 * sqrt_24_inv_139 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_24_inv_139 * dm_1_1;
-    let dc_1_1 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_40
-        + 2.0 * sqrt_24 * d_xi;
-    let dk_2_2 = -8.0 * l_inv_133 * l_inv_133 * pi * pi * T * d_l + int_13 * d_T;
-    let d_41 = 0.5 * m_1_1 * sqrt_25_inv_140 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_25_inv_140 * dm_1_1;
-    let dc_2_2 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_41
+    let int_35 = l
+        * (d_b1 * (2.0 * pi_inv_129 * cos_1 * sin_2 - 0.25 * ep_33.im - 0.25 * ep_34.im))
+        + d_l * (-2.0 * pi_inv_129 * cos + 0.5 * sinc_16 + 0.5 * sinc_17);
+    let dc_0_3 = -c2w * int_35 - int_18 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_128 * l_inv_128 * pi * pi * T * d_l + int_13 * d_T;
+    let d_36 = sqrt_25_inv_134 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_7 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_36
         + 2.0 * sqrt_25 * d_xi;
-    let d_c3v = tangent.aero.c3v;
-    let dc_3_0 = -int_17 * d_c3v - c3v * int_39;
-    let d_c3w = tangent.aero.c3w;
-    let dk_3_3 = -0.5 * l_inv_133 * l_inv_133 * pi * pi * T * d_l + int_14 * d_T;
-    let d_42 = 0.5 * m_1_1 * sqrt_26_inv_141 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_26_inv_141 * dm_1_1;
-    let dc_3_3 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_42
+    let dk_2_2 = -8.0 * l_inv_128 * l_inv_128 * pi * pi * T * d_l + int_14 * d_T;
+    let d_37 = sqrt_26_inv_135 * (0.5 * m_1_1 * dk_2_2 + 0.5 * k_2_2 * dm_1_1);
+    let dc_2_2 = -int_7 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_37
         + 2.0 * sqrt_26 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_3_0 = -int_18 * d_c3v - c3v * int_35;
+    let d_c3w = tangent.aero.c3w;
+    let dk_3_3 = -0.5 * l_inv_128 * l_inv_128 * pi * pi * T * d_l + int_15 * d_T;
+    let d_38 = sqrt_27_inv_136 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_38
+        + 2.0 * sqrt_27 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_43 = 2.0 * l_inv_133.powi(3) * pi * pi * inv_8 * inv_8 * d_l
-        + EI * GJ_inv_135 * GJ_inv_135 * kappa * kappa * inv_8 * inv_8 * d_GJ
-        - 2.0 * EI * GJ_inv_135 * kappa * inv_8 * inv_8 * d_kappa
-        - GJ_inv_135 * kappa * kappa * inv_8 * inv_8 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_133.powi(3) * pi * pi * EI * GJ_inv_135 * kappa * inv_8
-        * d_l + 2.0 * l_inv_133.powi(3) * pi * pi * kappa * inv_8 * d_l
-        + l_inv_133 * l_inv_133 * pi * pi * EI * GJ_inv_135 * GJ_inv_135 * kappa * inv_8
-            * d_GJ - l_inv_133 * l_inv_133 * pi * pi * EI * GJ_inv_135 * kappa * d_43
-        - l_inv_133 * l_inv_133 * pi * pi * EI * GJ_inv_135 * inv_8 * d_kappa
-        - l_inv_133 * l_inv_133 * pi * pi * GJ_inv_135 * kappa * inv_8 * d_EI
-        - l_inv_133 * l_inv_133 * pi * pi * kappa * d_43
-        - l_inv_133 * l_inv_133 * pi * pi * inv_8 * d_kappa;
-    let d_44 = -0.5 * EI * GJ_inv_135 * GJ_inv_135 * sqrt_7_inv_136 * d_GJ
-        + 0.5 * GJ_inv_135 * sqrt_7_inv_136 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_133.powi(4) * pi.powi(3) * sqrt_7 * inv_8 * d_l
-        - l_inv_133.powi(3) * pi.powi(3) * sqrt_7 * d_43
-        - l_inv_133.powi(3) * pi.powi(3) * inv_8 * d_44
-        - l_inv_133 * l_inv_133 * pi * kappa * kappa * sqrt_7 * inv_8 * d_l
-        + 2.0 * l_inv_133 * pi * kappa * sqrt_7 * inv_8 * d_kappa
-        + l_inv_133 * pi * kappa * kappa * sqrt_7 * d_43
-        + l_inv_133 * pi * kappa * kappa * inv_8 * d_44;
-    let d_45 = -l * kappa * exp_9.exp * d_44 - l * sqrt_7 * exp_9.exp * d_kappa
-        - kappa * sqrt_7 * exp_9.exp * d_l;
-    let ep_46 = crate::support::ep_real_from(
+    let d_39 = inv_9
+        * (inv_9
+            * (GJ_inv_130
+                * (kappa
+                    * (EI * (GJ_inv_130 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_128.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_128
+        * (l_inv_128
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_130
+                            * (EI
+                                * (inv_9 * (2.0 * l_inv_128 * d_l + GJ_inv_130 * d_GJ)
+                                    + -d_39) + -inv_9 * d_EI) + 2.0 * l_inv_128 * inv_9 * d_l
+                            - d_39) + inv_9 * (d_kappa * (-1.0 - EI * GJ_inv_130))))));
+    let d_40 = GJ_inv_130
+        * (sqrt_8_inv_131 * (-0.5 * EI * GJ_inv_130 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_128
+        * (pi
+            * (sqrt_8
+                * (l_inv_128
+                    * (l_inv_128 * (pi * (pi * (3.0 * l_inv_128 * inv_9 * d_l - d_39)))
+                        + -kappa * kappa * inv_9 * d_l)
+                    + kappa * (kappa * d_39 + 2.0 * inv_9 * d_kappa))
+                + inv_9 * (d_40 * (-l_inv_128 * l_inv_128 * pi * pi + kappa * kappa))));
+    let d_41 = exp_10.exp
+        * (l * (-kappa * d_40 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_42 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let d_47 = -l * kappa * d_44 * ep_46 - l * sqrt_7 * d_kappa * ep_46
-        - kappa * sqrt_7 * d_l * ep_46;
-    let ep_48 = crate::support::ep_from(
+    let d_43 = ep_42 * (l * (-kappa * d_40 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_44 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_49 = -l * kappa * d_44 * ep_48.re - l * sqrt_7 * d_kappa * ep_48.re
-        - kappa * sqrt_7 * d_l * ep_48.re - d_b1 * ep_48.im;
-    let d_50 = -l * kappa * d_44 * ep_48.im - l * sqrt_7 * d_kappa * ep_48.im
-        - kappa * sqrt_7 * d_l * ep_48.im + d_b1 * ep_48.re;
-    let int_51 = 2.0 * l * pi_inv_134 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_134 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_137 * exp_9_exp_m1_inv_137
-            * ep_19.im * d_45
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_137 * ep_18 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_137 * ep_19.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_137 * d_50
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_137 * ep_19.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_137 * exp_9_exp_m1_inv_137 * ep_18
-            * d_45
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_137 * exp_9_exp_m1_inv_137 * ep_19.re
-            * d_45 - l * cos * G_w1 * exp_9_exp_m1_inv_137 * ep_19.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_137 * d_47
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_137 * d_49
-        + 2.0 * l * cos * exp_9_exp_m1_inv_137 * ep_18 * d_G_w1
-        - 2.0 * l * cos * exp_9_exp_m1_inv_137 * ep_19.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_35.im - 0.25 * l * P_w1 * d_b1 * ep_38.im
-        + 0.5 * l * sinc_15 * d_P_w1 + 0.5 * l * sinc_16 * d_P_w1
-        - 2.0 * pi_inv_134 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_137 * ep_19.im * d_l
-        + 2.0 * cos * G_w1 * exp_9_exp_m1_inv_137 * ep_18 * d_l
-        - 2.0 * cos * G_w1 * exp_9_exp_m1_inv_137 * ep_19.re * d_l
-        + 0.5 * P_w1 * sinc_15 * d_l + 0.5 * P_w1 * sinc_16 * d_l;
-    let dh_0_3 = -c2th * int_51 - int_20 * d_c2th;
+    let d_45 = ep_44.re
+        * (l * (-kappa * d_40 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + -d_b1 * ep_44.im;
+    let d_46 = ep_44.im
+        * (l * (-kappa * d_40 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + d_b1 * ep_44.re;
+    let int_47 = l
+        * (exp_10_exp_m1_inv_132
+            * (G_w1
+                * (cos
+                    * (exp_10_exp_m1_inv_132 * (d_41 * (-2.0 * ep_19 + 2.0 * ep_20.re))
+                        + -ep_20.im * d_b1 + 2.0 * d_43 - 2.0 * d_45)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_19 + 2.0 * ep_20.re)
+                                + 4.0 * exp_10_exp_m1_inv_132 * ep_20.im * d_41
+                                - 4.0 * d_46)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_19 - 2.0 * ep_20.re)
+                        + -4.0 * cos_1 * sin_2 * ep_20.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_129 * cos_1 * sin_2 - 0.25 * ep_33.im
+                        - 0.25 * ep_34.im))
+            + d_P_w1 * (-2.0 * pi_inv_129 * cos + 0.5 * sinc_16 + 0.5 * sinc_17))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_10_exp_m1_inv_132 * (2.0 * ep_19 - 2.0 * ep_20.re))
+                    + -2.0 * pi_inv_129 * P_w1) + P_w1 * (0.5 * sinc_16 + 0.5 * sinc_17)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_132 * ep_20.im);
+    let dh_0_3 = -c2th * int_47 - int_21 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_52 = crate::support::ep_from(
+    let ep_48 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let d_53 = -l * kappa * d_44 * ep_52.im - l * sqrt_7 * d_kappa * ep_52.im
-        - kappa * sqrt_7 * d_l * ep_52.im;
-    let int_54 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_137 * exp_9_exp_m1_inv_137 * ep_21.im
-        * d_45 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_137 * d_53
-        - 2.0 * l * exp_9_exp_m1_inv_137 * ep_21.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_9_exp_m1_inv_137 * ep_21.im * d_l;
-    let dh_3_3 = -c3th * int_54 - int_22 * d_c3th;
+    let d_49 = ep_48.im
+        * (l * (-kappa * d_40 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_50 = l
+        * (exp_10_exp_m1_inv_132
+            * (G_w1 * (2.0 * exp_10_exp_m1_inv_132 * ep_22.im * d_41 - 2.0 * d_49)
+                + -2.0 * ep_22.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_132 * ep_22.im);
+    let dh_3_3 = -c3th * int_50 - int_23 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_1_1);
     out.m(2, 2, m_1_1);

@@ -183,352 +183,361 @@ pub fn sym1_anti1_anti2_w1to2_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_166 = 1.0 / l;
+    let l_inv_161 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_167 = 1.0 / pi;
+    let pi_inv_162 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
-    let int_6 = 0.5 * l;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let int_7 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_168 = 1.0 / GJ;
+    let GJ_inv_163 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_7 = (EI * GJ_inv_168).sqrt();
-    let sqrt_7_inv_169 = 1.0 / sqrt_7;
-    let inv_8 = 1.0
-        / (l_inv_166 * l_inv_166 * pi * pi + EI * GJ_inv_168 * kappa * kappa);
-    let P_w1 = -l_inv_166 * l_inv_166 * pi * pi * EI * GJ_inv_168 * kappa * inv_8
-        - l_inv_166 * l_inv_166 * pi * pi * kappa * inv_8;
-    let G_w1 = -l_inv_166.powi(3) * pi.powi(3) * sqrt_7 * inv_8
-        + l_inv_166 * pi * kappa * kappa * sqrt_7 * inv_8;
-    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
-    let exp_9_exp_m1_inv_170 = 1.0 / exp_9.exp_m1;
-    let inv_10 = 1.0
-        / (l_inv_166 * l_inv_166 * pi * pi + 0.25 * EI * GJ_inv_168 * kappa * kappa);
-    let P_w2 = -l_inv_166 * l_inv_166 * pi * pi * EI * GJ_inv_168 * kappa * inv_10
-        - l_inv_166 * l_inv_166 * pi * pi * kappa * inv_10;
-    let G_w2 = -2.0 * l_inv_166.powi(3) * pi.powi(3) * sqrt_7 * inv_10
-        + 0.5 * l_inv_166 * pi * kappa * kappa * sqrt_7 * inv_10;
-    let inv_11 = 1.0 / (1.0 + exp_9.exp);
+    let sqrt_8 = (EI * GJ_inv_163).sqrt();
+    let sqrt_8_inv_164 = 1.0 / sqrt_8;
+    let inv_9 = 1.0
+        / (l_inv_161 * l_inv_161 * pi * pi + EI * GJ_inv_163 * kappa * kappa);
+    let P_w1 = l_inv_161
+        * (l_inv_161 * (pi * (pi * (kappa * (inv_9 * (-1.0 - EI * GJ_inv_163))))));
+    let G_w1 = l_inv_161
+        * (pi * (sqrt_8 * (inv_9 * (-l_inv_161 * l_inv_161 * pi * pi + kappa * kappa))));
+    let exp_10 = crate::support::exp_pair(-l * kappa * sqrt_8);
+    let exp_10_exp_m1_inv_165 = 1.0 / exp_10.exp_m1;
+    let inv_11 = 1.0
+        / (l_inv_161 * l_inv_161 * pi * pi + 0.25 * EI * GJ_inv_163 * kappa * kappa);
+    let P_w2 = l_inv_161
+        * (l_inv_161 * (pi * (pi * (kappa * (inv_11 * (-1.0 - EI * GJ_inv_163))))));
+    let G_w2 = l_inv_161
+        * (pi
+            * (sqrt_8
+                * (inv_11
+                    * (-2.0 * l_inv_161 * l_inv_161 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_12 = 1.0 / (1.0 + exp_10.exp);
     let T = inputs.tension;
-    let int_12 = 0.5 * l_inv_166 * b1 * b1 - 0.5 * l_inv_166 * b1 * b1 * sinc_4;
+    let int_13 = l_inv_161 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_13 = -l * cos + l * sinc_3;
-    let int_14 = 2.0 * l_inv_166 * pi * pi;
-    let int_15 = 8.0 * l_inv_166 * pi * pi;
-    let int_16 = 0.5 * l_inv_166 * pi * pi;
+    let int_14 = l * (-cos + sinc_3);
+    let int_15 = 2.0 * l_inv_161 * pi * pi;
+    let int_16 = 8.0 * l_inv_161 * pi * pi;
+    let int_17 = 0.5 * l_inv_161 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_17 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_18 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_19 = -2.0 * l * pi_inv_167 * cos + 0.5 * l * sinc_17 + 0.5 * l * sinc_18;
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_19 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_20 = l * (-2.0 * pi_inv_162 * cos + 0.5 * sinc_18 + 0.5 * sinc_19);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_20 = crate::support::ep_real_from(
+    let ep_21 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let ep_21 = crate::support::ep_from(
+    let ep_22 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_22 = -2.0 * l * pi_inv_167 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_170 * ep_21.im
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_170 * ep_20
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_170 * ep_21.re
-        + 0.5 * l * P_w1 * sinc_17 + 0.5 * l * P_w1 * sinc_18;
-    let ep_23 = crate::support::ep_from(
+    let int_23 = l
+        * (cos
+            * (G_w1 * (exp_10_exp_m1_inv_165 * (2.0 * ep_21 - 2.0 * ep_22.re))
+                + -2.0 * pi_inv_162 * P_w1) + P_w1 * (0.5 * sinc_18 + 0.5 * sinc_19)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_165 * ep_22.im);
+    let ep_24 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         2.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         -1.0,
     );
-    let int_24 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_23.im;
-    let ep_25 = crate::support::ep_from(
+    let int_25 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_24.im);
+    let ep_26 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         4.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         1.0,
     );
-    let int_26 = 2.0 * l * G_w2 * inv_11 * ep_25.im;
+    let int_27 = 2.0 * l * G_w2 * inv_12 * ep_26.im;
     let c3th = inputs.aero.c3th;
-    let ep_27 = crate::support::ep_from(
+    let ep_28 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let int_28 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_170 * ep_27.im;
+    let int_29 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_165 * ep_28.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_166 * kappa * kappa * EA * int_13 * int_13 + T * int_12;
-    let sqrt_29 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_29_inv_171 = 1.0 / sqrt_29;
-    let m_1_1 = m * int_6;
-    let k_1_1 = T * int_14;
-    let sqrt_30 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_30_inv_172 = 1.0 / sqrt_30;
-    let k_2_2 = T * int_15;
-    let sqrt_31 = (m_1_1 * k_2_2).sqrt();
-    let sqrt_31_inv_173 = 1.0 / sqrt_31;
-    let k_3_3 = T * int_16;
-    let sqrt_32 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_32_inv_174 = 1.0 / sqrt_32;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_29;
-    let c_0_3 = -c2w * int_19;
-    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_30;
-    let c_1_4 = -int_6 * c2w;
-    let c_2_2 = -int_6 * c2v + 2.0 * xi * sqrt_31;
-    let c_3_0 = -int_19 * c3v;
-    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_32;
-    let c_4_1 = -int_6 * c3v;
-    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_30;
-    let h_0_3 = -c2th * int_22;
-    let h_1_4 = -c2th * int_24;
-    let h_2_4 = -c2th * int_26;
-    let h_3_3 = -c3th * int_28;
-    let h_4_4 = -int_24 * c3th;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_161 * kappa * kappa * EA * int_14 * int_14 + T * int_13;
+    let sqrt_30 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_30_inv_166 = 1.0 / sqrt_30;
+    let m_1_1 = m * int_7;
+    let k_1_1 = T * int_15;
+    let sqrt_31 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_31_inv_167 = 1.0 / sqrt_31;
+    let k_2_2 = T * int_16;
+    let sqrt_32 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_32_inv_168 = 1.0 / sqrt_32;
+    let k_3_3 = T * int_17;
+    let sqrt_33 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_33_inv_169 = 1.0 / sqrt_33;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_30;
+    let c_0_3 = -c2w * int_20;
+    let c_1_1 = -int_7 * c2v + 2.0 * xi * sqrt_31;
+    let c_1_4 = -int_7 * c2w;
+    let c_2_2 = -int_7 * c2v + 2.0 * xi * sqrt_32;
+    let c_3_0 = -int_20 * c3v;
+    let c_3_3 = -int_7 * c3w + 2.0 * xi * sqrt_33;
+    let c_4_1 = -int_7 * c3v;
+    let c_4_4 = -int_7 * c3w + 2.0 * xi * sqrt_31;
+    let h_0_3 = -c2th * int_23;
+    let h_1_4 = -c2th * int_25;
+    let h_2_4 = -c2th * int_27;
+    let h_3_3 = -c3th * int_29;
+    let h_4_4 = -int_25 * c3th;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_33 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_34 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_35 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_33.im
-        - 0.5 * l * d_b1 * ep_34.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_35 + int_5 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_6 * d_m;
+    let ep_34 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_35 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_36 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_34.im
+                - 0.5 * ep_35.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_36 + int_6 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_7 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_36 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_33.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_37 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_34.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_37 = 0.5 * l_inv_166 * l_inv_166 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_166 * l_inv_166 * b1 * b1 * d_l - l_inv_166 * b1 * sinc_4 * d_b1
-        + l_inv_166 * b1 * d_b1 + 0.5 * l_inv_166 * b1 * b1 * d_b1 * ep_34.im;
-    let dk_0_0 = -l_inv_166 * l_inv_166 * kappa * kappa * EA * int_13 * int_13 * d_l
-        + 2.0 * l_inv_166 * kappa * EA * int_13 * int_13 * d_kappa
-        + 2.0 * l_inv_166 * kappa * kappa * EA * int_13 * int_36
-        + l_inv_166 * kappa * kappa * int_13 * int_13 * d_EA + T * int_37 + int_12 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_29_inv_171 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_29_inv_171 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_35 + 2.0 * xi * d + 2.0 * sqrt_29 * d_xi;
+    let int_38 = l_inv_161
+        * (b1
+            * (b1 * (l_inv_161 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_35.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_161
+        * (kappa
+            * (int_14
+                * (kappa
+                    * (EA * (-l_inv_161 * int_14 * d_l + 2.0 * int_37) + int_14 * d_EA)
+                    + 2.0 * EA * int_14 * d_kappa))) + T * int_38 + int_13 * d_T;
+    let d = sqrt_30_inv_166 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_36 + 2.0 * xi * d + 2.0 * sqrt_30 * d_xi;
     let d_c2w = tangent.aero.c2w;
-    let cos_38 = (0.25 * pi).cos();
-    let sin_39 = (0.25 * pi).sin();
-    let cos_40 = cos_1 * cos_38 + sin_2 * sin_39;
-    let sin = -cos_1 * sin_39 + sin_2 * cos_38;
-    let ep_41 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_39 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin,
-        cos_40,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_42 = cos_1 * cos_38 - sin_2 * sin_39;
-    let sin_43 = cos_1 * sin_39 + sin_2 * cos_38;
-    let ep_44 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_40 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_43,
-        cos_42,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_45 = 2.0 * l * pi_inv_167 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_41.im
-        - 0.25 * l * d_b1 * ep_44.im - 2.0 * pi_inv_167 * cos * d_l + 0.5 * sinc_17 * d_l
-        + 0.5 * sinc_18 * d_l;
-    let dc_0_3 = -c2w * int_45 - int_19 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_166 * l_inv_166 * pi * pi * T * d_l + int_14 * d_T;
-    let d_46 = 0.5 * m_1_1 * sqrt_30_inv_172 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_30_inv_172 * dm_1_1;
-    let dc_1_1 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_46
-        + 2.0 * sqrt_30 * d_xi;
-    let dc_1_4 = -int_6 * d_c2w - 0.5 * c2w * d_l;
-    let dk_2_2 = -8.0 * l_inv_166 * l_inv_166 * pi * pi * T * d_l + int_15 * d_T;
-    let d_47 = 0.5 * m_1_1 * sqrt_31_inv_173 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_31_inv_173 * dm_1_1;
-    let dc_2_2 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_47
+    let int_41 = l
+        * (d_b1 * (2.0 * pi_inv_162 * cos_1 * sin_2 - 0.25 * ep_39.im - 0.25 * ep_40.im))
+        + d_l * (-2.0 * pi_inv_162 * cos + 0.5 * sinc_18 + 0.5 * sinc_19);
+    let dc_0_3 = -c2w * int_41 - int_20 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_161 * l_inv_161 * pi * pi * T * d_l + int_15 * d_T;
+    let d_42 = sqrt_31_inv_167 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_7 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_42
         + 2.0 * sqrt_31 * d_xi;
-    let d_c3v = tangent.aero.c3v;
-    let dc_3_0 = -int_19 * d_c3v - c3v * int_45;
-    let d_c3w = tangent.aero.c3w;
-    let dk_3_3 = -0.5 * l_inv_166 * l_inv_166 * pi * pi * T * d_l + int_16 * d_T;
-    let d_48 = 0.5 * m_1_1 * sqrt_32_inv_174 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_32_inv_174 * dm_1_1;
-    let dc_3_3 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_48
+    let dc_1_4 = -int_7 * d_c2w - 0.5 * c2w * d_l;
+    let dk_2_2 = -8.0 * l_inv_161 * l_inv_161 * pi * pi * T * d_l + int_16 * d_T;
+    let d_43 = sqrt_32_inv_168 * (0.5 * m_1_1 * dk_2_2 + 0.5 * k_2_2 * dm_1_1);
+    let dc_2_2 = -int_7 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_43
         + 2.0 * sqrt_32 * d_xi;
-    let dc_4_1 = -int_6 * d_c3v - 0.5 * c3v * d_l;
-    let dc_4_4 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_46
-        + 2.0 * sqrt_30 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_3_0 = -int_20 * d_c3v - c3v * int_41;
+    let d_c3w = tangent.aero.c3w;
+    let dk_3_3 = -0.5 * l_inv_161 * l_inv_161 * pi * pi * T * d_l + int_17 * d_T;
+    let d_44 = sqrt_33_inv_169 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_44
+        + 2.0 * sqrt_33 * d_xi;
+    let dc_4_1 = -int_7 * d_c3v - 0.5 * c3v * d_l;
+    let dc_4_4 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_42
+        + 2.0 * sqrt_31 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_49 = 2.0 * l_inv_166.powi(3) * pi * pi * inv_8 * inv_8 * d_l
-        + EI * GJ_inv_168 * GJ_inv_168 * kappa * kappa * inv_8 * inv_8 * d_GJ
-        - 2.0 * EI * GJ_inv_168 * kappa * inv_8 * inv_8 * d_kappa
-        - GJ_inv_168 * kappa * kappa * inv_8 * inv_8 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_166.powi(3) * pi * pi * EI * GJ_inv_168 * kappa * inv_8
-        * d_l + 2.0 * l_inv_166.powi(3) * pi * pi * kappa * inv_8 * d_l
-        + l_inv_166 * l_inv_166 * pi * pi * EI * GJ_inv_168 * GJ_inv_168 * kappa * inv_8
-            * d_GJ - l_inv_166 * l_inv_166 * pi * pi * EI * GJ_inv_168 * kappa * d_49
-        - l_inv_166 * l_inv_166 * pi * pi * EI * GJ_inv_168 * inv_8 * d_kappa
-        - l_inv_166 * l_inv_166 * pi * pi * GJ_inv_168 * kappa * inv_8 * d_EI
-        - l_inv_166 * l_inv_166 * pi * pi * kappa * d_49
-        - l_inv_166 * l_inv_166 * pi * pi * inv_8 * d_kappa;
-    let d_50 = -0.5 * EI * GJ_inv_168 * GJ_inv_168 * sqrt_7_inv_169 * d_GJ
-        + 0.5 * GJ_inv_168 * sqrt_7_inv_169 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_166.powi(4) * pi.powi(3) * sqrt_7 * inv_8 * d_l
-        - l_inv_166.powi(3) * pi.powi(3) * sqrt_7 * d_49
-        - l_inv_166.powi(3) * pi.powi(3) * inv_8 * d_50
-        - l_inv_166 * l_inv_166 * pi * kappa * kappa * sqrt_7 * inv_8 * d_l
-        + 2.0 * l_inv_166 * pi * kappa * sqrt_7 * inv_8 * d_kappa
-        + l_inv_166 * pi * kappa * kappa * sqrt_7 * d_49
-        + l_inv_166 * pi * kappa * kappa * inv_8 * d_50;
-    let d_51 = -l * kappa * exp_9.exp * d_50 - l * sqrt_7 * exp_9.exp * d_kappa
-        - kappa * sqrt_7 * exp_9.exp * d_l;
-    let ep_52 = crate::support::ep_real_from(
+    let d_45 = inv_9
+        * (inv_9
+            * (GJ_inv_163
+                * (kappa
+                    * (EI * (GJ_inv_163 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_161.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_161
+        * (l_inv_161
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_163
+                            * (EI
+                                * (inv_9 * (2.0 * l_inv_161 * d_l + GJ_inv_163 * d_GJ)
+                                    + -d_45) + -inv_9 * d_EI) + 2.0 * l_inv_161 * inv_9 * d_l
+                            - d_45) + inv_9 * (d_kappa * (-1.0 - EI * GJ_inv_163))))));
+    let d_46 = GJ_inv_163
+        * (sqrt_8_inv_164 * (-0.5 * EI * GJ_inv_163 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_161
+        * (pi
+            * (sqrt_8
+                * (l_inv_161
+                    * (l_inv_161 * (pi * (pi * (3.0 * l_inv_161 * inv_9 * d_l - d_45)))
+                        + -kappa * kappa * inv_9 * d_l)
+                    + kappa * (kappa * d_45 + 2.0 * inv_9 * d_kappa))
+                + inv_9 * (d_46 * (-l_inv_161 * l_inv_161 * pi * pi + kappa * kappa))));
+    let d_47 = exp_10.exp
+        * (l * (-kappa * d_46 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_48 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let d_53 = -l * kappa * d_50 * ep_52 - l * sqrt_7 * d_kappa * ep_52
-        - kappa * sqrt_7 * d_l * ep_52;
-    let ep_54 = crate::support::ep_from(
+    let d_49 = ep_48 * (l * (-kappa * d_46 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_50 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_55 = -l * kappa * d_50 * ep_54.re - l * sqrt_7 * d_kappa * ep_54.re
-        - kappa * sqrt_7 * d_l * ep_54.re - d_b1 * ep_54.im;
-    let d_56 = -l * kappa * d_50 * ep_54.im - l * sqrt_7 * d_kappa * ep_54.im
-        - kappa * sqrt_7 * d_l * ep_54.im + d_b1 * ep_54.re;
-    let int_57 = 2.0 * l * pi_inv_167 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_167 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_170 * exp_9_exp_m1_inv_170
-            * ep_21.im * d_51
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_170 * ep_20 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_170 * ep_21.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_170 * d_56
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_170 * ep_21.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_170 * exp_9_exp_m1_inv_170 * ep_20
-            * d_51
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_170 * exp_9_exp_m1_inv_170 * ep_21.re
-            * d_51 - l * cos * G_w1 * exp_9_exp_m1_inv_170 * ep_21.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_170 * d_53
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_170 * d_55
-        + 2.0 * l * cos * exp_9_exp_m1_inv_170 * ep_20 * d_G_w1
-        - 2.0 * l * cos * exp_9_exp_m1_inv_170 * ep_21.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_41.im - 0.25 * l * P_w1 * d_b1 * ep_44.im
-        + 0.5 * l * sinc_17 * d_P_w1 + 0.5 * l * sinc_18 * d_P_w1
-        - 2.0 * pi_inv_167 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_170 * ep_21.im * d_l
-        + 2.0 * cos * G_w1 * exp_9_exp_m1_inv_170 * ep_20 * d_l
-        - 2.0 * cos * G_w1 * exp_9_exp_m1_inv_170 * ep_21.re * d_l
-        + 0.5 * P_w1 * sinc_17 * d_l + 0.5 * P_w1 * sinc_18 * d_l;
-    let dh_0_3 = -c2th * int_57 - int_22 * d_c2th;
-    let d_58 = 2.0 * l_inv_166.powi(3) * pi * pi * inv_10 * inv_10 * d_l
-        + 0.25 * EI * GJ_inv_168 * GJ_inv_168 * kappa * kappa * inv_10 * inv_10 * d_GJ
-        - 0.5 * EI * GJ_inv_168 * kappa * inv_10 * inv_10 * d_kappa
-        - 0.25 * GJ_inv_168 * kappa * kappa * inv_10 * inv_10 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_166.powi(3) * pi * pi * EI * GJ_inv_168 * kappa * inv_10
-        * d_l + 2.0 * l_inv_166.powi(3) * pi * pi * kappa * inv_10 * d_l
-        + l_inv_166 * l_inv_166 * pi * pi * EI * GJ_inv_168 * GJ_inv_168 * kappa * inv_10
-            * d_GJ - l_inv_166 * l_inv_166 * pi * pi * EI * GJ_inv_168 * kappa * d_58
-        - l_inv_166 * l_inv_166 * pi * pi * EI * GJ_inv_168 * inv_10 * d_kappa
-        - l_inv_166 * l_inv_166 * pi * pi * GJ_inv_168 * kappa * inv_10 * d_EI
-        - l_inv_166 * l_inv_166 * pi * pi * kappa * d_58
-        - l_inv_166 * l_inv_166 * pi * pi * inv_10 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_166.powi(4) * pi.powi(3) * sqrt_7 * inv_10 * d_l
-        - 2.0 * l_inv_166.powi(3) * pi.powi(3) * sqrt_7 * d_58
-        - 2.0 * l_inv_166.powi(3) * pi.powi(3) * inv_10 * d_50
-        - 0.5 * l_inv_166 * l_inv_166 * pi * kappa * kappa * sqrt_7 * inv_10 * d_l
-        + l_inv_166 * pi * kappa * sqrt_7 * inv_10 * d_kappa
-        + 0.5 * l_inv_166 * pi * kappa * kappa * sqrt_7 * d_58
-        + 0.5 * l_inv_166 * pi * kappa * kappa * inv_10 * d_50;
-    let ep_59 = crate::support::ep_from(
+    let d_51 = ep_50.re
+        * (l * (-kappa * d_46 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + -d_b1 * ep_50.im;
+    let d_52 = ep_50.im
+        * (l * (-kappa * d_46 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + d_b1 * ep_50.re;
+    let int_53 = l
+        * (exp_10_exp_m1_inv_165
+            * (G_w1
+                * (cos
+                    * (exp_10_exp_m1_inv_165 * (d_47 * (-2.0 * ep_21 + 2.0 * ep_22.re))
+                        + -ep_22.im * d_b1 + 2.0 * d_49 - 2.0 * d_51)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_21 + 2.0 * ep_22.re)
+                                + 4.0 * exp_10_exp_m1_inv_165 * ep_22.im * d_47
+                                - 4.0 * d_52)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_21 - 2.0 * ep_22.re)
+                        + -4.0 * cos_1 * sin_2 * ep_22.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_162 * cos_1 * sin_2 - 0.25 * ep_39.im
+                        - 0.25 * ep_40.im))
+            + d_P_w1 * (-2.0 * pi_inv_162 * cos + 0.5 * sinc_18 + 0.5 * sinc_19))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_10_exp_m1_inv_165 * (2.0 * ep_21 - 2.0 * ep_22.re))
+                    + -2.0 * pi_inv_162 * P_w1) + P_w1 * (0.5 * sinc_18 + 0.5 * sinc_19)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_165 * ep_22.im);
+    let dh_0_3 = -c2th * int_53 - int_23 * d_c2th;
+    let d_54 = inv_11
+        * (inv_11
+            * (GJ_inv_163
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_163 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_161.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_161
+        * (l_inv_161
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_163
+                            * (EI
+                                * (inv_11 * (2.0 * l_inv_161 * d_l + GJ_inv_163 * d_GJ)
+                                    + -d_54) + -inv_11 * d_EI) + 2.0 * l_inv_161 * inv_11 * d_l
+                            - d_54) + inv_11 * (d_kappa * (-1.0 - EI * GJ_inv_163))))));
+    let d_G_w2 = l_inv_161
+        * (pi
+            * (sqrt_8
+                * (l_inv_161
+                    * (l_inv_161
+                        * (pi * (pi * (6.0 * l_inv_161 * inv_11 * d_l - 2.0 * d_54)))
+                        + -0.5 * kappa * kappa * inv_11 * d_l)
+                    + kappa * (0.5 * kappa * d_54 + inv_11 * d_kappa))
+                + inv_11
+                    * (d_46
+                        * (-2.0 * l_inv_161 * l_inv_161 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_55 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         2.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         -1.0,
     );
-    let d_60 = -l * kappa * d_50 * ep_59.im - l * sqrt_7 * d_kappa * ep_59.im
-        - kappa * sqrt_7 * d_l * ep_59.im;
-    let int_61 = 2.0 * l * G_w2 * inv_11 * d_60
-        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_23.im * d_51
-        + 2.0 * l * inv_11 * ep_23.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_11 * ep_23.im * d_l;
-    let dh_1_4 = -c2th * int_61 - int_24 * d_c2th;
-    let ep_62 = crate::support::ep_from(
+    let d_56 = ep_55.im
+        * (l * (-kappa * d_46 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_57 = l
+        * (inv_12
+            * (G_w2 * (-2.0 * inv_12 * ep_24.im * d_47 + 2.0 * d_56)
+                + 2.0 * ep_24.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_24.im);
+    let dh_1_4 = -c2th * int_57 - int_25 * d_c2th;
+    let ep_58 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         4.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         1.0,
     );
-    let d_63 = -l * kappa * d_50 * ep_62.im - l * sqrt_7 * d_kappa * ep_62.im
-        - kappa * sqrt_7 * d_l * ep_62.im;
-    let int_64 = 2.0 * l * G_w2 * inv_11 * d_63
-        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_25.im * d_51
-        + 2.0 * l * inv_11 * ep_25.im * d_G_w2 + 2.0 * G_w2 * inv_11 * ep_25.im * d_l;
-    let dh_2_4 = -c2th * int_64 - int_26 * d_c2th;
+    let d_59 = ep_58.im
+        * (l * (-kappa * d_46 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_60 = inv_12
+        * (l
+            * (G_w2 * (-2.0 * inv_12 * ep_26.im * d_47 + 2.0 * d_59)
+                + 2.0 * ep_26.im * d_G_w2) + 2.0 * G_w2 * ep_26.im * d_l);
+    let dh_2_4 = -c2th * int_60 - int_27 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_65 = crate::support::ep_from(
+    let ep_61 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let d_66 = -l * kappa * d_50 * ep_65.im - l * sqrt_7 * d_kappa * ep_65.im
-        - kappa * sqrt_7 * d_l * ep_65.im;
-    let int_67 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_170 * exp_9_exp_m1_inv_170 * ep_27.im
-        * d_51 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_170 * d_66
-        - 2.0 * l * exp_9_exp_m1_inv_170 * ep_27.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_9_exp_m1_inv_170 * ep_27.im * d_l;
-    let dh_3_3 = -c3th * int_67 - int_28 * d_c3th;
-    let dh_4_4 = -int_24 * d_c3th - c3th * int_61;
+    let d_62 = ep_61.im
+        * (l * (-kappa * d_46 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_63 = l
+        * (exp_10_exp_m1_inv_165
+            * (G_w1 * (2.0 * exp_10_exp_m1_inv_165 * ep_28.im * d_47 - 2.0 * d_62)
+                + -2.0 * ep_28.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_165 * ep_28.im);
+    let dh_3_3 = -c3th * int_63 - int_29 * d_c3th;
+    let dh_4_4 = -int_25 * d_c3th - c3th * int_57;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_1_1);
     out.m(2, 2, m_1_1);

@@ -231,498 +231,514 @@ pub fn sym1_anti1_anti2_w1to3_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_219 = 1.0 / l;
+    let l_inv_207 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_220 = 1.0 / pi;
+    let pi_inv_208 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
-    let int_6 = 0.5 * l;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let int_7 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_221 = 1.0 / GJ;
+    let GJ_inv_209 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_7 = (EI * GJ_inv_221).sqrt();
-    let sqrt_7_inv_222 = 1.0 / sqrt_7;
-    let inv_8 = 1.0
-        / (l_inv_219 * l_inv_219 * pi * pi + EI * GJ_inv_221 * kappa * kappa);
-    let P_w1 = -l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * inv_8
-        - l_inv_219 * l_inv_219 * pi * pi * kappa * inv_8;
-    let G_w1 = -l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * inv_8
-        + l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_8;
-    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
-    let exp_9_exp_m1_inv_223 = 1.0 / exp_9.exp_m1;
-    let inv_10 = 1.0
-        / (l_inv_219 * l_inv_219 * pi * pi + 0.25 * EI * GJ_inv_221 * kappa * kappa);
-    let P_w2 = -l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * inv_10
-        - l_inv_219 * l_inv_219 * pi * pi * kappa * inv_10;
-    let G_w2 = -2.0 * l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * inv_10
-        + 0.5 * l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_10;
-    let inv_11 = 1.0 / (1.0 + exp_9.exp);
-    let inv_12 = 1.0
-        / (l_inv_219 * l_inv_219 * pi * pi
-            + 0.1111111111111111 * EI * GJ_inv_221 * kappa * kappa);
-    let P_w3 = -l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * inv_12
-        - l_inv_219 * l_inv_219 * pi * pi * kappa * inv_12;
-    let G_w3 = -3.0 * l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * inv_12
-        + 0.3333333333333333 * l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_12;
+    let sqrt_8 = (EI * GJ_inv_209).sqrt();
+    let sqrt_8_inv_210 = 1.0 / sqrt_8;
+    let inv_9 = 1.0
+        / (l_inv_207 * l_inv_207 * pi * pi + EI * GJ_inv_209 * kappa * kappa);
+    let P_w1 = l_inv_207
+        * (l_inv_207 * (pi * (pi * (kappa * (inv_9 * (-1.0 - EI * GJ_inv_209))))));
+    let G_w1 = l_inv_207
+        * (pi * (sqrt_8 * (inv_9 * (-l_inv_207 * l_inv_207 * pi * pi + kappa * kappa))));
+    let exp_10 = crate::support::exp_pair(-l * kappa * sqrt_8);
+    let exp_10_exp_m1_inv_211 = 1.0 / exp_10.exp_m1;
+    let inv_11 = 1.0
+        / (l_inv_207 * l_inv_207 * pi * pi + 0.25 * EI * GJ_inv_209 * kappa * kappa);
+    let P_w2 = l_inv_207
+        * (l_inv_207 * (pi * (pi * (kappa * (inv_11 * (-1.0 - EI * GJ_inv_209))))));
+    let G_w2 = l_inv_207
+        * (pi
+            * (sqrt_8
+                * (inv_11
+                    * (-2.0 * l_inv_207 * l_inv_207 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_12 = 1.0 / (1.0 + exp_10.exp);
+    let inv_13 = 1.0
+        / (l_inv_207 * l_inv_207 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_209 * kappa * kappa);
+    let P_w3 = l_inv_207
+        * (l_inv_207 * (pi * (pi * (kappa * (inv_13 * (-1.0 - EI * GJ_inv_209))))));
+    let G_w3 = l_inv_207
+        * (pi
+            * (sqrt_8
+                * (inv_13
+                    * (-3.0 * l_inv_207 * l_inv_207 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
     let T = inputs.tension;
-    let int_13 = 0.5 * l_inv_219 * b1 * b1 - 0.5 * l_inv_219 * b1 * b1 * sinc_4;
+    let int_14 = l_inv_207 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_14 = -l * cos + l * sinc_3;
-    let int_15 = 2.0 * l_inv_219 * pi * pi;
-    let int_16 = 8.0 * l_inv_219 * pi * pi;
-    let int_17 = 0.5 * l_inv_219 * pi * pi;
-    let int_18 = 4.5 * l_inv_219 * pi * pi;
+    let int_15 = l * (-cos + sinc_3);
+    let int_16 = 2.0 * l_inv_207 * pi * pi;
+    let int_17 = 8.0 * l_inv_207 * pi * pi;
+    let int_18 = 0.5 * l_inv_207 * pi * pi;
+    let int_19 = 4.5 * l_inv_207 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_19 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_20 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_21 = -2.0 * l * pi_inv_220 * cos + 0.5 * l * sinc_19 + 0.5 * l * sinc_20;
-    let sinc_22 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
-    let sinc_23 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
-    let int_24 = -0.6666666666666666 * l * pi_inv_220 * cos - 0.5 * l * sinc_22
-        - 0.5 * l * sinc_23;
+    let sinc_20 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_21 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_22 = l * (-2.0 * pi_inv_208 * cos + 0.5 * sinc_20 + 0.5 * sinc_21);
+    let sinc_23 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_24 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_25 = l
+        * (-0.6666666666666666 * pi_inv_208 * cos - 0.5 * sinc_23 - 0.5 * sinc_24);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_25 = crate::support::ep_real_from(
+    let ep_26 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let ep_26 = crate::support::ep_from(
+    let ep_27 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_27 = -2.0 * l * pi_inv_220 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * ep_26.im
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_25
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_26.re
-        + 0.5 * l * P_w1 * sinc_19 + 0.5 * l * P_w1 * sinc_20;
-    let int_28 = -0.6666666666666666 * l * pi_inv_220 * cos * P_w3
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * ep_26.im
-        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_25
-        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_26.re
-        - 0.5 * l * P_w3 * sinc_22 - 0.5 * l * P_w3 * sinc_23;
-    let ep_29 = crate::support::ep_from(
+    let int_28 = l
+        * (cos
+            * (G_w1 * (exp_10_exp_m1_inv_211 * (2.0 * ep_26 - 2.0 * ep_27.re))
+                + -2.0 * pi_inv_208 * P_w1) + P_w1 * (0.5 * sinc_20 + 0.5 * sinc_21)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_211 * ep_27.im);
+    let int_29 = l
+        * (cos
+            * (exp_10_exp_m1_inv_211 * (G_w3 * (2.0 * ep_26 - 2.0 * ep_27.re))
+                + -0.6666666666666666 * pi_inv_208 * P_w3)
+            + P_w3 * (-0.5 * sinc_23 - 0.5 * sinc_24)
+            + -4.0 * cos_1 * sin_2 * exp_10_exp_m1_inv_211 * G_w3 * ep_27.im);
+    let ep_30 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         2.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         -1.0,
     );
-    let int_30 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_29.im;
-    let ep_31 = crate::support::ep_from(
+    let int_31 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_30.im);
+    let ep_32 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         4.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         1.0,
     );
-    let int_32 = 2.0 * l * G_w2 * inv_11 * ep_31.im;
+    let int_33 = 2.0 * l * G_w2 * inv_12 * ep_32.im;
     let c3th = inputs.aero.c3th;
-    let ep_33 = crate::support::ep_from(
+    let ep_34 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let int_34 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * ep_33.im;
-    let int_35 = -2.0 * l * exp_9_exp_m1_inv_223 * G_w3 * ep_33.im;
-    let ep_36 = crate::support::ep_from(
+    let int_35 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_211 * ep_34.im);
+    let int_36 = -2.0 * l * exp_10_exp_m1_inv_211 * G_w3 * ep_34.im;
+    let ep_37 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         3.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         -1.0,
         0.0,
     );
-    let int_37 = -2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * ep_36.im;
-    let int_38 = -2.0 * l * exp_9_exp_m1_inv_223 * G_w3 * ep_36.im + 0.5 * l * P_w3;
+    let int_38 = -2.0 * l * G_w1 * exp_10_exp_m1_inv_211 * ep_37.im;
+    let int_39 = l * (-2.0 * exp_10_exp_m1_inv_211 * G_w3 * ep_37.im + 0.5 * P_w3);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_219 * kappa * kappa * EA * int_14 * int_14 + T * int_13;
-    let sqrt_39 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_39_inv_224 = 1.0 / sqrt_39;
-    let m_1_1 = m * int_6;
-    let k_1_1 = T * int_15;
-    let sqrt_40 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_40_inv_225 = 1.0 / sqrt_40;
-    let k_2_2 = T * int_16;
-    let sqrt_41 = (m_1_1 * k_2_2).sqrt();
-    let sqrt_41_inv_226 = 1.0 / sqrt_41;
-    let k_3_3 = T * int_17;
-    let sqrt_42 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_42_inv_227 = 1.0 / sqrt_42;
-    let k_5_5 = T * int_18;
-    let sqrt_43 = (m_1_1 * k_5_5).sqrt();
-    let sqrt_43_inv_228 = 1.0 / sqrt_43;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_39;
-    let c_0_3 = -c2w * int_21;
-    let c_0_5 = -c2w * int_24;
-    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_40;
-    let c_1_4 = -int_6 * c2w;
-    let c_2_2 = -int_6 * c2v + 2.0 * xi * sqrt_41;
-    let c_3_0 = -int_21 * c3v;
-    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_42;
-    let c_4_1 = -int_6 * c3v;
-    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_40;
-    let c_5_0 = -int_24 * c3v;
-    let c_5_5 = -int_6 * c3w + 2.0 * xi * sqrt_43;
-    let h_0_3 = -c2th * int_27;
-    let h_0_5 = -c2th * int_28;
-    let h_1_4 = -c2th * int_30;
-    let h_2_4 = -c2th * int_32;
-    let h_3_3 = -c3th * int_34;
-    let h_3_5 = -c3th * int_35;
-    let h_4_4 = -int_30 * c3th;
-    let h_5_3 = -c3th * int_37;
-    let h_5_5 = -c3th * int_38;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_207 * kappa * kappa * EA * int_15 * int_15 + T * int_14;
+    let sqrt_40 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_40_inv_212 = 1.0 / sqrt_40;
+    let m_1_1 = m * int_7;
+    let k_1_1 = T * int_16;
+    let sqrt_41 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_41_inv_213 = 1.0 / sqrt_41;
+    let k_2_2 = T * int_17;
+    let sqrt_42 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_42_inv_214 = 1.0 / sqrt_42;
+    let k_3_3 = T * int_18;
+    let sqrt_43 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_43_inv_215 = 1.0 / sqrt_43;
+    let k_5_5 = T * int_19;
+    let sqrt_44 = (m_1_1 * k_5_5).sqrt();
+    let sqrt_44_inv_216 = 1.0 / sqrt_44;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_40;
+    let c_0_3 = -c2w * int_22;
+    let c_0_5 = -c2w * int_25;
+    let c_1_1 = -int_7 * c2v + 2.0 * xi * sqrt_41;
+    let c_1_4 = -int_7 * c2w;
+    let c_2_2 = -int_7 * c2v + 2.0 * xi * sqrt_42;
+    let c_3_0 = -int_22 * c3v;
+    let c_3_3 = -int_7 * c3w + 2.0 * xi * sqrt_43;
+    let c_4_1 = -int_7 * c3v;
+    let c_4_4 = -int_7 * c3w + 2.0 * xi * sqrt_41;
+    let c_5_0 = -int_25 * c3v;
+    let c_5_5 = -int_7 * c3w + 2.0 * xi * sqrt_44;
+    let h_0_3 = -c2th * int_28;
+    let h_0_5 = -c2th * int_29;
+    let h_1_4 = -c2th * int_31;
+    let h_2_4 = -c2th * int_33;
+    let h_3_3 = -c3th * int_35;
+    let h_3_5 = -c3th * int_36;
+    let h_4_4 = -int_31 * c3th;
+    let h_5_3 = -c3th * int_38;
+    let h_5_5 = -c3th * int_39;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_44 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_45 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_46 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_44.im
-        - 0.5 * l * d_b1 * ep_45.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_46 + int_5 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_6 * d_m;
+    let ep_45 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_46 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_47 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_45.im
+                - 0.5 * ep_46.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_47 + int_6 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_7 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_47 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_44.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_48 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_45.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_48 = 0.5 * l_inv_219 * l_inv_219 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_219 * l_inv_219 * b1 * b1 * d_l - l_inv_219 * b1 * sinc_4 * d_b1
-        + l_inv_219 * b1 * d_b1 + 0.5 * l_inv_219 * b1 * b1 * d_b1 * ep_45.im;
-    let dk_0_0 = -l_inv_219 * l_inv_219 * kappa * kappa * EA * int_14 * int_14 * d_l
-        + 2.0 * l_inv_219 * kappa * EA * int_14 * int_14 * d_kappa
-        + 2.0 * l_inv_219 * kappa * kappa * EA * int_14 * int_47
-        + l_inv_219 * kappa * kappa * int_14 * int_14 * d_EA + T * int_48 + int_13 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_39_inv_224 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_39_inv_224 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_46 + 2.0 * xi * d + 2.0 * sqrt_39 * d_xi;
+    let int_49 = l_inv_207
+        * (b1
+            * (b1 * (l_inv_207 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_46.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_207
+        * (kappa
+            * (int_15
+                * (kappa
+                    * (EA * (-l_inv_207 * int_15 * d_l + 2.0 * int_48) + int_15 * d_EA)
+                    + 2.0 * EA * int_15 * d_kappa))) + T * int_49 + int_14 * d_T;
+    let d = sqrt_40_inv_212 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_47 + 2.0 * xi * d + 2.0 * sqrt_40 * d_xi;
     let d_c2w = tangent.aero.c2w;
-    let cos_49 = (0.25 * pi).cos();
-    let sin_50 = (0.25 * pi).sin();
-    let cos_51 = cos_1 * cos_49 + sin_2 * sin_50;
-    let sin = -cos_1 * sin_50 + sin_2 * cos_49;
-    let ep_52 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_50 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin,
-        cos_51,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_53 = cos_1 * cos_49 - sin_2 * sin_50;
-    let sin_54 = cos_1 * sin_50 + sin_2 * cos_49;
-    let ep_55 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_51 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_54,
-        cos_53,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_56 = 2.0 * l * pi_inv_220 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_52.im
-        - 0.25 * l * d_b1 * ep_55.im - 2.0 * pi_inv_220 * cos * d_l + 0.5 * sinc_19 * d_l
-        + 0.5 * sinc_20 * d_l;
-    let dc_0_3 = -c2w * int_56 - int_21 * d_c2w;
-    let cos_57 = 1.0 - 2.0 * sin_50 * sin_50;
-    let cos_58 = -2.0 * cos_49 * sin_50 * sin_50 + cos_49 * cos_57;
-    let sin_59 = 2.0 * cos_49 * cos_49 * sin_50 + sin_50 * cos_57;
-    let cos_60 = cos_1 * cos_58 + sin_2 * sin_59;
-    let sin_61 = -cos_1 * sin_59 + sin_2 * cos_58;
-    let ep_62 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_52 = l
+        * (d_b1 * (2.0 * pi_inv_208 * cos_1 * sin_2 - 0.25 * ep_50.im - 0.25 * ep_51.im))
+        + d_l * (-2.0 * pi_inv_208 * cos + 0.5 * sinc_20 + 0.5 * sinc_21);
+    let dc_0_3 = -c2w * int_52 - int_22 * d_c2w;
+    let ep_53 = crate::support::ep1_imag_from(
         0.5 * b1 - 1.5 * pi,
-        1.0,
-        0.0,
-        sin_61,
-        cos_60,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_63 = cos_1 * cos_58 - sin_2 * sin_59;
-    let sin_64 = cos_1 * sin_59 + sin_2 * cos_58;
-    let ep_65 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_54 = crate::support::ep1_imag_from(
         0.5 * b1 + 1.5 * pi,
-        1.0,
-        0.0,
-        sin_64,
-        cos_63,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_66 = 0.6666666666666666 * l * pi_inv_220 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_62.im + 0.25 * l * d_b1 * ep_65.im
-        - 0.6666666666666666 * pi_inv_220 * cos * d_l - 0.5 * sinc_22 * d_l
-        - 0.5 * sinc_23 * d_l;
-    let dc_0_5 = -c2w * int_66 - int_24 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_219 * l_inv_219 * pi * pi * T * d_l + int_15 * d_T;
-    let d_67 = 0.5 * m_1_1 * sqrt_40_inv_225 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_40_inv_225 * dm_1_1;
-    let dc_1_1 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_67
-        + 2.0 * sqrt_40 * d_xi;
-    let dc_1_4 = -int_6 * d_c2w - 0.5 * c2w * d_l;
-    let dk_2_2 = -8.0 * l_inv_219 * l_inv_219 * pi * pi * T * d_l + int_16 * d_T;
-    let d_68 = 0.5 * m_1_1 * sqrt_41_inv_226 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_41_inv_226 * dm_1_1;
-    let dc_2_2 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_68
+    let int_55 = l
+        * (d_b1
+            * (0.6666666666666666 * pi_inv_208 * cos_1 * sin_2 + 0.25 * ep_53.im
+                + 0.25 * ep_54.im))
+        + d_l * (-0.6666666666666666 * pi_inv_208 * cos - 0.5 * sinc_23 - 0.5 * sinc_24);
+    let dc_0_5 = -c2w * int_55 - int_25 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_207 * l_inv_207 * pi * pi * T * d_l + int_16 * d_T;
+    let d_56 = sqrt_41_inv_213 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_7 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_56
         + 2.0 * sqrt_41 * d_xi;
-    let d_c3v = tangent.aero.c3v;
-    let dc_3_0 = -int_21 * d_c3v - c3v * int_56;
-    let d_c3w = tangent.aero.c3w;
-    let dk_3_3 = -0.5 * l_inv_219 * l_inv_219 * pi * pi * T * d_l + int_17 * d_T;
-    let d_69 = 0.5 * m_1_1 * sqrt_42_inv_227 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_42_inv_227 * dm_1_1;
-    let dc_3_3 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_69
+    let dc_1_4 = -int_7 * d_c2w - 0.5 * c2w * d_l;
+    let dk_2_2 = -8.0 * l_inv_207 * l_inv_207 * pi * pi * T * d_l + int_17 * d_T;
+    let d_57 = sqrt_42_inv_214 * (0.5 * m_1_1 * dk_2_2 + 0.5 * k_2_2 * dm_1_1);
+    let dc_2_2 = -int_7 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_57
         + 2.0 * sqrt_42 * d_xi;
-    let dc_4_1 = -int_6 * d_c3v - 0.5 * c3v * d_l;
-    let dc_4_4 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_67
-        + 2.0 * sqrt_40 * d_xi;
-    let dc_5_0 = -int_24 * d_c3v - c3v * int_66;
-    let dk_5_5 = -4.5 * l_inv_219 * l_inv_219 * pi * pi * T * d_l + int_18 * d_T;
-    let d_70 = 0.5 * m_1_1 * sqrt_43_inv_228 * dk_5_5
-        + 0.5 * k_5_5 * sqrt_43_inv_228 * dm_1_1;
-    let dc_5_5 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_70
+    let d_c3v = tangent.aero.c3v;
+    let dc_3_0 = -int_22 * d_c3v - c3v * int_52;
+    let d_c3w = tangent.aero.c3w;
+    let dk_3_3 = -0.5 * l_inv_207 * l_inv_207 * pi * pi * T * d_l + int_18 * d_T;
+    let d_58 = sqrt_43_inv_215 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_58
         + 2.0 * sqrt_43 * d_xi;
+    let dc_4_1 = -int_7 * d_c3v - 0.5 * c3v * d_l;
+    let dc_4_4 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_56
+        + 2.0 * sqrt_41 * d_xi;
+    let dc_5_0 = -int_25 * d_c3v - c3v * int_55;
+    let dk_5_5 = -4.5 * l_inv_207 * l_inv_207 * pi * pi * T * d_l + int_19 * d_T;
+    let d_59 = sqrt_44_inv_216 * (0.5 * m_1_1 * dk_5_5 + 0.5 * k_5_5 * dm_1_1);
+    let dc_5_5 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_59
+        + 2.0 * sqrt_44 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_71 = 2.0 * l_inv_219.powi(3) * pi * pi * inv_8 * inv_8 * d_l
-        + EI * GJ_inv_221 * GJ_inv_221 * kappa * kappa * inv_8 * inv_8 * d_GJ
-        - 2.0 * EI * GJ_inv_221 * kappa * inv_8 * inv_8 * d_kappa
-        - GJ_inv_221 * kappa * kappa * inv_8 * inv_8 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_219.powi(3) * pi * pi * EI * GJ_inv_221 * kappa * inv_8
-        * d_l + 2.0 * l_inv_219.powi(3) * pi * pi * kappa * inv_8 * d_l
-        + l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * GJ_inv_221 * kappa * inv_8
-            * d_GJ - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * d_71
-        - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * inv_8 * d_kappa
-        - l_inv_219 * l_inv_219 * pi * pi * GJ_inv_221 * kappa * inv_8 * d_EI
-        - l_inv_219 * l_inv_219 * pi * pi * kappa * d_71
-        - l_inv_219 * l_inv_219 * pi * pi * inv_8 * d_kappa;
-    let d_72 = -0.5 * EI * GJ_inv_221 * GJ_inv_221 * sqrt_7_inv_222 * d_GJ
-        + 0.5 * GJ_inv_221 * sqrt_7_inv_222 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_219.powi(4) * pi.powi(3) * sqrt_7 * inv_8 * d_l
-        - l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * d_71
-        - l_inv_219.powi(3) * pi.powi(3) * inv_8 * d_72
-        - l_inv_219 * l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_8 * d_l
-        + 2.0 * l_inv_219 * pi * kappa * sqrt_7 * inv_8 * d_kappa
-        + l_inv_219 * pi * kappa * kappa * sqrt_7 * d_71
-        + l_inv_219 * pi * kappa * kappa * inv_8 * d_72;
-    let d_73 = -l * kappa * exp_9.exp * d_72 - l * sqrt_7 * exp_9.exp * d_kappa
-        - kappa * sqrt_7 * exp_9.exp * d_l;
-    let ep_74 = crate::support::ep_real_from(
+    let d_60 = inv_9
+        * (inv_9
+            * (GJ_inv_209
+                * (kappa
+                    * (EI * (GJ_inv_209 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_207.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_207
+        * (l_inv_207
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_209
+                            * (EI
+                                * (inv_9 * (2.0 * l_inv_207 * d_l + GJ_inv_209 * d_GJ)
+                                    + -d_60) + -inv_9 * d_EI) + 2.0 * l_inv_207 * inv_9 * d_l
+                            - d_60) + inv_9 * (d_kappa * (-1.0 - EI * GJ_inv_209))))));
+    let d_61 = GJ_inv_209
+        * (sqrt_8_inv_210 * (-0.5 * EI * GJ_inv_209 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_207
+        * (pi
+            * (sqrt_8
+                * (l_inv_207
+                    * (l_inv_207 * (pi * (pi * (3.0 * l_inv_207 * inv_9 * d_l - d_60)))
+                        + -kappa * kappa * inv_9 * d_l)
+                    + kappa * (kappa * d_60 + 2.0 * inv_9 * d_kappa))
+                + inv_9 * (d_61 * (-l_inv_207 * l_inv_207 * pi * pi + kappa * kappa))));
+    let d_62 = exp_10.exp
+        * (l * (-kappa * d_61 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_63 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let d_75 = -l * kappa * d_72 * ep_74 - l * sqrt_7 * d_kappa * ep_74
-        - kappa * sqrt_7 * d_l * ep_74;
-    let ep_76 = crate::support::ep_from(
+    let d_64 = ep_63 * (l * (-kappa * d_61 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_65 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_77 = -l * kappa * d_72 * ep_76.re - l * sqrt_7 * d_kappa * ep_76.re
-        - kappa * sqrt_7 * d_l * ep_76.re - d_b1 * ep_76.im;
-    let d_78 = -l * kappa * d_72 * ep_76.im - l * sqrt_7 * d_kappa * ep_76.im
-        - kappa * sqrt_7 * d_l * ep_76.im + d_b1 * ep_76.re;
-    let int_79 = 2.0 * l * pi_inv_220 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_220 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223
-            * ep_26.im * d_73
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * ep_25 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * ep_26.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * d_78
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * ep_26.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * ep_25
-            * d_73
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * ep_26.re
-            * d_73 - l * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_26.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * d_75
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_223 * d_77
-        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * ep_25 * d_G_w1
-        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * ep_26.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_52.im - 0.25 * l * P_w1 * d_b1 * ep_55.im
-        + 0.5 * l * sinc_19 * d_P_w1 + 0.5 * l * sinc_20 * d_P_w1
-        - 2.0 * pi_inv_220 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_223 * ep_26.im * d_l
-        + 2.0 * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_25 * d_l
-        - 2.0 * cos * G_w1 * exp_9_exp_m1_inv_223 * ep_26.re * d_l
-        + 0.5 * P_w1 * sinc_19 * d_l + 0.5 * P_w1 * sinc_20 * d_l;
-    let dh_0_3 = -c2th * int_79 - int_27 * d_c2th;
-    let d_80 = 2.0 * l_inv_219.powi(3) * pi * pi * inv_12 * inv_12 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_221 * GJ_inv_221 * kappa * kappa * inv_12
-            * inv_12 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_221 * kappa * inv_12 * inv_12 * d_kappa
-        - 0.1111111111111111 * GJ_inv_221 * kappa * kappa * inv_12 * inv_12 * d_EI;
-    let d_P_w3 = 2.0 * l_inv_219.powi(3) * pi * pi * EI * GJ_inv_221 * kappa * inv_12
-        * d_l + 2.0 * l_inv_219.powi(3) * pi * pi * kappa * inv_12 * d_l
-        + l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * GJ_inv_221 * kappa * inv_12
-            * d_GJ - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * d_80
-        - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * inv_12 * d_kappa
-        - l_inv_219 * l_inv_219 * pi * pi * GJ_inv_221 * kappa * inv_12 * d_EI
-        - l_inv_219 * l_inv_219 * pi * pi * kappa * d_80
-        - l_inv_219 * l_inv_219 * pi * pi * inv_12 * d_kappa;
-    let d_G_w3 = 9.0 * l_inv_219.powi(4) * pi.powi(3) * sqrt_7 * inv_12 * d_l
-        - 3.0 * l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * d_80
-        - 3.0 * l_inv_219.powi(3) * pi.powi(3) * inv_12 * d_72
-        - 0.3333333333333333 * l_inv_219 * l_inv_219 * pi * kappa * kappa * sqrt_7
-            * inv_12 * d_l
-        + 0.6666666666666666 * l_inv_219 * pi * kappa * sqrt_7 * inv_12 * d_kappa
-        + 0.3333333333333333 * l_inv_219 * pi * kappa * kappa * sqrt_7 * d_80
-        + 0.3333333333333333 * l_inv_219 * pi * kappa * kappa * inv_12 * d_72;
-    let int_81 = 0.6666666666666666 * l * pi_inv_220 * cos_1 * sin_2 * P_w3 * d_b1
-        - 0.6666666666666666 * l * pi_inv_220 * cos * d_P_w3
-        + 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3
-            * ep_26.im * d_73
-        - 2.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * ep_25 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * ep_26.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * d_78
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * ep_26.im * d_G_w3
-        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3 * ep_25
-            * d_73
-        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3 * ep_26.re
-            * d_73 - l * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_26.im * d_b1
-        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * G_w3 * d_75
-        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * G_w3 * d_77
-        + 2.0 * l * cos * exp_9_exp_m1_inv_223 * ep_25 * d_G_w3
-        - 2.0 * l * cos * exp_9_exp_m1_inv_223 * ep_26.re * d_G_w3
-        + 0.25 * l * P_w3 * d_b1 * ep_62.im + 0.25 * l * P_w3 * d_b1 * ep_65.im
-        - 0.5 * l * sinc_22 * d_P_w3 - 0.5 * l * sinc_23 * d_P_w3
-        - 0.6666666666666666 * pi_inv_220 * cos * P_w3 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_9_exp_m1_inv_223 * G_w3 * ep_26.im * d_l
-        + 2.0 * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_25 * d_l
-        - 2.0 * cos * exp_9_exp_m1_inv_223 * G_w3 * ep_26.re * d_l
-        - 0.5 * P_w3 * sinc_22 * d_l - 0.5 * P_w3 * sinc_23 * d_l;
-    let dh_0_5 = -c2th * int_81 - int_28 * d_c2th;
-    let d_82 = 2.0 * l_inv_219.powi(3) * pi * pi * inv_10 * inv_10 * d_l
-        + 0.25 * EI * GJ_inv_221 * GJ_inv_221 * kappa * kappa * inv_10 * inv_10 * d_GJ
-        - 0.5 * EI * GJ_inv_221 * kappa * inv_10 * inv_10 * d_kappa
-        - 0.25 * GJ_inv_221 * kappa * kappa * inv_10 * inv_10 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_219.powi(3) * pi * pi * EI * GJ_inv_221 * kappa * inv_10
-        * d_l + 2.0 * l_inv_219.powi(3) * pi * pi * kappa * inv_10 * d_l
-        + l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * GJ_inv_221 * kappa * inv_10
-            * d_GJ - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * kappa * d_82
-        - l_inv_219 * l_inv_219 * pi * pi * EI * GJ_inv_221 * inv_10 * d_kappa
-        - l_inv_219 * l_inv_219 * pi * pi * GJ_inv_221 * kappa * inv_10 * d_EI
-        - l_inv_219 * l_inv_219 * pi * pi * kappa * d_82
-        - l_inv_219 * l_inv_219 * pi * pi * inv_10 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_219.powi(4) * pi.powi(3) * sqrt_7 * inv_10 * d_l
-        - 2.0 * l_inv_219.powi(3) * pi.powi(3) * sqrt_7 * d_82
-        - 2.0 * l_inv_219.powi(3) * pi.powi(3) * inv_10 * d_72
-        - 0.5 * l_inv_219 * l_inv_219 * pi * kappa * kappa * sqrt_7 * inv_10 * d_l
-        + l_inv_219 * pi * kappa * sqrt_7 * inv_10 * d_kappa
-        + 0.5 * l_inv_219 * pi * kappa * kappa * sqrt_7 * d_82
-        + 0.5 * l_inv_219 * pi * kappa * kappa * inv_10 * d_72;
-    let ep_83 = crate::support::ep_from(
+    let d_66 = ep_65.re
+        * (l * (-kappa * d_61 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + -d_b1 * ep_65.im;
+    let d_67 = ep_65.im
+        * (l * (-kappa * d_61 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + d_b1 * ep_65.re;
+    let int_68 = l
+        * (exp_10_exp_m1_inv_211
+            * (G_w1
+                * (cos
+                    * (exp_10_exp_m1_inv_211 * (d_62 * (-2.0 * ep_26 + 2.0 * ep_27.re))
+                        + -ep_27.im * d_b1 + 2.0 * d_64 - 2.0 * d_66)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_26 + 2.0 * ep_27.re)
+                                + 4.0 * exp_10_exp_m1_inv_211 * ep_27.im * d_62
+                                - 4.0 * d_67)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_26 - 2.0 * ep_27.re)
+                        + -4.0 * cos_1 * sin_2 * ep_27.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_208 * cos_1 * sin_2 - 0.25 * ep_50.im
+                        - 0.25 * ep_51.im))
+            + d_P_w1 * (-2.0 * pi_inv_208 * cos + 0.5 * sinc_20 + 0.5 * sinc_21))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_10_exp_m1_inv_211 * (2.0 * ep_26 - 2.0 * ep_27.re))
+                    + -2.0 * pi_inv_208 * P_w1) + P_w1 * (0.5 * sinc_20 + 0.5 * sinc_21)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_211 * ep_27.im);
+    let dh_0_3 = -c2th * int_68 - int_28 * d_c2th;
+    let d_69 = inv_13
+        * (inv_13
+            * (GJ_inv_209
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_209 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_207.powi(3) * pi * pi * d_l));
+    let d_P_w3 = l_inv_207
+        * (l_inv_207
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_209
+                            * (EI
+                                * (inv_13 * (2.0 * l_inv_207 * d_l + GJ_inv_209 * d_GJ)
+                                    + -d_69) + -inv_13 * d_EI) + 2.0 * l_inv_207 * inv_13 * d_l
+                            - d_69) + inv_13 * (d_kappa * (-1.0 - EI * GJ_inv_209))))));
+    let d_G_w3 = l_inv_207
+        * (pi
+            * (sqrt_8
+                * (l_inv_207
+                    * (l_inv_207
+                        * (pi * (pi * (9.0 * l_inv_207 * inv_13 * d_l - 3.0 * d_69)))
+                        + -0.3333333333333333 * kappa * kappa * inv_13 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_69
+                            + 0.6666666666666666 * inv_13 * d_kappa))
+                + inv_13
+                    * (d_61
+                        * (-3.0 * l_inv_207 * l_inv_207 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_70 = l
+        * (exp_10_exp_m1_inv_211
+            * (G_w3
+                * (cos
+                    * (exp_10_exp_m1_inv_211 * (d_62 * (-2.0 * ep_26 + 2.0 * ep_27.re))
+                        + -ep_27.im * d_b1 + 2.0 * d_64 - 2.0 * d_66)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_26 + 2.0 * ep_27.re)
+                                + 4.0 * exp_10_exp_m1_inv_211 * ep_27.im * d_62
+                                - 4.0 * d_67)))
+                + d_G_w3
+                    * (cos * (2.0 * ep_26 - 2.0 * ep_27.re)
+                        + -4.0 * cos_1 * sin_2 * ep_27.im))
+            + P_w3
+                * (d_b1
+                    * (0.6666666666666666 * pi_inv_208 * cos_1 * sin_2 + 0.25 * ep_53.im
+                        + 0.25 * ep_54.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_208 * cos - 0.5 * sinc_23
+                    - 0.5 * sinc_24))
+        + d_l
+            * (cos
+                * (exp_10_exp_m1_inv_211 * (G_w3 * (2.0 * ep_26 - 2.0 * ep_27.re))
+                    + -0.6666666666666666 * pi_inv_208 * P_w3)
+                + P_w3 * (-0.5 * sinc_23 - 0.5 * sinc_24)
+                + -4.0 * cos_1 * sin_2 * exp_10_exp_m1_inv_211 * G_w3 * ep_27.im);
+    let dh_0_5 = -c2th * int_70 - int_29 * d_c2th;
+    let d_71 = inv_11
+        * (inv_11
+            * (GJ_inv_209
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_209 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_207.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_207
+        * (l_inv_207
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_209
+                            * (EI
+                                * (inv_11 * (2.0 * l_inv_207 * d_l + GJ_inv_209 * d_GJ)
+                                    + -d_71) + -inv_11 * d_EI) + 2.0 * l_inv_207 * inv_11 * d_l
+                            - d_71) + inv_11 * (d_kappa * (-1.0 - EI * GJ_inv_209))))));
+    let d_G_w2 = l_inv_207
+        * (pi
+            * (sqrt_8
+                * (l_inv_207
+                    * (l_inv_207
+                        * (pi * (pi * (6.0 * l_inv_207 * inv_11 * d_l - 2.0 * d_71)))
+                        + -0.5 * kappa * kappa * inv_11 * d_l)
+                    + kappa * (0.5 * kappa * d_71 + inv_11 * d_kappa))
+                + inv_11
+                    * (d_61
+                        * (-2.0 * l_inv_207 * l_inv_207 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_72 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         2.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         -1.0,
     );
-    let d_84 = -l * kappa * d_72 * ep_83.im - l * sqrt_7 * d_kappa * ep_83.im
-        - kappa * sqrt_7 * d_l * ep_83.im;
-    let int_85 = 2.0 * l * G_w2 * inv_11 * d_84
-        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_29.im * d_73
-        + 2.0 * l * inv_11 * ep_29.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_11 * ep_29.im * d_l;
-    let dh_1_4 = -c2th * int_85 - int_30 * d_c2th;
-    let ep_86 = crate::support::ep_from(
+    let d_73 = ep_72.im
+        * (l * (-kappa * d_61 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_74 = l
+        * (inv_12
+            * (G_w2 * (-2.0 * inv_12 * ep_30.im * d_62 + 2.0 * d_73)
+                + 2.0 * ep_30.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_30.im);
+    let dh_1_4 = -c2th * int_74 - int_31 * d_c2th;
+    let ep_75 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         4.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         1.0,
     );
-    let d_87 = -l * kappa * d_72 * ep_86.im - l * sqrt_7 * d_kappa * ep_86.im
-        - kappa * sqrt_7 * d_l * ep_86.im;
-    let int_88 = 2.0 * l * G_w2 * inv_11 * d_87
-        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_31.im * d_73
-        + 2.0 * l * inv_11 * ep_31.im * d_G_w2 + 2.0 * G_w2 * inv_11 * ep_31.im * d_l;
-    let dh_2_4 = -c2th * int_88 - int_32 * d_c2th;
+    let d_76 = ep_75.im
+        * (l * (-kappa * d_61 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_77 = inv_12
+        * (l
+            * (G_w2 * (-2.0 * inv_12 * ep_32.im * d_62 + 2.0 * d_76)
+                + 2.0 * ep_32.im * d_G_w2) + 2.0 * G_w2 * ep_32.im * d_l);
+    let dh_2_4 = -c2th * int_77 - int_33 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_89 = crate::support::ep_from(
+    let ep_78 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let d_90 = -l * kappa * d_72 * ep_89.im - l * sqrt_7 * d_kappa * ep_89.im
-        - kappa * sqrt_7 * d_l * ep_89.im;
-    let int_91 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * ep_33.im
-        * d_73 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * d_90
-        - 2.0 * l * exp_9_exp_m1_inv_223 * ep_33.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_9_exp_m1_inv_223 * ep_33.im * d_l;
-    let dh_3_3 = -c3th * int_91 - int_34 * d_c3th;
-    let int_92 = 2.0 * l * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3 * ep_33.im
-        * d_73 - 2.0 * l * exp_9_exp_m1_inv_223 * G_w3 * d_90
-        - 2.0 * l * exp_9_exp_m1_inv_223 * ep_33.im * d_G_w3
-        - 2.0 * exp_9_exp_m1_inv_223 * G_w3 * ep_33.im * d_l;
-    let dh_3_5 = -c3th * int_92 - int_35 * d_c3th;
-    let dh_4_4 = -int_30 * d_c3th - c3th * int_85;
-    let ep_93 = crate::support::ep_from(
+    let d_79 = ep_78.im
+        * (l * (-kappa * d_61 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_80 = l
+        * (exp_10_exp_m1_inv_211
+            * (G_w1 * (2.0 * exp_10_exp_m1_inv_211 * ep_34.im * d_62 - 2.0 * d_79)
+                + -2.0 * ep_34.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_211 * ep_34.im);
+    let dh_3_3 = -c3th * int_80 - int_35 * d_c3th;
+    let int_81 = exp_10_exp_m1_inv_211
+        * (l
+            * (G_w3 * (2.0 * exp_10_exp_m1_inv_211 * ep_34.im * d_62 - 2.0 * d_79)
+                + -2.0 * ep_34.im * d_G_w3) + -2.0 * G_w3 * ep_34.im * d_l);
+    let dh_3_5 = -c3th * int_81 - int_36 * d_c3th;
+    let dh_4_4 = -int_31 * d_c3th - c3th * int_74;
+    let ep_82 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         3.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         -1.0,
         0.0,
     );
-    let d_94 = -l * kappa * d_72 * ep_93.im - l * sqrt_7 * d_kappa * ep_93.im
-        - kappa * sqrt_7 * d_l * ep_93.im;
-    let int_95 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * ep_36.im
-        * d_73 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_223 * d_94
-        - 2.0 * l * exp_9_exp_m1_inv_223 * ep_36.im * d_G_w1
-        - 2.0 * G_w1 * exp_9_exp_m1_inv_223 * ep_36.im * d_l;
-    let dh_5_3 = -c3th * int_95 - int_37 * d_c3th;
-    let int_96 = 2.0 * l * exp_9_exp_m1_inv_223 * exp_9_exp_m1_inv_223 * G_w3 * ep_36.im
-        * d_73 - 2.0 * l * exp_9_exp_m1_inv_223 * G_w3 * d_94
-        - 2.0 * l * exp_9_exp_m1_inv_223 * ep_36.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_9_exp_m1_inv_223 * G_w3 * ep_36.im * d_l + 0.5 * P_w3 * d_l;
-    let dh_5_5 = -c3th * int_96 - int_38 * d_c3th;
+    let d_83 = ep_82.im
+        * (l * (-kappa * d_61 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_84 = exp_10_exp_m1_inv_211
+        * (l
+            * (G_w1 * (2.0 * exp_10_exp_m1_inv_211 * ep_37.im * d_62 - 2.0 * d_83)
+                + -2.0 * ep_37.im * d_G_w1) + -2.0 * G_w1 * ep_37.im * d_l);
+    let dh_5_3 = -c3th * int_84 - int_38 * d_c3th;
+    let int_85 = l
+        * (exp_10_exp_m1_inv_211
+            * (G_w3 * (2.0 * exp_10_exp_m1_inv_211 * ep_37.im * d_62 - 2.0 * d_83)
+                + -2.0 * ep_37.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_10_exp_m1_inv_211 * G_w3 * ep_37.im + 0.5 * P_w3);
+    let dh_5_5 = -c3th * int_85 - int_39 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_1_1);
     out.m(2, 2, m_1_1);

@@ -199,444 +199,410 @@ pub fn sym1_anti1_sym2_anti2_w1_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_210 = 1.0 / l;
+    let l_inv_200 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_211 = 1.0 / pi;
+    let pi_inv_201 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
-    let int_14 = 0.5 * l;
-    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_15;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
+    let int_17 = 0.5 * l;
+    let cos_18 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_19 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_20 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_212 = 1.0 / GJ;
+    let GJ_inv_202 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_17 = (EI * GJ_inv_212).sqrt();
-    let sqrt_17_inv_213 = 1.0 / sqrt_17;
-    let inv_18 = 1.0
-        / (l_inv_210 * l_inv_210 * pi * pi + EI * GJ_inv_212 * kappa * kappa);
-    let P_w1 = -l_inv_210 * l_inv_210 * pi * pi * EI * GJ_inv_212 * kappa * inv_18
-        - l_inv_210 * l_inv_210 * pi * pi * kappa * inv_18;
-    let G_w1 = -l_inv_210.powi(3) * pi.powi(3) * sqrt_17 * inv_18
-        + l_inv_210 * pi * kappa * kappa * sqrt_17 * inv_18;
-    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
-    let exp_19_exp_m1_inv_214 = 1.0 / exp_19.exp_m1;
+    let sqrt_21 = (EI * GJ_inv_202).sqrt();
+    let sqrt_21_inv_203 = 1.0 / sqrt_21;
+    let inv_22 = 1.0
+        / (l_inv_200 * l_inv_200 * pi * pi + EI * GJ_inv_202 * kappa * kappa);
+    let P_w1 = l_inv_200
+        * (l_inv_200 * (pi * (pi * (kappa * (inv_22 * (-1.0 - EI * GJ_inv_202))))));
+    let G_w1 = l_inv_200
+        * (pi
+            * (sqrt_21 * (inv_22 * (-l_inv_200 * l_inv_200 * pi * pi + kappa * kappa))));
+    let exp_23 = crate::support::exp_pair(-l * kappa * sqrt_21);
+    let exp_23_exp_m1_inv_204 = 1.0 / exp_23.exp_m1;
     let T = inputs.tension;
-    let int_20 = 0.5 * l_inv_210 * b1 * b1 - 0.5 * l_inv_210 * b1 * b1 * sinc_4;
+    let int_24 = l_inv_200 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_21 = -l * cos + l * sinc_3;
-    let int_22 = 0.5 * l_inv_210 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_210 * b1 * b2 * sinc_11;
-    let int_23 = -l * cos_8 + l * sinc_12;
-    let int_24 = 2.0 * l_inv_210 * pi * pi;
-    let int_25 = 0.5 * l_inv_210 * b2 * b2 - 0.5 * l_inv_210 * b2 * b2 * sinc_15;
-    let int_26 = 8.0 * l_inv_210 * pi * pi;
-    let int_27 = 0.5 * l_inv_210 * pi * pi;
+    let int_25 = l * (-cos + sinc_3);
+    let int_26 = l_inv_200 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_27 = l * (-cos_9 + sinc_15);
+    let int_28 = 2.0 * l_inv_200 * pi * pi;
+    let int_29 = l_inv_200 * (b2 * (b2 * (0.5 - 0.5 * sinc_19)));
+    let int_30 = 8.0 * l_inv_200 * pi * pi;
+    let int_31 = 0.5 * l_inv_200 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_28 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_29 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_30 = -2.0 * l * pi_inv_211 * cos + 0.5 * l * sinc_28 + 0.5 * l * sinc_29;
-    let sinc_31 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_32 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_33 = -2.0 * l * pi_inv_211 * cos_8 + 0.5 * l * sinc_31 + 0.5 * l * sinc_32;
+    let sinc_32 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_33 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_34 = l * (-2.0 * pi_inv_201 * cos + 0.5 * sinc_32 + 0.5 * sinc_33);
+    let sinc_35 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_36 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_37 = l * (-2.0 * pi_inv_201 * cos_9 + 0.5 * sinc_35 + 0.5 * sinc_36);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_34 = crate::support::ep_real_from(
+    let ep_38 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let ep_35 = crate::support::ep_from(
+    let ep_39 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_36 = -2.0 * l * pi_inv_211 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_214 * ep_35.im
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_214 * ep_34
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_214 * ep_35.re
-        + 0.5 * l * P_w1 * sinc_28 + 0.5 * l * P_w1 * sinc_29;
-    let ep_37 = crate::support::ep_from(
+    let int_40 = l
+        * (cos
+            * (G_w1 * (exp_23_exp_m1_inv_204 * (2.0 * ep_38 - 2.0 * ep_39.re))
+                + -2.0 * pi_inv_201 * P_w1) + P_w1 * (0.5 * sinc_32 + 0.5 * sinc_33)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_204 * ep_39.im);
+    let ep_41 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let int_38 = -2.0 * l * pi_inv_211 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_214 * ep_37.im
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * ep_34
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * ep_37.re
-        + 0.5 * l * P_w1 * sinc_31 + 0.5 * l * P_w1 * sinc_32;
+    let int_42 = l
+        * (cos_9
+            * (G_w1 * (exp_23_exp_m1_inv_204 * (2.0 * ep_38 - 2.0 * ep_41.re))
+                + -2.0 * pi_inv_201 * P_w1) + P_w1 * (0.5 * sinc_35 + 0.5 * sinc_36)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_204 * ep_41.im);
     let c3th = inputs.aero.c3th;
-    let ep_39 = crate::support::ep_from(
+    let ep_43 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let int_40 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_214 * ep_39.im;
+    let int_44 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_204 * ep_43.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_210 * kappa * kappa * EA * int_21 * int_21 + T * int_20;
-    let sqrt_41 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_41_inv_215 = 1.0 / sqrt_41;
-    let m_1_1 = m * int_14;
-    let k_1_1 = T * int_24;
-    let sqrt_42 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_42_inv_216 = 1.0 / sqrt_42;
-    let m_2_2 = m * int_16;
-    let k_2_2 = l_inv_210 * kappa * kappa * EA * int_23 * int_23 + T * int_25;
-    let sqrt_43 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_43_inv_217 = 1.0 / sqrt_43;
-    let k_3_3 = T * int_26;
-    let sqrt_44 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_44_inv_218 = 1.0 / sqrt_44;
-    let k_4_4 = T * int_27;
-    let sqrt_45 = (m_1_1 * k_4_4).sqrt();
-    let sqrt_45_inv_219 = 1.0 / sqrt_45;
-    let m_0_2 = m * int_13;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_41;
-    let c_0_2 = -int_13 * c2v;
-    let c_0_4 = -c2w * int_30;
-    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_42;
-    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_43;
-    let c_2_4 = -c2w * int_33;
-    let c_3_3 = -int_14 * c2v + 2.0 * xi * sqrt_44;
-    let c_4_0 = -int_30 * c3v;
-    let c_4_2 = -int_33 * c3v;
-    let c_4_4 = -int_14 * c3w + 2.0 * xi * sqrt_45;
-    let k_0_2 = l_inv_210 * kappa * kappa * EA * int_21 * int_23 + T * int_22;
-    let h_0_4 = -c2th * int_36;
-    let h_2_4 = -c2th * int_38;
-    let h_4_4 = -c3th * int_40;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_200 * kappa * kappa * EA * int_25 * int_25 + T * int_24;
+    let sqrt_45 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_45_inv_205 = 1.0 / sqrt_45;
+    let m_1_1 = m * int_17;
+    let k_1_1 = T * int_28;
+    let sqrt_46 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_46_inv_206 = 1.0 / sqrt_46;
+    let m_2_2 = m * int_20;
+    let k_2_2 = l_inv_200 * kappa * kappa * EA * int_27 * int_27 + T * int_29;
+    let sqrt_47 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_47_inv_207 = 1.0 / sqrt_47;
+    let k_3_3 = T * int_30;
+    let sqrt_48 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_48_inv_208 = 1.0 / sqrt_48;
+    let k_4_4 = T * int_31;
+    let sqrt_49 = (m_1_1 * k_4_4).sqrt();
+    let sqrt_49_inv_209 = 1.0 / sqrt_49;
+    let m_0_2 = m * int_16;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_45;
+    let c_0_2 = -int_16 * c2v;
+    let c_0_4 = -c2w * int_34;
+    let c_1_1 = -int_17 * c2v + 2.0 * xi * sqrt_46;
+    let c_2_2 = -int_20 * c2v + 2.0 * xi * sqrt_47;
+    let c_2_4 = -c2w * int_37;
+    let c_3_3 = -int_17 * c2v + 2.0 * xi * sqrt_48;
+    let c_4_0 = -int_34 * c3v;
+    let c_4_2 = -int_37 * c3v;
+    let c_4_4 = -int_17 * c3w + 2.0 * xi * sqrt_49;
+    let k_0_2 = l_inv_200 * kappa * kappa * EA * int_25 * int_27 + T * int_26;
+    let h_0_4 = -c2th * int_40;
+    let h_2_4 = -c2th * int_42;
+    let h_4_4 = -c3th * int_44;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_46 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_47 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_48 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_46.im
-        - 0.5 * l * d_b1 * ep_47.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_48 + int_5 * d_m;
+    let ep_50 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_51 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_52 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_50.im
+                - 0.5 * ep_51.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_52 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_49 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_50 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_51 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_52 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_51,
-        cos_50,
-    );
-    let d = -0.5 * d_b1 * ep_52.im + 0.5 * d_b2 * ep_52.im;
-    let cos_53 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_54 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_55 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_54,
-        cos_53,
-    );
-    let d_56 = -0.5 * d_b1 * ep_55.im - 0.5 * d_b2 * ep_55.im;
-    let int_57 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_49.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_46.im
-        + 0.5 * l * d + 0.5 * l * d_56 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_2 = m * int_57 + int_13 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
-    let ep_58 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_59 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_49.im
-        - 0.5 * l * d_b2 * ep_58.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_59 + int_16 * d_m;
+    let ep_53 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_54 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_54.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_55 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_56 = ep_55.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_57 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_50.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_53.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_56)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_2 = m * int_57 + int_16 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_17 * d_m;
+    let ep_58 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_18);
+    let int_59 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_53.im
+                - 0.5 * ep_58.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
+    let dm_2_2 = m * int_59 + int_20 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_60 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_46.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_60 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_50.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_61 = 0.5 * l_inv_210 * l_inv_210 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_210 * l_inv_210 * b1 * b1 * d_l - l_inv_210 * b1 * sinc_4 * d_b1
-        + l_inv_210 * b1 * d_b1 + 0.5 * l_inv_210 * b1 * b1 * d_b1 * ep_47.im;
-    let dk_0_0 = -l_inv_210 * l_inv_210 * kappa * kappa * EA * int_21 * int_21 * d_l
-        + 2.0 * l_inv_210 * kappa * EA * int_21 * int_21 * d_kappa
-        + 2.0 * l_inv_210 * kappa * kappa * EA * int_21 * int_60
-        + l_inv_210 * kappa * kappa * int_21 * int_21 * d_EA + T * int_61 + int_20 * d_T;
-    let d_62 = 0.5 * m_0_0 * sqrt_41_inv_215 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_41_inv_215 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_48 + 2.0 * xi * d_62 + 2.0 * sqrt_41 * d_xi;
-    let dc_0_2 = -int_13 * d_c2v - c2v * int_57;
+    let int_61 = l_inv_200
+        * (b1
+            * (b1 * (l_inv_200 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_51.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_200
+        * (kappa
+            * (int_25
+                * (kappa
+                    * (EA * (-l_inv_200 * int_25 * d_l + 2.0 * int_60) + int_25 * d_EA)
+                    + 2.0 * EA * int_25 * d_kappa))) + T * int_61 + int_24 * d_T;
+    let d_62 = sqrt_45_inv_205 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_52 + 2.0 * xi * d_62 + 2.0 * sqrt_45 * d_xi;
+    let dc_0_2 = -int_16 * d_c2v - c2v * int_57;
     let d_c2w = tangent.aero.c2w;
-    let cos_63 = (0.25 * pi).cos();
-    let sin_64 = (0.25 * pi).sin();
-    let cos_65 = cos_1 * cos_63 + sin_2 * sin_64;
-    let sin_66 = -cos_1 * sin_64 + sin_2 * cos_63;
-    let ep_67 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_63 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_66,
-        cos_65,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_68 = cos_1 * cos_63 - sin_2 * sin_64;
-    let sin_69 = cos_1 * sin_64 + sin_2 * cos_63;
-    let ep_70 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_64 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_69,
-        cos_68,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_71 = 2.0 * l * pi_inv_211 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_67.im
-        - 0.25 * l * d_b1 * ep_70.im - 2.0 * pi_inv_211 * cos * d_l + 0.5 * sinc_28 * d_l
-        + 0.5 * sinc_29 * d_l;
-    let dc_0_4 = -c2w * int_71 - int_30 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_210 * l_inv_210 * pi * pi * T * d_l + int_24 * d_T;
-    let d_72 = 0.5 * m_1_1 * sqrt_42_inv_216 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_42_inv_216 * dm_1_1;
-    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_72
-        + 2.0 * sqrt_42 * d_xi;
-    let int_73 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_49.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_74 = 0.5 * l_inv_210 * l_inv_210 * b2 * b2 * sinc_15 * d_l
-        - 0.5 * l_inv_210 * l_inv_210 * b2 * b2 * d_l - l_inv_210 * b2 * sinc_15 * d_b2
-        + l_inv_210 * b2 * d_b2 + 0.5 * l_inv_210 * b2 * b2 * d_b2 * ep_58.im;
-    let dk_2_2 = -l_inv_210 * l_inv_210 * kappa * kappa * EA * int_23 * int_23 * d_l
-        + 2.0 * l_inv_210 * kappa * EA * int_23 * int_23 * d_kappa
-        + 2.0 * l_inv_210 * kappa * kappa * EA * int_23 * int_73
-        + l_inv_210 * kappa * kappa * int_23 * int_23 * d_EA + T * int_74 + int_25 * d_T;
-    let d_75 = 0.5 * m_2_2 * sqrt_43_inv_217 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_43_inv_217 * dm_2_2;
-    let dc_2_2 = -int_16 * d_c2v - c2v * int_59 + 2.0 * xi * d_75 + 2.0 * sqrt_43 * d_xi;
-    let cos_76 = cos_6 * cos_63 + sin_7 * sin_64;
-    let sin_77 = cos_6 * sin_64 - sin_7 * cos_63;
-    let ep_78 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_65 = l
+        * (d_b1 * (2.0 * pi_inv_201 * cos_1 * sin_2 - 0.25 * ep_63.im - 0.25 * ep_64.im))
+        + d_l * (-2.0 * pi_inv_201 * cos + 0.5 * sinc_32 + 0.5 * sinc_33);
+    let dc_0_4 = -c2w * int_65 - int_34 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_200 * l_inv_200 * pi * pi * T * d_l + int_28 * d_T;
+    let d_66 = sqrt_46_inv_206 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_66
+        + 2.0 * sqrt_46 * d_xi;
+    let int_67 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_53.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_68 = l_inv_200
+        * (b2
+            * (b2 * (l_inv_200 * (d_l * (-0.5 + 0.5 * sinc_19)) + 0.5 * d_b2 * ep_58.im)
+                + d_b2 * (1.0 - sinc_19)));
+    let dk_2_2 = l_inv_200
+        * (kappa
+            * (int_27
+                * (kappa
+                    * (EA * (-l_inv_200 * int_27 * d_l + 2.0 * int_67) + int_27 * d_EA)
+                    + 2.0 * EA * int_27 * d_kappa))) + T * int_68 + int_29 * d_T;
+    let d_69 = sqrt_47_inv_207 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_20 * d_c2v - c2v * int_59 + 2.0 * xi * d_69 + 2.0 * sqrt_47 * d_xi;
+    let ep_70 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_77,
-        cos_76,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_79 = cos_6 * cos_63 - sin_7 * sin_64;
-    let sin_80 = cos_6 * sin_64 + sin_7 * cos_63;
-    let ep_81 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_71 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_80,
-        cos_79,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_82 = 2.0 * l * pi_inv_211 * cos_6 * sin_7 * d_b2 + 0.25 * l * d_b2 * ep_78.im
-        - 0.25 * l * d_b2 * ep_81.im - 2.0 * pi_inv_211 * cos_8 * d_l
-        + 0.5 * sinc_31 * d_l + 0.5 * sinc_32 * d_l;
-    let dc_2_4 = -c2w * int_82 - int_33 * d_c2w;
-    let dk_3_3 = -8.0 * l_inv_210 * l_inv_210 * pi * pi * T * d_l + int_26 * d_T;
-    let d_83 = 0.5 * m_1_1 * sqrt_44_inv_218 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_44_inv_218 * dm_1_1;
-    let dc_3_3 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_83
-        + 2.0 * sqrt_44 * d_xi;
+    let int_72 = l
+        * (d_b2 * (2.0 * pi_inv_201 * cos_7 * sin_8 + 0.25 * ep_70.im - 0.25 * ep_71.im))
+        + d_l * (-2.0 * pi_inv_201 * cos_9 + 0.5 * sinc_35 + 0.5 * sinc_36);
+    let dc_2_4 = -c2w * int_72 - int_37 * d_c2w;
+    let dk_3_3 = -8.0 * l_inv_200 * l_inv_200 * pi * pi * T * d_l + int_30 * d_T;
+    let d_73 = sqrt_48_inv_208 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_73
+        + 2.0 * sqrt_48 * d_xi;
     let d_c3v = tangent.aero.c3v;
-    let dc_4_0 = -int_30 * d_c3v - c3v * int_71;
-    let dc_4_2 = -int_33 * d_c3v - c3v * int_82;
+    let dc_4_0 = -int_34 * d_c3v - c3v * int_65;
+    let dc_4_2 = -int_37 * d_c3v - c3v * int_72;
     let d_c3w = tangent.aero.c3w;
-    let dk_4_4 = -0.5 * l_inv_210 * l_inv_210 * pi * pi * T * d_l + int_27 * d_T;
-    let d_84 = 0.5 * m_1_1 * sqrt_45_inv_219 * dk_4_4
-        + 0.5 * k_4_4 * sqrt_45_inv_219 * dm_1_1;
-    let dc_4_4 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_84
-        + 2.0 * sqrt_45 * d_xi;
-    let int_85 = -0.5 * l_inv_210 * l_inv_210 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_210 * l_inv_210 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_210 * b1 * b2 * d - 0.5 * l_inv_210 * b1 * b2 * d_56
-        + 0.5 * l_inv_210 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_210 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_210 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_210 * b2 * sinc_11 * d_b1;
-    let dk_0_2 = -l_inv_210 * l_inv_210 * kappa * kappa * EA * int_21 * int_23 * d_l
-        + 2.0 * l_inv_210 * kappa * EA * int_21 * int_23 * d_kappa
-        + l_inv_210 * kappa * kappa * EA * int_21 * int_73
-        + l_inv_210 * kappa * kappa * EA * int_23 * int_60
-        + l_inv_210 * kappa * kappa * int_21 * int_23 * d_EA + T * int_85 + int_22 * d_T;
+    let dk_4_4 = -0.5 * l_inv_200 * l_inv_200 * pi * pi * T * d_l + int_31 * d_T;
+    let d_74 = sqrt_49_inv_209 * (0.5 * m_1_1 * dk_4_4 + 0.5 * k_4_4 * dm_1_1);
+    let dc_4_4 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_74
+        + 2.0 * sqrt_49 * d_xi;
+    let int_75 = l_inv_200
+        * (b1
+            * (b2
+                * (l_inv_200 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_56) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_2 = l_inv_200
+        * (kappa
+            * (kappa
+                * (EA * (int_25 * (-l_inv_200 * int_27 * d_l + int_67) + int_27 * int_60)
+                    + int_25 * int_27 * d_EA) + 2.0 * EA * int_25 * int_27 * d_kappa))
+        + T * int_75 + int_26 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_86 = 2.0 * l_inv_210.powi(3) * pi * pi * inv_18 * inv_18 * d_l
-        + EI * GJ_inv_212 * GJ_inv_212 * kappa * kappa * inv_18 * inv_18 * d_GJ
-        - 2.0 * EI * GJ_inv_212 * kappa * inv_18 * inv_18 * d_kappa
-        - GJ_inv_212 * kappa * kappa * inv_18 * inv_18 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_210.powi(3) * pi * pi * EI * GJ_inv_212 * kappa * inv_18
-        * d_l + 2.0 * l_inv_210.powi(3) * pi * pi * kappa * inv_18 * d_l
-        + l_inv_210 * l_inv_210 * pi * pi * EI * GJ_inv_212 * GJ_inv_212 * kappa * inv_18
-            * d_GJ - l_inv_210 * l_inv_210 * pi * pi * EI * GJ_inv_212 * kappa * d_86
-        - l_inv_210 * l_inv_210 * pi * pi * EI * GJ_inv_212 * inv_18 * d_kappa
-        - l_inv_210 * l_inv_210 * pi * pi * GJ_inv_212 * kappa * inv_18 * d_EI
-        - l_inv_210 * l_inv_210 * pi * pi * kappa * d_86
-        - l_inv_210 * l_inv_210 * pi * pi * inv_18 * d_kappa;
-    let d_87 = -0.5 * EI * GJ_inv_212 * GJ_inv_212 * sqrt_17_inv_213 * d_GJ
-        + 0.5 * GJ_inv_212 * sqrt_17_inv_213 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_210.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
-        - l_inv_210.powi(3) * pi.powi(3) * sqrt_17 * d_86
-        - l_inv_210.powi(3) * pi.powi(3) * inv_18 * d_87
-        - l_inv_210 * l_inv_210 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
-        + 2.0 * l_inv_210 * pi * kappa * sqrt_17 * inv_18 * d_kappa
-        + l_inv_210 * pi * kappa * kappa * sqrt_17 * d_86
-        + l_inv_210 * pi * kappa * kappa * inv_18 * d_87;
-    let d_88 = -l * kappa * exp_19.exp * d_87 - l * sqrt_17 * exp_19.exp * d_kappa
-        - kappa * sqrt_17 * exp_19.exp * d_l;
-    let ep_89 = crate::support::ep_real_from(
+    let d_76 = inv_22
+        * (inv_22
+            * (GJ_inv_202
+                * (kappa
+                    * (EI * (GJ_inv_202 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_200.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_200
+        * (l_inv_200
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_202
+                            * (EI
+                                * (inv_22 * (2.0 * l_inv_200 * d_l + GJ_inv_202 * d_GJ)
+                                    + -d_76) + -inv_22 * d_EI) + 2.0 * l_inv_200 * inv_22 * d_l
+                            - d_76) + inv_22 * (d_kappa * (-1.0 - EI * GJ_inv_202))))));
+    let d_77 = GJ_inv_202
+        * (sqrt_21_inv_203 * (-0.5 * EI * GJ_inv_202 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_200
+        * (pi
+            * (sqrt_21
+                * (l_inv_200
+                    * (l_inv_200 * (pi * (pi * (3.0 * l_inv_200 * inv_22 * d_l - d_76)))
+                        + -kappa * kappa * inv_22 * d_l)
+                    + kappa * (kappa * d_76 + 2.0 * inv_22 * d_kappa))
+                + inv_22 * (d_77 * (-l_inv_200 * l_inv_200 * pi * pi + kappa * kappa))));
+    let d_78 = exp_23.exp
+        * (l * (-kappa * d_77 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_79 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let d_90 = -l * kappa * d_87 * ep_89 - l * sqrt_17 * d_kappa * ep_89
-        - kappa * sqrt_17 * d_l * ep_89;
-    let ep_91 = crate::support::ep_from(
+    let d_80 = ep_79
+        * (l * (-kappa * d_77 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_81 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_92 = -l * kappa * d_87 * ep_91.re - l * sqrt_17 * d_kappa * ep_91.re
-        - kappa * sqrt_17 * d_l * ep_91.re - d_b1 * ep_91.im;
-    let d_93 = -l * kappa * d_87 * ep_91.im - l * sqrt_17 * d_kappa * ep_91.im
-        - kappa * sqrt_17 * d_l * ep_91.im + d_b1 * ep_91.re;
-    let int_94 = 2.0 * l * pi_inv_211 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_211 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_214 * exp_19_exp_m1_inv_214
-            * ep_35.im * d_88
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_214 * ep_34 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_214 * ep_35.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_214 * d_93
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_214 * ep_35.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_214 * exp_19_exp_m1_inv_214 * ep_34
-            * d_88
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_214 * exp_19_exp_m1_inv_214 * ep_35.re
-            * d_88 - l * cos * G_w1 * exp_19_exp_m1_inv_214 * ep_35.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_214 * d_90
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_214 * d_92
-        + 2.0 * l * cos * exp_19_exp_m1_inv_214 * ep_34 * d_G_w1
-        - 2.0 * l * cos * exp_19_exp_m1_inv_214 * ep_35.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_67.im - 0.25 * l * P_w1 * d_b1 * ep_70.im
-        + 0.5 * l * sinc_28 * d_P_w1 + 0.5 * l * sinc_29 * d_P_w1
-        - 2.0 * pi_inv_211 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_214 * ep_35.im * d_l
-        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_214 * ep_34 * d_l
-        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_214 * ep_35.re * d_l
-        + 0.5 * P_w1 * sinc_28 * d_l + 0.5 * P_w1 * sinc_29 * d_l;
-    let dh_0_4 = -c2th * int_94 - int_36 * d_c2th;
-    let ep_95 = crate::support::ep_from(
+    let d_82 = ep_81.re
+        * (l * (-kappa * d_77 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b1 * ep_81.im;
+    let d_83 = ep_81.im
+        * (l * (-kappa * d_77 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b1 * ep_81.re;
+    let int_84 = l
+        * (exp_23_exp_m1_inv_204
+            * (G_w1
+                * (cos
+                    * (exp_23_exp_m1_inv_204 * (d_78 * (-2.0 * ep_38 + 2.0 * ep_39.re))
+                        + -ep_39.im * d_b1 + 2.0 * d_80 - 2.0 * d_82)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_38 + 2.0 * ep_39.re)
+                                + 4.0 * exp_23_exp_m1_inv_204 * ep_39.im * d_78
+                                - 4.0 * d_83)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_38 - 2.0 * ep_39.re)
+                        + -4.0 * cos_1 * sin_2 * ep_39.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_201 * cos_1 * sin_2 - 0.25 * ep_63.im
+                        - 0.25 * ep_64.im))
+            + d_P_w1 * (-2.0 * pi_inv_201 * cos + 0.5 * sinc_32 + 0.5 * sinc_33))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_23_exp_m1_inv_204 * (2.0 * ep_38 - 2.0 * ep_39.re))
+                    + -2.0 * pi_inv_201 * P_w1) + P_w1 * (0.5 * sinc_32 + 0.5 * sinc_33)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_204 * ep_39.im);
+    let dh_0_4 = -c2th * int_84 - int_40 * d_c2th;
+    let ep_85 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_96 = -l * kappa * d_87 * ep_95.re - l * sqrt_17 * d_kappa * ep_95.re
-        - kappa * sqrt_17 * d_l * ep_95.re - d_b2 * ep_95.im;
-    let d_97 = -l * kappa * d_87 * ep_95.im - l * sqrt_17 * d_kappa * ep_95.im
-        - kappa * sqrt_17 * d_l * ep_95.im + d_b2 * ep_95.re;
-    let int_98 = 2.0 * l * pi_inv_211 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_211 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_214 * exp_19_exp_m1_inv_214
-            * ep_37.im * d_88
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_214 * ep_34 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_214 * ep_37.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_214 * d_97
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_214 * ep_37.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * exp_19_exp_m1_inv_214 * ep_34
-            * d_88
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * exp_19_exp_m1_inv_214
-            * ep_37.re * d_88
-        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * ep_37.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * d_90
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * d_96
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_214 * ep_34 * d_G_w1
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_214 * ep_37.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_78.im - 0.25 * l * P_w1 * d_b2 * ep_81.im
-        + 0.5 * l * sinc_31 * d_P_w1 + 0.5 * l * sinc_32 * d_P_w1
-        - 2.0 * pi_inv_211 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_214 * ep_37.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * ep_34 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_214 * ep_37.re * d_l
-        + 0.5 * P_w1 * sinc_31 * d_l + 0.5 * P_w1 * sinc_32 * d_l;
-    let dh_2_4 = -c2th * int_98 - int_38 * d_c2th;
+    let d_86 = ep_85.re
+        * (l * (-kappa * d_77 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b2 * ep_85.im;
+    let d_87 = ep_85.im
+        * (l * (-kappa * d_77 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b2 * ep_85.re;
+    let int_88 = l
+        * (exp_23_exp_m1_inv_204
+            * (G_w1
+                * (cos_9
+                    * (exp_23_exp_m1_inv_204 * (d_78 * (-2.0 * ep_38 + 2.0 * ep_41.re))
+                        + -ep_41.im * d_b2 + 2.0 * d_80 - 2.0 * d_86)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_38 + 2.0 * ep_41.re)
+                                + 4.0 * exp_23_exp_m1_inv_204 * ep_41.im * d_78
+                                - 4.0 * d_87)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_38 - 2.0 * ep_41.re)
+                        + -4.0 * cos_7 * sin_8 * ep_41.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_201 * cos_7 * sin_8 + 0.25 * ep_70.im
+                        - 0.25 * ep_71.im))
+            + d_P_w1 * (-2.0 * pi_inv_201 * cos_9 + 0.5 * sinc_35 + 0.5 * sinc_36))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_23_exp_m1_inv_204 * (2.0 * ep_38 - 2.0 * ep_41.re))
+                    + -2.0 * pi_inv_201 * P_w1) + P_w1 * (0.5 * sinc_35 + 0.5 * sinc_36)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_204 * ep_41.im);
+    let dh_2_4 = -c2th * int_88 - int_42 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_99 = crate::support::ep_from(
+    let ep_89 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let d_100 = -l * kappa * d_87 * ep_99.im - l * sqrt_17 * d_kappa * ep_99.im
-        - kappa * sqrt_17 * d_l * ep_99.im;
-    let int_101 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_214 * exp_19_exp_m1_inv_214
-        * ep_39.im * d_88 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_214 * d_100
-        - 2.0 * l * exp_19_exp_m1_inv_214 * ep_39.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_214 * ep_39.im * d_l;
-    let dh_4_4 = -c3th * int_101 - int_40 * d_c3th;
+    let d_90 = ep_89.im
+        * (l * (-kappa * d_77 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_91 = l
+        * (exp_23_exp_m1_inv_204
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_204 * ep_43.im * d_78 - 2.0 * d_90)
+                + -2.0 * ep_43.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_204 * ep_43.im);
+    let dh_4_4 = -c3th * int_91 - int_44 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(0, 2, m_0_2);
     out.m(1, 1, m_1_1);

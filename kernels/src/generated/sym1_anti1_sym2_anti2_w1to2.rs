@@ -245,532 +245,513 @@ pub fn sym1_anti1_sym2_anti2_w1to2_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_243 = 1.0 / l;
+    let l_inv_233 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_244 = 1.0 / pi;
+    let pi_inv_234 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
-    let int_14 = 0.5 * l;
-    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_15;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
+    let int_17 = 0.5 * l;
+    let cos_18 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_19 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_20 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_245 = 1.0 / GJ;
+    let GJ_inv_235 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_17 = (EI * GJ_inv_245).sqrt();
-    let sqrt_17_inv_246 = 1.0 / sqrt_17;
-    let inv_18 = 1.0
-        / (l_inv_243 * l_inv_243 * pi * pi + EI * GJ_inv_245 * kappa * kappa);
-    let P_w1 = -l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * kappa * inv_18
-        - l_inv_243 * l_inv_243 * pi * pi * kappa * inv_18;
-    let G_w1 = -l_inv_243.powi(3) * pi.powi(3) * sqrt_17 * inv_18
-        + l_inv_243 * pi * kappa * kappa * sqrt_17 * inv_18;
-    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
-    let exp_19_exp_m1_inv_247 = 1.0 / exp_19.exp_m1;
-    let inv_20 = 1.0
-        / (l_inv_243 * l_inv_243 * pi * pi + 0.25 * EI * GJ_inv_245 * kappa * kappa);
-    let P_w2 = -l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * kappa * inv_20
-        - l_inv_243 * l_inv_243 * pi * pi * kappa * inv_20;
-    let G_w2 = -2.0 * l_inv_243.powi(3) * pi.powi(3) * sqrt_17 * inv_20
-        + 0.5 * l_inv_243 * pi * kappa * kappa * sqrt_17 * inv_20;
-    let inv_21 = 1.0 / (1.0 + exp_19.exp);
+    let sqrt_21 = (EI * GJ_inv_235).sqrt();
+    let sqrt_21_inv_236 = 1.0 / sqrt_21;
+    let inv_22 = 1.0
+        / (l_inv_233 * l_inv_233 * pi * pi + EI * GJ_inv_235 * kappa * kappa);
+    let P_w1 = l_inv_233
+        * (l_inv_233 * (pi * (pi * (kappa * (inv_22 * (-1.0 - EI * GJ_inv_235))))));
+    let G_w1 = l_inv_233
+        * (pi
+            * (sqrt_21 * (inv_22 * (-l_inv_233 * l_inv_233 * pi * pi + kappa * kappa))));
+    let exp_23 = crate::support::exp_pair(-l * kappa * sqrt_21);
+    let exp_23_exp_m1_inv_237 = 1.0 / exp_23.exp_m1;
+    let inv_24 = 1.0
+        / (l_inv_233 * l_inv_233 * pi * pi + 0.25 * EI * GJ_inv_235 * kappa * kappa);
+    let P_w2 = l_inv_233
+        * (l_inv_233 * (pi * (pi * (kappa * (inv_24 * (-1.0 - EI * GJ_inv_235))))));
+    let G_w2 = l_inv_233
+        * (pi
+            * (sqrt_21
+                * (inv_24
+                    * (-2.0 * l_inv_233 * l_inv_233 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_25 = 1.0 / (1.0 + exp_23.exp);
     let T = inputs.tension;
-    let int_22 = 0.5 * l_inv_243 * b1 * b1 - 0.5 * l_inv_243 * b1 * b1 * sinc_4;
+    let int_26 = l_inv_233 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_23 = -l * cos + l * sinc_3;
-    let int_24 = 0.5 * l_inv_243 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_243 * b1 * b2 * sinc_11;
-    let int_25 = -l * cos_8 + l * sinc_12;
-    let int_26 = 2.0 * l_inv_243 * pi * pi;
-    let int_27 = 0.5 * l_inv_243 * b2 * b2 - 0.5 * l_inv_243 * b2 * b2 * sinc_15;
-    let int_28 = 8.0 * l_inv_243 * pi * pi;
-    let int_29 = 0.5 * l_inv_243 * pi * pi;
+    let int_27 = l * (-cos + sinc_3);
+    let int_28 = l_inv_233 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_29 = l * (-cos_9 + sinc_15);
+    let int_30 = 2.0 * l_inv_233 * pi * pi;
+    let int_31 = l_inv_233 * (b2 * (b2 * (0.5 - 0.5 * sinc_19)));
+    let int_32 = 8.0 * l_inv_233 * pi * pi;
+    let int_33 = 0.5 * l_inv_233 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_30 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_31 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_32 = -2.0 * l * pi_inv_244 * cos + 0.5 * l * sinc_30 + 0.5 * l * sinc_31;
-    let sinc_33 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_34 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_35 = -2.0 * l * pi_inv_244 * cos_8 + 0.5 * l * sinc_33 + 0.5 * l * sinc_34;
+    let sinc_34 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_35 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_36 = l * (-2.0 * pi_inv_234 * cos + 0.5 * sinc_34 + 0.5 * sinc_35);
+    let sinc_37 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_38 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_39 = l * (-2.0 * pi_inv_234 * cos_9 + 0.5 * sinc_37 + 0.5 * sinc_38);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_36 = crate::support::ep_real_from(
+    let ep_40 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let ep_37 = crate::support::ep_from(
+    let ep_41 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_38 = -2.0 * l * pi_inv_244 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * ep_37.im
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_36
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_37.re
-        + 0.5 * l * P_w1 * sinc_30 + 0.5 * l * P_w1 * sinc_31;
-    let ep_39 = crate::support::ep_from(
+    let int_42 = l
+        * (cos
+            * (G_w1 * (exp_23_exp_m1_inv_237 * (2.0 * ep_40 - 2.0 * ep_41.re))
+                + -2.0 * pi_inv_234 * P_w1) + P_w1 * (0.5 * sinc_34 + 0.5 * sinc_35)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_237 * ep_41.im);
+    let ep_43 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let int_40 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_21 * ep_39.im;
-    let ep_41 = crate::support::ep_from(
-        0,
-        -l * kappa * sqrt_17,
-        b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_42 = -2.0 * l * pi_inv_244 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.im
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_36
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.re
-        + 0.5 * l * P_w1 * sinc_33 + 0.5 * l * P_w1 * sinc_34;
-    let ep_43 = crate::support::ep_from(
-        0,
-        -l * kappa * sqrt_17,
-        4.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
-        0.0,
-        1.0,
-    );
-    let int_44 = 2.0 * l * G_w2 * inv_21 * ep_43.im;
-    let c3th = inputs.aero.c3th;
+    let int_44 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_43.im);
     let ep_45 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
+        b2,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
+    );
+    let int_46 = l
+        * (cos_9
+            * (G_w1 * (exp_23_exp_m1_inv_237 * (2.0 * ep_40 - 2.0 * ep_45.re))
+                + -2.0 * pi_inv_234 * P_w1) + P_w1 * (0.5 * sinc_37 + 0.5 * sinc_38)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_237 * ep_45.im);
+    let ep_47 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_21,
+        4.0 * pi,
+        exp_23.exp,
+        exp_23.exp_m1,
+        0.0,
+        1.0,
+    );
+    let int_48 = 2.0 * l * G_w2 * inv_25 * ep_47.im;
+    let c3th = inputs.aero.c3th;
+    let ep_49 = crate::support::ep_from(
+        0,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let int_46 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_247 * ep_45.im;
+    let int_50 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_237 * ep_49.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_243 * kappa * kappa * EA * int_23 * int_23 + T * int_22;
-    let sqrt_47 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_47_inv_248 = 1.0 / sqrt_47;
-    let m_1_1 = m * int_14;
-    let k_1_1 = T * int_26;
-    let sqrt_48 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_48_inv_249 = 1.0 / sqrt_48;
-    let m_2_2 = m * int_16;
-    let k_2_2 = l_inv_243 * kappa * kappa * EA * int_25 * int_25 + T * int_27;
-    let sqrt_49 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_49_inv_250 = 1.0 / sqrt_49;
-    let k_3_3 = T * int_28;
-    let sqrt_50 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_50_inv_251 = 1.0 / sqrt_50;
-    let k_4_4 = T * int_29;
-    let sqrt_51 = (m_1_1 * k_4_4).sqrt();
-    let sqrt_51_inv_252 = 1.0 / sqrt_51;
-    let m_0_2 = m * int_13;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_47;
-    let c_0_2 = -int_13 * c2v;
-    let c_0_4 = -c2w * int_32;
-    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_48;
-    let c_1_5 = -int_14 * c2w;
-    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_49;
-    let c_2_4 = -c2w * int_35;
-    let c_3_3 = -int_14 * c2v + 2.0 * xi * sqrt_50;
-    let c_4_0 = -int_32 * c3v;
-    let c_4_2 = -int_35 * c3v;
-    let c_4_4 = -int_14 * c3w + 2.0 * xi * sqrt_51;
-    let c_5_1 = -int_14 * c3v;
-    let c_5_5 = -int_14 * c3w + 2.0 * xi * sqrt_48;
-    let k_0_2 = l_inv_243 * kappa * kappa * EA * int_23 * int_25 + T * int_24;
-    let h_0_4 = -c2th * int_38;
-    let h_1_5 = -c2th * int_40;
-    let h_2_4 = -c2th * int_42;
-    let h_3_5 = -c2th * int_44;
-    let h_4_4 = -c3th * int_46;
-    let h_5_5 = -int_40 * c3th;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_233 * kappa * kappa * EA * int_27 * int_27 + T * int_26;
+    let sqrt_51 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_51_inv_238 = 1.0 / sqrt_51;
+    let m_1_1 = m * int_17;
+    let k_1_1 = T * int_30;
+    let sqrt_52 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_52_inv_239 = 1.0 / sqrt_52;
+    let m_2_2 = m * int_20;
+    let k_2_2 = l_inv_233 * kappa * kappa * EA * int_29 * int_29 + T * int_31;
+    let sqrt_53 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_53_inv_240 = 1.0 / sqrt_53;
+    let k_3_3 = T * int_32;
+    let sqrt_54 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_54_inv_241 = 1.0 / sqrt_54;
+    let k_4_4 = T * int_33;
+    let sqrt_55 = (m_1_1 * k_4_4).sqrt();
+    let sqrt_55_inv_242 = 1.0 / sqrt_55;
+    let m_0_2 = m * int_16;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_51;
+    let c_0_2 = -int_16 * c2v;
+    let c_0_4 = -c2w * int_36;
+    let c_1_1 = -int_17 * c2v + 2.0 * xi * sqrt_52;
+    let c_1_5 = -int_17 * c2w;
+    let c_2_2 = -int_20 * c2v + 2.0 * xi * sqrt_53;
+    let c_2_4 = -c2w * int_39;
+    let c_3_3 = -int_17 * c2v + 2.0 * xi * sqrt_54;
+    let c_4_0 = -int_36 * c3v;
+    let c_4_2 = -int_39 * c3v;
+    let c_4_4 = -int_17 * c3w + 2.0 * xi * sqrt_55;
+    let c_5_1 = -int_17 * c3v;
+    let c_5_5 = -int_17 * c3w + 2.0 * xi * sqrt_52;
+    let k_0_2 = l_inv_233 * kappa * kappa * EA * int_27 * int_29 + T * int_28;
+    let h_0_4 = -c2th * int_42;
+    let h_1_5 = -c2th * int_44;
+    let h_2_4 = -c2th * int_46;
+    let h_3_5 = -c2th * int_48;
+    let h_4_4 = -c3th * int_50;
+    let h_5_5 = -int_44 * c3th;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_52 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_53 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_54 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_52.im
-        - 0.5 * l * d_b1 * ep_53.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_54 + int_5 * d_m;
+    let ep_56 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_57 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_58 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_56.im
+                - 0.5 * ep_57.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_58 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_55 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_56 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_57 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_58 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_57,
-        cos_56,
-    );
-    let d = -0.5 * d_b1 * ep_58.im + 0.5 * d_b2 * ep_58.im;
-    let cos_59 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_60 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_61 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_60,
-        cos_59,
-    );
-    let d_62 = -0.5 * d_b1 * ep_61.im - 0.5 * d_b2 * ep_61.im;
-    let int_63 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_55.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_52.im
-        + 0.5 * l * d + 0.5 * l * d_62 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_2 = m * int_63 + int_13 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
-    let ep_64 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_65 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_55.im
-        - 0.5 * l * d_b2 * ep_64.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_65 + int_16 * d_m;
+    let ep_59 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_60 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_60.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_61 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_62 = ep_61.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_63 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_56.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_59.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_62)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_2 = m * int_63 + int_16 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_17 * d_m;
+    let ep_64 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_18);
+    let int_65 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_59.im
+                - 0.5 * ep_64.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
+    let dm_2_2 = m * int_65 + int_20 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_66 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_52.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_66 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_56.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_67 = 0.5 * l_inv_243 * l_inv_243 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_243 * l_inv_243 * b1 * b1 * d_l - l_inv_243 * b1 * sinc_4 * d_b1
-        + l_inv_243 * b1 * d_b1 + 0.5 * l_inv_243 * b1 * b1 * d_b1 * ep_53.im;
-    let dk_0_0 = -l_inv_243 * l_inv_243 * kappa * kappa * EA * int_23 * int_23 * d_l
-        + 2.0 * l_inv_243 * kappa * EA * int_23 * int_23 * d_kappa
-        + 2.0 * l_inv_243 * kappa * kappa * EA * int_23 * int_66
-        + l_inv_243 * kappa * kappa * int_23 * int_23 * d_EA + T * int_67 + int_22 * d_T;
-    let d_68 = 0.5 * m_0_0 * sqrt_47_inv_248 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_47_inv_248 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_54 + 2.0 * xi * d_68 + 2.0 * sqrt_47 * d_xi;
-    let dc_0_2 = -int_13 * d_c2v - c2v * int_63;
+    let int_67 = l_inv_233
+        * (b1
+            * (b1 * (l_inv_233 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_57.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_233
+        * (kappa
+            * (int_27
+                * (kappa
+                    * (EA * (-l_inv_233 * int_27 * d_l + 2.0 * int_66) + int_27 * d_EA)
+                    + 2.0 * EA * int_27 * d_kappa))) + T * int_67 + int_26 * d_T;
+    let d_68 = sqrt_51_inv_238 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_58 + 2.0 * xi * d_68 + 2.0 * sqrt_51 * d_xi;
+    let dc_0_2 = -int_16 * d_c2v - c2v * int_63;
     let d_c2w = tangent.aero.c2w;
-    let cos_69 = (0.25 * pi).cos();
-    let sin_70 = (0.25 * pi).sin();
-    let cos_71 = cos_1 * cos_69 + sin_2 * sin_70;
-    let sin_72 = -cos_1 * sin_70 + sin_2 * cos_69;
-    let ep_73 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_69 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_72,
-        cos_71,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_74 = cos_1 * cos_69 - sin_2 * sin_70;
-    let sin_75 = cos_1 * sin_70 + sin_2 * cos_69;
-    let ep_76 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_70 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_75,
-        cos_74,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_77 = 2.0 * l * pi_inv_244 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_73.im
-        - 0.25 * l * d_b1 * ep_76.im - 2.0 * pi_inv_244 * cos * d_l + 0.5 * sinc_30 * d_l
-        + 0.5 * sinc_31 * d_l;
-    let dc_0_4 = -c2w * int_77 - int_32 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_243 * l_inv_243 * pi * pi * T * d_l + int_26 * d_T;
-    let d_78 = 0.5 * m_1_1 * sqrt_48_inv_249 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_48_inv_249 * dm_1_1;
-    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_78
-        + 2.0 * sqrt_48 * d_xi;
-    let dc_1_5 = -int_14 * d_c2w - 0.5 * c2w * d_l;
-    let int_79 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_55.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_80 = 0.5 * l_inv_243 * l_inv_243 * b2 * b2 * sinc_15 * d_l
-        - 0.5 * l_inv_243 * l_inv_243 * b2 * b2 * d_l - l_inv_243 * b2 * sinc_15 * d_b2
-        + l_inv_243 * b2 * d_b2 + 0.5 * l_inv_243 * b2 * b2 * d_b2 * ep_64.im;
-    let dk_2_2 = -l_inv_243 * l_inv_243 * kappa * kappa * EA * int_25 * int_25 * d_l
-        + 2.0 * l_inv_243 * kappa * EA * int_25 * int_25 * d_kappa
-        + 2.0 * l_inv_243 * kappa * kappa * EA * int_25 * int_79
-        + l_inv_243 * kappa * kappa * int_25 * int_25 * d_EA + T * int_80 + int_27 * d_T;
-    let d_81 = 0.5 * m_2_2 * sqrt_49_inv_250 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_49_inv_250 * dm_2_2;
-    let dc_2_2 = -int_16 * d_c2v - c2v * int_65 + 2.0 * xi * d_81 + 2.0 * sqrt_49 * d_xi;
-    let cos_82 = cos_6 * cos_69 + sin_7 * sin_70;
-    let sin_83 = cos_6 * sin_70 - sin_7 * cos_69;
-    let ep_84 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_71 = l
+        * (d_b1 * (2.0 * pi_inv_234 * cos_1 * sin_2 - 0.25 * ep_69.im - 0.25 * ep_70.im))
+        + d_l * (-2.0 * pi_inv_234 * cos + 0.5 * sinc_34 + 0.5 * sinc_35);
+    let dc_0_4 = -c2w * int_71 - int_36 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_233 * l_inv_233 * pi * pi * T * d_l + int_30 * d_T;
+    let d_72 = sqrt_52_inv_239 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_72
+        + 2.0 * sqrt_52 * d_xi;
+    let dc_1_5 = -int_17 * d_c2w - 0.5 * c2w * d_l;
+    let int_73 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_59.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_74 = l_inv_233
+        * (b2
+            * (b2 * (l_inv_233 * (d_l * (-0.5 + 0.5 * sinc_19)) + 0.5 * d_b2 * ep_64.im)
+                + d_b2 * (1.0 - sinc_19)));
+    let dk_2_2 = l_inv_233
+        * (kappa
+            * (int_29
+                * (kappa
+                    * (EA * (-l_inv_233 * int_29 * d_l + 2.0 * int_73) + int_29 * d_EA)
+                    + 2.0 * EA * int_29 * d_kappa))) + T * int_74 + int_31 * d_T;
+    let d_75 = sqrt_53_inv_240 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_20 * d_c2v - c2v * int_65 + 2.0 * xi * d_75 + 2.0 * sqrt_53 * d_xi;
+    let ep_76 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_83,
-        cos_82,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_85 = cos_6 * cos_69 - sin_7 * sin_70;
-    let sin_86 = cos_6 * sin_70 + sin_7 * cos_69;
-    let ep_87 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_77 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_86,
-        cos_85,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_88 = 2.0 * l * pi_inv_244 * cos_6 * sin_7 * d_b2 + 0.25 * l * d_b2 * ep_84.im
-        - 0.25 * l * d_b2 * ep_87.im - 2.0 * pi_inv_244 * cos_8 * d_l
-        + 0.5 * sinc_33 * d_l + 0.5 * sinc_34 * d_l;
-    let dc_2_4 = -c2w * int_88 - int_35 * d_c2w;
-    let dk_3_3 = -8.0 * l_inv_243 * l_inv_243 * pi * pi * T * d_l + int_28 * d_T;
-    let d_89 = 0.5 * m_1_1 * sqrt_50_inv_251 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_50_inv_251 * dm_1_1;
-    let dc_3_3 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_89
-        + 2.0 * sqrt_50 * d_xi;
+    let int_78 = l
+        * (d_b2 * (2.0 * pi_inv_234 * cos_7 * sin_8 + 0.25 * ep_76.im - 0.25 * ep_77.im))
+        + d_l * (-2.0 * pi_inv_234 * cos_9 + 0.5 * sinc_37 + 0.5 * sinc_38);
+    let dc_2_4 = -c2w * int_78 - int_39 * d_c2w;
+    let dk_3_3 = -8.0 * l_inv_233 * l_inv_233 * pi * pi * T * d_l + int_32 * d_T;
+    let d_79 = sqrt_54_inv_241 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_79
+        + 2.0 * sqrt_54 * d_xi;
     let d_c3v = tangent.aero.c3v;
-    let dc_4_0 = -int_32 * d_c3v - c3v * int_77;
-    let dc_4_2 = -int_35 * d_c3v - c3v * int_88;
+    let dc_4_0 = -int_36 * d_c3v - c3v * int_71;
+    let dc_4_2 = -int_39 * d_c3v - c3v * int_78;
     let d_c3w = tangent.aero.c3w;
-    let dk_4_4 = -0.5 * l_inv_243 * l_inv_243 * pi * pi * T * d_l + int_29 * d_T;
-    let d_90 = 0.5 * m_1_1 * sqrt_51_inv_252 * dk_4_4
-        + 0.5 * k_4_4 * sqrt_51_inv_252 * dm_1_1;
-    let dc_4_4 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_90
-        + 2.0 * sqrt_51 * d_xi;
-    let dc_5_1 = -int_14 * d_c3v - 0.5 * c3v * d_l;
-    let dc_5_5 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_78
-        + 2.0 * sqrt_48 * d_xi;
-    let int_91 = -0.5 * l_inv_243 * l_inv_243 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_243 * l_inv_243 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_243 * b1 * b2 * d - 0.5 * l_inv_243 * b1 * b2 * d_62
-        + 0.5 * l_inv_243 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_243 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_243 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_243 * b2 * sinc_11 * d_b1;
-    let dk_0_2 = -l_inv_243 * l_inv_243 * kappa * kappa * EA * int_23 * int_25 * d_l
-        + 2.0 * l_inv_243 * kappa * EA * int_23 * int_25 * d_kappa
-        + l_inv_243 * kappa * kappa * EA * int_23 * int_79
-        + l_inv_243 * kappa * kappa * EA * int_25 * int_66
-        + l_inv_243 * kappa * kappa * int_23 * int_25 * d_EA + T * int_91 + int_24 * d_T;
+    let dk_4_4 = -0.5 * l_inv_233 * l_inv_233 * pi * pi * T * d_l + int_33 * d_T;
+    let d_80 = sqrt_55_inv_242 * (0.5 * m_1_1 * dk_4_4 + 0.5 * k_4_4 * dm_1_1);
+    let dc_4_4 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_80
+        + 2.0 * sqrt_55 * d_xi;
+    let dc_5_1 = -int_17 * d_c3v - 0.5 * c3v * d_l;
+    let dc_5_5 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_72
+        + 2.0 * sqrt_52 * d_xi;
+    let int_81 = l_inv_233
+        * (b1
+            * (b2
+                * (l_inv_233 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_62) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_2 = l_inv_233
+        * (kappa
+            * (kappa
+                * (EA * (int_27 * (-l_inv_233 * int_29 * d_l + int_73) + int_29 * int_66)
+                    + int_27 * int_29 * d_EA) + 2.0 * EA * int_27 * int_29 * d_kappa))
+        + T * int_81 + int_28 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_92 = 2.0 * l_inv_243.powi(3) * pi * pi * inv_18 * inv_18 * d_l
-        + EI * GJ_inv_245 * GJ_inv_245 * kappa * kappa * inv_18 * inv_18 * d_GJ
-        - 2.0 * EI * GJ_inv_245 * kappa * inv_18 * inv_18 * d_kappa
-        - GJ_inv_245 * kappa * kappa * inv_18 * inv_18 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_243.powi(3) * pi * pi * EI * GJ_inv_245 * kappa * inv_18
-        * d_l + 2.0 * l_inv_243.powi(3) * pi * pi * kappa * inv_18 * d_l
-        + l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * GJ_inv_245 * kappa * inv_18
-            * d_GJ - l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * kappa * d_92
-        - l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * inv_18 * d_kappa
-        - l_inv_243 * l_inv_243 * pi * pi * GJ_inv_245 * kappa * inv_18 * d_EI
-        - l_inv_243 * l_inv_243 * pi * pi * kappa * d_92
-        - l_inv_243 * l_inv_243 * pi * pi * inv_18 * d_kappa;
-    let d_93 = -0.5 * EI * GJ_inv_245 * GJ_inv_245 * sqrt_17_inv_246 * d_GJ
-        + 0.5 * GJ_inv_245 * sqrt_17_inv_246 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_243.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
-        - l_inv_243.powi(3) * pi.powi(3) * sqrt_17 * d_92
-        - l_inv_243.powi(3) * pi.powi(3) * inv_18 * d_93
-        - l_inv_243 * l_inv_243 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
-        + 2.0 * l_inv_243 * pi * kappa * sqrt_17 * inv_18 * d_kappa
-        + l_inv_243 * pi * kappa * kappa * sqrt_17 * d_92
-        + l_inv_243 * pi * kappa * kappa * inv_18 * d_93;
-    let d_94 = -l * kappa * exp_19.exp * d_93 - l * sqrt_17 * exp_19.exp * d_kappa
-        - kappa * sqrt_17 * exp_19.exp * d_l;
-    let ep_95 = crate::support::ep_real_from(
+    let d_82 = inv_22
+        * (inv_22
+            * (GJ_inv_235
+                * (kappa
+                    * (EI * (GJ_inv_235 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_233.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_233
+        * (l_inv_233
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_235
+                            * (EI
+                                * (inv_22 * (2.0 * l_inv_233 * d_l + GJ_inv_235 * d_GJ)
+                                    + -d_82) + -inv_22 * d_EI) + 2.0 * l_inv_233 * inv_22 * d_l
+                            - d_82) + inv_22 * (d_kappa * (-1.0 - EI * GJ_inv_235))))));
+    let d_83 = GJ_inv_235
+        * (sqrt_21_inv_236 * (-0.5 * EI * GJ_inv_235 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_233
+        * (pi
+            * (sqrt_21
+                * (l_inv_233
+                    * (l_inv_233 * (pi * (pi * (3.0 * l_inv_233 * inv_22 * d_l - d_82)))
+                        + -kappa * kappa * inv_22 * d_l)
+                    + kappa * (kappa * d_82 + 2.0 * inv_22 * d_kappa))
+                + inv_22 * (d_83 * (-l_inv_233 * l_inv_233 * pi * pi + kappa * kappa))));
+    let d_84 = exp_23.exp
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_85 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let d_96 = -l * kappa * d_93 * ep_95 - l * sqrt_17 * d_kappa * ep_95
-        - kappa * sqrt_17 * d_l * ep_95;
-    let ep_97 = crate::support::ep_from(
+    let d_86 = ep_85
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_87 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_98 = -l * kappa * d_93 * ep_97.re - l * sqrt_17 * d_kappa * ep_97.re
-        - kappa * sqrt_17 * d_l * ep_97.re - d_b1 * ep_97.im;
-    let d_99 = -l * kappa * d_93 * ep_97.im - l * sqrt_17 * d_kappa * ep_97.im
-        - kappa * sqrt_17 * d_l * ep_97.im + d_b1 * ep_97.re;
-    let int_100 = 2.0 * l * pi_inv_244 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_244 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247
-            * ep_37.im * d_94
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * ep_36 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * ep_37.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * d_99
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_247 * ep_37.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247 * ep_36
-            * d_94
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247 * ep_37.re
-            * d_94 - l * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_37.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * d_96
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_247 * d_98
-        + 2.0 * l * cos * exp_19_exp_m1_inv_247 * ep_36 * d_G_w1
-        - 2.0 * l * cos * exp_19_exp_m1_inv_247 * ep_37.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_73.im - 0.25 * l * P_w1 * d_b1 * ep_76.im
-        + 0.5 * l * sinc_30 * d_P_w1 + 0.5 * l * sinc_31 * d_P_w1
-        - 2.0 * pi_inv_244 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_247 * ep_37.im * d_l
-        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_36 * d_l
-        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_247 * ep_37.re * d_l
-        + 0.5 * P_w1 * sinc_30 * d_l + 0.5 * P_w1 * sinc_31 * d_l;
-    let dh_0_4 = -c2th * int_100 - int_38 * d_c2th;
-    let d_101 = 2.0 * l_inv_243.powi(3) * pi * pi * inv_20 * inv_20 * d_l
-        + 0.25 * EI * GJ_inv_245 * GJ_inv_245 * kappa * kappa * inv_20 * inv_20 * d_GJ
-        - 0.5 * EI * GJ_inv_245 * kappa * inv_20 * inv_20 * d_kappa
-        - 0.25 * GJ_inv_245 * kappa * kappa * inv_20 * inv_20 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_243.powi(3) * pi * pi * EI * GJ_inv_245 * kappa * inv_20
-        * d_l + 2.0 * l_inv_243.powi(3) * pi * pi * kappa * inv_20 * d_l
-        + l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * GJ_inv_245 * kappa * inv_20
-            * d_GJ - l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * kappa * d_101
-        - l_inv_243 * l_inv_243 * pi * pi * EI * GJ_inv_245 * inv_20 * d_kappa
-        - l_inv_243 * l_inv_243 * pi * pi * GJ_inv_245 * kappa * inv_20 * d_EI
-        - l_inv_243 * l_inv_243 * pi * pi * kappa * d_101
-        - l_inv_243 * l_inv_243 * pi * pi * inv_20 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_243.powi(4) * pi.powi(3) * sqrt_17 * inv_20 * d_l
-        - 2.0 * l_inv_243.powi(3) * pi.powi(3) * sqrt_17 * d_101
-        - 2.0 * l_inv_243.powi(3) * pi.powi(3) * inv_20 * d_93
-        - 0.5 * l_inv_243 * l_inv_243 * pi * kappa * kappa * sqrt_17 * inv_20 * d_l
-        + l_inv_243 * pi * kappa * sqrt_17 * inv_20 * d_kappa
-        + 0.5 * l_inv_243 * pi * kappa * kappa * sqrt_17 * d_101
-        + 0.5 * l_inv_243 * pi * kappa * kappa * inv_20 * d_93;
-    let ep_102 = crate::support::ep_from(
+    let d_88 = ep_87.re
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b1 * ep_87.im;
+    let d_89 = ep_87.im
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b1 * ep_87.re;
+    let int_90 = l
+        * (exp_23_exp_m1_inv_237
+            * (G_w1
+                * (cos
+                    * (exp_23_exp_m1_inv_237 * (d_84 * (-2.0 * ep_40 + 2.0 * ep_41.re))
+                        + -ep_41.im * d_b1 + 2.0 * d_86 - 2.0 * d_88)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_40 + 2.0 * ep_41.re)
+                                + 4.0 * exp_23_exp_m1_inv_237 * ep_41.im * d_84
+                                - 4.0 * d_89)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_40 - 2.0 * ep_41.re)
+                        + -4.0 * cos_1 * sin_2 * ep_41.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_234 * cos_1 * sin_2 - 0.25 * ep_69.im
+                        - 0.25 * ep_70.im))
+            + d_P_w1 * (-2.0 * pi_inv_234 * cos + 0.5 * sinc_34 + 0.5 * sinc_35))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_23_exp_m1_inv_237 * (2.0 * ep_40 - 2.0 * ep_41.re))
+                    + -2.0 * pi_inv_234 * P_w1) + P_w1 * (0.5 * sinc_34 + 0.5 * sinc_35)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_237 * ep_41.im);
+    let dh_0_4 = -c2th * int_90 - int_42 * d_c2th;
+    let d_91 = inv_24
+        * (inv_24
+            * (GJ_inv_235
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_235 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_233.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_233
+        * (l_inv_233
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_235
+                            * (EI
+                                * (inv_24 * (2.0 * l_inv_233 * d_l + GJ_inv_235 * d_GJ)
+                                    + -d_91) + -inv_24 * d_EI) + 2.0 * l_inv_233 * inv_24 * d_l
+                            - d_91) + inv_24 * (d_kappa * (-1.0 - EI * GJ_inv_235))))));
+    let d_G_w2 = l_inv_233
+        * (pi
+            * (sqrt_21
+                * (l_inv_233
+                    * (l_inv_233
+                        * (pi * (pi * (6.0 * l_inv_233 * inv_24 * d_l - 2.0 * d_91)))
+                        + -0.5 * kappa * kappa * inv_24 * d_l)
+                    + kappa * (0.5 * kappa * d_91 + inv_24 * d_kappa))
+                + inv_24
+                    * (d_83
+                        * (-2.0 * l_inv_233 * l_inv_233 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_92 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let d_103 = -l * kappa * d_93 * ep_102.im - l * sqrt_17 * d_kappa * ep_102.im
-        - kappa * sqrt_17 * d_l * ep_102.im;
-    let int_104 = 2.0 * l * G_w2 * inv_21 * d_103
-        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_39.im * d_94
-        + 2.0 * l * inv_21 * ep_39.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_21 * ep_39.im * d_l;
-    let dh_1_5 = -c2th * int_104 - int_40 * d_c2th;
-    let ep_105 = crate::support::ep_from(
+    let d_93 = ep_92.im
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_94 = l
+        * (inv_25
+            * (G_w2 * (-2.0 * inv_25 * ep_43.im * d_84 + 2.0 * d_93)
+                + 2.0 * ep_43.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_43.im);
+    let dh_1_5 = -c2th * int_94 - int_44 * d_c2th;
+    let ep_95 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_106 = -l * kappa * d_93 * ep_105.re - l * sqrt_17 * d_kappa * ep_105.re
-        - kappa * sqrt_17 * d_l * ep_105.re - d_b2 * ep_105.im;
-    let d_107 = -l * kappa * d_93 * ep_105.im - l * sqrt_17 * d_kappa * ep_105.im
-        - kappa * sqrt_17 * d_l * ep_105.im + d_b2 * ep_105.re;
-    let int_108 = 2.0 * l * pi_inv_244 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_244 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247
-            * ep_41.im * d_94
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * ep_36 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * d_107
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_247 * ep_41.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247 * ep_36
-            * d_94
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247
-            * ep_41.re * d_94
-        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * d_96
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * d_106
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_247 * ep_36 * d_G_w1
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_247 * ep_41.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_84.im - 0.25 * l * P_w1 * d_b2 * ep_87.im
-        + 0.5 * l * sinc_33 * d_P_w1 + 0.5 * l * sinc_34 * d_P_w1
-        - 2.0 * pi_inv_244 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_36 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_247 * ep_41.re * d_l
-        + 0.5 * P_w1 * sinc_33 * d_l + 0.5 * P_w1 * sinc_34 * d_l;
-    let dh_2_4 = -c2th * int_108 - int_42 * d_c2th;
-    let ep_109 = crate::support::ep_from(
+    let d_96 = ep_95.re
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b2 * ep_95.im;
+    let d_97 = ep_95.im
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b2 * ep_95.re;
+    let int_98 = l
+        * (exp_23_exp_m1_inv_237
+            * (G_w1
+                * (cos_9
+                    * (exp_23_exp_m1_inv_237 * (d_84 * (-2.0 * ep_40 + 2.0 * ep_45.re))
+                        + -ep_45.im * d_b2 + 2.0 * d_86 - 2.0 * d_96)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_40 + 2.0 * ep_45.re)
+                                + 4.0 * exp_23_exp_m1_inv_237 * ep_45.im * d_84
+                                - 4.0 * d_97)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_40 - 2.0 * ep_45.re)
+                        + -4.0 * cos_7 * sin_8 * ep_45.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_234 * cos_7 * sin_8 + 0.25 * ep_76.im
+                        - 0.25 * ep_77.im))
+            + d_P_w1 * (-2.0 * pi_inv_234 * cos_9 + 0.5 * sinc_37 + 0.5 * sinc_38))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_23_exp_m1_inv_237 * (2.0 * ep_40 - 2.0 * ep_45.re))
+                    + -2.0 * pi_inv_234 * P_w1) + P_w1 * (0.5 * sinc_37 + 0.5 * sinc_38)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_237 * ep_45.im);
+    let dh_2_4 = -c2th * int_98 - int_46 * d_c2th;
+    let ep_99 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         4.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         1.0,
     );
-    let d_110 = -l * kappa * d_93 * ep_109.im - l * sqrt_17 * d_kappa * ep_109.im
-        - kappa * sqrt_17 * d_l * ep_109.im;
-    let int_111 = 2.0 * l * G_w2 * inv_21 * d_110
-        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_43.im * d_94
-        + 2.0 * l * inv_21 * ep_43.im * d_G_w2 + 2.0 * G_w2 * inv_21 * ep_43.im * d_l;
-    let dh_3_5 = -c2th * int_111 - int_44 * d_c2th;
+    let d_100 = ep_99.im
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_101 = inv_25
+        * (l
+            * (G_w2 * (-2.0 * inv_25 * ep_47.im * d_84 + 2.0 * d_100)
+                + 2.0 * ep_47.im * d_G_w2) + 2.0 * G_w2 * ep_47.im * d_l);
+    let dh_3_5 = -c2th * int_101 - int_48 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_112 = crate::support::ep_from(
+    let ep_102 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let d_113 = -l * kappa * d_93 * ep_112.im - l * sqrt_17 * d_kappa * ep_112.im
-        - kappa * sqrt_17 * d_l * ep_112.im;
-    let int_114 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_247 * exp_19_exp_m1_inv_247
-        * ep_45.im * d_94 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_247 * d_113
-        - 2.0 * l * exp_19_exp_m1_inv_247 * ep_45.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_247 * ep_45.im * d_l;
-    let dh_4_4 = -c3th * int_114 - int_46 * d_c3th;
-    let dh_5_5 = -int_40 * d_c3th - c3th * int_104;
+    let d_103 = ep_102.im
+        * (l * (-kappa * d_83 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_104 = l
+        * (exp_23_exp_m1_inv_237
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_237 * ep_49.im * d_84 - 2.0 * d_103)
+                + -2.0 * ep_49.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_237 * ep_49.im);
+    let dh_4_4 = -c3th * int_104 - int_50 * d_c3th;
+    let dh_5_5 = -int_44 * d_c3th - c3th * int_94;
     out.m(0, 0, m_0_0);
     out.m(0, 2, m_0_2);
     out.m(1, 1, m_1_1);

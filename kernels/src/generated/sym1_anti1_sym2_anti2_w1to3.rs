@@ -307,746 +307,726 @@ pub fn sym1_anti1_sym2_anti2_w1to3_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_316 = 1.0 / l;
+    let l_inv_295 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_317 = 1.0 / pi;
+    let pi_inv_296 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
-    let int_14 = 0.5 * l;
-    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_15;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
+    let int_17 = 0.5 * l;
+    let cos_18 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_19 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_20 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_318 = 1.0 / GJ;
+    let GJ_inv_297 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_17 = (EI * GJ_inv_318).sqrt();
-    let sqrt_17_inv_319 = 1.0 / sqrt_17;
-    let inv_18 = 1.0
-        / (l_inv_316 * l_inv_316 * pi * pi + EI * GJ_inv_318 * kappa * kappa);
-    let P_w1 = -l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * kappa * inv_18
-        - l_inv_316 * l_inv_316 * pi * pi * kappa * inv_18;
-    let G_w1 = -l_inv_316.powi(3) * pi.powi(3) * sqrt_17 * inv_18
-        + l_inv_316 * pi * kappa * kappa * sqrt_17 * inv_18;
-    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
-    let exp_19_exp_m1_inv_320 = 1.0 / exp_19.exp_m1;
-    let inv_20 = 1.0
-        / (l_inv_316 * l_inv_316 * pi * pi + 0.25 * EI * GJ_inv_318 * kappa * kappa);
-    let P_w2 = -l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * kappa * inv_20
-        - l_inv_316 * l_inv_316 * pi * pi * kappa * inv_20;
-    let G_w2 = -2.0 * l_inv_316.powi(3) * pi.powi(3) * sqrt_17 * inv_20
-        + 0.5 * l_inv_316 * pi * kappa * kappa * sqrt_17 * inv_20;
-    let inv_21 = 1.0 / (1.0 + exp_19.exp);
+    let sqrt_21 = (EI * GJ_inv_297).sqrt();
+    let sqrt_21_inv_298 = 1.0 / sqrt_21;
     let inv_22 = 1.0
-        / (l_inv_316 * l_inv_316 * pi * pi
-            + 0.1111111111111111 * EI * GJ_inv_318 * kappa * kappa);
-    let P_w3 = -l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * kappa * inv_22
-        - l_inv_316 * l_inv_316 * pi * pi * kappa * inv_22;
-    let G_w3 = -3.0 * l_inv_316.powi(3) * pi.powi(3) * sqrt_17 * inv_22
-        + 0.3333333333333333 * l_inv_316 * pi * kappa * kappa * sqrt_17 * inv_22;
+        / (l_inv_295 * l_inv_295 * pi * pi + EI * GJ_inv_297 * kappa * kappa);
+    let P_w1 = l_inv_295
+        * (l_inv_295 * (pi * (pi * (kappa * (inv_22 * (-1.0 - EI * GJ_inv_297))))));
+    let G_w1 = l_inv_295
+        * (pi
+            * (sqrt_21 * (inv_22 * (-l_inv_295 * l_inv_295 * pi * pi + kappa * kappa))));
+    let exp_23 = crate::support::exp_pair(-l * kappa * sqrt_21);
+    let exp_23_exp_m1_inv_299 = 1.0 / exp_23.exp_m1;
+    let inv_24 = 1.0
+        / (l_inv_295 * l_inv_295 * pi * pi + 0.25 * EI * GJ_inv_297 * kappa * kappa);
+    let P_w2 = l_inv_295
+        * (l_inv_295 * (pi * (pi * (kappa * (inv_24 * (-1.0 - EI * GJ_inv_297))))));
+    let G_w2 = l_inv_295
+        * (pi
+            * (sqrt_21
+                * (inv_24
+                    * (-2.0 * l_inv_295 * l_inv_295 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_25 = 1.0 / (1.0 + exp_23.exp);
+    let inv_26 = 1.0
+        / (l_inv_295 * l_inv_295 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_297 * kappa * kappa);
+    let P_w3 = l_inv_295
+        * (l_inv_295 * (pi * (pi * (kappa * (inv_26 * (-1.0 - EI * GJ_inv_297))))));
+    let G_w3 = l_inv_295
+        * (pi
+            * (sqrt_21
+                * (inv_26
+                    * (-3.0 * l_inv_295 * l_inv_295 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
     let T = inputs.tension;
-    let int_23 = 0.5 * l_inv_316 * b1 * b1 - 0.5 * l_inv_316 * b1 * b1 * sinc_4;
+    let int_27 = l_inv_295 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_24 = -l * cos + l * sinc_3;
-    let int_25 = 0.5 * l_inv_316 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_316 * b1 * b2 * sinc_11;
-    let int_26 = -l * cos_8 + l * sinc_12;
-    let int_27 = 2.0 * l_inv_316 * pi * pi;
-    let int_28 = 0.5 * l_inv_316 * b2 * b2 - 0.5 * l_inv_316 * b2 * b2 * sinc_15;
-    let int_29 = 8.0 * l_inv_316 * pi * pi;
-    let int_30 = 0.5 * l_inv_316 * pi * pi;
-    let int_31 = 4.5 * l_inv_316 * pi * pi;
+    let int_28 = l * (-cos + sinc_3);
+    let int_29 = l_inv_295 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_30 = l * (-cos_9 + sinc_15);
+    let int_31 = 2.0 * l_inv_295 * pi * pi;
+    let int_32 = l_inv_295 * (b2 * (b2 * (0.5 - 0.5 * sinc_19)));
+    let int_33 = 8.0 * l_inv_295 * pi * pi;
+    let int_34 = 0.5 * l_inv_295 * pi * pi;
+    let int_35 = 4.5 * l_inv_295 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_32 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_33 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_34 = -2.0 * l * pi_inv_317 * cos + 0.5 * l * sinc_32 + 0.5 * l * sinc_33;
-    let sinc_35 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
-    let sinc_36 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
-    let int_37 = -0.6666666666666666 * l * pi_inv_317 * cos - 0.5 * l * sinc_35
-        - 0.5 * l * sinc_36;
-    let sinc_38 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_39 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_40 = -2.0 * l * pi_inv_317 * cos_8 + 0.5 * l * sinc_38 + 0.5 * l * sinc_39;
-    let sinc_41 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_8);
-    let sinc_42 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_8);
-    let int_43 = -0.6666666666666666 * l * pi_inv_317 * cos_8 - 0.5 * l * sinc_41
-        - 0.5 * l * sinc_42;
+    let sinc_36 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_37 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_38 = l * (-2.0 * pi_inv_296 * cos + 0.5 * sinc_36 + 0.5 * sinc_37);
+    let sinc_39 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_40 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_41 = l
+        * (-0.6666666666666666 * pi_inv_296 * cos - 0.5 * sinc_39 - 0.5 * sinc_40);
+    let sinc_42 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_43 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_44 = l * (-2.0 * pi_inv_296 * cos_9 + 0.5 * sinc_42 + 0.5 * sinc_43);
+    let sinc_45 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_9);
+    let sinc_46 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_9);
+    let int_47 = l
+        * (-0.6666666666666666 * pi_inv_296 * cos_9 - 0.5 * sinc_45 - 0.5 * sinc_46);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_44 = crate::support::ep_real_from(
+    let ep_48 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let ep_45 = crate::support::ep_from(
+    let ep_49 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_46 = -2.0 * l * pi_inv_317 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_320 * ep_45.im
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_320 * ep_44
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_320 * ep_45.re
-        + 0.5 * l * P_w1 * sinc_32 + 0.5 * l * P_w1 * sinc_33;
-    let int_47 = -0.6666666666666666 * l * pi_inv_317 * cos * P_w3
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_320 * G_w3 * ep_45.im
-        + 2.0 * l * cos * exp_19_exp_m1_inv_320 * G_w3 * ep_44
-        - 2.0 * l * cos * exp_19_exp_m1_inv_320 * G_w3 * ep_45.re
-        - 0.5 * l * P_w3 * sinc_35 - 0.5 * l * P_w3 * sinc_36;
-    let ep_48 = crate::support::ep_from(
+    let int_50 = l
+        * (cos
+            * (G_w1 * (exp_23_exp_m1_inv_299 * (2.0 * ep_48 - 2.0 * ep_49.re))
+                + -2.0 * pi_inv_296 * P_w1) + P_w1 * (0.5 * sinc_36 + 0.5 * sinc_37)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_299 * ep_49.im);
+    let int_51 = l
+        * (cos
+            * (exp_23_exp_m1_inv_299 * (G_w3 * (2.0 * ep_48 - 2.0 * ep_49.re))
+                + -0.6666666666666666 * pi_inv_296 * P_w3)
+            + P_w3 * (-0.5 * sinc_39 - 0.5 * sinc_40)
+            + -4.0 * cos_1 * sin_2 * exp_23_exp_m1_inv_299 * G_w3 * ep_49.im);
+    let ep_52 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let int_49 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_21 * ep_48.im;
-    let ep_50 = crate::support::ep_from(
+    let int_53 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_52.im);
+    let ep_54 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let int_51 = -2.0 * l * pi_inv_317 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_320 * ep_50.im
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * ep_44
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * ep_50.re
-        + 0.5 * l * P_w1 * sinc_38 + 0.5 * l * P_w1 * sinc_39;
-    let int_52 = -0.6666666666666666 * l * pi_inv_317 * cos_8 * P_w3
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_320 * G_w3 * ep_50.im
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * G_w3 * ep_44
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * G_w3 * ep_50.re
-        - 0.5 * l * P_w3 * sinc_41 - 0.5 * l * P_w3 * sinc_42;
-    let ep_53 = crate::support::ep_from(
+    let int_55 = l
+        * (cos_9
+            * (G_w1 * (exp_23_exp_m1_inv_299 * (2.0 * ep_48 - 2.0 * ep_54.re))
+                + -2.0 * pi_inv_296 * P_w1) + P_w1 * (0.5 * sinc_42 + 0.5 * sinc_43)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_299 * ep_54.im);
+    let int_56 = l
+        * (cos_9
+            * (exp_23_exp_m1_inv_299 * (G_w3 * (2.0 * ep_48 - 2.0 * ep_54.re))
+                + -0.6666666666666666 * pi_inv_296 * P_w3)
+            + P_w3 * (-0.5 * sinc_45 - 0.5 * sinc_46)
+            + -4.0 * cos_7 * sin_8 * exp_23_exp_m1_inv_299 * G_w3 * ep_54.im);
+    let ep_57 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         4.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         1.0,
     );
-    let int_54 = 2.0 * l * G_w2 * inv_21 * ep_53.im;
+    let int_58 = 2.0 * l * G_w2 * inv_25 * ep_57.im;
     let c3th = inputs.aero.c3th;
-    let ep_55 = crate::support::ep_from(
+    let ep_59 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let int_56 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_320 * ep_55.im;
-    let int_57 = -2.0 * l * exp_19_exp_m1_inv_320 * G_w3 * ep_55.im;
-    let ep_58 = crate::support::ep_from(
+    let int_60 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_299 * ep_59.im);
+    let int_61 = -2.0 * l * exp_23_exp_m1_inv_299 * G_w3 * ep_59.im;
+    let ep_62 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         3.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         -1.0,
         0.0,
     );
-    let int_59 = -2.0 * l * G_w1 * exp_19_exp_m1_inv_320 * ep_58.im;
-    let int_60 = -2.0 * l * exp_19_exp_m1_inv_320 * G_w3 * ep_58.im + 0.5 * l * P_w3;
+    let int_63 = -2.0 * l * G_w1 * exp_23_exp_m1_inv_299 * ep_62.im;
+    let int_64 = l * (-2.0 * exp_23_exp_m1_inv_299 * G_w3 * ep_62.im + 0.5 * P_w3);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_316 * kappa * kappa * EA * int_24 * int_24 + T * int_23;
-    let sqrt_61 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_61_inv_321 = 1.0 / sqrt_61;
-    let m_1_1 = m * int_14;
-    let k_1_1 = T * int_27;
-    let sqrt_62 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_62_inv_322 = 1.0 / sqrt_62;
-    let m_2_2 = m * int_16;
-    let k_2_2 = l_inv_316 * kappa * kappa * EA * int_26 * int_26 + T * int_28;
-    let sqrt_63 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_63_inv_323 = 1.0 / sqrt_63;
-    let k_3_3 = T * int_29;
-    let sqrt_64 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_64_inv_324 = 1.0 / sqrt_64;
-    let k_4_4 = T * int_30;
-    let sqrt_65 = (m_1_1 * k_4_4).sqrt();
-    let sqrt_65_inv_325 = 1.0 / sqrt_65;
-    let k_6_6 = T * int_31;
-    let sqrt_66 = (m_1_1 * k_6_6).sqrt();
-    let sqrt_66_inv_326 = 1.0 / sqrt_66;
-    let m_0_2 = m * int_13;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_61;
-    let c_0_2 = -int_13 * c2v;
-    let c_0_4 = -c2w * int_34;
-    let c_0_6 = -c2w * int_37;
-    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_62;
-    let c_1_5 = -int_14 * c2w;
-    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_63;
-    let c_2_4 = -c2w * int_40;
-    let c_2_6 = -c2w * int_43;
-    let c_3_3 = -int_14 * c2v + 2.0 * xi * sqrt_64;
-    let c_4_0 = -int_34 * c3v;
-    let c_4_2 = -int_40 * c3v;
-    let c_4_4 = -int_14 * c3w + 2.0 * xi * sqrt_65;
-    let c_5_1 = -int_14 * c3v;
-    let c_5_5 = -int_14 * c3w + 2.0 * xi * sqrt_62;
-    let c_6_0 = -int_37 * c3v;
-    let c_6_2 = -int_43 * c3v;
-    let c_6_6 = -int_14 * c3w + 2.0 * xi * sqrt_66;
-    let k_0_2 = l_inv_316 * kappa * kappa * EA * int_24 * int_26 + T * int_25;
-    let h_0_4 = -c2th * int_46;
-    let h_0_6 = -c2th * int_47;
-    let h_1_5 = -c2th * int_49;
-    let h_2_4 = -c2th * int_51;
-    let h_2_6 = -c2th * int_52;
-    let h_3_5 = -c2th * int_54;
-    let h_4_4 = -c3th * int_56;
-    let h_4_6 = -c3th * int_57;
-    let h_5_5 = -int_49 * c3th;
-    let h_6_4 = -c3th * int_59;
-    let h_6_6 = -c3th * int_60;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_295 * kappa * kappa * EA * int_28 * int_28 + T * int_27;
+    let sqrt_65 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_65_inv_300 = 1.0 / sqrt_65;
+    let m_1_1 = m * int_17;
+    let k_1_1 = T * int_31;
+    let sqrt_66 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_66_inv_301 = 1.0 / sqrt_66;
+    let m_2_2 = m * int_20;
+    let k_2_2 = l_inv_295 * kappa * kappa * EA * int_30 * int_30 + T * int_32;
+    let sqrt_67 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_67_inv_302 = 1.0 / sqrt_67;
+    let k_3_3 = T * int_33;
+    let sqrt_68 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_68_inv_303 = 1.0 / sqrt_68;
+    let k_4_4 = T * int_34;
+    let sqrt_69 = (m_1_1 * k_4_4).sqrt();
+    let sqrt_69_inv_304 = 1.0 / sqrt_69;
+    let k_6_6 = T * int_35;
+    let sqrt_70 = (m_1_1 * k_6_6).sqrt();
+    let sqrt_70_inv_305 = 1.0 / sqrt_70;
+    let m_0_2 = m * int_16;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_65;
+    let c_0_2 = -int_16 * c2v;
+    let c_0_4 = -c2w * int_38;
+    let c_0_6 = -c2w * int_41;
+    let c_1_1 = -int_17 * c2v + 2.0 * xi * sqrt_66;
+    let c_1_5 = -int_17 * c2w;
+    let c_2_2 = -int_20 * c2v + 2.0 * xi * sqrt_67;
+    let c_2_4 = -c2w * int_44;
+    let c_2_6 = -c2w * int_47;
+    let c_3_3 = -int_17 * c2v + 2.0 * xi * sqrt_68;
+    let c_4_0 = -int_38 * c3v;
+    let c_4_2 = -int_44 * c3v;
+    let c_4_4 = -int_17 * c3w + 2.0 * xi * sqrt_69;
+    let c_5_1 = -int_17 * c3v;
+    let c_5_5 = -int_17 * c3w + 2.0 * xi * sqrt_66;
+    let c_6_0 = -int_41 * c3v;
+    let c_6_2 = -int_47 * c3v;
+    let c_6_6 = -int_17 * c3w + 2.0 * xi * sqrt_70;
+    let k_0_2 = l_inv_295 * kappa * kappa * EA * int_28 * int_30 + T * int_29;
+    let h_0_4 = -c2th * int_50;
+    let h_0_6 = -c2th * int_51;
+    let h_1_5 = -c2th * int_53;
+    let h_2_4 = -c2th * int_55;
+    let h_2_6 = -c2th * int_56;
+    let h_3_5 = -c2th * int_58;
+    let h_4_4 = -c3th * int_60;
+    let h_4_6 = -c3th * int_61;
+    let h_5_5 = -int_53 * c3th;
+    let h_6_4 = -c3th * int_63;
+    let h_6_6 = -c3th * int_64;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_67 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_68 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_69 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_67.im
-        - 0.5 * l * d_b1 * ep_68.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_69 + int_5 * d_m;
+    let ep_71 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_72 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_73 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_71.im
+                - 0.5 * ep_72.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_73 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_70 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_71 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_72 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_73 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_72,
-        cos_71,
-    );
-    let d = -0.5 * d_b1 * ep_73.im + 0.5 * d_b2 * ep_73.im;
-    let cos_74 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_75 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_76 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_75,
-        cos_74,
-    );
-    let d_77 = -0.5 * d_b1 * ep_76.im - 0.5 * d_b2 * ep_76.im;
-    let int_78 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_70.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_67.im
-        + 0.5 * l * d + 0.5 * l * d_77 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_2 = m * int_78 + int_13 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
-    let ep_79 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_80 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_70.im
-        - 0.5 * l * d_b2 * ep_79.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_80 + int_16 * d_m;
+    let ep_74 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_75 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_75.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_76 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_77 = ep_76.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_78 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_71.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_74.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_77)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_2 = m * int_78 + int_16 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_17 * d_m;
+    let ep_79 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_18);
+    let int_80 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_74.im
+                - 0.5 * ep_79.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
+    let dm_2_2 = m * int_80 + int_20 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_81 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_67.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_81 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_71.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_82 = 0.5 * l_inv_316 * l_inv_316 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_316 * l_inv_316 * b1 * b1 * d_l - l_inv_316 * b1 * sinc_4 * d_b1
-        + l_inv_316 * b1 * d_b1 + 0.5 * l_inv_316 * b1 * b1 * d_b1 * ep_68.im;
-    let dk_0_0 = -l_inv_316 * l_inv_316 * kappa * kappa * EA * int_24 * int_24 * d_l
-        + 2.0 * l_inv_316 * kappa * EA * int_24 * int_24 * d_kappa
-        + 2.0 * l_inv_316 * kappa * kappa * EA * int_24 * int_81
-        + l_inv_316 * kappa * kappa * int_24 * int_24 * d_EA + T * int_82 + int_23 * d_T;
-    let d_83 = 0.5 * m_0_0 * sqrt_61_inv_321 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_61_inv_321 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_69 + 2.0 * xi * d_83 + 2.0 * sqrt_61 * d_xi;
-    let dc_0_2 = -int_13 * d_c2v - c2v * int_78;
+    let int_82 = l_inv_295
+        * (b1
+            * (b1 * (l_inv_295 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_72.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_295
+        * (kappa
+            * (int_28
+                * (kappa
+                    * (EA * (-l_inv_295 * int_28 * d_l + 2.0 * int_81) + int_28 * d_EA)
+                    + 2.0 * EA * int_28 * d_kappa))) + T * int_82 + int_27 * d_T;
+    let d_83 = sqrt_65_inv_300 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_73 + 2.0 * xi * d_83 + 2.0 * sqrt_65 * d_xi;
+    let dc_0_2 = -int_16 * d_c2v - c2v * int_78;
     let d_c2w = tangent.aero.c2w;
-    let cos_84 = (0.25 * pi).cos();
-    let sin_85 = (0.25 * pi).sin();
-    let cos_86 = cos_1 * cos_84 + sin_2 * sin_85;
-    let sin_87 = -cos_1 * sin_85 + sin_2 * cos_84;
-    let ep_88 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_84 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_87,
-        cos_86,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_89 = cos_1 * cos_84 - sin_2 * sin_85;
-    let sin_90 = cos_1 * sin_85 + sin_2 * cos_84;
-    let ep_91 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_85 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_90,
-        cos_89,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_92 = 2.0 * l * pi_inv_317 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_88.im
-        - 0.25 * l * d_b1 * ep_91.im - 2.0 * pi_inv_317 * cos * d_l + 0.5 * sinc_32 * d_l
-        + 0.5 * sinc_33 * d_l;
-    let dc_0_4 = -c2w * int_92 - int_34 * d_c2w;
-    let cos_93 = 1.0 - 2.0 * sin_85 * sin_85;
-    let cos_94 = -2.0 * cos_84 * sin_85 * sin_85 + cos_84 * cos_93;
-    let sin_95 = 2.0 * cos_84 * cos_84 * sin_85 + sin_85 * cos_93;
-    let cos_96 = cos_1 * cos_94 + sin_2 * sin_95;
-    let sin_97 = -cos_1 * sin_95 + sin_2 * cos_94;
-    let ep_98 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_86 = l
+        * (d_b1 * (2.0 * pi_inv_296 * cos_1 * sin_2 - 0.25 * ep_84.im - 0.25 * ep_85.im))
+        + d_l * (-2.0 * pi_inv_296 * cos + 0.5 * sinc_36 + 0.5 * sinc_37);
+    let dc_0_4 = -c2w * int_86 - int_38 * d_c2w;
+    let ep_87 = crate::support::ep1_imag_from(
         0.5 * b1 - 1.5 * pi,
-        1.0,
-        0.0,
-        sin_97,
-        cos_96,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_99 = cos_1 * cos_94 - sin_2 * sin_95;
-    let sin_100 = cos_1 * sin_95 + sin_2 * cos_94;
-    let ep_101 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_88 = crate::support::ep1_imag_from(
         0.5 * b1 + 1.5 * pi,
-        1.0,
-        0.0,
-        sin_100,
-        cos_99,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_102 = 0.6666666666666666 * l * pi_inv_317 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_98.im + 0.25 * l * d_b1 * ep_101.im
-        - 0.6666666666666666 * pi_inv_317 * cos * d_l - 0.5 * sinc_35 * d_l
-        - 0.5 * sinc_36 * d_l;
-    let dc_0_6 = -c2w * int_102 - int_37 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_316 * l_inv_316 * pi * pi * T * d_l + int_27 * d_T;
-    let d_103 = 0.5 * m_1_1 * sqrt_62_inv_322 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_62_inv_322 * dm_1_1;
-    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_103
-        + 2.0 * sqrt_62 * d_xi;
-    let dc_1_5 = -int_14 * d_c2w - 0.5 * c2w * d_l;
-    let int_104 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_70.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_105 = 0.5 * l_inv_316 * l_inv_316 * b2 * b2 * sinc_15 * d_l
-        - 0.5 * l_inv_316 * l_inv_316 * b2 * b2 * d_l - l_inv_316 * b2 * sinc_15 * d_b2
-        + l_inv_316 * b2 * d_b2 + 0.5 * l_inv_316 * b2 * b2 * d_b2 * ep_79.im;
-    let dk_2_2 = -l_inv_316 * l_inv_316 * kappa * kappa * EA * int_26 * int_26 * d_l
-        + 2.0 * l_inv_316 * kappa * EA * int_26 * int_26 * d_kappa
-        + 2.0 * l_inv_316 * kappa * kappa * EA * int_26 * int_104
-        + l_inv_316 * kappa * kappa * int_26 * int_26 * d_EA + T * int_105
-        + int_28 * d_T;
-    let d_106 = 0.5 * m_2_2 * sqrt_63_inv_323 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_63_inv_323 * dm_2_2;
-    let dc_2_2 = -int_16 * d_c2v - c2v * int_80 + 2.0 * xi * d_106
-        + 2.0 * sqrt_63 * d_xi;
-    let cos_107 = cos_6 * cos_84 + sin_7 * sin_85;
-    let sin_108 = cos_6 * sin_85 - sin_7 * cos_84;
-    let ep_109 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_108,
-        cos_107,
-    );
-    let cos_110 = cos_6 * cos_84 - sin_7 * sin_85;
-    let sin_111 = cos_6 * sin_85 + sin_7 * cos_84;
-    let ep_112 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_111,
-        cos_110,
-    );
-    let int_113 = 2.0 * l * pi_inv_317 * cos_6 * sin_7 * d_b2
-        + 0.25 * l * d_b2 * ep_109.im - 0.25 * l * d_b2 * ep_112.im
-        - 2.0 * pi_inv_317 * cos_8 * d_l + 0.5 * sinc_38 * d_l + 0.5 * sinc_39 * d_l;
-    let dc_2_4 = -c2w * int_113 - int_40 * d_c2w;
-    let cos_114 = cos_6 * cos_94 + sin_7 * sin_95;
-    let sin_115 = cos_6 * sin_95 - sin_7 * cos_94;
-    let ep_116 = crate::support::ep_from(
-        1,
-        0.0,
-        1.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_115,
-        cos_114,
-    );
-    let cos_117 = cos_6 * cos_94 - sin_7 * sin_95;
-    let sin_118 = cos_6 * sin_95 + sin_7 * cos_94;
-    let ep_119 = crate::support::ep_from(
-        1,
-        0.0,
-        1.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_118,
-        cos_117,
-    );
-    let int_120 = 0.6666666666666666 * l * pi_inv_317 * cos_6 * sin_7 * d_b2
-        - 0.25 * l * d_b2 * ep_116.im + 0.25 * l * d_b2 * ep_119.im
-        - 0.6666666666666666 * pi_inv_317 * cos_8 * d_l - 0.5 * sinc_41 * d_l
-        - 0.5 * sinc_42 * d_l;
-    let dc_2_6 = -c2w * int_120 - int_43 * d_c2w;
-    let dk_3_3 = -8.0 * l_inv_316 * l_inv_316 * pi * pi * T * d_l + int_29 * d_T;
-    let d_121 = 0.5 * m_1_1 * sqrt_64_inv_324 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_64_inv_324 * dm_1_1;
-    let dc_3_3 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_121
-        + 2.0 * sqrt_64 * d_xi;
-    let d_c3v = tangent.aero.c3v;
-    let dc_4_0 = -int_34 * d_c3v - c3v * int_92;
-    let dc_4_2 = -int_40 * d_c3v - c3v * int_113;
-    let d_c3w = tangent.aero.c3w;
-    let dk_4_4 = -0.5 * l_inv_316 * l_inv_316 * pi * pi * T * d_l + int_30 * d_T;
-    let d_122 = 0.5 * m_1_1 * sqrt_65_inv_325 * dk_4_4
-        + 0.5 * k_4_4 * sqrt_65_inv_325 * dm_1_1;
-    let dc_4_4 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_122
-        + 2.0 * sqrt_65 * d_xi;
-    let dc_5_1 = -int_14 * d_c3v - 0.5 * c3v * d_l;
-    let dc_5_5 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_103
-        + 2.0 * sqrt_62 * d_xi;
-    let dc_6_0 = -int_37 * d_c3v - c3v * int_102;
-    let dc_6_2 = -int_43 * d_c3v - c3v * int_120;
-    let dk_6_6 = -4.5 * l_inv_316 * l_inv_316 * pi * pi * T * d_l + int_31 * d_T;
-    let d_123 = 0.5 * m_1_1 * sqrt_66_inv_326 * dk_6_6
-        + 0.5 * k_6_6 * sqrt_66_inv_326 * dm_1_1;
-    let dc_6_6 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_123
+    let int_89 = l
+        * (d_b1
+            * (0.6666666666666666 * pi_inv_296 * cos_1 * sin_2 + 0.25 * ep_87.im
+                + 0.25 * ep_88.im))
+        + d_l * (-0.6666666666666666 * pi_inv_296 * cos - 0.5 * sinc_39 - 0.5 * sinc_40);
+    let dc_0_6 = -c2w * int_89 - int_41 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_295 * l_inv_295 * pi * pi * T * d_l + int_31 * d_T;
+    let d_90 = sqrt_66_inv_301 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_90
         + 2.0 * sqrt_66 * d_xi;
-    let int_124 = -0.5 * l_inv_316 * l_inv_316 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_316 * l_inv_316 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_316 * b1 * b2 * d - 0.5 * l_inv_316 * b1 * b2 * d_77
-        + 0.5 * l_inv_316 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_316 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_316 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_316 * b2 * sinc_11 * d_b1;
-    let dk_0_2 = -l_inv_316 * l_inv_316 * kappa * kappa * EA * int_24 * int_26 * d_l
-        + 2.0 * l_inv_316 * kappa * EA * int_24 * int_26 * d_kappa
-        + l_inv_316 * kappa * kappa * EA * int_24 * int_104
-        + l_inv_316 * kappa * kappa * EA * int_26 * int_81
-        + l_inv_316 * kappa * kappa * int_24 * int_26 * d_EA + T * int_124
-        + int_25 * d_T;
+    let dc_1_5 = -int_17 * d_c2w - 0.5 * c2w * d_l;
+    let int_91 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_74.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_92 = l_inv_295
+        * (b2
+            * (b2 * (l_inv_295 * (d_l * (-0.5 + 0.5 * sinc_19)) + 0.5 * d_b2 * ep_79.im)
+                + d_b2 * (1.0 - sinc_19)));
+    let dk_2_2 = l_inv_295
+        * (kappa
+            * (int_30
+                * (kappa
+                    * (EA * (-l_inv_295 * int_30 * d_l + 2.0 * int_91) + int_30 * d_EA)
+                    + 2.0 * EA * int_30 * d_kappa))) + T * int_92 + int_32 * d_T;
+    let d_93 = sqrt_67_inv_302 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_20 * d_c2v - c2v * int_80 + 2.0 * xi * d_93 + 2.0 * sqrt_67 * d_xi;
+    let ep_94 = crate::support::ep1_imag_from(
+        0.5 * pi - 0.5 * b2,
+        cos_9,
+        2.0 * cos_7 * sin_8,
+    );
+    let ep_95 = crate::support::ep1_imag_from(
+        0.5 * pi + 0.5 * b2,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
+    );
+    let int_96 = l
+        * (d_b2 * (2.0 * pi_inv_296 * cos_7 * sin_8 + 0.25 * ep_94.im - 0.25 * ep_95.im))
+        + d_l * (-2.0 * pi_inv_296 * cos_9 + 0.5 * sinc_42 + 0.5 * sinc_43);
+    let dc_2_4 = -c2w * int_96 - int_44 * d_c2w;
+    let ep_97 = crate::support::ep1_imag_from(
+        1.5 * pi - 0.5 * b2,
+        -cos_9,
+        -2.0 * cos_7 * sin_8,
+    );
+    let ep_98 = crate::support::ep1_imag_from(
+        1.5 * pi + 0.5 * b2,
+        -cos_9,
+        2.0 * cos_7 * sin_8,
+    );
+    let int_99 = l
+        * (d_b2
+            * (0.6666666666666666 * pi_inv_296 * cos_7 * sin_8 - 0.25 * ep_97.im
+                + 0.25 * ep_98.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_296 * cos_9 - 0.5 * sinc_45 - 0.5 * sinc_46);
+    let dc_2_6 = -c2w * int_99 - int_47 * d_c2w;
+    let dk_3_3 = -8.0 * l_inv_295 * l_inv_295 * pi * pi * T * d_l + int_33 * d_T;
+    let d_100 = sqrt_68_inv_303 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_100
+        + 2.0 * sqrt_68 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_4_0 = -int_38 * d_c3v - c3v * int_86;
+    let dc_4_2 = -int_44 * d_c3v - c3v * int_96;
+    let d_c3w = tangent.aero.c3w;
+    let dk_4_4 = -0.5 * l_inv_295 * l_inv_295 * pi * pi * T * d_l + int_34 * d_T;
+    let d_101 = sqrt_69_inv_304 * (0.5 * m_1_1 * dk_4_4 + 0.5 * k_4_4 * dm_1_1);
+    let dc_4_4 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_101
+        + 2.0 * sqrt_69 * d_xi;
+    let dc_5_1 = -int_17 * d_c3v - 0.5 * c3v * d_l;
+    let dc_5_5 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_90
+        + 2.0 * sqrt_66 * d_xi;
+    let dc_6_0 = -int_41 * d_c3v - c3v * int_89;
+    let dc_6_2 = -int_47 * d_c3v - c3v * int_99;
+    let dk_6_6 = -4.5 * l_inv_295 * l_inv_295 * pi * pi * T * d_l + int_35 * d_T;
+    let d_102 = sqrt_70_inv_305 * (0.5 * m_1_1 * dk_6_6 + 0.5 * k_6_6 * dm_1_1);
+    let dc_6_6 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_102
+        + 2.0 * sqrt_70 * d_xi;
+    let int_103 = l_inv_295
+        * (b1
+            * (b2
+                * (l_inv_295 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_77) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_2 = l_inv_295
+        * (kappa
+            * (kappa
+                * (EA * (int_28 * (-l_inv_295 * int_30 * d_l + int_91) + int_30 * int_81)
+                    + int_28 * int_30 * d_EA) + 2.0 * EA * int_28 * int_30 * d_kappa))
+        + T * int_103 + int_29 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_125 = 2.0 * l_inv_316.powi(3) * pi * pi * inv_18 * inv_18 * d_l
-        + EI * GJ_inv_318 * GJ_inv_318 * kappa * kappa * inv_18 * inv_18 * d_GJ
-        - 2.0 * EI * GJ_inv_318 * kappa * inv_18 * inv_18 * d_kappa
-        - GJ_inv_318 * kappa * kappa * inv_18 * inv_18 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_316.powi(3) * pi * pi * EI * GJ_inv_318 * kappa * inv_18
-        * d_l + 2.0 * l_inv_316.powi(3) * pi * pi * kappa * inv_18 * d_l
-        + l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * GJ_inv_318 * kappa * inv_18
-            * d_GJ - l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * kappa * d_125
-        - l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * inv_18 * d_kappa
-        - l_inv_316 * l_inv_316 * pi * pi * GJ_inv_318 * kappa * inv_18 * d_EI
-        - l_inv_316 * l_inv_316 * pi * pi * kappa * d_125
-        - l_inv_316 * l_inv_316 * pi * pi * inv_18 * d_kappa;
-    let d_126 = -0.5 * EI * GJ_inv_318 * GJ_inv_318 * sqrt_17_inv_319 * d_GJ
-        + 0.5 * GJ_inv_318 * sqrt_17_inv_319 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_316.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
-        - l_inv_316.powi(3) * pi.powi(3) * sqrt_17 * d_125
-        - l_inv_316.powi(3) * pi.powi(3) * inv_18 * d_126
-        - l_inv_316 * l_inv_316 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
-        + 2.0 * l_inv_316 * pi * kappa * sqrt_17 * inv_18 * d_kappa
-        + l_inv_316 * pi * kappa * kappa * sqrt_17 * d_125
-        + l_inv_316 * pi * kappa * kappa * inv_18 * d_126;
-    let d_127 = -l * kappa * exp_19.exp * d_126 - l * sqrt_17 * exp_19.exp * d_kappa
-        - kappa * sqrt_17 * exp_19.exp * d_l;
-    let ep_128 = crate::support::ep_real_from(
+    let d_104 = inv_22
+        * (inv_22
+            * (GJ_inv_297
+                * (kappa
+                    * (EI * (GJ_inv_297 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_295.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_295
+        * (l_inv_295
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_297
+                            * (EI
+                                * (inv_22 * (2.0 * l_inv_295 * d_l + GJ_inv_297 * d_GJ)
+                                    + -d_104) + -inv_22 * d_EI) + 2.0 * l_inv_295 * inv_22 * d_l
+                            - d_104) + inv_22 * (d_kappa * (-1.0 - EI * GJ_inv_297))))));
+    let d_105 = GJ_inv_297
+        * (sqrt_21_inv_298 * (-0.5 * EI * GJ_inv_297 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_295
+        * (pi
+            * (sqrt_21
+                * (l_inv_295
+                    * (l_inv_295 * (pi * (pi * (3.0 * l_inv_295 * inv_22 * d_l - d_104)))
+                        + -kappa * kappa * inv_22 * d_l)
+                    + kappa * (kappa * d_104 + 2.0 * inv_22 * d_kappa))
+                + inv_22
+                    * (d_105 * (-l_inv_295 * l_inv_295 * pi * pi + kappa * kappa))));
+    let d_106 = exp_23.exp
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_107 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let d_129 = -l * kappa * d_126 * ep_128 - l * sqrt_17 * d_kappa * ep_128
-        - kappa * sqrt_17 * d_l * ep_128;
-    let ep_130 = crate::support::ep_from(
+    let d_108 = ep_107
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_109 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_131 = -l * kappa * d_126 * ep_130.re - l * sqrt_17 * d_kappa * ep_130.re
-        - kappa * sqrt_17 * d_l * ep_130.re - d_b1 * ep_130.im;
-    let d_132 = -l * kappa * d_126 * ep_130.im - l * sqrt_17 * d_kappa * ep_130.im
-        - kappa * sqrt_17 * d_l * ep_130.im + d_b1 * ep_130.re;
-    let int_133 = 2.0 * l * pi_inv_317 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_317 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320
-            * ep_45.im * d_127
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_320 * ep_44 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_320 * ep_45.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_320 * d_132
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_320 * ep_45.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * ep_44
-            * d_127
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * ep_45.re
-            * d_127 - l * cos * G_w1 * exp_19_exp_m1_inv_320 * ep_45.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_320 * d_129
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_320 * d_131
-        + 2.0 * l * cos * exp_19_exp_m1_inv_320 * ep_44 * d_G_w1
-        - 2.0 * l * cos * exp_19_exp_m1_inv_320 * ep_45.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_88.im - 0.25 * l * P_w1 * d_b1 * ep_91.im
-        + 0.5 * l * sinc_32 * d_P_w1 + 0.5 * l * sinc_33 * d_P_w1
-        - 2.0 * pi_inv_317 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_320 * ep_45.im * d_l
-        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_320 * ep_44 * d_l
-        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_320 * ep_45.re * d_l
-        + 0.5 * P_w1 * sinc_32 * d_l + 0.5 * P_w1 * sinc_33 * d_l;
-    let dh_0_4 = -c2th * int_133 - int_46 * d_c2th;
-    let d_134 = 2.0 * l_inv_316.powi(3) * pi * pi * inv_22 * inv_22 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_318 * GJ_inv_318 * kappa * kappa * inv_22
-            * inv_22 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_318 * kappa * inv_22 * inv_22 * d_kappa
-        - 0.1111111111111111 * GJ_inv_318 * kappa * kappa * inv_22 * inv_22 * d_EI;
-    let d_P_w3 = 2.0 * l_inv_316.powi(3) * pi * pi * EI * GJ_inv_318 * kappa * inv_22
-        * d_l + 2.0 * l_inv_316.powi(3) * pi * pi * kappa * inv_22 * d_l
-        + l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * GJ_inv_318 * kappa * inv_22
-            * d_GJ - l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * kappa * d_134
-        - l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * inv_22 * d_kappa
-        - l_inv_316 * l_inv_316 * pi * pi * GJ_inv_318 * kappa * inv_22 * d_EI
-        - l_inv_316 * l_inv_316 * pi * pi * kappa * d_134
-        - l_inv_316 * l_inv_316 * pi * pi * inv_22 * d_kappa;
-    let d_G_w3 = 9.0 * l_inv_316.powi(4) * pi.powi(3) * sqrt_17 * inv_22 * d_l
-        - 3.0 * l_inv_316.powi(3) * pi.powi(3) * sqrt_17 * d_134
-        - 3.0 * l_inv_316.powi(3) * pi.powi(3) * inv_22 * d_126
-        - 0.3333333333333333 * l_inv_316 * l_inv_316 * pi * kappa * kappa * sqrt_17
-            * inv_22 * d_l
-        + 0.6666666666666666 * l_inv_316 * pi * kappa * sqrt_17 * inv_22 * d_kappa
-        + 0.3333333333333333 * l_inv_316 * pi * kappa * kappa * sqrt_17 * d_134
-        + 0.3333333333333333 * l_inv_316 * pi * kappa * kappa * inv_22 * d_126;
-    let int_135 = 0.6666666666666666 * l * pi_inv_317 * cos_1 * sin_2 * P_w3 * d_b1
-        - 0.6666666666666666 * l * pi_inv_317 * cos * d_P_w3
-        + 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * G_w3
-            * ep_45.im * d_127
-        - 2.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_320 * G_w3 * ep_44 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_320 * G_w3 * ep_45.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_320 * G_w3 * d_132
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_320 * ep_45.im * d_G_w3
-        - 2.0 * l * cos * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * G_w3 * ep_44
-            * d_127
-        + 2.0 * l * cos * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * G_w3 * ep_45.re
-            * d_127 - l * cos * exp_19_exp_m1_inv_320 * G_w3 * ep_45.im * d_b1
-        + 2.0 * l * cos * exp_19_exp_m1_inv_320 * G_w3 * d_129
-        - 2.0 * l * cos * exp_19_exp_m1_inv_320 * G_w3 * d_131
-        + 2.0 * l * cos * exp_19_exp_m1_inv_320 * ep_44 * d_G_w3
-        - 2.0 * l * cos * exp_19_exp_m1_inv_320 * ep_45.re * d_G_w3
-        + 0.25 * l * P_w3 * d_b1 * ep_98.im + 0.25 * l * P_w3 * d_b1 * ep_101.im
-        - 0.5 * l * sinc_35 * d_P_w3 - 0.5 * l * sinc_36 * d_P_w3
-        - 0.6666666666666666 * pi_inv_317 * cos * P_w3 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_19_exp_m1_inv_320 * G_w3 * ep_45.im * d_l
-        + 2.0 * cos * exp_19_exp_m1_inv_320 * G_w3 * ep_44 * d_l
-        - 2.0 * cos * exp_19_exp_m1_inv_320 * G_w3 * ep_45.re * d_l
-        - 0.5 * P_w3 * sinc_35 * d_l - 0.5 * P_w3 * sinc_36 * d_l;
-    let dh_0_6 = -c2th * int_135 - int_47 * d_c2th;
-    let d_136 = 2.0 * l_inv_316.powi(3) * pi * pi * inv_20 * inv_20 * d_l
-        + 0.25 * EI * GJ_inv_318 * GJ_inv_318 * kappa * kappa * inv_20 * inv_20 * d_GJ
-        - 0.5 * EI * GJ_inv_318 * kappa * inv_20 * inv_20 * d_kappa
-        - 0.25 * GJ_inv_318 * kappa * kappa * inv_20 * inv_20 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_316.powi(3) * pi * pi * EI * GJ_inv_318 * kappa * inv_20
-        * d_l + 2.0 * l_inv_316.powi(3) * pi * pi * kappa * inv_20 * d_l
-        + l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * GJ_inv_318 * kappa * inv_20
-            * d_GJ - l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * kappa * d_136
-        - l_inv_316 * l_inv_316 * pi * pi * EI * GJ_inv_318 * inv_20 * d_kappa
-        - l_inv_316 * l_inv_316 * pi * pi * GJ_inv_318 * kappa * inv_20 * d_EI
-        - l_inv_316 * l_inv_316 * pi * pi * kappa * d_136
-        - l_inv_316 * l_inv_316 * pi * pi * inv_20 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_316.powi(4) * pi.powi(3) * sqrt_17 * inv_20 * d_l
-        - 2.0 * l_inv_316.powi(3) * pi.powi(3) * sqrt_17 * d_136
-        - 2.0 * l_inv_316.powi(3) * pi.powi(3) * inv_20 * d_126
-        - 0.5 * l_inv_316 * l_inv_316 * pi * kappa * kappa * sqrt_17 * inv_20 * d_l
-        + l_inv_316 * pi * kappa * sqrt_17 * inv_20 * d_kappa
-        + 0.5 * l_inv_316 * pi * kappa * kappa * sqrt_17 * d_136
-        + 0.5 * l_inv_316 * pi * kappa * kappa * inv_20 * d_126;
-    let ep_137 = crate::support::ep_from(
+    let d_110 = ep_109.re
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b1 * ep_109.im;
+    let d_111 = ep_109.im
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b1 * ep_109.re;
+    let int_112 = l
+        * (exp_23_exp_m1_inv_299
+            * (G_w1
+                * (cos
+                    * (exp_23_exp_m1_inv_299 * (d_106 * (-2.0 * ep_48 + 2.0 * ep_49.re))
+                        + -ep_49.im * d_b1 + 2.0 * d_108 - 2.0 * d_110)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_48 + 2.0 * ep_49.re)
+                                + 4.0 * exp_23_exp_m1_inv_299 * ep_49.im * d_106
+                                - 4.0 * d_111)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_48 - 2.0 * ep_49.re)
+                        + -4.0 * cos_1 * sin_2 * ep_49.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_296 * cos_1 * sin_2 - 0.25 * ep_84.im
+                        - 0.25 * ep_85.im))
+            + d_P_w1 * (-2.0 * pi_inv_296 * cos + 0.5 * sinc_36 + 0.5 * sinc_37))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_23_exp_m1_inv_299 * (2.0 * ep_48 - 2.0 * ep_49.re))
+                    + -2.0 * pi_inv_296 * P_w1) + P_w1 * (0.5 * sinc_36 + 0.5 * sinc_37)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_299 * ep_49.im);
+    let dh_0_4 = -c2th * int_112 - int_50 * d_c2th;
+    let d_113 = inv_26
+        * (inv_26
+            * (GJ_inv_297
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_297 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_295.powi(3) * pi * pi * d_l));
+    let d_P_w3 = l_inv_295
+        * (l_inv_295
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_297
+                            * (EI
+                                * (inv_26 * (2.0 * l_inv_295 * d_l + GJ_inv_297 * d_GJ)
+                                    + -d_113) + -inv_26 * d_EI) + 2.0 * l_inv_295 * inv_26 * d_l
+                            - d_113) + inv_26 * (d_kappa * (-1.0 - EI * GJ_inv_297))))));
+    let d_G_w3 = l_inv_295
+        * (pi
+            * (sqrt_21
+                * (l_inv_295
+                    * (l_inv_295
+                        * (pi * (pi * (9.0 * l_inv_295 * inv_26 * d_l - 3.0 * d_113)))
+                        + -0.3333333333333333 * kappa * kappa * inv_26 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_113
+                            + 0.6666666666666666 * inv_26 * d_kappa))
+                + inv_26
+                    * (d_105
+                        * (-3.0 * l_inv_295 * l_inv_295 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_114 = l
+        * (exp_23_exp_m1_inv_299
+            * (G_w3
+                * (cos
+                    * (exp_23_exp_m1_inv_299 * (d_106 * (-2.0 * ep_48 + 2.0 * ep_49.re))
+                        + -ep_49.im * d_b1 + 2.0 * d_108 - 2.0 * d_110)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_48 + 2.0 * ep_49.re)
+                                + 4.0 * exp_23_exp_m1_inv_299 * ep_49.im * d_106
+                                - 4.0 * d_111)))
+                + d_G_w3
+                    * (cos * (2.0 * ep_48 - 2.0 * ep_49.re)
+                        + -4.0 * cos_1 * sin_2 * ep_49.im))
+            + P_w3
+                * (d_b1
+                    * (0.6666666666666666 * pi_inv_296 * cos_1 * sin_2 + 0.25 * ep_87.im
+                        + 0.25 * ep_88.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_296 * cos - 0.5 * sinc_39
+                    - 0.5 * sinc_40))
+        + d_l
+            * (cos
+                * (exp_23_exp_m1_inv_299 * (G_w3 * (2.0 * ep_48 - 2.0 * ep_49.re))
+                    + -0.6666666666666666 * pi_inv_296 * P_w3)
+                + P_w3 * (-0.5 * sinc_39 - 0.5 * sinc_40)
+                + -4.0 * cos_1 * sin_2 * exp_23_exp_m1_inv_299 * G_w3 * ep_49.im);
+    let dh_0_6 = -c2th * int_114 - int_51 * d_c2th;
+    let d_115 = inv_24
+        * (inv_24
+            * (GJ_inv_297
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_297 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_295.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_295
+        * (l_inv_295
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_297
+                            * (EI
+                                * (inv_24 * (2.0 * l_inv_295 * d_l + GJ_inv_297 * d_GJ)
+                                    + -d_115) + -inv_24 * d_EI) + 2.0 * l_inv_295 * inv_24 * d_l
+                            - d_115) + inv_24 * (d_kappa * (-1.0 - EI * GJ_inv_297))))));
+    let d_G_w2 = l_inv_295
+        * (pi
+            * (sqrt_21
+                * (l_inv_295
+                    * (l_inv_295
+                        * (pi * (pi * (6.0 * l_inv_295 * inv_24 * d_l - 2.0 * d_115)))
+                        + -0.5 * kappa * kappa * inv_24 * d_l)
+                    + kappa * (0.5 * kappa * d_115 + inv_24 * d_kappa))
+                + inv_24
+                    * (d_105
+                        * (-2.0 * l_inv_295 * l_inv_295 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_116 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let d_138 = -l * kappa * d_126 * ep_137.im - l * sqrt_17 * d_kappa * ep_137.im
-        - kappa * sqrt_17 * d_l * ep_137.im;
-    let int_139 = 2.0 * l * G_w2 * inv_21 * d_138
-        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_48.im * d_127
-        + 2.0 * l * inv_21 * ep_48.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_21 * ep_48.im * d_l;
-    let dh_1_5 = -c2th * int_139 - int_49 * d_c2th;
-    let ep_140 = crate::support::ep_from(
+    let d_117 = ep_116.im
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_118 = l
+        * (inv_25
+            * (G_w2 * (-2.0 * inv_25 * ep_52.im * d_106 + 2.0 * d_117)
+                + 2.0 * ep_52.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_52.im);
+    let dh_1_5 = -c2th * int_118 - int_53 * d_c2th;
+    let ep_119 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_141 = -l * kappa * d_126 * ep_140.re - l * sqrt_17 * d_kappa * ep_140.re
-        - kappa * sqrt_17 * d_l * ep_140.re - d_b2 * ep_140.im;
-    let d_142 = -l * kappa * d_126 * ep_140.im - l * sqrt_17 * d_kappa * ep_140.im
-        - kappa * sqrt_17 * d_l * ep_140.im + d_b2 * ep_140.re;
-    let int_143 = 2.0 * l * pi_inv_317 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_317 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320
-            * ep_50.im * d_127
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_320 * ep_44 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_320 * ep_50.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_320 * d_142
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_320 * ep_50.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * ep_44
-            * d_127
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320
-            * ep_50.re * d_127
-        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * ep_50.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * d_129
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * d_141
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * ep_44 * d_G_w1
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * ep_50.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_109.im - 0.25 * l * P_w1 * d_b2 * ep_112.im
-        + 0.5 * l * sinc_38 * d_P_w1 + 0.5 * l * sinc_39 * d_P_w1
-        - 2.0 * pi_inv_317 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_320 * ep_50.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * ep_44 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_320 * ep_50.re * d_l
-        + 0.5 * P_w1 * sinc_38 * d_l + 0.5 * P_w1 * sinc_39 * d_l;
-    let dh_2_4 = -c2th * int_143 - int_51 * d_c2th;
-    let int_144 = 0.6666666666666666 * l * pi_inv_317 * cos_6 * sin_7 * P_w3 * d_b2
-        - 0.6666666666666666 * l * pi_inv_317 * cos_8 * d_P_w3
-        + 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * G_w3
-            * ep_50.im * d_127
-        - 2.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_320 * G_w3 * ep_44 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_320 * G_w3 * ep_50.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_320 * G_w3 * d_142
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_320 * ep_50.im * d_G_w3
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * G_w3 * ep_44
-            * d_127
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * G_w3
-            * ep_50.re * d_127
-        - l * cos_8 * exp_19_exp_m1_inv_320 * G_w3 * ep_50.im * d_b2
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * G_w3 * d_129
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * G_w3 * d_141
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * ep_44 * d_G_w3
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_320 * ep_50.re * d_G_w3
-        - 0.25 * l * P_w3 * d_b2 * ep_116.im + 0.25 * l * P_w3 * d_b2 * ep_119.im
-        - 0.5 * l * sinc_41 * d_P_w3 - 0.5 * l * sinc_42 * d_P_w3
-        - 0.6666666666666666 * pi_inv_317 * cos_8 * P_w3 * d_l
-        - 4.0 * cos_6 * sin_7 * exp_19_exp_m1_inv_320 * G_w3 * ep_50.im * d_l
-        + 2.0 * cos_8 * exp_19_exp_m1_inv_320 * G_w3 * ep_44 * d_l
-        - 2.0 * cos_8 * exp_19_exp_m1_inv_320 * G_w3 * ep_50.re * d_l
-        - 0.5 * P_w3 * sinc_41 * d_l - 0.5 * P_w3 * sinc_42 * d_l;
-    let dh_2_6 = -c2th * int_144 - int_52 * d_c2th;
-    let ep_145 = crate::support::ep_from(
+    let d_120 = ep_119.re
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b2 * ep_119.im;
+    let d_121 = ep_119.im
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b2 * ep_119.re;
+    let int_122 = l
+        * (exp_23_exp_m1_inv_299
+            * (G_w1
+                * (cos_9
+                    * (exp_23_exp_m1_inv_299 * (d_106 * (-2.0 * ep_48 + 2.0 * ep_54.re))
+                        + -ep_54.im * d_b2 + 2.0 * d_108 - 2.0 * d_120)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_48 + 2.0 * ep_54.re)
+                                + 4.0 * exp_23_exp_m1_inv_299 * ep_54.im * d_106
+                                - 4.0 * d_121)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_48 - 2.0 * ep_54.re)
+                        + -4.0 * cos_7 * sin_8 * ep_54.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_296 * cos_7 * sin_8 + 0.25 * ep_94.im
+                        - 0.25 * ep_95.im))
+            + d_P_w1 * (-2.0 * pi_inv_296 * cos_9 + 0.5 * sinc_42 + 0.5 * sinc_43))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_23_exp_m1_inv_299 * (2.0 * ep_48 - 2.0 * ep_54.re))
+                    + -2.0 * pi_inv_296 * P_w1) + P_w1 * (0.5 * sinc_42 + 0.5 * sinc_43)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_299 * ep_54.im);
+    let dh_2_4 = -c2th * int_122 - int_55 * d_c2th;
+    let int_123 = l
+        * (exp_23_exp_m1_inv_299
+            * (G_w3
+                * (cos_9
+                    * (exp_23_exp_m1_inv_299 * (d_106 * (-2.0 * ep_48 + 2.0 * ep_54.re))
+                        + -ep_54.im * d_b2 + 2.0 * d_108 - 2.0 * d_120)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_48 + 2.0 * ep_54.re)
+                                + 4.0 * exp_23_exp_m1_inv_299 * ep_54.im * d_106
+                                - 4.0 * d_121)))
+                + d_G_w3
+                    * (cos_9 * (2.0 * ep_48 - 2.0 * ep_54.re)
+                        + -4.0 * cos_7 * sin_8 * ep_54.im))
+            + P_w3
+                * (d_b2
+                    * (0.6666666666666666 * pi_inv_296 * cos_7 * sin_8 - 0.25 * ep_97.im
+                        + 0.25 * ep_98.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_296 * cos_9 - 0.5 * sinc_45
+                    - 0.5 * sinc_46))
+        + d_l
+            * (cos_9
+                * (exp_23_exp_m1_inv_299 * (G_w3 * (2.0 * ep_48 - 2.0 * ep_54.re))
+                    + -0.6666666666666666 * pi_inv_296 * P_w3)
+                + P_w3 * (-0.5 * sinc_45 - 0.5 * sinc_46)
+                + -4.0 * cos_7 * sin_8 * exp_23_exp_m1_inv_299 * G_w3 * ep_54.im);
+    let dh_2_6 = -c2th * int_123 - int_56 * d_c2th;
+    let ep_124 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         4.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         1.0,
     );
-    let d_146 = -l * kappa * d_126 * ep_145.im - l * sqrt_17 * d_kappa * ep_145.im
-        - kappa * sqrt_17 * d_l * ep_145.im;
-    let int_147 = 2.0 * l * G_w2 * inv_21 * d_146
-        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_53.im * d_127
-        + 2.0 * l * inv_21 * ep_53.im * d_G_w2 + 2.0 * G_w2 * inv_21 * ep_53.im * d_l;
-    let dh_3_5 = -c2th * int_147 - int_54 * d_c2th;
+    let d_125 = ep_124.im
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_126 = inv_25
+        * (l
+            * (G_w2 * (-2.0 * inv_25 * ep_57.im * d_106 + 2.0 * d_125)
+                + 2.0 * ep_57.im * d_G_w2) + 2.0 * G_w2 * ep_57.im * d_l);
+    let dh_3_5 = -c2th * int_126 - int_58 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_148 = crate::support::ep_from(
+    let ep_127 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let d_149 = -l * kappa * d_126 * ep_148.im - l * sqrt_17 * d_kappa * ep_148.im
-        - kappa * sqrt_17 * d_l * ep_148.im;
-    let int_150 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320
-        * ep_55.im * d_127 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_320 * d_149
-        - 2.0 * l * exp_19_exp_m1_inv_320 * ep_55.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_320 * ep_55.im * d_l;
-    let dh_4_4 = -c3th * int_150 - int_56 * d_c3th;
-    let int_151 = 2.0 * l * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * G_w3
-        * ep_55.im * d_127 - 2.0 * l * exp_19_exp_m1_inv_320 * G_w3 * d_149
-        - 2.0 * l * exp_19_exp_m1_inv_320 * ep_55.im * d_G_w3
-        - 2.0 * exp_19_exp_m1_inv_320 * G_w3 * ep_55.im * d_l;
-    let dh_4_6 = -c3th * int_151 - int_57 * d_c3th;
-    let dh_5_5 = -int_49 * d_c3th - c3th * int_139;
-    let ep_152 = crate::support::ep_from(
+    let d_128 = ep_127.im
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_129 = l
+        * (exp_23_exp_m1_inv_299
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_299 * ep_59.im * d_106 - 2.0 * d_128)
+                + -2.0 * ep_59.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_299 * ep_59.im);
+    let dh_4_4 = -c3th * int_129 - int_60 * d_c3th;
+    let int_130 = exp_23_exp_m1_inv_299
+        * (l
+            * (G_w3 * (2.0 * exp_23_exp_m1_inv_299 * ep_59.im * d_106 - 2.0 * d_128)
+                + -2.0 * ep_59.im * d_G_w3) + -2.0 * G_w3 * ep_59.im * d_l);
+    let dh_4_6 = -c3th * int_130 - int_61 * d_c3th;
+    let dh_5_5 = -int_53 * d_c3th - c3th * int_118;
+    let ep_131 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         3.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         -1.0,
         0.0,
     );
-    let d_153 = -l * kappa * d_126 * ep_152.im - l * sqrt_17 * d_kappa * ep_152.im
-        - kappa * sqrt_17 * d_l * ep_152.im;
-    let int_154 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320
-        * ep_58.im * d_127 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_320 * d_153
-        - 2.0 * l * exp_19_exp_m1_inv_320 * ep_58.im * d_G_w1
-        - 2.0 * G_w1 * exp_19_exp_m1_inv_320 * ep_58.im * d_l;
-    let dh_6_4 = -c3th * int_154 - int_59 * d_c3th;
-    let int_155 = 2.0 * l * exp_19_exp_m1_inv_320 * exp_19_exp_m1_inv_320 * G_w3
-        * ep_58.im * d_127 - 2.0 * l * exp_19_exp_m1_inv_320 * G_w3 * d_153
-        - 2.0 * l * exp_19_exp_m1_inv_320 * ep_58.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_19_exp_m1_inv_320 * G_w3 * ep_58.im * d_l + 0.5 * P_w3 * d_l;
-    let dh_6_6 = -c3th * int_155 - int_60 * d_c3th;
+    let d_132 = ep_131.im
+        * (l * (-kappa * d_105 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_133 = exp_23_exp_m1_inv_299
+        * (l
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_299 * ep_62.im * d_106 - 2.0 * d_132)
+                + -2.0 * ep_62.im * d_G_w1) + -2.0 * G_w1 * ep_62.im * d_l);
+    let dh_6_4 = -c3th * int_133 - int_63 * d_c3th;
+    let int_134 = l
+        * (exp_23_exp_m1_inv_299
+            * (G_w3 * (2.0 * exp_23_exp_m1_inv_299 * ep_62.im * d_106 - 2.0 * d_132)
+                + -2.0 * ep_62.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_23_exp_m1_inv_299 * G_w3 * ep_62.im + 0.5 * P_w3);
+    let dh_6_6 = -c3th * int_134 - int_64 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(0, 2, m_0_2);
     out.m(1, 1, m_1_1);

@@ -190,434 +190,401 @@ pub fn sym1_anti1_sym2_w1_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_203 = 1.0 / l;
+    let l_inv_193 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_204 = 1.0 / pi;
+    let pi_inv_194 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
-    let int_14 = 0.5 * l;
-    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_15;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
+    let int_17 = 0.5 * l;
+    let cos_18 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_19 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_20 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_205 = 1.0 / GJ;
+    let GJ_inv_195 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_17 = (EI * GJ_inv_205).sqrt();
-    let sqrt_17_inv_206 = 1.0 / sqrt_17;
-    let inv_18 = 1.0
-        / (l_inv_203 * l_inv_203 * pi * pi + EI * GJ_inv_205 * kappa * kappa);
-    let P_w1 = -l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * inv_18
-        - l_inv_203 * l_inv_203 * pi * pi * kappa * inv_18;
-    let G_w1 = -l_inv_203.powi(3) * pi.powi(3) * sqrt_17 * inv_18
-        + l_inv_203 * pi * kappa * kappa * sqrt_17 * inv_18;
-    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
-    let exp_19_exp_m1_inv_207 = 1.0 / exp_19.exp_m1;
+    let sqrt_21 = (EI * GJ_inv_195).sqrt();
+    let sqrt_21_inv_196 = 1.0 / sqrt_21;
+    let inv_22 = 1.0
+        / (l_inv_193 * l_inv_193 * pi * pi + EI * GJ_inv_195 * kappa * kappa);
+    let P_w1 = l_inv_193
+        * (l_inv_193 * (pi * (pi * (kappa * (inv_22 * (-1.0 - EI * GJ_inv_195))))));
+    let G_w1 = l_inv_193
+        * (pi
+            * (sqrt_21 * (inv_22 * (-l_inv_193 * l_inv_193 * pi * pi + kappa * kappa))));
+    let exp_23 = crate::support::exp_pair(-l * kappa * sqrt_21);
+    let exp_23_exp_m1_inv_197 = 1.0 / exp_23.exp_m1;
     let T = inputs.tension;
-    let int_20 = 0.5 * l_inv_203 * b1 * b1 - 0.5 * l_inv_203 * b1 * b1 * sinc_4;
+    let int_24 = l_inv_193 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_21 = -l * cos + l * sinc_3;
-    let int_22 = 0.5 * l_inv_203 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_203 * b1 * b2 * sinc_11;
-    let int_23 = -l * cos_8 + l * sinc_12;
-    let int_24 = 2.0 * l_inv_203 * pi * pi;
-    let int_25 = 0.5 * l_inv_203 * b2 * b2 - 0.5 * l_inv_203 * b2 * b2 * sinc_15;
-    let int_26 = 0.5 * l_inv_203 * pi * pi;
+    let int_25 = l * (-cos + sinc_3);
+    let int_26 = l_inv_193 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_27 = l * (-cos_9 + sinc_15);
+    let int_28 = 2.0 * l_inv_193 * pi * pi;
+    let int_29 = l_inv_193 * (b2 * (b2 * (0.5 - 0.5 * sinc_19)));
+    let int_30 = 0.5 * l_inv_193 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_27 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_28 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_29 = -2.0 * l * pi_inv_204 * cos + 0.5 * l * sinc_27 + 0.5 * l * sinc_28;
-    let sinc_30 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_31 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_32 = -2.0 * l * pi_inv_204 * cos_8 + 0.5 * l * sinc_30 + 0.5 * l * sinc_31;
+    let sinc_31 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_32 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_33 = l * (-2.0 * pi_inv_194 * cos + 0.5 * sinc_31 + 0.5 * sinc_32);
+    let sinc_34 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_35 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_36 = l * (-2.0 * pi_inv_194 * cos_9 + 0.5 * sinc_34 + 0.5 * sinc_35);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_33 = crate::support::ep_real_from(
+    let ep_37 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let ep_34 = crate::support::ep_from(
+    let ep_38 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_35 = -2.0 * l * pi_inv_204 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * ep_34.im
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_33
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_34.re
-        + 0.5 * l * P_w1 * sinc_27 + 0.5 * l * P_w1 * sinc_28;
-    let ep_36 = crate::support::ep_from(
+    let int_39 = l
+        * (cos
+            * (G_w1 * (exp_23_exp_m1_inv_197 * (2.0 * ep_37 - 2.0 * ep_38.re))
+                + -2.0 * pi_inv_194 * P_w1) + P_w1 * (0.5 * sinc_31 + 0.5 * sinc_32)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_197 * ep_38.im);
+    let ep_40 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let int_37 = -2.0 * l * pi_inv_204 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.im
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_33
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.re
-        + 0.5 * l * P_w1 * sinc_30 + 0.5 * l * P_w1 * sinc_31;
+    let int_41 = l
+        * (cos_9
+            * (G_w1 * (exp_23_exp_m1_inv_197 * (2.0 * ep_37 - 2.0 * ep_40.re))
+                + -2.0 * pi_inv_194 * P_w1) + P_w1 * (0.5 * sinc_34 + 0.5 * sinc_35)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_197 * ep_40.im);
     let c3th = inputs.aero.c3th;
-    let ep_38 = crate::support::ep_from(
+    let ep_42 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let int_39 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_207 * ep_38.im;
+    let int_43 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_197 * ep_42.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_203 * kappa * kappa * EA * int_21 * int_21 + T * int_20;
-    let sqrt_40 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_40_inv_208 = 1.0 / sqrt_40;
-    let m_1_1 = m * int_14;
-    let k_1_1 = T * int_24;
-    let sqrt_41 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_41_inv_209 = 1.0 / sqrt_41;
-    let m_2_2 = m * int_16;
-    let k_2_2 = l_inv_203 * kappa * kappa * EA * int_23 * int_23 + T * int_25;
-    let sqrt_42 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_42_inv_210 = 1.0 / sqrt_42;
-    let k_3_3 = T * int_26;
-    let sqrt_43 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_43_inv_211 = 1.0 / sqrt_43;
-    let m_0_2 = m * int_13;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_40;
-    let c_0_2 = -int_13 * c2v;
-    let c_0_3 = -c2w * int_29;
-    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_41;
-    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_42;
-    let c_2_3 = -c2w * int_32;
-    let c_3_0 = -int_29 * c3v;
-    let c_3_2 = -int_32 * c3v;
-    let c_3_3 = -int_14 * c3w + 2.0 * xi * sqrt_43;
-    let k_0_2 = l_inv_203 * kappa * kappa * EA * int_21 * int_23 + T * int_22;
-    let h_0_3 = -c2th * int_35;
-    let h_2_3 = -c2th * int_37;
-    let h_3_3 = -c3th * int_39;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_193 * kappa * kappa * EA * int_25 * int_25 + T * int_24;
+    let sqrt_44 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_44_inv_198 = 1.0 / sqrt_44;
+    let m_1_1 = m * int_17;
+    let k_1_1 = T * int_28;
+    let sqrt_45 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_45_inv_199 = 1.0 / sqrt_45;
+    let m_2_2 = m * int_20;
+    let k_2_2 = l_inv_193 * kappa * kappa * EA * int_27 * int_27 + T * int_29;
+    let sqrt_46 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_46_inv_200 = 1.0 / sqrt_46;
+    let k_3_3 = T * int_30;
+    let sqrt_47 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_47_inv_201 = 1.0 / sqrt_47;
+    let m_0_2 = m * int_16;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_44;
+    let c_0_2 = -int_16 * c2v;
+    let c_0_3 = -c2w * int_33;
+    let c_1_1 = -int_17 * c2v + 2.0 * xi * sqrt_45;
+    let c_2_2 = -int_20 * c2v + 2.0 * xi * sqrt_46;
+    let c_2_3 = -c2w * int_36;
+    let c_3_0 = -int_33 * c3v;
+    let c_3_2 = -int_36 * c3v;
+    let c_3_3 = -int_17 * c3w + 2.0 * xi * sqrt_47;
+    let k_0_2 = l_inv_193 * kappa * kappa * EA * int_25 * int_27 + T * int_26;
+    let h_0_3 = -c2th * int_39;
+    let h_2_3 = -c2th * int_41;
+    let h_3_3 = -c3th * int_43;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_44 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_45 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_46 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_44.im
-        - 0.5 * l * d_b1 * ep_45.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_46 + int_5 * d_m;
+    let ep_48 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_49 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_50 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_48.im
+                - 0.5 * ep_49.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_50 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_47 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_48 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_49 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_50 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_49,
-        cos_48,
-    );
-    let d = -0.5 * d_b1 * ep_50.im + 0.5 * d_b2 * ep_50.im;
-    let cos_51 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_52 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_53 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_52,
-        cos_51,
-    );
-    let d_54 = -0.5 * d_b1 * ep_53.im - 0.5 * d_b2 * ep_53.im;
-    let int_55 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_47.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_44.im
-        + 0.5 * l * d + 0.5 * l * d_54 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_2 = m * int_55 + int_13 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
-    let ep_56 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_57 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_47.im
-        - 0.5 * l * d_b2 * ep_56.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_57 + int_16 * d_m;
+    let ep_51 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_52 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_52.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_53 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_54 = ep_53.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_55 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_48.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_51.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_54)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_2 = m * int_55 + int_16 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_17 * d_m;
+    let ep_56 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_18);
+    let int_57 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_51.im
+                - 0.5 * ep_56.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
+    let dm_2_2 = m * int_57 + int_20 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_58 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_44.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_58 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_48.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_59 = 0.5 * l_inv_203 * l_inv_203 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_203 * l_inv_203 * b1 * b1 * d_l - l_inv_203 * b1 * sinc_4 * d_b1
-        + l_inv_203 * b1 * d_b1 + 0.5 * l_inv_203 * b1 * b1 * d_b1 * ep_45.im;
-    let dk_0_0 = -l_inv_203 * l_inv_203 * kappa * kappa * EA * int_21 * int_21 * d_l
-        + 2.0 * l_inv_203 * kappa * EA * int_21 * int_21 * d_kappa
-        + 2.0 * l_inv_203 * kappa * kappa * EA * int_21 * int_58
-        + l_inv_203 * kappa * kappa * int_21 * int_21 * d_EA + T * int_59 + int_20 * d_T;
-    let d_60 = 0.5 * m_0_0 * sqrt_40_inv_208 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_40_inv_208 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_46 + 2.0 * xi * d_60 + 2.0 * sqrt_40 * d_xi;
-    let dc_0_2 = -int_13 * d_c2v - c2v * int_55;
+    let int_59 = l_inv_193
+        * (b1
+            * (b1 * (l_inv_193 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_49.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_193
+        * (kappa
+            * (int_25
+                * (kappa
+                    * (EA * (-l_inv_193 * int_25 * d_l + 2.0 * int_58) + int_25 * d_EA)
+                    + 2.0 * EA * int_25 * d_kappa))) + T * int_59 + int_24 * d_T;
+    let d_60 = sqrt_44_inv_198 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_50 + 2.0 * xi * d_60 + 2.0 * sqrt_44 * d_xi;
+    let dc_0_2 = -int_16 * d_c2v - c2v * int_55;
     let d_c2w = tangent.aero.c2w;
-    let cos_61 = (0.25 * pi).cos();
-    let sin_62 = (0.25 * pi).sin();
-    let cos_63 = cos_1 * cos_61 + sin_2 * sin_62;
-    let sin_64 = -cos_1 * sin_62 + sin_2 * cos_61;
-    let ep_65 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_61 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_64,
-        cos_63,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_66 = cos_1 * cos_61 - sin_2 * sin_62;
-    let sin_67 = cos_1 * sin_62 + sin_2 * cos_61;
-    let ep_68 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_62 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_67,
-        cos_66,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_69 = 2.0 * l * pi_inv_204 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_65.im
-        - 0.25 * l * d_b1 * ep_68.im - 2.0 * pi_inv_204 * cos * d_l + 0.5 * sinc_27 * d_l
-        + 0.5 * sinc_28 * d_l;
-    let dc_0_3 = -c2w * int_69 - int_29 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_24 * d_T;
-    let d_70 = 0.5 * m_1_1 * sqrt_41_inv_209 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_41_inv_209 * dm_1_1;
-    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_70
-        + 2.0 * sqrt_41 * d_xi;
-    let int_71 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_47.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_72 = 0.5 * l_inv_203 * l_inv_203 * b2 * b2 * sinc_15 * d_l
-        - 0.5 * l_inv_203 * l_inv_203 * b2 * b2 * d_l - l_inv_203 * b2 * sinc_15 * d_b2
-        + l_inv_203 * b2 * d_b2 + 0.5 * l_inv_203 * b2 * b2 * d_b2 * ep_56.im;
-    let dk_2_2 = -l_inv_203 * l_inv_203 * kappa * kappa * EA * int_23 * int_23 * d_l
-        + 2.0 * l_inv_203 * kappa * EA * int_23 * int_23 * d_kappa
-        + 2.0 * l_inv_203 * kappa * kappa * EA * int_23 * int_71
-        + l_inv_203 * kappa * kappa * int_23 * int_23 * d_EA + T * int_72 + int_25 * d_T;
-    let d_73 = 0.5 * m_2_2 * sqrt_42_inv_210 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_42_inv_210 * dm_2_2;
-    let dc_2_2 = -int_16 * d_c2v - c2v * int_57 + 2.0 * xi * d_73 + 2.0 * sqrt_42 * d_xi;
-    let cos_74 = cos_6 * cos_61 + sin_7 * sin_62;
-    let sin_75 = cos_6 * sin_62 - sin_7 * cos_61;
-    let ep_76 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_63 = l
+        * (d_b1 * (2.0 * pi_inv_194 * cos_1 * sin_2 - 0.25 * ep_61.im - 0.25 * ep_62.im))
+        + d_l * (-2.0 * pi_inv_194 * cos + 0.5 * sinc_31 + 0.5 * sinc_32);
+    let dc_0_3 = -c2w * int_63 - int_33 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_193 * l_inv_193 * pi * pi * T * d_l + int_28 * d_T;
+    let d_64 = sqrt_45_inv_199 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_64
+        + 2.0 * sqrt_45 * d_xi;
+    let int_65 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_51.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_66 = l_inv_193
+        * (b2
+            * (b2 * (l_inv_193 * (d_l * (-0.5 + 0.5 * sinc_19)) + 0.5 * d_b2 * ep_56.im)
+                + d_b2 * (1.0 - sinc_19)));
+    let dk_2_2 = l_inv_193
+        * (kappa
+            * (int_27
+                * (kappa
+                    * (EA * (-l_inv_193 * int_27 * d_l + 2.0 * int_65) + int_27 * d_EA)
+                    + 2.0 * EA * int_27 * d_kappa))) + T * int_66 + int_29 * d_T;
+    let d_67 = sqrt_46_inv_200 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_20 * d_c2v - c2v * int_57 + 2.0 * xi * d_67 + 2.0 * sqrt_46 * d_xi;
+    let ep_68 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_75,
-        cos_74,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_77 = cos_6 * cos_61 - sin_7 * sin_62;
-    let sin_78 = cos_6 * sin_62 + sin_7 * cos_61;
-    let ep_79 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_69 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_78,
-        cos_77,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_80 = 2.0 * l * pi_inv_204 * cos_6 * sin_7 * d_b2 + 0.25 * l * d_b2 * ep_76.im
-        - 0.25 * l * d_b2 * ep_79.im - 2.0 * pi_inv_204 * cos_8 * d_l
-        + 0.5 * sinc_30 * d_l + 0.5 * sinc_31 * d_l;
-    let dc_2_3 = -c2w * int_80 - int_32 * d_c2w;
+    let int_70 = l
+        * (d_b2 * (2.0 * pi_inv_194 * cos_7 * sin_8 + 0.25 * ep_68.im - 0.25 * ep_69.im))
+        + d_l * (-2.0 * pi_inv_194 * cos_9 + 0.5 * sinc_34 + 0.5 * sinc_35);
+    let dc_2_3 = -c2w * int_70 - int_36 * d_c2w;
     let d_c3v = tangent.aero.c3v;
-    let dc_3_0 = -int_29 * d_c3v - c3v * int_69;
-    let dc_3_2 = -int_32 * d_c3v - c3v * int_80;
+    let dc_3_0 = -int_33 * d_c3v - c3v * int_63;
+    let dc_3_2 = -int_36 * d_c3v - c3v * int_70;
     let d_c3w = tangent.aero.c3w;
-    let dk_3_3 = -0.5 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_26 * d_T;
-    let d_81 = 0.5 * m_1_1 * sqrt_43_inv_211 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_43_inv_211 * dm_1_1;
-    let dc_3_3 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_81
-        + 2.0 * sqrt_43 * d_xi;
-    let int_82 = -0.5 * l_inv_203 * l_inv_203 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_203 * l_inv_203 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_203 * b1 * b2 * d - 0.5 * l_inv_203 * b1 * b2 * d_54
-        + 0.5 * l_inv_203 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_203 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_203 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_203 * b2 * sinc_11 * d_b1;
-    let dk_0_2 = -l_inv_203 * l_inv_203 * kappa * kappa * EA * int_21 * int_23 * d_l
-        + 2.0 * l_inv_203 * kappa * EA * int_21 * int_23 * d_kappa
-        + l_inv_203 * kappa * kappa * EA * int_21 * int_71
-        + l_inv_203 * kappa * kappa * EA * int_23 * int_58
-        + l_inv_203 * kappa * kappa * int_21 * int_23 * d_EA + T * int_82 + int_22 * d_T;
+    let dk_3_3 = -0.5 * l_inv_193 * l_inv_193 * pi * pi * T * d_l + int_30 * d_T;
+    let d_71 = sqrt_47_inv_201 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_71
+        + 2.0 * sqrt_47 * d_xi;
+    let int_72 = l_inv_193
+        * (b1
+            * (b2
+                * (l_inv_193 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_54) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_2 = l_inv_193
+        * (kappa
+            * (kappa
+                * (EA * (int_25 * (-l_inv_193 * int_27 * d_l + int_65) + int_27 * int_58)
+                    + int_25 * int_27 * d_EA) + 2.0 * EA * int_25 * int_27 * d_kappa))
+        + T * int_72 + int_26 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_83 = 2.0 * l_inv_203.powi(3) * pi * pi * inv_18 * inv_18 * d_l
-        + EI * GJ_inv_205 * GJ_inv_205 * kappa * kappa * inv_18 * inv_18 * d_GJ
-        - 2.0 * EI * GJ_inv_205 * kappa * inv_18 * inv_18 * d_kappa
-        - GJ_inv_205 * kappa * kappa * inv_18 * inv_18 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_203.powi(3) * pi * pi * EI * GJ_inv_205 * kappa * inv_18
-        * d_l + 2.0 * l_inv_203.powi(3) * pi * pi * kappa * inv_18 * d_l
-        + l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * GJ_inv_205 * kappa * inv_18
-            * d_GJ - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * d_83
-        - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * inv_18 * d_kappa
-        - l_inv_203 * l_inv_203 * pi * pi * GJ_inv_205 * kappa * inv_18 * d_EI
-        - l_inv_203 * l_inv_203 * pi * pi * kappa * d_83
-        - l_inv_203 * l_inv_203 * pi * pi * inv_18 * d_kappa;
-    let d_84 = -0.5 * EI * GJ_inv_205 * GJ_inv_205 * sqrt_17_inv_206 * d_GJ
-        + 0.5 * GJ_inv_205 * sqrt_17_inv_206 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_203.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
-        - l_inv_203.powi(3) * pi.powi(3) * sqrt_17 * d_83
-        - l_inv_203.powi(3) * pi.powi(3) * inv_18 * d_84
-        - l_inv_203 * l_inv_203 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
-        + 2.0 * l_inv_203 * pi * kappa * sqrt_17 * inv_18 * d_kappa
-        + l_inv_203 * pi * kappa * kappa * sqrt_17 * d_83
-        + l_inv_203 * pi * kappa * kappa * inv_18 * d_84;
-    let d_85 = -l * kappa * exp_19.exp * d_84 - l * sqrt_17 * exp_19.exp * d_kappa
-        - kappa * sqrt_17 * exp_19.exp * d_l;
-    let ep_86 = crate::support::ep_real_from(
+    let d_73 = inv_22
+        * (inv_22
+            * (GJ_inv_195
+                * (kappa
+                    * (EI * (GJ_inv_195 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_193.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_193
+        * (l_inv_193
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_195
+                            * (EI
+                                * (inv_22 * (2.0 * l_inv_193 * d_l + GJ_inv_195 * d_GJ)
+                                    + -d_73) + -inv_22 * d_EI) + 2.0 * l_inv_193 * inv_22 * d_l
+                            - d_73) + inv_22 * (d_kappa * (-1.0 - EI * GJ_inv_195))))));
+    let d_74 = GJ_inv_195
+        * (sqrt_21_inv_196 * (-0.5 * EI * GJ_inv_195 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_193
+        * (pi
+            * (sqrt_21
+                * (l_inv_193
+                    * (l_inv_193 * (pi * (pi * (3.0 * l_inv_193 * inv_22 * d_l - d_73)))
+                        + -kappa * kappa * inv_22 * d_l)
+                    + kappa * (kappa * d_73 + 2.0 * inv_22 * d_kappa))
+                + inv_22 * (d_74 * (-l_inv_193 * l_inv_193 * pi * pi + kappa * kappa))));
+    let d_75 = exp_23.exp
+        * (l * (-kappa * d_74 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_76 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let d_87 = -l * kappa * d_84 * ep_86 - l * sqrt_17 * d_kappa * ep_86
-        - kappa * sqrt_17 * d_l * ep_86;
-    let ep_88 = crate::support::ep_from(
+    let d_77 = ep_76
+        * (l * (-kappa * d_74 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_78 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_89 = -l * kappa * d_84 * ep_88.re - l * sqrt_17 * d_kappa * ep_88.re
-        - kappa * sqrt_17 * d_l * ep_88.re - d_b1 * ep_88.im;
-    let d_90 = -l * kappa * d_84 * ep_88.im - l * sqrt_17 * d_kappa * ep_88.im
-        - kappa * sqrt_17 * d_l * ep_88.im + d_b1 * ep_88.re;
-    let int_91 = 2.0 * l * pi_inv_204 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_204 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207
-            * ep_34.im * d_85
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * ep_33 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * ep_34.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * d_90
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_207 * ep_34.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207 * ep_33
-            * d_85
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207 * ep_34.re
-            * d_85 - l * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_34.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * d_87
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_207 * d_89
-        + 2.0 * l * cos * exp_19_exp_m1_inv_207 * ep_33 * d_G_w1
-        - 2.0 * l * cos * exp_19_exp_m1_inv_207 * ep_34.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_65.im - 0.25 * l * P_w1 * d_b1 * ep_68.im
-        + 0.5 * l * sinc_27 * d_P_w1 + 0.5 * l * sinc_28 * d_P_w1
-        - 2.0 * pi_inv_204 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_207 * ep_34.im * d_l
-        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_33 * d_l
-        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_207 * ep_34.re * d_l
-        + 0.5 * P_w1 * sinc_27 * d_l + 0.5 * P_w1 * sinc_28 * d_l;
-    let dh_0_3 = -c2th * int_91 - int_35 * d_c2th;
-    let ep_92 = crate::support::ep_from(
+    let d_79 = ep_78.re
+        * (l * (-kappa * d_74 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b1 * ep_78.im;
+    let d_80 = ep_78.im
+        * (l * (-kappa * d_74 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b1 * ep_78.re;
+    let int_81 = l
+        * (exp_23_exp_m1_inv_197
+            * (G_w1
+                * (cos
+                    * (exp_23_exp_m1_inv_197 * (d_75 * (-2.0 * ep_37 + 2.0 * ep_38.re))
+                        + -ep_38.im * d_b1 + 2.0 * d_77 - 2.0 * d_79)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_37 + 2.0 * ep_38.re)
+                                + 4.0 * exp_23_exp_m1_inv_197 * ep_38.im * d_75
+                                - 4.0 * d_80)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_37 - 2.0 * ep_38.re)
+                        + -4.0 * cos_1 * sin_2 * ep_38.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_194 * cos_1 * sin_2 - 0.25 * ep_61.im
+                        - 0.25 * ep_62.im))
+            + d_P_w1 * (-2.0 * pi_inv_194 * cos + 0.5 * sinc_31 + 0.5 * sinc_32))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_23_exp_m1_inv_197 * (2.0 * ep_37 - 2.0 * ep_38.re))
+                    + -2.0 * pi_inv_194 * P_w1) + P_w1 * (0.5 * sinc_31 + 0.5 * sinc_32)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_197 * ep_38.im);
+    let dh_0_3 = -c2th * int_81 - int_39 * d_c2th;
+    let ep_82 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_93 = -l * kappa * d_84 * ep_92.re - l * sqrt_17 * d_kappa * ep_92.re
-        - kappa * sqrt_17 * d_l * ep_92.re - d_b2 * ep_92.im;
-    let d_94 = -l * kappa * d_84 * ep_92.im - l * sqrt_17 * d_kappa * ep_92.im
-        - kappa * sqrt_17 * d_l * ep_92.im + d_b2 * ep_92.re;
-    let int_95 = 2.0 * l * pi_inv_204 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_204 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207
-            * ep_36.im * d_85
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * ep_33 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * d_94
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_207 * ep_36.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207 * ep_33
-            * d_85
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207
-            * ep_36.re * d_85
-        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * d_87
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * d_93
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_207 * ep_33 * d_G_w1
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_207 * ep_36.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_76.im - 0.25 * l * P_w1 * d_b2 * ep_79.im
-        + 0.5 * l * sinc_30 * d_P_w1 + 0.5 * l * sinc_31 * d_P_w1
-        - 2.0 * pi_inv_204 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_33 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_207 * ep_36.re * d_l
-        + 0.5 * P_w1 * sinc_30 * d_l + 0.5 * P_w1 * sinc_31 * d_l;
-    let dh_2_3 = -c2th * int_95 - int_37 * d_c2th;
+    let d_83 = ep_82.re
+        * (l * (-kappa * d_74 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b2 * ep_82.im;
+    let d_84 = ep_82.im
+        * (l * (-kappa * d_74 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b2 * ep_82.re;
+    let int_85 = l
+        * (exp_23_exp_m1_inv_197
+            * (G_w1
+                * (cos_9
+                    * (exp_23_exp_m1_inv_197 * (d_75 * (-2.0 * ep_37 + 2.0 * ep_40.re))
+                        + -ep_40.im * d_b2 + 2.0 * d_77 - 2.0 * d_83)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_37 + 2.0 * ep_40.re)
+                                + 4.0 * exp_23_exp_m1_inv_197 * ep_40.im * d_75
+                                - 4.0 * d_84)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_37 - 2.0 * ep_40.re)
+                        + -4.0 * cos_7 * sin_8 * ep_40.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_194 * cos_7 * sin_8 + 0.25 * ep_68.im
+                        - 0.25 * ep_69.im))
+            + d_P_w1 * (-2.0 * pi_inv_194 * cos_9 + 0.5 * sinc_34 + 0.5 * sinc_35))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_23_exp_m1_inv_197 * (2.0 * ep_37 - 2.0 * ep_40.re))
+                    + -2.0 * pi_inv_194 * P_w1) + P_w1 * (0.5 * sinc_34 + 0.5 * sinc_35)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_197 * ep_40.im);
+    let dh_2_3 = -c2th * int_85 - int_41 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_96 = crate::support::ep_from(
+    let ep_86 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let d_97 = -l * kappa * d_84 * ep_96.im - l * sqrt_17 * d_kappa * ep_96.im
-        - kappa * sqrt_17 * d_l * ep_96.im;
-    let int_98 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_207 * exp_19_exp_m1_inv_207
-        * ep_38.im * d_85 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_207 * d_97
-        - 2.0 * l * exp_19_exp_m1_inv_207 * ep_38.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_207 * ep_38.im * d_l;
-    let dh_3_3 = -c3th * int_98 - int_39 * d_c3th;
+    let d_87 = ep_86.im
+        * (l * (-kappa * d_74 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_88 = l
+        * (exp_23_exp_m1_inv_197
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_197 * ep_42.im * d_75 - 2.0 * d_87)
+                + -2.0 * ep_42.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_197 * ep_42.im);
+    let dh_3_3 = -c3th * int_88 - int_43 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(0, 2, m_0_2);
     out.m(1, 1, m_1_1);

@@ -221,496 +221,477 @@ pub fn sym1_anti1_sym2_w1to2_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_227 = 1.0 / l;
+    let l_inv_217 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_228 = 1.0 / pi;
+    let pi_inv_218 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
-    let int_14 = 0.5 * l;
-    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_15;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
+    let int_17 = 0.5 * l;
+    let cos_18 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_19 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_20 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_229 = 1.0 / GJ;
+    let GJ_inv_219 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_17 = (EI * GJ_inv_229).sqrt();
-    let sqrt_17_inv_230 = 1.0 / sqrt_17;
-    let inv_18 = 1.0
-        / (l_inv_227 * l_inv_227 * pi * pi + EI * GJ_inv_229 * kappa * kappa);
-    let P_w1 = -l_inv_227 * l_inv_227 * pi * pi * EI * GJ_inv_229 * kappa * inv_18
-        - l_inv_227 * l_inv_227 * pi * pi * kappa * inv_18;
-    let G_w1 = -l_inv_227.powi(3) * pi.powi(3) * sqrt_17 * inv_18
-        + l_inv_227 * pi * kappa * kappa * sqrt_17 * inv_18;
-    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
-    let exp_19_exp_m1_inv_231 = 1.0 / exp_19.exp_m1;
-    let inv_20 = 1.0
-        / (l_inv_227 * l_inv_227 * pi * pi + 0.25 * EI * GJ_inv_229 * kappa * kappa);
-    let P_w2 = -l_inv_227 * l_inv_227 * pi * pi * EI * GJ_inv_229 * kappa * inv_20
-        - l_inv_227 * l_inv_227 * pi * pi * kappa * inv_20;
-    let G_w2 = -2.0 * l_inv_227.powi(3) * pi.powi(3) * sqrt_17 * inv_20
-        + 0.5 * l_inv_227 * pi * kappa * kappa * sqrt_17 * inv_20;
-    let inv_21 = 1.0 / (1.0 + exp_19.exp);
+    let sqrt_21 = (EI * GJ_inv_219).sqrt();
+    let sqrt_21_inv_220 = 1.0 / sqrt_21;
+    let inv_22 = 1.0
+        / (l_inv_217 * l_inv_217 * pi * pi + EI * GJ_inv_219 * kappa * kappa);
+    let P_w1 = l_inv_217
+        * (l_inv_217 * (pi * (pi * (kappa * (inv_22 * (-1.0 - EI * GJ_inv_219))))));
+    let G_w1 = l_inv_217
+        * (pi
+            * (sqrt_21 * (inv_22 * (-l_inv_217 * l_inv_217 * pi * pi + kappa * kappa))));
+    let exp_23 = crate::support::exp_pair(-l * kappa * sqrt_21);
+    let exp_23_exp_m1_inv_221 = 1.0 / exp_23.exp_m1;
+    let inv_24 = 1.0
+        / (l_inv_217 * l_inv_217 * pi * pi + 0.25 * EI * GJ_inv_219 * kappa * kappa);
+    let P_w2 = l_inv_217
+        * (l_inv_217 * (pi * (pi * (kappa * (inv_24 * (-1.0 - EI * GJ_inv_219))))));
+    let G_w2 = l_inv_217
+        * (pi
+            * (sqrt_21
+                * (inv_24
+                    * (-2.0 * l_inv_217 * l_inv_217 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_25 = 1.0 / (1.0 + exp_23.exp);
     let T = inputs.tension;
-    let int_22 = 0.5 * l_inv_227 * b1 * b1 - 0.5 * l_inv_227 * b1 * b1 * sinc_4;
+    let int_26 = l_inv_217 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_23 = -l * cos + l * sinc_3;
-    let int_24 = 0.5 * l_inv_227 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_227 * b1 * b2 * sinc_11;
-    let int_25 = -l * cos_8 + l * sinc_12;
-    let int_26 = 2.0 * l_inv_227 * pi * pi;
-    let int_27 = 0.5 * l_inv_227 * b2 * b2 - 0.5 * l_inv_227 * b2 * b2 * sinc_15;
-    let int_28 = 0.5 * l_inv_227 * pi * pi;
+    let int_27 = l * (-cos + sinc_3);
+    let int_28 = l_inv_217 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_29 = l * (-cos_9 + sinc_15);
+    let int_30 = 2.0 * l_inv_217 * pi * pi;
+    let int_31 = l_inv_217 * (b2 * (b2 * (0.5 - 0.5 * sinc_19)));
+    let int_32 = 0.5 * l_inv_217 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_29 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_30 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_31 = -2.0 * l * pi_inv_228 * cos + 0.5 * l * sinc_29 + 0.5 * l * sinc_30;
-    let sinc_32 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_33 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_34 = -2.0 * l * pi_inv_228 * cos_8 + 0.5 * l * sinc_32 + 0.5 * l * sinc_33;
+    let sinc_33 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_34 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_35 = l * (-2.0 * pi_inv_218 * cos + 0.5 * sinc_33 + 0.5 * sinc_34);
+    let sinc_36 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_37 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_38 = l * (-2.0 * pi_inv_218 * cos_9 + 0.5 * sinc_36 + 0.5 * sinc_37);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_35 = crate::support::ep_real_from(
+    let ep_39 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let ep_36 = crate::support::ep_from(
+    let ep_40 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_37 = -2.0 * l * pi_inv_228 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_231 * ep_36.im
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_231 * ep_35
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_231 * ep_36.re
-        + 0.5 * l * P_w1 * sinc_29 + 0.5 * l * P_w1 * sinc_30;
-    let ep_38 = crate::support::ep_from(
+    let int_41 = l
+        * (cos
+            * (G_w1 * (exp_23_exp_m1_inv_221 * (2.0 * ep_39 - 2.0 * ep_40.re))
+                + -2.0 * pi_inv_218 * P_w1) + P_w1 * (0.5 * sinc_33 + 0.5 * sinc_34)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_221 * ep_40.im);
+    let ep_42 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let int_39 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_21 * ep_38.im;
-    let ep_40 = crate::support::ep_from(
+    let int_43 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_42.im);
+    let ep_44 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let int_41 = -2.0 * l * pi_inv_228 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_231 * ep_40.im
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * ep_35
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * ep_40.re
-        + 0.5 * l * P_w1 * sinc_32 + 0.5 * l * P_w1 * sinc_33;
+    let int_45 = l
+        * (cos_9
+            * (G_w1 * (exp_23_exp_m1_inv_221 * (2.0 * ep_39 - 2.0 * ep_44.re))
+                + -2.0 * pi_inv_218 * P_w1) + P_w1 * (0.5 * sinc_36 + 0.5 * sinc_37)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_221 * ep_44.im);
     let c3th = inputs.aero.c3th;
-    let ep_42 = crate::support::ep_from(
+    let ep_46 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let int_43 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_231 * ep_42.im;
+    let int_47 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_221 * ep_46.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_227 * kappa * kappa * EA * int_23 * int_23 + T * int_22;
-    let sqrt_44 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_44_inv_232 = 1.0 / sqrt_44;
-    let m_1_1 = m * int_14;
-    let k_1_1 = T * int_26;
-    let sqrt_45 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_45_inv_233 = 1.0 / sqrt_45;
-    let m_2_2 = m * int_16;
-    let k_2_2 = l_inv_227 * kappa * kappa * EA * int_25 * int_25 + T * int_27;
-    let sqrt_46 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_46_inv_234 = 1.0 / sqrt_46;
-    let k_3_3 = T * int_28;
-    let sqrt_47 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_47_inv_235 = 1.0 / sqrt_47;
-    let m_0_2 = m * int_13;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_44;
-    let c_0_2 = -int_13 * c2v;
-    let c_0_3 = -c2w * int_31;
-    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_45;
-    let c_1_4 = -int_14 * c2w;
-    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_46;
-    let c_2_3 = -c2w * int_34;
-    let c_3_0 = -int_31 * c3v;
-    let c_3_2 = -int_34 * c3v;
-    let c_3_3 = -int_14 * c3w + 2.0 * xi * sqrt_47;
-    let c_4_1 = -int_14 * c3v;
-    let c_4_4 = -int_14 * c3w + 2.0 * xi * sqrt_45;
-    let k_0_2 = l_inv_227 * kappa * kappa * EA * int_23 * int_25 + T * int_24;
-    let h_0_3 = -c2th * int_37;
-    let h_1_4 = -c2th * int_39;
-    let h_2_3 = -c2th * int_41;
-    let h_3_3 = -c3th * int_43;
-    let h_4_4 = -int_39 * c3th;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_217 * kappa * kappa * EA * int_27 * int_27 + T * int_26;
+    let sqrt_48 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_48_inv_222 = 1.0 / sqrt_48;
+    let m_1_1 = m * int_17;
+    let k_1_1 = T * int_30;
+    let sqrt_49 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_49_inv_223 = 1.0 / sqrt_49;
+    let m_2_2 = m * int_20;
+    let k_2_2 = l_inv_217 * kappa * kappa * EA * int_29 * int_29 + T * int_31;
+    let sqrt_50 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_50_inv_224 = 1.0 / sqrt_50;
+    let k_3_3 = T * int_32;
+    let sqrt_51 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_51_inv_225 = 1.0 / sqrt_51;
+    let m_0_2 = m * int_16;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_48;
+    let c_0_2 = -int_16 * c2v;
+    let c_0_3 = -c2w * int_35;
+    let c_1_1 = -int_17 * c2v + 2.0 * xi * sqrt_49;
+    let c_1_4 = -int_17 * c2w;
+    let c_2_2 = -int_20 * c2v + 2.0 * xi * sqrt_50;
+    let c_2_3 = -c2w * int_38;
+    let c_3_0 = -int_35 * c3v;
+    let c_3_2 = -int_38 * c3v;
+    let c_3_3 = -int_17 * c3w + 2.0 * xi * sqrt_51;
+    let c_4_1 = -int_17 * c3v;
+    let c_4_4 = -int_17 * c3w + 2.0 * xi * sqrt_49;
+    let k_0_2 = l_inv_217 * kappa * kappa * EA * int_27 * int_29 + T * int_28;
+    let h_0_3 = -c2th * int_41;
+    let h_1_4 = -c2th * int_43;
+    let h_2_3 = -c2th * int_45;
+    let h_3_3 = -c3th * int_47;
+    let h_4_4 = -int_43 * c3th;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_48 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_49 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_50 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_48.im
-        - 0.5 * l * d_b1 * ep_49.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_50 + int_5 * d_m;
+    let ep_52 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_53 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_54 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_52.im
+                - 0.5 * ep_53.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_54 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_51 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_52 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_53 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_54 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_53,
-        cos_52,
-    );
-    let d = -0.5 * d_b1 * ep_54.im + 0.5 * d_b2 * ep_54.im;
-    let cos_55 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_56 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_57 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_56,
-        cos_55,
-    );
-    let d_58 = -0.5 * d_b1 * ep_57.im - 0.5 * d_b2 * ep_57.im;
-    let int_59 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_51.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_48.im
-        + 0.5 * l * d + 0.5 * l * d_58 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_2 = m * int_59 + int_13 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
-    let ep_60 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_61 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_51.im
-        - 0.5 * l * d_b2 * ep_60.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_61 + int_16 * d_m;
+    let ep_55 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_56 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_56.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_57 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_58 = ep_57.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_59 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_52.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_55.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_58)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_2 = m * int_59 + int_16 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_17 * d_m;
+    let ep_60 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_18);
+    let int_61 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_55.im
+                - 0.5 * ep_60.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
+    let dm_2_2 = m * int_61 + int_20 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_62 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_48.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_62 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_52.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_63 = 0.5 * l_inv_227 * l_inv_227 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_227 * l_inv_227 * b1 * b1 * d_l - l_inv_227 * b1 * sinc_4 * d_b1
-        + l_inv_227 * b1 * d_b1 + 0.5 * l_inv_227 * b1 * b1 * d_b1 * ep_49.im;
-    let dk_0_0 = -l_inv_227 * l_inv_227 * kappa * kappa * EA * int_23 * int_23 * d_l
-        + 2.0 * l_inv_227 * kappa * EA * int_23 * int_23 * d_kappa
-        + 2.0 * l_inv_227 * kappa * kappa * EA * int_23 * int_62
-        + l_inv_227 * kappa * kappa * int_23 * int_23 * d_EA + T * int_63 + int_22 * d_T;
-    let d_64 = 0.5 * m_0_0 * sqrt_44_inv_232 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_44_inv_232 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_50 + 2.0 * xi * d_64 + 2.0 * sqrt_44 * d_xi;
-    let dc_0_2 = -int_13 * d_c2v - c2v * int_59;
+    let int_63 = l_inv_217
+        * (b1
+            * (b1 * (l_inv_217 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_53.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_217
+        * (kappa
+            * (int_27
+                * (kappa
+                    * (EA * (-l_inv_217 * int_27 * d_l + 2.0 * int_62) + int_27 * d_EA)
+                    + 2.0 * EA * int_27 * d_kappa))) + T * int_63 + int_26 * d_T;
+    let d_64 = sqrt_48_inv_222 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_54 + 2.0 * xi * d_64 + 2.0 * sqrt_48 * d_xi;
+    let dc_0_2 = -int_16 * d_c2v - c2v * int_59;
     let d_c2w = tangent.aero.c2w;
-    let cos_65 = (0.25 * pi).cos();
-    let sin_66 = (0.25 * pi).sin();
-    let cos_67 = cos_1 * cos_65 + sin_2 * sin_66;
-    let sin_68 = -cos_1 * sin_66 + sin_2 * cos_65;
-    let ep_69 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_65 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_68,
-        cos_67,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_70 = cos_1 * cos_65 - sin_2 * sin_66;
-    let sin_71 = cos_1 * sin_66 + sin_2 * cos_65;
-    let ep_72 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_66 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_71,
-        cos_70,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_73 = 2.0 * l * pi_inv_228 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_69.im
-        - 0.25 * l * d_b1 * ep_72.im - 2.0 * pi_inv_228 * cos * d_l + 0.5 * sinc_29 * d_l
-        + 0.5 * sinc_30 * d_l;
-    let dc_0_3 = -c2w * int_73 - int_31 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_227 * l_inv_227 * pi * pi * T * d_l + int_26 * d_T;
-    let d_74 = 0.5 * m_1_1 * sqrt_45_inv_233 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_45_inv_233 * dm_1_1;
-    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_74
-        + 2.0 * sqrt_45 * d_xi;
-    let dc_1_4 = -int_14 * d_c2w - 0.5 * c2w * d_l;
-    let int_75 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_51.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_76 = 0.5 * l_inv_227 * l_inv_227 * b2 * b2 * sinc_15 * d_l
-        - 0.5 * l_inv_227 * l_inv_227 * b2 * b2 * d_l - l_inv_227 * b2 * sinc_15 * d_b2
-        + l_inv_227 * b2 * d_b2 + 0.5 * l_inv_227 * b2 * b2 * d_b2 * ep_60.im;
-    let dk_2_2 = -l_inv_227 * l_inv_227 * kappa * kappa * EA * int_25 * int_25 * d_l
-        + 2.0 * l_inv_227 * kappa * EA * int_25 * int_25 * d_kappa
-        + 2.0 * l_inv_227 * kappa * kappa * EA * int_25 * int_75
-        + l_inv_227 * kappa * kappa * int_25 * int_25 * d_EA + T * int_76 + int_27 * d_T;
-    let d_77 = 0.5 * m_2_2 * sqrt_46_inv_234 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_46_inv_234 * dm_2_2;
-    let dc_2_2 = -int_16 * d_c2v - c2v * int_61 + 2.0 * xi * d_77 + 2.0 * sqrt_46 * d_xi;
-    let cos_78 = cos_6 * cos_65 + sin_7 * sin_66;
-    let sin_79 = cos_6 * sin_66 - sin_7 * cos_65;
-    let ep_80 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_67 = l
+        * (d_b1 * (2.0 * pi_inv_218 * cos_1 * sin_2 - 0.25 * ep_65.im - 0.25 * ep_66.im))
+        + d_l * (-2.0 * pi_inv_218 * cos + 0.5 * sinc_33 + 0.5 * sinc_34);
+    let dc_0_3 = -c2w * int_67 - int_35 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_217 * l_inv_217 * pi * pi * T * d_l + int_30 * d_T;
+    let d_68 = sqrt_49_inv_223 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_68
+        + 2.0 * sqrt_49 * d_xi;
+    let dc_1_4 = -int_17 * d_c2w - 0.5 * c2w * d_l;
+    let int_69 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_55.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_70 = l_inv_217
+        * (b2
+            * (b2 * (l_inv_217 * (d_l * (-0.5 + 0.5 * sinc_19)) + 0.5 * d_b2 * ep_60.im)
+                + d_b2 * (1.0 - sinc_19)));
+    let dk_2_2 = l_inv_217
+        * (kappa
+            * (int_29
+                * (kappa
+                    * (EA * (-l_inv_217 * int_29 * d_l + 2.0 * int_69) + int_29 * d_EA)
+                    + 2.0 * EA * int_29 * d_kappa))) + T * int_70 + int_31 * d_T;
+    let d_71 = sqrt_50_inv_224 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_20 * d_c2v - c2v * int_61 + 2.0 * xi * d_71 + 2.0 * sqrt_50 * d_xi;
+    let ep_72 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_79,
-        cos_78,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_81 = cos_6 * cos_65 - sin_7 * sin_66;
-    let sin_82 = cos_6 * sin_66 + sin_7 * cos_65;
-    let ep_83 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_73 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_82,
-        cos_81,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_84 = 2.0 * l * pi_inv_228 * cos_6 * sin_7 * d_b2 + 0.25 * l * d_b2 * ep_80.im
-        - 0.25 * l * d_b2 * ep_83.im - 2.0 * pi_inv_228 * cos_8 * d_l
-        + 0.5 * sinc_32 * d_l + 0.5 * sinc_33 * d_l;
-    let dc_2_3 = -c2w * int_84 - int_34 * d_c2w;
+    let int_74 = l
+        * (d_b2 * (2.0 * pi_inv_218 * cos_7 * sin_8 + 0.25 * ep_72.im - 0.25 * ep_73.im))
+        + d_l * (-2.0 * pi_inv_218 * cos_9 + 0.5 * sinc_36 + 0.5 * sinc_37);
+    let dc_2_3 = -c2w * int_74 - int_38 * d_c2w;
     let d_c3v = tangent.aero.c3v;
-    let dc_3_0 = -int_31 * d_c3v - c3v * int_73;
-    let dc_3_2 = -int_34 * d_c3v - c3v * int_84;
+    let dc_3_0 = -int_35 * d_c3v - c3v * int_67;
+    let dc_3_2 = -int_38 * d_c3v - c3v * int_74;
     let d_c3w = tangent.aero.c3w;
-    let dk_3_3 = -0.5 * l_inv_227 * l_inv_227 * pi * pi * T * d_l + int_28 * d_T;
-    let d_85 = 0.5 * m_1_1 * sqrt_47_inv_235 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_47_inv_235 * dm_1_1;
-    let dc_3_3 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_85
-        + 2.0 * sqrt_47 * d_xi;
-    let dc_4_1 = -int_14 * d_c3v - 0.5 * c3v * d_l;
-    let dc_4_4 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_74
-        + 2.0 * sqrt_45 * d_xi;
-    let int_86 = -0.5 * l_inv_227 * l_inv_227 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_227 * l_inv_227 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_227 * b1 * b2 * d - 0.5 * l_inv_227 * b1 * b2 * d_58
-        + 0.5 * l_inv_227 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_227 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_227 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_227 * b2 * sinc_11 * d_b1;
-    let dk_0_2 = -l_inv_227 * l_inv_227 * kappa * kappa * EA * int_23 * int_25 * d_l
-        + 2.0 * l_inv_227 * kappa * EA * int_23 * int_25 * d_kappa
-        + l_inv_227 * kappa * kappa * EA * int_23 * int_75
-        + l_inv_227 * kappa * kappa * EA * int_25 * int_62
-        + l_inv_227 * kappa * kappa * int_23 * int_25 * d_EA + T * int_86 + int_24 * d_T;
+    let dk_3_3 = -0.5 * l_inv_217 * l_inv_217 * pi * pi * T * d_l + int_32 * d_T;
+    let d_75 = sqrt_51_inv_225 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_75
+        + 2.0 * sqrt_51 * d_xi;
+    let dc_4_1 = -int_17 * d_c3v - 0.5 * c3v * d_l;
+    let dc_4_4 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_68
+        + 2.0 * sqrt_49 * d_xi;
+    let int_76 = l_inv_217
+        * (b1
+            * (b2
+                * (l_inv_217 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_58) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_2 = l_inv_217
+        * (kappa
+            * (kappa
+                * (EA * (int_27 * (-l_inv_217 * int_29 * d_l + int_69) + int_29 * int_62)
+                    + int_27 * int_29 * d_EA) + 2.0 * EA * int_27 * int_29 * d_kappa))
+        + T * int_76 + int_28 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_87 = 2.0 * l_inv_227.powi(3) * pi * pi * inv_18 * inv_18 * d_l
-        + EI * GJ_inv_229 * GJ_inv_229 * kappa * kappa * inv_18 * inv_18 * d_GJ
-        - 2.0 * EI * GJ_inv_229 * kappa * inv_18 * inv_18 * d_kappa
-        - GJ_inv_229 * kappa * kappa * inv_18 * inv_18 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_227.powi(3) * pi * pi * EI * GJ_inv_229 * kappa * inv_18
-        * d_l + 2.0 * l_inv_227.powi(3) * pi * pi * kappa * inv_18 * d_l
-        + l_inv_227 * l_inv_227 * pi * pi * EI * GJ_inv_229 * GJ_inv_229 * kappa * inv_18
-            * d_GJ - l_inv_227 * l_inv_227 * pi * pi * EI * GJ_inv_229 * kappa * d_87
-        - l_inv_227 * l_inv_227 * pi * pi * EI * GJ_inv_229 * inv_18 * d_kappa
-        - l_inv_227 * l_inv_227 * pi * pi * GJ_inv_229 * kappa * inv_18 * d_EI
-        - l_inv_227 * l_inv_227 * pi * pi * kappa * d_87
-        - l_inv_227 * l_inv_227 * pi * pi * inv_18 * d_kappa;
-    let d_88 = -0.5 * EI * GJ_inv_229 * GJ_inv_229 * sqrt_17_inv_230 * d_GJ
-        + 0.5 * GJ_inv_229 * sqrt_17_inv_230 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_227.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
-        - l_inv_227.powi(3) * pi.powi(3) * sqrt_17 * d_87
-        - l_inv_227.powi(3) * pi.powi(3) * inv_18 * d_88
-        - l_inv_227 * l_inv_227 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
-        + 2.0 * l_inv_227 * pi * kappa * sqrt_17 * inv_18 * d_kappa
-        + l_inv_227 * pi * kappa * kappa * sqrt_17 * d_87
-        + l_inv_227 * pi * kappa * kappa * inv_18 * d_88;
-    let d_89 = -l * kappa * exp_19.exp * d_88 - l * sqrt_17 * exp_19.exp * d_kappa
-        - kappa * sqrt_17 * exp_19.exp * d_l;
-    let ep_90 = crate::support::ep_real_from(
+    let d_77 = inv_22
+        * (inv_22
+            * (GJ_inv_219
+                * (kappa
+                    * (EI * (GJ_inv_219 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_217.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_217
+        * (l_inv_217
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_219
+                            * (EI
+                                * (inv_22 * (2.0 * l_inv_217 * d_l + GJ_inv_219 * d_GJ)
+                                    + -d_77) + -inv_22 * d_EI) + 2.0 * l_inv_217 * inv_22 * d_l
+                            - d_77) + inv_22 * (d_kappa * (-1.0 - EI * GJ_inv_219))))));
+    let d_78 = GJ_inv_219
+        * (sqrt_21_inv_220 * (-0.5 * EI * GJ_inv_219 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_217
+        * (pi
+            * (sqrt_21
+                * (l_inv_217
+                    * (l_inv_217 * (pi * (pi * (3.0 * l_inv_217 * inv_22 * d_l - d_77)))
+                        + -kappa * kappa * inv_22 * d_l)
+                    + kappa * (kappa * d_77 + 2.0 * inv_22 * d_kappa))
+                + inv_22 * (d_78 * (-l_inv_217 * l_inv_217 * pi * pi + kappa * kappa))));
+    let d_79 = exp_23.exp
+        * (l * (-kappa * d_78 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_80 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let d_91 = -l * kappa * d_88 * ep_90 - l * sqrt_17 * d_kappa * ep_90
-        - kappa * sqrt_17 * d_l * ep_90;
-    let ep_92 = crate::support::ep_from(
+    let d_81 = ep_80
+        * (l * (-kappa * d_78 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_82 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_93 = -l * kappa * d_88 * ep_92.re - l * sqrt_17 * d_kappa * ep_92.re
-        - kappa * sqrt_17 * d_l * ep_92.re - d_b1 * ep_92.im;
-    let d_94 = -l * kappa * d_88 * ep_92.im - l * sqrt_17 * d_kappa * ep_92.im
-        - kappa * sqrt_17 * d_l * ep_92.im + d_b1 * ep_92.re;
-    let int_95 = 2.0 * l * pi_inv_228 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_228 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_231 * exp_19_exp_m1_inv_231
-            * ep_36.im * d_89
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_231 * ep_35 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_231 * ep_36.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_231 * d_94
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_231 * ep_36.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_231 * exp_19_exp_m1_inv_231 * ep_35
-            * d_89
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_231 * exp_19_exp_m1_inv_231 * ep_36.re
-            * d_89 - l * cos * G_w1 * exp_19_exp_m1_inv_231 * ep_36.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_231 * d_91
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_231 * d_93
-        + 2.0 * l * cos * exp_19_exp_m1_inv_231 * ep_35 * d_G_w1
-        - 2.0 * l * cos * exp_19_exp_m1_inv_231 * ep_36.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_69.im - 0.25 * l * P_w1 * d_b1 * ep_72.im
-        + 0.5 * l * sinc_29 * d_P_w1 + 0.5 * l * sinc_30 * d_P_w1
-        - 2.0 * pi_inv_228 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_231 * ep_36.im * d_l
-        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_231 * ep_35 * d_l
-        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_231 * ep_36.re * d_l
-        + 0.5 * P_w1 * sinc_29 * d_l + 0.5 * P_w1 * sinc_30 * d_l;
-    let dh_0_3 = -c2th * int_95 - int_37 * d_c2th;
-    let d_96 = 2.0 * l_inv_227.powi(3) * pi * pi * inv_20 * inv_20 * d_l
-        + 0.25 * EI * GJ_inv_229 * GJ_inv_229 * kappa * kappa * inv_20 * inv_20 * d_GJ
-        - 0.5 * EI * GJ_inv_229 * kappa * inv_20 * inv_20 * d_kappa
-        - 0.25 * GJ_inv_229 * kappa * kappa * inv_20 * inv_20 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_227.powi(3) * pi * pi * EI * GJ_inv_229 * kappa * inv_20
-        * d_l + 2.0 * l_inv_227.powi(3) * pi * pi * kappa * inv_20 * d_l
-        + l_inv_227 * l_inv_227 * pi * pi * EI * GJ_inv_229 * GJ_inv_229 * kappa * inv_20
-            * d_GJ - l_inv_227 * l_inv_227 * pi * pi * EI * GJ_inv_229 * kappa * d_96
-        - l_inv_227 * l_inv_227 * pi * pi * EI * GJ_inv_229 * inv_20 * d_kappa
-        - l_inv_227 * l_inv_227 * pi * pi * GJ_inv_229 * kappa * inv_20 * d_EI
-        - l_inv_227 * l_inv_227 * pi * pi * kappa * d_96
-        - l_inv_227 * l_inv_227 * pi * pi * inv_20 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_227.powi(4) * pi.powi(3) * sqrt_17 * inv_20 * d_l
-        - 2.0 * l_inv_227.powi(3) * pi.powi(3) * sqrt_17 * d_96
-        - 2.0 * l_inv_227.powi(3) * pi.powi(3) * inv_20 * d_88
-        - 0.5 * l_inv_227 * l_inv_227 * pi * kappa * kappa * sqrt_17 * inv_20 * d_l
-        + l_inv_227 * pi * kappa * sqrt_17 * inv_20 * d_kappa
-        + 0.5 * l_inv_227 * pi * kappa * kappa * sqrt_17 * d_96
-        + 0.5 * l_inv_227 * pi * kappa * kappa * inv_20 * d_88;
-    let ep_97 = crate::support::ep_from(
+    let d_83 = ep_82.re
+        * (l * (-kappa * d_78 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b1 * ep_82.im;
+    let d_84 = ep_82.im
+        * (l * (-kappa * d_78 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b1 * ep_82.re;
+    let int_85 = l
+        * (exp_23_exp_m1_inv_221
+            * (G_w1
+                * (cos
+                    * (exp_23_exp_m1_inv_221 * (d_79 * (-2.0 * ep_39 + 2.0 * ep_40.re))
+                        + -ep_40.im * d_b1 + 2.0 * d_81 - 2.0 * d_83)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_39 + 2.0 * ep_40.re)
+                                + 4.0 * exp_23_exp_m1_inv_221 * ep_40.im * d_79
+                                - 4.0 * d_84)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_39 - 2.0 * ep_40.re)
+                        + -4.0 * cos_1 * sin_2 * ep_40.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_218 * cos_1 * sin_2 - 0.25 * ep_65.im
+                        - 0.25 * ep_66.im))
+            + d_P_w1 * (-2.0 * pi_inv_218 * cos + 0.5 * sinc_33 + 0.5 * sinc_34))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_23_exp_m1_inv_221 * (2.0 * ep_39 - 2.0 * ep_40.re))
+                    + -2.0 * pi_inv_218 * P_w1) + P_w1 * (0.5 * sinc_33 + 0.5 * sinc_34)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_221 * ep_40.im);
+    let dh_0_3 = -c2th * int_85 - int_41 * d_c2th;
+    let d_86 = inv_24
+        * (inv_24
+            * (GJ_inv_219
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_219 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_217.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_217
+        * (l_inv_217
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_219
+                            * (EI
+                                * (inv_24 * (2.0 * l_inv_217 * d_l + GJ_inv_219 * d_GJ)
+                                    + -d_86) + -inv_24 * d_EI) + 2.0 * l_inv_217 * inv_24 * d_l
+                            - d_86) + inv_24 * (d_kappa * (-1.0 - EI * GJ_inv_219))))));
+    let d_G_w2 = l_inv_217
+        * (pi
+            * (sqrt_21
+                * (l_inv_217
+                    * (l_inv_217
+                        * (pi * (pi * (6.0 * l_inv_217 * inv_24 * d_l - 2.0 * d_86)))
+                        + -0.5 * kappa * kappa * inv_24 * d_l)
+                    + kappa * (0.5 * kappa * d_86 + inv_24 * d_kappa))
+                + inv_24
+                    * (d_78
+                        * (-2.0 * l_inv_217 * l_inv_217 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_87 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let d_98 = -l * kappa * d_88 * ep_97.im - l * sqrt_17 * d_kappa * ep_97.im
-        - kappa * sqrt_17 * d_l * ep_97.im;
-    let int_99 = 2.0 * l * G_w2 * inv_21 * d_98
-        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_38.im * d_89
-        + 2.0 * l * inv_21 * ep_38.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_21 * ep_38.im * d_l;
-    let dh_1_4 = -c2th * int_99 - int_39 * d_c2th;
-    let ep_100 = crate::support::ep_from(
+    let d_88 = ep_87.im
+        * (l * (-kappa * d_78 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_89 = l
+        * (inv_25
+            * (G_w2 * (-2.0 * inv_25 * ep_42.im * d_79 + 2.0 * d_88)
+                + 2.0 * ep_42.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_42.im);
+    let dh_1_4 = -c2th * int_89 - int_43 * d_c2th;
+    let ep_90 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_101 = -l * kappa * d_88 * ep_100.re - l * sqrt_17 * d_kappa * ep_100.re
-        - kappa * sqrt_17 * d_l * ep_100.re - d_b2 * ep_100.im;
-    let d_102 = -l * kappa * d_88 * ep_100.im - l * sqrt_17 * d_kappa * ep_100.im
-        - kappa * sqrt_17 * d_l * ep_100.im + d_b2 * ep_100.re;
-    let int_103 = 2.0 * l * pi_inv_228 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_228 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_231 * exp_19_exp_m1_inv_231
-            * ep_40.im * d_89
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_231 * ep_35 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_231 * ep_40.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_231 * d_102
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_231 * ep_40.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * exp_19_exp_m1_inv_231 * ep_35
-            * d_89
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * exp_19_exp_m1_inv_231
-            * ep_40.re * d_89
-        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * ep_40.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * d_91
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * d_101
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_231 * ep_35 * d_G_w1
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_231 * ep_40.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_80.im - 0.25 * l * P_w1 * d_b2 * ep_83.im
-        + 0.5 * l * sinc_32 * d_P_w1 + 0.5 * l * sinc_33 * d_P_w1
-        - 2.0 * pi_inv_228 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_231 * ep_40.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * ep_35 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_231 * ep_40.re * d_l
-        + 0.5 * P_w1 * sinc_32 * d_l + 0.5 * P_w1 * sinc_33 * d_l;
-    let dh_2_3 = -c2th * int_103 - int_41 * d_c2th;
+    let d_91 = ep_90.re
+        * (l * (-kappa * d_78 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b2 * ep_90.im;
+    let d_92 = ep_90.im
+        * (l * (-kappa * d_78 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b2 * ep_90.re;
+    let int_93 = l
+        * (exp_23_exp_m1_inv_221
+            * (G_w1
+                * (cos_9
+                    * (exp_23_exp_m1_inv_221 * (d_79 * (-2.0 * ep_39 + 2.0 * ep_44.re))
+                        + -ep_44.im * d_b2 + 2.0 * d_81 - 2.0 * d_91)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_39 + 2.0 * ep_44.re)
+                                + 4.0 * exp_23_exp_m1_inv_221 * ep_44.im * d_79
+                                - 4.0 * d_92)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_39 - 2.0 * ep_44.re)
+                        + -4.0 * cos_7 * sin_8 * ep_44.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_218 * cos_7 * sin_8 + 0.25 * ep_72.im
+                        - 0.25 * ep_73.im))
+            + d_P_w1 * (-2.0 * pi_inv_218 * cos_9 + 0.5 * sinc_36 + 0.5 * sinc_37))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_23_exp_m1_inv_221 * (2.0 * ep_39 - 2.0 * ep_44.re))
+                    + -2.0 * pi_inv_218 * P_w1) + P_w1 * (0.5 * sinc_36 + 0.5 * sinc_37)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_221 * ep_44.im);
+    let dh_2_3 = -c2th * int_93 - int_45 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_104 = crate::support::ep_from(
+    let ep_94 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let d_105 = -l * kappa * d_88 * ep_104.im - l * sqrt_17 * d_kappa * ep_104.im
-        - kappa * sqrt_17 * d_l * ep_104.im;
-    let int_106 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_231 * exp_19_exp_m1_inv_231
-        * ep_42.im * d_89 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_231 * d_105
-        - 2.0 * l * exp_19_exp_m1_inv_231 * ep_42.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_231 * ep_42.im * d_l;
-    let dh_3_3 = -c3th * int_106 - int_43 * d_c3th;
-    let dh_4_4 = -int_39 * d_c3th - c3th * int_99;
+    let d_95 = ep_94.im
+        * (l * (-kappa * d_78 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_96 = l
+        * (exp_23_exp_m1_inv_221
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_221 * ep_46.im * d_79 - 2.0 * d_95)
+                + -2.0 * ep_46.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_221 * ep_46.im);
+    let dh_3_3 = -c3th * int_96 - int_47 * d_c3th;
+    let dh_4_4 = -int_43 * d_c3th - c3th * int_89;
     out.m(0, 0, m_0_0);
     out.m(0, 2, m_0_2);
     out.m(1, 1, m_1_1);

@@ -283,710 +283,690 @@ pub fn sym1_anti1_sym2_w1to3_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_300 = 1.0 / l;
+    let l_inv_279 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_301 = 1.0 / pi;
+    let pi_inv_280 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
-    let int_14 = 0.5 * l;
-    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_15;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
+    let int_17 = 0.5 * l;
+    let cos_18 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_19 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_20 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_302 = 1.0 / GJ;
+    let GJ_inv_281 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_17 = (EI * GJ_inv_302).sqrt();
-    let sqrt_17_inv_303 = 1.0 / sqrt_17;
-    let inv_18 = 1.0
-        / (l_inv_300 * l_inv_300 * pi * pi + EI * GJ_inv_302 * kappa * kappa);
-    let P_w1 = -l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * kappa * inv_18
-        - l_inv_300 * l_inv_300 * pi * pi * kappa * inv_18;
-    let G_w1 = -l_inv_300.powi(3) * pi.powi(3) * sqrt_17 * inv_18
-        + l_inv_300 * pi * kappa * kappa * sqrt_17 * inv_18;
-    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
-    let exp_19_exp_m1_inv_304 = 1.0 / exp_19.exp_m1;
-    let inv_20 = 1.0
-        / (l_inv_300 * l_inv_300 * pi * pi + 0.25 * EI * GJ_inv_302 * kappa * kappa);
-    let P_w2 = -l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * kappa * inv_20
-        - l_inv_300 * l_inv_300 * pi * pi * kappa * inv_20;
-    let G_w2 = -2.0 * l_inv_300.powi(3) * pi.powi(3) * sqrt_17 * inv_20
-        + 0.5 * l_inv_300 * pi * kappa * kappa * sqrt_17 * inv_20;
-    let inv_21 = 1.0 / (1.0 + exp_19.exp);
+    let sqrt_21 = (EI * GJ_inv_281).sqrt();
+    let sqrt_21_inv_282 = 1.0 / sqrt_21;
     let inv_22 = 1.0
-        / (l_inv_300 * l_inv_300 * pi * pi
-            + 0.1111111111111111 * EI * GJ_inv_302 * kappa * kappa);
-    let P_w3 = -l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * kappa * inv_22
-        - l_inv_300 * l_inv_300 * pi * pi * kappa * inv_22;
-    let G_w3 = -3.0 * l_inv_300.powi(3) * pi.powi(3) * sqrt_17 * inv_22
-        + 0.3333333333333333 * l_inv_300 * pi * kappa * kappa * sqrt_17 * inv_22;
+        / (l_inv_279 * l_inv_279 * pi * pi + EI * GJ_inv_281 * kappa * kappa);
+    let P_w1 = l_inv_279
+        * (l_inv_279 * (pi * (pi * (kappa * (inv_22 * (-1.0 - EI * GJ_inv_281))))));
+    let G_w1 = l_inv_279
+        * (pi
+            * (sqrt_21 * (inv_22 * (-l_inv_279 * l_inv_279 * pi * pi + kappa * kappa))));
+    let exp_23 = crate::support::exp_pair(-l * kappa * sqrt_21);
+    let exp_23_exp_m1_inv_283 = 1.0 / exp_23.exp_m1;
+    let inv_24 = 1.0
+        / (l_inv_279 * l_inv_279 * pi * pi + 0.25 * EI * GJ_inv_281 * kappa * kappa);
+    let P_w2 = l_inv_279
+        * (l_inv_279 * (pi * (pi * (kappa * (inv_24 * (-1.0 - EI * GJ_inv_281))))));
+    let G_w2 = l_inv_279
+        * (pi
+            * (sqrt_21
+                * (inv_24
+                    * (-2.0 * l_inv_279 * l_inv_279 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_25 = 1.0 / (1.0 + exp_23.exp);
+    let inv_26 = 1.0
+        / (l_inv_279 * l_inv_279 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_281 * kappa * kappa);
+    let P_w3 = l_inv_279
+        * (l_inv_279 * (pi * (pi * (kappa * (inv_26 * (-1.0 - EI * GJ_inv_281))))));
+    let G_w3 = l_inv_279
+        * (pi
+            * (sqrt_21
+                * (inv_26
+                    * (-3.0 * l_inv_279 * l_inv_279 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
     let T = inputs.tension;
-    let int_23 = 0.5 * l_inv_300 * b1 * b1 - 0.5 * l_inv_300 * b1 * b1 * sinc_4;
+    let int_27 = l_inv_279 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_24 = -l * cos + l * sinc_3;
-    let int_25 = 0.5 * l_inv_300 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_300 * b1 * b2 * sinc_11;
-    let int_26 = -l * cos_8 + l * sinc_12;
-    let int_27 = 2.0 * l_inv_300 * pi * pi;
-    let int_28 = 0.5 * l_inv_300 * b2 * b2 - 0.5 * l_inv_300 * b2 * b2 * sinc_15;
-    let int_29 = 0.5 * l_inv_300 * pi * pi;
-    let int_30 = 4.5 * l_inv_300 * pi * pi;
+    let int_28 = l * (-cos + sinc_3);
+    let int_29 = l_inv_279 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_30 = l * (-cos_9 + sinc_15);
+    let int_31 = 2.0 * l_inv_279 * pi * pi;
+    let int_32 = l_inv_279 * (b2 * (b2 * (0.5 - 0.5 * sinc_19)));
+    let int_33 = 0.5 * l_inv_279 * pi * pi;
+    let int_34 = 4.5 * l_inv_279 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_31 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_32 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_33 = -2.0 * l * pi_inv_301 * cos + 0.5 * l * sinc_31 + 0.5 * l * sinc_32;
-    let sinc_34 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
-    let sinc_35 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
-    let int_36 = -0.6666666666666666 * l * pi_inv_301 * cos - 0.5 * l * sinc_34
-        - 0.5 * l * sinc_35;
-    let sinc_37 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_38 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_39 = -2.0 * l * pi_inv_301 * cos_8 + 0.5 * l * sinc_37 + 0.5 * l * sinc_38;
-    let sinc_40 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_8);
-    let sinc_41 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_8);
-    let int_42 = -0.6666666666666666 * l * pi_inv_301 * cos_8 - 0.5 * l * sinc_40
-        - 0.5 * l * sinc_41;
+    let sinc_35 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_36 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_37 = l * (-2.0 * pi_inv_280 * cos + 0.5 * sinc_35 + 0.5 * sinc_36);
+    let sinc_38 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_39 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_40 = l
+        * (-0.6666666666666666 * pi_inv_280 * cos - 0.5 * sinc_38 - 0.5 * sinc_39);
+    let sinc_41 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_42 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_43 = l * (-2.0 * pi_inv_280 * cos_9 + 0.5 * sinc_41 + 0.5 * sinc_42);
+    let sinc_44 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_9);
+    let sinc_45 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_9);
+    let int_46 = l
+        * (-0.6666666666666666 * pi_inv_280 * cos_9 - 0.5 * sinc_44 - 0.5 * sinc_45);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_43 = crate::support::ep_real_from(
+    let ep_47 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let ep_44 = crate::support::ep_from(
+    let ep_48 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_45 = -2.0 * l * pi_inv_301 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_304 * ep_44.im
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_304 * ep_43
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_304 * ep_44.re
-        + 0.5 * l * P_w1 * sinc_31 + 0.5 * l * P_w1 * sinc_32;
-    let int_46 = -0.6666666666666666 * l * pi_inv_301 * cos * P_w3
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_304 * G_w3 * ep_44.im
-        + 2.0 * l * cos * exp_19_exp_m1_inv_304 * G_w3 * ep_43
-        - 2.0 * l * cos * exp_19_exp_m1_inv_304 * G_w3 * ep_44.re
-        - 0.5 * l * P_w3 * sinc_34 - 0.5 * l * P_w3 * sinc_35;
-    let ep_47 = crate::support::ep_from(
+    let int_49 = l
+        * (cos
+            * (G_w1 * (exp_23_exp_m1_inv_283 * (2.0 * ep_47 - 2.0 * ep_48.re))
+                + -2.0 * pi_inv_280 * P_w1) + P_w1 * (0.5 * sinc_35 + 0.5 * sinc_36)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_283 * ep_48.im);
+    let int_50 = l
+        * (cos
+            * (exp_23_exp_m1_inv_283 * (G_w3 * (2.0 * ep_47 - 2.0 * ep_48.re))
+                + -0.6666666666666666 * pi_inv_280 * P_w3)
+            + P_w3 * (-0.5 * sinc_38 - 0.5 * sinc_39)
+            + -4.0 * cos_1 * sin_2 * exp_23_exp_m1_inv_283 * G_w3 * ep_48.im);
+    let ep_51 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let int_48 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_21 * ep_47.im;
-    let ep_49 = crate::support::ep_from(
+    let int_52 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_51.im);
+    let ep_53 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let int_50 = -2.0 * l * pi_inv_301 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_304 * ep_49.im
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * ep_43
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * ep_49.re
-        + 0.5 * l * P_w1 * sinc_37 + 0.5 * l * P_w1 * sinc_38;
-    let int_51 = -0.6666666666666666 * l * pi_inv_301 * cos_8 * P_w3
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_304 * G_w3 * ep_49.im
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * G_w3 * ep_43
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * G_w3 * ep_49.re
-        - 0.5 * l * P_w3 * sinc_40 - 0.5 * l * P_w3 * sinc_41;
+    let int_54 = l
+        * (cos_9
+            * (G_w1 * (exp_23_exp_m1_inv_283 * (2.0 * ep_47 - 2.0 * ep_53.re))
+                + -2.0 * pi_inv_280 * P_w1) + P_w1 * (0.5 * sinc_41 + 0.5 * sinc_42)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_283 * ep_53.im);
+    let int_55 = l
+        * (cos_9
+            * (exp_23_exp_m1_inv_283 * (G_w3 * (2.0 * ep_47 - 2.0 * ep_53.re))
+                + -0.6666666666666666 * pi_inv_280 * P_w3)
+            + P_w3 * (-0.5 * sinc_44 - 0.5 * sinc_45)
+            + -4.0 * cos_7 * sin_8 * exp_23_exp_m1_inv_283 * G_w3 * ep_53.im);
     let c3th = inputs.aero.c3th;
-    let ep_52 = crate::support::ep_from(
+    let ep_56 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let int_53 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_304 * ep_52.im;
-    let int_54 = -2.0 * l * exp_19_exp_m1_inv_304 * G_w3 * ep_52.im;
-    let ep_55 = crate::support::ep_from(
+    let int_57 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_283 * ep_56.im);
+    let int_58 = -2.0 * l * exp_23_exp_m1_inv_283 * G_w3 * ep_56.im;
+    let ep_59 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         3.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         -1.0,
         0.0,
     );
-    let int_56 = -2.0 * l * G_w1 * exp_19_exp_m1_inv_304 * ep_55.im;
-    let int_57 = -2.0 * l * exp_19_exp_m1_inv_304 * G_w3 * ep_55.im + 0.5 * l * P_w3;
+    let int_60 = -2.0 * l * G_w1 * exp_23_exp_m1_inv_283 * ep_59.im;
+    let int_61 = l * (-2.0 * exp_23_exp_m1_inv_283 * G_w3 * ep_59.im + 0.5 * P_w3);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_300 * kappa * kappa * EA * int_24 * int_24 + T * int_23;
-    let sqrt_58 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_58_inv_305 = 1.0 / sqrt_58;
-    let m_1_1 = m * int_14;
-    let k_1_1 = T * int_27;
-    let sqrt_59 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_59_inv_306 = 1.0 / sqrt_59;
-    let m_2_2 = m * int_16;
-    let k_2_2 = l_inv_300 * kappa * kappa * EA * int_26 * int_26 + T * int_28;
-    let sqrt_60 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_60_inv_307 = 1.0 / sqrt_60;
-    let k_3_3 = T * int_29;
-    let sqrt_61 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_61_inv_308 = 1.0 / sqrt_61;
-    let k_5_5 = T * int_30;
-    let sqrt_62 = (m_1_1 * k_5_5).sqrt();
-    let sqrt_62_inv_309 = 1.0 / sqrt_62;
-    let m_0_2 = m * int_13;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_58;
-    let c_0_2 = -int_13 * c2v;
-    let c_0_3 = -c2w * int_33;
-    let c_0_5 = -c2w * int_36;
-    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_59;
-    let c_1_4 = -int_14 * c2w;
-    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_60;
-    let c_2_3 = -c2w * int_39;
-    let c_2_5 = -c2w * int_42;
-    let c_3_0 = -int_33 * c3v;
-    let c_3_2 = -int_39 * c3v;
-    let c_3_3 = -int_14 * c3w + 2.0 * xi * sqrt_61;
-    let c_4_1 = -int_14 * c3v;
-    let c_4_4 = -int_14 * c3w + 2.0 * xi * sqrt_59;
-    let c_5_0 = -int_36 * c3v;
-    let c_5_2 = -int_42 * c3v;
-    let c_5_5 = -int_14 * c3w + 2.0 * xi * sqrt_62;
-    let k_0_2 = l_inv_300 * kappa * kappa * EA * int_24 * int_26 + T * int_25;
-    let h_0_3 = -c2th * int_45;
-    let h_0_5 = -c2th * int_46;
-    let h_1_4 = -c2th * int_48;
-    let h_2_3 = -c2th * int_50;
-    let h_2_5 = -c2th * int_51;
-    let h_3_3 = -c3th * int_53;
-    let h_3_5 = -c3th * int_54;
-    let h_4_4 = -int_48 * c3th;
-    let h_5_3 = -c3th * int_56;
-    let h_5_5 = -c3th * int_57;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_279 * kappa * kappa * EA * int_28 * int_28 + T * int_27;
+    let sqrt_62 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_62_inv_284 = 1.0 / sqrt_62;
+    let m_1_1 = m * int_17;
+    let k_1_1 = T * int_31;
+    let sqrt_63 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_63_inv_285 = 1.0 / sqrt_63;
+    let m_2_2 = m * int_20;
+    let k_2_2 = l_inv_279 * kappa * kappa * EA * int_30 * int_30 + T * int_32;
+    let sqrt_64 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_64_inv_286 = 1.0 / sqrt_64;
+    let k_3_3 = T * int_33;
+    let sqrt_65 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_65_inv_287 = 1.0 / sqrt_65;
+    let k_5_5 = T * int_34;
+    let sqrt_66 = (m_1_1 * k_5_5).sqrt();
+    let sqrt_66_inv_288 = 1.0 / sqrt_66;
+    let m_0_2 = m * int_16;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_62;
+    let c_0_2 = -int_16 * c2v;
+    let c_0_3 = -c2w * int_37;
+    let c_0_5 = -c2w * int_40;
+    let c_1_1 = -int_17 * c2v + 2.0 * xi * sqrt_63;
+    let c_1_4 = -int_17 * c2w;
+    let c_2_2 = -int_20 * c2v + 2.0 * xi * sqrt_64;
+    let c_2_3 = -c2w * int_43;
+    let c_2_5 = -c2w * int_46;
+    let c_3_0 = -int_37 * c3v;
+    let c_3_2 = -int_43 * c3v;
+    let c_3_3 = -int_17 * c3w + 2.0 * xi * sqrt_65;
+    let c_4_1 = -int_17 * c3v;
+    let c_4_4 = -int_17 * c3w + 2.0 * xi * sqrt_63;
+    let c_5_0 = -int_40 * c3v;
+    let c_5_2 = -int_46 * c3v;
+    let c_5_5 = -int_17 * c3w + 2.0 * xi * sqrt_66;
+    let k_0_2 = l_inv_279 * kappa * kappa * EA * int_28 * int_30 + T * int_29;
+    let h_0_3 = -c2th * int_49;
+    let h_0_5 = -c2th * int_50;
+    let h_1_4 = -c2th * int_52;
+    let h_2_3 = -c2th * int_54;
+    let h_2_5 = -c2th * int_55;
+    let h_3_3 = -c3th * int_57;
+    let h_3_5 = -c3th * int_58;
+    let h_4_4 = -int_52 * c3th;
+    let h_5_3 = -c3th * int_60;
+    let h_5_5 = -c3th * int_61;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_63 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_64 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_65 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_63.im
-        - 0.5 * l * d_b1 * ep_64.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_65 + int_5 * d_m;
+    let ep_67 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_68 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_69 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_67.im
+                - 0.5 * ep_68.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_69 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_66 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_67 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_68 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_69 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_68,
-        cos_67,
-    );
-    let d = -0.5 * d_b1 * ep_69.im + 0.5 * d_b2 * ep_69.im;
-    let cos_70 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_71 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_72 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_71,
-        cos_70,
-    );
-    let d_73 = -0.5 * d_b1 * ep_72.im - 0.5 * d_b2 * ep_72.im;
-    let int_74 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_66.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_63.im
-        + 0.5 * l * d + 0.5 * l * d_73 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_2 = m * int_74 + int_13 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
-    let ep_75 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_76 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_66.im
-        - 0.5 * l * d_b2 * ep_75.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_76 + int_16 * d_m;
+    let ep_70 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_71 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_71.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_72 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_73 = ep_72.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_74 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_67.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_70.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_73)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_2 = m * int_74 + int_16 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_17 * d_m;
+    let ep_75 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_18);
+    let int_76 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_70.im
+                - 0.5 * ep_75.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
+    let dm_2_2 = m * int_76 + int_20 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_77 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_63.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_77 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_67.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_78 = 0.5 * l_inv_300 * l_inv_300 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_300 * l_inv_300 * b1 * b1 * d_l - l_inv_300 * b1 * sinc_4 * d_b1
-        + l_inv_300 * b1 * d_b1 + 0.5 * l_inv_300 * b1 * b1 * d_b1 * ep_64.im;
-    let dk_0_0 = -l_inv_300 * l_inv_300 * kappa * kappa * EA * int_24 * int_24 * d_l
-        + 2.0 * l_inv_300 * kappa * EA * int_24 * int_24 * d_kappa
-        + 2.0 * l_inv_300 * kappa * kappa * EA * int_24 * int_77
-        + l_inv_300 * kappa * kappa * int_24 * int_24 * d_EA + T * int_78 + int_23 * d_T;
-    let d_79 = 0.5 * m_0_0 * sqrt_58_inv_305 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_58_inv_305 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_65 + 2.0 * xi * d_79 + 2.0 * sqrt_58 * d_xi;
-    let dc_0_2 = -int_13 * d_c2v - c2v * int_74;
+    let int_78 = l_inv_279
+        * (b1
+            * (b1 * (l_inv_279 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_68.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_279
+        * (kappa
+            * (int_28
+                * (kappa
+                    * (EA * (-l_inv_279 * int_28 * d_l + 2.0 * int_77) + int_28 * d_EA)
+                    + 2.0 * EA * int_28 * d_kappa))) + T * int_78 + int_27 * d_T;
+    let d_79 = sqrt_62_inv_284 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_69 + 2.0 * xi * d_79 + 2.0 * sqrt_62 * d_xi;
+    let dc_0_2 = -int_16 * d_c2v - c2v * int_74;
     let d_c2w = tangent.aero.c2w;
-    let cos_80 = (0.25 * pi).cos();
-    let sin_81 = (0.25 * pi).sin();
-    let cos_82 = cos_1 * cos_80 + sin_2 * sin_81;
-    let sin_83 = -cos_1 * sin_81 + sin_2 * cos_80;
-    let ep_84 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_80 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_83,
-        cos_82,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_85 = cos_1 * cos_80 - sin_2 * sin_81;
-    let sin_86 = cos_1 * sin_81 + sin_2 * cos_80;
-    let ep_87 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_81 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_86,
-        cos_85,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_88 = 2.0 * l * pi_inv_301 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_84.im
-        - 0.25 * l * d_b1 * ep_87.im - 2.0 * pi_inv_301 * cos * d_l + 0.5 * sinc_31 * d_l
-        + 0.5 * sinc_32 * d_l;
-    let dc_0_3 = -c2w * int_88 - int_33 * d_c2w;
-    let cos_89 = 1.0 - 2.0 * sin_81 * sin_81;
-    let cos_90 = -2.0 * cos_80 * sin_81 * sin_81 + cos_80 * cos_89;
-    let sin_91 = 2.0 * cos_80 * cos_80 * sin_81 + sin_81 * cos_89;
-    let cos_92 = cos_1 * cos_90 + sin_2 * sin_91;
-    let sin_93 = -cos_1 * sin_91 + sin_2 * cos_90;
-    let ep_94 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_82 = l
+        * (d_b1 * (2.0 * pi_inv_280 * cos_1 * sin_2 - 0.25 * ep_80.im - 0.25 * ep_81.im))
+        + d_l * (-2.0 * pi_inv_280 * cos + 0.5 * sinc_35 + 0.5 * sinc_36);
+    let dc_0_3 = -c2w * int_82 - int_37 * d_c2w;
+    let ep_83 = crate::support::ep1_imag_from(
         0.5 * b1 - 1.5 * pi,
-        1.0,
-        0.0,
-        sin_93,
-        cos_92,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_95 = cos_1 * cos_90 - sin_2 * sin_91;
-    let sin_96 = cos_1 * sin_91 + sin_2 * cos_90;
-    let ep_97 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_84 = crate::support::ep1_imag_from(
         0.5 * b1 + 1.5 * pi,
-        1.0,
-        0.0,
-        sin_96,
-        cos_95,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_98 = 0.6666666666666666 * l * pi_inv_301 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_94.im + 0.25 * l * d_b1 * ep_97.im
-        - 0.6666666666666666 * pi_inv_301 * cos * d_l - 0.5 * sinc_34 * d_l
-        - 0.5 * sinc_35 * d_l;
-    let dc_0_5 = -c2w * int_98 - int_36 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_300 * l_inv_300 * pi * pi * T * d_l + int_27 * d_T;
-    let d_99 = 0.5 * m_1_1 * sqrt_59_inv_306 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_59_inv_306 * dm_1_1;
-    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_99
-        + 2.0 * sqrt_59 * d_xi;
-    let dc_1_4 = -int_14 * d_c2w - 0.5 * c2w * d_l;
-    let int_100 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_66.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_101 = 0.5 * l_inv_300 * l_inv_300 * b2 * b2 * sinc_15 * d_l
-        - 0.5 * l_inv_300 * l_inv_300 * b2 * b2 * d_l - l_inv_300 * b2 * sinc_15 * d_b2
-        + l_inv_300 * b2 * d_b2 + 0.5 * l_inv_300 * b2 * b2 * d_b2 * ep_75.im;
-    let dk_2_2 = -l_inv_300 * l_inv_300 * kappa * kappa * EA * int_26 * int_26 * d_l
-        + 2.0 * l_inv_300 * kappa * EA * int_26 * int_26 * d_kappa
-        + 2.0 * l_inv_300 * kappa * kappa * EA * int_26 * int_100
-        + l_inv_300 * kappa * kappa * int_26 * int_26 * d_EA + T * int_101
-        + int_28 * d_T;
-    let d_102 = 0.5 * m_2_2 * sqrt_60_inv_307 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_60_inv_307 * dm_2_2;
-    let dc_2_2 = -int_16 * d_c2v - c2v * int_76 + 2.0 * xi * d_102
-        + 2.0 * sqrt_60 * d_xi;
-    let cos_103 = cos_6 * cos_80 + sin_7 * sin_81;
-    let sin_104 = cos_6 * sin_81 - sin_7 * cos_80;
-    let ep_105 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_85 = l
+        * (d_b1
+            * (0.6666666666666666 * pi_inv_280 * cos_1 * sin_2 + 0.25 * ep_83.im
+                + 0.25 * ep_84.im))
+        + d_l * (-0.6666666666666666 * pi_inv_280 * cos - 0.5 * sinc_38 - 0.5 * sinc_39);
+    let dc_0_5 = -c2w * int_85 - int_40 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_279 * l_inv_279 * pi * pi * T * d_l + int_31 * d_T;
+    let d_86 = sqrt_63_inv_285 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_86
+        + 2.0 * sqrt_63 * d_xi;
+    let dc_1_4 = -int_17 * d_c2w - 0.5 * c2w * d_l;
+    let int_87 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_70.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_88 = l_inv_279
+        * (b2
+            * (b2 * (l_inv_279 * (d_l * (-0.5 + 0.5 * sinc_19)) + 0.5 * d_b2 * ep_75.im)
+                + d_b2 * (1.0 - sinc_19)));
+    let dk_2_2 = l_inv_279
+        * (kappa
+            * (int_30
+                * (kappa
+                    * (EA * (-l_inv_279 * int_30 * d_l + 2.0 * int_87) + int_30 * d_EA)
+                    + 2.0 * EA * int_30 * d_kappa))) + T * int_88 + int_32 * d_T;
+    let d_89 = sqrt_64_inv_286 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_20 * d_c2v - c2v * int_76 + 2.0 * xi * d_89 + 2.0 * sqrt_64 * d_xi;
+    let ep_90 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_104,
-        cos_103,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_106 = cos_6 * cos_80 - sin_7 * sin_81;
-    let sin_107 = cos_6 * sin_81 + sin_7 * cos_80;
-    let ep_108 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_91 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_107,
-        cos_106,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_109 = 2.0 * l * pi_inv_301 * cos_6 * sin_7 * d_b2
-        + 0.25 * l * d_b2 * ep_105.im - 0.25 * l * d_b2 * ep_108.im
-        - 2.0 * pi_inv_301 * cos_8 * d_l + 0.5 * sinc_37 * d_l + 0.5 * sinc_38 * d_l;
-    let dc_2_3 = -c2w * int_109 - int_39 * d_c2w;
-    let cos_110 = cos_6 * cos_90 + sin_7 * sin_91;
-    let sin_111 = cos_6 * sin_91 - sin_7 * cos_90;
-    let ep_112 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_92 = l
+        * (d_b2 * (2.0 * pi_inv_280 * cos_7 * sin_8 + 0.25 * ep_90.im - 0.25 * ep_91.im))
+        + d_l * (-2.0 * pi_inv_280 * cos_9 + 0.5 * sinc_41 + 0.5 * sinc_42);
+    let dc_2_3 = -c2w * int_92 - int_43 * d_c2w;
+    let ep_93 = crate::support::ep1_imag_from(
         1.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_111,
-        cos_110,
+        -cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let cos_113 = cos_6 * cos_90 - sin_7 * sin_91;
-    let sin_114 = cos_6 * sin_91 + sin_7 * cos_90;
-    let ep_115 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_94 = crate::support::ep1_imag_from(
         1.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_114,
-        cos_113,
+        -cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let int_116 = 0.6666666666666666 * l * pi_inv_301 * cos_6 * sin_7 * d_b2
-        - 0.25 * l * d_b2 * ep_112.im + 0.25 * l * d_b2 * ep_115.im
-        - 0.6666666666666666 * pi_inv_301 * cos_8 * d_l - 0.5 * sinc_40 * d_l
-        - 0.5 * sinc_41 * d_l;
-    let dc_2_5 = -c2w * int_116 - int_42 * d_c2w;
+    let int_95 = l
+        * (d_b2
+            * (0.6666666666666666 * pi_inv_280 * cos_7 * sin_8 - 0.25 * ep_93.im
+                + 0.25 * ep_94.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_280 * cos_9 - 0.5 * sinc_44 - 0.5 * sinc_45);
+    let dc_2_5 = -c2w * int_95 - int_46 * d_c2w;
     let d_c3v = tangent.aero.c3v;
-    let dc_3_0 = -int_33 * d_c3v - c3v * int_88;
-    let dc_3_2 = -int_39 * d_c3v - c3v * int_109;
+    let dc_3_0 = -int_37 * d_c3v - c3v * int_82;
+    let dc_3_2 = -int_43 * d_c3v - c3v * int_92;
     let d_c3w = tangent.aero.c3w;
-    let dk_3_3 = -0.5 * l_inv_300 * l_inv_300 * pi * pi * T * d_l + int_29 * d_T;
-    let d_117 = 0.5 * m_1_1 * sqrt_61_inv_308 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_61_inv_308 * dm_1_1;
-    let dc_3_3 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_117
-        + 2.0 * sqrt_61 * d_xi;
-    let dc_4_1 = -int_14 * d_c3v - 0.5 * c3v * d_l;
-    let dc_4_4 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_99
-        + 2.0 * sqrt_59 * d_xi;
-    let dc_5_0 = -int_36 * d_c3v - c3v * int_98;
-    let dc_5_2 = -int_42 * d_c3v - c3v * int_116;
-    let dk_5_5 = -4.5 * l_inv_300 * l_inv_300 * pi * pi * T * d_l + int_30 * d_T;
-    let d_118 = 0.5 * m_1_1 * sqrt_62_inv_309 * dk_5_5
-        + 0.5 * k_5_5 * sqrt_62_inv_309 * dm_1_1;
-    let dc_5_5 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_118
-        + 2.0 * sqrt_62 * d_xi;
-    let int_119 = -0.5 * l_inv_300 * l_inv_300 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_300 * l_inv_300 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_300 * b1 * b2 * d - 0.5 * l_inv_300 * b1 * b2 * d_73
-        + 0.5 * l_inv_300 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_300 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_300 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_300 * b2 * sinc_11 * d_b1;
-    let dk_0_2 = -l_inv_300 * l_inv_300 * kappa * kappa * EA * int_24 * int_26 * d_l
-        + 2.0 * l_inv_300 * kappa * EA * int_24 * int_26 * d_kappa
-        + l_inv_300 * kappa * kappa * EA * int_24 * int_100
-        + l_inv_300 * kappa * kappa * EA * int_26 * int_77
-        + l_inv_300 * kappa * kappa * int_24 * int_26 * d_EA + T * int_119
-        + int_25 * d_T;
+    let dk_3_3 = -0.5 * l_inv_279 * l_inv_279 * pi * pi * T * d_l + int_33 * d_T;
+    let d_96 = sqrt_65_inv_287 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_96
+        + 2.0 * sqrt_65 * d_xi;
+    let dc_4_1 = -int_17 * d_c3v - 0.5 * c3v * d_l;
+    let dc_4_4 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_86
+        + 2.0 * sqrt_63 * d_xi;
+    let dc_5_0 = -int_40 * d_c3v - c3v * int_85;
+    let dc_5_2 = -int_46 * d_c3v - c3v * int_95;
+    let dk_5_5 = -4.5 * l_inv_279 * l_inv_279 * pi * pi * T * d_l + int_34 * d_T;
+    let d_97 = sqrt_66_inv_288 * (0.5 * m_1_1 * dk_5_5 + 0.5 * k_5_5 * dm_1_1);
+    let dc_5_5 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_97
+        + 2.0 * sqrt_66 * d_xi;
+    let int_98 = l_inv_279
+        * (b1
+            * (b2
+                * (l_inv_279 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_73) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_2 = l_inv_279
+        * (kappa
+            * (kappa
+                * (EA * (int_28 * (-l_inv_279 * int_30 * d_l + int_87) + int_30 * int_77)
+                    + int_28 * int_30 * d_EA) + 2.0 * EA * int_28 * int_30 * d_kappa))
+        + T * int_98 + int_29 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_120 = 2.0 * l_inv_300.powi(3) * pi * pi * inv_18 * inv_18 * d_l
-        + EI * GJ_inv_302 * GJ_inv_302 * kappa * kappa * inv_18 * inv_18 * d_GJ
-        - 2.0 * EI * GJ_inv_302 * kappa * inv_18 * inv_18 * d_kappa
-        - GJ_inv_302 * kappa * kappa * inv_18 * inv_18 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_300.powi(3) * pi * pi * EI * GJ_inv_302 * kappa * inv_18
-        * d_l + 2.0 * l_inv_300.powi(3) * pi * pi * kappa * inv_18 * d_l
-        + l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * GJ_inv_302 * kappa * inv_18
-            * d_GJ - l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * kappa * d_120
-        - l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * inv_18 * d_kappa
-        - l_inv_300 * l_inv_300 * pi * pi * GJ_inv_302 * kappa * inv_18 * d_EI
-        - l_inv_300 * l_inv_300 * pi * pi * kappa * d_120
-        - l_inv_300 * l_inv_300 * pi * pi * inv_18 * d_kappa;
-    let d_121 = -0.5 * EI * GJ_inv_302 * GJ_inv_302 * sqrt_17_inv_303 * d_GJ
-        + 0.5 * GJ_inv_302 * sqrt_17_inv_303 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_300.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
-        - l_inv_300.powi(3) * pi.powi(3) * sqrt_17 * d_120
-        - l_inv_300.powi(3) * pi.powi(3) * inv_18 * d_121
-        - l_inv_300 * l_inv_300 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
-        + 2.0 * l_inv_300 * pi * kappa * sqrt_17 * inv_18 * d_kappa
-        + l_inv_300 * pi * kappa * kappa * sqrt_17 * d_120
-        + l_inv_300 * pi * kappa * kappa * inv_18 * d_121;
-    let d_122 = -l * kappa * exp_19.exp * d_121 - l * sqrt_17 * exp_19.exp * d_kappa
-        - kappa * sqrt_17 * exp_19.exp * d_l;
-    let ep_123 = crate::support::ep_real_from(
+    let d_99 = inv_22
+        * (inv_22
+            * (GJ_inv_281
+                * (kappa
+                    * (EI * (GJ_inv_281 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_279.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_279
+        * (l_inv_279
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_281
+                            * (EI
+                                * (inv_22 * (2.0 * l_inv_279 * d_l + GJ_inv_281 * d_GJ)
+                                    + -d_99) + -inv_22 * d_EI) + 2.0 * l_inv_279 * inv_22 * d_l
+                            - d_99) + inv_22 * (d_kappa * (-1.0 - EI * GJ_inv_281))))));
+    let d_100 = GJ_inv_281
+        * (sqrt_21_inv_282 * (-0.5 * EI * GJ_inv_281 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_279
+        * (pi
+            * (sqrt_21
+                * (l_inv_279
+                    * (l_inv_279 * (pi * (pi * (3.0 * l_inv_279 * inv_22 * d_l - d_99)))
+                        + -kappa * kappa * inv_22 * d_l)
+                    + kappa * (kappa * d_99 + 2.0 * inv_22 * d_kappa))
+                + inv_22
+                    * (d_100 * (-l_inv_279 * l_inv_279 * pi * pi + kappa * kappa))));
+    let d_101 = exp_23.exp
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_102 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let d_124 = -l * kappa * d_121 * ep_123 - l * sqrt_17 * d_kappa * ep_123
-        - kappa * sqrt_17 * d_l * ep_123;
-    let ep_125 = crate::support::ep_from(
+    let d_103 = ep_102
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_104 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_126 = -l * kappa * d_121 * ep_125.re - l * sqrt_17 * d_kappa * ep_125.re
-        - kappa * sqrt_17 * d_l * ep_125.re - d_b1 * ep_125.im;
-    let d_127 = -l * kappa * d_121 * ep_125.im - l * sqrt_17 * d_kappa * ep_125.im
-        - kappa * sqrt_17 * d_l * ep_125.im + d_b1 * ep_125.re;
-    let int_128 = 2.0 * l * pi_inv_301 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_301 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304
-            * ep_44.im * d_122
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_304 * ep_43 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_304 * ep_44.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_304 * d_127
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_304 * ep_44.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * ep_43
-            * d_122
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * ep_44.re
-            * d_122 - l * cos * G_w1 * exp_19_exp_m1_inv_304 * ep_44.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_304 * d_124
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_304 * d_126
-        + 2.0 * l * cos * exp_19_exp_m1_inv_304 * ep_43 * d_G_w1
-        - 2.0 * l * cos * exp_19_exp_m1_inv_304 * ep_44.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_84.im - 0.25 * l * P_w1 * d_b1 * ep_87.im
-        + 0.5 * l * sinc_31 * d_P_w1 + 0.5 * l * sinc_32 * d_P_w1
-        - 2.0 * pi_inv_301 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_304 * ep_44.im * d_l
-        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_304 * ep_43 * d_l
-        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_304 * ep_44.re * d_l
-        + 0.5 * P_w1 * sinc_31 * d_l + 0.5 * P_w1 * sinc_32 * d_l;
-    let dh_0_3 = -c2th * int_128 - int_45 * d_c2th;
-    let d_129 = 2.0 * l_inv_300.powi(3) * pi * pi * inv_22 * inv_22 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_302 * GJ_inv_302 * kappa * kappa * inv_22
-            * inv_22 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_302 * kappa * inv_22 * inv_22 * d_kappa
-        - 0.1111111111111111 * GJ_inv_302 * kappa * kappa * inv_22 * inv_22 * d_EI;
-    let d_P_w3 = 2.0 * l_inv_300.powi(3) * pi * pi * EI * GJ_inv_302 * kappa * inv_22
-        * d_l + 2.0 * l_inv_300.powi(3) * pi * pi * kappa * inv_22 * d_l
-        + l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * GJ_inv_302 * kappa * inv_22
-            * d_GJ - l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * kappa * d_129
-        - l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * inv_22 * d_kappa
-        - l_inv_300 * l_inv_300 * pi * pi * GJ_inv_302 * kappa * inv_22 * d_EI
-        - l_inv_300 * l_inv_300 * pi * pi * kappa * d_129
-        - l_inv_300 * l_inv_300 * pi * pi * inv_22 * d_kappa;
-    let d_G_w3 = 9.0 * l_inv_300.powi(4) * pi.powi(3) * sqrt_17 * inv_22 * d_l
-        - 3.0 * l_inv_300.powi(3) * pi.powi(3) * sqrt_17 * d_129
-        - 3.0 * l_inv_300.powi(3) * pi.powi(3) * inv_22 * d_121
-        - 0.3333333333333333 * l_inv_300 * l_inv_300 * pi * kappa * kappa * sqrt_17
-            * inv_22 * d_l
-        + 0.6666666666666666 * l_inv_300 * pi * kappa * sqrt_17 * inv_22 * d_kappa
-        + 0.3333333333333333 * l_inv_300 * pi * kappa * kappa * sqrt_17 * d_129
-        + 0.3333333333333333 * l_inv_300 * pi * kappa * kappa * inv_22 * d_121;
-    let int_130 = 0.6666666666666666 * l * pi_inv_301 * cos_1 * sin_2 * P_w3 * d_b1
-        - 0.6666666666666666 * l * pi_inv_301 * cos * d_P_w3
-        + 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * G_w3
-            * ep_44.im * d_122
-        - 2.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_304 * G_w3 * ep_43 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_304 * G_w3 * ep_44.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_304 * G_w3 * d_127
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_304 * ep_44.im * d_G_w3
-        - 2.0 * l * cos * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * G_w3 * ep_43
-            * d_122
-        + 2.0 * l * cos * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * G_w3 * ep_44.re
-            * d_122 - l * cos * exp_19_exp_m1_inv_304 * G_w3 * ep_44.im * d_b1
-        + 2.0 * l * cos * exp_19_exp_m1_inv_304 * G_w3 * d_124
-        - 2.0 * l * cos * exp_19_exp_m1_inv_304 * G_w3 * d_126
-        + 2.0 * l * cos * exp_19_exp_m1_inv_304 * ep_43 * d_G_w3
-        - 2.0 * l * cos * exp_19_exp_m1_inv_304 * ep_44.re * d_G_w3
-        + 0.25 * l * P_w3 * d_b1 * ep_94.im + 0.25 * l * P_w3 * d_b1 * ep_97.im
-        - 0.5 * l * sinc_34 * d_P_w3 - 0.5 * l * sinc_35 * d_P_w3
-        - 0.6666666666666666 * pi_inv_301 * cos * P_w3 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_19_exp_m1_inv_304 * G_w3 * ep_44.im * d_l
-        + 2.0 * cos * exp_19_exp_m1_inv_304 * G_w3 * ep_43 * d_l
-        - 2.0 * cos * exp_19_exp_m1_inv_304 * G_w3 * ep_44.re * d_l
-        - 0.5 * P_w3 * sinc_34 * d_l - 0.5 * P_w3 * sinc_35 * d_l;
-    let dh_0_5 = -c2th * int_130 - int_46 * d_c2th;
-    let d_131 = 2.0 * l_inv_300.powi(3) * pi * pi * inv_20 * inv_20 * d_l
-        + 0.25 * EI * GJ_inv_302 * GJ_inv_302 * kappa * kappa * inv_20 * inv_20 * d_GJ
-        - 0.5 * EI * GJ_inv_302 * kappa * inv_20 * inv_20 * d_kappa
-        - 0.25 * GJ_inv_302 * kappa * kappa * inv_20 * inv_20 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_300.powi(3) * pi * pi * EI * GJ_inv_302 * kappa * inv_20
-        * d_l + 2.0 * l_inv_300.powi(3) * pi * pi * kappa * inv_20 * d_l
-        + l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * GJ_inv_302 * kappa * inv_20
-            * d_GJ - l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * kappa * d_131
-        - l_inv_300 * l_inv_300 * pi * pi * EI * GJ_inv_302 * inv_20 * d_kappa
-        - l_inv_300 * l_inv_300 * pi * pi * GJ_inv_302 * kappa * inv_20 * d_EI
-        - l_inv_300 * l_inv_300 * pi * pi * kappa * d_131
-        - l_inv_300 * l_inv_300 * pi * pi * inv_20 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_300.powi(4) * pi.powi(3) * sqrt_17 * inv_20 * d_l
-        - 2.0 * l_inv_300.powi(3) * pi.powi(3) * sqrt_17 * d_131
-        - 2.0 * l_inv_300.powi(3) * pi.powi(3) * inv_20 * d_121
-        - 0.5 * l_inv_300 * l_inv_300 * pi * kappa * kappa * sqrt_17 * inv_20 * d_l
-        + l_inv_300 * pi * kappa * sqrt_17 * inv_20 * d_kappa
-        + 0.5 * l_inv_300 * pi * kappa * kappa * sqrt_17 * d_131
-        + 0.5 * l_inv_300 * pi * kappa * kappa * inv_20 * d_121;
-    let ep_132 = crate::support::ep_from(
+    let d_105 = ep_104.re
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b1 * ep_104.im;
+    let d_106 = ep_104.im
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b1 * ep_104.re;
+    let int_107 = l
+        * (exp_23_exp_m1_inv_283
+            * (G_w1
+                * (cos
+                    * (exp_23_exp_m1_inv_283 * (d_101 * (-2.0 * ep_47 + 2.0 * ep_48.re))
+                        + -ep_48.im * d_b1 + 2.0 * d_103 - 2.0 * d_105)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_47 + 2.0 * ep_48.re)
+                                + 4.0 * exp_23_exp_m1_inv_283 * ep_48.im * d_101
+                                - 4.0 * d_106)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_47 - 2.0 * ep_48.re)
+                        + -4.0 * cos_1 * sin_2 * ep_48.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_280 * cos_1 * sin_2 - 0.25 * ep_80.im
+                        - 0.25 * ep_81.im))
+            + d_P_w1 * (-2.0 * pi_inv_280 * cos + 0.5 * sinc_35 + 0.5 * sinc_36))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_23_exp_m1_inv_283 * (2.0 * ep_47 - 2.0 * ep_48.re))
+                    + -2.0 * pi_inv_280 * P_w1) + P_w1 * (0.5 * sinc_35 + 0.5 * sinc_36)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_283 * ep_48.im);
+    let dh_0_3 = -c2th * int_107 - int_49 * d_c2th;
+    let d_108 = inv_26
+        * (inv_26
+            * (GJ_inv_281
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_281 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_279.powi(3) * pi * pi * d_l));
+    let d_P_w3 = l_inv_279
+        * (l_inv_279
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_281
+                            * (EI
+                                * (inv_26 * (2.0 * l_inv_279 * d_l + GJ_inv_281 * d_GJ)
+                                    + -d_108) + -inv_26 * d_EI) + 2.0 * l_inv_279 * inv_26 * d_l
+                            - d_108) + inv_26 * (d_kappa * (-1.0 - EI * GJ_inv_281))))));
+    let d_G_w3 = l_inv_279
+        * (pi
+            * (sqrt_21
+                * (l_inv_279
+                    * (l_inv_279
+                        * (pi * (pi * (9.0 * l_inv_279 * inv_26 * d_l - 3.0 * d_108)))
+                        + -0.3333333333333333 * kappa * kappa * inv_26 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_108
+                            + 0.6666666666666666 * inv_26 * d_kappa))
+                + inv_26
+                    * (d_100
+                        * (-3.0 * l_inv_279 * l_inv_279 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_109 = l
+        * (exp_23_exp_m1_inv_283
+            * (G_w3
+                * (cos
+                    * (exp_23_exp_m1_inv_283 * (d_101 * (-2.0 * ep_47 + 2.0 * ep_48.re))
+                        + -ep_48.im * d_b1 + 2.0 * d_103 - 2.0 * d_105)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_47 + 2.0 * ep_48.re)
+                                + 4.0 * exp_23_exp_m1_inv_283 * ep_48.im * d_101
+                                - 4.0 * d_106)))
+                + d_G_w3
+                    * (cos * (2.0 * ep_47 - 2.0 * ep_48.re)
+                        + -4.0 * cos_1 * sin_2 * ep_48.im))
+            + P_w3
+                * (d_b1
+                    * (0.6666666666666666 * pi_inv_280 * cos_1 * sin_2 + 0.25 * ep_83.im
+                        + 0.25 * ep_84.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_280 * cos - 0.5 * sinc_38
+                    - 0.5 * sinc_39))
+        + d_l
+            * (cos
+                * (exp_23_exp_m1_inv_283 * (G_w3 * (2.0 * ep_47 - 2.0 * ep_48.re))
+                    + -0.6666666666666666 * pi_inv_280 * P_w3)
+                + P_w3 * (-0.5 * sinc_38 - 0.5 * sinc_39)
+                + -4.0 * cos_1 * sin_2 * exp_23_exp_m1_inv_283 * G_w3 * ep_48.im);
+    let dh_0_5 = -c2th * int_109 - int_50 * d_c2th;
+    let d_110 = inv_24
+        * (inv_24
+            * (GJ_inv_281
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_281 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_279.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_279
+        * (l_inv_279
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_281
+                            * (EI
+                                * (inv_24 * (2.0 * l_inv_279 * d_l + GJ_inv_281 * d_GJ)
+                                    + -d_110) + -inv_24 * d_EI) + 2.0 * l_inv_279 * inv_24 * d_l
+                            - d_110) + inv_24 * (d_kappa * (-1.0 - EI * GJ_inv_281))))));
+    let d_G_w2 = l_inv_279
+        * (pi
+            * (sqrt_21
+                * (l_inv_279
+                    * (l_inv_279
+                        * (pi * (pi * (6.0 * l_inv_279 * inv_24 * d_l - 2.0 * d_110)))
+                        + -0.5 * kappa * kappa * inv_24 * d_l)
+                    + kappa * (0.5 * kappa * d_110 + inv_24 * d_kappa))
+                + inv_24
+                    * (d_100
+                        * (-2.0 * l_inv_279 * l_inv_279 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_111 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let d_133 = -l * kappa * d_121 * ep_132.im - l * sqrt_17 * d_kappa * ep_132.im
-        - kappa * sqrt_17 * d_l * ep_132.im;
-    let int_134 = 2.0 * l * G_w2 * inv_21 * d_133
-        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_47.im * d_122
-        + 2.0 * l * inv_21 * ep_47.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_21 * ep_47.im * d_l;
-    let dh_1_4 = -c2th * int_134 - int_48 * d_c2th;
-    let ep_135 = crate::support::ep_from(
+    let d_112 = ep_111.im
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_113 = l
+        * (inv_25
+            * (G_w2 * (-2.0 * inv_25 * ep_51.im * d_101 + 2.0 * d_112)
+                + 2.0 * ep_51.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_51.im);
+    let dh_1_4 = -c2th * int_113 - int_52 * d_c2th;
+    let ep_114 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_136 = -l * kappa * d_121 * ep_135.re - l * sqrt_17 * d_kappa * ep_135.re
-        - kappa * sqrt_17 * d_l * ep_135.re - d_b2 * ep_135.im;
-    let d_137 = -l * kappa * d_121 * ep_135.im - l * sqrt_17 * d_kappa * ep_135.im
-        - kappa * sqrt_17 * d_l * ep_135.im + d_b2 * ep_135.re;
-    let int_138 = 2.0 * l * pi_inv_301 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_301 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304
-            * ep_49.im * d_122
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_304 * ep_43 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_304 * ep_49.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_304 * d_137
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_304 * ep_49.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * ep_43
-            * d_122
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304
-            * ep_49.re * d_122
-        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * ep_49.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * d_124
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * d_136
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * ep_43 * d_G_w1
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * ep_49.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_105.im - 0.25 * l * P_w1 * d_b2 * ep_108.im
-        + 0.5 * l * sinc_37 * d_P_w1 + 0.5 * l * sinc_38 * d_P_w1
-        - 2.0 * pi_inv_301 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_304 * ep_49.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * ep_43 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_304 * ep_49.re * d_l
-        + 0.5 * P_w1 * sinc_37 * d_l + 0.5 * P_w1 * sinc_38 * d_l;
-    let dh_2_3 = -c2th * int_138 - int_50 * d_c2th;
-    let int_139 = 0.6666666666666666 * l * pi_inv_301 * cos_6 * sin_7 * P_w3 * d_b2
-        - 0.6666666666666666 * l * pi_inv_301 * cos_8 * d_P_w3
-        + 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * G_w3
-            * ep_49.im * d_122
-        - 2.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_304 * G_w3 * ep_43 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_304 * G_w3 * ep_49.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_304 * G_w3 * d_137
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_304 * ep_49.im * d_G_w3
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * G_w3 * ep_43
-            * d_122
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * G_w3
-            * ep_49.re * d_122
-        - l * cos_8 * exp_19_exp_m1_inv_304 * G_w3 * ep_49.im * d_b2
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * G_w3 * d_124
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * G_w3 * d_136
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * ep_43 * d_G_w3
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_304 * ep_49.re * d_G_w3
-        - 0.25 * l * P_w3 * d_b2 * ep_112.im + 0.25 * l * P_w3 * d_b2 * ep_115.im
-        - 0.5 * l * sinc_40 * d_P_w3 - 0.5 * l * sinc_41 * d_P_w3
-        - 0.6666666666666666 * pi_inv_301 * cos_8 * P_w3 * d_l
-        - 4.0 * cos_6 * sin_7 * exp_19_exp_m1_inv_304 * G_w3 * ep_49.im * d_l
-        + 2.0 * cos_8 * exp_19_exp_m1_inv_304 * G_w3 * ep_43 * d_l
-        - 2.0 * cos_8 * exp_19_exp_m1_inv_304 * G_w3 * ep_49.re * d_l
-        - 0.5 * P_w3 * sinc_40 * d_l - 0.5 * P_w3 * sinc_41 * d_l;
-    let dh_2_5 = -c2th * int_139 - int_51 * d_c2th;
+    let d_115 = ep_114.re
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b2 * ep_114.im;
+    let d_116 = ep_114.im
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b2 * ep_114.re;
+    let int_117 = l
+        * (exp_23_exp_m1_inv_283
+            * (G_w1
+                * (cos_9
+                    * (exp_23_exp_m1_inv_283 * (d_101 * (-2.0 * ep_47 + 2.0 * ep_53.re))
+                        + -ep_53.im * d_b2 + 2.0 * d_103 - 2.0 * d_115)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_47 + 2.0 * ep_53.re)
+                                + 4.0 * exp_23_exp_m1_inv_283 * ep_53.im * d_101
+                                - 4.0 * d_116)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_47 - 2.0 * ep_53.re)
+                        + -4.0 * cos_7 * sin_8 * ep_53.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_280 * cos_7 * sin_8 + 0.25 * ep_90.im
+                        - 0.25 * ep_91.im))
+            + d_P_w1 * (-2.0 * pi_inv_280 * cos_9 + 0.5 * sinc_41 + 0.5 * sinc_42))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_23_exp_m1_inv_283 * (2.0 * ep_47 - 2.0 * ep_53.re))
+                    + -2.0 * pi_inv_280 * P_w1) + P_w1 * (0.5 * sinc_41 + 0.5 * sinc_42)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_283 * ep_53.im);
+    let dh_2_3 = -c2th * int_117 - int_54 * d_c2th;
+    let int_118 = l
+        * (exp_23_exp_m1_inv_283
+            * (G_w3
+                * (cos_9
+                    * (exp_23_exp_m1_inv_283 * (d_101 * (-2.0 * ep_47 + 2.0 * ep_53.re))
+                        + -ep_53.im * d_b2 + 2.0 * d_103 - 2.0 * d_115)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_47 + 2.0 * ep_53.re)
+                                + 4.0 * exp_23_exp_m1_inv_283 * ep_53.im * d_101
+                                - 4.0 * d_116)))
+                + d_G_w3
+                    * (cos_9 * (2.0 * ep_47 - 2.0 * ep_53.re)
+                        + -4.0 * cos_7 * sin_8 * ep_53.im))
+            + P_w3
+                * (d_b2
+                    * (0.6666666666666666 * pi_inv_280 * cos_7 * sin_8 - 0.25 * ep_93.im
+                        + 0.25 * ep_94.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_280 * cos_9 - 0.5 * sinc_44
+                    - 0.5 * sinc_45))
+        + d_l
+            * (cos_9
+                * (exp_23_exp_m1_inv_283 * (G_w3 * (2.0 * ep_47 - 2.0 * ep_53.re))
+                    + -0.6666666666666666 * pi_inv_280 * P_w3)
+                + P_w3 * (-0.5 * sinc_44 - 0.5 * sinc_45)
+                + -4.0 * cos_7 * sin_8 * exp_23_exp_m1_inv_283 * G_w3 * ep_53.im);
+    let dh_2_5 = -c2th * int_118 - int_55 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_140 = crate::support::ep_from(
+    let ep_119 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let d_141 = -l * kappa * d_121 * ep_140.im - l * sqrt_17 * d_kappa * ep_140.im
-        - kappa * sqrt_17 * d_l * ep_140.im;
-    let int_142 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304
-        * ep_52.im * d_122 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_304 * d_141
-        - 2.0 * l * exp_19_exp_m1_inv_304 * ep_52.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_304 * ep_52.im * d_l;
-    let dh_3_3 = -c3th * int_142 - int_53 * d_c3th;
-    let int_143 = 2.0 * l * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * G_w3
-        * ep_52.im * d_122 - 2.0 * l * exp_19_exp_m1_inv_304 * G_w3 * d_141
-        - 2.0 * l * exp_19_exp_m1_inv_304 * ep_52.im * d_G_w3
-        - 2.0 * exp_19_exp_m1_inv_304 * G_w3 * ep_52.im * d_l;
-    let dh_3_5 = -c3th * int_143 - int_54 * d_c3th;
-    let dh_4_4 = -int_48 * d_c3th - c3th * int_134;
-    let ep_144 = crate::support::ep_from(
+    let d_120 = ep_119.im
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_121 = l
+        * (exp_23_exp_m1_inv_283
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_283 * ep_56.im * d_101 - 2.0 * d_120)
+                + -2.0 * ep_56.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_283 * ep_56.im);
+    let dh_3_3 = -c3th * int_121 - int_57 * d_c3th;
+    let int_122 = exp_23_exp_m1_inv_283
+        * (l
+            * (G_w3 * (2.0 * exp_23_exp_m1_inv_283 * ep_56.im * d_101 - 2.0 * d_120)
+                + -2.0 * ep_56.im * d_G_w3) + -2.0 * G_w3 * ep_56.im * d_l);
+    let dh_3_5 = -c3th * int_122 - int_58 * d_c3th;
+    let dh_4_4 = -int_52 * d_c3th - c3th * int_113;
+    let ep_123 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         3.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         -1.0,
         0.0,
     );
-    let d_145 = -l * kappa * d_121 * ep_144.im - l * sqrt_17 * d_kappa * ep_144.im
-        - kappa * sqrt_17 * d_l * ep_144.im;
-    let int_146 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304
-        * ep_55.im * d_122 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_304 * d_145
-        - 2.0 * l * exp_19_exp_m1_inv_304 * ep_55.im * d_G_w1
-        - 2.0 * G_w1 * exp_19_exp_m1_inv_304 * ep_55.im * d_l;
-    let dh_5_3 = -c3th * int_146 - int_56 * d_c3th;
-    let int_147 = 2.0 * l * exp_19_exp_m1_inv_304 * exp_19_exp_m1_inv_304 * G_w3
-        * ep_55.im * d_122 - 2.0 * l * exp_19_exp_m1_inv_304 * G_w3 * d_145
-        - 2.0 * l * exp_19_exp_m1_inv_304 * ep_55.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_19_exp_m1_inv_304 * G_w3 * ep_55.im * d_l + 0.5 * P_w3 * d_l;
-    let dh_5_5 = -c3th * int_147 - int_57 * d_c3th;
+    let d_124 = ep_123.im
+        * (l * (-kappa * d_100 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_125 = exp_23_exp_m1_inv_283
+        * (l
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_283 * ep_59.im * d_101 - 2.0 * d_124)
+                + -2.0 * ep_59.im * d_G_w1) + -2.0 * G_w1 * ep_59.im * d_l);
+    let dh_5_3 = -c3th * int_125 - int_60 * d_c3th;
+    let int_126 = l
+        * (exp_23_exp_m1_inv_283
+            * (G_w3 * (2.0 * exp_23_exp_m1_inv_283 * ep_59.im * d_101 - 2.0 * d_124)
+                + -2.0 * ep_59.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_23_exp_m1_inv_283 * G_w3 * ep_59.im + 0.5 * P_w3);
+    let dh_5_5 = -c3th * int_126 - int_61 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(0, 2, m_0_2);
     out.m(1, 1, m_1_1);

@@ -316,785 +316,781 @@ pub fn sym1_anti1_sym2_w1to4_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_332 = 1.0 / l;
+    let l_inv_311 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_333 = 1.0 / pi;
+    let pi_inv_312 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
-    let int_14 = 0.5 * l;
-    let sinc_15 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_16 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_15;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
+    let int_17 = 0.5 * l;
+    let cos_18 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_19 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_20 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_334 = 1.0 / GJ;
+    let GJ_inv_313 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_17 = (EI * GJ_inv_334).sqrt();
-    let sqrt_17_inv_335 = 1.0 / sqrt_17;
-    let inv_18 = 1.0
-        / (l_inv_332 * l_inv_332 * pi * pi + EI * GJ_inv_334 * kappa * kappa);
-    let P_w1 = -l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * kappa * inv_18
-        - l_inv_332 * l_inv_332 * pi * pi * kappa * inv_18;
-    let G_w1 = -l_inv_332.powi(3) * pi.powi(3) * sqrt_17 * inv_18
-        + l_inv_332 * pi * kappa * kappa * sqrt_17 * inv_18;
-    let exp_19 = crate::support::exp_pair(-l * kappa * sqrt_17);
-    let exp_19_exp_m1_inv_336 = 1.0 / exp_19.exp_m1;
-    let inv_20 = 1.0
-        / (l_inv_332 * l_inv_332 * pi * pi + 0.25 * EI * GJ_inv_334 * kappa * kappa);
-    let P_w2 = -l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * kappa * inv_20
-        - l_inv_332 * l_inv_332 * pi * pi * kappa * inv_20;
-    let G_w2 = -2.0 * l_inv_332.powi(3) * pi.powi(3) * sqrt_17 * inv_20
-        + 0.5 * l_inv_332 * pi * kappa * kappa * sqrt_17 * inv_20;
-    let inv_21 = 1.0 / (1.0 + exp_19.exp);
+    let sqrt_21 = (EI * GJ_inv_313).sqrt();
+    let sqrt_21_inv_314 = 1.0 / sqrt_21;
     let inv_22 = 1.0
-        / (l_inv_332 * l_inv_332 * pi * pi
-            + 0.1111111111111111 * EI * GJ_inv_334 * kappa * kappa);
-    let P_w3 = -l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * kappa * inv_22
-        - l_inv_332 * l_inv_332 * pi * pi * kappa * inv_22;
-    let G_w3 = -3.0 * l_inv_332.powi(3) * pi.powi(3) * sqrt_17 * inv_22
-        + 0.3333333333333333 * l_inv_332 * pi * kappa * kappa * sqrt_17 * inv_22;
-    let inv_23 = 1.0
-        / (l_inv_332 * l_inv_332 * pi * pi + 0.0625 * EI * GJ_inv_334 * kappa * kappa);
-    let P_w4 = -l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * kappa * inv_23
-        - l_inv_332 * l_inv_332 * pi * pi * kappa * inv_23;
-    let G_w4 = -4.0 * l_inv_332.powi(3) * pi.powi(3) * sqrt_17 * inv_23
-        + 0.25 * l_inv_332 * pi * kappa * kappa * sqrt_17 * inv_23;
+        / (l_inv_311 * l_inv_311 * pi * pi + EI * GJ_inv_313 * kappa * kappa);
+    let P_w1 = l_inv_311
+        * (l_inv_311 * (pi * (pi * (kappa * (inv_22 * (-1.0 - EI * GJ_inv_313))))));
+    let G_w1 = l_inv_311
+        * (pi
+            * (sqrt_21 * (inv_22 * (-l_inv_311 * l_inv_311 * pi * pi + kappa * kappa))));
+    let exp_23 = crate::support::exp_pair(-l * kappa * sqrt_21);
+    let exp_23_exp_m1_inv_315 = 1.0 / exp_23.exp_m1;
+    let inv_24 = 1.0
+        / (l_inv_311 * l_inv_311 * pi * pi + 0.25 * EI * GJ_inv_313 * kappa * kappa);
+    let P_w2 = l_inv_311
+        * (l_inv_311 * (pi * (pi * (kappa * (inv_24 * (-1.0 - EI * GJ_inv_313))))));
+    let G_w2 = l_inv_311
+        * (pi
+            * (sqrt_21
+                * (inv_24
+                    * (-2.0 * l_inv_311 * l_inv_311 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_25 = 1.0 / (1.0 + exp_23.exp);
+    let inv_26 = 1.0
+        / (l_inv_311 * l_inv_311 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_313 * kappa * kappa);
+    let P_w3 = l_inv_311
+        * (l_inv_311 * (pi * (pi * (kappa * (inv_26 * (-1.0 - EI * GJ_inv_313))))));
+    let G_w3 = l_inv_311
+        * (pi
+            * (sqrt_21
+                * (inv_26
+                    * (-3.0 * l_inv_311 * l_inv_311 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
+    let inv_27 = 1.0
+        / (l_inv_311 * l_inv_311 * pi * pi + 0.0625 * EI * GJ_inv_313 * kappa * kappa);
+    let P_w4 = l_inv_311
+        * (l_inv_311 * (pi * (pi * (kappa * (inv_27 * (-1.0 - EI * GJ_inv_313))))));
+    let G_w4 = l_inv_311
+        * (pi
+            * (sqrt_21
+                * (inv_27
+                    * (-4.0 * l_inv_311 * l_inv_311 * pi * pi + 0.25 * kappa * kappa))));
     let T = inputs.tension;
-    let int_24 = 0.5 * l_inv_332 * b1 * b1 - 0.5 * l_inv_332 * b1 * b1 * sinc_4;
+    let int_28 = l_inv_311 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_25 = -l * cos + l * sinc_3;
-    let int_26 = 0.5 * l_inv_332 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_332 * b1 * b2 * sinc_11;
-    let int_27 = -l * cos_8 + l * sinc_12;
-    let int_28 = 2.0 * l_inv_332 * pi * pi;
-    let int_29 = 0.5 * l_inv_332 * b2 * b2 - 0.5 * l_inv_332 * b2 * b2 * sinc_15;
-    let int_30 = 0.5 * l_inv_332 * pi * pi;
-    let int_31 = 4.5 * l_inv_332 * pi * pi;
-    let int_32 = 8.0 * l_inv_332 * pi * pi;
+    let int_29 = l * (-cos + sinc_3);
+    let int_30 = l_inv_311 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_31 = l * (-cos_9 + sinc_15);
+    let int_32 = 2.0 * l_inv_311 * pi * pi;
+    let int_33 = l_inv_311 * (b2 * (b2 * (0.5 - 0.5 * sinc_19)));
+    let int_34 = 0.5 * l_inv_311 * pi * pi;
+    let int_35 = 4.5 * l_inv_311 * pi * pi;
+    let int_36 = 8.0 * l_inv_311 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_33 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_34 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_35 = -2.0 * l * pi_inv_333 * cos + 0.5 * l * sinc_33 + 0.5 * l * sinc_34;
-    let sinc_36 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
-    let sinc_37 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
-    let int_38 = -0.6666666666666666 * l * pi_inv_333 * cos - 0.5 * l * sinc_36
-        - 0.5 * l * sinc_37;
-    let sinc_39 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_40 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_41 = -2.0 * l * pi_inv_333 * cos_8 + 0.5 * l * sinc_39 + 0.5 * l * sinc_40;
-    let sinc_42 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_8);
-    let sinc_43 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_8);
-    let int_44 = -0.6666666666666666 * l * pi_inv_333 * cos_8 - 0.5 * l * sinc_42
-        - 0.5 * l * sinc_43;
+    let sinc_37 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_38 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_39 = l * (-2.0 * pi_inv_312 * cos + 0.5 * sinc_37 + 0.5 * sinc_38);
+    let sinc_40 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_41 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_42 = l
+        * (-0.6666666666666666 * pi_inv_312 * cos - 0.5 * sinc_40 - 0.5 * sinc_41);
+    let sinc_43 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_44 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_45 = l * (-2.0 * pi_inv_312 * cos_9 + 0.5 * sinc_43 + 0.5 * sinc_44);
+    let sinc_46 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_9);
+    let sinc_47 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_9);
+    let int_48 = l
+        * (-0.6666666666666666 * pi_inv_312 * cos_9 - 0.5 * sinc_46 - 0.5 * sinc_47);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_45 = crate::support::ep_real_from(
+    let ep_49 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let ep_46 = crate::support::ep_from(
+    let ep_50 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_47 = -2.0 * l * pi_inv_333 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_336 * ep_46.im
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_336 * ep_45
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_336 * ep_46.re
-        + 0.5 * l * P_w1 * sinc_33 + 0.5 * l * P_w1 * sinc_34;
-    let int_48 = -0.6666666666666666 * l * pi_inv_333 * cos * P_w3
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_336 * G_w3 * ep_46.im
-        + 2.0 * l * cos * exp_19_exp_m1_inv_336 * G_w3 * ep_45
-        - 2.0 * l * cos * exp_19_exp_m1_inv_336 * G_w3 * ep_46.re
-        - 0.5 * l * P_w3 * sinc_36 - 0.5 * l * P_w3 * sinc_37;
-    let ep_49 = crate::support::ep_from(
+    let int_51 = l
+        * (cos
+            * (G_w1 * (exp_23_exp_m1_inv_315 * (2.0 * ep_49 - 2.0 * ep_50.re))
+                + -2.0 * pi_inv_312 * P_w1) + P_w1 * (0.5 * sinc_37 + 0.5 * sinc_38)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_315 * ep_50.im);
+    let int_52 = l
+        * (cos
+            * (exp_23_exp_m1_inv_315 * (G_w3 * (2.0 * ep_49 - 2.0 * ep_50.re))
+                + -0.6666666666666666 * pi_inv_312 * P_w3)
+            + P_w3 * (-0.5 * sinc_40 - 0.5 * sinc_41)
+            + -4.0 * cos_1 * sin_2 * exp_23_exp_m1_inv_315 * G_w3 * ep_50.im);
+    let ep_53 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let int_50 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_21 * ep_49.im;
-    let int_51 = 2.0 * l * inv_21 * G_w4 * ep_49.im;
-    let ep_52 = crate::support::ep_from(
+    let int_54 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_53.im);
+    let int_55 = 2.0 * l * inv_25 * G_w4 * ep_53.im;
+    let ep_56 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let int_53 = -2.0 * l * pi_inv_333 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_336 * ep_52.im
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * ep_45
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * ep_52.re
-        + 0.5 * l * P_w1 * sinc_39 + 0.5 * l * P_w1 * sinc_40;
-    let int_54 = -0.6666666666666666 * l * pi_inv_333 * cos_8 * P_w3
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_336 * G_w3 * ep_52.im
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * G_w3 * ep_45
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * G_w3 * ep_52.re
-        - 0.5 * l * P_w3 * sinc_42 - 0.5 * l * P_w3 * sinc_43;
+    let int_57 = l
+        * (cos_9
+            * (G_w1 * (exp_23_exp_m1_inv_315 * (2.0 * ep_49 - 2.0 * ep_56.re))
+                + -2.0 * pi_inv_312 * P_w1) + P_w1 * (0.5 * sinc_43 + 0.5 * sinc_44)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_315 * ep_56.im);
+    let int_58 = l
+        * (cos_9
+            * (exp_23_exp_m1_inv_315 * (G_w3 * (2.0 * ep_49 - 2.0 * ep_56.re))
+                + -0.6666666666666666 * pi_inv_312 * P_w3)
+            + P_w3 * (-0.5 * sinc_46 - 0.5 * sinc_47)
+            + -4.0 * cos_7 * sin_8 * exp_23_exp_m1_inv_315 * G_w3 * ep_56.im);
     let c3th = inputs.aero.c3th;
-    let ep_55 = crate::support::ep_from(
+    let ep_59 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let int_56 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_336 * ep_55.im;
-    let int_57 = -2.0 * l * exp_19_exp_m1_inv_336 * G_w3 * ep_55.im;
-    let ep_58 = crate::support::ep_from(
+    let int_60 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_315 * ep_59.im);
+    let int_61 = -2.0 * l * exp_23_exp_m1_inv_315 * G_w3 * ep_59.im;
+    let ep_62 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         3.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         -1.0,
         0.0,
     );
-    let int_59 = -2.0 * l * G_w1 * exp_19_exp_m1_inv_336 * ep_58.im;
-    let int_60 = -2.0 * l * exp_19_exp_m1_inv_336 * G_w3 * ep_58.im + 0.5 * l * P_w3;
-    let ep_61 = crate::support::ep_from(
+    let int_63 = -2.0 * l * G_w1 * exp_23_exp_m1_inv_315 * ep_62.im;
+    let int_64 = l * (-2.0 * exp_23_exp_m1_inv_315 * G_w3 * ep_62.im + 0.5 * P_w3);
+    let ep_65 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         4.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         1.0,
     );
-    let int_62 = 2.0 * l * G_w2 * inv_21 * ep_61.im;
-    let int_63 = 2.0 * l * inv_21 * G_w4 * ep_61.im + 0.5 * l * P_w4;
+    let int_66 = 2.0 * l * G_w2 * inv_25 * ep_65.im;
+    let int_67 = l * (2.0 * inv_25 * G_w4 * ep_65.im + 0.5 * P_w4);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_332 * kappa * kappa * EA * int_25 * int_25 + T * int_24;
-    let sqrt_64 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_64_inv_337 = 1.0 / sqrt_64;
-    let m_1_1 = m * int_14;
-    let k_1_1 = T * int_28;
-    let sqrt_65 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_65_inv_338 = 1.0 / sqrt_65;
-    let m_2_2 = m * int_16;
-    let k_2_2 = l_inv_332 * kappa * kappa * EA * int_27 * int_27 + T * int_29;
-    let sqrt_66 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_66_inv_339 = 1.0 / sqrt_66;
-    let k_3_3 = T * int_30;
-    let sqrt_67 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_67_inv_340 = 1.0 / sqrt_67;
-    let k_5_5 = T * int_31;
-    let sqrt_68 = (m_1_1 * k_5_5).sqrt();
-    let sqrt_68_inv_341 = 1.0 / sqrt_68;
-    let k_6_6 = T * int_32;
-    let sqrt_69 = (m_1_1 * k_6_6).sqrt();
-    let sqrt_69_inv_342 = 1.0 / sqrt_69;
-    let m_0_2 = m * int_13;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_64;
-    let c_0_2 = -int_13 * c2v;
-    let c_0_3 = -c2w * int_35;
-    let c_0_5 = -c2w * int_38;
-    let c_1_1 = -int_14 * c2v + 2.0 * xi * sqrt_65;
-    let c_1_4 = -int_14 * c2w;
-    let c_2_2 = -int_16 * c2v + 2.0 * xi * sqrt_66;
-    let c_2_3 = -c2w * int_41;
-    let c_2_5 = -c2w * int_44;
-    let c_3_0 = -int_35 * c3v;
-    let c_3_2 = -int_41 * c3v;
-    let c_3_3 = -int_14 * c3w + 2.0 * xi * sqrt_67;
-    let c_4_1 = -int_14 * c3v;
-    let c_4_4 = -int_14 * c3w + 2.0 * xi * sqrt_65;
-    let c_5_0 = -int_38 * c3v;
-    let c_5_2 = -int_44 * c3v;
-    let c_5_5 = -int_14 * c3w + 2.0 * xi * sqrt_68;
-    let c_6_6 = -int_14 * c3w + 2.0 * xi * sqrt_69;
-    let k_0_2 = l_inv_332 * kappa * kappa * EA * int_25 * int_27 + T * int_26;
-    let h_0_3 = -c2th * int_47;
-    let h_0_5 = -c2th * int_48;
-    let h_1_4 = -c2th * int_50;
-    let h_1_6 = -c2th * int_51;
-    let h_2_3 = -c2th * int_53;
-    let h_2_5 = -c2th * int_54;
-    let h_3_3 = -c3th * int_56;
-    let h_3_5 = -c3th * int_57;
-    let h_4_4 = -int_50 * c3th;
-    let h_4_6 = -int_51 * c3th;
-    let h_5_3 = -c3th * int_59;
-    let h_5_5 = -c3th * int_60;
-    let h_6_4 = -c3th * int_62;
-    let h_6_6 = -c3th * int_63;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_311 * kappa * kappa * EA * int_29 * int_29 + T * int_28;
+    let sqrt_68 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_68_inv_316 = 1.0 / sqrt_68;
+    let m_1_1 = m * int_17;
+    let k_1_1 = T * int_32;
+    let sqrt_69 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_69_inv_317 = 1.0 / sqrt_69;
+    let m_2_2 = m * int_20;
+    let k_2_2 = l_inv_311 * kappa * kappa * EA * int_31 * int_31 + T * int_33;
+    let sqrt_70 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_70_inv_318 = 1.0 / sqrt_70;
+    let k_3_3 = T * int_34;
+    let sqrt_71 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_71_inv_319 = 1.0 / sqrt_71;
+    let k_5_5 = T * int_35;
+    let sqrt_72 = (m_1_1 * k_5_5).sqrt();
+    let sqrt_72_inv_320 = 1.0 / sqrt_72;
+    let k_6_6 = T * int_36;
+    let sqrt_73 = (m_1_1 * k_6_6).sqrt();
+    let sqrt_73_inv_321 = 1.0 / sqrt_73;
+    let m_0_2 = m * int_16;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_68;
+    let c_0_2 = -int_16 * c2v;
+    let c_0_3 = -c2w * int_39;
+    let c_0_5 = -c2w * int_42;
+    let c_1_1 = -int_17 * c2v + 2.0 * xi * sqrt_69;
+    let c_1_4 = -int_17 * c2w;
+    let c_2_2 = -int_20 * c2v + 2.0 * xi * sqrt_70;
+    let c_2_3 = -c2w * int_45;
+    let c_2_5 = -c2w * int_48;
+    let c_3_0 = -int_39 * c3v;
+    let c_3_2 = -int_45 * c3v;
+    let c_3_3 = -int_17 * c3w + 2.0 * xi * sqrt_71;
+    let c_4_1 = -int_17 * c3v;
+    let c_4_4 = -int_17 * c3w + 2.0 * xi * sqrt_69;
+    let c_5_0 = -int_42 * c3v;
+    let c_5_2 = -int_48 * c3v;
+    let c_5_5 = -int_17 * c3w + 2.0 * xi * sqrt_72;
+    let c_6_6 = -int_17 * c3w + 2.0 * xi * sqrt_73;
+    let k_0_2 = l_inv_311 * kappa * kappa * EA * int_29 * int_31 + T * int_30;
+    let h_0_3 = -c2th * int_51;
+    let h_0_5 = -c2th * int_52;
+    let h_1_4 = -c2th * int_54;
+    let h_1_6 = -c2th * int_55;
+    let h_2_3 = -c2th * int_57;
+    let h_2_5 = -c2th * int_58;
+    let h_3_3 = -c3th * int_60;
+    let h_3_5 = -c3th * int_61;
+    let h_4_4 = -int_54 * c3th;
+    let h_4_6 = -int_55 * c3th;
+    let h_5_3 = -c3th * int_63;
+    let h_5_5 = -c3th * int_64;
+    let h_6_4 = -c3th * int_66;
+    let h_6_6 = -c3th * int_67;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_70 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_71 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_72 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_70.im
-        - 0.5 * l * d_b1 * ep_71.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_72 + int_5 * d_m;
+    let ep_74 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_75 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_76 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_74.im
+                - 0.5 * ep_75.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_76 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_73 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_74 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_75 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_76 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_75,
-        cos_74,
-    );
-    let d = -0.5 * d_b1 * ep_76.im + 0.5 * d_b2 * ep_76.im;
-    let cos_77 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_78 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_79 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_78,
-        cos_77,
-    );
-    let d_80 = -0.5 * d_b1 * ep_79.im - 0.5 * d_b2 * ep_79.im;
-    let int_81 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_73.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_70.im
-        + 0.5 * l * d + 0.5 * l * d_80 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_2 = m * int_81 + int_13 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_14 * d_m;
-    let ep_82 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_83 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_73.im
-        - 0.5 * l * d_b2 * ep_82.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_15 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_83 + int_16 * d_m;
+    let ep_77 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_78 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_78.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_79 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_80 = ep_79.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_81 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_74.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_77.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_80)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_2 = m * int_81 + int_16 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_17 * d_m;
+    let ep_82 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_18);
+    let int_83 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_77.im
+                - 0.5 * ep_82.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_19);
+    let dm_2_2 = m * int_83 + int_20 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_84 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_70.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_84 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_74.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_85 = 0.5 * l_inv_332 * l_inv_332 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_332 * l_inv_332 * b1 * b1 * d_l - l_inv_332 * b1 * sinc_4 * d_b1
-        + l_inv_332 * b1 * d_b1 + 0.5 * l_inv_332 * b1 * b1 * d_b1 * ep_71.im;
-    let dk_0_0 = -l_inv_332 * l_inv_332 * kappa * kappa * EA * int_25 * int_25 * d_l
-        + 2.0 * l_inv_332 * kappa * EA * int_25 * int_25 * d_kappa
-        + 2.0 * l_inv_332 * kappa * kappa * EA * int_25 * int_84
-        + l_inv_332 * kappa * kappa * int_25 * int_25 * d_EA + T * int_85 + int_24 * d_T;
-    let d_86 = 0.5 * m_0_0 * sqrt_64_inv_337 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_64_inv_337 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_72 + 2.0 * xi * d_86 + 2.0 * sqrt_64 * d_xi;
-    let dc_0_2 = -int_13 * d_c2v - c2v * int_81;
+    let int_85 = l_inv_311
+        * (b1
+            * (b1 * (l_inv_311 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_75.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_311
+        * (kappa
+            * (int_29
+                * (kappa
+                    * (EA * (-l_inv_311 * int_29 * d_l + 2.0 * int_84) + int_29 * d_EA)
+                    + 2.0 * EA * int_29 * d_kappa))) + T * int_85 + int_28 * d_T;
+    let d_86 = sqrt_68_inv_316 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_76 + 2.0 * xi * d_86 + 2.0 * sqrt_68 * d_xi;
+    let dc_0_2 = -int_16 * d_c2v - c2v * int_81;
     let d_c2w = tangent.aero.c2w;
-    let cos_87 = (0.25 * pi).cos();
-    let sin_88 = (0.25 * pi).sin();
-    let cos_89 = cos_1 * cos_87 + sin_2 * sin_88;
-    let sin_90 = -cos_1 * sin_88 + sin_2 * cos_87;
-    let ep_91 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_87 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_90,
-        cos_89,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_92 = cos_1 * cos_87 - sin_2 * sin_88;
-    let sin_93 = cos_1 * sin_88 + sin_2 * cos_87;
-    let ep_94 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_88 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_93,
-        cos_92,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_95 = 2.0 * l * pi_inv_333 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_91.im
-        - 0.25 * l * d_b1 * ep_94.im - 2.0 * pi_inv_333 * cos * d_l + 0.5 * sinc_33 * d_l
-        + 0.5 * sinc_34 * d_l;
-    let dc_0_3 = -c2w * int_95 - int_35 * d_c2w;
-    let cos_96 = 1.0 - 2.0 * sin_88 * sin_88;
-    let cos_97 = -2.0 * cos_87 * sin_88 * sin_88 + cos_87 * cos_96;
-    let sin_98 = 2.0 * cos_87 * cos_87 * sin_88 + sin_88 * cos_96;
-    let cos_99 = cos_1 * cos_97 + sin_2 * sin_98;
-    let sin_100 = -cos_1 * sin_98 + sin_2 * cos_97;
-    let ep_101 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_89 = l
+        * (d_b1 * (2.0 * pi_inv_312 * cos_1 * sin_2 - 0.25 * ep_87.im - 0.25 * ep_88.im))
+        + d_l * (-2.0 * pi_inv_312 * cos + 0.5 * sinc_37 + 0.5 * sinc_38);
+    let dc_0_3 = -c2w * int_89 - int_39 * d_c2w;
+    let ep_90 = crate::support::ep1_imag_from(
         0.5 * b1 - 1.5 * pi,
-        1.0,
-        0.0,
-        sin_100,
-        cos_99,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_102 = cos_1 * cos_97 - sin_2 * sin_98;
-    let sin_103 = cos_1 * sin_98 + sin_2 * cos_97;
-    let ep_104 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_91 = crate::support::ep1_imag_from(
         0.5 * b1 + 1.5 * pi,
-        1.0,
-        0.0,
-        sin_103,
-        cos_102,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_105 = 0.6666666666666666 * l * pi_inv_333 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_101.im + 0.25 * l * d_b1 * ep_104.im
-        - 0.6666666666666666 * pi_inv_333 * cos * d_l - 0.5 * sinc_36 * d_l
-        - 0.5 * sinc_37 * d_l;
-    let dc_0_5 = -c2w * int_105 - int_38 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_332 * l_inv_332 * pi * pi * T * d_l + int_28 * d_T;
-    let d_106 = 0.5 * m_1_1 * sqrt_65_inv_338 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_65_inv_338 * dm_1_1;
-    let dc_1_1 = -int_14 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_106
-        + 2.0 * sqrt_65 * d_xi;
-    let dc_1_4 = -int_14 * d_c2w - 0.5 * c2w * d_l;
-    let int_107 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_73.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_108 = 0.5 * l_inv_332 * l_inv_332 * b2 * b2 * sinc_15 * d_l
-        - 0.5 * l_inv_332 * l_inv_332 * b2 * b2 * d_l - l_inv_332 * b2 * sinc_15 * d_b2
-        + l_inv_332 * b2 * d_b2 + 0.5 * l_inv_332 * b2 * b2 * d_b2 * ep_82.im;
-    let dk_2_2 = -l_inv_332 * l_inv_332 * kappa * kappa * EA * int_27 * int_27 * d_l
-        + 2.0 * l_inv_332 * kappa * EA * int_27 * int_27 * d_kappa
-        + 2.0 * l_inv_332 * kappa * kappa * EA * int_27 * int_107
-        + l_inv_332 * kappa * kappa * int_27 * int_27 * d_EA + T * int_108
-        + int_29 * d_T;
-    let d_109 = 0.5 * m_2_2 * sqrt_66_inv_339 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_66_inv_339 * dm_2_2;
-    let dc_2_2 = -int_16 * d_c2v - c2v * int_83 + 2.0 * xi * d_109
-        + 2.0 * sqrt_66 * d_xi;
-    let cos_110 = cos_6 * cos_87 + sin_7 * sin_88;
-    let sin_111 = cos_6 * sin_88 - sin_7 * cos_87;
-    let ep_112 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_111,
-        cos_110,
-    );
-    let cos_113 = cos_6 * cos_87 - sin_7 * sin_88;
-    let sin_114 = cos_6 * sin_88 + sin_7 * cos_87;
-    let ep_115 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_114,
-        cos_113,
-    );
-    let int_116 = 2.0 * l * pi_inv_333 * cos_6 * sin_7 * d_b2
-        + 0.25 * l * d_b2 * ep_112.im - 0.25 * l * d_b2 * ep_115.im
-        - 2.0 * pi_inv_333 * cos_8 * d_l + 0.5 * sinc_39 * d_l + 0.5 * sinc_40 * d_l;
-    let dc_2_3 = -c2w * int_116 - int_41 * d_c2w;
-    let cos_117 = cos_6 * cos_97 + sin_7 * sin_98;
-    let sin_118 = cos_6 * sin_98 - sin_7 * cos_97;
-    let ep_119 = crate::support::ep_from(
-        1,
-        0.0,
-        1.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_118,
-        cos_117,
-    );
-    let cos_120 = cos_6 * cos_97 - sin_7 * sin_98;
-    let sin_121 = cos_6 * sin_98 + sin_7 * cos_97;
-    let ep_122 = crate::support::ep_from(
-        1,
-        0.0,
-        1.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_121,
-        cos_120,
-    );
-    let int_123 = 0.6666666666666666 * l * pi_inv_333 * cos_6 * sin_7 * d_b2
-        - 0.25 * l * d_b2 * ep_119.im + 0.25 * l * d_b2 * ep_122.im
-        - 0.6666666666666666 * pi_inv_333 * cos_8 * d_l - 0.5 * sinc_42 * d_l
-        - 0.5 * sinc_43 * d_l;
-    let dc_2_5 = -c2w * int_123 - int_44 * d_c2w;
-    let d_c3v = tangent.aero.c3v;
-    let dc_3_0 = -int_35 * d_c3v - c3v * int_95;
-    let dc_3_2 = -int_41 * d_c3v - c3v * int_116;
-    let d_c3w = tangent.aero.c3w;
-    let dk_3_3 = -0.5 * l_inv_332 * l_inv_332 * pi * pi * T * d_l + int_30 * d_T;
-    let d_124 = 0.5 * m_1_1 * sqrt_67_inv_340 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_67_inv_340 * dm_1_1;
-    let dc_3_3 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_124
-        + 2.0 * sqrt_67 * d_xi;
-    let dc_4_1 = -int_14 * d_c3v - 0.5 * c3v * d_l;
-    let dc_4_4 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_106
-        + 2.0 * sqrt_65 * d_xi;
-    let dc_5_0 = -int_38 * d_c3v - c3v * int_105;
-    let dc_5_2 = -int_44 * d_c3v - c3v * int_123;
-    let dk_5_5 = -4.5 * l_inv_332 * l_inv_332 * pi * pi * T * d_l + int_31 * d_T;
-    let d_125 = 0.5 * m_1_1 * sqrt_68_inv_341 * dk_5_5
-        + 0.5 * k_5_5 * sqrt_68_inv_341 * dm_1_1;
-    let dc_5_5 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_125
-        + 2.0 * sqrt_68 * d_xi;
-    let dk_6_6 = -8.0 * l_inv_332 * l_inv_332 * pi * pi * T * d_l + int_32 * d_T;
-    let d_126 = 0.5 * m_1_1 * sqrt_69_inv_342 * dk_6_6
-        + 0.5 * k_6_6 * sqrt_69_inv_342 * dm_1_1;
-    let dc_6_6 = -int_14 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_126
+    let int_92 = l
+        * (d_b1
+            * (0.6666666666666666 * pi_inv_312 * cos_1 * sin_2 + 0.25 * ep_90.im
+                + 0.25 * ep_91.im))
+        + d_l * (-0.6666666666666666 * pi_inv_312 * cos - 0.5 * sinc_40 - 0.5 * sinc_41);
+    let dc_0_5 = -c2w * int_92 - int_42 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_311 * l_inv_311 * pi * pi * T * d_l + int_32 * d_T;
+    let d_93 = sqrt_69_inv_317 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_17 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_93
         + 2.0 * sqrt_69 * d_xi;
-    let int_127 = -0.5 * l_inv_332 * l_inv_332 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_332 * l_inv_332 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_332 * b1 * b2 * d - 0.5 * l_inv_332 * b1 * b2 * d_80
-        + 0.5 * l_inv_332 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_332 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_332 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_332 * b2 * sinc_11 * d_b1;
-    let dk_0_2 = -l_inv_332 * l_inv_332 * kappa * kappa * EA * int_25 * int_27 * d_l
-        + 2.0 * l_inv_332 * kappa * EA * int_25 * int_27 * d_kappa
-        + l_inv_332 * kappa * kappa * EA * int_25 * int_107
-        + l_inv_332 * kappa * kappa * EA * int_27 * int_84
-        + l_inv_332 * kappa * kappa * int_25 * int_27 * d_EA + T * int_127
-        + int_26 * d_T;
+    let dc_1_4 = -int_17 * d_c2w - 0.5 * c2w * d_l;
+    let int_94 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_77.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_95 = l_inv_311
+        * (b2
+            * (b2 * (l_inv_311 * (d_l * (-0.5 + 0.5 * sinc_19)) + 0.5 * d_b2 * ep_82.im)
+                + d_b2 * (1.0 - sinc_19)));
+    let dk_2_2 = l_inv_311
+        * (kappa
+            * (int_31
+                * (kappa
+                    * (EA * (-l_inv_311 * int_31 * d_l + 2.0 * int_94) + int_31 * d_EA)
+                    + 2.0 * EA * int_31 * d_kappa))) + T * int_95 + int_33 * d_T;
+    let d_96 = sqrt_70_inv_318 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_20 * d_c2v - c2v * int_83 + 2.0 * xi * d_96 + 2.0 * sqrt_70 * d_xi;
+    let ep_97 = crate::support::ep1_imag_from(
+        0.5 * pi - 0.5 * b2,
+        cos_9,
+        2.0 * cos_7 * sin_8,
+    );
+    let ep_98 = crate::support::ep1_imag_from(
+        0.5 * pi + 0.5 * b2,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
+    );
+    let int_99 = l
+        * (d_b2 * (2.0 * pi_inv_312 * cos_7 * sin_8 + 0.25 * ep_97.im - 0.25 * ep_98.im))
+        + d_l * (-2.0 * pi_inv_312 * cos_9 + 0.5 * sinc_43 + 0.5 * sinc_44);
+    let dc_2_3 = -c2w * int_99 - int_45 * d_c2w;
+    let ep_100 = crate::support::ep1_imag_from(
+        1.5 * pi - 0.5 * b2,
+        -cos_9,
+        -2.0 * cos_7 * sin_8,
+    );
+    let ep_101 = crate::support::ep1_imag_from(
+        1.5 * pi + 0.5 * b2,
+        -cos_9,
+        2.0 * cos_7 * sin_8,
+    );
+    let int_102 = l
+        * (d_b2
+            * (0.6666666666666666 * pi_inv_312 * cos_7 * sin_8 - 0.25 * ep_100.im
+                + 0.25 * ep_101.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_312 * cos_9 - 0.5 * sinc_46 - 0.5 * sinc_47);
+    let dc_2_5 = -c2w * int_102 - int_48 * d_c2w;
+    let d_c3v = tangent.aero.c3v;
+    let dc_3_0 = -int_39 * d_c3v - c3v * int_89;
+    let dc_3_2 = -int_45 * d_c3v - c3v * int_99;
+    let d_c3w = tangent.aero.c3w;
+    let dk_3_3 = -0.5 * l_inv_311 * l_inv_311 * pi * pi * T * d_l + int_34 * d_T;
+    let d_103 = sqrt_71_inv_319 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_103
+        + 2.0 * sqrt_71 * d_xi;
+    let dc_4_1 = -int_17 * d_c3v - 0.5 * c3v * d_l;
+    let dc_4_4 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_93
+        + 2.0 * sqrt_69 * d_xi;
+    let dc_5_0 = -int_42 * d_c3v - c3v * int_92;
+    let dc_5_2 = -int_48 * d_c3v - c3v * int_102;
+    let dk_5_5 = -4.5 * l_inv_311 * l_inv_311 * pi * pi * T * d_l + int_35 * d_T;
+    let d_104 = sqrt_72_inv_320 * (0.5 * m_1_1 * dk_5_5 + 0.5 * k_5_5 * dm_1_1);
+    let dc_5_5 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_104
+        + 2.0 * sqrt_72 * d_xi;
+    let dk_6_6 = -8.0 * l_inv_311 * l_inv_311 * pi * pi * T * d_l + int_36 * d_T;
+    let d_105 = sqrt_73_inv_321 * (0.5 * m_1_1 * dk_6_6 + 0.5 * k_6_6 * dm_1_1);
+    let dc_6_6 = -int_17 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_105
+        + 2.0 * sqrt_73 * d_xi;
+    let int_106 = l_inv_311
+        * (b1
+            * (b2
+                * (l_inv_311 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_80) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_2 = l_inv_311
+        * (kappa
+            * (kappa
+                * (EA * (int_29 * (-l_inv_311 * int_31 * d_l + int_94) + int_31 * int_84)
+                    + int_29 * int_31 * d_EA) + 2.0 * EA * int_29 * int_31 * d_kappa))
+        + T * int_106 + int_30 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_128 = 2.0 * l_inv_332.powi(3) * pi * pi * inv_18 * inv_18 * d_l
-        + EI * GJ_inv_334 * GJ_inv_334 * kappa * kappa * inv_18 * inv_18 * d_GJ
-        - 2.0 * EI * GJ_inv_334 * kappa * inv_18 * inv_18 * d_kappa
-        - GJ_inv_334 * kappa * kappa * inv_18 * inv_18 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_332.powi(3) * pi * pi * EI * GJ_inv_334 * kappa * inv_18
-        * d_l + 2.0 * l_inv_332.powi(3) * pi * pi * kappa * inv_18 * d_l
-        + l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * GJ_inv_334 * kappa * inv_18
-            * d_GJ - l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * kappa * d_128
-        - l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * inv_18 * d_kappa
-        - l_inv_332 * l_inv_332 * pi * pi * GJ_inv_334 * kappa * inv_18 * d_EI
-        - l_inv_332 * l_inv_332 * pi * pi * kappa * d_128
-        - l_inv_332 * l_inv_332 * pi * pi * inv_18 * d_kappa;
-    let d_129 = -0.5 * EI * GJ_inv_334 * GJ_inv_334 * sqrt_17_inv_335 * d_GJ
-        + 0.5 * GJ_inv_334 * sqrt_17_inv_335 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_332.powi(4) * pi.powi(3) * sqrt_17 * inv_18 * d_l
-        - l_inv_332.powi(3) * pi.powi(3) * sqrt_17 * d_128
-        - l_inv_332.powi(3) * pi.powi(3) * inv_18 * d_129
-        - l_inv_332 * l_inv_332 * pi * kappa * kappa * sqrt_17 * inv_18 * d_l
-        + 2.0 * l_inv_332 * pi * kappa * sqrt_17 * inv_18 * d_kappa
-        + l_inv_332 * pi * kappa * kappa * sqrt_17 * d_128
-        + l_inv_332 * pi * kappa * kappa * inv_18 * d_129;
-    let d_130 = -l * kappa * exp_19.exp * d_129 - l * sqrt_17 * exp_19.exp * d_kappa
-        - kappa * sqrt_17 * exp_19.exp * d_l;
-    let ep_131 = crate::support::ep_real_from(
+    let d_107 = inv_22
+        * (inv_22
+            * (GJ_inv_313
+                * (kappa
+                    * (EI * (GJ_inv_313 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_311.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_311
+        * (l_inv_311
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_313
+                            * (EI
+                                * (inv_22 * (2.0 * l_inv_311 * d_l + GJ_inv_313 * d_GJ)
+                                    + -d_107) + -inv_22 * d_EI) + 2.0 * l_inv_311 * inv_22 * d_l
+                            - d_107) + inv_22 * (d_kappa * (-1.0 - EI * GJ_inv_313))))));
+    let d_108 = GJ_inv_313
+        * (sqrt_21_inv_314 * (-0.5 * EI * GJ_inv_313 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_311
+        * (pi
+            * (sqrt_21
+                * (l_inv_311
+                    * (l_inv_311 * (pi * (pi * (3.0 * l_inv_311 * inv_22 * d_l - d_107)))
+                        + -kappa * kappa * inv_22 * d_l)
+                    + kappa * (kappa * d_107 + 2.0 * inv_22 * d_kappa))
+                + inv_22
+                    * (d_108 * (-l_inv_311 * l_inv_311 * pi * pi + kappa * kappa))));
+    let d_109 = exp_23.exp
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_110 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_17,
-        exp_19.exp,
-        exp_19.exp_m1,
+        -l * kappa * sqrt_21,
+        exp_23.exp,
+        exp_23.exp_m1,
     );
-    let d_132 = -l * kappa * d_129 * ep_131 - l * sqrt_17 * d_kappa * ep_131
-        - kappa * sqrt_17 * d_l * ep_131;
-    let ep_133 = crate::support::ep_from(
+    let d_111 = ep_110
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let ep_112 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b1,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_134 = -l * kappa * d_129 * ep_133.re - l * sqrt_17 * d_kappa * ep_133.re
-        - kappa * sqrt_17 * d_l * ep_133.re - d_b1 * ep_133.im;
-    let d_135 = -l * kappa * d_129 * ep_133.im - l * sqrt_17 * d_kappa * ep_133.im
-        - kappa * sqrt_17 * d_l * ep_133.im + d_b1 * ep_133.re;
-    let int_136 = 2.0 * l * pi_inv_333 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_333 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336
-            * ep_46.im * d_130
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_336 * ep_45 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_336 * ep_46.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_336 * d_135
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_336 * ep_46.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * ep_45
-            * d_130
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * ep_46.re
-            * d_130 - l * cos * G_w1 * exp_19_exp_m1_inv_336 * ep_46.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_336 * d_132
-        - 2.0 * l * cos * G_w1 * exp_19_exp_m1_inv_336 * d_134
-        + 2.0 * l * cos * exp_19_exp_m1_inv_336 * ep_45 * d_G_w1
-        - 2.0 * l * cos * exp_19_exp_m1_inv_336 * ep_46.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_91.im - 0.25 * l * P_w1 * d_b1 * ep_94.im
-        + 0.5 * l * sinc_33 * d_P_w1 + 0.5 * l * sinc_34 * d_P_w1
-        - 2.0 * pi_inv_333 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_19_exp_m1_inv_336 * ep_46.im * d_l
-        + 2.0 * cos * G_w1 * exp_19_exp_m1_inv_336 * ep_45 * d_l
-        - 2.0 * cos * G_w1 * exp_19_exp_m1_inv_336 * ep_46.re * d_l
-        + 0.5 * P_w1 * sinc_33 * d_l + 0.5 * P_w1 * sinc_34 * d_l;
-    let dh_0_3 = -c2th * int_136 - int_47 * d_c2th;
-    let d_137 = 2.0 * l_inv_332.powi(3) * pi * pi * inv_22 * inv_22 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_334 * GJ_inv_334 * kappa * kappa * inv_22
-            * inv_22 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_334 * kappa * inv_22 * inv_22 * d_kappa
-        - 0.1111111111111111 * GJ_inv_334 * kappa * kappa * inv_22 * inv_22 * d_EI;
-    let d_P_w3 = 2.0 * l_inv_332.powi(3) * pi * pi * EI * GJ_inv_334 * kappa * inv_22
-        * d_l + 2.0 * l_inv_332.powi(3) * pi * pi * kappa * inv_22 * d_l
-        + l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * GJ_inv_334 * kappa * inv_22
-            * d_GJ - l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * kappa * d_137
-        - l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * inv_22 * d_kappa
-        - l_inv_332 * l_inv_332 * pi * pi * GJ_inv_334 * kappa * inv_22 * d_EI
-        - l_inv_332 * l_inv_332 * pi * pi * kappa * d_137
-        - l_inv_332 * l_inv_332 * pi * pi * inv_22 * d_kappa;
-    let d_G_w3 = 9.0 * l_inv_332.powi(4) * pi.powi(3) * sqrt_17 * inv_22 * d_l
-        - 3.0 * l_inv_332.powi(3) * pi.powi(3) * sqrt_17 * d_137
-        - 3.0 * l_inv_332.powi(3) * pi.powi(3) * inv_22 * d_129
-        - 0.3333333333333333 * l_inv_332 * l_inv_332 * pi * kappa * kappa * sqrt_17
-            * inv_22 * d_l
-        + 0.6666666666666666 * l_inv_332 * pi * kappa * sqrt_17 * inv_22 * d_kappa
-        + 0.3333333333333333 * l_inv_332 * pi * kappa * kappa * sqrt_17 * d_137
-        + 0.3333333333333333 * l_inv_332 * pi * kappa * kappa * inv_22 * d_129;
-    let int_138 = 0.6666666666666666 * l * pi_inv_333 * cos_1 * sin_2 * P_w3 * d_b1
-        - 0.6666666666666666 * l * pi_inv_333 * cos * d_P_w3
-        + 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * G_w3
-            * ep_46.im * d_130
-        - 2.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_336 * G_w3 * ep_45 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_336 * G_w3 * ep_46.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_336 * G_w3 * d_135
-        - 4.0 * l * cos_1 * sin_2 * exp_19_exp_m1_inv_336 * ep_46.im * d_G_w3
-        - 2.0 * l * cos * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * G_w3 * ep_45
-            * d_130
-        + 2.0 * l * cos * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * G_w3 * ep_46.re
-            * d_130 - l * cos * exp_19_exp_m1_inv_336 * G_w3 * ep_46.im * d_b1
-        + 2.0 * l * cos * exp_19_exp_m1_inv_336 * G_w3 * d_132
-        - 2.0 * l * cos * exp_19_exp_m1_inv_336 * G_w3 * d_134
-        + 2.0 * l * cos * exp_19_exp_m1_inv_336 * ep_45 * d_G_w3
-        - 2.0 * l * cos * exp_19_exp_m1_inv_336 * ep_46.re * d_G_w3
-        + 0.25 * l * P_w3 * d_b1 * ep_101.im + 0.25 * l * P_w3 * d_b1 * ep_104.im
-        - 0.5 * l * sinc_36 * d_P_w3 - 0.5 * l * sinc_37 * d_P_w3
-        - 0.6666666666666666 * pi_inv_333 * cos * P_w3 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_19_exp_m1_inv_336 * G_w3 * ep_46.im * d_l
-        + 2.0 * cos * exp_19_exp_m1_inv_336 * G_w3 * ep_45 * d_l
-        - 2.0 * cos * exp_19_exp_m1_inv_336 * G_w3 * ep_46.re * d_l
-        - 0.5 * P_w3 * sinc_36 * d_l - 0.5 * P_w3 * sinc_37 * d_l;
-    let dh_0_5 = -c2th * int_138 - int_48 * d_c2th;
-    let d_139 = 2.0 * l_inv_332.powi(3) * pi * pi * inv_20 * inv_20 * d_l
-        + 0.25 * EI * GJ_inv_334 * GJ_inv_334 * kappa * kappa * inv_20 * inv_20 * d_GJ
-        - 0.5 * EI * GJ_inv_334 * kappa * inv_20 * inv_20 * d_kappa
-        - 0.25 * GJ_inv_334 * kappa * kappa * inv_20 * inv_20 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_332.powi(3) * pi * pi * EI * GJ_inv_334 * kappa * inv_20
-        * d_l + 2.0 * l_inv_332.powi(3) * pi * pi * kappa * inv_20 * d_l
-        + l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * GJ_inv_334 * kappa * inv_20
-            * d_GJ - l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * kappa * d_139
-        - l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * inv_20 * d_kappa
-        - l_inv_332 * l_inv_332 * pi * pi * GJ_inv_334 * kappa * inv_20 * d_EI
-        - l_inv_332 * l_inv_332 * pi * pi * kappa * d_139
-        - l_inv_332 * l_inv_332 * pi * pi * inv_20 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_332.powi(4) * pi.powi(3) * sqrt_17 * inv_20 * d_l
-        - 2.0 * l_inv_332.powi(3) * pi.powi(3) * sqrt_17 * d_139
-        - 2.0 * l_inv_332.powi(3) * pi.powi(3) * inv_20 * d_129
-        - 0.5 * l_inv_332 * l_inv_332 * pi * kappa * kappa * sqrt_17 * inv_20 * d_l
-        + l_inv_332 * pi * kappa * sqrt_17 * inv_20 * d_kappa
-        + 0.5 * l_inv_332 * pi * kappa * kappa * sqrt_17 * d_139
-        + 0.5 * l_inv_332 * pi * kappa * kappa * inv_20 * d_129;
-    let ep_140 = crate::support::ep_from(
+    let d_113 = ep_112.re
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b1 * ep_112.im;
+    let d_114 = ep_112.im
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b1 * ep_112.re;
+    let int_115 = l
+        * (exp_23_exp_m1_inv_315
+            * (G_w1
+                * (cos
+                    * (exp_23_exp_m1_inv_315 * (d_109 * (-2.0 * ep_49 + 2.0 * ep_50.re))
+                        + -ep_50.im * d_b1 + 2.0 * d_111 - 2.0 * d_113)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_49 + 2.0 * ep_50.re)
+                                + 4.0 * exp_23_exp_m1_inv_315 * ep_50.im * d_109
+                                - 4.0 * d_114)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_49 - 2.0 * ep_50.re)
+                        + -4.0 * cos_1 * sin_2 * ep_50.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_312 * cos_1 * sin_2 - 0.25 * ep_87.im
+                        - 0.25 * ep_88.im))
+            + d_P_w1 * (-2.0 * pi_inv_312 * cos + 0.5 * sinc_37 + 0.5 * sinc_38))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_23_exp_m1_inv_315 * (2.0 * ep_49 - 2.0 * ep_50.re))
+                    + -2.0 * pi_inv_312 * P_w1) + P_w1 * (0.5 * sinc_37 + 0.5 * sinc_38)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_23_exp_m1_inv_315 * ep_50.im);
+    let dh_0_3 = -c2th * int_115 - int_51 * d_c2th;
+    let d_116 = inv_26
+        * (inv_26
+            * (GJ_inv_313
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_313 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_311.powi(3) * pi * pi * d_l));
+    let d_P_w3 = l_inv_311
+        * (l_inv_311
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_313
+                            * (EI
+                                * (inv_26 * (2.0 * l_inv_311 * d_l + GJ_inv_313 * d_GJ)
+                                    + -d_116) + -inv_26 * d_EI) + 2.0 * l_inv_311 * inv_26 * d_l
+                            - d_116) + inv_26 * (d_kappa * (-1.0 - EI * GJ_inv_313))))));
+    let d_G_w3 = l_inv_311
+        * (pi
+            * (sqrt_21
+                * (l_inv_311
+                    * (l_inv_311
+                        * (pi * (pi * (9.0 * l_inv_311 * inv_26 * d_l - 3.0 * d_116)))
+                        + -0.3333333333333333 * kappa * kappa * inv_26 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_116
+                            + 0.6666666666666666 * inv_26 * d_kappa))
+                + inv_26
+                    * (d_108
+                        * (-3.0 * l_inv_311 * l_inv_311 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_117 = l
+        * (exp_23_exp_m1_inv_315
+            * (G_w3
+                * (cos
+                    * (exp_23_exp_m1_inv_315 * (d_109 * (-2.0 * ep_49 + 2.0 * ep_50.re))
+                        + -ep_50.im * d_b1 + 2.0 * d_111 - 2.0 * d_113)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_49 + 2.0 * ep_50.re)
+                                + 4.0 * exp_23_exp_m1_inv_315 * ep_50.im * d_109
+                                - 4.0 * d_114)))
+                + d_G_w3
+                    * (cos * (2.0 * ep_49 - 2.0 * ep_50.re)
+                        + -4.0 * cos_1 * sin_2 * ep_50.im))
+            + P_w3
+                * (d_b1
+                    * (0.6666666666666666 * pi_inv_312 * cos_1 * sin_2 + 0.25 * ep_90.im
+                        + 0.25 * ep_91.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_312 * cos - 0.5 * sinc_40
+                    - 0.5 * sinc_41))
+        + d_l
+            * (cos
+                * (exp_23_exp_m1_inv_315 * (G_w3 * (2.0 * ep_49 - 2.0 * ep_50.re))
+                    + -0.6666666666666666 * pi_inv_312 * P_w3)
+                + P_w3 * (-0.5 * sinc_40 - 0.5 * sinc_41)
+                + -4.0 * cos_1 * sin_2 * exp_23_exp_m1_inv_315 * G_w3 * ep_50.im);
+    let dh_0_5 = -c2th * int_117 - int_52 * d_c2th;
+    let d_118 = inv_24
+        * (inv_24
+            * (GJ_inv_313
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_313 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_311.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_311
+        * (l_inv_311
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_313
+                            * (EI
+                                * (inv_24 * (2.0 * l_inv_311 * d_l + GJ_inv_313 * d_GJ)
+                                    + -d_118) + -inv_24 * d_EI) + 2.0 * l_inv_311 * inv_24 * d_l
+                            - d_118) + inv_24 * (d_kappa * (-1.0 - EI * GJ_inv_313))))));
+    let d_G_w2 = l_inv_311
+        * (pi
+            * (sqrt_21
+                * (l_inv_311
+                    * (l_inv_311
+                        * (pi * (pi * (6.0 * l_inv_311 * inv_24 * d_l - 2.0 * d_118)))
+                        + -0.5 * kappa * kappa * inv_24 * d_l)
+                    + kappa * (0.5 * kappa * d_118 + inv_24 * d_kappa))
+                + inv_24
+                    * (d_108
+                        * (-2.0 * l_inv_311 * l_inv_311 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_119 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         2.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         -1.0,
     );
-    let d_141 = -l * kappa * d_129 * ep_140.im - l * sqrt_17 * d_kappa * ep_140.im
-        - kappa * sqrt_17 * d_l * ep_140.im;
-    let int_142 = 2.0 * l * G_w2 * inv_21 * d_141
-        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_49.im * d_130
-        + 2.0 * l * inv_21 * ep_49.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_21 * ep_49.im * d_l;
-    let dh_1_4 = -c2th * int_142 - int_50 * d_c2th;
-    let d_143 = 2.0 * l_inv_332.powi(3) * pi * pi * inv_23 * inv_23 * d_l
-        + 0.0625 * EI * GJ_inv_334 * GJ_inv_334 * kappa * kappa * inv_23 * inv_23 * d_GJ
-        - 0.125 * EI * GJ_inv_334 * kappa * inv_23 * inv_23 * d_kappa
-        - 0.0625 * GJ_inv_334 * kappa * kappa * inv_23 * inv_23 * d_EI;
-    let d_G_w4 = 12.0 * l_inv_332.powi(4) * pi.powi(3) * sqrt_17 * inv_23 * d_l
-        - 4.0 * l_inv_332.powi(3) * pi.powi(3) * sqrt_17 * d_143
-        - 4.0 * l_inv_332.powi(3) * pi.powi(3) * inv_23 * d_129
-        - 0.25 * l_inv_332 * l_inv_332 * pi * kappa * kappa * sqrt_17 * inv_23 * d_l
-        + 0.5 * l_inv_332 * pi * kappa * sqrt_17 * inv_23 * d_kappa
-        + 0.25 * l_inv_332 * pi * kappa * kappa * sqrt_17 * d_143
-        + 0.25 * l_inv_332 * pi * kappa * kappa * inv_23 * d_129;
-    let int_144 = 2.0 * l * inv_21 * G_w4 * d_141 + 2.0 * l * inv_21 * ep_49.im * d_G_w4
-        - 2.0 * l * inv_21 * inv_21 * G_w4 * ep_49.im * d_130
-        + 2.0 * inv_21 * G_w4 * ep_49.im * d_l;
-    let dh_1_6 = -c2th * int_144 - int_51 * d_c2th;
-    let ep_145 = crate::support::ep_from(
+    let d_120 = ep_119.im
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_121 = l
+        * (inv_25
+            * (G_w2 * (-2.0 * inv_25 * ep_53.im * d_109 + 2.0 * d_120)
+                + 2.0 * ep_53.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_25 * ep_53.im);
+    let dh_1_4 = -c2th * int_121 - int_54 * d_c2th;
+    let d_122 = inv_27
+        * (inv_27
+            * (GJ_inv_313
+                * (kappa
+                    * (EI * (0.0625 * GJ_inv_313 * kappa * d_GJ - 0.125 * d_kappa)
+                        + -0.0625 * kappa * d_EI))
+                + 2.0 * l_inv_311.powi(3) * pi * pi * d_l));
+    let d_G_w4 = l_inv_311
+        * (pi
+            * (sqrt_21
+                * (l_inv_311
+                    * (l_inv_311
+                        * (pi * (pi * (12.0 * l_inv_311 * inv_27 * d_l - 4.0 * d_122)))
+                        + -0.25 * kappa * kappa * inv_27 * d_l)
+                    + kappa * (0.25 * kappa * d_122 + 0.5 * inv_27 * d_kappa))
+                + inv_27
+                    * (d_108
+                        * (-4.0 * l_inv_311 * l_inv_311 * pi * pi
+                            + 0.25 * kappa * kappa))));
+    let int_123 = inv_25
+        * (l
+            * (G_w4 * (-2.0 * inv_25 * ep_53.im * d_109 + 2.0 * d_120)
+                + 2.0 * ep_53.im * d_G_w4) + 2.0 * G_w4 * ep_53.im * d_l);
+    let dh_1_6 = -c2th * int_123 - int_55 * d_c2th;
+    let ep_124 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         b2,
-        exp_19.exp,
-        exp_19.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_23.exp,
+        exp_23.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_146 = -l * kappa * d_129 * ep_145.re - l * sqrt_17 * d_kappa * ep_145.re
-        - kappa * sqrt_17 * d_l * ep_145.re - d_b2 * ep_145.im;
-    let d_147 = -l * kappa * d_129 * ep_145.im - l * sqrt_17 * d_kappa * ep_145.im
-        - kappa * sqrt_17 * d_l * ep_145.im + d_b2 * ep_145.re;
-    let int_148 = 2.0 * l * pi_inv_333 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_333 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336
-            * ep_52.im * d_130
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_336 * ep_45 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_336 * ep_52.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_336 * d_147
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_336 * ep_52.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * ep_45
-            * d_130
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336
-            * ep_52.re * d_130
-        - l * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * ep_52.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * d_132
-        - 2.0 * l * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * d_146
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * ep_45 * d_G_w1
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * ep_52.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_112.im - 0.25 * l * P_w1 * d_b2 * ep_115.im
-        + 0.5 * l * sinc_39 * d_P_w1 + 0.5 * l * sinc_40 * d_P_w1
-        - 2.0 * pi_inv_333 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_19_exp_m1_inv_336 * ep_52.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * ep_45 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_19_exp_m1_inv_336 * ep_52.re * d_l
-        + 0.5 * P_w1 * sinc_39 * d_l + 0.5 * P_w1 * sinc_40 * d_l;
-    let dh_2_3 = -c2th * int_148 - int_53 * d_c2th;
-    let int_149 = 0.6666666666666666 * l * pi_inv_333 * cos_6 * sin_7 * P_w3 * d_b2
-        - 0.6666666666666666 * l * pi_inv_333 * cos_8 * d_P_w3
-        + 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * G_w3
-            * ep_52.im * d_130
-        - 2.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_336 * G_w3 * ep_45 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_336 * G_w3 * ep_52.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_336 * G_w3 * d_147
-        - 4.0 * l * cos_6 * sin_7 * exp_19_exp_m1_inv_336 * ep_52.im * d_G_w3
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * G_w3 * ep_45
-            * d_130
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * G_w3
-            * ep_52.re * d_130
-        - l * cos_8 * exp_19_exp_m1_inv_336 * G_w3 * ep_52.im * d_b2
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * G_w3 * d_132
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * G_w3 * d_146
-        + 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * ep_45 * d_G_w3
-        - 2.0 * l * cos_8 * exp_19_exp_m1_inv_336 * ep_52.re * d_G_w3
-        - 0.25 * l * P_w3 * d_b2 * ep_119.im + 0.25 * l * P_w3 * d_b2 * ep_122.im
-        - 0.5 * l * sinc_42 * d_P_w3 - 0.5 * l * sinc_43 * d_P_w3
-        - 0.6666666666666666 * pi_inv_333 * cos_8 * P_w3 * d_l
-        - 4.0 * cos_6 * sin_7 * exp_19_exp_m1_inv_336 * G_w3 * ep_52.im * d_l
-        + 2.0 * cos_8 * exp_19_exp_m1_inv_336 * G_w3 * ep_45 * d_l
-        - 2.0 * cos_8 * exp_19_exp_m1_inv_336 * G_w3 * ep_52.re * d_l
-        - 0.5 * P_w3 * sinc_42 * d_l - 0.5 * P_w3 * sinc_43 * d_l;
-    let dh_2_5 = -c2th * int_149 - int_54 * d_c2th;
+    let d_125 = ep_124.re
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + -d_b2 * ep_124.im;
+    let d_126 = ep_124.im
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l)
+        + d_b2 * ep_124.re;
+    let int_127 = l
+        * (exp_23_exp_m1_inv_315
+            * (G_w1
+                * (cos_9
+                    * (exp_23_exp_m1_inv_315 * (d_109 * (-2.0 * ep_49 + 2.0 * ep_56.re))
+                        + -ep_56.im * d_b2 + 2.0 * d_111 - 2.0 * d_125)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_49 + 2.0 * ep_56.re)
+                                + 4.0 * exp_23_exp_m1_inv_315 * ep_56.im * d_109
+                                - 4.0 * d_126)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_49 - 2.0 * ep_56.re)
+                        + -4.0 * cos_7 * sin_8 * ep_56.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_312 * cos_7 * sin_8 + 0.25 * ep_97.im
+                        - 0.25 * ep_98.im))
+            + d_P_w1 * (-2.0 * pi_inv_312 * cos_9 + 0.5 * sinc_43 + 0.5 * sinc_44))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_23_exp_m1_inv_315 * (2.0 * ep_49 - 2.0 * ep_56.re))
+                    + -2.0 * pi_inv_312 * P_w1) + P_w1 * (0.5 * sinc_43 + 0.5 * sinc_44)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_23_exp_m1_inv_315 * ep_56.im);
+    let dh_2_3 = -c2th * int_127 - int_57 * d_c2th;
+    let int_128 = l
+        * (exp_23_exp_m1_inv_315
+            * (G_w3
+                * (cos_9
+                    * (exp_23_exp_m1_inv_315 * (d_109 * (-2.0 * ep_49 + 2.0 * ep_56.re))
+                        + -ep_56.im * d_b2 + 2.0 * d_111 - 2.0 * d_125)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_49 + 2.0 * ep_56.re)
+                                + 4.0 * exp_23_exp_m1_inv_315 * ep_56.im * d_109
+                                - 4.0 * d_126)))
+                + d_G_w3
+                    * (cos_9 * (2.0 * ep_49 - 2.0 * ep_56.re)
+                        + -4.0 * cos_7 * sin_8 * ep_56.im))
+            + P_w3
+                * (d_b2
+                    * (0.6666666666666666 * pi_inv_312 * cos_7 * sin_8 - 0.25 * ep_100.im
+                        + 0.25 * ep_101.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_312 * cos_9 - 0.5 * sinc_46
+                    - 0.5 * sinc_47))
+        + d_l
+            * (cos_9
+                * (exp_23_exp_m1_inv_315 * (G_w3 * (2.0 * ep_49 - 2.0 * ep_56.re))
+                    + -0.6666666666666666 * pi_inv_312 * P_w3)
+                + P_w3 * (-0.5 * sinc_46 - 0.5 * sinc_47)
+                + -4.0 * cos_7 * sin_8 * exp_23_exp_m1_inv_315 * G_w3 * ep_56.im);
+    let dh_2_5 = -c2th * int_128 - int_58 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_150 = crate::support::ep_from(
+    let ep_129 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         1.0,
         0.0,
     );
-    let d_151 = -l * kappa * d_129 * ep_150.im - l * sqrt_17 * d_kappa * ep_150.im
-        - kappa * sqrt_17 * d_l * ep_150.im;
-    let int_152 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336
-        * ep_55.im * d_130 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_336 * d_151
-        - 2.0 * l * exp_19_exp_m1_inv_336 * ep_55.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_19_exp_m1_inv_336 * ep_55.im * d_l;
-    let dh_3_3 = -c3th * int_152 - int_56 * d_c3th;
-    let int_153 = 2.0 * l * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * G_w3
-        * ep_55.im * d_130 - 2.0 * l * exp_19_exp_m1_inv_336 * G_w3 * d_151
-        - 2.0 * l * exp_19_exp_m1_inv_336 * ep_55.im * d_G_w3
-        - 2.0 * exp_19_exp_m1_inv_336 * G_w3 * ep_55.im * d_l;
-    let dh_3_5 = -c3th * int_153 - int_57 * d_c3th;
-    let dh_4_4 = -int_50 * d_c3th - c3th * int_142;
-    let dh_4_6 = -int_51 * d_c3th - c3th * int_144;
-    let ep_154 = crate::support::ep_from(
+    let d_130 = ep_129.im
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_131 = l
+        * (exp_23_exp_m1_inv_315
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_315 * ep_59.im * d_109 - 2.0 * d_130)
+                + -2.0 * ep_59.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_23_exp_m1_inv_315 * ep_59.im);
+    let dh_3_3 = -c3th * int_131 - int_60 * d_c3th;
+    let int_132 = exp_23_exp_m1_inv_315
+        * (l
+            * (G_w3 * (2.0 * exp_23_exp_m1_inv_315 * ep_59.im * d_109 - 2.0 * d_130)
+                + -2.0 * ep_59.im * d_G_w3) + -2.0 * G_w3 * ep_59.im * d_l);
+    let dh_3_5 = -c3th * int_132 - int_61 * d_c3th;
+    let dh_4_4 = -int_54 * d_c3th - c3th * int_121;
+    let dh_4_6 = -int_55 * d_c3th - c3th * int_123;
+    let ep_133 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         3.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         -1.0,
         0.0,
     );
-    let d_155 = -l * kappa * d_129 * ep_154.im - l * sqrt_17 * d_kappa * ep_154.im
-        - kappa * sqrt_17 * d_l * ep_154.im;
-    let int_156 = 2.0 * l * G_w1 * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336
-        * ep_58.im * d_130 - 2.0 * l * G_w1 * exp_19_exp_m1_inv_336 * d_155
-        - 2.0 * l * exp_19_exp_m1_inv_336 * ep_58.im * d_G_w1
-        - 2.0 * G_w1 * exp_19_exp_m1_inv_336 * ep_58.im * d_l;
-    let dh_5_3 = -c3th * int_156 - int_59 * d_c3th;
-    let int_157 = 2.0 * l * exp_19_exp_m1_inv_336 * exp_19_exp_m1_inv_336 * G_w3
-        * ep_58.im * d_130 - 2.0 * l * exp_19_exp_m1_inv_336 * G_w3 * d_155
-        - 2.0 * l * exp_19_exp_m1_inv_336 * ep_58.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_19_exp_m1_inv_336 * G_w3 * ep_58.im * d_l + 0.5 * P_w3 * d_l;
-    let dh_5_5 = -c3th * int_157 - int_60 * d_c3th;
-    let ep_158 = crate::support::ep_from(
+    let d_134 = ep_133.im
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_135 = exp_23_exp_m1_inv_315
+        * (l
+            * (G_w1 * (2.0 * exp_23_exp_m1_inv_315 * ep_62.im * d_109 - 2.0 * d_134)
+                + -2.0 * ep_62.im * d_G_w1) + -2.0 * G_w1 * ep_62.im * d_l);
+    let dh_5_3 = -c3th * int_135 - int_63 * d_c3th;
+    let int_136 = l
+        * (exp_23_exp_m1_inv_315
+            * (G_w3 * (2.0 * exp_23_exp_m1_inv_315 * ep_62.im * d_109 - 2.0 * d_134)
+                + -2.0 * ep_62.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_23_exp_m1_inv_315 * G_w3 * ep_62.im + 0.5 * P_w3);
+    let dh_5_5 = -c3th * int_136 - int_64 * d_c3th;
+    let ep_137 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_17,
+        -l * kappa * sqrt_21,
         4.0 * pi,
-        exp_19.exp,
-        exp_19.exp_m1,
+        exp_23.exp,
+        exp_23.exp_m1,
         0.0,
         1.0,
     );
-    let d_159 = -l * kappa * d_129 * ep_158.im - l * sqrt_17 * d_kappa * ep_158.im
-        - kappa * sqrt_17 * d_l * ep_158.im;
-    let int_160 = 2.0 * l * G_w2 * inv_21 * d_159
-        - 2.0 * l * G_w2 * inv_21 * inv_21 * ep_61.im * d_130
-        + 2.0 * l * inv_21 * ep_61.im * d_G_w2 + 2.0 * G_w2 * inv_21 * ep_61.im * d_l;
-    let dh_6_4 = -c3th * int_160 - int_62 * d_c3th;
-    let d_P_w4 = 2.0 * l_inv_332.powi(3) * pi * pi * EI * GJ_inv_334 * kappa * inv_23
-        * d_l + 2.0 * l_inv_332.powi(3) * pi * pi * kappa * inv_23 * d_l
-        + l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * GJ_inv_334 * kappa * inv_23
-            * d_GJ - l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * kappa * d_143
-        - l_inv_332 * l_inv_332 * pi * pi * EI * GJ_inv_334 * inv_23 * d_kappa
-        - l_inv_332 * l_inv_332 * pi * pi * GJ_inv_334 * kappa * inv_23 * d_EI
-        - l_inv_332 * l_inv_332 * pi * pi * kappa * d_143
-        - l_inv_332 * l_inv_332 * pi * pi * inv_23 * d_kappa;
-    let int_161 = 2.0 * l * inv_21 * G_w4 * d_159 + 2.0 * l * inv_21 * ep_61.im * d_G_w4
-        - 2.0 * l * inv_21 * inv_21 * G_w4 * ep_61.im * d_130 + 0.5 * l * d_P_w4
-        + 2.0 * inv_21 * G_w4 * ep_61.im * d_l + 0.5 * P_w4 * d_l;
-    let dh_6_6 = -c3th * int_161 - int_63 * d_c3th;
+    let d_138 = ep_137.im
+        * (l * (-kappa * d_108 - sqrt_21 * d_kappa) + -kappa * sqrt_21 * d_l);
+    let int_139 = inv_25
+        * (l
+            * (G_w2 * (-2.0 * inv_25 * ep_65.im * d_109 + 2.0 * d_138)
+                + 2.0 * ep_65.im * d_G_w2) + 2.0 * G_w2 * ep_65.im * d_l);
+    let dh_6_4 = -c3th * int_139 - int_66 * d_c3th;
+    let d_P_w4 = l_inv_311
+        * (l_inv_311
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_313
+                            * (EI
+                                * (inv_27 * (2.0 * l_inv_311 * d_l + GJ_inv_313 * d_GJ)
+                                    + -d_122) + -inv_27 * d_EI) + 2.0 * l_inv_311 * inv_27 * d_l
+                            - d_122) + inv_27 * (d_kappa * (-1.0 - EI * GJ_inv_313))))));
+    let int_140 = l
+        * (inv_25
+            * (G_w4 * (-2.0 * inv_25 * ep_65.im * d_109 + 2.0 * d_138)
+                + 2.0 * ep_65.im * d_G_w4) + 0.5 * d_P_w4)
+        + d_l * (2.0 * inv_25 * G_w4 * ep_65.im + 0.5 * P_w4);
+    let dh_6_6 = -c3th * int_140 - int_67 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(0, 2, m_0_2);
     out.m(1, 1, m_1_1);

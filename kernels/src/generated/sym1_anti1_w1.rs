@@ -135,254 +135,249 @@ pub fn sym1_anti1_w1_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_126 = 1.0 / l;
+    let l_inv_121 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_127 = 1.0 / pi;
+    let pi_inv_122 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
-    let int_6 = 0.5 * l;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let int_7 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_128 = 1.0 / GJ;
+    let GJ_inv_123 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_7 = (EI * GJ_inv_128).sqrt();
-    let sqrt_7_inv_129 = 1.0 / sqrt_7;
-    let inv_8 = 1.0
-        / (l_inv_126 * l_inv_126 * pi * pi + EI * GJ_inv_128 * kappa * kappa);
-    let P_w1 = -l_inv_126 * l_inv_126 * pi * pi * EI * GJ_inv_128 * kappa * inv_8
-        - l_inv_126 * l_inv_126 * pi * pi * kappa * inv_8;
-    let G_w1 = -l_inv_126.powi(3) * pi.powi(3) * sqrt_7 * inv_8
-        + l_inv_126 * pi * kappa * kappa * sqrt_7 * inv_8;
-    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
-    let exp_9_exp_m1_inv_130 = 1.0 / exp_9.exp_m1;
+    let sqrt_8 = (EI * GJ_inv_123).sqrt();
+    let sqrt_8_inv_124 = 1.0 / sqrt_8;
+    let inv_9 = 1.0
+        / (l_inv_121 * l_inv_121 * pi * pi + EI * GJ_inv_123 * kappa * kappa);
+    let P_w1 = l_inv_121
+        * (l_inv_121 * (pi * (pi * (kappa * (inv_9 * (-1.0 - EI * GJ_inv_123))))));
+    let G_w1 = l_inv_121
+        * (pi * (sqrt_8 * (inv_9 * (-l_inv_121 * l_inv_121 * pi * pi + kappa * kappa))));
+    let exp_10 = crate::support::exp_pair(-l * kappa * sqrt_8);
+    let exp_10_exp_m1_inv_125 = 1.0 / exp_10.exp_m1;
     let T = inputs.tension;
-    let int_10 = 0.5 * l_inv_126 * b1 * b1 - 0.5 * l_inv_126 * b1 * b1 * sinc_4;
+    let int_11 = l_inv_121 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_11 = -l * cos + l * sinc_3;
-    let int_12 = 2.0 * l_inv_126 * pi * pi;
-    let int_13 = 0.5 * l_inv_126 * pi * pi;
+    let int_12 = l * (-cos + sinc_3);
+    let int_13 = 2.0 * l_inv_121 * pi * pi;
+    let int_14 = 0.5 * l_inv_121 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_14 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_15 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_16 = -2.0 * l * pi_inv_127 * cos + 0.5 * l * sinc_14 + 0.5 * l * sinc_15;
+    let sinc_15 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_16 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_17 = l * (-2.0 * pi_inv_122 * cos + 0.5 * sinc_15 + 0.5 * sinc_16);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_17 = crate::support::ep_real_from(
+    let ep_18 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let ep_18 = crate::support::ep_from(
+    let ep_19 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_19 = -2.0 * l * pi_inv_127 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_130 * ep_18.im
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_130 * ep_17
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_130 * ep_18.re
-        + 0.5 * l * P_w1 * sinc_14 + 0.5 * l * P_w1 * sinc_15;
+    let int_20 = l
+        * (cos
+            * (G_w1 * (exp_10_exp_m1_inv_125 * (2.0 * ep_18 - 2.0 * ep_19.re))
+                + -2.0 * pi_inv_122 * P_w1) + P_w1 * (0.5 * sinc_15 + 0.5 * sinc_16)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_125 * ep_19.im);
     let c3th = inputs.aero.c3th;
-    let ep_20 = crate::support::ep_from(
+    let ep_21 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let int_21 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_130 * ep_20.im;
+    let int_22 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_125 * ep_21.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_126 * kappa * kappa * EA * int_11 * int_11 + T * int_10;
-    let sqrt_22 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_22_inv_131 = 1.0 / sqrt_22;
-    let m_1_1 = m * int_6;
-    let k_1_1 = T * int_12;
-    let sqrt_23 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_23_inv_132 = 1.0 / sqrt_23;
-    let k_2_2 = T * int_13;
-    let sqrt_24 = (m_1_1 * k_2_2).sqrt();
-    let sqrt_24_inv_133 = 1.0 / sqrt_24;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_22;
-    let c_0_2 = -c2w * int_16;
-    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_23;
-    let c_2_0 = -int_16 * c3v;
-    let c_2_2 = -int_6 * c3w + 2.0 * xi * sqrt_24;
-    let h_0_2 = -c2th * int_19;
-    let h_2_2 = -c3th * int_21;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_121 * kappa * kappa * EA * int_12 * int_12 + T * int_11;
+    let sqrt_23 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_23_inv_126 = 1.0 / sqrt_23;
+    let m_1_1 = m * int_7;
+    let k_1_1 = T * int_13;
+    let sqrt_24 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_24_inv_127 = 1.0 / sqrt_24;
+    let k_2_2 = T * int_14;
+    let sqrt_25 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_25_inv_128 = 1.0 / sqrt_25;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_23;
+    let c_0_2 = -c2w * int_17;
+    let c_1_1 = -int_7 * c2v + 2.0 * xi * sqrt_24;
+    let c_2_0 = -int_17 * c3v;
+    let c_2_2 = -int_7 * c3w + 2.0 * xi * sqrt_25;
+    let h_0_2 = -c2th * int_20;
+    let h_2_2 = -c3th * int_22;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_25 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_26 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_27 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_25.im
-        - 0.5 * l * d_b1 * ep_26.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_27 + int_5 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_6 * d_m;
+    let ep_26 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_27 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_28 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_26.im
+                - 0.5 * ep_27.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_28 + int_6 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_7 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_28 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_25.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_29 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_26.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_29 = 0.5 * l_inv_126 * l_inv_126 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_126 * l_inv_126 * b1 * b1 * d_l - l_inv_126 * b1 * sinc_4 * d_b1
-        + l_inv_126 * b1 * d_b1 + 0.5 * l_inv_126 * b1 * b1 * d_b1 * ep_26.im;
-    let dk_0_0 = -l_inv_126 * l_inv_126 * kappa * kappa * EA * int_11 * int_11 * d_l
-        + 2.0 * l_inv_126 * kappa * EA * int_11 * int_11 * d_kappa
-        + 2.0 * l_inv_126 * kappa * kappa * EA * int_11 * int_28
-        + l_inv_126 * kappa * kappa * int_11 * int_11 * d_EA + T * int_29 + int_10 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_22_inv_131 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_22_inv_131 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_27 + 2.0 * xi * d + 2.0 * sqrt_22 * d_xi;
+    let int_30 = l_inv_121
+        * (b1
+            * (b1 * (l_inv_121 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_27.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_121
+        * (kappa
+            * (int_12
+                * (kappa
+                    * (EA * (-l_inv_121 * int_12 * d_l + 2.0 * int_29) + int_12 * d_EA)
+                    + 2.0 * EA * int_12 * d_kappa))) + T * int_30 + int_11 * d_T;
+    let d = sqrt_23_inv_126 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_28 + 2.0 * xi * d + 2.0 * sqrt_23 * d_xi;
     let d_c2w = tangent.aero.c2w;
-    let cos_30 = (0.25 * pi).cos();
-    let sin_31 = (0.25 * pi).sin();
-    let cos_32 = cos_1 * cos_30 + sin_2 * sin_31;
-    let sin = -cos_1 * sin_31 + sin_2 * cos_30;
-    let ep_33 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_31 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin,
-        cos_32,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_34 = cos_1 * cos_30 - sin_2 * sin_31;
-    let sin_35 = cos_1 * sin_31 + sin_2 * cos_30;
-    let ep_36 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_32 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_35,
-        cos_34,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_37 = 2.0 * l * pi_inv_127 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_33.im
-        - 0.25 * l * d_b1 * ep_36.im - 2.0 * pi_inv_127 * cos * d_l + 0.5 * sinc_14 * d_l
-        + 0.5 * sinc_15 * d_l;
-    let dc_0_2 = -c2w * int_37 - int_16 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_126 * l_inv_126 * pi * pi * T * d_l + int_12 * d_T;
-    let d_38 = 0.5 * m_1_1 * sqrt_23_inv_132 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_23_inv_132 * dm_1_1;
-    let dc_1_1 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_38
-        + 2.0 * sqrt_23 * d_xi;
-    let d_c3v = tangent.aero.c3v;
-    let dc_2_0 = -int_16 * d_c3v - c3v * int_37;
-    let d_c3w = tangent.aero.c3w;
-    let dk_2_2 = -0.5 * l_inv_126 * l_inv_126 * pi * pi * T * d_l + int_13 * d_T;
-    let d_39 = 0.5 * m_1_1 * sqrt_24_inv_133 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_24_inv_133 * dm_1_1;
-    let dc_2_2 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_39
+    let int_33 = l
+        * (d_b1 * (2.0 * pi_inv_122 * cos_1 * sin_2 - 0.25 * ep_31.im - 0.25 * ep_32.im))
+        + d_l * (-2.0 * pi_inv_122 * cos + 0.5 * sinc_15 + 0.5 * sinc_16);
+    let dc_0_2 = -c2w * int_33 - int_17 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_121 * l_inv_121 * pi * pi * T * d_l + int_13 * d_T;
+    let d_34 = sqrt_24_inv_127 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_7 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_34
         + 2.0 * sqrt_24 * d_xi;
+    let d_c3v = tangent.aero.c3v;
+    let dc_2_0 = -int_17 * d_c3v - c3v * int_33;
+    let d_c3w = tangent.aero.c3w;
+    let dk_2_2 = -0.5 * l_inv_121 * l_inv_121 * pi * pi * T * d_l + int_14 * d_T;
+    let d_35 = sqrt_25_inv_128 * (0.5 * m_1_1 * dk_2_2 + 0.5 * k_2_2 * dm_1_1);
+    let dc_2_2 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_35
+        + 2.0 * sqrt_25 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_40 = 2.0 * l_inv_126.powi(3) * pi * pi * inv_8 * inv_8 * d_l
-        + EI * GJ_inv_128 * GJ_inv_128 * kappa * kappa * inv_8 * inv_8 * d_GJ
-        - 2.0 * EI * GJ_inv_128 * kappa * inv_8 * inv_8 * d_kappa
-        - GJ_inv_128 * kappa * kappa * inv_8 * inv_8 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_126.powi(3) * pi * pi * EI * GJ_inv_128 * kappa * inv_8
-        * d_l + 2.0 * l_inv_126.powi(3) * pi * pi * kappa * inv_8 * d_l
-        + l_inv_126 * l_inv_126 * pi * pi * EI * GJ_inv_128 * GJ_inv_128 * kappa * inv_8
-            * d_GJ - l_inv_126 * l_inv_126 * pi * pi * EI * GJ_inv_128 * kappa * d_40
-        - l_inv_126 * l_inv_126 * pi * pi * EI * GJ_inv_128 * inv_8 * d_kappa
-        - l_inv_126 * l_inv_126 * pi * pi * GJ_inv_128 * kappa * inv_8 * d_EI
-        - l_inv_126 * l_inv_126 * pi * pi * kappa * d_40
-        - l_inv_126 * l_inv_126 * pi * pi * inv_8 * d_kappa;
-    let d_41 = -0.5 * EI * GJ_inv_128 * GJ_inv_128 * sqrt_7_inv_129 * d_GJ
-        + 0.5 * GJ_inv_128 * sqrt_7_inv_129 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_126.powi(4) * pi.powi(3) * sqrt_7 * inv_8 * d_l
-        - l_inv_126.powi(3) * pi.powi(3) * sqrt_7 * d_40
-        - l_inv_126.powi(3) * pi.powi(3) * inv_8 * d_41
-        - l_inv_126 * l_inv_126 * pi * kappa * kappa * sqrt_7 * inv_8 * d_l
-        + 2.0 * l_inv_126 * pi * kappa * sqrt_7 * inv_8 * d_kappa
-        + l_inv_126 * pi * kappa * kappa * sqrt_7 * d_40
-        + l_inv_126 * pi * kappa * kappa * inv_8 * d_41;
-    let d_42 = -l * kappa * exp_9.exp * d_41 - l * sqrt_7 * exp_9.exp * d_kappa
-        - kappa * sqrt_7 * exp_9.exp * d_l;
-    let ep_43 = crate::support::ep_real_from(
+    let d_36 = inv_9
+        * (inv_9
+            * (GJ_inv_123
+                * (kappa
+                    * (EI * (GJ_inv_123 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_121.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_121
+        * (l_inv_121
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_123
+                            * (EI
+                                * (inv_9 * (2.0 * l_inv_121 * d_l + GJ_inv_123 * d_GJ)
+                                    + -d_36) + -inv_9 * d_EI) + 2.0 * l_inv_121 * inv_9 * d_l
+                            - d_36) + inv_9 * (d_kappa * (-1.0 - EI * GJ_inv_123))))));
+    let d_37 = GJ_inv_123
+        * (sqrt_8_inv_124 * (-0.5 * EI * GJ_inv_123 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_121
+        * (pi
+            * (sqrt_8
+                * (l_inv_121
+                    * (l_inv_121 * (pi * (pi * (3.0 * l_inv_121 * inv_9 * d_l - d_36)))
+                        + -kappa * kappa * inv_9 * d_l)
+                    + kappa * (kappa * d_36 + 2.0 * inv_9 * d_kappa))
+                + inv_9 * (d_37 * (-l_inv_121 * l_inv_121 * pi * pi + kappa * kappa))));
+    let d_38 = exp_10.exp
+        * (l * (-kappa * d_37 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_39 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let d_44 = -l * kappa * d_41 * ep_43 - l * sqrt_7 * d_kappa * ep_43
-        - kappa * sqrt_7 * d_l * ep_43;
-    let ep_45 = crate::support::ep_from(
+    let d_40 = ep_39 * (l * (-kappa * d_37 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_41 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_46 = -l * kappa * d_41 * ep_45.re - l * sqrt_7 * d_kappa * ep_45.re
-        - kappa * sqrt_7 * d_l * ep_45.re - d_b1 * ep_45.im;
-    let d_47 = -l * kappa * d_41 * ep_45.im - l * sqrt_7 * d_kappa * ep_45.im
-        - kappa * sqrt_7 * d_l * ep_45.im + d_b1 * ep_45.re;
-    let int_48 = 2.0 * l * pi_inv_127 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_127 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_130 * exp_9_exp_m1_inv_130
-            * ep_18.im * d_42
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_130 * ep_17 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_130 * ep_18.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_130 * d_47
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_130 * ep_18.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_130 * exp_9_exp_m1_inv_130 * ep_17
-            * d_42
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_130 * exp_9_exp_m1_inv_130 * ep_18.re
-            * d_42 - l * cos * G_w1 * exp_9_exp_m1_inv_130 * ep_18.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_130 * d_44
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_130 * d_46
-        + 2.0 * l * cos * exp_9_exp_m1_inv_130 * ep_17 * d_G_w1
-        - 2.0 * l * cos * exp_9_exp_m1_inv_130 * ep_18.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_33.im - 0.25 * l * P_w1 * d_b1 * ep_36.im
-        + 0.5 * l * sinc_14 * d_P_w1 + 0.5 * l * sinc_15 * d_P_w1
-        - 2.0 * pi_inv_127 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_130 * ep_18.im * d_l
-        + 2.0 * cos * G_w1 * exp_9_exp_m1_inv_130 * ep_17 * d_l
-        - 2.0 * cos * G_w1 * exp_9_exp_m1_inv_130 * ep_18.re * d_l
-        + 0.5 * P_w1 * sinc_14 * d_l + 0.5 * P_w1 * sinc_15 * d_l;
-    let dh_0_2 = -c2th * int_48 - int_19 * d_c2th;
+    let d_42 = ep_41.re
+        * (l * (-kappa * d_37 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + -d_b1 * ep_41.im;
+    let d_43 = ep_41.im
+        * (l * (-kappa * d_37 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + d_b1 * ep_41.re;
+    let int_44 = l
+        * (exp_10_exp_m1_inv_125
+            * (G_w1
+                * (cos
+                    * (exp_10_exp_m1_inv_125 * (d_38 * (-2.0 * ep_18 + 2.0 * ep_19.re))
+                        + -ep_19.im * d_b1 + 2.0 * d_40 - 2.0 * d_42)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_18 + 2.0 * ep_19.re)
+                                + 4.0 * exp_10_exp_m1_inv_125 * ep_19.im * d_38
+                                - 4.0 * d_43)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_18 - 2.0 * ep_19.re)
+                        + -4.0 * cos_1 * sin_2 * ep_19.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_122 * cos_1 * sin_2 - 0.25 * ep_31.im
+                        - 0.25 * ep_32.im))
+            + d_P_w1 * (-2.0 * pi_inv_122 * cos + 0.5 * sinc_15 + 0.5 * sinc_16))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_10_exp_m1_inv_125 * (2.0 * ep_18 - 2.0 * ep_19.re))
+                    + -2.0 * pi_inv_122 * P_w1) + P_w1 * (0.5 * sinc_15 + 0.5 * sinc_16)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_125 * ep_19.im);
+    let dh_0_2 = -c2th * int_44 - int_20 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_49 = crate::support::ep_from(
+    let ep_45 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let d_50 = -l * kappa * d_41 * ep_49.im - l * sqrt_7 * d_kappa * ep_49.im
-        - kappa * sqrt_7 * d_l * ep_49.im;
-    let int_51 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_130 * exp_9_exp_m1_inv_130 * ep_20.im
-        * d_42 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_130 * d_50
-        - 2.0 * l * exp_9_exp_m1_inv_130 * ep_20.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_9_exp_m1_inv_130 * ep_20.im * d_l;
-    let dh_2_2 = -c3th * int_51 - int_21 * d_c3th;
+    let d_46 = ep_45.im
+        * (l * (-kappa * d_37 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_47 = l
+        * (exp_10_exp_m1_inv_125
+            * (G_w1 * (2.0 * exp_10_exp_m1_inv_125 * ep_21.im * d_38 - 2.0 * d_46)
+                + -2.0 * ep_21.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_125 * ep_21.im);
+    let dh_2_2 = -c3th * int_47 - int_22 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_1_1);
     out.m(2, 2, m_1_1);

@@ -211,462 +211,478 @@ pub fn sym1_anti1_w1to3_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_203 = 1.0 / l;
+    let l_inv_191 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_204 = 1.0 / pi;
+    let pi_inv_192 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
-    let int_6 = 0.5 * l;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let int_7 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_205 = 1.0 / GJ;
+    let GJ_inv_193 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_7 = (EI * GJ_inv_205).sqrt();
-    let sqrt_7_inv_206 = 1.0 / sqrt_7;
-    let inv_8 = 1.0
-        / (l_inv_203 * l_inv_203 * pi * pi + EI * GJ_inv_205 * kappa * kappa);
-    let P_w1 = -l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * inv_8
-        - l_inv_203 * l_inv_203 * pi * pi * kappa * inv_8;
-    let G_w1 = -l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * inv_8
-        + l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_8;
-    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
-    let exp_9_exp_m1_inv_207 = 1.0 / exp_9.exp_m1;
-    let inv_10 = 1.0
-        / (l_inv_203 * l_inv_203 * pi * pi + 0.25 * EI * GJ_inv_205 * kappa * kappa);
-    let P_w2 = -l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * inv_10
-        - l_inv_203 * l_inv_203 * pi * pi * kappa * inv_10;
-    let G_w2 = -2.0 * l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * inv_10
-        + 0.5 * l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_10;
-    let inv_11 = 1.0 / (1.0 + exp_9.exp);
-    let inv_12 = 1.0
-        / (l_inv_203 * l_inv_203 * pi * pi
-            + 0.1111111111111111 * EI * GJ_inv_205 * kappa * kappa);
-    let P_w3 = -l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * inv_12
-        - l_inv_203 * l_inv_203 * pi * pi * kappa * inv_12;
-    let G_w3 = -3.0 * l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * inv_12
-        + 0.3333333333333333 * l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_12;
+    let sqrt_8 = (EI * GJ_inv_193).sqrt();
+    let sqrt_8_inv_194 = 1.0 / sqrt_8;
+    let inv_9 = 1.0
+        / (l_inv_191 * l_inv_191 * pi * pi + EI * GJ_inv_193 * kappa * kappa);
+    let P_w1 = l_inv_191
+        * (l_inv_191 * (pi * (pi * (kappa * (inv_9 * (-1.0 - EI * GJ_inv_193))))));
+    let G_w1 = l_inv_191
+        * (pi * (sqrt_8 * (inv_9 * (-l_inv_191 * l_inv_191 * pi * pi + kappa * kappa))));
+    let exp_10 = crate::support::exp_pair(-l * kappa * sqrt_8);
+    let exp_10_exp_m1_inv_195 = 1.0 / exp_10.exp_m1;
+    let inv_11 = 1.0
+        / (l_inv_191 * l_inv_191 * pi * pi + 0.25 * EI * GJ_inv_193 * kappa * kappa);
+    let P_w2 = l_inv_191
+        * (l_inv_191 * (pi * (pi * (kappa * (inv_11 * (-1.0 - EI * GJ_inv_193))))));
+    let G_w2 = l_inv_191
+        * (pi
+            * (sqrt_8
+                * (inv_11
+                    * (-2.0 * l_inv_191 * l_inv_191 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_12 = 1.0 / (1.0 + exp_10.exp);
+    let inv_13 = 1.0
+        / (l_inv_191 * l_inv_191 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_193 * kappa * kappa);
+    let P_w3 = l_inv_191
+        * (l_inv_191 * (pi * (pi * (kappa * (inv_13 * (-1.0 - EI * GJ_inv_193))))));
+    let G_w3 = l_inv_191
+        * (pi
+            * (sqrt_8
+                * (inv_13
+                    * (-3.0 * l_inv_191 * l_inv_191 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
     let T = inputs.tension;
-    let int_13 = 0.5 * l_inv_203 * b1 * b1 - 0.5 * l_inv_203 * b1 * b1 * sinc_4;
+    let int_14 = l_inv_191 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_14 = -l * cos + l * sinc_3;
-    let int_15 = 2.0 * l_inv_203 * pi * pi;
-    let int_16 = 0.5 * l_inv_203 * pi * pi;
-    let int_17 = 4.5 * l_inv_203 * pi * pi;
+    let int_15 = l * (-cos + sinc_3);
+    let int_16 = 2.0 * l_inv_191 * pi * pi;
+    let int_17 = 0.5 * l_inv_191 * pi * pi;
+    let int_18 = 4.5 * l_inv_191 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_18 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_19 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_20 = -2.0 * l * pi_inv_204 * cos + 0.5 * l * sinc_18 + 0.5 * l * sinc_19;
-    let sinc_21 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
-    let sinc_22 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
-    let int_23 = -0.6666666666666666 * l * pi_inv_204 * cos - 0.5 * l * sinc_21
-        - 0.5 * l * sinc_22;
+    let sinc_19 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_20 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_21 = l * (-2.0 * pi_inv_192 * cos + 0.5 * sinc_19 + 0.5 * sinc_20);
+    let sinc_22 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_23 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_24 = l
+        * (-0.6666666666666666 * pi_inv_192 * cos - 0.5 * sinc_22 - 0.5 * sinc_23);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_24 = crate::support::ep_real_from(
+    let ep_25 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let ep_25 = crate::support::ep_from(
+    let ep_26 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_26 = -2.0 * l * pi_inv_204 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * ep_25.im
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_24
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_25.re
-        + 0.5 * l * P_w1 * sinc_18 + 0.5 * l * P_w1 * sinc_19;
-    let int_27 = -0.6666666666666666 * l * pi_inv_204 * cos * P_w3
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * ep_25.im
-        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_24
-        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_25.re
-        - 0.5 * l * P_w3 * sinc_21 - 0.5 * l * P_w3 * sinc_22;
-    let ep_28 = crate::support::ep_from(
+    let int_27 = l
+        * (cos
+            * (G_w1 * (exp_10_exp_m1_inv_195 * (2.0 * ep_25 - 2.0 * ep_26.re))
+                + -2.0 * pi_inv_192 * P_w1) + P_w1 * (0.5 * sinc_19 + 0.5 * sinc_20)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_195 * ep_26.im);
+    let int_28 = l
+        * (cos
+            * (exp_10_exp_m1_inv_195 * (G_w3 * (2.0 * ep_25 - 2.0 * ep_26.re))
+                + -0.6666666666666666 * pi_inv_192 * P_w3)
+            + P_w3 * (-0.5 * sinc_22 - 0.5 * sinc_23)
+            + -4.0 * cos_1 * sin_2 * exp_10_exp_m1_inv_195 * G_w3 * ep_26.im);
+    let ep_29 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         2.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         -1.0,
     );
-    let int_29 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_28.im;
+    let int_30 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_29.im);
     let c3th = inputs.aero.c3th;
-    let ep_30 = crate::support::ep_from(
+    let ep_31 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let int_31 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * ep_30.im;
-    let int_32 = -2.0 * l * exp_9_exp_m1_inv_207 * G_w3 * ep_30.im;
-    let ep_33 = crate::support::ep_from(
+    let int_32 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_195 * ep_31.im);
+    let int_33 = -2.0 * l * exp_10_exp_m1_inv_195 * G_w3 * ep_31.im;
+    let ep_34 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         3.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         -1.0,
         0.0,
     );
-    let int_34 = -2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * ep_33.im;
-    let int_35 = -2.0 * l * exp_9_exp_m1_inv_207 * G_w3 * ep_33.im + 0.5 * l * P_w3;
+    let int_35 = -2.0 * l * G_w1 * exp_10_exp_m1_inv_195 * ep_34.im;
+    let int_36 = l * (-2.0 * exp_10_exp_m1_inv_195 * G_w3 * ep_34.im + 0.5 * P_w3);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_203 * kappa * kappa * EA * int_14 * int_14 + T * int_13;
-    let sqrt_36 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_36_inv_208 = 1.0 / sqrt_36;
-    let m_1_1 = m * int_6;
-    let k_1_1 = T * int_15;
-    let sqrt_37 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_37_inv_209 = 1.0 / sqrt_37;
-    let k_2_2 = T * int_16;
-    let sqrt_38 = (m_1_1 * k_2_2).sqrt();
-    let sqrt_38_inv_210 = 1.0 / sqrt_38;
-    let k_4_4 = T * int_17;
-    let sqrt_39 = (m_1_1 * k_4_4).sqrt();
-    let sqrt_39_inv_211 = 1.0 / sqrt_39;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_36;
-    let c_0_2 = -c2w * int_20;
-    let c_0_4 = -c2w * int_23;
-    let c_1_1 = -int_6 * c2v + 2.0 * xi * sqrt_37;
-    let c_1_3 = -int_6 * c2w;
-    let c_2_0 = -int_20 * c3v;
-    let c_2_2 = -int_6 * c3w + 2.0 * xi * sqrt_38;
-    let c_3_1 = -int_6 * c3v;
-    let c_3_3 = -int_6 * c3w + 2.0 * xi * sqrt_37;
-    let c_4_0 = -int_23 * c3v;
-    let c_4_4 = -int_6 * c3w + 2.0 * xi * sqrt_39;
-    let h_0_2 = -c2th * int_26;
-    let h_0_4 = -c2th * int_27;
-    let h_1_3 = -c2th * int_29;
-    let h_2_2 = -c3th * int_31;
-    let h_2_4 = -c3th * int_32;
-    let h_3_3 = -int_29 * c3th;
-    let h_4_2 = -c3th * int_34;
-    let h_4_4 = -c3th * int_35;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_191 * kappa * kappa * EA * int_15 * int_15 + T * int_14;
+    let sqrt_37 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_37_inv_196 = 1.0 / sqrt_37;
+    let m_1_1 = m * int_7;
+    let k_1_1 = T * int_16;
+    let sqrt_38 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_38_inv_197 = 1.0 / sqrt_38;
+    let k_2_2 = T * int_17;
+    let sqrt_39 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_39_inv_198 = 1.0 / sqrt_39;
+    let k_4_4 = T * int_18;
+    let sqrt_40 = (m_1_1 * k_4_4).sqrt();
+    let sqrt_40_inv_199 = 1.0 / sqrt_40;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_37;
+    let c_0_2 = -c2w * int_21;
+    let c_0_4 = -c2w * int_24;
+    let c_1_1 = -int_7 * c2v + 2.0 * xi * sqrt_38;
+    let c_1_3 = -int_7 * c2w;
+    let c_2_0 = -int_21 * c3v;
+    let c_2_2 = -int_7 * c3w + 2.0 * xi * sqrt_39;
+    let c_3_1 = -int_7 * c3v;
+    let c_3_3 = -int_7 * c3w + 2.0 * xi * sqrt_38;
+    let c_4_0 = -int_24 * c3v;
+    let c_4_4 = -int_7 * c3w + 2.0 * xi * sqrt_40;
+    let h_0_2 = -c2th * int_27;
+    let h_0_4 = -c2th * int_28;
+    let h_1_3 = -c2th * int_30;
+    let h_2_2 = -c3th * int_32;
+    let h_2_4 = -c3th * int_33;
+    let h_3_3 = -int_30 * c3th;
+    let h_4_2 = -c3th * int_35;
+    let h_4_4 = -c3th * int_36;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_40 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_41 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_42 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_40.im
-        - 0.5 * l * d_b1 * ep_41.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_42 + int_5 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_6 * d_m;
+    let ep_41 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_42 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_43 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_41.im
+                - 0.5 * ep_42.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_43 + int_6 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_7 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_43 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_40.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_44 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_41.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_44 = 0.5 * l_inv_203 * l_inv_203 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_203 * l_inv_203 * b1 * b1 * d_l - l_inv_203 * b1 * sinc_4 * d_b1
-        + l_inv_203 * b1 * d_b1 + 0.5 * l_inv_203 * b1 * b1 * d_b1 * ep_41.im;
-    let dk_0_0 = -l_inv_203 * l_inv_203 * kappa * kappa * EA * int_14 * int_14 * d_l
-        + 2.0 * l_inv_203 * kappa * EA * int_14 * int_14 * d_kappa
-        + 2.0 * l_inv_203 * kappa * kappa * EA * int_14 * int_43
-        + l_inv_203 * kappa * kappa * int_14 * int_14 * d_EA + T * int_44 + int_13 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_36_inv_208 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_36_inv_208 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_42 + 2.0 * xi * d + 2.0 * sqrt_36 * d_xi;
+    let int_45 = l_inv_191
+        * (b1
+            * (b1 * (l_inv_191 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_42.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_191
+        * (kappa
+            * (int_15
+                * (kappa
+                    * (EA * (-l_inv_191 * int_15 * d_l + 2.0 * int_44) + int_15 * d_EA)
+                    + 2.0 * EA * int_15 * d_kappa))) + T * int_45 + int_14 * d_T;
+    let d = sqrt_37_inv_196 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_43 + 2.0 * xi * d + 2.0 * sqrt_37 * d_xi;
     let d_c2w = tangent.aero.c2w;
-    let cos_45 = (0.25 * pi).cos();
-    let sin_46 = (0.25 * pi).sin();
-    let cos_47 = cos_1 * cos_45 + sin_2 * sin_46;
-    let sin = -cos_1 * sin_46 + sin_2 * cos_45;
-    let ep_48 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_46 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin,
-        cos_47,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_49 = cos_1 * cos_45 - sin_2 * sin_46;
-    let sin_50 = cos_1 * sin_46 + sin_2 * cos_45;
-    let ep_51 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_47 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_50,
-        cos_49,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_52 = 2.0 * l * pi_inv_204 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_48.im
-        - 0.25 * l * d_b1 * ep_51.im - 2.0 * pi_inv_204 * cos * d_l + 0.5 * sinc_18 * d_l
-        + 0.5 * sinc_19 * d_l;
-    let dc_0_2 = -c2w * int_52 - int_20 * d_c2w;
-    let cos_53 = 1.0 - 2.0 * sin_46 * sin_46;
-    let cos_54 = -2.0 * cos_45 * sin_46 * sin_46 + cos_45 * cos_53;
-    let sin_55 = 2.0 * cos_45 * cos_45 * sin_46 + sin_46 * cos_53;
-    let cos_56 = cos_1 * cos_54 + sin_2 * sin_55;
-    let sin_57 = -cos_1 * sin_55 + sin_2 * cos_54;
-    let ep_58 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_48 = l
+        * (d_b1 * (2.0 * pi_inv_192 * cos_1 * sin_2 - 0.25 * ep_46.im - 0.25 * ep_47.im))
+        + d_l * (-2.0 * pi_inv_192 * cos + 0.5 * sinc_19 + 0.5 * sinc_20);
+    let dc_0_2 = -c2w * int_48 - int_21 * d_c2w;
+    let ep_49 = crate::support::ep1_imag_from(
         0.5 * b1 - 1.5 * pi,
-        1.0,
-        0.0,
-        sin_57,
-        cos_56,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_59 = cos_1 * cos_54 - sin_2 * sin_55;
-    let sin_60 = cos_1 * sin_55 + sin_2 * cos_54;
-    let ep_61 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_50 = crate::support::ep1_imag_from(
         0.5 * b1 + 1.5 * pi,
-        1.0,
-        0.0,
-        sin_60,
-        cos_59,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_62 = 0.6666666666666666 * l * pi_inv_204 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_58.im + 0.25 * l * d_b1 * ep_61.im
-        - 0.6666666666666666 * pi_inv_204 * cos * d_l - 0.5 * sinc_21 * d_l
-        - 0.5 * sinc_22 * d_l;
-    let dc_0_4 = -c2w * int_62 - int_23 * d_c2w;
-    let dk_1_1 = -2.0 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_15 * d_T;
-    let d_63 = 0.5 * m_1_1 * sqrt_37_inv_209 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_37_inv_209 * dm_1_1;
-    let dc_1_1 = -int_6 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_63
-        + 2.0 * sqrt_37 * d_xi;
-    let dc_1_3 = -int_6 * d_c2w - 0.5 * c2w * d_l;
-    let d_c3v = tangent.aero.c3v;
-    let dc_2_0 = -int_20 * d_c3v - c3v * int_52;
-    let d_c3w = tangent.aero.c3w;
-    let dk_2_2 = -0.5 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_16 * d_T;
-    let d_64 = 0.5 * m_1_1 * sqrt_38_inv_210 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_38_inv_210 * dm_1_1;
-    let dc_2_2 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_64
+    let int_51 = l
+        * (d_b1
+            * (0.6666666666666666 * pi_inv_192 * cos_1 * sin_2 + 0.25 * ep_49.im
+                + 0.25 * ep_50.im))
+        + d_l * (-0.6666666666666666 * pi_inv_192 * cos - 0.5 * sinc_22 - 0.5 * sinc_23);
+    let dc_0_4 = -c2w * int_51 - int_24 * d_c2w;
+    let dk_1_1 = -2.0 * l_inv_191 * l_inv_191 * pi * pi * T * d_l + int_16 * d_T;
+    let d_52 = sqrt_38_inv_197 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_7 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_52
         + 2.0 * sqrt_38 * d_xi;
-    let dc_3_1 = -int_6 * d_c3v - 0.5 * c3v * d_l;
-    let dc_3_3 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_63
-        + 2.0 * sqrt_37 * d_xi;
-    let dc_4_0 = -int_23 * d_c3v - c3v * int_62;
-    let dk_4_4 = -4.5 * l_inv_203 * l_inv_203 * pi * pi * T * d_l + int_17 * d_T;
-    let d_65 = 0.5 * m_1_1 * sqrt_39_inv_211 * dk_4_4
-        + 0.5 * k_4_4 * sqrt_39_inv_211 * dm_1_1;
-    let dc_4_4 = -int_6 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_65
+    let dc_1_3 = -int_7 * d_c2w - 0.5 * c2w * d_l;
+    let d_c3v = tangent.aero.c3v;
+    let dc_2_0 = -int_21 * d_c3v - c3v * int_48;
+    let d_c3w = tangent.aero.c3w;
+    let dk_2_2 = -0.5 * l_inv_191 * l_inv_191 * pi * pi * T * d_l + int_17 * d_T;
+    let d_53 = sqrt_39_inv_198 * (0.5 * m_1_1 * dk_2_2 + 0.5 * k_2_2 * dm_1_1);
+    let dc_2_2 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_53
         + 2.0 * sqrt_39 * d_xi;
+    let dc_3_1 = -int_7 * d_c3v - 0.5 * c3v * d_l;
+    let dc_3_3 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_52
+        + 2.0 * sqrt_38 * d_xi;
+    let dc_4_0 = -int_24 * d_c3v - c3v * int_51;
+    let dk_4_4 = -4.5 * l_inv_191 * l_inv_191 * pi * pi * T * d_l + int_18 * d_T;
+    let d_54 = sqrt_40_inv_199 * (0.5 * m_1_1 * dk_4_4 + 0.5 * k_4_4 * dm_1_1);
+    let dc_4_4 = -int_7 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_54
+        + 2.0 * sqrt_40 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_66 = 2.0 * l_inv_203.powi(3) * pi * pi * inv_8 * inv_8 * d_l
-        + EI * GJ_inv_205 * GJ_inv_205 * kappa * kappa * inv_8 * inv_8 * d_GJ
-        - 2.0 * EI * GJ_inv_205 * kappa * inv_8 * inv_8 * d_kappa
-        - GJ_inv_205 * kappa * kappa * inv_8 * inv_8 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_203.powi(3) * pi * pi * EI * GJ_inv_205 * kappa * inv_8
-        * d_l + 2.0 * l_inv_203.powi(3) * pi * pi * kappa * inv_8 * d_l
-        + l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * GJ_inv_205 * kappa * inv_8
-            * d_GJ - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * d_66
-        - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * inv_8 * d_kappa
-        - l_inv_203 * l_inv_203 * pi * pi * GJ_inv_205 * kappa * inv_8 * d_EI
-        - l_inv_203 * l_inv_203 * pi * pi * kappa * d_66
-        - l_inv_203 * l_inv_203 * pi * pi * inv_8 * d_kappa;
-    let d_67 = -0.5 * EI * GJ_inv_205 * GJ_inv_205 * sqrt_7_inv_206 * d_GJ
-        + 0.5 * GJ_inv_205 * sqrt_7_inv_206 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_203.powi(4) * pi.powi(3) * sqrt_7 * inv_8 * d_l
-        - l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * d_66
-        - l_inv_203.powi(3) * pi.powi(3) * inv_8 * d_67
-        - l_inv_203 * l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_8 * d_l
-        + 2.0 * l_inv_203 * pi * kappa * sqrt_7 * inv_8 * d_kappa
-        + l_inv_203 * pi * kappa * kappa * sqrt_7 * d_66
-        + l_inv_203 * pi * kappa * kappa * inv_8 * d_67;
-    let d_68 = -l * kappa * exp_9.exp * d_67 - l * sqrt_7 * exp_9.exp * d_kappa
-        - kappa * sqrt_7 * exp_9.exp * d_l;
-    let ep_69 = crate::support::ep_real_from(
+    let d_55 = inv_9
+        * (inv_9
+            * (GJ_inv_193
+                * (kappa
+                    * (EI * (GJ_inv_193 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_191.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_191
+        * (l_inv_191
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_193
+                            * (EI
+                                * (inv_9 * (2.0 * l_inv_191 * d_l + GJ_inv_193 * d_GJ)
+                                    + -d_55) + -inv_9 * d_EI) + 2.0 * l_inv_191 * inv_9 * d_l
+                            - d_55) + inv_9 * (d_kappa * (-1.0 - EI * GJ_inv_193))))));
+    let d_56 = GJ_inv_193
+        * (sqrt_8_inv_194 * (-0.5 * EI * GJ_inv_193 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_191
+        * (pi
+            * (sqrt_8
+                * (l_inv_191
+                    * (l_inv_191 * (pi * (pi * (3.0 * l_inv_191 * inv_9 * d_l - d_55)))
+                        + -kappa * kappa * inv_9 * d_l)
+                    + kappa * (kappa * d_55 + 2.0 * inv_9 * d_kappa))
+                + inv_9 * (d_56 * (-l_inv_191 * l_inv_191 * pi * pi + kappa * kappa))));
+    let d_57 = exp_10.exp
+        * (l * (-kappa * d_56 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_58 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_7,
-        exp_9.exp,
-        exp_9.exp_m1,
+        -l * kappa * sqrt_8,
+        exp_10.exp,
+        exp_10.exp_m1,
     );
-    let d_70 = -l * kappa * d_67 * ep_69 - l * sqrt_7 * d_kappa * ep_69
-        - kappa * sqrt_7 * d_l * ep_69;
-    let ep_71 = crate::support::ep_from(
+    let d_59 = ep_58 * (l * (-kappa * d_56 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let ep_60 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         b1,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_72 = -l * kappa * d_67 * ep_71.re - l * sqrt_7 * d_kappa * ep_71.re
-        - kappa * sqrt_7 * d_l * ep_71.re - d_b1 * ep_71.im;
-    let d_73 = -l * kappa * d_67 * ep_71.im - l * sqrt_7 * d_kappa * ep_71.im
-        - kappa * sqrt_7 * d_l * ep_71.im + d_b1 * ep_71.re;
-    let int_74 = 2.0 * l * pi_inv_204 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_204 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207
-            * ep_25.im * d_68
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * ep_24 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * ep_25.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * d_73
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * ep_25.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * ep_24
-            * d_68
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * ep_25.re
-            * d_68 - l * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_25.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * d_70
-        - 2.0 * l * cos * G_w1 * exp_9_exp_m1_inv_207 * d_72
-        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * ep_24 * d_G_w1
-        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * ep_25.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_48.im - 0.25 * l * P_w1 * d_b1 * ep_51.im
-        + 0.5 * l * sinc_18 * d_P_w1 + 0.5 * l * sinc_19 * d_P_w1
-        - 2.0 * pi_inv_204 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_207 * ep_25.im * d_l
-        + 2.0 * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_24 * d_l
-        - 2.0 * cos * G_w1 * exp_9_exp_m1_inv_207 * ep_25.re * d_l
-        + 0.5 * P_w1 * sinc_18 * d_l + 0.5 * P_w1 * sinc_19 * d_l;
-    let dh_0_2 = -c2th * int_74 - int_26 * d_c2th;
-    let d_75 = 2.0 * l_inv_203.powi(3) * pi * pi * inv_12 * inv_12 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_205 * GJ_inv_205 * kappa * kappa * inv_12
-            * inv_12 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_205 * kappa * inv_12 * inv_12 * d_kappa
-        - 0.1111111111111111 * GJ_inv_205 * kappa * kappa * inv_12 * inv_12 * d_EI;
-    let d_P_w3 = 2.0 * l_inv_203.powi(3) * pi * pi * EI * GJ_inv_205 * kappa * inv_12
-        * d_l + 2.0 * l_inv_203.powi(3) * pi * pi * kappa * inv_12 * d_l
-        + l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * GJ_inv_205 * kappa * inv_12
-            * d_GJ - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * d_75
-        - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * inv_12 * d_kappa
-        - l_inv_203 * l_inv_203 * pi * pi * GJ_inv_205 * kappa * inv_12 * d_EI
-        - l_inv_203 * l_inv_203 * pi * pi * kappa * d_75
-        - l_inv_203 * l_inv_203 * pi * pi * inv_12 * d_kappa;
-    let d_G_w3 = 9.0 * l_inv_203.powi(4) * pi.powi(3) * sqrt_7 * inv_12 * d_l
-        - 3.0 * l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * d_75
-        - 3.0 * l_inv_203.powi(3) * pi.powi(3) * inv_12 * d_67
-        - 0.3333333333333333 * l_inv_203 * l_inv_203 * pi * kappa * kappa * sqrt_7
-            * inv_12 * d_l
-        + 0.6666666666666666 * l_inv_203 * pi * kappa * sqrt_7 * inv_12 * d_kappa
-        + 0.3333333333333333 * l_inv_203 * pi * kappa * kappa * sqrt_7 * d_75
-        + 0.3333333333333333 * l_inv_203 * pi * kappa * kappa * inv_12 * d_67;
-    let int_76 = 0.6666666666666666 * l * pi_inv_204 * cos_1 * sin_2 * P_w3 * d_b1
-        - 0.6666666666666666 * l * pi_inv_204 * cos * d_P_w3
-        + 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3
-            * ep_25.im * d_68
-        - 2.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * ep_24 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * ep_25.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * d_73
-        - 4.0 * l * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * ep_25.im * d_G_w3
-        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3 * ep_24
-            * d_68
-        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3 * ep_25.re
-            * d_68 - l * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_25.im * d_b1
-        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * G_w3 * d_70
-        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * G_w3 * d_72
-        + 2.0 * l * cos * exp_9_exp_m1_inv_207 * ep_24 * d_G_w3
-        - 2.0 * l * cos * exp_9_exp_m1_inv_207 * ep_25.re * d_G_w3
-        + 0.25 * l * P_w3 * d_b1 * ep_58.im + 0.25 * l * P_w3 * d_b1 * ep_61.im
-        - 0.5 * l * sinc_21 * d_P_w3 - 0.5 * l * sinc_22 * d_P_w3
-        - 0.6666666666666666 * pi_inv_204 * cos * P_w3 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_9_exp_m1_inv_207 * G_w3 * ep_25.im * d_l
-        + 2.0 * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_24 * d_l
-        - 2.0 * cos * exp_9_exp_m1_inv_207 * G_w3 * ep_25.re * d_l
-        - 0.5 * P_w3 * sinc_21 * d_l - 0.5 * P_w3 * sinc_22 * d_l;
-    let dh_0_4 = -c2th * int_76 - int_27 * d_c2th;
-    let d_77 = 2.0 * l_inv_203.powi(3) * pi * pi * inv_10 * inv_10 * d_l
-        + 0.25 * EI * GJ_inv_205 * GJ_inv_205 * kappa * kappa * inv_10 * inv_10 * d_GJ
-        - 0.5 * EI * GJ_inv_205 * kappa * inv_10 * inv_10 * d_kappa
-        - 0.25 * GJ_inv_205 * kappa * kappa * inv_10 * inv_10 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_203.powi(3) * pi * pi * EI * GJ_inv_205 * kappa * inv_10
-        * d_l + 2.0 * l_inv_203.powi(3) * pi * pi * kappa * inv_10 * d_l
-        + l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * GJ_inv_205 * kappa * inv_10
-            * d_GJ - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * kappa * d_77
-        - l_inv_203 * l_inv_203 * pi * pi * EI * GJ_inv_205 * inv_10 * d_kappa
-        - l_inv_203 * l_inv_203 * pi * pi * GJ_inv_205 * kappa * inv_10 * d_EI
-        - l_inv_203 * l_inv_203 * pi * pi * kappa * d_77
-        - l_inv_203 * l_inv_203 * pi * pi * inv_10 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_203.powi(4) * pi.powi(3) * sqrt_7 * inv_10 * d_l
-        - 2.0 * l_inv_203.powi(3) * pi.powi(3) * sqrt_7 * d_77
-        - 2.0 * l_inv_203.powi(3) * pi.powi(3) * inv_10 * d_67
-        - 0.5 * l_inv_203 * l_inv_203 * pi * kappa * kappa * sqrt_7 * inv_10 * d_l
-        + l_inv_203 * pi * kappa * sqrt_7 * inv_10 * d_kappa
-        + 0.5 * l_inv_203 * pi * kappa * kappa * sqrt_7 * d_77
-        + 0.5 * l_inv_203 * pi * kappa * kappa * inv_10 * d_67;
-    let ep_78 = crate::support::ep_from(
+    let d_61 = ep_60.re
+        * (l * (-kappa * d_56 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + -d_b1 * ep_60.im;
+    let d_62 = ep_60.im
+        * (l * (-kappa * d_56 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l)
+        + d_b1 * ep_60.re;
+    let int_63 = l
+        * (exp_10_exp_m1_inv_195
+            * (G_w1
+                * (cos
+                    * (exp_10_exp_m1_inv_195 * (d_57 * (-2.0 * ep_25 + 2.0 * ep_26.re))
+                        + -ep_26.im * d_b1 + 2.0 * d_59 - 2.0 * d_61)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_25 + 2.0 * ep_26.re)
+                                + 4.0 * exp_10_exp_m1_inv_195 * ep_26.im * d_57
+                                - 4.0 * d_62)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_25 - 2.0 * ep_26.re)
+                        + -4.0 * cos_1 * sin_2 * ep_26.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_192 * cos_1 * sin_2 - 0.25 * ep_46.im
+                        - 0.25 * ep_47.im))
+            + d_P_w1 * (-2.0 * pi_inv_192 * cos + 0.5 * sinc_19 + 0.5 * sinc_20))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_10_exp_m1_inv_195 * (2.0 * ep_25 - 2.0 * ep_26.re))
+                    + -2.0 * pi_inv_192 * P_w1) + P_w1 * (0.5 * sinc_19 + 0.5 * sinc_20)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_10_exp_m1_inv_195 * ep_26.im);
+    let dh_0_2 = -c2th * int_63 - int_27 * d_c2th;
+    let d_64 = inv_13
+        * (inv_13
+            * (GJ_inv_193
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_193 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_191.powi(3) * pi * pi * d_l));
+    let d_P_w3 = l_inv_191
+        * (l_inv_191
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_193
+                            * (EI
+                                * (inv_13 * (2.0 * l_inv_191 * d_l + GJ_inv_193 * d_GJ)
+                                    + -d_64) + -inv_13 * d_EI) + 2.0 * l_inv_191 * inv_13 * d_l
+                            - d_64) + inv_13 * (d_kappa * (-1.0 - EI * GJ_inv_193))))));
+    let d_G_w3 = l_inv_191
+        * (pi
+            * (sqrt_8
+                * (l_inv_191
+                    * (l_inv_191
+                        * (pi * (pi * (9.0 * l_inv_191 * inv_13 * d_l - 3.0 * d_64)))
+                        + -0.3333333333333333 * kappa * kappa * inv_13 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_64
+                            + 0.6666666666666666 * inv_13 * d_kappa))
+                + inv_13
+                    * (d_56
+                        * (-3.0 * l_inv_191 * l_inv_191 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_65 = l
+        * (exp_10_exp_m1_inv_195
+            * (G_w3
+                * (cos
+                    * (exp_10_exp_m1_inv_195 * (d_57 * (-2.0 * ep_25 + 2.0 * ep_26.re))
+                        + -ep_26.im * d_b1 + 2.0 * d_59 - 2.0 * d_61)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_25 + 2.0 * ep_26.re)
+                                + 4.0 * exp_10_exp_m1_inv_195 * ep_26.im * d_57
+                                - 4.0 * d_62)))
+                + d_G_w3
+                    * (cos * (2.0 * ep_25 - 2.0 * ep_26.re)
+                        + -4.0 * cos_1 * sin_2 * ep_26.im))
+            + P_w3
+                * (d_b1
+                    * (0.6666666666666666 * pi_inv_192 * cos_1 * sin_2 + 0.25 * ep_49.im
+                        + 0.25 * ep_50.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_192 * cos - 0.5 * sinc_22
+                    - 0.5 * sinc_23))
+        + d_l
+            * (cos
+                * (exp_10_exp_m1_inv_195 * (G_w3 * (2.0 * ep_25 - 2.0 * ep_26.re))
+                    + -0.6666666666666666 * pi_inv_192 * P_w3)
+                + P_w3 * (-0.5 * sinc_22 - 0.5 * sinc_23)
+                + -4.0 * cos_1 * sin_2 * exp_10_exp_m1_inv_195 * G_w3 * ep_26.im);
+    let dh_0_4 = -c2th * int_65 - int_28 * d_c2th;
+    let d_66 = inv_11
+        * (inv_11
+            * (GJ_inv_193
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_193 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_191.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_191
+        * (l_inv_191
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_193
+                            * (EI
+                                * (inv_11 * (2.0 * l_inv_191 * d_l + GJ_inv_193 * d_GJ)
+                                    + -d_66) + -inv_11 * d_EI) + 2.0 * l_inv_191 * inv_11 * d_l
+                            - d_66) + inv_11 * (d_kappa * (-1.0 - EI * GJ_inv_193))))));
+    let d_G_w2 = l_inv_191
+        * (pi
+            * (sqrt_8
+                * (l_inv_191
+                    * (l_inv_191
+                        * (pi * (pi * (6.0 * l_inv_191 * inv_11 * d_l - 2.0 * d_66)))
+                        + -0.5 * kappa * kappa * inv_11 * d_l)
+                    + kappa * (0.5 * kappa * d_66 + inv_11 * d_kappa))
+                + inv_11
+                    * (d_56
+                        * (-2.0 * l_inv_191 * l_inv_191 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_67 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         2.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         0.0,
         -1.0,
     );
-    let d_79 = -l * kappa * d_67 * ep_78.im - l * sqrt_7 * d_kappa * ep_78.im
-        - kappa * sqrt_7 * d_l * ep_78.im;
-    let int_80 = 2.0 * l * G_w2 * inv_11 * d_79
-        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_28.im * d_68
-        + 2.0 * l * inv_11 * ep_28.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_11 * ep_28.im * d_l;
-    let dh_1_3 = -c2th * int_80 - int_29 * d_c2th;
+    let d_68 = ep_67.im
+        * (l * (-kappa * d_56 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_69 = l
+        * (inv_12
+            * (G_w2 * (-2.0 * inv_12 * ep_29.im * d_57 + 2.0 * d_68)
+                + 2.0 * ep_29.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_29.im);
+    let dh_1_3 = -c2th * int_69 - int_30 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_81 = crate::support::ep_from(
+    let ep_70 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         1.0,
         0.0,
     );
-    let d_82 = -l * kappa * d_67 * ep_81.im - l * sqrt_7 * d_kappa * ep_81.im
-        - kappa * sqrt_7 * d_l * ep_81.im;
-    let int_83 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * ep_30.im
-        * d_68 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * d_82
-        - 2.0 * l * exp_9_exp_m1_inv_207 * ep_30.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_9_exp_m1_inv_207 * ep_30.im * d_l;
-    let dh_2_2 = -c3th * int_83 - int_31 * d_c3th;
-    let int_84 = 2.0 * l * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3 * ep_30.im
-        * d_68 - 2.0 * l * exp_9_exp_m1_inv_207 * G_w3 * d_82
-        - 2.0 * l * exp_9_exp_m1_inv_207 * ep_30.im * d_G_w3
-        - 2.0 * exp_9_exp_m1_inv_207 * G_w3 * ep_30.im * d_l;
-    let dh_2_4 = -c3th * int_84 - int_32 * d_c3th;
-    let dh_3_3 = -int_29 * d_c3th - c3th * int_80;
-    let ep_85 = crate::support::ep_from(
+    let d_71 = ep_70.im
+        * (l * (-kappa * d_56 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_72 = l
+        * (exp_10_exp_m1_inv_195
+            * (G_w1 * (2.0 * exp_10_exp_m1_inv_195 * ep_31.im * d_57 - 2.0 * d_71)
+                + -2.0 * ep_31.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_10_exp_m1_inv_195 * ep_31.im);
+    let dh_2_2 = -c3th * int_72 - int_32 * d_c3th;
+    let int_73 = exp_10_exp_m1_inv_195
+        * (l
+            * (G_w3 * (2.0 * exp_10_exp_m1_inv_195 * ep_31.im * d_57 - 2.0 * d_71)
+                + -2.0 * ep_31.im * d_G_w3) + -2.0 * G_w3 * ep_31.im * d_l);
+    let dh_2_4 = -c3th * int_73 - int_33 * d_c3th;
+    let dh_3_3 = -int_30 * d_c3th - c3th * int_69;
+    let ep_74 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_7,
+        -l * kappa * sqrt_8,
         3.0 * pi,
-        exp_9.exp,
-        exp_9.exp_m1,
+        exp_10.exp,
+        exp_10.exp_m1,
         -1.0,
         0.0,
     );
-    let d_86 = -l * kappa * d_67 * ep_85.im - l * sqrt_7 * d_kappa * ep_85.im
-        - kappa * sqrt_7 * d_l * ep_85.im;
-    let int_87 = 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * ep_33.im
-        * d_68 - 2.0 * l * G_w1 * exp_9_exp_m1_inv_207 * d_86
-        - 2.0 * l * exp_9_exp_m1_inv_207 * ep_33.im * d_G_w1
-        - 2.0 * G_w1 * exp_9_exp_m1_inv_207 * ep_33.im * d_l;
-    let dh_4_2 = -c3th * int_87 - int_34 * d_c3th;
-    let int_88 = 2.0 * l * exp_9_exp_m1_inv_207 * exp_9_exp_m1_inv_207 * G_w3 * ep_33.im
-        * d_68 - 2.0 * l * exp_9_exp_m1_inv_207 * G_w3 * d_86
-        - 2.0 * l * exp_9_exp_m1_inv_207 * ep_33.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_9_exp_m1_inv_207 * G_w3 * ep_33.im * d_l + 0.5 * P_w3 * d_l;
-    let dh_4_4 = -c3th * int_88 - int_35 * d_c3th;
+    let d_75 = ep_74.im
+        * (l * (-kappa * d_56 - sqrt_8 * d_kappa) + -kappa * sqrt_8 * d_l);
+    let int_76 = exp_10_exp_m1_inv_195
+        * (l
+            * (G_w1 * (2.0 * exp_10_exp_m1_inv_195 * ep_34.im * d_57 - 2.0 * d_75)
+                + -2.0 * ep_34.im * d_G_w1) + -2.0 * G_w1 * ep_34.im * d_l);
+    let dh_4_2 = -c3th * int_76 - int_35 * d_c3th;
+    let int_77 = l
+        * (exp_10_exp_m1_inv_195
+            * (G_w3 * (2.0 * exp_10_exp_m1_inv_195 * ep_34.im * d_57 - 2.0 * d_75)
+                + -2.0 * ep_34.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_10_exp_m1_inv_195 * G_w3 * ep_34.im + 0.5 * P_w3);
+    let dh_4_4 = -c3th * int_77 - int_36 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_1_1);
     out.m(2, 2, m_1_1);

@@ -125,244 +125,240 @@ pub fn sym1_w1_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_119 = 1.0 / l;
+    let l_inv_114 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_120 = 1.0 / pi;
+    let pi_inv_115 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_121 = 1.0 / GJ;
+    let GJ_inv_116 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_6 = (EI * GJ_inv_121).sqrt();
-    let sqrt_6_inv_122 = 1.0 / sqrt_6;
-    let inv_7 = 1.0
-        / (l_inv_119 * l_inv_119 * pi * pi + EI * GJ_inv_121 * kappa * kappa);
-    let P_w1 = -l_inv_119 * l_inv_119 * pi * pi * EI * GJ_inv_121 * kappa * inv_7
-        - l_inv_119 * l_inv_119 * pi * pi * kappa * inv_7;
-    let G_w1 = -l_inv_119.powi(3) * pi.powi(3) * sqrt_6 * inv_7
-        + l_inv_119 * pi * kappa * kappa * sqrt_6 * inv_7;
-    let exp_8 = crate::support::exp_pair(-l * kappa * sqrt_6);
-    let exp_8_exp_m1_inv_123 = 1.0 / exp_8.exp_m1;
-    let int_9 = 0.5 * l;
+    let sqrt_7 = (EI * GJ_inv_116).sqrt();
+    let sqrt_7_inv_117 = 1.0 / sqrt_7;
+    let inv_8 = 1.0
+        / (l_inv_114 * l_inv_114 * pi * pi + EI * GJ_inv_116 * kappa * kappa);
+    let P_w1 = l_inv_114
+        * (l_inv_114 * (pi * (pi * (kappa * (inv_8 * (-1.0 - EI * GJ_inv_116))))));
+    let G_w1 = l_inv_114
+        * (pi * (sqrt_7 * (inv_8 * (-l_inv_114 * l_inv_114 * pi * pi + kappa * kappa))));
+    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
+    let exp_9_exp_m1_inv_118 = 1.0 / exp_9.exp_m1;
+    let int_10 = 0.5 * l;
     let T = inputs.tension;
-    let int_10 = 0.5 * l_inv_119 * b1 * b1 - 0.5 * l_inv_119 * b1 * b1 * sinc_4;
+    let int_11 = l_inv_114 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_11 = -l * cos + l * sinc_3;
-    let int_12 = 0.5 * l_inv_119 * pi * pi;
+    let int_12 = l * (-cos + sinc_3);
+    let int_13 = 0.5 * l_inv_114 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_13 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_15 = -2.0 * l * pi_inv_120 * cos + 0.5 * l * sinc_13 + 0.5 * l * sinc_14;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_15 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_16 = l * (-2.0 * pi_inv_115 * cos + 0.5 * sinc_14 + 0.5 * sinc_15);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_16 = crate::support::ep_real_from(
+    let ep_17 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_6,
-        exp_8.exp,
-        exp_8.exp_m1,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
     );
-    let ep_17 = crate::support::ep_from(
+    let ep_18 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         b1,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_18 = -2.0 * l * pi_inv_120 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_123 * ep_17.im
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_123 * ep_16
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_123 * ep_17.re
-        + 0.5 * l * P_w1 * sinc_13 + 0.5 * l * P_w1 * sinc_14;
+    let int_19 = l
+        * (cos
+            * (G_w1 * (exp_9_exp_m1_inv_118 * (2.0 * ep_17 - 2.0 * ep_18.re))
+                + -2.0 * pi_inv_115 * P_w1) + P_w1 * (0.5 * sinc_14 + 0.5 * sinc_15)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_118 * ep_18.im);
     let c3th = inputs.aero.c3th;
-    let ep_19 = crate::support::ep_from(
+    let ep_20 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         1.0,
         0.0,
     );
-    let int_20 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_123 * ep_19.im;
+    let int_21 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_9_exp_m1_inv_118 * ep_20.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_119 * kappa * kappa * EA * int_11 * int_11 + T * int_10;
-    let sqrt_21 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_21_inv_124 = 1.0 / sqrt_21;
-    let m_1_1 = m * int_9;
-    let k_1_1 = T * int_12;
-    let sqrt_22 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_22_inv_125 = 1.0 / sqrt_22;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_21;
-    let c_0_1 = -c2w * int_15;
-    let c_1_0 = -int_15 * c3v;
-    let c_1_1 = -int_9 * c3w + 2.0 * xi * sqrt_22;
-    let h_0_1 = -c2th * int_18;
-    let h_1_1 = -c3th * int_20;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_114 * kappa * kappa * EA * int_12 * int_12 + T * int_11;
+    let sqrt_22 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_22_inv_119 = 1.0 / sqrt_22;
+    let m_1_1 = m * int_10;
+    let k_1_1 = T * int_13;
+    let sqrt_23 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_23_inv_120 = 1.0 / sqrt_23;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_22;
+    let c_0_1 = -c2w * int_16;
+    let c_1_0 = -int_16 * c3v;
+    let c_1_1 = -int_10 * c3w + 2.0 * xi * sqrt_23;
+    let h_0_1 = -c2th * int_19;
+    let h_1_1 = -c3th * int_21;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_23 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_24 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_25 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_23.im
-        - 0.5 * l * d_b1 * ep_24.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_25 + int_5 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_9 * d_m;
+    let ep_24 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_25 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_26 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_24.im
+                - 0.5 * ep_25.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_26 + int_6 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_10 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_26 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_23.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_27 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_24.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_27 = 0.5 * l_inv_119 * l_inv_119 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_119 * l_inv_119 * b1 * b1 * d_l - l_inv_119 * b1 * sinc_4 * d_b1
-        + l_inv_119 * b1 * d_b1 + 0.5 * l_inv_119 * b1 * b1 * d_b1 * ep_24.im;
-    let dk_0_0 = -l_inv_119 * l_inv_119 * kappa * kappa * EA * int_11 * int_11 * d_l
-        + 2.0 * l_inv_119 * kappa * EA * int_11 * int_11 * d_kappa
-        + 2.0 * l_inv_119 * kappa * kappa * EA * int_11 * int_26
-        + l_inv_119 * kappa * kappa * int_11 * int_11 * d_EA + T * int_27 + int_10 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_21_inv_124 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_21_inv_124 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_25 + 2.0 * xi * d + 2.0 * sqrt_21 * d_xi;
+    let int_28 = l_inv_114
+        * (b1
+            * (b1 * (l_inv_114 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_25.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_114
+        * (kappa
+            * (int_12
+                * (kappa
+                    * (EA * (-l_inv_114 * int_12 * d_l + 2.0 * int_27) + int_12 * d_EA)
+                    + 2.0 * EA * int_12 * d_kappa))) + T * int_28 + int_11 * d_T;
+    let d = sqrt_22_inv_119 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_26 + 2.0 * xi * d + 2.0 * sqrt_22 * d_xi;
     let d_c2w = tangent.aero.c2w;
-    let cos_28 = (0.25 * pi).cos();
-    let sin_29 = (0.25 * pi).sin();
-    let cos_30 = cos_1 * cos_28 + sin_2 * sin_29;
-    let sin = -cos_1 * sin_29 + sin_2 * cos_28;
-    let ep_31 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_29 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin,
-        cos_30,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_32 = cos_1 * cos_28 - sin_2 * sin_29;
-    let sin_33 = cos_1 * sin_29 + sin_2 * cos_28;
-    let ep_34 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_30 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_33,
-        cos_32,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_35 = 2.0 * l * pi_inv_120 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_31.im
-        - 0.25 * l * d_b1 * ep_34.im - 2.0 * pi_inv_120 * cos * d_l + 0.5 * sinc_13 * d_l
-        + 0.5 * sinc_14 * d_l;
-    let dc_0_1 = -c2w * int_35 - int_15 * d_c2w;
+    let int_31 = l
+        * (d_b1 * (2.0 * pi_inv_115 * cos_1 * sin_2 - 0.25 * ep_29.im - 0.25 * ep_30.im))
+        + d_l * (-2.0 * pi_inv_115 * cos + 0.5 * sinc_14 + 0.5 * sinc_15);
+    let dc_0_1 = -c2w * int_31 - int_16 * d_c2w;
     let d_c3v = tangent.aero.c3v;
-    let dc_1_0 = -int_15 * d_c3v - c3v * int_35;
+    let dc_1_0 = -int_16 * d_c3v - c3v * int_31;
     let d_c3w = tangent.aero.c3w;
-    let dk_1_1 = -0.5 * l_inv_119 * l_inv_119 * pi * pi * T * d_l + int_12 * d_T;
-    let d_36 = 0.5 * m_1_1 * sqrt_22_inv_125 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_22_inv_125 * dm_1_1;
-    let dc_1_1 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_36
-        + 2.0 * sqrt_22 * d_xi;
+    let dk_1_1 = -0.5 * l_inv_114 * l_inv_114 * pi * pi * T * d_l + int_13 * d_T;
+    let d_32 = sqrt_23_inv_120 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_10 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_32
+        + 2.0 * sqrt_23 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_37 = 2.0 * l_inv_119.powi(3) * pi * pi * inv_7 * inv_7 * d_l
-        + EI * GJ_inv_121 * GJ_inv_121 * kappa * kappa * inv_7 * inv_7 * d_GJ
-        - 2.0 * EI * GJ_inv_121 * kappa * inv_7 * inv_7 * d_kappa
-        - GJ_inv_121 * kappa * kappa * inv_7 * inv_7 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_119.powi(3) * pi * pi * EI * GJ_inv_121 * kappa * inv_7
-        * d_l + 2.0 * l_inv_119.powi(3) * pi * pi * kappa * inv_7 * d_l
-        + l_inv_119 * l_inv_119 * pi * pi * EI * GJ_inv_121 * GJ_inv_121 * kappa * inv_7
-            * d_GJ - l_inv_119 * l_inv_119 * pi * pi * EI * GJ_inv_121 * kappa * d_37
-        - l_inv_119 * l_inv_119 * pi * pi * EI * GJ_inv_121 * inv_7 * d_kappa
-        - l_inv_119 * l_inv_119 * pi * pi * GJ_inv_121 * kappa * inv_7 * d_EI
-        - l_inv_119 * l_inv_119 * pi * pi * kappa * d_37
-        - l_inv_119 * l_inv_119 * pi * pi * inv_7 * d_kappa;
-    let d_38 = -0.5 * EI * GJ_inv_121 * GJ_inv_121 * sqrt_6_inv_122 * d_GJ
-        + 0.5 * GJ_inv_121 * sqrt_6_inv_122 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_119.powi(4) * pi.powi(3) * sqrt_6 * inv_7 * d_l
-        - l_inv_119.powi(3) * pi.powi(3) * sqrt_6 * d_37
-        - l_inv_119.powi(3) * pi.powi(3) * inv_7 * d_38
-        - l_inv_119 * l_inv_119 * pi * kappa * kappa * sqrt_6 * inv_7 * d_l
-        + 2.0 * l_inv_119 * pi * kappa * sqrt_6 * inv_7 * d_kappa
-        + l_inv_119 * pi * kappa * kappa * sqrt_6 * d_37
-        + l_inv_119 * pi * kappa * kappa * inv_7 * d_38;
-    let d_39 = -l * kappa * exp_8.exp * d_38 - l * sqrt_6 * exp_8.exp * d_kappa
-        - kappa * sqrt_6 * exp_8.exp * d_l;
-    let ep_40 = crate::support::ep_real_from(
+    let d_33 = inv_8
+        * (inv_8
+            * (GJ_inv_116
+                * (kappa
+                    * (EI * (GJ_inv_116 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_114.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_114
+        * (l_inv_114
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_116
+                            * (EI
+                                * (inv_8 * (2.0 * l_inv_114 * d_l + GJ_inv_116 * d_GJ)
+                                    + -d_33) + -inv_8 * d_EI) + 2.0 * l_inv_114 * inv_8 * d_l
+                            - d_33) + inv_8 * (d_kappa * (-1.0 - EI * GJ_inv_116))))));
+    let d_34 = GJ_inv_116
+        * (sqrt_7_inv_117 * (-0.5 * EI * GJ_inv_116 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_114
+        * (pi
+            * (sqrt_7
+                * (l_inv_114
+                    * (l_inv_114 * (pi * (pi * (3.0 * l_inv_114 * inv_8 * d_l - d_33)))
+                        + -kappa * kappa * inv_8 * d_l)
+                    + kappa * (kappa * d_33 + 2.0 * inv_8 * d_kappa))
+                + inv_8 * (d_34 * (-l_inv_114 * l_inv_114 * pi * pi + kappa * kappa))));
+    let d_35 = exp_9.exp
+        * (l * (-kappa * d_34 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let ep_36 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_6,
-        exp_8.exp,
-        exp_8.exp_m1,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
     );
-    let d_41 = -l * kappa * d_38 * ep_40 - l * sqrt_6 * d_kappa * ep_40
-        - kappa * sqrt_6 * d_l * ep_40;
-    let ep_42 = crate::support::ep_from(
+    let d_37 = ep_36 * (l * (-kappa * d_34 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let ep_38 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         b1,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_43 = -l * kappa * d_38 * ep_42.re - l * sqrt_6 * d_kappa * ep_42.re
-        - kappa * sqrt_6 * d_l * ep_42.re - d_b1 * ep_42.im;
-    let d_44 = -l * kappa * d_38 * ep_42.im - l * sqrt_6 * d_kappa * ep_42.im
-        - kappa * sqrt_6 * d_l * ep_42.im + d_b1 * ep_42.re;
-    let int_45 = 2.0 * l * pi_inv_120 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_120 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_123 * exp_8_exp_m1_inv_123
-            * ep_17.im * d_39
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_123 * ep_16 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_123 * ep_17.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_123 * d_44
-        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_123 * ep_17.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_123 * exp_8_exp_m1_inv_123 * ep_16
-            * d_39
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_123 * exp_8_exp_m1_inv_123 * ep_17.re
-            * d_39 - l * cos * G_w1 * exp_8_exp_m1_inv_123 * ep_17.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_123 * d_41
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_123 * d_43
-        + 2.0 * l * cos * exp_8_exp_m1_inv_123 * ep_16 * d_G_w1
-        - 2.0 * l * cos * exp_8_exp_m1_inv_123 * ep_17.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_31.im - 0.25 * l * P_w1 * d_b1 * ep_34.im
-        + 0.5 * l * sinc_13 * d_P_w1 + 0.5 * l * sinc_14 * d_P_w1
-        - 2.0 * pi_inv_120 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_123 * ep_17.im * d_l
-        + 2.0 * cos * G_w1 * exp_8_exp_m1_inv_123 * ep_16 * d_l
-        - 2.0 * cos * G_w1 * exp_8_exp_m1_inv_123 * ep_17.re * d_l
-        + 0.5 * P_w1 * sinc_13 * d_l + 0.5 * P_w1 * sinc_14 * d_l;
-    let dh_0_1 = -c2th * int_45 - int_18 * d_c2th;
+    let d_39 = ep_38.re
+        * (l * (-kappa * d_34 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l)
+        + -d_b1 * ep_38.im;
+    let d_40 = ep_38.im
+        * (l * (-kappa * d_34 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l)
+        + d_b1 * ep_38.re;
+    let int_41 = l
+        * (exp_9_exp_m1_inv_118
+            * (G_w1
+                * (cos
+                    * (exp_9_exp_m1_inv_118 * (d_35 * (-2.0 * ep_17 + 2.0 * ep_18.re))
+                        + -ep_18.im * d_b1 + 2.0 * d_37 - 2.0 * d_39)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_17 + 2.0 * ep_18.re)
+                                + 4.0 * exp_9_exp_m1_inv_118 * ep_18.im * d_35
+                                - 4.0 * d_40)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_17 - 2.0 * ep_18.re)
+                        + -4.0 * cos_1 * sin_2 * ep_18.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_115 * cos_1 * sin_2 - 0.25 * ep_29.im
+                        - 0.25 * ep_30.im))
+            + d_P_w1 * (-2.0 * pi_inv_115 * cos + 0.5 * sinc_14 + 0.5 * sinc_15))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_9_exp_m1_inv_118 * (2.0 * ep_17 - 2.0 * ep_18.re))
+                    + -2.0 * pi_inv_115 * P_w1) + P_w1 * (0.5 * sinc_14 + 0.5 * sinc_15)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_118 * ep_18.im);
+    let dh_0_1 = -c2th * int_41 - int_19 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_46 = crate::support::ep_from(
+    let ep_42 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         1.0,
         0.0,
     );
-    let d_47 = -l * kappa * d_38 * ep_46.im - l * sqrt_6 * d_kappa * ep_46.im
-        - kappa * sqrt_6 * d_l * ep_46.im;
-    let int_48 = 2.0 * l * G_w1 * exp_8_exp_m1_inv_123 * exp_8_exp_m1_inv_123 * ep_19.im
-        * d_39 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_123 * d_47
-        - 2.0 * l * exp_8_exp_m1_inv_123 * ep_19.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_8_exp_m1_inv_123 * ep_19.im * d_l;
-    let dh_1_1 = -c3th * int_48 - int_20 * d_c3th;
+    let d_43 = ep_42.im
+        * (l * (-kappa * d_34 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let int_44 = l
+        * (exp_9_exp_m1_inv_118
+            * (G_w1 * (2.0 * exp_9_exp_m1_inv_118 * ep_20.im * d_35 - 2.0 * d_43)
+                + -2.0 * ep_20.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_9_exp_m1_inv_118 * ep_20.im);
+    let dh_1_1 = -c3th * int_44 - int_21 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_1_1);
     out.c(0, 0, c_0_0);

@@ -151,307 +151,316 @@ pub fn sym1_w1to2_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_142 = 1.0 / l;
+    let l_inv_137 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_143 = 1.0 / pi;
+    let pi_inv_138 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_144 = 1.0 / GJ;
+    let GJ_inv_139 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_6 = (EI * GJ_inv_144).sqrt();
-    let sqrt_6_inv_145 = 1.0 / sqrt_6;
-    let inv_7 = 1.0
-        / (l_inv_142 * l_inv_142 * pi * pi + EI * GJ_inv_144 * kappa * kappa);
-    let P_w1 = -l_inv_142 * l_inv_142 * pi * pi * EI * GJ_inv_144 * kappa * inv_7
-        - l_inv_142 * l_inv_142 * pi * pi * kappa * inv_7;
-    let G_w1 = -l_inv_142.powi(3) * pi.powi(3) * sqrt_6 * inv_7
-        + l_inv_142 * pi * kappa * kappa * sqrt_6 * inv_7;
-    let exp_8 = crate::support::exp_pair(-l * kappa * sqrt_6);
-    let exp_8_exp_m1_inv_146 = 1.0 / exp_8.exp_m1;
-    let int_9 = 0.5 * l;
-    let inv_10 = 1.0
-        / (l_inv_142 * l_inv_142 * pi * pi + 0.25 * EI * GJ_inv_144 * kappa * kappa);
-    let P_w2 = -l_inv_142 * l_inv_142 * pi * pi * EI * GJ_inv_144 * kappa * inv_10
-        - l_inv_142 * l_inv_142 * pi * pi * kappa * inv_10;
-    let G_w2 = -2.0 * l_inv_142.powi(3) * pi.powi(3) * sqrt_6 * inv_10
-        + 0.5 * l_inv_142 * pi * kappa * kappa * sqrt_6 * inv_10;
-    let inv_11 = 1.0 / (1.0 + exp_8.exp);
+    let sqrt_7 = (EI * GJ_inv_139).sqrt();
+    let sqrt_7_inv_140 = 1.0 / sqrt_7;
+    let inv_8 = 1.0
+        / (l_inv_137 * l_inv_137 * pi * pi + EI * GJ_inv_139 * kappa * kappa);
+    let P_w1 = l_inv_137
+        * (l_inv_137 * (pi * (pi * (kappa * (inv_8 * (-1.0 - EI * GJ_inv_139))))));
+    let G_w1 = l_inv_137
+        * (pi * (sqrt_7 * (inv_8 * (-l_inv_137 * l_inv_137 * pi * pi + kappa * kappa))));
+    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
+    let exp_9_exp_m1_inv_141 = 1.0 / exp_9.exp_m1;
+    let int_10 = 0.5 * l;
+    let inv_11 = 1.0
+        / (l_inv_137 * l_inv_137 * pi * pi + 0.25 * EI * GJ_inv_139 * kappa * kappa);
+    let P_w2 = l_inv_137
+        * (l_inv_137 * (pi * (pi * (kappa * (inv_11 * (-1.0 - EI * GJ_inv_139))))));
+    let G_w2 = l_inv_137
+        * (pi
+            * (sqrt_7
+                * (inv_11
+                    * (-2.0 * l_inv_137 * l_inv_137 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_12 = 1.0 / (1.0 + exp_9.exp);
     let T = inputs.tension;
-    let int_12 = 0.5 * l_inv_142 * b1 * b1 - 0.5 * l_inv_142 * b1 * b1 * sinc_4;
+    let int_13 = l_inv_137 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_13 = -l * cos + l * sinc_3;
-    let int_14 = 0.5 * l_inv_142 * pi * pi;
-    let int_15 = 2.0 * l_inv_142 * pi * pi;
+    let int_14 = l * (-cos + sinc_3);
+    let int_15 = 0.5 * l_inv_137 * pi * pi;
+    let int_16 = 2.0 * l_inv_137 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_16 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_17 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_18 = -2.0 * l * pi_inv_143 * cos + 0.5 * l * sinc_16 + 0.5 * l * sinc_17;
+    let sinc_17 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_18 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_19 = l * (-2.0 * pi_inv_138 * cos + 0.5 * sinc_17 + 0.5 * sinc_18);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_19 = crate::support::ep_real_from(
+    let ep_20 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_6,
-        exp_8.exp,
-        exp_8.exp_m1,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
     );
-    let ep_20 = crate::support::ep_from(
+    let ep_21 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         b1,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_21 = -2.0 * l * pi_inv_143 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_146 * ep_20.im
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_146 * ep_19
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_146 * ep_20.re
-        + 0.5 * l * P_w1 * sinc_16 + 0.5 * l * P_w1 * sinc_17;
+    let int_22 = l
+        * (cos
+            * (G_w1 * (exp_9_exp_m1_inv_141 * (2.0 * ep_20 - 2.0 * ep_21.re))
+                + -2.0 * pi_inv_138 * P_w1) + P_w1 * (0.5 * sinc_17 + 0.5 * sinc_18)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_141 * ep_21.im);
     let c3th = inputs.aero.c3th;
-    let ep_22 = crate::support::ep_from(
+    let ep_23 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         1.0,
         0.0,
     );
-    let int_23 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_146 * ep_22.im;
-    let ep_24 = crate::support::ep_from(
+    let int_24 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_9_exp_m1_inv_141 * ep_23.im);
+    let ep_25 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         2.0 * pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         0.0,
         -1.0,
     );
-    let int_25 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_24.im;
+    let int_26 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_25.im);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_142 * kappa * kappa * EA * int_13 * int_13 + T * int_12;
-    let sqrt_26 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_26_inv_147 = 1.0 / sqrt_26;
-    let m_1_1 = m * int_9;
-    let k_1_1 = T * int_14;
-    let sqrt_27 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_27_inv_148 = 1.0 / sqrt_27;
-    let k_2_2 = T * int_15;
-    let sqrt_28 = (m_1_1 * k_2_2).sqrt();
-    let sqrt_28_inv_149 = 1.0 / sqrt_28;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_26;
-    let c_0_1 = -c2w * int_18;
-    let c_1_0 = -int_18 * c3v;
-    let c_1_1 = -int_9 * c3w + 2.0 * xi * sqrt_27;
-    let c_2_2 = -int_9 * c3w + 2.0 * xi * sqrt_28;
-    let h_0_1 = -c2th * int_21;
-    let h_1_1 = -c3th * int_23;
-    let h_2_2 = -c3th * int_25;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_137 * kappa * kappa * EA * int_14 * int_14 + T * int_13;
+    let sqrt_27 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_27_inv_142 = 1.0 / sqrt_27;
+    let m_1_1 = m * int_10;
+    let k_1_1 = T * int_15;
+    let sqrt_28 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_28_inv_143 = 1.0 / sqrt_28;
+    let k_2_2 = T * int_16;
+    let sqrt_29 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_29_inv_144 = 1.0 / sqrt_29;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_27;
+    let c_0_1 = -c2w * int_19;
+    let c_1_0 = -int_19 * c3v;
+    let c_1_1 = -int_10 * c3w + 2.0 * xi * sqrt_28;
+    let c_2_2 = -int_10 * c3w + 2.0 * xi * sqrt_29;
+    let h_0_1 = -c2th * int_22;
+    let h_1_1 = -c3th * int_24;
+    let h_2_2 = -c3th * int_26;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_29 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_30 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_31 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_29.im
-        - 0.5 * l * d_b1 * ep_30.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_31 + int_5 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_9 * d_m;
+    let ep_30 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_31 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_32 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_30.im
+                - 0.5 * ep_31.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_32 + int_6 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_10 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_32 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_29.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_33 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_30.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_33 = 0.5 * l_inv_142 * l_inv_142 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_142 * l_inv_142 * b1 * b1 * d_l - l_inv_142 * b1 * sinc_4 * d_b1
-        + l_inv_142 * b1 * d_b1 + 0.5 * l_inv_142 * b1 * b1 * d_b1 * ep_30.im;
-    let dk_0_0 = -l_inv_142 * l_inv_142 * kappa * kappa * EA * int_13 * int_13 * d_l
-        + 2.0 * l_inv_142 * kappa * EA * int_13 * int_13 * d_kappa
-        + 2.0 * l_inv_142 * kappa * kappa * EA * int_13 * int_32
-        + l_inv_142 * kappa * kappa * int_13 * int_13 * d_EA + T * int_33 + int_12 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_26_inv_147 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_26_inv_147 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_31 + 2.0 * xi * d + 2.0 * sqrt_26 * d_xi;
+    let int_34 = l_inv_137
+        * (b1
+            * (b1 * (l_inv_137 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_31.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_137
+        * (kappa
+            * (int_14
+                * (kappa
+                    * (EA * (-l_inv_137 * int_14 * d_l + 2.0 * int_33) + int_14 * d_EA)
+                    + 2.0 * EA * int_14 * d_kappa))) + T * int_34 + int_13 * d_T;
+    let d = sqrt_27_inv_142 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_32 + 2.0 * xi * d + 2.0 * sqrt_27 * d_xi;
     let d_c2w = tangent.aero.c2w;
-    let cos_34 = (0.25 * pi).cos();
-    let sin_35 = (0.25 * pi).sin();
-    let cos_36 = cos_1 * cos_34 + sin_2 * sin_35;
-    let sin = -cos_1 * sin_35 + sin_2 * cos_34;
-    let ep_37 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_35 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin,
-        cos_36,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_38 = cos_1 * cos_34 - sin_2 * sin_35;
-    let sin_39 = cos_1 * sin_35 + sin_2 * cos_34;
-    let ep_40 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_36 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_39,
-        cos_38,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_41 = 2.0 * l * pi_inv_143 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_37.im
-        - 0.25 * l * d_b1 * ep_40.im - 2.0 * pi_inv_143 * cos * d_l + 0.5 * sinc_16 * d_l
-        + 0.5 * sinc_17 * d_l;
-    let dc_0_1 = -c2w * int_41 - int_18 * d_c2w;
+    let int_37 = l
+        * (d_b1 * (2.0 * pi_inv_138 * cos_1 * sin_2 - 0.25 * ep_35.im - 0.25 * ep_36.im))
+        + d_l * (-2.0 * pi_inv_138 * cos + 0.5 * sinc_17 + 0.5 * sinc_18);
+    let dc_0_1 = -c2w * int_37 - int_19 * d_c2w;
     let d_c3v = tangent.aero.c3v;
-    let dc_1_0 = -int_18 * d_c3v - c3v * int_41;
+    let dc_1_0 = -int_19 * d_c3v - c3v * int_37;
     let d_c3w = tangent.aero.c3w;
-    let dk_1_1 = -0.5 * l_inv_142 * l_inv_142 * pi * pi * T * d_l + int_14 * d_T;
-    let d_42 = 0.5 * m_1_1 * sqrt_27_inv_148 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_27_inv_148 * dm_1_1;
-    let dc_1_1 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_42
-        + 2.0 * sqrt_27 * d_xi;
-    let dk_2_2 = -2.0 * l_inv_142 * l_inv_142 * pi * pi * T * d_l + int_15 * d_T;
-    let d_43 = 0.5 * m_1_1 * sqrt_28_inv_149 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_28_inv_149 * dm_1_1;
-    let dc_2_2 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_43
+    let dk_1_1 = -0.5 * l_inv_137 * l_inv_137 * pi * pi * T * d_l + int_15 * d_T;
+    let d_38 = sqrt_28_inv_143 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_10 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_38
         + 2.0 * sqrt_28 * d_xi;
+    let dk_2_2 = -2.0 * l_inv_137 * l_inv_137 * pi * pi * T * d_l + int_16 * d_T;
+    let d_39 = sqrt_29_inv_144 * (0.5 * m_1_1 * dk_2_2 + 0.5 * k_2_2 * dm_1_1);
+    let dc_2_2 = -int_10 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_39
+        + 2.0 * sqrt_29 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_44 = 2.0 * l_inv_142.powi(3) * pi * pi * inv_7 * inv_7 * d_l
-        + EI * GJ_inv_144 * GJ_inv_144 * kappa * kappa * inv_7 * inv_7 * d_GJ
-        - 2.0 * EI * GJ_inv_144 * kappa * inv_7 * inv_7 * d_kappa
-        - GJ_inv_144 * kappa * kappa * inv_7 * inv_7 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_142.powi(3) * pi * pi * EI * GJ_inv_144 * kappa * inv_7
-        * d_l + 2.0 * l_inv_142.powi(3) * pi * pi * kappa * inv_7 * d_l
-        + l_inv_142 * l_inv_142 * pi * pi * EI * GJ_inv_144 * GJ_inv_144 * kappa * inv_7
-            * d_GJ - l_inv_142 * l_inv_142 * pi * pi * EI * GJ_inv_144 * kappa * d_44
-        - l_inv_142 * l_inv_142 * pi * pi * EI * GJ_inv_144 * inv_7 * d_kappa
-        - l_inv_142 * l_inv_142 * pi * pi * GJ_inv_144 * kappa * inv_7 * d_EI
-        - l_inv_142 * l_inv_142 * pi * pi * kappa * d_44
-        - l_inv_142 * l_inv_142 * pi * pi * inv_7 * d_kappa;
-    let d_45 = -0.5 * EI * GJ_inv_144 * GJ_inv_144 * sqrt_6_inv_145 * d_GJ
-        + 0.5 * GJ_inv_144 * sqrt_6_inv_145 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_142.powi(4) * pi.powi(3) * sqrt_6 * inv_7 * d_l
-        - l_inv_142.powi(3) * pi.powi(3) * sqrt_6 * d_44
-        - l_inv_142.powi(3) * pi.powi(3) * inv_7 * d_45
-        - l_inv_142 * l_inv_142 * pi * kappa * kappa * sqrt_6 * inv_7 * d_l
-        + 2.0 * l_inv_142 * pi * kappa * sqrt_6 * inv_7 * d_kappa
-        + l_inv_142 * pi * kappa * kappa * sqrt_6 * d_44
-        + l_inv_142 * pi * kappa * kappa * inv_7 * d_45;
-    let d_46 = -l * kappa * exp_8.exp * d_45 - l * sqrt_6 * exp_8.exp * d_kappa
-        - kappa * sqrt_6 * exp_8.exp * d_l;
-    let ep_47 = crate::support::ep_real_from(
+    let d_40 = inv_8
+        * (inv_8
+            * (GJ_inv_139
+                * (kappa
+                    * (EI * (GJ_inv_139 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_137.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_137
+        * (l_inv_137
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_139
+                            * (EI
+                                * (inv_8 * (2.0 * l_inv_137 * d_l + GJ_inv_139 * d_GJ)
+                                    + -d_40) + -inv_8 * d_EI) + 2.0 * l_inv_137 * inv_8 * d_l
+                            - d_40) + inv_8 * (d_kappa * (-1.0 - EI * GJ_inv_139))))));
+    let d_41 = GJ_inv_139
+        * (sqrt_7_inv_140 * (-0.5 * EI * GJ_inv_139 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_137
+        * (pi
+            * (sqrt_7
+                * (l_inv_137
+                    * (l_inv_137 * (pi * (pi * (3.0 * l_inv_137 * inv_8 * d_l - d_40)))
+                        + -kappa * kappa * inv_8 * d_l)
+                    + kappa * (kappa * d_40 + 2.0 * inv_8 * d_kappa))
+                + inv_8 * (d_41 * (-l_inv_137 * l_inv_137 * pi * pi + kappa * kappa))));
+    let d_42 = exp_9.exp
+        * (l * (-kappa * d_41 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let ep_43 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_6,
-        exp_8.exp,
-        exp_8.exp_m1,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
     );
-    let d_48 = -l * kappa * d_45 * ep_47 - l * sqrt_6 * d_kappa * ep_47
-        - kappa * sqrt_6 * d_l * ep_47;
-    let ep_49 = crate::support::ep_from(
+    let d_44 = ep_43 * (l * (-kappa * d_41 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let ep_45 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         b1,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_50 = -l * kappa * d_45 * ep_49.re - l * sqrt_6 * d_kappa * ep_49.re
-        - kappa * sqrt_6 * d_l * ep_49.re - d_b1 * ep_49.im;
-    let d_51 = -l * kappa * d_45 * ep_49.im - l * sqrt_6 * d_kappa * ep_49.im
-        - kappa * sqrt_6 * d_l * ep_49.im + d_b1 * ep_49.re;
-    let int_52 = 2.0 * l * pi_inv_143 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_143 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_146 * exp_8_exp_m1_inv_146
-            * ep_20.im * d_46
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_146 * ep_19 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_146 * ep_20.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_146 * d_51
-        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_146 * ep_20.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_146 * exp_8_exp_m1_inv_146 * ep_19
-            * d_46
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_146 * exp_8_exp_m1_inv_146 * ep_20.re
-            * d_46 - l * cos * G_w1 * exp_8_exp_m1_inv_146 * ep_20.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_146 * d_48
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_146 * d_50
-        + 2.0 * l * cos * exp_8_exp_m1_inv_146 * ep_19 * d_G_w1
-        - 2.0 * l * cos * exp_8_exp_m1_inv_146 * ep_20.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_37.im - 0.25 * l * P_w1 * d_b1 * ep_40.im
-        + 0.5 * l * sinc_16 * d_P_w1 + 0.5 * l * sinc_17 * d_P_w1
-        - 2.0 * pi_inv_143 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_146 * ep_20.im * d_l
-        + 2.0 * cos * G_w1 * exp_8_exp_m1_inv_146 * ep_19 * d_l
-        - 2.0 * cos * G_w1 * exp_8_exp_m1_inv_146 * ep_20.re * d_l
-        + 0.5 * P_w1 * sinc_16 * d_l + 0.5 * P_w1 * sinc_17 * d_l;
-    let dh_0_1 = -c2th * int_52 - int_21 * d_c2th;
+    let d_46 = ep_45.re
+        * (l * (-kappa * d_41 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l)
+        + -d_b1 * ep_45.im;
+    let d_47 = ep_45.im
+        * (l * (-kappa * d_41 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l)
+        + d_b1 * ep_45.re;
+    let int_48 = l
+        * (exp_9_exp_m1_inv_141
+            * (G_w1
+                * (cos
+                    * (exp_9_exp_m1_inv_141 * (d_42 * (-2.0 * ep_20 + 2.0 * ep_21.re))
+                        + -ep_21.im * d_b1 + 2.0 * d_44 - 2.0 * d_46)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_20 + 2.0 * ep_21.re)
+                                + 4.0 * exp_9_exp_m1_inv_141 * ep_21.im * d_42
+                                - 4.0 * d_47)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_20 - 2.0 * ep_21.re)
+                        + -4.0 * cos_1 * sin_2 * ep_21.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_138 * cos_1 * sin_2 - 0.25 * ep_35.im
+                        - 0.25 * ep_36.im))
+            + d_P_w1 * (-2.0 * pi_inv_138 * cos + 0.5 * sinc_17 + 0.5 * sinc_18))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_9_exp_m1_inv_141 * (2.0 * ep_20 - 2.0 * ep_21.re))
+                    + -2.0 * pi_inv_138 * P_w1) + P_w1 * (0.5 * sinc_17 + 0.5 * sinc_18)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_141 * ep_21.im);
+    let dh_0_1 = -c2th * int_48 - int_22 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_53 = crate::support::ep_from(
+    let ep_49 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         1.0,
         0.0,
     );
-    let d_54 = -l * kappa * d_45 * ep_53.im - l * sqrt_6 * d_kappa * ep_53.im
-        - kappa * sqrt_6 * d_l * ep_53.im;
-    let int_55 = 2.0 * l * G_w1 * exp_8_exp_m1_inv_146 * exp_8_exp_m1_inv_146 * ep_22.im
-        * d_46 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_146 * d_54
-        - 2.0 * l * exp_8_exp_m1_inv_146 * ep_22.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_8_exp_m1_inv_146 * ep_22.im * d_l;
-    let dh_1_1 = -c3th * int_55 - int_23 * d_c3th;
-    let d_56 = 2.0 * l_inv_142.powi(3) * pi * pi * inv_10 * inv_10 * d_l
-        + 0.25 * EI * GJ_inv_144 * GJ_inv_144 * kappa * kappa * inv_10 * inv_10 * d_GJ
-        - 0.5 * EI * GJ_inv_144 * kappa * inv_10 * inv_10 * d_kappa
-        - 0.25 * GJ_inv_144 * kappa * kappa * inv_10 * inv_10 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_142.powi(3) * pi * pi * EI * GJ_inv_144 * kappa * inv_10
-        * d_l + 2.0 * l_inv_142.powi(3) * pi * pi * kappa * inv_10 * d_l
-        + l_inv_142 * l_inv_142 * pi * pi * EI * GJ_inv_144 * GJ_inv_144 * kappa * inv_10
-            * d_GJ - l_inv_142 * l_inv_142 * pi * pi * EI * GJ_inv_144 * kappa * d_56
-        - l_inv_142 * l_inv_142 * pi * pi * EI * GJ_inv_144 * inv_10 * d_kappa
-        - l_inv_142 * l_inv_142 * pi * pi * GJ_inv_144 * kappa * inv_10 * d_EI
-        - l_inv_142 * l_inv_142 * pi * pi * kappa * d_56
-        - l_inv_142 * l_inv_142 * pi * pi * inv_10 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_142.powi(4) * pi.powi(3) * sqrt_6 * inv_10 * d_l
-        - 2.0 * l_inv_142.powi(3) * pi.powi(3) * sqrt_6 * d_56
-        - 2.0 * l_inv_142.powi(3) * pi.powi(3) * inv_10 * d_45
-        - 0.5 * l_inv_142 * l_inv_142 * pi * kappa * kappa * sqrt_6 * inv_10 * d_l
-        + l_inv_142 * pi * kappa * sqrt_6 * inv_10 * d_kappa
-        + 0.5 * l_inv_142 * pi * kappa * kappa * sqrt_6 * d_56
-        + 0.5 * l_inv_142 * pi * kappa * kappa * inv_10 * d_45;
-    let ep_57 = crate::support::ep_from(
+    let d_50 = ep_49.im
+        * (l * (-kappa * d_41 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let int_51 = l
+        * (exp_9_exp_m1_inv_141
+            * (G_w1 * (2.0 * exp_9_exp_m1_inv_141 * ep_23.im * d_42 - 2.0 * d_50)
+                + -2.0 * ep_23.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_9_exp_m1_inv_141 * ep_23.im);
+    let dh_1_1 = -c3th * int_51 - int_24 * d_c3th;
+    let d_52 = inv_11
+        * (inv_11
+            * (GJ_inv_139
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_139 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_137.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_137
+        * (l_inv_137
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_139
+                            * (EI
+                                * (inv_11 * (2.0 * l_inv_137 * d_l + GJ_inv_139 * d_GJ)
+                                    + -d_52) + -inv_11 * d_EI) + 2.0 * l_inv_137 * inv_11 * d_l
+                            - d_52) + inv_11 * (d_kappa * (-1.0 - EI * GJ_inv_139))))));
+    let d_G_w2 = l_inv_137
+        * (pi
+            * (sqrt_7
+                * (l_inv_137
+                    * (l_inv_137
+                        * (pi * (pi * (6.0 * l_inv_137 * inv_11 * d_l - 2.0 * d_52)))
+                        + -0.5 * kappa * kappa * inv_11 * d_l)
+                    + kappa * (0.5 * kappa * d_52 + inv_11 * d_kappa))
+                + inv_11
+                    * (d_41
+                        * (-2.0 * l_inv_137 * l_inv_137 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_53 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         2.0 * pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         0.0,
         -1.0,
     );
-    let d_58 = -l * kappa * d_45 * ep_57.im - l * sqrt_6 * d_kappa * ep_57.im
-        - kappa * sqrt_6 * d_l * ep_57.im;
-    let int_59 = 2.0 * l * G_w2 * inv_11 * d_58
-        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_24.im * d_46
-        + 2.0 * l * inv_11 * ep_24.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_11 * ep_24.im * d_l;
-    let dh_2_2 = -c3th * int_59 - int_25 * d_c3th;
+    let d_54 = ep_53.im
+        * (l * (-kappa * d_41 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let int_55 = l
+        * (inv_12
+            * (G_w2 * (-2.0 * inv_12 * ep_25.im * d_42 + 2.0 * d_54)
+                + 2.0 * ep_25.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_25.im);
+    let dh_2_2 = -c3th * int_55 - int_26 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_1_1);
     out.m(2, 2, m_1_1);

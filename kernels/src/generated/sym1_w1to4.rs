@@ -230,526 +230,558 @@ pub fn sym1_w1to4_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_225 = 1.0 / l;
+    let l_inv_213 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_226 = 1.0 / pi;
+    let pi_inv_214 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_227 = 1.0 / GJ;
+    let GJ_inv_215 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_6 = (EI * GJ_inv_227).sqrt();
-    let sqrt_6_inv_228 = 1.0 / sqrt_6;
-    let inv_7 = 1.0
-        / (l_inv_225 * l_inv_225 * pi * pi + EI * GJ_inv_227 * kappa * kappa);
-    let P_w1 = -l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * inv_7
-        - l_inv_225 * l_inv_225 * pi * pi * kappa * inv_7;
-    let G_w1 = -l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * inv_7
-        + l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_7;
-    let exp_8 = crate::support::exp_pair(-l * kappa * sqrt_6);
-    let exp_8_exp_m1_inv_229 = 1.0 / exp_8.exp_m1;
-    let int_9 = 0.5 * l;
-    let inv_10 = 1.0
-        / (l_inv_225 * l_inv_225 * pi * pi + 0.25 * EI * GJ_inv_227 * kappa * kappa);
-    let P_w2 = -l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * inv_10
-        - l_inv_225 * l_inv_225 * pi * pi * kappa * inv_10;
-    let G_w2 = -2.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * inv_10
-        + 0.5 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_10;
-    let inv_11 = 1.0 / (1.0 + exp_8.exp);
-    let inv_12 = 1.0
-        / (l_inv_225 * l_inv_225 * pi * pi
-            + 0.1111111111111111 * EI * GJ_inv_227 * kappa * kappa);
-    let P_w3 = -l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * inv_12
-        - l_inv_225 * l_inv_225 * pi * pi * kappa * inv_12;
-    let G_w3 = -3.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * inv_12
-        + 0.3333333333333333 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_12;
+    let sqrt_7 = (EI * GJ_inv_215).sqrt();
+    let sqrt_7_inv_216 = 1.0 / sqrt_7;
+    let inv_8 = 1.0
+        / (l_inv_213 * l_inv_213 * pi * pi + EI * GJ_inv_215 * kappa * kappa);
+    let P_w1 = l_inv_213
+        * (l_inv_213 * (pi * (pi * (kappa * (inv_8 * (-1.0 - EI * GJ_inv_215))))));
+    let G_w1 = l_inv_213
+        * (pi * (sqrt_7 * (inv_8 * (-l_inv_213 * l_inv_213 * pi * pi + kappa * kappa))));
+    let exp_9 = crate::support::exp_pair(-l * kappa * sqrt_7);
+    let exp_9_exp_m1_inv_217 = 1.0 / exp_9.exp_m1;
+    let int_10 = 0.5 * l;
+    let inv_11 = 1.0
+        / (l_inv_213 * l_inv_213 * pi * pi + 0.25 * EI * GJ_inv_215 * kappa * kappa);
+    let P_w2 = l_inv_213
+        * (l_inv_213 * (pi * (pi * (kappa * (inv_11 * (-1.0 - EI * GJ_inv_215))))));
+    let G_w2 = l_inv_213
+        * (pi
+            * (sqrt_7
+                * (inv_11
+                    * (-2.0 * l_inv_213 * l_inv_213 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_12 = 1.0 / (1.0 + exp_9.exp);
     let inv_13 = 1.0
-        / (l_inv_225 * l_inv_225 * pi * pi + 0.0625 * EI * GJ_inv_227 * kappa * kappa);
-    let P_w4 = -l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * inv_13
-        - l_inv_225 * l_inv_225 * pi * pi * kappa * inv_13;
-    let G_w4 = -4.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * inv_13
-        + 0.25 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_13;
+        / (l_inv_213 * l_inv_213 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_215 * kappa * kappa);
+    let P_w3 = l_inv_213
+        * (l_inv_213 * (pi * (pi * (kappa * (inv_13 * (-1.0 - EI * GJ_inv_215))))));
+    let G_w3 = l_inv_213
+        * (pi
+            * (sqrt_7
+                * (inv_13
+                    * (-3.0 * l_inv_213 * l_inv_213 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
+    let inv_14 = 1.0
+        / (l_inv_213 * l_inv_213 * pi * pi + 0.0625 * EI * GJ_inv_215 * kappa * kappa);
+    let P_w4 = l_inv_213
+        * (l_inv_213 * (pi * (pi * (kappa * (inv_14 * (-1.0 - EI * GJ_inv_215))))));
+    let G_w4 = l_inv_213
+        * (pi
+            * (sqrt_7
+                * (inv_14
+                    * (-4.0 * l_inv_213 * l_inv_213 * pi * pi + 0.25 * kappa * kappa))));
     let T = inputs.tension;
-    let int_14 = 0.5 * l_inv_225 * b1 * b1 - 0.5 * l_inv_225 * b1 * b1 * sinc_4;
+    let int_15 = l_inv_213 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_15 = -l * cos + l * sinc_3;
-    let int_16 = 0.5 * l_inv_225 * pi * pi;
-    let int_17 = 2.0 * l_inv_225 * pi * pi;
-    let int_18 = 4.5 * l_inv_225 * pi * pi;
-    let int_19 = 8.0 * l_inv_225 * pi * pi;
+    let int_16 = l * (-cos + sinc_3);
+    let int_17 = 0.5 * l_inv_213 * pi * pi;
+    let int_18 = 2.0 * l_inv_213 * pi * pi;
+    let int_19 = 4.5 * l_inv_213 * pi * pi;
+    let int_20 = 8.0 * l_inv_213 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_20 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_21 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_22 = -2.0 * l * pi_inv_226 * cos + 0.5 * l * sinc_20 + 0.5 * l * sinc_21;
-    let sinc_23 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
-    let sinc_24 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
-    let int_25 = -0.6666666666666666 * l * pi_inv_226 * cos - 0.5 * l * sinc_23
-        - 0.5 * l * sinc_24;
+    let sinc_21 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_22 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_23 = l * (-2.0 * pi_inv_214 * cos + 0.5 * sinc_21 + 0.5 * sinc_22);
+    let sinc_24 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_25 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_26 = l
+        * (-0.6666666666666666 * pi_inv_214 * cos - 0.5 * sinc_24 - 0.5 * sinc_25);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_26 = crate::support::ep_real_from(
+    let ep_27 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_6,
-        exp_8.exp,
-        exp_8.exp_m1,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
     );
-    let ep_27 = crate::support::ep_from(
+    let ep_28 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         b1,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_28 = -2.0 * l * pi_inv_226 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * ep_27.im
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_26
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_27.re
-        + 0.5 * l * P_w1 * sinc_20 + 0.5 * l * P_w1 * sinc_21;
-    let int_29 = -0.6666666666666666 * l * pi_inv_226 * cos * P_w3
-        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * ep_27.im
-        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_26
-        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_27.re
-        - 0.5 * l * P_w3 * sinc_23 - 0.5 * l * P_w3 * sinc_24;
+    let int_29 = l
+        * (cos
+            * (G_w1 * (exp_9_exp_m1_inv_217 * (2.0 * ep_27 - 2.0 * ep_28.re))
+                + -2.0 * pi_inv_214 * P_w1) + P_w1 * (0.5 * sinc_21 + 0.5 * sinc_22)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_217 * ep_28.im);
+    let int_30 = l
+        * (cos
+            * (exp_9_exp_m1_inv_217 * (G_w3 * (2.0 * ep_27 - 2.0 * ep_28.re))
+                + -0.6666666666666666 * pi_inv_214 * P_w3)
+            + P_w3 * (-0.5 * sinc_24 - 0.5 * sinc_25)
+            + -4.0 * cos_1 * sin_2 * exp_9_exp_m1_inv_217 * G_w3 * ep_28.im);
     let c3th = inputs.aero.c3th;
-    let ep_30 = crate::support::ep_from(
+    let ep_31 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         1.0,
         0.0,
     );
-    let int_31 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * ep_30.im;
-    let int_32 = -2.0 * l * exp_8_exp_m1_inv_229 * G_w3 * ep_30.im;
-    let ep_33 = crate::support::ep_from(
+    let int_32 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_9_exp_m1_inv_217 * ep_31.im);
+    let int_33 = -2.0 * l * exp_9_exp_m1_inv_217 * G_w3 * ep_31.im;
+    let ep_34 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         2.0 * pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         0.0,
         -1.0,
     );
-    let int_34 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_11 * ep_33.im;
-    let int_35 = 2.0 * l * inv_11 * G_w4 * ep_33.im;
-    let ep_36 = crate::support::ep_from(
+    let int_35 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_34.im);
+    let int_36 = 2.0 * l * inv_12 * G_w4 * ep_34.im;
+    let ep_37 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         3.0 * pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         -1.0,
         0.0,
     );
-    let int_37 = -2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * ep_36.im;
-    let int_38 = -2.0 * l * exp_8_exp_m1_inv_229 * G_w3 * ep_36.im + 0.5 * l * P_w3;
-    let ep_39 = crate::support::ep_from(
+    let int_38 = -2.0 * l * G_w1 * exp_9_exp_m1_inv_217 * ep_37.im;
+    let int_39 = l * (-2.0 * exp_9_exp_m1_inv_217 * G_w3 * ep_37.im + 0.5 * P_w3);
+    let ep_40 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         4.0 * pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         0.0,
         1.0,
     );
-    let int_40 = 2.0 * l * G_w2 * inv_11 * ep_39.im;
-    let int_41 = 2.0 * l * inv_11 * G_w4 * ep_39.im + 0.5 * l * P_w4;
+    let int_41 = 2.0 * l * G_w2 * inv_12 * ep_40.im;
+    let int_42 = l * (2.0 * inv_12 * G_w4 * ep_40.im + 0.5 * P_w4);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_225 * kappa * kappa * EA * int_15 * int_15 + T * int_14;
-    let sqrt_42 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_42_inv_230 = 1.0 / sqrt_42;
-    let m_1_1 = m * int_9;
-    let k_1_1 = T * int_16;
-    let sqrt_43 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_43_inv_231 = 1.0 / sqrt_43;
-    let k_2_2 = T * int_17;
-    let sqrt_44 = (m_1_1 * k_2_2).sqrt();
-    let sqrt_44_inv_232 = 1.0 / sqrt_44;
-    let k_3_3 = T * int_18;
-    let sqrt_45 = (m_1_1 * k_3_3).sqrt();
-    let sqrt_45_inv_233 = 1.0 / sqrt_45;
-    let k_4_4 = T * int_19;
-    let sqrt_46 = (m_1_1 * k_4_4).sqrt();
-    let sqrt_46_inv_234 = 1.0 / sqrt_46;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_42;
-    let c_0_1 = -c2w * int_22;
-    let c_0_3 = -c2w * int_25;
-    let c_1_0 = -int_22 * c3v;
-    let c_1_1 = -int_9 * c3w + 2.0 * xi * sqrt_43;
-    let c_2_2 = -int_9 * c3w + 2.0 * xi * sqrt_44;
-    let c_3_0 = -int_25 * c3v;
-    let c_3_3 = -int_9 * c3w + 2.0 * xi * sqrt_45;
-    let c_4_4 = -int_9 * c3w + 2.0 * xi * sqrt_46;
-    let h_0_1 = -c2th * int_28;
-    let h_0_3 = -c2th * int_29;
-    let h_1_1 = -c3th * int_31;
-    let h_1_3 = -c3th * int_32;
-    let h_2_2 = -c3th * int_34;
-    let h_2_4 = -c3th * int_35;
-    let h_3_1 = -c3th * int_37;
-    let h_3_3 = -c3th * int_38;
-    let h_4_2 = -c3th * int_40;
-    let h_4_4 = -c3th * int_41;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_213 * kappa * kappa * EA * int_16 * int_16 + T * int_15;
+    let sqrt_43 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_43_inv_218 = 1.0 / sqrt_43;
+    let m_1_1 = m * int_10;
+    let k_1_1 = T * int_17;
+    let sqrt_44 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_44_inv_219 = 1.0 / sqrt_44;
+    let k_2_2 = T * int_18;
+    let sqrt_45 = (m_1_1 * k_2_2).sqrt();
+    let sqrt_45_inv_220 = 1.0 / sqrt_45;
+    let k_3_3 = T * int_19;
+    let sqrt_46 = (m_1_1 * k_3_3).sqrt();
+    let sqrt_46_inv_221 = 1.0 / sqrt_46;
+    let k_4_4 = T * int_20;
+    let sqrt_47 = (m_1_1 * k_4_4).sqrt();
+    let sqrt_47_inv_222 = 1.0 / sqrt_47;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_43;
+    let c_0_1 = -c2w * int_23;
+    let c_0_3 = -c2w * int_26;
+    let c_1_0 = -int_23 * c3v;
+    let c_1_1 = -int_10 * c3w + 2.0 * xi * sqrt_44;
+    let c_2_2 = -int_10 * c3w + 2.0 * xi * sqrt_45;
+    let c_3_0 = -int_26 * c3v;
+    let c_3_3 = -int_10 * c3w + 2.0 * xi * sqrt_46;
+    let c_4_4 = -int_10 * c3w + 2.0 * xi * sqrt_47;
+    let h_0_1 = -c2th * int_29;
+    let h_0_3 = -c2th * int_30;
+    let h_1_1 = -c3th * int_32;
+    let h_1_3 = -c3th * int_33;
+    let h_2_2 = -c3th * int_35;
+    let h_2_4 = -c3th * int_36;
+    let h_3_1 = -c3th * int_38;
+    let h_3_3 = -c3th * int_39;
+    let h_4_2 = -c3th * int_41;
+    let h_4_4 = -c3th * int_42;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_47 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_48 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_49 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_47.im
-        - 0.5 * l * d_b1 * ep_48.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_49 + int_5 * d_m;
-    let dm_1_1 = 0.5 * m * d_l + int_9 * d_m;
+    let ep_48 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_49 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_50 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_48.im
+                - 0.5 * ep_49.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_50 + int_6 * d_m;
+    let dm_1_1 = 0.5 * m * d_l + int_10 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_50 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_47.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_51 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_48.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_51 = 0.5 * l_inv_225 * l_inv_225 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_225 * l_inv_225 * b1 * b1 * d_l - l_inv_225 * b1 * sinc_4 * d_b1
-        + l_inv_225 * b1 * d_b1 + 0.5 * l_inv_225 * b1 * b1 * d_b1 * ep_48.im;
-    let dk_0_0 = -l_inv_225 * l_inv_225 * kappa * kappa * EA * int_15 * int_15 * d_l
-        + 2.0 * l_inv_225 * kappa * EA * int_15 * int_15 * d_kappa
-        + 2.0 * l_inv_225 * kappa * kappa * EA * int_15 * int_50
-        + l_inv_225 * kappa * kappa * int_15 * int_15 * d_EA + T * int_51 + int_14 * d_T;
-    let d = 0.5 * m_0_0 * sqrt_42_inv_230 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_42_inv_230 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_49 + 2.0 * xi * d + 2.0 * sqrt_42 * d_xi;
+    let int_52 = l_inv_213
+        * (b1
+            * (b1 * (l_inv_213 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_49.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_213
+        * (kappa
+            * (int_16
+                * (kappa
+                    * (EA * (-l_inv_213 * int_16 * d_l + 2.0 * int_51) + int_16 * d_EA)
+                    + 2.0 * EA * int_16 * d_kappa))) + T * int_52 + int_15 * d_T;
+    let d = sqrt_43_inv_218 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_50 + 2.0 * xi * d + 2.0 * sqrt_43 * d_xi;
     let d_c2w = tangent.aero.c2w;
-    let cos_52 = (0.25 * pi).cos();
-    let sin_53 = (0.25 * pi).sin();
-    let cos_54 = cos_1 * cos_52 + sin_2 * sin_53;
-    let sin = -cos_1 * sin_53 + sin_2 * cos_52;
-    let ep_55 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_53 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin,
-        cos_54,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_56 = cos_1 * cos_52 - sin_2 * sin_53;
-    let sin_57 = cos_1 * sin_53 + sin_2 * cos_52;
-    let ep_58 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_54 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_57,
-        cos_56,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_59 = 2.0 * l * pi_inv_226 * cos_1 * sin_2 * d_b1 - 0.25 * l * d_b1 * ep_55.im
-        - 0.25 * l * d_b1 * ep_58.im - 2.0 * pi_inv_226 * cos * d_l + 0.5 * sinc_20 * d_l
-        + 0.5 * sinc_21 * d_l;
-    let dc_0_1 = -c2w * int_59 - int_22 * d_c2w;
-    let cos_60 = 1.0 - 2.0 * sin_53 * sin_53;
-    let cos_61 = -2.0 * cos_52 * sin_53 * sin_53 + cos_52 * cos_60;
-    let sin_62 = 2.0 * cos_52 * cos_52 * sin_53 + sin_53 * cos_60;
-    let cos_63 = cos_1 * cos_61 + sin_2 * sin_62;
-    let sin_64 = -cos_1 * sin_62 + sin_2 * cos_61;
-    let ep_65 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_55 = l
+        * (d_b1 * (2.0 * pi_inv_214 * cos_1 * sin_2 - 0.25 * ep_53.im - 0.25 * ep_54.im))
+        + d_l * (-2.0 * pi_inv_214 * cos + 0.5 * sinc_21 + 0.5 * sinc_22);
+    let dc_0_1 = -c2w * int_55 - int_23 * d_c2w;
+    let ep_56 = crate::support::ep1_imag_from(
         0.5 * b1 - 1.5 * pi,
-        1.0,
-        0.0,
-        sin_64,
-        cos_63,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_66 = cos_1 * cos_61 - sin_2 * sin_62;
-    let sin_67 = cos_1 * sin_62 + sin_2 * cos_61;
-    let ep_68 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_57 = crate::support::ep1_imag_from(
         0.5 * b1 + 1.5 * pi,
-        1.0,
-        0.0,
-        sin_67,
-        cos_66,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_69 = 0.6666666666666666 * l * pi_inv_226 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_65.im + 0.25 * l * d_b1 * ep_68.im
-        - 0.6666666666666666 * pi_inv_226 * cos * d_l - 0.5 * sinc_23 * d_l
-        - 0.5 * sinc_24 * d_l;
-    let dc_0_3 = -c2w * int_69 - int_25 * d_c2w;
+    let int_58 = l
+        * (d_b1
+            * (0.6666666666666666 * pi_inv_214 * cos_1 * sin_2 + 0.25 * ep_56.im
+                + 0.25 * ep_57.im))
+        + d_l * (-0.6666666666666666 * pi_inv_214 * cos - 0.5 * sinc_24 - 0.5 * sinc_25);
+    let dc_0_3 = -c2w * int_58 - int_26 * d_c2w;
     let d_c3v = tangent.aero.c3v;
-    let dc_1_0 = -int_22 * d_c3v - c3v * int_59;
+    let dc_1_0 = -int_23 * d_c3v - c3v * int_55;
     let d_c3w = tangent.aero.c3w;
-    let dk_1_1 = -0.5 * l_inv_225 * l_inv_225 * pi * pi * T * d_l + int_16 * d_T;
-    let d_70 = 0.5 * m_1_1 * sqrt_43_inv_231 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_43_inv_231 * dm_1_1;
-    let dc_1_1 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_70
-        + 2.0 * sqrt_43 * d_xi;
-    let dk_2_2 = -2.0 * l_inv_225 * l_inv_225 * pi * pi * T * d_l + int_17 * d_T;
-    let d_71 = 0.5 * m_1_1 * sqrt_44_inv_232 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_44_inv_232 * dm_1_1;
-    let dc_2_2 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_71
+    let dk_1_1 = -0.5 * l_inv_213 * l_inv_213 * pi * pi * T * d_l + int_17 * d_T;
+    let d_59 = sqrt_44_inv_219 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_10 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_59
         + 2.0 * sqrt_44 * d_xi;
-    let dc_3_0 = -int_25 * d_c3v - c3v * int_69;
-    let dk_3_3 = -4.5 * l_inv_225 * l_inv_225 * pi * pi * T * d_l + int_18 * d_T;
-    let d_72 = 0.5 * m_1_1 * sqrt_45_inv_233 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_45_inv_233 * dm_1_1;
-    let dc_3_3 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_72
+    let dk_2_2 = -2.0 * l_inv_213 * l_inv_213 * pi * pi * T * d_l + int_18 * d_T;
+    let d_60 = sqrt_45_inv_220 * (0.5 * m_1_1 * dk_2_2 + 0.5 * k_2_2 * dm_1_1);
+    let dc_2_2 = -int_10 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_60
         + 2.0 * sqrt_45 * d_xi;
-    let dk_4_4 = -8.0 * l_inv_225 * l_inv_225 * pi * pi * T * d_l + int_19 * d_T;
-    let d_73 = 0.5 * m_1_1 * sqrt_46_inv_234 * dk_4_4
-        + 0.5 * k_4_4 * sqrt_46_inv_234 * dm_1_1;
-    let dc_4_4 = -int_9 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_73
+    let dc_3_0 = -int_26 * d_c3v - c3v * int_58;
+    let dk_3_3 = -4.5 * l_inv_213 * l_inv_213 * pi * pi * T * d_l + int_19 * d_T;
+    let d_61 = sqrt_46_inv_221 * (0.5 * m_1_1 * dk_3_3 + 0.5 * k_3_3 * dm_1_1);
+    let dc_3_3 = -int_10 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_61
         + 2.0 * sqrt_46 * d_xi;
+    let dk_4_4 = -8.0 * l_inv_213 * l_inv_213 * pi * pi * T * d_l + int_20 * d_T;
+    let d_62 = sqrt_47_inv_222 * (0.5 * m_1_1 * dk_4_4 + 0.5 * k_4_4 * dm_1_1);
+    let dc_4_4 = -int_10 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_62
+        + 2.0 * sqrt_47 * d_xi;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_74 = 2.0 * l_inv_225.powi(3) * pi * pi * inv_7 * inv_7 * d_l
-        + EI * GJ_inv_227 * GJ_inv_227 * kappa * kappa * inv_7 * inv_7 * d_GJ
-        - 2.0 * EI * GJ_inv_227 * kappa * inv_7 * inv_7 * d_kappa
-        - GJ_inv_227 * kappa * kappa * inv_7 * inv_7 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_225.powi(3) * pi * pi * EI * GJ_inv_227 * kappa * inv_7
-        * d_l + 2.0 * l_inv_225.powi(3) * pi * pi * kappa * inv_7 * d_l
-        + l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * GJ_inv_227 * kappa * inv_7
-            * d_GJ - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * d_74
-        - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * inv_7 * d_kappa
-        - l_inv_225 * l_inv_225 * pi * pi * GJ_inv_227 * kappa * inv_7 * d_EI
-        - l_inv_225 * l_inv_225 * pi * pi * kappa * d_74
-        - l_inv_225 * l_inv_225 * pi * pi * inv_7 * d_kappa;
-    let d_75 = -0.5 * EI * GJ_inv_227 * GJ_inv_227 * sqrt_6_inv_228 * d_GJ
-        + 0.5 * GJ_inv_227 * sqrt_6_inv_228 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_225.powi(4) * pi.powi(3) * sqrt_6 * inv_7 * d_l
-        - l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * d_74
-        - l_inv_225.powi(3) * pi.powi(3) * inv_7 * d_75
-        - l_inv_225 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_7 * d_l
-        + 2.0 * l_inv_225 * pi * kappa * sqrt_6 * inv_7 * d_kappa
-        + l_inv_225 * pi * kappa * kappa * sqrt_6 * d_74
-        + l_inv_225 * pi * kappa * kappa * inv_7 * d_75;
-    let d_76 = -l * kappa * exp_8.exp * d_75 - l * sqrt_6 * exp_8.exp * d_kappa
-        - kappa * sqrt_6 * exp_8.exp * d_l;
-    let ep_77 = crate::support::ep_real_from(
+    let d_63 = inv_8
+        * (inv_8
+            * (GJ_inv_215
+                * (kappa
+                    * (EI * (GJ_inv_215 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_213.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_213
+        * (l_inv_213
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_215
+                            * (EI
+                                * (inv_8 * (2.0 * l_inv_213 * d_l + GJ_inv_215 * d_GJ)
+                                    + -d_63) + -inv_8 * d_EI) + 2.0 * l_inv_213 * inv_8 * d_l
+                            - d_63) + inv_8 * (d_kappa * (-1.0 - EI * GJ_inv_215))))));
+    let d_64 = GJ_inv_215
+        * (sqrt_7_inv_216 * (-0.5 * EI * GJ_inv_215 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_213
+        * (pi
+            * (sqrt_7
+                * (l_inv_213
+                    * (l_inv_213 * (pi * (pi * (3.0 * l_inv_213 * inv_8 * d_l - d_63)))
+                        + -kappa * kappa * inv_8 * d_l)
+                    + kappa * (kappa * d_63 + 2.0 * inv_8 * d_kappa))
+                + inv_8 * (d_64 * (-l_inv_213 * l_inv_213 * pi * pi + kappa * kappa))));
+    let d_65 = exp_9.exp
+        * (l * (-kappa * d_64 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let ep_66 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_6,
-        exp_8.exp,
-        exp_8.exp_m1,
+        -l * kappa * sqrt_7,
+        exp_9.exp,
+        exp_9.exp_m1,
     );
-    let d_78 = -l * kappa * d_75 * ep_77 - l * sqrt_6 * d_kappa * ep_77
-        - kappa * sqrt_6 * d_l * ep_77;
-    let ep_79 = crate::support::ep_from(
+    let d_67 = ep_66 * (l * (-kappa * d_64 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let ep_68 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         b1,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_80 = -l * kappa * d_75 * ep_79.re - l * sqrt_6 * d_kappa * ep_79.re
-        - kappa * sqrt_6 * d_l * ep_79.re - d_b1 * ep_79.im;
-    let d_81 = -l * kappa * d_75 * ep_79.im - l * sqrt_6 * d_kappa * ep_79.im
-        - kappa * sqrt_6 * d_l * ep_79.im + d_b1 * ep_79.re;
-    let int_82 = 2.0 * l * pi_inv_226 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_226 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229
-            * ep_27.im * d_76
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * ep_26 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * ep_27.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * d_81
-        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * ep_27.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * ep_26
-            * d_76
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * ep_27.re
-            * d_76 - l * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_27.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * d_78
-        - 2.0 * l * cos * G_w1 * exp_8_exp_m1_inv_229 * d_80
-        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * ep_26 * d_G_w1
-        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * ep_27.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_55.im - 0.25 * l * P_w1 * d_b1 * ep_58.im
-        + 0.5 * l * sinc_20 * d_P_w1 + 0.5 * l * sinc_21 * d_P_w1
-        - 2.0 * pi_inv_226 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_8_exp_m1_inv_229 * ep_27.im * d_l
-        + 2.0 * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_26 * d_l
-        - 2.0 * cos * G_w1 * exp_8_exp_m1_inv_229 * ep_27.re * d_l
-        + 0.5 * P_w1 * sinc_20 * d_l + 0.5 * P_w1 * sinc_21 * d_l;
-    let dh_0_1 = -c2th * int_82 - int_28 * d_c2th;
-    let d_83 = 2.0 * l_inv_225.powi(3) * pi * pi * inv_12 * inv_12 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_227 * GJ_inv_227 * kappa * kappa * inv_12
-            * inv_12 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_227 * kappa * inv_12 * inv_12 * d_kappa
-        - 0.1111111111111111 * GJ_inv_227 * kappa * kappa * inv_12 * inv_12 * d_EI;
-    let d_P_w3 = 2.0 * l_inv_225.powi(3) * pi * pi * EI * GJ_inv_227 * kappa * inv_12
-        * d_l + 2.0 * l_inv_225.powi(3) * pi * pi * kappa * inv_12 * d_l
-        + l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * GJ_inv_227 * kappa * inv_12
-            * d_GJ - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * d_83
-        - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * inv_12 * d_kappa
-        - l_inv_225 * l_inv_225 * pi * pi * GJ_inv_227 * kappa * inv_12 * d_EI
-        - l_inv_225 * l_inv_225 * pi * pi * kappa * d_83
-        - l_inv_225 * l_inv_225 * pi * pi * inv_12 * d_kappa;
-    let d_G_w3 = 9.0 * l_inv_225.powi(4) * pi.powi(3) * sqrt_6 * inv_12 * d_l
-        - 3.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * d_83
-        - 3.0 * l_inv_225.powi(3) * pi.powi(3) * inv_12 * d_75
-        - 0.3333333333333333 * l_inv_225 * l_inv_225 * pi * kappa * kappa * sqrt_6
-            * inv_12 * d_l
-        + 0.6666666666666666 * l_inv_225 * pi * kappa * sqrt_6 * inv_12 * d_kappa
-        + 0.3333333333333333 * l_inv_225 * pi * kappa * kappa * sqrt_6 * d_83
-        + 0.3333333333333333 * l_inv_225 * pi * kappa * kappa * inv_12 * d_75;
-    let int_84 = 0.6666666666666666 * l * pi_inv_226 * cos_1 * sin_2 * P_w3 * d_b1
-        - 0.6666666666666666 * l * pi_inv_226 * cos * d_P_w3
-        + 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3
-            * ep_27.im * d_76
-        - 2.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * ep_26 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * ep_27.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * d_81
-        - 4.0 * l * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * ep_27.im * d_G_w3
-        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3 * ep_26
-            * d_76
-        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3 * ep_27.re
-            * d_76 - l * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_27.im * d_b1
-        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * G_w3 * d_78
-        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * G_w3 * d_80
-        + 2.0 * l * cos * exp_8_exp_m1_inv_229 * ep_26 * d_G_w3
-        - 2.0 * l * cos * exp_8_exp_m1_inv_229 * ep_27.re * d_G_w3
-        + 0.25 * l * P_w3 * d_b1 * ep_65.im + 0.25 * l * P_w3 * d_b1 * ep_68.im
-        - 0.5 * l * sinc_23 * d_P_w3 - 0.5 * l * sinc_24 * d_P_w3
-        - 0.6666666666666666 * pi_inv_226 * cos * P_w3 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_8_exp_m1_inv_229 * G_w3 * ep_27.im * d_l
-        + 2.0 * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_26 * d_l
-        - 2.0 * cos * exp_8_exp_m1_inv_229 * G_w3 * ep_27.re * d_l
-        - 0.5 * P_w3 * sinc_23 * d_l - 0.5 * P_w3 * sinc_24 * d_l;
-    let dh_0_3 = -c2th * int_84 - int_29 * d_c2th;
+    let d_69 = ep_68.re
+        * (l * (-kappa * d_64 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l)
+        + -d_b1 * ep_68.im;
+    let d_70 = ep_68.im
+        * (l * (-kappa * d_64 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l)
+        + d_b1 * ep_68.re;
+    let int_71 = l
+        * (exp_9_exp_m1_inv_217
+            * (G_w1
+                * (cos
+                    * (exp_9_exp_m1_inv_217 * (d_65 * (-2.0 * ep_27 + 2.0 * ep_28.re))
+                        + -ep_28.im * d_b1 + 2.0 * d_67 - 2.0 * d_69)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_27 + 2.0 * ep_28.re)
+                                + 4.0 * exp_9_exp_m1_inv_217 * ep_28.im * d_65
+                                - 4.0 * d_70)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_27 - 2.0 * ep_28.re)
+                        + -4.0 * cos_1 * sin_2 * ep_28.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_214 * cos_1 * sin_2 - 0.25 * ep_53.im
+                        - 0.25 * ep_54.im))
+            + d_P_w1 * (-2.0 * pi_inv_214 * cos + 0.5 * sinc_21 + 0.5 * sinc_22))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_9_exp_m1_inv_217 * (2.0 * ep_27 - 2.0 * ep_28.re))
+                    + -2.0 * pi_inv_214 * P_w1) + P_w1 * (0.5 * sinc_21 + 0.5 * sinc_22)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_9_exp_m1_inv_217 * ep_28.im);
+    let dh_0_1 = -c2th * int_71 - int_29 * d_c2th;
+    let d_72 = inv_13
+        * (inv_13
+            * (GJ_inv_215
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_215 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_213.powi(3) * pi * pi * d_l));
+    let d_P_w3 = l_inv_213
+        * (l_inv_213
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_215
+                            * (EI
+                                * (inv_13 * (2.0 * l_inv_213 * d_l + GJ_inv_215 * d_GJ)
+                                    + -d_72) + -inv_13 * d_EI) + 2.0 * l_inv_213 * inv_13 * d_l
+                            - d_72) + inv_13 * (d_kappa * (-1.0 - EI * GJ_inv_215))))));
+    let d_G_w3 = l_inv_213
+        * (pi
+            * (sqrt_7
+                * (l_inv_213
+                    * (l_inv_213
+                        * (pi * (pi * (9.0 * l_inv_213 * inv_13 * d_l - 3.0 * d_72)))
+                        + -0.3333333333333333 * kappa * kappa * inv_13 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_72
+                            + 0.6666666666666666 * inv_13 * d_kappa))
+                + inv_13
+                    * (d_64
+                        * (-3.0 * l_inv_213 * l_inv_213 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_73 = l
+        * (exp_9_exp_m1_inv_217
+            * (G_w3
+                * (cos
+                    * (exp_9_exp_m1_inv_217 * (d_65 * (-2.0 * ep_27 + 2.0 * ep_28.re))
+                        + -ep_28.im * d_b1 + 2.0 * d_67 - 2.0 * d_69)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_27 + 2.0 * ep_28.re)
+                                + 4.0 * exp_9_exp_m1_inv_217 * ep_28.im * d_65
+                                - 4.0 * d_70)))
+                + d_G_w3
+                    * (cos * (2.0 * ep_27 - 2.0 * ep_28.re)
+                        + -4.0 * cos_1 * sin_2 * ep_28.im))
+            + P_w3
+                * (d_b1
+                    * (0.6666666666666666 * pi_inv_214 * cos_1 * sin_2 + 0.25 * ep_56.im
+                        + 0.25 * ep_57.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_214 * cos - 0.5 * sinc_24
+                    - 0.5 * sinc_25))
+        + d_l
+            * (cos
+                * (exp_9_exp_m1_inv_217 * (G_w3 * (2.0 * ep_27 - 2.0 * ep_28.re))
+                    + -0.6666666666666666 * pi_inv_214 * P_w3)
+                + P_w3 * (-0.5 * sinc_24 - 0.5 * sinc_25)
+                + -4.0 * cos_1 * sin_2 * exp_9_exp_m1_inv_217 * G_w3 * ep_28.im);
+    let dh_0_3 = -c2th * int_73 - int_30 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_85 = crate::support::ep_from(
+    let ep_74 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         1.0,
         0.0,
     );
-    let d_86 = -l * kappa * d_75 * ep_85.im - l * sqrt_6 * d_kappa * ep_85.im
-        - kappa * sqrt_6 * d_l * ep_85.im;
-    let int_87 = 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * ep_30.im
-        * d_76 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * d_86
-        - 2.0 * l * exp_8_exp_m1_inv_229 * ep_30.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_8_exp_m1_inv_229 * ep_30.im * d_l;
-    let dh_1_1 = -c3th * int_87 - int_31 * d_c3th;
-    let int_88 = 2.0 * l * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3 * ep_30.im
-        * d_76 - 2.0 * l * exp_8_exp_m1_inv_229 * G_w3 * d_86
-        - 2.0 * l * exp_8_exp_m1_inv_229 * ep_30.im * d_G_w3
-        - 2.0 * exp_8_exp_m1_inv_229 * G_w3 * ep_30.im * d_l;
-    let dh_1_3 = -c3th * int_88 - int_32 * d_c3th;
-    let d_89 = 2.0 * l_inv_225.powi(3) * pi * pi * inv_10 * inv_10 * d_l
-        + 0.25 * EI * GJ_inv_227 * GJ_inv_227 * kappa * kappa * inv_10 * inv_10 * d_GJ
-        - 0.5 * EI * GJ_inv_227 * kappa * inv_10 * inv_10 * d_kappa
-        - 0.25 * GJ_inv_227 * kappa * kappa * inv_10 * inv_10 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_225.powi(3) * pi * pi * EI * GJ_inv_227 * kappa * inv_10
-        * d_l + 2.0 * l_inv_225.powi(3) * pi * pi * kappa * inv_10 * d_l
-        + l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * GJ_inv_227 * kappa * inv_10
-            * d_GJ - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * d_89
-        - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * inv_10 * d_kappa
-        - l_inv_225 * l_inv_225 * pi * pi * GJ_inv_227 * kappa * inv_10 * d_EI
-        - l_inv_225 * l_inv_225 * pi * pi * kappa * d_89
-        - l_inv_225 * l_inv_225 * pi * pi * inv_10 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_225.powi(4) * pi.powi(3) * sqrt_6 * inv_10 * d_l
-        - 2.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * d_89
-        - 2.0 * l_inv_225.powi(3) * pi.powi(3) * inv_10 * d_75
-        - 0.5 * l_inv_225 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_10 * d_l
-        + l_inv_225 * pi * kappa * sqrt_6 * inv_10 * d_kappa
-        + 0.5 * l_inv_225 * pi * kappa * kappa * sqrt_6 * d_89
-        + 0.5 * l_inv_225 * pi * kappa * kappa * inv_10 * d_75;
-    let ep_90 = crate::support::ep_from(
+    let d_75 = ep_74.im
+        * (l * (-kappa * d_64 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let int_76 = l
+        * (exp_9_exp_m1_inv_217
+            * (G_w1 * (2.0 * exp_9_exp_m1_inv_217 * ep_31.im * d_65 - 2.0 * d_75)
+                + -2.0 * ep_31.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_9_exp_m1_inv_217 * ep_31.im);
+    let dh_1_1 = -c3th * int_76 - int_32 * d_c3th;
+    let int_77 = exp_9_exp_m1_inv_217
+        * (l
+            * (G_w3 * (2.0 * exp_9_exp_m1_inv_217 * ep_31.im * d_65 - 2.0 * d_75)
+                + -2.0 * ep_31.im * d_G_w3) + -2.0 * G_w3 * ep_31.im * d_l);
+    let dh_1_3 = -c3th * int_77 - int_33 * d_c3th;
+    let d_78 = inv_11
+        * (inv_11
+            * (GJ_inv_215
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_215 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_213.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_213
+        * (l_inv_213
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_215
+                            * (EI
+                                * (inv_11 * (2.0 * l_inv_213 * d_l + GJ_inv_215 * d_GJ)
+                                    + -d_78) + -inv_11 * d_EI) + 2.0 * l_inv_213 * inv_11 * d_l
+                            - d_78) + inv_11 * (d_kappa * (-1.0 - EI * GJ_inv_215))))));
+    let d_G_w2 = l_inv_213
+        * (pi
+            * (sqrt_7
+                * (l_inv_213
+                    * (l_inv_213
+                        * (pi * (pi * (6.0 * l_inv_213 * inv_11 * d_l - 2.0 * d_78)))
+                        + -0.5 * kappa * kappa * inv_11 * d_l)
+                    + kappa * (0.5 * kappa * d_78 + inv_11 * d_kappa))
+                + inv_11
+                    * (d_64
+                        * (-2.0 * l_inv_213 * l_inv_213 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_79 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         2.0 * pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         0.0,
         -1.0,
     );
-    let d_91 = -l * kappa * d_75 * ep_90.im - l * sqrt_6 * d_kappa * ep_90.im
-        - kappa * sqrt_6 * d_l * ep_90.im;
-    let int_92 = 2.0 * l * G_w2 * inv_11 * d_91
-        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_33.im * d_76
-        + 2.0 * l * inv_11 * ep_33.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_11 * ep_33.im * d_l;
-    let dh_2_2 = -c3th * int_92 - int_34 * d_c3th;
-    let d_93 = 2.0 * l_inv_225.powi(3) * pi * pi * inv_13 * inv_13 * d_l
-        + 0.0625 * EI * GJ_inv_227 * GJ_inv_227 * kappa * kappa * inv_13 * inv_13 * d_GJ
-        - 0.125 * EI * GJ_inv_227 * kappa * inv_13 * inv_13 * d_kappa
-        - 0.0625 * GJ_inv_227 * kappa * kappa * inv_13 * inv_13 * d_EI;
-    let d_G_w4 = 12.0 * l_inv_225.powi(4) * pi.powi(3) * sqrt_6 * inv_13 * d_l
-        - 4.0 * l_inv_225.powi(3) * pi.powi(3) * sqrt_6 * d_93
-        - 4.0 * l_inv_225.powi(3) * pi.powi(3) * inv_13 * d_75
-        - 0.25 * l_inv_225 * l_inv_225 * pi * kappa * kappa * sqrt_6 * inv_13 * d_l
-        + 0.5 * l_inv_225 * pi * kappa * sqrt_6 * inv_13 * d_kappa
-        + 0.25 * l_inv_225 * pi * kappa * kappa * sqrt_6 * d_93
-        + 0.25 * l_inv_225 * pi * kappa * kappa * inv_13 * d_75;
-    let int_94 = 2.0 * l * inv_11 * G_w4 * d_91 + 2.0 * l * inv_11 * ep_33.im * d_G_w4
-        - 2.0 * l * inv_11 * inv_11 * G_w4 * ep_33.im * d_76
-        + 2.0 * inv_11 * G_w4 * ep_33.im * d_l;
-    let dh_2_4 = -c3th * int_94 - int_35 * d_c3th;
-    let ep_95 = crate::support::ep_from(
+    let d_80 = ep_79.im
+        * (l * (-kappa * d_64 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let int_81 = l
+        * (inv_12
+            * (G_w2 * (-2.0 * inv_12 * ep_34.im * d_65 + 2.0 * d_80)
+                + 2.0 * ep_34.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_12 * ep_34.im);
+    let dh_2_2 = -c3th * int_81 - int_35 * d_c3th;
+    let d_82 = inv_14
+        * (inv_14
+            * (GJ_inv_215
+                * (kappa
+                    * (EI * (0.0625 * GJ_inv_215 * kappa * d_GJ - 0.125 * d_kappa)
+                        + -0.0625 * kappa * d_EI))
+                + 2.0 * l_inv_213.powi(3) * pi * pi * d_l));
+    let d_G_w4 = l_inv_213
+        * (pi
+            * (sqrt_7
+                * (l_inv_213
+                    * (l_inv_213
+                        * (pi * (pi * (12.0 * l_inv_213 * inv_14 * d_l - 4.0 * d_82)))
+                        + -0.25 * kappa * kappa * inv_14 * d_l)
+                    + kappa * (0.25 * kappa * d_82 + 0.5 * inv_14 * d_kappa))
+                + inv_14
+                    * (d_64
+                        * (-4.0 * l_inv_213 * l_inv_213 * pi * pi
+                            + 0.25 * kappa * kappa))));
+    let int_83 = inv_12
+        * (l
+            * (G_w4 * (-2.0 * inv_12 * ep_34.im * d_65 + 2.0 * d_80)
+                + 2.0 * ep_34.im * d_G_w4) + 2.0 * G_w4 * ep_34.im * d_l);
+    let dh_2_4 = -c3th * int_83 - int_36 * d_c3th;
+    let ep_84 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         3.0 * pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         -1.0,
         0.0,
     );
-    let d_96 = -l * kappa * d_75 * ep_95.im - l * sqrt_6 * d_kappa * ep_95.im
-        - kappa * sqrt_6 * d_l * ep_95.im;
-    let int_97 = 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * ep_36.im
-        * d_76 - 2.0 * l * G_w1 * exp_8_exp_m1_inv_229 * d_96
-        - 2.0 * l * exp_8_exp_m1_inv_229 * ep_36.im * d_G_w1
-        - 2.0 * G_w1 * exp_8_exp_m1_inv_229 * ep_36.im * d_l;
-    let dh_3_1 = -c3th * int_97 - int_37 * d_c3th;
-    let int_98 = 2.0 * l * exp_8_exp_m1_inv_229 * exp_8_exp_m1_inv_229 * G_w3 * ep_36.im
-        * d_76 - 2.0 * l * exp_8_exp_m1_inv_229 * G_w3 * d_96
-        - 2.0 * l * exp_8_exp_m1_inv_229 * ep_36.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_8_exp_m1_inv_229 * G_w3 * ep_36.im * d_l + 0.5 * P_w3 * d_l;
-    let dh_3_3 = -c3th * int_98 - int_38 * d_c3th;
-    let ep_99 = crate::support::ep_from(
+    let d_85 = ep_84.im
+        * (l * (-kappa * d_64 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let int_86 = exp_9_exp_m1_inv_217
+        * (l
+            * (G_w1 * (2.0 * exp_9_exp_m1_inv_217 * ep_37.im * d_65 - 2.0 * d_85)
+                + -2.0 * ep_37.im * d_G_w1) + -2.0 * G_w1 * ep_37.im * d_l);
+    let dh_3_1 = -c3th * int_86 - int_38 * d_c3th;
+    let int_87 = l
+        * (exp_9_exp_m1_inv_217
+            * (G_w3 * (2.0 * exp_9_exp_m1_inv_217 * ep_37.im * d_65 - 2.0 * d_85)
+                + -2.0 * ep_37.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_9_exp_m1_inv_217 * G_w3 * ep_37.im + 0.5 * P_w3);
+    let dh_3_3 = -c3th * int_87 - int_39 * d_c3th;
+    let ep_88 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_6,
+        -l * kappa * sqrt_7,
         4.0 * pi,
-        exp_8.exp,
-        exp_8.exp_m1,
+        exp_9.exp,
+        exp_9.exp_m1,
         0.0,
         1.0,
     );
-    let d_100 = -l * kappa * d_75 * ep_99.im - l * sqrt_6 * d_kappa * ep_99.im
-        - kappa * sqrt_6 * d_l * ep_99.im;
-    let int_101 = 2.0 * l * G_w2 * inv_11 * d_100
-        - 2.0 * l * G_w2 * inv_11 * inv_11 * ep_39.im * d_76
-        + 2.0 * l * inv_11 * ep_39.im * d_G_w2 + 2.0 * G_w2 * inv_11 * ep_39.im * d_l;
-    let dh_4_2 = -c3th * int_101 - int_40 * d_c3th;
-    let d_P_w4 = 2.0 * l_inv_225.powi(3) * pi * pi * EI * GJ_inv_227 * kappa * inv_13
-        * d_l + 2.0 * l_inv_225.powi(3) * pi * pi * kappa * inv_13 * d_l
-        + l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * GJ_inv_227 * kappa * inv_13
-            * d_GJ - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * kappa * d_93
-        - l_inv_225 * l_inv_225 * pi * pi * EI * GJ_inv_227 * inv_13 * d_kappa
-        - l_inv_225 * l_inv_225 * pi * pi * GJ_inv_227 * kappa * inv_13 * d_EI
-        - l_inv_225 * l_inv_225 * pi * pi * kappa * d_93
-        - l_inv_225 * l_inv_225 * pi * pi * inv_13 * d_kappa;
-    let int_102 = 2.0 * l * inv_11 * G_w4 * d_100 + 2.0 * l * inv_11 * ep_39.im * d_G_w4
-        - 2.0 * l * inv_11 * inv_11 * G_w4 * ep_39.im * d_76 + 0.5 * l * d_P_w4
-        + 2.0 * inv_11 * G_w4 * ep_39.im * d_l + 0.5 * P_w4 * d_l;
-    let dh_4_4 = -c3th * int_102 - int_41 * d_c3th;
+    let d_89 = ep_88.im
+        * (l * (-kappa * d_64 - sqrt_7 * d_kappa) + -kappa * sqrt_7 * d_l);
+    let int_90 = inv_12
+        * (l
+            * (G_w2 * (-2.0 * inv_12 * ep_40.im * d_65 + 2.0 * d_89)
+                + 2.0 * ep_40.im * d_G_w2) + 2.0 * G_w2 * ep_40.im * d_l);
+    let dh_4_2 = -c3th * int_90 - int_41 * d_c3th;
+    let d_P_w4 = l_inv_213
+        * (l_inv_213
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_215
+                            * (EI
+                                * (inv_14 * (2.0 * l_inv_213 * d_l + GJ_inv_215 * d_GJ)
+                                    + -d_82) + -inv_14 * d_EI) + 2.0 * l_inv_213 * inv_14 * d_l
+                            - d_82) + inv_14 * (d_kappa * (-1.0 - EI * GJ_inv_215))))));
+    let int_91 = l
+        * (inv_12
+            * (G_w4 * (-2.0 * inv_12 * ep_40.im * d_65 + 2.0 * d_89)
+                + 2.0 * ep_40.im * d_G_w4) + 0.5 * d_P_w4)
+        + d_l * (2.0 * inv_12 * G_w4 * ep_40.im + 0.5 * P_w4);
+    let dh_4_4 = -c3th * int_91 - int_42 * d_c3th;
     out.m(0, 0, m_0_0);
     out.m(1, 1, m_1_1);
     out.m(2, 2, m_1_1);

@@ -549,1478 +549,1432 @@ pub fn sym1to3_anti1to3_w1to6_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_610 = 1.0 / l;
+    let l_inv_563 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_611 = 1.0 / pi;
+    let pi_inv_564 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
     let b3 = inputs.sym_roots[2];
-    let cos_14 = (0.25 * b3).cos();
-    let sin_15 = (0.25 * b3).sin();
-    let cos_16 = 1.0 - 2.0 * sin_15 * sin_15;
-    let sin_17 = 2.0 * cos_1 * sin_2 * cos_16 - 2.0 * cos * cos_14 * sin_15;
-    let sinc_18 = crate::support::sinc_from(0.5 * b1 - 0.5 * b3, sin_17);
-    let sin_19 = 2.0 * cos_1 * sin_2 * cos_16 + 2.0 * cos * cos_14 * sin_15;
-    let sinc_20 = crate::support::sinc_from(0.5 * b1 + 0.5 * b3, sin_19);
-    let sinc_21 = crate::support::sinc_from(0.5 * b3, 2.0 * cos_14 * sin_15);
-    let int_22 = l * cos * cos_16 - l * cos * sinc_21 - l * sinc_3 * cos_16
-        + 0.5 * l * sinc_18 + 0.5 * l * sinc_20;
-    let sinc_23 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_24 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_23;
-    let sin_25 = 2.0 * cos_6 * sin_7 * cos_16 - 2.0 * cos_8 * cos_14 * sin_15;
-    let sinc_26 = crate::support::sinc_from(0.5 * b2 - 0.5 * b3, sin_25);
-    let sin_27 = 2.0 * cos_6 * sin_7 * cos_16 + 2.0 * cos_8 * cos_14 * sin_15;
-    let sinc_28 = crate::support::sinc_from(0.5 * b2 + 0.5 * b3, sin_27);
-    let int_29 = l * cos_8 * cos_16 - l * cos_8 * sinc_21 - l * sinc_12 * cos_16
-        + 0.5 * l * sinc_26 + 0.5 * l * sinc_28;
-    let sinc_30 = crate::support::sinc_from(b3, 4.0 * cos_14 * sin_15 * cos_16);
-    let int_31 = 0.5 * l - 2.0 * l * cos_16 * sinc_21 + l * cos_16 * cos_16
-        + 0.5 * l * sinc_30;
-    let int_32 = 0.5 * l;
+    let cos_17 = (0.25 * b3).cos();
+    let sin_18 = (0.25 * b3).sin();
+    let cos_19 = 1.0 - 2.0 * sin_18 * sin_18;
+    let cos_20 = 4.0 * cos_1 * sin_2 * cos_17 * sin_18 + cos * cos_19;
+    let sin_21 = 2.0 * cos_1 * sin_2 * cos_19 - 2.0 * cos * cos_17 * sin_18;
+    let sinc_22 = crate::support::sinc_from(0.5 * b1 - 0.5 * b3, sin_21);
+    let cos_23 = -4.0 * cos_1 * sin_2 * cos_17 * sin_18 + cos * cos_19;
+    let sin_24 = 2.0 * cos_1 * sin_2 * cos_19 + 2.0 * cos * cos_17 * sin_18;
+    let sinc_25 = crate::support::sinc_from(0.5 * b1 + 0.5 * b3, sin_24);
+    let sinc_26 = crate::support::sinc_from(0.5 * b3, 2.0 * cos_17 * sin_18);
+    let int_27 = l
+        * (cos * (cos_19 - sinc_26) + -sinc_3 * cos_19 + 0.5 * sinc_22 + 0.5 * sinc_25);
+    let cos_28 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_29 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_30 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_29);
+    let cos_31 = 4.0 * cos_7 * sin_8 * cos_17 * sin_18 + cos_9 * cos_19;
+    let sin_32 = 2.0 * cos_7 * sin_8 * cos_19 - 2.0 * cos_9 * cos_17 * sin_18;
+    let sinc_33 = crate::support::sinc_from(0.5 * b2 - 0.5 * b3, sin_32);
+    let cos_34 = -4.0 * cos_7 * sin_8 * cos_17 * sin_18 + cos_9 * cos_19;
+    let sin_35 = 2.0 * cos_7 * sin_8 * cos_19 + 2.0 * cos_9 * cos_17 * sin_18;
+    let sinc_36 = crate::support::sinc_from(0.5 * b2 + 0.5 * b3, sin_35);
+    let int_37 = l
+        * (cos_9 * (cos_19 - sinc_26) + -sinc_15 * cos_19 + 0.5 * sinc_33
+            + 0.5 * sinc_36);
+    let cos_38 = 1.0 - 8.0 * cos_17 * cos_17 * sin_18 * sin_18;
+    let sinc_39 = crate::support::sinc_from(b3, 4.0 * cos_17 * sin_18 * cos_19);
+    let int_40 = l * (cos_19 * (cos_19 - 2.0 * sinc_26) + 0.5 + 0.5 * sinc_39);
+    let int_41 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_612 = 1.0 / GJ;
+    let GJ_inv_565 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_33 = (EI * GJ_inv_612).sqrt();
-    let sqrt_33_inv_613 = 1.0 / sqrt_33;
-    let inv_34 = 1.0
-        / (l_inv_610 * l_inv_610 * pi * pi + EI * GJ_inv_612 * kappa * kappa);
-    let P_w1 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_34
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_34;
-    let G_w1 = -l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_34
-        + l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_34;
-    let exp_35 = crate::support::exp_pair(-l * kappa * sqrt_33);
-    let exp_35_exp_m1_inv_614 = 1.0 / exp_35.exp_m1;
-    let inv_36 = 1.0
-        / (l_inv_610 * l_inv_610 * pi * pi + 0.25 * EI * GJ_inv_612 * kappa * kappa);
-    let P_w2 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_36
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_36;
-    let G_w2 = -2.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_36
-        + 0.5 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_36;
-    let inv_37 = 1.0 / (1.0 + exp_35.exp);
-    let inv_38 = 1.0
-        / (l_inv_610 * l_inv_610 * pi * pi
-            + 0.1111111111111111 * EI * GJ_inv_612 * kappa * kappa);
-    let P_w3 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_38
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_38;
-    let G_w3 = -3.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_38
-        + 0.3333333333333333 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_38;
-    let inv_39 = 1.0
-        / (l_inv_610 * l_inv_610 * pi * pi + 0.0625 * EI * GJ_inv_612 * kappa * kappa);
-    let P_w4 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_39
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_39;
-    let G_w4 = -4.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_39
-        + 0.25 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_39;
-    let inv_40 = 1.0
-        / (l_inv_610 * l_inv_610 * pi * pi + 0.04 * EI * GJ_inv_612 * kappa * kappa);
-    let P_w5 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_40
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_40;
-    let G_w5 = -5.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_40
-        + 0.2 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_40;
-    let inv_41 = 1.0
-        / (l_inv_610 * l_inv_610 * pi * pi
-            + 0.027777777777777776 * EI * GJ_inv_612 * kappa * kappa);
-    let P_w6 = -l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * inv_41
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * inv_41;
-    let G_w6 = -6.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * inv_41
-        + 0.16666666666666666 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_41;
+    let sqrt_42 = (EI * GJ_inv_565).sqrt();
+    let sqrt_42_inv_566 = 1.0 / sqrt_42;
+    let inv_43 = 1.0
+        / (l_inv_563 * l_inv_563 * pi * pi + EI * GJ_inv_565 * kappa * kappa);
+    let P_w1 = l_inv_563
+        * (l_inv_563 * (pi * (pi * (kappa * (inv_43 * (-1.0 - EI * GJ_inv_565))))));
+    let G_w1 = l_inv_563
+        * (pi
+            * (sqrt_42 * (inv_43 * (-l_inv_563 * l_inv_563 * pi * pi + kappa * kappa))));
+    let exp_44 = crate::support::exp_pair(-l * kappa * sqrt_42);
+    let exp_44_exp_m1_inv_567 = 1.0 / exp_44.exp_m1;
+    let inv_45 = 1.0
+        / (l_inv_563 * l_inv_563 * pi * pi + 0.25 * EI * GJ_inv_565 * kappa * kappa);
+    let P_w2 = l_inv_563
+        * (l_inv_563 * (pi * (pi * (kappa * (inv_45 * (-1.0 - EI * GJ_inv_565))))));
+    let G_w2 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (inv_45
+                    * (-2.0 * l_inv_563 * l_inv_563 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_46 = 1.0 / (1.0 + exp_44.exp);
+    let inv_47 = 1.0
+        / (l_inv_563 * l_inv_563 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_565 * kappa * kappa);
+    let P_w3 = l_inv_563
+        * (l_inv_563 * (pi * (pi * (kappa * (inv_47 * (-1.0 - EI * GJ_inv_565))))));
+    let G_w3 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (inv_47
+                    * (-3.0 * l_inv_563 * l_inv_563 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
+    let inv_48 = 1.0
+        / (l_inv_563 * l_inv_563 * pi * pi + 0.0625 * EI * GJ_inv_565 * kappa * kappa);
+    let P_w4 = l_inv_563
+        * (l_inv_563 * (pi * (pi * (kappa * (inv_48 * (-1.0 - EI * GJ_inv_565))))));
+    let G_w4 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (inv_48
+                    * (-4.0 * l_inv_563 * l_inv_563 * pi * pi + 0.25 * kappa * kappa))));
+    let inv_49 = 1.0
+        / (l_inv_563 * l_inv_563 * pi * pi + 0.04 * EI * GJ_inv_565 * kappa * kappa);
+    let P_w5 = l_inv_563
+        * (l_inv_563 * (pi * (pi * (kappa * (inv_49 * (-1.0 - EI * GJ_inv_565))))));
+    let G_w5 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (inv_49
+                    * (-5.0 * l_inv_563 * l_inv_563 * pi * pi + 0.2 * kappa * kappa))));
+    let inv_50 = 1.0
+        / (l_inv_563 * l_inv_563 * pi * pi
+            + 0.027777777777777776 * EI * GJ_inv_565 * kappa * kappa);
+    let P_w6 = l_inv_563
+        * (l_inv_563 * (pi * (pi * (kappa * (inv_50 * (-1.0 - EI * GJ_inv_565))))));
+    let G_w6 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (inv_50
+                    * (-6.0 * l_inv_563 * l_inv_563 * pi * pi
+                        + 0.16666666666666666 * kappa * kappa))));
     let T = inputs.tension;
-    let int_42 = 0.5 * l_inv_610 * b1 * b1 - 0.5 * l_inv_610 * b1 * b1 * sinc_4;
+    let int_51 = l_inv_563 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_43 = -l * cos + l * sinc_3;
-    let int_44 = 0.5 * l_inv_610 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_610 * b1 * b2 * sinc_11;
-    let int_45 = -l * cos_8 + l * sinc_12;
-    let int_46 = 0.5 * l_inv_610 * b1 * b3 * sinc_18
-        - 0.5 * l_inv_610 * b1 * b3 * sinc_20;
-    let int_47 = -l * cos_16 + l * sinc_21;
-    let int_48 = 0.5 * l_inv_610 * b2 * b2 - 0.5 * l_inv_610 * b2 * b2 * sinc_23;
-    let int_49 = 0.5 * l_inv_610 * b2 * b3 * sinc_26
-        - 0.5 * l_inv_610 * b2 * b3 * sinc_28;
-    let int_50 = 0.5 * l_inv_610 * b3 * b3 - 0.5 * l_inv_610 * b3 * b3 * sinc_30;
-    let int_51 = 2.0 * l_inv_610 * pi * pi;
-    let int_52 = 8.0 * l_inv_610 * pi * pi;
-    let int_53 = 18.0 * l_inv_610 * pi * pi;
-    let int_54 = 0.5 * l_inv_610 * pi * pi;
-    let int_55 = 4.5 * l_inv_610 * pi * pi;
-    let int_56 = 12.5 * l_inv_610 * pi * pi;
+    let int_52 = l * (-cos + sinc_3);
+    let int_53 = l_inv_563 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_54 = l * (-cos_9 + sinc_15);
+    let int_55 = l_inv_563 * (b1 * (b3 * (0.5 * sinc_22 - 0.5 * sinc_25)));
+    let int_56 = l * (-cos_19 + sinc_26);
+    let int_57 = l_inv_563 * (b2 * (b2 * (0.5 - 0.5 * sinc_29)));
+    let int_58 = l_inv_563 * (b2 * (b3 * (0.5 * sinc_33 - 0.5 * sinc_36)));
+    let int_59 = l_inv_563 * (b3 * (b3 * (0.5 - 0.5 * sinc_39)));
+    let int_60 = 2.0 * l_inv_563 * pi * pi;
+    let int_61 = 8.0 * l_inv_563 * pi * pi;
+    let int_62 = 18.0 * l_inv_563 * pi * pi;
+    let int_63 = 0.5 * l_inv_563 * pi * pi;
+    let int_64 = 4.5 * l_inv_563 * pi * pi;
+    let int_65 = 12.5 * l_inv_563 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_57 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_58 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_59 = -2.0 * l * pi_inv_611 * cos + 0.5 * l * sinc_57 + 0.5 * l * sinc_58;
-    let sinc_60 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
-    let sinc_61 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
-    let int_62 = -0.6666666666666666 * l * pi_inv_611 * cos - 0.5 * l * sinc_60
-        - 0.5 * l * sinc_61;
-    let sinc_63 = crate::support::sinc_from(0.5 * b1 - 2.5 * pi, -cos);
-    let sinc_64 = crate::support::sinc_from(0.5 * b1 + 2.5 * pi, cos);
-    let int_65 = -0.4 * l * pi_inv_611 * cos + 0.5 * l * sinc_63 + 0.5 * l * sinc_64;
-    let sinc_66 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_67 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_68 = -2.0 * l * pi_inv_611 * cos_8 + 0.5 * l * sinc_66 + 0.5 * l * sinc_67;
-    let sinc_69 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_8);
-    let sinc_70 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_8);
-    let int_71 = -0.6666666666666666 * l * pi_inv_611 * cos_8 - 0.5 * l * sinc_69
-        - 0.5 * l * sinc_70;
-    let sinc_72 = crate::support::sinc_from(2.5 * pi - 0.5 * b2, cos_8);
-    let sinc_73 = crate::support::sinc_from(2.5 * pi + 0.5 * b2, cos_8);
-    let int_74 = -0.4 * l * pi_inv_611 * cos_8 + 0.5 * l * sinc_72 + 0.5 * l * sinc_73;
-    let sinc_75 = crate::support::sinc_from(0.5 * pi - 0.5 * b3, cos_16);
-    let sinc_76 = crate::support::sinc_from(0.5 * pi + 0.5 * b3, cos_16);
-    let int_77 = -2.0 * l * pi_inv_611 * cos_16 + 0.5 * l * sinc_75 + 0.5 * l * sinc_76;
-    let sinc_78 = crate::support::sinc_from(1.5 * pi - 0.5 * b3, -cos_16);
-    let sinc_79 = crate::support::sinc_from(1.5 * pi + 0.5 * b3, -cos_16);
-    let int_80 = -0.6666666666666666 * l * pi_inv_611 * cos_16 - 0.5 * l * sinc_78
-        - 0.5 * l * sinc_79;
-    let sinc_81 = crate::support::sinc_from(2.5 * pi - 0.5 * b3, cos_16);
-    let sinc_82 = crate::support::sinc_from(2.5 * pi + 0.5 * b3, cos_16);
-    let int_83 = -0.4 * l * pi_inv_611 * cos_16 + 0.5 * l * sinc_81 + 0.5 * l * sinc_82;
+    let sinc_66 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_67 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_68 = l * (-2.0 * pi_inv_564 * cos + 0.5 * sinc_66 + 0.5 * sinc_67);
+    let sinc_69 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_70 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_71 = l
+        * (-0.6666666666666666 * pi_inv_564 * cos - 0.5 * sinc_69 - 0.5 * sinc_70);
+    let sinc_72 = crate::support::sinc_from(0.5 * b1 - 2.5 * pi, -cos);
+    let sinc_73 = crate::support::sinc_from(0.5 * b1 + 2.5 * pi, cos);
+    let int_74 = l * (-0.4 * pi_inv_564 * cos + 0.5 * sinc_72 + 0.5 * sinc_73);
+    let sinc_75 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_76 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_77 = l * (-2.0 * pi_inv_564 * cos_9 + 0.5 * sinc_75 + 0.5 * sinc_76);
+    let sinc_78 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_9);
+    let sinc_79 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_9);
+    let int_80 = l
+        * (-0.6666666666666666 * pi_inv_564 * cos_9 - 0.5 * sinc_78 - 0.5 * sinc_79);
+    let sinc_81 = crate::support::sinc_from(2.5 * pi - 0.5 * b2, cos_9);
+    let sinc_82 = crate::support::sinc_from(2.5 * pi + 0.5 * b2, cos_9);
+    let int_83 = l * (-0.4 * pi_inv_564 * cos_9 + 0.5 * sinc_81 + 0.5 * sinc_82);
+    let sinc_84 = crate::support::sinc_from(0.5 * pi - 0.5 * b3, cos_19);
+    let sinc_85 = crate::support::sinc_from(0.5 * pi + 0.5 * b3, cos_19);
+    let int_86 = l * (-2.0 * pi_inv_564 * cos_19 + 0.5 * sinc_84 + 0.5 * sinc_85);
+    let sinc_87 = crate::support::sinc_from(1.5 * pi - 0.5 * b3, -cos_19);
+    let sinc_88 = crate::support::sinc_from(1.5 * pi + 0.5 * b3, -cos_19);
+    let int_89 = l
+        * (-0.6666666666666666 * pi_inv_564 * cos_19 - 0.5 * sinc_87 - 0.5 * sinc_88);
+    let sinc_90 = crate::support::sinc_from(2.5 * pi - 0.5 * b3, cos_19);
+    let sinc_91 = crate::support::sinc_from(2.5 * pi + 0.5 * b3, cos_19);
+    let int_92 = l * (-0.4 * pi_inv_564 * cos_19 + 0.5 * sinc_90 + 0.5 * sinc_91);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_84 = crate::support::ep_real_from(
+    let ep_93 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_33,
-        exp_35.exp,
-        exp_35.exp_m1,
+        -l * kappa * sqrt_42,
+        exp_44.exp,
+        exp_44.exp_m1,
     );
-    let ep_85 = crate::support::ep_from(
+    let ep_94 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         b1,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_86 = -2.0 * l * pi_inv_611 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * ep_85.im
-        + 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_84
-        - 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_85.re
-        + 0.5 * l * P_w1 * sinc_57 + 0.5 * l * P_w1 * sinc_58;
-    let int_87 = -0.6666666666666666 * l * pi_inv_611 * cos * P_w3
-        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * ep_85.im
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_84
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_85.re
-        - 0.5 * l * P_w3 * sinc_60 - 0.5 * l * P_w3 * sinc_61;
-    let int_88 = -0.4 * l * pi_inv_611 * cos * P_w5
-        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * ep_85.im
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_84
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_85.re
-        + 0.5 * l * P_w5 * sinc_63 + 0.5 * l * P_w5 * sinc_64;
-    let ep_89 = crate::support::ep_from(
+    let int_95 = l
+        * (cos
+            * (G_w1 * (exp_44_exp_m1_inv_567 * (2.0 * ep_93 - 2.0 * ep_94.re))
+                + -2.0 * pi_inv_564 * P_w1) + P_w1 * (0.5 * sinc_66 + 0.5 * sinc_67)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_44_exp_m1_inv_567 * ep_94.im);
+    let int_96 = l
+        * (cos
+            * (exp_44_exp_m1_inv_567 * (G_w3 * (2.0 * ep_93 - 2.0 * ep_94.re))
+                + -0.6666666666666666 * pi_inv_564 * P_w3)
+            + P_w3 * (-0.5 * sinc_69 - 0.5 * sinc_70)
+            + -4.0 * cos_1 * sin_2 * exp_44_exp_m1_inv_567 * G_w3 * ep_94.im);
+    let int_97 = l
+        * (cos
+            * (exp_44_exp_m1_inv_567 * (G_w5 * (2.0 * ep_93 - 2.0 * ep_94.re))
+                + -0.4 * pi_inv_564 * P_w5) + P_w5 * (0.5 * sinc_72 + 0.5 * sinc_73)
+            + -4.0 * cos_1 * sin_2 * exp_44_exp_m1_inv_567 * G_w5 * ep_94.im);
+    let ep_98 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         b2,
-        exp_35.exp,
-        exp_35.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_44.exp,
+        exp_44.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let int_90 = -2.0 * l * pi_inv_611 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.im
-        + 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_84
-        - 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.re
-        + 0.5 * l * P_w1 * sinc_66 + 0.5 * l * P_w1 * sinc_67;
-    let int_91 = -0.6666666666666666 * l * pi_inv_611 * cos_8 * P_w3
-        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.im
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.re
-        - 0.5 * l * P_w3 * sinc_69 - 0.5 * l * P_w3 * sinc_70;
-    let int_92 = -0.4 * l * pi_inv_611 * cos_8 * P_w5
-        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.im
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.re
-        + 0.5 * l * P_w5 * sinc_72 + 0.5 * l * P_w5 * sinc_73;
-    let ep_93 = crate::support::ep_from(
+    let int_99 = l
+        * (cos_9
+            * (G_w1 * (exp_44_exp_m1_inv_567 * (2.0 * ep_93 - 2.0 * ep_98.re))
+                + -2.0 * pi_inv_564 * P_w1) + P_w1 * (0.5 * sinc_75 + 0.5 * sinc_76)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_44_exp_m1_inv_567 * ep_98.im);
+    let int_100 = l
+        * (cos_9
+            * (exp_44_exp_m1_inv_567 * (G_w3 * (2.0 * ep_93 - 2.0 * ep_98.re))
+                + -0.6666666666666666 * pi_inv_564 * P_w3)
+            + P_w3 * (-0.5 * sinc_78 - 0.5 * sinc_79)
+            + -4.0 * cos_7 * sin_8 * exp_44_exp_m1_inv_567 * G_w3 * ep_98.im);
+    let int_101 = l
+        * (cos_9
+            * (exp_44_exp_m1_inv_567 * (G_w5 * (2.0 * ep_93 - 2.0 * ep_98.re))
+                + -0.4 * pi_inv_564 * P_w5) + P_w5 * (0.5 * sinc_81 + 0.5 * sinc_82)
+            + -4.0 * cos_7 * sin_8 * exp_44_exp_m1_inv_567 * G_w5 * ep_98.im);
+    let ep_102 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         b3,
-        exp_35.exp,
-        exp_35.exp_m1,
-        2.0 * cos_14 * sin_15,
-        cos_16,
+        exp_44.exp,
+        exp_44.exp_m1,
+        2.0 * cos_17 * sin_18,
+        cos_19,
     );
-    let int_94 = -2.0 * l * pi_inv_611 * cos_16 * P_w1
-        - 4.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.im
-        + 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_84
-        - 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.re
-        + 0.5 * l * P_w1 * sinc_75 + 0.5 * l * P_w1 * sinc_76;
-    let int_95 = -0.6666666666666666 * l * pi_inv_611 * cos_16 * P_w3
-        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.im
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.re
-        - 0.5 * l * P_w3 * sinc_78 - 0.5 * l * P_w3 * sinc_79;
-    let int_96 = -0.4 * l * pi_inv_611 * cos_16 * P_w5
-        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.im
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.re
-        + 0.5 * l * P_w5 * sinc_81 + 0.5 * l * P_w5 * sinc_82;
-    let ep_97 = crate::support::ep_from(
+    let int_103 = l
+        * (cos_19
+            * (G_w1 * (exp_44_exp_m1_inv_567 * (2.0 * ep_93 - 2.0 * ep_102.re))
+                + -2.0 * pi_inv_564 * P_w1) + P_w1 * (0.5 * sinc_84 + 0.5 * sinc_85)
+            + -4.0 * cos_17 * sin_18 * G_w1 * exp_44_exp_m1_inv_567 * ep_102.im);
+    let int_104 = l
+        * (cos_19
+            * (exp_44_exp_m1_inv_567 * (G_w3 * (2.0 * ep_93 - 2.0 * ep_102.re))
+                + -0.6666666666666666 * pi_inv_564 * P_w3)
+            + P_w3 * (-0.5 * sinc_87 - 0.5 * sinc_88)
+            + -4.0 * cos_17 * sin_18 * exp_44_exp_m1_inv_567 * G_w3 * ep_102.im);
+    let int_105 = l
+        * (cos_19
+            * (exp_44_exp_m1_inv_567 * (G_w5 * (2.0 * ep_93 - 2.0 * ep_102.re))
+                + -0.4 * pi_inv_564 * P_w5) + P_w5 * (0.5 * sinc_90 + 0.5 * sinc_91)
+            + -4.0 * cos_17 * sin_18 * exp_44_exp_m1_inv_567 * G_w5 * ep_102.im);
+    let ep_106 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         2.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         0.0,
         -1.0,
     );
-    let int_98 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_37 * ep_97.im;
-    let int_99 = 2.0 * l * inv_37 * G_w4 * ep_97.im;
-    let int_100 = 2.0 * l * inv_37 * G_w6 * ep_97.im;
-    let ep_101 = crate::support::ep_from(
+    let int_107 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_46 * ep_106.im);
+    let int_108 = 2.0 * l * inv_46 * G_w4 * ep_106.im;
+    let int_109 = 2.0 * l * inv_46 * G_w6 * ep_106.im;
+    let ep_110 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         4.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         0.0,
         1.0,
     );
-    let int_102 = 2.0 * l * G_w2 * inv_37 * ep_101.im;
-    let int_103 = 2.0 * l * inv_37 * G_w4 * ep_101.im + 0.5 * l * P_w4;
-    let int_104 = 2.0 * l * inv_37 * G_w6 * ep_101.im;
-    let ep_105 = crate::support::ep_from(
+    let int_111 = 2.0 * l * G_w2 * inv_46 * ep_110.im;
+    let int_112 = l * (2.0 * inv_46 * G_w4 * ep_110.im + 0.5 * P_w4);
+    let int_113 = 2.0 * l * inv_46 * G_w6 * ep_110.im;
+    let ep_114 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         6.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         0.0,
         -1.0,
     );
-    let int_106 = 2.0 * l * G_w2 * inv_37 * ep_105.im;
-    let int_107 = 2.0 * l * inv_37 * G_w4 * ep_105.im;
-    let int_108 = 2.0 * l * inv_37 * G_w6 * ep_105.im + 0.5 * l * P_w6;
+    let int_115 = 2.0 * l * G_w2 * inv_46 * ep_114.im;
+    let int_116 = 2.0 * l * inv_46 * G_w4 * ep_114.im;
+    let int_117 = l * (2.0 * inv_46 * G_w6 * ep_114.im + 0.5 * P_w6);
     let c3th = inputs.aero.c3th;
-    let ep_109 = crate::support::ep_from(
+    let ep_118 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         1.0,
         0.0,
     );
-    let int_110 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * ep_109.im;
-    let int_111 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * ep_109.im;
-    let int_112 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * ep_109.im;
-    let ep_113 = crate::support::ep_from(
+    let int_119 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_44_exp_m1_inv_567 * ep_118.im);
+    let int_120 = -2.0 * l * exp_44_exp_m1_inv_567 * G_w3 * ep_118.im;
+    let int_121 = -2.0 * l * exp_44_exp_m1_inv_567 * G_w5 * ep_118.im;
+    let ep_122 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         3.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         -1.0,
         0.0,
     );
-    let int_114 = -2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * ep_113.im;
-    let int_115 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * ep_113.im + 0.5 * l * P_w3;
-    let int_116 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * ep_113.im;
-    let ep_117 = crate::support::ep_from(
+    let int_123 = -2.0 * l * G_w1 * exp_44_exp_m1_inv_567 * ep_122.im;
+    let int_124 = l * (-2.0 * exp_44_exp_m1_inv_567 * G_w3 * ep_122.im + 0.5 * P_w3);
+    let int_125 = -2.0 * l * exp_44_exp_m1_inv_567 * G_w5 * ep_122.im;
+    let ep_126 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         5.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         1.0,
         0.0,
     );
-    let int_118 = -2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * ep_117.im;
-    let int_119 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * ep_117.im;
-    let int_120 = -2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * ep_117.im + 0.5 * l * P_w5;
+    let int_127 = -2.0 * l * G_w1 * exp_44_exp_m1_inv_567 * ep_126.im;
+    let int_128 = -2.0 * l * exp_44_exp_m1_inv_567 * G_w3 * ep_126.im;
+    let int_129 = l * (-2.0 * exp_44_exp_m1_inv_567 * G_w5 * ep_126.im + 0.5 * P_w5);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_610 * kappa * kappa * EA * int_43 * int_43 + T * int_42;
-    let sqrt_121 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_121_inv_615 = 1.0 / sqrt_121;
-    let m_1_1 = m * int_24;
-    let k_1_1 = l_inv_610 * kappa * kappa * EA * int_45 * int_45 + T * int_48;
-    let sqrt_122 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_122_inv_616 = 1.0 / sqrt_122;
-    let m_2_2 = m * int_31;
-    let k_2_2 = l_inv_610 * kappa * kappa * EA * int_47 * int_47 + T * int_50;
-    let sqrt_123 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_123_inv_617 = 1.0 / sqrt_123;
-    let m_3_3 = m * int_32;
-    let k_3_3 = T * int_51;
-    let sqrt_124 = (m_3_3 * k_3_3).sqrt();
-    let sqrt_124_inv_618 = 1.0 / sqrt_124;
-    let k_4_4 = T * int_52;
-    let sqrt_125 = (m_3_3 * k_4_4).sqrt();
-    let sqrt_125_inv_619 = 1.0 / sqrt_125;
-    let k_5_5 = T * int_53;
-    let sqrt_126 = (m_3_3 * k_5_5).sqrt();
-    let sqrt_126_inv_620 = 1.0 / sqrt_126;
-    let k_6_6 = T * int_54;
-    let sqrt_127 = (m_3_3 * k_6_6).sqrt();
-    let sqrt_127_inv_621 = 1.0 / sqrt_127;
-    let k_8_8 = T * int_55;
-    let sqrt_128 = (m_3_3 * k_8_8).sqrt();
-    let sqrt_128_inv_622 = 1.0 / sqrt_128;
-    let k_10_10 = T * int_56;
-    let sqrt_129 = (m_3_3 * k_10_10).sqrt();
-    let sqrt_129_inv_623 = 1.0 / sqrt_129;
-    let m_0_1 = m * int_13;
-    let m_0_2 = m * int_22;
-    let m_1_2 = m * int_29;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_121;
-    let c_0_1 = -int_13 * c2v;
-    let c_0_2 = -int_22 * c2v;
-    let c_0_6 = -c2w * int_59;
-    let c_0_8 = -c2w * int_62;
-    let c_0_10 = -c2w * int_65;
-    let c_1_1 = -int_24 * c2v + 2.0 * xi * sqrt_122;
-    let c_1_2 = -int_29 * c2v;
-    let c_1_6 = -c2w * int_68;
-    let c_1_8 = -c2w * int_71;
-    let c_1_10 = -c2w * int_74;
-    let c_2_2 = -int_31 * c2v + 2.0 * xi * sqrt_123;
-    let c_2_6 = -c2w * int_77;
-    let c_2_8 = -c2w * int_80;
-    let c_2_10 = -c2w * int_83;
-    let c_3_3 = -int_32 * c2v + 2.0 * xi * sqrt_124;
-    let c_3_7 = -int_32 * c2w;
-    let c_4_4 = -int_32 * c2v + 2.0 * xi * sqrt_125;
-    let c_5_5 = -int_32 * c2v + 2.0 * xi * sqrt_126;
-    let c_6_0 = -int_59 * c3v;
-    let c_6_1 = -int_68 * c3v;
-    let c_6_2 = -int_77 * c3v;
-    let c_6_6 = -int_32 * c3w + 2.0 * xi * sqrt_127;
-    let c_7_3 = -int_32 * c3v;
-    let c_7_7 = -int_32 * c3w + 2.0 * xi * sqrt_124;
-    let c_8_0 = -int_62 * c3v;
-    let c_8_1 = -int_71 * c3v;
-    let c_8_2 = -int_80 * c3v;
-    let c_8_8 = -int_32 * c3w + 2.0 * xi * sqrt_128;
-    let c_9_9 = -int_32 * c3w + 2.0 * xi * sqrt_125;
-    let c_10_0 = -int_65 * c3v;
-    let c_10_1 = -int_74 * c3v;
-    let c_10_2 = -int_83 * c3v;
-    let c_10_10 = -int_32 * c3w + 2.0 * xi * sqrt_129;
-    let c_11_11 = -int_32 * c3w + 2.0 * xi * sqrt_126;
-    let k_0_1 = l_inv_610 * kappa * kappa * EA * int_43 * int_45 + T * int_44;
-    let k_0_2 = l_inv_610 * kappa * kappa * EA * int_43 * int_47 + T * int_46;
-    let k_1_2 = l_inv_610 * kappa * kappa * EA * int_45 * int_47 + T * int_49;
-    let h_0_6 = -c2th * int_86;
-    let h_0_8 = -c2th * int_87;
-    let h_0_10 = -c2th * int_88;
-    let h_1_6 = -c2th * int_90;
-    let h_1_8 = -c2th * int_91;
-    let h_1_10 = -c2th * int_92;
-    let h_2_6 = -c2th * int_94;
-    let h_2_8 = -c2th * int_95;
-    let h_2_10 = -c2th * int_96;
-    let h_3_7 = -c2th * int_98;
-    let h_3_9 = -c2th * int_99;
-    let h_3_11 = -c2th * int_100;
-    let h_4_7 = -c2th * int_102;
-    let h_4_9 = -c2th * int_103;
-    let h_4_11 = -c2th * int_104;
-    let h_5_7 = -c2th * int_106;
-    let h_5_9 = -c2th * int_107;
-    let h_5_11 = -c2th * int_108;
-    let h_6_6 = -c3th * int_110;
-    let h_6_8 = -c3th * int_111;
-    let h_6_10 = -c3th * int_112;
-    let h_7_7 = -int_98 * c3th;
-    let h_7_9 = -int_99 * c3th;
-    let h_7_11 = -int_100 * c3th;
-    let h_8_6 = -c3th * int_114;
-    let h_8_8 = -c3th * int_115;
-    let h_8_10 = -c3th * int_116;
-    let h_9_7 = -int_102 * c3th;
-    let h_9_9 = -int_103 * c3th;
-    let h_9_11 = -int_104 * c3th;
-    let h_10_6 = -c3th * int_118;
-    let h_10_8 = -c3th * int_119;
-    let h_10_10 = -c3th * int_120;
-    let h_11_7 = -int_106 * c3th;
-    let h_11_9 = -int_107 * c3th;
-    let h_11_11 = -int_108 * c3th;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_563 * kappa * kappa * EA * int_52 * int_52 + T * int_51;
+    let sqrt_130 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_130_inv_568 = 1.0 / sqrt_130;
+    let m_1_1 = m * int_30;
+    let k_1_1 = l_inv_563 * kappa * kappa * EA * int_54 * int_54 + T * int_57;
+    let sqrt_131 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_131_inv_569 = 1.0 / sqrt_131;
+    let m_2_2 = m * int_40;
+    let k_2_2 = l_inv_563 * kappa * kappa * EA * int_56 * int_56 + T * int_59;
+    let sqrt_132 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_132_inv_570 = 1.0 / sqrt_132;
+    let m_3_3 = m * int_41;
+    let k_3_3 = T * int_60;
+    let sqrt_133 = (m_3_3 * k_3_3).sqrt();
+    let sqrt_133_inv_571 = 1.0 / sqrt_133;
+    let k_4_4 = T * int_61;
+    let sqrt_134 = (m_3_3 * k_4_4).sqrt();
+    let sqrt_134_inv_572 = 1.0 / sqrt_134;
+    let k_5_5 = T * int_62;
+    let sqrt_135 = (m_3_3 * k_5_5).sqrt();
+    let sqrt_135_inv_573 = 1.0 / sqrt_135;
+    let k_6_6 = T * int_63;
+    let sqrt_136 = (m_3_3 * k_6_6).sqrt();
+    let sqrt_136_inv_574 = 1.0 / sqrt_136;
+    let k_8_8 = T * int_64;
+    let sqrt_137 = (m_3_3 * k_8_8).sqrt();
+    let sqrt_137_inv_575 = 1.0 / sqrt_137;
+    let k_10_10 = T * int_65;
+    let sqrt_138 = (m_3_3 * k_10_10).sqrt();
+    let sqrt_138_inv_576 = 1.0 / sqrt_138;
+    let m_0_1 = m * int_16;
+    let m_0_2 = m * int_27;
+    let m_1_2 = m * int_37;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_130;
+    let c_0_1 = -int_16 * c2v;
+    let c_0_2 = -int_27 * c2v;
+    let c_0_6 = -c2w * int_68;
+    let c_0_8 = -c2w * int_71;
+    let c_0_10 = -c2w * int_74;
+    let c_1_1 = -int_30 * c2v + 2.0 * xi * sqrt_131;
+    let c_1_2 = -int_37 * c2v;
+    let c_1_6 = -c2w * int_77;
+    let c_1_8 = -c2w * int_80;
+    let c_1_10 = -c2w * int_83;
+    let c_2_2 = -int_40 * c2v + 2.0 * xi * sqrt_132;
+    let c_2_6 = -c2w * int_86;
+    let c_2_8 = -c2w * int_89;
+    let c_2_10 = -c2w * int_92;
+    let c_3_3 = -int_41 * c2v + 2.0 * xi * sqrt_133;
+    let c_3_7 = -int_41 * c2w;
+    let c_4_4 = -int_41 * c2v + 2.0 * xi * sqrt_134;
+    let c_5_5 = -int_41 * c2v + 2.0 * xi * sqrt_135;
+    let c_6_0 = -int_68 * c3v;
+    let c_6_1 = -int_77 * c3v;
+    let c_6_2 = -int_86 * c3v;
+    let c_6_6 = -int_41 * c3w + 2.0 * xi * sqrt_136;
+    let c_7_3 = -int_41 * c3v;
+    let c_7_7 = -int_41 * c3w + 2.0 * xi * sqrt_133;
+    let c_8_0 = -int_71 * c3v;
+    let c_8_1 = -int_80 * c3v;
+    let c_8_2 = -int_89 * c3v;
+    let c_8_8 = -int_41 * c3w + 2.0 * xi * sqrt_137;
+    let c_9_9 = -int_41 * c3w + 2.0 * xi * sqrt_134;
+    let c_10_0 = -int_74 * c3v;
+    let c_10_1 = -int_83 * c3v;
+    let c_10_2 = -int_92 * c3v;
+    let c_10_10 = -int_41 * c3w + 2.0 * xi * sqrt_138;
+    let c_11_11 = -int_41 * c3w + 2.0 * xi * sqrt_135;
+    let k_0_1 = l_inv_563 * kappa * kappa * EA * int_52 * int_54 + T * int_53;
+    let k_0_2 = l_inv_563 * kappa * kappa * EA * int_52 * int_56 + T * int_55;
+    let k_1_2 = l_inv_563 * kappa * kappa * EA * int_54 * int_56 + T * int_58;
+    let h_0_6 = -c2th * int_95;
+    let h_0_8 = -c2th * int_96;
+    let h_0_10 = -c2th * int_97;
+    let h_1_6 = -c2th * int_99;
+    let h_1_8 = -c2th * int_100;
+    let h_1_10 = -c2th * int_101;
+    let h_2_6 = -c2th * int_103;
+    let h_2_8 = -c2th * int_104;
+    let h_2_10 = -c2th * int_105;
+    let h_3_7 = -c2th * int_107;
+    let h_3_9 = -c2th * int_108;
+    let h_3_11 = -c2th * int_109;
+    let h_4_7 = -c2th * int_111;
+    let h_4_9 = -c2th * int_112;
+    let h_4_11 = -c2th * int_113;
+    let h_5_7 = -c2th * int_115;
+    let h_5_9 = -c2th * int_116;
+    let h_5_11 = -c2th * int_117;
+    let h_6_6 = -c3th * int_119;
+    let h_6_8 = -c3th * int_120;
+    let h_6_10 = -c3th * int_121;
+    let h_7_7 = -int_107 * c3th;
+    let h_7_9 = -int_108 * c3th;
+    let h_7_11 = -int_109 * c3th;
+    let h_8_6 = -c3th * int_123;
+    let h_8_8 = -c3th * int_124;
+    let h_8_10 = -c3th * int_125;
+    let h_9_7 = -int_111 * c3th;
+    let h_9_9 = -int_112 * c3th;
+    let h_9_11 = -int_113 * c3th;
+    let h_10_6 = -c3th * int_127;
+    let h_10_8 = -c3th * int_128;
+    let h_10_10 = -c3th * int_129;
+    let h_11_7 = -int_115 * c3th;
+    let h_11_9 = -int_116 * c3th;
+    let h_11_11 = -int_117 * c3th;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_130 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_131 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_132 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_130.im
-        - 0.5 * l * d_b1 * ep_131.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_132 + int_5 * d_m;
+    let ep_139 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_140 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_141 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_139.im
+                - 0.5 * ep_140.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_141 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_133 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_134 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_135 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_136 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_135,
-        cos_134,
-    );
-    let d = -0.5 * d_b1 * ep_136.im + 0.5 * d_b2 * ep_136.im;
-    let cos_137 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_138 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_139 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_138,
-        cos_137,
-    );
-    let d_140 = -0.5 * d_b1 * ep_139.im - 0.5 * d_b2 * ep_139.im;
-    let int_141 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_133.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_130.im
-        + 0.5 * l * d + 0.5 * l * d_140 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_1 = m * int_141 + int_13 * d_m;
+    let ep_142 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_143 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_143.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_144 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_145 = ep_144.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_146 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_139.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_142.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_145)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_1 = m * int_146 + int_16 * d_m;
     let d_b3 = tangent.sym_roots[2];
-    let ep_142 = crate::support::ep_from(1, 0.0, 0.5 * b3, 1.0, 0.0, sin_15, cos_14);
-    let cos_143 = cos_1 * cos_14 + sin_2 * sin_15;
-    let sin_144 = -cos_1 * sin_15 + sin_2 * cos_14;
-    let ep_145 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_144,
-        cos_143,
-    );
-    let d_146 = -0.5 * d_b1 * ep_145.im + 0.5 * d_b3 * ep_145.im;
-    let cos_147 = cos_1 * cos_14 - sin_2 * sin_15;
-    let sin_148 = cos_1 * sin_15 + sin_2 * cos_14;
-    let ep_149 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_148,
-        cos_147,
-    );
-    let d_150 = -0.5 * d_b1 * ep_149.im - 0.5 * d_b3 * ep_149.im;
-    let int_151 = -l * cos_1 * sin_2 * cos_16 * d_b1 + l * cos_1 * sin_2 * sinc_21 * d_b1
-        - l * cos * cos_14 * sin_15 * d_b3 + 0.5 * l * cos * d_b3 * ep_142.im
-        + l * sinc_3 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_16 * d_b1 * ep_130.im
-        + 0.5 * l * d_146 + 0.5 * l * d_150 + cos * cos_16 * d_l - cos * sinc_21 * d_l
-        - sinc_3 * cos_16 * d_l + 0.5 * sinc_18 * d_l + 0.5 * sinc_20 * d_l;
-    let dm_0_2 = m * int_151 + int_22 * d_m;
-    let ep_152 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_153 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_133.im
-        - 0.5 * l * d_b2 * ep_152.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_23 * d_l + 0.5 * d_l;
-    let dm_1_1 = m * int_153 + int_24 * d_m;
-    let cos_154 = cos_6 * cos_14 + sin_7 * sin_15;
-    let sin_155 = -cos_6 * sin_15 + sin_7 * cos_14;
-    let ep_156 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b2 - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_155,
-        cos_154,
-    );
-    let d_157 = -0.5 * d_b2 * ep_156.im + 0.5 * d_b3 * ep_156.im;
-    let cos_158 = cos_6 * cos_14 - sin_7 * sin_15;
-    let sin_159 = cos_6 * sin_15 + sin_7 * cos_14;
-    let ep_160 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b2 + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_159,
-        cos_158,
-    );
-    let d_161 = -0.5 * d_b2 * ep_160.im - 0.5 * d_b3 * ep_160.im;
-    let int_162 = -l * cos_6 * sin_7 * cos_16 * d_b2 + l * cos_6 * sin_7 * sinc_21 * d_b2
-        - l * cos_8 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_8 * d_b3 * ep_142.im
-        + l * sinc_12 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_16 * d_b2 * ep_133.im
-        + 0.5 * l * d_157 + 0.5 * l * d_161 + cos_8 * cos_16 * d_l
-        - cos_8 * sinc_21 * d_l - sinc_12 * cos_16 * d_l + 0.5 * sinc_26 * d_l
-        + 0.5 * sinc_28 * d_l;
-    let dm_1_2 = m * int_162 + int_29 * d_m;
-    let ep_163 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_147 = crate::support::ep1_imag_from(0.5 * b3, 2.0 * cos_17 * sin_18, cos_19);
+    let ep_148 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b3, sin_21, cos_20);
+    let d_149 = ep_148.im * (-0.5 * d_b1 + 0.5 * d_b3);
+    let ep_150 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b3, sin_24, cos_23);
+    let d_151 = ep_150.im * (-0.5 * d_b1 - 0.5 * d_b3);
+    let int_152 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_19 + sinc_26)) + 0.5 * cos_19 * ep_139.im)
+            + d_b3
+                * (cos * (-cos_17 * sin_18 + 0.5 * ep_147.im) + sinc_3 * cos_17 * sin_18)
+            + 0.5 * d_149 + 0.5 * d_151)
+        + d_l
+            * (cos * (cos_19 - sinc_26) + -sinc_3 * cos_19 + 0.5 * sinc_22
+                + 0.5 * sinc_25);
+    let dm_0_2 = m * int_152 + int_27 * d_m;
+    let ep_153 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_28);
+    let int_154 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_142.im
+                - 0.5 * ep_153.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_29);
+    let dm_1_1 = m * int_154 + int_30 * d_m;
+    let ep_155 = crate::support::ep1_imag_from(0.5 * b2 - 0.5 * b3, sin_32, cos_31);
+    let d_156 = ep_155.im * (-0.5 * d_b2 + 0.5 * d_b3);
+    let ep_157 = crate::support::ep1_imag_from(0.5 * b2 + 0.5 * b3, sin_35, cos_34);
+    let d_158 = ep_157.im * (-0.5 * d_b2 - 0.5 * d_b3);
+    let int_159 = l
+        * (d_b2 * (cos_7 * (sin_8 * (-cos_19 + sinc_26)) + 0.5 * cos_19 * ep_142.im)
+            + d_b3
+                * (cos_9 * (-cos_17 * sin_18 + 0.5 * ep_147.im)
+                    + sinc_15 * cos_17 * sin_18) + 0.5 * d_156 + 0.5 * d_158)
+        + d_l
+            * (cos_9 * (cos_19 - sinc_26) + -sinc_15 * cos_19 + 0.5 * sinc_33
+                + 0.5 * sinc_36);
+    let dm_1_2 = m * int_159 + int_37 * d_m;
+    let ep_160 = crate::support::ep1_imag_from(
         b3,
-        1.0,
-        0.0,
-        2.0 * cos_14 * sin_15,
-        cos_16,
+        4.0 * cos_17 * sin_18 * cos_19,
+        cos_38,
     );
-    let int_164 = -2.0 * l * cos_14 * sin_15 * cos_16 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * sinc_21 * d_b3 + l * cos_16 * d_b3 * ep_142.im
-        - 0.5 * l * d_b3 * ep_163.im - 2.0 * cos_16 * sinc_21 * d_l
-        + cos_16 * cos_16 * d_l + 0.5 * sinc_30 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_164 + int_31 * d_m;
-    let dm_3_3 = 0.5 * m * d_l + int_32 * d_m;
+    let int_161 = l
+        * (d_b3
+            * (cos_17 * (sin_18 * (-2.0 * cos_19 + 2.0 * sinc_26)) + cos_19 * ep_147.im
+                - 0.5 * ep_160.im))
+        + d_l * (cos_19 * (cos_19 - 2.0 * sinc_26) + 0.5 + 0.5 * sinc_39);
+    let dm_2_2 = m * int_161 + int_40 * d_m;
+    let dm_3_3 = 0.5 * m * d_l + int_41 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_165 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_130.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_162 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_139.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_166 = 0.5 * l_inv_610 * l_inv_610 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_610 * l_inv_610 * b1 * b1 * d_l - l_inv_610 * b1 * sinc_4 * d_b1
-        + l_inv_610 * b1 * d_b1 + 0.5 * l_inv_610 * b1 * b1 * d_b1 * ep_131.im;
-    let dk_0_0 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_43 * int_43 * d_l
-        + 2.0 * l_inv_610 * kappa * EA * int_43 * int_43 * d_kappa
-        + 2.0 * l_inv_610 * kappa * kappa * EA * int_43 * int_165
-        + l_inv_610 * kappa * kappa * int_43 * int_43 * d_EA + T * int_166
-        + int_42 * d_T;
-    let d_167 = 0.5 * m_0_0 * sqrt_121_inv_615 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_121_inv_615 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_132 + 2.0 * xi * d_167
-        + 2.0 * sqrt_121 * d_xi;
-    let dc_0_1 = -int_13 * d_c2v - c2v * int_141;
-    let dc_0_2 = -int_22 * d_c2v - c2v * int_151;
+    let int_163 = l_inv_563
+        * (b1
+            * (b1 * (l_inv_563 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_140.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_563
+        * (kappa
+            * (int_52
+                * (kappa
+                    * (EA * (-l_inv_563 * int_52 * d_l + 2.0 * int_162) + int_52 * d_EA)
+                    + 2.0 * EA * int_52 * d_kappa))) + T * int_163 + int_51 * d_T;
+    let d_164 = sqrt_130_inv_568 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_141 + 2.0 * xi * d_164
+        + 2.0 * sqrt_130 * d_xi;
+    let dc_0_1 = -int_16 * d_c2v - c2v * int_146;
+    let dc_0_2 = -int_27 * d_c2v - c2v * int_152;
     let d_c2w = tangent.aero.c2w;
-    let cos_168 = (0.25 * pi).cos();
-    let sin_169 = (0.25 * pi).sin();
-    let cos_170 = cos_1 * cos_168 + sin_2 * sin_169;
-    let sin_171 = -cos_1 * sin_169 + sin_2 * cos_168;
-    let ep_172 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_165 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_171,
-        cos_170,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_173 = cos_1 * cos_168 - sin_2 * sin_169;
-    let sin_174 = cos_1 * sin_169 + sin_2 * cos_168;
-    let ep_175 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_166 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_174,
-        cos_173,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_176 = 2.0 * l * pi_inv_611 * cos_1 * sin_2 * d_b1
-        - 0.25 * l * d_b1 * ep_172.im - 0.25 * l * d_b1 * ep_175.im
-        - 2.0 * pi_inv_611 * cos * d_l + 0.5 * sinc_57 * d_l + 0.5 * sinc_58 * d_l;
-    let dc_0_6 = -c2w * int_176 - int_59 * d_c2w;
-    let cos_177 = 1.0 - 2.0 * sin_169 * sin_169;
-    let cos_178 = -2.0 * cos_168 * sin_169 * sin_169 + cos_168 * cos_177;
-    let sin_179 = 2.0 * cos_168 * cos_168 * sin_169 + sin_169 * cos_177;
-    let cos_180 = cos_1 * cos_178 + sin_2 * sin_179;
-    let sin_181 = -cos_1 * sin_179 + sin_2 * cos_178;
-    let ep_182 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_167 = l
+        * (d_b1
+            * (2.0 * pi_inv_564 * cos_1 * sin_2 - 0.25 * ep_165.im - 0.25 * ep_166.im))
+        + d_l * (-2.0 * pi_inv_564 * cos + 0.5 * sinc_66 + 0.5 * sinc_67);
+    let dc_0_6 = -c2w * int_167 - int_68 * d_c2w;
+    let ep_168 = crate::support::ep1_imag_from(
         0.5 * b1 - 1.5 * pi,
-        1.0,
-        0.0,
-        sin_181,
-        cos_180,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_183 = cos_1 * cos_178 - sin_2 * sin_179;
-    let sin_184 = cos_1 * sin_179 + sin_2 * cos_178;
-    let ep_185 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_169 = crate::support::ep1_imag_from(
         0.5 * b1 + 1.5 * pi,
-        1.0,
-        0.0,
-        sin_184,
-        cos_183,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_186 = 0.6666666666666666 * l * pi_inv_611 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_182.im + 0.25 * l * d_b1 * ep_185.im
-        - 0.6666666666666666 * pi_inv_611 * cos * d_l - 0.5 * sinc_60 * d_l
-        - 0.5 * sinc_61 * d_l;
-    let dc_0_8 = -c2w * int_186 - int_62 * d_c2w;
-    let cos_187 = 1.0 - 8.0 * cos_168 * cos_168 * sin_169 * sin_169;
-    let cos_188 = -4.0 * cos_168 * sin_169 * sin_169 * cos_177 + cos_168 * cos_187;
-    let sin_189 = 4.0 * cos_168 * cos_168 * sin_169 * cos_177 + sin_169 * cos_187;
-    let cos_190 = cos_1 * cos_188 + sin_2 * sin_189;
-    let sin_191 = -cos_1 * sin_189 + sin_2 * cos_188;
-    let ep_192 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_170 = l
+        * (d_b1
+            * (0.6666666666666666 * pi_inv_564 * cos_1 * sin_2 + 0.25 * ep_168.im
+                + 0.25 * ep_169.im))
+        + d_l * (-0.6666666666666666 * pi_inv_564 * cos - 0.5 * sinc_69 - 0.5 * sinc_70);
+    let dc_0_8 = -c2w * int_170 - int_71 * d_c2w;
+    let ep_171 = crate::support::ep1_imag_from(
         0.5 * b1 - 2.5 * pi,
-        1.0,
-        0.0,
-        sin_191,
-        cos_190,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_193 = cos_1 * cos_188 - sin_2 * sin_189;
-    let sin_194 = cos_1 * sin_189 + sin_2 * cos_188;
-    let ep_195 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_172 = crate::support::ep1_imag_from(
         0.5 * b1 + 2.5 * pi,
-        1.0,
-        0.0,
-        sin_194,
-        cos_193,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_196 = 0.4 * l * pi_inv_611 * cos_1 * sin_2 * d_b1
-        - 0.25 * l * d_b1 * ep_192.im - 0.25 * l * d_b1 * ep_195.im
-        - 0.4 * pi_inv_611 * cos * d_l + 0.5 * sinc_63 * d_l + 0.5 * sinc_64 * d_l;
-    let dc_0_10 = -c2w * int_196 - int_65 * d_c2w;
-    let int_197 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_133.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_198 = 0.5 * l_inv_610 * l_inv_610 * b2 * b2 * sinc_23 * d_l
-        - 0.5 * l_inv_610 * l_inv_610 * b2 * b2 * d_l - l_inv_610 * b2 * sinc_23 * d_b2
-        + l_inv_610 * b2 * d_b2 + 0.5 * l_inv_610 * b2 * b2 * d_b2 * ep_152.im;
-    let dk_1_1 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_45 * int_45 * d_l
-        + 2.0 * l_inv_610 * kappa * EA * int_45 * int_45 * d_kappa
-        + 2.0 * l_inv_610 * kappa * kappa * EA * int_45 * int_197
-        + l_inv_610 * kappa * kappa * int_45 * int_45 * d_EA + T * int_198
-        + int_48 * d_T;
-    let d_199 = 0.5 * m_1_1 * sqrt_122_inv_616 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_122_inv_616 * dm_1_1;
-    let dc_1_1 = -int_24 * d_c2v - c2v * int_153 + 2.0 * xi * d_199
-        + 2.0 * sqrt_122 * d_xi;
-    let dc_1_2 = -int_29 * d_c2v - c2v * int_162;
-    let cos_200 = cos_6 * cos_168 + sin_7 * sin_169;
-    let sin_201 = cos_6 * sin_169 - sin_7 * cos_168;
-    let ep_202 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_173 = l
+        * (d_b1
+            * (0.4 * pi_inv_564 * cos_1 * sin_2 - 0.25 * ep_171.im - 0.25 * ep_172.im))
+        + d_l * (-0.4 * pi_inv_564 * cos + 0.5 * sinc_72 + 0.5 * sinc_73);
+    let dc_0_10 = -c2w * int_173 - int_74 * d_c2w;
+    let int_174 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_142.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_175 = l_inv_563
+        * (b2
+            * (b2 * (l_inv_563 * (d_l * (-0.5 + 0.5 * sinc_29)) + 0.5 * d_b2 * ep_153.im)
+                + d_b2 * (1.0 - sinc_29)));
+    let dk_1_1 = l_inv_563
+        * (kappa
+            * (int_54
+                * (kappa
+                    * (EA * (-l_inv_563 * int_54 * d_l + 2.0 * int_174) + int_54 * d_EA)
+                    + 2.0 * EA * int_54 * d_kappa))) + T * int_175 + int_57 * d_T;
+    let d_176 = sqrt_131_inv_569 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_30 * d_c2v - c2v * int_154 + 2.0 * xi * d_176
+        + 2.0 * sqrt_131 * d_xi;
+    let dc_1_2 = -int_37 * d_c2v - c2v * int_159;
+    let ep_177 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_201,
-        cos_200,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_203 = cos_6 * cos_168 - sin_7 * sin_169;
-    let sin_204 = cos_6 * sin_169 + sin_7 * cos_168;
-    let ep_205 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_178 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_204,
-        cos_203,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_206 = 2.0 * l * pi_inv_611 * cos_6 * sin_7 * d_b2
-        + 0.25 * l * d_b2 * ep_202.im - 0.25 * l * d_b2 * ep_205.im
-        - 2.0 * pi_inv_611 * cos_8 * d_l + 0.5 * sinc_66 * d_l + 0.5 * sinc_67 * d_l;
-    let dc_1_6 = -c2w * int_206 - int_68 * d_c2w;
-    let cos_207 = cos_6 * cos_178 + sin_7 * sin_179;
-    let sin_208 = cos_6 * sin_179 - sin_7 * cos_178;
-    let ep_209 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_179 = l
+        * (d_b2
+            * (2.0 * pi_inv_564 * cos_7 * sin_8 + 0.25 * ep_177.im - 0.25 * ep_178.im))
+        + d_l * (-2.0 * pi_inv_564 * cos_9 + 0.5 * sinc_75 + 0.5 * sinc_76);
+    let dc_1_6 = -c2w * int_179 - int_77 * d_c2w;
+    let ep_180 = crate::support::ep1_imag_from(
         1.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_208,
-        cos_207,
+        -cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let cos_210 = cos_6 * cos_178 - sin_7 * sin_179;
-    let sin_211 = cos_6 * sin_179 + sin_7 * cos_178;
-    let ep_212 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_181 = crate::support::ep1_imag_from(
         1.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_211,
-        cos_210,
+        -cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let int_213 = 0.6666666666666666 * l * pi_inv_611 * cos_6 * sin_7 * d_b2
-        - 0.25 * l * d_b2 * ep_209.im + 0.25 * l * d_b2 * ep_212.im
-        - 0.6666666666666666 * pi_inv_611 * cos_8 * d_l - 0.5 * sinc_69 * d_l
-        - 0.5 * sinc_70 * d_l;
-    let dc_1_8 = -c2w * int_213 - int_71 * d_c2w;
-    let cos_214 = cos_6 * cos_188 + sin_7 * sin_189;
-    let sin_215 = cos_6 * sin_189 - sin_7 * cos_188;
-    let ep_216 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_182 = l
+        * (d_b2
+            * (0.6666666666666666 * pi_inv_564 * cos_7 * sin_8 - 0.25 * ep_180.im
+                + 0.25 * ep_181.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_564 * cos_9 - 0.5 * sinc_78 - 0.5 * sinc_79);
+    let dc_1_8 = -c2w * int_182 - int_80 * d_c2w;
+    let ep_183 = crate::support::ep1_imag_from(
         2.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_215,
-        cos_214,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_217 = cos_6 * cos_188 - sin_7 * sin_189;
-    let sin_218 = cos_6 * sin_189 + sin_7 * cos_188;
-    let ep_219 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_184 = crate::support::ep1_imag_from(
         2.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_218,
-        cos_217,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_220 = 0.4 * l * pi_inv_611 * cos_6 * sin_7 * d_b2
-        + 0.25 * l * d_b2 * ep_216.im - 0.25 * l * d_b2 * ep_219.im
-        - 0.4 * pi_inv_611 * cos_8 * d_l + 0.5 * sinc_72 * d_l + 0.5 * sinc_73 * d_l;
-    let dc_1_10 = -c2w * int_220 - int_74 * d_c2w;
-    let int_221 = l * cos_14 * sin_15 * d_b3 - 0.5 * l * d_b3 * ep_142.im - cos_16 * d_l
-        + sinc_21 * d_l;
-    let int_222 = 0.5 * l_inv_610 * l_inv_610 * b3 * b3 * sinc_30 * d_l
-        - 0.5 * l_inv_610 * l_inv_610 * b3 * b3 * d_l - l_inv_610 * b3 * sinc_30 * d_b3
-        + l_inv_610 * b3 * d_b3 + 0.5 * l_inv_610 * b3 * b3 * d_b3 * ep_163.im;
-    let dk_2_2 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_47 * int_47 * d_l
-        + 2.0 * l_inv_610 * kappa * EA * int_47 * int_47 * d_kappa
-        + 2.0 * l_inv_610 * kappa * kappa * EA * int_47 * int_221
-        + l_inv_610 * kappa * kappa * int_47 * int_47 * d_EA + T * int_222
-        + int_50 * d_T;
-    let d_223 = 0.5 * m_2_2 * sqrt_123_inv_617 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_123_inv_617 * dm_2_2;
-    let dc_2_2 = -int_31 * d_c2v - c2v * int_164 + 2.0 * xi * d_223
-        + 2.0 * sqrt_123 * d_xi;
-    let cos_224 = cos_14 * cos_168 + sin_15 * sin_169;
-    let sin_225 = cos_14 * sin_169 - sin_15 * cos_168;
-    let ep_226 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_185 = l
+        * (d_b2
+            * (0.4 * pi_inv_564 * cos_7 * sin_8 + 0.25 * ep_183.im - 0.25 * ep_184.im))
+        + d_l * (-0.4 * pi_inv_564 * cos_9 + 0.5 * sinc_81 + 0.5 * sinc_82);
+    let dc_1_10 = -c2w * int_185 - int_83 * d_c2w;
+    let int_186 = l * (d_b3 * (cos_17 * sin_18 - 0.5 * ep_147.im))
+        + d_l * (-cos_19 + sinc_26);
+    let int_187 = l_inv_563
+        * (b3
+            * (b3 * (l_inv_563 * (d_l * (-0.5 + 0.5 * sinc_39)) + 0.5 * d_b3 * ep_160.im)
+                + d_b3 * (1.0 - sinc_39)));
+    let dk_2_2 = l_inv_563
+        * (kappa
+            * (int_56
+                * (kappa
+                    * (EA * (-l_inv_563 * int_56 * d_l + 2.0 * int_186) + int_56 * d_EA)
+                    + 2.0 * EA * int_56 * d_kappa))) + T * int_187 + int_59 * d_T;
+    let d_188 = sqrt_132_inv_570 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_40 * d_c2v - c2v * int_161 + 2.0 * xi * d_188
+        + 2.0 * sqrt_132 * d_xi;
+    let ep_189 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_225,
-        cos_224,
+        cos_19,
+        2.0 * cos_17 * sin_18,
     );
-    let cos_227 = cos_14 * cos_168 - sin_15 * sin_169;
-    let sin_228 = cos_14 * sin_169 + sin_15 * cos_168;
-    let ep_229 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_190 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_228,
-        cos_227,
+        cos_19,
+        -2.0 * cos_17 * sin_18,
     );
-    let int_230 = 2.0 * l * pi_inv_611 * cos_14 * sin_15 * d_b3
-        + 0.25 * l * d_b3 * ep_226.im - 0.25 * l * d_b3 * ep_229.im
-        - 2.0 * pi_inv_611 * cos_16 * d_l + 0.5 * sinc_75 * d_l + 0.5 * sinc_76 * d_l;
-    let dc_2_6 = -c2w * int_230 - int_77 * d_c2w;
-    let cos_231 = cos_14 * cos_178 + sin_15 * sin_179;
-    let sin_232 = cos_14 * sin_179 - sin_15 * cos_178;
-    let ep_233 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_191 = l
+        * (d_b3
+            * (2.0 * pi_inv_564 * cos_17 * sin_18 + 0.25 * ep_189.im - 0.25 * ep_190.im))
+        + d_l * (-2.0 * pi_inv_564 * cos_19 + 0.5 * sinc_84 + 0.5 * sinc_85);
+    let dc_2_6 = -c2w * int_191 - int_86 * d_c2w;
+    let ep_192 = crate::support::ep1_imag_from(
         1.5 * pi - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_232,
-        cos_231,
+        -cos_19,
+        -2.0 * cos_17 * sin_18,
     );
-    let cos_234 = cos_14 * cos_178 - sin_15 * sin_179;
-    let sin_235 = cos_14 * sin_179 + sin_15 * cos_178;
-    let ep_236 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_193 = crate::support::ep1_imag_from(
         1.5 * pi + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_235,
-        cos_234,
+        -cos_19,
+        2.0 * cos_17 * sin_18,
     );
-    let int_237 = 0.6666666666666666 * l * pi_inv_611 * cos_14 * sin_15 * d_b3
-        - 0.25 * l * d_b3 * ep_233.im + 0.25 * l * d_b3 * ep_236.im
-        - 0.6666666666666666 * pi_inv_611 * cos_16 * d_l - 0.5 * sinc_78 * d_l
-        - 0.5 * sinc_79 * d_l;
-    let dc_2_8 = -c2w * int_237 - int_80 * d_c2w;
-    let cos_238 = cos_14 * cos_188 + sin_15 * sin_189;
-    let sin_239 = cos_14 * sin_189 - sin_15 * cos_188;
-    let ep_240 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_194 = l
+        * (d_b3
+            * (0.6666666666666666 * pi_inv_564 * cos_17 * sin_18 - 0.25 * ep_192.im
+                + 0.25 * ep_193.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_564 * cos_19 - 0.5 * sinc_87
+                - 0.5 * sinc_88);
+    let dc_2_8 = -c2w * int_194 - int_89 * d_c2w;
+    let ep_195 = crate::support::ep1_imag_from(
         2.5 * pi - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_239,
-        cos_238,
+        cos_19,
+        2.0 * cos_17 * sin_18,
     );
-    let cos_241 = cos_14 * cos_188 - sin_15 * sin_189;
-    let sin_242 = cos_14 * sin_189 + sin_15 * cos_188;
-    let ep_243 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_196 = crate::support::ep1_imag_from(
         2.5 * pi + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_242,
-        cos_241,
+        cos_19,
+        -2.0 * cos_17 * sin_18,
     );
-    let int_244 = 0.4 * l * pi_inv_611 * cos_14 * sin_15 * d_b3
-        + 0.25 * l * d_b3 * ep_240.im - 0.25 * l * d_b3 * ep_243.im
-        - 0.4 * pi_inv_611 * cos_16 * d_l + 0.5 * sinc_81 * d_l + 0.5 * sinc_82 * d_l;
-    let dc_2_10 = -c2w * int_244 - int_83 * d_c2w;
-    let dk_3_3 = -2.0 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_51 * d_T;
-    let d_245 = 0.5 * m_3_3 * sqrt_124_inv_618 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_124_inv_618 * dm_3_3;
-    let dc_3_3 = -int_32 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_245
-        + 2.0 * sqrt_124 * d_xi;
-    let dc_3_7 = -int_32 * d_c2w - 0.5 * c2w * d_l;
-    let dk_4_4 = -8.0 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_52 * d_T;
-    let d_246 = 0.5 * m_3_3 * sqrt_125_inv_619 * dk_4_4
-        + 0.5 * k_4_4 * sqrt_125_inv_619 * dm_3_3;
-    let dc_4_4 = -int_32 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_246
-        + 2.0 * sqrt_125 * d_xi;
-    let dk_5_5 = -18.0 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_53 * d_T;
-    let d_247 = 0.5 * m_3_3 * sqrt_126_inv_620 * dk_5_5
-        + 0.5 * k_5_5 * sqrt_126_inv_620 * dm_3_3;
-    let dc_5_5 = -int_32 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_247
-        + 2.0 * sqrt_126 * d_xi;
+    let int_197 = l
+        * (d_b3
+            * (0.4 * pi_inv_564 * cos_17 * sin_18 + 0.25 * ep_195.im - 0.25 * ep_196.im))
+        + d_l * (-0.4 * pi_inv_564 * cos_19 + 0.5 * sinc_90 + 0.5 * sinc_91);
+    let dc_2_10 = -c2w * int_197 - int_92 * d_c2w;
+    let dk_3_3 = -2.0 * l_inv_563 * l_inv_563 * pi * pi * T * d_l + int_60 * d_T;
+    let d_198 = sqrt_133_inv_571 * (0.5 * m_3_3 * dk_3_3 + 0.5 * k_3_3 * dm_3_3);
+    let dc_3_3 = -int_41 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_198
+        + 2.0 * sqrt_133 * d_xi;
+    let dc_3_7 = -int_41 * d_c2w - 0.5 * c2w * d_l;
+    let dk_4_4 = -8.0 * l_inv_563 * l_inv_563 * pi * pi * T * d_l + int_61 * d_T;
+    let d_199 = sqrt_134_inv_572 * (0.5 * m_3_3 * dk_4_4 + 0.5 * k_4_4 * dm_3_3);
+    let dc_4_4 = -int_41 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_199
+        + 2.0 * sqrt_134 * d_xi;
+    let dk_5_5 = -18.0 * l_inv_563 * l_inv_563 * pi * pi * T * d_l + int_62 * d_T;
+    let d_200 = sqrt_135_inv_573 * (0.5 * m_3_3 * dk_5_5 + 0.5 * k_5_5 * dm_3_3);
+    let dc_5_5 = -int_41 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_200
+        + 2.0 * sqrt_135 * d_xi;
     let d_c3v = tangent.aero.c3v;
-    let dc_6_0 = -int_59 * d_c3v - c3v * int_176;
-    let dc_6_1 = -int_68 * d_c3v - c3v * int_206;
-    let dc_6_2 = -int_77 * d_c3v - c3v * int_230;
+    let dc_6_0 = -int_68 * d_c3v - c3v * int_167;
+    let dc_6_1 = -int_77 * d_c3v - c3v * int_179;
+    let dc_6_2 = -int_86 * d_c3v - c3v * int_191;
     let d_c3w = tangent.aero.c3w;
-    let dk_6_6 = -0.5 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_54 * d_T;
-    let d_248 = 0.5 * m_3_3 * sqrt_127_inv_621 * dk_6_6
-        + 0.5 * k_6_6 * sqrt_127_inv_621 * dm_3_3;
-    let dc_6_6 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_248
-        + 2.0 * sqrt_127 * d_xi;
-    let dc_7_3 = -int_32 * d_c3v - 0.5 * c3v * d_l;
-    let dc_7_7 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_245
-        + 2.0 * sqrt_124 * d_xi;
-    let dc_8_0 = -int_62 * d_c3v - c3v * int_186;
-    let dc_8_1 = -int_71 * d_c3v - c3v * int_213;
-    let dc_8_2 = -int_80 * d_c3v - c3v * int_237;
-    let dk_8_8 = -4.5 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_55 * d_T;
-    let d_249 = 0.5 * m_3_3 * sqrt_128_inv_622 * dk_8_8
-        + 0.5 * k_8_8 * sqrt_128_inv_622 * dm_3_3;
-    let dc_8_8 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_249
-        + 2.0 * sqrt_128 * d_xi;
-    let dc_9_9 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_246
-        + 2.0 * sqrt_125 * d_xi;
-    let dc_10_0 = -int_65 * d_c3v - c3v * int_196;
-    let dc_10_1 = -int_74 * d_c3v - c3v * int_220;
-    let dc_10_2 = -int_83 * d_c3v - c3v * int_244;
-    let dk_10_10 = -12.5 * l_inv_610 * l_inv_610 * pi * pi * T * d_l + int_56 * d_T;
-    let d_250 = 0.5 * m_3_3 * sqrt_129_inv_623 * dk_10_10
-        + 0.5 * k_10_10 * sqrt_129_inv_623 * dm_3_3;
-    let dc_10_10 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_250
-        + 2.0 * sqrt_129 * d_xi;
-    let dc_11_11 = -int_32 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_247
-        + 2.0 * sqrt_126 * d_xi;
-    let int_251 = -0.5 * l_inv_610 * l_inv_610 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_610 * l_inv_610 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_610 * b1 * b2 * d - 0.5 * l_inv_610 * b1 * b2 * d_140
-        + 0.5 * l_inv_610 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_610 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_610 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_610 * b2 * sinc_11 * d_b1;
-    let dk_0_1 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_43 * int_45 * d_l
-        + 2.0 * l_inv_610 * kappa * EA * int_43 * int_45 * d_kappa
-        + l_inv_610 * kappa * kappa * EA * int_43 * int_197
-        + l_inv_610 * kappa * kappa * EA * int_45 * int_165
-        + l_inv_610 * kappa * kappa * int_43 * int_45 * d_EA + T * int_251
-        + int_44 * d_T;
-    let int_252 = -0.5 * l_inv_610 * l_inv_610 * b1 * b3 * sinc_18 * d_l
-        + 0.5 * l_inv_610 * l_inv_610 * b1 * b3 * sinc_20 * d_l
-        + 0.5 * l_inv_610 * b1 * b3 * d_146 - 0.5 * l_inv_610 * b1 * b3 * d_150
-        + 0.5 * l_inv_610 * b1 * sinc_18 * d_b3 - 0.5 * l_inv_610 * b1 * sinc_20 * d_b3
-        + 0.5 * l_inv_610 * b3 * sinc_18 * d_b1 - 0.5 * l_inv_610 * b3 * sinc_20 * d_b1;
-    let dk_0_2 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_43 * int_47 * d_l
-        + 2.0 * l_inv_610 * kappa * EA * int_43 * int_47 * d_kappa
-        + l_inv_610 * kappa * kappa * EA * int_43 * int_221
-        + l_inv_610 * kappa * kappa * EA * int_47 * int_165
-        + l_inv_610 * kappa * kappa * int_43 * int_47 * d_EA + T * int_252
-        + int_46 * d_T;
-    let int_253 = -0.5 * l_inv_610 * l_inv_610 * b2 * b3 * sinc_26 * d_l
-        + 0.5 * l_inv_610 * l_inv_610 * b2 * b3 * sinc_28 * d_l
-        + 0.5 * l_inv_610 * b2 * b3 * d_157 - 0.5 * l_inv_610 * b2 * b3 * d_161
-        + 0.5 * l_inv_610 * b2 * sinc_26 * d_b3 - 0.5 * l_inv_610 * b2 * sinc_28 * d_b3
-        + 0.5 * l_inv_610 * b3 * sinc_26 * d_b2 - 0.5 * l_inv_610 * b3 * sinc_28 * d_b2;
-    let dk_1_2 = -l_inv_610 * l_inv_610 * kappa * kappa * EA * int_45 * int_47 * d_l
-        + 2.0 * l_inv_610 * kappa * EA * int_45 * int_47 * d_kappa
-        + l_inv_610 * kappa * kappa * EA * int_45 * int_221
-        + l_inv_610 * kappa * kappa * EA * int_47 * int_197
-        + l_inv_610 * kappa * kappa * int_45 * int_47 * d_EA + T * int_253
-        + int_49 * d_T;
+    let dk_6_6 = -0.5 * l_inv_563 * l_inv_563 * pi * pi * T * d_l + int_63 * d_T;
+    let d_201 = sqrt_136_inv_574 * (0.5 * m_3_3 * dk_6_6 + 0.5 * k_6_6 * dm_3_3);
+    let dc_6_6 = -int_41 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_201
+        + 2.0 * sqrt_136 * d_xi;
+    let dc_7_3 = -int_41 * d_c3v - 0.5 * c3v * d_l;
+    let dc_7_7 = -int_41 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_198
+        + 2.0 * sqrt_133 * d_xi;
+    let dc_8_0 = -int_71 * d_c3v - c3v * int_170;
+    let dc_8_1 = -int_80 * d_c3v - c3v * int_182;
+    let dc_8_2 = -int_89 * d_c3v - c3v * int_194;
+    let dk_8_8 = -4.5 * l_inv_563 * l_inv_563 * pi * pi * T * d_l + int_64 * d_T;
+    let d_202 = sqrt_137_inv_575 * (0.5 * m_3_3 * dk_8_8 + 0.5 * k_8_8 * dm_3_3);
+    let dc_8_8 = -int_41 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_202
+        + 2.0 * sqrt_137 * d_xi;
+    let dc_9_9 = -int_41 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_199
+        + 2.0 * sqrt_134 * d_xi;
+    let dc_10_0 = -int_74 * d_c3v - c3v * int_173;
+    let dc_10_1 = -int_83 * d_c3v - c3v * int_185;
+    let dc_10_2 = -int_92 * d_c3v - c3v * int_197;
+    let dk_10_10 = -12.5 * l_inv_563 * l_inv_563 * pi * pi * T * d_l + int_65 * d_T;
+    let d_203 = sqrt_138_inv_576 * (0.5 * m_3_3 * dk_10_10 + 0.5 * k_10_10 * dm_3_3);
+    let dc_10_10 = -int_41 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_203
+        + 2.0 * sqrt_138 * d_xi;
+    let dc_11_11 = -int_41 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_200
+        + 2.0 * sqrt_135 * d_xi;
+    let int_204 = l_inv_563
+        * (b1
+            * (b2
+                * (l_inv_563 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_145) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_1 = l_inv_563
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_52 * (-l_inv_563 * int_54 * d_l + int_174) + int_54 * int_162)
+                    + int_52 * int_54 * d_EA) + 2.0 * EA * int_52 * int_54 * d_kappa))
+        + T * int_204 + int_53 * d_T;
+    let int_205 = l_inv_563
+        * (b1
+            * (b3
+                * (l_inv_563 * (d_l * (-0.5 * sinc_22 + 0.5 * sinc_25)) + 0.5 * d_149
+                    - 0.5 * d_151) + d_b3 * (0.5 * sinc_22 - 0.5 * sinc_25))
+            + b3 * (d_b1 * (0.5 * sinc_22 - 0.5 * sinc_25)));
+    let dk_0_2 = l_inv_563
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_52 * (-l_inv_563 * int_56 * d_l + int_186) + int_56 * int_162)
+                    + int_52 * int_56 * d_EA) + 2.0 * EA * int_52 * int_56 * d_kappa))
+        + T * int_205 + int_55 * d_T;
+    let int_206 = l_inv_563
+        * (b2
+            * (b3
+                * (l_inv_563 * (d_l * (-0.5 * sinc_33 + 0.5 * sinc_36)) + 0.5 * d_156
+                    - 0.5 * d_158) + d_b3 * (0.5 * sinc_33 - 0.5 * sinc_36))
+            + b3 * (d_b2 * (0.5 * sinc_33 - 0.5 * sinc_36)));
+    let dk_1_2 = l_inv_563
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_54 * (-l_inv_563 * int_56 * d_l + int_186) + int_56 * int_174)
+                    + int_54 * int_56 * d_EA) + 2.0 * EA * int_54 * int_56 * d_kappa))
+        + T * int_206 + int_58 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_254 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_34 * inv_34 * d_l
-        + EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_34 * inv_34 * d_GJ
-        - 2.0 * EI * GJ_inv_612 * kappa * inv_34 * inv_34 * d_kappa
-        - GJ_inv_612 * kappa * kappa * inv_34 * inv_34 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_34
-        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_34 * d_l
-        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_34
-            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_254
-        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_34 * d_kappa
-        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_34 * d_EI
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_254
-        - l_inv_610 * l_inv_610 * pi * pi * inv_34 * d_kappa;
-    let d_255 = -0.5 * EI * GJ_inv_612 * GJ_inv_612 * sqrt_33_inv_613 * d_GJ
-        + 0.5 * GJ_inv_612 * sqrt_33_inv_613 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_34 * d_l
-        - l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_254
-        - l_inv_610.powi(3) * pi.powi(3) * inv_34 * d_255
-        - l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_34 * d_l
-        + 2.0 * l_inv_610 * pi * kappa * sqrt_33 * inv_34 * d_kappa
-        + l_inv_610 * pi * kappa * kappa * sqrt_33 * d_254
-        + l_inv_610 * pi * kappa * kappa * inv_34 * d_255;
-    let d_256 = -l * kappa * exp_35.exp * d_255 - l * sqrt_33 * exp_35.exp * d_kappa
-        - kappa * sqrt_33 * exp_35.exp * d_l;
-    let ep_257 = crate::support::ep_real_from(
+    let d_207 = inv_43
+        * (inv_43
+            * (GJ_inv_565
+                * (kappa
+                    * (EI * (GJ_inv_565 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_563.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_563
+        * (l_inv_563
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_565
+                            * (EI
+                                * (inv_43 * (2.0 * l_inv_563 * d_l + GJ_inv_565 * d_GJ)
+                                    + -d_207) + -inv_43 * d_EI) + 2.0 * l_inv_563 * inv_43 * d_l
+                            - d_207) + inv_43 * (d_kappa * (-1.0 - EI * GJ_inv_565))))));
+    let d_208 = GJ_inv_565
+        * (sqrt_42_inv_566 * (-0.5 * EI * GJ_inv_565 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (l_inv_563
+                    * (l_inv_563 * (pi * (pi * (3.0 * l_inv_563 * inv_43 * d_l - d_207)))
+                        + -kappa * kappa * inv_43 * d_l)
+                    + kappa * (kappa * d_207 + 2.0 * inv_43 * d_kappa))
+                + inv_43
+                    * (d_208 * (-l_inv_563 * l_inv_563 * pi * pi + kappa * kappa))));
+    let d_209 = exp_44.exp
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l);
+    let ep_210 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_33,
-        exp_35.exp,
-        exp_35.exp_m1,
+        -l * kappa * sqrt_42,
+        exp_44.exp,
+        exp_44.exp_m1,
     );
-    let d_258 = -l * kappa * d_255 * ep_257 - l * sqrt_33 * d_kappa * ep_257
-        - kappa * sqrt_33 * d_l * ep_257;
-    let ep_259 = crate::support::ep_from(
+    let d_211 = ep_210
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l);
+    let ep_212 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         b1,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_260 = -l * kappa * d_255 * ep_259.re - l * sqrt_33 * d_kappa * ep_259.re
-        - kappa * sqrt_33 * d_l * ep_259.re - d_b1 * ep_259.im;
-    let d_261 = -l * kappa * d_255 * ep_259.im - l * sqrt_33 * d_kappa * ep_259.im
-        - kappa * sqrt_33 * d_l * ep_259.im + d_b1 * ep_259.re;
-    let int_262 = 2.0 * l * pi_inv_611 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_611 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-            * ep_85.im * d_256
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * ep_85.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * d_261
-        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * ep_85.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * ep_84
-            * d_256
-        + 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * ep_85.re
-            * d_256 - l * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_85.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * d_258
-        - 2.0 * l * cos * G_w1 * exp_35_exp_m1_inv_614 * d_260
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_84 * d_G_w1
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_85.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_172.im - 0.25 * l * P_w1 * d_b1 * ep_175.im
-        + 0.5 * l * sinc_57 * d_P_w1 + 0.5 * l * sinc_58 * d_P_w1
-        - 2.0 * pi_inv_611 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_35_exp_m1_inv_614 * ep_85.im * d_l
-        + 2.0 * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_l
-        - 2.0 * cos * G_w1 * exp_35_exp_m1_inv_614 * ep_85.re * d_l
-        + 0.5 * P_w1 * sinc_57 * d_l + 0.5 * P_w1 * sinc_58 * d_l;
-    let dh_0_6 = -c2th * int_262 - int_86 * d_c2th;
-    let d_263 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_38 * inv_38 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_38
-            * inv_38 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_612 * kappa * inv_38 * inv_38 * d_kappa
-        - 0.1111111111111111 * GJ_inv_612 * kappa * kappa * inv_38 * inv_38 * d_EI;
-    let d_P_w3 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_38
-        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_38 * d_l
-        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_38
-            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_263
-        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_38 * d_kappa
-        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_38 * d_EI
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_263
-        - l_inv_610 * l_inv_610 * pi * pi * inv_38 * d_kappa;
-    let d_G_w3 = 9.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_38 * d_l
-        - 3.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_263
-        - 3.0 * l_inv_610.powi(3) * pi.powi(3) * inv_38 * d_255
-        - 0.3333333333333333 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33
-            * inv_38 * d_l
-        + 0.6666666666666666 * l_inv_610 * pi * kappa * sqrt_33 * inv_38 * d_kappa
-        + 0.3333333333333333 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_263
-        + 0.3333333333333333 * l_inv_610 * pi * kappa * kappa * inv_38 * d_255;
-    let int_264 = 0.6666666666666666 * l * pi_inv_611 * cos_1 * sin_2 * P_w3 * d_b1
-        - 0.6666666666666666 * l * pi_inv_611 * cos * d_P_w3
-        + 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
-            * ep_85.im * d_256
-        - 2.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * ep_85.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * d_261
-        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * ep_85.im * d_G_w3
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
-            * d_256
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3 * ep_85.re
-            * d_256 - l * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_85.im * d_b1
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w3 * d_258
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w3 * d_260
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_84 * d_G_w3
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_85.re * d_G_w3
-        + 0.25 * l * P_w3 * d_b1 * ep_182.im + 0.25 * l * P_w3 * d_b1 * ep_185.im
-        - 0.5 * l * sinc_60 * d_P_w3 - 0.5 * l * sinc_61 * d_P_w3
-        - 0.6666666666666666 * pi_inv_611 * cos * P_w3 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w3 * ep_85.im * d_l
-        + 2.0 * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_l
-        - 2.0 * cos * exp_35_exp_m1_inv_614 * G_w3 * ep_85.re * d_l
-        - 0.5 * P_w3 * sinc_60 * d_l - 0.5 * P_w3 * sinc_61 * d_l;
-    let dh_0_8 = -c2th * int_264 - int_87 * d_c2th;
-    let d_265 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_40 * inv_40 * d_l
-        + 0.04 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_40 * inv_40 * d_GJ
-        - 0.08 * EI * GJ_inv_612 * kappa * inv_40 * inv_40 * d_kappa
-        - 0.04 * GJ_inv_612 * kappa * kappa * inv_40 * inv_40 * d_EI;
-    let d_P_w5 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_40
-        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_40 * d_l
-        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_40
-            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_265
-        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_40 * d_kappa
-        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_40 * d_EI
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_265
-        - l_inv_610 * l_inv_610 * pi * pi * inv_40 * d_kappa;
-    let d_G_w5 = 15.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_40 * d_l
-        - 5.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_265
-        - 5.0 * l_inv_610.powi(3) * pi.powi(3) * inv_40 * d_255
-        - 0.2 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_40 * d_l
-        + 0.4 * l_inv_610 * pi * kappa * sqrt_33 * inv_40 * d_kappa
-        + 0.2 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_265
-        + 0.2 * l_inv_610 * pi * kappa * kappa * inv_40 * d_255;
-    let int_266 = 0.4 * l * pi_inv_611 * cos_1 * sin_2 * P_w5 * d_b1
-        - 0.4 * l * pi_inv_611 * cos * d_P_w5
-        + 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
-            * ep_85.im * d_256
-        - 2.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * ep_85.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * d_261
-        - 4.0 * l * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * ep_85.im * d_G_w5
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
-            * d_256
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5 * ep_85.re
-            * d_256 - l * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_85.im * d_b1
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w5 * d_258
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * G_w5 * d_260
-        + 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_84 * d_G_w5
-        - 2.0 * l * cos * exp_35_exp_m1_inv_614 * ep_85.re * d_G_w5
-        - 0.25 * l * P_w5 * d_b1 * ep_192.im - 0.25 * l * P_w5 * d_b1 * ep_195.im
-        + 0.5 * l * sinc_63 * d_P_w5 + 0.5 * l * sinc_64 * d_P_w5
-        - 0.4 * pi_inv_611 * cos * P_w5 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_35_exp_m1_inv_614 * G_w5 * ep_85.im * d_l
-        + 2.0 * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_l
-        - 2.0 * cos * exp_35_exp_m1_inv_614 * G_w5 * ep_85.re * d_l
-        + 0.5 * P_w5 * sinc_63 * d_l + 0.5 * P_w5 * sinc_64 * d_l;
-    let dh_0_10 = -c2th * int_266 - int_88 * d_c2th;
-    let ep_267 = crate::support::ep_from(
+    let d_213 = ep_212.re
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l)
+        + -d_b1 * ep_212.im;
+    let d_214 = ep_212.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l)
+        + d_b1 * ep_212.re;
+    let int_215 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w1
+                * (cos
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_94.re))
+                        + -ep_94.im * d_b1 + 2.0 * d_211 - 2.0 * d_213)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_93 + 2.0 * ep_94.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_94.im * d_209
+                                - 4.0 * d_214)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_93 - 2.0 * ep_94.re)
+                        + -4.0 * cos_1 * sin_2 * ep_94.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_564 * cos_1 * sin_2 - 0.25 * ep_165.im
+                        - 0.25 * ep_166.im))
+            + d_P_w1 * (-2.0 * pi_inv_564 * cos + 0.5 * sinc_66 + 0.5 * sinc_67))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_44_exp_m1_inv_567 * (2.0 * ep_93 - 2.0 * ep_94.re))
+                    + -2.0 * pi_inv_564 * P_w1) + P_w1 * (0.5 * sinc_66 + 0.5 * sinc_67)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_44_exp_m1_inv_567 * ep_94.im);
+    let dh_0_6 = -c2th * int_215 - int_95 * d_c2th;
+    let d_216 = inv_47
+        * (inv_47
+            * (GJ_inv_565
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_565 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_563.powi(3) * pi * pi * d_l));
+    let d_P_w3 = l_inv_563
+        * (l_inv_563
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_565
+                            * (EI
+                                * (inv_47 * (2.0 * l_inv_563 * d_l + GJ_inv_565 * d_GJ)
+                                    + -d_216) + -inv_47 * d_EI) + 2.0 * l_inv_563 * inv_47 * d_l
+                            - d_216) + inv_47 * (d_kappa * (-1.0 - EI * GJ_inv_565))))));
+    let d_G_w3 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (l_inv_563
+                    * (l_inv_563
+                        * (pi * (pi * (9.0 * l_inv_563 * inv_47 * d_l - 3.0 * d_216)))
+                        + -0.3333333333333333 * kappa * kappa * inv_47 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_216
+                            + 0.6666666666666666 * inv_47 * d_kappa))
+                + inv_47
+                    * (d_208
+                        * (-3.0 * l_inv_563 * l_inv_563 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_217 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w3
+                * (cos
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_94.re))
+                        + -ep_94.im * d_b1 + 2.0 * d_211 - 2.0 * d_213)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_93 + 2.0 * ep_94.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_94.im * d_209
+                                - 4.0 * d_214)))
+                + d_G_w3
+                    * (cos * (2.0 * ep_93 - 2.0 * ep_94.re)
+                        + -4.0 * cos_1 * sin_2 * ep_94.im))
+            + P_w3
+                * (d_b1
+                    * (0.6666666666666666 * pi_inv_564 * cos_1 * sin_2 + 0.25 * ep_168.im
+                        + 0.25 * ep_169.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_564 * cos - 0.5 * sinc_69
+                    - 0.5 * sinc_70))
+        + d_l
+            * (cos
+                * (exp_44_exp_m1_inv_567 * (G_w3 * (2.0 * ep_93 - 2.0 * ep_94.re))
+                    + -0.6666666666666666 * pi_inv_564 * P_w3)
+                + P_w3 * (-0.5 * sinc_69 - 0.5 * sinc_70)
+                + -4.0 * cos_1 * sin_2 * exp_44_exp_m1_inv_567 * G_w3 * ep_94.im);
+    let dh_0_8 = -c2th * int_217 - int_96 * d_c2th;
+    let d_218 = inv_49
+        * (inv_49
+            * (GJ_inv_565
+                * (kappa
+                    * (EI * (0.04 * GJ_inv_565 * kappa * d_GJ - 0.08 * d_kappa)
+                        + -0.04 * kappa * d_EI))
+                + 2.0 * l_inv_563.powi(3) * pi * pi * d_l));
+    let d_P_w5 = l_inv_563
+        * (l_inv_563
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_565
+                            * (EI
+                                * (inv_49 * (2.0 * l_inv_563 * d_l + GJ_inv_565 * d_GJ)
+                                    + -d_218) + -inv_49 * d_EI) + 2.0 * l_inv_563 * inv_49 * d_l
+                            - d_218) + inv_49 * (d_kappa * (-1.0 - EI * GJ_inv_565))))));
+    let d_G_w5 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (l_inv_563
+                    * (l_inv_563
+                        * (pi * (pi * (15.0 * l_inv_563 * inv_49 * d_l - 5.0 * d_218)))
+                        + -0.2 * kappa * kappa * inv_49 * d_l)
+                    + kappa * (0.2 * kappa * d_218 + 0.4 * inv_49 * d_kappa))
+                + inv_49
+                    * (d_208
+                        * (-5.0 * l_inv_563 * l_inv_563 * pi * pi
+                            + 0.2 * kappa * kappa))));
+    let int_219 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w5
+                * (cos
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_94.re))
+                        + -ep_94.im * d_b1 + 2.0 * d_211 - 2.0 * d_213)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_93 + 2.0 * ep_94.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_94.im * d_209
+                                - 4.0 * d_214)))
+                + d_G_w5
+                    * (cos * (2.0 * ep_93 - 2.0 * ep_94.re)
+                        + -4.0 * cos_1 * sin_2 * ep_94.im))
+            + P_w5
+                * (d_b1
+                    * (0.4 * pi_inv_564 * cos_1 * sin_2 - 0.25 * ep_171.im
+                        - 0.25 * ep_172.im))
+            + d_P_w5 * (-0.4 * pi_inv_564 * cos + 0.5 * sinc_72 + 0.5 * sinc_73))
+        + d_l
+            * (cos
+                * (exp_44_exp_m1_inv_567 * (G_w5 * (2.0 * ep_93 - 2.0 * ep_94.re))
+                    + -0.4 * pi_inv_564 * P_w5) + P_w5 * (0.5 * sinc_72 + 0.5 * sinc_73)
+                + -4.0 * cos_1 * sin_2 * exp_44_exp_m1_inv_567 * G_w5 * ep_94.im);
+    let dh_0_10 = -c2th * int_219 - int_97 * d_c2th;
+    let ep_220 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         b2,
-        exp_35.exp,
-        exp_35.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_44.exp,
+        exp_44.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_268 = -l * kappa * d_255 * ep_267.re - l * sqrt_33 * d_kappa * ep_267.re
-        - kappa * sqrt_33 * d_l * ep_267.re - d_b2 * ep_267.im;
-    let d_269 = -l * kappa * d_255 * ep_267.im - l * sqrt_33 * d_kappa * ep_267.im
-        - kappa * sqrt_33 * d_l * ep_267.im + d_b2 * ep_267.re;
-    let int_270 = 2.0 * l * pi_inv_611 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_611 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-            * ep_89.im * d_256
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * d_269
-        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * ep_89.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * ep_84
-            * d_256
-        + 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-            * ep_89.re * d_256
-        - l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * d_258
-        - 2.0 * l * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * d_268
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w1
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_89.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_202.im - 0.25 * l * P_w1 * d_b2 * ep_205.im
-        + 0.5 * l * sinc_66 * d_P_w1 + 0.5 * l * sinc_67 * d_P_w1
-        - 2.0 * pi_inv_611 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_35_exp_m1_inv_614 * ep_89.re * d_l
-        + 0.5 * P_w1 * sinc_66 * d_l + 0.5 * P_w1 * sinc_67 * d_l;
-    let dh_1_6 = -c2th * int_270 - int_90 * d_c2th;
-    let int_271 = 0.6666666666666666 * l * pi_inv_611 * cos_6 * sin_7 * P_w3 * d_b2
-        - 0.6666666666666666 * l * pi_inv_611 * cos_8 * d_P_w3
-        + 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
-            * ep_89.im * d_256
-        - 2.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * d_269
-        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * ep_89.im * d_G_w3
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
-            * d_256
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
-            * ep_89.re * d_256
-        - l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.im * d_b2
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * d_258
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * d_268
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w3
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_89.re * d_G_w3
-        - 0.25 * l * P_w3 * d_b2 * ep_209.im + 0.25 * l * P_w3 * d_b2 * ep_212.im
-        - 0.5 * l * sinc_69 * d_P_w3 - 0.5 * l * sinc_70 * d_P_w3
-        - 0.6666666666666666 * pi_inv_611 * cos_8 * P_w3 * d_l
-        - 4.0 * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.im * d_l
-        + 2.0 * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_l
-        - 2.0 * cos_8 * exp_35_exp_m1_inv_614 * G_w3 * ep_89.re * d_l
-        - 0.5 * P_w3 * sinc_69 * d_l - 0.5 * P_w3 * sinc_70 * d_l;
-    let dh_1_8 = -c2th * int_271 - int_91 * d_c2th;
-    let int_272 = 0.4 * l * pi_inv_611 * cos_6 * sin_7 * P_w5 * d_b2
-        - 0.4 * l * pi_inv_611 * cos_8 * d_P_w5
-        + 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
-            * ep_89.im * d_256
-        - 2.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * d_269
-        - 4.0 * l * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * ep_89.im * d_G_w5
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
-            * d_256
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
-            * ep_89.re * d_256
-        - l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.im * d_b2
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * d_258
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * d_268
-        + 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w5
-        - 2.0 * l * cos_8 * exp_35_exp_m1_inv_614 * ep_89.re * d_G_w5
-        + 0.25 * l * P_w5 * d_b2 * ep_216.im - 0.25 * l * P_w5 * d_b2 * ep_219.im
-        + 0.5 * l * sinc_72 * d_P_w5 + 0.5 * l * sinc_73 * d_P_w5
-        - 0.4 * pi_inv_611 * cos_8 * P_w5 * d_l
-        - 4.0 * cos_6 * sin_7 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.im * d_l
-        + 2.0 * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_l
-        - 2.0 * cos_8 * exp_35_exp_m1_inv_614 * G_w5 * ep_89.re * d_l
-        + 0.5 * P_w5 * sinc_72 * d_l + 0.5 * P_w5 * sinc_73 * d_l;
-    let dh_1_10 = -c2th * int_272 - int_92 * d_c2th;
-    let ep_273 = crate::support::ep_from(
+    let d_221 = ep_220.re
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l)
+        + -d_b2 * ep_220.im;
+    let d_222 = ep_220.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l)
+        + d_b2 * ep_220.re;
+    let int_223 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w1
+                * (cos_9
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_98.re))
+                        + -ep_98.im * d_b2 + 2.0 * d_211 - 2.0 * d_221)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_93 + 2.0 * ep_98.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_98.im * d_209
+                                - 4.0 * d_222)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_93 - 2.0 * ep_98.re)
+                        + -4.0 * cos_7 * sin_8 * ep_98.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_564 * cos_7 * sin_8 + 0.25 * ep_177.im
+                        - 0.25 * ep_178.im))
+            + d_P_w1 * (-2.0 * pi_inv_564 * cos_9 + 0.5 * sinc_75 + 0.5 * sinc_76))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_44_exp_m1_inv_567 * (2.0 * ep_93 - 2.0 * ep_98.re))
+                    + -2.0 * pi_inv_564 * P_w1) + P_w1 * (0.5 * sinc_75 + 0.5 * sinc_76)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_44_exp_m1_inv_567 * ep_98.im);
+    let dh_1_6 = -c2th * int_223 - int_99 * d_c2th;
+    let int_224 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w3
+                * (cos_9
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_98.re))
+                        + -ep_98.im * d_b2 + 2.0 * d_211 - 2.0 * d_221)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_93 + 2.0 * ep_98.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_98.im * d_209
+                                - 4.0 * d_222)))
+                + d_G_w3
+                    * (cos_9 * (2.0 * ep_93 - 2.0 * ep_98.re)
+                        + -4.0 * cos_7 * sin_8 * ep_98.im))
+            + P_w3
+                * (d_b2
+                    * (0.6666666666666666 * pi_inv_564 * cos_7 * sin_8 - 0.25 * ep_180.im
+                        + 0.25 * ep_181.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_564 * cos_9 - 0.5 * sinc_78
+                    - 0.5 * sinc_79))
+        + d_l
+            * (cos_9
+                * (exp_44_exp_m1_inv_567 * (G_w3 * (2.0 * ep_93 - 2.0 * ep_98.re))
+                    + -0.6666666666666666 * pi_inv_564 * P_w3)
+                + P_w3 * (-0.5 * sinc_78 - 0.5 * sinc_79)
+                + -4.0 * cos_7 * sin_8 * exp_44_exp_m1_inv_567 * G_w3 * ep_98.im);
+    let dh_1_8 = -c2th * int_224 - int_100 * d_c2th;
+    let int_225 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w5
+                * (cos_9
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_98.re))
+                        + -ep_98.im * d_b2 + 2.0 * d_211 - 2.0 * d_221)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_93 + 2.0 * ep_98.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_98.im * d_209
+                                - 4.0 * d_222)))
+                + d_G_w5
+                    * (cos_9 * (2.0 * ep_93 - 2.0 * ep_98.re)
+                        + -4.0 * cos_7 * sin_8 * ep_98.im))
+            + P_w5
+                * (d_b2
+                    * (0.4 * pi_inv_564 * cos_7 * sin_8 + 0.25 * ep_183.im
+                        - 0.25 * ep_184.im))
+            + d_P_w5 * (-0.4 * pi_inv_564 * cos_9 + 0.5 * sinc_81 + 0.5 * sinc_82))
+        + d_l
+            * (cos_9
+                * (exp_44_exp_m1_inv_567 * (G_w5 * (2.0 * ep_93 - 2.0 * ep_98.re))
+                    + -0.4 * pi_inv_564 * P_w5) + P_w5 * (0.5 * sinc_81 + 0.5 * sinc_82)
+                + -4.0 * cos_7 * sin_8 * exp_44_exp_m1_inv_567 * G_w5 * ep_98.im);
+    let dh_1_10 = -c2th * int_225 - int_101 * d_c2th;
+    let ep_226 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         b3,
-        exp_35.exp,
-        exp_35.exp_m1,
-        2.0 * cos_14 * sin_15,
-        cos_16,
+        exp_44.exp,
+        exp_44.exp_m1,
+        2.0 * cos_17 * sin_18,
+        cos_19,
     );
-    let d_274 = -l * kappa * d_255 * ep_273.re - l * sqrt_33 * d_kappa * ep_273.re
-        - kappa * sqrt_33 * d_l * ep_273.re - d_b3 * ep_273.im;
-    let d_275 = -l * kappa * d_255 * ep_273.im - l * sqrt_33 * d_kappa * ep_273.im
-        - kappa * sqrt_33 * d_l * ep_273.im + d_b3 * ep_273.re;
-    let int_276 = 2.0 * l * pi_inv_611 * cos_14 * sin_15 * P_w1 * d_b3
-        - 2.0 * l * pi_inv_611 * cos_16 * d_P_w1
-        + 4.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614
-            * exp_35_exp_m1_inv_614 * ep_93.im * d_256
-        - 2.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.re * d_b3
-        - 4.0 * l * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * d_275
-        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * ep_93.im * d_G_w1
-        - 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * ep_84
-            * d_256
-        + 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-            * ep_93.re * d_256
-        - l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.im * d_b3
-        + 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * d_258
-        - 2.0 * l * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * d_274
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w1
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_93.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b3 * ep_226.im - 0.25 * l * P_w1 * d_b3 * ep_229.im
-        + 0.5 * l * sinc_75 * d_P_w1 + 0.5 * l * sinc_76 * d_P_w1
-        - 2.0 * pi_inv_611 * cos_16 * P_w1 * d_l
-        - 4.0 * cos_14 * sin_15 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.im * d_l
-        + 2.0 * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_84 * d_l
-        - 2.0 * cos_16 * G_w1 * exp_35_exp_m1_inv_614 * ep_93.re * d_l
-        + 0.5 * P_w1 * sinc_75 * d_l + 0.5 * P_w1 * sinc_76 * d_l;
-    let dh_2_6 = -c2th * int_276 - int_94 * d_c2th;
-    let int_277 = 0.6666666666666666 * l * pi_inv_611 * cos_14 * sin_15 * P_w3 * d_b3
-        - 0.6666666666666666 * l * pi_inv_611 * cos_16 * d_P_w3
-        + 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-            * G_w3 * ep_93.im * d_256
-        - 2.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.re * d_b3
-        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * d_275
-        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * ep_93.im * d_G_w3
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3 * ep_84
-            * d_256
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
-            * ep_93.re * d_256
-        - l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.im * d_b3
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * d_258
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * d_274
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w3
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_93.re * d_G_w3
-        - 0.25 * l * P_w3 * d_b3 * ep_233.im + 0.25 * l * P_w3 * d_b3 * ep_236.im
-        - 0.5 * l * sinc_78 * d_P_w3 - 0.5 * l * sinc_79 * d_P_w3
-        - 0.6666666666666666 * pi_inv_611 * cos_16 * P_w3 * d_l
-        - 4.0 * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.im * d_l
-        + 2.0 * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_84 * d_l
-        - 2.0 * cos_16 * exp_35_exp_m1_inv_614 * G_w3 * ep_93.re * d_l
-        - 0.5 * P_w3 * sinc_78 * d_l - 0.5 * P_w3 * sinc_79 * d_l;
-    let dh_2_8 = -c2th * int_277 - int_95 * d_c2th;
-    let int_278 = 0.4 * l * pi_inv_611 * cos_14 * sin_15 * P_w5 * d_b3
-        - 0.4 * l * pi_inv_611 * cos_16 * d_P_w5
-        + 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-            * G_w5 * ep_93.im * d_256
-        - 2.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.re * d_b3
-        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * d_275
-        - 4.0 * l * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * ep_93.im * d_G_w5
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5 * ep_84
-            * d_256
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
-            * ep_93.re * d_256
-        - l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.im * d_b3
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * d_258
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * d_274
-        + 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_84 * d_G_w5
-        - 2.0 * l * cos_16 * exp_35_exp_m1_inv_614 * ep_93.re * d_G_w5
-        + 0.25 * l * P_w5 * d_b3 * ep_240.im - 0.25 * l * P_w5 * d_b3 * ep_243.im
-        + 0.5 * l * sinc_81 * d_P_w5 + 0.5 * l * sinc_82 * d_P_w5
-        - 0.4 * pi_inv_611 * cos_16 * P_w5 * d_l
-        - 4.0 * cos_14 * sin_15 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.im * d_l
-        + 2.0 * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_84 * d_l
-        - 2.0 * cos_16 * exp_35_exp_m1_inv_614 * G_w5 * ep_93.re * d_l
-        + 0.5 * P_w5 * sinc_81 * d_l + 0.5 * P_w5 * sinc_82 * d_l;
-    let dh_2_10 = -c2th * int_278 - int_96 * d_c2th;
-    let d_279 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_36 * inv_36 * d_l
-        + 0.25 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_36 * inv_36 * d_GJ
-        - 0.5 * EI * GJ_inv_612 * kappa * inv_36 * inv_36 * d_kappa
-        - 0.25 * GJ_inv_612 * kappa * kappa * inv_36 * inv_36 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_36
-        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_36 * d_l
-        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_36
-            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_279
-        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_36 * d_kappa
-        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_36 * d_EI
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_279
-        - l_inv_610 * l_inv_610 * pi * pi * inv_36 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_36 * d_l
-        - 2.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_279
-        - 2.0 * l_inv_610.powi(3) * pi.powi(3) * inv_36 * d_255
-        - 0.5 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_36 * d_l
-        + l_inv_610 * pi * kappa * sqrt_33 * inv_36 * d_kappa
-        + 0.5 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_279
-        + 0.5 * l_inv_610 * pi * kappa * kappa * inv_36 * d_255;
-    let ep_280 = crate::support::ep_from(
+    let d_227 = ep_226.re
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l)
+        + -d_b3 * ep_226.im;
+    let d_228 = ep_226.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l)
+        + d_b3 * ep_226.re;
+    let int_229 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w1
+                * (cos_19
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_102.re))
+                        + -ep_102.im * d_b3 + 2.0 * d_211 - 2.0 * d_227)
+                    + cos_17
+                        * (sin_18
+                            * (d_b3 * (-2.0 * ep_93 + 2.0 * ep_102.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_102.im * d_209
+                                - 4.0 * d_228)))
+                + d_G_w1
+                    * (cos_19 * (2.0 * ep_93 - 2.0 * ep_102.re)
+                        + -4.0 * cos_17 * sin_18 * ep_102.im))
+            + P_w1
+                * (d_b3
+                    * (2.0 * pi_inv_564 * cos_17 * sin_18 + 0.25 * ep_189.im
+                        - 0.25 * ep_190.im))
+            + d_P_w1 * (-2.0 * pi_inv_564 * cos_19 + 0.5 * sinc_84 + 0.5 * sinc_85))
+        + d_l
+            * (cos_19
+                * (G_w1 * (exp_44_exp_m1_inv_567 * (2.0 * ep_93 - 2.0 * ep_102.re))
+                    + -2.0 * pi_inv_564 * P_w1) + P_w1 * (0.5 * sinc_84 + 0.5 * sinc_85)
+                + -4.0 * cos_17 * sin_18 * G_w1 * exp_44_exp_m1_inv_567 * ep_102.im);
+    let dh_2_6 = -c2th * int_229 - int_103 * d_c2th;
+    let int_230 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w3
+                * (cos_19
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_102.re))
+                        + -ep_102.im * d_b3 + 2.0 * d_211 - 2.0 * d_227)
+                    + cos_17
+                        * (sin_18
+                            * (d_b3 * (-2.0 * ep_93 + 2.0 * ep_102.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_102.im * d_209
+                                - 4.0 * d_228)))
+                + d_G_w3
+                    * (cos_19 * (2.0 * ep_93 - 2.0 * ep_102.re)
+                        + -4.0 * cos_17 * sin_18 * ep_102.im))
+            + P_w3
+                * (d_b3
+                    * (0.6666666666666666 * pi_inv_564 * cos_17 * sin_18
+                        - 0.25 * ep_192.im + 0.25 * ep_193.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_564 * cos_19 - 0.5 * sinc_87
+                    - 0.5 * sinc_88))
+        + d_l
+            * (cos_19
+                * (exp_44_exp_m1_inv_567 * (G_w3 * (2.0 * ep_93 - 2.0 * ep_102.re))
+                    + -0.6666666666666666 * pi_inv_564 * P_w3)
+                + P_w3 * (-0.5 * sinc_87 - 0.5 * sinc_88)
+                + -4.0 * cos_17 * sin_18 * exp_44_exp_m1_inv_567 * G_w3 * ep_102.im);
+    let dh_2_8 = -c2th * int_230 - int_104 * d_c2th;
+    let int_231 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w5
+                * (cos_19
+                    * (exp_44_exp_m1_inv_567 * (d_209 * (-2.0 * ep_93 + 2.0 * ep_102.re))
+                        + -ep_102.im * d_b3 + 2.0 * d_211 - 2.0 * d_227)
+                    + cos_17
+                        * (sin_18
+                            * (d_b3 * (-2.0 * ep_93 + 2.0 * ep_102.re)
+                                + 4.0 * exp_44_exp_m1_inv_567 * ep_102.im * d_209
+                                - 4.0 * d_228)))
+                + d_G_w5
+                    * (cos_19 * (2.0 * ep_93 - 2.0 * ep_102.re)
+                        + -4.0 * cos_17 * sin_18 * ep_102.im))
+            + P_w5
+                * (d_b3
+                    * (0.4 * pi_inv_564 * cos_17 * sin_18 + 0.25 * ep_195.im
+                        - 0.25 * ep_196.im))
+            + d_P_w5 * (-0.4 * pi_inv_564 * cos_19 + 0.5 * sinc_90 + 0.5 * sinc_91))
+        + d_l
+            * (cos_19
+                * (exp_44_exp_m1_inv_567 * (G_w5 * (2.0 * ep_93 - 2.0 * ep_102.re))
+                    + -0.4 * pi_inv_564 * P_w5) + P_w5 * (0.5 * sinc_90 + 0.5 * sinc_91)
+                + -4.0 * cos_17 * sin_18 * exp_44_exp_m1_inv_567 * G_w5 * ep_102.im);
+    let dh_2_10 = -c2th * int_231 - int_105 * d_c2th;
+    let d_232 = inv_45
+        * (inv_45
+            * (GJ_inv_565
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_565 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_563.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_563
+        * (l_inv_563
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_565
+                            * (EI
+                                * (inv_45 * (2.0 * l_inv_563 * d_l + GJ_inv_565 * d_GJ)
+                                    + -d_232) + -inv_45 * d_EI) + 2.0 * l_inv_563 * inv_45 * d_l
+                            - d_232) + inv_45 * (d_kappa * (-1.0 - EI * GJ_inv_565))))));
+    let d_G_w2 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (l_inv_563
+                    * (l_inv_563
+                        * (pi * (pi * (6.0 * l_inv_563 * inv_45 * d_l - 2.0 * d_232)))
+                        + -0.5 * kappa * kappa * inv_45 * d_l)
+                    + kappa * (0.5 * kappa * d_232 + inv_45 * d_kappa))
+                + inv_45
+                    * (d_208
+                        * (-2.0 * l_inv_563 * l_inv_563 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_233 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         2.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         0.0,
         -1.0,
     );
-    let d_281 = -l * kappa * d_255 * ep_280.im - l * sqrt_33 * d_kappa * ep_280.im
-        - kappa * sqrt_33 * d_l * ep_280.im;
-    let int_282 = 2.0 * l * G_w2 * inv_37 * d_281
-        - 2.0 * l * G_w2 * inv_37 * inv_37 * ep_97.im * d_256
-        + 2.0 * l * inv_37 * ep_97.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_37 * ep_97.im * d_l;
-    let dh_3_7 = -c2th * int_282 - int_98 * d_c2th;
-    let d_283 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_39 * inv_39 * d_l
-        + 0.0625 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_39 * inv_39 * d_GJ
-        - 0.125 * EI * GJ_inv_612 * kappa * inv_39 * inv_39 * d_kappa
-        - 0.0625 * GJ_inv_612 * kappa * kappa * inv_39 * inv_39 * d_EI;
-    let d_G_w4 = 12.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_39 * d_l
-        - 4.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_283
-        - 4.0 * l_inv_610.powi(3) * pi.powi(3) * inv_39 * d_255
-        - 0.25 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33 * inv_39 * d_l
-        + 0.5 * l_inv_610 * pi * kappa * sqrt_33 * inv_39 * d_kappa
-        + 0.25 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_283
-        + 0.25 * l_inv_610 * pi * kappa * kappa * inv_39 * d_255;
-    let int_284 = 2.0 * l * inv_37 * G_w4 * d_281 + 2.0 * l * inv_37 * ep_97.im * d_G_w4
-        - 2.0 * l * inv_37 * inv_37 * G_w4 * ep_97.im * d_256
-        + 2.0 * inv_37 * G_w4 * ep_97.im * d_l;
-    let dh_3_9 = -c2th * int_284 - int_99 * d_c2th;
-    let d_285 = 2.0 * l_inv_610.powi(3) * pi * pi * inv_41 * inv_41 * d_l
-        + 0.027777777777777776 * EI * GJ_inv_612 * GJ_inv_612 * kappa * kappa * inv_41
-            * inv_41 * d_GJ
-        - 0.05555555555555555 * EI * GJ_inv_612 * kappa * inv_41 * inv_41 * d_kappa
-        - 0.027777777777777776 * GJ_inv_612 * kappa * kappa * inv_41 * inv_41 * d_EI;
-    let d_G_w6 = 18.0 * l_inv_610.powi(4) * pi.powi(3) * sqrt_33 * inv_41 * d_l
-        - 6.0 * l_inv_610.powi(3) * pi.powi(3) * sqrt_33 * d_285
-        - 6.0 * l_inv_610.powi(3) * pi.powi(3) * inv_41 * d_255
-        - 0.16666666666666666 * l_inv_610 * l_inv_610 * pi * kappa * kappa * sqrt_33
-            * inv_41 * d_l
-        + 0.3333333333333333 * l_inv_610 * pi * kappa * sqrt_33 * inv_41 * d_kappa
-        + 0.16666666666666666 * l_inv_610 * pi * kappa * kappa * sqrt_33 * d_285
-        + 0.16666666666666666 * l_inv_610 * pi * kappa * kappa * inv_41 * d_255;
-    let int_286 = 2.0 * l * inv_37 * G_w6 * d_281 + 2.0 * l * inv_37 * ep_97.im * d_G_w6
-        - 2.0 * l * inv_37 * inv_37 * G_w6 * ep_97.im * d_256
-        + 2.0 * inv_37 * G_w6 * ep_97.im * d_l;
-    let dh_3_11 = -c2th * int_286 - int_100 * d_c2th;
-    let ep_287 = crate::support::ep_from(
+    let d_234 = ep_233.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l);
+    let int_235 = l
+        * (inv_46
+            * (G_w2 * (-2.0 * inv_46 * ep_106.im * d_209 + 2.0 * d_234)
+                + 2.0 * ep_106.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_46 * ep_106.im);
+    let dh_3_7 = -c2th * int_235 - int_107 * d_c2th;
+    let d_236 = inv_48
+        * (inv_48
+            * (GJ_inv_565
+                * (kappa
+                    * (EI * (0.0625 * GJ_inv_565 * kappa * d_GJ - 0.125 * d_kappa)
+                        + -0.0625 * kappa * d_EI))
+                + 2.0 * l_inv_563.powi(3) * pi * pi * d_l));
+    let d_G_w4 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (l_inv_563
+                    * (l_inv_563
+                        * (pi * (pi * (12.0 * l_inv_563 * inv_48 * d_l - 4.0 * d_236)))
+                        + -0.25 * kappa * kappa * inv_48 * d_l)
+                    + kappa * (0.25 * kappa * d_236 + 0.5 * inv_48 * d_kappa))
+                + inv_48
+                    * (d_208
+                        * (-4.0 * l_inv_563 * l_inv_563 * pi * pi
+                            + 0.25 * kappa * kappa))));
+    let int_237 = inv_46
+        * (l
+            * (G_w4 * (-2.0 * inv_46 * ep_106.im * d_209 + 2.0 * d_234)
+                + 2.0 * ep_106.im * d_G_w4) + 2.0 * G_w4 * ep_106.im * d_l);
+    let dh_3_9 = -c2th * int_237 - int_108 * d_c2th;
+    let d_238 = inv_50
+        * (inv_50
+            * (GJ_inv_565
+                * (kappa
+                    * (EI
+                        * (0.027777777777777776 * GJ_inv_565 * kappa * d_GJ
+                            - 0.05555555555555555 * d_kappa)
+                        + -0.027777777777777776 * kappa * d_EI))
+                + 2.0 * l_inv_563.powi(3) * pi * pi * d_l));
+    let d_G_w6 = l_inv_563
+        * (pi
+            * (sqrt_42
+                * (l_inv_563
+                    * (l_inv_563
+                        * (pi * (pi * (18.0 * l_inv_563 * inv_50 * d_l - 6.0 * d_238)))
+                        + -0.16666666666666666 * kappa * kappa * inv_50 * d_l)
+                    + kappa
+                        * (0.16666666666666666 * kappa * d_238
+                            + 0.3333333333333333 * inv_50 * d_kappa))
+                + inv_50
+                    * (d_208
+                        * (-6.0 * l_inv_563 * l_inv_563 * pi * pi
+                            + 0.16666666666666666 * kappa * kappa))));
+    let int_239 = inv_46
+        * (l
+            * (G_w6 * (-2.0 * inv_46 * ep_106.im * d_209 + 2.0 * d_234)
+                + 2.0 * ep_106.im * d_G_w6) + 2.0 * G_w6 * ep_106.im * d_l);
+    let dh_3_11 = -c2th * int_239 - int_109 * d_c2th;
+    let ep_240 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         4.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         0.0,
         1.0,
     );
-    let d_288 = -l * kappa * d_255 * ep_287.im - l * sqrt_33 * d_kappa * ep_287.im
-        - kappa * sqrt_33 * d_l * ep_287.im;
-    let int_289 = 2.0 * l * G_w2 * inv_37 * d_288
-        - 2.0 * l * G_w2 * inv_37 * inv_37 * ep_101.im * d_256
-        + 2.0 * l * inv_37 * ep_101.im * d_G_w2 + 2.0 * G_w2 * inv_37 * ep_101.im * d_l;
-    let dh_4_7 = -c2th * int_289 - int_102 * d_c2th;
-    let d_P_w4 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_39
-        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_39 * d_l
-        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_39
-            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_283
-        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_39 * d_kappa
-        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_39 * d_EI
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_283
-        - l_inv_610 * l_inv_610 * pi * pi * inv_39 * d_kappa;
-    let int_290 = 2.0 * l * inv_37 * G_w4 * d_288 + 2.0 * l * inv_37 * ep_101.im * d_G_w4
-        - 2.0 * l * inv_37 * inv_37 * G_w4 * ep_101.im * d_256 + 0.5 * l * d_P_w4
-        + 2.0 * inv_37 * G_w4 * ep_101.im * d_l + 0.5 * P_w4 * d_l;
-    let dh_4_9 = -c2th * int_290 - int_103 * d_c2th;
-    let int_291 = 2.0 * l * inv_37 * G_w6 * d_288 + 2.0 * l * inv_37 * ep_101.im * d_G_w6
-        - 2.0 * l * inv_37 * inv_37 * G_w6 * ep_101.im * d_256
-        + 2.0 * inv_37 * G_w6 * ep_101.im * d_l;
-    let dh_4_11 = -c2th * int_291 - int_104 * d_c2th;
-    let ep_292 = crate::support::ep_from(
+    let d_241 = ep_240.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l);
+    let int_242 = inv_46
+        * (l
+            * (G_w2 * (-2.0 * inv_46 * ep_110.im * d_209 + 2.0 * d_241)
+                + 2.0 * ep_110.im * d_G_w2) + 2.0 * G_w2 * ep_110.im * d_l);
+    let dh_4_7 = -c2th * int_242 - int_111 * d_c2th;
+    let d_P_w4 = l_inv_563
+        * (l_inv_563
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_565
+                            * (EI
+                                * (inv_48 * (2.0 * l_inv_563 * d_l + GJ_inv_565 * d_GJ)
+                                    + -d_236) + -inv_48 * d_EI) + 2.0 * l_inv_563 * inv_48 * d_l
+                            - d_236) + inv_48 * (d_kappa * (-1.0 - EI * GJ_inv_565))))));
+    let int_243 = l
+        * (inv_46
+            * (G_w4 * (-2.0 * inv_46 * ep_110.im * d_209 + 2.0 * d_241)
+                + 2.0 * ep_110.im * d_G_w4) + 0.5 * d_P_w4)
+        + d_l * (2.0 * inv_46 * G_w4 * ep_110.im + 0.5 * P_w4);
+    let dh_4_9 = -c2th * int_243 - int_112 * d_c2th;
+    let int_244 = inv_46
+        * (l
+            * (G_w6 * (-2.0 * inv_46 * ep_110.im * d_209 + 2.0 * d_241)
+                + 2.0 * ep_110.im * d_G_w6) + 2.0 * G_w6 * ep_110.im * d_l);
+    let dh_4_11 = -c2th * int_244 - int_113 * d_c2th;
+    let ep_245 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         6.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         0.0,
         -1.0,
     );
-    let d_293 = -l * kappa * d_255 * ep_292.im - l * sqrt_33 * d_kappa * ep_292.im
-        - kappa * sqrt_33 * d_l * ep_292.im;
-    let int_294 = 2.0 * l * G_w2 * inv_37 * d_293
-        - 2.0 * l * G_w2 * inv_37 * inv_37 * ep_105.im * d_256
-        + 2.0 * l * inv_37 * ep_105.im * d_G_w2 + 2.0 * G_w2 * inv_37 * ep_105.im * d_l;
-    let dh_5_7 = -c2th * int_294 - int_106 * d_c2th;
-    let int_295 = 2.0 * l * inv_37 * G_w4 * d_293 + 2.0 * l * inv_37 * ep_105.im * d_G_w4
-        - 2.0 * l * inv_37 * inv_37 * G_w4 * ep_105.im * d_256
-        + 2.0 * inv_37 * G_w4 * ep_105.im * d_l;
-    let dh_5_9 = -c2th * int_295 - int_107 * d_c2th;
-    let d_P_w6 = 2.0 * l_inv_610.powi(3) * pi * pi * EI * GJ_inv_612 * kappa * inv_41
-        * d_l + 2.0 * l_inv_610.powi(3) * pi * pi * kappa * inv_41 * d_l
-        + l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * GJ_inv_612 * kappa * inv_41
-            * d_GJ - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * kappa * d_285
-        - l_inv_610 * l_inv_610 * pi * pi * EI * GJ_inv_612 * inv_41 * d_kappa
-        - l_inv_610 * l_inv_610 * pi * pi * GJ_inv_612 * kappa * inv_41 * d_EI
-        - l_inv_610 * l_inv_610 * pi * pi * kappa * d_285
-        - l_inv_610 * l_inv_610 * pi * pi * inv_41 * d_kappa;
-    let int_296 = 2.0 * l * inv_37 * G_w6 * d_293 + 2.0 * l * inv_37 * ep_105.im * d_G_w6
-        - 2.0 * l * inv_37 * inv_37 * G_w6 * ep_105.im * d_256 + 0.5 * l * d_P_w6
-        + 2.0 * inv_37 * G_w6 * ep_105.im * d_l + 0.5 * P_w6 * d_l;
-    let dh_5_11 = -c2th * int_296 - int_108 * d_c2th;
+    let d_246 = ep_245.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l);
+    let int_247 = inv_46
+        * (l
+            * (G_w2 * (-2.0 * inv_46 * ep_114.im * d_209 + 2.0 * d_246)
+                + 2.0 * ep_114.im * d_G_w2) + 2.0 * G_w2 * ep_114.im * d_l);
+    let dh_5_7 = -c2th * int_247 - int_115 * d_c2th;
+    let int_248 = inv_46
+        * (l
+            * (G_w4 * (-2.0 * inv_46 * ep_114.im * d_209 + 2.0 * d_246)
+                + 2.0 * ep_114.im * d_G_w4) + 2.0 * G_w4 * ep_114.im * d_l);
+    let dh_5_9 = -c2th * int_248 - int_116 * d_c2th;
+    let d_P_w6 = l_inv_563
+        * (l_inv_563
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_565
+                            * (EI
+                                * (inv_50 * (2.0 * l_inv_563 * d_l + GJ_inv_565 * d_GJ)
+                                    + -d_238) + -inv_50 * d_EI) + 2.0 * l_inv_563 * inv_50 * d_l
+                            - d_238) + inv_50 * (d_kappa * (-1.0 - EI * GJ_inv_565))))));
+    let int_249 = l
+        * (inv_46
+            * (G_w6 * (-2.0 * inv_46 * ep_114.im * d_209 + 2.0 * d_246)
+                + 2.0 * ep_114.im * d_G_w6) + 0.5 * d_P_w6)
+        + d_l * (2.0 * inv_46 * G_w6 * ep_114.im + 0.5 * P_w6);
+    let dh_5_11 = -c2th * int_249 - int_117 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_297 = crate::support::ep_from(
+    let ep_250 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         1.0,
         0.0,
     );
-    let d_298 = -l * kappa * d_255 * ep_297.im - l * sqrt_33 * d_kappa * ep_297.im
-        - kappa * sqrt_33 * d_l * ep_297.im;
-    let int_299 = 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-        * ep_109.im * d_256 - 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * d_298
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_109.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_35_exp_m1_inv_614 * ep_109.im * d_l;
-    let dh_6_6 = -c3th * int_299 - int_110 * d_c3th;
-    let int_300 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
-        * ep_109.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * d_298
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_109.im * d_G_w3
-        - 2.0 * exp_35_exp_m1_inv_614 * G_w3 * ep_109.im * d_l;
-    let dh_6_8 = -c3th * int_300 - int_111 * d_c3th;
-    let int_301 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
-        * ep_109.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * d_298
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_109.im * d_G_w5
-        - 2.0 * exp_35_exp_m1_inv_614 * G_w5 * ep_109.im * d_l;
-    let dh_6_10 = -c3th * int_301 - int_112 * d_c3th;
-    let dh_7_7 = -int_98 * d_c3th - c3th * int_282;
-    let dh_7_9 = -int_99 * d_c3th - c3th * int_284;
-    let dh_7_11 = -int_100 * d_c3th - c3th * int_286;
-    let ep_302 = crate::support::ep_from(
+    let d_251 = ep_250.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l);
+    let int_252 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w1 * (2.0 * exp_44_exp_m1_inv_567 * ep_118.im * d_209 - 2.0 * d_251)
+                + -2.0 * ep_118.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_44_exp_m1_inv_567 * ep_118.im);
+    let dh_6_6 = -c3th * int_252 - int_119 * d_c3th;
+    let int_253 = exp_44_exp_m1_inv_567
+        * (l
+            * (G_w3 * (2.0 * exp_44_exp_m1_inv_567 * ep_118.im * d_209 - 2.0 * d_251)
+                + -2.0 * ep_118.im * d_G_w3) + -2.0 * G_w3 * ep_118.im * d_l);
+    let dh_6_8 = -c3th * int_253 - int_120 * d_c3th;
+    let int_254 = exp_44_exp_m1_inv_567
+        * (l
+            * (G_w5 * (2.0 * exp_44_exp_m1_inv_567 * ep_118.im * d_209 - 2.0 * d_251)
+                + -2.0 * ep_118.im * d_G_w5) + -2.0 * G_w5 * ep_118.im * d_l);
+    let dh_6_10 = -c3th * int_254 - int_121 * d_c3th;
+    let dh_7_7 = -int_107 * d_c3th - c3th * int_235;
+    let dh_7_9 = -int_108 * d_c3th - c3th * int_237;
+    let dh_7_11 = -int_109 * d_c3th - c3th * int_239;
+    let ep_255 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         3.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         -1.0,
         0.0,
     );
-    let d_303 = -l * kappa * d_255 * ep_302.im - l * sqrt_33 * d_kappa * ep_302.im
-        - kappa * sqrt_33 * d_l * ep_302.im;
-    let int_304 = 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-        * ep_113.im * d_256 - 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * d_303
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_113.im * d_G_w1
-        - 2.0 * G_w1 * exp_35_exp_m1_inv_614 * ep_113.im * d_l;
-    let dh_8_6 = -c3th * int_304 - int_114 * d_c3th;
-    let int_305 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
-        * ep_113.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * d_303
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_113.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_35_exp_m1_inv_614 * G_w3 * ep_113.im * d_l + 0.5 * P_w3 * d_l;
-    let dh_8_8 = -c3th * int_305 - int_115 * d_c3th;
-    let int_306 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
-        * ep_113.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * d_303
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_113.im * d_G_w5
-        - 2.0 * exp_35_exp_m1_inv_614 * G_w5 * ep_113.im * d_l;
-    let dh_8_10 = -c3th * int_306 - int_116 * d_c3th;
-    let dh_9_7 = -int_102 * d_c3th - c3th * int_289;
-    let dh_9_9 = -int_103 * d_c3th - c3th * int_290;
-    let dh_9_11 = -int_104 * d_c3th - c3th * int_291;
-    let ep_307 = crate::support::ep_from(
+    let d_256 = ep_255.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l);
+    let int_257 = exp_44_exp_m1_inv_567
+        * (l
+            * (G_w1 * (2.0 * exp_44_exp_m1_inv_567 * ep_122.im * d_209 - 2.0 * d_256)
+                + -2.0 * ep_122.im * d_G_w1) + -2.0 * G_w1 * ep_122.im * d_l);
+    let dh_8_6 = -c3th * int_257 - int_123 * d_c3th;
+    let int_258 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w3 * (2.0 * exp_44_exp_m1_inv_567 * ep_122.im * d_209 - 2.0 * d_256)
+                + -2.0 * ep_122.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_44_exp_m1_inv_567 * G_w3 * ep_122.im + 0.5 * P_w3);
+    let dh_8_8 = -c3th * int_258 - int_124 * d_c3th;
+    let int_259 = exp_44_exp_m1_inv_567
+        * (l
+            * (G_w5 * (2.0 * exp_44_exp_m1_inv_567 * ep_122.im * d_209 - 2.0 * d_256)
+                + -2.0 * ep_122.im * d_G_w5) + -2.0 * G_w5 * ep_122.im * d_l);
+    let dh_8_10 = -c3th * int_259 - int_125 * d_c3th;
+    let dh_9_7 = -int_111 * d_c3th - c3th * int_242;
+    let dh_9_9 = -int_112 * d_c3th - c3th * int_243;
+    let dh_9_11 = -int_113 * d_c3th - c3th * int_244;
+    let ep_260 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_33,
+        -l * kappa * sqrt_42,
         5.0 * pi,
-        exp_35.exp,
-        exp_35.exp_m1,
+        exp_44.exp,
+        exp_44.exp_m1,
         1.0,
         0.0,
     );
-    let d_308 = -l * kappa * d_255 * ep_307.im - l * sqrt_33 * d_kappa * ep_307.im
-        - kappa * sqrt_33 * d_l * ep_307.im;
-    let int_309 = 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614
-        * ep_117.im * d_256 - 2.0 * l * G_w1 * exp_35_exp_m1_inv_614 * d_308
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_117.im * d_G_w1
-        - 2.0 * G_w1 * exp_35_exp_m1_inv_614 * ep_117.im * d_l;
-    let dh_10_6 = -c3th * int_309 - int_118 * d_c3th;
-    let int_310 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w3
-        * ep_117.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w3 * d_308
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_117.im * d_G_w3
-        - 2.0 * exp_35_exp_m1_inv_614 * G_w3 * ep_117.im * d_l;
-    let dh_10_8 = -c3th * int_310 - int_119 * d_c3th;
-    let int_311 = 2.0 * l * exp_35_exp_m1_inv_614 * exp_35_exp_m1_inv_614 * G_w5
-        * ep_117.im * d_256 - 2.0 * l * exp_35_exp_m1_inv_614 * G_w5 * d_308
-        - 2.0 * l * exp_35_exp_m1_inv_614 * ep_117.im * d_G_w5 + 0.5 * l * d_P_w5
-        - 2.0 * exp_35_exp_m1_inv_614 * G_w5 * ep_117.im * d_l + 0.5 * P_w5 * d_l;
-    let dh_10_10 = -c3th * int_311 - int_120 * d_c3th;
-    let dh_11_7 = -int_106 * d_c3th - c3th * int_294;
-    let dh_11_9 = -int_107 * d_c3th - c3th * int_295;
-    let dh_11_11 = -int_108 * d_c3th - c3th * int_296;
+    let d_261 = ep_260.im
+        * (l * (-kappa * d_208 - sqrt_42 * d_kappa) + -kappa * sqrt_42 * d_l);
+    let int_262 = exp_44_exp_m1_inv_567
+        * (l
+            * (G_w1 * (2.0 * exp_44_exp_m1_inv_567 * ep_126.im * d_209 - 2.0 * d_261)
+                + -2.0 * ep_126.im * d_G_w1) + -2.0 * G_w1 * ep_126.im * d_l);
+    let dh_10_6 = -c3th * int_262 - int_127 * d_c3th;
+    let int_263 = exp_44_exp_m1_inv_567
+        * (l
+            * (G_w3 * (2.0 * exp_44_exp_m1_inv_567 * ep_126.im * d_209 - 2.0 * d_261)
+                + -2.0 * ep_126.im * d_G_w3) + -2.0 * G_w3 * ep_126.im * d_l);
+    let dh_10_8 = -c3th * int_263 - int_128 * d_c3th;
+    let int_264 = l
+        * (exp_44_exp_m1_inv_567
+            * (G_w5 * (2.0 * exp_44_exp_m1_inv_567 * ep_126.im * d_209 - 2.0 * d_261)
+                + -2.0 * ep_126.im * d_G_w5) + 0.5 * d_P_w5)
+        + d_l * (-2.0 * exp_44_exp_m1_inv_567 * G_w5 * ep_126.im + 0.5 * P_w5);
+    let dh_10_10 = -c3th * int_264 - int_129 * d_c3th;
+    let dh_11_7 = -int_115 * d_c3th - c3th * int_247;
+    let dh_11_9 = -int_116 * d_c3th - c3th * int_248;
+    let dh_11_11 = -int_117 * d_c3th - c3th * int_249;
     out.m(0, 0, m_0_0);
     out.m(0, 1, m_0_1);
     out.m(0, 2, m_0_2);

@@ -840,2389 +840,2305 @@ pub fn sym1to4_anti1to4_w1to8_tangent_into(
     d_out: &mut impl crate::EntrySink,
 ) {
     let l = inputs.span;
-    let l_inv_966 = 1.0 / l;
+    let l_inv_883 = 1.0 / l;
     let m = inputs.mass;
     let b1 = inputs.sym_roots[0];
     let pi = ::core::f64::consts::PI;
-    let pi_inv_967 = 1.0 / pi;
+    let pi_inv_884 = 1.0 / pi;
     let cos_1 = (0.25 * b1).cos();
     let sin_2 = (0.25 * b1).sin();
     let cos = 1.0 - 2.0 * sin_2 * sin_2;
     let sinc_3 = crate::support::sinc_from(0.5 * b1, 2.0 * cos_1 * sin_2);
-    let sinc_4 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
-    let int_5 = 0.5 * l - 2.0 * l * cos * sinc_3 + l * cos * cos + 0.5 * l * sinc_4;
+    let cos_4 = 1.0 - 8.0 * cos_1 * cos_1 * sin_2 * sin_2;
+    let sinc_5 = crate::support::sinc_from(b1, 4.0 * cos_1 * sin_2 * cos);
+    let int_6 = l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
     let b2 = inputs.sym_roots[1];
-    let cos_6 = (0.25 * b2).cos();
-    let sin_7 = (0.25 * b2).sin();
-    let cos_8 = 1.0 - 2.0 * sin_7 * sin_7;
-    let sin = 2.0 * cos_1 * sin_2 * cos_8 - 2.0 * cos * cos_6 * sin_7;
-    let sinc_9 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
-    let sin_10 = 2.0 * cos_1 * sin_2 * cos_8 + 2.0 * cos * cos_6 * sin_7;
-    let sinc_11 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_10);
-    let sinc_12 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_6 * sin_7);
-    let int_13 = l * cos * cos_8 - l * cos * sinc_12 - l * sinc_3 * cos_8
-        + 0.5 * l * sinc_9 + 0.5 * l * sinc_11;
+    let cos_7 = (0.25 * b2).cos();
+    let sin_8 = (0.25 * b2).sin();
+    let cos_9 = 1.0 - 2.0 * sin_8 * sin_8;
+    let cos_10 = 4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin = 2.0 * cos_1 * sin_2 * cos_9 - 2.0 * cos * cos_7 * sin_8;
+    let sinc_11 = crate::support::sinc_from(0.5 * b1 - 0.5 * b2, sin);
+    let cos_12 = -4.0 * cos_1 * sin_2 * cos_7 * sin_8 + cos * cos_9;
+    let sin_13 = 2.0 * cos_1 * sin_2 * cos_9 + 2.0 * cos * cos_7 * sin_8;
+    let sinc_14 = crate::support::sinc_from(0.5 * b1 + 0.5 * b2, sin_13);
+    let sinc_15 = crate::support::sinc_from(0.5 * b2, 2.0 * cos_7 * sin_8);
+    let int_16 = l
+        * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11 + 0.5 * sinc_14);
     let b3 = inputs.sym_roots[2];
-    let cos_14 = (0.25 * b3).cos();
-    let sin_15 = (0.25 * b3).sin();
-    let cos_16 = 1.0 - 2.0 * sin_15 * sin_15;
-    let sin_17 = 2.0 * cos_1 * sin_2 * cos_16 - 2.0 * cos * cos_14 * sin_15;
-    let sinc_18 = crate::support::sinc_from(0.5 * b1 - 0.5 * b3, sin_17);
-    let sin_19 = 2.0 * cos_1 * sin_2 * cos_16 + 2.0 * cos * cos_14 * sin_15;
-    let sinc_20 = crate::support::sinc_from(0.5 * b1 + 0.5 * b3, sin_19);
-    let sinc_21 = crate::support::sinc_from(0.5 * b3, 2.0 * cos_14 * sin_15);
-    let int_22 = l * cos * cos_16 - l * cos * sinc_21 - l * sinc_3 * cos_16
-        + 0.5 * l * sinc_18 + 0.5 * l * sinc_20;
+    let cos_17 = (0.25 * b3).cos();
+    let sin_18 = (0.25 * b3).sin();
+    let cos_19 = 1.0 - 2.0 * sin_18 * sin_18;
+    let cos_20 = 4.0 * cos_1 * sin_2 * cos_17 * sin_18 + cos * cos_19;
+    let sin_21 = 2.0 * cos_1 * sin_2 * cos_19 - 2.0 * cos * cos_17 * sin_18;
+    let sinc_22 = crate::support::sinc_from(0.5 * b1 - 0.5 * b3, sin_21);
+    let cos_23 = -4.0 * cos_1 * sin_2 * cos_17 * sin_18 + cos * cos_19;
+    let sin_24 = 2.0 * cos_1 * sin_2 * cos_19 + 2.0 * cos * cos_17 * sin_18;
+    let sinc_25 = crate::support::sinc_from(0.5 * b1 + 0.5 * b3, sin_24);
+    let sinc_26 = crate::support::sinc_from(0.5 * b3, 2.0 * cos_17 * sin_18);
+    let int_27 = l
+        * (cos * (cos_19 - sinc_26) + -sinc_3 * cos_19 + 0.5 * sinc_22 + 0.5 * sinc_25);
     let b4 = inputs.sym_roots[3];
-    let cos_23 = (0.25 * b4).cos();
-    let sin_24 = (0.25 * b4).sin();
-    let cos_25 = 1.0 - 2.0 * sin_24 * sin_24;
-    let sin_26 = 2.0 * cos_1 * sin_2 * cos_25 - 2.0 * cos * cos_23 * sin_24;
-    let sinc_27 = crate::support::sinc_from(0.5 * b1 - 0.5 * b4, sin_26);
-    let sin_28 = 2.0 * cos_1 * sin_2 * cos_25 + 2.0 * cos * cos_23 * sin_24;
-    let sinc_29 = crate::support::sinc_from(0.5 * b1 + 0.5 * b4, sin_28);
-    let sinc_30 = crate::support::sinc_from(0.5 * b4, 2.0 * cos_23 * sin_24);
-    let int_31 = l * cos * cos_25 - l * cos * sinc_30 - l * sinc_3 * cos_25
-        + 0.5 * l * sinc_27 + 0.5 * l * sinc_29;
-    let sinc_32 = crate::support::sinc_from(b2, 4.0 * cos_6 * sin_7 * cos_8);
-    let int_33 = 0.5 * l - 2.0 * l * cos_8 * sinc_12 + l * cos_8 * cos_8
-        + 0.5 * l * sinc_32;
-    let sin_34 = 2.0 * cos_6 * sin_7 * cos_16 - 2.0 * cos_8 * cos_14 * sin_15;
-    let sinc_35 = crate::support::sinc_from(0.5 * b2 - 0.5 * b3, sin_34);
-    let sin_36 = 2.0 * cos_6 * sin_7 * cos_16 + 2.0 * cos_8 * cos_14 * sin_15;
-    let sinc_37 = crate::support::sinc_from(0.5 * b2 + 0.5 * b3, sin_36);
-    let int_38 = l * cos_8 * cos_16 - l * cos_8 * sinc_21 - l * sinc_12 * cos_16
-        + 0.5 * l * sinc_35 + 0.5 * l * sinc_37;
-    let sin_39 = 2.0 * cos_6 * sin_7 * cos_25 - 2.0 * cos_8 * cos_23 * sin_24;
-    let sinc_40 = crate::support::sinc_from(0.5 * b2 - 0.5 * b4, sin_39);
-    let sin_41 = 2.0 * cos_6 * sin_7 * cos_25 + 2.0 * cos_8 * cos_23 * sin_24;
-    let sinc_42 = crate::support::sinc_from(0.5 * b2 + 0.5 * b4, sin_41);
-    let int_43 = l * cos_8 * cos_25 - l * cos_8 * sinc_30 - l * sinc_12 * cos_25
-        + 0.5 * l * sinc_40 + 0.5 * l * sinc_42;
-    let sinc_44 = crate::support::sinc_from(b3, 4.0 * cos_14 * sin_15 * cos_16);
-    let int_45 = 0.5 * l - 2.0 * l * cos_16 * sinc_21 + l * cos_16 * cos_16
-        + 0.5 * l * sinc_44;
-    let sin_46 = 2.0 * cos_14 * sin_15 * cos_25 - 2.0 * cos_16 * cos_23 * sin_24;
-    let sinc_47 = crate::support::sinc_from(0.5 * b3 - 0.5 * b4, sin_46);
-    let sin_48 = 2.0 * cos_14 * sin_15 * cos_25 + 2.0 * cos_16 * cos_23 * sin_24;
-    let sinc_49 = crate::support::sinc_from(0.5 * b3 + 0.5 * b4, sin_48);
-    let int_50 = l * cos_16 * cos_25 - l * cos_16 * sinc_30 - l * sinc_21 * cos_25
-        + 0.5 * l * sinc_47 + 0.5 * l * sinc_49;
-    let sinc_51 = crate::support::sinc_from(b4, 4.0 * cos_23 * sin_24 * cos_25);
-    let int_52 = 0.5 * l - 2.0 * l * cos_25 * sinc_30 + l * cos_25 * cos_25
-        + 0.5 * l * sinc_51;
-    let int_53 = 0.5 * l;
+    let cos_28 = (0.25 * b4).cos();
+    let sin_29 = (0.25 * b4).sin();
+    let cos_30 = 1.0 - 2.0 * sin_29 * sin_29;
+    let cos_31 = 4.0 * cos_1 * sin_2 * cos_28 * sin_29 + cos * cos_30;
+    let sin_32 = 2.0 * cos_1 * sin_2 * cos_30 - 2.0 * cos * cos_28 * sin_29;
+    let sinc_33 = crate::support::sinc_from(0.5 * b1 - 0.5 * b4, sin_32);
+    let cos_34 = -4.0 * cos_1 * sin_2 * cos_28 * sin_29 + cos * cos_30;
+    let sin_35 = 2.0 * cos_1 * sin_2 * cos_30 + 2.0 * cos * cos_28 * sin_29;
+    let sinc_36 = crate::support::sinc_from(0.5 * b1 + 0.5 * b4, sin_35);
+    let sinc_37 = crate::support::sinc_from(0.5 * b4, 2.0 * cos_28 * sin_29);
+    let int_38 = l
+        * (cos * (cos_30 - sinc_37) + -sinc_3 * cos_30 + 0.5 * sinc_33 + 0.5 * sinc_36);
+    let cos_39 = 1.0 - 8.0 * cos_7 * cos_7 * sin_8 * sin_8;
+    let sinc_40 = crate::support::sinc_from(b2, 4.0 * cos_7 * sin_8 * cos_9);
+    let int_41 = l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_40);
+    let cos_42 = 4.0 * cos_7 * sin_8 * cos_17 * sin_18 + cos_9 * cos_19;
+    let sin_43 = 2.0 * cos_7 * sin_8 * cos_19 - 2.0 * cos_9 * cos_17 * sin_18;
+    let sinc_44 = crate::support::sinc_from(0.5 * b2 - 0.5 * b3, sin_43);
+    let cos_45 = -4.0 * cos_7 * sin_8 * cos_17 * sin_18 + cos_9 * cos_19;
+    let sin_46 = 2.0 * cos_7 * sin_8 * cos_19 + 2.0 * cos_9 * cos_17 * sin_18;
+    let sinc_47 = crate::support::sinc_from(0.5 * b2 + 0.5 * b3, sin_46);
+    let int_48 = l
+        * (cos_9 * (cos_19 - sinc_26) + -sinc_15 * cos_19 + 0.5 * sinc_44
+            + 0.5 * sinc_47);
+    let cos_49 = 4.0 * cos_7 * sin_8 * cos_28 * sin_29 + cos_9 * cos_30;
+    let sin_50 = 2.0 * cos_7 * sin_8 * cos_30 - 2.0 * cos_9 * cos_28 * sin_29;
+    let sinc_51 = crate::support::sinc_from(0.5 * b2 - 0.5 * b4, sin_50);
+    let cos_52 = -4.0 * cos_7 * sin_8 * cos_28 * sin_29 + cos_9 * cos_30;
+    let sin_53 = 2.0 * cos_7 * sin_8 * cos_30 + 2.0 * cos_9 * cos_28 * sin_29;
+    let sinc_54 = crate::support::sinc_from(0.5 * b2 + 0.5 * b4, sin_53);
+    let int_55 = l
+        * (cos_9 * (cos_30 - sinc_37) + -sinc_15 * cos_30 + 0.5 * sinc_51
+            + 0.5 * sinc_54);
+    let cos_56 = 1.0 - 8.0 * cos_17 * cos_17 * sin_18 * sin_18;
+    let sinc_57 = crate::support::sinc_from(b3, 4.0 * cos_17 * sin_18 * cos_19);
+    let int_58 = l * (cos_19 * (cos_19 - 2.0 * sinc_26) + 0.5 + 0.5 * sinc_57);
+    let cos_59 = 4.0 * cos_17 * sin_18 * cos_28 * sin_29 + cos_19 * cos_30;
+    let sin_60 = 2.0 * cos_17 * sin_18 * cos_30 - 2.0 * cos_19 * cos_28 * sin_29;
+    let sinc_61 = crate::support::sinc_from(0.5 * b3 - 0.5 * b4, sin_60);
+    let cos_62 = -4.0 * cos_17 * sin_18 * cos_28 * sin_29 + cos_19 * cos_30;
+    let sin_63 = 2.0 * cos_17 * sin_18 * cos_30 + 2.0 * cos_19 * cos_28 * sin_29;
+    let sinc_64 = crate::support::sinc_from(0.5 * b3 + 0.5 * b4, sin_63);
+    let int_65 = l
+        * (cos_19 * (cos_30 - sinc_37) + -sinc_26 * cos_30 + 0.5 * sinc_61
+            + 0.5 * sinc_64);
+    let cos_66 = 1.0 - 8.0 * cos_28 * cos_28 * sin_29 * sin_29;
+    let sinc_67 = crate::support::sinc_from(b4, 4.0 * cos_28 * sin_29 * cos_30);
+    let int_68 = l * (cos_30 * (cos_30 - 2.0 * sinc_37) + 0.5 + 0.5 * sinc_67);
+    let int_69 = 0.5 * l;
     let EI = inputs.ei;
     let GJ = inputs.gj;
-    let GJ_inv_968 = 1.0 / GJ;
+    let GJ_inv_885 = 1.0 / GJ;
     let kappa = inputs.kappa;
-    let sqrt_54 = (EI * GJ_inv_968).sqrt();
-    let sqrt_54_inv_969 = 1.0 / sqrt_54;
-    let inv_55 = 1.0
-        / (l_inv_966 * l_inv_966 * pi * pi + EI * GJ_inv_968 * kappa * kappa);
-    let P_w1 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_55
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_55;
-    let G_w1 = -l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_55
-        + l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_55;
-    let exp_56 = crate::support::exp_pair(-l * kappa * sqrt_54);
-    let exp_56_exp_m1_inv_970 = 1.0 / exp_56.exp_m1;
-    let inv_57 = 1.0
-        / (l_inv_966 * l_inv_966 * pi * pi + 0.25 * EI * GJ_inv_968 * kappa * kappa);
-    let P_w2 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_57
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_57;
-    let G_w2 = -2.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_57
-        + 0.5 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_57;
-    let inv_58 = 1.0 / (1.0 + exp_56.exp);
-    let inv_59 = 1.0
-        / (l_inv_966 * l_inv_966 * pi * pi
-            + 0.1111111111111111 * EI * GJ_inv_968 * kappa * kappa);
-    let P_w3 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_59
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_59;
-    let G_w3 = -3.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_59
-        + 0.3333333333333333 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_59;
-    let inv_60 = 1.0
-        / (l_inv_966 * l_inv_966 * pi * pi + 0.0625 * EI * GJ_inv_968 * kappa * kappa);
-    let P_w4 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_60
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_60;
-    let G_w4 = -4.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_60
-        + 0.25 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_60;
-    let inv_61 = 1.0
-        / (l_inv_966 * l_inv_966 * pi * pi + 0.04 * EI * GJ_inv_968 * kappa * kappa);
-    let P_w5 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_61
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_61;
-    let G_w5 = -5.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_61
-        + 0.2 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_61;
-    let inv_62 = 1.0
-        / (l_inv_966 * l_inv_966 * pi * pi
-            + 0.027777777777777776 * EI * GJ_inv_968 * kappa * kappa);
-    let P_w6 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_62
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_62;
-    let G_w6 = -6.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_62
-        + 0.16666666666666666 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_62;
-    let inv_63 = 1.0
-        / (l_inv_966 * l_inv_966 * pi * pi
-            + 0.02040816326530612 * EI * GJ_inv_968 * kappa * kappa);
-    let P_w7 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_63
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_63;
-    let G_w7 = -7.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_63
-        + 0.14285714285714285 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_63;
-    let inv_64 = 1.0
-        / (l_inv_966 * l_inv_966 * pi * pi + 0.015625 * EI * GJ_inv_968 * kappa * kappa);
-    let P_w8 = -l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * inv_64
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * inv_64;
-    let G_w8 = -8.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * inv_64
-        + 0.125 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_64;
+    let sqrt_70 = (EI * GJ_inv_885).sqrt();
+    let sqrt_70_inv_886 = 1.0 / sqrt_70;
+    let inv_71 = 1.0
+        / (l_inv_883 * l_inv_883 * pi * pi + EI * GJ_inv_885 * kappa * kappa);
+    let P_w1 = l_inv_883
+        * (l_inv_883 * (pi * (pi * (kappa * (inv_71 * (-1.0 - EI * GJ_inv_885))))));
+    let G_w1 = l_inv_883
+        * (pi
+            * (sqrt_70 * (inv_71 * (-l_inv_883 * l_inv_883 * pi * pi + kappa * kappa))));
+    let exp_72 = crate::support::exp_pair(-l * kappa * sqrt_70);
+    let exp_72_exp_m1_inv_887 = 1.0 / exp_72.exp_m1;
+    let inv_73 = 1.0
+        / (l_inv_883 * l_inv_883 * pi * pi + 0.25 * EI * GJ_inv_885 * kappa * kappa);
+    let P_w2 = l_inv_883
+        * (l_inv_883 * (pi * (pi * (kappa * (inv_73 * (-1.0 - EI * GJ_inv_885))))));
+    let G_w2 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (inv_73
+                    * (-2.0 * l_inv_883 * l_inv_883 * pi * pi + 0.5 * kappa * kappa))));
+    let inv_74 = 1.0 / (1.0 + exp_72.exp);
+    let inv_75 = 1.0
+        / (l_inv_883 * l_inv_883 * pi * pi
+            + 0.1111111111111111 * EI * GJ_inv_885 * kappa * kappa);
+    let P_w3 = l_inv_883
+        * (l_inv_883 * (pi * (pi * (kappa * (inv_75 * (-1.0 - EI * GJ_inv_885))))));
+    let G_w3 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (inv_75
+                    * (-3.0 * l_inv_883 * l_inv_883 * pi * pi
+                        + 0.3333333333333333 * kappa * kappa))));
+    let inv_76 = 1.0
+        / (l_inv_883 * l_inv_883 * pi * pi + 0.0625 * EI * GJ_inv_885 * kappa * kappa);
+    let P_w4 = l_inv_883
+        * (l_inv_883 * (pi * (pi * (kappa * (inv_76 * (-1.0 - EI * GJ_inv_885))))));
+    let G_w4 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (inv_76
+                    * (-4.0 * l_inv_883 * l_inv_883 * pi * pi + 0.25 * kappa * kappa))));
+    let inv_77 = 1.0
+        / (l_inv_883 * l_inv_883 * pi * pi + 0.04 * EI * GJ_inv_885 * kappa * kappa);
+    let P_w5 = l_inv_883
+        * (l_inv_883 * (pi * (pi * (kappa * (inv_77 * (-1.0 - EI * GJ_inv_885))))));
+    let G_w5 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (inv_77
+                    * (-5.0 * l_inv_883 * l_inv_883 * pi * pi + 0.2 * kappa * kappa))));
+    let inv_78 = 1.0
+        / (l_inv_883 * l_inv_883 * pi * pi
+            + 0.027777777777777776 * EI * GJ_inv_885 * kappa * kappa);
+    let P_w6 = l_inv_883
+        * (l_inv_883 * (pi * (pi * (kappa * (inv_78 * (-1.0 - EI * GJ_inv_885))))));
+    let G_w6 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (inv_78
+                    * (-6.0 * l_inv_883 * l_inv_883 * pi * pi
+                        + 0.16666666666666666 * kappa * kappa))));
+    let inv_79 = 1.0
+        / (l_inv_883 * l_inv_883 * pi * pi
+            + 0.02040816326530612 * EI * GJ_inv_885 * kappa * kappa);
+    let P_w7 = l_inv_883
+        * (l_inv_883 * (pi * (pi * (kappa * (inv_79 * (-1.0 - EI * GJ_inv_885))))));
+    let G_w7 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (inv_79
+                    * (-7.0 * l_inv_883 * l_inv_883 * pi * pi
+                        + 0.14285714285714285 * kappa * kappa))));
+    let inv_80 = 1.0
+        / (l_inv_883 * l_inv_883 * pi * pi + 0.015625 * EI * GJ_inv_885 * kappa * kappa);
+    let P_w8 = l_inv_883
+        * (l_inv_883 * (pi * (pi * (kappa * (inv_80 * (-1.0 - EI * GJ_inv_885))))));
+    let G_w8 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (inv_80
+                    * (-8.0 * l_inv_883 * l_inv_883 * pi * pi
+                        + 0.125 * kappa * kappa))));
     let T = inputs.tension;
-    let int_65 = 0.5 * l_inv_966 * b1 * b1 - 0.5 * l_inv_966 * b1 * b1 * sinc_4;
+    let int_81 = l_inv_883 * (b1 * (b1 * (0.5 - 0.5 * sinc_5)));
     let EA = inputs.ea;
-    let int_66 = -l * cos + l * sinc_3;
-    let int_67 = 0.5 * l_inv_966 * b1 * b2 * sinc_9
-        - 0.5 * l_inv_966 * b1 * b2 * sinc_11;
-    let int_68 = -l * cos_8 + l * sinc_12;
-    let int_69 = 0.5 * l_inv_966 * b1 * b3 * sinc_18
-        - 0.5 * l_inv_966 * b1 * b3 * sinc_20;
-    let int_70 = -l * cos_16 + l * sinc_21;
-    let int_71 = 0.5 * l_inv_966 * b1 * b4 * sinc_27
-        - 0.5 * l_inv_966 * b1 * b4 * sinc_29;
-    let int_72 = -l * cos_25 + l * sinc_30;
-    let int_73 = 0.5 * l_inv_966 * b2 * b2 - 0.5 * l_inv_966 * b2 * b2 * sinc_32;
-    let int_74 = 0.5 * l_inv_966 * b2 * b3 * sinc_35
-        - 0.5 * l_inv_966 * b2 * b3 * sinc_37;
-    let int_75 = 0.5 * l_inv_966 * b2 * b4 * sinc_40
-        - 0.5 * l_inv_966 * b2 * b4 * sinc_42;
-    let int_76 = 0.5 * l_inv_966 * b3 * b3 - 0.5 * l_inv_966 * b3 * b3 * sinc_44;
-    let int_77 = 0.5 * l_inv_966 * b3 * b4 * sinc_47
-        - 0.5 * l_inv_966 * b3 * b4 * sinc_49;
-    let int_78 = 0.5 * l_inv_966 * b4 * b4 - 0.5 * l_inv_966 * b4 * b4 * sinc_51;
-    let int_79 = 2.0 * l_inv_966 * pi * pi;
-    let int_80 = 8.0 * l_inv_966 * pi * pi;
-    let int_81 = 18.0 * l_inv_966 * pi * pi;
-    let int_82 = 32.0 * l_inv_966 * pi * pi;
-    let int_83 = 0.5 * l_inv_966 * pi * pi;
-    let int_84 = 4.5 * l_inv_966 * pi * pi;
-    let int_85 = 12.5 * l_inv_966 * pi * pi;
-    let int_86 = 24.5 * l_inv_966 * pi * pi;
+    let int_82 = l * (-cos + sinc_3);
+    let int_83 = l_inv_883 * (b1 * (b2 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let int_84 = l * (-cos_9 + sinc_15);
+    let int_85 = l_inv_883 * (b1 * (b3 * (0.5 * sinc_22 - 0.5 * sinc_25)));
+    let int_86 = l * (-cos_19 + sinc_26);
+    let int_87 = l_inv_883 * (b1 * (b4 * (0.5 * sinc_33 - 0.5 * sinc_36)));
+    let int_88 = l * (-cos_30 + sinc_37);
+    let int_89 = l_inv_883 * (b2 * (b2 * (0.5 - 0.5 * sinc_40)));
+    let int_90 = l_inv_883 * (b2 * (b3 * (0.5 * sinc_44 - 0.5 * sinc_47)));
+    let int_91 = l_inv_883 * (b2 * (b4 * (0.5 * sinc_51 - 0.5 * sinc_54)));
+    let int_92 = l_inv_883 * (b3 * (b3 * (0.5 - 0.5 * sinc_57)));
+    let int_93 = l_inv_883 * (b3 * (b4 * (0.5 * sinc_61 - 0.5 * sinc_64)));
+    let int_94 = l_inv_883 * (b4 * (b4 * (0.5 - 0.5 * sinc_67)));
+    let int_95 = 2.0 * l_inv_883 * pi * pi;
+    let int_96 = 8.0 * l_inv_883 * pi * pi;
+    let int_97 = 18.0 * l_inv_883 * pi * pi;
+    let int_98 = 32.0 * l_inv_883 * pi * pi;
+    let int_99 = 0.5 * l_inv_883 * pi * pi;
+    let int_100 = 4.5 * l_inv_883 * pi * pi;
+    let int_101 = 12.5 * l_inv_883 * pi * pi;
+    let int_102 = 24.5 * l_inv_883 * pi * pi;
     let c2v = inputs.aero.c2v;
     let c2w = inputs.aero.c2w;
-    let sinc_87 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
-    let sinc_88 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
-    let int_89 = -2.0 * l * pi_inv_967 * cos + 0.5 * l * sinc_87 + 0.5 * l * sinc_88;
-    let sinc_90 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
-    let sinc_91 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
-    let int_92 = -0.6666666666666666 * l * pi_inv_967 * cos - 0.5 * l * sinc_90
-        - 0.5 * l * sinc_91;
-    let sinc_93 = crate::support::sinc_from(0.5 * b1 - 2.5 * pi, -cos);
-    let sinc_94 = crate::support::sinc_from(0.5 * b1 + 2.5 * pi, cos);
-    let int_95 = -0.4 * l * pi_inv_967 * cos + 0.5 * l * sinc_93 + 0.5 * l * sinc_94;
-    let sinc_96 = crate::support::sinc_from(0.5 * b1 - 3.5 * pi, cos);
-    let sinc_97 = crate::support::sinc_from(0.5 * b1 + 3.5 * pi, -cos);
-    let int_98 = -0.2857142857142857 * l * pi_inv_967 * cos - 0.5 * l * sinc_96
-        - 0.5 * l * sinc_97;
-    let sinc_99 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_8);
-    let sinc_100 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_8);
-    let int_101 = -2.0 * l * pi_inv_967 * cos_8 + 0.5 * l * sinc_99 + 0.5 * l * sinc_100;
-    let sinc_102 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_8);
-    let sinc_103 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_8);
-    let int_104 = -0.6666666666666666 * l * pi_inv_967 * cos_8 - 0.5 * l * sinc_102
-        - 0.5 * l * sinc_103;
-    let sinc_105 = crate::support::sinc_from(2.5 * pi - 0.5 * b2, cos_8);
-    let sinc_106 = crate::support::sinc_from(2.5 * pi + 0.5 * b2, cos_8);
-    let int_107 = -0.4 * l * pi_inv_967 * cos_8 + 0.5 * l * sinc_105
-        + 0.5 * l * sinc_106;
-    let sinc_108 = crate::support::sinc_from(3.5 * pi - 0.5 * b2, -cos_8);
-    let sinc_109 = crate::support::sinc_from(3.5 * pi + 0.5 * b2, -cos_8);
-    let int_110 = -0.2857142857142857 * l * pi_inv_967 * cos_8 - 0.5 * l * sinc_108
-        - 0.5 * l * sinc_109;
-    let sinc_111 = crate::support::sinc_from(0.5 * pi - 0.5 * b3, cos_16);
-    let sinc_112 = crate::support::sinc_from(0.5 * pi + 0.5 * b3, cos_16);
-    let int_113 = -2.0 * l * pi_inv_967 * cos_16 + 0.5 * l * sinc_111
-        + 0.5 * l * sinc_112;
-    let sinc_114 = crate::support::sinc_from(1.5 * pi - 0.5 * b3, -cos_16);
-    let sinc_115 = crate::support::sinc_from(1.5 * pi + 0.5 * b3, -cos_16);
-    let int_116 = -0.6666666666666666 * l * pi_inv_967 * cos_16 - 0.5 * l * sinc_114
-        - 0.5 * l * sinc_115;
-    let sinc_117 = crate::support::sinc_from(2.5 * pi - 0.5 * b3, cos_16);
-    let sinc_118 = crate::support::sinc_from(2.5 * pi + 0.5 * b3, cos_16);
-    let int_119 = -0.4 * l * pi_inv_967 * cos_16 + 0.5 * l * sinc_117
-        + 0.5 * l * sinc_118;
-    let sinc_120 = crate::support::sinc_from(3.5 * pi - 0.5 * b3, -cos_16);
-    let sinc_121 = crate::support::sinc_from(3.5 * pi + 0.5 * b3, -cos_16);
-    let int_122 = -0.2857142857142857 * l * pi_inv_967 * cos_16 - 0.5 * l * sinc_120
-        - 0.5 * l * sinc_121;
-    let sinc_123 = crate::support::sinc_from(0.5 * pi - 0.5 * b4, cos_25);
-    let sinc_124 = crate::support::sinc_from(0.5 * pi + 0.5 * b4, cos_25);
-    let int_125 = -2.0 * l * pi_inv_967 * cos_25 + 0.5 * l * sinc_123
-        + 0.5 * l * sinc_124;
-    let sinc_126 = crate::support::sinc_from(1.5 * pi - 0.5 * b4, -cos_25);
-    let sinc_127 = crate::support::sinc_from(1.5 * pi + 0.5 * b4, -cos_25);
-    let int_128 = -0.6666666666666666 * l * pi_inv_967 * cos_25 - 0.5 * l * sinc_126
-        - 0.5 * l * sinc_127;
-    let sinc_129 = crate::support::sinc_from(2.5 * pi - 0.5 * b4, cos_25);
-    let sinc_130 = crate::support::sinc_from(2.5 * pi + 0.5 * b4, cos_25);
-    let int_131 = -0.4 * l * pi_inv_967 * cos_25 + 0.5 * l * sinc_129
-        + 0.5 * l * sinc_130;
-    let sinc_132 = crate::support::sinc_from(3.5 * pi - 0.5 * b4, -cos_25);
-    let sinc_133 = crate::support::sinc_from(3.5 * pi + 0.5 * b4, -cos_25);
-    let int_134 = -0.2857142857142857 * l * pi_inv_967 * cos_25 - 0.5 * l * sinc_132
-        - 0.5 * l * sinc_133;
+    let sinc_103 = crate::support::sinc_from(0.5 * b1 - 0.5 * pi, -cos);
+    let sinc_104 = crate::support::sinc_from(0.5 * b1 + 0.5 * pi, cos);
+    let int_105 = l * (-2.0 * pi_inv_884 * cos + 0.5 * sinc_103 + 0.5 * sinc_104);
+    let sinc_106 = crate::support::sinc_from(0.5 * b1 - 1.5 * pi, cos);
+    let sinc_107 = crate::support::sinc_from(0.5 * b1 + 1.5 * pi, -cos);
+    let int_108 = l
+        * (-0.6666666666666666 * pi_inv_884 * cos - 0.5 * sinc_106 - 0.5 * sinc_107);
+    let sinc_109 = crate::support::sinc_from(0.5 * b1 - 2.5 * pi, -cos);
+    let sinc_110 = crate::support::sinc_from(0.5 * b1 + 2.5 * pi, cos);
+    let int_111 = l * (-0.4 * pi_inv_884 * cos + 0.5 * sinc_109 + 0.5 * sinc_110);
+    let sinc_112 = crate::support::sinc_from(0.5 * b1 - 3.5 * pi, cos);
+    let sinc_113 = crate::support::sinc_from(0.5 * b1 + 3.5 * pi, -cos);
+    let int_114 = l
+        * (-0.2857142857142857 * pi_inv_884 * cos - 0.5 * sinc_112 - 0.5 * sinc_113);
+    let sinc_115 = crate::support::sinc_from(0.5 * pi - 0.5 * b2, cos_9);
+    let sinc_116 = crate::support::sinc_from(0.5 * pi + 0.5 * b2, cos_9);
+    let int_117 = l * (-2.0 * pi_inv_884 * cos_9 + 0.5 * sinc_115 + 0.5 * sinc_116);
+    let sinc_118 = crate::support::sinc_from(1.5 * pi - 0.5 * b2, -cos_9);
+    let sinc_119 = crate::support::sinc_from(1.5 * pi + 0.5 * b2, -cos_9);
+    let int_120 = l
+        * (-0.6666666666666666 * pi_inv_884 * cos_9 - 0.5 * sinc_118 - 0.5 * sinc_119);
+    let sinc_121 = crate::support::sinc_from(2.5 * pi - 0.5 * b2, cos_9);
+    let sinc_122 = crate::support::sinc_from(2.5 * pi + 0.5 * b2, cos_9);
+    let int_123 = l * (-0.4 * pi_inv_884 * cos_9 + 0.5 * sinc_121 + 0.5 * sinc_122);
+    let sinc_124 = crate::support::sinc_from(3.5 * pi - 0.5 * b2, -cos_9);
+    let sinc_125 = crate::support::sinc_from(3.5 * pi + 0.5 * b2, -cos_9);
+    let int_126 = l
+        * (-0.2857142857142857 * pi_inv_884 * cos_9 - 0.5 * sinc_124 - 0.5 * sinc_125);
+    let sinc_127 = crate::support::sinc_from(0.5 * pi - 0.5 * b3, cos_19);
+    let sinc_128 = crate::support::sinc_from(0.5 * pi + 0.5 * b3, cos_19);
+    let int_129 = l * (-2.0 * pi_inv_884 * cos_19 + 0.5 * sinc_127 + 0.5 * sinc_128);
+    let sinc_130 = crate::support::sinc_from(1.5 * pi - 0.5 * b3, -cos_19);
+    let sinc_131 = crate::support::sinc_from(1.5 * pi + 0.5 * b3, -cos_19);
+    let int_132 = l
+        * (-0.6666666666666666 * pi_inv_884 * cos_19 - 0.5 * sinc_130 - 0.5 * sinc_131);
+    let sinc_133 = crate::support::sinc_from(2.5 * pi - 0.5 * b3, cos_19);
+    let sinc_134 = crate::support::sinc_from(2.5 * pi + 0.5 * b3, cos_19);
+    let int_135 = l * (-0.4 * pi_inv_884 * cos_19 + 0.5 * sinc_133 + 0.5 * sinc_134);
+    let sinc_136 = crate::support::sinc_from(3.5 * pi - 0.5 * b3, -cos_19);
+    let sinc_137 = crate::support::sinc_from(3.5 * pi + 0.5 * b3, -cos_19);
+    let int_138 = l
+        * (-0.2857142857142857 * pi_inv_884 * cos_19 - 0.5 * sinc_136 - 0.5 * sinc_137);
+    let sinc_139 = crate::support::sinc_from(0.5 * pi - 0.5 * b4, cos_30);
+    let sinc_140 = crate::support::sinc_from(0.5 * pi + 0.5 * b4, cos_30);
+    let int_141 = l * (-2.0 * pi_inv_884 * cos_30 + 0.5 * sinc_139 + 0.5 * sinc_140);
+    let sinc_142 = crate::support::sinc_from(1.5 * pi - 0.5 * b4, -cos_30);
+    let sinc_143 = crate::support::sinc_from(1.5 * pi + 0.5 * b4, -cos_30);
+    let int_144 = l
+        * (-0.6666666666666666 * pi_inv_884 * cos_30 - 0.5 * sinc_142 - 0.5 * sinc_143);
+    let sinc_145 = crate::support::sinc_from(2.5 * pi - 0.5 * b4, cos_30);
+    let sinc_146 = crate::support::sinc_from(2.5 * pi + 0.5 * b4, cos_30);
+    let int_147 = l * (-0.4 * pi_inv_884 * cos_30 + 0.5 * sinc_145 + 0.5 * sinc_146);
+    let sinc_148 = crate::support::sinc_from(3.5 * pi - 0.5 * b4, -cos_30);
+    let sinc_149 = crate::support::sinc_from(3.5 * pi + 0.5 * b4, -cos_30);
+    let int_150 = l
+        * (-0.2857142857142857 * pi_inv_884 * cos_30 - 0.5 * sinc_148 - 0.5 * sinc_149);
     let c3v = inputs.aero.c3v;
     let c3w = inputs.aero.c3w;
     let c2th = inputs.aero.c2th;
-    let ep_135 = crate::support::ep_real_from(
+    let ep_151 = crate::support::ep_real_from(
         0,
-        -l * kappa * sqrt_54,
-        exp_56.exp,
-        exp_56.exp_m1,
+        -l * kappa * sqrt_70,
+        exp_72.exp,
+        exp_72.exp_m1,
     );
-    let ep_136 = crate::support::ep_from(
+    let ep_152 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         b1,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let int_137 = -2.0 * l * pi_inv_967 * cos * P_w1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * ep_136.im
-        + 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_135
-        - 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_136.re
-        + 0.5 * l * P_w1 * sinc_87 + 0.5 * l * P_w1 * sinc_88;
-    let int_138 = -0.6666666666666666 * l * pi_inv_967 * cos * P_w3
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * ep_136.im
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_135
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_136.re
-        - 0.5 * l * P_w3 * sinc_90 - 0.5 * l * P_w3 * sinc_91;
-    let int_139 = -0.4 * l * pi_inv_967 * cos * P_w5
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * ep_136.im
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_135
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_136.re
-        + 0.5 * l * P_w5 * sinc_93 + 0.5 * l * P_w5 * sinc_94;
-    let int_140 = -0.2857142857142857 * l * pi_inv_967 * cos * P_w7
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * ep_136.im
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_135
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_136.re
-        - 0.5 * l * P_w7 * sinc_96 - 0.5 * l * P_w7 * sinc_97;
-    let ep_141 = crate::support::ep_from(
+    let int_153 = l
+        * (cos
+            * (G_w1 * (exp_72_exp_m1_inv_887 * (2.0 * ep_151 - 2.0 * ep_152.re))
+                + -2.0 * pi_inv_884 * P_w1) + P_w1 * (0.5 * sinc_103 + 0.5 * sinc_104)
+            + -4.0 * cos_1 * sin_2 * G_w1 * exp_72_exp_m1_inv_887 * ep_152.im);
+    let int_154 = l
+        * (cos
+            * (exp_72_exp_m1_inv_887 * (G_w3 * (2.0 * ep_151 - 2.0 * ep_152.re))
+                + -0.6666666666666666 * pi_inv_884 * P_w3)
+            + P_w3 * (-0.5 * sinc_106 - 0.5 * sinc_107)
+            + -4.0 * cos_1 * sin_2 * exp_72_exp_m1_inv_887 * G_w3 * ep_152.im);
+    let int_155 = l
+        * (cos
+            * (exp_72_exp_m1_inv_887 * (G_w5 * (2.0 * ep_151 - 2.0 * ep_152.re))
+                + -0.4 * pi_inv_884 * P_w5) + P_w5 * (0.5 * sinc_109 + 0.5 * sinc_110)
+            + -4.0 * cos_1 * sin_2 * exp_72_exp_m1_inv_887 * G_w5 * ep_152.im);
+    let int_156 = l
+        * (cos
+            * (exp_72_exp_m1_inv_887 * (G_w7 * (2.0 * ep_151 - 2.0 * ep_152.re))
+                + -0.2857142857142857 * pi_inv_884 * P_w7)
+            + P_w7 * (-0.5 * sinc_112 - 0.5 * sinc_113)
+            + -4.0 * cos_1 * sin_2 * exp_72_exp_m1_inv_887 * G_w7 * ep_152.im);
+    let ep_157 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         b2,
-        exp_56.exp,
-        exp_56.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_72.exp,
+        exp_72.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let int_142 = -2.0 * l * pi_inv_967 * cos_8 * P_w1
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.im
-        + 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_135
-        - 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.re
-        + 0.5 * l * P_w1 * sinc_99 + 0.5 * l * P_w1 * sinc_100;
-    let int_143 = -0.6666666666666666 * l * pi_inv_967 * cos_8 * P_w3
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.im
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.re
-        - 0.5 * l * P_w3 * sinc_102 - 0.5 * l * P_w3 * sinc_103;
-    let int_144 = -0.4 * l * pi_inv_967 * cos_8 * P_w5
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.im
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.re
-        + 0.5 * l * P_w5 * sinc_105 + 0.5 * l * P_w5 * sinc_106;
-    let int_145 = -0.2857142857142857 * l * pi_inv_967 * cos_8 * P_w7
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.im
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.re
-        - 0.5 * l * P_w7 * sinc_108 - 0.5 * l * P_w7 * sinc_109;
-    let ep_146 = crate::support::ep_from(
+    let int_158 = l
+        * (cos_9
+            * (G_w1 * (exp_72_exp_m1_inv_887 * (2.0 * ep_151 - 2.0 * ep_157.re))
+                + -2.0 * pi_inv_884 * P_w1) + P_w1 * (0.5 * sinc_115 + 0.5 * sinc_116)
+            + -4.0 * cos_7 * sin_8 * G_w1 * exp_72_exp_m1_inv_887 * ep_157.im);
+    let int_159 = l
+        * (cos_9
+            * (exp_72_exp_m1_inv_887 * (G_w3 * (2.0 * ep_151 - 2.0 * ep_157.re))
+                + -0.6666666666666666 * pi_inv_884 * P_w3)
+            + P_w3 * (-0.5 * sinc_118 - 0.5 * sinc_119)
+            + -4.0 * cos_7 * sin_8 * exp_72_exp_m1_inv_887 * G_w3 * ep_157.im);
+    let int_160 = l
+        * (cos_9
+            * (exp_72_exp_m1_inv_887 * (G_w5 * (2.0 * ep_151 - 2.0 * ep_157.re))
+                + -0.4 * pi_inv_884 * P_w5) + P_w5 * (0.5 * sinc_121 + 0.5 * sinc_122)
+            + -4.0 * cos_7 * sin_8 * exp_72_exp_m1_inv_887 * G_w5 * ep_157.im);
+    let int_161 = l
+        * (cos_9
+            * (exp_72_exp_m1_inv_887 * (G_w7 * (2.0 * ep_151 - 2.0 * ep_157.re))
+                + -0.2857142857142857 * pi_inv_884 * P_w7)
+            + P_w7 * (-0.5 * sinc_124 - 0.5 * sinc_125)
+            + -4.0 * cos_7 * sin_8 * exp_72_exp_m1_inv_887 * G_w7 * ep_157.im);
+    let ep_162 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         b3,
-        exp_56.exp,
-        exp_56.exp_m1,
-        2.0 * cos_14 * sin_15,
-        cos_16,
+        exp_72.exp,
+        exp_72.exp_m1,
+        2.0 * cos_17 * sin_18,
+        cos_19,
     );
-    let int_147 = -2.0 * l * pi_inv_967 * cos_16 * P_w1
-        - 4.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.im
-        + 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_135
-        - 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.re
-        + 0.5 * l * P_w1 * sinc_111 + 0.5 * l * P_w1 * sinc_112;
-    let int_148 = -0.6666666666666666 * l * pi_inv_967 * cos_16 * P_w3
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.im
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.re
-        - 0.5 * l * P_w3 * sinc_114 - 0.5 * l * P_w3 * sinc_115;
-    let int_149 = -0.4 * l * pi_inv_967 * cos_16 * P_w5
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.im
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.re
-        + 0.5 * l * P_w5 * sinc_117 + 0.5 * l * P_w5 * sinc_118;
-    let int_150 = -0.2857142857142857 * l * pi_inv_967 * cos_16 * P_w7
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.im
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.re
-        - 0.5 * l * P_w7 * sinc_120 - 0.5 * l * P_w7 * sinc_121;
-    let ep_151 = crate::support::ep_from(
+    let int_163 = l
+        * (cos_19
+            * (G_w1 * (exp_72_exp_m1_inv_887 * (2.0 * ep_151 - 2.0 * ep_162.re))
+                + -2.0 * pi_inv_884 * P_w1) + P_w1 * (0.5 * sinc_127 + 0.5 * sinc_128)
+            + -4.0 * cos_17 * sin_18 * G_w1 * exp_72_exp_m1_inv_887 * ep_162.im);
+    let int_164 = l
+        * (cos_19
+            * (exp_72_exp_m1_inv_887 * (G_w3 * (2.0 * ep_151 - 2.0 * ep_162.re))
+                + -0.6666666666666666 * pi_inv_884 * P_w3)
+            + P_w3 * (-0.5 * sinc_130 - 0.5 * sinc_131)
+            + -4.0 * cos_17 * sin_18 * exp_72_exp_m1_inv_887 * G_w3 * ep_162.im);
+    let int_165 = l
+        * (cos_19
+            * (exp_72_exp_m1_inv_887 * (G_w5 * (2.0 * ep_151 - 2.0 * ep_162.re))
+                + -0.4 * pi_inv_884 * P_w5) + P_w5 * (0.5 * sinc_133 + 0.5 * sinc_134)
+            + -4.0 * cos_17 * sin_18 * exp_72_exp_m1_inv_887 * G_w5 * ep_162.im);
+    let int_166 = l
+        * (cos_19
+            * (exp_72_exp_m1_inv_887 * (G_w7 * (2.0 * ep_151 - 2.0 * ep_162.re))
+                + -0.2857142857142857 * pi_inv_884 * P_w7)
+            + P_w7 * (-0.5 * sinc_136 - 0.5 * sinc_137)
+            + -4.0 * cos_17 * sin_18 * exp_72_exp_m1_inv_887 * G_w7 * ep_162.im);
+    let ep_167 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         b4,
-        exp_56.exp,
-        exp_56.exp_m1,
-        2.0 * cos_23 * sin_24,
-        cos_25,
+        exp_72.exp,
+        exp_72.exp_m1,
+        2.0 * cos_28 * sin_29,
+        cos_30,
     );
-    let int_152 = -2.0 * l * pi_inv_967 * cos_25 * P_w1
-        - 4.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.im
-        + 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_135
-        - 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.re
-        + 0.5 * l * P_w1 * sinc_123 + 0.5 * l * P_w1 * sinc_124;
-    let int_153 = -0.6666666666666666 * l * pi_inv_967 * cos_25 * P_w3
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.im
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.re
-        - 0.5 * l * P_w3 * sinc_126 - 0.5 * l * P_w3 * sinc_127;
-    let int_154 = -0.4 * l * pi_inv_967 * cos_25 * P_w5
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.im
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.re
-        + 0.5 * l * P_w5 * sinc_129 + 0.5 * l * P_w5 * sinc_130;
-    let int_155 = -0.2857142857142857 * l * pi_inv_967 * cos_25 * P_w7
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.im
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.re
-        - 0.5 * l * P_w7 * sinc_132 - 0.5 * l * P_w7 * sinc_133;
-    let ep_156 = crate::support::ep_from(
+    let int_168 = l
+        * (cos_30
+            * (G_w1 * (exp_72_exp_m1_inv_887 * (2.0 * ep_151 - 2.0 * ep_167.re))
+                + -2.0 * pi_inv_884 * P_w1) + P_w1 * (0.5 * sinc_139 + 0.5 * sinc_140)
+            + -4.0 * cos_28 * sin_29 * G_w1 * exp_72_exp_m1_inv_887 * ep_167.im);
+    let int_169 = l
+        * (cos_30
+            * (exp_72_exp_m1_inv_887 * (G_w3 * (2.0 * ep_151 - 2.0 * ep_167.re))
+                + -0.6666666666666666 * pi_inv_884 * P_w3)
+            + P_w3 * (-0.5 * sinc_142 - 0.5 * sinc_143)
+            + -4.0 * cos_28 * sin_29 * exp_72_exp_m1_inv_887 * G_w3 * ep_167.im);
+    let int_170 = l
+        * (cos_30
+            * (exp_72_exp_m1_inv_887 * (G_w5 * (2.0 * ep_151 - 2.0 * ep_167.re))
+                + -0.4 * pi_inv_884 * P_w5) + P_w5 * (0.5 * sinc_145 + 0.5 * sinc_146)
+            + -4.0 * cos_28 * sin_29 * exp_72_exp_m1_inv_887 * G_w5 * ep_167.im);
+    let int_171 = l
+        * (cos_30
+            * (exp_72_exp_m1_inv_887 * (G_w7 * (2.0 * ep_151 - 2.0 * ep_167.re))
+                + -0.2857142857142857 * pi_inv_884 * P_w7)
+            + P_w7 * (-0.5 * sinc_148 - 0.5 * sinc_149)
+            + -4.0 * cos_28 * sin_29 * exp_72_exp_m1_inv_887 * G_w7 * ep_167.im);
+    let ep_172 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         2.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         0.0,
         -1.0,
     );
-    let int_157 = 0.5 * l * P_w2 + 2.0 * l * G_w2 * inv_58 * ep_156.im;
-    let int_158 = 2.0 * l * inv_58 * G_w4 * ep_156.im;
-    let int_159 = 2.0 * l * inv_58 * G_w6 * ep_156.im;
-    let int_160 = 2.0 * l * inv_58 * G_w8 * ep_156.im;
-    let ep_161 = crate::support::ep_from(
+    let int_173 = l * (0.5 * P_w2 + 2.0 * G_w2 * inv_74 * ep_172.im);
+    let int_174 = 2.0 * l * inv_74 * G_w4 * ep_172.im;
+    let int_175 = 2.0 * l * inv_74 * G_w6 * ep_172.im;
+    let int_176 = 2.0 * l * inv_74 * G_w8 * ep_172.im;
+    let ep_177 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         4.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         0.0,
         1.0,
     );
-    let int_162 = 2.0 * l * G_w2 * inv_58 * ep_161.im;
-    let int_163 = 2.0 * l * inv_58 * G_w4 * ep_161.im + 0.5 * l * P_w4;
-    let int_164 = 2.0 * l * inv_58 * G_w6 * ep_161.im;
-    let int_165 = 2.0 * l * inv_58 * G_w8 * ep_161.im;
-    let ep_166 = crate::support::ep_from(
+    let int_178 = 2.0 * l * G_w2 * inv_74 * ep_177.im;
+    let int_179 = l * (2.0 * inv_74 * G_w4 * ep_177.im + 0.5 * P_w4);
+    let int_180 = 2.0 * l * inv_74 * G_w6 * ep_177.im;
+    let int_181 = 2.0 * l * inv_74 * G_w8 * ep_177.im;
+    let ep_182 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         6.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         0.0,
         -1.0,
     );
-    let int_167 = 2.0 * l * G_w2 * inv_58 * ep_166.im;
-    let int_168 = 2.0 * l * inv_58 * G_w4 * ep_166.im;
-    let int_169 = 2.0 * l * inv_58 * G_w6 * ep_166.im + 0.5 * l * P_w6;
-    let int_170 = 2.0 * l * inv_58 * G_w8 * ep_166.im;
-    let ep_171 = crate::support::ep_from(
+    let int_183 = 2.0 * l * G_w2 * inv_74 * ep_182.im;
+    let int_184 = 2.0 * l * inv_74 * G_w4 * ep_182.im;
+    let int_185 = l * (2.0 * inv_74 * G_w6 * ep_182.im + 0.5 * P_w6);
+    let int_186 = 2.0 * l * inv_74 * G_w8 * ep_182.im;
+    let ep_187 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         8.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         0.0,
         1.0,
     );
-    let int_172 = 2.0 * l * G_w2 * inv_58 * ep_171.im;
-    let int_173 = 2.0 * l * inv_58 * G_w4 * ep_171.im;
-    let int_174 = 2.0 * l * inv_58 * G_w6 * ep_171.im;
-    let int_175 = 2.0 * l * inv_58 * G_w8 * ep_171.im + 0.5 * l * P_w8;
+    let int_188 = 2.0 * l * G_w2 * inv_74 * ep_187.im;
+    let int_189 = 2.0 * l * inv_74 * G_w4 * ep_187.im;
+    let int_190 = 2.0 * l * inv_74 * G_w6 * ep_187.im;
+    let int_191 = l * (2.0 * inv_74 * G_w8 * ep_187.im + 0.5 * P_w8);
     let c3th = inputs.aero.c3th;
-    let ep_176 = crate::support::ep_from(
+    let ep_192 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         1.0,
         0.0,
     );
-    let int_177 = 0.5 * l * P_w1 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * ep_176.im;
-    let int_178 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * ep_176.im;
-    let int_179 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * ep_176.im;
-    let int_180 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * ep_176.im;
-    let ep_181 = crate::support::ep_from(
+    let int_193 = l * (0.5 * P_w1 - 2.0 * G_w1 * exp_72_exp_m1_inv_887 * ep_192.im);
+    let int_194 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w3 * ep_192.im;
+    let int_195 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w5 * ep_192.im;
+    let int_196 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w7 * ep_192.im;
+    let ep_197 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         3.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         -1.0,
         0.0,
     );
-    let int_182 = -2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * ep_181.im;
-    let int_183 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * ep_181.im + 0.5 * l * P_w3;
-    let int_184 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * ep_181.im;
-    let int_185 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * ep_181.im;
-    let ep_186 = crate::support::ep_from(
+    let int_198 = -2.0 * l * G_w1 * exp_72_exp_m1_inv_887 * ep_197.im;
+    let int_199 = l * (-2.0 * exp_72_exp_m1_inv_887 * G_w3 * ep_197.im + 0.5 * P_w3);
+    let int_200 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w5 * ep_197.im;
+    let int_201 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w7 * ep_197.im;
+    let ep_202 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         5.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         1.0,
         0.0,
     );
-    let int_187 = -2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * ep_186.im;
-    let int_188 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * ep_186.im;
-    let int_189 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * ep_186.im + 0.5 * l * P_w5;
-    let int_190 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * ep_186.im;
-    let ep_191 = crate::support::ep_from(
+    let int_203 = -2.0 * l * G_w1 * exp_72_exp_m1_inv_887 * ep_202.im;
+    let int_204 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w3 * ep_202.im;
+    let int_205 = l * (-2.0 * exp_72_exp_m1_inv_887 * G_w5 * ep_202.im + 0.5 * P_w5);
+    let int_206 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w7 * ep_202.im;
+    let ep_207 = crate::support::ep_from(
         0,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         7.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         -1.0,
         0.0,
     );
-    let int_192 = -2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * ep_191.im;
-    let int_193 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * ep_191.im;
-    let int_194 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * ep_191.im;
-    let int_195 = -2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * ep_191.im + 0.5 * l * P_w7;
+    let int_208 = -2.0 * l * G_w1 * exp_72_exp_m1_inv_887 * ep_207.im;
+    let int_209 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w3 * ep_207.im;
+    let int_210 = -2.0 * l * exp_72_exp_m1_inv_887 * G_w5 * ep_207.im;
+    let int_211 = l * (-2.0 * exp_72_exp_m1_inv_887 * G_w7 * ep_207.im + 0.5 * P_w7);
     let xi = inputs.damping;
-    let m_0_0 = m * int_5;
-    let k_0_0 = l_inv_966 * kappa * kappa * EA * int_66 * int_66 + T * int_65;
-    let sqrt_196 = (m_0_0 * k_0_0).sqrt();
-    let sqrt_196_inv_971 = 1.0 / sqrt_196;
-    let m_1_1 = m * int_33;
-    let k_1_1 = l_inv_966 * kappa * kappa * EA * int_68 * int_68 + T * int_73;
-    let sqrt_197 = (m_1_1 * k_1_1).sqrt();
-    let sqrt_197_inv_972 = 1.0 / sqrt_197;
-    let m_2_2 = m * int_45;
-    let k_2_2 = l_inv_966 * kappa * kappa * EA * int_70 * int_70 + T * int_76;
-    let sqrt_198 = (m_2_2 * k_2_2).sqrt();
-    let sqrt_198_inv_973 = 1.0 / sqrt_198;
-    let m_3_3 = m * int_52;
-    let k_3_3 = l_inv_966 * kappa * kappa * EA * int_72 * int_72 + T * int_78;
-    let sqrt_199 = (m_3_3 * k_3_3).sqrt();
-    let sqrt_199_inv_974 = 1.0 / sqrt_199;
-    let m_4_4 = m * int_53;
-    let k_4_4 = T * int_79;
-    let sqrt_200 = (m_4_4 * k_4_4).sqrt();
-    let sqrt_200_inv_975 = 1.0 / sqrt_200;
-    let k_5_5 = T * int_80;
-    let sqrt_201 = (m_4_4 * k_5_5).sqrt();
-    let sqrt_201_inv_976 = 1.0 / sqrt_201;
-    let k_6_6 = T * int_81;
-    let sqrt_202 = (m_4_4 * k_6_6).sqrt();
-    let sqrt_202_inv_977 = 1.0 / sqrt_202;
-    let k_7_7 = T * int_82;
-    let sqrt_203 = (m_4_4 * k_7_7).sqrt();
-    let sqrt_203_inv_978 = 1.0 / sqrt_203;
-    let k_8_8 = T * int_83;
-    let sqrt_204 = (m_4_4 * k_8_8).sqrt();
-    let sqrt_204_inv_979 = 1.0 / sqrt_204;
-    let k_10_10 = T * int_84;
-    let sqrt_205 = (m_4_4 * k_10_10).sqrt();
-    let sqrt_205_inv_980 = 1.0 / sqrt_205;
-    let k_12_12 = T * int_85;
-    let sqrt_206 = (m_4_4 * k_12_12).sqrt();
-    let sqrt_206_inv_981 = 1.0 / sqrt_206;
-    let k_14_14 = T * int_86;
-    let sqrt_207 = (m_4_4 * k_14_14).sqrt();
-    let sqrt_207_inv_982 = 1.0 / sqrt_207;
-    let m_0_1 = m * int_13;
-    let m_0_2 = m * int_22;
-    let m_0_3 = m * int_31;
-    let m_1_2 = m * int_38;
-    let m_1_3 = m * int_43;
-    let m_2_3 = m * int_50;
-    let c_0_0 = -int_5 * c2v + 2.0 * xi * sqrt_196;
-    let c_0_1 = -int_13 * c2v;
-    let c_0_2 = -int_22 * c2v;
-    let c_0_3 = -int_31 * c2v;
-    let c_0_8 = -c2w * int_89;
-    let c_0_10 = -c2w * int_92;
-    let c_0_12 = -c2w * int_95;
-    let c_0_14 = -c2w * int_98;
-    let c_1_1 = -int_33 * c2v + 2.0 * xi * sqrt_197;
-    let c_1_2 = -int_38 * c2v;
-    let c_1_3 = -int_43 * c2v;
-    let c_1_8 = -c2w * int_101;
-    let c_1_10 = -c2w * int_104;
-    let c_1_12 = -c2w * int_107;
-    let c_1_14 = -c2w * int_110;
-    let c_2_2 = -int_45 * c2v + 2.0 * xi * sqrt_198;
-    let c_2_3 = -int_50 * c2v;
-    let c_2_8 = -c2w * int_113;
-    let c_2_10 = -c2w * int_116;
-    let c_2_12 = -c2w * int_119;
-    let c_2_14 = -c2w * int_122;
-    let c_3_3 = -int_52 * c2v + 2.0 * xi * sqrt_199;
-    let c_3_8 = -c2w * int_125;
-    let c_3_10 = -c2w * int_128;
-    let c_3_12 = -c2w * int_131;
-    let c_3_14 = -c2w * int_134;
-    let c_4_4 = -int_53 * c2v + 2.0 * xi * sqrt_200;
-    let c_4_9 = -int_53 * c2w;
-    let c_5_5 = -int_53 * c2v + 2.0 * xi * sqrt_201;
-    let c_6_6 = -int_53 * c2v + 2.0 * xi * sqrt_202;
-    let c_7_7 = -int_53 * c2v + 2.0 * xi * sqrt_203;
-    let c_8_0 = -int_89 * c3v;
-    let c_8_1 = -int_101 * c3v;
-    let c_8_2 = -int_113 * c3v;
-    let c_8_3 = -int_125 * c3v;
-    let c_8_8 = -int_53 * c3w + 2.0 * xi * sqrt_204;
-    let c_9_4 = -int_53 * c3v;
-    let c_9_9 = -int_53 * c3w + 2.0 * xi * sqrt_200;
-    let c_10_0 = -int_92 * c3v;
-    let c_10_1 = -int_104 * c3v;
-    let c_10_2 = -int_116 * c3v;
-    let c_10_3 = -int_128 * c3v;
-    let c_10_10 = -int_53 * c3w + 2.0 * xi * sqrt_205;
-    let c_11_11 = -int_53 * c3w + 2.0 * xi * sqrt_201;
-    let c_12_0 = -int_95 * c3v;
-    let c_12_1 = -int_107 * c3v;
-    let c_12_2 = -int_119 * c3v;
-    let c_12_3 = -int_131 * c3v;
-    let c_12_12 = -int_53 * c3w + 2.0 * xi * sqrt_206;
-    let c_13_13 = -int_53 * c3w + 2.0 * xi * sqrt_202;
-    let c_14_0 = -int_98 * c3v;
-    let c_14_1 = -int_110 * c3v;
-    let c_14_2 = -int_122 * c3v;
-    let c_14_3 = -int_134 * c3v;
-    let c_14_14 = -int_53 * c3w + 2.0 * xi * sqrt_207;
-    let c_15_15 = -int_53 * c3w + 2.0 * xi * sqrt_203;
-    let k_0_1 = l_inv_966 * kappa * kappa * EA * int_66 * int_68 + T * int_67;
-    let k_0_2 = l_inv_966 * kappa * kappa * EA * int_66 * int_70 + T * int_69;
-    let k_0_3 = l_inv_966 * kappa * kappa * EA * int_66 * int_72 + T * int_71;
-    let k_1_2 = l_inv_966 * kappa * kappa * EA * int_68 * int_70 + T * int_74;
-    let k_1_3 = l_inv_966 * kappa * kappa * EA * int_68 * int_72 + T * int_75;
-    let k_2_3 = l_inv_966 * kappa * kappa * EA * int_70 * int_72 + T * int_77;
-    let h_0_8 = -c2th * int_137;
-    let h_0_10 = -c2th * int_138;
-    let h_0_12 = -c2th * int_139;
-    let h_0_14 = -c2th * int_140;
-    let h_1_8 = -c2th * int_142;
-    let h_1_10 = -c2th * int_143;
-    let h_1_12 = -c2th * int_144;
-    let h_1_14 = -c2th * int_145;
-    let h_2_8 = -c2th * int_147;
-    let h_2_10 = -c2th * int_148;
-    let h_2_12 = -c2th * int_149;
-    let h_2_14 = -c2th * int_150;
-    let h_3_8 = -c2th * int_152;
-    let h_3_10 = -c2th * int_153;
-    let h_3_12 = -c2th * int_154;
-    let h_3_14 = -c2th * int_155;
-    let h_4_9 = -c2th * int_157;
-    let h_4_11 = -c2th * int_158;
-    let h_4_13 = -c2th * int_159;
-    let h_4_15 = -c2th * int_160;
-    let h_5_9 = -c2th * int_162;
-    let h_5_11 = -c2th * int_163;
-    let h_5_13 = -c2th * int_164;
-    let h_5_15 = -c2th * int_165;
-    let h_6_9 = -c2th * int_167;
-    let h_6_11 = -c2th * int_168;
-    let h_6_13 = -c2th * int_169;
-    let h_6_15 = -c2th * int_170;
-    let h_7_9 = -c2th * int_172;
-    let h_7_11 = -c2th * int_173;
-    let h_7_13 = -c2th * int_174;
-    let h_7_15 = -c2th * int_175;
-    let h_8_8 = -c3th * int_177;
-    let h_8_10 = -c3th * int_178;
-    let h_8_12 = -c3th * int_179;
-    let h_8_14 = -c3th * int_180;
-    let h_9_9 = -int_157 * c3th;
-    let h_9_11 = -int_158 * c3th;
-    let h_9_13 = -int_159 * c3th;
-    let h_9_15 = -int_160 * c3th;
-    let h_10_8 = -c3th * int_182;
-    let h_10_10 = -c3th * int_183;
-    let h_10_12 = -c3th * int_184;
-    let h_10_14 = -c3th * int_185;
-    let h_11_9 = -int_162 * c3th;
-    let h_11_11 = -int_163 * c3th;
-    let h_11_13 = -int_164 * c3th;
-    let h_11_15 = -int_165 * c3th;
-    let h_12_8 = -c3th * int_187;
-    let h_12_10 = -c3th * int_188;
-    let h_12_12 = -c3th * int_189;
-    let h_12_14 = -c3th * int_190;
-    let h_13_9 = -int_167 * c3th;
-    let h_13_11 = -int_168 * c3th;
-    let h_13_13 = -int_169 * c3th;
-    let h_13_15 = -int_170 * c3th;
-    let h_14_8 = -c3th * int_192;
-    let h_14_10 = -c3th * int_193;
-    let h_14_12 = -c3th * int_194;
-    let h_14_14 = -c3th * int_195;
-    let h_15_9 = -int_172 * c3th;
-    let h_15_11 = -int_173 * c3th;
-    let h_15_13 = -int_174 * c3th;
-    let h_15_15 = -int_175 * c3th;
+    let m_0_0 = m * int_6;
+    let k_0_0 = l_inv_883 * kappa * kappa * EA * int_82 * int_82 + T * int_81;
+    let sqrt_212 = (m_0_0 * k_0_0).sqrt();
+    let sqrt_212_inv_888 = 1.0 / sqrt_212;
+    let m_1_1 = m * int_41;
+    let k_1_1 = l_inv_883 * kappa * kappa * EA * int_84 * int_84 + T * int_89;
+    let sqrt_213 = (m_1_1 * k_1_1).sqrt();
+    let sqrt_213_inv_889 = 1.0 / sqrt_213;
+    let m_2_2 = m * int_58;
+    let k_2_2 = l_inv_883 * kappa * kappa * EA * int_86 * int_86 + T * int_92;
+    let sqrt_214 = (m_2_2 * k_2_2).sqrt();
+    let sqrt_214_inv_890 = 1.0 / sqrt_214;
+    let m_3_3 = m * int_68;
+    let k_3_3 = l_inv_883 * kappa * kappa * EA * int_88 * int_88 + T * int_94;
+    let sqrt_215 = (m_3_3 * k_3_3).sqrt();
+    let sqrt_215_inv_891 = 1.0 / sqrt_215;
+    let m_4_4 = m * int_69;
+    let k_4_4 = T * int_95;
+    let sqrt_216 = (m_4_4 * k_4_4).sqrt();
+    let sqrt_216_inv_892 = 1.0 / sqrt_216;
+    let k_5_5 = T * int_96;
+    let sqrt_217 = (m_4_4 * k_5_5).sqrt();
+    let sqrt_217_inv_893 = 1.0 / sqrt_217;
+    let k_6_6 = T * int_97;
+    let sqrt_218 = (m_4_4 * k_6_6).sqrt();
+    let sqrt_218_inv_894 = 1.0 / sqrt_218;
+    let k_7_7 = T * int_98;
+    let sqrt_219 = (m_4_4 * k_7_7).sqrt();
+    let sqrt_219_inv_895 = 1.0 / sqrt_219;
+    let k_8_8 = T * int_99;
+    let sqrt_220 = (m_4_4 * k_8_8).sqrt();
+    let sqrt_220_inv_896 = 1.0 / sqrt_220;
+    let k_10_10 = T * int_100;
+    let sqrt_221 = (m_4_4 * k_10_10).sqrt();
+    let sqrt_221_inv_897 = 1.0 / sqrt_221;
+    let k_12_12 = T * int_101;
+    let sqrt_222 = (m_4_4 * k_12_12).sqrt();
+    let sqrt_222_inv_898 = 1.0 / sqrt_222;
+    let k_14_14 = T * int_102;
+    let sqrt_223 = (m_4_4 * k_14_14).sqrt();
+    let sqrt_223_inv_899 = 1.0 / sqrt_223;
+    let m_0_1 = m * int_16;
+    let m_0_2 = m * int_27;
+    let m_0_3 = m * int_38;
+    let m_1_2 = m * int_48;
+    let m_1_3 = m * int_55;
+    let m_2_3 = m * int_65;
+    let c_0_0 = -int_6 * c2v + 2.0 * xi * sqrt_212;
+    let c_0_1 = -int_16 * c2v;
+    let c_0_2 = -int_27 * c2v;
+    let c_0_3 = -int_38 * c2v;
+    let c_0_8 = -c2w * int_105;
+    let c_0_10 = -c2w * int_108;
+    let c_0_12 = -c2w * int_111;
+    let c_0_14 = -c2w * int_114;
+    let c_1_1 = -int_41 * c2v + 2.0 * xi * sqrt_213;
+    let c_1_2 = -int_48 * c2v;
+    let c_1_3 = -int_55 * c2v;
+    let c_1_8 = -c2w * int_117;
+    let c_1_10 = -c2w * int_120;
+    let c_1_12 = -c2w * int_123;
+    let c_1_14 = -c2w * int_126;
+    let c_2_2 = -int_58 * c2v + 2.0 * xi * sqrt_214;
+    let c_2_3 = -int_65 * c2v;
+    let c_2_8 = -c2w * int_129;
+    let c_2_10 = -c2w * int_132;
+    let c_2_12 = -c2w * int_135;
+    let c_2_14 = -c2w * int_138;
+    let c_3_3 = -int_68 * c2v + 2.0 * xi * sqrt_215;
+    let c_3_8 = -c2w * int_141;
+    let c_3_10 = -c2w * int_144;
+    let c_3_12 = -c2w * int_147;
+    let c_3_14 = -c2w * int_150;
+    let c_4_4 = -int_69 * c2v + 2.0 * xi * sqrt_216;
+    let c_4_9 = -int_69 * c2w;
+    let c_5_5 = -int_69 * c2v + 2.0 * xi * sqrt_217;
+    let c_6_6 = -int_69 * c2v + 2.0 * xi * sqrt_218;
+    let c_7_7 = -int_69 * c2v + 2.0 * xi * sqrt_219;
+    let c_8_0 = -int_105 * c3v;
+    let c_8_1 = -int_117 * c3v;
+    let c_8_2 = -int_129 * c3v;
+    let c_8_3 = -int_141 * c3v;
+    let c_8_8 = -int_69 * c3w + 2.0 * xi * sqrt_220;
+    let c_9_4 = -int_69 * c3v;
+    let c_9_9 = -int_69 * c3w + 2.0 * xi * sqrt_216;
+    let c_10_0 = -int_108 * c3v;
+    let c_10_1 = -int_120 * c3v;
+    let c_10_2 = -int_132 * c3v;
+    let c_10_3 = -int_144 * c3v;
+    let c_10_10 = -int_69 * c3w + 2.0 * xi * sqrt_221;
+    let c_11_11 = -int_69 * c3w + 2.0 * xi * sqrt_217;
+    let c_12_0 = -int_111 * c3v;
+    let c_12_1 = -int_123 * c3v;
+    let c_12_2 = -int_135 * c3v;
+    let c_12_3 = -int_147 * c3v;
+    let c_12_12 = -int_69 * c3w + 2.0 * xi * sqrt_222;
+    let c_13_13 = -int_69 * c3w + 2.0 * xi * sqrt_218;
+    let c_14_0 = -int_114 * c3v;
+    let c_14_1 = -int_126 * c3v;
+    let c_14_2 = -int_138 * c3v;
+    let c_14_3 = -int_150 * c3v;
+    let c_14_14 = -int_69 * c3w + 2.0 * xi * sqrt_223;
+    let c_15_15 = -int_69 * c3w + 2.0 * xi * sqrt_219;
+    let k_0_1 = l_inv_883 * kappa * kappa * EA * int_82 * int_84 + T * int_83;
+    let k_0_2 = l_inv_883 * kappa * kappa * EA * int_82 * int_86 + T * int_85;
+    let k_0_3 = l_inv_883 * kappa * kappa * EA * int_82 * int_88 + T * int_87;
+    let k_1_2 = l_inv_883 * kappa * kappa * EA * int_84 * int_86 + T * int_90;
+    let k_1_3 = l_inv_883 * kappa * kappa * EA * int_84 * int_88 + T * int_91;
+    let k_2_3 = l_inv_883 * kappa * kappa * EA * int_86 * int_88 + T * int_93;
+    let h_0_8 = -c2th * int_153;
+    let h_0_10 = -c2th * int_154;
+    let h_0_12 = -c2th * int_155;
+    let h_0_14 = -c2th * int_156;
+    let h_1_8 = -c2th * int_158;
+    let h_1_10 = -c2th * int_159;
+    let h_1_12 = -c2th * int_160;
+    let h_1_14 = -c2th * int_161;
+    let h_2_8 = -c2th * int_163;
+    let h_2_10 = -c2th * int_164;
+    let h_2_12 = -c2th * int_165;
+    let h_2_14 = -c2th * int_166;
+    let h_3_8 = -c2th * int_168;
+    let h_3_10 = -c2th * int_169;
+    let h_3_12 = -c2th * int_170;
+    let h_3_14 = -c2th * int_171;
+    let h_4_9 = -c2th * int_173;
+    let h_4_11 = -c2th * int_174;
+    let h_4_13 = -c2th * int_175;
+    let h_4_15 = -c2th * int_176;
+    let h_5_9 = -c2th * int_178;
+    let h_5_11 = -c2th * int_179;
+    let h_5_13 = -c2th * int_180;
+    let h_5_15 = -c2th * int_181;
+    let h_6_9 = -c2th * int_183;
+    let h_6_11 = -c2th * int_184;
+    let h_6_13 = -c2th * int_185;
+    let h_6_15 = -c2th * int_186;
+    let h_7_9 = -c2th * int_188;
+    let h_7_11 = -c2th * int_189;
+    let h_7_13 = -c2th * int_190;
+    let h_7_15 = -c2th * int_191;
+    let h_8_8 = -c3th * int_193;
+    let h_8_10 = -c3th * int_194;
+    let h_8_12 = -c3th * int_195;
+    let h_8_14 = -c3th * int_196;
+    let h_9_9 = -int_173 * c3th;
+    let h_9_11 = -int_174 * c3th;
+    let h_9_13 = -int_175 * c3th;
+    let h_9_15 = -int_176 * c3th;
+    let h_10_8 = -c3th * int_198;
+    let h_10_10 = -c3th * int_199;
+    let h_10_12 = -c3th * int_200;
+    let h_10_14 = -c3th * int_201;
+    let h_11_9 = -int_178 * c3th;
+    let h_11_11 = -int_179 * c3th;
+    let h_11_13 = -int_180 * c3th;
+    let h_11_15 = -int_181 * c3th;
+    let h_12_8 = -c3th * int_203;
+    let h_12_10 = -c3th * int_204;
+    let h_12_12 = -c3th * int_205;
+    let h_12_14 = -c3th * int_206;
+    let h_13_9 = -int_183 * c3th;
+    let h_13_11 = -int_184 * c3th;
+    let h_13_13 = -int_185 * c3th;
+    let h_13_15 = -int_186 * c3th;
+    let h_14_8 = -c3th * int_208;
+    let h_14_10 = -c3th * int_209;
+    let h_14_12 = -c3th * int_210;
+    let h_14_14 = -c3th * int_211;
+    let h_15_9 = -int_188 * c3th;
+    let h_15_11 = -int_189 * c3th;
+    let h_15_13 = -int_190 * c3th;
+    let h_15_15 = -int_191 * c3th;
     let d_m = tangent.mass;
     let d_l = tangent.span;
     let d_b1 = tangent.sym_roots[0];
-    let ep_208 = crate::support::ep_from(1, 0.0, 0.5 * b1, 1.0, 0.0, sin_2, cos_1);
-    let ep_209 = crate::support::ep_from(1, 0.0, b1, 1.0, 0.0, 2.0 * cos_1 * sin_2, cos);
-    let int_210 = -2.0 * l * cos_1 * sin_2 * cos * d_b1
-        + 2.0 * l * cos_1 * sin_2 * sinc_3 * d_b1 + l * cos * d_b1 * ep_208.im
-        - 0.5 * l * d_b1 * ep_209.im - 2.0 * cos * sinc_3 * d_l + cos * cos * d_l
-        + 0.5 * sinc_4 * d_l + 0.5 * d_l;
-    let dm_0_0 = m * int_210 + int_5 * d_m;
+    let ep_224 = crate::support::ep1_imag_from(0.5 * b1, 2.0 * cos_1 * sin_2, cos);
+    let ep_225 = crate::support::ep1_imag_from(b1, 4.0 * cos_1 * sin_2 * cos, cos_4);
+    let int_226 = l
+        * (d_b1
+            * (cos_1 * (sin_2 * (-2.0 * cos + 2.0 * sinc_3)) + cos * ep_224.im
+                - 0.5 * ep_225.im))
+        + d_l * (cos * (cos - 2.0 * sinc_3) + 0.5 + 0.5 * sinc_5);
+    let dm_0_0 = m * int_226 + int_6 * d_m;
     let d_b2 = tangent.sym_roots[1];
-    let ep_211 = crate::support::ep_from(1, 0.0, 0.5 * b2, 1.0, 0.0, sin_7, cos_6);
-    let cos_212 = cos_1 * cos_6 + sin_2 * sin_7;
-    let sin_213 = -cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_214 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_213,
-        cos_212,
-    );
-    let d = -0.5 * d_b1 * ep_214.im + 0.5 * d_b2 * ep_214.im;
-    let cos_215 = cos_1 * cos_6 - sin_2 * sin_7;
-    let sin_216 = cos_1 * sin_7 + sin_2 * cos_6;
-    let ep_217 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_216,
-        cos_215,
-    );
-    let d_218 = -0.5 * d_b1 * ep_217.im - 0.5 * d_b2 * ep_217.im;
-    let int_219 = -l * cos_1 * sin_2 * cos_8 * d_b1 + l * cos_1 * sin_2 * sinc_12 * d_b1
-        - l * cos * cos_6 * sin_7 * d_b2 + 0.5 * l * cos * d_b2 * ep_211.im
-        + l * sinc_3 * cos_6 * sin_7 * d_b2 + 0.5 * l * cos_8 * d_b1 * ep_208.im
-        + 0.5 * l * d + 0.5 * l * d_218 + cos * cos_8 * d_l - cos * sinc_12 * d_l
-        - sinc_3 * cos_8 * d_l + 0.5 * sinc_9 * d_l + 0.5 * sinc_11 * d_l;
-    let dm_0_1 = m * int_219 + int_13 * d_m;
+    let ep_227 = crate::support::ep1_imag_from(0.5 * b2, 2.0 * cos_7 * sin_8, cos_9);
+    let ep_228 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b2, sin, cos_10);
+    let d = ep_228.im * (-0.5 * d_b1 + 0.5 * d_b2);
+    let ep_229 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b2, sin_13, cos_12);
+    let d_230 = ep_229.im * (-0.5 * d_b1 - 0.5 * d_b2);
+    let int_231 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_9 + sinc_15)) + 0.5 * cos_9 * ep_224.im)
+            + d_b2 * (cos * (-cos_7 * sin_8 + 0.5 * ep_227.im) + sinc_3 * cos_7 * sin_8)
+            + 0.5 * d + 0.5 * d_230)
+        + d_l
+            * (cos * (cos_9 - sinc_15) + -sinc_3 * cos_9 + 0.5 * sinc_11
+                + 0.5 * sinc_14);
+    let dm_0_1 = m * int_231 + int_16 * d_m;
     let d_b3 = tangent.sym_roots[2];
-    let ep_220 = crate::support::ep_from(1, 0.0, 0.5 * b3, 1.0, 0.0, sin_15, cos_14);
-    let cos_221 = cos_1 * cos_14 + sin_2 * sin_15;
-    let sin_222 = -cos_1 * sin_15 + sin_2 * cos_14;
-    let ep_223 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_222,
-        cos_221,
-    );
-    let d_224 = -0.5 * d_b1 * ep_223.im + 0.5 * d_b3 * ep_223.im;
-    let cos_225 = cos_1 * cos_14 - sin_2 * sin_15;
-    let sin_226 = cos_1 * sin_15 + sin_2 * cos_14;
-    let ep_227 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_226,
-        cos_225,
-    );
-    let d_228 = -0.5 * d_b1 * ep_227.im - 0.5 * d_b3 * ep_227.im;
-    let int_229 = -l * cos_1 * sin_2 * cos_16 * d_b1 + l * cos_1 * sin_2 * sinc_21 * d_b1
-        - l * cos * cos_14 * sin_15 * d_b3 + 0.5 * l * cos * d_b3 * ep_220.im
-        + l * sinc_3 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_16 * d_b1 * ep_208.im
-        + 0.5 * l * d_224 + 0.5 * l * d_228 + cos * cos_16 * d_l - cos * sinc_21 * d_l
-        - sinc_3 * cos_16 * d_l + 0.5 * sinc_18 * d_l + 0.5 * sinc_20 * d_l;
-    let dm_0_2 = m * int_229 + int_22 * d_m;
+    let ep_232 = crate::support::ep1_imag_from(0.5 * b3, 2.0 * cos_17 * sin_18, cos_19);
+    let ep_233 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b3, sin_21, cos_20);
+    let d_234 = ep_233.im * (-0.5 * d_b1 + 0.5 * d_b3);
+    let ep_235 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b3, sin_24, cos_23);
+    let d_236 = ep_235.im * (-0.5 * d_b1 - 0.5 * d_b3);
+    let int_237 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_19 + sinc_26)) + 0.5 * cos_19 * ep_224.im)
+            + d_b3
+                * (cos * (-cos_17 * sin_18 + 0.5 * ep_232.im) + sinc_3 * cos_17 * sin_18)
+            + 0.5 * d_234 + 0.5 * d_236)
+        + d_l
+            * (cos * (cos_19 - sinc_26) + -sinc_3 * cos_19 + 0.5 * sinc_22
+                + 0.5 * sinc_25);
+    let dm_0_2 = m * int_237 + int_27 * d_m;
     let d_b4 = tangent.sym_roots[3];
-    let ep_230 = crate::support::ep_from(1, 0.0, 0.5 * b4, 1.0, 0.0, sin_24, cos_23);
-    let cos_231 = cos_1 * cos_23 + sin_2 * sin_24;
-    let sin_232 = -cos_1 * sin_24 + sin_2 * cos_23;
-    let ep_233 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 - 0.5 * b4,
-        1.0,
-        0.0,
-        sin_232,
-        cos_231,
-    );
-    let d_234 = -0.5 * d_b1 * ep_233.im + 0.5 * d_b4 * ep_233.im;
-    let cos_235 = cos_1 * cos_23 - sin_2 * sin_24;
-    let sin_236 = cos_1 * sin_24 + sin_2 * cos_23;
-    let ep_237 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b1 + 0.5 * b4,
-        1.0,
-        0.0,
-        sin_236,
-        cos_235,
-    );
-    let d_238 = -0.5 * d_b1 * ep_237.im - 0.5 * d_b4 * ep_237.im;
-    let int_239 = -l * cos_1 * sin_2 * cos_25 * d_b1 + l * cos_1 * sin_2 * sinc_30 * d_b1
-        - l * cos * cos_23 * sin_24 * d_b4 + 0.5 * l * cos * d_b4 * ep_230.im
-        + l * sinc_3 * cos_23 * sin_24 * d_b4 + 0.5 * l * cos_25 * d_b1 * ep_208.im
-        + 0.5 * l * d_234 + 0.5 * l * d_238 + cos * cos_25 * d_l - cos * sinc_30 * d_l
-        - sinc_3 * cos_25 * d_l + 0.5 * sinc_27 * d_l + 0.5 * sinc_29 * d_l;
-    let dm_0_3 = m * int_239 + int_31 * d_m;
-    let ep_240 = crate::support::ep_from(
-        1,
-        0.0,
-        b2,
-        1.0,
-        0.0,
-        2.0 * cos_6 * sin_7,
-        cos_8,
-    );
-    let int_241 = -2.0 * l * cos_6 * sin_7 * cos_8 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * sinc_12 * d_b2 + l * cos_8 * d_b2 * ep_211.im
-        - 0.5 * l * d_b2 * ep_240.im - 2.0 * cos_8 * sinc_12 * d_l + cos_8 * cos_8 * d_l
-        + 0.5 * sinc_32 * d_l + 0.5 * d_l;
-    let dm_1_1 = m * int_241 + int_33 * d_m;
-    let cos_242 = cos_6 * cos_14 + sin_7 * sin_15;
-    let sin_243 = -cos_6 * sin_15 + sin_7 * cos_14;
-    let ep_244 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b2 - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_243,
-        cos_242,
-    );
-    let d_245 = -0.5 * d_b2 * ep_244.im + 0.5 * d_b3 * ep_244.im;
-    let cos_246 = cos_6 * cos_14 - sin_7 * sin_15;
-    let sin_247 = cos_6 * sin_15 + sin_7 * cos_14;
-    let ep_248 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b2 + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_247,
-        cos_246,
-    );
-    let d_249 = -0.5 * d_b2 * ep_248.im - 0.5 * d_b3 * ep_248.im;
-    let int_250 = -l * cos_6 * sin_7 * cos_16 * d_b2 + l * cos_6 * sin_7 * sinc_21 * d_b2
-        - l * cos_8 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_8 * d_b3 * ep_220.im
-        + l * sinc_12 * cos_14 * sin_15 * d_b3 + 0.5 * l * cos_16 * d_b2 * ep_211.im
-        + 0.5 * l * d_245 + 0.5 * l * d_249 + cos_8 * cos_16 * d_l
-        - cos_8 * sinc_21 * d_l - sinc_12 * cos_16 * d_l + 0.5 * sinc_35 * d_l
-        + 0.5 * sinc_37 * d_l;
-    let dm_1_2 = m * int_250 + int_38 * d_m;
-    let cos_251 = cos_6 * cos_23 + sin_7 * sin_24;
-    let sin_252 = -cos_6 * sin_24 + sin_7 * cos_23;
-    let ep_253 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b2 - 0.5 * b4,
-        1.0,
-        0.0,
-        sin_252,
-        cos_251,
-    );
-    let d_254 = -0.5 * d_b2 * ep_253.im + 0.5 * d_b4 * ep_253.im;
-    let cos_255 = cos_6 * cos_23 - sin_7 * sin_24;
-    let sin_256 = cos_6 * sin_24 + sin_7 * cos_23;
-    let ep_257 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b2 + 0.5 * b4,
-        1.0,
-        0.0,
-        sin_256,
-        cos_255,
-    );
-    let d_258 = -0.5 * d_b2 * ep_257.im - 0.5 * d_b4 * ep_257.im;
-    let int_259 = -l * cos_6 * sin_7 * cos_25 * d_b2 + l * cos_6 * sin_7 * sinc_30 * d_b2
-        - l * cos_8 * cos_23 * sin_24 * d_b4 + 0.5 * l * cos_8 * d_b4 * ep_230.im
-        + l * sinc_12 * cos_23 * sin_24 * d_b4 + 0.5 * l * cos_25 * d_b2 * ep_211.im
-        + 0.5 * l * d_254 + 0.5 * l * d_258 + cos_8 * cos_25 * d_l
-        - cos_8 * sinc_30 * d_l - sinc_12 * cos_25 * d_l + 0.5 * sinc_40 * d_l
-        + 0.5 * sinc_42 * d_l;
-    let dm_1_3 = m * int_259 + int_43 * d_m;
-    let ep_260 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_238 = crate::support::ep1_imag_from(0.5 * b4, 2.0 * cos_28 * sin_29, cos_30);
+    let ep_239 = crate::support::ep1_imag_from(0.5 * b1 - 0.5 * b4, sin_32, cos_31);
+    let d_240 = ep_239.im * (-0.5 * d_b1 + 0.5 * d_b4);
+    let ep_241 = crate::support::ep1_imag_from(0.5 * b1 + 0.5 * b4, sin_35, cos_34);
+    let d_242 = ep_241.im * (-0.5 * d_b1 - 0.5 * d_b4);
+    let int_243 = l
+        * (d_b1 * (cos_1 * (sin_2 * (-cos_30 + sinc_37)) + 0.5 * cos_30 * ep_224.im)
+            + d_b4
+                * (cos * (-cos_28 * sin_29 + 0.5 * ep_238.im) + sinc_3 * cos_28 * sin_29)
+            + 0.5 * d_240 + 0.5 * d_242)
+        + d_l
+            * (cos * (cos_30 - sinc_37) + -sinc_3 * cos_30 + 0.5 * sinc_33
+                + 0.5 * sinc_36);
+    let dm_0_3 = m * int_243 + int_38 * d_m;
+    let ep_244 = crate::support::ep1_imag_from(b2, 4.0 * cos_7 * sin_8 * cos_9, cos_39);
+    let int_245 = l
+        * (d_b2
+            * (cos_7 * (sin_8 * (-2.0 * cos_9 + 2.0 * sinc_15)) + cos_9 * ep_227.im
+                - 0.5 * ep_244.im))
+        + d_l * (cos_9 * (cos_9 - 2.0 * sinc_15) + 0.5 + 0.5 * sinc_40);
+    let dm_1_1 = m * int_245 + int_41 * d_m;
+    let ep_246 = crate::support::ep1_imag_from(0.5 * b2 - 0.5 * b3, sin_43, cos_42);
+    let d_247 = ep_246.im * (-0.5 * d_b2 + 0.5 * d_b3);
+    let ep_248 = crate::support::ep1_imag_from(0.5 * b2 + 0.5 * b3, sin_46, cos_45);
+    let d_249 = ep_248.im * (-0.5 * d_b2 - 0.5 * d_b3);
+    let int_250 = l
+        * (d_b2 * (cos_7 * (sin_8 * (-cos_19 + sinc_26)) + 0.5 * cos_19 * ep_227.im)
+            + d_b3
+                * (cos_9 * (-cos_17 * sin_18 + 0.5 * ep_232.im)
+                    + sinc_15 * cos_17 * sin_18) + 0.5 * d_247 + 0.5 * d_249)
+        + d_l
+            * (cos_9 * (cos_19 - sinc_26) + -sinc_15 * cos_19 + 0.5 * sinc_44
+                + 0.5 * sinc_47);
+    let dm_1_2 = m * int_250 + int_48 * d_m;
+    let ep_251 = crate::support::ep1_imag_from(0.5 * b2 - 0.5 * b4, sin_50, cos_49);
+    let d_252 = ep_251.im * (-0.5 * d_b2 + 0.5 * d_b4);
+    let ep_253 = crate::support::ep1_imag_from(0.5 * b2 + 0.5 * b4, sin_53, cos_52);
+    let d_254 = ep_253.im * (-0.5 * d_b2 - 0.5 * d_b4);
+    let int_255 = l
+        * (d_b2 * (cos_7 * (sin_8 * (-cos_30 + sinc_37)) + 0.5 * cos_30 * ep_227.im)
+            + d_b4
+                * (cos_9 * (-cos_28 * sin_29 + 0.5 * ep_238.im)
+                    + sinc_15 * cos_28 * sin_29) + 0.5 * d_252 + 0.5 * d_254)
+        + d_l
+            * (cos_9 * (cos_30 - sinc_37) + -sinc_15 * cos_30 + 0.5 * sinc_51
+                + 0.5 * sinc_54);
+    let dm_1_3 = m * int_255 + int_55 * d_m;
+    let ep_256 = crate::support::ep1_imag_from(
         b3,
-        1.0,
-        0.0,
-        2.0 * cos_14 * sin_15,
-        cos_16,
+        4.0 * cos_17 * sin_18 * cos_19,
+        cos_56,
     );
-    let int_261 = -2.0 * l * cos_14 * sin_15 * cos_16 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * sinc_21 * d_b3 + l * cos_16 * d_b3 * ep_220.im
-        - 0.5 * l * d_b3 * ep_260.im - 2.0 * cos_16 * sinc_21 * d_l
-        + cos_16 * cos_16 * d_l + 0.5 * sinc_44 * d_l + 0.5 * d_l;
-    let dm_2_2 = m * int_261 + int_45 * d_m;
-    let cos_262 = cos_14 * cos_23 + sin_15 * sin_24;
-    let sin_263 = -cos_14 * sin_24 + sin_15 * cos_23;
-    let ep_264 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b3 - 0.5 * b4,
-        1.0,
-        0.0,
-        sin_263,
-        cos_262,
-    );
-    let d_265 = -0.5 * d_b3 * ep_264.im + 0.5 * d_b4 * ep_264.im;
-    let cos_266 = cos_14 * cos_23 - sin_15 * sin_24;
-    let sin_267 = cos_14 * sin_24 + sin_15 * cos_23;
-    let ep_268 = crate::support::ep_from(
-        1,
-        0.0,
-        0.5 * b3 + 0.5 * b4,
-        1.0,
-        0.0,
-        sin_267,
-        cos_266,
-    );
-    let d_269 = -0.5 * d_b3 * ep_268.im - 0.5 * d_b4 * ep_268.im;
-    let int_270 = -l * cos_14 * sin_15 * cos_25 * d_b3
-        + l * cos_14 * sin_15 * sinc_30 * d_b3 - l * cos_16 * cos_23 * sin_24 * d_b4
-        + 0.5 * l * cos_16 * d_b4 * ep_230.im + l * sinc_21 * cos_23 * sin_24 * d_b4
-        + 0.5 * l * cos_25 * d_b3 * ep_220.im + 0.5 * l * d_265 + 0.5 * l * d_269
-        + cos_16 * cos_25 * d_l - cos_16 * sinc_30 * d_l - sinc_21 * cos_25 * d_l
-        + 0.5 * sinc_47 * d_l + 0.5 * sinc_49 * d_l;
-    let dm_2_3 = m * int_270 + int_50 * d_m;
-    let ep_271 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_257 = l
+        * (d_b3
+            * (cos_17 * (sin_18 * (-2.0 * cos_19 + 2.0 * sinc_26)) + cos_19 * ep_232.im
+                - 0.5 * ep_256.im))
+        + d_l * (cos_19 * (cos_19 - 2.0 * sinc_26) + 0.5 + 0.5 * sinc_57);
+    let dm_2_2 = m * int_257 + int_58 * d_m;
+    let ep_258 = crate::support::ep1_imag_from(0.5 * b3 - 0.5 * b4, sin_60, cos_59);
+    let d_259 = ep_258.im * (-0.5 * d_b3 + 0.5 * d_b4);
+    let ep_260 = crate::support::ep1_imag_from(0.5 * b3 + 0.5 * b4, sin_63, cos_62);
+    let d_261 = ep_260.im * (-0.5 * d_b3 - 0.5 * d_b4);
+    let int_262 = l
+        * (d_b3 * (cos_17 * (sin_18 * (-cos_30 + sinc_37)) + 0.5 * cos_30 * ep_232.im)
+            + d_b4
+                * (cos_19 * (-cos_28 * sin_29 + 0.5 * ep_238.im)
+                    + sinc_26 * cos_28 * sin_29) + 0.5 * d_259 + 0.5 * d_261)
+        + d_l
+            * (cos_19 * (cos_30 - sinc_37) + -sinc_26 * cos_30 + 0.5 * sinc_61
+                + 0.5 * sinc_64);
+    let dm_2_3 = m * int_262 + int_65 * d_m;
+    let ep_263 = crate::support::ep1_imag_from(
         b4,
-        1.0,
-        0.0,
-        2.0 * cos_23 * sin_24,
-        cos_25,
+        4.0 * cos_28 * sin_29 * cos_30,
+        cos_66,
     );
-    let int_272 = -2.0 * l * cos_23 * sin_24 * cos_25 * d_b4
-        + 2.0 * l * cos_23 * sin_24 * sinc_30 * d_b4 + l * cos_25 * d_b4 * ep_230.im
-        - 0.5 * l * d_b4 * ep_271.im - 2.0 * cos_25 * sinc_30 * d_l
-        + cos_25 * cos_25 * d_l + 0.5 * sinc_51 * d_l + 0.5 * d_l;
-    let dm_3_3 = m * int_272 + int_52 * d_m;
-    let dm_4_4 = 0.5 * m * d_l + int_53 * d_m;
+    let int_264 = l
+        * (d_b4
+            * (cos_28 * (sin_29 * (-2.0 * cos_30 + 2.0 * sinc_37)) + cos_30 * ep_238.im
+                - 0.5 * ep_263.im))
+        + d_l * (cos_30 * (cos_30 - 2.0 * sinc_37) + 0.5 + 0.5 * sinc_67);
+    let dm_3_3 = m * int_264 + int_68 * d_m;
+    let dm_4_4 = 0.5 * m * d_l + int_69 * d_m;
     let d_c2v = tangent.aero.c2v;
     let d_xi = tangent.damping;
     let d_kappa = tangent.kappa;
     let d_EA = tangent.ea;
-    let int_273 = l * cos_1 * sin_2 * d_b1 - 0.5 * l * d_b1 * ep_208.im - cos * d_l
-        + sinc_3 * d_l;
+    let int_265 = l * (d_b1 * (cos_1 * sin_2 - 0.5 * ep_224.im)) + d_l * (-cos + sinc_3);
     let d_T = tangent.tension;
-    let int_274 = 0.5 * l_inv_966 * l_inv_966 * b1 * b1 * sinc_4 * d_l
-        - 0.5 * l_inv_966 * l_inv_966 * b1 * b1 * d_l - l_inv_966 * b1 * sinc_4 * d_b1
-        + l_inv_966 * b1 * d_b1 + 0.5 * l_inv_966 * b1 * b1 * d_b1 * ep_209.im;
-    let dk_0_0 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_66 * int_66 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_66 * int_66 * d_kappa
-        + 2.0 * l_inv_966 * kappa * kappa * EA * int_66 * int_273
-        + l_inv_966 * kappa * kappa * int_66 * int_66 * d_EA + T * int_274
-        + int_65 * d_T;
-    let d_275 = 0.5 * m_0_0 * sqrt_196_inv_971 * dk_0_0
-        + 0.5 * k_0_0 * sqrt_196_inv_971 * dm_0_0;
-    let dc_0_0 = -int_5 * d_c2v - c2v * int_210 + 2.0 * xi * d_275
-        + 2.0 * sqrt_196 * d_xi;
-    let dc_0_1 = -int_13 * d_c2v - c2v * int_219;
-    let dc_0_2 = -int_22 * d_c2v - c2v * int_229;
-    let dc_0_3 = -int_31 * d_c2v - c2v * int_239;
+    let int_266 = l_inv_883
+        * (b1
+            * (b1 * (l_inv_883 * (d_l * (-0.5 + 0.5 * sinc_5)) + 0.5 * d_b1 * ep_225.im)
+                + d_b1 * (1.0 - sinc_5)));
+    let dk_0_0 = l_inv_883
+        * (kappa
+            * (int_82
+                * (kappa
+                    * (EA * (-l_inv_883 * int_82 * d_l + 2.0 * int_265) + int_82 * d_EA)
+                    + 2.0 * EA * int_82 * d_kappa))) + T * int_266 + int_81 * d_T;
+    let d_267 = sqrt_212_inv_888 * (0.5 * m_0_0 * dk_0_0 + 0.5 * k_0_0 * dm_0_0);
+    let dc_0_0 = -int_6 * d_c2v - c2v * int_226 + 2.0 * xi * d_267
+        + 2.0 * sqrt_212 * d_xi;
+    let dc_0_1 = -int_16 * d_c2v - c2v * int_231;
+    let dc_0_2 = -int_27 * d_c2v - c2v * int_237;
+    let dc_0_3 = -int_38 * d_c2v - c2v * int_243;
     let d_c2w = tangent.aero.c2w;
-    let cos_276 = (0.25 * pi).cos();
-    let sin_277 = (0.25 * pi).sin();
-    let cos_278 = cos_1 * cos_276 + sin_2 * sin_277;
-    let sin_279 = -cos_1 * sin_277 + sin_2 * cos_276;
-    let ep_280 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_268 = crate::support::ep1_imag_from(
         0.5 * b1 - 0.5 * pi,
-        1.0,
-        0.0,
-        sin_279,
-        cos_278,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_281 = cos_1 * cos_276 - sin_2 * sin_277;
-    let sin_282 = cos_1 * sin_277 + sin_2 * cos_276;
-    let ep_283 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_269 = crate::support::ep1_imag_from(
         0.5 * b1 + 0.5 * pi,
-        1.0,
-        0.0,
-        sin_282,
-        cos_281,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_284 = 2.0 * l * pi_inv_967 * cos_1 * sin_2 * d_b1
-        - 0.25 * l * d_b1 * ep_280.im - 0.25 * l * d_b1 * ep_283.im
-        - 2.0 * pi_inv_967 * cos * d_l + 0.5 * sinc_87 * d_l + 0.5 * sinc_88 * d_l;
-    let dc_0_8 = -c2w * int_284 - int_89 * d_c2w;
-    let cos_285 = 1.0 - 2.0 * sin_277 * sin_277;
-    let cos_286 = -2.0 * cos_276 * sin_277 * sin_277 + cos_276 * cos_285;
-    let sin_287 = 2.0 * cos_276 * cos_276 * sin_277 + sin_277 * cos_285;
-    let cos_288 = cos_1 * cos_286 + sin_2 * sin_287;
-    let sin_289 = -cos_1 * sin_287 + sin_2 * cos_286;
-    let ep_290 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_270 = l
+        * (d_b1
+            * (2.0 * pi_inv_884 * cos_1 * sin_2 - 0.25 * ep_268.im - 0.25 * ep_269.im))
+        + d_l * (-2.0 * pi_inv_884 * cos + 0.5 * sinc_103 + 0.5 * sinc_104);
+    let dc_0_8 = -c2w * int_270 - int_105 * d_c2w;
+    let ep_271 = crate::support::ep1_imag_from(
         0.5 * b1 - 1.5 * pi,
-        1.0,
-        0.0,
-        sin_289,
-        cos_288,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_291 = cos_1 * cos_286 - sin_2 * sin_287;
-    let sin_292 = cos_1 * sin_287 + sin_2 * cos_286;
-    let ep_293 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_272 = crate::support::ep1_imag_from(
         0.5 * b1 + 1.5 * pi,
-        1.0,
-        0.0,
-        sin_292,
-        cos_291,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_294 = 0.6666666666666666 * l * pi_inv_967 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_290.im + 0.25 * l * d_b1 * ep_293.im
-        - 0.6666666666666666 * pi_inv_967 * cos * d_l - 0.5 * sinc_90 * d_l
-        - 0.5 * sinc_91 * d_l;
-    let dc_0_10 = -c2w * int_294 - int_92 * d_c2w;
-    let cos_295 = 1.0 - 8.0 * cos_276 * cos_276 * sin_277 * sin_277;
-    let cos_296 = -4.0 * cos_276 * sin_277 * sin_277 * cos_285 + cos_276 * cos_295;
-    let sin_297 = 4.0 * cos_276 * cos_276 * sin_277 * cos_285 + sin_277 * cos_295;
-    let cos_298 = cos_1 * cos_296 + sin_2 * sin_297;
-    let sin_299 = -cos_1 * sin_297 + sin_2 * cos_296;
-    let ep_300 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_273 = l
+        * (d_b1
+            * (0.6666666666666666 * pi_inv_884 * cos_1 * sin_2 + 0.25 * ep_271.im
+                + 0.25 * ep_272.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_884 * cos - 0.5 * sinc_106 - 0.5 * sinc_107);
+    let dc_0_10 = -c2w * int_273 - int_108 * d_c2w;
+    let ep_274 = crate::support::ep1_imag_from(
         0.5 * b1 - 2.5 * pi,
-        1.0,
-        0.0,
-        sin_299,
-        cos_298,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let cos_301 = cos_1 * cos_296 - sin_2 * sin_297;
-    let sin_302 = cos_1 * sin_297 + sin_2 * cos_296;
-    let ep_303 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_275 = crate::support::ep1_imag_from(
         0.5 * b1 + 2.5 * pi,
-        1.0,
-        0.0,
-        sin_302,
-        cos_301,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let int_304 = 0.4 * l * pi_inv_967 * cos_1 * sin_2 * d_b1
-        - 0.25 * l * d_b1 * ep_300.im - 0.25 * l * d_b1 * ep_303.im
-        - 0.4 * pi_inv_967 * cos * d_l + 0.5 * sinc_93 * d_l + 0.5 * sinc_94 * d_l;
-    let dc_0_12 = -c2w * int_304 - int_95 * d_c2w;
-    let cos_305 = 1.0 - 2.0 * sin_287 * sin_287;
-    let cos_306 = cos_276 * cos_305 - 2.0 * sin_277 * cos_286 * sin_287;
-    let sin_307 = 2.0 * cos_276 * cos_286 * sin_287 + sin_277 * cos_305;
-    let cos_308 = cos_1 * cos_306 + sin_2 * sin_307;
-    let sin_309 = -cos_1 * sin_307 + sin_2 * cos_306;
-    let ep_310 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_276 = l
+        * (d_b1
+            * (0.4 * pi_inv_884 * cos_1 * sin_2 - 0.25 * ep_274.im - 0.25 * ep_275.im))
+        + d_l * (-0.4 * pi_inv_884 * cos + 0.5 * sinc_109 + 0.5 * sinc_110);
+    let dc_0_12 = -c2w * int_276 - int_111 * d_c2w;
+    let ep_277 = crate::support::ep1_imag_from(
         0.5 * b1 - 3.5 * pi,
-        1.0,
-        0.0,
-        sin_309,
-        cos_308,
+        cos,
+        -2.0 * cos_1 * sin_2,
     );
-    let cos_311 = cos_1 * cos_306 - sin_2 * sin_307;
-    let sin_312 = cos_1 * sin_307 + sin_2 * cos_306;
-    let ep_313 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_278 = crate::support::ep1_imag_from(
         0.5 * b1 + 3.5 * pi,
-        1.0,
-        0.0,
-        sin_312,
-        cos_311,
+        -cos,
+        2.0 * cos_1 * sin_2,
     );
-    let int_314 = 0.2857142857142857 * l * pi_inv_967 * cos_1 * sin_2 * d_b1
-        + 0.25 * l * d_b1 * ep_310.im + 0.25 * l * d_b1 * ep_313.im
-        - 0.2857142857142857 * pi_inv_967 * cos * d_l - 0.5 * sinc_96 * d_l
-        - 0.5 * sinc_97 * d_l;
-    let dc_0_14 = -c2w * int_314 - int_98 * d_c2w;
-    let int_315 = l * cos_6 * sin_7 * d_b2 - 0.5 * l * d_b2 * ep_211.im - cos_8 * d_l
-        + sinc_12 * d_l;
-    let int_316 = 0.5 * l_inv_966 * l_inv_966 * b2 * b2 * sinc_32 * d_l
-        - 0.5 * l_inv_966 * l_inv_966 * b2 * b2 * d_l - l_inv_966 * b2 * sinc_32 * d_b2
-        + l_inv_966 * b2 * d_b2 + 0.5 * l_inv_966 * b2 * b2 * d_b2 * ep_240.im;
-    let dk_1_1 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_68 * int_68 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_68 * int_68 * d_kappa
-        + 2.0 * l_inv_966 * kappa * kappa * EA * int_68 * int_315
-        + l_inv_966 * kappa * kappa * int_68 * int_68 * d_EA + T * int_316
-        + int_73 * d_T;
-    let d_317 = 0.5 * m_1_1 * sqrt_197_inv_972 * dk_1_1
-        + 0.5 * k_1_1 * sqrt_197_inv_972 * dm_1_1;
-    let dc_1_1 = -int_33 * d_c2v - c2v * int_241 + 2.0 * xi * d_317
-        + 2.0 * sqrt_197 * d_xi;
-    let dc_1_2 = -int_38 * d_c2v - c2v * int_250;
-    let dc_1_3 = -int_43 * d_c2v - c2v * int_259;
-    let cos_318 = cos_6 * cos_276 + sin_7 * sin_277;
-    let sin_319 = cos_6 * sin_277 - sin_7 * cos_276;
-    let ep_320 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_279 = l
+        * (d_b1
+            * (0.2857142857142857 * pi_inv_884 * cos_1 * sin_2 + 0.25 * ep_277.im
+                + 0.25 * ep_278.im))
+        + d_l
+            * (-0.2857142857142857 * pi_inv_884 * cos - 0.5 * sinc_112 - 0.5 * sinc_113);
+    let dc_0_14 = -c2w * int_279 - int_114 * d_c2w;
+    let int_280 = l * (d_b2 * (cos_7 * sin_8 - 0.5 * ep_227.im))
+        + d_l * (-cos_9 + sinc_15);
+    let int_281 = l_inv_883
+        * (b2
+            * (b2 * (l_inv_883 * (d_l * (-0.5 + 0.5 * sinc_40)) + 0.5 * d_b2 * ep_244.im)
+                + d_b2 * (1.0 - sinc_40)));
+    let dk_1_1 = l_inv_883
+        * (kappa
+            * (int_84
+                * (kappa
+                    * (EA * (-l_inv_883 * int_84 * d_l + 2.0 * int_280) + int_84 * d_EA)
+                    + 2.0 * EA * int_84 * d_kappa))) + T * int_281 + int_89 * d_T;
+    let d_282 = sqrt_213_inv_889 * (0.5 * m_1_1 * dk_1_1 + 0.5 * k_1_1 * dm_1_1);
+    let dc_1_1 = -int_41 * d_c2v - c2v * int_245 + 2.0 * xi * d_282
+        + 2.0 * sqrt_213 * d_xi;
+    let dc_1_2 = -int_48 * d_c2v - c2v * int_250;
+    let dc_1_3 = -int_55 * d_c2v - c2v * int_255;
+    let ep_283 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_319,
-        cos_318,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_321 = cos_6 * cos_276 - sin_7 * sin_277;
-    let sin_322 = cos_6 * sin_277 + sin_7 * cos_276;
-    let ep_323 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_284 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_322,
-        cos_321,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_324 = 2.0 * l * pi_inv_967 * cos_6 * sin_7 * d_b2
-        + 0.25 * l * d_b2 * ep_320.im - 0.25 * l * d_b2 * ep_323.im
-        - 2.0 * pi_inv_967 * cos_8 * d_l + 0.5 * sinc_99 * d_l + 0.5 * sinc_100 * d_l;
-    let dc_1_8 = -c2w * int_324 - int_101 * d_c2w;
-    let cos_325 = cos_6 * cos_286 + sin_7 * sin_287;
-    let sin_326 = cos_6 * sin_287 - sin_7 * cos_286;
-    let ep_327 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_285 = l
+        * (d_b2
+            * (2.0 * pi_inv_884 * cos_7 * sin_8 + 0.25 * ep_283.im - 0.25 * ep_284.im))
+        + d_l * (-2.0 * pi_inv_884 * cos_9 + 0.5 * sinc_115 + 0.5 * sinc_116);
+    let dc_1_8 = -c2w * int_285 - int_117 * d_c2w;
+    let ep_286 = crate::support::ep1_imag_from(
         1.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_326,
-        cos_325,
+        -cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let cos_328 = cos_6 * cos_286 - sin_7 * sin_287;
-    let sin_329 = cos_6 * sin_287 + sin_7 * cos_286;
-    let ep_330 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_287 = crate::support::ep1_imag_from(
         1.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_329,
-        cos_328,
+        -cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let int_331 = 0.6666666666666666 * l * pi_inv_967 * cos_6 * sin_7 * d_b2
-        - 0.25 * l * d_b2 * ep_327.im + 0.25 * l * d_b2 * ep_330.im
-        - 0.6666666666666666 * pi_inv_967 * cos_8 * d_l - 0.5 * sinc_102 * d_l
-        - 0.5 * sinc_103 * d_l;
-    let dc_1_10 = -c2w * int_331 - int_104 * d_c2w;
-    let cos_332 = cos_6 * cos_296 + sin_7 * sin_297;
-    let sin_333 = cos_6 * sin_297 - sin_7 * cos_296;
-    let ep_334 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_288 = l
+        * (d_b2
+            * (0.6666666666666666 * pi_inv_884 * cos_7 * sin_8 - 0.25 * ep_286.im
+                + 0.25 * ep_287.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_884 * cos_9 - 0.5 * sinc_118
+                - 0.5 * sinc_119);
+    let dc_1_10 = -c2w * int_288 - int_120 * d_c2w;
+    let ep_289 = crate::support::ep1_imag_from(
         2.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_333,
-        cos_332,
+        cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let cos_335 = cos_6 * cos_296 - sin_7 * sin_297;
-    let sin_336 = cos_6 * sin_297 + sin_7 * cos_296;
-    let ep_337 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_290 = crate::support::ep1_imag_from(
         2.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_336,
-        cos_335,
+        cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let int_338 = 0.4 * l * pi_inv_967 * cos_6 * sin_7 * d_b2
-        + 0.25 * l * d_b2 * ep_334.im - 0.25 * l * d_b2 * ep_337.im
-        - 0.4 * pi_inv_967 * cos_8 * d_l + 0.5 * sinc_105 * d_l + 0.5 * sinc_106 * d_l;
-    let dc_1_12 = -c2w * int_338 - int_107 * d_c2w;
-    let cos_339 = cos_6 * cos_306 + sin_7 * sin_307;
-    let sin_340 = cos_6 * sin_307 - sin_7 * cos_306;
-    let ep_341 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_291 = l
+        * (d_b2
+            * (0.4 * pi_inv_884 * cos_7 * sin_8 + 0.25 * ep_289.im - 0.25 * ep_290.im))
+        + d_l * (-0.4 * pi_inv_884 * cos_9 + 0.5 * sinc_121 + 0.5 * sinc_122);
+    let dc_1_12 = -c2w * int_291 - int_123 * d_c2w;
+    let ep_292 = crate::support::ep1_imag_from(
         3.5 * pi - 0.5 * b2,
-        1.0,
-        0.0,
-        sin_340,
-        cos_339,
+        -cos_9,
+        -2.0 * cos_7 * sin_8,
     );
-    let cos_342 = cos_6 * cos_306 - sin_7 * sin_307;
-    let sin_343 = cos_6 * sin_307 + sin_7 * cos_306;
-    let ep_344 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_293 = crate::support::ep1_imag_from(
         3.5 * pi + 0.5 * b2,
-        1.0,
-        0.0,
-        sin_343,
-        cos_342,
+        -cos_9,
+        2.0 * cos_7 * sin_8,
     );
-    let int_345 = 0.2857142857142857 * l * pi_inv_967 * cos_6 * sin_7 * d_b2
-        - 0.25 * l * d_b2 * ep_341.im + 0.25 * l * d_b2 * ep_344.im
-        - 0.2857142857142857 * pi_inv_967 * cos_8 * d_l - 0.5 * sinc_108 * d_l
-        - 0.5 * sinc_109 * d_l;
-    let dc_1_14 = -c2w * int_345 - int_110 * d_c2w;
-    let int_346 = l * cos_14 * sin_15 * d_b3 - 0.5 * l * d_b3 * ep_220.im - cos_16 * d_l
-        + sinc_21 * d_l;
-    let int_347 = 0.5 * l_inv_966 * l_inv_966 * b3 * b3 * sinc_44 * d_l
-        - 0.5 * l_inv_966 * l_inv_966 * b3 * b3 * d_l - l_inv_966 * b3 * sinc_44 * d_b3
-        + l_inv_966 * b3 * d_b3 + 0.5 * l_inv_966 * b3 * b3 * d_b3 * ep_260.im;
-    let dk_2_2 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_70 * int_70 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_70 * int_70 * d_kappa
-        + 2.0 * l_inv_966 * kappa * kappa * EA * int_70 * int_346
-        + l_inv_966 * kappa * kappa * int_70 * int_70 * d_EA + T * int_347
-        + int_76 * d_T;
-    let d_348 = 0.5 * m_2_2 * sqrt_198_inv_973 * dk_2_2
-        + 0.5 * k_2_2 * sqrt_198_inv_973 * dm_2_2;
-    let dc_2_2 = -int_45 * d_c2v - c2v * int_261 + 2.0 * xi * d_348
-        + 2.0 * sqrt_198 * d_xi;
-    let dc_2_3 = -int_50 * d_c2v - c2v * int_270;
-    let cos_349 = cos_14 * cos_276 + sin_15 * sin_277;
-    let sin_350 = cos_14 * sin_277 - sin_15 * cos_276;
-    let ep_351 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_294 = l
+        * (d_b2
+            * (0.2857142857142857 * pi_inv_884 * cos_7 * sin_8 - 0.25 * ep_292.im
+                + 0.25 * ep_293.im))
+        + d_l
+            * (-0.2857142857142857 * pi_inv_884 * cos_9 - 0.5 * sinc_124
+                - 0.5 * sinc_125);
+    let dc_1_14 = -c2w * int_294 - int_126 * d_c2w;
+    let int_295 = l * (d_b3 * (cos_17 * sin_18 - 0.5 * ep_232.im))
+        + d_l * (-cos_19 + sinc_26);
+    let int_296 = l_inv_883
+        * (b3
+            * (b3 * (l_inv_883 * (d_l * (-0.5 + 0.5 * sinc_57)) + 0.5 * d_b3 * ep_256.im)
+                + d_b3 * (1.0 - sinc_57)));
+    let dk_2_2 = l_inv_883
+        * (kappa
+            * (int_86
+                * (kappa
+                    * (EA * (-l_inv_883 * int_86 * d_l + 2.0 * int_295) + int_86 * d_EA)
+                    + 2.0 * EA * int_86 * d_kappa))) + T * int_296 + int_92 * d_T;
+    let d_297 = sqrt_214_inv_890 * (0.5 * m_2_2 * dk_2_2 + 0.5 * k_2_2 * dm_2_2);
+    let dc_2_2 = -int_58 * d_c2v - c2v * int_257 + 2.0 * xi * d_297
+        + 2.0 * sqrt_214 * d_xi;
+    let dc_2_3 = -int_65 * d_c2v - c2v * int_262;
+    let ep_298 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_350,
-        cos_349,
+        cos_19,
+        2.0 * cos_17 * sin_18,
     );
-    let cos_352 = cos_14 * cos_276 - sin_15 * sin_277;
-    let sin_353 = cos_14 * sin_277 + sin_15 * cos_276;
-    let ep_354 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_299 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_353,
-        cos_352,
+        cos_19,
+        -2.0 * cos_17 * sin_18,
     );
-    let int_355 = 2.0 * l * pi_inv_967 * cos_14 * sin_15 * d_b3
-        + 0.25 * l * d_b3 * ep_351.im - 0.25 * l * d_b3 * ep_354.im
-        - 2.0 * pi_inv_967 * cos_16 * d_l + 0.5 * sinc_111 * d_l + 0.5 * sinc_112 * d_l;
-    let dc_2_8 = -c2w * int_355 - int_113 * d_c2w;
-    let cos_356 = cos_14 * cos_286 + sin_15 * sin_287;
-    let sin_357 = cos_14 * sin_287 - sin_15 * cos_286;
-    let ep_358 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_300 = l
+        * (d_b3
+            * (2.0 * pi_inv_884 * cos_17 * sin_18 + 0.25 * ep_298.im - 0.25 * ep_299.im))
+        + d_l * (-2.0 * pi_inv_884 * cos_19 + 0.5 * sinc_127 + 0.5 * sinc_128);
+    let dc_2_8 = -c2w * int_300 - int_129 * d_c2w;
+    let ep_301 = crate::support::ep1_imag_from(
         1.5 * pi - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_357,
-        cos_356,
+        -cos_19,
+        -2.0 * cos_17 * sin_18,
     );
-    let cos_359 = cos_14 * cos_286 - sin_15 * sin_287;
-    let sin_360 = cos_14 * sin_287 + sin_15 * cos_286;
-    let ep_361 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_302 = crate::support::ep1_imag_from(
         1.5 * pi + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_360,
-        cos_359,
+        -cos_19,
+        2.0 * cos_17 * sin_18,
     );
-    let int_362 = 0.6666666666666666 * l * pi_inv_967 * cos_14 * sin_15 * d_b3
-        - 0.25 * l * d_b3 * ep_358.im + 0.25 * l * d_b3 * ep_361.im
-        - 0.6666666666666666 * pi_inv_967 * cos_16 * d_l - 0.5 * sinc_114 * d_l
-        - 0.5 * sinc_115 * d_l;
-    let dc_2_10 = -c2w * int_362 - int_116 * d_c2w;
-    let cos_363 = cos_14 * cos_296 + sin_15 * sin_297;
-    let sin_364 = cos_14 * sin_297 - sin_15 * cos_296;
-    let ep_365 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_303 = l
+        * (d_b3
+            * (0.6666666666666666 * pi_inv_884 * cos_17 * sin_18 - 0.25 * ep_301.im
+                + 0.25 * ep_302.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_884 * cos_19 - 0.5 * sinc_130
+                - 0.5 * sinc_131);
+    let dc_2_10 = -c2w * int_303 - int_132 * d_c2w;
+    let ep_304 = crate::support::ep1_imag_from(
         2.5 * pi - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_364,
-        cos_363,
+        cos_19,
+        2.0 * cos_17 * sin_18,
     );
-    let cos_366 = cos_14 * cos_296 - sin_15 * sin_297;
-    let sin_367 = cos_14 * sin_297 + sin_15 * cos_296;
-    let ep_368 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_305 = crate::support::ep1_imag_from(
         2.5 * pi + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_367,
-        cos_366,
+        cos_19,
+        -2.0 * cos_17 * sin_18,
     );
-    let int_369 = 0.4 * l * pi_inv_967 * cos_14 * sin_15 * d_b3
-        + 0.25 * l * d_b3 * ep_365.im - 0.25 * l * d_b3 * ep_368.im
-        - 0.4 * pi_inv_967 * cos_16 * d_l + 0.5 * sinc_117 * d_l + 0.5 * sinc_118 * d_l;
-    let dc_2_12 = -c2w * int_369 - int_119 * d_c2w;
-    let cos_370 = cos_14 * cos_306 + sin_15 * sin_307;
-    let sin_371 = cos_14 * sin_307 - sin_15 * cos_306;
-    let ep_372 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_306 = l
+        * (d_b3
+            * (0.4 * pi_inv_884 * cos_17 * sin_18 + 0.25 * ep_304.im - 0.25 * ep_305.im))
+        + d_l * (-0.4 * pi_inv_884 * cos_19 + 0.5 * sinc_133 + 0.5 * sinc_134);
+    let dc_2_12 = -c2w * int_306 - int_135 * d_c2w;
+    let ep_307 = crate::support::ep1_imag_from(
         3.5 * pi - 0.5 * b3,
-        1.0,
-        0.0,
-        sin_371,
-        cos_370,
+        -cos_19,
+        -2.0 * cos_17 * sin_18,
     );
-    let cos_373 = cos_14 * cos_306 - sin_15 * sin_307;
-    let sin_374 = cos_14 * sin_307 + sin_15 * cos_306;
-    let ep_375 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_308 = crate::support::ep1_imag_from(
         3.5 * pi + 0.5 * b3,
-        1.0,
-        0.0,
-        sin_374,
-        cos_373,
+        -cos_19,
+        2.0 * cos_17 * sin_18,
     );
-    let int_376 = 0.2857142857142857 * l * pi_inv_967 * cos_14 * sin_15 * d_b3
-        - 0.25 * l * d_b3 * ep_372.im + 0.25 * l * d_b3 * ep_375.im
-        - 0.2857142857142857 * pi_inv_967 * cos_16 * d_l - 0.5 * sinc_120 * d_l
-        - 0.5 * sinc_121 * d_l;
-    let dc_2_14 = -c2w * int_376 - int_122 * d_c2w;
-    let int_377 = l * cos_23 * sin_24 * d_b4 - 0.5 * l * d_b4 * ep_230.im - cos_25 * d_l
-        + sinc_30 * d_l;
-    let int_378 = 0.5 * l_inv_966 * l_inv_966 * b4 * b4 * sinc_51 * d_l
-        - 0.5 * l_inv_966 * l_inv_966 * b4 * b4 * d_l - l_inv_966 * b4 * sinc_51 * d_b4
-        + l_inv_966 * b4 * d_b4 + 0.5 * l_inv_966 * b4 * b4 * d_b4 * ep_271.im;
-    let dk_3_3 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_72 * int_72 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_72 * int_72 * d_kappa
-        + 2.0 * l_inv_966 * kappa * kappa * EA * int_72 * int_377
-        + l_inv_966 * kappa * kappa * int_72 * int_72 * d_EA + T * int_378
-        + int_78 * d_T;
-    let d_379 = 0.5 * m_3_3 * sqrt_199_inv_974 * dk_3_3
-        + 0.5 * k_3_3 * sqrt_199_inv_974 * dm_3_3;
-    let dc_3_3 = -int_52 * d_c2v - c2v * int_272 + 2.0 * xi * d_379
-        + 2.0 * sqrt_199 * d_xi;
-    let cos_380 = cos_23 * cos_276 + sin_24 * sin_277;
-    let sin_381 = cos_23 * sin_277 - sin_24 * cos_276;
-    let ep_382 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_309 = l
+        * (d_b3
+            * (0.2857142857142857 * pi_inv_884 * cos_17 * sin_18 - 0.25 * ep_307.im
+                + 0.25 * ep_308.im))
+        + d_l
+            * (-0.2857142857142857 * pi_inv_884 * cos_19 - 0.5 * sinc_136
+                - 0.5 * sinc_137);
+    let dc_2_14 = -c2w * int_309 - int_138 * d_c2w;
+    let int_310 = l * (d_b4 * (cos_28 * sin_29 - 0.5 * ep_238.im))
+        + d_l * (-cos_30 + sinc_37);
+    let int_311 = l_inv_883
+        * (b4
+            * (b4 * (l_inv_883 * (d_l * (-0.5 + 0.5 * sinc_67)) + 0.5 * d_b4 * ep_263.im)
+                + d_b4 * (1.0 - sinc_67)));
+    let dk_3_3 = l_inv_883
+        * (kappa
+            * (int_88
+                * (kappa
+                    * (EA * (-l_inv_883 * int_88 * d_l + 2.0 * int_310) + int_88 * d_EA)
+                    + 2.0 * EA * int_88 * d_kappa))) + T * int_311 + int_94 * d_T;
+    let d_312 = sqrt_215_inv_891 * (0.5 * m_3_3 * dk_3_3 + 0.5 * k_3_3 * dm_3_3);
+    let dc_3_3 = -int_68 * d_c2v - c2v * int_264 + 2.0 * xi * d_312
+        + 2.0 * sqrt_215 * d_xi;
+    let ep_313 = crate::support::ep1_imag_from(
         0.5 * pi - 0.5 * b4,
-        1.0,
-        0.0,
-        sin_381,
-        cos_380,
+        cos_30,
+        2.0 * cos_28 * sin_29,
     );
-    let cos_383 = cos_23 * cos_276 - sin_24 * sin_277;
-    let sin_384 = cos_23 * sin_277 + sin_24 * cos_276;
-    let ep_385 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_314 = crate::support::ep1_imag_from(
         0.5 * pi + 0.5 * b4,
-        1.0,
-        0.0,
-        sin_384,
-        cos_383,
+        cos_30,
+        -2.0 * cos_28 * sin_29,
     );
-    let int_386 = 2.0 * l * pi_inv_967 * cos_23 * sin_24 * d_b4
-        + 0.25 * l * d_b4 * ep_382.im - 0.25 * l * d_b4 * ep_385.im
-        - 2.0 * pi_inv_967 * cos_25 * d_l + 0.5 * sinc_123 * d_l + 0.5 * sinc_124 * d_l;
-    let dc_3_8 = -c2w * int_386 - int_125 * d_c2w;
-    let cos_387 = cos_23 * cos_286 + sin_24 * sin_287;
-    let sin_388 = cos_23 * sin_287 - sin_24 * cos_286;
-    let ep_389 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_315 = l
+        * (d_b4
+            * (2.0 * pi_inv_884 * cos_28 * sin_29 + 0.25 * ep_313.im - 0.25 * ep_314.im))
+        + d_l * (-2.0 * pi_inv_884 * cos_30 + 0.5 * sinc_139 + 0.5 * sinc_140);
+    let dc_3_8 = -c2w * int_315 - int_141 * d_c2w;
+    let ep_316 = crate::support::ep1_imag_from(
         1.5 * pi - 0.5 * b4,
-        1.0,
-        0.0,
-        sin_388,
-        cos_387,
+        -cos_30,
+        -2.0 * cos_28 * sin_29,
     );
-    let cos_390 = cos_23 * cos_286 - sin_24 * sin_287;
-    let sin_391 = cos_23 * sin_287 + sin_24 * cos_286;
-    let ep_392 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_317 = crate::support::ep1_imag_from(
         1.5 * pi + 0.5 * b4,
-        1.0,
-        0.0,
-        sin_391,
-        cos_390,
+        -cos_30,
+        2.0 * cos_28 * sin_29,
     );
-    let int_393 = 0.6666666666666666 * l * pi_inv_967 * cos_23 * sin_24 * d_b4
-        - 0.25 * l * d_b4 * ep_389.im + 0.25 * l * d_b4 * ep_392.im
-        - 0.6666666666666666 * pi_inv_967 * cos_25 * d_l - 0.5 * sinc_126 * d_l
-        - 0.5 * sinc_127 * d_l;
-    let dc_3_10 = -c2w * int_393 - int_128 * d_c2w;
-    let cos_394 = cos_23 * cos_296 + sin_24 * sin_297;
-    let sin_395 = cos_23 * sin_297 - sin_24 * cos_296;
-    let ep_396 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_318 = l
+        * (d_b4
+            * (0.6666666666666666 * pi_inv_884 * cos_28 * sin_29 - 0.25 * ep_316.im
+                + 0.25 * ep_317.im))
+        + d_l
+            * (-0.6666666666666666 * pi_inv_884 * cos_30 - 0.5 * sinc_142
+                - 0.5 * sinc_143);
+    let dc_3_10 = -c2w * int_318 - int_144 * d_c2w;
+    let ep_319 = crate::support::ep1_imag_from(
         2.5 * pi - 0.5 * b4,
-        1.0,
-        0.0,
-        sin_395,
-        cos_394,
+        cos_30,
+        2.0 * cos_28 * sin_29,
     );
-    let cos_397 = cos_23 * cos_296 - sin_24 * sin_297;
-    let sin_398 = cos_23 * sin_297 + sin_24 * cos_296;
-    let ep_399 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_320 = crate::support::ep1_imag_from(
         2.5 * pi + 0.5 * b4,
-        1.0,
-        0.0,
-        sin_398,
-        cos_397,
+        cos_30,
+        -2.0 * cos_28 * sin_29,
     );
-    let int_400 = 0.4 * l * pi_inv_967 * cos_23 * sin_24 * d_b4
-        + 0.25 * l * d_b4 * ep_396.im - 0.25 * l * d_b4 * ep_399.im
-        - 0.4 * pi_inv_967 * cos_25 * d_l + 0.5 * sinc_129 * d_l + 0.5 * sinc_130 * d_l;
-    let dc_3_12 = -c2w * int_400 - int_131 * d_c2w;
-    let cos_401 = cos_23 * cos_306 + sin_24 * sin_307;
-    let sin_402 = cos_23 * sin_307 - sin_24 * cos_306;
-    let ep_403 = crate::support::ep_from(
-        1,
-        0.0,
+    let int_321 = l
+        * (d_b4
+            * (0.4 * pi_inv_884 * cos_28 * sin_29 + 0.25 * ep_319.im - 0.25 * ep_320.im))
+        + d_l * (-0.4 * pi_inv_884 * cos_30 + 0.5 * sinc_145 + 0.5 * sinc_146);
+    let dc_3_12 = -c2w * int_321 - int_147 * d_c2w;
+    let ep_322 = crate::support::ep1_imag_from(
         3.5 * pi - 0.5 * b4,
-        1.0,
-        0.0,
-        sin_402,
-        cos_401,
+        -cos_30,
+        -2.0 * cos_28 * sin_29,
     );
-    let cos_404 = cos_23 * cos_306 - sin_24 * sin_307;
-    let sin_405 = cos_23 * sin_307 + sin_24 * cos_306;
-    let ep_406 = crate::support::ep_from(
-        1,
-        0.0,
+    let ep_323 = crate::support::ep1_imag_from(
         3.5 * pi + 0.5 * b4,
-        1.0,
-        0.0,
-        sin_405,
-        cos_404,
+        -cos_30,
+        2.0 * cos_28 * sin_29,
     );
-    let int_407 = 0.2857142857142857 * l * pi_inv_967 * cos_23 * sin_24 * d_b4
-        - 0.25 * l * d_b4 * ep_403.im + 0.25 * l * d_b4 * ep_406.im
-        - 0.2857142857142857 * pi_inv_967 * cos_25 * d_l - 0.5 * sinc_132 * d_l
-        - 0.5 * sinc_133 * d_l;
-    let dc_3_14 = -c2w * int_407 - int_134 * d_c2w;
-    let dk_4_4 = -2.0 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_79 * d_T;
-    let d_408 = 0.5 * m_4_4 * sqrt_200_inv_975 * dk_4_4
-        + 0.5 * k_4_4 * sqrt_200_inv_975 * dm_4_4;
-    let dc_4_4 = -int_53 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_408
-        + 2.0 * sqrt_200 * d_xi;
-    let dc_4_9 = -int_53 * d_c2w - 0.5 * c2w * d_l;
-    let dk_5_5 = -8.0 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_80 * d_T;
-    let d_409 = 0.5 * m_4_4 * sqrt_201_inv_976 * dk_5_5
-        + 0.5 * k_5_5 * sqrt_201_inv_976 * dm_4_4;
-    let dc_5_5 = -int_53 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_409
-        + 2.0 * sqrt_201 * d_xi;
-    let dk_6_6 = -18.0 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_81 * d_T;
-    let d_410 = 0.5 * m_4_4 * sqrt_202_inv_977 * dk_6_6
-        + 0.5 * k_6_6 * sqrt_202_inv_977 * dm_4_4;
-    let dc_6_6 = -int_53 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_410
-        + 2.0 * sqrt_202 * d_xi;
-    let dk_7_7 = -32.0 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_82 * d_T;
-    let d_411 = 0.5 * m_4_4 * sqrt_203_inv_978 * dk_7_7
-        + 0.5 * k_7_7 * sqrt_203_inv_978 * dm_4_4;
-    let dc_7_7 = -int_53 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_411
-        + 2.0 * sqrt_203 * d_xi;
+    let int_324 = l
+        * (d_b4
+            * (0.2857142857142857 * pi_inv_884 * cos_28 * sin_29 - 0.25 * ep_322.im
+                + 0.25 * ep_323.im))
+        + d_l
+            * (-0.2857142857142857 * pi_inv_884 * cos_30 - 0.5 * sinc_148
+                - 0.5 * sinc_149);
+    let dc_3_14 = -c2w * int_324 - int_150 * d_c2w;
+    let dk_4_4 = -2.0 * l_inv_883 * l_inv_883 * pi * pi * T * d_l + int_95 * d_T;
+    let d_325 = sqrt_216_inv_892 * (0.5 * m_4_4 * dk_4_4 + 0.5 * k_4_4 * dm_4_4);
+    let dc_4_4 = -int_69 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_325
+        + 2.0 * sqrt_216 * d_xi;
+    let dc_4_9 = -int_69 * d_c2w - 0.5 * c2w * d_l;
+    let dk_5_5 = -8.0 * l_inv_883 * l_inv_883 * pi * pi * T * d_l + int_96 * d_T;
+    let d_326 = sqrt_217_inv_893 * (0.5 * m_4_4 * dk_5_5 + 0.5 * k_5_5 * dm_4_4);
+    let dc_5_5 = -int_69 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_326
+        + 2.0 * sqrt_217 * d_xi;
+    let dk_6_6 = -18.0 * l_inv_883 * l_inv_883 * pi * pi * T * d_l + int_97 * d_T;
+    let d_327 = sqrt_218_inv_894 * (0.5 * m_4_4 * dk_6_6 + 0.5 * k_6_6 * dm_4_4);
+    let dc_6_6 = -int_69 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_327
+        + 2.0 * sqrt_218 * d_xi;
+    let dk_7_7 = -32.0 * l_inv_883 * l_inv_883 * pi * pi * T * d_l + int_98 * d_T;
+    let d_328 = sqrt_219_inv_895 * (0.5 * m_4_4 * dk_7_7 + 0.5 * k_7_7 * dm_4_4);
+    let dc_7_7 = -int_69 * d_c2v - 0.5 * c2v * d_l + 2.0 * xi * d_328
+        + 2.0 * sqrt_219 * d_xi;
     let d_c3v = tangent.aero.c3v;
-    let dc_8_0 = -int_89 * d_c3v - c3v * int_284;
-    let dc_8_1 = -int_101 * d_c3v - c3v * int_324;
-    let dc_8_2 = -int_113 * d_c3v - c3v * int_355;
-    let dc_8_3 = -int_125 * d_c3v - c3v * int_386;
+    let dc_8_0 = -int_105 * d_c3v - c3v * int_270;
+    let dc_8_1 = -int_117 * d_c3v - c3v * int_285;
+    let dc_8_2 = -int_129 * d_c3v - c3v * int_300;
+    let dc_8_3 = -int_141 * d_c3v - c3v * int_315;
     let d_c3w = tangent.aero.c3w;
-    let dk_8_8 = -0.5 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_83 * d_T;
-    let d_412 = 0.5 * m_4_4 * sqrt_204_inv_979 * dk_8_8
-        + 0.5 * k_8_8 * sqrt_204_inv_979 * dm_4_4;
-    let dc_8_8 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_412
-        + 2.0 * sqrt_204 * d_xi;
-    let dc_9_4 = -int_53 * d_c3v - 0.5 * c3v * d_l;
-    let dc_9_9 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_408
-        + 2.0 * sqrt_200 * d_xi;
-    let dc_10_0 = -int_92 * d_c3v - c3v * int_294;
-    let dc_10_1 = -int_104 * d_c3v - c3v * int_331;
-    let dc_10_2 = -int_116 * d_c3v - c3v * int_362;
-    let dc_10_3 = -int_128 * d_c3v - c3v * int_393;
-    let dk_10_10 = -4.5 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_84 * d_T;
-    let d_413 = 0.5 * m_4_4 * sqrt_205_inv_980 * dk_10_10
-        + 0.5 * k_10_10 * sqrt_205_inv_980 * dm_4_4;
-    let dc_10_10 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_413
-        + 2.0 * sqrt_205 * d_xi;
-    let dc_11_11 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_409
-        + 2.0 * sqrt_201 * d_xi;
-    let dc_12_0 = -int_95 * d_c3v - c3v * int_304;
-    let dc_12_1 = -int_107 * d_c3v - c3v * int_338;
-    let dc_12_2 = -int_119 * d_c3v - c3v * int_369;
-    let dc_12_3 = -int_131 * d_c3v - c3v * int_400;
-    let dk_12_12 = -12.5 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_85 * d_T;
-    let d_414 = 0.5 * m_4_4 * sqrt_206_inv_981 * dk_12_12
-        + 0.5 * k_12_12 * sqrt_206_inv_981 * dm_4_4;
-    let dc_12_12 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_414
-        + 2.0 * sqrt_206 * d_xi;
-    let dc_13_13 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_410
-        + 2.0 * sqrt_202 * d_xi;
-    let dc_14_0 = -int_98 * d_c3v - c3v * int_314;
-    let dc_14_1 = -int_110 * d_c3v - c3v * int_345;
-    let dc_14_2 = -int_122 * d_c3v - c3v * int_376;
-    let dc_14_3 = -int_134 * d_c3v - c3v * int_407;
-    let dk_14_14 = -24.5 * l_inv_966 * l_inv_966 * pi * pi * T * d_l + int_86 * d_T;
-    let d_415 = 0.5 * m_4_4 * sqrt_207_inv_982 * dk_14_14
-        + 0.5 * k_14_14 * sqrt_207_inv_982 * dm_4_4;
-    let dc_14_14 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_415
-        + 2.0 * sqrt_207 * d_xi;
-    let dc_15_15 = -int_53 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_411
-        + 2.0 * sqrt_203 * d_xi;
-    let int_416 = -0.5 * l_inv_966 * l_inv_966 * b1 * b2 * sinc_9 * d_l
-        + 0.5 * l_inv_966 * l_inv_966 * b1 * b2 * sinc_11 * d_l
-        + 0.5 * l_inv_966 * b1 * b2 * d - 0.5 * l_inv_966 * b1 * b2 * d_218
-        + 0.5 * l_inv_966 * b1 * sinc_9 * d_b2 - 0.5 * l_inv_966 * b1 * sinc_11 * d_b2
-        + 0.5 * l_inv_966 * b2 * sinc_9 * d_b1 - 0.5 * l_inv_966 * b2 * sinc_11 * d_b1;
-    let dk_0_1 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_66 * int_68 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_66 * int_68 * d_kappa
-        + l_inv_966 * kappa * kappa * EA * int_66 * int_315
-        + l_inv_966 * kappa * kappa * EA * int_68 * int_273
-        + l_inv_966 * kappa * kappa * int_66 * int_68 * d_EA + T * int_416
-        + int_67 * d_T;
-    let int_417 = -0.5 * l_inv_966 * l_inv_966 * b1 * b3 * sinc_18 * d_l
-        + 0.5 * l_inv_966 * l_inv_966 * b1 * b3 * sinc_20 * d_l
-        + 0.5 * l_inv_966 * b1 * b3 * d_224 - 0.5 * l_inv_966 * b1 * b3 * d_228
-        + 0.5 * l_inv_966 * b1 * sinc_18 * d_b3 - 0.5 * l_inv_966 * b1 * sinc_20 * d_b3
-        + 0.5 * l_inv_966 * b3 * sinc_18 * d_b1 - 0.5 * l_inv_966 * b3 * sinc_20 * d_b1;
-    let dk_0_2 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_66 * int_70 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_66 * int_70 * d_kappa
-        + l_inv_966 * kappa * kappa * EA * int_66 * int_346
-        + l_inv_966 * kappa * kappa * EA * int_70 * int_273
-        + l_inv_966 * kappa * kappa * int_66 * int_70 * d_EA + T * int_417
-        + int_69 * d_T;
-    let int_418 = -0.5 * l_inv_966 * l_inv_966 * b1 * b4 * sinc_27 * d_l
-        + 0.5 * l_inv_966 * l_inv_966 * b1 * b4 * sinc_29 * d_l
-        + 0.5 * l_inv_966 * b1 * b4 * d_234 - 0.5 * l_inv_966 * b1 * b4 * d_238
-        + 0.5 * l_inv_966 * b1 * sinc_27 * d_b4 - 0.5 * l_inv_966 * b1 * sinc_29 * d_b4
-        + 0.5 * l_inv_966 * b4 * sinc_27 * d_b1 - 0.5 * l_inv_966 * b4 * sinc_29 * d_b1;
-    let dk_0_3 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_66 * int_72 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_66 * int_72 * d_kappa
-        + l_inv_966 * kappa * kappa * EA * int_66 * int_377
-        + l_inv_966 * kappa * kappa * EA * int_72 * int_273
-        + l_inv_966 * kappa * kappa * int_66 * int_72 * d_EA + T * int_418
-        + int_71 * d_T;
-    let int_419 = -0.5 * l_inv_966 * l_inv_966 * b2 * b3 * sinc_35 * d_l
-        + 0.5 * l_inv_966 * l_inv_966 * b2 * b3 * sinc_37 * d_l
-        + 0.5 * l_inv_966 * b2 * b3 * d_245 - 0.5 * l_inv_966 * b2 * b3 * d_249
-        + 0.5 * l_inv_966 * b2 * sinc_35 * d_b3 - 0.5 * l_inv_966 * b2 * sinc_37 * d_b3
-        + 0.5 * l_inv_966 * b3 * sinc_35 * d_b2 - 0.5 * l_inv_966 * b3 * sinc_37 * d_b2;
-    let dk_1_2 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_68 * int_70 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_68 * int_70 * d_kappa
-        + l_inv_966 * kappa * kappa * EA * int_68 * int_346
-        + l_inv_966 * kappa * kappa * EA * int_70 * int_315
-        + l_inv_966 * kappa * kappa * int_68 * int_70 * d_EA + T * int_419
-        + int_74 * d_T;
-    let int_420 = -0.5 * l_inv_966 * l_inv_966 * b2 * b4 * sinc_40 * d_l
-        + 0.5 * l_inv_966 * l_inv_966 * b2 * b4 * sinc_42 * d_l
-        + 0.5 * l_inv_966 * b2 * b4 * d_254 - 0.5 * l_inv_966 * b2 * b4 * d_258
-        + 0.5 * l_inv_966 * b2 * sinc_40 * d_b4 - 0.5 * l_inv_966 * b2 * sinc_42 * d_b4
-        + 0.5 * l_inv_966 * b4 * sinc_40 * d_b2 - 0.5 * l_inv_966 * b4 * sinc_42 * d_b2;
-    let dk_1_3 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_68 * int_72 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_68 * int_72 * d_kappa
-        + l_inv_966 * kappa * kappa * EA * int_68 * int_377
-        + l_inv_966 * kappa * kappa * EA * int_72 * int_315
-        + l_inv_966 * kappa * kappa * int_68 * int_72 * d_EA + T * int_420
-        + int_75 * d_T;
-    let int_421 = -0.5 * l_inv_966 * l_inv_966 * b3 * b4 * sinc_47 * d_l
-        + 0.5 * l_inv_966 * l_inv_966 * b3 * b4 * sinc_49 * d_l
-        + 0.5 * l_inv_966 * b3 * b4 * d_265 - 0.5 * l_inv_966 * b3 * b4 * d_269
-        + 0.5 * l_inv_966 * b3 * sinc_47 * d_b4 - 0.5 * l_inv_966 * b3 * sinc_49 * d_b4
-        + 0.5 * l_inv_966 * b4 * sinc_47 * d_b3 - 0.5 * l_inv_966 * b4 * sinc_49 * d_b3;
-    let dk_2_3 = -l_inv_966 * l_inv_966 * kappa * kappa * EA * int_70 * int_72 * d_l
-        + 2.0 * l_inv_966 * kappa * EA * int_70 * int_72 * d_kappa
-        + l_inv_966 * kappa * kappa * EA * int_70 * int_377
-        + l_inv_966 * kappa * kappa * EA * int_72 * int_346
-        + l_inv_966 * kappa * kappa * int_70 * int_72 * d_EA + T * int_421
-        + int_77 * d_T;
+    let dk_8_8 = -0.5 * l_inv_883 * l_inv_883 * pi * pi * T * d_l + int_99 * d_T;
+    let d_329 = sqrt_220_inv_896 * (0.5 * m_4_4 * dk_8_8 + 0.5 * k_8_8 * dm_4_4);
+    let dc_8_8 = -int_69 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_329
+        + 2.0 * sqrt_220 * d_xi;
+    let dc_9_4 = -int_69 * d_c3v - 0.5 * c3v * d_l;
+    let dc_9_9 = -int_69 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_325
+        + 2.0 * sqrt_216 * d_xi;
+    let dc_10_0 = -int_108 * d_c3v - c3v * int_273;
+    let dc_10_1 = -int_120 * d_c3v - c3v * int_288;
+    let dc_10_2 = -int_132 * d_c3v - c3v * int_303;
+    let dc_10_3 = -int_144 * d_c3v - c3v * int_318;
+    let dk_10_10 = -4.5 * l_inv_883 * l_inv_883 * pi * pi * T * d_l + int_100 * d_T;
+    let d_330 = sqrt_221_inv_897 * (0.5 * m_4_4 * dk_10_10 + 0.5 * k_10_10 * dm_4_4);
+    let dc_10_10 = -int_69 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_330
+        + 2.0 * sqrt_221 * d_xi;
+    let dc_11_11 = -int_69 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_326
+        + 2.0 * sqrt_217 * d_xi;
+    let dc_12_0 = -int_111 * d_c3v - c3v * int_276;
+    let dc_12_1 = -int_123 * d_c3v - c3v * int_291;
+    let dc_12_2 = -int_135 * d_c3v - c3v * int_306;
+    let dc_12_3 = -int_147 * d_c3v - c3v * int_321;
+    let dk_12_12 = -12.5 * l_inv_883 * l_inv_883 * pi * pi * T * d_l + int_101 * d_T;
+    let d_331 = sqrt_222_inv_898 * (0.5 * m_4_4 * dk_12_12 + 0.5 * k_12_12 * dm_4_4);
+    let dc_12_12 = -int_69 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_331
+        + 2.0 * sqrt_222 * d_xi;
+    let dc_13_13 = -int_69 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_327
+        + 2.0 * sqrt_218 * d_xi;
+    let dc_14_0 = -int_114 * d_c3v - c3v * int_279;
+    let dc_14_1 = -int_126 * d_c3v - c3v * int_294;
+    let dc_14_2 = -int_138 * d_c3v - c3v * int_309;
+    let dc_14_3 = -int_150 * d_c3v - c3v * int_324;
+    let dk_14_14 = -24.5 * l_inv_883 * l_inv_883 * pi * pi * T * d_l + int_102 * d_T;
+    let d_332 = sqrt_223_inv_899 * (0.5 * m_4_4 * dk_14_14 + 0.5 * k_14_14 * dm_4_4);
+    let dc_14_14 = -int_69 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_332
+        + 2.0 * sqrt_223 * d_xi;
+    let dc_15_15 = -int_69 * d_c3w - 0.5 * c3w * d_l + 2.0 * xi * d_328
+        + 2.0 * sqrt_219 * d_xi;
+    let int_333 = l_inv_883
+        * (b1
+            * (b2
+                * (l_inv_883 * (d_l * (-0.5 * sinc_11 + 0.5 * sinc_14)) + 0.5 * d
+                    - 0.5 * d_230) + d_b2 * (0.5 * sinc_11 - 0.5 * sinc_14))
+            + b2 * (d_b1 * (0.5 * sinc_11 - 0.5 * sinc_14)));
+    let dk_0_1 = l_inv_883
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_82 * (-l_inv_883 * int_84 * d_l + int_280) + int_84 * int_265)
+                    + int_82 * int_84 * d_EA) + 2.0 * EA * int_82 * int_84 * d_kappa))
+        + T * int_333 + int_83 * d_T;
+    let int_334 = l_inv_883
+        * (b1
+            * (b3
+                * (l_inv_883 * (d_l * (-0.5 * sinc_22 + 0.5 * sinc_25)) + 0.5 * d_234
+                    - 0.5 * d_236) + d_b3 * (0.5 * sinc_22 - 0.5 * sinc_25))
+            + b3 * (d_b1 * (0.5 * sinc_22 - 0.5 * sinc_25)));
+    let dk_0_2 = l_inv_883
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_82 * (-l_inv_883 * int_86 * d_l + int_295) + int_86 * int_265)
+                    + int_82 * int_86 * d_EA) + 2.0 * EA * int_82 * int_86 * d_kappa))
+        + T * int_334 + int_85 * d_T;
+    let int_335 = l_inv_883
+        * (b1
+            * (b4
+                * (l_inv_883 * (d_l * (-0.5 * sinc_33 + 0.5 * sinc_36)) + 0.5 * d_240
+                    - 0.5 * d_242) + d_b4 * (0.5 * sinc_33 - 0.5 * sinc_36))
+            + b4 * (d_b1 * (0.5 * sinc_33 - 0.5 * sinc_36)));
+    let dk_0_3 = l_inv_883
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_82 * (-l_inv_883 * int_88 * d_l + int_310) + int_88 * int_265)
+                    + int_82 * int_88 * d_EA) + 2.0 * EA * int_82 * int_88 * d_kappa))
+        + T * int_335 + int_87 * d_T;
+    let int_336 = l_inv_883
+        * (b2
+            * (b3
+                * (l_inv_883 * (d_l * (-0.5 * sinc_44 + 0.5 * sinc_47)) + 0.5 * d_247
+                    - 0.5 * d_249) + d_b3 * (0.5 * sinc_44 - 0.5 * sinc_47))
+            + b3 * (d_b2 * (0.5 * sinc_44 - 0.5 * sinc_47)));
+    let dk_1_2 = l_inv_883
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_84 * (-l_inv_883 * int_86 * d_l + int_295) + int_86 * int_280)
+                    + int_84 * int_86 * d_EA) + 2.0 * EA * int_84 * int_86 * d_kappa))
+        + T * int_336 + int_90 * d_T;
+    let int_337 = l_inv_883
+        * (b2
+            * (b4
+                * (l_inv_883 * (d_l * (-0.5 * sinc_51 + 0.5 * sinc_54)) + 0.5 * d_252
+                    - 0.5 * d_254) + d_b4 * (0.5 * sinc_51 - 0.5 * sinc_54))
+            + b4 * (d_b2 * (0.5 * sinc_51 - 0.5 * sinc_54)));
+    let dk_1_3 = l_inv_883
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_84 * (-l_inv_883 * int_88 * d_l + int_310) + int_88 * int_280)
+                    + int_84 * int_88 * d_EA) + 2.0 * EA * int_84 * int_88 * d_kappa))
+        + T * int_337 + int_91 * d_T;
+    let int_338 = l_inv_883
+        * (b3
+            * (b4
+                * (l_inv_883 * (d_l * (-0.5 * sinc_61 + 0.5 * sinc_64)) + 0.5 * d_259
+                    - 0.5 * d_261) + d_b4 * (0.5 * sinc_61 - 0.5 * sinc_64))
+            + b4 * (d_b3 * (0.5 * sinc_61 - 0.5 * sinc_64)));
+    let dk_2_3 = l_inv_883
+        * (kappa
+            * (kappa
+                * (EA
+                    * (int_86 * (-l_inv_883 * int_88 * d_l + int_310) + int_88 * int_295)
+                    + int_86 * int_88 * d_EA) + 2.0 * EA * int_86 * int_88 * d_kappa))
+        + T * int_338 + int_93 * d_T;
     let d_c2th = tangent.aero.c2th;
     let d_EI = tangent.ei;
     let d_GJ = tangent.gj;
-    let d_422 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_55 * inv_55 * d_l
-        + EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_55 * inv_55 * d_GJ
-        - 2.0 * EI * GJ_inv_968 * kappa * inv_55 * inv_55 * d_kappa
-        - GJ_inv_968 * kappa * kappa * inv_55 * inv_55 * d_EI;
-    let d_P_w1 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_55
-        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_55 * d_l
-        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_55
-            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_422
-        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_55 * d_kappa
-        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_55 * d_EI
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_422
-        - l_inv_966 * l_inv_966 * pi * pi * inv_55 * d_kappa;
-    let d_423 = -0.5 * EI * GJ_inv_968 * GJ_inv_968 * sqrt_54_inv_969 * d_GJ
-        + 0.5 * GJ_inv_968 * sqrt_54_inv_969 * d_EI;
-    let d_G_w1 = 3.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_55 * d_l
-        - l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_422
-        - l_inv_966.powi(3) * pi.powi(3) * inv_55 * d_423
-        - l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_55 * d_l
-        + 2.0 * l_inv_966 * pi * kappa * sqrt_54 * inv_55 * d_kappa
-        + l_inv_966 * pi * kappa * kappa * sqrt_54 * d_422
-        + l_inv_966 * pi * kappa * kappa * inv_55 * d_423;
-    let d_424 = -l * kappa * exp_56.exp * d_423 - l * sqrt_54 * exp_56.exp * d_kappa
-        - kappa * sqrt_54 * exp_56.exp * d_l;
-    let ep_425 = crate::support::ep_real_from(
+    let d_339 = inv_71
+        * (inv_71
+            * (GJ_inv_885
+                * (kappa
+                    * (EI * (GJ_inv_885 * kappa * d_GJ - 2.0 * d_kappa) + -kappa * d_EI))
+                + 2.0 * l_inv_883.powi(3) * pi * pi * d_l));
+    let d_P_w1 = l_inv_883
+        * (l_inv_883
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_885
+                            * (EI
+                                * (inv_71 * (2.0 * l_inv_883 * d_l + GJ_inv_885 * d_GJ)
+                                    + -d_339) + -inv_71 * d_EI) + 2.0 * l_inv_883 * inv_71 * d_l
+                            - d_339) + inv_71 * (d_kappa * (-1.0 - EI * GJ_inv_885))))));
+    let d_340 = GJ_inv_885
+        * (sqrt_70_inv_886 * (-0.5 * EI * GJ_inv_885 * d_GJ + 0.5 * d_EI));
+    let d_G_w1 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (l_inv_883
+                    * (l_inv_883 * (pi * (pi * (3.0 * l_inv_883 * inv_71 * d_l - d_339)))
+                        + -kappa * kappa * inv_71 * d_l)
+                    + kappa * (kappa * d_339 + 2.0 * inv_71 * d_kappa))
+                + inv_71
+                    * (d_340 * (-l_inv_883 * l_inv_883 * pi * pi + kappa * kappa))));
+    let d_341 = exp_72.exp
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let ep_342 = crate::support::ep_real_from(
         1,
-        -l * kappa * sqrt_54,
-        exp_56.exp,
-        exp_56.exp_m1,
+        -l * kappa * sqrt_70,
+        exp_72.exp,
+        exp_72.exp_m1,
     );
-    let d_426 = -l * kappa * d_423 * ep_425 - l * sqrt_54 * d_kappa * ep_425
-        - kappa * sqrt_54 * d_l * ep_425;
-    let ep_427 = crate::support::ep_from(
+    let d_343 = ep_342
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let ep_344 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         b1,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         2.0 * cos_1 * sin_2,
         cos,
     );
-    let d_428 = -l * kappa * d_423 * ep_427.re - l * sqrt_54 * d_kappa * ep_427.re
-        - kappa * sqrt_54 * d_l * ep_427.re - d_b1 * ep_427.im;
-    let d_429 = -l * kappa * d_423 * ep_427.im - l * sqrt_54 * d_kappa * ep_427.im
-        - kappa * sqrt_54 * d_l * ep_427.im + d_b1 * ep_427.re;
-    let int_430 = 2.0 * l * pi_inv_967 * cos_1 * sin_2 * P_w1 * d_b1
-        - 2.0 * l * pi_inv_967 * cos * d_P_w1
-        + 4.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * ep_136.im * d_424
-        - 2.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * ep_136.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * d_429
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * ep_136.im * d_G_w1
-        - 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * ep_135
-            * d_424
-        + 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * ep_136.re * d_424
-        - l * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_136.im * d_b1
-        + 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * d_426
-        - 2.0 * l * cos * G_w1 * exp_56_exp_m1_inv_970 * d_428
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_135 * d_G_w1
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_136.re * d_G_w1
-        - 0.25 * l * P_w1 * d_b1 * ep_280.im - 0.25 * l * P_w1 * d_b1 * ep_283.im
-        + 0.5 * l * sinc_87 * d_P_w1 + 0.5 * l * sinc_88 * d_P_w1
-        - 2.0 * pi_inv_967 * cos * P_w1 * d_l
-        - 4.0 * cos_1 * sin_2 * G_w1 * exp_56_exp_m1_inv_970 * ep_136.im * d_l
-        + 2.0 * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_l
-        - 2.0 * cos * G_w1 * exp_56_exp_m1_inv_970 * ep_136.re * d_l
-        + 0.5 * P_w1 * sinc_87 * d_l + 0.5 * P_w1 * sinc_88 * d_l;
-    let dh_0_8 = -c2th * int_430 - int_137 * d_c2th;
-    let d_431 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_59 * inv_59 * d_l
-        + 0.1111111111111111 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_59
-            * inv_59 * d_GJ
-        - 0.2222222222222222 * EI * GJ_inv_968 * kappa * inv_59 * inv_59 * d_kappa
-        - 0.1111111111111111 * GJ_inv_968 * kappa * kappa * inv_59 * inv_59 * d_EI;
-    let d_P_w3 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_59
-        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_59 * d_l
-        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_59
-            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_431
-        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_59 * d_kappa
-        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_59 * d_EI
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_431
-        - l_inv_966 * l_inv_966 * pi * pi * inv_59 * d_kappa;
-    let d_G_w3 = 9.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_59 * d_l
-        - 3.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_431
-        - 3.0 * l_inv_966.powi(3) * pi.powi(3) * inv_59 * d_423
-        - 0.3333333333333333 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54
-            * inv_59 * d_l
-        + 0.6666666666666666 * l_inv_966 * pi * kappa * sqrt_54 * inv_59 * d_kappa
-        + 0.3333333333333333 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_431
-        + 0.3333333333333333 * l_inv_966 * pi * kappa * kappa * inv_59 * d_423;
-    let int_432 = 0.6666666666666666 * l * pi_inv_967 * cos_1 * sin_2 * P_w3 * d_b1
-        - 0.6666666666666666 * l * pi_inv_967 * cos * d_P_w3
-        + 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-            * ep_136.im * d_424
-        - 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * ep_136.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * d_429
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * ep_136.im * d_G_w3
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
-            * d_424
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-            * ep_136.re * d_424
-        - l * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_136.im * d_b1
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w3 * d_426
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w3 * d_428
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_135 * d_G_w3
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_136.re * d_G_w3
-        + 0.25 * l * P_w3 * d_b1 * ep_290.im + 0.25 * l * P_w3 * d_b1 * ep_293.im
-        - 0.5 * l * sinc_90 * d_P_w3 - 0.5 * l * sinc_91 * d_P_w3
-        - 0.6666666666666666 * pi_inv_967 * cos * P_w3 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w3 * ep_136.im * d_l
-        + 2.0 * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_l
-        - 2.0 * cos * exp_56_exp_m1_inv_970 * G_w3 * ep_136.re * d_l
-        - 0.5 * P_w3 * sinc_90 * d_l - 0.5 * P_w3 * sinc_91 * d_l;
-    let dh_0_10 = -c2th * int_432 - int_138 * d_c2th;
-    let d_433 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_61 * inv_61 * d_l
-        + 0.04 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_61 * inv_61 * d_GJ
-        - 0.08 * EI * GJ_inv_968 * kappa * inv_61 * inv_61 * d_kappa
-        - 0.04 * GJ_inv_968 * kappa * kappa * inv_61 * inv_61 * d_EI;
-    let d_P_w5 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_61
-        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_61 * d_l
-        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_61
-            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_433
-        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_61 * d_kappa
-        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_61 * d_EI
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_433
-        - l_inv_966 * l_inv_966 * pi * pi * inv_61 * d_kappa;
-    let d_G_w5 = 15.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_61 * d_l
-        - 5.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_433
-        - 5.0 * l_inv_966.powi(3) * pi.powi(3) * inv_61 * d_423
-        - 0.2 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_61 * d_l
-        + 0.4 * l_inv_966 * pi * kappa * sqrt_54 * inv_61 * d_kappa
-        + 0.2 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_433
-        + 0.2 * l_inv_966 * pi * kappa * kappa * inv_61 * d_423;
-    let int_434 = 0.4 * l * pi_inv_967 * cos_1 * sin_2 * P_w5 * d_b1
-        - 0.4 * l * pi_inv_967 * cos * d_P_w5
-        + 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-            * ep_136.im * d_424
-        - 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * ep_136.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * d_429
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * ep_136.im * d_G_w5
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
-            * d_424
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-            * ep_136.re * d_424
-        - l * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_136.im * d_b1
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w5 * d_426
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w5 * d_428
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_135 * d_G_w5
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_136.re * d_G_w5
-        - 0.25 * l * P_w5 * d_b1 * ep_300.im - 0.25 * l * P_w5 * d_b1 * ep_303.im
-        + 0.5 * l * sinc_93 * d_P_w5 + 0.5 * l * sinc_94 * d_P_w5
-        - 0.4 * pi_inv_967 * cos * P_w5 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w5 * ep_136.im * d_l
-        + 2.0 * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_l
-        - 2.0 * cos * exp_56_exp_m1_inv_970 * G_w5 * ep_136.re * d_l
-        + 0.5 * P_w5 * sinc_93 * d_l + 0.5 * P_w5 * sinc_94 * d_l;
-    let dh_0_12 = -c2th * int_434 - int_139 * d_c2th;
-    let d_435 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_63 * inv_63 * d_l
-        + 0.02040816326530612 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_63
-            * inv_63 * d_GJ
-        - 0.04081632653061224 * EI * GJ_inv_968 * kappa * inv_63 * inv_63 * d_kappa
-        - 0.02040816326530612 * GJ_inv_968 * kappa * kappa * inv_63 * inv_63 * d_EI;
-    let d_P_w7 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_63
-        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_63 * d_l
-        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_63
-            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_435
-        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_63 * d_kappa
-        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_63 * d_EI
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_435
-        - l_inv_966 * l_inv_966 * pi * pi * inv_63 * d_kappa;
-    let d_G_w7 = 21.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_63 * d_l
-        - 7.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_435
-        - 7.0 * l_inv_966.powi(3) * pi.powi(3) * inv_63 * d_423
-        - 0.14285714285714285 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54
-            * inv_63 * d_l
-        + 0.2857142857142857 * l_inv_966 * pi * kappa * sqrt_54 * inv_63 * d_kappa
-        + 0.14285714285714285 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_435
-        + 0.14285714285714285 * l_inv_966 * pi * kappa * kappa * inv_63 * d_423;
-    let int_436 = 0.2857142857142857 * l * pi_inv_967 * cos_1 * sin_2 * P_w7 * d_b1
-        - 0.2857142857142857 * l * pi_inv_967 * cos * d_P_w7
-        + 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-            * ep_136.im * d_424
-        - 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_b1
-        + 2.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * ep_136.re * d_b1
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * d_429
-        - 4.0 * l * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * ep_136.im * d_G_w7
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
-            * d_424
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-            * ep_136.re * d_424
-        - l * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_136.im * d_b1
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w7 * d_426
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * G_w7 * d_428
-        + 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_135 * d_G_w7
-        - 2.0 * l * cos * exp_56_exp_m1_inv_970 * ep_136.re * d_G_w7
-        + 0.25 * l * P_w7 * d_b1 * ep_310.im + 0.25 * l * P_w7 * d_b1 * ep_313.im
-        - 0.5 * l * sinc_96 * d_P_w7 - 0.5 * l * sinc_97 * d_P_w7
-        - 0.2857142857142857 * pi_inv_967 * cos * P_w7 * d_l
-        - 4.0 * cos_1 * sin_2 * exp_56_exp_m1_inv_970 * G_w7 * ep_136.im * d_l
-        + 2.0 * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_l
-        - 2.0 * cos * exp_56_exp_m1_inv_970 * G_w7 * ep_136.re * d_l
-        - 0.5 * P_w7 * sinc_96 * d_l - 0.5 * P_w7 * sinc_97 * d_l;
-    let dh_0_14 = -c2th * int_436 - int_140 * d_c2th;
-    let ep_437 = crate::support::ep_from(
+    let d_345 = ep_344.re
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l)
+        + -d_b1 * ep_344.im;
+    let d_346 = ep_344.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l)
+        + d_b1 * ep_344.re;
+    let int_347 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w1
+                * (cos
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_152.re)) + -ep_152.im * d_b1
+                        + 2.0 * d_343 - 2.0 * d_345)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_151 + 2.0 * ep_152.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_152.im * d_341
+                                - 4.0 * d_346)))
+                + d_G_w1
+                    * (cos * (2.0 * ep_151 - 2.0 * ep_152.re)
+                        + -4.0 * cos_1 * sin_2 * ep_152.im))
+            + P_w1
+                * (d_b1
+                    * (2.0 * pi_inv_884 * cos_1 * sin_2 - 0.25 * ep_268.im
+                        - 0.25 * ep_269.im))
+            + d_P_w1 * (-2.0 * pi_inv_884 * cos + 0.5 * sinc_103 + 0.5 * sinc_104))
+        + d_l
+            * (cos
+                * (G_w1 * (exp_72_exp_m1_inv_887 * (2.0 * ep_151 - 2.0 * ep_152.re))
+                    + -2.0 * pi_inv_884 * P_w1)
+                + P_w1 * (0.5 * sinc_103 + 0.5 * sinc_104)
+                + -4.0 * cos_1 * sin_2 * G_w1 * exp_72_exp_m1_inv_887 * ep_152.im);
+    let dh_0_8 = -c2th * int_347 - int_153 * d_c2th;
+    let d_348 = inv_75
+        * (inv_75
+            * (GJ_inv_885
+                * (kappa
+                    * (EI
+                        * (0.1111111111111111 * GJ_inv_885 * kappa * d_GJ
+                            - 0.2222222222222222 * d_kappa)
+                        + -0.1111111111111111 * kappa * d_EI))
+                + 2.0 * l_inv_883.powi(3) * pi * pi * d_l));
+    let d_P_w3 = l_inv_883
+        * (l_inv_883
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_885
+                            * (EI
+                                * (inv_75 * (2.0 * l_inv_883 * d_l + GJ_inv_885 * d_GJ)
+                                    + -d_348) + -inv_75 * d_EI) + 2.0 * l_inv_883 * inv_75 * d_l
+                            - d_348) + inv_75 * (d_kappa * (-1.0 - EI * GJ_inv_885))))));
+    let d_G_w3 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (l_inv_883
+                    * (l_inv_883
+                        * (pi * (pi * (9.0 * l_inv_883 * inv_75 * d_l - 3.0 * d_348)))
+                        + -0.3333333333333333 * kappa * kappa * inv_75 * d_l)
+                    + kappa
+                        * (0.3333333333333333 * kappa * d_348
+                            + 0.6666666666666666 * inv_75 * d_kappa))
+                + inv_75
+                    * (d_340
+                        * (-3.0 * l_inv_883 * l_inv_883 * pi * pi
+                            + 0.3333333333333333 * kappa * kappa))));
+    let int_349 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w3
+                * (cos
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_152.re)) + -ep_152.im * d_b1
+                        + 2.0 * d_343 - 2.0 * d_345)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_151 + 2.0 * ep_152.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_152.im * d_341
+                                - 4.0 * d_346)))
+                + d_G_w3
+                    * (cos * (2.0 * ep_151 - 2.0 * ep_152.re)
+                        + -4.0 * cos_1 * sin_2 * ep_152.im))
+            + P_w3
+                * (d_b1
+                    * (0.6666666666666666 * pi_inv_884 * cos_1 * sin_2 + 0.25 * ep_271.im
+                        + 0.25 * ep_272.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_884 * cos - 0.5 * sinc_106
+                    - 0.5 * sinc_107))
+        + d_l
+            * (cos
+                * (exp_72_exp_m1_inv_887 * (G_w3 * (2.0 * ep_151 - 2.0 * ep_152.re))
+                    + -0.6666666666666666 * pi_inv_884 * P_w3)
+                + P_w3 * (-0.5 * sinc_106 - 0.5 * sinc_107)
+                + -4.0 * cos_1 * sin_2 * exp_72_exp_m1_inv_887 * G_w3 * ep_152.im);
+    let dh_0_10 = -c2th * int_349 - int_154 * d_c2th;
+    let d_350 = inv_77
+        * (inv_77
+            * (GJ_inv_885
+                * (kappa
+                    * (EI * (0.04 * GJ_inv_885 * kappa * d_GJ - 0.08 * d_kappa)
+                        + -0.04 * kappa * d_EI))
+                + 2.0 * l_inv_883.powi(3) * pi * pi * d_l));
+    let d_P_w5 = l_inv_883
+        * (l_inv_883
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_885
+                            * (EI
+                                * (inv_77 * (2.0 * l_inv_883 * d_l + GJ_inv_885 * d_GJ)
+                                    + -d_350) + -inv_77 * d_EI) + 2.0 * l_inv_883 * inv_77 * d_l
+                            - d_350) + inv_77 * (d_kappa * (-1.0 - EI * GJ_inv_885))))));
+    let d_G_w5 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (l_inv_883
+                    * (l_inv_883
+                        * (pi * (pi * (15.0 * l_inv_883 * inv_77 * d_l - 5.0 * d_350)))
+                        + -0.2 * kappa * kappa * inv_77 * d_l)
+                    + kappa * (0.2 * kappa * d_350 + 0.4 * inv_77 * d_kappa))
+                + inv_77
+                    * (d_340
+                        * (-5.0 * l_inv_883 * l_inv_883 * pi * pi
+                            + 0.2 * kappa * kappa))));
+    let int_351 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w5
+                * (cos
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_152.re)) + -ep_152.im * d_b1
+                        + 2.0 * d_343 - 2.0 * d_345)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_151 + 2.0 * ep_152.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_152.im * d_341
+                                - 4.0 * d_346)))
+                + d_G_w5
+                    * (cos * (2.0 * ep_151 - 2.0 * ep_152.re)
+                        + -4.0 * cos_1 * sin_2 * ep_152.im))
+            + P_w5
+                * (d_b1
+                    * (0.4 * pi_inv_884 * cos_1 * sin_2 - 0.25 * ep_274.im
+                        - 0.25 * ep_275.im))
+            + d_P_w5 * (-0.4 * pi_inv_884 * cos + 0.5 * sinc_109 + 0.5 * sinc_110))
+        + d_l
+            * (cos
+                * (exp_72_exp_m1_inv_887 * (G_w5 * (2.0 * ep_151 - 2.0 * ep_152.re))
+                    + -0.4 * pi_inv_884 * P_w5)
+                + P_w5 * (0.5 * sinc_109 + 0.5 * sinc_110)
+                + -4.0 * cos_1 * sin_2 * exp_72_exp_m1_inv_887 * G_w5 * ep_152.im);
+    let dh_0_12 = -c2th * int_351 - int_155 * d_c2th;
+    let d_352 = inv_79
+        * (inv_79
+            * (GJ_inv_885
+                * (kappa
+                    * (EI
+                        * (0.02040816326530612 * GJ_inv_885 * kappa * d_GJ
+                            - 0.04081632653061224 * d_kappa)
+                        + -0.02040816326530612 * kappa * d_EI))
+                + 2.0 * l_inv_883.powi(3) * pi * pi * d_l));
+    let d_P_w7 = l_inv_883
+        * (l_inv_883
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_885
+                            * (EI
+                                * (inv_79 * (2.0 * l_inv_883 * d_l + GJ_inv_885 * d_GJ)
+                                    + -d_352) + -inv_79 * d_EI) + 2.0 * l_inv_883 * inv_79 * d_l
+                            - d_352) + inv_79 * (d_kappa * (-1.0 - EI * GJ_inv_885))))));
+    let d_G_w7 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (l_inv_883
+                    * (l_inv_883
+                        * (pi * (pi * (21.0 * l_inv_883 * inv_79 * d_l - 7.0 * d_352)))
+                        + -0.14285714285714285 * kappa * kappa * inv_79 * d_l)
+                    + kappa
+                        * (0.14285714285714285 * kappa * d_352
+                            + 0.2857142857142857 * inv_79 * d_kappa))
+                + inv_79
+                    * (d_340
+                        * (-7.0 * l_inv_883 * l_inv_883 * pi * pi
+                            + 0.14285714285714285 * kappa * kappa))));
+    let int_353 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w7
+                * (cos
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_152.re)) + -ep_152.im * d_b1
+                        + 2.0 * d_343 - 2.0 * d_345)
+                    + cos_1
+                        * (sin_2
+                            * (d_b1 * (-2.0 * ep_151 + 2.0 * ep_152.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_152.im * d_341
+                                - 4.0 * d_346)))
+                + d_G_w7
+                    * (cos * (2.0 * ep_151 - 2.0 * ep_152.re)
+                        + -4.0 * cos_1 * sin_2 * ep_152.im))
+            + P_w7
+                * (d_b1
+                    * (0.2857142857142857 * pi_inv_884 * cos_1 * sin_2 + 0.25 * ep_277.im
+                        + 0.25 * ep_278.im))
+            + d_P_w7
+                * (-0.2857142857142857 * pi_inv_884 * cos - 0.5 * sinc_112
+                    - 0.5 * sinc_113))
+        + d_l
+            * (cos
+                * (exp_72_exp_m1_inv_887 * (G_w7 * (2.0 * ep_151 - 2.0 * ep_152.re))
+                    + -0.2857142857142857 * pi_inv_884 * P_w7)
+                + P_w7 * (-0.5 * sinc_112 - 0.5 * sinc_113)
+                + -4.0 * cos_1 * sin_2 * exp_72_exp_m1_inv_887 * G_w7 * ep_152.im);
+    let dh_0_14 = -c2th * int_353 - int_156 * d_c2th;
+    let ep_354 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         b2,
-        exp_56.exp,
-        exp_56.exp_m1,
-        2.0 * cos_6 * sin_7,
-        cos_8,
+        exp_72.exp,
+        exp_72.exp_m1,
+        2.0 * cos_7 * sin_8,
+        cos_9,
     );
-    let d_438 = -l * kappa * d_423 * ep_437.re - l * sqrt_54 * d_kappa * ep_437.re
-        - kappa * sqrt_54 * d_l * ep_437.re - d_b2 * ep_437.im;
-    let d_439 = -l * kappa * d_423 * ep_437.im - l * sqrt_54 * d_kappa * ep_437.im
-        - kappa * sqrt_54 * d_l * ep_437.im + d_b2 * ep_437.re;
-    let int_440 = 2.0 * l * pi_inv_967 * cos_6 * sin_7 * P_w1 * d_b2
-        - 2.0 * l * pi_inv_967 * cos_8 * d_P_w1
-        + 4.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * ep_141.im * d_424
-        - 2.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * d_439
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * ep_141.im * d_G_w1
-        - 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * ep_135
-            * d_424
-        + 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * ep_141.re * d_424
-        - l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.im * d_b2
-        + 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * d_426
-        - 2.0 * l * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * d_438
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w1
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_141.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b2 * ep_320.im - 0.25 * l * P_w1 * d_b2 * ep_323.im
-        + 0.5 * l * sinc_99 * d_P_w1 + 0.5 * l * sinc_100 * d_P_w1
-        - 2.0 * pi_inv_967 * cos_8 * P_w1 * d_l
-        - 4.0 * cos_6 * sin_7 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.im * d_l
-        + 2.0 * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_l
-        - 2.0 * cos_8 * G_w1 * exp_56_exp_m1_inv_970 * ep_141.re * d_l
-        + 0.5 * P_w1 * sinc_99 * d_l + 0.5 * P_w1 * sinc_100 * d_l;
-    let dh_1_8 = -c2th * int_440 - int_142 * d_c2th;
-    let int_441 = 0.6666666666666666 * l * pi_inv_967 * cos_6 * sin_7 * P_w3 * d_b2
-        - 0.6666666666666666 * l * pi_inv_967 * cos_8 * d_P_w3
-        + 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-            * ep_141.im * d_424
-        - 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * d_439
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * ep_141.im * d_G_w3
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3 * ep_135
-            * d_424
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-            * ep_141.re * d_424
-        - l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.im * d_b2
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * d_426
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * d_438
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w3
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_141.re * d_G_w3
-        - 0.25 * l * P_w3 * d_b2 * ep_327.im + 0.25 * l * P_w3 * d_b2 * ep_330.im
-        - 0.5 * l * sinc_102 * d_P_w3 - 0.5 * l * sinc_103 * d_P_w3
-        - 0.6666666666666666 * pi_inv_967 * cos_8 * P_w3 * d_l
-        - 4.0 * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.im * d_l
-        + 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_l
-        - 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w3 * ep_141.re * d_l
-        - 0.5 * P_w3 * sinc_102 * d_l - 0.5 * P_w3 * sinc_103 * d_l;
-    let dh_1_10 = -c2th * int_441 - int_143 * d_c2th;
-    let int_442 = 0.4 * l * pi_inv_967 * cos_6 * sin_7 * P_w5 * d_b2
-        - 0.4 * l * pi_inv_967 * cos_8 * d_P_w5
-        + 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-            * ep_141.im * d_424
-        - 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * d_439
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * ep_141.im * d_G_w5
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5 * ep_135
-            * d_424
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-            * ep_141.re * d_424
-        - l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.im * d_b2
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * d_426
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * d_438
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w5
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_141.re * d_G_w5
-        + 0.25 * l * P_w5 * d_b2 * ep_334.im - 0.25 * l * P_w5 * d_b2 * ep_337.im
-        + 0.5 * l * sinc_105 * d_P_w5 + 0.5 * l * sinc_106 * d_P_w5
-        - 0.4 * pi_inv_967 * cos_8 * P_w5 * d_l
-        - 4.0 * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.im * d_l
-        + 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_l
-        - 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w5 * ep_141.re * d_l
-        + 0.5 * P_w5 * sinc_105 * d_l + 0.5 * P_w5 * sinc_106 * d_l;
-    let dh_1_12 = -c2th * int_442 - int_144 * d_c2th;
-    let int_443 = 0.2857142857142857 * l * pi_inv_967 * cos_6 * sin_7 * P_w7 * d_b2
-        - 0.2857142857142857 * l * pi_inv_967 * cos_8 * d_P_w7
-        + 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-            * ep_141.im * d_424
-        - 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_b2
-        + 2.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.re * d_b2
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * d_439
-        - 4.0 * l * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * ep_141.im * d_G_w7
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7 * ep_135
-            * d_424
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-            * ep_141.re * d_424
-        - l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.im * d_b2
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * d_426
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * d_438
-        + 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w7
-        - 2.0 * l * cos_8 * exp_56_exp_m1_inv_970 * ep_141.re * d_G_w7
-        - 0.25 * l * P_w7 * d_b2 * ep_341.im + 0.25 * l * P_w7 * d_b2 * ep_344.im
-        - 0.5 * l * sinc_108 * d_P_w7 - 0.5 * l * sinc_109 * d_P_w7
-        - 0.2857142857142857 * pi_inv_967 * cos_8 * P_w7 * d_l
-        - 4.0 * cos_6 * sin_7 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.im * d_l
-        + 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_l
-        - 2.0 * cos_8 * exp_56_exp_m1_inv_970 * G_w7 * ep_141.re * d_l
-        - 0.5 * P_w7 * sinc_108 * d_l - 0.5 * P_w7 * sinc_109 * d_l;
-    let dh_1_14 = -c2th * int_443 - int_145 * d_c2th;
-    let ep_444 = crate::support::ep_from(
+    let d_355 = ep_354.re
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l)
+        + -d_b2 * ep_354.im;
+    let d_356 = ep_354.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l)
+        + d_b2 * ep_354.re;
+    let int_357 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w1
+                * (cos_9
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_157.re)) + -ep_157.im * d_b2
+                        + 2.0 * d_343 - 2.0 * d_355)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_151 + 2.0 * ep_157.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_157.im * d_341
+                                - 4.0 * d_356)))
+                + d_G_w1
+                    * (cos_9 * (2.0 * ep_151 - 2.0 * ep_157.re)
+                        + -4.0 * cos_7 * sin_8 * ep_157.im))
+            + P_w1
+                * (d_b2
+                    * (2.0 * pi_inv_884 * cos_7 * sin_8 + 0.25 * ep_283.im
+                        - 0.25 * ep_284.im))
+            + d_P_w1 * (-2.0 * pi_inv_884 * cos_9 + 0.5 * sinc_115 + 0.5 * sinc_116))
+        + d_l
+            * (cos_9
+                * (G_w1 * (exp_72_exp_m1_inv_887 * (2.0 * ep_151 - 2.0 * ep_157.re))
+                    + -2.0 * pi_inv_884 * P_w1)
+                + P_w1 * (0.5 * sinc_115 + 0.5 * sinc_116)
+                + -4.0 * cos_7 * sin_8 * G_w1 * exp_72_exp_m1_inv_887 * ep_157.im);
+    let dh_1_8 = -c2th * int_357 - int_158 * d_c2th;
+    let int_358 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w3
+                * (cos_9
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_157.re)) + -ep_157.im * d_b2
+                        + 2.0 * d_343 - 2.0 * d_355)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_151 + 2.0 * ep_157.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_157.im * d_341
+                                - 4.0 * d_356)))
+                + d_G_w3
+                    * (cos_9 * (2.0 * ep_151 - 2.0 * ep_157.re)
+                        + -4.0 * cos_7 * sin_8 * ep_157.im))
+            + P_w3
+                * (d_b2
+                    * (0.6666666666666666 * pi_inv_884 * cos_7 * sin_8 - 0.25 * ep_286.im
+                        + 0.25 * ep_287.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_884 * cos_9 - 0.5 * sinc_118
+                    - 0.5 * sinc_119))
+        + d_l
+            * (cos_9
+                * (exp_72_exp_m1_inv_887 * (G_w3 * (2.0 * ep_151 - 2.0 * ep_157.re))
+                    + -0.6666666666666666 * pi_inv_884 * P_w3)
+                + P_w3 * (-0.5 * sinc_118 - 0.5 * sinc_119)
+                + -4.0 * cos_7 * sin_8 * exp_72_exp_m1_inv_887 * G_w3 * ep_157.im);
+    let dh_1_10 = -c2th * int_358 - int_159 * d_c2th;
+    let int_359 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w5
+                * (cos_9
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_157.re)) + -ep_157.im * d_b2
+                        + 2.0 * d_343 - 2.0 * d_355)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_151 + 2.0 * ep_157.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_157.im * d_341
+                                - 4.0 * d_356)))
+                + d_G_w5
+                    * (cos_9 * (2.0 * ep_151 - 2.0 * ep_157.re)
+                        + -4.0 * cos_7 * sin_8 * ep_157.im))
+            + P_w5
+                * (d_b2
+                    * (0.4 * pi_inv_884 * cos_7 * sin_8 + 0.25 * ep_289.im
+                        - 0.25 * ep_290.im))
+            + d_P_w5 * (-0.4 * pi_inv_884 * cos_9 + 0.5 * sinc_121 + 0.5 * sinc_122))
+        + d_l
+            * (cos_9
+                * (exp_72_exp_m1_inv_887 * (G_w5 * (2.0 * ep_151 - 2.0 * ep_157.re))
+                    + -0.4 * pi_inv_884 * P_w5)
+                + P_w5 * (0.5 * sinc_121 + 0.5 * sinc_122)
+                + -4.0 * cos_7 * sin_8 * exp_72_exp_m1_inv_887 * G_w5 * ep_157.im);
+    let dh_1_12 = -c2th * int_359 - int_160 * d_c2th;
+    let int_360 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w7
+                * (cos_9
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_157.re)) + -ep_157.im * d_b2
+                        + 2.0 * d_343 - 2.0 * d_355)
+                    + cos_7
+                        * (sin_8
+                            * (d_b2 * (-2.0 * ep_151 + 2.0 * ep_157.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_157.im * d_341
+                                - 4.0 * d_356)))
+                + d_G_w7
+                    * (cos_9 * (2.0 * ep_151 - 2.0 * ep_157.re)
+                        + -4.0 * cos_7 * sin_8 * ep_157.im))
+            + P_w7
+                * (d_b2
+                    * (0.2857142857142857 * pi_inv_884 * cos_7 * sin_8 - 0.25 * ep_292.im
+                        + 0.25 * ep_293.im))
+            + d_P_w7
+                * (-0.2857142857142857 * pi_inv_884 * cos_9 - 0.5 * sinc_124
+                    - 0.5 * sinc_125))
+        + d_l
+            * (cos_9
+                * (exp_72_exp_m1_inv_887 * (G_w7 * (2.0 * ep_151 - 2.0 * ep_157.re))
+                    + -0.2857142857142857 * pi_inv_884 * P_w7)
+                + P_w7 * (-0.5 * sinc_124 - 0.5 * sinc_125)
+                + -4.0 * cos_7 * sin_8 * exp_72_exp_m1_inv_887 * G_w7 * ep_157.im);
+    let dh_1_14 = -c2th * int_360 - int_161 * d_c2th;
+    let ep_361 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         b3,
-        exp_56.exp,
-        exp_56.exp_m1,
-        2.0 * cos_14 * sin_15,
-        cos_16,
+        exp_72.exp,
+        exp_72.exp_m1,
+        2.0 * cos_17 * sin_18,
+        cos_19,
     );
-    let d_445 = -l * kappa * d_423 * ep_444.re - l * sqrt_54 * d_kappa * ep_444.re
-        - kappa * sqrt_54 * d_l * ep_444.re - d_b3 * ep_444.im;
-    let d_446 = -l * kappa * d_423 * ep_444.im - l * sqrt_54 * d_kappa * ep_444.im
-        - kappa * sqrt_54 * d_l * ep_444.im + d_b3 * ep_444.re;
-    let int_447 = 2.0 * l * pi_inv_967 * cos_14 * sin_15 * P_w1 * d_b3
-        - 2.0 * l * pi_inv_967 * cos_16 * d_P_w1
-        + 4.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970
-            * exp_56_exp_m1_inv_970 * ep_146.im * d_424
-        - 2.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.re * d_b3
-        - 4.0 * l * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * d_446
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * ep_146.im * d_G_w1
-        - 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * ep_135 * d_424
-        + 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * ep_146.re * d_424
-        - l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.im * d_b3
-        + 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * d_426
-        - 2.0 * l * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * d_445
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w1
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_146.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b3 * ep_351.im - 0.25 * l * P_w1 * d_b3 * ep_354.im
-        + 0.5 * l * sinc_111 * d_P_w1 + 0.5 * l * sinc_112 * d_P_w1
-        - 2.0 * pi_inv_967 * cos_16 * P_w1 * d_l
-        - 4.0 * cos_14 * sin_15 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.im * d_l
-        + 2.0 * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_l
-        - 2.0 * cos_16 * G_w1 * exp_56_exp_m1_inv_970 * ep_146.re * d_l
-        + 0.5 * P_w1 * sinc_111 * d_l + 0.5 * P_w1 * sinc_112 * d_l;
-    let dh_2_8 = -c2th * int_447 - int_147 * d_c2th;
-    let int_448 = 0.6666666666666666 * l * pi_inv_967 * cos_14 * sin_15 * P_w3 * d_b3
-        - 0.6666666666666666 * l * pi_inv_967 * cos_16 * d_P_w3
-        + 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * G_w3 * ep_146.im * d_424
-        - 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.re * d_b3
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * d_446
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * ep_146.im * d_G_w3
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-            * ep_135 * d_424
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-            * ep_146.re * d_424
-        - l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.im * d_b3
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * d_426
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * d_445
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w3
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_146.re * d_G_w3
-        - 0.25 * l * P_w3 * d_b3 * ep_358.im + 0.25 * l * P_w3 * d_b3 * ep_361.im
-        - 0.5 * l * sinc_114 * d_P_w3 - 0.5 * l * sinc_115 * d_P_w3
-        - 0.6666666666666666 * pi_inv_967 * cos_16 * P_w3 * d_l
-        - 4.0 * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.im * d_l
-        + 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_l
-        - 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w3 * ep_146.re * d_l
-        - 0.5 * P_w3 * sinc_114 * d_l - 0.5 * P_w3 * sinc_115 * d_l;
-    let dh_2_10 = -c2th * int_448 - int_148 * d_c2th;
-    let int_449 = 0.4 * l * pi_inv_967 * cos_14 * sin_15 * P_w5 * d_b3
-        - 0.4 * l * pi_inv_967 * cos_16 * d_P_w5
-        + 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * G_w5 * ep_146.im * d_424
-        - 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.re * d_b3
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * d_446
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * ep_146.im * d_G_w5
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-            * ep_135 * d_424
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-            * ep_146.re * d_424
-        - l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.im * d_b3
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * d_426
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * d_445
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w5
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_146.re * d_G_w5
-        + 0.25 * l * P_w5 * d_b3 * ep_365.im - 0.25 * l * P_w5 * d_b3 * ep_368.im
-        + 0.5 * l * sinc_117 * d_P_w5 + 0.5 * l * sinc_118 * d_P_w5
-        - 0.4 * pi_inv_967 * cos_16 * P_w5 * d_l
-        - 4.0 * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.im * d_l
-        + 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_l
-        - 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w5 * ep_146.re * d_l
-        + 0.5 * P_w5 * sinc_117 * d_l + 0.5 * P_w5 * sinc_118 * d_l;
-    let dh_2_12 = -c2th * int_449 - int_149 * d_c2th;
-    let int_450 = 0.2857142857142857 * l * pi_inv_967 * cos_14 * sin_15 * P_w7 * d_b3
-        - 0.2857142857142857 * l * pi_inv_967 * cos_16 * d_P_w7
-        + 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * G_w7 * ep_146.im * d_424
-        - 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_b3
-        + 2.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.re * d_b3
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * d_446
-        - 4.0 * l * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * ep_146.im * d_G_w7
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-            * ep_135 * d_424
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-            * ep_146.re * d_424
-        - l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.im * d_b3
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * d_426
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * d_445
-        + 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w7
-        - 2.0 * l * cos_16 * exp_56_exp_m1_inv_970 * ep_146.re * d_G_w7
-        - 0.25 * l * P_w7 * d_b3 * ep_372.im + 0.25 * l * P_w7 * d_b3 * ep_375.im
-        - 0.5 * l * sinc_120 * d_P_w7 - 0.5 * l * sinc_121 * d_P_w7
-        - 0.2857142857142857 * pi_inv_967 * cos_16 * P_w7 * d_l
-        - 4.0 * cos_14 * sin_15 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.im * d_l
-        + 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_l
-        - 2.0 * cos_16 * exp_56_exp_m1_inv_970 * G_w7 * ep_146.re * d_l
-        - 0.5 * P_w7 * sinc_120 * d_l - 0.5 * P_w7 * sinc_121 * d_l;
-    let dh_2_14 = -c2th * int_450 - int_150 * d_c2th;
-    let ep_451 = crate::support::ep_from(
+    let d_362 = ep_361.re
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l)
+        + -d_b3 * ep_361.im;
+    let d_363 = ep_361.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l)
+        + d_b3 * ep_361.re;
+    let int_364 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w1
+                * (cos_19
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_162.re)) + -ep_162.im * d_b3
+                        + 2.0 * d_343 - 2.0 * d_362)
+                    + cos_17
+                        * (sin_18
+                            * (d_b3 * (-2.0 * ep_151 + 2.0 * ep_162.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_162.im * d_341
+                                - 4.0 * d_363)))
+                + d_G_w1
+                    * (cos_19 * (2.0 * ep_151 - 2.0 * ep_162.re)
+                        + -4.0 * cos_17 * sin_18 * ep_162.im))
+            + P_w1
+                * (d_b3
+                    * (2.0 * pi_inv_884 * cos_17 * sin_18 + 0.25 * ep_298.im
+                        - 0.25 * ep_299.im))
+            + d_P_w1 * (-2.0 * pi_inv_884 * cos_19 + 0.5 * sinc_127 + 0.5 * sinc_128))
+        + d_l
+            * (cos_19
+                * (G_w1 * (exp_72_exp_m1_inv_887 * (2.0 * ep_151 - 2.0 * ep_162.re))
+                    + -2.0 * pi_inv_884 * P_w1)
+                + P_w1 * (0.5 * sinc_127 + 0.5 * sinc_128)
+                + -4.0 * cos_17 * sin_18 * G_w1 * exp_72_exp_m1_inv_887 * ep_162.im);
+    let dh_2_8 = -c2th * int_364 - int_163 * d_c2th;
+    let int_365 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w3
+                * (cos_19
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_162.re)) + -ep_162.im * d_b3
+                        + 2.0 * d_343 - 2.0 * d_362)
+                    + cos_17
+                        * (sin_18
+                            * (d_b3 * (-2.0 * ep_151 + 2.0 * ep_162.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_162.im * d_341
+                                - 4.0 * d_363)))
+                + d_G_w3
+                    * (cos_19 * (2.0 * ep_151 - 2.0 * ep_162.re)
+                        + -4.0 * cos_17 * sin_18 * ep_162.im))
+            + P_w3
+                * (d_b3
+                    * (0.6666666666666666 * pi_inv_884 * cos_17 * sin_18
+                        - 0.25 * ep_301.im + 0.25 * ep_302.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_884 * cos_19 - 0.5 * sinc_130
+                    - 0.5 * sinc_131))
+        + d_l
+            * (cos_19
+                * (exp_72_exp_m1_inv_887 * (G_w3 * (2.0 * ep_151 - 2.0 * ep_162.re))
+                    + -0.6666666666666666 * pi_inv_884 * P_w3)
+                + P_w3 * (-0.5 * sinc_130 - 0.5 * sinc_131)
+                + -4.0 * cos_17 * sin_18 * exp_72_exp_m1_inv_887 * G_w3 * ep_162.im);
+    let dh_2_10 = -c2th * int_365 - int_164 * d_c2th;
+    let int_366 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w5
+                * (cos_19
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_162.re)) + -ep_162.im * d_b3
+                        + 2.0 * d_343 - 2.0 * d_362)
+                    + cos_17
+                        * (sin_18
+                            * (d_b3 * (-2.0 * ep_151 + 2.0 * ep_162.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_162.im * d_341
+                                - 4.0 * d_363)))
+                + d_G_w5
+                    * (cos_19 * (2.0 * ep_151 - 2.0 * ep_162.re)
+                        + -4.0 * cos_17 * sin_18 * ep_162.im))
+            + P_w5
+                * (d_b3
+                    * (0.4 * pi_inv_884 * cos_17 * sin_18 + 0.25 * ep_304.im
+                        - 0.25 * ep_305.im))
+            + d_P_w5 * (-0.4 * pi_inv_884 * cos_19 + 0.5 * sinc_133 + 0.5 * sinc_134))
+        + d_l
+            * (cos_19
+                * (exp_72_exp_m1_inv_887 * (G_w5 * (2.0 * ep_151 - 2.0 * ep_162.re))
+                    + -0.4 * pi_inv_884 * P_w5)
+                + P_w5 * (0.5 * sinc_133 + 0.5 * sinc_134)
+                + -4.0 * cos_17 * sin_18 * exp_72_exp_m1_inv_887 * G_w5 * ep_162.im);
+    let dh_2_12 = -c2th * int_366 - int_165 * d_c2th;
+    let int_367 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w7
+                * (cos_19
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_162.re)) + -ep_162.im * d_b3
+                        + 2.0 * d_343 - 2.0 * d_362)
+                    + cos_17
+                        * (sin_18
+                            * (d_b3 * (-2.0 * ep_151 + 2.0 * ep_162.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_162.im * d_341
+                                - 4.0 * d_363)))
+                + d_G_w7
+                    * (cos_19 * (2.0 * ep_151 - 2.0 * ep_162.re)
+                        + -4.0 * cos_17 * sin_18 * ep_162.im))
+            + P_w7
+                * (d_b3
+                    * (0.2857142857142857 * pi_inv_884 * cos_17 * sin_18
+                        - 0.25 * ep_307.im + 0.25 * ep_308.im))
+            + d_P_w7
+                * (-0.2857142857142857 * pi_inv_884 * cos_19 - 0.5 * sinc_136
+                    - 0.5 * sinc_137))
+        + d_l
+            * (cos_19
+                * (exp_72_exp_m1_inv_887 * (G_w7 * (2.0 * ep_151 - 2.0 * ep_162.re))
+                    + -0.2857142857142857 * pi_inv_884 * P_w7)
+                + P_w7 * (-0.5 * sinc_136 - 0.5 * sinc_137)
+                + -4.0 * cos_17 * sin_18 * exp_72_exp_m1_inv_887 * G_w7 * ep_162.im);
+    let dh_2_14 = -c2th * int_367 - int_166 * d_c2th;
+    let ep_368 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         b4,
-        exp_56.exp,
-        exp_56.exp_m1,
-        2.0 * cos_23 * sin_24,
-        cos_25,
+        exp_72.exp,
+        exp_72.exp_m1,
+        2.0 * cos_28 * sin_29,
+        cos_30,
     );
-    let d_452 = -l * kappa * d_423 * ep_451.re - l * sqrt_54 * d_kappa * ep_451.re
-        - kappa * sqrt_54 * d_l * ep_451.re - d_b4 * ep_451.im;
-    let d_453 = -l * kappa * d_423 * ep_451.im - l * sqrt_54 * d_kappa * ep_451.im
-        - kappa * sqrt_54 * d_l * ep_451.im + d_b4 * ep_451.re;
-    let int_454 = 2.0 * l * pi_inv_967 * cos_23 * sin_24 * P_w1 * d_b4
-        - 2.0 * l * pi_inv_967 * cos_25 * d_P_w1
-        + 4.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970
-            * exp_56_exp_m1_inv_970 * ep_151.im * d_424
-        - 2.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_b4
-        + 2.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.re * d_b4
-        - 4.0 * l * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * d_453
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * ep_151.im * d_G_w1
-        - 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * ep_135 * d_424
-        + 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * ep_151.re * d_424
-        - l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.im * d_b4
-        + 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * d_426
-        - 2.0 * l * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * d_452
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w1
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_151.re * d_G_w1
-        + 0.25 * l * P_w1 * d_b4 * ep_382.im - 0.25 * l * P_w1 * d_b4 * ep_385.im
-        + 0.5 * l * sinc_123 * d_P_w1 + 0.5 * l * sinc_124 * d_P_w1
-        - 2.0 * pi_inv_967 * cos_25 * P_w1 * d_l
-        - 4.0 * cos_23 * sin_24 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.im * d_l
-        + 2.0 * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_135 * d_l
-        - 2.0 * cos_25 * G_w1 * exp_56_exp_m1_inv_970 * ep_151.re * d_l
-        + 0.5 * P_w1 * sinc_123 * d_l + 0.5 * P_w1 * sinc_124 * d_l;
-    let dh_3_8 = -c2th * int_454 - int_152 * d_c2th;
-    let int_455 = 0.6666666666666666 * l * pi_inv_967 * cos_23 * sin_24 * P_w3 * d_b4
-        - 0.6666666666666666 * l * pi_inv_967 * cos_25 * d_P_w3
-        + 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * G_w3 * ep_151.im * d_424
-        - 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_b4
-        + 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.re * d_b4
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * d_453
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * ep_151.im * d_G_w3
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-            * ep_135 * d_424
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-            * ep_151.re * d_424
-        - l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.im * d_b4
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * d_426
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * d_452
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w3
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_151.re * d_G_w3
-        - 0.25 * l * P_w3 * d_b4 * ep_389.im + 0.25 * l * P_w3 * d_b4 * ep_392.im
-        - 0.5 * l * sinc_126 * d_P_w3 - 0.5 * l * sinc_127 * d_P_w3
-        - 0.6666666666666666 * pi_inv_967 * cos_25 * P_w3 * d_l
-        - 4.0 * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.im * d_l
-        + 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_135 * d_l
-        - 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w3 * ep_151.re * d_l
-        - 0.5 * P_w3 * sinc_126 * d_l - 0.5 * P_w3 * sinc_127 * d_l;
-    let dh_3_10 = -c2th * int_455 - int_153 * d_c2th;
-    let int_456 = 0.4 * l * pi_inv_967 * cos_23 * sin_24 * P_w5 * d_b4
-        - 0.4 * l * pi_inv_967 * cos_25 * d_P_w5
-        + 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * G_w5 * ep_151.im * d_424
-        - 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_b4
-        + 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.re * d_b4
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * d_453
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * ep_151.im * d_G_w5
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-            * ep_135 * d_424
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-            * ep_151.re * d_424
-        - l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.im * d_b4
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * d_426
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * d_452
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w5
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_151.re * d_G_w5
-        + 0.25 * l * P_w5 * d_b4 * ep_396.im - 0.25 * l * P_w5 * d_b4 * ep_399.im
-        + 0.5 * l * sinc_129 * d_P_w5 + 0.5 * l * sinc_130 * d_P_w5
-        - 0.4 * pi_inv_967 * cos_25 * P_w5 * d_l
-        - 4.0 * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.im * d_l
-        + 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_135 * d_l
-        - 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w5 * ep_151.re * d_l
-        + 0.5 * P_w5 * sinc_129 * d_l + 0.5 * P_w5 * sinc_130 * d_l;
-    let dh_3_12 = -c2th * int_456 - int_154 * d_c2th;
-    let int_457 = 0.2857142857142857 * l * pi_inv_967 * cos_23 * sin_24 * P_w7 * d_b4
-        - 0.2857142857142857 * l * pi_inv_967 * cos_25 * d_P_w7
-        + 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-            * G_w7 * ep_151.im * d_424
-        - 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_b4
-        + 2.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.re * d_b4
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * d_453
-        - 4.0 * l * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * ep_151.im * d_G_w7
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-            * ep_135 * d_424
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-            * ep_151.re * d_424
-        - l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.im * d_b4
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * d_426
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * d_452
-        + 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_135 * d_G_w7
-        - 2.0 * l * cos_25 * exp_56_exp_m1_inv_970 * ep_151.re * d_G_w7
-        - 0.25 * l * P_w7 * d_b4 * ep_403.im + 0.25 * l * P_w7 * d_b4 * ep_406.im
-        - 0.5 * l * sinc_132 * d_P_w7 - 0.5 * l * sinc_133 * d_P_w7
-        - 0.2857142857142857 * pi_inv_967 * cos_25 * P_w7 * d_l
-        - 4.0 * cos_23 * sin_24 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.im * d_l
-        + 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_135 * d_l
-        - 2.0 * cos_25 * exp_56_exp_m1_inv_970 * G_w7 * ep_151.re * d_l
-        - 0.5 * P_w7 * sinc_132 * d_l - 0.5 * P_w7 * sinc_133 * d_l;
-    let dh_3_14 = -c2th * int_457 - int_155 * d_c2th;
-    let d_458 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_57 * inv_57 * d_l
-        + 0.25 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_57 * inv_57 * d_GJ
-        - 0.5 * EI * GJ_inv_968 * kappa * inv_57 * inv_57 * d_kappa
-        - 0.25 * GJ_inv_968 * kappa * kappa * inv_57 * inv_57 * d_EI;
-    let d_P_w2 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_57
-        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_57 * d_l
-        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_57
-            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_458
-        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_57 * d_kappa
-        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_57 * d_EI
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_458
-        - l_inv_966 * l_inv_966 * pi * pi * inv_57 * d_kappa;
-    let d_G_w2 = 6.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_57 * d_l
-        - 2.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_458
-        - 2.0 * l_inv_966.powi(3) * pi.powi(3) * inv_57 * d_423
-        - 0.5 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_57 * d_l
-        + l_inv_966 * pi * kappa * sqrt_54 * inv_57 * d_kappa
-        + 0.5 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_458
-        + 0.5 * l_inv_966 * pi * kappa * kappa * inv_57 * d_423;
-    let ep_459 = crate::support::ep_from(
+    let d_369 = ep_368.re
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l)
+        + -d_b4 * ep_368.im;
+    let d_370 = ep_368.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l)
+        + d_b4 * ep_368.re;
+    let int_371 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w1
+                * (cos_30
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_167.re)) + -ep_167.im * d_b4
+                        + 2.0 * d_343 - 2.0 * d_369)
+                    + cos_28
+                        * (sin_29
+                            * (d_b4 * (-2.0 * ep_151 + 2.0 * ep_167.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_167.im * d_341
+                                - 4.0 * d_370)))
+                + d_G_w1
+                    * (cos_30 * (2.0 * ep_151 - 2.0 * ep_167.re)
+                        + -4.0 * cos_28 * sin_29 * ep_167.im))
+            + P_w1
+                * (d_b4
+                    * (2.0 * pi_inv_884 * cos_28 * sin_29 + 0.25 * ep_313.im
+                        - 0.25 * ep_314.im))
+            + d_P_w1 * (-2.0 * pi_inv_884 * cos_30 + 0.5 * sinc_139 + 0.5 * sinc_140))
+        + d_l
+            * (cos_30
+                * (G_w1 * (exp_72_exp_m1_inv_887 * (2.0 * ep_151 - 2.0 * ep_167.re))
+                    + -2.0 * pi_inv_884 * P_w1)
+                + P_w1 * (0.5 * sinc_139 + 0.5 * sinc_140)
+                + -4.0 * cos_28 * sin_29 * G_w1 * exp_72_exp_m1_inv_887 * ep_167.im);
+    let dh_3_8 = -c2th * int_371 - int_168 * d_c2th;
+    let int_372 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w3
+                * (cos_30
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_167.re)) + -ep_167.im * d_b4
+                        + 2.0 * d_343 - 2.0 * d_369)
+                    + cos_28
+                        * (sin_29
+                            * (d_b4 * (-2.0 * ep_151 + 2.0 * ep_167.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_167.im * d_341
+                                - 4.0 * d_370)))
+                + d_G_w3
+                    * (cos_30 * (2.0 * ep_151 - 2.0 * ep_167.re)
+                        + -4.0 * cos_28 * sin_29 * ep_167.im))
+            + P_w3
+                * (d_b4
+                    * (0.6666666666666666 * pi_inv_884 * cos_28 * sin_29
+                        - 0.25 * ep_316.im + 0.25 * ep_317.im))
+            + d_P_w3
+                * (-0.6666666666666666 * pi_inv_884 * cos_30 - 0.5 * sinc_142
+                    - 0.5 * sinc_143))
+        + d_l
+            * (cos_30
+                * (exp_72_exp_m1_inv_887 * (G_w3 * (2.0 * ep_151 - 2.0 * ep_167.re))
+                    + -0.6666666666666666 * pi_inv_884 * P_w3)
+                + P_w3 * (-0.5 * sinc_142 - 0.5 * sinc_143)
+                + -4.0 * cos_28 * sin_29 * exp_72_exp_m1_inv_887 * G_w3 * ep_167.im);
+    let dh_3_10 = -c2th * int_372 - int_169 * d_c2th;
+    let int_373 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w5
+                * (cos_30
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_167.re)) + -ep_167.im * d_b4
+                        + 2.0 * d_343 - 2.0 * d_369)
+                    + cos_28
+                        * (sin_29
+                            * (d_b4 * (-2.0 * ep_151 + 2.0 * ep_167.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_167.im * d_341
+                                - 4.0 * d_370)))
+                + d_G_w5
+                    * (cos_30 * (2.0 * ep_151 - 2.0 * ep_167.re)
+                        + -4.0 * cos_28 * sin_29 * ep_167.im))
+            + P_w5
+                * (d_b4
+                    * (0.4 * pi_inv_884 * cos_28 * sin_29 + 0.25 * ep_319.im
+                        - 0.25 * ep_320.im))
+            + d_P_w5 * (-0.4 * pi_inv_884 * cos_30 + 0.5 * sinc_145 + 0.5 * sinc_146))
+        + d_l
+            * (cos_30
+                * (exp_72_exp_m1_inv_887 * (G_w5 * (2.0 * ep_151 - 2.0 * ep_167.re))
+                    + -0.4 * pi_inv_884 * P_w5)
+                + P_w5 * (0.5 * sinc_145 + 0.5 * sinc_146)
+                + -4.0 * cos_28 * sin_29 * exp_72_exp_m1_inv_887 * G_w5 * ep_167.im);
+    let dh_3_12 = -c2th * int_373 - int_170 * d_c2th;
+    let int_374 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w7
+                * (cos_30
+                    * (exp_72_exp_m1_inv_887
+                        * (d_341 * (-2.0 * ep_151 + 2.0 * ep_167.re)) + -ep_167.im * d_b4
+                        + 2.0 * d_343 - 2.0 * d_369)
+                    + cos_28
+                        * (sin_29
+                            * (d_b4 * (-2.0 * ep_151 + 2.0 * ep_167.re)
+                                + 4.0 * exp_72_exp_m1_inv_887 * ep_167.im * d_341
+                                - 4.0 * d_370)))
+                + d_G_w7
+                    * (cos_30 * (2.0 * ep_151 - 2.0 * ep_167.re)
+                        + -4.0 * cos_28 * sin_29 * ep_167.im))
+            + P_w7
+                * (d_b4
+                    * (0.2857142857142857 * pi_inv_884 * cos_28 * sin_29
+                        - 0.25 * ep_322.im + 0.25 * ep_323.im))
+            + d_P_w7
+                * (-0.2857142857142857 * pi_inv_884 * cos_30 - 0.5 * sinc_148
+                    - 0.5 * sinc_149))
+        + d_l
+            * (cos_30
+                * (exp_72_exp_m1_inv_887 * (G_w7 * (2.0 * ep_151 - 2.0 * ep_167.re))
+                    + -0.2857142857142857 * pi_inv_884 * P_w7)
+                + P_w7 * (-0.5 * sinc_148 - 0.5 * sinc_149)
+                + -4.0 * cos_28 * sin_29 * exp_72_exp_m1_inv_887 * G_w7 * ep_167.im);
+    let dh_3_14 = -c2th * int_374 - int_171 * d_c2th;
+    let d_375 = inv_73
+        * (inv_73
+            * (GJ_inv_885
+                * (kappa
+                    * (EI * (0.25 * GJ_inv_885 * kappa * d_GJ - 0.5 * d_kappa)
+                        + -0.25 * kappa * d_EI))
+                + 2.0 * l_inv_883.powi(3) * pi * pi * d_l));
+    let d_P_w2 = l_inv_883
+        * (l_inv_883
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_885
+                            * (EI
+                                * (inv_73 * (2.0 * l_inv_883 * d_l + GJ_inv_885 * d_GJ)
+                                    + -d_375) + -inv_73 * d_EI) + 2.0 * l_inv_883 * inv_73 * d_l
+                            - d_375) + inv_73 * (d_kappa * (-1.0 - EI * GJ_inv_885))))));
+    let d_G_w2 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (l_inv_883
+                    * (l_inv_883
+                        * (pi * (pi * (6.0 * l_inv_883 * inv_73 * d_l - 2.0 * d_375)))
+                        + -0.5 * kappa * kappa * inv_73 * d_l)
+                    + kappa * (0.5 * kappa * d_375 + inv_73 * d_kappa))
+                + inv_73
+                    * (d_340
+                        * (-2.0 * l_inv_883 * l_inv_883 * pi * pi
+                            + 0.5 * kappa * kappa))));
+    let ep_376 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         2.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         0.0,
         -1.0,
     );
-    let d_460 = -l * kappa * d_423 * ep_459.im - l * sqrt_54 * d_kappa * ep_459.im
-        - kappa * sqrt_54 * d_l * ep_459.im;
-    let int_461 = 2.0 * l * G_w2 * inv_58 * d_460
-        - 2.0 * l * G_w2 * inv_58 * inv_58 * ep_156.im * d_424
-        + 2.0 * l * inv_58 * ep_156.im * d_G_w2 + 0.5 * l * d_P_w2 + 0.5 * P_w2 * d_l
-        + 2.0 * G_w2 * inv_58 * ep_156.im * d_l;
-    let dh_4_9 = -c2th * int_461 - int_157 * d_c2th;
-    let d_462 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_60 * inv_60 * d_l
-        + 0.0625 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_60 * inv_60 * d_GJ
-        - 0.125 * EI * GJ_inv_968 * kappa * inv_60 * inv_60 * d_kappa
-        - 0.0625 * GJ_inv_968 * kappa * kappa * inv_60 * inv_60 * d_EI;
-    let d_G_w4 = 12.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_60 * d_l
-        - 4.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_462
-        - 4.0 * l_inv_966.powi(3) * pi.powi(3) * inv_60 * d_423
-        - 0.25 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_60 * d_l
-        + 0.5 * l_inv_966 * pi * kappa * sqrt_54 * inv_60 * d_kappa
-        + 0.25 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_462
-        + 0.25 * l_inv_966 * pi * kappa * kappa * inv_60 * d_423;
-    let int_463 = 2.0 * l * inv_58 * G_w4 * d_460 + 2.0 * l * inv_58 * ep_156.im * d_G_w4
-        - 2.0 * l * inv_58 * inv_58 * G_w4 * ep_156.im * d_424
-        + 2.0 * inv_58 * G_w4 * ep_156.im * d_l;
-    let dh_4_11 = -c2th * int_463 - int_158 * d_c2th;
-    let d_464 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_62 * inv_62 * d_l
-        + 0.027777777777777776 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_62
-            * inv_62 * d_GJ
-        - 0.05555555555555555 * EI * GJ_inv_968 * kappa * inv_62 * inv_62 * d_kappa
-        - 0.027777777777777776 * GJ_inv_968 * kappa * kappa * inv_62 * inv_62 * d_EI;
-    let d_G_w6 = 18.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_62 * d_l
-        - 6.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_464
-        - 6.0 * l_inv_966.powi(3) * pi.powi(3) * inv_62 * d_423
-        - 0.16666666666666666 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54
-            * inv_62 * d_l
-        + 0.3333333333333333 * l_inv_966 * pi * kappa * sqrt_54 * inv_62 * d_kappa
-        + 0.16666666666666666 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_464
-        + 0.16666666666666666 * l_inv_966 * pi * kappa * kappa * inv_62 * d_423;
-    let int_465 = 2.0 * l * inv_58 * G_w6 * d_460 + 2.0 * l * inv_58 * ep_156.im * d_G_w6
-        - 2.0 * l * inv_58 * inv_58 * G_w6 * ep_156.im * d_424
-        + 2.0 * inv_58 * G_w6 * ep_156.im * d_l;
-    let dh_4_13 = -c2th * int_465 - int_159 * d_c2th;
-    let d_466 = 2.0 * l_inv_966.powi(3) * pi * pi * inv_64 * inv_64 * d_l
-        + 0.015625 * EI * GJ_inv_968 * GJ_inv_968 * kappa * kappa * inv_64 * inv_64
-            * d_GJ - 0.03125 * EI * GJ_inv_968 * kappa * inv_64 * inv_64 * d_kappa
-        - 0.015625 * GJ_inv_968 * kappa * kappa * inv_64 * inv_64 * d_EI;
-    let d_G_w8 = 24.0 * l_inv_966.powi(4) * pi.powi(3) * sqrt_54 * inv_64 * d_l
-        - 8.0 * l_inv_966.powi(3) * pi.powi(3) * sqrt_54 * d_466
-        - 8.0 * l_inv_966.powi(3) * pi.powi(3) * inv_64 * d_423
-        - 0.125 * l_inv_966 * l_inv_966 * pi * kappa * kappa * sqrt_54 * inv_64 * d_l
-        + 0.25 * l_inv_966 * pi * kappa * sqrt_54 * inv_64 * d_kappa
-        + 0.125 * l_inv_966 * pi * kappa * kappa * sqrt_54 * d_466
-        + 0.125 * l_inv_966 * pi * kappa * kappa * inv_64 * d_423;
-    let int_467 = 2.0 * l * inv_58 * G_w8 * d_460 + 2.0 * l * inv_58 * ep_156.im * d_G_w8
-        - 2.0 * l * inv_58 * inv_58 * G_w8 * ep_156.im * d_424
-        + 2.0 * inv_58 * G_w8 * ep_156.im * d_l;
-    let dh_4_15 = -c2th * int_467 - int_160 * d_c2th;
-    let ep_468 = crate::support::ep_from(
+    let d_377 = ep_376.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let int_378 = l
+        * (inv_74
+            * (G_w2 * (-2.0 * inv_74 * ep_172.im * d_341 + 2.0 * d_377)
+                + 2.0 * ep_172.im * d_G_w2) + 0.5 * d_P_w2)
+        + d_l * (0.5 * P_w2 + 2.0 * G_w2 * inv_74 * ep_172.im);
+    let dh_4_9 = -c2th * int_378 - int_173 * d_c2th;
+    let d_379 = inv_76
+        * (inv_76
+            * (GJ_inv_885
+                * (kappa
+                    * (EI * (0.0625 * GJ_inv_885 * kappa * d_GJ - 0.125 * d_kappa)
+                        + -0.0625 * kappa * d_EI))
+                + 2.0 * l_inv_883.powi(3) * pi * pi * d_l));
+    let d_G_w4 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (l_inv_883
+                    * (l_inv_883
+                        * (pi * (pi * (12.0 * l_inv_883 * inv_76 * d_l - 4.0 * d_379)))
+                        + -0.25 * kappa * kappa * inv_76 * d_l)
+                    + kappa * (0.25 * kappa * d_379 + 0.5 * inv_76 * d_kappa))
+                + inv_76
+                    * (d_340
+                        * (-4.0 * l_inv_883 * l_inv_883 * pi * pi
+                            + 0.25 * kappa * kappa))));
+    let int_380 = inv_74
+        * (l
+            * (G_w4 * (-2.0 * inv_74 * ep_172.im * d_341 + 2.0 * d_377)
+                + 2.0 * ep_172.im * d_G_w4) + 2.0 * G_w4 * ep_172.im * d_l);
+    let dh_4_11 = -c2th * int_380 - int_174 * d_c2th;
+    let d_381 = inv_78
+        * (inv_78
+            * (GJ_inv_885
+                * (kappa
+                    * (EI
+                        * (0.027777777777777776 * GJ_inv_885 * kappa * d_GJ
+                            - 0.05555555555555555 * d_kappa)
+                        + -0.027777777777777776 * kappa * d_EI))
+                + 2.0 * l_inv_883.powi(3) * pi * pi * d_l));
+    let d_G_w6 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (l_inv_883
+                    * (l_inv_883
+                        * (pi * (pi * (18.0 * l_inv_883 * inv_78 * d_l - 6.0 * d_381)))
+                        + -0.16666666666666666 * kappa * kappa * inv_78 * d_l)
+                    + kappa
+                        * (0.16666666666666666 * kappa * d_381
+                            + 0.3333333333333333 * inv_78 * d_kappa))
+                + inv_78
+                    * (d_340
+                        * (-6.0 * l_inv_883 * l_inv_883 * pi * pi
+                            + 0.16666666666666666 * kappa * kappa))));
+    let int_382 = inv_74
+        * (l
+            * (G_w6 * (-2.0 * inv_74 * ep_172.im * d_341 + 2.0 * d_377)
+                + 2.0 * ep_172.im * d_G_w6) + 2.0 * G_w6 * ep_172.im * d_l);
+    let dh_4_13 = -c2th * int_382 - int_175 * d_c2th;
+    let d_383 = inv_80
+        * (inv_80
+            * (GJ_inv_885
+                * (kappa
+                    * (EI * (0.015625 * GJ_inv_885 * kappa * d_GJ - 0.03125 * d_kappa)
+                        + -0.015625 * kappa * d_EI))
+                + 2.0 * l_inv_883.powi(3) * pi * pi * d_l));
+    let d_G_w8 = l_inv_883
+        * (pi
+            * (sqrt_70
+                * (l_inv_883
+                    * (l_inv_883
+                        * (pi * (pi * (24.0 * l_inv_883 * inv_80 * d_l - 8.0 * d_383)))
+                        + -0.125 * kappa * kappa * inv_80 * d_l)
+                    + kappa * (0.125 * kappa * d_383 + 0.25 * inv_80 * d_kappa))
+                + inv_80
+                    * (d_340
+                        * (-8.0 * l_inv_883 * l_inv_883 * pi * pi
+                            + 0.125 * kappa * kappa))));
+    let int_384 = inv_74
+        * (l
+            * (G_w8 * (-2.0 * inv_74 * ep_172.im * d_341 + 2.0 * d_377)
+                + 2.0 * ep_172.im * d_G_w8) + 2.0 * G_w8 * ep_172.im * d_l);
+    let dh_4_15 = -c2th * int_384 - int_176 * d_c2th;
+    let ep_385 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         4.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         0.0,
         1.0,
     );
-    let d_469 = -l * kappa * d_423 * ep_468.im - l * sqrt_54 * d_kappa * ep_468.im
-        - kappa * sqrt_54 * d_l * ep_468.im;
-    let int_470 = 2.0 * l * G_w2 * inv_58 * d_469
-        - 2.0 * l * G_w2 * inv_58 * inv_58 * ep_161.im * d_424
-        + 2.0 * l * inv_58 * ep_161.im * d_G_w2 + 2.0 * G_w2 * inv_58 * ep_161.im * d_l;
-    let dh_5_9 = -c2th * int_470 - int_162 * d_c2th;
-    let d_P_w4 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_60
-        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_60 * d_l
-        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_60
-            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_462
-        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_60 * d_kappa
-        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_60 * d_EI
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_462
-        - l_inv_966 * l_inv_966 * pi * pi * inv_60 * d_kappa;
-    let int_471 = 2.0 * l * inv_58 * G_w4 * d_469 + 2.0 * l * inv_58 * ep_161.im * d_G_w4
-        - 2.0 * l * inv_58 * inv_58 * G_w4 * ep_161.im * d_424 + 0.5 * l * d_P_w4
-        + 2.0 * inv_58 * G_w4 * ep_161.im * d_l + 0.5 * P_w4 * d_l;
-    let dh_5_11 = -c2th * int_471 - int_163 * d_c2th;
-    let int_472 = 2.0 * l * inv_58 * G_w6 * d_469 + 2.0 * l * inv_58 * ep_161.im * d_G_w6
-        - 2.0 * l * inv_58 * inv_58 * G_w6 * ep_161.im * d_424
-        + 2.0 * inv_58 * G_w6 * ep_161.im * d_l;
-    let dh_5_13 = -c2th * int_472 - int_164 * d_c2th;
-    let int_473 = 2.0 * l * inv_58 * G_w8 * d_469 + 2.0 * l * inv_58 * ep_161.im * d_G_w8
-        - 2.0 * l * inv_58 * inv_58 * G_w8 * ep_161.im * d_424
-        + 2.0 * inv_58 * G_w8 * ep_161.im * d_l;
-    let dh_5_15 = -c2th * int_473 - int_165 * d_c2th;
-    let ep_474 = crate::support::ep_from(
+    let d_386 = ep_385.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let int_387 = inv_74
+        * (l
+            * (G_w2 * (-2.0 * inv_74 * ep_177.im * d_341 + 2.0 * d_386)
+                + 2.0 * ep_177.im * d_G_w2) + 2.0 * G_w2 * ep_177.im * d_l);
+    let dh_5_9 = -c2th * int_387 - int_178 * d_c2th;
+    let d_P_w4 = l_inv_883
+        * (l_inv_883
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_885
+                            * (EI
+                                * (inv_76 * (2.0 * l_inv_883 * d_l + GJ_inv_885 * d_GJ)
+                                    + -d_379) + -inv_76 * d_EI) + 2.0 * l_inv_883 * inv_76 * d_l
+                            - d_379) + inv_76 * (d_kappa * (-1.0 - EI * GJ_inv_885))))));
+    let int_388 = l
+        * (inv_74
+            * (G_w4 * (-2.0 * inv_74 * ep_177.im * d_341 + 2.0 * d_386)
+                + 2.0 * ep_177.im * d_G_w4) + 0.5 * d_P_w4)
+        + d_l * (2.0 * inv_74 * G_w4 * ep_177.im + 0.5 * P_w4);
+    let dh_5_11 = -c2th * int_388 - int_179 * d_c2th;
+    let int_389 = inv_74
+        * (l
+            * (G_w6 * (-2.0 * inv_74 * ep_177.im * d_341 + 2.0 * d_386)
+                + 2.0 * ep_177.im * d_G_w6) + 2.0 * G_w6 * ep_177.im * d_l);
+    let dh_5_13 = -c2th * int_389 - int_180 * d_c2th;
+    let int_390 = inv_74
+        * (l
+            * (G_w8 * (-2.0 * inv_74 * ep_177.im * d_341 + 2.0 * d_386)
+                + 2.0 * ep_177.im * d_G_w8) + 2.0 * G_w8 * ep_177.im * d_l);
+    let dh_5_15 = -c2th * int_390 - int_181 * d_c2th;
+    let ep_391 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         6.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         0.0,
         -1.0,
     );
-    let d_475 = -l * kappa * d_423 * ep_474.im - l * sqrt_54 * d_kappa * ep_474.im
-        - kappa * sqrt_54 * d_l * ep_474.im;
-    let int_476 = 2.0 * l * G_w2 * inv_58 * d_475
-        - 2.0 * l * G_w2 * inv_58 * inv_58 * ep_166.im * d_424
-        + 2.0 * l * inv_58 * ep_166.im * d_G_w2 + 2.0 * G_w2 * inv_58 * ep_166.im * d_l;
-    let dh_6_9 = -c2th * int_476 - int_167 * d_c2th;
-    let int_477 = 2.0 * l * inv_58 * G_w4 * d_475 + 2.0 * l * inv_58 * ep_166.im * d_G_w4
-        - 2.0 * l * inv_58 * inv_58 * G_w4 * ep_166.im * d_424
-        + 2.0 * inv_58 * G_w4 * ep_166.im * d_l;
-    let dh_6_11 = -c2th * int_477 - int_168 * d_c2th;
-    let d_P_w6 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_62
-        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_62 * d_l
-        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_62
-            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_464
-        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_62 * d_kappa
-        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_62 * d_EI
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_464
-        - l_inv_966 * l_inv_966 * pi * pi * inv_62 * d_kappa;
-    let int_478 = 2.0 * l * inv_58 * G_w6 * d_475 + 2.0 * l * inv_58 * ep_166.im * d_G_w6
-        - 2.0 * l * inv_58 * inv_58 * G_w6 * ep_166.im * d_424 + 0.5 * l * d_P_w6
-        + 2.0 * inv_58 * G_w6 * ep_166.im * d_l + 0.5 * P_w6 * d_l;
-    let dh_6_13 = -c2th * int_478 - int_169 * d_c2th;
-    let int_479 = 2.0 * l * inv_58 * G_w8 * d_475 + 2.0 * l * inv_58 * ep_166.im * d_G_w8
-        - 2.0 * l * inv_58 * inv_58 * G_w8 * ep_166.im * d_424
-        + 2.0 * inv_58 * G_w8 * ep_166.im * d_l;
-    let dh_6_15 = -c2th * int_479 - int_170 * d_c2th;
-    let ep_480 = crate::support::ep_from(
+    let d_392 = ep_391.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let int_393 = inv_74
+        * (l
+            * (G_w2 * (-2.0 * inv_74 * ep_182.im * d_341 + 2.0 * d_392)
+                + 2.0 * ep_182.im * d_G_w2) + 2.0 * G_w2 * ep_182.im * d_l);
+    let dh_6_9 = -c2th * int_393 - int_183 * d_c2th;
+    let int_394 = inv_74
+        * (l
+            * (G_w4 * (-2.0 * inv_74 * ep_182.im * d_341 + 2.0 * d_392)
+                + 2.0 * ep_182.im * d_G_w4) + 2.0 * G_w4 * ep_182.im * d_l);
+    let dh_6_11 = -c2th * int_394 - int_184 * d_c2th;
+    let d_P_w6 = l_inv_883
+        * (l_inv_883
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_885
+                            * (EI
+                                * (inv_78 * (2.0 * l_inv_883 * d_l + GJ_inv_885 * d_GJ)
+                                    + -d_381) + -inv_78 * d_EI) + 2.0 * l_inv_883 * inv_78 * d_l
+                            - d_381) + inv_78 * (d_kappa * (-1.0 - EI * GJ_inv_885))))));
+    let int_395 = l
+        * (inv_74
+            * (G_w6 * (-2.0 * inv_74 * ep_182.im * d_341 + 2.0 * d_392)
+                + 2.0 * ep_182.im * d_G_w6) + 0.5 * d_P_w6)
+        + d_l * (2.0 * inv_74 * G_w6 * ep_182.im + 0.5 * P_w6);
+    let dh_6_13 = -c2th * int_395 - int_185 * d_c2th;
+    let int_396 = inv_74
+        * (l
+            * (G_w8 * (-2.0 * inv_74 * ep_182.im * d_341 + 2.0 * d_392)
+                + 2.0 * ep_182.im * d_G_w8) + 2.0 * G_w8 * ep_182.im * d_l);
+    let dh_6_15 = -c2th * int_396 - int_186 * d_c2th;
+    let ep_397 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         8.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         0.0,
         1.0,
     );
-    let d_481 = -l * kappa * d_423 * ep_480.im - l * sqrt_54 * d_kappa * ep_480.im
-        - kappa * sqrt_54 * d_l * ep_480.im;
-    let int_482 = 2.0 * l * G_w2 * inv_58 * d_481
-        - 2.0 * l * G_w2 * inv_58 * inv_58 * ep_171.im * d_424
-        + 2.0 * l * inv_58 * ep_171.im * d_G_w2 + 2.0 * G_w2 * inv_58 * ep_171.im * d_l;
-    let dh_7_9 = -c2th * int_482 - int_172 * d_c2th;
-    let int_483 = 2.0 * l * inv_58 * G_w4 * d_481 + 2.0 * l * inv_58 * ep_171.im * d_G_w4
-        - 2.0 * l * inv_58 * inv_58 * G_w4 * ep_171.im * d_424
-        + 2.0 * inv_58 * G_w4 * ep_171.im * d_l;
-    let dh_7_11 = -c2th * int_483 - int_173 * d_c2th;
-    let int_484 = 2.0 * l * inv_58 * G_w6 * d_481 + 2.0 * l * inv_58 * ep_171.im * d_G_w6
-        - 2.0 * l * inv_58 * inv_58 * G_w6 * ep_171.im * d_424
-        + 2.0 * inv_58 * G_w6 * ep_171.im * d_l;
-    let dh_7_13 = -c2th * int_484 - int_174 * d_c2th;
-    let d_P_w8 = 2.0 * l_inv_966.powi(3) * pi * pi * EI * GJ_inv_968 * kappa * inv_64
-        * d_l + 2.0 * l_inv_966.powi(3) * pi * pi * kappa * inv_64 * d_l
-        + l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * GJ_inv_968 * kappa * inv_64
-            * d_GJ - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * kappa * d_466
-        - l_inv_966 * l_inv_966 * pi * pi * EI * GJ_inv_968 * inv_64 * d_kappa
-        - l_inv_966 * l_inv_966 * pi * pi * GJ_inv_968 * kappa * inv_64 * d_EI
-        - l_inv_966 * l_inv_966 * pi * pi * kappa * d_466
-        - l_inv_966 * l_inv_966 * pi * pi * inv_64 * d_kappa;
-    let int_485 = 2.0 * l * inv_58 * G_w8 * d_481 + 2.0 * l * inv_58 * ep_171.im * d_G_w8
-        - 2.0 * l * inv_58 * inv_58 * G_w8 * ep_171.im * d_424 + 0.5 * l * d_P_w8
-        + 2.0 * inv_58 * G_w8 * ep_171.im * d_l + 0.5 * P_w8 * d_l;
-    let dh_7_15 = -c2th * int_485 - int_175 * d_c2th;
+    let d_398 = ep_397.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let int_399 = inv_74
+        * (l
+            * (G_w2 * (-2.0 * inv_74 * ep_187.im * d_341 + 2.0 * d_398)
+                + 2.0 * ep_187.im * d_G_w2) + 2.0 * G_w2 * ep_187.im * d_l);
+    let dh_7_9 = -c2th * int_399 - int_188 * d_c2th;
+    let int_400 = inv_74
+        * (l
+            * (G_w4 * (-2.0 * inv_74 * ep_187.im * d_341 + 2.0 * d_398)
+                + 2.0 * ep_187.im * d_G_w4) + 2.0 * G_w4 * ep_187.im * d_l);
+    let dh_7_11 = -c2th * int_400 - int_189 * d_c2th;
+    let int_401 = inv_74
+        * (l
+            * (G_w6 * (-2.0 * inv_74 * ep_187.im * d_341 + 2.0 * d_398)
+                + 2.0 * ep_187.im * d_G_w6) + 2.0 * G_w6 * ep_187.im * d_l);
+    let dh_7_13 = -c2th * int_401 - int_190 * d_c2th;
+    let d_P_w8 = l_inv_883
+        * (l_inv_883
+            * (pi
+                * (pi
+                    * (kappa
+                        * (GJ_inv_885
+                            * (EI
+                                * (inv_80 * (2.0 * l_inv_883 * d_l + GJ_inv_885 * d_GJ)
+                                    + -d_383) + -inv_80 * d_EI) + 2.0 * l_inv_883 * inv_80 * d_l
+                            - d_383) + inv_80 * (d_kappa * (-1.0 - EI * GJ_inv_885))))));
+    let int_402 = l
+        * (inv_74
+            * (G_w8 * (-2.0 * inv_74 * ep_187.im * d_341 + 2.0 * d_398)
+                + 2.0 * ep_187.im * d_G_w8) + 0.5 * d_P_w8)
+        + d_l * (2.0 * inv_74 * G_w8 * ep_187.im + 0.5 * P_w8);
+    let dh_7_15 = -c2th * int_402 - int_191 * d_c2th;
     let d_c3th = tangent.aero.c3th;
-    let ep_486 = crate::support::ep_from(
+    let ep_403 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         1.0,
         0.0,
     );
-    let d_487 = -l * kappa * d_423 * ep_486.im - l * sqrt_54 * d_kappa * ep_486.im
-        - kappa * sqrt_54 * d_l * ep_486.im;
-    let int_488 = 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-        * ep_176.im * d_424 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * d_487
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_176.im * d_G_w1 + 0.5 * l * d_P_w1
-        + 0.5 * P_w1 * d_l - 2.0 * G_w1 * exp_56_exp_m1_inv_970 * ep_176.im * d_l;
-    let dh_8_8 = -c3th * int_488 - int_177 * d_c3th;
-    let int_489 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-        * ep_176.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * d_487
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_176.im * d_G_w3
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w3 * ep_176.im * d_l;
-    let dh_8_10 = -c3th * int_489 - int_178 * d_c3th;
-    let int_490 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-        * ep_176.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * d_487
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_176.im * d_G_w5
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w5 * ep_176.im * d_l;
-    let dh_8_12 = -c3th * int_490 - int_179 * d_c3th;
-    let int_491 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-        * ep_176.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * d_487
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_176.im * d_G_w7
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w7 * ep_176.im * d_l;
-    let dh_8_14 = -c3th * int_491 - int_180 * d_c3th;
-    let dh_9_9 = -int_157 * d_c3th - c3th * int_461;
-    let dh_9_11 = -int_158 * d_c3th - c3th * int_463;
-    let dh_9_13 = -int_159 * d_c3th - c3th * int_465;
-    let dh_9_15 = -int_160 * d_c3th - c3th * int_467;
-    let ep_492 = crate::support::ep_from(
+    let d_404 = ep_403.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let int_405 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w1 * (2.0 * exp_72_exp_m1_inv_887 * ep_192.im * d_341 - 2.0 * d_404)
+                + -2.0 * ep_192.im * d_G_w1) + 0.5 * d_P_w1)
+        + d_l * (0.5 * P_w1 - 2.0 * G_w1 * exp_72_exp_m1_inv_887 * ep_192.im);
+    let dh_8_8 = -c3th * int_405 - int_193 * d_c3th;
+    let int_406 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w3 * (2.0 * exp_72_exp_m1_inv_887 * ep_192.im * d_341 - 2.0 * d_404)
+                + -2.0 * ep_192.im * d_G_w3) + -2.0 * G_w3 * ep_192.im * d_l);
+    let dh_8_10 = -c3th * int_406 - int_194 * d_c3th;
+    let int_407 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w5 * (2.0 * exp_72_exp_m1_inv_887 * ep_192.im * d_341 - 2.0 * d_404)
+                + -2.0 * ep_192.im * d_G_w5) + -2.0 * G_w5 * ep_192.im * d_l);
+    let dh_8_12 = -c3th * int_407 - int_195 * d_c3th;
+    let int_408 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w7 * (2.0 * exp_72_exp_m1_inv_887 * ep_192.im * d_341 - 2.0 * d_404)
+                + -2.0 * ep_192.im * d_G_w7) + -2.0 * G_w7 * ep_192.im * d_l);
+    let dh_8_14 = -c3th * int_408 - int_196 * d_c3th;
+    let dh_9_9 = -int_173 * d_c3th - c3th * int_378;
+    let dh_9_11 = -int_174 * d_c3th - c3th * int_380;
+    let dh_9_13 = -int_175 * d_c3th - c3th * int_382;
+    let dh_9_15 = -int_176 * d_c3th - c3th * int_384;
+    let ep_409 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         3.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         -1.0,
         0.0,
     );
-    let d_493 = -l * kappa * d_423 * ep_492.im - l * sqrt_54 * d_kappa * ep_492.im
-        - kappa * sqrt_54 * d_l * ep_492.im;
-    let int_494 = 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-        * ep_181.im * d_424 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * d_493
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_181.im * d_G_w1
-        - 2.0 * G_w1 * exp_56_exp_m1_inv_970 * ep_181.im * d_l;
-    let dh_10_8 = -c3th * int_494 - int_182 * d_c3th;
-    let int_495 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-        * ep_181.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * d_493
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_181.im * d_G_w3 + 0.5 * l * d_P_w3
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w3 * ep_181.im * d_l + 0.5 * P_w3 * d_l;
-    let dh_10_10 = -c3th * int_495 - int_183 * d_c3th;
-    let int_496 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-        * ep_181.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * d_493
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_181.im * d_G_w5
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w5 * ep_181.im * d_l;
-    let dh_10_12 = -c3th * int_496 - int_184 * d_c3th;
-    let int_497 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-        * ep_181.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * d_493
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_181.im * d_G_w7
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w7 * ep_181.im * d_l;
-    let dh_10_14 = -c3th * int_497 - int_185 * d_c3th;
-    let dh_11_9 = -int_162 * d_c3th - c3th * int_470;
-    let dh_11_11 = -int_163 * d_c3th - c3th * int_471;
-    let dh_11_13 = -int_164 * d_c3th - c3th * int_472;
-    let dh_11_15 = -int_165 * d_c3th - c3th * int_473;
-    let ep_498 = crate::support::ep_from(
+    let d_410 = ep_409.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let int_411 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w1 * (2.0 * exp_72_exp_m1_inv_887 * ep_197.im * d_341 - 2.0 * d_410)
+                + -2.0 * ep_197.im * d_G_w1) + -2.0 * G_w1 * ep_197.im * d_l);
+    let dh_10_8 = -c3th * int_411 - int_198 * d_c3th;
+    let int_412 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w3 * (2.0 * exp_72_exp_m1_inv_887 * ep_197.im * d_341 - 2.0 * d_410)
+                + -2.0 * ep_197.im * d_G_w3) + 0.5 * d_P_w3)
+        + d_l * (-2.0 * exp_72_exp_m1_inv_887 * G_w3 * ep_197.im + 0.5 * P_w3);
+    let dh_10_10 = -c3th * int_412 - int_199 * d_c3th;
+    let int_413 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w5 * (2.0 * exp_72_exp_m1_inv_887 * ep_197.im * d_341 - 2.0 * d_410)
+                + -2.0 * ep_197.im * d_G_w5) + -2.0 * G_w5 * ep_197.im * d_l);
+    let dh_10_12 = -c3th * int_413 - int_200 * d_c3th;
+    let int_414 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w7 * (2.0 * exp_72_exp_m1_inv_887 * ep_197.im * d_341 - 2.0 * d_410)
+                + -2.0 * ep_197.im * d_G_w7) + -2.0 * G_w7 * ep_197.im * d_l);
+    let dh_10_14 = -c3th * int_414 - int_201 * d_c3th;
+    let dh_11_9 = -int_178 * d_c3th - c3th * int_387;
+    let dh_11_11 = -int_179 * d_c3th - c3th * int_388;
+    let dh_11_13 = -int_180 * d_c3th - c3th * int_389;
+    let dh_11_15 = -int_181 * d_c3th - c3th * int_390;
+    let ep_415 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         5.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         1.0,
         0.0,
     );
-    let d_499 = -l * kappa * d_423 * ep_498.im - l * sqrt_54 * d_kappa * ep_498.im
-        - kappa * sqrt_54 * d_l * ep_498.im;
-    let int_500 = 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-        * ep_186.im * d_424 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * d_499
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_186.im * d_G_w1
-        - 2.0 * G_w1 * exp_56_exp_m1_inv_970 * ep_186.im * d_l;
-    let dh_12_8 = -c3th * int_500 - int_187 * d_c3th;
-    let int_501 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-        * ep_186.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * d_499
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_186.im * d_G_w3
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w3 * ep_186.im * d_l;
-    let dh_12_10 = -c3th * int_501 - int_188 * d_c3th;
-    let int_502 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-        * ep_186.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * d_499
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_186.im * d_G_w5 + 0.5 * l * d_P_w5
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w5 * ep_186.im * d_l + 0.5 * P_w5 * d_l;
-    let dh_12_12 = -c3th * int_502 - int_189 * d_c3th;
-    let int_503 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-        * ep_186.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * d_499
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_186.im * d_G_w7
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w7 * ep_186.im * d_l;
-    let dh_12_14 = -c3th * int_503 - int_190 * d_c3th;
-    let dh_13_9 = -int_167 * d_c3th - c3th * int_476;
-    let dh_13_11 = -int_168 * d_c3th - c3th * int_477;
-    let dh_13_13 = -int_169 * d_c3th - c3th * int_478;
-    let dh_13_15 = -int_170 * d_c3th - c3th * int_479;
-    let ep_504 = crate::support::ep_from(
+    let d_416 = ep_415.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let int_417 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w1 * (2.0 * exp_72_exp_m1_inv_887 * ep_202.im * d_341 - 2.0 * d_416)
+                + -2.0 * ep_202.im * d_G_w1) + -2.0 * G_w1 * ep_202.im * d_l);
+    let dh_12_8 = -c3th * int_417 - int_203 * d_c3th;
+    let int_418 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w3 * (2.0 * exp_72_exp_m1_inv_887 * ep_202.im * d_341 - 2.0 * d_416)
+                + -2.0 * ep_202.im * d_G_w3) + -2.0 * G_w3 * ep_202.im * d_l);
+    let dh_12_10 = -c3th * int_418 - int_204 * d_c3th;
+    let int_419 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w5 * (2.0 * exp_72_exp_m1_inv_887 * ep_202.im * d_341 - 2.0 * d_416)
+                + -2.0 * ep_202.im * d_G_w5) + 0.5 * d_P_w5)
+        + d_l * (-2.0 * exp_72_exp_m1_inv_887 * G_w5 * ep_202.im + 0.5 * P_w5);
+    let dh_12_12 = -c3th * int_419 - int_205 * d_c3th;
+    let int_420 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w7 * (2.0 * exp_72_exp_m1_inv_887 * ep_202.im * d_341 - 2.0 * d_416)
+                + -2.0 * ep_202.im * d_G_w7) + -2.0 * G_w7 * ep_202.im * d_l);
+    let dh_12_14 = -c3th * int_420 - int_206 * d_c3th;
+    let dh_13_9 = -int_183 * d_c3th - c3th * int_393;
+    let dh_13_11 = -int_184 * d_c3th - c3th * int_394;
+    let dh_13_13 = -int_185 * d_c3th - c3th * int_395;
+    let dh_13_15 = -int_186 * d_c3th - c3th * int_396;
+    let ep_421 = crate::support::ep_from(
         1,
-        -l * kappa * sqrt_54,
+        -l * kappa * sqrt_70,
         7.0 * pi,
-        exp_56.exp,
-        exp_56.exp_m1,
+        exp_72.exp,
+        exp_72.exp_m1,
         -1.0,
         0.0,
     );
-    let d_505 = -l * kappa * d_423 * ep_504.im - l * sqrt_54 * d_kappa * ep_504.im
-        - kappa * sqrt_54 * d_l * ep_504.im;
-    let int_506 = 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970
-        * ep_191.im * d_424 - 2.0 * l * G_w1 * exp_56_exp_m1_inv_970 * d_505
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_191.im * d_G_w1
-        - 2.0 * G_w1 * exp_56_exp_m1_inv_970 * ep_191.im * d_l;
-    let dh_14_8 = -c3th * int_506 - int_192 * d_c3th;
-    let int_507 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w3
-        * ep_191.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w3 * d_505
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_191.im * d_G_w3
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w3 * ep_191.im * d_l;
-    let dh_14_10 = -c3th * int_507 - int_193 * d_c3th;
-    let int_508 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w5
-        * ep_191.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w5 * d_505
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_191.im * d_G_w5
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w5 * ep_191.im * d_l;
-    let dh_14_12 = -c3th * int_508 - int_194 * d_c3th;
-    let int_509 = 2.0 * l * exp_56_exp_m1_inv_970 * exp_56_exp_m1_inv_970 * G_w7
-        * ep_191.im * d_424 - 2.0 * l * exp_56_exp_m1_inv_970 * G_w7 * d_505
-        - 2.0 * l * exp_56_exp_m1_inv_970 * ep_191.im * d_G_w7 + 0.5 * l * d_P_w7
-        - 2.0 * exp_56_exp_m1_inv_970 * G_w7 * ep_191.im * d_l + 0.5 * P_w7 * d_l;
-    let dh_14_14 = -c3th * int_509 - int_195 * d_c3th;
-    let dh_15_9 = -int_172 * d_c3th - c3th * int_482;
-    let dh_15_11 = -int_173 * d_c3th - c3th * int_483;
-    let dh_15_13 = -int_174 * d_c3th - c3th * int_484;
-    let dh_15_15 = -int_175 * d_c3th - c3th * int_485;
+    let d_422 = ep_421.im
+        * (l * (-kappa * d_340 - sqrt_70 * d_kappa) + -kappa * sqrt_70 * d_l);
+    let int_423 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w1 * (2.0 * exp_72_exp_m1_inv_887 * ep_207.im * d_341 - 2.0 * d_422)
+                + -2.0 * ep_207.im * d_G_w1) + -2.0 * G_w1 * ep_207.im * d_l);
+    let dh_14_8 = -c3th * int_423 - int_208 * d_c3th;
+    let int_424 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w3 * (2.0 * exp_72_exp_m1_inv_887 * ep_207.im * d_341 - 2.0 * d_422)
+                + -2.0 * ep_207.im * d_G_w3) + -2.0 * G_w3 * ep_207.im * d_l);
+    let dh_14_10 = -c3th * int_424 - int_209 * d_c3th;
+    let int_425 = exp_72_exp_m1_inv_887
+        * (l
+            * (G_w5 * (2.0 * exp_72_exp_m1_inv_887 * ep_207.im * d_341 - 2.0 * d_422)
+                + -2.0 * ep_207.im * d_G_w5) + -2.0 * G_w5 * ep_207.im * d_l);
+    let dh_14_12 = -c3th * int_425 - int_210 * d_c3th;
+    let int_426 = l
+        * (exp_72_exp_m1_inv_887
+            * (G_w7 * (2.0 * exp_72_exp_m1_inv_887 * ep_207.im * d_341 - 2.0 * d_422)
+                + -2.0 * ep_207.im * d_G_w7) + 0.5 * d_P_w7)
+        + d_l * (-2.0 * exp_72_exp_m1_inv_887 * G_w7 * ep_207.im + 0.5 * P_w7);
+    let dh_14_14 = -c3th * int_426 - int_211 * d_c3th;
+    let dh_15_9 = -int_188 * d_c3th - c3th * int_399;
+    let dh_15_11 = -int_189 * d_c3th - c3th * int_400;
+    let dh_15_13 = -int_190 * d_c3th - c3th * int_401;
+    let dh_15_15 = -int_191 * d_c3th - c3th * int_402;
     out.m(0, 0, m_0_0);
     out.m(0, 1, m_0_1);
     out.m(0, 2, m_0_2);
