@@ -111,6 +111,21 @@ pub trait Assembler {
     fn assemble_into(&self, inputs: &KernelInputs, out: &mut Matrices)
     -> Result<(), AssembleError>;
 
+    /// The matrices at `inputs` into `out` and their exact directional derivatives along
+    /// `tangent` (a rate of every input) into `d_out`, both sized for the trial set, where
+    /// this assembler has them (the generated kernels' derivative kernels, docs/generator.md);
+    /// `None` where it does not, and a caller differentiates otherwise.
+    fn assemble_tangent_into(
+        &self,
+        inputs: &KernelInputs,
+        tangent: &KernelInputs,
+        out: &mut Matrices,
+        d_out: &mut Matrices,
+    ) -> Option<Result<(), AssembleError>> {
+        let _ = (inputs, tangent, out, d_out);
+        None
+    }
+
     /// Assembles into fresh matrices.
     fn assemble(&self, inputs: &KernelInputs) -> Result<Matrices, AssembleError> {
         let mut out = Matrices::zeros(self.trial().len());

@@ -141,12 +141,7 @@ impl Assembler for GeneratedAssembler {
         inputs: &KernelInputs,
         out: &mut Matrices,
     ) -> Result<(), AssembleError> {
-        validate::kernel_inputs(inputs)?;
-        for p in &self.trial.in_plane {
-            if let InPlane::Sym(j) = p {
-                validate::sym_root(inputs, *j)?;
-            }
-        }
+        self.check(inputs)?;
         let n = self.order.len();
         out.ensure_size(n);
         // The kernel writes every entry of its four row-major `n × n` outputs straight into
@@ -166,23 +161,75 @@ impl Assembler for GeneratedAssembler {
                 trial: self.trial.to_string(),
                 reason: e.to_string(),
             })?;
+        self.into_trial_order(out);
+        Ok(())
+    }
+
+    fn assemble_tangent_into(
+        &self,
+        inputs: &KernelInputs,
+        tangent: &KernelInputs,
+        out: &mut Matrices,
+        d_out: &mut Matrices,
+    ) -> Option<Result<(), AssembleError>> {
+        Some((|| {
+            self.check(inputs)?;
+            let n = self.order.len();
+            out.ensure_size(n);
+            d_out.ensure_size(n);
+            // As in `assemble_into`: row-major outputs into column-major storage, then one
+            // pass per matrix; the derivative kernel writes every entry of all eight.
+            (self.entry.tangent)(
+                inputs,
+                tangent,
+                out.m.as_mut_slice(),
+                out.c.as_mut_slice(),
+                out.k.as_mut_slice(),
+                out.h.as_mut_slice(),
+                d_out.m.as_mut_slice(),
+                d_out.c.as_mut_slice(),
+                d_out.k.as_mut_slice(),
+                d_out.h.as_mut_slice(),
+            );
+            self.into_trial_order(out);
+            self.into_trial_order(d_out);
+            Ok(())
+        })())
+    }
+}
+
+impl GeneratedAssembler {
+    /// The inputs as the kernels need them (and the Irvine root of every `sym<j>` used).
+    fn check(&self, inputs: &KernelInputs) -> Result<(), AssembleError> {
+        validate::kernel_inputs(inputs)?;
+        for p in &self.trial.in_plane {
+            if let InPlane::Sym(j) = p {
+                validate::sym_root(inputs, *j)?;
+            }
+        }
+        Ok(())
+    }
+
+    /// Turns matrices holding the transposes of kernel outputs (kernel order) into those
+    /// outputs in the trial set's order.
+    fn into_trial_order(&self, out: &mut Matrices) {
         if self.in_kernel_order {
             for matrix in [&mut out.m, &mut out.c, &mut out.k, &mut out.h] {
                 matrix.transpose_mut();
             }
-        } else {
-            let mut on_stack = [0.0f64; MAX_DIM * MAX_DIM];
-            let mut on_heap = Vec::new();
-            let scratch = if n <= MAX_DIM {
-                &mut on_stack[..n * n]
-            } else {
-                on_heap.resize(n * n, 0.0);
-                &mut on_heap[..]
-            };
-            for matrix in [&mut out.m, &mut out.c, &mut out.k, &mut out.h] {
-                self.reorder_transposed(matrix, scratch);
-            }
+            return;
         }
-        Ok(())
+        let n = self.order.len();
+        let mut on_stack = [0.0f64; MAX_DIM * MAX_DIM];
+        let mut on_heap = Vec::new();
+        let scratch = if n <= MAX_DIM {
+            &mut on_stack[..n * n]
+        } else {
+            on_heap.resize(n * n, 0.0);
+            &mut on_heap[..]
+        };
+        for matrix in [&mut out.m, &mut out.c, &mut out.k, &mut out.h] {
+            self.reorder_transposed(matrix, scratch);
+        }
     }
 }

@@ -8,8 +8,9 @@
 //! on dual numbers: the swing from `F(phi, U; p) = 0`, the tension from the compatibility
 //! `g(T; p, phi) = 0`, the Irvine roots from Irvine's equation, the Appendix B coefficients and
 //! the load directly ([`InputTangents`]). The state matrix changes along that tangent of the
-//! inputs through the matrices `M, C, K, H`, by a fourth-order central difference of the
-//! assembler ([`matrices_tangent`]: the kernels are closed forms, so it is accurate to about
+//! inputs through the matrices `M, C, K, H`: exactly, by the derivative kernel of a generated
+//! assembler, else by a fourth-order central difference of the assembler
+//! ([`matrices_tangent`]: the matrices are smooth in every input, so it is accurate to about
 //! 1e-12); an eigenvalue then moves by `dlambda = y^H dA x / (y^H x)` with its left and right
 //! eigenvectors, evaluated on the changes of the matrices ([`EigenvalueChange`]). At a Hopf crossing,
 //! `Re lambda(U, p) = 0` gives `dU/dp = −Re(dlambda/dp) / Re(dlambda/dU)`; at a fold,
@@ -202,9 +203,10 @@ fn difference_step(
 }
 
 /// The derivatives of the Galerkin matrices `M, C, K, H` along the tangent `tangent` of the
-/// kernel inputs `inputs`, written into `out`: the fourth-order central difference
-/// `(−X(2h) + 8 X(h) − 8 X(−h) + X(−2h)) / 12h` of `assembler` along it (the kernels are
-/// closed forms, smooth in every input); `scratch` holds the four assemblies.
+/// kernel inputs `inputs`, written into `out`: the assembler's exact derivatives where it has
+/// them ([`Assembler::assemble_tangent_into`], the derivative kernels), else the fourth-order
+/// central difference `(−X(2h) + 8 X(h) − 8 X(−h) + X(−2h)) / 12h` of `assembler` along it
+/// (the matrices are smooth in every input); `scratch` holds the four assemblies.
 pub fn matrices_tangent(
     assembler: &dyn Assembler,
     inputs: &KernelInputs,
@@ -212,6 +214,9 @@ pub fn matrices_tangent(
     scratch: &mut [Matrices; 4],
     out: &mut Matrices,
 ) -> Result<(), ModelError> {
+    if let Some(exact) = assembler.assemble_tangent_into(inputs, tangent, &mut scratch[0], out) {
+        return Ok(exact?);
+    }
     let (inputs, tangent) = (inputs.to_array(), tangent.to_array());
     let h = difference_step(&inputs, &tangent);
     for (k, buffer) in [2.0, 1.0, -1.0, -2.0].into_iter().zip(scratch.iter_mut()) {

@@ -85,3 +85,65 @@ fn kernel_order_sets_get_the_kernel_row_major_output() {
         }
     }
 }
+
+/// The generated assembler without its derivative kernel, so that the sensitivities
+/// differentiate it by differences.
+struct WithoutTangent(GeneratedAssembler);
+
+impl Assembler for WithoutTangent {
+    fn name(&self) -> &str {
+        "generated, differenced"
+    }
+    fn trial(&self) -> &TrialSet {
+        self.0.trial()
+    }
+    fn assemble_into(
+        &self,
+        inputs: &gallop_kernels::KernelInputs,
+        out: &mut Matrices,
+    ) -> Result<(), gallop_model::assembler::AssembleError> {
+        self.0.assemble_into(inputs, out)
+    }
+}
+
+// Protects the exact derivatives behind the sensitivities: for a permuted trial set, the
+// generated assembler's derivative kernel (rows and columns put in the trial set's order as
+// for the values) gives the fourth-order difference of the same assembler along a tangent of
+// every input to 1e-8 of each matrix, and its values are the assembly's.
+#[test]
+fn derivatives_of_a_permuted_set_equal_its_differences() {
+    use InPlane::{Anti, Sym};
+    let case = sample_cable();
+    let inputs = at_wind(&case, 8.7).expect("wind point").inputs;
+    let x = inputs.to_array();
+    let tangent = gallop_kernels::KernelInputs::from_array(&std::array::from_fn(|i| {
+        let rate = if i % 3 == 0 { 0.7 } else { -0.4 };
+        rate * 1e-2 * x[i]
+    }));
+    let permuted = set(&[Anti(2), Sym(1), Sym(2), Anti(1)], &[3, 1, 4, 2]);
+    let exact = GeneratedAssembler::new(&permuted).expect("catalogue set");
+    let differenced = WithoutTangent(exact.clone());
+    let mut scratch: [Matrices; 4] = std::array::from_fn(|_| Matrices::zeros(0));
+    let (mut d_exact, mut d_difference) = (Matrices::zeros(0), Matrices::zeros(0));
+    use gallop_model::sensitivity::matrices_tangent;
+    matrices_tangent(&exact, &inputs, &tangent, &mut scratch, &mut d_exact).expect("exact");
+    let values = scratch[0].clone();
+    matrices_tangent(
+        &differenced,
+        &inputs,
+        &tangent,
+        &mut scratch,
+        &mut d_difference,
+    )
+    .expect("difference");
+    let plain = exact.assemble(&inputs).expect("assembly");
+    for ((name, e), (_, d)) in named(&d_exact).into_iter().zip(named(&d_difference)) {
+        let scale = d.amax();
+        assert!(scale > 0.0, "{name} moves along the tangent");
+        let err = (e - d).amax() / scale;
+        assert!(err < 1e-8, "{name}: exact vs difference {err:e}");
+    }
+    for ((name, v), (_, p)) in named(&values).into_iter().zip(named(&plain)) {
+        assert!((v - p).amax() <= 1e-14 * p.amax(), "{name}: values");
+    }
+}
