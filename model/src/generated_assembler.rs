@@ -161,7 +161,7 @@ impl Assembler for GeneratedAssembler {
                 trial: self.trial.to_string(),
                 reason: e.to_string(),
             })?;
-        self.into_trial_order(out);
+        self.to_trial_order(out);
         Ok(())
     }
 
@@ -191,8 +191,8 @@ impl Assembler for GeneratedAssembler {
                 d_out.k.as_mut_slice(),
                 d_out.h.as_mut_slice(),
             );
-            self.into_trial_order(out);
-            self.into_trial_order(d_out);
+            self.to_trial_order(out);
+            self.to_trial_order(d_out);
             Ok(())
         })())
     }
@@ -212,7 +212,7 @@ impl GeneratedAssembler {
 
     /// Turns matrices holding the transposes of kernel outputs (kernel order) into those
     /// outputs in the trial set's order.
-    fn into_trial_order(&self, out: &mut Matrices) {
+    fn to_trial_order(&self, out: &mut Matrices) {
         if self.in_kernel_order {
             for matrix in [&mut out.m, &mut out.c, &mut out.k, &mut out.h] {
                 matrix.transpose_mut();
