@@ -67,7 +67,7 @@ pub fn run(cases: &[Case], out: &Path, asked: Option<AssemblerKind>) -> Result<V
         reports.iter().map(|(n, r)| (n.clone(), r)).collect();
     top.add("index.html", html::index(&links));
     for (name, files) in folders {
-        files.commit(&out.join(&name))?;
+        top.add_folder(&name, files);
     }
     top.commit(out)?;
     Ok(notes)
