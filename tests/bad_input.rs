@@ -361,6 +361,10 @@ fn catalogue() -> Vec<Row> {
             "gallop: error: case file bad.toml: `wind.to` is -0.5: it must not be below wind.from (0 m/s)",
         ),
         critical(
+            &[("to = 25.0", "to = 1e6"), ("step = 0.1", "step = 1000")],
+            "gallop: error: case file bad.toml: `wind.to` is 1000000: it must be from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)",
+        ),
+        critical(
             &[("from = 0.0", "from = -1")],
             "gallop: error: case file bad.toml: `wind.from` is -1: it must be at least 0",
         ),
@@ -512,7 +516,12 @@ fn catalogue() -> Vec<Row> {
         command(
             &["state", "CASE", "--wind", "-1"],
             1,
-            "gallop: error: `--wind` is -1: it must be at least 0",
+            "gallop: error: `--wind` is -1: it must be from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)",
+        ),
+        command(
+            &["state", "CASE", "--wind", "1e6"],
+            1,
+            "gallop: error: `--wind` is 1000000: it must be from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)",
         ),
         command(
             &["assemble", "CASE", "--wind", "nan"],
@@ -522,7 +531,7 @@ fn catalogue() -> Vec<Row> {
         command(
             &["complete", "CASE", "--wind", "-1"],
             1,
-            "gallop: error: `--wind` is -1: it must be at least 0",
+            "gallop: error: `--wind` is -1: it must be from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)",
         ),
         command(
             &["state", "CASE", "--wind", "60"],

@@ -53,7 +53,10 @@ pub struct ReferenceState {
 #[non_exhaustive]
 pub enum StateError {
     /// A negative or non-finite wind speed.
-    #[error("wind speed {} m/s is invalid: it must be a finite number ≥ 0", number(*wind))]
+    #[error(
+        "wind speed {} m/s is invalid: it must be a finite number from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)",
+        number(*wind)
+    )]
     BadWind {
         /// The wind speed asked for.
         wind: f64,
@@ -280,9 +283,10 @@ pub fn wind_of_swing(case: &Case, phi: f64) -> Result<Option<f64>, SectionError>
     Ok((squared.is_finite() && squared > 0.0).then(|| squared.sqrt()))
 }
 
-/// A finite wind speed ≥ 0 (m/s), or [`StateError::BadWind`].
+/// A finite wind speed from 0 to [`crate::validate::MAX_WIND`] (m/s), or
+/// [`StateError::BadWind`].
 pub fn check_wind(wind: f64) -> Result<f64, StateError> {
-    if wind.is_finite() && wind >= 0.0 {
+    if wind.is_finite() && (0.0..=crate::validate::MAX_WIND).contains(&wind) {
         Ok(wind)
     } else {
         Err(StateError::BadWind { wind })

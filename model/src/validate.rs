@@ -133,6 +133,21 @@ pub fn within(
     }
 }
 
+/// The largest wind speed (m/s) the model is asked about: three times the speed of sound,
+/// far beyond the quasi-steady incompressible aerodynamics of docs/model.md §4 (which end
+/// well below 100 m/s), and below the winds at which the continuation of the path in `U`
+/// loses its step.
+pub const MAX_WIND: f64 = 1000.0;
+
+/// The reason every wind speed beyond [`MAX_WIND`] is refused with.
+const WIND_RANGE: &str = "it must be from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)";
+
+/// `value` if it is a wind speed the model is asked about (m/s): finite, from 0 to
+/// [`MAX_WIND`]; `field` names it (`--wind`, `wind.to`, Python's `wind`).
+pub fn wind_speed(field: &str, value: f64) -> Result<f64, InvalidValue> {
+    within(field, value, 0.0, MAX_WIND, WIND_RANGE)
+}
+
 /// The largest magnitude (N/m) of a static load `b3` the complete model's check accepts.
 pub const MAX_STATIC_LOAD: f64 = 1e6;
 

@@ -402,10 +402,14 @@ fn invalid_wind_grids_are_refused() {
         &["`wind.step`", "more than"],
     );
     // Exactly 1e6 speeds is accepted.
-    let grid = parse(&wind("from = 0.0\nto = 999999.0\nstep = 1.0"))
+    let grid = parse(&wind("from = 0.0\nto = 999.999\nstep = 0.001"))
         .expect("1e6 points")
         .wind;
-    assert_eq!((grid.from, grid.to, grid.step), (0.0, 999999.0, 1.0));
+    assert_eq!((grid.from, grid.to, grid.step), (0.0, 999.999, 0.001));
+    assert_eq!(grid.speeds().len(), 1_000_000);
+    // The last speed at most 1000 m/s (three times the speed of sound).
+    assert_refused(&wind("to = 1000.5\nstep = 1.0"), &["`wind.to`", "1000 m/s"]);
+    assert!(parse(&wind("to = 1000.0\nstep = 1.0")).is_ok());
     // A single speed (from = to) is a grid.
     assert_eq!(
         parse(&wind("from = 6.0\nto = 6.0"))

@@ -116,7 +116,7 @@ fn chosen(py: Python<'_>, case: &Case, name: Option<&str>) -> PyResult<Chosen> {
 
 /// A wind speed given from Python: finite and ≥ 0, named `field` in the error.
 fn checked(py: Python<'_>, field: &str, value: f64) -> PyResult<f64> {
-    py_result(py, gallop_model::validate::non_negative(field, value))
+    py_result(py, gallop_model::validate::wind_speed(field, value))
 }
 
 /// A case of gallop (docs/case-files.md), validated by the same rules as a case file: read

@@ -87,9 +87,9 @@ fn load(path: &Path) -> Result<Case> {
     Ok(Case::from_path(path)?)
 }
 
-/// A wind speed given on the command line: finite and ≥ 0.
+/// A wind speed given on the command line (`validate::wind_speed`).
 fn checked_wind(wind: f64) -> Result<f64> {
-    Ok(gallop_model::validate::non_negative("--wind", wind)?)
+    Ok(gallop_model::validate::wind_speed("--wind", wind)?)
 }
 
 /// Prints a note for the user on stderr.

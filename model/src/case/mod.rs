@@ -393,11 +393,14 @@ impl Air {
 }
 
 impl WindGrid {
-    /// The rules of docs/case-files.md `[wind]`: `0 ≤ from ≤ to`, `step > 0`, all finite, at
-    /// most [`MAX_WIND_POINTS`] speeds.
+    /// The rules of docs/case-files.md `[wind]`: `0 ≤ from ≤ to ≤ 1000 m/s`
+    /// ([`validate::MAX_WIND`]), `step > 0`, all finite, at most [`MAX_WIND_POINTS`] speeds.
     pub fn validate(&self) -> Result<(), CaseError> {
         let from = validate::non_negative("wind.from", self.from)?;
         let to = validate::finite("wind.to", self.to)?;
+        if to > validate::MAX_WIND {
+            validate::wind_speed("wind.to", to)?;
+        }
         let step = validate::positive("wind.step", self.step)?;
         if to < from {
             return Err(InvalidValue::new(
