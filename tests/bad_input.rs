@@ -536,7 +536,7 @@ fn catalogue() -> Vec<Row> {
         command(
             &["state", "CASE", "--wind", "60"],
             1,
-            "gallop: error: wind speed 60 m/s is beyond the model's limit: the swing reaches 90° at 49.53628385061076 m/s on the equilibrium path",
+            "gallop: error: wind speed 60 m/s is beyond the model's limit: the swing reaches 90° at 49.53628385 m/s on the equilibrium path",
         ),
         command(
             &["complete", "CASE", "--load", "1e300"],

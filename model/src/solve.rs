@@ -102,7 +102,11 @@ impl Tolerance {
 #[non_exhaustive]
 pub enum SolveError {
     /// The ends given do not have values of opposite sign (or one is not finite).
-    #[error("the values at {lo} and {hi} do not bracket a root")]
+    #[error(
+        "the values at {} and {} do not bracket a root",
+        crate::validate::number(*lo),
+        crate::validate::number(*hi)
+    )]
     NotBracketed {
         /// Lower end.
         lo: f64,
@@ -110,7 +114,11 @@ pub enum SolveError {
         hi: f64,
     },
     /// The evaluations ran out before the tolerance was met.
-    #[error("no convergence between {lo} and {hi} within {evaluations} evaluations")]
+    #[error(
+        "no convergence between {} and {} within {evaluations} evaluations",
+        crate::validate::number(*lo),
+        crate::validate::number(*hi)
+    )]
     NoConvergence {
         /// Lower end of the last bracket.
         lo: f64,

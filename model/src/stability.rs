@@ -212,7 +212,10 @@ pub struct Crossings {
 #[non_exhaustive]
 pub enum StabilityError {
     /// The mass matrix is singular.
-    #[error("the mass matrix is singular at wind speed {wind} m/s")]
+    #[error(
+        "the mass matrix is singular at wind speed {} m/s",
+        crate::validate::number(*wind)
+    )]
     SingularMass {
         /// Wind speed (m/s).
         wind: f64,
@@ -222,7 +225,10 @@ pub enum StabilityError {
     #[error("the mass matrix M is singular, so the state matrix cannot be formed")]
     SingularMassMatrix,
     /// A matrix has an entry that is NaN or infinite.
-    #[error("entry ({row}, {col}) of the matrix {matrix} is {value}, not a finite number")]
+    #[error(
+        "entry ({row}, {col}) of the matrix {matrix} is {}, not a finite number",
+        crate::validate::number(*value)
+    )]
     NotFinite {
         /// `"M"`, `"C"`, `"K"` or `"H"`.
         matrix: &'static str,

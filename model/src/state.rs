@@ -83,7 +83,9 @@ pub enum StateError {
     },
     /// A wind at or beyond the model's limit on the equilibrium path (docs/model.md §3.1).
     #[error(
-        "wind speed {wind} m/s is beyond the model's limit: {what} at {limit} m/s on the equilibrium path"
+        "wind speed {} m/s is beyond the model's limit: {what} at {} m/s on the equilibrium path",
+        number(*wind),
+        number(*limit)
     )]
     BeyondModelLimit {
         /// The wind speed asked for (m/s).

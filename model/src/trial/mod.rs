@@ -101,7 +101,10 @@ pub enum TrialError {
         max: usize,
     },
     /// The Irvine root could not be bracketed (it always can for finite positive `lambda²`).
-    #[error("the Irvine root of sym{index} could not be found for lambda² = {lambda2}")]
+    #[error(
+        "the Irvine root of sym{index} could not be found for lambda² = {}",
+        crate::validate::number(*lambda2)
+    )]
     Root {
         /// `j` of `sym<j>`.
         index: u32,
