@@ -5,7 +5,7 @@
 
 use crate::error::Diagnostic;
 use crate::ir::{KernelSpec, MATRICES, Model, TrialRef, field_path, rational_to_f64};
-use crate::parse::{BinOp, EntryRule, Expr, Family, ParamDecl, Plane, Stmt};
+use crate::parse::{BinOp, EntryRule, Expr, Family, ParamDecl, Stmt};
 use gallop_kernels::KernelInputs;
 use proc_macro2::Ident;
 
@@ -125,27 +125,20 @@ pub fn compile(model: &Model, spec: &KernelSpec) -> Result<KernelProgram, Diagno
             .iter()
             .position(|m| rule.matrix == m)
             .ok_or_else(|| Diagnostic::at(rule.matrix.span(), "unknown matrix"))?;
-        let rows = select(spec, rule.row.1.map(|p| p.0));
-        let cols = select(spec, rule.col.1.map(|p| p.0));
+        let rows = spec.positions_in(rule.row.1.map(|p| p.0));
+        let cols = spec.positions_in(rule.col.1.map(|p| p.0));
         for &row in &rows {
             for &col in &cols {
                 if rule.add && row != col {
                     continue;
                 }
-                let mut c = Compiler {
-                    model,
-                    scope: Vec::new(),
-                    slots: 0,
-                    lets: Vec::new(),
-                    entry: Some(EntryScope {
-                        rule,
-                        row,
-                        col,
-                        trials: &trials,
-                    }),
-                    in_int: false,
-                    derivatives: 0,
+                let entry = EntryScope {
+                    rule,
+                    row,
+                    col,
+                    trials: &trials,
                 };
+                let mut c = Compiler::new(model, Vec::new(), Some(entry));
                 let value = c.expr(&rule.expr)?;
                 entries.push(EntryProgram {
                     matrix,
@@ -160,24 +153,10 @@ pub fn compile(model: &Model, spec: &KernelSpec) -> Result<KernelProgram, Diagno
     Ok(KernelProgram { trials, entries })
 }
 
-/// The rows (or columns) of `spec` in `plane`; every one for `None`.
-fn select(spec: &KernelSpec, plane: Option<Plane>) -> Vec<usize> {
-    (0..spec.dim())
-        .filter(|&i| plane.is_none_or(|p| spec.functions[i].plane == p))
-        .collect()
-}
-
 fn compile_trial(model: &Model, trial: &TrialRef) -> Result<TrialProgram, Diagnostic> {
     let fam: &Family = &model.description.families[trial.family];
-    let mut c = Compiler {
-        model,
-        scope: vec![(fam.index.var.to_string(), Node::Const(trial.index as f64))],
-        slots: 0,
-        lets: Vec::new(),
-        entry: None,
-        in_int: false,
-        derivatives: 0,
-    };
+    let index = (fam.index.var.to_string(), Node::Const(trial.index as f64));
+    let mut c = Compiler::new(model, vec![index], None);
     let mut fields = Vec::new();
     c.body(&fam.body, &mut fields)?;
     Ok(TrialProgram {
@@ -199,14 +178,26 @@ struct Compiler<'a> {
     model: &'a Model,
     /// Names in scope, innermost last: the family index and the `let`s.
     scope: Vec<(String, Node)>,
-    slots: usize,
+    /// The non-constant `let`s so far; `Node::Local(i)` is `lets[i]`.
     lets: Vec<Node>,
     entry: Option<EntryScope<'a>>,
     in_int: bool,
     derivatives: usize,
 }
 
-impl Compiler<'_> {
+impl<'a> Compiler<'a> {
+    /// A compiler with `scope` in scope, inside the entry `entry` (`None` in a family body).
+    fn new(model: &'a Model, scope: Vec<(String, Node)>, entry: Option<EntryScope<'a>>) -> Self {
+        Compiler {
+            model,
+            scope,
+            lets: Vec::new(),
+            entry,
+            in_int: false,
+            derivatives: 0,
+        }
+    }
+
     fn body(&mut self, body: &[Stmt], fields: &mut Vec<(String, Node)>) -> Result<(), Diagnostic> {
         for stmt in body {
             match stmt {
@@ -216,8 +207,7 @@ impl Compiler<'_> {
                         Node::Const(_) => v,
                         other => {
                             self.lets.push(other);
-                            self.slots += 1;
-                            Node::Local(self.slots - 1)
+                            Node::Local(self.lets.len() - 1)
                         }
                     };
                     self.scope.push((name.to_string(), bound));
@@ -349,15 +339,8 @@ impl Compiler<'_> {
             }
             let field_index = match &p.field_index {
                 Some(e) => {
-                    let mut inner = Compiler {
-                        model: self.model,
-                        scope: vec![(range.var.to_string(), Node::Const(j as f64))],
-                        slots: 0,
-                        lets: Vec::new(),
-                        entry: None,
-                        in_int: false,
-                        derivatives: 0,
-                    };
+                    let index = (range.var.to_string(), Node::Const(j as f64));
+                    let mut inner = Compiler::new(self.model, vec![index], None);
                     inner.integer(e)?
                 }
                 None => 0,

@@ -9,7 +9,7 @@ mod names;
 
 use super::{KernelSpec, LoweredKernel, MATRICES, Model};
 use crate::error::Diagnostic;
-use crate::parse::{BinOp, EntryRule, Expr, Plane};
+use crate::parse::{BinOp, EntryRule, Expr};
 use crate::symbolic::{Atom, Atoms, Poly, Quasi, Rational};
 use names::param_atom;
 use proc_macro2::Span;
@@ -22,8 +22,8 @@ pub fn lower_kernel(model: &Model, spec: &KernelSpec) -> Result<LoweredKernel, D
     let mut entries: [Vec<Vec<Poly>>; 4] = std::array::from_fn(|_| vec![vec![Poly::zero(); n]; n]);
     for rule in &model.description.entries {
         let mi = MATRICES.iter().position(|m| rule.matrix == m).unwrap_or(0);
-        let rows = select(spec, rule.row.1.map(|p| p.0));
-        let cols = select(spec, rule.col.1.map(|p| p.0));
+        let rows = spec.positions_in(rule.row.1.map(|p| p.0));
+        let cols = spec.positions_in(rule.col.1.map(|p| p.0));
         for &r in &rows {
             for &c in &cols {
                 if rule.add && r != c {
@@ -59,13 +59,6 @@ pub fn lower_kernel(model: &Model, spec: &KernelSpec) -> Result<LoweredKernel, D
         entries: bound,
         tangents: None,
     })
-}
-
-/// The rows (or columns) of `spec` in `plane`; every one for `None`.
-fn select(spec: &KernelSpec, plane: Option<Plane>) -> Vec<usize> {
-    (0..spec.dim())
-        .filter(|&i| plane.is_none_or(|p| spec.functions[i].plane == p))
-        .collect()
 }
 
 /// The entry being lowered: its rule, row and column, and the entries of the rules before.

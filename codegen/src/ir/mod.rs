@@ -65,6 +65,14 @@ impl KernelSpec {
         self.functions.len()
     }
 
+    /// The positions (rows or columns) of the functions in `plane`; every one for `None`
+    /// (an entry rule's index without a plane).
+    pub fn positions_in(&self, plane: Option<Plane>) -> Vec<usize> {
+        (0..self.dim())
+            .filter(|&i| plane.is_none_or(|p| self.functions[i].plane == p))
+            .collect()
+    }
+
     /// In-plane names in order.
     pub fn in_plane_names(&self) -> Vec<String> {
         self.functions[..self.in_plane_count]
