@@ -192,23 +192,67 @@ impl Curve {
             }
             Curve::Fourier { cos, sin } => {
                 let (mut value, mut slope, mut curvature) = (0.0, 0.0, 0.0);
-                for (k, &a) in cos.iter().enumerate() {
+                let order = cos.len().max(sin.len() + 1);
+                for (k, (s, c)) in Harmonics::new(alpha).take(order).enumerate() {
                     let kf = k as f64;
-                    let (s, c) = (kf * alpha).sin_cos();
-                    value += a * c;
-                    slope -= a * kf * s;
-                    curvature -= a * kf * kf * c;
-                }
-                for (i, &b) in sin.iter().enumerate() {
-                    let kf = (i + 1) as f64;
-                    let (s, c) = (kf * alpha).sin_cos();
-                    value += b * s;
-                    slope += b * kf * c;
-                    curvature -= b * kf * kf * s;
+                    if let Some(&a) = cos.get(k) {
+                        value += a * c;
+                        slope -= a * kf * s;
+                        curvature -= a * kf * kf * c;
+                    }
+                    if let Some(&b) = k.checked_sub(1).and_then(|i| sin.get(i)) {
+                        value += b * s;
+                        slope += b * kf * c;
+                        curvature -= b * kf * kf * s;
+                    }
                 }
                 [value, slope, curvature]
             }
         }
+    }
+}
+
+/// `(sin k alpha, cos k alpha)` for `k = 0, 1, 2, …`: one `sin_cos(alpha)`, then each harmonic
+/// from the one before by the rotation `(s, c) ← (s cos alpha + c sin alpha, c cos alpha −
+/// s sin alpha)`, restarted from an exact `sin_cos(k alpha)` every [`Harmonics::RESTART`]
+/// harmonics so that the rounding of the recurrence (about one ulp per step) stays below
+/// `RESTART` ulp at every order.
+struct Harmonics {
+    alpha: f64,
+    k: usize,
+    /// `(sin k alpha, cos k alpha)` of the next harmonic.
+    next: (f64, f64),
+    /// `(sin alpha, cos alpha)`.
+    step: (f64, f64),
+}
+
+impl Harmonics {
+    const RESTART: usize = 16;
+
+    fn new(alpha: f64) -> Self {
+        Harmonics {
+            alpha,
+            k: 0,
+            next: (0.0, 1.0),
+            step: alpha.sin_cos(),
+        }
+    }
+}
+
+impl Iterator for Harmonics {
+    type Item = (f64, f64);
+
+    fn next(&mut self) -> Option<(f64, f64)> {
+        let current = self.next;
+        self.k += 1;
+        let (s, c) = current;
+        let (s1, c1) = self.step;
+        self.next = if self.k % Self::RESTART == 0 {
+            (self.k as f64 * self.alpha).sin_cos()
+        } else {
+            (s * c1 + c * s1, c * c1 - s * s1)
+        };
+        Some(current)
     }
 }
 
@@ -532,5 +576,63 @@ fn describe_csv_error(error: csv::Error) -> String {
             Some(p) => format!("line {}: {error}", p.line()),
             None => error.to_string(),
         },
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn harmonics_by_rotation_agree_with_direct_sines_and_cosines() {
+        let mut worst: f64 = 0.0;
+        for i in 0..400 {
+            let alpha = -7.0 + 14.0 * (i as f64 + 0.37) / 400.0;
+            for (k, (s, c)) in Harmonics::new(alpha).take(200).enumerate() {
+                let ka = k as f64 * alpha;
+                let (ds, dc) = ka.sin_cos();
+                // The direct value carries the rounding of `k alpha` (half an ulp of it), the
+                // recurrence that of its last restart's `k alpha` and about an ulp per step.
+                let allowed = f64::EPSILON * ka.abs() + 32.0 * f64::EPSILON;
+                worst = worst.max((s - ds).abs().max((c - dc).abs()) / allowed);
+            }
+        }
+        assert!(worst <= 1.0, "worst {worst} of the allowed difference");
+        assert!(worst > 0.0, "the recurrence is not the direct evaluation");
+    }
+
+    #[test]
+    fn fourier_curves_match_their_term_by_term_derivatives() {
+        let curve = Curve::Fourier {
+            cos: vec![1.10, 0.3, 0.10, -0.2, 0.05],
+            sin: vec![0.7, -0.45, 0.0, 0.35, 0.01, -0.02],
+        };
+        let Curve::Fourier { cos, sin } = &curve else {
+            unreachable!()
+        };
+        for i in 0..100 {
+            let alpha = -3.2 + 6.4 * i as f64 / 99.0;
+            let mut direct = [0.0; 3];
+            for (k, &a) in cos.iter().enumerate() {
+                let (kf, (s, c)) = (k as f64, (k as f64 * alpha).sin_cos());
+                direct[0] += a * c;
+                direct[1] -= a * kf * s;
+                direct[2] -= a * kf * kf * c;
+            }
+            for (i, &b) in sin.iter().enumerate() {
+                let kf = (i + 1) as f64;
+                let (s, c) = (kf * alpha).sin_cos();
+                direct[0] += b * s;
+                direct[1] += b * kf * c;
+                direct[2] -= b * kf * kf * s;
+            }
+            let got = curve.derivatives(alpha);
+            for (g, d) in got.iter().zip(direct) {
+                assert!(
+                    (g - d).abs() < 1e-14 * (1.0 + d.abs()),
+                    "{alpha}: {g} vs {d}"
+                );
+            }
+        }
     }
 }
