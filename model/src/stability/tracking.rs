@@ -62,12 +62,14 @@ impl BranchTracker {
             let prediction = self.predict(index, wind);
             self.predictions.push(prediction);
         }
-        self.cost.clear();
-        for p in &self.predictions {
-            self.cost.extend(upper.iter().map(|l| (l - p).norm()));
+        if !self.assignment.assign_nearest(&self.predictions, upper) {
+            self.cost.clear();
+            for p in &self.predictions {
+                self.cost.extend(upper.iter().map(|l| (l - p).norm()));
+            }
+            self.assignment
+                .assign_columns(&self.cost, self.predictions.len(), upper.len());
         }
-        self.assignment
-            .assign_columns(&self.cost, self.predictions.len(), upper.len());
         tracked.clear();
         for (column, value) in upper.iter().enumerate() {
             let branch = match self.assignment.owner[column] {
@@ -149,6 +151,44 @@ impl Assignment {
         reserve_len(&mut self.way, side);
         reserve_len(&mut self.used, side);
         reserve_len(&mut self.col_of_row, side);
+    }
+
+    /// The assignment of the rows `predictions` to the columns `members` under the cost
+    /// `|member − prediction|` where it needs no search: when every row has one member
+    /// strictly nearest it (the next one at least `1e-12` farther in squared distance, so
+    /// that the distances themselves differ too) and those members are distinct and as many
+    /// as the smaller side, pairing each row with its nearest reaches the lower bound
+    /// `Σ_rows min` of every assignment's cost, and every other assignment exceeds it: it is
+    /// the unique minimum that [`Assignment::assign_columns`] would find. Fills
+    /// [`Assignment::owner`] and returns true then; returns false (leaving `owner` to be
+    /// filled by the full assignment) otherwise.
+    pub(crate) fn assign_nearest(
+        &mut self,
+        predictions: &[Complex<f64>],
+        members: &[Complex<f64>],
+    ) -> bool {
+        let (rows, columns) = (predictions.len(), members.len());
+        self.owner.clear();
+        self.owner.resize(columns, None);
+        if rows > columns {
+            return false;
+        }
+        for (row, p) in predictions.iter().enumerate() {
+            let (mut nearest, mut best, mut second) = (0, f64::INFINITY, f64::INFINITY);
+            for (column, l) in members.iter().enumerate() {
+                let d = (l - p).norm_sqr();
+                if d < best {
+                    (nearest, best, second) = (column, d, best);
+                } else if d < second {
+                    second = d;
+                }
+            }
+            if !(second > best * (1.0 + 1e-12)) || self.owner[nearest].is_some() {
+                return false;
+            }
+            self.owner[nearest] = Some(row);
+        }
+        true
     }
 
     /// Fills [`Assignment::owner`]: for each of `columns` columns, the row assigned to it by
@@ -270,6 +310,52 @@ mod tests {
     }
 
     // Protects the assignment: the optimum is not the greedy choice here.
+    #[test]
+    fn the_nearest_pairing_when_taken_is_the_optimal_assignment() {
+        // Seeded points in the upper half-plane, predictions near some members: wherever the
+        // shortcut takes the pairing, it is the assignment the Hungarian algorithm finds.
+        let mut state = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = || {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            (state >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut taken, mut declined) = (0, 0);
+        for trial in 0..4000 {
+            let (rows, columns) = (1 + trial % 5, 1 + (trial / 5) % 6);
+            let members: Vec<Complex<f64>> = (0..columns)
+                .map(|_| Complex::new(uniform() - 0.5, uniform()))
+                .collect();
+            let spread = [0.01, 0.3, 1.0][trial % 3];
+            let predictions: Vec<Complex<f64>> = (0..rows)
+                .map(|r| {
+                    let base = members[r % columns];
+                    base + Complex::new(spread * (uniform() - 0.5), spread * (uniform() - 0.5))
+                })
+                .collect();
+            let mut shortcut = Assignment::default();
+            if shortcut.assign_nearest(&predictions, &members) {
+                taken += 1;
+                let cost: Vec<f64> = predictions
+                    .iter()
+                    .flat_map(|p| members.iter().map(move |l| (l - p).norm()))
+                    .collect();
+                assert_eq!(
+                    shortcut.owner,
+                    assign_columns(&cost, rows, columns),
+                    "trial {trial}"
+                );
+            } else {
+                declined += 1;
+            }
+        }
+        assert!(
+            taken > 1000 && declined > 500,
+            "taken {taken}, declined {declined}"
+        );
+    }
+
     #[test]
     fn hungarian_beats_greedy() {
         // Greedy takes (0,0) at cost 1 and then (1,1) at cost 10: total 11; optimum is 2+2.
