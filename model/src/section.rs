@@ -247,7 +247,7 @@ impl Iterator for Harmonics {
         self.k += 1;
         let (s, c) = current;
         let (s1, c1) = self.step;
-        self.next = if self.k % Self::RESTART == 0 {
+        self.next = if self.k.is_multiple_of(Self::RESTART) {
             (self.k as f64 * self.alpha).sin_cos()
         } else {
             (s * c1 + c * s1, c * c1 - s * s1)

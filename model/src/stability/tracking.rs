@@ -183,7 +183,8 @@ impl Assignment {
                     second = d;
                 }
             }
-            if !(second > best * (1.0 + 1e-12)) || self.owner[nearest].is_some() {
+            let strict = second > best * (1.0 + 1e-12);
+            if !strict || self.owner[nearest].is_some() {
                 return false;
             }
             self.owner[nearest] = Some(row);
