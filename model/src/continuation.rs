@@ -691,9 +691,15 @@ pub(crate) fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
     }
 }
 
+/// Most Newton steps of a landing before the bracketed solver takes over (from the chord of a
+/// segment Newton converges in three or four).
+const NEWTON_LANDING_STEPS: usize = 8;
+
 /// The swing (rad) at wind `wind` (m/s) on the segment from `a` to `b` of the path, whose
 /// `U`-range contains `wind` strictly: the root of `F(phi, wind)` bracketed by the segment's
-/// swings, started from the chord, by the safeguarded Newton method of [`crate::solve`].
+/// swings, by Newton's method from the chord while it stays on the segment, else by the
+/// safeguarded bracketed Newton method of [`crate::solve`].
+
 pub(crate) fn land(
     case: &Case,
     wind: f64,
@@ -711,6 +717,17 @@ pub(crate) fn land(
     };
     let fraction = (wind - a.wind) / (b.wind - a.wind);
     let guess = a.phi + fraction * (b.phi - a.phi);
+    // The segment is monotone in `phi` and `U`, and `U²(phi)` is explicit (docs/model.md
+    // §3.1), so `F(·, U)` has one root on it: Newton from the chord finds it in about three
+    // evaluations where it stays on the segment; the bracketed solver is the fallback.
+    let newton = |phi: f64| {
+        swing_residual_and_slopes(case, wind, phi)
+            .ok()
+            .map(|r| (r.value, r.d_phi))
+    };
+    if let Some(phi) = solve::newton_within(newton, guess, (lo, hi), NEWTON_LANDING_STEPS) {
+        return Ok(phi);
+    }
     let residual = |phi: f64| -> Result<(f64, Option<f64>), Landing> {
         let r = swing_residual_and_slopes(case, wind, phi).map_err(Landing::State)?;
         Ok((r.value, Some(r.d_phi)))
@@ -722,11 +739,6 @@ pub(crate) fn land(
         // carries the corrector's last-digit error: plain Newton from the chord, kept only if
         // it stays on the segment (widened by `1e-9 (1 + |phi|)` rad).
         Err(Landing::Solve(solve::SolveError::NotBracketed { .. })) => {
-            let newton = |phi: f64| {
-                swing_residual_and_slopes(case, wind, phi)
-                    .ok()
-                    .map(|r| (r.value, r.d_phi))
-            };
             let phi = solve::newton(newton, guess, 20).ok_or_else(no_landing)?;
             let slack = 1e-9 * (1.0 + phi.abs());
             (phi >= lo - slack && phi <= hi + slack)

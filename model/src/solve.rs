@@ -249,9 +249,25 @@ pub fn bracket_increasing(mut g: impl FnMut(f64) -> f64, guess: f64) -> Option<(
 /// Newton's method `x ← x − g/g'` from `x0`, at most `steps` steps, stopping when a step is
 /// within `4 eps |x|`; `None` when a step is not finite or the steps run out. For points that
 /// are already (nearly) roots, where no bracket is known; everything else uses [`refine`].
-pub fn newton(mut f: impl FnMut(f64) -> Option<(f64, f64)>, x0: f64, steps: usize) -> Option<f64> {
+pub fn newton(f: impl FnMut(f64) -> Option<(f64, f64)>, x0: f64, steps: usize) -> Option<f64> {
+    newton_within(f, x0, (f64::NEG_INFINITY, f64::INFINITY), steps)
+}
+
+/// [`newton`] kept inside `[lo, hi]`: `None` as soon as an iterate leaves it. Where `g` has
+/// exactly one root in the interval (a monotone piece of a curve), a converged iteration
+/// that never left it has found that root, in the few evaluations of Newton's method from a
+/// close guess; on `None` the caller falls back to [`root_in`] on the bracket.
+pub fn newton_within(
+    mut f: impl FnMut(f64) -> Option<(f64, f64)>,
+    x0: f64,
+    (lo, hi): (f64, f64),
+    steps: usize,
+) -> Option<f64> {
     let mut x = x0;
     for _ in 0..steps {
+        if !(x >= lo && x <= hi) {
+            return None;
+        }
         let (g, slope) = f(x)?;
         if g == 0.0 {
             return Some(x);
@@ -263,7 +279,7 @@ pub fn newton(mut f: impl FnMut(f64) -> Option<(f64, f64)>, x0: f64, steps: usiz
         let done = (next - x).abs() <= 4.0 * f64::EPSILON * next.abs().max(f64::MIN_POSITIVE);
         x = next;
         if done {
-            return Some(x);
+            return (x >= lo && x <= hi).then_some(x);
         }
     }
     None
@@ -326,6 +342,25 @@ fn secant<P>(a: &Sample<P>, b: &Sample<P>) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn newton_within_an_interval_finds_its_one_root_or_gives_up() {
+        // x³ − 2 on [1, 2]: its root 2^(1/3), in a few evaluations from a close guess.
+        let mut evaluations = 0;
+        let cube = |x: f64| {
+            evaluations += 1;
+            Some((x * x * x - 2.0, 3.0 * x * x))
+        };
+        let root = newton_within(cube, 1.25, (1.0, 2.0), 8).expect("converges");
+        assert!((root - 2f64.cbrt()).abs() <= 2.0 * f64::EPSILON * root);
+        assert!(evaluations <= 5, "{evaluations} evaluations");
+        // From 0.1 the first step leaves [0, 2] (x = 0.1 + 66.5): no root is claimed.
+        let leaves = newton_within(|x| Some((x * x * x - 2.0, 3.0 * x * x)), 0.1, (0.0, 2.0), 8);
+        assert_eq!(leaves, None);
+        // Too few steps: no root is claimed either.
+        let short = newton_within(|x| Some((x * x * x - 2.0, 3.0 * x * x)), 1.9, (1.0, 2.0), 2);
+        assert_eq!(short, None);
+    }
 
     fn at(tolerance: f64) -> impl Fn(f64, f64, Option<f64>) -> Sample<()> {
         move |x, value, slope| Sample {
