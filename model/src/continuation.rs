@@ -699,7 +699,6 @@ const NEWTON_LANDING_STEPS: usize = 8;
 /// `U`-range contains `wind` strictly: the root of `F(phi, wind)` bracketed by the segment's
 /// swings, by Newton's method from the chord while it stays on the segment, else by the
 /// safeguarded bracketed Newton method of [`crate::solve`].
-
 pub(crate) fn land(
     case: &Case,
     wind: f64,
