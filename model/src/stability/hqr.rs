@@ -18,6 +18,13 @@ use nalgebra::Complex;
 /// exceptional shift is taken after 10 and 20.
 const SWEEPS_PER_EIGENVALUE: usize = 30;
 
+/// The range of `|p| + |q| + |r|` (the first column of a bulge) in which the Householder
+/// vector is used as it is: its squares and the product `s p` stay far inside the range of
+/// doubles, so the classical rescaling to `|p| + |q| + |r| = 1` (a division per step) is
+/// needed only outside it. Scaling changes nothing else: the reflector is the same for any
+/// multiple of `(p, q, r)`.
+const SAFE_SCALE: (f64, f64) = (1e-120, 1e120);
+
 /// Why [`eigenvalues`] gave no spectrum.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum HqrFailure {
@@ -232,10 +239,13 @@ fn hqr<const N: usize>(
                         p = (r0 * s0 - w) / a[m + 1][m] + a[m][m + 1];
                         q = a[m + 1][m + 1] - z - r0 - s0;
                         r = a[m + 2][m + 1];
-                        let inverse = 1.0 / (p.abs() + q.abs() + r.abs());
-                        p *= inverse;
-                        q *= inverse;
-                        r *= inverse;
+                        let scale = p.abs() + q.abs() + r.abs();
+                        if !(SAFE_SCALE.0..=SAFE_SCALE.1).contains(&scale) {
+                            let inverse = 1.0 / scale;
+                            p *= inverse;
+                            q *= inverse;
+                            r *= inverse;
+                        }
                         if m == l {
                             break;
                         }
@@ -259,11 +269,13 @@ fn hqr<const N: usize>(
                             q = a[k + 1][k - 1];
                             r = if k + 1 != last { a[k + 2][k - 1] } else { 0.0 };
                             x = p.abs() + q.abs() + r.abs();
-                            if x != 0.0 {
+                            if x != 0.0 && !(SAFE_SCALE.0..=SAFE_SCALE.1).contains(&x) {
                                 let inverse = 1.0 / x;
                                 p *= inverse;
                                 q *= inverse;
                                 r *= inverse;
+                            } else {
+                                x = 1.0;
                             }
                         }
                         let s = sign((p * p + q * q + r * r).sqrt(), p);
@@ -278,11 +290,15 @@ fn hqr<const N: usize>(
                             a[k][k - 1] = -s * x;
                         }
                         p += s;
-                        let inverse_s = 1.0 / s;
+                        // `1/s` and `1/p` from one division (`|p| ≥ |s|` after `p += s`,
+                        // both within the safe range, so `s p` neither overflows nor
+                        // underflows).
+                        let inverse_sp = 1.0 / (s * p);
+                        let inverse_s = p * inverse_sp;
                         x = p * inverse_s;
                         y = q * inverse_s;
                         let z = r * inverse_s;
-                        let inverse_p = 1.0 / p;
+                        let inverse_p = s * inverse_sp;
                         q *= inverse_p;
                         r *= inverse_p;
                         for j in k..=last {
@@ -332,6 +348,26 @@ mod tests {
     fn a_rotation_has_the_pair_plus_minus_i() {
         let l = spectrum([[0.0, -1.0], [1.0, 0.0]]);
         assert_eq!(l, vec![Complex::new(0.0, 1.0), Complex::new(0.0, -1.0)]);
+    }
+
+    #[test]
+    fn huge_and_tiny_matrices_have_the_scaled_spectrum() {
+        // Outside the safe range the bulge is rescaled: the spectrum of 2^±400 A is that of
+        // A times 2^±400 (an exact scaling) to round-off.
+        let base = [
+            [1.0, -1.0, 11.0, -10.0],
+            [1.0, 0.0, 0.0, 0.0],
+            [0.0, 1.0, 0.0, 0.0],
+            [0.0, 0.0, 1.0, 0.0],
+        ];
+        let reference = spectrum(base);
+        for exponent in [400, -400] {
+            let factor = 2f64.powi(exponent);
+            let scaled = base.map(|row| row.map(|x| x * factor));
+            for (a, b) in spectrum(scaled).iter().zip(&reference) {
+                assert!((a / factor - b).norm() < 1e-13, "2^{exponent}: {a} vs {b}");
+            }
+        }
     }
 
     #[test]
