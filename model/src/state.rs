@@ -157,9 +157,10 @@ pub fn compatibility_of<D: DualNum<Primitive = f64> + Copy>(
 
 /// The prestress `T` (N) of the elastic parabolic cable under the in-plane load `load` = `p`
 /// (N/m, positive): the root of `L0 (1 + T/EA) = l (1 + p² l² / (24 T²))` (docs/model.md
-/// §3.3), to full double precision. The root is bracketed by halving and doubling from the
-/// inextensible guess `T0 p / p0`, then found by the safeguarded Newton method of
-/// [`crate::solve`]. `wind` (m/s) only labels errors.
+/// §3.3), to full double precision: by Newton's method from the inextensible guess
+/// `T0 p / p0` (the residual is increasing and concave in `T`), else bracketed by halving and
+/// doubling from that guess and found by the safeguarded Newton method of [`crate::solve`].
+/// `wind` (m/s) only labels errors.
 pub fn prestress(case: &Case, load: f64, wind: f64) -> Result<f64, StateError> {
     if !(load > 0.0 && load.is_finite()) {
         return Err(StateError::NotHanging { wind, load });
@@ -169,6 +170,13 @@ pub fn prestress(case: &Case, load: f64, wind: f64) -> Result<f64, StateError> {
         what: "prestress (elastic parabolic compatibility) solve",
     };
     let guess = no_wind_tension(case) * load / no_wind_load(case);
+    // `g(T)` is increasing and concave for `T > 0`, so Newton's iterates are below the root
+    // after the first step and rise to it: a few steps from the inextensible guess, the
+    // bracket and the safeguarded solver only should an iterate leave `T > 0`.
+    let newton = |t: f64| Some(compatibility(case, load, t));
+    if let Some(t) = solve::newton_within(newton, guess, (f64::MIN_POSITIVE, f64::MAX), 16) {
+        return Ok(t);
+    }
     let residual = |t: f64| compatibility(case, load, t).0;
     let (lo, hi) = solve::bracket_increasing(residual, guess)
         .ok_or(solve::SolveError::NotBracketed { lo: 0.0, hi: guess })

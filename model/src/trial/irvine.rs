@@ -14,7 +14,7 @@ fn irvine_function(x: f64, lambda2: f64) -> (f64, f64) {
     let (s, c) = x.sin_cos();
     let cubic = x - 4.0 * x * x * x / lambda2;
     (
-        irvine_residual(x, lambda2),
+        residual_from(s, c, x, lambda2),
         s * cubic + 12.0 * x * x * c / lambda2,
     )
 }
@@ -22,7 +22,12 @@ fn irvine_function(x: f64, lambda2: f64) -> (f64, f64) {
 /// Irvine's function `g(x) = sin x − cos x (x − 4x³/lambda²)` of any number type (for the
 /// derivative of a root along `lambda²`, by the implicit function theorem).
 pub fn irvine_residual<D: DualNum<Primitive = f64> + Copy>(x: D, lambda2: D) -> D {
-    x.sin() - x.cos() * (x - x * x * x * 4.0 / lambda2)
+    residual_from(x.sin(), x.cos(), x, lambda2)
+}
+
+/// `g(x)` from `sin x` and `cos x` already known: the one formula of Irvine's function.
+fn residual_from<D: DualNum<Primitive = f64> + Copy>(sin: D, cos: D, x: D, lambda2: D) -> D {
+    sin - cos * (x - x * x * x * 4.0 / lambda2)
 }
 
 /// `dg/dx` of [`irvine_residual`] at `x = b/2` (f64).
@@ -32,14 +37,14 @@ pub fn irvine_slope(x: f64, lambda2: f64) -> f64 {
 
 /// The `j`-th root `b_j` (-) of Irvine's equation `tan(b/2) = b/2 − (4/lambda²)(b/2)³`
 /// (docs/model.md §5), `b_j ∈ ((2j−1)pi, (2j+1)pi)`, for Irvine's parameter `lambda2` (-);
-/// `warm`, the root at a nearby `lambda²`, starts the search when given (a sweep's previous
-/// wind), which makes it two or three evaluations.
+/// `warm`, the root at a nearby `lambda²`, starts Newton's method when given (a sweep's
+/// previous wind), which then takes two or three evaluations while it stays in the bracket.
 ///
 /// Solved for `x = b/2` as `sin x − cos x (x − 4x³/lambda²) = 0` on the bracket
 /// `[(2j−1)pi/2, (2j+1)pi/2]`, where `cos x` vanishes and `g = sin x = ±1` exactly (the values
 /// at the ends are taken as those exact values, since the evaluated `cos x` there is a rounding
 /// error that `4x³/lambda²` magnifies when `lambda²` is small), by the safeguarded Newton
-/// method of [`crate::solve`] to full precision. As `lambda² → 0`, `b_j → (2j−1)pi` (from
+/// method of [`crate::solve`] to full precision where no warm start converges. As `lambda² → 0`, `b_j → (2j−1)pi` (from
 /// above, by about `lambda²/(2 ((2j−1)pi/2)³)`); as `lambda² → ∞`, `tan x = x`. At
 /// `lambda² = 4pi²`, `b_1 = 2pi` (the first cross-over).
 ///
@@ -51,6 +56,12 @@ pub fn irvine_root(j: u32, lambda2: f64, warm: Option<f64>) -> Result<f64, Trial
     let hi = f64::from(2 * j + 1) * FRAC_PI_2;
     // sin((2j − 1) pi/2) = (−1)^(j−1), and the opposite sign at the upper end.
     let sign_lo = if j % 2 == 1 { 1.0 } else { -1.0 };
+    // From a warm root the one root of the bracket is a few Newton steps away; the
+    // safeguarded solver is the fallback should an iterate leave the bracket.
+    let newton = |x: f64| Some(irvine_function(x, lambda2));
+    if let Some(x) = warm.and_then(|b| solve::newton_within(newton, 0.5 * b, (lo, hi), 8)) {
+        return Ok(2.0 * x);
+    }
     let sample = |x: f64| {
         let (value, slope) = irvine_function(x, lambda2);
         Sample::plain(x, value, Some(slope))
