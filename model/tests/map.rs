@@ -28,20 +28,23 @@ fn run(case: &Case, parameter: Parameter, from: f64, to: f64, points: usize) -> 
     map(case, &assembler, &request).expect("a map")
 }
 
-/// The critical speeds of `case` at `value` of `parameter`, on a grid of 0.002 m/s around
-/// `wind` (fine enough that no change of stability near it hides between two grid winds).
+/// The critical speeds of `case` at `value` of `parameter`, on a grid of `step` m/s from
+/// `wind − 0.25` to `wind + 0.25` (0.002 m/s is fine enough that no change of stability near
+/// it hides between two grid winds, except at the end of a curve: see
+/// [`check_against_analyses`]).
 fn critical_near(
     case: &Case,
     parameter: Parameter,
     value: f64,
     wind: f64,
     circulatory: Circulatory,
+    step: f64,
 ) -> Vec<f64> {
     let mut variant = case.replace(&[(parameter, value)]).expect("a valid value");
     variant.wind = WindGrid {
         from: (wind - 0.25).max(0.0),
         to: wind + 0.25,
-        step: 0.002,
+        step,
     };
     let assembler = GeneratedAssembler::new(&variant.trial).expect("catalogue set");
     let analysis = CaseAnalysis::new(&variant, &assembler).expect("a path");
@@ -52,6 +55,11 @@ fn critical_near(
 /// Checks every point of every curve of `m` for its residual, and every `every`-th point
 /// (and the last, but no turn) against a full analysis at its value; returns how many were
 /// compared.
+///
+/// A curve that ends lost or masked inside the range may end where its crossing comes within
+/// a few 1e-4 m/s of another branch's (a regain and a loss bounding a narrow stable window):
+/// its end points are compared with an analysis on a grid of 2e-5 m/s, which resolves that
+/// window; the other points with one of 0.002 m/s.
 fn check_against_analyses(case: &Case, m: &Map, every: usize) -> usize {
     let mut compared = 0;
     for circulatory in Circulatory::BOTH {
@@ -70,7 +78,18 @@ fn check_against_analyses(case: &Case, m: &Map, every: usize) -> usize {
                 if i % every != 0 && i != last || is_turn(curve, i) {
                     continue;
                 }
-                let winds = critical_near(case, m.request.parameter, p.value, p.wind, circulatory);
+                let inner_end =
+                    |side: usize| matches!(curve.ends[side], CurveEnd::Lost | CurveEnd::Masked);
+                let fine = (i == 0 && inner_end(0)) || (i == last && inner_end(1));
+                let step = if fine { 2e-5 } else { 0.002 };
+                let winds = critical_near(
+                    case,
+                    m.request.parameter,
+                    p.value,
+                    p.wind,
+                    circulatory,
+                    step,
+                );
                 let nearest = winds
                     .iter()
                     .map(|w| (w - p.wind).abs() / p.wind)
