@@ -434,15 +434,16 @@ impl<'a> PathStream<'a> {
 
     /// The analyses with each of `settings` (`H` kept or neglected), run side by side over
     /// one pass of the path: each point of the path is computed once for all of them.
-    /// `visit(s, point)` receives every point of the sweep of `settings[s]` in path order
-    /// (as [`Analysis::sweep`] would hold them), as soon as it is known; an error of `visit`
-    /// stops the analyses and comes back unchanged. `progress` is called once per wind speed
-    /// each analysis evaluates (grid and refinement).
+    /// `visit(s, point)`, when given, receives every point of the sweep of `settings[s]` in
+    /// path order (as [`Analysis::sweep`] would hold them), as soon as it is known; an error
+    /// of `visit` stops the analyses and comes back unchanged. Without it no point of the
+    /// sweep is copied out at all (the crossings alone). `progress` is called once per wind
+    /// speed each analysis evaluates (grid and refinement).
     pub fn analyse<E: From<ModelError>>(
         &self,
         settings: &[Circulatory],
         progress: &dyn Fn(),
-        visit: &mut dyn FnMut(usize, &AnalysedPoint) -> Result<(), E>,
+        mut visit: Option<&mut dyn FnMut(usize, &AnalysedPoint) -> Result<(), E>>,
     ) -> Result<Vec<Analysis>, E> {
         let folds = folds(self.case, &self.path, &self.legs, &self.winds)?;
         let mut analyses: Vec<Analysis> = settings
@@ -488,10 +489,11 @@ impl<'a> PathStream<'a> {
                     Source::Stored(Box::new(grid.into_points()))
                 }
             };
+            let keep_points = visit.is_some();
             let mut runs: Vec<LegRun> = settings
                 .iter()
                 .zip(&next_branch)
-                .map(|(&circulatory, &offset)| LegRun::new(circulatory, offset))
+                .map(|(&circulatory, &offset)| LegRun::new(circulatory, offset, keep_points))
                 .collect();
             let mut window = VecDeque::new();
             let context = LegContext {
@@ -499,12 +501,15 @@ impl<'a> PathStream<'a> {
                 leg: k,
                 progress,
             };
-            let mut hand_out = |s: usize, p: &AnalysedPoint| -> Result<(), E> {
+            let mut hand_out = |s: usize, p: &Handed| -> Result<(), E> {
                 if !visited[s] {
                     visited[s] = true;
-                    analyses[s].stable_at_start = p.spectrum.max_re < 0.0;
+                    analyses[s].stable_at_start = p.max_re() < 0.0;
                 }
-                visit(s, p)
+                match (p, visit.as_mut()) {
+                    (Handed::Point(p), Some(visit)) => visit(s, p),
+                    _ => Ok(()),
+                }
             };
             while let Some(point) = source.next_point() {
                 window.push_back(point?);
@@ -618,6 +623,24 @@ impl LegContext<'_, '_> {
     }
 }
 
+/// A grid point of the sweep as a [`LegRun`] hands it out: the whole point when the caller
+/// visits the points, else only its `max Re lambda` (1/s), which decides
+/// [`Analysis::stable_at_start`].
+#[derive(Debug)]
+enum Handed {
+    Point(Box<AnalysedPoint>),
+    MaxRe(f64),
+}
+
+impl Handed {
+    fn max_re(&self) -> f64 {
+        match self {
+            Handed::Point(p) => p.spectrum.max_re,
+            Handed::MaxRe(max_re) => *max_re,
+        }
+    }
+}
+
 /// A refinement waiting until the sweep has gone far enough past its grid step.
 #[derive(Debug)]
 enum Task {
@@ -661,11 +684,13 @@ struct LegRun {
     /// `max Re lambda` at the fold that ends the leg.
     fold_max_re: Option<f64>,
     /// The points of a leg along which `U` falls, handed out at its end in path order.
-    held: Vec<AnalysedPoint>,
+    held: Vec<Handed>,
+    /// Whether the points are handed out whole (else only their `max Re lambda`).
+    keep_points: bool,
 }
 
 impl LegRun {
-    fn new(circulatory: Circulatory, offset: usize) -> Self {
+    fn new(circulatory: Circulatory, offset: usize, keep_points: bool) -> Self {
         Self {
             circulatory,
             offset,
@@ -679,6 +704,7 @@ impl LegRun {
             critical: Vec::new(),
             fold_max_re: None,
             held: Vec::new(),
+            keep_points,
         }
     }
 
@@ -688,7 +714,7 @@ impl LegRun {
         &mut self,
         context: &LegContext<'_, '_>,
         window: &VecDeque<LegPoint>,
-    ) -> Result<Option<AnalysedPoint>, ModelError> {
+    ) -> Result<Option<Handed>, ModelError> {
         let Some(last) = window.back() else {
             return Ok(None);
         };
@@ -706,13 +732,16 @@ impl LegRun {
             self.next_branch = self.next_branch.max(t.branch + self.offset + 1);
         }
         let emitted = last.on_grid.then(|| {
+            if !self.keep_points {
+                return Handed::MaxRe(spectrum.max_re);
+            }
             let mut shown = spectrum.clone();
             offset_branches(&mut shown, self.offset);
-            AnalysedPoint {
+            Handed::Point(Box::new(AnalysedPoint {
                 leg: context.leg,
                 point: last.point.clone(),
                 spectrum: shown,
-            }
+            }))
         });
         if let Some(before) = self.previous.take() {
             if stability::window_has_branch_bracket(&before, &spectrum) {

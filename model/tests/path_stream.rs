@@ -31,10 +31,14 @@ fn streamed(case: &Case) -> (Vec<Analysis>, [Vec<AnalysedPoint>; 2], usize) {
     let stream = PathStream::new(case, &assembler).expect("path");
     let mut seen: [Vec<AnalysedPoint>; 2] = [Vec::new(), Vec::new()];
     let analyses = stream
-        .analyse::<ModelError>(&Circulatory::BOTH, &|| {}, &mut |s, p| {
-            seen[s].push(p.clone());
-            Ok(())
-        })
+        .analyse::<ModelError>(
+            &Circulatory::BOTH,
+            &|| {},
+            Some(&mut |s, p| {
+                seen[s].push(p.clone());
+                Ok(())
+            }),
+        )
         .expect("streamed analysis");
     (analyses, seen, stream.held_points())
 }
@@ -56,6 +60,20 @@ fn assert_stream_matches(case: &Case) {
         let mut joined = streamed;
         joined.sweep = points;
         assert_eq!(joined, whole, "{circulatory:?}: the crossings");
+    }
+    // Without a visitor no point is handed out, and the crossings (and whether the sweep
+    // starts stable) are the same.
+    let stream = PathStream::new(case, &assembler).expect("path");
+    let bare = stream
+        .analyse::<ModelError>(&Circulatory::BOTH, &|| {}, None)
+        .expect("streamed analysis");
+    for (circulatory, bare) in Circulatory::BOTH.into_iter().zip(bare) {
+        let mut whole = kept.analyse(circulatory, &|| {}).expect("kept analysis");
+        whole.sweep.clear();
+        assert_eq!(
+            bare, whole,
+            "{circulatory:?}: the crossings without a visitor"
+        );
     }
 }
 

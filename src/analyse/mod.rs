@@ -193,8 +193,7 @@ pub fn analyse_both_streaming(case: &Case, chosen: &assemblers::Chosen) -> Resul
         2 * stream.winds().len() as u64,
         "sweep (with H and H neglected)",
     );
-    let result =
-        stream.analyse::<anyhow::Error>(&Circulatory::BOTH, &|| bar.inc(1), &mut |_, _| Ok(()));
+    let result = stream.analyse::<anyhow::Error>(&Circulatory::BOTH, &|| bar.inc(1), None);
     bar.finish_and_clear();
     match <[Analysis; 2]>::try_from(result?) {
         Ok(both) => Ok(both),

@@ -10,7 +10,7 @@ use gallop::progress;
 use gallop::reports::critical::ModelLimitReport;
 use gallop::reports::sweep::{SweepFormat, SweepRow, SweepWriter};
 use gallop_model::Case;
-use gallop_model::analysis::PathStream;
+use gallop_model::analysis::{AnalysedPoint, PathStream};
 use gallop_model::stability::Circulatory;
 use std::io::BufWriter;
 
@@ -44,11 +44,13 @@ pub fn run(
     };
     let mut writer = SweepWriter::new(BufWriter::new(std::io::stdout().lock()), format);
     let bar = progress::bar(stream.winds().len() as u64, progress::label(circulatory));
-    let result = stream.analyse::<anyhow::Error>(&[circulatory], &|| bar.inc(1), &mut |_, p| {
+    let mut write_row = |_, p: &AnalysedPoint| {
         writer
             .row(&SweepRow::of(p))
             .context("cannot write to standard output")
-    });
+    };
+    let result =
+        stream.analyse::<anyhow::Error>(&[circulatory], &|| bar.inc(1), Some(&mut write_row));
     bar.finish_and_clear();
     let result = result.and_then(|_| {
         writer
