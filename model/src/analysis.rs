@@ -443,7 +443,7 @@ impl<'a> PathStream<'a> {
         &self,
         settings: &[Circulatory],
         progress: &dyn Fn(),
-        mut visit: Option<&mut dyn FnMut(usize, &AnalysedPoint) -> Result<(), E>>,
+        mut visit: Option<PointVisitor<'_, E>>,
     ) -> Result<Vec<Analysis>, E> {
         let folds = folds(self.case, &self.path, &self.legs, &self.winds)?;
         let mut analyses: Vec<Analysis> = settings
@@ -622,6 +622,9 @@ impl LegContext<'_, '_> {
         }
     }
 }
+
+/// What [`PathStream::analyse`] calls with each point of the sweep: `(setting, point)`.
+pub type PointVisitor<'v, E> = &'v mut dyn FnMut(usize, &AnalysedPoint) -> Result<(), E>;
 
 /// A grid point of the sweep as a [`LegRun`] hands it out: the whole point when the caller
 /// visits the points, else only its `max Re lambda` (1/s), which decides
