@@ -9,7 +9,7 @@ mod html;
 use crate::assemblers::{self, AssemblerKind};
 use crate::output::json_text;
 use crate::output_dir::OutputDir;
-use crate::progress;
+use crate::progress::{self, Progress};
 use crate::reports::critical::CriticalReport;
 use crate::reports::summary;
 use crate::reports::sweep::SweepRow;
@@ -176,10 +176,8 @@ pub fn complete_report(
 /// The analysis of `case` with and without `H`, with a progress bar on a terminal.
 pub fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<[Analysis; 2]> {
     let run = |circulatory| -> Result<Analysis> {
-        let bar = progress::bar(analysis.winds().len() as u64, progress::label(circulatory));
-        let result = analysis.analyse(circulatory, &|| bar.inc(1));
-        bar.finish_and_clear();
-        Ok(result?)
+        let bar = Progress::new(analysis.winds().len() as u64, progress::label(circulatory));
+        Ok(analysis.analyse(circulatory, &|| bar.step())?)
     };
     Ok([run(Circulatory::Kept)?, run(Circulatory::Neglected)?])
 }
@@ -189,12 +187,12 @@ pub fn analyse_both(analysis: &CaseAnalysis<'_>) -> Result<[Analysis; 2]> {
 /// progress bar on a terminal.
 pub fn analyse_both_streaming(case: &Case, chosen: &assemblers::Chosen) -> Result<[Analysis; 2]> {
     let stream = PathStream::new(case, chosen.assembler.as_ref())?;
-    let bar = progress::bar(
+    let bar = Progress::new(
         2 * stream.winds().len() as u64,
         "sweep (with H and H neglected)",
     );
-    let result = stream.analyse::<anyhow::Error>(&Circulatory::BOTH, &|| bar.inc(1), None);
-    bar.finish_and_clear();
+    let result = stream.analyse::<anyhow::Error>(&Circulatory::BOTH, &|| bar.step(), None);
+    drop(bar);
     match <[Analysis; 2]>::try_from(result?) {
         Ok(both) => Ok(both),
         Err(_) => anyhow::bail!("the analysis did not return one result per setting of H"),

@@ -6,7 +6,7 @@ use crate::cli::RowsFormat;
 use anyhow::{Context, Result};
 use gallop::assemblers::{self, AssemblerKind};
 use gallop::output::is_broken_pipe;
-use gallop::progress;
+use gallop::progress::{self, Progress};
 use gallop::reports::critical::ModelLimitReport;
 use gallop::reports::sweep::{SweepFormat, SweepRow, SweepWriter};
 use gallop_model::Case;
@@ -43,15 +43,15 @@ pub fn run(
         RowsFormat::Csv => SweepFormat::Csv,
     };
     let mut writer = SweepWriter::new(BufWriter::new(std::io::stdout().lock()), format);
-    let bar = progress::bar(stream.winds().len() as u64, progress::label(circulatory));
+    let bar = Progress::new(stream.winds().len() as u64, progress::label(circulatory));
     let mut write_row = |_, p: &AnalysedPoint| {
         writer
             .row(&SweepRow::of(p))
             .context("cannot write to standard output")
     };
     let result =
-        stream.analyse::<anyhow::Error>(&[circulatory], &|| bar.inc(1), Some(&mut write_row));
-    bar.finish_and_clear();
+        stream.analyse::<anyhow::Error>(&[circulatory], &|| bar.step(), Some(&mut write_row));
+    drop(bar);
     let result = result.and_then(|_| {
         writer
             .finish()
