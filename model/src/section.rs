@@ -191,24 +191,74 @@ impl Curve {
                 [value, slope, curvature]
             }
             Curve::Fourier { cos, sin } => {
-                let (mut value, mut slope, mut curvature) = (0.0, 0.0, 0.0);
-                let order = cos.len().max(sin.len() + 1);
-                for (k, (s, c)) in Harmonics::new(alpha).take(order).enumerate() {
-                    let kf = k as f64;
-                    if let Some(&a) = cos.get(k) {
-                        value += a * c;
-                        slope -= a * kf * s;
-                        curvature -= a * kf * kf * c;
-                    }
-                    if let Some(&b) = k.checked_sub(1).and_then(|i| sin.get(i)) {
-                        value += b * s;
-                        slope += b * kf * c;
-                        curvature -= b * kf * kf * s;
-                    }
+                let mut sums = [0.0; 3];
+                for (k, harmonic) in Harmonics::new(alpha)
+                    .take(fourier_order(cos, sin))
+                    .enumerate()
+                {
+                    add_harmonic(cos, sin, k, harmonic, &mut sums);
                 }
-                [value, slope, curvature]
+                sums
             }
         }
+    }
+}
+
+/// `[value, first, second derivative]` of both curves at `alpha` (rad); two Fourier curves
+/// share one sequence of harmonics (one `sin_cos` for both), with the sums of
+/// [`Curve::derivatives`] term for term.
+fn pair_derivatives(drag: &Curve, lift: &Curve, alpha: f64) -> ([f64; 3], [f64; 3]) {
+    match (drag, lift) {
+        (
+            Curve::Fourier {
+                cos: drag_cos,
+                sin: drag_sin,
+            },
+            Curve::Fourier {
+                cos: lift_cos,
+                sin: lift_sin,
+            },
+        ) => {
+            let (drag_order, lift_order) = (
+                fourier_order(drag_cos, drag_sin),
+                fourier_order(lift_cos, lift_sin),
+            );
+            let (mut drag_sums, mut lift_sums) = ([0.0; 3], [0.0; 3]);
+            for (k, harmonic) in Harmonics::new(alpha)
+                .take(drag_order.max(lift_order))
+                .enumerate()
+            {
+                if k < drag_order {
+                    add_harmonic(drag_cos, drag_sin, k, harmonic, &mut drag_sums);
+                }
+                if k < lift_order {
+                    add_harmonic(lift_cos, lift_sin, k, harmonic, &mut lift_sums);
+                }
+            }
+            (drag_sums, lift_sums)
+        }
+        _ => (drag.derivatives(alpha), lift.derivatives(alpha)),
+    }
+}
+
+/// The number of harmonics `k = 0, 1, …` a Fourier curve with these coefficients uses.
+fn fourier_order(cos: &[f64], sin: &[f64]) -> usize {
+    cos.len().max(sin.len() + 1)
+}
+
+/// Adds harmonic `k`, `(sin k alpha, cos k alpha)`, of the Fourier curve `cos`, `sin` to its
+/// `[value, first, second derivative]` sums.
+fn add_harmonic(cos: &[f64], sin: &[f64], k: usize, (s, c): (f64, f64), sums: &mut [f64; 3]) {
+    let kf = k as f64;
+    if let Some(&a) = cos.get(k) {
+        sums[0] += a * c;
+        sums[1] -= a * kf * s;
+        sums[2] -= a * kf * kf * c;
+    }
+    if let Some(&b) = k.checked_sub(1).and_then(|i| sin.get(i)) {
+        sums[0] += b * s;
+        sums[1] += b * kf * c;
+        sums[2] -= b * kf * kf * s;
     }
 }
 
@@ -311,10 +361,10 @@ impl Section {
     /// `C_D, C_L` and their slopes at the section angle `alpha` (rad).
     pub fn at_alpha(&self, alpha: f64) -> Result<SectionValues, SectionError> {
         match &self.curves {
-            SectionCurves::Analytic { drag, lift } => Ok(SectionValues::of(
-                drag.derivatives(alpha),
-                lift.derivatives(alpha),
-            )),
+            SectionCurves::Analytic { drag, lift } => {
+                let (drag, lift) = pair_derivatives(drag, lift, alpha);
+                Ok(SectionValues::of(drag, lift))
+            }
             SectionCurves::Table(t) => t.at_alpha(alpha),
         }
     }
@@ -632,6 +682,29 @@ mod tests {
                     (g - d).abs() < 1e-14 * (1.0 + d.abs()),
                     "{alpha}: {g} vs {d}"
                 );
+            }
+        }
+    }
+
+    // Protects the shared harmonics of drag and lift: both curves of a section come out
+    // exactly (bit for bit) as each evaluated alone, whichever has more harmonics, and a
+    // polynomial beside a Fourier curve is evaluated alone.
+    #[test]
+    fn drag_and_lift_together_are_each_curve_alone() {
+        let short = Curve::Fourier {
+            cos: vec![1.10, 0.3],
+            sin: vec![],
+        };
+        let long = Curve::Fourier {
+            cos: vec![0.2, -0.1, 0.05],
+            sin: vec![0.7, -0.45, 0.0, 0.35, 0.01, -0.02],
+        };
+        let polynomial = Curve::Polynomial(vec![0.1, -2.0, 0.5]);
+        for (drag, lift) in [(&short, &long), (&long, &short), (&long, &polynomial)] {
+            for i in 0..50 {
+                let alpha = -3.2 + 6.4 * i as f64 / 49.0;
+                let together = pair_derivatives(drag, lift, alpha);
+                assert_eq!(together, (drag.derivatives(alpha), lift.derivatives(alpha)));
             }
         }
     }
