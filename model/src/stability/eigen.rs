@@ -102,14 +102,6 @@ fn check_matrices(matrices: &Matrices) -> Result<usize, StabilityError> {
     Ok(n)
 }
 
-/// [`check_finite`] for a fixed-size matrix.
-fn check_finite_static<const S: usize>(
-    name: &'static str,
-    matrix: &SMatrix<f64, S, S>,
-) -> Result<(), StabilityError> {
-    first_not_finite(name, S, S, |i, j| matrix[(i, j)])
-}
-
 /// The first entry, column by column, of the `rows × cols` matrix `entry(i, j)` that is not
 /// finite, as an error naming `name`.
 fn first_not_finite(
@@ -184,8 +176,7 @@ fn dynamic_state_matrix(
 }
 
 /// [`state_matrix`] on the stack for `N = m + n` coordinates and state dimension `S = 2N`
-///: the same LU with partial pivoting and the same singularity test, on
-/// fixed-size matrices, so no heap and no dynamic-size bookkeeping. The caller has checked
+/// (the lower half of [`static_lower_rows`] under `[0, I]`). The caller has checked
 /// `matrices` ([`check_matrices`]) and that they are `N × N`.
 fn static_state_matrix<const N: usize, const S: usize>(
     matrices: &Matrices,
@@ -194,35 +185,177 @@ fn static_state_matrix<const N: usize, const S: usize>(
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
+    let (lower, _) = static_lower_rows::<N, S>(matrices, circulatory)?;
+    Ok(SMatrix::<f64, S, S>::from_fn(|i, j| {
+        state_entry(&lower, i, j)
+    }))
+}
+
+/// Entry `(i, j)` of the state matrix `[[0, I], lower]` of `N` coordinates.
+fn state_entry<const N: usize, const S: usize>(
+    lower: &SMatrix<f64, N, S>,
+    i: usize,
+    j: usize,
+) -> f64 {
+    if i >= N {
+        lower[(i - N, j)]
+    } else if j == N + i {
+        1.0
+    } else {
+        0.0
+    }
+}
+
+/// The `q̇` rows `M⁻¹ [−(K + H), −C]` of the state matrix (`H` dropped when `circulatory` is
+/// [`Circulatory::Neglected`]) on the stack, and the coordinate blocks ([`coordinate_blocks`])
+/// they were solved by: `M` is block diagonal like the other matrices, so each block's
+/// coordinates are solved by an LU (partial pivoting) of its own block of `M`, and the rows
+/// are exact zeros between blocks. Partial pivoting never looks outside a block (the other
+/// entries of its columns are zeros), so the pivots are those of one LU of the whole `M`, and
+/// the singularity test of docs/model.md §7 is made on them all together. The caller has
+/// checked `matrices` ([`check_matrices`]) and that they are `N × N`.
+fn static_lower_rows<const N: usize, const S: usize>(
+    matrices: &Matrices,
+    circulatory: Circulatory,
+) -> Result<(SMatrix<f64, N, S>, [usize; N]), StabilityError>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
     debug_assert_eq!(S, 2 * N);
-    let mass = SMatrix::<f64, N, N>::from_fn(|i, j| matrices.m[(i, j)]);
-    let mut rhs = SMatrix::<f64, N, S>::zeros();
-    for j in 0..N {
-        for i in 0..N {
-            let stiffness = if circulatory.is_kept() {
-                matrices.k[(i, j)] + matrices.h[(i, j)]
-            } else {
-                matrices.k[(i, j)]
-            };
-            rhs[(i, j)] = -stiffness;
-            rhs[(i, N + j)] = -matrices.c[(i, j)];
+    let mut labels = [0; N];
+    coordinate_blocks(matrices, circulatory, &mut labels);
+    let mut lower = SMatrix::<f64, N, S>::zeros();
+    let mut pivots = Pivots::default();
+    let solved = if labels.iter().all(|&label| label == 0) {
+        // One block: the fixed-size solve of the whole.
+        let all: [usize; N] = std::array::from_fn(|i| i);
+        solve_fixed_block::<N, S>(
+            matrices,
+            circulatory,
+            &all,
+            lower.as_mut_slice(),
+            &mut pivots,
+        )
+    } else {
+        for_each_block(&labels, |block| {
+            solve_block(
+                matrices,
+                circulatory,
+                block,
+                lower.as_mut_slice(),
+                &mut pivots,
+            )
+            .then_some(())
+            .ok_or(())
+        })
+        .is_ok()
+    };
+    if !solved {
+        return Err(StabilityError::SingularMassMatrix);
+    }
+    if is_singular(pivots.largest, pivots.smallest, N) {
+        return Err(StabilityError::SingularMassMatrix);
+    }
+    Ok((lower, labels))
+}
+
+/// The largest and smallest `|pivot|` of LU factorisations of blocks of `M`.
+#[derive(Debug, Clone, Copy)]
+struct Pivots {
+    largest: f64,
+    smallest: f64,
+}
+
+impl Default for Pivots {
+    fn default() -> Self {
+        Pivots {
+            largest: 0.0,
+            smallest: f64::INFINITY,
+        }
+    }
+}
+
+/// [`solve_fixed_block`] for a block of any size up to 16 coordinates (false beyond).
+fn solve_block(
+    matrices: &Matrices,
+    circulatory: Circulatory,
+    block: &[usize],
+    lower: &mut [f64],
+    pivots: &mut Pivots,
+) -> bool {
+    macro_rules! solve {
+        ($b:literal, $t:literal) => {
+            solve_fixed_block::<$b, $t>(matrices, circulatory, block, lower, pivots)
+        };
+    }
+    match block.len() {
+        1 => solve!(1, 2),
+        size => by_static_dimension!(size, solve, false),
+    }
+}
+
+/// Solves the coordinates `block` (`B` of them, ascending) of `M X = [−(K + H), −C]`
+/// (`T = 2B` right-hand columns) by an LU with partial pivoting of their block of `M`, writes
+/// `X` into the rows and columns of those coordinates of `lower` (the column-major `n × 2n`
+/// rows of the whole state matrix, `n = lower.len() / 2n`), and records the pivots; false where
+/// the block is exactly singular.
+fn solve_fixed_block<const B: usize, const T: usize>(
+    matrices: &Matrices,
+    circulatory: Circulatory,
+    block: &[usize],
+    lower: &mut [f64],
+    pivots: &mut Pivots,
+) -> bool
+where
+    Const<B>: DimMin<Const<B>, Output = Const<B>>,
+{
+    debug_assert_eq!((block.len(), T), (B, 2 * B));
+    let n = matrices.m.nrows();
+    let mass = SMatrix::<f64, B, B>::from_fn(|r, c| matrices.m[(block[r], block[c])]);
+    let mut rhs = SMatrix::<f64, B, T>::zeros();
+    for (c, &j) in block.iter().enumerate() {
+        for (r, &i) in block.iter().enumerate() {
+            rhs[(r, c)] = -stiffness(matrices, circulatory, i, j);
+            rhs[(r, B + c)] = -matrices.c[(i, j)];
         }
     }
     let lu = mass.lu();
-    let pivots = lu.u().diagonal().map(f64::abs);
-    if is_singular(pivots.max(), pivots.min(), N) || !lu.solve_mut(&mut rhs) {
-        return Err(StabilityError::SingularMassMatrix);
+    let diagonal = lu.u().diagonal().map(f64::abs);
+    pivots.largest = pivots.largest.max(diagonal.max());
+    pivots.smallest = pivots.smallest.min(diagonal.min());
+    if !lu.solve_mut(&mut rhs) {
+        return false;
     }
-    let mut a = SMatrix::<f64, S, S>::zeros();
-    for i in 0..N {
-        a[(i, N + i)] = 1.0;
-    }
-    for j in 0..S {
-        for i in 0..N {
-            a[(N + i, j)] = rhs[(i, j)];
+    for (c, &j) in block.iter().enumerate() {
+        for (r, &i) in block.iter().enumerate() {
+            lower[i + n * j] = rhs[(r, c)];
+            lower[i + n * (n + j)] = rhs[(r, B + c)];
         }
     }
-    Ok(a)
+    true
+}
+
+/// `K + H` at `(i, j)`, or `K` alone when `circulatory` is [`Circulatory::Neglected`].
+fn stiffness(matrices: &Matrices, circulatory: Circulatory, i: usize, j: usize) -> f64 {
+    if circulatory.is_kept() {
+        matrices.k[(i, j)] + matrices.h[(i, j)]
+    } else {
+        matrices.k[(i, j)]
+    }
+}
+
+/// The blocks ([`blocks`]) of the coordinates of `matrices`: `i — j` wherever `M`, `C` or
+/// the stiffness ([`stiffness`]) couples them. The state matrix is block diagonal with them
+/// (coordinate and velocity of each block together): its `q̇` rows are `M⁻¹` times those
+/// matrices, and `M⁻¹` is block diagonal with `M`.
+fn coordinate_blocks(matrices: &Matrices, circulatory: Circulatory, labels: &mut [usize]) {
+    let coupled = |i: usize, j: usize| {
+        let any = matrices.m[(i, j)] != 0.0
+            || matrices.c[(i, j)] != 0.0
+            || stiffness(matrices, circulatory, i, j) != 0.0;
+        if any { 1.0 } else { 0.0 }
+    };
+    blocks(matrices.m.nrows(), &coupled, labels);
 }
 
 /// The singularity test of docs/model.md §7 on the LU pivots of an `n × n` mass matrix: the smallest
@@ -259,9 +392,11 @@ pub fn eigenvalues(
 
 /// The sorted eigenvalues (1/s) of the state matrix of `matrices` (docs/model.md §7) written into
 /// `values` (cleared first), the same numbers as [`eigenvalues`] and as [`eigenvalues_of`] of
-/// [`state_matrix`]. For `m + n ≤ 16` (state dimension up to 32, [`STATIC_DIMENSIONS`]) the
-/// state matrix is built on the stack, and for the state dimensions of the stack solver the
-/// spectrum is computed there, so once `values` holds `2(m + n)` entries nothing is allocated.
+/// [`state_matrix`]. For `m + n ≤ 16` (state dimension up to 32, [`STATIC_DIMENSIONS`])
+/// everything is on the stack, block by block ([`coordinate_blocks`]): each block's rows of
+/// `M⁻¹ [−(K + H), −C]` from its own block of `M`, and the spectrum of each block's coordinates
+/// and velocities, so a set of both parities costs two half-size solves and spectra, and
+/// once `values` holds `2(m + n)` entries nothing is allocated.
 pub fn spectrum_into(
     matrices: &Matrices,
     circulatory: Circulatory,
@@ -270,9 +405,31 @@ pub fn spectrum_into(
     let n = check_matrices(matrices)?;
     macro_rules! on_stack {
         ($n:literal, $s:literal) => {{
-            let a = static_state_matrix::<$n, $s>(matrices, circulatory)?;
-            check_finite_static("A", &a)?;
-            eigenvalues_into($s, |i, j| a[(i, j)], values)
+            let (lower, labels) = static_lower_rows::<$n, $s>(matrices, circulatory)?;
+            if labels.iter().all(|&label| label == 0) {
+                // One block: the whole state matrix, gathered once.
+                let a = SMatrix::<f64, $s, $s>::from_fn(|i, j| state_entry(&lower, i, j));
+                first_not_finite("A", $s, $s, |i, j| a[(i, j)])?;
+                eigenvalues_into($s, |i, j| a[(i, j)], values)
+            } else {
+                first_not_finite("A", $s, $s, |i, j| state_entry(&lower, i, j))?;
+                values.clear();
+                // Each coordinate block's coordinates and velocities, a diagonal block of the
+                // state matrix (which may split further).
+                for_each_block(&labels, |block| {
+                    with_indices(2 * block.len(), |state| {
+                        for (k, &i) in block.iter().enumerate() {
+                            state[k] = i;
+                            state[block.len() + k] = $n + i;
+                        }
+                        append_eigenvalues(
+                            state.len(),
+                            |r, c| state_entry(&lower, state[r], state[c]),
+                            values,
+                        )
+                    })
+                })
+            }
         }};
     }
     by_static_dimension!(n, on_stack, {
@@ -382,24 +539,45 @@ pub fn eigenvalues_into(
     values: &mut Vec<Complex<f64>>,
 ) -> Result<(), StabilityError> {
     values.clear();
+    append_eigenvalues(n, entry, values)
+}
+
+/// [`eigenvalues_into`] without clearing `values` first: the eigenvalues are appended.
+fn append_eigenvalues(
+    n: usize,
+    entry: impl Fn(usize, usize) -> f64,
+    values: &mut Vec<Complex<f64>>,
+) -> Result<(), StabilityError> {
     with_indices(n, |labels| {
         blocks(n, &entry, labels);
-        with_indices(n, |block| {
-            for start in 0..n {
-                if labels[start] != start {
-                    continue;
-                }
-                let mut size = 0;
-                for (i, &label) in labels.iter().enumerate() {
-                    if label == start {
-                        block[size] = i;
-                        size += 1;
-                    }
-                }
-                block_eigenvalues_into(&block[..size], &entry, values)?;
-            }
-            Ok(())
+        for_each_block(labels, |block| {
+            block_eigenvalues_into(block, &entry, values)
         })
+    })
+}
+
+/// Calls `body` with the members of each block of `labels` (as [`blocks`] writes them), in
+/// increasing order, the blocks in the order of their smallest members; stops at its first
+/// error.
+fn for_each_block<E>(
+    labels: &[usize],
+    mut body: impl FnMut(&[usize]) -> Result<(), E>,
+) -> Result<(), E> {
+    with_indices(labels.len(), |block| {
+        for start in 0..labels.len() {
+            if labels[start] != start {
+                continue;
+            }
+            let mut size = 0;
+            for (i, &label) in labels.iter().enumerate() {
+                if label == start {
+                    block[size] = i;
+                    size += 1;
+                }
+            }
+            body(&block[..size])?;
+        }
+        Ok(())
     })
 }
 
@@ -774,6 +952,76 @@ mod tests {
                     assert_eq!(bits(&of_a), bits(&reference), "eigenvalues_of, n = {n}");
                 }
             }
+        }
+    }
+
+    // Protects the block-by-block static path: where the coordinates fall into families that
+    // nothing couples (two parities; also three families), the state matrix solved block by
+    // block equals the one solved whole, and its spectrum is bit for bit the dynamic path's.
+    #[test]
+    fn block_by_block_state_matrices_are_the_whole_ones() {
+        let mut rng = ChaCha8Rng::seed_from_u64(13);
+        for n in STATIC_DIMENSIONS {
+            for families in [2, 3] {
+                for _ in 0..20 {
+                    let mut matrices = random_matrices(n, &mut rng);
+                    let family: Vec<usize> = (0..n).map(|i| (i * 5 + n) % families).collect();
+                    for i in 0..n {
+                        for j in 0..n {
+                            if family[i] != family[j] {
+                                for m in [
+                                    &mut matrices.m,
+                                    &mut matrices.c,
+                                    &mut matrices.k,
+                                    &mut matrices.h,
+                                ] {
+                                    m[(i, j)] = 0.0;
+                                }
+                            }
+                        }
+                    }
+                    for with_h in Circulatory::BOTH {
+                        let fast = state_matrix(&matrices, with_h).expect("state matrix");
+                        let slow = dynamic_state_matrix(&matrices, n, with_h).expect("whole");
+                        assert_eq!(fast, slow, "state matrix, n = {n}");
+                        let mut values = Vec::new();
+                        spectrum_into(&matrices, with_h, &mut values).expect("spectrum");
+                        let reference = dynamic_spectrum(&matrices, with_h);
+                        assert_eq!(bits(&values), bits(&reference), "spectrum, n = {n}");
+                    }
+                }
+            }
+        }
+    }
+
+    // Protects the singularity test across blocks: it is made on the pivots of all blocks
+    // together, as on one LU of the whole mass matrix, so a block tiny beside the other is
+    // refused, and an exactly singular block too.
+    #[test]
+    fn a_singular_block_of_the_mass_matrix_is_refused() {
+        let mut matrices = random_matrices(4, &mut ChaCha8Rng::seed_from_u64(17));
+        decouple(&mut matrices, &[true, false, true, false]);
+        let mut tiny = matrices.clone();
+        for i in [1, 3] {
+            for j in [1, 3] {
+                tiny.m[(i, j)] *= 1e-17;
+            }
+        }
+        let mut singular = matrices.clone();
+        for j in [0, 2] {
+            singular.m[(2, j)] = singular.m[(0, j)];
+        }
+        let mut values = Vec::new();
+        assert!(spectrum_into(&matrices, Circulatory::Kept, &mut values).is_ok());
+        for bad in [&tiny, &singular] {
+            assert!(matches!(
+                spectrum_into(bad, Circulatory::Kept, &mut values),
+                Err(StabilityError::SingularMassMatrix)
+            ));
+            assert!(matches!(
+                dynamic_state_matrix(bad, 4, Circulatory::Kept),
+                Err(StabilityError::SingularMassMatrix)
+            ));
         }
     }
 
