@@ -40,6 +40,12 @@ pub fn json_text<T: Serialize>(value: &T) -> Result<String> {
     Ok(text)
 }
 
+/// The JSON document of `value` as [`json_text`] prints it, as a tree of values (keys in
+/// their printed order; a non-finite number, which JSON cannot hold, as null).
+pub fn json_value<T: Serialize>(value: &T) -> Result<serde_json::Value> {
+    Ok(serde_json::to_value(value)?)
+}
+
 /// A CSV document: `header`, then one record per row, numbers as [`csv_number`] prints them.
 pub fn csv_text<I, R>(header: &[String], rows: I) -> Result<String>
 where

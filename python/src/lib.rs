@@ -83,11 +83,13 @@ fn py_result<T, E: Into<anyhow::Error>>(py: Python<'_>, result: Result<T, E>) ->
     result.map_err(|e| to_py(py, e.into()))
 }
 
-/// A JSON document (the text the command line prints) as Python objects, by Python's own
-/// `json`, so that every number is the same double.
-fn from_json(py: Python<'_>, text: &str) -> PyResult<Py<PyAny>> {
-    let json = py.import("json")?;
-    Ok(json.call_method1("loads", (text,))?.unbind())
+/// A JSON document (what the command line prints, [`gallop::output::json_value`]) as the
+/// Python objects `json.loads` would make of its text: dicts in the same key order, lists,
+/// `int`, `float` (the same doubles), `str`, `bool`, `None`.
+fn from_json(py: Python<'_>, document: &serde_json::Value) -> PyResult<Py<PyAny>> {
+    pythonize::pythonize(py, document)
+        .map(Bound::unbind)
+        .map_err(|e| analysis_error(py, format!("cannot convert the result to Python: {e}")))
 }
 
 /// The assembler `name` (`generated`, `reference` or `None` for the default) for `case`,
@@ -267,11 +269,11 @@ impl PyCase {
     fn state(&self, py: Python<'_>, wind: f64) -> PyResult<Py<PyAny>> {
         let wind = checked(py, "wind", wind)?;
         let case = &self.case;
-        let text = py.detach(|| {
+        let document = py.detach(|| {
             let report = StateReport::at(case, wind)?;
-            gallop::output::json_text(&report)
+            gallop::output::json_value(&report)
         });
-        from_json(py, &py_result(py, text)?)
+        from_json(py, &py_result(py, document)?)
     }
 
     /// The Galerkin matrices at `wind` (m/s): `{"wind", "assembler", "trial", "M", "C", "K",
@@ -356,11 +358,11 @@ impl PyCase {
     ) -> PyResult<Py<PyAny>> {
         let chosen = chosen(py, &self.case, assembler)?;
         let case = &self.case;
-        let text = py.detach(|| {
+        let document = py.detach(|| {
             let report = gallop::analyse::critical_report(case, &chosen, sensitivities)?;
-            gallop::output::json_text(&report)
+            gallop::output::json_value(&report)
         });
-        from_json(py, &py_result(py, text)?)
+        from_json(py, &py_result(py, document)?)
     }
 
     /// The first critical speeds over a grid of sags, damping ratios and `theta0` (degrees),
@@ -384,11 +386,11 @@ impl PyCase {
             ],
         };
         let case = &self.case;
-        let text = py.detach(|| {
+        let document = py.detach(|| {
             let report = gallop::study::run(case, &grid, Some(asked))?;
-            gallop::output::json_text(&report.rows)
+            gallop::output::json_value(&report.rows)
         });
-        let rows = from_json(py, &py_result(py, text)?)?;
+        let rows = from_json(py, &py_result(py, document)?)?;
         let columns = py.import("gallop._columns")?;
         Ok(columns.call_method1("columns", (rows,))?.unbind())
     }
@@ -402,11 +404,11 @@ impl PyCase {
     fn study_row(&self, py: Python<'_>, assembler: Option<&str>) -> PyResult<Py<PyAny>> {
         let chosen = chosen(py, &self.case, assembler)?;
         let case = &self.case;
-        let text = py.detach(|| {
+        let document = py.detach(|| {
             let row = gallop::study::row(case, chosen.assembler.as_ref(), Vec::new());
-            gallop::output::json_text(&row)
+            gallop::output::json_value(&row)
         });
-        from_json(py, &py_result(py, text)?)
+        from_json(py, &py_result(py, document)?)
     }
 
     /// The critical speeds continued in one parameter: the document of `gallop map --vary
@@ -433,11 +435,11 @@ impl PyCase {
             seeds,
         };
         let case = &self.case;
-        let text = py.detach(|| {
+        let document = py.detach(|| {
             let report = MapReport::compute(case, &chosen, &request)?;
-            gallop::output::json_text(&report)
+            gallop::output::json_value(&report)
         });
-        from_json(py, &py_result(py, text)?)
+        from_json(py, &py_result(py, document)?)
     }
 
     /// The complete model against the reduced one: the document of `gallop complete
@@ -453,11 +455,11 @@ impl PyCase {
         }
         let chosen = chosen(py, &self.case, None)?;
         let case = &self.case;
-        let text = py.detach(|| {
+        let document = py.detach(|| {
             let report = gallop::analyse::complete_report(case, &chosen, wind, load)?;
-            gallop::output::json_text(&report)
+            gallop::output::json_value(&report)
         });
-        from_json(py, &py_result(py, text)?)
+        from_json(py, &py_result(py, document)?)
     }
 
     /// The kernel inputs at `wind` (m/s) (docs/model.md §6), for the catalogue kernels of
