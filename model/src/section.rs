@@ -459,12 +459,17 @@ fn check_finite_coefficients(coefficients: &[f64], field: &str) -> Result<(), Se
 }
 
 impl Section {
-    /// Checks an analytic section's curves (docs/model.md §1; a Fourier drag curve positive at
-    /// every angle), that `theta0` (rad) is finite and, for a table, within its angles (the
-    /// angle of attack at no wind);
-    /// errors name the case-file field (`section.drag.fourier.cos[2]`, `section.theta0_deg`).
-    /// Tables were checked when read ([`TableSection::from_csv_path`]).
+    /// Checks an analytic section's curves ([`Section::validate_curves`]) and its angle
+    /// ([`Section::validate_angle`]); errors name the case-file field
+    /// (`section.drag.fourier.cos[2]`, `section.theta0_deg`).
     pub fn validate(&self) -> Result<(), SectionError> {
+        self.validate_angle()?;
+        self.validate_curves()
+    }
+
+    /// Checks that `theta0` (rad) is finite and, for a table, within its angles (the angle of
+    /// attack at no wind).
+    pub fn validate_angle(&self) -> Result<(), SectionError> {
         if !self.theta0.is_finite() {
             return Err(SectionError::NotFinite {
                 field: "section.theta0_deg".into(),
@@ -472,11 +477,7 @@ impl Section {
             });
         }
         match &self.curves {
-            SectionCurves::Analytic { drag, lift } => {
-                drag.validate("section.drag")?;
-                lift.validate("section.lift")?;
-                positive_fourier_drag(drag)
-            }
+            SectionCurves::Analytic { .. } => Ok(()),
             SectionCurves::Table(table) => {
                 let (low, high) = table.drag.range();
                 if (low..=high).contains(&self.theta0) {
@@ -490,6 +491,19 @@ impl Section {
                     })
                 }
             }
+        }
+    }
+
+    /// Checks an analytic section's curves (docs/model.md §1; a Fourier drag curve positive
+    /// at every angle). Tables were checked when read ([`TableSection::from_csv_path`]).
+    pub fn validate_curves(&self) -> Result<(), SectionError> {
+        match &self.curves {
+            SectionCurves::Analytic { drag, lift } => {
+                drag.validate("section.drag")?;
+                lift.validate("section.lift")?;
+                positive_fourier_drag(drag)
+            }
+            SectionCurves::Table(_) => Ok(()),
         }
     }
 }

@@ -193,6 +193,15 @@ pub struct PolarInertia {
 /// `EA`, stays finite (an `EA` of 1e308 made the path's first solve fail without naming it).
 pub const MAX_EA: f64 = 1e100;
 
+/// Whether [`Case::validate_with`] checks the section's curves.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Curves {
+    /// Checked, as in a case file.
+    Checked,
+    /// Not checked again: those of a case already validated, which no parameter changes.
+    Unchanged,
+}
+
 impl Cable {
     /// `J1` of this cable (docs/model.md §8): `polar_inertia` when given, else `m D² / 8`,
     /// marked as assumed.
@@ -280,9 +289,20 @@ impl Case {
     /// Every rule of docs/case-files.md on this case, table by table and across tables: what a
     /// case file must satisfy, checked again on a case built in code.
     pub fn validate(&self) -> Result<(), CaseError> {
+        self.validate_with(Curves::Checked)
+    }
+
+    /// [`Case::validate`], with the section's curves checked or not: a [`Parameter`] never
+    /// changes them (only the cable, the air and `theta0`), so a variant of a case has the
+    /// curves it was made from, and checking a Fourier drag over the full turn again at every
+    /// point of a map or a study would cost more than the analysis.
+    fn validate_with(&self, curves: Curves) -> Result<(), CaseError> {
         self.cable.validate()?;
         self.air.validate()?;
-        self.section.validate()?;
+        self.section.validate_angle()?;
+        if curves == Curves::Checked {
+            self.section.validate_curves()?;
+        }
         self.wind.validate()?;
         self.validate_across_tables()
     }
@@ -322,14 +342,15 @@ impl Case {
     }
 
     /// This case with `changes` applied (each parameter set to its value, in the units of
-    /// [`Parameter`]), validated by the same rules as a case file: a variant a study or a map
-    /// analyses. The error names the case-file field of the first value refused.
+    /// [`Parameter`]), validated by the same rules as a case file (the section's curves, which
+    /// no parameter changes, as they were: [`Case::validate_with`]): a variant a study or a
+    /// map analyses. The error names the case-file field of the first value refused.
     pub fn replace(&self, changes: &[(Parameter, f64)]) -> Result<Case, CaseError> {
         let mut case = self.clone();
         for &(parameter, value) in changes {
             parameter.set(&mut case, value)?;
         }
-        case.validate()?;
+        case.validate_with(Curves::Unchanged)?;
         Ok(case)
     }
 
@@ -337,7 +358,9 @@ impl Case {
     /// the case is left as it was (for a caller that varies one parameter many times).
     pub fn set(&mut self, parameter: Parameter, value: f64) -> Result<(), CaseError> {
         let before = (self.cable.clone(), self.air, self.section.theta0);
-        let result = parameter.set(self, value).and_then(|()| self.validate());
+        let result = parameter
+            .set(self, value)
+            .and_then(|()| self.validate_with(Curves::Unchanged));
         if result.is_err() {
             (self.cable, self.air, self.section.theta0) = before;
         }
