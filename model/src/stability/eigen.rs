@@ -864,13 +864,14 @@ mod tests {
         values
     }
 
-    /// Zeros the entries of `matrices` that couple coordinates of different parity (`parity`
-    /// per coordinate), as the Galerkin matrices of a set with both parities have.
-    fn decouple(matrices: &mut Matrices, parity: &[bool]) {
-        let n = parity.len();
+    /// Zeros the entries of `matrices` that couple coordinates of different families
+    /// (`family` per coordinate, e.g. its parity), as the Galerkin matrices of a set with both
+    /// parities have.
+    fn decouple<T: PartialEq>(matrices: &mut Matrices, family: &[T]) {
+        let n = family.len();
         for i in 0..n {
             for j in 0..n {
-                if parity[i] != parity[j] {
+                if family[i] != family[j] {
                     for m in [
                         &mut matrices.m,
                         &mut matrices.c,
@@ -966,20 +967,7 @@ mod tests {
                 for _ in 0..20 {
                     let mut matrices = random_matrices(n, &mut rng);
                     let family: Vec<usize> = (0..n).map(|i| (i * 5 + n) % families).collect();
-                    for i in 0..n {
-                        for j in 0..n {
-                            if family[i] != family[j] {
-                                for m in [
-                                    &mut matrices.m,
-                                    &mut matrices.c,
-                                    &mut matrices.k,
-                                    &mut matrices.h,
-                                ] {
-                                    m[(i, j)] = 0.0;
-                                }
-                            }
-                        }
-                    }
+                    decouple(&mut matrices, &family);
                     for with_h in Circulatory::BOTH {
                         let fast = state_matrix(&matrices, with_h).expect("state matrix");
                         let slow = dynamic_state_matrix(&matrices, n, with_h).expect("whole");
