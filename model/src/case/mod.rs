@@ -342,8 +342,8 @@ impl Case {
     }
 
     /// This case with `changes` applied (each parameter set to its value, in the units of
-    /// [`Parameter`]), validated by the same rules as a case file (the section's curves, which
-    /// no parameter changes, as they were: [`Case::validate_with`]): a variant a study or a
+    /// [`Parameter`]), validated by the same rules as a case file (but for the section's
+    /// curves, which no parameter changes: they stay those of `self`): a variant a study or a
     /// map analyses. The error names the case-file field of the first value refused.
     pub fn replace(&self, changes: &[(Parameter, f64)]) -> Result<Case, CaseError> {
         let mut case = self.clone();

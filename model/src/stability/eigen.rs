@@ -393,10 +393,11 @@ pub fn eigenvalues(
 /// The sorted eigenvalues (1/s) of the state matrix of `matrices` (docs/model.md §7) written into
 /// `values` (cleared first), the same numbers as [`eigenvalues`] and as [`eigenvalues_of`] of
 /// [`state_matrix`]. For `m + n ≤ 16` (state dimension up to 32, [`STATIC_DIMENSIONS`])
-/// everything is on the stack, block by block ([`coordinate_blocks`]): each block's rows of
-/// `M⁻¹ [−(K + H), −C]` from its own block of `M`, and the spectrum of each block's coordinates
-/// and velocities, so a set of both parities costs two half-size solves and spectra, and
-/// once `values` holds `2(m + n)` entries nothing is allocated.
+/// everything is on the stack, block by block (the coordinates that `M`, `C`, `K + H`
+/// couple): each block's rows of `M⁻¹ [−(K + H), −C]` from its own block of `M`, and the
+/// spectrum of each block's coordinates and velocities, so a set of both parities costs two
+/// half-size solves and spectra, and once `values` holds `2(m + n)` entries nothing is
+/// allocated.
 pub fn spectrum_into(
     matrices: &Matrices,
     circulatory: Circulatory,
