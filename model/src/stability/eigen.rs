@@ -934,6 +934,24 @@ mod tests {
             .collect()
     }
 
+    /// Asserts that the static path's state matrix equals the dynamic path's, and that its
+    /// spectra (by `spectrum_into` and by `eigenvalues_of` of that matrix) are bit for bit the
+    /// dynamic path's, with and without H.
+    fn assert_static_path_is_the_dynamic_one(matrices: &Matrices) {
+        let n = matrices.dim();
+        for with_h in Circulatory::BOTH {
+            let fast = state_matrix(matrices, with_h).expect("state matrix");
+            let slow = dynamic_state_matrix(matrices, n, with_h).expect("state matrix");
+            assert_eq!(fast, slow, "state matrix, n = {n}");
+            let mut values = Vec::new();
+            spectrum_into(matrices, with_h, &mut values).expect("spectrum");
+            let reference = dynamic_spectrum(matrices, with_h);
+            assert_eq!(bits(&values), bits(&reference), "spectrum, n = {n}");
+            let of_a = eigenvalues_of(&fast).expect("spectrum").values;
+            assert_eq!(bits(&of_a), bits(&reference), "eigenvalues_of, n = {n}");
+        }
+    }
+
     // Protects the static paths: state matrix and spectrum are bit for bit those of the dynamic
     // path for every static size, with and without H, on 20 seeded random sets each.
     #[test]
@@ -941,18 +959,7 @@ mod tests {
         let mut rng = ChaCha8Rng::seed_from_u64(5);
         for n in STATIC_DIMENSIONS {
             for _ in 0..20 {
-                let matrices = random_matrices(n, &mut rng);
-                for with_h in Circulatory::BOTH {
-                    let fast = state_matrix(&matrices, with_h).expect("state matrix");
-                    let slow = dynamic_state_matrix(&matrices, n, with_h).expect("state matrix");
-                    assert_eq!(fast, slow, "state matrix, n = {n}");
-                    let mut values = Vec::new();
-                    spectrum_into(&matrices, with_h, &mut values).expect("spectrum");
-                    let reference = dynamic_spectrum(&matrices, with_h);
-                    assert_eq!(bits(&values), bits(&reference), "spectrum, n = {n}");
-                    let of_a = eigenvalues_of(&fast).expect("spectrum").values;
-                    assert_eq!(bits(&of_a), bits(&reference), "eigenvalues_of, n = {n}");
-                }
+                assert_static_path_is_the_dynamic_one(&random_matrices(n, &mut rng));
             }
         }
     }
@@ -969,15 +976,7 @@ mod tests {
                     let mut matrices = random_matrices(n, &mut rng);
                     let family: Vec<usize> = (0..n).map(|i| (i * 5 + n) % families).collect();
                     decouple(&mut matrices, &family);
-                    for with_h in Circulatory::BOTH {
-                        let fast = state_matrix(&matrices, with_h).expect("state matrix");
-                        let slow = dynamic_state_matrix(&matrices, n, with_h).expect("whole");
-                        assert_eq!(fast, slow, "state matrix, n = {n}");
-                        let mut values = Vec::new();
-                        spectrum_into(&matrices, with_h, &mut values).expect("spectrum");
-                        let reference = dynamic_spectrum(&matrices, with_h);
-                        assert_eq!(bits(&values), bits(&reference), "spectrum, n = {n}");
-                    }
+                    assert_static_path_is_the_dynamic_one(&matrices);
                 }
             }
         }
