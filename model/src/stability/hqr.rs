@@ -275,6 +275,7 @@ fn hqr<const N: usize>(
                                 q *= inverse;
                                 r *= inverse;
                             } else {
+                                // Used as it is: `x` is the factor it was divided by.
                                 x = 1.0;
                             }
                         }

@@ -310,7 +310,8 @@ mod tests {
         assignment.owner
     }
 
-    // Protects the assignment: the optimum is not the greedy choice here.
+    // Protects the shortcut of the assignment: wherever the strictly nearest pairing is
+    // taken, it is the optimum, and it is taken often enough to matter.
     #[test]
     fn the_nearest_pairing_when_taken_is_the_optimal_assignment() {
         // Seeded points in the upper half-plane, predictions near some members: wherever the
@@ -357,6 +358,7 @@ mod tests {
         );
     }
 
+    // Protects the assignment: the optimum is not the greedy choice here.
     #[test]
     fn hungarian_beats_greedy() {
         // Greedy takes (0,0) at cost 1 and then (1,1) at cost 10: total 11; optimum is 2+2.

@@ -44,9 +44,9 @@ pub fn irvine_slope(x: f64, lambda2: f64) -> f64 {
 /// `[(2j−1)pi/2, (2j+1)pi/2]`, where `cos x` vanishes and `g = sin x = ±1` exactly (the values
 /// at the ends are taken as those exact values, since the evaluated `cos x` there is a rounding
 /// error that `4x³/lambda²` magnifies when `lambda²` is small), by the safeguarded Newton
-/// method of [`crate::solve`] to full precision where no warm start converges. As `lambda² → 0`, `b_j → (2j−1)pi` (from
-/// above, by about `lambda²/(2 ((2j−1)pi/2)³)`); as `lambda² → ∞`, `tan x = x`. At
-/// `lambda² = 4pi²`, `b_1 = 2pi` (the first cross-over).
+/// method of [`crate::solve`] to full precision where no warm start converges. As
+/// `lambda² → 0`, `b_j → (2j−1)pi` (from above, by about `lambda²/(2 ((2j−1)pi/2)³)`); as
+/// `lambda² → ∞`, `tan x = x`. At `lambda² = 4pi²`, `b_1 = 2pi` (the first cross-over).
 ///
 /// Errors: `j` outside `1..=MAX_SYM_INDEX`, or `lambda2` not a finite positive number.
 pub fn irvine_root(j: u32, lambda2: f64, warm: Option<f64>) -> Result<f64, TrialError> {
