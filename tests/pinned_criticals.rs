@@ -8,8 +8,7 @@ mod common;
 use common::{json, root};
 use serde_json::Value;
 
-/// Relative tolerance of every number but `growth_rate_slope`, on the scale `max(|a|, |b|, 1)`
-/// (so that a `phi_deg` near zero is held to 1e-10 degrees rather than to nothing).
+/// Relative tolerance of every number but `growth_rate_slope`, of `max(|a|, |b|)`.
 const RELATIVE: f64 = 1e-10;
 
 /// `growth_rate_slope` is `Re dlambda/dU` with `dA/dU` from a central difference of relative
@@ -46,7 +45,7 @@ fn differences(at: &str, pinned: &Value, ours: &Value, found: &mut Vec<String>) 
             let bound = if at.ends_with(".growth_rate_slope") {
                 SLOPE_RELATIVE * a.abs().max(b.abs())
             } else {
-                RELATIVE * a.abs().max(b.abs()).max(1.0)
+                RELATIVE * a.abs().max(b.abs())
             };
             if (a - b).abs() > bound {
                 found.push(format!(
@@ -97,8 +96,8 @@ fn every_bundled_example_gives_its_pinned_critical_document() {
     assert!(found.is_empty(), "{}", found.join("\n"));
 }
 
-// Protects the comparison itself: a wind moved by 1e-9 of itself, a crossing more or fewer, a
-// kind changed, a slope moved by 1e-7 are differences; round-off in the last digits is not.
+// Protects the comparison itself: a wind or a swing angle moved by 1e-9 of itself, a crossing
+// more or fewer, a kind changed, a slope moved by 1e-7 are differences; round-off in the last digits is not.
 #[test]
 fn the_comparison_finds_moved_results_and_passes_round_off() {
     let pinned = serde_json::json!({"with_circulatory": [
@@ -132,6 +131,7 @@ fn the_comparison_finds_moved_results_and_passes_round_off() {
         .len(),
         1
     );
+    assert_eq!(varied("phi_deg", (-2.08 * (1.0 + 1e-9)).into()).len(), 1);
     assert_eq!(varied("kind", "regains".into()).len(), 1);
     assert_eq!(varied("branch", 2.into()).len(), 1);
     let mut longer = pinned.clone();
