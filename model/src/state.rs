@@ -54,8 +54,9 @@ pub struct ReferenceState {
 pub enum StateError {
     /// A negative or non-finite wind speed.
     #[error(
-        "wind speed {} m/s is invalid: it must be a finite number from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)",
-        number(*wind)
+        "wind speed {} m/s is invalid: it must be a finite number {}",
+        number(*wind),
+        crate::validate::WIND_RANGE
     )]
     BadWind {
         /// The wind speed asked for.

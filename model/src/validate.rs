@@ -139,13 +139,20 @@ pub fn within(
 /// loses its step.
 pub const MAX_WIND: f64 = 1000.0;
 
-/// The reason every wind speed beyond [`MAX_WIND`] is refused with.
-const WIND_RANGE: &str = "it must be from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)";
+/// The range of wind speeds the model is asked about, as every refusal of a wind beyond
+/// [`MAX_WIND`] states it (here and in the model's own errors).
+pub const WIND_RANGE: &str = "from 0 to 1000 m/s (three times the speed of sound, far beyond the model's quasi-steady aerodynamics)";
 
 /// `value` if it is a wind speed the model is asked about (m/s): finite, from 0 to
 /// [`MAX_WIND`]; `field` names it (`--wind`, `wind.to`, Python's `wind`).
 pub fn wind_speed(field: &str, value: f64) -> Result<f64, InvalidValue> {
-    within(field, value, 0.0, MAX_WIND, WIND_RANGE)
+    within(
+        field,
+        value,
+        0.0,
+        MAX_WIND,
+        &format!("it must be {WIND_RANGE}"),
+    )
 }
 
 /// The largest magnitude (N/m) of a static load `b3` the complete model's check accepts.
