@@ -192,7 +192,6 @@ pub fn analyse_both_streaming(case: &Case, chosen: &assemblers::Chosen) -> Resul
         "sweep (with H and H neglected)",
     );
     let result = stream.analyse::<anyhow::Error>(&Circulatory::BOTH, &|| bar.step(), None);
-    drop(bar);
     match <[Analysis; 2]>::try_from(result?) {
         Ok(both) => Ok(both),
         Err(_) => anyhow::bail!("the analysis did not return one result per setting of H"),
