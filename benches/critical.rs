@@ -11,7 +11,10 @@
 //!   warm-started from the previous wind's;
 //! - `assembly`: the generated kernel at every grid wind (docs/model.md §6);
 //! - `eigenvalues`: state matrix and spectrum at every grid wind, with and without H
-//!   (docs/model.md §7; stack-only for `m + n` in `stability::STATIC_DIMENSIONS`);
+//!   (docs/model.md §7; stack-only for `m + n` in `stability::STATIC_DIMENSIONS`), each
+//!   computed afresh;
+//! - `eigenvalues-swept`: the same spectra as a sweep computes them, in order of wind, each
+//!   two-coordinate block started from the previous wind's eigenvalues;
 //! - `refinement`: the refinement of every crossing, with and without H, on the traced path.
 //!
 //! Run: `cargo bench --bench critical`.
@@ -139,6 +142,19 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
             for m in &matrices {
                 for h in Circulatory::BOTH {
                     black_box(stability::eigenvalues(black_box(m), h).ok());
+                }
+            }
+        })
+    });
+    group.bench_function("eigenvalues-swept", |b| {
+        let mut values = Vec::new();
+        b.iter(|| {
+            for h in Circulatory::BOTH {
+                let mut history = stability::SpectrumHistory::default();
+                for m in &matrices {
+                    black_box(
+                        stability::spectrum_into(black_box(m), h, &mut values, &mut history).ok(),
+                    );
                 }
             }
         })

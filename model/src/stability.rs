@@ -17,12 +17,13 @@
 
 mod eigen;
 pub mod hqr;
+mod quartic;
 mod sweep;
 mod tracking;
 
 pub use eigen::{
-    Eigenpair, Eigenvalues, STATIC_DIMENSIONS, eigenpair, eigenvalue_derivative, eigenvalues,
-    eigenvalues_into, eigenvalues_of, spectrum_distance, spectrum_into, state_matrix,
+    Eigenpair, Eigenvalues, STATIC_DIMENSIONS, SpectrumHistory, eigenpair, eigenvalue_derivative,
+    eigenvalues, eigenvalues_into, eigenvalues_of, spectrum_distance, spectrum_into, state_matrix,
 };
 pub use nalgebra::Complex;
 pub(crate) use sweep::{

@@ -4,11 +4,14 @@
 //! size the analyses use — the five sets of the random cases and the (8, 8) set — have the
 //! same eigenvalues by [`eigenvalues_of`] (block split by parity, balancing, Hessenberg,
 //! double-shift QR) as by nalgebra's real Schur decomposition of the whole matrix, to
-//! `1e-12 max|lambda|`.
+//! `1e-12 max|lambda|`; and so do the spectra of whole sweeps, where each two-coordinate
+//! block starts from the previous wind's eigenvalues ([`spectrum_into`] with a
+//! [`SpectrumHistory`]: Newton on its quartic, certified by inclusion disks).
 
 use gallop_model::analysis::CaseAnalysis;
 use gallop_model::stability::{
-    Circulatory, Complex, eigenvalues_of, spectrum_distance, state_matrix,
+    Circulatory, Complex, SpectrumHistory, eigenvalues_of, spectrum_distance, spectrum_into,
+    state_matrix,
 };
 use gallop_model::trial::TrialSet;
 use gallop_model::{Case, GeneratedAssembler};
@@ -17,6 +20,10 @@ use std::collections::BTreeMap;
 
 /// State matrices compared per trial-set size, at least.
 const PER_SIZE: usize = 2000;
+
+/// Swept state matrices compared per state dimension with two-coordinate blocks, at least
+/// (three dimensions: over 10⁴ in all).
+const SWEPT_PER_SIZE: usize = 3400;
 
 /// Grid winds taken from each case's path.
 const WINDS_PER_CASE: usize = 12;
@@ -83,5 +90,88 @@ fn the_qr_iteration_gives_nalgebras_eigenvalues_on_the_parameter_box() {
     for (size, (n, worst)) in &by_size {
         eprintln!("state dimension {size}: {n} matrices, worst {worst:.2e} of max|lambda|");
     }
+    assert!(total >= 10_000, "{total} matrices");
+}
+
+/// Compares the spectrum of every grid wind of `case` as a sweep computes it (one history
+/// through the whole grid, in path order) with nalgebra's; returns how many matrices were
+/// compared, how many blocks were polished from the previous wind's eigenvalues, and the
+/// worst relative difference.
+fn compare_sweep(case: &Case) -> (usize, usize, f64) {
+    let assembler = GeneratedAssembler::new(&case.trial).expect("a catalogue set");
+    let analysis = CaseAnalysis::new(case, &assembler).expect("a valid case has a path");
+    let (mut count, mut polished, mut worst) = (0, 0, 0.0f64);
+    for circulatory in Circulatory::BOTH {
+        let mut history = SpectrumHistory::default();
+        let mut ours = Vec::new();
+        for (point, matrices) in analysis.path().grid() {
+            spectrum_into(matrices, circulatory, &mut ours, &mut history).expect("spectrum");
+            polished += history.polished_blocks();
+            let a = state_matrix(matrices, circulatory).expect("state matrix");
+            let theirs: Vec<Complex<f64>> = a.complex_eigenvalues().iter().copied().collect();
+            let scale = theirs.iter().map(|l| l.norm()).fold(0.0, f64::max);
+            let relative = spectrum_distance(&ours, &theirs) / scale;
+            assert!(
+                relative <= 1e-12,
+                "{} at U = {} ({circulatory:?}), swept: {relative:e} of max|lambda|",
+                case.trial,
+                point.state.wind
+            );
+            worst = worst.max(relative);
+            count += 1;
+        }
+    }
+    (count, polished, worst)
+}
+
+#[test]
+fn sweeps_started_from_the_previous_wind_give_nalgebras_eigenvalues_on_the_parameter_box() {
+    let mut rng = Rng::seeded(2028);
+    // State dimension → matrices, polished blocks, worst relative difference.
+    let mut by_size: BTreeMap<usize, (usize, usize, f64)> = BTreeMap::new();
+    // The sets with two-coordinate blocks (by parity): state dimensions 4 ({sym1; w1},
+    // {anti1; w2}: one), 8 (two) and 12 (the antisymmetric {anti1; w2}: one).
+    let two_coordinate_blocks = |size: usize| match size {
+        4 | 12 => 1,
+        8 => 2,
+        _ => 0,
+    };
+    while [4, 8, 12].iter().any(|size| {
+        by_size
+            .get(size)
+            .is_none_or(|(n, _, _)| *n < SWEPT_PER_SIZE)
+    }) {
+        let case = harness::random_case(&mut rng);
+        let size = 2 * case.trial.functions().len();
+        if two_coordinate_blocks(size) == 0
+            || by_size
+                .get(&size)
+                .is_some_and(|(n, _, _)| *n >= SWEPT_PER_SIZE)
+        {
+            continue;
+        }
+        let (count, polished, worst) = compare_sweep(&case);
+        let entry = by_size.entry(size).or_insert((0, 0, 0.0));
+        entry.0 += count;
+        entry.1 += polished;
+        entry.2 = entry.2.max(worst);
+    }
+    let total: usize = by_size.values().map(|(n, _, _)| n).sum();
+    let (mut blocks, mut polished) = (0, 0);
+    for (size, (n, polished_here, worst)) in &by_size {
+        eprintln!(
+            "state dimension {size}, swept: {n} matrices, {polished_here} of {} two-coordinate \
+             blocks polished, worst {worst:.2e} of max|lambda|",
+            n * two_coordinate_blocks(*size)
+        );
+        blocks += n * two_coordinate_blocks(*size);
+        polished += polished_here;
+    }
+    // The fast path is what is being checked: most blocks take it (the others, where the
+    // certificate fails, took the QR iteration).
+    assert!(
+        2 * polished > blocks,
+        "{polished} of {blocks} blocks polished"
+    );
     assert!(total >= 10_000, "{total} matrices");
 }

@@ -386,7 +386,12 @@ pub fn eigenvalues(
     circulatory: Circulatory,
 ) -> Result<Eigenvalues, StabilityError> {
     let mut values = Vec::with_capacity(2 * matrices.dim());
-    spectrum_into(matrices, circulatory, &mut values)?;
+    spectrum_into(
+        matrices,
+        circulatory,
+        &mut values,
+        &mut SpectrumHistory::default(),
+    )?;
     Ok(Eigenvalues { values })
 }
 
@@ -398,12 +403,22 @@ pub fn eigenvalues(
 /// spectrum of each block's coordinates and velocities, so a set of both parities costs two
 /// half-size solves and spectra, and once `values` holds `2(m + n)` entries nothing is
 /// allocated.
+///
+/// `history` holds the spectra of the blocks of the previous call (its state matrix at a
+/// nearby wind, along a sweep) and receives this call's: a block of two coordinates whose
+/// block of the previous call had the same place and size starts from those eigenvalues, by
+/// Newton's method on its characteristic quartic, and keeps the roots only where inclusion
+/// disks certify them ([`super::quartic`]); any other block, or an uncertified one, takes
+/// the QR iteration. Estimates from anywhere give the same spectrum to rounding; close ones
+/// only make it cheaper.
 pub fn spectrum_into(
     matrices: &Matrices,
     circulatory: Circulatory,
     values: &mut Vec<Complex<f64>>,
+    history: &mut SpectrumHistory,
 ) -> Result<(), StabilityError> {
     let n = check_matrices(matrices)?;
+    history.begin();
     macro_rules! on_stack {
         ($n:literal, $s:literal) => {{
             let (lower, labels) = static_lower_rows::<$n, $s>(matrices, circulatory)?;
@@ -411,7 +426,8 @@ pub fn spectrum_into(
                 // One block: the whole state matrix, gathered once.
                 let a = SMatrix::<f64, $s, $s>::from_fn(|i, j| state_entry(&lower, i, j));
                 first_not_finite("A", $s, $s, |i, j| a[(i, j)])?;
-                eigenvalues_into($s, |i, j| a[(i, j)], values)
+                values.clear();
+                append_eigenvalues($s, |i, j| a[(i, j)], values, Some(&mut *history))
             } else {
                 first_not_finite("A", $s, $s, |i, j| state_entry(&lower, i, j))?;
                 values.clear();
@@ -427,6 +443,7 @@ pub fn spectrum_into(
                             state.len(),
                             |r, c| state_entry(&lower, state[r], state[c]),
                             values,
+                            Some(&mut *history),
                         )
                     })
                 })
@@ -436,11 +453,78 @@ pub fn spectrum_into(
     by_static_dimension!(n, on_stack, {
         let a = dynamic_state_matrix(matrices, n, circulatory)?;
         check_finite("A", &a)?;
-        eigenvalues_into(2 * n, |i, j| a[(i, j)], values)
+        values.clear();
+        append_eigenvalues(2 * n, |i, j| a[(i, j)], values, Some(&mut *history))
     })?;
     check_spectrum(values)?;
+    history.finish();
     sort_spectrum(values);
     Ok(())
+}
+
+/// The eigenvalues of the diagonal blocks of the last state matrix whose spectrum
+/// [`spectrum_into`] computed, block by block in the order they were solved: the estimates
+/// for the next call's blocks. Empty at first (every block then takes the QR iteration); it
+/// allocates only while its buffers grow to the size of a spectrum.
+#[derive(Debug, Clone, Default)]
+pub struct SpectrumHistory {
+    /// The last spectrum's blocks, in order: the first index of each (in the matrix it was
+    /// split from) and its size.
+    blocks: Vec<(usize, usize)>,
+    /// Their eigenvalues, block after block.
+    values: Vec<Complex<f64>>,
+    /// The same for the spectrum being computed.
+    next_blocks: Vec<(usize, usize)>,
+    next_values: Vec<Complex<f64>>,
+    /// Where in `values` the block at the place of the next one to be recorded starts.
+    read: usize,
+    /// How many blocks of the spectrum being computed, and of the last one, came from
+    /// their estimates.
+    next_polished: usize,
+    polished: usize,
+}
+
+impl SpectrumHistory {
+    /// Starts recording a spectrum.
+    fn begin(&mut self) {
+        self.next_blocks.clear();
+        self.next_values.clear();
+        self.read = 0;
+        self.next_polished = 0;
+    }
+
+    /// How many blocks of the last spectrum were polished from their estimates (certified
+    /// roots of their quartic) rather than computed by the QR iteration.
+    pub fn polished_blocks(&self) -> usize {
+        self.polished
+    }
+
+    /// The last spectrum's eigenvalues of the block at the place of the next one to be
+    /// recorded, if it began at `first` with `size` members too.
+    fn estimates(&self, first: usize, size: usize) -> Option<&[Complex<f64>]> {
+        let &(old_first, old_size) = self.blocks.get(self.next_blocks.len())?;
+        ((old_first, old_size) == (first, size))
+            .then(|| self.values.get(self.read..self.read + size))
+            .flatten()
+    }
+
+    /// Records the eigenvalues of the next block, which began at `first` and was `polished`
+    /// from its estimates or not.
+    fn record(&mut self, first: usize, block_values: &[Complex<f64>], polished: bool) {
+        self.next_polished += usize::from(polished);
+        if let Some(&(_, old_size)) = self.blocks.get(self.next_blocks.len()) {
+            self.read += old_size;
+        }
+        self.next_blocks.push((first, block_values.len()));
+        self.next_values.extend_from_slice(block_values);
+    }
+
+    /// Keeps the spectrum recorded since [`Self::begin`] as the estimates of the next.
+    fn finish(&mut self) {
+        std::mem::swap(&mut self.blocks, &mut self.next_blocks);
+        std::mem::swap(&mut self.values, &mut self.next_values);
+        self.polished = self.next_polished;
+    }
 }
 
 /// The numbers `m + n` of generalised coordinates whose state matrix and spectrum have a
@@ -540,19 +624,27 @@ pub fn eigenvalues_into(
     values: &mut Vec<Complex<f64>>,
 ) -> Result<(), StabilityError> {
     values.clear();
-    append_eigenvalues(n, entry, values)
+    append_eigenvalues(n, entry, values, None)
 }
 
-/// [`eigenvalues_into`] without clearing `values` first: the eigenvalues are appended.
+/// [`eigenvalues_into`] without clearing `values` first: the eigenvalues are appended, each
+/// block's from its estimates in `history` where it can ([`spectrum_into`]), and recorded
+/// there.
 fn append_eigenvalues(
     n: usize,
     entry: impl Fn(usize, usize) -> f64,
     values: &mut Vec<Complex<f64>>,
+    mut history: Option<&mut SpectrumHistory>,
 ) -> Result<(), StabilityError> {
     with_indices(n, |labels| {
         blocks(n, &entry, labels);
         for_each_block(labels, |block| {
-            block_eigenvalues_into(block, &entry, values)
+            let first = values.len();
+            let polished = block_eigenvalues_into(block, &entry, values, history.as_deref())?;
+            if let Some(history) = history.as_deref_mut() {
+                history.record(block[0], &values[first..], polished);
+            }
+            Ok(())
         })
     })
 }
@@ -582,33 +674,51 @@ fn for_each_block<E>(
     })
 }
 
-/// The eigenvalues of the block `entry(block[r], block[c])` appended to `values`: by the
-/// fixed-size QR iteration up to [`STACK_DIMENSION`], by nalgebra's real Schur decomposition
-/// beyond it or should the iteration not converge.
+/// The eigenvalues of the block `entry(block[r], block[c])` appended to `values`: for a
+/// two-coordinate state block with estimates in `history`, from them where the roots are
+/// certified ([`super::quartic`]); else by the fixed-size QR iteration up to
+/// [`STACK_DIMENSION`], by nalgebra's real Schur decomposition beyond it or should the
+/// iteration not converge. True where the eigenvalues were polished from estimates.
 fn block_eigenvalues_into(
     block: &[usize],
     entry: &impl Fn(usize, usize) -> f64,
     values: &mut Vec<Complex<f64>>,
-) -> Result<(), StabilityError> {
+    history: Option<&SpectrumHistory>,
+) -> Result<bool, StabilityError> {
     let size = block.len();
     let first = values.len();
+    if size == 4
+        && let Some(estimates) = history.and_then(|h| h.estimates(block[0], size))
+        && super::quartic::eigenvalues_from(&gathered::<4>(block, entry), estimates, values)
+    {
+        return Ok(true);
+    }
     macro_rules! fixed {
         ($n:literal) => {{
-            let mut a = [[0.0; $n]; $n];
-            for (row, &i) in a.iter_mut().zip(block) {
-                for (x, &j) in row.iter_mut().zip(block) {
-                    *x = entry(i, j);
-                }
-            }
+            let mut a = gathered::<$n>(block, entry);
             super::hqr::eigenvalues(&mut a, values).is_ok()
         }};
     }
     if by_block_size!(size, fixed, false) {
-        return Ok(());
+        return Ok(false);
     }
     values.truncate(first);
     let matrix = DMatrix::from_fn(size, size, |r, c| entry(block[r], block[c]));
-    schur_eigenvalues(&matrix, values)
+    schur_eigenvalues(&matrix, values).map(|()| false)
+}
+
+/// The `N × N` block `entry(block[r], block[c])` (`block.len() == N`) as an array of rows.
+fn gathered<const N: usize>(
+    block: &[usize],
+    entry: &impl Fn(usize, usize) -> f64,
+) -> [[f64; N]; N] {
+    let mut a = [[0.0; N]; N];
+    for (row, &i) in a.iter_mut().zip(block) {
+        for (x, &j) in row.iter_mut().zip(block) {
+            *x = entry(i, j);
+        }
+    }
+    a
 }
 
 /// How far two spectra (1/s) are apart: the largest distance from a member of `ours` to the
@@ -909,7 +1019,8 @@ mod tests {
                     let split = eigenvalues_of(&a).expect("spectrum").values;
                     let whole: Vec<usize> = (0..2 * n).collect();
                     let mut unsplit = Vec::new();
-                    block_eigenvalues_into(&whole, &|i, j| a[(i, j)], &mut unsplit)
+                    block_eigenvalues_into(&whole, &|i, j| a[(i, j)], &mut unsplit, None)
+                        .map(|_| ())
                         .expect("QR converges");
                     let mut schur = Vec::new();
                     schur_eigenvalues(&a, &mut schur).expect("Schur converges");
@@ -944,7 +1055,13 @@ mod tests {
             let slow = dynamic_state_matrix(matrices, n, with_h).expect("state matrix");
             assert_eq!(fast, slow, "state matrix, n = {n}");
             let mut values = Vec::new();
-            spectrum_into(matrices, with_h, &mut values).expect("spectrum");
+            spectrum_into(
+                matrices,
+                with_h,
+                &mut values,
+                &mut SpectrumHistory::default(),
+            )
+            .expect("spectrum");
             let reference = dynamic_spectrum(matrices, with_h);
             assert_eq!(bits(&values), bits(&reference), "spectrum, n = {n}");
             let of_a = eigenvalues_of(&fast).expect("spectrum").values;
@@ -1000,10 +1117,23 @@ mod tests {
             singular.m[(2, j)] = singular.m[(0, j)];
         }
         let mut values = Vec::new();
-        assert!(spectrum_into(&matrices, Circulatory::Kept, &mut values).is_ok());
+        assert!(
+            spectrum_into(
+                &matrices,
+                Circulatory::Kept,
+                &mut values,
+                &mut SpectrumHistory::default()
+            )
+            .is_ok()
+        );
         for bad in [&tiny, &singular] {
             assert!(matches!(
-                spectrum_into(bad, Circulatory::Kept, &mut values),
+                spectrum_into(
+                    bad,
+                    Circulatory::Kept,
+                    &mut values,
+                    &mut SpectrumHistory::default()
+                ),
                 Err(StabilityError::SingularMassMatrix)
             ));
             assert!(matches!(
@@ -1022,7 +1152,12 @@ mod tests {
         }
         let mut values = Vec::new();
         assert!(matches!(
-            spectrum_into(&matrices, Circulatory::Kept, &mut values),
+            spectrum_into(
+                &matrices,
+                Circulatory::Kept,
+                &mut values,
+                &mut SpectrumHistory::default()
+            ),
             Err(StabilityError::SingularMassMatrix)
         ));
         assert!(matches!(
@@ -1031,13 +1166,68 @@ mod tests {
         ));
     }
 
+    // Protects the history: along a sequence of nearby matrices (a one-family and a
+    // two-family set of four coordinates, whose two-coordinate blocks are polished), each
+    // spectrum from the previous one's is the cold spectrum to rounding; the first call, with
+    // an empty history, is the cold one bit for bit; and a history from unrelated matrices
+    // still gives the right spectrum.
+    #[test]
+    fn spectra_from_the_previous_ones_are_the_cold_spectra() {
+        let mut rng = ChaCha8Rng::seed_from_u64(12);
+        for (n, family) in [(2, vec![0, 0]), (4, vec![0, 1, 0, 1])] {
+            let base = random_matrices(n, &mut rng);
+            let mut drift = random_matrices(n, &mut rng);
+            decouple(&mut drift, &family);
+            let mut start = base.clone();
+            decouple(&mut start, &family);
+            for with_h in Circulatory::BOTH {
+                let mut history = SpectrumHistory::default();
+                let (mut warm, mut cold) = (Vec::new(), Vec::new());
+                let cold_history = || SpectrumHistory::default();
+                for step in 0..40 {
+                    let mut matrices = start.clone();
+                    let t = 1e-3 * f64::from(step);
+                    for (m, d) in [
+                        (&mut matrices.c, &drift.c),
+                        (&mut matrices.k, &drift.k),
+                        (&mut matrices.h, &drift.h),
+                    ] {
+                        *m += d * t;
+                    }
+                    spectrum_into(&matrices, with_h, &mut warm, &mut history).expect("warm");
+                    spectrum_into(&matrices, with_h, &mut cold, &mut cold_history()).expect("cold");
+                    if step == 0 {
+                        assert_eq!(bits(&warm), bits(&cold));
+                        assert_eq!(history.polished_blocks(), 0);
+                    } else {
+                        let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
+                        assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale);
+                        assert_eq!(history.polished_blocks(), n / 2, "n = {n}, step {step}");
+                    }
+                }
+                // Estimates from other matrices: certified or not, the spectrum is right.
+                let other = random_matrices(n, &mut rng);
+                spectrum_into(&other, with_h, &mut warm, &mut history).expect("warm");
+                spectrum_into(&other, with_h, &mut cold, &mut cold_history()).expect("cold");
+                let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
+                assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale);
+            }
+        }
+    }
+
     // Protects the fallback: a size outside the static ones (m + n = 17) still gives the
     // dynamic path's spectrum.
     #[test]
     fn sizes_beyond_the_static_ones_take_the_dynamic_path() {
         let matrices = random_matrices(17, &mut ChaCha8Rng::seed_from_u64(9));
         let mut values = Vec::new();
-        spectrum_into(&matrices, Circulatory::Kept, &mut values).expect("spectrum");
+        spectrum_into(
+            &matrices,
+            Circulatory::Kept,
+            &mut values,
+            &mut SpectrumHistory::default(),
+        )
+        .expect("spectrum");
         assert_eq!(values.len(), 34);
         assert_eq!(
             bits(&values),

@@ -1,7 +1,8 @@
 //! The sweep over a wind grid and the refinement of its crossings (docs/model.md §7).
 
 use super::eigen::{
-    Eigenpair, Eigenvalues, eigenpair, eigenvalue_derivative, eigenvalues_of, spectrum_into,
+    Eigenpair, Eigenvalues, SpectrumHistory, eigenpair, eigenvalue_derivative, eigenvalues_of,
+    spectrum_into,
 };
 use super::tracking::BranchTracker;
 use super::{
@@ -105,6 +106,8 @@ pub(crate) struct SweepWorkspace {
     pub(crate) matrices: Matrices,
     /// The sorted spectrum (1/s).
     values: Vec<Complex<f64>>,
+    /// The previous wind's spectrum block by block, where the next one starts from.
+    history: SpectrumHistory,
     /// Its members with `Im lambda ≥ 0` (1/s).
     upper: Vec<Complex<f64>>,
     /// Those members with their branch ids.
@@ -117,6 +120,7 @@ impl Default for SweepWorkspace {
         Self {
             matrices: Matrices::zeros(0),
             values: Vec::new(),
+            history: SpectrumHistory::default(),
             upper: Vec::new(),
             tracked: Vec::new(),
             tracker: BranchTracker::default(),
@@ -145,8 +149,13 @@ impl SweepWorkspace {
         circulatory: Circulatory,
     ) -> Result<SweepPoint, E> {
         self.reserve(self.matrices.dim());
-        spectrum_into(&self.matrices, circulatory, &mut self.values)
-            .map_err(|e| E::from(e.at_wind(wind)))?;
+        spectrum_into(
+            &self.matrices,
+            circulatory,
+            &mut self.values,
+            &mut self.history,
+        )
+        .map_err(|e| E::from(e.at_wind(wind)))?;
         self.upper.clear();
         self.upper
             .extend(self.values.iter().copied().filter(|l| l.im >= 0.0));
