@@ -463,9 +463,11 @@ pub fn spectrum_into(
 }
 
 /// The eigenvalues of the diagonal blocks of the last state matrix whose spectrum
-/// [`spectrum_into`] computed, block by block in the order they were solved: the estimates
-/// for the next call's blocks. Empty at first (every block then takes the QR iteration); it
-/// allocates only while its buffers grow to the size of a spectrum.
+/// [`spectrum_into`] computed, block by block in the order they were solved, and how each
+/// moved from the spectrum before: the estimates for the next call's blocks, extrapolated
+/// linearly (along a sweep's even grid that leaves a second-order error). Empty at first
+/// (every block then takes the QR iteration); it allocates only while its buffers grow to the
+/// size of a spectrum.
 #[derive(Debug, Clone, Default)]
 pub struct SpectrumHistory {
     /// The last spectrum's blocks, in order: the first index of each (in the matrix it was
@@ -473,9 +475,13 @@ pub struct SpectrumHistory {
     blocks: Vec<(usize, usize)>,
     /// Their eigenvalues, block after block.
     values: Vec<Complex<f64>>,
+    /// How each eigenvalue moved from its estimate's source in the spectrum before, where
+    /// its block was polished from it (member by member, in the same places); else zero.
+    moves: Vec<Complex<f64>>,
     /// The same for the spectrum being computed.
     next_blocks: Vec<(usize, usize)>,
     next_values: Vec<Complex<f64>>,
+    next_moves: Vec<Complex<f64>>,
     /// Where in `values` the block at the place of the next one to be recorded starts.
     read: usize,
     /// How many blocks of the spectrum being computed, and of the last one, came from
@@ -489,6 +495,7 @@ impl SpectrumHistory {
     fn begin(&mut self) {
         self.next_blocks.clear();
         self.next_values.clear();
+        self.next_moves.clear();
         self.read = 0;
         self.next_polished = 0;
     }
@@ -499,23 +506,50 @@ impl SpectrumHistory {
         self.polished
     }
 
-    /// The last spectrum's eigenvalues of the block at the place of the next one to be
-    /// recorded, if it began at `first` with `size` members too.
-    fn estimates(&self, first: usize, size: usize) -> Option<&[Complex<f64>]> {
+    /// Where the last spectrum's block at the place of the next one to be recorded lies in
+    /// `values` and `moves`, if it began at `first` with `size` members too.
+    fn last_block(&self, first: usize, size: usize) -> Option<std::ops::Range<usize>> {
         let &(old_first, old_size) = self.blocks.get(self.next_blocks.len())?;
-        ((old_first, old_size) == (first, size))
-            .then(|| self.values.get(self.read..self.read + size))
-            .flatten()
+        let range = self.read..self.read + size;
+        ((old_first, old_size) == (first, size) && range.end <= self.values.len()).then_some(range)
+    }
+
+    /// The estimates of the eigenvalues of the next block of four, which begins at `first`:
+    /// the last spectrum's, each moved on as it moved last.
+    fn estimates(&self, first: usize) -> Option<[Complex<f64>; 4]> {
+        let range = self.last_block(first, 4)?;
+        let (values, moves) = (&self.values[range.clone()], &self.moves[range]);
+        Some(std::array::from_fn(|i| values[i] + moves[i]))
     }
 
     /// Records the eigenvalues of the next block, which began at `first` and was `polished`
-    /// from its estimates or not.
+    /// from its estimates or not: their moves are from the last spectrum's members in the
+    /// same places, where those were its estimates' sources and each is on the same side
+    /// of the real axis (a complex pair's members stay in order), else zero.
     fn record(&mut self, first: usize, block_values: &[Complex<f64>], polished: bool) {
+        let size = block_values.len();
+        let last = self
+            .last_block(first, size)
+            .map(|range| &self.values[range]);
+        match last {
+            Some(last)
+                if polished
+                    && last.iter().zip(block_values).all(|(a, b)| {
+                        a.im.signum() == b.im.signum() && (a.im == 0.0) == (b.im == 0.0)
+                    }) =>
+            {
+                self.next_moves
+                    .extend(block_values.iter().zip(last).map(|(b, a)| b - a));
+            }
+            _ => self
+                .next_moves
+                .extend(std::iter::repeat_n(Complex::new(0.0, 0.0), size)),
+        }
         self.next_polished += usize::from(polished);
         if let Some(&(_, old_size)) = self.blocks.get(self.next_blocks.len()) {
             self.read += old_size;
         }
-        self.next_blocks.push((first, block_values.len()));
+        self.next_blocks.push((first, size));
         self.next_values.extend_from_slice(block_values);
     }
 
@@ -523,6 +557,7 @@ impl SpectrumHistory {
     fn finish(&mut self) {
         std::mem::swap(&mut self.blocks, &mut self.next_blocks);
         std::mem::swap(&mut self.values, &mut self.next_values);
+        std::mem::swap(&mut self.moves, &mut self.next_moves);
         self.polished = self.next_polished;
     }
 }
@@ -688,8 +723,8 @@ fn block_eigenvalues_into(
     let size = block.len();
     let first = values.len();
     if size == 4
-        && let Some(estimates) = history.and_then(|h| h.estimates(block[0], size))
-        && super::quartic::eigenvalues_from(&gathered::<4>(block, entry), estimates, values)
+        && let Some(estimates) = history.and_then(|h| h.estimates(block[0]))
+        && super::quartic::eigenvalues_from(&gathered::<4>(block, entry), &estimates, values)
     {
         return Ok(true);
     }

@@ -14,9 +14,11 @@
 //! `|z − z_i| ≤ 4 |W_i|`, `W_i = p(z_i) / ∏_{j≠i} (z_i − z_j)`, and a disk disjoint from the
 //! others holds exactly one root (Gerschgorin's theorem for the matrix `diag(z) − W 1ᵀ`,
 //! whose characteristic polynomial is `p`: L. Elsner, *Numer. Math.* 21, 1973; C. Carstensen,
-//! *Linear Algebra Appl.* 156, 1991). The roots are accepted when the four disks, widened by
-//! the rounding of `p(z_i)`, are pairwise disjoint and each is within [`ACCEPTED_RADIUS`] of
-//! the largest root; otherwise (estimates that lead two approximations to one root, a pair
+//! *Linear Algebra Appl.* 156, 1991). The `z_i` are the last points of Newton's method, where
+//! `p` is already within its rounding of zero, and the roots given are one step further. They
+//! are accepted when the four disks, widened by the rounding of `p(z_i)`, are pairwise
+//! disjoint and each root given is within [`ACCEPTED_RADIUS`] of the largest magnitude of
+//! the root in its disk (radius plus last step); otherwise (estimates that lead two approximations to one root, a pair
 //! that is about to turn real, a near-double root) the caller takes the QR iteration.
 
 use nalgebra::Complex;
@@ -83,23 +85,65 @@ impl Quartic {
         RESIDUAL_UNITS * f64::EPSILON * sum
     }
 
-    /// Newton's method from `z` until `p(z)` is within its rounding of zero, with the step
-    /// from there taken too (it is at the level of rounding, and takes the last digits);
-    /// `None` after [`MAX_STEPS`] steps or where `p'` vanishes.
-    fn root_from(&self, mut z: Complex<f64>) -> Option<Complex<f64>> {
+    /// Newton's method from each of `starts` until `p` is within its rounding of zero
+    /// (measured at the start's magnitude, which moves by far less than the margin of
+    /// [`RESIDUAL_UNITS`]); `None` where that takes more than [`MAX_STEPS`] steps or `p'`
+    /// vanishes. The iterations run side by side, one step of each in turn, so that their
+    /// chains of dependent multiplications and divisions overlap.
+    fn roots_from<const K: usize>(&self, starts: [Complex<f64>; K]) -> Option<[Newton; K]> {
+        let rounding = starts.map(|z| self.rounding(z).powi(2));
+        let mut z = starts;
+        let mut found: [Option<Newton>; K] = [None; K];
         for _ in 0..MAX_STEPS {
-            let (value, slope) = self.value_and_slope(z);
-            let step = value / slope;
-            if !(step.re.is_finite() && step.im.is_finite()) {
-                return None;
+            for k in 0..K {
+                if found[k].is_some() {
+                    continue;
+                }
+                let (value, slope) = self.value_and_slope(z[k]);
+                let step = value / slope;
+                if !(step.re.is_finite() && step.im.is_finite()) {
+                    return None;
+                }
+                if value.norm_sqr() <= rounding[k] {
+                    found[k] = Some(Newton {
+                        at: z[k],
+                        value,
+                        step,
+                    });
+                } else {
+                    z[k] -= step;
+                }
             }
-            let converged = value.norm_sqr() <= self.rounding(z).powi(2);
-            z -= step;
-            if converged {
-                return Some(z);
+            if found.iter().all(Option::is_some) {
+                return Some(found.map(|f| f.expect("all found")));
             }
         }
         None
+    }
+}
+
+/// The last point of Newton's method on a root: `p(at)` within its rounding of zero, and the
+/// step from there, which gives the root its last digits (`at − step`).
+#[derive(Debug, Clone, Copy)]
+struct Newton {
+    at: Complex<f64>,
+    value: Complex<f64>,
+    step: Complex<f64>,
+}
+
+impl Newton {
+    /// The same at the conjugate point (`p` is real).
+    fn conj(self) -> Self {
+        Newton {
+            at: self.at.conj(),
+            value: self.value.conj(),
+            step: self.step.conj(),
+        }
+    }
+
+    /// The root it gives.
+    fn root(&self) -> Complex<f64> {
+        self.at - self.step
     }
 }
 
@@ -122,39 +166,64 @@ pub(crate) fn eigenvalues_from(
         [[block[2][0], block[2][1]], [block[3][0], block[3][1]]],
         [[block[2][2], block[2][3]], [block[3][2], block[3][3]]],
     );
-    // The members with Im ≥ 0 stand for their pairs.
-    let mut roots = [Complex::new(0.0, 0.0); 4];
-    let mut count = 0;
+    // The members with Im ≥ 0 stand for their pairs: two complex pairs, a pair and two
+    // real roots, or four real roots.
+    let mut starts = [Complex::new(0.0, 0.0); 4];
+    let mut upper = 0;
     for estimate in estimates.iter().filter(|z| z.im >= 0.0) {
-        let Some(mut root) = quartic.root_from(*estimate) else {
-            return false;
-        };
-        if estimate.im == 0.0 {
-            root.im = 0.0;
-        }
-        let members: &[Complex<f64>] = if root.im == 0.0 {
-            &[root]
-        } else {
-            &[root, root.conj()]
-        };
-        if count + members.len() > 4 {
+        if upper == 4 {
             return false;
         }
-        for &member in members {
-            roots[count] = member;
-            count += 1;
-        }
+        starts[upper] = *estimate;
+        upper += 1;
     }
-    if count != 4 || !certified(&quartic, &roots) {
+    let newton: &[Newton] = match upper {
+        2 => &match quartic.roots_from([starts[0], starts[1]]) {
+            Some(found) => found,
+            None => return false,
+        },
+        3 => &match quartic.roots_from([starts[0], starts[1], starts[2]]) {
+            Some(found) => found,
+            None => return false,
+        },
+        4 => &match quartic.roots_from(starts) {
+            Some(found) => found,
+            None => return false,
+        },
+        _ => return false,
+    };
+    let mut found = [Newton {
+        at: Complex::new(0.0, 0.0),
+        value: Complex::new(0.0, 0.0),
+        step: Complex::new(0.0, 0.0),
+    }; 4];
+    let mut count = 0;
+    for (mut f, start) in newton.iter().copied().zip(starts) {
+        if start.im == 0.0 {
+            // Newton from a real point stays real; only the sign of a zero may differ.
+            f.at.im = 0.0;
+            f.step.im = 0.0;
+        }
+        let members = if f.at.im == 0.0 { 1 } else { 2 };
+        if count + members > 4 {
+            return false;
+        }
+        found[count] = f;
+        if members == 2 {
+            found[count + 1] = f.conj();
+        }
+        count += members;
+    }
+    if count != 4 || !certified(&quartic, &found) {
         return false;
     }
     // Each complex root was found from its member with Im ≥ 0 and followed by its
     // conjugate; write that member first, whichever half Newton ended in.
     let mut k = 0;
     while k < 4 {
-        let root = roots[k];
-        if root.im == 0.0 {
-            out.push(root);
+        let root = found[k].root();
+        if found[k].at.im == 0.0 {
+            out.push(Complex::new(root.re, 0.0));
             k += 1;
         } else {
             let upper = Complex::new(root.re, root.im.abs());
@@ -165,37 +234,37 @@ pub(crate) fn eigenvalues_from(
     true
 }
 
-/// Whether the inclusion disks of `roots` (module docs), widened by the rounding of `p`, are
-/// pairwise disjoint and no wider than [`ACCEPTED_RADIUS`] of the largest root. A member
-/// that follows its conjugate has its radius (`p` is real).
-fn certified(quartic: &Quartic, roots: &[Complex<f64>; 4]) -> bool {
-    let largest = roots
+/// Whether the inclusion disks (module docs) of the last points of Newton's method,
+/// widened by the rounding of `p` there, are pairwise disjoint, and each root they give is
+/// within [`ACCEPTED_RADIUS`] times the largest magnitude of the root its disk holds (the
+/// disk's radius plus the last step). A member that follows its conjugate has its radius (`p` is real).
+fn certified(quartic: &Quartic, found: &[Newton; 4]) -> bool {
+    let largest = found
         .iter()
-        .map(|z| z.norm_sqr())
+        .map(|f| f.at.norm_sqr())
         .fold(0.0, f64::max)
         .sqrt();
     let mut radius = [0.0; 4];
-    for (i, &z) in roots.iter().enumerate() {
-        if i > 0 && z.im != 0.0 && z == roots[i - 1].conj() {
+    for (i, f) in found.iter().enumerate() {
+        if i > 0 && f.at.im != 0.0 && f.at == found[i - 1].at.conj() {
             radius[i] = radius[i - 1];
             continue;
         }
-        let (value, _) = quartic.value_and_slope(z);
         let mut product = Complex::new(1.0, 0.0);
-        for (j, &other) in roots.iter().enumerate() {
+        for (j, other) in found.iter().enumerate() {
             if j != i {
-                product *= z - other;
+                product *= f.at - other.at;
             }
         }
-        let r = 4.0 * (magnitude(value) + quartic.rounding(z)) / magnitude(product);
+        let r = 4.0 * (magnitude(f.value) + quartic.rounding(f.at)) / magnitude(product);
         // NaN (a zero product) fails too.
-        if r.is_nan() || r > ACCEPTED_RADIUS * largest {
+        if r.is_nan() || r + magnitude(f.step) > ACCEPTED_RADIUS * largest {
             return false;
         }
         radius[i] = r;
     }
     (0..4).all(|i| {
-        (i + 1..4).all(|j| (roots[i] - roots[j]).norm_sqr() > (radius[i] + radius[j]).powi(2))
+        (i + 1..4).all(|j| (found[i].at - found[j].at).norm_sqr() > (radius[i] + radius[j]).powi(2))
     })
 }
 
