@@ -723,8 +723,9 @@ impl LegRun {
         };
         let wind = last.point.state.wind;
         (context.progress)();
-        self.workspace.matrices.copy_from(&last.matrices);
-        let spectrum = self.workspace.point::<ModelError>(wind, self.circulatory)?;
+        let spectrum =
+            self.workspace
+                .point::<ModelError>(&last.matrices, wind, self.circulatory)?;
         self.first_wind.get_or_insert(wind);
         let stream = context.stream;
         let fold = &stream.path.points[stream.legs[context.leg].last];
@@ -756,6 +757,8 @@ impl LegRun {
             }
             if stability::window_has_stability_change(&before, &spectrum) {
                 self.change = Some((before, spectrum.clone()));
+            } else {
+                self.workspace.recycle(before);
             }
         }
         self.previous = Some(spectrum);

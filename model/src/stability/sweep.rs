@@ -91,19 +91,18 @@ where
 {
     check_winds(winds)?;
     let mut workspace = SweepWorkspace::default();
+    let mut matrices = Matrices::zeros(0);
     let mut points = Vec::with_capacity(winds.len());
     for &wind in winds {
-        fill(wind, &mut workspace.matrices)?;
-        points.push(workspace.point(wind, circulatory)?);
+        fill(wind, &mut matrices)?;
+        points.push(workspace.point(&matrices, wind, circulatory)?);
     }
     Ok(points)
 }
 
 /// The buffers of the per-wind work of [`sweep`], reused from one wind to the next.
-#[derive(Debug)]
+#[derive(Debug, Default)]
 pub(crate) struct SweepWorkspace {
-    /// The matrices at the current wind, filled by the caller.
-    pub(crate) matrices: Matrices,
     /// The sorted spectrum (1/s).
     values: Vec<Complex<f64>>,
     /// The previous wind's spectrum block by block, where the next one starts from.
@@ -113,19 +112,8 @@ pub(crate) struct SweepWorkspace {
     /// Those members with their branch ids.
     tracked: Vec<TrackedEigenvalue>,
     tracker: BranchTracker,
-}
-
-impl Default for SweepWorkspace {
-    fn default() -> Self {
-        Self {
-            matrices: Matrices::zeros(0),
-            values: Vec::new(),
-            history: SpectrumHistory::default(),
-            upper: Vec::new(),
-            tracked: Vec::new(),
-            tracker: BranchTracker::default(),
-        }
-    }
+    /// A record handed back ([`Self::recycle`]) whose vectors the next one reuses.
+    spare: Option<SweepPoint>,
 }
 
 impl SweepWorkspace {
@@ -141,32 +129,45 @@ impl SweepWorkspace {
         self.tracker.reserve(states);
     }
 
-    /// The spectrum of the matrices in the workspace at `wind` (m/s), tracked, as the record
-    /// of the sweep: the only allocations are its two vectors, of exactly their length.
+    /// The spectrum of `matrices` at `wind` (m/s), tracked, as the record of the sweep: its
+    /// two vectors are those of the record last handed back ([`Self::recycle`]), else
+    /// allocated, of exactly their length.
     pub(crate) fn point<E: From<StabilityError>>(
         &mut self,
+        matrices: &Matrices,
         wind: f64,
         circulatory: Circulatory,
     ) -> Result<SweepPoint, E> {
-        self.reserve(self.matrices.dim());
-        spectrum_into(
-            &self.matrices,
-            circulatory,
-            &mut self.values,
-            &mut self.history,
-        )
-        .map_err(|e| E::from(e.at_wind(wind)))?;
+        self.reserve(matrices.dim());
+        spectrum_into(matrices, circulatory, &mut self.values, &mut self.history)
+            .map_err(|e| E::from(e.at_wind(wind)))?;
         self.upper.clear();
         self.upper
             .extend(self.values.iter().copied().filter(|l| l.im >= 0.0));
         self.tracker
             .track_into(wind, &self.upper, &mut self.tracked);
+        let (mut eigenvalues, mut tracked) = match self.spare.take() {
+            Some(spare) => (spare.eigenvalues, spare.tracked),
+            None => (
+                Vec::with_capacity(self.values.len()),
+                Vec::with_capacity(self.tracked.len()),
+            ),
+        };
+        eigenvalues.clear();
+        eigenvalues.extend_from_slice(&self.values);
+        tracked.clear();
+        tracked.extend_from_slice(&self.tracked);
         Ok(SweepPoint {
             wind,
             max_re: self.values.first().map_or(f64::NEG_INFINITY, |l| l.re),
-            eigenvalues: self.values.clone(),
-            tracked: self.tracked.clone(),
+            eigenvalues,
+            tracked,
         })
+    }
+
+    /// Hands back a record no longer needed, whose vectors the next [`Self::point`] reuses.
+    pub(crate) fn recycle(&mut self, point: SweepPoint) {
+        self.spare = Some(point);
     }
 }
 
