@@ -17,9 +17,10 @@
 //! *Linear Algebra Appl.* 156, 1991). The `z_i` are the last points of Newton's method, where
 //! `p` is already within its rounding of zero, and the roots given are one step further. They
 //! are accepted when the four disks, widened by the rounding of `p(z_i)`, are pairwise
-//! disjoint and each root given is within [`ACCEPTED_RADIUS`] of the largest magnitude of
-//! the root in its disk (radius plus last step); otherwise (estimates that lead two approximations to one root, a pair
-//! that is about to turn real, a near-double root) the caller takes the QR iteration.
+//! disjoint and each root given is within [`ACCEPTED_DISTANCE`] of the largest magnitude of
+//! the root in its disk (radius plus last step); otherwise (estimates that lead two
+//! approximations to one root, a pair about to turn real, a near-double root, two modes of
+//! nearly equal frequency) the caller takes the QR iteration.
 
 use nalgebra::Complex;
 
@@ -32,10 +33,11 @@ const MAX_STEPS: usize = 12;
 /// coefficient by about `2 eps` of the magnitudes it was summed from.
 const RESIDUAL_UNITS: f64 = 8.0;
 
-/// The largest inclusion radius accepted, relative to the largest root's magnitude: inside
-/// the `1e-12 max|lambda|` to which the spectra agree with a general eigenvalue solver
+/// The largest distance accepted from a root given to the root in its disk (the disk's
+/// radius plus the last step), relative to the largest magnitude: inside the
+/// `1e-12 max|lambda|` to which the spectra agree with a general eigenvalue solver
 /// (docs/verification.md).
-pub(crate) const ACCEPTED_RADIUS: f64 = 5e-13;
+const ACCEPTED_DISTANCE: f64 = 5e-13;
 
 /// The monic characteristic quartic of a two-coordinate state block,
 /// `λ⁴ + a[3] λ³ + a[2] λ² + a[1] λ + a[0]`, with the bound `size[k] ≥ |a[k]|` on the
@@ -92,30 +94,30 @@ impl Quartic {
     /// chains of dependent multiplications and divisions overlap.
     fn roots_from<const K: usize>(&self, starts: [Complex<f64>; K]) -> Option<[Newton; K]> {
         let rounding = starts.map(|z| self.rounding(z).powi(2));
-        let mut z = starts;
-        let mut found: [Option<Newton>; K] = [None; K];
+        let mut found = starts.map(|at| Newton {
+            at,
+            value: Complex::new(f64::NAN, 0.0),
+            step: Complex::new(0.0, 0.0),
+        });
+        let mut done = [false; K];
         for _ in 0..MAX_STEPS {
-            for k in 0..K {
-                if found[k].is_some() {
+            for (k, newton) in found.iter_mut().enumerate() {
+                if done[k] {
                     continue;
                 }
-                let (value, slope) = self.value_and_slope(z[k]);
+                let (value, slope) = self.value_and_slope(newton.at);
                 let step = value / slope;
                 if !(step.re.is_finite() && step.im.is_finite()) {
                     return None;
                 }
                 if value.norm_sqr() <= rounding[k] {
-                    found[k] = Some(Newton {
-                        at: z[k],
-                        value,
-                        step,
-                    });
+                    (newton.value, newton.step, done[k]) = (value, step, true);
                 } else {
-                    z[k] -= step;
+                    newton.at -= step;
                 }
             }
-            if found.iter().all(Option::is_some) {
-                return Some(found.map(|f| f.expect("all found")));
+            if done.iter().all(|&d| d) {
+                return Some(found);
             }
         }
         None
@@ -236,7 +238,7 @@ pub(crate) fn eigenvalues_from(
 
 /// Whether the inclusion disks (module docs) of the last points of Newton's method,
 /// widened by the rounding of `p` there, are pairwise disjoint, and each root they give is
-/// within [`ACCEPTED_RADIUS`] times the largest magnitude of the root its disk holds (the
+/// within [`ACCEPTED_DISTANCE`] times the largest magnitude of the root its disk holds (the
 /// disk's radius plus the last step). A member that follows its conjugate has its radius (`p` is real).
 fn certified(quartic: &Quartic, found: &[Newton; 4]) -> bool {
     let largest = found
@@ -258,7 +260,7 @@ fn certified(quartic: &Quartic, found: &[Newton; 4]) -> bool {
         }
         let r = 4.0 * (magnitude(f.value) + quartic.rounding(f.at)) / magnitude(product);
         // NaN (a zero product) fails too.
-        if r.is_nan() || r + magnitude(f.step) > ACCEPTED_RADIUS * largest {
+        if r.is_nan() || r + magnitude(f.step) > ACCEPTED_DISTANCE * largest {
             return false;
         }
         radius[i] = r;
