@@ -408,7 +408,7 @@ pub fn eigenvalues(
 /// nearby wind, along a sweep) and receives this call's: a block of two coordinates whose
 /// block of the previous call had the same place and size starts from those eigenvalues, by
 /// Newton's method on its characteristic quartic, and keeps the roots only where inclusion
-/// disks certify them ([`super::quartic`]); any other block, or an uncertified one, takes
+/// disks certify them (docs/model.md §7); any other block, or an uncertified one, takes
 /// the QR iteration. Estimates from anywhere give the same spectrum to rounding; close ones
 /// only make it cheaper.
 pub fn spectrum_into(
