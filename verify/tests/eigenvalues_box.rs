@@ -16,6 +16,7 @@ use gallop_model::stability::{
 use gallop_model::trial::TrialSet;
 use gallop_model::{Case, GeneratedAssembler};
 use gallop_verify::harness::{self, Rng};
+use nalgebra::DMatrix;
 use std::collections::BTreeMap;
 
 /// State matrices compared per trial-set size, at least.
@@ -36,6 +37,16 @@ fn eight_by_eight() -> TrialSet {
     TrialSet::from_case_fields(&in_plane, &(1..=8).collect::<Vec<i64>>()).expect("(8, 8)")
 }
 
+/// How far `ours` is from nalgebra's eigenvalues of the state matrix `a`, relative to
+/// `max|lambda|`, asserted within `1e-12` (the failure names `what` was compared).
+fn relative_to_nalgebra(ours: &[Complex<f64>], a: &DMatrix<f64>, what: &dyn Fn() -> String) -> f64 {
+    let theirs: Vec<Complex<f64>> = a.clone().complex_eigenvalues().iter().copied().collect();
+    let scale = theirs.iter().map(|l| l.norm()).fold(0.0, f64::max);
+    let relative = spectrum_distance(ours, &theirs) / scale;
+    assert!(relative <= 1e-12, "{}: {relative:e} of max|lambda|", what());
+    relative
+}
+
 /// Compares the spectra at up to [`WINDS_PER_CASE`] grid winds of `case`; returns how many
 /// matrices were compared and the worst relative difference.
 fn compare(case: &Case) -> (usize, f64) {
@@ -48,16 +59,12 @@ fn compare(case: &Case) -> (usize, f64) {
         for circulatory in Circulatory::BOTH {
             let a = state_matrix(matrices, circulatory).expect("state matrix");
             let ours = eigenvalues_of(&a).expect("spectrum").values;
-            let theirs: Vec<Complex<f64>> =
-                a.clone().complex_eigenvalues().iter().copied().collect();
-            let scale = theirs.iter().map(|l| l.norm()).fold(0.0, f64::max);
-            let relative = spectrum_distance(&ours, &theirs) / scale;
-            assert!(
-                relative <= 1e-12,
-                "{} at U = {} ({circulatory:?}): {relative:e} of max|lambda|",
-                case.trial,
-                point.state.wind
-            );
+            let relative = relative_to_nalgebra(&ours, &a, &|| {
+                format!(
+                    "{} at U = {} ({circulatory:?})",
+                    case.trial, point.state.wind
+                )
+            });
             worst = worst.max(relative);
             count += 1;
         }
@@ -108,15 +115,10 @@ fn compare_sweep(case: &Case) -> (usize, usize, f64) {
             spectrum_into(matrices, circulatory, &mut ours, &mut history).expect("spectrum");
             polished += history.polished_blocks();
             let a = state_matrix(matrices, circulatory).expect("state matrix");
-            let theirs: Vec<Complex<f64>> = a.complex_eigenvalues().iter().copied().collect();
-            let scale = theirs.iter().map(|l| l.norm()).fold(0.0, f64::max);
-            let relative = spectrum_distance(&ours, &theirs) / scale;
-            assert!(
-                relative <= 1e-12,
-                "{} at U = {} ({circulatory:?}), swept: {relative:e} of max|lambda|",
-                case.trial,
-                point.state.wind
-            );
+            let relative = relative_to_nalgebra(&ours, &a, &|| {
+                let wind = point.state.wind;
+                format!("{} at U = {wind} ({circulatory:?}), swept", case.trial)
+            });
             worst = worst.max(relative);
             count += 1;
         }
