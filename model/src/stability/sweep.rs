@@ -77,9 +77,10 @@ fn spectrum_at<E: From<StabilityError>>(a: &DMatrix<f64>, wind: f64) -> Result<E
 /// minimises the total distance to each branch's linear prediction (Hungarian algorithm).
 ///
 /// Every buffer of the per-wind work (the matrices, the state matrix and its Schur form on the
-/// stack for `m + n` in [`super::STATIC_DIMENSIONS`], the spectrum, the branch tracker) is
-/// sized at the first wind and reused, so each further wind allocates only its output record:
-/// the two vectors of its [`SweepPoint`] (when `fill` allocates nothing either).
+/// stack for `m + n` in [`super::STATIC_DIMENSIONS`], the previous spectrum, the branch
+/// tracker) is sized at the first wind and reused, so each further wind allocates only its
+/// output record: the two vectors of its [`SweepPoint`], into which the spectrum and the
+/// branches are written (when `fill` allocates nothing either).
 pub fn sweep<E, F>(
     winds: &[f64],
     circulatory: Circulatory,
@@ -103,63 +104,43 @@ where
 /// The buffers of the per-wind work of [`sweep`], reused from one wind to the next.
 #[derive(Debug, Default)]
 pub(crate) struct SweepWorkspace {
-    /// The sorted spectrum (1/s).
-    values: Vec<Complex<f64>>,
     /// The previous wind's spectrum block by block, where the next one starts from.
     history: SpectrumHistory,
-    /// Its members with `Im lambda ≥ 0` (1/s).
+    /// The members of the spectrum with `Im lambda ≥ 0` (1/s).
     upper: Vec<Complex<f64>>,
-    /// Those members with their branch ids.
-    tracked: Vec<TrackedEigenvalue>,
     tracker: BranchTracker,
     /// A record handed back ([`Self::recycle`]) whose vectors the next one reuses.
     spare: Option<SweepPoint>,
 }
 
 impl SweepWorkspace {
-    /// Makes room for the spectrum of `2 · dofs` eigenvalues; allocates only when the buffers
-    /// are smaller (at the first wind).
-    fn reserve(&mut self, dofs: usize) {
-        let states = 2 * dofs;
-        for buffer in [&mut self.values, &mut self.upper] {
-            buffer.reserve(states.saturating_sub(buffer.len()));
-        }
-        self.tracked
-            .reserve(states.saturating_sub(self.tracked.len()));
-        self.tracker.reserve(states);
-    }
-
-    /// The spectrum of `matrices` at `wind` (m/s), tracked, as the record of the sweep: its
-    /// two vectors are those of the record last handed back ([`Self::recycle`]), else
-    /// allocated, of exactly their length.
+    /// The spectrum of `matrices` at `wind` (m/s), tracked, as the record of the sweep,
+    /// written straight into its two vectors: those of the record last handed back
+    /// ([`Self::recycle`]), else allocated at exactly their length. The workspace's own
+    /// buffers allocate only while they grow (at the first wind).
     pub(crate) fn point<E: From<StabilityError>>(
         &mut self,
         matrices: &Matrices,
         wind: f64,
         circulatory: Circulatory,
     ) -> Result<SweepPoint, E> {
-        self.reserve(matrices.dim());
-        spectrum_into(matrices, circulatory, &mut self.values, &mut self.history)
+        let states = 2 * matrices.dim();
+        let (mut eigenvalues, mut tracked) = match self.spare.take() {
+            Some(spare) => (spare.eigenvalues, spare.tracked),
+            None => (Vec::with_capacity(states), Vec::new()),
+        };
+        spectrum_into(matrices, circulatory, &mut eigenvalues, &mut self.history)
             .map_err(|e| E::from(e.at_wind(wind)))?;
         self.upper.clear();
         self.upper
-            .extend(self.values.iter().copied().filter(|l| l.im >= 0.0));
-        self.tracker
-            .track_into(wind, &self.upper, &mut self.tracked);
-        let (mut eigenvalues, mut tracked) = match self.spare.take() {
-            Some(spare) => (spare.eigenvalues, spare.tracked),
-            None => (
-                Vec::with_capacity(self.values.len()),
-                Vec::with_capacity(self.tracked.len()),
-            ),
-        };
-        eigenvalues.clear();
-        eigenvalues.extend_from_slice(&self.values);
+            .extend(eigenvalues.iter().copied().filter(|l| l.im >= 0.0));
+        self.tracker.reserve(states);
         tracked.clear();
-        tracked.extend_from_slice(&self.tracked);
+        tracked.reserve_exact(self.upper.len());
+        self.tracker.track_into(wind, &self.upper, &mut tracked);
         Ok(SweepPoint {
             wind,
-            max_re: self.values.first().map_or(f64::NEG_INFINITY, |l| l.re),
+            max_re: eigenvalues.first().map_or(f64::NEG_INFINITY, |l| l.re),
             eigenvalues,
             tracked,
         })
