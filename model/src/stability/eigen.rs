@@ -534,9 +534,10 @@ impl SpectrumHistory {
         match last {
             Some(last)
                 if polished
-                    && last.iter().zip(block_values).all(|(a, b)| {
-                        a.im.signum() == b.im.signum() && (a.im == 0.0) == (b.im == 0.0)
-                    }) =>
+                    && last
+                        .iter()
+                        .zip(block_values)
+                        .all(|(a, b)| (a.im == 0.0 && b.im == 0.0) || a.im * b.im > 0.0) =>
             {
                 self.next_moves
                     .extend(block_values.iter().zip(last).map(|(b, a)| b - a));
@@ -1210,15 +1211,13 @@ mod tests {
     fn spectra_from_the_previous_ones_are_the_cold_spectra() {
         let mut rng = ChaCha8Rng::seed_from_u64(12);
         for (n, family) in [(2, vec![0, 0]), (4, vec![0, 1, 0, 1])] {
-            let base = random_matrices(n, &mut rng);
+            let mut start = random_matrices(n, &mut rng);
+            decouple(&mut start, &family);
             let mut drift = random_matrices(n, &mut rng);
             decouple(&mut drift, &family);
-            let mut start = base.clone();
-            decouple(&mut start, &family);
             for with_h in Circulatory::BOTH {
                 let mut history = SpectrumHistory::default();
                 let (mut warm, mut cold) = (Vec::new(), Vec::new());
-                let cold_history = || SpectrumHistory::default();
                 for step in 0..40 {
                     let mut matrices = start.clone();
                     let t = 1e-3 * f64::from(step);
@@ -1230,7 +1229,13 @@ mod tests {
                         *m += d * t;
                     }
                     spectrum_into(&matrices, with_h, &mut warm, &mut history).expect("warm");
-                    spectrum_into(&matrices, with_h, &mut cold, &mut cold_history()).expect("cold");
+                    spectrum_into(
+                        &matrices,
+                        with_h,
+                        &mut cold,
+                        &mut SpectrumHistory::default(),
+                    )
+                    .expect("cold");
                     if step == 0 {
                         assert_eq!(bits(&warm), bits(&cold));
                         assert_eq!(history.polished_blocks(), 0);
@@ -1243,7 +1248,8 @@ mod tests {
                 // Estimates from other matrices: certified or not, the spectrum is right.
                 let other = random_matrices(n, &mut rng);
                 spectrum_into(&other, with_h, &mut warm, &mut history).expect("warm");
-                spectrum_into(&other, with_h, &mut cold, &mut cold_history()).expect("cold");
+                spectrum_into(&other, with_h, &mut cold, &mut SpectrumHistory::default())
+                    .expect("cold");
                 let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
                 assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale);
             }

@@ -87,21 +87,22 @@ impl Quartic {
         RESIDUAL_UNITS * f64::EPSILON * sum
     }
 
-    /// Newton's method from each of `starts` until `p` is within its rounding of zero
-    /// (measured at the start's magnitude, which moves by far less than the margin of
-    /// [`RESIDUAL_UNITS`]); `None` where that takes more than [`MAX_STEPS`] steps or `p'`
-    /// vanishes. The iterations run side by side, one step of each in turn, so that their
-    /// chains of dependent multiplications and divisions overlap.
-    fn roots_from<const K: usize>(&self, starts: [Complex<f64>; K]) -> Option<[Newton; K]> {
-        let rounding = starts.map(|z| self.rounding(z).powi(2));
-        let mut found = starts.map(|at| Newton {
-            at,
-            value: Complex::new(f64::NAN, 0.0),
-            step: Complex::new(0.0, 0.0),
-        });
-        let mut done = [false; K];
+    /// Newton's method from each of `starts` (at most four) until `p` is within its rounding
+    /// of zero (measured at the start's magnitude, which moves by far less than the margin of
+    /// [`RESIDUAL_UNITS`]); their last points in the first places, or `None` where that
+    /// takes more than [`MAX_STEPS`] steps or `p'` vanishes. The iterations run side by side,
+    /// one step of each in turn, so that their chains of dependent multiplications and
+    /// divisions overlap.
+    fn roots_from(&self, starts: &[Complex<f64>]) -> Option<[Newton; 4]> {
+        let mut found = [Newton::UNSET; 4];
+        let mut rounding = [0.0; 4];
+        for ((newton, bound), &start) in found.iter_mut().zip(&mut rounding).zip(starts) {
+            newton.at = start;
+            *bound = self.rounding(start).powi(2);
+        }
+        let mut done = [false; 4];
         for _ in 0..MAX_STEPS {
-            for (k, newton) in found.iter_mut().enumerate() {
+            for (k, newton) in found.iter_mut().enumerate().take(starts.len()) {
                 if done[k] {
                     continue;
                 }
@@ -116,7 +117,7 @@ impl Quartic {
                     newton.at -= step;
                 }
             }
-            if done.iter().all(|&d| d) {
+            if done[..starts.len()].iter().all(|&d| d) {
                 return Some(found);
             }
         }
@@ -134,6 +135,13 @@ struct Newton {
 }
 
 impl Newton {
+    /// A placeholder at the origin, before Newton's method has run.
+    const UNSET: Newton = Newton {
+        at: Complex::new(0.0, 0.0),
+        value: Complex::new(0.0, 0.0),
+        step: Complex::new(0.0, 0.0),
+    };
+
     /// The same at the conjugate point (`p` is real).
     fn conj(self) -> Self {
         Newton {
@@ -179,28 +187,12 @@ pub(crate) fn eigenvalues_from(
         starts[upper] = *estimate;
         upper += 1;
     }
-    let newton: &[Newton] = match upper {
-        2 => &match quartic.roots_from([starts[0], starts[1]]) {
-            Some(found) => found,
-            None => return false,
-        },
-        3 => &match quartic.roots_from([starts[0], starts[1], starts[2]]) {
-            Some(found) => found,
-            None => return false,
-        },
-        4 => &match quartic.roots_from(starts) {
-            Some(found) => found,
-            None => return false,
-        },
-        _ => return false,
+    let Some(newton) = quartic.roots_from(&starts[..upper]) else {
+        return false;
     };
-    let mut found = [Newton {
-        at: Complex::new(0.0, 0.0),
-        value: Complex::new(0.0, 0.0),
-        step: Complex::new(0.0, 0.0),
-    }; 4];
+    let mut found = [Newton::UNSET; 4];
     let mut count = 0;
-    for (mut f, start) in newton.iter().copied().zip(starts) {
+    for (mut f, start) in newton.into_iter().zip(starts).take(upper) {
         if start.im == 0.0 {
             // Newton from a real point stays real; only the sign of a zero may differ.
             f.at.im = 0.0;
@@ -239,7 +231,8 @@ pub(crate) fn eigenvalues_from(
 /// Whether the inclusion disks (module docs) of the last points of Newton's method,
 /// widened by the rounding of `p` there, are pairwise disjoint, and each root they give is
 /// within [`ACCEPTED_DISTANCE`] times the largest magnitude of the root its disk holds (the
-/// disk's radius plus the last step). A member that follows its conjugate has its radius (`p` is real).
+/// disk's radius plus the last step). A member that follows its conjugate has its radius
+/// (`p` is real).
 fn certified(quartic: &Quartic, found: &[Newton; 4]) -> bool {
     let largest = found
         .iter()
