@@ -162,9 +162,11 @@ fn bench_breakdown(c: &mut Criterion, name: &str) {
     group.bench_function("refinement", |b| {
         b.iter(|| {
             for (h, sweep) in &sweeps {
-                stability::critical_speeds::<ModelError, _>(sweep, *h, |u, out| {
-                    path.matrices_at(0, u, out)
-                })
+                stability::critical_speeds::<ModelError, _>(
+                    sweep,
+                    *h,
+                    path.leg_matrices(0, &|| {}),
+                )
                 .expect("refinement");
             }
         })

@@ -8,12 +8,8 @@ mod common;
 use common::{json, root};
 use serde_json::Value;
 
-/// Relative tolerance of every number but `growth_rate_slope`, of `max(|a|, |b|)`.
+/// Relative tolerance of every number, of `max(|a|, |b|)`.
 const RELATIVE: f64 = 1e-10;
-
-/// `growth_rate_slope` is `Re dlambda/dU` with `dA/dU` from a central difference of relative
-/// step 1e-5, accurate to about 1e-10 of itself: held to 1e-8 of itself.
-const SLOPE_RELATIVE: f64 = 1e-8;
 
 /// Every difference of `ours` from `pinned` below `at` (a JSON path), as sentences.
 fn differences(at: &str, pinned: &Value, ours: &Value, found: &mut Vec<String>) {
@@ -42,11 +38,7 @@ fn differences(at: &str, pinned: &Value, ours: &Value, found: &mut Vec<String>) 
                 p.as_f64().unwrap_or(f64::NAN),
                 o.as_f64().unwrap_or(f64::NAN),
             );
-            let bound = if at.ends_with(".growth_rate_slope") {
-                SLOPE_RELATIVE * a.abs().max(b.abs())
-            } else {
-                RELATIVE * a.abs().max(b.abs())
-            };
+            let bound = RELATIVE * a.abs().max(b.abs());
             if (a - b).abs() > bound {
                 found.push(format!(
                     "{at}: {b:e}, pinned {a:e} (off by {:.1e})",
@@ -61,7 +53,7 @@ fn differences(at: &str, pinned: &Value, ours: &Value, found: &mut Vec<String>) 
 
 // Protects the results of every bundled example against changes meant only to make them
 // faster: the same crossings (kinds, branches, bifurcations, folds, trial set, assembler) and
-// the same numbers to 1e-10 relative (slopes 1e-8).
+// the same numbers to 1e-10 relative.
 #[test]
 fn every_bundled_example_gives_its_pinned_critical_document() {
     let text = std::fs::read_to_string(root().join("tests/pinned/criticals.json"))
@@ -97,7 +89,7 @@ fn every_bundled_example_gives_its_pinned_critical_document() {
 }
 
 // Protects the comparison itself: a wind or a swing angle moved by 1e-9 of itself, a crossing
-// more or fewer, a kind changed, a slope moved by 1e-7 are differences; round-off in the last digits is not.
+// more or fewer, a kind changed, a slope moved by 1e-9 are differences; round-off in the last digits is not.
 #[test]
 fn the_comparison_finds_moved_results_and_passes_round_off() {
     let pinned = serde_json::json!({"with_circulatory": [
@@ -115,7 +107,7 @@ fn the_comparison_finds_moved_results_and_passes_round_off() {
     assert!(
         varied(
             "growth_rate_slope",
-            (0.0014416547968337924 * (1.0 + 1e-10)).into()
+            (0.0014416547968337924 * (1.0 + 1e-13)).into()
         )
         .is_empty()
     );
@@ -126,7 +118,7 @@ fn the_comparison_finds_moved_results_and_passes_round_off() {
     assert_eq!(
         varied(
             "growth_rate_slope",
-            (0.0014416547968337924 * (1.0 + 1e-7)).into()
+            (0.0014416547968337924 * (1.0 + 1e-9)).into()
         )
         .len(),
         1

@@ -10,11 +10,12 @@ use crate::case::Case;
 use crate::continuation::{self, EquilibriumPath, Leg, ModelLimit, PointKind, land_on_leg};
 use crate::error::ModelError;
 use crate::path::{
-    LegPoint, PathMatrices, RisingLeg, WindPoint, leg_grid, off_grid_point, used_sym_indices,
+    LegPoint, PathMatrices, RisingLeg, WindPoint, leg_grid, matrices_with_wind_rate,
+    off_grid_point, used_sym_indices,
 };
 use crate::stability::{
     self, Bifurcation, Circulatory, Complex, CrossingKind, Evaluator, HopfPoint, SweepPoint,
-    SweepWorkspace,
+    SweepWorkspace, WindMatrices,
 };
 use crate::state;
 use std::cell::Cell;
@@ -152,13 +153,12 @@ impl<'a> CaseAnalysis<'a> {
             if lg.points.is_empty() {
                 continue;
             }
-            let mut fill = |wind: f64, out: &mut Matrices| {
-                progress();
-                self.path.matrices_at(k, wind, out)
-            };
+            let mut source = self.path.leg_matrices(k, progress);
             let winds = lg.winds();
-            let mut sweep = stability::sweep::<ModelError, _>(&winds, circulatory, &mut fill)?;
-            let crossings = stability::critical_speeds(&sweep, circulatory, &mut fill)?;
+            let mut sweep = stability::sweep::<ModelError, _>(&winds, circulatory, |wind, out| {
+                source.fill(wind, out)
+            })?;
+            let crossings = stability::critical_speeds(&sweep, circulatory, source)?;
             let offset = next_branch;
             for s in &mut sweep {
                 next_branch = next_branch.max(offset_branches(s, offset));
@@ -589,37 +589,78 @@ struct LegContext<'s, 'a> {
     progress: &'s dyn Fn(),
 }
 
-impl LegContext<'_, '_> {
-    /// The matrices at `wind` (m/s) on the leg, written into `out`, as
-    /// [`PathMatrices::matrices_at`] computes them from the whole leg: `window` (consecutive
-    /// points of the leg, increasing wind) holds the stored points on both sides of `wind`.
-    fn matrices_at(
-        &self,
-        window: &VecDeque<LegPoint>,
-        wind: f64,
-        out: &mut Matrices,
-    ) -> Result<(), ModelError> {
-        (self.progress)();
+/// The matrices along one leg of a [`PathStream`] for the refinements of a [`LegRun`], as
+/// [`PathMatrices::matrices_at`] and [`PathMatrices::matrices_and_rate_at`] compute them from
+/// the whole leg: `window` (consecutive points of the leg, increasing wind) holds the stored
+/// points on both sides of every wind asked for.
+struct LegWindow<'c, 's, 'a> {
+    context: &'c LegContext<'s, 'a>,
+    window: &'c VecDeque<LegPoint>,
+}
+
+impl LegWindow<'_, '_, '_> {
+    /// The stored point at `wind` (m/s), or the equilibrium landed there.
+    fn point(&self, wind: f64) -> Result<Result<&LegPoint, WindPoint>, ModelError> {
+        (self.context.progress)();
+        let window = self.window;
         match window.binary_search_by(|p| p.point.state.wind.total_cmp(&wind)) {
-            Ok(i) => {
-                out.copy_from(&window[i].matrices);
-                Ok(())
-            }
+            Ok(i) => Ok(Ok(&window[i])),
             Err(i) => {
                 let below = i.checked_sub(1).map(|i| &window[i].point);
                 let above = window.get(i).map(|p| &p.point);
-                let stream = self.stream;
-                let point = off_grid_point(
+                let stream = self.context.stream;
+                off_grid_point(
                     stream.case,
                     &stream.path,
                     &stream.sym_used,
-                    &stream.legs[self.leg],
+                    &stream.legs[self.context.leg],
                     wind,
                     (below, above),
-                )?;
-                Ok(stream.assembler.assemble_into(&point.inputs, out)?)
+                )
+                .map(Err)
             }
         }
+    }
+}
+
+impl WindMatrices<ModelError> for LegWindow<'_, '_, '_> {
+    fn fill(&mut self, wind: f64, out: &mut Matrices) -> Result<(), ModelError> {
+        match self.point(wind)? {
+            Ok(stored) => {
+                out.copy_from(&stored.matrices);
+                Ok(())
+            }
+            Err(point) => Ok(self
+                .context
+                .stream
+                .assembler
+                .assemble_into(&point.inputs, out)?),
+        }
+    }
+
+    fn fill_with_rate(
+        &mut self,
+        wind: f64,
+        out: &mut Matrices,
+        rate: &mut Matrices,
+    ) -> Result<bool, ModelError> {
+        let stream = self.context.stream;
+        let landed;
+        let point = match self.point(wind)? {
+            Ok(stored) => &stored.point,
+            Err(point) => {
+                landed = point;
+                &landed
+            }
+        };
+        matrices_with_wind_rate(
+            stream.case,
+            stream.assembler,
+            &stream.sym_used,
+            point,
+            out,
+            rate,
+        )
     }
 }
 
@@ -785,8 +826,8 @@ impl LegRun {
                 break;
             };
             let range = (self.first_wind.unwrap_or(last_wind), last_wind);
-            let mut fill = |wind: f64, out: &mut Matrices| context.matrices_at(window, wind, out);
-            let mut evaluator = Evaluator::new(self.circulatory, range, &mut fill);
+            let mut source = LegWindow { context, window };
+            let mut evaluator = Evaluator::new(self.circulatory, range, &mut source);
             match task {
                 Task::Branches(before, after) => {
                     let found = stability::window_branch_crossings::<ModelError, _>(

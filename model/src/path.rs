@@ -11,6 +11,8 @@ use crate::continuation::{
 };
 use crate::error::ModelError;
 use crate::inputs::{Roots, kernel_inputs};
+use crate::sensitivity::{Direction, InputTangents};
+use crate::stability::WindMatrices;
 use crate::state::{self, ReferenceState, StateError};
 use crate::trial::{InPlane, TrialSet};
 use gallop_kernels::{KernelInputs, MAX_SYM_INDEX};
@@ -224,6 +226,43 @@ impl<'a> PathMatrices<'a> {
         }
     }
 
+    /// [`Self::matrices_at`] with their rate `d/dU` (per m/s) along the leg into `rate`, as
+    /// [`matrices_with_wind_rate`] computes it; false (`rate` untouched) where the assembler
+    /// has no derivative kernel.
+    pub fn matrices_and_rate_at(
+        &self,
+        leg: usize,
+        wind: f64,
+        out: &mut Matrices,
+        rate: &mut Matrices,
+    ) -> Result<bool, ModelError> {
+        let lg = self.leg(leg)?;
+        let computed;
+        let point = match lg
+            .points
+            .binary_search_by(|p| p.state.wind.total_cmp(&wind))
+        {
+            Ok(i) => &lg.points[i],
+            Err(i) => {
+                computed = self.off_grid_point(lg, wind, i)?;
+                &computed
+            }
+        };
+        matrices_with_wind_rate(self.case, self.assembler, &self.sym_used, point, out, rate)
+    }
+
+    /// The matrices along leg `leg` as a sweep and its refinements ask for them
+    /// ([`crate::stability::critical_speeds`]): [`Self::matrices_at`], and the exact rate of
+    /// [`Self::matrices_and_rate_at`] where the assembler has derivative kernels; `progress`
+    /// is called once per wind evaluated.
+    pub fn leg_matrices<'p>(&'p self, leg: usize, progress: &'p dyn Fn()) -> LegMatrices<'p, 'a> {
+        LegMatrices {
+            path: self,
+            leg,
+            progress,
+        }
+    }
+
     /// Leg `leg`, or an error for an index out of range.
     fn leg(&self, leg: usize) -> Result<&LegGrid, ModelError> {
         self.legs.get(leg).ok_or_else(|| {
@@ -277,6 +316,62 @@ pub(crate) fn off_grid_point(
     let warm = nearest.map(|p| p.inputs.sym_roots);
     let roots = Roots::only(sym_used).warm_from(warm.as_ref());
     point_on(case, wind, phi, roots)
+}
+
+/// One leg of a [`PathMatrices`] as the source of the matrices of a sweep and its refinements
+/// ([`PathMatrices::leg_matrices`]).
+pub struct LegMatrices<'p, 'a> {
+    path: &'p PathMatrices<'a>,
+    leg: usize,
+    progress: &'p dyn Fn(),
+}
+
+impl WindMatrices<ModelError> for LegMatrices<'_, '_> {
+    fn fill(&mut self, wind: f64, out: &mut Matrices) -> Result<(), ModelError> {
+        (self.progress)();
+        self.path.matrices_at(self.leg, wind, out)
+    }
+
+    fn fill_with_rate(
+        &mut self,
+        wind: f64,
+        out: &mut Matrices,
+        rate: &mut Matrices,
+    ) -> Result<bool, ModelError> {
+        (self.progress)();
+        self.path.matrices_and_rate_at(self.leg, wind, out, rate)
+    }
+}
+
+/// The matrices at the equilibrium `point` of `case` into `out` and, where `assembler` has
+/// derivative kernels, their exact rate `d/dU` (per m/s) along the equilibrium path into
+/// `rate` (then true): the kernels differentiate along the rate of the kernel inputs that the
+/// implicit function theorem gives ([`InputTangents`], Irvine roots of `sym_used`), so the
+/// rate is that of the matrices of the path's equilibria, not a difference of them. Without
+/// derivative kernels the matrices alone are assembled, `rate` untouched (false).
+pub(crate) fn matrices_with_wind_rate(
+    case: &Case,
+    assembler: &dyn Assembler,
+    sym_used: &[u32],
+    point: &WindPoint,
+    out: &mut Matrices,
+    rate: &mut Matrices,
+) -> Result<bool, ModelError> {
+    if !assembler.has_tangent() {
+        assembler.assemble_into(&point.inputs, out)?;
+        return Ok(false);
+    }
+    let along = InputTangents::at(case, point, sym_used)?.along(Direction::Wind);
+    match assembler.assemble_tangent_into(&point.inputs, &along.inputs, out, rate) {
+        Some(assembled) => {
+            assembled?;
+            Ok(true)
+        }
+        None => {
+            assembler.assemble_into(&point.inputs, out)?;
+            Ok(false)
+        }
+    }
 }
 
 /// A point of a leg with its matrices, as [`LegGrid`] stores them.

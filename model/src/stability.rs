@@ -30,7 +30,7 @@ pub(crate) use sweep::{
     Evaluator, SweepWorkspace, reach_below, settled_above, window_branch_crossings,
     window_has_branch_bracket, window_has_stability_change, window_stability_change,
 };
-pub use sweep::{critical_speeds, sweep};
+pub use sweep::{WindMatrices, critical_speeds, sweep};
 
 use thiserror::Error;
 

@@ -154,3 +154,62 @@ fn a_path_that_leaves_the_model_is_analysed_up_to_its_limit() {
     assert_eq!(a.sweep.len(), below);
     assert!(a.sweep.iter().all(|p| p.spectrum.wind < limit_wind));
 }
+
+/// `Re lambda` (1/s) at `wind` (m/s) on leg `leg` of the analysed path, of the eigenvalue
+/// nearest `near`.
+fn growth_rate(
+    analysis: &CaseAnalysis<'_>,
+    leg: usize,
+    circulatory: Circulatory,
+    wind: f64,
+    near: gallop_model::stability::Complex<f64>,
+) -> f64 {
+    let mut matrices = Matrices::zeros(0);
+    analysis
+        .path()
+        .matrices_at(leg, wind, &mut matrices)
+        .expect("matrices");
+    let spectrum = gallop_model::stability::eigenvalues(&matrices, circulatory).expect("spectrum");
+    spectrum
+        .values
+        .iter()
+        .min_by(|a, b| (*a - near).norm().total_cmp(&(*b - near).norm()))
+        .expect("an eigenvalue")
+        .re
+}
+
+// Protects the slope of a crossing (docs/model.md §7): `Re dlambda/dU` from the derivative
+// kernels along the path's tangent equals the derivative of `Re lambda` along the path taken
+// from differences alone (central differences of the eigenvalues of landed equilibria,
+// steps 1e-4 U, half and a quarter of it, Richardson-extrapolated twice), to 1e-8 of itself,
+// at every branch
+// crossing of three examples, the fold example's within 0.04 m/s of a fold included.
+#[test]
+fn crossing_slopes_are_the_derivatives_of_the_growth_rate_along_the_path() {
+    let mut checked = 0;
+    for name in ["cs1-basic", "cs2-d3", "fold"] {
+        let case = example(name);
+        let assembler = GeneratedAssembler::new(&case.trial).expect("catalogue set");
+        let analysis = CaseAnalysis::new(&case, &assembler).expect("path");
+        for circulatory in Circulatory::BOTH {
+            let a = analysis.analyse(circulatory, &|| {}).expect("analysis");
+            for h in &a.branches {
+                let leg = h.leg.expect("a leg");
+                let re = |wind| growth_rate(&analysis, leg, circulatory, wind, h.eigenvalue);
+                let central = |step: f64| (re(h.wind + step) - re(h.wind - step)) / (2.0 * step);
+                let step = 1e-4 * h.wind;
+                let [d0, d1, d2] = [1.0, 0.5, 0.25].map(|f| central(f * step));
+                let (r0, r1) = ((4.0 * d1 - d0) / 3.0, (4.0 * d2 - d1) / 3.0);
+                let differences = (16.0 * r1 - r0) / 15.0;
+                let slope = h.re_slope.expect("a slope");
+                assert!(
+                    (slope - differences).abs() <= 1e-8 * differences.abs(),
+                    "{name} {circulatory:?} at {} m/s: slope {slope:e}, differences {differences:e}",
+                    h.wind
+                );
+                checked += 1;
+            }
+        }
+    }
+    assert_eq!(checked, 14, "branch crossings checked");
+}

@@ -10,6 +10,7 @@ use super::{
     StabilityError, SweepPoint, TrackedEigenvalue, WIND_TOLERANCE, state_matrix,
 };
 use crate::assembler::Matrices;
+use crate::sensitivity::EigenvalueChange;
 use crate::solve::{self, Sample, SolveError, Tolerance};
 use nalgebra::DMatrix;
 
@@ -60,6 +61,41 @@ fn check_winds(winds: &[f64]) -> Result<(), StabilityError> {
 /// The spectrum of `a`, errors tagged with `wind` (m/s).
 fn spectrum_at<E: From<StabilityError>>(a: &DMatrix<f64>, wind: f64) -> Result<Eigenvalues, E> {
     eigenvalues_of(a).map_err(|e| E::from(e.at_wind(wind)))
+}
+
+/// The Galerkin matrices as functions of the wind speed, as the refinements of
+/// [`critical_speeds`] evaluate them: every `FnMut(U, out)` writing the matrices at `U` is
+/// one, and a source that also knows their exact rate of change along the equilibrium path
+/// (the derivative kernels of a generated assembler, docs/model.md §7) says so through
+/// [`Self::fill_with_rate`].
+pub trait WindMatrices<E> {
+    /// Writes the matrices at `wind` (m/s) into `out` (resized where its size differs).
+    fn fill(&mut self, wind: f64, out: &mut Matrices) -> Result<(), E>;
+
+    /// Writes the matrices at `wind` (m/s) into `out`, as [`Self::fill`] does, and their
+    /// exact rate `d/dU` (per m/s) along the equilibrium path into `rate` (resized where its
+    /// size differs); true where it wrote the rate, false where the source has no exact rate
+    /// (`rate` untouched; the refinement then takes differences of [`Self::fill`] in `U`).
+    /// The default has none.
+    fn fill_with_rate(
+        &mut self,
+        wind: f64,
+        out: &mut Matrices,
+        rate: &mut Matrices,
+    ) -> Result<bool, E> {
+        let _ = rate;
+        self.fill(wind, out)?;
+        Ok(false)
+    }
+}
+
+impl<E, F> WindMatrices<E> for F
+where
+    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+{
+    fn fill(&mut self, wind: f64, out: &mut Matrices) -> Result<(), E> {
+        self(wind, out)
+    }
 }
 
 /// The eigenvalues and `max Re lambda` at each wind speed of `winds` (m/s, strictly
@@ -172,6 +208,9 @@ pub(crate) struct Evaluator<'a, F> {
     fill: &'a mut F,
     /// The matrices of the last evaluation, reused as the buffer `fill` writes into.
     matrices: Matrices,
+    /// Their rate `d/dU` along the path, where the last evaluation asked for it and `fill`
+    /// has it exactly.
+    rate: Matrices,
 }
 
 impl<'a, F> Evaluator<'a, F> {
@@ -184,6 +223,7 @@ impl<'a, F> Evaluator<'a, F> {
             range,
             fill,
             matrices: Matrices::zeros(0),
+            rate: Matrices::zeros(0),
         }
     }
 
@@ -192,37 +232,52 @@ impl<'a, F> Evaluator<'a, F> {
     fn state_matrix_at<E>(&mut self, wind: f64) -> Result<DMatrix<f64>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+        F: WindMatrices<E>,
     {
-        (self.fill)(wind, &mut self.matrices)?;
+        self.fill.fill(wind, &mut self.matrices)?;
         state_matrix(&self.matrices, self.circulatory).map_err(|e| E::from(e.at_wind(wind)))
+    }
+
+    /// [`Self::state_matrix_at`], with the rate of the matrices in `U` kept in `self.rate`
+    /// where `fill` has it exactly (then true).
+    fn state_matrix_and_rate_at<E>(&mut self, wind: f64) -> Result<(DMatrix<f64>, bool), E>
+    where
+        E: From<StabilityError>,
+        F: WindMatrices<E>,
+    {
+        let exact = self
+            .fill
+            .fill_with_rate(wind, &mut self.matrices, &mut self.rate)?;
+        let a =
+            state_matrix(&self.matrices, self.circulatory).map_err(|e| E::from(e.at_wind(wind)))?;
+        Ok((a, exact))
     }
 
     /// The eigenvalue nearest `estimate` at `wind`, with eigenvectors and `dlambda/dU`.
     fn near<E>(&mut self, wind: f64, estimate: Complex<f64>) -> Result<Sample<Detail>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+        F: WindMatrices<E>,
     {
-        let a = self.state_matrix_at(wind)?;
+        let (a, exact) = self.state_matrix_and_rate_at(wind)?;
         let spectrum = spectrum_at::<E>(&a, wind)?;
         let nearest = spectrum
             .upper_half()
             .min_by(|x, y| (x - estimate).norm().total_cmp(&(y - estimate).norm()))
             .unwrap_or(estimate);
-        self.sample_at(wind, &a, nearest, spectrum.max_re())
+        self.sample_at(wind, &a, exact, nearest, spectrum.max_re())
     }
 
     /// The eigenvalue with the largest real part at `wind`, with eigenvectors.
     fn leading<E>(&mut self, wind: f64) -> Result<Sample<Detail>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+        F: WindMatrices<E>,
     {
-        let a = self.state_matrix_at(wind)?;
+        let (a, exact) = self.state_matrix_and_rate_at(wind)?;
         let spectrum = spectrum_at::<E>(&a, wind)?;
         let leading = spectrum.leading().unwrap_or_default();
-        let mut sample = self.sample_at(wind, &a, leading, spectrum.max_re())?;
+        let mut sample = self.sample_at(wind, &a, exact, leading, spectrum.max_re())?;
         sample.value = spectrum.max_re();
         sample.slope = None;
         Ok(sample)
@@ -232,7 +287,7 @@ impl<'a, F> Evaluator<'a, F> {
     fn max_re<E>(&mut self, wind: f64) -> Result<Sample<Detail>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+        F: WindMatrices<E>,
     {
         let a = self.state_matrix_at(wind)?;
         let spectrum = spectrum_at::<E>(&a, wind)?;
@@ -251,17 +306,19 @@ impl<'a, F> Evaluator<'a, F> {
     }
 
     /// Eigenvectors, `dlambda/dU` and the polished value of `estimate`, an eigenvalue of `a`
-    /// taken from its Schur form.
+    /// (the state matrix of `self.matrices`) taken from its Schur form; `exact` where
+    /// `self.rate` holds the exact rate of the matrices at `wind`.
     fn sample_at<E>(
         &mut self,
         wind: f64,
         a: &DMatrix<f64>,
+        exact: bool,
         estimate: Complex<f64>,
         max_re: f64,
     ) -> Result<Sample<Detail>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+        F: WindMatrices<E>,
     {
         let mut pair = eigenpair(a, estimate).map_err(|e| E::from(e.at_wind(wind)))?;
         if estimate.im == 0.0 {
@@ -269,8 +326,14 @@ impl<'a, F> Evaluator<'a, F> {
             // not with the round-off imaginary part of the complex Rayleigh quotient.
             pair.value.im = 0.0;
         }
-        let da = self.derivative_of_state_matrix(wind)?;
-        let dlambda = eigenvalue_derivative(&pair, &da);
+        let dlambda = if exact {
+            EigenvalueChange::new(&pair, &self.matrices.m)
+                .map(|change| change.along(&self.rate, self.circulatory))
+                .filter(|d| d.re.is_finite() && d.im.is_finite())
+        } else {
+            let da = self.derivative_of_state_matrix(wind)?;
+            eigenvalue_derivative(&pair, &da)
+        };
         Ok(Sample {
             x: wind,
             value: pair.value.re,
@@ -291,7 +354,7 @@ impl<'a, F> Evaluator<'a, F> {
     fn derivative_of_state_matrix<E>(&mut self, wind: f64) -> Result<DMatrix<f64>, E>
     where
         E: From<StabilityError>,
-        F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+        F: WindMatrices<E>,
     {
         let (lo, hi) = self.range;
         // At most a tenth of the distance to the nearer end of the range (where the leg of
@@ -348,7 +411,7 @@ fn hopf_point<E, F>(
 ) -> Result<HopfPoint, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+    F: WindMatrices<E>,
 {
     let sample = match sample.data.pair {
         Some(_) => sample,
@@ -405,7 +468,7 @@ fn branch_crossings<E, F>(
 ) -> Result<Vec<HopfPoint>, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+    F: WindMatrices<E>,
 {
     let mut found = Vec::new();
     for pair in sweep.windows(2) {
@@ -460,7 +523,7 @@ pub(crate) fn window_branch_crossings<E, F>(
 ) -> Result<Vec<HopfPoint>, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+    F: WindMatrices<E>,
 {
     let mut found = Vec::new();
     for (previous, member, kind) in window_candidates(before, after) {
@@ -506,7 +569,7 @@ fn stability_changes<E, F>(
 ) -> Result<Vec<HopfPoint>, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+    F: WindMatrices<E>,
 {
     let mut critical = Vec::new();
     for pair in sweep.windows(2) {
@@ -529,7 +592,7 @@ pub(crate) fn window_stability_change<E, F>(
 ) -> Result<Option<HopfPoint>, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+    F: WindMatrices<E>,
 {
     if !window_has_stability_change(before, after) {
         return Ok(None);
@@ -555,8 +618,9 @@ where
 /// Each is bracketed by consecutive grid winds and refined until the bracket is below
 /// `1e-12 U` and `|Re lambda| ≤ 1e-13 max(1, |lambda|)` (1/s) at the returned wind: Newton on
 /// `Re lambda` of the tracked branch with `dlambda/dU = y^H (dA/dU) x / (y^H x)` (left and
-/// right eigenvectors by inverse iteration, `dA/dU` by a central difference, so three calls of
-/// `fill` per step), safeguarded by bisection. A critical point is the branch crossing
+/// right eigenvectors by inverse iteration; `dA/dU` exact where `fill` gives the rate
+/// ([`WindMatrices::fill_with_rate`]: one evaluation per step), else by a central difference
+/// in `U`, three calls of `fill` per step), safeguarded by bisection. A critical point is the branch crossing
 /// in its bracket where `max Re lambda` vanishes; where there is none (e.g. a real eigenvalue
 /// crosses zero, a divergence), `max Re lambda` itself is refined by secant and bisection.
 /// The sweep is not repeated: only refinement points are evaluated.
@@ -570,7 +634,7 @@ pub fn critical_speeds<E, F>(
 ) -> Result<Crossings, E>
 where
     E: From<StabilityError>,
-    F: FnMut(f64, &mut Matrices) -> Result<(), E>,
+    F: WindMatrices<E>,
 {
     let range = match (sweep.first(), sweep.last()) {
         (Some(a), Some(b)) => (a.wind, b.wind),
