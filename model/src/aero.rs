@@ -73,8 +73,9 @@ pub fn coefficients_of<D: DualNum<Primitive = f64> + Copy>(
         cl_prime: dl,
     } = *c;
     let (s, co) = (phi.sin(), phi.cos());
-    let two = phi + phi;
-    let (s2, c2) = (two.sin(), two.cos());
+    // `sin 2phi`, `cos 2phi` by the double-angle formulas (to rounding, without two more
+    // evaluations of the sine and cosine).
+    let (s2, c2) = ((s * co) * 2.0, co * co - s * s);
     [
         half * (dl * co - dd * s),
         r * (-(cd * 3.0) - dl + (cd - dl) * c2 + (dd + cl) * s2),
@@ -116,17 +117,28 @@ pub fn coefficients(
     phi: f64,
 ) -> Result<AeroCoefficients, SectionError> {
     let c = at_reference(section, phi)?;
+    Ok(coefficients_from(&c, air, cable, wind, phi))
+}
+
+/// [`coefficients`] from the section values `c` at `gamma = −phi`, already known.
+pub fn coefficients_from(
+    c: &SectionValues,
+    air: &Air,
+    cable: &Cable,
+    wind: f64,
+    phi: f64,
+) -> AeroCoefficients {
     let half = 0.5 * air.density * wind * wind * cable.diameter;
     let r = 0.25 * air.density * wind * cable.diameter;
-    let [c2th, c2v, c2w, c3th, c3v, c3w] = coefficients_of(&Curves::of(&c), half, r, phi);
-    Ok(AeroCoefficients {
+    let [c2th, c2v, c2w, c3th, c3v, c3w] = coefficients_of(&Curves::of(c), half, r, phi);
+    AeroCoefficients {
         c2th,
         c2v,
         c2w,
         c3th,
         c3v,
         c3w,
-    })
+    }
 }
 
 /// The exact quasi-steady wind force of paper eq. (20)–(21) (N/m), projected on the reference

@@ -36,9 +36,8 @@ pub fn point_on(
     phi: f64,
     roots: Roots<'_>,
 ) -> Result<WindPoint, ModelError> {
-    let state = state::state_at(case, wind, phi)?;
-    let aero = aero::coefficients(&case.section, &case.air, &case.cable, wind, phi)
-        .map_err(|error| StateError::Section { wind, error })?;
+    let (state, values) = state::state_and_section_at(case, wind, phi)?;
+    let aero = aero::coefficients_from(&values, &case.air, &case.cable, wind, phi);
     let inputs = kernel_inputs(case, &state, &aero, roots)?;
     Ok(WindPoint {
         state,

@@ -248,22 +248,39 @@ pub fn bracket_increasing(mut g: impl FnMut(f64) -> f64, guess: f64) -> Option<(
 
 /// Newton's method `x ← x − g/g'` from `x0`, at most `steps` steps, stopping when a step is
 /// within `4 eps |x|`; `None` when a step is not finite or the steps run out. For points that
-/// are already (nearly) roots, where no bracket is known; everything else uses [`refine`].
+/// are already (nearly) roots, where no bracket is known (polishing: every step is taken until
+/// the last is at rounding); everything else uses [`refine`] or [`newton_within`].
 pub fn newton(f: impl FnMut(f64) -> Option<(f64, f64)>, x0: f64, steps: usize) -> Option<f64> {
-    newton_within(f, x0, (f64::NEG_INFINITY, f64::INFINITY), steps)
+    iterate(f, x0, (f64::NEG_INFINITY, f64::INFINITY), steps, false)
 }
 
-/// [`newton`] kept inside `[lo, hi]`: `None` as soon as an iterate leaves it. Where `g` has
-/// exactly one root in the interval (a monotone piece of a curve), a converged iteration
-/// that never left it has found that root, in the few evaluations of Newton's method from a
-/// close guess; on `None` the caller falls back to [`root_in`] on the bracket.
+/// Newton's method kept inside `[lo, hi]`: `None` as soon as an iterate leaves it, when a step
+/// is not finite or when `steps` steps run out. It stops when a step is within `4 eps |x|`,
+/// or one evaluation earlier when the last two steps `d₁`, `d₂` show quadratic convergence
+/// (`|d₂| ≤ 1e-3 |d₁|`) and predict the next, `|d₂|³ / d₁²`, within `eps |x|` (the root is then
+/// the point after `d₂`, to rounding, without evaluating `g` there). Where `g` has exactly one
+/// root in the interval (a monotone piece of a curve), a converged iteration that never left
+/// it has found that root, in the few evaluations of Newton's method from a close guess; on
+/// `None` the caller falls back to [`root_in`] on the bracket.
 pub fn newton_within(
+    f: impl FnMut(f64) -> Option<(f64, f64)>,
+    x0: f64,
+    range: (f64, f64),
+    steps: usize,
+) -> Option<f64> {
+    iterate(f, x0, range, steps, true)
+}
+
+/// The iteration of [`newton`] (`by_rate` false) and [`newton_within`] (true).
+fn iterate(
     mut f: impl FnMut(f64) -> Option<(f64, f64)>,
     x0: f64,
     (lo, hi): (f64, f64),
     steps: usize,
+    by_rate: bool,
 ) -> Option<f64> {
     let mut x = x0;
+    let mut last_step = f64::INFINITY;
     for _ in 0..steps {
         if !(x >= lo && x <= hi) {
             return None;
@@ -276,9 +293,15 @@ pub fn newton_within(
         if !next.is_finite() {
             return None;
         }
-        let done = (next - x).abs() <= 4.0 * f64::EPSILON * next.abs().max(f64::MIN_POSITIVE);
+        let step = (next - x).abs();
+        let unit = f64::EPSILON * next.abs().max(f64::MIN_POSITIVE);
+        let predicted_converged = by_rate
+            && last_step.is_finite()
+            && step <= 1e-3 * last_step
+            && step * (step / last_step).powi(2) <= unit;
         x = next;
-        if done {
+        last_step = step;
+        if step <= 4.0 * unit || predicted_converged {
             return (x >= lo && x <= hi).then_some(x);
         }
     }
@@ -360,6 +383,35 @@ mod tests {
         // Too few steps: no root is claimed either.
         let short = newton_within(|x| Some((x * x * x - 2.0, 3.0 * x * x)), 1.9, (1.0, 2.0), 2);
         assert_eq!(short, None);
+    }
+
+    // Protects the early stop of `newton_within`: where the steps show quadratic convergence
+    // it saves the evaluation that only confirms the root, and the root is the same to
+    // rounding; where convergence is only linear (a double root) it never stops early.
+    #[test]
+    fn newton_within_stops_one_evaluation_early_only_on_quadratic_convergence() {
+        let counted = |count: &std::cell::Cell<usize>, x: f64| {
+            count.set(count.get() + 1);
+            Some((x * x * x - 2.0, 3.0 * x * x))
+        };
+        let (within, plain) = (std::cell::Cell::new(0), std::cell::Cell::new(0));
+        let early = newton_within(|x| counted(&within, x), 1.25, (1.0, 2.0), 8).expect("root");
+        let full = newton(|x| counted(&plain, x), 1.25, 8).expect("root");
+        assert!((early - 2f64.cbrt()).abs() <= 2.0 * f64::EPSILON * early);
+        assert!((early - full).abs() <= 2.0 * f64::EPSILON * full);
+        assert_eq!(
+            within.get() + 1,
+            plain.get(),
+            "{} vs {}",
+            within.get(),
+            plain.get()
+        );
+        // (x − 1)²: every step halves the error, so only the `4 eps |x|` test ends it.
+        let square = |x: f64| Some(((x - 1.0) * (x - 1.0), 2.0 * (x - 1.0)));
+        assert_eq!(
+            newton_within(square, 1.5, (0.5, 2.0), 80),
+            newton(square, 1.5, 80)
+        );
     }
 
     fn at(tolerance: f64) -> impl Fn(f64, f64, Option<f64>) -> Sample<()> {

@@ -17,7 +17,7 @@
 use crate::aero::{Curves, static_force_of};
 use crate::case::Case;
 use crate::numbers::CaseNumbers;
-use crate::section::SectionError;
+use crate::section::{SectionError, SectionValues};
 use crate::solve::{self, Tolerance};
 use crate::validate::number;
 use num_dual::DualNum;
@@ -309,6 +309,17 @@ pub fn check_wind(wind: f64) -> Result<f64, StateError> {
 /// prestress by [`prestress`], `kappa = p/T`, `d = p l²/(8T)`, `delta = 8d/l`, `tau = T/EA`,
 /// `lambda² = EA (kappa l)²/T`, and the warnings of paper §3.1.
 pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, StateError> {
+    state_and_section_at(case, wind, phi).map(|(state, _)| state)
+}
+
+/// [`state_at`] and the section values at the reference state's angle of attack
+/// `gamma = −phi` that it was computed from (which the Appendix B coefficients there take
+/// too: [`crate::aero::coefficients_from`]).
+pub fn state_and_section_at(
+    case: &Case,
+    wind: f64,
+    phi: f64,
+) -> Result<(ReferenceState, SectionValues), StateError> {
     let wind = check_wind(wind)?;
     if phi.is_nan() || phi.abs() >= std::f64::consts::FRAC_PI_2 {
         return Err(StateError::SwingTooLarge {
@@ -316,7 +327,11 @@ pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, Stat
             phi_deg: phi.to_degrees(),
         });
     }
-    let load = in_plane_load(case, wind, phi)?;
+    let values = case
+        .section
+        .at_gamma(-phi)
+        .map_err(|error| StateError::Section { wind, error })?;
+    let load = in_plane_load_of(&CaseNumbers::of(case), &Curves::of(&values), wind, phi);
     let tension = prestress(case, load, wind)?;
     let c = &case.cable;
     let kappa = load / tension;
@@ -325,7 +340,7 @@ pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, Stat
     let tau = tension / c.ea;
     let kappa_l = kappa * c.span;
     let lambda2 = c.ea * kappa_l * kappa_l / tension;
-    Ok(ReferenceState {
+    let state = ReferenceState {
         wind,
         phi,
         load,
@@ -336,7 +351,8 @@ pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, Stat
         tau,
         lambda2,
         warnings: validity_warnings(wind, delta, tau),
-    })
+    };
+    Ok((state, values))
 }
 
 /// The validity checks of paper §3.1 (docs/model.md §3.4): one sentence for each of `delta > 0.5`
