@@ -319,11 +319,17 @@ where
             rhs[(r, B + c)] = -matrices.c[(i, j)];
         }
     }
-    let lu = mass.lu();
-    let diagonal = lu.u().diagonal().map(f64::abs);
-    pivots.largest = pivots.largest.max(diagonal.max());
-    pivots.smallest = pivots.smallest.min(diagonal.min());
-    if !lu.solve_mut(&mut rhs) {
+    let solved = if B == 2 {
+        let m = [[mass[(0, 0)], mass[(0, 1)]], [mass[(1, 0)], mass[(1, 1)]]];
+        solve_two_by_two(m, rhs.as_mut_slice(), pivots)
+    } else {
+        let lu = mass.lu();
+        let diagonal = lu.u().diagonal().map(f64::abs);
+        pivots.largest = pivots.largest.max(diagonal.max());
+        pivots.smallest = pivots.smallest.min(diagonal.min());
+        lu.solve_mut(&mut rhs)
+    };
+    if !solved {
         return false;
     }
     for (c, &j) in block.iter().enumerate() {
@@ -331,6 +337,47 @@ where
             lower[i + n * j] = rhs[(r, c)];
             lower[i + n * (n + j)] = rhs[(r, B + c)];
         }
+    }
+    true
+}
+
+/// Solves `m X = B` in place for the 2×2 `m` (rows) and `B` in `rhs` (two rows, column-major)
+/// by the LU with partial pivoting that nalgebra's `LU` computes, the same operations in the
+/// same order (so the same numbers to the last bit: the row of the larger `|m_i0|` first, the
+/// multiplier by the reciprocal of the pivot, forward and back substitution), without its
+/// generic machinery; records the pivots; false where a pivot is exactly zero.
+fn solve_two_by_two(m: [[f64; 2]; 2], rhs: &mut [f64], pivots: &mut Pivots) -> bool {
+    let [[m00, m01], [m10, m11]] = m;
+    // Row `first` holds the pivot of the first column (the first of equal magnitudes).
+    let swap = m10.abs() > m00.abs();
+    let (u00, u01, l, m11) = if swap {
+        (m10, m11, m00, m01)
+    } else {
+        (m00, m01, m10, m11)
+    };
+    if u00 == 0.0 {
+        // nalgebra leaves such a column as it is; its solve then fails on the zero pivot.
+        pivots.largest = pivots.largest.max(m11.abs());
+        pivots.smallest = 0.0;
+        return false;
+    }
+    let l = l * (1.0 / u00);
+    let u11 = -u01 * l + m11;
+    pivots.largest = pivots.largest.max(u00.abs().max(u11.abs()));
+    pivots.smallest = pivots.smallest.min(u00.abs().min(u11.abs()));
+    if u11 == 0.0 {
+        return false;
+    }
+    for column in rhs.chunks_exact_mut(2) {
+        let (b0, b1) = if swap {
+            (column[1], column[0])
+        } else {
+            (column[0], column[1])
+        };
+        let b1 = -b0 * l + b1;
+        let x1 = b1 / u11;
+        column[0] = (-x1 * u01 + b0) / u00;
+        column[1] = x1;
     }
     true
 }
@@ -1103,6 +1150,45 @@ mod tests {
             let of_a = eigenvalues_of(&fast).expect("spectrum").values;
             assert_eq!(bits(&of_a), bits(&reference), "eigenvalues_of, n = {n}");
         }
+    }
+
+    // Protects the 2×2 solve of two-coordinate mass blocks: the solution and the pivots are
+    // bit for bit nalgebra's LU with partial pivoting, rows swapped or not, and an exactly
+    // singular block is refused.
+    #[test]
+    fn two_by_two_solves_are_nalgebras_lu_bit_for_bit() {
+        let mut rng = ChaCha8Rng::seed_from_u64(21);
+        let mut swapped = 0;
+        for _ in 0..2000 {
+            let m: [[f64; 2]; 2] =
+                std::array::from_fn(|_| std::array::from_fn(|_| rng.random_range(-3.0..3.0)));
+            let rhs: Vec<f64> = (0..8).map(|_| rng.random_range(-5.0..5.0)).collect();
+            let mass = SMatrix::<f64, 2, 2>::from_fn(|r, c| m[r][c]);
+            let mut expected = SMatrix::<f64, 2, 4>::from_column_slice(&rhs);
+            let lu = mass.lu();
+            assert!(lu.solve_mut(&mut expected));
+            let mut got = rhs.clone();
+            let mut pivots = Pivots::default();
+            assert!(solve_two_by_two(m, &mut got, &mut pivots));
+            let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&got), bits(expected.as_slice()), "{m:?}");
+            let diagonal = lu.u().diagonal().map(f64::abs);
+            assert_eq!(pivots.largest.to_bits(), diagonal.max().to_bits());
+            assert_eq!(pivots.smallest.to_bits(), diagonal.min().to_bits());
+            swapped += usize::from(m[1][0].abs() > m[0][0].abs());
+        }
+        assert!(swapped > 500, "{swapped} swapped");
+        let mut pivots = Pivots::default();
+        assert!(!solve_two_by_two(
+            [[1.0, 2.0], [2.0, 4.0]],
+            &mut [1.0, 1.0],
+            &mut pivots
+        ));
+        assert!(!solve_two_by_two(
+            [[0.0, 2.0], [0.0, 4.0]],
+            &mut [1.0, 1.0],
+            &mut pivots
+        ));
     }
 
     // Protects the static paths: state matrix and spectrum are bit for bit those of the dynamic
