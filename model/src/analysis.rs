@@ -529,7 +529,9 @@ impl<'a> PathStream<'a> {
                     .map(LegRun::keep_from)
                     .fold(f64::INFINITY, f64::min);
                 while window.len() >= 2 && window[1].point.state.wind <= keep_from {
-                    window.pop_front();
+                    if let Some(dropped) = window.pop_front() {
+                        source.recycle(dropped);
+                    }
                 }
             }
             let mut finished = Vec::with_capacity(runs.len());
@@ -578,6 +580,14 @@ impl Source<'_> {
         match self {
             Source::Rising(rising) => rising.next_point(),
             Source::Stored(points) => points.next().map(Ok),
+        }
+    }
+
+    /// Hands back a point no longer needed: a leg computed one point at a time assembles
+    /// its next point into the storage of its matrices.
+    fn recycle(&mut self, point: LegPoint) {
+        if let Source::Rising(rising) = self {
+            rising.recycle(point.matrices);
         }
     }
 }

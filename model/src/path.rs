@@ -433,6 +433,9 @@ pub(crate) struct RisingLeg<'a> {
     sym_used: &'a [u32],
     stage: Stage,
     warm: Option<[f64; MAX_SYM_INDEX]>,
+    /// Matrices of a point no longer needed ([`Self::recycle`]), which the next point is
+    /// assembled into.
+    spare: Option<Matrices>,
 }
 
 impl<'a> RisingLeg<'a> {
@@ -462,7 +465,14 @@ impl<'a> RisingLeg<'a> {
             sym_used,
             stage: Stage::FirstFold,
             warm: None,
+            spare: None,
         })
+    }
+
+    /// Hands back the matrices of a point no longer needed, whose storage the next point
+    /// reuses (no allocation per point once one is handed back).
+    pub(crate) fn recycle(&mut self, matrices: Matrices) {
+        self.spare = Some(matrices);
     }
 
     /// The next point of the leg, in increasing wind.
@@ -484,10 +494,14 @@ impl<'a> RisingLeg<'a> {
             }
         };
         self.warm = Some(point.inputs.sym_roots);
+        let mut matrices = self
+            .spare
+            .take()
+            .unwrap_or_else(|| Matrices::zeros(self.assembler.trial().len()));
         Some(
             self.assembler
-                .assemble(&point.inputs)
-                .map(|matrices| LegPoint {
+                .assemble_into(&point.inputs, &mut matrices)
+                .map(|()| LegPoint {
                     point,
                     matrices,
                     on_grid,
