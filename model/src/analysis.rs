@@ -576,18 +576,18 @@ enum Source<'a> {
 
 impl Source<'_> {
     /// The next point, in increasing wind.
-    fn next_point(&mut self) -> Option<Result<LegPoint, ModelError>> {
+    fn next_point(&mut self) -> Option<Result<Box<LegPoint>, ModelError>> {
         match self {
             Source::Rising(rising) => rising.next_point(),
-            Source::Stored(points) => points.next().map(Ok),
+            Source::Stored(points) => points.next().map(|p| Ok(Box::new(p))),
         }
     }
 
-    /// Hands back a point no longer needed: a leg computed one point at a time assembles
-    /// its next point into the storage of its matrices.
-    fn recycle(&mut self, point: LegPoint) {
+    /// Hands back a point no longer needed: a leg computed one point at a time makes its next
+    /// point in its storage.
+    fn recycle(&mut self, point: Box<LegPoint>) {
         if let Source::Rising(rising) = self {
-            rising.recycle(point.matrices);
+            rising.recycle(point);
         }
     }
 }
@@ -605,7 +605,7 @@ struct LegContext<'s, 'a> {
 /// points on both sides of every wind asked for.
 struct LegWindow<'c, 's, 'a> {
     context: &'c LegContext<'s, 'a>,
-    window: &'c VecDeque<LegPoint>,
+    window: &'c VecDeque<Box<LegPoint>>,
 }
 
 impl LegWindow<'_, '_, '_> {
@@ -767,7 +767,7 @@ impl LegRun {
     fn push(
         &mut self,
         context: &LegContext<'_, '_>,
-        window: &VecDeque<LegPoint>,
+        window: &VecDeque<Box<LegPoint>>,
     ) -> Result<Option<Handed>, ModelError> {
         let Some(last) = window.back() else {
             return Ok(None);
@@ -821,7 +821,7 @@ impl LegRun {
     fn settle(
         &mut self,
         context: &LegContext<'_, '_>,
-        window: &VecDeque<LegPoint>,
+        window: &VecDeque<Box<LegPoint>>,
         ended: bool,
     ) -> Result<(), ModelError> {
         let Some(last_wind) = window.back().map(|p| p.point.state.wind) else {
@@ -867,7 +867,7 @@ impl LegRun {
     fn finish(
         &mut self,
         context: &LegContext<'_, '_>,
-        window: &VecDeque<LegPoint>,
+        window: &VecDeque<Box<LegPoint>>,
     ) -> Result<(), ModelError> {
         if let Some((a, b)) = self.change.take() {
             self.tasks.push_back(Task::Change(a, b));

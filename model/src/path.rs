@@ -433,9 +433,8 @@ pub(crate) struct RisingLeg<'a> {
     sym_used: &'a [u32],
     stage: Stage,
     warm: Option<[f64; MAX_SYM_INDEX]>,
-    /// Matrices of a point no longer needed ([`Self::recycle`]), which the next point is
-    /// assembled into.
-    spare: Option<Matrices>,
+    /// A point no longer needed ([`Self::recycle`]), whose storage the next point takes.
+    spare: Option<Box<LegPoint>>,
 }
 
 impl<'a> RisingLeg<'a> {
@@ -469,14 +468,15 @@ impl<'a> RisingLeg<'a> {
         })
     }
 
-    /// Hands back the matrices of a point no longer needed, whose storage the next point
-    /// reuses (no allocation per point once one is handed back).
-    pub(crate) fn recycle(&mut self, matrices: Matrices) {
-        self.spare = Some(matrices);
+    /// Hands back a point no longer needed, whose storage (the box and its matrices) the
+    /// next point reuses: no allocation per point once one is handed back, and a point moves
+    /// as a pointer, not as the half kilobyte it holds.
+    pub(crate) fn recycle(&mut self, point: Box<LegPoint>) {
+        self.spare = Some(point);
     }
 
     /// The next point of the leg, in increasing wind.
-    pub(crate) fn next_point(&mut self) -> Option<Result<LegPoint, ModelError>> {
+    pub(crate) fn next_point(&mut self) -> Option<Result<Box<LegPoint>, ModelError>> {
         let (wind, phi, on_grid) = match self.next_landed() {
             Ok(Some(landed)) => landed,
             Ok(None) => return None,
@@ -494,18 +494,25 @@ impl<'a> RisingLeg<'a> {
             }
         };
         self.warm = Some(point.inputs.sym_roots);
-        let mut matrices = self
-            .spare
-            .take()
-            .unwrap_or_else(|| Matrices::zeros(self.assembler.trial().len()));
+        let mut next = match self.spare.take() {
+            Some(mut spare) => {
+                spare.point = point;
+                spare.on_grid = on_grid;
+                spare
+            }
+            None => Box::new(LegPoint {
+                point,
+                matrices: Matrices::zeros(self.assembler.trial().len()),
+                on_grid,
+            }),
+        };
+        let LegPoint {
+            point, matrices, ..
+        } = &mut *next;
         Some(
             self.assembler
-                .assemble_into(&point.inputs, &mut matrices)
-                .map(|()| LegPoint {
-                    point,
-                    matrices,
-                    on_grid,
-                })
+                .assemble_into(&point.inputs, matrices)
+                .map(|()| next)
                 .map_err(ModelError::from),
         )
     }
