@@ -121,6 +121,7 @@ pub fn coefficients(
 }
 
 /// [`coefficients`] from the section values `c` at `gamma = −phi`, already known.
+#[inline]
 pub fn coefficients_from(
     c: &SectionValues,
     air: &Air,

@@ -36,6 +36,7 @@ pub fn point_on(
     phi: f64,
     roots: Roots<'_>,
 ) -> Result<WindPoint, ModelError> {
+    // Both inlined here, so that the sine and cosine of the swing are computed once for both.
     let (state, values) = state::state_and_section_at(case, wind, phi)?;
     let aero = aero::coefficients_from(&values, &case.air, &case.cable, wind, phi);
     let inputs = kernel_inputs(case, &state, &aero, roots)?;

@@ -315,6 +315,7 @@ pub fn state_at(case: &Case, wind: f64, phi: f64) -> Result<ReferenceState, Stat
 /// [`state_at`] and the section values at the reference state's angle of attack
 /// `gamma = −phi` that it was computed from (which the Appendix B coefficients there take
 /// too: [`crate::aero::coefficients_from`]).
+#[inline]
 pub fn state_and_section_at(
     case: &Case,
     wind: f64,
