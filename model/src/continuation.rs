@@ -692,7 +692,7 @@ pub(crate) fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
 }
 
 /// Most Newton steps of a landing before the bracketed solver takes over (from the chord of a
-/// segment Newton converges in three or four).
+/// segment [`solve::newton_within`] stops after two or three evaluations).
 const NEWTON_LANDING_STEPS: usize = 8;
 
 /// The swing (rad) at wind `wind` (m/s) on the segment from `a` to `b` of the path, whose
@@ -717,7 +717,7 @@ pub(crate) fn land(
     let fraction = (wind - a.wind) / (b.wind - a.wind);
     let guess = a.phi + fraction * (b.phi - a.phi);
     // The segment is monotone in `phi` and `U`, and `U²(phi)` is explicit (docs/model.md
-    // §3.1), so `F(·, U)` has one root on it: Newton from the chord finds it in about three
+    // §3.1), so `F(·, U)` has one root on it: Newton from the chord finds it in about two
     // evaluations where it stays on the segment; the bracketed solver is the fallback.
     let newton = |phi: f64| {
         swing_residual_and_slopes(case, wind, phi)
