@@ -226,9 +226,11 @@ impl<'a> PathMatrices<'a> {
         }
     }
 
-    /// [`Self::matrices_at`] with their rate `d/dU` (per m/s) along the leg into `rate`, as
-    /// [`matrices_with_wind_rate`] computes it; false (`rate` untouched) where the assembler
-    /// has no derivative kernel.
+    /// [`Self::matrices_at`] with their exact rate `d/dU` (per m/s) along the leg into `rate`
+    /// (then true): the assembler's derivative kernels along the rate of the kernel inputs
+    /// that the implicit function theorem gives at the equilibrium
+    /// ([`crate::sensitivity::InputTangents`]); false (`rate` untouched, the matrices
+    /// assembled alone) where the assembler has no derivative kernels.
     pub fn matrices_and_rate_at(
         &self,
         leg: usize,
