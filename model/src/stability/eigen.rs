@@ -129,7 +129,7 @@ fn first_not_finite(
 fn check_finite(name: &'static str, matrix: &DMatrix<f64>) -> Result<(), StabilityError> {
     // One pass over the storage, which finds nothing almost always; the entry at fault is
     // then looked for in order.
-    if matrix.iter().all(|x| x.is_finite()) {
+    if matrix.as_slice().iter().all(|x| x.is_finite()) {
         return Ok(());
     }
     first_not_finite(name, matrix.nrows(), matrix.ncols(), |i, j| matrix[(i, j)])
