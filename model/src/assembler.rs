@@ -126,12 +126,6 @@ pub trait Assembler {
         None
     }
 
-    /// Whether [`Self::assemble_tangent_into`] gives derivatives (so that a caller need not
-    /// prepare a tangent it would not use).
-    fn has_tangent(&self) -> bool {
-        false
-    }
-
     /// Assembles into fresh matrices.
     fn assemble(&self, inputs: &KernelInputs) -> Result<Matrices, AssembleError> {
         let mut out = Matrices::zeros(self.trial().len());

@@ -165,10 +165,6 @@ impl Assembler for GeneratedAssembler {
         Ok(())
     }
 
-    fn has_tangent(&self) -> bool {
-        true
-    }
-
     fn assemble_tangent_into(
         &self,
         inputs: &KernelInputs,

@@ -359,10 +359,6 @@ pub(crate) fn matrices_with_wind_rate(
     out: &mut Matrices,
     rate: &mut Matrices,
 ) -> Result<bool, ModelError> {
-    if !assembler.has_tangent() {
-        assembler.assemble_into(&point.inputs, out)?;
-        return Ok(false);
-    }
     let along = InputTangents::at(case, point, sym_used)?.along(Direction::Wind);
     match assembler.assemble_tangent_into(&point.inputs, &along.inputs, out, rate) {
         Some(assembled) => {
