@@ -472,35 +472,9 @@ pub fn spectrum_into(
     let n = check_matrices(matrices)?;
     history.begin();
     macro_rules! on_stack {
-        ($n:literal, $s:literal) => {{
-            let (lower, labels) = static_lower_rows::<$n, $s>(matrices, circulatory)?;
-            if labels.iter().all(|&label| label == 0) {
-                // One block: the whole state matrix, gathered once.
-                let a = SMatrix::<f64, $s, $s>::from_fn(|i, j| state_entry(&lower, i, j));
-                first_not_finite("A", $s, $s, |i, j| a[(i, j)])?;
-                values.clear();
-                append_eigenvalues($s, |i, j| a[(i, j)], values, Some(&mut *history))
-            } else {
-                first_not_finite("A", $s, $s, |i, j| state_entry(&lower, i, j))?;
-                values.clear();
-                // Each coordinate block's coordinates and velocities, a diagonal block of the
-                // state matrix (which may split further).
-                for_each_block(&labels, |block| {
-                    with_indices(2 * block.len(), |state| {
-                        for (k, &i) in block.iter().enumerate() {
-                            state[k] = i;
-                            state[block.len() + k] = $n + i;
-                        }
-                        append_eigenvalues(
-                            state.len(),
-                            |r, c| state_entry(&lower, state[r], state[c]),
-                            values,
-                            Some(&mut *history),
-                        )
-                    })
-                })
-            }
-        }};
+        ($n:literal, $s:literal) => {
+            static_spectrum_into::<$n, $s>(matrices, circulatory, values, history)
+        };
     }
     by_static_dimension!(n, on_stack, {
         let a = dynamic_state_matrix(matrices, n, circulatory)?;
@@ -512,6 +486,48 @@ pub fn spectrum_into(
     history.finish();
     sort_spectrum(values);
     Ok(())
+}
+
+/// The unsorted spectrum of [`spectrum_into`] for `N` coordinates (state dimension `S = 2N`)
+/// on the stack. Kept out of line: each size has its own (large) stack frame, so that a call
+/// of one size touches only the memory its own matrices need.
+#[inline(never)]
+fn static_spectrum_into<const N: usize, const S: usize>(
+    matrices: &Matrices,
+    circulatory: Circulatory,
+    values: &mut Vec<Complex<f64>>,
+    history: &mut SpectrumHistory,
+) -> Result<(), StabilityError>
+where
+    Const<N>: DimMin<Const<N>, Output = Const<N>>,
+{
+    let (lower, labels) = static_lower_rows::<N, S>(matrices, circulatory)?;
+    if labels.iter().all(|&label| label == 0) {
+        // One block: the whole state matrix, gathered once.
+        let a = SMatrix::<f64, S, S>::from_fn(|i, j| state_entry(&lower, i, j));
+        first_not_finite("A", S, S, |i, j| a[(i, j)])?;
+        values.clear();
+        append_eigenvalues(S, |i, j| a[(i, j)], values, Some(history))
+    } else {
+        first_not_finite("A", S, S, |i, j| state_entry(&lower, i, j))?;
+        values.clear();
+        // Each coordinate block's coordinates and velocities, a diagonal block of the
+        // state matrix (which may split further).
+        for_each_block(&labels, |block| {
+            with_indices(2 * block.len(), |state| {
+                for (k, &i) in block.iter().enumerate() {
+                    state[k] = i;
+                    state[block.len() + k] = N + i;
+                }
+                append_eigenvalues(
+                    state.len(),
+                    |r, c| state_entry(&lower, state[r], state[c]),
+                    values,
+                    Some(&mut *history),
+                )
+            })
+        })
+    }
 }
 
 /// The eigenvalues of the diagonal blocks of the last state matrix whose spectrum
@@ -782,10 +798,9 @@ fn block_eigenvalues_into(
         return Ok(true);
     }
     macro_rules! fixed {
-        ($n:literal) => {{
-            let mut a = gathered::<$n>(block, entry);
-            super::hqr::eigenvalues(&mut a, values).is_ok()
-        }};
+        ($n:literal) => {
+            fixed_size_eigenvalues::<$n>(block, entry, values)
+        };
     }
     if by_block_size!(size, fixed, false) {
         return Ok(false);
@@ -793,6 +808,19 @@ fn block_eigenvalues_into(
     values.truncate(first);
     let matrix = DMatrix::from_fn(size, size, |r, c| entry(block[r], block[c]));
     schur_eigenvalues(&matrix, values).map(|()| false)
+}
+
+/// The eigenvalues of the `N × N` block `entry(block[r], block[c])` by the fixed-size QR
+/// iteration appended to `values`; false where it does not converge. Out of line, so that
+/// each size has a stack frame of its own size.
+#[inline(never)]
+fn fixed_size_eigenvalues<const N: usize>(
+    block: &[usize],
+    entry: &impl Fn(usize, usize) -> f64,
+    values: &mut Vec<Complex<f64>>,
+) -> bool {
+    let mut a = gathered::<N>(block, entry);
+    super::hqr::eigenvalues(&mut a, values).is_ok()
 }
 
 /// The `N × N` block `entry(block[r], block[c])` (`block.len() == N`) as an array of rows.
