@@ -38,6 +38,7 @@
 
 use crate::arclength::{self, ArcPoint, Corrector, StepFailure, hides_turns};
 use crate::case::Case;
+use crate::extrapolate::RecentSolutions;
 use crate::solve::{self, Tolerance};
 use crate::state::{
     StateError, check_wind, in_plane_load, swing_residual_and_slopes, wind_of_swing,
@@ -178,6 +179,15 @@ impl Leg {
 }
 
 impl EquilibriumPath {
+    /// Whether `U` strictly increases along `leg` of the path, point after point (then the
+    /// swing is a smooth function of `U` along it, to be extrapolated from landing to landing).
+    pub(crate) fn rises_along(&self, leg: &Leg) -> bool {
+        leg.rising
+            && self.points[leg.first..=leg.last]
+                .windows(2)
+                .all(|p| p[0].wind < p[1].wind)
+    }
+
     /// The legs of the path, in path order: split at every fold.
     pub fn legs(&self) -> Vec<Leg> {
         let mut legs = Vec::new();
@@ -254,7 +264,7 @@ pub fn follow_on(
             }
         }
         if let Some(next) = path.points.get(i + 1) {
-            land_all_on_segment(case, &sorted, point, next, &mut found)?;
+            land_all_on_segment(case, &sorted, point, next, &mut found, None)?;
         }
     }
     let mut out: Vec<Equilibria> = winds
@@ -301,13 +311,16 @@ pub fn first_equilibrium_on(
 /// Lands every sorted wind strictly inside the `U`-range of the segment `point`–`next`, in
 /// increasing wind, pushing each swing to `found[k]`. The segment is monotone in `phi` and `U`,
 /// so each landed equilibrium replaces the segment's lower-wind end for the next wind: a
-/// tighter bracket and a closer chord guess (the warm start of a sweep's grid).
+/// tighter bracket and a closer chord guess (the warm start of a sweep's grid). Where
+/// `landed` is given (a leg along which `U` rises), the guess is its extrapolation instead,
+/// and each swing is added to it.
 fn land_all_on_segment(
     case: &Case,
     sorted: &[f64],
     point: &PathPoint,
     next: &PathPoint,
     found: &mut [Vec<f64>],
+    mut landed: Option<&mut LandedSwings>,
 ) -> Result<(), StateError> {
     let (mut low_end, high_end) = if point.wind <= next.wind {
         (*point, *next)
@@ -315,7 +328,14 @@ fn land_all_on_segment(
         (*next, *point)
     };
     for k in winds_strictly_between(sorted, point.wind, next.wind) {
-        let phi = land(case, sorted[k], &low_end, &high_end)?;
+        let guess = landed
+            .as_deref()
+            .and_then(|l| l.guess(sorted[k]))
+            .map(|[g]| g);
+        let phi = land_from(case, sorted[k], &low_end, &high_end, guess)?;
+        if let Some(landed) = landed.as_deref_mut() {
+            landed.push(sorted[k], [phi]);
+        }
         found[k].push(phi);
         low_end = PathPoint {
             phi,
@@ -361,17 +381,23 @@ pub fn land_winds_on_leg(
     sorted: &[f64],
 ) -> Result<Vec<(f64, f64)>, StateError> {
     let mut found: Vec<Vec<f64>> = vec![Vec::new(); sorted.len()];
+    let mut landed = path.rises_along(leg).then(LandedSwings::default);
     for i in leg.first..=leg.last {
         let point = &path.points[i];
         if point.kind != PointKind::Limit {
             for k in winds_equal(sorted, point.wind) {
                 if found[k].is_empty() {
-                    found[k].push(polish(case, point.wind, point.phi));
+                    let phi = polish(case, point.wind, point.phi);
+                    if let Some(landed) = landed.as_mut() {
+                        landed.push(point.wind, [phi]);
+                    }
+                    found[k].push(phi);
                 }
             }
         }
         if i < leg.last {
-            land_all_on_segment(case, sorted, point, &path.points[i + 1], &mut found)?;
+            let next = &path.points[i + 1];
+            land_all_on_segment(case, sorted, point, next, &mut found, landed.as_mut())?;
         }
     }
     Ok(sorted
@@ -691,6 +717,10 @@ pub(crate) fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
     }
 }
 
+/// The swings landed last along a leg on which `U` rises, `(wind, [phi])`, whose
+/// extrapolation is the guess of the next landing.
+pub(crate) type LandedSwings = RecentSolutions<1>;
+
 /// Most Newton steps of a landing before the bracketed solver takes over (from the chord of a
 /// segment [`solve::newton_within`] stops after two or three evaluations).
 const NEWTON_LANDING_STEPS: usize = 8;
@@ -698,12 +728,26 @@ const NEWTON_LANDING_STEPS: usize = 8;
 /// The swing (rad) at wind `wind` (m/s) on the segment from `a` to `b` of the path, whose
 /// `U`-range contains `wind` strictly: the root of `F(phi, wind)` bracketed by the segment's
 /// swings, by Newton's method from the chord while it stays on the segment, else by the
-/// safeguarded bracketed Newton method of [`crate::solve`].
+/// safeguarded bracketed Newton method of [`crate::solve`]; see [`land_from`].
 pub(crate) fn land(
     case: &Case,
     wind: f64,
     a: &PathPoint,
     b: &PathPoint,
+) -> Result<f64, StateError> {
+    land_from(case, wind, a, b, None)
+}
+
+/// [`land`] with Newton's method from `guess` instead of the chord where it lies on the
+/// segment (an extrapolation of the swings landed before along the path). Newton's method also
+/// stops by the curvature `d²F/dphi²` ([`solve::newton_within_curved`]), so that from a guess
+/// within about `1e-9` rad it takes one evaluation of `F`.
+pub(crate) fn land_from(
+    case: &Case,
+    wind: f64,
+    a: &PathPoint,
+    b: &PathPoint,
+    guess: Option<f64>,
 ) -> Result<f64, StateError> {
     let no_landing = || StateError::NoConvergence {
         wind,
@@ -715,7 +759,8 @@ pub(crate) fn land(
         (b.phi, a.phi)
     };
     let fraction = (wind - a.wind) / (b.wind - a.wind);
-    let guess = a.phi + fraction * (b.phi - a.phi);
+    let chord = a.phi + fraction * (b.phi - a.phi);
+    let guess = guess.filter(|g| *g > lo && *g < hi).unwrap_or(chord);
     // The segment is monotone in `phi` and `U`, and `U²(phi)` is explicit (docs/model.md
     // §3.1), so `F(·, U)` has one root on it: Newton from the chord finds it in about two
     // evaluations where it stays on the segment; the bracketed solver is the fallback.
@@ -724,21 +769,26 @@ pub(crate) fn land(
             .ok()
             .map(|r| (r.value, r.d_phi))
     };
-    if let Some(phi) = solve::newton_within(newton, guess, (lo, hi), NEWTON_LANDING_STEPS) {
+    let curved = |phi: f64| {
+        swing_residual_and_slopes(case, wind, phi)
+            .ok()
+            .map(|r| (r.value, r.d_phi, r.d_phi_phi))
+    };
+    if let Some(phi) = solve::newton_within_curved(curved, guess, (lo, hi), NEWTON_LANDING_STEPS) {
         return Ok(phi);
     }
     let residual = |phi: f64| -> Result<(f64, Option<f64>), Landing> {
         let r = swing_residual_and_slopes(case, wind, phi).map_err(Landing::State)?;
         Ok((r.value, Some(r.d_phi)))
     };
-    match solve::root_in(residual, lo, hi, Some(guess), Tolerance::FULL) {
+    match solve::root_in(residual, lo, hi, Some(chord), Tolerance::FULL) {
         Ok(phi) => Ok(phi),
         Err(Landing::State(e)) => Err(e),
         // Only when `wind` is within round-off of an end point's wind, whose swing then
         // carries the corrector's last-digit error: plain Newton from the chord, kept only if
         // it stays on the segment (widened by `1e-9 (1 + |phi|)` rad).
         Err(Landing::Solve(solve::SolveError::NotBracketed { .. })) => {
-            let phi = solve::newton(newton, guess, 20).ok_or_else(no_landing)?;
+            let phi = solve::newton(newton, chord, 20).ok_or_else(no_landing)?;
             let slack = 1e-9 * (1.0 + phi.abs());
             (phi >= lo - slack && phi <= hi + slack)
                 .then_some(phi)

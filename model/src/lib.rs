@@ -15,6 +15,7 @@ pub mod bounded_read;
 pub mod case;
 pub mod continuation;
 pub mod error;
+mod extrapolate;
 pub mod generated_assembler;
 pub mod inputs;
 pub mod map;

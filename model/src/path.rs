@@ -6,8 +6,8 @@ use crate::aero::{self, AeroCoefficients};
 use crate::assembler::{Assembler, Matrices};
 use crate::case::Case;
 use crate::continuation::{
-    self, EquilibriumPath, Leg, LimitReason, ModelLimit, PathPoint, PointKind, land_on_leg,
-    land_winds_on_leg,
+    self, EquilibriumPath, LandedSwings, Leg, LimitReason, ModelLimit, PathPoint, PointKind,
+    land_on_leg, land_winds_on_leg,
 };
 use crate::error::ModelError;
 use crate::inputs::{Roots, kernel_inputs};
@@ -431,6 +431,8 @@ pub(crate) struct RisingLeg<'a> {
     range: (f64, f64),
     sym_used: &'a [u32],
     stage: Stage,
+    /// The swings landed last, whose extrapolation is the next landing's guess.
+    landed: LandedSwings,
     warm: Option<[f64; MAX_SYM_INDEX]>,
     /// A point no longer needed ([`Self::recycle`]), whose storage the next point takes.
     spare: Option<Box<LegPoint>>,
@@ -449,11 +451,7 @@ impl<'a> RisingLeg<'a> {
         range: (f64, f64),
         sym_used: &'a [u32],
     ) -> Option<Self> {
-        let increasing = leg.rising
-            && path.points[leg.first..=leg.last]
-                .windows(2)
-                .all(|p| p[0].wind < p[1].wind);
-        increasing.then_some(Self {
+        path.rises_along(&leg).then_some(Self {
             case,
             assembler,
             path,
@@ -462,6 +460,7 @@ impl<'a> RisingLeg<'a> {
             range,
             sym_used,
             stage: Stage::FirstFold,
+            landed: LandedSwings::default(),
             warm: None,
             spare: None,
         })
@@ -540,11 +539,9 @@ impl<'a> RisingLeg<'a> {
                     if k < end {
                         self.stage = Stage::Equal { i, k: k + 1, end };
                         let p = &points[i];
-                        return Ok(Some((
-                            self.winds[k],
-                            continuation::polish(self.case, p.wind, p.phi),
-                            true,
-                        )));
+                        let phi = continuation::polish(self.case, p.wind, p.phi);
+                        self.landed.push(p.wind, [phi]);
+                        return Ok(Some((self.winds[k], phi, true)));
                     }
                     self.stage = if i < self.leg.last {
                         let inside = continuation::winds_strictly_between(
@@ -565,7 +562,15 @@ impl<'a> RisingLeg<'a> {
                 Stage::Segment { i, k, end, low_end } => {
                     if k < end {
                         let wind = self.winds[k];
-                        let phi = continuation::land(self.case, wind, &low_end, &points[i + 1])?;
+                        let guess = self.landed.guess(wind).map(|[g]| g);
+                        let phi = continuation::land_from(
+                            self.case,
+                            wind,
+                            &low_end,
+                            &points[i + 1],
+                            guess,
+                        )?;
+                        self.landed.push(wind, [phi]);
                         self.stage = Stage::Segment {
                             i,
                             k: k + 1,

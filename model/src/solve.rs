@@ -250,7 +250,8 @@ pub fn bracket_increasing(mut g: impl FnMut(f64) -> f64, guess: f64) -> Option<(
 /// within `4 eps |x|`; `None` when a step is not finite or the steps run out. For points that
 /// are already (nearly) roots, where no bracket is known (polishing: every step is taken until
 /// the last is at rounding); everything else uses [`refine`] or [`newton_within`].
-pub fn newton(f: impl FnMut(f64) -> Option<(f64, f64)>, x0: f64, steps: usize) -> Option<f64> {
+pub fn newton(mut f: impl FnMut(f64) -> Option<(f64, f64)>, x0: f64, steps: usize) -> Option<f64> {
+    let f = move |x| f(x).map(|(g, slope)| (g, slope, None));
     iterate(f, x0, (f64::NEG_INFINITY, f64::INFINITY), steps, false)
 }
 
@@ -263,17 +264,34 @@ pub fn newton(f: impl FnMut(f64) -> Option<(f64, f64)>, x0: f64, steps: usize) -
 /// it has found that root, in the few evaluations of Newton's method from a close guess; on
 /// `None` the caller falls back to [`root_in`] on the bracket.
 pub fn newton_within(
-    f: impl FnMut(f64) -> Option<(f64, f64)>,
+    mut f: impl FnMut(f64) -> Option<(f64, f64)>,
     x0: f64,
     range: (f64, f64),
     steps: usize,
 ) -> Option<f64> {
+    let f = move |x| f(x).map(|(g, slope)| (g, slope, None));
     iterate(f, x0, range, steps, true)
 }
 
-/// The iteration of [`newton`] (`by_rate` false) and [`newton_within`] (true).
+/// [`newton_within`] for a `g` whose curvature is known too (`f(x)` gives `(g, g', g'')`): it
+/// also stops after a step `d` from `x` whose successor, predicted by the curvature there,
+/// `|g''| d² / (2 |g'|)`, is within half of `eps |x|`, while the third-order term cannot matter
+/// (`|d|³ ≤ 1e-6 eps |x|`, enough for a third derivative up to `6e6 |g'|`). From a guess that
+/// close (a high-order extrapolation along a curve of roots) that is a single evaluation.
+pub fn newton_within_curved(
+    mut f: impl FnMut(f64) -> Option<(f64, f64, f64)>,
+    x0: f64,
+    range: (f64, f64),
+    steps: usize,
+) -> Option<f64> {
+    let f = move |x| f(x).map(|(g, slope, curvature)| (g, slope, Some(curvature)));
+    iterate(f, x0, range, steps, true)
+}
+
+/// The iteration of [`newton`] (`by_rate` false), [`newton_within`] and
+/// [`newton_within_curved`] (true; the curvature, where `f` gives it, only there).
 fn iterate(
-    mut f: impl FnMut(f64) -> Option<(f64, f64)>,
+    mut f: impl FnMut(f64) -> Option<(f64, f64, Option<f64>)>,
     x0: f64,
     (lo, hi): (f64, f64),
     steps: usize,
@@ -285,7 +303,7 @@ fn iterate(
         if !(x >= lo && x <= hi) {
             return None;
         }
-        let (g, slope) = f(x)?;
+        let (g, slope, curvature) = f(x)?;
         if g == 0.0 {
             return Some(x);
         }
@@ -295,10 +313,14 @@ fn iterate(
         }
         let step = (next - x).abs();
         let unit = f64::EPSILON * next.abs().max(f64::MIN_POSITIVE);
-        let predicted_converged = by_rate
-            && last_step.is_finite()
-            && step <= 1e-3 * last_step
-            && step * (step / last_step).powi(2) <= unit;
+        let by_curvature = curvature.is_some_and(|c| {
+            step.powi(3) <= 1e-6 * unit && c.abs() * step * step <= unit * slope.abs()
+        });
+        let predicted_converged = by_curvature
+            || by_rate
+                && last_step.is_finite()
+                && step <= 1e-3 * last_step
+                && step * (step / last_step).powi(2) <= unit;
         x = next;
         last_step = step;
         if step <= 4.0 * unit || predicted_converged {
@@ -412,6 +434,32 @@ mod tests {
             newton_within(square, 1.5, (0.5, 2.0), 80),
             newton(square, 1.5, 80)
         );
+    }
+
+    // Protects the curvature stop of `newton_within_curved`: from a guess within 1e-9 of the
+    // root one evaluation gives it to rounding (`newton_within` needs two); from a far guess the
+    // root is the same; a curvature that is wrongly zero never stops a long step (the guard on
+    // the cube of the step), so the root still comes out to rounding.
+    #[test]
+    fn newton_within_curved_stops_after_one_evaluation_from_a_close_guess() {
+        let root = 2f64.sqrt();
+        let count = std::cell::Cell::new(0);
+        let square = |x: f64| {
+            count.set(count.get() + 1);
+            Some((x * x - 2.0, 2.0 * x, 2.0))
+        };
+        let close = root * (1.0 + 1e-9);
+        let found = newton_within_curved(square, close, (1.0, 2.0), 8).expect("root");
+        assert!((found - root).abs() <= f64::EPSILON * root, "{found}");
+        assert_eq!(count.get(), 1);
+        count.set(0);
+        let plain = newton_within(|x| square(x).map(|(g, s, _)| (g, s)), close, (1.0, 2.0), 8);
+        assert_eq!(count.get(), 2, "{plain:?}");
+        let far = newton_within_curved(square, 1.9, (1.0, 2.0), 8).expect("root");
+        assert!((far - root).abs() <= 2.0 * f64::EPSILON * root, "{far}");
+        let flat = |x: f64| Some((x * x * x - 2.0, 3.0 * x * x, 0.0));
+        let cube_root = newton_within_curved(flat, 1.25, (1.0, 2.0), 8).expect("root");
+        assert!((cube_root - 2f64.cbrt()).abs() <= 2.0 * f64::EPSILON * cube_root);
     }
 
     fn at(tolerance: f64) -> impl Fn(f64, f64, Option<f64>) -> Sample<()> {

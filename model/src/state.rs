@@ -205,6 +205,8 @@ pub struct SwingResidual {
     pub d_phi: f64,
     /// `dF/dU` (N/m per m/s).
     pub d_wind: f64,
+    /// `d²F/dphi²` (N/m per rad²), analytic from the section's curvatures.
+    pub d_phi_phi: f64,
 }
 
 /// `F(phi, U)` and its slopes at swing `phi` (rad) and wind `wind` (m/s) (docs/model.md §3.1):
@@ -212,6 +214,7 @@ pub struct SwingResidual {
 /// `F = m g sin phi + q (c_d cos phi + c_l sin phi)`,
 /// `dF/dphi = m g cos phi + q ((c_l − c_d') cos phi − (c_d + c_l') sin phi)` (the chain rule
 /// through `gamma = −phi` gives the minus signs on the slopes),
+/// `d²F/dphi² = −m g sin phi + q ((c_d'' − c_d − 2 c_l') cos phi + (2 c_d' + c_l'' − c_l) sin phi)`,
 /// `dF/dU = rho_a U D (c_d cos phi + c_l sin phi)`.
 pub fn swing_residual_and_slopes(
     case: &Case,
@@ -232,6 +235,9 @@ pub fn swing_residual_and_slopes(
         value: swing_residual_of(&n, &Curves::of(&c), wind, phi),
         d_phi: weight * co + q * ((c.cl - c.cd_prime) * co - (c.cd + c.cl_prime) * s),
         d_wind: rho_d * wind * drag_plane,
+        d_phi_phi: -weight * s
+            + q * ((c.cd_second - c.cd - 2.0 * c.cl_prime) * co
+                + (2.0 * c.cd_prime + c.cl_second - c.cl) * s),
     })
 }
 

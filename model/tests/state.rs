@@ -86,8 +86,8 @@ fn prestress_solves_the_compatibility_equation_for_every_lambda2() {
     }
 }
 
-// Protects the analytic slopes of F (docs/model.md §3.1), including the chain rule through
-// gamma = −phi and theta0 ≠ 0, against central differences.
+// Protects the analytic slopes and the curvature in phi of F (docs/model.md §3.1), including the
+// chain rule through gamma = −phi and theta0 ≠ 0, against central differences.
 #[test]
 fn swing_residual_slopes_match_central_differences() {
     for section in [Section::cs1_like(), Section::cs2_like()] {
@@ -98,7 +98,13 @@ fn swing_residual_slopes_match_central_differences() {
             let h = 1e-5;
             let d_phi = (f(wind, phi + h) - f(wind, phi - h)) / (2.0 * h);
             let d_wind = (f(wind + h, phi) - f(wind - h, phi)) / (2.0 * h);
+            let slope = |p: f64| swing_residual(&case, wind, p).expect("analytic").1;
+            let d_phi_phi = (slope(phi + h) - slope(phi - h)) / (2.0 * h);
             let scale = 2.0 * 9.81;
+            assert!(
+                (r.d_phi_phi - d_phi_phi).abs() <= 1e-7 * scale,
+                "{r:?} vs {d_phi_phi}"
+            );
             assert!((r.d_phi - d_phi).abs() <= 1e-7 * scale, "{r:?} vs {d_phi}");
             assert!(
                 (r.d_wind - d_wind).abs() <= 1e-7 * scale,
