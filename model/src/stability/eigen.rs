@@ -491,6 +491,12 @@ pub fn spectrum_into(
 /// The unsorted spectrum of [`spectrum_into`] for `N` coordinates (state dimension `S = 2N`)
 /// on the stack. Kept out of line: each size has its own (large) stack frame, so that a call
 /// of one size touches only the memory its own matrices need.
+///
+/// The diagonal blocks of `A = [[0, I], [P, Q]]` are found on its coordinates alone: each
+/// coordinate `i` is joined to its velocity `N + i` by the identity, so contracting those
+/// pairs leaves the graph `i — j` wherever `P` or `Q` couples them, and each block of that
+/// graph, its coordinates then its velocities, is a block of [`blocks`] on all of `A`, in the
+/// same order and with the same members.
 #[inline(never)]
 fn static_spectrum_into<const N: usize, const S: usize>(
     matrices: &Matrices,
@@ -501,33 +507,30 @@ fn static_spectrum_into<const N: usize, const S: usize>(
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let (lower, labels) = static_lower_rows::<N, S>(matrices, circulatory)?;
-    if labels.iter().all(|&label| label == 0) {
-        // One block: the whole state matrix, gathered once.
-        let a = SMatrix::<f64, S, S>::from_fn(|i, j| state_entry(&lower, i, j));
-        first_not_finite("A", S, S, |i, j| a[(i, j)])?;
-        values.clear();
-        append_eigenvalues(S, |i, j| a[(i, j)], values, Some(history))
-    } else {
+    let (lower, _) = static_lower_rows::<N, S>(matrices, circulatory)?;
+    if !lower.iter().all(|x| x.is_finite()) {
         first_not_finite("A", S, S, |i, j| state_entry(&lower, i, j))?;
-        values.clear();
-        // Each coordinate block's coordinates and velocities, a diagonal block of the
-        // state matrix (which may split further).
-        for_each_block(&labels, |block| {
-            with_indices(2 * block.len(), |state| {
-                for (k, &i) in block.iter().enumerate() {
-                    state[k] = i;
-                    state[block.len() + k] = N + i;
-                }
-                append_eigenvalues(
-                    state.len(),
-                    |r, c| state_entry(&lower, state[r], state[c]),
-                    values,
-                    Some(&mut *history),
-                )
-            })
-        })
     }
+    values.clear();
+    let mut labels = [0; N];
+    let coupled = |i: usize, j: usize| {
+        let any = lower[(i, j)] != 0.0 || lower[(i, N + j)] != 0.0;
+        if any { 1.0 } else { 0.0 }
+    };
+    blocks(N, &coupled, &mut labels);
+    let entry = |i: usize, j: usize| state_entry(&lower, i, j);
+    for_each_block(&labels, |block| {
+        with_indices(2 * block.len(), |state| {
+            for (k, &i) in block.iter().enumerate() {
+                state[k] = i;
+                state[block.len() + k] = N + i;
+            }
+            let first = values.len();
+            let polished = block_eigenvalues_into(state, &entry, values, Some(&*history))?;
+            history.record(state[0], &values[first..], polished);
+            Ok(())
+        })
+    })
 }
 
 /// The eigenvalues of the diagonal blocks of the last state matrix whose spectrum
