@@ -535,10 +535,11 @@ where
 
 /// The eigenvalues of the diagonal blocks of the last state matrix whose spectrum
 /// [`spectrum_into`] computed, block by block in the order they were solved, and how each
-/// moved from the spectrum before: the estimates for the next call's blocks, extrapolated
-/// linearly (along a sweep's even grid that leaves a second-order error). Empty at first
-/// (every block then takes the QR iteration); it allocates only while its buffers grow to the
-/// size of a spectrum.
+/// moved over the spectra before: the estimates for the next call's blocks, extrapolated by
+/// Newton's backward differences (up to four of them, the polynomial
+/// through the last five spectra; along a sweep's even grid that leaves an error of the fifth
+/// order in the step). Empty at first (every block then takes the QR iteration); it allocates
+/// only while its buffers grow to the size of a spectrum.
 #[derive(Debug, Clone, Default)]
 pub struct SpectrumHistory {
     /// The last spectrum's blocks, in order: the first index of each (in the matrix it was
@@ -546,13 +547,13 @@ pub struct SpectrumHistory {
     blocks: Vec<(usize, usize)>,
     /// Their eigenvalues, block after block.
     values: Vec<Complex<f64>>,
-    /// How each eigenvalue moved from its estimate's source in the spectrum before, where
-    /// its block was polished from it (member by member, in the same places); else zero.
-    moves: Vec<Complex<f64>>,
+    /// The backward differences of each eigenvalue over the spectra before, as long as its
+    /// block was polished from them (member by member, in the same places).
+    differences: Vec<Differences>,
     /// The same for the spectrum being computed.
     next_blocks: Vec<(usize, usize)>,
     next_values: Vec<Complex<f64>>,
-    next_moves: Vec<Complex<f64>>,
+    next_differences: Vec<Differences>,
     /// Where in `values` the block at the place of the next one to be recorded starts.
     read: usize,
     /// How many blocks of the spectrum being computed, and of the last one, came from
@@ -561,12 +562,46 @@ pub struct SpectrumHistory {
     polished: usize,
 }
 
+/// How many backward differences of an eigenvalue an estimate uses at most: four, the
+/// polynomial through five spectra (along `cs2-d3`'s grid of 0.1 m/s its estimates are off by
+/// about `3e-10` of the eigenvalue, against `8e-6` for the line through two, so that Newton's
+/// method on the quartic ends at its second point instead of its third).
+const ESTIMATE_DIFFERENCES: usize = 4;
+
+/// The backward differences `∇¹ … ∇ᵈ` of one eigenvalue at the last spectrum (`d = depth`,
+/// how many spectra in a row it was followed through, up to [`ESTIMATE_DIFFERENCES`]).
+#[derive(Debug, Clone, Copy, Default)]
+struct Differences {
+    of_order: [Complex<f64>; ESTIMATE_DIFFERENCES],
+    depth: usize,
+}
+
+impl Differences {
+    /// The value at the next point of an even grid, `z + ∇¹ + … + ∇ᵈ`, from `z` at the last.
+    fn extrapolate(&self, z: Complex<f64>) -> Complex<f64> {
+        self.of_order[..self.depth].iter().fold(z, |sum, d| sum + d)
+    }
+
+    /// The differences at the next point, where the eigenvalue moved from `last` to `next`.
+    fn after(&self, last: Complex<f64>, next: Complex<f64>) -> Self {
+        let mut of_order = [Complex::new(0.0, 0.0); ESTIMATE_DIFFERENCES];
+        of_order[0] = next - last;
+        for k in 1..ESTIMATE_DIFFERENCES {
+            of_order[k] = of_order[k - 1] - self.of_order[k - 1];
+        }
+        Differences {
+            of_order,
+            depth: (self.depth + 1).min(ESTIMATE_DIFFERENCES),
+        }
+    }
+}
+
 impl SpectrumHistory {
     /// Starts recording a spectrum.
     fn begin(&mut self) {
         self.next_blocks.clear();
         self.next_values.clear();
-        self.next_moves.clear();
+        self.next_differences.clear();
         self.read = 0;
         self.next_polished = 0;
     }
@@ -578,7 +613,7 @@ impl SpectrumHistory {
     }
 
     /// Where the last spectrum's block at the place of the next one to be recorded lies in
-    /// `values` and `moves`, if it began at `first` with `size` members too.
+    /// `values` and `differences`, if it began at `first` with `size` members too.
     fn last_block(&self, first: usize, size: usize) -> Option<std::ops::Range<usize>> {
         let &(old_first, old_size) = self.blocks.get(self.next_blocks.len())?;
         let range = self.read..self.read + size;
@@ -586,36 +621,43 @@ impl SpectrumHistory {
     }
 
     /// The estimates of the eigenvalues of the next block of four, which begins at `first`:
-    /// the last spectrum's, each moved on as it moved last.
+    /// the last spectrum's, each extrapolated by its differences.
     fn estimates(&self, first: usize) -> Option<[Complex<f64>; 4]> {
         let range = self.last_block(first, 4)?;
-        let (values, moves) = (&self.values[range.clone()], &self.moves[range]);
-        Some(std::array::from_fn(|i| values[i] + moves[i]))
+        let (values, differences) = (&self.values[range.clone()], &self.differences[range]);
+        Some(std::array::from_fn(|i| {
+            differences[i].extrapolate(values[i])
+        }))
     }
 
     /// Records the eigenvalues of the next block, which began at `first` and was `polished`
-    /// from its estimates or not: their moves are from the last spectrum's members in the
-    /// same places, where those were its estimates' sources and each is on the same side
-    /// of the real axis (a complex pair's members stay in order), else zero.
+    /// from its estimates or not: their differences follow from the last spectrum's members in
+    /// the same places, where those were its estimates' sources and each is on the same side
+    /// of the real axis (a complex pair's members stay in order), else they start afresh.
     fn record(&mut self, first: usize, block_values: &[Complex<f64>], polished: bool) {
         let size = block_values.len();
         let last = self
             .last_block(first, size)
-            .map(|range| &self.values[range]);
+            .map(|range| (&self.values[range.clone()], &self.differences[range]));
         match last {
-            Some(last)
+            Some((last, differences))
                 if polished
                     && last
                         .iter()
                         .zip(block_values)
                         .all(|(a, b)| (a.im == 0.0 && b.im == 0.0) || a.im * b.im > 0.0) =>
             {
-                self.next_moves
-                    .extend(block_values.iter().zip(last).map(|(b, a)| b - a));
+                self.next_differences.extend(
+                    block_values
+                        .iter()
+                        .zip(last)
+                        .zip(differences)
+                        .map(|((&b, &a), d)| d.after(a, b)),
+                );
             }
             _ => self
-                .next_moves
-                .extend(std::iter::repeat_n(Complex::new(0.0, 0.0), size)),
+                .next_differences
+                .extend(std::iter::repeat_n(Differences::default(), size)),
         }
         self.next_polished += usize::from(polished);
         if let Some(&(_, old_size)) = self.blocks.get(self.next_blocks.len()) {
@@ -629,7 +671,7 @@ impl SpectrumHistory {
     fn finish(&mut self) {
         std::mem::swap(&mut self.blocks, &mut self.next_blocks);
         std::mem::swap(&mut self.values, &mut self.next_values);
-        std::mem::swap(&mut self.moves, &mut self.next_moves);
+        std::mem::swap(&mut self.differences, &mut self.next_differences);
         self.polished = self.next_polished;
     }
 }
@@ -1380,6 +1422,40 @@ mod tests {
 
     // Protects the fallback: a size outside the static ones (m + n = 17) still gives the
     // dynamic path's spectrum.
+    /// Protects the estimates' extrapolation: followed over five points of an even grid, an
+    /// eigenvalue moving along a complex quartic is predicted at the sixth exactly (to
+    /// rounding); with fewer points the differences used are only those known (after one
+    /// point the estimate is the value, after two the line through two).
+    #[test]
+    fn backward_differences_extrapolate_quartics_exactly() {
+        let path = |k: f64| {
+            Complex::new(
+                -0.01 + 0.002 * k - 1e-4 * k.powi(3),
+                2.3 + 0.01 * k + 3e-5 * k.powi(4),
+            )
+        };
+        let mut differences = Differences::default();
+        let mut last = path(0.0);
+        assert_eq!(differences.extrapolate(last), last);
+        for k in 1..=5 {
+            let next = path(f64::from(k));
+            differences = differences.after(last, next);
+            last = next;
+            let predicted = differences.extrapolate(last);
+            if k == 1 {
+                assert_eq!(predicted, 2.0 * path(1.0) - path(0.0));
+            }
+            if k >= 4 {
+                let exact = path(f64::from(k + 1));
+                assert!(
+                    (predicted - exact).norm() <= 1e-14,
+                    "{k}: {predicted} vs {exact}"
+                );
+            }
+        }
+        assert_eq!(differences.depth, ESTIMATE_DIFFERENCES);
+    }
+
     #[test]
     fn sizes_beyond_the_static_ones_take_the_dynamic_path() {
         let matrices = random_matrices(17, &mut ChaCha8Rng::seed_from_u64(9));
