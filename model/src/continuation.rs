@@ -38,7 +38,7 @@
 
 use crate::arclength::{self, ArcPoint, Corrector, StepFailure, hides_turns};
 use crate::case::Case;
-use crate::extrapolate::RecentSolutions;
+use crate::extrapolate::BackwardDifferences;
 use crate::solve::{self, Tolerance};
 use crate::state::{
     StateError, check_wind, in_plane_load, swing_residual_and_slopes, wind_of_swing,
@@ -328,13 +328,10 @@ fn land_all_on_segment(
         (*next, *point)
     };
     for k in winds_strictly_between(sorted, point.wind, next.wind) {
-        let guess = landed
-            .as_deref()
-            .and_then(|l| l.guess(sorted[k]))
-            .map(|[g]| g);
+        let guess = landed.as_deref().and_then(LandedSwings::guess);
         let phi = land_from(case, sorted[k], &low_end, &high_end, guess)?;
         if let Some(landed) = landed.as_deref_mut() {
-            landed.push(sorted[k], [phi]);
+            landed.push(phi);
         }
         found[k].push(phi);
         low_end = PathPoint {
@@ -389,7 +386,7 @@ pub fn land_winds_on_leg(
                 if found[k].is_empty() {
                     let phi = polish(case, point.wind, point.phi);
                     if let Some(landed) = landed.as_mut() {
-                        landed.push(point.wind, [phi]);
+                        landed.push(phi);
                     }
                     found[k].push(phi);
                 }
@@ -717,9 +714,31 @@ pub(crate) fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
     }
 }
 
-/// The swings landed last along a leg on which `U` rises, `(wind, [phi])`, whose
-/// extrapolation is the guess of the next landing.
-pub(crate) type LandedSwings = RecentSolutions<1>;
+/// The swing landed last along a leg on which `U` rises, at consecutive winds of the grid,
+/// and its backward differences: their extrapolation is the guess of the next landing.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct LandedSwings {
+    last: Option<f64>,
+    differences: BackwardDifferences<f64>,
+}
+
+impl LandedSwings {
+    /// Adds the swing (rad) landed at the next wind of the grid.
+    pub(crate) fn push(&mut self, phi: f64) {
+        if let Some(last) = self.last {
+            self.differences = self.differences.after(last, phi);
+        }
+        self.last = Some(phi);
+    }
+
+    /// The guess of the swing at the next wind of the grid, once five swings are known.
+    pub(crate) fn guess(&self) -> Option<f64> {
+        let last = self.last?;
+        self.differences
+            .is_full()
+            .then(|| self.differences.extrapolate(last))
+    }
+}
 
 /// Most Newton steps of a landing before the bracketed solver takes over (from the chord of a
 /// segment [`solve::newton_within`] stops after two or three evaluations).

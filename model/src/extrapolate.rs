@@ -1,110 +1,99 @@
-//! Guesses along a smooth curve of solutions (the swings along a leg of the path on which
-//! `U` rises, docs/model.md §3.1): the polynomial through the last few solutions, evaluated at
-//! the next abscissa. On an even grid of step `h` its error is of order `h⁵` (on `cs2-d3`'s
-//! grid of 0.1 m/s, about `2e-9` of the swing, where the chord between two points of the traced
-//! path misses by about `1e-4`), so that Newton's method with its curvature stop
-//! ([`crate::solve::newton_within_curved`]) lands in one evaluation.
+//! Guesses along a smooth curve of solutions on an even grid (the swings along a leg of the
+//! path on which `U` rises, docs/model.md §3.1; the eigenvalues of a sweep, §7): Newton's
+//! backward differences of the solutions found, up to [`DIFFERENCES`] of them, which give the
+//! polynomial through the last five, evaluated one step on. Its error is of the fifth order in
+//! the step (on `cs2-d3`'s grid of 0.1 m/s about `2e-9` of the swing and `3e-10` of an
+//! eigenvalue, where the line through the last two misses by `1e-4` and `8e-6`), so that
+//! Newton's method from it ends after one or two evaluations.
 
-/// How many solutions a guess is extrapolated from: a polynomial of degree four.
-pub(crate) const EXTRAPOLATED_POINTS: usize = 5;
+use std::ops::{Add, Sub};
 
-/// The last solutions `y` (each of `K` numbers) at abscissae `x`, for the guess at the next
-/// abscissa: a ring of [`EXTRAPOLATED_POINTS`] places, the oldest overwritten first.
-#[derive(Debug, Clone, Copy)]
-pub(crate) struct RecentSolutions<const K: usize> {
-    x: [f64; EXTRAPOLATED_POINTS],
-    y: [[f64; K]; EXTRAPOLATED_POINTS],
-    /// How many places hold a solution.
-    len: usize,
-    /// The place the next solution takes.
-    next: usize,
+/// How many backward differences a guess uses at most: four, the polynomial through the last
+/// five solutions.
+pub(crate) const DIFFERENCES: usize = 4;
+
+/// The backward differences `∇¹ … ∇ᵈ` of one quantity at the last point of an even grid
+/// (`d = depth`, how many steps in a row it was followed through, up to [`DIFFERENCES`]).
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct BackwardDifferences<T> {
+    of_order: [T; DIFFERENCES],
+    depth: usize,
 }
 
-impl<const K: usize> Default for RecentSolutions<K> {
-    fn default() -> Self {
-        RecentSolutions {
-            x: [0.0; EXTRAPOLATED_POINTS],
-            y: [[0.0; K]; EXTRAPOLATED_POINTS],
-            len: 0,
-            next: 0,
-        }
-    }
-}
-
-impl<const K: usize> RecentSolutions<K> {
-    /// Adds the solution `y` found at `x`, in place of the oldest once there are
-    /// [`EXTRAPOLATED_POINTS`].
-    pub(crate) fn push(&mut self, x: f64, y: [f64; K]) {
-        (self.x[self.next], self.y[self.next]) = (x, y);
-        self.next = (self.next + 1) % EXTRAPOLATED_POINTS;
-        self.len = (self.len + 1).min(EXTRAPOLATED_POINTS);
+impl<T: Copy + Default + Add<Output = T> + Sub<Output = T>> BackwardDifferences<T> {
+    /// The value at the next point of the grid, `z + ∇¹ + … + ∇ᵈ`, from `z` at the last.
+    pub(crate) fn extrapolate(&self, z: T) -> T {
+        self.of_order[..self.depth]
+            .iter()
+            .fold(z, |sum, &d| sum + d)
     }
 
-    /// The solution at `x` by the polynomial through all [`EXTRAPOLATED_POINTS`] solutions
-    /// (Lagrange's form: one set of weights for all `K` numbers), once there are that many; a
-    /// number that comes out not finite (abscissae not distinct) is NaN.
-    pub(crate) fn guess(&self, x: f64) -> Option<[f64; K]> {
-        if self.len < EXTRAPOLATED_POINTS {
-            return None;
+    /// The differences at the next point, where the quantity moved from `last` to `next`.
+    pub(crate) fn after(&self, last: T, next: T) -> Self {
+        let mut of_order = [T::default(); DIFFERENCES];
+        of_order[0] = next - last;
+        for k in 1..DIFFERENCES {
+            of_order[k] = of_order[k - 1] - self.of_order[k - 1];
         }
-        let at = &self.x;
-        let mut weights = [0.0; EXTRAPOLATED_POINTS];
-        for (j, weight) in weights.iter_mut().enumerate() {
-            let (mut numerator, mut denominator) = (1.0, 1.0);
-            for (m, &other) in at.iter().enumerate() {
-                if m != j {
-                    numerator *= x - other;
-                    denominator *= at[j] - other;
-                }
-            }
-            *weight = numerator / denominator;
+        BackwardDifferences {
+            of_order,
+            depth: (self.depth + 1).min(DIFFERENCES),
         }
-        let mut guess = [0.0; K];
-        for (weight, y) in weights.iter().zip(&self.y) {
-            for (g, y) in guess.iter_mut().zip(y) {
-                *g += weight * y;
-            }
-        }
-        for g in &mut guess {
-            if !g.is_finite() {
-                *g = f64::NAN;
-            }
-        }
-        Some(guess)
+    }
+
+    /// Whether all [`DIFFERENCES`] are known (the quantity was followed over five points).
+    pub(crate) fn is_full(&self) -> bool {
+        self.depth == DIFFERENCES
+    }
+
+    /// How many differences are known.
+    #[cfg(test)]
+    pub(crate) fn depth(&self) -> usize {
+        self.depth
     }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+    use nalgebra::Complex;
 
-    /// Protects the extrapolation: a quartic through five points, on an uneven grid, comes
-    /// out exactly (to rounding) beyond them, each component on its own; fewer points give
-    /// no guess; the oldest is dropped.
+    /// Protects the extrapolation: followed over five points of an even grid, a quantity
+    /// moving along a quartic (real or complex) is predicted at the sixth exactly (to
+    /// rounding); with fewer points only the differences known are used (after one step the
+    /// estimate is the line through two points).
     #[test]
-    fn quartics_are_extrapolated_exactly() {
-        let quartic =
-            |x: f64| 0.3 - 1.5 * x + 0.25 * x * x - 0.125 * x.powi(3) + 0.0625 * x.powi(4);
-        let mut recent = RecentSolutions::<2>::default();
-        for (i, x) in [0.0, 0.1, 0.25, 0.3, 0.45].into_iter().enumerate() {
-            assert!(recent.guess(0.5).is_none(), "a guess from {i} points");
-            recent.push(x, [quartic(x), 2.0 * x]);
+    fn backward_differences_extrapolate_quartics_exactly() {
+        let path = |k: f64| {
+            Complex::new(
+                -0.01 + 0.002 * k - 1e-4 * k.powi(3),
+                2.3 + 0.01 * k + 3e-5 * k.powi(4),
+            )
+        };
+        let mut differences = BackwardDifferences::default();
+        let mut real = BackwardDifferences::default();
+        let mut last = path(0.0);
+        assert_eq!(differences.extrapolate(last), last);
+        for k in 1u32..=5 {
+            let next = path(f64::from(k));
+            differences = differences.after(last, next);
+            real = real.after(last.im, next.im);
+            last = next;
+            let predicted = differences.extrapolate(last);
+            if k == 1 {
+                assert_eq!(predicted, 2.0 * path(1.0) - path(0.0));
+            }
+            let full = k as usize >= DIFFERENCES;
+            assert_eq!(differences.is_full(), full);
+            if full {
+                let exact = path(f64::from(k + 1));
+                assert!(
+                    (predicted - exact).norm() <= 1e-14,
+                    "{k}: {predicted} vs {exact}"
+                );
+                assert!((real.extrapolate(last.im) - exact.im).abs() <= 1e-14);
+            }
         }
-        let [y, line] = recent.guess(0.55).expect("five points");
-        assert!(
-            (y - quartic(0.55)).abs() <= 1e-14,
-            "{y} vs {}",
-            quartic(0.55)
-        );
-        assert!((line - 1.1).abs() <= 1e-14, "{line}");
-        // The sixth point replaces the first; the five left still give the quartic.
-        recent.push(0.6, [quartic(0.6), 1.2]);
-        let [y, _] = recent.guess(0.7).expect("five points");
-        assert!((y - quartic(0.7)).abs() <= 1e-13, "{y} vs {}", quartic(0.7));
-        let mut doubled = RecentSolutions::<1>::default();
-        for _ in 0..EXTRAPOLATED_POINTS {
-            doubled.push(1.0, [2.0]);
-        }
-        assert!(doubled.guess(1.5).expect("five points")[0].is_nan());
+        assert_eq!(differences.depth(), DIFFERENCES);
     }
 }

@@ -540,7 +540,7 @@ impl<'a> RisingLeg<'a> {
                         self.stage = Stage::Equal { i, k: k + 1, end };
                         let p = &points[i];
                         let phi = continuation::polish(self.case, p.wind, p.phi);
-                        self.landed.push(p.wind, [phi]);
+                        self.landed.push(phi);
                         return Ok(Some((self.winds[k], phi, true)));
                     }
                     self.stage = if i < self.leg.last {
@@ -562,7 +562,7 @@ impl<'a> RisingLeg<'a> {
                 Stage::Segment { i, k, end, low_end } => {
                     if k < end {
                         let wind = self.winds[k];
-                        let guess = self.landed.guess(wind).map(|[g]| g);
+                        let guess = self.landed.guess();
                         let phi = continuation::land_from(
                             self.case,
                             wind,
@@ -570,7 +570,7 @@ impl<'a> RisingLeg<'a> {
                             &points[i + 1],
                             guess,
                         )?;
-                        self.landed.push(wind, [phi]);
+                        self.landed.push(phi);
                         self.stage = Stage::Segment {
                             i,
                             k: k + 1,

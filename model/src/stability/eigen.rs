@@ -2,6 +2,7 @@
 
 use super::{Circulatory, StabilityError};
 use crate::assembler::Matrices;
+use crate::extrapolate::BackwardDifferences;
 use nalgebra::{Complex, Const, DMatrix, DVector, DimMin, SMatrix, Schur};
 use std::cmp::Ordering;
 
@@ -536,9 +537,9 @@ where
 /// The eigenvalues of the diagonal blocks of the last state matrix whose spectrum
 /// [`spectrum_into`] computed, block by block in the order they were solved, and how each
 /// moved over the spectra before: the estimates for the next call's blocks, extrapolated by
-/// Newton's backward differences (up to four of them, the polynomial
-/// through the last five spectra; along a sweep's even grid that leaves an error of the fifth
-/// order in the step). Empty at first (every block then takes the QR iteration); it allocates
+/// Newton's backward differences (the polynomial through the last five spectra, or fewer
+/// while the block has been followed for fewer; along a sweep's even grid that leaves an
+/// error of the fifth order in the step). Empty at first (every block then takes the QR iteration); it allocates
 /// only while its buffers grow to the size of a spectrum.
 #[derive(Debug, Clone, Default)]
 pub struct SpectrumHistory {
@@ -562,39 +563,8 @@ pub struct SpectrumHistory {
     polished: usize,
 }
 
-/// How many backward differences of an eigenvalue an estimate uses at most: four, the
-/// polynomial through five spectra (along `cs2-d3`'s grid of 0.1 m/s its estimates are off by
-/// about `3e-10` of the eigenvalue, against `8e-6` for the line through two, so that Newton's
-/// method on the quartic ends at its second point instead of its third).
-const ESTIMATE_DIFFERENCES: usize = 4;
-
-/// The backward differences `∇¹ … ∇ᵈ` of one eigenvalue at the last spectrum (`d = depth`,
-/// how many spectra in a row it was followed through, up to [`ESTIMATE_DIFFERENCES`]).
-#[derive(Debug, Clone, Copy, Default)]
-struct Differences {
-    of_order: [Complex<f64>; ESTIMATE_DIFFERENCES],
-    depth: usize,
-}
-
-impl Differences {
-    /// The value at the next point of an even grid, `z + ∇¹ + … + ∇ᵈ`, from `z` at the last.
-    fn extrapolate(&self, z: Complex<f64>) -> Complex<f64> {
-        self.of_order[..self.depth].iter().fold(z, |sum, d| sum + d)
-    }
-
-    /// The differences at the next point, where the eigenvalue moved from `last` to `next`.
-    fn after(&self, last: Complex<f64>, next: Complex<f64>) -> Self {
-        let mut of_order = [Complex::new(0.0, 0.0); ESTIMATE_DIFFERENCES];
-        of_order[0] = next - last;
-        for k in 1..ESTIMATE_DIFFERENCES {
-            of_order[k] = of_order[k - 1] - self.of_order[k - 1];
-        }
-        Differences {
-            of_order,
-            depth: (self.depth + 1).min(ESTIMATE_DIFFERENCES),
-        }
-    }
-}
+/// The backward differences of one eigenvalue over the spectra before.
+type Differences = BackwardDifferences<Complex<f64>>;
 
 impl SpectrumHistory {
     /// Starts recording a spectrum.
@@ -1422,40 +1392,6 @@ mod tests {
 
     // Protects the fallback: a size outside the static ones (m + n = 17) still gives the
     // dynamic path's spectrum.
-    /// Protects the estimates' extrapolation: followed over five points of an even grid, an
-    /// eigenvalue moving along a complex quartic is predicted at the sixth exactly (to
-    /// rounding); with fewer points the differences used are only those known (after one
-    /// point the estimate is the value, after two the line through two).
-    #[test]
-    fn backward_differences_extrapolate_quartics_exactly() {
-        let path = |k: f64| {
-            Complex::new(
-                -0.01 + 0.002 * k - 1e-4 * k.powi(3),
-                2.3 + 0.01 * k + 3e-5 * k.powi(4),
-            )
-        };
-        let mut differences = Differences::default();
-        let mut last = path(0.0);
-        assert_eq!(differences.extrapolate(last), last);
-        for k in 1..=5 {
-            let next = path(f64::from(k));
-            differences = differences.after(last, next);
-            last = next;
-            let predicted = differences.extrapolate(last);
-            if k == 1 {
-                assert_eq!(predicted, 2.0 * path(1.0) - path(0.0));
-            }
-            if k >= 4 {
-                let exact = path(f64::from(k + 1));
-                assert!(
-                    (predicted - exact).norm() <= 1e-14,
-                    "{k}: {predicted} vs {exact}"
-                );
-            }
-        }
-        assert_eq!(differences.depth, ESTIMATE_DIFFERENCES);
-    }
-
     #[test]
     fn sizes_beyond_the_static_ones_take_the_dynamic_path() {
         let matrices = random_matrices(17, &mut ChaCha8Rng::seed_from_u64(9));
