@@ -741,7 +741,8 @@ impl LandedSwings {
 }
 
 /// Most Newton steps of a landing before the bracketed solver takes over (from the chord of a
-/// segment [`solve::newton_within`] stops after two or three evaluations).
+/// segment Newton's method stops after two or three evaluations, from an extrapolated guess
+/// after one).
 const NEWTON_LANDING_STEPS: usize = 8;
 
 /// The swing (rad) at wind `wind` (m/s) on the segment from `a` to `b` of the path, whose
@@ -781,18 +782,15 @@ pub(crate) fn land_from(
     let chord = a.phi + fraction * (b.phi - a.phi);
     let guess = guess.filter(|g| *g > lo && *g < hi).unwrap_or(chord);
     // The segment is monotone in `phi` and `U`, and `U²(phi)` is explicit (docs/model.md
-    // §3.1), so `F(·, U)` has one root on it: Newton from the chord finds it in about two
-    // evaluations where it stays on the segment; the bracketed solver is the fallback.
-    let newton = |phi: f64| {
-        swing_residual_and_slopes(case, wind, phi)
-            .ok()
-            .map(|r| (r.value, r.d_phi))
-    };
+    // §3.1), so `F(·, U)` has one root on it: Newton's method from the guess finds it in one
+    // to three evaluations where it stays on the segment; the bracketed solver is the
+    // fallback.
     let curved = |phi: f64| {
         swing_residual_and_slopes(case, wind, phi)
             .ok()
             .map(|r| (r.value, r.d_phi, r.d_phi_phi))
     };
+    let newton = |phi: f64| curved(phi).map(|(value, slope, _)| (value, slope));
     if let Some(phi) = solve::newton_within_curved(curved, guess, (lo, hi), NEWTON_LANDING_STEPS) {
         return Ok(phi);
     }

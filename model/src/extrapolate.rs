@@ -45,12 +45,6 @@ impl<T: Copy + Default + Add<Output = T> + Sub<Output = T>> BackwardDifferences<
     pub(crate) fn is_full(&self) -> bool {
         self.depth == DIFFERENCES
     }
-
-    /// How many differences are known.
-    #[cfg(test)]
-    pub(crate) fn depth(&self) -> usize {
-        self.depth
-    }
 }
 
 #[cfg(test)]
@@ -94,6 +88,6 @@ mod tests {
                 assert!((real.extrapolate(last.im) - exact.im).abs() <= 1e-14);
             }
         }
-        assert_eq!(differences.depth(), DIFFERENCES);
+        assert!(differences.is_full());
     }
 }

@@ -191,7 +191,7 @@ fn static_state_matrix<const N: usize, const S: usize>(
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let (lower, _) = static_lower_rows::<N, S>(matrices, circulatory)?;
+    let lower = static_lower_rows::<N, S>(matrices, circulatory)?;
     Ok(SMatrix::<f64, S, S>::from_fn(|i, j| {
         state_entry(&lower, i, j)
     }))
@@ -213,8 +213,8 @@ fn state_entry<const N: usize, const S: usize>(
 }
 
 /// The `q̇` rows `M⁻¹ [−(K + H), −C]` of the state matrix (`H` dropped when `circulatory` is
-/// [`Circulatory::Neglected`]) on the stack, and the coordinate blocks ([`coordinate_blocks`])
-/// they were solved by: `M` is block diagonal like the other matrices, so each block's
+/// [`Circulatory::Neglected`]) on the stack, solved by the coordinate blocks
+/// ([`coordinate_blocks`]): `M` is block diagonal like the other matrices, so each block's
 /// coordinates are solved by an LU (partial pivoting) of its own block of `M`, and the rows
 /// are exact zeros between blocks. Partial pivoting never looks outside a block (the other
 /// entries of its columns are zeros), so the pivots are those of one LU of the whole `M`, and
@@ -223,7 +223,7 @@ fn state_entry<const N: usize, const S: usize>(
 fn static_lower_rows<const N: usize, const S: usize>(
     matrices: &Matrices,
     circulatory: Circulatory,
-) -> Result<(SMatrix<f64, N, S>, [usize; N]), StabilityError>
+) -> Result<SMatrix<f64, N, S>, StabilityError>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
@@ -262,7 +262,7 @@ where
     if is_singular(pivots.largest, pivots.smallest, N) {
         return Err(StabilityError::SingularMassMatrix);
     }
-    Ok((lower, labels))
+    Ok(lower)
 }
 
 /// The largest and smallest `|pivot|` of LU factorisations of blocks of `M`.
@@ -508,7 +508,7 @@ fn static_spectrum_into<const N: usize, const S: usize>(
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
-    let (lower, _) = static_lower_rows::<N, S>(matrices, circulatory)?;
+    let lower = static_lower_rows::<N, S>(matrices, circulatory)?;
     if !lower.iter().all(|x| x.is_finite()) {
         first_not_finite("A", S, S, |i, j| state_entry(&lower, i, j))?;
     }
@@ -539,8 +539,8 @@ where
 /// moved over the spectra before: the estimates for the next call's blocks, extrapolated by
 /// Newton's backward differences (the polynomial through the last five spectra, or fewer
 /// while the block has been followed for fewer; along a sweep's even grid that leaves an
-/// error of the fifth order in the step). Empty at first (every block then takes the QR iteration); it allocates
-/// only while its buffers grow to the size of a spectrum.
+/// error of the fifth order in the step). Empty at first (every block then takes the QR
+/// iteration); it allocates only while its buffers grow to the size of a spectrum.
 #[derive(Debug, Clone, Default)]
 pub struct SpectrumHistory {
     /// The last spectrum's blocks, in order: the first index of each (in the matrix it was
