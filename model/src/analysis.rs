@@ -14,8 +14,8 @@ use crate::path::{
     off_grid_point, used_sym_indices,
 };
 use crate::stability::{
-    self, Bifurcation, Circulatory, Complex, CrossingKind, Evaluator, HopfPoint, SweepPoint,
-    SweepWorkspace, WindMatrices,
+    self, Bifurcation, Circulatory, Complex, CrossingKind, Evaluator, HopfPoint, StateRows,
+    SweepPoint, SweepWorkspace, WindMatrices,
 };
 use crate::state;
 use std::cell::Cell;
@@ -464,6 +464,7 @@ impl<'a> PathStream<'a> {
             (Some(&a), Some(&b)) => (a, b),
             _ => (0.0, 0.0),
         };
+        let mut rows = StateRows::default();
         for (k, &leg) in self.legs.iter().enumerate() {
             let mut source = match RisingLeg::new(
                 self.case,
@@ -512,10 +513,14 @@ impl<'a> PathStream<'a> {
                 }
             };
             while let Some(point) = source.next_point() {
-                window.push_back(point?);
+                let point = point?;
+                // The state rows of every setting from one check, split and solve.
+                rows.fill(&point.matrices, settings)
+                    .map_err(|e| ModelError::from(e.at_wind(point.point.state.wind)))?;
+                window.push_back(point);
                 self.held.set(self.held.get().max(window.len()));
                 for (s, run) in runs.iter_mut().enumerate() {
-                    if let Some(p) = run.push(&context, &window)? {
+                    if let Some(p) = run.push(&context, &window, &rows)? {
                         if leg.rising {
                             hand_out(s, &p)?;
                         } else {
@@ -768,15 +773,16 @@ impl LegRun {
         &mut self,
         context: &LegContext<'_, '_>,
         window: &VecDeque<Box<LegPoint>>,
+        rows: &StateRows,
     ) -> Result<Option<Handed>, ModelError> {
         let Some(last) = window.back() else {
             return Ok(None);
         };
         let wind = last.point.state.wind;
         (context.progress)();
-        let spectrum =
-            self.workspace
-                .point::<ModelError>(&last.matrices, wind, self.circulatory)?;
+        let spectrum = self
+            .workspace
+            .point_of_rows::<ModelError>(rows, wind, self.circulatory)?;
         self.first_wind.get_or_insert(wind);
         let stream = context.stream;
         let fold = &stream.path.points[stream.legs[context.leg].last];

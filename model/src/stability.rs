@@ -22,8 +22,9 @@ mod sweep;
 mod tracking;
 
 pub use eigen::{
-    Eigenpair, Eigenvalues, STATIC_DIMENSIONS, SpectrumHistory, eigenpair, eigenvalue_derivative,
-    eigenvalues, eigenvalues_into, eigenvalues_of, spectrum_distance, spectrum_into, state_matrix,
+    Eigenpair, Eigenvalues, STATIC_DIMENSIONS, SpectrumHistory, StateRows, eigenpair,
+    eigenvalue_derivative, eigenvalues, eigenvalues_into, eigenvalues_of, spectrum_distance,
+    spectrum_into, spectrum_of_rows_into, state_matrix,
 };
 pub use nalgebra::Complex;
 pub(crate) use sweep::{

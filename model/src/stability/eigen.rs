@@ -149,8 +149,9 @@ pub fn state_matrix(
     let n = check_matrices(matrices)?;
     macro_rules! copied_static {
         ($n:literal, $s:literal) => {{
-            let a = static_state_matrix::<$n, $s>(matrices, circulatory)?;
-            Ok(DMatrix::from_fn($s, $s, |i, j| a[(i, j)]))
+            let mut lower = SMatrix::<f64, $n, $s>::zeros();
+            static_rows_into::<$n, $s>(matrices, RowsOut::one(circulatory, lower.as_mut_slice()))?;
+            Ok(DMatrix::from_fn($s, $s, |i, j| state_entry(&lower, i, j)))
         }};
     }
     by_static_dimension!(
@@ -166,35 +167,144 @@ fn dynamic_state_matrix(
     n: usize,
     circulatory: Circulatory,
 ) -> Result<DMatrix<f64>, StabilityError> {
-    let stiffness = if circulatory.is_kept() {
-        &matrices.k + &matrices.h
-    } else {
-        matrices.k.clone()
-    };
-    let mut rhs = DMatrix::zeros(n, 2 * n);
-    rhs.view_mut((0, 0), (n, n)).copy_from(&(-stiffness));
-    rhs.view_mut((0, n), (n, n)).copy_from(&(-&matrices.c));
-    let lower = solve_mass(&matrices.m, rhs)?;
-    let mut a = DMatrix::zeros(2 * n, 2 * n);
-    a.view_mut((0, n), (n, n)).fill_with_identity();
-    a.view_mut((n, 0), (n, 2 * n)).copy_from(&lower);
-    Ok(a)
+    let mut lower = vec![0.0; 2 * n * n];
+    dynamic_rows_into(matrices, RowsOut::one(circulatory, &mut lower))?;
+    Ok(dynamic_from_rows(n, &lower))
 }
 
-/// [`state_matrix`] on the stack for `N = m + n` coordinates and state dimension `S = 2N`
-/// (the lower half of [`static_lower_rows`] under `[0, I]`). The caller has checked
-/// `matrices` ([`check_matrices`]) and that they are `N × N`.
-fn static_state_matrix<const N: usize, const S: usize>(
-    matrices: &Matrices,
-    circulatory: Circulatory,
-) -> Result<SMatrix<f64, S, S>, StabilityError>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-{
-    let lower = static_lower_rows::<N, S>(matrices, circulatory)?;
-    Ok(SMatrix::<f64, S, S>::from_fn(|i, j| {
-        state_entry(&lower, i, j)
-    }))
+/// The `2n × 2n` state matrix `[[0, I], lower]` of `n` coordinates from its `q̇` rows
+/// (`lower`, column-major `n × 2n`).
+fn dynamic_from_rows(n: usize, lower: &[f64]) -> DMatrix<f64> {
+    let mut a = DMatrix::zeros(2 * n, 2 * n);
+    a.view_mut((0, n), (n, n)).fill_with_identity();
+    a.view_mut((n, 0), (n, 2 * n))
+        .copy_from(&nalgebra::DMatrixView::from_slice(lower, n, 2 * n));
+    a
+}
+
+/// The `q̇` rows of the state matrices of docs/model.md §7 for the settings of `H` of one
+/// set of matrices, `M⁻¹ [−(K + H), −C]` with `H` kept and `M⁻¹ [−K, −C]` with it neglected:
+/// what [`spectrum_of_rows_into`] takes the spectrum of. Both settings share `M` and `C`, so
+/// filling both checks the matrices, splits them into blocks and factorises `M` once, and
+/// solves for `C` once; the rows of each setting are those it has alone, to the last bit
+/// ([`static_rows_into`]), and so are its eigenvalues. Its buffers allocate only while they
+/// grow.
+#[derive(Debug, Clone, Default)]
+pub struct StateRows {
+    /// The number `m + n` of coordinates of the matrices last filled from.
+    coords: usize,
+    /// The rows with `H` kept and neglected (column-major `n × 2n`), empty where not asked.
+    rows: [Vec<f64>; 2],
+}
+
+impl StateRows {
+    /// The rows of `matrices` for each setting of `settings` (the others left empty):
+    /// the same checks and errors as [`state_matrix`].
+    pub fn fill(
+        &mut self,
+        matrices: &Matrices,
+        settings: &[Circulatory],
+    ) -> Result<(), StabilityError> {
+        self.coords = 0;
+        for rows in &mut self.rows {
+            rows.clear();
+        }
+        let n = check_matrices(matrices)?;
+        let [kept, neglected] = &mut self.rows;
+        let mut out = RowsOut {
+            kept: None,
+            neglected: None,
+        };
+        for setting in settings {
+            let rows = if setting.is_kept() {
+                &mut *kept
+            } else {
+                &mut *neglected
+            };
+            rows.resize(2 * n * n, 0.0);
+        }
+        if !kept.is_empty() {
+            out.kept = Some(kept.as_mut_slice());
+        }
+        if !neglected.is_empty() {
+            out.neglected = Some(neglected.as_mut_slice());
+        }
+        macro_rules! on_stack {
+            ($n:literal, $s:literal) => {
+                static_rows_into::<$n, $s>(matrices, out)
+            };
+        }
+        by_static_dimension!(n, on_stack, dynamic_rows_into(matrices, out))?;
+        self.coords = n;
+        Ok(())
+    }
+
+    /// The number `m + n` of coordinates of the rows (0 before a [`Self::fill`] succeeds).
+    pub fn coords(&self) -> usize {
+        self.coords
+    }
+
+    /// The rows of `circulatory` (column-major `n × 2n`), empty where the last
+    /// [`Self::fill`] did not ask for it or failed.
+    fn of(&self, circulatory: Circulatory) -> &[f64] {
+        &self.rows[usize::from(!circulatory.is_kept())]
+    }
+}
+
+/// Where the rows of each setting of `H` go (column-major `n × 2n` for `n` coordinates);
+/// `None` for a setting not asked for.
+struct RowsOut<'a> {
+    kept: Option<&'a mut [f64]>,
+    neglected: Option<&'a mut [f64]>,
+}
+
+impl<'a> RowsOut<'a> {
+    /// The rows of the one setting `circulatory` into `rows`.
+    fn one(circulatory: Circulatory, rows: &'a mut [f64]) -> Self {
+        if circulatory.is_kept() {
+            RowsOut {
+                kept: Some(rows),
+                neglected: None,
+            }
+        } else {
+            RowsOut {
+                kept: None,
+                neglected: Some(rows),
+            }
+        }
+    }
+}
+
+/// [`StateRows::fill`] on the heap for any `n = m + n` (the fallback of the static sizes):
+/// one LU of the whole `M` for every setting asked.
+fn dynamic_rows_into(matrices: &Matrices, out: RowsOut<'_>) -> Result<(), StabilityError> {
+    let n = matrices.m.nrows();
+    let lu = matrices.m.clone().lu();
+    let pivots = lu.u().diagonal().map(f64::abs);
+    if is_singular(pivots.max(), pivots.min(), n) {
+        return Err(StabilityError::SingularMassMatrix);
+    }
+    for (circulatory, rows) in [
+        (Circulatory::Kept, out.kept),
+        (Circulatory::Neglected, out.neglected),
+    ] {
+        let Some(rows) = rows else {
+            continue;
+        };
+        let stiffness = if circulatory.is_kept() {
+            &matrices.k + &matrices.h
+        } else {
+            matrices.k.clone()
+        };
+        let mut rhs = DMatrix::zeros(n, 2 * n);
+        rhs.view_mut((0, 0), (n, n)).copy_from(&(-stiffness));
+        rhs.view_mut((0, n), (n, n)).copy_from(&(-&matrices.c));
+        if !lu.solve_mut(&mut rhs) {
+            return Err(StabilityError::SingularMassMatrix);
+        }
+        rows.copy_from_slice(rhs.as_slice());
+    }
+    Ok(())
 }
 
 /// Entry `(i, j)` of the state matrix `[[0, I], lower]` of `N` coordinates.
@@ -212,57 +322,45 @@ fn state_entry<const N: usize, const S: usize>(
     }
 }
 
-/// The `q̇` rows `M⁻¹ [−(K + H), −C]` of the state matrix (`H` dropped when `circulatory` is
-/// [`Circulatory::Neglected`]) on the stack, solved by the coordinate blocks
-/// ([`coordinate_blocks`]): `M` is block diagonal like the other matrices, so each block's
-/// coordinates are solved by an LU (partial pivoting) of its own block of `M`, and the rows
-/// are exact zeros between blocks. Partial pivoting never looks outside a block (the other
-/// entries of its columns are zeros), so the pivots are those of one LU of the whole `M`, and
-/// the singularity test of docs/model.md §7 is made on them all together. The caller has
-/// checked `matrices` ([`check_matrices`]) and that they are `N × N`.
-fn static_lower_rows<const N: usize, const S: usize>(
+/// The `q̇` rows of [`StateRows`] for every setting of `out` on the stack, solved by the
+/// coordinate blocks ([`coordinate_blocks`], of the couplings of every setting asked): `M`
+/// is block diagonal like the other matrices, so each block's coordinates are solved by an
+/// LU (partial pivoting) of its own block of `M`, and the rows are exact zeros between
+/// blocks. Partial pivoting never looks outside a block (the other entries of its columns
+/// are zeros), so the pivots are those of one LU of the whole `M`, and the singularity test
+/// of docs/model.md §7 is made on them all together. A block that only `H` couples is, for
+/// the setting without `H`, two blocks solved together: the eliminations between them
+/// multiply and add exact zeros, so its rows are those of its own split, to the last bit
+/// (only an exact zero between the two may carry the other sign).
+/// The caller has checked `matrices` ([`check_matrices`]) and that they are `N × N`; the
+/// rows of `out` are `N × S` and zero on entry.
+fn static_rows_into<const N: usize, const S: usize>(
     matrices: &Matrices,
-    circulatory: Circulatory,
-) -> Result<SMatrix<f64, N, S>, StabilityError>
+    mut out: RowsOut<'_>,
+) -> Result<(), StabilityError>
 where
     Const<N>: DimMin<Const<N>, Output = Const<N>>,
 {
     debug_assert_eq!(S, 2 * N);
     let mut labels = [0; N];
-    coordinate_blocks(matrices, circulatory, &mut labels);
-    let mut lower = SMatrix::<f64, N, S>::zeros();
+    coordinate_blocks(matrices, &out, &mut labels);
     let mut pivots = Pivots::default();
     let solved = if labels.iter().all(|&label| label == 0) {
         // One block: the fixed-size solve of the whole.
         let all: [usize; N] = std::array::from_fn(|i| i);
-        solve_fixed_block::<N, S>(
-            matrices,
-            circulatory,
-            &all,
-            lower.as_mut_slice(),
-            &mut pivots,
-        )
+        solve_fixed_block::<N, S>(matrices, &all, &mut out, &mut pivots)
     } else {
         for_each_block(&labels, |block| {
-            solve_block(
-                matrices,
-                circulatory,
-                block,
-                lower.as_mut_slice(),
-                &mut pivots,
-            )
-            .then_some(())
-            .ok_or(())
+            solve_block(matrices, block, &mut out, &mut pivots)
+                .then_some(())
+                .ok_or(())
         })
         .is_ok()
     };
-    if !solved {
+    if !solved || is_singular(pivots.largest, pivots.smallest, N) {
         return Err(StabilityError::SingularMassMatrix);
     }
-    if is_singular(pivots.largest, pivots.smallest, N) {
-        return Err(StabilityError::SingularMassMatrix);
-    }
-    Ok(lower)
+    Ok(())
 }
 
 /// The largest and smallest `|pivot|` of LU factorisations of blocks of `M`.
@@ -284,14 +382,13 @@ impl Default for Pivots {
 /// [`solve_fixed_block`] for a block of any size up to 16 coordinates (false beyond).
 fn solve_block(
     matrices: &Matrices,
-    circulatory: Circulatory,
     block: &[usize],
-    lower: &mut [f64],
+    out: &mut RowsOut<'_>,
     pivots: &mut Pivots,
 ) -> bool {
     macro_rules! solve {
         ($b:literal, $t:literal) => {
-            solve_fixed_block::<$b, $t>(matrices, circulatory, block, lower, pivots)
+            solve_fixed_block::<$b, $t>(matrices, block, out, pivots)
         };
     }
     match block.len() {
@@ -300,16 +397,15 @@ fn solve_block(
     }
 }
 
-/// Solves the coordinates `block` (`B` of them, ascending) of `M X = [−(K + H), −C]`
-/// (`T = 2B` right-hand columns) by an LU with partial pivoting of their block of `M`, writes
-/// `X` into the rows and columns of those coordinates of `lower` (the column-major `n × 2n`
-/// rows of the whole state matrix, `n = lower.len() / 2n`), and records the pivots; false where
-/// the block is exactly singular.
+/// Solves the coordinates `block` (`B` of them, ascending) of `M X = [−(K + H), −C]` and
+/// `M X = [−K, −C]`, for the settings of `out` (`T = 2B` right-hand columns each), by one LU
+/// with partial pivoting of their block of `M`, the columns of `−C` solved once; writes `X`
+/// into the rows and columns of those coordinates of each setting's rows in `out`, and
+/// records the pivots; false where the block is exactly singular.
 fn solve_fixed_block<const B: usize, const T: usize>(
     matrices: &Matrices,
-    circulatory: Circulatory,
     block: &[usize],
-    lower: &mut [f64],
+    out: &mut RowsOut<'_>,
     pivots: &mut Pivots,
 ) -> bool
 where
@@ -317,75 +413,140 @@ where
 {
     debug_assert_eq!((block.len(), T), (B, 2 * B));
     let n = matrices.m.nrows();
-    let mass = SMatrix::<f64, B, B>::from_fn(|r, c| matrices.m[(block[r], block[c])]);
+    // The first setting asked, with `−C`; the other, where both are, has its stiffness alone.
+    let first = if out.kept.is_some() {
+        Circulatory::Kept
+    } else {
+        Circulatory::Neglected
+    };
+    let both = out.kept.is_some() && out.neglected.is_some();
     let mut rhs = SMatrix::<f64, B, T>::zeros();
+    let mut other = SMatrix::<f64, B, B>::zeros();
     for (c, &j) in block.iter().enumerate() {
         for (r, &i) in block.iter().enumerate() {
-            rhs[(r, c)] = -stiffness(matrices, circulatory, i, j);
+            rhs[(r, c)] = -stiffness(matrices, first, i, j);
             rhs[(r, B + c)] = -matrices.c[(i, j)];
+            if both {
+                other[(r, c)] = -matrices.k[(i, j)];
+            }
         }
     }
     let solved = if B == 2 {
-        let m = [[mass[(0, 0)], mass[(0, 1)]], [mass[(1, 0)], mass[(1, 1)]]];
-        solve_two_by_two(m, rhs.as_mut_slice(), pivots)
+        let m = &matrices.m;
+        let mass = [
+            [m[(block[0], block[0])], m[(block[0], block[1])]],
+            [m[(block[1], block[0])], m[(block[1], block[1])]],
+        ];
+        TwoByTwoLu::new(mass, pivots).is_some_and(|lu| {
+            lu.solve(rhs.as_mut_slice());
+            if both {
+                lu.solve(other.as_mut_slice());
+            }
+            true
+        })
     } else {
+        let mass = SMatrix::<f64, B, B>::from_fn(|r, c| matrices.m[(block[r], block[c])]);
         let lu = mass.lu();
         let diagonal = lu.u().diagonal().map(f64::abs);
         pivots.largest = pivots.largest.max(diagonal.max());
         pivots.smallest = pivots.smallest.min(diagonal.min());
-        lu.solve_mut(&mut rhs)
+        lu.solve_mut(&mut rhs) && (!both || lu.solve_mut(&mut other))
     };
     if !solved {
         return false;
     }
-    for (c, &j) in block.iter().enumerate() {
-        for (r, &i) in block.iter().enumerate() {
-            lower[i + n * j] = rhs[(r, c)];
-            lower[i + n * (n + j)] = rhs[(r, B + c)];
-        }
+    let (first_rows, second_rows) = if first.is_kept() {
+        (out.kept.as_deref_mut(), out.neglected.as_deref_mut())
+    } else {
+        (out.neglected.as_deref_mut(), None)
+    };
+    if let Some(rows) = first_rows {
+        scatter(rows, n, block, |r, c| rhs[(r, c)], |r, c| rhs[(r, B + c)]);
+    }
+    if let Some(rows) = second_rows {
+        scatter(rows, n, block, |r, c| other[(r, c)], |r, c| rhs[(r, B + c)]);
     }
     true
 }
 
-/// Solves `m X = B` in place for the 2×2 `m` (rows) and `B` in `rhs` (two rows, column-major)
-/// by the LU with partial pivoting that nalgebra's `LU` computes, the same operations in the
-/// same order (so the same numbers to the last bit: the row of the larger `|m_i0|` first, the
-/// multiplier by the reciprocal of the pivot, forward and back substitution), without its
-/// generic machinery; records the pivots; false where a pivot is exactly zero.
-fn solve_two_by_two(m: [[f64; 2]; 2], rhs: &mut [f64], pivots: &mut Pivots) -> bool {
-    let [[m00, m01], [m10, m11]] = m;
-    // Row `first` holds the pivot of the first column (the first of equal magnitudes).
-    let swap = m10.abs() > m00.abs();
-    let (u00, u01, l, m11) = if swap {
-        (m10, m11, m00, m01)
-    } else {
-        (m00, m01, m10, m11)
-    };
-    if u00 == 0.0 {
-        // nalgebra leaves such a column as it is; its solve then fails on the zero pivot.
-        pivots.largest = pivots.largest.max(m11.abs());
-        pivots.smallest = 0.0;
-        return false;
+/// Writes the solution of a block of coordinates, `stiffness_part` (`M⁻¹` times the
+/// stiffness) and `damping_part` (`M⁻¹` times `−C`) at the block's `(row, column)`, into the
+/// rows and columns of those coordinates of `rows` (column-major `n × 2n`).
+fn scatter(
+    rows: &mut [f64],
+    n: usize,
+    block: &[usize],
+    stiffness_part: impl Fn(usize, usize) -> f64,
+    damping_part: impl Fn(usize, usize) -> f64,
+) {
+    for (c, &j) in block.iter().enumerate() {
+        for (r, &i) in block.iter().enumerate() {
+            rows[i + n * j] = stiffness_part(r, c);
+            rows[i + n * (n + j)] = damping_part(r, c);
+        }
     }
-    let l = l * (1.0 / u00);
-    let u11 = -u01 * l + m11;
-    pivots.largest = pivots.largest.max(u00.abs().max(u11.abs()));
-    pivots.smallest = pivots.smallest.min(u00.abs().min(u11.abs()));
-    if u11 == 0.0 {
-        return false;
-    }
-    for column in rhs.chunks_exact_mut(2) {
-        let (b0, b1) = if swap {
-            (column[1], column[0])
+}
+
+/// The LU with partial pivoting of a 2×2 matrix as nalgebra's `LU` computes it, with the
+/// same operations in the same order (so the same numbers to the last bit: the row of the
+/// larger `|m_i0|` first, the multiplier by the reciprocal of the pivot), without its generic
+/// machinery.
+#[derive(Debug, Clone, Copy)]
+struct TwoByTwoLu {
+    /// Whether the rows are swapped.
+    swap: bool,
+    u00: f64,
+    u01: f64,
+    u11: f64,
+    /// The multiplier of the first row taken from the second.
+    l: f64,
+}
+
+impl TwoByTwoLu {
+    /// The factors of `m` (rows), its pivots recorded; `None` where a pivot is exactly zero.
+    fn new(m: [[f64; 2]; 2], pivots: &mut Pivots) -> Option<Self> {
+        let [[m00, m01], [m10, m11]] = m;
+        // Row `first` holds the pivot of the first column (the first of equal magnitudes).
+        let swap = m10.abs() > m00.abs();
+        let (u00, u01, l, m11) = if swap {
+            (m10, m11, m00, m01)
         } else {
-            (column[0], column[1])
+            (m00, m01, m10, m11)
         };
-        let b1 = -b0 * l + b1;
-        let x1 = b1 / u11;
-        column[0] = (-x1 * u01 + b0) / u00;
-        column[1] = x1;
+        if u00 == 0.0 {
+            // nalgebra leaves such a column as it is; its solve then fails on the zero pivot.
+            pivots.largest = pivots.largest.max(m11.abs());
+            pivots.smallest = 0.0;
+            return None;
+        }
+        let l = l * (1.0 / u00);
+        let u11 = -u01 * l + m11;
+        pivots.largest = pivots.largest.max(u00.abs().max(u11.abs()));
+        pivots.smallest = pivots.smallest.min(u00.abs().min(u11.abs()));
+        (u11 != 0.0).then_some(TwoByTwoLu {
+            swap,
+            u00,
+            u01,
+            u11,
+            l,
+        })
     }
-    true
+
+    /// Solves `m X = B` in place for `B` in `rhs` (two rows, column-major), by forward and
+    /// back substitution as nalgebra's solve does.
+    fn solve(&self, rhs: &mut [f64]) {
+        for column in rhs.chunks_exact_mut(2) {
+            let (b0, b1) = if self.swap {
+                (column[1], column[0])
+            } else {
+                (column[0], column[1])
+            };
+            let b1 = -b0 * self.l + b1;
+            let x1 = b1 / self.u11;
+            column[0] = (-x1 * self.u01 + b0) / self.u00;
+            column[1] = x1;
+        }
+    }
 }
 
 /// `K + H` at `(i, j)`, or `K` alone when `circulatory` is [`Circulatory::Neglected`].
@@ -398,14 +559,16 @@ fn stiffness(matrices: &Matrices, circulatory: Circulatory, i: usize, j: usize) 
 }
 
 /// The blocks ([`blocks`]) of the coordinates of `matrices`: `i — j` wherever `M`, `C` or
-/// the stiffness ([`stiffness`]) couples them. The state matrix is block diagonal with them
-/// (coordinate and velocity of each block together): its `q̇` rows are `M⁻¹` times those
-/// matrices, and `M⁻¹` is block diagonal with `M`.
-fn coordinate_blocks(matrices: &Matrices, circulatory: Circulatory, labels: &mut [usize]) {
+/// the stiffness ([`stiffness`]) of a setting of `out` couples them. The state matrix of each
+/// setting is block diagonal with them (coordinate and velocity of each block together): its
+/// `q̇` rows are `M⁻¹` times those matrices, and `M⁻¹` is block diagonal with `M`.
+fn coordinate_blocks(matrices: &Matrices, out: &RowsOut<'_>, labels: &mut [usize]) {
+    let (kept, neglected) = (out.kept.is_some(), out.neglected.is_some());
     let coupled = |i: usize, j: usize| {
         let any = matrices.m[(i, j)] != 0.0
             || matrices.c[(i, j)] != 0.0
-            || stiffness(matrices, circulatory, i, j) != 0.0;
+            || (kept && stiffness(matrices, Circulatory::Kept, i, j) != 0.0)
+            || (neglected && matrices.k[(i, j)] != 0.0);
         if any { 1.0 } else { 0.0 }
     };
     blocks(matrices.m.nrows(), &coupled, labels);
@@ -415,21 +578,6 @@ fn coordinate_blocks(matrices: &Matrices, circulatory: Circulatory, labels: &mut
 /// `|pivot|` at most `n · eps` times the largest.
 fn is_singular(largest: f64, smallest: f64, n: usize) -> bool {
     largest <= 0.0 || smallest <= (n as f64) * f64::EPSILON * largest
-}
-
-/// Solves `M X = rhs`, refusing a (numerically) singular `M`.
-fn solve_mass(mass: &DMatrix<f64>, mut rhs: DMatrix<f64>) -> Result<DMatrix<f64>, StabilityError> {
-    let n = mass.nrows();
-    let lu = mass.clone().lu();
-    let pivots = lu.u().diagonal().map(f64::abs);
-    if is_singular(pivots.max(), pivots.min(), n) {
-        return Err(StabilityError::SingularMassMatrix);
-    }
-    if lu.solve_mut(&mut rhs) {
-        Ok(rhs)
-    } else {
-        Err(StabilityError::SingularMassMatrix)
-    }
 }
 
 /// The eigenvalues of the state matrix of `matrices` (docs/model.md §7), sorted by decreasing real
@@ -473,16 +621,66 @@ pub fn spectrum_into(
     let n = check_matrices(matrices)?;
     history.begin();
     macro_rules! on_stack {
-        ($n:literal, $s:literal) => {
-            static_spectrum_into::<$n, $s>(matrices, circulatory, values, history)
-        };
+        ($n:literal, $s:literal) => {{
+            let mut lower = SMatrix::<f64, $n, $s>::zeros();
+            static_rows_into::<$n, $s>(matrices, RowsOut::one(circulatory, lower.as_mut_slice()))?;
+            static_spectrum_into::<$n, $s>(&lower, values, history)
+        }};
     }
     by_static_dimension!(n, on_stack, {
         let a = dynamic_state_matrix(matrices, n, circulatory)?;
-        check_finite("A", &a)?;
-        values.clear();
-        append_eigenvalues(2 * n, |i, j| a[(i, j)], values, Some(&mut *history))
+        dynamic_spectrum_into(&a, values, history)
     })?;
+    finish_spectrum(values, history)
+}
+
+/// [`spectrum_into`] for the setting `circulatory` of the rows `rows` last filled
+/// ([`StateRows::fill`]; [`StabilityError::Empty`] where they do not hold that setting):
+/// the same numbers, without checking, splitting and factorising the matrices again.
+pub fn spectrum_of_rows_into(
+    rows: &StateRows,
+    circulatory: Circulatory,
+    values: &mut Vec<Complex<f64>>,
+    history: &mut SpectrumHistory,
+) -> Result<(), StabilityError> {
+    let (n, lower) = (rows.coords, rows.of(circulatory));
+    if n == 0 || lower.len() != 2 * n * n {
+        return Err(StabilityError::Empty);
+    }
+    history.begin();
+    macro_rules! on_stack {
+        ($n:literal, $s:literal) => {
+            static_spectrum_into::<$n, $s>(
+                &SMatrix::<f64, $n, $s>::from_column_slice(lower),
+                values,
+                history,
+            )
+        };
+    }
+    by_static_dimension!(n, on_stack, {
+        let a = dynamic_from_rows(n, lower);
+        dynamic_spectrum_into(&a, values, history)
+    })?;
+    finish_spectrum(values, history)
+}
+
+/// The unsorted spectrum of [`spectrum_into`] of the state matrix `a` on the heap (the
+/// fallback of the static sizes).
+fn dynamic_spectrum_into(
+    a: &DMatrix<f64>,
+    values: &mut Vec<Complex<f64>>,
+    history: &mut SpectrumHistory,
+) -> Result<(), StabilityError> {
+    check_finite("A", a)?;
+    values.clear();
+    append_eigenvalues(a.nrows(), |i, j| a[(i, j)], values, Some(history))
+}
+
+/// The end of [`spectrum_into`]: the unsorted `values` checked, kept in `history`, sorted.
+fn finish_spectrum(
+    values: &mut [Complex<f64>],
+    history: &mut SpectrumHistory,
+) -> Result<(), StabilityError> {
     check_spectrum(values)?;
     history.finish();
     sort_spectrum(values);
@@ -490,8 +688,9 @@ pub fn spectrum_into(
 }
 
 /// The unsorted spectrum of [`spectrum_into`] for `N` coordinates (state dimension `S = 2N`)
-/// on the stack. Kept out of line: each size has its own (large) stack frame, so that a call
-/// of one size touches only the memory its own matrices need.
+/// from the `q̇` rows `lower` of its state matrix, on the stack. Kept out of line: each size
+/// has its own (large) stack frame, so that a call of one size touches only the memory its
+/// own matrices need.
 ///
 /// The diagonal blocks of `A = [[0, I], [P, Q]]` are found on its coordinates alone: each
 /// coordinate `i` is joined to its velocity `N + i` by the identity, so contracting those
@@ -500,17 +699,12 @@ pub fn spectrum_into(
 /// same order and with the same members.
 #[inline(never)]
 fn static_spectrum_into<const N: usize, const S: usize>(
-    matrices: &Matrices,
-    circulatory: Circulatory,
+    lower: &SMatrix<f64, N, S>,
     values: &mut Vec<Complex<f64>>,
     history: &mut SpectrumHistory,
-) -> Result<(), StabilityError>
-where
-    Const<N>: DimMin<Const<N>, Output = Const<N>>,
-{
-    let lower = static_lower_rows::<N, S>(matrices, circulatory)?;
+) -> Result<(), StabilityError> {
     if !lower.iter().all(|x| x.is_finite()) {
-        first_not_finite("A", S, S, |i, j| state_entry(&lower, i, j))?;
+        first_not_finite("A", S, S, |i, j| state_entry(lower, i, j))?;
     }
     values.clear();
     let mut labels = [0; N];
@@ -519,7 +713,7 @@ where
         if any { 1.0 } else { 0.0 }
     };
     blocks(N, &coupled, &mut labels);
-    let entry = |i: usize, j: usize| state_entry(&lower, i, j);
+    let entry = |i: usize, j: usize| state_entry(lower, i, j);
     for_each_block(&labels, |block| {
         with_indices(2 * block.len(), |state| {
             for (k, &i) in block.iter().enumerate() {
@@ -1198,6 +1392,68 @@ mod tests {
             let of_a = eigenvalues_of(&fast).expect("spectrum").values;
             assert_eq!(bits(&of_a), bits(&reference), "eigenvalues_of, n = {n}");
         }
+        assert_shared_rows_are_each_settings_own(matrices);
+    }
+
+    /// Asserts that the state rows filled for both settings of `H` at once are, setting by
+    /// setting, those of its own state matrix (as numbers), and their spectra bit for bit its
+    /// own.
+    fn assert_shared_rows_are_each_settings_own(matrices: &Matrices) {
+        let n = matrices.dim();
+        let mut rows = StateRows::default();
+        rows.fill(matrices, &Circulatory::BOTH).expect("rows");
+        assert_eq!(rows.coords(), n);
+        for with_h in Circulatory::BOTH {
+            let own = state_matrix(matrices, with_h).expect("state matrix");
+            let shared = dynamic_from_rows(n, rows.of(with_h));
+            // Equal as numbers: an exact zero between blocks may carry the other sign.
+            assert_eq!(shared, own, "rows {with_h:?}, n = {n}");
+            let mut values = Vec::new();
+            spectrum_of_rows_into(&rows, with_h, &mut values, &mut SpectrumHistory::default())
+                .expect("spectrum");
+            let reference = dynamic_spectrum(matrices, with_h);
+            assert_eq!(
+                bits(&values),
+                bits(&reference),
+                "spectrum {with_h:?}, n = {n}"
+            );
+        }
+    }
+
+    // Protects the shared solve where only `H` couples two families: the rows without `H`
+    // come from LU factors of blocks of `M` that hold both families, and are still bit for
+    // bit those of each family's own solve; a setting not filled has no spectrum.
+    #[test]
+    fn rows_shared_across_blocks_only_h_couples_are_each_settings_own() {
+        let mut rng = ChaCha8Rng::seed_from_u64(23);
+        for n in 2..=18 {
+            for _ in 0..10 {
+                let mut matrices = random_matrices(n, &mut rng);
+                let h = matrices.h.clone();
+                let family: Vec<usize> = (0..n).map(|i| (i * 3 + n) % 2).collect();
+                decouple(&mut matrices, &family);
+                matrices.h = h;
+                let mut labels = vec![0; n];
+                coordinate_blocks(
+                    &matrices,
+                    &RowsOut::one(Circulatory::Neglected, &mut []),
+                    &mut labels,
+                );
+                let apart = (0..n).filter(|&i| labels[i] == i).count();
+                assert_eq!(apart, 2, "families without H, n = {n}");
+                assert_shared_rows_are_each_settings_own(&matrices);
+            }
+        }
+        let matrices = random_matrices(3, &mut rng);
+        let mut rows = StateRows::default();
+        rows.fill(&matrices, &[Circulatory::Kept]).expect("rows");
+        let mut values = Vec::new();
+        let mut history = SpectrumHistory::default();
+        assert!(spectrum_of_rows_into(&rows, Circulatory::Kept, &mut values, &mut history).is_ok());
+        assert!(matches!(
+            spectrum_of_rows_into(&rows, Circulatory::Neglected, &mut values, &mut history),
+            Err(StabilityError::Empty)
+        ));
     }
 
     // Protects the 2×2 solve of two-coordinate mass blocks: the solution and the pivots are
@@ -1217,7 +1473,9 @@ mod tests {
             assert!(lu.solve_mut(&mut expected));
             let mut got = rhs.clone();
             let mut pivots = Pivots::default();
-            assert!(solve_two_by_two(m, &mut got, &mut pivots));
+            TwoByTwoLu::new(m, &mut pivots)
+                .expect("regular")
+                .solve(&mut got);
             let bits = |v: &[f64]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
             assert_eq!(bits(&got), bits(expected.as_slice()), "{m:?}");
             let diagonal = lu.u().diagonal().map(f64::abs);
@@ -1227,16 +1485,8 @@ mod tests {
         }
         assert!(swapped > 500, "{swapped} swapped");
         let mut pivots = Pivots::default();
-        assert!(!solve_two_by_two(
-            [[1.0, 2.0], [2.0, 4.0]],
-            &mut [1.0, 1.0],
-            &mut pivots
-        ));
-        assert!(!solve_two_by_two(
-            [[0.0, 2.0], [0.0, 4.0]],
-            &mut [1.0, 1.0],
-            &mut pivots
-        ));
+        assert!(TwoByTwoLu::new([[1.0, 2.0], [2.0, 4.0]], &mut pivots).is_none());
+        assert!(TwoByTwoLu::new([[0.0, 2.0], [0.0, 4.0]], &mut pivots).is_none());
     }
 
     // Protects the static paths: state matrix and spectrum are bit for bit those of the dynamic

@@ -1,8 +1,8 @@
 //! The sweep over a wind grid and the refinement of its crossings (docs/model.md §7).
 
 use super::eigen::{
-    Eigenpair, Eigenvalues, SpectrumHistory, eigenpair, eigenvalue_derivative, eigenvalues_of,
-    spectrum_into,
+    Eigenpair, Eigenvalues, SpectrumHistory, StateRows, eigenpair, eigenvalue_derivative,
+    eigenvalues_of, spectrum_into, spectrum_of_rows_into,
 };
 use super::tracking::BranchTracker;
 use super::{
@@ -160,13 +160,40 @@ impl SweepWorkspace {
         wind: f64,
         circulatory: Circulatory,
     ) -> Result<SweepPoint, E> {
-        let states = 2 * matrices.dim();
+        self.tracked_point(wind, 2 * matrices.dim(), |values, history| {
+            spectrum_into(matrices, circulatory, values, history)
+        })
+    }
+
+    /// [`Self::point`] for the setting `circulatory` of the state rows `rows` of the
+    /// matrices at `wind` (m/s), filled once for every setting analysed.
+    pub(crate) fn point_of_rows<E: From<StabilityError>>(
+        &mut self,
+        rows: &StateRows,
+        wind: f64,
+        circulatory: Circulatory,
+    ) -> Result<SweepPoint, E> {
+        self.tracked_point(wind, 2 * rows.coords(), |values, history| {
+            spectrum_of_rows_into(rows, circulatory, values, history)
+        })
+    }
+
+    /// The record at `wind` of the spectrum (`states` eigenvalues) that `spectrum` writes,
+    /// from the previous wind's in the history, tracked.
+    fn tracked_point<E: From<StabilityError>>(
+        &mut self,
+        wind: f64,
+        states: usize,
+        spectrum: impl FnOnce(
+            &mut Vec<Complex<f64>>,
+            &mut SpectrumHistory,
+        ) -> Result<(), StabilityError>,
+    ) -> Result<SweepPoint, E> {
         let (mut eigenvalues, mut tracked) = match self.spare.take() {
             Some(spare) => (spare.eigenvalues, spare.tracked),
             None => (Vec::with_capacity(states), Vec::new()),
         };
-        spectrum_into(matrices, circulatory, &mut eigenvalues, &mut self.history)
-            .map_err(|e| E::from(e.at_wind(wind)))?;
+        spectrum(&mut eigenvalues, &mut self.history).map_err(|e| E::from(e.at_wind(wind)))?;
         self.upper.clear();
         self.upper
             .extend(eigenvalues.iter().copied().filter(|l| l.im >= 0.0));
