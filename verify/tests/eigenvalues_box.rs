@@ -4,9 +4,10 @@
 //! size the analyses use — the five sets of the random cases and the (8, 8) set — have the
 //! same eigenvalues by [`eigenvalues_of`] (block split by parity, balancing, Hessenberg,
 //! double-shift QR) as by nalgebra's real Schur decomposition of the whole matrix, to
-//! `1e-12 max|lambda|`; and so do the spectra of whole sweeps, where each two-coordinate
-//! block starts from the previous wind's eigenvalues ([`spectrum_into`] with a
-//! [`SpectrumHistory`]: Newton on its quartic, certified by inclusion disks).
+//! `1e-12 max|lambda|`; and so do the spectra of whole sweeps, where each block starts from
+//! the previous winds' eigenvalues ([`spectrum_into`] with a [`SpectrumHistory`]: a
+//! two-coordinate block by Newton on its quartic, certified by inclusion disks; a larger one
+//! by the QR iteration shifted by them).
 
 use gallop_model::analysis::CaseAnalysis;
 use gallop_model::stability::{
@@ -22,9 +23,9 @@ use std::collections::BTreeMap;
 /// State matrices compared per trial-set size, at least.
 const PER_SIZE: usize = 2000;
 
-/// Swept state matrices compared per state dimension with two-coordinate blocks, at least
-/// (three dimensions: over 10⁴ in all).
-const SWEPT_PER_SIZE: usize = 3400;
+/// Swept state matrices compared per state dimension, at least (five dimensions: over 10⁴
+/// in all).
+const SWEPT_PER_SIZE: usize = 2100;
 
 /// Grid winds taken from each case's path.
 const WINDS_PER_CASE: usize = 12;
@@ -100,80 +101,94 @@ fn the_qr_iteration_gives_nalgebras_eigenvalues_on_the_parameter_box() {
     assert!(total >= 10_000, "{total} matrices");
 }
 
+/// What [`compare_sweep`] found over the matrices of one state dimension.
+#[derive(Debug, Default, Clone, Copy)]
+struct Swept {
+    matrices: usize,
+    /// Blocks after the first wind of each sweep (the first has no estimates).
+    blocks: usize,
+    /// Blocks polished from the previous winds' eigenvalues (certified quartic roots).
+    polished: usize,
+    /// Blocks the QR iteration, shifted by those eigenvalues, put in their places.
+    followed: usize,
+    /// The worst difference from nalgebra, relative to `max|lambda|`.
+    worst: f64,
+}
+
 /// Compares the spectrum of every grid wind of `case` as a sweep computes it (one history
-/// through the whole grid, in path order) with nalgebra's; returns how many matrices were
-/// compared, how many blocks were polished from the previous wind's eigenvalues, and the
-/// worst relative difference.
-fn compare_sweep(case: &Case) -> (usize, usize, f64) {
+/// through the whole grid, in path order) with nalgebra's.
+fn compare_sweep(case: &Case) -> Swept {
     let assembler = GeneratedAssembler::new(&case.trial).expect("a catalogue set");
     let analysis = CaseAnalysis::new(case, &assembler).expect("a valid case has a path");
-    let (mut count, mut polished, mut worst) = (0, 0, 0.0f64);
+    let mut swept = Swept::default();
     for circulatory in Circulatory::BOTH {
         let mut history = SpectrumHistory::default();
         let mut ours = Vec::new();
-        for (point, matrices) in analysis.path().grid() {
+        for (k, (point, matrices)) in analysis.path().grid().enumerate() {
             spectrum_into(matrices, circulatory, &mut ours, &mut history).expect("spectrum");
-            polished += history.polished_blocks();
+            if k > 0 {
+                swept.blocks += history.blocks();
+            }
+            swept.polished += history.polished_blocks();
+            swept.followed += history.followed_blocks();
             let a = state_matrix(matrices, circulatory).expect("state matrix");
             let relative = relative_to_nalgebra(&ours, &a, &|| {
                 let wind = point.state.wind;
                 format!("{} at U = {wind} ({circulatory:?}), swept", case.trial)
             });
-            worst = worst.max(relative);
-            count += 1;
+            swept.worst = swept.worst.max(relative);
+            swept.matrices += 1;
         }
     }
-    (count, polished, worst)
+    swept
 }
 
 #[test]
 fn sweeps_started_from_the_previous_wind_give_nalgebras_eigenvalues_on_the_parameter_box() {
     let mut rng = Rng::seeded(2028);
-    // State dimension → matrices, polished blocks, worst relative difference.
-    let mut by_size: BTreeMap<usize, (usize, usize, f64)> = BTreeMap::new();
-    // The sets with two-coordinate blocks (by parity): state dimensions 4 ({sym1; w1},
-    // {anti1; w2}: one), 8 (two) and 12 (the antisymmetric {anti1; w2}: one).
-    let two_coordinate_blocks = |size: usize| match size {
-        4 | 12 => 1,
-        8 => 2,
-        _ => 0,
-    };
-    while [4, 8, 12].iter().any(|size| {
+    let mut by_size: BTreeMap<usize, Swept> = BTreeMap::new();
+    let mut cases = 0;
+    while [4, 8, 12, 16, 32].iter().any(|size| {
         by_size
             .get(size)
-            .is_none_or(|(n, _, _)| *n < SWEPT_PER_SIZE)
+            .is_none_or(|swept| swept.matrices < SWEPT_PER_SIZE)
     }) {
-        let case = harness::random_case(&mut rng);
+        let mut case = harness::random_case(&mut rng);
+        if cases % 6 == 5 {
+            case.trial = eight_by_eight();
+        }
+        cases += 1;
         let size = 2 * case.trial.functions().len();
-        if two_coordinate_blocks(size) == 0
-            || by_size
-                .get(&size)
-                .is_some_and(|(n, _, _)| *n >= SWEPT_PER_SIZE)
+        if by_size
+            .get(&size)
+            .is_some_and(|swept| swept.matrices >= SWEPT_PER_SIZE)
         {
             continue;
         }
-        let (count, polished, worst) = compare_sweep(&case);
-        let entry = by_size.entry(size).or_insert((0, 0, 0.0));
-        entry.0 += count;
-        entry.1 += polished;
-        entry.2 = entry.2.max(worst);
+        let found = compare_sweep(&case);
+        let entry = by_size.entry(size).or_default();
+        entry.matrices += found.matrices;
+        entry.blocks += found.blocks;
+        entry.polished += found.polished;
+        entry.followed += found.followed;
+        entry.worst = entry.worst.max(found.worst);
     }
-    let total: usize = by_size.values().map(|(n, _, _)| n).sum();
-    let (mut blocks, mut polished) = (0, 0);
-    for (size, (n, polished_here, worst)) in &by_size {
+    let total: usize = by_size.values().map(|swept| swept.matrices).sum();
+    let (mut blocks, mut warm) = (0, 0);
+    for (&size, swept) in &by_size {
         eprintln!(
-            "state dimension {size}, swept: {n} matrices, {polished_here} of {} two-coordinate \
-             blocks polished, worst {worst:.2e} of max|lambda|",
-            n * two_coordinate_blocks(*size)
+            "state dimension {size}, swept: {} matrices, of {} blocks after the first wind {} \
+             polished (certified quartic roots), {} followed (the QR iteration shifted by \
+             the estimates), worst {:.2e} of max|lambda|",
+            swept.matrices, swept.blocks, swept.polished, swept.followed, swept.worst
         );
-        blocks += n * two_coordinate_blocks(*size);
-        polished += polished_here;
+        blocks += swept.blocks;
+        warm += swept.polished + swept.followed;
     }
-    // The fast path is what is being checked: most blocks take it (the others, where the
-    // certificate fails, took the QR iteration).
-    assert!(
-        2 * polished > blocks,
-        "{polished} of {blocks} blocks polished"
-    );
+    // The warm paths are what is being checked: nearly every block after a sweep's first
+    // wind comes from the previous winds' eigenvalues (the others, where the quartic's
+    // certificate fails and the QR iteration's eigenvalues do not match the estimates,
+    // start afresh).
+    assert!(10 * warm > 9 * blocks, "{warm} of {blocks} blocks warm");
     assert!(total >= 10_000, "{total} matrices");
 }

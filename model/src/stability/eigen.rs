@@ -610,8 +610,9 @@ pub fn eigenvalues(
 /// block of the previous call had the same place and size starts from those eigenvalues, by
 /// Newton's method on its characteristic quartic, and keeps the roots only where inclusion
 /// disks certify them (docs/model.md §7); any other block, or an uncertified one, takes
-/// the QR iteration. Estimates from anywhere give the same spectrum to rounding; close ones
-/// only make it cheaper.
+/// the QR iteration, its first sweep towards each eigenvalue shifted by an estimate where the
+/// block had the same place and size. Estimates from anywhere give the same spectrum to
+/// rounding; close ones only make it cheaper.
 pub fn spectrum_into(
     matrices: &Matrices,
     circulatory: Circulatory,
@@ -721,8 +722,8 @@ fn static_spectrum_into<const N: usize, const S: usize>(
                 state[block.len() + k] = N + i;
             }
             let first = values.len();
-            let polished = block_eigenvalues_into(state, &entry, values, Some(&*history))?;
-            history.record(state[0], &values[first..], polished);
+            let found = block_eigenvalues_into(state, &entry, values, Some(&*history))?;
+            history.record(state[0], &values[first..], found);
             Ok(())
         })
     })
@@ -752,9 +753,12 @@ pub struct SpectrumHistory {
     /// Where in `values` the block at the place of the next one to be recorded starts.
     read: usize,
     /// How many blocks of the spectrum being computed, and of the last one, came from
-    /// their estimates.
+    /// their estimates (polished), and how many the QR iteration put in their places
+    /// (followed).
     next_polished: usize,
     polished: usize,
+    next_followed: usize,
+    followed: usize,
 }
 
 /// The backward differences of one eigenvalue over the spectra before.
@@ -768,12 +772,24 @@ impl SpectrumHistory {
         self.next_differences.clear();
         self.read = 0;
         self.next_polished = 0;
+        self.next_followed = 0;
+    }
+
+    /// How many blocks the last spectrum was split into.
+    pub fn blocks(&self) -> usize {
+        self.blocks.len()
     }
 
     /// How many blocks of the last spectrum were polished from their estimates (certified
     /// roots of their quartic) rather than computed by the QR iteration.
     pub fn polished_blocks(&self) -> usize {
         self.polished
+    }
+
+    /// How many blocks of the last spectrum the QR iteration, shifted by their estimates,
+    /// put in the places of those estimates, so that their differences go on.
+    pub fn followed_blocks(&self) -> usize {
+        self.followed
     }
 
     /// Where the last spectrum's block at the place of the next one to be recorded lies in
@@ -784,28 +800,29 @@ impl SpectrumHistory {
         ((old_first, old_size) == (first, size) && range.end <= self.values.len()).then_some(range)
     }
 
-    /// The estimates of the eigenvalues of the next block of four, which begins at `first`:
+    /// The estimates of the eigenvalues of the next block of `N`, which begins at `first`:
     /// the last spectrum's, each extrapolated by its differences.
-    fn estimates(&self, first: usize) -> Option<[Complex<f64>; 4]> {
-        let range = self.last_block(first, 4)?;
+    fn estimates<const N: usize>(&self, first: usize) -> Option<[Complex<f64>; N]> {
+        let range = self.last_block(first, N)?;
         let (values, differences) = (&self.values[range.clone()], &self.differences[range]);
         Some(std::array::from_fn(|i| {
             differences[i].extrapolate(values[i])
         }))
     }
 
-    /// Records the eigenvalues of the next block, which began at `first` and was `polished`
+    /// Records the eigenvalues of the next block, which began at `first` and were `found`
     /// from its estimates or not: their differences follow from the last spectrum's members in
-    /// the same places, where those were its estimates' sources and each is on the same side
-    /// of the real axis (a complex pair's members stay in order), else they start afresh.
-    fn record(&mut self, first: usize, block_values: &[Complex<f64>], polished: bool) {
+    /// the same places, where those were its estimates' sources (polished or followed) and
+    /// each is on the same side of the real axis (a complex pair's members stay in order),
+    /// else they start afresh.
+    fn record(&mut self, first: usize, block_values: &[Complex<f64>], found: Found) {
         let size = block_values.len();
         let last = self
             .last_block(first, size)
             .map(|range| (&self.values[range.clone()], &self.differences[range]));
         match last {
             Some((last, differences))
-                if polished
+                if found != Found::Afresh
                     && last
                         .iter()
                         .zip(block_values)
@@ -823,7 +840,8 @@ impl SpectrumHistory {
                 .next_differences
                 .extend(std::iter::repeat_n(Differences::default(), size)),
         }
-        self.next_polished += usize::from(polished);
+        self.next_polished += usize::from(found == Found::Polished);
+        self.next_followed += usize::from(found == Found::Followed);
         if let Some(&(_, old_size)) = self.blocks.get(self.next_blocks.len()) {
             self.read += old_size;
         }
@@ -837,6 +855,7 @@ impl SpectrumHistory {
         std::mem::swap(&mut self.values, &mut self.next_values);
         std::mem::swap(&mut self.differences, &mut self.next_differences);
         self.polished = self.next_polished;
+        self.followed = self.next_followed;
     }
 }
 
@@ -953,9 +972,9 @@ fn append_eigenvalues(
         blocks(n, &entry, labels);
         for_each_block(labels, |block| {
             let first = values.len();
-            let polished = block_eigenvalues_into(block, &entry, values, history.as_deref())?;
+            let found = block_eigenvalues_into(block, &entry, values, history.as_deref())?;
             if let Some(history) = history.as_deref_mut() {
-                history.record(block[0], &values[first..], polished);
+                history.record(block[0], &values[first..], found);
             }
             Ok(())
         })
@@ -987,49 +1006,121 @@ fn for_each_block<E>(
     })
 }
 
+/// How the eigenvalues of a block were found, which decides what the history keeps of them.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum Found {
+    /// Polished from their estimates: certified roots of the block's quartic, member by
+    /// member in the places of the estimates.
+    Polished,
+    /// By the QR iteration shifted by the estimates, then put in the places of the
+    /// estimates each is nearest ([`follow_estimates`]).
+    Followed,
+    /// Without estimates, or not matched to them.
+    Afresh,
+}
+
 /// The eigenvalues of the block `entry(block[r], block[c])` appended to `values`: for a
 /// two-coordinate state block with estimates in `history`, from them where the roots are
 /// certified ([`super::quartic`]); else by the fixed-size QR iteration up to
-/// [`STACK_DIMENSION`], by nalgebra's real Schur decomposition beyond it or should the
-/// iteration not converge. True where the eigenvalues were polished from estimates.
+/// [`STACK_DIMENSION`] (its first sweep towards each eigenvalue shifted by an estimate, where
+/// there are estimates), by nalgebra's real Schur decomposition beyond it or should the
+/// iteration not converge.
 fn block_eigenvalues_into(
     block: &[usize],
     entry: &impl Fn(usize, usize) -> f64,
     values: &mut Vec<Complex<f64>>,
     history: Option<&SpectrumHistory>,
-) -> Result<bool, StabilityError> {
+) -> Result<Found, StabilityError> {
     let size = block.len();
     let first = values.len();
     if size == 4
-        && let Some(estimates) = history.and_then(|h| h.estimates(block[0]))
+        && let Some(estimates) = history.and_then(|h| h.estimates::<4>(block[0]))
         && super::quartic::eigenvalues_from(&gathered::<4>(block, entry), &estimates, values)
     {
-        return Ok(true);
+        return Ok(Found::Polished);
     }
     macro_rules! fixed {
         ($n:literal) => {
-            fixed_size_eigenvalues::<$n>(block, entry, values)
+            fixed_size_eigenvalues::<$n>(
+                block,
+                entry,
+                history.and_then(|h| h.estimates::<$n>(block[0])),
+                values,
+            )
         };
     }
-    if by_block_size!(size, fixed, false) {
-        return Ok(false);
+    if let Some(found) = by_block_size!(size, fixed, None) {
+        return Ok(found);
     }
     values.truncate(first);
     let matrix = DMatrix::from_fn(size, size, |r, c| entry(block[r], block[c]));
-    schur_eigenvalues(&matrix, values).map(|()| false)
+    schur_eigenvalues(&matrix, values).map(|()| Found::Afresh)
 }
 
 /// The eigenvalues of the `N × N` block `entry(block[r], block[c])` by the fixed-size QR
-/// iteration appended to `values`; false where it does not converge. Out of line, so that
-/// each size has a stack frame of its own size.
+/// iteration appended to `values`, shifted by `estimates` where there are some
+/// ([`super::hqr::eigenvalues_near`]) and then in their places where they match them
+/// ([`follow_estimates`]); `None` where it does not converge. Out of line, so that each size
+/// has a stack frame of its own size.
 #[inline(never)]
 fn fixed_size_eigenvalues<const N: usize>(
     block: &[usize],
     entry: &impl Fn(usize, usize) -> f64,
+    estimates: Option<[Complex<f64>; N]>,
     values: &mut Vec<Complex<f64>>,
-) -> bool {
+) -> Option<Found> {
     let mut a = gathered::<N>(block, entry);
-    super::hqr::eigenvalues(&mut a, values).is_ok()
+    let first = values.len();
+    let Some(estimates) = estimates else {
+        super::hqr::eigenvalues(&mut a, values).ok()?;
+        return Some(Found::Afresh);
+    };
+    super::hqr::eigenvalues_near(&mut a, &estimates, values).ok()?;
+    Some(if follow_estimates(&mut values[first..], &estimates) {
+        Found::Followed
+    } else {
+        Found::Afresh
+    })
+}
+
+/// Puts the `N` eigenvalues `values` of a block in the places of their `estimates` (`N` of
+/// them): the eigenvalue nearest each estimate in its place, where each is nearer its
+/// estimate than half the distance from that estimate to any other, so that no two
+/// estimates could claim it; true then, else `values` stay as they are.
+fn follow_estimates<const N: usize>(
+    values: &mut [Complex<f64>],
+    estimates: &[Complex<f64>; N],
+) -> bool {
+    if values.len() != N {
+        return false;
+    }
+    let mut source = [0; N];
+    let mut taken = [false; N];
+    for (i, estimate) in estimates.iter().enumerate() {
+        let distance = |j: usize| (values[j] - estimate).norm_sqr();
+        let Some(nearest) = (0..N)
+            .filter(|&j| !taken[j])
+            .min_by(|&j, &k| distance(j).total_cmp(&distance(k)))
+        else {
+            return false;
+        };
+        let separation = (0..N)
+            .filter(|&k| k != i)
+            .map(|k| (estimates[k] - estimate).norm_sqr())
+            .fold(f64::INFINITY, f64::min);
+        // `|d| < |sep| / 2`, in squares; fails for NaN.
+        let unambiguous = 4.0 * distance(nearest) < separation;
+        if !unambiguous {
+            return false;
+        }
+        taken[nearest] = true;
+        source[i] = nearest;
+    }
+    let found: [Complex<f64>; N] = std::array::from_fn(|j| values[j]);
+    for (value, &j) in values.iter_mut().zip(&source) {
+        *value = found[j];
+    }
+    true
 }
 
 /// The `N × N` block `entry(block[r], block[c])` (`block.len() == N`) as an array of rows.
@@ -1584,6 +1675,79 @@ mod tests {
             dynamic_state_matrix(&matrices, 3, Circulatory::Kept),
             Err(StabilityError::SingularMassMatrix)
         ));
+    }
+
+    // Protects the QR blocks' history: along a sequence of nearby matrices whose blocks are
+    // too large for the quartic (one family of four coordinates; two of three), each
+    // spectrum from the previous one's, by the QR iteration shifted by its estimates, is the
+    // cold spectrum to rounding, and every block is followed (its differences go on).
+    #[test]
+    fn qr_blocks_follow_their_estimates_along_a_sweep() {
+        let mut rng = ChaCha8Rng::seed_from_u64(31);
+        for (n, family) in [(4, vec![0; 4]), (6, vec![0, 1, 0, 1, 0, 1])] {
+            let mut start = random_matrices(n, &mut rng);
+            decouple(&mut start, &family);
+            let mut drift = random_matrices(n, &mut rng);
+            decouple(&mut drift, &family);
+            for with_h in Circulatory::BOTH {
+                let mut history = SpectrumHistory::default();
+                let (mut warm, mut cold) = (Vec::new(), Vec::new());
+                for step in 0..30 {
+                    let mut matrices = start.clone();
+                    let t = 1e-3 * f64::from(step);
+                    matrices.k += &drift.k * t;
+                    matrices.c += &drift.c * t;
+                    spectrum_into(&matrices, with_h, &mut warm, &mut history).expect("warm");
+                    spectrum_into(
+                        &matrices,
+                        with_h,
+                        &mut cold,
+                        &mut SpectrumHistory::default(),
+                    )
+                    .expect("cold");
+                    let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
+                    assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale, "n = {n}");
+                    let expected = if step == 0 {
+                        0
+                    } else {
+                        family.iter().max().map_or(0, |f| f + 1)
+                    };
+                    assert_eq!(history.followed_blocks(), expected, "n = {n}, step {step}");
+                }
+            }
+        }
+    }
+
+    // Protects the matching of QR eigenvalues to their estimates: a permuted spectrum is
+    // put back in the estimates' places; one that two estimates could claim is refused and
+    // left as it was.
+    #[test]
+    fn eigenvalues_follow_their_estimates_only_where_unambiguous() {
+        let c = |re: f64, im: f64| Complex::new(re, im);
+        let estimates = [c(-0.1, 2.0), c(-0.1, -2.0), c(-3.0, 0.0), c(-0.2, 5.0)];
+        let mut values = [
+            c(-0.2001, 5.001),
+            c(-0.1, -2.001),
+            c(-3.01, 0.0),
+            c(-0.1, 2.001),
+        ];
+        assert!(follow_estimates(&mut values, &estimates));
+        assert_eq!(
+            values,
+            [
+                c(-0.1, 2.001),
+                c(-0.1, -2.001),
+                c(-3.01, 0.0),
+                c(-0.2001, 5.001)
+            ]
+        );
+        // Halfway between the first two estimates' conjugates: either could claim it.
+        let mut between = [c(-0.1, 0.1), c(-0.1, -2.0), c(-3.0, 0.0), c(-0.2, 5.0)];
+        let before = between;
+        assert!(!follow_estimates(&mut between, &estimates));
+        assert_eq!(between, before);
+        let mut nan = [c(f64::NAN, 0.0), c(-0.1, -2.0), c(-3.0, 0.0), c(-0.2, 5.0)];
+        assert!(!follow_estimates(&mut nan, &estimates));
     }
 
     // Protects the history: along a sequence of nearby matrices (a one-family and a

@@ -4,7 +4,9 @@
 //! split off — the classical algorithm of Wilkinson and Reinsch (*Handbook for Automatic
 //! Computation* II, 1971: `balance`, `orthes`, `hqr`). Only the active window of the
 //! Hessenberg matrix is updated and no transformation is accumulated, which is what makes it
-//! several times cheaper than a full real Schur decomposition of the same matrix.
+//! several times cheaper than a full real Schur decomposition of the same matrix. Given
+//! estimates of the eigenvalues (a nearby matrix's), the first sweep towards each is shifted
+//! by one of them ([`eigenvalues_near`]), which saves sweeps and changes nothing else.
 //!
 //! The matrix is a fixed-size array `[[f64; N]; N]` on the stack, overwritten.
 
@@ -41,12 +43,77 @@ pub fn eigenvalues<const N: usize>(
     a: &mut [[f64; N]; N],
     out: &mut Vec<Complex<f64>>,
 ) -> Result<(), HqrFailure> {
+    eigenvalues_near(a, &[], out)
+}
+
+/// [`eigenvalues`], the first sweep towards each eigenvalue (or pair) shifted by one of
+/// `estimates` (`N` of them, complex ones in conjugate pairs, e.g. the eigenvalues of the
+/// same block at a nearby wind; ignored unless there are `N`): the unused estimate nearest
+/// the eigenvalues of the trailing 2×2 block, with its conjugate. A shift at an eigenvalue
+/// makes that sweep split it off (nearly) at once, and the later sweeps take the usual
+/// shifts; the shifts decide only how fast the iteration converges, not how accurate its
+/// eigenvalues are, so poor estimates cost sweeps and nothing else.
+pub fn eigenvalues_near<const N: usize>(
+    a: &mut [[f64; N]; N],
+    estimates: &[Complex<f64>],
+    out: &mut Vec<Complex<f64>>,
+) -> Result<(), HqrFailure> {
+    counted_sweeps(a, estimates, out).map(|_| ())
+}
+
+/// [`eigenvalues_near`], returning the number of double-shift sweeps it took.
+fn counted_sweeps<const N: usize>(
+    a: &mut [[f64; N]; N],
+    estimates: &[Complex<f64>],
+    out: &mut Vec<Complex<f64>>,
+) -> Result<usize, HqrFailure> {
     if N == 0 {
-        return Ok(());
+        return Ok(0);
     }
     balance(a);
     hessenberg(a);
-    hqr(a, out)
+    let mut hints = ShiftHints::<N>::new(estimates);
+    hqr(a, &mut hints, out)
+}
+
+/// The estimates [`eigenvalues_near`] shifts by: the members with `Im ≥ 0` (one per
+/// conjugate pair), each used once.
+struct ShiftHints<const N: usize> {
+    members: [Complex<f64>; N],
+    count: usize,
+}
+
+impl<const N: usize> ShiftHints<N> {
+    fn new(estimates: &[Complex<f64>]) -> Self {
+        let mut hints = ShiftHints {
+            members: [Complex::new(0.0, 0.0); N],
+            count: 0,
+        };
+        if estimates.len() == N {
+            for z in estimates
+                .iter()
+                .filter(|z| z.im >= 0.0 && z.re.is_finite() && z.im.is_finite())
+            {
+                hints.members[hints.count] = *z;
+                hints.count += 1;
+            }
+        }
+        hints
+    }
+
+    /// The unused estimate nearest `target`, taken out of the set.
+    fn take_nearest(&mut self, target: Complex<f64>) -> Option<Complex<f64>> {
+        let members = &self.members[..self.count];
+        let nearest = (0..members.len()).min_by(|&i, &j| {
+            (members[i] - target)
+                .norm_sqr()
+                .total_cmp(&(members[j] - target).norm_sqr())
+        })?;
+        let z = self.members[nearest];
+        self.count -= 1;
+        self.members.swap(nearest, self.count);
+        Some(z)
+    }
 }
 
 /// Scales rows and columns by powers of two (exact) so that each row and its column have
@@ -154,12 +221,15 @@ fn sign(x: f64, y: f64) -> f64 {
     if y >= 0.0 { x.abs() } else { -x.abs() }
 }
 
-/// The Francis double-shift QR iteration on the upper Hessenberg `a`, eigenvalues only.
+/// The Francis double-shift QR iteration on the upper Hessenberg `a`, eigenvalues only,
+/// the first sweep towards each eigenvalue shifted by `hints` where it has some; the number
+/// of sweeps it took.
 #[allow(clippy::many_single_char_names)]
 fn hqr<const N: usize>(
     a: &mut [[f64; N]; N],
+    hints: &mut ShiftHints<N>,
     out: &mut Vec<Complex<f64>>,
-) -> Result<(), HqrFailure> {
+) -> Result<usize, HqrFailure> {
     let n = N;
     let mut norm = 0.0;
     for i in 0..n {
@@ -171,6 +241,9 @@ fn hqr<const N: usize>(
     // top takes it below 0.
     let mut nn = n as isize - 1;
     let mut shift_total = 0.0;
+    // Whether no sweep has been spent since the last eigenvalue split off.
+    let mut fresh = true;
+    let mut total_sweeps = 0;
     while nn >= 0 {
         let mut sweeps = 0;
         loop {
@@ -193,6 +266,7 @@ fn hqr<const N: usize>(
                 // A 1×1 block split off.
                 out.push(Complex::new(x + shift_total, 0.0));
                 nn -= 1;
+                fresh = true;
             } else {
                 let mut y = a[last - 1][last - 1];
                 let mut w = a[last][last - 1] * a[last - 1][last];
@@ -213,6 +287,7 @@ fn hqr<const N: usize>(
                         out.push(Complex::new(x + p, -z));
                     }
                     nn -= 2;
+                    fresh = true;
                 } else {
                     if sweeps == SWEEPS_PER_EIGENVALUE {
                         return Err(HqrFailure::NoConvergence);
@@ -227,8 +302,22 @@ fn hqr<const N: usize>(
                         x = 0.75 * s;
                         y = x;
                         w = -0.4375 * s * s;
+                    } else if fresh {
+                        // The trailing 2×2 block's eigenvalues are `x + p ± sqrt(q)`.
+                        let p = 0.5 * (y - x);
+                        let q = p * p + w;
+                        let target = Complex::new(x + p + shift_total, (-q).max(0.0).sqrt());
+                        if let Some(z) = hints.take_nearest(target) {
+                            // The double shift at `z` and its conjugate (twice at a real `z`):
+                            // `x + y = 2 Re z` and `x y − w = |z|²`.
+                            x = z.re - shift_total;
+                            y = x;
+                            w = -(z.im * z.im);
+                        }
                     }
+                    fresh = false;
                     sweeps += 1;
+                    total_sweeps += 1;
                     // Two consecutive small subdiagonal entries: where the bulge starts.
                     let (mut p, mut q, mut r);
                     let mut m = last - 2;
@@ -330,7 +419,7 @@ fn hqr<const N: usize>(
             }
         }
     }
-    Ok(())
+    Ok(total_sweeps)
 }
 
 #[cfg(test)]
@@ -397,6 +486,68 @@ mod tests {
         for (a, b) in l.iter().zip(expected) {
             assert!((a - b).norm() < 1e-13, "{a} vs {b}");
         }
+    }
+
+    /// A non-normal `N × N` matrix of mixed signs and magnitudes from `seed`, its entries a
+    /// fixed sequence (Weyl's, by the golden ratio).
+    fn scrambled<const N: usize>(seed: f64) -> [[f64; N]; N] {
+        let mut t = seed;
+        std::array::from_fn(|i| {
+            std::array::from_fn(|j| {
+                t = (t + 0.618_033_988_749_894_9).fract();
+                let diagonal = if i == j {
+                    3.0 * (i as f64 - 0.4 * N as f64)
+                } else {
+                    0.0
+                };
+                diagonal + 4.0 * t - 2.0
+            })
+        })
+    }
+
+    fn distance(ours: &[Complex<f64>], theirs: &[Complex<f64>]) -> f64 {
+        super::super::eigen::spectrum_distance(ours, theirs)
+    }
+
+    // Protects the shifts from estimates: exact, nearby, far and wrongly many estimates give
+    // the eigenvalues of the unshifted iteration to rounding, and estimates near the
+    // eigenvalues save sweeps.
+    #[test]
+    fn shifts_from_estimates_change_the_sweeps_not_the_eigenvalues() {
+        fn check<const N: usize>(seed: f64) -> (usize, usize) {
+            let a = scrambled::<N>(seed);
+            let mut plain = Vec::new();
+            let cold = counted_sweeps(&mut a.clone(), &[], &mut plain).expect("converges");
+            let scale = plain.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            let nearby: Vec<_> = plain.iter().map(|z| z * (1.0 + 1e-9)).collect();
+            let far: Vec<_> = plain.iter().map(|z| -z * 3.0 + 1.0).collect();
+            let mut warm_sweeps = usize::MAX;
+            for estimates in [&plain[..], &nearby, &far, &plain[1..]] {
+                let mut shifted = Vec::new();
+                let sweeps =
+                    counted_sweeps(&mut a.clone(), estimates, &mut shifted).expect("converges");
+                assert!(
+                    distance(&shifted, &plain) <= 1e-13 * scale,
+                    "N = {N}: {shifted:?} vs {plain:?}"
+                );
+                if estimates.len() == N && estimates[0] == nearby[0] {
+                    warm_sweeps = sweeps;
+                }
+            }
+            (cold, warm_sweeps)
+        }
+        let mut totals = (0, 0);
+        for seed in [0.1, 0.27, 0.5, 0.83] {
+            for (cold, warm) in [check::<6>(seed), check::<8>(seed), check::<12>(seed)] {
+                totals = (totals.0 + cold, totals.1 + warm);
+            }
+        }
+        assert!(
+            totals.1 * 4 < totals.0 * 3,
+            "sweeps cold {} vs warm {}",
+            totals.0,
+            totals.1
+        );
     }
 
     #[test]
