@@ -187,7 +187,7 @@ fn dynamic_from_rows(n: usize, lower: &[f64]) -> DMatrix<f64> {
 /// what [`spectrum_of_rows_into`] takes the spectrum of. Both settings share `M` and `C`, so
 /// filling both checks the matrices, splits them into blocks and factorises `M` once, and
 /// solves for `C` once; the rows of each setting are those it has alone, to the last bit
-/// ([`static_rows_into`]), and so are its eigenvalues. Its buffers allocate only while they
+/// (docs/model.md §7), and so are its eigenvalues. Its buffers allocate only while they
 /// grow.
 #[derive(Debug, Clone, Default)]
 pub struct StateRows {
@@ -1677,47 +1677,6 @@ mod tests {
         ));
     }
 
-    // Protects the QR blocks' history: along a sequence of nearby matrices whose blocks are
-    // too large for the quartic (one family of four coordinates; two of three), each
-    // spectrum from the previous one's, by the QR iteration shifted by its estimates, is the
-    // cold spectrum to rounding, and every block is followed (its differences go on).
-    #[test]
-    fn qr_blocks_follow_their_estimates_along_a_sweep() {
-        let mut rng = ChaCha8Rng::seed_from_u64(31);
-        for (n, family) in [(4, vec![0; 4]), (6, vec![0, 1, 0, 1, 0, 1])] {
-            let mut start = random_matrices(n, &mut rng);
-            decouple(&mut start, &family);
-            let mut drift = random_matrices(n, &mut rng);
-            decouple(&mut drift, &family);
-            for with_h in Circulatory::BOTH {
-                let mut history = SpectrumHistory::default();
-                let (mut warm, mut cold) = (Vec::new(), Vec::new());
-                for step in 0..30 {
-                    let mut matrices = start.clone();
-                    let t = 1e-3 * f64::from(step);
-                    matrices.k += &drift.k * t;
-                    matrices.c += &drift.c * t;
-                    spectrum_into(&matrices, with_h, &mut warm, &mut history).expect("warm");
-                    spectrum_into(
-                        &matrices,
-                        with_h,
-                        &mut cold,
-                        &mut SpectrumHistory::default(),
-                    )
-                    .expect("cold");
-                    let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
-                    assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale, "n = {n}");
-                    let expected = if step == 0 {
-                        0
-                    } else {
-                        family.iter().max().map_or(0, |f| f + 1)
-                    };
-                    assert_eq!(history.followed_blocks(), expected, "n = {n}, step {step}");
-                }
-            }
-        }
-    }
-
     // Protects the matching of QR eigenvalues to their estimates: a permuted spectrum is
     // put back in the estimates' places; one that two estimates could claim is refused and
     // left as it was.
@@ -1750,15 +1709,23 @@ mod tests {
         assert!(!follow_estimates(&mut nan, &estimates));
     }
 
-    // Protects the history: along a sequence of nearby matrices (a one-family and a
-    // two-family set of four coordinates, whose two-coordinate blocks are polished), each
-    // spectrum from the previous one's is the cold spectrum to rounding; the first call, with
-    // an empty history, is the cold one bit for bit; and a history from unrelated matrices
-    // still gives the right spectrum.
+    // Protects the history: along a sequence of nearby matrices, each spectrum from the
+    // previous one's is the cold spectrum to rounding, with every block warm (a one-family
+    // and a two-family set of two-coordinate blocks, polished; a block of four coordinates
+    // and two of three, followed by the shifted QR iteration); the first call, with an empty
+    // history, is the cold one bit for bit; and a history from unrelated matrices still gives
+    // the right spectrum.
     #[test]
     fn spectra_from_the_previous_ones_are_the_cold_spectra() {
         let mut rng = ChaCha8Rng::seed_from_u64(12);
-        for (n, family) in [(2, vec![0, 0]), (4, vec![0, 1, 0, 1])] {
+        // Coordinates, their families, and the blocks polished and followed at each step.
+        let sets = [
+            (2, vec![0, 0], (1, 0)),
+            (4, vec![0, 1, 0, 1], (2, 0)),
+            (4, vec![0; 4], (0, 1)),
+            (6, vec![0, 1, 0, 1, 0, 1], (0, 2)),
+        ];
+        for (n, family, warm_blocks) in sets {
             let mut start = random_matrices(n, &mut rng);
             decouple(&mut start, &family);
             let mut drift = random_matrices(n, &mut rng);
@@ -1784,13 +1751,14 @@ mod tests {
                         &mut SpectrumHistory::default(),
                     )
                     .expect("cold");
+                    let found = (history.polished_blocks(), history.followed_blocks());
                     if step == 0 {
                         assert_eq!(bits(&warm), bits(&cold));
-                        assert_eq!(history.polished_blocks(), 0);
+                        assert_eq!(found, (0, 0));
                     } else {
                         let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
                         assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale);
-                        assert_eq!(history.polished_blocks(), n / 2, "n = {n}, step {step}");
+                        assert_eq!(found, warm_blocks, "n = {n}, step {step}");
                     }
                 }
                 // Estimates from other matrices: certified or not, the spectrum is right.
