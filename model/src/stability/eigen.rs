@@ -1097,10 +1097,11 @@ fn follow_estimates<const N: usize>(
     let mut source = [0; N];
     let mut taken = [false; N];
     for (i, estimate) in estimates.iter().enumerate() {
-        let distance = |j: usize| (values[j] - estimate).norm_sqr();
-        let Some(nearest) = (0..N)
+        // Each distance once (the first of equal ones wins, as `min_by` keeps it).
+        let Some((nearest, distance)) = (0..N)
             .filter(|&j| !taken[j])
-            .min_by(|&j, &k| distance(j).total_cmp(&distance(k)))
+            .map(|j| (j, (values[j] - estimate).norm_sqr()))
+            .min_by(|a, b| a.1.total_cmp(&b.1))
         else {
             return false;
         };
@@ -1109,7 +1110,7 @@ fn follow_estimates<const N: usize>(
             .map(|k| (estimates[k] - estimate).norm_sqr())
             .fold(f64::INFINITY, f64::min);
         // `|d| < |sep| / 2`, in squares; fails for NaN.
-        let unambiguous = 4.0 * distance(nearest) < separation;
+        let unambiguous = 4.0 * distance < separation;
         if !unambiguous {
             return false;
         }
