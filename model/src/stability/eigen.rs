@@ -3,7 +3,11 @@
 use super::{Circulatory, StabilityError};
 use crate::assembler::Matrices;
 use crate::extrapolate::BackwardDifferences;
-use nalgebra::{Complex, Const, DMatrix, DVector, DimMin, SMatrix, Schur};
+use nalgebra::allocator::Allocator;
+use nalgebra::{
+    Complex, Const, DMatrix, DVector, DefaultAllocator, Dim, DimMin, LU, OMatrix, OVector, SMatrix,
+    Schur,
+};
 use std::cmp::Ordering;
 
 /// A `match` of `$coords` (the number `m + n` of generalised coordinates) over
@@ -127,10 +131,15 @@ fn first_not_finite(
     Ok(())
 }
 
+/// Whether every entry of `values` is finite: one pass without early exit, which the
+/// compiler vectorises (it finds nothing almost always).
+fn all_finite(values: &[f64]) -> bool {
+    values.iter().fold(true, |all, x| all & x.is_finite())
+}
+
 fn check_finite(name: &'static str, matrix: &DMatrix<f64>) -> Result<(), StabilityError> {
-    // One pass over the storage, which finds nothing almost always; the entry at fault is
-    // then looked for in order.
-    if matrix.as_slice().iter().all(|x| x.is_finite()) {
+    // One pass over the storage; the entry at fault is then looked for in order.
+    if all_finite(matrix.as_slice()) {
         return Ok(());
     }
     first_not_finite(name, matrix.nrows(), matrix.ncols(), |i, j| matrix[(i, j)])
@@ -704,7 +713,7 @@ fn static_spectrum_into<const N: usize, const S: usize>(
     values: &mut Vec<Complex<f64>>,
     history: &mut SpectrumHistory,
 ) -> Result<(), StabilityError> {
-    if !lower.iter().all(|x| x.is_finite()) {
+    if !all_finite(lower.as_slice()) {
         first_not_finite("A", S, S, |i, j| state_entry(lower, i, j))?;
     }
     values.clear();
@@ -1276,63 +1285,225 @@ const INVERSE_ITERATIONS: usize = 8;
 /// iteration with the complex shifted matrix `A − mu I` (nalgebra's complex LU), `mu` the
 /// estimate nudged by `1e-12 ‖A‖` so that the factorisation is not exactly singular.
 /// The eigenvalue is then polished by the two-sided Rayleigh quotient.
+///
+/// Where `a` splits into diagonal blocks ([`blocks`]: e.g. the two parities of a trial set),
+/// the iteration runs on the block whose first step grows most, i.e. the block that the
+/// iteration on the whole matrix converges to, and the eigenvectors are zero outside it (the
+/// whole matrix's iteration leaves there only components that shrink by `1e-12 ‖A‖` a step).
+/// Blocks of an even number of rows up to [`STACK_DIMENSION`] (a state matrix's: coordinates
+/// with their velocities) are iterated on the stack.
 pub fn eigenpair(a: &DMatrix<f64>, estimate: Complex<f64>) -> Result<Eigenpair, StabilityError> {
     check_finite("A", a)?;
+    let n = a.nrows();
+    if a.ncols() != n {
+        return Err(StabilityError::DimensionMismatch {
+            matrix: "A",
+            rows: n,
+            cols: a.ncols(),
+            expected: n,
+        });
+    }
     let scale = a.norm().max(f64::MIN_POSITIVE);
-    let complex = a.map(|x| Complex::new(x, 0.0));
-    let right = inverse_iteration(&complex, estimate, scale)?;
-    let left = inverse_iteration(&complex.adjoint(), estimate.conj(), scale)?;
-    let value = rayleigh_quotient(&complex, &right, &left);
-    Ok(Eigenpair { value, right, left })
+    let shift = Shift {
+        estimate,
+        nudge: Complex::new(1e-12 * scale, 1e-12 * scale),
+        scale,
+    };
+    let mut labels = vec![0; n];
+    blocks(n, &|i, j| a[(i, j)], &mut labels);
+    let mut nearest: Option<(Vec<usize>, f64)> = None;
+    if labels.iter().any(|&label| label != 0) {
+        for_each_block(&labels, |block| {
+            macro_rules! growth {
+                ($b:literal) => {
+                    first_step_growth(a, block, Const::<$b>, &shift)
+                };
+            }
+            let growth = by_block_size!(block.len(), growth, {
+                first_step_growth(a, block, nalgebra::Dyn(block.len()), &shift)
+            }, [2 4 6 8 10 12 14 16 18 20 22 24 26 28 30 32])?;
+            if nearest
+                .as_ref()
+                .is_none_or(|(_, largest)| growth > *largest)
+            {
+                nearest = Some((block.to_vec(), growth));
+            }
+            Ok(())
+        })?;
+    }
+    let block = nearest.map_or_else(|| (0..n).collect(), |(block, _)| block);
+    macro_rules! pair {
+        ($b:literal) => {
+            block_eigenpair(a, &block, Const::<$b>, &shift)
+        };
+    }
+    // A state matrix's blocks have even sizes (coordinates with their velocities).
+    by_block_size!(block.len(), pair, {
+        block_eigenpair(a, &block, nalgebra::Dyn(block.len()), &shift)
+    }, [2 4 6 8 10 12 14 16 18 20 22 24 26 28 30 32])
 }
 
-/// The eigenvector of `a` for the eigenvalue nearest `shift`, of unit norm.
-fn inverse_iteration(
-    a: &DMatrix<Complex<f64>>,
-    shift: Complex<f64>,
+/// The shift of [`eigenpair`]'s inverse iteration: `estimate + nudge` for the right
+/// eigenvector, `conj(estimate) + nudge` for the left; `scale` is `‖A‖` (Frobenius).
+struct Shift {
+    estimate: Complex<f64>,
+    nudge: Complex<f64>,
     scale: f64,
-) -> Result<DVector<Complex<f64>>, StabilityError> {
-    let failure = StabilityError::NoConvergence {
-        what: "inverse iteration for an eigenvector",
-    };
-    let n = a.nrows();
-    let nudge = Complex::new(1e-12 * scale, 1e-12 * scale);
-    let identity = DMatrix::<Complex<f64>>::identity(n, n);
-    let lu = (a - identity * (shift + nudge)).lu();
-    let mut x = DVector::from_fn(n, |i, _| Complex::new(1.0, 0.5 / (i as f64 + 1.0)));
-    x /= Complex::new(x.norm(), 0.0);
-    for _ in 0..INVERSE_ITERATIONS {
-        let mut next = x.clone();
-        if !lu.solve_mut(&mut next) {
-            return Err(failure);
+}
+
+/// A complex square matrix of dimension `D` (a literal size on the stack, or [`nalgebra::Dyn`]).
+type BlockMatrix<D> = OMatrix<Complex<f64>, D, D>;
+type BlockVector<D> = OVector<Complex<f64>, D>;
+
+/// The entries of `a` at the rows and columns `block` (of dimension `dim`), as complex numbers.
+fn block_matrix<D: Dim>(a: &DMatrix<f64>, block: &[usize], dim: D) -> BlockMatrix<D>
+where
+    DefaultAllocator: Allocator<D, D>,
+{
+    BlockMatrix::from_fn_generic(dim, dim, |k, l| Complex::new(a[(block[k], block[l])], 0.0))
+}
+
+/// The vector inverse iteration starts from, at the indices `block` of the whole matrix's:
+/// `1 + 0.5 i / (i + 1)` at index `i`, not orthogonal to any eigenvector in practice.
+fn starting_vector<D: Dim>(block: &[usize], dim: D) -> BlockVector<D>
+where
+    DefaultAllocator: Allocator<D>,
+{
+    BlockVector::from_fn_generic(dim, nalgebra::U1, |k, _| {
+        Complex::new(1.0, 0.5 / (block[k] as f64 + 1.0))
+    })
+}
+
+/// The LU factorisation of `A − mu I` for inverse iteration.
+struct ShiftedLu<D: DimMin<D, Output = D>>(LU<Complex<f64>, D, D>)
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>;
+
+impl<D: DimMin<D, Output = D>> ShiftedLu<D>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
+    fn new(a: &BlockMatrix<D>, mu: Complex<f64>) -> Self {
+        let mut shifted = a.clone();
+        for i in 0..shifted.nrows() {
+            shifted[(i, i)] -= mu;
         }
-        let norm = next.norm();
-        if !norm.is_finite() || norm == 0.0 {
-            return Err(failure);
-        }
-        next /= Complex::new(norm, 0.0);
-        let converged = residual(a, &next) <= 1e-14 * scale;
-        x = next;
-        if converged {
-            break;
-        }
+        ShiftedLu(shifted.lu())
     }
+
+    /// `(A − mu I)⁻¹ x`, unnormalised (an error where it is not finite and non-zero).
+    fn step(&self, x: &BlockVector<D>) -> Result<BlockVector<D>, StabilityError> {
+        let mut next = x.clone();
+        let norm = if self.0.solve_mut(&mut next) {
+            next.norm()
+        } else {
+            f64::NAN
+        };
+        if !norm.is_finite() || norm == 0.0 {
+            return Err(StabilityError::NoConvergence {
+                what: "inverse iteration for an eigenvector",
+            });
+        }
+        Ok(next)
+    }
+}
+
+/// `‖(A_b − mu I)⁻¹ x_b‖` for the block `block` of `a` (dimension `dim`) and the starting
+/// vector's entries there: how much of the whole matrix's first inverse-iteration step falls in
+/// that block.
+fn first_step_growth<D: DimMin<D, Output = D>>(
+    a: &DMatrix<f64>,
+    block: &[usize],
+    dim: D,
+    shift: &Shift,
+) -> Result<f64, StabilityError>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
+    let lu = ShiftedLu::new(&block_matrix(a, block, dim), shift.estimate + shift.nudge);
+    Ok(lu.step(&starting_vector(block, dim))?.norm())
+}
+
+/// [`eigenpair`] within the block `block` of `a` (dimension `dim`): the eigenvectors are zero
+/// outside it.
+fn block_eigenpair<D: DimMin<D, Output = D>>(
+    a: &DMatrix<f64>,
+    block: &[usize],
+    dim: D,
+    shift: &Shift,
+) -> Result<Eigenpair, StabilityError>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
+    let matrix = block_matrix(a, block, dim);
+    let start = starting_vector(block, dim);
+    let right = inverse_iteration(&matrix, shift.estimate + shift.nudge, &start, shift.scale)?;
+    let adjoint = matrix.adjoint();
+    let left = inverse_iteration(
+        &adjoint,
+        shift.estimate.conj() + shift.nudge,
+        &start,
+        shift.scale,
+    )?;
+    let value = rayleigh_quotient(&matrix, &right, &left);
+    let embed = |x: &BlockVector<D>| {
+        let mut full = DVector::zeros(a.nrows());
+        for (&i, &component) in block.iter().zip(x.iter()) {
+            full[i] = component;
+        }
+        full
+    };
+    Ok(Eigenpair {
+        value,
+        right: embed(&right),
+        left: embed(&left),
+    })
+}
+
+/// The eigenvector of `a` for the eigenvalue nearest `mu`, of unit norm: at most
+/// [`INVERSE_ITERATIONS`] solves with `a − mu I` from `start`, until the residual is below
+/// `1e-14 scale`.
+fn inverse_iteration<D: DimMin<D, Output = D>>(
+    a: &BlockMatrix<D>,
+    mu: Complex<f64>,
+    start: &BlockVector<D>,
+    scale: f64,
+) -> Result<BlockVector<D>, StabilityError>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
+    let lu = ShiftedLu::new(a, mu);
+    let mut x = lu.step(start)?;
+    for _ in 1..INVERSE_ITERATIONS {
+        x.unscale_mut(x.norm());
+        if residual(a, &x) <= 1e-14 * scale {
+            return Ok(x);
+        }
+        x = lu.step(&x)?;
+    }
+    x.unscale_mut(x.norm());
     Ok(x)
 }
 
 /// `‖A x − (x^H A x) x‖` for a unit vector `x`.
-fn residual(a: &DMatrix<Complex<f64>>, x: &DVector<Complex<f64>>) -> f64 {
+fn residual<D: Dim>(a: &BlockMatrix<D>, x: &BlockVector<D>) -> f64
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
     let ax = a * x;
     let lambda = x.dotc(&ax);
     (ax - x * lambda).norm()
 }
 
 /// `y^H A x / y^H x`, or `x^H A x` where `y^H x` is negligible (defective eigenvalue).
-fn rayleigh_quotient(
-    a: &DMatrix<Complex<f64>>,
-    right: &DVector<Complex<f64>>,
-    left: &DVector<Complex<f64>>,
-) -> Complex<f64> {
+fn rayleigh_quotient<D: Dim>(
+    a: &BlockMatrix<D>,
+    right: &BlockVector<D>,
+    left: &BlockVector<D>,
+) -> Complex<f64>
+where
+    DefaultAllocator: Allocator<D, D> + Allocator<D>,
+{
     let ax = a * right;
     let overlap = left.dotc(right);
     if overlap.norm() > 1e-8 {
@@ -1791,5 +1962,73 @@ mod tests {
             bits(&values),
             bits(&dynamic_spectrum(&matrices, Circulatory::Kept))
         );
+    }
+
+    /// The residuals `‖A x − λ x‖` and `‖y^H A − λ y^H‖` of `pair` in `a`.
+    fn eigen_residuals(a: &DMatrix<f64>, pair: &Eigenpair) -> (f64, f64) {
+        let complex = a.map(|x| Complex::new(x, 0.0));
+        let right = (&complex * &pair.right - &pair.right * pair.value).norm();
+        let left = (pair.left.adjoint() * &complex - pair.left.adjoint() * pair.value).norm();
+        (right, left)
+    }
+
+    // Protects the eigenvectors of a split state matrix: for every eigenvalue of sets of one,
+    // two and three families (on the stack up to 8 + 8 coordinates, on the heap beyond), the
+    // pair satisfies both eigen equations of the whole matrix, its eigenvalue is the spectrum's,
+    // and both vectors are unit vectors that vanish outside that eigenvalue's block.
+    #[test]
+    fn eigenpairs_of_split_state_matrices_live_in_their_blocks() {
+        let mut rng = ChaCha8Rng::seed_from_u64(17);
+        for n in [2, 3, 4, 5, 8, 11, 16, 17, 20] {
+            for families in [1, 2, 3] {
+                let mut matrices = random_matrices(n, &mut rng);
+                let family: Vec<usize> = (0..n).map(|i| (i * 5 + n) % families).collect();
+                decouple(&mut matrices, &family);
+                let a = state_matrix(&matrices, Circulatory::Kept).expect("state matrix");
+                let scale = a.norm();
+                let mut labels = vec![0; 2 * n];
+                blocks(2 * n, &|i, j| a[(i, j)], &mut labels);
+                let spectrum = eigenvalues_of(&a).expect("spectrum").values;
+                for &lambda in &spectrum {
+                    let pair = eigenpair(&a, lambda).expect("eigenpair");
+                    let (right, left) = eigen_residuals(&a, &pair);
+                    assert!(right <= 1e-12 * scale, "n = {n}: right residual {right:e}");
+                    assert!(left <= 1e-12 * scale, "n = {n}: left residual {left:e}");
+                    assert!((pair.value - lambda).norm() <= 1e-12 * scale, "n = {n}");
+                    assert!((pair.right.norm() - 1.0).abs() <= 1e-14);
+                    assert!((pair.left.norm() - 1.0).abs() <= 1e-14);
+                    // The block: the label of the right vector's largest component.
+                    let largest = (0..2 * n)
+                        .max_by(|&i, &j| pair.right[i].norm().total_cmp(&pair.right[j].norm()))
+                        .expect("non-empty");
+                    for i in (0..2 * n).filter(|&i| labels[i] != labels[largest]) {
+                        assert_eq!(pair.right[i], Complex::new(0.0, 0.0), "n = {n}");
+                        assert_eq!(pair.left[i], Complex::new(0.0, 0.0), "n = {n}");
+                    }
+                }
+            }
+        }
+    }
+
+    // Protects the choice of block: of two eigenvalues 1e-3 apart in different blocks, the
+    // pair is the one nearer the estimate, whichever block it is in, for a general matrix
+    // whose blocks have odd sizes (the heap path).
+    #[test]
+    fn eigenpair_takes_the_block_of_the_nearest_eigenvalue() {
+        // Blocks {0, 2} (eigenvalues 1 and 3) and {1} (eigenvalue 3.001).
+        let a = DMatrix::from_row_slice(3, 3, &[1.0, 0.0, 0.5, 0.0, 3.001, 0.0, 0.0, 0.0, 3.0]);
+        for (estimate, expected, block) in [
+            (3.0 + 1e-10, 3.0, &[0, 2][..]),
+            (3.001 - 1e-10, 3.001, &[1][..]),
+            (1.0 + 1e-10, 1.0, &[0, 2][..]),
+        ] {
+            let pair = eigenpair(&a, Complex::new(estimate, 0.0)).expect("eigenpair");
+            assert!((pair.value - Complex::new(expected, 0.0)).norm() <= 1e-13);
+            let (right, left) = eigen_residuals(&a, &pair);
+            assert!(right <= 1e-13 && left <= 1e-13, "{right:e} {left:e}");
+            for i in (0..3).filter(|i| !block.contains(i)) {
+                assert_eq!(pair.right[i], Complex::new(0.0, 0.0));
+            }
+        }
     }
 }
