@@ -295,7 +295,7 @@ fn hqr<const N: usize>(
                     if sweeps == 10 || sweeps == 20 {
                         // Exceptional shift.
                         shift_total += x;
-                        for i in 0..=last {
+                        for i in 0..last + 1 {
                             a[i][i] -= x;
                         }
                         let s = a[last][last - 1].abs() + a[last - 1][last - 2].abs();
@@ -391,24 +391,35 @@ fn hqr<const N: usize>(
                         let inverse_p = s * inverse_sp;
                         q *= inverse_p;
                         r *= inverse_p;
-                        for j in k..=last {
-                            let mut p = a[k][j] + q * a[k + 1][j];
-                            if k + 1 != last {
-                                p += r * a[k + 2][j];
-                                a[k + 2][j] -= p * z;
-                            }
-                            a[k + 1][j] -= p * y;
-                            a[k][j] -= p * x;
-                        }
+                        // The reflector on rows k, k+1 (and k+2 but at the window's last
+                        // row), columns k..=last, then on those columns, rows l..=k+3; the
+                        // test for the last row is made once per step, not per entry, and
+                        // the ranges are exclusive (cheaper to iterate than inclusive ones).
                         let rows = last.min(k + 3);
-                        for i in l..=rows {
-                            let mut p = x * a[i][k] + y * a[i][k + 1];
-                            if k + 1 != last {
-                                p += z * a[i][k + 2];
-                                a[i][k + 2] -= p * r;
+                        if k + 1 != last {
+                            for j in k..last + 1 {
+                                let p = a[k][j] + q * a[k + 1][j] + r * a[k + 2][j];
+                                a[k + 2][j] -= p * z;
+                                a[k + 1][j] -= p * y;
+                                a[k][j] -= p * x;
                             }
-                            a[i][k + 1] -= p * q;
-                            a[i][k] -= p;
+                            for i in l..rows + 1 {
+                                let p = x * a[i][k] + y * a[i][k + 1] + z * a[i][k + 2];
+                                a[i][k + 2] -= p * r;
+                                a[i][k + 1] -= p * q;
+                                a[i][k] -= p;
+                            }
+                        } else {
+                            for j in k..last + 1 {
+                                let p = a[k][j] + q * a[k + 1][j];
+                                a[k + 1][j] -= p * y;
+                                a[k][j] -= p * x;
+                            }
+                            for i in l..rows + 1 {
+                                let p = x * a[i][k] + y * a[i][k + 1];
+                                a[i][k + 1] -= p * q;
+                                a[i][k] -= p;
+                            }
                         }
                     }
                 }
