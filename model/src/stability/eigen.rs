@@ -1286,12 +1286,12 @@ const INVERSE_ITERATIONS: usize = 8;
 /// estimate nudged by `1e-12 ‖A‖` so that the factorisation is not exactly singular.
 /// The eigenvalue is then polished by the two-sided Rayleigh quotient.
 ///
-/// Where `a` splits into diagonal blocks ([`blocks`]: e.g. the two parities of a trial set),
-/// the iteration runs on the block whose first step grows most, i.e. the block that the
-/// iteration on the whole matrix converges to, and the eigenvectors are zero outside it (the
-/// whole matrix's iteration leaves there only components that shrink by `1e-12 ‖A‖` a step).
-/// Blocks of an even number of rows up to [`STACK_DIMENSION`] (a state matrix's: coordinates
-/// with their velocities) are iterated on the stack.
+/// Where `a` splits into diagonal blocks (as for [`eigenvalues_of`]: e.g. the two parities of a
+/// trial set), the iteration runs on the block whose first step grows most, i.e. the block
+/// that the iteration on the whole matrix converges to, and the eigenvectors are zero outside
+/// it (the whole matrix's iteration leaves there only components that shrink by `1e-12 ‖A‖` a
+/// step). Blocks of an even number of rows up to 32 (a state matrix's: coordinates with their
+/// velocities) are iterated on the stack.
 pub fn eigenpair(a: &DMatrix<f64>, estimate: Complex<f64>) -> Result<Eigenpair, StabilityError> {
     check_finite("A", a)?;
     let n = a.nrows();
@@ -1304,10 +1304,12 @@ pub fn eigenpair(a: &DMatrix<f64>, estimate: Complex<f64>) -> Result<Eigenpair, 
         });
     }
     let scale = a.norm().max(f64::MIN_POSITIVE);
+    let start = DVector::from_fn(n, |i, _| Complex::new(1.0, 0.5 / (i as f64 + 1.0)));
     let shift = Shift {
         estimate,
         nudge: Complex::new(1e-12 * scale, 1e-12 * scale),
         scale,
+        start_norm: start.norm(),
     };
     let mut labels = vec![0; n];
     blocks(n, &|i, j| a[(i, j)], &mut labels);
@@ -1344,11 +1346,13 @@ pub fn eigenpair(a: &DMatrix<f64>, estimate: Complex<f64>) -> Result<Eigenpair, 
 }
 
 /// The shift of [`eigenpair`]'s inverse iteration: `estimate + nudge` for the right
-/// eigenvector, `conj(estimate) + nudge` for the left; `scale` is `‖A‖` (Frobenius).
+/// eigenvector, `conj(estimate) + nudge` for the left; `scale` is `‖A‖` (Frobenius);
+/// `start_norm` the norm of the whole matrix's starting vector ([`starting_vector`]).
 struct Shift {
     estimate: Complex<f64>,
     nudge: Complex<f64>,
     scale: f64,
+    start_norm: f64,
 }
 
 /// A complex square matrix of dimension `D` (a literal size on the stack, or [`nalgebra::Dyn`]).
@@ -1364,13 +1368,15 @@ where
 }
 
 /// The vector inverse iteration starts from, at the indices `block` of the whole matrix's:
-/// `1 + 0.5 i / (i + 1)` at index `i`, not orthogonal to any eigenvector in practice.
-fn starting_vector<D: Dim>(block: &[usize], dim: D) -> BlockVector<D>
+/// `(1 + 0.5 i / (i + 1)) / norm` at index `i` (`norm` that of the whole vector, so that a
+/// matrix of one block starts from a unit vector), not orthogonal to any eigenvector in
+/// practice.
+fn starting_vector<D: Dim>(block: &[usize], dim: D, norm: f64) -> BlockVector<D>
 where
     DefaultAllocator: Allocator<D>,
 {
     BlockVector::from_fn_generic(dim, nalgebra::U1, |k, _| {
-        Complex::new(1.0, 0.5 / (block[k] as f64 + 1.0))
+        Complex::new(1.0, 0.5 / (block[k] as f64 + 1.0)) / Complex::new(norm, 0.0)
     })
 }
 
@@ -1421,7 +1427,9 @@ where
     DefaultAllocator: Allocator<D, D> + Allocator<D>,
 {
     let lu = ShiftedLu::new(&block_matrix(a, block, dim), shift.estimate + shift.nudge);
-    Ok(lu.step(&starting_vector(block, dim))?.norm())
+    Ok(lu
+        .step(&starting_vector(block, dim, shift.start_norm))?
+        .norm())
 }
 
 /// [`eigenpair`] within the block `block` of `a` (dimension `dim`): the eigenvectors are zero
@@ -1436,7 +1444,7 @@ where
     DefaultAllocator: Allocator<D, D> + Allocator<D>,
 {
     let matrix = block_matrix(a, block, dim);
-    let start = starting_vector(block, dim);
+    let start = starting_vector(block, dim, shift.start_norm);
     let right = inverse_iteration(&matrix, shift.estimate + shift.nudge, &start, shift.scale)?;
     let adjoint = matrix.adjoint();
     let left = inverse_iteration(
@@ -1475,13 +1483,13 @@ where
     let lu = ShiftedLu::new(a, mu);
     let mut x = lu.step(start)?;
     for _ in 1..INVERSE_ITERATIONS {
-        x.unscale_mut(x.norm());
+        x /= Complex::new(x.norm(), 0.0);
         if residual(a, &x) <= 1e-14 * scale {
             return Ok(x);
         }
         x = lu.step(&x)?;
     }
-    x.unscale_mut(x.norm());
+    x /= Complex::new(x.norm(), 0.0);
     Ok(x)
 }
 
