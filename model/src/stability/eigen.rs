@@ -921,6 +921,14 @@ macro_rules! by_block_size {
     };
 }
 
+/// [`by_block_size!`] over the even sizes `2..=STACK_DIMENSION`, those of a state matrix's
+/// blocks (each coordinate with its velocity); other sizes take `$fallback`.
+macro_rules! by_state_block_size {
+    ($size:expr, $body:ident, $fallback:expr) => {
+        by_block_size!($size, $body, $fallback, [2 4 6 8 10 12 14 16 18 20 22 24 26 28 30 32])
+    };
+}
+
 /// The blocks of the real `n × n` matrix `entry(i, j)`: `labels[i]` (for `i < n`) is the
 /// smallest index of the block of `i`, the connected component of `i` in the graph with an
 /// edge `i — j` wherever `entry(i, j)` or `entry(j, i)` is not zero. In the basis ordered by
@@ -1321,9 +1329,9 @@ pub fn eigenpair(a: &DMatrix<f64>, estimate: Complex<f64>) -> Result<Eigenpair, 
                     first_step_growth(a, block, Const::<$b>, &shift)
                 };
             }
-            let growth = by_block_size!(block.len(), growth, {
+            let growth = by_state_block_size!(block.len(), growth, {
                 first_step_growth(a, block, nalgebra::Dyn(block.len()), &shift)
-            }, [2 4 6 8 10 12 14 16 18 20 22 24 26 28 30 32])?;
+            })?;
             if nearest
                 .as_ref()
                 .is_none_or(|(_, largest)| growth > *largest)
@@ -1339,10 +1347,9 @@ pub fn eigenpair(a: &DMatrix<f64>, estimate: Complex<f64>) -> Result<Eigenpair, 
             block_eigenpair(a, &block, Const::<$b>, &shift)
         };
     }
-    // A state matrix's blocks have even sizes (coordinates with their velocities).
-    by_block_size!(block.len(), pair, {
+    by_state_block_size!(block.len(), pair, {
         block_eigenpair(a, &block, nalgebra::Dyn(block.len()), &shift)
-    }, [2 4 6 8 10 12 14 16 18 20 22 24 26 28 30 32])
+    })
 }
 
 /// The shift of [`eigenpair`]'s inverse iteration: `estimate + nudge` for the right
