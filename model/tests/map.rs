@@ -160,6 +160,40 @@ fn the_sag_map_of_cs2_d3_agrees_with_analyses_at_its_values() {
     assert!(compared >= 25, "{compared} points compared");
 }
 
+// Protects the points of curves that start on a boundary of the range: the seed at the
+// range's first value has a curve that heads out of the range at once, and its exit, located
+// on the boundary to round-off of the seed, is not a second copy of the seed (as it was while
+// any distance above zero counted as a step). No two consecutive points of any curve are
+// closer than 1e-9 of the plane (each coordinate scaled by its range).
+#[test]
+fn no_curve_repeats_a_point() {
+    for (name, from, to) in [
+        ("cs1-basic", 0.003, 0.006),
+        ("cs2-basic", 0.004, 0.008),
+        ("cs2-d3", 0.001, 0.004),
+    ] {
+        let m = run(&example(name), Parameter::Damping, from, to, 8);
+        let (lo, hi) = m.winds;
+        let mut curves = 0;
+        for circulatory in Circulatory::BOTH {
+            for curve in m.curves(circulatory) {
+                curves += 1;
+                for pair in curve.points.windows(2) {
+                    let distance = ((pair[1].value - pair[0].value) / (to - from))
+                        .hypot((pair[1].wind - pair[0].wind) / (hi - lo));
+                    assert!(
+                        distance > 1e-9,
+                        "{name}, {circulatory:?}: ({}, {} m/s) twice",
+                        pair[0].value,
+                        pair[0].wind
+                    );
+                }
+            }
+        }
+        assert!(curves >= 2, "{name}: {curves} curves");
+    }
+}
+
 // Protects closed curves: a theta0 map of the tabulated CS2-like section holds a galloping
 // region that is born and dies inside the range; its boundary is one curve that closes on
 // itself, every point of it a critical speed of a full analysis.

@@ -286,8 +286,10 @@ fn trace_one_way<P: Problem>(
         for (point, event) in events {
             match event {
                 Event::Leaves(end) => {
-                    // A curve that starts on a boundary and heads out of it ends at once.
-                    if along(&point) > 0.0 {
+                    // A curve that starts on a boundary and heads out of it ends at once: its
+                    // exit, located to round-off of its start, is its start (a point within
+                    // the smallest step of the last one is that point).
+                    if along(&point) > MIN_STEP {
                         points.push(point);
                     }
                     // The ends of the range are seed values: the crossing there is this one.
