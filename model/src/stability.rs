@@ -17,7 +17,7 @@
 
 mod eigen;
 pub mod hqr;
-mod quartic;
+mod polish;
 mod sweep;
 mod tracking;
 

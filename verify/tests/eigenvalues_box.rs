@@ -5,9 +5,9 @@
 //! same eigenvalues by [`eigenvalues_of`] (block split by parity, balancing, Hessenberg,
 //! double-shift QR) as by nalgebra's real Schur decomposition of the whole matrix, to
 //! `1e-12 max|lambda|`; and so do the spectra of whole sweeps, where each block starts from
-//! the previous winds' eigenvalues ([`spectrum_into`] with a [`SpectrumHistory`]: a
-//! two-coordinate block by Newton on its quartic, certified by inclusion disks; a larger one
-//! by the QR iteration shifted by them).
+//! the previous winds' eigenvalues ([`spectrum_into`] with a [`SpectrumHistory`]: a block of
+//! two to four coordinates by Newton on its characteristic polynomial, certified by inclusion
+//! disks; a larger one by the QR iteration shifted by them).
 
 use gallop_model::analysis::CaseAnalysis;
 use gallop_model::stability::{
@@ -107,7 +107,8 @@ struct Swept {
     matrices: usize,
     /// Blocks after the first wind of each sweep (the first has no estimates).
     blocks: usize,
-    /// Blocks polished from the previous winds' eigenvalues (certified quartic roots).
+    /// Blocks polished from the previous winds' eigenvalues (certified roots of their
+    /// characteristic polynomials).
     polished: usize,
     /// Blocks the QR iteration, shifted by those eigenvalues, put in their places.
     followed: usize,
@@ -178,7 +179,7 @@ fn sweeps_started_from_the_previous_wind_give_nalgebras_eigenvalues_on_the_param
     for (&size, swept) in &by_size {
         eprintln!(
             "state dimension {size}, swept: {} matrices, of {} blocks after the first wind {} \
-             polished (certified quartic roots), {} followed (the QR iteration shifted by \
+             polished (certified roots), {} followed (the QR iteration shifted by \
              the estimates), worst {:.2e} of max|lambda|",
             swept.matrices, swept.blocks, swept.polished, swept.followed, swept.worst
         );
@@ -186,7 +187,7 @@ fn sweeps_started_from_the_previous_wind_give_nalgebras_eigenvalues_on_the_param
         warm += swept.polished + swept.followed;
     }
     // The warm paths are what is being checked: nearly every block after a sweep's first
-    // wind comes from the previous winds' eigenvalues (the others, where the quartic's
+    // wind comes from the previous winds' eigenvalues (the others, where the polynomial's
     // certificate fails and the QR iteration's eigenvalues do not match the estimates,
     // start afresh).
     assert!(10 * warm > 9 * blocks, "{warm} of {blocks} blocks warm");

@@ -615,10 +615,10 @@ pub fn eigenvalues(
 /// allocated.
 ///
 /// `history` holds the spectra of the blocks of the previous call (its state matrix at a
-/// nearby wind, along a sweep) and receives this call's: a block of two coordinates whose
-/// block of the previous call had the same place and size starts from those eigenvalues, by
-/// Newton's method on its characteristic quartic, and keeps the roots only where inclusion
-/// disks certify them (docs/model.md §7); any other block, or an uncertified one, takes
+/// nearby wind, along a sweep) and receives this call's: a block of two to four coordinates
+/// whose block of the previous call had the same place and size starts from those
+/// eigenvalues, by Newton's method on its characteristic polynomial, and keeps the roots only
+/// where inclusion disks certify them (docs/model.md §7); any other block, or an uncertified one, takes
 /// the QR iteration, its first sweep towards each eigenvalue shifted by an estimate where the
 /// block had the same place and size. Estimates from anywhere give the same spectrum to
 /// rounding; close ones only make it cheaper.
@@ -790,7 +790,7 @@ impl SpectrumHistory {
     }
 
     /// How many blocks of the last spectrum were polished from their estimates (certified
-    /// roots of their quartic) rather than computed by the QR iteration.
+    /// roots of their characteristic polynomial) rather than computed by the QR iteration.
     pub fn polished_blocks(&self) -> usize {
         self.polished
     }
@@ -1026,7 +1026,8 @@ fn for_each_block<E>(
 /// How the eigenvalues of a block were found, which decides what the history keeps of them.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Found {
-    /// Polished from their estimates: certified roots of the block's quartic, member by
+    /// Polished from their estimates: certified roots of the block's characteristic
+    /// polynomial, member by
     /// member in the places of the estimates.
     Polished,
     /// By the QR iteration shifted by the estimates, then put in the places of the
@@ -1037,8 +1038,9 @@ enum Found {
 }
 
 /// The eigenvalues of the block `entry(block[r], block[c])` appended to `values`: for a
-/// two-coordinate state block with estimates in `history`, from them where the roots are
-/// certified ([`super::quartic`]); else by the fixed-size QR iteration up to
+/// state block of two, three or four coordinates with estimates in `history`, from them where
+/// the roots are certified ([`super::polish`]; beyond four coordinates the QR iteration is the
+/// cheaper); else by the fixed-size QR iteration up to
 /// [`STACK_DIMENSION`] (its first sweep towards each eigenvalue shifted by an estimate, where
 /// there are estimates), by nalgebra's real Schur decomposition beyond it or should the
 /// iteration not converge.
@@ -1050,10 +1052,21 @@ fn block_eigenvalues_into(
 ) -> Result<Found, StabilityError> {
     let size = block.len();
     let first = values.len();
-    if size == 4
-        && let Some(estimates) = history.and_then(|h| h.estimates::<4>(block[0]))
-        && super::quartic::eigenvalues_from(&gathered::<4>(block, entry), &estimates, values)
-    {
+    macro_rules! polished {
+        ($c:literal, $s:literal) => {
+            size == $s
+                && history
+                    .and_then(|h| h.estimates::<$s>(block[0]))
+                    .is_some_and(|estimates| {
+                        super::polish::eigenvalues_from::<$c, $s>(
+                            &gathered::<$s>(block, entry),
+                            &estimates,
+                            values,
+                        )
+                    })
+        };
+    }
+    if polished!(2, 4) || polished!(3, 6) || polished!(4, 8) {
         return Ok(Found::Polished);
     }
     macro_rules! fixed {
@@ -1898,10 +1911,10 @@ mod tests {
 
     // Protects the history: along a sequence of nearby matrices, each spectrum from the
     // previous one's is the cold spectrum to rounding, with every block warm (a one-family
-    // and a two-family set of two-coordinate blocks, polished; a block of four coordinates
-    // and two of three, followed by the shifted QR iteration); the first call, with an empty
-    // history, is the cold one bit for bit; and a history from unrelated matrices still gives
-    // the right spectrum.
+    // and a two-family set of two-coordinate blocks, a block of four coordinates and two of
+    // three, polished; a block of five, followed by the shifted QR iteration); the first
+    // call, with an empty history, is the cold one bit for bit; and a history from unrelated
+    // matrices still gives the right spectrum.
     #[test]
     fn spectra_from_the_previous_ones_are_the_cold_spectra() {
         let mut rng = ChaCha8Rng::seed_from_u64(12);
@@ -1909,8 +1922,9 @@ mod tests {
         let sets = [
             (2, vec![0, 0], (1, 0)),
             (4, vec![0, 1, 0, 1], (2, 0)),
-            (4, vec![0; 4], (0, 1)),
-            (6, vec![0, 1, 0, 1, 0, 1], (0, 2)),
+            (4, vec![0; 4], (1, 0)),
+            (6, vec![0, 1, 0, 1, 0, 1], (2, 0)),
+            (5, vec![0; 5], (0, 1)),
         ];
         for (n, family, warm_blocks) in sets {
             let mut start = random_matrices(n, &mut rng);

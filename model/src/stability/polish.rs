@@ -1,0 +1,1000 @@
+//! Eigenvalues of a state block of a few coordinates from estimates of them (docs/model.md
+//! §7): Newton's method on the roots of its characteristic polynomial, accepted only where
+//! inclusion disks certify each root to the accuracy of the QR iteration.
+//!
+//! A diagonal block of the state matrix for `C` coordinates is `[[0, I], [P, Q]]` (`P`, `Q`
+//! the `C × C` rows of `M⁻¹ [−(K + H), −C]`), and its eigenvalues are the roots of the monic
+//! polynomial `p(λ) = det R(λ)` of degree `2C`, `R(λ) = λ² I − λ Q − P`. Along a sweep the
+//! previous wind's eigenvalues lie close to the next wind's, and Newton's method from them
+//! reaches every root in a step or two; that is several times cheaper than the QR iteration
+//! on the `2C × 2C` block ([`super::hqr`]).
+//!
+//! Nothing is taken on trust. With `2C` approximations `z_i` (the complex ones with their
+//! conjugates) and the monic `p`, every root of `p` lies in the union of the disks
+//! `|z − z_i| ≤ 2C |W_i|`, `W_i = p(z_i) / ∏_{j≠i} (z_i − z_j)`, and a disk disjoint from the
+//! others holds exactly one root (Gerschgorin's theorem for the matrix `diag(z) − W 1ᵀ`,
+//! whose characteristic polynomial is `p`: L. Elsner, *Numer. Math.* 21, 1973; C. Carstensen,
+//! *Linear Algebra Appl.* 156, 1991). The disks are widened by the rounding of the computed
+//! `p(z_i)`, and the roots given must lie within [`ACCEPTED_DISTANCE`] of the largest
+//! magnitude of the roots in their disks; otherwise (estimates that lead two approximations
+//! to one root, a pair about to turn real, a near-double root, two modes of nearly equal
+//! frequency) the caller takes the QR iteration.
+//!
+//! - **Two coordinates** ([`Quartic`]): the quartic's coefficients are a few products of the
+//!   entries and Horner's rule evaluates it cheaply, so Newton's method runs until `p(z_i)` is
+//!   within its rounding of zero; the disks are taken there and the roots given one step on.
+//! - **More coordinates** ([`Pencil`]): `p(z)` and `p'(z)` come from the LU factorisation of
+//!   `R(z)` (the coefficients are never formed: they are sums of products far larger than
+//!   themselves, and their rounding would swamp the residuals). Each evaluation costs about
+//!   as much as a sweep of the QR iteration, so the disks are taken at the points themselves
+//!   (the estimates, at first) and the root in each is bounded after one exact Newton step:
+//!   with `e = z_i − ζ_i`, `p'/p (z_i) = 1/e + T`, `T = Σ_{j≠i} 1/(z_i − ζ_j)`, the step
+//!   lands at `ζ_i + e² T / (1 + e T)`, within `r_i² τ_i / (1 − r_i τ_i)` of the root
+//!   (`r_i` the disk's radius, `τ_i = Σ_{j≠i} 1 / (|z_i − z_j| − r_j) ≥ |T|`), plus the
+//!   rounding of the computed step. Each root given is the point or the point one step on,
+//!   whichever has the smaller bound; where a bound is too large, every point takes its step
+//!   and the disks are taken again.
+
+use nalgebra::Complex;
+
+/// Most Newton steps spent on one root.
+const MAX_STEPS: usize = 12;
+
+/// How many units of rounding `eps` of `Σ |a_k| |z|^k` the computed quartic `p(z)` may be
+/// off: the Horner evaluation of a quartic rounds by `γ₈ ≈ 4 eps` of it in real arithmetic
+/// (Higham, *Accuracy and Stability of Numerical Algorithms*, §5.1), somewhat more in
+/// complex, and each coefficient by about `2 eps` of the magnitudes it was summed from.
+const RESIDUAL_UNITS: f64 = 8.0;
+
+/// How many units of rounding `eps` the backward errors of the LU factorisation of
+/// [`Pencil::evaluate`] count: Gaussian elimination on `C × C` matrices is backward stable
+/// with `|E| ≤ γ_C |L̂| |Û|` (Higham, *Accuracy and Stability of Numerical Algorithms*,
+/// Theorem 9.3; `γ₄ ≈ 4 eps` in real arithmetic, about `2√2` times that in complex), and
+/// the same argument bounds the rounding of the derivatives carried through it; forming
+/// `R(z)` and `R'(z)` adds a few units of their entries' magnitudes. Sixteen covers four
+/// coordinates with a margin.
+const DETERMINANT_UNITS: f64 = 16.0;
+
+/// The largest distance accepted from a root given to the root in its disk, relative to
+/// the largest magnitude: inside the `1e-12 max|lambda|` to which the spectra agree with a
+/// general eigenvalue solver (docs/verification.md).
+const ACCEPTED_DISTANCE: f64 = 5e-13;
+
+/// The eigenvalues of the `S × S` state block `block` (`block[row][column]`, the form
+/// `[[0, I], [P, Q]]` of `C = S / 2` coordinates) appended to `out` (a complex pair as
+/// `(re, +im)` then `(re, −im)`, like [`super::hqr::eigenvalues`]), polished from
+/// `estimates` (its `S` eigenvalues at a nearby wind: complex ones in conjugate pairs); false,
+/// with `out` unchanged, where the block is not of that form, the estimates are not `S`
+/// closed under conjugation, or the roots reached are not certified (module docs).
+pub(crate) fn eigenvalues_from<const C: usize, const S: usize>(
+    block: &[[f64; S]; S],
+    estimates: &[Complex<f64>],
+    out: &mut Vec<Complex<f64>>,
+) -> bool {
+    const { assert!(C >= 2 && S == 2 * C) };
+    let is_velocity_row = |(j, row): (usize, &[f64; S])| {
+        (row.iter().enumerate()).all(|(k, &x)| x == if k == C + j { 1.0 } else { 0.0 })
+    };
+    if !block[..C].iter().enumerate().all(is_velocity_row) {
+        return false;
+    }
+    let p: [[f64; C]; C] = std::array::from_fn(|j| std::array::from_fn(|k| block[C + j][k]));
+    let q: [[f64; C]; C] = std::array::from_fn(|j| std::array::from_fn(|k| block[C + j][C + k]));
+    // The members with Im ≥ 0 stand for their pairs: complex pairs and real roots.
+    let mut starts = [Complex::new(0.0, 0.0); S];
+    let mut upper = 0;
+    for estimate in estimates.iter().filter(|z| z.im >= 0.0) {
+        if upper == S {
+            return false;
+        }
+        starts[upper] = *estimate;
+        upper += 1;
+    }
+    let roots = if C == 2 {
+        let quartic = Quartic::of_block(
+            [[p[0][0], p[0][1]], [p[1][0], p[1][1]]],
+            [[q[0][0], q[0][1]], [q[1][0], q[1][1]]],
+        );
+        quartic.certified_roots::<S>(&starts[..upper])
+    } else {
+        Pencil::new(p, q).certified_roots::<S>(&starts[..upper])
+    };
+    let Some(roots) = roots else {
+        return false;
+    };
+    // Each complex root was found from its member with Im ≥ 0 and followed by its
+    // conjugate; write that member first, whichever half Newton ended in.
+    let mut k = 0;
+    while k < S {
+        let Root { value, real } = roots[k];
+        if real {
+            out.push(Complex::new(value.re, 0.0));
+            k += 1;
+        } else {
+            let upper = Complex::new(value.re, value.im.abs());
+            out.extend([upper, upper.conj()]);
+            k += 2;
+        }
+    }
+    true
+}
+
+/// A certified root, and whether it is one of a real point (else of a complex point that
+/// its conjugate follows).
+#[derive(Debug, Clone, Copy)]
+struct Root {
+    value: Complex<f64>,
+    real: bool,
+}
+
+/// The `S` members of the roots found from the points with Im ≥ 0 of `upper`: a point
+/// started on the real line (`real`) stays there (Newton from a real point stays real; only
+/// the sign of a zero may differ), any other is followed by its conjugate. `None` where they
+/// are not `S`.
+fn with_conjugates<const S: usize, T: Copy>(
+    upper: &[T],
+    real: impl Fn(usize) -> bool,
+    conj: impl Fn(T) -> T,
+    unset: T,
+) -> Option<[T; S]> {
+    let mut members = [unset; S];
+    let mut count = 0;
+    for (i, &f) in upper.iter().enumerate() {
+        if real(i) {
+            *members.get_mut(count)? = f;
+            count += 1;
+        } else {
+            *members.get_mut(count)? = f;
+            *members.get_mut(count + 1)? = conj(f);
+            count += 2;
+        }
+    }
+    (count == S).then_some(members)
+}
+
+/// The radii of the inclusion disks (module docs) at the `S` points `at`, where `p` is off
+/// zero by at most `residual` (the computed value plus its rounding), if each is finite and
+/// the disks are pairwise disjoint. A member that follows its conjugate has its radius (`p`
+/// is real).
+fn inclusion_radii<const S: usize>(
+    at: &[Complex<f64>; S],
+    residual: &[f64; S],
+) -> Option<[f64; S]> {
+    let mut radius = [0.0; S];
+    for i in 0..S {
+        if i > 0 && at[i].im != 0.0 && at[i] == at[i - 1].conj() {
+            radius[i] = radius[i - 1];
+            continue;
+        }
+        let mut product = Complex::new(1.0, 0.0);
+        for (j, other) in at.iter().enumerate() {
+            if j != i {
+                product *= at[i] - other;
+            }
+        }
+        let r = S as f64 * residual[i] / magnitude(product);
+        // NaN (a zero product) fails too.
+        if !r.is_finite() {
+            return None;
+        }
+        radius[i] = r;
+    }
+    let disjoint = (0..S)
+        .all(|i| (i + 1..S).all(|j| (at[i] - at[j]).norm_sqr() > (radius[i] + radius[j]).powi(2)));
+    disjoint.then_some(radius)
+}
+
+/// The largest magnitude of the points `at`.
+fn largest_magnitude(at: &[Complex<f64>]) -> f64 {
+    at.iter().map(|z| z.norm_sqr()).fold(0.0, f64::max).sqrt()
+}
+
+/// The monic characteristic quartic of a two-coordinate state block,
+/// `λ⁴ + a[3] λ³ + a[2] λ² + a[1] λ + a[0]`, with the bound `size[k] ≥ |a[k]|` on the
+/// magnitudes that each coefficient was summed from (its rounding is relative to them).
+#[derive(Debug, Clone, Copy)]
+struct Quartic {
+    a: [f64; 4],
+    size: [f64; 4],
+}
+
+impl Quartic {
+    /// `det(λ² I − λ Q − P)` for the block `[[0, I], [P, Q]]`.
+    fn of_block(p: [[f64; 2]; 2], q: [[f64; 2]; 2]) -> Self {
+        let [[p11, p12], [p21, p22]] = p;
+        let [[q11, q12], [q21, q22]] = q;
+        let a = [
+            p11 * p22 - p12 * p21,
+            q11 * p22 + q22 * p11 - q12 * p21 - p12 * q21,
+            q11 * q22 - p11 - p22 - q12 * q21,
+            -(q11 + q22),
+        ];
+        let size = [
+            (p11 * p22).abs() + (p12 * p21).abs(),
+            (q11 * p22).abs() + (q22 * p11).abs() + (q12 * p21).abs() + (p12 * q21).abs(),
+            (q11 * q22).abs() + p11.abs() + p22.abs() + (q12 * q21).abs(),
+            q11.abs() + q22.abs(),
+        ];
+        Self { a, size }
+    }
+
+    /// `p(z)` and `p'(z)` by Horner's rule.
+    fn value_and_slope(&self, z: Complex<f64>) -> (Complex<f64>, Complex<f64>) {
+        let mut value = z + self.a[3];
+        let mut slope = Complex::new(1.0, 0.0);
+        for &a in self.a[..3].iter().rev() {
+            slope = slope * z + value;
+            value = value * z + a;
+        }
+        (value, slope)
+    }
+
+    /// The bound on the rounding of the computed `p(z)`: [`RESIDUAL_UNITS`] rounding units of
+    /// `Σ size[k] |z|^k + |z|⁴`, which also covers the rounding of the coefficients.
+    fn rounding(&self, z: Complex<f64>) -> f64 {
+        let r = magnitude(z);
+        let sum = self.size.iter().rev().fold(1.0, |sum, &s| sum * r + s);
+        RESIDUAL_UNITS * f64::EPSILON * sum
+    }
+
+    /// Newton's method from each of `starts` (at most `S`, the points with Im ≥ 0) until `p`
+    /// is within its rounding of zero (measured at the start's magnitude, which moves by far
+    /// less than the margin of [`RESIDUAL_UNITS`]), and one step more: the roots with their
+    /// conjugates ([`with_conjugates`]), if the inclusion disks at the last points, widened by
+    /// the rounding of `p` there, are disjoint and each root given is within
+    /// [`ACCEPTED_DISTANCE`] of the largest magnitude of the root its disk holds (the disk's
+    /// radius plus the last step). `None` otherwise, or where Newton's method takes more than
+    /// [`MAX_STEPS`] steps or `p'` vanishes. The iterations run side by side, one step of each
+    /// in turn, so that their chains of dependent multiplications and divisions overlap.
+    fn certified_roots<const S: usize>(&self, starts: &[Complex<f64>]) -> Option<[Root; S]> {
+        let mut found = [Newton::UNSET; S];
+        let mut rounding = [0.0; S];
+        for ((newton, bound), &start) in found.iter_mut().zip(&mut rounding).zip(starts) {
+            newton.at = start;
+            *bound = self.rounding(start).powi(2);
+        }
+        let mut done = [false; S];
+        let mut steps = 0;
+        while !done[..starts.len()].iter().all(|&d| d) {
+            if steps == MAX_STEPS {
+                return None;
+            }
+            steps += 1;
+            for (k, newton) in found.iter_mut().enumerate().take(starts.len()) {
+                if done[k] {
+                    continue;
+                }
+                let (value, slope) = self.value_and_slope(newton.at);
+                let step = value / slope;
+                if !(step.re.is_finite() && step.im.is_finite()) {
+                    return None;
+                }
+                if value.norm_sqr() <= rounding[k] {
+                    (newton.value, newton.step, done[k]) = (value, step, true);
+                } else {
+                    newton.at -= step;
+                }
+            }
+        }
+        for (newton, start) in found.iter_mut().zip(starts) {
+            if start.im == 0.0 {
+                newton.at.im = 0.0;
+                newton.step.im = 0.0;
+            }
+        }
+        let members = with_conjugates::<S, Newton>(
+            &found[..starts.len()],
+            |i| found[i].at.im == 0.0,
+            Newton::conj,
+            Newton::UNSET,
+        )?;
+        let at = members.map(|f| f.at);
+        let residual = members.map(|f| magnitude(f.value) + self.rounding(f.at));
+        let radius = inclusion_radii(&at, &residual)?;
+        let largest = largest_magnitude(&at);
+        let close = (members.iter().zip(radius))
+            .all(|(f, r)| r + magnitude(f.step) <= ACCEPTED_DISTANCE * largest);
+        close.then(|| {
+            members.map(|f| Root {
+                value: f.root(),
+                real: f.at.im == 0.0,
+            })
+        })
+    }
+}
+
+/// The last point of Newton's method on a root of the quartic: `p(at)` within its rounding
+/// of zero, and the step from there, which gives the root its last digits (`at − step`).
+#[derive(Debug, Clone, Copy)]
+struct Newton {
+    at: Complex<f64>,
+    value: Complex<f64>,
+    step: Complex<f64>,
+}
+
+impl Newton {
+    /// A placeholder at the origin, before Newton's method has run.
+    const UNSET: Newton = Newton {
+        at: Complex::new(0.0, 0.0),
+        value: Complex::new(0.0, 0.0),
+        step: Complex::new(0.0, 0.0),
+    };
+
+    /// The same at the conjugate point (`p` is real).
+    fn conj(self) -> Self {
+        Newton {
+            at: self.at.conj(),
+            value: self.value.conj(),
+            step: self.step.conj(),
+        }
+    }
+
+    /// The root it gives.
+    fn root(&self) -> Complex<f64> {
+        self.at - self.step
+    }
+}
+
+/// `det(λ² I − λ Q − P)` of a state block `[[0, I], [P, Q]]` of `C` coordinates, evaluated
+/// through the LU factorisation of `R(λ) = λ² I − λ Q − P`.
+#[derive(Debug, Clone, Copy)]
+struct Pencil<const C: usize> {
+    p: [[f64; C]; C],
+    q: [[f64; C]; C],
+    /// `‖P‖_F` and `‖Q‖_F`, for the rounding of `R(z)` and `R'(z)`.
+    p_norm: f64,
+    q_norm: f64,
+}
+
+/// [`Pencil`] at one point: its value and Newton step, with bounds on their rounding.
+#[derive(Debug, Clone, Copy)]
+struct PencilPoint {
+    at: Complex<f64>,
+    value: Complex<f64>,
+    /// The computed `p(at) / p'(at)`.
+    step: Complex<f64>,
+    /// Bounds on the rounding of the computed `p(at)` and `p'(at)`.
+    value_rounding: f64,
+    slope_rounding: f64,
+    /// `|p'(at)|` as computed.
+    slope: f64,
+}
+
+impl PencilPoint {
+    /// A placeholder at the origin.
+    const UNSET: PencilPoint = PencilPoint {
+        at: Complex::new(0.0, 0.0),
+        value: Complex::new(0.0, 0.0),
+        step: Complex::new(0.0, 0.0),
+        value_rounding: 0.0,
+        slope_rounding: 0.0,
+        slope: 0.0,
+    };
+
+    /// The same at the conjugate point (`p` is real).
+    fn conj(self) -> Self {
+        PencilPoint {
+            at: self.at.conj(),
+            value: self.value.conj(),
+            step: self.step.conj(),
+            ..self
+        }
+    }
+
+    /// A bound on the distance from the computed step to the exact `p/p'`:
+    /// `ŝ = s (1 + α) / (1 + β)` with `|α| ≤ a`, `|β| ≤ b` the relative roundings of the
+    /// value and the slope, so `|ŝ − s| ≤ |ŝ| (a + b) / (1 − a)`, plus the rounding of the
+    /// division; infinite where the value or the slope is within its rounding of zero.
+    fn step_rounding(&self) -> f64 {
+        let value = magnitude(self.value);
+        let a = self.value_rounding / (value - self.value_rounding);
+        let b = self.slope_rounding / (self.slope - self.slope_rounding);
+        let step = magnitude(self.step);
+        if (0.0..1.0).contains(&a) && b >= 0.0 {
+            step * ((a + b) / (1.0 - a) + 2.0 * f64::EPSILON)
+        } else {
+            f64::INFINITY
+        }
+    }
+}
+
+impl<const C: usize> Pencil<C> {
+    fn new(p: [[f64; C]; C], q: [[f64; C]; C]) -> Self {
+        let frobenius = |m: &[[f64; C]; C]| m.iter().flatten().map(|x| x * x).sum::<f64>().sqrt();
+        Self {
+            p_norm: frobenius(&p),
+            q_norm: frobenius(&q),
+            p,
+            q,
+        }
+    }
+
+    /// `p(z) = det R(z)` as the signed product of the pivots of `R(z) = L U` (partial
+    /// pivoting), with `p'(z)` carried through the same elimination by differentiating each
+    /// operation (`R'(z) = 2z I − Q`), the Newton step `p(z) / p'(z)`, and the bounds on the
+    /// rounding of both.
+    ///
+    /// The computed factors are exact for `R + E` and their derivatives for `R' + F`, with
+    /// `‖E‖_F ≤ u (ρ + ‖L̂‖_F ‖Û‖_F)` and `‖F‖_F ≤ u (ρ' + ‖L̂'‖_F ‖Û‖_F + ‖L̂‖_F ‖Û'‖_F)`
+    /// (`u` = [`DETERMINANT_UNITS`] `eps`; `ρ = |z|² √C + |z| ‖Q‖_F + ‖P‖_F` and
+    /// `ρ' = 2|z| √C + ‖Q‖_F` bound the entries' magnitudes). To first order then
+    /// `|Δp| ≤ ‖adj R‖_F ‖E‖_F` and `|Δp'| ≤ 2 ‖R'‖_F ‖Λ^{C−2} R‖_F ‖E‖_F + ‖adj R‖_F ‖F‖_F`
+    /// (the derivative of `adj` in the direction `E` has each `(C−2)`-minor four times), plus
+    /// `C u` of the products of the pivots. The norms of the compounds come from the rows:
+    /// `‖Λ^k R‖_F² = e_k(σ²) ≤ e_k(‖r_1‖², …, ‖r_C‖²)` (Cauchy–Binet, and Hadamard's
+    /// inequality for each set of `k` rows), `adj R` being `Λ^{C−1} R` up to signs and order.
+    /// A pivot that vanishes gives a step that is not finite.
+    fn evaluate(&self, z: Complex<f64>) -> PencilPoint {
+        let zero = Complex::new(0.0, 0.0);
+        let (z2, twice) = (z * z, z * 2.0);
+        // `R(z)`, `R'(z)` and the squared norms of the rows of `R(z)`.
+        let mut lu = [[zero; C]; C];
+        let mut slope = [[zero; C]; C];
+        let mut rows = [0.0; C];
+        for j in 0..C {
+            for k in 0..C {
+                let q = self.q[j][k];
+                lu[j][k] = Complex::new(-(z.re * q) - self.p[j][k], -(z.im * q));
+                slope[j][k] = Complex::new(-q, 0.0);
+            }
+            lu[j][j] += z2;
+            slope[j][j] += twice;
+            rows[j] = lu[j].iter().map(|x| x.norm_sqr()).sum();
+        }
+        let mut det = Complex::new(1.0, 0.0);
+        let mut det_slope = zero;
+        // `∏ |u_ii|` and `Σ_i |u_ii'| ∏_{j≠i} |u_jj|`, for the rounding of the products.
+        let (mut det_size, mut det_slope_size) = (1.0, 0.0);
+        for col in 0..C {
+            let mut pivot = col;
+            let mut largest = l1(lu[col][col]);
+            for (row, entries) in lu.iter().enumerate().skip(col + 1) {
+                let size = l1(entries[col]);
+                if size > largest {
+                    (pivot, largest) = (row, size);
+                }
+            }
+            if pivot != col {
+                lu.swap(pivot, col);
+                slope.swap(pivot, col);
+                det = -det;
+                det_slope = -det_slope;
+            }
+            let (head, head_slope) = (lu[col][col], slope[col][col]);
+            det_slope = det_slope * head + det * head_slope;
+            det *= head;
+            det_slope_size = det_slope_size * magnitude(head) + det_size * magnitude(head_slope);
+            det_size *= magnitude(head);
+            let inverse = head.inv();
+            let inverse_slope = -(head_slope * inverse * inverse);
+            for row in col + 1..C {
+                let factor = lu[row][col] * inverse;
+                let factor_slope = slope[row][col] * inverse + lu[row][col] * inverse_slope;
+                lu[row][col] = factor;
+                slope[row][col] = factor_slope;
+                for k in col + 1..C {
+                    let (u, u_slope) = (lu[col][k], slope[col][k]);
+                    lu[row][k] -= factor * u;
+                    slope[row][k] -= factor_slope * u + factor * u_slope;
+                }
+            }
+        }
+        // `‖L̂‖_F², ‖Û‖_F², ‖L̂'‖_F², ‖Û'‖_F²`.
+        let (mut l, mut u, mut l_slope, mut u_slope) = (C as f64, 0.0, 0.0, 0.0);
+        for j in 0..C {
+            for k in 0..C {
+                let (x, dx) = (lu[j][k].norm_sqr(), slope[j][k].norm_sqr());
+                if k < j {
+                    (l, l_slope) = (l + x, l_slope + dx);
+                } else {
+                    (u, u_slope) = (u + x, u_slope + dx);
+                }
+            }
+        }
+        let (l, u, l_slope, u_slope) = (l.sqrt(), u.sqrt(), l_slope.sqrt(), u_slope.sqrt());
+        let unit = DETERMINANT_UNITS * f64::EPSILON;
+        let r = magnitude(z);
+        let root_c = (C as f64).sqrt();
+        let entries = r * r * root_c + r * self.q_norm + self.p_norm;
+        let slope_entries = 2.0 * r * root_c + self.q_norm;
+        let e = unit * (entries + l * u);
+        let f = unit * (slope_entries + l_slope * u + l * u_slope);
+        let compounds = elementary_symmetric(&rows);
+        let adjugate = compounds[C - 1].sqrt();
+        let second = compounds[C - 2].sqrt();
+        let products = unit * C as f64;
+        PencilPoint {
+            at: z,
+            value: det,
+            step: det / det_slope,
+            value_rounding: adjugate * e + products * det_size,
+            slope_rounding: 2.0 * slope_entries * second * e
+                + adjugate * f
+                + products * det_slope_size,
+            slope: magnitude(det_slope),
+        }
+    }
+
+    /// Newton's method from each of `starts` (at most `S`, the points with Im ≥ 0): the roots
+    /// with their conjugates ([`with_conjugates`]), each the point or the point one step on,
+    /// once the inclusion disks at the points are disjoint and bound every root given within
+    /// [`ACCEPTED_DISTANCE`] of the largest magnitude (module docs). `None` where that takes
+    /// more than [`MAX_STEPS`] evaluations or a step is not finite.
+    fn certified_roots<const S: usize>(&self, starts: &[Complex<f64>]) -> Option<[Root; S]> {
+        let mut at = [Complex::new(0.0, 0.0); S];
+        at[..starts.len()].copy_from_slice(starts);
+        for _ in 0..MAX_STEPS {
+            let mut found = [PencilPoint::UNSET; S];
+            for (point, (&z, start)) in found.iter_mut().zip(at.iter().zip(starts)) {
+                *point = self.evaluate(z);
+                if start.im == 0.0 {
+                    point.at.im = 0.0;
+                    point.step.im = 0.0;
+                }
+                if !(point.step.re.is_finite() && point.step.im.is_finite()) {
+                    return None;
+                }
+            }
+            let members = with_conjugates::<S, PencilPoint>(
+                &found[..starts.len()],
+                |i| found[i].at.im == 0.0,
+                PencilPoint::conj,
+                PencilPoint::UNSET,
+            )?;
+            if let Some(roots) = Self::bounded_roots(&members) {
+                return Some(roots);
+            }
+            for (z, point) in at.iter_mut().zip(&found).take(starts.len()) {
+                *z = point.at - point.step;
+            }
+        }
+        None
+    }
+
+    /// The root given for each of `members` (the point, or the point one step on, whichever
+    /// has the smaller bound), if the inclusion disks at the points are disjoint and every
+    /// bound is within [`ACCEPTED_DISTANCE`] of the largest magnitude (module docs).
+    fn bounded_roots<const S: usize>(members: &[PencilPoint; S]) -> Option<[Root; S]> {
+        let at = members.map(|m| m.at);
+        let residual = members.map(|m| magnitude(m.value) + m.value_rounding);
+        let radius = inclusion_radii(&at, &residual)?;
+        let accepted = ACCEPTED_DISTANCE * largest_magnitude(&at);
+        let mut roots = [Root {
+            value: Complex::new(0.0, 0.0),
+            real: false,
+        }; S];
+        for (i, member) in members.iter().enumerate() {
+            let mut others = 0.0;
+            for j in (0..S).filter(|&j| j != i) {
+                others += 1.0 / (magnitude(at[i] - at[j]) - radius[j]);
+            }
+            let contraction = radius[i] * others;
+            let stepped = if contraction < 1.0 {
+                radius[i] * radius[i] * others / (1.0 - contraction) + member.step_rounding()
+            } else {
+                f64::INFINITY
+            };
+            let (root, bound) = if stepped < radius[i] {
+                (member.at - member.step, stepped)
+            } else {
+                (member.at, radius[i])
+            };
+            // NaN fails too.
+            if bound.is_nan() || bound > accepted {
+                return None;
+            }
+            roots[i] = Root {
+                value: root,
+                real: member.at.im == 0.0,
+            };
+        }
+        Some(roots)
+    }
+}
+
+/// `e_0 … e_{N−1}` of the `N` numbers `x`: `e_k` the sum of the products of every `k` of
+/// them (`e_N`, their product, is left out).
+fn elementary_symmetric<const N: usize>(x: &[f64; N]) -> [f64; N] {
+    let mut e = [0.0; N];
+    e[0] = 1.0;
+    for &xi in x {
+        for k in (1..N).rev() {
+            e[k] += e[k - 1] * xi;
+        }
+    }
+    e
+}
+
+/// `|re| + |im|`, the pivot size of the LU factorisation.
+fn l1(z: Complex<f64>) -> f64 {
+    z.re.abs() + z.im.abs()
+}
+
+/// `|z|` by a square root of `|z|²`, without the guard against overflow of `hypot`: the
+/// quantities here are far inside the range of doubles, and a square that overflows only
+/// fails the certificate.
+fn magnitude(z: Complex<f64>) -> f64 {
+    z.norm_sqr().sqrt()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The block `[[0, I], [P, Q]]`.
+    fn block(p: [[f64; 2]; 2], q: [[f64; 2]; 2]) -> [[f64; 4]; 4] {
+        [
+            [0.0, 0.0, 1.0, 0.0],
+            [0.0, 0.0, 0.0, 1.0],
+            [p[0][0], p[0][1], q[0][0], q[0][1]],
+            [p[1][0], p[1][1], q[1][0], q[1][1]],
+        ]
+    }
+
+    /// Its eigenvalues by the QR iteration.
+    fn by_qr(mut a: [[f64; 4]; 4]) -> Vec<Complex<f64>> {
+        let mut out = Vec::new();
+        super::super::hqr::eigenvalues(&mut a, &mut out).expect("QR");
+        out
+    }
+
+    fn distance(ours: &[Complex<f64>], theirs: &[Complex<f64>]) -> f64 {
+        super::super::eigen::spectrum_distance(ours, theirs)
+    }
+
+    /// A lightly damped, coupled pair of modes like a cable's (1/s²; 1/s).
+    fn cable_like() -> [[f64; 4]; 4] {
+        block([[-4.0, 0.3], [-2.5, -160.0]], [[-0.02, 0.01], [0.4, -0.11]])
+    }
+
+    /// Protects the fast path's answer: from estimates a grid step off (relative 1e-3),
+    /// two complex pairs come out as the QR iteration's, to rounding.
+    #[test]
+    fn complex_pairs_come_out_as_the_qr_iterations() {
+        let a = cable_like();
+        let exact = by_qr(a);
+        let estimates: Vec<_> = exact.iter().map(|z| z * (1.0 + 1e-3)).collect();
+        let mut ours = Vec::new();
+        assert!(eigenvalues_from::<2, 4>(&a, &estimates, &mut ours));
+        let scale = exact.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        assert!(
+            distance(&ours, &exact) <= 1e-14 * scale,
+            "{ours:?} vs {exact:?}"
+        );
+        for pair in ours.chunks(2) {
+            assert!(pair[0].im > 0.0 && pair[1] == pair[0].conj(), "{ours:?}");
+        }
+    }
+
+    /// Protects real roots: an overdamped block's four real eigenvalues stay exactly real.
+    #[test]
+    fn real_roots_stay_real() {
+        let a = block([[-2.0, 0.0], [0.5, -6.0]], [[-5.0, 0.2], [0.0, -9.0]]);
+        let exact = by_qr(a);
+        assert!(exact.iter().all(|z| z.im == 0.0), "{exact:?}");
+        let estimates: Vec<_> = exact.iter().map(|z| z * 1.01).collect();
+        let mut ours = Vec::new();
+        assert!(eigenvalues_from::<2, 4>(&a, &estimates, &mut ours));
+        assert!(ours.iter().all(|z| z.im == 0.0));
+        assert!(distance(&ours, &exact) <= 1e-14 * 9.0);
+    }
+
+    /// Protects the certificate: estimates that lead two approximations to one root, too few
+    /// estimates, and a block not of the state form are refused, leaving `out` as it was.
+    #[test]
+    fn uncertified_roots_are_refused() {
+        let a = cable_like();
+        let exact = by_qr(a);
+        let upper: Vec<_> = exact.iter().copied().filter(|z| z.im > 0.0).collect();
+        let mut out = vec![Complex::new(7.0, 0.0)];
+        // Both pairs started at the same root.
+        let doubled = [upper[0], upper[0].conj(), upper[0], upper[0].conj()];
+        assert!(!eigenvalues_from::<2, 4>(&a, &doubled, &mut out));
+        // One pair only.
+        assert!(!eigenvalues_from::<2, 4>(&a, &doubled[..2], &mut out));
+        // Complex pairs estimated by real values (Newton then stays on the real line).
+        let real = [upper[0], upper[0], upper[1], upper[1].conj()].map(|z| Complex::new(z.re, 0.0));
+        assert!(!eigenvalues_from::<2, 4>(&a, &real, &mut out));
+        let mut general = a;
+        general[0][0] = 1e-300;
+        assert!(!eigenvalues_from::<2, 4>(&general, &exact, &mut out));
+        assert_eq!(out, [Complex::new(7.0, 0.0)]);
+    }
+
+    /// Protects the refusal at a double root, where the QR iteration must decide: the point
+    /// where a pair turns real is not certified from estimates on either side.
+    #[test]
+    fn a_double_root_goes_to_the_qr_iteration() {
+        // Decoupled: λ² + 2λ + 1 has the double root −1; the other mode is far.
+        let a = block([[-1.0, 0.0], [0.0, -100.0]], [[-2.0, 0.0], [0.0, -0.1]]);
+        let others = by_qr(a);
+        let far: Vec<_> = others.iter().copied().filter(|z| z.norm() > 5.0).collect();
+        let mut out = Vec::new();
+        let complex = [Complex::new(-1.0, 1e-3), Complex::new(-1.0, -1e-3)];
+        let real = [Complex::new(-1.01, 0.0), Complex::new(-0.99, 0.0)];
+        for near in [complex, real] {
+            let estimates = [near[0], near[1], far[0], far[1]];
+            assert!(
+                !eigenvalues_from::<2, 4>(&a, &estimates, &mut out),
+                "{out:?}"
+            );
+        }
+        assert!(out.is_empty());
+    }
+
+    /// The state block `[[0, I], [P, Q]]` of `C` coordinates.
+    fn state_block<const C: usize, const S: usize>(
+        p: [[f64; C]; C],
+        q: [[f64; C]; C],
+    ) -> [[f64; S]; S] {
+        let mut a = [[0.0; S]; S];
+        for j in 0..C {
+            a[j][C + j] = 1.0;
+            a[C + j][..C].copy_from_slice(&p[j]);
+            a[C + j][C..].copy_from_slice(&q[j]);
+        }
+        a
+    }
+
+    /// Its eigenvalues by the QR iteration.
+    fn by_qr_of<const S: usize>(mut a: [[f64; S]; S]) -> Vec<Complex<f64>> {
+        let mut out = Vec::new();
+        super::super::hqr::eigenvalues(&mut a, &mut out).expect("QR");
+        out
+    }
+
+    /// Four lightly damped, coupled cable-like modes (1/s², 1/s), `frequencies` in rad/s,
+    /// with couplings `coupling` of the stiffnesses and damping.
+    fn four_modes(frequencies: [f64; 4], coupling: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
+        let mut p = [[0.0; 4]; 4];
+        let mut q = [[0.0; 4]; 4];
+        for j in 0..4 {
+            for k in 0..4 {
+                let mix = coupling * (1.0 + (j * 4 + k) as f64 * 0.37).sin();
+                p[j][k] = mix * frequencies[j] * frequencies[k];
+                q[j][k] = 0.1 * mix;
+            }
+            p[j][j] = -frequencies[j] * frequencies[j];
+            q[j][j] = -0.02 * frequencies[j] + 0.004 * j as f64;
+        }
+        (p, q)
+    }
+
+    /// Protects the LU path's answer: from estimates as a sweep's (relative 3e-10) and far
+    /// worse ones (1e-4, which take more steps), the eight eigenvalues of a block of four
+    /// coordinates come out as the QR iteration's, to rounding, in the places of the
+    /// estimates.
+    #[test]
+    fn four_coordinate_blocks_come_out_as_the_qr_iterations() {
+        let (p, q) = four_modes([2.3, 4.7, 7.1, 12.9], 0.03);
+        let a = state_block::<4, 8>(p, q);
+        let exact = by_qr_of(a);
+        let scale = exact.iter().map(|z| z.norm()).fold(0.0, f64::max);
+        for off in [3e-10, 1e-6, 1e-4] {
+            let estimates: Vec<_> = exact
+                .iter()
+                .map(|z| z * Complex::new(1.0 + off, if z.im > 0.0 { off } else { -off }))
+                .collect();
+            let mut ours = Vec::new();
+            assert!(eigenvalues_from::<4, 8>(&a, &estimates, &mut ours), "{off}");
+            assert!(
+                distance(&ours, &exact) <= 1e-14 * scale,
+                "{off}: {ours:?} vs {exact:?}"
+            );
+            for (found, estimate) in ours.iter().zip(&estimates) {
+                assert!((found - estimate).norm() <= 2.0 * off * scale, "{ours:?}");
+            }
+        }
+    }
+
+    /// Protects the evaluation: `p(z)` through the LU factorisation is `∏ (z − λ_i)` over the
+    /// QR iteration's eigenvalues, its derivative (carried through the elimination) is the
+    /// central difference of the values, and the step is `1 / Σ 1/(z − λ_i)`.
+    #[test]
+    fn lu_values_and_slopes_are_the_characteristic_polynomials() {
+        let (p, q) = four_modes([1.1, 3.0, 5.5, 9.0], 0.08);
+        let pencil = Pencil::new(p, q);
+        let exact = by_qr_of(state_block::<4, 8>(p, q));
+        for z in [
+            Complex::new(0.3, 2.0),
+            Complex::new(-0.5, 4.1),
+            Complex::new(1.0, -7.0),
+            Complex::new(2.5, 0.0),
+        ] {
+            let point = pencil.evaluate(z);
+            let product: Complex<f64> = exact.iter().map(|l| z - l).product();
+            assert!(
+                (point.value - product).norm() <= 1e-11 * product.norm(),
+                "{z}"
+            );
+            let h = 1e-5;
+            let difference =
+                (pencil.evaluate(z + h).value - pencil.evaluate(z - h).value) / (2.0 * h);
+            let slope = point.value / point.step;
+            assert!((slope - difference).norm() <= 1e-7 * slope.norm(), "{z}");
+            let newton = 1.0 / exact.iter().map(|l| 1.0 / (z - l)).sum::<Complex<f64>>();
+            assert!((point.step - newton).norm() <= 1e-10 * newton.norm(), "{z}");
+        }
+    }
+
+    /// A double-double number `hi + lo` (|lo| ≤ ulp(hi)/2), for references about 1e-32
+    /// accurate: error-free sums and products (Knuth's two-sum, the fused multiply-add).
+    #[derive(Debug, Clone, Copy)]
+    struct Dd(f64, f64);
+
+    impl Dd {
+        fn sum(a: f64, b: f64) -> Dd {
+            let s = a + b;
+            let v = s - a;
+            Dd(s, (a - (s - v)) + (b - v))
+        }
+        fn add(self, o: Dd) -> Dd {
+            let Dd(s, e) = Dd::sum(self.0, o.0);
+            let e = e + self.1 + o.1;
+            Dd::sum(s, e)
+        }
+        fn neg(self) -> Dd {
+            Dd(-self.0, -self.1)
+        }
+        fn mul(self, o: Dd) -> Dd {
+            let p = self.0 * o.0;
+            let e = self.0.mul_add(o.0, -p) + (self.0 * o.1 + self.1 * o.0);
+            Dd::sum(p, e)
+        }
+        fn div(self, o: Dd) -> Dd {
+            let q = self.0 / o.0;
+            let r = self.add(o.mul(Dd(q, 0.0)).neg());
+            let q2 = r.0 / o.0;
+            let r2 = r.add(o.mul(Dd(q2, 0.0)).neg());
+            Dd::sum(q, q2).add(Dd(r2.0 / o.0, 0.0))
+        }
+    }
+
+    /// A complex double-double.
+    #[derive(Debug, Clone, Copy)]
+    struct Cdd(Dd, Dd);
+
+    impl Cdd {
+        fn of(z: Complex<f64>) -> Cdd {
+            Cdd(Dd(z.re, 0.0), Dd(z.im, 0.0))
+        }
+        fn add(self, o: Cdd) -> Cdd {
+            Cdd(self.0.add(o.0), self.1.add(o.1))
+        }
+        fn sub(self, o: Cdd) -> Cdd {
+            Cdd(self.0.add(o.0.neg()), self.1.add(o.1.neg()))
+        }
+        fn mul(self, o: Cdd) -> Cdd {
+            Cdd(
+                self.0.mul(o.0).add(self.1.mul(o.1).neg()),
+                self.0.mul(o.1).add(self.1.mul(o.0)),
+            )
+        }
+        fn div(self, o: Cdd) -> Cdd {
+            let norm = o.0.mul(o.0).add(o.1.mul(o.1));
+            let n = self.mul(Cdd(o.0, o.1.neg()));
+            Cdd(n.0.div(norm), n.1.div(norm))
+        }
+        fn value(self) -> Complex<f64> {
+            Complex::new(self.0.0 + self.0.1, self.1.0 + self.1.1)
+        }
+    }
+
+    /// `det(z² I − z Q − P)` in double-double arithmetic (elimination without pivoting,
+    /// exact enough at these sizes).
+    fn reference_det<const C: usize>(p: &[[f64; C]; C], q: &[[f64; C]; C], z: Cdd) -> Cdd {
+        let zero = Cdd(Dd(0.0, 0.0), Dd(0.0, 0.0));
+        let mut r = [[zero; C]; C];
+        for j in 0..C {
+            for k in 0..C {
+                let entry = z
+                    .mul(Cdd::of(Complex::new(q[j][k], 0.0)))
+                    .add(Cdd::of(Complex::new(p[j][k], 0.0)));
+                r[j][k] = zero.sub(entry);
+            }
+            r[j][j] = r[j][j].add(z.mul(z));
+        }
+        let mut det = Cdd::of(Complex::new(1.0, 0.0));
+        for col in 0..C {
+            det = det.mul(r[col][col]);
+            let head = r[col];
+            for row in r.iter_mut().skip(col + 1) {
+                let factor = row[col].div(head[col]);
+                for (x, &u) in row.iter_mut().zip(&head).skip(col + 1) {
+                    *x = x.sub(factor.mul(u));
+                }
+            }
+        }
+        det
+    }
+
+    /// Protects the rounding bounds: next to each root of random blocks of four coordinates,
+    /// where the bounds matter, the computed determinant and its derivative are within their
+    /// bounds of a double-double evaluation (the derivative by a central difference of it);
+    /// and the bounds are not vacuous.
+    #[test]
+    fn lu_rounding_bounds_cover_the_rounding() {
+        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
+        let mut uniform = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut worst_value, mut worst_slope) = (0.0_f64, 0.0_f64);
+        let mut checked = 0;
+        for _ in 0..200 {
+            let frequencies = std::array::from_fn(|_| 0.5 + 20.0 * uniform());
+            let (p, q) = four_modes(frequencies, 0.1 * uniform());
+            let pencil = Pencil::new(p, q);
+            for root in by_qr_of(state_block::<4, 8>(p, q)) {
+                let z = root * (1.0 + 1e-9 * uniform());
+                let point = pencil.evaluate(z);
+                let exact = reference_det(&p, &q, Cdd::of(z)).value();
+                let h = Cdd::of(Complex::new(1e-9 * z.norm(), 0.0));
+                let exact_slope = reference_det(&p, &q, Cdd::of(z).add(h))
+                    .sub(reference_det(&p, &q, Cdd::of(z).sub(h)))
+                    .div(h.add(h))
+                    .value();
+                let slope = point.value / point.step;
+                worst_value = worst_value.max((point.value - exact).norm() / point.value_rounding);
+                worst_slope = worst_slope.max((slope - exact_slope).norm() / point.slope_rounding);
+                // Not vacuous: as root displacements, the bounds are far below the 1e-12
+                // that the spectra promise.
+                assert!(
+                    point.value_rounding <= 1e-10 * point.slope * z.norm(),
+                    "{z}"
+                );
+                assert!(point.slope_rounding <= 1e-7 * point.slope, "{z}");
+                checked += 1;
+            }
+        }
+        assert_eq!(checked, 1600);
+        eprintln!("worst error / bound: value {worst_value:e}, slope {worst_slope:e}");
+        assert!(worst_value <= 1.0 && worst_slope <= 1.0);
+    }
+
+    /// Protects real roots: an overdamped block of three coordinates keeps its six real
+    /// eigenvalues exactly real.
+    #[test]
+    fn real_roots_of_three_coordinates_stay_real() {
+        let p = [[-2.0, 0.1, 0.0], [0.3, -6.0, 0.2], [0.0, 0.1, -12.0]];
+        let q = [[-5.0, 0.2, 0.0], [0.0, -9.0, 0.1], [0.1, 0.0, -14.0]];
+        let a = state_block::<3, 6>(p, q);
+        let exact = by_qr_of(a);
+        assert!(exact.iter().all(|z| z.im == 0.0), "{exact:?}");
+        let estimates: Vec<_> = exact.iter().map(|z| z * (1.0 + 1e-8)).collect();
+        let mut ours = Vec::new();
+        assert!(eigenvalues_from::<3, 6>(&a, &estimates, &mut ours));
+        assert!(ours.iter().all(|z| z.im == 0.0));
+        assert!(distance(&ours, &exact) <= 1e-14 * 14.0);
+    }
+
+    /// Protects the LU path's certificate: estimates that lead two approximations to one
+    /// root, too few estimates, a block not of the state form, and a double root (two equal,
+    /// uncoupled modes) are refused, leaving `out` as it was.
+    #[test]
+    fn uncertified_lu_roots_are_refused() {
+        let (p, q) = four_modes([2.3, 4.7, 7.1, 12.9], 0.03);
+        let a = state_block::<4, 8>(p, q);
+        let exact = by_qr_of(a);
+        let upper: Vec<_> = exact.iter().copied().filter(|z| z.im > 0.0).collect();
+        let mut out = vec![Complex::new(7.0, 0.0)];
+        let doubled: Vec<_> = [upper[0], upper[0], upper[2], upper[3]]
+            .iter()
+            .flat_map(|z| [*z, z.conj()])
+            .collect();
+        assert!(!eigenvalues_from::<4, 8>(&a, &doubled, &mut out));
+        assert!(!eigenvalues_from::<4, 8>(&a, &exact[..6], &mut out));
+        let mut general = a;
+        general[1][0] = 1e-300;
+        assert!(!eigenvalues_from::<4, 8>(&general, &exact, &mut out));
+        let (mut p, mut q) = four_modes([3.0, 3.0, 7.1, 12.9], 0.0);
+        q[1][1] = q[0][0];
+        p[1][1] = p[0][0];
+        let double = state_block::<4, 8>(p, q);
+        let near: Vec<_> = by_qr_of(double).iter().map(|z| z * (1.0 + 1e-9)).collect();
+        assert!(!eigenvalues_from::<4, 8>(&double, &near, &mut out));
+        assert_eq!(out, [Complex::new(7.0, 0.0)]);
+    }
+}
