@@ -465,7 +465,8 @@ impl<const C: usize> Pencil<C> {
             det *= head;
             det_slope_size = det_slope_size * magnitude(head) + det_size * magnitude(head_slope);
             det_size *= magnitude(head);
-            let inverse = head.inv();
+            let scale = head.norm_sqr().recip();
+            let inverse = Complex::new(head.re * scale, -head.im * scale);
             let inverse_slope = -(head_slope * inverse * inverse);
             for row in col + 1..C {
                 let factor = lu[row][col] * inverse;
