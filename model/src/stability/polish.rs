@@ -622,18 +622,22 @@ fn magnitude(z: Complex<f64>) -> f64 {
 mod tests {
     use super::*;
 
-    /// The block `[[0, I], [P, Q]]`.
-    fn block(p: [[f64; 2]; 2], q: [[f64; 2]; 2]) -> [[f64; 4]; 4] {
-        [
-            [0.0, 0.0, 1.0, 0.0],
-            [0.0, 0.0, 0.0, 1.0],
-            [p[0][0], p[0][1], q[0][0], q[0][1]],
-            [p[1][0], p[1][1], q[1][0], q[1][1]],
-        ]
+    /// The state block `[[0, I], [P, Q]]` of `C` coordinates.
+    fn state_block<const C: usize, const S: usize>(
+        p: [[f64; C]; C],
+        q: [[f64; C]; C],
+    ) -> [[f64; S]; S] {
+        let mut a = [[0.0; S]; S];
+        for j in 0..C {
+            a[j][C + j] = 1.0;
+            a[C + j][..C].copy_from_slice(&p[j]);
+            a[C + j][C..].copy_from_slice(&q[j]);
+        }
+        a
     }
 
     /// Its eigenvalues by the QR iteration.
-    fn by_qr(mut a: [[f64; 4]; 4]) -> Vec<Complex<f64>> {
+    fn by_qr<const S: usize>(mut a: [[f64; S]; S]) -> Vec<Complex<f64>> {
         let mut out = Vec::new();
         super::super::hqr::eigenvalues(&mut a, &mut out).expect("QR");
         out
@@ -645,7 +649,7 @@ mod tests {
 
     /// A lightly damped, coupled pair of modes like a cable's (1/s²; 1/s).
     fn cable_like() -> [[f64; 4]; 4] {
-        block([[-4.0, 0.3], [-2.5, -160.0]], [[-0.02, 0.01], [0.4, -0.11]])
+        state_block::<2, 4>([[-4.0, 0.3], [-2.5, -160.0]], [[-0.02, 0.01], [0.4, -0.11]])
     }
 
     /// Protects the fast path's answer: from estimates a grid step off (relative 1e-3),
@@ -665,19 +669,6 @@ mod tests {
         for pair in ours.chunks(2) {
             assert!(pair[0].im > 0.0 && pair[1] == pair[0].conj(), "{ours:?}");
         }
-    }
-
-    /// Protects real roots: an overdamped block's four real eigenvalues stay exactly real.
-    #[test]
-    fn real_roots_stay_real() {
-        let a = block([[-2.0, 0.0], [0.5, -6.0]], [[-5.0, 0.2], [0.0, -9.0]]);
-        let exact = by_qr(a);
-        assert!(exact.iter().all(|z| z.im == 0.0), "{exact:?}");
-        let estimates: Vec<_> = exact.iter().map(|z| z * 1.01).collect();
-        let mut ours = Vec::new();
-        assert!(eigenvalues_from::<2, 4>(&a, &estimates, &mut ours));
-        assert!(ours.iter().all(|z| z.im == 0.0));
-        assert!(distance(&ours, &exact) <= 1e-14 * 9.0);
     }
 
     /// Protects the certificate: estimates that lead two approximations to one root, too few
@@ -707,7 +698,7 @@ mod tests {
     #[test]
     fn a_double_root_goes_to_the_qr_iteration() {
         // Decoupled: λ² + 2λ + 1 has the double root −1; the other mode is far.
-        let a = block([[-1.0, 0.0], [0.0, -100.0]], [[-2.0, 0.0], [0.0, -0.1]]);
+        let a = state_block::<2, 4>([[-1.0, 0.0], [0.0, -100.0]], [[-2.0, 0.0], [0.0, -0.1]]);
         let others = by_qr(a);
         let far: Vec<_> = others.iter().copied().filter(|z| z.norm() > 5.0).collect();
         let mut out = Vec::new();
@@ -721,27 +712,6 @@ mod tests {
             );
         }
         assert!(out.is_empty());
-    }
-
-    /// The state block `[[0, I], [P, Q]]` of `C` coordinates.
-    fn state_block<const C: usize, const S: usize>(
-        p: [[f64; C]; C],
-        q: [[f64; C]; C],
-    ) -> [[f64; S]; S] {
-        let mut a = [[0.0; S]; S];
-        for j in 0..C {
-            a[j][C + j] = 1.0;
-            a[C + j][..C].copy_from_slice(&p[j]);
-            a[C + j][C..].copy_from_slice(&q[j]);
-        }
-        a
-    }
-
-    /// Its eigenvalues by the QR iteration.
-    fn by_qr_of<const S: usize>(mut a: [[f64; S]; S]) -> Vec<Complex<f64>> {
-        let mut out = Vec::new();
-        super::super::hqr::eigenvalues(&mut a, &mut out).expect("QR");
-        out
     }
 
     /// Four lightly damped, coupled cable-like modes (1/s², 1/s), `frequencies` in rad/s,
@@ -769,7 +739,7 @@ mod tests {
     fn four_coordinate_blocks_come_out_as_the_qr_iterations() {
         let (p, q) = four_modes([2.3, 4.7, 7.1, 12.9], 0.03);
         let a = state_block::<4, 8>(p, q);
-        let exact = by_qr_of(a);
+        let exact = by_qr(a);
         let scale = exact.iter().map(|z| z.norm()).fold(0.0, f64::max);
         for off in [3e-10, 1e-6, 1e-4] {
             let estimates: Vec<_> = exact
@@ -795,7 +765,7 @@ mod tests {
     fn lu_values_and_slopes_are_the_characteristic_polynomials() {
         let (p, q) = four_modes([1.1, 3.0, 5.5, 9.0], 0.08);
         let pencil = Pencil::new(p, q);
-        let exact = by_qr_of(state_block::<4, 8>(p, q));
+        let exact = by_qr(state_block::<4, 8>(p, q));
         for z in [
             Complex::new(0.3, 2.0),
             Complex::new(-0.5, 4.1),
@@ -928,7 +898,7 @@ mod tests {
             let frequencies = std::array::from_fn(|_| 0.5 + 20.0 * uniform());
             let (p, q) = four_modes(frequencies, 0.1 * uniform());
             let pencil = Pencil::new(p, q);
-            for root in by_qr_of(state_block::<4, 8>(p, q)) {
+            for root in by_qr(state_block::<4, 8>(p, q)) {
                 let z = root * (1.0 + 1e-9 * uniform());
                 let point = pencil.evaluate(z);
                 let exact = reference_det(&p, &q, Cdd::of(z)).value();
@@ -955,20 +925,33 @@ mod tests {
         assert!(worst_value <= 1.0 && worst_slope <= 1.0);
     }
 
-    /// Protects real roots: an overdamped block of three coordinates keeps its six real
-    /// eigenvalues exactly real.
+    /// Polishes `a`'s eigenvalues (all real) from estimates `1 + relative` times them and
+    /// checks they come out exactly real, within `1e-14` of the largest magnitude `largest`
+    /// of the QR iteration's.
+    fn assert_real_roots_stay_real<const C: usize, const S: usize>(
+        a: [[f64; S]; S],
+        relative: f64,
+        largest: f64,
+    ) {
+        let exact = by_qr(a);
+        assert!(exact.iter().all(|z| z.im == 0.0), "{exact:?}");
+        let estimates: Vec<_> = exact.iter().map(|z| z * (1.0 + relative)).collect();
+        let mut ours = Vec::new();
+        assert!(eigenvalues_from::<C, S>(&a, &estimates, &mut ours));
+        assert!(ours.iter().all(|z| z.im == 0.0), "{ours:?}");
+        assert!(distance(&ours, &exact) <= 1e-14 * largest);
+    }
+
+    /// Protects real roots: overdamped blocks of two coordinates (four real eigenvalues, the
+    /// quartic path, estimates 1 % off) and of three (six, the LU path, 1e-8 off) keep them
+    /// exactly real.
     #[test]
-    fn real_roots_of_three_coordinates_stay_real() {
+    fn real_roots_stay_real() {
+        let two = state_block::<2, 4>([[-2.0, 0.0], [0.5, -6.0]], [[-5.0, 0.2], [0.0, -9.0]]);
+        assert_real_roots_stay_real::<2, 4>(two, 1e-2, 9.0);
         let p = [[-2.0, 0.1, 0.0], [0.3, -6.0, 0.2], [0.0, 0.1, -12.0]];
         let q = [[-5.0, 0.2, 0.0], [0.0, -9.0, 0.1], [0.1, 0.0, -14.0]];
-        let a = state_block::<3, 6>(p, q);
-        let exact = by_qr_of(a);
-        assert!(exact.iter().all(|z| z.im == 0.0), "{exact:?}");
-        let estimates: Vec<_> = exact.iter().map(|z| z * (1.0 + 1e-8)).collect();
-        let mut ours = Vec::new();
-        assert!(eigenvalues_from::<3, 6>(&a, &estimates, &mut ours));
-        assert!(ours.iter().all(|z| z.im == 0.0));
-        assert!(distance(&ours, &exact) <= 1e-14 * 14.0);
+        assert_real_roots_stay_real::<3, 6>(state_block::<3, 6>(p, q), 1e-8, 14.0);
     }
 
     /// Protects the LU path's certificate: estimates that lead two approximations to one
@@ -978,7 +961,7 @@ mod tests {
     fn uncertified_lu_roots_are_refused() {
         let (p, q) = four_modes([2.3, 4.7, 7.1, 12.9], 0.03);
         let a = state_block::<4, 8>(p, q);
-        let exact = by_qr_of(a);
+        let exact = by_qr(a);
         let upper: Vec<_> = exact.iter().copied().filter(|z| z.im > 0.0).collect();
         let mut out = vec![Complex::new(7.0, 0.0)];
         let doubled: Vec<_> = [upper[0], upper[0], upper[2], upper[3]]
@@ -994,7 +977,7 @@ mod tests {
         q[1][1] = q[0][0];
         p[1][1] = p[0][0];
         let double = state_block::<4, 8>(p, q);
-        let near: Vec<_> = by_qr_of(double).iter().map(|z| z * (1.0 + 1e-9)).collect();
+        let near: Vec<_> = by_qr(double).iter().map(|z| z * (1.0 + 1e-9)).collect();
         assert!(!eigenvalues_from::<4, 8>(&double, &near, &mut out));
         assert_eq!(out, [Complex::new(7.0, 0.0)]);
     }
