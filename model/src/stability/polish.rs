@@ -127,26 +127,40 @@ struct Root {
     real: bool,
 }
 
-/// The `S` members of the roots found from the points with Im ≥ 0 of `upper`: a point
-/// started on the real line (`real`) stays there (Newton from a real point stays real; only
-/// the sign of a zero may differ), any other is followed by its conjugate. `None` where they
-/// are not `S`.
-fn with_conjugates<const S: usize, T: Copy>(
+/// A point of Newton's method on a root of `p` (real coefficients), with what was computed
+/// there.
+trait Approximation: Copy {
+    /// A placeholder at the origin.
+    const UNSET: Self;
+    /// The point.
+    fn at(&self) -> Complex<f64>;
+    /// The same at the conjugate point.
+    fn conj(self) -> Self;
+    /// The same with the point and its step on the real line (imaginary parts zero).
+    fn on_real_line(self) -> Self;
+}
+
+/// The `S` members of the roots reached from `starts` (the estimates with Im ≥ 0) at the
+/// points `upper`: one started on the real line is put on it (Newton from a real point stays
+/// real; only the sign of a zero may differ) and stands alone, any other is followed by its
+/// conjugate. `None` where they are not `S`.
+fn with_conjugates<const S: usize, T: Approximation>(
     upper: &[T],
-    real: impl Fn(usize) -> bool,
-    conj: impl Fn(T) -> T,
-    unset: T,
+    starts: &[Complex<f64>],
 ) -> Option<[T; S]> {
-    let mut members = [unset; S];
+    let mut members = [T::UNSET; S];
     let mut count = 0;
-    for (i, &f) in upper.iter().enumerate() {
-        if real(i) {
-            *members.get_mut(count)? = f;
-            count += 1;
+    for (&reached, start) in upper.iter().zip(starts) {
+        let member = if start.im == 0.0 {
+            reached.on_real_line()
         } else {
-            *members.get_mut(count)? = f;
-            *members.get_mut(count + 1)? = conj(f);
-            count += 2;
+            reached
+        };
+        *members.get_mut(count)? = member;
+        count += 1;
+        if member.at().im != 0.0 {
+            *members.get_mut(count)? = member.conj();
+            count += 1;
         }
     }
     (count == S).then_some(members)
@@ -276,18 +290,7 @@ impl Quartic {
                 }
             }
         }
-        for (newton, start) in found.iter_mut().zip(starts) {
-            if start.im == 0.0 {
-                newton.at.im = 0.0;
-                newton.step.im = 0.0;
-            }
-        }
-        let members = with_conjugates::<S, Newton>(
-            &found[..starts.len()],
-            |i| found[i].at.im == 0.0,
-            Newton::conj,
-            Newton::UNSET,
-        )?;
+        let members = with_conjugates::<S, Newton>(&found[..starts.len()], starts)?;
         let at = members.map(|f| f.at);
         let residual = members.map(|f| magnitude(f.value) + self.rounding(f.at));
         let radius = inclusion_radii(&at, &residual)?;
@@ -312,15 +315,17 @@ struct Newton {
     step: Complex<f64>,
 }
 
-impl Newton {
-    /// A placeholder at the origin, before Newton's method has run.
+impl Approximation for Newton {
     const UNSET: Newton = Newton {
         at: Complex::new(0.0, 0.0),
         value: Complex::new(0.0, 0.0),
         step: Complex::new(0.0, 0.0),
     };
 
-    /// The same at the conjugate point (`p` is real).
+    fn at(&self) -> Complex<f64> {
+        self.at
+    }
+
     fn conj(self) -> Self {
         Newton {
             at: self.at.conj(),
@@ -329,6 +334,16 @@ impl Newton {
         }
     }
 
+    fn on_real_line(self) -> Self {
+        Newton {
+            at: Complex::new(self.at.re, 0.0),
+            step: Complex::new(self.step.re, 0.0),
+            ..self
+        }
+    }
+}
+
+impl Newton {
     /// The root it gives.
     fn root(&self) -> Complex<f64> {
         self.at - self.step
@@ -360,8 +375,7 @@ struct PencilPoint {
     slope: f64,
 }
 
-impl PencilPoint {
-    /// A placeholder at the origin.
+impl Approximation for PencilPoint {
     const UNSET: PencilPoint = PencilPoint {
         at: Complex::new(0.0, 0.0),
         value: Complex::new(0.0, 0.0),
@@ -371,7 +385,10 @@ impl PencilPoint {
         slope: 0.0,
     };
 
-    /// The same at the conjugate point (`p` is real).
+    fn at(&self) -> Complex<f64> {
+        self.at
+    }
+
     fn conj(self) -> Self {
         PencilPoint {
             at: self.at.conj(),
@@ -381,6 +398,16 @@ impl PencilPoint {
         }
     }
 
+    fn on_real_line(self) -> Self {
+        PencilPoint {
+            at: Complex::new(self.at.re, 0.0),
+            step: Complex::new(self.step.re, 0.0),
+            ..self
+        }
+    }
+}
+
+impl PencilPoint {
     /// A bound on the distance from the computed step to the exact `p/p'`:
     /// `ŝ = s (1 + α) / (1 + β)` with `|α| ≤ a`, `|β| ≤ b` the relative roundings of the
     /// value and the slope, so `|ŝ − s| ≤ |ŝ| (a + b) / (1 − a)`, plus the rounding of the
@@ -526,22 +553,13 @@ impl<const C: usize> Pencil<C> {
         at[..starts.len()].copy_from_slice(starts);
         for _ in 0..MAX_STEPS {
             let mut found = [PencilPoint::UNSET; S];
-            for (point, (&z, start)) in found.iter_mut().zip(at.iter().zip(starts)) {
+            for (point, &z) in found.iter_mut().zip(&at).take(starts.len()) {
                 *point = self.evaluate(z);
-                if start.im == 0.0 {
-                    point.at.im = 0.0;
-                    point.step.im = 0.0;
-                }
                 if !(point.step.re.is_finite() && point.step.im.is_finite()) {
                     return None;
                 }
             }
-            let members = with_conjugates::<S, PencilPoint>(
-                &found[..starts.len()],
-                |i| found[i].at.im == 0.0,
-                PencilPoint::conj,
-                PencilPoint::UNSET,
-            )?;
+            let members = with_conjugates::<S, PencilPoint>(&found[..starts.len()], starts)?;
             if let Some(roots) = Self::bounded_roots(&members) {
                 return Some(roots);
             }
