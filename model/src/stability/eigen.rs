@@ -618,10 +618,10 @@ pub fn eigenvalues(
 /// nearby wind, along a sweep) and receives this call's: a block of two to four coordinates
 /// whose block of the previous call had the same place and size starts from those
 /// eigenvalues, by Newton's method on its characteristic polynomial, and keeps the roots only
-/// where inclusion disks certify them (docs/model.md §7); any other block, or an uncertified one, takes
-/// the QR iteration, its first sweep towards each eigenvalue shifted by an estimate where the
-/// block had the same place and size. Estimates from anywhere give the same spectrum to
-/// rounding; close ones only make it cheaper.
+/// where inclusion disks certify them (docs/model.md §7); any other block, or an uncertified
+/// one, takes the QR iteration, its first sweep towards each eigenvalue shifted by an
+/// estimate where the block had the same place and size. Estimates from anywhere give the
+/// same spectrum to rounding; close ones only make it cheaper.
 pub fn spectrum_into(
     matrices: &Matrices,
     circulatory: Circulatory,
@@ -1027,8 +1027,7 @@ fn for_each_block<E>(
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Found {
     /// Polished from their estimates: certified roots of the block's characteristic
-    /// polynomial, member by
-    /// member in the places of the estimates.
+    /// polynomial, member by member in the places of the estimates.
     Polished,
     /// By the QR iteration shifted by the estimates, then put in the places of the
     /// estimates each is nearest ([`follow_estimates`]).
