@@ -1,11 +1,11 @@
 //! Eigenvalues of a state block of a few coordinates from estimates of them (docs/model.md
-//! §7): Newton's method on the roots of its characteristic polynomial, accepted only where
+//! §7): iterations on the roots of its characteristic polynomial, accepted only where
 //! inclusion disks certify each root to the accuracy of the QR iteration.
 //!
 //! A diagonal block of the state matrix for `C` coordinates is `[[0, I], [P, Q]]` (`P`, `Q`
 //! the `C × C` rows of `M⁻¹ [−(K + H), −C]`), and its eigenvalues are the roots of the monic
 //! polynomial `p(λ) = det R(λ)` of degree `2C`, `R(λ) = λ² I − λ Q − P`. Along a sweep the
-//! previous wind's eigenvalues lie close to the next wind's, and Newton's method from them
+//! previous wind's eigenvalues lie close to the next wind's, and an iteration from them
 //! reaches every root in a step or two; that is several times cheaper than the QR iteration
 //! on the `2C × 2C` block ([`super::hqr`]).
 //!
@@ -23,21 +23,23 @@
 //! - **Two coordinates** ([`Quartic`]): the quartic's coefficients are a few products of the
 //!   entries and Horner's rule evaluates it cheaply, so Newton's method runs until `p(z_i)` is
 //!   within its rounding of zero; the disks are taken there and the roots given one step on.
-//! - **More coordinates** ([`Pencil`]): `p(z)` and `p'(z)` come from the LU factorisation of
-//!   `R(z)` (the coefficients are never formed: they are sums of products far larger than
+//! - **More coordinates** ([`Pencil`]): `p(z)` comes from the LU factorisation of `R(z)`
+//!   (the coefficients are never formed: they are sums of products far larger than
 //!   themselves, and their rounding would swamp the residuals). Each evaluation costs about
 //!   as much as a sweep of the QR iteration, so the disks are taken at the points themselves
-//!   (the estimates, at first) and the root in each is bounded after one exact Newton step:
-//!   with `e = z_i − ζ_i`, `p'/p (z_i) = 1/e + T`, `T = Σ_{j≠i} 1/(z_i − ζ_j)`, the step
-//!   lands at `ζ_i + e² T / (1 + e T)`, within `r_i² τ_i / (1 − r_i τ_i)` of the root
-//!   (`r_i` the disk's radius, `τ_i = Σ_{j≠i} 1 / (|z_i − z_j| − r_j) ≥ |T|`), plus the
-//!   rounding of the computed step. Each root given is the point or the point one step on,
-//!   whichever has the smaller bound; where a bound is too large, every point takes its step
-//!   and the disks are taken again.
+//!   (the estimates, at first) and the root in each is bounded after one Weierstrass step
+//!   `z_i − W_i`, which needs no derivative: with `e_j = z_j − ζ_j` (`ζ_j` the root in disk
+//!   `j`), `p(z_i) = e_i ∏_{j≠i} (z_i − z_j + e_j)`, so `W_i = e_i ∏_{j≠i} (1 + e_j / (z_i −
+//!   z_j))` and the step lands within `r_i (∏_{j≠i} (1 + r_j / |z_i − z_j|) − 1)` of `ζ_i`
+//!   (`r_j` the disks' radii), plus the rounding of the computed `W_i`. Each root given is
+//!   the point or the point one step on, whichever has the smaller bound; where a bound is
+//!   too large, every point takes its step (the Durand–Kerner iteration, quadratic at simple
+//!   roots) and the disks are taken again.
 
 use nalgebra::Complex;
 
-/// Most Newton steps spent on one root.
+/// Most steps spent on the roots of one block (Newton's on the quartic, Durand–Kerner's on
+/// the LU path).
 const MAX_STEPS: usize = 12;
 
 /// How many units of rounding `eps` of `Σ |a_k| |z|^k` the computed quartic `p(z)` may be
@@ -49,9 +51,8 @@ const RESIDUAL_UNITS: f64 = 8.0;
 /// How many units of rounding `eps` the backward errors of the LU factorisation of
 /// [`Pencil::evaluate`] count: Gaussian elimination on `C × C` matrices is backward stable
 /// with `|E| ≤ γ_C |L̂| |Û|` (Higham, *Accuracy and Stability of Numerical Algorithms*,
-/// Theorem 9.3; `γ₄ ≈ 4 eps` in real arithmetic, about `2√2` times that in complex), and
-/// the same argument bounds the rounding of the derivatives carried through it; forming
-/// `R(z)` and `R'(z)` adds a few units of their entries' magnitudes. Sixteen covers four
+/// Theorem 9.3; `γ₄ ≈ 4 eps` in real arithmetic, about `2√2` times that in complex);
+/// forming `R(z)` adds a few units of its entries' magnitudes. Sixteen covers four
 /// coordinates with a margin.
 const DETERMINANT_UNITS: f64 = 16.0;
 
@@ -166,27 +167,56 @@ fn with_conjugates<const S: usize, T: Approximation>(
     (count == S).then_some(members)
 }
 
+/// Whether the member `i` of `at` is the conjugate of the member before it (as
+/// [`with_conjugates`] places them), so that everything computed at that member holds at
+/// this one conjugated (`p` is real).
+fn follows_its_conjugate(at: &[Complex<f64>], i: usize) -> bool {
+    i > 0 && at[i].im != 0.0 && at[i] == at[i - 1].conj()
+}
+
+/// The computed `∏_{j≠i} (z_i − z_j)` for each of the `S` points `at` (a member that follows
+/// its conjugate has its conjugate's).
+fn products_of_differences<const S: usize>(at: &[Complex<f64>; S]) -> [Complex<f64>; S] {
+    let mut products = [Complex::new(1.0, 0.0); S];
+    for i in 0..S {
+        if follows_its_conjugate(at, i) {
+            products[i] = products[i - 1].conj();
+            continue;
+        }
+        for (j, other) in at.iter().enumerate() {
+            if j != i {
+                products[i] *= at[i] - other;
+            }
+        }
+    }
+    products
+}
+
+/// A bound on the relative rounding of each of [`products_of_differences`]: `S − 1`
+/// differences that round by `eps` and `S − 2` complex products that round by `√5 eps`
+/// (Brent, Percival and Zimmermann, *Math. Comp.* 76, 2007), so at most `(S − 1 + √5 (S −
+/// 2)) eps < 4 S eps` to first order.
+fn product_rounding<const S: usize>() -> f64 {
+    4.0 * S as f64 * f64::EPSILON
+}
+
 /// The radii of the inclusion disks (module docs) at the `S` points `at`, where `p` is off
-/// zero by at most `residual` (the computed value plus its rounding), if each is finite and
-/// the disks are pairwise disjoint. A member that follows its conjugate has its radius (`p`
-/// is real).
+/// zero by at most `residual` (the computed value plus its rounding) and `products` are
+/// [`products_of_differences`], if each is finite and the disks are pairwise disjoint. A
+/// member that follows its conjugate has its radius (`p` is real).
 fn inclusion_radii<const S: usize>(
     at: &[Complex<f64>; S],
     residual: &[f64; S],
+    products: &[Complex<f64>; S],
 ) -> Option<[f64; S]> {
     let mut radius = [0.0; S];
+    let widening = 1.0 + 2.0 * product_rounding::<S>();
     for i in 0..S {
-        if i > 0 && at[i].im != 0.0 && at[i] == at[i - 1].conj() {
+        if follows_its_conjugate(at, i) {
             radius[i] = radius[i - 1];
             continue;
         }
-        let mut product = Complex::new(1.0, 0.0);
-        for (j, other) in at.iter().enumerate() {
-            if j != i {
-                product *= at[i] - other;
-            }
-        }
-        let r = S as f64 * residual[i] / magnitude(product);
+        let r = S as f64 * residual[i] * widening / magnitude(products[i]);
         // NaN (a zero product) fails too.
         if !r.is_finite() {
             return None;
@@ -293,7 +323,7 @@ impl Quartic {
         let members = with_conjugates::<S, Newton>(&found[..starts.len()], starts)?;
         let at = members.map(|f| f.at);
         let residual = members.map(|f| magnitude(f.value) + self.rounding(f.at));
-        let radius = inclusion_radii(&at, &residual)?;
+        let radius = inclusion_radii(&at, &residual, &products_of_differences(&at))?;
         let largest = largest_magnitude(&at);
         let close = (members.iter().zip(radius))
             .all(|(f, r)| r + magnitude(f.step) <= ACCEPTED_DISTANCE * largest);
@@ -361,28 +391,20 @@ struct Pencil<const C: usize> {
     q_norm: f64,
 }
 
-/// [`Pencil`] at one point: its value and Newton step, with bounds on their rounding.
+/// [`Pencil`] at one point: its value, with a bound on its rounding.
 #[derive(Debug, Clone, Copy)]
 struct PencilPoint {
     at: Complex<f64>,
     value: Complex<f64>,
-    /// The computed `p(at) / p'(at)`.
-    step: Complex<f64>,
-    /// Bounds on the rounding of the computed `p(at)` and `p'(at)`.
+    /// A bound on the rounding of the computed `p(at)`.
     value_rounding: f64,
-    slope_rounding: f64,
-    /// `|p'(at)|` as computed.
-    slope: f64,
 }
 
 impl Approximation for PencilPoint {
     const UNSET: PencilPoint = PencilPoint {
         at: Complex::new(0.0, 0.0),
         value: Complex::new(0.0, 0.0),
-        step: Complex::new(0.0, 0.0),
         value_rounding: 0.0,
-        slope_rounding: 0.0,
-        slope: 0.0,
     };
 
     fn at(&self) -> Complex<f64> {
@@ -393,7 +415,6 @@ impl Approximation for PencilPoint {
         PencilPoint {
             at: self.at.conj(),
             value: self.value.conj(),
-            step: self.step.conj(),
             ..self
         }
     }
@@ -401,26 +422,8 @@ impl Approximation for PencilPoint {
     fn on_real_line(self) -> Self {
         PencilPoint {
             at: Complex::new(self.at.re, 0.0),
-            step: Complex::new(self.step.re, 0.0),
+            value: Complex::new(self.value.re, 0.0),
             ..self
-        }
-    }
-}
-
-impl PencilPoint {
-    /// A bound on the distance from the computed step to the exact `p/p'`:
-    /// `ŝ = s (1 + α) / (1 + β)` with `|α| ≤ a`, `|β| ≤ b` the relative roundings of the
-    /// value and the slope, so `|ŝ − s| ≤ |ŝ| (a + b) / (1 − a)`, plus the rounding of the
-    /// division; infinite where the value or the slope is within its rounding of zero.
-    fn step_rounding(&self) -> f64 {
-        let value = magnitude(self.value);
-        let a = self.value_rounding / (value - self.value_rounding);
-        let b = self.slope_rounding / (self.slope - self.slope_rounding);
-        let step = magnitude(self.step);
-        if (0.0..1.0).contains(&a) && b >= 0.0 {
-            step * ((a + b) / (1.0 - a) + 2.0 * f64::EPSILON)
-        } else {
-            f64::INFINITY
         }
     }
 }
@@ -437,41 +440,32 @@ impl<const C: usize> Pencil<C> {
     }
 
     /// `p(z) = det R(z)` as the signed product of the pivots of `R(z) = L U` (partial
-    /// pivoting), with `p'(z)` carried through the same elimination by differentiating each
-    /// operation (`R'(z) = 2z I − Q`), the Newton step `p(z) / p'(z)`, and the bounds on the
-    /// rounding of both.
+    /// pivoting), with a bound on its rounding.
     ///
-    /// The computed factors are exact for `R + E` and their derivatives for `R' + F`, with
-    /// `‖E‖_F ≤ u (ρ + ‖L̂‖_F ‖Û‖_F)` and `‖F‖_F ≤ u (ρ' + ‖L̂'‖_F ‖Û‖_F + ‖L̂‖_F ‖Û'‖_F)`
-    /// (`u` = [`DETERMINANT_UNITS`] `eps`; `ρ = |z|² √C + |z| ‖Q‖_F + ‖P‖_F` and
-    /// `ρ' = 2|z| √C + ‖Q‖_F` bound the entries' magnitudes). To first order then
-    /// `|Δp| ≤ ‖adj R‖_F ‖E‖_F` and `|Δp'| ≤ 2 ‖R'‖_F ‖Λ^{C−2} R‖_F ‖E‖_F + ‖adj R‖_F ‖F‖_F`
-    /// (the derivative of `adj` in the direction `E` has each `(C−2)`-minor four times), plus
-    /// `C u` of the products of the pivots. The norms of the compounds come from the rows:
-    /// `‖Λ^k R‖_F² = e_k(σ²) ≤ e_k(‖r_1‖², …, ‖r_C‖²)` (Cauchy–Binet, and Hadamard's
-    /// inequality for each set of `k` rows), `adj R` being `Λ^{C−1} R` up to signs and order.
-    /// A pivot that vanishes gives a step that is not finite.
+    /// The computed factors are exact for `R + E`, `‖E‖_F ≤ u (ρ + ‖L̂‖_F ‖Û‖_F)` (`u` =
+    /// [`DETERMINANT_UNITS`] `eps`; `ρ = |z|² √C + |z| ‖Q‖_F + ‖P‖_F` bounds the entries'
+    /// magnitudes). To first order then `|Δp| ≤ ‖adj R‖_F ‖E‖_F`, plus `C u` of the product
+    /// of the pivots' magnitudes. The norm of the adjugate comes from the rows: `‖adj R‖_F² =
+    /// e_{C−1}(σ²) ≤ e_{C−1}(‖r_1‖², …, ‖r_C‖²)` (Cauchy–Binet, and Hadamard's inequality for
+    /// each set of `C − 1` rows), `adj R` being `Λ^{C−1} R` up to signs and order. A pivot that
+    /// vanishes gives a value that is not finite.
     fn evaluate(&self, z: Complex<f64>) -> PencilPoint {
         let zero = Complex::new(0.0, 0.0);
-        let (z2, twice) = (z * z, z * 2.0);
-        // `R(z)`, `R'(z)` and the squared norms of the rows of `R(z)`.
+        let z2 = z * z;
+        // `R(z)` and the squared norms of its rows.
         let mut lu = [[zero; C]; C];
-        let mut slope = [[zero; C]; C];
         let mut rows = [0.0; C];
-        for j in 0..C {
-            for k in 0..C {
-                let q = self.q[j][k];
-                lu[j][k] = Complex::new(-(z.re * q) - self.p[j][k], -(z.im * q));
-                slope[j][k] = Complex::new(-q, 0.0);
+        for (j, (row, (p_row, q_row))) in lu.iter_mut().zip(self.p.iter().zip(&self.q)).enumerate()
+        {
+            for (x, (&p, &q)) in row.iter_mut().zip(p_row.iter().zip(q_row)) {
+                *x = Complex::new(-(z.re * q) - p, -(z.im * q));
             }
-            lu[j][j] += z2;
-            slope[j][j] += twice;
-            rows[j] = lu[j].iter().map(|x| x.norm_sqr()).sum();
+            row[j] += z2;
+            rows[j] = row.iter().map(|x| x.norm_sqr()).sum();
         }
         let mut det = Complex::new(1.0, 0.0);
-        let mut det_slope = zero;
-        // `∏ |u_ii|` and `Σ_i |u_ii'| ∏_{j≠i} |u_jj|`, for the rounding of the products.
-        let (mut det_size, mut det_slope_size) = (1.0, 0.0);
+        // `∏ |u_ii|²`, for the rounding of the product.
+        let mut det_size = 1.0;
         for col in 0..C {
             let mut pivot = col;
             let mut largest = l1(lu[col][col]);
@@ -483,71 +477,52 @@ impl<const C: usize> Pencil<C> {
             }
             if pivot != col {
                 lu.swap(pivot, col);
-                slope.swap(pivot, col);
                 det = -det;
-                det_slope = -det_slope;
             }
-            let (head, head_slope) = (lu[col][col], slope[col][col]);
-            det_slope = det_slope * head + det * head_slope;
+            let head = lu[col][col];
             det *= head;
-            det_slope_size = det_slope_size * magnitude(head) + det_size * magnitude(head_slope);
-            det_size *= magnitude(head);
-            let scale = head.norm_sqr().recip();
+            let head_size = head.norm_sqr();
+            det_size *= head_size;
+            let scale = head_size.recip();
             let inverse = Complex::new(head.re * scale, -head.im * scale);
-            let inverse_slope = -(head_slope * inverse * inverse);
-            for row in col + 1..C {
-                let factor = lu[row][col] * inverse;
-                let factor_slope = slope[row][col] * inverse + lu[row][col] * inverse_slope;
-                lu[row][col] = factor;
-                slope[row][col] = factor_slope;
-                for k in col + 1..C {
-                    let (u, u_slope) = (lu[col][k], slope[col][k]);
-                    lu[row][k] -= factor * u;
-                    slope[row][k] -= factor_slope * u + factor * u_slope;
+            let (upper, lower) = lu.split_at_mut(col + 1);
+            let head_row = &upper[col];
+            for row in lower {
+                let factor = row[col] * inverse;
+                row[col] = factor;
+                for (x, &u) in row[col + 1..].iter_mut().zip(&head_row[col + 1..]) {
+                    *x -= factor * u;
                 }
             }
         }
-        // `‖L̂‖_F², ‖Û‖_F², ‖L̂'‖_F², ‖Û'‖_F²`.
-        let (mut l, mut u, mut l_slope, mut u_slope) = (C as f64, 0.0, 0.0, 0.0);
-        for j in 0..C {
-            for k in 0..C {
-                let (x, dx) = (lu[j][k].norm_sqr(), slope[j][k].norm_sqr());
+        // `‖L̂‖_F²` and `‖Û‖_F²`.
+        let (mut l, mut u) = (C as f64, 0.0);
+        for (j, row) in lu.iter().enumerate() {
+            for (k, x) in row.iter().enumerate() {
                 if k < j {
-                    (l, l_slope) = (l + x, l_slope + dx);
+                    l += x.norm_sqr();
                 } else {
-                    (u, u_slope) = (u + x, u_slope + dx);
+                    u += x.norm_sqr();
                 }
             }
         }
-        let (l, u, l_slope, u_slope) = (l.sqrt(), u.sqrt(), l_slope.sqrt(), u_slope.sqrt());
         let unit = DETERMINANT_UNITS * f64::EPSILON;
         let r = magnitude(z);
-        let root_c = (C as f64).sqrt();
-        let entries = r * r * root_c + r * self.q_norm + self.p_norm;
-        let slope_entries = 2.0 * r * root_c + self.q_norm;
-        let e = unit * (entries + l * u);
-        let f = unit * (slope_entries + l_slope * u + l * u_slope);
-        let compounds = elementary_symmetric(&rows);
-        let adjugate = compounds[C - 1].sqrt();
-        let second = compounds[C - 2].sqrt();
-        let products = unit * C as f64;
+        let entries = r * r * (C as f64).sqrt() + r * self.q_norm + self.p_norm;
+        let e = unit * (entries + (l * u).sqrt());
+        let adjugate = elementary_symmetric(&rows)[C - 1].sqrt();
         PencilPoint {
             at: z,
             value: det,
-            step: det / det_slope,
-            value_rounding: adjugate * e + products * det_size,
-            slope_rounding: 2.0 * slope_entries * second * e
-                + adjugate * f
-                + products * det_slope_size,
-            slope: magnitude(det_slope),
+            value_rounding: adjugate * e + unit * C as f64 * det_size.sqrt(),
         }
     }
 
-    /// Newton's method from each of `starts` (at most `S`, the points with Im ≥ 0): the roots
-    /// with their conjugates ([`with_conjugates`]), each the point or the point one step on,
-    /// once the inclusion disks at the points are disjoint and bound every root given within
-    /// [`ACCEPTED_DISTANCE`] of the largest magnitude (module docs). `None` where that takes
-    /// more than [`MAX_STEPS`] evaluations or a step is not finite.
+    /// The Durand–Kerner iteration from `starts` (at most `S`, the points with Im ≥ 0): the
+    /// roots with their conjugates ([`with_conjugates`]), each the point or the point one
+    /// Weierstrass step on, once the inclusion disks at the points are disjoint and bound
+    /// every root given within [`ACCEPTED_DISTANCE`] of the largest magnitude (module docs).
+    /// `None` where that takes more than [`MAX_STEPS`] evaluations or a value is not finite.
     fn certified_roots<const S: usize>(&self, starts: &[Complex<f64>]) -> Option<[Root; S]> {
         let mut at = [Complex::new(0.0, 0.0); S];
         at[..starts.len()].copy_from_slice(starts);
@@ -555,46 +530,80 @@ impl<const C: usize> Pencil<C> {
             let mut found = [PencilPoint::UNSET; S];
             for (point, &z) in found.iter_mut().zip(&at).take(starts.len()) {
                 *point = self.evaluate(z);
-                if !(point.step.re.is_finite() && point.step.im.is_finite()) {
+                if !(point.value.re.is_finite() && point.value.im.is_finite()) {
                     return None;
                 }
             }
             let members = with_conjugates::<S, PencilPoint>(&found[..starts.len()], starts)?;
-            if let Some(roots) = Self::bounded_roots(&members) {
+            let points = members.map(|m| m.at);
+            let products = products_of_differences(&points);
+            let steps: [Complex<f64>; S] = std::array::from_fn(|i| {
+                let step = members[i].value / products[i];
+                // At a real point `W` is real (`p` is, and the points are closed under
+                // conjugation): its computed imaginary part is rounding.
+                if points[i].im == 0.0 {
+                    Complex::new(step.re, 0.0)
+                } else {
+                    step
+                }
+            });
+            if !steps.iter().all(|w| w.re.is_finite() && w.im.is_finite()) {
+                return None;
+            }
+            if let Some(roots) = Self::bounded_roots(&members, &products, &steps) {
                 return Some(roots);
             }
-            for (z, point) in at.iter_mut().zip(&found).take(starts.len()) {
-                *z = point.at - point.step;
+            // The members with Im ≥ 0 stand for the points: each takes its step.
+            let upper = (0..S).filter(|&i| !follows_its_conjugate(&points, i));
+            for (z, i) in at.iter_mut().zip(upper).take(starts.len()) {
+                *z = points[i] - steps[i];
             }
         }
         None
     }
 
-    /// The root given for each of `members` (the point, or the point one step on, whichever
-    /// has the smaller bound), if the inclusion disks at the points are disjoint and every
-    /// bound is within [`ACCEPTED_DISTANCE`] of the largest magnitude (module docs).
-    fn bounded_roots<const S: usize>(members: &[PencilPoint; S]) -> Option<[Root; S]> {
+    /// The root given for each of `members` (the point, or the point one Weierstrass step
+    /// `steps` on, whichever has the smaller bound), if the inclusion disks at the points are
+    /// disjoint and every bound is within [`ACCEPTED_DISTANCE`] of the largest magnitude
+    /// (module docs); `products` are [`products_of_differences`]. A member that follows its
+    /// conjugate has its conjugate's bound, so it takes the conjugate root.
+    fn bounded_roots<const S: usize>(
+        members: &[PencilPoint; S],
+        products: &[Complex<f64>; S],
+        steps: &[Complex<f64>; S],
+    ) -> Option<[Root; S]> {
         let at = members.map(|m| m.at);
         let residual = members.map(|m| magnitude(m.value) + m.value_rounding);
-        let radius = inclusion_radii(&at, &residual)?;
+        let radius = inclusion_radii(&at, &residual, products)?;
         let accepted = ACCEPTED_DISTANCE * largest_magnitude(&at);
+        // The relative rounding of a computed `W_i` beyond that of `p(z_i)`: its product
+        // and the complex division.
+        let relative = product_rounding::<S>() + 8.0 * f64::EPSILON;
         let mut roots = [Root {
             value: Complex::new(0.0, 0.0),
             real: false,
         }; S];
         for (i, member) in members.iter().enumerate() {
-            let mut others = 0.0;
-            for j in (0..S).filter(|&j| j != i) {
-                others += 1.0 / (magnitude(at[i] - at[j]) - radius[j]);
+            if follows_its_conjugate(&at, i) {
+                roots[i] = Root {
+                    value: roots[i - 1].value.conj(),
+                    real: false,
+                };
+                continue;
             }
-            let contraction = radius[i] * others;
-            let stepped = if contraction < 1.0 {
-                radius[i] * radius[i] * others / (1.0 - contraction) + member.step_rounding()
-            } else {
-                f64::INFINITY
-            };
+            // `∏_{j≠i} (1 + r_j / |z_i − z_j|) − 1`, summed without cancellation.
+            let mut growth = 0.0;
+            for j in (0..S).filter(|&j| j != i) {
+                growth += (1.0 + growth) * radius[j] / magnitude(at[i] - at[j]);
+            }
+            let rounding_share = member.value_rounding / magnitude(products[i]);
+            let step = magnitude(steps[i]);
+            let step_rounding = rounding_share
+                + 2.0 * relative * (step + rounding_share)
+                + 2.0 * f64::EPSILON * magnitude(member.at);
+            let stepped = radius[i] * growth + step_rounding;
             let (root, bound) = if stepped < radius[i] {
-                (member.at - member.step, stepped)
+                (member.at - steps[i], stepped)
             } else {
                 (member.at, radius[i])
             };
@@ -777,10 +786,9 @@ mod tests {
     }
 
     /// Protects the evaluation: `p(z)` through the LU factorisation is `∏ (z − λ_i)` over the
-    /// QR iteration's eigenvalues, its derivative (carried through the elimination) is the
-    /// central difference of the values, and the step is `1 / Σ 1/(z − λ_i)`.
+    /// QR iteration's eigenvalues.
     #[test]
-    fn lu_values_and_slopes_are_the_characteristic_polynomials() {
+    fn lu_values_are_the_characteristic_polynomials() {
         let (p, q) = four_modes([1.1, 3.0, 5.5, 9.0], 0.08);
         let pencil = Pencil::new(p, q);
         let exact = by_qr(state_block::<4, 8>(p, q));
@@ -796,13 +804,6 @@ mod tests {
                 (point.value - product).norm() <= 1e-11 * product.norm(),
                 "{z}"
             );
-            let h = 1e-5;
-            let difference =
-                (pencil.evaluate(z + h).value - pencil.evaluate(z - h).value) / (2.0 * h);
-            let slope = point.value / point.step;
-            assert!((slope - difference).norm() <= 1e-7 * slope.norm(), "{z}");
-            let newton = 1.0 / exact.iter().map(|l| 1.0 / (z - l)).sum::<Complex<f64>>();
-            assert!((point.step - newton).norm() <= 1e-10 * newton.norm(), "{z}");
         }
     }
 
@@ -897,10 +898,9 @@ mod tests {
         det
     }
 
-    /// Protects the rounding bounds: next to each root of random blocks of four coordinates,
-    /// where the bounds matter, the computed determinant and its derivative are within their
-    /// bounds of a double-double evaluation (the derivative by a central difference of it);
-    /// and the bounds are not vacuous.
+    /// Protects the rounding bound: next to each root of random blocks of four coordinates,
+    /// where the bound matters, the computed determinant is within its bound of a
+    /// double-double evaluation; and the bound is not vacuous.
     #[test]
     fn lu_rounding_bounds_cover_the_rounding() {
         let mut seed = 0x2545_f491_4f6c_dd1d_u64;
@@ -910,37 +910,77 @@ mod tests {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
-        let (mut worst_value, mut worst_slope) = (0.0_f64, 0.0_f64);
+        let mut worst = 0.0_f64;
         let mut checked = 0;
         for _ in 0..200 {
             let frequencies = std::array::from_fn(|_| 0.5 + 20.0 * uniform());
             let (p, q) = four_modes(frequencies, 0.1 * uniform());
             let pencil = Pencil::new(p, q);
-            for root in by_qr(state_block::<4, 8>(p, q)) {
+            let roots = by_qr(state_block::<4, 8>(p, q));
+            for (i, &root) in roots.iter().enumerate() {
                 let z = root * (1.0 + 1e-9 * uniform());
                 let point = pencil.evaluate(z);
                 let exact = reference_det(&p, &q, Cdd::of(z)).value();
-                let h = Cdd::of(Complex::new(1e-9 * z.norm(), 0.0));
-                let exact_slope = reference_det(&p, &q, Cdd::of(z).add(h))
-                    .sub(reference_det(&p, &q, Cdd::of(z).sub(h)))
-                    .div(h.add(h))
-                    .value();
-                let slope = point.value / point.step;
-                worst_value = worst_value.max((point.value - exact).norm() / point.value_rounding);
-                worst_slope = worst_slope.max((slope - exact_slope).norm() / point.slope_rounding);
-                // Not vacuous: as root displacements, the bounds are far below the 1e-12
+                worst = worst.max((point.value - exact).norm() / point.value_rounding);
+                // Not vacuous: as a root displacement (`|Δp| / |p'|`, `p'` at the root the
+                // product of its distances to the others), the bound is far below the 1e-12
                 // that the spectra promise.
-                assert!(
-                    point.value_rounding <= 1e-10 * point.slope * z.norm(),
-                    "{z}"
-                );
-                assert!(point.slope_rounding <= 1e-7 * point.slope, "{z}");
+                let slope: f64 = (roots.iter().enumerate())
+                    .filter(|&(j, _)| j != i)
+                    .map(|(_, other)| (root - other).norm())
+                    .product();
+                assert!(point.value_rounding <= 1e-10 * slope * z.norm(), "{z}");
                 checked += 1;
             }
         }
         assert_eq!(checked, 1600);
-        eprintln!("worst error / bound: value {worst_value:e}, slope {worst_slope:e}");
-        assert!(worst_value <= 1.0 && worst_slope <= 1.0);
+        eprintln!("worst error / bound: {worst:e}");
+        assert!(worst <= 1.0);
+    }
+
+    /// Protects the bound on the stepped roots: from estimates off by 1e-9 to 1e-3 (which
+    /// the certificate takes after zero to several steps), every block that is certified has
+    /// its roots within [`ACCEPTED_DISTANCE`] of the largest magnitude of the QR iteration's
+    /// (itself within 1e-14 of it); and most blocks are certified.
+    #[test]
+    fn certified_roots_are_within_the_accepted_distance() {
+        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
+        let mut uniform = move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        };
+        let (mut certified, mut tried) = (0, 0);
+        for _ in 0..300 {
+            let frequencies = std::array::from_fn(|_| 0.5 + 20.0 * uniform());
+            let (p, q) = four_modes(frequencies, 0.1 * uniform());
+            let a = state_block::<4, 8>(p, q);
+            let exact = by_qr(a);
+            let scale = exact.iter().map(|z| z.norm()).fold(0.0, f64::max);
+            let off = 10f64.powf(-9.0 + 6.0 * uniform());
+            let mut estimates = Vec::new();
+            for z in exact.iter().filter(|z| z.im >= 0.0) {
+                let angle = std::f64::consts::TAU * uniform();
+                let moved = z + Complex::from_polar(off * z.norm(), angle);
+                if z.im == 0.0 {
+                    estimates.push(Complex::new(moved.re, 0.0));
+                } else {
+                    estimates.extend([moved, moved.conj()]);
+                }
+            }
+            let mut ours = Vec::new();
+            tried += 1;
+            if eigenvalues_from::<4, 8>(&a, &estimates, &mut ours) {
+                certified += 1;
+                let limit = (ACCEPTED_DISTANCE + 1e-14) * scale;
+                assert!(
+                    distance(&ours, &exact) <= limit,
+                    "{off:e}: {ours:?} vs {exact:?}"
+                );
+            }
+        }
+        assert!(certified >= tried * 9 / 10, "{certified} of {tried}");
     }
 
     /// Polishes `a`'s eigenvalues (all real) from estimates `1 + relative` times them and
