@@ -615,9 +615,9 @@ pub fn eigenvalues(
 /// allocated.
 ///
 /// `history` holds the spectra of the blocks of the previous call (its state matrix at a
-/// nearby wind, along a sweep) and receives this call's: a block of two to four coordinates
-/// whose block of the previous call had the same place and size starts from those
-/// eigenvalues, by Newton's method on its characteristic polynomial, and keeps the roots only
+/// nearby wind, along a sweep) and receives this call's: a block of two, three, four or eight
+/// coordinates whose block of the previous call had the same place and size starts from those
+/// eigenvalues, by an iteration on the roots of its characteristic polynomial, and keeps them only
 /// where inclusion disks certify them (docs/model.md §7); any other block, or an uncertified
 /// one, takes the QR iteration, its first sweep towards each eigenvalue shifted by an
 /// estimate where the block had the same place and size. Estimates from anywhere give the
@@ -1037,9 +1037,9 @@ enum Found {
 }
 
 /// The eigenvalues of the block `entry(block[r], block[c])` appended to `values`: for a
-/// state block of two, three or four coordinates with estimates in `history`, from them where
-/// the roots are certified ([`super::polish`]; beyond four coordinates the QR iteration is the
-/// cheaper); else by the fixed-size QR iteration up to
+/// state block of two, three, four or eight coordinates with estimates in `history`, from them
+/// where the roots are certified ([`super::polish`]; the sizes of the verification's trial
+/// sets); else by the fixed-size QR iteration up to
 /// [`STACK_DIMENSION`] (its first sweep towards each eigenvalue shifted by an estimate, where
 /// there are estimates), by nalgebra's real Schur decomposition beyond it or should the
 /// iteration not converge.
@@ -1065,7 +1065,7 @@ fn block_eigenvalues_into(
                     })
         };
     }
-    if polished!(2, 4) || polished!(3, 6) || polished!(4, 8) {
+    if polished!(2, 4) || polished!(3, 6) || polished!(4, 8) || polished!(8, 16) {
         return Ok(Found::Polished);
     }
     macro_rules! fixed {

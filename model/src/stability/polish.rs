@@ -20,26 +20,28 @@
 //! to one root, a pair about to turn real, a near-double root, two modes of nearly equal
 //! frequency) the caller takes the QR iteration.
 //!
-//! - **Two coordinates** ([`Quartic`]): the quartic's coefficients are a few products of the
-//!   entries and Horner's rule evaluates it cheaply, so Newton's method runs until `p(z_i)` is
-//!   within its rounding of zero; the disks are taken there and the roots given one step on.
-//! - **More coordinates** ([`Pencil`]): `p(z)` comes from the LU factorisation of `R(z)`
-//!   (the coefficients are never formed: they are sums of products far larger than
-//!   themselves, and their rounding would swamp the residuals). Each evaluation costs about
-//!   as much as a sweep of the QR iteration, so the disks are taken at the points themselves
-//!   (the estimates, at first) and the root in each is bounded after one Weierstrass step
-//!   `z_i − W_i`, which needs no derivative: with `e_j = z_j − ζ_j` (`ζ_j` the root in disk
-//!   `j`), `p(z_i) = e_i ∏_{j≠i} (z_i − z_j + e_j)`, so `W_i = e_i ∏_{j≠i} (1 + e_j / (z_i −
-//!   z_j))` and the step lands within `r_i (∏_{j≠i} (1 + r_j / |z_i − z_j|) − 1)` of `ζ_i`
-//!   (`r_j` the disks' radii), plus the rounding of the computed `W_i`. Each root given is
-//!   the point or the point one step on, whichever has the smaller bound; where a bound is
-//!   too large, every point takes its step (the Durand–Kerner iteration, quadratic at simple
-//!   roots) and the disks are taken again.
+//! The disks are taken at the points themselves (the estimates, at first), and the root in
+//! each is bounded after one Weierstrass step `z_i − W_i`, which needs no derivative of `p`:
+//! with `e_j = z_j − ζ_j` (`ζ_j` the root in disk `j`), `p(z_i) = e_i ∏_{j≠i} (z_i − z_j +
+//! e_j)`, so `W_i = e_i ∏_{j≠i} (1 + e_j / (z_i − z_j))` and the step lands within `r_i
+//! (∏_{j≠i} (1 + r_j / |z_i − z_j|) − 1) ≤ r_i ((1 + r / δ_i)^{2C−1} − 1)` of `ζ_i` (`r_j`
+//! the disks' radii, `r` the largest, `δ_i` the distance from `z_i` to the nearest other
+//! point), plus the rounding of the computed `W_i`. Each root given is the point or the point
+//! one step on, whichever has the smaller bound; where a bound is too large, every point
+//! takes its step (the Durand–Kerner iteration, quadratic at simple roots) and the disks are
+//! taken again, unless every `p(z_i)` is within its rounding of zero already.
+//!
+//! `p(z)` and a bound on its rounding come from
+//!
+//! - **two coordinates** ([`Quartic`]): the quartic's coefficients, a few products of the
+//!   entries, by Horner's rule;
+//! - **more coordinates** ([`Pencil`]): the LU factorisation of `R(z)` (the coefficients are
+//!   never formed: they are sums of products far larger than themselves, and their rounding
+//!   would swamp the residuals).
 
 use nalgebra::Complex;
 
-/// Most steps spent on the roots of one block (Newton's on the quartic, Durand–Kerner's on
-/// the LU path).
+/// Most evaluations of `p` at each point spent on the roots of one block.
 const MAX_STEPS: usize = 12;
 
 /// How many units of rounding `eps` of `Σ |a_k| |z|^k` the computed quartic `p(z)` may be
@@ -49,12 +51,14 @@ const MAX_STEPS: usize = 12;
 const RESIDUAL_UNITS: f64 = 8.0;
 
 /// How many units of rounding `eps` the backward errors of the LU factorisation of
-/// [`Pencil::evaluate`] count: Gaussian elimination on `C × C` matrices is backward stable
-/// with `|E| ≤ γ_C |L̂| |Û|` (Higham, *Accuracy and Stability of Numerical Algorithms*,
-/// Theorem 9.3; `γ₄ ≈ 4 eps` in real arithmetic, about `2√2` times that in complex);
-/// forming `R(z)` adds a few units of its entries' magnitudes. Sixteen covers four
-/// coordinates with a margin.
-const DETERMINANT_UNITS: f64 = 16.0;
+/// [`Pencil::evaluate`] count for `C` coordinates: Gaussian elimination on `C × C` matrices
+/// is backward stable with `|E| ≤ γ_C |L̂| |Û|` (Higham, *Accuracy and Stability of Numerical
+/// Algorithms*, Theorem 9.3; `γ_C ≈ C eps` in real arithmetic, about `2√2` times that in
+/// complex); forming `R(z)` adds a few units of its entries' magnitudes. `4 C` covers that
+/// with a margin.
+fn determinant_units<const C: usize>() -> f64 {
+    4.0 * C as f64
+}
 
 /// The largest distance accepted from a root given to the root in its disk, relative to
 /// the largest magnitude: inside the `1e-12 max|lambda|` to which the spectra agree with a
@@ -96,15 +100,15 @@ pub(crate) fn eigenvalues_from<const C: usize, const S: usize>(
             [[p[0][0], p[0][1]], [p[1][0], p[1][1]]],
             [[q[0][0], q[0][1]], [q[1][0], q[1][1]]],
         );
-        quartic.certified_roots::<S>(&starts[..upper])
+        certified_roots::<S>(&quartic, &starts[..upper])
     } else {
-        Pencil::new(p, q).certified_roots::<S>(&starts[..upper])
+        certified_roots::<S>(&Pencil::new(p, q), &starts[..upper])
     };
     let Some(roots) = roots else {
         return false;
     };
     // Each complex root was found from its member with Im ≥ 0 and followed by its
-    // conjugate; write that member first, whichever half Newton ended in.
+    // conjugate; write that member first, whichever half the iteration ended in.
     let mut k = 0;
     while k < S {
         let Root { value, real } = roots[k];
@@ -128,28 +132,56 @@ struct Root {
     real: bool,
 }
 
-/// A point of Newton's method on a root of `p` (real coefficients), with what was computed
-/// there.
-trait Approximation: Copy {
-    /// A placeholder at the origin.
-    const UNSET: Self;
-    /// The point.
-    fn at(&self) -> Complex<f64>;
-    /// The same at the conjugate point.
-    fn conj(self) -> Self;
-    /// The same with the point and its step on the real line (imaginary parts zero).
-    fn on_real_line(self) -> Self;
+/// `p(z)` of a block with a bound on its rounding.
+trait CharacteristicPolynomial {
+    /// `p(at)` and the bound on its rounding.
+    fn evaluate(&self, at: Complex<f64>) -> Evaluation;
 }
 
-/// The `S` members of the roots reached from `starts` (the estimates with Im ≥ 0) at the
-/// points `upper`: one started on the real line is put on it (Newton from a real point stays
-/// real; only the sign of a zero may differ) and stands alone, any other is followed by its
-/// conjugate. `None` where they are not `S`.
-fn with_conjugates<const S: usize, T: Approximation>(
-    upper: &[T],
+/// `p` at one point, with a bound on the rounding of the computed value.
+#[derive(Debug, Clone, Copy)]
+struct Evaluation {
+    at: Complex<f64>,
+    value: Complex<f64>,
+    rounding: f64,
+}
+
+impl Evaluation {
+    /// A placeholder at the origin.
+    const UNSET: Evaluation = Evaluation {
+        at: Complex::new(0.0, 0.0),
+        value: Complex::new(0.0, 0.0),
+        rounding: 0.0,
+    };
+
+    /// The same at the conjugate point (`p` is real).
+    fn conj(self) -> Self {
+        Evaluation {
+            at: self.at.conj(),
+            value: self.value.conj(),
+            ..self
+        }
+    }
+
+    /// The same on the real line (imaginary parts, rounding there, zero).
+    fn on_real_line(self) -> Self {
+        Evaluation {
+            at: Complex::new(self.at.re, 0.0),
+            value: Complex::new(self.value.re, 0.0),
+            ..self
+        }
+    }
+}
+
+/// The `S` members of the points evaluated in `upper`, which were reached from `starts` (the
+/// estimates with Im ≥ 0): one started on the real line is put on it (the iteration from
+/// real points stays real; only the sign of a zero may differ) and stands alone, any other
+/// is followed by its conjugate. `None` where they are not `S`.
+fn with_conjugates<const S: usize>(
+    upper: &[Evaluation],
     starts: &[Complex<f64>],
-) -> Option<[T; S]> {
-    let mut members = [T::UNSET; S];
+) -> Option<[Evaluation; S]> {
+    let mut members = [Evaluation::UNSET; S];
     let mut count = 0;
     for (&reached, start) in upper.iter().zip(starts) {
         let member = if start.im == 0.0 {
@@ -159,12 +191,130 @@ fn with_conjugates<const S: usize, T: Approximation>(
         };
         *members.get_mut(count)? = member;
         count += 1;
-        if member.at().im != 0.0 {
+        if member.at.im != 0.0 {
             *members.get_mut(count)? = member.conj();
             count += 1;
         }
     }
     (count == S).then_some(members)
+}
+
+/// The Durand–Kerner iteration on the roots of `polynomial` from `starts` (at most `S`, the
+/// points with Im ≥ 0): the roots with their conjugates ([`with_conjugates`]), each the point
+/// or the point one Weierstrass step on, once the inclusion disks at the points are disjoint
+/// and bound every root given within [`ACCEPTED_DISTANCE`] of the largest magnitude (module
+/// docs). `None` where that takes more than [`MAX_STEPS`] evaluations or a value is not
+/// finite.
+fn certified_roots<const S: usize>(
+    polynomial: &impl CharacteristicPolynomial,
+    starts: &[Complex<f64>],
+) -> Option<[Root; S]> {
+    let mut at = [Complex::new(0.0, 0.0); S];
+    at[..starts.len()].copy_from_slice(starts);
+    for _ in 0..MAX_STEPS {
+        let mut found = [Evaluation::UNSET; S];
+        for (point, &z) in found.iter_mut().zip(&at).take(starts.len()) {
+            *point = polynomial.evaluate(z);
+            if !(point.value.re.is_finite() && point.value.im.is_finite()) {
+                return None;
+            }
+        }
+        let members = with_conjugates::<S>(&found[..starts.len()], starts)?;
+        let points = members.map(|m| m.at);
+        let products = products_of_differences(&points);
+        let steps: [Complex<f64>; S] = std::array::from_fn(|i| {
+            let step = members[i].value / products[i];
+            // At a real point `W` is real (`p` is, and the points are closed under
+            // conjugation): its computed imaginary part is rounding.
+            if points[i].im == 0.0 {
+                Complex::new(step.re, 0.0)
+            } else {
+                step
+            }
+        });
+        if !steps.iter().all(|w| w.re.is_finite() && w.im.is_finite()) {
+            return None;
+        }
+        if let Some(roots) = bounded_roots(&members, &products, &steps) {
+            return Some(roots);
+        }
+        // Where every value is within its rounding of zero, further steps cannot shrink
+        // the disks (a near-double root, say).
+        if members.iter().all(|m| magnitude(m.value) <= m.rounding) {
+            return None;
+        }
+        // The members with Im ≥ 0 stand for the points: each takes its step.
+        let upper = (0..S).filter(|&i| !follows_its_conjugate(&points, i));
+        for (z, i) in at.iter_mut().zip(upper).take(starts.len()) {
+            *z = points[i] - steps[i];
+        }
+    }
+    None
+}
+
+/// The root given for each of `members` (the point, or the point one Weierstrass step
+/// `steps` on, whichever has the smaller bound), if the inclusion disks at the points are
+/// disjoint and every bound is within [`ACCEPTED_DISTANCE`] of the largest magnitude
+/// (module docs); `products` are [`products_of_differences`]. A member that follows its
+/// conjugate has its conjugate's bound, so it takes the conjugate root.
+fn bounded_roots<const S: usize>(
+    members: &[Evaluation; S],
+    products: &[Complex<f64>; S],
+    steps: &[Complex<f64>; S],
+) -> Option<[Root; S]> {
+    let at = members.map(|m| m.at);
+    let residual = members.map(|m| magnitude(m.value) + m.rounding);
+    let radius = inclusion_radii(&at, &residual, products)?;
+    let accepted = ACCEPTED_DISTANCE * largest_magnitude(&at);
+    let largest_radius = radius.iter().copied().fold(0.0, f64::max);
+    // The relative rounding of a computed `W_i` beyond that of `p(z_i)`: its product and
+    // the complex division.
+    let relative = product_rounding::<S>() + 8.0 * f64::EPSILON;
+    let mut roots = [Root {
+        value: Complex::new(0.0, 0.0),
+        real: false,
+    }; S];
+    for (i, member) in members.iter().enumerate() {
+        if follows_its_conjugate(&at, i) {
+            roots[i] = Root {
+                value: roots[i - 1].value.conj(),
+                real: false,
+            };
+            continue;
+        }
+        // `(1 + r / δ_i)^{S−1} − 1 ≥ ∏_{j≠i} (1 + r_j / |z_i − z_j|) − 1` (`r` the largest
+        // radius, `δ_i` the distance to the nearest other point), without cancellation.
+        let nearest = (0..S)
+            .filter(|&j| j != i)
+            .map(|j| (at[i] - at[j]).norm_sqr())
+            .fold(f64::INFINITY, f64::min)
+            .sqrt();
+        let ratio = largest_radius / nearest;
+        let mut growth = 0.0;
+        for _ in 1..S {
+            growth += (1.0 + growth) * ratio;
+        }
+        let rounding_share = member.rounding / magnitude(products[i]);
+        let step = magnitude(steps[i]);
+        let step_rounding = rounding_share
+            + 2.0 * relative * (step + rounding_share)
+            + 2.0 * f64::EPSILON * magnitude(member.at);
+        let stepped = radius[i] * growth + step_rounding;
+        let (root, bound) = if stepped < radius[i] {
+            (member.at - steps[i], stepped)
+        } else {
+            (member.at, radius[i])
+        };
+        // NaN fails too.
+        if bound.is_nan() || bound > accepted {
+            return None;
+        }
+        roots[i] = Root {
+            value: root,
+            real: member.at.im == 0.0,
+        };
+    }
+    Some(roots)
 }
 
 /// Whether the member `i` of `at` is the conjugate of the member before it (as
@@ -262,17 +412,6 @@ impl Quartic {
         Self { a, size }
     }
 
-    /// `p(z)` and `p'(z)` by Horner's rule.
-    fn value_and_slope(&self, z: Complex<f64>) -> (Complex<f64>, Complex<f64>) {
-        let mut value = z + self.a[3];
-        let mut slope = Complex::new(1.0, 0.0);
-        for &a in self.a[..3].iter().rev() {
-            slope = slope * z + value;
-            value = value * z + a;
-        }
-        (value, slope)
-    }
-
     /// The bound on the rounding of the computed `p(z)`: [`RESIDUAL_UNITS`] rounding units of
     /// `Σ size[k] |z|^k + |z|⁴`, which also covers the rounding of the coefficients.
     fn rounding(&self, z: Complex<f64>) -> f64 {
@@ -280,103 +419,17 @@ impl Quartic {
         let sum = self.size.iter().rev().fold(1.0, |sum, &s| sum * r + s);
         RESIDUAL_UNITS * f64::EPSILON * sum
     }
-
-    /// Newton's method from each of `starts` (at most `S`, the points with Im ≥ 0) until `p`
-    /// is within its rounding of zero (measured at the start's magnitude, which moves by far
-    /// less than the margin of [`RESIDUAL_UNITS`]), and one step more: the roots with their
-    /// conjugates ([`with_conjugates`]), if the inclusion disks at the last points, widened by
-    /// the rounding of `p` there, are disjoint and each root given is within
-    /// [`ACCEPTED_DISTANCE`] of the largest magnitude of the root its disk holds (the disk's
-    /// radius plus the last step). `None` otherwise, or where Newton's method takes more than
-    /// [`MAX_STEPS`] steps or `p'` vanishes. The iterations run side by side, one step of each
-    /// in turn, so that their chains of dependent multiplications and divisions overlap.
-    fn certified_roots<const S: usize>(&self, starts: &[Complex<f64>]) -> Option<[Root; S]> {
-        let mut found = [Newton::UNSET; S];
-        let mut rounding = [0.0; S];
-        for ((newton, bound), &start) in found.iter_mut().zip(&mut rounding).zip(starts) {
-            newton.at = start;
-            *bound = self.rounding(start).powi(2);
-        }
-        let mut done = [false; S];
-        let mut steps = 0;
-        while !done[..starts.len()].iter().all(|&d| d) {
-            if steps == MAX_STEPS {
-                return None;
-            }
-            steps += 1;
-            for (k, newton) in found.iter_mut().enumerate().take(starts.len()) {
-                if done[k] {
-                    continue;
-                }
-                let (value, slope) = self.value_and_slope(newton.at);
-                let step = value / slope;
-                if !(step.re.is_finite() && step.im.is_finite()) {
-                    return None;
-                }
-                if value.norm_sqr() <= rounding[k] {
-                    (newton.value, newton.step, done[k]) = (value, step, true);
-                } else {
-                    newton.at -= step;
-                }
-            }
-        }
-        let members = with_conjugates::<S, Newton>(&found[..starts.len()], starts)?;
-        let at = members.map(|f| f.at);
-        let residual = members.map(|f| magnitude(f.value) + self.rounding(f.at));
-        let radius = inclusion_radii(&at, &residual, &products_of_differences(&at))?;
-        let largest = largest_magnitude(&at);
-        let close = (members.iter().zip(radius))
-            .all(|(f, r)| r + magnitude(f.step) <= ACCEPTED_DISTANCE * largest);
-        close.then(|| {
-            members.map(|f| Root {
-                value: f.root(),
-                real: f.at.im == 0.0,
-            })
-        })
-    }
 }
 
-/// The last point of Newton's method on a root of the quartic: `p(at)` within its rounding
-/// of zero, and the step from there, which gives the root its last digits (`at − step`).
-#[derive(Debug, Clone, Copy)]
-struct Newton {
-    at: Complex<f64>,
-    value: Complex<f64>,
-    step: Complex<f64>,
-}
-
-impl Approximation for Newton {
-    const UNSET: Newton = Newton {
-        at: Complex::new(0.0, 0.0),
-        value: Complex::new(0.0, 0.0),
-        step: Complex::new(0.0, 0.0),
-    };
-
-    fn at(&self) -> Complex<f64> {
-        self.at
-    }
-
-    fn conj(self) -> Self {
-        Newton {
-            at: self.at.conj(),
-            value: self.value.conj(),
-            step: self.step.conj(),
+impl CharacteristicPolynomial for Quartic {
+    /// `p(z)` by Horner's rule.
+    fn evaluate(&self, z: Complex<f64>) -> Evaluation {
+        let value = (self.a[..3].iter().rev()).fold(z + self.a[3], |value, &a| value * z + a);
+        Evaluation {
+            at: z,
+            value,
+            rounding: self.rounding(z),
         }
-    }
-
-    fn on_real_line(self) -> Self {
-        Newton {
-            at: Complex::new(self.at.re, 0.0),
-            step: Complex::new(self.step.re, 0.0),
-            ..self
-        }
-    }
-}
-
-impl Newton {
-    /// The root it gives.
-    fn root(&self) -> Complex<f64> {
-        self.at - self.step
     }
 }
 
@@ -391,43 +444,6 @@ struct Pencil<const C: usize> {
     q_norm: f64,
 }
 
-/// [`Pencil`] at one point: its value, with a bound on its rounding.
-#[derive(Debug, Clone, Copy)]
-struct PencilPoint {
-    at: Complex<f64>,
-    value: Complex<f64>,
-    /// A bound on the rounding of the computed `p(at)`.
-    value_rounding: f64,
-}
-
-impl Approximation for PencilPoint {
-    const UNSET: PencilPoint = PencilPoint {
-        at: Complex::new(0.0, 0.0),
-        value: Complex::new(0.0, 0.0),
-        value_rounding: 0.0,
-    };
-
-    fn at(&self) -> Complex<f64> {
-        self.at
-    }
-
-    fn conj(self) -> Self {
-        PencilPoint {
-            at: self.at.conj(),
-            value: self.value.conj(),
-            ..self
-        }
-    }
-
-    fn on_real_line(self) -> Self {
-        PencilPoint {
-            at: Complex::new(self.at.re, 0.0),
-            value: Complex::new(self.value.re, 0.0),
-            ..self
-        }
-    }
-}
-
 impl<const C: usize> Pencil<C> {
     fn new(p: [[f64; C]; C], q: [[f64; C]; C]) -> Self {
         let frobenius = |m: &[[f64; C]; C]| m.iter().flatten().map(|x| x * x).sum::<f64>().sqrt();
@@ -438,18 +454,20 @@ impl<const C: usize> Pencil<C> {
             q,
         }
     }
+}
 
+impl<const C: usize> CharacteristicPolynomial for Pencil<C> {
     /// `p(z) = det R(z)` as the signed product of the pivots of `R(z) = L U` (partial
     /// pivoting), with a bound on its rounding.
     ///
     /// The computed factors are exact for `R + E`, `‖E‖_F ≤ u (ρ + ‖L̂‖_F ‖Û‖_F)` (`u` =
-    /// [`DETERMINANT_UNITS`] `eps`; `ρ = |z|² √C + |z| ‖Q‖_F + ‖P‖_F` bounds the entries'
+    /// [`determinant_units`] `eps`; `ρ = |z|² √C + |z| ‖Q‖_F + ‖P‖_F` bounds the entries'
     /// magnitudes). To first order then `|Δp| ≤ ‖adj R‖_F ‖E‖_F`, plus `C u` of the product
     /// of the pivots' magnitudes. The norm of the adjugate comes from the rows: `‖adj R‖_F² =
     /// e_{C−1}(σ²) ≤ e_{C−1}(‖r_1‖², …, ‖r_C‖²)` (Cauchy–Binet, and Hadamard's inequality for
     /// each set of `C − 1` rows), `adj R` being `Λ^{C−1} R` up to signs and order. A pivot that
     /// vanishes gives a value that is not finite.
-    fn evaluate(&self, z: Complex<f64>) -> PencilPoint {
+    fn evaluate(&self, z: Complex<f64>) -> Evaluation {
         let zero = Complex::new(0.0, 0.0);
         let z2 = z * z;
         // `R(z)` and the squared norms of its rows.
@@ -506,117 +524,16 @@ impl<const C: usize> Pencil<C> {
                 }
             }
         }
-        let unit = DETERMINANT_UNITS * f64::EPSILON;
+        let unit = determinant_units::<C>() * f64::EPSILON;
         let r = magnitude(z);
         let entries = r * r * (C as f64).sqrt() + r * self.q_norm + self.p_norm;
         let e = unit * (entries + (l * u).sqrt());
         let adjugate = elementary_symmetric(&rows)[C - 1].sqrt();
-        PencilPoint {
+        Evaluation {
             at: z,
             value: det,
-            value_rounding: adjugate * e + unit * C as f64 * det_size.sqrt(),
+            rounding: adjugate * e + unit * C as f64 * det_size.sqrt(),
         }
-    }
-
-    /// The Durand–Kerner iteration from `starts` (at most `S`, the points with Im ≥ 0): the
-    /// roots with their conjugates ([`with_conjugates`]), each the point or the point one
-    /// Weierstrass step on, once the inclusion disks at the points are disjoint and bound
-    /// every root given within [`ACCEPTED_DISTANCE`] of the largest magnitude (module docs).
-    /// `None` where that takes more than [`MAX_STEPS`] evaluations or a value is not finite.
-    fn certified_roots<const S: usize>(&self, starts: &[Complex<f64>]) -> Option<[Root; S]> {
-        let mut at = [Complex::new(0.0, 0.0); S];
-        at[..starts.len()].copy_from_slice(starts);
-        for _ in 0..MAX_STEPS {
-            let mut found = [PencilPoint::UNSET; S];
-            for (point, &z) in found.iter_mut().zip(&at).take(starts.len()) {
-                *point = self.evaluate(z);
-                if !(point.value.re.is_finite() && point.value.im.is_finite()) {
-                    return None;
-                }
-            }
-            let members = with_conjugates::<S, PencilPoint>(&found[..starts.len()], starts)?;
-            let points = members.map(|m| m.at);
-            let products = products_of_differences(&points);
-            let steps: [Complex<f64>; S] = std::array::from_fn(|i| {
-                let step = members[i].value / products[i];
-                // At a real point `W` is real (`p` is, and the points are closed under
-                // conjugation): its computed imaginary part is rounding.
-                if points[i].im == 0.0 {
-                    Complex::new(step.re, 0.0)
-                } else {
-                    step
-                }
-            });
-            if !steps.iter().all(|w| w.re.is_finite() && w.im.is_finite()) {
-                return None;
-            }
-            if let Some(roots) = Self::bounded_roots(&members, &products, &steps) {
-                return Some(roots);
-            }
-            // The members with Im ≥ 0 stand for the points: each takes its step.
-            let upper = (0..S).filter(|&i| !follows_its_conjugate(&points, i));
-            for (z, i) in at.iter_mut().zip(upper).take(starts.len()) {
-                *z = points[i] - steps[i];
-            }
-        }
-        None
-    }
-
-    /// The root given for each of `members` (the point, or the point one Weierstrass step
-    /// `steps` on, whichever has the smaller bound), if the inclusion disks at the points are
-    /// disjoint and every bound is within [`ACCEPTED_DISTANCE`] of the largest magnitude
-    /// (module docs); `products` are [`products_of_differences`]. A member that follows its
-    /// conjugate has its conjugate's bound, so it takes the conjugate root.
-    fn bounded_roots<const S: usize>(
-        members: &[PencilPoint; S],
-        products: &[Complex<f64>; S],
-        steps: &[Complex<f64>; S],
-    ) -> Option<[Root; S]> {
-        let at = members.map(|m| m.at);
-        let residual = members.map(|m| magnitude(m.value) + m.value_rounding);
-        let radius = inclusion_radii(&at, &residual, products)?;
-        let accepted = ACCEPTED_DISTANCE * largest_magnitude(&at);
-        // The relative rounding of a computed `W_i` beyond that of `p(z_i)`: its product
-        // and the complex division.
-        let relative = product_rounding::<S>() + 8.0 * f64::EPSILON;
-        let mut roots = [Root {
-            value: Complex::new(0.0, 0.0),
-            real: false,
-        }; S];
-        for (i, member) in members.iter().enumerate() {
-            if follows_its_conjugate(&at, i) {
-                roots[i] = Root {
-                    value: roots[i - 1].value.conj(),
-                    real: false,
-                };
-                continue;
-            }
-            // `∏_{j≠i} (1 + r_j / |z_i − z_j|) − 1`, summed without cancellation.
-            let mut growth = 0.0;
-            for j in (0..S).filter(|&j| j != i) {
-                growth += (1.0 + growth) * radius[j] / magnitude(at[i] - at[j]);
-            }
-            let rounding_share = member.value_rounding / magnitude(products[i]);
-            let step = magnitude(steps[i]);
-            let step_rounding = rounding_share
-                + 2.0 * relative * (step + rounding_share)
-                + 2.0 * f64::EPSILON * magnitude(member.at);
-            let stepped = radius[i] * growth + step_rounding;
-            let (root, bound) = if stepped < radius[i] {
-                (member.at - steps[i], stepped)
-            } else {
-                (member.at, radius[i])
-            };
-            // NaN fails too.
-            if bound.is_nan() || bound > accepted {
-                return None;
-            }
-            roots[i] = Root {
-                value: root,
-                real: member.at.im == 0.0,
-            };
-        }
-        Some(roots)
     }
 }
 
@@ -741,14 +658,17 @@ mod tests {
         assert!(out.is_empty());
     }
 
-    /// Four lightly damped, coupled cable-like modes (1/s², 1/s), `frequencies` in rad/s,
+    /// `C` lightly damped, coupled cable-like modes (1/s², 1/s), `frequencies` in rad/s,
     /// with couplings `coupling` of the stiffnesses and damping.
-    fn four_modes(frequencies: [f64; 4], coupling: f64) -> ([[f64; 4]; 4], [[f64; 4]; 4]) {
-        let mut p = [[0.0; 4]; 4];
-        let mut q = [[0.0; 4]; 4];
-        for j in 0..4 {
-            for k in 0..4 {
-                let mix = coupling * (1.0 + (j * 4 + k) as f64 * 0.37).sin();
+    fn modes<const C: usize>(
+        frequencies: [f64; C],
+        coupling: f64,
+    ) -> ([[f64; C]; C], [[f64; C]; C]) {
+        let mut p = [[0.0; C]; C];
+        let mut q = [[0.0; C]; C];
+        for j in 0..C {
+            for k in 0..C {
+                let mix = coupling * (1.0 + (j * C + k) as f64 * 0.37).sin();
                 p[j][k] = mix * frequencies[j] * frequencies[k];
                 q[j][k] = 0.1 * mix;
             }
@@ -764,7 +684,7 @@ mod tests {
     /// estimates.
     #[test]
     fn four_coordinate_blocks_come_out_as_the_qr_iterations() {
-        let (p, q) = four_modes([2.3, 4.7, 7.1, 12.9], 0.03);
+        let (p, q) = modes([2.3, 4.7, 7.1, 12.9], 0.03);
         let a = state_block::<4, 8>(p, q);
         let exact = by_qr(a);
         let scale = exact.iter().map(|z| z.norm()).fold(0.0, f64::max);
@@ -789,7 +709,7 @@ mod tests {
     /// QR iteration's eigenvalues.
     #[test]
     fn lu_values_are_the_characteristic_polynomials() {
-        let (p, q) = four_modes([1.1, 3.0, 5.5, 9.0], 0.08);
+        let (p, q) = modes([1.1, 3.0, 5.5, 9.0], 0.08);
         let pencil = Pencil::new(p, q);
         let exact = by_qr(state_block::<4, 8>(p, q));
         for z in [
@@ -898,11 +818,32 @@ mod tests {
         det
     }
 
-    /// Protects the rounding bound: next to each root of random blocks of four coordinates,
-    /// where the bound matters, the computed determinant is within its bound of a
-    /// double-double evaluation; and the bound is not vacuous.
+    /// Protects the rounding bound: next to each root of random blocks of four and of eight
+    /// coordinates, where the bound matters, the computed determinant is within its bound of
+    /// a double-double evaluation; and the bound is not vacuous.
     #[test]
     fn lu_rounding_bounds_cover_the_rounding() {
+        let four = worst_rounding_against_the_bound::<4, 8>();
+        let eight = worst_rounding_against_the_bound::<8, 16>();
+        eprintln!("worst error / bound: four coordinates {four:e}, eight {eight:e}");
+        assert!(four <= 1.0 && eight <= 1.0);
+    }
+
+    /// `C` increasing frequencies (rad/s) a random gap of 0.3 to 5.3 apart from a random
+    /// first one from 0.5 to 5.5, like a cable's modes of one parity.
+    fn spread_frequencies<const C: usize>(uniform: &mut impl FnMut() -> f64) -> [f64; C] {
+        let mut frequency = 0.5 + 5.0 * uniform();
+        std::array::from_fn(|_| {
+            let this = frequency;
+            frequency += 0.3 + 5.0 * uniform();
+            this
+        })
+    }
+
+    /// The largest ratio of the error of the computed determinant to its bound next to each
+    /// root of 200 random blocks of `C` coordinates (`S = 2 C`), asserting that the bound is
+    /// not vacuous.
+    fn worst_rounding_against_the_bound<const C: usize, const S: usize>() -> f64 {
         let mut seed = 0x2545_f491_4f6c_dd1d_u64;
         let mut uniform = move || {
             seed ^= seed << 13;
@@ -913,15 +854,15 @@ mod tests {
         let mut worst = 0.0_f64;
         let mut checked = 0;
         for _ in 0..200 {
-            let frequencies = std::array::from_fn(|_| 0.5 + 20.0 * uniform());
-            let (p, q) = four_modes(frequencies, 0.1 * uniform());
+            let frequencies = spread_frequencies::<C>(&mut uniform);
+            let (p, q) = modes::<C>(frequencies, 0.1 * uniform());
             let pencil = Pencil::new(p, q);
-            let roots = by_qr(state_block::<4, 8>(p, q));
+            let roots = by_qr(state_block::<C, S>(p, q));
             for (i, &root) in roots.iter().enumerate() {
                 let z = root * (1.0 + 1e-9 * uniform());
                 let point = pencil.evaluate(z);
                 let exact = reference_det(&p, &q, Cdd::of(z)).value();
-                worst = worst.max((point.value - exact).norm() / point.value_rounding);
+                worst = worst.max((point.value - exact).norm() / point.rounding);
                 // Not vacuous: as a root displacement (`|Δp| / |p'|`, `p'` at the root the
                 // product of its distances to the others), the bound is far below the 1e-12
                 // that the spectra promise.
@@ -929,21 +870,35 @@ mod tests {
                     .filter(|&(j, _)| j != i)
                     .map(|(_, other)| (root - other).norm())
                     .product();
-                assert!(point.value_rounding <= 1e-10 * slope * z.norm(), "{z}");
+                assert!(point.rounding <= 1e-10 * slope * z.norm(), "{z}");
                 checked += 1;
             }
         }
-        assert_eq!(checked, 1600);
-        eprintln!("worst error / bound: {worst:e}");
-        assert!(worst <= 1.0);
+        assert_eq!(checked, 200 * S);
+        worst
     }
 
     /// Protects the bound on the stepped roots: from estimates off by 1e-9 to 1e-3 (which
-    /// the certificate takes after zero to several steps), every block that is certified has
-    /// its roots within [`ACCEPTED_DISTANCE`] of the largest magnitude of the QR iteration's
-    /// (itself within 1e-14 of it); and most blocks are certified.
+    /// the certificate takes after zero to several steps), every block of four and of eight
+    /// coordinates that is certified has its roots within [`ACCEPTED_DISTANCE`] of the
+    /// largest magnitude of the QR iteration's (itself within 1e-14 of it); and the
+    /// certificate is not vacuous: every block of four coordinates is certified from
+    /// estimates up to 1e-6 off (a sweep's are about 3e-10), three in four of eight, and at
+    /// least half of either from worse ones.
     #[test]
     fn certified_roots_are_within_the_accepted_distance() {
+        assert_certified_roots_within_the_accepted_distance::<4, 8>(1.0);
+        // At degree 16 some roots of random blocks are too ill-conditioned as roots of `p`
+        // for the accepted distance, and rightly go to the QR iteration.
+        assert_certified_roots_within_the_accepted_distance::<8, 16>(0.75);
+    }
+
+    /// [`certified_roots_are_within_the_accepted_distance`] for 300 random blocks of `C`
+    /// coordinates (`S = 2 C`), of which at least the share `certified_when_close` of those
+    /// with estimates up to 1e-6 off must be certified.
+    fn assert_certified_roots_within_the_accepted_distance<const C: usize, const S: usize>(
+        certified_when_close: f64,
+    ) {
         let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
         let mut uniform = move || {
             seed ^= seed << 13;
@@ -951,11 +906,11 @@ mod tests {
             seed ^= seed << 17;
             (seed >> 11) as f64 / (1u64 << 53) as f64
         };
-        let (mut certified, mut tried) = (0, 0);
+        let (mut certified, mut tried) = ([0; 2], [0; 2]);
         for _ in 0..300 {
-            let frequencies = std::array::from_fn(|_| 0.5 + 20.0 * uniform());
-            let (p, q) = four_modes(frequencies, 0.1 * uniform());
-            let a = state_block::<4, 8>(p, q);
+            let frequencies = spread_frequencies::<C>(&mut uniform);
+            let (p, q) = modes::<C>(frequencies, 0.1 * uniform());
+            let a = state_block::<C, S>(p, q);
             let exact = by_qr(a);
             let scale = exact.iter().map(|z| z.norm()).fold(0.0, f64::max);
             let off = 10f64.powf(-9.0 + 6.0 * uniform());
@@ -970,9 +925,10 @@ mod tests {
                 }
             }
             let mut ours = Vec::new();
-            tried += 1;
-            if eigenvalues_from::<4, 8>(&a, &estimates, &mut ours) {
-                certified += 1;
+            let close = off <= 1e-6;
+            tried[usize::from(close)] += 1;
+            if eigenvalues_from::<C, S>(&a, &estimates, &mut ours) {
+                certified[usize::from(close)] += 1;
                 let limit = (ACCEPTED_DISTANCE + 1e-14) * scale;
                 assert!(
                     distance(&ours, &exact) <= limit,
@@ -980,7 +936,9 @@ mod tests {
                 );
             }
         }
-        assert!(certified >= tried * 9 / 10, "{certified} of {tried}");
+        eprintln!("{C} coordinates: certified {certified:?} of {tried:?} (off > 1e-6, ≤ 1e-6)");
+        assert!(certified[1] as f64 >= certified_when_close * tried[1] as f64);
+        assert!(certified[0] >= tried[0] / 2);
     }
 
     /// Polishes `a`'s eigenvalues (all real) from estimates `1 + relative` times them and
@@ -1017,7 +975,7 @@ mod tests {
     /// uncoupled modes) are refused, leaving `out` as it was.
     #[test]
     fn uncertified_lu_roots_are_refused() {
-        let (p, q) = four_modes([2.3, 4.7, 7.1, 12.9], 0.03);
+        let (p, q) = modes([2.3, 4.7, 7.1, 12.9], 0.03);
         let a = state_block::<4, 8>(p, q);
         let exact = by_qr(a);
         let upper: Vec<_> = exact.iter().copied().filter(|z| z.im > 0.0).collect();
@@ -1031,7 +989,7 @@ mod tests {
         let mut general = a;
         general[1][0] = 1e-300;
         assert!(!eigenvalues_from::<4, 8>(&general, &exact, &mut out));
-        let (mut p, mut q) = four_modes([3.0, 3.0, 7.1, 12.9], 0.0);
+        let (mut p, mut q) = modes([3.0, 3.0, 7.1, 12.9], 0.0);
         q[1][1] = q[0][0];
         p[1][1] = p[0][0];
         let double = state_block::<4, 8>(p, q);
