@@ -221,50 +221,90 @@ fn certified_roots<const S: usize>(
         }
         let members = with_conjugates::<S>(&found[..starts.len()], starts)?;
         let points = members.map(|m| m.at);
-        let products = products_of_differences(&points);
-        let steps: [Complex<f64>; S] = std::array::from_fn(|i| {
-            let step = members[i].value / products[i];
-            // At a real point `W` is real (`p` is, and the points are closed under
-            // conjugation): its computed imaginary part is rounding.
-            if points[i].im == 0.0 {
-                Complex::new(step.re, 0.0)
-            } else {
-                step
-            }
-        });
-        if !steps.iter().all(|w| w.re.is_finite() && w.im.is_finite()) {
-            return None;
-        }
-        if let Some(roots) = bounded_roots(&members, &products, &steps) {
+        let corrections = weierstrass_corrections(&members)?;
+        if let Some(roots) = bounded_roots(&members, &corrections) {
             return Some(roots);
         }
         // Where every value is within its rounding of zero, further steps cannot shrink
         // the disks (a near-double root, say).
-        if members.iter().all(|m| magnitude(m.value) <= m.rounding) {
+        if (members.iter().zip(&corrections)).all(|(m, c)| c.value_size <= m.rounding) {
             return None;
         }
         // The members with Im ≥ 0 stand for the points: each takes its step.
         let upper = (0..S).filter(|&i| !follows_its_conjugate(&points, i));
         for (z, i) in at.iter_mut().zip(upper).take(starts.len()) {
-            *z = points[i] - steps[i];
+            *z = points[i] - corrections[i].step;
         }
     }
     None
 }
 
-/// The root given for each of `members` (the point, or the point one Weierstrass step
-/// `steps` on, whichever has the smaller bound), if the inclusion disks at the points are
-/// disjoint and every bound is within [`ACCEPTED_DISTANCE`] of the largest magnitude
-/// (module docs); `products` are [`products_of_differences`]. A member that follows its
-/// conjugate has its conjugate's bound, so it takes the conjugate root.
+/// The Weierstrass correction at one member, `W_i = p(z_i) / ∏_{j≠i} (z_i − z_j)` as
+/// computed, with the magnitudes it was computed from.
+#[derive(Debug, Clone, Copy)]
+struct Correction {
+    step: Complex<f64>,
+    /// `|p(z_i)|` as computed.
+    value_size: f64,
+    /// `|∏_{j≠i} (z_i − z_j)|` as computed.
+    product_size: f64,
+}
+
+/// The [`Correction`] at each of `members` (a member that follows its conjugate has its
+/// conjugate's, conjugated); `None` where one is not finite (two points coincide).
+fn weierstrass_corrections<const S: usize>(members: &[Evaluation; S]) -> Option<[Correction; S]> {
+    let at = members.map(|m| m.at);
+    let mut corrections = [Correction {
+        step: Complex::new(0.0, 0.0),
+        value_size: 0.0,
+        product_size: 0.0,
+    }; S];
+    for i in 0..S {
+        if follows_its_conjugate(&at, i) {
+            let partner = corrections[i - 1];
+            corrections[i] = Correction {
+                step: partner.step.conj(),
+                ..partner
+            };
+            continue;
+        }
+        let mut product = Complex::new(1.0, 0.0);
+        for (j, other) in at.iter().enumerate() {
+            if j != i {
+                product *= at[i] - other;
+            }
+        }
+        let step = members[i].value / product;
+        // At a real point `W` is real (`p` is, and the points are closed under
+        // conjugation): its computed imaginary part is rounding.
+        let step = if at[i].im == 0.0 {
+            Complex::new(step.re, 0.0)
+        } else {
+            step
+        };
+        if !(step.re.is_finite() && step.im.is_finite()) {
+            return None;
+        }
+        corrections[i] = Correction {
+            step,
+            value_size: magnitude(members[i].value),
+            product_size: magnitude(product),
+        };
+    }
+    Some(corrections)
+}
+
+/// The root given for each of `members` (the point, or the point one Weierstrass step on,
+/// whichever has the smaller bound), if the inclusion disks at the points are disjoint and
+/// every bound is within [`ACCEPTED_DISTANCE`] of the largest magnitude (module docs). A
+/// member that follows its conjugate has its conjugate's bound, so it takes the conjugate
+/// root.
 fn bounded_roots<const S: usize>(
     members: &[Evaluation; S],
-    products: &[Complex<f64>; S],
-    steps: &[Complex<f64>; S],
+    corrections: &[Correction; S],
 ) -> Option<[Root; S]> {
     let at = members.map(|m| m.at);
-    let residual = members.map(|m| magnitude(m.value) + m.rounding);
-    let radius = inclusion_radii(&at, &residual, products)?;
+    let radius = inclusion_radii(members, corrections)?;
     let accepted = ACCEPTED_DISTANCE * largest_magnitude(&at);
     let largest_radius = radius.iter().copied().fold(0.0, f64::max);
     // The relative rounding of a computed `W_i` beyond that of `p(z_i)`: its product and
@@ -294,14 +334,19 @@ fn bounded_roots<const S: usize>(
         for _ in 1..S {
             growth += (1.0 + growth) * ratio;
         }
-        let rounding_share = member.rounding / magnitude(products[i]);
-        let step = magnitude(steps[i]);
+        let Correction {
+            step,
+            value_size,
+            product_size,
+        } = corrections[i];
+        let rounding_share = member.rounding / product_size;
+        // `|z_i| ≤ |Re z_i| + |Im z_i|` for the rounding of the subtraction.
         let step_rounding = rounding_share
-            + 2.0 * relative * (step + rounding_share)
-            + 2.0 * f64::EPSILON * magnitude(member.at);
+            + 2.0 * relative * (value_size / product_size + rounding_share)
+            + 2.0 * f64::EPSILON * l1(member.at);
         let stepped = radius[i] * growth + step_rounding;
         let (root, bound) = if stepped < radius[i] {
-            (member.at - steps[i], stepped)
+            (member.at - step, stepped)
         } else {
             (member.at, radius[i])
         };
@@ -324,25 +369,7 @@ fn follows_its_conjugate(at: &[Complex<f64>], i: usize) -> bool {
     i > 0 && at[i].im != 0.0 && at[i] == at[i - 1].conj()
 }
 
-/// The computed `∏_{j≠i} (z_i − z_j)` for each of the `S` points `at` (a member that follows
-/// its conjugate has its conjugate's).
-fn products_of_differences<const S: usize>(at: &[Complex<f64>; S]) -> [Complex<f64>; S] {
-    let mut products = [Complex::new(1.0, 0.0); S];
-    for i in 0..S {
-        if follows_its_conjugate(at, i) {
-            products[i] = products[i - 1].conj();
-            continue;
-        }
-        for (j, other) in at.iter().enumerate() {
-            if j != i {
-                products[i] *= at[i] - other;
-            }
-        }
-    }
-    products
-}
-
-/// A bound on the relative rounding of each of [`products_of_differences`]: `S − 1`
+/// A bound on the relative rounding of each computed `∏_{j≠i} (z_i − z_j)`: `S − 1`
 /// differences that round by `eps` and `S − 2` complex products that round by `√5 eps`
 /// (Brent, Percival and Zimmermann, *Math. Comp.* 76, 2007), so at most `(S − 1 + √5 (S −
 /// 2)) eps < 4 S eps` to first order.
@@ -350,23 +377,27 @@ fn product_rounding<const S: usize>() -> f64 {
     4.0 * S as f64 * f64::EPSILON
 }
 
-/// The radii of the inclusion disks (module docs) at the `S` points `at`, where `p` is off
-/// zero by at most `residual` (the computed value plus its rounding) and `products` are
-/// [`products_of_differences`], if each is finite and the disks are pairwise disjoint. A
-/// member that follows its conjugate has its radius (`p` is real).
+/// The radii of the inclusion disks (module docs) at `members`, from their values, the
+/// bounds on their rounding and their `corrections`, if each is finite and the disks are
+/// pairwise disjoint. A member that follows its conjugate has its radius (`p` is real).
 fn inclusion_radii<const S: usize>(
-    at: &[Complex<f64>; S],
-    residual: &[f64; S],
-    products: &[Complex<f64>; S],
+    members: &[Evaluation; S],
+    corrections: &[Correction; S],
 ) -> Option<[f64; S]> {
+    let at = members.map(|m| m.at);
     let mut radius = [0.0; S];
     let widening = 1.0 + 2.0 * product_rounding::<S>();
     for i in 0..S {
-        if follows_its_conjugate(at, i) {
+        if follows_its_conjugate(&at, i) {
             radius[i] = radius[i - 1];
             continue;
         }
-        let r = S as f64 * residual[i] * widening / magnitude(products[i]);
+        let Correction {
+            value_size,
+            product_size,
+            ..
+        } = corrections[i];
+        let r = S as f64 * (value_size + members[i].rounding) * widening / product_size;
         // NaN (a zero product) fails too.
         if !r.is_finite() {
             return None;
