@@ -860,6 +860,16 @@ mod tests {
         assert!(four <= 1.0 && eight <= 1.0);
     }
 
+    /// Uniform numbers in `[0, 1)` from a xorshift generator seeded with `seed` (not zero).
+    fn uniform_from(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64
+        }
+    }
+
     /// `C` increasing frequencies (rad/s) a random gap of 0.3 to 5.3 apart from a random
     /// first one from 0.5 to 5.5, like a cable's modes of one parity.
     fn spread_frequencies<const C: usize>(uniform: &mut impl FnMut() -> f64) -> [f64; C] {
@@ -875,13 +885,7 @@ mod tests {
     /// root of 200 random blocks of `C` coordinates (`S = 2 C`), asserting that the bound is
     /// not vacuous.
     fn worst_rounding_against_the_bound<const C: usize, const S: usize>() -> f64 {
-        let mut seed = 0x2545_f491_4f6c_dd1d_u64;
-        let mut uniform = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = uniform_from(0x2545_f491_4f6c_dd1d_u64);
         let mut worst = 0.0_f64;
         let mut checked = 0;
         for _ in 0..200 {
@@ -930,13 +934,7 @@ mod tests {
     fn assert_certified_roots_within_the_accepted_distance<const C: usize, const S: usize>(
         certified_when_close: f64,
     ) {
-        let mut seed = 0x9e37_79b9_7f4a_7c15_u64;
-        let mut uniform = move || {
-            seed ^= seed << 13;
-            seed ^= seed >> 7;
-            seed ^= seed << 17;
-            (seed >> 11) as f64 / (1u64 << 53) as f64
-        };
+        let mut uniform = uniform_from(0x9e37_79b9_7f4a_7c15_u64);
         let (mut certified, mut tried) = ([0; 2], [0; 2]);
         for _ in 0..300 {
             let frequencies = spread_frequencies::<C>(&mut uniform);
