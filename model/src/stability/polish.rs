@@ -221,8 +221,8 @@ fn certified_roots<const S: usize>(
         }
         let members = with_conjugates::<S>(&found[..starts.len()], starts)?;
         let points = members.map(|m| m.at);
-        let corrections = weierstrass_corrections(&members)?;
-        if let Some(roots) = bounded_roots(&members, &corrections) {
+        let corrections = weierstrass_corrections(&members, &points)?;
+        if let Some(roots) = bounded_roots(&members, &points, &corrections) {
             return Some(roots);
         }
         // Where every value is within its rounding of zero, further steps cannot shrink
@@ -250,17 +250,20 @@ struct Correction {
     product_size: f64,
 }
 
-/// The [`Correction`] at each of `members` (a member that follows its conjugate has its
-/// conjugate's, conjugated); `None` where one is not finite (two points coincide).
-fn weierstrass_corrections<const S: usize>(members: &[Evaluation; S]) -> Option<[Correction; S]> {
-    let at = members.map(|m| m.at);
+/// The [`Correction`] at each of `members` (at the points `at`; a member that follows its
+/// conjugate has its conjugate's, conjugated); `None` where one is not finite (two points
+/// coincide).
+fn weierstrass_corrections<const S: usize>(
+    members: &[Evaluation; S],
+    at: &[Complex<f64>; S],
+) -> Option<[Correction; S]> {
     let mut corrections = [Correction {
         step: Complex::new(0.0, 0.0),
         value_size: 0.0,
         product_size: 0.0,
     }; S];
     for i in 0..S {
-        if follows_its_conjugate(&at, i) {
+        if follows_its_conjugate(at, i) {
             let partner = corrections[i - 1];
             corrections[i] = Correction {
                 step: partner.step.conj(),
@@ -294,18 +297,18 @@ fn weierstrass_corrections<const S: usize>(members: &[Evaluation; S]) -> Option<
     Some(corrections)
 }
 
-/// The root given for each of `members` (the point, or the point one Weierstrass step on,
-/// whichever has the smaller bound), if the inclusion disks at the points are disjoint and
-/// every bound is within [`ACCEPTED_DISTANCE`] of the largest magnitude (module docs). A
-/// member that follows its conjugate has its conjugate's bound, so it takes the conjugate
-/// root.
+/// The root given for each of `members` (at the points `at`: the point, or the point one
+/// Weierstrass step on, whichever has the smaller bound), if the inclusion disks at the
+/// points are disjoint and every bound is within [`ACCEPTED_DISTANCE`] of the largest
+/// magnitude (module docs). A member that follows its conjugate has its conjugate's bound, so
+/// it takes the conjugate root.
 fn bounded_roots<const S: usize>(
     members: &[Evaluation; S],
+    at: &[Complex<f64>; S],
     corrections: &[Correction; S],
 ) -> Option<[Root; S]> {
-    let at = members.map(|m| m.at);
-    let radius = inclusion_radii(members, corrections)?;
-    let accepted = ACCEPTED_DISTANCE * largest_magnitude(&at);
+    let radius = inclusion_radii(members, at, corrections)?;
+    let accepted = ACCEPTED_DISTANCE * largest_magnitude(at);
     let largest_radius = radius.iter().copied().fold(0.0, f64::max);
     // The relative rounding of a computed `W_i` beyond that of `p(z_i)`: its product and
     // the complex division.
@@ -315,7 +318,7 @@ fn bounded_roots<const S: usize>(
         real: false,
     }; S];
     for (i, member) in members.iter().enumerate() {
-        if follows_its_conjugate(&at, i) {
+        if follows_its_conjugate(at, i) {
             roots[i] = Root {
                 value: roots[i - 1].value.conj(),
                 real: false,
@@ -377,18 +380,19 @@ fn product_rounding<const S: usize>() -> f64 {
     4.0 * S as f64 * f64::EPSILON
 }
 
-/// The radii of the inclusion disks (module docs) at `members`, from their values, the
-/// bounds on their rounding and their `corrections`, if each is finite and the disks are
-/// pairwise disjoint. A member that follows its conjugate has its radius (`p` is real).
+/// The radii of the inclusion disks (module docs) at `members` (at the points `at`), from
+/// their values, the bounds on their rounding and their `corrections`, if each is finite and
+/// the disks are pairwise disjoint. A member that follows its conjugate has its radius (`p`
+/// is real).
 fn inclusion_radii<const S: usize>(
     members: &[Evaluation; S],
+    at: &[Complex<f64>; S],
     corrections: &[Correction; S],
 ) -> Option<[f64; S]> {
-    let at = members.map(|m| m.at);
     let mut radius = [0.0; S];
     let widening = 1.0 + 2.0 * product_rounding::<S>();
     for i in 0..S {
-        if follows_its_conjugate(&at, i) {
+        if follows_its_conjugate(at, i) {
             radius[i] = radius[i - 1];
             continue;
         }
