@@ -38,7 +38,7 @@
 
 use crate::arclength::{self, ArcPoint, Corrector, StepFailure, hides_turns};
 use crate::case::Case;
-use crate::extrapolate::BackwardDifferences;
+use crate::extrapolate::Followed;
 use crate::solve::{self, Tolerance};
 use crate::state::{
     StateError, check_wind, in_plane_load, swing_residual_and_slopes, wind_of_swing,
@@ -714,31 +714,9 @@ pub(crate) fn polish(case: &Case, wind: f64, phi: f64) -> f64 {
     }
 }
 
-/// The swing landed last along a leg on which `U` rises, at consecutive winds of the grid,
-/// and its backward differences: their extrapolation is the guess of the next landing.
-#[derive(Debug, Clone, Copy, Default)]
-pub(crate) struct LandedSwings {
-    last: Option<f64>,
-    differences: BackwardDifferences<f64>,
-}
-
-impl LandedSwings {
-    /// Adds the swing (rad) landed at the next wind of the grid.
-    pub(crate) fn push(&mut self, phi: f64) {
-        if let Some(last) = self.last {
-            self.differences = self.differences.after(last, phi);
-        }
-        self.last = Some(phi);
-    }
-
-    /// The guess of the swing at the next wind of the grid, once five swings are known.
-    pub(crate) fn guess(&self) -> Option<f64> {
-        let last = self.last?;
-        self.differences
-            .is_full()
-            .then(|| self.differences.extrapolate(last))
-    }
-}
+/// The swings landed along a leg on which `U` rises, at consecutive winds of the grid: their
+/// extrapolation is the guess of the next landing.
+pub(crate) type LandedSwings = Followed<f64>;
 
 /// Most Newton steps of a landing before the bracketed solver takes over (from the chord of a
 /// segment Newton's method stops after two or three evaluations, from an extrapolated guess

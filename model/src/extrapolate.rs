@@ -47,6 +47,32 @@ impl<T: Copy + Default + Add<Output = T> + Sub<Output = T>> BackwardDifferences<
     }
 }
 
+/// A quantity followed along consecutive points of an even grid: its last value and the
+/// backward differences there, whose extrapolation is the guess at the next point.
+#[derive(Debug, Clone, Copy, Default)]
+pub(crate) struct Followed<T> {
+    last: Option<T>,
+    differences: BackwardDifferences<T>,
+}
+
+impl<T: Copy + Default + Add<Output = T> + Sub<Output = T>> Followed<T> {
+    /// Adds the value at the next point of the grid.
+    pub(crate) fn push(&mut self, value: T) {
+        if let Some(last) = self.last {
+            self.differences = self.differences.after(last, value);
+        }
+        self.last = Some(value);
+    }
+
+    /// The guess of the value at the next point of the grid, once five values are known.
+    pub(crate) fn guess(&self) -> Option<T> {
+        let last = self.last?;
+        self.differences
+            .is_full()
+            .then(|| self.differences.extrapolate(last))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

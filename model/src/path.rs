@@ -10,6 +10,7 @@ use crate::continuation::{
     land_on_leg, land_winds_on_leg,
 };
 use crate::error::ModelError;
+use crate::extrapolate::Followed;
 use crate::inputs::{Roots, kernel_inputs};
 use crate::sensitivity::{Direction, InputTangents};
 use crate::stability::WindMatrices;
@@ -398,6 +399,47 @@ impl LegGrid {
     }
 }
 
+/// Where the Irvine roots of the next point of a leg (in increasing wind) start: at a grid
+/// wind, the roots at the grid winds before it extrapolated ([`Followed`]) once five are
+/// known, so that Newton's method ends after one evaluation; else the last point's roots.
+#[derive(Debug, Clone, Default)]
+struct RootStarts {
+    last: Option<[f64; MAX_SYM_INDEX]>,
+    followed: [Followed<f64>; MAX_SYM_INDEX],
+}
+
+impl RootStarts {
+    /// The starts of the next point's roots of `sym_used` (its `sym<j>`), at a grid wind or
+    /// not; `None` before the first point.
+    fn next(&self, sym_used: &[u32], on_grid: bool) -> Option<[f64; MAX_SYM_INDEX]> {
+        let mut starts = self.last?;
+        if on_grid {
+            for index in root_indices(sym_used) {
+                if let Some(guess) = self.followed[index].guess() {
+                    starts[index] = guess;
+                }
+            }
+        }
+        Some(starts)
+    }
+
+    /// Records the roots found at the next point.
+    fn record(&mut self, sym_used: &[u32], roots: &[f64; MAX_SYM_INDEX], on_grid: bool) {
+        self.last = Some(*roots);
+        if on_grid {
+            for index in root_indices(sym_used) {
+                self.followed[index].push(roots[index]);
+            }
+        }
+    }
+}
+
+/// The indices into [`KernelInputs::sym_roots`] of the roots of `sym_used` (`sym<j>`; a `j`
+/// outside `1..=8` has none, and [`kernel_inputs`] names it).
+fn root_indices(sym_used: &[u32]) -> impl Iterator<Item = usize> + '_ {
+    (sym_used.iter()).filter_map(|&j| (j as usize).checked_sub(1).filter(|&i| i < MAX_SYM_INDEX))
+}
+
 /// Where [`RisingLeg`] is in its leg.
 #[derive(Debug, Clone, Copy)]
 enum Stage {
@@ -433,7 +475,8 @@ pub(crate) struct RisingLeg<'a> {
     stage: Stage,
     /// The swings landed last, whose extrapolation is the next landing's guess.
     landed: LandedSwings,
-    warm: Option<[f64; MAX_SYM_INDEX]>,
+    /// Where the next point's Irvine roots start.
+    roots: RootStarts,
     /// A point no longer needed ([`Self::recycle`]), whose storage the next point takes.
     spare: Option<Box<LegPoint>>,
 }
@@ -461,7 +504,7 @@ impl<'a> RisingLeg<'a> {
             sym_used,
             stage: Stage::FirstFold,
             landed: LandedSwings::default(),
-            warm: None,
+            roots: RootStarts::default(),
             spare: None,
         })
     }
@@ -483,7 +526,8 @@ impl<'a> RisingLeg<'a> {
                 return Some(Err(e.into()));
             }
         };
-        let roots = Roots::only(self.sym_used).warm_from(self.warm.as_ref());
+        let warm = self.roots.next(self.sym_used, on_grid);
+        let roots = Roots::only(self.sym_used).warm_from(warm.as_ref());
         let point = match point_on(self.case, wind, phi, roots) {
             Ok(point) => point,
             Err(e) => {
@@ -491,7 +535,8 @@ impl<'a> RisingLeg<'a> {
                 return Some(Err(e));
             }
         };
-        self.warm = Some(point.inputs.sym_roots);
+        self.roots
+            .record(self.sym_used, &point.inputs.sym_roots, on_grid);
         let mut next = match self.spare.take() {
             Some(mut spare) => {
                 spare.point = point;
@@ -636,11 +681,16 @@ pub(crate) fn leg_grid(
     }
     landed.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut points = Vec::with_capacity(landed.len());
-    let mut warm: Option<[f64; MAX_SYM_INDEX]> = None;
-    for &(wind, phi, _) in &landed {
-        let roots = Roots::only(sym_used).warm_from(warm.as_ref());
-        let point = point_on(case, wind, phi, roots)?;
-        warm = Some(point.inputs.sym_roots);
+    let mut starts = RootStarts::default();
+    for &(wind, phi, on_grid) in &landed {
+        let warm = starts.next(sym_used, on_grid);
+        let point = point_on(
+            case,
+            wind,
+            phi,
+            Roots::only(sym_used).warm_from(warm.as_ref()),
+        )?;
+        starts.record(sym_used, &point.inputs.sym_roots, on_grid);
         points.push(point);
     }
     let matrices = points

@@ -21,7 +21,8 @@ fn rel(a: f64, b: f64) -> f64 {
 }
 
 // Protects warm-started roots: from a neighbour's root they land on the cold search's root
-// (within 4 ulp) over lambda² from 0.01 to 1e4 and all eight indices, also from a poor guess.
+// (within 4 ulp) over lambda² from 0.01 to 1e4 and all eight indices, also from a guess 1e-9
+// off and from a poor one.
 #[test]
 fn warm_roots_agree_with_cold_ones() {
     let mut lambda2 = 0.01;
@@ -33,6 +34,12 @@ fn warm_roots_agree_with_cold_ones() {
             assert!(
                 rel(warm, cold) <= 4.0 * f64::EPSILON,
                 "j {j} l2 {lambda2}: {warm} {cold}"
+            );
+            // From a guess as close as an extrapolation along a sweep (the curvature stop).
+            let close = irvine_root(j, lambda2, Some(cold * (1.0 + 1e-9))).unwrap();
+            assert!(
+                rel(close, cold) <= 4.0 * f64::EPSILON,
+                "close guess j {j} l2 {lambda2}: {close} {cold}"
             );
             let poor = irvine_root(j, lambda2, Some(f64::from(2 * j) * 3.0)).unwrap();
             assert!(

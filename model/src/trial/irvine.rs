@@ -7,15 +7,17 @@ use gallop_kernels::MAX_SYM_INDEX;
 use num_dual::DualNum;
 use std::f64::consts::FRAC_PI_2;
 
-/// Irvine's function of `x = b/2` and its slope (docs/model.md §5):
-/// `g(x) = sin x − cos x (x − 4x³/lambda²)`, the pole-free form of
-/// `tan(b/2) = b/2 − (4/lambda²)(b/2)³`, and `g'(x) = sin x (x − 4x³/lambda²) + 12 x² cos x / lambda²`.
-fn irvine_function(x: f64, lambda2: f64) -> (f64, f64) {
+/// Irvine's function of `x = b/2` and its first two derivatives (docs/model.md §5):
+/// `g(x) = sin x − cos x u(x)`, `u = x − 4x³/lambda²`, the pole-free form of
+/// `tan(b/2) = b/2 − (4/lambda²)(b/2)³`; `g'(x) = sin x u + 12 x² cos x / lambda²` and
+/// `g''(x) = cos x (u + 24 x / lambda²) + sin x (1 − 24 x² / lambda²)`.
+fn irvine_function(x: f64, lambda2: f64) -> (f64, f64, f64) {
     let (s, c) = x.sin_cos();
     let cubic = x - 4.0 * x * x * x / lambda2;
     (
         residual_from(s, c, x, lambda2),
         s * cubic + 12.0 * x * x * c / lambda2,
+        c * (cubic + 24.0 * x / lambda2) + s * (1.0 - 24.0 * x * x / lambda2),
     )
 }
 
@@ -37,8 +39,10 @@ pub fn irvine_slope(x: f64, lambda2: f64) -> f64 {
 
 /// The `j`-th root `b_j` (-) of Irvine's equation `tan(b/2) = b/2 − (4/lambda²)(b/2)³`
 /// (docs/model.md §5), `b_j ∈ ((2j−1)pi, (2j+1)pi)`, for Irvine's parameter `lambda2` (-);
-/// `warm`, the root at a nearby `lambda²`, starts Newton's method when given (a sweep's
-/// previous wind), which then takes two or three evaluations while it stays in the bracket.
+/// `warm`, the root at a nearby `lambda²` or a guess of it, starts Newton's method when
+/// given, which also stops by the curvature ([`solve::newton_within_curved`]): from the root
+/// at a sweep's previous wind it takes two or three evaluations while it stays in the
+/// bracket, from an extrapolation along the sweep ([`crate::extrapolate`]) one.
 ///
 /// Solved for `x = b/2` as `sin x − cos x (x − 4x³/lambda²) = 0` on the bracket
 /// `[(2j−1)pi/2, (2j+1)pi/2]`, where `cos x` vanishes and `g = sin x = ±1` exactly (the values
@@ -59,11 +63,11 @@ pub fn irvine_root(j: u32, lambda2: f64, warm: Option<f64>) -> Result<f64, Trial
     // From a warm root the one root of the bracket is a few Newton steps away; the
     // safeguarded solver is the fallback should an iterate leave the bracket.
     let newton = |x: f64| Some(irvine_function(x, lambda2));
-    if let Some(x) = warm.and_then(|b| solve::newton_within(newton, 0.5 * b, (lo, hi), 8)) {
+    if let Some(x) = warm.and_then(|b| solve::newton_within_curved(newton, 0.5 * b, (lo, hi), 8)) {
         return Ok(2.0 * x);
     }
     let sample = |x: f64| {
-        let (value, slope) = irvine_function(x, lambda2);
+        let (value, slope, _) = irvine_function(x, lambda2);
         Sample::plain(x, value, Some(slope))
     };
     let root = solve::refine::<(), solve::SolveError>(
@@ -90,5 +94,36 @@ pub fn irvine_roots(lambda2: f64) -> Result<[f64; MAX_SYM_INDEX], TrialError> {
 impl From<InvalidValue> for TrialError {
     fn from(e: InvalidValue) -> Self {
         TrialError::BadInput(e)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    // Protects the derivatives that Newton's method and its curvature stop use: both match
+    // central differences of the function (and of the slope) across the first brackets.
+    #[test]
+    fn derivatives_match_central_differences() {
+        let h = 1e-5;
+        for lambda2 in [0.3, 4.0, 39.5, 800.0] {
+            for k in 1..=60 {
+                let x = 0.1 * f64::from(k);
+                let (_, slope, curvature) = irvine_function(x, lambda2);
+                let (plus, slope_plus, _) = irvine_function(x + h, lambda2);
+                let (minus, slope_minus, _) = irvine_function(x - h, lambda2);
+                let scale = 1.0 + x * x * x / lambda2;
+                let slope_diff = (plus - minus) / (2.0 * h);
+                let curvature_diff = (slope_plus - slope_minus) / (2.0 * h);
+                assert!(
+                    (slope - slope_diff).abs() <= 1e-8 * scale,
+                    "g' at x {x}, lambda² {lambda2}: {slope} vs {slope_diff}"
+                );
+                assert!(
+                    (curvature - curvature_diff).abs() <= 1e-8 * scale,
+                    "g'' at x {x}, lambda² {lambda2}: {curvature} vs {curvature_diff}"
+                );
+            }
+        }
     }
 }
