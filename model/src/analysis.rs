@@ -703,8 +703,12 @@ impl Handed {
 /// A refinement waiting until the sweep has gone far enough past its grid step.
 #[derive(Debug)]
 enum Task {
-    /// The branch crossings of the step.
-    Branches(SweepPoint, SweepPoint),
+    /// The branch crossings of the step, with the sweep points before it.
+    Branches {
+        earlier: Vec<SweepPoint>,
+        before: SweepPoint,
+        after: SweepPoint,
+    },
     /// The change of stability of the step (after the branch crossings of the next step).
     Change(SweepPoint, SweepPoint),
 }
@@ -713,7 +717,8 @@ impl Task {
     /// The step's two sweep points.
     fn step(&self) -> (&SweepPoint, &SweepPoint) {
         match self {
-            Task::Branches(a, b) | Task::Change(a, b) => (a, b),
+            Task::Branches { before, after, .. } => (before, after),
+            Task::Change(a, b) => (a, b),
         }
     }
 }
@@ -733,6 +738,8 @@ struct LegRun {
     first_wind: Option<f64>,
     /// The sweep's last point (branch ids of the leg, no offset).
     previous: Option<SweepPoint>,
+    /// The [`stability::EARLIER_POINTS`] points before it at most, in increasing wind.
+    earlier: VecDeque<SweepPoint>,
     /// The step before the last one, when `max Re lambda` changes sign across it.
     change: Option<(SweepPoint, SweepPoint)>,
     tasks: VecDeque<Task>,
@@ -757,6 +764,7 @@ impl LegRun {
             workspace: SweepWorkspace::default(),
             first_wind: None,
             previous: None,
+            earlier: VecDeque::new(),
             change: None,
             tasks: VecDeque::new(),
             branches: Vec::new(),
@@ -806,17 +814,24 @@ impl LegRun {
         });
         if let Some(before) = self.previous.take() {
             if stability::window_has_branch_bracket(&before, &spectrum) {
-                self.tasks
-                    .push_back(Task::Branches(before.clone(), spectrum.clone()));
+                self.tasks.push_back(Task::Branches {
+                    earlier: self.earlier.iter().cloned().collect(),
+                    before: before.clone(),
+                    after: spectrum.clone(),
+                });
             }
             if let Some((a, b)) = self.change.take() {
                 self.tasks.push_back(Task::Change(a, b));
             }
             if stability::window_has_stability_change(&before, &spectrum) {
-                self.change = Some((before, spectrum.clone()));
-            } else {
-                self.workspace.recycle(before);
+                self.change = Some((before.clone(), spectrum.clone()));
             }
+            if self.earlier.len() == stability::EARLIER_POINTS
+                && let Some(oldest) = self.earlier.pop_front()
+            {
+                self.workspace.recycle(oldest);
+            }
+            self.earlier.push_back(before);
         }
         self.previous = Some(spectrum);
         Ok(emitted)
@@ -845,8 +860,13 @@ impl LegRun {
             let mut source = LegWindow { context, window };
             let mut evaluator = Evaluator::new(self.circulatory, range, &mut source);
             match task {
-                Task::Branches(before, after) => {
+                Task::Branches {
+                    earlier,
+                    before,
+                    after,
+                } => {
                     let found = stability::window_branch_crossings::<ModelError, _>(
+                        &earlier,
                         &before,
                         &after,
                         &mut evaluator,

@@ -330,6 +330,44 @@ fn iterate(
     None
 }
 
+/// The root in `(lo, hi)` of the polynomial through `points` (`(x, g)` at distinct `x`, at
+/// most [`INTERPOLATION_POINTS`]; the first two the bracket's ends `lo`, `hi` in either order,
+/// with values of opposite sign), by [`newton_within`] on it from the secant through the
+/// first two: a first guess for [`refine`] of a smooth `g` sampled on a grid, whose error is
+/// that of the interpolation (of the order `h⁴` for four points `h` apart, where the secant's
+/// is of the order `h²`). `None` where there are fewer than two points or Newton's method
+/// leaves the interval; no evaluation of `g` is made.
+pub fn interpolated_root(points: &[(f64, f64)], lo: f64, hi: f64) -> Option<f64> {
+    let n = points.len();
+    if !(2..=INTERPOLATION_POINTS).contains(&n) {
+        return None;
+    }
+    // Newton's divided differences, `c[k] = g[x_0, …, x_k]`.
+    let mut c = [0.0; INTERPOLATION_POINTS];
+    for (k, &(_, g)) in points.iter().enumerate() {
+        c[k] = g;
+    }
+    for order in 1..n {
+        for k in (order..n).rev() {
+            c[k] = (c[k] - c[k - 1]) / (points[k].0 - points[k - order].0);
+        }
+    }
+    let polynomial = |x: f64| {
+        let (mut value, mut slope) = (c[n - 1], 0.0);
+        for k in (0..n - 1).rev() {
+            slope = slope * (x - points[k].0) + value;
+            value = value * (x - points[k].0) + c[k];
+        }
+        (value.is_finite() && slope.is_finite() && slope != 0.0).then_some((value, slope))
+    };
+    let (a, b) = (points[0], points[1]);
+    let start = a.0 - a.1 * (b.0 - a.0) / (b.1 - a.1);
+    newton_within(polynomial, start, (lo, hi), 8).filter(|&x| x > lo && x < hi)
+}
+
+/// Most points [`interpolated_root`] interpolates through: a cubic.
+pub const INTERPOLATION_POINTS: usize = 4;
+
 /// Puts `sample` in place of the end of the bracket `[a, b]` whose value has its sign.
 fn replace_end<P>(a: &mut Sample<P>, b: &mut Sample<P>, sample: Sample<P>) {
     if sample.is_positive() == a.is_positive() {
@@ -387,6 +425,26 @@ fn secant<P>(a: &Sample<P>, b: &Sample<P>) -> f64 {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    // Protects the first refinement point: through four samples 0.1 apart of a smooth function
+    // the cubic's root is within 1e-6 of the function's (the secant through the bracket's ends
+    // misses by 7e-5), two samples give the secant's root, and nothing is claimed from one
+    // sample or where the polynomial's root is not inside the interval.
+    #[test]
+    fn interpolated_root_is_far_closer_than_the_secant() {
+        let g = |x: f64| x.sin() - 0.3;
+        let root = 0.3f64.asin();
+        let samples = [0.4, 0.3, 0.2, 0.1].map(|x| (x, g(x)));
+        let cubic = interpolated_root(&samples, 0.3, 0.4).expect("a root inside");
+        let secant = interpolated_root(&samples[..2], 0.3, 0.4).expect("a root inside");
+        let (a, b) = (samples[0], samples[1]);
+        assert_eq!(secant, a.0 - a.1 * (b.0 - a.0) / (b.1 - a.1));
+        assert!((cubic - root).abs() <= 1e-6, "cubic {cubic} vs {root}");
+        assert!((secant - root).abs() >= 5e-5, "secant {secant} vs {root}");
+        assert!((cubic - root).abs() <= 1e-2 * (secant - root).abs());
+        assert_eq!(interpolated_root(&samples[..1], 0.3, 0.4), None);
+        assert_eq!(interpolated_root(&samples, 0.35, 0.4), None);
+    }
 
     #[test]
     fn newton_within_an_interval_finds_its_one_root_or_gives_up() {

@@ -28,7 +28,7 @@ pub use eigen::{
 };
 pub use nalgebra::Complex;
 pub(crate) use sweep::{
-    Evaluator, SweepWorkspace, reach_below, settled_above, window_branch_crossings,
+    EARLIER_POINTS, Evaluator, SweepWorkspace, reach_below, settled_above, window_branch_crossings,
     window_has_branch_bracket, window_has_stability_change, window_stability_change,
 };
 pub use sweep::{WindMatrices, critical_speeds, sweep};

@@ -479,7 +479,10 @@ fn closure_errors_come_back_unchanged() {
     }
 }
 
-// Protects the cost contract: the sweep calls the closure once per wind, refinement a few times.
+// Protects the cost contract: the sweep calls the closure once per wind, refinement a few
+// times: per crossing a first point from the cubic through the branch's values at four grid
+// winds, a Newton step, and the point that closes the bracket, each three calls (`dA/dU` by
+// central differences), so at most eight calls per crossing (nine or more from the secant).
 #[test]
 fn sweep_calls_once_per_wind_and_refinement_only_a_few_times() {
     let winds = grid(0.0, 25.0, 0.1);
@@ -500,7 +503,7 @@ fn sweep_calls_once_per_wind_and_refinement_only_a_few_times() {
     assert_eq!(crossings.branches.len(), 2);
     let per_crossing = refinement_calls as f64 / crossings.branches.len() as f64;
     assert!(
-        per_crossing <= 30.0,
+        per_crossing <= 8.0,
         "{refinement_calls} calls for 2 crossings"
     );
     println!("refinement: {refinement_calls} closure calls for 2 crossings");

@@ -498,10 +498,45 @@ where
     F: WindMatrices<E>,
 {
     let mut found = Vec::new();
-    for pair in sweep.windows(2) {
-        found.extend(window_branch_crossings(&pair[0], &pair[1], evaluator)?);
+    for (k, pair) in sweep.windows(2).enumerate() {
+        let earlier = &sweep[k.saturating_sub(EARLIER_POINTS)..k];
+        found.extend(window_branch_crossings(
+            earlier, &pair[0], &pair[1], evaluator,
+        )?);
     }
     Ok(found)
+}
+
+/// How many sweep points before a step [`window_branch_crossings`] takes, besides the step's
+/// own two: a crossing branch's values at all of them give the cubic whose root is the first
+/// refinement point.
+pub(crate) const EARLIER_POINTS: usize = solve::INTERPOLATION_POINTS - 2;
+
+/// The first point at which the crossing of `Re lambda = 0` by the branch `branch` between
+/// the sweep points `before` and `after` is evaluated: the root of the polynomial through the
+/// branch's `Re lambda` at them and at the `earlier` points (in increasing wind) where it is
+/// followed without a break, by [`solve::interpolated_root`]; `None` (the secant then) where
+/// that is not inside the step.
+fn first_refinement_point(
+    earlier: &[SweepPoint],
+    (before, previous): (&SweepPoint, &TrackedEigenvalue),
+    (after, member): (&SweepPoint, &TrackedEigenvalue),
+) -> Option<f64> {
+    let mut points = [(0.0, 0.0); solve::INTERPOLATION_POINTS];
+    points[0] = (after.wind, member.value.re);
+    points[1] = (before.wind, previous.value.re);
+    let mut count = 2;
+    for point in earlier.iter().rev().take(solve::INTERPOLATION_POINTS - 2) {
+        let Some(t) = point.tracked.iter().find(|t| t.branch == member.branch) else {
+            break;
+        };
+        if t.value.im <= 0.0 {
+            break;
+        }
+        points[count] = (point.wind, t.value.re);
+        count += 1;
+    }
+    solve::interpolated_root(&points[..count], before.wind, after.wind)
 }
 
 /// The tracked complex pairs whose `Re lambda` changes sign between the consecutive sweep
@@ -542,8 +577,11 @@ pub(crate) fn window_has_stability_change(before: &SweepPoint, after: &SweepPoin
 }
 
 /// The branch crossings refined between the consecutive sweep points `before` and `after`
-/// (one grid step), in increasing wind: what [`critical_speeds`] finds in that step.
+/// (one grid step), in increasing wind: what [`critical_speeds`] finds in that step. `earlier`
+/// holds the sweep points before it (the last [`EARLIER_POINTS`] at most, in increasing
+/// wind), which place the first refinement point ([`first_refinement_point`]).
 pub(crate) fn window_branch_crossings<E, F>(
+    earlier: &[SweepPoint],
     before: &SweepPoint,
     after: &SweepPoint,
     evaluator: &mut Evaluator<'_, F>,
@@ -556,7 +594,8 @@ where
     for (previous, member, kind) in window_candidates(before, after) {
         let low = grid_sample(before.wind, previous.value, before.max_re);
         let high = grid_sample(after.wind, member.value, after.max_re);
-        let refined = refine_crossing(low, high, |wind, a, b| {
+        let first = first_refinement_point(earlier, (before, previous), (after, member));
+        let refined = refine_crossing(low, high, first, |wind, a, b| {
             evaluator.near(wind, interpolate(wind, a, b))
         })?;
         if !refined.is_small_enough() {
@@ -632,7 +671,7 @@ where
     }
     let low = evaluator.max_re(before.wind)?;
     let high = evaluator.max_re(after.wind)?;
-    let refined = refine_crossing(low, high, |wind, _, _| evaluator.max_re(wind))?;
+    let refined = refine_crossing(low, high, None, |wind, _, _| evaluator.max_re(wind))?;
     let leading = evaluator.leading(refined.x)?;
     Ok(Some(hopf_point(leading, kind, None, evaluator)?))
 }
@@ -700,10 +739,12 @@ impl<E> From<SolveError> for Failure<E> {
 
 /// The zero of `Re lambda` (or `max Re lambda`) between two samples of opposite sign, to the
 /// tolerances of docs/model.md §7: the bracket below `1e-12 U`, `|Re lambda|` below
-/// [`growth_rate_tolerance`], by [`crate::solve::refine`].
+/// [`growth_rate_tolerance`], by [`crate::solve::refine`] from `first` where given (inside
+/// the bracket).
 fn refine_crossing<E, F>(
     low: Sample<Detail>,
     high: Sample<Detail>,
+    first: Option<f64>,
     mut evaluate: F,
 ) -> Result<Sample<Detail>, E>
 where
@@ -711,7 +752,7 @@ where
     F: FnMut(f64, &Sample<Detail>, &Sample<Detail>) -> Result<Sample<Detail>, E>,
 {
     let tolerance = Tolerance::relative(WIND_TOLERANCE, 1e-6);
-    solve::refine(low, high, None, tolerance, |x, a, b| {
+    solve::refine(low, high, first, tolerance, |x, a, b| {
         evaluate(x, a, b).map_err(Failure::Caller)
     })
     .map_err(|failure| match failure {
