@@ -71,7 +71,7 @@ impl Eigenvalues {
 }
 
 fn by_decreasing_real_part(a: &Complex<f64>, b: &Complex<f64>) -> Ordering {
-    b.re.total_cmp(&a.re).then(b.im.total_cmp(&a.im))
+    b.re.total_cmp(&a.re).then_with(|| b.im.total_cmp(&a.im))
 }
 
 /// Sorts eigenvalues (1/s) into the order of docs/model.md §7, docs/cli.md without allocating: two values equal
