@@ -42,7 +42,7 @@ pub fn irvine_slope(x: f64, lambda2: f64) -> f64 {
 /// `warm`, the root at a nearby `lambda²` or a guess of it, starts Newton's method when
 /// given, which also stops by the curvature ([`solve::newton_within_curved`]): from the root
 /// at a sweep's previous wind it takes two or three evaluations while it stays in the
-/// bracket, from an extrapolation along the sweep ([`crate::extrapolate`]) one.
+/// bracket, from an extrapolation along the sweep (docs/model.md §5) one.
 ///
 /// Solved for `x = b/2` as `sin x − cos x (x − 4x³/lambda²) = 0` on the bracket
 /// `[(2j−1)pi/2, (2j+1)pi/2]`, where `cos x` vanishes and `g = sin x = ±1` exactly (the values
