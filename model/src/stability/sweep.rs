@@ -512,9 +512,9 @@ where
 /// refinement point.
 pub(crate) const EARLIER_POINTS: usize = solve::INTERPOLATION_POINTS - 2;
 
-/// The first point at which the crossing of `Re lambda = 0` by the branch `branch` between
-/// the sweep points `before` and `after` is evaluated: the root of the polynomial through the
-/// branch's `Re lambda` at them and at the `earlier` points (in increasing wind) where it is
+/// The first point at which the crossing of `Re lambda = 0` by the branch of `member` (at
+/// `after`; `previous` at `before`) is evaluated: the root of the polynomial through the
+/// branch's `Re lambda` at both and at the `earlier` points (in increasing wind) where it is
 /// followed without a break, by [`solve::interpolated_root`]; `None` (the secant then) where
 /// that is not inside the step.
 fn first_refinement_point(
@@ -526,7 +526,7 @@ fn first_refinement_point(
     points[0] = (after.wind, member.value.re);
     points[1] = (before.wind, previous.value.re);
     let mut count = 2;
-    for point in earlier.iter().rev().take(solve::INTERPOLATION_POINTS - 2) {
+    for point in earlier.iter().rev().take(EARLIER_POINTS) {
         let Some(t) = point.tracked.iter().find(|t| t.branch == member.branch) else {
             break;
         };
