@@ -96,6 +96,11 @@ pub fn positive(field: &str, value: f64) -> Result<f64, InvalidValue> {
     }
 }
 
+/// The rule of [`damping_ratio`]: `0 ≤ value < 1` (NaN fails).
+fn is_damping_ratio(value: f64) -> bool {
+    (0.0..1.0).contains(&value)
+}
+
 /// `value` if it is finite and `≥ 0`.
 pub fn non_negative(field: &str, value: f64) -> Result<f64, InvalidValue> {
     if finite(field, value)? >= 0.0 {
@@ -107,7 +112,7 @@ pub fn non_negative(field: &str, value: f64) -> Result<f64, InvalidValue> {
 
 /// `value` if it is a damping ratio: finite, `0 ≤ value < 1` (docs/model.md §6).
 pub fn damping_ratio(field: &str, value: f64) -> Result<f64, InvalidValue> {
-    if (0.0..1.0).contains(&finite(field, value)?) {
+    if is_damping_ratio(finite(field, value)?) {
         Ok(value)
     } else {
         Err(InvalidValue::new(
@@ -179,6 +184,17 @@ pub fn static_load(field: &str, value: f64) -> Result<f64, InvalidValue> {
 /// coefficients finite. The Irvine roots are checked where they are used ([`sym_root`]).
 /// Allocates nothing unless a value is refused (it runs at every wind of a sweep).
 pub fn kernel_inputs(inputs: &KernelInputs) -> Result<(), InvalidValue> {
+    if kernel_inputs_hold(inputs) {
+        Ok(())
+    } else {
+        kernel_input_at_fault(inputs)
+    }
+}
+
+/// The error of [`kernel_inputs`], naming the first field that breaks its rule.
+#[cold]
+#[inline(never)]
+fn kernel_input_at_fault(inputs: &KernelInputs) -> Result<(), InvalidValue> {
     twist_fields(inputs)?;
     positive("kernel input mass", inputs.mass)?;
     positive("kernel input tension", inputs.tension)?;
@@ -196,6 +212,28 @@ pub fn kernel_inputs(inputs: &KernelInputs) -> Result<(), InvalidValue> {
         finite(field, value)?;
     }
     Ok(())
+}
+
+/// Whether every rule of [`kernel_inputs`] holds, decided without naming a field so that valid
+/// inputs (those of every wind of a sweep) pass at the cost of a few additions: the fields'
+/// sum is finite only if each is (a NaN or an infinity spoils it), and then the positive
+/// fields are positive if their smallest is. It may only err towards `false` (a sum that
+/// overflows), which sends the inputs to the checks that name the field.
+fn kernel_inputs_hold(inputs: &KernelInputs) -> bool {
+    let a = &inputs.aero;
+    let positive = [
+        inputs.span,
+        inputs.ei,
+        inputs.gj,
+        inputs.kappa,
+        inputs.mass,
+        inputs.tension,
+        inputs.ea,
+    ];
+    let finite = [a.c2th, a.c2v, a.c2w, a.c3th, a.c3v, a.c3w, inputs.damping];
+    let sum: f64 = positive.iter().chain(&finite).sum();
+    let smallest = positive.iter().copied().fold(f64::INFINITY, f64::min);
+    sum.is_finite() && smallest > 0.0 && is_damping_ratio(inputs.damping)
 }
 
 /// The fields the slave twist of docs/model.md §5 reads: span, `EI`, `GJ`, `kappa`, all
@@ -233,6 +271,86 @@ pub fn sym_root(inputs: &KernelInputs, j: u32) -> Result<f64, InvalidValue> {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    fn valid_kernel_inputs() -> KernelInputs {
+        KernelInputs {
+            span: 267.0,
+            mass: 2.0,
+            tension: 5.0e4,
+            ea: 29.7e6,
+            ei: 2100.0,
+            gj: 159.0,
+            kappa: 1e-3,
+            damping: 0.0044,
+            aero: gallop_kernels::AeroCoefficients {
+                c2th: 1.0,
+                c2v: -0.5,
+                c2w: 0.1,
+                c3th: 0.2,
+                c3v: 0.3,
+                c3w: -0.4,
+            },
+            sym_roots: [7.0; MAX_SYM_INDEX],
+        }
+    }
+
+    // Protects the fast path of `kernel_inputs`: breaking any one field, by every kind of
+    // bad value its rule refuses, is refused, and the error names that field; valid inputs,
+    // including the edges of the rules, pass.
+    #[test]
+    fn kernel_inputs_refuse_each_bad_field_by_name() {
+        type Field = (&'static str, fn(&mut KernelInputs) -> &mut f64);
+        let positive: [Field; 7] = [
+            ("span", |i| &mut i.span),
+            ("ei", |i| &mut i.ei),
+            ("gj", |i| &mut i.gj),
+            ("kappa", |i| &mut i.kappa),
+            ("mass", |i| &mut i.mass),
+            ("tension", |i| &mut i.tension),
+            ("ea", |i| &mut i.ea),
+        ];
+        let finite: [Field; 6] = [
+            ("aero.c2th", |i| &mut i.aero.c2th),
+            ("aero.c2v", |i| &mut i.aero.c2v),
+            ("aero.c2w", |i| &mut i.aero.c2w),
+            ("aero.c3th", |i| &mut i.aero.c3th),
+            ("aero.c3v", |i| &mut i.aero.c3v),
+            ("aero.c3w", |i| &mut i.aero.c3w),
+        ];
+        let damping: Field = ("damping", |i| &mut i.damping);
+        let cases = (positive
+            .iter()
+            .map(|f| (f, &[0.0, -1.0, f64::NAN, f64::INFINITY][..])))
+        .chain(
+            finite
+                .iter()
+                .map(|f| (f, &[f64::NAN, f64::INFINITY, f64::NEG_INFINITY][..])),
+        )
+        .chain([(&damping, &[-1e-9, 1.0, f64::NAN, f64::INFINITY][..])]);
+        let mut refused = 0;
+        for ((name, field), bad) in cases {
+            for &value in bad {
+                let mut inputs = valid_kernel_inputs();
+                *field(&mut inputs) = value;
+                let error = kernel_inputs(&inputs).expect_err(name);
+                assert_eq!(error.field, format!("kernel input {name}"), "{value}");
+                refused += 1;
+            }
+        }
+        assert_eq!(refused, 7 * 4 + 6 * 3 + 4);
+        let mut edges = valid_kernel_inputs();
+        edges.damping = 0.0;
+        edges.aero.c2v = 0.0;
+        edges.kappa = f64::MIN_POSITIVE;
+        assert_eq!(kernel_inputs(&valid_kernel_inputs()), Ok(()));
+        assert_eq!(kernel_inputs(&edges), Ok(()));
+        // Valid values whose sum overflows take the checks that name a field, and pass them.
+        let mut huge = valid_kernel_inputs();
+        huge.ea = f64::MAX;
+        huge.tension = f64::MAX;
+        assert!(!kernel_inputs_hold(&huge));
+        assert_eq!(kernel_inputs(&huge), Ok(()));
+    }
 
     // Protects the messages' numbers: short values as written, long ones to 10 digits.
     #[test]
