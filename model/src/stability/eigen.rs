@@ -102,7 +102,15 @@ fn check_matrices(matrices: &Matrices) -> Result<usize, StabilityError> {
                 expected: n,
             });
         }
-        check_finite(name, matrix)?;
+    }
+    // The sum of every entry is finite only if each entry is (a NaN or an infinity spoils
+    // it); only a sum that is not (an entry at fault, or an overflow) takes the search that
+    // names the entry.
+    let sum: f64 = named.iter().flat_map(|(_, m)| m.as_slice()).sum();
+    if !sum.is_finite() {
+        for (name, matrix) in named {
+            check_finite(name, matrix)?;
+        }
     }
     Ok(n)
 }
@@ -1578,6 +1586,46 @@ mod tests {
             }
         }
         out
+    }
+
+    // Protects the finiteness check of the four matrices: an entry that is not finite is
+    // refused by the name and place of the first, in whichever matrix, even where a NaN and
+    // infinities could cancel in a sum; finite entries whose sum overflows are accepted.
+    #[test]
+    fn matrices_with_an_entry_not_finite_are_refused_by_name() {
+        let mut rng = ChaCha8Rng::seed_from_u64(7);
+        let valid = random_matrices(3, &mut rng);
+        assert!(matches!(check_matrices(&valid), Ok(3)));
+        let at_fault = |matrices: &Matrices| match check_matrices(matrices) {
+            Err(StabilityError::NotFinite {
+                matrix, row, col, ..
+            }) => Some((matrix, row, col)),
+            _ => None,
+        };
+        for (name, value) in [
+            ("M", f64::NAN),
+            ("C", f64::INFINITY),
+            ("K", f64::NEG_INFINITY),
+            ("H", f64::NAN),
+        ] {
+            let mut m = valid.clone();
+            let matrix = match name {
+                "M" => &mut m.m,
+                "C" => &mut m.c,
+                "K" => &mut m.k,
+                _ => &mut m.h,
+            };
+            matrix[(2, 1)] = value;
+            assert_eq!(at_fault(&m), Some((name, 2, 1)), "{name} {value}");
+        }
+        let mut opposite = valid.clone();
+        opposite.k[(0, 2)] = f64::INFINITY;
+        opposite.h[(1, 0)] = f64::NEG_INFINITY;
+        assert_eq!(at_fault(&opposite), Some(("K", 0, 2)));
+        let mut huge = valid.clone();
+        huge.k.fill(f64::MAX);
+        huge.h.fill(f64::MAX);
+        assert!(matches!(check_matrices(&huge), Ok(3)));
     }
 
     /// The spectrum from the heap-based state matrix.
