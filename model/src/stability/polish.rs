@@ -221,8 +221,9 @@ fn certified_roots<const S: usize>(
         }
         let members = with_conjugates::<S>(&found[..starts.len()], starts)?;
         let points = members.map(|m| m.at);
-        let corrections = weierstrass_corrections(&members, &points)?;
-        if let Some(roots) = bounded_roots(&members, &points, &corrections) {
+        let follows: [bool; S] = std::array::from_fn(|i| follows_its_conjugate(&points, i));
+        let corrections = weierstrass_corrections(&members, &points, &follows)?;
+        if let Some(roots) = bounded_roots(&members, &points, &follows, &corrections) {
             return Some(roots);
         }
         // Where every value is within its rounding of zero, further steps cannot shrink
@@ -231,7 +232,7 @@ fn certified_roots<const S: usize>(
             return None;
         }
         // The members with Im ≥ 0 stand for the points: each takes its step.
-        let upper = (0..S).filter(|&i| !follows_its_conjugate(&points, i));
+        let upper = (0..S).filter(|&i| !follows[i]);
         for (z, i) in at.iter_mut().zip(upper).take(starts.len()) {
             *z = points[i] - corrections[i].step;
         }
@@ -250,12 +251,13 @@ struct Correction {
     product_size: f64,
 }
 
-/// The [`Correction`] at each of `members` (at the points `at`; a member that follows its
-/// conjugate has its conjugate's, conjugated); `None` where one is not finite (two points
-/// coincide).
+/// The [`Correction`] at each of `members` (at the points `at`; a member that `follows` its
+/// conjugate, [`follows_its_conjugate`], has its conjugate's, conjugated); `None` where one
+/// is not finite (two points coincide).
 fn weierstrass_corrections<const S: usize>(
     members: &[Evaluation; S],
     at: &[Complex<f64>; S],
+    follows: &[bool; S],
 ) -> Option<[Correction; S]> {
     let mut corrections = [Correction {
         step: Complex::new(0.0, 0.0),
@@ -263,7 +265,7 @@ fn weierstrass_corrections<const S: usize>(
         product_size: 0.0,
     }; S];
     for i in 0..S {
-        if follows_its_conjugate(at, i) {
+        if follows[i] {
             let partner = corrections[i - 1];
             corrections[i] = Correction {
                 step: partner.step.conj(),
@@ -305,9 +307,10 @@ fn weierstrass_corrections<const S: usize>(
 fn bounded_roots<const S: usize>(
     members: &[Evaluation; S],
     at: &[Complex<f64>; S],
+    follows: &[bool; S],
     corrections: &[Correction; S],
 ) -> Option<[Root; S]> {
-    let radius = inclusion_radii(members, at, corrections)?;
+    let radius = inclusion_radii(members, at, follows, corrections)?;
     let accepted = ACCEPTED_DISTANCE * largest_magnitude(at);
     let largest_radius = radius.iter().copied().fold(0.0, f64::max);
     // The relative rounding of a computed `W_i` beyond that of `p(z_i)`: its product and
@@ -318,7 +321,7 @@ fn bounded_roots<const S: usize>(
         real: false,
     }; S];
     for (i, member) in members.iter().enumerate() {
-        if follows_its_conjugate(at, i) {
+        if follows[i] {
             roots[i] = Root {
                 value: roots[i - 1].value.conj(),
                 real: false,
@@ -387,12 +390,13 @@ fn product_rounding<const S: usize>() -> f64 {
 fn inclusion_radii<const S: usize>(
     members: &[Evaluation; S],
     at: &[Complex<f64>; S],
+    follows: &[bool; S],
     corrections: &[Correction; S],
 ) -> Option<[f64; S]> {
     let mut radius = [0.0; S];
     let widening = 1.0 + 2.0 * product_rounding::<S>();
     for i in 0..S {
-        if follows_its_conjugate(at, i) {
+        if follows[i] {
             radius[i] = radius[i - 1];
             continue;
         }
