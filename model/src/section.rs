@@ -249,7 +249,8 @@ fn fourier_order(cos: &[f64], sin: &[f64]) -> usize {
 /// Adds harmonic `k`, `(sin k alpha, cos k alpha)`, of the Fourier curve `cos`, `sin` to its
 /// `[value, first, second derivative]` sums.
 fn add_harmonic(cos: &[f64], sin: &[f64], k: usize, (s, c): (f64, f64), sums: &mut [f64; 3]) {
-    let kf = k as f64;
+    // Exact for every index a curve can have; the signed conversion is one instruction.
+    let kf = k as i64 as f64;
     if let Some(&a) = cos.get(k) {
         sums[0] += a * c;
         sums[1] -= a * kf * s;
