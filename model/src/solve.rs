@@ -360,8 +360,7 @@ pub fn interpolated_root(points: &[(f64, f64)], lo: f64, hi: f64) -> Option<f64>
         }
         (value.is_finite() && slope.is_finite() && slope != 0.0).then_some((value, slope))
     };
-    let (a, b) = (points[0], points[1]);
-    let start = a.0 - a.1 * (b.0 - a.0) / (b.1 - a.1);
+    let start = secant_through(points[0], points[1]);
     newton_within(polynomial, start, (lo, hi), 8).filter(|&x| x > lo && x < hi)
 }
 
@@ -415,11 +414,17 @@ fn next_point<P>(
 
 /// The zero of the secant through `a` and `b` (NaN when their values are equal).
 fn secant<P>(a: &Sample<P>, b: &Sample<P>) -> f64 {
-    let denominator = b.value - a.value;
+    secant_through((a.x, a.value), (b.x, b.value))
+}
+
+/// The zero of the line through the points `(x, g)` `a` and `b` (NaN when their `g` are
+/// equal).
+fn secant_through((xa, ga): (f64, f64), (xb, gb): (f64, f64)) -> f64 {
+    let denominator = gb - ga;
     if denominator == 0.0 {
         return f64::NAN;
     }
-    a.x - a.value * (b.x - a.x) / denominator
+    xa - ga * (xb - xa) / denominator
 }
 
 #[cfg(test)]
