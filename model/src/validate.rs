@@ -195,20 +195,12 @@ pub fn kernel_inputs(inputs: &KernelInputs) -> Result<(), InvalidValue> {
 #[cold]
 #[inline(never)]
 fn kernel_input_at_fault(inputs: &KernelInputs) -> Result<(), InvalidValue> {
-    twist_fields(inputs)?;
-    positive("kernel input mass", inputs.mass)?;
-    positive("kernel input tension", inputs.tension)?;
-    positive("kernel input ea", inputs.ea)?;
-    damping_ratio("kernel input damping", inputs.damping)?;
-    let a = &inputs.aero;
-    for (field, value) in [
-        ("kernel input aero.c2th", a.c2th),
-        ("kernel input aero.c2v", a.c2v),
-        ("kernel input aero.c2w", a.c2w),
-        ("kernel input aero.c3th", a.c3th),
-        ("kernel input aero.c3v", a.c3v),
-        ("kernel input aero.c3w", a.c3w),
-    ] {
+    let fields = KernelInputFields::of(inputs);
+    for (field, value) in fields.twist.into_iter().chain(fields.positive) {
+        positive(field, value)?;
+    }
+    damping_ratio(fields.damping.0, fields.damping.1)?;
+    for (field, value) in fields.aero {
         finite(field, value)?;
     }
     Ok(())
@@ -220,29 +212,61 @@ fn kernel_input_at_fault(inputs: &KernelInputs) -> Result<(), InvalidValue> {
 /// fields are positive if their smallest is. It may only err towards `false` (a sum that
 /// overflows), which sends the inputs to the checks that name the field.
 fn kernel_inputs_hold(inputs: &KernelInputs) -> bool {
-    let a = &inputs.aero;
-    let positive = [
-        inputs.span,
-        inputs.ei,
-        inputs.gj,
-        inputs.kappa,
-        inputs.mass,
-        inputs.tension,
-        inputs.ea,
-    ];
-    let finite = [a.c2th, a.c2v, a.c2w, a.c3th, a.c3v, a.c3w, inputs.damping];
-    let sum: f64 = positive.iter().chain(&finite).sum();
-    let smallest = positive.iter().copied().fold(f64::INFINITY, f64::min);
-    sum.is_finite() && smallest > 0.0 && is_damping_ratio(inputs.damping)
+    let fields = KernelInputFields::of(inputs);
+    let positive = (fields.twist.iter().chain(&fields.positive)).map(|&(_, value)| value);
+    let others = (fields.aero.iter().chain([&fields.damping])).map(|&(_, value)| value);
+    let sum: f64 = positive.clone().chain(others).sum();
+    let smallest = positive.fold(f64::INFINITY, f64::min);
+    sum.is_finite() && smallest > 0.0 && is_damping_ratio(fields.damping.1)
+}
+
+/// The scalar fields of [`KernelInputs`] by the rule [`kernel_inputs`] checks them under, each
+/// with the name its error gives, in the order they are checked: the one list of them.
+struct KernelInputFields {
+    /// What the slave twist reads ([`twist_fields`]): span, `EI`, `GJ`, `kappa`, positive.
+    twist: [(&'static str, f64); 4],
+    /// Mass, tension, `EA`: positive.
+    positive: [(&'static str, f64); 3],
+    /// The damping ratio.
+    damping: (&'static str, f64),
+    /// The Appendix B coefficients: finite.
+    aero: [(&'static str, f64); 6],
+}
+
+impl KernelInputFields {
+    fn of(inputs: &KernelInputs) -> Self {
+        let a = &inputs.aero;
+        KernelInputFields {
+            twist: [
+                ("kernel input span", inputs.span),
+                ("kernel input ei", inputs.ei),
+                ("kernel input gj", inputs.gj),
+                ("kernel input kappa", inputs.kappa),
+            ],
+            positive: [
+                ("kernel input mass", inputs.mass),
+                ("kernel input tension", inputs.tension),
+                ("kernel input ea", inputs.ea),
+            ],
+            damping: ("kernel input damping", inputs.damping),
+            aero: [
+                ("kernel input aero.c2th", a.c2th),
+                ("kernel input aero.c2v", a.c2v),
+                ("kernel input aero.c2w", a.c2w),
+                ("kernel input aero.c3th", a.c3th),
+                ("kernel input aero.c3v", a.c3v),
+                ("kernel input aero.c3w", a.c3w),
+            ],
+        }
+    }
 }
 
 /// The fields the slave twist of docs/model.md §5 reads: span, `EI`, `GJ`, `kappa`, all
 /// positive.
 pub fn twist_fields(inputs: &KernelInputs) -> Result<(), InvalidValue> {
-    positive("kernel input span", inputs.span)?;
-    positive("kernel input ei", inputs.ei)?;
-    positive("kernel input gj", inputs.gj)?;
-    positive("kernel input kappa", inputs.kappa)?;
+    for (field, value) in KernelInputFields::of(inputs).twist {
+        positive(field, value)?;
+    }
     Ok(())
 }
 
