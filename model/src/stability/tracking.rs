@@ -30,12 +30,19 @@ pub(crate) struct BranchTracker {
     /// Workspace of the assignment.
     assignment: Assignment,
     next_id: usize,
+    /// The most members per wind the buffers have been sized for by [`Self::reserve`]
+    /// (buffers are cleared, swapped and refilled but never shrunk, so that room lasts).
+    reserved: usize,
 }
 
 impl BranchTracker {
     /// Sizes every buffer for `members` members per wind (at most the state dimension), so
     /// that tracking then allocates nothing.
     pub(crate) fn reserve(&mut self, members: usize) {
+        if members <= self.reserved {
+            return;
+        }
+        self.reserved = members;
         reserve_len(&mut self.previous, members);
         reserve_len(&mut self.before_previous, members);
         reserve_len(&mut self.predictions, members);
