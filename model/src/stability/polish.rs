@@ -176,12 +176,15 @@ impl Evaluation {
 /// The `S` members of the points evaluated in `upper`, which were reached from `starts` (the
 /// estimates with Im ≥ 0): one started on the real line is put on it (the iteration from
 /// real points stays real; only the sign of a zero may differ) and stands alone, any other
-/// is followed by its conjugate. `None` where they are not `S`.
+/// is followed by its conjugate. With them, which members follow their conjugates: the
+/// conjugates placed here, at which everything computed at the member before holds
+/// conjugated (`p` is real). `None` where they are not `S`.
 fn with_conjugates<const S: usize>(
     upper: &[Evaluation],
     starts: &[Complex<f64>],
-) -> Option<[Evaluation; S]> {
+) -> Option<([Evaluation; S], [bool; S])> {
     let mut members = [Evaluation::UNSET; S];
+    let mut follows = [false; S];
     let mut count = 0;
     for (&reached, start) in upper.iter().zip(starts) {
         let member = if start.im == 0.0 {
@@ -193,10 +196,11 @@ fn with_conjugates<const S: usize>(
         count += 1;
         if member.at.im != 0.0 {
             *members.get_mut(count)? = member.conj();
+            follows[count] = true;
             count += 1;
         }
     }
-    (count == S).then_some(members)
+    (count == S).then_some((members, follows))
 }
 
 /// The Durand–Kerner iteration on the roots of `polynomial` from `starts` (at most `S`, the
@@ -219,9 +223,8 @@ fn certified_roots<const S: usize>(
                 return None;
             }
         }
-        let members = with_conjugates::<S>(&found[..starts.len()], starts)?;
+        let (members, follows) = with_conjugates::<S>(&found[..starts.len()], starts)?;
         let points = members.map(|m| m.at);
-        let follows: [bool; S] = std::array::from_fn(|i| follows_its_conjugate(&points, i));
         let corrections = weierstrass_corrections(&members, &points, &follows)?;
         if let Some(roots) = bounded_roots(&members, &points, &follows, &corrections) {
             return Some(roots);
@@ -252,7 +255,7 @@ struct Correction {
 }
 
 /// The [`Correction`] at each of `members` (at the points `at`; a member that `follows` its
-/// conjugate, [`follows_its_conjugate`], has its conjugate's, conjugated); `None` where one
+/// conjugate, as [`with_conjugates`] places them, has its conjugate's, conjugated); `None` where one
 /// is not finite (two points coincide).
 fn weierstrass_corrections<const S: usize>(
     members: &[Evaluation; S],
@@ -366,13 +369,6 @@ fn bounded_roots<const S: usize>(
         };
     }
     Some(roots)
-}
-
-/// Whether the member `i` of `at` is the conjugate of the member before it (as
-/// [`with_conjugates`] places them), so that everything computed at that member holds at
-/// this one conjugated (`p` is real).
-fn follows_its_conjugate(at: &[Complex<f64>], i: usize) -> bool {
-    i > 0 && at[i].im != 0.0 && at[i] == at[i - 1].conj()
 }
 
 /// A bound on the relative rounding of each computed `∏_{j≠i} (z_i − z_j)`: `S − 1`
