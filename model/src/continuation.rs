@@ -39,9 +39,11 @@
 use crate::arclength::{self, ArcPoint, Corrector, StepFailure, hides_turns};
 use crate::case::Case;
 use crate::extrapolate::Followed;
+use crate::section::SectionJet;
 use crate::solve::{self, Tolerance};
 use crate::state::{
-    StateError, check_wind, in_plane_load, swing_residual_and_slopes, wind_of_swing,
+    StateError, check_wind, in_plane_load, swing_residual_and_jet, swing_residual_and_slopes,
+    wind_of_swing,
 };
 use std::f64::consts::FRAC_PI_2;
 
@@ -256,11 +258,11 @@ pub fn follow_on(
     let mut order: Vec<usize> = (0..winds.len()).collect();
     order.sort_by(|&i, &j| winds[i].total_cmp(&winds[j]));
     let sorted: Vec<f64> = order.iter().map(|&i| winds[i]).collect();
-    let mut found: Vec<Vec<f64>> = vec![Vec::new(); winds.len()];
+    let mut found: Vec<Vec<Landed>> = vec![Vec::new(); winds.len()];
     for (i, point) in path.points.iter().enumerate() {
         if point.kind != PointKind::Limit {
             for k in winds_equal(&sorted, point.wind) {
-                found[k].push(polish(case, point.wind, point.phi));
+                found[k].push(Landed::polished(case, point.wind, point.phi));
             }
         }
         if let Some(next) = path.points.get(i + 1) {
@@ -274,8 +276,8 @@ pub fn follow_on(
             phi: Vec::new(),
         })
         .collect();
-    for (k, phis) in found.into_iter().enumerate() {
-        out[order[k]].phi = phis;
+    for (k, landed) in found.into_iter().enumerate() {
+        out[order[k]].phi = landed.iter().map(|l| l.phi).collect();
     }
     Ok(out)
 }
@@ -319,7 +321,7 @@ fn land_all_on_segment(
     sorted: &[f64],
     point: &PathPoint,
     next: &PathPoint,
-    found: &mut [Vec<f64>],
+    found: &mut [Vec<Landed>],
     mut landed: Option<&mut LandedSwings>,
 ) -> Result<(), StateError> {
     let (mut low_end, high_end) = if point.wind <= next.wind {
@@ -329,11 +331,12 @@ fn land_all_on_segment(
     };
     for k in winds_strictly_between(sorted, point.wind, next.wind) {
         let guess = landed.as_deref().and_then(LandedSwings::guess);
-        let phi = land_from(case, sorted[k], &low_end, &high_end, guess)?;
+        let landing = land_from(case, sorted[k], &low_end, &high_end, guess)?;
+        let phi = landing.phi;
         if let Some(landed) = landed.as_deref_mut() {
             landed.push(phi);
         }
-        found[k].push(phi);
+        found[k].push(landing);
         low_end = PathPoint {
             phi,
             wind: sorted[k],
@@ -377,18 +380,30 @@ pub fn land_winds_on_leg(
     leg: &Leg,
     sorted: &[f64],
 ) -> Result<Vec<(f64, f64)>, StateError> {
-    let mut found: Vec<Vec<f64>> = vec![Vec::new(); sorted.len()];
+    let landed = landings_on_leg(case, path, leg, sorted)?;
+    Ok(landed.into_iter().map(|(wind, l)| (wind, l.phi)).collect())
+}
+
+/// [`land_winds_on_leg`], each swing with the section's jet from its landing
+/// ([`Landed`]).
+pub(crate) fn landings_on_leg(
+    case: &Case,
+    path: &EquilibriumPath,
+    leg: &Leg,
+    sorted: &[f64],
+) -> Result<Vec<(f64, Landed)>, StateError> {
+    let mut found: Vec<Vec<Landed>> = vec![Vec::new(); sorted.len()];
     let mut landed = path.rises_along(leg).then(LandedSwings::default);
     for i in leg.first..=leg.last {
         let point = &path.points[i];
         if point.kind != PointKind::Limit {
             for k in winds_equal(sorted, point.wind) {
                 if found[k].is_empty() {
-                    let phi = polish(case, point.wind, point.phi);
+                    let polished = Landed::polished(case, point.wind, point.phi);
                     if let Some(landed) = landed.as_mut() {
-                        landed.push(phi);
+                        landed.push(polished.phi);
                     }
-                    found[k].push(phi);
+                    found[k].push(polished);
                 }
             }
         }
@@ -400,7 +415,7 @@ pub fn land_winds_on_leg(
     Ok(sorted
         .iter()
         .zip(found)
-        .filter_map(|(&wind, phi)| phi.first().map(|&phi| (wind, phi)))
+        .filter_map(|(&wind, landed)| landed.first().map(|&landed| (wind, landed)))
         .collect())
 }
 
@@ -733,7 +748,28 @@ pub(crate) fn land(
     a: &PathPoint,
     b: &PathPoint,
 ) -> Result<f64, StateError> {
-    land_from(case, wind, a, b, None)
+    land_from(case, wind, a, b, None).map(|landed| landed.phi)
+}
+
+/// A swing landed on a segment of the path ([`land_from`]).
+#[derive(Debug, Clone, Copy)]
+pub(crate) struct Landed {
+    /// The swing (rad).
+    pub(crate) phi: f64,
+    /// The section's jet at Newton's last evaluation, a step of about `1e-9` rad before `phi`
+    /// (where Newton's method found it and the section has one): the values at `phi` follow
+    /// from it ([`crate::section::Section::at_gamma_near`]).
+    pub(crate) jet: Option<SectionJet>,
+}
+
+impl Landed {
+    /// The swing of a point of the path at `wind`, polished ([`polish`]), without a jet.
+    fn polished(case: &Case, wind: f64, phi: f64) -> Self {
+        Landed {
+            phi: polish(case, wind, phi),
+            jet: None,
+        }
+    }
 }
 
 /// [`land`] with Newton's method from `guess` instead of the chord where it lies on the
@@ -746,7 +782,7 @@ pub(crate) fn land_from(
     a: &PathPoint,
     b: &PathPoint,
     guess: Option<f64>,
-) -> Result<f64, StateError> {
+) -> Result<Landed, StateError> {
     let no_landing = || StateError::NoConvergence {
         wind,
         what: "landing on a requested wind between two points of the equilibrium path",
@@ -763,21 +799,27 @@ pub(crate) fn land_from(
     // §3.1), so `F(·, U)` has one root on it: Newton's method from the guess finds it in one
     // to three evaluations where it stays on the segment; the bracketed solver is the
     // fallback.
+    let mut last_jet = None;
     let curved = |phi: f64| {
+        let (r, jet) = swing_residual_and_jet(case, wind, phi).ok()?;
+        last_jet = jet;
+        Some((r.value, r.d_phi, r.d_phi_phi))
+    };
+    if let Some(phi) = solve::newton_within_curved(curved, guess, (lo, hi), NEWTON_LANDING_STEPS) {
+        return Ok(Landed { phi, jet: last_jet });
+    }
+    let newton = |phi: f64| {
         swing_residual_and_slopes(case, wind, phi)
             .ok()
-            .map(|r| (r.value, r.d_phi, r.d_phi_phi))
+            .map(|r| (r.value, r.d_phi))
     };
-    let newton = |phi: f64| curved(phi).map(|(value, slope, _)| (value, slope));
-    if let Some(phi) = solve::newton_within_curved(curved, guess, (lo, hi), NEWTON_LANDING_STEPS) {
-        return Ok(phi);
-    }
+    let bracketed = |phi| Landed { phi, jet: None };
     let residual = |phi: f64| -> Result<(f64, Option<f64>), Landing> {
         let r = swing_residual_and_slopes(case, wind, phi).map_err(Landing::State)?;
         Ok((r.value, Some(r.d_phi)))
     };
     match solve::root_in(residual, lo, hi, Some(chord), Tolerance::FULL) {
-        Ok(phi) => Ok(phi),
+        Ok(phi) => Ok(bracketed(phi)),
         Err(Landing::State(e)) => Err(e),
         // Only when `wind` is within round-off of an end point's wind, whose swing then
         // carries the corrector's last-digit error: plain Newton from the chord, kept only if
@@ -786,7 +828,7 @@ pub(crate) fn land_from(
             let phi = solve::newton(newton, chord, 20).ok_or_else(no_landing)?;
             let slack = 1e-9 * (1.0 + phi.abs());
             (phi >= lo - slack && phi <= hi + slack)
-                .then_some(phi)
+                .then_some(bracketed(phi))
                 .ok_or_else(no_landing)
         }
         Err(Landing::Solve(_)) => Err(no_landing()),

@@ -7,11 +7,12 @@ use crate::assembler::{Assembler, Matrices};
 use crate::case::Case;
 use crate::continuation::{
     self, EquilibriumPath, LandedSwings, Leg, LimitReason, ModelLimit, PathPoint, PointKind,
-    land_on_leg, land_winds_on_leg,
+    land_on_leg,
 };
 use crate::error::ModelError;
 use crate::extrapolate::Followed;
 use crate::inputs::{Roots, kernel_inputs};
+use crate::section::SectionJet;
 use crate::sensitivity::{Direction, InputTangents};
 use crate::stability::WindMatrices;
 use crate::state::{self, ReferenceState, StateError};
@@ -29,6 +30,11 @@ pub struct WindPoint {
     pub inputs: KernelInputs,
 }
 
+/// A point of a leg to compute, as a leg's stream lands it: its wind (m/s), its swing (rad),
+/// whether the wind is a grid wind (else a fold at the leg's end), and the section's jet
+/// from its landing ([`continuation::Landed`]), if any.
+type Landing = (f64, f64, bool, Option<SectionJet>);
+
 /// The model at wind `wind` on the swing `phi` (an equilibrium of the path), with the Irvine
 /// roots `roots` asks for.
 pub fn point_on(
@@ -37,8 +43,21 @@ pub fn point_on(
     phi: f64,
     roots: Roots<'_>,
 ) -> Result<WindPoint, ModelError> {
+    point_on_near(case, wind, phi, roots, None)
+}
+
+/// [`point_on`], the section values at `phi` taken from `jet` (the section's jet at a swing
+/// close by, where the landing on `phi` evaluated it last) where it reaches `phi`
+/// ([`crate::section::Section::at_gamma_near`]).
+fn point_on_near(
+    case: &Case,
+    wind: f64,
+    phi: f64,
+    roots: Roots<'_>,
+    jet: Option<&SectionJet>,
+) -> Result<WindPoint, ModelError> {
     // Both inlined here, so that the sine and cosine of the swing are computed once for both.
-    let (state, values) = state::state_and_section_at(case, wind, phi)?;
+    let (state, values) = state::state_and_section_near(case, wind, phi, jet)?;
     let aero = aero::coefficients_from(&values, &case.air, &case.cable, wind, phi);
     let inputs = kernel_inputs(case, &state, &aero, roots)?;
     Ok(WindPoint {
@@ -518,7 +537,7 @@ impl<'a> RisingLeg<'a> {
 
     /// The next point of the leg, in increasing wind.
     pub(crate) fn next_point(&mut self) -> Option<Result<Box<LegPoint>, ModelError>> {
-        let (wind, phi, on_grid) = match self.next_landed() {
+        let (wind, phi, on_grid, jet) = match self.next_landed() {
             Ok(Some(landed)) => landed,
             Ok(None) => return None,
             Err(e) => {
@@ -528,7 +547,7 @@ impl<'a> RisingLeg<'a> {
         };
         let warm = self.roots.next(self.sym_used, on_grid);
         let roots = Roots::only(self.sym_used).warm_from(warm.as_ref());
-        let point = match point_on(self.case, wind, phi, roots) {
+        let point = match point_on_near(self.case, wind, phi, roots, jet.as_ref()) {
             Ok(point) => point,
             Err(e) => {
                 self.stage = Stage::Done;
@@ -562,15 +581,15 @@ impl<'a> RisingLeg<'a> {
 
     /// A fold end of the leg (path point `index`) inside the grid's range and on no grid wind:
     /// an extra point, as [`leg_grid`] adds it.
-    fn fold_end(&self, index: usize) -> Option<(f64, f64, bool)> {
+    fn fold_end(&self, index: usize) -> Option<Landing> {
         let p = &self.path.points[index];
         let inside = p.wind >= self.range.0 && p.wind <= self.range.1;
         let on_grid = !continuation::winds_equal(self.winds, p.wind).is_empty();
-        (p.kind == PointKind::Fold && inside && !on_grid).then_some((p.wind, p.phi, false))
+        (p.kind == PointKind::Fold && inside && !on_grid).then_some((p.wind, p.phi, false, None))
     }
 
-    /// The next `(wind, phi, on_grid)` of the leg, landed as [`land_winds_on_leg`] lands it.
-    fn next_landed(&mut self) -> Result<Option<(f64, f64, bool)>, StateError> {
+    /// The next point of the leg, landed as [`continuation::land_winds_on_leg`] lands it.
+    fn next_landed(&mut self) -> Result<Option<Landing>, StateError> {
         let points = &self.path.points;
         loop {
             match self.stage {
@@ -586,7 +605,7 @@ impl<'a> RisingLeg<'a> {
                         let p = &points[i];
                         let phi = continuation::polish(self.case, p.wind, p.phi);
                         self.landed.push(phi);
-                        return Ok(Some((self.winds[k], phi, true)));
+                        return Ok(Some((self.winds[k], phi, true, None)));
                     }
                     self.stage = if i < self.leg.last {
                         let inside = continuation::winds_strictly_between(
@@ -608,7 +627,7 @@ impl<'a> RisingLeg<'a> {
                     if k < end {
                         let wind = self.winds[k];
                         let guess = self.landed.guess();
-                        let phi = continuation::land_from(
+                        let continuation::Landed { phi, jet } = continuation::land_from(
                             self.case,
                             wind,
                             &low_end,
@@ -626,7 +645,7 @@ impl<'a> RisingLeg<'a> {
                                 ..low_end
                             },
                         };
-                        return Ok(Some((wind, phi, true)));
+                        return Ok(Some((wind, phi, true, jet)));
                     }
                     self.stage = self.at_point(i + 1);
                 }
@@ -668,28 +687,25 @@ pub(crate) fn leg_grid(
     (lowest, highest): (f64, f64),
     sym_used: &[u32],
 ) -> Result<LegGrid, ModelError> {
-    let mut landed: Vec<(f64, f64, bool)> = land_winds_on_leg(case, path, &leg, winds)?
+    let mut landed: Vec<Landing> = continuation::landings_on_leg(case, path, &leg, winds)?
         .into_iter()
-        .map(|(wind, phi)| (wind, phi, true))
+        .map(|(wind, l)| (wind, l.phi, true, l.jet))
         .collect();
     for end in [leg.first, leg.last] {
         let p = &path.points[end];
         let inside = p.wind >= lowest && p.wind <= highest;
         if p.kind == PointKind::Fold && inside && !landed.iter().any(|l| l.0 == p.wind) {
-            landed.push((p.wind, p.phi, false));
+            landed.push((p.wind, p.phi, false, None));
         }
     }
     landed.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut points = Vec::with_capacity(landed.len());
     let mut starts = RootStarts::default();
-    for &(wind, phi, on_grid) in &landed {
+    for (wind, phi, on_grid, jet) in &landed {
+        let (wind, phi, on_grid) = (*wind, *phi, *on_grid);
         let warm = starts.next(sym_used, on_grid);
-        let point = point_on(
-            case,
-            wind,
-            phi,
-            Roots::only(sym_used).warm_from(warm.as_ref()),
-        )?;
+        let roots = Roots::only(sym_used).warm_from(warm.as_ref());
+        let point = point_on_near(case, wind, phi, roots, jet.as_ref())?;
         starts.record(sym_used, &point.inputs.sym_roots, on_grid);
         points.push(point);
     }

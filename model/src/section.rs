@@ -208,37 +208,47 @@ impl Curve {
 /// share one sequence of harmonics (one `sin_cos` for both), with the sums of
 /// [`Curve::derivatives`] term for term.
 fn pair_derivatives(drag: &Curve, lift: &Curve, alpha: f64) -> ([f64; 3], [f64; 3]) {
-    match (drag, lift) {
-        (
-            Curve::Fourier {
-                cos: drag_cos,
-                sin: drag_sin,
-            },
-            Curve::Fourier {
-                cos: lift_cos,
-                sin: lift_sin,
-            },
-        ) => {
-            let (drag_order, lift_order) = (
-                fourier_order(drag_cos, drag_sin),
-                fourier_order(lift_cos, lift_sin),
-            );
-            let (mut drag_sums, mut lift_sums) = ([0.0; 3], [0.0; 3]);
-            for (k, harmonic) in Harmonics::new(alpha)
-                .take(drag_order.max(lift_order))
-                .enumerate()
-            {
-                if k < drag_order {
-                    add_harmonic(drag_cos, drag_sin, k, harmonic, &mut drag_sums);
-                }
-                if k < lift_order {
-                    add_harmonic(lift_cos, lift_sin, k, harmonic, &mut lift_sums);
-                }
-            }
-            (drag_sums, lift_sums)
+    fourier_pair_derivatives(drag, lift, alpha)
+        .unwrap_or_else(|| (drag.derivatives(alpha), lift.derivatives(alpha)))
+}
+
+/// The value and the first `D − 1` derivatives of two Fourier curves at `alpha` (rad), from
+/// one sequence of harmonics; `None` unless both curves are Fourier series.
+fn fourier_pair_derivatives<const D: usize>(
+    drag: &Curve,
+    lift: &Curve,
+    alpha: f64,
+) -> Option<([f64; D], [f64; D])> {
+    let (
+        Curve::Fourier {
+            cos: drag_cos,
+            sin: drag_sin,
+        },
+        Curve::Fourier {
+            cos: lift_cos,
+            sin: lift_sin,
+        },
+    ) = (drag, lift)
+    else {
+        return None;
+    };
+    let (drag_order, lift_order) = (
+        fourier_order(drag_cos, drag_sin),
+        fourier_order(lift_cos, lift_sin),
+    );
+    let (mut drag_sums, mut lift_sums) = ([0.0; D], [0.0; D]);
+    for (k, harmonic) in Harmonics::new(alpha)
+        .take(drag_order.max(lift_order))
+        .enumerate()
+    {
+        if k < drag_order {
+            add_harmonic(drag_cos, drag_sin, k, harmonic, &mut drag_sums);
         }
-        _ => (drag.derivatives(alpha), lift.derivatives(alpha)),
+        if k < lift_order {
+            add_harmonic(lift_cos, lift_sin, k, harmonic, &mut lift_sums);
+        }
     }
+    Some((drag_sums, lift_sums))
 }
 
 /// The number of harmonics `k = 0, 1, …` a Fourier curve with these coefficients uses.
@@ -247,19 +257,41 @@ fn fourier_order(cos: &[f64], sin: &[f64]) -> usize {
 }
 
 /// Adds harmonic `k`, `(sin k alpha, cos k alpha)`, of the Fourier curve `cos`, `sin` to its
-/// `[value, first, second derivative]` sums.
-fn add_harmonic(cos: &[f64], sin: &[f64], k: usize, (s, c): (f64, f64), sums: &mut [f64; 3]) {
+/// `[value, first, second, … derivative]` sums: the `d`-th derivative of `a cos(k alpha)` is
+/// `a k^d` times `cos, −sin, −cos, sin` (`d = 0, 1, 2, 3`, then again), that of `b sin(k alpha)`
+/// `b k^d` times `sin, cos, −sin, −cos`; `a k^d` is formed as `((a k) k) …`.
+fn add_harmonic<const D: usize>(
+    cos: &[f64],
+    sin: &[f64],
+    k: usize,
+    (s, c): (f64, f64),
+    sums: &mut [f64; D],
+) {
     // Exact for every index a curve can have; the signed conversion is one instruction.
     let kf = k as i64 as f64;
     if let Some(&a) = cos.get(k) {
-        sums[0] += a * c;
-        sums[1] -= a * kf * s;
-        sums[2] -= a * kf * kf * c;
+        let mut factor = a;
+        for (d, sum) in sums.iter_mut().enumerate() {
+            match d % 4 {
+                0 => *sum += factor * c,
+                1 => *sum -= factor * s,
+                2 => *sum -= factor * c,
+                _ => *sum += factor * s,
+            }
+            factor *= kf;
+        }
     }
     if let Some(&b) = k.checked_sub(1).and_then(|i| sin.get(i)) {
-        sums[0] += b * s;
-        sums[1] += b * kf * c;
-        sums[2] -= b * kf * kf * s;
+        let mut factor = b;
+        for (d, sum) in sums.iter_mut().enumerate() {
+            match d % 4 {
+                0 => *sum += factor * s,
+                1 => *sum += factor * c,
+                2 => *sum -= factor * s,
+                _ => *sum -= factor * c,
+            }
+            factor *= kf;
+        }
     }
 }
 
@@ -375,6 +407,107 @@ impl Section {
     pub fn at_gamma(&self, gamma: f64) -> Result<SectionValues, SectionError> {
         self.at_alpha(gamma + self.theta0)
     }
+
+    /// [`Self::at_gamma`], the same numbers, and where both curves are Fourier series their
+    /// jet there (`None` otherwise), from which [`Self::at_gamma_near`] takes the values at a
+    /// nearby angle.
+    pub(crate) fn jet_at_gamma(
+        &self,
+        gamma: f64,
+    ) -> Result<(SectionValues, Option<SectionJet>), SectionError> {
+        let alpha = gamma + self.theta0;
+        if let SectionCurves::Analytic { drag, lift } = &self.curves
+            && let Some((d, l)) = fourier_pair_derivatives::<JET_ORDERS>(drag, lift, alpha)
+        {
+            let values = SectionValues::of([d[0], d[1], d[2]], [l[0], l[1], l[2]]);
+            let jet = SectionJet {
+                alpha,
+                drag: d,
+                lift: l,
+            };
+            return Ok((values, Some(jet)));
+        }
+        Ok((self.at_alpha(alpha)?, None))
+    }
+
+    /// [`Self::at_gamma`] at `gamma` (rad), by Taylor's formula from `jet` (a jet of this
+    /// section's curves, [`Self::jet_at_gamma`]) where the angles are so close that the
+    /// formula's remainder lies below the rounding of summing the series at `gamma` itself
+    /// ([`SectionJet::values_at`]); else evaluated there.
+    pub(crate) fn at_gamma_near(
+        &self,
+        gamma: f64,
+        jet: Option<&SectionJet>,
+    ) -> Result<SectionValues, SectionError> {
+        let alpha = gamma + self.theta0;
+        if let (Some(jet), SectionCurves::Analytic { drag, lift }) = (jet, &self.curves)
+            && let Some(values) = jet.values_at(alpha, drag, lift)
+        {
+            return Ok(values);
+        }
+        self.at_alpha(alpha)
+    }
+}
+
+/// How many of a curve's derivatives a [`SectionJet`] holds, its value included: up to the
+/// fourth.
+const JET_ORDERS: usize = 5;
+
+/// The values and derivatives up to the fourth of an analytic section's two Fourier curves
+/// at one angle `alpha` (rad). Near `alpha` their values, slopes and curvatures follow by
+/// Taylor's formula, whose remainder after the fourth derivative a bound on the fifth
+/// controls ([`remainder_fits`]); along a path Newton's last evaluation of the swing leaves
+/// the landed swing about `1e-9` rad away, where that remainder is some `1e-25` of the
+/// curvature's size.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub(crate) struct SectionJet {
+    alpha: f64,
+    /// `C_D` and its first four derivatives at `alpha`.
+    drag: [f64; JET_ORDERS],
+    /// The same of `C_L`.
+    lift: [f64; JET_ORDERS],
+}
+
+impl SectionJet {
+    /// The values at `alpha` (rad) of the curves `drag`, `lift` this jet was taken of, by
+    /// Taylor's formula from the jet's angle, where its remainder lies below the rounding of
+    /// summing the series at `alpha` ([`remainder_fits`]); else `None`.
+    fn values_at(&self, alpha: f64, drag: &Curve, lift: &Curve) -> Option<SectionValues> {
+        let step = alpha - self.alpha;
+        let exact = |curve: &Curve| match curve {
+            Curve::Fourier { cos, sin } => remainder_fits(fourier_order(cos, sin), step),
+            Curve::Polynomial(_) => false,
+        };
+        (exact(drag) && exact(lift))
+            .then(|| SectionValues::of(taylor(&self.drag, step), taylor(&self.lift, step)))
+    }
+}
+
+/// Whether Taylor's formula through the fourth derivative, with step `step` (rad), gives the
+/// value, slope and curvature of a Fourier curve of `order` harmonics (`k ≤ K = order − 1`)
+/// within half a unit roundoff `eps/2` of the sizes `M_d = Σ k^d (|a_k| + |b_k|)` that
+/// summing its series rounds by (`d = 0, 1, 2`).
+///
+/// The remainder of the `d`-th derivative is at most `M₅ h^(5−d) / (5−d)!` (`h = |step|`),
+/// and `M₅ ≤ K⁴ M₁`, `M₁ ≤ M₂`, `M₁ ≤ K M₀` (`1 ≤ k ≤ K` in every term that counts). With
+/// `x = K h ≤ 1` the three conditions follow from `K⁴ h³ ≤ 3 eps`: the curvature's is
+/// `K⁴ h³ / 6 ≤ eps/2`, and the slope's `x⁴ / 24` and the value's `x⁵ / 120` are smaller.
+fn remainder_fits(order: usize, step: f64) -> bool {
+    let k = order.saturating_sub(1) as f64;
+    let (h, k2) = (step.abs(), k * k);
+    k * h <= 1.0 && k2 * k2 * h * h * h <= 3.0 * f64::EPSILON
+}
+
+/// `[value, slope, curvature]` at `step` (rad) from the value and derivatives `jet` by
+/// Taylor's formula through the fourth derivative, nested as in Horner's rule.
+fn taylor(jet: &[f64; JET_ORDERS], step: f64) -> [f64; 3] {
+    let [f0, f1, f2, f3, f4] = *jet;
+    let h = step;
+    [
+        f0 + h * (f1 + h / 2.0 * (f2 + h / 3.0 * (f3 + h / 4.0 * f4))),
+        f1 + h * (f2 + h / 2.0 * (f3 + h / 3.0 * f4)),
+        f2 + h * (f3 + h / 2.0 * f4),
+    ]
 }
 
 impl TableSection {
@@ -722,5 +855,131 @@ mod tests {
                 assert_eq!(together, (drag.derivatives(alpha), lift.derivatives(alpha)));
             }
         }
+    }
+
+    /// `M_d = Σ k^d (|a_k| + |b_k|)` of a Fourier curve, the size its `d`-th derivative's
+    /// series is summed from.
+    fn size(curve: &Curve, d: i32) -> f64 {
+        let Curve::Fourier { cos, sin } = curve else {
+            unreachable!()
+        };
+        let cosines = cos
+            .iter()
+            .enumerate()
+            .map(|(k, a)| a.abs() * (k as f64).powi(d));
+        let sines = sin
+            .iter()
+            .enumerate()
+            .map(|(i, b)| b.abs() * ((i + 1) as f64).powi(d));
+        cosines.chain(sines).sum()
+    }
+
+    fn fourier_section(theta0: f64) -> Section {
+        Section {
+            name: "jet".into(),
+            theta0,
+            curves: SectionCurves::Analytic {
+                drag: Curve::Fourier {
+                    cos: vec![1.10, 0.3, 0.10, -0.2, 0.05],
+                    sin: vec![0.02],
+                },
+                lift: Curve::Fourier {
+                    cos: vec![0.1],
+                    sin: vec![0.7, -0.45, 0.0, 0.35, 0.01, -0.02],
+                },
+            },
+        }
+    }
+
+    // Protects the jet's derivatives: the value, slope and curvature are the numbers of
+    // `at_gamma` bit for bit (the swing residual is computed from them), and the third and
+    // fourth derivatives those of the series differentiated term by term.
+    #[test]
+    fn jets_hold_the_series_and_its_derivatives_to_the_fourth() {
+        let section = fourier_section(0.4);
+        let SectionCurves::Analytic { drag, lift } = &section.curves else {
+            unreachable!()
+        };
+        for i in 0..60 {
+            let gamma = -1.5 + 3.0 * i as f64 / 59.0;
+            let (values, jet) = section.jet_at_gamma(gamma).unwrap();
+            assert_eq!(values, section.at_gamma(gamma).unwrap());
+            let jet = jet.expect("two Fourier curves have a jet");
+            for (curve, got) in [(drag, jet.drag), (lift, jet.lift)] {
+                let Curve::Fourier { cos, sin } = curve else {
+                    unreachable!()
+                };
+                let alpha = gamma + section.theta0;
+                let (mut third, mut fourth) = (0.0, 0.0);
+                for (k, &a) in cos.iter().enumerate() {
+                    let (kf, (s, c)) = (k as f64, (k as f64 * alpha).sin_cos());
+                    third += a * kf.powi(3) * s;
+                    fourth += a * kf.powi(4) * c;
+                }
+                for (i, &b) in sin.iter().enumerate() {
+                    let kf = (i + 1) as f64;
+                    let (s, c) = (kf * alpha).sin_cos();
+                    third -= b * kf.powi(3) * c;
+                    fourth += b * kf.powi(4) * s;
+                }
+                assert!((got[3] - third).abs() <= 1e-13 * size(curve, 3), "{gamma}");
+                assert!((got[4] - fourth).abs() <= 1e-13 * size(curve, 4), "{gamma}");
+            }
+        }
+    }
+
+    // Protects the values taken from a jet: within the reach `remainder_fits` allows they
+    // agree with the series summed at the angle itself to a few units of its rounding (a
+    // Taylor polynomial one degree shorter misses the curvature by about 1e-12 at a step of
+    // 1e-7); at the jet's own angle they are its numbers; beyond the reach, or for
+    // polynomial curves, the series is summed.
+    #[test]
+    fn values_near_a_jet_agree_with_the_series_there() {
+        let section = fourier_section(-0.775);
+        let SectionCurves::Analytic { drag, lift } = &section.curves else {
+            unreachable!()
+        };
+        let mut taken = 0;
+        for i in 0..40 {
+            let gamma = -1.2 + 2.4 * i as f64 / 39.0;
+            let (at_jet, jet) = section.jet_at_gamma(gamma).unwrap();
+            let jet = jet.unwrap();
+            assert_eq!(section.at_gamma_near(gamma, Some(&jet)).unwrap(), at_jet);
+            for step in [1e-13, -3e-11, 2e-9, -1e-8, 4e-7, -2e-6] {
+                let near = section.at_gamma_near(gamma + step, Some(&jet)).unwrap();
+                let direct = section.at_gamma(gamma + step).unwrap();
+                let alpha = gamma + step + section.theta0;
+                let from_jet = jet.values_at(alpha, drag, lift).is_some();
+                taken += usize::from(from_jet);
+                let pairs = [
+                    (near.cd, direct.cd, size(drag, 0)),
+                    (near.cd_prime, direct.cd_prime, size(drag, 1)),
+                    (near.cd_second, direct.cd_second, size(drag, 2)),
+                    (near.cl, direct.cl, size(lift, 0)),
+                    (near.cl_prime, direct.cl_prime, size(lift, 1)),
+                    (near.cl_second, direct.cl_second, size(lift, 2)),
+                ];
+                for (got, want, scale) in pairs {
+                    assert!(
+                        (got - want).abs() <= 4.0 * f64::EPSILON * scale,
+                        "gamma {gamma} step {step}: {got} vs {want}"
+                    );
+                }
+                if !from_jet {
+                    assert_eq!(near, direct);
+                }
+            }
+            let far = gamma + 1e-3;
+            assert!(jet.values_at(far + section.theta0, drag, lift).is_none());
+            assert_eq!(
+                section.at_gamma_near(far, Some(&jet)).unwrap(),
+                section.at_gamma(far).unwrap()
+            );
+        }
+        // Harmonics up to k = 6 reach about 8e-7 rad: every step but the largest is taken.
+        assert_eq!(taken, 40 * 5);
+        let polynomial = Section::cs1_like();
+        let (_, none) = polynomial.jet_at_gamma(0.1).unwrap();
+        assert!(none.is_none());
     }
 }

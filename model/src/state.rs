@@ -17,7 +17,7 @@
 use crate::aero::{Curves, static_force_of};
 use crate::case::Case;
 use crate::numbers::CaseNumbers;
-use crate::section::{SectionError, SectionValues};
+use crate::section::{SectionError, SectionJet, SectionValues};
 use crate::solve::{self, Tolerance};
 use crate::validate::number;
 use num_dual::DualNum;
@@ -225,20 +225,41 @@ pub fn swing_residual_and_slopes(
         .section
         .at_gamma(-phi)
         .map_err(|error| StateError::Section { wind, error })?;
+    Ok(swing_residual_from(case, wind, phi, &c))
+}
+
+/// [`swing_residual_and_slopes`] (the same numbers) with the section's jet at `gamma = −phi`
+/// where it has one ([`crate::section::Section::jet_at_gamma`]), from which the values at a swing close by
+/// follow without summing the curves again.
+pub(crate) fn swing_residual_and_jet(
+    case: &Case,
+    wind: f64,
+    phi: f64,
+) -> Result<(SwingResidual, Option<SectionJet>), StateError> {
+    let (c, jet) = case
+        .section
+        .jet_at_gamma(-phi)
+        .map_err(|error| StateError::Section { wind, error })?;
+    Ok((swing_residual_from(case, wind, phi, &c), jet))
+}
+
+/// The residual and slopes of [`swing_residual_and_slopes`] from the section values `c` at
+/// `gamma = −phi`.
+fn swing_residual_from(case: &Case, wind: f64, phi: f64, c: &SectionValues) -> SwingResidual {
     let n = CaseNumbers::of(case);
     let weight = no_wind_load(case);
     let rho_d = n.density * n.diameter;
     let q = n.dynamic_load(wind);
     let (s, co) = phi.sin_cos();
     let drag_plane = c.cd * co + c.cl * s;
-    Ok(SwingResidual {
-        value: swing_residual_of(&n, &Curves::of(&c), wind, phi),
+    SwingResidual {
+        value: swing_residual_of(&n, &Curves::of(c), wind, phi),
         d_phi: weight * co + q * ((c.cl - c.cd_prime) * co - (c.cd + c.cl_prime) * s),
         d_wind: rho_d * wind * drag_plane,
         d_phi_phi: -weight * s
             + q * ((c.cd_second - c.cd - 2.0 * c.cl_prime) * co
                 + (2.0 * c.cd_prime + c.cl_second - c.cl) * s),
-    })
+    }
 }
 
 /// `F(phi, U) = m g sin phi + bbar3` (N/m) of docs/model.md §3.1 for the numbers `n` and the
@@ -327,6 +348,19 @@ pub fn state_and_section_at(
     wind: f64,
     phi: f64,
 ) -> Result<(ReferenceState, SectionValues), StateError> {
+    state_and_section_near(case, wind, phi, None)
+}
+
+/// [`state_and_section_at`], the section values taken from `jet` (the section's jet at a
+/// swing close by, [`swing_residual_and_jet`]) where it reaches `phi`
+/// ([`crate::section::Section::at_gamma_near`]).
+#[inline]
+pub(crate) fn state_and_section_near(
+    case: &Case,
+    wind: f64,
+    phi: f64,
+    jet: Option<&SectionJet>,
+) -> Result<(ReferenceState, SectionValues), StateError> {
     let wind = check_wind(wind)?;
     if phi.is_nan() || phi.abs() >= std::f64::consts::FRAC_PI_2 {
         return Err(StateError::SwingTooLarge {
@@ -336,7 +370,7 @@ pub fn state_and_section_at(
     }
     let values = case
         .section
-        .at_gamma(-phi)
+        .at_gamma_near(-phi, jet)
         .map_err(|error| StateError::Section { wind, error })?;
     let load = in_plane_load_of(&CaseNumbers::of(case), &Curves::of(&values), wind, phi);
     let tension = prestress(case, load, wind)?;
