@@ -33,7 +33,7 @@ pub struct WindPoint {
 /// A point of a leg to compute, as a leg's stream lands it: its wind (m/s), its swing (rad),
 /// whether the wind is a grid wind (else a fold at the leg's end), and the section's jet
 /// from its landing ([`continuation::Landed`]), if any.
-type Landing = (f64, f64, bool, Option<SectionJet>);
+type LandedWind = (f64, f64, bool, Option<SectionJet>);
 
 /// The model at wind `wind` on the swing `phi` (an equilibrium of the path), with the Irvine
 /// roots `roots` asks for.
@@ -581,7 +581,7 @@ impl<'a> RisingLeg<'a> {
 
     /// A fold end of the leg (path point `index`) inside the grid's range and on no grid wind:
     /// an extra point, as [`leg_grid`] adds it.
-    fn fold_end(&self, index: usize) -> Option<Landing> {
+    fn fold_end(&self, index: usize) -> Option<LandedWind> {
         let p = &self.path.points[index];
         let inside = p.wind >= self.range.0 && p.wind <= self.range.1;
         let on_grid = !continuation::winds_equal(self.winds, p.wind).is_empty();
@@ -589,7 +589,7 @@ impl<'a> RisingLeg<'a> {
     }
 
     /// The next point of the leg, landed as [`continuation::land_winds_on_leg`] lands it.
-    fn next_landed(&mut self) -> Result<Option<Landing>, StateError> {
+    fn next_landed(&mut self) -> Result<Option<LandedWind>, StateError> {
         let points = &self.path.points;
         loop {
             match self.stage {
@@ -687,7 +687,7 @@ pub(crate) fn leg_grid(
     (lowest, highest): (f64, f64),
     sym_used: &[u32],
 ) -> Result<LegGrid, ModelError> {
-    let mut landed: Vec<Landing> = continuation::landings_on_leg(case, path, &leg, winds)?
+    let mut landed: Vec<LandedWind> = continuation::landings_on_leg(case, path, &leg, winds)?
         .into_iter()
         .map(|(wind, l)| (wind, l.phi, true, l.jet))
         .collect();
