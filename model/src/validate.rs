@@ -207,17 +207,29 @@ fn kernel_input_at_fault(inputs: &KernelInputs) -> Result<(), InvalidValue> {
 }
 
 /// Whether every rule of [`kernel_inputs`] holds, decided without naming a field so that valid
-/// inputs (those of every wind of a sweep) pass at the cost of a few additions: the fields'
-/// sum is finite only if each is (a NaN or an infinity spoils it), and then the positive
-/// fields are positive if their smallest is. It may only err towards `false` (a sum that
-/// overflows), which sends the inputs to the checks that name the field.
+/// inputs (those of every wind of a sweep) pass without a branch per field: all fields
+/// finite ([`all_finite`]), the positive ones positive if their smallest is, the damping a
+/// damping ratio.
 fn kernel_inputs_hold(inputs: &KernelInputs) -> bool {
     let fields = KernelInputFields::of(inputs);
     let positive = (fields.twist.iter().chain(&fields.positive)).map(|&(_, value)| value);
     let others = (fields.aero.iter().chain([&fields.damping])).map(|&(_, value)| value);
-    let sum: f64 = positive.clone().chain(others).sum();
-    let smallest = positive.fold(f64::INFINITY, f64::min);
-    sum.is_finite() && smallest > 0.0 && is_damping_ratio(fields.damping.1)
+    let smallest = positive.clone().fold(f64::INFINITY, f64::min);
+    all_finite(positive.chain(others)) && smallest > 0.0 && is_damping_ratio(fields.damping.1)
+}
+
+/// Whether every one of `values` is finite, the one test that the per-wind checks of kernel
+/// inputs, Galerkin matrices and state matrices make before they look for the value to
+/// name. Their sum decides it at the cost of the additions (it is finite only if each value
+/// is: a NaN or an infinity spoils it); only where the sum is not (a value at fault, or
+/// finite values whose sum overflows) is each value looked at.
+pub(crate) fn all_finite<I>(values: I) -> bool
+where
+    I: IntoIterator<Item = f64>,
+    I::IntoIter: Clone,
+{
+    let values = values.into_iter();
+    values.clone().sum::<f64>().is_finite() || values.fold(true, |all, x| all & x.is_finite())
 }
 
 /// The scalar fields of [`KernelInputs`] by the rule [`kernel_inputs`] checks them under, each
@@ -368,11 +380,11 @@ mod tests {
         edges.kappa = f64::MIN_POSITIVE;
         assert_eq!(kernel_inputs(&valid_kernel_inputs()), Ok(()));
         assert_eq!(kernel_inputs(&edges), Ok(()));
-        // Valid values whose sum overflows take the checks that name a field, and pass them.
+        // Valid values whose sum overflows pass: `all_finite` then looks at each one.
         let mut huge = valid_kernel_inputs();
         huge.ea = f64::MAX;
         huge.tension = f64::MAX;
-        assert!(!kernel_inputs_hold(&huge));
+        assert!(kernel_inputs_hold(&huge));
         assert_eq!(kernel_inputs(&huge), Ok(()));
     }
 

@@ -3,6 +3,7 @@
 use super::{Circulatory, StabilityError};
 use crate::assembler::Matrices;
 use crate::extrapolate::BackwardDifferences;
+use crate::validate::all_finite;
 use nalgebra::allocator::Allocator;
 use nalgebra::{
     Complex, Const, DMatrix, DVector, DefaultAllocator, Dim, DimMin, LU, OMatrix, OVector, SMatrix,
@@ -103,11 +104,9 @@ fn check_matrices(matrices: &Matrices) -> Result<usize, StabilityError> {
             });
         }
     }
-    // The sum of every entry is finite only if each entry is (a NaN or an infinity spoils
-    // it); only a sum that is not (an entry at fault, or an overflow) takes the search that
-    // names the entry.
-    let sum: f64 = named.iter().flat_map(|(_, m)| m.as_slice()).sum();
-    if !sum.is_finite() {
+    // One pass over all four; only where it finds an entry that is not finite does the
+    // search that names the first run.
+    if !all_finite(named.iter().flat_map(|(_, m)| m.as_slice().iter().copied())) {
         for (name, matrix) in named {
             check_finite(name, matrix)?;
         }
@@ -139,15 +138,9 @@ fn first_not_finite(
     Ok(())
 }
 
-/// Whether every entry of `values` is finite: one pass without early exit, which the
-/// compiler vectorises (it finds nothing almost always).
-fn all_finite(values: &[f64]) -> bool {
-    values.iter().fold(true, |all, x| all & x.is_finite())
-}
-
 fn check_finite(name: &'static str, matrix: &DMatrix<f64>) -> Result<(), StabilityError> {
     // One pass over the storage; the entry at fault is then looked for in order.
-    if all_finite(matrix.as_slice()) {
+    if all_finite(matrix.as_slice().iter().copied()) {
         return Ok(());
     }
     first_not_finite(name, matrix.nrows(), matrix.ncols(), |i, j| matrix[(i, j)])
@@ -721,7 +714,7 @@ fn static_spectrum_into<const N: usize, const S: usize>(
     values: &mut Vec<Complex<f64>>,
     history: &mut SpectrumHistory,
 ) -> Result<(), StabilityError> {
-    if !all_finite(lower.as_slice()) {
+    if !all_finite(lower.as_slice().iter().copied()) {
         first_not_finite("A", S, S, |i, j| state_entry(lower, i, j))?;
     }
     values.clear();
