@@ -405,7 +405,13 @@ impl Section {
     /// `c_d, c_l` and their `gamma`-derivatives at the angle of attack `gamma` of eq. (21)
     /// (rad): `alpha = gamma + theta0` (docs/model.md §1).
     pub fn at_gamma(&self, gamma: f64) -> Result<SectionValues, SectionError> {
-        self.at_alpha(gamma + self.theta0)
+        self.at_alpha(self.alpha_of(gamma))
+    }
+
+    /// The section angle `alpha = gamma + theta0` (rad) of the angle of attack `gamma` of
+    /// eq. (21) (docs/model.md §1).
+    fn alpha_of(&self, gamma: f64) -> f64 {
+        gamma + self.theta0
     }
 
     /// [`Self::at_gamma`], the same numbers, and where both curves are Fourier series their
@@ -415,7 +421,7 @@ impl Section {
         &self,
         gamma: f64,
     ) -> Result<(SectionValues, Option<SectionJet>), SectionError> {
-        let alpha = gamma + self.theta0;
+        let alpha = self.alpha_of(gamma);
         if let SectionCurves::Analytic { drag, lift } = &self.curves
             && let Some((d, l)) = fourier_pair_derivatives::<JET_ORDERS>(drag, lift, alpha)
         {
@@ -439,7 +445,7 @@ impl Section {
         gamma: f64,
         jet: Option<&SectionJet>,
     ) -> Result<SectionValues, SectionError> {
-        let alpha = gamma + self.theta0;
+        let alpha = self.alpha_of(gamma);
         if let (Some(jet), SectionCurves::Analytic { drag, lift }) = (jet, &self.curves)
             && let Some(values) = jet.values_at(alpha, drag, lift)
         {
