@@ -867,6 +867,13 @@ impl SpectrumHistory {
         self.polished = self.next_polished;
         self.followed = self.next_followed;
     }
+
+    /// [`Self::finish`], the spectrum kept as the estimates of the next as it is (no
+    /// differences: the next matrix need not be one step on along an even grid).
+    fn finish_held(&mut self) {
+        self.finish();
+        self.differences.fill(Differences::default());
+    }
 }
 
 /// The numbers `m + n` of generalised coordinates whose state matrix and spectrum have a
@@ -890,6 +897,33 @@ pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
     let mut values = Vec::with_capacity(a.nrows());
     eigenvalues_into(a.nrows(), |i, j| a[(i, j)], &mut values)?;
     check_spectrum(&values)?;
+    Ok(Eigenvalues::from_unsorted(values))
+}
+
+/// [`eigenvalues_of`] `a`, each block polished from the eigenvalues `held` keeps of the
+/// matrix before (where that matrix had the same block and is close by: the iterates of a
+/// refinement), else by the QR iteration; `held` then keeps `a`'s. The estimates are those
+/// eigenvalues themselves, never extrapolated, since the matrices need not lie on an even
+/// grid. Polished blocks are certified to the accuracy of the QR iteration (docs/model.md §7),
+/// so the spectrum is the same, to that accuracy, whatever came before.
+pub(crate) fn eigenvalues_held(
+    a: &DMatrix<f64>,
+    held: &mut SpectrumHistory,
+) -> Result<Eigenvalues, StabilityError> {
+    check_finite("A", a)?;
+    if a.nrows() != a.ncols() {
+        return Err(StabilityError::DimensionMismatch {
+            matrix: "A",
+            rows: a.nrows(),
+            cols: a.ncols(),
+            expected: a.nrows(),
+        });
+    }
+    let mut values = Vec::with_capacity(a.nrows());
+    held.begin();
+    append_eigenvalues(a.nrows(), |i, j| a[(i, j)], &mut values, Some(held))?;
+    check_spectrum(&values)?;
+    held.finish_held();
     Ok(Eigenvalues::from_unsorted(values))
 }
 
@@ -2007,6 +2041,69 @@ mod tests {
                 spectrum_into(&other, with_h, &mut warm, &mut history).expect("warm");
                 spectrum_into(&other, with_h, &mut cold, &mut SpectrumHistory::default())
                     .expect("cold");
+                let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
+                assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale);
+            }
+        }
+    }
+
+    // Protects the held spectra of a refinement: for unevenly spaced nearby matrices (steps
+    // shrinking by a thousand, as a refinement's iterates), each spectrum from the one
+    // before is the cold spectrum to rounding, with every block polished (two-coordinate
+    // blocks of one and two families, four-coordinate and eight-coordinate blocks); the
+    // estimates held are the last eigenvalues themselves; the first spectrum is the cold
+    // one bit for bit; and a held spectrum of unrelated matrices still gives the right one.
+    #[test]
+    fn held_spectra_of_nearby_matrices_are_the_cold_spectra() {
+        let mut rng = ChaCha8Rng::seed_from_u64(13);
+        let sets = [
+            (2, vec![0, 0], 1),
+            (4, vec![0, 1, 0, 1], 2),
+            (4, vec![0; 4], 1),
+            (8, vec![0, 1, 0, 1, 0, 1, 0, 1], 2),
+            (8, vec![0; 8], 1),
+        ];
+        for (n, family, blocks) in sets {
+            let mut start = random_matrices(n, &mut rng);
+            decouple(&mut start, &family);
+            let mut drift = random_matrices(n, &mut rng);
+            decouple(&mut drift, &family);
+            for with_h in Circulatory::BOTH {
+                let mut held = SpectrumHistory::default();
+                for (step, t) in [0.0, 3e-3, 3e-3 + 2e-6, 3e-3 + 2e-6 + 1e-9]
+                    .into_iter()
+                    .enumerate()
+                {
+                    let mut matrices = start.clone();
+                    for (m, d) in [
+                        (&mut matrices.c, &drift.c),
+                        (&mut matrices.k, &drift.k),
+                        (&mut matrices.h, &drift.h),
+                    ] {
+                        *m += d * t;
+                    }
+                    let a = state_matrix(&matrices, with_h).expect("state matrix");
+                    let warm = eigenvalues_held(&a, &mut held).expect("held").values;
+                    let cold = eigenvalues_of(&a).expect("cold").values;
+                    if step == 0 {
+                        assert_eq!(bits(&warm), bits(&cold));
+                        assert_eq!(held.polished_blocks(), 0);
+                    } else {
+                        let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
+                        assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale, "n = {n}");
+                        assert_eq!(held.polished_blocks(), blocks, "n = {n}, step {step}");
+                    }
+                    // The estimates of the next are the eigenvalues just found.
+                    let estimates: Vec<_> = (held.values.iter().zip(&held.differences))
+                        .map(|(&value, differences)| differences.extrapolate(value))
+                        .collect();
+                    assert_eq!(bits(&estimates), bits(&held.values));
+                    assert_eq!(held.blocks(), blocks);
+                }
+                let other = random_matrices(n, &mut rng);
+                let a = state_matrix(&other, with_h).expect("state matrix");
+                let warm = eigenvalues_held(&a, &mut held).expect("held").values;
+                let cold = eigenvalues_of(&a).expect("cold").values;
                 let scale = cold.iter().map(|l| l.norm()).fold(0.0, f64::max);
                 assert!(spectrum_distance(&warm, &cold) <= 1e-13 * scale);
             }

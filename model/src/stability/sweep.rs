@@ -2,7 +2,7 @@
 
 use super::eigen::{
     Eigenpair, Eigenvalues, SpectrumHistory, StateRows, eigenpair, eigenvalue_derivative,
-    eigenvalues_of, spectrum_into, spectrum_of_rows_into,
+    eigenvalues_held, spectrum_into, spectrum_of_rows_into,
 };
 use super::tracking::BranchTracker;
 use super::{
@@ -56,11 +56,6 @@ fn check_winds(winds: &[f64]) -> Result<(), StabilityError> {
         }
     }
     Ok(())
-}
-
-/// The spectrum of `a`, errors tagged with `wind` (m/s).
-fn spectrum_at<E: From<StabilityError>>(a: &DMatrix<f64>, wind: f64) -> Result<Eigenvalues, E> {
-    eigenvalues_of(a).map_err(|e| E::from(e.at_wind(wind)))
 }
 
 /// The Galerkin matrices as functions of the wind speed, as the refinements of
@@ -227,7 +222,9 @@ struct Detail {
 }
 
 /// Everything needed to evaluate the spectrum away from the grid: a pure function of the
-/// wind, whatever was evaluated before (`matrices` is only a buffer that `fill` overwrites).
+/// wind, whatever refinements were made before (`matrices` is only a buffer that `fill`
+/// overwrites; within one refinement each spectrum is polished from the one before,
+/// certified to the accuracy of the QR iteration, [`eigenvalues_held`]).
 pub(crate) struct Evaluator<'a, F> {
     circulatory: Circulatory,
     /// The winds `fill` may be called at (m/s): the sweep's first and last.
@@ -238,6 +235,8 @@ pub(crate) struct Evaluator<'a, F> {
     /// Their rate `d/dU` along the path, where the last evaluation asked for it and `fill`
     /// has it exactly.
     rate: Matrices,
+    /// The last evaluation's spectrum, the estimates of the next.
+    held: SpectrumHistory,
 }
 
 impl<'a, F> Evaluator<'a, F> {
@@ -251,7 +250,24 @@ impl<'a, F> Evaluator<'a, F> {
             fill,
             matrices: Matrices::zeros(0),
             rate: Matrices::zeros(0),
+            held: SpectrumHistory::default(),
         }
+    }
+
+    /// Starts a refinement: the next spectrum is computed afresh, so that a refinement's
+    /// numbers never depend on what was evaluated before it.
+    fn begin_refinement(&mut self) {
+        self.held = SpectrumHistory::default();
+    }
+
+    /// The spectrum of `a`, the state matrix at `wind` (m/s), from the last one's of the
+    /// same refinement ([`eigenvalues_held`]); errors tagged with the wind.
+    fn spectrum_at<E: From<StabilityError>>(
+        &mut self,
+        a: &DMatrix<f64>,
+        wind: f64,
+    ) -> Result<Eigenvalues, E> {
+        eigenvalues_held(a, &mut self.held).map_err(|e| E::from(e.at_wind(wind)))
     }
 
     /// The state matrix at `wind` (m/s) from the caller's matrices, errors tagged with the
@@ -287,7 +303,7 @@ impl<'a, F> Evaluator<'a, F> {
         F: WindMatrices<E>,
     {
         let (a, exact) = self.state_matrix_and_rate_at(wind)?;
-        let spectrum = spectrum_at::<E>(&a, wind)?;
+        let spectrum = self.spectrum_at::<E>(&a, wind)?;
         let nearest = spectrum
             .upper_half()
             .min_by(|x, y| (x - estimate).norm().total_cmp(&(y - estimate).norm()))
@@ -302,7 +318,7 @@ impl<'a, F> Evaluator<'a, F> {
         F: WindMatrices<E>,
     {
         let (a, exact) = self.state_matrix_and_rate_at(wind)?;
-        let spectrum = spectrum_at::<E>(&a, wind)?;
+        let spectrum = self.spectrum_at::<E>(&a, wind)?;
         let leading = spectrum.leading().unwrap_or_default();
         let mut sample = self.sample_at(wind, &a, exact, leading, spectrum.max_re())?;
         sample.value = spectrum.max_re();
@@ -317,7 +333,7 @@ impl<'a, F> Evaluator<'a, F> {
         F: WindMatrices<E>,
     {
         let a = self.state_matrix_at(wind)?;
-        let spectrum = spectrum_at::<E>(&a, wind)?;
+        let spectrum = self.spectrum_at::<E>(&a, wind)?;
         let leading = spectrum.leading().unwrap_or_default();
         Ok(Sample {
             x: wind,
@@ -595,6 +611,7 @@ where
         let low = grid_sample(before.wind, previous.value, before.max_re);
         let high = grid_sample(after.wind, member.value, after.max_re);
         let first = first_refinement_point(earlier, (before, previous), (after, member));
+        evaluator.begin_refinement();
         let refined = refine_crossing(low, high, first, |wind, a, b| {
             evaluator.near(wind, interpolate(wind, a, b))
         })?;
@@ -669,6 +686,7 @@ where
     if let Some(found) = matching_branch(branches, before.wind, after.wind, kind) {
         return Ok(Some(found.clone()));
     }
+    evaluator.begin_refinement();
     let low = evaluator.max_re(before.wind)?;
     let high = evaluator.max_re(after.wind)?;
     let refined = refine_crossing(low, high, None, |wind, _, _| evaluator.max_re(wind))?;
