@@ -885,19 +885,7 @@ pub const STATIC_DIMENSIONS: std::ops::RangeInclusive<usize> = 2..=16;
 /// [`state_matrix`]), sorted by decreasing real part: those of the diagonal blocks that `a`
 /// splits into, by [`eigenvalues_into`].
 pub fn eigenvalues_of(a: &DMatrix<f64>) -> Result<Eigenvalues, StabilityError> {
-    check_finite("A", a)?;
-    if a.nrows() != a.ncols() {
-        return Err(StabilityError::DimensionMismatch {
-            matrix: "A",
-            rows: a.nrows(),
-            cols: a.ncols(),
-            expected: a.nrows(),
-        });
-    }
-    let mut values = Vec::with_capacity(a.nrows());
-    eigenvalues_into(a.nrows(), |i, j| a[(i, j)], &mut values)?;
-    check_spectrum(&values)?;
-    Ok(Eigenvalues::from_unsorted(values))
+    spectrum_of_matrix(a, None)
 }
 
 /// [`eigenvalues_of`] `a`, each block polished from the eigenvalues `held` keeps of the
@@ -910,6 +898,15 @@ pub(crate) fn eigenvalues_held(
     a: &DMatrix<f64>,
     held: &mut SpectrumHistory,
 ) -> Result<Eigenvalues, StabilityError> {
+    spectrum_of_matrix(a, Some(held))
+}
+
+/// The sorted spectrum of the square matrix `a`: [`eigenvalues_of`] without `held`,
+/// [`eigenvalues_held`] with it.
+fn spectrum_of_matrix(
+    a: &DMatrix<f64>,
+    mut held: Option<&mut SpectrumHistory>,
+) -> Result<Eigenvalues, StabilityError> {
     check_finite("A", a)?;
     if a.nrows() != a.ncols() {
         return Err(StabilityError::DimensionMismatch {
@@ -920,10 +917,19 @@ pub(crate) fn eigenvalues_held(
         });
     }
     let mut values = Vec::with_capacity(a.nrows());
-    held.begin();
-    append_eigenvalues(a.nrows(), |i, j| a[(i, j)], &mut values, Some(held))?;
+    if let Some(held) = held.as_deref_mut() {
+        held.begin();
+    }
+    append_eigenvalues(
+        a.nrows(),
+        |i, j| a[(i, j)],
+        &mut values,
+        held.as_deref_mut(),
+    )?;
     check_spectrum(&values)?;
-    held.finish_held();
+    if let Some(held) = held {
+        held.finish_held();
+    }
     Ok(Eigenvalues::from_unsorted(values))
 }
 
@@ -1983,6 +1989,29 @@ mod tests {
         assert!(!follow_estimates(&mut nan, &estimates));
     }
 
+    /// Random matrices of `n` coordinates and a random direction to move them in, both
+    /// decoupled by `family`.
+    fn start_and_drift(n: usize, family: &[usize], rng: &mut ChaCha8Rng) -> (Matrices, Matrices) {
+        let mut start = random_matrices(n, rng);
+        decouple(&mut start, family);
+        let mut drift = random_matrices(n, rng);
+        decouple(&mut drift, family);
+        (start, drift)
+    }
+
+    /// `start` with `t` times `drift` added to its `C`, `K` and `H` (the mass stays).
+    fn drifted(start: &Matrices, drift: &Matrices, t: f64) -> Matrices {
+        let mut matrices = start.clone();
+        for (m, d) in [
+            (&mut matrices.c, &drift.c),
+            (&mut matrices.k, &drift.k),
+            (&mut matrices.h, &drift.h),
+        ] {
+            *m += d * t;
+        }
+        matrices
+    }
+
     // Protects the history: along a sequence of nearby matrices, each spectrum from the
     // previous one's is the cold spectrum to rounding, with every block warm (a one-family
     // and a two-family set of two-coordinate blocks, a block of four coordinates and two of
@@ -2001,23 +2030,12 @@ mod tests {
             (5, vec![0; 5], (0, 1)),
         ];
         for (n, family, warm_blocks) in sets {
-            let mut start = random_matrices(n, &mut rng);
-            decouple(&mut start, &family);
-            let mut drift = random_matrices(n, &mut rng);
-            decouple(&mut drift, &family);
+            let (start, drift) = start_and_drift(n, &family, &mut rng);
             for with_h in Circulatory::BOTH {
                 let mut history = SpectrumHistory::default();
                 let (mut warm, mut cold) = (Vec::new(), Vec::new());
                 for step in 0..40 {
-                    let mut matrices = start.clone();
-                    let t = 1e-3 * f64::from(step);
-                    for (m, d) in [
-                        (&mut matrices.c, &drift.c),
-                        (&mut matrices.k, &drift.k),
-                        (&mut matrices.h, &drift.h),
-                    ] {
-                        *m += d * t;
-                    }
+                    let matrices = drifted(&start, &drift, 1e-3 * f64::from(step));
                     spectrum_into(&matrices, with_h, &mut warm, &mut history).expect("warm");
                     spectrum_into(
                         &matrices,
@@ -2064,24 +2082,14 @@ mod tests {
             (8, vec![0; 8], 1),
         ];
         for (n, family, blocks) in sets {
-            let mut start = random_matrices(n, &mut rng);
-            decouple(&mut start, &family);
-            let mut drift = random_matrices(n, &mut rng);
-            decouple(&mut drift, &family);
+            let (start, drift) = start_and_drift(n, &family, &mut rng);
             for with_h in Circulatory::BOTH {
                 let mut held = SpectrumHistory::default();
                 for (step, t) in [0.0, 3e-3, 3e-3 + 2e-6, 3e-3 + 2e-6 + 1e-9]
                     .into_iter()
                     .enumerate()
                 {
-                    let mut matrices = start.clone();
-                    for (m, d) in [
-                        (&mut matrices.c, &drift.c),
-                        (&mut matrices.k, &drift.k),
-                        (&mut matrices.h, &drift.h),
-                    ] {
-                        *m += d * t;
-                    }
+                    let matrices = drifted(&start, &drift, t);
                     let a = state_matrix(&matrices, with_h).expect("state matrix");
                     let warm = eigenvalues_held(&a, &mut held).expect("held").values;
                     let cold = eigenvalues_of(&a).expect("cold").values;
