@@ -701,8 +701,7 @@ pub(crate) fn leg_grid(
     landed.sort_by(|a, b| a.0.total_cmp(&b.0));
     let mut points = Vec::with_capacity(landed.len());
     let mut starts = RootStarts::default();
-    for (wind, phi, on_grid, jet) in &landed {
-        let (wind, phi, on_grid) = (*wind, *phi, *on_grid);
+    for &(wind, phi, on_grid, jet) in &landed {
         let warm = starts.next(sym_used, on_grid);
         let roots = Roots::only(sym_used).warm_from(warm.as_ref());
         let point = point_on_near(case, wind, phi, roots, jet.as_ref())?;
