@@ -694,7 +694,7 @@ fn finish_spectrum(
 ) -> Result<(), StabilityError> {
     check_spectrum(values)?;
     history.finish();
-    sort_spectrum(values);
+    history.sort(values);
     Ok(())
 }
 
@@ -732,7 +732,8 @@ fn static_spectrum_into<const N: usize, const S: usize>(
                 state[block.len() + k] = N + i;
             }
             let first = values.len();
-            let found = block_eigenvalues_into(state, &entry, values, Some(&*history))?;
+            let found =
+                block_eigenvalues_into(state, &entry, BlockForm::State, values, Some(&*history))?;
             history.record(state[0], &values[first..], found);
             Ok(())
         })
@@ -769,6 +770,10 @@ pub struct SpectrumHistory {
     polished: usize,
     next_followed: usize,
     followed: usize,
+    /// The permutation that sorted the last spectrum (its `k`-th value was the unsorted
+    /// `order[k]`), and room for the values it puts in order ([`Self::sort`]).
+    order: Vec<usize>,
+    sorted: Vec<Complex<f64>>,
 }
 
 /// The backward differences of one eigenvalue over the spectra before.
@@ -866,6 +871,29 @@ impl SpectrumHistory {
         std::mem::swap(&mut self.differences, &mut self.next_differences);
         self.polished = self.next_polished;
         self.followed = self.next_followed;
+    }
+
+    /// Sorts the spectrum `values` just recorded ([`sort_spectrum`]'s order and result). The
+    /// unsorted values come in the places of the last spectrum's, and along a sweep they
+    /// keep their order from wind to wind: the last spectrum's permutation is tried first,
+    /// and only where it does not sort them are they sorted afresh.
+    fn sort(&mut self, values: &mut [Complex<f64>]) {
+        let in_order = |sorted: &[Complex<f64>]| {
+            sorted.is_sorted_by(|a, b| by_decreasing_real_part(a, b).is_le())
+        };
+        self.sorted.clear();
+        if self.order.len() == values.len() {
+            self.sorted.extend(self.order.iter().map(|&i| values[i]));
+        }
+        if self.sorted.len() != values.len() || !in_order(&self.sorted) {
+            self.order.clear();
+            self.order.extend(0..values.len());
+            self.order
+                .sort_unstable_by(|&i, &j| by_decreasing_real_part(&values[i], &values[j]));
+            self.sorted.clear();
+            self.sorted.extend(self.order.iter().map(|&i| values[i]));
+        }
+        values.copy_from_slice(&self.sorted);
     }
 
     /// [`Self::finish`], the spectrum kept as the estimates of the next as it is (no
@@ -1030,7 +1058,13 @@ fn append_eigenvalues(
         blocks(n, &entry, labels);
         for_each_block(labels, |block| {
             let first = values.len();
-            let found = block_eigenvalues_into(block, &entry, values, history.as_deref())?;
+            let found = block_eigenvalues_into(
+                block,
+                &entry,
+                BlockForm::Unknown,
+                values,
+                history.as_deref(),
+            )?;
             if let Some(history) = history.as_deref_mut() {
                 history.record(block[0], &values[first..], found);
             }
@@ -1077,7 +1111,33 @@ enum Found {
     Afresh,
 }
 
-/// The eigenvalues of the block `entry(block[r], block[c])` appended to `values`: for a
+/// What the caller of [`block_eigenvalues_into`] knows of a block's form.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+enum BlockForm {
+    /// A block of a state matrix `[[0, I], [P, Q]]`, its coordinates then their velocities
+    /// (as [`static_spectrum_into`] splits one): `[[0, I], [P_b, Q_b]]` itself.
+    State,
+    /// Anything: a state block only where its first half of rows is found to be `[0, I]`.
+    Unknown,
+}
+
+/// `(P_b, Q_b)` of the state block `[[0, I], [P_b, Q_b]]` of `C` coordinates whose indices
+/// in the matrix `entry` are `block` (its coordinates, then their velocities): its last `C`
+/// rows.
+fn lower_rows<const C: usize>(
+    block: &[usize],
+    entry: &impl Fn(usize, usize) -> f64,
+) -> ([[f64; C]; C], [[f64; C]; C]) {
+    let row =
+        |j: usize, offset: usize| std::array::from_fn(|k| entry(block[C + j], block[offset + k]));
+    (
+        std::array::from_fn(|j| row(j, 0)),
+        std::array::from_fn(|j| row(j, C)),
+    )
+}
+
+/// The eigenvalues of the block `entry(block[r], block[c])` (of the `form` given) appended
+/// to `values`: for a
 /// state block of two, three, four or eight coordinates with estimates in `history`, from them
 /// where the roots are certified ([`super::polish`]; the sizes of the verification's trial
 /// sets); else by the fixed-size QR iteration up to
@@ -1087,6 +1147,7 @@ enum Found {
 fn block_eigenvalues_into(
     block: &[usize],
     entry: &impl Fn(usize, usize) -> f64,
+    form: BlockForm,
     values: &mut Vec<Complex<f64>>,
     history: Option<&SpectrumHistory>,
 ) -> Result<Found, StabilityError> {
@@ -1097,12 +1158,18 @@ fn block_eigenvalues_into(
             size == $s
                 && history
                     .and_then(|h| h.estimates::<$s>(block[0]))
-                    .is_some_and(|estimates| {
-                        super::polish::eigenvalues_from::<$c, $s>(
+                    .is_some_and(|estimates| match form {
+                        BlockForm::State => {
+                            let (p, q) = lower_rows::<$c>(block, entry);
+                            super::polish::eigenvalues_of_parts::<$c, $s>(
+                                &p, &q, &estimates, values,
+                            )
+                        }
+                        BlockForm::Unknown => super::polish::eigenvalues_from::<$c, $s>(
                             &gathered::<$s>(block, entry),
                             &estimates,
                             values,
-                        )
+                        ),
                     })
         };
     }
@@ -1715,9 +1782,15 @@ mod tests {
                     let split = eigenvalues_of(&a).expect("spectrum").values;
                     let whole: Vec<usize> = (0..2 * n).collect();
                     let mut unsplit = Vec::new();
-                    block_eigenvalues_into(&whole, &|i, j| a[(i, j)], &mut unsplit, None)
-                        .map(|_| ())
-                        .expect("QR converges");
+                    block_eigenvalues_into(
+                        &whole,
+                        &|i, j| a[(i, j)],
+                        BlockForm::Unknown,
+                        &mut unsplit,
+                        None,
+                    )
+                    .map(|_| ())
+                    .expect("QR converges");
                     let mut schur = Vec::new();
                     schur_eigenvalues(&a, &mut schur).expect("Schur converges");
                     let scale = split.iter().map(|l| l.norm()).fold(0.0, f64::max);
@@ -1997,6 +2070,86 @@ mod tests {
         let mut drift = random_matrices(n, rng);
         decouple(&mut drift, family);
         (start, drift)
+    }
+
+    // Protects the sort that remembers its permutation: whether the last spectrum's
+    // permutation still sorts the values (the same values moved a little), no longer does
+    // (two real parts crossed), or belongs to a spectrum of another size, the values come
+    // out in the order a fresh sort gives, bit for bit, ties included.
+    #[test]
+    fn remembered_sort_is_the_fresh_sort() {
+        let mut rng = ChaCha8Rng::seed_from_u64(29);
+        let mut history = SpectrumHistory::default();
+        for len in [4, 4, 8, 8, 8, 3, 16] {
+            let mut values: Vec<Complex<f64>> = (0..len)
+                .map(|_| Complex::new(rng.random_range(-1.0..1.0), rng.random_range(-9.0..9.0)))
+                .collect();
+            // A tie in the real part, broken by the imaginary one.
+            values[1].re = values[0].re;
+            for step in 0..4 {
+                let mut expected = values.clone();
+                sort_spectrum(&mut expected);
+                let mut ours = values.clone();
+                history.sort(&mut ours);
+                assert_eq!(ours, expected, "{len} values, step {step}");
+                // Move them a little; at the third step swap two real parts.
+                for v in &mut values {
+                    v.re += 1e-9 * rng.random_range(-1.0..1.0);
+                }
+                if step == 2 {
+                    let (a, b) = (values[0].re, values[len - 1].re);
+                    (values[0].re, values[len - 1].re) = (b, a);
+                }
+            }
+        }
+    }
+
+    // Protects the read of a state block from its lower rows: a block of a state matrix
+    // known to be of that form gives the eigenvalues of the general path (which finds the
+    // form from its first rows), bit for bit, for every size polished (lightly damped modes
+    // of distinct frequencies, lightly coupled, a little away from the estimates).
+    #[test]
+    fn state_blocks_read_from_their_lower_rows_are_the_general_ones() {
+        let mut rng = ChaCha8Rng::seed_from_u64(31);
+        for n in [2, 3, 4, 8] {
+            let state = |rng: &mut ChaCha8Rng| {
+                let mut a = DMatrix::zeros(2 * n, 2 * n);
+                for i in 0..n {
+                    let omega = 1.0 + i as f64;
+                    a[(i, n + i)] = 1.0;
+                    a[(n + i, i)] = -omega * omega;
+                    a[(n + i, n + i)] = -0.02 * omega;
+                    for j in 0..n {
+                        a[(n + i, j)] += 0.01 * rng.random_range(-1.0..1.0);
+                        a[(n + i, n + j)] += 0.001 * rng.random_range(-1.0..1.0);
+                    }
+                }
+                a
+            };
+            let a = state(&mut rng);
+            let mut history = SpectrumHistory::default();
+            eigenvalues_held(&a, &mut history).expect("spectrum");
+            let mut next = a.clone();
+            let drift = state(&mut rng);
+            for i in n..2 * n {
+                for j in 0..2 * n {
+                    next[(i, j)] += 1e-6 * drift[(i, j)];
+                }
+            }
+            let block: Vec<usize> = (0..2 * n).collect();
+            let entry = |i: usize, j: usize| next[(i, j)];
+            let mut by_rows = Vec::new();
+            let mut general = Vec::new();
+            let found = [
+                (BlockForm::State, &mut by_rows),
+                (BlockForm::Unknown, &mut general),
+            ]
+            .map(|(form, out)| {
+                block_eigenvalues_into(&block, &entry, form, out, Some(&history)).expect("block")
+            });
+            assert_eq!(found, [Found::Polished; 2], "{n} coordinates");
+            assert_eq!(by_rows, general, "{n} coordinates");
+        }
     }
 
     /// `start` with `t` times `drift` added to its `C`, `K` and `H` (the mass stays).

@@ -85,6 +85,19 @@ pub(crate) fn eigenvalues_from<const C: usize, const S: usize>(
     }
     let p: [[f64; C]; C] = std::array::from_fn(|j| std::array::from_fn(|k| block[C + j][k]));
     let q: [[f64; C]; C] = std::array::from_fn(|j| std::array::from_fn(|k| block[C + j][C + k]));
+    eigenvalues_of_parts::<C, S>(&p, &q, estimates, out)
+}
+
+/// [`eigenvalues_from`] for the state block `[[0, I], [P, Q]]` given by its rows `p` and `q`
+/// (`p[j][k]`, `q[j][k]`; `C × C` each), the same numbers.
+pub(crate) fn eigenvalues_of_parts<const C: usize, const S: usize>(
+    p: &[[f64; C]; C],
+    q: &[[f64; C]; C],
+    estimates: &[Complex<f64>],
+    out: &mut Vec<Complex<f64>>,
+) -> bool {
+    const { assert!(C >= 2 && S == 2 * C) };
+    let (p, q) = (*p, *q);
     // The members with Im ≥ 0 stand for their pairs: complex pairs and real roots.
     let mut starts = [Complex::new(0.0, 0.0); S];
     let mut upper = 0;
