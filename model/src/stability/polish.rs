@@ -216,6 +216,23 @@ fn with_conjugates<const S: usize>(
     (count == S).then_some((members, follows))
 }
 
+/// [`with_conjugates`] where every one of the `S / 2` points evaluated (first in `found`)
+/// was reached from a start of a complex pair: each followed by its conjugate. `None` where
+/// one reached the real line (then they are not `S`).
+fn pairs_with_conjugates<const S: usize>(
+    found: &[Evaluation; S],
+) -> Option<([Evaluation; S], [bool; S])> {
+    let mut members = [Evaluation::UNSET; S];
+    for (pair, &reached) in members.chunks_exact_mut(2).zip(found) {
+        if reached.at.im == 0.0 {
+            return None;
+        }
+        pair[0] = reached;
+        pair[1] = reached.conj();
+    }
+    Some((members, std::array::from_fn(|i| i % 2 == 1)))
+}
+
 /// The Durand–Kerner iteration on the roots of `polynomial` from `starts` (at most `S`, the
 /// points with Im ≥ 0): the roots with their conjugates ([`with_conjugates`]), each the point
 /// or the point one Weierstrass step on, once the inclusion disks at the points are disjoint
@@ -223,6 +240,21 @@ fn with_conjugates<const S: usize>(
 /// docs). `None` where that takes more than [`MAX_STEPS`] evaluations or a value is not
 /// finite.
 fn certified_roots<const S: usize>(
+    polynomial: &impl CharacteristicPolynomial,
+    starts: &[Complex<f64>],
+) -> Option<[Root; S]> {
+    // Lightly damped modes: every start one of a complex pair, so that which members
+    // follow their conjugates is known before the iteration (and compiled in).
+    if 2 * starts.len() == S && starts.iter().all(|z| z.im != 0.0) {
+        iterate_roots::<S, true>(polynomial, starts)
+    } else {
+        iterate_roots::<S, false>(polynomial, starts)
+    }
+}
+
+/// [`certified_roots`]; `PAIRS` where every start is one of a complex pair (`S / 2` of
+/// them, Im > 0).
+fn iterate_roots<const S: usize, const PAIRS: bool>(
     polynomial: &impl CharacteristicPolynomial,
     starts: &[Complex<f64>],
 ) -> Option<[Root; S]> {
@@ -236,7 +268,11 @@ fn certified_roots<const S: usize>(
                 return None;
             }
         }
-        let (members, follows) = with_conjugates::<S>(&found[..starts.len()], starts)?;
+        let (members, follows) = if PAIRS {
+            pairs_with_conjugates::<S>(&found)?
+        } else {
+            with_conjugates::<S>(&found[..starts.len()], starts)?
+        };
         let points = members.map(|m| m.at);
         let corrections = weierstrass_corrections(&members, &points, &follows)?;
         if let Some(roots) = bounded_roots(&members, &points, &follows, &corrections) {
@@ -270,6 +306,7 @@ struct Correction {
 /// The [`Correction`] at each of `members` (at the points `at`; a member that `follows` its
 /// conjugate, as [`with_conjugates`] places them, has its conjugate's, conjugated); `None` where one
 /// is not finite (two points coincide).
+#[inline(always)]
 fn weierstrass_corrections<const S: usize>(
     members: &[Evaluation; S],
     at: &[Complex<f64>; S],
@@ -320,6 +357,7 @@ fn weierstrass_corrections<const S: usize>(
 /// points are disjoint and every bound is within [`ACCEPTED_DISTANCE`] of the largest
 /// magnitude (module docs). A member that follows its conjugate has its conjugate's bound, so
 /// it takes the conjugate root.
+#[inline(always)]
 fn bounded_roots<const S: usize>(
     members: &[Evaluation; S],
     at: &[Complex<f64>; S],
@@ -396,6 +434,7 @@ fn product_rounding<const S: usize>() -> f64 {
 /// their values, the bounds on their rounding and their `corrections`, if each is finite and
 /// the disks are pairwise disjoint. A member that follows its conjugate has its radius (`p`
 /// is real).
+#[inline(always)]
 fn inclusion_radii<const S: usize>(
     members: &[Evaluation; S],
     at: &[Complex<f64>; S],
@@ -661,6 +700,53 @@ mod tests {
         for pair in ours.chunks(2) {
             assert!(pair[0].im > 0.0 && pair[1] == pair[0].conj(), "{ours:?}");
         }
+    }
+
+    /// Protects the iteration compiled for complex pairs: from starts that are all of complex
+    /// pairs it gives the general iteration's roots bit for bit, certified or refused alike
+    /// (close starts, starts a step off, both pairs started at one root), for the quartic and
+    /// for the determinant of four coordinates.
+    #[test]
+    fn the_iteration_for_pairs_is_the_general_one() {
+        fn both<const S: usize>(
+            polynomial: &impl CharacteristicPolynomial,
+            starts: &[Complex<f64>],
+        ) -> (Option<[Root; S]>, Option<[Root; S]>) {
+            (
+                iterate_roots::<S, true>(polynomial, starts),
+                iterate_roots::<S, false>(polynomial, starts),
+            )
+        }
+        fn same<const S: usize>(found: (Option<[Root; S]>, Option<[Root; S]>)) -> Option<bool> {
+            match found {
+                (Some(a), Some(b)) => {
+                    assert!(
+                        a.iter()
+                            .zip(&b)
+                            .all(|(x, y)| x.value == y.value && x.real == y.real)
+                    );
+                    Some(true)
+                }
+                (None, None) => Some(false),
+                _ => None,
+            }
+        }
+        let a = cable_like();
+        let upper: Vec<_> = by_qr(a).into_iter().filter(|z| z.im > 0.0).collect();
+        let quartic =
+            Quartic::of_block([[-4.0, 0.3], [-2.5, -160.0]], [[-0.02, 0.01], [0.4, -0.11]]);
+        for (off, certified) in [(1e-9, true), (1e-3, true)] {
+            let starts: Vec<_> = upper.iter().map(|z| z * (1.0 + off)).collect();
+            assert_eq!(same(both::<4>(&quartic, &starts)), Some(certified), "{off}");
+        }
+        let doubled = [upper[0], upper[0]];
+        assert_eq!(same(both::<4>(&quartic, &doubled)), Some(false));
+        let (p, q) = modes([2.3, 4.7, 7.1, 12.9], 0.03);
+        let block = state_block::<4, 8>(p, q);
+        let upper: Vec<_> = by_qr(block).into_iter().filter(|z| z.im > 0.0).collect();
+        assert_eq!(upper.len(), 4);
+        let starts: Vec<_> = upper.iter().map(|z| z * (1.0 + 1e-6)).collect();
+        assert_eq!(same(both::<8>(&Pencil::new(p, q), &starts)), Some(true));
     }
 
     /// Protects the certificate: estimates that lead two approximations to one root, too few
