@@ -725,6 +725,14 @@ fn static_spectrum_into<const N: usize, const S: usize>(
     };
     blocks(N, &coupled, &mut labels);
     let entry = |i: usize, j: usize| state_entry(lower, i, j);
+    if labels.iter().all(|&label| label == 0) {
+        // One block, all of `A` in its own order (coordinates, then velocities).
+        let whole: [usize; S] = std::array::from_fn(|i| i);
+        let found =
+            block_eigenvalues_into(&whole, &entry, BlockForm::State, values, Some(&*history))?;
+        history.record(0, values, found);
+        return Ok(());
+    }
     for_each_block(&labels, |block| {
         with_indices(2 * block.len(), |state| {
             for (k, &i) in block.iter().enumerate() {
@@ -1313,10 +1321,7 @@ fn schur_iterations(n: usize) -> usize {
 
 /// Refuses a spectrum with a NaN or infinite eigenvalue.
 fn check_spectrum(values: &[Complex<f64>]) -> Result<(), StabilityError> {
-    if values
-        .iter()
-        .any(|l| !l.re.is_finite() || !l.im.is_finite())
-    {
+    if !all_finite(values.iter().flat_map(|l| [l.re, l.im])) {
         return Err(schur_failed());
     }
     Ok(())
