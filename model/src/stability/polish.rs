@@ -253,7 +253,8 @@ fn certified_roots<const S: usize>(
 }
 
 /// [`certified_roots`]; `PAIRS` where every start is one of a complex pair (`S / 2` of
-/// them, Im > 0).
+/// them, Im > 0). The certificate's steps are inlined into it, so that for pairs which
+/// members follow their conjugates is a constant there.
 fn iterate_roots<const S: usize, const PAIRS: bool>(
     polynomial: &impl CharacteristicPolynomial,
     starts: &[Complex<f64>],
