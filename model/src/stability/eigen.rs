@@ -1145,10 +1145,9 @@ fn lower_rows<const C: usize>(
 }
 
 /// The eigenvalues of the block `entry(block[r], block[c])` (of the `form` given) appended
-/// to `values`: for a
-/// state block of two, three, four or eight coordinates with estimates in `history`, from them
-/// where the roots are certified ([`super::polish`]; the sizes of the verification's trial
-/// sets); else by the fixed-size QR iteration up to
+/// to `values`: for a state block of two, three, four or eight coordinates with estimates in
+/// `history`, from them where the roots are certified ([`super::polish`]; the sizes of the
+/// verification's trial sets); else by the fixed-size QR iteration up to
 /// [`STACK_DIMENSION`] (its first sweep towards each eigenvalue shifted by an estimate, where
 /// there are estimates), by nalgebra's real Schur decomposition beyond it or should the
 /// iteration not converge.
