@@ -725,13 +725,17 @@ fn static_spectrum_into<const N: usize, const S: usize>(
     };
     blocks(N, &coupled, &mut labels);
     let entry = |i: usize, j: usize| state_entry(lower, i, j);
-    if labels.iter().all(|&label| label == 0) {
-        // One block, all of `A` in its own order (coordinates, then velocities).
-        let whole: [usize; S] = std::array::from_fn(|i| i);
+    // The spectrum of the block of `A` at the indices `state` (coordinates, then velocities).
+    let mut block_spectrum = |state: &[usize]| {
+        let first = values.len();
         let found =
-            block_eigenvalues_into(&whole, &entry, BlockForm::State, values, Some(&*history))?;
-        history.record(0, values, found);
-        return Ok(());
+            block_eigenvalues_into(state, &entry, BlockForm::State, values, Some(&*history))?;
+        history.record(state[0], &values[first..], found);
+        Ok(())
+    };
+    if labels.iter().all(|&label| label == 0) {
+        // One block: all of `A`, in its own order.
+        return block_spectrum(&std::array::from_fn::<usize, S, _>(|i| i));
     }
     for_each_block(&labels, |block| {
         with_indices(2 * block.len(), |state| {
@@ -739,11 +743,7 @@ fn static_spectrum_into<const N: usize, const S: usize>(
                 state[k] = i;
                 state[block.len() + k] = N + i;
             }
-            let first = values.len();
-            let found =
-                block_eigenvalues_into(state, &entry, BlockForm::State, values, Some(&*history))?;
-            history.record(state[0], &values[first..], found);
-            Ok(())
+            block_spectrum(state)
         })
     })
 }
@@ -889,17 +889,20 @@ impl SpectrumHistory {
         let in_order = |sorted: &[Complex<f64>]| {
             sorted.is_sorted_by(|a, b| by_decreasing_real_part(a, b).is_le())
         };
-        self.sorted.clear();
-        if self.order.len() == values.len() {
-            self.sorted.extend(self.order.iter().map(|&i| values[i]));
-        }
-        if self.sorted.len() != values.len() || !in_order(&self.sorted) {
+        let permuted = |order: &[usize], sorted: &mut Vec<Complex<f64>>| {
+            sorted.clear();
+            sorted.extend(order.iter().map(|&i| values[i]));
+        };
+        let kept = self.order.len() == values.len() && {
+            permuted(&self.order, &mut self.sorted);
+            in_order(&self.sorted)
+        };
+        if !kept {
             self.order.clear();
             self.order.extend(0..values.len());
             self.order
                 .sort_unstable_by(|&i, &j| by_decreasing_real_part(&values[i], &values[j]));
-            self.sorted.clear();
-            self.sorted.extend(self.order.iter().map(|&i| values[i]));
+            permuted(&self.order, &mut self.sorted);
         }
         values.copy_from_slice(&self.sorted);
     }

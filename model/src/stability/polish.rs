@@ -681,7 +681,13 @@ mod tests {
 
     /// A lightly damped, coupled pair of modes like a cable's (1/s²; 1/s).
     fn cable_like() -> [[f64; 4]; 4] {
-        state_block::<2, 4>([[-4.0, 0.3], [-2.5, -160.0]], [[-0.02, 0.01], [0.4, -0.11]])
+        let (p, q) = cable_like_parts();
+        state_block::<2, 4>(p, q)
+    }
+
+    /// Its `P` and `Q`.
+    fn cable_like_parts() -> ([[f64; 2]; 2], [[f64; 2]; 2]) {
+        ([[-4.0, 0.3], [-2.5, -160.0]], [[-0.02, 0.01], [0.4, -0.11]])
     }
 
     /// Protects the fast path's answer: from estimates a grid step off (relative 1e-3),
@@ -732,13 +738,15 @@ mod tests {
                 _ => None,
             }
         }
-        let a = cable_like();
-        let upper: Vec<_> = by_qr(a).into_iter().filter(|z| z.im > 0.0).collect();
-        let quartic =
-            Quartic::of_block([[-4.0, 0.3], [-2.5, -160.0]], [[-0.02, 0.01], [0.4, -0.11]]);
-        for (off, certified) in [(1e-9, true), (1e-3, true)] {
+        let (p, q) = cable_like_parts();
+        let upper: Vec<_> = by_qr(cable_like())
+            .into_iter()
+            .filter(|z| z.im > 0.0)
+            .collect();
+        let quartic = Quartic::of_block(p, q);
+        for off in [1e-9, 1e-3] {
             let starts: Vec<_> = upper.iter().map(|z| z * (1.0 + off)).collect();
-            assert_eq!(same(both::<4>(&quartic, &starts)), Some(certified), "{off}");
+            assert_eq!(same(both::<4>(&quartic, &starts)), Some(true), "{off}");
         }
         let doubled = [upper[0], upper[0]];
         assert_eq!(same(both::<4>(&quartic, &doubled)), Some(false));
